@@ -1,0 +1,123 @@
+# bacillaria: swimming by sliding in Stokes flow.
+#
+#   make            build build/bacillaria and build/libbacillaria.a
+#   make run        install what is missing, build, run the default scene
+#   make test       install what is missing, build, run every test
+#   make check      the tests again under AddressSanitizer + UBSan (build-san/)
+#   make bench      benchmarks (timings with their accuracy)
+#   make fuzz       fuzz the scene-file and number parsers (FUZZ_SECONDS, 60)
+#   make install PREFIX=/usr/local   library, headers, bacillaria.pc, program
+#
+# Layout: src/core (kernels, solvers) and src/model (colony, period) make the
+# library; src/io and src/cli make the program. Objects go to $(BUILD)/.
+
+VERSION   := 0.1.0
+BUILD     ?= build
+PREFIX    ?= /usr/local
+CC        ?= gcc
+PKGS      := openblas lapacke inih jansson
+TEST_PKGS := cmocka
+GIT_REV   := $(shell git rev-parse --short HEAD 2>/dev/null || echo unknown)
+
+WARN      := -Wall -Wextra
+ifeq ($(WERROR),1)
+WARN      += -Werror
+endif
+OPT       ?= -O2
+CFLAGS    ?= -g
+CFLAGS    += -std=c11 $(OPT) $(WARN) -fopenmp -D_POSIX_C_SOURCE=200809L \
+             -DBAC_VERSION='"$(VERSION)"' -DBAC_GIT='"$(GIT_REV)"' -Isrc -MMD -MP
+# Recursive (=) so pkg-config runs after `make deps` installed the packages.
+PKG_CFLAGS = $(shell pkg-config --cflags $(PKGS))
+PKG_LIBS   = $(shell pkg-config --libs $(PKGS))
+LDLIBS     = $(PKG_LIBS) -fopenmp -lm
+
+LIB_SRC   := $(wildcard src/core/*.c src/model/*.c)
+APP_SRC   := $(wildcard src/io/*.c)
+CLI_SRC   := $(wildcard src/cli/*.c)
+TEST_SRC  := $(wildcard tests/test_*.c)
+LIB_OBJ   := $(LIB_SRC:%.c=$(BUILD)/%.o)
+APP_OBJ   := $(APP_SRC:%.c=$(BUILD)/%.o)
+CLI_OBJ   := $(CLI_SRC:%.c=$(BUILD)/%.o)
+CLI_NOMAIN:= $(filter-out $(BUILD)/src/cli/main.o,$(CLI_OBJ))
+TEST_BIN  := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
+HEADERS   := $(wildcard src/core/*.h src/model/*.h)
+
+.PHONY: all deps run test test-run check bench fuzz install clean
+
+all: $(BUILD)/bacillaria $(BUILD)/libbacillaria.a $(BUILD)/bacillaria.pc
+
+deps:
+	@scripts/install-deps
+
+$(BUILD)/%.o: %.c
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) $(PKG_CFLAGS) -c $< -o $@
+
+$(BUILD)/libbacillaria.a: $(LIB_OBJ)
+	@rm -f $@
+	ar rcs $@ $^
+
+$(BUILD)/bacillaria: $(CLI_OBJ) $(APP_OBJ) $(BUILD)/libbacillaria.a
+	$(CC) $(CFLAGS) -o $@ $(CLI_OBJ) $(APP_OBJ) $(BUILD)/libbacillaria.a $(LDFLAGS) $(LDLIBS)
+
+$(BUILD)/tests/%: tests/%.c $(APP_OBJ) $(CLI_NOMAIN) $(BUILD)/libbacillaria.a
+	@mkdir -p $(dir $@)
+	$(CC) $(CFLAGS) $(PKG_CFLAGS) -o $@ $< $(APP_OBJ) $(CLI_NOMAIN) \
+	    $(BUILD)/libbacillaria.a $(LDFLAGS) $(LDLIBS) $(shell pkg-config --libs $(TEST_PKGS))
+
+$(BUILD)/bacillaria.pc: Makefile
+	@mkdir -p $(BUILD)
+	@printf '%s\n' 'prefix=$(PREFIX)' 'libdir=$${prefix}/lib' \
+	  'includedir=$${prefix}/include' '' 'Name: bacillaria' \
+	  'Description: swimming by sliding in Stokes flow (rigid multiblob core)' \
+	  'Version: $(VERSION)' 'Requires.private: openblas lapacke' \
+	  'Cflags: -I$${includedir}/bacillaria' 'Libs: -L$${libdir} -lbacillaria' \
+	  'Libs.private: -fopenmp -lm' > $@
+
+run: deps
+	@$(MAKE) --no-print-directory all
+	$(BUILD)/bacillaria run
+
+# Tests run from the project root (they read tests/data and run the program).
+test: deps
+	@$(MAKE) --no-print-directory all $(TEST_BIN)
+	@$(MAKE) --no-print-directory test-run
+
+test-run:
+	@rm -f $(BUILD)/tests/*.log $(BUILD)/tests/*.rc; for t in $(TEST_BIN); do \
+	  echo "== $$t"; ( BAC_BIN=$(BUILD)/bacillaria $$t; echo $$? > $$t.rc ) 2>&1 | tee $$t.log; \
+	  done; scripts/test-summary $(TEST_BIN)
+
+check: deps
+	@$(MAKE) --no-print-directory BUILD=build-san OPT=-O1 \
+	  CFLAGS="-g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined" \
+	  LDFLAGS="-fsanitize=address,undefined" test
+
+bench: deps
+	@$(MAKE) --no-print-directory all
+	$(BUILD)/bacillaria bench
+
+FUZZ_SECONDS ?= 60
+fuzz: deps
+	@mkdir -p $(BUILD)/fuzz
+	clang -g -O1 -fsanitize=fuzzer,address,undefined -std=c11 -D_POSIX_C_SOURCE=200809L \
+	  -Isrc tests/fuzz_scene.c src/model/scene.c src/io/scene_file.c src/core/bac_err.c \
+	  $$(pkg-config --cflags --libs inih) -lm -o $(BUILD)/fuzz/fuzz_scene
+	cp -r tests/fuzz_corpus $(BUILD)/fuzz/corpus 2>/dev/null || mkdir -p $(BUILD)/fuzz/corpus
+	$(BUILD)/fuzz/fuzz_scene -max_total_time=$(FUZZ_SECONDS) $(BUILD)/fuzz/corpus
+
+install: all
+	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/lib/pkgconfig \
+	  $(DESTDIR)$(PREFIX)/include/bacillaria/core $(DESTDIR)$(PREFIX)/include/bacillaria/model
+	install -m 755 $(BUILD)/bacillaria $(DESTDIR)$(PREFIX)/bin/
+	install -m 644 $(BUILD)/libbacillaria.a $(DESTDIR)$(PREFIX)/lib/
+	install -m 644 $(BUILD)/bacillaria.pc $(DESTDIR)$(PREFIX)/lib/pkgconfig/
+	install -m 644 src/bacillaria.h $(DESTDIR)$(PREFIX)/include/bacillaria/
+	install -m 644 $(wildcard src/core/*.h) $(DESTDIR)$(PREFIX)/include/bacillaria/core/
+	install -m 644 $(wildcard src/model/*.h) $(DESTDIR)$(PREFIX)/include/bacillaria/model/
+
+clean:
+	rm -rf build build-san
+
+-include $(shell find $(BUILD) -name '*.d' 2>/dev/null)

@@ -1,0 +1,27 @@
+/*
+ * cli.h: the subcommands of the bacillaria program and what they share.
+ * src/cli is the only place that prints to the user. Exit statuses:
+ * 0 success, 2 bad input (flag, scene file, output folder), 3 numerical
+ * failure (reported in words, never printed as a number).
+ */
+#ifndef BAC_CLI_H
+#define BAC_CLI_H
+
+#include "core/bac_err.h"
+#include "model/period.h"
+
+enum { BAC_EXIT_OK = 0, BAC_EXIT_INPUT = 2, BAC_EXIT_NUMERIC = 3 };
+
+/* Exit status for a failed call's status. */
+int bac_cli_exit_status(bac_status st);
+
+/* Print "bacillaria CMD: error: MSG" on stderr and return the exit status. */
+int bac_cli_error(const char *cmd, bac_status st, const char *msg);
+
+/* The provisional layout rule text when any layout parameter is auto. */
+const char *bac_cli_layout_rule(const bac_scene *scene);
+
+int bac_cmd_run(int argc, char **argv);
+int bac_cmd_bench(int argc, char **argv);
+
+#endif

@@ -1,0 +1,190 @@
+/*
+ * cmd_bench.c: `bacillaria bench`, what a period costs and what it is worth.
+ *
+ * For each benchmark scene: blobs, unknowns, time per solved sample, time
+ * per period (best of several runs), for both threading strategies where
+ * the scene is small enough to try both, and the accuracy the time bought
+ * (|U_swim(K) - U_swim(2K)| / |U_swim(2K)|, the sampling error estimate).
+ * Then the GFLOP/s of one Cholesky factorisation (m^3/3 flops) of the
+ * scene's mobility, next to the machine's DGEMM rate (2 n^3 flops, n =
+ * 2000) measured here, with all threads. Timings are wall clock.
+ */
+#include <cblas.h>
+#include <getopt.h>
+#include <lapacke.h>
+#include <math.h>
+#include <omp.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "cli/cli.h"
+#include "core/rpy.h"
+#include "core/solver.h"
+#include "model/colony.h"
+#include "io/output.h"
+#include "model/period.h"
+
+static double now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+static double dgemm_rate(int n, int threads)
+{
+    double *a = malloc(3 * (size_t)n * n * sizeof *a);
+    if (!a)
+        return NAN;
+    double *b = a + (size_t)n * n, *c = b + (size_t)n * n;
+    for (size_t i = 0; i < (size_t)n * n; i++) {
+        a[i] = 1.0 / (1.0 + (double)(i % 97));
+        b[i] = 1.0 / (2.0 + (double)(i % 89));
+    }
+    bac_blas_set_threads(threads);
+    double best = 1e30;
+    for (int r = 0; r < 3; r++) {
+        double t0 = now();
+        cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, n, n, n, 1.0, a, n, b, n, 0.0,
+                    c, n);
+        best = fmin(best, now() - t0);
+    }
+    free(a);
+    return 2.0 * n * (double)n * n / best * 1e-9;
+}
+
+/* GFLOP/s of dpotrf on the scene's planar mobility at t = 0.1 T. */
+static double potrf_rate(const bac_scene *sc, int threads, double *seconds)
+{
+    bac_colony col;
+    bac_err err;
+    if (bac_colony_init(&col, sc, &err))
+        return NAN;
+    int n = bac_colony_blobs(&col);
+    size_t m = 2 * (size_t)n;
+    double *pos = malloc(6 * (size_t)n * sizeof *pos), *A = malloc(m * m * sizeof *A);
+    double rate = NAN;
+    if (pos && A) {
+        bac_colony_shape(&col, 0.1, pos, pos + 3 * n);
+        bac_blas_set_threads(threads);
+        double best = 1e30;
+        for (int r = 0; r < 3; r++) {
+            bac_rpy_assemble_planar((size_t)n, pos, col.layout.blob_radius, 1.0, A, m);
+            double t0 = now();
+            if (LAPACKE_dpotrf_work(LAPACK_COL_MAJOR, 'L', (lapack_int)m, A, (lapack_int)m))
+                break;
+            best = fmin(best, now() - t0);
+        }
+        *seconds = best;
+        rate = (double)m * m * m / 3.0 / best * 1e-9;
+    }
+    free(pos);
+    free(A);
+    return rate;
+}
+
+typedef struct {
+    const char *name;
+    int nrods;
+    double aspect;
+    int nb;
+    double a, s;
+    int reps;
+    int try_both;
+} bench_scene;
+
+static int bench_one(const bench_scene *b, int threads)
+{
+    bac_scene sc;
+    bac_scene_defaults(&sc);
+    sc.nrods = b->nrods;
+    sc.aspect = b->aspect;
+    sc.blobs_per_rod = b->nb;
+    sc.blob_radius = b->a;
+    sc.blob_spacing = b->s;
+    bac_err err;
+    printf("\n%s: --nrods %d --aspect %g", b->name, b->nrods, b->aspect);
+    if (b->nb)
+        printf(" --blobs-per-rod %d --blob-radius %g --blob-spacing %g", b->nb, b->a, b->s);
+    printf(" (nlambda %g, samples %d)\n", sc.nlambda, sc.samples);
+    bac_parallel pars[2] = {BAC_PAR_SAMPLES, BAC_PAR_BLAS};
+    double Uref = NAN;
+    for (int i = 0; i < 2; i++) {
+        if (!b->try_both && i == 0)
+            continue;
+        bac_period_opts o;
+        bac_period_opts_default(&o);
+        o.threads = threads;
+        o.parallel = pars[i];
+        double best = 1e30;
+        bac_period p;
+        for (int r = 0; r < b->reps; r++) {
+            bac_status st = bac_period_compute(&sc, &o, &p, &err);
+            if (st)
+                return bac_cli_error("bench", st, err.msg);
+            best = fmin(best, p.wall_seconds);
+            Uref = p.U_swim;
+            if (r + 1 < b->reps)
+                bac_period_free(&p);
+        }
+        printf("  %-42s blobs %5d  unknowns %5d  %8.3f ms/sample  %9.3f ms/period\n",
+               bac_parallel_name(pars[i]), p.blobs, p.unknowns, 1e3 * best / p.solves,
+               1e3 * best);
+        bac_period_free(&p);
+    }
+    /* The accuracy of that time: the sampling error estimate. */
+    bac_scene s2 = sc;
+    s2.samples = 2 * sc.samples;
+    bac_period p2;
+    bac_status st = bac_period_compute(&s2, NULL, &p2, &err);
+    if (st)
+        return bac_cli_error("bench", st, err.msg);
+    printf("  U_swim = %.10e L_c/T; |U_swim(K) - U_swim(2K)| / |U_swim(2K)| = %.2e (K = %d)\n",
+           Uref, fabs(Uref - p2.U_swim) / fabs(p2.U_swim), sc.samples);
+    bac_period_free(&p2);
+    double secs = NAN, rate = potrf_rate(&sc, threads, &secs);
+    printf("  factorisation (dpotrf, %d threads): %.3f ms, %.1f GFLOP/s\n", threads, 1e3 * secs,
+           rate);
+    return 0;
+}
+
+int bac_cmd_bench(int argc, char **argv)
+{
+    int quick = 0;
+    for (int i = 1; i < argc; i++) {
+        if (!strcmp(argv[i], "--quick"))
+            quick = 1;
+        else if (!strcmp(argv[i], "--help")) {
+            printf("usage: bacillaria bench [--quick]\n\n"
+                   "Times one period of the benchmark scenes (default scene, the 10-rod\n"
+                   "scene, and with no --quick the largest paper scene N = 60, L_r/h =\n"
+                   "20.85), both threading strategies where sensible, the sampling error\n"
+                   "bought, and the factorisation rate against the machine's DGEMM rate.\n");
+            return BAC_EXIT_OK;
+        } else {
+            fprintf(stderr, "bacillaria bench: error: unknown flag '%s'\n", argv[i]);
+            return BAC_EXIT_INPUT;
+        }
+    }
+    int threads = omp_get_max_threads();
+    int saved = bac_blas_get_threads();
+    double g = dgemm_rate(2000, threads);
+    printf("machine: %d threads; DGEMM (n = 2000) %.1f GFLOP/s; BLAS %s\n", threads, g,
+           "OpenBLAS");
+    const bench_scene scenes[] = {
+        {"default scene", 16, 8.7, 0, 0, 0, 20, 1},
+        {"10-rod scene", 10, 6.075, 14, 0.5, 0.405, 50, 1},
+        {"largest paper scene", 60, 20.85, 0, 0, 0, 1, 0},
+    };
+    int n = quick ? 2 : 3;
+    for (int i = 0; i < n; i++) {
+        int st = bench_one(&scenes[i], threads);
+        if (st)
+            return st;
+    }
+    printf("\nfactorisation rates are to be read against DGEMM %.1f GFLOP/s\n", g);
+    bac_blas_set_threads(saved);
+    return BAC_EXIT_OK;
+}

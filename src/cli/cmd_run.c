@@ -1,0 +1,303 @@
+/*
+ * cmd_run.c: `bacillaria run`, one scene, one period (MODEL.md section 5).
+ *
+ * Flags are read in order: the scene parameters come from the one table in
+ * src/model/scene.c (so --help, the flags and the scene-file keys always
+ * agree); --scene FILE applies the file where it stands, so flags after it
+ * override it. Everything is validated, and the output folder created and
+ * checked, before the period is computed: bad input never costs a solve and
+ * never touches existing files. Files are replaced atomically.
+ */
+#include <getopt.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli/cli.h"
+#include "io/output.h"
+#include "io/scene_file.h"
+#include "model/scene.h"
+
+#ifndef BAC_VERSION
+#define BAC_VERSION "unknown"
+#endif
+
+enum {
+    OPT_PARAM = 1000, /* OPT_PARAM + table index */
+    OPT_SCENE = 2000,
+    OPT_FORMAT,
+    OPT_OUT,
+    OPT_THREADS,
+    OPT_FULL_PERIOD,
+    OPT_PATH,
+    OPT_PARALLEL,
+    OPT_HELP,
+    OPT_VERSION
+};
+
+int bac_cli_exit_status(bac_status st)
+{
+    switch (st) {
+    case BAC_OK: return BAC_EXIT_OK;
+    case BAC_EINPUT:
+    case BAC_EIO: return BAC_EXIT_INPUT;
+    default: return BAC_EXIT_NUMERIC;
+    }
+}
+
+int bac_cli_error(const char *cmd, bac_status st, const char *msg)
+{
+    const char *kind = (st == BAC_ENUM || st == BAC_ENOMEM) ? "numerical failure" : "error";
+    fprintf(stderr, "bacillaria %s: %s: %s\n", cmd, kind, msg);
+    return bac_cli_exit_status(st);
+}
+
+const char *bac_cli_layout_rule(const bac_scene *scene)
+{
+    if (scene->blobs_per_rod && scene->blob_radius > 0 && scene->blob_spacing > 0)
+        return "given";
+    return "provisional rule for the unset values: a = 0.5 h, n_b = max(1, round(L_r / a)), "
+           "s = L_r / n_b";
+}
+
+static void print_help(void)
+{
+    size_t np;
+    const bac_param *ps = bac_params(&np);
+    printf("usage: bacillaria run [flags]\n\n"
+           "One period of a sliding colony: swimming speed, rotation, power, efficiency.\n\n"
+           "scene (also keys of a --scene file, in a [scene] section):\n");
+    for (size_t i = 0; i < np; i++) {
+        const bac_param *p = &ps[i];
+        char flag[64], def[32], range[80];
+        snprintf(flag, sizeof flag, "--%s %s", p->name, p->metavar);
+        if (p->auto_allowed)
+            snprintf(def, sizeof def, "auto");
+        else
+            snprintf(def, sizeof def, "%g", p->def);
+        snprintf(range, sizeof range, "%c%g, %g%c", p->min_open ? '(' : '[', p->min, p->max,
+                 p->max_open ? ')' : ']');
+        printf("  %-22s %s [%s]; default %s, range %s\n", flag, p->help, p->unit, def, range);
+    }
+    printf("\n"
+           "  --scene FILE           read scene parameters from an INI file; flags after it\n"
+           "                         override it\n"
+           "\n"
+           "output:\n"
+           "  --format text|json     summary on standard output (default text)\n"
+           "  --out DIR              write DIR/summary.json and DIR/timeseries.csv\n"
+           "\n"
+           "solver:\n"
+           "  --threads T            threads (default: OMP_NUM_THREADS or all cores)\n"
+           "  --parallel auto|samples|blas\n"
+           "                         solve samples in parallel (1 BLAS thread each) or in\n"
+           "                         turn with threaded BLAS (default auto: by size)\n"
+           "  --full-period          solve every sample (default: solve half a period and\n"
+           "                         use the mirror symmetry, when samples is even)\n"
+           "  --path auto|3d         3d forces the general path (default: planar when planar)\n"
+           "\n"
+           "  --help, --version\n"
+           "\n"
+           "Units: lengths L_c = N h, times T (the sliding period), forces mu L_c^2/T,\n"
+           "power mu L_c^3/T^2; blob layout in rod diameters h. Exit status 2 for bad\n"
+           "input, 3 for a numerical failure.\n");
+}
+
+static char *join_args(int argc, char **argv)
+{
+    size_t n = 16;
+    for (int i = 0; i < argc; i++)
+        n += strlen(argv[i]) + 1;
+    char *s = malloc(n);
+    if (!s)
+        return NULL;
+    strcpy(s, "bacillaria");
+    for (int i = 0; i < argc; i++) {
+        strcat(s, " ");
+        strcat(s, argv[i]);
+    }
+    return s;
+}
+
+static void print_text(const bac_period *p, const char *rule)
+{
+    const bac_scene *s = &p->scene;
+    printf("bacillaria %s: N = %d rods, L_r/h = %g, N_lambda = %g, alpha = %g\n",
+           BAC_VERSION, s->nrods, s->aspect, s->nlambda, s->amplitude);
+    printf("layout     %d blobs per rod, a = %.6g h, s = %.6g h (%s)\n",
+           p->layout.blobs_per_rod, p->layout.blob_radius, p->layout.blob_spacing,
+           strcmp(rule, "given") ? "provisional rule" : "given");
+    printf("solve      %d blobs, %d unknowns (%s), %d samples per period, %d solved%s\n",
+           p->blobs, p->unknowns, p->planar ? "planar" : "3D", p->samples, p->solves,
+           p->solves * 2 == p->samples ? " (half-period mirror symmetry)" : "");
+    printf("           %s; %d threads, %s\n", bac_solver_description(), p->threads,
+           bac_parallel_name(p->parallel));
+    printf("U_swim     % .10e  L_c/T   (negative: backward, the way the wave goes)\n",
+           p->U_swim);
+    printf("U1_swim    % .10e  L_c/T   (rotation suppressed)\n", p->U1_swim);
+    printf("U2_swim    % .10e  L_c/T   (from the rotation)\n", p->U2_swim);
+    printf("U_x        % .10e  L_c/T   (across the mean frame; 0 by symmetry)\n", p->U_x);
+    printf("Omega_max  % .10e  1/T     (at t = %.6f T)\n", p->Omega_max, p->t_Omega_max);
+    printf("P_swim     % .10e  mu L_c^3/T^2\n", p->P_swim);
+    printf("P_pull     % .10e  mu L_c^3/T^2\n", p->P_pull);
+    printf("eta        % .10e\n", p->eta);
+    printf("wall       %.4f s\n", p->wall_seconds);
+}
+
+int bac_cmd_run(int argc, char **argv)
+{
+    const char *cmd = "run";
+    size_t np;
+    const bac_param *ps = bac_params(&np);
+    struct option opts[64];
+    size_t no = 0;
+    for (size_t i = 0; i < np && no < 48; i++)
+        opts[no++] = (struct option){ps[i].name, required_argument, NULL, OPT_PARAM + (int)i};
+    opts[no++] = (struct option){"scene", required_argument, NULL, OPT_SCENE};
+    opts[no++] = (struct option){"format", required_argument, NULL, OPT_FORMAT};
+    opts[no++] = (struct option){"out", required_argument, NULL, OPT_OUT};
+    opts[no++] = (struct option){"threads", required_argument, NULL, OPT_THREADS};
+    opts[no++] = (struct option){"full-period", no_argument, NULL, OPT_FULL_PERIOD};
+    opts[no++] = (struct option){"path", required_argument, NULL, OPT_PATH};
+    opts[no++] = (struct option){"parallel", required_argument, NULL, OPT_PARALLEL};
+    opts[no++] = (struct option){"help", no_argument, NULL, OPT_HELP};
+    opts[no++] = (struct option){"version", no_argument, NULL, OPT_VERSION};
+    opts[no++] = (struct option){NULL, 0, NULL, 0};
+
+    bac_scene scene;
+    bac_scene_defaults(&scene);
+    bac_period_opts popts;
+    bac_period_opts_default(&popts);
+    const char *out_dir = NULL;
+    int json = 0;
+    bac_err err;
+    bac_status st;
+    char msg[BAC_ERR_LEN + 128];
+
+    opterr = 0;
+    optind = 1;
+    int c;
+    while ((c = getopt_long(argc, argv, ":", opts, NULL)) != -1) {
+        if (c >= OPT_PARAM && c < OPT_PARAM + (int)np) {
+            const bac_param *p = &ps[c - OPT_PARAM];
+            if ((st = bac_scene_set(&scene, p, optarg, &err))) {
+                snprintf(msg, sizeof msg, "--%s: %s", p->name, err.msg);
+                return bac_cli_error(cmd, st, msg);
+            }
+            continue;
+        }
+        switch (c) {
+        case OPT_SCENE:
+            if ((st = bac_scene_read_file(optarg, &scene, &err)))
+                return bac_cli_error(cmd, st == BAC_EIO ? BAC_EINPUT : st, err.msg);
+            break;
+        case OPT_FORMAT:
+            if (!strcmp(optarg, "json"))
+                json = 1;
+            else if (!strcmp(optarg, "text"))
+                json = 0;
+            else {
+                snprintf(msg, sizeof msg, "--format must be text or json, got '%s'", optarg);
+                return bac_cli_error(cmd, BAC_EINPUT, msg);
+            }
+            break;
+        case OPT_OUT:
+            out_dir = optarg;
+            break;
+        case OPT_THREADS:
+            if ((st = bac_parse_int(optarg, "threads", &popts.threads, &err)))
+                return bac_cli_error(cmd, st, err.msg);
+            if (popts.threads < 1 || popts.threads > 1024) {
+                snprintf(msg, sizeof msg, "--threads must be in [1, 1024], got %s", optarg);
+                return bac_cli_error(cmd, BAC_EINPUT, msg);
+            }
+            break;
+        case OPT_FULL_PERIOD:
+            popts.full_period = 1;
+            break;
+        case OPT_PATH:
+            if (!strcmp(optarg, "3d"))
+                popts.path = BAC_PATH_3D;
+            else if (!strcmp(optarg, "auto"))
+                popts.path = BAC_PATH_AUTO;
+            else {
+                snprintf(msg, sizeof msg, "--path must be auto or 3d, got '%s'", optarg);
+                return bac_cli_error(cmd, BAC_EINPUT, msg);
+            }
+            break;
+        case OPT_PARALLEL:
+            if (!strcmp(optarg, "auto"))
+                popts.parallel = BAC_PAR_AUTO;
+            else if (!strcmp(optarg, "samples"))
+                popts.parallel = BAC_PAR_SAMPLES;
+            else if (!strcmp(optarg, "blas"))
+                popts.parallel = BAC_PAR_BLAS;
+            else {
+                snprintf(msg, sizeof msg, "--parallel must be auto, samples or blas, got '%s'",
+                         optarg);
+                return bac_cli_error(cmd, BAC_EINPUT, msg);
+            }
+            break;
+        case OPT_HELP:
+            print_help();
+            return BAC_EXIT_OK;
+        case OPT_VERSION:
+            printf("bacillaria %s\n", BAC_VERSION);
+            return BAC_EXIT_OK;
+        case ':':
+            snprintf(msg, sizeof msg, "flag '%s' needs a value", argv[optind - 1]);
+            return bac_cli_error(cmd, BAC_EINPUT, msg);
+        default:
+            snprintf(msg, sizeof msg, "unknown flag '%s' (see bacillaria run --help)",
+                     argv[optind - 1]);
+            return bac_cli_error(cmd, BAC_EINPUT, msg);
+        }
+    }
+    if (optind < argc) {
+        snprintf(msg, sizeof msg, "unexpected argument '%s' (see bacillaria run --help)",
+                 argv[optind]);
+        return bac_cli_error(cmd, BAC_EINPUT, msg);
+    }
+    if ((st = bac_scene_layout(&scene, NULL, &err)))
+        return bac_cli_error(cmd, st, err.msg);
+    if (out_dir && (st = bac_out_prepare_dir(out_dir, &err)))
+        return bac_cli_error(cmd, BAC_EINPUT, err.msg);
+
+    bac_period p;
+    if ((st = bac_period_compute(&scene, &popts, &p, &err)))
+        return bac_cli_error(cmd, st, err.msg);
+
+    const char *rule = bac_cli_layout_rule(&scene);
+    char *command = join_args(argc, argv); /* argv[0] is "run" */
+    bac_provenance prov = {.command = command, .layout_rule = rule};
+    int status = BAC_EXIT_OK;
+    char *summary = bac_summary_json(&p, &prov);
+    if (!summary) {
+        status = bac_cli_error(cmd, BAC_ENOMEM, "out of memory writing the summary");
+        goto done;
+    }
+    if (out_dir) {
+        size_t len;
+        char *csv = bac_timeseries_csv(&p, &len);
+        st = csv ? bac_out_write_atomic(out_dir, "timeseries.csv", csv, len, &err)
+                 : bac_fail(&err, BAC_ENOMEM, "out of memory writing the time series");
+        if (!st)
+            st = bac_out_write_atomic(out_dir, "summary.json", summary, strlen(summary), &err);
+        free(csv);
+        if (st) {
+            status = bac_cli_error(cmd, st, err.msg);
+            goto done;
+        }
+    }
+    if (json)
+        fputs(summary, stdout);
+    else
+        print_text(&p, rule);
+    if (out_dir && !json)
+        printf("wrote      %s/summary.json, %s/timeseries.csv\n", out_dir, out_dir);
+done:
+    free(summary);
+    free(command);
+    bac_period_free(&p);
+    return status;
+}

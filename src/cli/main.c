@@ -1,0 +1,53 @@
+/*
+ * main.c: bacillaria's entry point; dispatches to one file per subcommand.
+ */
+#include <stdio.h>
+#include <string.h>
+
+#include "cli/cli.h"
+
+#ifndef BAC_VERSION
+#define BAC_VERSION "unknown"
+#endif
+#ifndef BAC_GIT
+#define BAC_GIT "unknown"
+#endif
+
+static void usage(FILE *f)
+{
+    fprintf(f,
+            "usage: bacillaria COMMAND [flags]\n"
+            "\n"
+            "Swimming by sliding: a Bacillaria colony (a chain of rods gliding past\n"
+            "their neighbours) in Stokes flow, with the rigid multiblob method.\n"
+            "\n"
+            "commands:\n"
+            "  run     one scene, one period: its summary and time series\n"
+            "  bench   timings and rates of the solver (blobs, unknowns, GFLOP/s)\n"
+            "\n"
+            "  bacillaria COMMAND --help   flags of a command\n"
+            "  bacillaria --version\n");
+}
+
+int main(int argc, char **argv)
+{
+    if (argc < 2) {
+        usage(stderr);
+        return BAC_EXIT_INPUT;
+    }
+    const char *cmd = argv[1];
+    if (!strcmp(cmd, "--help") || !strcmp(cmd, "-h") || !strcmp(cmd, "help")) {
+        usage(stdout);
+        return BAC_EXIT_OK;
+    }
+    if (!strcmp(cmd, "--version")) {
+        printf("bacillaria %s (commit %s)\n", BAC_VERSION, BAC_GIT);
+        return BAC_EXIT_OK;
+    }
+    if (!strcmp(cmd, "run"))
+        return bac_cmd_run(argc - 1, argv + 1);
+    if (!strcmp(cmd, "bench"))
+        return bac_cmd_bench(argc - 1, argv + 1);
+    fprintf(stderr, "bacillaria: error: unknown command '%s' (see bacillaria --help)\n", cmd);
+    return BAC_EXIT_INPUT;
+}

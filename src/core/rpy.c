@@ -1,0 +1,127 @@
+/*
+ * rpy.c: RPY blob-blob and blob-point kernels and dense assembly. See rpy.h
+ * for the formulas (MODEL.md section 2). The assembly loops write one
+ * column block at a time so the inner loop streams through memory; they
+ * parallelise over columns with OpenMP when called outside a parallel region
+ * (the period analysis calls them from inside one when samples run in
+ * parallel, and OpenMP then runs the loop on the calling thread only).
+ */
+#include "core/rpy.h"
+
+#include <math.h>
+
+static const double PI = 3.14159265358979323846;
+
+/* Coefficients c1, c2 so that the block is c1 I + c2 r r^T. */
+static void rpy_coeffs(double r2, double a, double mu, double *c1, double *c2)
+{
+    if (r2 == 0.0) {
+        *c1 = 1.0 / (6.0 * PI * mu * a);
+        *c2 = 0.0;
+        return;
+    }
+    double r = sqrt(r2);
+    if (r > 2.0 * a) {
+        double f = 1.0 / (8.0 * PI * mu * r);
+        double q = a * a / r2;
+        *c1 = f * (1.0 + 2.0 * q / 3.0);
+        *c2 = f * (1.0 - 2.0 * q) / r2;
+    } else {
+        double f = 1.0 / (6.0 * PI * mu * a);
+        *c1 = f * (1.0 - 9.0 * r / (32.0 * a));
+        *c2 = f * 3.0 / (32.0 * a * r);
+    }
+}
+
+void bac_rpy_blob_blob(const double r[3], double a, double mu, double m[9])
+{
+    double c1, c2;
+    rpy_coeffs(r[0] * r[0] + r[1] * r[1] + r[2] * r[2], a, mu, &c1, &c2);
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            m[3 * i + j] = (i == j ? c1 : 0.0) + c2 * r[i] * r[j];
+}
+
+void bac_rpy_blob_point(const double d[3], double a, double mu, double m[9])
+{
+    double d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2];
+    double c1, c2;
+    if (d2 < a * a) {
+        c1 = 1.0 / (6.0 * PI * mu * a);
+        c2 = 0.0;
+    } else {
+        double dd = sqrt(d2);
+        double f = 1.0 / (8.0 * PI * mu * dd);
+        double q = a * a / d2;
+        c1 = f * (1.0 + q / 3.0);
+        c2 = f * (1.0 - q) / d2;
+    }
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++)
+            m[3 * i + j] = (i == j ? c1 : 0.0) + c2 * d[i] * d[j];
+}
+
+void bac_rpy_assemble(size_t n, const double *pos, double a, double mu,
+                      double *mat, size_t ld)
+{
+    long nn = (long)n;
+
+    for (long j = 0; j < nn; j++) {
+        const double *rj = pos + 3 * j;
+        for (long i = j; i < nn; i++) {
+            const double *ri = pos + 3 * i;
+            double r[3] = {ri[0] - rj[0], ri[1] - rj[1], ri[2] - rj[2]};
+            double c1, c2;
+            rpy_coeffs(r[0] * r[0] + r[1] * r[1] + r[2] * r[2], a, mu, &c1, &c2);
+            for (int q = 0; q < 3; q++) {
+                double *col = mat + (size_t)(3 * j + q) * ld + 3 * (size_t)i;
+                for (int p = 0; p < 3; p++) {
+                    if (i == j && p < q)
+                        continue; /* upper triangle of the diagonal block */
+                    col[p] = (p == q ? c1 : 0.0) + c2 * r[p] * r[q];
+                }
+            }
+        }
+    }
+}
+
+void bac_rpy_assemble_planar(size_t n, const double *pos, double a, double mu,
+                             double *mat, size_t ld)
+{
+    long nn = (long)n;
+
+    for (long j = 0; j < nn; j++) {
+        double xj = pos[3 * j], zj = pos[3 * j + 2];
+        double *colx = mat + (size_t)(2 * j) * ld;
+        double *colz = colx + ld;
+        double c1, c2;
+        rpy_coeffs(0.0, a, mu, &c1, &c2);
+        colx[2 * j] = c1;
+        colx[2 * j + 1] = 0.0;
+        colz[2 * j + 1] = c1;
+        for (long i = j + 1; i < nn; i++) {
+            double rx = pos[3 * i] - xj, rz = pos[3 * i + 2] - zj;
+            rpy_coeffs(rx * rx + rz * rz, a, mu, &c1, &c2);
+            double xz = c2 * rx * rz;
+            colx[2 * i] = c1 + c2 * rx * rx;
+            colx[2 * i + 1] = xz;
+            colz[2 * i] = xz;
+            colz[2 * i + 1] = c1 + c2 * rz * rz;
+        }
+    }
+}
+
+void bac_rpy_velocity(size_t n, const double *pos, const double *lambda,
+                      double a, double mu, const double x[3], double u[3])
+{
+    u[0] = u[1] = u[2] = 0.0;
+    for (size_t j = 0; j < n; j++) {
+        double d[3] = {x[0] - pos[3 * j], x[1] - pos[3 * j + 1],
+                       x[2] - pos[3 * j + 2]};
+        double m[9];
+        bac_rpy_blob_point(d, a, mu, m);
+        const double *l = lambda + 3 * j;
+        for (int p = 0; p < 3; p++)
+            u[p] += m[3 * p] * l[0] + m[3 * p + 1] * l[1] + m[3 * p + 2] * l[2];
+    }
+}

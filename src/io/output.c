@@ -1,0 +1,192 @@
+/*
+ * output.c: summary.json and timeseries.csv, written atomically; see
+ * output.h.
+ */
+#include "io/output.h"
+
+#include <errno.h>
+#include <jansson.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
+
+#ifndef BAC_VERSION
+#define BAC_VERSION "unknown"
+#endif
+#ifndef BAC_GIT
+#define BAC_GIT "unknown"
+#endif
+
+/* OpenBLAS's own description of its build (threading, kernel). */
+extern char *openblas_get_config(void);
+extern char *openblas_get_corename(void);
+
+const char *bac_parallel_name(bac_parallel par)
+{
+    switch (par) {
+    case BAC_PAR_SAMPLES: return "samples in parallel, 1 BLAS thread each";
+    case BAC_PAR_BLAS: return "samples in turn, threaded BLAS";
+    default: return "auto";
+    }
+}
+
+const char *bac_solver_description(void)
+{
+    return "dense Cholesky (LAPACKE dpotrf, one factorisation, dpotrs on [K | w])";
+}
+
+bac_status bac_out_prepare_dir(const char *dir, bac_err *err)
+{
+    if (!dir || !*dir)
+        return bac_fail(err, BAC_EIO, "output: empty folder name");
+    char path[4096];
+    if (strlen(dir) >= sizeof path)
+        return bac_fail(err, BAC_EIO, "output: folder name too long: '%.40s...'", dir);
+    strcpy(path, dir);
+    /* mkdir -p */
+    for (char *p = path + 1;; p++) {
+        if (*p == '/' || *p == '\0') {
+            char c = *p;
+            *p = '\0';
+            if (mkdir(path, 0777) != 0 && errno != EEXIST)
+                return bac_fail(err, BAC_EIO, "output: cannot create folder '%s': %s",
+                                path, strerror(errno));
+            *p = c;
+            if (c == '\0')
+                break;
+        }
+    }
+    struct stat st;
+    if (stat(dir, &st) != 0 || !S_ISDIR(st.st_mode))
+        return bac_fail(err, BAC_EIO, "output: '%s' is not a folder", dir);
+    if (access(dir, W_OK | X_OK) != 0)
+        return bac_fail(err, BAC_EIO, "output: cannot write to '%s': %s", dir,
+                        strerror(errno));
+    return BAC_OK;
+}
+
+bac_status bac_out_write_atomic(const char *dir, const char *name, const char *data,
+                                size_t len, bac_err *err)
+{
+    char tmp[4200], dst[4200];
+    if (snprintf(dst, sizeof dst, "%s/%s", dir, name) >= (int)sizeof dst ||
+        snprintf(tmp, sizeof tmp, "%s/.%s.tmpXXXXXX", dir, name) >= (int)sizeof tmp)
+        return bac_fail(err, BAC_EIO, "output: path too long for '%s'", name);
+    int fd = mkstemp(tmp);
+    if (fd < 0)
+        return bac_fail(err, BAC_EIO, "output: cannot write to '%s': %s", dir,
+                        strerror(errno));
+    mode_t um = umask(0); /* mkstemp makes 0600; give the usual 0666 & ~umask */
+    umask(um);
+    fchmod(fd, 0666 & ~um);
+    FILE *f = fdopen(fd, "w");
+    int ok = f && fwrite(data, 1, len, f) == len && fflush(f) == 0 && fsync(fd) == 0;
+    int e = errno;
+    if (f)
+        ok = (fclose(f) == 0) && ok;
+    else
+        close(fd);
+    if (!ok || rename(tmp, dst) != 0) {
+        e = ok ? errno : e;
+        unlink(tmp);
+        return bac_fail(err, BAC_EIO, "output: cannot write '%s': %s", dst, strerror(e));
+    }
+    return BAC_OK;
+}
+
+char *bac_summary_json(const bac_period *p, const bac_provenance *prov)
+{
+    const bac_scene *s = &p->scene;
+    json_t *o = json_object();
+    if (!o)
+        return NULL;
+    /* The summary keys, flat, in output units. */
+    json_object_set_new(o, "U_swim", json_real(p->U_swim));
+    json_object_set_new(o, "U_x", json_real(p->U_x));
+    json_object_set_new(o, "U1_swim", json_real(p->U1_swim));
+    json_object_set_new(o, "U2_swim", json_real(p->U2_swim));
+    json_object_set_new(o, "eta", json_real(p->eta));
+    json_object_set_new(o, "P_swim", json_real(p->P_swim));
+    json_object_set_new(o, "P_pull", json_real(p->P_pull));
+    json_object_set_new(o, "Omega_max", json_real(p->Omega_max));
+    json_object_set_new(o, "nrods", json_integer(s->nrods));
+    json_object_set_new(o, "aspect", json_real(s->aspect));
+    json_object_set_new(o, "nlambda", json_real(s->nlambda));
+    json_object_set_new(o, "amplitude", json_real(s->amplitude));
+    json_object_set_new(o, "samples", json_integer(p->samples));
+    json_object_set_new(o, "blobs_per_rod", json_integer(p->layout.blobs_per_rod));
+    json_object_set_new(o, "blob_radius", json_real(p->layout.blob_radius));
+    json_object_set_new(o, "blob_spacing", json_real(p->layout.blob_spacing));
+    json_object_set_new(o, "wall_seconds", json_real(p->wall_seconds));
+
+    json_t *units = json_object();
+    json_object_set_new(units, "length", json_string("L_c = N h"));
+    json_object_set_new(units, "time", json_string("T"));
+    json_object_set_new(units, "velocity", json_string("L_c/T"));
+    json_object_set_new(units, "Omega_max", json_string("1/T"));
+    json_object_set_new(units, "power", json_string("mu L_c^3/T^2"));
+    json_object_set_new(units, "blob_layout", json_string("h"));
+    json_object_set_new(o, "units", units);
+
+    json_t *run = json_object();
+    json_object_set_new(run, "program", json_string("bacillaria"));
+    json_object_set_new(run, "version", json_string(BAC_VERSION));
+    json_object_set_new(run, "commit", json_string(BAC_GIT));
+    if (prov && prov->command)
+        json_object_set_new(run, "command", json_string(prov->command));
+    json_object_set_new(run, "solver", json_string(bac_solver_description()));
+    json_object_set_new(run, "path", json_string(p->planar ? "planar (x, z block)" : "3D"));
+    json_object_set_new(run, "blobs", json_integer(p->blobs));
+    json_object_set_new(run, "unknowns", json_integer(p->unknowns));
+    json_object_set_new(run, "solves", json_integer(p->solves));
+    json_object_set_new(run, "half_period_symmetry", json_boolean(p->solves * 2 == p->samples));
+    json_object_set_new(run, "threads", json_integer(p->threads));
+    json_object_set_new(run, "parallel", json_string(bac_parallel_name(p->parallel)));
+    json_object_set_new(run, "blas", json_string(openblas_get_config()));
+    json_object_set_new(run, "blas_core", json_string(openblas_get_corename()));
+    json_object_set_new(run, "layout_rule",
+                        json_string(prov && prov->layout_rule ? prov->layout_rule : "given"));
+    json_object_set_new(run, "t_Omega_max", json_real(p->t_Omega_max));
+    json_object_set_new(o, "run", run);
+
+    char *text = json_dumps(o, JSON_INDENT(2) | JSON_PRESERVE_ORDER | JSON_REAL_PRECISION(17));
+    json_decref(o);
+    if (!text)
+        return NULL;
+    /* jansson's allocator is malloc by default; add the final newline. */
+    size_t n = strlen(text);
+    char *out = realloc(text, n + 2);
+    if (!out) {
+        free(text);
+        return NULL;
+    }
+    out[n] = '\n';
+    out[n + 1] = '\0';
+    return out;
+}
+
+char *bac_timeseries_csv(const bac_period *p, size_t *len)
+{
+    char *buf = NULL;
+    size_t size = 0;
+    FILE *f = open_memstream(&buf, &size);
+    if (!f)
+        return NULL;
+    fprintf(f, "t,U'_x,U'_z,Omega,theta,com_x,com_z,U1'_x,U1'_z,M_UOmega_x,"
+               "M_UOmega_z,gamma_dot,P\n");
+    for (int k = 0; k < p->samples; k++)
+        fprintf(f,
+                "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,"
+                "%.17g,%.17g\n",
+                p->t[k], p->Ux[k], p->Uz[k], p->Omega[k], p->theta[k], p->com_x[k],
+                p->com_z[k], p->U1x[k], p->U1z[k], p->MUOx[k], p->MUOz[k],
+                p->gamma_dot[k], p->P[k]);
+    if (fclose(f) != 0) {
+        free(buf);
+        return NULL;
+    }
+    *len = size;
+    return buf;
+}

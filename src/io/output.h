@@ -1,0 +1,48 @@
+/*
+ * output.h: the files `bacillaria run --out DIR` writes, and how.
+ *
+ * summary.json: the period summary (MODEL.md section 5, output units
+ * L_c, T, mu) with every parameter and what makes the run reproducible
+ * (program version and commit, blob layout, samples, solver, threads).
+ * timeseries.csv: one row per sample, columns
+ *   t, U'_x, U'_z, Omega, theta, com_x, com_z, U1'_x, U1'_z,
+ *   M_UOmega_x, M_UOmega_z, gamma_dot, P
+ * (see the README for the units of each).
+ *
+ * Files are written atomically: into DIR/.name.tmpXXXXXX, flushed, then
+ * renamed over DIR/name, so an interrupted run never leaves a half file and
+ * never destroys the previous one. JSON is made with jansson (Debian
+ * libjansson); the CSV is plain fprintf (%.17g round-trips every double).
+ */
+#ifndef BAC_OUTPUT_H
+#define BAC_OUTPUT_H
+
+#include <stddef.h>
+
+#include "core/bac_err.h"
+#include "model/period.h"
+
+typedef struct {
+    const char *command; /* the command line, for the record (may be NULL) */
+    const char *layout_rule; /* how the blob layout was chosen */
+} bac_provenance;
+
+/* Create DIR (and parents) if missing and check it is a writable folder:
+ * BAC_EIO "output: cannot write to 'DIR': <reason>" otherwise. */
+bac_status bac_out_prepare_dir(const char *dir, bac_err *err);
+
+/* Write len bytes to DIR/name atomically (see above). */
+bac_status bac_out_write_atomic(const char *dir, const char *name, const char *data,
+                                size_t len, bac_err *err);
+
+/* The summary as JSON text (malloc'd, caller frees), or NULL on ENOMEM. */
+char *bac_summary_json(const bac_period *p, const bac_provenance *prov);
+
+/* The time series as CSV text with a header line (malloc'd), *len its size. */
+char *bac_timeseries_csv(const bac_period *p, size_t *len);
+
+/* One-line names used in the records. */
+const char *bac_parallel_name(bac_parallel par);
+const char *bac_solver_description(void);
+
+#endif

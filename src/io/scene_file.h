@@ -1,0 +1,43 @@
+/*
+ * scene_file.h: read a bacillaria scene from an INI file.
+ *
+ * Format: one [scene] section whose keys are the long flag names of the
+ * parameter table in src/model/scene.h, '_' accepted for '-':
+ *
+ *     # a colony of 16 rods
+ *     [scene]
+ *     nrods = 16
+ *     aspect = 8.7          ; inline comments start with ';' or '#'
+ *     blobs-per-rod = auto
+ *
+ * Whole-line comments start with '#' or ';'. Values are applied in file
+ * order onto the scene passed in, so its values (defaults, or earlier CLI
+ * flags) persist for keys the file does not mention; a key given twice takes
+ * the last value. A key outside [scene], an unknown section (even empty), an
+ * unknown key, a bad value, a malformed line or a line longer than 198
+ * characters is an error (BAC_EINPUT) naming file and line:
+ *     "scene.ini:3: unknown key 'nrod'"
+ *     "scene.ini:4: nrods must be >= 2, got 1"
+ * Only the first error (in line order) is reported. On any error *scene is
+ * left untouched. Cross-parameter checks (bac_scene_layout) are the
+ * caller's: a file may leave the layout to later flags.
+ *
+ * Nothing here prints. No memory is handed to the caller.
+ */
+#ifndef BAC_SCENE_FILE_H
+#define BAC_SCENE_FILE_H
+
+#include "core/bac_err.h"
+#include "model/scene.h"
+
+/* Parse text (NUL-terminated, the whole file) as a scene file; filename is
+ * used in messages only ("<string>" if NULL). */
+bac_status bac_scene_read_string(const char *text, const char *filename,
+                                 bac_scene *scene, bac_err *err);
+
+/* Read the file at path (at most 1 MiB, no NUL bytes) and parse it as
+ * above. An unreadable file is BAC_EIO: "scene: cannot read 'path': ...". */
+bac_status bac_scene_read_file(const char *path, bac_scene *scene,
+                               bac_err *err);
+
+#endif

@@ -1,0 +1,97 @@
+/*
+ * period.h: one period of the colony's swimming (MODEL.md section 5).
+ *
+ * K uniform samples t_k = k T / K. At each the core solves the free-swimmer
+ * problem (src/core/solver.h) for the body-frame U'(t), Omega(t), U1'(t),
+ * M_UOmega(t), P(t) and the frozen-shape resistance R^FU(t).
+ *
+ * Half-period shortcut (K even, on by default): L_n(t + T/2) = -L_n(t), so
+ * the shape at t + T/2 is the mirror x' -> -x' of the shape at t. Then
+ *   U'_x, Omega, U1'_x, M_UOmega_z, gamma_dot, R^FU_xz  change sign,
+ *   U'_z, U1'_z, M_UOmega_x, P, R^FU_xx, R^FU_zz        do not,
+ * and only the first K/2 samples are solved.
+ *
+ * Integration: the integrands are smooth and T-periodic, so the period mean
+ * is the trapezoidal rule (the sample mean, spectrally accurate), and
+ * theta(t) = int_0^t Omega and the centre of mass int_0^t R(theta) U' are
+ * integrated spectrally from the samples' discrete Fourier series (a direct
+ * O(K^2) DFT: K solves of O(n^3) dwarf it, and it keeps FFTW out of the
+ * dependencies). R(theta) rotates about e_y: a body vector (x, z) is
+ * (cos th x + sin th z, -sin th x + cos th z) in the lab.
+ *
+ * Mean frame: e_z = normalised mean of e'_z(t), e_x likewise. Reported
+ * (output units: lengths L_c = N h, times T, forces mu L_c^2/T, power
+ * mu L_c^3/T^2):
+ *   U_swim  = Ubar . e_z, U_x = Ubar . e_x  (Ubar the mean lab velocity)
+ *   U1_swim, U2_swim: the same for R(theta) U1', R(theta) U2' (U2' = M_UOmega Omega)
+ *   Omega_max = max over t of |Omega| of the trigonometric interpolant
+ *   P_swim = mean P, P_pull = Ubar . <R(theta) R^FU R(theta)^T> . Ubar,
+ *   eta = P_pull / P_swim.
+ *
+ * Threads: small scenes solve samples in parallel, one BLAS thread each;
+ * large ones solve samples in turn with a threaded factorisation (the
+ * crossover is measured by `make bench`). The core never prints; neither
+ * does this.
+ */
+#ifndef BAC_PERIOD_H
+#define BAC_PERIOD_H
+
+#include "core/solver.h"
+#include "model/scene.h"
+
+typedef enum {
+    BAC_PAR_AUTO = 0,    /* choose by size */
+    BAC_PAR_SAMPLES = 1, /* samples in parallel, 1 BLAS thread each */
+    BAC_PAR_BLAS = 2     /* samples in turn, threaded BLAS */
+} bac_parallel;
+
+typedef struct {
+    int threads;         /* 0: OpenMP's default (OMP_NUM_THREADS or cores) */
+    bac_parallel parallel;
+    int full_period;     /* 1: solve all K samples, no half-period shortcut */
+    bac_path path;       /* BAC_PATH_3D forces the general path */
+} bac_period_opts;
+
+/* Samples above this many unknowns are solved in turn with threaded BLAS
+ * under BAC_PAR_AUTO (measured crossover, see README "Speed"). */
+#define BAC_PAR_CROSSOVER_UNKNOWNS 3000
+
+typedef struct {
+    /* scene and resolution */
+    bac_scene scene;
+    bac_layout layout;
+    int blobs, unknowns;   /* unknowns of one factorisation */
+    int solves;            /* factorisations done */
+    int planar;
+    int threads;           /* threads used */
+    bac_parallel parallel; /* strategy used */
+    double wall_seconds;   /* wall time of the period computation */
+
+    /* summary (output units) */
+    double U_swim, U_x, U1_swim, U2_swim, eta, P_swim, P_pull, Omega_max;
+    double t_Omega_max;    /* where |Omega| peaks, in T */
+
+    /* time series, K = scene.samples entries each, owned by this struct */
+    int samples;
+    double *t, *Ux, *Uz, *Omega, *theta, *com_x, *com_z, *U1x, *U1z;
+    double *MUOx, *MUOz, *gamma_dot, *P;
+} bac_period;
+
+void bac_period_opts_default(bac_period_opts *opts);
+
+/* Compute one period. out is filled and owns its arrays (bac_period_free).
+ * BAC_EINPUT for a bad scene, BAC_ENUM for a numerical failure. */
+bac_status bac_period_compute(const bac_scene *scene, const bac_period_opts *opts,
+                              bac_period *out, bac_err *err);
+
+void bac_period_free(bac_period *p); /* frees the arrays; NULL is a no-op */
+
+/* Spectral integral F_k = int_0^{t_k} f dt of K uniform periodic samples
+ * over period T (exact for trigonometric polynomials of degree < K/2). */
+void bac_spectral_integrate(int K, double T, const double *f, double *F);
+
+/* Maximum of |f(t)| of the trigonometric interpolant of K uniform periodic
+ * samples over period 1; the location in *tmax (may be NULL). */
+double bac_trig_absmax(int K, const double *f, double *tmax);
+
+#endif

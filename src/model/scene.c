@@ -1,0 +1,414 @@
+/*
+ * scene.c: the scene parameter table, strict number parsing, and the
+ * provisional blob layout rule (MODEL.md sections 1 and 2).
+ *
+ * What it does
+ *   - bac_params(): the one table of scene parameters (name = long CLI flag =
+ *     scene-file key, metavar, unit, range, default, help). The CLI, the
+ *     scene-file reader and the TUI all read it; nothing else hard-codes a
+ *     range.
+ *   - bac_scene_set(): parse one value (strictly: the whole text must be one
+ *     finite number, an int for int parameters), check its range, store it
+ *     through the table's offset.
+ *   - bac_scene_layout(): re-check every parameter (a library user may fill
+ *     a bac_scene by hand), then resolve the blob layout.
+ *
+ * What it does not do: no printing, no files (src/io/scene_file.c reads scene
+ * files), no geometry (the colony positions live in the gait/solver code).
+ *
+ * Units: aspect = L_r / h; the blob layout (radius a, spacing s) is in units
+ * of the rod diameter h; amplitude = A / L_r; nlambda is dimensionless.
+ *
+ * "auto" layout parameters. blobs-per-rod, blob-radius and blob-spacing
+ * default to 0 in the struct, meaning "auto". bac_scene_set() accepts the
+ * text "auto" for them (so "--blob-radius auto" undoes an earlier setting)
+ * but rejects the value 0 like any other value out of range;
+ * any other value must lie in the table's range.
+ *
+ * Provisional blob layout rule (until the calibration against the cylinder
+ * of MODEL.md section 3 lands), all lengths in h, L_r = aspect:
+ *     a   = blob-radius                  if set, else 0.5
+ *     n_b = blobs-per-rod                if set, else max(1, round(L_r / a))
+ *     s   = blob-spacing                 if set,
+ *           else L_r / n_b               if n_b > 1,
+ *           else L_r                     (one blob: s is irrelevant)
+ * so with everything automatic the blob centre line (n_b - 1) s =
+ * L_r (1 - 1/n_b) is a little shorter than the rod; e.g. aspect 8.7 gives
+ * a = 0.5, n_b = 17, s = 8.7 / 17. The resolved layout must fit in the rod:
+ * (n_b - 1) s <= L_r (to a relative 1e-12), and the automatic n_b must not
+ * exceed the blobs-per-rod maximum (10000).
+ *
+ * Messages quote the offending text with control bytes escaped and cut at
+ * 64 bytes, so a message is always one line.
+ *
+ * Number parsing is locale independent: the C locale is used for strtod even
+ * when the program has called setlocale() (the TUI does, for ncurses), so
+ * "0.84" never depends on LC_NUMERIC.
+ *
+ * Memory: the table is static storage, never freed. Nothing here allocates
+ * except the transient C locale object in bac_parse_double().
+ */
+#ifndef _POSIX_C_SOURCE
+#define _POSIX_C_SOURCE 200809L
+#endif
+
+#include <assert.h>
+#include <ctype.h>
+#include <errno.h>
+#include <limits.h>
+#include <locale.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "model/scene.h"
+
+#define AUTO_BLOB_RADIUS 0.5
+#define LAYOUT_REL_TOL 1e-12
+
+static const bac_param params[] = {
+    {"nrods", "N", "1", BAC_PARAM_INT, 2, 1000, 0, 0, 16, 0,
+     "number of rods in the colony", NULL, offsetof(bac_scene, nrods)},
+    {"aspect", "P", "1", BAC_PARAM_DOUBLE, 0, 1000, 1, 0, 8.7, 0,
+     "aspect ratio L_r / h of one rod", NULL, offsetof(bac_scene, aspect)},
+    {"nlambda", "X", "1", BAC_PARAM_DOUBLE, -100, 100, 0, 0, 0.2, 0,
+     "number of wavelengths along the colony", NULL,
+     offsetof(bac_scene, nlambda)},
+    {"amplitude", "ALPHA", "L_r", BAC_PARAM_DOUBLE, 0, 1, 0, 1, 0.84, 0,
+     "sliding amplitude A between neighbouring rods",
+     "neighbours would no longer overlap", offsetof(bac_scene, amplitude)},
+    {"samples", "K", "1", BAC_PARAM_INT, 2, 1000000, 0, 0, 64, 0,
+     "time samples per period", NULL, offsetof(bac_scene, samples)},
+    {"blobs-per-rod", "n", "1", BAC_PARAM_INT, 1, 10000, 0, 0, 0, 1,
+     "blobs per rod (auto: round(L_r / a))", NULL,
+     offsetof(bac_scene, blobs_per_rod)},
+    {"blob-radius", "a", "h", BAC_PARAM_DOUBLE, 0, 100, 1, 0, 0, 1,
+     "blob radius (auto: 0.5 h)", NULL, offsetof(bac_scene, blob_radius)},
+    {"blob-spacing", "s", "h", BAC_PARAM_DOUBLE, 0, 100, 1, 0, 0, 1,
+     "blob spacing along the rod axis (auto: L_r / n_b)", NULL,
+     offsetof(bac_scene, blob_spacing)},
+};
+
+#define NPARAMS (sizeof params / sizeof params[0])
+
+const bac_param *bac_params(size_t *count)
+{
+    if (count != NULL)
+        *count = NPARAMS;
+    return params;
+}
+
+/* name == want, where '_' in name stands for '-'. */
+static int name_matches(const char *name, const char *want)
+{
+    for (; *name != '\0' && *want != '\0'; name++, want++) {
+        char c = *name == '_' ? '-' : *name;
+        if (c != *want)
+            return 0;
+    }
+    return *name == '\0' && *want == '\0';
+}
+
+const bac_param *bac_param_find(const char *name)
+{
+    if (name == NULL)
+        return NULL;
+    for (size_t i = 0; i < NPARAMS; i++)
+        if (name_matches(name, params[i].name))
+            return &params[i];
+    return NULL;
+}
+
+static int *int_field(bac_scene *scene, const bac_param *p)
+{
+    return (int *)(void *)((char *)scene + p->offset);
+}
+
+static double *double_field(bac_scene *scene, const bac_param *p)
+{
+    return (double *)(void *)((char *)scene + p->offset);
+}
+
+/* The value of p in scene, ints converted (exactly) to double. */
+static double field_value(const bac_scene *scene, const bac_param *p)
+{
+    const char *base = (const char *)scene + p->offset;
+    if (p->type == BAC_PARAM_INT)
+        return (double)*(const int *)(const void *)base;
+    return *(const double *)(const void *)base;
+}
+
+void bac_scene_defaults(bac_scene *scene)
+{
+    assert(scene != NULL);
+    memset(scene, 0, sizeof *scene);
+    for (size_t i = 0; i < NPARAMS; i++) {
+        if (params[i].type == BAC_PARAM_INT)
+            *int_field(scene, &params[i]) = (int)params[i].def;
+        else
+            *double_field(scene, &params[i]) = params[i].def;
+    }
+}
+
+/* Shortest "%.*g" of v that reads back as v (15 digits usually do). */
+static const char *fmt_double(char buf[32], double v)
+{
+    for (int prec = 15; prec <= 17; prec++) {
+        snprintf(buf, 32, "%.*g", prec, v);
+        if (strtod(buf, NULL) == v)
+            break;
+    }
+    return buf;
+}
+
+/* Size of a quote() buffer: QUOTE_CHARS source bytes, each at most 4 bytes
+ * escaped, plus "..." and the NUL. */
+#define QUOTE_CHARS 64
+#define QUOTE_SIZE (4 * QUOTE_CHARS + 4)
+
+/* text made safe to show inside '...' in a one-line message: control bytes
+ * escaped (\n, \t, \r, \xNN), cut after QUOTE_CHARS bytes with "...". */
+static const char *quote(char out[QUOTE_SIZE], const char *text)
+{
+    static const char hex[] = "0123456789abcdef";
+    char *o = out;
+    size_t i;
+    for (i = 0; text[i] != '\0' && i < QUOTE_CHARS; i++) {
+        unsigned char c = (unsigned char)text[i];
+        if (c == '\n' || c == '\t' || c == '\r') {
+            *o++ = '\\';
+            *o++ = c == '\n' ? 'n' : c == '\t' ? 't' : 'r';
+        } else if (c < 0x20 || c == 0x7f) {
+            *o++ = '\\';
+            *o++ = 'x';
+            *o++ = hex[c >> 4];
+            *o++ = hex[c & 15];
+        } else {
+            *o++ = (char)c;
+        }
+    }
+    if (text[i] != '\0') {
+        memcpy(o, "...", 3);
+        o += 3;
+    }
+    *o = '\0';
+    return out;
+}
+
+static int only_blanks(const char *s)
+{
+    while (*s != '\0' && isspace((unsigned char)*s))
+        s++;
+    return *s == '\0';
+}
+
+bac_status bac_parse_double(const char *text, const char *what, double *out,
+                            bac_err *err)
+{
+    char q[QUOTE_SIZE];
+    if (what == NULL)
+        what = "value";
+    if (text == NULL || only_blanks(text))
+        return bac_fail(err, BAC_EINPUT, "%s: not a number: '%s'", what,
+                        quote(q, text == NULL ? "" : text));
+
+    /* strtod obeys LC_NUMERIC; parse in the C locale whatever the caller
+     * set. If the locale object cannot be made, fall back to the current
+     * locale (correct unless the program changed LC_NUMERIC). */
+    locale_t c_loc = newlocale(LC_NUMERIC_MASK, "C", (locale_t)0);
+    locale_t old = (locale_t)0;
+    if (c_loc != (locale_t)0)
+        old = uselocale(c_loc);
+
+    char *end = NULL;
+    errno = 0;
+    double v = strtod(text, &end);
+    int saved_errno = errno;
+
+    if (c_loc != (locale_t)0) {
+        uselocale(old);
+        freelocale(c_loc);
+    }
+
+    if (end == text || !only_blanks(end))
+        return bac_fail(err, BAC_EINPUT, "%s: not a number: '%s'", what,
+                        quote(q, text));
+    if (!isfinite(v))
+        return bac_fail(err, BAC_EINPUT, "%s: not a finite number: '%s'",
+                        what, quote(q, text));
+    /* ERANGE: overflow (already caught as inf on glibc) or underflow to a
+     * subnormal or zero; neither is a sensible scene value, and a silent
+     * "1e-400" -> 0 would turn a layout parameter into "auto". */
+    if (saved_errno == ERANGE)
+        return bac_fail(err, BAC_EINPUT, "%s: number out of range: '%s'",
+                        what, quote(q, text));
+    *out = v;
+    return BAC_OK;
+}
+
+bac_status bac_parse_int(const char *text, const char *what, int *out,
+                         bac_err *err)
+{
+    char q[QUOTE_SIZE];
+    if (what == NULL)
+        what = "value";
+    if (text == NULL || only_blanks(text))
+        return bac_fail(err, BAC_EINPUT, "%s: not an integer: '%s'", what,
+                        quote(q, text == NULL ? "" : text));
+
+    char *end = NULL;
+    errno = 0;
+    long v = strtol(text, &end, 10);
+    if (end == text || !only_blanks(end))
+        return bac_fail(err, BAC_EINPUT, "%s: not an integer: '%s'", what,
+                        quote(q, text));
+    if (errno == ERANGE || v < INT_MIN || v > INT_MAX)
+        return bac_fail(err, BAC_EINPUT, "%s: integer out of range: '%s'",
+                        what, quote(q, text));
+    *out = (int)v;
+    return BAC_OK;
+}
+
+/* The range check shared by bac_scene_set and bac_scene_layout. v is the
+ * value (ints converted exactly to double). In a bac_scene a layout field of
+ * 0 means auto (zero_is_auto); a user's text "0" is out of range like any
+ * other non-positive value (issue 2: radius and spacing must be positive),
+ * and only the word "auto" asks for the automatic value. */
+static bac_status check_range(const bac_param *p, double v, int zero_is_auto,
+                              bac_err *err)
+{
+    char got[32], lim[32];
+
+    if (zero_is_auto && p->auto_allowed && v == 0)
+        return BAC_OK;
+    if (!isfinite(v))
+        return bac_fail(err, BAC_EINPUT, "%s: not a finite number: %s",
+                        p->name, fmt_double(got, v));
+
+    const char *op = NULL;
+    double bound = 0;
+    int open = 0;
+    if (p->min_open ? !(v > p->min) : !(v >= p->min)) {
+        op = p->min_open ? ">" : ">=";
+        bound = p->min;
+        open = p->min_open;
+    } else if (p->max_open ? !(v < p->max) : !(v <= p->max)) {
+        op = p->max_open ? "<" : "<=";
+        bound = p->max;
+        open = p->max_open;
+    }
+    if (op == NULL)
+        return BAC_OK;
+
+    fmt_double(lim, bound);
+    if (p->type == BAC_PARAM_INT)
+        snprintf(got, sizeof got, "%d", (int)v);
+    else
+        fmt_double(got, v);
+    /* why_range explains the excluded end (amplitude < 1), so it is shown
+     * for an open bound only: amplitude -0.1 just gets "must be >= 0". */
+    if (p->why_range != NULL && open)
+        return bac_fail(err, BAC_EINPUT, "%s must be %s %s (%s), got %s",
+                        p->name, op, lim, p->why_range, got);
+    return bac_fail(err, BAC_EINPUT, "%s must be %s %s, got %s", p->name, op,
+                    lim, got);
+}
+
+/* "auto" with optional surrounding blanks. */
+static int is_auto(const char *text)
+{
+    while (isspace((unsigned char)*text))
+        text++;
+    if (strncmp(text, "auto", 4) != 0)
+        return 0;
+    return only_blanks(text + 4);
+}
+
+bac_status bac_scene_set(bac_scene *scene, const bac_param *p, const char *text,
+                         bac_err *err)
+{
+    assert(scene != NULL && p != NULL);
+    bac_status st;
+
+    if (text != NULL && p->auto_allowed && is_auto(text)) {
+        if (p->type == BAC_PARAM_INT)
+            *int_field(scene, p) = 0;
+        else
+            *double_field(scene, p) = 0;
+        return BAC_OK;
+    }
+
+    if (p->type == BAC_PARAM_INT) {
+        int v = 0;
+        if ((st = bac_parse_int(text, p->name, &v, err)) != BAC_OK)
+            return st;
+        if ((st = check_range(p, (double)v, 0, err)) != BAC_OK)
+            return st;
+        *int_field(scene, p) = v;
+    } else {
+        double v = 0;
+        if ((st = bac_parse_double(text, p->name, &v, err)) != BAC_OK)
+            return st;
+        if ((st = check_range(p, v, 0, err)) != BAC_OK)
+            return st;
+        *double_field(scene, p) = v;
+    }
+    return BAC_OK;
+}
+
+bac_status bac_scene_layout(const bac_scene *scene, bac_layout *layout,
+                            bac_err *err)
+{
+    assert(scene != NULL);
+    bac_status st;
+
+    for (size_t i = 0; i < NPARAMS; i++) {
+        if ((st = check_range(&params[i], field_value(scene, &params[i]), 1,
+                              err)) != BAC_OK)
+            return st;
+    }
+
+    const double len = scene->aspect; /* L_r in units of h */
+    const bac_param *pn = bac_param_find("blobs-per-rod");
+
+    double a = scene->blob_radius > 0 ? scene->blob_radius : AUTO_BLOB_RADIUS;
+
+    int nb = scene->blobs_per_rod;
+    if (nb == 0) {
+        double r = round(len / a);
+        if (r > pn->max) {
+            char rb[32], ab[32], lb[32];
+            return bac_fail(err, BAC_EINPUT,
+                            "blob layout: round(L_r / a) = %s blobs per rod "
+                            "is more than %d (aspect %s, blob-radius %s); set "
+                            "blobs-per-rod or a larger blob-radius",
+                            fmt_double(rb, r), (int)pn->max,
+                            fmt_double(lb, len), fmt_double(ab, a));
+        }
+        nb = r < 1 ? 1 : (int)r;
+    }
+
+    double s;
+    if (scene->blob_spacing > 0)
+        s = scene->blob_spacing;
+    else if (nb > 1)
+        s = len / nb;
+    else
+        s = len;
+
+    double line = (nb - 1) * s;
+    if (line > len * (1 + LAYOUT_REL_TOL))
+        return bac_fail(err, BAC_EINPUT,
+                        "blob layout: centre line (n_b - 1) s = %g h is longer "
+                        "than the rod L_r = %g h (blobs-per-rod %d, "
+                        "blob-spacing %g)",
+                        line, len, nb, s);
+
+    if (layout != NULL) {
+        layout->blobs_per_rod = nb;
+        layout->blob_radius = a;
+        layout->blob_spacing = s;
+    }
+    return BAC_OK;
+}

@@ -1,0 +1,90 @@
+/*
+ * scene.h: the parameters of one bacillaria scene and the one table that
+ * names them (MODEL.md section 1 and 2).
+ *
+ * The parameter table (bac_params) is the single source of truth for every
+ * scene parameter: its name (the long CLI flag and the scene-file key), unit,
+ * range, default and help text. The CLI builds its getopt_long options from
+ * it, the scene-file reader (src/io/scene_file.c) looks keys up in it, and
+ * later the TUI sliders will read their ranges from it.
+ *
+ * Units: lengths of the cell and of the blob layout are in units of the rod
+ * diameter h; the amplitude is A / L_r; nlambda is the number of wavelengths
+ * along the colony.
+ *
+ * Blob layout: blobs_per_rod, blob_radius and blob_spacing are "auto" (0)
+ * unless the user set them. bac_scene_layout() resolves them with the
+ * provisional rule documented there (until the calibration issue lands).
+ *
+ * Nothing here prints; errors come back in bac_err.
+ */
+#ifndef BAC_SCENE_H
+#define BAC_SCENE_H
+
+#include <stddef.h>
+
+#include "../core/bac_err.h"
+
+typedef struct {
+    int nrods;            /* N >= 2 */
+    double aspect;        /* L_r / h */
+    double nlambda;       /* N_lambda = (N - 1) dphi / (2 pi) */
+    double amplitude;     /* alpha = A / L_r, in [0, 1) */
+    int samples;          /* time samples per period, >= 2 */
+    int blobs_per_rod;    /* n_b, 0 = auto */
+    double blob_radius;   /* a / h, 0 = auto */
+    double blob_spacing;  /* s / h, 0 = auto */
+} bac_scene;
+
+/* The resolved blob layout of one rod, in units of h. */
+typedef struct {
+    int blobs_per_rod;
+    double blob_radius;
+    double blob_spacing;
+} bac_layout;
+
+typedef enum { BAC_PARAM_INT, BAC_PARAM_DOUBLE } bac_param_type;
+
+typedef struct {
+    const char *name;     /* long flag and scene-file key, e.g. "blobs-per-rod" */
+    const char *metavar;  /* e.g. "N", "P" (for --help) */
+    const char *unit;     /* e.g. "h", "1", "L_r" */
+    bac_param_type type;
+    double min, max;      /* allowed closed range [min, max] ... */
+    int min_open;         /* ... except min excluded when set (e.g. aspect > 0) */
+    int max_open;         /* ... max excluded when set (e.g. amplitude < 1) */
+    double def;           /* default; for layout params 0 means "auto" */
+    int auto_allowed;     /* default is "auto" (layout parameters) */
+    const char *help;     /* one line */
+    const char *why_range;/* reason shown when out of range, may be NULL */
+    size_t offset;        /* offsetof(bac_scene, field) */
+} bac_param;
+
+/* The table, its length in *count. Static storage, never freed. */
+const bac_param *bac_params(size_t *count);
+
+/* Look up by name (accepts '_' for '-'); NULL if unknown. */
+const bac_param *bac_param_find(const char *name);
+
+/* Every parameter at its default. */
+void bac_scene_defaults(bac_scene *scene);
+
+/* Parse text as the value of parameter p and store it in scene.
+ * Errors (BAC_EINPUT) name the parameter and the text:
+ *   "nrods must be >= 2, got 1", "aspect: not a number: 'abc'". */
+bac_status bac_scene_set(bac_scene *scene, const bac_param *p, const char *text,
+                         bac_err *err);
+
+/* Check the whole scene (cross-parameter rules, e.g. the blob line must fit
+ * in the rod) and resolve the blob layout into *layout (may be NULL). */
+bac_status bac_scene_layout(const bac_scene *scene, bac_layout *layout,
+                            bac_err *err);
+
+/* Strict number parsers: the whole text must be one finite number
+ * (leading/trailing blanks allowed). what names the value in the message. */
+bac_status bac_parse_double(const char *text, const char *what, double *out,
+                            bac_err *err);
+bac_status bac_parse_int(const char *text, const char *what, int *out,
+                         bac_err *err);
+
+#endif

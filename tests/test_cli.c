@@ -1,0 +1,301 @@
+/*
+ * test_cli.c: the real program, run as a user runs it (build/bacillaria,
+ * or $BAC_BIN). Every bad input of issue 2 gives a one-line error naming
+ * the flag (or file, line and key) and the value, and exit status 2; a
+ * numerical failure gives exit status 3 and no number; nothing already
+ * written is lost; a good run writes summary.json (every key) and
+ * timeseries.csv (one row per sample, 13 columns).
+ */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include <cmocka.h>
+#include <fcntl.h>
+#include <jansson.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+static const char *bin(void)
+{
+    const char *b = getenv("BAC_BIN");
+    return b ? b : "build/bacillaria";
+}
+
+typedef struct {
+    int status;
+    char out[65536];
+    char err[8192];
+} result;
+
+static void drain(int fd, char *buf, size_t cap)
+{
+    size_t n = 0;
+    ssize_t r;
+    while ((r = read(fd, buf + n, cap - 1 - n)) > 0 && n < cap - 1)
+        n += (size_t)r;
+    buf[n] = '\0';
+}
+
+/* Run bin() with args (NULL-terminated), capture stdout and stderr. */
+static void run(result *res, const char *const *args)
+{
+    char *argv[64];
+    int n = 0;
+    argv[n++] = (char *)bin();
+    for (; args[n - 1] && n < 63; n++)
+        argv[n] = (char *)args[n - 1];
+    argv[n] = NULL;
+    char tout[] = "/tmp/bac_cli_outXXXXXX", terr[] = "/tmp/bac_cli_errXXXXXX";
+    int fo = mkstemp(tout), fe = mkstemp(terr);
+    assert_true(fo >= 0 && fe >= 0);
+    pid_t pid = fork();
+    assert_true(pid >= 0);
+    if (pid == 0) {
+        dup2(fo, 1);
+        dup2(fe, 2);
+        execv(argv[0], argv);
+        _exit(127);
+    }
+    int st;
+    waitpid(pid, &st, 0);
+    res->status = WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+    lseek(fo, 0, SEEK_SET);
+    lseek(fe, 0, SEEK_SET);
+    drain(fo, res->out, sizeof res->out);
+    drain(fe, res->err, sizeof res->err);
+    close(fo);
+    close(fe);
+    unlink(tout);
+    unlink(terr);
+}
+
+static int one_line(const char *s)
+{
+    const char *nl = strchr(s, '\n');
+    return nl && nl[1] == '\0';
+}
+
+/* Exit status 2, one line on stderr containing every needle, nothing on
+ * stdout. */
+static void expect_bad(const char *const *args, const char *n1, const char *n2)
+{
+    result r;
+    run(&r, args);
+    if (r.status != 2 || !one_line(r.err) || (n1 && !strstr(r.err, n1)) ||
+        (n2 && !strstr(r.err, n2)) || r.out[0]) {
+        print_error("args '%s ...': status %d, stderr '%s', stdout '%.80s'; want 2 and '%s' '%s'\n",
+                    args[1] ? args[1] : "", r.status, r.err, r.out, n1 ? n1 : "",
+                    n2 ? n2 : "");
+        fail();
+    }
+}
+
+#define BAD(n1, n2, ...) expect_bad((const char *const[]){"run", __VA_ARGS__, NULL}, n1, n2)
+
+static void test_bad_flags(void **state)
+{
+    (void)state;
+    BAD("--nrods", "got 1", "--nrods", "1");
+    BAD("--aspect", "0", "--aspect", "0");
+    BAD("--aspect", "nan", "--aspect", "nan");
+    BAD("--nlambda", "abc", "--nlambda", "abc");
+    BAD("--amplitude", "1.5", "--amplitude", "1.5");
+    BAD("overlap", NULL, "--amplitude", "1.5");
+    BAD("--samples", "got 1", "--samples", "1");
+    BAD("--blob-radius", "0", "--blob-radius", "0");
+    BAD("--blob-radius", "-1", "--blob-radius", "-1");
+    BAD("--blob-spacing", "0", "--blob-spacing", "0");
+    BAD("--blob-spacing", "-0.5", "--blob-spacing", "-0.5");
+    BAD("--blobs-per-rod", "0.5", "--blobs-per-rod", "0.5");
+    /* centre line longer than the rod: (20 - 1) * 1 = 19 > 8.7 */
+    BAD("longer than the rod", "blob-spacing 1", "--blobs-per-rod", "20", "--blob-spacing", "1");
+    BAD("unknown flag", "--frobnicate", "--frobnicate");
+    BAD("needs a value", "--nrods", "--nrods");
+    BAD("--format", "xml", "--format", "xml");
+    BAD("unexpected argument", "extra", "extra");
+    BAD("--threads", "0", "--threads", "0");
+    expect_bad((const char *const[]){"frobnicate", NULL}, "unknown command", "frobnicate");
+}
+
+static const char *tmpdir(char *buf, size_t n, const char *name)
+{
+    snprintf(buf, n, "/tmp/bac_cli_%d_%s", (int)getpid(), name);
+    return buf;
+}
+
+static void write_file(const char *path, const char *text)
+{
+    FILE *f = fopen(path, "w");
+    assert_non_null(f);
+    fputs(text, f);
+    fclose(f);
+}
+
+static void test_scene_file_errors(void **state)
+{
+    (void)state;
+    char path[256];
+    tmpdir(path, sizeof path, "scene.ini");
+    write_file(path, "[scene]\nnrods = 10\nnrod = 3\n");
+    BAD(":3:", "nrod", "--scene", path);
+    write_file(path, "[scene]\n# comment\nnrods = 1\n");
+    BAD(":3:", "nrods", "--scene", path);
+    write_file(path, "[scene]\naspect 4\n");
+    BAD(":2:", "malformed", "--scene", path);
+    BAD("cannot read", "/nonexistent/scene.ini", "--scene", "/nonexistent/scene.ini");
+    unlink(path);
+}
+
+static void test_scene_file_then_flags(void **state)
+{
+    (void)state;
+    char path[256];
+    tmpdir(path, sizeof path, "good.ini");
+    write_file(path, "[scene]\nnrods = 5\naspect = 3\nsamples = 8\n");
+    result r;
+    run(&r, (const char *const[]){"run", "--scene", path, "--nrods", "4", "--format", "json",
+                                  NULL});
+    assert_int_equal(r.status, 0);
+    json_error_t je;
+    json_t *j = json_loads(r.out, 0, &je);
+    assert_non_null(j);
+    assert_int_equal(json_integer_value(json_object_get(j, "nrods")), 4); /* flag after */
+    assert_int_equal(json_integer_value(json_object_get(j, "samples")), 8); /* file */
+    assert_true(json_real_value(json_object_get(j, "aspect")) == 3.0);
+    json_decref(j);
+    unlink(path);
+}
+
+static int file_equals(const char *path, const char *text)
+{
+    FILE *f = fopen(path, "r");
+    if (!f)
+        return 0;
+    char buf[256] = {0};
+    size_t n = fread(buf, 1, sizeof buf - 1, f);
+    fclose(f);
+    return n == strlen(text) && !memcmp(buf, text, n);
+}
+
+static void test_output_files(void **state)
+{
+    (void)state;
+    char dir[256], sj[300], ts[300];
+    tmpdir(dir, sizeof dir, "out/nested");
+    snprintf(sj, sizeof sj, "%s/summary.json", dir);
+    snprintf(ts, sizeof ts, "%s/timeseries.csv", dir);
+    result r;
+    run(&r, (const char *const[]){"run", "--nrods", "4", "--aspect", "3", "--samples", "12",
+                                  "--out", dir, NULL});
+    assert_int_equal(r.status, 0);
+    assert_non_null(strstr(r.out, "U_swim"));
+
+    json_error_t je;
+    json_t *j = json_load_file(sj, 0, &je);
+    assert_non_null(j);
+    const char *keys[] = {"U_swim", "U_x", "U1_swim", "U2_swim", "eta", "P_swim", "P_pull",
+                          "Omega_max", "nrods", "aspect", "nlambda", "amplitude", "samples",
+                          "blobs_per_rod", "blob_radius", "blob_spacing", "wall_seconds"};
+    for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++) {
+        json_t *v = json_object_get(j, keys[i]);
+        if (!v || !json_is_number(v)) {
+            print_error("summary.json: key %s missing or not a number\n", keys[i]);
+            fail();
+        }
+    }
+    json_t *run_info = json_object_get(j, "run");
+    assert_non_null(json_object_get(run_info, "version"));
+    assert_non_null(json_object_get(run_info, "solver"));
+    assert_non_null(json_object_get(run_info, "threads"));
+    assert_true(json_number_value(json_object_get(j, "wall_seconds")) > 0.0);
+    json_decref(j);
+
+    FILE *f = fopen(ts, "r");
+    assert_non_null(f);
+    char line[4096];
+    int rows = 0;
+    assert_non_null(fgets(line, sizeof line, f));
+    assert_string_equal(line, "t,U'_x,U'_z,Omega,theta,com_x,com_z,U1'_x,U1'_z,M_UOmega_x,"
+                              "M_UOmega_z,gamma_dot,P\n");
+    while (fgets(line, sizeof line, f)) {
+        int commas = 0;
+        for (char *c = line; *c; c++)
+            commas += *c == ',';
+        assert_int_equal(commas, 12);
+        rows++;
+    }
+    fclose(f);
+    assert_int_equal(rows, 12);
+
+    /* Bad input afterwards: nothing written is lost or changed. */
+    write_file(sj, "keep me\n");
+    BAD("--nrods", "1", "--nrods", "1", "--out", dir);
+    assert_true(file_equals(sj, "keep me\n"));
+}
+
+static void test_unwritable_output(void **state)
+{
+    (void)state;
+    char file[256], sub[300];
+    tmpdir(file, sizeof file, "plainfile");
+    write_file(file, "x\n");
+    BAD("output", file, "--samples", "4", "--out", file);
+    snprintf(sub, sizeof sub, "%s/below", file);
+    BAD("output", sub, "--samples", "4", "--out", sub);
+    BAD("output", "/proc/bacillaria", "--samples", "4", "--out", "/proc/bacillaria");
+    assert_true(file_equals(file, "x\n"));
+    unlink(file);
+}
+
+/* Nearly coincident large blobs: the RPY matrix is positive definite in
+ * exact arithmetic but not to round-off, Cholesky fails, and the program
+ * says so (exit 3) instead of printing numbers. */
+static void test_numerical_failure(void **state)
+{
+    (void)state;
+    result r;
+    run(&r, (const char *const[]){"run", "--nrods", "2", "--aspect", "2", "--blob-radius", "100",
+                                  "--blobs-per-rod", "400", "--blob-spacing", "1e-12",
+                                  "--samples", "4", NULL});
+    assert_int_equal(r.status, 3);
+    assert_true(one_line(r.err));
+    assert_non_null(strstr(r.err, "numerical failure"));
+    assert_non_null(strstr(r.err, "dpotrf"));
+    assert_null(strstr(r.out, "U_swim"));
+}
+
+static void test_help_and_version(void **state)
+{
+    (void)state;
+    result r;
+    run(&r, (const char *const[]){"run", "--help", NULL});
+    assert_int_equal(r.status, 0);
+    const char *flags[] = {"--nrods", "--aspect", "--nlambda", "--amplitude", "--samples",
+                           "--blobs-per-rod", "--blob-radius", "--blob-spacing", "--format",
+                           "--out", "--scene"};
+    for (size_t i = 0; i < sizeof flags / sizeof flags[0]; i++)
+        assert_non_null(strstr(r.out, flags[i]));
+    run(&r, (const char *const[]){"--version", NULL});
+    assert_int_equal(r.status, 0);
+    assert_non_null(strstr(r.out, "bacillaria"));
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_bad_flags),
+        cmocka_unit_test(test_scene_file_errors),
+        cmocka_unit_test(test_scene_file_then_flags),
+        cmocka_unit_test(test_output_files),
+        cmocka_unit_test(test_unwritable_output),
+        cmocka_unit_test(test_numerical_failure),
+        cmocka_unit_test(test_help_and_version),
+    };
+    return cmocka_run_group_tests_name("cli", tests, NULL, NULL);
+}

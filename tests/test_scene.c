@@ -1,0 +1,729 @@
+/*
+ * test_scene.c: the scene parameter table, strict value parsing, the
+ * provisional blob layout rule and INI scene files (src/model/scene.c,
+ * src/io/scene_file.c).
+ *
+ * What is tested: every out-of-range or malformed value is refused with
+ * BAC_EINPUT and a message that names the parameter and the value, and
+ * leaves the scene untouched; good values parse; '_' stands for '-'; the
+ * defaults are the table's; the layout rule (aspect 8.7 -> a = 0.5 h,
+ * n_b = 17, s = 8.7/17 h) and the fit check ((n_b - 1) s <= L_r); scene-file
+ * errors name file, line and key, and the first error in line order wins.
+ *
+ * Data: tests/data/scene_good.ini (hand-written). The data folder is found
+ * from this file's path (__FILE__), or from $BAC_TEST_DATA if set. Other
+ * files are written to mkstemp() temporaries and removed.
+ */
+#ifndef _POSIX_C_SOURCE
+#define _POSIX_C_SOURCE 200809L
+#endif
+
+#include <stdarg.h>
+#include <stddef.h>
+#include <setjmp.h>
+#include <stdint.h>
+#include <cmocka.h>
+
+#include <locale.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "core/bac_err.h"
+#include "io/scene_file.h"
+#include "model/scene.h"
+
+/* Fail with both strings shown when needle is not in hay. */
+#define assert_contains(hay, needle)                                          \
+    do {                                                                      \
+        if (strstr((hay), (needle)) == NULL)                                  \
+            fail_msg("expected \"%s\" in message \"%s\"", (needle), (hay));   \
+    } while (0)
+
+/* cmocka 1.1.5 has only a float comparison: compare doubles ourselves. */
+#define assert_close(a, b, tol)                                               \
+    do {                                                                      \
+        double a_ = (a), b_ = (b);                                            \
+        if (!(fabs(a_ - b_) <= (tol)))                                        \
+            fail_msg("%s = %.17g, want %.17g", #a, a_, b_);                   \
+    } while (0)
+
+static const bac_param *param(const char *name)
+{
+    const bac_param *p = bac_param_find(name);
+    if (p == NULL)
+        fail_msg("parameter %s not in the table", name);
+    return p;
+}
+
+/* ---- the table and the defaults ---- */
+
+static void test_table_order_and_defaults(void **state)
+{
+    (void)state;
+    static const char *names[] = {"nrods",   "aspect",        "nlambda",
+                                  "amplitude", "samples",     "blobs-per-rod",
+                                  "blob-radius", "blob-spacing"};
+    static const char *units[] = {"1", "1", "1", "L_r", "1", "1", "h", "h"};
+    static const char *metavars[] = {"N", "P", "X", "ALPHA",
+                                     "K", "n", "a", "s"};
+    size_t n = 0;
+    const bac_param *t = bac_params(&n);
+    assert_int_equal(n, 8);
+    for (size_t i = 0; i < n; i++) {
+        assert_string_equal(t[i].name, names[i]);
+        assert_string_equal(t[i].unit, units[i]);
+        assert_string_equal(t[i].metavar, metavars[i]);
+        assert_non_null(t[i].help);
+        assert_true(bac_param_find(names[i]) == &t[i]);
+    }
+    assert_int_equal(t[0].type, BAC_PARAM_INT);
+    assert_int_equal(t[4].type, BAC_PARAM_INT);
+    assert_int_equal(t[5].type, BAC_PARAM_INT);
+    assert_int_equal(t[1].type, BAC_PARAM_DOUBLE);
+    assert_true(t[1].min_open && !t[1].max_open);
+    assert_true(!t[3].min_open && t[3].max_open);
+    assert_true(t[6].min_open && t[7].min_open);
+    assert_true(t[5].auto_allowed && t[6].auto_allowed && t[7].auto_allowed);
+    assert_false(t[0].auto_allowed);
+
+    bac_scene s;
+    bac_scene_defaults(&s);
+    assert_int_equal(s.nrods, 16);
+    assert_true(s.aspect == 8.7);
+    assert_true(s.nlambda == 0.2);
+    assert_true(s.amplitude == 0.84);
+    assert_int_equal(s.samples, 64);
+    assert_int_equal(s.blobs_per_rod, 0);
+    assert_true(s.blob_radius == 0);
+    assert_true(s.blob_spacing == 0);
+
+    /* The defaults pass the whole-scene check. */
+    bac_err err;
+    assert_int_equal(bac_scene_layout(&s, NULL, &err), BAC_OK);
+}
+
+static void test_find_accepts_underscores(void **state)
+{
+    (void)state;
+    assert_true(bac_param_find("blobs_per_rod") ==
+                bac_param_find("blobs-per-rod"));
+    assert_true(bac_param_find("blob_radius") == param("blob-radius"));
+    assert_true(bac_param_find("blob_spacing") == param("blob-spacing"));
+    assert_true(bac_param_find("blobs-per_rod") == param("blobs-per-rod"));
+    assert_null(bac_param_find("nrod"));
+    assert_null(bac_param_find("nrodss"));
+    assert_null(bac_param_find(""));
+    assert_null(bac_param_find("NRODS"));
+    assert_null(bac_param_find(NULL));
+}
+
+/* ---- bac_scene_set: refusals ---- */
+
+typedef struct {
+    const char *name, *text;
+    const char *want; /* a substring of the message beyond name and text */
+} bad_case;
+
+static const bad_case bad_cases[] = {
+    {"nrods", "1", "nrods must be >= 2, got 1"},
+    {"nrods", "0", "nrods must be >= 2, got 0"},
+    {"nrods", "-5", "nrods must be >= 2, got -5"},
+    {"nrods", "1001", "nrods must be <= 1000, got 1001"},
+    {"nrods", "3.5", "nrods: not an integer: '3.5'"},
+    {"nrods", "1e3", "nrods: not an integer: '1e3'"},
+    {"nrods", "16x", "nrods: not an integer: '16x'"},
+    {"nrods", "abc", "nrods: not an integer: 'abc'"},
+    {"nrods", "", "nrods: not an integer: ''"},
+    {"nrods", "   ", "nrods: not an integer"},
+    {"nrods", "99999999999", "nrods: integer out of range: '99999999999'"},
+    {"nrods", "99999999999999999999999", "integer out of range"},
+    {"aspect", "0", "aspect must be > 0, got 0"},
+    {"aspect", "-1", "aspect must be > 0, got -1"},
+    {"aspect", "1000.5", "aspect must be <= 1000, got 1000.5"},
+    {"aspect", "nan", "aspect: not a finite number: 'nan'"},
+    {"aspect", "inf", "aspect: not a finite number: 'inf'"},
+    {"aspect", "1e999", "aspect: not a finite number: '1e999'"},
+    {"aspect", "", "aspect: not a number: ''"},
+    {"aspect", "8.7.1", "aspect: not a number: '8.7.1'"},
+    {"aspect", "8,7", "aspect: not a number: '8,7'"},
+    {"nlambda", "abc", "nlambda: not a number: 'abc'"},
+    {"nlambda", "101", "nlambda must be <= 100, got 101"},
+    {"nlambda", "-100.5", "nlambda must be >= -100, got -100.5"},
+    {"amplitude", "1.5",
+     "amplitude must be < 1 (neighbours would no longer overlap), got 1.5"},
+    {"amplitude", "1", "amplitude must be < 1"},
+    {"amplitude", "-0.1", "amplitude must be >= 0, got -0.1"},
+    {"samples", "1", "samples must be >= 2, got 1"},
+    {"samples", "1000001", "samples must be <= 1000000, got 1000001"},
+    {"samples", "32.0", "samples: not an integer: '32.0'"},
+    {"blobs-per-rod", "-3", "blobs-per-rod must be >= 1, got -3"},
+    {"blobs-per-rod", "10001", "blobs-per-rod must be <= 10000, got 10001"},
+    {"blobs-per-rod", "2.5", "blobs-per-rod: not an integer: '2.5'"},
+    {"blobs-per-rod", "autox", "blobs-per-rod: not an integer: 'autox'"},
+    {"blob-radius", "-1", "blob-radius must be > 0, got -1"},
+    {"blob-radius", "100.5", "blob-radius must be <= 100, got 100.5"},
+    {"blob-radius", "1e-400", "blob-radius: number out of range: '1e-400'"},
+    {"blob-spacing", "-0.1", "blob-spacing must be > 0, got -0.1"},
+    {"blob-spacing", "x", "blob-spacing: not a number: 'x'"},
+};
+
+static void test_set_rejects_bad_values(void **state)
+{
+    (void)state;
+    for (size_t i = 0; i < sizeof bad_cases / sizeof bad_cases[0]; i++) {
+        const bad_case *c = &bad_cases[i];
+        bac_scene s, before;
+        bac_err err;
+        bac_scene_defaults(&s);
+        before = s;
+        strcpy(err.msg, "untouched");
+        bac_status st = bac_scene_set(&s, param(c->name), c->text, &err);
+        if (st != BAC_EINPUT)
+            fail_msg("%s = '%s': status %d, want BAC_EINPUT", c->name, c->text,
+                     (int)st);
+        assert_contains(err.msg, c->name);
+        if (c->text[0] != '\0' && c->text[0] != ' ')
+            assert_contains(err.msg, c->text);
+        assert_contains(err.msg, c->want);
+        /* No prefix and no newline: the caller adds context. */
+        assert_null(strchr(err.msg, '\n'));
+        assert_null(strstr(err.msg, "error"));
+        /* A refused value is not stored. */
+        assert_memory_equal(&s, &before, sizeof s);
+    }
+}
+
+static void test_set_null_err_is_allowed(void **state)
+{
+    (void)state;
+    bac_scene s;
+    bac_scene_defaults(&s);
+    assert_int_equal(bac_scene_set(&s, param("nrods"), "1", NULL), BAC_EINPUT);
+    assert_int_equal(bac_scene_set(&s, param("nrods"), NULL, NULL),
+                     BAC_EINPUT);
+    assert_int_equal(s.nrods, 16);
+}
+
+/* ---- bac_scene_set: good values ---- */
+
+static void test_set_accepts_good_values(void **state)
+{
+    (void)state;
+    bac_scene s;
+    bac_err err;
+    bac_scene_defaults(&s);
+
+    assert_int_equal(bac_scene_set(&s, param("nrods"), " 4 ", &err), BAC_OK);
+    assert_int_equal(s.nrods, 4);
+    assert_int_equal(bac_scene_set(&s, param("nrods"), "+1000", &err), BAC_OK);
+    assert_int_equal(s.nrods, 1000);
+    assert_int_equal(bac_scene_set(&s, param("nrods"), "2", &err), BAC_OK);
+    assert_int_equal(s.nrods, 2);
+    assert_int_equal(bac_scene_set(&s, param("aspect"), "6.075", &err),
+                     BAC_OK);
+    assert_true(s.aspect == 6.075);
+    assert_int_equal(bac_scene_set(&s, param("aspect"), "1000", &err), BAC_OK);
+    assert_true(s.aspect == 1000);
+    assert_int_equal(bac_scene_set(&s, param("aspect"), "1e-3\t", &err),
+                     BAC_OK);
+    assert_true(s.aspect == 1e-3);
+    assert_int_equal(bac_scene_set(&s, param("nlambda"), "-2.5", &err),
+                     BAC_OK);
+    assert_true(s.nlambda == -2.5);
+    assert_int_equal(bac_scene_set(&s, param("nlambda"), "-100", &err),
+                     BAC_OK);
+    assert_true(s.nlambda == -100);
+    assert_int_equal(bac_scene_set(&s, param("amplitude"), "0", &err),
+                     BAC_OK);
+    assert_true(s.amplitude == 0);
+    assert_int_equal(bac_scene_set(&s, param("amplitude"), "0.999", &err),
+                     BAC_OK);
+    assert_true(s.amplitude == 0.999);
+    assert_int_equal(bac_scene_set(&s, param("samples"), "2", &err), BAC_OK);
+    assert_int_equal(s.samples, 2);
+    assert_int_equal(bac_scene_set(&s, param("samples"), "1000000", &err),
+                     BAC_OK);
+    assert_int_equal(s.samples, 1000000);
+    assert_int_equal(bac_scene_set(&s, param("blobs_per_rod"), "14", &err),
+                     BAC_OK);
+    assert_int_equal(s.blobs_per_rod, 14);
+    assert_int_equal(bac_scene_set(&s, param("blob-radius"), "0.5", &err),
+                     BAC_OK);
+    assert_true(s.blob_radius == 0.5);
+    assert_int_equal(bac_scene_set(&s, param("blob-spacing"), "0.405", &err),
+                     BAC_OK);
+    assert_true(s.blob_spacing == 0.405);
+
+    /* "auto" puts a layout parameter back to automatic; 0 is out of range. */
+    assert_int_equal(bac_scene_set(&s, param("blobs-per-rod"), " auto ", &err),
+                     BAC_OK);
+    assert_int_equal(s.blobs_per_rod, 0);
+    assert_int_equal(bac_scene_set(&s, param("blob-radius"), "auto", &err),
+                     BAC_OK);
+    assert_true(s.blob_radius == 0);
+    assert_int_equal(bac_scene_set(&s, param("blob-spacing"), "0", &err),
+                     BAC_EINPUT);
+    assert_contains(err.msg, "blob-spacing must be > 0, got 0");
+    assert_int_equal(bac_scene_set(&s, param("blob-spacing"), "auto", &err),
+                     BAC_OK);
+    assert_true(s.blob_spacing == 0);
+    /* ... but "auto" is not a value of the other parameters. */
+    assert_int_equal(bac_scene_set(&s, param("nrods"), "auto", &err),
+                     BAC_EINPUT);
+    assert_contains(err.msg, "nrods: not an integer: 'auto'");
+}
+
+static void test_parsers_directly(void **state)
+{
+    (void)state;
+    bac_err err;
+    double d = 0;
+    int i = 0;
+    /* Offending text is shown escaped and cut, always on one line. */
+    assert_int_equal(bac_parse_double("1\n2\t\x01", "w", &d, &err),
+                     BAC_EINPUT);
+    assert_contains(err.msg, "w: not a number: '1\\n2\\t\\x01'");
+    char longtext[200];
+    memset(longtext, 'x', sizeof longtext - 1);
+    longtext[sizeof longtext - 1] = '\0';
+    assert_int_equal(bac_parse_int(longtext, "k", &i, &err), BAC_EINPUT);
+    assert_contains(err.msg, "xxx...'");
+    assert_true(strlen(err.msg) < 100);
+    assert_int_equal(bac_parse_double(" -0.25 ", "x", &d, &err), BAC_OK);
+    assert_true(d == -0.25);
+    assert_int_equal(bac_parse_double("1.5e3", "x", &d, &err), BAC_OK);
+    assert_true(d == 1500);
+    assert_int_equal(bac_parse_double("-inf", "width", &d, &err), BAC_EINPUT);
+    assert_contains(err.msg, "width: not a finite number: '-inf'");
+    assert_int_equal(bac_parse_double("1 2", "width", &d, &err), BAC_EINPUT);
+    assert_contains(err.msg, "width: not a number: '1 2'");
+    assert_true(d == 1500);
+
+    assert_int_equal(bac_parse_int(" -7\n", "k", &i, &err), BAC_OK);
+    assert_int_equal(i, -7);
+    assert_int_equal(bac_parse_int("2147483647", "k", &i, &err), BAC_OK);
+    assert_int_equal(i, 2147483647);
+    assert_int_equal(bac_parse_int("2147483648", "k", &i, &err), BAC_EINPUT);
+    assert_contains(err.msg, "k: integer out of range: '2147483648'");
+    assert_int_equal(bac_parse_int("0x10", "k", &i, &err), BAC_EINPUT);
+    assert_contains(err.msg, "k: not an integer: '0x10'");
+    assert_int_equal(i, 2147483647);
+}
+
+/* A decimal-comma locale must not change how "0.84" reads. */
+static void test_parse_double_ignores_locale(void **state)
+{
+    (void)state;
+    static const char *locales[] = {"de_DE.UTF-8", "fr_FR.UTF-8", "de_DE",
+                                    "C.UTF-8"};
+    const char *got = NULL;
+    for (size_t k = 0; k < 4 && got == NULL; k++)
+        got = setlocale(LC_NUMERIC, locales[k]);
+    if (got == NULL)
+        skip();
+    double d = 0;
+    bac_err err;
+    assert_int_equal(bac_parse_double("0.84", "amplitude", &d, &err), BAC_OK);
+    assert_true(d == 0.84);
+    setlocale(LC_NUMERIC, "C");
+}
+
+/* ---- bac_scene_layout ---- */
+
+static void test_layout_auto_rule(void **state)
+{
+    (void)state;
+    bac_scene s;
+    bac_layout l;
+    bac_err err;
+    bac_scene_defaults(&s);
+    assert_int_equal(bac_scene_layout(&s, &l, &err), BAC_OK);
+    assert_true(l.blob_radius == 0.5);
+    assert_int_equal(l.blobs_per_rod, 17); /* round(8.7 / 0.5) = round(17.4) */
+    assert_close(l.blob_spacing, 8.7 / 17, 1e-15);
+    /* The centre line is shorter than the rod. */
+    assert_true((l.blobs_per_rod - 1) * l.blob_spacing < s.aspect);
+
+    /* A set radius drives n_b; a set n_b drives s. */
+    s.blob_radius = 0.25;
+    assert_int_equal(bac_scene_layout(&s, &l, &err), BAC_OK);
+    assert_int_equal(l.blobs_per_rod, 35); /* round(34.8) */
+    assert_close(l.blob_spacing, 8.7 / 35, 1e-15);
+    s.blob_radius = 0;
+    s.blobs_per_rod = 10;
+    assert_int_equal(bac_scene_layout(&s, &l, &err), BAC_OK);
+    assert_int_equal(l.blobs_per_rod, 10);
+    assert_true(l.blob_radius == 0.5);
+    assert_close(l.blob_spacing, 0.87, 1e-15);
+
+    /* A short rod gets one blob, spacing L_r (irrelevant). */
+    bac_scene_defaults(&s);
+    s.aspect = 0.2;
+    assert_int_equal(bac_scene_layout(&s, &l, &err), BAC_OK);
+    assert_int_equal(l.blobs_per_rod, 1);
+    assert_true(l.blob_spacing == 0.2);
+
+    /* layout may be NULL: check only. */
+    assert_int_equal(bac_scene_layout(&s, NULL, &err), BAC_OK);
+}
+
+static void test_layout_explicit_accepted(void **state)
+{
+    (void)state;
+    bac_scene s;
+    bac_layout l;
+    bac_err err;
+    bac_scene_defaults(&s);
+    assert_int_equal(bac_scene_set(&s, param("aspect"), "6.075", &err),
+                     BAC_OK);
+    assert_int_equal(bac_scene_set(&s, param("blobs-per-rod"), "14", &err),
+                     BAC_OK);
+    assert_int_equal(bac_scene_set(&s, param("blob-radius"), "0.5", &err),
+                     BAC_OK);
+    assert_int_equal(bac_scene_set(&s, param("blob-spacing"), "0.405", &err),
+                     BAC_OK);
+    assert_int_equal(bac_scene_layout(&s, &l, &err), BAC_OK);
+    assert_int_equal(l.blobs_per_rod, 14);
+    assert_true(l.blob_radius == 0.5);
+    assert_true(l.blob_spacing == 0.405);
+
+    /* Exactly filling the rod is fine: 14 blobs, s = L_r / 13. */
+    s.blob_spacing = 6.075 / 13;
+    assert_int_equal(bac_scene_layout(&s, &l, &err), BAC_OK);
+}
+
+static void test_layout_too_long_rejected(void **state)
+{
+    (void)state;
+    bac_scene s;
+    bac_layout l = {-1, -1, -1};
+    bac_err err;
+    bac_scene_defaults(&s);
+    s.aspect = 6.075;
+    s.blobs_per_rod = 14;
+    s.blob_spacing = 0.5; /* 13 * 0.5 = 6.5 > 6.075 */
+    assert_int_equal(bac_scene_layout(&s, &l, &err), BAC_EINPUT);
+    assert_contains(err.msg, "blob layout: centre line (n_b - 1) s = 6.5 h");
+    assert_contains(err.msg, "rod L_r = 6.075 h");
+    assert_contains(err.msg, "blobs-per-rod 14");
+    assert_contains(err.msg, "blob-spacing 0.5");
+    assert_int_equal(l.blobs_per_rod, -1); /* not written on error */
+
+    /* Too many automatic blobs: 1000 / 0.001 = 1e6 > 10000. */
+    bac_scene_defaults(&s);
+    s.aspect = 1000;
+    s.blob_radius = 1e-3;
+    assert_int_equal(bac_scene_layout(&s, &l, &err), BAC_EINPUT);
+    assert_contains(err.msg, "blob layout");
+    assert_contains(err.msg, "10000");
+    assert_contains(err.msg, "blob-radius 0.001");
+}
+
+/* A scene filled by hand gets the same range checks as bac_scene_set. */
+static void test_layout_rechecks_ranges(void **state)
+{
+    (void)state;
+    bac_scene s;
+    bac_err err;
+
+    bac_scene_defaults(&s);
+    s.nrods = 1;
+    assert_int_equal(bac_scene_layout(&s, NULL, &err), BAC_EINPUT);
+    assert_contains(err.msg, "nrods must be >= 2, got 1");
+
+    bac_scene_defaults(&s);
+    s.aspect = 0;
+    assert_int_equal(bac_scene_layout(&s, NULL, &err), BAC_EINPUT);
+    assert_contains(err.msg, "aspect must be > 0, got 0");
+
+    bac_scene_defaults(&s);
+    s.aspect = NAN;
+    assert_int_equal(bac_scene_layout(&s, NULL, &err), BAC_EINPUT);
+    assert_contains(err.msg, "aspect: not a finite number");
+
+    bac_scene_defaults(&s);
+    s.amplitude = 1.5;
+    assert_int_equal(bac_scene_layout(&s, NULL, &err), BAC_EINPUT);
+    assert_contains(err.msg, "amplitude must be < 1 (neighbours would no "
+                             "longer overlap), got 1.5");
+
+    bac_scene_defaults(&s);
+    s.samples = 1;
+    assert_int_equal(bac_scene_layout(&s, NULL, &err), BAC_EINPUT);
+    assert_contains(err.msg, "samples must be >= 2, got 1");
+
+    bac_scene_defaults(&s);
+    s.blobs_per_rod = -2;
+    assert_int_equal(bac_scene_layout(&s, NULL, &err), BAC_EINPUT);
+    assert_contains(err.msg, "blobs-per-rod must be >= 1, got -2");
+
+    bac_scene_defaults(&s);
+    s.blob_radius = -1;
+    assert_int_equal(bac_scene_layout(&s, NULL, &err), BAC_EINPUT);
+    assert_contains(err.msg, "blob-radius must be > 0, got -1");
+
+    bac_scene_defaults(&s);
+    s.blob_spacing = INFINITY;
+    assert_int_equal(bac_scene_layout(&s, NULL, &err), BAC_EINPUT);
+    assert_contains(err.msg, "blob-spacing: not a finite number");
+}
+
+/* ---- scene files from memory ---- */
+
+static void test_file_good(void **state)
+{
+    (void)state;
+    const char *text = "\xEF\xBB\xBF# hand-written\n"
+                       "; another comment\n"
+                       "\n"
+                       "[scene]\n"
+                       "  nrods = 12\r\n"
+                       "\taspect = 6.075   ; L_r / h\n"
+                       "nlambda=-0.5 # wavelengths\n"
+                       "amplitude : 0.5\n"
+                       "blobs_per_rod = 14\n"
+                       "blob-radius = auto\n"
+                       "samples = 10\n"
+                       "samples = 64\n"; /* duplicate: last wins */
+    bac_scene s;
+    bac_err err;
+    bac_scene_defaults(&s);
+    s.blob_spacing = 0.405; /* not in the file: persists */
+    s.blob_radius = 0.3;    /* set to auto by the file */
+    assert_int_equal(bac_scene_read_string(text, "scene.ini", &s, &err),
+                     BAC_OK);
+    assert_int_equal(s.nrods, 12);
+    assert_true(s.aspect == 6.075);
+    assert_true(s.nlambda == -0.5);
+    assert_true(s.amplitude == 0.5);
+    assert_int_equal(s.samples, 64);
+    assert_int_equal(s.blobs_per_rod, 14);
+    assert_true(s.blob_radius == 0);
+    assert_true(s.blob_spacing == 0.405);
+
+    /* Empty files and comment-only files change nothing. */
+    bac_scene before = s;
+    assert_int_equal(bac_scene_read_string("", "e.ini", &s, &err), BAC_OK);
+    assert_int_equal(bac_scene_read_string("# x\n[scene]\n", "e.ini", &s,
+                                           &err),
+                     BAC_OK);
+    assert_memory_equal(&s, &before, sizeof s);
+}
+
+typedef struct {
+    const char *text;
+    const char *want[3]; /* substrings of the message, NULL-terminated */
+} file_case;
+
+static const file_case file_cases[] = {
+    {"[scene]\nnrods = 4\nnrod = 5\n", {"scene.ini:3: unknown key 'nrod'"}},
+    {"[scene]\nnrods = 4\naspect = 5\nnrods = 1\n",
+     {"scene.ini:4: nrods must be >= 2, got 1"}},
+    {"[scene]\nnrods = 4\n\n# comment\nnrods 16\n",
+     {"scene.ini:5: malformed line (expected key = value)", "nrods 16"}},
+    {"# a comment\n[foo]\nnrods = 4\n",
+     {"scene.ini:2: unknown section [foo]"}},
+    /* An unknown section is an error even with no keys in it. */
+    {"[scene]\nnrods = 4\n[render]\n",
+     {"scene.ini:3: unknown section [render]"}},
+    {"nrods = 4\n[scene]\n",
+     {"scene.ini:1:", "'nrods'", "outside the [scene] section"}},
+    {"[scene]\naspect = abc\n",
+     {"scene.ini:2: aspect: not a number: 'abc'"}},
+    {"[scene]\namplitude = 1.5 ; too much\n",
+     {"scene.ini:2: amplitude must be < 1 (neighbours would no longer "
+      "overlap), got 1.5"}},
+    {"[scene]\nblob-radius = -1 # negative\n",
+     {"scene.ini:2: blob-radius must be > 0, got -1"}},
+    {"[scene]\nnrods =\n", {"scene.ini:2: nrods: not an integer: ''"}},
+    {"[scene\nnrods = 4\n",
+     {"scene.ini:1: malformed section header", "[scene"}},
+    /* The first error in line order wins, whoever found it. */
+    {"[scene]\nnrods\nnrods = 1\n", {"scene.ini:2: malformed line"}},
+    {"[scene]\nnrods = 1\nnrods\n", {"scene.ini:2: nrods must be >= 2"}},
+    {"[scene]\nnrod = 1\n[foo]\n", {"scene.ini:2: unknown key 'nrod'"}},
+    {"[foo]\n[scene]\nnrod = 1\n", {"scene.ini:1: unknown section [foo]"}},
+    /* Indented keys are keys, not continuation lines. */
+    {"[scene]\n  nrods = 4\n  aspect = 0\n",
+     {"scene.ini:3: aspect must be > 0, got 0"}},
+    /* Control bytes in a shown line are escaped. */
+    {"[scene]\nnrods\r = 4\x01\n",
+     {"scene.ini:2: nrods: not an integer: '4\\x01'"}},
+    {"[scene]\nnr\x01ods\n",
+     {"scene.ini:2: malformed line", "'nr\\x01ods'"}},
+    /* CRLF line ends count lines the same way. */
+    {"[scene]\r\nnrods = 4\r\nsamples = 1\r\n",
+     {"scene.ini:3: samples must be >= 2, got 1"}},
+};
+
+static void test_file_errors(void **state)
+{
+    (void)state;
+    for (size_t i = 0; i < sizeof file_cases / sizeof file_cases[0]; i++) {
+        const file_case *c = &file_cases[i];
+        bac_scene s, before;
+        bac_err err;
+        bac_scene_defaults(&s);
+        before = s;
+        strcpy(err.msg, "untouched");
+        bac_status st = bac_scene_read_string(c->text, "scene.ini", &s, &err);
+        if (st != BAC_EINPUT)
+            fail_msg("case %zu: status %d, want BAC_EINPUT", i, (int)st);
+        for (int k = 0; k < 3 && c->want[k] != NULL; k++)
+            assert_contains(err.msg, c->want[k]);
+        assert_null(strchr(err.msg, '\n'));
+        /* On error the scene is untouched, even keys before the error. */
+        assert_memory_equal(&s, &before, sizeof s);
+    }
+}
+
+static void test_file_long_line_and_null_name(void **state)
+{
+    (void)state;
+    /* A 300-character line would be split by inih; it is refused with its
+     * own line number, and the lines after it keep theirs. */
+    char text[1024];
+    char pad[301];
+    memset(pad, ' ', 300);
+    pad[300] = '\0';
+    snprintf(text, sizeof text, "[scene]\nnrods = 4\nnlambda = 1%s\n", pad);
+    bac_scene s;
+    bac_err err;
+    bac_scene_defaults(&s);
+    assert_int_equal(bac_scene_read_string(text, "long.ini", &s, &err),
+                     BAC_EINPUT);
+    assert_contains(err.msg, "long.ini:3: line too long");
+
+    snprintf(text, sizeof text, "[scene]\n# %s\nnrods = 1\n", pad);
+    assert_int_equal(bac_scene_read_string(text, "long.ini", &s, &err),
+                     BAC_EINPUT);
+    assert_contains(err.msg, "long.ini:2: line too long");
+
+    assert_int_equal(bac_scene_read_string("[scene]\nx = 1\n", NULL, &s, &err),
+                     BAC_EINPUT);
+    assert_contains(err.msg, "<string>:2: unknown key 'x'");
+}
+
+/* ---- scene files on disk ---- */
+
+static void data_path(char *out, size_t size, const char *name)
+{
+    const char *dir = getenv("BAC_TEST_DATA");
+    if (dir != NULL) {
+        snprintf(out, size, "%s/%s", dir, name);
+        return;
+    }
+    /* __FILE__ is ".../tests/test_scene.c": use its folder. */
+    const char *slash = strrchr(__FILE__, '/');
+    int len = slash != NULL ? (int)(slash - __FILE__) : 0;
+    if (slash != NULL)
+        snprintf(out, size, "%.*s/data/%s", len, __FILE__, name);
+    else
+        snprintf(out, size, "data/%s", name);
+}
+
+static void test_read_file_good(void **state)
+{
+    (void)state;
+    char path[4096];
+    data_path(path, sizeof path, "scene_good.ini");
+    bac_scene s;
+    bac_layout l;
+    bac_err err;
+    bac_scene_defaults(&s);
+    bac_status st = bac_scene_read_file(path, &s, &err);
+    if (st != BAC_OK)
+        fail_msg("%s: %s", path, err.msg);
+    assert_int_equal(s.nrods, 12);
+    assert_true(s.aspect == 6.075);
+    assert_true(s.nlambda == -0.5);
+    assert_true(s.amplitude == 0.5);
+    assert_int_equal(s.samples, 64);
+    assert_int_equal(bac_scene_layout(&s, &l, &err), BAC_OK);
+    assert_int_equal(l.blobs_per_rod, 14);
+    assert_true(l.blob_radius == 0.5);
+    assert_true(l.blob_spacing == 0.405);
+}
+
+/* Write n bytes to a fresh temporary file; its path goes to path. */
+static void write_temp(char path[64], const char *bytes, size_t n)
+{
+    strcpy(path, "/tmp/bac_test_scene_XXXXXX");
+    int fd = mkstemp(path);
+    assert_true(fd >= 0);
+    FILE *f = fdopen(fd, "wb");
+    assert_non_null(f);
+    assert_int_equal(fwrite(bytes, 1, n, f), n);
+    assert_int_equal(fclose(f), 0);
+}
+
+static void test_read_file_errors(void **state)
+{
+    (void)state;
+    bac_scene s, before;
+    bac_err err;
+    bac_scene_defaults(&s);
+    before = s;
+
+    assert_int_equal(
+        bac_scene_read_file("/nonexistent/scene.ini", &s, &err), BAC_EIO);
+    assert_contains(err.msg, "scene: cannot read '/nonexistent/scene.ini': "
+                             "No such file");
+
+    assert_int_equal(bac_scene_read_file("/tmp", &s, &err), BAC_EIO);
+    assert_contains(err.msg, "scene: cannot read '/tmp'");
+
+    char path[64];
+    write_temp(path, "[scene]\nnrods = 4\0\n", 19);
+    assert_int_equal(bac_scene_read_file(path, &s, &err), BAC_EINPUT);
+    assert_contains(err.msg, path);
+    assert_contains(err.msg, "NUL byte");
+    remove(path);
+
+    size_t big = 1024 * 1024 + 1;
+    char *buf = malloc(big);
+    assert_non_null(buf);
+    memset(buf, '#', big);
+    write_temp(path, buf, big);
+    free(buf);
+    assert_int_equal(bac_scene_read_file(path, &s, &err), BAC_EINPUT);
+    assert_contains(err.msg, path);
+    assert_contains(err.msg, "larger than 1 MiB");
+    remove(path);
+
+    /* Errors inside a file name the path and the line. */
+    write_temp(path, "[scene]\nnrods = 4\nbogus = 1\n", 28);
+    assert_int_equal(bac_scene_read_file(path, &s, &err), BAC_EINPUT);
+    char want[128];
+    snprintf(want, sizeof want, "%s:3: unknown key 'bogus'", path);
+    assert_contains(err.msg, want);
+    remove(path);
+
+    assert_memory_equal(&s, &before, sizeof s);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_table_order_and_defaults),
+        cmocka_unit_test(test_find_accepts_underscores),
+        cmocka_unit_test(test_set_rejects_bad_values),
+        cmocka_unit_test(test_set_null_err_is_allowed),
+        cmocka_unit_test(test_set_accepts_good_values),
+        cmocka_unit_test(test_parsers_directly),
+        cmocka_unit_test(test_parse_double_ignores_locale),
+        cmocka_unit_test(test_layout_auto_rule),
+        cmocka_unit_test(test_layout_explicit_accepted),
+        cmocka_unit_test(test_layout_too_long_rejected),
+        cmocka_unit_test(test_layout_rechecks_ranges),
+        cmocka_unit_test(test_file_good),
+        cmocka_unit_test(test_file_errors),
+        cmocka_unit_test(test_file_long_line_and_null_name),
+        cmocka_unit_test(test_read_file_good),
+        cmocka_unit_test(test_read_file_errors),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
