@@ -25,8 +25,9 @@ WARN      += -Werror
 endif
 OPT       ?= -O2
 CFLAGS    ?= -g
-CFLAGS    += -std=c11 $(OPT) $(WARN) -fopenmp -D_POSIX_C_SOURCE=200809L \
-             -DBAC_VERSION='"$(VERSION)"' -DBAC_GIT='"$(GIT_REV)"' -Isrc -MMD -MP
+# The project's own flags; CFLAGS (e.g. sanitizers, from `make check`) adds.
+ALL_CFLAGS = -std=c11 $(OPT) $(WARN) -fopenmp -D_POSIX_C_SOURCE=200809L \
+             -DBAC_VERSION='"$(VERSION)"' -DBAC_GIT='"$(GIT_REV)"' -Isrc -MMD -MP $(CFLAGS)
 # Recursive (=) so pkg-config runs after `make deps` installed the packages.
 PKG_CFLAGS = $(shell pkg-config --cflags $(PKGS))
 PKG_LIBS   = $(shell pkg-config --libs $(PKGS))
@@ -40,40 +41,40 @@ LIB_OBJ   := $(LIB_SRC:%.c=$(BUILD)/%.o)
 APP_OBJ   := $(APP_SRC:%.c=$(BUILD)/%.o)
 CLI_OBJ   := $(CLI_SRC:%.c=$(BUILD)/%.o)
 CLI_NOMAIN:= $(filter-out $(BUILD)/src/cli/main.o,$(CLI_OBJ))
-TEST_BIN  := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%)
+TEST_BIN  := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%) $(BUILD)/tests/test_library
 HEADERS   := $(wildcard src/core/*.h src/model/*.h)
 
 .PHONY: all deps run test test-run check bench fuzz install clean
 
-all: $(BUILD)/bacillaria $(BUILD)/libbacillaria.a $(BUILD)/bacillaria.pc
+all: $(BUILD)/bacillaria $(BUILD)/libbacillaria.a
 
 deps:
 	@scripts/install-deps
 
 $(BUILD)/%.o: %.c
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS) $(PKG_CFLAGS) -c $< -o $@
+	$(CC) $(ALL_CFLAGS) $(PKG_CFLAGS) -c $< -o $@
 
 $(BUILD)/libbacillaria.a: $(LIB_OBJ)
 	@rm -f $@
 	ar rcs $@ $^
 
 $(BUILD)/bacillaria: $(CLI_OBJ) $(APP_OBJ) $(BUILD)/libbacillaria.a
-	$(CC) $(CFLAGS) -o $@ $(CLI_OBJ) $(APP_OBJ) $(BUILD)/libbacillaria.a $(LDFLAGS) $(LDLIBS)
+	$(CC) $(ALL_CFLAGS) -o $@ $(CLI_OBJ) $(APP_OBJ) $(BUILD)/libbacillaria.a $(LDFLAGS) $(LDLIBS)
 
 $(BUILD)/tests/%: tests/%.c $(APP_OBJ) $(CLI_NOMAIN) $(BUILD)/libbacillaria.a
 	@mkdir -p $(dir $@)
-	$(CC) $(CFLAGS) $(PKG_CFLAGS) -o $@ $< $(APP_OBJ) $(CLI_NOMAIN) \
+	$(CC) $(ALL_CFLAGS) $(PKG_CFLAGS) -o $@ $< $(APP_OBJ) $(CLI_NOMAIN) \
 	    $(BUILD)/libbacillaria.a $(LDFLAGS) $(LDLIBS) $(shell pkg-config --libs $(TEST_PKGS))
 
-$(BUILD)/bacillaria.pc: Makefile
-	@mkdir -p $(BUILD)
-	@printf '%s\n' 'prefix=$(PREFIX)' 'libdir=$${prefix}/lib' \
-	  'includedir=$${prefix}/include' '' 'Name: bacillaria' \
-	  'Description: swimming by sliding in Stokes flow (rigid multiblob core)' \
-	  'Version: $(VERSION)' 'Requires.private: openblas lapacke' \
-	  'Cflags: -I$${includedir}/bacillaria' 'Libs: -L$${libdir} -lbacillaria' \
-	  'Libs.private: -fopenmp -lm' > $@
+# The library as another program sees it: installed into $(BUILD)/stage and
+# compiled against with pkg-config alone (tests/lib_consumer.c).
+STAGE := $(abspath $(BUILD))/stage
+$(BUILD)/tests/test_library: tests/lib_consumer.c $(BUILD)/libbacillaria.a $(HEADERS)
+	@$(MAKE) --no-print-directory install PREFIX=$(STAGE) >/dev/null
+	@mkdir -p $(dir $@)
+	$(CC) -std=c11 $(OPT) $(WARN) $(CFLAGS) -o $@ $< $(LDFLAGS) \
+	  $$(PKG_CONFIG_PATH=$(STAGE)/lib/pkgconfig pkg-config --cflags --libs --static bacillaria cmocka)
 
 run: deps
 	@$(MAKE) --no-print-directory all
@@ -112,10 +113,15 @@ install: all
 	  $(DESTDIR)$(PREFIX)/include/bacillaria/core $(DESTDIR)$(PREFIX)/include/bacillaria/model
 	install -m 755 $(BUILD)/bacillaria $(DESTDIR)$(PREFIX)/bin/
 	install -m 644 $(BUILD)/libbacillaria.a $(DESTDIR)$(PREFIX)/lib/
-	install -m 644 $(BUILD)/bacillaria.pc $(DESTDIR)$(PREFIX)/lib/pkgconfig/
 	install -m 644 src/bacillaria.h $(DESTDIR)$(PREFIX)/include/bacillaria/
 	install -m 644 $(wildcard src/core/*.h) $(DESTDIR)$(PREFIX)/include/bacillaria/core/
 	install -m 644 $(wildcard src/model/*.h) $(DESTDIR)$(PREFIX)/include/bacillaria/model/
+	printf '%s\n' 'prefix=$(PREFIX)' 'libdir=$${prefix}/lib' \
+	  'includedir=$${prefix}/include' '' 'Name: bacillaria' \
+	  'Description: swimming by sliding in Stokes flow (rigid multiblob core)' \
+	  'Version: $(VERSION)' 'Requires.private: openblas lapacke' \
+	  'Cflags: -I$${includedir}/bacillaria -fopenmp' 'Libs: -L$${libdir} -lbacillaria' \
+	  'Libs.private: -fopenmp -lm' > $(DESTDIR)$(PREFIX)/lib/pkgconfig/bacillaria.pc
 
 clean:
 	rm -rf build build-san

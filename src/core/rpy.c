@@ -1,16 +1,21 @@
 /*
  * rpy.c: RPY blob-blob and blob-point kernels and dense assembly. See rpy.h
  * for the formulas (MODEL.md section 2). The assembly loops write one
- * column block at a time so the inner loop streams through memory; they
- * parallelise over columns with OpenMP when called outside a parallel region
- * (the period analysis calls them from inside one when samples run in
- * parallel, and OpenMP then runs the loop on the calling thread only).
+ * column block at a time so the inner loop streams through memory. They
+ * parallelise over columns with OpenMP only for n >= BAC_RPY_PAR_BLOBS:
+ * below that the assembly is under a millisecond, and waking OpenMP threads
+ * that then spin while OpenBLAS's own threads factorise cost more than it
+ * saved (measured: 11 ms instead of 2 ms a sample at 272 blobs). Called
+ * from inside a parallel region (samples in parallel) the loop runs on the
+ * calling thread only.
  */
 #include "core/rpy.h"
 
 #include <math.h>
 
 static const double PI = 3.14159265358979323846;
+
+#define BAC_RPY_PAR_BLOBS 1024
 
 /* Coefficients c1, c2 so that the block is c1 I + c2 r r^T. */
 static void rpy_coeffs(double r2, double a, double mu, double *c1, double *c2)
@@ -65,7 +70,7 @@ void bac_rpy_assemble(size_t n, const double *pos, double a, double mu,
                       double *mat, size_t ld)
 {
     long nn = (long)n;
-
+#pragma omp parallel for schedule(dynamic, 16) if (n >= BAC_RPY_PAR_BLOBS)
     for (long j = 0; j < nn; j++) {
         const double *rj = pos + 3 * j;
         for (long i = j; i < nn; i++) {
@@ -89,7 +94,7 @@ void bac_rpy_assemble_planar(size_t n, const double *pos, double a, double mu,
                              double *mat, size_t ld)
 {
     long nn = (long)n;
-
+#pragma omp parallel for schedule(dynamic, 16) if (n >= BAC_RPY_PAR_BLOBS)
     for (long j = 0; j < nn; j++) {
         double xj = pos[3 * j], zj = pos[3 * j + 2];
         double *colx = mat + (size_t)(2 * j) * ld;
