@@ -95,7 +95,7 @@ static void test_table_order_and_defaults(void **state)
     assert_true(s.aspect == 8.7);
     assert_true(s.nlambda == 0.2);
     assert_true(s.amplitude == 0.84);
-    assert_int_equal(s.samples, 64);
+    assert_int_equal(s.samples, 0); /* auto */
     assert_int_equal(s.blobs_per_rod, 0);
     assert_true(s.blob_radius == 0);
     assert_true(s.blob_spacing == 0);
@@ -346,6 +346,16 @@ static void test_layout_auto_rule(void **state)
     assert_close(l.blob_spacing, 8.7 / 17, 1e-15);
     /* The centre line is shorter than the rod. */
     assert_true((l.blobs_per_rod - 1) * l.blob_spacing < s.aspect);
+    /* Automatic samples: 8 ceil((32 + 2.5 * 0.84 * 17) / 8) = 8 * 9 = 72;
+     * a set value is kept. */
+    assert_int_equal(bac_scene_samples(&s, &l), 72);
+    s.aspect = 20.85; /* n_b = 42: 32 + 88.2 = 120.2 -> 128 */
+    assert_int_equal(bac_scene_layout(&s, &l, &err), BAC_OK);
+    assert_int_equal(bac_scene_samples(&s, &l), 128);
+    s.samples = 10;
+    assert_int_equal(bac_scene_samples(&s, &l), 10);
+    s.samples = 0;
+    s.aspect = 8.7;
 
     /* A set radius drives n_b; a set n_b drives s. */
     s.blob_radius = 0.25;

@@ -95,7 +95,7 @@ typedef struct {
     int try_both;
 } bench_scene;
 
-static int bench_one(const bench_scene *b, int threads)
+static int bench_one(const bench_scene *b, int threads, double dgemm)
 {
     bac_scene sc;
     bac_scene_defaults(&sc);
@@ -108,12 +108,14 @@ static int bench_one(const bench_scene *b, int threads)
     printf("\n%s: --nrods %d --aspect %g", b->name, b->nrods, b->aspect);
     if (b->nb)
         printf(" --blobs-per-rod %d --blob-radius %g --blob-spacing %g", b->nb, b->a, b->s);
-    printf(" (nlambda %g, samples %d)\n", sc.nlambda, sc.samples);
+    printf(" (nlambda %g, samples auto)\n", sc.nlambda);
+    /* Both strategies where a scene is cheap enough, else the automatic one. */
     bac_parallel pars[2] = {BAC_PAR_SAMPLES, BAC_PAR_BLAS};
+    if (!b->try_both)
+        pars[0] = BAC_PAR_AUTO;
     double Uref = NAN;
-    for (int i = 0; i < 2; i++) {
-        if (!b->try_both && i == 0)
-            continue;
+    int K = 0;
+    for (int i = 0; i < (b->try_both ? 2 : 1); i++) {
         bac_period_opts o;
         bac_period_opts_default(&o);
         o.threads = threads;
@@ -126,27 +128,28 @@ static int bench_one(const bench_scene *b, int threads)
                 return bac_cli_error("bench", st, err.msg);
             best = fmin(best, p.wall_seconds);
             Uref = p.U_swim;
+            K = p.samples;
             if (r + 1 < b->reps)
                 bac_period_free(&p);
         }
         printf("  %-42s blobs %5d  unknowns %5d  %8.3f ms/sample  %9.3f ms/period\n",
-               bac_parallel_name(pars[i]), p.blobs, p.unknowns, 1e3 * best / p.solves,
+               bac_parallel_name(p.parallel), p.blobs, p.unknowns, 1e3 * best / p.solves,
                1e3 * best);
         bac_period_free(&p);
     }
     /* The accuracy of that time: the sampling error estimate. */
     bac_scene s2 = sc;
-    s2.samples = 2 * sc.samples;
+    s2.samples = 2 * K;
     bac_period p2;
     bac_status st = bac_period_compute(&s2, NULL, &p2, &err);
     if (st)
         return bac_cli_error("bench", st, err.msg);
     printf("  U_swim = %.10e L_c/T; |U_swim(K) - U_swim(2K)| / |U_swim(2K)| = %.2e (K = %d)\n",
-           Uref, fabs(Uref - p2.U_swim) / fabs(p2.U_swim), sc.samples);
+           Uref, fabs(Uref - p2.U_swim) / fabs(p2.U_swim), K);
     bac_period_free(&p2);
     double secs = NAN, rate = potrf_rate(&sc, threads, &secs);
-    printf("  factorisation (dpotrf, %d threads): %.3f ms, %.1f GFLOP/s\n", threads, 1e3 * secs,
-           rate);
+    printf("  factorisation (dpotrf, %d threads): %.3f ms, %.1f GFLOP/s = %.0f%% of DGEMM\n",
+           threads, 1e3 * secs, rate, 100.0 * rate / dgemm);
     return 0;
 }
 
@@ -168,6 +171,7 @@ int bac_cmd_bench(int argc, char **argv)
             return BAC_EXIT_INPUT;
         }
     }
+    setvbuf(stdout, NULL, _IOLBF, 0); /* progress as it goes, also into a file */
     int threads = omp_get_max_threads();
     int saved = bac_blas_get_threads();
     double g = dgemm_rate(2000, threads);
@@ -180,9 +184,42 @@ int bac_cmd_bench(int argc, char **argv)
     };
     int n = quick ? 2 : 3;
     for (int i = 0; i < n; i++) {
-        int st = bench_one(&scenes[i], threads);
+        int st = bench_one(&scenes[i], threads, g);
         if (st)
             return st;
+    }
+    if (!quick) {
+        printf("\ncrossover: ms per solved sample, 16 samples, best of 3\n");
+        const int cs[][2] = {{30, 0}, {50, 0}, {30, 1}, {45, 1}, {60, 1}};
+        for (size_t i = 0; i < sizeof cs / sizeof cs[0]; i++) {
+            bac_scene sc;
+            bac_scene_defaults(&sc);
+            sc.nrods = cs[i][0];
+            sc.aspect = cs[i][1] ? 20.85 : 8.7;
+            sc.samples = 16;
+            double best[2] = {1e30, 1e30};
+            int unknowns = 0;
+            for (int k = 0; k < 2; k++) {
+                bac_period_opts o;
+                bac_period_opts_default(&o);
+                o.threads = threads;
+                o.parallel = k ? BAC_PAR_BLAS : BAC_PAR_SAMPLES;
+                for (int r = 0; r < 3; r++) {
+                    bac_period p;
+                    bac_err err;
+                    bac_status st = bac_period_compute(&sc, &o, &p, &err);
+                    if (st)
+                        return bac_cli_error("bench", st, err.msg);
+                    best[k] = fmin(best[k], p.wall_seconds / p.solves);
+                    unknowns = p.unknowns;
+                    bac_period_free(&p);
+                }
+            }
+            printf("  --nrods %2d --aspect %-5g  unknowns %5d  samples in parallel %8.1f  "
+                   "threaded BLAS %8.1f  (%s)\n",
+                   sc.nrods, sc.aspect, unknowns, 1e3 * best[0], 1e3 * best[1],
+                   best[0] <= best[1] ? "samples faster" : "BLAS faster");
+        }
     }
     printf("\nfactorisation rates are to be read against DGEMM %.1f GFLOP/s\n", g);
     bac_blas_set_threads(saved);

@@ -75,9 +75,13 @@ static void print_help(void)
             snprintf(def, sizeof def, "auto");
         else
             snprintf(def, sizeof def, "%g", p->def);
-        snprintf(range, sizeof range, "%c%g, %g%c", p->min_open ? '(' : '[', p->min, p->max,
-                 p->max_open ? ')' : ']');
-        printf("  %-22s %s [%s]; default %s, range %s\n", flag, p->help, p->unit, def, range);
+        snprintf(range, sizeof range, "%c%.10g, %.10g%c", p->min_open ? '(' : '[', p->min,
+                 p->max, p->max_open ? ')' : ']');
+        char unit[32] = "";
+        if (strcmp(p->unit, "1"))
+            snprintf(unit, sizeof unit, ", in %s", p->unit);
+        printf("  %-22s %s%s\n  %-22s default %s, range %s\n", flag, p->help, unit, "", def,
+               range);
     }
     printf("\n"
            "  --scene FILE           read scene parameters from an INI file; flags after it\n"

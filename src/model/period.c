@@ -278,7 +278,7 @@ bac_status bac_period_compute(const bac_scene *scene, const bac_period_opts *opt
     bac_status st = bac_colony_init(&col, scene, err);
     if (st)
         return st;
-    const int K = scene->samples, N = scene->nrods;
+    const int K = bac_scene_samples(scene, &col.layout), N = scene->nrods;
     const int nblobs = bac_colony_blobs(&col);
     const int half = !opts.full_period && K % 2 == 0;
     const int nsolve = half ? K / 2 : K;

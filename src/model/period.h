@@ -28,9 +28,9 @@
  *   P_swim = mean P, P_pull = Ubar . <R(theta) R^FU R(theta)^T> . Ubar,
  *   eta = P_pull / P_swim.
  *
- * Threads: small scenes solve samples in parallel, one BLAS thread each;
- * large ones solve samples in turn with a threaded factorisation (the
- * crossover is measured by `make bench`). The core never prints; neither
+ * Threads: samples are solved in parallel, one BLAS thread each, up to
+ * BAC_PAR_CROSSOVER_UNKNOWNS; beyond, in turn with a threaded factorisation
+ * (the measurements are under that constant and in `make bench`). The core never prints; neither
  * does this.
  */
 #ifndef BAC_PERIOD_H
@@ -52,9 +52,13 @@ typedef struct {
     bac_path path;       /* BAC_PATH_3D forces the general path */
 } bac_period_opts;
 
-/* Samples above this many unknowns are solved in turn with threaded BLAS
- * under BAC_PAR_AUTO (measured crossover, see README "Speed"). */
-#define BAC_PAR_CROSSOVER_UNKNOWNS 3000
+/* Under BAC_PAR_AUTO, scenes above this many unknowns solve samples in turn
+ * with threaded BLAS; below, samples run in parallel. Measured on 2 cores
+ * (`bacillaria bench`, crossover table): samples in parallel win at every
+ * size tried, by 40% at 1020 unknowns and still 8% at 5040 (the largest
+ * paper scene), so the switch only guards memory: one matrix per thread,
+ * 8 m^2 bytes each (512 MB at 8000). */
+#define BAC_PAR_CROSSOVER_UNKNOWNS 8000
 
 typedef struct {
     /* scene and resolution */

@@ -38,6 +38,18 @@
  * (n_b - 1) s <= L_r (to a relative 1e-12), and the automatic n_b must not
  * exceed the blobs-per-rod maximum (10000).
  *
+ * Automatic samples per period (bac_scene_samples), measured, not guessed:
+ * the time series are smooth and periodic, so the trapezoidal rule converges
+ * exponentially, but each rod end passes over the blobs of its neighbours
+ * about 4 alpha n_b times a period, and those events set how many samples
+ * resolve the stroke. Relative error of U_swim at K samples (reference
+ * K = 192..256, L_r/h 4, 8.7, 20.85; N 6..60; N_lambda 0.2..2) first falls
+ * below 1e-4 near K = 24 + 2 alpha n_b. The rule
+ *     K = 8 ceil((32 + 2.5 alpha n_b) / 8)
+ * adds margin (a factor 3 to 30 in error: 2.8e-6 for the default scene at
+ * K = 72, 5e-6 at L_r/h = 20.85, N = 60, K = 128) and keeps K a multiple of
+ * 4 for the half-period shortcut.
+ *
  * Messages quote the offending text with control bytes escaped and cut at
  * 64 bytes, so a message is always one line.
  *
@@ -78,8 +90,9 @@ static const bac_param params[] = {
     {"amplitude", "ALPHA", "L_r", BAC_PARAM_DOUBLE, 0, 1, 0, 1, 0.84, 0,
      "sliding amplitude A between neighbouring rods",
      "neighbours would no longer overlap", offsetof(bac_scene, amplitude)},
-    {"samples", "K", "1", BAC_PARAM_INT, 2, 1000000, 0, 0, 64, 0,
-     "time samples per period", NULL, offsetof(bac_scene, samples)},
+    {"samples", "K", "1", BAC_PARAM_INT, 2, 1000000, 0, 0, 0, 1,
+     "time samples per period (auto: 8 ceil((32 + 2.5 alpha n_b) / 8), U_swim to 1e-4)", NULL,
+     offsetof(bac_scene, samples)},
     {"blobs-per-rod", "n", "1", BAC_PARAM_INT, 1, 10000, 0, 0, 0, 1,
      "blobs per rod (auto: round(L_r / a))", NULL,
      offsetof(bac_scene, blobs_per_rod)},
@@ -411,4 +424,12 @@ bac_status bac_scene_layout(const bac_scene *scene, bac_layout *layout,
         layout->blob_spacing = s;
     }
     return BAC_OK;
+}
+
+int bac_scene_samples(const bac_scene *scene, const bac_layout *layout)
+{
+    if (scene->samples > 0)
+        return scene->samples;
+    double need = 32.0 + 2.5 * scene->amplitude * layout->blobs_per_rod;
+    return 8 * (int)ceil(need / 8.0);
 }

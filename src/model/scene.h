@@ -30,7 +30,7 @@ typedef struct {
     double aspect;        /* L_r / h */
     double nlambda;       /* N_lambda = (N - 1) dphi / (2 pi) */
     double amplitude;     /* alpha = A / L_r, in [0, 1) */
-    int samples;          /* time samples per period, >= 2 */
+    int samples;          /* time samples per period, >= 2; 0 = auto */
     int blobs_per_rod;    /* n_b, 0 = auto */
     double blob_radius;   /* a / h, 0 = auto */
     double blob_spacing;  /* s / h, 0 = auto */
@@ -79,6 +79,10 @@ bac_status bac_scene_set(bac_scene *scene, const bac_param *p, const char *text,
  * in the rod) and resolve the blob layout into *layout (may be NULL). */
 bac_status bac_scene_layout(const bac_scene *scene, bac_layout *layout,
                             bac_err *err);
+
+/* Time samples per period: scene->samples if set, else the automatic rule
+ * (documented in scene.c) that keeps U_swim accurate to 1e-4 relative. */
+int bac_scene_samples(const bac_scene *scene, const bac_layout *layout);
 
 /* Strict number parsers: the whole text must be one finite number
  * (leading/trailing blanks allowed). what names the value in the message. */
