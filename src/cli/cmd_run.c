@@ -47,7 +47,9 @@ int bac_cli_exit_status(bac_status st)
 
 int bac_cli_error(const char *cmd, bac_status st, const char *msg)
 {
-    const char *kind = (st == BAC_ENUM || st == BAC_ENOMEM) ? "numerical failure" : "error";
+    const char *kind = st == BAC_ENUM ? "numerical failure"
+                       : st == BAC_ENOMEM ? "out of memory"
+                                          : "error";
     fprintf(stderr, "bacillaria %s: %s: %s\n", cmd, kind, msg);
     return bac_cli_exit_status(st);
 }

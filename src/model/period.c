@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <time.h>
+#include <unistd.h>
 
 #include "model/colony.h"
 
@@ -33,6 +34,12 @@ void bac_period_free(bac_period *p)
         free(*arrs[i]);
         *arrs[i] = NULL;
     }
+}
+
+double bac_physical_memory(void)
+{
+    long pages = sysconf(_SC_PHYS_PAGES), size = sysconf(_SC_PAGESIZE);
+    return pages > 0 && size > 0 ? (double)pages * (double)size : 0.0;
 }
 
 static double now_seconds(void)
@@ -285,8 +292,20 @@ bac_status bac_period_compute(const bac_scene *scene, const bac_period_opts *opt
     int threads = opts.threads > 0 ? opts.threads : omp_get_max_threads();
     int unknowns = (opts.path == BAC_PATH_3D ? 3 : 2) * nblobs;
     bac_parallel par = opts.parallel;
-    if (par == BAC_PAR_AUTO)
+    double mat_bytes = 8.0 * unknowns * (double)unknowns;
+    double ram = bac_physical_memory();
+    if (ram > 0 && mat_bytes > 0.9 * ram) {
+        return bac_fail(err, BAC_EINPUT,
+                        "scene: %d blobs need a %.1f GB mobility matrix, more than this "
+                        "machine's %.1f GB memory",
+                        nblobs, mat_bytes / 1e9, ram / 1e9);
+    }
+    if (par == BAC_PAR_AUTO) {
         par = unknowns > BAC_PAR_CROSSOVER_UNKNOWNS ? BAC_PAR_BLAS : BAC_PAR_SAMPLES;
+        /* one matrix per thread must fit in half the memory */
+        if (ram > 0 && threads * mat_bytes > 0.5 * ram)
+            par = BAC_PAR_BLAS;
+    }
     if (threads == 1 || nsolve == 1)
         par = BAC_PAR_BLAS;
 

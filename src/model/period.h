@@ -90,6 +90,11 @@ bac_status bac_period_compute(const bac_scene *scene, const bac_period_opts *opt
 
 void bac_period_free(bac_period *p); /* frees the arrays; NULL is a no-op */
 
+/* Physical memory of this machine in bytes (0 if unknown). A scene whose
+ * mobility matrix (8 m^2 bytes for m unknowns) would not fit in 90% of it is
+ * refused as bad input before anything is allocated. */
+double bac_physical_memory(void);
+
 /* Spectral integral F_k = int_0^{t_k} f dt of K uniform periodic samples
  * over period T (exact for trigonometric polynomials of degree < K/2). */
 void bac_spectral_integrate(int K, double T, const double *f, double *F);
