@@ -17,6 +17,8 @@
 #include <stdint.h>
 
 #include <cmocka.h>
+
+#include "test_util.h"
 #include <lapacke.h>
 #include <math.h>
 #include <stdio.h>
@@ -25,27 +27,6 @@
 
 #include "core/rpy.h"
 #include "core/solver.h"
-
-#define ASSERT_REL(got, want, tol)                                                   \
-    do {                                                                             \
-        double g_ = (got), w_ = (want);                                              \
-        double e_ = fabs(g_ - w_) / fmax(fabs(w_), 1e-300);                          \
-        if (!(e_ <= (tol))) {                                                        \
-            print_error("%s = %.12g, want %.12g: rel err %.3g > %.3g\n", #got, g_, w_, \
-                        e_, (double)(tol));                                          \
-            fail();                                                                  \
-        }                                                                            \
-    } while (0)
-
-#define ASSERT_ABS(got, want, tol)                                                  \
-    do {                                                                            \
-        double g_ = (got), w_ = (want);                                             \
-        if (!(fabs(g_ - w_) <= (tol))) {                                            \
-            print_error("%s = %.12g, want %.12g (tol %.3g)\n", #got, g_, w_,        \
-                        (double)(tol));                                             \
-            fail();                                                                 \
-        }                                                                           \
-    } while (0)
 
 static double urand(unsigned *state)
 {

@@ -20,22 +20,14 @@
 #include <stdint.h>
 
 #include <cmocka.h>
+
+#include "test_util.h"
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "model/period.h"
-
-#define ASSERT_ABS(got, want, tol)                                                  \
-    do {                                                                            \
-        double g_ = (got), w_ = (want);                                             \
-        if (!(fabs(g_ - w_) <= (tol))) {                                            \
-            print_error("%s = %.15g, want %.15g (tol %.3g)\n", #got, g_, w_,        \
-                        (double)(tol));                                             \
-            fail();                                                                 \
-        }                                                                           \
-    } while (0)
 
 static const double PI = 3.14159265358979323846;
 

@@ -18,9 +18,7 @@
 #include "io/scene_file.h"
 #include "model/scene.h"
 
-#ifndef BAC_VERSION
-#define BAC_VERSION "unknown"
-#endif
+#include "io/version.h"
 
 enum {
     OPT_PARAM = 1000, /* OPT_PARAM + table index */

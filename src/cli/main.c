@@ -6,12 +6,7 @@
 
 #include "cli/cli.h"
 
-#ifndef BAC_VERSION
-#define BAC_VERSION "unknown"
-#endif
-#ifndef BAC_GIT
-#define BAC_GIT "unknown"
-#endif
+#include "io/version.h"
 
 static void usage(FILE *f)
 {

@@ -12,12 +12,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#ifndef BAC_VERSION
-#define BAC_VERSION "unknown"
-#endif
-#ifndef BAC_GIT
-#define BAC_GIT "unknown"
-#endif
+#include "io/version.h"
 
 /* OpenBLAS's own description of its build (threading, kernel). */
 extern char *openblas_get_config(void);
