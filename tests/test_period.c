@@ -1,8 +1,8 @@
 /*
  * test_period.c: physical laws of the period analysis (src/model/period.c).
  *
- * - a reciprocal stroke (N_lambda = 0) does not swim: U_swim = 0 to 1e-10
- *   relative to the body-frame velocity scale;
+ * - a reciprocal stroke (N_lambda = 0, or any stroke of two rods) does not
+ *   swim: U_swim = 0 to 1e-10 relative to the velocity scale;
  * - the half-period shortcut equals the full period (1e-12);
  * - the planar path equals the 3D path over a period (1e-10);
  * - U_swim = U1_swim + U2_swim with U2 from M_UOmega Omega, independently
@@ -81,6 +81,22 @@ static void test_reciprocal_does_not_swim(void **state)
     ASSERT_ABS(p.U2_swim, 0.0, 1e-10 * v);
     ASSERT_ABS(p.com_x[p.samples / 3], 0.0, 1e-10); /* never leaves */
     ASSERT_ABS(p.com_z[p.samples / 3], 0.0, 1e-10);
+    bac_period_free(&p);
+}
+
+/* Two rods have one shape degree of freedom, L_1(t): every stroke is
+ * reciprocal (the scallop theorem), whatever N_lambda says. */
+static void test_two_rods_do_not_swim(void **state)
+{
+    (void)state;
+    bac_scene s = small_scene(0.7, 24);
+    s.nrods = 2;
+    bac_period p;
+    compute(&s, 1, BAC_PATH_AUTO, &p);
+    double v = p.Omega_max + vmax(&p);
+    assert_true(v > 1e-2);
+    ASSERT_ABS(p.U_swim, 0.0, 1e-10 * v);
+    ASSERT_ABS(p.U_x, 0.0, 1e-10 * v);
     bac_period_free(&p);
 }
 
@@ -252,6 +268,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_reciprocal_does_not_swim),
+        cmocka_unit_test(test_two_rods_do_not_swim),
         cmocka_unit_test(test_half_equals_full),
         cmocka_unit_test(test_planar_equals_3d_period),
         cmocka_unit_test(test_superposition_and_symmetry),

@@ -157,7 +157,7 @@ static const bad_case bad_cases[] = {
     {"amplitude", "1", "amplitude must be < 1"},
     {"amplitude", "-0.1", "amplitude must be >= 0, got -0.1"},
     {"samples", "1", "samples must be >= 2, got 1"},
-    {"samples", "1000001", "samples must be <= 1000000, got 1000001"},
+    {"samples", "20001", "samples must be <= 20000, got 20001"},
     {"samples", "32.0", "samples: not an integer: '32.0'"},
     {"blobs-per-rod", "-3", "blobs-per-rod must be >= 1, got -3"},
     {"blobs-per-rod", "10001", "blobs-per-rod must be <= 10000, got 10001"},
@@ -244,9 +244,9 @@ static void test_set_accepts_good_values(void **state)
     assert_true(s.amplitude == 0.999);
     assert_int_equal(bac_scene_set(&s, param("samples"), "2", &err), BAC_OK);
     assert_int_equal(s.samples, 2);
-    assert_int_equal(bac_scene_set(&s, param("samples"), "1000000", &err),
+    assert_int_equal(bac_scene_set(&s, param("samples"), "20000", &err),
                      BAC_OK);
-    assert_int_equal(s.samples, 1000000);
+    assert_int_equal(s.samples, 20000);
     assert_int_equal(bac_scene_set(&s, param("blobs_per_rod"), "14", &err),
                      BAC_OK);
     assert_int_equal(s.blobs_per_rod, 14);

@@ -111,46 +111,34 @@ void bac_spectral_integrate(int K, double T, const double *f, double *F)
     double *b = a + M + 1;
     trig_coeffs(K, f, a, b);
     /* int_0^t: a0 t + sum a_m sin(w t)/w + b_m (1 - cos(w t))/w, w = 2 pi m.
-     * The Nyquist cosine integrates to sin(pi K t_k) = 0 at the samples. */
+     * The Nyquist cosine integrates to sin(pi K t_k) = 0 at the samples.
+     * Phases by recurrence in m, reseeded exactly every 32 steps. */
     int top = (K % 2 == 0) ? M - 1 : M;
     for (int k = 0; k < K; k++) {
         double t = (double)k / K, v = a[0] * t;
+        double dc = cos(2.0 * PI * t), ds = sin(2.0 * PI * t), c = 1.0, s = 0.0;
         for (int m = 1; m <= top; m++) {
-            double ph = 2.0 * PI * (double)(((long)m * k) % K) / K;
-            v += (a[m] * sin(ph) + b[m] * (1.0 - cos(ph))) / (2.0 * PI * m);
+            if (m % 32 == 0) {
+                double ph = 2.0 * PI * (double)(((long)m * k) % K) / K;
+                c = cos(ph);
+                s = sin(ph);
+            } else {
+                double cn = c * dc - s * ds;
+                s = s * dc + c * ds;
+                c = cn;
+            }
+            v += (a[m] * s + b[m] * (1.0 - c)) / (2.0 * PI * m);
         }
         F[k] = v * T;
     }
     free(a);
 }
 
-double bac_trig_absmax(int K, const double *f, double *tmax)
+/* Golden-section search for the maximum of |f| on [lo, hi]. */
+static double refine_max(int K, const double *a, const double *b, double lo, double hi,
+                         double *tbest)
 {
-    int M = K / 2;
-    double *a = malloc(2 * (size_t)(M + 1) * sizeof *a);
-    double best = 0.0, tb = 0.0;
-    for (int k = 0; k < K; k++)
-        if (fabs(f[k]) > best) {
-            best = fabs(f[k]);
-            tb = (double)k / K;
-        }
-    if (!a) {
-        if (tmax)
-            *tmax = tb;
-        return best;
-    }
-    double *b = a + M + 1;
-    trig_coeffs(K, f, a, b);
-    /* Scan at 8 points per sample interval, then golden-section refine. */
-    int G = 8 * K;
-    for (int g = 0; g < G; g++) {
-        double t = (double)g / G, v = fabs(trig_eval(K, a, b, t));
-        if (v > best) {
-            best = v;
-            tb = t;
-        }
-    }
-    double lo = tb - 1.0 / G, hi = tb + 1.0 / G, gr = 0.5 * (sqrt(5.0) - 1.0);
+    const double gr = 0.5 * (sqrt(5.0) - 1.0);
     double x1 = hi - gr * (hi - lo), x2 = lo + gr * (hi - lo);
     double f1 = fabs(trig_eval(K, a, b, x1)), f2 = fabs(trig_eval(K, a, b, x2));
     for (int it = 0; it < 80 && hi - lo > 1e-15; it++) {
@@ -168,10 +156,63 @@ double bac_trig_absmax(int K, const double *f, double *tmax)
             f2 = fabs(trig_eval(K, a, b, x2));
         }
     }
-    double tr = 0.5 * (lo + hi), vr = fabs(trig_eval(K, a, b, tr));
-    if (vr > best) {
-        best = vr;
-        tb = tr;
+    *tbest = 0.5 * (lo + hi);
+    return fabs(trig_eval(K, a, b, *tbest));
+}
+
+double bac_trig_absmax(int K, const double *f, double *tmax)
+{
+    int M = K / 2;
+    double best = 0.0, tb = 0.0;
+    for (int k = 0; k < K; k++)
+        if (fabs(f[k]) > best) {
+            best = fabs(f[k]);
+            tb = (double)k / K;
+        }
+    double *a = malloc(2 * (size_t)(M + 1) * sizeof *a);
+    if (!a) {
+        if (tmax)
+            *tmax = tb;
+        return best;
+    }
+    double *b = a + M + 1;
+    trig_coeffs(K, f, a, b);
+    /* The interpolant's maximum lies within a sample interval of a local
+     * maximum of the samples (the series is resolved: that is what the
+     * samples rule is for). Refine around the four largest local maxima:
+     * 16 points per neighbouring interval, then golden section. Cost
+     * O(K) per evaluation, a few hundred evaluations. */
+    int cand[4] = {-1, -1, -1, -1};
+    for (int k = 0; k < K; k++) {
+        double v = fabs(f[k]);
+        if (v < fabs(f[(k + K - 1) % K]) || v < fabs(f[(k + 1) % K]))
+            continue;
+        for (int c = 0; c < 4; c++)
+            if (cand[c] < 0 || v > fabs(f[cand[c]])) {
+                for (int d = 3; d > c; d--)
+                    cand[d] = cand[d - 1];
+                cand[c] = k;
+                break;
+            }
+    }
+    for (int c = 0; c < 4 && cand[c] >= 0; c++) {
+        double tc = (double)cand[c] / K, h = 1.0 / K, gbest = -1.0, tg = tc;
+        for (int g = -16; g <= 16; g++) {
+            double t = tc + g * h / 16.0, v = fabs(trig_eval(K, a, b, t));
+            if (v > gbest) {
+                gbest = v;
+                tg = t;
+            }
+        }
+        double tr, vr = refine_max(K, a, b, tg - h / 16.0, tg + h / 16.0, &tr);
+        if (gbest > best) {
+            best = gbest;
+            tb = tg;
+        }
+        if (vr > best) {
+            best = vr;
+            tb = tr;
+        }
     }
     free(a);
     if (tmax)

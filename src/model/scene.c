@@ -90,7 +90,7 @@ static const bac_param params[] = {
     {"amplitude", "ALPHA", "L_r", BAC_PARAM_DOUBLE, 0, 1, 0, 1, 0.84, 0,
      "sliding amplitude A between neighbouring rods",
      "neighbours would no longer overlap", offsetof(bac_scene, amplitude)},
-    {"samples", "K", "1", BAC_PARAM_INT, 2, 1000000, 0, 0, 0, 1,
+    {"samples", "K", "1", BAC_PARAM_INT, 2, 20000, 0, 0, 0, 1,
      "time samples per period (auto: 8 ceil((32 + 2.5 alpha n_b) / 8), U_swim to 1e-4)", NULL,
      offsetof(bac_scene, samples)},
     {"blobs-per-rod", "n", "1", BAC_PARAM_INT, 1, 10000, 0, 0, 0, 1,
