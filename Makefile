@@ -100,7 +100,8 @@ bench: deps
 	$(BUILD)/bacillaria bench
 
 FUZZ_SECONDS ?= 60
-fuzz: deps
+fuzz:
+	@scripts/install-deps --fuzz
 	@mkdir -p $(BUILD)/fuzz
 	clang -g -O1 -fsanitize=fuzzer,address,undefined -std=c11 -D_POSIX_C_SOURCE=200809L \
 	  -Isrc tests/fuzz_scene.c src/model/scene.c src/io/scene_file.c src/core/bac_err.c \

@@ -331,6 +331,43 @@ static void test_superposition(void **state)
     }
 }
 
+/* The kernels are continuous where their formulas switch (r = 2a for
+ * blob-blob, d = a for blob-point), and far away both tend to the Oseen
+ * tensor (I + rr)/(8 pi mu r) with corrections O(a^2/r^2). */
+static void test_kernels_continuous_and_far(void **state)
+{
+    (void)state;
+    const double a = 0.37, dir[3] = {0.48, -0.6, 0.64}; /* unit vector */
+    double in[9], out[9], r[3];
+    for (int c = 0; c < 3; c++)
+        r[c] = dir[c] * 2.0 * a * (1.0 - 1e-12);
+    bac_rpy_blob_blob(r, a, 1.0, in);
+    for (int c = 0; c < 3; c++)
+        r[c] = dir[c] * 2.0 * a * (1.0 + 1e-12);
+    bac_rpy_blob_blob(r, a, 1.0, out);
+    for (int i = 0; i < 9; i++)
+        ASSERT_ABS(in[i], out[i], 1e-12);
+    for (int c = 0; c < 3; c++)
+        r[c] = dir[c] * a * (1.0 - 1e-12);
+    bac_rpy_blob_point(r, a, 1.0, in);
+    for (int c = 0; c < 3; c++)
+        r[c] = dir[c] * a * (1.0 + 1e-12);
+    bac_rpy_blob_point(r, a, 1.0, out);
+    for (int i = 0; i < 9; i++)
+        ASSERT_ABS(in[i], out[i], 1e-12);
+    const double R = 1e4 * a;
+    for (int c = 0; c < 3; c++)
+        r[c] = dir[c] * R;
+    bac_rpy_blob_point(r, a, 1.0, out);
+    bac_rpy_blob_blob(r, a, 1.0, in);
+    for (int i = 0; i < 3; i++)
+        for (int j = 0; j < 3; j++) {
+            double oseen = ((i == j) + dir[i] * dir[j]) / (8.0 * 3.14159265358979 * R);
+            ASSERT_ABS(out[3 * i + j], oseen, 1e-7 * fabs(oseen) + 1e-15);
+            ASSERT_ABS(in[3 * i + j], oseen, 1e-7 * fabs(oseen) + 1e-15);
+        }
+}
+
 static void test_bad_solver_args(void **state)
 {
     (void)state;
@@ -351,6 +388,7 @@ int main(void)
         cmocka_unit_test(test_planar_equals_3d),
         cmocka_unit_test(test_frame_invariance),
         cmocka_unit_test(test_superposition),
+        cmocka_unit_test(test_kernels_continuous_and_far),
         cmocka_unit_test(test_bad_solver_args),
     };
     return cmocka_run_group_tests_name("core", tests, NULL, NULL);
