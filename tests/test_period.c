@@ -172,11 +172,13 @@ static void test_superposition_and_symmetry(void **state)
     }
 }
 
-/* Measured (6 rods, L_r/h = 4, N_lambda = 0.2): the relative error of
- * U_swim against K = 256 falls exponentially once the samples resolve the
- * stroke: K = 16: 2.5e-3, 32: 1.8e-4, 48: 8.1e-6, 64: 1.3e-7 (about x20
- * per 16 more samples, x40 at the end). The last bound is that measurement
- * with a factor 3 of margin. */
+/* Measured (6 rods, L_r/h = 4, N_lambda = 0.2, calibrated layout): the
+ * relative error of U_swim against K = 256 falls exponentially while the
+ * samples resolve the stroke, K = 16: 2.5e-3, 32: 1.8e-4, 48: 8.8e-6, then
+ * algebraically, 64: 4.4e-6 (about K^-3). The tail is the RPY kernel: it is
+ * C^1 but not C^2 at r = 2a, and blobs of neighbouring rods (a > h/2) cross
+ * that distance as they slide, so the time series have jumps in their
+ * second derivative. Bounds: the measurements with a factor 3 of margin. */
 static void test_samples_convergence(void **state)
 {
     (void)state;
@@ -193,9 +195,10 @@ static void test_samples_convergence(void **state)
         print_message("samples %3d: |dU_swim|/|U_swim| = %.2e\n", Ks[i], errs[i]);
         bac_period_free(&p);
     }
-    for (int i = 1; i < 4; i++)
-        assert_true(errs[i] < 0.2 * errs[i - 1]);
-    assert_true(errs[3] < 4e-7);
+    for (int i = 1; i < 3; i++)
+        assert_true(errs[i] < 0.1 * errs[i - 1]);
+    assert_true(errs[3] < errs[2]);
+    assert_true(errs[2] < 2.7e-5 && errs[3] < 1.4e-5);
     bac_period_free(&ref);
 }
 

@@ -341,33 +341,52 @@ static void test_layout_auto_rule(void **state)
     bac_err err;
     bac_scene_defaults(&s);
     assert_int_equal(bac_scene_layout(&s, &l, &err), BAC_OK);
-    assert_true(l.blob_radius == 0.5);
-    assert_int_equal(l.blobs_per_rod, 17); /* round(8.7 / 0.5) = round(17.4) */
-    assert_close(l.blob_spacing, 8.7 / 17, 1e-15);
+    /* Calibrated default: n_b = ceil(8.7 / 0.55) = 16, a and s fitted to the
+     * cylinder (values of assets/calibration_line.csv at p = 8.7). */
+    assert_int_equal(l.rule, BAC_LAYOUT_CALIBRATED);
+    assert_int_equal(l.blobs_per_rod, 16);
+    assert_close(l.blob_radius, 0.515993, 1e-5);
+    assert_close(l.blob_spacing, 0.551053, 1e-5);
+    assert_true(fabs(l.err_par) < 0.01 && fabs(l.err_perp) < 0.01 && fabs(l.err_rot) < 0.01);
     /* The centre line is shorter than the rod. */
     assert_true((l.blobs_per_rod - 1) * l.blob_spacing < s.aspect);
-    /* Automatic samples: 8 ceil((32 + 2.5 * 0.84 * 17) / 8) = 8 * 9 = 72;
+    /* Automatic samples: 8 ceil((32 + 2.5 * 0.84 * 16) / 8) = 8 * 9 = 72;
      * a set value is kept. */
     assert_int_equal(bac_scene_samples(&s, &l), 72);
-    s.aspect = 20.85; /* n_b = 42: 32 + 88.2 = 120.2 -> 128 */
+    s.aspect = 20.85; /* n_b = 38: 32 + 79.8 = 111.8 -> 112 */
     assert_int_equal(bac_scene_layout(&s, &l, &err), BAC_OK);
-    assert_int_equal(bac_scene_samples(&s, &l), 128);
+    assert_int_equal(l.blobs_per_rod, 38);
+    assert_int_equal(bac_scene_samples(&s, &l), 112);
     s.samples = 10;
     assert_int_equal(bac_scene_samples(&s, &l), 10);
     s.samples = 0;
     s.aspect = 8.7;
 
-    /* A set radius drives n_b; a set n_b drives s. */
-    s.blob_radius = 0.25;
-    assert_int_equal(bac_scene_layout(&s, &l, &err), BAC_OK);
-    assert_int_equal(l.blobs_per_rod, 35); /* round(34.8) */
-    assert_close(l.blob_spacing, 8.7 / 35, 1e-15);
-    s.blob_radius = 0;
+    /* A set n_b alone: still calibrated, for that n_b. */
     s.blobs_per_rod = 10;
     assert_int_equal(bac_scene_layout(&s, &l, &err), BAC_OK);
+    assert_int_equal(l.rule, BAC_LAYOUT_CALIBRATED_NB);
     assert_int_equal(l.blobs_per_rod, 10);
+    assert_true((l.blobs_per_rod - 1) * l.blob_spacing <= s.aspect);
+    s.blobs_per_rod = 0;
+
+    /* A set radius: the uncalibrated fallback; radius drives n_b, and the
+     * friction errors are still reported. */
+    s.blob_radius = 0.25;
+    assert_int_equal(bac_scene_layout(&s, &l, &err), BAC_OK);
+    assert_int_equal(l.rule, BAC_LAYOUT_FALLBACK);
+    assert_int_equal(l.blobs_per_rod, 35); /* round(34.8) */
+    assert_close(l.blob_spacing, 8.7 / 35, 1e-15);
+    assert_true(isfinite(l.err_par) && l.err_par < 0.0);
+    s.blob_radius = 0;
+    s.blob_spacing = 0.87;
+    s.blobs_per_rod = 10;
+    assert_int_equal(bac_scene_layout(&s, &l, &err), BAC_OK);
+    assert_int_equal(l.rule, BAC_LAYOUT_FALLBACK);
     assert_true(l.blob_radius == 0.5);
-    assert_close(l.blob_spacing, 0.87, 1e-15);
+    s.blob_radius = 0.5;
+    assert_int_equal(bac_scene_layout(&s, &l, &err), BAC_OK);
+    assert_int_equal(l.rule, BAC_LAYOUT_GIVEN);
 
     /* A short rod gets one blob, spacing L_r (irrelevant). */
     bac_scene_defaults(&s);

@@ -18,10 +18,9 @@ int bac_cli_exit_status(bac_status st);
 /* Print "bacillaria CMD: error: MSG" on stderr and return the exit status. */
 int bac_cli_error(const char *cmd, bac_status st, const char *msg);
 
-/* The provisional layout rule text when any layout parameter is auto. */
-const char *bac_cli_layout_rule(const bac_scene *scene);
 
 int bac_cmd_run(int argc, char **argv);
 int bac_cmd_bench(int argc, char **argv);
+int bac_cmd_calibrate(int argc, char **argv);
 
 #endif

@@ -9,6 +9,7 @@
  * never touches existing files. Files are replaced atomically.
  */
 #include <getopt.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -50,14 +51,6 @@ int bac_cli_error(const char *cmd, bac_status st, const char *msg)
                                           : "error";
     fprintf(stderr, "bacillaria %s: %s: %s\n", cmd, kind, msg);
     return bac_cli_exit_status(st);
-}
-
-const char *bac_cli_layout_rule(const bac_scene *scene)
-{
-    if (scene->blobs_per_rod && scene->blob_radius > 0 && scene->blob_spacing > 0)
-        return "given";
-    return "provisional rule for the unset values: a = 0.5 h, n_b = max(1, round(L_r / a)), "
-           "s = L_r / n_b";
 }
 
 static void print_help(void)
@@ -123,14 +116,20 @@ static char *join_args(int argc, char **argv)
     return s;
 }
 
-static void print_text(const bac_period *p, const char *rule)
+static void print_text(const bac_period *p)
 {
     const bac_scene *s = &p->scene;
     printf("bacillaria %s: N = %d rods, L_r/h = %g, N_lambda = %g, alpha = %g\n",
            BAC_VERSION, s->nrods, s->aspect, s->nlambda, s->amplitude);
-    printf("layout     %d blobs per rod, a = %.6g h, s = %.6g h (%s)\n",
-           p->layout.blobs_per_rod, p->layout.blob_radius, p->layout.blob_spacing,
-           strcmp(rule, "given") ? "provisional rule" : "given");
+    static const char *rules[] = {"calibrated", "calibrated for this n_b", "given",
+                                  "uncalibrated"};
+    const bac_layout *l = &p->layout;
+    printf("layout     %d blobs per rod, a = %.6g h, s = %.6g h (%s)\n", l->blobs_per_rod,
+           l->blob_radius, l->blob_spacing, rules[l->rule]);
+    if (isfinite(l->err_par))
+        printf("           rod friction against the cylinder: parallel %+.2f%%, "
+               "perpendicular %+.2f%%, rotation %+.2f%%\n",
+               100 * l->err_par, 100 * l->err_perp, 100 * l->err_rot);
     printf("solve      %d blobs, %d unknowns (%s), %d samples per period, %d solved%s\n",
            p->blobs, p->unknowns, p->planar ? "planar" : "3D", p->samples, p->solves,
            p->solves * 2 == p->samples ? " (half-period mirror symmetry)" : "");
@@ -271,9 +270,8 @@ int bac_cmd_run(int argc, char **argv)
     if ((st = bac_period_compute(&scene, &popts, &p, &err)))
         return bac_cli_error(cmd, st, err.msg);
 
-    const char *rule = bac_cli_layout_rule(&scene);
     char *command = join_args(argc, argv); /* argv[0] is "run" */
-    bac_provenance prov = {.command = command, .layout_rule = rule};
+    bac_provenance prov = {.command = command};
     int status = BAC_EXIT_OK;
     char *summary = bac_summary_json(&p, &prov);
     if (!summary) {
@@ -296,7 +294,7 @@ int bac_cmd_run(int argc, char **argv)
     if (json)
         fputs(summary, stdout);
     else
-        print_text(&p, rule);
+        print_text(&p);
     if (out_dir && !json)
         printf("wrote      %s/summary.json, %s/timeseries.csv\n", out_dir, out_dir);
 done:

@@ -17,8 +17,9 @@ static void usage(FILE *f)
             "their neighbours) in Stokes flow, with the rigid multiblob method.\n"
             "\n"
             "commands:\n"
-            "  run     one scene, one period: its summary and time series\n"
-            "  bench   timings and rates of the solver (blobs, unknowns, GFLOP/s)\n"
+            "  run        one scene, one period: its summary and time series\n"
+            "  calibrate  blob layouts that behave like the cylinder, and their errors\n"
+            "  bench      timings and rates of the solver (blobs, unknowns, GFLOP/s)\n"
             "\n"
             "  bacillaria COMMAND --help   flags of a command\n"
             "  bacillaria --version\n");
@@ -41,6 +42,8 @@ int main(int argc, char **argv)
     }
     if (!strcmp(cmd, "run"))
         return bac_cmd_run(argc - 1, argv + 1);
+    if (!strcmp(cmd, "calibrate"))
+        return bac_cmd_calibrate(argc - 1, argv + 1);
     if (!strcmp(cmd, "bench"))
         return bac_cmd_bench(argc - 1, argv + 1);
     fprintf(stderr, "bacillaria: error: unknown command '%s' (see bacillaria --help)\n", cmd);

@@ -6,6 +6,7 @@
 
 #include <errno.h>
 #include <jansson.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -91,6 +92,8 @@ bac_status bac_out_write_atomic(const char *dir, const char *name, const char *d
     return BAC_OK;
 }
 
+static json_t *real_or_null(double v) { return isfinite(v) ? json_real(v) : json_null(); }
+
 char *bac_summary_json(const bac_period *p, const bac_provenance *prov)
 {
     const bac_scene *s = &p->scene;
@@ -141,8 +144,13 @@ char *bac_summary_json(const bac_period *p, const bac_provenance *prov)
     json_object_set_new(run, "parallel", json_string(bac_parallel_name(p->parallel)));
     json_object_set_new(run, "blas", json_string(openblas_get_config()));
     json_object_set_new(run, "blas_core", json_string(openblas_get_corename()));
-    json_object_set_new(run, "layout_rule",
-                        json_string(prov && prov->layout_rule ? prov->layout_rule : "given"));
+    json_object_set_new(run, "layout_rule", json_string(bac_layout_rule_name(p->layout.rule)));
+    /* (blob - cylinder) / cylinder friction; null outside the reference */
+    json_t *fe = json_object();
+    json_object_set_new(fe, "par", real_or_null(p->layout.err_par));
+    json_object_set_new(fe, "perp", real_or_null(p->layout.err_perp));
+    json_object_set_new(fe, "rot", real_or_null(p->layout.err_rot));
+    json_object_set_new(run, "layout_friction_error", fe);
     json_object_set_new(run, "t_Omega_max", json_real(p->t_Omega_max));
     json_object_set_new(o, "run", run);
 

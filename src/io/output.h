@@ -24,7 +24,6 @@
 
 typedef struct {
     const char *command; /* the command line, for the record (may be NULL) */
-    const char *layout_rule; /* how the blob layout was chosen */
 } bac_provenance;
 
 /* Create DIR (and parents) if missing and check it is a writable folder:

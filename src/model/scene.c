@@ -25,18 +25,24 @@
  * but rejects the value 0 like any other value out of range;
  * any other value must lie in the table's range.
  *
- * Provisional blob layout rule (until the calibration against the cylinder
- * of MODEL.md section 3 lands), all lengths in h, L_r = aspect:
+ * Blob layout. With blob-radius and blob-spacing automatic and the aspect
+ * inside the cylinder reference's range (2..30), the layout is calibrated
+ * (src/model/calibrate.h): n_b is the default rule's (or the one given, if
+ * at least 2: one blob has no rotational friction to fit) and
+ * a, s are fitted so the line of blobs has the cylinder's three friction
+ * coefficients; e.g. aspect 8.7 gives n_b = 16, a = 0.516, s = 0.551. The
+ * fit is redone each time (about 1 ms): it is the same computation that
+ * wrote assets/calibration_line.csv, and a test checks they agree.
+ * Otherwise the uncalibrated fallback, all lengths in h, L_r = aspect:
  *     a   = blob-radius                  if set, else 0.5
  *     n_b = blobs-per-rod                if set, else max(1, round(L_r / a))
  *     s   = blob-spacing                 if set,
  *           else L_r / n_b               if n_b > 1,
  *           else L_r                     (one blob: s is irrelevant)
- * so with everything automatic the blob centre line (n_b - 1) s =
- * L_r (1 - 1/n_b) is a little shorter than the rod; e.g. aspect 8.7 gives
- * a = 0.5, n_b = 17, s = 8.7 / 17. The resolved layout must fit in the rod:
- * (n_b - 1) s <= L_r (to a relative 1e-12), and the automatic n_b must not
- * exceed the blobs-per-rod maximum (10000).
+ * The resolved layout must fit in the rod: (n_b - 1) s <= L_r (to a
+ * relative 1e-12), and the automatic n_b must not exceed the blobs-per-rod
+ * maximum (10000). Either way the layout's friction errors against the
+ * cylinder are reported (NaN outside 2..30).
  *
  * Automatic samples per period (bac_scene_samples), measured, not guessed:
  * the time series are smooth and periodic, so the trapezoidal rule converges
@@ -75,6 +81,7 @@
 #include <string.h>
 
 #include "model/scene.h"
+#include "model/calibrate.h"
 
 #define AUTO_BLOB_RADIUS 0.5
 #define LAYOUT_REL_TOL 1e-12
@@ -385,6 +392,26 @@ bac_status bac_scene_layout(const bac_scene *scene, bac_layout *layout,
     const double len = scene->aspect; /* L_r in units of h */
     const bac_param *pn = bac_param_find("blobs-per-rod");
 
+    /* Calibrated against the cylinder (src/model/calibrate.h) when radius
+     * and spacing are left automatic and the reference covers the aspect. */
+    if (scene->blob_radius == 0 && scene->blob_spacing == 0 && scene->blobs_per_rod != 1 &&
+        len >= BAC_CALIB_P_MIN && len <= BAC_CALIB_P_MAX) {
+        bac_calib c;
+        st = scene->blobs_per_rod ? bac_calibrate_line(len, scene->blobs_per_rod, NULL, &c, err)
+                                  : bac_calibrate_default(len, &c, err);
+        if (st)
+            return st;
+        if (layout != NULL) {
+            *layout = c.layout;
+            layout->rule = scene->blobs_per_rod ? BAC_LAYOUT_CALIBRATED_NB
+                                                : BAC_LAYOUT_CALIBRATED;
+            layout->err_par = c.err_par;
+            layout->err_perp = c.err_perp;
+            layout->err_rot = c.err_rot;
+        }
+        return BAC_OK;
+    }
+
     double a = scene->blob_radius > 0 ? scene->blob_radius : AUTO_BLOB_RADIUS;
 
     int nb = scene->blobs_per_rod;
@@ -422,8 +449,39 @@ bac_status bac_scene_layout(const bac_scene *scene, bac_layout *layout,
         layout->blobs_per_rod = nb;
         layout->blob_radius = a;
         layout->blob_spacing = s;
+        layout->rule = (scene->blobs_per_rod && scene->blob_radius > 0 &&
+                        scene->blob_spacing > 0)
+                           ? BAC_LAYOUT_GIVEN
+                           : BAC_LAYOUT_FALLBACK;
+        /* How cylinder-like the rods are, where the reference holds. */
+        layout->err_par = layout->err_perp = layout->err_rot = NAN;
+        if (len >= BAC_CALIB_P_MIN && len <= BAC_CALIB_P_MAX) {
+            bac_friction f, ref = bac_cylinder_friction(len);
+            if ((st = bac_line_friction(layout, &f, err)))
+                return st;
+            layout->err_par = f.par / ref.par - 1.0;
+            layout->err_perp = f.perp / ref.perp - 1.0;
+            layout->err_rot = f.rot / ref.rot - 1.0;
+        }
     }
     return BAC_OK;
+}
+
+const char *bac_layout_rule_name(bac_layout_rule rule)
+{
+    switch (rule) {
+    case BAC_LAYOUT_CALIBRATED:
+        return "calibrated default: n_b = max(2, ceil(L_r / 0.55 h)) (fewer where that "
+               "misses the cylinder by > 2%), a and s fitted to the cylinder frictions";
+    case BAC_LAYOUT_CALIBRATED_NB:
+        return "calibrated for the given blobs-per-rod: a and s fitted to the cylinder "
+               "frictions";
+    case BAC_LAYOUT_GIVEN:
+        return "given";
+    default:
+        return "uncalibrated fallback for the unset values: a = 0.5 h, "
+               "n_b = max(1, round(L_r / a)), s = L_r / n_b";
+    }
 }
 
 int bac_scene_samples(const bac_scene *scene, const bac_layout *layout)

@@ -36,12 +36,27 @@ typedef struct {
     double blob_spacing;  /* s / h, 0 = auto */
 } bac_scene;
 
-/* The resolved blob layout of one rod, in units of h. */
+typedef enum {
+    BAC_LAYOUT_CALIBRATED = 0, /* the calibrated default (calibrate.h) */
+    BAC_LAYOUT_CALIBRATED_NB,  /* n_b given, a and s calibrated */
+    BAC_LAYOUT_GIVEN,          /* all three given */
+    BAC_LAYOUT_FALLBACK        /* radius or spacing given, or aspect outside
+                                  the reference: uncalibrated rule */
+} bac_layout_rule;
+
+/* The resolved blob layout of one rod, in units of h, with how it was made
+ * and how far its frictions are from the cylinder's ((blob - cylinder) /
+ * cylinder; NaN where the aspect is outside the reference's 2..30). */
 typedef struct {
     int blobs_per_rod;
     double blob_radius;
     double blob_spacing;
+    bac_layout_rule rule;
+    double err_par, err_perp, err_rot;
 } bac_layout;
+
+/* One line naming a layout rule. */
+const char *bac_layout_rule_name(bac_layout_rule rule);
 
 typedef enum { BAC_PARAM_INT, BAC_PARAM_DOUBLE } bac_param_type;
 

@@ -1,0 +1,259 @@
+/*
+ * cmd_calibrate.c: `bacillaria calibrate`, blob rods that behave like the
+ * cylinder (MODEL.md section 3, src/model/calibrate.h).
+ *
+ *   bacillaria calibrate --aspect P [--blobs-per-rod n] [--format text|json]
+ *       the layout (default rule, or fitted for the given n_b) and its three
+ *       friction errors against the cylinder reference;
+ *   bacillaria calibrate --aspect P --scan [--format text|json]
+ *       the fit and its errors for every n_b from 2 to 3 P, the residual's
+ *       dependence on the resolution;
+ *   bacillaria calibrate --table [FILE]
+ *       the default layout for p = 2.0, 2.1, ..., 30.0 as CSV, written
+ *       atomically to FILE (default assets/calibration_line.csv). That file
+ *       documents the rule bac_scene_layout applies; tests/test_calibrate.c
+ *       regenerates it and checks the shipped copy.
+ */
+#include <getopt.h>
+#include <jansson.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli/cli.h"
+#include "io/output.h"
+#include "model/calibrate.h"
+#include "model/scene.h"
+
+#define TABLE_DEFAULT "assets/calibration_line.csv"
+
+static void usage(FILE *f)
+{
+    fprintf(f,
+            "usage: bacillaria calibrate --aspect P [--blobs-per-rod n] [--scan] [--format text|json]\n"
+            "       bacillaria calibrate --table [FILE]\n\n"
+            "Fits the line of blobs (radius a, spacing s, n_b blobs; lengths in h) so a rod\n"
+            "has the parallel, perpendicular and rotational friction of the cylinder of\n"
+            "aspect P = L_r / h (Tirado et al. 1984, valid 2 <= P <= 30), and prints the\n"
+            "three relative errors (blob - cylinder) / cylinder.\n\n"
+            "  --aspect P          aspect ratio, in [2, 30]\n"
+            "  --blobs-per-rod n   fit for this n_b (>= 2) instead of the default rule:\n"
+            "                      n_b = max(2, ceil(P / 0.55)), or where that line misses\n"
+            "                      by more than 2%%, the n_b <= that with the smallest error\n"
+            "  --scan              the fit for every n_b from 2 to 3 P\n"
+            "  --format text|json  output format (default text)\n"
+            "  --table [FILE]      write the default layouts for P = 2.0, 2.1, ..., 30.0 as CSV\n"
+            "                      (default %s)\n",
+            TABLE_DEFAULT);
+}
+
+static json_t *calib_json(const bac_calib *c)
+{
+    json_t *o = json_object();
+    json_object_set_new(o, "aspect", json_real(c->aspect));
+    json_object_set_new(o, "blobs_per_rod", json_integer(c->layout.blobs_per_rod));
+    json_object_set_new(o, "blob_radius", json_real(c->layout.blob_radius));
+    json_object_set_new(o, "blob_spacing", json_real(c->layout.blob_spacing));
+    json_object_set_new(o, "err_par", json_real(c->err_par));
+    json_object_set_new(o, "err_perp", json_real(c->err_perp));
+    json_object_set_new(o, "err_rot", json_real(c->err_rot));
+    return o;
+}
+
+static void print_calib(const bac_calib *c)
+{
+    printf("%6.3f %5d  %.9f  %.9f  %+.3e  %+.3e  %+.3e  %.3e\n", c->aspect,
+           c->layout.blobs_per_rod, c->layout.blob_radius, c->layout.blob_spacing, c->err_par,
+           c->err_perp, c->err_rot, bac_calib_max_error(c));
+}
+
+static const char *HEADER = "   P    n_b  a (h)        s (h)        err_par     err_perp    "
+                            "err_rot     max|err|\n";
+
+/* The table as CSV text (malloc'd). */
+static char *table_csv(bac_err *err, bac_status *st)
+{
+    char *buf = NULL;
+    size_t size = 0;
+    FILE *f = open_memstream(&buf, &size);
+    if (!f) {
+        *st = bac_fail(err, BAC_ENOMEM, "calibrate: out of memory");
+        return NULL;
+    }
+    fprintf(f, "# bacillaria calibrate --table: default line-of-blobs layout per aspect ratio\n"
+               "# p = L_r/h; blob_radius, blob_spacing in h; err_* = (blob - cylinder) / "
+               "cylinder friction,\n"
+               "# cylinder of Tirado, Lopez Martinez & Garcia de la Torre, J. Chem. Phys. 81, "
+               "2047 (1984).\n"
+               "aspect,blobs_per_rod,blob_radius,blob_spacing,err_par,err_perp,err_rot\n");
+    *st = BAC_OK;
+    for (int ip = 20; ip <= 300 && !*st; ip++) {
+        bac_calib c;
+        if ((*st = bac_calibrate_default(ip / 10.0, &c, err)))
+            break;
+        fprintf(f, "%.1f,%d,%.12f,%.12f,%.12e,%.12e,%.12e\n", c.aspect, c.layout.blobs_per_rod,
+                c.layout.blob_radius, c.layout.blob_spacing, c.err_par, c.err_perp, c.err_rot);
+    }
+    fclose(f);
+    if (*st) {
+        free(buf);
+        return NULL;
+    }
+    return buf;
+}
+
+int bac_cmd_calibrate(int argc, char **argv)
+{
+    const char *cmd = "calibrate";
+    enum { O_ASPECT = 1, O_NB, O_SCAN, O_FORMAT, O_TABLE, O_HELP };
+    struct option opts[] = {{"aspect", required_argument, NULL, O_ASPECT},
+                            {"blobs-per-rod", required_argument, NULL, O_NB},
+                            {"scan", no_argument, NULL, O_SCAN},
+                            {"format", required_argument, NULL, O_FORMAT},
+                            {"table", optional_argument, NULL, O_TABLE},
+                            {"help", no_argument, NULL, O_HELP},
+                            {NULL, 0, NULL, 0}};
+    double p = NAN;
+    int nb = 0, scan = 0, json = 0, table = 0;
+    const char *table_path = TABLE_DEFAULT;
+    char msg[BAC_ERR_LEN + 128];
+    bac_err err;
+    bac_status st;
+    opterr = 0;
+    optind = 1;
+    int c;
+    while ((c = getopt_long(argc, argv, ":", opts, NULL)) != -1) {
+        switch (c) {
+        case O_ASPECT:
+            if ((st = bac_parse_double(optarg, "aspect", &p, &err)))
+                return bac_cli_error(cmd, st, err.msg);
+            if (!(p >= BAC_CALIB_P_MIN && p <= BAC_CALIB_P_MAX)) {
+                snprintf(msg, sizeof msg,
+                         "--aspect must be in [%g, %g] (the cylinder reference), got %s",
+                         BAC_CALIB_P_MIN, BAC_CALIB_P_MAX, optarg);
+                return bac_cli_error(cmd, BAC_EINPUT, msg);
+            }
+            break;
+        case O_NB:
+            if ((st = bac_parse_int(optarg, "blobs-per-rod", &nb, &err)))
+                return bac_cli_error(cmd, st, err.msg);
+            if (nb < 2 || nb > 10000) {
+                snprintf(msg, sizeof msg, "--blobs-per-rod must be in [2, 10000], got %s",
+                         optarg);
+                return bac_cli_error(cmd, BAC_EINPUT, msg);
+            }
+            break;
+        case O_SCAN:
+            scan = 1;
+            break;
+        case O_FORMAT:
+            if (!strcmp(optarg, "json") || !strcmp(optarg, "text"))
+                json = !strcmp(optarg, "json");
+            else {
+                snprintf(msg, sizeof msg, "--format must be text or json, got '%s'", optarg);
+                return bac_cli_error(cmd, BAC_EINPUT, msg);
+            }
+            break;
+        case O_TABLE:
+            table = 1;
+            if (optarg)
+                table_path = optarg;
+            else if (optind < argc && argv[optind][0] != '-')
+                table_path = argv[optind++];
+            break;
+        case O_HELP:
+            usage(stdout);
+            return BAC_EXIT_OK;
+        case ':':
+            snprintf(msg, sizeof msg, "flag '%s' needs a value", argv[optind - 1]);
+            return bac_cli_error(cmd, BAC_EINPUT, msg);
+        default:
+            snprintf(msg, sizeof msg, "unknown flag '%s' (see bacillaria calibrate --help)",
+                     argv[optind - 1]);
+            return bac_cli_error(cmd, BAC_EINPUT, msg);
+        }
+    }
+    if (optind < argc) {
+        snprintf(msg, sizeof msg, "unexpected argument '%s'", argv[optind]);
+        return bac_cli_error(cmd, BAC_EINPUT, msg);
+    }
+
+    if (table) {
+        /* Split FILE into folder and name for the atomic write. */
+        char dir[4096];
+        const char *slash = strrchr(table_path, '/');
+        const char *name = slash ? slash + 1 : table_path;
+        if (!*name) {
+            snprintf(msg, sizeof msg, "--table needs a file name, got '%s'", table_path);
+            return bac_cli_error(cmd, BAC_EINPUT, msg);
+        }
+        snprintf(dir, sizeof dir, "%.*s", slash ? (int)(slash - table_path) : 1,
+                 slash ? table_path : ".");
+        if (slash == table_path)
+            strcpy(dir, "/");
+        if ((st = bac_out_prepare_dir(dir, &err)))
+            return bac_cli_error(cmd, BAC_EINPUT, err.msg);
+        char *csv = table_csv(&err, &st);
+        if (!csv)
+            return bac_cli_error(cmd, st, err.msg);
+        st = bac_out_write_atomic(dir, name, csv, strlen(csv), &err);
+        free(csv);
+        if (st)
+            return bac_cli_error(cmd, st, err.msg);
+        printf("wrote %s (aspect 2.0 to 30.0 in steps of 0.1)\n", table_path);
+        return BAC_EXIT_OK;
+    }
+    if (isnan(p)) {
+        usage(stderr);
+        return bac_cli_error(cmd, BAC_EINPUT, "--aspect P is required (or --table)");
+    }
+
+    if (scan) {
+        json_t *arr = json_array();
+        if (!json)
+            printf("%s", HEADER);
+        for (int n = 2; n <= (int)ceil(3 * p); n++) {
+            bac_calib cb;
+            if ((st = bac_calibrate_line(p, n, NULL, &cb, &err))) {
+                json_decref(arr);
+                return bac_cli_error(cmd, st, err.msg);
+            }
+            if (json)
+                json_array_append_new(arr, calib_json(&cb));
+            else
+                print_calib(&cb);
+        }
+        if (json) {
+            char *t = json_dumps(arr, JSON_INDENT(2) | JSON_PRESERVE_ORDER | JSON_REAL_PRECISION(17));
+            if (t)
+                printf("%s\n", t);
+            free(t);
+        }
+        json_decref(arr);
+        return BAC_EXIT_OK;
+    }
+
+    bac_calib cb;
+    st = nb ? bac_calibrate_line(p, nb, NULL, &cb, &err) : bac_calibrate_default(p, &cb, &err);
+    if (st)
+        return bac_cli_error(cmd, st, err.msg);
+    if (json) {
+        json_t *o = calib_json(&cb);
+        char *t = json_dumps(o, JSON_INDENT(2) | JSON_PRESERVE_ORDER | JSON_REAL_PRECISION(17));
+        if (t)
+            printf("%s\n", t);
+        free(t);
+        json_decref(o);
+    } else {
+        bac_friction ref = bac_cylinder_friction(p);
+        printf("%s", HEADER);
+        print_calib(&cb);
+        printf("cylinder friction (mu = 1, h = 1): parallel %.6f, perpendicular %.6f, "
+               "rotation %.6f\n",
+               ref.par, ref.perp, ref.rot);
+        printf("use: --blobs-per-rod %d --blob-radius %.9f --blob-spacing %.9f\n",
+               cb.layout.blobs_per_rod, cb.layout.blob_radius, cb.layout.blob_spacing);
+    }
+    return BAC_EXIT_OK;
+}
