@@ -428,7 +428,7 @@ static void test_layout_too_long_rejected(void **state)
 {
     (void)state;
     bac_scene s;
-    bac_layout l = {-1, -1, -1};
+    bac_layout l = {.blobs_per_rod = -1, .blob_radius = -1, .blob_spacing = -1};
     bac_err err;
     bac_scene_defaults(&s);
     s.aspect = 6.075;
