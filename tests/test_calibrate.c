@@ -30,6 +30,7 @@
 
 #include "core/solver.h"
 #include "model/calibrate.h"
+#include "model/colony.h"
 
 static void test_cylinder_reference(void **state)
 {
@@ -136,6 +137,43 @@ static void test_dense_limit(void **state)
     assert_true(bac_calib_max_error(&c4) < 0.01);
 }
 
+/* Rings model: blobs touching around each ring, ring radius and spacing
+ * fitted. Measured at p = 8.7: max error 1.2% (m = 6), 0.97% (m = 8),
+ * 0.68% (m = 12), falling as the surface is resolved; the geometry puts
+ * every ring blob at the ring radius and the rod's centroid on its centre. */
+static void test_rings(void **state)
+{
+    (void)state;
+    const int ms[3] = {6, 8, 12};
+    const double worst[3] = {0.0121, 0.0097, 0.0068};
+    double prev = 1.0;
+    for (int i = 0; i < 3; i++) {
+        bac_calib c;
+        bac_err err;
+        int n = bac_rings_default_count(8.7, ms[i]);
+        assert_int_equal(bac_calibrate_rings(8.7, ms[i], n, &c, &err), BAC_OK);
+        const bac_layout *l = &c.layout;
+        assert_int_equal(l->blobs_per_rod, n * ms[i] + 2);
+        double m = bac_calib_max_error(&c);
+        print_message("rings m = %2d: %d rings, max friction error %.3e\n", ms[i], n, m);
+        assert_true(m <= worst[i] * 1.05);
+        assert_true(m < prev);
+        prev = m;
+        double cen[3] = {0, 0, 0};
+        for (int b = 0; b < l->blobs_per_rod; b++) {
+            double r[3];
+            bac_rod_blob(l, b, r);
+            for (int k = 0; k < 3; k++)
+                cen[k] += r[k] / l->blobs_per_rod;
+            if (b > 0 && b < l->blobs_per_rod - 1)
+                ASSERT_REL(hypot(r[1], r[2]), l->ring_radius, 1e-14);
+            assert_true(fabs(r[0]) <= 0.5 * 8.7);
+        }
+        for (int k = 0; k < 3; k++)
+            ASSERT_ABS(cen[k], 0.0, 1e-14);
+    }
+}
+
 static void test_bad_input(void **state)
 {
     (void)state;
@@ -155,6 +193,7 @@ int main(void)
         cmocka_unit_test(test_line_friction_is_resistance),
         cmocka_unit_test(test_table_matches_code_and_target),
         cmocka_unit_test(test_dense_limit),
+        cmocka_unit_test(test_rings),
         cmocka_unit_test(test_bad_input),
     };
     return cmocka_run_group_tests_name("calibrate", tests, NULL, NULL);

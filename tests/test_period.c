@@ -128,6 +128,30 @@ static void test_half_equals_full(void **state)
     bac_period_free(&f);
 }
 
+/* The rings model (blobs on the surface, out of the plane): the 3D path is
+ * taken, and the mirror symmetry the half-period shortcut relies on holds
+ * for it too. */
+static void test_rings_half_equals_full(void **state)
+{
+    (void)state;
+    bac_scene s = small_scene(0.4, 16);
+    s.nrods = 4;
+    s.aspect = 3.0;
+    s.rod_model = BAC_ROD_RINGS;
+    bac_period h, f;
+    compute(&s, 0, BAC_PATH_AUTO, &h);
+    compute(&s, 1, BAC_PATH_AUTO, &f);
+    assert_int_equal(h.planar, 0);
+    assert_int_equal(h.unknowns, 3 * h.blobs);
+    double v = vmax(&f) + f.Omega_max;
+    ASSERT_ABS(h.U_swim, f.U_swim, 1e-12 * v);
+    ASSERT_ABS(h.eta, f.eta, 1e-10 * fabs(f.eta));
+    ASSERT_ABS(h.Omega_max, f.Omega_max, 1e-12 * f.Omega_max);
+    ASSERT_ABS(f.U_x, 0.0, 1e-10 * v);
+    bac_period_free(&h);
+    bac_period_free(&f);
+}
+
 static void test_planar_equals_3d_period(void **state)
 {
     (void)state;
@@ -274,6 +298,7 @@ int main(void)
         cmocka_unit_test(test_two_rods_do_not_swim),
         cmocka_unit_test(test_half_equals_full),
         cmocka_unit_test(test_planar_equals_3d_period),
+        cmocka_unit_test(test_rings_half_equals_full),
         cmocka_unit_test(test_superposition_and_symmetry),
         cmocka_unit_test(test_samples_convergence),
         cmocka_unit_test(test_spectral_integrate),

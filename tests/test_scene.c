@@ -65,13 +65,14 @@ static void test_table_order_and_defaults(void **state)
     (void)state;
     static const char *names[] = {"nrods",   "aspect",        "nlambda",
                                   "amplitude", "samples",     "blobs-per-rod",
-                                  "blob-radius", "blob-spacing"};
-    static const char *units[] = {"1", "1", "1", "L_r", "1", "1", "h", "h"};
+                                  "blob-radius", "blob-spacing", "rod-model",
+                                  "ring-blobs"};
+    static const char *units[] = {"1", "1", "1", "L_r", "1", "1", "h", "h", "1", "1"};
     static const char *metavars[] = {"N", "P", "X", "ALPHA",
-                                     "K", "n", "a", "s"};
+                                     "K", "n", "a", "s", "line|rings", "m"};
     size_t n = 0;
     const bac_param *t = bac_params(&n);
-    assert_int_equal(n, 8);
+    assert_int_equal(n, 10);
     for (size_t i = 0; i < n; i++) {
         assert_string_equal(t[i].name, names[i]);
         assert_string_equal(t[i].unit, units[i]);
@@ -88,6 +89,20 @@ static void test_table_order_and_defaults(void **state)
     assert_true(t[6].min_open && t[7].min_open);
     assert_true(t[5].auto_allowed && t[6].auto_allowed && t[7].auto_allowed);
     assert_false(t[0].auto_allowed);
+    assert_string_equal(t[8].choices, "line|rings");
+
+    /* A word parameter stores the index of its word. */
+    {
+        bac_scene w;
+        bac_err e;
+        bac_scene_defaults(&w);
+        assert_int_equal(w.rod_model, BAC_ROD_LINE);
+        assert_int_equal(bac_scene_set(&w, &t[8], " rings ", &e), BAC_OK);
+        assert_int_equal(w.rod_model, BAC_ROD_RINGS);
+        assert_int_equal(bac_scene_set(&w, &t[8], "ring", &e), BAC_EINPUT);
+        assert_non_null(strstr(e.msg, "rod-model must be one of line|rings, got 'ring'"));
+        assert_int_equal(bac_scene_set(&w, &t[9], "2", &e), BAC_EINPUT);
+    }
 
     bac_scene s;
     bac_scene_defaults(&s);

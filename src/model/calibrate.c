@@ -8,6 +8,7 @@
 #include <string.h>
 
 #include "core/solver.h"
+#include "model/colony.h"
 
 static const double PI = 3.14159265358979323846;
 
@@ -25,7 +26,7 @@ bac_friction bac_cylinder_friction(double p)
     return f;
 }
 
-bac_status bac_line_friction(const bac_layout *layout, bac_friction *f, bac_err *err)
+bac_status bac_rod_friction(const bac_layout *layout, bac_friction *f, bac_err *err)
 {
     int nb = layout->blobs_per_rod;
     if (nb < 1 || !(layout->blob_radius > 0.0))
@@ -35,14 +36,14 @@ bac_status bac_line_friction(const bac_layout *layout, bac_friction *f, bac_err 
         return bac_fail(err, BAC_ENOMEM, "calibrate: out of memory");
     double *w = pos + 3 * nb; /* zero: a rigid rod */
     for (int i = 0; i < nb; i++)
-        pos[3 * i] = (i - 0.5 * (nb - 1)) * layout->blob_spacing;
+        bac_rod_blob(layout, i, pos + 3 * i);
     bac_solver *s = bac_solver_new((size_t)nb, layout->blob_radius, 1.0, err);
     bac_status st = s ? BAC_OK : BAC_ENOMEM;
     if (s) {
         bac_rigid r;
         st = bac_solver_solve(s, (size_t)nb, pos, w, &r, err);
         if (!st) {
-            /* planar path: R over (Ux, Uz, Omy) is what we need */
+            /* (Ux, Uz, Omy) entries: the planar path computes just these */
             f->par = r.R[0 * 6 + 0];
             f->perp = r.R[2 * 6 + 2];
             f->rot = r.R[4 * 6 + 4];
@@ -53,23 +54,188 @@ bac_status bac_line_friction(const bac_layout *layout, bac_friction *f, bac_err 
     return st;
 }
 
-/* Residuals ln(f_blob / f_cyl) for (ln a, ln s). */
-static bac_status residuals(double p, int nb, double la, double ls, const bac_friction *ref,
-                            double r[3], bac_err *err)
+bac_status bac_line_friction(const bac_layout *layout, bac_friction *f, bac_err *err)
 {
-    bac_layout l = {.blobs_per_rod = nb, .blob_radius = exp(la), .blob_spacing = exp(ls)};
+    bac_layout l = *layout;
+    l.model = BAC_ROD_LINE;
+    return bac_rod_friction(&l, f, err);
+}
+
+/* What a fit varies: ln a, ln s and, for rings, ln R, with n (blobs or
+ * rings) and m (blobs per ring) fixed. */
+typedef struct {
+    double p;
+    int n, m;
+    bac_rod_model model;
+    int k; /* parameters: 2 (line) or 3 (rings) */
+    bac_friction ref;
+} fit_ctx;
+
+static void make_layout(const fit_ctx *c, const double *x, bac_layout *l)
+{
+    memset(l, 0, sizeof *l);
+    l->model = c->model;
+    l->blob_radius = exp(x[0]);
+    l->blob_spacing = exp(x[1]);
+    l->rings = c->n;
+    if (c->model == BAC_ROD_RINGS) {
+        /* x[0] is ln R: blobs touch their neighbours around a ring */
+        l->ring_blobs = c->m;
+        l->ring_radius = exp(x[0]);
+        l->blob_radius = l->ring_radius * sin(PI / c->m);
+        l->blobs_per_rod = c->n * c->m + 2;
+    } else {
+        l->ring_blobs = 1;
+        l->blobs_per_rod = c->n;
+    }
+}
+
+/* Residuals ln(f_blob / f_cyl). */
+static bac_status residuals(const fit_ctx *c, const double *x, double r[3], bac_err *err)
+{
+    bac_layout l;
+    make_layout(c, x, &l);
     bac_friction f;
-    bac_status st = bac_line_friction(&l, &f, err);
+    bac_status st = bac_rod_friction(&l, &f, err);
     if (st)
         return st;
-    (void)p;
-    r[0] = log(f.par / ref->par);
-    r[1] = log(f.perp / ref->perp);
-    r[2] = log(f.rot / ref->rot);
+    r[0] = log(f.par / c->ref.par);
+    r[1] = log(f.perp / c->ref.perp);
+    r[2] = log(f.rot / c->ref.rot);
     return BAC_OK;
 }
 
 static double sumsq(const double r[3]) { return r[0] * r[0] + r[1] * r[1] + r[2] * r[2]; }
+
+/* Keep the stations inside the rod: (n - 1) s <= p. */
+static void clamp(const fit_ctx *c, double *x)
+{
+    if ((c->n - 1) * exp(x[1]) > c->p)
+        x[1] = log(c->p / (c->n - 1));
+}
+
+/* Solve the k x k system A d = b (k <= 3) by Gaussian elimination. */
+static int small_solve(int k, double A[3][3], double b[3], double d[3])
+{
+    for (int i = 0; i < k; i++) {
+        int piv = i;
+        for (int r = i + 1; r < k; r++)
+            if (fabs(A[r][i]) > fabs(A[piv][i]))
+                piv = r;
+        if (fabs(A[piv][i]) < 1e-300)
+            return -1;
+        for (int c = 0; c < k; c++) {
+            double t = A[i][c];
+            A[i][c] = A[piv][c];
+            A[piv][c] = t;
+        }
+        double t = b[i];
+        b[i] = b[piv];
+        b[piv] = t;
+        for (int r = i + 1; r < k; r++) {
+            double f = A[r][i] / A[i][i];
+            for (int c = i; c < k; c++)
+                A[r][c] -= f * A[i][c];
+            b[r] -= f * b[i];
+        }
+    }
+    for (int i = k - 1; i >= 0; i--) {
+        double v = b[i];
+        for (int c = i + 1; c < k; c++)
+            v -= A[i][c] * d[c];
+        d[i] = v / A[i][i];
+    }
+    return 0;
+}
+
+/* Levenberg-Marquardt on the log parameters x (k of them), from x. */
+static bac_status fit(const fit_ctx *c, double *x, double r[3], int *iterations, bac_err *err)
+{
+    const int k = c->k;
+    bac_status st = residuals(c, x, r, err);
+    if (st)
+        return st;
+    double lambda = 1e-3, cost = sumsq(r);
+    int it = 0, done = 0;
+    for (; it < 100 && !done; it++) {
+        /* Jacobian by central differences in log space. */
+        double J[3][3] = {{0}}, h = 1e-6;
+        for (int j = 0; j < k; j++) {
+            double xp[3], xm[3], rp[3], rm[3];
+            memcpy(xp, x, 3 * sizeof *x);
+            memcpy(xm, x, 3 * sizeof *x);
+            xp[j] += h;
+            xm[j] -= h;
+            if ((st = residuals(c, xp, rp, err)) || (st = residuals(c, xm, rm, err)))
+                return st;
+            for (int i = 0; i < 3; i++)
+                J[i][j] = (rp[i] - rm[i]) / (2 * h);
+        }
+        double g[3] = {0}, H[3][3] = {{0}};
+        for (int i = 0; i < 3; i++)
+            for (int j = 0; j < k; j++) {
+                g[j] += J[i][j] * r[i];
+                for (int l = 0; l < k; l++)
+                    H[j][l] += J[i][j] * J[i][l];
+            }
+        int improved = 0;
+        for (int tries = 0; tries < 30 && !improved; tries++) {
+            double A[3][3], b[3], d[3] = {0};
+            for (int i = 0; i < k; i++) {
+                for (int j = 0; j < k; j++)
+                    A[i][j] = H[i][j] * (i == j ? 1 + lambda : 1.0);
+                b[i] = -g[i];
+            }
+            if (small_solve(k, A, b, d)) {
+                lambda *= 10;
+                continue;
+            }
+            /* keep steps moderate */
+            double big = 0.0;
+            for (int i = 0; i < k; i++)
+                big = fmax(big, fabs(d[i]));
+            double sc = big > 0.5 ? 0.5 / big : 1.0;
+            double xn[3] = {x[0], x[1], x[2]}, rn[3];
+            for (int i = 0; i < k; i++)
+                xn[i] += sc * d[i];
+            clamp(c, xn);
+            if ((st = residuals(c, xn, rn, err)))
+                return st;
+            double cn = sumsq(rn);
+            if (cn < cost) {
+                improved = 1;
+                /* converged when the step in ln(parameter) is below 1e-11 */
+                done = sc * big < 1e-11;
+                memcpy(x, xn, 3 * sizeof *x);
+                memcpy(r, rn, sizeof rn);
+                cost = cn;
+                lambda = fmax(lambda / 10, 1e-12);
+            } else {
+                lambda *= 10;
+            }
+        }
+        if (!improved)
+            break;
+    }
+    *iterations = it;
+    for (int i = 0; i < k; i++)
+        if (!isfinite(x[i]))
+            return bac_fail(err, BAC_ENUM, "calibrate: the fit diverged (aspect %g)", c->p);
+    if (!isfinite(cost))
+        return bac_fail(err, BAC_ENUM, "calibrate: the fit diverged (aspect %g)", c->p);
+    return BAC_OK;
+}
+
+static void fill_calib(const fit_ctx *c, const double *x, const double r[3], int it,
+                       bac_calib *out)
+{
+    out->aspect = c->p;
+    make_layout(c, x, &out->layout);
+    out->err_par = expm1(r[0]);
+    out->err_perp = expm1(r[1]);
+    out->err_rot = expm1(r[2]);
+    out->iterations = it;
+}
 
 bac_status bac_calibrate_line(double p, int nb, const bac_layout *guess, bac_calib *out,
                               bac_err *err)
@@ -79,7 +245,8 @@ bac_status bac_calibrate_line(double p, int nb, const bac_layout *guess, bac_cal
                         "calibrate: need aspect > 0 and at least 2 blobs (one blob cannot "
                         "resist rotation), got %g, %d",
                         p, nb);
-    bac_friction ref = bac_cylinder_friction(p);
+    fit_ctx c = {.p = p, .n = nb, .m = 1, .model = BAC_ROD_LINE, .k = 2,
+                 .ref = bac_cylinder_friction(p)};
     double a0 = 0.4, s0 = (p - 0.8) / (nb - 1);
     if (s0 <= 0.0)
         s0 = p / nb;
@@ -87,76 +254,44 @@ bac_status bac_calibrate_line(double p, int nb, const bac_layout *guess, bac_cal
         a0 = guess->blob_radius;
         s0 = guess->blob_spacing;
     }
-    double x[2] = {log(a0), log(s0)}, r[3];
-    const int np = 2;
-    bac_status st = residuals(p, nb, x[0], x[1], &ref, r, err);
+    double x[3] = {log(a0), log(s0), 0.0}, r[3];
+    int it = 0;
+    bac_status st = fit(&c, x, r, &it, err);
     if (st)
         return st;
-    double lambda = 1e-3, cost = sumsq(r);
-    int it = 0, done = 0;
-    for (; it < 100 && !done; it++) {
-        /* Jacobian by central differences in log space. */
-        double J[3][2] = {{0}}, h = 1e-6;
-        for (int j = 0; j < np; j++) {
-            double xp[2] = {x[0], x[1]}, xm[2] = {x[0], x[1]}, rp[3], rm[3];
-            xp[j] += h;
-            xm[j] -= h;
-            if ((st = residuals(p, nb, xp[0], xp[1], &ref, rp, err)) ||
-                (st = residuals(p, nb, xm[0], xm[1], &ref, rm, err)))
-                return st;
-            for (int i = 0; i < 3; i++)
-                J[i][j] = (rp[i] - rm[i]) / (2 * h);
-        }
-        double g[2] = {0, 0}, H[2][2] = {{0, 0}, {0, 0}};
-        for (int i = 0; i < 3; i++)
-            for (int j = 0; j < np; j++) {
-                g[j] += J[i][j] * r[i];
-                for (int k = 0; k < np; k++)
-                    H[j][k] += J[i][j] * J[i][k];
-            }
-        int improved = 0;
-        for (int tries = 0; tries < 30 && !improved; tries++) {
-            double A00 = H[0][0] * (1 + lambda), A11 = H[1][1] * (1 + lambda);
-            double A01 = H[0][1];
-            double det = A00 * A11 - A01 * A01;
-            double dx0 = -(A11 * g[0] - A01 * g[1]) / det;
-            double dx1 = -(A00 * g[1] - A01 * g[0]) / det;
-            /* keep steps moderate and the blob line inside the rod */
-            double sc = fmax(fabs(dx0), fabs(dx1)) > 0.5 ? 0.5 / fmax(fabs(dx0), fabs(dx1)) : 1.0;
-            double xn[2] = {x[0] + sc * dx0, x[1] + sc * dx1}, rn[3];
-            if ((nb - 1) * exp(xn[1]) > p)
-                xn[1] = log(p / (nb - 1));
-            if ((st = residuals(p, nb, xn[0], xn[1], &ref, rn, err)))
-                return st;
-            double cn = sumsq(rn);
-            if (cn < cost) {
-                improved = 1;
-                double dc = cost - cn;
-                x[0] = xn[0];
-                x[1] = xn[1];
-                memcpy(r, rn, sizeof rn);
-                cost = cn;
-                lambda = fmax(lambda / 10, 1e-12);
-                done = dc < 1e-16 * (1 + cost);
-            } else {
-                lambda *= 10;
-            }
-        }
-        if (!improved)
-            break;
-    }
-    if (!isfinite(x[0]) || !isfinite(x[1]) || !isfinite(cost))
-        return bac_fail(err, BAC_ENUM, "calibrate: the fit diverged (aspect %g, %d blobs)", p,
-                        nb);
-    out->aspect = p;
-    out->layout.blobs_per_rod = nb;
-    out->layout.blob_radius = exp(x[0]);
-    out->layout.blob_spacing = exp(x[1]);
-    out->err_par = expm1(r[0]);
-    out->err_perp = expm1(r[1]);
-    out->err_rot = expm1(r[2]);
-    out->iterations = it;
+    fill_calib(&c, x, r, it, out);
     return BAC_OK;
+}
+
+bac_status bac_calibrate_rings(double p, int m, int rings, bac_calib *out, bac_err *err)
+{
+    if (!(p > 0.0) || m < 3 || rings < 2)
+        return bac_fail(err, BAC_EINPUT,
+                        "calibrate: rings need aspect > 0, at least 3 blobs a ring and 2 "
+                        "rings, got %g, %d, %d",
+                        p, m, rings);
+    fit_ctx c = {.p = p, .n = rings, .m = m, .model = BAC_ROD_RINGS, .k = 2,
+                 .ref = bac_cylinder_friction(p)};
+    /* Guess: blobs touching around a ring of outer radius h/2. */
+    double R0 = 0.5 / (1.0 + sin(PI / m)), a0 = R0 * sin(PI / m);
+    double s0 = (p - 2.0 * a0) / (rings - 1);
+    if (s0 <= 0.0)
+        s0 = p / rings;
+    double x[3] = {log(R0), log(s0), 0.0}, r[3];
+    int it = 0;
+    bac_status st = fit(&c, x, r, &it, err);
+    if (st)
+        return st;
+    fill_calib(&c, x, r, it, out);
+    return BAC_OK;
+}
+
+int bac_rings_default_count(double p, int m)
+{
+    /* ring spacing about the arc spacing between a ring's blobs */
+    double R0 = 0.5 / (1.0 + sin(PI / m)), arc = 2.0 * PI * R0 / m;
+    int n = (int)ceil(p / arc - 1e-9) + 1;
+    return n < 2 ? 2 : n;
 }
 
 double bac_calib_max_error(const bac_calib *c)

@@ -15,7 +15,9 @@
  * spacing s are fitted (Levenberg-Marquardt in log a, log s) to make the
  * three coefficients match in the least-squares sense of their log ratios.
  * Two parameters for three targets: the residual is what remains, and
- * bac_calib reports all three relative errors.
+ * bac_calib reports all three relative errors. The rings model (blobs on
+ * the cylinder's surface, src/model/colony.c bac_rod_blob) also fits the
+ * ring radius: three parameters, and the three frictions match to round-off.
  *
  * Units: lengths in the rod diameter h (d = 1), mu = 1. Nothing prints.
  */
@@ -32,7 +34,10 @@ typedef struct {
 /* The cylinder reference for aspect ratio p (d = 1, mu = 1). */
 bac_friction bac_cylinder_friction(double p);
 
-/* The friction of a line of blobs (layout in h). */
+/* The friction of one rod of blobs (layout in h), any rod model. */
+bac_status bac_rod_friction(const bac_layout *layout, bac_friction *f, bac_err *err);
+
+/* The same for the line model (layout->model is ignored). */
 bac_status bac_line_friction(const bac_layout *layout, bac_friction *f, bac_err *err);
 
 typedef struct {
@@ -45,6 +50,14 @@ typedef struct {
 /* Fit a and s for the given p and n_b; guess (may be NULL) seeds the fit. */
 bac_status bac_calibrate_line(double p, int nb, const bac_layout *guess, bac_calib *out,
                               bac_err *err);
+
+/* Rings model: m blobs a ring, `rings` rings, end caps; a, s and the ring
+ * radius R fitted (three parameters for the three frictions). */
+bac_status bac_calibrate_rings(double p, int m, int rings, bac_calib *out, bac_err *err);
+
+/* Default number of rings for p and m: ring spacing about the spacing of
+ * blobs around a ring of outer radius h/2 (2 pi R / m). */
+int bac_rings_default_count(double p, int m);
 
 /* The range of p where the cylinder reference holds, and so where layouts
  * are calibrated. */

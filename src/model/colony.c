@@ -53,19 +53,42 @@ void bac_colony_rods(const bac_colony *self, double t, double *x, double *v)
     }
 }
 
+void bac_rod_blob(const bac_layout *l, int b, double rel[3])
+{
+    if (l->model != BAC_ROD_RINGS) {
+        rel[0] = (b - 0.5 * (l->blobs_per_rod - 1)) * l->blob_spacing;
+        rel[1] = rel[2] = 0.0;
+        return;
+    }
+    double half = 0.5 * (l->rings - 1) * l->blob_spacing;
+    if (b == 0 || b == l->blobs_per_rod - 1) { /* end caps, on the axis */
+        rel[0] = b == 0 ? -half : half;
+        rel[1] = rel[2] = 0.0;
+        return;
+    }
+    int i = (b - 1) / l->ring_blobs, j = (b - 1) % l->ring_blobs;
+    double ang = 2.0 * PI * j / l->ring_blobs;
+    rel[0] = -half + i * l->blob_spacing;
+    rel[1] = l->ring_radius * sin(ang);
+    rel[2] = l->ring_radius * cos(ang);
+    if (fabs(rel[1]) < 1e-15 * l->ring_radius)
+        rel[1] = 0.0; /* exactly in the plane where it should be */
+}
+
 void bac_colony_shape(const bac_colony *self, double t, double *pos, double *w)
 {
     int N = self->nrods, nb = self->layout.blobs_per_rod;
-    double s = self->layout.blob_spacing;
     double xr[N], vr[N]; /* N <= 1000 by the parameter table */
     bac_colony_rods(self, t, xr, vr);
     for (int n = 0; n < N; n++) {
         double z = n - 0.5 * (N - 1);
         for (int i = 0; i < nb; i++) {
             int b = n * nb + i;
-            pos[3 * b] = xr[n] + (i - 0.5 * (nb - 1)) * s;
-            pos[3 * b + 1] = 0.0;
-            pos[3 * b + 2] = z;
+            double rel[3];
+            bac_rod_blob(&self->layout, i, rel);
+            pos[3 * b] = xr[n] + rel[0];
+            pos[3 * b + 1] = rel[1];
+            pos[3 * b + 2] = z + rel[2];
             if (w) {
                 w[3 * b] = vr[n];
                 w[3 * b + 1] = 0.0;

@@ -8,7 +8,8 @@
  * phi_n = (n - 1) dphi, dphi = 2 pi N_lambda / (N - 1), A = alpha L_r; the
  * constant in x'_n is fixed so that the mean of the rod centres is 0 at all
  * times (so the sliding velocities v_n have zero mean too). Each rod is the
- * line of n_b blobs x = x'_n + (i - (n_b - 1)/2) s on its axis.
+ * line of n_b blobs x = x'_n + (i - (n_b - 1)/2) s on its axis, or (rings
+ * model) rings of blobs on its surface (bac_rod_blob, scene.h).
  *
  * Nothing here allocates: the caller passes arrays of 3 * nblobs doubles.
  */

@@ -88,26 +88,31 @@
 
 static const bac_param params[] = {
     {"nrods", "N", "1", BAC_PARAM_INT, 2, 1000, 0, 0, 16, 0,
-     "number of rods in the colony", NULL, offsetof(bac_scene, nrods)},
+     "number of rods in the colony", NULL, offsetof(bac_scene, nrods), NULL},
     {"aspect", "P", "1", BAC_PARAM_DOUBLE, 0, 1000, 1, 0, 8.7, 0,
-     "aspect ratio L_r / h of one rod", NULL, offsetof(bac_scene, aspect)},
+     "aspect ratio L_r / h of one rod", NULL, offsetof(bac_scene, aspect), NULL},
     {"nlambda", "X", "1", BAC_PARAM_DOUBLE, -100, 100, 0, 0, 0.2, 0,
      "number of wavelengths along the colony", NULL,
-     offsetof(bac_scene, nlambda)},
+     offsetof(bac_scene, nlambda), NULL},
     {"amplitude", "ALPHA", "L_r", BAC_PARAM_DOUBLE, 0, 1, 0, 1, 0.84, 0,
      "sliding amplitude A between neighbouring rods",
-     "neighbours would no longer overlap", offsetof(bac_scene, amplitude)},
+     "neighbours would no longer overlap", offsetof(bac_scene, amplitude), NULL},
     {"samples", "K", "1", BAC_PARAM_INT, 2, 20000, 0, 0, 0, 1,
      "time samples per period (auto: 8 ceil((32 + 2.5 alpha n_b) / 8), U_swim to 1e-4)", NULL,
-     offsetof(bac_scene, samples)},
+     offsetof(bac_scene, samples), NULL},
     {"blobs-per-rod", "n", "1", BAC_PARAM_INT, 1, 10000, 0, 0, 0, 1,
      "blobs per rod (auto: round(L_r / a))", NULL,
-     offsetof(bac_scene, blobs_per_rod)},
+     offsetof(bac_scene, blobs_per_rod), NULL},
     {"blob-radius", "a", "h", BAC_PARAM_DOUBLE, 0, 100, 1, 0, 0, 1,
-     "blob radius (auto: 0.5 h)", NULL, offsetof(bac_scene, blob_radius)},
+     "blob radius (auto: 0.5 h)", NULL, offsetof(bac_scene, blob_radius), NULL},
     {"blob-spacing", "s", "h", BAC_PARAM_DOUBLE, 0, 100, 1, 0, 0, 1,
      "blob spacing along the rod axis (auto: L_r / n_b)", NULL,
-     offsetof(bac_scene, blob_spacing)},
+     offsetof(bac_scene, blob_spacing), NULL},
+    {"rod-model", "line|rings", "1", BAC_PARAM_INT, 0, 1, 0, 0, 0, 0,
+     "rod model: a line of blobs on the axis, or rings of blobs on the surface", NULL,
+     offsetof(bac_scene, rod_model), "line|rings"},
+    {"ring-blobs", "m", "1", BAC_PARAM_INT, 3, 64, 0, 0, 0, 1,
+     "rings model: blobs per ring (auto: 6)", NULL, offsetof(bac_scene, ring_blobs), NULL},
 };
 
 #define NPARAMS (sizeof params / sizeof params[0])
@@ -359,6 +364,30 @@ bac_status bac_scene_set(bac_scene *scene, const bac_param *p, const char *text,
         return BAC_OK;
     }
 
+    if (p->choices != NULL) {
+        /* a word of "a|b|c" (blanks around it allowed) stores its index */
+        const char *t = text ? text : "";
+        while (isspace((unsigned char)*t))
+            t++;
+        size_t tl = strlen(t);
+        while (tl > 0 && isspace((unsigned char)t[tl - 1]))
+            tl--;
+        int idx = 0;
+        for (const char *c = p->choices; *c; idx++) {
+            size_t wl = strcspn(c, "|");
+            if (wl == tl && tl > 0 && strncmp(c, t, tl) == 0) {
+                *int_field(scene, p) = idx;
+                return BAC_OK;
+            }
+            c += wl;
+            if (*c == '|')
+                c++;
+        }
+        char q[QUOTE_SIZE];
+        return bac_fail(err, BAC_EINPUT, "%s must be one of %s, got '%s'", p->name, p->choices,
+                        quote(q, text ? text : ""));
+    }
+
     if (p->type == BAC_PARAM_INT) {
         int v = 0;
         if ((st = bac_parse_int(text, p->name, &v, err)) != BAC_OK)
@@ -391,6 +420,33 @@ bac_status bac_scene_layout(const bac_scene *scene, bac_layout *layout,
 
     const double len = scene->aspect; /* L_r in units of h */
     const bac_param *pn = bac_param_find("blobs-per-rod");
+
+    if (scene->rod_model == BAC_ROD_RINGS) {
+        if (scene->blobs_per_rod || scene->blob_radius > 0 || scene->blob_spacing > 0)
+            return bac_fail(err, BAC_EINPUT,
+                            "rod-model rings: blobs-per-rod, blob-radius and blob-spacing "
+                            "belong to the line model (set ring-blobs instead)");
+        if (!(len >= BAC_CALIB_P_MIN && len <= BAC_CALIB_P_MAX)) {
+            char lb[32];
+            return bac_fail(err, BAC_EINPUT,
+                            "rod-model rings: aspect must be in [%g, %g] (the cylinder "
+                            "reference it is calibrated to), got %s",
+                            BAC_CALIB_P_MIN, BAC_CALIB_P_MAX, fmt_double(lb, len));
+        }
+        int m = scene->ring_blobs ? scene->ring_blobs : 6;
+        bac_calib c;
+        st = bac_calibrate_rings(len, m, bac_rings_default_count(len, m), &c, err);
+        if (st)
+            return st;
+        if (layout != NULL) {
+            *layout = c.layout;
+            layout->rule = BAC_LAYOUT_CALIBRATED;
+            layout->err_par = c.err_par;
+            layout->err_perp = c.err_perp;
+            layout->err_rot = c.err_rot;
+        }
+        return BAC_OK;
+    }
 
     /* Calibrated against the cylinder (src/model/calibrate.h) when radius
      * and spacing are left automatic and the reference covers the aspect. */
@@ -449,6 +505,10 @@ bac_status bac_scene_layout(const bac_scene *scene, bac_layout *layout,
         layout->blobs_per_rod = nb;
         layout->blob_radius = a;
         layout->blob_spacing = s;
+        layout->model = BAC_ROD_LINE;
+        layout->rings = nb;
+        layout->ring_blobs = 1;
+        layout->ring_radius = 0.0;
         layout->rule = (scene->blobs_per_rod && scene->blob_radius > 0 &&
                         scene->blob_spacing > 0)
                            ? BAC_LAYOUT_GIVEN
@@ -488,6 +548,6 @@ int bac_scene_samples(const bac_scene *scene, const bac_layout *layout)
 {
     if (scene->samples > 0)
         return scene->samples;
-    double need = 32.0 + 2.5 * scene->amplitude * layout->blobs_per_rod;
+    double need = 32.0 + 2.5 * scene->amplitude * layout->rings;
     return 8 * (int)ceil(need / 8.0);
 }

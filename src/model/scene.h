@@ -34,7 +34,11 @@ typedef struct {
     int blobs_per_rod;    /* n_b, 0 = auto */
     double blob_radius;   /* a / h, 0 = auto */
     double blob_spacing;  /* s / h, 0 = auto */
+    int rod_model;        /* bac_rod_model: line of blobs, or rings on the surface */
+    int ring_blobs;       /* rings model: blobs per ring, 0 = auto (6) */
 } bac_scene;
+
+typedef enum { BAC_ROD_LINE = 0, BAC_ROD_RINGS = 1 } bac_rod_model;
 
 typedef enum {
     BAC_LAYOUT_CALIBRATED = 0, /* the calibrated default (calibrate.h) */
@@ -48,12 +52,24 @@ typedef enum {
  * and how far its frictions are from the cylinder's ((blob - cylinder) /
  * cylinder; NaN where the aspect is outside the reference's 2..30). */
 typedef struct {
-    int blobs_per_rod;
+    int blobs_per_rod;   /* all blobs of one rod */
     double blob_radius;
-    double blob_spacing;
+    double blob_spacing; /* along the axis: between blobs (line) or rings */
     bac_layout_rule rule;
     double err_par, err_perp, err_rot;
+    bac_rod_model model;
+    int rings;           /* stations along the axis: n_b (line) or rings */
+    int ring_blobs;      /* blobs per ring (1 for the line) */
+    double ring_radius;  /* radius of the rings' blob centres (0 for the line) */
 } bac_layout;
+
+/* Position of blob b (0 .. blobs_per_rod - 1) relative to the rod centre,
+ * rod axis along x. Line: x = (b - (n_b - 1)/2) s. Rings: blob 0 and the
+ * last blob cap the ends on the axis, in the end rings' planes; blob
+ * 1 + i m + j sits on ring i at x = (i - (n_r - 1)/2) s, angle 2 pi j / m
+ * from e_z about the axis (y = R sin, z = R cos), so every rod is symmetric
+ * under x -> -x and y -> -y. */
+void bac_rod_blob(const bac_layout *layout, int b, double rel[3]);
 
 /* One line naming a layout rule. */
 const char *bac_layout_rule_name(bac_layout_rule rule);
@@ -73,6 +89,7 @@ typedef struct {
     const char *help;     /* one line */
     const char *why_range;/* reason shown when out of range, may be NULL */
     size_t offset;        /* offsetof(bac_scene, field) */
+    const char *choices;  /* int parameters named by words, "line|rings"; else NULL */
 } bac_param;
 
 /* The table, its length in *count. Static storage, never freed. */
