@@ -270,6 +270,14 @@ static void test_numerical_failure(void **state)
     assert_non_null(strstr(r.err, "numerical failure"));
     assert_non_null(strstr(r.err, "dpotrf"));
     assert_null(strstr(r.out, "U_swim"));
+
+    /* The singular Stokeslet on the default scene: neighbouring rods are
+     * one diameter apart, closer than the blobs' 2a; Cholesky fails. */
+    run(&r, (const char *const[]){"run", "--kernel", "stokeslet", "--samples", "8", NULL});
+    assert_int_equal(r.status, 3);
+    assert_true(one_line(r.err));
+    assert_non_null(strstr(r.err, "not positive definite"));
+    assert_null(strstr(r.out, "U_swim"));
 }
 
 static void test_help_and_version(void **state)

@@ -368,6 +368,38 @@ static void test_kernels_continuous_and_far(void **state)
         }
 }
 
+/* Without regularisation: a line of blobs of radius a at spacing s. The
+ * singular Stokeslet matrix is positive definite for well separated blobs
+ * but not once they come close (measured: on a 20-blob line Cholesky first
+ * fails at s = 2.05 a, scanning down from 3 a in steps of 0.05 a), where RPY
+ * stays positive definite. */
+static void test_stokeslet_breaks_rpy_does_not(void **state)
+{
+    (void)state;
+    const double spacings[3] = {4.0, 1.0, 0.5};
+    for (int k = 0; k < 3; k++) {
+        size_t n = 20;
+        double pos[60] = {0}, w[60] = {0};
+        for (size_t i = 0; i < n; i++) {
+            pos[3 * i] = spacings[k] * (double)i;
+            w[3 * i + 2] = (i % 2) ? 1.0 : -1.0;
+        }
+        bac_err err;
+        bac_solver *s = bac_solver_new(n, 1.0, 1.0, &err);
+        bac_rigid r;
+        assert_int_equal(bac_solver_solve(s, n, pos, w, &r, &err), BAC_OK);
+        bac_solver_set_kernel(s, BAC_KERNEL_STOKESLET);
+        bac_status st = bac_solver_solve(s, n, pos, w, &r, &err);
+        if (k == 0) {
+            assert_int_equal(st, BAC_OK);
+        } else {
+            assert_int_equal(st, BAC_ENUM);
+            assert_non_null(strstr(err.msg, "dpotrf"));
+        }
+        bac_solver_free(s);
+    }
+}
+
 static void test_bad_solver_args(void **state)
 {
     (void)state;
@@ -389,6 +421,7 @@ int main(void)
         cmocka_unit_test(test_frame_invariance),
         cmocka_unit_test(test_superposition),
         cmocka_unit_test(test_kernels_continuous_and_far),
+        cmocka_unit_test(test_stokeslet_breaks_rpy_does_not),
         cmocka_unit_test(test_bad_solver_args),
     };
     return cmocka_run_group_tests_name("core", tests, NULL, NULL);

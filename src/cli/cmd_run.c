@@ -30,6 +30,7 @@ enum {
     OPT_FULL_PERIOD,
     OPT_PATH,
     OPT_PARALLEL,
+    OPT_KERNEL,
     OPT_HELP,
     OPT_VERSION
 };
@@ -92,6 +93,9 @@ static void print_help(void)
            "  --full-period          solve every sample (default: solve half a period and\n"
            "                         use the mirror symmetry, when samples is even)\n"
            "  --path auto|3d         3d forces the general path (default: planar when planar)\n"
+           "  --kernel rpy|stokeslet pair kernel (default rpy); the singular Stokeslet is for\n"
+           "                         showing what regularisation prevents: with close blobs\n"
+           "                         its matrix is not positive definite (exit status 3)\n"
            "\n"
            "  --help, --version\n"
            "\n"
@@ -163,6 +167,7 @@ int bac_cmd_run(int argc, char **argv)
     opts[no++] = (struct option){"full-period", no_argument, NULL, OPT_FULL_PERIOD};
     opts[no++] = (struct option){"path", required_argument, NULL, OPT_PATH};
     opts[no++] = (struct option){"parallel", required_argument, NULL, OPT_PARALLEL};
+    opts[no++] = (struct option){"kernel", required_argument, NULL, OPT_KERNEL};
     opts[no++] = (struct option){"help", no_argument, NULL, OPT_HELP};
     opts[no++] = (struct option){"version", no_argument, NULL, OPT_VERSION};
     opts[no++] = (struct option){NULL, 0, NULL, 0};
@@ -238,6 +243,16 @@ int bac_cmd_run(int argc, char **argv)
             else {
                 snprintf(msg, sizeof msg, "--parallel must be auto, samples or blas, got '%s'",
                          optarg);
+                return bac_cli_error(cmd, BAC_EINPUT, msg);
+            }
+            break;
+        case OPT_KERNEL:
+            if (!strcmp(optarg, "rpy"))
+                popts.kernel = BAC_KERNEL_RPY;
+            else if (!strcmp(optarg, "stokeslet"))
+                popts.kernel = BAC_KERNEL_STOKESLET;
+            else {
+                snprintf(msg, sizeof msg, "--kernel must be rpy or stokeslet, got '%s'", optarg);
                 return bac_cli_error(cmd, BAC_EINPUT, msg);
             }
             break;

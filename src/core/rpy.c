@@ -38,6 +38,21 @@ static void rpy_coeffs(double r2, double a, double mu, double *c1, double *c2)
     }
 }
 
+/* Oseen tensor coefficients between distinct points, self term at r = 0. */
+static void stokeslet_coeffs(double r2, double a, double mu, double *c1, double *c2)
+{
+    if (r2 == 0.0) {
+        *c1 = 1.0 / (6.0 * PI * mu * a);
+        *c2 = 0.0;
+        return;
+    }
+    double r = sqrt(r2), f = 1.0 / (8.0 * PI * mu * r);
+    *c1 = f;
+    *c2 = f / r2;
+}
+
+typedef void (*coeff_fn)(double, double, double, double *, double *);
+
 void bac_rpy_blob_blob(const double r[3], double a, double mu, double m[9])
 {
     double c1, c2;
@@ -66,7 +81,7 @@ void bac_rpy_blob_point(const double d[3], double a, double mu, double m[9])
             m[3 * i + j] = (i == j ? c1 : 0.0) + c2 * d[i] * d[j];
 }
 
-void bac_rpy_assemble(size_t n, const double *pos, double a, double mu,
+static void assemble3(coeff_fn coeffs, size_t n, const double *pos, double a, double mu,
                       double *mat, size_t ld)
 {
     long nn = (long)n;
@@ -77,7 +92,7 @@ void bac_rpy_assemble(size_t n, const double *pos, double a, double mu,
             const double *ri = pos + 3 * i;
             double r[3] = {ri[0] - rj[0], ri[1] - rj[1], ri[2] - rj[2]};
             double c1, c2;
-            rpy_coeffs(r[0] * r[0] + r[1] * r[1] + r[2] * r[2], a, mu, &c1, &c2);
+            coeffs(r[0] * r[0] + r[1] * r[1] + r[2] * r[2], a, mu, &c1, &c2);
             for (int q = 0; q < 3; q++) {
                 double *col = mat + (size_t)(3 * j + q) * ld + 3 * (size_t)i;
                 for (int p = 0; p < 3; p++) {
@@ -90,8 +105,8 @@ void bac_rpy_assemble(size_t n, const double *pos, double a, double mu,
     }
 }
 
-void bac_rpy_assemble_planar(size_t n, const double *pos, double a, double mu,
-                             double *mat, size_t ld)
+static void assemble2(coeff_fn coeffs, size_t n, const double *pos, double a, double mu,
+                      double *mat, size_t ld)
 {
     long nn = (long)n;
 #pragma omp parallel for schedule(dynamic, 16) if (n >= BAC_RPY_PAR_BLOBS)
@@ -100,13 +115,13 @@ void bac_rpy_assemble_planar(size_t n, const double *pos, double a, double mu,
         double *colx = mat + (size_t)(2 * j) * ld;
         double *colz = colx + ld;
         double c1, c2;
-        rpy_coeffs(0.0, a, mu, &c1, &c2);
+        coeffs(0.0, a, mu, &c1, &c2);
         colx[2 * j] = c1;
         colx[2 * j + 1] = 0.0;
         colz[2 * j + 1] = c1;
         for (long i = j + 1; i < nn; i++) {
             double rx = pos[3 * i] - xj, rz = pos[3 * i + 2] - zj;
-            rpy_coeffs(rx * rx + rz * rz, a, mu, &c1, &c2);
+            coeffs(rx * rx + rz * rz, a, mu, &c1, &c2);
             double xz = c2 * rx * rz;
             colx[2 * i] = c1 + c2 * rx * rx;
             colx[2 * i + 1] = xz;
@@ -114,6 +129,28 @@ void bac_rpy_assemble_planar(size_t n, const double *pos, double a, double mu,
             colz[2 * i + 1] = c1 + c2 * rz * rz;
         }
     }
+}
+
+void bac_rpy_assemble(size_t n, const double *pos, double a, double mu, double *mat,
+                      size_t ld)
+{
+    assemble3(rpy_coeffs, n, pos, a, mu, mat, ld);
+}
+
+void bac_rpy_assemble_planar(size_t n, const double *pos, double a, double mu, double *mat,
+                             size_t ld)
+{
+    assemble2(rpy_coeffs, n, pos, a, mu, mat, ld);
+}
+
+void bac_mobility_assemble(bac_kernel kernel, int planar, size_t n, const double *pos,
+                           double a, double mu, double *mat, size_t ld)
+{
+    coeff_fn f = kernel == BAC_KERNEL_STOKESLET ? stokeslet_coeffs : rpy_coeffs;
+    if (planar)
+        assemble2(f, n, pos, a, mu, mat, ld);
+    else
+        assemble3(f, n, pos, a, mu, mat, ld);
 }
 
 void bac_rpy_velocity(size_t n, const double *pos, const double *lambda,

@@ -31,6 +31,18 @@ void bac_rpy_blob_blob(const double r[3], double a, double mu, double m[9]);
 /* 3x3 blob-to-point block (row-major, symmetric) for d = x - r_j. */
 void bac_rpy_blob_point(const double d[3], double a, double mu, double m[9]);
 
+/* Which pair kernel a mobility uses. RPY is the model; the singular
+ * Stokeslet (Oseen tensor (I + rr)/(8 pi mu r) between distinct blobs, the
+ * RPY self term on the diagonal) is there to show what happens without
+ * regularisation: the matrix loses positive definiteness once blobs come
+ * close, and Cholesky fails (MODEL.md section 2, the accuracy issue's
+ * stability study). */
+typedef enum { BAC_KERNEL_RPY = 0, BAC_KERNEL_STOKESLET = 1 } bac_kernel;
+
+/* Lower triangle of the mobility with either kernel; planar as below. */
+void bac_mobility_assemble(bac_kernel kernel, int planar, size_t n, const double *pos,
+                           double a, double mu, double *mat, size_t ld);
+
 /* Lower triangle of the 3n x 3n mobility, column-major, leading dim ld. */
 void bac_rpy_assemble(size_t n, const double *pos, double a, double mu,
                       double *mat, size_t ld);

@@ -21,6 +21,7 @@ struct bac_solver {
     size_t cap;     /* blobs */
     double a, mu;
     bac_path path;
+    bac_kernel kernel;
     size_t mcap;    /* rows the workspace holds (2 cap or 3 cap) */
     double *mat;    /* mcap x mcap, column-major */
     double *rhs;    /* mcap x 7 */
@@ -66,6 +67,8 @@ void bac_solver_free(bac_solver *self)
 }
 
 void bac_solver_set_path(bac_solver *self, bac_path path) { self->path = path; }
+
+void bac_solver_set_kernel(bac_solver *self, bac_kernel kernel) { self->kernel = kernel; }
 
 const double *bac_solver_forces(const bac_solver *self) { return self->forces; }
 
@@ -158,10 +161,7 @@ bac_status bac_solver_solve(bac_solver *self, size_t n, const double *pos,
         return st;
 
     double *A = self->mat, *B = self->rhs;
-    if (planar)
-        bac_rpy_assemble_planar(n, pos, self->a, self->mu, A, m);
-    else
-        bac_rpy_assemble(n, pos, self->a, self->mu, A, m);
+    bac_mobility_assemble(self->kernel, planar, n, pos, self->a, self->mu, A, m);
 
     for (size_t b = 0; b < n; b++)
         for (int c = 0; c < nc; c++) {

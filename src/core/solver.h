@@ -36,6 +36,7 @@
 #include <stddef.h>
 
 #include "core/bac_err.h"
+#include "core/rpy.h"
 
 typedef struct bac_solver bac_solver;
 
@@ -60,6 +61,8 @@ typedef struct {
 bac_solver *bac_solver_new(size_t nblobs, double a, double mu, bac_err *err);
 void bac_solver_free(bac_solver *self); /* NULL is a no-op */
 void bac_solver_set_path(bac_solver *self, bac_path path);
+/* The pair kernel (rpy.h); RPY unless changed. */
+void bac_solver_set_kernel(bac_solver *self, bac_kernel kernel);
 
 /* Solve for n <= nblobs blobs: pos and w are packed xyz (3n). On failure
  * (factorisation, non-finite result) returns BAC_ENUM with words. */

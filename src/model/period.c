@@ -246,6 +246,7 @@ typedef struct {
     const bac_colony *col;
     int K, nsolve, nblobs;
     bac_path path;
+    bac_kernel kernel;
     sample *out;
     int planar; /* and of all samples */
     bac_status st;
@@ -266,6 +267,7 @@ static void solve_range(solve_job *job, int first, int stride)
                : BAC_ENOMEM; /* bac_solver_new filled err */
     } else {
         bac_solver_set_path(s, job->path);
+        bac_solver_set_kernel(s, job->kernel);
         double *w = pos + 3 * job->nblobs;
         for (int k = first; k < job->nsolve; k += stride) {
             int failed;
@@ -354,7 +356,8 @@ bac_status bac_period_compute(const bac_scene *scene, const bac_period_opts *opt
     if (!raw)
         return bac_fail(err, BAC_ENOMEM, "period: out of memory for %d samples", K);
     solve_job job = {.col = &col, .K = K, .nsolve = nsolve, .nblobs = nblobs,
-                     .path = opts.path, .out = raw, .planar = 1, .st = BAC_OK};
+                     .path = opts.path, .kernel = opts.kernel, .out = raw, .planar = 1,
+                     .st = BAC_OK};
     int blas_saved = bac_blas_get_threads();
     if (par == BAC_PAR_SAMPLES) {
         int nt = threads < nsolve ? threads : nsolve;

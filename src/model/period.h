@@ -50,6 +50,7 @@ typedef struct {
     bac_parallel parallel;
     int full_period;     /* 1: solve all K samples, no half-period shortcut */
     bac_path path;       /* BAC_PATH_3D forces the general path */
+    bac_kernel kernel;   /* BAC_KERNEL_RPY; the singular Stokeslet for studies */
 } bac_period_opts;
 
 /* Under BAC_PAR_AUTO, scenes above this many unknowns solve samples in turn
