@@ -23,4 +23,9 @@ int bac_cmd_run(int argc, char **argv);
 int bac_cmd_bench(int argc, char **argv);
 int bac_cmd_calibrate(int argc, char **argv);
 
+/* `bacillaria bench --stability [--out DIR]` (src/cli/cmd_stability.c):
+ * where each method breaks, with numbers; writes DIR/stability_*.csv and
+ * the figure DIR/stability.png, .pdf (DIR default screenshots). */
+int bac_bench_stability(const char *out_dir);
+
 #endif

@@ -155,16 +155,26 @@ static int bench_one(const bench_scene *b, int threads, double dgemm)
 
 int bac_cmd_bench(int argc, char **argv)
 {
-    int quick = 0;
+    int quick = 0, stability = 0;
+    const char *out_dir = "screenshots";
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--quick"))
             quick = 1;
+        else if (!strcmp(argv[i], "--stability"))
+            stability = 1;
+        else if (!strcmp(argv[i], "--out") && i + 1 < argc)
+            out_dir = argv[++i];
         else if (!strcmp(argv[i], "--help")) {
-            printf("usage: bacillaria bench [--quick]\n\n"
+            printf("usage: bacillaria bench [--quick]\n"
+                   "       bacillaria bench --stability [--out DIR]\n\n"
                    "Times one period of the benchmark scenes (default scene, the 10-rod\n"
                    "scene, and with no --quick the largest paper scene N = 60, L_r/h =\n"
                    "20.85), both threading strategies where sensible, the sampling error\n"
-                   "bought, and the factorisation rate against the machine's DGEMM rate.\n");
+                   "bought, and the factorisation rate against the machine's DGEMM rate.\n"
+                   "--stability: where each method breaks (explicit Euler against the\n"
+                   "quadrature, the singular Stokeslet, conditioning against blob spacing,\n"
+                   "CG iterations with and without the preconditioner), as CSV and a figure\n"
+                   "in DIR (default screenshots).\n");
             return BAC_EXIT_OK;
         } else {
             fprintf(stderr, "bacillaria bench: error: unknown flag '%s'\n", argv[i]);
@@ -172,6 +182,8 @@ int bac_cmd_bench(int argc, char **argv)
         }
     }
     setvbuf(stdout, NULL, _IOLBF, 0); /* progress as it goes, also into a file */
+    if (stability)
+        return bac_bench_stability(out_dir);
     int threads = omp_get_max_threads();
     int saved = bac_blas_get_threads();
     double g = dgemm_rate(2000, threads);
