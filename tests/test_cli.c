@@ -121,7 +121,9 @@ static void test_bad_flags(void **state)
     BAD("unexpected argument", "extra", "extra");
     BAD("--threads", "0", "--threads", "0");
     /* a scene whose matrix cannot fit in memory is refused before any allocation */
-    BAD("memory", "200000 blobs", "--nrods", "1000", "--aspect", "100");
+    BAD("memory", "200000 blobs", "--nrods", "1000", "--aspect", "100", "--solver", "dense");
+    BAD("--solver", "lu", "--solver", "lu");
+    BAD("--tol", "0.5", "--tol", "0.5");
     expect_bad((const char *const[]){"frobnicate", NULL}, "unknown command", "frobnicate");
 }
 

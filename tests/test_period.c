@@ -152,6 +152,47 @@ static void test_rings_half_equals_full(void **state)
     bac_period_free(&f);
 }
 
+/* Dense Cholesky and matrix-free CG give the same period to the CG
+ * tolerance. Measured relative differences, U_swim / eta: line (6 rods,
+ * L_r/h = 4) 2.6e-7 / 5.2e-7 at tol 1e-8, 4.0e-11 / 8.5e-11 at 1e-10;
+ * rings (3 rods, L_r/h = 2.5) 1.6e-8 / 3.1e-8 and 4.5e-10 / 8.9e-10. The
+ * bounds are the larger of each pair times 3. */
+static void test_dense_equals_iterative(void **state)
+{
+    (void)state;
+    for (int rings = 0; rings <= 1; rings++) {
+        bac_scene s = small_scene(0.5, 12);
+        if (rings) {
+            s.nrods = 3;
+            s.aspect = 2.5;
+            s.rod_model = BAC_ROD_RINGS;
+        }
+        bac_period d;
+        compute(&s, 0, BAC_PATH_AUTO, &d);
+        const double tols[2] = {1e-8, 1e-10}, bound[2] = {8e-7, 1.4e-9},
+                     bound_eta[2] = {1.6e-6, 2.7e-9};
+        for (int k = 0; k < 2; k++) {
+            bac_period_opts o;
+            bac_period_opts_default(&o);
+            o.solver = BAC_SOLVER_ITERATIVE;
+            o.tol = tols[k];
+            bac_period it;
+            bac_err err;
+            assert_int_equal(bac_period_compute(&s, &o, &it, &err), BAC_OK);
+            assert_int_equal(it.method, BAC_METHOD_ITERATIVE);
+            assert_true(it.iterations_max > 0);
+            double rel = fabs(it.U_swim - d.U_swim) / fabs(d.U_swim);
+            print_message("%s, tol %.0e: |dU_swim|/|U_swim| = %.2e, %.1f iterations\n",
+                          rings ? "rings" : "line", tols[k], rel, it.iterations_mean);
+            assert_true(rel < bound[k]);
+            ASSERT_ABS(it.eta, d.eta, bound_eta[k] * d.eta);
+            bac_period_free(&it);
+        }
+        assert_int_equal(d.method, BAC_METHOD_DENSE);
+        bac_period_free(&d);
+    }
+}
+
 static void test_planar_equals_3d_period(void **state)
 {
     (void)state;
@@ -298,6 +339,7 @@ int main(void)
         cmocka_unit_test(test_two_rods_do_not_swim),
         cmocka_unit_test(test_half_equals_full),
         cmocka_unit_test(test_planar_equals_3d_period),
+        cmocka_unit_test(test_dense_equals_iterative),
         cmocka_unit_test(test_rings_half_equals_full),
         cmocka_unit_test(test_superposition_and_symmetry),
         cmocka_unit_test(test_samples_convergence),

@@ -31,6 +31,8 @@ enum {
     OPT_PATH,
     OPT_PARALLEL,
     OPT_KERNEL,
+    OPT_SOLVER,
+    OPT_TOL,
     OPT_HELP,
     OPT_VERSION
 };
@@ -93,6 +95,12 @@ static void print_help(void)
            "  --full-period          solve every sample (default: solve half a period and\n"
            "                         use the mirror symmetry, when samples is even)\n"
            "  --path auto|3d         3d forces the general path (default: planar when planar)\n"
+           "  --solver auto|dense|iterative\n"
+           "                         dense Cholesky, or matrix-free CG with the rod\n"
+           "                         block-diagonal preconditioner (default auto: dense\n"
+           "                         while its matrix fits in half the memory; measured\n"
+           "                         faster at every size that fits)\n"
+           "  --tol T                iterative: CG relative residual (default 1e-8)\n"
            "  --kernel rpy|stokeslet pair kernel (default rpy); the singular Stokeslet is for\n"
            "                         showing what regularisation prevents: with close blobs\n"
            "                         its matrix is not positive definite (exit status 3)\n"
@@ -137,8 +145,11 @@ static void print_text(const bac_period *p)
     printf("solve      %d blobs, %d unknowns (%s), %d samples per period, %d solved%s\n",
            p->blobs, p->unknowns, p->planar ? "planar" : "3D", p->samples, p->solves,
            p->solves * 2 == p->samples ? " (half-period mirror symmetry)" : "");
-    printf("           %s; %d threads, %s\n", bac_solver_description(), p->threads,
+    printf("           %s; %d threads, %s\n", bac_solver_description(p->method), p->threads,
            bac_parallel_name(p->parallel));
+    if (p->method == BAC_METHOD_ITERATIVE)
+        printf("           CG tolerance %.1e: %.1f iterations a solve on average, %d at most\n",
+               p->tol, p->iterations_mean, p->iterations_max);
     printf("U_swim     % .10e  L_c/T   (negative: backward, the way the wave goes)\n",
            p->U_swim);
     printf("U1_swim    % .10e  L_c/T   (rotation suppressed)\n", p->U1_swim);
@@ -168,6 +179,8 @@ int bac_cmd_run(int argc, char **argv)
     opts[no++] = (struct option){"path", required_argument, NULL, OPT_PATH};
     opts[no++] = (struct option){"parallel", required_argument, NULL, OPT_PARALLEL};
     opts[no++] = (struct option){"kernel", required_argument, NULL, OPT_KERNEL};
+    opts[no++] = (struct option){"solver", required_argument, NULL, OPT_SOLVER};
+    opts[no++] = (struct option){"tol", required_argument, NULL, OPT_TOL};
     opts[no++] = (struct option){"help", no_argument, NULL, OPT_HELP};
     opts[no++] = (struct option){"version", no_argument, NULL, OPT_VERSION};
     opts[no++] = (struct option){NULL, 0, NULL, 0};
@@ -253,6 +266,27 @@ int bac_cmd_run(int argc, char **argv)
                 popts.kernel = BAC_KERNEL_STOKESLET;
             else {
                 snprintf(msg, sizeof msg, "--kernel must be rpy or stokeslet, got '%s'", optarg);
+                return bac_cli_error(cmd, BAC_EINPUT, msg);
+            }
+            break;
+        case OPT_SOLVER:
+            if (!strcmp(optarg, "auto"))
+                popts.solver = BAC_SOLVER_AUTO;
+            else if (!strcmp(optarg, "dense"))
+                popts.solver = BAC_SOLVER_DENSE;
+            else if (!strcmp(optarg, "iterative"))
+                popts.solver = BAC_SOLVER_ITERATIVE;
+            else {
+                snprintf(msg, sizeof msg, "--solver must be auto, dense or iterative, got '%s'",
+                         optarg);
+                return bac_cli_error(cmd, BAC_EINPUT, msg);
+            }
+            break;
+        case OPT_TOL:
+            if ((st = bac_parse_double(optarg, "tol", &popts.tol, &err)))
+                return bac_cli_error(cmd, st, err.msg);
+            if (!(popts.tol >= 1e-15 && popts.tol <= 1e-2)) {
+                snprintf(msg, sizeof msg, "--tol must be in [1e-15, 1e-2], got %s", optarg);
                 return bac_cli_error(cmd, BAC_EINPUT, msg);
             }
             break;

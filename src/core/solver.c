@@ -15,6 +15,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/cg.h"
 #include "core/rpy.h"
 
 struct bac_solver {
@@ -22,9 +23,17 @@ struct bac_solver {
     double a, mu;
     bac_path path;
     bac_kernel kernel;
-    size_t mcap;    /* rows the workspace holds (2 cap or 3 cap) */
-    double *mat;    /* mcap x mcap, column-major */
-    double *rhs;    /* mcap x 7 */
+    bac_method method;
+    double tol;     /* iterative: relative residual per column */
+    int block;      /* iterative: blobs per rigid block (preconditioner) */
+    size_t rcap;    /* rows rhs and x hold (m x 7 each) */
+    size_t mcap;    /* rows the dense matrix holds (mcap x mcap), 0 until used */
+    double *mat;    /* dense path: the mobility, then its Cholesky factor */
+    double *rhs;    /* [K | w], then (dense) the solutions */
+    double *x;      /* iterative path: solutions, kept as the next warm start */
+    size_t x_rows;  /* rows of the warm start in x (0: none) */
+    int x_cols;
+    bac_cg *cg;
     double *forces; /* 3 cap */
 };
 
@@ -44,11 +53,11 @@ bac_solver *bac_solver_new(size_t nblobs, double a, double mu, bac_err *err)
     s->cap = nblobs;
     s->a = a;
     s->mu = mu;
-    s->mcap = 2 * nblobs;
-    s->mat = malloc(s->mcap * s->mcap * sizeof *s->mat);
-    s->rhs = malloc(s->mcap * 7 * sizeof *s->rhs);
+    s->tol = 1e-8;
+    s->rcap = 2 * nblobs;
+    s->rhs = malloc(s->rcap * 7 * sizeof *s->rhs);
     s->forces = malloc(3 * nblobs * sizeof *s->forces);
-    if (!s->mat || !s->rhs || !s->forces) {
+    if (!s->rhs || !s->forces) {
         bac_solver_free(s);
         bac_fail(err, BAC_ENOMEM, "solver: out of memory for %zu blobs", nblobs);
         return NULL;
@@ -62,6 +71,8 @@ void bac_solver_free(bac_solver *self)
         return;
     free(self->mat);
     free(self->rhs);
+    free(self->x);
+    bac_cg_free(self->cg);
     free(self->forces);
     free(self);
 }
@@ -70,20 +81,51 @@ void bac_solver_set_path(bac_solver *self, bac_path path) { self->path = path; }
 
 void bac_solver_set_kernel(bac_solver *self, bac_kernel kernel) { self->kernel = kernel; }
 
+void bac_solver_set_method(bac_solver *self, bac_method method, double tol)
+{
+    self->method = method;
+    if (tol > 0.0)
+        self->tol = tol;
+}
+
+void bac_solver_set_blocks(bac_solver *self, int block)
+{
+    self->block = block;
+    if (self->cg)
+        bac_cg_set_blocks(self->cg, block);
+}
+
 const double *bac_solver_forces(const bac_solver *self) { return self->forces; }
 
-static bac_status grow(bac_solver *s, size_t m, bac_err *err)
+/* Right-hand sides for m rows (and, iterative, the solutions). */
+static bac_status grow_rhs(bac_solver *s, size_t m, bac_err *err)
+{
+    if (m <= s->rcap && (s->method != BAC_METHOD_ITERATIVE || s->x))
+        return BAC_OK;
+    size_t rows = m > s->rcap ? m : s->rcap;
+    double *rhs = realloc(s->rhs, rows * 7 * sizeof *rhs);
+    if (!rhs)
+        return bac_fail(err, BAC_ENOMEM, "solver: out of memory for %zu unknowns", m);
+    s->rhs = rhs;
+    if (s->method == BAC_METHOD_ITERATIVE) {
+        double *x = realloc(s->x, rows * 7 * sizeof *x);
+        if (!x)
+            return bac_fail(err, BAC_ENOMEM, "solver: out of memory for %zu unknowns", m);
+        s->x = x;
+    }
+    s->rcap = rows;
+    return BAC_OK;
+}
+
+/* The dense matrix, m x m, allocated on the first dense solve. */
+static bac_status grow_mat(bac_solver *s, size_t m, bac_err *err)
 {
     if (m <= s->mcap)
         return BAC_OK;
     double *mat = realloc(s->mat, m * m * sizeof *mat);
     if (!mat)
-        return bac_fail(err, BAC_ENOMEM, "solver: out of memory for %zu unknowns", m);
+        return bac_fail(err, BAC_ENOMEM, "solver: out of memory for a %zu x %zu matrix", m, m);
     s->mat = mat;
-    double *rhs = realloc(s->rhs, m * 7 * sizeof *rhs);
-    if (!rhs)
-        return bac_fail(err, BAC_ENOMEM, "solver: out of memory for %zu unknowns", m);
-    s->rhs = rhs;
     s->mcap = m;
     return BAC_OK;
 }
@@ -156,13 +198,11 @@ bac_status bac_solver_solve(bac_solver *self, size_t n, const double *pos,
     const int *comps = planar ? comps_planar : comps_3d;
     const int *dofs = planar ? dofs_planar : dofs_3d;
     size_t m = (size_t)nc * n;
-    bac_status st = grow(self, m, err);
+    bac_status st = grow_rhs(self, m, err);
     if (st)
         return st;
 
-    double *A = self->mat, *B = self->rhs;
-    bac_mobility_assemble(self->kernel, planar, n, pos, self->a, self->mu, A, m);
-
+    double *B = self->rhs;
     for (size_t b = 0; b < n; b++)
         for (int c = 0; c < nc; c++) {
             size_t row = (size_t)nc * b + (size_t)c;
@@ -171,18 +211,49 @@ bac_status bac_solver_solve(bac_solver *self, size_t n, const double *pos,
             B[row + (size_t)nd * m] = w[3 * b + (size_t)comps[c]];
         }
 
-    lapack_int info = LAPACKE_dpotrf_work(LAPACK_COL_MAJOR, 'L', (lapack_int)m, A,
-                                          (lapack_int)m);
-    if (info > 0)
-        return bac_fail(err, BAC_ENUM,
-                        "lapack: dpotrf failed at column %d of %zu (matrix not positive definite)",
-                        (int)info, m);
-    if (info < 0)
-        return bac_fail(err, BAC_ENUM, "lapack: dpotrf argument %d invalid", (int)-info);
-    info = LAPACKE_dpotrs_work(LAPACK_COL_MAJOR, 'L', (lapack_int)m, nd + 1, A,
-                               (lapack_int)m, B, (lapack_int)m);
-    if (info != 0)
-        return bac_fail(err, BAC_ENUM, "lapack: dpotrs failed (info %d)", (int)info);
+    int iterations = 0;
+    if (self->method == BAC_METHOD_ITERATIVE) {
+        if (self->kernel != BAC_KERNEL_RPY)
+            return bac_fail(err, BAC_EINPUT, "solver: the iterative solver supports the RPY "
+                                             "kernel only");
+        if (!self->cg) {
+            self->cg = bac_cg_new(self->cap, self->a, self->mu, err);
+            if (!self->cg)
+                return BAC_ENOMEM;
+            bac_cg_set_blocks(self->cg, self->block);
+        }
+        /* Warm start from the previous solve when it had the same shape. */
+        if (self->x_rows != m || self->x_cols != nd + 1)
+            memset(self->x, 0, m * (size_t)(nd + 1) * sizeof *self->x);
+        bac_cg_stats cs;
+        st = bac_cg_solve(self->cg, n, pos, nc, nd + 1, B, self->x, self->tol, 2000, &cs, err);
+        if (st) {
+            self->x_rows = 0;
+            return st;
+        }
+        self->x_rows = m;
+        self->x_cols = nd + 1;
+        iterations = cs.iterations_max;
+        memcpy(B, self->x, m * (size_t)(nd + 1) * sizeof *B);
+    } else {
+        if ((st = grow_mat(self, m, err)))
+            return st;
+        double *A = self->mat;
+        bac_mobility_assemble(self->kernel, planar, n, pos, self->a, self->mu, A, m);
+        lapack_int info = LAPACKE_dpotrf_work(LAPACK_COL_MAJOR, 'L', (lapack_int)m, A,
+                                              (lapack_int)m);
+        if (info > 0)
+            return bac_fail(err, BAC_ENUM,
+                            "lapack: dpotrf failed at column %d of %zu (matrix not positive "
+                            "definite)",
+                            (int)info, m);
+        if (info < 0)
+            return bac_fail(err, BAC_ENUM, "lapack: dpotrf argument %d invalid", (int)-info);
+        info = LAPACKE_dpotrs_work(LAPACK_COL_MAJOR, 'L', (lapack_int)m, nd + 1, A,
+                                   (lapack_int)m, B, (lapack_int)m);
+        if (info != 0)
+            return bac_fail(err, BAC_ENUM, "lapack: dpotrs failed (info %d)", (int)info);
+    }
 
     /* Small products: Rs = K^T X, F = K^T X_w (X = M^-1 K, X_w = M^-1 w). */
     double Rs[36], F[6];
@@ -249,6 +320,7 @@ bac_status bac_solver_solve(bac_solver *self, size_t n, const double *pos,
 
     memset(out, 0, sizeof *out);
     out->planar = planar;
+    out->iterations = iterations;
     out->power = power;
     for (int d = 0; d < nd; d++) {
         int gd = dofs[d];

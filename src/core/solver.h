@@ -27,8 +27,15 @@
  * force free), M_UOmega = -(R^FU)^-1 R^FOmega, and U = U1 + M_UOmega Omega.
  *
  * Units are whatever the caller uses consistently (mu, lengths, times).
- * The solver holds its workspace; solving allocates nothing except the one
- * time a planar-sized solver first meets a 3D problem.
+ * Iterative method: the same right-hand sides solved by matrix-free CG with
+ * a block-diagonal preconditioner (src/core/cg.h), warm started from the
+ * previous solve; O(n) memory instead of O(n^2). Measured on 2 cores: dense
+ * is 10 to 25 times faster up to 1700 blobs, so it is the choice until the
+ * matrix no longer fits in memory.
+ *
+ * The solver holds its workspace; the dense matrix is allocated on the
+ * first dense solve, and a solve allocates nothing else except the one time
+ * a planar-sized solver first meets a 3D problem.
  */
 #ifndef BAC_SOLVER_H
 #define BAC_SOLVER_H
@@ -55,7 +62,14 @@ typedef struct {
                               computed, the others are left 0. */
     double power;          /* P = sum_b lambda_b . w_b */
     int planar;            /* 1 if the planar path was taken */
+    int iterations;        /* iterative method: CG iterations (0 for dense) */
 } bac_rigid;
+
+typedef enum {
+    BAC_METHOD_DENSE = 0,    /* assemble M, Cholesky (dpotrf), dpotrs */
+    BAC_METHOD_ITERATIVE = 1 /* matrix-free preconditioned CG (cg.h), warm
+                                started from the previous solve */
+} bac_method;
 
 /* A solver for up to nblobs blobs of radius a in a fluid of viscosity mu. */
 bac_solver *bac_solver_new(size_t nblobs, double a, double mu, bac_err *err);
@@ -63,6 +77,12 @@ void bac_solver_free(bac_solver *self); /* NULL is a no-op */
 void bac_solver_set_path(bac_solver *self, bac_path path);
 /* The pair kernel (rpy.h); RPY unless changed. */
 void bac_solver_set_kernel(bac_solver *self, bac_kernel kernel);
+/* Dense (default) or iterative; tol is CG's relative residual per column
+ * (<= 0 keeps the default 1e-8). */
+void bac_solver_set_method(bac_solver *self, bac_method method, double tol);
+/* Iterative: the preconditioner's blocks of consecutive blobs (one rigid
+ * rod each); 0 for none. */
+void bac_solver_set_blocks(bac_solver *self, int block);
 
 /* Solve for n <= nblobs blobs: pos and w are packed xyz (3n). On failure
  * (factorisation, non-finite result) returns BAC_ENUM with words. */

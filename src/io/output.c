@@ -28,8 +28,11 @@ const char *bac_parallel_name(bac_parallel par)
     }
 }
 
-const char *bac_solver_description(void)
+const char *bac_solver_description(bac_method method)
 {
+    if (method == BAC_METHOD_ITERATIVE)
+        return "matrix-free preconditioned CG on [K | w] (rod block-diagonal preconditioner, "
+               "warm start from the previous sample)";
     return "dense Cholesky (LAPACKE dpotrf, one factorisation, dpotrs on [K | w])";
 }
 
@@ -134,7 +137,12 @@ char *bac_summary_json(const bac_period *p, const bac_provenance *prov)
     json_object_set_new(run, "commit", json_string(BAC_GIT));
     if (prov && prov->command)
         json_object_set_new(run, "command", json_string(prov->command));
-    json_object_set_new(run, "solver", json_string(bac_solver_description()));
+    json_object_set_new(run, "solver", json_string(bac_solver_description(p->method)));
+    if (p->method == BAC_METHOD_ITERATIVE) {
+        json_object_set_new(run, "cg_tolerance", json_real(p->tol));
+        json_object_set_new(run, "cg_iterations_mean", json_real(p->iterations_mean));
+        json_object_set_new(run, "cg_iterations_max", json_integer(p->iterations_max));
+    }
     json_object_set_new(run, "path", json_string(p->planar ? "planar (x, z block)" : "3D"));
     json_object_set_new(run, "blobs", json_integer(p->blobs));
     json_object_set_new(run, "unknowns", json_integer(p->unknowns));

@@ -247,6 +247,11 @@ typedef struct {
     int K, nsolve, nblobs;
     bac_path path;
     bac_kernel kernel;
+    bac_method method;
+    double tol;
+    int block;
+    long iterations; /* summed over solves */
+    int iterations_max;
     sample *out;
     int planar; /* and of all samples */
     bac_status st;
@@ -268,6 +273,8 @@ static void solve_range(solve_job *job, int first, int stride)
     } else {
         bac_solver_set_path(s, job->path);
         bac_solver_set_kernel(s, job->kernel);
+        bac_solver_set_method(s, job->method, job->tol);
+        bac_solver_set_blocks(s, job->block);
         double *w = pos + 3 * job->nblobs;
         for (int k = first; k < job->nsolve; k += stride) {
             int failed;
@@ -281,6 +288,11 @@ static void solve_range(solve_job *job, int first, int stride)
             if (st)
                 break;
             take(&job->out[k], &r);
+#pragma omp atomic
+            job->iterations += r.iterations;
+#pragma omp critical(bac_period_iter)
+            if (r.iterations > job->iterations_max)
+                job->iterations_max = r.iterations;
             if (!r.planar) {
 #pragma omp atomic write
                 job->planar = 0;
@@ -333,21 +345,30 @@ bac_status bac_period_compute(const bac_scene *scene, const bac_period_opts *opt
     const int half = !opts.full_period && K % 2 == 0;
     const int nsolve = half ? K / 2 : K;
     int threads = opts.threads > 0 ? opts.threads : omp_get_max_threads();
-    int unknowns = (opts.path == BAC_PATH_3D ? 3 : 2) * nblobs;
-    bac_parallel par = opts.parallel;
+    int flat = opts.path != BAC_PATH_3D && col.layout.model == BAC_ROD_LINE;
+    int unknowns = (flat ? 2 : 3) * nblobs;
+    /* Dense while one matrix fits in half the memory (measured: dense is
+     * faster at every size that fits, see solver.h); else iterative. */
     double mat_bytes = 8.0 * unknowns * (double)unknowns;
     double ram = bac_physical_memory();
-    if (ram > 0 && mat_bytes > 0.9 * ram) {
+    bac_method method = opts.solver == BAC_SOLVER_ITERATIVE ? BAC_METHOD_ITERATIVE
+                        : opts.solver == BAC_SOLVER_DENSE    ? BAC_METHOD_DENSE
+                        : (ram > 0 && mat_bytes > 0.5 * ram) ? BAC_METHOD_ITERATIVE
+                                                             : BAC_METHOD_DENSE;
+    if (method == BAC_METHOD_DENSE && ram > 0 && mat_bytes > 0.9 * ram) {
         return bac_fail(err, BAC_EINPUT,
                         "scene: %d blobs need a %.1f GB mobility matrix, more than this "
-                        "machine's %.1f GB memory",
+                        "machine's %.1f GB memory (use the iterative solver)",
                         nblobs, mat_bytes / 1e9, ram / 1e9);
     }
+    bac_parallel par = opts.parallel;
     if (par == BAC_PAR_AUTO) {
         par = unknowns > BAC_PAR_CROSSOVER_UNKNOWNS ? BAC_PAR_BLAS : BAC_PAR_SAMPLES;
         /* one matrix per thread must fit in half the memory */
-        if (ram > 0 && threads * mat_bytes > 0.5 * ram)
+        if (method == BAC_METHOD_DENSE && ram > 0 && threads * mat_bytes > 0.5 * ram)
             par = BAC_PAR_BLAS;
+        if (method == BAC_METHOD_ITERATIVE)
+            par = BAC_PAR_SAMPLES; /* O(n) memory a thread */
     }
     if (threads == 1 || nsolve == 1)
         par = BAC_PAR_BLAS;
@@ -356,7 +377,9 @@ bac_status bac_period_compute(const bac_scene *scene, const bac_period_opts *opt
     if (!raw)
         return bac_fail(err, BAC_ENOMEM, "period: out of memory for %d samples", K);
     solve_job job = {.col = &col, .K = K, .nsolve = nsolve, .nblobs = nblobs,
-                     .path = opts.path, .kernel = opts.kernel, .out = raw, .planar = 1,
+                     .path = opts.path, .kernel = opts.kernel, .method = method,
+                     .tol = opts.tol > 0 ? opts.tol : 1e-8,
+                     .block = col.layout.blobs_per_rod, .out = raw, .planar = 1,
                      .st = BAC_OK};
     int blas_saved = bac_blas_get_threads();
     if (par == BAC_PAR_SAMPLES) {
@@ -481,6 +504,10 @@ bac_status bac_period_compute(const bac_scene *scene, const bac_period_opts *opt
     out->planar = job.planar;
     out->threads = threads;
     out->parallel = par;
+    out->method = method;
+    out->tol = job.tol;
+    out->iterations_mean = (double)job.iterations / nsolve;
+    out->iterations_max = job.iterations_max;
     out->samples = K;
 
     int finite = isfinite(out->U_swim) && isfinite(out->U_x) && isfinite(out->eta) &&

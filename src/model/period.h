@@ -45,12 +45,20 @@ typedef enum {
     BAC_PAR_BLAS = 2     /* samples in turn, threaded BLAS */
 } bac_parallel;
 
+typedef enum {
+    BAC_SOLVER_AUTO = 0,
+    BAC_SOLVER_DENSE = 1,
+    BAC_SOLVER_ITERATIVE = 2
+} bac_solver_choice;
+
 typedef struct {
     int threads;         /* 0: OpenMP's default (OMP_NUM_THREADS or cores) */
     bac_parallel parallel;
     int full_period;     /* 1: solve all K samples, no half-period shortcut */
     bac_path path;       /* BAC_PATH_3D forces the general path */
     bac_kernel kernel;   /* BAC_KERNEL_RPY; the singular Stokeslet for studies */
+    bac_solver_choice solver; /* auto: dense while its matrix fits in memory */
+    double tol;          /* iterative: CG relative residual (0: 1e-8) */
 } bac_period_opts;
 
 /* Under BAC_PAR_AUTO, scenes above this many unknowns solve samples in turn
@@ -70,6 +78,10 @@ typedef struct {
     int planar;
     int threads;           /* threads used */
     bac_parallel parallel; /* strategy used */
+    bac_method method;     /* dense or iterative, as used */
+    double tol;            /* iterative: CG tolerance used */
+    double iterations_mean;/* iterative: CG iterations per solve (slowest column) */
+    int iterations_max;
     double wall_seconds;   /* wall time of the period computation */
 
     /* summary (output units) */
