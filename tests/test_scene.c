@@ -66,13 +66,13 @@ static void test_table_order_and_defaults(void **state)
     static const char *names[] = {"nrods",   "aspect",        "nlambda",
                                   "amplitude", "samples",     "blobs-per-rod",
                                   "blob-radius", "blob-spacing", "rod-model",
-                                  "ring-blobs"};
-    static const char *units[] = {"1", "1", "1", "L_r", "1", "1", "h", "h", "1", "1"};
-    static const char *metavars[] = {"N", "P", "X", "ALPHA",
-                                     "K", "n", "a", "s", "line|rings", "m"};
+                                  "ring-blobs", "quality"};
+    static const char *units[] = {"1", "1", "1", "L_r", "1", "1", "h", "h", "1", "1", "1"};
+    static const char *metavars[] = {"N", "P", "X", "ALPHA", "K", "n", "a", "s",
+                                     "line|rings", "m", "preview|standard|fine"};
     size_t n = 0;
     const bac_param *t = bac_params(&n);
-    assert_int_equal(n, 10);
+    assert_int_equal(n, 11);
     for (size_t i = 0; i < n; i++) {
         assert_string_equal(t[i].name, names[i]);
         assert_string_equal(t[i].unit, units[i]);
@@ -365,13 +365,13 @@ static void test_layout_auto_rule(void **state)
     assert_true(fabs(l.err_par) < 0.01 && fabs(l.err_perp) < 0.01 && fabs(l.err_rot) < 0.01);
     /* The centre line is shorter than the rod. */
     assert_true((l.blobs_per_rod - 1) * l.blob_spacing < s.aspect);
-    /* Automatic samples: 8 ceil((32 + 2.5 * 0.84 * 16) / 8) = 8 * 9 = 72;
+    /* Automatic samples (standard): 8 ceil((16 + 2 * 0.84 * 16) / 8) = 48;
      * a set value is kept. */
-    assert_int_equal(bac_scene_samples(&s, &l), 72);
-    s.aspect = 20.85; /* n_b = 38: 32 + 79.8 = 111.8 -> 112 */
+    assert_int_equal(bac_scene_samples(&s, &l), 48);
+    s.aspect = 20.85; /* n_b = 38: 16 + 63.8 = 79.8 -> 80 */
     assert_int_equal(bac_scene_layout(&s, &l, &err), BAC_OK);
     assert_int_equal(l.blobs_per_rod, 38);
-    assert_int_equal(bac_scene_samples(&s, &l), 112);
+    assert_int_equal(bac_scene_samples(&s, &l), 80);
     s.samples = 10;
     assert_int_equal(bac_scene_samples(&s, &l), 10);
     s.samples = 0;

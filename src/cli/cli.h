@@ -28,4 +28,7 @@ int bac_cmd_calibrate(int argc, char **argv);
  * the figure DIR/stability.png, .pdf (DIR default screenshots). */
 int bac_bench_stability(const char *out_dir);
 
+/* `bacillaria bench --pareto [--quick] [--out DIR]` (src/cli/cmd_pareto.c). */
+int bac_bench_pareto(const char *out_dir, int quick);
+
 #endif

@@ -155,18 +155,21 @@ static int bench_one(const bench_scene *b, int threads, double dgemm)
 
 int bac_cmd_bench(int argc, char **argv)
 {
-    int quick = 0, stability = 0;
+    int quick = 0, stability = 0, pareto = 0;
     const char *out_dir = "screenshots";
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--quick"))
             quick = 1;
         else if (!strcmp(argv[i], "--stability"))
             stability = 1;
+        else if (!strcmp(argv[i], "--pareto"))
+            pareto = 1;
         else if (!strcmp(argv[i], "--out") && i + 1 < argc)
             out_dir = argv[++i];
         else if (!strcmp(argv[i], "--help")) {
             printf("usage: bacillaria bench [--quick]\n"
-                   "       bacillaria bench --stability [--out DIR]\n\n"
+                   "       bacillaria bench --stability [--out DIR]\n"
+                   "       bacillaria bench --pareto [--quick] [--out DIR]\n\n"
                    "Times one period of the benchmark scenes (default scene, the 10-rod\n"
                    "scene, and with no --quick the largest paper scene N = 60, L_r/h =\n"
                    "20.85), both threading strategies where sensible, the sampling error\n"
@@ -174,7 +177,11 @@ int bac_cmd_bench(int argc, char **argv)
                    "--stability: where each method breaks (explicit Euler against the\n"
                    "quadrature, the singular Stokeslet, conditioning against blob spacing,\n"
                    "CG iterations with and without the preconditioner), as CSV and a figure\n"
-                   "in DIR (default screenshots).\n");
+                   "in DIR (default screenshots).\n"
+                   "--pareto: relative error of U_swim and eta against a converged reference\n"
+                   "and wall time per period, for blob resolution, samples, CG tolerance,\n"
+                   "the rings model, the quality presets and RFT, for N = 16 and N = 50:\n"
+                   "DIR/pareto.csv and the chart DIR/pareto.png, .pdf.\n");
             return BAC_EXIT_OK;
         } else {
             fprintf(stderr, "bacillaria bench: error: unknown flag '%s'\n", argv[i]);
@@ -184,6 +191,8 @@ int bac_cmd_bench(int argc, char **argv)
     setvbuf(stdout, NULL, _IOLBF, 0); /* progress as it goes, also into a file */
     if (stability)
         return bac_bench_stability(out_dir);
+    if (pareto)
+        return bac_bench_pareto(out_dir, quick);
     int threads = omp_get_max_threads();
     int saved = bac_blas_get_threads();
     double g = dgemm_rate(2000, threads);

@@ -301,12 +301,17 @@ double bac_calib_max_error(const bac_calib *c)
 
 bac_status bac_calibrate_default(double p, bac_calib *out, bac_err *err)
 {
+    return bac_calibrate_spaced(p, BAC_CALIB_SPACING, out, err);
+}
+
+bac_status bac_calibrate_spaced(double p, double spacing, bac_calib *out, bac_err *err)
+{
     if (!(p >= BAC_CALIB_P_MIN && p <= BAC_CALIB_P_MAX))
         return bac_fail(err, BAC_EINPUT,
                         "calibrate: aspect %g outside %g..%g, the range of the cylinder "
                         "reference (Tirado et al. 1984)",
                         p, BAC_CALIB_P_MIN, BAC_CALIB_P_MAX);
-    int dense = (int)ceil(p / BAC_CALIB_SPACING - 1e-9);
+    int dense = (int)ceil(p / spacing - 1e-9);
     if (dense < 2)
         dense = 2;
     bac_status st = bac_calibrate_line(p, dense, NULL, out, err);

@@ -78,6 +78,9 @@ int bac_rings_default_count(double p, int m);
  * (s = 0.55 h at p = 8.7). */
 bac_status bac_calibrate_default(double p, bac_calib *out, bac_err *err);
 
+/* The same rule for another spacing target (the quality presets). */
+bac_status bac_calibrate_spaced(double p, double spacing, bac_calib *out, bac_err *err);
+
 /* Largest of the three relative errors. */
 double bac_calib_max_error(const bac_calib *c);
 

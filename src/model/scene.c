@@ -46,15 +46,18 @@
  *
  * Automatic samples per period (bac_scene_samples), measured, not guessed:
  * the time series are smooth and periodic, so the trapezoidal rule converges
- * exponentially, but each rod end passes over the blobs of its neighbours
- * about 4 alpha n_b times a period, and those events set how many samples
- * resolve the stroke. Relative error of U_swim at K samples (reference
- * K = 192..256, L_r/h 4, 8.7, 20.85; N 6..60; N_lambda 0.2..2) first falls
- * below 1e-4 near K = 24 + 2 alpha n_b. The rule
- *     K = 8 ceil((32 + 2.5 alpha n_b) / 8)
- * adds margin (a factor 3 to 30 in error: 2.8e-6 for the default scene at
- * K = 72, 5e-6 at L_r/h = 20.85, N = 60, K = 128) and keeps K a multiple of
- * 4 for the half-period shortcut.
+ * exponentially (then like K^-3: RPY is C^1, not C^2, at r = 2a), and each
+ * rod end passes over the blobs of its neighbours about 4 alpha n times a
+ * period (n stations along a rod), which sets how many samples resolve the
+ * stroke. The presets (bac_quality_preset) pair a spacing target with
+ * K = 8 ceil((k0 + k1 alpha n) / 8), chosen from `bacillaria bench
+ * --pareto` as the cheapest pairs whose total U_swim error (resolution and
+ * samples, against n_b = 6 L_r/h and K = 192) is within the preset's target:
+ *   preview  s = 1.1 h,  k0 = 16, k1 = 1.5   (default scene: n_b 8,  K 32)
+ *   standard s = 0.55 h, k0 = 16, k1 = 2.0   (n_b 16, K 48)
+ *   fine     s = 0.27 h, k0 = 32, k1 = 2.5   (n_b 33, K 104)
+ * For the default scene the sampling part of the standard error is 8e-5
+ * (K = 48 against K = 512 at the same layout).
  *
  * Messages quote the offending text with control bytes escaped and cut at
  * 64 bytes, so a message is always one line.
@@ -113,6 +116,9 @@ static const bac_param params[] = {
      offsetof(bac_scene, rod_model), "line|rings"},
     {"ring-blobs", "m", "1", BAC_PARAM_INT, 3, 64, 0, 0, 0, 1,
      "rings model: blobs per ring (auto: 6)", NULL, offsetof(bac_scene, ring_blobs), NULL},
+    {"quality", "preview|standard|fine", "1", BAC_PARAM_INT, 0, 2, 0, 0, 1, 0,
+     "automatic resolution and samples (measured errors in the README)", NULL,
+     offsetof(bac_scene, quality), "preview|standard|fine"},
 };
 
 #define NPARAMS (sizeof params / sizeof params[0])
@@ -453,8 +459,9 @@ bac_status bac_scene_layout(const bac_scene *scene, bac_layout *layout,
     if (scene->blob_radius == 0 && scene->blob_spacing == 0 && scene->blobs_per_rod != 1 &&
         len >= BAC_CALIB_P_MIN && len <= BAC_CALIB_P_MAX) {
         bac_calib c;
-        st = scene->blobs_per_rod ? bac_calibrate_line(len, scene->blobs_per_rod, NULL, &c, err)
-                                  : bac_calibrate_default(len, &c, err);
+        st = scene->blobs_per_rod
+                 ? bac_calibrate_line(len, scene->blobs_per_rod, NULL, &c, err)
+                 : bac_calibrate_spaced(len, bac_quality_preset(scene->quality).spacing, &c, err);
         if (st)
             return st;
         if (layout != NULL) {
@@ -544,10 +551,21 @@ const char *bac_layout_rule_name(bac_layout_rule rule)
     }
 }
 
+bac_preset bac_quality_preset(int quality)
+{
+    static const bac_preset presets[3] = {
+        {1.1, 16.0, 1.5},  /* preview: U_swim to about 7e-3 */
+        {0.55, 16.0, 2.0}, /* standard: 1e-3 */
+        {0.27, 32.0, 2.5}, /* fine: 1e-4 */
+    };
+    return presets[quality >= 0 && quality <= 2 ? quality : 1];
+}
+
 int bac_scene_samples(const bac_scene *scene, const bac_layout *layout)
 {
     if (scene->samples > 0)
         return scene->samples;
-    double need = 32.0 + 2.5 * scene->amplitude * layout->rings;
+    bac_preset q = bac_quality_preset(scene->quality);
+    double need = q.k0 + q.k1 * scene->amplitude * layout->rings;
     return 8 * (int)ceil(need / 8.0);
 }

@@ -36,7 +36,19 @@ typedef struct {
     double blob_spacing;  /* s / h, 0 = auto */
     int rod_model;        /* bac_rod_model: line of blobs, or rings on the surface */
     int ring_blobs;       /* rings model: blobs per ring, 0 = auto (6) */
+    int quality;          /* bac_quality: the automatic resolution and samples */
 } bac_scene;
+
+typedef enum { BAC_QUALITY_PREVIEW = 0, BAC_QUALITY_STANDARD = 1, BAC_QUALITY_FINE = 2 } bac_quality;
+
+/* What a preset sets where the user did not: the spacing target of the
+ * calibrated line (h) and the samples rule K = 8 ceil((k0 + k1 alpha n) / 8)
+ * (n the stations along a rod). Measured errors in the README. */
+typedef struct {
+    double spacing, k0, k1;
+} bac_preset;
+
+bac_preset bac_quality_preset(int quality);
 
 typedef enum { BAC_ROD_LINE = 0, BAC_ROD_RINGS = 1 } bac_rod_model;
 

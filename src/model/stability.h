@@ -77,6 +77,11 @@ typedef struct {
     double U_ref, D_ref[2];
     double ref_change;  /* |U_spec(K_ref / 2) - U_ref| / |U_ref|: the reference's
                            own error is below this */
+    double Omega0;      /* Omega(t = 0), 1 / T: Euler's theta_k is the exact
+                           theta(t_k - dt/2) plus the constant Omega0 dt / 2
+                           (+ O(dt^2)), so D's first-order error is that
+                           rotation, |D_Euler - D| / |D| ~ |Omega0| / (2K),
+                           which the mean frame, and so U_swim, absorbs */
     int blobs, solves;
     double wall_seconds;
 } bac_stability_euler;

@@ -1,0 +1,43 @@
+# pareto.gp: the speed-accuracy chart of `bacillaria bench --pareto`.
+#   gnuplot -e "dir='DIR'" assets/gnuplot/pareto.gp   (reads DIR/pareto.csv)
+# Relative error of U_swim (left) and eta (right) against the line
+# reference (n_b = 52, K = 192) versus wall time of one period, log-log.
+# Filled markers: N = 16 (default scene); open markers: N = 50.
+# The dashed line is the 1e-3 target of the standard preset. Restyle freely.
+if (!exists("dir")) dir = "screenshots"
+f = dir."/pareto.csv"
+set datafile separator ","
+set datafile missing "nan"
+fams = "line\\ n_b samples\\ K CG\\ tol rings\\ m quality RFT"
+fam(i) = word("line_n_b samples_K CG_tol rings_m quality RFT", i)
+famname(i) = i == 1 ? "line n_b" : i == 2 ? "samples K" : i == 3 ? "CG tol" : i == 4 ? "rings m" : i == 5 ? "quality" : "RFT"
+pt_full(i) = i == 1 ? 7 : i == 2 ? 5 : i == 3 ? 9 : i == 4 ? 11 : i == 5 ? 13 : 15
+pt_open(i) = pt_full(i) - 1
+sel(i, n, col) = (strcol(2) eq famname(i) && $1 == n) ? column(col) : NaN
+set logscale xy
+set format x "10^{%L}"
+set format y "10^{%L}"
+set grid
+set xlabel "wall time of one period (s)"
+set key outside right top box opaque font ",10"
+do for [term in "pngcairo pdfcairo"] {
+    if (term eq "pngcairo") {
+        set terminal pngcairo size 1500,620 font "DejaVu Sans,12"
+        set output dir."/pareto.png"
+    } else {
+        set terminal pdfcairo size 11in,4.5in font "DejaVu Sans,10"
+        set output dir."/pareto.pdf"
+    }
+    set multiplot layout 1,2 title "bacillaria: speed against accuracy (L_r/h = 8.7, N_{/Symbol l} = 0.2; 2 cores)"
+    set ylabel "relative error of U_{swim}"
+    unset key
+    plot for [i=1:6] f using (sel(i,16,7)):(sel(i,16,10)) with points pt pt_full(i) ps 1.4 lc i title famname(i)." (N = 16)", \
+         for [i=1:6] f using (sel(i,50,7)):(sel(i,50,10)) with points pt pt_open(i) ps 1.4 lc i title famname(i)." (N = 50)", \
+         1e-3 with lines dt 2 lc "black" title "1e-3"
+    set ylabel "relative error of {/Symbol h}"
+    set key outside right top box opaque font ",10"
+    plot for [i=1:5] f using (sel(i,16,7)):(sel(i,16,11)) with points pt pt_full(i) ps 1.4 lc i title famname(i)." (N = 16)", \
+         for [i=1:5] f using (sel(i,50,7)):(sel(i,50,11)) with points pt pt_open(i) ps 1.4 lc i title famname(i)." (N = 50)", \
+         1e-3 with lines dt 2 lc "black" title "1e-3"
+    unset multiplot
+}
