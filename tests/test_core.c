@@ -400,6 +400,47 @@ static void test_stokeslet_breaks_rpy_does_not(void **state)
     }
 }
 
+/* Large dense systems go through mixed precision (single-precision
+ * Cholesky refined to double, dsposv); the answer is the double-precision
+ * one. Measured: U 1.1e-14, Omega 2.3e-15, power 3.7e-16 relative; bound
+ * 1e-12 (the refinement stops at double-precision backward error). */
+static void test_mixed_precision_equals_double(void **state)
+{
+    (void)state;
+    size_t rods = 40, per = 26, n = rods * per; /* 2080 unknowns, planar */
+    double *pos = calloc(3 * n, sizeof *pos), *w = calloc(3 * n, sizeof *w);
+    unsigned seed = 99;
+    for (size_t r = 0; r < rods; r++) {
+        double off = 4.0 * urand(&seed) - 2.0, v = 2.0 * urand(&seed) - 1.0;
+        for (size_t i = 0; i < per; i++) {
+            size_t b = r * per + i;
+            pos[3 * b] = off + 0.55 * ((double)i - 12.5);
+            pos[3 * b + 2] = (double)r - 19.5;
+            w[3 * b] = v;
+        }
+    }
+    bac_err err;
+    bac_solver *s = bac_solver_new(n, 0.516, 1.0, &err);
+    bac_rigid mx, db;
+    assert_int_equal(bac_solver_solve(s, n, pos, w, &mx, &err), BAC_OK);
+    assert_int_equal(mx.mixed, 1);
+    bac_solver_set_mixed(s, 0);
+    assert_int_equal(bac_solver_solve(s, n, pos, w, &db, &err), BAC_OK);
+    assert_int_equal(db.mixed, 0);
+    double us = hypot(db.U[0], db.U[2]);
+    print_message("mixed vs double: dU %.2e, dOmega %.2e, dP %.2e (relative)\n",
+                  hypot(mx.U[0] - db.U[0], mx.U[2] - db.U[2]) / us,
+                  fabs(mx.Omega[1] - db.Omega[1]) / fabs(db.Omega[1]),
+                  fabs(mx.power - db.power) / db.power);
+    ASSERT_ABS(mx.U[0], db.U[0], 1e-12 * us);
+    ASSERT_ABS(mx.U[2], db.U[2], 1e-12 * us);
+    ASSERT_REL(mx.Omega[1], db.Omega[1], 1e-12);
+    ASSERT_REL(mx.power, db.power, 1e-12);
+    bac_solver_free(s);
+    free(pos);
+    free(w);
+}
+
 static void test_bad_solver_args(void **state)
 {
     (void)state;
@@ -422,6 +463,7 @@ int main(void)
         cmocka_unit_test(test_superposition),
         cmocka_unit_test(test_kernels_continuous_and_far),
         cmocka_unit_test(test_stokeslet_breaks_rpy_does_not),
+        cmocka_unit_test(test_mixed_precision_equals_double),
         cmocka_unit_test(test_bad_solver_args),
     };
     return cmocka_run_group_tests_name("core", tests, NULL, NULL);

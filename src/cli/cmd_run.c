@@ -145,7 +145,7 @@ static void print_text(const bac_period *p)
     printf("solve      %d blobs, %d unknowns (%s), %d samples per period, %d solved%s\n",
            p->blobs, p->unknowns, p->planar ? "planar" : "3D", p->samples, p->solves,
            p->solves * 2 == p->samples ? " (half-period mirror symmetry)" : "");
-    printf("           %s; %d threads, %s\n", bac_solver_description(p->method), p->threads,
+    printf("           %s; %d threads, %s\n", bac_solver_description(p->method, p->mixed), p->threads,
            bac_parallel_name(p->parallel));
     if (p->method == BAC_METHOD_ITERATIVE)
         printf("           CG tolerance %.1e: %.1f iterations a solve on average, %d at most\n",

@@ -34,6 +34,9 @@ struct bac_solver {
     size_t x_rows;  /* rows of the warm start in x (0: none) */
     int x_cols;
     bac_cg *cg;
+    float *swork;   /* mixed precision: the single-precision factor and rhs */
+    double *dwork;  /* mixed precision: refinement workspace, m x 7 */
+    int mixed;      /* mixed precision allowed (default on) */
     double *forces; /* 3 cap */
 };
 
@@ -54,6 +57,7 @@ bac_solver *bac_solver_new(size_t nblobs, double a, double mu, bac_err *err)
     s->a = a;
     s->mu = mu;
     s->tol = 1e-8;
+    s->mixed = 1;
     s->rcap = 2 * nblobs;
     s->rhs = malloc(s->rcap * 7 * sizeof *s->rhs);
     s->forces = malloc(3 * nblobs * sizeof *s->forces);
@@ -72,6 +76,8 @@ void bac_solver_free(bac_solver *self)
     free(self->mat);
     free(self->rhs);
     free(self->x);
+    free(self->swork);
+    free(self->dwork);
     bac_cg_free(self->cg);
     free(self->forces);
     free(self);
@@ -87,6 +93,8 @@ void bac_solver_set_method(bac_solver *self, bac_method method, double tol)
     if (tol > 0.0)
         self->tol = tol;
 }
+
+void bac_solver_set_mixed(bac_solver *self, int mixed) { self->mixed = mixed; }
 
 void bac_solver_set_blocks(bac_solver *self, int block)
 {
@@ -126,6 +134,17 @@ static bac_status grow_mat(bac_solver *s, size_t m, bac_err *err)
     if (!mat)
         return bac_fail(err, BAC_ENOMEM, "solver: out of memory for a %zu x %zu matrix", m, m);
     s->mat = mat;
+    if (m >= BAC_MIXED_MIN_UNKNOWNS) {
+        float *sw = realloc(s->swork, m * (m + 7) * sizeof *sw);
+        double *dw = sw ? realloc(s->dwork, 2 * m * 7 * sizeof *dw) : NULL;
+        if (sw)
+            s->swork = sw;
+        if (dw)
+            s->dwork = dw;
+        if (!sw || !dw)
+            return bac_fail(err, BAC_ENOMEM, "solver: out of memory for a %zu x %zu matrix",
+                            m, m);
+    }
     s->mcap = m;
     return BAC_OK;
 }
@@ -211,7 +230,7 @@ bac_status bac_solver_solve(bac_solver *self, size_t n, const double *pos,
             B[row + (size_t)nd * m] = w[3 * b + (size_t)comps[c]];
         }
 
-    int iterations = 0;
+    int iterations = 0, mixed = 0;
     if (self->method == BAC_METHOD_ITERATIVE) {
         if (self->kernel != BAC_KERNEL_RPY)
             return bac_fail(err, BAC_EINPUT, "solver: the iterative solver supports the RPY "
@@ -240,6 +259,27 @@ bac_status bac_solver_solve(bac_solver *self, size_t n, const double *pos,
             return st;
         double *A = self->mat;
         bac_mobility_assemble(self->kernel, planar, n, pos, self->a, self->mu, A, m);
+        if (self->mixed && m >= BAC_MIXED_MIN_UNKNOWNS && self->kernel == BAC_KERNEL_RPY) {
+            /* Single-precision Cholesky refined to double (LAPACK dsposv):
+             * the factorisation at twice the rate, the solution to double
+             * precision; dsposv itself falls back to dpotrf if refinement
+             * does not converge. */
+            double *X = self->dwork, *work = self->dwork + m * 7;
+            lapack_int iter = 0;
+            lapack_int info = LAPACKE_dsposv_work(LAPACK_COL_MAJOR, 'L', (lapack_int)m, nd + 1, A,
+                                                  (lapack_int)m, B, (lapack_int)m, X,
+                                                  (lapack_int)m, work, self->swork, &iter);
+            if (info > 0)
+                return bac_fail(err, BAC_ENUM,
+                                "lapack: dsposv failed at column %d of %zu (matrix not positive "
+                                "definite)",
+                                (int)info, m);
+            if (info < 0)
+                return bac_fail(err, BAC_ENUM, "lapack: dsposv argument %d invalid", (int)-info);
+            memcpy(B, X, m * (size_t)(nd + 1) * sizeof *B);
+            mixed = iter >= 0; /* iter < 0: dsposv fell back to double */
+            goto solved;
+        }
         lapack_int info = LAPACKE_dpotrf_work(LAPACK_COL_MAJOR, 'L', (lapack_int)m, A,
                                               (lapack_int)m);
         if (info > 0)
@@ -254,6 +294,7 @@ bac_status bac_solver_solve(bac_solver *self, size_t n, const double *pos,
         if (info != 0)
             return bac_fail(err, BAC_ENUM, "lapack: dpotrs failed (info %d)", (int)info);
     }
+solved:
 
     /* Small products: Rs = K^T X, F = K^T X_w (X = M^-1 K, X_w = M^-1 w). */
     double Rs[36], F[6];
@@ -321,6 +362,7 @@ bac_status bac_solver_solve(bac_solver *self, size_t n, const double *pos,
     memset(out, 0, sizeof *out);
     out->planar = planar;
     out->iterations = iterations;
+    out->mixed = mixed;
     out->power = power;
     for (int d = 0; d < nd; d++) {
         int gd = dofs[d];

@@ -63,6 +63,7 @@ typedef struct {
     double power;          /* P = sum_b lambda_b . w_b */
     int planar;            /* 1 if the planar path was taken */
     int iterations;        /* iterative method: CG iterations (0 for dense) */
+    int mixed;             /* dense: solved in mixed precision (dsposv) */
 } bac_rigid;
 
 typedef enum {
@@ -80,6 +81,14 @@ void bac_solver_set_kernel(bac_solver *self, bac_kernel kernel);
 /* Dense (default) or iterative; tol is CG's relative residual per column
  * (<= 0 keeps the default 1e-8). */
 void bac_solver_set_method(bac_solver *self, bac_method method, double tol);
+/* Dense systems from this many unknowns are solved in mixed precision
+ * (single-precision Cholesky refined to double, LAPACK dsposv); measured
+ * crossover in README "Speed". */
+#define BAC_MIXED_MIN_UNKNOWNS 2000
+
+/* Allow (1, default) or forbid (0) mixed precision for large dense solves. */
+void bac_solver_set_mixed(bac_solver *self, int mixed);
+
 /* Iterative: the preconditioner's blocks of consecutive blobs (one rigid
  * rod each); 0 for none. */
 void bac_solver_set_blocks(bac_solver *self, int block);

@@ -28,8 +28,11 @@ const char *bac_parallel_name(bac_parallel par)
     }
 }
 
-const char *bac_solver_description(bac_method method)
+const char *bac_solver_description(bac_method method, int mixed)
 {
+    if (method == BAC_METHOD_DENSE && mixed)
+        return "dense mixed-precision Cholesky (LAPACKE dsposv: spotrf refined to double "
+               "precision, on [K | w])";
     if (method == BAC_METHOD_ITERATIVE)
         return "matrix-free preconditioned CG on [K | w] (rod block-diagonal preconditioner, "
                "warm start from the previous sample)";
@@ -137,7 +140,7 @@ char *bac_summary_json(const bac_period *p, const bac_provenance *prov)
     json_object_set_new(run, "commit", json_string(BAC_GIT));
     if (prov && prov->command)
         json_object_set_new(run, "command", json_string(prov->command));
-    json_object_set_new(run, "solver", json_string(bac_solver_description(p->method)));
+    json_object_set_new(run, "solver", json_string(bac_solver_description(p->method, p->mixed)));
     if (p->method == BAC_METHOD_ITERATIVE) {
         json_object_set_new(run, "cg_tolerance", json_real(p->tol));
         json_object_set_new(run, "cg_iterations_mean", json_real(p->iterations_mean));

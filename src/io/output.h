@@ -42,6 +42,6 @@ char *bac_timeseries_csv(const bac_period *p, size_t *len);
 
 /* One-line names used in the records. */
 const char *bac_parallel_name(bac_parallel par);
-const char *bac_solver_description(bac_method method);
+const char *bac_solver_description(bac_method method, int mixed);
 
 #endif

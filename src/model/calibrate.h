@@ -70,7 +70,7 @@ int bac_rings_default_count(double p, int m);
 /* The default calibrated layout for aspect p (BAC_CALIB_P_MIN..MAX):
  *   n_dense = max(2, ceil(p / BAC_CALIB_SPACING)) blobs, a and s fitted;
  *   if that dense line misses one of the three frictions by more than 2%
- *   (short rods, p below about 4.3, whose flat ends a dense line of round
+ *   (short rods, p up to 3.5 in the table, whose flat ends a dense line of round
  *   blobs cannot mimic), the n_b in 2..n_dense with the smallest largest
  *   error instead.
  * The spacing 0.55 h is measured: for the default colony the calibrated

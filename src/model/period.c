@@ -251,6 +251,7 @@ typedef struct {
     double tol;
     int block;
     long iterations; /* summed over solves */
+    int mixed;
     int iterations_max;
     sample *out;
     int planar; /* and of all samples */
@@ -296,6 +297,10 @@ static void solve_range(solve_job *job, int first, int stride)
             if (!r.planar) {
 #pragma omp atomic write
                 job->planar = 0;
+            }
+            if (r.mixed) {
+#pragma omp atomic write
+                job->mixed = 1;
             }
         }
     }
@@ -505,6 +510,7 @@ bac_status bac_period_compute(const bac_scene *scene, const bac_period_opts *opt
     out->threads = threads;
     out->parallel = par;
     out->method = method;
+    out->mixed = job.mixed;
     out->tol = job.tol;
     out->iterations_mean = (double)job.iterations / nsolve;
     out->iterations_max = job.iterations_max;

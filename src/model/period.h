@@ -79,6 +79,7 @@ typedef struct {
     int threads;           /* threads used */
     bac_parallel parallel; /* strategy used */
     bac_method method;     /* dense or iterative, as used */
+    int mixed;             /* dense solves in mixed precision (dsposv) */
     double tol;            /* iterative: CG tolerance used */
     double iterations_mean;/* iterative: CG iterations per solve (slowest column) */
     int iterations_max;
