@@ -65,19 +65,44 @@ static void print_help(void)
            "scene (also keys of a --scene file, in a [scene] section):\n");
     for (size_t i = 0; i < np; i++) {
         const bac_param *p = &ps[i];
-        char flag[64], def[32], range[80];
+        char flag[64], def[64], range[80], text[512];
         snprintf(flag, sizeof flag, "--%s %s", p->name, p->metavar);
-        if (p->auto_allowed)
-            snprintf(def, sizeof def, "auto");
-        else
-            snprintf(def, sizeof def, "%g", p->def);
-        snprintf(range, sizeof range, "%c%.10g, %.10g%c", p->min_open ? '(' : '[', p->min,
-                 p->max, p->max_open ? ')' : ']');
+        if (p->choices) {
+            /* the default is a word of the list */
+            const char *c = p->choices;
+            for (int k = 0; k < (int)p->def && strchr(c, '|'); k++)
+                c = strchr(c, '|') + 1;
+            snprintf(def, sizeof def, "%.*s", (int)strcspn(c, "|"), c);
+            snprintf(range, sizeof range, "one of %s", p->choices);
+        } else {
+            if (p->auto_allowed)
+                snprintf(def, sizeof def, "auto");
+            else
+                snprintf(def, sizeof def, "%g", p->def);
+            snprintf(range, sizeof range, "range %c%.10g, %.10g%c", p->min_open ? '(' : '[',
+                     p->min, p->max, p->max_open ? ')' : ']');
+        }
         char unit[32] = "";
         if (strcmp(p->unit, "1"))
             snprintf(unit, sizeof unit, ", in %s", p->unit);
-        printf("  %-22s %s%s\n  %-22s default %s, range %s\n", flag, p->help, unit, "", def,
-               range);
+        snprintf(text, sizeof text, "%s%s; default %s, %s", p->help, unit, def, range);
+        /* flag on its own line, the text wrapped at 78 columns below it */
+        printf("  %s\n", flag);
+        const char *t = text;
+        while (*t) {
+            int w = (int)strlen(t);
+            if (w > 53) {
+                w = 53;
+                while (w > 0 && t[w] != ' ')
+                    w--;
+                if (w == 0)
+                    w = 53;
+            }
+            printf("  %-22s %.*s\n", "", w, t);
+            t += w;
+            while (*t == ' ')
+                t++;
+        }
     }
     printf("\n"
            "  --scene FILE           read scene parameters from an INI file; flags after it\n"

@@ -101,15 +101,15 @@ static const bac_param params[] = {
      "sliding amplitude A between neighbouring rods",
      "neighbours would no longer overlap", offsetof(bac_scene, amplitude), NULL},
     {"samples", "K", "1", BAC_PARAM_INT, 2, 20000, 0, 0, 0, 1,
-     "time samples per period (auto: 8 ceil((32 + 2.5 alpha n_b) / 8), U_swim to 1e-4)", NULL,
+     "time samples per period (auto: the quality preset's rule, 48 for the default scene)", NULL,
      offsetof(bac_scene, samples), NULL},
     {"blobs-per-rod", "n", "1", BAC_PARAM_INT, 1, 10000, 0, 0, 0, 1,
-     "blobs per rod (auto: round(L_r / a))", NULL,
+     "line model: blobs per rod (auto: ceil(L_r / s*), s* the preset's spacing target, 0.55 h at standard)", NULL,
      offsetof(bac_scene, blobs_per_rod), NULL},
     {"blob-radius", "a", "h", BAC_PARAM_DOUBLE, 0, 100, 1, 0, 0, 1,
-     "blob radius (auto: 0.5 h)", NULL, offsetof(bac_scene, blob_radius), NULL},
+     "line model: blob radius (auto: fitted to the cylinder frictions)", NULL, offsetof(bac_scene, blob_radius), NULL},
     {"blob-spacing", "s", "h", BAC_PARAM_DOUBLE, 0, 100, 1, 0, 0, 1,
-     "blob spacing along the rod axis (auto: L_r / n_b)", NULL,
+     "line model: blob spacing along the axis (auto: fitted to the cylinder frictions)", NULL,
      offsetof(bac_scene, blob_spacing), NULL},
     {"rod-model", "line|rings", "1", BAC_PARAM_INT, 0, 1, 0, 0, 0, 0,
      "rod model: a line of blobs on the axis, or rings of blobs on the surface", NULL,
@@ -117,7 +117,9 @@ static const bac_param params[] = {
     {"ring-blobs", "m", "1", BAC_PARAM_INT, 3, 64, 0, 0, 0, 1,
      "rings model: blobs per ring (auto: 6)", NULL, offsetof(bac_scene, ring_blobs), NULL},
     {"quality", "preview|standard|fine", "1", BAC_PARAM_INT, 0, 2, 0, 0, 1, 0,
-     "automatic resolution and samples (measured errors in the README)", NULL,
+     "automatic resolution and samples; measured U_swim error (L_r/h 8.7, N 16 / 50, "
+     "against the converged line model): preview 7e-3 / 5e-3, standard 1.0e-3 / 5.5e-4, "
+     "fine 2.4e-4 / 1.4e-4", NULL,
      offsetof(bac_scene, quality), "preview|standard|fine"},
 };
 
