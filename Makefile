@@ -97,7 +97,8 @@ check: deps
 	  CFLAGS="-g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined" \
 	  LDFLAGS="-fsanitize=address,undefined" test
 
-bench: deps
+bench:
+	@scripts/install-deps --figures
 	@$(MAKE) --no-print-directory all
 	$(BUILD)/bacillaria bench
 

@@ -242,6 +242,40 @@ int bac_cmd_bench(int argc, char **argv)
                    best[0] <= best[1] ? "samples faster" : "BLAS faster");
         }
     }
+    if (!quick) {
+        /* Dense against iterative, same scenes, same answer to the tolerance. */
+        printf("\ndense against iterative (CG, tol 1e-8): ms per solved sample, 8 samples\n");
+        const int ns[] = {16, 60, 120};
+        for (size_t i = 0; i < sizeof ns / sizeof ns[0]; i++) {
+            bac_scene sc;
+            bac_scene_defaults(&sc);
+            sc.nrods = ns[i];
+            sc.samples = 8;
+            double t[2] = {0, 0}, U[2] = {0, 0}, iters = 0;
+            int unknowns = 0;
+            for (int k = 0; k < 2; k++) {
+                bac_period_opts o;
+                bac_period_opts_default(&o);
+                o.threads = threads;
+                o.solver = k ? BAC_SOLVER_ITERATIVE : BAC_SOLVER_DENSE;
+                bac_period p;
+                bac_err err;
+                bac_status st = bac_period_compute(&sc, &o, &p, &err);
+                if (st)
+                    return bac_cli_error("bench", st, err.msg);
+                t[k] = p.wall_seconds / p.solves;
+                U[k] = p.U_swim;
+                unknowns = p.unknowns;
+                if (k)
+                    iters = p.iterations_mean;
+                bac_period_free(&p);
+            }
+            printf("  --nrods %3d  unknowns %5d  dense %9.1f  iterative %9.1f (%.0f iterations)  "
+                   "|dU_swim|/|U_swim| %.1e  (%s faster)\n",
+                   ns[i], unknowns, 1e3 * t[0], 1e3 * t[1], iters,
+                   fabs(U[1] - U[0]) / fabs(U[0]), t[0] <= t[1] ? "dense" : "iterative");
+        }
+    }
     printf("\nfactorisation rates are to be read against DGEMM %.1f GFLOP/s\n", g);
     bac_blas_set_threads(saved);
     return BAC_EXIT_OK;
