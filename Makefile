@@ -15,7 +15,7 @@ VERSION   := 0.1.0
 BUILD     ?= build
 PREFIX    ?= /usr/local
 CC        ?= gcc
-PKGS      := openblas lapacke inih jansson
+PKGS      := openblas lapacke inih jansson ncursesw
 TEST_PKGS := cmocka
 GIT_REV   := $(shell git rev-parse --short HEAD 2>/dev/null || echo unknown)
 
@@ -33,10 +33,10 @@ ALL_CFLAGS = -std=c11 $(OPT) $(WARN) -fopenmp -fno-math-errno -fno-trapping-math
 # Recursive (=) so pkg-config runs after `make deps` installed the packages.
 PKG_CFLAGS = $(shell pkg-config --cflags $(PKGS))
 PKG_LIBS   = $(shell pkg-config --libs $(PKGS))
-LDLIBS     = $(PKG_LIBS) -fopenmp -lm
+LDLIBS     = $(PKG_LIBS) -fopenmp -lpthread -lm
 
 LIB_SRC   := $(wildcard src/core/*.c src/model/*.c)
-APP_SRC   := $(wildcard src/io/*.c)
+APP_SRC   := $(wildcard src/io/*.c src/tui/*.c)
 CLI_SRC   := $(wildcard src/cli/*.c)
 TEST_SRC  := $(wildcard tests/test_*.c)
 LIB_OBJ   := $(LIB_SRC:%.c=$(BUILD)/%.o)
@@ -46,7 +46,7 @@ CLI_NOMAIN:= $(filter-out $(BUILD)/src/cli/main.o,$(CLI_OBJ))
 TEST_BIN  := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%) $(BUILD)/tests/test_library
 HEADERS   := $(wildcard src/core/*.h src/model/*.h)
 
-.PHONY: all deps run test test-run check bench fuzz install clean
+.PHONY: all deps run test test-run check tsan bench fuzz install clean
 
 all: $(BUILD)/bacillaria $(BUILD)/libbacillaria.a
 
@@ -78,9 +78,10 @@ $(BUILD)/tests/test_library: tests/lib_consumer.c $(BUILD)/libbacillaria.a $(HEA
 	$(CC) -std=c11 $(OPT) $(WARN) $(CFLAGS) -o $@ $< $(LDFLAGS) \
 	  $$(PKG_CONFIG_PATH=$(STAGE)/lib/pkgconfig pkg-config --cflags --libs --static bacillaria cmocka)
 
+# In a terminal the explorer; otherwise (a pipe, CI) the default scene's summary.
 run: deps
 	@$(MAKE) --no-print-directory all
-	$(BUILD)/bacillaria run
+	@if [ -t 0 ] && [ -t 1 ]; then $(BUILD)/bacillaria tui; else $(BUILD)/bacillaria run; fi
 
 # Tests run from the project root (they read tests/data and run the program).
 test: deps
@@ -96,6 +97,12 @@ check: deps
 	@$(MAKE) --no-print-directory BUILD=build-san OPT=-O1 \
 	  CFLAGS="-g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined" \
 	  LDFLAGS="-fsanitize=address,undefined" test
+
+# The worker and UI threads of the explorer under ThreadSanitizer.
+tsan: deps
+	@$(MAKE) --no-print-directory BUILD=build-tsan OPT=-O1 \
+	  CFLAGS="-g -fsanitize=thread" LDFLAGS="-fsanitize=thread" build-tsan/tests/test_tui_threads
+	TSAN_OPTIONS=halt_on_error=1 build-tsan/tests/test_tui_threads
 
 bench:
 	@scripts/install-deps --figures
@@ -128,6 +135,6 @@ install: all
 	  'Libs.private: -fopenmp -lm' > $(DESTDIR)$(PREFIX)/lib/pkgconfig/bacillaria.pc
 
 clean:
-	rm -rf build build-san
+	rm -rf build build-san build-tsan
 
 -include $(shell find $(BUILD) -name '*.d' 2>/dev/null)

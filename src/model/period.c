@@ -15,6 +15,7 @@
 #include <unistd.h>
 
 #include "model/colony.h"
+#include "model/period_samples.h"
 
 static const double PI = 3.14159265358979323846;
 
@@ -222,12 +223,9 @@ double bac_trig_absmax(int K, const double *f, double *tmax)
 
 /* ---- the solves -------------------------------------------------------- */
 
-/* Raw per-sample results in internal units. */
-typedef struct {
-    double Ux, Uz, Om, U1x, U1z, MUOx, MUOz, P, Rxx, Rxz, Rzz;
-} sample;
+typedef bac_sample sample;
 
-static void take(sample *s, const bac_rigid *r)
+void bac_sample_take(bac_sample *s, const bac_rigid *r)
 {
     s->Ux = r->U[0];
     s->Uz = r->U[2];
@@ -288,7 +286,7 @@ static void solve_range(solve_job *job, int first, int stride)
             st = bac_solver_solve(s, (size_t)job->nblobs, pos, w, &r, &err);
             if (st)
                 break;
-            take(&job->out[k], &r);
+            bac_sample_take(&job->out[k], &r);
 #pragma omp atomic
             job->iterations += r.iterations;
 #pragma omp critical(bac_period_iter)
@@ -330,6 +328,104 @@ static bac_status alloc_series(bac_period *p, int K, bac_err *err)
     return BAC_OK;
 }
 
+bac_status bac_period_finish_samples(const bac_colony *col, const bac_scene *scene, int K,
+                                     const bac_sample *raw, bac_period *out, bac_err *err)
+{
+    const int N = scene->nrods;
+    bac_status st = alloc_series(out, K, err);
+    if (st)
+        return st;
+    double *Vx = calloc(4 * (size_t)K, sizeof *Vx);
+    if (!Vx) {
+        bac_period_free(out);
+        return bac_fail(err, BAC_ENOMEM, "period: out of memory for %d samples", K);
+    }
+    double *Vz = Vx + K, *V1x = Vz + K, *V1z = V1x + K;
+
+    /* Orientation, lab velocities, mean frame, averages (internal units). */
+    for (int k = 0; k < K; k++)
+        out->Omega[k] = raw[k].Om;
+    bac_spectral_integrate(K, 1.0, out->Omega, out->theta);
+    double ez[2] = {0, 0}, ex[2] = {0, 0}, Ub[2] = {0, 0}, U1b[2] = {0, 0}, U2b[2] = {0, 0};
+    double Rl[3] = {0, 0, 0}, Pm = 0.0; /* <R^FU>_lab: xx, xz, zz */
+    for (int k = 0; k < K; k++) {
+        const sample *s = &raw[k];
+        double c = cos(out->theta[k]), sn = sin(out->theta[k]);
+        Vx[k] = c * s->Ux + sn * s->Uz;
+        Vz[k] = -sn * s->Ux + c * s->Uz;
+        V1x[k] = c * s->U1x + sn * s->U1z;
+        V1z[k] = -sn * s->U1x + c * s->U1z;
+        /* Subproblem 2 on its own: U2' = M_UOmega Omega (not U' - U1'), so
+         * U_swim = U1_swim + U2_swim is a check, not an identity. */
+        double u2x = s->MUOx * s->Om, u2z = s->MUOz * s->Om;
+        U2b[0] += (c * u2x + sn * u2z) / K;
+        U2b[1] += (-sn * u2x + c * u2z) / K;
+        ez[0] += sn / K;
+        ez[1] += c / K;
+        ex[0] += c / K;
+        ex[1] -= sn / K;
+        Ub[0] += Vx[k] / K;
+        Ub[1] += Vz[k] / K;
+        U1b[0] += V1x[k] / K;
+        U1b[1] += V1z[k] / K;
+        /* R(th) Rb R(th)^T with R(th) = [[c, sn], [-sn, c]] on (x, z). */
+        double a = s->Rxx, b = s->Rxz, d = s->Rzz;
+        Rl[0] += (c * c * a + 2 * c * sn * b + sn * sn * d) / K;
+        Rl[1] += (-c * sn * a + (c * c - sn * sn) * b + sn * c * d) / K;
+        Rl[2] += (sn * sn * a - 2 * sn * c * b + c * c * d) / K;
+        Pm += s->P / K;
+    }
+    double nz = hypot(ez[0], ez[1]), nx = hypot(ex[0], ex[1]);
+    ez[0] /= nz;
+    ez[1] /= nz;
+    ex[0] /= nx;
+    ex[1] /= nx;
+    bac_spectral_integrate(K, 1.0, Vx, out->com_x);
+    bac_spectral_integrate(K, 1.0, Vz, out->com_z);
+
+    double Ppull = Ub[0] * (Rl[0] * Ub[0] + Rl[1] * Ub[1]) +
+                   Ub[1] * (Rl[1] * Ub[0] + Rl[2] * Ub[1]);
+    const double L = N, L3 = (double)N * N * N; /* L_c in h */
+    out->U_swim = (Ub[0] * ez[0] + Ub[1] * ez[1]) / L;
+    out->U_x = (Ub[0] * ex[0] + Ub[1] * ex[1]) / L;
+    out->U1_swim = (U1b[0] * ez[0] + U1b[1] * ez[1]) / L;
+    out->U2_swim = (U2b[0] * ez[0] + U2b[1] * ez[1]) / L;
+    out->P_swim = Pm / L3;
+    out->P_pull = Ppull / L3;
+    out->eta = Pm > 0.0 ? Ppull / Pm : 0.0; /* amplitude 0: no stroke, no swimming */
+    out->Omega_max = bac_trig_absmax(K, out->Omega, &out->t_Omega_max);
+
+    double vr[1000];
+    for (int k = 0; k < K; k++) {
+        const sample *s = &raw[k];
+        out->t[k] = (double)k / K;
+        bac_colony_rods(col, out->t[k], NULL, vr);
+        out->gamma_dot[k] = (vr[N - 1] - vr[0]) / (N - 1);
+        out->Ux[k] = s->Ux / L;
+        out->Uz[k] = s->Uz / L;
+        out->U1x[k] = s->U1x / L;
+        out->U1z[k] = s->U1z / L;
+        out->MUOx[k] = s->MUOx / L;
+        out->MUOz[k] = s->MUOz / L;
+        out->P[k] = s->P / L3;
+        out->com_x[k] /= L;
+        out->com_z[k] /= L;
+    }
+    free(Vx);
+    out->scene = *scene;
+    out->layout = col->layout;
+    out->samples = K;
+    int finite = isfinite(out->U_swim) && isfinite(out->U_x) && isfinite(out->eta) &&
+                 isfinite(out->P_swim) && isfinite(out->Omega_max) &&
+                 isfinite(out->U1_swim) && isfinite(out->U2_swim);
+    if (!finite) {
+        double u = out->U_swim, e = out->eta;
+        bac_period_free(out);
+        return bac_fail(err, BAC_ENUM, "period: non-finite summary (U_swim %g, eta %g)", u, e);
+    }
+    return BAC_OK;
+}
+
 bac_status bac_period_compute(const bac_scene *scene, const bac_period_opts *opts_in,
                               bac_period *out, bac_err *err)
 {
@@ -345,7 +441,7 @@ bac_status bac_period_compute(const bac_scene *scene, const bac_period_opts *opt
     bac_status st = bac_colony_init(&col, scene, err);
     if (st)
         return st;
-    const int K = bac_scene_samples(scene, &col.layout), N = scene->nrods;
+    const int K = bac_scene_samples(scene, &col.layout);
     const int nblobs = bac_colony_blobs(&col);
     const int half = !opts.full_period && K % 2 == 0;
     const int nsolve = half ? K / 2 : K;
@@ -416,93 +512,11 @@ bac_status bac_period_compute(const bac_scene *scene, const bac_period_opts *opt
                                        .Rzz = s->Rzz};
         }
 
-    st = alloc_series(out, K, err);
-    if (st) {
-        free(raw);
-        return st;
-    }
-    double *Vx = calloc(4 * (size_t)K, sizeof *Vx);
-    if (!Vx) {
-        free(raw);
-        bac_period_free(out);
-        return bac_fail(err, BAC_ENOMEM, "period: out of memory for %d samples", K);
-    }
-    double *Vz = Vx + K, *V1x = Vz + K, *V1z = V1x + K;
-
-    /* Orientation, lab velocities, mean frame, averages (internal units). */
-    for (int k = 0; k < K; k++)
-        out->Omega[k] = raw[k].Om;
-    bac_spectral_integrate(K, 1.0, out->Omega, out->theta);
-    double ez[2] = {0, 0}, ex[2] = {0, 0}, Ub[2] = {0, 0}, U1b[2] = {0, 0}, U2b[2] = {0, 0};
-    double Rl[3] = {0, 0, 0}, Pm = 0.0; /* <R^FU>_lab: xx, xz, zz */
-    for (int k = 0; k < K; k++) {
-        const sample *s = &raw[k];
-        double c = cos(out->theta[k]), sn = sin(out->theta[k]);
-        Vx[k] = c * s->Ux + sn * s->Uz;
-        Vz[k] = -sn * s->Ux + c * s->Uz;
-        V1x[k] = c * s->U1x + sn * s->U1z;
-        V1z[k] = -sn * s->U1x + c * s->U1z;
-        /* Subproblem 2 on its own: U2' = M_UOmega Omega (not U' - U1'), so
-         * U_swim = U1_swim + U2_swim is a check, not an identity. */
-        double u2x = s->MUOx * s->Om, u2z = s->MUOz * s->Om;
-        U2b[0] += (c * u2x + sn * u2z) / K;
-        U2b[1] += (-sn * u2x + c * u2z) / K;
-        ez[0] += sn / K;
-        ez[1] += c / K;
-        ex[0] += c / K;
-        ex[1] -= sn / K;
-        Ub[0] += Vx[k] / K;
-        Ub[1] += Vz[k] / K;
-        U1b[0] += V1x[k] / K;
-        U1b[1] += V1z[k] / K;
-        /* R(th) Rb R(th)^T with R(th) = [[c, sn], [-sn, c]] on (x, z). */
-        double a = s->Rxx, b = s->Rxz, d = s->Rzz;
-        Rl[0] += (c * c * a + 2 * c * sn * b + sn * sn * d) / K;
-        Rl[1] += (-c * sn * a + (c * c - sn * sn) * b + sn * c * d) / K;
-        Rl[2] += (sn * sn * a - 2 * sn * c * b + c * c * d) / K;
-        Pm += s->P / K;
-    }
-    double nz = hypot(ez[0], ez[1]), nx = hypot(ex[0], ex[1]);
-    ez[0] /= nz;
-    ez[1] /= nz;
-    ex[0] /= nx;
-    ex[1] /= nx;
-    bac_spectral_integrate(K, 1.0, Vx, out->com_x);
-    bac_spectral_integrate(K, 1.0, Vz, out->com_z);
-
-    double Ppull = Ub[0] * (Rl[0] * Ub[0] + Rl[1] * Ub[1]) +
-                   Ub[1] * (Rl[1] * Ub[0] + Rl[2] * Ub[1]);
-    const double L = N, L3 = (double)N * N * N; /* L_c in h */
-    out->U_swim = (Ub[0] * ez[0] + Ub[1] * ez[1]) / L;
-    out->U_x = (Ub[0] * ex[0] + Ub[1] * ex[1]) / L;
-    out->U1_swim = (U1b[0] * ez[0] + U1b[1] * ez[1]) / L;
-    out->U2_swim = (U2b[0] * ez[0] + U2b[1] * ez[1]) / L;
-    out->P_swim = Pm / L3;
-    out->P_pull = Ppull / L3;
-    out->eta = Pm > 0.0 ? Ppull / Pm : 0.0; /* amplitude 0: no stroke, no swimming */
-    out->Omega_max = bac_trig_absmax(K, out->Omega, &out->t_Omega_max);
-
-    double vr[1000];
-    for (int k = 0; k < K; k++) {
-        const sample *s = &raw[k];
-        out->t[k] = (double)k / K;
-        bac_colony_rods(&col, out->t[k], NULL, vr);
-        out->gamma_dot[k] = (vr[N - 1] - vr[0]) / (N - 1);
-        out->Ux[k] = s->Ux / L;
-        out->Uz[k] = s->Uz / L;
-        out->U1x[k] = s->U1x / L;
-        out->U1z[k] = s->U1z / L;
-        out->MUOx[k] = s->MUOx / L;
-        out->MUOz[k] = s->MUOz / L;
-        out->P[k] = s->P / L3;
-        out->com_x[k] /= L;
-        out->com_z[k] /= L;
-    }
-    free(Vx);
+    st = bac_period_finish_samples(&col, scene, K, raw, out, err);
     free(raw);
+    if (st)
+        return st;
 
-    out->scene = *scene;
-    out->layout = col.layout;
     out->blobs = nblobs;
     out->unknowns = (job.planar ? 2 : 3) * nblobs;
     out->solves = nsolve;
@@ -514,16 +528,6 @@ bac_status bac_period_compute(const bac_scene *scene, const bac_period_opts *opt
     out->tol = job.tol;
     out->iterations_mean = (double)job.iterations / nsolve;
     out->iterations_max = job.iterations_max;
-    out->samples = K;
-
-    int finite = isfinite(out->U_swim) && isfinite(out->U_x) && isfinite(out->eta) &&
-                 isfinite(out->P_swim) && isfinite(out->Omega_max) &&
-                 isfinite(out->U1_swim) && isfinite(out->U2_swim);
-    if (!finite) {
-        bac_period_free(out);
-        return bac_fail(err, BAC_ENUM, "period: non-finite summary (U_swim %g, eta %g)",
-                        out->U_swim, out->eta);
-    }
     out->wall_seconds = now_seconds() - t_start;
     return BAC_OK;
 }

@@ -1,0 +1,31 @@
+/*
+ * period_samples.h: the period analysis from raw samples, shared by
+ * bac_period_compute (all samples solved at once) and bac_live (samples
+ * solved one step at a time). Model-internal: not installed as public API
+ * beyond these two declarations.
+ *
+ * A bac_sample holds one instant's solve in internal units (h = 1, T = 1,
+ * mu = 1): body-frame U', Omega, U1', the coupling M_UOmega, power P and the
+ * in-plane translational resistance (xx, xz, zz).
+ */
+#ifndef BAC_PERIOD_SAMPLES_H
+#define BAC_PERIOD_SAMPLES_H
+
+#include "core/solver.h"
+#include "model/colony.h"
+#include "model/period.h"
+
+typedef struct {
+    double Ux, Uz, Om, U1x, U1z, MUOx, MUOz, P, Rxx, Rxz, Rzz;
+} bac_sample;
+
+/* The in-plane parts of one solve. */
+void bac_sample_take(bac_sample *s, const bac_rigid *r);
+
+/* Finish a period from K uniform samples raw[0..K-1] (t_k = k/K): fills the
+ * summary, the time series, scene, layout and samples of out (which owns
+ * its arrays); the solver fields of out are left to the caller. */
+bac_status bac_period_finish_samples(const bac_colony *col, const bac_scene *scene, int K,
+                                     const bac_sample *raw, bac_period *out, bac_err *err);
+
+#endif
