@@ -1,0 +1,215 @@
+/*
+ * live.c: the colony stepped one sample at a time, see live.h.
+ *
+ * Lab-frame state for drawing: theta and the centre of mass advance by the
+ * trapezoidal rule between consecutive samples (the view's smooth motion);
+ * the period's reported numbers come from bac_period_finish_samples, the
+ * same spectral analysis as `bacillaria run`, once the K-th sample is in.
+ * The lab frame is not reset at period ends, so the trail is continuous.
+ */
+#include "model/live.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+#include <time.h>
+
+#include "core/solver.h"
+#include "model/colony.h"
+#include "model/period_samples.h"
+
+struct bac_live {
+    bac_scene scene;
+    bac_colony col;
+    bac_solver *solver;
+    int K, nblobs, unknowns;
+    int k;           /* next sample */
+    int periods;
+    double t;        /* running time of the last solved sample */
+    double theta, com_x, com_z; /* lab, internal units (h) */
+    double last_vx, last_vz, last_om; /* lab velocity and rate at the last sample */
+    int have_last;
+    bac_sample *raw; /* K: this period's samples */
+    double *omega, *uz; /* K: series for the view (output units) */
+    double *pos;     /* 6 nblobs: positions and w */
+    double *xr;      /* nrods: rod centres x' */
+    double step_seconds;
+    bac_period period; /* the last completed period */
+    int have_period;
+};
+
+static double now_seconds(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+bac_live *bac_live_new(const bac_scene *scene, const bac_period_opts *opts, bac_err *err)
+{
+    bac_live *l = calloc(1, sizeof *l);
+    if (!l) {
+        bac_fail(err, BAC_ENOMEM, "live: out of memory");
+        return NULL;
+    }
+    l->scene = *scene;
+    if (bac_colony_init(&l->col, scene, err)) {
+        free(l);
+        return NULL;
+    }
+    l->K = bac_scene_samples(scene, &l->col.layout);
+    l->nblobs = bac_colony_blobs(&l->col);
+    int flat = l->col.layout.model == BAC_ROD_LINE && (!opts || opts->path != BAC_PATH_3D);
+    l->unknowns = (flat ? 2 : 3) * l->nblobs;
+    l->solver = bac_solver_new((size_t)l->nblobs, l->col.layout.blob_radius, 1.0, err);
+    l->raw = calloc((size_t)l->K, sizeof *l->raw);
+    l->omega = calloc(2 * (size_t)l->K, sizeof *l->omega);
+    l->pos = malloc(6 * (size_t)l->nblobs * sizeof *l->pos);
+    l->xr = malloc((size_t)scene->nrods * sizeof *l->xr);
+    if (!l->solver || !l->raw || !l->omega || !l->pos || !l->xr) {
+        if (l->solver)
+            bac_fail(err, BAC_ENOMEM, "live: out of memory for %d blobs", l->nblobs);
+        bac_live_free(l);
+        return NULL;
+    }
+    l->uz = l->omega + l->K;
+    if (opts) {
+        bac_solver_set_path(l->solver, opts->path);
+        bac_solver_set_kernel(l->solver, opts->kernel);
+        if (opts->solver == BAC_SOLVER_ITERATIVE)
+            bac_solver_set_method(l->solver, BAC_METHOD_ITERATIVE, opts->tol);
+    }
+    bac_solver_set_blocks(l->solver, l->col.layout.blobs_per_rod);
+    bac_colony_rods(&l->col, 0.0, l->xr, NULL);
+    return l;
+}
+
+void bac_live_free(bac_live *self)
+{
+    if (!self)
+        return;
+    bac_solver_free(self->solver);
+    free(self->raw);
+    free(self->omega);
+    free(self->pos);
+    free(self->xr);
+    if (self->have_period)
+        bac_period_free(&self->period);
+    free(self);
+}
+
+bac_status bac_live_step(bac_live *self, bac_err *err)
+{
+    double t0 = now_seconds();
+    const int K = self->K, N = self->scene.nrods;
+    double tk = (double)self->k / K;
+    double *w = self->pos + 3 * self->nblobs;
+    bac_colony_shape(&self->col, tk, self->pos, w);
+    bac_rigid r;
+    bac_status st = bac_solver_solve(self->solver, (size_t)self->nblobs, self->pos, w, &r, err);
+    if (st)
+        return st;
+    bac_sample *s = &self->raw[self->k];
+    bac_sample_take(s, &r);
+    self->omega[self->k] = s->Om;
+    self->uz[self->k] = s->Uz / N;
+
+    /* Lab frame: trapezoidal steps between samples (internal units). */
+    double c = cos(self->theta), sn = sin(self->theta);
+    double vx = c * s->Ux + sn * s->Uz, vz = -sn * s->Ux + c * s->Uz;
+    if (self->have_last) {
+        double dt = 1.0 / K;
+        self->theta += 0.5 * (self->last_om + s->Om) * dt;
+        /* re-rotate with the new angle for the end point of the step */
+        c = cos(self->theta);
+        sn = sin(self->theta);
+        vx = c * s->Ux + sn * s->Uz;
+        vz = -sn * s->Ux + c * s->Uz;
+        self->com_x += 0.5 * (self->last_vx + vx) * dt;
+        self->com_z += 0.5 * (self->last_vz + vz) * dt;
+        self->t += dt;
+    }
+    self->last_vx = vx;
+    self->last_vz = vz;
+    self->last_om = s->Om;
+    self->have_last = 1;
+    bac_colony_rods(&self->col, tk, self->xr, NULL);
+
+    if (++self->k == K) {
+        bac_period p;
+        st = bac_period_finish_samples(&self->col, &self->scene, K, self->raw, &p, err);
+        if (st)
+            return st;
+        p.blobs = self->nblobs;
+        p.unknowns = self->unknowns;
+        p.solves = K;
+        p.planar = r.planar;
+        p.threads = 1;
+        p.parallel = BAC_PAR_BLAS;
+        p.method = r.iterations > 0 ? BAC_METHOD_ITERATIVE : BAC_METHOD_DENSE;
+        p.mixed = r.mixed;
+        if (self->have_period)
+            bac_period_free(&self->period);
+        self->period = p;
+        self->have_period = 1;
+        self->periods++;
+        self->k = 0;
+    }
+    self->step_seconds = now_seconds() - t0;
+    return BAC_OK;
+}
+
+void bac_live_get(const bac_live *self, bac_live_state *o)
+{
+    const double L = self->scene.nrods;
+    memset(o, 0, sizeof *o);
+    o->k = self->k;
+    o->K = self->K;
+    o->periods = self->periods;
+    o->t = self->t;
+    o->theta = self->theta;
+    o->com_x = self->com_x / L;
+    o->com_z = self->com_z / L;
+    int last = (self->k + self->K - 1) % self->K;
+    o->Ux = self->raw[last].Ux / L;
+    o->Uz = self->raw[last].Uz / L;
+    o->Omega = self->raw[last].Om;
+    o->step_seconds = self->step_seconds;
+    o->nrods = self->scene.nrods;
+    o->blobs = self->nblobs;
+    o->layout = self->col.layout;
+    o->unknowns = self->unknowns;
+    o->have_period = self->have_period;
+    if (self->have_period) {
+        const bac_period *p = &self->period;
+        o->U_swim = p->U_swim;
+        o->U1_swim = p->U1_swim;
+        o->U2_swim = p->U2_swim;
+        o->eta = p->eta;
+        o->Omega_max = p->Omega_max;
+        o->P_swim = p->P_swim;
+    }
+}
+
+const double *bac_live_omega(const bac_live *self) { return self->omega; }
+
+const double *bac_live_uz(const bac_live *self) { return self->uz; }
+
+void bac_live_rods(const bac_live *self, double *x, double *z, double *ax, double *az)
+{
+    const int N = self->scene.nrods;
+    const double L = N;
+    double c = cos(self->theta), sn = sin(self->theta);
+    for (int n = 0; n < N; n++) {
+        double bx = self->xr[n], bz = n - 0.5 * (N - 1); /* body frame, h */
+        x[n] = (self->com_x + c * bx + sn * bz) / L;
+        z[n] = (self->com_z - sn * bx + c * bz) / L;
+        ax[n] = c; /* the rod axis e'_x in the lab */
+        az[n] = -sn;
+    }
+}
+
+const bac_period *bac_live_period(const bac_live *self)
+{
+    return self->have_period ? &self->period : NULL;
+}

@@ -1,0 +1,69 @@
+/*
+ * live.h: the colony stepped in time, one sample at a time, for a live view
+ * (the terminal explorer) and for anything that wants to watch a period
+ * being computed.
+ *
+ * A bac_live is planned once for a scene (layout, solver, samples K, as
+ * bac_period_compute would choose them) and then stepped: each
+ * bac_live_step solves the free-swimmer problem at the next sample t_k =
+ * k T / K (no half-period shortcut: every step is a real instant) and
+ * advances the lab-frame orientation theta and centre of mass by the
+ * trapezoidal rule, for drawing. When the K-th sample of a period is in,
+ * the period is finished exactly as bac_period_compute finishes one
+ * (spectral theta, mean frame, U_swim, eta, ...): the same numbers and the
+ * same files as `bacillaria run`.
+ *
+ * Threads: a bac_live is used by one thread (the worker). The state getters
+ * return copies or pointers valid until the next step; a UI thread reads a
+ * copy the worker publishes (src/tui does that under its own lock). Nothing
+ * prints. Units as bac_period: L_c = N h, T, mu.
+ */
+#ifndef BAC_LIVE_H
+#define BAC_LIVE_H
+
+#include "core/bac_err.h"
+#include "model/period.h"
+#include "model/scene.h"
+
+typedef struct bac_live bac_live;
+
+/* Plan a live run for scene (validated here). NULL with err on failure. */
+bac_live *bac_live_new(const bac_scene *scene, const bac_period_opts *opts, bac_err *err);
+void bac_live_free(bac_live *self); /* NULL is a no-op */
+
+/* Solve the next sample; on the last sample of a period, finish it. */
+bac_status bac_live_step(bac_live *self, bac_err *err);
+
+/* What a view needs, copied out. */
+typedef struct {
+    int k, K;              /* next sample to solve, samples per period */
+    int periods;           /* periods completed */
+    double t;              /* time of the last solved sample, in T (running) */
+    double theta;          /* lab orientation at t, rad */
+    double com_x, com_z;   /* lab centre of mass at t, L_c */
+    double Ux, Uz, Omega;  /* body-frame velocity at t, L_c/T and 1/T */
+    double step_seconds;   /* wall time of the last step */
+    int nrods, blobs;
+    bac_layout layout;
+    int unknowns;
+    int have_period;       /* a period is complete: summary below is valid */
+    double U_swim, U1_swim, U2_swim, eta, Omega_max, P_swim;
+} bac_live_state;
+
+void bac_live_get(const bac_live *self, bac_live_state *out);
+
+/* The current period's samples so far: Omega(t_j) and U'_z(t_j), j < k (and
+ * the rest of the previous period's values, or 0), K values each. Valid
+ * until the next step. */
+const double *bac_live_omega(const bac_live *self);
+const double *bac_live_uz(const bac_live *self);
+
+/* Rod centres and axis directions in the lab frame at the last solved
+ * sample: x, z (L_c) and the unit axis (ax, az), nrods each. */
+void bac_live_rods(const bac_live *self, double *x, double *z, double *ax, double *az);
+
+/* The last completed period, as bac_period_compute would return it; NULL
+ * before the first one. Valid until the next step that completes a period. */
+const bac_period *bac_live_period(const bac_live *self);
+
+#endif
