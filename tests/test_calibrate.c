@@ -7,7 +7,8 @@
  * - the blob-line friction is the resistance of the line: translating or
  *   rotating it rigidly costs f U^2 of power;
  * - the shipped table assets/calibration_line.csv is what the code computes
- *   (regenerated here, 1e-9), so the table and bac_scene_layout's rule agree;
+ *   (regenerated here, 1e-7: the fit's measured reproducibility under
+ *   round-off is 3e-9), so the table and bac_scene_layout's rule agree;
  * - the target: all three friction errors within 2% for every p in
  *   [2.2, 20.85] of the table (measured worst: 1.97% at p = 3.6);
  * - a denser line converges to its dense limit: the errors change by less
@@ -96,11 +97,16 @@ static void test_table_matches_code_and_target(void **state)
         bac_err err;
         assert_int_equal(bac_calibrate_default(p, &c, &err), BAC_OK);
         assert_int_equal(c.layout.blobs_per_rod, nb);
-        ASSERT_REL(c.layout.blob_radius, a, 1e-9);
-        ASSERT_REL(c.layout.blob_spacing, s, 1e-9);
-        ASSERT_ABS(c.err_par, ep, 1e-9);
-        ASSERT_ABS(c.err_perp, eq, 1e-9);
-        ASSERT_ABS(c.err_rot, er, 1e-9);
+        /* The fit is reproducible to about 3e-9 (measured: the same table
+         * computed with two assemblies of the same RPY matrix, differing
+         * only in round-off, differs by up to 3.3e-9, the two-parameter fit
+         * being ill-conditioned); 1e-7 leaves room for other BLAS kernels
+         * and still catches any change of the rule. */
+        ASSERT_REL(c.layout.blob_radius, a, 1e-7);
+        ASSERT_REL(c.layout.blob_spacing, s, 1e-7);
+        ASSERT_ABS(c.err_par, ep, 1e-7);
+        ASSERT_ABS(c.err_perp, eq, 1e-7);
+        ASSERT_ABS(c.err_rot, er, 1e-7);
         assert_true((nb - 1) * s <= p * (1 + 1e-12));
         double m = bac_calib_max_error(&c);
         if (p >= 2.2 - 1e-9 && p <= 20.85 + 1e-9 && m > worst) {

@@ -204,8 +204,10 @@ static bac_status fit(const fit_ctx *c, double *x, double r[3], int *iterations,
             double cn = sumsq(rn);
             if (cn < cost) {
                 improved = 1;
-                /* converged when the step in ln(parameter) is below 1e-11 */
-                done = sc * big < 1e-11;
+                /* converged when a near-Gauss-Newton step (small damping) in
+                 * ln(parameter) is below 1e-12: the fit is then reproducible to
+                 * the round-off of the frictions, not to where damping stalled */
+                done = sc * big < 1e-12 && lambda <= 1e-6;
                 memcpy(x, xn, 3 * sizeof *x);
                 memcpy(r, rn, sizeof rn);
                 cost = cn;
