@@ -22,6 +22,7 @@ int bac_cli_error(const char *cmd, bac_status st, const char *msg);
 int bac_cmd_run(int argc, char **argv);
 int bac_cmd_bench(int argc, char **argv);
 int bac_cmd_calibrate(int argc, char **argv);
+int bac_cmd_tui(int argc, char **argv); /* src/cli/cmd_tui.c: the explorer */
 
 /* `bacillaria bench --stability [--out DIR]` (src/cli/cmd_stability.c):
  * where each method breaks, with numbers; writes DIR/stability_*.csv and

@@ -20,6 +20,7 @@ static void usage(FILE *f)
             "  run        one scene, one period: its summary and time series\n"
             "  calibrate  blob layouts that behave like the cylinder, and their errors\n"
             "  bench      timings and rates of the solver (blobs, unknowns, GFLOP/s)\n"
+            "  tui        the terminal explorer: watch it swim, change the scene live\n"
             "\n"
             "  bacillaria COMMAND --help   flags of a command\n"
             "  bacillaria --version\n");
@@ -44,6 +45,8 @@ int main(int argc, char **argv)
         return bac_cmd_run(argc - 1, argv + 1);
     if (!strcmp(cmd, "calibrate"))
         return bac_cmd_calibrate(argc - 1, argv + 1);
+    if (!strcmp(cmd, "tui"))
+        return bac_cmd_tui(argc - 1, argv + 1);
     if (!strcmp(cmd, "bench"))
         return bac_cmd_bench(argc - 1, argv + 1);
     fprintf(stderr, "bacillaria: error: unknown command '%s' (see bacillaria --help)\n", cmd);

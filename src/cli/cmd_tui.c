@@ -1,0 +1,157 @@
+/*
+ * cmd_tui.c: `bacillaria tui`, the terminal explorer (src/tui/tui.h).
+ *
+ * The scene flags are `run`'s (built from the parameter table; --scene
+ * FILE applies where it stands, so later flags override it), plus --out
+ * DIR (where 'w' writes summary.json and timeseries.csv, default
+ * ./bacillaria-out), --speed S (solver steps per second, or max) and
+ * --threads. The scene is validated before the screen opens, so a bad flag
+ * is a one-line error and exit status 2, like run. Errors from inside the
+ * explorer are printed after the terminal is restored. A SIGTERM or SIGHUP
+ * exits with 128 + the signal; Ctrl-C is a way to quit (status 0).
+ */
+#include <getopt.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli/cli.h"
+#include "io/scene_file.h"
+#include "model/scene.h"
+#include "tui/tui.h"
+
+enum { OPT_PARAM = 1000, OPT_SCENE = 2000, OPT_OUT, OPT_SPEED, OPT_THREADS, OPT_HELP };
+
+static void print_help(void)
+{
+    size_t np;
+    const bac_param *ps = bac_params(&np);
+    printf("usage: bacillaria tui [flags]\n\n"
+           "The terminal explorer: watch the colony swim while it is computed, one time\n"
+           "sample a step, and change N_lambda, L_r/h, N, alpha, quality and speed live.\n"
+           "Press ? inside for the keys.\n\n"
+           "scene (as bacillaria run; see bacillaria run --help for ranges):\n");
+    for (size_t i = 0; i < np; i++)
+        printf("  --%-20s %s\n", ps[i].name, ps[i].help);
+    printf("  --%-20s read scene parameters from an INI file; later flags override it\n\n",
+           "scene FILE");
+    printf("explorer:\n"
+           "  --out DIR              where w writes summary.json, timeseries.csv\n"
+           "                         (default ./bacillaria-out)\n"
+           "  --speed S|max          solver steps per second (default 60)\n"
+           "  --threads T            solver threads (default: OMP_NUM_THREADS or cores)\n"
+           "  --help\n\n"
+           "Needs a terminal of at least 80x24 with UTF-8 (braille drawing).\n");
+}
+
+static char *join_args(int argc, char **argv)
+{
+    size_t n = 16;
+    for (int i = 0; i < argc; i++)
+        n += strlen(argv[i]) + 1;
+    char *s = malloc(n);
+    if (!s)
+        return NULL;
+    strcpy(s, "bacillaria");
+    for (int i = 0; i < argc; i++) {
+        strcat(s, " ");
+        strcat(s, argv[i]);
+    }
+    return s;
+}
+
+int bac_cmd_tui(int argc, char **argv)
+{
+    const char *cmd = "tui";
+    size_t np;
+    const bac_param *ps = bac_params(&np);
+    struct option opts[64];
+    size_t no = 0;
+    for (size_t i = 0; i < np && no < 48; i++)
+        opts[no++] = (struct option){ps[i].name, required_argument, NULL, OPT_PARAM + (int)i};
+    opts[no++] = (struct option){"scene", required_argument, NULL, OPT_SCENE};
+    opts[no++] = (struct option){"out", required_argument, NULL, OPT_OUT};
+    opts[no++] = (struct option){"speed", required_argument, NULL, OPT_SPEED};
+    opts[no++] = (struct option){"threads", required_argument, NULL, OPT_THREADS};
+    opts[no++] = (struct option){"help", no_argument, NULL, OPT_HELP};
+    opts[no++] = (struct option){NULL, 0, NULL, 0};
+
+    tui_options o;
+    memset(&o, 0, sizeof o);
+    bac_scene_defaults(&o.scene);
+    bac_period_opts_default(&o.opts);
+    o.steps_per_second = 60;
+    o.out_dir = "bacillaria-out";
+    bac_err err;
+    bac_status st;
+    char msg[BAC_ERR_LEN + 128];
+
+    opterr = 0;
+    optind = 1;
+    int c;
+    while ((c = getopt_long(argc, argv, ":", opts, NULL)) != -1) {
+        if (c >= OPT_PARAM && c < OPT_PARAM + (int)np) {
+            const bac_param *p = &ps[c - OPT_PARAM];
+            if ((st = bac_scene_set(&o.scene, p, optarg, &err))) {
+                snprintf(msg, sizeof msg, "--%s: %s", p->name, err.msg);
+                return bac_cli_error(cmd, st, msg);
+            }
+            continue;
+        }
+        switch (c) {
+        case OPT_SCENE:
+            if ((st = bac_scene_read_file(optarg, &o.scene, &err)))
+                return bac_cli_error(cmd, st == BAC_EIO ? BAC_EINPUT : st, err.msg);
+            break;
+        case OPT_OUT:
+            o.out_dir = optarg;
+            break;
+        case OPT_SPEED:
+            if (!strcmp(optarg, "max")) {
+                o.steps_per_second = 0;
+                break;
+            }
+            if ((st = bac_parse_double(optarg, "speed", &o.steps_per_second, &err)))
+                return bac_cli_error(cmd, st, err.msg);
+            if (!(o.steps_per_second >= 1 && o.steps_per_second <= 1000)) {
+                snprintf(msg, sizeof msg, "--speed must be in [1, 1000] or max, got %s", optarg);
+                return bac_cli_error(cmd, BAC_EINPUT, msg);
+            }
+            break;
+        case OPT_THREADS:
+            if ((st = bac_parse_int(optarg, "threads", &o.opts.threads, &err)))
+                return bac_cli_error(cmd, st, err.msg);
+            if (o.opts.threads < 1 || o.opts.threads > 1024) {
+                snprintf(msg, sizeof msg, "--threads must be in [1, 1024], got %s", optarg);
+                return bac_cli_error(cmd, BAC_EINPUT, msg);
+            }
+            break;
+        case OPT_HELP:
+            print_help();
+            return BAC_EXIT_OK;
+        case ':':
+            snprintf(msg, sizeof msg, "flag '%s' needs a value", argv[optind - 1]);
+            return bac_cli_error(cmd, BAC_EINPUT, msg);
+        default:
+            snprintf(msg, sizeof msg, "unknown flag '%s' (see bacillaria tui --help)",
+                     argv[optind - 1]);
+            return bac_cli_error(cmd, BAC_EINPUT, msg);
+        }
+    }
+    if (optind < argc) {
+        snprintf(msg, sizeof msg, "unexpected argument '%s' (see bacillaria tui --help)",
+                 argv[optind]);
+        return bac_cli_error(cmd, BAC_EINPUT, msg);
+    }
+    if ((st = bac_scene_layout(&o.scene, NULL, &err)))
+        return bac_cli_error(cmd, st, err.msg);
+
+    char *command = join_args(argc, argv);
+    o.command = command;
+    st = bac_tui_run(&o, &err);
+    free(command);
+    if (st)
+        return bac_cli_error(cmd, st, err.msg);
+    int sig = bac_tui_signal();
+    return sig && sig != 2 /* SIGINT: Ctrl-C quits */ ? 128 + sig : BAC_EXIT_OK;
+}

@@ -1,0 +1,800 @@
+/*
+ * tui.c: the screen of the terminal explorer (tui.h, part 3); the only
+ * file of bacillaria that includes curses.
+ *
+ * What it shows, from one tui_snapshot a frame (src/tui/tui_worker.c):
+ *   - the colony in the lab frame, z up, drawn in braille (U+2800..): each
+ *     rod a segment centre +- L_r/2 along its axis (bac_live_rods, lengths
+ *     in L_c), the view centred on the centre of mass and scaled to the
+ *     largest extent seen in this scene, with the centre-of-mass trail;
+ *   - Omega(t) and U'_z(t) over the current period, braille line plots
+ *     (this period bright, the rest of the previous one dim);
+ *   - the controls (value, unit, range from the parameter table), the last
+ *     period's summary, the resolution and what it is worth (the measured
+ *     error of the preset), the steps per second achieved; a scene whose
+ *     step takes longer than 1/30 s says so and shows its progress.
+ * What it does not do: step the solver (the worker thread does), decide
+ * what a key means (tui_keys.c), print outside the screen.
+ *
+ * Threads: this is the UI thread. It reads the worker's state only through
+ * tui_worker_snapshot (a copy under the worker's mutex) and posts requests;
+ * it never waits for a solve. Frames are drawn at 20 per second (getch
+ * times out at the next frame), and after every key that changed something.
+ * Each frame is built on stdscr and written with one refresh().
+ *
+ * The terminal is restored on every way out: quit keys, SIGINT, SIGTERM
+ * and SIGHUP (the handlers only set a flag; the loop sees it within a
+ * frame, ends curses, then stops the worker), and errors after the screen
+ * was opened. newterm is used instead of initscr so that a terminal that
+ * cannot be opened is an error value, not an exit.
+ */
+#define NCURSES_WIDECHAR 1
+
+#include <curses.h>
+#include <langinfo.h>
+#include <locale.h>
+#include <math.h>
+#include <signal.h>
+#include <stdarg.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+#include <wchar.h>
+
+#include "tui/tui.h"
+
+#define MIN_COLS 80
+#define MIN_LINES 24
+#define FRAME_SECONDS 0.05 /* 20 frames a second */
+#define LIVE_STEP_SECONDS (1.0 / 30) /* slower than this is not "live" */
+#define RIGHT_MIN 40
+#define RIGHT_MAX 56
+
+/* Measured relative errors of each quality preset, against the converged
+ * line model (n_b = 52, K = 192), for the default scene (N = 16, L_r/h =
+ * 8.7, N_lambda = 0.2); at N = 50 they are similar or smaller. From
+ * README.md, section "Accuracy (measured)", table "Quality presets"
+ * (`bacillaria bench --pareto`, data in screenshots/pareto.csv). Other
+ * scenes: indicative, not measured. */
+static const struct {
+    const char *name;
+    double u_swim, eta;
+} preset_error[3] = {
+    {"preview", 7e-3, 6.4e-3},
+    {"standard", 1.0e-3, 2.6e-5},
+    {"fine", 2.4e-4, 1.0e-4},
+};
+
+enum {
+    PAIR_ROD = 1,
+    PAIR_ROD1,
+    PAIR_ROD2,
+    PAIR_TRAIL,
+    PAIR_OMEGA,
+    PAIR_UZ,
+    PAIR_TITLE,
+    PAIR_ERROR,
+    PAIR_GOOD,
+    PAIR_WARN,
+    PAIR_SELECT
+};
+
+static volatile sig_atomic_t got_signal;
+
+static void on_signal(int sig)
+{
+    got_signal = sig;
+}
+
+static int colors_ok;
+
+static attr_t pair_attr(int pair)
+{
+    return colors_ok ? (attr_t)COLOR_PAIR(pair) : 0;
+}
+
+typedef struct {
+    int y, x, h, w;
+} rect;
+
+/* ---- text ---- */
+
+/* Display width of the first n wide chars. */
+static int wwidth(const wchar_t *w, int n)
+{
+    int c = 0;
+    for (int i = 0; i < n && w[i]; i++) {
+        int d = wcwidth(w[i]);
+        c += d > 0 ? d : 0;
+    }
+    return c;
+}
+
+/* Print formatted UTF-8 text at (y, x), at most maxw columns. Returns the
+ * columns written. */
+static int put(int y, int x, int maxw, attr_t attr, const char *fmt, ...)
+#if defined(__GNUC__)
+    __attribute__((format(printf, 5, 6)))
+#endif
+    ;
+
+static int put(int y, int x, int maxw, attr_t attr, const char *fmt, ...)
+{
+    if (maxw <= 0 || y < 0 || y >= LINES || x < 0 || x >= COLS)
+        return 0;
+    char buf[1024];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(buf, sizeof buf, fmt, ap);
+    va_end(ap);
+    wchar_t w[1024];
+    size_t n = mbstowcs(w, buf, 1023);
+    if (n == (size_t)-1) {
+        /* not valid in this locale: show it byte by byte */
+        for (n = 0; buf[n] && n < 1023; n++)
+            w[n] = (unsigned char)buf[n] < 128 ? (wchar_t)buf[n] : L'?';
+    }
+    w[n] = 0;
+    if (maxw > COLS - x)
+        maxw = COLS - x;
+    int cols = 0, len = 0;
+    while (w[len]) {
+        int d = wcwidth(w[len]);
+        if (d < 0)
+            d = 0;
+        if (cols + d > maxw)
+            break;
+        cols += d;
+        len++;
+    }
+    attron(attr);
+    mvaddnwstr(y, x, w, len);
+    attroff(attr);
+    return cols;
+}
+
+/* A box with a title in its top border (and an optional note in the
+ * bottom border, right-aligned). */
+static void frame(rect r, const char *title, const char *note)
+{
+    if (r.w < 2 || r.h < 2)
+        return;
+    attr_t a = pair_attr(PAIR_TITLE);
+    attron(a);
+    for (int x = 1; x < r.w - 1; x++) {
+        mvaddstr(r.y, r.x + x, "─");
+        mvaddstr(r.y + r.h - 1, r.x + x, "─");
+    }
+    for (int y = 1; y < r.h - 1; y++) {
+        mvaddstr(r.y + y, r.x, "│");
+        mvaddstr(r.y + y, r.x + r.w - 1, "│");
+    }
+    mvaddstr(r.y, r.x, "┌");
+    mvaddstr(r.y, r.x + r.w - 1, "┐");
+    mvaddstr(r.y + r.h - 1, r.x, "└");
+    mvaddstr(r.y + r.h - 1, r.x + r.w - 1, "┘");
+    attroff(a);
+    if (title && *title)
+        put(r.y, r.x + 2, r.w - 4, A_BOLD, " %s ", title);
+    if (note && *note) {
+        wchar_t w[256];
+        size_t n = mbstowcs(w, note, 255);
+        int cols = n == (size_t)-1 ? (int)strlen(note) : wwidth(w, (int)n);
+        int x = r.x + r.w - 3 - cols;
+        if (x < r.x + 2)
+            x = r.x + 2;
+        put(r.y + r.h - 1, x - 1, r.w - 4, 0, " %s ", note);
+    }
+}
+
+/* ---- braille canvas: 2 x 4 dots a cell ---- */
+
+typedef struct {
+    int w, h;           /* cells */
+    unsigned char *bits;
+    unsigned char *pair;
+    unsigned char *bold;
+} canvas;
+
+static int canvas_init(canvas *c, int w, int h)
+{
+    c->w = w > 0 ? w : 0;
+    c->h = h > 0 ? h : 0;
+    size_t n = (size_t)c->w * c->h;
+    c->bits = calloc(n ? n : 1, 3);
+    if (!c->bits)
+        return -1;
+    c->pair = c->bits + (n ? n : 1);
+    c->bold = c->pair + (n ? n : 1);
+    return 0;
+}
+
+static void canvas_free(canvas *c)
+{
+    free(c->bits);
+    c->bits = NULL;
+}
+
+static void dot(canvas *c, int px, int py, int pair, int bold)
+{
+    if (px < 0 || py < 0 || px >= 2 * c->w || py >= 4 * c->h)
+        return;
+    static const unsigned char bit[2][4] = {{0x01, 0x02, 0x04, 0x40}, {0x08, 0x10, 0x20, 0x80}};
+    size_t i = (size_t)(py / 4) * c->w + px / 2;
+    c->bits[i] |= bit[px % 2][py % 4];
+    c->pair[i] = (unsigned char)pair;
+    c->bold[i] = (unsigned char)bold;
+}
+
+/* A line between dot coordinates (clipped to a sane length). */
+static void line(canvas *c, double x0, double y0, double x1, double y1, int pair, int bold)
+{
+    if (!isfinite(x0) || !isfinite(y0) || !isfinite(x1) || !isfinite(y1))
+        return;
+    double dx = x1 - x0, dy = y1 - y0;
+    double len = fmax(fabs(dx), fabs(dy));
+    if (len > 4.0 * (c->w * 2 + c->h * 4))
+        return; /* far off the canvas */
+    int n = (int)ceil(len);
+    if (n < 1)
+        n = 1;
+    for (int i = 0; i <= n; i++) {
+        double t = (double)i / n;
+        dot(c, (int)lround(x0 + t * dx), (int)lround(y0 + t * dy), pair, bold);
+    }
+}
+
+static void canvas_blit(const canvas *c, int y, int x)
+{
+    for (int r = 0; r < c->h; r++)
+        for (int q = 0; q < c->w; q++) {
+            size_t i = (size_t)r * c->w + q;
+            if (!c->bits[i])
+                continue;
+            wchar_t wc[2] = {(wchar_t)(0x2800 + c->bits[i]), 0};
+            cchar_t cc;
+            attr_t a = c->bold[i] == 1 ? A_BOLD : c->bold[i] == 2 ? A_DIM : A_NORMAL;
+            setcchar(&cc, wc, a, colors_ok ? (short)c->pair[i] : 0, NULL);
+            mvadd_wch(y + r, x + q, &cc);
+        }
+}
+
+/* ---- the view's own state (UI thread) ---- */
+
+typedef struct {
+    unsigned long generation; /* of the extent below */
+    double extent;            /* largest colony radius seen, L_c */
+    unsigned long message_seq;
+    double message_since;
+    int writing;
+} view;
+
+/* ---- panes ---- */
+
+static void draw_colony(rect r, const tui_snapshot *sn, view *v)
+{
+    char note[96] = "";
+    if (sn->have_live)
+        snprintf(note, sizeof note, "t = %.2f T, θ = %+.1f°", sn->st.t,
+                 sn->st.theta * 180.0 / M_PI);
+    frame(r, "colony, lab frame (z up)", note);
+    int iw = r.w - 2, ih = r.h - 2;
+    if (!sn->have_live || sn->nrods == 0 || iw < 4 || ih < 2) {
+        if (sn->busy == TUI_BUSY_BUILD)
+            put(r.y + 1 + ih / 2, r.x + 2, iw - 2, 0, "planning the scene...");
+        else if (sn->error[0])
+            put(r.y + 1 + ih / 2, r.x + 2, iw - 2, pair_attr(PAIR_ERROR), "no scene: see below");
+        return;
+    }
+    double cx = sn->st.com_x, cz = sn->st.com_z;
+    double half = 0.5 * sn->scene.aspect / sn->scene.nrods; /* L_r / 2 in L_c */
+    double ext = 0.55;
+    for (int n = 0; n < sn->nrods; n++) {
+        double d = hypot(sn->rod_x[n] - cx, sn->rod_z[n] - cz) + half;
+        if (d > ext)
+            ext = d;
+    }
+    if (v->generation != sn->generation || !(v->extent > 0)) {
+        v->generation = sn->generation;
+        v->extent = ext;
+    }
+    if (ext > v->extent)
+        v->extent = ext;
+    canvas c;
+    if (canvas_init(&c, iw, ih))
+        return;
+    double dw = 2.0 * iw, dh = 4.0 * ih;
+    /* square dots when a cell is twice as tall as wide */
+    double s = fmin(dw, dh) / (2.1 * v->extent);
+#define PX(xx) (0.5 * dw + ((xx) - cx) * s)
+#define PY(zz) (0.5 * dh - ((zz) - cz) * s)
+    for (int i = 1; i < sn->trail_n; i++)
+        line(&c, PX(sn->trail_x[i - 1]), PY(sn->trail_z[i - 1]), PX(sn->trail_x[i]),
+             PY(sn->trail_z[i]), PAIR_TRAIL, 0);
+    for (int n = 0; n < sn->nrods; n++) {
+        double x0 = sn->rod_x[n] - half * sn->rod_ax[n], z0 = sn->rod_z[n] - half * sn->rod_az[n];
+        double x1 = sn->rod_x[n] + half * sn->rod_ax[n], z1 = sn->rod_z[n] + half * sn->rod_az[n];
+        /* alternate colours so that neighbours can be told apart; rod 1
+         * (the end the wave travels to) its own */
+        line(&c, PX(x0), PY(z0), PX(x1), PY(z1),
+             n == 0 ? PAIR_ROD1 : n % 2 ? PAIR_ROD : PAIR_ROD2, 1);
+    }
+    dot(&c, (int)lround(PX(cx)), (int)lround(PY(cz)), PAIR_TRAIL, 1);
+#undef PX
+#undef PY
+    canvas_blit(&c, r.y + 1, r.x + 1);
+    canvas_free(&c);
+    /* scale bar: 0.5 L_c */
+    int bar = (int)lround(0.5 * s / 2.0);
+    if (bar >= 2 && bar < iw - 12) {
+        attr_t a = A_DIM;
+        attron(a);
+        mvaddstr(r.y + ih, r.x + 2, "├");
+        for (int i = 1; i < bar - 1; i++)
+            mvaddstr(r.y + ih, r.x + 2 + i, "─");
+        mvaddstr(r.y + ih, r.x + 1 + bar, "┤");
+        attroff(a);
+        put(r.y + ih, r.x + 3 + bar, iw - bar - 3, A_DIM, "L_c/2");
+    }
+}
+
+static void draw_plot(rect r, const char *name, const char *unit, const double *val, int K,
+                      int k, int symmetric, int pair)
+{
+    double lo = 0, hi = 0;
+    for (int j = 0; j < K; j++) {
+        if (val[j] < lo)
+            lo = val[j];
+        if (val[j] > hi)
+            hi = val[j];
+    }
+    if (symmetric) {
+        hi = fmax(fabs(lo), fabs(hi));
+        lo = -hi;
+    }
+    char title[64], note[64] = "";
+    snprintf(title, sizeof title, "%s %s", name, unit);
+    if (K > 0)
+        snprintf(note, sizeof note, "%+.3g..%+.3g", lo, hi);
+    frame(r, title, note);
+    int iw = r.w - 2, ih = r.h - 2;
+    if (K < 2 || iw < 2 || ih < 1)
+        return;
+    if (!(hi - lo > 1e-300)) {
+        hi = 1;
+        lo = -1;
+    }
+    double pad = 0.06 * (hi - lo);
+    lo -= pad;
+    hi += pad;
+    canvas c;
+    if (canvas_init(&c, iw, ih))
+        return;
+    double dw = 2.0 * iw, dh = 4.0 * ih;
+#define X(j) ((dw - 1) * (double)(j) / K)
+#define Y(vv) ((dh - 1) * (hi - (vv)) / (hi - lo))
+    for (int px = 0; px < (int)dw; px += 2)
+        dot(&c, px, (int)lround(Y(0.0)), pair, 2);
+    /* previous period first (dim), this one over it */
+    for (int j = k; j + 1 < K; j++)
+        line(&c, X(j), Y(val[j]), X(j + 1), Y(val[j + 1]), pair, 2);
+    for (int j = 0; j + 1 < k; j++)
+        line(&c, X(j), Y(val[j]), X(j + 1), Y(val[j + 1]), pair, 1);
+    if (k > 0)
+        for (int py = 0; py < (int)dh; py += 3)
+            dot(&c, (int)lround(X(k - 1)), py, PAIR_TITLE, 0);
+#undef X
+#undef Y
+    canvas_blit(&c, r.y + 1, r.x + 1);
+    canvas_free(&c);
+}
+
+static void draw_controls(rect r, const tui_state *s)
+{
+    frame(r, "controls", "↑↓ ←→");
+    int iw = r.w - 2;
+    for (int c = 0; c < TUI_NCTL && c < r.h - 2; c++) {
+        tui_control_text t;
+        tui_describe(s, c, &t);
+        int sel = c == s->selected;
+        attr_t a = sel ? (pair_attr(PAIR_SELECT) | A_BOLD) : 0;
+        int y = r.y + 1 + c, x = r.x + 1;
+        char value[64];
+        snprintf(value, sizeof value, "%s%s%s", t.value, t.unit[0] ? " " : "", t.unit);
+        put(y, x, iw, a, "%s %-9s%-13s", sel ? "▸" : " ", t.label, value);
+        put(y, x + 24, iw - 24, sel ? A_BOLD : A_DIM, "%s", t.range);
+    }
+}
+
+static void draw_summary(rect r, const tui_snapshot *sn)
+{
+    const bac_live_state *st = &sn->st;
+    char title[64];
+    if (sn->have_live && st->have_period)
+        snprintf(title, sizeof title, "period %d summary", st->periods);
+    else
+        snprintf(title, sizeof title, "period summary");
+    frame(r, title, NULL);
+    int iw = r.w - 2, x = r.x + 2;
+    if (!sn->have_live)
+        return;
+    if (!st->have_period) {
+        put(r.y + 1, x, iw - 2, 0, "first period: sample %d of %d", st->k, st->K);
+        int bw = iw - 4;
+        if (bw > 2 && st->K > 0) {
+            int fill = (int)((double)bw * st->k / st->K);
+            for (int i = 0; i < bw; i++)
+                mvaddstr(r.y + 2, x + i, i < fill ? "█" : "░");
+        }
+        put(r.y + 3, x, iw - 2, A_DIM, "the summary appears when it is in");
+        return;
+    }
+    struct {
+        const char *name;
+        double v;
+        const char *unit;
+    } rows[] = {
+        {"U_swim", st->U_swim, "L_c/T"},
+        {"eta", st->eta, ""},
+        {"Omega_max", st->Omega_max, "1/T"},
+        {"U1_swim", st->U1_swim, "L_c/T"},
+        {"U2_swim", st->U2_swim, "L_c/T"},
+    };
+    for (int i = 0; i < 5 && i < r.h - 2; i++)
+        put(r.y + 1 + i, x, iw - 2, i == 0 ? A_BOLD : 0, "%-10s %+.5e %s", rows[i].name, rows[i].v,
+            rows[i].unit);
+}
+
+/* 0.001 -> "1e-3", 0.00024 -> "2.4e-4". */
+static const char *short_exp(char buf[16], double v)
+{
+    int e = (int)floor(log10(v));
+    double m = v / pow(10.0, e);
+    if (fabs(m - round(m)) < 1e-9)
+        snprintf(buf, 16, "%.0fe%d", m, e);
+    else
+        snprintf(buf, 16, "%.1fe%d", m, e);
+    return buf;
+}
+
+static void draw_resolution(rect r, const tui_snapshot *sn, const view *v)
+{
+    (void)v;
+    int q = sn->scene.quality >= 0 && sn->scene.quality <= 2 ? sn->scene.quality : 1;
+    char title[64];
+    snprintf(title, sizeof title, "resolution: %s", preset_error[q].name);
+    frame(r, title, NULL);
+    int iw = r.w - 2, x = r.x + 2, y = r.y + 1, w = iw - 2;
+    const bac_live_state *st = &sn->st;
+    if (!sn->have_live) {
+        if (sn->busy == TUI_BUSY_BUILD)
+            put(y, x, w, 0, "planning the scene...");
+        return;
+    }
+    put(y++, x, w, 0, "%d blobs/rod, K %d, %d unknowns", st->layout.blobs_per_rod, st->K,
+        st->unknowns);
+    char eu[16], ee[16];
+    put(y++, x, w, A_DIM, "measured: U_swim ±%s, eta ±%s", short_exp(eu, preset_error[q].u_swim),
+        short_exp(ee, preset_error[q].eta));
+    double now = tui_now();
+    double busy = sn->busy == TUI_BUSY_STEP ? now - sn->busy_since : 0;
+    int slow = st->step_seconds > LIVE_STEP_SECONDS || busy > LIVE_STEP_SECONDS;
+    if (slow) {
+        double ms = 1e3 * fmax(st->step_seconds, busy);
+        char what[96];
+        snprintf(what, sizeof what, "scene too large to step live: %s%.0f ms a step",
+                 busy > st->step_seconds ? "> " : "", ms);
+        int one = (int)strlen(what) <= w;
+        if (one || y + 1 >= r.y + r.h - 1) {
+            put(y++, x, w, pair_attr(PAIR_WARN) | A_BOLD, "%s", what);
+        } else {
+            put(y++, x, w, pair_attr(PAIR_WARN) | A_BOLD, "scene too large to step live:");
+            put(y++, x, w, pair_attr(PAIR_WARN) | A_BOLD, "%s%.0f ms a step",
+                busy > st->step_seconds ? "> " : "", ms);
+        }
+        if (y < r.y + r.h - 1) {
+            int k = sn->busy == TUI_BUSY_STEP ? st->k + 1 : st->k;
+            int n = put(y, x, w, 0, "sample %d of %d ", k, st->K);
+            int bw = w - n;
+            if (bw > 2 && st->K > 0) {
+                int fill = (int)((double)bw * k / st->K);
+                for (int i = 0; i < bw; i++)
+                    mvaddstr(y, x + n + i, i < fill ? "█" : "░");
+            }
+            y++;
+        }
+    }
+    if (!slow && y < r.y + r.h - 1) {
+        if (sn->paused)
+            put(y++, x, w, 0, "step %.2f ms, paused", 1e3 * st->step_seconds);
+        else if (sn->target > 0)
+            put(y++, x, w, 0, "step %.2f ms, %.0f steps/s (asked %g)", 1e3 * st->step_seconds,
+                sn->rate, sn->target);
+        else
+            put(y++, x, w, 0, "step %.2f ms, %.0f steps/s (max)", 1e3 * st->step_seconds, sn->rate);
+    }
+    /* what the blob rod is, where there is room */
+    const bac_layout *l = &st->layout;
+    static const char *rule[] = {"calibrated", "calibrated n_b", "given", "uncalibrated"};
+    if (y < r.y + r.h - 1)
+        put(y++, x, w, A_DIM, "a %.3g h, s %.3g h, %s", l->blob_radius, l->blob_spacing,
+            rule[l->rule >= 0 && l->rule <= 3 ? l->rule : 3]);
+    if (y < r.y + r.h - 1 && isfinite(l->err_par))
+        put(y++, x, w, A_DIM, "rod vs cylinder: %+.1f%% %+.1f%% %+.1f%%", 100 * l->err_par,
+            100 * l->err_perp, 100 * l->err_rot);
+    if (y < r.y + r.h - 1 && isfinite(l->err_par))
+        put(y++, x, w, A_DIM, "  (friction along, across, rotation)");
+}
+
+static const char *help_lines[] = {
+    "bacillaria tui: a sliding colony swimming in Stokes flow",
+    "",
+    "Up Down  (k j, Tab)       select a control",
+    "Left Right  (h l, - +)    change it by a fine step",
+    "Shift-Left Right, PgUp PgDn  (< >)   a coarse step",
+    "Home  (0)                 the selected control's default",
+    "space  (p)                pause / run",
+    ".  (s)                    solve one sample (pauses)",
+    "r                         reset: t = 0, same scene",
+    "w                         write the last period's files",
+    "                          (summary.json, timeseries.csv)",
+    "?                         this help; any key closes it",
+    "q, Ctrl-C                 quit",
+    "",
+    "Colony: lab frame, z up; rod 1 magenta; the centre of",
+    "mass leaves a yellow trail. Plots: this period bright,",
+    "the rest of the last one dim. Units: L_c = N h, T.",
+    "Changing N_lambda, L_r/h, N, alpha or quality starts",
+    "the scene again at t = 0; changing speed does not.",
+};
+
+static void draw_help(void)
+{
+    int n = (int)(sizeof help_lines / sizeof help_lines[0]);
+    int w = 64, h = n + 2;
+    if (w > COLS - 2)
+        w = COLS - 2;
+    if (h > LINES - 2)
+        h = LINES - 2;
+    rect r = {(LINES - h) / 2, (COLS - w) / 2, h, w};
+    for (int y = 0; y < h; y++)
+        mvhline(r.y + y, r.x, ' ', w);
+    frame(r, "help", "any key closes");
+    for (int i = 0; i < n && i < h - 2; i++)
+        put(r.y + 1 + i, r.x + 2, w - 4, i == 0 ? A_BOLD : 0, "%s", help_lines[i]);
+}
+
+static void draw_too_small(void)
+{
+    const char *msg = "terminal too small";
+    int y = LINES / 2 - 1;
+    put(y < 0 ? 0 : y, 0, COLS, A_BOLD, "%s", msg);
+    put(y + 1 < LINES ? y + 1 : 0, 0, COLS, 0, "%dx%d, need %dx%d", COLS, LINES, MIN_COLS,
+        MIN_LINES);
+    put(y + 2 < LINES ? y + 2 : 0, 0, COLS, A_DIM, "q quits");
+}
+
+static void draw(const tui_state *s, const tui_snapshot *sn, view *v, const tui_options *o)
+{
+    erase();
+    if (COLS < MIN_COLS || LINES < MIN_LINES) {
+        draw_too_small();
+        refresh();
+        return;
+    }
+    int H = LINES - 2; /* two lines at the bottom: message, status */
+    int RW = COLS * 2 / 5;
+    if (RW < RIGHT_MIN)
+        RW = RIGHT_MIN;
+    if (RW > RIGHT_MAX)
+        RW = RIGHT_MAX;
+    int LW = COLS - RW;
+    int ph = H / 3 < 7 ? 7 : H / 3;
+    rect colony = {0, 0, H - ph, LW};
+    rect pom = {H - ph, 0, ph, LW / 2};
+    rect puz = {H - ph, LW / 2, ph, LW - LW / 2};
+    rect ctl = {0, LW, TUI_NCTL + 2, RW};
+    rect sum = {ctl.h, LW, 7, RW};
+    rect res = {ctl.h + sum.h, LW, H - ctl.h - sum.h, RW};
+
+    draw_colony(colony, sn, v);
+    int K = sn->have_live ? sn->K : 0;
+    draw_plot(pom, "Omega(t)", "1/T", sn->omega, K, sn->st.k, 1, PAIR_OMEGA);
+    draw_plot(puz, "U'_z(t)", "L_c/T", sn->uz, K, sn->st.k, 0, PAIR_UZ);
+    draw_controls(ctl, s);
+    draw_summary(sum, sn);
+    draw_resolution(res, sn, v);
+
+    /* message line: refusal > error > write result > help of the control */
+    int my = LINES - 2;
+    double now = tui_now();
+    if (sn->message_seq != v->message_seq) {
+        v->message_seq = sn->message_seq;
+        v->message_since = now;
+        v->writing = 0;
+    }
+    if (s->message[0])
+        put(my, 1, COLS - 2, pair_attr(PAIR_WARN) | A_BOLD, "%s", s->message);
+    else if (sn->error[0])
+        put(my, 1, COLS - 2, pair_attr(PAIR_ERROR) | A_BOLD, "error: %s", sn->error);
+    else if (v->writing)
+        put(my, 1, COLS - 2, 0, "writing to %s ...", o->out_dir);
+    else if (sn->message[0] && now - v->message_since < 10.0)
+        put(my, 1, COLS - 2, strncmp(sn->message, "wrote", 5) ? pair_attr(PAIR_WARN)
+                                                                : pair_attr(PAIR_GOOD) | A_BOLD,
+            "%s", sn->message);
+    else {
+        tui_control_text t;
+        tui_describe(s, s->selected, &t);
+        put(my, 1, COLS - 2, A_DIM, "%s: %s", t.label, t.help);
+    }
+
+    /* status line */
+    int sy = LINES - 1;
+    const char *state = sn->busy == TUI_BUSY_BUILD ? "planning"
+                        : s->paused                 ? "paused"
+                                                    : "running";
+    int n = put(sy, 1, COLS - 2, A_REVERSE | A_BOLD, " %s ", state);
+    if (sn->have_live)
+        n += put(sy, 1 + n, COLS - 2 - n, 0, " t = %.3f T, sample %d/%d of period %d, %.0f steps/s",
+                 sn->st.t, sn->st.k, sn->st.K, sn->st.periods + 1, s->paused ? 0.0 : sn->rate);
+    const char *keys = "? help  q quit";
+    int kw = (int)strlen(keys);
+    if (COLS - 1 - kw > n + 2)
+        put(sy, COLS - 1 - kw, kw, A_DIM, "%s", keys);
+
+    if (s->help)
+        draw_help();
+    refresh();
+}
+
+static int map_key(int ch)
+{
+    switch (ch) {
+    case KEY_UP: return TUI_KEY_UP;
+    case KEY_DOWN: return TUI_KEY_DOWN;
+    case KEY_LEFT: return TUI_KEY_LEFT;
+    case KEY_RIGHT: return TUI_KEY_RIGHT;
+    case KEY_SLEFT: return TUI_KEY_SLEFT;
+    case KEY_SRIGHT: return TUI_KEY_SRIGHT;
+    case KEY_PPAGE: return TUI_KEY_PPAGE;
+    case KEY_NPAGE: return TUI_KEY_NPAGE;
+    case KEY_HOME: return TUI_KEY_HOME;
+    case KEY_RESIZE: return TUI_KEY_RESIZE;
+    case KEY_BTAB: return TUI_KEY_UP;
+    case KEY_ENTER: return '\n';
+    default: return ch >= KEY_MIN ? 0 : ch;
+    }
+}
+
+static void init_colors(void)
+{
+    colors_ok = has_colors() && start_color() == OK;
+    if (!colors_ok)
+        return;
+    short bg = use_default_colors() == OK ? -1 : COLOR_BLACK;
+    init_pair(PAIR_ROD, COLOR_CYAN, bg);
+    init_pair(PAIR_ROD1, COLOR_MAGENTA, bg);
+    init_pair(PAIR_ROD2, COLOR_WHITE, bg);
+    init_pair(PAIR_TRAIL, COLOR_YELLOW, bg);
+    init_pair(PAIR_OMEGA, COLOR_GREEN, bg);
+    init_pair(PAIR_UZ, COLOR_CYAN, bg);
+    init_pair(PAIR_TITLE, COLOR_BLUE, bg);
+    init_pair(PAIR_ERROR, COLOR_RED, bg);
+    init_pair(PAIR_GOOD, COLOR_GREEN, bg);
+    init_pair(PAIR_WARN, COLOR_YELLOW, bg);
+    init_pair(PAIR_SELECT, COLOR_YELLOW, bg);
+}
+
+/* The loop: returns when the user quits or a signal arrived. */
+static void run_loop(tui_state *s, tui_worker *w, const tui_options *o)
+{
+    tui_snapshot sn;
+    memset(&sn, 0, sizeof sn);
+    view v;
+    memset(&v, 0, sizeof v);
+    double next = 0;
+    int dirty = 1;
+    const char *out_dir = o->out_dir ? o->out_dir : "bacillaria-out";
+    while (!got_signal) {
+        double now = tui_now();
+        if (dirty || now >= next) {
+            tui_worker_snapshot(w, &sn);
+            if (sn.paused && !s->paused)
+                s->paused = 1; /* the worker stopped after a failure */
+            draw(s, &sn, &v, o);
+            next = now + FRAME_SECONDS;
+            dirty = 0;
+        }
+        int ms = (int)((next - tui_now()) * 1e3);
+        timeout(ms < 0 ? 0 : ms > 50 ? 50 : ms);
+        int ch = getch();
+        if (ch == ERR)
+            continue;
+        unsigned act = tui_handle_key(s, map_key(ch));
+        if (act & TUI_ACT_QUIT)
+            break;
+        if (act & TUI_ACT_RESTART)
+            tui_worker_set_scene(w, &s->scene);
+        if (act & TUI_ACT_SPEED)
+            tui_worker_set_speed(w, tui_speed_value(s->speed));
+        if (act & TUI_ACT_PAUSE)
+            tui_worker_set_paused(w, s->paused);
+        if (act & TUI_ACT_STEP)
+            tui_worker_step(w);
+        if (act & TUI_ACT_WRITE) {
+            tui_worker_write(w, out_dir, o->command);
+            v.writing = 1;
+        }
+        if (ch == KEY_RESIZE)
+            clearok(curscr, TRUE);
+        if (act)
+            dirty = 1;
+    }
+    tui_snapshot_free(&sn);
+}
+
+bac_status bac_tui_run(const tui_options *o, bac_err *err)
+{
+    if (!isatty(STDIN_FILENO) || !isatty(STDOUT_FILENO))
+        return bac_fail(err, BAC_EINPUT,
+                        "tui: needs a terminal on standard input and output "
+                        "(for a pipe or a script, use bacillaria run)");
+    setlocale(LC_ALL, "");
+    if (strcmp(nl_langinfo(CODESET), "UTF-8"))
+        setlocale(LC_CTYPE, "C.UTF-8"); /* braille and box drawing need UTF-8 */
+
+    tui_state s;
+    tui_state_init(&s, &o->scene);
+    s.speed = tui_speed_index(o->steps_per_second);
+
+    got_signal = 0;
+    struct sigaction sa, old_int, old_term, old_hup;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = on_signal;
+    sigemptyset(&sa.sa_mask);
+    /* installed before newterm, so curses leaves them to us */
+    sigaction(SIGINT, &sa, &old_int);
+    sigaction(SIGTERM, &sa, &old_term);
+    sigaction(SIGHUP, &sa, &old_hup);
+
+    bac_status st = BAC_OK;
+    tui_worker *w = tui_worker_start(&s.scene, &o->opts, tui_speed_value(s.speed), 0, err);
+    if (!w) {
+        st = BAC_ENOMEM;
+        goto restore;
+    }
+    SCREEN *scr = newterm(NULL, stdout, stdin);
+    if (!scr) {
+        const char *term = getenv("TERM");
+        st = bac_fail(err, BAC_EINPUT, "tui: cannot open the terminal (TERM=%s)",
+                      term ? term : "unset");
+        tui_worker_stop(w, 1.0);
+        goto restore;
+    }
+    set_term(scr);
+    cbreak();
+    noecho();
+    nonl();
+    keypad(stdscr, TRUE);
+    set_escdelay(25);
+    curs_set(0);
+    init_colors();
+
+    run_loop(&s, w, o);
+
+    endwin();
+    delscreen(scr);
+    tui_worker_stop(w, 1.0);
+restore:
+    sigaction(SIGINT, &old_int, NULL);
+    sigaction(SIGTERM, &old_term, NULL);
+    sigaction(SIGHUP, &old_hup, NULL);
+    return st;
+}
+
+int bac_tui_signal(void)
+{
+    return got_signal;
+}

@@ -1,0 +1,201 @@
+/*
+ * tui.h: the terminal explorer (`bacillaria tui`), in three parts that
+ * can be used and tested apart.
+ *
+ * 1. Keys and sliders (tui_keys.c): a tui_state holds the scene being
+ *    explored and the explorer's own settings (selected control, pause,
+ *    speed, help). tui_handle_key(state, key) changes it and returns what
+ *    changed as TUI_ACT_* bits; the main loop acts on them. Pure logic: no
+ *    curses, no threads, keys are plain ints (ASCII, or the TUI_KEY_* codes
+ *    below, which tui.c maps from curses' KEY_*). Slider ranges and units
+ *    come from the parameter table (bac_params, src/model/scene.h); a
+ *    change the scene would refuse (bac_scene_layout) is not made and says
+ *    why in state->message.
+ *
+ * 2. The worker (tui_worker.c): one thread that owns a bac_live
+ *    (src/model/live.h) and steps it at a target rate, rebuilding it at
+ *    once when told of a new scene. After every step it publishes a
+ *    tui_snapshot under its mutex; any other thread reads a copy with
+ *    tui_worker_snapshot, which never waits for a solve (the lock is held
+ *    only to copy a few kilobytes). Requests (scene, speed, pause, step,
+ *    write) are posted under the same mutex and wake the worker.
+ *
+ * 3. The screen (tui.c): ncursesw, braille for the colony and the plots,
+ *    a steady frame rate, the terminal restored on every way out.
+ *
+ * Units are bac_live's: lengths L_c = N h, times T.
+ */
+#ifndef BAC_TUI_H
+#define BAC_TUI_H
+
+#include <stddef.h>
+
+#include "core/bac_err.h"
+#include "model/live.h"
+#include "model/period.h"
+#include "model/scene.h"
+
+/* ---- keys and sliders (tui_keys.c) ---- */
+
+/* Keys that are not characters. tui.c maps curses' KEY_* onto these, so
+ * tui_keys.c and its tests need no curses. */
+enum {
+    TUI_KEY_UP = 0x110000, /* above every Unicode code point */
+    TUI_KEY_DOWN,
+    TUI_KEY_LEFT,
+    TUI_KEY_RIGHT,
+    TUI_KEY_SLEFT,  /* shift-left: coarse decrease */
+    TUI_KEY_SRIGHT, /* shift-right: coarse increase */
+    TUI_KEY_PPAGE,  /* page up: coarse increase */
+    TUI_KEY_NPAGE,  /* page down: coarse decrease */
+    TUI_KEY_HOME,   /* the selected control to its default */
+    TUI_KEY_RESIZE,
+    TUI_KEY_CTRL_C = 3,
+    TUI_KEY_ESC = 27
+};
+
+/* What a key changed (bits). */
+enum {
+    TUI_ACT_NONE = 0,
+    TUI_ACT_PARAM = 1 << 0,   /* a control's value changed */
+    TUI_ACT_RESTART = 1 << 1, /* the worker must rebuild with state->scene */
+    TUI_ACT_PAUSE = 1 << 2,   /* state->paused toggled */
+    TUI_ACT_STEP = 1 << 3,    /* solve one sample */
+    TUI_ACT_QUIT = 1 << 4,
+    TUI_ACT_WRITE = 1 << 5,   /* write the last period's files */
+    TUI_ACT_HELP = 1 << 6,    /* state->help toggled */
+    TUI_ACT_REDRAW = 1 << 7,  /* selection, message or size changed */
+    TUI_ACT_SPEED = 1 << 8    /* state->speed changed (no rebuild) */
+};
+
+/* The live controls, top to bottom. */
+typedef enum {
+    TUI_CTL_NLAMBDA = 0,
+    TUI_CTL_ASPECT,
+    TUI_CTL_NRODS,
+    TUI_CTL_AMPLITUDE,
+    TUI_CTL_QUALITY,
+    TUI_CTL_SPEED,
+    TUI_NCTL
+} tui_control;
+
+typedef struct {
+    bac_scene scene;   /* what the worker should be stepping */
+    int selected;      /* a tui_control */
+    int paused;
+    int speed;         /* index into the speed ladder (tui_speed_value) */
+    int help;          /* help overlay shown */
+    char message[BAC_ERR_LEN + 64]; /* why the last change was refused, or "" */
+} tui_state;
+
+/* Default speed: 60 solver steps per second (over a period a second for
+ * the default scene's 48 samples; watchable). */
+void tui_state_init(tui_state *s, const bac_scene *scene);
+
+/* Handle one key; returns TUI_ACT_* bits. */
+unsigned tui_handle_key(tui_state *s, int key);
+
+/* The speed ladder: steps per second; 0 means as fast as possible. */
+int tui_speed_count(void);
+double tui_speed_value(int index);
+int tui_speed_index(double steps_per_second); /* nearest rung; 0 -> the max rung */
+
+/* A control's label ("N_lambda"), value ("0.2"), unit ("L_r", "" for none),
+ * range ("[-100, 100]"), help line; from the parameter table. */
+typedef struct {
+    const char *label;
+    char value[32];
+    const char *unit;
+    char range[48];
+    const char *help;
+} tui_control_text;
+
+void tui_describe(const tui_state *s, int control, tui_control_text *out);
+
+/* Fine and coarse steps of a numeric control (1 and 1 for words). */
+void tui_control_steps(int control, double *fine, double *coarse);
+
+/* ---- the worker (tui_worker.c) ---- */
+
+enum { TUI_BUSY_IDLE = 0, TUI_BUSY_STEP = 1, TUI_BUSY_BUILD = 2, TUI_BUSY_WRITE = 3 };
+
+#define TUI_TRAIL_MAX 4096 /* centre-of-mass points kept */
+
+/* What the worker published, copied. Arrays are owned by the snapshot
+ * (grown as needed by tui_worker_snapshot; tui_snapshot_free frees them). */
+typedef struct {
+    unsigned long seq;        /* publishes so far */
+    unsigned long generation; /* builds so far (scene changes and resets) */
+    int have_live;            /* a bac_live exists; else see error */
+    bac_scene scene;          /* the scene of this generation */
+    bac_live_state st;        /* valid when have_live */
+    long steps;               /* steps in this generation */
+    double rate;              /* steps per second achieved, recent */
+    int busy;                 /* TUI_BUSY_*: what the worker is doing now */
+    double busy_since;        /* tui_now() when it started */
+    int paused;
+    double target;            /* steps per second asked, 0: as fast as possible */
+    int K, nrods;
+    double *omega, *uz;       /* K each: Omega(t_j), U'_z(t_j) (live.h) */
+    double *rod_x, *rod_z, *rod_ax, *rod_az; /* nrods each, lab frame, L_c */
+    int trail_n;              /* centre-of-mass points, oldest first */
+    double *trail_x, *trail_z;
+    char error[BAC_ERR_LEN];  /* the last failure (build or step), or "" */
+    char message[BAC_ERR_LEN + 512]; /* the last write's result, or "" */
+    unsigned long message_seq;/* increments with each new message */
+    /* capacities of the arrays (private to tui_worker.c) */
+    int cap_K, cap_rods, cap_trail;
+} tui_snapshot;
+
+typedef struct tui_worker tui_worker;
+
+/* Monotonic clock, seconds. */
+double tui_now(void);
+
+/* Start the thread; it builds scene at once (a failure shows in the
+ * snapshot's error, not here). NULL with err only if the thread or memory
+ * could not be had. opts may be NULL (defaults). Signals are blocked in
+ * the worker (they go to the UI thread). */
+tui_worker *tui_worker_start(const bac_scene *scene, const bac_period_opts *opts,
+                             double steps_per_second, int paused, bac_err *err);
+
+/* Requests: each returns at once. */
+void tui_worker_set_scene(tui_worker *w, const bac_scene *scene); /* rebuild now */
+void tui_worker_reset(tui_worker *w);                             /* rebuild, same scene */
+void tui_worker_set_speed(tui_worker *w, double steps_per_second);
+void tui_worker_set_paused(tui_worker *w, int paused);
+void tui_worker_step(tui_worker *w); /* one sample (when paused) */
+/* Write the last completed period's summary.json and timeseries.csv to dir
+ * (created if missing); the result comes back in the snapshot's message.
+ * command is recorded in summary.json (may be NULL). */
+void tui_worker_write(tui_worker *w, const char *dir, const char *command);
+
+/* Copy the published state into *out (zero it before the first call). */
+void tui_worker_snapshot(tui_worker *w, tui_snapshot *out);
+void tui_snapshot_free(tui_snapshot *s);
+
+/* Ask the thread to finish and wait up to timeout seconds for it (a step
+ * in progress is not interrupted). Returns 0 when joined and freed; 1 if
+ * it is still in a long solve: it is then detached and left to finish, and
+ * the process may exit under it. NULL is a no-op (0). */
+int tui_worker_stop(tui_worker *w, double timeout);
+
+/* ---- the screen (tui.c) ---- */
+
+typedef struct {
+    bac_scene scene;
+    bac_period_opts opts;
+    double steps_per_second; /* initial speed, 0: as fast as possible */
+    const char *out_dir;     /* where 'w' writes, default "bacillaria-out" */
+    const char *command;     /* the command line, recorded in summary.json */
+} tui_options;
+
+/* Run the explorer until the user quits or a signal (SIGINT, SIGTERM,
+ * SIGHUP) arrives; the terminal is restored before it returns. BAC_EINPUT
+ * with err when there is no terminal to run in. */
+bac_status bac_tui_run(const tui_options *o, bac_err *err);
+
+/* The signal that ended the last bac_tui_run, or 0 (the user quit). */
+int bac_tui_signal(void);
+
+#endif

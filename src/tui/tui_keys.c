@@ -1,0 +1,325 @@
+/*
+ * tui_keys.c: what each key of the explorer does, as pure logic (tui.h).
+ *
+ * tui_handle_key(state, key) edits a tui_state and returns TUI_ACT_* bits;
+ * the main loop (tui.c) turns them into worker requests and redraws. No
+ * curses here (keys are ASCII or the TUI_KEY_* codes), no threads, no
+ * printing, no allocation: tests/test_tui_keys.c drives it directly.
+ *
+ * Sliders: N_lambda, L_r/h, N and alpha take their range, unit and default
+ * from the parameter table (bac_params); an open end of a range (aspect
+ * > 0, alpha < 1) stops one fine step inside it. Values move on a grid of
+ * the fine step, kept as integer / (1 / step), so 8.7 stays the double
+ * 8.7 that `bacillaria run --aspect 8.7` reads. A value the scene as a whole
+ * would refuse (bac_scene_layout: e.g. a rod too short for its blobs) is
+ * not taken; state->message says why. quality cycles through its words;
+ * speed climbs a ladder of steps per second ending in "as fast as
+ * possible". Every scene change asks for a rebuild (TUI_ACT_RESTART):
+ * bac_live is planned for one scene; speed changes do not.
+ */
+#include <math.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "model/scene.h"
+#include "tui/tui.h"
+
+/* Steps per second; the last rung (0) is "as fast as possible". */
+static const double speeds[] = {1, 2, 5, 10, 20, 30, 60, 120, 250, 500, 1000, 0};
+#define NSPEEDS ((int)(sizeof speeds / sizeof speeds[0]))
+#define SPEED_DEFAULT 6 /* 60 steps/s */
+
+typedef struct {
+    const char *label;
+    const char *param; /* bac_params name, NULL for speed */
+    double fine, coarse;
+} control_def;
+
+static const control_def controls[TUI_NCTL] = {
+    [TUI_CTL_NLAMBDA] = {"N_lambda", "nlambda", 0.05, 0.5},
+    [TUI_CTL_ASPECT] = {"L_r/h", "aspect", 0.1, 1.0},
+    [TUI_CTL_NRODS] = {"N", "nrods", 1, 10},
+    [TUI_CTL_AMPLITUDE] = {"alpha", "amplitude", 0.01, 0.1},
+    [TUI_CTL_QUALITY] = {"quality", "quality", 1, 1},
+    [TUI_CTL_SPEED] = {"speed", NULL, 1, 3},
+};
+
+int tui_speed_count(void)
+{
+    return NSPEEDS;
+}
+
+double tui_speed_value(int index)
+{
+    if (index < 0)
+        index = 0;
+    if (index >= NSPEEDS)
+        index = NSPEEDS - 1;
+    return speeds[index];
+}
+
+int tui_speed_index(double sps)
+{
+    if (!(sps > 0))
+        return NSPEEDS - 1;
+    int best = 0;
+    for (int i = 1; i < NSPEEDS - 1; i++)
+        if (fabs(log(speeds[i] / sps)) < fabs(log(speeds[best] / sps)))
+            best = i;
+    return best;
+}
+
+void tui_state_init(tui_state *s, const bac_scene *scene)
+{
+    memset(s, 0, sizeof *s);
+    if (scene)
+        s->scene = *scene;
+    else
+        bac_scene_defaults(&s->scene);
+    s->speed = SPEED_DEFAULT;
+}
+
+void tui_control_steps(int control, double *fine, double *coarse)
+{
+    if (control < 0 || control >= TUI_NCTL)
+        control = 0;
+    *fine = controls[control].fine;
+    *coarse = controls[control].coarse;
+}
+
+static const bac_param *param_of(int control)
+{
+    return controls[control].param ? bac_param_find(controls[control].param) : NULL;
+}
+
+static double get_value(const bac_scene *sc, const bac_param *p)
+{
+    const char *base = (const char *)sc + p->offset;
+    if (p->type == BAC_PARAM_INT) {
+        int v;
+        memcpy(&v, base, sizeof v);
+        return v;
+    }
+    double v;
+    memcpy(&v, base, sizeof v);
+    return v;
+}
+
+static void set_value(bac_scene *sc, const bac_param *p, double v)
+{
+    char *base = (char *)sc + p->offset;
+    if (p->type == BAC_PARAM_INT) {
+        int i = (int)lround(v);
+        memcpy(base, &i, sizeof i);
+    } else {
+        memcpy(base, &v, sizeof v);
+    }
+}
+
+/* The n-th word of "a|b|c" into buf. */
+static void choice_word(const char *choices, int n, char *buf, size_t cap)
+{
+    const char *c = choices;
+    for (int k = 0; k < n && strchr(c, '|'); k++)
+        c = strchr(c, '|') + 1;
+    snprintf(buf, cap, "%.*s", (int)strcspn(c, "|"), c);
+}
+
+static int choice_count(const char *choices)
+{
+    int n = 1;
+    for (const char *c = choices; *c; c++)
+        n += *c == '|';
+    return n;
+}
+
+void tui_describe(const tui_state *s, int control, tui_control_text *out)
+{
+    memset(out, 0, sizeof *out);
+    if (control < 0 || control >= TUI_NCTL)
+        control = 0;
+    out->label = controls[control].label;
+    if (control == TUI_CTL_SPEED) {
+        double v = tui_speed_value(s->speed);
+        out->unit = v > 0 ? "steps/s" : "";
+        if (v > 0)
+            snprintf(out->value, sizeof out->value, "%g", v);
+        else
+            snprintf(out->value, sizeof out->value, "max");
+        snprintf(out->range, sizeof out->range, "%g..%g, max", speeds[0], speeds[NSPEEDS - 2]);
+        out->help = "solver steps per second, or as fast as the machine goes";
+        return;
+    }
+    const bac_param *p = param_of(control);
+    out->help = p->help;
+    out->unit = strcmp(p->unit, "1") ? p->unit : "";
+    double v = get_value(&s->scene, p);
+    if (p->choices) {
+        choice_word(p->choices, (int)v, out->value, sizeof out->value);
+        char first[32], last[32];
+        choice_word(p->choices, 0, first, sizeof first);
+        choice_word(p->choices, choice_count(p->choices) - 1, last, sizeof last);
+        snprintf(out->range, sizeof out->range, "%.20s..%.20s", first, last);
+        return;
+    }
+    snprintf(out->value, sizeof out->value, "%.6g", v);
+    snprintf(out->range, sizeof out->range, "%c%g, %g%c", p->min_open ? '(' : '[', p->min, p->max,
+             p->max_open ? ')' : ']');
+}
+
+/* Move a numeric slider by dir (+-1) steps of step; clamp to the table's
+ * range; check the whole scene. */
+static unsigned move_slider(tui_state *s, int control, int dir, int coarse)
+{
+    const control_def *c = &controls[control];
+    const bac_param *p = param_of(control);
+    double cur = get_value(&s->scene, p);
+    double next;
+    if (p->choices) {
+        int n = choice_count(p->choices);
+        next = (((int)cur + dir) % n + n) % n;
+    } else {
+        double step = coarse ? c->coarse : c->fine;
+        double inv = round(1.0 / c->fine); /* grid of the fine step */
+        double units = round(step * inv);
+        double g = round(cur * inv) + dir * units;
+        double lo = p->min_open ? p->min + c->fine : p->min;
+        double hi = p->max_open ? p->max - c->fine : p->max;
+        next = g / inv;
+        if (next < lo)
+            next = lo;
+        if (next > hi)
+            next = hi;
+        if (next == cur) {
+            tui_control_text t;
+            tui_describe(s, control, &t);
+            snprintf(s->message, sizeof s->message, "%s is at the %s of its range %s", c->label,
+                     dir > 0 ? "top" : "bottom", t.range);
+            return TUI_ACT_REDRAW;
+        }
+    }
+    bac_scene trial = s->scene;
+    set_value(&trial, p, next);
+    bac_err err;
+    if (bac_scene_layout(&trial, NULL, &err) != BAC_OK) {
+        snprintf(s->message, sizeof s->message, "%s = %.6g refused: %.400s", c->label, next, err.msg);
+        return TUI_ACT_REDRAW;
+    }
+    s->scene = trial;
+    return TUI_ACT_PARAM | TUI_ACT_RESTART | TUI_ACT_REDRAW;
+}
+
+static unsigned move_speed(tui_state *s, int dir, int coarse)
+{
+    int next = s->speed + dir * (coarse ? (int)controls[TUI_CTL_SPEED].coarse : 1);
+    if (next < 0)
+        next = 0;
+    if (next > NSPEEDS - 1)
+        next = NSPEEDS - 1;
+    if (next == s->speed) {
+        snprintf(s->message, sizeof s->message, "speed is at its %s",
+                 dir > 0 ? "top: as fast as possible" : "bottom");
+        return TUI_ACT_REDRAW;
+    }
+    s->speed = next;
+    return TUI_ACT_PARAM | TUI_ACT_SPEED | TUI_ACT_REDRAW;
+}
+
+static unsigned change(tui_state *s, int dir, int coarse)
+{
+    if (s->selected == TUI_CTL_SPEED)
+        return move_speed(s, dir, coarse);
+    return move_slider(s, s->selected, dir, coarse);
+}
+
+static unsigned to_default(tui_state *s)
+{
+    if (s->selected == TUI_CTL_SPEED) {
+        if (s->speed == SPEED_DEFAULT)
+            return TUI_ACT_NONE;
+        s->speed = SPEED_DEFAULT;
+        return TUI_ACT_PARAM | TUI_ACT_SPEED | TUI_ACT_REDRAW;
+    }
+    const bac_param *p = param_of(s->selected);
+    if (get_value(&s->scene, p) == p->def)
+        return TUI_ACT_NONE;
+    bac_scene trial = s->scene;
+    set_value(&trial, p, p->def);
+    bac_err err;
+    if (bac_scene_layout(&trial, NULL, &err) != BAC_OK) {
+        snprintf(s->message, sizeof s->message, "default refused: %.400s", err.msg);
+        return TUI_ACT_REDRAW;
+    }
+    s->scene = trial;
+    return TUI_ACT_PARAM | TUI_ACT_RESTART | TUI_ACT_REDRAW;
+}
+
+unsigned tui_handle_key(tui_state *s, int key)
+{
+    if (key == 'q' || key == 'Q' || key == TUI_KEY_CTRL_C)
+        return TUI_ACT_QUIT;
+    if (key == TUI_KEY_RESIZE)
+        return TUI_ACT_REDRAW;
+    if (s->help) {
+        /* the overlay takes the next key and closes */
+        s->help = 0;
+        return TUI_ACT_HELP | TUI_ACT_REDRAW;
+    }
+    s->message[0] = '\0';
+    switch (key) {
+    case '?':
+        s->help = 1;
+        return TUI_ACT_HELP | TUI_ACT_REDRAW;
+    case TUI_KEY_UP:
+    case 'k':
+        s->selected = (s->selected + TUI_NCTL - 1) % TUI_NCTL;
+        return TUI_ACT_REDRAW;
+    case TUI_KEY_DOWN:
+    case 'j':
+    case '\t':
+        s->selected = (s->selected + 1) % TUI_NCTL;
+        return TUI_ACT_REDRAW;
+    case TUI_KEY_RIGHT:
+    case 'l':
+    case '+':
+        return change(s, +1, 0);
+    case TUI_KEY_LEFT:
+    case 'h':
+    case '-':
+        return change(s, -1, 0);
+    case TUI_KEY_SRIGHT:
+    case TUI_KEY_PPAGE:
+    case 'L':
+    case '>':
+        return change(s, +1, 1);
+    case TUI_KEY_SLEFT:
+    case TUI_KEY_NPAGE:
+    case 'H':
+    case '<':
+        return change(s, -1, 1);
+    case TUI_KEY_HOME:
+    case '0':
+        return to_default(s);
+    case ' ':
+    case 'p':
+        s->paused = !s->paused;
+        return TUI_ACT_PAUSE | TUI_ACT_REDRAW;
+    case '.':
+    case 's':
+        if (!s->paused) {
+            s->paused = 1;
+            return TUI_ACT_STEP | TUI_ACT_PAUSE | TUI_ACT_REDRAW;
+        }
+        return TUI_ACT_STEP;
+    case 'r':
+    case 'R':
+        return TUI_ACT_RESTART | TUI_ACT_REDRAW;
+    case 'w':
+    case 'W':
+        return TUI_ACT_WRITE;
+    case TUI_KEY_ESC:
+        return TUI_ACT_NONE;
+    default:
+        return TUI_ACT_NONE;
+    }
+}

@@ -1,0 +1,279 @@
+/*
+ * test_tui_e2e.c: the explorer as a user sees it. The real program
+ * (build/bacillaria, or $BAC_BIN) runs `tui` inside a detached tmux
+ * session on a private socket (tmux -L bac_test_<pid>, no config), 100x30;
+ * keys go in with send-keys, the screen comes out with capture-pane.
+ *
+ * Checked: the controls and a period summary appear; raising N_lambda
+ * shows the new value and a new summary; the help overlay opens and
+ * closes; 'w' writes summary.json and timeseries.csv where --out says; a
+ * too small window says so and recovers; q quits with status 0, SIGTERM
+ * with 143; after either the terminal is back (alternate screen off,
+ * cursor on) and nothing was printed on stderr.
+ *
+ * Every wait polls every 100 ms and is bounded; the tmux server is killed
+ * at the end of each test, pass or fail (cmocka teardown). tmux is a
+ * dependency (scripts/install-deps): if it is missing this fails, saying so.
+ */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include <cmocka.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
+
+static char sock[64];
+static char tmpdir[64];
+
+static const char *bin(void)
+{
+    const char *b = getenv("BAC_BIN");
+    return b ? b : "build/bacillaria";
+}
+
+/* Run a tmux command on our socket; its stdout into out (may be NULL).
+ * Returns the exit status. */
+static int tmux(char *out, size_t cap, const char *fmt, ...)
+{
+    char args[2048], cmd[2304];
+    va_list ap;
+    va_start(ap, fmt);
+    vsnprintf(args, sizeof args, fmt, ap);
+    va_end(ap);
+    snprintf(cmd, sizeof cmd, "tmux -L %s -f /dev/null %s 2>/dev/null", sock, args);
+    FILE *p = popen(cmd, "r");
+    if (!p)
+        return -1;
+    size_t n = 0;
+    char buf[4096];
+    size_t r;
+    while ((r = fread(buf, 1, sizeof buf, p)) > 0) {
+        if (out && n + 1 < cap) {
+            size_t k = r < cap - 1 - n ? r : cap - 1 - n;
+            memcpy(out + n, buf, k);
+            n += k;
+        }
+    }
+    if (out)
+        out[n] = '\0';
+    int st = pclose(p);
+    return st;
+}
+
+static char screen[65536];
+
+static const char *capture(void)
+{
+    tmux(screen, sizeof screen, "capture-pane -p -t bac");
+    return screen;
+}
+
+static void nap(double s)
+{
+    struct timespec ts = {(time_t)s, (long)((s - (time_t)s) * 1e9)};
+    nanosleep(&ts, NULL);
+}
+
+/* Poll the screen until it contains needle (and, if not NULL, lacks
+ * absent), up to seconds. */
+static int wait_screen(const char *needle, const char *absent, double seconds)
+{
+    for (int i = 0; i < (int)(seconds * 10) + 1; i++) {
+        capture();
+        if (strstr(screen, needle) && !(absent && strstr(screen, absent)))
+            return 1;
+        nap(0.1);
+    }
+    return 0;
+}
+
+#define EXPECT_SCREEN(needle, absent, seconds)                                              \
+    do {                                                                                    \
+        if (!wait_screen(needle, absent, seconds)) {                                        \
+            print_error("screen never showed '%s'%s%s within %g s; it shows:\n%s\n", needle, \
+                        absent ? " without " : "", absent ? absent : "", (double)seconds,    \
+                        screen);                                                            \
+            fail();                                                                         \
+        }                                                                                   \
+    } while (0)
+
+/* The line of the screen that contains key (copied into line). */
+static void line_of(const char *key, char *line, size_t cap)
+{
+    const char *p = strstr(screen, key);
+    line[0] = '\0';
+    if (!p)
+        return;
+    const char *b = p, *e = strchr(p, '\n');
+    while (b > screen && b[-1] != '\n')
+        b--;
+    size_t n = e ? (size_t)(e - b) : strlen(b);
+    if (n >= cap)
+        n = cap - 1;
+    memcpy(line, b, n);
+    line[n] = '\0';
+}
+
+static int setup(void **state)
+{
+    (void)state;
+    if (system("tmux -V >/dev/null 2>&1") != 0) {
+        print_error("tmux is not installed: it is a test dependency (scripts/install-deps "
+                    "installs it); cannot drive the explorer without it\n");
+        return -1;
+    }
+    if (access(bin(), X_OK) != 0) {
+        print_error("no program at %s (make first, or set BAC_BIN)\n", bin());
+        return -1;
+    }
+    snprintf(sock, sizeof sock, "bac_test_%ld", (long)getpid());
+    snprintf(tmpdir, sizeof tmpdir, "/tmp/bac_tui_e2eXXXXXX");
+    if (!mkdtemp(tmpdir))
+        return -1;
+    return 0;
+}
+
+static int teardown(void **state)
+{
+    (void)state;
+    tmux(NULL, 0, "kill-server");
+    char cmd[128];
+    snprintf(cmd, sizeof cmd, "rm -rf %s", tmpdir);
+    if (system(cmd) != 0)
+        return -1;
+    return 0;
+}
+
+/* Start `bacillaria tui ARGS` in session "bac"; the shell around it prints
+ * BAC_EXIT=<status> when it ends and keeps the pane for a while. */
+static void start(const char *args)
+{
+    char cmd[1024];
+    snprintf(cmd, sizeof cmd,
+             "new-session -d -s bac -x 100 -y 30 -e LC_ALL=C.UTF-8 "
+             "\"%s tui %s --out %s/out 2>%s/stderr; echo BAC_EXIT=\\$?; sleep 20\"",
+             bin(), args, tmpdir, tmpdir);
+    assert_int_equal(tmux(NULL, 0, "%s", cmd), 0);
+}
+
+static void expect_restored_and_quiet(void)
+{
+    char out[256];
+    tmux(out, sizeof out, "display-message -p -t bac '#{alternate_on} #{cursor_flag}'");
+    if (strncmp(out, "0 1", 3)) {
+        print_error("terminal not restored: alternate_on, cursor_flag = '%s' (want 0 1)\n", out);
+        fail();
+    }
+    char path[128], err[4096] = "";
+    snprintf(path, sizeof path, "%s/stderr", tmpdir);
+    FILE *f = fopen(path, "r");
+    assert_non_null(f);
+    size_t n = fread(err, 1, sizeof err - 1, f);
+    err[n] = '\0';
+    fclose(f);
+    if (n) {
+        print_error("the explorer printed on stderr: %s\n", err);
+        fail();
+    }
+    assert_null(strstr(screen, "error"));
+}
+
+static void test_explore_and_quit(void **state)
+{
+    (void)state;
+    start("--nrods 6 --aspect 4 --quality preview");
+    EXPECT_SCREEN("controls", NULL, 5);
+    EXPECT_SCREEN("N_lambda 0.2", NULL, 2);
+    EXPECT_SCREEN("period 1 summary", NULL, 5);
+    EXPECT_SCREEN("U_swim", NULL, 1);
+    char before[256];
+    line_of("U_swim ", before, sizeof before);
+    assert_true(strlen(before) > 0);
+    char *v0 = strstr(before, "U_swim");
+
+    /* select N_lambda (down and up again), raise it by four fine steps */
+    tmux(NULL, 0, "send-keys -t bac Down Up Right Right Right Right");
+    EXPECT_SCREEN("N_lambda 0.4", NULL, 3);
+    /* the summary of the new scene: a different U_swim */
+    int changed = 0;
+    for (int i = 0; i < 50 && !changed; i++) {
+        capture();
+        char now[256];
+        line_of("U_swim ", now, sizeof now);
+        char *v1 = strstr(now, "U_swim");
+        changed = strstr(screen, "N_lambda 0.4") && v1 && v0 &&
+                  strncmp(v0, v1, 24) != 0 && strstr(screen, "period 1 summary");
+        if (!changed)
+            nap(0.1);
+    }
+    if (!changed) {
+        print_error("U_swim did not change after raising N_lambda (was '%s'):\n%s\n", v0, screen);
+        fail();
+    }
+
+    /* help opens and any key closes it */
+    tmux(NULL, 0, "send-keys -t bac '?'");
+    EXPECT_SCREEN("this help; any key closes it", NULL, 2);
+    tmux(NULL, 0, "send-keys -t bac Escape");
+    EXPECT_SCREEN("controls", "any key closes", 2);
+
+    /* write */
+    tmux(NULL, 0, "send-keys -t bac w");
+    EXPECT_SCREEN("wrote", NULL, 3);
+    char path[128];
+    struct stat st;
+    snprintf(path, sizeof path, "%s/out/summary.json", tmpdir);
+    assert_int_equal(stat(path, &st), 0);
+    snprintf(path, sizeof path, "%s/out/timeseries.csv", tmpdir);
+    assert_int_equal(stat(path, &st), 0);
+
+    /* too small, then large again */
+    tmux(NULL, 0, "resize-window -t bac -x 60 -y 20");
+    EXPECT_SCREEN("terminal too small", NULL, 3);
+    tmux(NULL, 0, "resize-window -t bac -x 100 -y 30");
+    EXPECT_SCREEN("controls", "too small", 3);
+
+    tmux(NULL, 0, "send-keys -t bac q");
+    EXPECT_SCREEN("BAC_EXIT=0", NULL, 4);
+    assert_null(strstr(screen, "controls")); /* the explorer's screen is gone */
+    expect_restored_and_quiet();
+}
+
+static void test_sigterm_restores(void **state)
+{
+    (void)state;
+    start("--nrods 6 --aspect 4 --quality preview");
+    EXPECT_SCREEN("controls", NULL, 5);
+    /* the program is the pane shell's child */
+    char out[64], path[128], kids[256] = "";
+    tmux(out, sizeof out, "display-message -p -t bac '#{pane_pid}'");
+    long sh = atol(out);
+    assert_true(sh > 0);
+    snprintf(path, sizeof path, "/proc/%ld/task/%ld/children", sh, sh);
+    FILE *f = fopen(path, "r");
+    assert_non_null(f);
+    if (!fgets(kids, sizeof kids, f))
+        kids[0] = '\0';
+    fclose(f);
+    long pid = atol(kids);
+    assert_true(pid > 0);
+    assert_int_equal(kill((pid_t)pid, SIGTERM), 0);
+    EXPECT_SCREEN("BAC_EXIT=143", NULL, 4);
+    expect_restored_and_quiet();
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test_setup_teardown(test_explore_and_quit, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_sigterm_restores, setup, teardown),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

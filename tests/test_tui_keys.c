@@ -1,0 +1,248 @@
+/*
+ * test_tui_keys.c: the explorer's keys and sliders without a terminal
+ * (src/tui/tui_keys.c). Keys are plain ints (ASCII or TUI_KEY_*); the
+ * returned TUI_ACT_* bits are what the main loop acts on. Ranges, units and
+ * defaults must be the parameter table's (bac_params).
+ */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include <cmocka.h>
+#include <stdio.h>
+#include <string.h>
+
+#include "model/scene.h"
+#include "tui/tui.h"
+
+#include "test_util.h"
+
+static void fresh(tui_state *s)
+{
+    bac_scene sc;
+    bac_scene_defaults(&sc);
+    tui_state_init(s, &sc);
+}
+
+static void select_control(tui_state *s, int control)
+{
+    while (s->selected != control)
+        assert_int_equal(tui_handle_key(s, TUI_KEY_DOWN), TUI_ACT_REDRAW);
+}
+
+static void test_nlambda_step_restarts(void **state)
+{
+    (void)state;
+    tui_state s;
+    fresh(&s);
+    assert_int_equal(s.selected, TUI_CTL_NLAMBDA);
+    double fine, coarse;
+    tui_control_steps(TUI_CTL_NLAMBDA, &fine, &coarse);
+    double before = s.scene.nlambda;
+    unsigned a = tui_handle_key(&s, TUI_KEY_RIGHT);
+    assert_true(a & TUI_ACT_PARAM);
+    assert_true(a & TUI_ACT_RESTART);
+    assert_false(a & TUI_ACT_QUIT);
+    ASSERT_ABS(s.scene.nlambda, before + fine, 1e-12);
+    a = tui_handle_key(&s, TUI_KEY_PPAGE);
+    assert_true(a & TUI_ACT_RESTART);
+    ASSERT_ABS(s.scene.nlambda, before + fine + coarse, 1e-12);
+    tui_handle_key(&s, TUI_KEY_NPAGE);
+    tui_handle_key(&s, TUI_KEY_LEFT);
+    /* back on the start, exactly (the grid keeps 0.2 the double 0.2) */
+    assert_true(s.scene.nlambda == before);
+    tui_control_text t;
+    tui_describe(&s, TUI_CTL_NLAMBDA, &t);
+    assert_string_equal(t.label, "N_lambda");
+    assert_string_equal(t.value, "0.2");
+    assert_string_equal(t.help, bac_param_find("nlambda")->help);
+}
+
+static void test_aspect_stays_exact(void **state)
+{
+    (void)state;
+    tui_state s;
+    fresh(&s);
+    select_control(&s, TUI_CTL_ASPECT);
+    tui_handle_key(&s, TUI_KEY_RIGHT);
+    ASSERT_ABS(s.scene.aspect, 8.8, 1e-12);
+    tui_handle_key(&s, TUI_KEY_LEFT);
+    assert_true(s.scene.aspect == 8.7); /* what --aspect 8.7 reads */
+}
+
+/* Hold a key until nothing changes; return the last action. */
+static unsigned hold(tui_state *s, int key, int times)
+{
+    unsigned a = 0;
+    for (int i = 0; i < times; i++)
+        a = tui_handle_key(s, key);
+    return a;
+}
+
+static void test_clamp_to_table(void **state)
+{
+    (void)state;
+    tui_state s;
+    fresh(&s);
+    const bac_param *amp = bac_param_find("amplitude");
+    select_control(&s, TUI_CTL_AMPLITUDE);
+    unsigned a = hold(&s, TUI_KEY_PPAGE, 50);
+    /* the range [0, 1) is open at 1: one fine step inside */
+    assert_true(s.scene.amplitude < amp->max);
+    ASSERT_ABS(s.scene.amplitude, 0.99, 1e-12);
+    assert_false(a & TUI_ACT_PARAM);
+    assert_true(a & TUI_ACT_REDRAW);
+    assert_non_null(strstr(s.message, "top of its range"));
+    hold(&s, TUI_KEY_NPAGE, 50);
+    assert_true(s.scene.amplitude >= amp->min);
+    ASSERT_ABS(s.scene.amplitude, 0.0, 1e-12);
+
+    const bac_param *nr = bac_param_find("nrods");
+    select_control(&s, TUI_CTL_NRODS);
+    hold(&s, TUI_KEY_NPAGE, 20);
+    assert_int_equal(s.scene.nrods, (int)nr->min);
+    a = tui_handle_key(&s, TUI_KEY_LEFT);
+    assert_int_equal(s.scene.nrods, (int)nr->min);
+    assert_false(a & TUI_ACT_RESTART);
+
+    const bac_param *nl = bac_param_find("nlambda");
+    select_control(&s, TUI_CTL_NLAMBDA);
+    hold(&s, TUI_KEY_PPAGE, 400);
+    ASSERT_ABS(s.scene.nlambda, nl->max, 1e-12);
+    hold(&s, TUI_KEY_NPAGE, 500);
+    ASSERT_ABS(s.scene.nlambda, nl->min, 1e-12);
+
+    /* aspect (0, 1000]: never 0 or below, whatever the scene refuses */
+    select_control(&s, TUI_CTL_ASPECT);
+    hold(&s, TUI_KEY_NPAGE, 50);
+    hold(&s, TUI_KEY_LEFT, 200);
+    assert_true(s.scene.aspect > 0);
+    bac_err err;
+    assert_int_equal(bac_scene_layout(&s.scene, NULL, &err), BAC_OK);
+
+    tui_control_text t;
+    tui_describe(&s, TUI_CTL_AMPLITUDE, &t);
+    assert_string_equal(t.unit, "L_r");
+    assert_string_equal(t.range, "[0, 1)");
+    tui_describe(&s, TUI_CTL_NRODS, &t);
+    assert_string_equal(t.range, "[2, 1000]");
+    tui_describe(&s, TUI_CTL_ASPECT, &t);
+    assert_string_equal(t.range, "(0, 1000]");
+}
+
+static void test_home_restores_default(void **state)
+{
+    (void)state;
+    tui_state s;
+    fresh(&s);
+    select_control(&s, TUI_CTL_NRODS);
+    hold(&s, TUI_KEY_RIGHT, 3);
+    assert_int_equal(s.scene.nrods, 19);
+    unsigned a = tui_handle_key(&s, TUI_KEY_HOME);
+    assert_true(a & TUI_ACT_RESTART);
+    assert_int_equal(s.scene.nrods, (int)bac_param_find("nrods")->def);
+    assert_int_equal(tui_handle_key(&s, TUI_KEY_HOME), TUI_ACT_NONE);
+}
+
+static void test_quality_cycles(void **state)
+{
+    (void)state;
+    tui_state s;
+    fresh(&s);
+    select_control(&s, TUI_CTL_QUALITY);
+    const char *want[] = {"fine", "preview", "standard", "fine"};
+    tui_control_text t;
+    tui_describe(&s, TUI_CTL_QUALITY, &t);
+    assert_string_equal(t.value, "standard");
+    for (int i = 0; i < 4; i++) {
+        unsigned a = tui_handle_key(&s, TUI_KEY_RIGHT);
+        assert_true(a & TUI_ACT_RESTART);
+        tui_describe(&s, TUI_CTL_QUALITY, &t);
+        assert_string_equal(t.value, want[i]);
+    }
+    tui_handle_key(&s, TUI_KEY_LEFT);
+    tui_describe(&s, TUI_CTL_QUALITY, &t);
+    assert_string_equal(t.value, "standard");
+    assert_int_equal(s.scene.quality, BAC_QUALITY_STANDARD);
+}
+
+static void test_speed_no_restart(void **state)
+{
+    (void)state;
+    tui_state s;
+    fresh(&s);
+    select_control(&s, TUI_CTL_SPEED);
+    assert_true(tui_speed_value(s.speed) == 60);
+    unsigned a = tui_handle_key(&s, TUI_KEY_RIGHT);
+    assert_true(a & TUI_ACT_SPEED);
+    assert_false(a & TUI_ACT_RESTART);
+    assert_true(tui_speed_value(s.speed) > 60);
+    hold(&s, TUI_KEY_RIGHT, 20);
+    assert_true(tui_speed_value(s.speed) == 0); /* as fast as possible */
+    tui_control_text t;
+    tui_describe(&s, TUI_CTL_SPEED, &t);
+    assert_string_equal(t.value, "max");
+    assert_string_equal(t.unit, "");
+    tui_handle_key(&s, TUI_KEY_LEFT);
+    tui_describe(&s, TUI_CTL_SPEED, &t);
+    assert_string_equal(t.value, "1000");
+    assert_string_equal(t.unit, "steps/s");
+    assert_int_equal(tui_speed_index(0), tui_speed_count() - 1);
+    assert_true(tui_speed_value(tui_speed_index(30)) == 30);
+}
+
+static void test_actions(void **state)
+{
+    (void)state;
+    tui_state s;
+    fresh(&s);
+    assert_int_equal(tui_handle_key(&s, ' '), TUI_ACT_PAUSE | TUI_ACT_REDRAW);
+    assert_true(s.paused);
+    assert_int_equal(tui_handle_key(&s, '.'), TUI_ACT_STEP);
+    assert_true(s.paused);
+    tui_handle_key(&s, ' ');
+    assert_false(s.paused);
+    /* a step while running pauses too */
+    assert_int_equal(tui_handle_key(&s, '.'), TUI_ACT_STEP | TUI_ACT_PAUSE | TUI_ACT_REDRAW);
+    assert_true(s.paused);
+    assert_int_equal(tui_handle_key(&s, 'w'), TUI_ACT_WRITE);
+    assert_int_equal(tui_handle_key(&s, 'r'), TUI_ACT_RESTART | TUI_ACT_REDRAW);
+    assert_int_equal(tui_handle_key(&s, 'q'), TUI_ACT_QUIT);
+    assert_int_equal(tui_handle_key(&s, TUI_KEY_CTRL_C), TUI_ACT_QUIT);
+    assert_int_equal(tui_handle_key(&s, TUI_KEY_RESIZE), TUI_ACT_REDRAW);
+    assert_int_equal(tui_handle_key(&s, 'x'), TUI_ACT_NONE);
+
+    /* help opens; the next key closes it and does nothing else */
+    assert_int_equal(tui_handle_key(&s, '?'), TUI_ACT_HELP | TUI_ACT_REDRAW);
+    assert_true(s.help);
+    double nl = s.scene.nlambda;
+    assert_int_equal(tui_handle_key(&s, TUI_KEY_RIGHT), TUI_ACT_HELP | TUI_ACT_REDRAW);
+    assert_false(s.help);
+    assert_true(s.scene.nlambda == nl);
+    /* q quits even from the help */
+    tui_handle_key(&s, '?');
+    assert_int_equal(tui_handle_key(&s, 'q'), TUI_ACT_QUIT);
+
+    /* selection wraps */
+    tui_state t;
+    fresh(&t);
+    assert_int_equal(tui_handle_key(&t, TUI_KEY_UP), TUI_ACT_REDRAW);
+    assert_int_equal(t.selected, TUI_NCTL - 1);
+    tui_handle_key(&t, TUI_KEY_DOWN);
+    assert_int_equal(t.selected, 0);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_nlambda_step_restarts),
+        cmocka_unit_test(test_aspect_stays_exact),
+        cmocka_unit_test(test_clamp_to_table),
+        cmocka_unit_test(test_home_restores_default),
+        cmocka_unit_test(test_quality_cycles),
+        cmocka_unit_test(test_speed_no_restart),
+        cmocka_unit_test(test_actions),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}

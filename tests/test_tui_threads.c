@@ -1,0 +1,249 @@
+/*
+ * test_tui_threads.c: the explorer's worker thread (src/tui/tui_worker.c)
+ * stepping a real bac_live while a fake UI thread (this one) reads
+ * snapshots, with no terminal. About a second in all; run under
+ * ThreadSanitizer by `make tsan`.
+ *
+ * Checked: steps happen and a period completes; every snapshot is one
+ * consistent instant (its arrays match its sizes and scene, the centre of
+ * mass is the mean of the rod centres, the last trail point is the centre
+ * of mass, the rod axes are unit vectors); a parameter change mid-run
+ * rebuilds with the new scene at once; pause, single step and write do
+ * what they say; a scene the model refuses is reported, not fatal.
+ */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include <cmocka.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "core/solver.h"
+#include "model/scene.h"
+#include "tui/tui.h"
+
+#include "test_util.h"
+
+static void small_scene(bac_scene *s)
+{
+    bac_scene_defaults(s);
+    s->nrods = 4;
+    s->aspect = 3;
+    s->quality = BAC_QUALITY_PREVIEW;
+}
+
+static void nap(double seconds)
+{
+    struct timespec ts = {0, (long)(seconds * 1e9)};
+    nanosleep(&ts, NULL);
+}
+
+/* One snapshot is one instant of one scene. */
+static void check_consistent(const tui_snapshot *sn)
+{
+    if (!sn->have_live)
+        return;
+    const bac_live_state *st = &sn->st;
+    assert_int_equal(sn->K, st->K);
+    assert_int_equal(sn->nrods, st->nrods);
+    assert_int_equal(sn->nrods, sn->scene.nrods);
+    assert_true(st->k >= 0 && st->k < st->K);
+    assert_true(sn->trail_n >= 1 && sn->trail_n <= TUI_TRAIL_MAX);
+    ASSERT_ABS(sn->trail_x[sn->trail_n - 1], st->com_x, 1e-12);
+    ASSERT_ABS(sn->trail_z[sn->trail_n - 1], st->com_z, 1e-12);
+    double mx = 0, mz = 0;
+    for (int n = 0; n < sn->nrods; n++) {
+        mx += sn->rod_x[n] / sn->nrods;
+        mz += sn->rod_z[n] / sn->nrods;
+        ASSERT_ABS(hypot(sn->rod_ax[n], sn->rod_az[n]), 1.0, 1e-12);
+    }
+    ASSERT_ABS(mx, st->com_x, 1e-9);
+    ASSERT_ABS(mz, st->com_z, 1e-9);
+    for (int j = 0; j < sn->K; j++)
+        assert_true(isfinite(sn->omega[j]) && isfinite(sn->uz[j]));
+}
+
+/* Read snapshots until cond holds or seconds pass; check each. */
+typedef int (*cond_fn)(const tui_snapshot *, const void *);
+
+static int wait_for(tui_worker *w, tui_snapshot *sn, cond_fn cond, const void *arg,
+                    double seconds)
+{
+    double until = tui_now() + seconds;
+    unsigned long seq = sn->seq, gen = sn->generation;
+    do {
+        tui_worker_snapshot(w, sn);
+        assert_true(sn->seq >= seq);
+        assert_true(sn->generation >= gen);
+        seq = sn->seq;
+        gen = sn->generation;
+        check_consistent(sn);
+        if (cond(sn, arg))
+            return 1;
+        nap(0.002);
+    } while (tui_now() < until);
+    return 0;
+}
+
+static int has_period(const tui_snapshot *sn, const void *arg)
+{
+    (void)arg;
+    return sn->have_live && sn->st.have_period;
+}
+
+static int is_scene(const tui_snapshot *sn, const void *arg)
+{
+    const bac_scene *want = arg;
+    return sn->have_live && sn->busy != TUI_BUSY_BUILD && sn->scene.nrods == want->nrods &&
+           sn->scene.nlambda == want->nlambda && sn->steps > 0;
+}
+
+static int has_message(const tui_snapshot *sn, const void *arg)
+{
+    return sn->message_seq > *(const unsigned long *)arg;
+}
+
+static int has_error(const tui_snapshot *sn, const void *arg)
+{
+    (void)arg;
+    return sn->error[0] && !sn->have_live && sn->busy == TUI_BUSY_IDLE;
+}
+
+static void test_worker_steps_and_rebuilds(void **state)
+{
+    (void)state;
+    bac_scene sc;
+    small_scene(&sc);
+    bac_err err;
+    tui_worker *w = tui_worker_start(&sc, NULL, 0, 0, &err);
+    assert_non_null(w);
+    tui_snapshot sn;
+    memset(&sn, 0, sizeof sn);
+
+    assert_true(wait_for(w, &sn, has_period, NULL, 0.5));
+    assert_true(sn.steps >= sn.st.K);
+    assert_true(isfinite(sn.st.U_swim) && sn.st.U_swim != 0);
+    assert_true(sn.rate > 0);
+    unsigned long gen = sn.generation;
+
+    /* mid-way: a new N and N_lambda; the worker rebuilds at once */
+    bac_scene sc2 = sc;
+    sc2.nrods = 5;
+    sc2.nlambda = 0.4;
+    tui_worker_set_scene(w, &sc2);
+    assert_true(wait_for(w, &sn, is_scene, &sc2, 0.3));
+    assert_true(sn.generation > gen);
+    assert_int_equal(sn.nrods, 5);
+    assert_true(wait_for(w, &sn, has_period, NULL, 0.5));
+    assert_true(sn.scene.nlambda == 0.4);
+
+    /* paused: no steps; a single step: one */
+    tui_worker_set_paused(w, 1);
+    nap(0.02);
+    tui_worker_snapshot(w, &sn);
+    long steps = sn.steps;
+    nap(0.05);
+    tui_worker_snapshot(w, &sn);
+    assert_int_equal(sn.steps, steps);
+    assert_true(sn.paused);
+    tui_worker_step(w);
+    double until = tui_now() + 0.3;
+    do {
+        nap(0.002);
+        tui_worker_snapshot(w, &sn);
+    } while (sn.steps == steps && tui_now() < until);
+    assert_int_equal(sn.steps, steps + 1);
+    check_consistent(&sn);
+
+    /* a slow target rate is kept (about 50 steps/s, not thousands) */
+    tui_worker_set_speed(w, 50);
+    tui_worker_set_paused(w, 0);
+    nap(0.01);
+    tui_worker_snapshot(w, &sn);
+    steps = sn.steps;
+    nap(0.2);
+    tui_worker_snapshot(w, &sn);
+    assert_true(sn.steps - steps >= 3 && sn.steps - steps <= 20);
+    tui_worker_set_speed(w, 0);
+
+    /* write: the files of `run --out` */
+    char dir[] = "/tmp/bac_tui_writeXXXXXX";
+    assert_non_null(mkdtemp(dir));
+    unsigned long mseq = sn.message_seq;
+    tui_worker_write(w, dir, "bacillaria tui (test)");
+    assert_true(wait_for(w, &sn, has_message, &mseq, 1.0));
+    assert_non_null(strstr(sn.message, "wrote"));
+    char path[256];
+    struct stat stt;
+    snprintf(path, sizeof path, "%s/summary.json", dir);
+    assert_int_equal(stat(path, &stt), 0);
+    assert_true(stt.st_size > 100);
+    unlink(path);
+    snprintf(path, sizeof path, "%s/timeseries.csv", dir);
+    assert_int_equal(stat(path, &stt), 0);
+    unlink(path);
+    rmdir(dir);
+
+    /* a scene the model refuses: reported; then a good one recovers */
+    bac_scene bad = sc;
+    bad.nrods = 1;
+    tui_worker_set_scene(w, &bad);
+    assert_true(wait_for(w, &sn, has_error, NULL, 0.5));
+    tui_worker_set_scene(w, &sc);
+    assert_true(wait_for(w, &sn, is_scene, &sc, 0.5));
+    assert_int_equal(sn.error[0], '\0');
+
+    assert_int_equal(tui_worker_stop(w, 2.0), 0);
+    tui_snapshot_free(&sn);
+}
+
+/* Many readers' worth of requests in a burst while stepping flat out. */
+static void test_request_storm(void **state)
+{
+    (void)state;
+    bac_scene sc;
+    small_scene(&sc);
+    bac_err err;
+    tui_worker *w = tui_worker_start(&sc, NULL, 0, 0, &err);
+    assert_non_null(w);
+    tui_snapshot sn;
+    memset(&sn, 0, sizeof sn);
+    for (int i = 0; i < 200; i++) {
+        bac_scene s = sc;
+        s.nrods = 3 + i % 4;
+        s.nlambda = 0.05 * (i % 7);
+        if (i % 10 == 0)
+            tui_worker_set_scene(w, &s);
+        if (i % 13 == 0)
+            tui_worker_set_paused(w, i % 2);
+        if (i % 17 == 0)
+            tui_worker_step(w);
+        if (i % 19 == 0)
+            tui_worker_reset(w);
+        tui_worker_set_speed(w, i % 3 ? 0 : 500);
+        tui_worker_snapshot(w, &sn);
+        check_consistent(&sn);
+        nap(0.0005);
+    }
+    tui_worker_set_paused(w, 0);
+    assert_int_equal(tui_worker_stop(w, 2.0), 0);
+    tui_snapshot_free(&sn);
+    assert_int_equal(tui_worker_stop(NULL, 1.0), 0);
+}
+
+int main(void)
+{
+    bac_blas_set_threads(1); /* small matrices; and keeps TSan to our threads */
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_worker_steps_and_rebuilds),
+        cmocka_unit_test(test_request_storm),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
