@@ -233,9 +233,32 @@ static void test_actions(void **state)
     assert_int_equal(t.selected, 0);
 }
 
+/* The mouse: a click on a control row selects it, the wheel changes it like
+ * Right and Left; clicks elsewhere do nothing. */
+static void test_mouse(void **state)
+{
+    (void)state;
+    bac_scene sc;
+    bac_scene_defaults(&sc);
+    tui_state s;
+    tui_state_init(&s, &sc);
+    assert_int_equal(tui_handle_click(&s, -1, 0), TUI_ACT_NONE);
+    assert_int_equal(tui_handle_click(&s, TUI_NCTL, 1), TUI_ACT_NONE);
+    unsigned act = tui_handle_click(&s, TUI_CTL_NRODS, 0);
+    assert_int_equal(s.selected, TUI_CTL_NRODS);
+    assert_true(act & TUI_ACT_REDRAW);
+    assert_false(act & TUI_ACT_RESTART);
+    act = tui_handle_click(&s, TUI_CTL_NRODS, 1);
+    assert_true(act & TUI_ACT_RESTART);
+    assert_int_equal(s.scene.nrods, 17);
+    act = tui_handle_click(&s, TUI_CTL_NRODS, -1);
+    assert_int_equal(s.scene.nrods, 16);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_mouse),
         cmocka_unit_test(test_nlambda_step_restarts),
         cmocka_unit_test(test_aspect_stays_exact),
         cmocka_unit_test(test_clamp_to_table),

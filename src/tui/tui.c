@@ -390,6 +390,18 @@ static void draw_plot(rect r, const char *name, const char *unit, const double *
     canvas_free(&c);
 }
 
+/* Where the controls were last drawn (the mouse maps clicks to rows). */
+static rect ctl_rect;
+
+/* Control row under screen cell (y, x), or -1. */
+static int control_at(int y, int x)
+{
+    if (x <= ctl_rect.x || x >= ctl_rect.x + ctl_rect.w - 1)
+        return -1;
+    int row = y - ctl_rect.y - 1;
+    return row >= 0 && row < TUI_NCTL ? row : -1;
+}
+
 static void draw_controls(rect r, const tui_state *s)
 {
     frame(r, "controls", "↑↓ ←→");
@@ -595,6 +607,7 @@ static void draw(const tui_state *s, const tui_snapshot *sn, view *v, const tui_
     rect pom = {H - ph, 0, ph, LW / 2};
     rect puz = {H - ph, LW / 2, ph, LW - LW / 2};
     rect ctl = {0, LW, TUI_NCTL + 2, RW};
+    ctl_rect = ctl; /* for the mouse */
     rect sum = {ctl.h, LW, 7, RW};
     rect res = {ctl.h + sum.h, LW, H - ctl.h - sum.h, RW};
 
@@ -712,7 +725,20 @@ static void run_loop(tui_state *s, tui_worker *w, const tui_options *o)
         int ch = getch();
         if (ch == ERR)
             continue;
-        unsigned act = tui_handle_key(s, map_key(ch));
+        unsigned act;
+        MEVENT me;
+        if (ch == KEY_MOUSE) {
+            if (getmouse(&me) != OK)
+                continue;
+            int wheel = (me.bstate & BUTTON4_PRESSED) ? 1 : 0;
+#ifdef BUTTON5_PRESSED
+            if (me.bstate & BUTTON5_PRESSED)
+                wheel = -1;
+#endif
+            act = tui_handle_click(s, control_at(me.y, me.x), wheel);
+        } else {
+            act = tui_handle_key(s, map_key(ch));
+        }
         if (act & TUI_ACT_QUIT)
             break;
         if (act & TUI_ACT_RESTART)
@@ -778,6 +804,15 @@ bac_status bac_tui_run(const tui_options *o, bac_err *err)
     noecho();
     nonl();
     keypad(stdscr, TRUE);
+    /* the mouse where the terminal has it: click selects a control, the
+     * wheel changes it */
+    mousemask(BUTTON1_CLICKED | BUTTON1_PRESSED | BUTTON4_PRESSED
+#ifdef BUTTON5_PRESSED
+                  | BUTTON5_PRESSED
+#endif
+              ,
+              NULL);
+    mouseinterval(0);
     set_escdelay(25);
     curs_set(0);
     init_colors();

@@ -95,6 +95,12 @@ void tui_state_init(tui_state *s, const bac_scene *scene);
 /* Handle one key; returns TUI_ACT_* bits. */
 unsigned tui_handle_key(tui_state *s, int key);
 
+/* The mouse, where the terminal reports it: a click on control `row`
+ * (0 .. TUI_NCTL-1; anything else is ignored) selects it; the wheel over a
+ * control (wheel +1 up, -1 down; 0 for a click) also changes it by a fine
+ * step, as Right and Left do. Returns TUI_ACT_* bits. */
+unsigned tui_handle_click(tui_state *s, int row, int wheel);
+
 /* The speed ladder: steps per second; 0 means as fast as possible. */
 int tui_speed_count(void);
 double tui_speed_value(int index);

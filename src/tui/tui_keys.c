@@ -323,3 +323,23 @@ unsigned tui_handle_key(tui_state *s, int key)
         return TUI_ACT_NONE;
     }
 }
+
+unsigned tui_handle_click(tui_state *s, int row, int wheel)
+{
+    if (row < 0 || row >= TUI_NCTL)
+        return TUI_ACT_NONE;
+    if (s->help) {
+        s->help = 0;
+        return TUI_ACT_HELP | TUI_ACT_REDRAW;
+    }
+    unsigned act = TUI_ACT_NONE;
+    if (s->selected != row) {
+        s->selected = row;
+        act |= TUI_ACT_REDRAW;
+    }
+    if (wheel > 0)
+        act |= tui_handle_key(s, TUI_KEY_RIGHT);
+    else if (wheel < 0)
+        act |= tui_handle_key(s, TUI_KEY_LEFT);
+    return act;
+}
