@@ -492,7 +492,7 @@ static void draw_resolution(rect r, const tui_snapshot *sn, const view *v)
     /* the line model's own error against surface-resolved rods (README,
      * "Model error: line against rings"); the rings model is the reference */
     if (st->layout.model == BAC_ROD_LINE)
-        put(y++, x, w, A_DIM, "model (vs surface rods): U 2%%, eta 13%%");
+        put(y++, x, w, A_DIM, "vs surface rods: U 1.6%%, eta 13%%");
     double now = tui_now();
     double busy = sn->busy == TUI_BUSY_STEP ? now - sn->busy_since : 0;
     int slow = st->step_seconds > LIVE_STEP_SECONDS || busy > LIVE_STEP_SECONDS;
