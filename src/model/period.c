@@ -99,6 +99,21 @@ static double trig_eval(int K, const double *a, const double *b, double t)
     return v;
 }
 
+double bac_trig_interp(int K, const double *f, double t)
+{
+    int M = K / 2;
+    double *a = malloc(2 * (size_t)(M + 1) * sizeof *a);
+    if (!a) { /* nearest sample */
+        long k = lround((t - floor(t)) * K) % K;
+        return f[k];
+    }
+    double *b = a + M + 1;
+    trig_coeffs(K, f, a, b);
+    double v = trig_eval(K, a, b, t - floor(t));
+    free(a);
+    return v;
+}
+
 void bac_spectral_integrate(int K, double T, const double *f, double *F)
 {
     int M = K / 2;

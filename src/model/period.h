@@ -113,6 +113,10 @@ double bac_physical_memory(void);
  * over period T (exact for trigonometric polynomials of degree < K/2). */
 void bac_spectral_integrate(int K, double T, const double *f, double *F);
 
+/* The trigonometric interpolant of K uniform periodic samples over period 1
+ * at any t (O(K^2): for a few values per frame). */
+double bac_trig_interp(int K, const double *f, double t);
+
 /* Maximum of |f(t)| of the trigonometric interpolant of K uniform periodic
  * samples over period 1; the location in *tmax (may be NULL). */
 double bac_trig_absmax(int K, const double *f, double *tmax);

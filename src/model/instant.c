@@ -1,0 +1,136 @@
+/*
+ * instant.c: the colony at any instant of a computed period, see instant.h.
+ */
+#include "model/instant.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/solver.h"
+#include "model/colony.h"
+
+/* The mean lab velocity U_bar (L_c/T): U_swim along the mean axis e_z and
+ * U_x across it (both from bac_period, exact for the spectral series), so
+ * com(t) - U_bar t is periodic and can be interpolated. */
+static void drift(const bac_period *p, double *ux, double *uz)
+{
+    int K = p->samples;
+    double ez[2] = {0, 0}, ex[2] = {0, 0};
+    for (int k = 0; k < K; k++) {
+        ez[0] += sin(p->theta[k]) / K;
+        ez[1] += cos(p->theta[k]) / K;
+        ex[0] += cos(p->theta[k]) / K;
+        ex[1] -= sin(p->theta[k]) / K;
+    }
+    double nz = hypot(ez[0], ez[1]), nx = hypot(ex[0], ex[1]);
+    *ux = p->U_swim * ez[0] / nz + p->U_x * ex[0] / nx;
+    *uz = p->U_swim * ez[1] / nz + p->U_x * ex[1] / nx;
+}
+
+void bac_instant_com(const bac_period *p, double t, double *x, double *z)
+{
+    int K = p->samples;
+    double ux, uz;
+    drift(p, &ux, &uz);
+    double *px = malloc(2 * (size_t)K * sizeof *px);
+    if (!px) {
+        *x = ux * t;
+        *z = uz * t;
+        return;
+    }
+    double *pz = px + K;
+    for (int k = 0; k < K; k++) {
+        px[k] = p->com_x[k] - ux * p->t[k];
+        pz[k] = p->com_z[k] - uz * p->t[k];
+    }
+    *x = bac_trig_interp(K, px, t) + ux * t;
+    *z = bac_trig_interp(K, pz, t) + uz * t;
+    free(px);
+}
+
+void bac_instant_free(bac_instant *in)
+{
+    if (!in)
+        return;
+    free(in->pos);
+    free(in->rod_x);
+    in->pos = in->lambda = NULL;
+    in->rod_x = in->rod_z = in->rod_ax = in->rod_az = NULL;
+}
+
+bac_status bac_instant_at(const bac_scene *scene, const bac_period *p, double t,
+                          bac_instant *out, bac_err *err)
+{
+    memset(out, 0, sizeof *out);
+    bac_colony col;
+    bac_status st = bac_colony_init(&col, scene, err);
+    if (st)
+        return st;
+    const int N = scene->nrods, nb = bac_colony_blobs(&col);
+    const double L = N;
+    out->pos = malloc(9 * (size_t)nb * sizeof *out->pos);
+    out->rod_x = malloc(5 * (size_t)N * sizeof *out->rod_x);
+    if (!out->pos || !out->rod_x) {
+        bac_instant_free(out);
+        return bac_fail(err, BAC_ENOMEM, "instant: out of memory");
+    }
+    out->lambda = out->pos + 3 * nb;
+    double *w = out->lambda + 3 * nb, *xr = out->rod_x + 4 * N;
+    out->rod_z = out->rod_x + N;
+    out->rod_ax = out->rod_z + N;
+    out->rod_az = out->rod_ax + N;
+    double tp = t - floor(t);
+    bac_colony_shape(&col, tp, out->pos, w);
+    bac_solver *s = bac_solver_new((size_t)nb, col.layout.blob_radius, 1.0, err);
+    if (!s) {
+        bac_instant_free(out);
+        return BAC_ENOMEM;
+    }
+    bac_rigid r;
+    st = bac_solver_solve(s, (size_t)nb, out->pos, w, &r, err);
+    if (st) {
+        bac_solver_free(s);
+        bac_instant_free(out);
+        return st;
+    }
+    const double *f = bac_solver_forces(s);
+    double th = bac_trig_interp(p->samples, p->theta, tp);
+    double cx, cz;
+    bac_instant_com(p, t, &cx, &cz);
+    double c = cos(th), sn = sin(th);
+    /* body (h) -> lab (L_c): rotate about e_y by theta, scale, translate */
+    for (int b = 0; b < nb; b++) {
+        double *q = out->pos + 3 * b, *l = out->lambda + 3 * b;
+        double bx = q[0], by = q[1], bz = q[2];
+        q[0] = cx + (c * bx + sn * bz) / L;
+        q[1] = by / L;
+        q[2] = cz + (-sn * bx + c * bz) / L;
+        const double *fb = f + 3 * b;
+        l[0] = (c * fb[0] + sn * fb[2]) / (L * L);
+        l[1] = fb[1] / (L * L);
+        l[2] = (-sn * fb[0] + c * fb[2]) / (L * L);
+    }
+    bac_colony_rods(&col, tp, xr, NULL);
+    for (int n = 0; n < N; n++) {
+        double bx = xr[n], bz = n - 0.5 * (N - 1);
+        out->rod_x[n] = cx + (c * bx + sn * bz) / L;
+        out->rod_z[n] = cz + (-sn * bx + c * bz) / L;
+        out->rod_ax[n] = c;
+        out->rod_az[n] = -sn;
+    }
+    out->t = t;
+    out->theta = th;
+    out->com_x = cx;
+    out->com_z = cz;
+    out->U[0] = (c * r.U[0] + sn * r.U[2]) / L;
+    out->U[1] = (-sn * r.U[0] + c * r.U[2]) / L;
+    out->Omega = r.Omega[1];
+    out->nblobs = nb;
+    out->blob_radius = col.layout.blob_radius / L;
+    out->nrods = N;
+    out->rod_length = scene->aspect / L;
+    out->rod_radius = 0.5 / L;
+    bac_solver_free(s);
+    return BAC_OK;
+}

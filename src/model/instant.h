@@ -1,0 +1,42 @@
+/*
+ * instant.h: the colony at any instant of a computed period, in the lab
+ * frame, for pictures (the renderer, flow fields, chronophotographs).
+ *
+ * Given the scene and its bac_period (from bac_period_compute), the state
+ * at time t (in T, any t >= 0, not only a sample) is: the body-frame shape
+ * and forces from one free-swimmer solve at t mod T; the orientation
+ * theta(t) and the centre of mass from the period's samples by
+ * trigonometric interpolation (theta is periodic; the centre of mass is
+ * periodic after its mean drift U_bar t is taken out, and moves by U_bar T
+ * each period), so a movie of many periods costs one solve a frame.
+ *
+ * Units (MODEL.md section 1): lengths L_c, blob forces mu L_c^2 / T, so
+ * bac_flow_velocity with the blob radius in L_c gives the fluid velocity
+ * in L_c / T. The caller owns the arrays (bac_instant_free).
+ */
+#ifndef BAC_INSTANT_H
+#define BAC_INSTANT_H
+
+#include "core/bac_err.h"
+#include "model/period.h"
+#include "model/scene.h"
+
+typedef struct {
+    double t, theta, com_x, com_z;   /* T, rad, L_c */
+    double U[2], Omega;              /* lab-frame colony velocity (L_c/T), rate (1/T) */
+    int nblobs;
+    double blob_radius;              /* L_c */
+    double *pos, *lambda;            /* 3 nblobs each, lab frame */
+    int nrods;
+    double rod_length, rod_radius;   /* L_c */
+    double *rod_x, *rod_z, *rod_ax, *rod_az; /* nrods each */
+} bac_instant;
+
+bac_status bac_instant_at(const bac_scene *scene, const bac_period *p, double t,
+                          bac_instant *out, bac_err *err);
+void bac_instant_free(bac_instant *in); /* NULL is a no-op */
+
+/* Centre of mass at time t from the period alone (no solve), L_c. */
+void bac_instant_com(const bac_period *p, double t, double *x, double *z);
+
+#endif

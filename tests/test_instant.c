@@ -1,0 +1,78 @@
+/*
+ * test_instant.c: the colony at any instant (src/model/instant.c).
+ *
+ * - at a sample time the interpolated orientation and centre of mass are
+ *   the period's own (1e-12), and one period later the colony is where the
+ *   mean velocity took it (com(T) = U_bar T, theta(T) = theta(0));
+ * - the lab-frame blob forces are force free and the rods average to the
+ *   centre of mass (1e-12);
+ * - the lab-frame rigid velocity is the period's sample velocity rotated.
+ */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include <cmocka.h>
+
+#include <math.h>
+
+#include "test_util.h"
+
+#include "model/instant.h"
+
+static void test_instant(void **state)
+{
+    (void)state;
+    bac_scene s;
+    bac_scene_defaults(&s);
+    s.nrods = 5;
+    s.aspect = 4.0;
+    s.nlambda = 0.4;
+    s.samples = 24;
+    bac_period p;
+    bac_err err;
+    bac_period_opts o;
+    bac_period_opts_default(&o);
+    o.full_period = 1;
+    assert_int_equal(bac_period_compute(&s, &o, &p, &err), BAC_OK);
+    for (int k = 0; k < 24; k += 5) {
+        bac_instant in;
+        assert_int_equal(bac_instant_at(&s, &p, p.t[k], &in, &err), BAC_OK);
+        ASSERT_ABS(in.theta, p.theta[k], 1e-12);
+        ASSERT_ABS(in.com_x, p.com_x[k], 1e-12);
+        ASSERT_ABS(in.com_z, p.com_z[k], 1e-12);
+        ASSERT_ABS(in.Omega, p.Omega[k], 1e-10 * p.Omega_max);
+        double F[2] = {0, 0}, scale = 0, mx = 0, mz = 0;
+        for (int b = 0; b < in.nblobs; b++) {
+            F[0] += in.lambda[3 * b];
+            F[1] += in.lambda[3 * b + 2];
+            scale += hypot(in.lambda[3 * b], in.lambda[3 * b + 2]);
+        }
+        ASSERT_ABS(F[0] / scale, 0.0, 1e-12);
+        ASSERT_ABS(F[1] / scale, 0.0, 1e-12);
+        for (int n = 0; n < in.nrods; n++) {
+            mx += in.rod_x[n] / in.nrods;
+            mz += in.rod_z[n] / in.nrods;
+        }
+        ASSERT_ABS(mx, in.com_x, 1e-12);
+        ASSERT_ABS(mz, in.com_z, 1e-12);
+        /* lab velocity = R(theta) U' */
+        double c = cos(in.theta), sn = sin(in.theta);
+        ASSERT_ABS(in.U[0], c * p.Ux[k] + sn * p.Uz[k], 1e-10);
+        ASSERT_ABS(in.U[1], -sn * p.Ux[k] + c * p.Uz[k], 1e-10);
+        bac_instant_free(&in);
+    }
+    /* one period on: displaced by U_bar T, same orientation */
+    double x0, z0, x1, z1;
+    bac_instant_com(&p, 0.3, &x0, &z0);
+    bac_instant_com(&p, 1.3, &x1, &z1);
+    ASSERT_REL(hypot(x1 - x0, z1 - z0), fabs(p.U_swim), 1e-10);
+    bac_period_free(&p);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {cmocka_unit_test(test_instant)};
+    return cmocka_run_group_tests_name("instant", tests, NULL, NULL);
+}
