@@ -7,10 +7,31 @@
 #ifndef BAC_CLI_H
 #define BAC_CLI_H
 
+#include <getopt.h>
+#include <stddef.h>
+
 #include "core/bac_err.h"
 #include "model/period.h"
+#include "model/scene.h"
 
 enum { BAC_EXIT_OK = 0, BAC_EXIT_INPUT = 2, BAC_EXIT_NUMERIC = 3 };
+
+/* getopt_long values of the shared scene options (src/cli/scene_flags.c):
+ * BAC_CLI_OPT_PARAM + index into bac_params(), and --scene. A command's
+ * own options use values from BAC_CLI_OPT_OWN on. */
+enum { BAC_CLI_OPT_PARAM = 1000, BAC_CLI_OPT_SCENE = 2000, BAC_CLI_OPT_OWN = 2001 };
+
+/* Fill opts with the scene options (every parameter, --scene); returns how
+ * many (at most cap - 1, leaving room for the terminator). */
+size_t bac_cli_scene_options(struct option *opts, size_t cap);
+
+/* If c is a scene option, apply it to scene (in command-line order) and
+ * return 1; *status is then 0 or the exit status of a one-line error
+ * already printed. Returns 0 for other options. */
+int bac_cli_scene_arg(const char *cmd, int c, const char *arg, bac_scene *scene, int *status);
+
+/* "bacillaria ARGV..." for the record (malloc'd). */
+char *bac_cli_join_args(int argc, char **argv);
 
 /* Exit status for a failed call's status. */
 int bac_cli_exit_status(bac_status st);

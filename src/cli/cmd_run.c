@@ -22,9 +22,7 @@
 #include "io/version.h"
 
 enum {
-    OPT_PARAM = 1000, /* OPT_PARAM + table index */
-    OPT_SCENE = 2000,
-    OPT_FORMAT,
+    OPT_FORMAT = BAC_CLI_OPT_OWN,
     OPT_OUT,
     OPT_THREADS,
     OPT_FULL_PERIOD,
@@ -137,22 +135,6 @@ static void print_help(void)
            "input, 3 for a numerical failure.\n");
 }
 
-static char *join_args(int argc, char **argv)
-{
-    size_t n = 16;
-    for (int i = 0; i < argc; i++)
-        n += strlen(argv[i]) + 1;
-    char *s = malloc(n);
-    if (!s)
-        return NULL;
-    strcpy(s, "bacillaria");
-    for (int i = 0; i < argc; i++) {
-        strcat(s, " ");
-        strcat(s, argv[i]);
-    }
-    return s;
-}
-
 static void print_text(const bac_period *p)
 {
     const bac_scene *s = &p->scene;
@@ -190,13 +172,8 @@ static void print_text(const bac_period *p)
 int bac_cmd_run(int argc, char **argv)
 {
     const char *cmd = "run";
-    size_t np;
-    const bac_param *ps = bac_params(&np);
     struct option opts[64];
-    size_t no = 0;
-    for (size_t i = 0; i < np && no < 48; i++)
-        opts[no++] = (struct option){ps[i].name, required_argument, NULL, OPT_PARAM + (int)i};
-    opts[no++] = (struct option){"scene", required_argument, NULL, OPT_SCENE};
+    size_t no = bac_cli_scene_options(opts, 48);
     opts[no++] = (struct option){"format", required_argument, NULL, OPT_FORMAT};
     opts[no++] = (struct option){"out", required_argument, NULL, OPT_OUT};
     opts[no++] = (struct option){"threads", required_argument, NULL, OPT_THREADS};
@@ -224,19 +201,13 @@ int bac_cmd_run(int argc, char **argv)
     optind = 1;
     int c;
     while ((c = getopt_long(argc, argv, ":", opts, NULL)) != -1) {
-        if (c >= OPT_PARAM && c < OPT_PARAM + (int)np) {
-            const bac_param *p = &ps[c - OPT_PARAM];
-            if ((st = bac_scene_set(&scene, p, optarg, &err))) {
-                snprintf(msg, sizeof msg, "--%s: %s", p->name, err.msg);
-                return bac_cli_error(cmd, st, msg);
-            }
+        int fst;
+        if (bac_cli_scene_arg(cmd, c, optarg, &scene, &fst)) {
+            if (fst)
+                return fst;
             continue;
         }
         switch (c) {
-        case OPT_SCENE:
-            if ((st = bac_scene_read_file(optarg, &scene, &err)))
-                return bac_cli_error(cmd, st == BAC_EIO ? BAC_EINPUT : st, err.msg);
-            break;
         case OPT_FORMAT:
             if (!strcmp(optarg, "json"))
                 json = 1;
@@ -344,7 +315,7 @@ int bac_cmd_run(int argc, char **argv)
     if ((st = bac_period_compute(&scene, &popts, &p, &err)))
         return bac_cli_error(cmd, st, err.msg);
 
-    char *command = join_args(argc, argv); /* argv[0] is "run" */
+    char *command = bac_cli_join_args(argc, argv); /* argv[0] is "run" */
     bac_provenance prov = {.command = command};
     int status = BAC_EXIT_OK;
     char *summary = bac_summary_json(&p, &prov);

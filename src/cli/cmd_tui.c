@@ -20,7 +20,7 @@
 #include "model/scene.h"
 #include "tui/tui.h"
 
-enum { OPT_PARAM = 1000, OPT_SCENE = 2000, OPT_OUT, OPT_SPEED, OPT_THREADS, OPT_HELP };
+enum { OPT_OUT = BAC_CLI_OPT_OWN, OPT_SPEED, OPT_THREADS, OPT_HELP };
 
 static void print_help(void)
 {
@@ -44,32 +44,11 @@ static void print_help(void)
            "Needs a terminal of at least 80x24 with UTF-8 (braille drawing).\n");
 }
 
-static char *join_args(int argc, char **argv)
-{
-    size_t n = 16;
-    for (int i = 0; i < argc; i++)
-        n += strlen(argv[i]) + 1;
-    char *s = malloc(n);
-    if (!s)
-        return NULL;
-    strcpy(s, "bacillaria");
-    for (int i = 0; i < argc; i++) {
-        strcat(s, " ");
-        strcat(s, argv[i]);
-    }
-    return s;
-}
-
 int bac_cmd_tui(int argc, char **argv)
 {
     const char *cmd = "tui";
-    size_t np;
-    const bac_param *ps = bac_params(&np);
     struct option opts[64];
-    size_t no = 0;
-    for (size_t i = 0; i < np && no < 48; i++)
-        opts[no++] = (struct option){ps[i].name, required_argument, NULL, OPT_PARAM + (int)i};
-    opts[no++] = (struct option){"scene", required_argument, NULL, OPT_SCENE};
+    size_t no = bac_cli_scene_options(opts, 48);
     opts[no++] = (struct option){"out", required_argument, NULL, OPT_OUT};
     opts[no++] = (struct option){"speed", required_argument, NULL, OPT_SPEED};
     opts[no++] = (struct option){"threads", required_argument, NULL, OPT_THREADS};
@@ -90,19 +69,13 @@ int bac_cmd_tui(int argc, char **argv)
     optind = 1;
     int c;
     while ((c = getopt_long(argc, argv, ":", opts, NULL)) != -1) {
-        if (c >= OPT_PARAM && c < OPT_PARAM + (int)np) {
-            const bac_param *p = &ps[c - OPT_PARAM];
-            if ((st = bac_scene_set(&o.scene, p, optarg, &err))) {
-                snprintf(msg, sizeof msg, "--%s: %s", p->name, err.msg);
-                return bac_cli_error(cmd, st, msg);
-            }
+        int fst;
+        if (bac_cli_scene_arg(cmd, c, optarg, &o.scene, &fst)) {
+            if (fst)
+                return fst;
             continue;
         }
         switch (c) {
-        case OPT_SCENE:
-            if ((st = bac_scene_read_file(optarg, &o.scene, &err)))
-                return bac_cli_error(cmd, st == BAC_EIO ? BAC_EINPUT : st, err.msg);
-            break;
         case OPT_OUT:
             o.out_dir = optarg;
             break;
@@ -146,7 +119,7 @@ int bac_cmd_tui(int argc, char **argv)
     if ((st = bac_scene_layout(&o.scene, NULL, &err)))
         return bac_cli_error(cmd, st, err.msg);
 
-    char *command = join_args(argc, argv);
+    char *command = bac_cli_join_args(argc, argv);
     o.command = command;
     st = bac_tui_run(&o, &err);
     free(command);

@@ -1,0 +1,64 @@
+/*
+ * scene_flags.c: what every subcommand that takes a scene shares: the
+ * getopt_long options built from the parameter table (src/model/scene.c)
+ * plus --scene FILE, their handling in command-line order (so flags after
+ * --scene override it), and the command line as one string for the record.
+ */
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "cli/cli.h"
+#include "io/scene_file.h"
+
+size_t bac_cli_scene_options(struct option *opts, size_t cap)
+{
+    size_t np, no = 0;
+    const bac_param *ps = bac_params(&np);
+    for (size_t i = 0; i < np && no + 1 < cap; i++)
+        opts[no++] = (struct option){ps[i].name, required_argument, NULL,
+                                     BAC_CLI_OPT_PARAM + (int)i};
+    if (no + 1 < cap)
+        opts[no++] = (struct option){"scene", required_argument, NULL, BAC_CLI_OPT_SCENE};
+    return no;
+}
+
+int bac_cli_scene_arg(const char *cmd, int c, const char *arg, bac_scene *scene, int *status)
+{
+    size_t np;
+    const bac_param *ps = bac_params(&np);
+    bac_err err;
+    bac_status st;
+    *status = BAC_EXIT_OK;
+    if (c >= BAC_CLI_OPT_PARAM && c < BAC_CLI_OPT_PARAM + (int)np) {
+        const bac_param *p = &ps[c - BAC_CLI_OPT_PARAM];
+        if ((st = bac_scene_set(scene, p, arg, &err))) {
+            char msg[BAC_ERR_LEN + 128];
+            snprintf(msg, sizeof msg, "--%s: %s", p->name, err.msg);
+            *status = bac_cli_error(cmd, st, msg);
+        }
+        return 1;
+    }
+    if (c == BAC_CLI_OPT_SCENE) {
+        if ((st = bac_scene_read_file(arg, scene, &err)))
+            *status = bac_cli_error(cmd, st == BAC_EIO ? BAC_EINPUT : st, err.msg);
+        return 1;
+    }
+    return 0;
+}
+
+char *bac_cli_join_args(int argc, char **argv)
+{
+    size_t n = 16;
+    for (int i = 0; i < argc; i++)
+        n += strlen(argv[i]) + 1;
+    char *s = malloc(n);
+    if (!s)
+        return NULL;
+    strcpy(s, "bacillaria");
+    for (int i = 0; i < argc; i++) {
+        strcat(s, " ");
+        strcat(s, argv[i]);
+    }
+    return s;
+}
