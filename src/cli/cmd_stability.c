@@ -269,33 +269,18 @@ static int study_cg(const char *dir, bac_err *err, bac_status *st)
     return *st ? 1 : 0;
 }
 
-/* The gnuplot script: $BAC_ASSETS, ./assets, then next to the program. */
+/* The gnuplot script, found like every data file (bac_cli_find_data;
+ * $BAC_ASSETS is still honoured for the assets folder). */
 static int find_script(char *path, size_t n)
 {
-    const char *rel = "gnuplot/stability.gp";
     const char *env = getenv("BAC_ASSETS");
     struct stat sb;
     if (env && *env) {
-        snprintf(path, n, "%s/%s", env, rel);
+        snprintf(path, n, "%s/gnuplot/stability.gp", env);
         if (!stat(path, &sb))
             return 1;
     }
-    snprintf(path, n, "assets/%s", rel);
-    if (!stat(path, &sb))
-        return 1;
-    char exe[PATH_MAX];
-    ssize_t k = readlink("/proc/self/exe", exe, sizeof exe - 1);
-    if (k > 0) {
-        exe[k] = '\0';
-        char *slash = strrchr(exe, '/');
-        if (slash) {
-            *slash = '\0';
-            int w = snprintf(path, n, "%s/../assets/%s", exe, rel);
-            if (w > 0 && (size_t)w < n && !stat(path, &sb))
-                return 1;
-        }
-    }
-    return 0;
+    return bac_cli_find_data("assets/gnuplot/stability.gp", path, n);
 }
 
 /* Run gnuplot without a shell (DIR is passed as one argument). Returns its

@@ -4,9 +4,12 @@
  * plus --scene FILE, their handling in command-line order (so flags after
  * --scene override it), and the command line as one string for the record.
  */
+#include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "cli/cli.h"
 #include "io/scene_file.h"
@@ -61,4 +64,34 @@ char *bac_cli_join_args(int argc, char **argv)
         strcat(s, argv[i]);
     }
     return s;
+}
+
+int bac_cli_find_data(const char *rel, char *path, size_t n)
+{
+    struct stat sb;
+    const char *env = getenv("BAC_DATA");
+    if (env && *env) {
+        snprintf(path, n, "%s/%s", env, rel);
+        if (!stat(path, &sb))
+            return 1;
+    }
+    snprintf(path, n, "%s", rel);
+    if (!stat(path, &sb))
+        return 1;
+    char exe[PATH_MAX];
+    ssize_t k = readlink("/proc/self/exe", exe, sizeof exe - 1);
+    if (k > 0) {
+        exe[k] = '\0';
+        char *slash = strrchr(exe, '/');
+        if (slash) {
+            *slash = '\0';
+            const char *up[2] = {"..", "../share/bacillaria"};
+            for (int i = 0; i < 2; i++) {
+                int w = snprintf(path, n, "%s/%s/%s", exe, up[i], rel);
+                if (w > 0 && (size_t)w < n && !stat(path, &sb))
+                    return 1;
+            }
+        }
+    }
+    return 0;
 }

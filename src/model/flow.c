@@ -1,0 +1,132 @@
+/*
+ * flow.c: the fluid velocity at tracer points and on the mid-plane grid
+ * (flow.h; MODEL.md sections 2 and 7).
+ *
+ * One static kernel, point_velocity(), sums the section-2 blob-point
+ * mobility times the blob forces; it is the formula of bac_rpy_blob_point
+ * with the 3x3 block never formed (u += c1 lambda + c2 d (d . lambda)).
+ * Both the point API and the grid use it, so they agree to rounding with
+ * bac_rpy_velocity (tests/test_flow.c: 1e-14 relative). Work is O(points x
+ * blobs); parallel over points with OpenMP once that product passes 1e5
+ * (below, thread start-up costs more than it saves). Nothing allocates in
+ * the compute paths; nothing prints.
+ */
+#include <math.h>
+#include <stdint.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "model/flow.h"
+
+static const double PI = 3.14159265358979323846;
+
+static void point_velocity(size_t nblobs, const double *pos, const double *lambda, double a,
+                           double mu, const double x[3], double u[3])
+{
+    double self = 1.0 / (6.0 * PI * mu * a), a2 = a * a;
+    double u0 = 0.0, u1 = 0.0, u2 = 0.0;
+    for (size_t j = 0; j < nblobs; j++) {
+        double d0 = x[0] - pos[3 * j], d1 = x[1] - pos[3 * j + 1], d2 = x[2] - pos[3 * j + 2];
+        const double *l = lambda + 3 * j;
+        double r2 = d0 * d0 + d1 * d1 + d2 * d2;
+        double c1, c2;
+        if (r2 < a2) {
+            c1 = self;
+            c2 = 0.0;
+        } else {
+            double f = 1.0 / (8.0 * PI * mu * sqrt(r2));
+            double q = a2 / r2;
+            c1 = f * (1.0 + q / 3.0);
+            c2 = f * (1.0 - q) / r2;
+        }
+        double dl = c2 * (d0 * l[0] + d1 * l[1] + d2 * l[2]);
+        u0 += c1 * l[0] + dl * d0;
+        u1 += c1 * l[1] + dl * d1;
+        u2 += c1 * l[2] + dl * d2;
+    }
+    u[0] = u0;
+    u[1] = u1;
+    u[2] = u2;
+}
+
+void bac_flow_velocity(size_t nblobs, const double *pos, const double *lambda, double a,
+                       double mu, size_t npts, const double *pts, double *u)
+{
+    long n = (long)npts;
+#pragma omp parallel for if ((double)npts * (double)nblobs > 1e5)
+    for (long k = 0; k < n; k++)
+        point_velocity(nblobs, pos, lambda, a, mu, pts + 3 * k, u + 3 * k);
+}
+
+bac_status bac_field_new(bac_field *f, int nx, int nz, double x0, double x1, double z0,
+                         double z1, bac_err *err)
+{
+    memset(f, 0, sizeof *f);
+    if (nx < 2 || nz < 2)
+        return bac_fail(err, BAC_EINPUT, "flow: grid needs nx, nz >= 2, got %d x %d", nx, nz);
+    if (!(isfinite(x0) && isfinite(x1) && x1 > x0))
+        return bac_fail(err, BAC_EINPUT, "flow: grid needs x1 > x0, got [%g, %g]", x0, x1);
+    if (!(isfinite(z0) && isfinite(z1) && z1 > z0))
+        return bac_fail(err, BAC_EINPUT, "flow: grid needs z1 > z0, got [%g, %g]", z0, z1);
+    if ((size_t)nx > SIZE_MAX / sizeof(float) / (size_t)nz)
+        return bac_fail(err, BAC_EINPUT, "flow: grid %d x %d is too large", nx, nz);
+    size_t m = (size_t)nx * (size_t)nz;
+    f->ux = calloc(m, sizeof *f->ux);
+    f->uz = calloc(m, sizeof *f->uz);
+    f->speed = calloc(m, sizeof *f->speed);
+    if (f->ux == NULL || f->uz == NULL || f->speed == NULL) {
+        bac_field_free(f);
+        return bac_fail(err, BAC_ENOMEM, "flow: out of memory for a %d x %d grid", nx, nz);
+    }
+    f->nx = nx;
+    f->nz = nz;
+    f->x0 = x0;
+    f->z0 = z0;
+    f->dx = (x1 - x0) / (nx - 1);
+    f->dz = (z1 - z0) / (nz - 1);
+    return BAC_OK;
+}
+
+void bac_field_compute(bac_field *f, size_t nblobs, const double *pos, const double *lambda,
+                       double a, double mu)
+{
+    long nx = f->nx, m = (long)f->nx * f->nz;
+#pragma omp parallel for if ((double)m * (double)nblobs > 1e5)
+    for (long k = 0; k < m; k++) {
+        double x[3] = {f->x0 + (double)(k % nx) * f->dx, 0.0, f->z0 + (double)(k / nx) * f->dz};
+        double u[3];
+        point_velocity(nblobs, pos, lambda, a, mu, x, u);
+        f->ux[k] = (float)u[0];
+        f->uz[k] = (float)u[2];
+        f->speed[k] = (float)sqrt(u[0] * u[0] + u[2] * u[2]);
+    }
+}
+
+void bac_field_sample(const bac_field *f, double x, double z, double *ux, double *uz)
+{
+    double s = (x - f->x0) / f->dx, t = (z - f->z0) / f->dz;
+    *ux = *uz = 0.0;
+    /* The negated test also sends NaN outside. */
+    if (!(s >= 0.0 && s <= f->nx - 1 && t >= 0.0 && t <= f->nz - 1))
+        return;
+    int i = (int)s, j = (int)t;
+    if (i > f->nx - 2)
+        i = f->nx - 2;
+    if (j > f->nz - 2)
+        j = f->nz - 2;
+    double fs = s - i, ft = t - j;
+    double w00 = (1 - fs) * (1 - ft), w10 = fs * (1 - ft), w01 = (1 - fs) * ft, w11 = fs * ft;
+    size_t k = (size_t)j * (size_t)f->nx + (size_t)i, k1 = k + (size_t)f->nx;
+    *ux = w00 * f->ux[k] + w10 * f->ux[k + 1] + w01 * f->ux[k1] + w11 * f->ux[k1 + 1];
+    *uz = w00 * f->uz[k] + w10 * f->uz[k + 1] + w01 * f->uz[k1] + w11 * f->uz[k1 + 1];
+}
+
+void bac_field_free(bac_field *f)
+{
+    if (f == NULL)
+        return;
+    free(f->ux);
+    free(f->uz);
+    free(f->speed);
+    memset(f, 0, sizeof *f);
+}
