@@ -33,6 +33,12 @@ int bac_cli_scene_arg(const char *cmd, int c, const char *arg, bac_scene *scene,
 /* "bacillaria ARGV..." for the record (malloc'd). */
 char *bac_cli_join_args(int argc, char **argv);
 
+/* Find a data file or folder by its path relative to the project root
+ * (e.g. "shaders", "assets/colormap_viridis.csv"): $BAC_DATA/rel, ./rel,
+ * <program dir>/../rel, <program dir>/../share/bacillaria/rel. Returns 1
+ * and the path in path, or 0. */
+int bac_cli_find_data(const char *rel, char *path, size_t n);
+
 /* Exit status for a failed call's status. */
 int bac_cli_exit_status(bac_status st);
 
@@ -43,6 +49,8 @@ int bac_cli_error(const char *cmd, bac_status st, const char *msg);
 int bac_cmd_run(int argc, char **argv);
 int bac_cmd_bench(int argc, char **argv);
 int bac_cmd_calibrate(int argc, char **argv);
+int bac_cmd_render(int argc, char **argv);
+int bac_cmd_movie(int argc, char **argv);
 int bac_cmd_tui(int argc, char **argv); /* src/cli/cmd_tui.c: the explorer */
 
 /* `bacillaria bench --stability [--out DIR]` (src/cli/cmd_stability.c):
