@@ -15,7 +15,7 @@ VERSION   := 0.1.0
 BUILD     ?= build
 PREFIX    ?= /usr/local
 CC        ?= gcc
-PKGS      := openblas lapacke inih jansson ncursesw
+PKGS      := openblas lapacke inih jansson ncursesw osmesa libpng
 TEST_PKGS := cmocka
 GIT_REV   := $(shell git rev-parse --short HEAD 2>/dev/null || echo unknown)
 
@@ -36,7 +36,7 @@ PKG_LIBS   = $(shell pkg-config --libs $(PKGS))
 LDLIBS     = $(PKG_LIBS) -fopenmp -lpthread -lm
 
 LIB_SRC   := $(wildcard src/core/*.c src/model/*.c)
-APP_SRC   := $(wildcard src/io/*.c src/tui/*.c)
+APP_SRC   := $(wildcard src/io/*.c src/tui/*.c src/render/*.c)
 CLI_SRC   := $(wildcard src/cli/*.c)
 TEST_SRC  := $(wildcard tests/test_*.c)
 LIB_OBJ   := $(LIB_SRC:%.c=$(BUILD)/%.o)
@@ -93,8 +93,11 @@ test-run:
 	  echo "== $$t"; ( BAC_BIN=$(BUILD)/bacillaria $$t; echo $$? > $$t.rc ) 2>&1 | tee $$t.log; \
 	  done; scripts/test-summary $(TEST_BIN)
 
+# Mesa (OSMesa) never frees a few blocks of its own: tests/lsan.supp names
+# them; leaks from our code are still reported.
 check: deps
-	@$(MAKE) --no-print-directory BUILD=build-san OPT=-O1 \
+	@LSAN_OPTIONS=suppressions=$(abspath tests/lsan.supp) \
+	  $(MAKE) --no-print-directory BUILD=build-san OPT=-O1 \
 	  CFLAGS="-g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined" \
 	  LDFLAGS="-fsanitize=address,undefined" test
 

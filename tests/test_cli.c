@@ -14,6 +14,8 @@
 #include <cmocka.h>
 #include <fcntl.h>
 #include <jansson.h>
+
+#include "io/png.h"
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -125,6 +127,57 @@ static void test_bad_flags(void **state)
     BAD("--solver", "lu", "--solver", "lu");
     BAD("--tol", "0.5", "--tol", "0.5");
     expect_bad((const char *const[]){"frobnicate", NULL}, "unknown command", "frobnicate");
+}
+
+/* render and movie: bad sizes, an unwritable folder and a missing ffmpeg
+ * are refused before any work, exit 2, one line. */
+static void test_render_bad_input(void **state)
+{
+    (void)state;
+    expect_bad((const char *const[]){"render", "--size", "0x0", NULL}, "--size", "0x0");
+    expect_bad((const char *const[]){"render", "--size", "100000x100000", NULL}, "--size",
+               "100000");
+    expect_bad((const char *const[]){"movie", "--size", "abc", "--out", "/tmp/x.mp4", NULL},
+               "--size", "abc");
+    expect_bad((const char *const[]){"render", "--time", "0", "--out", "/proc/bacillaria", NULL},
+               "output", "/proc/bacillaria");
+    expect_bad((const char *const[]){"render", "--frames", "0", NULL}, "--frames", "0");
+    expect_bad((const char *const[]){"movie", "--grid", "nlambda=a", "--out", "/tmp/x.mp4", NULL},
+               "--grid", "nlambda=a");
+    expect_bad((const char *const[]){"movie", NULL}, "--out", NULL);
+    /* ffmpeg missing: PATH without it */
+    const char *old = getenv("PATH");
+    char *saved = old ? strdup(old) : NULL;
+    setenv("PATH", "/nonexistent", 1);
+    expect_bad((const char *const[]){"movie", "--out", "/tmp/x.mp4", NULL}, "ffmpeg", NULL);
+    if (saved) {
+        setenv("PATH", saved, 1);
+        free(saved);
+    }
+}
+
+/* A small frame renders headless and reads back with the asked size. */
+static void test_render_small_frame(void **state)
+{
+    (void)state;
+    char dir[256], png[300];
+    snprintf(dir, sizeof dir, "/tmp/bac_cli_%d_render", (int)getpid());
+    snprintf(png, sizeof png, "%s/frame.png", dir);
+    result r;
+    run(&r, (const char *const[]){"render", "--nrods", "4", "--aspect", "3", "--time", "0.25",
+                                  "--size", "96x64", "--out", dir, NULL});
+    if (r.status != 0)
+        print_error("render: status %d, stderr %s\n", r.status, r.err);
+    assert_int_equal(r.status, 0);
+    int w = 0, h = 0;
+    unsigned char *px = NULL;
+    bac_err err;
+    assert_int_equal(bac_png_read_rgba(png, &w, &h, &px, &err), BAC_OK);
+    assert_int_equal(w, 96);
+    assert_int_equal(h, 64);
+    free(px);
+    unlink(png);
+    rmdir(dir);
 }
 
 static const char *tmpdir(char *buf, size_t n, const char *name)
@@ -308,6 +361,8 @@ int main(void)
         cmocka_unit_test(test_unwritable_output),
         cmocka_unit_test(test_numerical_failure),
         cmocka_unit_test(test_help_and_version),
+        cmocka_unit_test(test_render_bad_input),
+        cmocka_unit_test(test_render_small_frame),
     };
     return cmocka_run_group_tests_name("cli", tests, NULL, NULL);
 }

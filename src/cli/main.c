@@ -18,6 +18,8 @@ static void usage(FILE *f)
             "\n"
             "commands:\n"
             "  run        one scene, one period: its summary and time series\n"
+            "  render     frames of the colony, its flow and streamlines (PNG)\n"
+            "  movie      the same as an H.264 movie (ffmpeg)\n"
             "  calibrate  blob layouts that behave like the cylinder, and their errors\n"
             "  bench      timings and rates of the solver (blobs, unknowns, GFLOP/s)\n"
             "  tui        the terminal explorer: watch it swim, change the scene live\n"
@@ -43,6 +45,10 @@ int main(int argc, char **argv)
     }
     if (!strcmp(cmd, "run"))
         return bac_cmd_run(argc - 1, argv + 1);
+    if (!strcmp(cmd, "render"))
+        return bac_cmd_render(argc - 1, argv + 1);
+    if (!strcmp(cmd, "movie"))
+        return bac_cmd_movie(argc - 1, argv + 1);
     if (!strcmp(cmd, "calibrate"))
         return bac_cmd_calibrate(argc - 1, argv + 1);
     if (!strcmp(cmd, "tui"))

@@ -1,0 +1,828 @@
+/*
+ * render.c: the OSMesa renderer of render.h.
+ *
+ * One OSMesa context per renderer, OpenGL 3.3 core profile, drawing into the
+ * context's own RGBA colour buffer (no depth buffer: the top view is drawn
+ * back to front). Three programs: field (the colour-mapped field and the
+ * colour bar), rod (instanced lit capsules) and line (CPU-expanded thick
+ * lines and arrow heads). Every position is sent relative to the view centre
+ * (subtracted in double), so a colony far from the origin keeps float
+ * precision. Scratch arrays (line vertices, the field's copy) grow to the
+ * largest frame seen and are then reused: a steady stream of frames does not
+ * allocate.
+ */
+#define GL_GLEXT_PROTOTYPES 1
+#include "render/render.h"
+
+#include <GL/osmesa.h>
+#include <GL/glext.h>
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "io/png.h"
+
+#define CMAP_MAX 4096
+
+struct bac_renderer {
+    int w, h;
+    OSMesaContext ctx;
+    unsigned char *osbuf;  /* the context's colour buffer (bottom row first) */
+    unsigned char *pixels; /* the last frame, top row first */
+    GLuint prog_field, prog_rod, prog_line;
+    GLuint vao_quad, vbo_quad;  /* field and colour bar quads: x, y, u, v */
+    GLuint vao_rod, vbo_corner, vbo_rod;
+    GLuint vao_line, vbo_line;
+    GLuint tex_field, tex_cmap;
+    float cmap_low[3];
+    /* Scratch, grown as needed. */
+    float *lv;
+    size_t lv_len, lv_cap; /* floats */
+    float *rod_data;
+    size_t rod_cap;
+    float *field_copy;
+    size_t field_cap;
+    double *pts; /* a line's points relative to the view centre */
+    size_t pts_cap;
+    int max_tex;
+};
+
+/* Floats per line vertex: x, y, edge distance, half width, r, g, b. */
+#define LV 7
+
+static const float white[3] = {1, 1, 1};
+
+/* ---- files ---- */
+
+static char *read_file(const char *path, bac_err *err)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f) {
+        bac_fail(err, BAC_EINPUT, "render: cannot read '%s': %s", path, strerror(errno));
+        return NULL;
+    }
+    size_t cap = 4096, len = 0;
+    char *s = malloc(cap);
+    while (s) {
+        size_t n = fread(s + len, 1, cap - len - 1, f);
+        len += n;
+        if (len < cap - 1)
+            break;
+        char *t = realloc(s, cap * 2);
+        if (!t) {
+            free(s);
+            s = NULL;
+            break;
+        }
+        s = t;
+        cap *= 2;
+    }
+    int bad = ferror(f);
+    fclose(f);
+    if (!s) {
+        bac_fail(err, BAC_ENOMEM, "render: out of memory reading '%s'", path);
+        return NULL;
+    }
+    if (bad) {
+        free(s);
+        bac_fail(err, BAC_EINPUT, "render: cannot read '%s'", path);
+        return NULL;
+    }
+    s[len] = '\0';
+    return s;
+}
+
+/* The colormap table: rows "r,g,b" in [0, 1]; '#' comments, blank lines and
+ * one non-numeric header line are skipped. *rgb malloc'd (3 * *n floats). */
+static bac_status load_cmap(const char *path, float **rgb, int *n, bac_err *err)
+{
+    *rgb = NULL;
+    *n = 0;
+    char *text = read_file(path, err);
+    if (!text)
+        return BAC_EINPUT;
+    float *t = malloc(3 * CMAP_MAX * sizeof *t);
+    if (!t) {
+        free(text);
+        return bac_fail(err, BAC_ENOMEM, "render: out of memory");
+    }
+    int rows = 0, line = 0, headers = 0;
+    bac_status st = BAC_OK;
+    for (char *p = text; *p && st == BAC_OK;) {
+        char *end = strchr(p, '\n');
+        if (end)
+            *end = '\0';
+        line++;
+        while (*p == ' ' || *p == '\t' || *p == '\r')
+            p++;
+        if (*p && *p != '#') {
+            double v[3];
+            char *q = p;
+            int ok = 1;
+            for (int c = 0; c < 3 && ok; c++) {
+                char *e;
+                errno = 0;
+                v[c] = strtod(q, &e);
+                ok = e != q && errno == 0 && isfinite(v[c]);
+                q = e;
+                while (*q == ' ' || *q == '\t')
+                    q++;
+                if (c < 2 && ok)
+                    ok = *q == ',' ? (q++, 1) : 0;
+            }
+            while (*q == ' ' || *q == '\t' || *q == '\r')
+                q++;
+            if (ok && *q)
+                ok = 0;
+            if (!ok && rows == 0 && headers == 0 && (*p < '0' || *p > '9') && *p != '.' &&
+                *p != '-') {
+                headers++; /* e.g. "r,g,b" */
+            } else if (!ok) {
+                st = bac_fail(err, BAC_EINPUT, "render: '%s' line %d: want r,g,b, got '%.40s'",
+                              path, line, p);
+            } else if (rows >= CMAP_MAX) {
+                st = bac_fail(err, BAC_EINPUT, "render: '%s': more than %d colormap rows",
+                              path, CMAP_MAX);
+            } else {
+                for (int c = 0; c < 3 && st == BAC_OK; c++)
+                    if (v[c] < 0 || v[c] > 1)
+                        st = bac_fail(err, BAC_EINPUT,
+                                      "render: '%s' line %d: colour %g outside [0, 1]", path,
+                                      line, v[c]);
+                for (int c = 0; c < 3; c++)
+                    t[3 * rows + c] = (float)v[c];
+                rows++;
+            }
+        }
+        if (!end)
+            break;
+        p = end + 1;
+    }
+    free(text);
+    if (st == BAC_OK && rows < 2)
+        st = bac_fail(err, BAC_EINPUT, "render: '%s': a colormap needs >= 2 rows, got %d", path,
+                      rows);
+    if (st != BAC_OK) {
+        free(t);
+        return st;
+    }
+    *rgb = t;
+    *n = rows;
+    return BAC_OK;
+}
+
+/* ---- shaders ---- */
+
+static GLuint compile(GLenum type, const char *dir, const char *name, bac_err *err)
+{
+    char path[4200];
+    if (snprintf(path, sizeof path, "%s/%s", dir, name) >= (int)sizeof path) {
+        bac_fail(err, BAC_EINPUT, "render: shader path too long: '%.40s...'", dir);
+        return 0;
+    }
+    char *src = read_file(path, err);
+    if (!src)
+        return 0;
+    GLuint sh = glCreateShader(type);
+    const char *s = src;
+    glShaderSource(sh, 1, &s, NULL);
+    glCompileShader(sh);
+    free(src);
+    GLint ok = 0;
+    glGetShaderiv(sh, GL_COMPILE_STATUS, &ok);
+    if (!ok) {
+        char log[400] = "";
+        glGetShaderInfoLog(sh, sizeof log, NULL, log);
+        for (char *c = log; *c; c++)
+            if (*c == '\n')
+                *c = ' ';
+        glDeleteShader(sh);
+        bac_fail(err, BAC_EINPUT, "render: '%s' does not compile: %s", path, log);
+        return 0;
+    }
+    return sh;
+}
+
+static GLuint program(const char *dir, const char *base, bac_err *err)
+{
+    char vn[64], fn[64];
+    snprintf(vn, sizeof vn, "%s.vert", base);
+    snprintf(fn, sizeof fn, "%s.frag", base);
+    GLuint vs = compile(GL_VERTEX_SHADER, dir, vn, err);
+    if (!vs)
+        return 0;
+    GLuint fs = compile(GL_FRAGMENT_SHADER, dir, fn, err);
+    if (!fs) {
+        glDeleteShader(vs);
+        return 0;
+    }
+    GLuint p = glCreateProgram();
+    glAttachShader(p, vs);
+    glAttachShader(p, fs);
+    glLinkProgram(p);
+    glDeleteShader(vs);
+    glDeleteShader(fs);
+    GLint ok = 0;
+    glGetProgramiv(p, GL_LINK_STATUS, &ok);
+    if (!ok) {
+        char log[400] = "";
+        glGetProgramInfoLog(p, sizeof log, NULL, log);
+        for (char *c = log; *c; c++)
+            if (*c == '\n')
+                *c = ' ';
+        glDeleteProgram(p);
+        bac_fail(err, BAC_EINPUT, "render: '%s/%s' + '%s' do not link: %s", dir, vn, fn, log);
+        return 0;
+    }
+    return p;
+}
+
+/* ---- life cycle ---- */
+
+static int make_current(bac_renderer *r)
+{
+    return OSMesaMakeCurrent(r->ctx, r->osbuf, GL_UNSIGNED_BYTE, r->w, r->h);
+}
+
+bac_renderer *bac_render_new(int width, int height, const char *shader_dir,
+                             const char *colormap_csv, bac_err *err)
+{
+    bac_renderer *r = NULL;
+    bac_render_open(&r, width, height, shader_dir, colormap_csv, err);
+    return r;
+}
+
+/* In bac_render_open, fail with status st (err already filled). */
+#define OPEN_FAIL(st)                                                                    \
+    do {                                                                                 \
+        bac_status fail_ = (st);                                                         \
+        free(cmap);                                                                      \
+        bac_render_free(r);                                                              \
+        return fail_;                                                                    \
+    } while (0)
+
+bac_status bac_render_open(bac_renderer **out, int width, int height, const char *shader_dir,
+                           const char *colormap_csv, bac_err *err)
+{
+    *out = NULL;
+    if (width < 1 || width > BAC_RENDER_MAX_SIZE) {
+        return bac_fail(err, BAC_EINPUT, "render: width must be in 1..%d pixels, got %d",
+                        BAC_RENDER_MAX_SIZE, width);
+    }
+    if (height < 1 || height > BAC_RENDER_MAX_SIZE) {
+        return bac_fail(err, BAC_EINPUT, "render: height must be in 1..%d pixels, got %d",
+                        BAC_RENDER_MAX_SIZE, height);
+    }
+    if (!shader_dir || !*shader_dir || !colormap_csv || !*colormap_csv) {
+        return bac_fail(err, BAC_EINPUT, "render: no %s given",
+                        (!shader_dir || !*shader_dir) ? "shader folder" : "colormap file");
+    }
+    float *cmap = NULL;
+    int ncmap = 0;
+    bac_status st = load_cmap(colormap_csv, &cmap, &ncmap, err);
+    if (st != BAC_OK)
+        return st;
+
+    bac_renderer *r = calloc(1, sizeof *r);
+    size_t npix = (size_t)width * (size_t)height * 4;
+    if (r) {
+        r->osbuf = malloc(npix);
+        r->pixels = calloc(npix, 1);
+    }
+    if (!r || !r->osbuf || !r->pixels)
+        OPEN_FAIL(bac_fail(err, BAC_ENOMEM, "render: out of memory for a %d x %d frame", width,
+                           height));
+    r->w = width;
+    r->h = height;
+    const int attr[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0,
+                        OSMESA_STENCIL_BITS, 0, OSMESA_ACCUM_BITS, 0,
+                        OSMESA_PROFILE, OSMESA_CORE_PROFILE,
+                        OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
+    r->ctx = OSMesaCreateContextAttribs(attr, NULL);
+    if (!r->ctx || !make_current(r))
+        OPEN_FAIL(bac_fail(err, BAC_EIO, "render: OSMesa cannot make an OpenGL 3.3 core "
+                                         "context (%d x %d RGBA)", width, height));
+    const char *ver = (const char *)glGetString(GL_VERSION);
+    int major = 0, minor = 0;
+    if (!ver || sscanf(ver, "%d.%d", &major, &minor) != 2 || major * 10 + minor < 33)
+        OPEN_FAIL(bac_fail(err, BAC_EIO, "render: OpenGL 3.3 core needed, OSMesa gave '%s'",
+                           ver ? ver : "(none)"));
+    glGetIntegerv(GL_MAX_TEXTURE_SIZE, &r->max_tex);
+
+    r->prog_field = program(shader_dir, "field", err);
+    if (r->prog_field)
+        r->prog_rod = program(shader_dir, "rod", err);
+    if (r->prog_rod)
+        r->prog_line = program(shader_dir, "line", err);
+    if (!r->prog_line)
+        OPEN_FAIL(BAC_EINPUT);
+
+    /* The colormap: n x 1 float texture, linear between rows. */
+    glGenTextures(1, &r->tex_cmap);
+    glBindTexture(GL_TEXTURE_2D, r->tex_cmap);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB32F, ncmap, 1, 0, GL_RGB, GL_FLOAT, cmap);
+    memcpy(r->cmap_low, cmap, sizeof r->cmap_low);
+    free(cmap);
+
+    glGenTextures(1, &r->tex_field);
+    glBindTexture(GL_TEXTURE_2D, r->tex_field);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
+    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+
+    /* Quads: 4 vertices (x, y, u, v) as a triangle strip, refilled per use. */
+    glGenVertexArrays(1, &r->vao_quad);
+    glGenBuffers(1, &r->vbo_quad);
+    glBindVertexArray(r->vao_quad);
+    glBindBuffer(GL_ARRAY_BUFFER, r->vbo_quad);
+    glBufferData(GL_ARRAY_BUFFER, 16 * sizeof(float), NULL, GL_DYNAMIC_DRAW);
+    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 4 * sizeof(float), (void *)0);
+    glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, 4 * sizeof(float),
+                          (void *)(2 * sizeof(float)));
+    glEnableVertexAttribArray(0);
+    glEnableVertexAttribArray(1);
+
+    /* Rods: a unit square strip, and per instance centre + axis. */
+    static const float corners[8] = {-1, -1, 1, -1, -1, 1, 1, 1};
+    glGenVertexArrays(1, &r->vao_rod);
+    glGenBuffers(1, &r->vbo_corner);
+    glGenBuffers(1, &r->vbo_rod);
+    glBindVertexArray(r->vao_rod);
+    glBindBuffer(GL_ARRAY_BUFFER, r->vbo_corner);
+    glBufferData(GL_ARRAY_BUFFER, sizeof corners, corners, GL_STATIC_DRAW);
+    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, (void *)0);
+    glEnableVertexAttribArray(0);
+    glBindBuffer(GL_ARRAY_BUFFER, r->vbo_rod);
+    glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, 0, (void *)0);
+    glVertexAttribDivisor(1, 1);
+    glEnableVertexAttribArray(1);
+
+    /* Lines: triangles of LV floats per vertex. */
+    glGenVertexArrays(1, &r->vao_line);
+    glGenBuffers(1, &r->vbo_line);
+    glBindVertexArray(r->vao_line);
+    glBindBuffer(GL_ARRAY_BUFFER, r->vbo_line);
+    glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, LV * sizeof(float), (void *)0);
+    glVertexAttribPointer(1, 2, GL_FLOAT, GL_FALSE, LV * sizeof(float),
+                          (void *)(2 * sizeof(float)));
+    glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, LV * sizeof(float),
+                          (void *)(4 * sizeof(float)));
+    glEnableVertexAttribArray(0);
+    glEnableVertexAttribArray(1);
+    glEnableVertexAttribArray(2);
+    glBindVertexArray(0);
+
+    GLenum e = glGetError();
+    if (e != GL_NO_ERROR) {
+        bac_render_free(r);
+        return bac_fail(err, BAC_EIO, "render: GL error 0x%x while setting up", (unsigned)e);
+    }
+    *out = r;
+    return BAC_OK;
+}
+#undef OPEN_FAIL
+
+void bac_render_free(bac_renderer *r)
+{
+    if (!r)
+        return;
+    if (r->ctx) {
+        if (make_current(r)) {
+            GLuint bufs[] = {r->vbo_quad, r->vbo_corner, r->vbo_rod, r->vbo_line};
+            GLuint vaos[] = {r->vao_quad, r->vao_rod, r->vao_line};
+            GLuint tex[] = {r->tex_field, r->tex_cmap};
+            glDeleteBuffers(4, bufs);
+            glDeleteVertexArrays(3, vaos);
+            glDeleteTextures(2, tex);
+            glDeleteProgram(r->prog_field);
+            glDeleteProgram(r->prog_rod);
+            glDeleteProgram(r->prog_line);
+            OSMesaMakeCurrent(NULL, NULL, GL_UNSIGNED_BYTE, 0, 0);
+        }
+        OSMesaDestroyContext(r->ctx);
+    }
+    free(r->osbuf);
+    free(r->pixels);
+    free(r->lv);
+    free(r->rod_data);
+    free(r->field_copy);
+    free(r->pts);
+    free(r);
+}
+
+/* ---- scene checks ---- */
+
+static bac_status check_scene(const bac_renderer *r, const bac_render_scene *s, bac_err *err)
+{
+    if (!(isfinite(s->x0) && isfinite(s->x1) && s->x1 > s->x0))
+        return bac_fail(err, BAC_EINPUT, "render: view needs x0 < x1, got %g, %g", s->x0, s->x1);
+    if (!(isfinite(s->z0) && isfinite(s->z1) && s->z1 > s->z0))
+        return bac_fail(err, BAC_EINPUT, "render: view needs z0 < z1, got %g, %g", s->z0, s->z1);
+    if (s->field || s->colorbar)
+        if (!(isfinite(s->vmin) && isfinite(s->vmax)))
+            return bac_fail(err, BAC_EINPUT, "render: field range must be finite, got %g..%g",
+                            s->vmin, s->vmax);
+    if (s->field && (s->field_nx < 2 || s->field_nz < 2 || s->field_nx > r->max_tex ||
+                     s->field_nz > r->max_tex))
+        return bac_fail(err, BAC_EINPUT, "render: field grid must be 2..%d nodes a side, got "
+                        "%d x %d", r->max_tex, s->field_nx, s->field_nz);
+    if (s->nrods < 0 || (s->nrods > 0 && (!s->rod_x || !s->rod_z || !s->rod_ax || !s->rod_az)))
+        return bac_fail(err, BAC_EINPUT, "render: %d rods without their arrays", s->nrods);
+    if (s->nrods > 0 && !(isfinite(s->rod_length) && isfinite(s->rod_radius) &&
+                          s->rod_length > 0 && s->rod_radius > 0))
+        return bac_fail(err, BAC_EINPUT, "render: rod length and radius must be > 0, got %g, %g",
+                        s->rod_length, s->rod_radius);
+    for (int k = 0; k < s->nrods; k++) {
+        double ax = s->rod_ax[k], az = s->rod_az[k];
+        if (!(isfinite(s->rod_x[k]) && isfinite(s->rod_z[k]) && isfinite(ax) && isfinite(az)))
+            return bac_fail(err, BAC_EINPUT, "render: rod %d has a non-finite pose", k);
+        if (ax * ax + az * az < 1e-300)
+            return bac_fail(err, BAC_EINPUT, "render: rod %d has a zero axis", k);
+    }
+    if (s->nlines < 0 || (s->nlines > 0 && !s->lines))
+        return bac_fail(err, BAC_EINPUT, "render: %d lines without their array", s->nlines);
+    for (int i = 0; i < s->nlines; i++) {
+        const bac_render_line *l = &s->lines[i];
+        if (l->n < 0 || (l->n > 0 && (!l->x || !l->z)))
+            return bac_fail(err, BAC_EINPUT, "render: line %d: %d points without arrays", i,
+                            l->n);
+        if (!(l->width_px > 0 && l->width_px <= 1000))
+            return bac_fail(err, BAC_EINPUT, "render: line %d: width must be in (0, 1000] px, "
+                            "got %g", i, (double)l->width_px);
+    }
+    if (s->narrows < 0 || (s->narrows > 0 && !s->arrow_xz))
+        return bac_fail(err, BAC_EINPUT, "render: %d arrows without their array", s->narrows);
+    return BAC_OK;
+}
+
+/* ---- geometry ---- */
+
+static int lv_reserve(bac_renderer *r, size_t more)
+{
+    if (r->lv_len + more <= r->lv_cap)
+        return 1;
+    size_t cap = r->lv_cap ? r->lv_cap : 4096;
+    while (cap < r->lv_len + more)
+        cap *= 2;
+    float *p = realloc(r->lv, cap * sizeof *p);
+    if (!p)
+        return 0;
+    r->lv = p;
+    r->lv_cap = cap;
+    return 1;
+}
+
+static void lv_push(bac_renderer *r, double x, double y, double edge, double hw,
+                    const float rgb[3])
+{
+    float *v = r->lv + r->lv_len;
+    v[0] = (float)x;
+    v[1] = (float)y;
+    v[2] = (float)edge;
+    v[3] = (float)hw;
+    v[4] = rgb[0];
+    v[5] = rgb[1];
+    v[6] = rgb[2];
+    r->lv_len += LV;
+}
+
+/* A polyline run of n finite points (already relative to the view centre),
+ * px world units per pixel, as mitred quads: each vertex is offset along the
+ * bisector of its two segments' normals by hw / cos(half the turn), capped
+ * at 3 hw on sharp turns. */
+static int push_run(bac_renderer *r, int n, const double *x, const double *z, double px,
+                    double hw_px, const float rgb[3])
+{
+    if (n < 2)
+        return 1;
+    if (!lv_reserve(r, (size_t)(n - 1) * 6 * LV))
+        return 0;
+    double ext_px = hw_px + 1.0, ext = ext_px * px; /* one pixel for the soft edge */
+    double pox = 0, poz = 0, pix = 0, piz = 0;     /* previous vertex's two sides */
+    for (int i = 0; i < n; i++) {
+        /* Normals of the segments before and after point i. */
+        double nbx = 0, nbz = 0, nax = 0, naz = 0;
+        if (i > 0) {
+            double dx = x[i] - x[i - 1], dz = z[i] - z[i - 1], l = hypot(dx, dz);
+            nbx = -dz / l;
+            nbz = dx / l;
+        }
+        if (i < n - 1) {
+            double dx = x[i + 1] - x[i], dz = z[i + 1] - z[i], l = hypot(dx, dz);
+            nax = -dz / l;
+            naz = dx / l;
+        }
+        if (i == 0) {
+            nbx = nax;
+            nbz = naz;
+        }
+        if (i == n - 1) {
+            nax = nbx;
+            naz = nbz;
+        }
+        double mx = nbx + nax, mz = nbz + naz, ml = hypot(mx, mz);
+        double scale = ext;
+        if (ml < 1e-6) { /* a full turn back: use the incoming normal */
+            mx = nbx;
+            mz = nbz;
+        } else {
+            mx /= ml;
+            mz /= ml;
+            double c = mx * nax + mz * naz;
+            scale = ext / fmax(c, 1.0 / 3.0);
+        }
+        double ox = x[i] + mx * scale, oz = z[i] + mz * scale;
+        double ix = x[i] - mx * scale, iz = z[i] - mz * scale;
+        if (i > 0) {
+            lv_push(r, pox, poz, ext_px, hw_px, rgb);
+            lv_push(r, pix, piz, -ext_px, hw_px, rgb);
+            lv_push(r, ox, oz, ext_px, hw_px, rgb);
+            lv_push(r, ox, oz, ext_px, hw_px, rgb);
+            lv_push(r, pix, piz, -ext_px, hw_px, rgb);
+            lv_push(r, ix, iz, -ext_px, hw_px, rgb);
+        }
+        pox = ox;
+        poz = oz;
+        pix = ix;
+        piz = iz;
+    }
+    return 1;
+}
+
+/* Line l relative to (cx, cz): split at non-finite points, drop repeated
+ * points (closer than 1e-3 px), push each run. Uses the scratch pts. */
+static int push_line(bac_renderer *r, const bac_render_line *l, double cx, double cz,
+                     double px, double *pts)
+{
+    double *xs = pts, *zs = pts + l->n;
+    int m = 0;
+    for (int i = 0; i <= l->n; i++) {
+        int ok = i < l->n && isfinite(l->x[i]) && isfinite(l->z[i]);
+        if (ok) {
+            double x = l->x[i] - cx, z = l->z[i] - cz;
+            if (m > 0 && hypot(x - xs[m - 1], z - zs[m - 1]) < 1e-3 * px)
+                continue;
+            xs[m] = x;
+            zs[m] = z;
+            m++;
+        } else {
+            if (!push_run(r, m, xs, zs, px, 0.5 * l->width_px, l->rgb))
+                return 0;
+            m = 0;
+        }
+    }
+    return 1;
+}
+
+/* Arrow from (x, z) by (dx, dz), relative coordinates, px world per pixel. */
+static int push_arrow(bac_renderer *r, double x, double z, double dx, double dz, double px,
+                      const float rgb[3])
+{
+    double len = hypot(dx, dz);
+    if (!(len >= px)) /* shorter than a pixel, or not finite: nothing to see */
+        return 1;
+    double ux = dx / len, uz = dz / len, vx = -uz, vz = ux;
+    double head = fmin(14.0 * px, 0.45 * len), half = 6.0 * px * head / (14.0 * px);
+    double bx = x + dx - ux * head, bz = z + dz - uz * head;
+    double sx[2] = {x, bx + ux * 0.5 * px}, sz[2] = {z, bz + uz * 0.5 * px};
+    if (!push_run(r, 2, sx, sz, px, 1.5, rgb) || !lv_reserve(r, 3 * LV))
+        return 0;
+    lv_push(r, x + dx, z + dz, 0, 1e4, rgb);
+    lv_push(r, bx + vx * half, bz + vz * half, 0, 1e4, rgb);
+    lv_push(r, bx - vx * half, bz - vz * half, 0, 1e4, rgb);
+    return 1;
+}
+
+/* Into the (emptied) vertex scratch: the lines with over_rods == over, and
+ * with over also the arrows. 0 when out of memory. */
+static int push_lines(bac_renderer *r, const bac_render_scene *s, int over, double cx,
+                      double cz, double px)
+{
+    r->lv_len = 0;
+    for (int i = 0; i < s->nlines; i++) {
+        const bac_render_line *l = &s->lines[i];
+        if ((l->over_rods != 0) != over)
+            continue;
+        size_t need = 2 * (size_t)l->n;
+        if (need > r->pts_cap) {
+            double *p = realloc(r->pts, need * sizeof *p);
+            if (!p)
+                return 0;
+            r->pts = p;
+            r->pts_cap = need;
+        }
+        if (!push_line(r, l, cx, cz, px, r->pts))
+            return 0;
+    }
+    for (int a = 0; over && a < s->narrows; a++) {
+        const double *v = s->arrow_xz + 4 * a;
+        if (!push_arrow(r, v[0] - cx, v[1] - cz, v[2], v[3], px,
+                        s->arrow_rgb ? s->arrow_rgb + 3 * a : white))
+            return 0;
+    }
+    return 1;
+}
+
+static void draw_quad(bac_renderer *r, const float q[16])
+{
+    glBindVertexArray(r->vao_quad);
+    glBindBuffer(GL_ARRAY_BUFFER, r->vbo_quad);
+    glBufferSubData(GL_ARRAY_BUFFER, 0, 16 * sizeof(float), q);
+    glDrawArrays(GL_TRIANGLE_STRIP, 0, 4);
+}
+
+static void draw_lines(bac_renderer *r, const float xform[4])
+{
+    if (r->lv_len == 0)
+        return;
+    glUseProgram(r->prog_line);
+    glUniform4fv(glGetUniformLocation(r->prog_line, "u_xform"), 1, xform);
+    glBindVertexArray(r->vao_line);
+    glBindBuffer(GL_ARRAY_BUFFER, r->vbo_line);
+    glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(r->lv_len * sizeof(float)), r->lv,
+                 GL_STREAM_DRAW);
+    glDrawArrays(GL_TRIANGLES, 0, (GLsizei)(r->lv_len / LV));
+}
+
+/* ---- drawing ---- */
+
+bac_status bac_render_draw(bac_renderer *r, const bac_render_scene *s, bac_err *err)
+{
+    if (!r || !s)
+        return bac_fail(err, BAC_EINPUT, "render: no renderer or no scene");
+    bac_status st = check_scene(r, s, err);
+    if (st != BAC_OK)
+        return st;
+    if (!make_current(r))
+        return bac_fail(err, BAC_EIO, "render: cannot make the OSMesa context current");
+
+    /* The view: centre, world units per pixel (the larger of the two, so the
+     * whole rectangle shows), and the map from relative world to clip. */
+    double cx = 0.5 * (s->x0 + s->x1), cz = 0.5 * (s->z0 + s->z1);
+    double px = fmax((s->x1 - s->x0) / r->w, (s->z1 - s->z0) / r->h);
+    float world[4] = {(float)(2.0 / (px * r->w)), (float)(2.0 / (px * r->h)), 0, 0};
+    float pixel[4] = {2.0f / (float)r->w, 2.0f / (float)r->h, -1, -1};
+
+    glViewport(0, 0, r->w, r->h);
+    glDisable(GL_DEPTH_TEST);
+    glDisable(GL_CULL_FACE);
+    glClearColor(r->cmap_low[0], r->cmap_low[1], r->cmap_low[2], 1);
+    glClear(GL_COLOR_BUFFER_BIT);
+    /* Straight alpha over, keeping the frame's alpha at 1. */
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+
+    float scale = s->vmax > s->vmin ? 1.0f / (s->vmax - s->vmin) : 0.0f;
+    glUseProgram(r->prog_field);
+    glUniform1i(glGetUniformLocation(r->prog_field, "u_field"), 0);
+    glUniform1i(glGetUniformLocation(r->prog_field, "u_cmap"), 1);
+    glUniform1f(glGetUniformLocation(r->prog_field, "u_vmin"), s->vmin);
+    glUniform1f(glGetUniformLocation(r->prog_field, "u_scale"), scale);
+    glActiveTexture(GL_TEXTURE1);
+    glBindTexture(GL_TEXTURE_2D, r->tex_cmap);
+    glActiveTexture(GL_TEXTURE0);
+    glBindTexture(GL_TEXTURE_2D, r->tex_field);
+
+    /* The field: copied with non-finite values set to vmin (a NaN would
+     * spread to its neighbours through the bilinear filter). */
+    if (s->field) {
+        size_t nn = (size_t)s->field_nx * (size_t)s->field_nz;
+        if (nn > r->field_cap) {
+            float *p = realloc(r->field_copy, nn * sizeof *p);
+            if (!p)
+                return bac_fail(err, BAC_ENOMEM, "render: out of memory for the field");
+            r->field_copy = p;
+            r->field_cap = nn;
+        }
+        for (size_t i = 0; i < nn; i++)
+            r->field_copy[i] = isfinite(s->field[i]) ? s->field[i] : s->vmin;
+        glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+        glTexImage2D(GL_TEXTURE_2D, 0, GL_R32F, s->field_nx, s->field_nz, 0, GL_RED, GL_FLOAT,
+                     r->field_copy);
+        /* Texel centres on the nodes: u = (i + 1/2) / nx. */
+        float hx = (float)(0.5 * (s->x1 - s->x0)), hz = (float)(0.5 * (s->z1 - s->z0));
+        float u0 = 0.5f / s->field_nx, u1 = 1 - u0, v0 = 0.5f / s->field_nz, v1 = 1 - v0;
+        float q[16] = {-hx, -hz, u0, v0, hx, -hz, u1, v0, -hx, hz, u0, v1, hx, hz, u1, v1};
+        glUniform4fv(glGetUniformLocation(r->prog_field, "u_xform"), 1, world);
+        glUniform1i(glGetUniformLocation(r->prog_field, "u_ramp"), 0);
+        draw_quad(r, q);
+    }
+
+    /* Lines under the rods, the rods, lines over them and the arrows. */
+    if (!push_lines(r, s, 0, cx, cz, px))
+        return bac_fail(err, BAC_ENOMEM, "render: out of memory for lines");
+    draw_lines(r, world);
+    /* The rods. */
+    if (s->nrods > 0) {
+        size_t need = 4 * (size_t)s->nrods;
+        if (need > r->rod_cap) {
+            float *p = realloc(r->rod_data, need * sizeof *p);
+            if (!p)
+                return bac_fail(err, BAC_ENOMEM, "render: out of memory for %d rods", s->nrods);
+            r->rod_data = p;
+            r->rod_cap = need;
+        }
+        for (int k = 0; k < s->nrods; k++) {
+            double ax = s->rod_ax[k], az = s->rod_az[k], l = hypot(ax, az);
+            r->rod_data[4 * k + 0] = (float)(s->rod_x[k] - cx);
+            r->rod_data[4 * k + 1] = (float)(s->rod_z[k] - cz);
+            r->rod_data[4 * k + 2] = (float)(ax / l);
+            r->rod_data[4 * k + 3] = (float)(az / l);
+        }
+        glUseProgram(r->prog_rod);
+        glUniform4fv(glGetUniformLocation(r->prog_rod, "u_xform"), 1, world);
+        glUniform1f(glGetUniformLocation(r->prog_rod, "u_half_len"), (float)(0.5 * s->rod_length));
+        glUniform1f(glGetUniformLocation(r->prog_rod, "u_radius"), (float)s->rod_radius);
+        glUniform1f(glGetUniformLocation(r->prog_rod, "u_px"), (float)px);
+        glUniform3f(glGetUniformLocation(r->prog_rod, "u_color"), BAC_RENDER_ROD_R,
+                    BAC_RENDER_ROD_G, BAC_RENDER_ROD_B);
+        glUniform3f(glGetUniformLocation(r->prog_rod, "u_light"), -0.3f, 0.4f, 0.866f);
+        glBindVertexArray(r->vao_rod);
+        glBindBuffer(GL_ARRAY_BUFFER, r->vbo_rod);
+        glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(need * sizeof(float)), r->rod_data,
+                     GL_STREAM_DRAW);
+        glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, s->nrods);
+    }
+
+    if (!push_lines(r, s, 1, cx, cz, px))
+        return bac_fail(err, BAC_ENOMEM, "render: out of memory for lines");
+    draw_lines(r, world);
+
+    /* The colour bar, in pixels from the lower left corner. */
+    if (s->colorbar) {
+        double bw = fmax(8, r->w / 40.0), margin = fmax(6, r->w / 60.0);
+        double x1 = r->w - margin, x0 = x1 - bw, y0 = 0.15 * r->h, y1 = 0.85 * r->h;
+        /* v runs from 0 at the bottom to 1 at the top (u unused). */
+        float q[16] = {(float)x0, (float)y0, 0, 0, (float)x1, (float)y0, 0, 0,
+                       (float)x0, (float)y1, 0, 1, (float)x1, (float)y1, 0, 1};
+        glUseProgram(r->prog_field);
+        glUniform4fv(glGetUniformLocation(r->prog_field, "u_xform"), 1, pixel);
+        glUniform1i(glGetUniformLocation(r->prog_field, "u_ramp"), 1);
+        draw_quad(r, q);
+        r->lv_len = 0;
+        double fx[5] = {x0, x1, x1, x0, x0}, fy[5] = {y0, y0, y1, y1, y0};
+        int ok = push_run(r, 5, fx, fy, 1.0, 0.6, white);
+        for (int t = 0; t <= 4 && ok; t++) {
+            double y = y0 + (y1 - y0) * t / 4.0;
+            double tx[2] = {x0 - 0.6 * bw, x0}, ty[2] = {y, y};
+            ok = push_run(r, 2, tx, ty, 1.0, 0.6, white);
+        }
+        if (!ok)
+            return bac_fail(err, BAC_ENOMEM, "render: out of memory for the colour bar");
+        draw_lines(r, pixel);
+    }
+    glBindVertexArray(0);
+
+    /* One frame, one read: finish, read bottom row first, flip. */
+    glFinish();
+    glPixelStorei(GL_PACK_ALIGNMENT, 1);
+    glReadPixels(0, 0, r->w, r->h, GL_RGBA, GL_UNSIGNED_BYTE, r->pixels);
+    GLenum e = glGetError();
+    if (e != GL_NO_ERROR)
+        return bac_fail(err, BAC_EIO, "render: GL error 0x%x while drawing", (unsigned)e);
+    size_t row = (size_t)r->w * 4;
+    for (int y = 0; y < r->h / 2; y++) {
+        unsigned char *a = r->pixels + (size_t)y * row, *b = r->pixels + (size_t)(r->h - 1 - y) * row;
+        for (size_t i = 0; i < row; i++) {
+            unsigned char t = a[i];
+            a[i] = b[i];
+            b[i] = t;
+        }
+    }
+    for (size_t i = 3; i < row * (size_t)r->h; i += 4)
+        r->pixels[i] = 255;
+    return BAC_OK;
+}
+
+const unsigned char *bac_render_pixels(const bac_renderer *r) { return r->pixels; }
+int bac_render_width(const bac_renderer *r) { return r->w; }
+int bac_render_height(const bac_renderer *r) { return r->h; }
+
+const char *bac_render_gl_version(const bac_renderer *r)
+{
+    if (!make_current((bac_renderer *)r))
+        return "";
+    const char *v = (const char *)glGetString(GL_VERSION);
+    return v ? v : "";
+}
+
+const char *bac_render_gl_renderer(const bac_renderer *r)
+{
+    if (!make_current((bac_renderer *)r))
+        return "";
+    const char *v = (const char *)glGetString(GL_RENDERER);
+    return v ? v : "";
+}
+
+bac_status bac_render_write_png(const bac_renderer *r, const char *path, bac_err *err)
+{
+    return bac_png_write_rgba(path, r->w, r->h, r->pixels, err);
+}

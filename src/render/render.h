@@ -1,0 +1,138 @@
+/*
+ * render.h: the headless renderer. Draws one frame of a scene seen from above
+ * (the x-z plane of the lab frame: x to the right, z up in the image) into an
+ * offscreen RGBA buffer with OSMesa (Mesa's software OpenGL: llvmpipe or
+ * softpipe; no GPU, no display), and writes it as a PNG.
+ *
+ * What it draws, back to front:
+ *   - a clear to the colormap's low end;
+ *   - the scalar field (e.g. the flow speed, MODEL.md section 7) given on a
+ *     node grid over the view rectangle, as a float texture (R32F, bilinear
+ *     between nodes) mapped through the colormap (assets/colormap_viridis.csv)
+ *     in the fragment shader;
+ *   - the lines that go under the rods;
+ *   - the rods, as lit capped cylinders seen from above (each a quad whose
+ *     fragment shader computes the cylinder normal across its width and the
+ *     hemispherical caps at its ends; diffuse + specular lighting);
+ *   - polylines of a given pixel width (streamlines, trajectories), expanded
+ *     to mitred quads on the CPU, antialiased across their width; each
+ *     under or over the rods, as it asks;
+ *   - arrows (a shaft and a triangular head), over everything but the bar;
+ *   - optionally a vertical colour bar at the right edge with a frame and five
+ *     tick marks (vmin, quarters, vmax). There is no text: no font library;
+ *     colorbar_label is accepted and ignored (the caller writes the range in
+ *     a caption or the file name).
+ *
+ * What it does not do: compute anything physical (the caller gives the field
+ * values, streamlines and rod poses), nor keep scene data: bac_render_draw
+ * copies what it needs to the GL and keeps no pointer into the scene.
+ *
+ * Units: world coordinates are the caller's (L_c in bacillaria); the view
+ * rectangle [x0,x1] x [z0,z1] is shown whole and centred with equal scale on
+ * both axes (square pixels): the shorter direction gets more world shown than
+ * asked. Widths of lines are in pixels; everything else in world units.
+ *
+ * Ownership: bac_render_new allocates the renderer (GL context, buffers);
+ * bac_render_free releases all of it (NULL is a no-op). bac_render_pixels
+ * returns the renderer's own buffer, valid until the next draw or free.
+ * A renderer makes its context current on the calling thread in each call:
+ * use one renderer from one thread at a time.
+ *
+ * Files: shader_dir holds field.vert/.frag, rod.vert/.frag, line.vert/.frag
+ * (GLSL 330 core), read and compiled by bac_render_new; errors name the file
+ * and give the GLSL compiler's log.
+ */
+#ifndef BAC_RENDER_H
+#define BAC_RENDER_H
+
+#include "core/bac_err.h"
+
+/* Largest width or height accepted (OSMesa's own limit). */
+#define BAC_RENDER_MAX_SIZE 16384
+
+/* The rods' base colour (light tan, sRGB in [0,1]); lit, the centre of a rod
+ * (normal towards the viewer) comes out within a few percent of it. */
+#define BAC_RENDER_ROD_R 0.87f
+#define BAC_RENDER_ROD_G 0.76f
+#define BAC_RENDER_ROD_B 0.56f
+
+typedef struct bac_renderer bac_renderer;
+
+/* A polyline: n points (x[i], z[i]) in world units, drawn rgb (in [0,1]) with
+ * width_px pixels. A non-finite point breaks the line there. over_rods 0:
+ * drawn under the rods (streamlines: the fluid, the bodies above it), 1: over
+ * them (a trajectory of the centre of mass, which lies inside the colony). */
+typedef struct {
+    int n;
+    const double *x, *z;
+    float rgb[3];
+    float width_px;
+    int over_rods;
+} bac_render_line;
+
+typedef struct {
+    /* The view, world units: x0 < x1, z0 < z1 (aspect kept, see above). */
+    double x0, x1, z0, z1;
+    /* The scalar field on field_nx x field_nz nodes spanning the view
+     * rectangle exactly: node (i, j) at x = x0 + i (x1-x0)/(nx-1),
+     * z = z0 + j (z1-z0)/(nz-1), value field[j * field_nx + i] (x fastest).
+     * Mapped linearly vmin -> colormap low end, vmax -> high end, clamped;
+     * non-finite values are drawn as vmin. field NULL: no field. nx, nz >= 2. */
+    int field_nx, field_nz;
+    const float *field;
+    float vmin, vmax;
+    /* nrods rods, centre (rod_x[k], rod_z[k]), axis direction (rod_ax[k],
+     * rod_az[k]) in the plane (any non-zero length; normalised here).
+     * rod_length is the whole length, tip to tip, caps included; rod_radius
+     * the radius of the cylinder and of its caps (world units). */
+    int nrods;
+    const double *rod_x, *rod_z, *rod_ax, *rod_az;
+    double rod_length, rod_radius;
+    /* Polylines, drawn in order, under or over the rods as each asks. */
+    int nlines;
+    const bac_render_line *lines;
+    /* Arrows, 4 doubles each in arrow_xz: tail x, z and vector dx, dz (world);
+     * arrow_rgb 3 floats each (NULL: white). Shaft 3 px wide, head 14 px long
+     * (at most 45% of the arrow). */
+    int narrows;
+    const double *arrow_xz;
+    const float *arrow_rgb;
+    /* Non-zero: draw the colour bar (field range vmin..vmax, bottom to top).
+     * colorbar_label is ignored (no text rendering). */
+    int colorbar;
+    const char *colorbar_label;
+} bac_render_scene;
+
+/* A renderer of width x height pixels (each in 1..BAC_RENDER_MAX_SIZE) with
+ * the shaders of shader_dir and the colormap of colormap_csv (lines "r,g,b"
+ * in [0,1], 2 to 4096 rows, '#' comments and one header line allowed).
+ * NULL with err filled: BAC_EINPUT for a bad size or a missing or invalid
+ * file (the message names it), BAC_EIO when OSMesa cannot make an OpenGL 3.3
+ * core context (the message gives the version it got), BAC_ENOMEM.
+ * bac_render_open is the same returning the status (*out NULL on failure). */
+bac_renderer *bac_render_new(int width, int height, const char *shader_dir,
+                             const char *colormap_csv, bac_err *err);
+bac_status bac_render_open(bac_renderer **out, int width, int height, const char *shader_dir,
+                           const char *colormap_csv, bac_err *err);
+void bac_render_free(bac_renderer *r);
+
+/* Draw the scene (glFinish included); then bac_render_pixels holds it.
+ * BAC_EINPUT for an invalid scene (names the field and value), BAC_EIO for
+ * a GL error. */
+bac_status bac_render_draw(bac_renderer *r, const bac_render_scene *s, bac_err *err);
+
+/* The last frame drawn: width * height * 4 bytes RGBA, top row first, alpha
+ * 255. Owned by the renderer, valid until the next draw or free. */
+const unsigned char *bac_render_pixels(const bac_renderer *r);
+int bac_render_width(const bac_renderer *r);
+int bac_render_height(const bac_renderer *r);
+
+/* The GL_VERSION and GL_RENDERER strings of the context (owned by GL). */
+const char *bac_render_gl_version(const bac_renderer *r);
+const char *bac_render_gl_renderer(const bac_renderer *r);
+
+/* Write the last frame as an 8-bit RGBA PNG at path, atomically (a temporary
+ * file beside it, renamed over it). BAC_EIO names the path on failure. */
+bac_status bac_render_write_png(const bac_renderer *r, const char *path, bac_err *err);
+
+#endif

@@ -1,0 +1,413 @@
+/*
+ * test_render.c: the headless renderer (src/render) and the PNG files
+ * (src/io/png.c), with no GPU and no display (OSMesa llvmpipe/softpipe).
+ *
+ * - a 160 x 120 frame renders; in it the centre of a rod has the rod colour
+ *   (lit: within 8/255 of BAC_RENDER_ROD_*, measured 4/255 above it from the
+ *   specular highlight), a far pixel where the field is vmin has the
+ *   colormap's low end (to 1/255), a pixel on a 3 px white line is white,
+ *   and the picture is the right way up (z up, x right);
+ * - the PNG written reads back (libpng) with the same size and pixels, and
+ *   leaves no temporary file beside it;
+ * - bad input gives BAC_EINPUT with a message naming the value or the file:
+ *   width or height 0 or 100000, a missing shader folder, a missing colormap,
+ *   a shader that does not compile (the GLSL log is quoted), a bad view;
+ *   writing into a missing folder gives BAC_EIO naming the path;
+ * - a 640 x 360 synthetic scene (rods, field, streamlines, trajectory,
+ *   arrow, colour bar) renders; with BAC_RENDER_SAMPLE=path it is also
+ *   written there (screenshots/render_test.png is made so).
+ *
+ * Run from the project root (shaders/ and assets/ are read from there).
+ * Under `make check`, Mesa's own allocations that it never frees are not
+ * ours: __lsan_default_suppressions below tells LeakSanitizer so
+ * (tests/lsan.supp holds the same lines for other programs).
+ */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include <cmocka.h>
+
+#include "test_util.h"
+#include <dirent.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "io/png.h"
+#include "render/render.h"
+
+#define SHADERS "shaders"
+#define CMAP "assets/colormap_viridis.csv"
+
+/* Read by LeakSanitizer at start-up when the program is built with it. */
+const char *__lsan_default_suppressions(void);
+const char *__lsan_default_suppressions(void)
+{
+    return "leak:libOSMesa.so\nleak:libgallium\n";
+}
+
+static const unsigned char *px_at(const bac_renderer *r, int col, int row)
+{
+    return bac_render_pixels(r) + ((size_t)row * (size_t)bac_render_width(r) + (size_t)col) * 4;
+}
+
+static void assert_rgb_near(const unsigned char *p, double r, double g, double b, double tol,
+                            const char *what)
+{
+    double want[3] = {r * 255, g * 255, b * 255};
+    for (int c = 0; c < 3; c++)
+        if (!(fabs(p[c] - want[c]) <= tol)) {
+            print_error("%s: pixel (%d, %d, %d), want (%.1f, %.1f, %.1f) to %.1f\n", what, p[0],
+                        p[1], p[2], want[0], want[1], want[2], tol);
+            fail();
+        }
+}
+
+/* The viridis low end, as in assets/colormap_viridis.csv. */
+#define LOW_R 0.267004
+#define LOW_G 0.004874
+#define LOW_B 0.329415
+
+/* 160 x 120, view [-2, 2] x [-1.5, 1.5]: 0.025 world units per pixel, so
+ * world (x, z) is at column (x + 2) / 0.025, row (1.5 - z) / 0.025. */
+typedef struct {
+    float field[41 * 31];
+    double rx[1], rz[1], rax[1], raz[1];
+    double lx[2], lz[2], ux[2], uz[2], ox[2], oz[2];
+    bac_render_line line, lines[3];
+    bac_render_scene s;
+} small_scene;
+
+static void make_small(small_scene *m)
+{
+    memset(m, 0, sizeof *m);
+    /* (m->lines[0] is set from m->line at the end.) */
+    /* A bump at (1.2, 0.8) in the upper right; vmin (0) elsewhere to 1e-50. */
+    for (int j = 0; j < 31; j++)
+        for (int i = 0; i < 41; i++) {
+            double x = -2 + 0.1 * i, z = -1.5 + 0.1 * j;
+            m->field[j * 41 + i] = (float)exp(-((x - 1.2) * (x - 1.2) + (z - 0.8) * (z - 0.8)) / 0.1);
+        }
+    m->rx[0] = -0.5;
+    m->rz[0] = 0.0;
+    m->rax[0] = 2.0; /* not unit: the renderer normalises */
+    m->raz[0] = 0.0;
+    m->lx[0] = -1.5;
+    m->lx[1] = 1.5;
+    m->lz[0] = m->lz[1] = -1.0125; /* on the centres of row 100 */
+    m->line = (bac_render_line){.n = 2, .x = m->lx, .z = m->lz, .rgb = {1, 1, 1}, .width_px = 3};
+    /* Vertical lines across the rod: one under it (column 48), one over it
+     * (column 72). */
+    m->ux[0] = m->ux[1] = -0.7875;
+    m->ox[0] = m->ox[1] = -0.1875;
+    m->uz[0] = m->oz[0] = -0.5;
+    m->uz[1] = m->oz[1] = 0.5;
+    m->lines[1] = (bac_render_line){.n = 2, .x = m->ux, .z = m->uz, .rgb = {1, 1, 1},
+                                    .width_px = 3};
+    m->lines[2] = (bac_render_line){.n = 2, .x = m->ox, .z = m->oz, .rgb = {1, 1, 1},
+                                    .width_px = 3, .over_rods = 1};
+    m->s = (bac_render_scene){.x0 = -2, .x1 = 2, .z0 = -1.5, .z1 = 1.5,
+                              .field_nx = 41, .field_nz = 31, .field = m->field,
+                              .vmin = 0, .vmax = 1,
+                              .nrods = 1, .rod_x = m->rx, .rod_z = m->rz, .rod_ax = m->rax,
+                              .rod_az = m->raz, .rod_length = 1.6, .rod_radius = 0.2,
+                              .nlines = 3, .lines = m->lines};
+    m->lines[0] = m->line;
+}
+
+static void test_small_frame(void **state)
+{
+    (void)state;
+    bac_err err = {{0}};
+    bac_renderer *r = bac_render_new(160, 120, SHADERS, CMAP, &err);
+    if (!r) {
+        print_error("%s\n", err.msg);
+        fail();
+    }
+    const char *ver = bac_render_gl_version(r);
+    int major = 0, minor = 0;
+    assert_int_equal(sscanf(ver, "%d.%d", &major, &minor), 2);
+    assert_true(major * 10 + minor >= 33);
+    small_scene m;
+    make_small(&m);
+    if (bac_render_draw(r, &m.s, &err) != BAC_OK) {
+        print_error("%s\n", err.msg);
+        fail();
+    }
+    /* Rod centre (-0.5, 0): column 60, row 60. */
+    assert_rgb_near(px_at(r, 60, 60), BAC_RENDER_ROD_R, BAC_RENDER_ROD_G, BAC_RENDER_ROD_B, 8,
+                    "rod centre");
+    /* The rod's far edge: darker than its centre (lit as a cylinder). */
+    assert_true(px_at(r, 60, 52)[0] < px_at(r, 60, 60)[0]);
+    /* Far from the bump the field is vmin: the colormap's low end. */
+    assert_rgb_near(px_at(r, 5, 5), LOW_R, LOW_G, LOW_B, 1, "far field (upper left)");
+    assert_rgb_near(px_at(r, 150, 115), LOW_R, LOW_G, LOW_B, 1, "far field (lower right)");
+    /* The bump's top (1.2, 0.8): column 128, row 28, near the high end. */
+    assert_true(px_at(r, 128, 28)[1] > 200);
+    /* The white line at z = -1.0125: row 100 (z up: near the bottom). */
+    assert_rgb_near(px_at(r, 80, 100), 1, 1, 1, 1, "line");
+    assert_rgb_near(px_at(r, 80, 20), LOW_R, LOW_G, LOW_B, 1, "above the line");
+    /* Where a line crosses the rod: under it the rod shows, over it the line. */
+    assert_rgb_near(px_at(r, 48, 60), BAC_RENDER_ROD_R, BAC_RENDER_ROD_G, BAC_RENDER_ROD_B, 8,
+                    "line under the rod");
+    assert_rgb_near(px_at(r, 72, 60), 1, 1, 1, 1, "line over the rod");
+    assert_rgb_near(px_at(r, 48, 75), 1, 1, 1, 1, "line under the rod, outside it");
+    /* Alpha is opaque everywhere. */
+    assert_int_equal(px_at(r, 0, 0)[3], 255);
+    /* x to the right: the mirror image of the rod centre is field, not rod. */
+    assert_true(abs((int)px_at(r, 100, 60)[0] - (int)(LOW_R * 255)) <= 1);
+    bac_render_free(r);
+}
+
+static int count_entries(const char *dir)
+{
+    DIR *d = opendir(dir);
+    int n = 0;
+    for (struct dirent *e; d && (e = readdir(d));)
+        n += strcmp(e->d_name, ".") != 0 && strcmp(e->d_name, "..") != 0;
+    if (d)
+        closedir(d);
+    return n;
+}
+
+static void test_png_roundtrip(void **state)
+{
+    (void)state;
+    bac_err err = {{0}};
+    bac_renderer *r = bac_render_new(160, 120, SHADERS, CMAP, &err);
+    assert_non_null(r);
+    small_scene m;
+    make_small(&m);
+    assert_int_equal(bac_render_draw(r, &m.s, &err), BAC_OK);
+    char dir[] = "/tmp/bac_render_XXXXXX", path[64];
+    assert_non_null(mkdtemp(dir));
+    snprintf(path, sizeof path, "%s/frame.png", dir);
+    if (bac_render_write_png(r, path, &err) != BAC_OK) {
+        print_error("%s\n", err.msg);
+        fail();
+    }
+    /* Twice: the second replaces the first atomically. */
+    assert_int_equal(bac_render_write_png(r, path, &err), BAC_OK);
+    assert_int_equal(count_entries(dir), 1);
+    int w = 0, h = 0;
+    unsigned char *back = NULL;
+    if (bac_png_read_rgba(path, &w, &h, &back, &err) != BAC_OK) {
+        print_error("%s\n", err.msg);
+        fail();
+    }
+    assert_int_equal(w, 160);
+    assert_int_equal(h, 120);
+    assert_memory_equal(back, bac_render_pixels(r), (size_t)w * h * 4);
+    free(back);
+    /* Not a PNG: a clear error naming the file. */
+    FILE *f = fopen(path, "w");
+    assert_non_null(f);
+    fputs("not a png\n", f);
+    fclose(f);
+    assert_int_equal(bac_png_read_rgba(path, &w, &h, &back, &err), BAC_EIO);
+    assert_non_null(strstr(err.msg, path));
+    assert_null(back);
+    unlink(path);
+    rmdir(dir);
+    bac_render_free(r);
+}
+
+static void expect_new_fails(int w, int h, const char *shaders, const char *cmap,
+                             bac_status want, const char *needle1, const char *needle2)
+{
+    bac_err err = {{0}};
+    bac_renderer *r = NULL;
+    bac_status st = bac_render_open(&r, w, h, shaders, cmap, &err);
+    if (r || st == BAC_OK) {
+        bac_render_free(r);
+        print_error("bac_render_open(%d, %d, %s, %s) succeeded\n", w, h, shaders, cmap);
+        fail();
+    }
+    if (st != want) {
+        print_error("status %d, want %d (%s)\n", (int)st, (int)want, err.msg);
+        fail();
+    }
+    if (!strstr(err.msg, needle1) || (needle2 && !strstr(err.msg, needle2))) {
+        print_error("message '%s' lacks '%s' / '%s'\n", err.msg, needle1, needle2 ? needle2 : "");
+        fail();
+    }
+    /* bac_render_new: the same, as a NULL. */
+    assert_null(bac_render_new(w, h, shaders, cmap, &err));
+}
+
+static void copy_file(const char *from, const char *to)
+{
+    FILE *a = fopen(from, "rb"), *b = fopen(to, "wb");
+    assert_non_null(a);
+    assert_non_null(b);
+    char buf[4096];
+    size_t n;
+    while ((n = fread(buf, 1, sizeof buf, a)) > 0)
+        assert_int_equal(fwrite(buf, 1, n, b), n);
+    fclose(a);
+    fclose(b);
+}
+
+static void test_bad_input(void **state)
+{
+    (void)state;
+    expect_new_fails(0, 120, SHADERS, CMAP, BAC_EINPUT, "width", "got 0");
+    expect_new_fails(100000, 120, SHADERS, CMAP, BAC_EINPUT, "width", "100000");
+    expect_new_fails(160, 0, SHADERS, CMAP, BAC_EINPUT, "height", "got 0");
+    expect_new_fails(160, 100000, SHADERS, CMAP, BAC_EINPUT, "height", "100000");
+    expect_new_fails(160, 120, "no/such/dir", CMAP, BAC_EINPUT, "no/such/dir/field.vert",
+                     "No such file");
+    expect_new_fails(160, 120, SHADERS, "no/such.csv", BAC_EINPUT, "no/such.csv", NULL);
+
+    /* A shader that does not compile: the file and the GLSL log are named. */
+    char dir[] = "/tmp/bac_shaders_XXXXXX", from[64], to[96];
+    assert_non_null(mkdtemp(dir));
+    const char *names[] = {"field.vert", "field.frag", "rod.vert", "rod.frag", "line.vert",
+                           "line.frag"};
+    for (int i = 0; i < 6; i++) {
+        snprintf(from, sizeof from, SHADERS "/%s", names[i]);
+        snprintf(to, sizeof to, "%s/%s", dir, names[i]);
+        copy_file(from, to);
+    }
+    snprintf(to, sizeof to, "%s/rod.frag", dir);
+    FILE *f = fopen(to, "w");
+    assert_non_null(f);
+    fputs("#version 330 core\nout vec4 o;\nvoid main() { o = undefined_thing; }\n", f);
+    fclose(f);
+    expect_new_fails(160, 120, dir, CMAP, BAC_EINPUT, "rod.frag", "does not compile");
+    /* A colormap with a bad row. */
+    snprintf(to, sizeof to, "%s/bad.csv", dir);
+    f = fopen(to, "w");
+    assert_non_null(f);
+    fputs("r,g,b\n0,0,0\n0.5,2,0.5\n", f);
+    fclose(f);
+    expect_new_fails(160, 120, SHADERS, to, BAC_EINPUT, "line 3", "outside [0, 1]");
+    for (int i = 0; i < 6; i++) {
+        snprintf(to, sizeof to, "%s/%s", dir, names[i]);
+        unlink(to);
+    }
+    snprintf(to, sizeof to, "%s/bad.csv", dir);
+    unlink(to);
+    rmdir(dir);
+
+    /* Bad scenes and a bad output path. */
+    bac_err err = {{0}};
+    bac_renderer *r = bac_render_new(32, 24, SHADERS, CMAP, &err);
+    assert_non_null(r);
+    small_scene m;
+    make_small(&m);
+    m.s.x1 = m.s.x0;
+    assert_int_equal(bac_render_draw(r, &m.s, &err), BAC_EINPUT);
+    assert_non_null(strstr(err.msg, "x0 < x1"));
+    make_small(&m);
+    m.s.field_nx = 1;
+    assert_int_equal(bac_render_draw(r, &m.s, &err), BAC_EINPUT);
+    assert_non_null(strstr(err.msg, "field grid"));
+    make_small(&m);
+    m.rax[0] = m.raz[0] = 0;
+    assert_int_equal(bac_render_draw(r, &m.s, &err), BAC_EINPUT);
+    assert_non_null(strstr(err.msg, "rod 0 has a zero axis"));
+    make_small(&m);
+    m.lines[0].width_px = 0;
+    assert_int_equal(bac_render_draw(r, &m.s, &err), BAC_EINPUT);
+    assert_non_null(strstr(err.msg, "line 0"));
+    make_small(&m);
+    assert_int_equal(bac_render_draw(r, &m.s, &err), BAC_OK);
+    assert_int_equal(bac_render_write_png(r, "/nonexistent/dir/x.png", &err), BAC_EIO);
+    assert_non_null(strstr(err.msg, "/nonexistent/dir"));
+    bac_render_free(r);
+    bac_render_free(NULL);
+}
+
+/* A synthetic scene: a colony of 8 rods in a sheared stack, a smooth field
+ * (the speed of a point force's far field, capped), streamlines of a
+ * rotational flow, a red trajectory, an arrow and the colour bar. */
+static void test_sample_scene(void **state)
+{
+    (void)state;
+    enum { W = 640, H = 360, NX = 129, NZ = 73, NR = 8, NS = 6, NP = 200 };
+    bac_err err = {{0}};
+    bac_renderer *r = bac_render_new(W, H, SHADERS, CMAP, &err);
+    if (!r) {
+        print_error("%s\n", err.msg);
+        fail();
+    }
+    double x0 = -1.6, x1 = 1.6, z0 = -0.9, z1 = 0.9;
+    float *field = malloc(sizeof(float) * NX * NZ);
+    assert_non_null(field);
+    for (int j = 0; j < NZ; j++)
+        for (int i = 0; i < NX; i++) {
+            double x = x0 + (x1 - x0) * i / (NX - 1), z = z0 + (z1 - z0) * j / (NZ - 1);
+            double rr = sqrt(x * x / 0.8 + z * z / 0.4 + 0.02);
+            field[j * NX + i] = (float)(1.0 / (1.0 + 4 * rr * rr) + 0.05 * sin(3 * x) * cos(2 * z));
+        }
+    double rx[NR], rz[NR], rax[NR], raz[NR];
+    double h = 1.0 / NR, L = 8.7 * h;
+    for (int n = 0; n < NR; n++) {
+        rz[n] = (n - (NR - 1) / 2.0) * h;
+        rx[n] = 0.84 * L * 0.5 * sin(2 * M_PI * 0.3 * n);
+        rax[n] = 1;
+        raz[n] = 0;
+    }
+    double sx[NS][NP], sz[NS][NP], tx[NP], tz[NP];
+    bac_render_line lines[NS + 1];
+    for (int k = 0; k < NS; k++) {
+        double a = 0.45 + 0.13 * k;
+        for (int p = 0; p < NP; p++) {
+            double t = 2 * M_PI * p / (NP - 1);
+            sx[k][p] = 1.7 * a * cos(t);
+            sz[k][p] = a * sin(t);
+        }
+        lines[k] = (bac_render_line){.n = NP, .x = sx[k], .z = sz[k], .rgb = {1, 1, 1},
+                                     .width_px = 1.5f};
+    }
+    for (int p = 0; p < NP; p++) {
+        double t = (double)p / (NP - 1);
+        tx[p] = -1.0 + 1.2 * t;
+        tz[p] = 0.1 + 0.05 * sin(4 * M_PI * t);
+    }
+    lines[NS] = (bac_render_line){.n = NP, .x = tx, .z = tz, .rgb = {0.9f, 0.1f, 0.1f},
+                                  .over_rods = 1,
+                                  .width_px = 3};
+    double arrow[4] = {0.0, -0.7, 0.6, 0.0};
+    float arrow_rgb[3] = {1, 0.3f, 0.2f};
+    bac_render_scene s = {.x0 = x0, .x1 = x1, .z0 = z0, .z1 = z1, .field_nx = NX,
+                          .field_nz = NZ, .field = field, .vmin = 0, .vmax = 1,
+                          .nrods = NR, .rod_x = rx, .rod_z = rz, .rod_ax = rax, .rod_az = raz,
+                          .rod_length = L, .rod_radius = 0.5 * h,
+                          .nlines = NS + 1, .lines = lines,
+                          .narrows = 1, .arrow_xz = arrow, .arrow_rgb = arrow_rgb,
+                          .colorbar = 1, .colorbar_label = "|u|"};
+    if (bac_render_draw(r, &s, &err) != BAC_OK) {
+        print_error("%s\n", err.msg);
+        fail();
+    }
+    /* The colour bar's top is the high end, its bottom the low end. */
+    int bw = W / 40, margin = W / 60, cx = W - margin - bw / 2;
+    assert_rgb_near(px_at(r, cx, (int)(0.15 * H) + 3), 0.993248, 0.906157, 0.143936, 10,
+                    "colour bar top");
+    assert_rgb_near(px_at(r, cx, (int)(0.85 * H) - 3), LOW_R, LOW_G, LOW_B, 10,
+                    "colour bar bottom");
+    const char *out = getenv("BAC_RENDER_SAMPLE");
+    if (out && *out && bac_render_write_png(r, out, &err) != BAC_OK) {
+        print_error("%s\n", err.msg);
+        fail();
+    }
+    free(field);
+    bac_render_free(r);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_small_frame),
+        cmocka_unit_test(test_png_roundtrip),
+        cmocka_unit_test(test_bad_input),
+        cmocka_unit_test(test_sample_scene),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
