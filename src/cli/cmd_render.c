@@ -38,12 +38,8 @@
 #include "cli/cli.h"
 #include "io/output.h"
 #include "io/png.h"
-#include "model/flow.h"
-#include "model/colony.h"
-#include "model/instant.h"
 #include "model/period.h"
-#include "model/streamlines.h"
-#include "render/render.h"
+#include "render/picture.h"
 
 #define MAX_SIZE 8192
 #define MAX_GRID 8
@@ -63,14 +59,6 @@ static double now(void)
     return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
-/* One panel: the scene, its period, a renderer of the panel's size. */
-typedef struct {
-    bac_scene scene;
-    bac_period period;
-    bac_renderer *r;
-    double half_w, half_h; /* view half extents, L_c */
-} panel;
-
 static void progress(int done, int total, double t0)
 {
     if (!isatty(2))
@@ -84,136 +72,12 @@ static void progress(int done, int total, double t0)
     fflush(stderr);
 }
 
-static bac_status panel_init(panel *pn, const bac_scene *scene, int w, int h, bac_err *err)
-{
-    memset(pn, 0, sizeof *pn);
-    pn->scene = *scene;
-    bac_status st = bac_period_compute(scene, NULL, &pn->period, err);
-    if (st)
-        return st;
-    char shaders[PATH_MAX], cmap[PATH_MAX];
-    if (!bac_cli_find_data("shaders", shaders, sizeof shaders) ||
-        !bac_cli_find_data("assets/colormap_viridis.csv", cmap, sizeof cmap))
-        return bac_fail(err, BAC_EINPUT,
-                        "render: cannot find shaders/ and assets/colormap_viridis.csv (set "
-                        "BAC_DATA to the project folder)");
-    pn->r = bac_render_new(w, h, shaders, cmap, err);
-    if (!pn->r)
-        return BAC_EIO;
-    /* A fixed view, centred on the centre of mass, that holds the whole
-     * stroke along its width: 85% of the largest distance of a rod end from
-     * the centre over the period (body frame; the extreme staircase of a
-     * full stroke may be cropped at the frame's top and bottom). */
-    bac_colony col;
-    if ((st = bac_colony_init(&col, scene, err)))
-        return st;
-    int N = scene->nrods;
-    double *xr = malloc((size_t)N * sizeof *xr), reach = 0.0;
-    if (!xr)
-        return bac_fail(err, BAC_ENOMEM, "render: out of memory");
-    for (int k = 0; k < 64; k++) {
-        bac_colony_rods(&col, k / 64.0, xr, NULL);
-        for (int n = 0; n < N; n++)
-            reach = fmax(reach, hypot(fabs(xr[n]) + 0.5 * scene->aspect, n - 0.5 * (N - 1)));
-    }
-    free(xr);
-    reach /= N; /* L_c */
-    double aspect = (double)w / h;
-    pn->half_w = 0.85 * reach * fmax(1.0, 1.0 / aspect);
-    pn->half_h = pn->half_w / aspect;
-    return BAC_OK;
-}
-
-static void panel_free(panel *pn)
-{
-    bac_render_free(pn->r);
-    bac_period_free(&pn->period);
-}
-
-/* Draw the panel's colony at time t. */
-static bac_status panel_draw(panel *pn, double t, bac_err *err)
-{
-    bac_instant in;
-    bac_status st = bac_instant_at(&pn->scene, &pn->period, t, &in, err);
-    if (st)
-        return st;
-    double cx = in.com_x, cz = in.com_z;
-    double x0 = cx - pn->half_w, x1 = cx + pn->half_w, z0 = cz - pn->half_h, z1 = cz + pn->half_h;
-    int W = bac_render_width(pn->r), H = bac_render_height(pn->r);
-    int nx = W / 6 < 16 ? 16 : W / 6, nz = H / 6 < 16 ? 16 : H / 6;
-    bac_field f;
-    bac_streamlines sl = {0, NULL};
-    double *traj = NULL;
-    bac_render_line *lines = NULL;
-    if ((st = bac_field_new(&f, nx, nz, x0, x1, z0, z1, err)))
-        goto done;
-    bac_field_compute(&f, (size_t)in.nblobs, in.pos, in.lambda, in.blob_radius, 1.0);
-    double dsep = (x1 - x0) / 28.0;
-    if ((st = bac_streamlines_compute(&f, dsep, 0.5, dsep / 4.0, 400, &sl, err)))
-        goto done;
-    /* the trajectory of the centre of mass from t = 0 */
-    int nt = 200;
-    traj = malloc(2 * (size_t)(nt + 1) * sizeof *traj);
-    lines = malloc((size_t)(sl.count + 1) * sizeof *lines);
-    if (!traj || !lines) {
-        st = bac_fail(err, BAC_ENOMEM, "render: out of memory");
-        goto done;
-    }
-    for (int i = 0; i <= nt; i++)
-        bac_instant_com(&pn->period, t * i / nt, &traj[i], &traj[nt + 1 + i]);
-    for (int i = 0; i < sl.count; i++)
-        lines[i] = (bac_render_line){.n = sl.lines[i].n, .x = sl.lines[i].x,
-                                     .z = sl.lines[i].z, .rgb = {1.0f, 1.0f, 1.0f},
-                                     .width_px = 1.2f, .over_rods = 0};
-    lines[sl.count] = (bac_render_line){.n = nt + 1, .x = traj, .z = traj + nt + 1,
-                                        .rgb = {0.9f, 0.1f, 0.1f}, .width_px = 2.5f,
-                                        .over_rods = 1};
-    /* speed colour range: robust upper end (the field near the rods is
-     * large), fixed per frame */
-    float vmax = 0.0f;
-    for (int i = 0; i < nx * nz; i++)
-        if (isfinite(f.speed[i]) && f.speed[i] > vmax)
-            vmax = f.speed[i];
-    vmax = vmax > 0 ? 0.6f * vmax : 1.0f;
-    /* arrows: velocity at the centre of mass; rotation at the last rod */
-    double sc = 0.25 * pn->half_h / fmax(hypot(in.U[0], in.U[1]), 1e-12);
-    double vlen = hypot(in.U[0], in.U[1]) * sc;
-    if (vlen > 0.5 * pn->half_h)
-        sc *= 0.5 * pn->half_h / vlen;
-    int last = in.nrods - 1;
-    double ex = -in.rod_az[last], ez = in.rod_ax[last]; /* across the rods (e'_z) */
-    double tipx = in.rod_x[last] + 0.1 * ex, tipz = in.rod_z[last] + 0.1 * ez;
-    /* rotation arrow: along the leading rod, its length the rate relative to
-     * the period's peak (a full-length arrow at Omega_max) */
-    double om = in.Omega / fmax(pn->period.Omega_max, 1e-12) * 0.35 * pn->half_h;
-    double arrows[8] = {cx, cz, in.U[0] * sc, in.U[1] * sc, tipx, tipz, om * in.rod_ax[last],
-                        om * in.rod_az[last]};
-    float argb[6] = {0.2f, 0.9f, 0.3f, 1.0f, 0.6f, 0.1f};
-    bac_render_scene rs = {
-        .x0 = x0, .x1 = x1, .z0 = z0, .z1 = z1,
-        .field_nx = nx, .field_nz = nz, .field = f.speed, .vmin = 0.0f, .vmax = vmax,
-        .nrods = in.nrods, .rod_x = in.rod_x, .rod_z = in.rod_z, .rod_ax = in.rod_ax,
-        .rod_az = in.rod_az, .rod_length = in.rod_length, .rod_radius = in.rod_radius,
-        .nlines = sl.count + 1, .lines = lines,
-        .narrows = 2, .arrow_xz = arrows, .arrow_rgb = argb,
-        .colorbar = 1, .colorbar_label = "|u| (L_c/T)",
-    };
-    st = bac_render_draw(pn->r, &rs, err);
-done:
-    free(traj);
-    free(lines);
-    bac_streamlines_free(&sl);
-    bac_field_free(&f);
-    bac_instant_free(&in);
-    return st;
-}
-
 /* Place panel pixels side by side into one RGBA image. */
-static void composite(panel *pns, int n, unsigned char *img, int W, int H)
+static void composite(bac_picture **pns, int n, unsigned char *img, int W, int H)
 {
     int pw = W / n;
     for (int p = 0; p < n; p++) {
-        const unsigned char *src = bac_render_pixels(pns[p].r);
+        const unsigned char *src = bac_picture_pixels(pns[p]);
         for (int y = 0; y < H; y++)
             memcpy(img + ((size_t)y * W + (size_t)p * pw) * 4, src + (size_t)y * pw * 4,
                    (size_t)pw * 4);
@@ -434,22 +298,25 @@ static int render_main(int argc, char **argv, int movie)
                  npan);
         return bac_cli_error(cmd, BAC_EINPUT, msg);
     }
-    panel pns[MAX_GRID];
+    bac_picture *pns[MAX_GRID] = {NULL};
     int status = BAC_EXIT_OK;
-    int made = 0;
     unsigned char *img = NULL;
+    char shaders[PATH_MAX], cmap[PATH_MAX];
+    if (!bac_cli_find_data("shaders", shaders, sizeof shaders) ||
+        !bac_cli_find_data("assets/colormap_viridis.csv", cmap, sizeof cmap)) {
+        status = bac_cli_error(cmd, BAC_EINPUT,
+                               "cannot find shaders/ and assets/colormap_viridis.csv (set "
+                               "BAC_DATA to the project folder)");
+        goto cleanup;
+    }
     for (int p = 0; p < npan; p++) {
         bac_scene sp = scene;
         if (movie && o.ngrid)
             sp.nlambda = o.grid_nlambda[p];
-        if ((st = panel_init(&pns[p], &sp, pw, o.height, &err))) {
-            status = bac_cli_error(cmd, st, err.msg);
-            made = p + (pns[p].r != NULL);
-            if (pns[p].r == NULL)
-                bac_period_free(&pns[p].period);
+        if (!(pns[p] = bac_picture_new(&sp, pw, o.height, shaders, cmap, &err))) {
+            status = bac_cli_error(cmd, BAC_EIO, err.msg);
             goto cleanup;
         }
-        made = p + 1;
     }
     int W = pw * npan, H = o.height;
     img = malloc((size_t)W * H * 4);
@@ -463,7 +330,7 @@ static int render_main(int argc, char **argv, int movie)
         double t = o.time >= 0 ? o.time : (double)k / o.frames;
         double td = now();
         for (int p = 0; p < npan; p++)
-            if ((st = panel_draw(&pns[p], t, &err))) {
+            if ((st = bac_picture_draw(pns[p], t, NULL, &err))) {
                 status = bac_cli_error(cmd, st, err.msg);
                 goto cleanup;
             }
@@ -501,8 +368,8 @@ static int render_main(int argc, char **argv, int movie)
     }
 cleanup:
     free(img);
-    for (int p = 0; p < made; p++)
-        panel_free(&pns[p]);
+    for (int p = 0; p < npan; p++)
+        bac_picture_free(pns[p]);
     if (tmpdir[0]) {
         /* remove the frames and the temporary folder */
         for (int k = 0;; k++) {

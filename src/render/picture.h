@@ -1,0 +1,46 @@
+/*
+ * picture.h: one picture of a scene at an instant, drawn by the renderer:
+ * what `bacillaria render`, `bacillaria movie` and the explorer's render key
+ * show (MODEL.md section 7).
+ *
+ * bac_picture_new computes the scene's period once (bac_period_compute) and
+ * opens a renderer of the given size; bac_picture_draw(t) then solves the
+ * instant t (bac_instant_at), computes the mid-plane flow speed on a grid
+ * (one node per 6 pixels), evenly spaced streamlines (separation 1/28 of
+ * the view's width), the centre-of-mass trajectory since t = 0, and draws
+ * them with the rods and two arrows (velocity, green; rotation, orange).
+ * The view holds the stroke (85% of the largest rod-end distance from the
+ * centre over the period, across the width) and follows the centre of mass.
+ * Times of the last draw's stages are reported for benchmarks.
+ *
+ * One thread per picture (its renderer is one OpenGL context). Nothing
+ * prints. Units L_c, T.
+ */
+#ifndef BAC_PICTURE_H
+#define BAC_PICTURE_H
+
+#include "core/bac_err.h"
+#include "model/period.h"
+#include "model/scene.h"
+#include "render/render.h"
+
+typedef struct bac_picture bac_picture;
+
+typedef struct {
+    double solve, field, streamlines, draw; /* seconds */
+} bac_picture_times;
+
+bac_picture *bac_picture_new(const bac_scene *scene, int width, int height,
+                             const char *shader_dir, const char *colormap_csv, bac_err *err);
+void bac_picture_free(bac_picture *p); /* NULL is a no-op */
+
+/* Draw the instant t (in T); times may be NULL. */
+bac_status bac_picture_draw(bac_picture *p, double t, bac_picture_times *times, bac_err *err);
+
+/* RGBA, top row first, width * height * 4; valid until the next draw. */
+const unsigned char *bac_picture_pixels(const bac_picture *p);
+
+/* The period the picture computed. */
+const bac_period *bac_picture_period(const bac_picture *p);
+
+#endif
