@@ -19,7 +19,9 @@
 
 #include "test_util.h"
 
+#include "model/colony.h"
 #include "model/instant.h"
+#include "render/picture.h"
 
 static void test_instant(void **state)
 {
@@ -71,8 +73,36 @@ static void test_instant(void **state)
     bac_period_free(&p);
 }
 
+/* The instants the chronophotograph marks: at t_m the rods are symmetric
+ * about the colony's mid-plane (x'_n = x'_{N+1-n}), at t_c about its centre
+ * (x'_n = -x'_{N+1-n}). Measured residuals 1e-14 h; bound 1e-12. */
+static void test_symmetric_instants(void **state)
+{
+    (void)state;
+    const double X[3] = {0.2, 0.7, 1.3};
+    for (int i = 0; i < 3; i++) {
+        bac_scene s;
+        bac_scene_defaults(&s);
+        s.nlambda = X[i];
+        bac_colony c;
+        bac_err err;
+        assert_int_equal(bac_colony_init(&c, &s, &err), BAC_OK);
+        double tm[2], tc[2], x[16];
+        bac_picture_symmetric_instants(&s, tm, tc);
+        for (int k = 0; k < 2; k++) {
+            bac_colony_rods(&c, tm[k], x, NULL);
+            for (int n = 0; n < 16; n++)
+                ASSERT_ABS(x[n], x[15 - n], 1e-12);
+            bac_colony_rods(&c, tc[k], x, NULL);
+            for (int n = 0; n < 16; n++)
+                ASSERT_ABS(x[n], -x[15 - n], 1e-12);
+        }
+    }
+}
+
 int main(void)
 {
-    const struct CMUnitTest tests[] = {cmocka_unit_test(test_instant)};
+    const struct CMUnitTest tests[] = {cmocka_unit_test(test_instant),
+                                       cmocka_unit_test(test_symmetric_instants)};
     return cmocka_run_group_tests_name("instant", tests, NULL, NULL);
 }

@@ -50,6 +50,7 @@ typedef struct {
     const char *out;
     int ngrid;
     double grid_nlambda[MAX_GRID];
+    int chrono;
 } render_opts;
 
 static double now(void)
@@ -163,7 +164,7 @@ static int run_ffmpeg(const char *dir, const char *out_tmp)
 static int render_main(int argc, char **argv, int movie)
 {
     const char *cmd = movie ? "movie" : "render";
-    enum { O_FRAMES = BAC_CLI_OPT_OWN, O_PERIODS, O_SIZE, O_TIME, O_OUT, O_GRID, O_HELP };
+    enum { O_FRAMES = BAC_CLI_OPT_OWN, O_PERIODS, O_SIZE, O_TIME, O_OUT, O_GRID, O_HELP, O_CHRONO };
     struct option opts[64];
     size_t no = bac_cli_scene_options(opts, 48);
     opts[no++] = (struct option){"frames", required_argument, NULL, O_FRAMES};
@@ -173,8 +174,10 @@ static int render_main(int argc, char **argv, int movie)
     opts[no++] = (struct option){"help", no_argument, NULL, O_HELP};
     if (movie)
         opts[no++] = (struct option){"grid", required_argument, NULL, O_GRID};
-    else
+    else {
         opts[no++] = (struct option){"time", required_argument, NULL, O_TIME};
+        opts[no++] = (struct option){"chronophotograph", no_argument, NULL, O_CHRONO};
+    }
     opts[no++] = (struct option){NULL, 0, NULL, 0};
 
     bac_scene scene;
@@ -227,6 +230,9 @@ static int render_main(int argc, char **argv, int movie)
         case O_OUT:
             o.out = optarg;
             break;
+        case O_CHRONO:
+            o.chrono = 1;
+            break;
         case O_GRID:
             if (!parse_grid(optarg, &o)) {
                 snprintf(msg, sizeof msg,
@@ -243,11 +249,14 @@ static int render_main(int argc, char **argv, int movie)
                    "centre-of-mass trajectory (red), arrows for the colony velocity (green)\n"
                    "and rotation (orange). K frames per period (default 48), P periods\n"
                    "(default 1), 1280x720 by default.\n%s",
-                   cmd, movie ? "[--grid nlambda=a,b,...] --out FILE.mp4" : "[--time t] [--out DIR]",
+                   cmd, movie ? "[--grid nlambda=a,b,...] --out FILE.mp4" : "[--time t | --chronophotograph] [--out DIR]",
                    movie ? "A movie is H.264, yuv420p, 30 frames a second (ffmpeg); --grid lays\n"
                            "several N_lambda side by side, like the paper's panels.\n"
                          : "--out DIR (default frames) gets frame_00000.png, ...; --time t\n"
-                           "renders the one instant t (in T) to DIR/frame.png.\n");
+                           "renders the one instant t (in T) to DIR/frame.png;\n"
+                           "--chronophotograph draws 8 instants of one period overlaid in the\n"
+                           "mean frame, with the symmetric instants marked, to\n"
+                           "DIR/chronophotograph.png.\n");
             return BAC_EXIT_OK;
         case ':':
             snprintf(msg, sizeof msg, "flag '%s' needs a value", argv[optind - 1]);
@@ -322,6 +331,25 @@ static int render_main(int argc, char **argv, int movie)
     img = malloc((size_t)W * H * 4);
     if (!img) {
         status = bac_cli_error(cmd, BAC_ENOMEM, "out of memory for the frame");
+        goto cleanup;
+    }
+    if (o.chrono) {
+        if ((st = bac_picture_chrono(pns[0], 8, &err))) {
+            status = bac_cli_error(cmd, st, err.msg);
+            goto cleanup;
+        }
+        char path[PATH_MAX + 96];
+        snprintf(path, sizeof path, "%s/chronophotograph.png", dir);
+        if ((st = bac_png_write_rgba(path, W, H, bac_picture_pixels(pns[0]), &err))) {
+            status = bac_cli_error(cmd, BAC_EINPUT, err.msg);
+            goto cleanup;
+        }
+        double tm[2], tc[2];
+        bac_picture_symmetric_instants(&scene, tm, tc);
+        printf("wrote %s: 8 instants of one period in the mean frame; mirror-symmetric at "
+               "t = %.4f, %.4f T (cyan axes), centrally symmetric at t = %.4f, %.4f T "
+               "(magenta bars)\n",
+               path, tm[0], tm[1], tc[0], tc[1]);
         goto cleanup;
     }
     int total = o.time >= 0 ? 1 : o.frames * o.periods;

@@ -192,3 +192,128 @@ bac_status bac_picture_draw(bac_picture *p, double t, bac_picture_times *times, 
 const unsigned char *bac_picture_pixels(const bac_picture *p) { return bac_render_pixels(p->r); }
 
 const bac_period *bac_picture_period(const bac_picture *p) { return &p->period; }
+
+/* Special instants (in T, in [0, 1)): with c = -N_lambda (N-2)/(N-1) the
+ * shape at c - t is the top-bottom mirror (z' -> -z') of the shape at t,
+ * and at t + 1/2 its left-right mirror (x' -> -x'); so the shape is mirror
+ * symmetric (about the colony's mid-plane z' = 0) at t = c/2 (mod 1/2) and
+ * centrally symmetric at t = c/2 + 1/4 (mod 1/2). */
+void bac_picture_symmetric_instants(const bac_scene *scene, double tm[2], double tc[2])
+{
+    double c = -scene->nlambda * (scene->nrods - 2) / (double)(scene->nrods - 1);
+    for (int k = 0; k < 2; k++) {
+        double a = 0.5 * c + 0.5 * k, b = a + 0.25;
+        tm[k] = a - floor(a);
+        tc[k] = b - floor(b);
+    }
+}
+
+bac_status bac_picture_chrono(bac_picture *pn, int instants, bac_err *err)
+{
+    const bac_period *p = &pn->period;
+    const int N = pn->scene.nrods, K = p->samples;
+    double tm[2], tc[2];
+    bac_picture_symmetric_instants(&pn->scene, tm, tc);
+    int M = instants + 4;
+    double *times = malloc((size_t)M * sizeof *times);
+    double *rods = malloc(4 * (size_t)N * M * sizeof *rods);
+    double *marks = malloc(16 * sizeof *marks); /* 4 marks, two end points each */
+    bac_render_line lines[5];
+    int nt = 200;
+    double *traj = malloc(2 * (size_t)(nt + 1) * sizeof *traj);
+    bac_status st = BAC_OK;
+    if (!times || !rods || !marks || !traj) {
+        st = bac_fail(err, BAC_ENOMEM, "render: out of memory");
+        goto done;
+    }
+    for (int j = 0; j < instants; j++)
+        times[j] = (double)j / instants;
+    times[instants] = tm[0];
+    times[instants + 1] = tm[1];
+    times[instants + 2] = tc[0];
+    times[instants + 3] = tc[1];
+    /* the mean frame: rotate the lab by -thbar, origin at com(0) = 0 */
+    double ez[2] = {0, 0};
+    for (int k = 0; k < K; k++) {
+        ez[0] += sin(p->theta[k]);
+        ez[1] += cos(p->theta[k]);
+    }
+    double thb = atan2(ez[0], ez[1]), c = cos(thb), s = sin(thb);
+    /* lab (x, z) -> mean frame: R(thbar)^T applied, R(th) = [[c, s], [-s, c]] */
+#define TO_MEAN(X, Z, OX, OZ)                                                              \
+    do {                                                                                   \
+        double x_ = (X), z_ = (Z);                                                         \
+        OX = c * x_ - s * z_;                                                              \
+        OZ = s * x_ + c * z_;                                                              \
+    } while (0)
+    double *rx = rods, *rz = rods + (size_t)N * M, *ax = rz + (size_t)N * M, *az = ax + (size_t)N * M;
+    double lo_x = 1e30, hi_x = -1e30, lo_z = 1e30, hi_z = -1e30;
+    double rod_len = 0, rod_rad = 0;
+    for (int j = 0; j < M; j++) {
+        bac_instant in;
+        if ((st = bac_instant_at(&pn->scene, p, times[j], &in, err)))
+            goto done;
+        rod_len = in.rod_length;
+        rod_rad = in.rod_radius;
+        for (int n = 0; n < N; n++) {
+            size_t q = (size_t)j * N + n;
+            TO_MEAN(in.rod_x[n], in.rod_z[n], rx[q], rz[q]);
+            TO_MEAN(in.rod_ax[n], in.rod_az[n], ax[q], az[q]);
+            lo_x = fmin(lo_x, rx[q] - 0.5 * rod_len);
+            hi_x = fmax(hi_x, rx[q] + 0.5 * rod_len);
+            lo_z = fmin(lo_z, rz[q]);
+            hi_z = fmax(hi_z, rz[q]);
+        }
+        if (j >= instants) { /* marks: a mirror axis, or a cross at the centre */
+            double *m = marks + 4 * (j - instants);
+            double mx, mz, ux, uz;
+            TO_MEAN(in.com_x, in.com_z, mx, mz);
+            TO_MEAN(in.rod_ax[0], in.rod_az[0], ux, uz);
+            double hl = j < instants + 2 ? 0.5 * rod_len + 0.6 : 0.25;
+            m[0] = mx - hl * ux;
+            m[1] = mz - hl * uz;
+            m[2] = mx + hl * ux;
+            m[3] = mz + hl * uz;
+        }
+        bac_instant_free(&in);
+    }
+    for (int i = 0; i <= nt; i++) {
+        double x, z;
+        bac_instant_com(p, (double)i / nt, &x, &z);
+        TO_MEAN(x, z, traj[i], traj[nt + 1 + i]);
+    }
+#undef TO_MEAN
+    double lx[4][2], lz[4][2]; /* each mark as a two-point line */
+    for (int k = 0; k < 4; k++) {
+        lx[k][0] = marks[4 * k];
+        lz[k][0] = marks[4 * k + 1];
+        lx[k][1] = marks[4 * k + 2];
+        lz[k][1] = marks[4 * k + 3];
+    }
+    lines[0] = (bac_render_line){.n = nt + 1, .x = traj, .z = traj + nt + 1,
+                                 .rgb = {0.9f, 0.1f, 0.1f}, .width_px = 2.5f, .over_rods = 1};
+    for (int k = 0; k < 4; k++)
+        lines[1 + k] = (bac_render_line){.n = 2, .x = lx[k], .z = lz[k],
+                                         .rgb = {k < 2 ? 0.2f : 1.0f, k < 2 ? 0.9f : 0.2f, 1.0f},
+                                         .width_px = 3.0f, .over_rods = 1};
+    double cxv = 0.5 * (lo_x + hi_x), czv = 0.5 * (lo_z + hi_z);
+    int W = bac_render_width(pn->r), H = bac_render_height(pn->r);
+    double hw = 0.55 * (hi_x - lo_x) + 0.3, hh = 0.55 * (hi_z - lo_z) + 0.3;
+    if (hw / hh < (double)W / H)
+        hw = hh * W / H;
+    else
+        hh = hw * H / W;
+    bac_render_scene rs = {
+        .x0 = cxv - hw, .x1 = cxv + hw, .z0 = czv - hh, .z1 = czv + hh,
+        .nrods = N * M, .rod_x = rx, .rod_z = rz, .rod_ax = ax, .rod_az = az,
+        .rod_length = rod_len, .rod_radius = rod_rad,
+        .nlines = 5, .lines = lines,
+    };
+    st = bac_render_draw(pn->r, &rs, err);
+done:
+    free(times);
+    free(rods);
+    free(marks);
+    free(traj);
+    return st;
+}

@@ -40,6 +40,18 @@ bac_status bac_picture_draw(bac_picture *p, double t, bac_picture_times *times, 
 /* RGBA, top row first, width * height * 4; valid until the next draw. */
 const unsigned char *bac_picture_pixels(const bac_picture *p);
 
+/* Mirror-symmetric instants tm (the shape symmetric about the colony's
+ * mid-plane) and centrally symmetric instants tc, in [0, 1) T (see
+ * picture.c for the derivation from the sliding law). */
+void bac_picture_symmetric_instants(const bac_scene *scene, double tm[2], double tc[2]);
+
+/* The chronophotograph (MODEL.md section 8.3): the colony at `instants`
+ * equally spaced times of one period and at the four symmetric instants,
+ * overlaid in the mean frame (mean axis up), with the centre-of-mass path
+ * (red), the mirror axes of the mirror-symmetric instants (cyan) and a
+ * short bar through the centre of the centrally symmetric ones (magenta). */
+bac_status bac_picture_chrono(bac_picture *p, int instants, bac_err *err);
+
 /* The period the picture computed. */
 const bac_period *bac_picture_period(const bac_picture *p);
 
