@@ -235,6 +235,19 @@ static void test_actions(void **state)
 
 /* The mouse: a click on a control row selects it, the wheel changes it like
  * Right and Left; clicks elsewhere do nothing. */
+/* g asks for a picture of the current instant, and changes nothing else. */
+static void test_render_key(void **state)
+{
+    (void)state;
+    bac_scene sc;
+    bac_scene_defaults(&sc);
+    tui_state s;
+    tui_state_init(&s, &sc);
+    assert_int_equal(tui_handle_key(&s, 'g'), TUI_ACT_RENDER);
+    assert_int_equal(tui_handle_key(&s, 'G'), TUI_ACT_RENDER);
+    assert_true(s.scene.nlambda == sc.nlambda);
+}
+
 static void test_mouse(void **state)
 {
     (void)state;
@@ -259,6 +272,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_mouse),
+        cmocka_unit_test(test_render_key),
         cmocka_unit_test(test_nlambda_step_restarts),
         cmocka_unit_test(test_aspect_stays_exact),
         cmocka_unit_test(test_clamp_to_table),

@@ -12,6 +12,7 @@
 #include <unistd.h>
 
 #include "cli/cli.h"
+#include "io/datapath.h"
 #include "io/scene_file.h"
 
 size_t bac_cli_scene_options(struct option *opts, size_t cap)
@@ -68,30 +69,5 @@ char *bac_cli_join_args(int argc, char **argv)
 
 int bac_cli_find_data(const char *rel, char *path, size_t n)
 {
-    struct stat sb;
-    const char *env = getenv("BAC_DATA");
-    if (env && *env) {
-        snprintf(path, n, "%s/%s", env, rel);
-        if (!stat(path, &sb))
-            return 1;
-    }
-    snprintf(path, n, "%s", rel);
-    if (!stat(path, &sb))
-        return 1;
-    char exe[PATH_MAX];
-    ssize_t k = readlink("/proc/self/exe", exe, sizeof exe - 1);
-    if (k > 0) {
-        exe[k] = '\0';
-        char *slash = strrchr(exe, '/');
-        if (slash) {
-            *slash = '\0';
-            const char *up[2] = {"..", "../share/bacillaria"};
-            for (int i = 0; i < 2; i++) {
-                int w = snprintf(path, n, "%s/%s/%s", exe, up[i], rel);
-                if (w > 0 && (size_t)w < n && !stat(path, &sb))
-                    return 1;
-            }
-        }
-    }
-    return 0;
+    return bac_data_find(rel, path, n);
 }

@@ -555,6 +555,7 @@ static const char *help_lines[] = {
     "r                         reset: t = 0, same scene",
     "w                         write the last period's files",
     "                          (summary.json, timeseries.csv)",
+    "g                         render this instant (PNG, OpenGL)",
     "?                         this help; any key closes it",
     "q, Ctrl-C                 quit",
     "",
@@ -757,6 +758,8 @@ static void run_loop(tui_state *s, tui_worker *w, const tui_options *o)
             tui_worker_write(w, out_dir, o->command);
             v.writing = 1;
         }
+        if (act & TUI_ACT_RENDER)
+            tui_worker_render(w, out_dir);
         if (ch == KEY_RESIZE)
             clearok(curscr, TRUE);
         if (act)

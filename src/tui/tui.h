@@ -65,7 +65,8 @@ enum {
     TUI_ACT_WRITE = 1 << 5,   /* write the last period's files */
     TUI_ACT_HELP = 1 << 6,    /* state->help toggled */
     TUI_ACT_REDRAW = 1 << 7,  /* selection, message or size changed */
-    TUI_ACT_SPEED = 1 << 8    /* state->speed changed (no rebuild) */
+    TUI_ACT_SPEED = 1 << 8,   /* state->speed changed (no rebuild) */
+    TUI_ACT_RENDER = 1 << 9   /* render the current instant to PNG */
 };
 
 /* The live controls, top to bottom. */
@@ -175,6 +176,10 @@ void tui_worker_step(tui_worker *w); /* one sample (when paused) */
  * (created if missing); the result comes back in the snapshot's message.
  * command is recorded in summary.json (may be NULL). */
 void tui_worker_write(tui_worker *w, const char *dir, const char *command);
+
+/* Render the current instant with the headless renderer (src/render) into
+ * DIR/frame_<t>.png, 1280x720; the message line says where (or why not). */
+void tui_worker_render(tui_worker *w, const char *dir);
 
 /* Copy the published state into *out (zero it before the first call). */
 void tui_worker_snapshot(tui_worker *w, tui_snapshot *out);

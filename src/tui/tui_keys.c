@@ -317,6 +317,9 @@ unsigned tui_handle_key(tui_state *s, int key)
     case 'w':
     case 'W':
         return TUI_ACT_WRITE;
+    case 'g':
+    case 'G':
+        return TUI_ACT_RENDER;
     case TUI_KEY_ESC:
         return TUI_ACT_NONE;
     default:

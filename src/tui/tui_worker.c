@@ -24,6 +24,7 @@
  *
  * Nothing here prints or touches the terminal.
  */
+#include <limits.h>
 #include <pthread.h>
 #include <signal.h>
 #include <stdio.h>
@@ -31,7 +32,10 @@
 #include <string.h>
 #include <time.h>
 
+#include "io/datapath.h"
 #include "io/output.h"
+#include "io/png.h"
+#include "render/picture.h"
 #include "tui/tui.h"
 
 #define RATE_WINDOW 64 /* step times kept to measure the rate */
@@ -50,6 +54,7 @@ struct tui_worker {
     int steps_wanted;
     int quit;
     int want_write;
+    char *render_dir; /* non-NULL: render the current instant there */
     char *write_dir, *write_command; /* malloc'd, owned by the worker struct */
     int exited;
     int detached;
@@ -288,6 +293,46 @@ static void write_files(tui_worker *w)
     w->pub.busy = TUI_BUSY_IDLE;
 }
 
+/* Called with the lock held; returns with it held. One picture at the
+ * current time: its own period (the same numbers as the live one), one
+ * solve, the flow and streamlines, OpenGL through OSMesa, a PNG. */
+static void render_frame(tui_worker *w)
+{
+    char *dir = w->render_dir;
+    w->render_dir = NULL;
+    w->pub.busy = TUI_BUSY_WRITE;
+    w->pub.busy_since = tui_now();
+    bac_scene scene = w->pub.scene;
+    double t = w->st.t;
+    pthread_mutex_unlock(&w->lock);
+
+    char msg[sizeof w->pub.message], shaders[PATH_MAX], cmap[PATH_MAX], path[PATH_MAX];
+    bac_err err;
+    bac_status st = BAC_OK;
+    if (!bac_data_find("shaders", shaders, sizeof shaders) ||
+        !bac_data_find("assets/colormap_viridis.csv", cmap, sizeof cmap)) {
+        st = bac_fail(&err, BAC_EINPUT, "cannot find shaders/ and assets/ (set BAC_DATA)");
+    } else if ((st = bac_out_prepare_dir(dir, &err)) == BAC_OK) {
+        bac_picture *pic = bac_picture_new(&scene, 1280, 720, shaders, cmap, &err);
+        st = pic ? bac_picture_draw(pic, t, NULL, &err) : BAC_EIO;
+        if (!st) {
+            snprintf(path, sizeof path, "%s/frame_t%.3f.png", dir, t);
+            st = bac_png_write_rgba(path, 1280, 720, bac_picture_pixels(pic), &err);
+        }
+        bac_picture_free(pic);
+    }
+    if (st)
+        snprintf(msg, sizeof msg, "render failed: %s", err.msg);
+    else
+        snprintf(msg, sizeof msg, "rendered %.900s (t = %.3f T)", path, t);
+    free(dir);
+
+    pthread_mutex_lock(&w->lock);
+    memcpy(w->pub.message, msg, sizeof msg);
+    w->pub.message_seq++;
+    w->pub.busy = TUI_BUSY_IDLE;
+}
+
 /* Called with the lock held; returns with it held. */
 static void step(tui_worker *w)
 {
@@ -358,6 +403,10 @@ static void *worker_main(void *arg)
         }
         if (w->want_write) {
             write_files(w);
+            continue;
+        }
+        if (w->render_dir) {
+            render_frame(w);
             continue;
         }
         if (!w->live) {
@@ -522,6 +571,16 @@ void tui_worker_write(tui_worker *w, const char *dir, const char *command)
     pthread_mutex_unlock(&w->lock);
 }
 
+void tui_worker_render(tui_worker *w, const char *dir)
+{
+    char *d = dup_or_null(dir ? dir : "bacillaria-out");
+    pthread_mutex_lock(&w->lock);
+    free(w->render_dir);
+    w->render_dir = d;
+    pthread_cond_signal(&w->wake);
+    pthread_mutex_unlock(&w->lock);
+}
+
 void tui_worker_snapshot(tui_worker *w, tui_snapshot *out)
 {
     pthread_mutex_lock(&w->lock);
@@ -557,6 +616,7 @@ int tui_worker_stop(tui_worker *w, double timeout)
     tui_snapshot_free(&w->pub);
     free(w->write_dir);
     free(w->write_command);
+    free(w->render_dir);
     free(w->tx);
     free(w->tz);
     pthread_mutex_destroy(&w->lock);
