@@ -23,7 +23,9 @@
 #include "core/rpy.h"
 #include "core/solver.h"
 #include "model/colony.h"
+#include "io/datapath.h"
 #include "io/output.h"
+#include "render/picture.h"
 #include "model/period.h"
 
 static double now(void)
@@ -153,9 +155,46 @@ static int bench_one(const bench_scene *b, int threads, double dgemm)
     return 0;
 }
 
+/* A 1280x720 frame, stage by stage (src/render/picture.h). */
+static int bench_render(void)
+{
+    char shaders[4096], cmap[4096];
+    if (!bac_data_find("shaders", shaders, sizeof shaders) ||
+        !bac_data_find("assets/colormap_viridis.csv", cmap, sizeof cmap))
+        return bac_cli_error("bench", BAC_EINPUT, "cannot find shaders/ and assets/ (set BAC_DATA)");
+    printf("1280x720 frames, mean of 8 (s): solve, field, streamlines, drawing, total\n");
+    const int ns[2] = {16, 60};
+    for (int i = 0; i < 2; i++) {
+        bac_scene sc;
+        bac_scene_defaults(&sc);
+        sc.nrods = ns[i];
+        bac_err err;
+        bac_picture *pic = bac_picture_new(&sc, 1280, 720, shaders, cmap, &err);
+        if (!pic)
+            return bac_cli_error("bench", BAC_EIO, err.msg);
+        bac_picture_times sum = {0, 0, 0, 0}, t;
+        for (int k = 0; k < 8; k++) {
+            bac_status st = bac_picture_draw(pic, 0.1 + k / 8.0, &t, &err);
+            if (st) {
+                bac_picture_free(pic);
+                return bac_cli_error("bench", st, err.msg);
+            }
+            sum.solve += t.solve / 8;
+            sum.field += t.field / 8;
+            sum.streamlines += t.streamlines / 8;
+            sum.draw += t.draw / 8;
+        }
+        printf("  --nrods %2d: %.4f  %.4f  %.4f  %.4f  = %.4f s a frame\n", ns[i], sum.solve,
+               sum.field, sum.streamlines, sum.draw,
+               sum.solve + sum.field + sum.streamlines + sum.draw);
+        bac_picture_free(pic);
+    }
+    return BAC_EXIT_OK;
+}
+
 int bac_cmd_bench(int argc, char **argv)
 {
-    int quick = 0, stability = 0, pareto = 0;
+    int quick = 0, stability = 0, pareto = 0, render = 0;
     const char *out_dir = "screenshots";
     for (int i = 1; i < argc; i++) {
         if (!strcmp(argv[i], "--quick"))
@@ -164,12 +203,15 @@ int bac_cmd_bench(int argc, char **argv)
             stability = 1;
         else if (!strcmp(argv[i], "--pareto"))
             pareto = 1;
+        else if (!strcmp(argv[i], "--render"))
+            render = 1;
         else if (!strcmp(argv[i], "--out") && i + 1 < argc)
             out_dir = argv[++i];
         else if (!strcmp(argv[i], "--help")) {
             printf("usage: bacillaria bench [--quick]\n"
                    "       bacillaria bench --stability [--out DIR]\n"
-                   "       bacillaria bench --pareto [--quick] [--out DIR]\n\n"
+                   "       bacillaria bench --pareto [--quick] [--out DIR]\n"
+                   "       bacillaria bench --render\n\n"
                    "Times one period of the benchmark scenes (default scene, the 10-rod\n"
                    "scene, and with no --quick the largest paper scene N = 60, L_r/h =\n"
                    "20.85), both threading strategies where sensible, the sampling error\n"
@@ -181,7 +223,9 @@ int bac_cmd_bench(int argc, char **argv)
                    "--pareto: relative error of U_swim and eta against a converged reference\n"
                    "and wall time per period, for blob resolution, samples, CG tolerance,\n"
                    "the rings model, the quality presets and RFT, for N = 16 and N = 50:\n"
-                   "DIR/pareto.csv and the chart DIR/pareto.png, .pdf.\n");
+                   "DIR/pareto.csv and the chart DIR/pareto.png, .pdf.\n"
+                   "--render: time of a 1280x720 frame for N = 16 and N = 60, split into\n"
+                   "solve, flow field, streamlines and drawing (mean of 8 frames).\n");
             return BAC_EXIT_OK;
         } else {
             fprintf(stderr, "bacillaria bench: error: unknown flag '%s'\n", argv[i]);
@@ -191,6 +235,8 @@ int bac_cmd_bench(int argc, char **argv)
     setvbuf(stdout, NULL, _IOLBF, 0); /* progress as it goes, also into a file */
     if (stability)
         return bac_bench_stability(out_dir);
+    if (render)
+        return bench_render();
     if (pareto)
         return bac_bench_pareto(out_dir, quick);
     int threads = omp_get_max_threads();
