@@ -18,6 +18,7 @@ static void usage(FILE *f)
             "\n"
             "commands:\n"
             "  run        one scene, one period: its summary and time series\n"
+            "  sweep      one period for every combination of parameter ranges (CSV)\n"
             "  render     frames of the colony, its flow and streamlines (PNG)\n"
             "  movie      the same as an H.264 movie (ffmpeg)\n"
             "  calibrate  blob layouts that behave like the cylinder, and their errors\n"
@@ -45,6 +46,8 @@ int main(int argc, char **argv)
     }
     if (!strcmp(cmd, "run"))
         return bac_cmd_run(argc - 1, argv + 1);
+    if (!strcmp(cmd, "sweep"))
+        return bac_cmd_sweep(argc - 1, argv + 1);
     if (!strcmp(cmd, "render"))
         return bac_cmd_render(argc - 1, argv + 1);
     if (!strcmp(cmd, "movie"))

@@ -1,0 +1,380 @@
+/*
+ * cmd_sweep.c: `bacillaria sweep`, one period for every combination of the
+ * swept parameters, one row of DIR/sweep.csv each (MODEL.md section 8).
+ *
+ *   bacillaria sweep [--nlambda R] [--nrods R] [--aspect R] [--amplitude R]
+ *                    [other scene flags] [--resume] --out DIR
+ *
+ * R is a range "start:stop:step" (stop included) or a list, combined with
+ * commas ("10,16,20:60:10"). Rows run in a fixed order (nrods, aspect,
+ * amplitude, then nlambda fastest), numbered from 0.
+ *
+ * Lossless and restartable: DIR/sweep.json (written atomically before the
+ * first row) records the sweep; each finished row is appended to
+ * DIR/sweep.csv with one write(2) of the whole line on an O_APPEND file
+ * and then fsync'd, so a row is either there whole or not at all. After a
+ * kill (SIGINT, SIGTERM, kill -9) `--resume` reads the rows that are
+ * there, drops a trailing partial line should a crash have left one, and
+ * computes only the rows that are missing. A --resume with other
+ * parameters than sweep.json's, or a new sweep into a folder that already
+ * has one, is refused (exit 2) and nothing is touched.
+ *
+ * Threads: the configurations run one after another, each period using
+ * both cores (samples in parallel), the faster of the two on 2 cores for
+ * periods of more than a few solves (see README).
+ */
+#include <errno.h>
+#include <fcntl.h>
+#include <getopt.h>
+#include <jansson.h>
+#include <limits.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "cli/cli.h"
+#include "io/output.h"
+#include "model/period.h"
+#include "model/range.h"
+#include "model/scene.h"
+
+#define NSWEPT 4
+static const char *swept_names[NSWEPT] = {"nrods", "aspect", "amplitude", "nlambda"};
+
+static const char *HEADER = "row,nrods,aspect,amplitude,nlambda,U_swim,U_x,U1_swim,U2_swim,eta,"
+                            "P_swim,P_pull,Omega_max,samples,blobs_per_rod,blob_radius,"
+                            "blob_spacing,wall_seconds\n";
+
+static double now(void)
+{
+    struct timespec ts;
+    clock_gettime(CLOCK_MONOTONIC, &ts);
+    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+}
+
+/* The record of a sweep: the swept ranges' texts and the fixed scene. */
+static char *manifest(const char *ranges[NSWEPT], const bac_scene *fixed)
+{
+    json_t *o = json_object(), *r = json_object(), *f = json_object();
+    for (int i = 0; i < NSWEPT; i++)
+        json_object_set_new(r, swept_names[i], json_string(ranges[i]));
+    size_t np;
+    const bac_param *ps = bac_params(&np);
+    for (size_t i = 0; i < np; i++) {
+        const char *base = (const char *)fixed + ps[i].offset;
+        int swept = 0;
+        for (int k = 0; k < NSWEPT; k++)
+            swept |= !strcmp(ps[i].name, swept_names[k]);
+        if (swept)
+            continue;
+        if (ps[i].type == BAC_PARAM_INT)
+            json_object_set_new(f, ps[i].name, json_integer(*(const int *)(const void *)base));
+        else
+            json_object_set_new(f, ps[i].name, json_real(*(const double *)(const void *)base));
+    }
+    json_object_set_new(o, "program", json_string("bacillaria sweep"));
+    json_object_set_new(o, "ranges", r);
+    json_object_set_new(o, "fixed", f);
+    json_object_set_new(o, "columns", json_string(HEADER));
+    char *t = json_dumps(o, JSON_INDENT(2) | JSON_SORT_KEYS | JSON_REAL_PRECISION(17));
+    json_decref(o);
+    return t;
+}
+
+static char *read_all(const char *path, size_t *len)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return NULL;
+    char *buf = NULL;
+    size_t cap = 0, n = 0;
+    for (;;) {
+        if (n + 4096 > cap) {
+            cap = cap ? 2 * cap : 65536;
+            char *nb = realloc(buf, cap + 1);
+            if (!nb) {
+                free(buf);
+                fclose(f);
+                return NULL;
+            }
+            buf = nb;
+        }
+        size_t r = fread(buf + n, 1, cap - n, f);
+        n += r;
+        if (r == 0)
+            break;
+    }
+    fclose(f);
+    buf[n] = '\0';
+    *len = n;
+    return buf;
+}
+
+static void progress(int done, int total, double t0, int first_done)
+{
+    if (!isatty(2))
+        return;
+    int width = 40, fill = total ? done * width / total : width;
+    double el = now() - t0;
+    int since = done - first_done;
+    double rate = el > 0 ? since / el : 0.0;
+    double left = rate > 0 ? (total - done) / rate : 0.0;
+    fprintf(stderr, "\r  [%.*s%*s] %d/%d rows, %.2f rows/s, %.0f s left ", fill,
+            "########################################", width - fill, "", done, total, rate,
+            left);
+    if (done == total)
+        fputc('\n', stderr);
+    fflush(stderr);
+}
+
+int bac_cmd_sweep(int argc, char **argv)
+{
+    const char *cmd = "sweep";
+    enum { O_OUT = BAC_CLI_OPT_OWN, O_RESUME, O_HELP, O_RANGE };
+    struct option opts[64];
+    size_t no = bac_cli_scene_options(opts, 48);
+    /* the swept parameters take ranges instead of single values */
+    for (size_t i = 0; i < no; i++)
+        for (int k = 0; k < NSWEPT; k++)
+            if (!strcmp(opts[i].name, swept_names[k]))
+                opts[i].val = O_RANGE + k;
+    opts[no++] = (struct option){"out", required_argument, NULL, O_OUT};
+    opts[no++] = (struct option){"resume", no_argument, NULL, O_RESUME};
+    opts[no++] = (struct option){"help", no_argument, NULL, O_HELP};
+    opts[no++] = (struct option){NULL, 0, NULL, 0};
+
+    bac_scene fixed;
+    bac_scene_defaults(&fixed);
+    const char *ranges[NSWEPT] = {"16", "8.7", "0.84", "0.2"};
+    const char *out = NULL;
+    int resume = 0;
+    char msg[PATH_MAX + BAC_ERR_LEN + 128];
+    bac_err err;
+    opterr = 0;
+    optind = 1;
+    int c;
+    while ((c = getopt_long(argc, argv, ":", opts, NULL)) != -1) {
+        int fst;
+        if (c >= O_RANGE && c < O_RANGE + NSWEPT) {
+            ranges[c - O_RANGE] = optarg;
+            continue;
+        }
+        if (bac_cli_scene_arg(cmd, c, optarg, &fixed, &fst)) {
+            if (fst)
+                return fst;
+            continue;
+        }
+        switch (c) {
+        case O_OUT:
+            out = optarg;
+            break;
+        case O_RESUME:
+            resume = 1;
+            break;
+        case O_HELP:
+            printf("usage: bacillaria sweep [--nlambda R] [--nrods R] [--aspect R] [--amplitude R]\n"
+                   "                        [other scene flags] [--resume] --out DIR\n\n"
+                   "One period for every combination; one row each of DIR/sweep.csv with the\n"
+                   "summary of bacillaria run. R: start:stop:step (stop included) or a list,\n"
+                   "combined with commas, e.g. --nrods 10,16,20:60:10. Rows are appended\n"
+                   "whole and fsync'd; after a kill, --resume computes only what is missing.\n");
+            return BAC_EXIT_OK;
+        case ':':
+            snprintf(msg, sizeof msg, "flag '%s' needs a value", argv[optind - 1]);
+            return bac_cli_error(cmd, BAC_EINPUT, msg);
+        default:
+            snprintf(msg, sizeof msg, "unknown flag '%s' (see bacillaria sweep --help)",
+                     argv[optind - 1]);
+            return bac_cli_error(cmd, BAC_EINPUT, msg);
+        }
+    }
+    if (optind < argc) {
+        snprintf(msg, sizeof msg, "unexpected argument '%s'", argv[optind]);
+        return bac_cli_error(cmd, BAC_EINPUT, msg);
+    }
+    if (!out)
+        return bac_cli_error(cmd, BAC_EINPUT, "--out DIR is required");
+
+    /* Ranges, and every swept value checked against the parameter table. */
+    double *vals[NSWEPT] = {NULL};
+    int nv[NSWEPT] = {0};
+    int status = BAC_EXIT_OK;
+    char *man = NULL, *have = NULL;
+    int fd = -1;
+    bac_status st;
+    for (int k = 0; k < NSWEPT; k++) {
+        char flag[32];
+        snprintf(flag, sizeof flag, "--%s", swept_names[k]);
+        if ((st = bac_range_parse(ranges[k], flag, &vals[k], &nv[k], &err))) {
+            status = bac_cli_error(cmd, st, err.msg);
+            goto done;
+        }
+        const bac_param *p = bac_param_find(swept_names[k]);
+        for (int i = 0; i < nv[k]; i++) {
+            bac_scene probe = fixed;
+            char text[64];
+            snprintf(text, sizeof text, "%.17g", vals[k][i]);
+            if ((st = bac_scene_set(&probe, p, text, &err))) {
+                snprintf(msg, sizeof msg, "%s: %s", flag, err.msg);
+                status = bac_cli_error(cmd, st, msg);
+                goto done;
+            }
+        }
+    }
+    long total = 1;
+    for (int k = 0; k < NSWEPT; k++)
+        total *= nv[k];
+    if (total > 10000000) {
+        snprintf(msg, sizeof msg, "%ld combinations is more than 1e7", total);
+        status = bac_cli_error(cmd, BAC_EINPUT, msg);
+        goto done;
+    }
+
+    /* The folder and the record. */
+    if ((st = bac_out_prepare_dir(out, &err))) {
+        status = bac_cli_error(cmd, BAC_EINPUT, err.msg);
+        goto done;
+    }
+    man = manifest(ranges, &fixed);
+    char mpath[PATH_MAX + 32], cpath[PATH_MAX + 32];
+    snprintf(mpath, sizeof mpath, "%s/sweep.json", out);
+    snprintf(cpath, sizeof cpath, "%s/sweep.csv", out);
+    size_t hlen = 0;
+    have = read_all(mpath, &hlen);
+    struct stat sb;
+    int csv_exists = stat(cpath, &sb) == 0;
+    if (resume) {
+        if (!have) {
+            snprintf(msg, sizeof msg, "--resume: no sweep in '%s' (no sweep.json)", out);
+            status = bac_cli_error(cmd, BAC_EINPUT, msg);
+            goto done;
+        }
+        if (strcmp(have, man) != 0) {
+            snprintf(msg, sizeof msg,
+                     "--resume: '%s/sweep.json' was made with other parameters; nothing changed",
+                     out);
+            status = bac_cli_error(cmd, BAC_EINPUT, msg);
+            goto done;
+        }
+    } else if (have || csv_exists) {
+        snprintf(msg, sizeof msg,
+                 "'%s' already holds a sweep (use --resume, or another folder); nothing changed",
+                 out);
+        status = bac_cli_error(cmd, BAC_EINPUT, msg);
+        goto done;
+    } else if ((st = bac_out_write_atomic(out, "sweep.json", man, strlen(man), &err))) {
+        status = bac_cli_error(cmd, BAC_EINPUT, err.msg);
+        goto done;
+    }
+
+    /* Rows already there (resume): whole lines only. */
+    char *done_rows = calloc((size_t)total, 1);
+    if (!done_rows) {
+        status = bac_cli_error(cmd, BAC_ENOMEM, "out of memory");
+        goto done;
+    }
+    size_t clen = 0;
+    char *csv = csv_exists ? read_all(cpath, &clen) : NULL;
+    int ndone = 0;
+    if (csv) {
+        size_t keep = clen;
+        while (keep > 0 && csv[keep - 1] != '\n')
+            keep--; /* a partial last line, from a crash: dropped */
+        if (keep < clen && truncate(cpath, (off_t)keep) != 0) {
+            snprintf(msg, sizeof msg, "cannot repair '%s': %s", cpath, strerror(errno));
+            status = bac_cli_error(cmd, BAC_EIO, msg);
+            free(csv);
+            free(done_rows);
+            goto done;
+        }
+        csv[keep] = '\0';
+        for (char *line = csv; *line;) {
+            char *nl = strchr(line, '\n');
+            char *endp;
+            long r = strtol(line, &endp, 10);
+            if (endp != line && *endp == ',' && r >= 0 && r < total && !done_rows[r]) {
+                done_rows[r] = 1;
+                ndone++;
+            }
+            if (!nl)
+                break;
+            line = nl + 1;
+        }
+        free(csv);
+    }
+    fd = open(cpath, O_WRONLY | O_CREAT | O_APPEND, 0666);
+    if (fd < 0) {
+        snprintf(msg, sizeof msg, "output: cannot write '%s': %s", cpath, strerror(errno));
+        status = bac_cli_error(cmd, BAC_EINPUT, msg);
+        free(done_rows);
+        goto done;
+    }
+    if (!csv_exists || (fstat(fd, &sb) == 0 && sb.st_size == 0)) {
+        if (write(fd, HEADER, strlen(HEADER)) != (ssize_t)strlen(HEADER) || fsync(fd) != 0) {
+            snprintf(msg, sizeof msg, "output: cannot write '%s': %s", cpath, strerror(errno));
+            status = bac_cli_error(cmd, BAC_EINPUT, msg);
+            free(done_rows);
+            goto done;
+        }
+    }
+
+    double t0 = now();
+    int first = ndone;
+    for (long row = 0; row < total; row++) {
+        if (done_rows[row])
+            continue;
+        long q = row;
+        int idx[NSWEPT];
+        for (int k = NSWEPT - 1; k >= 0; k--) {
+            idx[k] = (int)(q % nv[k]);
+            q /= nv[k];
+        }
+        bac_scene sc = fixed;
+        sc.nrods = (int)lround(vals[0][idx[0]]);
+        sc.aspect = vals[1][idx[1]];
+        sc.amplitude = vals[2][idx[2]];
+        sc.nlambda = vals[3][idx[3]];
+        bac_period p;
+        if ((st = bac_period_compute(&sc, NULL, &p, &err))) {
+            snprintf(msg, sizeof msg, "row %ld (nrods %d, aspect %g, amplitude %g, nlambda %g): %s",
+                     row, sc.nrods, sc.aspect, sc.amplitude, sc.nlambda, err.msg);
+            status = bac_cli_error(cmd, st, msg);
+            free(done_rows);
+            goto done;
+        }
+        char line[1024];
+        int len = snprintf(line, sizeof line,
+                           "%ld,%d,%.12g,%.12g,%.12g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,"
+                           "%.17g,%d,%d,%.17g,%.17g,%.6g\n",
+                           row, sc.nrods, sc.aspect, sc.amplitude, sc.nlambda, p.U_swim, p.U_x,
+                           p.U1_swim, p.U2_swim, p.eta, p.P_swim, p.P_pull, p.Omega_max,
+                           p.samples, p.layout.blobs_per_rod, p.layout.blob_radius,
+                           p.layout.blob_spacing, p.wall_seconds);
+        bac_period_free(&p);
+        /* one write of the whole line on an O_APPEND file, then fsync */
+        if (write(fd, line, (size_t)len) != len || fsync(fd) != 0) {
+            snprintf(msg, sizeof msg, "output: cannot append to '%s': %s", cpath,
+                     strerror(errno));
+            status = bac_cli_error(cmd, BAC_EIO, msg);
+            free(done_rows);
+            goto done;
+        }
+        ndone++;
+        progress(ndone, (int)total, t0, first);
+    }
+    free(done_rows);
+    printf("wrote %s: %ld rows (%d computed now, %.1f s)\n", cpath, total, ndone - first,
+           now() - t0);
+done:
+    if (fd >= 0)
+        close(fd);
+    free(man);
+    free(have);
+    for (int k = 0; k < NSWEPT; k++)
+        free(vals[k]);
+    return status;
+}

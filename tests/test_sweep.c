@@ -1,0 +1,201 @@
+/*
+ * test_sweep.c: sweep ranges and `bacillaria sweep` (src/model/range.c,
+ * src/cli/cmd_sweep.c), run as a user runs it.
+ *
+ * - ranges: start:stop:step includes stop, lists combine, bad texts are
+ *   refused with the flag and the text named;
+ * - a sweep killed with SIGKILL mid-way and resumed has every row exactly
+ *   once, and the same numbers as a sweep run in one go (the rows are
+ *   deterministic: 1e-15);
+ * - bad ranges, a --resume with other parameters, and a new sweep into a
+ *   folder that holds one are refused (exit 2) and nothing is changed.
+ */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include <cmocka.h>
+
+#include <math.h>
+#include <signal.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/stat.h>
+#include <sys/wait.h>
+#include <time.h>
+#include <unistd.h>
+
+#include "model/range.h"
+
+static const char *bin(void)
+{
+    const char *b = getenv("BAC_BIN");
+    return b ? b : "build/bacillaria";
+}
+
+static void test_ranges(void **state)
+{
+    (void)state;
+    double *v;
+    int n;
+    bac_err err;
+    assert_int_equal(bac_range_parse("0:2:0.025", "--nlambda", &v, &n, &err), BAC_OK);
+    assert_int_equal(n, 81);
+    assert_true(fabs(v[80] - 2.0) < 1e-12);
+    free(v);
+    assert_int_equal(bac_range_parse("10,16,20:60:10", "--nrods", &v, &n, &err), BAC_OK);
+    assert_int_equal(n, 7);
+    const double want[7] = {10, 16, 20, 30, 40, 50, 60};
+    for (int i = 0; i < 7; i++)
+        assert_true(v[i] == want[i]);
+    free(v);
+    const char *bad[][2] = {{"0:2:0", "step"}, {"2:0:0.1", "below"}, {"a:b", "start:stop:step"},
+                            {"", "empty"},     {"1,,2", "empty"},    {"x", "not a number"}};
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        assert_int_equal(bac_range_parse(bad[i][0], "--nlambda", &v, &n, &err), BAC_EINPUT);
+        assert_non_null(strstr(err.msg, "--nlambda"));
+        assert_non_null(strstr(err.msg, bad[i][1]));
+        assert_null(v);
+    }
+}
+
+static int run_sweep(const char *const *args, int quiet)
+{
+    pid_t pid = fork();
+    assert_true(pid >= 0);
+    if (pid == 0) {
+        if (quiet) {
+            freopen("/dev/null", "w", stdout);
+            freopen("/dev/null", "w", stderr);
+        }
+        char *argv[32];
+        int k = 0;
+        argv[k++] = (char *)bin();
+        argv[k++] = "sweep";
+        for (; args[k - 2] && k < 31; k++)
+            argv[k] = (char *)args[k - 2];
+        argv[k] = NULL;
+        execv(argv[0], argv);
+        _exit(127);
+    }
+    int st;
+    waitpid(pid, &st, 0);
+    return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+}
+
+static int count_lines(const char *path)
+{
+    FILE *f = fopen(path, "r");
+    if (!f)
+        return 0;
+    int n = 0, c;
+    while ((c = fgetc(f)) != EOF)
+        n += c == '\n';
+    fclose(f);
+    return n;
+}
+
+/* rows[r] = U_swim of row r; returns rows seen, -1 on a duplicate. */
+static int read_rows(const char *path, double *rows, int total)
+{
+    FILE *f = fopen(path, "r");
+    assert_non_null(f);
+    char line[2048];
+    int seen = 0;
+    char *got = calloc((size_t)total, 1);
+    assert_non_null(fgets(line, sizeof line, f)); /* header */
+    while (fgets(line, sizeof line, f)) {
+        int r;
+        double a, b, c, d, u;
+        assert_int_equal(sscanf(line, "%d,%lf,%lf,%lf,%lf,%lf", &r, &a, &b, &c, &d, &u), 6);
+        assert_true(r >= 0 && r < total);
+        if (got[r]) {
+            seen = -1;
+            break;
+        }
+        got[r] = 1;
+        rows[r] = u;
+        seen++;
+    }
+    free(got);
+    fclose(f);
+    return seen;
+}
+
+static void test_kill_and_resume(void **state)
+{
+    (void)state;
+    char a[256], b[256], ca[300], cb[300];
+    snprintf(a, sizeof a, "/tmp/bac_sweep_%d_a", (int)getpid());
+    snprintf(b, sizeof b, "/tmp/bac_sweep_%d_b", (int)getpid());
+    snprintf(ca, sizeof ca, "%s/sweep.csv", a);
+    snprintf(cb, sizeof cb, "%s/sweep.csv", b);
+    const int total = 21;
+    /* reference: in one go */
+    assert_int_equal(run_sweep((const char *const[]){"--nlambda", "0:2:0.1", "--quality",
+                                                     "preview", "--out", b, NULL},
+                               1),
+                     0);
+    /* the same, killed with SIGKILL once a few rows are in */
+    pid_t pid = fork();
+    assert_true(pid >= 0);
+    if (pid == 0) {
+        freopen("/dev/null", "w", stdout);
+        freopen("/dev/null", "w", stderr);
+        execl(bin(), bin(), "sweep", "--nlambda", "0:2:0.1", "--quality", "preview", "--out", a,
+              (char *)NULL);
+        _exit(127);
+    }
+    int lines = 0;
+    for (int i = 0; i < 2000 && lines < 4; i++) {
+        struct timespec ts = {0, 1000000};
+        nanosleep(&ts, NULL);
+        lines = count_lines(ca);
+    }
+    kill(pid, SIGKILL);
+    int st;
+    waitpid(pid, &st, 0);
+    int before = count_lines(ca) - 1;
+    print_message("killed after %d of %d rows\n", before, total);
+    assert_true(WIFSIGNALED(st) || before == total);
+    /* resume: only the missing rows */
+    assert_int_equal(run_sweep((const char *const[]){"--nlambda", "0:2:0.1", "--quality",
+                                                     "preview", "--resume", "--out", a, NULL},
+                               1),
+                     0);
+    double ra[21], rb[21];
+    assert_int_equal(read_rows(ca, ra, total), total);
+    assert_int_equal(read_rows(cb, rb, total), total);
+    for (int r = 0; r < total; r++)
+        assert_true(fabs(ra[r] - rb[r]) <= 1e-15 * fmax(1.0, fabs(rb[r])));
+    /* refused: other parameters, a second sweep into a full folder, bad ranges */
+    assert_int_equal(run_sweep((const char *const[]){"--nlambda", "0:1:0.1", "--resume", "--out",
+                                                     a, NULL},
+                               1),
+                     2);
+    assert_int_equal(run_sweep((const char *const[]){"--nlambda", "0:2:0.1", "--out", a, NULL}, 1),
+                     2);
+    const char *bad[] = {"0:2:0", "2:0:0.1", "a:b", ""};
+    for (int i = 0; i < 4; i++)
+        assert_int_equal(run_sweep((const char *const[]){"--nlambda", bad[i], "--out", a, NULL},
+                                   1),
+                         2);
+    assert_int_equal(run_sweep((const char *const[]){"--nlambda", "0", "--out", "/proc/bac", NULL},
+                               1),
+                     2);
+    assert_int_equal(count_lines(ca), total + 1); /* nothing changed */
+    char cmd[700];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s' '%s'", a, b);
+    assert_int_equal(system(cmd), 0);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_ranges),
+        cmocka_unit_test(test_kill_and_resume),
+    };
+    return cmocka_run_group_tests_name("sweep", tests, NULL, NULL);
+}
