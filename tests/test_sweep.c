@@ -191,11 +191,49 @@ static void test_kill_and_resume(void **state)
     assert_int_equal(system(cmd), 0);
 }
 
+/* --shard K/M: the shards together are the whole sweep, each row once. */
+static void test_shards(void **state)
+{
+    (void)state;
+    char d[3][256], c[3][300];
+    for (int i = 0; i < 3; i++) {
+        snprintf(d[i], sizeof d[i], "/tmp/bac_shard_%d_%d", (int)getpid(), i);
+        snprintf(c[i], sizeof c[i], "%s/sweep.csv", d[i]);
+    }
+    assert_int_equal(run_sweep((const char *const[]){"--nlambda", "0:1:0.25", "--nrods", "5,6",
+                                                     "--aspect", "4", "--out", d[0], NULL},
+                               1),
+                     0);
+    const char *shard[2] = {"1/2", "2/2"};
+    for (int i = 0; i < 2; i++)
+        assert_int_equal(run_sweep((const char *const[]){"--nlambda", "0:1:0.25", "--nrods",
+                                                         "5,6", "--aspect", "4", "--shard",
+                                                         shard[i], "--out", d[1 + i], NULL},
+                                   1),
+                         0);
+    double all[10], s1[10], s2[10];
+    for (int r = 0; r < 10; r++)
+        s1[r] = s2[r] = NAN;
+    assert_int_equal(read_rows(c[0], all, 10), 10);
+    assert_int_equal(read_rows(c[1], s1, 10), 5);
+    assert_int_equal(read_rows(c[2], s2, 10), 5);
+    for (int r = 0; r < 10; r++) {
+        double v = r % 2 == 0 ? s1[r] : s2[r];
+        assert_true(v == all[r]);
+    }
+    assert_int_equal(run_sweep((const char *const[]){"--shard", "3/2", "--out", d[0], NULL}, 1),
+                     2);
+    char cmd[1000];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s' '%s' '%s'", d[0], d[1], d[2]);
+    assert_int_equal(system(cmd), 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_ranges),
         cmocka_unit_test(test_kill_and_resume),
+        cmocka_unit_test(test_shards),
     };
     return cmocka_run_group_tests_name("sweep", tests, NULL, NULL);
 }

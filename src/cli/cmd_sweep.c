@@ -40,6 +40,7 @@
 #include "io/output.h"
 #include "model/period.h"
 #include "model/range.h"
+#include "model/rft.h"
 #include "model/scene.h"
 
 #define NSWEPT 4
@@ -47,7 +48,7 @@ static const char *swept_names[NSWEPT] = {"nrods", "aspect", "amplitude", "nlamb
 
 static const char *HEADER = "row,nrods,aspect,amplitude,nlambda,U_swim,U_x,U1_swim,U2_swim,eta,"
                             "P_swim,P_pull,Omega_max,samples,blobs_per_rod,blob_radius,"
-                            "blob_spacing,wall_seconds\n";
+                            "blob_spacing,wall_seconds,U1_rft\n";
 
 static double now(void)
 {
@@ -57,7 +58,8 @@ static double now(void)
 }
 
 /* The record of a sweep: the swept ranges' texts and the fixed scene. */
-static char *manifest(const char *ranges[NSWEPT], const bac_scene *fixed)
+static char *manifest(const char *ranges[NSWEPT], const bac_scene *fixed, int shard_k,
+                      int shard_m)
 {
     json_t *o = json_object(), *r = json_object(), *f = json_object();
     for (int i = 0; i < NSWEPT; i++)
@@ -80,6 +82,7 @@ static char *manifest(const char *ranges[NSWEPT], const bac_scene *fixed)
     json_object_set_new(o, "ranges", r);
     json_object_set_new(o, "fixed", f);
     json_object_set_new(o, "columns", json_string(HEADER));
+    json_object_set_new(o, "shard", json_pack("[ii]", shard_k, shard_m));
     char *t = json_dumps(o, JSON_INDENT(2) | JSON_SORT_KEYS | JSON_REAL_PRECISION(17));
     json_decref(o);
     return t;
@@ -134,7 +137,7 @@ static void progress(int done, int total, double t0, int first_done)
 int bac_cmd_sweep(int argc, char **argv)
 {
     const char *cmd = "sweep";
-    enum { O_OUT = BAC_CLI_OPT_OWN, O_RESUME, O_HELP, O_RANGE };
+    enum { O_OUT = BAC_CLI_OPT_OWN, O_RESUME, O_HELP, O_SHARD, O_RANGE };
     struct option opts[64];
     size_t no = bac_cli_scene_options(opts, 48);
     /* the swept parameters take ranges instead of single values */
@@ -144,6 +147,7 @@ int bac_cmd_sweep(int argc, char **argv)
                 opts[i].val = O_RANGE + k;
     opts[no++] = (struct option){"out", required_argument, NULL, O_OUT};
     opts[no++] = (struct option){"resume", no_argument, NULL, O_RESUME};
+    opts[no++] = (struct option){"shard", required_argument, NULL, O_SHARD};
     opts[no++] = (struct option){"help", no_argument, NULL, O_HELP};
     opts[no++] = (struct option){NULL, 0, NULL, 0};
 
@@ -151,7 +155,7 @@ int bac_cmd_sweep(int argc, char **argv)
     bac_scene_defaults(&fixed);
     const char *ranges[NSWEPT] = {"16", "8.7", "0.84", "0.2"};
     const char *out = NULL;
-    int resume = 0;
+    int resume = 0, shard_k = 1, shard_m = 1;
     char msg[PATH_MAX + BAC_ERR_LEN + 128];
     bac_err err;
     opterr = 0;
@@ -175,13 +179,29 @@ int bac_cmd_sweep(int argc, char **argv)
         case O_RESUME:
             resume = 1;
             break;
+        case O_SHARD: {
+            char *end;
+            long k = strtol(optarg, &end, 10), m = 0;
+            if (end != optarg && *end == '/')
+                m = strtol(end + 1, &end, 10);
+            if (*end || k < 1 || m < 1 || k > m || m > 100000) {
+                snprintf(msg, sizeof msg, "--shard must be K/M with 1 <= K <= M, got '%s'",
+                         optarg);
+                return bac_cli_error(cmd, BAC_EINPUT, msg);
+            }
+            shard_k = (int)k;
+            shard_m = (int)m;
+            break;
+        }
         case O_HELP:
             printf("usage: bacillaria sweep [--nlambda R] [--nrods R] [--aspect R] [--amplitude R]\n"
                    "                        [other scene flags] [--resume] --out DIR\n\n"
                    "One period for every combination; one row each of DIR/sweep.csv with the\n"
                    "summary of bacillaria run. R: start:stop:step (stop included) or a list,\n"
                    "combined with commas, e.g. --nrods 10,16,20:60:10. Rows are appended\n"
-                   "whole and fsync'd; after a kill, --resume computes only what is missing.\n");
+                   "whole and fsync'd; after a kill, --resume computes only what is missing.\n"
+                   "--shard K/M computes only the rows r with r mod M = K - 1 (a job array's\n"
+                   "task K of M; give each its own DIR and concatenate the CSVs).\n");
             return BAC_EXIT_OK;
         case ':':
             snprintf(msg, sizeof msg, "flag '%s' needs a value", argv[optind - 1]);
@@ -239,7 +259,7 @@ int bac_cmd_sweep(int argc, char **argv)
         status = bac_cli_error(cmd, BAC_EINPUT, err.msg);
         goto done;
     }
-    man = manifest(ranges, &fixed);
+    man = manifest(ranges, &fixed, shard_k, shard_m);
     char mpath[PATH_MAX + 32], cpath[PATH_MAX + 32];
     snprintf(mpath, sizeof mpath, "%s/sweep.json", out);
     snprintf(cpath, sizeof cpath, "%s/sweep.csv", out);
@@ -324,8 +344,16 @@ int bac_cmd_sweep(int argc, char **argv)
 
     double t0 = now();
     int first = ndone;
+    long mine = 0;
+    for (long row = 0; row < total; row++)
+        mine += row % shard_m == shard_k - 1;
+    int first_mine = 0;
+    for (long row = 0; row < total; row++)
+        first_mine += done_rows[row] && row % shard_m == shard_k - 1;
+    ndone = first_mine;
+    first = ndone;
     for (long row = 0; row < total; row++) {
-        if (done_rows[row])
+        if (done_rows[row] || row % shard_m != shard_k - 1)
             continue;
         long q = row;
         int idx[NSWEPT];
@@ -339,7 +367,10 @@ int bac_cmd_sweep(int argc, char **argv)
         sc.amplitude = vals[2][idx[2]];
         sc.nlambda = vals[3][idx[3]];
         bac_period p;
-        if ((st = bac_period_compute(&sc, NULL, &p, &err))) {
+        double u1_rft = NAN;
+        if ((st = bac_period_compute(&sc, NULL, &p, &err)) == BAC_OK)
+            st = bac_rft_u1(&sc, p.samples, BAC_RFT_RATIO, p.theta, NULL, NULL, &u1_rft, &err);
+        if (st) {
             snprintf(msg, sizeof msg, "row %ld (nrods %d, aspect %g, amplitude %g, nlambda %g): %s",
                      row, sc.nrods, sc.aspect, sc.amplitude, sc.nlambda, err.msg);
             status = bac_cli_error(cmd, st, msg);
@@ -349,11 +380,11 @@ int bac_cmd_sweep(int argc, char **argv)
         char line[1024];
         int len = snprintf(line, sizeof line,
                            "%ld,%d,%.12g,%.12g,%.12g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,"
-                           "%.17g,%d,%d,%.17g,%.17g,%.6g\n",
+                           "%.17g,%d,%d,%.17g,%.17g,%.6g,%.17g\n",
                            row, sc.nrods, sc.aspect, sc.amplitude, sc.nlambda, p.U_swim, p.U_x,
                            p.U1_swim, p.U2_swim, p.eta, p.P_swim, p.P_pull, p.Omega_max,
                            p.samples, p.layout.blobs_per_rod, p.layout.blob_radius,
-                           p.layout.blob_spacing, p.wall_seconds);
+                           p.layout.blob_spacing, p.wall_seconds, u1_rft);
         bac_period_free(&p);
         /* one write of the whole line on an O_APPEND file, then fsync */
         if (write(fd, line, (size_t)len) != len || fsync(fd) != 0) {
@@ -364,11 +395,11 @@ int bac_cmd_sweep(int argc, char **argv)
             goto done;
         }
         ndone++;
-        progress(ndone, (int)total, t0, first);
+        progress(ndone, (int)mine, t0, first);
     }
     free(done_rows);
-    printf("wrote %s: %ld rows (%d computed now, %.1f s)\n", cpath, total, ndone - first,
-           now() - t0);
+    printf("wrote %s: %ld rows%s (%d computed now, %.1f s)\n", cpath, mine,
+           shard_m > 1 ? " of this shard" : "", ndone - first, now() - t0);
 done:
     if (fd >= 0)
         close(fd);
