@@ -18,6 +18,7 @@ static void usage(FILE *f)
             "\n"
             "commands:\n"
             "  run        one scene, one period: its summary and time series\n"
+            "  optimize   the N_lambda of the largest eta and of the largest |U_swim|\n"
             "  sweep      one period for every combination of parameter ranges (CSV)\n"
             "  render     frames of the colony, its flow and streamlines (PNG)\n"
             "  movie      the same as an H.264 movie (ffmpeg)\n"
@@ -46,6 +47,8 @@ int main(int argc, char **argv)
     }
     if (!strcmp(cmd, "run"))
         return bac_cmd_run(argc - 1, argv + 1);
+    if (!strcmp(cmd, "optimize"))
+        return bac_cmd_optimize(argc - 1, argv + 1);
     if (!strcmp(cmd, "sweep"))
         return bac_cmd_sweep(argc - 1, argv + 1);
     if (!strcmp(cmd, "render"))
