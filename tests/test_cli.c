@@ -180,6 +180,38 @@ static void test_render_small_frame(void **state)
     rmdir(dir);
 }
 
+/* figures: the plots of a sweep, PNG and PDF, from --from; bad input
+ * exits 2. */
+static void test_figures(void **state)
+{
+    (void)state;
+    char sw[256], fig[256], path[320];
+    snprintf(sw, sizeof sw, "/tmp/bac_cli_%d_figsweep", (int)getpid());
+    snprintf(fig, sizeof fig, "/tmp/bac_cli_%d_figs", (int)getpid());
+    result r;
+    run(&r, (const char *const[]){"sweep", "--nlambda", "0:1:0.5", "--nrods", "5,16", "--aspect",
+                                  "8.7", "--quality", "preview", "--out", sw, NULL});
+    assert_int_equal(r.status, 0);
+    run(&r, (const char *const[]){"figures", "--from", sw, "--out", fig, NULL});
+    if (r.status != 0)
+        print_error("figures: %s\n", r.err);
+    assert_int_equal(r.status, 0);
+    const char *names[] = {"fig1_omega_max.png", "fig2_u_swim.pdf", "fig3_decomposition.png",
+                           "fig4_eta.pdf"};
+    for (int i = 0; i < 4; i++) {
+        struct stat sb;
+        snprintf(path, sizeof path, "%s/%s", fig, names[i]);
+        assert_int_equal(stat(path, &sb), 0);
+        assert_true(sb.st_size > 1000);
+    }
+    expect_bad((const char *const[]){"figures", NULL}, "--out", NULL);
+    expect_bad((const char *const[]){"figures", "--from", "/nonexistent", "--out", fig, NULL},
+               "cannot read", "/nonexistent");
+    char cmd[700];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s' '%s'", sw, fig);
+    assert_int_equal(system(cmd), 0);
+}
+
 static const char *tmpdir(char *buf, size_t n, const char *name)
 {
     snprintf(buf, n, "/tmp/bac_cli_%d_%s", (int)getpid(), name);
@@ -363,6 +395,7 @@ int main(void)
         cmocka_unit_test(test_help_and_version),
         cmocka_unit_test(test_render_bad_input),
         cmocka_unit_test(test_render_small_frame),
+        cmocka_unit_test(test_figures),
     };
     return cmocka_run_group_tests_name("cli", tests, NULL, NULL);
 }

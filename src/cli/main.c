@@ -18,6 +18,7 @@ static void usage(FILE *f)
             "\n"
             "commands:\n"
             "  run        one scene, one period: its summary and time series\n"
+            "  figures    the sweep figures (gnuplot, PNG and PDF)\n"
             "  optimize   the N_lambda of the largest eta and of the largest |U_swim|\n"
             "  sweep      one period for every combination of parameter ranges (CSV)\n"
             "  render     frames of the colony, its flow and streamlines (PNG)\n"
@@ -47,6 +48,8 @@ int main(int argc, char **argv)
     }
     if (!strcmp(cmd, "run"))
         return bac_cmd_run(argc - 1, argv + 1);
+    if (!strcmp(cmd, "figures"))
+        return bac_cmd_figures(argc - 1, argv + 1);
     if (!strcmp(cmd, "optimize"))
         return bac_cmd_optimize(argc - 1, argv + 1);
     if (!strcmp(cmd, "sweep"))
