@@ -12,6 +12,13 @@
 # library; src/io and src/cli make the program. Objects go to $(BUILD)/.
 
 VERSION   := 0.1.0
+# make MPI=1: the OpenMPI build (mpicc, -DBAC_MPI) in build-mpi/, where
+# `mpirun -n P build-mpi/bacillaria sweep ...` spreads rows over the ranks.
+ifeq ($(MPI),1)
+CC        := mpicc
+BUILD     ?= build-mpi
+MPI_FLAGS := -DBAC_MPI
+endif
 BUILD     ?= build
 PREFIX    ?= /usr/local
 CC        ?= gcc
@@ -29,7 +36,7 @@ CFLAGS    ?= -g
 # -fno-math-errno -fno-trapping-math let GCC vectorise the kernel loops (CG
 # products 1.4x faster); IEEE results are unchanged (this is not fast-math).
 ALL_CFLAGS = -std=c11 $(OPT) $(WARN) -fopenmp -fno-math-errno -fno-trapping-math -D_POSIX_C_SOURCE=200809L \
-             -DBAC_VERSION='"$(VERSION)"' -DBAC_GIT='"$(GIT_REV)"' -Isrc -MMD -MP $(CFLAGS)
+             -DBAC_VERSION='"$(VERSION)"' -DBAC_GIT='"$(GIT_REV)"' -Isrc -MMD -MP $(MPI_FLAGS) $(CFLAGS)
 # Recursive (=) so pkg-config runs after `make deps` installed the packages.
 PKG_CFLAGS = $(shell pkg-config --cflags $(PKGS))
 PKG_LIBS   = $(shell pkg-config --libs $(PKGS))
@@ -86,6 +93,7 @@ run: deps
 # Tests run from the project root (they read tests/data and run the program).
 test: deps
 	@$(MAKE) --no-print-directory all $(TEST_BIN)
+	@if command -v mpicc >/dev/null 2>&1; then $(MAKE) --no-print-directory MPI=1 build-mpi/bacillaria; fi
 	@$(MAKE) --no-print-directory test-run
 
 test-run:
@@ -138,6 +146,6 @@ install: all
 	  'Libs.private: -fopenmp -lm' > $(DESTDIR)$(PREFIX)/lib/pkgconfig/bacillaria.pc
 
 clean:
-	rm -rf build build-san build-tsan
+	rm -rf build build-san build-tsan build-mpi
 
 -include $(shell find $(BUILD) -name '*.d' 2>/dev/null)

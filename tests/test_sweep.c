@@ -228,12 +228,47 @@ static void test_shards(void **state)
     assert_int_equal(system(cmd), 0);
 }
 
+/* The MPI build: mpirun -n 2 (one coordinator, one worker) writes the same
+ * sweep.csv as the serial sweep, row for row. */
+static void test_mpi_equals_serial(void **state)
+{
+    (void)state;
+    const char *mbin = getenv("BAC_MPI_BIN") ? getenv("BAC_MPI_BIN") : "build-mpi/bacillaria";
+    if (access(mbin, X_OK) != 0) {
+        print_error("%s missing: make test builds it with mpicc (OpenMPI, scripts/install-deps)\n",
+                    mbin);
+        fail();
+    }
+    char d[2][256], c[2][600], cmd[1600];
+    for (int i = 0; i < 2; i++) {
+        snprintf(d[i], sizeof d[i], "/tmp/bac_mpi_%d_%d", (int)getpid(), i);
+        snprintf(c[i], sizeof c[i], "%s/sweep.csv", d[i]);
+    }
+    assert_int_equal(run_sweep((const char *const[]){"--nlambda", "0:1:0.25", "--nrods", "5,8",
+                                                     "--aspect", "4", "--out", d[0], NULL},
+                               1),
+                     0);
+    snprintf(cmd, sizeof cmd,
+             "mpirun -n 2 --oversubscribe --allow-run-as-root %s sweep --nlambda 0:1:0.25 "
+             "--nrods 5,8 --aspect 4 --out %s > /dev/null 2>&1",
+             mbin, d[1]);
+    assert_int_equal(system(cmd), 0);
+    double a[10], b[10];
+    assert_int_equal(read_rows(c[0], a, 10), 10);
+    assert_int_equal(read_rows(c[1], b, 10), 10);
+    for (int r = 0; r < 10; r++)
+        assert_true(a[r] == b[r]);
+    snprintf(cmd, sizeof cmd, "rm -rf '%s' '%s'", d[0], d[1]);
+    assert_int_equal(system(cmd), 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_ranges),
         cmocka_unit_test(test_kill_and_resume),
         cmocka_unit_test(test_shards),
+        cmocka_unit_test(test_mpi_equals_serial),
     };
     return cmocka_run_group_tests_name("sweep", tests, NULL, NULL);
 }

@@ -36,6 +36,10 @@
 #include <time.h>
 #include <unistd.h>
 
+#ifdef BAC_MPI
+#include <mpi.h>
+#endif
+
 #include "cli/cli.h"
 #include "io/output.h"
 #include "model/period.h"
@@ -134,6 +138,94 @@ static void progress(int done, int total, double t0, int first_done)
     fflush(stderr);
 }
 
+/* Row `row` of the sweep as one CSV line (with its newline) in line; on
+ * failure the message names the row. */
+static bac_status row_line(const bac_scene fixed, double *const vals[NSWEPT],
+                           const int nv[NSWEPT], long row, char *line, size_t cap, int *len,
+                           char *msg, size_t msgcap)
+{
+    long q = row;
+    int idx[NSWEPT];
+    for (int k = NSWEPT - 1; k >= 0; k--) {
+        idx[k] = (int)(q % nv[k]);
+        q /= nv[k];
+    }
+    bac_scene sc = fixed;
+    sc.nrods = (int)lround(vals[0][idx[0]]);
+    sc.aspect = vals[1][idx[1]];
+    sc.amplitude = vals[2][idx[2]];
+    sc.nlambda = vals[3][idx[3]];
+    bac_period p;
+    bac_err err;
+    double u1_rft = NAN;
+    bac_status st = bac_period_compute(&sc, NULL, &p, &err);
+    if (st == BAC_OK) {
+        st = bac_rft_u1(&sc, p.samples, BAC_RFT_RATIO, p.theta, NULL, NULL, &u1_rft, &err);
+        if (st)
+            bac_period_free(&p);
+    }
+    if (st) {
+        snprintf(msg, msgcap, "row %ld (nrods %d, aspect %g, amplitude %g, nlambda %g): %s", row,
+                 sc.nrods, sc.aspect, sc.amplitude, sc.nlambda, err.msg);
+        return st;
+    }
+    *len = snprintf(line, cap,
+                    "%ld,%d,%.12g,%.12g,%.12g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,"
+                    "%.17g,%d,%d,%.17g,%.17g,%.6g,%.17g\n",
+                    row, sc.nrods, sc.aspect, sc.amplitude, sc.nlambda, p.U_swim, p.U_x,
+                    p.U1_swim, p.U2_swim, p.eta, p.P_swim, p.P_pull, p.Omega_max, p.samples,
+                    p.layout.blobs_per_rod, p.layout.blob_radius, p.layout.blob_spacing,
+                    p.wall_seconds, u1_rft);
+    bac_period_free(&p);
+    return BAC_OK;
+}
+
+#ifdef BAC_MPI
+enum { TAG_REQ = 11, TAG_TASK = 12 };
+
+/* A worker rank: ask rank 0 for a row, compute it, send the line back with
+ * the next request ("!" and a message on failure); stop on row -1. */
+static int mpi_worker(const bac_scene fixed, double *const vals[NSWEPT], const int nv[NSWEPT])
+{
+    char buf[1024] = "";
+    int n = 1;
+    for (;;) {
+        MPI_Send(buf, n, MPI_CHAR, 0, TAG_REQ, MPI_COMM_WORLD);
+        long task;
+        MPI_Recv(&task, 1, MPI_LONG, 0, TAG_TASK, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
+        if (task < 0)
+            return BAC_EXIT_OK;
+        int len = 0;
+        char msg[900];
+        if (row_line(fixed, vals, nv, task, buf, sizeof buf, &len, msg, sizeof msg)) {
+            snprintf(buf, sizeof buf, "!%s", msg);
+            len = (int)strlen(buf);
+        }
+        n = len + 1;
+    }
+}
+
+/* Rank 0: answer every worker's next request with "stop". */
+static void mpi_stop_all(int workers)
+{
+    for (int i = 0; i < workers; i++) {
+        char buf[1024];
+        MPI_Status ms;
+        MPI_Recv(buf, sizeof buf, MPI_CHAR, MPI_ANY_SOURCE, TAG_REQ, MPI_COMM_WORLD, &ms);
+        long stop = -1;
+        MPI_Send(&stop, 1, MPI_LONG, ms.MPI_SOURCE, TAG_TASK, MPI_COMM_WORLD);
+    }
+}
+
+/* Bigger configurations first: cost ~ (nrods aspect)^3, the dense solve. */
+static const double *cost_key;
+static int by_cost(const void *a, const void *b)
+{
+    double ca = cost_key[*(const long *)a], cb = cost_key[*(const long *)b];
+    return ca < cb ? 1 : ca > cb ? -1 : (*(const long *)a > *(const long *)b) - (*(const long *)a < *(const long *)b);
+}
+#endif
+
 int bac_cmd_sweep(int argc, char **argv)
 {
     const char *cmd = "sweep";
@@ -222,7 +314,7 @@ int bac_cmd_sweep(int argc, char **argv)
     /* Ranges, and every swept value checked against the parameter table. */
     double *vals[NSWEPT] = {NULL};
     int nv[NSWEPT] = {0};
-    int status = BAC_EXIT_OK;
+    int status = BAC_EXIT_OK, mpi_size = 1, mpi_stopped = 1;
     char *man = NULL, *have = NULL;
     int fd = -1;
     bac_status st;
@@ -253,6 +345,22 @@ int bac_cmd_sweep(int argc, char **argv)
         status = bac_cli_error(cmd, BAC_EINPUT, msg);
         goto done;
     }
+
+#ifdef BAC_MPI
+    {
+        int on = 0, rank = 0;
+        MPI_Initialized(&on);
+        if (on) {
+            MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+            MPI_Comm_size(MPI_COMM_WORLD, &mpi_size);
+        }
+        if (mpi_size > 1 && rank > 0) {
+            status = mpi_worker(fixed, vals, nv);
+            goto done;
+        }
+        mpi_stopped = mpi_size <= 1;
+    }
+#endif
 
     /* The folder and the record. */
     if ((st = bac_out_prepare_dir(out, &err))) {
@@ -352,40 +460,85 @@ int bac_cmd_sweep(int argc, char **argv)
         first_mine += done_rows[row] && row % shard_m == shard_k - 1;
     ndone = first_mine;
     first = ndone;
+#ifdef BAC_MPI
+    if (mpi_size > 1) {
+        /* Dynamic load balancing: rows to whoever asks, biggest first. */
+        long npend = 0, *pend = malloc((size_t)total * sizeof *pend);
+        double *cost = malloc((size_t)total * sizeof *cost);
+        if (!pend || !cost) {
+            free(pend);
+            free(cost);
+            status = bac_cli_error(cmd, BAC_ENOMEM, "out of memory");
+            free(done_rows);
+            goto done;
+        }
+        for (long row = 0; row < total; row++) {
+            long q = row / nv[3] / nv[2];
+            double a = vals[1][q % nv[1]], n = vals[0][q / nv[1]];
+            cost[row] = pow(n * a, 3.0);
+            if (!done_rows[row] && row % shard_m == shard_k - 1)
+                pend[npend++] = row;
+        }
+        cost_key = cost;
+        qsort(pend, (size_t)npend, sizeof *pend, by_cost);
+        long next = 0;
+        int active = mpi_size - 1, failed = 0;
+        while (active > 0) {
+            MPI_Status ms;
+            int flag = 0;
+            MPI_Iprobe(MPI_ANY_SOURCE, TAG_REQ, MPI_COMM_WORLD, &flag, &ms);
+            if (!flag) {
+                struct timespec ts = {0, 1000000}; /* no busy wait: leave the core */
+                nanosleep(&ts, NULL);
+                continue;
+            }
+            char buf[1024];
+            int n = 0;
+            MPI_Recv(buf, sizeof buf, MPI_CHAR, ms.MPI_SOURCE, TAG_REQ, MPI_COMM_WORLD, &ms);
+            MPI_Get_count(&ms, MPI_CHAR, &n);
+            if (n > 1 && buf[0] == '!') {
+                if (!failed)
+                    status = bac_cli_error(cmd, BAC_ENUM, buf + 1);
+                failed = 1;
+            } else if (n > 1) {
+                int len = (int)strlen(buf);
+                if (write(fd, buf, (size_t)len) != len || fsync(fd) != 0) {
+                    if (!failed) {
+                        snprintf(msg, sizeof msg, "output: cannot append to '%s': %s", cpath,
+                                 strerror(errno));
+                        status = bac_cli_error(cmd, BAC_EIO, msg);
+                    }
+                    failed = 1;
+                } else {
+                    ndone++;
+                    progress(ndone, (int)mine, t0, first);
+                }
+            }
+            long task = (!failed && next < npend) ? pend[next++] : -1;
+            MPI_Send(&task, 1, MPI_LONG, ms.MPI_SOURCE, TAG_TASK, MPI_COMM_WORLD);
+            if (task < 0)
+                active--;
+        }
+        mpi_stopped = 1;
+        free(pend);
+        free(cost);
+        free(done_rows);
+        if (!failed)
+            printf("wrote %s: %ld rows (%d computed now by %d ranks, %.1f s)\n", cpath, mine,
+                   ndone - first, mpi_size - 1, now() - t0);
+        goto done;
+    }
+#endif
     for (long row = 0; row < total; row++) {
         if (done_rows[row] || row % shard_m != shard_k - 1)
             continue;
-        long q = row;
-        int idx[NSWEPT];
-        for (int k = NSWEPT - 1; k >= 0; k--) {
-            idx[k] = (int)(q % nv[k]);
-            q /= nv[k];
-        }
-        bac_scene sc = fixed;
-        sc.nrods = (int)lround(vals[0][idx[0]]);
-        sc.aspect = vals[1][idx[1]];
-        sc.amplitude = vals[2][idx[2]];
-        sc.nlambda = vals[3][idx[3]];
-        bac_period p;
-        double u1_rft = NAN;
-        if ((st = bac_period_compute(&sc, NULL, &p, &err)) == BAC_OK)
-            st = bac_rft_u1(&sc, p.samples, BAC_RFT_RATIO, p.theta, NULL, NULL, &u1_rft, &err);
-        if (st) {
-            snprintf(msg, sizeof msg, "row %ld (nrods %d, aspect %g, amplitude %g, nlambda %g): %s",
-                     row, sc.nrods, sc.aspect, sc.amplitude, sc.nlambda, err.msg);
+        char line[1024];
+        int len = 0;
+        if ((st = row_line(fixed, vals, nv, row, line, sizeof line, &len, msg, sizeof msg))) {
             status = bac_cli_error(cmd, st, msg);
             free(done_rows);
             goto done;
         }
-        char line[1024];
-        int len = snprintf(line, sizeof line,
-                           "%ld,%d,%.12g,%.12g,%.12g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,"
-                           "%.17g,%d,%d,%.17g,%.17g,%.6g,%.17g\n",
-                           row, sc.nrods, sc.aspect, sc.amplitude, sc.nlambda, p.U_swim, p.U_x,
-                           p.U1_swim, p.U2_swim, p.eta, p.P_swim, p.P_pull, p.Omega_max,
-                           p.samples, p.layout.blobs_per_rod, p.layout.blob_radius,
-                           p.layout.blob_spacing, p.wall_seconds, u1_rft);
-        bac_period_free(&p);
         /* one write of the whole line on an O_APPEND file, then fsync */
         if (write(fd, line, (size_t)len) != len || fsync(fd) != 0) {
             snprintf(msg, sizeof msg, "output: cannot append to '%s': %s", cpath,
@@ -401,6 +554,13 @@ int bac_cmd_sweep(int argc, char **argv)
     printf("wrote %s: %ld rows%s (%d computed now, %.1f s)\n", cpath, mine,
            shard_m > 1 ? " of this shard" : "", ndone - first, now() - t0);
 done:
+#ifdef BAC_MPI
+    if (!mpi_stopped)
+        mpi_stop_all(mpi_size - 1);
+#else
+    (void)mpi_stopped;
+    (void)mpi_size;
+#endif
     if (fd >= 0)
         close(fd);
     free(man);

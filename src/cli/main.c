@@ -6,6 +6,10 @@
 
 #include "cli/cli.h"
 
+#ifdef BAC_MPI
+#include <mpi.h>
+#endif
+
 #include "io/version.h"
 
 static void usage(FILE *f)
@@ -31,7 +35,29 @@ static void usage(FILE *f)
             "  bacillaria --version\n");
 }
 
+static int dispatch(int argc, char **argv);
+
+/* With the MPI build (make MPI=1) every rank runs the same command; only
+ * rank 0 speaks (the sweep spreads its rows over the others). */
 int main(int argc, char **argv)
+{
+#ifdef BAC_MPI
+    MPI_Init(&argc, &argv);
+    int rank = 0;
+    MPI_Comm_rank(MPI_COMM_WORLD, &rank);
+    if (rank > 0) {
+        if (!freopen("/dev/null", "w", stdout) || !freopen("/dev/null", "w", stderr))
+            return 2;
+    }
+    int st = dispatch(argc, argv);
+    MPI_Finalize();
+    return st;
+#else
+    return dispatch(argc, argv);
+#endif
+}
+
+static int dispatch(int argc, char **argv)
 {
     if (argc < 2) {
         usage(stderr);
