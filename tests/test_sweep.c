@@ -228,6 +228,37 @@ static void test_shards(void **state)
     assert_int_equal(system(cmd), 0);
 }
 
+/* sweep --optimize: one row per (nrods, aspect) with the best N_lambda. */
+static void test_optimize_map(void **state)
+{
+    (void)state;
+    char d[256], c[320];
+    snprintf(d, sizeof d, "/tmp/bac_optmap_%d", (int)getpid());
+    snprintf(c, sizeof c, "%s/optimize.csv", d);
+    assert_int_equal(run_sweep((const char *const[]){"--optimize", "--nrods", "6,8", "--aspect",
+                                                     "4", "--quality", "preview", "--out", d,
+                                                     NULL},
+                               1),
+                     0);
+    assert_int_equal(count_lines(c), 3);
+    FILE *f = fopen(c, "r");
+    char line[1024];
+    assert_non_null(fgets(line, sizeof line, f));
+    assert_non_null(strstr(line, "nlambda_eta_max"));
+    while (fgets(line, sizeof line, f)) {
+        int r, n, ev;
+        double a, al, xe, e, xs, us;
+        assert_int_equal(sscanf(line, "%d,%d,%lf,%lf,%lf,%lf,%lf,%lf,%d", &r, &n, &a, &al, &xe,
+                                &e, &xs, &us, &ev),
+                         9);
+        assert_true(xe >= 0 && xe <= 2 && e > 0 && ev == 41);
+    }
+    fclose(f);
+    char cmd[700];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", d);
+    assert_int_equal(system(cmd), 0);
+}
+
 /* The MPI build: mpirun -n 2 (one coordinator, one worker) writes the same
  * sweep.csv as the serial sweep, row for row. */
 static void test_mpi_equals_serial(void **state)
@@ -268,6 +299,7 @@ int main(void)
         cmocka_unit_test(test_ranges),
         cmocka_unit_test(test_kill_and_resume),
         cmocka_unit_test(test_shards),
+        cmocka_unit_test(test_optimize_map),
         cmocka_unit_test(test_mpi_equals_serial),
     };
     return cmocka_run_group_tests_name("sweep", tests, NULL, NULL);

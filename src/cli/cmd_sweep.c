@@ -43,6 +43,7 @@
 #include "cli/cli.h"
 #include "io/output.h"
 #include "model/period.h"
+#include "model/optimize.h"
 #include "model/range.h"
 #include "model/rft.h"
 #include "model/scene.h"
@@ -54,6 +55,9 @@ static const char *HEADER = "row,nrods,aspect,amplitude,nlambda,U_swim,U_x,U1_sw
                             "P_swim,P_pull,Omega_max,samples,blobs_per_rod,blob_radius,"
                             "blob_spacing,wall_seconds,U1_rft\n";
 
+static const char *HEADER_OPT = "row,nrods,aspect,amplitude,nlambda_eta_max,eta_max,"
+                                "nlambda_speed_max,U_swim_at_speed_max,evaluations\n";
+
 static double now(void)
 {
     struct timespec ts;
@@ -63,7 +67,7 @@ static double now(void)
 
 /* The record of a sweep: the swept ranges' texts and the fixed scene. */
 static char *manifest(const char *ranges[NSWEPT], const bac_scene *fixed, int shard_k,
-                      int shard_m)
+                      int shard_m, const char *header)
 {
     json_t *o = json_object(), *r = json_object(), *f = json_object();
     for (int i = 0; i < NSWEPT; i++)
@@ -85,7 +89,7 @@ static char *manifest(const char *ranges[NSWEPT], const bac_scene *fixed, int sh
     json_object_set_new(o, "program", json_string("bacillaria sweep"));
     json_object_set_new(o, "ranges", r);
     json_object_set_new(o, "fixed", f);
-    json_object_set_new(o, "columns", json_string(HEADER));
+    json_object_set_new(o, "columns", json_string(header));
     json_object_set_new(o, "shard", json_pack("[ii]", shard_k, shard_m));
     char *t = json_dumps(o, JSON_INDENT(2) | JSON_SORT_KEYS | JSON_REAL_PRECISION(17));
     json_decref(o);
@@ -142,7 +146,7 @@ static void progress(int done, int total, double t0, int first_done)
  * failure the message names the row. */
 static bac_status row_line(const bac_scene fixed, double *const vals[NSWEPT],
                            const int nv[NSWEPT], long row, char *line, size_t cap, int *len,
-                           char *msg, size_t msgcap)
+                           char *msg, size_t msgcap, int optimize)
 {
     long q = row;
     int idx[NSWEPT];
@@ -158,6 +162,19 @@ static bac_status row_line(const bac_scene fixed, double *const vals[NSWEPT],
     bac_period p;
     bac_err err;
     double u1_rft = NAN;
+    if (optimize) {
+        bac_optimum o;
+        bac_status so = bac_optimize_nlambda(&sc, 0.0, 2.0, 20, 0.005, &o, &err);
+        if (so) {
+            snprintf(msg, msgcap, "row %ld (nrods %d, aspect %g, amplitude %g): %s", row,
+                     sc.nrods, sc.aspect, sc.amplitude, err.msg);
+            return so;
+        }
+        *len = snprintf(line, cap, "%ld,%d,%.12g,%.12g,%.17g,%.17g,%.17g,%.17g,%d\n", row,
+                        sc.nrods, sc.aspect, sc.amplitude, o.nlambda_eta_max, o.eta_max,
+                        o.nlambda_speed_max, o.U_swim_at_speed_max, o.evaluations);
+        return BAC_OK;
+    }
     bac_status st = bac_period_compute(&sc, NULL, &p, &err);
     if (st == BAC_OK) {
         st = bac_rft_u1(&sc, p.samples, BAC_RFT_RATIO, p.theta, NULL, NULL, &u1_rft, &err);
@@ -185,7 +202,8 @@ enum { TAG_REQ = 11, TAG_TASK = 12 };
 
 /* A worker rank: ask rank 0 for a row, compute it, send the line back with
  * the next request ("!" and a message on failure); stop on row -1. */
-static int mpi_worker(const bac_scene fixed, double *const vals[NSWEPT], const int nv[NSWEPT])
+static int mpi_worker(const bac_scene fixed, double *const vals[NSWEPT], const int nv[NSWEPT],
+                      int optimize)
 {
     char buf[1024] = "";
     int n = 1;
@@ -197,7 +215,7 @@ static int mpi_worker(const bac_scene fixed, double *const vals[NSWEPT], const i
             return BAC_EXIT_OK;
         int len = 0;
         char msg[900];
-        if (row_line(fixed, vals, nv, task, buf, sizeof buf, &len, msg, sizeof msg)) {
+        if (row_line(fixed, vals, nv, task, buf, sizeof buf, &len, msg, sizeof msg, optimize)) {
             snprintf(buf, sizeof buf, "!%s", msg);
             len = (int)strlen(buf);
         }
@@ -229,7 +247,7 @@ static int by_cost(const void *a, const void *b)
 int bac_cmd_sweep(int argc, char **argv)
 {
     const char *cmd = "sweep";
-    enum { O_OUT = BAC_CLI_OPT_OWN, O_RESUME, O_HELP, O_SHARD, O_RANGE };
+    enum { O_OUT = BAC_CLI_OPT_OWN, O_RESUME, O_HELP, O_SHARD, O_OPTIMIZE, O_RANGE };
     struct option opts[64];
     size_t no = bac_cli_scene_options(opts, 48);
     /* the swept parameters take ranges instead of single values */
@@ -240,6 +258,7 @@ int bac_cmd_sweep(int argc, char **argv)
     opts[no++] = (struct option){"out", required_argument, NULL, O_OUT};
     opts[no++] = (struct option){"resume", no_argument, NULL, O_RESUME};
     opts[no++] = (struct option){"shard", required_argument, NULL, O_SHARD};
+    opts[no++] = (struct option){"optimize", no_argument, NULL, O_OPTIMIZE};
     opts[no++] = (struct option){"help", no_argument, NULL, O_HELP};
     opts[no++] = (struct option){NULL, 0, NULL, 0};
 
@@ -247,7 +266,7 @@ int bac_cmd_sweep(int argc, char **argv)
     bac_scene_defaults(&fixed);
     const char *ranges[NSWEPT] = {"16", "8.7", "0.84", "0.2"};
     const char *out = NULL;
-    int resume = 0, shard_k = 1, shard_m = 1;
+    int resume = 0, shard_k = 1, shard_m = 1, optimize = 0;
     char msg[PATH_MAX + BAC_ERR_LEN + 128];
     bac_err err;
     opterr = 0;
@@ -271,6 +290,9 @@ int bac_cmd_sweep(int argc, char **argv)
         case O_RESUME:
             resume = 1;
             break;
+        case O_OPTIMIZE:
+            optimize = 1;
+            break;
         case O_SHARD: {
             char *end;
             long k = strtol(optarg, &end, 10), m = 0;
@@ -292,6 +314,9 @@ int bac_cmd_sweep(int argc, char **argv)
                    "summary of bacillaria run. R: start:stop:step (stop included) or a list,\n"
                    "combined with commas, e.g. --nrods 10,16,20:60:10. Rows are appended\n"
                    "whole and fsync'd; after a kill, --resume computes only what is missing.\n"
+                   "--optimize: instead of every N_lambda, the N_lambda of the largest eta and\n"
+                   "of the largest |U_swim| for each (nrods, aspect, amplitude), into\n"
+                   "DIR/optimize.csv (the eta_max map).\n"
                    "--shard K/M computes only the rows r with r mod M = K - 1 (a job array's\n"
                    "task K of M; give each its own DIR and concatenate the CSVs).\n");
             return BAC_EXIT_OK;
@@ -337,6 +362,10 @@ int bac_cmd_sweep(int argc, char **argv)
             }
         }
     }
+    if (optimize) { /* N_lambda is what is optimised: not swept */
+        nv[3] = 1;
+        ranges[3] = "optimised in [0, 2]";
+    }
     long total = 1;
     for (int k = 0; k < NSWEPT; k++)
         total *= nv[k];
@@ -355,7 +384,7 @@ int bac_cmd_sweep(int argc, char **argv)
             MPI_Comm_size(MPI_COMM_WORLD, &mpi_size);
         }
         if (mpi_size > 1 && rank > 0) {
-            status = mpi_worker(fixed, vals, nv);
+            status = mpi_worker(fixed, vals, nv, optimize);
             goto done;
         }
         mpi_stopped = mpi_size <= 1;
@@ -367,10 +396,11 @@ int bac_cmd_sweep(int argc, char **argv)
         status = bac_cli_error(cmd, BAC_EINPUT, err.msg);
         goto done;
     }
-    man = manifest(ranges, &fixed, shard_k, shard_m);
+    man = manifest(ranges, &fixed, shard_k, shard_m, optimize ? HEADER_OPT : HEADER);
     char mpath[PATH_MAX + 32], cpath[PATH_MAX + 32];
-    snprintf(mpath, sizeof mpath, "%s/sweep.json", out);
-    snprintf(cpath, sizeof cpath, "%s/sweep.csv", out);
+    const char *base = optimize ? "optimize" : "sweep";
+    snprintf(mpath, sizeof mpath, "%s/%s.json", out, base);
+    snprintf(cpath, sizeof cpath, "%s/%s.csv", out, base);
     size_t hlen = 0;
     have = read_all(mpath, &hlen);
     struct stat sb;
@@ -394,7 +424,8 @@ int bac_cmd_sweep(int argc, char **argv)
                  out);
         status = bac_cli_error(cmd, BAC_EINPUT, msg);
         goto done;
-    } else if ((st = bac_out_write_atomic(out, "sweep.json", man, strlen(man), &err))) {
+    } else if ((st = bac_out_write_atomic(out, optimize ? "optimize.json" : "sweep.json", man,
+                                          strlen(man), &err))) {
         status = bac_cli_error(cmd, BAC_EINPUT, err.msg);
         goto done;
     }
@@ -441,8 +472,9 @@ int bac_cmd_sweep(int argc, char **argv)
         free(done_rows);
         goto done;
     }
+    const char *header = optimize ? HEADER_OPT : HEADER;
     if (!csv_exists || (fstat(fd, &sb) == 0 && sb.st_size == 0)) {
-        if (write(fd, HEADER, strlen(HEADER)) != (ssize_t)strlen(HEADER) || fsync(fd) != 0) {
+        if (write(fd, header, strlen(header)) != (ssize_t)strlen(header) || fsync(fd) != 0) {
             snprintf(msg, sizeof msg, "output: cannot write '%s': %s", cpath, strerror(errno));
             status = bac_cli_error(cmd, BAC_EINPUT, msg);
             free(done_rows);
@@ -473,7 +505,7 @@ int bac_cmd_sweep(int argc, char **argv)
             goto done;
         }
         for (long row = 0; row < total; row++) {
-            long q = row / nv[3] / nv[2];
+            long q = row / nv[3] / nv[2]; /* (nrods, aspect) of the row */
             double a = vals[1][q % nv[1]], n = vals[0][q / nv[1]];
             cost[row] = pow(n * a, 3.0);
             if (!done_rows[row] && row % shard_m == shard_k - 1)
@@ -534,7 +566,8 @@ int bac_cmd_sweep(int argc, char **argv)
             continue;
         char line[1024];
         int len = 0;
-        if ((st = row_line(fixed, vals, nv, row, line, sizeof line, &len, msg, sizeof msg))) {
+        if ((st = row_line(fixed, vals, nv, row, line, sizeof line, &len, msg, sizeof msg,
+                           optimize))) {
             status = bac_cli_error(cmd, st, msg);
             free(done_rows);
             goto done;
