@@ -30,6 +30,14 @@ size_t bac_cli_scene_options(struct option *opts, size_t cap);
  * already printed. Returns 0 for other options. */
 int bac_cli_scene_arg(const char *cmd, int c, const char *arg, bac_scene *scene, int *status);
 
+/* getopt_long returned ':' (a flag without its value) or anything unknown:
+ * print the one-line error naming the flag and return exit status 2. */
+int bac_cli_bad_flag(const char *cmd, int c, char **argv);
+
+/* After getopt_long: 0 if no positional argument is left, else the
+ * one-line error and exit status 2. */
+int bac_cli_no_args(const char *cmd, int argc, char **argv);
+
 /* "bacillaria ARGV..." for the record (malloc'd). */
 char *bac_cli_join_args(int argc, char **argv);
 

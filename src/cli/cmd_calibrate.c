@@ -165,19 +165,12 @@ int bac_cmd_calibrate(int argc, char **argv)
         case O_HELP:
             usage(stdout);
             return BAC_EXIT_OK;
-        case ':':
-            snprintf(msg, sizeof msg, "flag '%s' needs a value", argv[optind - 1]);
-            return bac_cli_error(cmd, BAC_EINPUT, msg);
         default:
-            snprintf(msg, sizeof msg, "unknown flag '%s' (see bacillaria calibrate --help)",
-                     argv[optind - 1]);
-            return bac_cli_error(cmd, BAC_EINPUT, msg);
+            return bac_cli_bad_flag(cmd, c, argv);
         }
     }
-    if (optind < argc) {
-        snprintf(msg, sizeof msg, "unexpected argument '%s'", argv[optind]);
-        return bac_cli_error(cmd, BAC_EINPUT, msg);
-    }
+    if (optind < argc)
+        return bac_cli_no_args(cmd, argc, argv);
 
     if (table) {
         /* Split FILE into folder and name for the atomic write. */

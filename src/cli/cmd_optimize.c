@@ -53,19 +53,12 @@ int bac_cmd_optimize(int argc, char **argv)
                    "0.005 in N_lambda. JSON keys: nlambda_eta_max, eta_max, nlambda_speed_max,\n"
                    "U_swim_at_speed_max, evaluations.\n");
             return BAC_EXIT_OK;
-        case ':':
-            snprintf(msg, sizeof msg, "flag '%s' needs a value", argv[optind - 1]);
-            return bac_cli_error(cmd, BAC_EINPUT, msg);
         default:
-            snprintf(msg, sizeof msg, "unknown flag '%s' (see bacillaria optimize --help)",
-                     argv[optind - 1]);
-            return bac_cli_error(cmd, BAC_EINPUT, msg);
+            return bac_cli_bad_flag(cmd, c, argv);
         }
     }
-    if (optind < argc) {
-        snprintf(msg, sizeof msg, "unexpected argument '%s'", argv[optind]);
-        return bac_cli_error(cmd, BAC_EINPUT, msg);
-    }
+    if (optind < argc)
+        return bac_cli_no_args(cmd, argc, argv);
     bac_status st;
     if ((st = bac_scene_layout(&scene, NULL, &err)))
         return bac_cli_error(cmd, st, err.msg);

@@ -258,19 +258,12 @@ static int render_main(int argc, char **argv, int movie)
                            "mean frame, with the symmetric instants marked, to\n"
                            "DIR/chronophotograph.png.\n");
             return BAC_EXIT_OK;
-        case ':':
-            snprintf(msg, sizeof msg, "flag '%s' needs a value", argv[optind - 1]);
-            return bac_cli_error(cmd, BAC_EINPUT, msg);
         default:
-            snprintf(msg, sizeof msg, "unknown flag '%s' (see bacillaria %s --help)",
-                     argv[optind - 1], cmd);
-            return bac_cli_error(cmd, BAC_EINPUT, msg);
+            return bac_cli_bad_flag(cmd, c, argv);
         }
     }
-    if (optind < argc) {
-        snprintf(msg, sizeof msg, "unexpected argument '%s'", argv[optind]);
-        return bac_cli_error(cmd, BAC_EINPUT, msg);
-    }
+    if (optind < argc)
+        return bac_cli_no_args(cmd, argc, argv);
     if ((st = bac_scene_layout(&scene, NULL, &err)))
         return bac_cli_error(cmd, st, err.msg);
 

@@ -292,20 +292,12 @@ int bac_cmd_run(int argc, char **argv)
         case OPT_VERSION:
             printf("bacillaria %s\n", BAC_VERSION);
             return BAC_EXIT_OK;
-        case ':':
-            snprintf(msg, sizeof msg, "flag '%s' needs a value", argv[optind - 1]);
-            return bac_cli_error(cmd, BAC_EINPUT, msg);
         default:
-            snprintf(msg, sizeof msg, "unknown flag '%s' (see bacillaria run --help)",
-                     argv[optind - 1]);
-            return bac_cli_error(cmd, BAC_EINPUT, msg);
+            return bac_cli_bad_flag(cmd, c, argv);
         }
     }
-    if (optind < argc) {
-        snprintf(msg, sizeof msg, "unexpected argument '%s' (see bacillaria run --help)",
-                 argv[optind]);
-        return bac_cli_error(cmd, BAC_EINPUT, msg);
-    }
+    if (optind < argc)
+        return bac_cli_no_args(cmd, argc, argv);
     if ((st = bac_scene_layout(&scene, NULL, &err)))
         return bac_cli_error(cmd, st, err.msg);
     if (out_dir && (st = bac_out_prepare_dir(out_dir, &err)))

@@ -321,19 +321,12 @@ int bac_cmd_sweep(int argc, char **argv)
                    "--shard K/M computes only the rows r with r mod M = K - 1 (a job array's\n"
                    "task K of M; give each its own DIR and concatenate the CSVs).\n");
             return BAC_EXIT_OK;
-        case ':':
-            snprintf(msg, sizeof msg, "flag '%s' needs a value", argv[optind - 1]);
-            return bac_cli_error(cmd, BAC_EINPUT, msg);
         default:
-            snprintf(msg, sizeof msg, "unknown flag '%s' (see bacillaria sweep --help)",
-                     argv[optind - 1]);
-            return bac_cli_error(cmd, BAC_EINPUT, msg);
+            return bac_cli_bad_flag(cmd, c, argv);
         }
     }
-    if (optind < argc) {
-        snprintf(msg, sizeof msg, "unexpected argument '%s'", argv[optind]);
-        return bac_cli_error(cmd, BAC_EINPUT, msg);
-    }
+    if (optind < argc)
+        return bac_cli_no_args(cmd, argc, argv);
     if (!out)
         return bac_cli_error(cmd, BAC_EINPUT, "--out DIR is required");
 

@@ -71,3 +71,24 @@ int bac_cli_find_data(const char *rel, char *path, size_t n)
 {
     return bac_data_find(rel, path, n);
 }
+
+int bac_cli_bad_flag(const char *cmd, int c, char **argv)
+{
+    char msg[512];
+    if (c == ':')
+        snprintf(msg, sizeof msg, "flag '%.200s' needs a value", argv[optind - 1]);
+    else
+        snprintf(msg, sizeof msg, "unknown flag '%.200s' (see bacillaria %s --help)",
+                 argv[optind - 1], cmd);
+    return bac_cli_error(cmd, BAC_EINPUT, msg);
+}
+
+int bac_cli_no_args(const char *cmd, int argc, char **argv)
+{
+    if (optind >= argc)
+        return BAC_EXIT_OK;
+    char msg[512];
+    snprintf(msg, sizeof msg, "unexpected argument '%.200s' (see bacillaria %s --help)",
+             argv[optind], cmd);
+    return bac_cli_error(cmd, BAC_EINPUT, msg);
+}
