@@ -104,9 +104,13 @@ static int parse_size(const char *s, int *w, int *h)
 
 static int parse_grid(const char *s, render_opts *o)
 {
-    if (strncmp(s, "nlambda=", 8))
+    /* the parameter by its flag name or its symbol: nlambda= or N_lambda= */
+    if (!strncmp(s, "nlambda=", 8))
+        s += 8;
+    else if (!strncmp(s, "N_lambda=", 9))
+        s += 9;
+    else
         return 0;
-    s += 8;
     o->ngrid = 0;
     while (*s) {
         char *end;
@@ -236,7 +240,8 @@ static int render_main(int argc, char **argv, int movie)
         case O_GRID:
             if (!parse_grid(optarg, &o)) {
                 snprintf(msg, sizeof msg,
-                         "--grid must be nlambda=a,b,... (1 to %d values in [-100, 100]), got '%s'",
+                         "--grid must be nlambda=a,b,... or N_lambda=a,b,... (1 to %d values in "
+                         "[-100, 100]), got '%s'",
                          MAX_GRID, optarg);
                 return bac_cli_error(cmd, BAC_EINPUT, msg);
             }
