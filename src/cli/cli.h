@@ -30,6 +30,17 @@ size_t bac_cli_scene_options(struct option *opts, size_t cap);
  * already printed. Returns 0 for other options. */
 int bac_cli_scene_arg(const char *cmd, int c, const char *arg, bac_scene *scene, int *status);
 
+/* The option loop every subcommand shares: after bac_cli_getopt_start(),
+ * bac_cli_next returns the next option that is the command's own, having
+ * applied scene options to scene (NULL: the command has none) in order;
+ * -1 when the options are done; BAC_CLI_FAIL with the exit status in
+ * *status after printing the one-line error for a bad scene value, a flag
+ * without its value, an unknown flag or a stray argument. */
+enum { BAC_CLI_FAIL = -2 };
+void bac_cli_getopt_start(void);
+int bac_cli_next(const char *cmd, int argc, char **argv, const struct option *opts,
+                 bac_scene *scene, int *status);
+
 /* getopt_long returned ':' (a flag without its value) or anything unknown:
  * print the one-line error naming the flag and return exit status 2. */
 int bac_cli_bad_flag(const char *cmd, int c, char **argv);

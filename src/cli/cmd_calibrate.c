@@ -120,10 +120,11 @@ int bac_cmd_calibrate(int argc, char **argv)
     char msg[BAC_ERR_LEN + 128];
     bac_err err;
     bac_status st;
-    opterr = 0;
-    optind = 1;
-    int c;
-    while ((c = getopt_long(argc, argv, ":", opts, NULL)) != -1) {
+    bac_cli_getopt_start();
+    int c, fst;
+    while ((c = bac_cli_next(cmd, argc, argv, opts, NULL, &fst)) != -1) {
+        if (c == BAC_CLI_FAIL)
+            return fst;
         switch (c) {
         case O_ASPECT:
             if ((st = bac_parse_double(optarg, "aspect", &p, &err)))
@@ -165,12 +166,8 @@ int bac_cmd_calibrate(int argc, char **argv)
         case O_HELP:
             usage(stdout);
             return BAC_EXIT_OK;
-        default:
-            return bac_cli_bad_flag(cmd, c, argv);
         }
     }
-    if (optind < argc)
-        return bac_cli_no_args(cmd, argc, argv);
 
     if (table) {
         /* Split FILE into folder and name for the atomic write. */

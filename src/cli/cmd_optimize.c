@@ -27,16 +27,11 @@ int bac_cmd_optimize(int argc, char **argv)
     int json = 0;
     char msg[BAC_ERR_LEN + 128];
     bac_err err;
-    opterr = 0;
-    optind = 1;
-    int c;
-    while ((c = getopt_long(argc, argv, ":", opts, NULL)) != -1) {
-        int fst;
-        if (bac_cli_scene_arg(cmd, c, optarg, &scene, &fst)) {
-            if (fst)
-                return fst;
-            continue;
-        }
+    bac_cli_getopt_start();
+    int c, fst;
+    while ((c = bac_cli_next(cmd, argc, argv, opts, &scene, &fst)) != -1) {
+        if (c == BAC_CLI_FAIL)
+            return fst;
         switch (c) {
         case O_FORMAT:
             if (strcmp(optarg, "json") && strcmp(optarg, "text")) {
@@ -53,12 +48,8 @@ int bac_cmd_optimize(int argc, char **argv)
                    "0.005 in N_lambda. JSON keys: nlambda_eta_max, eta_max, nlambda_speed_max,\n"
                    "U_swim_at_speed_max, evaluations.\n");
             return BAC_EXIT_OK;
-        default:
-            return bac_cli_bad_flag(cmd, c, argv);
         }
     }
-    if (optind < argc)
-        return bac_cli_no_args(cmd, argc, argv);
     bac_status st;
     if ((st = bac_scene_layout(&scene, NULL, &err)))
         return bac_cli_error(cmd, st, err.msg);

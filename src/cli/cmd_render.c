@@ -190,16 +190,11 @@ static int render_main(int argc, char **argv, int movie)
     char msg[PATH_MAX + BAC_ERR_LEN + 128];
     bac_err err;
     bac_status st;
-    opterr = 0;
-    optind = 1;
-    int c;
-    while ((c = getopt_long(argc, argv, ":", opts, NULL)) != -1) {
-        int fst;
-        if (bac_cli_scene_arg(cmd, c, optarg, &scene, &fst)) {
-            if (fst)
-                return fst;
-            continue;
-        }
+    bac_cli_getopt_start();
+    int c, fst;
+    while ((c = bac_cli_next(cmd, argc, argv, opts, &scene, &fst)) != -1) {
+        if (c == BAC_CLI_FAIL)
+            return fst;
         switch (c) {
         case O_FRAMES:
             if (bac_parse_int(optarg, "frames", &o.frames, &err) || o.frames < 1 ||
@@ -263,12 +258,8 @@ static int render_main(int argc, char **argv, int movie)
                            "mean frame, with the symmetric instants marked, to\n"
                            "DIR/chronophotograph.png.\n");
             return BAC_EXIT_OK;
-        default:
-            return bac_cli_bad_flag(cmd, c, argv);
         }
     }
-    if (optind < argc)
-        return bac_cli_no_args(cmd, argc, argv);
     if ((st = bac_scene_layout(&scene, NULL, &err)))
         return bac_cli_error(cmd, st, err.msg);
 

@@ -270,18 +270,13 @@ int bac_cmd_sweep(int argc, char **argv)
     int resume = 0, shard_k = 1, shard_m = 1, optimize = 0;
     char msg[PATH_MAX + BAC_ERR_LEN + 128];
     bac_err err;
-    opterr = 0;
-    optind = 1;
-    int c;
-    while ((c = getopt_long(argc, argv, ":", opts, NULL)) != -1) {
-        int fst;
+    bac_cli_getopt_start();
+    int c, fst;
+    while ((c = bac_cli_next(cmd, argc, argv, opts, &fixed, &fst)) != -1) {
+        if (c == BAC_CLI_FAIL)
+            return fst;
         if (c >= O_RANGE && c < O_RANGE + NSWEPT) {
             ranges[c - O_RANGE] = optarg;
-            continue;
-        }
-        if (bac_cli_scene_arg(cmd, c, optarg, &fixed, &fst)) {
-            if (fst)
-                return fst;
             continue;
         }
         switch (c) {
@@ -321,12 +316,8 @@ int bac_cmd_sweep(int argc, char **argv)
                    "--shard K/M computes only the rows r with r mod M = K - 1 (a job array's\n"
                    "task K of M; give each its own DIR and concatenate the CSVs).\n");
             return BAC_EXIT_OK;
-        default:
-            return bac_cli_bad_flag(cmd, c, argv);
         }
     }
-    if (optind < argc)
-        return bac_cli_no_args(cmd, argc, argv);
     if (!out)
         return bac_cli_error(cmd, BAC_EINPUT, "--out DIR is required");
 

@@ -65,16 +65,11 @@ int bac_cmd_tui(int argc, char **argv)
     bac_status st;
     char msg[BAC_ERR_LEN + 128];
 
-    opterr = 0;
-    optind = 1;
-    int c;
-    while ((c = getopt_long(argc, argv, ":", opts, NULL)) != -1) {
-        int fst;
-        if (bac_cli_scene_arg(cmd, c, optarg, &o.scene, &fst)) {
-            if (fst)
-                return fst;
-            continue;
-        }
+    bac_cli_getopt_start();
+    int c, fst;
+    while ((c = bac_cli_next(cmd, argc, argv, opts, &o.scene, &fst)) != -1) {
+        if (c == BAC_CLI_FAIL)
+            return fst;
         switch (c) {
         case OPT_OUT:
             o.out_dir = optarg;
@@ -102,12 +97,8 @@ int bac_cmd_tui(int argc, char **argv)
         case OPT_HELP:
             print_help();
             return BAC_EXIT_OK;
-        default:
-            return bac_cli_bad_flag(cmd, c, argv);
         }
     }
-    if (optind < argc)
-        return bac_cli_no_args(cmd, argc, argv);
     if ((st = bac_scene_layout(&o.scene, NULL, &err)))
         return bac_cli_error(cmd, st, err.msg);
 

@@ -92,3 +92,32 @@ int bac_cli_no_args(const char *cmd, int argc, char **argv)
              argv[optind], cmd);
     return bac_cli_error(cmd, BAC_EINPUT, msg);
 }
+
+void bac_cli_getopt_start(void)
+{
+    opterr = 0;
+    optind = 1;
+}
+
+int bac_cli_next(const char *cmd, int argc, char **argv, const struct option *opts,
+                 bac_scene *scene, int *status)
+{
+    *status = BAC_EXIT_OK;
+    for (;;) {
+        int c = getopt_long(argc, argv, ":", opts, NULL);
+        if (c == -1) {
+            *status = bac_cli_no_args(cmd, argc, argv);
+            return *status ? BAC_CLI_FAIL : -1;
+        }
+        if (c == ':' || c == '?') {
+            *status = bac_cli_bad_flag(cmd, c, argv);
+            return BAC_CLI_FAIL;
+        }
+        if (scene && bac_cli_scene_arg(cmd, c, optarg, scene, status)) {
+            if (*status)
+                return BAC_CLI_FAIL;
+            continue;
+        }
+        return c;
+    }
+}
