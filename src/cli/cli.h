@@ -52,6 +52,10 @@ int bac_cli_no_args(const char *cmd, int argc, char **argv);
 /* "bacillaria ARGV..." for the record (malloc'd). */
 char *bac_cli_join_args(int argc, char **argv);
 
+/* Run gnuplot -e expr script, without a shell (so folder names pass as
+ * they are); returns its exit status, or -1 if it could not be started. */
+int bac_cli_gnuplot(const char *script, const char *expr);
+
 /* Find a data file or folder by its path relative to the project root
  * (e.g. "shaders", "assets/colormap_viridis.csv"): $BAC_DATA/rel, ./rel,
  * <program dir>/../rel, <program dir>/../share/bacillaria/rel. Returns 1

@@ -16,7 +16,6 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
-#include <sys/wait.h>
 #include <unistd.h>
 
 #include "cli/cli.h"
@@ -80,20 +79,13 @@ int bac_cmd_figures(int argc, char **argv)
                              "cannot find assets/gnuplot/figures.gp (set BAC_DATA)");
     char expr[2 * PATH_MAX + 32];
     snprintf(expr, sizeof expr, "dir='%s'; out='%s'", data, out);
-    pid_t pid = fork();
-    if (pid == 0) {
-        execlp("gnuplot", "gnuplot", "-e", expr, script, (char *)NULL);
-        _exit(127);
-    }
-    int status = -1;
-    if (pid < 0 || waitpid(pid, &status, 0) < 0 || !WIFEXITED(status) ||
-        WEXITSTATUS(status) != 0) {
-        int code = pid > 0 && WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+    int code = bac_cli_gnuplot(script, expr);
+    if (code != 0) {
         char msg[128];
         snprintf(msg, sizeof msg, "gnuplot failed (status %d; is gnuplot installed? "
-                                  "scripts/install-deps --figures)",
+                                  "scripts/install-deps)",
                  code);
-        return bac_cli_error(cmd, code == 127 ? BAC_EINPUT : BAC_EIO, msg);
+        return bac_cli_error(cmd, code == -1 || code == 127 ? BAC_EINPUT : BAC_EIO, msg);
     }
     printf("wrote %s/fig1_omega_max, fig2_u_swim, fig3_decomposition, fig4_eta (.png, .pdf) "
            "from %s\n",

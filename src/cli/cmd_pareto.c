@@ -160,10 +160,11 @@ static int write_and_plot(const char *dir, const char *csv)
     bac_status st = bac_out_write_atomic(dir, "pareto.csv", csv, strlen(csv), &err);
     if (st)
         return bac_cli_error("bench", st, err.msg);
-    char cmd[9000];
-    snprintf(cmd, sizeof cmd,
-             "gnuplot -e \"dir='%s'\" assets/gnuplot/pareto.gp 2>&1", dir);
-    int rc = system(cmd);
+    char script[4096], expr[4200];
+    snprintf(expr, sizeof expr, "dir='%s'", dir);
+    int rc = bac_cli_find_data("assets/gnuplot/pareto.gp", script, sizeof script)
+                 ? bac_cli_gnuplot(script, expr)
+                 : -1;
     if (rc != 0) {
         printf("figure skipped: gnuplot failed or is missing (status %d); %s/pareto.csv "
                "written\n",

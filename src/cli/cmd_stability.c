@@ -28,7 +28,6 @@
 #include <float.h>
 #include <limits.h>
 #include <math.h>
-#include <spawn.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -41,7 +40,6 @@
 #include "io/output.h"
 #include "model/stability.h"
 
-extern char **environ;
 
 /* s/a = 4.00, 3.95, ..., 0.25 (the Stokeslet's failure is near 2), then a
  * tail down to 0.01 to see where the RPY solve would lose digits. */
@@ -283,21 +281,6 @@ static int find_script(char *path, size_t n)
     return bac_cli_find_data("assets/gnuplot/stability.gp", path, n);
 }
 
-/* Run gnuplot without a shell (DIR is passed as one argument). Returns its
- * exit status, or -1 if it could not be started. */
-static int run_gnuplot(const char *script, const char *dir)
-{
-    char expr[PATH_MAX + 16];
-    snprintf(expr, sizeof expr, "dir='%s'", dir);
-    char *argv[] = {"gnuplot", "-e", expr, (char *)script, NULL};
-    pid_t pid;
-    if (posix_spawnp(&pid, "gnuplot", NULL, NULL, argv, environ))
-        return -1;
-    int ws;
-    if (waitpid(pid, &ws, 0) < 0)
-        return -1;
-    return WIFEXITED(ws) ? WEXITSTATUS(ws) : -1;
-}
 
 static void figure(const char *dir)
 {
@@ -312,7 +295,9 @@ static void figure(const char *dir)
                "the CSVs are written\n");
         return;
     }
-    int rc = run_gnuplot(script, dir);
+    char expr[PATH_MAX + 16];
+    snprintf(expr, sizeof expr, "dir='%s'", dir);
+    int rc = bac_cli_gnuplot(script, expr);
     if (rc == -1 || rc == 127)
         printf("\nfigure: SKIPPED (gnuplot is not installed or could not be started); "
                "the CSVs are written\n");

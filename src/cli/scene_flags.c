@@ -5,11 +5,15 @@
  * --scene override it), and the command line as one string for the record.
  */
 #include <limits.h>
+#include <spawn.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <sys/wait.h>
 #include <unistd.h>
+
+extern char **environ;
 
 #include "cli/cli.h"
 #include "io/datapath.h"
@@ -120,4 +124,16 @@ int bac_cli_next(const char *cmd, int argc, char **argv, const struct option *op
         }
         return c;
     }
+}
+
+int bac_cli_gnuplot(const char *script, const char *expr)
+{
+    char *argv[] = {"gnuplot", "-e", (char *)expr, (char *)script, NULL};
+    pid_t pid;
+    if (posix_spawnp(&pid, "gnuplot", NULL, NULL, argv, environ))
+        return -1;
+    int ws;
+    if (waitpid(pid, &ws, 0) < 0)
+        return -1;
+    return WIFEXITED(ws) ? WEXITSTATUS(ws) : -1;
 }
