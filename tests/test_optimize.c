@@ -1,11 +1,16 @@
 /*
  * test_optimize.c: the best N_lambda (src/model/optimize.c) against a dense
- * grid. For a small colony (6 rods, L_r/h = 4, preview) the coarse scan and
- * golden-section refinement find the maxima of eta and |U_swim| within
- * 0.01 in N_lambda of those of a 0.0025 grid over [0, 2] (801 periods),
- * with 41 periods instead (measured: 0.0015 and 0.0013 apart), and the
- * maxima found are no worse than the grid's (measured 2.3e-5 and 8e-6
- * relative above them; bound: not more than 1e-4 below).
+ * grid of 801 periods over [0, 2] (step 0.0025, its peak placed by the
+ * parabola through the best three grid points), for a small colony (6 rods,
+ * L_r/h = 4):
+ *  - one level (scan and refinement at preview, tolerance 0.005 absolute):
+ *    measured 30 periods, both maxima within 3e-4 of the grid's peak; bound
+ *    0.005, the tolerance asked for;
+ *  - two levels (scan at preview, Brent at standard, 1% of N_lambda):
+ *    measured 21 preview and 13 standard periods, both maxima within 1e-4
+ *    of the standard grid's peak; bound 1% of N_lambda + 1e-4, as asked.
+ * The maxima found are no lower than the grid's best point (measured equal
+ * or above; bound 1e-4 relative below).
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -19,6 +24,37 @@
 #include "model/optimize.h"
 #include "model/period.h"
 
+/* The maximum of a dense grid, located by the parabola through the best
+ * grid point and its neighbours (the grid step is 0.0025: the parabola puts
+ * the peak to ~1e-5). */
+static double grid_peak(const double *f, int n, double step, int *ibest)
+{
+    int i = 0;
+    for (int k = 1; k < n; k++)
+        if (f[k] > f[i])
+            i = k;
+    *ibest = i;
+    if (i == 0 || i == n - 1)
+        return i * step;
+    double den = f[i - 1] - 2 * f[i] + f[i + 1];
+    return (i + 0.5 * (f[i - 1] - f[i + 1]) / den) * step;
+}
+
+/* An 801-point grid of the scene s at its quality: eta and |U_swim|. */
+static void dense_grid(const bac_scene *s, double *eta, double *au)
+{
+    bac_err err;
+    for (int i = 0; i <= 800; i++) {
+        bac_scene t = *s;
+        t.nlambda = 2.0 * i / 800;
+        bac_period p;
+        assert_int_equal(bac_period_compute(&t, NULL, &p, &err), BAC_OK);
+        eta[i] = p.eta;
+        au[i] = fabs(p.U_swim);
+        bac_period_free(&p);
+    }
+}
+
 static void test_against_dense_grid(void **state)
 {
     (void)state;
@@ -30,31 +66,50 @@ static void test_against_dense_grid(void **state)
     bac_optimum o;
     bac_err err;
     assert_int_equal(bac_optimize_nlambda(&s, 0.0, 2.0, 20, 0.005, &o, &err), BAC_OK);
-    assert_int_equal(o.evaluations, 41);
-    double best_eta = -1, x_eta = 0, best_u = -1, x_u = 0;
-    for (int i = 0; i <= 800; i++) {
-        bac_scene t = s;
-        t.nlambda = 2.0 * i / 800;
-        bac_period p;
-        assert_int_equal(bac_period_compute(&t, NULL, &p, &err), BAC_OK);
-        if (p.eta > best_eta) {
-            best_eta = p.eta;
-            x_eta = t.nlambda;
-        }
-        if (fabs(p.U_swim) > best_u) {
-            best_u = fabs(p.U_swim);
-            x_u = t.nlambda;
-        }
-        bac_period_free(&p);
-    }
-    print_message("eta max %.6e at %.4f (grid %.6e at %.4f); |U| max %.6e at %.4f (grid %.6e "
-                  "at %.4f)\n",
-                  o.eta_max, o.nlambda_eta_max, best_eta, x_eta, fabs(o.U_swim_at_speed_max),
-                  o.nlambda_speed_max, best_u, x_u);
-    assert_true(fabs(o.nlambda_eta_max - x_eta) <= 0.01);
-    assert_true(fabs(o.nlambda_speed_max - x_u) <= 0.01);
-    assert_true(o.eta_max >= best_eta * (1 - 1e-4));
-    assert_true(fabs(o.U_swim_at_speed_max) >= best_u * (1 - 1e-4));
+    static double eta[801], au[801];
+    dense_grid(&s, eta, au);
+    int ie, iu;
+    double x_eta = grid_peak(eta, 801, 0.0025, &ie), x_u = grid_peak(au, 801, 0.0025, &iu);
+    print_message("one level: eta max %.6e at %.4f (grid %.6e at %.4f); |U| max %.6e at %.4f "
+                  "(grid %.6e at %.4f); %d periods\n",
+                  o.eta_max, o.nlambda_eta_max, eta[ie], x_eta, fabs(o.U_swim_at_speed_max),
+                  o.nlambda_speed_max, au[iu], x_u, o.evaluations);
+    assert_true(o.evaluations <= 41);
+    assert_int_equal(o.coarse_evaluations, 0);
+    assert_true(fabs(o.nlambda_eta_max - x_eta) <= 0.005);
+    assert_true(fabs(o.nlambda_speed_max - x_u) <= 0.005);
+    assert_true(o.eta_max >= eta[ie] * (1 - 1e-4));
+    assert_true(fabs(o.U_swim_at_speed_max) >= au[iu] * (1 - 1e-4));
+}
+
+/* Two levels: the scan at preview, the refinement at standard, against a
+ * dense grid at standard: both maxima located to 1% of N_lambda. */
+static void test_two_levels(void **state)
+{
+    (void)state;
+    bac_scene s;
+    bac_scene_defaults(&s);
+    s.nrods = 6;
+    s.aspect = 4.0;
+    s.quality = BAC_QUALITY_STANDARD;
+    bac_optimize_opts oo;
+    bac_optimize_opts_default(&oo);
+    bac_optimum o;
+    bac_err err;
+    assert_int_equal(bac_optimize(&s, &oo, &o, &err), BAC_OK);
+    static double eta[801], au[801];
+    dense_grid(&s, eta, au);
+    int ie, iu;
+    double x_eta = grid_peak(eta, 801, 0.0025, &ie), x_u = grid_peak(au, 801, 0.0025, &iu);
+    print_message("two levels: eta max %.6e at %.4f (grid %.6e at %.4f); |U| max %.6e at %.4f "
+                  "(grid %.6e at %.4f); %d periods, %d of them at preview\n",
+                  o.eta_max, o.nlambda_eta_max, eta[ie], x_eta, fabs(o.U_swim_at_speed_max),
+                  o.nlambda_speed_max, au[iu], x_u, o.evaluations, o.coarse_evaluations);
+    assert_int_equal(o.coarse_evaluations, 21);
+    assert_true(fabs(o.nlambda_eta_max - x_eta) <= 0.01 * x_eta + 1e-4);
+    assert_true(fabs(o.nlambda_speed_max - x_u) <= 0.01 * x_u + 1e-4);
+    assert_true(o.eta_max >= eta[ie] * (1 - 1e-4));
+    assert_true(fabs(o.U_swim_at_speed_max) >= au[iu] * (1 - 1e-4));
 }
 
 static void test_bad_input(void **state)
@@ -66,12 +121,18 @@ static void test_bad_input(void **state)
     bac_err err;
     assert_int_equal(bac_optimize_nlambda(&s, 2.0, 0.0, 20, 0.005, &o, &err), BAC_EINPUT);
     assert_int_equal(bac_optimize_nlambda(&s, 0.0, 2.0, 1, 0.005, &o, &err), BAC_EINPUT);
+    assert_int_equal(bac_optimize_nlambda(&s, 0.0, 2.0, 20, 0.0, &o, &err), BAC_EINPUT);
+    bac_optimize_opts oo;
+    bac_optimize_opts_default(&oo);
+    oo.coarse_quality = 3;
+    assert_int_equal(bac_optimize(&s, &oo, &o, &err), BAC_EINPUT);
 }
 
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_against_dense_grid),
+        cmocka_unit_test(test_two_levels),
         cmocka_unit_test(test_bad_input),
     };
     return cmocka_run_group_tests_name("optimize", tests, NULL, NULL);

@@ -28,6 +28,7 @@
 #include <unistd.h>
 
 #include "model/range.h"
+#include "model/optimize.h"
 
 static const char *bin(void)
 {
@@ -246,12 +247,26 @@ static void test_optimize_map(void **state)
     assert_non_null(fgets(line, sizeof line, f));
     assert_non_null(strstr(line, "nlambda_eta_max"));
     while (fgets(line, sizeof line, f)) {
-        int r, n, ev;
+        int r, n, ev, evc;
         double a, al, xe, e, xs, us;
-        assert_int_equal(sscanf(line, "%d,%d,%lf,%lf,%lf,%lf,%lf,%lf,%d", &r, &n, &a, &al, &xe,
-                                &e, &xs, &us, &ev),
-                         9);
-        assert_true(xe >= 0 && xe <= 2 && e > 0 && ev == 41);
+        assert_int_equal(sscanf(line, "%d,%d,%lf,%lf,%lf,%lf,%lf,%lf,%d,%d", &r, &n, &a, &al,
+                                &xe, &e, &xs, &us, &ev, &evc),
+                         10);
+        /* the row is bacillaria optimize's answer for that colony */
+        bac_scene sc;
+        bac_scene_defaults(&sc);
+        sc.nrods = n;
+        sc.aspect = a;
+        sc.quality = BAC_QUALITY_PREVIEW;
+        bac_optimize_opts oo;
+        bac_optimize_opts_default(&oo);
+        bac_optimum o;
+        bac_err err;
+        assert_int_equal(bac_optimize(&sc, &oo, &o, &err), BAC_OK);
+        assert_true(fabs(xe - o.nlambda_eta_max) <= 1e-12 && fabs(e - o.eta_max) <= 1e-15);
+        assert_true(fabs(us - o.U_swim_at_speed_max) <= 1e-15);
+        assert_int_equal(ev, o.evaluations);
+        assert_int_equal(evc, 0); /* preview scene: the scan is at its own quality */
     }
     fclose(f);
     char cmd[700];

@@ -57,7 +57,8 @@ static const char *HEADER = "row,nrods,aspect,amplitude,nlambda,U_swim,U_x,U1_sw
                             "blob_spacing,wall_seconds,U1_rft\n";
 
 static const char *HEADER_OPT = "row,nrods,aspect,amplitude,nlambda_eta_max,eta_max,"
-                                "nlambda_speed_max,U_swim_at_speed_max,evaluations\n";
+                                "nlambda_speed_max,U_swim_at_speed_max,evaluations,"
+                                "coarse_evaluations,seconds_coarse,seconds_refine\n";
 
 static double now(void)
 {
@@ -165,15 +166,18 @@ static bac_status row_line(const bac_scene fixed, double *const vals[NSWEPT],
     double u1_rft = NAN;
     if (optimize) {
         bac_optimum o;
-        bac_status so = bac_optimize_nlambda(&sc, 0.0, 2.0, 20, 0.005, &o, &err);
+        bac_optimize_opts oo;
+        bac_optimize_opts_default(&oo);
+        bac_status so = bac_optimize(&sc, &oo, &o, &err);
         if (so) {
             snprintf(msg, msgcap, "row %ld (nrods %d, aspect %g, amplitude %g): %s", row,
                      sc.nrods, sc.aspect, sc.amplitude, err.msg);
             return so;
         }
-        *len = snprintf(line, cap, "%ld,%d,%.12g,%.12g,%.17g,%.17g,%.17g,%.17g,%d\n", row,
-                        sc.nrods, sc.aspect, sc.amplitude, o.nlambda_eta_max, o.eta_max,
-                        o.nlambda_speed_max, o.U_swim_at_speed_max, o.evaluations);
+        *len = snprintf(line, cap, "%ld,%d,%.12g,%.12g,%.17g,%.17g,%.17g,%.17g,%d,%d,%.6g,%.6g\n",
+                        row, sc.nrods, sc.aspect, sc.amplitude, o.nlambda_eta_max, o.eta_max,
+                        o.nlambda_speed_max, o.U_swim_at_speed_max, o.evaluations,
+                        o.coarse_evaluations, o.seconds_coarse, o.seconds_refine);
         return BAC_OK;
     }
     bac_status st = bac_period_compute(&sc, NULL, &p, &err);
