@@ -10,7 +10,8 @@
  *
  * core/: RPY kernels and the free-swimmer solver (blob positions and
  * velocities in, rigid motion out; knows nothing about diatoms).
- * model/: the scene parameters, the colony, the period analysis.
+ * model/: the scene parameters, the colony and the flagellum, the period
+ * analysis.
  */
 #ifndef BACILLARIA_H
 #define BACILLARIA_H
@@ -19,6 +20,7 @@
 #include "core/rpy.h"
 #include "core/solver.h"
 #include "model/colony.h"
+#include "model/flagellum.h"
 #include "model/period.h"
 #include "model/scene.h"
 

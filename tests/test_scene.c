@@ -66,13 +66,15 @@ static void test_table_order_and_defaults(void **state)
     static const char *names[] = {"nrods",   "aspect",        "nlambda",
                                   "amplitude", "samples",     "blobs-per-rod",
                                   "blob-radius", "blob-spacing", "rod-model",
-                                  "ring-blobs", "quality"};
-    static const char *units[] = {"1", "1", "1", "L_r", "1", "1", "h", "h", "1", "1", "1"};
+                                  "ring-blobs", "quality", "body", "wave-angle"};
+    static const char *units[] = {"1", "1", "1", "L_r", "1", "1", "h", "h", "1", "1", "1",
+                                  "1", "deg"};
     static const char *metavars[] = {"N", "P", "X", "ALPHA", "K", "n", "a", "s",
-                                     "line|rings", "m", "preview|standard|fine"};
+                                     "line|rings", "m", "preview|standard|fine",
+                                     "colony|flagellum", "PSI"};
     size_t n = 0;
     const bac_param *t = bac_params(&n);
-    assert_int_equal(n, 11);
+    assert_int_equal(n, 13);
     for (size_t i = 0; i < n; i++) {
         assert_string_equal(t[i].name, names[i]);
         assert_string_equal(t[i].unit, units[i]);
@@ -90,6 +92,8 @@ static void test_table_order_and_defaults(void **state)
     assert_true(t[5].auto_allowed && t[6].auto_allowed && t[7].auto_allowed);
     assert_false(t[0].auto_allowed);
     assert_string_equal(t[8].choices, "line|rings");
+    assert_string_equal(t[11].choices, "colony|flagellum");
+    assert_true(t[12].type == BAC_PARAM_DOUBLE && t[12].min_open && t[12].max_open);
 
     /* A word parameter stores the index of its word. */
     {
@@ -114,6 +118,8 @@ static void test_table_order_and_defaults(void **state)
     assert_int_equal(s.blobs_per_rod, 0);
     assert_true(s.blob_radius == 0);
     assert_true(s.blob_spacing == 0);
+    assert_int_equal(s.body, BAC_BODY_COLONY);
+    assert_true(s.wave_angle == 45.0);
 
     /* The defaults pass the whole-scene check. */
     bac_err err;

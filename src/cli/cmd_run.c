@@ -59,7 +59,8 @@ static void print_help(void)
     size_t np;
     const bac_param *ps = bac_params(&np);
     printf("usage: bacillaria run [flags]\n\n"
-           "One period of a sliding colony: swimming speed, rotation, power, efficiency.\n\n"
+           "One period of a sliding colony (or, with --body flagellum, of a flagellum\n"
+           "carrying a travelling wave): swimming speed, rotation, power, efficiency.\n\n"
            "scene (also keys of a --scene file, in a [scene] section):\n");
     for (size_t i = 0; i < np; i++) {
         const bac_param *p = &ps[i];
@@ -131,23 +132,33 @@ static void print_help(void)
            "  --help, --version\n"
            "\n"
            "Units: lengths L_c = N h, times T (the sliding period), forces mu L_c^2/T,\n"
-           "power mu L_c^3/T^2; blob layout in rod diameters h. Exit status 2 for bad\n"
-           "input, 3 for a numerical failure.\n");
+           "power mu L_c^3/T^2; blob layout in rod diameters h. The flagellum (length\n"
+           "L = N h, diameter h) uses the same units, L_c = L, T the wave's period; its\n"
+           "gamma_dot column is 0 (the mean shear is the colony's). Exit status 2 for\n"
+           "bad input, 3 for a numerical failure.\n");
 }
 
 static void print_text(const bac_period *p)
 {
     const bac_scene *s = &p->scene;
-    printf("bacillaria %s: N = %d rods, L_r/h = %g, N_lambda = %g, alpha = %g\n",
-           BAC_VERSION, s->nrods, s->aspect, s->nlambda, s->amplitude);
+    const int flag = s->body == BAC_BODY_FLAGELLUM;
+    if (flag)
+        printf("bacillaria %s: flagellum L = %d h, diameter h, N_lambda = %g, psi0 = %g deg\n",
+               BAC_VERSION, s->nrods, s->nlambda, s->wave_angle);
+    else
+        printf("bacillaria %s: N = %d rods, L_r/h = %g, N_lambda = %g, alpha = %g\n",
+               BAC_VERSION, s->nrods, s->aspect, s->nlambda, s->amplitude);
     static const char *rules[] = {"calibrated", "calibrated for this n_b", "given",
-                                  "uncalibrated"};
+                                  "uncalibrated", "a, s calibrated at L/h = 30"};
     const bac_layout *l = &p->layout;
-    printf("layout     %d blobs per rod, a = %.6g h, s = %.6g h (%s)\n", l->blobs_per_rod,
-           l->blob_radius, l->blob_spacing, rules[l->rule]);
+    int rule = l->rule >= 0 && l->rule < (int)(sizeof rules / sizeof rules[0]) ? (int)l->rule
+                                                                                 : 3;
+    printf("layout     %d blobs %s, a = %.6g h, s = %.6g h (%s)\n", l->blobs_per_rod,
+           flag ? "along the flagellum" : "per rod", l->blob_radius, l->blob_spacing,
+           rules[rule]);
     if (isfinite(l->err_par))
-        printf("           rod friction against the cylinder: parallel %+.2f%%, "
-               "perpendicular %+.2f%%, rotation %+.2f%%\n",
+        printf("           %s friction against the cylinder: parallel %+.2f%%, "
+               "perpendicular %+.2f%%, rotation %+.2f%%\n", flag ? "straight line's" : "rod",
                100 * l->err_par, 100 * l->err_perp, 100 * l->err_rot);
     printf("solve      %d blobs, %d unknowns (%s), %d samples per period, %d solved%s\n",
            p->blobs, p->unknowns, p->planar ? "planar" : "3D", p->samples, p->solves,

@@ -119,6 +119,12 @@ char *bac_summary_json(const bac_period *p, const bac_provenance *prov)
     json_object_set_new(o, "aspect", json_real(s->aspect));
     json_object_set_new(o, "nlambda", json_real(s->nlambda));
     json_object_set_new(o, "amplitude", json_real(s->amplitude));
+    /* body "colony" or "flagellum"; the flagellum's wave angle (degrees)
+     * only where it applies (aspect and amplitude are then unused). */
+    json_object_set_new(o, "body",
+                        json_string(s->body == BAC_BODY_FLAGELLUM ? "flagellum" : "colony"));
+    if (s->body == BAC_BODY_FLAGELLUM)
+        json_object_set_new(o, "wave_angle", json_real(s->wave_angle));
     json_object_set_new(o, "samples", json_integer(p->samples));
     json_object_set_new(o, "blobs_per_rod", json_integer(p->layout.blobs_per_rod));
     json_object_set_new(o, "blob_radius", json_real(p->layout.blob_radius));

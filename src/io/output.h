@@ -3,7 +3,9 @@
  *
  * summary.json: the period summary (MODEL.md section 5, output units
  * L_c, T, mu) with every parameter and what makes the run reproducible
- * (program version and commit, blob layout, samples, solver, threads).
+ * (program version and commit, blob layout, samples, solver, threads);
+ * "body" is "colony" or "flagellum", and the flagellum's summary adds
+ * "wave_angle" (degrees).
  * timeseries.csv: one row per sample, columns
  *   t, U'_x, U'_z, Omega, theta, com_x, com_z, U1'_x, U1'_z,
  *   M_UOmega_x, M_UOmega_z, gamma_dot, P

@@ -6,6 +6,8 @@
 
 #include <math.h>
 
+#include "model/flagellum.h"
+
 static const double PI = 3.14159265358979323846;
 
 bac_status bac_colony_init(bac_colony *self, const bac_scene *scene, bac_err *err)
@@ -17,17 +19,38 @@ bac_status bac_colony_init(bac_colony *self, const bac_scene *scene, bac_err *er
     self->aspect = scene->aspect;
     self->nlambda = scene->nlambda;
     self->amplitude = scene->amplitude;
+    self->body = scene->body;
+    self->wave_angle = scene->wave_angle * PI / 180.0;
     return BAC_OK;
 }
 
 int bac_colony_blobs(const bac_colony *self)
 {
+    if (self->body == BAC_BODY_FLAGELLUM)
+        return self->layout.blobs_per_rod;
     return self->nrods * self->layout.blobs_per_rod;
+}
+
+int bac_colony_block(const bac_colony *self)
+{
+    int nb = self->layout.blobs_per_rod;
+    if (self->body == BAC_BODY_FLAGELLUM && nb > BAC_FLAGELLUM_BLOCK)
+        return BAC_FLAGELLUM_BLOCK;
+    return nb;
 }
 
 void bac_colony_rods(const bac_colony *self, double t, double *x, double *v)
 {
     int N = self->nrods;
+    if (self->body == BAC_BODY_FLAGELLUM) {
+        for (int n = 0; n < N; n++) {
+            if (x)
+                x[n] = 0.0;
+            if (v)
+                v[n] = 0.0;
+        }
+        return;
+    }
     double A = self->amplitude * self->aspect;
     double dphi = 2.0 * PI * self->nlambda / (N - 1);
     /* Cumulative sums from rod 1, then subtract the mean. */
@@ -78,6 +101,11 @@ void bac_rod_blob(const bac_layout *l, int b, double rel[3])
 void bac_colony_shape(const bac_colony *self, double t, double *pos, double *w)
 {
     int N = self->nrods, nb = self->layout.blobs_per_rod;
+    if (self->body == BAC_BODY_FLAGELLUM) {
+        bac_flagellum_shape(nb, self->layout.blob_spacing, (double)N, self->nlambda,
+                            self->wave_angle, t, pos, w);
+        return;
+    }
     double xr[N], vr[N]; /* N <= 1000 by the parameter table */
     bac_colony_rods(self, t, xr, vr);
     for (int n = 0; n < N; n++) {

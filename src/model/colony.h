@@ -11,6 +11,13 @@
  * line of n_b blobs x = x'_n + (i - (n_b - 1)/2) s on its axis, or (rings
  * model) rings of blobs on its surface (bac_rod_blob, scene.h).
  *
+ * Body flagellum (scene.h): the same calls describe the flagellum of
+ * src/model/flagellum.h instead, as one "rod" of blobs_per_rod blobs:
+ * bac_colony_blobs is its blob count, bac_colony_shape its sine-generated
+ * shape. bac_colony_rods fills x and v with zeros (nrods entries each), so
+ * the mean shear gamma_dot = (v_N - v_1) / ((N - 1) h) of a period is 0:
+ * the shear is a colony quantity, reported 0 for the flagellum.
+ *
  * Nothing here allocates: the caller passes arrays of 3 * nblobs doubles.
  */
 #ifndef BAC_COLONY_H
@@ -22,12 +29,21 @@ typedef struct {
     int nrods;
     double aspect, nlambda, amplitude;
     bac_layout layout;
+    int body;          /* bac_body */
+    double wave_angle; /* flagellum: psi0 in radians */
 } bac_colony;
 
 /* A colony from a validated scene (bac_scene_layout must have accepted it). */
 bac_status bac_colony_init(bac_colony *self, const bac_scene *scene, bac_err *err);
 
 int bac_colony_blobs(const bac_colony *self);
+
+/* Blobs per block of the iterative solver's block-diagonal preconditioner
+ * (bac_solver_set_blocks): one rod of the colony; for the flagellum
+ * segments of BAC_FLAGELLUM_BLOCK consecutive blobs (or all of them, if
+ * fewer). */
+int bac_colony_block(const bac_colony *self);
+#define BAC_FLAGELLUM_BLOCK 16
 
 /* Rod centres x'_n(t) and sliding velocities v_n(t) (each nrods long; either
  * may be NULL). t in periods. */

@@ -63,9 +63,11 @@ bac_status bac_instant_at(const bac_scene *scene, const bac_period *p, double t,
                           bac_instant *out, bac_err *err)
 {
     memset(out, 0, sizeof *out);
-    bac_colony col;
-    bac_status st = bac_colony_init(&col, scene, err);
+    bac_status st = bac_scene_require_colony(scene, "instant", err);
     if (st)
+        return st;
+    bac_colony col;
+    if ((st = bac_colony_init(&col, scene, err)))
         return st;
     const int N = scene->nrods, nb = bac_colony_blobs(&col);
     const double L = N;

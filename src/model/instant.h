@@ -13,6 +13,9 @@
  * Units (MODEL.md section 1): lengths L_c, blob forces mu L_c^2 / T, so
  * bac_flow_velocity with the blob radius in L_c gives the fluid velocity
  * in L_c / T. The caller owns the arrays (bac_instant_free).
+ *
+ * Colony only: body flagellum is refused (BAC_EINPUT), the instant's rods
+ * are the colony's.
  */
 #ifndef BAC_INSTANT_H
 #define BAC_INSTANT_H

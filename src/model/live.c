@@ -53,7 +53,7 @@ bac_live *bac_live_new(const bac_scene *scene, const bac_period_opts *opts, bac_
         return NULL;
     }
     l->scene = *scene;
-    if (bac_colony_init(&l->col, scene, err)) {
+    if (bac_scene_require_colony(scene, "live", err) || bac_colony_init(&l->col, scene, err)) {
         free(l);
         return NULL;
     }

@@ -16,7 +16,8 @@
  * Threads: a bac_live is used by one thread (the worker). The state getters
  * return copies or pointers valid until the next step; a UI thread reads a
  * copy the worker publishes (src/tui does that under its own lock). Nothing
- * prints. Units as bac_period: L_c = N h, T, mu.
+ * prints. Units as bac_period: L_c = N h, T, mu. Colony only: body
+ * flagellum is refused (BAC_EINPUT), the view draws rods.
  */
 #ifndef BAC_LIVE_H
 #define BAC_LIVE_H

@@ -495,7 +495,7 @@ bac_status bac_period_compute(const bac_scene *scene, const bac_period_opts *opt
     solve_job job = {.col = &col, .K = K, .nsolve = nsolve, .nblobs = nblobs,
                      .path = opts.path, .kernel = opts.kernel, .method = method,
                      .tol = opts.tol > 0 ? opts.tol : 1e-8,
-                     .block = col.layout.blobs_per_rod, .out = raw, .planar = 1,
+                     .block = bac_colony_block(&col), .out = raw, .planar = 1,
                      .st = BAC_OK};
     int blas_saved = bac_blas_get_threads();
     if (par == BAC_PAR_SAMPLES) {

@@ -9,7 +9,9 @@
  * the shape at t + T/2 is the mirror x' -> -x' of the shape at t. Then
  *   U'_x, Omega, U1'_x, M_UOmega_z, gamma_dot, R^FU_xz  change sign,
  *   U'_z, U1'_z, M_UOmega_x, P, R^FU_xx, R^FU_zz        do not,
- * and only the first K/2 samples are solved.
+ * and only the first K/2 samples are solved. The flagellum (body flagellum,
+ * src/model/flagellum.h) has the same mirror, psi(s, t + T/2) = -psi(s, t),
+ * and its gamma_dot is 0 (a colony quantity).
  *
  * Integration: the integrands are smooth and T-periodic, so the period mean
  * is the trapezoidal rule (the sample mean, spectrally accurate), and

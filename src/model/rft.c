@@ -11,9 +11,11 @@
 bac_status bac_rft_u1(const bac_scene *scene, int K, double ratio, const double *theta,
                       double *U1x, double *U1z, double *U1_rft, bac_err *err)
 {
-    bac_colony col;
-    bac_status st = bac_colony_init(&col, scene, err);
+    bac_status st = bac_scene_require_colony(scene, "rft", err);
     if (st)
+        return st;
+    bac_colony col;
+    if ((st = bac_colony_init(&col, scene, err)))
         return st;
     if (K < 1 || !(ratio > 0.0))
         return bac_fail(err, BAC_EINPUT, "rft: need samples >= 1 and a drag ratio > 0, got %d, %g",

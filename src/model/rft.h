@@ -24,6 +24,9 @@
  * segment lengths. The centre line is a discrete curve of N points, so this
  * is RFT at the colony's own resolution, O(N) a sample.
  *
+ * Body flagellum (scene.h) is refused (BAC_EINPUT): this is the RFT of the
+ * colony's rod-centre curve.
+ *
  * Units: as bac_period: velocities in L_c/T. Nothing prints.
  */
 #ifndef BAC_RFT_H

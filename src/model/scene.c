@@ -44,6 +44,14 @@
  * maximum (10000). Either way the layout's friction errors against the
  * cylinder are reported (NaN outside 2..30).
  *
+ * Body flagellum: the same rules with L_r replaced by the flagellum's
+ * length L = nrods h (one "rod": blobs-per-rod is its blob count), except
+ * that with the layout automatic and L > 30 h, beyond the reference, a and
+ * s are those of the calibrated line at aspect 30 and
+ * n_b = max(2, round(L / s)), reduced until (n_b - 1) s <= L
+ * (BAC_LAYOUT_FLAGELLUM_LONG): the friction per length of a long line is
+ * set by a and s. rod-model rings is refused for the flagellum.
+ *
  * Automatic samples per period (bac_scene_samples), measured, not guessed:
  * the time series are smooth and periodic, so the trapezoidal rule converges
  * exponentially (then like K^-3: RPY is C^1, not C^2, at r = 2a), and each
@@ -58,6 +66,21 @@
  *   fine     s = 0.27 h, k0 = 32, k1 = 2.5   (n_b 33, K 104)
  * For the default scene the sampling part of the standard error is 8e-5
  * (K = 48 against K = 512 at the same layout).
+ *
+ * The flagellum (body flagellum, flagellum.h): no blob passes another, so
+ * its series converge faster; K = 8 ceil((kf0 + kf1 |N_lambda|) / 8) with
+ * kf0 = the preset's k0 and kf1 = 1, 2, 4 (preview, standard, fine), i.e.
+ * K = 24 at standard for 0 < N_lambda <= 4. Measured (L = 50 h, standard
+ * layout, U_swim and eta against K = 256, relative):
+ *   wave-angle 45   N_lambda 0.5: K 8 3.2e-5 / 2.1e-5, K 16 1.3e-10, K 24 3e-15
+ *                   N_lambda 1:   K 8 9.5e-6 / 1.8e-5, K 16 1.2e-12, K 24 4e-16
+ *                   N_lambda 2:   K 8 2.5e-6 / 4.4e-6, K 16 3.1e-13, K 24 1e-15
+ *   wave-angle 89   N_lambda 0.5: K 16 1.2e-5 / 2.1e-5, K 24 2.4e-8 / 4.3e-8
+ *   wave-angle 80   N_lambda 10 (wavelength 5 h, neighbours' blobs cross
+ *                   r = 2a, RPY's kink): K 16 9.6e-6, K 24 1.6e-7, K 40 ~1e-7
+ * so the sampling error is far below every preset's target. The layout's
+ * own error is larger: U_swim at N_lambda 1 is 0.0929 (standard), 0.0937
+ * (fine) against 0.0945 at s = 0.13 h, about 1.5% and 0.6%.
  *
  * Messages quote the offending text with control bytes escaped and cut at
  * 64 bytes, so a message is always one line.
@@ -121,6 +144,13 @@ static const bac_param params[] = {
      "against the converged line model): preview 7e-3 / 5e-3, standard 1.0e-3 / 5.5e-4, "
      "fine 2.4e-4 / 1.4e-4", NULL,
      offsetof(bac_scene, quality), "preview|standard|fine"},
+    {"body", "colony|flagellum", "1", BAC_PARAM_INT, 0, 1, 0, 0, 0, 0,
+     "the swimmer: the sliding colony, or a flagellum of length nrods h and diameter h "
+     "carrying a sine-generated travelling wave of nlambda wavelengths (aspect and "
+     "amplitude unused)", NULL, offsetof(bac_scene, body), "colony|flagellum"},
+    {"wave-angle", "PSI", "deg", BAC_PARAM_DOUBLE, 0, 90, 1, 1, 45, 0,
+     "flagellum only: peak tangent angle psi0 of the wave psi = psi0 sin(k s + 2 pi t)",
+     NULL, offsetof(bac_scene, wave_angle), NULL},
 };
 
 #define NPARAMS (sizeof params / sizeof params[0])
@@ -426,8 +456,49 @@ bac_status bac_scene_layout(const bac_scene *scene, bac_layout *layout,
             return st;
     }
 
-    const double len = scene->aspect; /* L_r in units of h */
+    /* The length of the line of blobs, in h: the rod's L_r, or for the
+     * flagellum its whole length L = N h (one "rod", see flagellum.h). */
+    const int flag = scene->body == BAC_BODY_FLAGELLUM;
+    const double len = flag ? (double)scene->nrods : scene->aspect;
+    const char *what = flag ? "flagellum L" : "rod L_r";
     const bac_param *pn = bac_param_find("blobs-per-rod");
+
+    if (flag && scene->rod_model == BAC_ROD_RINGS)
+        return bac_fail(err, BAC_EINPUT,
+                        "body flagellum: rod-model rings is for the colony's rods; the "
+                        "flagellum is a line of blobs (rod-model line)");
+
+    /* A flagellum longer than the cylinder reference: the calibrated line
+     * at aspect 30 sets a and s (the friction per length of a long line),
+     * and n_b = max(2, round(L / s)) with (n_b - 1) s <= L. */
+    if (flag && scene->blob_radius == 0 && scene->blob_spacing == 0 &&
+        scene->blobs_per_rod == 0 && len > BAC_CALIB_P_MAX) {
+        bac_calib c;
+        st = bac_calibrate_spaced(BAC_CALIB_P_MAX, bac_quality_preset(scene->quality).spacing,
+                                  &c, err);
+        if (st)
+            return st;
+        double sp = c.layout.blob_spacing;
+        double r = round(len / sp);
+        while (r > 2 && (r - 1) * sp > len * (1 + LAYOUT_REL_TOL))
+            r--;
+        if (r < 2)
+            r = 2;
+        if (r > pn->max) {
+            char rb[32], lb[32];
+            return bac_fail(err, BAC_EINPUT,
+                            "blob layout: round(L / s) = %s blobs along the flagellum is more "
+                            "than %d (L = %s h)",
+                            fmt_double(rb, r), (int)pn->max, fmt_double(lb, len));
+        }
+        if (layout != NULL) {
+            *layout = c.layout;
+            layout->blobs_per_rod = layout->rings = (int)r;
+            layout->rule = BAC_LAYOUT_FLAGELLUM_LONG;
+            layout->err_par = layout->err_perp = layout->err_rot = NAN;
+        }
+        return BAC_OK;
+    }
 
     if (scene->rod_model == BAC_ROD_RINGS) {
         if (scene->blobs_per_rod || scene->blob_radius > 0 || scene->blob_spacing > 0)
@@ -485,11 +556,11 @@ bac_status bac_scene_layout(const bac_scene *scene, bac_layout *layout,
         if (r > pn->max) {
             char rb[32], ab[32], lb[32];
             return bac_fail(err, BAC_EINPUT,
-                            "blob layout: round(L_r / a) = %s blobs per rod "
-                            "is more than %d (aspect %s, blob-radius %s); set "
+                            "blob layout: round(%s / a) = %s blobs per rod "
+                            "is more than %d (%s = %s h, blob-radius %s); set "
                             "blobs-per-rod or a larger blob-radius",
-                            fmt_double(rb, r), (int)pn->max,
-                            fmt_double(lb, len), fmt_double(ab, a));
+                            flag ? "L" : "L_r", fmt_double(rb, r), (int)pn->max,
+                            what, fmt_double(lb, len), fmt_double(ab, a));
         }
         nb = r < 1 ? 1 : (int)r;
     }
@@ -506,9 +577,9 @@ bac_status bac_scene_layout(const bac_scene *scene, bac_layout *layout,
     if (line > len * (1 + LAYOUT_REL_TOL))
         return bac_fail(err, BAC_EINPUT,
                         "blob layout: centre line (n_b - 1) s = %g h is longer "
-                        "than the rod L_r = %g h (blobs-per-rod %d, "
+                        "than the %s = %g h (blobs-per-rod %d, "
                         "blob-spacing %g)",
-                        line, len, nb, s);
+                        line, what, len, nb, s);
 
     if (layout != NULL) {
         layout->blobs_per_rod = nb;
@@ -536,9 +607,20 @@ bac_status bac_scene_layout(const bac_scene *scene, bac_layout *layout,
     return BAC_OK;
 }
 
+bac_status bac_scene_require_colony(const bac_scene *scene, const char *what, bac_err *err)
+{
+    if (scene->body == BAC_BODY_COLONY)
+        return BAC_OK;
+    return bac_fail(err, BAC_EINPUT, "%s: body flagellum is not supported, only the colony",
+                    what);
+}
+
 const char *bac_layout_rule_name(bac_layout_rule rule)
 {
     switch (rule) {
+    case BAC_LAYOUT_FLAGELLUM_LONG:
+        return "flagellum longer than the cylinder reference (30 h): a and s of the calibrated "
+               "line at L/h = 30, n_b = max(2, round(L / s)), (n_b - 1) s <= L";
     case BAC_LAYOUT_CALIBRATED:
         return "calibrated default: n_b = max(2, ceil(L_r / 0.55 h)) (fewer where that "
                "misses the cylinder by > 2%), a and s fitted to the cylinder frictions";
@@ -556,9 +638,9 @@ const char *bac_layout_rule_name(bac_layout_rule rule)
 bac_preset bac_quality_preset(int quality)
 {
     static const bac_preset presets[3] = {
-        {1.1, 16.0, 1.5},  /* preview: U_swim to about 7e-3 */
-        {0.55, 16.0, 2.0}, /* standard: 1e-3 */
-        {0.27, 32.0, 2.5}, /* fine: 1e-4 */
+        {1.1, 16.0, 1.5, 16.0, 1.0},  /* preview: U_swim to about 7e-3 */
+        {0.55, 16.0, 2.0, 16.0, 2.0}, /* standard: 1e-3 */
+        {0.27, 32.0, 2.5, 32.0, 4.0}, /* fine: 1e-4 */
     };
     return presets[quality >= 0 && quality <= 2 ? quality : 1];
 }
@@ -568,6 +650,10 @@ int bac_scene_samples(const bac_scene *scene, const bac_layout *layout)
     if (scene->samples > 0)
         return scene->samples;
     bac_preset q = bac_quality_preset(scene->quality);
+    if (scene->body == BAC_BODY_FLAGELLUM) {
+        double need = q.kf0 + q.kf1 * fabs(scene->nlambda);
+        return 8 * (int)ceil(need / 8.0);
+    }
     double need = q.k0 + q.k1 * scene->amplitude * layout->rings;
     return 8 * (int)ceil(need / 8.0);
 }

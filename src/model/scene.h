@@ -10,7 +10,14 @@
  *
  * Units: lengths of the cell and of the blob layout are in units of the rod
  * diameter h; the amplitude is A / L_r; nlambda is the number of wavelengths
- * along the colony.
+ * along the colony (or along the flagellum); wave-angle is in degrees.
+ *
+ * Bodies (MODEL.md section 6): body colony is the sliding colony of section
+ * 1; body flagellum is a slender filament of diameter h and length
+ * L = nrods h carrying a sine-generated travelling wave of nlambda
+ * wavelengths and peak tangent angle wave-angle (src/model/flagellum.h).
+ * aspect, amplitude, rod-model and ring-blobs are the colony's; the
+ * flagellum ignores aspect and amplitude and refuses rod-model rings.
  *
  * Blob layout: blobs_per_rod, blob_radius and blob_spacing are "auto" (0)
  * unless the user set them. bac_scene_layout() resolves them with the
@@ -37,15 +44,27 @@ typedef struct {
     int rod_model;        /* bac_rod_model: line of blobs, or rings on the surface */
     int ring_blobs;       /* rings model: blobs per ring, 0 = auto (6) */
     int quality;          /* bac_quality: the automatic resolution and samples */
+    int body;             /* bac_body: the colony, or a flagellum */
+    double wave_angle;    /* flagellum: peak tangent angle psi0, degrees, (0, 90) */
 } bac_scene;
+
+typedef enum { BAC_BODY_COLONY = 0, BAC_BODY_FLAGELLUM = 1 } bac_body;
+
+/* BAC_EINPUT "<what>: body flagellum is not supported, only the colony"
+ * unless scene is a colony: for the parts that draw or model rods (render,
+ * movie, tui, rft, instant, live). */
+bac_status bac_scene_require_colony(const bac_scene *scene, const char *what, bac_err *err);
 
 typedef enum { BAC_QUALITY_PREVIEW = 0, BAC_QUALITY_STANDARD = 1, BAC_QUALITY_FINE = 2 } bac_quality;
 
 /* What a preset sets where the user did not: the spacing target of the
  * calibrated line (h) and the samples rule K = 8 ceil((k0 + k1 alpha n) / 8)
- * (n the stations along a rod). Measured errors in the README. */
+ * (n the stations along a rod); for the flagellum
+ * K = 8 ceil((kf0 + kf1 |N_lambda|) / 8). Measured errors in the README
+ * and in scene.c. */
 typedef struct {
     double spacing, k0, k1;
+    double kf0, kf1;
 } bac_preset;
 
 bac_preset bac_quality_preset(int quality);
@@ -56,13 +75,19 @@ typedef enum {
     BAC_LAYOUT_CALIBRATED = 0, /* the calibrated default (calibrate.h) */
     BAC_LAYOUT_CALIBRATED_NB,  /* n_b given, a and s calibrated */
     BAC_LAYOUT_GIVEN,          /* all three given */
-    BAC_LAYOUT_FALLBACK        /* radius or spacing given, or aspect outside
+    BAC_LAYOUT_FALLBACK,       /* radius or spacing given, or aspect outside
                                   the reference: uncalibrated rule */
+    BAC_LAYOUT_FLAGELLUM_LONG  /* flagellum longer than the reference's 30 h:
+                                  a and s of the calibrated line at L/h = 30,
+                                  n_b = round(L / s) */
 } bac_layout_rule;
 
 /* The resolved blob layout of one rod, in units of h, with how it was made
  * and how far its frictions are from the cylinder's ((blob - cylinder) /
- * cylinder; NaN where the aspect is outside the reference's 2..30). */
+ * cylinder; NaN where the aspect is outside the reference's 2..30). For
+ * the flagellum the "rod" is the whole flagellum (aspect L/h = nrods):
+ * blobs_per_rod is its blob count, blob_spacing the arclength between
+ * neighbouring blobs, and the frictions are those of the straight line. */
 typedef struct {
     int blobs_per_rod;   /* all blobs of one rod */
     double blob_radius;

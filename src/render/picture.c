@@ -35,7 +35,10 @@ static bac_status panel_init(panel *pn, const bac_scene *scene, int w, int h,
 {
     memset(pn, 0, sizeof *pn);
     pn->scene = *scene;
-    bac_status st = bac_period_compute(scene, NULL, &pn->period, err);
+    bac_status st = bac_scene_require_colony(scene, "render", err);
+    if (st)
+        return st;
+    st = bac_period_compute(scene, NULL, &pn->period, err);
     if (st)
         return st;
     pn->r = bac_render_new(w, h, shaders, cmap, err);

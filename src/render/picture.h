@@ -14,7 +14,8 @@
  * Times of the last draw's stages are reported for benchmarks.
  *
  * One thread per picture (its renderer is one OpenGL context). Nothing
- * prints. Units L_c, T.
+ * prints. Units L_c, T. Colony only: body flagellum is refused
+ * (BAC_EINPUT "render: body flagellum is not supported, only the colony").
  */
 #ifndef BAC_PICTURE_H
 #define BAC_PICTURE_H
