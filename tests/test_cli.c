@@ -4,7 +4,8 @@
  * the flag (or file, line and key) and the value, and exit status 2; a
  * numerical failure gives exit status 3 and no number; nothing already
  * written is lost; a good run writes summary.json (every key) and
- * timeseries.csv (one row per sample, 13 columns).
+ * timeseries.csv (one row per sample, 13 columns); --body flagellum runs
+ * and sweeps, and the commands that only know the colony refuse it.
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -367,6 +368,69 @@ static void test_numerical_failure(void **state)
     assert_null(strstr(r.out, "U_swim"));
 }
 
+/* --body flagellum: run writes its summary with body "flagellum"; the
+ * commands that draw or model rods refuse it (exit 2, one line); a sweep
+ * leaves the colony's U1_rft column empty; bad wave angles and the rings
+ * model are refused. */
+static void test_flagellum(void **state)
+{
+    (void)state;
+    char dir[256], sj[300];
+    tmpdir(dir, sizeof dir, "flagellum");
+    snprintf(sj, sizeof sj, "%s/summary.json", dir);
+    result r;
+    run(&r, (const char *const[]){"run", "--body", "flagellum", "--nrods", "50", "--nlambda", "1",
+                                  "--out", dir, NULL});
+    if (r.status != 0)
+        print_error("run --body flagellum: status %d, stderr %s\n", r.status, r.err);
+    assert_int_equal(r.status, 0);
+    assert_non_null(strstr(r.out, "flagellum L = 50 h"));
+    json_error_t je;
+    json_t *j = json_load_file(sj, 0, &je);
+    assert_non_null(j);
+    assert_string_equal(json_string_value(json_object_get(j, "body")), "flagellum");
+    assert_true(json_number_value(json_object_get(j, "wave_angle")) == 45.0);
+    assert_true(json_number_value(json_object_get(j, "U_swim")) > 0.0);
+    assert_int_equal(json_integer_value(json_object_get(j, "blobs_per_rod")), 91);
+    json_decref(j);
+
+    const char *refuse = "body flagellum is not supported, only the colony";
+    expect_bad((const char *const[]){"render", "--body", "flagellum", "--out", dir, NULL},
+               "render:", refuse);
+    expect_bad((const char *const[]){"movie", "--body", "flagellum", "--out", "/tmp/x.mp4",
+                                     NULL},
+               "movie:", refuse);
+    expect_bad((const char *const[]){"tui", "--body", "flagellum", NULL}, "tui:", refuse);
+    BAD("--wave-angle", "must be > 0", "--body", "flagellum", "--wave-angle", "0");
+    BAD("--wave-angle", "must be < 90", "--body", "flagellum", "--wave-angle", "90");
+    BAD("--body", "colony|flagellum", "--body", "worm");
+    BAD("flagellum", "rings", "--body", "flagellum", "--rod-model", "rings");
+
+    char sw[256], csv[300];
+    tmpdir(sw, sizeof sw, "flagellum_sweep");
+    snprintf(csv, sizeof csv, "%s/sweep.csv", sw);
+    run(&r, (const char *const[]){"sweep", "--body", "flagellum", "--nrods", "20", "--nlambda",
+                                  "0.5,1", "--out", sw, NULL});
+    if (r.status != 0)
+        print_error("sweep --body flagellum: status %d, stderr %s\n", r.status, r.err);
+    assert_int_equal(r.status, 0);
+    FILE *f = fopen(csv, "r");
+    assert_non_null(f);
+    char line[4096];
+    int rows = 0;
+    assert_non_null(fgets(line, sizeof line, f)); /* header */
+    while (fgets(line, sizeof line, f)) {
+        size_t n = strlen(line);
+        assert_true(n >= 2 && line[n - 1] == '\n' && line[n - 2] == ','); /* U1_rft empty */
+        rows++;
+    }
+    fclose(f);
+    assert_int_equal(rows, 2);
+    char cmd[700];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s' '%s'", dir, sw);
+    assert_int_equal(system(cmd), 0);
+}
+
 static void test_help_and_version(void **state)
 {
     (void)state;
@@ -375,7 +439,7 @@ static void test_help_and_version(void **state)
     assert_int_equal(r.status, 0);
     const char *flags[] = {"--nrods", "--aspect", "--nlambda", "--amplitude", "--samples",
                            "--blobs-per-rod", "--blob-radius", "--blob-spacing", "--format",
-                           "--out", "--scene"};
+                           "--out", "--scene", "--body", "--wave-angle"};
     for (size_t i = 0; i < sizeof flags / sizeof flags[0]; i++)
         assert_non_null(strstr(r.out, flags[i]));
     run(&r, (const char *const[]){"--version", NULL});
@@ -390,6 +454,7 @@ int main(void)
         cmocka_unit_test(test_scene_file_errors),
         cmocka_unit_test(test_scene_file_then_flags),
         cmocka_unit_test(test_output_files),
+        cmocka_unit_test(test_flagellum),
         cmocka_unit_test(test_unwritable_output),
         cmocka_unit_test(test_numerical_failure),
         cmocka_unit_test(test_help_and_version),

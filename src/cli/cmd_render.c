@@ -260,7 +260,8 @@ static int render_main(int argc, char **argv, int movie)
             return BAC_EXIT_OK;
         }
     }
-    if ((st = bac_scene_layout(&scene, NULL, &err)))
+    if ((st = bac_scene_layout(&scene, NULL, &err)) ||
+        (st = bac_scene_require_colony(&scene, cmd, &err)))
         return bac_cli_error(cmd, st, err.msg);
 
     /* Output checks before any work. */

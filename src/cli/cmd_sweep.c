@@ -181,10 +181,14 @@ static bac_status row_line(const bac_scene fixed, double *const vals[NSWEPT],
         return BAC_OK;
     }
     bac_status st = bac_period_compute(&sc, NULL, &p, &err);
-    if (st == BAC_OK) {
+    /* U1_rft is the colony's RFT: left empty for body flagellum */
+    char rft[32] = "";
+    if (st == BAC_OK && sc.body == BAC_BODY_COLONY) {
         st = bac_rft_u1(&sc, p.samples, BAC_RFT_RATIO, p.theta, NULL, NULL, &u1_rft, &err);
         if (st)
             bac_period_free(&p);
+        else
+            snprintf(rft, sizeof rft, "%.17g", u1_rft);
     }
     if (st) {
         snprintf(msg, msgcap, "row %ld (nrods %d, aspect %g, amplitude %g, nlambda %g): %s", row,
@@ -193,11 +197,11 @@ static bac_status row_line(const bac_scene fixed, double *const vals[NSWEPT],
     }
     *len = snprintf(line, cap,
                     "%ld,%d,%.12g,%.12g,%.12g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,"
-                    "%.17g,%d,%d,%.17g,%.17g,%.6g,%.17g\n",
+                    "%.17g,%d,%d,%.17g,%.17g,%.6g,%s\n",
                     row, sc.nrods, sc.aspect, sc.amplitude, sc.nlambda, p.U_swim, p.U_x,
                     p.U1_swim, p.U2_swim, p.eta, p.P_swim, p.P_pull, p.Omega_max, p.samples,
                     p.layout.blobs_per_rod, p.layout.blob_radius, p.layout.blob_spacing,
-                    p.wall_seconds, u1_rft);
+                    p.wall_seconds, rft);
     bac_period_free(&p);
     return BAC_OK;
 }

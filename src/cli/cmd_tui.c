@@ -99,7 +99,8 @@ int bac_cmd_tui(int argc, char **argv)
             return BAC_EXIT_OK;
         }
     }
-    if ((st = bac_scene_layout(&o.scene, NULL, &err)))
+    if ((st = bac_scene_layout(&o.scene, NULL, &err)) ||
+        (st = bac_scene_require_colony(&o.scene, cmd, &err)))
         return bac_cli_error(cmd, st, err.msg);
 
     char *command = bac_cli_join_args(argc, argv);
