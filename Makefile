@@ -53,7 +53,7 @@ CLI_NOMAIN:= $(filter-out $(BUILD)/src/cli/main.o,$(CLI_OBJ))
 TEST_BIN  := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%) $(BUILD)/tests/test_library
 HEADERS   := $(wildcard src/core/*.h src/model/*.h)
 
-.PHONY: all deps run test test-run check tsan bench fuzz install clean
+.PHONY: all deps run test test-run check tsan bench bench-map fuzz install clean
 
 all: $(BUILD)/bacillaria $(BUILD)/libbacillaria.a
 
@@ -119,6 +119,13 @@ bench:
 	@scripts/install-deps --figures
 	@$(MAKE) --no-print-directory all
 	$(BUILD)/bacillaria bench
+
+# The eta_max map of issue 6 at standard quality (about 20 minutes on 2
+# cores): its time against a dense N_lambda grid's. Resumes after a kill.
+bench-map:
+	@scripts/install-deps
+	@$(MAKE) --no-print-directory all
+	BIN=$(BUILD)/bacillaria scripts/bench-map bench-map-out
 
 FUZZ_SECONDS ?= 60
 fuzz:

@@ -229,6 +229,36 @@ static void test_shards(void **state)
     assert_int_equal(system(cmd), 0);
 }
 
+/* --series: the chosen rows' time series, byte for byte the timeseries.csv
+ * of bacillaria run for the same scene; other rows have none. */
+static void test_series(void **state)
+{
+    (void)state;
+    char d[64], cmd[2400];
+    snprintf(d, sizeof d, "/tmp/bac_series_%d", (int)getpid());
+    assert_int_equal(run_sweep((const char *const[]){"--nrods", "6", "--nlambda", "0:1:0.5",
+                                                     "--series", "1", "--out", d, NULL},
+                               1),
+                     0);
+    snprintf(cmd, sizeof cmd,
+             "'%s' run --nrods 6 --nlambda 0.5 --out '%s/run' >/dev/null && "
+             "cmp -s '%s/run/timeseries.csv' '%s/series/row_1.csv' && "
+             "test ! -e '%s/series/row_0.csv' && test ! -e '%s/series/row_2.csv'",
+             bin(), d, d, d, d, d);
+    assert_int_equal(system(cmd), 0);
+    /* a row that does not exist, and --series with --optimize: exit 2 */
+    assert_int_equal(run_sweep((const char *const[]){"--nrods", "6", "--nlambda", "0:1:0.5",
+                                                     "--series", "3", "--out", d, NULL},
+                               1),
+                     2);
+    assert_int_equal(run_sweep((const char *const[]){"--optimize", "--nrods", "6", "--series",
+                                                     "0", "--out", d, NULL},
+                               1),
+                     2);
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", d);
+    assert_int_equal(system(cmd), 0);
+}
+
 /* sweep --optimize: one row per (nrods, aspect) with the best N_lambda. */
 static void test_optimize_map(void **state)
 {
@@ -315,6 +345,7 @@ int main(void)
         cmocka_unit_test(test_kill_and_resume),
         cmocka_unit_test(test_shards),
         cmocka_unit_test(test_optimize_map),
+        cmocka_unit_test(test_series),
         cmocka_unit_test(test_mpi_equals_serial),
     };
     return cmocka_run_group_tests_name("sweep", tests, NULL, NULL);

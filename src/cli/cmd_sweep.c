@@ -144,11 +144,17 @@ static void progress(int done, int total, double t0, int first_done)
     fflush(stderr);
 }
 
+/* The rows whose time series are written (--series): DIR/series/row_R.csv. */
+typedef struct {
+    const char *dir;           /* the sweep's folder */
+    const unsigned char *rows; /* one flag a row, or NULL: none */
+} series_sel;
+
 /* Row `row` of the sweep as one CSV line (with its newline) in line; on
  * failure the message names the row. */
 static bac_status row_line(const bac_scene fixed, double *const vals[NSWEPT],
                            const int nv[NSWEPT], long row, char *line, size_t cap, int *len,
-                           char *msg, size_t msgcap, int optimize)
+                           char *msg, size_t msgcap, int optimize, const series_sel *ser)
 {
     long q = row;
     int idx[NSWEPT];
@@ -168,16 +174,21 @@ static bac_status row_line(const bac_scene fixed, double *const vals[NSWEPT],
         bac_optimum o;
         bac_optimize_opts oo;
         bac_optimize_opts_default(&oo);
+        oo.speed = optimize != 2; /* 2: --eta-only */
         bac_status so = bac_optimize(&sc, &oo, &o, &err);
         if (so) {
             snprintf(msg, msgcap, "row %ld (nrods %d, aspect %g, amplitude %g): %s", row,
                      sc.nrods, sc.aspect, sc.amplitude, err.msg);
             return so;
         }
-        *len = snprintf(line, cap, "%ld,%d,%.12g,%.12g,%.17g,%.17g,%.17g,%.17g,%d,%d,%.6g,%.6g\n",
-                        row, sc.nrods, sc.aspect, sc.amplitude, o.nlambda_eta_max, o.eta_max,
-                        o.nlambda_speed_max, o.U_swim_at_speed_max, o.evaluations,
-                        o.coarse_evaluations, o.seconds_coarse, o.seconds_refine);
+        char speed[80] = ","; /* not asked (--eta-only): empty fields, not numbers */
+        if (oo.speed)
+            snprintf(speed, sizeof speed, "%.17g,%.17g", o.nlambda_speed_max,
+                     o.U_swim_at_speed_max);
+        *len = snprintf(line, cap, "%ld,%d,%.12g,%.12g,%.17g,%.17g,%s,%d,%d,%.6g,%.6g\n", row,
+                        sc.nrods, sc.aspect, sc.amplitude, o.nlambda_eta_max, o.eta_max, speed,
+                        o.evaluations, o.coarse_evaluations, o.seconds_coarse,
+                        o.seconds_refine);
         return BAC_OK;
     }
     bac_status st = bac_period_compute(&sc, NULL, &p, &err);
@@ -189,6 +200,20 @@ static bac_status row_line(const bac_scene fixed, double *const vals[NSWEPT],
             bac_period_free(&p);
         else
             snprintf(rft, sizeof rft, "%.17g", u1_rft);
+    }
+    if (st == BAC_OK && ser && ser->rows && ser->rows[row]) {
+        char sdir[PATH_MAX], name[64];
+        snprintf(sdir, sizeof sdir, "%s/series", ser->dir);
+        snprintf(name, sizeof name, "row_%ld.csv", row);
+        size_t clen = 0;
+        char *csv = bac_timeseries_csv(&p, &clen);
+        st = !csv ? bac_fail(&err, BAC_ENOMEM, "out of memory for the time series")
+                  : bac_out_prepare_dir(sdir, &err);
+        if (!st)
+            st = bac_out_write_atomic(sdir, name, csv, clen, &err);
+        free(csv);
+        if (st)
+            bac_period_free(&p);
     }
     if (st) {
         snprintf(msg, msgcap, "row %ld (nrods %d, aspect %g, amplitude %g, nlambda %g): %s", row,
@@ -212,7 +237,7 @@ enum { TAG_REQ = 11, TAG_TASK = 12 };
 /* A worker rank: ask rank 0 for a row, compute it, send the line back with
  * the next request ("!" and a message on failure); stop on row -1. */
 static int mpi_worker(const bac_scene fixed, double *const vals[NSWEPT], const int nv[NSWEPT],
-                      int optimize)
+                      int optimize, const series_sel *ser)
 {
     char buf[1024] = "";
     int n = 1;
@@ -224,7 +249,8 @@ static int mpi_worker(const bac_scene fixed, double *const vals[NSWEPT], const i
             return BAC_EXIT_OK;
         int len = 0;
         char msg[900];
-        if (row_line(fixed, vals, nv, task, buf, sizeof buf, &len, msg, sizeof msg, optimize)) {
+        if (row_line(fixed, vals, nv, task, buf, sizeof buf, &len, msg, sizeof msg, optimize,
+                     ser)) {
             snprintf(buf, sizeof buf, "!%s", msg);
             len = (int)strlen(buf);
         }
@@ -256,7 +282,7 @@ static int by_cost(const void *a, const void *b)
 int bac_cmd_sweep(int argc, char **argv)
 {
     const char *cmd = "sweep";
-    enum { O_OUT = BAC_CLI_OPT_OWN, O_RESUME, O_HELP, O_SHARD, O_OPTIMIZE, O_RANGE };
+    enum { O_OUT = BAC_CLI_OPT_OWN, O_RESUME, O_HELP, O_SHARD, O_OPTIMIZE, O_ETA_ONLY, O_SERIES, O_RANGE };
     struct option opts[64];
     size_t no = bac_cli_scene_options(opts, 48);
     /* the swept parameters take ranges instead of single values */
@@ -268,6 +294,8 @@ int bac_cmd_sweep(int argc, char **argv)
     opts[no++] = (struct option){"resume", no_argument, NULL, O_RESUME};
     opts[no++] = (struct option){"shard", required_argument, NULL, O_SHARD};
     opts[no++] = (struct option){"optimize", no_argument, NULL, O_OPTIMIZE};
+    opts[no++] = (struct option){"eta-only", no_argument, NULL, O_ETA_ONLY};
+    opts[no++] = (struct option){"series", required_argument, NULL, O_SERIES};
     opts[no++] = (struct option){"help", no_argument, NULL, O_HELP};
     opts[no++] = (struct option){NULL, 0, NULL, 0};
 
@@ -275,7 +303,9 @@ int bac_cmd_sweep(int argc, char **argv)
     bac_scene_defaults(&fixed);
     const char *ranges[NSWEPT] = {"16", "8.7", "0.84", "0.2"};
     const char *out = NULL;
-    int resume = 0, shard_k = 1, shard_m = 1, optimize = 0;
+    int resume = 0, shard_k = 1, shard_m = 1, optimize = 0, eta_only = 0;
+    const char *series_text = NULL;
+    unsigned char *series_rows = NULL;
     char msg[PATH_MAX + BAC_ERR_LEN + 128];
     bac_err err;
     bac_cli_getopt_start();
@@ -295,7 +325,13 @@ int bac_cmd_sweep(int argc, char **argv)
             resume = 1;
             break;
         case O_OPTIMIZE:
-            optimize = 1;
+            optimize = optimize ? optimize : 1;
+            break;
+        case O_ETA_ONLY:
+            eta_only = 1;
+            break;
+        case O_SERIES:
+            series_text = optarg;
             break;
         case O_SHARD: {
             char *end;
@@ -320,7 +356,12 @@ int bac_cmd_sweep(int argc, char **argv)
                    "whole and fsync'd; after a kill, --resume computes only what is missing.\n"
                    "--optimize: instead of every N_lambda, the N_lambda of the largest eta and\n"
                    "of the largest |U_swim| for each (nrods, aspect, amplitude), into\n"
-                   "DIR/optimize.csv (the eta_max map).\n"
+                   "DIR/optimize.csv (the eta_max map): a scan at preview, then Brent's\n"
+                   "method at --quality to 1%% of N_lambda, as bacillaria optimize.\n"
+                   "--eta-only: only the eta maximum (the speed columns are left empty).\n"
+                   "--series ROWS: also the time series of these rows (row numbers as a list\n"
+                   "or range, e.g. 0,5,10:20:1, or all) into DIR/series/row_R.csv, the columns\n"
+                   "of bacillaria run's timeseries.csv.\n"
                    "--shard K/M computes only the rows r with r mod M = K - 1 (a job array's\n"
                    "task K of M; give each its own DIR and concatenate the CSVs).\n");
             return BAC_EXIT_OK;
@@ -355,9 +396,14 @@ int bac_cmd_sweep(int argc, char **argv)
             }
         }
     }
+    if (eta_only && !optimize) {
+        status = bac_cli_error(cmd, BAC_EINPUT, "--eta-only needs --optimize");
+        goto done;
+    }
     if (optimize) { /* N_lambda is what is optimised: not swept */
         nv[3] = 1;
-        ranges[3] = "optimised in [0, 2]";
+        ranges[3] = eta_only ? "optimised in [0, 2], eta only" : "optimised in [0, 2]";
+        optimize = eta_only ? 2 : 1;
     }
     long total = 1;
     for (int k = 0; k < NSWEPT; k++)
@@ -367,6 +413,40 @@ int bac_cmd_sweep(int argc, char **argv)
         status = bac_cli_error(cmd, BAC_EINPUT, msg);
         goto done;
     }
+    if (series_text) {
+        if (optimize) {
+            status = bac_cli_error(cmd, BAC_EINPUT, "--series: an optimisation has no time "
+                                                    "series (drop --optimize)");
+            goto done;
+        }
+        series_rows = calloc((size_t)total, 1);
+        if (!series_rows) {
+            status = bac_cli_error(cmd, BAC_ENOMEM, "out of memory");
+            goto done;
+        }
+        if (!strcmp(series_text, "all")) {
+            memset(series_rows, 1, (size_t)total);
+        } else {
+            double *rv = NULL;
+            int nr = 0;
+            if ((st = bac_range_parse(series_text, "--series", &rv, &nr, &err))) {
+                status = bac_cli_error(cmd, st, err.msg);
+                goto done;
+            }
+            for (int i = 0; i < nr; i++) {
+                if (!(rv[i] >= 0 && rv[i] < total && rv[i] == floor(rv[i]))) {
+                    snprintf(msg, sizeof msg, "--series: %.17g is not a row number (0 to %ld)",
+                             rv[i], total - 1);
+                    free(rv);
+                    status = bac_cli_error(cmd, BAC_EINPUT, msg);
+                    goto done;
+                }
+                series_rows[(long)rv[i]] = 1;
+            }
+            free(rv);
+        }
+    }
+    series_sel ser = {.dir = out, .rows = series_rows};
 
 #ifdef BAC_MPI
     {
@@ -377,7 +457,7 @@ int bac_cmd_sweep(int argc, char **argv)
             MPI_Comm_size(MPI_COMM_WORLD, &mpi_size);
         }
         if (mpi_size > 1 && rank > 0) {
-            status = mpi_worker(fixed, vals, nv, optimize);
+            status = mpi_worker(fixed, vals, nv, optimize, &ser);
             goto done;
         }
         mpi_stopped = mpi_size <= 1;
@@ -560,7 +640,7 @@ int bac_cmd_sweep(int argc, char **argv)
         char line[1024];
         int len = 0;
         if ((st = row_line(fixed, vals, nv, row, line, sizeof line, &len, msg, sizeof msg,
-                           optimize))) {
+                           optimize, &ser))) {
             status = bac_cli_error(cmd, st, msg);
             free(done_rows);
             goto done;
@@ -591,6 +671,7 @@ done:
         close(fd);
     free(man);
     free(have);
+    free(series_rows);
     for (int k = 0; k < NSWEPT; k++)
         free(vals[k]);
     return status;
