@@ -181,35 +181,78 @@ static void test_render_small_frame(void **state)
     rmdir(dir);
 }
 
-/* figures: the plots of a sweep, PNG and PDF, from --from; bad input
+/* figures: every figure from the five data folders (tiny sweeps at preview
+ * here), PNG and PDF, the chronophotograph and the map's region; bad input
  * exits 2. */
 static void test_figures(void **state)
 {
     (void)state;
-    char sw[256], fig[256], path[320];
-    snprintf(sw, sizeof sw, "/tmp/bac_cli_%d_figsweep", (int)getpid());
-    snprintf(fig, sizeof fig, "/tmp/bac_cli_%d_figs", (int)getpid());
+    char d[128], fig[160], path[320], sub[200];
+    snprintf(d, sizeof d, "/tmp/bac_cli_%d_figdata", (int)getpid());
+    snprintf(fig, sizeof fig, "%s/out", d);
     result r;
-    run(&r, (const char *const[]){"sweep", "--nlambda", "0:1:0.5", "--nrods", "5,16", "--aspect",
-                                  "8.7", "--quality", "preview", "--out", sw, NULL});
-    assert_int_equal(r.status, 0);
-    run(&r, (const char *const[]){"figures", "--from", sw, "--out", fig, NULL});
+    const char *const sweeps[][14] = {
+        {"--nlambda", "0:1:0.5", "--nrods", "5,16", "--aspect", "8.7", NULL},
+        {"--nlambda", "0:1:0.5", "--nrods", "16", "--series", "all", NULL},
+        {"--nlambda", "0:1:0.5", "--nrods", "6", "--aspect", "2.2,8.7", NULL},
+        {"--body", "flagellum", "--nlambda", "0:1:0.5", "--nrods", "20", NULL},
+        {"--optimize", "--eta-only", "--nrods", "6,8", "--aspect", "2.2,4,8.7", NULL},
+    };
+    const char *subs[] = {"sweep", "series", "aspect", "flagellum", "map"};
+    for (int i = 0; i < 5; i++) {
+        const char *a[24];
+        int k = 0;
+        a[k++] = "sweep";
+        for (int j = 0; sweeps[i][j]; j++)
+            a[k++] = sweeps[i][j];
+        snprintf(sub, sizeof sub, "%s/%s", d, subs[i]);
+        a[k++] = "--quality";
+        a[k++] = "preview";
+        a[k++] = "--out";
+        a[k++] = sub;
+        a[k] = NULL;
+        run(&r, a);
+        assert_int_equal(r.status, 0);
+    }
+    run(&r, (const char *const[]){"figures", "--from", d, "--quality", "preview", "--out", fig,
+                                  NULL});
     if (r.status != 0)
         print_error("figures: %s\n", r.err);
     assert_int_equal(r.status, 0);
     const char *names[] = {"fig1_omega_max.png", "fig2_u_swim.pdf", "fig3_decomposition.png",
-                           "fig4_eta.pdf"};
-    for (int i = 0; i < 4; i++) {
+                           "fig4_eta.pdf", "fig4_aspect.png", "fig4_map.png",
+                           "fig4_map.pdf", "fig3_chronophotograph.png"};
+    for (int i = 0; i < 8; i++) {
         struct stat sb;
         snprintf(path, sizeof path, "%s/%s", fig, names[i]);
         assert_int_equal(stat(path, &sb), 0);
         assert_true(sb.st_size > 1000);
     }
+    /* the region: one row per N, the best cell inside its own band */
+    snprintf(path, sizeof path, "%s/map/region.csv", d);
+    FILE *f = fopen(path, "r");
+    assert_non_null(f);
+    char line[512];
+    assert_non_null(fgets(line, sizeof line, f));
+    int rows = 0;
+    while (fgets(line, sizeof line, f)) {
+        int n, in;
+        double e, pbest, nl, lo, hi, mean, sd;
+        assert_int_equal(sscanf(line, "%d,%lf,%lf,%lf,%lf,%lf,%d,%lf,%lf", &n, &e, &pbest, &nl,
+                                &lo, &hi, &in, &mean, &sd),
+                         9);
+        assert_true(lo <= pbest && pbest <= hi && in >= 1 && sd >= 0 && e > 0);
+        rows++;
+    }
+    fclose(f);
+    assert_int_equal(rows, 2);
     expect_bad((const char *const[]){"figures", NULL}, "--out", NULL);
     expect_bad((const char *const[]){"figures", "--from", "/nonexistent", "--out", fig, NULL},
                "cannot read", "/nonexistent");
+    expect_bad((const char *const[]){"figures", "--quality", "best", "--out", fig, NULL},
+               "--quality", "best");
     char cmd[700];
-    snprintf(cmd, sizeof cmd, "rm -rf '%s' '%s'", sw, fig);
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", d);
     assert_int_equal(system(cmd), 0);
 }
 

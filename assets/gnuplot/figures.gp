@@ -1,61 +1,228 @@
-# figures.gp: the sweep figures of MODEL.md section 8 from DIR/sweep.csv
-# (`bacillaria figures`, or by hand):
+# figures.gp: the figures of MODEL.md section 8 from the sweep folders that
+# `bacillaria figures` computes (or by hand, after `bacillaria figures`):
 #   gnuplot -e "dir='DIR'; out='OUT'" assets/gnuplot/figures.gp
-# Writes OUT/fig1_omega_max.{png,pdf}, fig2_u_swim.{png,pdf},
-# fig3_decomposition.{png,pdf}, fig4_eta.{png,pdf}. Columns of sweep.csv:
-# 1 row, 2 nrods, 3 aspect, 4 amplitude, 5 nlambda, 6 U_swim, 7 U_x,
-# 8 U1_swim, 9 U2_swim, 10 eta, 11 P_swim, 12 P_pull, 13 Omega_max, ...,
-# 19 U1_rft. One curve per colony size N, coloured along a scale. Restyle
-# freely.
+# Reads DIR/sweep/sweep.csv (N family at L_r/h = 8.7), DIR/series/ (N = 16,
+# N_lambda 0..1, time series in series/row_R.csv), DIR/aspect/sweep.csv
+# (N = 50, five shapes), DIR/flagellum/sweep.csv, DIR/map/grid.csv and
+# DIR/map/region.csv (made by `bacillaria figures` from map/optimize.csv).
+# Writes OUT/fig1_omega_max, fig2_u_swim, fig3_decomposition, fig4_eta,
+# fig4_aspect, fig4_map (.png and .pdf).
+# Columns of sweep.csv: 1 row, 2 nrods, 3 aspect, 4 amplitude, 5 nlambda,
+# 6 U_swim, 7 U_x, 8 U1_swim, 9 U2_swim, 10 eta, 11 P_swim, 12 P_pull,
+# 13 Omega_max, ..., 19 U1_rft. Time series: 1 t, 2 U'_x, 3 U'_z, 4 Omega,
+# 5 theta, 6 com_x, 7 com_z, 8 U1'_x, 9 U1'_z, 10 M_UOmega_x, 11 M_UOmega_z,
+# 12 gamma_dot, 13 P. Families of curves are coloured along one scale
+# (blue to red as the parameter grows). Restyle freely.
 if (!exists("dir")) dir = "."
 if (!exists("out")) out = dir
-f = dir."/sweep.csv"
+if (!exists("region_mean")) region_mean = NaN
+if (!exists("region_std")) region_std = NaN
+if (!exists("region_cells")) region_cells = 0
+f = dir."/sweep/sweep.csv"
+fs = dir."/series/sweep.csv"
+fa = dir."/aspect/sweep.csv"
+ff = dir."/flagellum/sweep.csv"
+fg = dir."/map/grid.csv"
+fr = dir."/map/region.csv"
 set datafile separator ","
 set key autotitle columnhead
-# the colony sizes in the sweep, in order
-stats f using 2 nooutput
-Nmin = STATS_min; Nmax = STATS_max
-sizes = system(sprintf("tail -n +2 '%s' | cut -d, -f2 | sort -n | uniq | tr '\\n' ' '", f))
-nN = words(sizes)
-col(i) = nN > 1 ? hsv2rgb(0.75 * (i - 1) / (nN - 1), 0.85, 0.85) : rgb(40, 80, 200)
+set datafile missing ""
+
 rgb(r, g, b) = 65536 * int(r) + 256 * int(g) + int(b)
+# one colour scale for every family: 0 -> blue, 1 -> red
+scale(x) = hsv2rgb(0.66 * (1 - x), 0.85, 0.85)
+uniq(file, c) = system(sprintf("tail -n +2 '%s' | cut -d, -f%d | sort -g | uniq | tr '\\n' ' '", file, c))
+
+sizes = uniq(f, 2)
+nN = words(sizes)
+col(i) = nN > 1 ? scale((i - 1.0) / (nN - 1)) : rgb(40, 80, 200)
 sel(n, c) = ($2 == n && $3 == 8.7) ? column(c) : NaN
+
+# the series rows and their N_lambda
+nS = words(uniq(fs, 1))
+snl(i) = real(system(sprintf("awk -F, 'NR == %d { print $5 }' '%s'", i + 2, fs)))
+sfile(i) = sprintf("%s/series/series/row_%d.csv", dir, i)
+scol(i) = nS > 1 ? scale(i / (nS - 1.0)) : rgb(40, 80, 200)
+
+shapes = uniq(fa, 3)
+nP = words(shapes)
+pcol(i) = nP > 1 ? scale((i - 1.0) / (nP - 1)) : rgb(40, 80, 200)
+asel(p, c) = (abs($3 - p) < 1e-9) ? column(c) : NaN
+
+# per-N maxima of eta and |U_swim| (figure 4's inset)
+array emax[nN]
+array umax[nN]
+do for [i=1:nN] {
+    n = word(sizes, i) + 0
+    stats f using (sel(n, 10)) nooutput
+    emax[i] = STATS_max
+    stats f using (abs(sel(n, 6))) nooutput
+    umax[i] = STATS_max
+}
+
 set grid
-set xlabel "N_{/Symbol l} (wavelengths along the colony)"
-set xrange [0:2]
-set key outside right top title "N" box
+nlabel = "N_{/Symbol l} (wavelengths along the colony)"
+
 do for [term in "pngcairo pdfcairo"] {
     ext = term eq "pngcairo" ? ".png" : ".pdf"
-    if (term eq "pngcairo") { set terminal pngcairo size 1000,600 font "DejaVu Sans,12" } else { set terminal pdfcairo size 7in,4.2in font "DejaVu Sans,10" }
+    if (term eq "pngcairo") { set terminal pngcairo size 1400,700 font "DejaVu Sans,12" } else { set terminal pdfcairo size 10in,5in font "DejaVu Sans,10" }
 
+    # ---- figure 1: Omega_max, with Omega(t) and <gamma_dot>(t) for N = 16
     set output out."/fig1_omega_max".ext
+    set multiplot
+    set origin 0, 0
+    set size 0.6, 1
+    set xrange [0:2]
+    set xlabel nlabel
     set ylabel "{/Symbol W}_{max} (1/T)"
     set title "peak rotation rate (L_r/h = 8.7)"
-    plot for [i=1:nN] f using 5:(sel(word(sizes, i) + 0, 13)) with linespoints pt 7 ps 0.6 lw 2 lc rgb col(i) title word(sizes, i)
+    set key outside right top title "N" box
+    plot for [i=1:nN] f using 5:(sel(word(sizes, i) + 0, 13)) with linespoints pt 7 ps 0.5 lw 2 lc rgb col(i) title word(sizes, i)
+    set key inside top right title "N_{/Symbol l}" box opaque font ",9" samplen 1.5
+    set xrange [0:1]
+    set xlabel "t / T"
+    set origin 0.6, 0.5
+    set size 0.4, 0.5
+    set title "N = 16: rotation rate" font ",11"
+    set ylabel "{/Symbol W}(t) (1/T)"
+    plot for [i=0:nS-1] sfile(i) using 1:4 with lines lw 2 lc rgb scol(i) title sprintf("%.1f", snl(i))
+    set origin 0.6, 0
+    set title "N = 16: mean shear" font ",11"
+    set ylabel "<d{/Symbol g}/dt>(t) (1/T)"
+    set key off
+    plot for [i=0:nS-1] sfile(i) using 1:12 with lines lw 2 lc rgb scol(i) notitle
+    unset multiplot
+    set title font ""
+    set xrange [0:2]
+    set xlabel nlabel
 
+    # ---- figure 2: U_swim with the backward and forward ranges shaded
     set output out."/fig2_u_swim".ext
+    set key outside right top title "N" box noopaque font ""
     set ylabel "U_{swim} (L_c / T)"
-    set title "swimming speed: backward (< 0, with the wave) and forward (L_r/h = 8.7)"
+    set title "swimming speed: backward (< 0, with the wave, red) and forward (blue) (L_r/h = 8.7)"
     set object 1 rect from graph 0, first -1e3 to graph 1, first 0 behind fc rgb "#f3e0e0" fs solid noborder
     set object 2 rect from graph 0, first 0 to graph 1, first 1e3 behind fc rgb "#e0ecf6" fs solid noborder
-    plot for [i=1:nN] f using 5:(sel(word(sizes, i) + 0, 6)) with linespoints pt 7 ps 0.6 lw 2 lc rgb col(i) title word(sizes, i), \
+    plot for [i=1:nN] f using 5:(sel(word(sizes, i) + 0, 6)) with linespoints pt 7 ps 0.5 lw 2 lc rgb col(i) title word(sizes, i), \
          0 with lines lc "black" dt 2 notitle
     unset object 1
     unset object 2
 
+    # ---- figure 3: the decomposition, and M_UOmega(t), Omega(t) for N = 16
     set output out."/fig3_decomposition".ext
+    set multiplot layout 2, 2 title "N = 16, L_r/h = 8.7"
     set ylabel "velocity (L_c / T)"
-    set title "U_{swim} = U1_{swim} + U2_{swim} and RFT's U1 (N = 16, L_r/h = 8.7)"
-    set key inside top right title "" box opaque
-    plot f using 5:(sel(16, 6)) with linespoints pt 7 ps 0.6 lw 2 lc rgb "#222222" title "U_{swim}", \
-         f using 5:(sel(16, 8)) with linespoints pt 5 ps 0.6 lw 2 lc rgb "#1e88e5" title "U1_{swim} (rotation suppressed)", \
-         f using 5:(sel(16, 9)) with linespoints pt 9 ps 0.6 lw 2 lc rgb "#e65100" title "U2_{swim} (from the rotation)", \
+    set title "(a) U_{swim} = U1_{swim} + U2_{swim}, and RFT's U1"
+    set key inside top right title "" box opaque font ",9"
+    plot f using 5:(sel(16, 6)) with linespoints pt 7 ps 0.5 lw 2 lc rgb "#222222" title "U_{swim}", \
+         f using 5:(sel(16, 8)) with linespoints pt 5 ps 0.5 lw 2 lc rgb "#1e88e5" title "U1_{swim} (rotation suppressed)", \
+         f using 5:(sel(16, 9)) with linespoints pt 9 ps 0.5 lw 2 lc rgb "#e65100" title "U2_{swim} (from the rotation)", \
          f using 5:(sel(16, 19)) with lines dt 3 lw 2 lc rgb "#8e24aa" title "U1 by RFT", \
          0 with lines lc "black" dt 2 notitle
-    set key outside right top title "N" box noopaque
+    set xrange [0:1]
+    set xlabel "t / T"
+    set key inside top right title "N_{/Symbol l}" box opaque font ",9" samplen 1.5
+    set title "(b) coupling M_{U{/Symbol W},z}(t)"
+    set ylabel "M_{U{/Symbol W},z} (L_c)"
+    plot for [i=0:nS-1] sfile(i) using 1:11 with lines lw 2 lc rgb scol(i) title sprintf("%.1f", snl(i))
+    set key off
+    set title "(c) coupling M_{U{/Symbol W},x}(t)"
+    set ylabel "M_{U{/Symbol W},x} (L_c)"
+    plot for [i=0:nS-1] sfile(i) using 1:10 with lines lw 2 lc rgb scol(i) notitle
+    set title "(d) rotation rate {/Symbol W}(t)"
+    set ylabel "{/Symbol W} (1/T)"
+    plot for [i=0:nS-1] sfile(i) using 1:4 with lines lw 2 lc rgb scol(i) notitle
+    unset multiplot
+    set xrange [0:2]
+    set xlabel nlabel
 
+    # ---- figure 4a: eta, inset eta / max versus U_swim / max
     set output out."/fig4_eta".ext
+    set multiplot
+    set origin 0, 0
+    set size 1, 1
     set ylabel "{/Symbol h} = P_{pull} / P_{swim}"
     set title "efficiency (L_r/h = 8.7)"
-    plot for [i=1:nN] f using 5:(sel(word(sizes, i) + 0, 10)) with linespoints pt 7 ps 0.6 lw 2 lc rgb col(i) title word(sizes, i)
+    set key outside right top title "N" box noopaque font ""
+    plot for [i=1:nN] f using 5:(sel(word(sizes, i) + 0, 10)) with linespoints pt 7 ps 0.5 lw 2 lc rgb col(i) title word(sizes, i)
+    set origin 0.43, 0.42
+    set size 0.36, 0.5
+    set object 3 rect from graph 0, graph 0 to graph 1, graph 1 behind fc rgb "white" fs solid
+    set title "{/Symbol h} / {/Symbol h}_{max} against U_{swim} / |U_{swim}|_{max}" font ",10"
+    set xlabel "U_{swim} / |U_{swim}|_{max}" font ",10"
+    set ylabel "{/Symbol h} / {/Symbol h}_{max}" font ",10"
+    set xrange [-1.05:1.05]
+    set yrange [0:1.05]
+    set key off
+    plot for [i=1:nN] f using (sel(word(sizes, i) + 0, 6) / umax[i]):(sel(word(sizes, i) + 0, 10) / emax[i]) with lines lw 1.5 lc rgb col(i) notitle
+    unset object 3
+    unset multiplot
+    set origin 0, 0
+    set size 1, 1
+    set title font ""
+    set xlabel nlabel font ""
+    set ylabel font ""
+    set xrange [0:2]
+    set autoscale y
+
+    # ---- figure 4b: eta against N_lambda for five shapes at N = 50, and the flagellum
+    set output out."/fig4_aspect".ext
+    set key outside right top title "L_r/h" box font ""
+    set ylabel "{/Symbol h} = P_{pull} / P_{swim}"
+    set title "efficiency of the 50-cell colony by cell shape, and of a flagellum as long (50 h, diameter h)"
+    set logscale y
+    set format y "10^{%L}"
+    plot for [i=1:nP] fa using 5:(asel(word(shapes, i) + 0, 10)) with linespoints pt 7 ps 0.5 lw 2 lc rgb pcol(i) title word(shapes, i), \
+         ff using 5:10 with linespoints pt 6 ps 0.6 lw 2 dt 2 lc rgb "black" title "flagellum"
+    unset logscale y
+    set format y "%g"
+
+    # ---- figure 4c, 4d: the eta_max map and the shapes within 15% of each N's best
+    set output out."/fig4_map".ext
+    set multiplot
+    set origin 0, 0
+    set size 0.62, 1
+    set logscale y
+    set ytics (2, 2.5, 3, 4, 5, 6, 8, 10, 12, 15, 20)
+    set xrange [*:*]
+    set yrange [*:*]
+    stats fg using 5 nooutput
+    xlo = STATS_min
+    stats fg using 6 nooutput
+    xhi = STATS_max
+    set xrange [xlo:xhi]
+    stats fg using 7 nooutput
+    ylo = STATS_min
+    stats fg using 8 nooutput
+    set yrange [ylo:STATS_max]
+    set xlabel "N (cells in the colony)"
+    set ylabel "L_r / h"
+    set cblabel "{/Symbol h}_{max} = max over N_{/Symbol l} of {/Symbol h}"
+    set palette defined (0 '#440154', 0.125 '#472d7b', 0.25 '#3b528b', 0.375 '#2c728e', 0.5 '#21918c', 0.625 '#28ae80', 0.75 '#5ec962', 0.875 '#addc30', 1 '#fde725')  # viridis
+    set title "(c) {/Symbol h}_{max}; white: the band within 15% of each N's best, x: the best shape"
+    set key inside bottom right box opaque font ",9" title ""
+    plot fg using 1:2:5:6:7:8:3 with boxxyerror fs solid 1.0 noborder lc palette notitle, \
+         fr using 1:5 with linespoints lw 2.5 pt 7 ps 0.6 lc rgb "white" notitle, \
+         fr using 1:6 with linespoints lw 2.5 pt 7 ps 0.6 lc rgb "white" notitle, \
+         fr using 1:3 with points pt 2 ps 1.6 lw 2.5 lc rgb "#ff4081" title "best L_r/h for each N"
+    unset logscale y
+    set ytics autofreq
+    set origin 0.65, 0
+    set size 0.35, 1
+    set autoscale y
+    set xrange [xlo:xhi]
+    set offsets 0, 0, 1, 1
+    set title sprintf("(d) L_r/h inside the 15%% band\nmean %.2f, s.d. %.2f (%d cells)", region_mean, region_std, region_cells) font ",11"
+    set ylabel "L_r / h"
+    set key inside top left box opaque font ",9" title ""
+    set object 4 rect from graph 0, first region_mean - region_std to graph 1, first region_mean + region_std behind fc rgb "#e8e8f4" fs solid noborder
+    plot fr using 1:8:9 with yerrorbars pt 7 ps 0.8 lw 2 lc rgb "#3949ab" title "mean {/Symbol \261} s.d. for each N", \
+         region_mean with lines lw 2 dt 2 lc rgb "#222222" title "over all N"
+    unset object 4
+    set offsets 0, 0, 0, 0
+    unset multiplot
+    set origin 0, 0
+    set size 1, 1
+    set title font ""
+    set autoscale
 }

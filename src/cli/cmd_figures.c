@@ -1,17 +1,35 @@
 /*
  * cmd_figures.c: `bacillaria figures [--from DIR] [--quality Q] --out DIR`,
- * the sweep figures of MODEL.md section 8 (PNG and PDF) drawn by gnuplot
- * from a sweep's CSV with assets/gnuplot/figures.gp (restyle it there).
+ * every figure of MODEL.md section 8 (PNG and PDF) drawn by gnuplot from
+ * sweep data with assets/gnuplot/figures.gp (restyle it there), plus the
+ * chronophotograph of figure 3 from the renderer.
  *
- * With --from, DIR/sweep.csv is plotted as it is. Without, the sweep the
- * figures need is run first into OUT/sweep (N_lambda 0:2:0.05 for N = 10,
- * 16, 20, 30, 40, 50, 60 at L_r/h = 8.7, at the given quality; restartable
- * like any sweep). Figures so far: 1 (Omega_max), 2 (U_swim with the
- * backward and forward ranges shaded), 3a (U_swim, U1_swim, U2_swim and
- * RFT's U1 for N = 16) and 4a (eta); the insets, the eta_max map and the
- * aspect-ratio and flagellum curves of figure 4 are still to come.
+ * The data, one sweep folder each (with --from, DIR holds them as a previous
+ * run left them in OUT; without, they are computed into OUT first at the
+ * given quality, each restartable like any sweep):
+ *   sweep/     N_lambda 0:2:0.05 for N = 10, 16, 20..60 step 10, L_r/h = 8.7
+ *              (figures 1, 2, 3a, 4a)
+ *   series/    N = 16, L_r/h = 8.7, N_lambda 0:1:0.2 with every row's time
+ *              series (the insets of figure 1, figure 3b-d)
+ *   aspect/    N = 50, N_lambda 0:2:0.05, L_r/h = 2.2, 4, 8.7, 12.8, 20.85
+ *              (figure 4b)
+ *   flagellum/ the flagellum as long as the 50-cell colony, N_lambda
+ *              0:2:0.05 (figure 4b's comparison curve)
+ *   map/       the eta_max map, sweep --optimize --eta-only over N 10..60
+ *              step 5 and 12 shapes L_r/h 2.2..20.85 (figure 4c, 4d)
+ * From map/optimize.csv this command derives map/grid.csv (each cell with
+ * its rectangle for the picture and eta_max over the best of its N) and
+ * map/region.csv: for each N the largest eta_max, the cells within 15% of it
+ * (eta_max >= 0.85 max_N), the boundary of the connected band around the
+ * best cell (interpolated linearly in ln(L_r/h) where the ratio crosses
+ * 0.85), and the mean and standard deviation of L_r/h over the cells inside
+ * (every grid cell counts once: a statistic of the grid as computed, stated
+ * as such). The mean and deviation over all N are printed and drawn.
+ * The fastest backward mode of figure 3 (N = 16, L_r/h = 8.7) is located by
+ * bac_optimize to 1% of N_lambda and rendered as a chronophotograph.
  */
 #include <limits.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -20,6 +38,176 @@
 
 #include "cli/cli.h"
 #include "io/output.h"
+#include "model/optimize.h"
+
+#define MAP_MAX 4096
+
+/* Run sweep into DIR/sub with the given arguments, resuming what is there. */
+static int run_sweep(const char *data, const char *sub, const char *base, const char *quality,
+                     const char *const *args)
+{
+    char dir[PATH_MAX], json[PATH_MAX + 32];
+    snprintf(dir, sizeof dir, "%s/%s", data, sub);
+    snprintf(json, sizeof json, "%s/%s.json", dir, base);
+    struct stat sb;
+    char *argv[40];
+    int n = 0;
+    argv[n++] = "sweep";
+    for (int i = 0; args[i] && n < 32; i++)
+        argv[n++] = (char *)args[i];
+    argv[n++] = "--quality";
+    argv[n++] = (char *)quality;
+    argv[n++] = "--out";
+    argv[n++] = dir;
+    if (stat(json, &sb) == 0)
+        argv[n++] = "--resume";
+    argv[n] = NULL;
+    fprintf(stderr, "figures: data %s\n", dir);
+    return bac_cmd_sweep(n, argv);
+}
+
+typedef struct {
+    int nrods;
+    double aspect, eta, nlambda;
+} cell;
+
+static int by_cell(const void *a, const void *b)
+{
+    const cell *x = a, *y = b;
+    if (x->nrods != y->nrods)
+        return x->nrods - y->nrods;
+    return (x->aspect > y->aspect) - (x->aspect < y->aspect);
+}
+
+/* map/grid.csv and map/region.csv from map/optimize.csv; the mean and
+ * deviation of L_r/h over every cell inside, and the cells inside. */
+static int map_region(const char *mapdir, double *mean, double *sd, int *inside, char *msg,
+                      size_t cap)
+{
+    char path[PATH_MAX + 32];
+    snprintf(path, sizeof path, "%s/optimize.csv", mapdir);
+    FILE *f = fopen(path, "r");
+    if (!f) {
+        snprintf(msg, cap, "cannot read '%s'", path);
+        return BAC_EXIT_INPUT;
+    }
+    static cell c[MAP_MAX];
+    int n = 0;
+    char line[2048];
+    int lineno = 0;
+    while (fgets(line, sizeof line, f)) {
+        if (++lineno == 1)
+            continue;
+        long row;
+        double amp;
+        if (n >= MAP_MAX || sscanf(line, "%ld,%d,%lf,%lf,%lf,%lf", &row, &c[n].nrods,
+                                   &c[n].aspect, &amp, &c[n].nlambda, &c[n].eta) != 6) {
+            fclose(f);
+            snprintf(msg, cap, "%s:%d: not a row of sweep --optimize (or more than %d rows)",
+                     path, lineno, MAP_MAX);
+            return BAC_EXIT_INPUT;
+        }
+        n++;
+    }
+    fclose(f);
+    if (n == 0) {
+        snprintf(msg, cap, "%s: no rows", path);
+        return BAC_EXIT_INPUT;
+    }
+    qsort(c, (size_t)n, sizeof *c, by_cell);
+    char *grid = NULL, *reg = NULL;
+    size_t glen = 0, rlen = 0;
+    FILE *g = open_memstream(&grid, &glen), *r = open_memstream(&reg, &rlen);
+    if (!g || !r) {
+        if (g)
+            fclose(g);
+        free(grid);
+        snprintf(msg, cap, "out of memory");
+        return -1;
+    }
+    fprintf(g, "nrods,aspect,eta_max,ratio,nrods_lo,nrods_hi,aspect_lo,aspect_hi,inside,"
+               "nlambda_eta_max\n");
+    fprintf(r, "nrods,eta_max_N,aspect_at_max,nlambda_at_max,band_lo,band_hi,inside,"
+               "aspect_mean,aspect_std\n");
+    /* the N values, for the cells' widths along N */
+    int Ns[MAP_MAX], nN = 0;
+    for (int i = 0; i < n; i++)
+        if (nN == 0 || Ns[nN - 1] != c[i].nrods)
+            Ns[nN++] = c[i].nrods;
+    double s1 = 0, s2 = 0;
+    int cnt = 0;
+    for (int in = 0, i0 = 0; in < nN; in++) {
+        int i1 = i0;
+        while (i1 < n && c[i1].nrods == Ns[in])
+            i1++;
+        /* cells i0 .. i1-1, sorted by aspect */
+        int best = i0;
+        for (int i = i0; i < i1; i++)
+            if (c[i].eta > c[best].eta)
+                best = i;
+        double mx = c[best].eta, m1 = 0, m2 = 0;
+        int k = 0;
+        double nlo = in > 0 ? 0.5 * (Ns[in - 1] + Ns[in]) : Ns[in] - 0.5 * (nN > 1 ? Ns[1] - Ns[0] : 1);
+        double nhi = in < nN - 1 ? 0.5 * (Ns[in] + Ns[in + 1])
+                                 : Ns[in] + 0.5 * (nN > 1 ? Ns[nN - 1] - Ns[nN - 2] : 1);
+        for (int i = i0; i < i1; i++) {
+            double ratio = mx > 0 ? c[i].eta / mx : 0;
+            int ins = ratio >= 0.85;
+            /* geometric midpoints between neighbouring shapes */
+            double plo = i > i0 ? sqrt(c[i - 1].aspect * c[i].aspect)
+                                : c[i].aspect / (i + 1 < i1 ? sqrt(c[i + 1].aspect / c[i].aspect) : 1.1);
+            double phi = i + 1 < i1 ? sqrt(c[i].aspect * c[i + 1].aspect)
+                                    : c[i].aspect * (i > i0 ? sqrt(c[i].aspect / c[i - 1].aspect) : 1.1);
+            fprintf(g, "%d,%.12g,%.17g,%.17g,%.12g,%.12g,%.12g,%.12g,%d,%.17g\n", c[i].nrods,
+                    c[i].aspect, c[i].eta, ratio, nlo, nhi, plo, phi, ins, c[i].nlambda);
+            if (ins) {
+                m1 += c[i].aspect;
+                m2 += c[i].aspect * c[i].aspect;
+                k++;
+            }
+        }
+        /* the connected band around the best cell, its ends interpolated */
+        int lo = best, hi = best;
+        while (lo > i0 && c[lo - 1].eta >= 0.85 * mx)
+            lo--;
+        while (hi < i1 - 1 && c[hi + 1].eta >= 0.85 * mx)
+            hi++;
+        double blo = c[lo].aspect, bhi = c[hi].aspect;
+        if (lo > i0) {
+            double ra = c[lo - 1].eta / mx, rb = c[lo].eta / mx, w = (0.85 - ra) / (rb - ra);
+            blo = exp(log(c[lo - 1].aspect) + w * (log(c[lo].aspect) - log(c[lo - 1].aspect)));
+        }
+        if (hi < i1 - 1) {
+            double ra = c[hi].eta / mx, rb = c[hi + 1].eta / mx, w = (ra - 0.85) / (ra - rb);
+            bhi = exp(log(c[hi].aspect) + w * (log(c[hi + 1].aspect) - log(c[hi].aspect)));
+        }
+        double mean_n = m1 / k, var = m2 / k - mean_n * mean_n;
+        fprintf(r, "%d,%.17g,%.12g,%.17g,%.12g,%.12g,%d,%.12g,%.12g\n", Ns[in], mx,
+                c[best].aspect, c[best].nlambda, blo, bhi, k, mean_n, sqrt(var > 0 ? var : 0));
+        fprintf(g, "\n"); /* a blank line between the N blocks */
+        s1 += m1;
+        s2 += m2;
+        cnt += k;
+        i0 = i1;
+    }
+    fclose(g);
+    fclose(r);
+    bac_err err;
+    int st = bac_out_write_atomic(mapdir, "grid.csv", grid, glen, &err);
+    if (!st)
+        st = bac_out_write_atomic(mapdir, "region.csv", reg, rlen, &err);
+    free(grid);
+    free(reg);
+    if (st) {
+        snprintf(msg, cap, "%s", err.msg);
+        return BAC_EXIT_INPUT;
+    }
+    *mean = s1 / cnt;
+    double var = s2 / cnt - *mean * *mean;
+    *sd = sqrt(var > 0 ? var : 0);
+    *inside = cnt;
+    return BAC_EXIT_OK;
+}
 
 int bac_cmd_figures(int argc, char **argv)
 {
@@ -35,10 +223,13 @@ int bac_cmd_figures(int argc, char **argv)
         else if (!strcmp(argv[i], "--help")) {
             printf("usage: bacillaria figures [--from DIR] [--quality preview|standard|fine] "
                    "--out DIR\n\n"
-                   "The figures of the model's section 8 as PNG and PDF, drawn by gnuplot with\n"
-                   "assets/gnuplot/figures.gp from DIR/sweep.csv (--from), or from a sweep run\n"
-                   "first into OUT/sweep (N_lambda 0:2:0.05, N = 10, 16, 20..60 step 10,\n"
-                   "L_r/h = 8.7).\n");
+                   "Every figure of the model's section 8 as PNG and PDF, drawn by gnuplot with\n"
+                   "assets/gnuplot/figures.gp, and the chronophotograph of the fastest backward\n"
+                   "mode. The data are five sweep folders (sweep, series, aspect, flagellum,\n"
+                   "map): read from DIR (--from, as a previous run left them in its OUT), or\n"
+                   "computed first into OUT at --quality (default standard; restartable: run\n"
+                   "the same command again after a kill). At standard this takes about 40\n"
+                   "minutes on 2 cores, most of it the eta_max map.\n");
             return BAC_EXIT_OK;
         } else {
             char msg[600];
@@ -48,47 +239,108 @@ int bac_cmd_figures(int argc, char **argv)
     }
     if (!out)
         return bac_cli_error(cmd, BAC_EINPUT, "--out DIR is required");
+    int q = !strcmp(quality, "preview") ? 0 : !strcmp(quality, "standard") ? 1
+                                          : !strcmp(quality, "fine")       ? 2
+                                                                           : -1;
+    if (q < 0) {
+        char msg[200];
+        snprintf(msg, sizeof msg, "--quality must be preview, standard or fine, got '%.64s'",
+                 quality);
+        return bac_cli_error(cmd, BAC_EINPUT, msg);
+    }
     bac_err err;
     if (bac_out_prepare_dir(out, &err))
         return bac_cli_error(cmd, BAC_EINPUT, err.msg);
-    char data[PATH_MAX], csv[PATH_MAX + 16], script[PATH_MAX];
-    if (from) {
-        snprintf(data, sizeof data, "%s", from);
-    } else {
-        snprintf(data, sizeof data, "%s/sweep", out);
-        struct stat sb;
-        char json[PATH_MAX + 16];
-        snprintf(json, sizeof json, "%s/sweep.json", data);
-        int resume = stat(json, &sb) == 0;
-        char *args[] = {"sweep", "--nlambda", "0:2:0.05", "--nrods", "10,16,20:60:10",
-                        "--aspect", "8.7", "--quality", (char *)quality, "--out", data,
-                        resume ? "--resume" : NULL, NULL};
-        int n = resume ? 12 : 11;
-        int st = bac_cmd_sweep(n, args);
-        if (st)
+    const char *data = from ? from : out;
+    int st;
+    if (!from) {
+        if ((st = run_sweep(data, "sweep", "sweep", quality,
+                            (const char *const[]){"--nlambda", "0:2:0.05", "--nrods",
+                                                  "10,16,20:60:10", "--aspect", "8.7", NULL})) ||
+            (st = run_sweep(data, "series", "sweep", quality,
+                            (const char *const[]){"--nlambda", "0:1:0.2", "--nrods", "16",
+                                                  "--aspect", "8.7", "--series", "all",
+                                                  NULL})) ||
+            (st = run_sweep(data, "aspect", "sweep", quality,
+                            (const char *const[]){"--nlambda", "0:2:0.05", "--nrods", "50",
+                                                  "--aspect", "2.2,4,8.7,12.8,20.85", NULL})) ||
+            (st = run_sweep(data, "flagellum", "sweep", quality,
+                            (const char *const[]){"--body", "flagellum", "--nlambda",
+                                                  "0:2:0.05", "--nrods", "50", NULL})) ||
+            (st = run_sweep(data, "map", "optimize", quality,
+                            (const char *const[]){"--optimize", "--eta-only", "--nrods",
+                                                  "10:60:5", "--aspect",
+                                                  "2.2,2.7,3.3,4,4.8,5.8,7,8.7,10.5,12.8,16,"
+                                                  "20.85",
+                                                  NULL})))
             return st;
     }
-    snprintf(csv, sizeof csv, "%s/sweep.csv", data);
-    if (access(csv, R_OK) != 0) {
-        char msg[PATH_MAX + 64];
-        snprintf(msg, sizeof msg, "cannot read '%s'", csv);
-        return bac_cli_error(cmd, BAC_EINPUT, msg);
+    const char *need[] = {"sweep/sweep.csv", "series/sweep.csv", "aspect/sweep.csv",
+                          "flagellum/sweep.csv", "map/optimize.csv"};
+    for (size_t i = 0; i < sizeof need / sizeof need[0]; i++) {
+        char p[PATH_MAX + 64];
+        snprintf(p, sizeof p, "%s/%s", data, need[i]);
+        if (access(p, R_OK) != 0) {
+            char msg[2 * PATH_MAX];
+            snprintf(msg, sizeof msg, "cannot read '%s' (the data of the figures; run "
+                                      "figures without --from to compute them)",
+                     p);
+            return bac_cli_error(cmd, BAC_EINPUT, msg);
+        }
     }
+    char msg[3 * PATH_MAX], mapdir[PATH_MAX];
+    snprintf(mapdir, sizeof mapdir, "%s/map", data);
+    double rmean, rsd;
+    int rin;
+    if ((st = map_region(mapdir, &rmean, &rsd, &rin, msg, sizeof msg)))
+        return bac_cli_error(cmd, st < 0 ? BAC_ENOMEM : BAC_EINPUT, msg);
+
+    /* figure 3's chronophotograph: the fastest backward mode of N = 16 */
+    bac_scene sc;
+    bac_scene_defaults(&sc);
+    sc.quality = q;
+    bac_optimize_opts oo;
+    bac_optimize_opts_default(&oo);
+    bac_optimum o;
+    if ((st = bac_optimize(&sc, &oo, &o, &err)))
+        return bac_cli_error(cmd, st, err.msg);
+    char nl[32], chrono[PATH_MAX + 16];
+    snprintf(nl, sizeof nl, "%.6f", o.nlambda_speed_max);
+    snprintf(chrono, sizeof chrono, "%s/chrono", out);
+    char *rargs[] = {"render", "--chronophotograph", "--nlambda", nl, "--quality",
+                     (char *)quality, "--size", "1200x900", "--out", chrono, NULL};
+    if ((st = bac_cmd_render(10, rargs)))
+        return st;
+    char src[PATH_MAX + 64], dst[PATH_MAX + 64];
+    snprintf(src, sizeof src, "%s/chronophotograph.png", chrono);
+    snprintf(dst, sizeof dst, "%s/fig3_chronophotograph.png", out);
+    if (rename(src, dst) != 0) {
+        snprintf(msg, sizeof msg, "cannot move '%s' to '%s'", src, dst);
+        return bac_cli_error(cmd, BAC_EIO, msg);
+    }
+    rmdir(chrono);
+
+    char script[PATH_MAX];
     if (!bac_cli_find_data("assets/gnuplot/figures.gp", script, sizeof script))
         return bac_cli_error(cmd, BAC_EINPUT,
                              "cannot find assets/gnuplot/figures.gp (set BAC_DATA)");
-    char expr[2 * PATH_MAX + 32];
-    snprintf(expr, sizeof expr, "dir='%s'; out='%s'", data, out);
+    char expr[2 * PATH_MAX + 256];
+    snprintf(expr, sizeof expr,
+             "dir='%s'; out='%s'; region_mean=%.6g; region_std=%.6g; region_cells=%d; "
+             "nl_back=%.6g",
+             data, out, rmean, rsd, rin, o.nlambda_speed_max);
     int code = bac_cli_gnuplot(script, expr);
     if (code != 0) {
-        char msg[128];
         snprintf(msg, sizeof msg, "gnuplot failed (status %d; is gnuplot installed? "
                                   "scripts/install-deps)",
                  code);
         return bac_cli_error(cmd, code == -1 || code == 127 ? BAC_EINPUT : BAC_EIO, msg);
     }
-    printf("wrote %s/fig1_omega_max, fig2_u_swim, fig3_decomposition, fig4_eta (.png, .pdf) "
-           "from %s\n",
-           out, csv);
+    printf("wrote %s/fig1_omega_max, fig2_u_swim, fig3_decomposition, fig4_eta, "
+           "fig4_aspect, fig4_map (.png, .pdf) and fig3_chronophotograph.png (N_lambda %.4f, "
+           "U_swim %.4f L_c/T) from %s\n"
+           "eta_max map: L_r/h within 15%% of each N's best: mean %.3g, standard deviation "
+           "%.3g (%d cells)\n",
+           out, o.nlambda_speed_max, o.U_swim_at_speed_max, data, rmean, rsd, rin);
     return BAC_EXIT_OK;
 }
