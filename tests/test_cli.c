@@ -434,7 +434,7 @@ static void test_flagellum(void **state)
     assert_string_equal(json_string_value(json_object_get(j, "body")), "flagellum");
     assert_true(json_number_value(json_object_get(j, "wave_angle")) == 45.0);
     assert_true(json_number_value(json_object_get(j, "U_swim")) > 0.0);
-    assert_int_equal(json_integer_value(json_object_get(j, "blobs_per_rod")), 91);
+    assert_int_equal(json_integer_value(json_object_get(j, "blobs_per_rod")), 365);
     json_decref(j);
 
     const char *refuse = "body flagellum is not supported, only the colony";

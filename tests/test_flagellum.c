@@ -10,8 +10,9 @@
  *   curve is inextensible: neighbouring blobs sit one arclength spacing s
  *   apart along it, so their distance d obeys 0 <= s - d <= kappa^2 s^3 / 24
  *   (kappa <= psi0 k the largest curvature);
- * - the layout: the calibrated rod of aspect L/h up to 30, beyond it a and
- *   s of aspect 30 with n_b = round(L / s);
+ * - the layout: the calibrated rod of aspect L/h up to 30 at a quarter of
+ *   the preset's spacing, beyond it a and s of aspect 30 with its end
+ *   inset kept;
  * - N_lambda = 0: straight and steady, nothing swims, no power (1e-12);
  * - the half-period shortcut equals the full period (1e-12);
  * - it swims against the wave (U_swim > 0) and U_swim = U1_swim + U2_swim;
@@ -172,40 +173,42 @@ static void test_body_frame_and_inextensible(void **state)
             }
 }
 
-/* Up to 30 h the calibrated rod of aspect L/h; beyond, a and s of aspect
- * 30 and n_b = round(L / s) with (n_b - 1) s <= L. */
+/* Up to 30 h the calibrated rod of aspect L/h at a quarter of the preset's
+ * spacing; beyond, a and s of that line at aspect 30, its end inset D kept:
+ * (n_b - 1) s = L - D, s stretched by less than 1 / (2 n_b). */
 static void test_layout(void **state)
 {
     (void)state;
     bac_err err;
-    bac_layout lf, lr;
-    bac_scene f = flagellum(20, 1.0, 45.0), r;
-    bac_scene_defaults(&r);
-    r.aspect = 20.0;
+    bac_layout lf;
+    bac_calib c;
+    bac_scene f = flagellum(20, 1.0, 45.0);
     assert_int_equal(bac_scene_layout(&f, &lf, &err), BAC_OK);
-    assert_int_equal(bac_scene_layout(&r, &lr, &err), BAC_OK);
+    assert_int_equal(bac_calibrate_spaced(20.0, 0.55 / 4, &c, &err), BAC_OK);
     assert_int_equal(lf.rule, BAC_LAYOUT_CALIBRATED);
-    assert_int_equal(lf.blobs_per_rod, lr.blobs_per_rod);
-    assert_true(lf.blob_radius == lr.blob_radius && lf.blob_spacing == lr.blob_spacing);
+    assert_int_equal(lf.blobs_per_rod, c.layout.blobs_per_rod);
+    assert_true(lf.blob_radius == c.layout.blob_radius &&
+                lf.blob_spacing == c.layout.blob_spacing);
 
     const int ns[] = {31, 50, 200};
-    r.aspect = 30.0;
-    assert_int_equal(bac_scene_layout(&r, &lr, &err), BAC_OK);
+    assert_int_equal(bac_calibrate_spaced(30.0, 0.55 / 4, &c, &err), BAC_OK);
+    double s30 = c.layout.blob_spacing, inset = 30.0 - (c.layout.blobs_per_rod - 1) * s30;
+    assert_true(inset > 0 && inset < 1.0); /* 0.207 h measured (standard) */
     for (int i = 0; i < 3; i++) {
         f = flagellum(ns[i], 1.0, 45.0);
         assert_int_equal(bac_scene_layout(&f, &lf, &err), BAC_OK);
         assert_int_equal(lf.rule, BAC_LAYOUT_FLAGELLUM_LONG);
-        assert_true(lf.blob_radius == lr.blob_radius && lf.blob_spacing == lr.blob_spacing);
+        assert_true(lf.blob_radius == c.layout.blob_radius);
         double s = lf.blob_spacing;
-        assert_true((lf.blobs_per_rod - 1) * s <= ns[i] * (1 + 1e-12));
-        assert_true(abs(lf.blobs_per_rod - (int)lround(ns[i] / s)) <= 1);
+        assert_true(fabs((lf.blobs_per_rod - 1) * s - (ns[i] - inset)) <= 1e-9 * ns[i]);
+        assert_true(fabs(s / s30 - 1.0) < 0.5 / lf.blobs_per_rod);
         bac_colony col;
         init(&col, &f);
         assert_int_equal(bac_colony_blobs(&col), lf.blobs_per_rod);
     }
     f = flagellum(50, 1.0, 45.0);
     assert_int_equal(bac_scene_layout(&f, &lf, &err), BAC_OK);
-    assert_int_equal(lf.blobs_per_rod, 91); /* standard: s = 0.552 h */
+    assert_int_equal(lf.blobs_per_rod, 365); /* standard: s = 0.137 h */
 }
 
 /* N_lambda = 0: psi = psi0 sin(2 pi t) is uniform along the filament, which

@@ -45,12 +45,19 @@
  * cylinder are reported (NaN outside 2..30).
  *
  * Body flagellum: the same rules with L_r replaced by the flagellum's
- * length L = nrods h (one "rod": blobs-per-rod is its blob count), except
- * that with the layout automatic and L > 30 h, beyond the reference, a and
- * s are those of the calibrated line at aspect 30 and
- * n_b = max(2, round(L / s)), reduced until (n_b - 1) s <= L
- * (BAC_LAYOUT_FLAGELLUM_LONG): the friction per length of a long line is
- * set by a and s. rod-model rings is refused for the flagellum.
+ * length L = nrods h (one "rod": blobs-per-rod is its blob count) and the
+ * preset's spacing target divided by BAC_FLAGELLUM_REFINE = 4 (measured: at
+ * the colony's spacings a bent filament's U_swim is 1.1% (standard) off its
+ * converged value, against 1e-3 for the colony; at a quarter of them the
+ * errors are those in the README's flagellum table). With the layout
+ * automatic and L > 30 h, beyond the reference, a and s are those of the
+ * calibrated line at aspect 30, which also fixes its end inset
+ * D = 30 - (n_30 - 1) s_30 (how far the end blobs sit inside the ends);
+ * then n_b - 1 = round((L - D) / s_30) and s = (L - D) / (n_b - 1), a
+ * stretch of less than 1 / (2 n_b) (BAC_LAYOUT_FLAGELLUM_LONG): the friction
+ * per length of a long line is set by a and s, and keeping the inset makes
+ * the layout converge steadily with the spacing (rounding L / s alone made
+ * the covered length jump). rod-model rings is refused for the flagellum.
  *
  * Automatic samples per period (bac_scene_samples), measured, not guessed:
  * the time series are smooth and periodic, so the trapezoidal rule converges
@@ -111,6 +118,46 @@
 
 #define AUTO_BLOB_RADIUS 0.5
 #define LAYOUT_REL_TOL 1e-12
+#define BAC_FLAGELLUM_REFINE 4.0 /* the flagellum's spacing: the preset's / 4 */
+
+/* The flagellum's calibrations, remembered: at a quarter of the colony's
+ * spacing the line has 4 times the blobs and its fit costs seconds (219
+ * blobs at L/h = 30, standard), and a sweep over N_lambda would redo the
+ * same fit every row. The fit is deterministic, so a cached result is the
+ * result; the cache is a fixed table behind an OpenMP critical section
+ * (period samples run in threads), never freed (static storage). */
+#define FLAG_CACHE 16
+static bac_status flagellum_calib(double p, double spacing, bac_calib *out, bac_err *err)
+{
+    static struct {
+        double p, spacing;
+        bac_calib c;
+    } cache[FLAG_CACHE];
+    static int used = 0, next = 0;
+    int hit = 0;
+#pragma omp critical(bac_flagellum_calib)
+    for (int i = 0; i < used; i++)
+        if (cache[i].p == p && cache[i].spacing == spacing) {
+            *out = cache[i].c;
+            hit = 1;
+            break;
+        }
+    if (hit)
+        return BAC_OK;
+    bac_status st = bac_calibrate_spaced(p, spacing, out, err);
+    if (st)
+        return st;
+#pragma omp critical(bac_flagellum_calib)
+    {
+        cache[next].p = p;
+        cache[next].spacing = spacing;
+        cache[next].c = *out;
+        next = (next + 1) % FLAG_CACHE;
+        if (used < FLAG_CACHE)
+            used++;
+    }
+    return BAC_OK;
+}
 
 static const bac_param params[] = {
     {"nrods", "N", "1", BAC_PARAM_INT, 2, 1000, 0, 0, 16, 0,
@@ -474,14 +521,14 @@ bac_status bac_scene_layout(const bac_scene *scene, bac_layout *layout,
     if (flag && scene->blob_radius == 0 && scene->blob_spacing == 0 &&
         scene->blobs_per_rod == 0 && len > BAC_CALIB_P_MAX) {
         bac_calib c;
-        st = bac_calibrate_spaced(BAC_CALIB_P_MAX, bac_quality_preset(scene->quality).spacing,
-                                  &c, err);
+        st = flagellum_calib(BAC_CALIB_P_MAX,
+                             bac_quality_preset(scene->quality).spacing / BAC_FLAGELLUM_REFINE,
+                             &c, err);
         if (st)
             return st;
         double sp = c.layout.blob_spacing;
-        double r = round(len / sp);
-        while (r > 2 && (r - 1) * sp > len * (1 + LAYOUT_REL_TOL))
-            r--;
+        double inset = BAC_CALIB_P_MAX - (c.layout.blobs_per_rod - 1) * sp;
+        double r = 1.0 + round((len - inset) / sp);
         if (r < 2)
             r = 2;
         if (r > pn->max) {
@@ -494,6 +541,7 @@ bac_status bac_scene_layout(const bac_scene *scene, bac_layout *layout,
         if (layout != NULL) {
             *layout = c.layout;
             layout->blobs_per_rod = layout->rings = (int)r;
+            layout->blob_spacing = (len - inset) / (r - 1);
             layout->rule = BAC_LAYOUT_FLAGELLUM_LONG;
             layout->err_par = layout->err_perp = layout->err_rot = NAN;
         }
@@ -534,7 +582,12 @@ bac_status bac_scene_layout(const bac_scene *scene, bac_layout *layout,
         bac_calib c;
         st = scene->blobs_per_rod
                  ? bac_calibrate_line(len, scene->blobs_per_rod, NULL, &c, err)
-                 : bac_calibrate_spaced(len, bac_quality_preset(scene->quality).spacing, &c, err);
+                 : flag ? flagellum_calib(len,
+                                          bac_quality_preset(scene->quality).spacing /
+                                              BAC_FLAGELLUM_REFINE,
+                                          &c, err)
+                        : bac_calibrate_spaced(len, bac_quality_preset(scene->quality).spacing,
+                                               &c, err);
         if (st)
             return st;
         if (layout != NULL) {
