@@ -78,9 +78,10 @@ do for [term in "pngcairo pdfcairo"] {
     set title "peak rotation rate (L_r/h = 8.7)"
     set key outside right top title "N" box
     plot for [i=1:nN] f using 5:(sel(word(sizes, i) + 0, 13)) with linespoints pt 7 ps 0.5 lw 2 lc rgb col(i) title word(sizes, i)
-    set key inside top right title "N_{/Symbol l}" box opaque font ",9" samplen 1.5
+    set key outside right top title "N_{/Symbol l}" box font ",9" samplen 1.5
     set xrange [0:1]
     set xlabel "t / T"
+    set rmargin at screen 0.92
     set origin 0.6, 0.5
     set size 0.4, 0.5
     set title "N = 16: rotation rate" font ",11"
@@ -92,6 +93,9 @@ do for [term in "pngcairo pdfcairo"] {
     set key off
     plot for [i=0:nS-1] sfile(i) using 1:12 with lines lw 2 lc rgb scol(i) notitle
     unset multiplot
+    set origin 0, 0
+    set size 1, 1
+    unset rmargin
     set title font ""
     set xrange [0:2]
     set xlabel nlabel
@@ -113,7 +117,7 @@ do for [term in "pngcairo pdfcairo"] {
     set multiplot layout 2, 2 title "N = 16, L_r/h = 8.7"
     set ylabel "velocity (L_c / T)"
     set title "(a) U_{swim} = U1_{swim} + U2_{swim}, and RFT's U1"
-    set key inside top right title "" box opaque font ",9"
+    set key inside bottom right title "" box opaque font ",9"
     plot f using 5:(sel(16, 6)) with linespoints pt 7 ps 0.5 lw 2 lc rgb "#222222" title "U_{swim}", \
          f using 5:(sel(16, 8)) with linespoints pt 5 ps 0.5 lw 2 lc rgb "#1e88e5" title "U1_{swim} (rotation suppressed)", \
          f using 5:(sel(16, 9)) with linespoints pt 9 ps 0.5 lw 2 lc rgb "#e65100" title "U2_{swim} (from the rotation)", \
@@ -121,7 +125,7 @@ do for [term in "pngcairo pdfcairo"] {
          0 with lines lc "black" dt 2 notitle
     set xrange [0:1]
     set xlabel "t / T"
-    set key inside top right title "N_{/Symbol l}" box opaque font ",9" samplen 1.5
+    set key outside right top title "N_{/Symbol l}" box font ",9" samplen 1.5
     set title "(b) coupling M_{U{/Symbol W},z}(t)"
     set ylabel "M_{U{/Symbol W},z} (L_c)"
     plot for [i=0:nS-1] sfile(i) using 1:11 with lines lw 2 lc rgb scol(i) title sprintf("%.1f", snl(i))
@@ -170,12 +174,8 @@ do for [term in "pngcairo pdfcairo"] {
     set key outside right top title "L_r/h" box font ""
     set ylabel "{/Symbol h} = P_{pull} / P_{swim}"
     set title "efficiency of the 50-cell colony by cell shape, and of a flagellum as long (50 h, diameter h)"
-    set logscale y
-    set format y "10^{%L}"
     plot for [i=1:nP] fa using 5:(asel(word(shapes, i) + 0, 10)) with linespoints pt 7 ps 0.5 lw 2 lc rgb pcol(i) title word(shapes, i), \
          ff using 5:10 with linespoints pt 6 ps 0.6 lw 2 dt 2 lc rgb "black" title "flagellum"
-    unset logscale y
-    set format y "%g"
 
     # ---- figure 4c, 4d: the eta_max map and the shapes within 15% of each N's best
     set output out."/fig4_map".ext

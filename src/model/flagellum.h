@@ -48,10 +48,10 @@
  *
  * Blobs: the line layout of bac_scene_layout for body flagellum
  * (blobs_per_rod blobs of radius blob_radius at uniform arclength spacing
- * blob_spacing, centred on s = 0): the calibrated straight rod of aspect
- * L/h for L/h in [2, 30]; beyond, a and s of the calibrated line at aspect
- * 30 with n_b = max(2, round(L / s)), (n_b - 1) s <= L (the friction per
- * length of a long line is set by a and s).
+ * blob_spacing, centred on s = 0) at a quarter of the preset's spacing
+ * target: the calibrated straight rod of aspect L/h for L/h in [2, 30];
+ * beyond, a and s of the calibrated line at aspect 30 with its end inset
+ * kept (src/model/scene.c says how, and why the finer spacing).
  *
  * Nothing here allocates or prints.
  */
