@@ -228,8 +228,8 @@ int bac_cmd_figures(int argc, char **argv)
                    "mode. The data are five sweep folders (sweep, series, aspect, flagellum,\n"
                    "map): read from DIR (--from, as a previous run left them in its OUT), or\n"
                    "computed first into OUT at --quality (default standard; restartable: run\n"
-                   "the same command again after a kill). At standard this takes about 40\n"
-                   "minutes on 2 cores, most of it the eta_max map.\n");
+                   "the same command again after a kill). At standard this takes about 20\n"
+                   "minutes on 2 cores, 14 of them the eta_max map.\n");
             return BAC_EXIT_OK;
         } else {
             char msg[600];
