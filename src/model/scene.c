@@ -121,9 +121,10 @@
 #define BAC_FLAGELLUM_REFINE 4.0 /* the flagellum's spacing: the preset's / 4 */
 
 /* The flagellum's calibrations, remembered: at a quarter of the colony's
- * spacing the line has 4 times the blobs and its fit costs seconds (219
- * blobs at L/h = 30, standard), and a sweep over N_lambda would redo the
- * same fit every row. The fit is deterministic, so a cached result is the
+ * spacing the line has 4 times the blobs and its fit costs more than the
+ * period itself (measured, a whole `run` at L = 50 h: 0.22 s at standard,
+ * 219 blobs fitted at L/h = 30; 0.99 s at fine), and a sweep over N_lambda
+ * would redo the same fit every row. The fit is deterministic, so a cached result is the
  * result; the cache is a fixed table behind an OpenMP critical section
  * (period samples run in threads), never freed (static storage). */
 #define FLAG_CACHE 16
