@@ -8,7 +8,9 @@
  *    0.005, the tolerance asked for;
  *  - two levels (scan at preview, Brent at standard, 1% of N_lambda):
  *    measured 21 preview and 13 standard periods, both maxima within 1e-4
- *    of the standard grid's peak; bound 1% of N_lambda + 1e-4, as asked.
+ *    of the standard grid's peak; bound 1% of N_lambda + 1e-4, as asked;
+ *  - the same for a colony that swims backward best (N = 10, L_r/h = 8.7,
+ *    peaks near 0.19): 21 + 12 periods, within 5e-4 (bound 0.0019).
  * The maxima found are no lower than the grid's best point (measured equal
  * or above; bound 1e-4 relative below).
  */
@@ -55,31 +57,47 @@ static void dense_grid(const bac_scene *s, double *eta, double *au)
     }
 }
 
-static void test_against_dense_grid(void **state)
+/* The optimum o of scene s against its dense grid: both maxima within
+ * tol_rel x + tol_abs of the grid's peaks, and no lower than its best. */
+static void check_against_grid(const char *label, const bac_scene *s, const bac_optimum *o,
+                               double tol_rel, double tol_abs)
 {
-    (void)state;
+    static double eta[801], au[801];
+    dense_grid(s, eta, au);
+    int ie, iu;
+    double x_eta = grid_peak(eta, 801, 0.0025, &ie), x_u = grid_peak(au, 801, 0.0025, &iu);
+    print_message("%s: eta max %.6e at %.4f (grid %.6e at %.4f); |U| max %.6e at %.4f "
+                  "(grid %.6e at %.4f); %d periods, %d of them at the coarse quality\n",
+                  label, o->eta_max, o->nlambda_eta_max, eta[ie], x_eta,
+                  fabs(o->U_swim_at_speed_max), o->nlambda_speed_max, au[iu], x_u,
+                  o->evaluations, o->coarse_evaluations);
+    assert_true(fabs(o->nlambda_eta_max - x_eta) <= tol_rel * x_eta + tol_abs);
+    assert_true(fabs(o->nlambda_speed_max - x_u) <= tol_rel * x_u + tol_abs);
+    assert_true(o->eta_max >= eta[ie] * (1 - 1e-4));
+    assert_true(fabs(o->U_swim_at_speed_max) >= au[iu] * (1 - 1e-4));
+}
+
+static bac_scene small_colony(int quality)
+{
     bac_scene s;
     bac_scene_defaults(&s);
     s.nrods = 6;
     s.aspect = 4.0;
-    s.quality = BAC_QUALITY_PREVIEW;
+    s.quality = quality;
+    return s;
+}
+
+/* One level at preview, 0.005 absolute. */
+static void test_against_dense_grid(void **state)
+{
+    (void)state;
+    bac_scene s = small_colony(BAC_QUALITY_PREVIEW);
     bac_optimum o;
     bac_err err;
     assert_int_equal(bac_optimize_nlambda(&s, 0.0, 2.0, 20, 0.005, &o, &err), BAC_OK);
-    static double eta[801], au[801];
-    dense_grid(&s, eta, au);
-    int ie, iu;
-    double x_eta = grid_peak(eta, 801, 0.0025, &ie), x_u = grid_peak(au, 801, 0.0025, &iu);
-    print_message("one level: eta max %.6e at %.4f (grid %.6e at %.4f); |U| max %.6e at %.4f "
-                  "(grid %.6e at %.4f); %d periods\n",
-                  o.eta_max, o.nlambda_eta_max, eta[ie], x_eta, fabs(o.U_swim_at_speed_max),
-                  o.nlambda_speed_max, au[iu], x_u, o.evaluations);
     assert_true(o.evaluations <= 41);
     assert_int_equal(o.coarse_evaluations, 0);
-    assert_true(fabs(o.nlambda_eta_max - x_eta) <= 0.005);
-    assert_true(fabs(o.nlambda_speed_max - x_u) <= 0.005);
-    assert_true(o.eta_max >= eta[ie] * (1 - 1e-4));
-    assert_true(fabs(o.U_swim_at_speed_max) >= au[iu] * (1 - 1e-4));
+    check_against_grid("one level", &s, &o, 0.0, 0.005);
 }
 
 /* Two levels: the scan at preview, the refinement at standard, against a
@@ -87,29 +105,31 @@ static void test_against_dense_grid(void **state)
 static void test_two_levels(void **state)
 {
     (void)state;
-    bac_scene s;
-    bac_scene_defaults(&s);
-    s.nrods = 6;
-    s.aspect = 4.0;
-    s.quality = BAC_QUALITY_STANDARD;
+    bac_scene s = small_colony(BAC_QUALITY_STANDARD);
     bac_optimize_opts oo;
     bac_optimize_opts_default(&oo);
     bac_optimum o;
     bac_err err;
     assert_int_equal(bac_optimize(&s, &oo, &o, &err), BAC_OK);
-    static double eta[801], au[801];
-    dense_grid(&s, eta, au);
-    int ie, iu;
-    double x_eta = grid_peak(eta, 801, 0.0025, &ie), x_u = grid_peak(au, 801, 0.0025, &iu);
-    print_message("two levels: eta max %.6e at %.4f (grid %.6e at %.4f); |U| max %.6e at %.4f "
-                  "(grid %.6e at %.4f); %d periods, %d of them at preview\n",
-                  o.eta_max, o.nlambda_eta_max, eta[ie], x_eta, fabs(o.U_swim_at_speed_max),
-                  o.nlambda_speed_max, au[iu], x_u, o.evaluations, o.coarse_evaluations);
     assert_int_equal(o.coarse_evaluations, 21);
-    assert_true(fabs(o.nlambda_eta_max - x_eta) <= 0.01 * x_eta + 1e-4);
-    assert_true(fabs(o.nlambda_speed_max - x_u) <= 0.01 * x_u + 1e-4);
-    assert_true(o.eta_max >= eta[ie] * (1 - 1e-4));
-    assert_true(fabs(o.U_swim_at_speed_max) >= au[iu] * (1 - 1e-4));
+    check_against_grid("two levels", &s, &o, 0.01, 1e-4);
+}
+
+/* The same where the colony swims backward best (N = 10, L_r/h = 8.7: the
+ * peak near N_lambda = 0.2, so 1% is 0.002). */
+static void test_two_levels_backward_peak(void **state)
+{
+    (void)state;
+    bac_scene s = small_colony(BAC_QUALITY_STANDARD);
+    s.nrods = 10;
+    s.aspect = 8.7;
+    bac_optimize_opts oo;
+    bac_optimize_opts_default(&oo);
+    bac_optimum o;
+    bac_err err;
+    assert_int_equal(bac_optimize(&s, &oo, &o, &err), BAC_OK);
+    assert_true(o.nlambda_eta_max < 0.5 && o.U_swim_at_speed_max < 0);
+    check_against_grid("two levels, backward", &s, &o, 0.01, 1e-4);
 }
 
 static void test_bad_input(void **state)
@@ -133,6 +153,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_against_dense_grid),
         cmocka_unit_test(test_two_levels),
+        cmocka_unit_test(test_two_levels_backward_peak),
         cmocka_unit_test(test_bad_input),
     };
     return cmocka_run_group_tests_name("optimize", tests, NULL, NULL);
