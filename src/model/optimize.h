@@ -5,7 +5,7 @@
  *
  * Method, two levels:
  *  1. a coarse scan (`coarse` equal steps, both ends included) at the
- *     coarse quality (preview by default: ~7e-3 in U_swim, 10 to 60 times
+ *     coarse quality (preview by default: ~7e-3 in U_swim, 8 to 15 times
  *     cheaper than standard) finds the best grid point of each objective;
  *  2. at the scene's own quality, the grid point and its two neighbours are
  *     solved again; if the middle is not the best of the three the bracket
