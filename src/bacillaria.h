@@ -16,6 +16,7 @@
 #ifndef BACILLARIA_H
 #define BACILLARIA_H
 
+#include "core/bac_clock.h"
 #include "core/bac_err.h"
 #include "core/rpy.h"
 #include "core/solver.h"

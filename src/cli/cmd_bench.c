@@ -17,9 +17,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include "cli/cli.h"
+#include "core/bac_clock.h"
 #include "core/rpy.h"
 #include "core/solver.h"
 #include "model/colony.h"
@@ -27,13 +27,6 @@
 #include "io/output.h"
 #include "render/picture.h"
 #include "model/period.h"
-
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
 
 static double dgemm_rate(int n, int threads)
 {
@@ -48,10 +41,10 @@ static double dgemm_rate(int n, int threads)
     bac_blas_set_threads(threads);
     double best = 1e30;
     for (int r = 0; r < 3; r++) {
-        double t0 = now();
+        double t0 = bac_clock_seconds();
         cblas_dgemm(CblasColMajor, CblasNoTrans, CblasNoTrans, n, n, n, 1.0, a, n, b, n, 0.0,
                     c, n);
-        best = fmin(best, now() - t0);
+        best = fmin(best, bac_clock_seconds() - t0);
     }
     free(a);
     return 2.0 * n * (double)n * n / best * 1e-9;
@@ -74,10 +67,10 @@ static double potrf_rate(const bac_scene *sc, int threads, double *seconds)
         double best = 1e30;
         for (int r = 0; r < 3; r++) {
             bac_rpy_assemble_planar((size_t)n, pos, col.layout.blob_radius, 1.0, A, m);
-            double t0 = now();
+            double t0 = bac_clock_seconds();
             if (LAPACKE_dpotrf_work(LAPACK_COL_MAJOR, 'L', (lapack_int)m, A, (lapack_int)m))
                 break;
-            best = fmin(best, now() - t0);
+            best = fmin(best, bac_clock_seconds() - t0);
         }
         *seconds = best;
         rate = (double)m * m * m / 3.0 / best * 1e-9;

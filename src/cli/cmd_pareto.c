@@ -29,9 +29,9 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
 #include "cli/cli.h"
+#include "core/bac_clock.h"
 #include "io/output.h"
 #include "model/calibrate.h"
 #include "model/period.h"
@@ -58,16 +58,15 @@ static int run_point(const point *pt, result *r)
         /* time the RFT estimate itself: best of several */
         double best = 1e30, u = NAN;
         for (int k = 0; k < 20; k++) {
-            struct timespec t0, t1;
-            clock_gettime(CLOCK_MONOTONIC, &t0);
+            double t0 = bac_clock_seconds();
             bac_layout l;
             bac_scene_layout(&pt->scene, &l, &err);
             int K = bac_scene_samples(&pt->scene, &l);
             bac_status st = bac_rft_u1(&pt->scene, K, BAC_RFT_RATIO, NULL, NULL, NULL, &u, &err);
-            clock_gettime(CLOCK_MONOTONIC, &t1);
+            double t1 = bac_clock_seconds();
             if (st)
                 return bac_cli_error("bench", st, err.msg);
-            best = fmin(best, (t1.tv_sec - t0.tv_sec) + 1e-9 * (t1.tv_nsec - t0.tv_nsec));
+            best = fmin(best, t1 - t0);
             r->samples = K;
         }
         r->wall = best;

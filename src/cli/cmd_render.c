@@ -32,10 +32,10 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
-#include <time.h>
 #include <unistd.h>
 
 #include "cli/cli.h"
+#include "core/bac_clock.h"
 #include "io/output.h"
 #include "io/png.h"
 #include "model/period.h"
@@ -53,19 +53,12 @@ typedef struct {
     int chrono;
 } render_opts;
 
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
-
 static void progress(int done, int total, double t0)
 {
     if (!isatty(2))
         return;
     int width = 40, fill = total ? done * width / total : width;
-    double el = now() - t0, left = done ? el * (total - done) / done : 0.0;
+    double el = bac_clock_seconds() - t0, left = done ? el * (total - done) / done : 0.0;
     fprintf(stderr, "\r  [%.*s%*s] %d/%d frames, %.1f s, %.0f s left ", fill,
             "########################################", width - fill, "", done, total, el, left);
     if (done == total)
@@ -343,16 +336,16 @@ static int render_main(int argc, char **argv, int movie)
         goto cleanup;
     }
     int total = o.time >= 0 ? 1 : o.frames * o.periods;
-    double t0 = now(), t_draw = 0.0;
+    double t0 = bac_clock_seconds(), t_draw = 0.0;
     for (int k = 0; k < total; k++) {
         double t = o.time >= 0 ? o.time : (double)k / o.frames;
-        double td = now();
+        double td = bac_clock_seconds();
         for (int p = 0; p < npan; p++)
             if ((st = bac_picture_draw(pns[p], t, NULL, &err))) {
                 status = bac_cli_error(cmd, st, err.msg);
                 goto cleanup;
             }
-        t_draw += now() - td;
+        t_draw += bac_clock_seconds() - td;
         composite(pns, npan, img, W, H);
         char path[PATH_MAX + 96];
         if (o.time >= 0)

@@ -33,10 +33,10 @@
 #include <string.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
-#include <time.h>
 #include <unistd.h>
 
 #include "cli/cli.h"
+#include "core/bac_clock.h"
 #include "io/output.h"
 #include "model/stability.h"
 
@@ -52,13 +52,6 @@ static double spacing(int i)
 }
 static const int CG_RODS[] = {4, 8, 16, 32, 64};
 #define CG_N ((int)(sizeof CG_RODS / sizeof CG_RODS[0]))
-
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
 
 /* Write the text gathered in a memstream to DIR/name. */
 static bac_status write_stream(const char *dir, const char *name, FILE *f, char **buf,
@@ -313,7 +306,7 @@ int bac_bench_stability(const char *out_dir)
     bac_status st = bac_out_prepare_dir(out_dir, &err);
     if (st)
         return bac_cli_error("bench", st, err.msg);
-    double t0 = now();
+    double t0 = bac_clock_seconds();
     printf("bacillaria bench --stability: where each method breaks (output in %s)\n", out_dir);
     if (study_euler(out_dir, &err, &st) || study_kernel(out_dir, &err, &st) ||
         study_cg(out_dir, &err, &st))
@@ -321,6 +314,6 @@ int bac_bench_stability(const char *out_dir)
     printf("\nCSV: %s/stability_euler.csv, %s/stability_kernel.csv, %s/stability_cg.csv\n",
            out_dir, out_dir, out_dir);
     figure(out_dir);
-    printf("stability study: %.1f s\n", now() - t0);
+    printf("stability study: %.1f s\n", bac_clock_seconds() - t0);
     return BAC_EXIT_OK;
 }

@@ -42,6 +42,7 @@
 #endif
 
 #include "cli/cli.h"
+#include "core/bac_clock.h"
 #include "io/output.h"
 #include "model/period.h"
 #include "model/optimize.h"
@@ -59,13 +60,6 @@ static const char *HEADER = "row,nrods,aspect,amplitude,nlambda,U_swim,U_x,U1_sw
 static const char *HEADER_OPT = "row,nrods,aspect,amplitude,nlambda_eta_max,eta_max,"
                                 "nlambda_speed_max,U_swim_at_speed_max,evaluations,"
                                 "coarse_evaluations,seconds_coarse,seconds_refine\n";
-
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
 
 /* The record of a sweep: the swept ranges' texts and the fixed scene. */
 static char *manifest(const char *ranges[NSWEPT], const bac_scene *fixed, int shard_k,
@@ -132,7 +126,7 @@ static void progress(int done, int total, double t0, int first_done)
     if (!isatty(2))
         return;
     int width = 40, fill = total ? done * width / total : width;
-    double el = now() - t0;
+    double el = bac_clock_seconds() - t0;
     int since = done - first_done;
     double rate = el > 0 ? since / el : 0.0;
     double left = rate > 0 ? (total - done) / rate : 0.0;
@@ -555,7 +549,7 @@ int bac_cmd_sweep(int argc, char **argv)
         }
     }
 
-    double t0 = now();
+    double t0 = bac_clock_seconds();
     int first = ndone;
     long mine = 0;
     for (long row = 0; row < total; row++)
@@ -630,7 +624,7 @@ int bac_cmd_sweep(int argc, char **argv)
         free(done_rows);
         if (!failed)
             printf("wrote %s: %ld rows (%d computed now by %d ranks, %.1f s)\n", cpath, mine,
-                   ndone - first, mpi_size - 1, now() - t0);
+                   ndone - first, mpi_size - 1, bac_clock_seconds() - t0);
         goto done;
     }
 #endif
@@ -658,7 +652,7 @@ int bac_cmd_sweep(int argc, char **argv)
     }
     free(done_rows);
     printf("wrote %s: %ld rows%s (%d computed now, %.1f s)\n", cpath, mine,
-           shard_m > 1 ? " of this shard" : "", ndone - first, now() - t0);
+           shard_m > 1 ? " of this shard" : "", ndone - first, bac_clock_seconds() - t0);
 done:
 #ifdef BAC_MPI
     if (!mpi_stopped)

@@ -12,8 +12,8 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
+#include "core/bac_clock.h"
 #include "core/solver.h"
 #include "model/colony.h"
 #include "model/period_samples.h"
@@ -37,13 +37,6 @@ struct bac_live {
     bac_period period; /* the last completed period */
     int have_period;
 };
-
-static double now_seconds(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
 
 bac_live *bac_live_new(const bac_scene *scene, const bac_period_opts *opts, bac_err *err)
 {
@@ -100,7 +93,7 @@ void bac_live_free(bac_live *self)
 
 bac_status bac_live_step(bac_live *self, bac_err *err)
 {
-    double t0 = now_seconds();
+    double t0 = bac_clock_seconds();
     const int K = self->K, N = self->scene.nrods;
     double tk = (double)self->k / K;
     double *w = self->pos + 3 * self->nblobs;
@@ -155,7 +148,7 @@ bac_status bac_live_step(bac_live *self, bac_err *err)
         self->periods++;
         self->k = 0;
     }
-    self->step_seconds = now_seconds() - t0;
+    self->step_seconds = bac_clock_seconds() - t0;
     return BAC_OK;
 }
 

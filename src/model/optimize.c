@@ -6,8 +6,8 @@
 
 #include <math.h>
 #include <stdlib.h>
-#include <time.h>
 
+#include "core/bac_clock.h"
 #include "model/period.h"
 
 #define CACHE_MAX 256
@@ -18,13 +18,6 @@ typedef struct {
     int ncache;
     double cx[CACHE_MAX], ceta[CACHE_MAX], cu[CACHE_MAX];
 } ctx;
-
-static double now_seconds(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
 
 /* eta and U_swim of scene s at N_lambda x (one period). */
 static bac_status period_at(const bac_scene *s0, double x, double *eta, double *u, bac_err *err)
@@ -219,7 +212,7 @@ bac_status bac_optimize(const bac_scene *base, const bac_optimize_opts *o, bac_o
     double *eta = x + n, *u = eta + n;
     bac_status st = BAC_OK;
     int ie = 0, iu = 0, ncoarse = 0;
-    double t0 = now_seconds();
+    double t0 = bac_clock_seconds();
     for (int i = 0; i < n && !st; i++) {
         x[i] = o->lo + (o->hi - o->lo) * i / o->coarse;
         if (same) {
@@ -233,7 +226,7 @@ bac_status bac_optimize(const bac_scene *base, const bac_optimize_opts *o, bac_o
         if (!st && fabs(u[i]) > fabs(u[iu]))
             iu = i;
     }
-    double t1 = now_seconds();
+    double t1 = bac_clock_seconds();
     out->nlambda_speed_max = out->U_swim_at_speed_max = NAN;
     if (!st) {
         double fb, ub;
@@ -247,7 +240,7 @@ bac_status bac_optimize(const bac_scene *base, const bac_optimize_opts *o, bac_o
     out->coarse_evaluations = ncoarse;
     out->evaluations = c->evaluations + ncoarse;
     out->seconds_coarse = t1 - t0;
-    out->seconds_refine = now_seconds() - t1;
+    out->seconds_refine = bac_clock_seconds() - t1;
     free(x);
     free(c);
     return st;

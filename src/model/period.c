@@ -11,9 +11,9 @@
 #include <omp.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 #include <unistd.h>
 
+#include "core/bac_clock.h"
 #include "model/colony.h"
 #include "model/period_samples.h"
 
@@ -41,13 +41,6 @@ double bac_physical_memory(void)
 {
     long pages = sysconf(_SC_PHYS_PAGES), size = sysconf(_SC_PAGESIZE);
     return pages > 0 && size > 0 ? (double)pages * (double)size : 0.0;
-}
-
-static double now_seconds(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
 }
 
 /* ---- trigonometric series of K uniform samples over period 1 ---------- */
@@ -444,7 +437,7 @@ bac_status bac_period_finish_samples(const bac_colony *col, const bac_scene *sce
 bac_status bac_period_compute(const bac_scene *scene, const bac_period_opts *opts_in,
                               bac_period *out, bac_err *err)
 {
-    double t_start = now_seconds();
+    double t_start = bac_clock_seconds();
     bac_period_opts opts;
     if (opts_in)
         opts = *opts_in;
@@ -543,6 +536,6 @@ bac_status bac_period_compute(const bac_scene *scene, const bac_period_opts *opt
     out->tol = job.tol;
     out->iterations_mean = (double)job.iterations / nsolve;
     out->iterations_max = job.iterations_max;
-    out->wall_seconds = now_seconds() - t_start;
+    out->wall_seconds = bac_clock_seconds() - t_start;
     return BAC_OK;
 }

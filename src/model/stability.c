@@ -14,19 +14,12 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
+#include "core/bac_clock.h"
 #include "core/cg.h"
 #include "core/rpy.h"
 #include "model/colony.h"
 #include "model/period.h"
-
-static double now_seconds(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
 
 /* ---- (a) --------------------------------------------------------------- */
 
@@ -80,7 +73,7 @@ bac_status bac_stability_euler_study(const bac_scene *scene, int K_min, int K_ma
                                      int threads, bac_stability_euler *out, bac_err *err)
 {
     memset(out, 0, sizeof *out);
-    double t0 = now_seconds();
+    double t0 = bac_clock_seconds();
     if (K_min < 2 || K_max < K_min || K_ref < 2 * K_max)
         return bac_fail(err, BAC_EINPUT,
                         "stability: need 2 <= K_min <= K_max <= K_ref / 2, got %d, %d, %d",
@@ -146,7 +139,7 @@ bac_status bac_stability_euler_study(const bac_scene *scene, int K_min, int K_ma
         out->solves = p.solves;
     }
     bac_period_free(&p);
-    out->wall_seconds = now_seconds() - t0;
+    out->wall_seconds = bac_clock_seconds() - t0;
     return st;
 }
 
@@ -291,9 +284,9 @@ static bac_status cg_once(bac_cg *cg, int block, size_t n, const double *pos, co
 {
     bac_cg_set_blocks(cg, block);
     memset(X, 0, 2 * n * 4 * sizeof *X);
-    double t0 = now_seconds();
+    double t0 = bac_clock_seconds();
     bac_status st = bac_cg_solve(cg, n, pos, 2, 4, B, X, tol, maxit, stats, err);
-    *sec = now_seconds() - t0;
+    *sec = bac_clock_seconds() - t0;
     if (st == BAC_ENUM && stats->iterations_max >= maxit && isfinite(stats->residual_max))
         st = BAC_OK; /* no convergence: stats->converged says so */
     return st;

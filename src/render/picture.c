@@ -7,19 +7,12 @@
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
-#include <time.h>
 
+#include "core/bac_clock.h"
 #include "model/colony.h"
 #include "model/flow.h"
 #include "model/instant.h"
 #include "model/streamlines.h"
-
-static double now(void)
-{
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
-}
 
 /* One panel: the scene, its period, a renderer of the panel's size. */
 struct bac_picture {
@@ -77,7 +70,7 @@ static void panel_free(panel *pn)
 /* Draw the panel's colony at time t. */
 static bac_status panel_draw(panel *pn, double t, bac_picture_times *tm, bac_err *err)
 {
-    double c0 = now();
+    double c0 = bac_clock_seconds();
     bac_instant in;
     bac_status st = bac_instant_at(&pn->scene, &pn->period, t, &in, err);
     if (st)
@@ -92,13 +85,13 @@ static bac_status panel_draw(panel *pn, double t, bac_picture_times *tm, bac_err
     bac_render_line *lines = NULL;
     if ((st = bac_field_new(&f, nx, nz, x0, x1, z0, z1, err)))
         goto done;
-    double c1 = now();
+    double c1 = bac_clock_seconds();
     bac_field_compute(&f, (size_t)in.nblobs, in.pos, in.lambda, in.blob_radius, 1.0);
-    double c2 = now();
+    double c2 = bac_clock_seconds();
     double dsep = (x1 - x0) / 28.0;
     if ((st = bac_streamlines_compute(&f, dsep, 0.5, dsep / 4.0, 400, &sl, err)))
         goto done;
-    double c3 = now();
+    double c3 = bac_clock_seconds();
     /* the trajectory of the centre of mass from t = 0 */
     int nt = 200;
     traj = malloc(2 * (size_t)(nt + 1) * sizeof *traj);
@@ -151,7 +144,7 @@ static bac_status panel_draw(panel *pn, double t, bac_picture_times *tm, bac_err
         tm->solve = c1 - c0;
         tm->field = c2 - c1;
         tm->streamlines = c3 - c2;
-        tm->draw = now() - c3;
+        tm->draw = bac_clock_seconds() - c3;
     }
 done:
     free(traj);

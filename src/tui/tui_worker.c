@@ -32,6 +32,7 @@
 #include <string.h>
 #include <time.h>
 
+#include "core/bac_clock.h"
 #include "io/datapath.h"
 #include "io/output.h"
 #include "io/png.h"
@@ -75,9 +76,7 @@ struct tui_worker {
 
 double tui_now(void)
 {
-    struct timespec ts;
-    clock_gettime(CLOCK_MONOTONIC, &ts);
-    return ts.tv_sec + 1e-9 * ts.tv_nsec;
+    return bac_clock_seconds();
 }
 
 /* Grow a group of arrays to hold n doubles each (shared capacity *cap).
