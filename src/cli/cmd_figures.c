@@ -239,16 +239,15 @@ int bac_cmd_figures(int argc, char **argv)
     }
     if (!out)
         return bac_cli_error(cmd, BAC_EINPUT, "--out DIR is required");
-    int q = !strcmp(quality, "preview") ? 0 : !strcmp(quality, "standard") ? 1
-                                          : !strcmp(quality, "fine")       ? 2
-                                                                           : -1;
-    if (q < 0) {
-        char msg[200];
-        snprintf(msg, sizeof msg, "--quality must be preview, standard or fine, got '%.64s'",
-                 quality);
+    /* the quality's words come from the scene table, as for every command */
+    bac_scene sc;
+    bac_scene_defaults(&sc);
+    bac_err err;
+    if (bac_scene_set(&sc, bac_param_find("quality"), quality, &err)) {
+        char msg[BAC_ERR_LEN + 16];
+        snprintf(msg, sizeof msg, "--quality: %s", err.msg);
         return bac_cli_error(cmd, BAC_EINPUT, msg);
     }
-    bac_err err;
     if (bac_out_prepare_dir(out, &err))
         return bac_cli_error(cmd, BAC_EINPUT, err.msg);
     const char *data = from ? from : out;
@@ -295,10 +294,8 @@ int bac_cmd_figures(int argc, char **argv)
     if ((st = map_region(mapdir, &rmean, &rsd, &rin, msg, sizeof msg)))
         return bac_cli_error(cmd, st < 0 ? BAC_ENOMEM : BAC_EINPUT, msg);
 
-    /* figure 3's chronophotograph: the fastest backward mode of N = 16 */
-    bac_scene sc;
-    bac_scene_defaults(&sc);
-    sc.quality = q;
+    /* figure 3's chronophotograph: the fastest backward mode of N = 16 (sc:
+     * the default scene at the chosen quality) */
     bac_optimize_opts oo;
     bac_optimize_opts_default(&oo);
     bac_optimum o;

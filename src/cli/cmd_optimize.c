@@ -46,19 +46,17 @@ int bac_cmd_optimize(int argc, char **argv)
             }
             json = !strcmp(optarg, "json");
             break;
-        case O_COARSE: {
-            static const char *names[] = {"preview", "standard", "fine", "same"};
-            int q = -2;
-            for (int i = 0; i < 4; i++)
-                if (!strcmp(optarg, names[i]))
-                    q = i < 3 ? i : -1;
-            if (q == -2) {
-                snprintf(msg, sizeof msg,
-                         "--coarse-quality must be preview, standard, fine or same, got '%.64s'",
-                         optarg);
+        case O_COARSE: { /* a quality's word from the scene table, or same */
+            bac_scene probe;
+            bac_scene_defaults(&probe);
+            if (!strcmp(optarg, "same")) {
+                oo.coarse_quality = -1;
+            } else if (bac_scene_set(&probe, bac_param_find("quality"), optarg, &err)) {
+                snprintf(msg, sizeof msg, "--coarse-quality: %s (or same)", err.msg);
                 return bac_cli_error(cmd, BAC_EINPUT, msg);
+            } else {
+                oo.coarse_quality = probe.quality;
             }
-            oo.coarse_quality = q;
             break;
         }
         case O_TOL: {
