@@ -175,6 +175,14 @@ static bac_status load_cmap(const char *path, float **rgb, int *n, bac_err *err)
 
 /* ---- shaders ---- */
 
+/* A GL info log on one line, for a one-line error message. */
+static void one_line(char *log)
+{
+    for (char *c = log; *c; c++)
+        if (*c == '\n')
+            *c = ' ';
+}
+
 static GLuint compile(GLenum type, const char *dir, const char *name, bac_err *err)
 {
     char path[4200];
@@ -195,9 +203,7 @@ static GLuint compile(GLenum type, const char *dir, const char *name, bac_err *e
     if (!ok) {
         char log[400] = "";
         glGetShaderInfoLog(sh, sizeof log, NULL, log);
-        for (char *c = log; *c; c++)
-            if (*c == '\n')
-                *c = ' ';
+        one_line(log);
         glDeleteShader(sh);
         bac_fail(err, BAC_EINPUT, "render: '%s' does not compile: %s", path, log);
         return 0;
@@ -229,9 +235,7 @@ static GLuint program(const char *dir, const char *base, bac_err *err)
     if (!ok) {
         char log[400] = "";
         glGetProgramInfoLog(p, sizeof log, NULL, log);
-        for (char *c = log; *c; c++)
-            if (*c == '\n')
-                *c = ' ';
+        one_line(log);
         glDeleteProgram(p);
         bac_fail(err, BAC_EINPUT, "render: '%s/%s' + '%s' do not link: %s", dir, vn, fn, log);
         return 0;
