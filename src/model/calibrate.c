@@ -4,6 +4,7 @@
 #include "model/calibrate.h"
 
 #include <math.h>
+#include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -306,7 +307,7 @@ bac_status bac_calibrate_default(double p, bac_calib *out, bac_err *err)
     return bac_calibrate_spaced(p, BAC_CALIB_SPACING, out, err);
 }
 
-bac_status bac_calibrate_spaced(double p, double spacing, bac_calib *out, bac_err *err)
+static bac_status calibrate_spaced(double p, double spacing, bac_calib *out, bac_err *err)
 {
     if (!(p >= BAC_CALIB_P_MIN && p <= BAC_CALIB_P_MAX))
         return bac_fail(err, BAC_EINPUT,
@@ -326,5 +327,46 @@ bac_status bac_calibrate_spaced(double p, double spacing, bac_calib *out, bac_er
         if (bac_calib_max_error(&c) < bac_calib_max_error(out))
             *out = c;
     }
+    return BAC_OK;
+}
+
+/* Remembered fits: the fit is deterministic, so a cached result is the
+ * result. A colony rod's fit is about 1 ms, but the flagellum's line at a
+ * quarter of the spacing costs more than its period (a whole `run` at
+ * L = 50 h: 0.22 s at standard, 219 blobs fitted at L/h = 30; 0.99 s at
+ * fine), and a sweep over N_lambda would redo the same fit every row. A
+ * fixed round-robin table behind a mutex (layouts are resolved from
+ * OpenMP threads and from the explorer's worker thread), never freed
+ * (static storage). */
+#define CALIB_CACHE 16
+bac_status bac_calibrate_spaced(double p, double spacing, bac_calib *out, bac_err *err)
+{
+    static struct {
+        double p, spacing;
+        bac_calib c;
+    } cache[CALIB_CACHE];
+    static int used = 0, next = 0;
+    static pthread_mutex_t lock = PTHREAD_MUTEX_INITIALIZER;
+    int hit = 0;
+    pthread_mutex_lock(&lock);
+    for (int i = 0; i < used && !hit; i++)
+        if (cache[i].p == p && cache[i].spacing == spacing) {
+            *out = cache[i].c;
+            hit = 1;
+        }
+    pthread_mutex_unlock(&lock);
+    if (hit)
+        return BAC_OK;
+    bac_status st = calibrate_spaced(p, spacing, out, err);
+    if (st)
+        return st;
+    pthread_mutex_lock(&lock);
+    cache[next].p = p;
+    cache[next].spacing = spacing;
+    cache[next].c = *out;
+    next = (next + 1) % CALIB_CACHE;
+    if (used < CALIB_CACHE)
+        used++;
+    pthread_mutex_unlock(&lock);
     return BAC_OK;
 }

@@ -78,7 +78,8 @@ int bac_rings_default_count(double p, int m);
  * (s = 0.55 h at p = 8.7). */
 bac_status bac_calibrate_default(double p, bac_calib *out, bac_err *err);
 
-/* The same rule for another spacing target (the quality presets). */
+/* The same rule for another spacing target (the quality presets). Results
+ * are remembered (the fit is deterministic; see calibrate.c). */
 bac_status bac_calibrate_spaced(double p, double spacing, bac_calib *out, bac_err *err);
 
 /* Largest of the three relative errors. */

@@ -120,46 +120,6 @@
 #define LAYOUT_REL_TOL 1e-12
 #define BAC_FLAGELLUM_REFINE 4.0 /* the flagellum's spacing: the preset's / 4 */
 
-/* The flagellum's calibrations, remembered: at a quarter of the colony's
- * spacing the line has 4 times the blobs and its fit costs more than the
- * period itself (measured, a whole `run` at L = 50 h: 0.22 s at standard,
- * 219 blobs fitted at L/h = 30; 0.99 s at fine), and a sweep over N_lambda
- * would redo the same fit every row. The fit is deterministic, so a cached result is the
- * result; the cache is a fixed table behind an OpenMP critical section
- * (period samples run in threads), never freed (static storage). */
-#define FLAG_CACHE 16
-static bac_status flagellum_calib(double p, double spacing, bac_calib *out, bac_err *err)
-{
-    static struct {
-        double p, spacing;
-        bac_calib c;
-    } cache[FLAG_CACHE];
-    static int used = 0, next = 0;
-    int hit = 0;
-#pragma omp critical(bac_flagellum_calib)
-    for (int i = 0; i < used; i++)
-        if (cache[i].p == p && cache[i].spacing == spacing) {
-            *out = cache[i].c;
-            hit = 1;
-            break;
-        }
-    if (hit)
-        return BAC_OK;
-    bac_status st = bac_calibrate_spaced(p, spacing, out, err);
-    if (st)
-        return st;
-#pragma omp critical(bac_flagellum_calib)
-    {
-        cache[next].p = p;
-        cache[next].spacing = spacing;
-        cache[next].c = *out;
-        next = (next + 1) % FLAG_CACHE;
-        if (used < FLAG_CACHE)
-            used++;
-    }
-    return BAC_OK;
-}
-
 static const bac_param params[] = {
     {"nrods", "N", "1", BAC_PARAM_INT, 2, 1000, 0, 0, 16, 0,
      "number of rods in the colony", NULL, offsetof(bac_scene, nrods), NULL},
@@ -522,9 +482,10 @@ bac_status bac_scene_layout(const bac_scene *scene, bac_layout *layout,
     if (flag && scene->blob_radius == 0 && scene->blob_spacing == 0 &&
         scene->blobs_per_rod == 0 && len > BAC_CALIB_P_MAX) {
         bac_calib c;
-        st = flagellum_calib(BAC_CALIB_P_MAX,
-                             bac_quality_preset(scene->quality).spacing / BAC_FLAGELLUM_REFINE,
-                             &c, err);
+        st = bac_calibrate_spaced(BAC_CALIB_P_MAX,
+                                  bac_quality_preset(scene->quality).spacing /
+                                      BAC_FLAGELLUM_REFINE,
+                                  &c, err);
         if (st)
             return st;
         double sp = c.layout.blob_spacing;
@@ -583,12 +544,10 @@ bac_status bac_scene_layout(const bac_scene *scene, bac_layout *layout,
         bac_calib c;
         st = scene->blobs_per_rod
                  ? bac_calibrate_line(len, scene->blobs_per_rod, NULL, &c, err)
-                 : flag ? flagellum_calib(len,
-                                          bac_quality_preset(scene->quality).spacing /
-                                              BAC_FLAGELLUM_REFINE,
-                                          &c, err)
-                        : bac_calibrate_spaced(len, bac_quality_preset(scene->quality).spacing,
-                                               &c, err);
+                 : bac_calibrate_spaced(len,
+                                        bac_quality_preset(scene->quality).spacing /
+                                            (flag ? BAC_FLAGELLUM_REFINE : 1.0),
+                                        &c, err);
         if (st)
             return st;
         if (layout != NULL) {
