@@ -94,7 +94,12 @@ static void test_against_dense_grid(void **state)
     bac_scene s = small_colony(BAC_QUALITY_PREVIEW);
     bac_optimum o;
     bac_err err;
-    assert_int_equal(bac_optimize_nlambda(&s, 0.0, 2.0, 20, 0.005, &o, &err), BAC_OK);
+    bac_optimize_opts oo;
+    bac_optimize_opts_default(&oo);
+    oo.coarse_quality = -1; /* the scan at the scene's own quality */
+    oo.tol_rel = 0.0;
+    oo.tol_abs = 0.005;
+    assert_int_equal(bac_optimize(&s, &oo, &o, &err), BAC_OK);
     assert_true(o.evaluations <= 41);
     assert_int_equal(o.coarse_evaluations, 0);
     check_against_grid("one level", &s, &o, 0.0, 0.005);
@@ -139,11 +144,20 @@ static void test_bad_input(void **state)
     bac_scene_defaults(&s);
     bac_optimum o;
     bac_err err;
-    assert_int_equal(bac_optimize_nlambda(&s, 2.0, 0.0, 20, 0.005, &o, &err), BAC_EINPUT);
-    assert_int_equal(bac_optimize_nlambda(&s, 0.0, 2.0, 1, 0.005, &o, &err), BAC_EINPUT);
-    assert_int_equal(bac_optimize_nlambda(&s, 0.0, 2.0, 20, 0.0, &o, &err), BAC_EINPUT);
-    bac_optimize_opts oo;
-    bac_optimize_opts_default(&oo);
+    bac_optimize_opts def, oo;
+    bac_optimize_opts_default(&def);
+    oo = def; /* hi below lo */
+    oo.lo = 2.0;
+    oo.hi = 0.0;
+    assert_int_equal(bac_optimize(&s, &oo, &o, &err), BAC_EINPUT);
+    oo = def; /* one scan step */
+    oo.coarse = 1;
+    assert_int_equal(bac_optimize(&s, &oo, &o, &err), BAC_EINPUT);
+    oo = def; /* no tolerance at all */
+    oo.tol_rel = 0.0;
+    oo.tol_abs = 0.0;
+    assert_int_equal(bac_optimize(&s, &oo, &o, &err), BAC_EINPUT);
+    oo = def; /* no such quality */
     oo.coarse_quality = 3;
     assert_int_equal(bac_optimize(&s, &oo, &o, &err), BAC_EINPUT);
 }

@@ -245,17 +245,3 @@ bac_status bac_optimize(const bac_scene *base, const bac_optimize_opts *o, bac_o
     free(c);
     return st;
 }
-
-bac_status bac_optimize_nlambda(const bac_scene *base, double lo, double hi, int coarse,
-                                double tol, bac_optimum *out, bac_err *err)
-{
-    bac_optimize_opts o;
-    bac_optimize_opts_default(&o);
-    o.lo = lo;
-    o.hi = hi;
-    o.coarse = coarse;
-    o.coarse_quality = -1;
-    o.tol_rel = 0.0;
-    o.tol_abs = tol;
-    return bac_optimize(base, &o, out, err);
-}

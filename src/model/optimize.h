@@ -55,9 +55,4 @@ typedef struct {
 bac_status bac_optimize(const bac_scene *base, const bac_optimize_opts *opts, bac_optimum *out,
                         bac_err *err);
 
-/* One level only (coarse_quality = the scene's), absolute tolerance tol:
- * the interface of the first version, kept for its callers and tests. */
-bac_status bac_optimize_nlambda(const bac_scene *base, double lo, double hi, int coarse,
-                                double tol, bac_optimum *out, bac_err *err);
-
 #endif
