@@ -31,7 +31,7 @@
 
 #include "core/solver.h"
 #include "model/calibrate.h"
-#include "model/colony.h"
+#include "model/body.h"
 
 static void test_cylinder_reference(void **state)
 {

@@ -38,7 +38,7 @@
 #include <string.h>
 
 #include "model/calibrate.h"
-#include "model/colony.h"
+#include "model/body.h"
 #include "model/instant.h"
 #include "model/live.h"
 #include "model/period.h"
@@ -50,17 +50,18 @@ static bac_scene flagellum(int nrods, double nlambda, double psi0_deg)
 {
     bac_scene s;
     bac_scene_defaults(&s);
-    s.body = BAC_BODY_FLAGELLUM;
+    bac_err err;
+    assert_int_equal(bac_scene_set(&s, bac_param_find("body"), "flagellum", &err), BAC_OK);
     s.nrods = nrods;
     s.nlambda = nlambda;
     s.wave_angle = psi0_deg;
     return s;
 }
 
-static void init(bac_colony *c, const bac_scene *s)
+static void init(bac_body *c, const bac_scene *s)
 {
     bac_err err;
-    if (bac_colony_init(c, s, &err)) {
+    if (bac_body_init(c, s, &err)) {
         print_error("%s\n", err.msg);
         fail();
     }
@@ -97,19 +98,19 @@ static void test_velocities_are_time_derivatives(void **state)
         for (int b = 0; b < 3; b++)
             for (int c = 0; c < 3; c++) {
                 bac_scene s = flagellum(ns[a], nls[b], psis[c]);
-                bac_colony col;
+                bac_body col;
                 init(&col, &s);
-                int n = bac_colony_blobs(&col);
+                int n = bac_body_blobs(&col);
                 double *buf = malloc(18 * (size_t)n * sizeof *buf);
                 assert_non_null(buf);
                 double *pos = buf, *w = pos + 3 * n, *p1 = w + 3 * n, *m1 = p1 + 3 * n;
                 double *p2 = m1 + 3 * n, *m2 = p2 + 3 * n;
                 for (int d = 0; d < 3; d++) {
-                    bac_colony_shape(&col, ts[d], pos, w);
-                    bac_colony_shape(&col, ts[d] + dt, p1, NULL);
-                    bac_colony_shape(&col, ts[d] + 2 * dt, p2, NULL);
-                    bac_colony_shape(&col, ts[d] - dt + 1.0, m1, NULL); /* periodic in t */
-                    bac_colony_shape(&col, ts[d] - 2 * dt + 1.0, m2, NULL);
+                    bac_body_shape(&col, ts[d], pos, w);
+                    bac_body_shape(&col, ts[d] + dt, p1, NULL);
+                    bac_body_shape(&col, ts[d] + 2 * dt, p2, NULL);
+                    bac_body_shape(&col, ts[d] - dt + 1.0, m1, NULL); /* periodic in t */
+                    bac_body_shape(&col, ts[d] - 2 * dt + 1.0, m2, NULL);
                     double wmax = 0.0, emax = 0.0;
                     for (int i = 0; i < 3 * n; i++) {
                         double fd = (-p2[i] + 8 * p1[i] - 8 * m1[i] + m2[i]) / (12 * dt);
@@ -138,15 +139,15 @@ static void test_body_frame_and_inextensible(void **state)
         for (int b = 0; b < 3; b++)
             for (int c = 0; c < 3; c++) {
                 bac_scene s = flagellum(ns[a], nls[b], psis[c]);
-                bac_colony col;
+                bac_body col;
                 init(&col, &s);
-                int n = bac_colony_blobs(&col);
+                int n = bac_body_blobs(&col);
                 double sp = col.layout.blob_spacing;
                 double kap = psis[c] * PI / 180 * 2 * PI * nls[b] / ns[a];
                 double *pos = malloc(6 * (size_t)n * sizeof *pos), *w = pos + 3 * n;
                 assert_non_null(pos);
                 for (int k = 0; k < 8; k++) {
-                    bac_colony_shape(&col, k / 8.0 + 0.01, pos, w);
+                    bac_body_shape(&col, k / 8.0 + 0.01, pos, w);
                     double m[6] = {0};
                     for (int i = 0; i < n; i++)
                         for (int d = 0; d < 3; d++) {
@@ -202,9 +203,9 @@ static void test_layout(void **state)
         double s = lf.blob_spacing;
         assert_true(fabs((lf.blobs_per_rod - 1) * s - (ns[i] - inset)) <= 1e-9 * ns[i]);
         assert_true(fabs(s / s30 - 1.0) < 0.5 / lf.blobs_per_rod);
-        bac_colony col;
+        bac_body col;
         init(&col, &f);
-        assert_int_equal(bac_colony_blobs(&col), lf.blobs_per_rod);
+        assert_int_equal(bac_body_blobs(&col), lf.blobs_per_rod);
     }
     f = flagellum(50, 1.0, 45.0);
     assert_int_equal(bac_scene_layout(&f, &lf, &err), BAC_OK);
@@ -227,12 +228,12 @@ static void test_no_wave_no_swimming(void **state)
     ASSERT_ABS(p.eta, 0.0, 1e-12);
     bac_period_free(&p);
 
-    bac_colony col;
+    bac_body col;
     init(&col, &s);
-    int n = bac_colony_blobs(&col);
+    int n = bac_body_blobs(&col);
     double *pos = malloc(6 * (size_t)n * sizeof *pos), *w = pos + 3 * n;
     assert_non_null(pos);
-    bac_colony_shape(&col, 0.3, pos, w);
+    bac_body_shape(&col, 0.3, pos, w);
     for (int i = 0; i < n; i++) {
         ASSERT_ABS(pos[3 * i], 0.0, 1e-15);
         ASSERT_ABS(w[3 * i] + w[3 * i + 2], 0.0, 1e-15);
@@ -355,7 +356,7 @@ static void test_bad_input(void **state)
     (void)state;
     bac_scene s;
     bac_scene_defaults(&s);
-    assert_int_equal(s.body, BAC_BODY_COLONY);
+    assert_string_equal(bac_scene_body_kind(&s)->name, "colony");
     assert_true(s.wave_angle == 45.0);
     bac_err err;
     const bac_param *wa = bac_param_find("wave-angle"), *body = bac_param_find("body");
@@ -367,7 +368,7 @@ static void test_bad_input(void **state)
     assert_non_null(strstr(err.msg, "wave-angle must be < 90"));
     assert_int_equal(bac_scene_set(&s, wa, "89.5", &err), BAC_OK);
     assert_int_equal(bac_scene_set(&s, body, "flagellum", &err), BAC_OK);
-    assert_int_equal(s.body, BAC_BODY_FLAGELLUM);
+    assert_string_equal(bac_scene_body_kind(&s)->name, "flagellum");
     assert_int_equal(bac_scene_set(&s, body, "worm", &err), BAC_EINPUT);
 
     /* a hand-filled scene is re-checked */

@@ -19,7 +19,7 @@
 
 #include "test_util.h"
 
-#include "model/colony.h"
+#include "model/body.h"
 #include "model/instant.h"
 #include "render/picture.h"
 
@@ -84,16 +84,16 @@ static void test_symmetric_instants(void **state)
         bac_scene s;
         bac_scene_defaults(&s);
         s.nlambda = X[i];
-        bac_colony c;
+        bac_body c;
         bac_err err;
-        assert_int_equal(bac_colony_init(&c, &s, &err), BAC_OK);
+        assert_int_equal(bac_body_init(&c, &s, &err), BAC_OK);
         double tm[2], tc[2], x[16];
         bac_picture_symmetric_instants(&s, tm, tc);
         for (int k = 0; k < 2; k++) {
-            bac_colony_rods(&c, tm[k], x, NULL);
+            bac_body_rods(&c, tm[k], x, NULL);
             for (int n = 0; n < 16; n++)
                 ASSERT_ABS(x[n], x[15 - n], 1e-12);
-            bac_colony_rods(&c, tc[k], x, NULL);
+            bac_body_rods(&c, tc[k], x, NULL);
             for (int n = 0; n < 16; n++)
                 ASSERT_ABS(x[n], -x[15 - n], 1e-12);
         }

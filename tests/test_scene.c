@@ -33,6 +33,7 @@
 
 #include "core/bac_err.h"
 #include "io/scene_file.h"
+#include "model/body.h"
 #include "model/scene.h"
 
 /* Fail with both strings shown when needle is not in hay. */
@@ -66,15 +67,15 @@ static void test_table_order_and_defaults(void **state)
     static const char *names[] = {"nrods",   "aspect",        "nlambda",
                                   "amplitude", "samples",     "blobs-per-rod",
                                   "blob-radius", "blob-spacing", "rod-model",
-                                  "ring-blobs", "quality", "body", "wave-angle"};
+                                  "ring-blobs", "quality", "body", "wave-angle", "sliding-law"};
     static const char *units[] = {"1", "1", "1", "L_r", "1", "1", "h", "h", "1", "1", "1",
-                                  "1", "deg"};
+                                  "1", "deg", "1"};
     static const char *metavars[] = {"N", "P", "X", "ALPHA", "K", "n", "a", "s",
                                      "line|rings", "m", "preview|standard|fine",
-                                     "colony|flagellum", "PSI"};
+                                     "colony|flagellum", "PSI", "sine|tapered"};
     size_t n = 0;
     const bac_param *t = bac_params(&n);
-    assert_int_equal(n, 13);
+    assert_int_equal(n, 14);
     for (size_t i = 0; i < n; i++) {
         assert_string_equal(t[i].name, names[i]);
         assert_string_equal(t[i].unit, units[i]);
@@ -94,6 +95,9 @@ static void test_table_order_and_defaults(void **state)
     assert_string_equal(t[8].choices, "line|rings");
     assert_string_equal(t[11].choices, "colony|flagellum");
     assert_true(t[12].type == BAC_PARAM_DOUBLE && t[12].min_open && t[12].max_open);
+    /* the words of body and sliding-law are the registries' (kinds.h) */
+    assert_string_equal(t[13].choices, "sine|tapered");
+    assert_true(t[11].max == 1 && t[13].max == 1);
 
     /* A word parameter stores the index of its word. */
     {
@@ -118,7 +122,7 @@ static void test_table_order_and_defaults(void **state)
     assert_int_equal(s.blobs_per_rod, 0);
     assert_true(s.blob_radius == 0);
     assert_true(s.blob_spacing == 0);
-    assert_int_equal(s.body, BAC_BODY_COLONY);
+    assert_string_equal(bac_scene_body_kind(&s)->name, "colony");
     assert_true(s.wave_angle == 45.0);
 
     /* The defaults pass the whole-scene check. */

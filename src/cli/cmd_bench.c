@@ -22,7 +22,7 @@
 #include "core/bac_clock.h"
 #include "core/rpy.h"
 #include "core/solver.h"
-#include "model/colony.h"
+#include "model/body.h"
 #include "io/datapath.h"
 #include "io/output.h"
 #include "render/picture.h"
@@ -53,16 +53,16 @@ static double dgemm_rate(int n, int threads)
 /* GFLOP/s of dpotrf on the scene's planar mobility at t = 0.1 T. */
 static double potrf_rate(const bac_scene *sc, int threads, double *seconds)
 {
-    bac_colony col;
+    bac_body col;
     bac_err err;
-    if (bac_colony_init(&col, sc, &err))
+    if (bac_body_init(&col, sc, &err))
         return NAN;
-    int n = bac_colony_blobs(&col);
+    int n = bac_body_blobs(&col);
     size_t m = 2 * (size_t)n;
     double *pos = malloc(6 * (size_t)n * sizeof *pos), *A = malloc(m * m * sizeof *A);
     double rate = NAN;
     if (pos && A) {
-        bac_colony_shape(&col, 0.1, pos, pos + 3 * n);
+        bac_body_shape(&col, 0.1, pos, pos + 3 * n);
         bac_blas_set_threads(threads);
         double best = 1e30;
         for (int r = 0; r < 3; r++) {
@@ -77,6 +77,7 @@ static double potrf_rate(const bac_scene *sc, int threads, double *seconds)
     }
     free(pos);
     free(A);
+    bac_body_free(&col);
     return rate;
 }
 

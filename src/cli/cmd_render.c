@@ -35,6 +35,7 @@
 #include <unistd.h>
 
 #include "cli/cli.h"
+#include "model/body.h"
 #include "core/bac_clock.h"
 #include "io/output.h"
 #include "io/png.h"
@@ -254,7 +255,7 @@ static int render_main(int argc, char **argv, int movie)
         }
     }
     if ((st = bac_scene_layout(&scene, NULL, &err)) ||
-        (st = bac_scene_require_colony(&scene, cmd, &err)))
+        (st = bac_scene_require(&scene, BAC_BODY_RODS, cmd, &err)))
         return bac_cli_error(cmd, st, err.msg);
 
     /* Output checks before any work. */

@@ -15,6 +15,7 @@
 #include <string.h>
 
 #include "cli/cli.h"
+#include "model/body.h"
 #include "io/output.h"
 #include "io/scene_file.h"
 #include "model/scene.h"
@@ -141,24 +142,23 @@ static void print_help(void)
 static void print_text(const bac_period *p)
 {
     const bac_scene *s = &p->scene;
-    const int flag = s->body == BAC_BODY_FLAGELLUM;
-    if (flag)
-        printf("bacillaria %s: flagellum L = %d h, diameter h, N_lambda = %g, psi0 = %g deg\n",
-               BAC_VERSION, s->nrods, s->nlambda, s->wave_angle);
-    else
-        printf("bacillaria %s: N = %d rods, L_r/h = %g, N_lambda = %g, alpha = %g\n",
-               BAC_VERSION, s->nrods, s->aspect, s->nlambda, s->amplitude);
+    const bac_body_kind *kind = bac_scene_body_kind(s);
+    bac_body body = {.kind = kind, .scene = *s, .layout = p->layout};
+    char what[256];
+    kind->describe(&body, what, sizeof what);
+    printf("bacillaria %s: %s\n", BAC_VERSION, what);
     static const char *rules[] = {"calibrated", "calibrated for this n_b", "given",
                                   "uncalibrated", "a, s calibrated at L/h = 30"};
     const bac_layout *l = &p->layout;
     int rule = l->rule >= 0 && l->rule < (int)(sizeof rules / sizeof rules[0]) ? (int)l->rule
                                                                                  : 3;
     printf("layout     %d blobs %s, a = %.6g h, s = %.6g h (%s)\n", l->blobs_per_rod,
-           flag ? "along the flagellum" : "per rod", l->blob_radius, l->blob_spacing,
+           kind->blobs_where, l->blob_radius, l->blob_spacing,
            rules[rule]);
     if (isfinite(l->err_par))
         printf("           %s friction against the cylinder: parallel %+.2f%%, "
-               "perpendicular %+.2f%%, rotation %+.2f%%\n", flag ? "straight line's" : "rod",
+               "perpendicular %+.2f%%, rotation %+.2f%%\n",
+               (kind->flags & BAC_BODY_RODS) ? "rod" : "straight line's",
                100 * l->err_par, 100 * l->err_perp, 100 * l->err_rot);
     printf("solve      %d blobs, %d unknowns (%s), %d samples per period, %d solved%s\n",
            p->blobs, p->unknowns, p->planar ? "planar" : "3D", p->samples, p->solves,

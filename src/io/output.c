@@ -3,6 +3,7 @@
  * output.h.
  */
 #include "io/output.h"
+#include "model/body.h"
 
 #include <errno.h>
 #include <jansson.h>
@@ -121,9 +122,9 @@ char *bac_summary_json(const bac_period *p, const bac_provenance *prov)
     json_object_set_new(o, "amplitude", json_real(s->amplitude));
     /* body "colony" or "flagellum"; the flagellum's wave angle (degrees)
      * only where it applies (aspect and amplitude are then unused). */
-    json_object_set_new(o, "body",
-                        json_string(s->body == BAC_BODY_FLAGELLUM ? "flagellum" : "colony"));
-    if (s->body == BAC_BODY_FLAGELLUM)
+    const bac_body_kind *kind = bac_scene_body_kind(s);
+    json_object_set_new(o, "body", json_string(kind->name));
+    if (bac_body_kind_uses(kind, "wave-angle"))
         json_object_set_new(o, "wave_angle", json_real(s->wave_angle));
     json_object_set_new(o, "samples", json_integer(p->samples));
     json_object_set_new(o, "blobs_per_rod", json_integer(p->layout.blobs_per_rod));

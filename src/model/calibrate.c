@@ -9,7 +9,7 @@
 #include <string.h>
 
 #include "core/solver.h"
-#include "model/colony.h"
+#include "model/rod.h"
 
 static const double PI = 3.14159265358979323846;
 

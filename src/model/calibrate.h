@@ -25,6 +25,7 @@
 #define BAC_CALIBRATE_H
 
 #include "core/bac_err.h"
+#include "model/rod.h"
 #include "model/scene.h"
 
 typedef struct {

@@ -1,58 +1,71 @@
 /*
- * colony.c: rod sliding law and blob layout of the colony, see colony.h
- * (MODEL.md sections 1 and 2).
+ * colony.c: the Bacillaria colony of MODEL.md section 1 as a body kind
+ * (kinds.h).
+ *
+ * Internal units: lengths in rod diameters h, times in periods T, mu = 1.
+ * N rods of length L_r = aspect h stacked along e'_z one diameter apart,
+ *     z'_n = (n - 1 - (N - 1)/2) h,
+ * sliding along e'_x with the relative displacements L_n(t) = x'_{n+1} -
+ * x'_n of the scene's sliding law (sliding.h; the default is the sine of
+ * section 1). The rods' x'_n are the cumulative sums of L_n from rod 1,
+ * minus their mean, so the centre of mass (the mean of the rod centres) is
+ * the origin at all times and the sliding velocities v_n have zero mean.
+ * Each rod is the line of n_b blobs x = x'_n + (i - (n_b - 1)/2) s on its
+ * axis, or (rings model) rings of blobs on its surface (bac_rod_blob,
+ * rod.h); the blob layout is the rule of layout.h for a rod of length L_r.
+ * L_c = N h.
+ *
+ * Samples per period (the presets of scene.h): each rod end passes over the
+ * blobs of its neighbours about 4 alpha n times a period (n stations along
+ * a rod), which sets how many samples resolve the stroke:
+ * K = 8 ceil((k0 + k1 alpha n) / 8).
+ *
+ * Symmetry: the kind declares the half-period mirror; body.c holds it to
+ * that only when the law declares L_n(t + T/2) = -L_n(t) (then x'_n(t + T/2)
+ * = -x'_n(t)), and verifies it.
+ *
+ * Nothing here allocates except the law's own data; the caller passes the
+ * arrays.
  */
-#include "model/colony.h"
-
 #include <math.h>
+#include <stdio.h>
 
-#include "model/flagellum.h"
+#include "model/body.h"
+#include "model/layout.h"
 
-static const double PI = 3.14159265358979323846;
-
-bac_status bac_colony_init(bac_colony *self, const bac_scene *scene, bac_err *err)
+static bac_status colony_layout(const bac_scene *scene, bac_layout *layout, bac_err *err)
 {
-    bac_status st = bac_scene_layout(scene, &self->layout, err);
-    if (st)
-        return st;
-    self->nrods = scene->nrods;
-    self->aspect = scene->aspect;
-    self->nlambda = scene->nlambda;
-    self->amplitude = scene->amplitude;
-    self->body = scene->body;
-    self->wave_angle = scene->wave_angle * PI / 180.0;
-    return BAC_OK;
+    const bac_layout_target rod = {.len = scene->aspect, .what = "rod L_r", .symbol = "L_r",
+                                   .refine = 1.0, .long_rule = 0};
+    return bac_layout_resolve(scene, &rod, layout, err);
 }
 
-int bac_colony_blobs(const bac_colony *self)
+static bac_status colony_init(bac_body *self, const bac_scene *scene, bac_err *err)
 {
-    if (self->body == BAC_BODY_FLAGELLUM)
-        return self->layout.blobs_per_rod;
-    return self->nrods * self->layout.blobs_per_rod;
+    return bac_sliding_init(&self->law, scene, err);
 }
 
-int bac_colony_block(const bac_colony *self)
+static int colony_samples(const bac_scene *scene, const bac_layout *layout)
 {
-    int nb = self->layout.blobs_per_rod;
-    if (self->body == BAC_BODY_FLAGELLUM && nb > BAC_FLAGELLUM_BLOCK)
-        return BAC_FLAGELLUM_BLOCK;
-    return nb;
+    bac_preset q = bac_quality_preset(scene->quality);
+    double need = q.k0 + q.k1 * scene->amplitude * layout->rings;
+    return 8 * (int)ceil(need / 8.0);
 }
 
-void bac_colony_rods(const bac_colony *self, double t, double *x, double *v)
+static int colony_blobs(const bac_body *self)
 {
-    int N = self->nrods;
-    if (self->body == BAC_BODY_FLAGELLUM) {
-        for (int n = 0; n < N; n++) {
-            if (x)
-                x[n] = 0.0;
-            if (v)
-                v[n] = 0.0;
-        }
-        return;
-    }
-    double A = self->amplitude * self->aspect;
-    double dphi = 2.0 * PI * self->nlambda / (N - 1);
+    return self->scene.nrods * self->layout.blobs_per_rod;
+}
+
+static int colony_block(const bac_body *self) { return self->layout.blobs_per_rod; }
+
+static double colony_length(const bac_body *self) { return self->scene.nrods; }
+
+static void colony_rods(const bac_body *self, double t, double *x, double *v)
+{
+    const int N = self->scene.nrods;
+    double L[N], dL[N]; /* N <= 1000 by the parameter table */
+    bac_sliding_eval(&self->law, t, x ? L : NULL, v ? dL : NULL);
     /* Cumulative sums from rod 1, then subtract the mean. */
     double xs = 0.0, vs = 0.0, xsum = 0.0, vsum = 0.0;
     for (int n = 0; n < N; n++) {
@@ -63,9 +76,10 @@ void bac_colony_rods(const bac_colony *self, double t, double *x, double *v)
         xsum += xs;
         vsum += vs;
         if (n + 1 < N) {
-            double ph = 2.0 * PI * t + n * dphi;
-            xs += A * sin(ph);
-            vs += A * 2.0 * PI * cos(ph);
+            if (x)
+                xs += L[n];
+            if (v)
+                vs += dL[n];
         }
     }
     for (int n = 0; n < N; n++) {
@@ -76,38 +90,11 @@ void bac_colony_rods(const bac_colony *self, double t, double *x, double *v)
     }
 }
 
-void bac_rod_blob(const bac_layout *l, int b, double rel[3])
+static void colony_shape(const bac_body *self, double t, double *pos, double *w)
 {
-    if (l->model != BAC_ROD_RINGS) {
-        rel[0] = (b - 0.5 * (l->blobs_per_rod - 1)) * l->blob_spacing;
-        rel[1] = rel[2] = 0.0;
-        return;
-    }
-    double half = 0.5 * (l->rings - 1) * l->blob_spacing;
-    if (b == 0 || b == l->blobs_per_rod - 1) { /* end caps, on the axis */
-        rel[0] = b == 0 ? -half : half;
-        rel[1] = rel[2] = 0.0;
-        return;
-    }
-    int i = (b - 1) / l->ring_blobs, j = (b - 1) % l->ring_blobs;
-    double ang = 2.0 * PI * j / l->ring_blobs;
-    rel[0] = -half + i * l->blob_spacing;
-    rel[1] = l->ring_radius * sin(ang);
-    rel[2] = l->ring_radius * cos(ang);
-    if (fabs(rel[1]) < 1e-15 * l->ring_radius)
-        rel[1] = 0.0; /* exactly in the plane where it should be */
-}
-
-void bac_colony_shape(const bac_colony *self, double t, double *pos, double *w)
-{
-    int N = self->nrods, nb = self->layout.blobs_per_rod;
-    if (self->body == BAC_BODY_FLAGELLUM) {
-        bac_flagellum_shape(nb, self->layout.blob_spacing, (double)N, self->nlambda,
-                            self->wave_angle, t, pos, w);
-        return;
-    }
-    double xr[N], vr[N]; /* N <= 1000 by the parameter table */
-    bac_colony_rods(self, t, xr, vr);
+    const int N = self->scene.nrods, nb = self->layout.blobs_per_rod;
+    double xr[N], vr[N];
+    colony_rods(self, t, xr, vr);
     for (int n = 0; n < N; n++) {
         double z = n - 0.5 * (N - 1);
         for (int i = 0; i < nb; i++) {
@@ -125,3 +112,33 @@ void bac_colony_shape(const bac_colony *self, double t, double *pos, double *w)
         }
     }
 }
+
+static void colony_describe(const bac_body *self, char *buf, size_t cap)
+{
+    const bac_scene *s = &self->scene;
+    int n = snprintf(buf, cap, "N = %d rods, L_r/h = %g, N_lambda = %g, alpha = %g", s->nrods,
+                     s->aspect, s->nlambda, s->amplitude);
+    const bac_param *law = bac_param_find("sliding-law");
+    if (n > 0 && (size_t)n < cap && s->sliding_law != (int)law->def)
+        snprintf(buf + n, cap - (size_t)n, ", sliding %s", self->law.kind->name);
+}
+
+static const char *const colony_params[] = {"aspect", "nlambda", "amplitude", "sliding-law",
+                                            NULL};
+
+const bac_body_kind bac_body_colony = {
+    .name = "colony",
+    .help = "the sliding colony of N rods",
+    .flags = BAC_BODY_RODS | BAC_BODY_HALF_MIRROR,
+    .params = colony_params,
+    .layout = colony_layout,
+    .init = colony_init,
+    .samples = colony_samples,
+    .blobs = colony_blobs,
+    .block = colony_block,
+    .length = colony_length,
+    .shape = colony_shape,
+    .rods = colony_rods,
+    .describe = colony_describe,
+    .blobs_where = "per rod",
+};

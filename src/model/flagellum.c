@@ -5,6 +5,10 @@
 #include "model/flagellum.h"
 
 #include <math.h>
+#include <stdio.h>
+
+#include "model/body.h"
+#include "model/layout.h"
 
 static const double PI = 3.14159265358979323846;
 
@@ -112,3 +116,73 @@ void bac_flagellum_shape(int nblobs, double spacing, double length, double nlamb
         }
     }
 }
+
+/* ---- the flagellum as a body kind (kinds.h) ---------------------------- */
+
+/* The blob line's target: the whole length L = N h, a quarter of the
+ * preset's spacing (BAC_FLAGELLUM_REFINE, measured in layout.c's comment),
+ * and the rule for lines longer than the cylinder reference. */
+#define BAC_FLAGELLUM_REFINE 4.0
+
+static bac_status flagellum_layout(const bac_scene *scene, bac_layout *layout, bac_err *err)
+{
+    if (scene->rod_model == BAC_ROD_RINGS)
+        return bac_fail(err, BAC_EINPUT,
+                        "body flagellum: rod-model rings is for the colony's rods; the "
+                        "flagellum is a line of blobs (rod-model line)");
+    const bac_layout_target line = {.len = (double)scene->nrods, .what = "flagellum L",
+                                    .symbol = "L", .refine = BAC_FLAGELLUM_REFINE,
+                                    .long_rule = 1};
+    return bac_layout_resolve(scene, &line, layout, err);
+}
+
+/* No blob passes another, so the series converge faster than the
+ * colony's: K = 8 ceil((kf0 + kf1 |N_lambda|) / 8) (measured in scene.c). */
+static int flagellum_samples(const bac_scene *scene, const bac_layout *layout)
+{
+    (void)layout;
+    bac_preset q = bac_quality_preset(scene->quality);
+    double need = q.kf0 + q.kf1 * fabs(scene->nlambda);
+    return 8 * (int)ceil(need / 8.0);
+}
+
+static int flagellum_blobs(const bac_body *self) { return self->layout.blobs_per_rod; }
+
+static int flagellum_block(const bac_body *self)
+{
+    int nb = self->layout.blobs_per_rod;
+    return nb > BAC_FLAGELLUM_BLOCK ? BAC_FLAGELLUM_BLOCK : nb;
+}
+
+static double flagellum_length(const bac_body *self) { return self->scene.nrods; }
+
+static void flagellum_body_shape(const bac_body *self, double t, double *pos, double *w)
+{
+    const bac_scene *s = &self->scene;
+    bac_flagellum_shape(self->layout.blobs_per_rod, self->layout.blob_spacing,
+                        (double)s->nrods, s->nlambda, s->wave_angle * PI / 180.0, t, pos, w);
+}
+
+static void flagellum_describe(const bac_body *self, char *buf, size_t cap)
+{
+    const bac_scene *s = &self->scene;
+    snprintf(buf, cap, "flagellum L = %d h, diameter h, N_lambda = %g, psi0 = %g deg",
+             s->nrods, s->nlambda, s->wave_angle);
+}
+
+static const char *const flagellum_params[] = {"nlambda", "wave-angle", NULL};
+
+const bac_body_kind bac_body_flagellum = {
+    .name = "flagellum",
+    .help = "a flagellum of length nrods h and diameter h with a sine-generated wave",
+    .flags = BAC_BODY_HALF_MIRROR,
+    .params = flagellum_params,
+    .layout = flagellum_layout,
+    .samples = flagellum_samples,
+    .blobs = flagellum_blobs,
+    .block = flagellum_block,
+    .length = flagellum_length,
+    .shape = flagellum_body_shape,
+    .describe = flagellum_describe,
+    .blobs_where = "along the flagellum",
+};

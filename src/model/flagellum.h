@@ -58,6 +58,10 @@
 #ifndef BAC_FLAGELLUM_H
 #define BAC_FLAGELLUM_H
 
+/* Blobs per block of the iterative solver's block-diagonal preconditioner:
+ * segments of this many consecutive blobs (or all of them, if fewer). */
+#define BAC_FLAGELLUM_BLOCK 16
+
 /* Body-frame positions pos and deformation velocities w (3 nblobs each,
  * packed xyz, y = 0) of the flagellum of length `length` (h) with nblobs
  * blobs spaced `spacing` along the arclength, at time t (T), with

@@ -8,24 +8,17 @@
 #include <string.h>
 
 #include "core/solver.h"
-#include "model/colony.h"
+#include "model/body.h"
 
 /* The mean lab velocity U_bar (L_c/T): U_swim along the mean axis e_z and
- * U_x across it (both from bac_period, exact for the spectral series), so
- * com(t) - U_bar t is periodic and can be interpolated. */
+ * U_x across it (both from bac_period, exact for the spectral series, in
+ * the period's one mean frame), so com(t) - U_bar t is periodic and can be
+ * interpolated. */
 static void drift(const bac_period *p, double *ux, double *uz)
 {
-    int K = p->samples;
-    double ez[2] = {0, 0}, ex[2] = {0, 0};
-    for (int k = 0; k < K; k++) {
-        ez[0] += sin(p->theta[k]) / K;
-        ez[1] += cos(p->theta[k]) / K;
-        ex[0] += cos(p->theta[k]) / K;
-        ex[1] -= sin(p->theta[k]) / K;
-    }
-    double nz = hypot(ez[0], ez[1]), nx = hypot(ex[0], ex[1]);
-    *ux = p->U_swim * ez[0] / nz + p->U_x * ex[0] / nx;
-    *uz = p->U_swim * ez[1] / nz + p->U_x * ex[1] / nx;
+    const double *ez = p->e_z, ex[2] = {p->e_z[1], -p->e_z[0]};
+    *ux = p->U_swim * ez[0] + p->U_x * ex[0];
+    *uz = p->U_swim * ez[1] + p->U_x * ex[1];
 }
 
 void bac_instant_com(const bac_period *p, double t, double *x, double *z)
@@ -63,18 +56,19 @@ bac_status bac_instant_at(const bac_scene *scene, const bac_period *p, double t,
                           bac_instant *out, bac_err *err)
 {
     memset(out, 0, sizeof *out);
-    bac_status st = bac_scene_require_colony(scene, "instant", err);
+    bac_status st = bac_scene_require(scene, BAC_BODY_RODS, "instant", err);
     if (st)
         return st;
-    bac_colony col;
-    if ((st = bac_colony_init(&col, scene, err)))
+    bac_body col;
+    if ((st = bac_body_init(&col, scene, err)))
         return st;
-    const int N = scene->nrods, nb = bac_colony_blobs(&col);
-    const double L = N;
+    const int N = scene->nrods, nb = bac_body_blobs(&col);
+    const double L = bac_body_length(&col);
     out->pos = malloc(9 * (size_t)nb * sizeof *out->pos);
     out->rod_x = malloc(5 * (size_t)N * sizeof *out->rod_x);
     if (!out->pos || !out->rod_x) {
         bac_instant_free(out);
+        bac_body_free(&col);
         return bac_fail(err, BAC_ENOMEM, "instant: out of memory");
     }
     out->lambda = out->pos + 3 * nb;
@@ -83,10 +77,11 @@ bac_status bac_instant_at(const bac_scene *scene, const bac_period *p, double t,
     out->rod_ax = out->rod_z + N;
     out->rod_az = out->rod_ax + N;
     double tp = t - floor(t);
-    bac_colony_shape(&col, tp, out->pos, w);
+    bac_body_shape(&col, tp, out->pos, w);
     bac_solver *s = bac_solver_new((size_t)nb, col.layout.blob_radius, 1.0, err);
     if (!s) {
         bac_instant_free(out);
+        bac_body_free(&col);
         return BAC_ENOMEM;
     }
     bac_rigid r;
@@ -94,6 +89,7 @@ bac_status bac_instant_at(const bac_scene *scene, const bac_period *p, double t,
     if (st) {
         bac_solver_free(s);
         bac_instant_free(out);
+        bac_body_free(&col);
         return st;
     }
     const double *f = bac_solver_forces(s);
@@ -113,7 +109,7 @@ bac_status bac_instant_at(const bac_scene *scene, const bac_period *p, double t,
         l[1] = fb[1] / (L * L);
         l[2] = (-sn * fb[0] + c * fb[2]) / (L * L);
     }
-    bac_colony_rods(&col, tp, xr, NULL);
+    bac_body_rods(&col, tp, xr, NULL);
     for (int n = 0; n < N; n++) {
         double bx = xr[n], bz = n - 0.5 * (N - 1);
         out->rod_x[n] = cx + (c * bx + sn * bz) / L;
@@ -134,5 +130,6 @@ bac_status bac_instant_at(const bac_scene *scene, const bac_period *p, double t,
     out->rod_length = scene->aspect / L;
     out->rod_radius = 0.5 / L;
     bac_solver_free(s);
+    bac_body_free(&col);
     return BAC_OK;
 }

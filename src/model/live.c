@@ -15,12 +15,13 @@
 
 #include "core/bac_clock.h"
 #include "core/solver.h"
-#include "model/colony.h"
+#include "model/body.h"
 #include "model/period_samples.h"
 
 struct bac_live {
     bac_scene scene;
-    bac_colony col;
+    bac_body body;
+    double length;   /* L_c, h */
     bac_solver *solver;
     int K, nblobs, unknowns;
     int k;           /* next sample */
@@ -46,15 +47,17 @@ bac_live *bac_live_new(const bac_scene *scene, const bac_period_opts *opts, bac_
         return NULL;
     }
     l->scene = *scene;
-    if (bac_scene_require_colony(scene, "live", err) || bac_colony_init(&l->col, scene, err)) {
+    if (bac_scene_require(scene, BAC_BODY_RODS, "live", err) ||
+        bac_body_init(&l->body, scene, err)) {
         free(l);
         return NULL;
     }
-    l->K = bac_scene_samples(scene, &l->col.layout);
-    l->nblobs = bac_colony_blobs(&l->col);
-    int flat = l->col.layout.model == BAC_ROD_LINE && (!opts || opts->path != BAC_PATH_3D);
+    l->length = bac_body_length(&l->body);
+    l->K = bac_body_samples(&l->body);
+    l->nblobs = bac_body_blobs(&l->body);
+    int flat = l->body.layout.model == BAC_ROD_LINE && (!opts || opts->path != BAC_PATH_3D);
     l->unknowns = (flat ? 2 : 3) * l->nblobs;
-    l->solver = bac_solver_new((size_t)l->nblobs, l->col.layout.blob_radius, 1.0, err);
+    l->solver = bac_solver_new((size_t)l->nblobs, l->body.layout.blob_radius, 1.0, err);
     l->raw = calloc((size_t)l->K, sizeof *l->raw);
     l->omega = calloc(2 * (size_t)l->K, sizeof *l->omega);
     l->pos = malloc(6 * (size_t)l->nblobs * sizeof *l->pos);
@@ -72,8 +75,8 @@ bac_live *bac_live_new(const bac_scene *scene, const bac_period_opts *opts, bac_
         if (opts->solver == BAC_SOLVER_ITERATIVE)
             bac_solver_set_method(l->solver, BAC_METHOD_ITERATIVE, opts->tol);
     }
-    bac_solver_set_blocks(l->solver, l->col.layout.blobs_per_rod);
-    bac_colony_rods(&l->col, 0.0, l->xr, NULL);
+    bac_solver_set_blocks(l->solver, bac_body_block(&l->body));
+    bac_body_rods(&l->body, 0.0, l->xr, NULL);
     return l;
 }
 
@@ -86,6 +89,7 @@ void bac_live_free(bac_live *self)
     free(self->omega);
     free(self->pos);
     free(self->xr);
+    bac_body_free(&self->body);
     if (self->have_period)
         bac_period_free(&self->period);
     free(self);
@@ -94,10 +98,11 @@ void bac_live_free(bac_live *self)
 bac_status bac_live_step(bac_live *self, bac_err *err)
 {
     double t0 = bac_clock_seconds();
-    const int K = self->K, N = self->scene.nrods;
+    const int K = self->K;
+    const double L = self->length;
     double tk = (double)self->k / K;
     double *w = self->pos + 3 * self->nblobs;
-    bac_colony_shape(&self->col, tk, self->pos, w);
+    bac_body_shape(&self->body, tk, self->pos, w);
     bac_rigid r;
     bac_status st = bac_solver_solve(self->solver, (size_t)self->nblobs, self->pos, w, &r, err);
     if (st)
@@ -105,7 +110,7 @@ bac_status bac_live_step(bac_live *self, bac_err *err)
     bac_sample *s = &self->raw[self->k];
     bac_sample_take(s, &r);
     self->omega[self->k] = s->Om;
-    self->uz[self->k] = s->Uz / N;
+    self->uz[self->k] = s->Uz / L;
 
     /* Lab frame: trapezoidal steps between samples (internal units). */
     double c = cos(self->theta), sn = sin(self->theta);
@@ -126,11 +131,11 @@ bac_status bac_live_step(bac_live *self, bac_err *err)
     self->last_vz = vz;
     self->last_om = s->Om;
     self->have_last = 1;
-    bac_colony_rods(&self->col, tk, self->xr, NULL);
+    bac_body_rods(&self->body, tk, self->xr, NULL);
 
     if (++self->k == K) {
         bac_period p;
-        st = bac_period_finish_samples(&self->col, &self->scene, K, self->raw, &p, err);
+        st = bac_period_finish_samples(&self->body, K, self->raw, &p, err);
         if (st)
             return st;
         p.blobs = self->nblobs;
@@ -154,7 +159,7 @@ bac_status bac_live_step(bac_live *self, bac_err *err)
 
 void bac_live_get(const bac_live *self, bac_live_state *o)
 {
-    const double L = self->scene.nrods;
+    const double L = self->length;
     memset(o, 0, sizeof *o);
     o->k = self->k;
     o->K = self->K;
@@ -170,7 +175,7 @@ void bac_live_get(const bac_live *self, bac_live_state *o)
     o->step_seconds = self->step_seconds;
     o->nrods = self->scene.nrods;
     o->blobs = self->nblobs;
-    o->layout = self->col.layout;
+    o->layout = self->body.layout;
     o->unknowns = self->unknowns;
     o->have_period = self->have_period;
     if (self->have_period) {
@@ -191,7 +196,7 @@ const double *bac_live_uz(const bac_live *self) { return self->uz; }
 void bac_live_rods(const bac_live *self, double *x, double *z, double *ax, double *az)
 {
     const int N = self->scene.nrods;
-    const double L = N;
+    const double L = self->length;
     double c = cos(self->theta), sn = sin(self->theta);
     for (int n = 0; n < N; n++) {
         double bx = self->xr[n], bz = n - 0.5 * (N - 1); /* body frame, h */

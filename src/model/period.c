@@ -14,7 +14,8 @@
 #include <unistd.h>
 
 #include "core/bac_clock.h"
-#include "model/colony.h"
+#include "model/body.h"
+#include "model/frame.h"
 #include "model/period_samples.h"
 
 static const double PI = 3.14159265358979323846;
@@ -249,7 +250,7 @@ void bac_sample_take(bac_sample *s, const bac_rigid *r)
 }
 
 typedef struct {
-    const bac_colony *col;
+    const bac_body *body;
     int K, nsolve, nblobs;
     bac_path path;
     bac_kernel kernel;
@@ -270,7 +271,7 @@ static void solve_range(solve_job *job, int first, int stride)
 {
     bac_err err;
     bac_solver *s = bac_solver_new((size_t)job->nblobs,
-                                   job->col->layout.blob_radius, 1.0, &err);
+                                   job->body->layout.blob_radius, 1.0, &err);
     double *pos = malloc(6 * (size_t)job->nblobs * sizeof *pos);
     bac_status st = BAC_OK;
     if (!s || !pos) {
@@ -290,7 +291,7 @@ static void solve_range(solve_job *job, int first, int stride)
             if (failed)
                 break;
             bac_rigid r;
-            bac_colony_shape(job->col, (double)k / job->K, pos, w);
+            bac_body_shape(job->body, (double)k / job->K, pos, w);
             st = bac_solver_solve(s, (size_t)job->nblobs, pos, w, &r, &err);
             if (st)
                 break;
@@ -336,78 +337,144 @@ static bac_status alloc_series(bac_period *p, int K, bac_err *err)
     return BAC_OK;
 }
 
-bac_status bac_period_finish_samples(const bac_colony *col, const bac_scene *scene, int K,
-                                     const bac_sample *raw, bac_period *out, bac_err *err)
-{
-    const int N = scene->nrods;
-    bac_status st = alloc_series(out, K, err);
-    if (st)
-        return st;
-    double *Vx = calloc(4 * (size_t)K, sizeof *Vx);
-    if (!Vx) {
-        bac_period_free(out);
-        return bac_fail(err, BAC_ENOMEM, "period: out of memory for %d samples", K);
-    }
-    double *Vz = Vx + K, *V1x = Vz + K, *V1z = V1x + K;
+/* Period means and the centre of mass, internal units (h, T). */
+typedef struct {
+    double Ub[2], U1b[2], U2b[2]; /* mean lab velocity, subproblems 1 and 2 */
+    double Rl[3];                 /* <R^FU>_lab: xx, xz, zz */
+    double Pm;                    /* mean power */
+    double ez[2];                 /* the mean frame's e_z */
+} means;
 
-    /* Orientation, lab velocities, mean frame, averages (internal units). */
-    for (int k = 0; k < K; k++)
-        out->Omega[k] = raw[k].Om;
-    bac_spectral_integrate(K, 1.0, out->Omega, out->theta);
-    double ez[2] = {0, 0}, ex[2] = {0, 0}, Ub[2] = {0, 0}, U1b[2] = {0, 0}, U2b[2] = {0, 0};
-    double Rl[3] = {0, 0, 0}, Pm = 0.0; /* <R^FU>_lab: xx, xz, zz */
+/* No net rotation (the mirror symmetry holds, so dtheta = 0): every
+ * integrand is periodic, the sample mean is the trapezoidal rule and the
+ * centre of mass is the spectral integral of the lab velocity. */
+static void means_periodic(int K, const bac_sample *raw, bac_period *out, double *Vx,
+                           double *Vz, means *m)
+{
     for (int k = 0; k < K; k++) {
         const sample *s = &raw[k];
         double c = cos(out->theta[k]), sn = sin(out->theta[k]);
         Vx[k] = c * s->Ux + sn * s->Uz;
         Vz[k] = -sn * s->Ux + c * s->Uz;
-        V1x[k] = c * s->U1x + sn * s->U1z;
-        V1z[k] = -sn * s->U1x + c * s->U1z;
         /* Subproblem 2 on its own: U2' = M_UOmega Omega (not U' - U1'), so
          * U_swim = U1_swim + U2_swim is a check, not an identity. */
         double u2x = s->MUOx * s->Om, u2z = s->MUOz * s->Om;
-        U2b[0] += (c * u2x + sn * u2z) / K;
-        U2b[1] += (-sn * u2x + c * u2z) / K;
-        ez[0] += sn / K;
-        ez[1] += c / K;
-        ex[0] += c / K;
-        ex[1] -= sn / K;
-        Ub[0] += Vx[k] / K;
-        Ub[1] += Vz[k] / K;
-        U1b[0] += V1x[k] / K;
-        U1b[1] += V1z[k] / K;
+        m->U2b[0] += (c * u2x + sn * u2z) / K;
+        m->U2b[1] += (-sn * u2x + c * u2z) / K;
+        m->Ub[0] += Vx[k] / K;
+        m->Ub[1] += Vz[k] / K;
+        m->U1b[0] += (c * s->U1x + sn * s->U1z) / K;
+        m->U1b[1] += (-sn * s->U1x + c * s->U1z) / K;
         /* R(th) Rb R(th)^T with R(th) = [[c, sn], [-sn, c]] on (x, z). */
         double a = s->Rxx, b = s->Rxz, d = s->Rzz;
-        Rl[0] += (c * c * a + 2 * c * sn * b + sn * sn * d) / K;
-        Rl[1] += (-c * sn * a + (c * c - sn * sn) * b + sn * c * d) / K;
-        Rl[2] += (sn * sn * a - 2 * sn * c * b + c * c * d) / K;
-        Pm += s->P / K;
+        m->Rl[0] += (c * c * a + 2 * c * sn * b + sn * sn * d) / K;
+        m->Rl[1] += (-c * sn * a + (c * c - sn * sn) * b + sn * c * d) / K;
+        m->Rl[2] += (sn * sn * a - 2 * sn * c * b + c * c * d) / K;
+        m->Pm += s->P / K;
     }
-    double nz = hypot(ez[0], ez[1]), nx = hypot(ex[0], ex[1]);
-    ez[0] /= nz;
-    ez[1] /= nz;
-    ex[0] /= nx;
-    ex[1] /= nx;
+    bac_mean_frame(K, out->theta, 0.0, m->ez);
     bac_spectral_integrate(K, 1.0, Vx, out->com_x);
     bac_spectral_integrate(K, 1.0, Vz, out->com_z);
+}
+
+/* With a net rotation dtheta per period (MODEL.md section 9), theta(t) =
+ * dtheta t + theta_p(t), theta_p periodic: a lab vector e^{-i theta} b(t)
+ * is e^{-i dtheta t} times the periodic e^{-i theta_p} b, and the
+ * deviatoric part D = (a - d)/2 + i b of the resistance turns as
+ * e^{-2 i theta} D; frame.h integrates both exactly for the interpolant. */
+static bac_status means_drift(int K, const bac_sample *raw, double dtheta, bac_period *out,
+                              double *g, means *m, bac_err *err)
+{
+    double *gr = g, *gi = g + K, *hr = g + 2 * K, *hi = g + 3 * K;
+    double *jr = g + 4 * K, *ji = g + 5 * K, *dr = g + 6 * K, *di = g + 7 * K;
+    double tr = 0.0;
+    for (int k = 0; k < K; k++) {
+        const sample *s = &raw[k];
+        double tp = out->theta[k] - dtheta * k / K, c = cos(tp), sn = sin(tp);
+        double u2x = s->MUOx * s->Om, u2z = s->MUOz * s->Om;
+        /* e^{-i tp} (x + i z) = (c x + sn z) + i (-sn x + c z) */
+        gr[k] = c * s->Ux + sn * s->Uz;
+        gi[k] = -sn * s->Ux + c * s->Uz;
+        hr[k] = c * s->U1x + sn * s->U1z;
+        hi[k] = -sn * s->U1x + c * s->U1z;
+        jr[k] = c * u2x + sn * u2z;
+        ji[k] = -sn * u2x + c * u2z;
+        double p = 0.5 * (s->Rxx - s->Rzz), q = s->Rxz, c2 = cos(2 * tp), s2 = sin(2 * tp);
+        dr[k] = c2 * p + s2 * q;
+        di[k] = -s2 * p + c2 * q;
+        tr += (s->Rxx + s->Rzz) / K;
+        m->Pm += s->P / K;
+    }
+    double D[2];
+    bac_status st;
+    if ((st = bac_drift_mean(K, gr, gi, dtheta, m->Ub, err)) ||
+        (st = bac_drift_mean(K, hr, hi, dtheta, m->U1b, err)) ||
+        (st = bac_drift_mean(K, jr, ji, dtheta, m->U2b, err)) ||
+        (st = bac_drift_mean(K, dr, di, 2.0 * dtheta, D, err)) ||
+        (st = bac_drift_integrate(K, gr, gi, dtheta, out->com_x, out->com_z, err)))
+        return st;
+    m->Rl[0] = 0.5 * tr + D[0];
+    m->Rl[1] = D[1];
+    m->Rl[2] = 0.5 * tr - D[0];
+    bac_mean_frame(K, out->theta, dtheta, m->ez);
+    return BAC_OK;
+}
+
+bac_status bac_period_finish_samples(const bac_body *body, int K, const bac_sample *raw,
+                                     bac_period *out, bac_err *err)
+{
+    const bac_scene *scene = &body->scene;
+    const int N = scene->nrods;
+    bac_status st = alloc_series(out, K, err);
+    if (st)
+        return st;
+    double *work = calloc(8 * (size_t)K, sizeof *work);
+    if (!work) {
+        bac_period_free(out);
+        return bac_fail(err, BAC_ENOMEM, "period: out of memory for %d samples", K);
+    }
+
+    /* Orientation (with its drift: the spectral integral keeps the mean of
+     * Omega), lab velocities, mean frame, averages (internal units). */
+    for (int k = 0; k < K; k++)
+        out->Omega[k] = raw[k].Om;
+    bac_spectral_integrate(K, 1.0, out->Omega, out->theta);
+    double dtheta = 0.0;
+    if (!body->half_mirror)
+        for (int k = 0; k < K; k++)
+            dtheta += out->Omega[k] / K;
+    means m = {{0, 0}, {0, 0}, {0, 0}, {0, 0, 0}, 0.0, {0, 0}};
+    if (body->half_mirror)
+        means_periodic(K, raw, out, work, work + K, &m);
+    else if ((st = means_drift(K, raw, dtheta, out, work, &m, err))) {
+        free(work);
+        bac_period_free(out);
+        return st;
+    }
+    free(work);
+    const double *ez = m.ez, ex[2] = {m.ez[1], -m.ez[0]};
+    const double *Ub = m.Ub, *Rl = m.Rl, Pm = m.Pm;
 
     double Ppull = Ub[0] * (Rl[0] * Ub[0] + Rl[1] * Ub[1]) +
                    Ub[1] * (Rl[1] * Ub[0] + Rl[2] * Ub[1]);
-    const double L = N, L3 = (double)N * N * N; /* L_c in h */
+    const double L = bac_body_length(body), L3 = L * L * L; /* L_c in h */
     out->U_swim = (Ub[0] * ez[0] + Ub[1] * ez[1]) / L;
     out->U_x = (Ub[0] * ex[0] + Ub[1] * ex[1]) / L;
-    out->U1_swim = (U1b[0] * ez[0] + U1b[1] * ez[1]) / L;
-    out->U2_swim = (U2b[0] * ez[0] + U2b[1] * ez[1]) / L;
+    out->U1_swim = (m.U1b[0] * ez[0] + m.U1b[1] * ez[1]) / L;
+    out->U2_swim = (m.U2b[0] * ez[0] + m.U2b[1] * ez[1]) / L;
     out->P_swim = Pm / L3;
     out->P_pull = Ppull / L3;
     out->eta = Pm > 0.0 ? Ppull / Pm : 0.0; /* amplitude 0: no stroke, no swimming */
     out->Omega_max = bac_trig_absmax(K, out->Omega, &out->t_Omega_max);
+    out->dtheta = dtheta;
+    out->e_z[0] = ez[0];
+    out->e_z[1] = ez[1];
 
     double vr[1000];
     for (int k = 0; k < K; k++) {
         const sample *s = &raw[k];
         out->t[k] = (double)k / K;
-        bac_colony_rods(col, out->t[k], NULL, vr);
+        bac_body_rods(body, out->t[k], NULL, vr);
         out->gamma_dot[k] = (vr[N - 1] - vr[0]) / (N - 1);
         out->Ux[k] = s->Ux / L;
         out->Uz[k] = s->Uz / L;
@@ -419,13 +486,13 @@ bac_status bac_period_finish_samples(const bac_colony *col, const bac_scene *sce
         out->com_x[k] /= L;
         out->com_z[k] /= L;
     }
-    free(Vx);
     out->scene = *scene;
-    out->layout = col->layout;
+    out->layout = body->layout;
     out->samples = K;
+    out->length = L;
     int finite = isfinite(out->U_swim) && isfinite(out->U_x) && isfinite(out->eta) &&
                  isfinite(out->P_swim) && isfinite(out->Omega_max) &&
-                 isfinite(out->U1_swim) && isfinite(out->U2_swim);
+                 isfinite(out->U1_swim) && isfinite(out->U2_swim) && isfinite(dtheta);
     if (!finite) {
         double u = out->U_swim, e = out->eta;
         bac_period_free(out);
@@ -445,16 +512,39 @@ bac_status bac_period_compute(const bac_scene *scene, const bac_period_opts *opt
         bac_period_opts_default(&opts);
     memset(out, 0, sizeof *out);
 
-    bac_colony col;
-    bac_status st = bac_colony_init(&col, scene, err);
+    bac_body body;
+    bac_status st = bac_body_init(&body, scene, err);
     if (st)
         return st;
-    const int K = bac_scene_samples(scene, &col.layout);
-    const int nblobs = bac_colony_blobs(&col);
-    const int half = !opts.full_period && K % 2 == 0;
+    st = bac_period_compute_body(&body, &opts, out, err);
+    bac_body_free(&body);
+    if (st)
+        return st;
+    out->wall_seconds = bac_clock_seconds() - t_start;
+    return BAC_OK;
+}
+
+bac_status bac_period_compute_body(const bac_body *body, const bac_period_opts *opts_in,
+                                   bac_period *out, bac_err *err)
+{
+    double t_start = bac_clock_seconds();
+    bac_period_opts opts;
+    if (opts_in)
+        opts = *opts_in;
+    else
+        bac_period_opts_default(&opts);
+    memset(out, 0, sizeof *out);
+    bac_status st;
+    const bac_layout *layout = &body->layout;
+    const int K = bac_body_samples(body);
+    const int nblobs = bac_body_blobs(body);
+    /* The half-period shortcut only where the body's mirror symmetry was
+     * declared and verified (body.h); otherwise every sample is solved and
+     * the net rotation integrated. */
+    const int half = !opts.full_period && K % 2 == 0 && body->half_mirror;
     const int nsolve = half ? K / 2 : K;
     int threads = opts.threads > 0 ? opts.threads : omp_get_max_threads();
-    int flat = opts.path != BAC_PATH_3D && col.layout.model == BAC_ROD_LINE;
+    int flat = opts.path != BAC_PATH_3D && layout->model == BAC_ROD_LINE;
     int unknowns = (flat ? 2 : 3) * nblobs;
     /* Dense while one matrix fits in half the memory (measured: dense is
      * faster at every size that fits, see solver.h); else iterative. */
@@ -485,10 +575,10 @@ bac_status bac_period_compute(const bac_scene *scene, const bac_period_opts *opt
     sample *raw = calloc((size_t)K, sizeof *raw);
     if (!raw)
         return bac_fail(err, BAC_ENOMEM, "period: out of memory for %d samples", K);
-    solve_job job = {.col = &col, .K = K, .nsolve = nsolve, .nblobs = nblobs,
+    solve_job job = {.body = body, .K = K, .nsolve = nsolve, .nblobs = nblobs,
                      .path = opts.path, .kernel = opts.kernel, .method = method,
                      .tol = opts.tol > 0 ? opts.tol : 1e-8,
-                     .block = bac_colony_block(&col), .out = raw, .planar = 1,
+                     .block = bac_body_block(body), .out = raw, .planar = 1,
                      .st = BAC_OK};
     int blas_saved = bac_blas_get_threads();
     if (par == BAC_PAR_SAMPLES) {
@@ -520,7 +610,7 @@ bac_status bac_period_compute(const bac_scene *scene, const bac_period_opts *opt
                                        .Rzz = s->Rzz};
         }
 
-    st = bac_period_finish_samples(&col, scene, K, raw, out, err);
+    st = bac_period_finish_samples(body, K, raw, out, err);
     free(raw);
     if (st)
         return st;

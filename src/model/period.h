@@ -5,13 +5,19 @@
  * problem (src/core/solver.h) for the body-frame U'(t), Omega(t), U1'(t),
  * M_UOmega(t), P(t) and the frozen-shape resistance R^FU(t).
  *
- * Half-period shortcut (K even, on by default): L_n(t + T/2) = -L_n(t), so
- * the shape at t + T/2 is the mirror x' -> -x' of the shape at t. Then
+ * Half-period shortcut (K even, on by default, and only for a body whose
+ * half-period mirror symmetry is declared and verified, src/model/body.h:
+ * the colony under a law with L_n(t + T/2) = -L_n(t), the flagellum): the
+ * shape at t + T/2 is the mirror x' -> -x' of the shape at t. Then
  *   U'_x, Omega, U1'_x, M_UOmega_z, gamma_dot, R^FU_xz  change sign,
  *   U'_z, U1'_z, M_UOmega_x, P, R^FU_xx, R^FU_zz        do not,
- * and only the first K/2 samples are solved. The flagellum (body flagellum,
- * src/model/flagellum.h) has the same mirror, psi(s, t + T/2) = -psi(s, t),
- * and its gamma_dot is 0 (a colony quantity).
+ * and only the first K/2 samples are solved, and the colony turns by no
+ * net angle. Otherwise every sample is solved and theta(t) = dtheta t +
+ * a periodic part, dtheta = int_0^T Omega dt the net rotation per period
+ * (MODEL.md section 9); the period means and the centre of mass are then
+ * integrated with that drift exactly for the samples' interpolant
+ * (src/model/frame.h). gamma_dot is 0 for a body without rods (a colony
+ * quantity).
  *
  * Integration: the integrands are smooth and T-periodic, so the period mean
  * is the trapezoidal rule (the sample mean, spectrally accurate), and
@@ -21,9 +27,10 @@
  * dependencies). R(theta) rotates about e_y: a body vector (x, z) is
  * (cos th x + sin th z, -sin th x + cos th z) in the lab.
  *
- * Mean frame: e_z = normalised mean of e'_z(t), e_x likewise. Reported
- * (output units: lengths L_c = N h, times T, forces mu L_c^2/T, power
- * mu L_c^3/T^2):
+ * Mean frame (frame.h, the one place it is computed): e_z = normalised
+ * mean of e'_z(t), e_x likewise. Reported (output units: lengths L_c, the
+ * body's length scale (body.h: N h for both bodies), times T, forces
+ * mu L_c^2/T, power mu L_c^3/T^2):
  *   U_swim  = Ubar . e_z, U_x = Ubar . e_x  (Ubar the mean lab velocity)
  *   U1_swim, U2_swim: the same for R(theta) U1', R(theta) U2' (U2' = M_UOmega Omega)
  *   Omega_max = max over t of |Omega| of the trigonometric interpolant
@@ -90,6 +97,9 @@ typedef struct {
     /* summary (output units) */
     double U_swim, U_x, U1_swim, U2_swim, eta, P_swim, P_pull, Omega_max;
     double t_Omega_max;    /* where |Omega| peaks, in T */
+    double dtheta;         /* net rotation per period, rad (0 under the mirror symmetry) */
+    double e_z[2];         /* the mean frame's axis in the lab (x, z), unit */
+    double length;         /* L_c in h: the body's length scale */
 
     /* time series, K = scene.samples entries each, owned by this struct */
     int samples;
@@ -103,6 +113,12 @@ void bac_period_opts_default(bac_period_opts *opts);
  * BAC_EINPUT for a bad scene, BAC_ENUM for a numerical failure. */
 bac_status bac_period_compute(const bac_scene *scene, const bac_period_opts *opts,
                               bac_period *out, bac_err *err);
+
+/* The same for a body already made (body.h): for a body whose law is not
+ * in the registry (bac_body_set_law). */
+struct bac_body;
+bac_status bac_period_compute_body(const struct bac_body *body, const bac_period_opts *opts,
+                                   bac_period *out, bac_err *err);
 
 void bac_period_free(bac_period *p); /* frees the arrays; NULL is a no-op */
 

@@ -12,7 +12,7 @@
 #define BAC_PERIOD_SAMPLES_H
 
 #include "core/solver.h"
-#include "model/colony.h"
+#include "model/body.h"
 #include "model/period.h"
 
 typedef struct {
@@ -25,7 +25,7 @@ void bac_sample_take(bac_sample *s, const bac_rigid *r);
 /* Finish a period from K uniform samples raw[0..K-1] (t_k = k/K): fills the
  * summary, the time series, scene, layout and samples of out (which owns
  * its arrays); the solver fields of out are left to the caller. */
-bac_status bac_period_finish_samples(const bac_colony *col, const bac_scene *scene, int K,
-                                     const bac_sample *raw, bac_period *out, bac_err *err);
+bac_status bac_period_finish_samples(const bac_body *body, int K, const bac_sample *raw,
+                                     bac_period *out, bac_err *err);
 
 #endif

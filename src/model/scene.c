@@ -25,39 +25,9 @@
  * but rejects the value 0 like any other value out of range;
  * any other value must lie in the table's range.
  *
- * Blob layout. With blob-radius and blob-spacing automatic and the aspect
- * inside the cylinder reference's range (2..30), the layout is calibrated
- * (src/model/calibrate.h): n_b is the default rule's (or the one given, if
- * at least 2: one blob has no rotational friction to fit) and
- * a, s are fitted so the line of blobs has the cylinder's three friction
- * coefficients; e.g. aspect 8.7 gives n_b = 16, a = 0.516, s = 0.551. The
- * fit is redone each time (about 1 ms): it is the same computation that
- * wrote assets/calibration_line.csv, and a test checks they agree.
- * Otherwise the uncalibrated fallback, all lengths in h, L_r = aspect:
- *     a   = blob-radius                  if set, else 0.5
- *     n_b = blobs-per-rod                if set, else max(1, round(L_r / a))
- *     s   = blob-spacing                 if set,
- *           else L_r / n_b               if n_b > 1,
- *           else L_r                     (one blob: s is irrelevant)
- * The resolved layout must fit in the rod: (n_b - 1) s <= L_r (to a
- * relative 1e-12), and the automatic n_b must not exceed the blobs-per-rod
- * maximum (10000). Either way the layout's friction errors against the
- * cylinder are reported (NaN outside 2..30).
- *
- * Body flagellum: the same rules with L_r replaced by the flagellum's
- * length L = nrods h (one "rod": blobs-per-rod is its blob count) and the
- * preset's spacing target divided by BAC_FLAGELLUM_REFINE = 4 (measured: at
- * the colony's spacings a bent filament's U_swim is 1.1% (standard) off its
- * converged value, against 1e-3 for the colony; at a quarter of them the
- * errors are those in the README's flagellum table). With the layout
- * automatic and L > 30 h, beyond the reference, a and s are those of the
- * calibrated line at aspect 30, which also fixes its end inset
- * D = 30 - (n_30 - 1) s_30 (how far the end blobs sit inside the ends);
- * then n_b - 1 = round((L - D) / s_30) and s = (L - D) / (n_b - 1), a
- * stretch of less than 1 / (2 n_b) (BAC_LAYOUT_FLAGELLUM_LONG): the friction
- * per length of a long line is set by a and s, and keeping the inset makes
- * the layout converge steadily with the spacing (rounding L / s alone made
- * the covered length jump). rod-model rings is refused for the flagellum.
+ * Blob layout: bac_scene_layout checks every range and then asks the body
+ * kind (kinds.h) for its layout; the rules the colony and the flagellum
+ * share are in layout.c, with their measurements.
  *
  * Automatic samples per period (bac_scene_samples), measured, not guessed:
  * the time series are smooth and periodic, so the trapezoidal rule converges
@@ -114,13 +84,15 @@
 #include <string.h>
 
 #include "model/scene.h"
-#include "model/calibrate.h"
 
-#define AUTO_BLOB_RADIUS 0.5
-#define LAYOUT_REL_TOL 1e-12
-#define BAC_FLAGELLUM_REFINE 4.0 /* the flagellum's spacing: the preset's / 4 */
+#include <pthread.h>
 
-static const bac_param params[] = {
+#include "model/kinds.h"
+
+/* The table. The words of body and sliding-law (and so their maxima) come
+ * from the registries (kinds.h), filled in once on first use
+ * (ensure_table), so that a new kind is one line in its registry. */
+static bac_param params[] = {
     {"nrods", "N", "1", BAC_PARAM_INT, 2, 1000, 0, 0, 16, 0,
      "number of rods in the colony", NULL, offsetof(bac_scene, nrods), NULL},
     {"aspect", "P", "1", BAC_PARAM_DOUBLE, 0, 1000, 1, 0, 8.7, 0,
@@ -152,19 +124,48 @@ static const bac_param params[] = {
      "against the converged line model): preview 7e-3 / 5e-3, standard 1.0e-3 / 5.5e-4, "
      "fine 2.4e-4 / 1.4e-4", NULL,
      offsetof(bac_scene, quality), "preview|standard|fine"},
-    {"body", "colony|flagellum", "1", BAC_PARAM_INT, 0, 1, 0, 0, 0, 0,
+    {"body", "colony|flagellum", "1", BAC_PARAM_INT, 0, 0, 0, 0, 0, 0,
      "the swimmer: the sliding colony, or a flagellum of length nrods h and diameter h "
      "carrying a sine-generated travelling wave of nlambda wavelengths (aspect and "
-     "amplitude unused)", NULL, offsetof(bac_scene, body), "colony|flagellum"},
+     "amplitude unused)", NULL, offsetof(bac_scene, body), NULL},
     {"wave-angle", "PSI", "deg", BAC_PARAM_DOUBLE, 0, 90, 1, 1, 45, 0,
      "flagellum only: peak tangent angle psi0 of the wave psi = psi0 sin(k s + 2 pi t)",
      NULL, offsetof(bac_scene, wave_angle), NULL},
+    {"sliding-law", "LAW", "1", BAC_PARAM_INT, 0, 0, 0, 0, 0, 0,
+     "colony only: the sliding law (sine: the travelling sine wave of the seed study; "
+     "tapered: its amplitude A sin(pi n / N) at interface n)", NULL,
+     offsetof(bac_scene, sliding_law), NULL},
 };
 
 #define NPARAMS (sizeof params / sizeof params[0])
 
+static pthread_once_t table_once = PTHREAD_ONCE_INIT;
+
+/* Words from a registry into a row: its choices, metavar and maximum. */
+static void fill_words(const char *name, const char *words)
+{
+    for (size_t i = 0; i < NPARAMS; i++) {
+        if (strcmp(params[i].name, name) != 0)
+            continue;
+        int n = 1;
+        for (const char *c = words; *c; c++)
+            n += *c == '|';
+        params[i].choices = params[i].metavar = words;
+        params[i].max = n - 1;
+    }
+}
+
+static void fill_table(void)
+{
+    fill_words("body", bac_body_words());
+    fill_words("sliding-law", bac_sliding_words());
+}
+
+static void ensure_table(void) { pthread_once(&table_once, fill_table); }
+
 const bac_param *bac_params(size_t *count)
 {
+    ensure_table();
     if (count != NULL)
         *count = NPARAMS;
     return params;
@@ -183,6 +184,7 @@ static int name_matches(const char *name, const char *want)
 
 const bac_param *bac_param_find(const char *name)
 {
+    ensure_table();
     if (name == NULL)
         return NULL;
     for (size_t i = 0; i < NPARAMS; i++)
@@ -212,6 +214,7 @@ static double field_value(const bac_scene *scene, const bac_param *p)
 
 void bac_scene_defaults(bac_scene *scene)
 {
+    ensure_table();
     assert(scene != NULL);
     memset(scene, 0, sizeof *scene);
     for (size_t i = 0; i < NPARAMS; i++) {
@@ -223,7 +226,7 @@ void bac_scene_defaults(bac_scene *scene)
 }
 
 /* Shortest "%.*g" of v that reads back as v (15 digits usually do). */
-static const char *fmt_double(char buf[32], double v)
+const char *bac_format_double(char buf[32], double v)
 {
     for (int prec = 15; prec <= 17; prec++) {
         snprintf(buf, 32, "%.*g", prec, v);
@@ -355,7 +358,7 @@ static bac_status check_range(const bac_param *p, double v, int zero_is_auto,
         return BAC_OK;
     if (!isfinite(v))
         return bac_fail(err, BAC_EINPUT, "%s: not a finite number: %s",
-                        p->name, fmt_double(got, v));
+                        p->name, bac_format_double(got, v));
 
     const char *op = NULL;
     double bound = 0;
@@ -372,11 +375,11 @@ static bac_status check_range(const bac_param *p, double v, int zero_is_auto,
     if (op == NULL)
         return BAC_OK;
 
-    fmt_double(lim, bound);
+    bac_format_double(lim, bound);
     if (p->type == BAC_PARAM_INT)
         snprintf(got, sizeof got, "%d", (int)v);
     else
-        fmt_double(got, v);
+        bac_format_double(got, v);
     /* why_range explains the excluded end (amplitude < 1), so it is shown
      * for an open bound only: amplitude -0.1 just gets "must be >= 0". */
     if (p->why_range != NULL && open)
@@ -455,6 +458,7 @@ bac_status bac_scene_set(bac_scene *scene, const bac_param *p, const char *text,
 bac_status bac_scene_layout(const bac_scene *scene, bac_layout *layout,
                             bac_err *err)
 {
+    ensure_table();
     assert(scene != NULL);
     bac_status st;
 
@@ -464,188 +468,8 @@ bac_status bac_scene_layout(const bac_scene *scene, bac_layout *layout,
             return st;
     }
 
-    /* The length of the line of blobs, in h: the rod's L_r, or for the
-     * flagellum its whole length L = N h (one "rod", see flagellum.h). */
-    const int flag = scene->body == BAC_BODY_FLAGELLUM;
-    const double len = flag ? (double)scene->nrods : scene->aspect;
-    const char *what = flag ? "flagellum L" : "rod L_r";
-    const bac_param *pn = bac_param_find("blobs-per-rod");
-
-    if (flag && scene->rod_model == BAC_ROD_RINGS)
-        return bac_fail(err, BAC_EINPUT,
-                        "body flagellum: rod-model rings is for the colony's rods; the "
-                        "flagellum is a line of blobs (rod-model line)");
-
-    /* A flagellum longer than the cylinder reference: the calibrated line
-     * at aspect 30 sets a and s (the friction per length of a long line),
-     * and n_b = max(2, round(L / s)) with (n_b - 1) s <= L. */
-    if (flag && scene->blob_radius == 0 && scene->blob_spacing == 0 &&
-        scene->blobs_per_rod == 0 && len > BAC_CALIB_P_MAX) {
-        bac_calib c;
-        st = bac_calibrate_spaced(BAC_CALIB_P_MAX,
-                                  bac_quality_preset(scene->quality).spacing /
-                                      BAC_FLAGELLUM_REFINE,
-                                  &c, err);
-        if (st)
-            return st;
-        double sp = c.layout.blob_spacing;
-        double inset = BAC_CALIB_P_MAX - (c.layout.blobs_per_rod - 1) * sp;
-        double r = 1.0 + round((len - inset) / sp);
-        if (r < 2)
-            r = 2;
-        if (r > pn->max) {
-            char rb[32], lb[32];
-            return bac_fail(err, BAC_EINPUT,
-                            "blob layout: round(L / s) = %s blobs along the flagellum is more "
-                            "than %d (L = %s h)",
-                            fmt_double(rb, r), (int)pn->max, fmt_double(lb, len));
-        }
-        if (layout != NULL) {
-            *layout = c.layout;
-            layout->blobs_per_rod = layout->rings = (int)r;
-            layout->blob_spacing = (len - inset) / (r - 1);
-            layout->rule = BAC_LAYOUT_FLAGELLUM_LONG;
-            layout->err_par = layout->err_perp = layout->err_rot = NAN;
-        }
-        return BAC_OK;
-    }
-
-    if (scene->rod_model == BAC_ROD_RINGS) {
-        if (scene->blobs_per_rod || scene->blob_radius > 0 || scene->blob_spacing > 0)
-            return bac_fail(err, BAC_EINPUT,
-                            "rod-model rings: blobs-per-rod, blob-radius and blob-spacing "
-                            "belong to the line model (set ring-blobs instead)");
-        if (!(len >= BAC_CALIB_P_MIN && len <= BAC_CALIB_P_MAX)) {
-            char lb[32];
-            return bac_fail(err, BAC_EINPUT,
-                            "rod-model rings: aspect must be in [%g, %g] (the cylinder "
-                            "reference it is calibrated to), got %s",
-                            BAC_CALIB_P_MIN, BAC_CALIB_P_MAX, fmt_double(lb, len));
-        }
-        int m = scene->ring_blobs ? scene->ring_blobs : 6;
-        bac_calib c;
-        st = bac_calibrate_rings(len, m, bac_rings_default_count(len, m), &c, err);
-        if (st)
-            return st;
-        if (layout != NULL) {
-            *layout = c.layout;
-            layout->rule = BAC_LAYOUT_CALIBRATED;
-            layout->err_par = c.err_par;
-            layout->err_perp = c.err_perp;
-            layout->err_rot = c.err_rot;
-        }
-        return BAC_OK;
-    }
-
-    /* Calibrated against the cylinder (src/model/calibrate.h) when radius
-     * and spacing are left automatic and the reference covers the aspect. */
-    if (scene->blob_radius == 0 && scene->blob_spacing == 0 && scene->blobs_per_rod != 1 &&
-        len >= BAC_CALIB_P_MIN && len <= BAC_CALIB_P_MAX) {
-        bac_calib c;
-        st = scene->blobs_per_rod
-                 ? bac_calibrate_line(len, scene->blobs_per_rod, NULL, &c, err)
-                 : bac_calibrate_spaced(len,
-                                        bac_quality_preset(scene->quality).spacing /
-                                            (flag ? BAC_FLAGELLUM_REFINE : 1.0),
-                                        &c, err);
-        if (st)
-            return st;
-        if (layout != NULL) {
-            *layout = c.layout;
-            layout->rule = scene->blobs_per_rod ? BAC_LAYOUT_CALIBRATED_NB
-                                                : BAC_LAYOUT_CALIBRATED;
-            layout->err_par = c.err_par;
-            layout->err_perp = c.err_perp;
-            layout->err_rot = c.err_rot;
-        }
-        return BAC_OK;
-    }
-
-    double a = scene->blob_radius > 0 ? scene->blob_radius : AUTO_BLOB_RADIUS;
-
-    int nb = scene->blobs_per_rod;
-    if (nb == 0) {
-        double r = round(len / a);
-        if (r > pn->max) {
-            char rb[32], ab[32], lb[32];
-            return bac_fail(err, BAC_EINPUT,
-                            "blob layout: round(%s / a) = %s blobs per rod "
-                            "is more than %d (%s = %s h, blob-radius %s); set "
-                            "blobs-per-rod or a larger blob-radius",
-                            flag ? "L" : "L_r", fmt_double(rb, r), (int)pn->max,
-                            what, fmt_double(lb, len), fmt_double(ab, a));
-        }
-        nb = r < 1 ? 1 : (int)r;
-    }
-
-    double s;
-    if (scene->blob_spacing > 0)
-        s = scene->blob_spacing;
-    else if (nb > 1)
-        s = len / nb;
-    else
-        s = len;
-
-    double line = (nb - 1) * s;
-    if (line > len * (1 + LAYOUT_REL_TOL))
-        return bac_fail(err, BAC_EINPUT,
-                        "blob layout: centre line (n_b - 1) s = %g h is longer "
-                        "than the %s = %g h (blobs-per-rod %d, "
-                        "blob-spacing %g)",
-                        line, what, len, nb, s);
-
-    if (layout != NULL) {
-        layout->blobs_per_rod = nb;
-        layout->blob_radius = a;
-        layout->blob_spacing = s;
-        layout->model = BAC_ROD_LINE;
-        layout->rings = nb;
-        layout->ring_blobs = 1;
-        layout->ring_radius = 0.0;
-        layout->rule = (scene->blobs_per_rod && scene->blob_radius > 0 &&
-                        scene->blob_spacing > 0)
-                           ? BAC_LAYOUT_GIVEN
-                           : BAC_LAYOUT_FALLBACK;
-        /* How cylinder-like the rods are, where the reference holds. */
-        layout->err_par = layout->err_perp = layout->err_rot = NAN;
-        if (len >= BAC_CALIB_P_MIN && len <= BAC_CALIB_P_MAX) {
-            bac_friction f, ref = bac_cylinder_friction(len);
-            if ((st = bac_line_friction(layout, &f, err)))
-                return st;
-            layout->err_par = f.par / ref.par - 1.0;
-            layout->err_perp = f.perp / ref.perp - 1.0;
-            layout->err_rot = f.rot / ref.rot - 1.0;
-        }
-    }
-    return BAC_OK;
-}
-
-bac_status bac_scene_require_colony(const bac_scene *scene, const char *what, bac_err *err)
-{
-    if (scene->body == BAC_BODY_COLONY)
-        return BAC_OK;
-    return bac_fail(err, BAC_EINPUT, "%s: body flagellum is not supported, only the colony",
-                    what);
-}
-
-const char *bac_layout_rule_name(bac_layout_rule rule)
-{
-    switch (rule) {
-    case BAC_LAYOUT_FLAGELLUM_LONG:
-        return "flagellum longer than the cylinder reference (30 h): a and s of the calibrated "
-               "line at L/h = 30, n_b = max(2, round(L / s)), (n_b - 1) s <= L";
-    case BAC_LAYOUT_CALIBRATED:
-        return "calibrated default: n_b = max(2, ceil(L_r / 0.55 h)) (fewer where that "
-               "misses the cylinder by > 2%), a and s fitted to the cylinder frictions";
-    case BAC_LAYOUT_CALIBRATED_NB:
-        return "calibrated for the given blobs-per-rod: a and s fitted to the cylinder "
-               "frictions";
-    case BAC_LAYOUT_GIVEN:
-        return "given";
-    default:
-        return "uncalibrated fallback for the unset values: a = 0.5 h, "
-               "n_b = max(1, round(L_r / a)), s = L_r / n_b";
-    }
+    const bac_body_kind *kind = bac_body_kind_at(scene->body);
+    return kind->layout(scene, layout, err);
 }
 
 bac_preset bac_quality_preset(int quality)
@@ -662,11 +486,5 @@ int bac_scene_samples(const bac_scene *scene, const bac_layout *layout)
 {
     if (scene->samples > 0)
         return scene->samples;
-    bac_preset q = bac_quality_preset(scene->quality);
-    if (scene->body == BAC_BODY_FLAGELLUM) {
-        double need = q.kf0 + q.kf1 * fabs(scene->nlambda);
-        return 8 * (int)ceil(need / 8.0);
-    }
-    double need = q.k0 + q.k1 * scene->amplitude * layout->rings;
-    return 8 * (int)ceil(need / 8.0);
+    return bac_body_kind_at(scene->body)->samples(scene, layout);
 }

@@ -30,9 +30,10 @@
 
 #include <stddef.h>
 
-#include "../core/bac_err.h"
+#include "core/bac_err.h"
+#include "model/rod.h"
 
-typedef struct {
+typedef struct bac_scene {
     int nrods;            /* N >= 2 */
     double aspect;        /* L_r / h */
     double nlambda;       /* N_lambda = (N - 1) dphi / (2 pi) */
@@ -44,16 +45,10 @@ typedef struct {
     int rod_model;        /* bac_rod_model: line of blobs, or rings on the surface */
     int ring_blobs;       /* rings model: blobs per ring, 0 = auto (6) */
     int quality;          /* bac_quality: the automatic resolution and samples */
-    int body;             /* bac_body: the colony, or a flagellum */
+    int body;             /* index of the body kind in the registry (kinds.h) */
     double wave_angle;    /* flagellum: peak tangent angle psi0, degrees, (0, 90) */
+    int sliding_law;      /* colony: index of the sliding law in the registry */
 } bac_scene;
-
-typedef enum { BAC_BODY_COLONY = 0, BAC_BODY_FLAGELLUM = 1 } bac_body;
-
-/* BAC_EINPUT "<what>: body flagellum is not supported, only the colony"
- * unless scene is a colony: for the parts that draw or model rods (render,
- * movie, tui, rft, instant, live). */
-bac_status bac_scene_require_colony(const bac_scene *scene, const char *what, bac_err *err);
 
 typedef enum { BAC_QUALITY_PREVIEW = 0, BAC_QUALITY_STANDARD = 1, BAC_QUALITY_FINE = 2 } bac_quality;
 
@@ -68,48 +63,6 @@ typedef struct {
 } bac_preset;
 
 bac_preset bac_quality_preset(int quality);
-
-typedef enum { BAC_ROD_LINE = 0, BAC_ROD_RINGS = 1 } bac_rod_model;
-
-typedef enum {
-    BAC_LAYOUT_CALIBRATED = 0, /* the calibrated default (calibrate.h) */
-    BAC_LAYOUT_CALIBRATED_NB,  /* n_b given, a and s calibrated */
-    BAC_LAYOUT_GIVEN,          /* all three given */
-    BAC_LAYOUT_FALLBACK,       /* radius or spacing given, or aspect outside
-                                  the reference: uncalibrated rule */
-    BAC_LAYOUT_FLAGELLUM_LONG  /* flagellum longer than the reference's 30 h:
-                                  a and s of the calibrated line at L/h = 30,
-                                  n_b = round(L / s) */
-} bac_layout_rule;
-
-/* The resolved blob layout of one rod, in units of h, with how it was made
- * and how far its frictions are from the cylinder's ((blob - cylinder) /
- * cylinder; NaN where the aspect is outside the reference's 2..30). For
- * the flagellum the "rod" is the whole flagellum (aspect L/h = nrods):
- * blobs_per_rod is its blob count, blob_spacing the arclength between
- * neighbouring blobs, and the frictions are those of the straight line. */
-typedef struct {
-    int blobs_per_rod;   /* all blobs of one rod */
-    double blob_radius;
-    double blob_spacing; /* along the axis: between blobs (line) or rings */
-    bac_layout_rule rule;
-    double err_par, err_perp, err_rot;
-    bac_rod_model model;
-    int rings;           /* stations along the axis: n_b (line) or rings */
-    int ring_blobs;      /* blobs per ring (1 for the line) */
-    double ring_radius;  /* radius of the rings' blob centres (0 for the line) */
-} bac_layout;
-
-/* Position of blob b (0 .. blobs_per_rod - 1) relative to the rod centre,
- * rod axis along x. Line: x = (b - (n_b - 1)/2) s. Rings: blob 0 and the
- * last blob cap the ends on the axis, in the end rings' planes; blob
- * 1 + i m + j sits on ring i at x = (i - (n_r - 1)/2) s, angle 2 pi j / m
- * from e_z about the axis (y = R sin, z = R cos), so every rod is symmetric
- * under x -> -x and y -> -y. */
-void bac_rod_blob(const bac_layout *layout, int b, double rel[3]);
-
-/* One line naming a layout rule. */
-const char *bac_layout_rule_name(bac_layout_rule rule);
 
 typedef enum { BAC_PARAM_INT, BAC_PARAM_DOUBLE } bac_param_type;
 
@@ -144,14 +97,18 @@ void bac_scene_defaults(bac_scene *scene);
 bac_status bac_scene_set(bac_scene *scene, const bac_param *p, const char *text,
                          bac_err *err);
 
-/* Check the whole scene (cross-parameter rules, e.g. the blob line must fit
- * in the rod) and resolve the blob layout into *layout (may be NULL). */
+/* Check the whole scene (every range, then the body kind's layout rule,
+ * e.g. the blob line must fit in the rod) and resolve the blob layout into
+ * *layout (may be NULL). */
 bac_status bac_scene_layout(const bac_scene *scene, bac_layout *layout,
                             bac_err *err);
 
-/* Time samples per period: scene->samples if set, else the automatic rule
- * (documented in scene.c) that keeps U_swim accurate to 1e-4 relative. */
+/* Time samples per period: scene->samples if set, else the body kind's
+ * automatic rule (the presets above; measured in scene.c). */
 int bac_scene_samples(const bac_scene *scene, const bac_layout *layout);
+
+/* Shortest "%.*g" of v that reads back as v (15 digits usually do). */
+const char *bac_format_double(char buf[32], double v);
 
 /* Strict number parsers: the whole text must be one finite number
  * (leading/trailing blanks allowed). what names the value in the message. */

@@ -18,7 +18,8 @@
 #include "core/bac_clock.h"
 #include "core/cg.h"
 #include "core/rpy.h"
-#include "model/colony.h"
+#include "model/body.h"
+#include "model/frame.h"
 #include "model/period.h"
 
 /* ---- (a) --------------------------------------------------------------- */
@@ -31,41 +32,33 @@ bac_status bac_stability_integrate(bac_step_method method, int K, int stride,
         return bac_fail(err, BAC_EINPUT, "stability: need K >= 2 and stride >= 1, got %d, %d",
                         K, stride);
     const double T = 1.0, dt = T / K;
-    double ez[2] = {0.0, 0.0}, D[2] = {0.0, 0.0};
+    double ez[2], D[2] = {0.0, 0.0};
+    double *om = calloc(2 * (size_t)K, sizeof *om);
+    if (!om)
+        return bac_fail(err, BAC_ENOMEM, "stability: out of memory for %d samples", K);
+    double *th = om + K;
+    for (int k = 0; k < K; k++)
+        om[k] = Omega[(size_t)k * stride];
     if (method == BAC_STEP_EULER) {
-        double th = 0.0;
-        for (int k = 0; k < K; k++) {
-            double u = Ux[(size_t)k * stride], w = Uz[(size_t)k * stride];
-            double c = cos(th), sn = sin(th);
-            ez[0] += sn / K;
-            ez[1] += c / K;
-            D[0] += (c * u + sn * w) * dt;
-            D[1] += (-sn * u + c * w) * dt;
-            th += Omega[(size_t)k * stride] * dt;
-        }
+        th[0] = 0.0;
+        for (int k = 1; k < K; k++)
+            th[k] = th[k - 1] + om[k - 1] * dt;
     } else {
-        double *om = malloc(2 * (size_t)K * sizeof *om);
-        if (!om)
-            return bac_fail(err, BAC_ENOMEM, "stability: out of memory for %d samples", K);
-        double *th = om + K;
-        for (int k = 0; k < K; k++)
-            om[k] = Omega[(size_t)k * stride];
         bac_spectral_integrate(K, T, om, th);
-        for (int k = 0; k < K; k++) {
-            double u = Ux[(size_t)k * stride], w = Uz[(size_t)k * stride];
-            double c = cos(th[k]), sn = sin(th[k]);
-            ez[0] += sn / K;
-            ez[1] += c / K;
-            /* trapezoidal mean velocity times the period */
-            D[0] += (c * u + sn * w) * dt;
-            D[1] += (-sn * u + c * w) * dt;
-        }
-        free(om);
     }
-    double nz = hypot(ez[0], ez[1]);
+    for (int k = 0; k < K; k++) {
+        double u = Ux[(size_t)k * stride], w = Uz[(size_t)k * stride];
+        double c = cos(th[k]), sn = sin(th[k]);
+        /* the mean velocity (rectangle rule for Euler, trapezoidal for the
+         * spectral path: the same sum) times the period */
+        D[0] += (c * u + sn * w) * dt;
+        D[1] += (-sn * u + c * w) * dt;
+    }
+    bac_mean_frame(K, th, 0.0, ez);
+    free(om);
     out->D[0] = D[0];
     out->D[1] = D[1];
-    out->U_swim = (D[0] * ez[0] + D[1] * ez[1]) / nz / T;
+    out->U_swim = (D[0] * ez[0] + D[1] * ez[1]) / T;
     return BAC_OK;
 }
 
@@ -302,13 +295,11 @@ bac_status bac_stability_cg_point(int nrods, double t, double tol, int maxit,
     bac_scene sc;
     bac_scene_defaults(&sc);
     sc.nrods = nrods;
-    bac_colony col;
-    bac_status st = bac_scene_layout(&sc, NULL, err);
-    if (!st)
-        st = bac_colony_init(&col, &sc, err);
+    bac_body col;
+    bac_status st = bac_body_init(&col, &sc, err);
     if (st)
         return st;
-    const size_t n = (size_t)bac_colony_blobs(&col), m = 2 * n;
+    const size_t n = (size_t)bac_body_blobs(&col), m = 2 * n;
     double *pos = malloc((6 * n + 3 * 4 * m) * sizeof *pos);
     bac_cg *cg = pos ? bac_cg_new(n, col.layout.blob_radius, 1.0, err) : NULL;
     if (!pos || !cg) {
@@ -317,7 +308,8 @@ bac_status bac_stability_cg_point(int nrods, double t, double tol, int maxit,
                    : bac_fail(err, BAC_ENOMEM, "stability: out of memory for %zu blobs", n);
     }
     double *w = pos + 3 * n, *B = w + 3 * n, *Xp = B + 4 * m, *Xq = Xp + 4 * m;
-    bac_colony_shape(&col, t, pos, w);
+    bac_body_shape(&col, t, pos, w);
+    bac_body_free(&col);
     /* The planar free-swimmer right-hand sides: K's columns for U'_x, U'_z,
      * Omega_y (Omega e_y x r = (z, 0, -x)), then w. Column-major m x 4. */
     for (size_t i = 0; i < n; i++) {

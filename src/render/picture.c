@@ -9,7 +9,7 @@
 #include <string.h>
 
 #include "core/bac_clock.h"
-#include "model/colony.h"
+#include "model/body.h"
 #include "model/flow.h"
 #include "model/instant.h"
 #include "model/streamlines.h"
@@ -28,7 +28,7 @@ static bac_status panel_init(panel *pn, const bac_scene *scene, int w, int h,
 {
     memset(pn, 0, sizeof *pn);
     pn->scene = *scene;
-    bac_status st = bac_scene_require_colony(scene, "render", err);
+    bac_status st = bac_scene_require(scene, BAC_BODY_RODS, "render", err);
     if (st)
         return st;
     st = bac_period_compute(scene, NULL, &pn->period, err);
@@ -41,20 +41,23 @@ static bac_status panel_init(panel *pn, const bac_scene *scene, int w, int h,
      * stroke along its width: 85% of the largest distance of a rod end from
      * the centre over the period (body frame; the extreme staircase of a
      * full stroke may be cropped at the frame's top and bottom). */
-    bac_colony col;
-    if ((st = bac_colony_init(&col, scene, err)))
+    bac_body col;
+    if ((st = bac_body_init(&col, scene, err)))
         return st;
     int N = scene->nrods;
     double *xr = malloc((size_t)N * sizeof *xr), reach = 0.0;
-    if (!xr)
+    if (!xr) {
+        bac_body_free(&col);
         return bac_fail(err, BAC_ENOMEM, "render: out of memory");
+    }
     for (int k = 0; k < 64; k++) {
-        bac_colony_rods(&col, k / 64.0, xr, NULL);
+        bac_body_rods(&col, k / 64.0, xr, NULL);
         for (int n = 0; n < N; n++)
             reach = fmax(reach, hypot(fabs(xr[n]) + 0.5 * scene->aspect, n - 0.5 * (N - 1)));
     }
     free(xr);
-    reach /= N; /* L_c */
+    reach /= bac_body_length(&col); /* L_c */
+    bac_body_free(&col);
     double aspect = (double)w / h;
     pn->half_w = 0.85 * reach * fmax(1.0, 1.0 / aspect);
     pn->half_h = pn->half_w / aspect;
@@ -207,7 +210,7 @@ void bac_picture_symmetric_instants(const bac_scene *scene, double tm[2], double
 bac_status bac_picture_chrono(bac_picture *pn, int instants, bac_err *err)
 {
     const bac_period *p = &pn->period;
-    const int N = pn->scene.nrods, K = p->samples;
+    const int N = pn->scene.nrods;
     double tm[2], tc[2];
     bac_picture_symmetric_instants(&pn->scene, tm, tc);
     int M = instants + 4;
@@ -229,12 +232,7 @@ bac_status bac_picture_chrono(bac_picture *pn, int instants, bac_err *err)
     times[instants + 2] = tc[0];
     times[instants + 3] = tc[1];
     /* the mean frame: rotate the lab by -thbar, origin at com(0) = 0 */
-    double ez[2] = {0, 0};
-    for (int k = 0; k < K; k++) {
-        ez[0] += sin(p->theta[k]);
-        ez[1] += cos(p->theta[k]);
-    }
-    double thb = atan2(ez[0], ez[1]), c = cos(thb), s = sin(thb);
+    double thb = atan2(p->e_z[0], p->e_z[1]), c = cos(thb), s = sin(thb);
     /* lab (x, z) -> mean frame: R(thbar)^T applied, R(th) = [[c, s], [-s, c]] */
 #define TO_MEAN(X, Z, OX, OZ)                                                              \
     do {                                                                                   \

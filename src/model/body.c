@@ -1,0 +1,191 @@
+/*
+ * body.c: a body made from a scene through its kind, see body.h.
+ */
+#include "model/body.h"
+
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+static const double PI = 3.14159265358979323846;
+
+/* Instants at which a declared mirror symmetry is checked (irregular). */
+static const double CHECK_T[4] = {0.0, 0.1234567, 0.3779, 0.6180339};
+#define SYMMETRY_TOL 1e-12
+
+const bac_body_kind *bac_scene_body_kind(const bac_scene *scene)
+{
+    return bac_body_kind_at(scene->body);
+}
+
+/* |a + s b| over n values at stride 1, largest. */
+static double worst(int n, const double *a, const double *b, double sign)
+{
+    double m = 0.0;
+    for (int i = 0; i < n; i++)
+        m = fmax(m, fabs(a[i] + sign * b[i]));
+    return m;
+}
+
+static double largest(int n, const double *a)
+{
+    double m = 0.0;
+    for (int i = 0; i < n; i++)
+        m = fmax(m, fabs(a[i]));
+    return m;
+}
+
+/* Shape at t + 1/2 against the mirror x' -> -x' of the shape at t: for a
+ * body of rods the rod centres and velocities change sign; otherwise every
+ * blob's x and w_x change sign and the other components stay. Returns the
+ * largest mismatch relative to the body's size, or -1 without memory. */
+static double mirror_mismatch(const bac_body *self)
+{
+    int rods = bac_body_has(self, BAC_BODY_RODS);
+    int n = rods ? self->scene.nrods : 3 * bac_body_blobs(self);
+    double *buf = malloc(4 * (size_t)n * sizeof *buf);
+    if (!buf)
+        return -1.0;
+    double *x0 = buf, *v0 = buf + n, *x1 = buf + 2 * n, *v1 = buf + 3 * n;
+    double bad = 0.0, size = 0.0, speed = 0.0;
+    for (int c = 0; c < 4; c++) {
+        double t = CHECK_T[c];
+        if (rods) {
+            bac_body_rods(self, t, x0, v0);
+            bac_body_rods(self, t + 0.5, x1, v1);
+            bad = fmax(bad, worst(n, x0, x1, 1.0) + worst(n, v0, v1, 1.0) / (2.0 * PI));
+        } else {
+            bac_body_shape(self, t, x0, v0);
+            bac_body_shape(self, t + 0.5, x1, v1);
+            for (int i = 0; i < n; i++) {
+                double s = i % 3 == 0 ? 1.0 : -1.0; /* x flips, y and z stay */
+                bad = fmax(bad, fabs(x0[i] + s * x1[i]) + fabs(v0[i] + s * v1[i]) / (2.0 * PI));
+            }
+        }
+        size = fmax(size, largest(n, x0));
+        speed = fmax(speed, largest(n, v0) / (2.0 * PI));
+    }
+    free(buf);
+    double scale = fmax(size, speed);
+    return scale > 0.0 ? bad / scale : bad;
+}
+
+static bac_status verify_mirror(bac_body *self, bac_err *err)
+{
+    int declared = (self->kind->flags & BAC_BODY_HALF_MIRROR) &&
+                   (!self->law.kind || bac_sliding_half_antisymmetric(&self->law));
+    if (!declared)
+        return BAC_OK;
+    double m = mirror_mismatch(self);
+    if (m < 0.0)
+        return bac_fail(err, BAC_ENOMEM, "body: out of memory checking its symmetry");
+    if (m > SYMMETRY_TOL)
+        return bac_fail(err, BAC_EINPUT,
+                        "body %s declares the half-period mirror symmetry, but its shape at "
+                        "t + T/2 differs from the mirror image by %.3g of its size",
+                        self->kind->name, m);
+    self->half_mirror = 1;
+    return BAC_OK;
+}
+
+bac_status bac_body_init(bac_body *self, const bac_scene *scene, bac_err *err)
+{
+    memset(self, 0, sizeof *self);
+    bac_status st = bac_scene_layout(scene, &self->layout, err);
+    if (st)
+        return st;
+    self->kind = bac_scene_body_kind(scene);
+    self->scene = *scene;
+    if (self->kind->init && (st = self->kind->init(self, scene, err)))
+        return st;
+    if ((st = verify_mirror(self, err)))
+        bac_body_free(self);
+    return st;
+}
+
+bac_status bac_body_set_law(bac_body *self, const bac_sliding_kind *kind, bac_err *err)
+{
+    if (!self->law.kind)
+        return bac_fail(err, BAC_EINPUT, "body %s has no sliding law to replace",
+                        self->kind->name);
+    bac_sliding law;
+    bac_status st = bac_sliding_init_kind(&law, kind, &self->scene, err);
+    if (st)
+        return st;
+    bac_sliding_free(&self->law);
+    self->law = law;
+    self->half_mirror = 0;
+    return verify_mirror(self, err);
+}
+
+void bac_body_free(bac_body *self)
+{
+    if (self)
+        bac_sliding_free(&self->law);
+}
+
+int bac_body_blobs(const bac_body *self) { return self->kind->blobs(self); }
+
+int bac_body_block(const bac_body *self) { return self->kind->block(self); }
+
+int bac_body_samples(const bac_body *self)
+{
+    if (self->scene.samples > 0)
+        return self->scene.samples;
+    return self->kind->samples(&self->scene, &self->layout);
+}
+
+double bac_body_length(const bac_body *self) { return self->kind->length(self); }
+
+void bac_body_shape(const bac_body *self, double t, double *pos, double *w)
+{
+    self->kind->shape(self, t, pos, w);
+}
+
+void bac_body_rods(const bac_body *self, double t, double *x, double *v)
+{
+    if (self->kind->rods) {
+        self->kind->rods(self, t, x, v);
+        return;
+    }
+    for (int n = 0; n < self->scene.nrods; n++) {
+        if (x)
+            x[n] = 0.0;
+        if (v)
+            v[n] = 0.0;
+    }
+}
+
+int bac_body_has(const bac_body *self, unsigned flags)
+{
+    return (self->kind->flags & flags) == flags;
+}
+
+int bac_body_kind_uses(const bac_body_kind *kind, const char *name)
+{
+    for (const char *const *p = kind->params; p && *p; p++)
+        if (strcmp(*p, name) == 0)
+            return 1;
+    return 0;
+}
+
+bac_status bac_scene_require(const bac_scene *scene, unsigned flags, const char *what,
+                             bac_err *err)
+{
+    const bac_body_kind *kind = bac_scene_body_kind(scene);
+    if (kind && (kind->flags & flags) == flags)
+        return BAC_OK;
+    char names[256] = "";
+    for (int i = 0; bac_body_kind_at(i); i++) {
+        const bac_body_kind *k = bac_body_kind_at(i);
+        if ((k->flags & flags) != flags)
+            continue;
+        if (names[0])
+            strncat(names, ", ", sizeof names - strlen(names) - 1);
+        strncat(names, "the ", sizeof names - strlen(names) - 1);
+        strncat(names, k->name, sizeof names - strlen(names) - 1);
+    }
+    return bac_fail(err, BAC_EINPUT, "%s: body %s is not supported, only %s", what,
+                    kind ? kind->name : "?", names);
+}

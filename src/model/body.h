@@ -1,0 +1,73 @@
+/*
+ * body.h: a body made from a scene, through its kind (kinds.h).
+ *
+ * bac_body_init checks the scene's ranges, resolves the blob layout with
+ * the kind's rule, lets the kind set itself up (the colony makes its
+ * sliding law, sliding.h) and verifies the declared symmetry; the other
+ * calls go through the kind's table. Callers never ask which kind a body
+ * is; they ask what it has (bac_body_has).
+ *
+ * Units: lengths in h (the rod diameter), times in T, mu = 1, the body
+ * frame centred on the centre of mass. bac_body_length is the length
+ * scale L_c in h: output lengths are in L_c (MODEL.md section 1), and this
+ * is the one place that says what L_c is.
+ *
+ * Symmetry. A kind with BAC_BODY_HALF_MIRROR declares that its shape at
+ * t + T/2 is the mirror image x' -> -x' of its shape at t (the colony only
+ * when its sliding law declares L_n(t + T/2) = -L_n(t); the flagellum
+ * always). bac_body_init verifies that on four instants to 1e-12 of the
+ * body's size (rod centres and sliding velocities for a body of rods, every
+ * blob otherwise), refuses a declaration that does not hold (BAC_EINPUT)
+ * and sets half_mirror; the period analysis takes the half-period shortcut
+ * only then, and otherwise integrates the whole period.
+ *
+ * Memory: a bac_body is a value the caller owns; bac_body_free releases
+ * what its law allocated (a zeroed body is a no-op). Nothing prints.
+ */
+#ifndef BAC_BODY_H
+#define BAC_BODY_H
+
+#include "core/bac_err.h"
+#include "model/kinds.h"
+#include "model/rod.h"
+#include "model/scene.h"
+#include "model/sliding.h"
+
+typedef struct bac_body {
+    const bac_body_kind *kind;
+    bac_scene scene;      /* what it was made from */
+    bac_layout layout;
+    bac_sliding law;      /* kinds that slide (the colony); else zeroed */
+    int half_mirror;      /* mirror symmetry declared and verified */
+} bac_body;
+
+/* The kind a scene names, NULL if its index is outside the registry. */
+const bac_body_kind *bac_scene_body_kind(const bac_scene *scene);
+
+bac_status bac_body_init(bac_body *self, const bac_scene *scene, bac_err *err);
+void bac_body_free(bac_body *self);
+/* Give a sliding body (the colony) a law of any kind, registered or not
+ * (a library's, a test's), and verify its symmetry again. */
+bac_status bac_body_set_law(bac_body *self, const bac_sliding_kind *kind, bac_err *err);
+
+int bac_body_blobs(const bac_body *self);
+int bac_body_block(const bac_body *self);
+/* Samples per period: the scene's, else the kind's rule. */
+int bac_body_samples(const bac_body *self);
+double bac_body_length(const bac_body *self);
+void bac_body_shape(const bac_body *self, double t, double *pos, double *w);
+/* Rod centres and velocities; zeros (nrods each) for a body without rods
+ * (so the mean shear of a period is 0 there: it is a colony quantity). */
+void bac_body_rods(const bac_body *self, double t, double *x, double *v);
+/* Whether the body's kind has every flag of `flags`. */
+int bac_body_has(const bac_body *self, unsigned flags);
+/* Whether a kind reads scene parameter `name` (e.g. "wave-angle"). */
+int bac_body_kind_uses(const bac_body_kind *kind, const char *name);
+
+/* BAC_EINPUT "<what>: body <name> is not supported, only the <names of the
+ * kinds that have them>" unless the scene's body kind has every flag of
+ * `flags` (render, movie, tui, RFT: BAC_BODY_RODS). */
+bac_status bac_scene_require(const bac_scene *scene, unsigned flags, const char *what,
+                             bac_err *err);
+
+#endif

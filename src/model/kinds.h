@@ -1,0 +1,112 @@
+/*
+ * kinds.h: the kinds of body and of sliding law as tables of functions
+ * (STYLE.md rule 11), and the one registry of each.
+ *
+ * A body kind says what a swimmer made of blobs must say so that the core
+ * can solve it (MODEL.md sections 1, 4 and 6): the core
+ * (src/core/solver.h) takes blob positions and deformation velocities in
+ * the body frame at time t and knows nothing else; the period analysis,
+ * the pictures, RFT and the forces between cells ask the body through its
+ * table (src/model/body.h wraps it). A sliding law gives, for every
+ * interface n = 1..N-1 between rods n and n+1, the relative displacement
+ * L_n(t) and its rate (MODEL.md section 9; src/model/sliding.h wraps it).
+ *
+ * Nothing outside the registries tests which kind a body or a law is:
+ * what a kind can or cannot do is a flag in its table, and the scene
+ * parameters a body kind reads are listed in its table. Adding a kind is
+ * one new file defining its table and one line in the registry below
+ * (kinds.c); the words of the scene's body and sliding-law parameters are
+ * made from the registries, in their order.
+ *
+ * This header includes no other model header (the tables only point to
+ * the structs they work on), so the parameter table (scene.c) can read the
+ * registries' words without an include cycle.
+ */
+#ifndef BAC_KINDS_H
+#define BAC_KINDS_H
+
+#include <stddef.h>
+
+#include "core/bac_err.h"
+#include "model/rod.h"
+
+struct bac_scene;
+struct bac_body;
+struct bac_sliding;
+
+/* ---- body kinds ------------------------------------------------------ */
+
+enum {
+    BAC_BODY_RODS = 1 << 0,       /* made of nrods rigid rods of one layout: they can be
+                                     drawn, modelled by RFT and have forces between them */
+    BAC_BODY_HALF_MIRROR = 1 << 1 /* declares the half-period mirror symmetry (the colony:
+                                     when its sliding law declares it too) */
+};
+
+typedef struct bac_body_kind {
+    const char *name; /* the word of the scene's body parameter */
+    const char *help; /* one line */
+    unsigned flags;
+    /* Scene parameters this kind reads beyond nrods, the layout and the
+     * samples: names of the parameter table (scene.h), NULL-terminated. */
+    const char *const *params;
+    /* The blob layout for the scene (ranges already checked); layout may be
+     * NULL (check only). */
+    bac_status (*layout)(const struct bac_scene *scene, bac_layout *layout, bac_err *err);
+    /* Kind-specific set-up once the layout is known (the colony makes its
+     * sliding law); may be NULL. */
+    bac_status (*init)(struct bac_body *self, const struct bac_scene *scene, bac_err *err);
+    /* Time samples per period when the scene does not set them. */
+    int (*samples)(const struct bac_scene *scene, const bac_layout *layout);
+    int (*blobs)(const struct bac_body *self);
+    /* Blobs per block of the iterative solver's block preconditioner. */
+    int (*block)(const struct bac_body *self);
+    /* The length scale L_c, in h. */
+    double (*length)(const struct bac_body *self);
+    /* Blob positions and deformation velocities (3 blobs() each, body
+     * frame, packed xyz) at t (T); w may be NULL. */
+    void (*shape)(const struct bac_body *self, double t, double *pos, double *w);
+    /* BAC_BODY_RODS kinds (else NULL): rod centres x'_n(t) along e'_x (rod
+     * n sits at z'_n = n - (N - 1)/2) and sliding velocities, nrods each
+     * (either may be NULL). */
+    void (*rods)(const struct bac_body *self, double t, double *x, double *v);
+    /* The scene in one line for a report ("N = 16 rods, L_r/h = 8.7, ...")
+     * and the words for where the layout's blobs are ("per rod"). */
+    void (*describe)(const struct bac_body *self, char *buf, size_t cap);
+    const char *blobs_where;
+} bac_body_kind;
+
+/* ---- sliding-law kinds ----------------------------------------------- */
+
+enum {
+    BAC_SLIDING_HALF_ANTISYMMETRIC = 1 << 0 /* declares L_n(t + T/2) = -L_n(t) for every n
+                                               (odd harmonics only); verified at set-up */
+};
+
+typedef struct bac_sliding_kind {
+    const char *name; /* the word of the scene's sliding-law parameter */
+    const char *help; /* one line */
+    unsigned flags;
+    /* Set up the law for the scene (amplitude A, the wave...); may be NULL.
+     * What it allocates goes in self->data and is freed by release. */
+    bac_status (*init)(struct bac_sliding *self, const struct bac_scene *scene, bac_err *err);
+    /* L_n(t) (h) and dL_n/dt (h / T) for n = 1..N-1 into L[0..N-2] and
+     * dL[0..N-2]; either may be NULL. */
+    void (*eval)(const struct bac_sliding *self, double t, double *L, double *dL);
+    void (*release)(struct bac_sliding *self); /* may be NULL */
+} bac_sliding_kind;
+
+/* ---- the registries -------------------------------------------------- */
+
+/* Kinds by index in the order of the parameter's words; NULL outside. */
+const bac_body_kind *bac_body_kind_at(int index);
+const bac_sliding_kind *bac_sliding_kind_at(int index);
+/* "colony|flagellum", "sine|tapered": static storage. */
+const char *bac_body_words(void);
+const char *bac_sliding_words(void);
+
+/* The registered kinds, each defined in its own file. */
+extern const bac_body_kind bac_body_colony, bac_body_flagellum;
+extern const bac_sliding_kind bac_sliding_sine, bac_sliding_tapered;
+
+#endif

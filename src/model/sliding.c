@@ -1,0 +1,92 @@
+/*
+ * sliding.c: a sliding law made from the scene and checked, see sliding.h.
+ */
+#include "model/sliding.h"
+
+#include <math.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "model/scene.h"
+
+static const double PI = 3.14159265358979323846;
+
+/* Instants at which a declared symmetry is checked: irregular, so that no
+ * harmonic of a law hides between them. */
+static const double CHECK_T[4] = {0.0, 0.1234567, 0.3779, 0.6180339};
+#define SYMMETRY_TOL 1e-12
+
+/* |L_n(t + 1/2) + L_n(t)| and the same for the rates, within tol of the
+ * amplitude, at the check instants. */
+static bac_status check_antisymmetry(const bac_sliding *self, bac_err *err)
+{
+    int n = self->interfaces;
+    double *buf = malloc(4 * (size_t)n * sizeof *buf);
+    if (!buf)
+        return bac_fail(err, BAC_ENOMEM, "sliding: out of memory for %d interfaces", n);
+    double *L0 = buf, *d0 = buf + n, *L1 = buf + 2 * n, *d1 = buf + 3 * n;
+    double scale = fmax(self->amplitude, 1e-300);
+    bac_status st = BAC_OK;
+    for (int c = 0; c < 4 && !st; c++) {
+        bac_sliding_eval(self, CHECK_T[c], L0, d0);
+        bac_sliding_eval(self, CHECK_T[c] + 0.5, L1, d1);
+        for (int i = 0; i < n && !st; i++) {
+            double jump = fabs(L1[i] + L0[i]), rate = fabs(d1[i] + d0[i]) / (2.0 * PI);
+            if (jump > SYMMETRY_TOL * scale || rate > SYMMETRY_TOL * scale)
+                st = bac_fail(err, BAC_EINPUT,
+                              "sliding law %s declares L_n(t + T/2) = -L_n(t), but at "
+                              "interface %d, t = %g T: L_n(t) + L_n(t + T/2) = %.3g h, "
+                              "rates %.3g h/T",
+                              self->kind->name, i + 1, CHECK_T[c], L1[i] + L0[i],
+                              d1[i] + d0[i]);
+        }
+    }
+    free(buf);
+    return st;
+}
+
+bac_status bac_sliding_init_kind(bac_sliding *self, const bac_sliding_kind *kind,
+                                 const bac_scene *scene, bac_err *err)
+{
+    memset(self, 0, sizeof *self);
+    self->kind = kind;
+    self->interfaces = scene->nrods - 1;
+    self->amplitude = scene->amplitude * scene->aspect;
+    self->dphi = 2.0 * PI * scene->nlambda / (scene->nrods - 1);
+    bac_status st = kind->init ? kind->init(self, scene, err) : BAC_OK;
+    if (!st && (kind->flags & BAC_SLIDING_HALF_ANTISYMMETRIC))
+        st = check_antisymmetry(self, err);
+    if (st)
+        bac_sliding_free(self);
+    return st;
+}
+
+bac_status bac_sliding_init(bac_sliding *self, const bac_scene *scene, bac_err *err)
+{
+    const bac_sliding_kind *kind = bac_sliding_kind_at(scene->sliding_law);
+    if (!kind) {
+        memset(self, 0, sizeof *self);
+        return bac_fail(err, BAC_EINPUT, "sliding-law must be one of %s, got index %d",
+                        bac_sliding_words(), scene->sliding_law);
+    }
+    return bac_sliding_init_kind(self, kind, scene, err);
+}
+
+void bac_sliding_free(bac_sliding *self)
+{
+    if (!self || !self->kind)
+        return;
+    if (self->kind->release)
+        self->kind->release(self);
+    self->data = NULL;
+}
+
+void bac_sliding_eval(const bac_sliding *self, double t, double *L, double *dL)
+{
+    self->kind->eval(self, t, L, dL);
+}
+
+int bac_sliding_half_antisymmetric(const bac_sliding *self)
+{
+    return self->kind && (self->kind->flags & BAC_SLIDING_HALF_ANTISYMMETRIC);
+}

@@ -1,0 +1,48 @@
+/*
+ * sliding.h: a sliding law of the colony, as an instance of a law kind of
+ * kinds.h (MODEL.md sections 1 and 9).
+ *
+ * A law gives, for every interface n = 1..N-1 (between rods n and n+1), the
+ * relative displacement L_n(t) = x'_{n+1}(t) - x'_n(t) and its rate, with
+ * period T. Internal units: lengths in h, times in T.
+ *
+ * The fields every law has are filled by bac_sliding_init from the scene
+ * before the kind's own init: the number of interfaces, the amplitude
+ * A = alpha L_r and the phase step dphi = 2 pi N_lambda / (N - 1) (what a
+ * travelling wave uses; a law may ignore them). A kind keeps anything else
+ * it needs in data, which it owns.
+ *
+ * Symmetry: a law whose kind declares BAC_SLIDING_HALF_ANTISYMMETRIC is
+ * checked by bac_sliding_init on four instants, |L_n(t + T/2) + L_n(t)| and
+ * the same for the rates within 1e-12 of the amplitude; a declaration that
+ * does not hold is refused (BAC_EINPUT, naming the law, the interface and
+ * the jump). bac_sliding_half_antisymmetric says whether it holds.
+ */
+#ifndef BAC_SLIDING_H
+#define BAC_SLIDING_H
+
+#include "core/bac_err.h"
+#include "model/kinds.h"
+
+typedef struct bac_sliding {
+    const bac_sliding_kind *kind;
+    int interfaces;   /* N - 1 */
+    double amplitude; /* A = alpha L_r, h */
+    double dphi;      /* phase step between neighbouring interfaces, rad */
+    void *data;       /* the kind's own, freed by its release */
+} bac_sliding;
+
+/* The scene's law (its sliding-law parameter), set up and verified. */
+bac_status bac_sliding_init(bac_sliding *self, const struct bac_scene *scene, bac_err *err);
+/* A law of a given kind (a kind not in the registry: tests, libraries). */
+bac_status bac_sliding_init_kind(bac_sliding *self, const bac_sliding_kind *kind,
+                                 const struct bac_scene *scene, bac_err *err);
+void bac_sliding_free(bac_sliding *self); /* NULL and a zeroed law are no-ops */
+
+/* L_n(t) and dL_n/dt into L[0..N-2], dL[0..N-2] (either may be NULL). */
+void bac_sliding_eval(const bac_sliding *self, double t, double *L, double *dL);
+
+/* The kind declares the half-period antisymmetry (and init verified it). */
+int bac_sliding_half_antisymmetric(const bac_sliding *self);
+
+#endif
