@@ -69,7 +69,7 @@ static void test_registry(void **state)
         assert_non_null(k->shape);
         assert_non_null(k->describe);
         assert_non_null(k->blobs_where);
-        assert_int_equal(k->rods != NULL, (k->flags & BAC_BODY_RODS) != 0);
+        assert_int_equal(k->rods != NULL, (k->flags & BAC_KIND_RODS) != 0);
         if (i)
             strcat(words, "|");
         strcat(words, k->name);

@@ -255,7 +255,7 @@ static int render_main(int argc, char **argv, int movie)
         }
     }
     if ((st = bac_scene_layout(&scene, NULL, &err)) ||
-        (st = bac_scene_require(&scene, BAC_BODY_RODS, cmd, &err)))
+        (st = bac_scene_require(&scene, BAC_KIND_RODS, cmd, &err)))
         return bac_cli_error(cmd, st, err.msg);
 
     /* Output checks before any work. */

@@ -158,7 +158,7 @@ static void print_text(const bac_period *p)
     if (isfinite(l->err_par))
         printf("           %s friction against the cylinder: parallel %+.2f%%, "
                "perpendicular %+.2f%%, rotation %+.2f%%\n",
-               (kind->flags & BAC_BODY_RODS) ? "rod" : "straight line's",
+               (kind->flags & BAC_KIND_RODS) ? "rod" : "straight line's",
                100 * l->err_par, 100 * l->err_perp, 100 * l->err_rot);
     printf("solve      %d blobs, %d unknowns (%s), %d samples per period, %d solved%s\n",
            p->blobs, p->unknowns, p->planar ? "planar" : "3D", p->samples, p->solves,

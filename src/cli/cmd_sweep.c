@@ -189,7 +189,7 @@ static bac_status row_line(const bac_scene fixed, double *const vals[NSWEPT],
     bac_status st = bac_period_compute(&sc, NULL, &p, &err);
     /* U1_rft is the colony's RFT: left empty for body flagellum */
     char rft[32] = "";
-    if (st == BAC_OK && (bac_scene_body_kind(&sc)->flags & BAC_BODY_RODS)) {
+    if (st == BAC_OK && (bac_scene_body_kind(&sc)->flags & BAC_KIND_RODS)) {
         st = bac_rft_u1(&sc, p.samples, BAC_RFT_RATIO, p.theta, NULL, NULL, &u1_rft, &err);
         if (st)
             bac_period_free(&p);

@@ -101,7 +101,7 @@ int bac_cmd_tui(int argc, char **argv)
         }
     }
     if ((st = bac_scene_layout(&o.scene, NULL, &err)) ||
-        (st = bac_scene_require(&o.scene, BAC_BODY_RODS, cmd, &err)))
+        (st = bac_scene_require(&o.scene, BAC_KIND_RODS, cmd, &err)))
         return bac_cli_error(cmd, st, err.msg);
 
     char *command = bac_cli_join_args(argc, argv);

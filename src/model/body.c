@@ -42,7 +42,7 @@ static double largest(int n, const double *a)
  * largest mismatch relative to the body's size, or -1 without memory. */
 static double mirror_mismatch(const bac_body *self)
 {
-    int rods = bac_body_has(self, BAC_BODY_RODS);
+    int rods = bac_body_has(self, BAC_KIND_RODS);
     int n = rods ? self->scene.nrods : 3 * bac_body_blobs(self);
     double *buf = malloc(4 * (size_t)n * sizeof *buf);
     if (!buf)
@@ -73,7 +73,7 @@ static double mirror_mismatch(const bac_body *self)
 
 static bac_status verify_mirror(bac_body *self, bac_err *err)
 {
-    int declared = (self->kind->flags & BAC_BODY_HALF_MIRROR) &&
+    int declared = (self->kind->flags & BAC_KIND_HALF_MIRROR) &&
                    (!self->law.kind || bac_sliding_half_antisymmetric(&self->law));
     if (!declared)
         return BAC_OK;

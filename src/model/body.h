@@ -12,7 +12,7 @@
  * scale L_c in h: output lengths are in L_c (MODEL.md section 1), and this
  * is the one place that says what L_c is.
  *
- * Symmetry. A kind with BAC_BODY_HALF_MIRROR declares that its shape at
+ * Symmetry. A kind with BAC_KIND_HALF_MIRROR declares that its shape at
  * t + T/2 is the mirror image x' -> -x' of its shape at t (the colony only
  * when its sliding law declares L_n(t + T/2) = -L_n(t); the flagellum
  * always). bac_body_init verifies that on four instants to 1e-12 of the
@@ -66,7 +66,7 @@ int bac_body_kind_uses(const bac_body_kind *kind, const char *name);
 
 /* BAC_EINPUT "<what>: body <name> is not supported, only the <names of the
  * kinds that have them>" unless the scene's body kind has every flag of
- * `flags` (render, movie, tui, RFT: BAC_BODY_RODS). */
+ * `flags` (render, movie, tui, RFT: BAC_KIND_RODS). */
 bac_status bac_scene_require(const bac_scene *scene, unsigned flags, const char *what,
                              bac_err *err);
 

@@ -56,7 +56,7 @@ bac_status bac_instant_at(const bac_scene *scene, const bac_period *p, double t,
                           bac_instant *out, bac_err *err)
 {
     memset(out, 0, sizeof *out);
-    bac_status st = bac_scene_require(scene, BAC_BODY_RODS, "instant", err);
+    bac_status st = bac_scene_require(scene, BAC_KIND_RODS, "instant", err);
     if (st)
         return st;
     bac_body col;

@@ -37,9 +37,9 @@ struct bac_sliding;
 /* ---- body kinds ------------------------------------------------------ */
 
 enum {
-    BAC_BODY_RODS = 1 << 0,       /* made of nrods rigid rods of one layout: they can be
+    BAC_KIND_RODS = 1 << 0,       /* made of nrods rigid rods of one layout: they can be
                                      drawn, modelled by RFT and have forces between them */
-    BAC_BODY_HALF_MIRROR = 1 << 1 /* declares the half-period mirror symmetry (the colony:
+    BAC_KIND_HALF_MIRROR = 1 << 1 /* declares the half-period mirror symmetry (the colony:
                                      when its sliding law declares it too) */
 };
 
@@ -66,7 +66,7 @@ typedef struct bac_body_kind {
     /* Blob positions and deformation velocities (3 blobs() each, body
      * frame, packed xyz) at t (T); w may be NULL. */
     void (*shape)(const struct bac_body *self, double t, double *pos, double *w);
-    /* BAC_BODY_RODS kinds (else NULL): rod centres x'_n(t) along e'_x (rod
+    /* BAC_KIND_RODS kinds (else NULL): rod centres x'_n(t) along e'_x (rod
      * n sits at z'_n = n - (N - 1)/2) and sliding velocities, nrods each
      * (either may be NULL). */
     void (*rods)(const struct bac_body *self, double t, double *x, double *v);

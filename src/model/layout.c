@@ -49,96 +49,110 @@
 #define AUTO_BLOB_RADIUS 0.5
 #define LAYOUT_REL_TOL 1e-12
 
-bac_status bac_layout_resolve(const bac_scene *scene, const bac_layout_target *tg,
-                              bac_layout *layout, bac_err *err)
+/* A line longer than the cylinder reference (long_rule): the calibrated
+ * line at aspect 30 sets a and s (the friction per length of a long line),
+ * and n_b = max(2, round(L / s)) with (n_b - 1) s <= L. */
+static bac_status long_line(const bac_scene *scene, const bac_layout_target *tg,
+                            bac_layout *layout, bac_err *err)
+{
+    bac_status st;
+    const double len = tg->len;
+    const bac_param *pn = bac_param_find("blobs-per-rod");
+    bac_calib c;
+    st = bac_calibrate_spaced(BAC_CALIB_P_MAX,
+                              bac_quality_preset(scene->quality).spacing / tg->refine,
+                              &c, err);
+    if (st)
+        return st;
+    double sp = c.layout.blob_spacing;
+    double inset = BAC_CALIB_P_MAX - (c.layout.blobs_per_rod - 1) * sp;
+    double r = 1.0 + round((len - inset) / sp);
+    if (r < 2)
+        r = 2;
+    if (r > pn->max) {
+        char rb[32], lb[32];
+        return bac_fail(err, BAC_EINPUT,
+                        "blob layout: round(L / s) = %s blobs along the flagellum is more "
+                        "than %d (L = %s h)",
+                        bac_format_double(rb, r), (int)pn->max, bac_format_double(lb, len));
+    }
+    if (layout != NULL) {
+        *layout = c.layout;
+        layout->blobs_per_rod = layout->rings = (int)r;
+        layout->blob_spacing = (len - inset) / (r - 1);
+        layout->rule = BAC_LAYOUT_FLAGELLUM_LONG;
+        layout->err_par = layout->err_perp = layout->err_rot = NAN;
+    }
+    return BAC_OK;
+}
+
+/* The rings model: calibrated rings of ring-blobs blobs on the surface. */
+static bac_status rings(const bac_scene *scene, const bac_layout_target *tg,
+                        bac_layout *layout, bac_err *err)
+{
+    bac_status st;
+    const double len = tg->len;
+    if (scene->blobs_per_rod || scene->blob_radius > 0 || scene->blob_spacing > 0)
+        return bac_fail(err, BAC_EINPUT,
+                        "rod-model rings: blobs-per-rod, blob-radius and blob-spacing "
+                        "belong to the line model (set ring-blobs instead)");
+    if (!(len >= BAC_CALIB_P_MIN && len <= BAC_CALIB_P_MAX)) {
+        char lb[32];
+        return bac_fail(err, BAC_EINPUT,
+                        "rod-model rings: aspect must be in [%g, %g] (the cylinder "
+                        "reference it is calibrated to), got %s",
+                        BAC_CALIB_P_MIN, BAC_CALIB_P_MAX, bac_format_double(lb, len));
+    }
+    int m = scene->ring_blobs ? scene->ring_blobs : 6;
+    bac_calib c;
+    st = bac_calibrate_rings(len, m, bac_rings_default_count(len, m), &c, err);
+    if (st)
+        return st;
+    if (layout != NULL) {
+        *layout = c.layout;
+        layout->rule = BAC_LAYOUT_CALIBRATED;
+        layout->err_par = c.err_par;
+        layout->err_perp = c.err_perp;
+        layout->err_rot = c.err_rot;
+    }
+    return BAC_OK;
+}
+
+/* Calibrated against the cylinder (src/model/calibrate.h): radius and
+ * spacing automatic, the reference covers the length. */
+static bac_status calibrated_line(const bac_scene *scene, const bac_layout_target *tg,
+                                  bac_layout *layout, bac_err *err)
+{
+    bac_status st;
+    const double len = tg->len;
+    bac_calib c;
+    st = scene->blobs_per_rod
+             ? bac_calibrate_line(len, scene->blobs_per_rod, NULL, &c, err)
+             : bac_calibrate_spaced(len,
+                                    bac_quality_preset(scene->quality).spacing / tg->refine,
+                                    &c, err);
+    if (st)
+        return st;
+    if (layout != NULL) {
+        *layout = c.layout;
+        layout->rule = scene->blobs_per_rod ? BAC_LAYOUT_CALIBRATED_NB
+                                            : BAC_LAYOUT_CALIBRATED;
+        layout->err_par = c.err_par;
+        layout->err_perp = c.err_perp;
+        layout->err_rot = c.err_rot;
+    }
+    return BAC_OK;
+}
+
+/* The uncalibrated fallback (or the given layout), with its frictions
+ * against the cylinder where the reference holds. */
+static bac_status fallback_line(const bac_scene *scene, const bac_layout_target *tg,
+                                bac_layout *layout, bac_err *err)
 {
     bac_status st;
     const double len = tg->len;
     const char *what = tg->what;
     const bac_param *pn = bac_param_find("blobs-per-rod");
-
-    /* A flagellum longer than the cylinder reference: the calibrated line
-     * at aspect 30 sets a and s (the friction per length of a long line),
-     * and n_b = max(2, round(L / s)) with (n_b - 1) s <= L. */
-    if (tg->long_rule && scene->blob_radius == 0 && scene->blob_spacing == 0 &&
-        scene->blobs_per_rod == 0 && len > BAC_CALIB_P_MAX) {
-        bac_calib c;
-        st = bac_calibrate_spaced(BAC_CALIB_P_MAX,
-                                  bac_quality_preset(scene->quality).spacing / tg->refine,
-                                  &c, err);
-        if (st)
-            return st;
-        double sp = c.layout.blob_spacing;
-        double inset = BAC_CALIB_P_MAX - (c.layout.blobs_per_rod - 1) * sp;
-        double r = 1.0 + round((len - inset) / sp);
-        if (r < 2)
-            r = 2;
-        if (r > pn->max) {
-            char rb[32], lb[32];
-            return bac_fail(err, BAC_EINPUT,
-                            "blob layout: round(L / s) = %s blobs along the flagellum is more "
-                            "than %d (L = %s h)",
-                            bac_format_double(rb, r), (int)pn->max, bac_format_double(lb, len));
-        }
-        if (layout != NULL) {
-            *layout = c.layout;
-            layout->blobs_per_rod = layout->rings = (int)r;
-            layout->blob_spacing = (len - inset) / (r - 1);
-            layout->rule = BAC_LAYOUT_FLAGELLUM_LONG;
-            layout->err_par = layout->err_perp = layout->err_rot = NAN;
-        }
-        return BAC_OK;
-    }
-
-    if (scene->rod_model == BAC_ROD_RINGS) {
-        if (scene->blobs_per_rod || scene->blob_radius > 0 || scene->blob_spacing > 0)
-            return bac_fail(err, BAC_EINPUT,
-                            "rod-model rings: blobs-per-rod, blob-radius and blob-spacing "
-                            "belong to the line model (set ring-blobs instead)");
-        if (!(len >= BAC_CALIB_P_MIN && len <= BAC_CALIB_P_MAX)) {
-            char lb[32];
-            return bac_fail(err, BAC_EINPUT,
-                            "rod-model rings: aspect must be in [%g, %g] (the cylinder "
-                            "reference it is calibrated to), got %s",
-                            BAC_CALIB_P_MIN, BAC_CALIB_P_MAX, bac_format_double(lb, len));
-        }
-        int m = scene->ring_blobs ? scene->ring_blobs : 6;
-        bac_calib c;
-        st = bac_calibrate_rings(len, m, bac_rings_default_count(len, m), &c, err);
-        if (st)
-            return st;
-        if (layout != NULL) {
-            *layout = c.layout;
-            layout->rule = BAC_LAYOUT_CALIBRATED;
-            layout->err_par = c.err_par;
-            layout->err_perp = c.err_perp;
-            layout->err_rot = c.err_rot;
-        }
-        return BAC_OK;
-    }
-
-    /* Calibrated against the cylinder (src/model/calibrate.h) when radius
-     * and spacing are left automatic and the reference covers the aspect. */
-    if (scene->blob_radius == 0 && scene->blob_spacing == 0 && scene->blobs_per_rod != 1 &&
-        len >= BAC_CALIB_P_MIN && len <= BAC_CALIB_P_MAX) {
-        bac_calib c;
-        st = scene->blobs_per_rod
-                 ? bac_calibrate_line(len, scene->blobs_per_rod, NULL, &c, err)
-                 : bac_calibrate_spaced(len,
-                                        bac_quality_preset(scene->quality).spacing / tg->refine,
-                                        &c, err);
-        if (st)
-            return st;
-        if (layout != NULL) {
-            *layout = c.layout;
-            layout->rule = scene->blobs_per_rod ? BAC_LAYOUT_CALIBRATED_NB
-                                                : BAC_LAYOUT_CALIBRATED;
-            layout->err_par = c.err_par;
-            layout->err_perp = c.err_perp;
-            layout->err_rot = c.err_rot;
-        }
-        return BAC_OK;
-    }
 
     double a = scene->blob_radius > 0 ? scene->blob_radius : AUTO_BLOB_RADIUS;
 
@@ -197,4 +211,18 @@ bac_status bac_layout_resolve(const bac_scene *scene, const bac_layout_target *t
         }
     }
     return BAC_OK;
+}
+
+bac_status bac_layout_resolve(const bac_scene *scene, const bac_layout_target *tg,
+                              bac_layout *layout, bac_err *err)
+{
+    const int automatic = scene->blob_radius == 0 && scene->blob_spacing == 0;
+    if (tg->long_rule && automatic && scene->blobs_per_rod == 0 && tg->len > BAC_CALIB_P_MAX)
+        return long_line(scene, tg, layout, err);
+    if (scene->rod_model == BAC_ROD_RINGS)
+        return rings(scene, tg, layout, err);
+    if (automatic && scene->blobs_per_rod != 1 && tg->len >= BAC_CALIB_P_MIN &&
+        tg->len <= BAC_CALIB_P_MAX)
+        return calibrated_line(scene, tg, layout, err);
+    return fallback_line(scene, tg, layout, err);
 }

@@ -47,7 +47,7 @@ bac_live *bac_live_new(const bac_scene *scene, const bac_period_opts *opts, bac_
         return NULL;
     }
     l->scene = *scene;
-    if (bac_scene_require(scene, BAC_BODY_RODS, "live", err) ||
+    if (bac_scene_require(scene, BAC_KIND_RODS, "live", err) ||
         bac_body_init(&l->body, scene, err)) {
         free(l);
         return NULL;

@@ -12,7 +12,7 @@
 bac_status bac_rft_u1(const bac_scene *scene, int K, double ratio, const double *theta,
                       double *U1x, double *U1z, double *U1_rft, bac_err *err)
 {
-    bac_status st = bac_scene_require(scene, BAC_BODY_RODS, "rft", err);
+    bac_status st = bac_scene_require(scene, BAC_KIND_RODS, "rft", err);
     if (st)
         return st;
     if (K < 1 || !(ratio > 0.0))

@@ -28,7 +28,7 @@ static bac_status panel_init(panel *pn, const bac_scene *scene, int w, int h,
 {
     memset(pn, 0, sizeof *pn);
     pn->scene = *scene;
-    bac_status st = bac_scene_require(scene, BAC_BODY_RODS, "render", err);
+    bac_status st = bac_scene_require(scene, BAC_KIND_RODS, "render", err);
     if (st)
         return st;
     st = bac_period_compute(scene, NULL, &pn->period, err);
