@@ -3,13 +3,18 @@
 #   make            build build/bacillaria and build/libbacillaria.a
 #   make run        install what is missing, build, run the default scene
 #   make test       install what is missing, build, run every test
+#   make test T=test_core          one test program (or several: T="a b"),
+#                                  building only what it needs
+#   make test-fast  the fast tier, for the edit loop (under a minute)
 #   make check      the tests again under AddressSanitizer + UBSan (build-san/)
+#   make tsan       the explorer's threads under ThreadSanitizer (build-tsan/)
 #   make bench      benchmarks (timings with their accuracy)
 #   make fuzz       fuzz the scene-file and number parsers (FUZZ_SECONDS, 60)
 #   make install PREFIX=/usr/local   library, headers, bacillaria.pc, program
 #
 # Layout: src/core (kernels, solvers) and src/model (colony, period) make the
-# library; src/io and src/cli make the program. Objects go to $(BUILD)/.
+# library; src/io, src/render, src/tui and src/cli make the program. Objects
+# go to $(BUILD)/. docs/hacking.md explains the targets and the test tiers.
 
 VERSION   := 0.1.0
 # make MPI=1: the OpenMPI build (mpicc, -DBAC_MPI) in build-mpi/, where
@@ -43,17 +48,79 @@ PKG_LIBS   = $(shell pkg-config --libs $(PKGS))
 LDLIBS     = $(PKG_LIBS) -fopenmp -lpthread -lm
 
 LIB_SRC   := $(wildcard src/core/*.c src/model/*.c)
-APP_SRC   := $(wildcard src/io/*.c src/tui/*.c src/render/*.c)
+IO_SRC    := $(wildcard src/io/*.c)
+RENDER_SRC:= $(wildcard src/render/*.c)
+TUI_SRC   := $(wildcard src/tui/*.c)
+APP_SRC   := $(IO_SRC) $(TUI_SRC) $(RENDER_SRC)
 CLI_SRC   := $(wildcard src/cli/*.c)
-TEST_SRC  := $(wildcard tests/test_*.c)
 LIB_OBJ   := $(LIB_SRC:%.c=$(BUILD)/%.o)
 APP_OBJ   := $(APP_SRC:%.c=$(BUILD)/%.o)
 CLI_OBJ   := $(CLI_SRC:%.c=$(BUILD)/%.o)
-CLI_NOMAIN:= $(filter-out $(BUILD)/src/cli/main.o,$(CLI_OBJ))
-TEST_BIN  := $(TEST_SRC:tests/%.c=$(BUILD)/tests/%) $(BUILD)/tests/test_library
 HEADERS   := $(wildcard src/core/*.h src/model/*.h)
 
-.PHONY: all deps run test test-run check tsan bench bench-map fuzz install clean
+# Tests: every tests/test_NAME.c is one program, $(BUILD)/tests/test_NAME.
+# What a test links follows from what it includes (docs/hacking.md):
+#   lib     (the default, for any new test file) build/libbacillaria.a only,
+#           with BLAS/LAPACKE, jansson and cmocka: no ncurses, no GL. Tests
+#           that only run the program (test_golden, test_sweep, test_tui_e2e)
+#           are lib tests too; they need the program, which is built for them.
+#   io      + the src/io objects (inih, jansson, libpng)
+#   render  + src/render and src/io (OSMesa, libpng)
+#   tui     + src/tui, src/render and src/io (ncurses)
+# Each layer is an archive, so a test pulls only the objects it calls. Every
+# test compiles with all the packages' -I and -D flags (as the program does:
+# ncursesw's -D_DEFAULT_SOURCE is what gives some tests M_PI); only what it
+# links differs.
+# test_instant is a model test but calls bac_picture_symmetric_instants,
+# which lives in src/render/picture.c: it links the renderer until that
+# pure function moves to src/model.
+TEST_IO     := test_scene test_cli
+TEST_RENDER := test_render test_instant
+TEST_TUI    := test_tui_keys test_tui_threads
+TEST_NAMES  := $(patsubst tests/%.c,%,$(wildcard tests/test_*.c)) test_library
+# Tests that run the program ($BAC_BIN) need it built first; test_sweep also
+# runs the MPI build when mpicc is there.
+TEST_RUNBIN := $(patsubst tests/%.c,%,$(shell grep -l BAC_BIN tests/test_*.c 2>/dev/null))
+TEST_RUNMPI := $(patsubst tests/%.c,%,$(shell grep -l build-mpi tests/test_*.c 2>/dev/null))
+
+# The fast tier, for the edit loop (make test-fast): the programs that take
+# under a second each. Measured by `make test` on this machine (2 vCPU AMD
+# EPYC, shared; 2026-12-15), seconds per program:
+#   fast:  test_cg 0.5, test_core 0.3, test_flow 0.2, test_instant 0.2,
+#          test_library 0.0, test_live 0.1, test_period 0.6, test_render 0.4,
+#          test_rft 0.0, test_scene 0.0, test_stability 0.4,
+#          test_tui_keys 0.0, test_tui_threads 0.6        (3.3 s together)
+#   slow:  test_optimize 12.7, test_cli 7.5, test_golden 6.6,
+#          test_flagellum 3.4, test_sweep 3.2, test_calibrate 3.1,
+#          test_tui_e2e 2.0                               (38.5 s together)
+# The whole run was 42 s of tests (59 s with the build of a fresh tree).
+TEST_FAST   := test_cg test_core test_flow test_instant test_library test_live \
+               test_period test_render test_rft test_scene test_stability \
+               test_tui_keys test_tui_threads
+# A time limit per test program, so a hang fails with a line naming it
+# instead of stalling. The slowest program took 12.7 s (test_optimize); 120 s
+# leaves ten times that for a loaded machine. make check multiplies it by 4
+# (the sanitizers run some 3 times slower).
+TEST_TIMEOUT ?= 120
+
+T ?= $(TEST_NAMES)
+TEST_BIN  := $(addprefix $(BUILD)/tests/,$(T))
+
+A_LIB     := $(BUILD)/libbacillaria.a
+A_IO      := $(BUILD)/libbac_io.a
+A_RENDER  := $(BUILD)/libbac_render.a
+A_TUI     := $(BUILD)/libbac_tui.a
+test_kind  = $(if $(filter $(1),$(TEST_TUI)),tui,$(if $(filter $(1),$(TEST_RENDER)),render,$(if $(filter $(1),$(TEST_IO)),io,lib)))
+LINK_lib    = $(A_LIB)
+LINK_io     = $(A_IO) $(A_LIB)
+LINK_render = $(A_RENDER) $(A_IO) $(A_LIB)
+LINK_tui    = $(A_TUI) $(A_RENDER) $(A_IO) $(A_LIB)
+TPKGS_lib    := openblas lapacke jansson cmocka
+TPKGS_io     := $(TPKGS_lib) inih libpng
+TPKGS_render := $(TPKGS_io) osmesa
+TPKGS_tui    := $(PKGS) cmocka
+
+.PHONY: all deps run test test-fast test-run test-links check tsan bench bench-map fuzz install clean
 
 all: $(BUILD)/bacillaria $(BUILD)/libbacillaria.a
 
@@ -71,10 +138,19 @@ $(BUILD)/libbacillaria.a: $(LIB_OBJ)
 $(BUILD)/bacillaria: $(CLI_OBJ) $(APP_OBJ) $(BUILD)/libbacillaria.a
 	$(CC) $(ALL_CFLAGS) -o $@ $(CLI_OBJ) $(APP_OBJ) $(BUILD)/libbacillaria.a $(LDFLAGS) $(LDLIBS)
 
-$(BUILD)/tests/%: tests/%.c $(APP_OBJ) $(CLI_NOMAIN) $(BUILD)/libbacillaria.a
+$(A_IO): $(IO_SRC:%.c=$(BUILD)/%.o)
+$(A_RENDER): $(RENDER_SRC:%.c=$(BUILD)/%.o)
+$(A_TUI): $(TUI_SRC:%.c=$(BUILD)/%.o)
+$(A_IO) $(A_RENDER) $(A_TUI):
+	@rm -f $@
+	ar rcs $@ $^
+
+.SECONDEXPANSION:
+$(BUILD)/tests/test_%: tests/test_%.c $$(LINK_$$(call test_kind,test_$$*))
 	@mkdir -p $(dir $@)
-	$(CC) $(ALL_CFLAGS) $(PKG_CFLAGS) -o $@ $< $(APP_OBJ) $(CLI_NOMAIN) \
-	    $(BUILD)/libbacillaria.a $(LDFLAGS) $(LDLIBS) $(shell pkg-config --libs $(TEST_PKGS))
+	$(CC) $(ALL_CFLAGS) $(PKG_CFLAGS) -o $@ $< \
+	    $(LINK_$(call test_kind,test_$*)) $(LDFLAGS) \
+	    $$(pkg-config --libs $(TPKGS_$(call test_kind,test_$*))) -fopenmp -lpthread -lm
 
 # The library as another program sees it: installed into $(BUILD)/stage and
 # compiled against with pkg-config alone (tests/lib_consumer.c).
@@ -91,15 +167,34 @@ run: deps
 	@if [ -t 0 ] && [ -t 1 ]; then $(BUILD)/bacillaria tui; else $(BUILD)/bacillaria run; fi
 
 # Tests run from the project root (they read tests/data and run the program).
+# T=NAME runs one program (or a list), building only what it needs.
 test: deps
-	@$(MAKE) --no-print-directory all $(TEST_BIN)
-	@if command -v mpicc >/dev/null 2>&1; then $(MAKE) --no-print-directory MPI=1 build-mpi/bacillaria; fi
+	@$(if $(filter-out $(TEST_NAMES),$(T)),echo "make test: T=$(filter-out $(TEST_NAMES),$(T)): no such test program (tests/test_*.c)" >&2; exit 2)
+	@$(MAKE) --no-print-directory $(TEST_BIN) \
+	  $(if $(filter $(TEST_RUNBIN),$(T)),$(BUILD)/bacillaria) \
+	  $(if $(filter test_library,$(T)),$(BUILD)/libbacillaria.a)
+	@if [ -n "$(filter $(TEST_RUNMPI),$(T))" ] && command -v mpicc >/dev/null 2>&1; then \
+	  $(MAKE) --no-print-directory MPI=1 build-mpi/bacillaria; fi
+	@$(MAKE) --no-print-directory test-links
 	@$(MAKE) --no-print-directory test-run
 
+test-fast:
+	@$(MAKE) --no-print-directory test T="$(TEST_FAST)"
+
+# Each program runs under `timeout`; test-summary names one that timed out.
 test-run:
-	@rm -f $(BUILD)/tests/*.log $(BUILD)/tests/*.rc; for t in $(TEST_BIN); do \
-	  echo "== $$t"; ( BAC_BIN=$(BUILD)/bacillaria $$t; echo $$? > $$t.rc ) 2>&1 | tee $$t.log; \
-	  done; scripts/test-summary $(TEST_BIN)
+	@rm -f $(BUILD)/tests/*.log $(BUILD)/tests/*.rc $(BUILD)/tests/*.sec; for t in $(TEST_BIN); do \
+	  echo "== $$t"; s=$$(date +%s%N); \
+	  ( BAC_BIN=$(BUILD)/bacillaria timeout -k 10 $(TEST_TIMEOUT) $$t; echo $$? > $$t.rc ) 2>&1 | tee $$t.log; \
+	  e=$$(date +%s%N); awk "BEGIN { printf \"%.1f\n\", ($$e - $$s) / 1e9 }" > $$t.sec; \
+	  echo "-- $$t: $$(cat $$t.sec) s"; \
+	  done; TEST_TIMEOUT=$(TEST_TIMEOUT) scripts/test-summary $(TEST_BIN)
+
+# The library's tests must not contain the terminal or the renderer: no
+# ncurses or GL in what they link (readelf) or in their symbols (nm).
+test-links:
+	@scripts/check-test-links $(addprefix $(BUILD)/tests/,$(filter $(T), \
+	  $(filter-out $(TEST_IO) $(TEST_RENDER) $(TEST_TUI),$(TEST_NAMES))))
 
 # Mesa (OSMesa) never frees a few blocks of its own: tests/lsan.supp names
 # them; leaks from our code are still reported.
@@ -107,7 +202,7 @@ check: deps
 	@LSAN_OPTIONS=suppressions=$(abspath tests/lsan.supp) \
 	  $(MAKE) --no-print-directory BUILD=build-san OPT=-O1 \
 	  CFLAGS="-g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined" \
-	  LDFLAGS="-fsanitize=address,undefined" test
+	  LDFLAGS="-fsanitize=address,undefined" TEST_TIMEOUT=$$(( $(TEST_TIMEOUT) * 4 )) test
 
 # The worker and UI threads of the explorer under ThreadSanitizer.
 tsan: deps
