@@ -99,8 +99,9 @@ TEST_FAST   := test_cg test_core test_flow test_instant test_library test_live \
                test_tui_keys test_tui_threads
 # A time limit per test program, so a hang fails with a line naming it
 # instead of stalling. The slowest program took 12.7 s (test_optimize); 120 s
-# leaves ten times that for a loaded machine. make check multiplies it by 4
-# (the sanitizers run some 3 times slower).
+# leaves ten times that for a loaded machine. make check multiplies it by 4:
+# under the sanitizers the slowest took 57.9 s (test_calibrate; 155 s for
+# all the tests, 2026-12-15).
 TEST_TIMEOUT ?= 120
 
 T ?= $(TEST_NAMES)
@@ -176,6 +177,7 @@ test: deps
 	@if [ -n "$(filter $(TEST_RUNMPI),$(T))" ] && command -v mpicc >/dev/null 2>&1; then \
 	  $(MAKE) --no-print-directory MPI=1 build-mpi/bacillaria; fi
 	@$(MAKE) --no-print-directory test-links
+	@scripts/check-links
 	@$(MAKE) --no-print-directory test-run
 
 test-fast:
