@@ -93,13 +93,16 @@ TEST_RUNMPI := $(patsubst tests/%.c,%,$(shell grep -l build-mpi tests/test_*.c 2
 #   slow:  test_optimize 12.7, test_cli 7.5, test_golden 6.6,
 #          test_flagellum 3.4, test_sweep 3.2, test_calibrate 3.1,
 #          test_tui_e2e 2.0                               (38.5 s together)
-# The whole run was 42 s of tests (59 s with the build of a fresh tree).
+# The whole run was 42 s of tests (59 s with building the test programs and
+# the MPI program). A second run while other builds loaded the machine (load
+# 3.6 on 2 cores) took 73 s of tests, the fast tier 8.4 s of them, the
+# slowest program 22.8 s (test_optimize).
 TEST_FAST   := test_cg test_core test_flow test_instant test_library test_live \
                test_period test_render test_rft test_scene test_stability \
                test_tui_keys test_tui_threads
 # A time limit per test program, so a hang fails with a line naming it
-# instead of stalling. The slowest program took 12.7 s (test_optimize); 120 s
-# leaves ten times that for a loaded machine. make check multiplies it by 4:
+# instead of stalling. The slowest program took 12.7 s (test_optimize), 22.8 s
+# on the loaded machine; 120 s leaves five to ten times that. make check multiplies it by 4:
 # under the sanitizers the slowest took 57.9 s (test_calibrate; 155 s for
 # all the tests, 2026-12-15).
 TEST_TIMEOUT ?= 120
