@@ -181,6 +181,7 @@ test: deps
 	  $(MAKE) --no-print-directory MPI=1 build-mpi/bacillaria; fi
 	@$(MAKE) --no-print-directory test-links
 	@scripts/check-links
+	@scripts/check-includes
 	@$(MAKE) --no-print-directory test-run
 
 test-fast:
