@@ -71,11 +71,8 @@ HEADERS   := $(wildcard src/core/*.h src/model/*.h)
 # test compiles with all the packages' -I and -D flags (as the program does:
 # ncursesw's -D_DEFAULT_SOURCE is what gives some tests M_PI); only what it
 # links differs.
-# test_instant is a model test but calls bac_picture_symmetric_instants,
-# which lives in src/render/picture.c: it links the renderer until that
-# pure function moves to src/model.
 TEST_IO     := test_scene test_cli
-TEST_RENDER := test_render test_instant
+TEST_RENDER := test_render
 TEST_TUI    := test_tui_keys test_tui_threads
 TEST_NAMES  := $(patsubst tests/%.c,%,$(wildcard tests/test_*.c)) test_library
 # Tests that run the program ($BAC_BIN) need it built first; test_sweep also

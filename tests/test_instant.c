@@ -6,7 +6,9 @@
  *   mean velocity took it (com(T) = U_bar T, theta(T) = theta(0));
  * - the lab-frame blob forces are force free and the rods average to the
  *   centre of mass (1e-12);
- * - the lab-frame rigid velocity is the period's sample velocity rotated.
+ * - the lab-frame rigid velocity is the period's sample velocity rotated;
+ * - the sliding laws' symmetric instants (sliding.h) are where the rods
+ *   are mirror and centrally symmetric, for the sine and the tapered law.
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -21,7 +23,6 @@
 
 #include "model/body.h"
 #include "model/instant.h"
-#include "render/picture.h"
 
 static void test_instant(void **state)
 {
@@ -80,15 +81,18 @@ static void test_symmetric_instants(void **state)
 {
     (void)state;
     const double X[3] = {0.2, 0.7, 1.3};
-    for (int i = 0; i < 3; i++) {
+    for (int i = 0; i < 6; i++) {
         bac_scene s;
         bac_scene_defaults(&s);
-        s.nlambda = X[i];
+        s.nlambda = X[i % 3];
         bac_body c;
         bac_err err;
+        assert_int_equal(bac_scene_set(&s, bac_param_find("sliding-law"),
+                                       i < 3 ? "sine" : "tapered", &err),
+                         BAC_OK);
         assert_int_equal(bac_body_init(&c, &s, &err), BAC_OK);
         double tm[2], tc[2], x[16];
-        bac_picture_symmetric_instants(&s, tm, tc);
+        assert_int_equal(bac_sliding_symmetric_instants(&c.law, tm, tc), 1);
         for (int k = 0; k < 2; k++) {
             bac_body_rods(&c, tm[k], x, NULL);
             for (int n = 0; n < 16; n++)

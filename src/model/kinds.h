@@ -94,6 +94,10 @@ typedef struct bac_sliding_kind {
      * dL[0..N-2]; either may be NULL. */
     void (*eval)(const struct bac_sliding *self, double t, double *L, double *dL);
     void (*release)(struct bac_sliding *self); /* may be NULL */
+    /* Instants (in [0, 1) T) where the colony's shape is mirror symmetric
+     * about its mid-plane (tm) and centrally symmetric (tc), two each; NULL
+     * for a law that has none. */
+    void (*symmetric_instants)(const struct bac_sliding *self, double tm[2], double tc[2]);
 } bac_sliding_kind;
 
 /* ---- the registries -------------------------------------------------- */

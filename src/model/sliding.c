@@ -53,6 +53,7 @@ bac_status bac_sliding_init_kind(bac_sliding *self, const bac_sliding_kind *kind
     self->interfaces = scene->nrods - 1;
     self->amplitude = scene->amplitude * scene->aspect;
     self->dphi = 2.0 * PI * scene->nlambda / (scene->nrods - 1);
+    self->nlambda = scene->nlambda;
     bac_status st = kind->init ? kind->init(self, scene, err) : BAC_OK;
     if (!st && (kind->flags & BAC_SLIDING_HALF_ANTISYMMETRIC))
         st = check_antisymmetry(self, err);
@@ -84,6 +85,25 @@ void bac_sliding_free(bac_sliding *self)
 void bac_sliding_eval(const bac_sliding *self, double t, double *L, double *dL)
 {
     self->kind->eval(self, t, L, dL);
+}
+
+int bac_sliding_symmetric_instants(const bac_sliding *self, double tm[2], double tc[2])
+{
+    if (!self->kind->symmetric_instants)
+        return 0;
+    self->kind->symmetric_instants(self, tm, tc);
+    return 1;
+}
+
+void bac_sliding_travelling_instants(const bac_sliding *self, double tm[2], double tc[2])
+{
+    const int N = self->interfaces + 1;
+    double c = -self->nlambda * (N - 2) / (double)(N - 1);
+    for (int k = 0; k < 2; k++) {
+        double a = 0.5 * c + 0.5 * k, b = a + 0.25;
+        tm[k] = a - floor(a);
+        tc[k] = b - floor(b);
+    }
 }
 
 int bac_sliding_half_antisymmetric(const bac_sliding *self)

@@ -29,6 +29,7 @@ typedef struct bac_sliding {
     int interfaces;   /* N - 1 */
     double amplitude; /* A = alpha L_r, h */
     double dphi;      /* phase step between neighbouring interfaces, rad */
+    double nlambda;   /* the scene's N_lambda = (N - 1) dphi / (2 pi) */
     void *data;       /* the kind's own, freed by its release */
 } bac_sliding;
 
@@ -41,6 +42,19 @@ void bac_sliding_free(bac_sliding *self); /* NULL and a zeroed law are no-ops */
 
 /* L_n(t) and dL_n/dt into L[0..N-2], dL[0..N-2] (either may be NULL). */
 void bac_sliding_eval(const bac_sliding *self, double t, double *L, double *dL);
+
+/* The law's symmetric instants (kinds.h): 1 and tm, tc filled, or 0 when
+ * the law has none. */
+int bac_sliding_symmetric_instants(const bac_sliding *self, double tm[2], double tc[2]);
+
+/* The symmetric instants of a travelling wave L_n = A_n g(t + (n - 1) dphi
+ * / (2 pi)) with A_n = A_{N-n} and g(s + 1/2) = -g(s) (the sine law and
+ * the tapered one share it): with c = -N_lambda (N-2)/(N-1) the shape at
+ * c - t is the top-bottom mirror (z' -> -z') of the shape at t, and at
+ * t + 1/2 its left-right mirror (x' -> -x'); so the shape is mirror
+ * symmetric about the mid-plane z' = 0 at t = c/2 (mod 1/2) and centrally
+ * symmetric at t = c/2 + 1/4 (mod 1/2). */
+void bac_sliding_travelling_instants(const bac_sliding *self, double tm[2], double tc[2]);
 
 /* The kind declares the half-period antisymmetry (and init verified it). */
 int bac_sliding_half_antisymmetric(const bac_sliding *self);

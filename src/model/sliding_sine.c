@@ -32,4 +32,5 @@ const bac_sliding_kind bac_sliding_sine = {
     .help = "travelling sine wave L_n = A sin(2 pi t + (n - 1) dphi) (the seed study)",
     .flags = BAC_SLIDING_HALF_ANTISYMMETRIC,
     .eval = sine_eval,
+    .symmetric_instants = bac_sliding_travelling_instants,
 };

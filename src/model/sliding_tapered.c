@@ -38,4 +38,5 @@ const bac_sliding_kind bac_sliding_tapered = {
     .help = "sine wave with amplitude A sin(pi n / N) at interface n (smaller at the ends)",
     .flags = BAC_SLIDING_HALF_ANTISYMMETRIC,
     .eval = tapered_eval,
+    .symmetric_instants = bac_sliding_travelling_instants,
 };

@@ -192,18 +192,16 @@ const unsigned char *bac_picture_pixels(const bac_picture *p) { return bac_rende
 
 const bac_period *bac_picture_period(const bac_picture *p) { return &p->period; }
 
-/* Special instants (in T, in [0, 1)): with c = -N_lambda (N-2)/(N-1) the
- * shape at c - t is the top-bottom mirror (z' -> -z') of the shape at t,
- * and at t + 1/2 its left-right mirror (x' -> -x'); so the shape is mirror
- * symmetric (about the colony's mid-plane z' = 0) at t = c/2 (mod 1/2) and
- * centrally symmetric at t = c/2 + 1/4 (mod 1/2). */
+/* The sliding law's symmetric instants (sliding.h); the registered laws
+ * all have them. */
 void bac_picture_symmetric_instants(const bac_scene *scene, double tm[2], double tc[2])
 {
-    double c = -scene->nlambda * (scene->nrods - 2) / (double)(scene->nrods - 1);
-    for (int k = 0; k < 2; k++) {
-        double a = 0.5 * c + 0.5 * k, b = a + 0.25;
-        tm[k] = a - floor(a);
-        tc[k] = b - floor(b);
+    bac_sliding law;
+    bac_err err;
+    tm[0] = tm[1] = tc[0] = tc[1] = 0.0;
+    if (bac_sliding_init(&law, scene, &err) == BAC_OK) {
+        bac_sliding_symmetric_instants(&law, tm, tc);
+        bac_sliding_free(&law);
     }
 }
 
