@@ -524,34 +524,24 @@ bac_status bac_period_compute(const bac_scene *scene, const bac_period_opts *opt
     return BAC_OK;
 }
 
-bac_status bac_period_compute_body(const bac_body *body, const bac_period_opts *opts_in,
-                                   bac_period *out, bac_err *err)
+/* How a period is solved: method and threads, chosen by size. */
+typedef struct {
+    int threads;
+    bac_method method;
+    bac_parallel par;
+} solve_plan;
+
+/* Dense while one matrix fits in half the memory (measured: dense is
+ * faster at every size that fits, see solver.h), else iterative; samples
+ * in parallel unless one matrix per thread would not fit (period.h). */
+static bac_status plan_solves(const bac_period_opts *opts, int nblobs, int unknowns, int nsolve,
+                              solve_plan *plan, bac_err *err)
 {
-    double t_start = bac_clock_seconds();
-    bac_period_opts opts;
-    if (opts_in)
-        opts = *opts_in;
-    else
-        bac_period_opts_default(&opts);
-    memset(out, 0, sizeof *out);
-    bac_status st;
-    const bac_layout *layout = &body->layout;
-    const int K = bac_body_samples(body);
-    const int nblobs = bac_body_blobs(body);
-    /* The half-period shortcut only where the body's mirror symmetry was
-     * declared and verified (body.h); otherwise every sample is solved and
-     * the net rotation integrated. */
-    const int half = !opts.full_period && K % 2 == 0 && body->half_mirror;
-    const int nsolve = half ? K / 2 : K;
-    int threads = opts.threads > 0 ? opts.threads : omp_get_max_threads();
-    int flat = opts.path != BAC_PATH_3D && layout->model == BAC_ROD_LINE;
-    int unknowns = (flat ? 2 : 3) * nblobs;
-    /* Dense while one matrix fits in half the memory (measured: dense is
-     * faster at every size that fits, see solver.h); else iterative. */
+    int threads = opts->threads > 0 ? opts->threads : omp_get_max_threads();
     double mat_bytes = 8.0 * unknowns * (double)unknowns;
     double ram = bac_physical_memory();
-    bac_method method = opts.solver == BAC_SOLVER_ITERATIVE ? BAC_METHOD_ITERATIVE
-                        : opts.solver == BAC_SOLVER_DENSE    ? BAC_METHOD_DENSE
+    bac_method method = opts->solver == BAC_SOLVER_ITERATIVE ? BAC_METHOD_ITERATIVE
+                        : opts->solver == BAC_SOLVER_DENSE    ? BAC_METHOD_DENSE
                         : (ram > 0 && mat_bytes > 0.5 * ram) ? BAC_METHOD_ITERATIVE
                                                              : BAC_METHOD_DENSE;
     if (method == BAC_METHOD_DENSE && ram > 0 && mat_bytes > 0.9 * ram) {
@@ -560,7 +550,7 @@ bac_status bac_period_compute_body(const bac_body *body, const bac_period_opts *
                         "machine's %.1f GB memory (use the iterative solver)",
                         nblobs, mat_bytes / 1e9, ram / 1e9);
     }
-    bac_parallel par = opts.parallel;
+    bac_parallel par = opts->parallel;
     if (par == BAC_PAR_AUTO) {
         par = unknowns > BAC_PAR_CROSSOVER_UNKNOWNS ? BAC_PAR_BLAS : BAC_PAR_SAMPLES;
         /* one matrix per thread must fit in half the memory */
@@ -571,29 +561,75 @@ bac_status bac_period_compute_body(const bac_body *body, const bac_period_opts *
     }
     if (threads == 1 || nsolve == 1)
         par = BAC_PAR_BLAS;
+    *plan = (solve_plan){.threads = threads, .method = method, .par = par};
+    return BAC_OK;
+}
+
+/* The job's samples, in parallel (1 BLAS thread each) or in turn. */
+static void run_solves(solve_job *job, const solve_plan *plan)
+{
+    int blas_saved = bac_blas_get_threads();
+    if (plan->par == BAC_PAR_SAMPLES) {
+        int nt = plan->threads < job->nsolve ? plan->threads : job->nsolve;
+        bac_blas_set_threads(1);
+#pragma omp parallel num_threads(nt)
+        solve_range(job, omp_get_thread_num(), omp_get_num_threads());
+    } else {
+        int omp_saved = omp_get_max_threads();
+        bac_blas_set_threads(plan->threads);
+        omp_set_num_threads(plan->threads); /* for the assembly loop */
+        solve_range(job, 0, 1);
+        omp_set_num_threads(omp_saved);
+    }
+    bac_blas_set_threads(blas_saved);
+}
+
+/* The second half period from the first by the mirror x' -> -x' (period.h
+ * lists which quantities change sign). */
+static void mirror_half(sample *raw, int nsolve)
+{
+    for (int k = 0; k < nsolve; k++) {
+        const sample *s = &raw[k];
+        raw[k + nsolve] = (sample){.Ux = -s->Ux, .Uz = s->Uz, .Om = -s->Om,
+                                   .U1x = -s->U1x, .U1z = s->U1z,
+                                   .MUOx = s->MUOx, .MUOz = -s->MUOz,
+                                   .P = s->P, .Rxx = s->Rxx, .Rxz = -s->Rxz,
+                                   .Rzz = s->Rzz};
+    }
+}
+
+bac_status bac_period_compute_body(const bac_body *body, const bac_period_opts *opts_in,
+                                   bac_period *out, bac_err *err)
+{
+    double t_start = bac_clock_seconds();
+    bac_period_opts opts;
+    if (opts_in)
+        opts = *opts_in;
+    else
+        bac_period_opts_default(&opts);
+    memset(out, 0, sizeof *out);
+    const int K = bac_body_samples(body);
+    const int nblobs = bac_body_blobs(body);
+    /* The half-period shortcut only where the body's mirror symmetry was
+     * declared and verified (body.h); otherwise every sample is solved and
+     * the net rotation integrated. */
+    const int half = !opts.full_period && K % 2 == 0 && body->half_mirror;
+    const int nsolve = half ? K / 2 : K;
+    int flat = opts.path != BAC_PATH_3D && body->layout.model == BAC_ROD_LINE;
+    solve_plan plan = {.threads = 1, .method = BAC_METHOD_DENSE, .par = BAC_PAR_BLAS};
+    bac_status st = plan_solves(&opts, nblobs, (flat ? 2 : 3) * nblobs, nsolve, &plan, err);
+    if (st)
+        return st;
 
     sample *raw = calloc((size_t)K, sizeof *raw);
     if (!raw)
         return bac_fail(err, BAC_ENOMEM, "period: out of memory for %d samples", K);
     solve_job job = {.body = body, .K = K, .nsolve = nsolve, .nblobs = nblobs,
-                     .path = opts.path, .kernel = opts.kernel, .method = method,
+                     .path = opts.path, .kernel = opts.kernel, .method = plan.method,
                      .tol = opts.tol > 0 ? opts.tol : 1e-8,
                      .block = bac_body_block(body), .out = raw, .planar = 1,
                      .st = BAC_OK};
-    int blas_saved = bac_blas_get_threads();
-    if (par == BAC_PAR_SAMPLES) {
-        int nt = threads < nsolve ? threads : nsolve;
-        bac_blas_set_threads(1);
-#pragma omp parallel num_threads(nt)
-        solve_range(&job, omp_get_thread_num(), omp_get_num_threads());
-    } else {
-        int omp_saved = omp_get_max_threads();
-        bac_blas_set_threads(threads);
-        omp_set_num_threads(threads); /* for the assembly loop */
-        solve_range(&job, 0, 1);
-        omp_set_num_threads(omp_saved);
-    }
-    bac_blas_set_threads(blas_saved);
+    run_solves(&job, &plan);
     if (job.st) {
         free(raw);
         if (err)
@@ -601,15 +637,7 @@ bac_status bac_period_compute_body(const bac_body *body, const bac_period_opts *
         return job.st;
     }
     if (half)
-        for (int k = 0; k < nsolve; k++) {
-            const sample *s = &raw[k];
-            raw[k + nsolve] = (sample){.Ux = -s->Ux, .Uz = s->Uz, .Om = -s->Om,
-                                       .U1x = -s->U1x, .U1z = s->U1z,
-                                       .MUOx = s->MUOx, .MUOz = -s->MUOz,
-                                       .P = s->P, .Rxx = s->Rxx, .Rxz = -s->Rxz,
-                                       .Rzz = s->Rzz};
-        }
-
+        mirror_half(raw, nsolve);
     st = bac_period_finish_samples(body, K, raw, out, err);
     free(raw);
     if (st)
@@ -619,9 +647,9 @@ bac_status bac_period_compute_body(const bac_body *body, const bac_period_opts *
     out->unknowns = (job.planar ? 2 : 3) * nblobs;
     out->solves = nsolve;
     out->planar = job.planar;
-    out->threads = threads;
-    out->parallel = par;
-    out->method = method;
+    out->threads = plan.threads;
+    out->parallel = plan.par;
+    out->method = plan.method;
     out->mixed = job.mixed;
     out->tol = job.tol;
     out->iterations_mean = (double)job.iterations / nsolve;
