@@ -120,29 +120,14 @@ static int study_euler(const char *dir, bac_err *err, bac_status *st)
     return *st ? 1 : 0;
 }
 
-static int study_kernel(const char *dir, bac_err *err, bac_status *st)
+/* The scan's table on stdout (every 5th point, and around the Stokeslet's
+ * first failure) and every point into f; the first failing point, or -1. */
+static int kernel_table(const bac_stability_line *L, FILE *f)
 {
-    printf("\n(b, c) a line of %d blobs, a = 1, mu = 1, full 3n x 3n mobility, against s/a\n"
-           "    (kappa_1: 1-norm condition number, dpocon; fwd err: ||x^ - x||_inf / ||x||_inf of\n"
-           "    the Cholesky solve of M x = M x_known; e = DBL_EPSILON)\n",
-           LINE_BLOBS);
-    static bac_stability_line L[NSPACING];
     const double eps = DBL_EPSILON;
-    for (int i = 0; i < NSPACING; i++) {
-        double s = spacing(i);
-        if ((*st = bac_stability_line_point(LINE_BLOBS, 1.0, s, &L[i], err)))
-            return 1;
-    }
     printf("    %5s %12s %13s %10s %10s %10s %10s %s\n", "s/a", "lmin RPY", "lmin Stokes",
            "kappa_1", "kappa_1 e", "fwd err", "kappa_2", "Cholesky (Stokeslet)");
     int first_fail = -1;
-    char *buf = NULL;
-    size_t len = 0;
-    FILE *f = open_memstream(&buf, &len);
-    if (!f) {
-        *st = bac_fail(err, BAC_ENOMEM, "output: out of memory");
-        return 1;
-    }
     fprintf(f, "s_over_a,lambda_min_rpy,lambda_min_stokeslet,cond1_rpy,fwd_err_rpy,"
                "cond1_eps_rpy,lambda_max_rpy,cond2_rpy,potrf_rpy,potrf_stokeslet\n");
     for (int i = 0; i < NSPACING; i++) {
@@ -167,6 +152,15 @@ static int study_kernel(const char *dir, bac_err *err, bac_status *st)
                 p->cond1_rpy * eps, p->lmax_rpy, p->cond2_rpy, p->potrf_rpy,
                 p->potrf_stokeslet);
     }
+    return first_fail;
+}
+
+/* What the scan shows: RPY stays definite, where the Stokeslet stops
+ * being, and how the RPY solve's error follows kappa_1 eps. */
+static int kernel_summary(const bac_stability_line *L, int first_fail, bac_err *err,
+                          bac_status *st)
+{
+    const double eps = DBL_EPSILON;
     double lmin_rpy = INFINITY;
     int rpy_fail = 0;
     for (int i = 0; i < NSPACING; i++) {
@@ -199,11 +193,12 @@ static int study_kernel(const char *dir, bac_err *err, bac_status *st)
            "    digits the conditioning predicts, no more (about %.0f at s = %ga).\n",
            l0->cond1_rpy, l1->cond1_rpy, l0->fwd_err_rpy, l1->fwd_err_rpy, l0->s_over_a,
            l1->s_over_a, rlo, rhi, log10(l1->fwd_err_rpy / eps), l1->s_over_a);
-    *st = write_stream(dir, "stability_kernel.csv", f, &buf, &len, err);
-    if (*st)
-        return 1;
+    return 0;
+}
 
-    /* What the program says when asked to use the Stokeslet for a colony. */
+/* What the program says when asked to use the Stokeslet for a colony. */
+static void kernel_run_report(void)
+{
     bac_scene sc;
     bac_scene_defaults(&sc);
     sc.samples = 8;
@@ -223,6 +218,37 @@ static int study_kernel(const char *dir, bac_err *err, bac_status *st)
                bac_cli_exit_status(s2), s2 == BAC_ENUM ? "numerical failure" : "error",
                e2.msg);
     }
+}
+
+static int study_kernel(const char *dir, bac_err *err, bac_status *st)
+{
+    printf("\n(b, c) a line of %d blobs, a = 1, mu = 1, full 3n x 3n mobility, against s/a\n"
+           "    (kappa_1: 1-norm condition number, dpocon; fwd err: ||x^ - x||_inf / ||x||_inf of\n"
+           "    the Cholesky solve of M x = M x_known; e = DBL_EPSILON)\n",
+           LINE_BLOBS);
+    static bac_stability_line L[NSPACING];
+    for (int i = 0; i < NSPACING; i++) {
+        double s = spacing(i);
+        if ((*st = bac_stability_line_point(LINE_BLOBS, 1.0, s, &L[i], err)))
+            return 1;
+    }
+    char *buf = NULL;
+    size_t len = 0;
+    FILE *f = open_memstream(&buf, &len);
+    if (!f) {
+        *st = bac_fail(err, BAC_ENOMEM, "output: out of memory");
+        return 1;
+    }
+    int first_fail = kernel_table(L, f);
+    if (kernel_summary(L, first_fail, err, st)) {
+        fclose(f);
+        free(buf);
+        return 1;
+    }
+    *st = write_stream(dir, "stability_kernel.csv", f, &buf, &len, err);
+    if (*st)
+        return 1;
+    kernel_run_report();
     return 0;
 }
 
