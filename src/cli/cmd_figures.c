@@ -79,22 +79,17 @@ static int by_cell(const void *a, const void *b)
     return (x->aspect > y->aspect) - (x->aspect < y->aspect);
 }
 
-/* map/grid.csv and map/region.csv from map/optimize.csv; the mean and
- * deviation of L_r/h over every cell inside, and the cells inside. */
-static int map_region(const char *mapdir, double *mean, double *sd, int *inside, char *msg,
-                      size_t cap)
+/* The cells of path (sweep --optimize rows) into c, sorted by N, then
+ * L_r/h; their number, or 0 with the message in msg. */
+static int read_cells(const char *path, cell *c, char *msg, size_t cap)
 {
-    char path[PATH_MAX + 32];
-    snprintf(path, sizeof path, "%s/optimize.csv", mapdir);
     FILE *f = fopen(path, "r");
     if (!f) {
         snprintf(msg, cap, "cannot read '%s'", path);
-        return BAC_EXIT_INPUT;
+        return 0;
     }
-    static cell c[MAP_MAX];
-    int n = 0;
+    int n = 0, lineno = 0;
     char line[2048];
-    int lineno = 0;
     while (fgets(line, sizeof line, f)) {
         if (++lineno == 1)
             continue;
@@ -105,16 +100,113 @@ static int map_region(const char *mapdir, double *mean, double *sd, int *inside,
             fclose(f);
             snprintf(msg, cap, "%s:%d: not a row of sweep --optimize (or more than %d rows)",
                      path, lineno, MAP_MAX);
-            return BAC_EXIT_INPUT;
+            return 0;
         }
         n++;
     }
     fclose(f);
-    if (n == 0) {
+    if (n == 0)
         snprintf(msg, cap, "%s: no rows", path);
-        return BAC_EXIT_INPUT;
-    }
     qsort(c, (size_t)n, sizeof *c, by_cell);
+    return n;
+}
+
+/* The sums over the cells inside (eta_max >= 0.85 max_N). */
+typedef struct {
+    double s1, s2; /* sum of L_r/h, of its square */
+    int k;         /* cells */
+} inside_sums;
+
+/* One N's cells c[i0 .. i1-1] (sorted by aspect): their rows of grid.csv
+ * (nlo, nhi: the cells' extent along N) and the N's row of region.csv. */
+static inside_sums region_block(FILE *g, FILE *r, const cell *c, int i0, int i1, double nlo,
+                                double nhi)
+{
+    int best = i0;
+    for (int i = i0; i < i1; i++)
+        if (c[i].eta > c[best].eta)
+            best = i;
+    double mx = c[best].eta;
+    inside_sums in = {0, 0, 0};
+    for (int i = i0; i < i1; i++) {
+        double ratio = mx > 0 ? c[i].eta / mx : 0;
+        int ins = ratio >= 0.85;
+        /* geometric midpoints between neighbouring shapes */
+        double plo = i > i0 ? sqrt(c[i - 1].aspect * c[i].aspect)
+                            : c[i].aspect / (i + 1 < i1 ? sqrt(c[i + 1].aspect / c[i].aspect) : 1.1);
+        double phi = i + 1 < i1 ? sqrt(c[i].aspect * c[i + 1].aspect)
+                                : c[i].aspect * (i > i0 ? sqrt(c[i].aspect / c[i - 1].aspect) : 1.1);
+        fprintf(g, "%d,%.12g,%.17g,%.17g,%.12g,%.12g,%.12g,%.12g,%d,%.17g\n", c[i].nrods,
+                c[i].aspect, c[i].eta, ratio, nlo, nhi, plo, phi, ins, c[i].nlambda);
+        if (ins) {
+            in.s1 += c[i].aspect;
+            in.s2 += c[i].aspect * c[i].aspect;
+            in.k++;
+        }
+    }
+    /* the connected band around the best cell, its ends interpolated */
+    int lo = best, hi = best;
+    while (lo > i0 && c[lo - 1].eta >= 0.85 * mx)
+        lo--;
+    while (hi < i1 - 1 && c[hi + 1].eta >= 0.85 * mx)
+        hi++;
+    double blo = c[lo].aspect, bhi = c[hi].aspect;
+    if (lo > i0) {
+        double ra = c[lo - 1].eta / mx, rb = c[lo].eta / mx, w = (0.85 - ra) / (rb - ra);
+        blo = exp(log(c[lo - 1].aspect) + w * (log(c[lo].aspect) - log(c[lo - 1].aspect)));
+    }
+    if (hi < i1 - 1) {
+        double ra = c[hi].eta / mx, rb = c[hi + 1].eta / mx, w = (ra - 0.85) / (ra - rb);
+        bhi = exp(log(c[hi].aspect) + w * (log(c[hi + 1].aspect) - log(c[hi].aspect)));
+    }
+    double mean_n = in.s1 / in.k, var = in.s2 / in.k - mean_n * mean_n;
+    fprintf(r, "%d,%.17g,%.12g,%.17g,%.12g,%.12g,%d,%.12g,%.12g\n", c[i0].nrods, mx,
+            c[best].aspect, c[best].nlambda, blo, bhi, in.k, mean_n, sqrt(var > 0 ? var : 0));
+    fprintf(g, "\n"); /* a blank line between the N blocks */
+    return in;
+}
+
+/* Every N's block of grid.csv (g) and region.csv (r) from the n cells c. */
+static inside_sums region_all(FILE *g, FILE *r, const cell *c, int n)
+{
+    fprintf(g, "nrods,aspect,eta_max,ratio,nrods_lo,nrods_hi,aspect_lo,aspect_hi,inside,"
+               "nlambda_eta_max\n");
+    fprintf(r, "nrods,eta_max_N,aspect_at_max,nlambda_at_max,band_lo,band_hi,inside,"
+               "aspect_mean,aspect_std\n");
+    /* the N values, for the cells' widths along N */
+    static int Ns[MAP_MAX];
+    int nN = 0;
+    for (int i = 0; i < n; i++)
+        if (nN == 0 || Ns[nN - 1] != c[i].nrods)
+            Ns[nN++] = c[i].nrods;
+    inside_sums all = {0, 0, 0};
+    for (int in = 0, i0 = 0; in < nN; in++) {
+        int i1 = i0;
+        while (i1 < n && c[i1].nrods == Ns[in])
+            i1++;
+        double nlo = in > 0 ? 0.5 * (Ns[in - 1] + Ns[in]) : Ns[in] - 0.5 * (nN > 1 ? Ns[1] - Ns[0] : 1);
+        double nhi = in < nN - 1 ? 0.5 * (Ns[in] + Ns[in + 1])
+                                 : Ns[in] + 0.5 * (nN > 1 ? Ns[nN - 1] - Ns[nN - 2] : 1);
+        inside_sums b = region_block(g, r, c, i0, i1, nlo, nhi);
+        all.s1 += b.s1;
+        all.s2 += b.s2;
+        all.k += b.k;
+        i0 = i1;
+    }
+    return all;
+}
+
+/* map/grid.csv and map/region.csv from map/optimize.csv; the mean and
+ * deviation of L_r/h over every cell inside, and the cells inside. */
+static int map_region(const char *mapdir, double *mean, double *sd, int *inside, char *msg,
+                      size_t cap)
+{
+    char path[PATH_MAX + 32];
+    snprintf(path, sizeof path, "%s/optimize.csv", mapdir);
+    static cell c[MAP_MAX];
+    int n = read_cells(path, c, msg, cap);
+    if (n == 0)
+        return BAC_EXIT_INPUT;
     char *grid = NULL, *reg = NULL;
     size_t glen = 0, rlen = 0;
     FILE *g = open_memstream(&grid, &glen), *r = open_memstream(&reg, &rlen);
@@ -125,71 +217,7 @@ static int map_region(const char *mapdir, double *mean, double *sd, int *inside,
         snprintf(msg, cap, "out of memory");
         return -1;
     }
-    fprintf(g, "nrods,aspect,eta_max,ratio,nrods_lo,nrods_hi,aspect_lo,aspect_hi,inside,"
-               "nlambda_eta_max\n");
-    fprintf(r, "nrods,eta_max_N,aspect_at_max,nlambda_at_max,band_lo,band_hi,inside,"
-               "aspect_mean,aspect_std\n");
-    /* the N values, for the cells' widths along N */
-    int Ns[MAP_MAX], nN = 0;
-    for (int i = 0; i < n; i++)
-        if (nN == 0 || Ns[nN - 1] != c[i].nrods)
-            Ns[nN++] = c[i].nrods;
-    double s1 = 0, s2 = 0;
-    int cnt = 0;
-    for (int in = 0, i0 = 0; in < nN; in++) {
-        int i1 = i0;
-        while (i1 < n && c[i1].nrods == Ns[in])
-            i1++;
-        /* cells i0 .. i1-1, sorted by aspect */
-        int best = i0;
-        for (int i = i0; i < i1; i++)
-            if (c[i].eta > c[best].eta)
-                best = i;
-        double mx = c[best].eta, m1 = 0, m2 = 0;
-        int k = 0;
-        double nlo = in > 0 ? 0.5 * (Ns[in - 1] + Ns[in]) : Ns[in] - 0.5 * (nN > 1 ? Ns[1] - Ns[0] : 1);
-        double nhi = in < nN - 1 ? 0.5 * (Ns[in] + Ns[in + 1])
-                                 : Ns[in] + 0.5 * (nN > 1 ? Ns[nN - 1] - Ns[nN - 2] : 1);
-        for (int i = i0; i < i1; i++) {
-            double ratio = mx > 0 ? c[i].eta / mx : 0;
-            int ins = ratio >= 0.85;
-            /* geometric midpoints between neighbouring shapes */
-            double plo = i > i0 ? sqrt(c[i - 1].aspect * c[i].aspect)
-                                : c[i].aspect / (i + 1 < i1 ? sqrt(c[i + 1].aspect / c[i].aspect) : 1.1);
-            double phi = i + 1 < i1 ? sqrt(c[i].aspect * c[i + 1].aspect)
-                                    : c[i].aspect * (i > i0 ? sqrt(c[i].aspect / c[i - 1].aspect) : 1.1);
-            fprintf(g, "%d,%.12g,%.17g,%.17g,%.12g,%.12g,%.12g,%.12g,%d,%.17g\n", c[i].nrods,
-                    c[i].aspect, c[i].eta, ratio, nlo, nhi, plo, phi, ins, c[i].nlambda);
-            if (ins) {
-                m1 += c[i].aspect;
-                m2 += c[i].aspect * c[i].aspect;
-                k++;
-            }
-        }
-        /* the connected band around the best cell, its ends interpolated */
-        int lo = best, hi = best;
-        while (lo > i0 && c[lo - 1].eta >= 0.85 * mx)
-            lo--;
-        while (hi < i1 - 1 && c[hi + 1].eta >= 0.85 * mx)
-            hi++;
-        double blo = c[lo].aspect, bhi = c[hi].aspect;
-        if (lo > i0) {
-            double ra = c[lo - 1].eta / mx, rb = c[lo].eta / mx, w = (0.85 - ra) / (rb - ra);
-            blo = exp(log(c[lo - 1].aspect) + w * (log(c[lo].aspect) - log(c[lo - 1].aspect)));
-        }
-        if (hi < i1 - 1) {
-            double ra = c[hi].eta / mx, rb = c[hi + 1].eta / mx, w = (ra - 0.85) / (ra - rb);
-            bhi = exp(log(c[hi].aspect) + w * (log(c[hi + 1].aspect) - log(c[hi].aspect)));
-        }
-        double mean_n = m1 / k, var = m2 / k - mean_n * mean_n;
-        fprintf(r, "%d,%.17g,%.12g,%.17g,%.12g,%.12g,%d,%.12g,%.12g\n", Ns[in], mx,
-                c[best].aspect, c[best].nlambda, blo, bhi, k, mean_n, sqrt(var > 0 ? var : 0));
-        fprintf(g, "\n"); /* a blank line between the N blocks */
-        s1 += m1;
-        s2 += m2;
-        cnt += k;
-        i0 = i1;
-    }
+    inside_sums all = region_all(g, r, c, n);
     fclose(g);
     fclose(r);
     bac_err err;
@@ -202,10 +230,10 @@ static int map_region(const char *mapdir, double *mean, double *sd, int *inside,
         snprintf(msg, cap, "%s", err.msg);
         return BAC_EXIT_INPUT;
     }
-    *mean = s1 / cnt;
-    double var = s2 / cnt - *mean * *mean;
+    *mean = all.s1 / all.k;
+    double var = all.s2 / all.k - *mean * *mean;
     *sd = sqrt(var > 0 ? var : 0);
-    *inside = cnt;
+    *inside = all.k;
     return BAC_EXIT_OK;
 }
 
