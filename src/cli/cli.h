@@ -49,6 +49,8 @@ int bac_cli_bad_flag(const char *cmd, int c, char **argv);
  * one-line error and exit status 2. */
 int bac_cli_no_args(const char *cmd, int argc, char **argv);
 
+/* ---- Shared helpers (src/cli/cli_util.c). */
+
 /* "bacillaria ARGV..." for the record (malloc'd). */
 char *bac_cli_join_args(int argc, char **argv);
 

@@ -35,25 +35,6 @@ enum {
     OPT_VERSION
 };
 
-int bac_cli_exit_status(bac_status st)
-{
-    switch (st) {
-    case BAC_OK: return BAC_EXIT_OK;
-    case BAC_EINPUT:
-    case BAC_EIO: return BAC_EXIT_INPUT;
-    default: return BAC_EXIT_NUMERIC;
-    }
-}
-
-int bac_cli_error(const char *cmd, bac_status st, const char *msg)
-{
-    const char *kind = st == BAC_ENUM ? "numerical failure"
-                       : st == BAC_ENOMEM ? "out of memory"
-                                          : "error";
-    fprintf(stderr, "bacillaria %s: %s: %s\n", cmd, kind, msg);
-    return bac_cli_exit_status(st);
-}
-
 static void print_help(void)
 {
     size_t np;

@@ -2,21 +2,13 @@
  * scene_flags.c: what every subcommand that takes a scene shares: the
  * getopt_long options built from the parameter table (src/model/scene.c)
  * plus --scene FILE, their handling in command-line order (so flags after
- * --scene override it), and the command line as one string for the record.
+ * --scene override it), and the option loop every subcommand shares. The
+ * helpers that are not about options are in src/cli/cli_util.c.
  */
-#include <limits.h>
-#include <spawn.h>
 #include <stdio.h>
-#include <stdlib.h>
 #include <string.h>
-#include <sys/stat.h>
-#include <sys/wait.h>
-#include <unistd.h>
-
-extern char **environ;
 
 #include "cli/cli.h"
-#include "io/datapath.h"
 #include "io/scene_file.h"
 
 size_t bac_cli_scene_options(struct option *opts, size_t cap)
@@ -53,27 +45,6 @@ int bac_cli_scene_arg(const char *cmd, int c, const char *arg, bac_scene *scene,
         return 1;
     }
     return 0;
-}
-
-char *bac_cli_join_args(int argc, char **argv)
-{
-    size_t n = 16;
-    for (int i = 0; i < argc; i++)
-        n += strlen(argv[i]) + 1;
-    char *s = malloc(n);
-    if (!s)
-        return NULL;
-    strcpy(s, "bacillaria");
-    for (int i = 0; i < argc; i++) {
-        strcat(s, " ");
-        strcat(s, argv[i]);
-    }
-    return s;
-}
-
-int bac_cli_find_data(const char *rel, char *path, size_t n)
-{
-    return bac_data_find(rel, path, n);
 }
 
 int bac_cli_bad_flag(const char *cmd, int c, char **argv)
@@ -126,14 +97,3 @@ int bac_cli_next(const char *cmd, int argc, char **argv, const struct option *op
     }
 }
 
-int bac_cli_gnuplot(const char *script, const char *expr)
-{
-    char *argv[] = {"gnuplot", "-e", (char *)expr, (char *)script, NULL};
-    pid_t pid;
-    if (posix_spawnp(&pid, "gnuplot", NULL, NULL, argv, environ))
-        return -1;
-    int ws;
-    if (waitpid(pid, &ws, 0) < 0)
-        return -1;
-    return WIFEXITED(ws) ? WEXITSTATUS(ws) : -1;
-}

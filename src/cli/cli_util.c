@@ -1,0 +1,71 @@
+/*
+ * cli_util.c: what several subcommands share that is not option parsing:
+ * the one-line error and its exit status (0 success, 2 bad input, 3
+ * numerical failure), the command line for the record, the gnuplot runner
+ * and data-file lookup. It depends on no cmd_*.c file, so none depends on
+ * another through it (bac_cli_error lived in cmd_run.c, which made an
+ * include cycle with scene_flags.c). Option parsing is in scene_flags.c.
+ */
+#include <spawn.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
+#include "cli/cli.h"
+#include "io/datapath.h"
+
+extern char **environ;
+
+int bac_cli_exit_status(bac_status st)
+{
+    switch (st) {
+    case BAC_OK: return BAC_EXIT_OK;
+    case BAC_EINPUT:
+    case BAC_EIO: return BAC_EXIT_INPUT;
+    default: return BAC_EXIT_NUMERIC;
+    }
+}
+
+int bac_cli_error(const char *cmd, bac_status st, const char *msg)
+{
+    const char *kind = st == BAC_ENUM ? "numerical failure"
+                       : st == BAC_ENOMEM ? "out of memory"
+                                          : "error";
+    fprintf(stderr, "bacillaria %s: %s: %s\n", cmd, kind, msg);
+    return bac_cli_exit_status(st);
+}
+
+char *bac_cli_join_args(int argc, char **argv)
+{
+    size_t n = 16;
+    for (int i = 0; i < argc; i++)
+        n += strlen(argv[i]) + 1;
+    char *s = malloc(n);
+    if (!s)
+        return NULL;
+    strcpy(s, "bacillaria");
+    for (int i = 0; i < argc; i++) {
+        strcat(s, " ");
+        strcat(s, argv[i]);
+    }
+    return s;
+}
+
+int bac_cli_find_data(const char *rel, char *path, size_t n)
+{
+    return bac_data_find(rel, path, n);
+}
+
+int bac_cli_gnuplot(const char *script, const char *expr)
+{
+    char *argv[] = {"gnuplot", "-e", (char *)expr, (char *)script, NULL};
+    pid_t pid;
+    if (posix_spawnp(&pid, "gnuplot", NULL, NULL, argv, environ))
+        return -1;
+    int ws;
+    if (waitpid(pid, &ws, 0) < 0)
+        return -1;
+    return WIFEXITED(ws) ? WEXITSTATUS(ws) : -1;
+}
