@@ -7,8 +7,8 @@
 #ifndef BAC_CLI_H
 #define BAC_CLI_H
 
-#include <getopt.h>
 #include <stddef.h>
+#include <stdio.h>
 
 #include "core/bac_err.h"
 #include "model/period.h"
@@ -16,40 +16,100 @@
 
 enum { BAC_EXIT_OK = 0, BAC_EXIT_INPUT = 2, BAC_EXIT_NUMERIC = 3 };
 
-/* getopt_long values of the shared scene options (src/cli/scene_flags.c):
- * BAC_CLI_OPT_PARAM + index into bac_params(), and --scene. A command's
- * own options use values from BAC_CLI_OPT_OWN on. */
-enum { BAC_CLI_OPT_PARAM = 1000, BAC_CLI_OPT_SCENE = 2000, BAC_CLI_OPT_OWN = 2001 };
+/* ---- One table per command's options (STYLE.md rule 12; src/cli/cli_opts.c).
+ *
+ * Every option of a command is one row: its name, the value's metavar, its
+ * type, where the value goes (an offset into the command's own settings
+ * struct), its bounds or words, its default and its help. bac_cli_parse
+ * builds the getopt_long options from the table (plus the scene parameters
+ * of src/model/scene.h, when the command takes a scene), stores each value
+ * where its row says, checks it against the row's bounds and prints the
+ * range error from them; bac_cli_help prints --help from the same rows.
+ * No command hand-writes a getopt loop or a second list of its flags. */
+typedef enum {
+    BAC_OPT_FLAG,    /* no value: the int field becomes 1 */
+    BAC_OPT_STR,     /* const char *: the text as given (argv's storage) */
+    BAC_OPT_INT,     /* int within [min, max] */
+    BAC_OPT_DOUBLE,  /* double within min..max (min_open, max_open exclude an end) */
+    BAC_OPT_CHOICE,  /* int: the index of the word in choices, "text|json" -> 0, 1 */
+    BAC_OPT_CUSTOM,  /* parse(): a syntax of the command's own (--size WxH, --shard K/M) */
+    BAC_OPT_HELP,    /* print the command's --help; the command exits 0 */
+    BAC_OPT_VERSION  /* print "bacillaria VERSION"; the command exits 0 */
+} bac_opt_type;
 
-/* Fill opts with the scene options (every parameter, --scene); returns how
- * many (at most cap - 1, leaving room for the terminator). */
-size_t bac_cli_scene_options(struct option *opts, size_t cap);
+/* A CUSTOM row's parser: store text's value in *field, or return
+ * BAC_EINPUT with the whole one-line message in err. */
+typedef bac_status (*bac_opt_parse_fn)(const char *text, void *field, bac_err *err);
 
-/* If c is a scene option, apply it to scene (in command-line order) and
- * return 1; *status is then 0 or the exit status of a one-line error
- * already printed. Returns 0 for other options. */
-int bac_cli_scene_arg(const char *cmd, int c, const char *arg, bac_scene *scene, int *status);
+typedef struct {
+    const char *name;     /* the long flag without "--"; NULL ends the table */
+    const char *metavar;  /* the value in --help ("DIR"); NULL: no value, or a CHOICE's words */
+    bac_opt_type type;
+    size_t offset;        /* offsetof(settings struct, field) */
+    double min, max;      /* INT, DOUBLE: the allowed range ... */
+    int min_open, max_open; /* ... with these ends excluded */
+    const char *choices;  /* CHOICE: the words, "auto|samples|blas" */
+    bac_opt_parse_fn parse; /* CUSTOM */
+    const char *def;      /* default, as text: parsed into the field before argv
+                             is read and shown in --help; NULL: the field's
+                             initial value (the help says it in words). With
+                             optional: the value of the flag given alone. */
+    int optional;         /* the value may be left out (--table [FILE]) */
+    const char *help;     /* lines separated by '\n'; NULL: not listed */
+    const char *group;    /* a heading in --help before this row, e.g. "solver" */
+    const char *why;      /* said in the range error, e.g. "(in T)" */
+} bac_opt;
 
-/* The option loop every subcommand shares: after bac_cli_getopt_start(),
- * bac_cli_next returns the next option that is the command's own, having
- * applied scene options to scene (NULL: the command has none) in order;
- * -1 when the options are done; BAC_CLI_FAIL with the exit status in
- * *status after printing the one-line error for a bad scene value, a flag
- * without its value, an unknown flag or a stray argument. */
-enum { BAC_CLI_FAIL = -2 };
-void bac_cli_getopt_start(void);
-int bac_cli_next(const char *cmd, int argc, char **argv, const struct option *opts,
-                 bac_scene *scene, int *status);
+/* How a command's --help shows the scene parameters it takes. */
+typedef enum {
+    BAC_CLI_SCENE_NONE,     /* the command takes no scene flags */
+    BAC_CLI_SCENE_FULL,     /* every parameter with its unit, default and range (run) */
+    BAC_CLI_SCENE_BRIEF,    /* every parameter, one line each (tui) */
+    BAC_CLI_SCENE_UNLISTED  /* taken; the usage line refers to run's --help */
+} bac_cli_scene_help;
 
-/* getopt_long returned ':' (a flag without its value) or anything unknown:
- * print the one-line error naming the flag and return exit status 2. */
-int bac_cli_bad_flag(const char *cmd, int c, char **argv);
+typedef struct {
+    const char *name;        /* "run": in messages and --help */
+    const char *usage;       /* --help before the flags: usage lines and prose */
+    bac_cli_scene_help scene;
+    const bac_opt *opts;     /* the table, ended by a row with name NULL */
+    const char *epilogue;    /* --help after the flags, or NULL */
+} bac_cli_cmd;
 
-/* After getopt_long: 0 if no positional argument is left, else the
- * one-line error and exit status 2. */
-int bac_cli_no_args(const char *cmd, int argc, char **argv);
+enum { BAC_CLI_GO = -1 };
+
+/* Read argv (argv[0] is the command's name) in order: scene flags and
+ * --scene FILE into scene (NULL: cmd takes none), the command's own flags
+ * into settings as its table says (defaults first). Returns BAC_CLI_GO when
+ * the command is to go on; else the exit status to return, having printed
+ * --help or --version (0) or the one-line error (a bad value, a flag
+ * without its value, an unknown flag, a stray argument). */
+int bac_cli_parse(const bac_cli_cmd *cmd, int argc, char **argv, void *settings,
+                  bac_scene *scene);
+
+/* The command's --help, from its table. */
+void bac_cli_help(const bac_cli_cmd *cmd, FILE *f);
+
+/* ---- What the table parser uses of the scene (src/cli/scene_flags.c). */
+
+/* Apply text to scene parameter p; 0, or the exit status of the one-line
+ * error printed ("--NAME: " and the scene's message). */
+int bac_cli_scene_set(const char *cmd, const bac_param *p, const char *text, bac_scene *scene);
+
+/* Apply the scene file at path; 0, or the exit status of the error printed. */
+int bac_cli_scene_file(const char *cmd, const char *path, bac_scene *scene);
+
+/* The scene's part of --help, in the given form (FULL or BRIEF). */
+void bac_cli_scene_help_print(bac_cli_scene_help how, FILE *f);
 
 /* ---- Shared helpers (src/cli/cli_util.c). */
+
+/* Exit status for a failed call's status. */
+int bac_cli_exit_status(bac_status st);
+
+/* Print "bacillaria CMD: error: MSG" on stderr ("numerical failure" or "out
+ * of memory" in place of "error" for those) and return the exit status. */
+int bac_cli_error(const char *cmd, bac_status st, const char *msg);
 
 /* "bacillaria ARGV..." for the record (malloc'd). */
 char *bac_cli_join_args(int argc, char **argv);
@@ -64,12 +124,13 @@ int bac_cli_gnuplot(const char *script, const char *expr);
  * and the path in path, or 0. */
 int bac_cli_find_data(const char *rel, char *path, size_t n);
 
-/* Exit status for a failed call's status. */
-int bac_cli_exit_status(bac_status st);
+/* A progress bar on stderr when it is a terminal: "\r  [####    ] done/total
+ * WHAT, " then tail (rates, time left); a newline when done == total. */
+void bac_cli_progress(int done, int total, const char *what, const char *tail);
 
-/* Print "bacillaria CMD: error: MSG" on stderr and return the exit status. */
-int bac_cli_error(const char *cmd, bac_status st, const char *msg);
-
+/* Split a file path into its folder ("." or "/" where it has none) and
+ * name, for the atomic writes of src/io/output.h; returns the name. */
+const char *bac_cli_split_path(const char *path, char *dir, size_t n);
 
 int bac_cmd_run(int argc, char **argv);
 int bac_cmd_bench(int argc, char **argv);

@@ -1,10 +1,10 @@
 /*
  * cli_util.c: what several subcommands share that is not option parsing:
  * the one-line error and its exit status (0 success, 2 bad input, 3
- * numerical failure), the command line for the record, the gnuplot runner
- * and data-file lookup. It depends on no cmd_*.c file, so none depends on
- * another through it (bac_cli_error lived in cmd_run.c, which made an
- * include cycle with scene_flags.c). Option parsing is in scene_flags.c.
+ * numerical failure), the command line for the record, the gnuplot runner,
+ * data-file lookup, the progress bar and the folder/name split of an output
+ * path. It depends on no cmd_*.c file, so none depends on another through
+ * it. Option tables are src/cli/cli_opts.c; scene flags src/cli/scene_flags.c.
  */
 #include <spawn.h>
 #include <stdio.h>
@@ -68,4 +68,26 @@ int bac_cli_gnuplot(const char *script, const char *expr)
     if (waitpid(pid, &ws, 0) < 0)
         return -1;
     return WIFEXITED(ws) ? WEXITSTATUS(ws) : -1;
+}
+
+void bac_cli_progress(int done, int total, const char *what, const char *tail)
+{
+    if (!isatty(2))
+        return;
+    int width = 40, fill = total ? done * width / total : width;
+    fprintf(stderr, "\r  [%.*s%*s] %d/%d %s, %s ", fill,
+            "########################################", width - fill, "", done, total, what,
+            tail);
+    if (done == total)
+        fputc('\n', stderr);
+    fflush(stderr);
+}
+
+const char *bac_cli_split_path(const char *path, char *dir, size_t n)
+{
+    const char *slash = strrchr(path, '/');
+    snprintf(dir, n, "%.*s", slash ? (int)(slash - path) : 1, slash ? path : ".");
+    if (slash == path)
+        snprintf(dir, n, "/");
+    return slash ? slash + 1 : path;
 }

@@ -10,7 +10,7 @@
  * 2000) measured here, with all threads. Timings are wall clock.
  */
 #include <cblas.h>
-#include <getopt.h>
+#include <stddef.h>
 #include <lapacke.h>
 #include <math.h>
 #include <omp.h>
@@ -185,53 +185,145 @@ static int bench_render(void)
     return BAC_EXIT_OK;
 }
 
+/* What bench's flags set. */
+typedef struct {
+    int quick, stability, pareto, render;
+    const char *out;
+} bench_settings;
+
+#define S(f) offsetof(bench_settings, f)
+static const bac_opt bench_opts[] = {
+    {.name = "quick", .type = BAC_OPT_FLAG, .offset = S(quick), .group = "flags",
+     .help = "leave out the largest paper scene (with --pareto:\nfewer, cheaper points)"},
+    {.name = "stability", .type = BAC_OPT_FLAG, .offset = S(stability),
+     .help = "where each method breaks (explicit Euler against the\n"
+             "quadrature, the singular Stokeslet, conditioning\n"
+             "against blob spacing, CG iterations with and without\n"
+             "the preconditioner), as CSV and a figure in DIR"},
+    {.name = "pareto", .type = BAC_OPT_FLAG, .offset = S(pareto),
+     .help = "relative error of U_swim and eta against a converged\n"
+             "reference and wall time per period, for blob\n"
+             "resolution, samples, CG tolerance, the rings model,\n"
+             "the quality presets and RFT, for N = 16 and N = 50:\n"
+             "DIR/pareto.csv and the chart DIR/pareto.png, .pdf"},
+    {.name = "render", .type = BAC_OPT_FLAG, .offset = S(render),
+     .help = "time of a 1280x720 frame for N = 16 and N = 60, split\n"
+             "into solve, flow field, streamlines and drawing (mean\n"
+             "of 8 frames)"},
+    {.name = "out", .metavar = "DIR", .type = BAC_OPT_STR, .offset = S(out),
+     .def = "screenshots", .help = "where --stability and --pareto write"},
+    {.name = "help", .type = BAC_OPT_HELP},
+    {0}};
+#undef S
+
+static const bac_cli_cmd bench_cmd = {
+    .name = "bench",
+    .usage = "usage: bacillaria bench [--quick]\n"
+             "       bacillaria bench --stability [--out DIR]\n"
+             "       bacillaria bench --pareto [--quick] [--out DIR]\n"
+             "       bacillaria bench --render\n\n"
+             "Times one period of the benchmark scenes (default scene, the 10-rod\n"
+             "scene, and with no --quick the largest paper scene N = 60, L_r/h =\n"
+             "20.85), both threading strategies where sensible, the sampling error\n"
+             "bought, and the factorisation rate against the machine's DGEMM rate.\n",
+    .scene = BAC_CLI_SCENE_NONE,
+    .opts = bench_opts};
+
+/* The main benchmark: the scenes, the crossover, dense against iterative. */
+static int bench_solver(int quick);
+
 int bac_cmd_bench(int argc, char **argv)
 {
-    int quick = 0, stability = 0, pareto = 0, render = 0;
-    const char *out_dir = "screenshots";
-    for (int i = 1; i < argc; i++) {
-        if (!strcmp(argv[i], "--quick"))
-            quick = 1;
-        else if (!strcmp(argv[i], "--stability"))
-            stability = 1;
-        else if (!strcmp(argv[i], "--pareto"))
-            pareto = 1;
-        else if (!strcmp(argv[i], "--render"))
-            render = 1;
-        else if (!strcmp(argv[i], "--out") && i + 1 < argc)
-            out_dir = argv[++i];
-        else if (!strcmp(argv[i], "--help")) {
-            printf("usage: bacillaria bench [--quick]\n"
-                   "       bacillaria bench --stability [--out DIR]\n"
-                   "       bacillaria bench --pareto [--quick] [--out DIR]\n"
-                   "       bacillaria bench --render\n\n"
-                   "Times one period of the benchmark scenes (default scene, the 10-rod\n"
-                   "scene, and with no --quick the largest paper scene N = 60, L_r/h =\n"
-                   "20.85), both threading strategies where sensible, the sampling error\n"
-                   "bought, and the factorisation rate against the machine's DGEMM rate.\n"
-                   "--stability: where each method breaks (explicit Euler against the\n"
-                   "quadrature, the singular Stokeslet, conditioning against blob spacing,\n"
-                   "CG iterations with and without the preconditioner), as CSV and a figure\n"
-                   "in DIR (default screenshots).\n"
-                   "--pareto: relative error of U_swim and eta against a converged reference\n"
-                   "and wall time per period, for blob resolution, samples, CG tolerance,\n"
-                   "the rings model, the quality presets and RFT, for N = 16 and N = 50:\n"
-                   "DIR/pareto.csv and the chart DIR/pareto.png, .pdf.\n"
-                   "--render: time of a 1280x720 frame for N = 16 and N = 60, split into\n"
-                   "solve, flow field, streamlines and drawing (mean of 8 frames).\n");
-            return BAC_EXIT_OK;
-        } else {
-            fprintf(stderr, "bacillaria bench: error: unknown flag '%s'\n", argv[i]);
-            return BAC_EXIT_INPUT;
-        }
-    }
+    bench_settings bs = {.quick = 0};
+    int status = bac_cli_parse(&bench_cmd, argc, argv, &bs, NULL);
+    if (status != BAC_CLI_GO)
+        return status;
     setvbuf(stdout, NULL, _IOLBF, 0); /* progress as it goes, also into a file */
-    if (stability)
-        return bac_bench_stability(out_dir);
-    if (render)
+    if (bs.stability)
+        return bac_bench_stability(bs.out);
+    if (bs.render)
         return bench_render();
-    if (pareto)
-        return bac_bench_pareto(out_dir, quick);
+    if (bs.pareto)
+        return bac_bench_pareto(bs.out, bs.quick);
+    return bench_solver(bs.quick);
+}
+
+/* ms per solved sample of both threading strategies around the crossover. */
+static int bench_crossover(int threads)
+{
+    printf("\ncrossover: ms per solved sample, 16 samples, best of 3\n");
+    const int cs[][2] = {{30, 0}, {50, 0}, {30, 1}, {45, 1}, {60, 1}};
+    for (size_t i = 0; i < sizeof cs / sizeof cs[0]; i++) {
+        bac_scene sc;
+        bac_scene_defaults(&sc);
+        sc.nrods = cs[i][0];
+        sc.aspect = cs[i][1] ? 20.85 : 8.7;
+        sc.samples = 16;
+        double best[2] = {1e30, 1e30};
+        int unknowns = 0;
+        for (int k = 0; k < 2; k++) {
+            bac_period_opts o;
+            bac_period_opts_default(&o);
+            o.threads = threads;
+            o.parallel = k ? BAC_PAR_BLAS : BAC_PAR_SAMPLES;
+            for (int r = 0; r < 3; r++) {
+                bac_period p;
+                bac_err err;
+                bac_status st = bac_period_compute(&sc, &o, &p, &err);
+                if (st)
+                    return bac_cli_error("bench", st, err.msg);
+                best[k] = fmin(best[k], p.wall_seconds / p.solves);
+                unknowns = p.unknowns;
+                bac_period_free(&p);
+            }
+        }
+        printf("  --nrods %2d --aspect %-5g  unknowns %5d  samples in parallel %8.1f  "
+               "threaded BLAS %8.1f  (%s)\n",
+               sc.nrods, sc.aspect, unknowns, 1e3 * best[0], 1e3 * best[1],
+               best[0] <= best[1] ? "samples faster" : "BLAS faster");
+    }
+    return BAC_EXIT_OK;
+}
+
+/* Dense against iterative, same scenes, same answer to the tolerance. */
+static int bench_iterative(int threads)
+{
+    printf("\ndense against iterative (CG, tol 1e-8): ms per solved sample, 8 samples\n");
+    const int ns[] = {16, 60, 120};
+    for (size_t i = 0; i < sizeof ns / sizeof ns[0]; i++) {
+        bac_scene sc;
+        bac_scene_defaults(&sc);
+        sc.nrods = ns[i];
+        sc.samples = 8;
+        double t[2] = {0, 0}, U[2] = {0, 0}, iters = 0;
+        int unknowns = 0;
+        for (int k = 0; k < 2; k++) {
+            bac_period_opts o;
+            bac_period_opts_default(&o);
+            o.threads = threads;
+            o.solver = k ? BAC_SOLVER_ITERATIVE : BAC_SOLVER_DENSE;
+            bac_period p;
+            bac_err err;
+            bac_status st = bac_period_compute(&sc, &o, &p, &err);
+            if (st)
+                return bac_cli_error("bench", st, err.msg);
+            t[k] = p.wall_seconds / p.solves;
+            U[k] = p.U_swim;
+            unknowns = p.unknowns;
+            if (k)
+                iters = p.iterations_mean;
+            bac_period_free(&p);
+        }
+        printf("  --nrods %3d  unknowns %5d  dense %9.1f  iterative %9.1f (%.0f iterations)  "
+               "|dU_swim|/|U_swim| %.1e  (%s faster)\n",
+               ns[i], unknowns, 1e3 * t[0], 1e3 * t[1], iters,
+               fabs(U[1] - U[0]) / fabs(U[0]), t[0] <= t[1] ? "dense" : "iterative");
+    }
+    return BAC_EXIT_OK;
+}
+
+static int bench_solver(int quick)
+{
     int threads = omp_get_max_threads();
     int saved = bac_blas_get_threads();
     double g = dgemm_rate(2000, threads);
@@ -248,73 +340,11 @@ int bac_cmd_bench(int argc, char **argv)
         if (st)
             return st;
     }
-    if (!quick) {
-        printf("\ncrossover: ms per solved sample, 16 samples, best of 3\n");
-        const int cs[][2] = {{30, 0}, {50, 0}, {30, 1}, {45, 1}, {60, 1}};
-        for (size_t i = 0; i < sizeof cs / sizeof cs[0]; i++) {
-            bac_scene sc;
-            bac_scene_defaults(&sc);
-            sc.nrods = cs[i][0];
-            sc.aspect = cs[i][1] ? 20.85 : 8.7;
-            sc.samples = 16;
-            double best[2] = {1e30, 1e30};
-            int unknowns = 0;
-            for (int k = 0; k < 2; k++) {
-                bac_period_opts o;
-                bac_period_opts_default(&o);
-                o.threads = threads;
-                o.parallel = k ? BAC_PAR_BLAS : BAC_PAR_SAMPLES;
-                for (int r = 0; r < 3; r++) {
-                    bac_period p;
-                    bac_err err;
-                    bac_status st = bac_period_compute(&sc, &o, &p, &err);
-                    if (st)
-                        return bac_cli_error("bench", st, err.msg);
-                    best[k] = fmin(best[k], p.wall_seconds / p.solves);
-                    unknowns = p.unknowns;
-                    bac_period_free(&p);
-                }
-            }
-            printf("  --nrods %2d --aspect %-5g  unknowns %5d  samples in parallel %8.1f  "
-                   "threaded BLAS %8.1f  (%s)\n",
-                   sc.nrods, sc.aspect, unknowns, 1e3 * best[0], 1e3 * best[1],
-                   best[0] <= best[1] ? "samples faster" : "BLAS faster");
-        }
-    }
-    if (!quick) {
-        /* Dense against iterative, same scenes, same answer to the tolerance. */
-        printf("\ndense against iterative (CG, tol 1e-8): ms per solved sample, 8 samples\n");
-        const int ns[] = {16, 60, 120};
-        for (size_t i = 0; i < sizeof ns / sizeof ns[0]; i++) {
-            bac_scene sc;
-            bac_scene_defaults(&sc);
-            sc.nrods = ns[i];
-            sc.samples = 8;
-            double t[2] = {0, 0}, U[2] = {0, 0}, iters = 0;
-            int unknowns = 0;
-            for (int k = 0; k < 2; k++) {
-                bac_period_opts o;
-                bac_period_opts_default(&o);
-                o.threads = threads;
-                o.solver = k ? BAC_SOLVER_ITERATIVE : BAC_SOLVER_DENSE;
-                bac_period p;
-                bac_err err;
-                bac_status st = bac_period_compute(&sc, &o, &p, &err);
-                if (st)
-                    return bac_cli_error("bench", st, err.msg);
-                t[k] = p.wall_seconds / p.solves;
-                U[k] = p.U_swim;
-                unknowns = p.unknowns;
-                if (k)
-                    iters = p.iterations_mean;
-                bac_period_free(&p);
-            }
-            printf("  --nrods %3d  unknowns %5d  dense %9.1f  iterative %9.1f (%.0f iterations)  "
-                   "|dU_swim|/|U_swim| %.1e  (%s faster)\n",
-                   ns[i], unknowns, 1e3 * t[0], 1e3 * t[1], iters,
-                   fabs(U[1] - U[0]) / fabs(U[0]), t[0] <= t[1] ? "dense" : "iterative");
-        }
-    }
+    int st = quick ? BAC_EXIT_OK : bench_crossover(threads);
+    if (!st && !quick)
+        st = bench_iterative(threads);
+    if (st)
+        return st;
     printf("\nfactorisation rates are to be read against DGEMM %.1f GFLOP/s\n", g);
     bac_blas_set_threads(saved);
     return BAC_EXIT_OK;

@@ -14,7 +14,7 @@
  *       documents the rule bac_scene_layout applies; tests/test_calibrate.c
  *       regenerates it and checks the shipped copy.
  */
-#include <getopt.h>
+#include <stddef.h>
 #include <jansson.h>
 #include <math.h>
 #include <stdio.h>
@@ -28,25 +28,46 @@
 
 #define TABLE_DEFAULT "assets/calibration_line.csv"
 
-static void usage(FILE *f)
-{
-    fprintf(f,
-            "usage: bacillaria calibrate --aspect P [--blobs-per-rod n] [--scan] [--format text|json]\n"
-            "       bacillaria calibrate --table [FILE]\n\n"
-            "Fits the line of blobs (radius a, spacing s, n_b blobs; lengths in h) so a rod\n"
-            "has the parallel, perpendicular and rotational friction of the cylinder of\n"
-            "aspect P = L_r / h (Tirado et al. 1984, valid 2 <= P <= 30), and prints the\n"
-            "three relative errors (blob - cylinder) / cylinder.\n\n"
-            "  --aspect P          aspect ratio, in [2, 30]\n"
-            "  --blobs-per-rod n   fit for this n_b (>= 2) instead of the default rule:\n"
-            "                      n_b = max(2, ceil(P / 0.55)), or where that line misses\n"
-            "                      by more than 2%%, the n_b <= that with the smallest error\n"
-            "  --scan              the fit for every n_b from 2 to 3 P\n"
-            "  --format text|json  output format (default text)\n"
-            "  --table [FILE]      write the default layouts for P = 2.0, 2.1, ..., 30.0 as CSV\n"
-            "                      (default %s)\n",
-            TABLE_DEFAULT);
-}
+/* What calibrate's flags set. */
+typedef struct {
+    double aspect; /* NAN: not given */
+    int nb;        /* 0: the default rule */
+    int scan, json;
+    const char *table; /* NULL: no --table */
+} calibrate_settings;
+
+#define S(f) offsetof(calibrate_settings, f)
+static const bac_opt calibrate_opts[] = {
+    {.name = "aspect", .metavar = "P", .type = BAC_OPT_DOUBLE, .offset = S(aspect),
+     .min = BAC_CALIB_P_MIN, .max = BAC_CALIB_P_MAX, .why = "(the cylinder reference)",
+     .group = "flags", .help = "aspect ratio, in [2, 30]"},
+    {.name = "blobs-per-rod", .metavar = "n", .type = BAC_OPT_INT, .offset = S(nb), .min = 2,
+     .max = 10000,
+     .help = "fit for this n_b (>= 2) instead of the default rule:\n"
+             "n_b = max(2, ceil(P / 0.55)), or where that line misses\n"
+             "by more than 2%, the n_b <= that with the smallest error"},
+    {.name = "scan", .type = BAC_OPT_FLAG, .offset = S(scan),
+     .help = "the fit for every n_b from 2 to 3 P"},
+    {.name = "format", .type = BAC_OPT_CHOICE, .offset = S(json), .choices = "text|json",
+     .help = "output format (default text)"},
+    {.name = "table", .metavar = "[FILE]", .type = BAC_OPT_STR, .offset = S(table),
+     .optional = 1, .def = TABLE_DEFAULT,
+     .help = "write the default layouts for P = 2.0, 2.1, ..., 30.0 as CSV"},
+    {.name = "help", .type = BAC_OPT_HELP},
+    {0}};
+#undef S
+
+static const bac_cli_cmd calibrate_cmd = {
+    .name = "calibrate",
+    .usage = "usage: bacillaria calibrate --aspect P [--blobs-per-rod n] [--scan] [--format "
+             "text|json]\n"
+             "       bacillaria calibrate --table [FILE]\n\n"
+             "Fits the line of blobs (radius a, spacing s, n_b blobs; lengths in h) so a rod\n"
+             "has the parallel, perpendicular and rotational friction of the cylinder of\n"
+             "aspect P = L_r / h (Tirado et al. 1984, valid 2 <= P <= 30), and prints the\n"
+             "three relative errors (blob - cylinder) / cylinder.\n",
+    .scene = BAC_CLI_SCENE_NONE,
+    .opts = calibrate_opts};
 
 static json_t *calib_json(const bac_calib *c)
 {
@@ -103,138 +124,90 @@ static char *table_csv(bac_err *err, bac_status *st)
     return buf;
 }
 
+/* --table: the CSV written atomically to path; 0 or the exit status. */
+static int write_table(const char *cmd, const char *path)
+{
+    char dir[4096], msg[BAC_ERR_LEN + 128];
+    bac_err err;
+    bac_status st;
+    const char *name = bac_cli_split_path(path, dir, sizeof dir);
+    if (!*name) {
+        snprintf(msg, sizeof msg, "--table needs a file name, got '%s'", path);
+        return bac_cli_error(cmd, BAC_EINPUT, msg);
+    }
+    if ((st = bac_out_prepare_dir(dir, &err)))
+        return bac_cli_error(cmd, BAC_EINPUT, err.msg);
+    char *csv = table_csv(&err, &st);
+    if (!csv)
+        return bac_cli_error(cmd, st, err.msg);
+    st = bac_out_write_atomic(dir, name, csv, strlen(csv), &err);
+    free(csv);
+    if (st)
+        return bac_cli_error(cmd, st, err.msg);
+    printf("wrote %s (aspect 2.0 to 30.0 in steps of 0.1)\n", path);
+    return BAC_EXIT_OK;
+}
+
+static void print_json(json_t *j)
+{
+    char *t = json_dumps(j, JSON_INDENT(2) | JSON_PRESERVE_ORDER | JSON_REAL_PRECISION(17));
+    if (t)
+        printf("%s\n", t);
+    free(t);
+    json_decref(j);
+}
+
+/* --scan: the fit and its errors for every n_b from 2 to 3 P. */
+static int scan(const char *cmd, double p, int json)
+{
+    bac_err err;
+    bac_status st;
+    json_t *arr = json_array();
+    if (!json)
+        printf("%s", HEADER);
+    for (int n = 2; n <= (int)ceil(3 * p); n++) {
+        bac_calib cb;
+        if ((st = bac_calibrate_line(p, n, NULL, &cb, &err))) {
+            json_decref(arr);
+            return bac_cli_error(cmd, st, err.msg);
+        }
+        if (json)
+            json_array_append_new(arr, calib_json(&cb));
+        else
+            print_calib(&cb);
+    }
+    if (json)
+        print_json(arr);
+    else
+        json_decref(arr);
+    return BAC_EXIT_OK;
+}
+
 int bac_cmd_calibrate(int argc, char **argv)
 {
     const char *cmd = "calibrate";
-    enum { O_ASPECT = 1, O_NB, O_SCAN, O_FORMAT, O_TABLE, O_HELP };
-    struct option opts[] = {{"aspect", required_argument, NULL, O_ASPECT},
-                            {"blobs-per-rod", required_argument, NULL, O_NB},
-                            {"scan", no_argument, NULL, O_SCAN},
-                            {"format", required_argument, NULL, O_FORMAT},
-                            {"table", optional_argument, NULL, O_TABLE},
-                            {"help", no_argument, NULL, O_HELP},
-                            {NULL, 0, NULL, 0}};
-    double p = NAN;
-    int nb = 0, scan = 0, json = 0, table = 0;
-    const char *table_path = TABLE_DEFAULT;
-    char msg[BAC_ERR_LEN + 128];
-    bac_err err;
-    bac_status st;
-    bac_cli_getopt_start();
-    int c, fst;
-    while ((c = bac_cli_next(cmd, argc, argv, opts, NULL, &fst)) != -1) {
-        if (c == BAC_CLI_FAIL)
-            return fst;
-        switch (c) {
-        case O_ASPECT:
-            if ((st = bac_parse_double(optarg, "aspect", &p, &err)))
-                return bac_cli_error(cmd, st, err.msg);
-            if (!(p >= BAC_CALIB_P_MIN && p <= BAC_CALIB_P_MAX)) {
-                snprintf(msg, sizeof msg,
-                         "--aspect must be in [%g, %g] (the cylinder reference), got %s",
-                         BAC_CALIB_P_MIN, BAC_CALIB_P_MAX, optarg);
-                return bac_cli_error(cmd, BAC_EINPUT, msg);
-            }
-            break;
-        case O_NB:
-            if ((st = bac_parse_int(optarg, "blobs-per-rod", &nb, &err)))
-                return bac_cli_error(cmd, st, err.msg);
-            if (nb < 2 || nb > 10000) {
-                snprintf(msg, sizeof msg, "--blobs-per-rod must be in [2, 10000], got %s",
-                         optarg);
-                return bac_cli_error(cmd, BAC_EINPUT, msg);
-            }
-            break;
-        case O_SCAN:
-            scan = 1;
-            break;
-        case O_FORMAT:
-            if (!strcmp(optarg, "json") || !strcmp(optarg, "text"))
-                json = !strcmp(optarg, "json");
-            else {
-                snprintf(msg, sizeof msg, "--format must be text or json, got '%s'", optarg);
-                return bac_cli_error(cmd, BAC_EINPUT, msg);
-            }
-            break;
-        case O_TABLE:
-            table = 1;
-            if (optarg)
-                table_path = optarg;
-            else if (optind < argc && argv[optind][0] != '-')
-                table_path = argv[optind++];
-            break;
-        case O_HELP:
-            usage(stdout);
-            return BAC_EXIT_OK;
-        }
-    }
-
-    if (table) {
-        /* Split FILE into folder and name for the atomic write. */
-        char dir[4096];
-        const char *slash = strrchr(table_path, '/');
-        const char *name = slash ? slash + 1 : table_path;
-        if (!*name) {
-            snprintf(msg, sizeof msg, "--table needs a file name, got '%s'", table_path);
-            return bac_cli_error(cmd, BAC_EINPUT, msg);
-        }
-        snprintf(dir, sizeof dir, "%.*s", slash ? (int)(slash - table_path) : 1,
-                 slash ? table_path : ".");
-        if (slash == table_path)
-            strcpy(dir, "/");
-        if ((st = bac_out_prepare_dir(dir, &err)))
-            return bac_cli_error(cmd, BAC_EINPUT, err.msg);
-        char *csv = table_csv(&err, &st);
-        if (!csv)
-            return bac_cli_error(cmd, st, err.msg);
-        st = bac_out_write_atomic(dir, name, csv, strlen(csv), &err);
-        free(csv);
-        if (st)
-            return bac_cli_error(cmd, st, err.msg);
-        printf("wrote %s (aspect 2.0 to 30.0 in steps of 0.1)\n", table_path);
-        return BAC_EXIT_OK;
-    }
-    if (isnan(p)) {
-        usage(stderr);
+    calibrate_settings cs = {.aspect = NAN};
+    int status = bac_cli_parse(&calibrate_cmd, argc, argv, &cs, NULL);
+    if (status != BAC_CLI_GO)
+        return status;
+    if (cs.table)
+        return write_table(cmd, cs.table);
+    if (isnan(cs.aspect)) {
+        bac_cli_help(&calibrate_cmd, stderr);
         return bac_cli_error(cmd, BAC_EINPUT, "--aspect P is required (or --table)");
     }
-
-    if (scan) {
-        json_t *arr = json_array();
-        if (!json)
-            printf("%s", HEADER);
-        for (int n = 2; n <= (int)ceil(3 * p); n++) {
-            bac_calib cb;
-            if ((st = bac_calibrate_line(p, n, NULL, &cb, &err))) {
-                json_decref(arr);
-                return bac_cli_error(cmd, st, err.msg);
-            }
-            if (json)
-                json_array_append_new(arr, calib_json(&cb));
-            else
-                print_calib(&cb);
-        }
-        if (json) {
-            char *t = json_dumps(arr, JSON_INDENT(2) | JSON_PRESERVE_ORDER | JSON_REAL_PRECISION(17));
-            if (t)
-                printf("%s\n", t);
-            free(t);
-        }
-        json_decref(arr);
-        return BAC_EXIT_OK;
-    }
-
+    if (cs.scan)
+        return scan(cmd, cs.aspect, cs.json);
+    double p = cs.aspect;
+    int nb = cs.nb, json = cs.json;
+    bac_err err;
+    bac_status st;
     bac_calib cb;
     st = nb ? bac_calibrate_line(p, nb, NULL, &cb, &err) : bac_calibrate_default(p, &cb, &err);
     if (st)
         return bac_cli_error(cmd, st, err.msg);
     if (json) {
-        json_t *o = calib_json(&cb);
-        char *t = json_dumps(o, JSON_INDENT(2) | JSON_PRESERVE_ORDER | JSON_REAL_PRECISION(17));
-        if (t)
-            printf("%s\n", t);
-        free(t);
-        json_decref(o);
+        print_json(calib_json(&cb));
     } else {
         bac_friction ref = bac_cylinder_friction(p);
         printf("%s", HEADER);

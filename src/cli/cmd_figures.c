@@ -29,6 +29,7 @@
  * bac_optimize to 1% of N_lambda and rendered as a chronophotograph.
  */
 #include <limits.h>
+#include <stddef.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -237,71 +238,66 @@ static int map_region(const char *mapdir, double *mean, double *sd, int *inside,
     return BAC_EXIT_OK;
 }
 
-int bac_cmd_figures(int argc, char **argv)
+/* What figures' flags set. */
+typedef struct {
+    const char *from, *out, *quality;
+} figures_settings;
+
+#define S(f) offsetof(figures_settings, f)
+static const bac_opt figures_opts[] = {
+    {.name = "from", .metavar = "DIR", .type = BAC_OPT_STR, .offset = S(from), .group = "flags",
+     .help = "read the five sweep folders from DIR (as a previous\nrun left them in its OUT)"},
+    {.name = "quality", .metavar = "preview|standard|fine", .type = BAC_OPT_STR,
+     .offset = S(quality), .def = "standard",
+     .help = "the quality of the sweeps computed into OUT"},
+    {.name = "out", .metavar = "DIR", .type = BAC_OPT_STR, .offset = S(out),
+     .help = "where the figures (and the data, without --from) go;\nrequired"},
+    {.name = "help", .type = BAC_OPT_HELP},
+    {0}};
+#undef S
+
+static const bac_cli_cmd figures_cmd = {
+    .name = "figures",
+    .usage = "usage: bacillaria figures [--from DIR] [--quality preview|standard|fine] "
+             "--out DIR\n\n"
+             "Every figure of the model's section 8 as PNG and PDF, drawn by gnuplot with\n"
+             "assets/gnuplot/figures.gp, and the chronophotograph of the fastest backward\n"
+             "mode. The data are five sweep folders (sweep, series, aspect, flagellum,\n"
+             "map): read from DIR (--from, as a previous run left them in its OUT), or\n"
+             "computed first into OUT at --quality (default standard; restartable: run\n"
+             "the same command again after a kill). At standard this takes about 20\n"
+             "minutes on 2 cores, 14 of them the eta_max map.\n",
+    .scene = BAC_CLI_SCENE_NONE,
+    .opts = figures_opts};
+
+/* The five sweep folders into data, each resumed where it stopped. */
+static int compute_data(const char *data, const char *quality)
 {
-    const char *cmd = "figures";
-    const char *from = NULL, *out = NULL, *quality = "standard";
-    for (int i = 1; i < argc; i++) {
-        if (!strcmp(argv[i], "--from") && i + 1 < argc)
-            from = argv[++i];
-        else if (!strcmp(argv[i], "--out") && i + 1 < argc)
-            out = argv[++i];
-        else if (!strcmp(argv[i], "--quality") && i + 1 < argc)
-            quality = argv[++i];
-        else if (!strcmp(argv[i], "--help")) {
-            printf("usage: bacillaria figures [--from DIR] [--quality preview|standard|fine] "
-                   "--out DIR\n\n"
-                   "Every figure of the model's section 8 as PNG and PDF, drawn by gnuplot with\n"
-                   "assets/gnuplot/figures.gp, and the chronophotograph of the fastest backward\n"
-                   "mode. The data are five sweep folders (sweep, series, aspect, flagellum,\n"
-                   "map): read from DIR (--from, as a previous run left them in its OUT), or\n"
-                   "computed first into OUT at --quality (default standard; restartable: run\n"
-                   "the same command again after a kill). At standard this takes about 20\n"
-                   "minutes on 2 cores, 14 of them the eta_max map.\n");
-            return BAC_EXIT_OK;
-        } else {
-            char msg[600];
-            snprintf(msg, sizeof msg, "unknown flag or missing value '%.500s'", argv[i]);
-            return bac_cli_error(cmd, BAC_EINPUT, msg);
-        }
-    }
-    if (!out)
-        return bac_cli_error(cmd, BAC_EINPUT, "--out DIR is required");
-    /* the quality's words come from the scene table, as for every command */
-    bac_scene sc;
-    bac_scene_defaults(&sc);
-    bac_err err;
-    if (bac_scene_set(&sc, bac_param_find("quality"), quality, &err)) {
-        char msg[BAC_ERR_LEN + 16];
-        snprintf(msg, sizeof msg, "--quality: %s", err.msg);
-        return bac_cli_error(cmd, BAC_EINPUT, msg);
-    }
-    if (bac_out_prepare_dir(out, &err))
-        return bac_cli_error(cmd, BAC_EINPUT, err.msg);
-    const char *data = from ? from : out;
     int st;
-    if (!from) {
-        if ((st = run_sweep(data, "sweep", "sweep", quality,
-                            (const char *const[]){"--nlambda", "0:2:0.05", "--nrods",
-                                                  "10,16,20:60:10", "--aspect", "8.7", NULL})) ||
-            (st = run_sweep(data, "series", "sweep", quality,
-                            (const char *const[]){"--nlambda", "0:1:0.2", "--nrods", "16",
-                                                  "--aspect", "8.7", "--series", "all",
-                                                  NULL})) ||
-            (st = run_sweep(data, "aspect", "sweep", quality,
-                            (const char *const[]){"--nlambda", "0:2:0.05", "--nrods", "50",
-                                                  "--aspect", "2.2,4,8.7,12.8,20.85", NULL})) ||
-            (st = run_sweep(data, "flagellum", "sweep", quality,
-                            (const char *const[]){"--body", "flagellum", "--nlambda",
-                                                  "0:2:0.05", "--nrods", "50", NULL})) ||
-            (st = run_sweep(data, "map", "optimize", quality,
-                            (const char *const[]){"--optimize", "--eta-only", "--nrods",
-                                                  "10:60:5", "--aspect",
-                                                  "2.2,2.7,3.3,4,4.8,5.8,7,8.7,10.5,12.8,16,"
-                                                  "20.85",
-                                                  NULL})))
-            return st;
-    }
+    if ((st = run_sweep(data, "sweep", "sweep", quality,
+                        (const char *const[]){"--nlambda", "0:2:0.05", "--nrods",
+                                              "10,16,20:60:10", "--aspect", "8.7", NULL})) ||
+        (st = run_sweep(data, "series", "sweep", quality,
+                        (const char *const[]){"--nlambda", "0:1:0.2", "--nrods", "16",
+                                              "--aspect", "8.7", "--series", "all", NULL})) ||
+        (st = run_sweep(data, "aspect", "sweep", quality,
+                        (const char *const[]){"--nlambda", "0:2:0.05", "--nrods", "50",
+                                              "--aspect", "2.2,4,8.7,12.8,20.85", NULL})) ||
+        (st = run_sweep(data, "flagellum", "sweep", quality,
+                        (const char *const[]){"--body", "flagellum", "--nlambda", "0:2:0.05",
+                                              "--nrods", "50", NULL})) ||
+        (st = run_sweep(data, "map", "optimize", quality,
+                        (const char *const[]){"--optimize", "--eta-only", "--nrods", "10:60:5",
+                                              "--aspect",
+                                              "2.2,2.7,3.3,4,4.8,5.8,7,8.7,10.5,12.8,16,20.85",
+                                              NULL})))
+        return st;
+    return BAC_EXIT_OK;
+}
+
+/* Every data file the figures read is there; 0 or the exit status. */
+static int check_data(const char *cmd, const char *data)
+{
     const char *need[] = {"sweep/sweep.csv", "series/sweep.csv", "aspect/sweep.csv",
                           "flagellum/sweep.csv", "map/optimize.csv"};
     for (size_t i = 0; i < sizeof need / sizeof need[0]; i++) {
@@ -315,28 +311,28 @@ int bac_cmd_figures(int argc, char **argv)
             return bac_cli_error(cmd, BAC_EINPUT, msg);
         }
     }
-    char msg[3 * PATH_MAX], mapdir[PATH_MAX];
-    snprintf(mapdir, sizeof mapdir, "%s/map", data);
-    double rmean, rsd;
-    int rin;
-    if ((st = map_region(mapdir, &rmean, &rsd, &rin, msg, sizeof msg)))
-        return bac_cli_error(cmd, st < 0 ? BAC_ENOMEM : BAC_EINPUT, msg);
+    return BAC_EXIT_OK;
+}
 
-    /* figure 3's chronophotograph: the fastest backward mode of N = 16 (sc:
-     * the default scene at the chosen quality) */
+/* Figure 3's chronophotograph: the fastest backward mode of sc (N = 16),
+ * located by bac_optimize, rendered into out/fig3_chronophotograph.png. */
+static int chronophotograph(const char *cmd, const bac_scene *sc, const char *quality,
+                            const char *out, bac_optimum *o)
+{
     bac_optimize_opts oo;
     bac_optimize_opts_default(&oo);
-    bac_optimum o;
-    if ((st = bac_optimize(&sc, &oo, &o, &err)))
+    bac_err err;
+    int st;
+    if ((st = bac_optimize(sc, &oo, o, &err)))
         return bac_cli_error(cmd, st, err.msg);
     char nl[32], chrono[PATH_MAX + 16];
-    snprintf(nl, sizeof nl, "%.6f", o.nlambda_speed_max);
+    snprintf(nl, sizeof nl, "%.6f", o->nlambda_speed_max);
     snprintf(chrono, sizeof chrono, "%s/chrono", out);
     char *rargs[] = {"render", "--chronophotograph", "--nlambda", nl, "--quality",
                      (char *)quality, "--size", "1200x900", "--out", chrono, NULL};
     if ((st = bac_cmd_render(10, rargs)))
         return st;
-    char src[PATH_MAX + 64], dst[PATH_MAX + 64];
+    char src[PATH_MAX + 64], dst[PATH_MAX + 64], msg[3 * PATH_MAX];
     snprintf(src, sizeof src, "%s/chronophotograph.png", chrono);
     snprintf(dst, sizeof dst, "%s/fig3_chronophotograph.png", out);
     if (rename(src, dst) != 0) {
@@ -344,7 +340,13 @@ int bac_cmd_figures(int argc, char **argv)
         return bac_cli_error(cmd, BAC_EIO, msg);
     }
     rmdir(chrono);
+    return BAC_EXIT_OK;
+}
 
+/* gnuplot draws every figure from data into out; 0 or the exit status. */
+static int plot(const char *cmd, const char *data, const char *out, double rmean, double rsd,
+                int rin, double nl_back)
+{
     char script[PATH_MAX];
     if (!bac_cli_find_data("assets/gnuplot/figures.gp", script, sizeof script))
         return bac_cli_error(cmd, BAC_EINPUT,
@@ -353,19 +355,56 @@ int bac_cmd_figures(int argc, char **argv)
     snprintf(expr, sizeof expr,
              "dir='%s'; out='%s'; region_mean=%.6g; region_std=%.6g; region_cells=%d; "
              "nl_back=%.6g",
-             data, out, rmean, rsd, rin, o.nlambda_speed_max);
+             data, out, rmean, rsd, rin, nl_back);
     int code = bac_cli_gnuplot(script, expr);
     if (code != 0) {
+        char msg[128];
         snprintf(msg, sizeof msg, "gnuplot failed (status %d; is gnuplot installed? "
                                   "scripts/install-deps)",
                  code);
         return bac_cli_error(cmd, code == -1 || code == 127 ? BAC_EINPUT : BAC_EIO, msg);
     }
+    return BAC_EXIT_OK;
+}
+
+int bac_cmd_figures(int argc, char **argv)
+{
+    const char *cmd = "figures";
+    figures_settings fs = {.from = NULL};
+    int st = bac_cli_parse(&figures_cmd, argc, argv, &fs, NULL);
+    if (st != BAC_CLI_GO)
+        return st;
+    if (!fs.out)
+        return bac_cli_error(cmd, BAC_EINPUT, "--out DIR is required");
+    /* the quality's words come from the scene table, as for every command */
+    bac_scene sc;
+    bac_scene_defaults(&sc);
+    bac_err err;
+    if (bac_scene_set(&sc, bac_param_find("quality"), fs.quality, &err)) {
+        char msg[BAC_ERR_LEN + 16];
+        snprintf(msg, sizeof msg, "--quality: %s", err.msg);
+        return bac_cli_error(cmd, BAC_EINPUT, msg);
+    }
+    if (bac_out_prepare_dir(fs.out, &err))
+        return bac_cli_error(cmd, BAC_EINPUT, err.msg);
+    const char *data = fs.from ? fs.from : fs.out;
+    if ((!fs.from && (st = compute_data(data, fs.quality))) || (st = check_data(cmd, data)))
+        return st;
+    char msg[3 * PATH_MAX], mapdir[PATH_MAX];
+    snprintf(mapdir, sizeof mapdir, "%s/map", data);
+    double rmean, rsd;
+    int rin;
+    if ((st = map_region(mapdir, &rmean, &rsd, &rin, msg, sizeof msg)))
+        return bac_cli_error(cmd, st < 0 ? BAC_ENOMEM : BAC_EINPUT, msg);
+    bac_optimum o;
+    if ((st = chronophotograph(cmd, &sc, fs.quality, fs.out, &o)) ||
+        (st = plot(cmd, data, fs.out, rmean, rsd, rin, o.nlambda_speed_max)))
+        return st;
     printf("wrote %s/fig1_omega_max, fig2_u_swim, fig3_decomposition, fig4_eta, "
            "fig4_aspect, fig4_map (.png, .pdf) and fig3_chronophotograph.png (N_lambda %.4f, "
            "U_swim %.4f L_c/T) from %s\n"
            "eta_max map: L_r/h within 15%% of each N's best: mean %.3g, standard deviation "
            "%.3g (%d cells)\n",
-           out, o.nlambda_speed_max, o.U_swim_at_speed_max, data, rmean, rsd, rin);
+           fs.out, o.nlambda_speed_max, o.U_swim_at_speed_max, data, rmean, rsd, rin);
     return BAC_EXIT_OK;
 }

@@ -24,7 +24,7 @@
  * the frames and movie asked for, each replaced atomically.
  */
 #include <errno.h>
-#include <getopt.h>
+#include <stddef.h>
 #include <limits.h>
 #include <math.h>
 #include <stdio.h>
@@ -45,26 +45,23 @@
 #define MAX_GRID 8
 
 typedef struct {
-    int frames, periods, width, height;
+    int width, height;
+} frame_size;
+
+typedef struct {
+    int n;
+    double nlambda[MAX_GRID];
+} grid_list;
+
+/* What render's and movie's own flags set. */
+typedef struct {
+    int frames, periods;
+    frame_size size;
     double time; /* < 0: not given */
     const char *out;
-    int ngrid;
-    double grid_nlambda[MAX_GRID];
+    grid_list grid;
     int chrono;
 } render_opts;
-
-static void progress(int done, int total, double t0)
-{
-    if (!isatty(2))
-        return;
-    int width = 40, fill = total ? done * width / total : width;
-    double el = bac_clock_seconds() - t0, left = done ? el * (total - done) / done : 0.0;
-    fprintf(stderr, "\r  [%.*s%*s] %d/%d frames, %.1f s, %.0f s left ", fill,
-            "########################################", width - fill, "", done, total, el, left);
-    if (done == total)
-        fputc('\n', stderr);
-    fflush(stderr);
-}
 
 /* Place panel pixels side by side into one RGBA image. */
 static void composite(bac_picture **pns, int n, unsigned char *img, int W, int H)
@@ -78,47 +75,113 @@ static void composite(bac_picture **pns, int n, unsigned char *img, int W, int H
     }
 }
 
-static int parse_size(const char *s, int *w, int *h)
+/* --size WxH, 16 <= W, H <= MAX_SIZE. */
+static bac_status parse_size(const char *s, void *field, bac_err *err)
 {
+    frame_size *fs = field;
     char *end;
-    long a = strtol(s, &end, 10);
-    if (end == s || (*end != 'x' && *end != 'X'))
-        return 0;
-    const char *p = end + 1;
-    long b = strtol(p, &end, 10);
-    if (end == p || *end)
-        return 0;
-    if (a < 16 || b < 16 || a > MAX_SIZE || b > MAX_SIZE)
-        return 0;
-    *w = (int)a;
-    *h = (int)b;
-    return 1;
+    long a = strtol(s, &end, 10), b = 0;
+    int ok = end != s && (*end == 'x' || *end == 'X');
+    if (ok) {
+        const char *p = end + 1;
+        b = strtol(p, &end, 10);
+        ok = end != p && !*end && a >= 16 && b >= 16 && a <= MAX_SIZE && b <= MAX_SIZE;
+    }
+    if (!ok)
+        return bac_fail(err, BAC_EINPUT, "--size must be WxH with 16 <= W, H <= %d, got '%s'",
+                        MAX_SIZE, s);
+    fs->width = (int)a;
+    fs->height = (int)b;
+    return BAC_OK;
 }
 
-static int parse_grid(const char *s, render_opts *o)
+/* --grid nlambda=a,b,...: the values, by the flag's name or the symbol. */
+static int grid_values(const char *s, grid_list *g)
 {
-    /* the parameter by its flag name or its symbol: nlambda= or N_lambda= */
     if (!strncmp(s, "nlambda=", 8))
         s += 8;
     else if (!strncmp(s, "N_lambda=", 9))
         s += 9;
     else
         return 0;
-    o->ngrid = 0;
+    g->n = 0;
     while (*s) {
         char *end;
         double v = strtod(s, &end);
-        if (end == s || !isfinite(v) || fabs(v) > 100 || o->ngrid >= MAX_GRID)
+        if (end == s || !isfinite(v) || fabs(v) > 100 || g->n >= MAX_GRID)
             return 0;
-        o->grid_nlambda[o->ngrid++] = v;
+        g->nlambda[g->n++] = v;
         s = end;
         if (*s == ',')
             s++;
         else if (*s)
             return 0;
     }
-    return o->ngrid > 0;
+    return g->n > 0;
 }
+
+static bac_status parse_grid(const char *s, void *field, bac_err *err)
+{
+    if (grid_values(s, field))
+        return BAC_OK;
+    return bac_fail(err, BAC_EINPUT,
+                    "--grid must be nlambda=a,b,... or N_lambda=a,b,... (1 to %d values in "
+                    "[-100, 100]), got '%s'",
+                    MAX_GRID, s);
+}
+
+#define S(f) offsetof(render_opts, f)
+/* The rows render and movie share. */
+#define FRAME_ROWS                                                                             \
+    {.name = "frames", .metavar = "K", .type = BAC_OPT_INT, .offset = S(frames), .min = 1,     \
+     .max = 10000, .def = "48", .group = "frames", .help = "frames per period"},               \
+        {.name = "periods", .metavar = "P", .type = BAC_OPT_INT, .offset = S(periods),         \
+         .min = 1, .max = 1000, .def = "1", .help = "periods"},                                \
+        {.name = "size", .metavar = "WxH", .type = BAC_OPT_CUSTOM, .offset = S(size),         \
+         .parse = parse_size, .def = "1280x720", .help = "frame size in pixels"}
+
+static const bac_opt render_table[] = {
+    FRAME_ROWS,
+    {.name = "time", .metavar = "t", .type = BAC_OPT_DOUBLE, .offset = S(time), .min = 0,
+     .max = 1e6, .why = "(in T)", .help = "render the one instant t (in T) to DIR/frame.png"},
+    {.name = "chronophotograph", .type = BAC_OPT_FLAG, .offset = S(chrono),
+     .help = "8 instants of one period overlaid in the mean frame,\n"
+             "the symmetric instants marked, to\nDIR/chronophotograph.png"},
+    {.name = "out", .metavar = "DIR", .type = BAC_OPT_STR, .offset = S(out), .def = "frames",
+     .help = "where frame_00000.png, ... go"},
+    {.name = "help", .type = BAC_OPT_HELP},
+    {0}};
+
+static const bac_opt movie_table[] = {
+    FRAME_ROWS,
+    {.name = "grid", .metavar = "nlambda=a,b,...", .type = BAC_OPT_CUSTOM, .offset = S(grid),
+     .parse = parse_grid, .help = "several N_lambda side by side, like the paper's panels"},
+    {.name = "out", .metavar = "FILE.mp4", .type = BAC_OPT_STR, .offset = S(out),
+     .help = "the movie; required"},
+    {.name = "help", .type = BAC_OPT_HELP},
+    {0}};
+#undef S
+
+#define PICTURE_TEXT                                                                           \
+    "Frames of the colony in the lab frame: the fluid speed in the mid-plane as\n"             \
+    "colour (viridis, with a colour bar), evenly spaced streamlines (white), the\n"            \
+    "centre-of-mass trajectory (red), arrows for the colony velocity (green)\n"                \
+    "and rotation (orange).\n"
+
+static const bac_cli_cmd render_cmd = {
+    .name = "render",
+    .usage = "usage: bacillaria render [scene flags as for run] [--frames K] [--periods P]\n"
+             "       [--size WxH] [--time t | --chronophotograph] [--out DIR]\n\n" PICTURE_TEXT,
+    .scene = BAC_CLI_SCENE_UNLISTED,
+    .opts = render_table};
+
+static const bac_cli_cmd movie_cmd = {
+    .name = "movie",
+    .usage = "usage: bacillaria movie [scene flags as for run] [--frames K] [--periods P]\n"
+             "       [--size WxH] [--grid nlambda=a,b,...] --out FILE.mp4\n\n" PICTURE_TEXT
+             "A movie is H.264, yuv420p, 30 frames a second (ffmpeg).\n",
+    .scene = BAC_CLI_SCENE_UNLISTED,
+    .opts = movie_table};
 
 /* ffmpeg on PATH? */
 static int have_ffmpeg(void)
@@ -158,242 +221,209 @@ static int run_ffmpeg(const char *dir, const char *out_tmp)
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
 }
 
-static int render_main(int argc, char **argv, int movie)
-{
-    const char *cmd = movie ? "movie" : "render";
-    enum { O_FRAMES = BAC_CLI_OPT_OWN, O_PERIODS, O_SIZE, O_TIME, O_OUT, O_GRID, O_HELP, O_CHRONO };
-    struct option opts[64];
-    size_t no = bac_cli_scene_options(opts, 48);
-    opts[no++] = (struct option){"frames", required_argument, NULL, O_FRAMES};
-    opts[no++] = (struct option){"periods", required_argument, NULL, O_PERIODS};
-    opts[no++] = (struct option){"size", required_argument, NULL, O_SIZE};
-    opts[no++] = (struct option){"out", required_argument, NULL, O_OUT};
-    opts[no++] = (struct option){"help", no_argument, NULL, O_HELP};
-    if (movie)
-        opts[no++] = (struct option){"grid", required_argument, NULL, O_GRID};
-    else {
-        opts[no++] = (struct option){"time", required_argument, NULL, O_TIME};
-        opts[no++] = (struct option){"chronophotograph", no_argument, NULL, O_CHRONO};
-    }
-    opts[no++] = (struct option){NULL, 0, NULL, 0};
-
+/* One render or movie: its options, the pictures and where they go. */
+typedef struct {
+    const char *cmd;
+    int movie;
+    render_opts o;
     bac_scene scene;
-    bac_scene_defaults(&scene);
-    render_opts o = {.frames = 48, .periods = 1, .width = 1280, .height = 720, .time = -1.0};
-    char msg[PATH_MAX + BAC_ERR_LEN + 128];
+    const char *out;            /* the folder (render) or the movie file */
+    char dir[PATH_MAX];         /* where the files go */
+    char tmpdir[PATH_MAX + 64]; /* movie: the frames, removed at the end */
+    int npan, W, H;
+    bac_picture *pns[MAX_GRID];
+    unsigned char *img;
+} render_job;
+
+/* Output checks before any work: 0 or the exit status. */
+static int prepare_output(render_job *j)
+{
+    bac_err err;
+    if (!j->movie) {
+        snprintf(j->dir, sizeof j->dir, "%s", j->out);
+        return bac_out_prepare_dir(j->dir, &err) ? bac_cli_error(j->cmd, BAC_EINPUT, err.msg)
+                                                 : BAC_EXIT_OK;
+    }
+    if (!j->out)
+        return bac_cli_error(j->cmd, BAC_EINPUT, "--out FILE.mp4 is required");
+    if (!have_ffmpeg())
+        return bac_cli_error(j->cmd, BAC_EINPUT,
+                             "ffmpeg not found on PATH (Debian package ffmpeg)");
+    bac_cli_split_path(j->out, j->dir, sizeof j->dir);
+    if (bac_out_prepare_dir(j->dir, &err))
+        return bac_cli_error(j->cmd, BAC_EINPUT, err.msg);
+    snprintf(j->tmpdir, sizeof j->tmpdir, "%s/.bacillaria-frames-XXXXXX", j->dir);
+    if (!mkdtemp(j->tmpdir)) {
+        char msg[PATH_MAX + 128];
+        snprintf(msg, sizeof msg, "output: cannot write to '%s': %s", j->dir, strerror(errno));
+        j->tmpdir[0] = '\0';
+        return bac_cli_error(j->cmd, BAC_EINPUT, msg);
+    }
+    return BAC_EXIT_OK;
+}
+
+/* A picture per panel and the frame they are put into: 0 or the exit status. */
+static int make_pictures(render_job *j)
+{
+    char shaders[PATH_MAX], cmap[PATH_MAX];
+    bac_err err;
+    if (!bac_cli_find_data("shaders", shaders, sizeof shaders) ||
+        !bac_cli_find_data("assets/colormap_viridis.csv", cmap, sizeof cmap))
+        return bac_cli_error(j->cmd, BAC_EINPUT,
+                             "cannot find shaders/ and assets/colormap_viridis.csv (set "
+                             "BAC_DATA to the project folder)");
+    int pw = j->o.size.width / j->npan;
+    for (int p = 0; p < j->npan; p++) {
+        bac_scene sp = j->scene;
+        if (j->movie && j->o.grid.n)
+            sp.nlambda = j->o.grid.nlambda[p];
+        if (!(j->pns[p] = bac_picture_new(&sp, pw, j->o.size.height, shaders, cmap, &err)))
+            return bac_cli_error(j->cmd, BAC_EIO, err.msg);
+    }
+    j->W = pw * j->npan;
+    j->H = j->o.size.height;
+    j->img = malloc((size_t)j->W * j->H * 4);
+    if (!j->img)
+        return bac_cli_error(j->cmd, BAC_ENOMEM, "out of memory for the frame");
+    return BAC_EXIT_OK;
+}
+
+/* --chronophotograph: 8 instants overlaid into DIR/chronophotograph.png. */
+static int draw_chrono(render_job *j)
+{
     bac_err err;
     bac_status st;
-    bac_cli_getopt_start();
-    int c, fst;
-    while ((c = bac_cli_next(cmd, argc, argv, opts, &scene, &fst)) != -1) {
-        if (c == BAC_CLI_FAIL)
-            return fst;
-        switch (c) {
-        case O_FRAMES:
-            if (bac_parse_int(optarg, "frames", &o.frames, &err) || o.frames < 1 ||
-                o.frames > 10000) {
-                snprintf(msg, sizeof msg, "--frames must be an integer in [1, 10000], got '%s'",
-                         optarg);
-                return bac_cli_error(cmd, BAC_EINPUT, msg);
-            }
-            break;
-        case O_PERIODS:
-            if (bac_parse_int(optarg, "periods", &o.periods, &err) || o.periods < 1 ||
-                o.periods > 1000) {
-                snprintf(msg, sizeof msg, "--periods must be an integer in [1, 1000], got '%s'",
-                         optarg);
-                return bac_cli_error(cmd, BAC_EINPUT, msg);
-            }
-            break;
-        case O_SIZE:
-            if (!parse_size(optarg, &o.width, &o.height)) {
-                snprintf(msg, sizeof msg,
-                         "--size must be WxH with 16 <= W, H <= %d, got '%s'", MAX_SIZE, optarg);
-                return bac_cli_error(cmd, BAC_EINPUT, msg);
-            }
-            break;
-        case O_TIME:
-            if (bac_parse_double(optarg, "time", &o.time, &err) || o.time < 0 || o.time > 1e6) {
-                snprintf(msg, sizeof msg, "--time must be a number in [0, 1e6] (in T), got '%s'",
-                         optarg);
-                return bac_cli_error(cmd, BAC_EINPUT, msg);
-            }
-            break;
-        case O_OUT:
-            o.out = optarg;
-            break;
-        case O_CHRONO:
-            o.chrono = 1;
-            break;
-        case O_GRID:
-            if (!parse_grid(optarg, &o)) {
-                snprintf(msg, sizeof msg,
-                         "--grid must be nlambda=a,b,... or N_lambda=a,b,... (1 to %d values in "
-                         "[-100, 100]), got '%s'",
-                         MAX_GRID, optarg);
-                return bac_cli_error(cmd, BAC_EINPUT, msg);
-            }
-            break;
-        case O_HELP:
-            printf("usage: bacillaria %s [scene flags as for run] [--frames K] [--periods P]\n"
-                   "       [--size WxH] %s\n\n"
-                   "Frames of the colony in the lab frame: the fluid speed in the mid-plane as\n"
-                   "colour (viridis, with a colour bar), evenly spaced streamlines (white), the\n"
-                   "centre-of-mass trajectory (red), arrows for the colony velocity (green)\n"
-                   "and rotation (orange). K frames per period (default 48), P periods\n"
-                   "(default 1), 1280x720 by default.\n%s",
-                   cmd, movie ? "[--grid nlambda=a,b,...] --out FILE.mp4" : "[--time t | --chronophotograph] [--out DIR]",
-                   movie ? "A movie is H.264, yuv420p, 30 frames a second (ffmpeg); --grid lays\n"
-                           "several N_lambda side by side, like the paper's panels.\n"
-                         : "--out DIR (default frames) gets frame_00000.png, ...; --time t\n"
-                           "renders the one instant t (in T) to DIR/frame.png;\n"
-                           "--chronophotograph draws 8 instants of one period overlaid in the\n"
-                           "mean frame, with the symmetric instants marked, to\n"
-                           "DIR/chronophotograph.png.\n");
-            return BAC_EXIT_OK;
-        }
-    }
-    if ((st = bac_scene_layout(&scene, NULL, &err)) ||
-        (st = bac_scene_require_colony(&scene, cmd, &err)))
-        return bac_cli_error(cmd, st, err.msg);
+    if ((st = bac_picture_chrono(j->pns[0], 8, &err)))
+        return bac_cli_error(j->cmd, st, err.msg);
+    char path[PATH_MAX + 96];
+    snprintf(path, sizeof path, "%s/chronophotograph.png", j->dir);
+    if ((st = bac_png_write_rgba(path, j->W, j->H, bac_picture_pixels(j->pns[0]), &err)))
+        return bac_cli_error(j->cmd, BAC_EINPUT, err.msg);
+    double tm[2], tc[2];
+    bac_picture_symmetric_instants(&j->scene, tm, tc);
+    printf("wrote %s: 8 instants of one period in the mean frame; mirror-symmetric at "
+           "t = %.4f, %.4f T (cyan axes), centrally symmetric at t = %.4f, %.4f T "
+           "(magenta bars)\n",
+           path, tm[0], tm[1], tc[0], tc[1]);
+    return BAC_EXIT_OK;
+}
 
-    /* Output checks before any work. */
-    char dir[PATH_MAX], tmpdir[PATH_MAX + 64] = "";
-    const char *out = o.out ? o.out : (movie ? NULL : "frames");
-    if (movie) {
-        if (!out)
-            return bac_cli_error(cmd, BAC_EINPUT, "--out FILE.mp4 is required");
-        if (!have_ffmpeg())
-            return bac_cli_error(cmd, BAC_EINPUT,
-                                 "ffmpeg not found on PATH (Debian package ffmpeg)");
-        const char *slash = strrchr(out, '/');
-        snprintf(dir, sizeof dir, "%.*s", slash ? (int)(slash - out) : 1, slash ? out : ".");
-        if (slash == out)
-            strcpy(dir, "/");
-        if ((st = bac_out_prepare_dir(dir, &err)))
-            return bac_cli_error(cmd, BAC_EINPUT, err.msg);
-        snprintf(tmpdir, sizeof tmpdir, "%s/.bacillaria-frames-XXXXXX", dir);
-        if (!mkdtemp(tmpdir)) {
-            snprintf(msg, sizeof msg, "output: cannot write to '%s': %s", dir, strerror(errno));
-            return bac_cli_error(cmd, BAC_EINPUT, msg);
-        }
-    } else {
-        snprintf(dir, sizeof dir, "%s", out);
-        if ((st = bac_out_prepare_dir(dir, &err)))
-            return bac_cli_error(cmd, BAC_EINPUT, err.msg);
-    }
-
-    int npan = movie && o.ngrid ? o.ngrid : 1;
-    int pw = o.width / npan;
-    if (pw < 16) {
-        snprintf(msg, sizeof msg, "--size %dx%d is too narrow for %d panels", o.width, o.height,
-                 npan);
-        return bac_cli_error(cmd, BAC_EINPUT, msg);
-    }
-    bac_picture *pns[MAX_GRID] = {NULL};
-    int status = BAC_EXIT_OK;
-    unsigned char *img = NULL;
-    char shaders[PATH_MAX], cmap[PATH_MAX];
-    if (!bac_cli_find_data("shaders", shaders, sizeof shaders) ||
-        !bac_cli_find_data("assets/colormap_viridis.csv", cmap, sizeof cmap)) {
-        status = bac_cli_error(cmd, BAC_EINPUT,
-                               "cannot find shaders/ and assets/colormap_viridis.csv (set "
-                               "BAC_DATA to the project folder)");
-        goto cleanup;
-    }
-    for (int p = 0; p < npan; p++) {
-        bac_scene sp = scene;
-        if (movie && o.ngrid)
-            sp.nlambda = o.grid_nlambda[p];
-        if (!(pns[p] = bac_picture_new(&sp, pw, o.height, shaders, cmap, &err))) {
-            status = bac_cli_error(cmd, BAC_EIO, err.msg);
-            goto cleanup;
-        }
-    }
-    int W = pw * npan, H = o.height;
-    img = malloc((size_t)W * H * 4);
-    if (!img) {
-        status = bac_cli_error(cmd, BAC_ENOMEM, "out of memory for the frame");
-        goto cleanup;
-    }
-    if (o.chrono) {
-        if ((st = bac_picture_chrono(pns[0], 8, &err))) {
-            status = bac_cli_error(cmd, st, err.msg);
-            goto cleanup;
-        }
-        char path[PATH_MAX + 96];
-        snprintf(path, sizeof path, "%s/chronophotograph.png", dir);
-        if ((st = bac_png_write_rgba(path, W, H, bac_picture_pixels(pns[0]), &err))) {
-            status = bac_cli_error(cmd, BAC_EINPUT, err.msg);
-            goto cleanup;
-        }
-        double tm[2], tc[2];
-        bac_picture_symmetric_instants(&scene, tm, tc);
-        printf("wrote %s: 8 instants of one period in the mean frame; mirror-symmetric at "
-               "t = %.4f, %.4f T (cyan axes), centrally symmetric at t = %.4f, %.4f T "
-               "(magenta bars)\n",
-               path, tm[0], tm[1], tc[0], tc[1]);
-        goto cleanup;
-    }
-    int total = o.time >= 0 ? 1 : o.frames * o.periods;
-    double t0 = bac_clock_seconds(), t_draw = 0.0;
+/* Every frame (or the one at --time) as PNG; the drawing time in *t_draw. */
+static int draw_frames(render_job *j, int total, double *t_draw)
+{
+    bac_err err;
+    bac_status st;
+    double t0 = bac_clock_seconds();
     for (int k = 0; k < total; k++) {
-        double t = o.time >= 0 ? o.time : (double)k / o.frames;
+        double t = j->o.time >= 0 ? j->o.time : (double)k / j->o.frames;
         double td = bac_clock_seconds();
-        for (int p = 0; p < npan; p++)
-            if ((st = bac_picture_draw(pns[p], t, NULL, &err))) {
-                status = bac_cli_error(cmd, st, err.msg);
-                goto cleanup;
-            }
-        t_draw += bac_clock_seconds() - td;
-        composite(pns, npan, img, W, H);
+        for (int p = 0; p < j->npan; p++)
+            if ((st = bac_picture_draw(j->pns[p], t, NULL, &err)))
+                return bac_cli_error(j->cmd, st, err.msg);
+        *t_draw += bac_clock_seconds() - td;
+        composite(j->pns, j->npan, j->img, j->W, j->H);
         char path[PATH_MAX + 96];
-        if (o.time >= 0)
-            snprintf(path, sizeof path, "%s/frame.png", dir);
+        if (j->o.time >= 0)
+            snprintf(path, sizeof path, "%s/frame.png", j->dir);
         else
-            snprintf(path, sizeof path, "%s/frame_%05d.png", movie ? tmpdir : dir, k);
-        if ((st = bac_png_write_rgba(path, W, H, img, &err))) {
-            status = bac_cli_error(cmd, BAC_EINPUT, err.msg);
-            goto cleanup;
-        }
-        progress(k + 1, total, t0);
+            snprintf(path, sizeof path, "%s/frame_%05d.png", j->movie ? j->tmpdir : j->dir, k);
+        if ((st = bac_png_write_rgba(path, j->W, j->H, j->img, &err)))
+            return bac_cli_error(j->cmd, BAC_EINPUT, err.msg);
+        double el = bac_clock_seconds() - t0, left = el * (total - k - 1) / (k + 1);
+        char tail[64];
+        snprintf(tail, sizeof tail, "%.1f s, %.0f s left", el, left);
+        bac_cli_progress(k + 1, total, "frames", tail);
     }
-    if (movie) {
-        char tmp[PATH_MAX + 96];
-        snprintf(tmp, sizeof tmp, "%s/movie.mp4", tmpdir);
-        int rc = run_ffmpeg(tmpdir, tmp);
-        if (rc != 0) {
-            snprintf(msg, sizeof msg, "ffmpeg failed (status %d) making '%s'", rc, out);
-            status = bac_cli_error(cmd, BAC_EIO, msg);
-            goto cleanup;
-        }
-        if (rename(tmp, out) != 0) {
-            snprintf(msg, sizeof msg, "output: cannot write '%s': %s", out, strerror(errno));
-            status = bac_cli_error(cmd, BAC_EINPUT, msg);
-            goto cleanup;
-        }
-        printf("wrote %s (%d frames, %dx%d, %.1f s drawing)\n", out, total, W, H, t_draw);
-    } else {
+    return BAC_EXIT_OK;
+}
+
+/* The frames in tmpdir into the movie, moved into place. */
+static int make_movie(render_job *j)
+{
+    char tmp[PATH_MAX + 96], msg[2 * PATH_MAX + 128];
+    snprintf(tmp, sizeof tmp, "%s/movie.mp4", j->tmpdir);
+    int rc = run_ffmpeg(j->tmpdir, tmp);
+    if (rc != 0) {
+        snprintf(msg, sizeof msg, "ffmpeg failed (status %d) making '%s'", rc, j->out);
+        return bac_cli_error(j->cmd, BAC_EIO, msg);
+    }
+    if (rename(tmp, j->out) != 0) {
+        snprintf(msg, sizeof msg, "output: cannot write '%s': %s", j->out, strerror(errno));
+        return bac_cli_error(j->cmd, BAC_EINPUT, msg);
+    }
+    return BAC_EXIT_OK;
+}
+
+/* Free the pictures; remove the movie's frames and its temporary folder. */
+static void job_free(render_job *j)
+{
+    free(j->img);
+    for (int p = 0; p < j->npan; p++)
+        bac_picture_free(j->pns[p]);
+    if (!j->tmpdir[0])
+        return;
+    for (int k = 0;; k++) {
+        char path[PATH_MAX + 96];
+        snprintf(path, sizeof path, "%s/frame_%05d.png", j->tmpdir, k);
+        if (unlink(path) != 0)
+            break;
+    }
+    char tmp[PATH_MAX + 96];
+    snprintf(tmp, sizeof tmp, "%s/movie.mp4", j->tmpdir);
+    unlink(tmp);
+    rmdir(j->tmpdir);
+}
+
+/* The frames, the chronophotograph or the movie of a prepared job. */
+static int render_job_run(render_job *j)
+{
+    int status;
+    if ((status = make_pictures(j)))
+        return status;
+    if (j->o.chrono)
+        return draw_chrono(j);
+    int total = j->o.time >= 0 ? 1 : j->o.frames * j->o.periods;
+    double t_draw = 0.0;
+    if ((status = draw_frames(j, total, &t_draw)) || (j->movie && (status = make_movie(j))))
+        return status;
+    if (j->movie)
+        printf("wrote %s (%d frames, %dx%d, %.1f s drawing)\n", j->out, total, j->W, j->H,
+               t_draw);
+    else
         printf("wrote %d frame%s to %s/ (%dx%d, %.3f s a frame)\n", total, total > 1 ? "s" : "",
-               dir, W, H, t_draw / total);
+               j->dir, j->W, j->H, t_draw / total);
+    return BAC_EXIT_OK;
+}
+
+static int render_main(int argc, char **argv, int movie)
+{
+    static render_job j; /* large (paths); one a process */
+    memset(&j, 0, sizeof j);
+    j.cmd = movie ? "movie" : "render";
+    j.movie = movie;
+    j.o.time = -1.0;
+    bac_scene_defaults(&j.scene);
+    int status = bac_cli_parse(movie ? &movie_cmd : &render_cmd, argc, argv, &j.o, &j.scene);
+    if (status != BAC_CLI_GO)
+        return status;
+    bac_err err;
+    bac_status st;
+    if ((st = bac_scene_layout(&j.scene, NULL, &err)) ||
+        (st = bac_scene_require_colony(&j.scene, j.cmd, &err)))
+        return bac_cli_error(j.cmd, st, err.msg);
+    j.out = j.o.out;
+    if ((status = prepare_output(&j)))
+        return status;
+    j.npan = movie && j.o.grid.n ? j.o.grid.n : 1;
+    if (j.o.size.width / j.npan < 16) {
+        char msg[128];
+        snprintf(msg, sizeof msg, "--size %dx%d is too narrow for %d panels", j.o.size.width,
+                 j.o.size.height, j.npan);
+        status = bac_cli_error(j.cmd, BAC_EINPUT, msg);
+    } else {
+        status = render_job_run(&j);
     }
-cleanup:
-    free(img);
-    for (int p = 0; p < npan; p++)
-        bac_picture_free(pns[p]);
-    if (tmpdir[0]) {
-        /* remove the frames and the temporary folder */
-        for (int k = 0;; k++) {
-            char path[PATH_MAX + 96];
-            snprintf(path, sizeof path, "%s/frame_%05d.png", tmpdir, k);
-            if (unlink(path) != 0)
-                break;
-        }
-        char tmp[PATH_MAX + 96];
-        snprintf(tmp, sizeof tmp, "%s/movie.mp4", tmpdir);
-        unlink(tmp);
-        rmdir(tmpdir);
-    }
+    job_free(&j);
     return status;
 }
 

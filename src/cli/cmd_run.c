@@ -8,7 +8,7 @@
  * checked, before the period is computed: bad input never costs a solve and
  * never touches existing files. Files are replaced atomically.
  */
-#include <getopt.h>
+#include <stddef.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -21,103 +21,83 @@
 
 #include "io/version.h"
 
-enum {
-    OPT_FORMAT = BAC_CLI_OPT_OWN,
-    OPT_OUT,
-    OPT_THREADS,
-    OPT_FULL_PERIOD,
-    OPT_PATH,
-    OPT_PARALLEL,
-    OPT_KERNEL,
-    OPT_SOLVER,
-    OPT_TOL,
-    OPT_HELP,
-    OPT_VERSION
-};
+/* What run's own flags set. */
+typedef struct {
+    bac_period_opts popts;
+    const char *out; /* NULL: no files */
+    int json;        /* --format: 0 text, 1 json */
+} run_settings;
 
-static void print_help(void)
+/* CHOICE rows store an int into these enums. */
+_Static_assert(sizeof(bac_parallel) == sizeof(int) && sizeof(bac_path) == sizeof(int) &&
+                   sizeof(bac_solver_choice) == sizeof(int),
+               "enums stored as int");
+
+/* --kernel: the pair kernel by its name (one place, for the kernel registry). */
+static bac_status parse_kernel(const char *text, void *field, bac_err *err)
 {
-    size_t np;
-    const bac_param *ps = bac_params(&np);
-    printf("usage: bacillaria run [flags]\n\n"
-           "One period of a sliding colony (or, with --body flagellum, of a flagellum\n"
-           "carrying a travelling wave): swimming speed, rotation, power, efficiency.\n\n"
-           "scene (also keys of a --scene file, in a [scene] section):\n");
-    for (size_t i = 0; i < np; i++) {
-        const bac_param *p = &ps[i];
-        char flag[64], def[64], range[80], text[512];
-        snprintf(flag, sizeof flag, "--%s %s", p->name, p->metavar);
-        if (p->choices) {
-            /* the default is a word of the list */
-            const char *c = p->choices;
-            for (int k = 0; k < (int)p->def && strchr(c, '|'); k++)
-                c = strchr(c, '|') + 1;
-            snprintf(def, sizeof def, "%.*s", (int)strcspn(c, "|"), c);
-            snprintf(range, sizeof range, "one of %s", p->choices);
-        } else {
-            if (p->auto_allowed)
-                snprintf(def, sizeof def, "auto");
-            else
-                snprintf(def, sizeof def, "%g", p->def);
-            snprintf(range, sizeof range, "range %c%.10g, %.10g%c", p->min_open ? '(' : '[',
-                     p->min, p->max, p->max_open ? ')' : ']');
-        }
-        char unit[32] = "";
-        if (strcmp(p->unit, "1"))
-            snprintf(unit, sizeof unit, ", in %s", p->unit);
-        snprintf(text, sizeof text, "%s%s; default %s, %s", p->help, unit, def, range);
-        /* flag on its own line, the text wrapped at 78 columns below it */
-        printf("  %s\n", flag);
-        const char *t = text;
-        while (*t) {
-            int w = (int)strlen(t);
-            if (w > 53) {
-                w = 53;
-                while (w > 0 && t[w] != ' ')
-                    w--;
-                if (w == 0)
-                    w = 53;
-            }
-            printf("  %-22s %.*s\n", "", w, t);
-            t += w;
-            while (*t == ' ')
-                t++;
-        }
-    }
-    printf("\n"
-           "  --scene FILE           read scene parameters from an INI file; flags after it\n"
-           "                         override it\n"
-           "\n"
-           "output:\n"
-           "  --format text|json     summary on standard output (default text)\n"
-           "  --out DIR              write DIR/summary.json and DIR/timeseries.csv\n"
-           "\n"
-           "solver:\n"
-           "  --threads T            threads (default: OMP_NUM_THREADS or all cores)\n"
-           "  --parallel auto|samples|blas\n"
-           "                         solve samples in parallel (1 BLAS thread each) or in\n"
-           "                         turn with threaded BLAS (default auto: by size)\n"
-           "  --full-period          solve every sample (default: solve half a period and\n"
-           "                         use the mirror symmetry, when samples is even)\n"
-           "  --path auto|3d         3d forces the general path (default: planar when planar)\n"
-           "  --solver auto|dense|iterative\n"
-           "                         dense Cholesky, or matrix-free CG with the rod\n"
-           "                         block-diagonal preconditioner (default auto: dense\n"
-           "                         while its matrix fits in half the memory; measured\n"
-           "                         faster at every size that fits)\n"
-           "  --tol T                iterative: CG relative residual (default 1e-8)\n"
-           "  --kernel rpy|stokeslet pair kernel (default rpy); the singular Stokeslet is for\n"
-           "                         showing what regularisation prevents: with close blobs\n"
-           "                         its matrix is not positive definite (exit status 3)\n"
-           "\n"
-           "  --help, --version\n"
-           "\n"
-           "Units: lengths L_c = N h, times T (the sliding period), forces mu L_c^2/T,\n"
-           "power mu L_c^3/T^2; blob layout in rod diameters h. The flagellum (length\n"
-           "L = N h, diameter h) uses the same units, L_c = L, T the wave's period; its\n"
-           "gamma_dot column is 0 (the mean shear is the colony's). Exit status 2 for\n"
-           "bad input, 3 for a numerical failure.\n");
+    bac_kernel *k = field;
+    if (!strcmp(text, "rpy"))
+        *k = BAC_KERNEL_RPY;
+    else if (!strcmp(text, "stokeslet"))
+        *k = BAC_KERNEL_STOKESLET;
+    else
+        return bac_fail(err, BAC_EINPUT, "--kernel must be rpy or stokeslet, got '%s'", text);
+    return BAC_OK;
 }
+
+#define S(f) offsetof(run_settings, f)
+static const bac_opt run_opts[] = {
+    {.name = "format", .type = BAC_OPT_CHOICE, .offset = S(json), .choices = "text|json",
+     .group = "output", .help = "summary on standard output (default text)"},
+    {.name = "out", .metavar = "DIR", .type = BAC_OPT_STR, .offset = S(out),
+     .help = "write DIR/summary.json and DIR/timeseries.csv"},
+    {.name = "threads", .metavar = "T", .type = BAC_OPT_INT, .offset = S(popts.threads),
+     .min = 1, .max = 1024, .group = "solver",
+     .help = "threads (default: OMP_NUM_THREADS or all cores)"},
+    {.name = "parallel", .type = BAC_OPT_CHOICE, .offset = S(popts.parallel),
+     .choices = "auto|samples|blas",
+     .help = "solve samples in parallel (1 BLAS thread each) or in\n"
+             "turn with threaded BLAS (default auto: by size)"},
+    {.name = "full-period", .type = BAC_OPT_FLAG, .offset = S(popts.full_period),
+     .help = "solve every sample (default: solve half a period and\n"
+             "use the mirror symmetry, when samples is even)"},
+    {.name = "path", .type = BAC_OPT_CHOICE, .offset = S(popts.path), .choices = "auto|3d",
+     .help = "3d forces the general path (default: planar when planar)"},
+    {.name = "solver", .type = BAC_OPT_CHOICE, .offset = S(popts.solver),
+     .choices = "auto|dense|iterative",
+     .help = "dense Cholesky, or matrix-free CG with the rod\n"
+             "block-diagonal preconditioner (default auto: dense\n"
+             "while its matrix fits in half the memory; measured\n"
+             "faster at every size that fits)"},
+    {.name = "tol", .metavar = "T", .type = BAC_OPT_DOUBLE, .offset = S(popts.tol),
+     .min = 1e-15, .max = 1e-2, .help = "iterative: CG relative residual (default 1e-8)"},
+    {.name = "kernel", .metavar = "rpy|stokeslet", .type = BAC_OPT_CUSTOM,
+     .offset = S(popts.kernel), .parse = parse_kernel,
+     .help = "pair kernel (default rpy); the singular Stokeslet is for\n"
+             "showing what regularisation prevents: with close blobs\n"
+             "its matrix is not positive definite (exit status 3)"},
+    {.name = "help", .type = BAC_OPT_HELP},
+    {.name = "version", .type = BAC_OPT_VERSION},
+    {0}};
+#undef S
+
+static const bac_cli_cmd run_cmd = {
+    .name = "run",
+    .usage = "usage: bacillaria run [flags]\n\n"
+             "One period of a sliding colony (or, with --body flagellum, of a flagellum\n"
+             "carrying a travelling wave): swimming speed, rotation, power, efficiency.\n\n",
+    .scene = BAC_CLI_SCENE_FULL,
+    .opts = run_opts,
+    .epilogue =
+        "\n"
+        "  --help, --version\n"
+        "\n"
+        "Units: lengths L_c = N h, times T (the sliding period), forces mu L_c^2/T,\n"
+        "power mu L_c^3/T^2; blob layout in rod diameters h. The flagellum (length\n"
+        "L = N h, diameter h) uses the same units, L_c = L, T the wave's period; its\n"
+        "gamma_dot column is 0 (the mean shear is the colony's). Exit status 2 for\n"
+        "bad input, 3 for a numerical failure.\n"};
 
 static void print_text(const bac_period *p)
 {
@@ -161,161 +141,58 @@ static void print_text(const bac_period *p)
     printf("wall       %.4f s\n", p->wall_seconds);
 }
 
+/* Write DIR/timeseries.csv and DIR/summary.json; 0 or the exit status. */
+static int write_files(const char *cmd, const char *out_dir, const bac_period *p,
+                       const char *summary)
+{
+    bac_err err;
+    size_t len;
+    char *csv = bac_timeseries_csv(p, &len);
+    bac_status st = csv ? bac_out_write_atomic(out_dir, "timeseries.csv", csv, len, &err)
+                        : bac_fail(&err, BAC_ENOMEM, "out of memory writing the time series");
+    if (!st)
+        st = bac_out_write_atomic(out_dir, "summary.json", summary, strlen(summary), &err);
+    free(csv);
+    return st ? bac_cli_error(cmd, st, err.msg) : BAC_EXIT_OK;
+}
+
 int bac_cmd_run(int argc, char **argv)
 {
     const char *cmd = "run";
-    struct option opts[64];
-    size_t no = bac_cli_scene_options(opts, 48);
-    opts[no++] = (struct option){"format", required_argument, NULL, OPT_FORMAT};
-    opts[no++] = (struct option){"out", required_argument, NULL, OPT_OUT};
-    opts[no++] = (struct option){"threads", required_argument, NULL, OPT_THREADS};
-    opts[no++] = (struct option){"full-period", no_argument, NULL, OPT_FULL_PERIOD};
-    opts[no++] = (struct option){"path", required_argument, NULL, OPT_PATH};
-    opts[no++] = (struct option){"parallel", required_argument, NULL, OPT_PARALLEL};
-    opts[no++] = (struct option){"kernel", required_argument, NULL, OPT_KERNEL};
-    opts[no++] = (struct option){"solver", required_argument, NULL, OPT_SOLVER};
-    opts[no++] = (struct option){"tol", required_argument, NULL, OPT_TOL};
-    opts[no++] = (struct option){"help", no_argument, NULL, OPT_HELP};
-    opts[no++] = (struct option){"version", no_argument, NULL, OPT_VERSION};
-    opts[no++] = (struct option){NULL, 0, NULL, 0};
-
     bac_scene scene;
     bac_scene_defaults(&scene);
-    bac_period_opts popts;
-    bac_period_opts_default(&popts);
-    const char *out_dir = NULL;
-    int json = 0;
+    run_settings rs = {.out = NULL};
+    bac_period_opts_default(&rs.popts);
+    int status = bac_cli_parse(&run_cmd, argc, argv, &rs, &scene);
+    if (status != BAC_CLI_GO)
+        return status;
+    const char *out_dir = rs.out;
     bac_err err;
     bac_status st;
-    char msg[BAC_ERR_LEN + 128];
-
-    bac_cli_getopt_start();
-    int c, fst;
-    while ((c = bac_cli_next(cmd, argc, argv, opts, &scene, &fst)) != -1) {
-        if (c == BAC_CLI_FAIL)
-            return fst;
-        switch (c) {
-        case OPT_FORMAT:
-            if (!strcmp(optarg, "json"))
-                json = 1;
-            else if (!strcmp(optarg, "text"))
-                json = 0;
-            else {
-                snprintf(msg, sizeof msg, "--format must be text or json, got '%s'", optarg);
-                return bac_cli_error(cmd, BAC_EINPUT, msg);
-            }
-            break;
-        case OPT_OUT:
-            out_dir = optarg;
-            break;
-        case OPT_THREADS:
-            if ((st = bac_parse_int(optarg, "threads", &popts.threads, &err)))
-                return bac_cli_error(cmd, st, err.msg);
-            if (popts.threads < 1 || popts.threads > 1024) {
-                snprintf(msg, sizeof msg, "--threads must be in [1, 1024], got %s", optarg);
-                return bac_cli_error(cmd, BAC_EINPUT, msg);
-            }
-            break;
-        case OPT_FULL_PERIOD:
-            popts.full_period = 1;
-            break;
-        case OPT_PATH:
-            if (!strcmp(optarg, "3d"))
-                popts.path = BAC_PATH_3D;
-            else if (!strcmp(optarg, "auto"))
-                popts.path = BAC_PATH_AUTO;
-            else {
-                snprintf(msg, sizeof msg, "--path must be auto or 3d, got '%s'", optarg);
-                return bac_cli_error(cmd, BAC_EINPUT, msg);
-            }
-            break;
-        case OPT_PARALLEL:
-            if (!strcmp(optarg, "auto"))
-                popts.parallel = BAC_PAR_AUTO;
-            else if (!strcmp(optarg, "samples"))
-                popts.parallel = BAC_PAR_SAMPLES;
-            else if (!strcmp(optarg, "blas"))
-                popts.parallel = BAC_PAR_BLAS;
-            else {
-                snprintf(msg, sizeof msg, "--parallel must be auto, samples or blas, got '%s'",
-                         optarg);
-                return bac_cli_error(cmd, BAC_EINPUT, msg);
-            }
-            break;
-        case OPT_KERNEL:
-            if (!strcmp(optarg, "rpy"))
-                popts.kernel = BAC_KERNEL_RPY;
-            else if (!strcmp(optarg, "stokeslet"))
-                popts.kernel = BAC_KERNEL_STOKESLET;
-            else {
-                snprintf(msg, sizeof msg, "--kernel must be rpy or stokeslet, got '%s'", optarg);
-                return bac_cli_error(cmd, BAC_EINPUT, msg);
-            }
-            break;
-        case OPT_SOLVER:
-            if (!strcmp(optarg, "auto"))
-                popts.solver = BAC_SOLVER_AUTO;
-            else if (!strcmp(optarg, "dense"))
-                popts.solver = BAC_SOLVER_DENSE;
-            else if (!strcmp(optarg, "iterative"))
-                popts.solver = BAC_SOLVER_ITERATIVE;
-            else {
-                snprintf(msg, sizeof msg, "--solver must be auto, dense or iterative, got '%s'",
-                         optarg);
-                return bac_cli_error(cmd, BAC_EINPUT, msg);
-            }
-            break;
-        case OPT_TOL:
-            if ((st = bac_parse_double(optarg, "tol", &popts.tol, &err)))
-                return bac_cli_error(cmd, st, err.msg);
-            if (!(popts.tol >= 1e-15 && popts.tol <= 1e-2)) {
-                snprintf(msg, sizeof msg, "--tol must be in [1e-15, 1e-2], got %s", optarg);
-                return bac_cli_error(cmd, BAC_EINPUT, msg);
-            }
-            break;
-        case OPT_HELP:
-            print_help();
-            return BAC_EXIT_OK;
-        case OPT_VERSION:
-            printf("bacillaria %s\n", BAC_VERSION);
-            return BAC_EXIT_OK;
-        }
-    }
     if ((st = bac_scene_layout(&scene, NULL, &err)))
         return bac_cli_error(cmd, st, err.msg);
     if (out_dir && (st = bac_out_prepare_dir(out_dir, &err)))
         return bac_cli_error(cmd, BAC_EINPUT, err.msg);
 
     bac_period p;
-    if ((st = bac_period_compute(&scene, &popts, &p, &err)))
+    if ((st = bac_period_compute(&scene, &rs.popts, &p, &err)))
         return bac_cli_error(cmd, st, err.msg);
 
     char *command = bac_cli_join_args(argc, argv); /* argv[0] is "run" */
     bac_provenance prov = {.command = command};
-    int status = BAC_EXIT_OK;
+    status = BAC_EXIT_OK;
     char *summary = bac_summary_json(&p, &prov);
     if (!summary) {
         status = bac_cli_error(cmd, BAC_ENOMEM, "out of memory writing the summary");
         goto done;
     }
-    if (out_dir) {
-        size_t len;
-        char *csv = bac_timeseries_csv(&p, &len);
-        st = csv ? bac_out_write_atomic(out_dir, "timeseries.csv", csv, len, &err)
-                 : bac_fail(&err, BAC_ENOMEM, "out of memory writing the time series");
-        if (!st)
-            st = bac_out_write_atomic(out_dir, "summary.json", summary, strlen(summary), &err);
-        free(csv);
-        if (st) {
-            status = bac_cli_error(cmd, st, err.msg);
-            goto done;
-        }
-    }
-    if (json)
+    if (out_dir && (status = write_files(cmd, out_dir, &p, summary)))
+        goto done;
+    if (rs.json)
         fputs(summary, stdout);
     else
         print_text(&p);
-    if (out_dir && !json)
+    if (out_dir && !rs.json)
         printf("wrote      %s/summary.json, %s/timeseries.csv\n", out_dir, out_dir);
 done:
     free(summary);

@@ -19,6 +19,11 @@
  * parameters than sweep.json's, or a new sweep into a folder that already
  * has one, is refused (exit 2) and nothing is touched.
  *
+ * The plan (ranges, rows, checks) is src/cli/sweep_plan.c, one row
+ * src/cli/sweep_row.c, the MPI ranks src/cli/sweep_mpi.c; this file is the
+ * driver: the flags, the folder and its record, --resume, --shard, the
+ * rows in turn.
+ *
  * Threads: the configurations run one after another, each period using
  * both cores (samples in parallel): measured faster on 2 cores than two
  * single-threaded shards side by side (0.98 s against 1.12 s for 40 rows of
@@ -26,71 +31,82 @@
  */
 #include <errno.h>
 #include <fcntl.h>
-#include <getopt.h>
-#include <jansson.h>
 #include <limits.h>
-#include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
-#include <time.h>
 #include <unistd.h>
 
-#ifdef BAC_MPI
-#include <mpi.h>
-#endif
-
 #include "cli/cli.h"
+#include "cli/sweep.h"
 #include "core/bac_clock.h"
 #include "io/output.h"
-#include "model/period.h"
-#include "model/optimize.h"
-#include "model/range.h"
-#include "model/rft.h"
-#include "model/scene.h"
 
-#define NSWEPT 4
-static const char *swept_names[NSWEPT] = {"nrods", "aspect", "amplitude", "nlambda"};
-
-static const char *HEADER = "row,nrods,aspect,amplitude,nlambda,U_swim,U_x,U1_swim,U2_swim,eta,"
-                            "P_swim,P_pull,Omega_max,samples,blobs_per_rod,blob_radius,"
-                            "blob_spacing,wall_seconds,U1_rft\n";
-
-static const char *HEADER_OPT = "row,nrods,aspect,amplitude,nlambda_eta_max,eta_max,"
-                                "nlambda_speed_max,U_swim_at_speed_max,evaluations,"
-                                "coarse_evaluations,seconds_coarse,seconds_refine\n";
-
-/* The record of a sweep: the swept ranges' texts and the fixed scene. */
-static char *manifest(const char *ranges[NSWEPT], const bac_scene *fixed, int shard_k,
-                      int shard_m, const char *header)
+/* --shard K/M, 1 <= K <= M <= 100000. */
+static bac_status parse_shard(const char *text, void *field, bac_err *err)
 {
-    json_t *o = json_object(), *r = json_object(), *f = json_object();
-    for (int i = 0; i < NSWEPT; i++)
-        json_object_set_new(r, swept_names[i], json_string(ranges[i]));
-    size_t np;
-    const bac_param *ps = bac_params(&np);
-    for (size_t i = 0; i < np; i++) {
-        const char *base = (const char *)fixed + ps[i].offset;
-        int swept = 0;
-        for (int k = 0; k < NSWEPT; k++)
-            swept |= !strcmp(ps[i].name, swept_names[k]);
-        if (swept)
-            continue;
-        if (ps[i].type == BAC_PARAM_INT)
-            json_object_set_new(f, ps[i].name, json_integer(*(const int *)(const void *)base));
-        else
-            json_object_set_new(f, ps[i].name, json_real(*(const double *)(const void *)base));
-    }
-    json_object_set_new(o, "program", json_string("bacillaria sweep"));
-    json_object_set_new(o, "ranges", r);
-    json_object_set_new(o, "fixed", f);
-    json_object_set_new(o, "columns", json_string(header));
-    json_object_set_new(o, "shard", json_pack("[ii]", shard_k, shard_m));
-    char *t = json_dumps(o, JSON_INDENT(2) | JSON_SORT_KEYS | JSON_REAL_PRECISION(17));
-    json_decref(o);
-    return t;
+    int *km = field;
+    char *end;
+    long k = strtol(text, &end, 10), m = 0;
+    if (end != text && *end == '/')
+        m = strtol(end + 1, &end, 10);
+    if (*end || k < 1 || m < 1 || k > m || m > 100000)
+        return bac_fail(err, BAC_EINPUT, "--shard must be K/M with 1 <= K <= M, got '%s'", text);
+    km[0] = (int)k;
+    km[1] = (int)m;
+    return BAC_OK;
 }
+
+#define S(f) offsetof(bac_sweep_args, f)
+/* The swept parameters take ranges in place of the scene's single values. */
+#define RANGE_ROW(k, nm, d, text)                                                             \
+    {.name = nm, .metavar = "R", .type = BAC_OPT_STR, .offset = S(ranges[k]), .def = d,        \
+     .help = text}
+static const bac_opt sweep_opts[] = {
+    {.name = "nrods", .metavar = "R", .type = BAC_OPT_STR, .offset = S(ranges[0]), .def = "16",
+     .group = "swept",
+     .help = "N"},
+    RANGE_ROW(1, "aspect", "8.7", "L_r/h"),
+    RANGE_ROW(2, "amplitude", "0.84", "alpha"),
+    RANGE_ROW(3, "nlambda", "0.2", "N_lambda"),
+    {.name = "out", .metavar = "DIR", .type = BAC_OPT_STR, .offset = S(out), .group = "flags",
+     .help = "the folder of sweep.csv and sweep.json; required"},
+    {.name = "resume", .type = BAC_OPT_FLAG, .offset = S(resume),
+     .help = "compute only the rows missing from DIR"},
+    {.name = "optimize", .type = BAC_OPT_FLAG, .offset = S(optimize),
+     .help = "instead of every N_lambda, the N_lambda of the largest\n"
+             "eta and of the largest |U_swim| for each (nrods,\n"
+             "aspect, amplitude), into DIR/optimize.csv (the eta_max\n"
+             "map): a scan at preview, then Brent's method at\n"
+             "--quality to 1% of N_lambda, as bacillaria optimize"},
+    {.name = "eta-only", .type = BAC_OPT_FLAG, .offset = S(eta_only),
+     .help = "with --optimize, only the eta maximum (the speed\ncolumns are left empty)"},
+    {.name = "series", .metavar = "ROWS", .type = BAC_OPT_STR, .offset = S(series),
+     .help = "also the time series of these rows (row numbers as a\n"
+             "list or range, e.g. 0,5,10:20:1, or all) into\n"
+             "DIR/series/row_R.csv, the columns of bacillaria run's\ntimeseries.csv"},
+    {.name = "shard", .metavar = "K/M", .type = BAC_OPT_CUSTOM, .offset = S(shard),
+     .parse = parse_shard, .def = "1/1",
+     .help = "compute only the rows r with r mod M = K - 1 (a job\n"
+             "array's task K of M; give each its own DIR and\nconcatenate the CSVs)"},
+    {.name = "help", .type = BAC_OPT_HELP},
+    {0}};
+#undef RANGE_ROW
+#undef S
+
+static const bac_cli_cmd sweep_cmd = {
+    .name = "sweep",
+    .usage = "usage: bacillaria sweep [--nlambda R] [--nrods R] [--aspect R] [--amplitude R]\n"
+             "                        [other scene flags] [--resume] --out DIR\n\n"
+             "One period for every combination; one row each of DIR/sweep.csv with the\n"
+             "summary of bacillaria run. R: start:stop:step (stop included) or a list,\n"
+             "combined with commas, e.g. --nrods 10,16,20:60:10. Rows are appended\n"
+             "whole and fsync'd; after a kill, --resume computes only what is missing.\n"
+             "Other scene flags as for bacillaria run (see bacillaria run --help).\n",
+    .scene = BAC_CLI_SCENE_UNLISTED,
+    .opts = sweep_opts};
 
 static char *read_all(const char *path, size_t *len)
 {
@@ -121,552 +137,174 @@ static char *read_all(const char *path, size_t *len)
     return buf;
 }
 
-static void progress(int done, int total, double t0, int first_done)
+/* The folder and its record: a new sweep writes DIR/sweep.json, a resumed
+ * one must match it. cpath gets the CSV's path, *csv_exists whether it is
+ * there. 0 or the exit status; nothing is touched on an error. */
+static int open_record(const char *cmd, const bac_sweep_plan *plan, int resume, char *cpath,
+                       size_t n, int *csv_exists)
 {
-    if (!isatty(2))
-        return;
-    int width = 40, fill = total ? done * width / total : width;
-    double el = bac_clock_seconds() - t0;
-    int since = done - first_done;
-    double rate = el > 0 ? since / el : 0.0;
-    double left = rate > 0 ? (total - done) / rate : 0.0;
-    fprintf(stderr, "\r  [%.*s%*s] %d/%d rows, %.2f rows/s, %.0f s left ", fill,
-            "########################################", width - fill, "", done, total, rate,
-            left);
-    if (done == total)
-        fputc('\n', stderr);
-    fflush(stderr);
-}
-
-/* The rows whose time series are written (--series): DIR/series/row_R.csv. */
-typedef struct {
-    const char *dir;           /* the sweep's folder */
-    const unsigned char *rows; /* one flag a row, or NULL: none */
-} series_sel;
-
-/* Row `row` of the sweep as one CSV line (with its newline) in line; on
- * failure the message names the row. */
-static bac_status row_line(const bac_scene fixed, double *const vals[NSWEPT],
-                           const int nv[NSWEPT], long row, char *line, size_t cap, int *len,
-                           char *msg, size_t msgcap, int optimize, const series_sel *ser)
-{
-    long q = row;
-    int idx[NSWEPT];
-    for (int k = NSWEPT - 1; k >= 0; k--) {
-        idx[k] = (int)(q % nv[k]);
-        q /= nv[k];
-    }
-    bac_scene sc = fixed;
-    sc.nrods = (int)lround(vals[0][idx[0]]);
-    sc.aspect = vals[1][idx[1]];
-    sc.amplitude = vals[2][idx[2]];
-    sc.nlambda = vals[3][idx[3]];
-    bac_period p;
+    const char *out = plan->out, *base = plan->optimize ? "optimize" : "sweep";
+    char msg[PATH_MAX + 128], mpath[PATH_MAX + 32];
     bac_err err;
-    double u1_rft = NAN;
-    if (optimize) {
-        bac_optimum o;
-        bac_optimize_opts oo;
-        bac_optimize_opts_default(&oo);
-        oo.speed = optimize != 2; /* 2: --eta-only */
-        bac_status so = bac_optimize(&sc, &oo, &o, &err);
-        if (so) {
-            snprintf(msg, msgcap, "row %ld (nrods %d, aspect %g, amplitude %g): %s", row,
-                     sc.nrods, sc.aspect, sc.amplitude, err.msg);
-            return so;
-        }
-        char speed[80] = ","; /* not asked (--eta-only): empty fields, not numbers */
-        if (oo.speed)
-            snprintf(speed, sizeof speed, "%.17g,%.17g", o.nlambda_speed_max,
-                     o.U_swim_at_speed_max);
-        *len = snprintf(line, cap, "%ld,%d,%.12g,%.12g,%.17g,%.17g,%s,%d,%d,%.6g,%.6g\n", row,
-                        sc.nrods, sc.aspect, sc.amplitude, o.nlambda_eta_max, o.eta_max, speed,
-                        o.evaluations, o.coarse_evaluations, o.seconds_coarse,
-                        o.seconds_refine);
-        return BAC_OK;
-    }
-    bac_status st = bac_period_compute(&sc, NULL, &p, &err);
-    /* U1_rft is the colony's RFT: left empty for body flagellum */
-    char rft[32] = "";
-    if (st == BAC_OK && sc.body == BAC_BODY_COLONY) {
-        st = bac_rft_u1(&sc, p.samples, BAC_RFT_RATIO, p.theta, NULL, NULL, &u1_rft, &err);
-        if (st)
-            bac_period_free(&p);
-        else
-            snprintf(rft, sizeof rft, "%.17g", u1_rft);
-    }
-    if (st == BAC_OK && ser && ser->rows && ser->rows[row]) {
-        char sdir[PATH_MAX], name[64];
-        snprintf(sdir, sizeof sdir, "%s/series", ser->dir);
-        snprintf(name, sizeof name, "row_%ld.csv", row);
-        size_t clen = 0;
-        char *csv = bac_timeseries_csv(&p, &clen);
-        st = !csv ? bac_fail(&err, BAC_ENOMEM, "out of memory for the time series")
-                  : bac_out_prepare_dir(sdir, &err);
-        if (!st)
-            st = bac_out_write_atomic(sdir, name, csv, clen, &err);
+    if (bac_out_prepare_dir(out, &err))
+        return bac_cli_error(cmd, BAC_EINPUT, err.msg);
+    char *man = bac_sweep_plan_manifest(plan);
+    snprintf(mpath, sizeof mpath, "%s/%s.json", out, base);
+    snprintf(cpath, n, "%s/%s.csv", out, base);
+    size_t hlen = 0;
+    char *have = read_all(mpath, &hlen);
+    struct stat sb;
+    *csv_exists = stat(cpath, &sb) == 0;
+    msg[0] = '\0';
+    if (resume && !have)
+        snprintf(msg, sizeof msg, "--resume: no sweep in '%s' (no sweep.json)", out);
+    else if (resume && strcmp(have, man) != 0)
+        snprintf(msg, sizeof msg,
+                 "--resume: '%s/sweep.json' was made with other parameters; nothing changed", out);
+    else if (!resume && (have || *csv_exists))
+        snprintf(msg, sizeof msg,
+                 "'%s' already holds a sweep (use --resume, or another folder); nothing changed",
+                 out);
+    int status = BAC_EXIT_OK;
+    if (msg[0])
+        status = bac_cli_error(cmd, BAC_EINPUT, msg);
+    else if (!resume && bac_out_write_atomic(out, plan->optimize ? "optimize.json" : "sweep.json",
+                                             man, strlen(man), &err))
+        status = bac_cli_error(cmd, BAC_EINPUT, err.msg);
+    free(man);
+    free(have);
+    return status;
+}
+
+/* The rows already in the CSV (resume), whole lines only: a partial last
+ * line, from a crash, is cut off the file. 0 or the exit status. */
+static int read_done(const char *cmd, const char *cpath, long total, unsigned char *done)
+{
+    size_t clen = 0;
+    char *csv = read_all(cpath, &clen);
+    if (!csv)
+        return BAC_EXIT_OK;
+    size_t keep = clen;
+    while (keep > 0 && csv[keep - 1] != '\n')
+        keep--;
+    if (keep < clen && truncate(cpath, (off_t)keep) != 0) {
+        char msg[PATH_MAX + 128];
+        snprintf(msg, sizeof msg, "cannot repair '%s': %s", cpath, strerror(errno));
         free(csv);
-        if (st)
-            bac_period_free(&p);
+        return bac_cli_error(cmd, BAC_EIO, msg);
     }
-    if (st) {
-        snprintf(msg, msgcap, "row %ld (nrods %d, aspect %g, amplitude %g, nlambda %g): %s", row,
-                 sc.nrods, sc.aspect, sc.amplitude, sc.nlambda, err.msg);
-        return st;
+    csv[keep] = '\0';
+    for (char *line = csv; *line;) {
+        char *nl = strchr(line, '\n');
+        char *endp;
+        long r = strtol(line, &endp, 10);
+        if (endp != line && *endp == ',' && r >= 0 && r < total)
+            done[r] = 1;
+        if (!nl)
+            break;
+        line = nl + 1;
     }
-    *len = snprintf(line, cap,
-                    "%ld,%d,%.12g,%.12g,%.12g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,"
-                    "%.17g,%d,%d,%.17g,%.17g,%.6g,%s\n",
-                    row, sc.nrods, sc.aspect, sc.amplitude, sc.nlambda, p.U_swim, p.U_x,
-                    p.U1_swim, p.U2_swim, p.eta, p.P_swim, p.P_pull, p.Omega_max, p.samples,
-                    p.layout.blobs_per_rod, p.layout.blob_radius, p.layout.blob_spacing,
-                    p.wall_seconds, rft);
-    bac_period_free(&p);
-    return BAC_OK;
+    free(csv);
+    return BAC_EXIT_OK;
 }
 
-#ifdef BAC_MPI
-enum { TAG_REQ = 11, TAG_TASK = 12 };
-
-/* A worker rank: ask rank 0 for a row, compute it, send the line back with
- * the next request ("!" and a message on failure); stop on row -1. */
-static int mpi_worker(const bac_scene fixed, double *const vals[NSWEPT], const int nv[NSWEPT],
-                      int optimize, const series_sel *ser)
+/* The CSV opened for appending, its header written if it is new or empty. */
+static int open_csv(const char *cmd, const char *cpath, int csv_exists, const char *header,
+                    int *fd)
 {
-    char buf[1024] = "";
-    int n = 1;
-    for (;;) {
-        MPI_Send(buf, n, MPI_CHAR, 0, TAG_REQ, MPI_COMM_WORLD);
-        long task;
-        MPI_Recv(&task, 1, MPI_LONG, 0, TAG_TASK, MPI_COMM_WORLD, MPI_STATUS_IGNORE);
-        if (task < 0)
-            return BAC_EXIT_OK;
+    char msg[PATH_MAX + 128];
+    struct stat sb;
+    *fd = open(cpath, O_WRONLY | O_CREAT | O_APPEND, 0666);
+    if (*fd < 0) {
+        snprintf(msg, sizeof msg, "output: cannot write '%s': %s", cpath, strerror(errno));
+        return bac_cli_error(cmd, BAC_EINPUT, msg);
+    }
+    if (csv_exists && !(fstat(*fd, &sb) == 0 && sb.st_size == 0))
+        return BAC_EXIT_OK;
+    if (write(*fd, header, strlen(header)) != (ssize_t)strlen(header) || fsync(*fd) != 0) {
+        snprintf(msg, sizeof msg, "output: cannot write '%s': %s", cpath, strerror(errno));
+        return bac_cli_error(cmd, BAC_EINPUT, msg);
+    }
+    return BAC_EXIT_OK;
+}
+
+/* This shard's missing rows, one after another. */
+static int run_rows(const char *cmd, const bac_sweep_plan *plan, const unsigned char *done,
+                    bac_sweep_csv *csv)
+{
+    char msg[PATH_MAX + BAC_ERR_LEN + 128];
+    bac_status st;
+    for (long row = 0; row < plan->total; row++) {
+        if (done[row] || !bac_sweep_plan_mine(plan, row))
+            continue;
+        char line[1024];
         int len = 0;
-        char msg[900];
-        if (row_line(fixed, vals, nv, task, buf, sizeof buf, &len, msg, sizeof msg, optimize,
-                     ser)) {
-            snprintf(buf, sizeof buf, "!%s", msg);
-            len = (int)strlen(buf);
+        if ((st = bac_sweep_row_line(plan, row, line, sizeof line, &len, msg, sizeof msg)) ||
+            (st = bac_sweep_row_append(csv, line, len, msg, sizeof msg)))
+            return bac_cli_error(cmd, st, msg);
+    }
+    printf("wrote %s: %ld rows%s (%d computed now, %.1f s)\n", csv->path, csv->mine,
+           plan->shard_m > 1 ? " of this shard" : "", csv->ndone - csv->first,
+           bac_clock_seconds() - csv->t0);
+    return BAC_EXIT_OK;
+}
+
+/* Rank 0 (or the only one): the record, the rows already there, the rows
+ * missing, by this process or by the workers. */
+static int drive(const char *cmd, const bac_sweep_plan *plan, int resume, int workers)
+{
+    char cpath[PATH_MAX + 32];
+    int csv_exists = 0, status;
+    if ((status = open_record(cmd, plan, resume, cpath, sizeof cpath, &csv_exists)))
+        return status;
+    unsigned char *done = calloc((size_t)plan->total, 1);
+    if (!done)
+        return bac_cli_error(cmd, BAC_ENOMEM, "out of memory");
+    bac_sweep_csv csv = {.fd = -1, .path = cpath};
+    if ((csv_exists && (status = read_done(cmd, cpath, plan->total, done))) ||
+        (status = open_csv(cmd, cpath, csv_exists, bac_sweep_plan_header(plan), &csv.fd)))
+        goto out;
+    csv.t0 = bac_clock_seconds();
+    for (long row = 0; row < plan->total; row++)
+        if (bac_sweep_plan_mine(plan, row)) {
+            csv.mine++;
+            csv.ndone += done[row];
         }
-        n = len + 1;
+    csv.first = csv.ndone;
+    if (workers > 0) {
+        status = bac_sweep_mpi_master(cmd, plan, done, &csv, workers);
+        workers = 0; /* stopped */
+    } else {
+        status = run_rows(cmd, plan, done, &csv);
     }
+out:
+    if (workers > 0)
+        bac_sweep_mpi_stop_all(workers);
+    if (csv.fd >= 0)
+        close(csv.fd);
+    free(done);
+    return status;
 }
-
-/* Rank 0: answer every worker's next request with "stop". */
-static void mpi_stop_all(int workers)
-{
-    for (int i = 0; i < workers; i++) {
-        char buf[1024];
-        MPI_Status ms;
-        MPI_Recv(buf, sizeof buf, MPI_CHAR, MPI_ANY_SOURCE, TAG_REQ, MPI_COMM_WORLD, &ms);
-        long stop = -1;
-        MPI_Send(&stop, 1, MPI_LONG, ms.MPI_SOURCE, TAG_TASK, MPI_COMM_WORLD);
-    }
-}
-
-/* Bigger configurations first: cost ~ (nrods aspect)^3, the dense solve. */
-static const double *cost_key;
-static int by_cost(const void *a, const void *b)
-{
-    double ca = cost_key[*(const long *)a], cb = cost_key[*(const long *)b];
-    return ca < cb ? 1 : ca > cb ? -1 : (*(const long *)a > *(const long *)b) - (*(const long *)a < *(const long *)b);
-}
-#endif
 
 int bac_cmd_sweep(int argc, char **argv)
 {
     const char *cmd = "sweep";
-    enum { O_OUT = BAC_CLI_OPT_OWN, O_RESUME, O_HELP, O_SHARD, O_OPTIMIZE, O_ETA_ONLY, O_SERIES, O_RANGE };
-    struct option opts[64];
-    size_t no = bac_cli_scene_options(opts, 48);
-    /* the swept parameters take ranges instead of single values */
-    for (size_t i = 0; i < no; i++)
-        for (int k = 0; k < NSWEPT; k++)
-            if (!strcmp(opts[i].name, swept_names[k]))
-                opts[i].val = O_RANGE + k;
-    opts[no++] = (struct option){"out", required_argument, NULL, O_OUT};
-    opts[no++] = (struct option){"resume", no_argument, NULL, O_RESUME};
-    opts[no++] = (struct option){"shard", required_argument, NULL, O_SHARD};
-    opts[no++] = (struct option){"optimize", no_argument, NULL, O_OPTIMIZE};
-    opts[no++] = (struct option){"eta-only", no_argument, NULL, O_ETA_ONLY};
-    opts[no++] = (struct option){"series", required_argument, NULL, O_SERIES};
-    opts[no++] = (struct option){"help", no_argument, NULL, O_HELP};
-    opts[no++] = (struct option){NULL, 0, NULL, 0};
-
     bac_scene fixed;
     bac_scene_defaults(&fixed);
-    const char *ranges[NSWEPT] = {"16", "8.7", "0.84", "0.2"};
-    const char *out = NULL;
-    int resume = 0, shard_k = 1, shard_m = 1, optimize = 0, eta_only = 0;
-    const char *series_text = NULL;
-    unsigned char *series_rows = NULL;
-    char msg[PATH_MAX + BAC_ERR_LEN + 128];
-    bac_err err;
-    bac_cli_getopt_start();
-    int c, fst;
-    while ((c = bac_cli_next(cmd, argc, argv, opts, &fixed, &fst)) != -1) {
-        if (c == BAC_CLI_FAIL)
-            return fst;
-        if (c >= O_RANGE && c < O_RANGE + NSWEPT) {
-            ranges[c - O_RANGE] = optarg;
-            continue;
-        }
-        switch (c) {
-        case O_OUT:
-            out = optarg;
-            break;
-        case O_RESUME:
-            resume = 1;
-            break;
-        case O_OPTIMIZE:
-            optimize = optimize ? optimize : 1;
-            break;
-        case O_ETA_ONLY:
-            eta_only = 1;
-            break;
-        case O_SERIES:
-            series_text = optarg;
-            break;
-        case O_SHARD: {
-            char *end;
-            long k = strtol(optarg, &end, 10), m = 0;
-            if (end != optarg && *end == '/')
-                m = strtol(end + 1, &end, 10);
-            if (*end || k < 1 || m < 1 || k > m || m > 100000) {
-                snprintf(msg, sizeof msg, "--shard must be K/M with 1 <= K <= M, got '%s'",
-                         optarg);
-                return bac_cli_error(cmd, BAC_EINPUT, msg);
-            }
-            shard_k = (int)k;
-            shard_m = (int)m;
-            break;
-        }
-        case O_HELP:
-            printf("usage: bacillaria sweep [--nlambda R] [--nrods R] [--aspect R] [--amplitude R]\n"
-                   "                        [other scene flags] [--resume] --out DIR\n\n"
-                   "One period for every combination; one row each of DIR/sweep.csv with the\n"
-                   "summary of bacillaria run. R: start:stop:step (stop included) or a list,\n"
-                   "combined with commas, e.g. --nrods 10,16,20:60:10. Rows are appended\n"
-                   "whole and fsync'd; after a kill, --resume computes only what is missing.\n"
-                   "--optimize: instead of every N_lambda, the N_lambda of the largest eta and\n"
-                   "of the largest |U_swim| for each (nrods, aspect, amplitude), into\n"
-                   "DIR/optimize.csv (the eta_max map): a scan at preview, then Brent's\n"
-                   "method at --quality to 1%% of N_lambda, as bacillaria optimize.\n"
-                   "--eta-only: only the eta maximum (the speed columns are left empty).\n"
-                   "--series ROWS: also the time series of these rows (row numbers as a list\n"
-                   "or range, e.g. 0,5,10:20:1, or all) into DIR/series/row_R.csv, the columns\n"
-                   "of bacillaria run's timeseries.csv.\n"
-                   "--shard K/M computes only the rows r with r mod M = K - 1 (a job array's\n"
-                   "task K of M; give each its own DIR and concatenate the CSVs).\n");
-            return BAC_EXIT_OK;
-        }
-    }
-    if (!out)
+    bac_sweep_args args = {.out = NULL};
+    int status = bac_cli_parse(&sweep_cmd, argc, argv, &args, &fixed);
+    if (status != BAC_CLI_GO)
+        return status;
+    if (!args.out)
         return bac_cli_error(cmd, BAC_EINPUT, "--out DIR is required");
-
-    /* Ranges, and every swept value checked against the parameter table. */
-    double *vals[NSWEPT] = {NULL};
-    int nv[NSWEPT] = {0};
-    int status = BAC_EXIT_OK, mpi_size = 1, mpi_stopped = 1;
-    char *man = NULL, *have = NULL;
-    int fd = -1;
-    bac_status st;
-    for (int k = 0; k < NSWEPT; k++) {
-        char flag[32];
-        snprintf(flag, sizeof flag, "--%s", swept_names[k]);
-        if ((st = bac_range_parse(ranges[k], flag, &vals[k], &nv[k], &err))) {
-            status = bac_cli_error(cmd, st, err.msg);
-            goto done;
-        }
-        const bac_param *p = bac_param_find(swept_names[k]);
-        for (int i = 0; i < nv[k]; i++) {
-            bac_scene probe = fixed;
-            char text[64];
-            snprintf(text, sizeof text, "%.17g", vals[k][i]);
-            if ((st = bac_scene_set(&probe, p, text, &err))) {
-                snprintf(msg, sizeof msg, "%s: %s", flag, err.msg);
-                status = bac_cli_error(cmd, st, msg);
-                goto done;
-            }
-        }
-    }
-    if (eta_only && !optimize) {
-        status = bac_cli_error(cmd, BAC_EINPUT, "--eta-only needs --optimize");
-        goto done;
-    }
-    if (optimize) { /* N_lambda is what is optimised: not swept */
-        nv[3] = 1;
-        ranges[3] = eta_only ? "optimised in [0, 2], eta only" : "optimised in [0, 2]";
-        optimize = eta_only ? 2 : 1;
-    }
-    long total = 1;
-    for (int k = 0; k < NSWEPT; k++)
-        total *= nv[k];
-    if (total > 10000000) {
-        snprintf(msg, sizeof msg, "%ld combinations is more than 1e7", total);
-        status = bac_cli_error(cmd, BAC_EINPUT, msg);
-        goto done;
-    }
-    if (series_text) {
-        if (optimize) {
-            status = bac_cli_error(cmd, BAC_EINPUT, "--series: an optimisation has no time "
-                                                    "series (drop --optimize)");
-            goto done;
-        }
-        series_rows = calloc((size_t)total, 1);
-        if (!series_rows) {
-            status = bac_cli_error(cmd, BAC_ENOMEM, "out of memory");
-            goto done;
-        }
-        if (!strcmp(series_text, "all")) {
-            memset(series_rows, 1, (size_t)total);
-        } else {
-            double *rv = NULL;
-            int nr = 0;
-            if ((st = bac_range_parse(series_text, "--series", &rv, &nr, &err))) {
-                status = bac_cli_error(cmd, st, err.msg);
-                goto done;
-            }
-            for (int i = 0; i < nr; i++) {
-                if (!(rv[i] >= 0 && rv[i] < total && rv[i] == floor(rv[i]))) {
-                    snprintf(msg, sizeof msg, "--series: %.17g is not a row number (0 to %ld)",
-                             rv[i], total - 1);
-                    free(rv);
-                    status = bac_cli_error(cmd, BAC_EINPUT, msg);
-                    goto done;
-                }
-                series_rows[(long)rv[i]] = 1;
-            }
-            free(rv);
-        }
-    }
-    series_sel ser = {.dir = out, .rows = series_rows};
-
-#ifdef BAC_MPI
-    {
-        int on = 0, rank = 0;
-        MPI_Initialized(&on);
-        if (on) {
-            MPI_Comm_rank(MPI_COMM_WORLD, &rank);
-            MPI_Comm_size(MPI_COMM_WORLD, &mpi_size);
-        }
-        if (mpi_size > 1 && rank > 0) {
-            status = mpi_worker(fixed, vals, nv, optimize, &ser);
-            goto done;
-        }
-        mpi_stopped = mpi_size <= 1;
-    }
-#endif
-
-    /* The folder and the record. */
-    if ((st = bac_out_prepare_dir(out, &err))) {
-        status = bac_cli_error(cmd, BAC_EINPUT, err.msg);
-        goto done;
-    }
-    man = manifest(ranges, &fixed, shard_k, shard_m, optimize ? HEADER_OPT : HEADER);
-    char mpath[PATH_MAX + 32], cpath[PATH_MAX + 32];
-    const char *base = optimize ? "optimize" : "sweep";
-    snprintf(mpath, sizeof mpath, "%s/%s.json", out, base);
-    snprintf(cpath, sizeof cpath, "%s/%s.csv", out, base);
-    size_t hlen = 0;
-    have = read_all(mpath, &hlen);
-    struct stat sb;
-    int csv_exists = stat(cpath, &sb) == 0;
-    if (resume) {
-        if (!have) {
-            snprintf(msg, sizeof msg, "--resume: no sweep in '%s' (no sweep.json)", out);
-            status = bac_cli_error(cmd, BAC_EINPUT, msg);
-            goto done;
-        }
-        if (strcmp(have, man) != 0) {
-            snprintf(msg, sizeof msg,
-                     "--resume: '%s/sweep.json' was made with other parameters; nothing changed",
-                     out);
-            status = bac_cli_error(cmd, BAC_EINPUT, msg);
-            goto done;
-        }
-    } else if (have || csv_exists) {
-        snprintf(msg, sizeof msg,
-                 "'%s' already holds a sweep (use --resume, or another folder); nothing changed",
-                 out);
-        status = bac_cli_error(cmd, BAC_EINPUT, msg);
-        goto done;
-    } else if ((st = bac_out_write_atomic(out, optimize ? "optimize.json" : "sweep.json", man,
-                                          strlen(man), &err))) {
-        status = bac_cli_error(cmd, BAC_EINPUT, err.msg);
-        goto done;
-    }
-
-    /* Rows already there (resume): whole lines only. */
-    char *done_rows = calloc((size_t)total, 1);
-    if (!done_rows) {
-        status = bac_cli_error(cmd, BAC_ENOMEM, "out of memory");
-        goto done;
-    }
-    size_t clen = 0;
-    char *csv = csv_exists ? read_all(cpath, &clen) : NULL;
-    int ndone = 0;
-    if (csv) {
-        size_t keep = clen;
-        while (keep > 0 && csv[keep - 1] != '\n')
-            keep--; /* a partial last line, from a crash: dropped */
-        if (keep < clen && truncate(cpath, (off_t)keep) != 0) {
-            snprintf(msg, sizeof msg, "cannot repair '%s': %s", cpath, strerror(errno));
-            status = bac_cli_error(cmd, BAC_EIO, msg);
-            free(csv);
-            free(done_rows);
-            goto done;
-        }
-        csv[keep] = '\0';
-        for (char *line = csv; *line;) {
-            char *nl = strchr(line, '\n');
-            char *endp;
-            long r = strtol(line, &endp, 10);
-            if (endp != line && *endp == ',' && r >= 0 && r < total && !done_rows[r]) {
-                done_rows[r] = 1;
-                ndone++;
-            }
-            if (!nl)
-                break;
-            line = nl + 1;
-        }
-        free(csv);
-    }
-    fd = open(cpath, O_WRONLY | O_CREAT | O_APPEND, 0666);
-    if (fd < 0) {
-        snprintf(msg, sizeof msg, "output: cannot write '%s': %s", cpath, strerror(errno));
-        status = bac_cli_error(cmd, BAC_EINPUT, msg);
-        free(done_rows);
-        goto done;
-    }
-    const char *header = optimize ? HEADER_OPT : HEADER;
-    if (!csv_exists || (fstat(fd, &sb) == 0 && sb.st_size == 0)) {
-        if (write(fd, header, strlen(header)) != (ssize_t)strlen(header) || fsync(fd) != 0) {
-            snprintf(msg, sizeof msg, "output: cannot write '%s': %s", cpath, strerror(errno));
-            status = bac_cli_error(cmd, BAC_EINPUT, msg);
-            free(done_rows);
-            goto done;
-        }
-    }
-
-    double t0 = bac_clock_seconds();
-    int first = ndone;
-    long mine = 0;
-    for (long row = 0; row < total; row++)
-        mine += row % shard_m == shard_k - 1;
-    int first_mine = 0;
-    for (long row = 0; row < total; row++)
-        first_mine += done_rows[row] && row % shard_m == shard_k - 1;
-    ndone = first_mine;
-    first = ndone;
-#ifdef BAC_MPI
-    if (mpi_size > 1) {
-        /* Dynamic load balancing: rows to whoever asks, biggest first. */
-        long npend = 0, *pend = malloc((size_t)total * sizeof *pend);
-        double *cost = malloc((size_t)total * sizeof *cost);
-        if (!pend || !cost) {
-            free(pend);
-            free(cost);
-            status = bac_cli_error(cmd, BAC_ENOMEM, "out of memory");
-            free(done_rows);
-            goto done;
-        }
-        for (long row = 0; row < total; row++) {
-            long q = row / nv[3] / nv[2]; /* (nrods, aspect) of the row */
-            double a = vals[1][q % nv[1]], n = vals[0][q / nv[1]];
-            cost[row] = pow(n * a, 3.0);
-            if (!done_rows[row] && row % shard_m == shard_k - 1)
-                pend[npend++] = row;
-        }
-        cost_key = cost;
-        qsort(pend, (size_t)npend, sizeof *pend, by_cost);
-        long next = 0;
-        int active = mpi_size - 1, failed = 0;
-        while (active > 0) {
-            MPI_Status ms;
-            int flag = 0;
-            MPI_Iprobe(MPI_ANY_SOURCE, TAG_REQ, MPI_COMM_WORLD, &flag, &ms);
-            if (!flag) {
-                struct timespec ts = {0, 1000000}; /* no busy wait: leave the core */
-                nanosleep(&ts, NULL);
-                continue;
-            }
-            char buf[1024];
-            int n = 0;
-            MPI_Recv(buf, sizeof buf, MPI_CHAR, ms.MPI_SOURCE, TAG_REQ, MPI_COMM_WORLD, &ms);
-            MPI_Get_count(&ms, MPI_CHAR, &n);
-            if (n > 1 && buf[0] == '!') {
-                if (!failed)
-                    status = bac_cli_error(cmd, BAC_ENUM, buf + 1);
-                failed = 1;
-            } else if (n > 1) {
-                int len = (int)strlen(buf);
-                if (write(fd, buf, (size_t)len) != len || fsync(fd) != 0) {
-                    if (!failed) {
-                        snprintf(msg, sizeof msg, "output: cannot append to '%s': %s", cpath,
-                                 strerror(errno));
-                        status = bac_cli_error(cmd, BAC_EIO, msg);
-                    }
-                    failed = 1;
-                } else {
-                    ndone++;
-                    progress(ndone, (int)mine, t0, first);
-                }
-            }
-            long task = (!failed && next < npend) ? pend[next++] : -1;
-            MPI_Send(&task, 1, MPI_LONG, ms.MPI_SOURCE, TAG_TASK, MPI_COMM_WORLD);
-            if (task < 0)
-                active--;
-        }
-        mpi_stopped = 1;
-        free(pend);
-        free(cost);
-        free(done_rows);
-        if (!failed)
-            printf("wrote %s: %ld rows (%d computed now by %d ranks, %.1f s)\n", cpath, mine,
-                   ndone - first, mpi_size - 1, bac_clock_seconds() - t0);
-        goto done;
-    }
-#endif
-    for (long row = 0; row < total; row++) {
-        if (done_rows[row] || row % shard_m != shard_k - 1)
-            continue;
-        char line[1024];
-        int len = 0;
-        if ((st = row_line(fixed, vals, nv, row, line, sizeof line, &len, msg, sizeof msg,
-                           optimize, &ser))) {
-            status = bac_cli_error(cmd, st, msg);
-            free(done_rows);
-            goto done;
-        }
-        /* one write of the whole line on an O_APPEND file, then fsync */
-        if (write(fd, line, (size_t)len) != len || fsync(fd) != 0) {
-            snprintf(msg, sizeof msg, "output: cannot append to '%s': %s", cpath,
-                     strerror(errno));
-            status = bac_cli_error(cmd, BAC_EIO, msg);
-            free(done_rows);
-            goto done;
-        }
-        ndone++;
-        progress(ndone, (int)mine, t0, first);
-    }
-    free(done_rows);
-    printf("wrote %s: %ld rows%s (%d computed now, %.1f s)\n", cpath, mine,
-           shard_m > 1 ? " of this shard" : "", ndone - first, bac_clock_seconds() - t0);
-done:
-#ifdef BAC_MPI
-    if (!mpi_stopped)
-        mpi_stop_all(mpi_size - 1);
-#else
-    (void)mpi_stopped;
-    (void)mpi_size;
-#endif
-    if (fd >= 0)
-        close(fd);
-    free(man);
-    free(have);
-    free(series_rows);
-    for (int k = 0; k < NSWEPT; k++)
-        free(vals[k]);
+    bac_sweep_plan plan;
+    if ((status = bac_sweep_plan_build(cmd, &args, &fixed, &plan)))
+        return status;
+    int rank, size = bac_sweep_mpi_size(&rank);
+    if (size > 1 && rank > 0)
+        status = bac_sweep_mpi_worker(&plan);
+    else
+        status = drive(cmd, &plan, args.resume, size - 1);
+    bac_sweep_plan_free(&plan);
     return status;
 }

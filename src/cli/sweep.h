@@ -1,0 +1,97 @@
+/*
+ * sweep.h: the parts of `bacillaria sweep` (src/cli/cmd_sweep.c), private
+ * to src/cli. The sweep is planned (sweep_plan.c: the ranges parsed, every
+ * swept value checked against the scene table, the rows counted, the rows
+ * whose time series are kept), then each row is computed and formatted as
+ * one CSV line and appended whole (sweep_row.c), by the driver in
+ * cmd_sweep.c (the folder, its record, --resume, --shard, progress) or,
+ * in the MPI build, by the ranks of sweep_mpi.c. Rows are numbered from 0
+ * in a fixed order: nrods, aspect, amplitude, then nlambda fastest.
+ */
+#ifndef BAC_CLI_SWEEP_H
+#define BAC_CLI_SWEEP_H
+
+#include <stddef.h>
+
+#include "core/bac_err.h"
+#include "model/scene.h"
+
+enum { BAC_SWEEP_NSWEPT = 4 };
+
+/* The swept parameters' names, in row order (nlambda fastest). */
+extern const char *const bac_sweep_names[BAC_SWEEP_NSWEPT];
+
+/* What sweep's flags set (the table is in cmd_sweep.c). */
+typedef struct {
+    const char *ranges[BAC_SWEEP_NSWEPT]; /* "start:stop:step" or lists, by name */
+    const char *out;                      /* the folder, required */
+    const char *series;                   /* --series ROWS, or NULL */
+    int resume, optimize, eta_only;
+    int shard[2];                         /* K/M: rows r with r mod M = K - 1 */
+} bac_sweep_args;
+
+/* A planned sweep: the fixed scene, each swept parameter's values, the
+ * rows. Built by bac_sweep_plan_build, freed by bac_sweep_plan_free. */
+typedef struct {
+    bac_scene fixed;
+    const char *ranges[BAC_SWEEP_NSWEPT]; /* as recorded in DIR/sweep.json */
+    double *vals[BAC_SWEEP_NSWEPT];
+    int nv[BAC_SWEEP_NSWEPT];
+    long total;             /* rows: the product of nv */
+    int optimize;           /* 0 a sweep; 1 --optimize; 2 --optimize --eta-only */
+    int shard_k, shard_m;
+    const char *out;
+    unsigned char *series;  /* one flag a row (--series), or NULL: none */
+} bac_sweep_plan;
+
+/* Plan the sweep of args over the fixed scene; 0, or the exit status of the
+ * one-line error printed (plan is then freed). */
+int bac_sweep_plan_build(const char *cmd, const bac_sweep_args *args, const bac_scene *fixed,
+                         bac_sweep_plan *plan);
+void bac_sweep_plan_free(bac_sweep_plan *plan);
+
+/* The CSV header of the plan's rows, and its record for DIR/sweep.json
+ * (malloc'd): the ranges' texts, the fixed scene, the columns, the shard. */
+const char *bac_sweep_plan_header(const bac_sweep_plan *plan);
+char *bac_sweep_plan_manifest(const bac_sweep_plan *plan);
+
+/* Is row one of this shard's? */
+int bac_sweep_plan_mine(const bac_sweep_plan *plan, long row);
+
+/* Row `row` computed, as one CSV line with its newline in line (*len
+ * bytes); its time series written too when the plan asks. On failure msg
+ * names the row. */
+bac_status bac_sweep_row_line(const bac_sweep_plan *plan, long row, char *line, size_t cap,
+                              int *len, char *msg, size_t msgcap);
+
+/* The CSV being written: one write(2) a whole line on an O_APPEND file,
+ * then fsync, so a row is there whole or not at all. */
+typedef struct {
+    int fd;
+    const char *path;
+    long mine;          /* this shard's rows */
+    int ndone, first;   /* rows there now, rows there at the start */
+    double t0;          /* when this run started */
+} bac_sweep_csv;
+
+/* Append one line; 0 or BAC_EIO with the message in msg. Shows progress. */
+bac_status bac_sweep_row_append(bac_sweep_csv *csv, const char *line, int len, char *msg,
+                                size_t msgcap);
+
+/* MPI (sweep_mpi.c; without BAC_MPI: one rank, and nothing to do). The
+ * number of ranks, and this one's in *rank. */
+int bac_sweep_mpi_size(int *rank);
+
+/* A worker rank: rows from rank 0 until it says stop; the exit status. */
+int bac_sweep_mpi_worker(const bac_sweep_plan *plan);
+
+/* Rank 0: hand the missing rows of this shard (done: one flag a row) to the
+ * workers, biggest first, append what they send back; the exit status,
+ * every worker stopped. */
+int bac_sweep_mpi_master(const char *cmd, const bac_sweep_plan *plan, const unsigned char *done,
+                         bac_sweep_csv *csv, int workers);
+
+/* Rank 0 on an early error: tell every worker to stop. */
+void bac_sweep_mpi_stop_all(int workers);
+
+#endif

@@ -1,0 +1,143 @@
+/*
+ * sweep_row.c: one row of a sweep (src/cli/sweep.h): its scene from the
+ * plan, its period (or, with --optimize, its N_lambda optimum) computed,
+ * formatted as one CSV line, its time series written when --series asks,
+ * and the line appended to the CSV whole (one write(2) on an O_APPEND file,
+ * then fsync). Which rows run, and in what order, is the driver's.
+ */
+#include <errno.h>
+#include <limits.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "cli/cli.h"
+#include "cli/sweep.h"
+#include "core/bac_clock.h"
+#include "io/output.h"
+#include "model/optimize.h"
+#include "model/period.h"
+#include "model/rft.h"
+
+#define NSWEPT BAC_SWEEP_NSWEPT
+
+/* The scene of row `row`: nlambda fastest, then amplitude, aspect, nrods. */
+static bac_scene row_scene(const bac_sweep_plan *plan, long row)
+{
+    long q = row;
+    int idx[NSWEPT];
+    for (int k = NSWEPT - 1; k >= 0; k--) {
+        idx[k] = (int)(q % plan->nv[k]);
+        q /= plan->nv[k];
+    }
+    bac_scene sc = plan->fixed;
+    sc.nrods = (int)lround(plan->vals[0][idx[0]]);
+    sc.aspect = plan->vals[1][idx[1]];
+    sc.amplitude = plan->vals[2][idx[2]];
+    sc.nlambda = plan->vals[3][idx[3]];
+    return sc;
+}
+
+/* --optimize: the row's optimum over N_lambda. */
+static bac_status optimum_line(const bac_sweep_plan *plan, const bac_scene *sc, long row,
+                               char *line, size_t cap, int *len, char *msg, size_t msgcap)
+{
+    bac_optimum o;
+    bac_optimize_opts oo;
+    bac_optimize_opts_default(&oo);
+    oo.speed = plan->optimize != 2; /* 2: --eta-only */
+    bac_err err;
+    bac_status so = bac_optimize(sc, &oo, &o, &err);
+    if (so) {
+        snprintf(msg, msgcap, "row %ld (nrods %d, aspect %g, amplitude %g): %s", row, sc->nrods,
+                 sc->aspect, sc->amplitude, err.msg);
+        return so;
+    }
+    char speed[80] = ","; /* not asked (--eta-only): empty fields, not numbers */
+    if (oo.speed)
+        snprintf(speed, sizeof speed, "%.17g,%.17g", o.nlambda_speed_max, o.U_swim_at_speed_max);
+    *len = snprintf(line, cap, "%ld,%d,%.12g,%.12g,%.17g,%.17g,%s,%d,%d,%.6g,%.6g\n", row,
+                    sc->nrods, sc->aspect, sc->amplitude, o.nlambda_eta_max, o.eta_max, speed,
+                    o.evaluations, o.coarse_evaluations, o.seconds_coarse, o.seconds_refine);
+    return BAC_OK;
+}
+
+/* DIR/series/row_R.csv: the row's time series. */
+static bac_status write_series(const char *dir, long row, const bac_period *p, bac_err *err)
+{
+    char sdir[PATH_MAX], name[64];
+    snprintf(sdir, sizeof sdir, "%s/series", dir);
+    snprintf(name, sizeof name, "row_%ld.csv", row);
+    size_t clen = 0;
+    char *csv = bac_timeseries_csv(p, &clen);
+    bac_status st = !csv ? bac_fail(err, BAC_ENOMEM, "out of memory for the time series")
+                         : bac_out_prepare_dir(sdir, err);
+    if (!st)
+        st = bac_out_write_atomic(sdir, name, csv, clen, err);
+    free(csv);
+    return st;
+}
+
+/* The period's numbers (and the colony's RFT U1) as the row's line. */
+static bac_status period_line(const bac_sweep_plan *plan, const bac_scene *sc, long row,
+                              char *line, size_t cap, int *len, char *msg, size_t msgcap)
+{
+    bac_period p;
+    bac_err err;
+    double u1_rft = NAN;
+    bac_status st = bac_period_compute(sc, NULL, &p, &err);
+    /* U1_rft is the colony's RFT: left empty for body flagellum */
+    char rft[32] = "";
+    if (st == BAC_OK && sc->body == BAC_BODY_COLONY) {
+        st = bac_rft_u1(sc, p.samples, BAC_RFT_RATIO, p.theta, NULL, NULL, &u1_rft, &err);
+        if (st)
+            bac_period_free(&p);
+        else
+            snprintf(rft, sizeof rft, "%.17g", u1_rft);
+    }
+    if (st == BAC_OK && plan->series && plan->series[row] &&
+        (st = write_series(plan->out, row, &p, &err)))
+        bac_period_free(&p);
+    if (st) {
+        snprintf(msg, msgcap, "row %ld (nrods %d, aspect %g, amplitude %g, nlambda %g): %s", row,
+                 sc->nrods, sc->aspect, sc->amplitude, sc->nlambda, err.msg);
+        return st;
+    }
+    *len = snprintf(line, cap,
+                    "%ld,%d,%.12g,%.12g,%.12g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,"
+                    "%.17g,%d,%d,%.17g,%.17g,%.6g,%s\n",
+                    row, sc->nrods, sc->aspect, sc->amplitude, sc->nlambda, p.U_swim, p.U_x,
+                    p.U1_swim, p.U2_swim, p.eta, p.P_swim, p.P_pull, p.Omega_max, p.samples,
+                    p.layout.blobs_per_rod, p.layout.blob_radius, p.layout.blob_spacing,
+                    p.wall_seconds, rft);
+    bac_period_free(&p);
+    return BAC_OK;
+}
+
+bac_status bac_sweep_row_line(const bac_sweep_plan *plan, long row, char *line, size_t cap,
+                              int *len, char *msg, size_t msgcap)
+{
+    bac_scene sc = row_scene(plan, row);
+    if (plan->optimize)
+        return optimum_line(plan, &sc, row, line, cap, len, msg, msgcap);
+    return period_line(plan, &sc, row, line, cap, len, msg, msgcap);
+}
+
+bac_status bac_sweep_row_append(bac_sweep_csv *csv, const char *line, int len, char *msg,
+                                size_t msgcap)
+{
+    if (write(csv->fd, line, (size_t)len) != len || fsync(csv->fd) != 0) {
+        snprintf(msg, msgcap, "output: cannot append to '%s': %s", csv->path, strerror(errno));
+        return BAC_EIO;
+    }
+    csv->ndone++;
+    double el = bac_clock_seconds() - csv->t0;
+    double rate = el > 0 ? (csv->ndone - csv->first) / el : 0.0;
+    double left = rate > 0 ? (csv->mine - csv->ndone) / rate : 0.0;
+    char tail[64];
+    snprintf(tail, sizeof tail, "%.2f rows/s, %.0f s left", rate, left);
+    bac_cli_progress(csv->ndone, (int)csv->mine, "rows", tail);
+    return BAC_OK;
+}
