@@ -1,5 +1,6 @@
 /*
- * main.c: bacillaria's entry point; dispatches to one file per subcommand.
+ * main.c: bacillaria's entry point; dispatches to one file per subcommand,
+ * found in one table (which also makes the usage's list of commands).
  */
 #include <stdio.h>
 #include <string.h>
@@ -12,27 +13,37 @@
 
 #include "io/version.h"
 
+/* Every subcommand, one row each: the usage lists them, dispatch finds them. */
+static const struct {
+    const char *name;
+    int (*run)(int argc, char **argv);
+    const char *about;
+} commands[] = {
+    {"run", bac_cmd_run, "one scene, one period: its summary and time series"},
+    {"figures", bac_cmd_figures, "the sweep figures (gnuplot, PNG and PDF)"},
+    {"optimize", bac_cmd_optimize, "the N_lambda of the largest eta and of the largest |U_swim|"},
+    {"sweep", bac_cmd_sweep, "one period for every combination of parameter ranges (CSV)"},
+    {"render", bac_cmd_render, "frames of the colony, its flow and streamlines (PNG)"},
+    {"movie", bac_cmd_movie, "the same as an H.264 movie (ffmpeg)"},
+    {"calibrate", bac_cmd_calibrate, "blob layouts that behave like the cylinder, and their errors"},
+    {"bench", bac_cmd_bench, "timings and rates of the solver (blobs, unknowns, GFLOP/s)"},
+    {"tui", bac_cmd_tui, "the terminal explorer: watch it swim, change the scene live"},
+};
+enum { NCOMMANDS = sizeof commands / sizeof commands[0] };
+
 static void usage(FILE *f)
 {
-    fprintf(f,
-            "usage: bacillaria COMMAND [flags]\n"
-            "\n"
-            "Swimming by sliding: a Bacillaria colony (a chain of rods gliding past\n"
-            "their neighbours) in Stokes flow, with the rigid multiblob method.\n"
-            "\n"
-            "commands:\n"
-            "  run        one scene, one period: its summary and time series\n"
-            "  figures    the sweep figures (gnuplot, PNG and PDF)\n"
-            "  optimize   the N_lambda of the largest eta and of the largest |U_swim|\n"
-            "  sweep      one period for every combination of parameter ranges (CSV)\n"
-            "  render     frames of the colony, its flow and streamlines (PNG)\n"
-            "  movie      the same as an H.264 movie (ffmpeg)\n"
-            "  calibrate  blob layouts that behave like the cylinder, and their errors\n"
-            "  bench      timings and rates of the solver (blobs, unknowns, GFLOP/s)\n"
-            "  tui        the terminal explorer: watch it swim, change the scene live\n"
-            "\n"
-            "  bacillaria COMMAND --help   flags of a command\n"
-            "  bacillaria --version\n");
+    fprintf(f, "usage: bacillaria COMMAND [flags]\n"
+               "\n"
+               "Swimming by sliding: a Bacillaria colony (a chain of rods gliding past\n"
+               "their neighbours) in Stokes flow, with the rigid multiblob method.\n"
+               "\n"
+               "commands:\n");
+    for (int i = 0; i < NCOMMANDS; i++)
+        fprintf(f, "  %-10s %s\n", commands[i].name, commands[i].about);
+    fprintf(f, "\n"
+               "  bacillaria COMMAND --help   flags of a command\n"
+               "  bacillaria --version\n");
 }
 
 static int dispatch(int argc, char **argv);
@@ -72,24 +83,9 @@ static int dispatch(int argc, char **argv)
         printf("bacillaria %s (commit %s)\n", BAC_VERSION, BAC_GIT);
         return BAC_EXIT_OK;
     }
-    if (!strcmp(cmd, "run"))
-        return bac_cmd_run(argc - 1, argv + 1);
-    if (!strcmp(cmd, "figures"))
-        return bac_cmd_figures(argc - 1, argv + 1);
-    if (!strcmp(cmd, "optimize"))
-        return bac_cmd_optimize(argc - 1, argv + 1);
-    if (!strcmp(cmd, "sweep"))
-        return bac_cmd_sweep(argc - 1, argv + 1);
-    if (!strcmp(cmd, "render"))
-        return bac_cmd_render(argc - 1, argv + 1);
-    if (!strcmp(cmd, "movie"))
-        return bac_cmd_movie(argc - 1, argv + 1);
-    if (!strcmp(cmd, "calibrate"))
-        return bac_cmd_calibrate(argc - 1, argv + 1);
-    if (!strcmp(cmd, "tui"))
-        return bac_cmd_tui(argc - 1, argv + 1);
-    if (!strcmp(cmd, "bench"))
-        return bac_cmd_bench(argc - 1, argv + 1);
+    for (int i = 0; i < NCOMMANDS; i++)
+        if (!strcmp(cmd, commands[i].name))
+            return commands[i].run(argc - 1, argv + 1);
     fprintf(stderr, "bacillaria: error: unknown command '%s' (see bacillaria --help)\n", cmd);
     return BAC_EXIT_INPUT;
 }
