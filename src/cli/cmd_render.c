@@ -399,18 +399,21 @@ static int render_main(int argc, char **argv, int movie)
 {
     static render_job j; /* large (paths); one a process */
     memset(&j, 0, sizeof j);
-    j.cmd = movie ? "movie" : "render";
-    j.movie = movie;
+    const char *cmd = movie ? "movie" : "render";
+    bac_scene scene;
+    bac_scene_defaults(&scene);
     j.o.time = -1.0;
-    bac_scene_defaults(&j.scene);
-    int status = bac_cli_parse(movie ? &movie_cmd : &render_cmd, argc, argv, &j.o, &j.scene);
+    int status = bac_cli_parse(movie ? &movie_cmd : &render_cmd, argc, argv, &j.o, &scene);
     if (status != BAC_CLI_GO)
         return status;
     bac_err err;
     bac_status st;
-    if ((st = bac_scene_layout(&j.scene, NULL, &err)) ||
-        (st = bac_scene_require_colony(&j.scene, j.cmd, &err)))
-        return bac_cli_error(j.cmd, st, err.msg);
+    if ((st = bac_scene_layout(&scene, NULL, &err)) ||
+        (st = bac_scene_require_colony(&scene, cmd, &err)))
+        return bac_cli_error(cmd, st, err.msg);
+    j.cmd = cmd;
+    j.movie = movie;
+    j.scene = scene;
     j.out = j.o.out;
     if ((status = prepare_output(&j)))
         return status;

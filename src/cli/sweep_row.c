@@ -81,17 +81,17 @@ static bac_status write_series(const char *dir, long row, const bac_period *p, b
 }
 
 /* The period's numbers (and the colony's RFT U1) as the row's line. */
-static bac_status period_line(const bac_sweep_plan *plan, const bac_scene *sc, long row,
+static bac_status period_line(const bac_sweep_plan *plan, const bac_scene sc, long row,
                               char *line, size_t cap, int *len, char *msg, size_t msgcap)
 {
     bac_period p;
     bac_err err;
     double u1_rft = NAN;
-    bac_status st = bac_period_compute(sc, NULL, &p, &err);
+    bac_status st = bac_period_compute(&sc, NULL, &p, &err);
     /* U1_rft is the colony's RFT: left empty for body flagellum */
     char rft[32] = "";
-    if (st == BAC_OK && sc->body == BAC_BODY_COLONY) {
-        st = bac_rft_u1(sc, p.samples, BAC_RFT_RATIO, p.theta, NULL, NULL, &u1_rft, &err);
+    if (st == BAC_OK && sc.body == BAC_BODY_COLONY) {
+        st = bac_rft_u1(&sc, p.samples, BAC_RFT_RATIO, p.theta, NULL, NULL, &u1_rft, &err);
         if (st)
             bac_period_free(&p);
         else
@@ -102,13 +102,13 @@ static bac_status period_line(const bac_sweep_plan *plan, const bac_scene *sc, l
         bac_period_free(&p);
     if (st) {
         snprintf(msg, msgcap, "row %ld (nrods %d, aspect %g, amplitude %g, nlambda %g): %s", row,
-                 sc->nrods, sc->aspect, sc->amplitude, sc->nlambda, err.msg);
+                 sc.nrods, sc.aspect, sc.amplitude, sc.nlambda, err.msg);
         return st;
     }
     *len = snprintf(line, cap,
                     "%ld,%d,%.12g,%.12g,%.12g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,"
                     "%.17g,%d,%d,%.17g,%.17g,%.6g,%s\n",
-                    row, sc->nrods, sc->aspect, sc->amplitude, sc->nlambda, p.U_swim, p.U_x,
+                    row, sc.nrods, sc.aspect, sc.amplitude, sc.nlambda, p.U_swim, p.U_x,
                     p.U1_swim, p.U2_swim, p.eta, p.P_swim, p.P_pull, p.Omega_max, p.samples,
                     p.layout.blobs_per_rod, p.layout.blob_radius, p.layout.blob_spacing,
                     p.wall_seconds, rft);
@@ -122,7 +122,7 @@ bac_status bac_sweep_row_line(const bac_sweep_plan *plan, long row, char *line, 
     bac_scene sc = row_scene(plan, row);
     if (plan->optimize)
         return optimum_line(plan, &sc, row, line, cap, len, msg, msgcap);
-    return period_line(plan, &sc, row, line, cap, len, msg, msgcap);
+    return period_line(plan, sc, row, line, cap, len, msg, msgcap);
 }
 
 bac_status bac_sweep_row_append(bac_sweep_csv *csv, const char *line, int len, char *msg,
