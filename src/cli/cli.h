@@ -3,6 +3,13 @@
  * src/cli is the only place that prints to the user. Exit statuses:
  * 0 success, 2 bad input (flag, scene file, output folder), 3 numerical
  * failure (reported in words, never printed as a number).
+ *
+ * What is shared lives in files of its own, so no cmd_*.c file includes
+ * another or reaches into one: the option tables (cli_opts.c), the scene
+ * flags (scene_flags.c), errors and small helpers (cli_util.c). Each
+ * cmd_*.c is one subcommand; main.c dispatches. Commands that are made of
+ * others (figures runs sweep and render, bench its studies) call them by
+ * their entry points below, as main.c does.
  */
 #ifndef BAC_CLI_H
 #define BAC_CLI_H
