@@ -164,24 +164,6 @@ static int store(const char *cmd, const bac_opt *r, const char *text, void *sett
     return st ? bac_cli_error(cmd, st, err.msg) : BAC_EXIT_OK;
 }
 
-static int own_option(const bac_cli_cmd *cmd, const bac_opt *r, int argc, char **argv,
-                      void *settings);
-
-/* One option getopt_long returned: BAC_CLI_GO, or the exit status. */
-static int one_option(const bac_cli_cmd *cmd, int c, int argc, char **argv, void *settings,
-                      bac_scene *scene)
-{
-    size_t np;
-    int st;
-    if (c >= OPT_PARAM && c < OPT_SCENE)
-        st = bac_cli_scene_set(cmd->name, &bac_params(&np)[c - OPT_PARAM], optarg, scene);
-    else if (c == OPT_SCENE)
-        st = bac_cli_scene_file(cmd->name, optarg, scene);
-    else
-        return own_option(cmd, &cmd->opts[c - OPT_OWN], argc, argv, settings);
-    return st ? st : BAC_CLI_GO;
-}
-
 /* A row of the command's own: BAC_CLI_GO, or the exit status. */
 static int own_option(const bac_cli_cmd *cmd, const bac_opt *r, int argc, char **argv,
                       void *settings)
@@ -198,6 +180,21 @@ static int own_option(const bac_cli_cmd *cmd, const bac_opt *r, int argc, char *
     if (r->optional && !text) /* --table FILE as well as --table=FILE */
         text = optind < argc && argv[optind][0] != '-' ? argv[optind++] : r->def;
     int st = store(cmd->name, r, text, settings);
+    return st ? st : BAC_CLI_GO;
+}
+
+/* One option getopt_long returned: BAC_CLI_GO, or the exit status. */
+static int one_option(const bac_cli_cmd *cmd, int c, int argc, char **argv, void *settings,
+                      bac_scene *scene)
+{
+    size_t np;
+    int st;
+    if (c >= OPT_PARAM && c < OPT_SCENE)
+        st = bac_cli_scene_set(cmd->name, &bac_params(&np)[c - OPT_PARAM], optarg, scene);
+    else if (c == OPT_SCENE)
+        st = bac_cli_scene_file(cmd->name, optarg, scene);
+    else
+        return own_option(cmd, &cmd->opts[c - OPT_OWN], argc, argv, settings);
     return st ? st : BAC_CLI_GO;
 }
 
