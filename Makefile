@@ -67,6 +67,7 @@ HEADERS   := $(wildcard src/core/*.h src/model/*.h)
 #   io      + the src/io objects (inih, jansson, libpng)
 #   render  + src/render and src/io (OSMesa, libpng)
 #   tui     + src/tui, src/render and src/io (ncurses)
+#   cli     + src/cli without main.c, and all of the above (the option tables)
 # Each layer is an archive, so a test pulls only the objects it calls. Every
 # test compiles with all the packages' -I and -D flags (as the program does:
 # ncursesw's -D_DEFAULT_SOURCE is what gives some tests M_PI); only what it
@@ -74,6 +75,7 @@ HEADERS   := $(wildcard src/core/*.h src/model/*.h)
 TEST_IO     := test_scene test_cli
 TEST_RENDER := test_render
 TEST_TUI    := test_tui_keys test_tui_threads
+TEST_CLI    := test_cli_opts
 TEST_NAMES  := $(patsubst tests/%.c,%,$(wildcard tests/test_*.c)) test_library
 # Tests that run the program ($BAC_BIN) need it built first; test_sweep also
 # runs the MPI build when mpicc is there.
@@ -111,15 +113,17 @@ A_LIB     := $(BUILD)/libbacillaria.a
 A_IO      := $(BUILD)/libbac_io.a
 A_RENDER  := $(BUILD)/libbac_render.a
 A_TUI     := $(BUILD)/libbac_tui.a
-test_kind  = $(if $(filter $(1),$(TEST_TUI)),tui,$(if $(filter $(1),$(TEST_RENDER)),render,$(if $(filter $(1),$(TEST_IO)),io,lib)))
+test_kind  = $(if $(filter $(1),$(TEST_CLI)),cli,$(if $(filter $(1),$(TEST_TUI)),tui,$(if $(filter $(1),$(TEST_RENDER)),render,$(if $(filter $(1),$(TEST_IO)),io,lib))))
 LINK_lib    = $(A_LIB)
 LINK_io     = $(A_IO) $(A_LIB)
 LINK_render = $(A_RENDER) $(A_IO) $(A_LIB)
 LINK_tui    = $(A_TUI) $(A_RENDER) $(A_IO) $(A_LIB)
+LINK_cli    = $(filter-out $(BUILD)/src/cli/main.o,$(CLI_OBJ)) $(LINK_tui)
 TPKGS_lib    := openblas lapacke jansson cmocka
 TPKGS_io     := $(TPKGS_lib) inih libpng
 TPKGS_render := $(TPKGS_io) osmesa
 TPKGS_tui    := $(PKGS) cmocka
+TPKGS_cli    := $(TPKGS_tui)
 
 .PHONY: all deps run test test-fast test-run test-links check tsan bench bench-map fuzz install clean
 
@@ -197,7 +201,7 @@ test-run:
 # ncurses or GL in what they link (readelf) or in their symbols (nm).
 test-links:
 	@scripts/check-test-links $(addprefix $(BUILD)/tests/,$(filter $(T), \
-	  $(filter-out $(TEST_IO) $(TEST_RENDER) $(TEST_TUI),$(TEST_NAMES))))
+	  $(filter-out $(TEST_IO) $(TEST_RENDER) $(TEST_TUI) $(TEST_CLI),$(TEST_NAMES))))
 
 # Mesa (OSMesa) never frees a few blocks of its own: tests/lsan.supp names
 # them; leaks from our code are still reported.
