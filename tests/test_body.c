@@ -171,6 +171,7 @@ static void test_tapered(void **state)
 }
 
 /* The sine law without its declaration, and a law with a second harmonic. */
+extern const bac_sliding_kind bac_sliding_sine; /* src/model/sliding_sine.c */
 static void sine_eval(const bac_sliding *self, double t, double *L, double *dL)
 {
     bac_sliding_sine.eval(self, t, L, dL);

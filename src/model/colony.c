@@ -126,6 +126,8 @@ static void colony_describe(const bac_body *self, char *buf, size_t cap)
 static const char *const colony_params[] = {"aspect", "nlambda", "amplitude", "sliding-law",
                                             NULL};
 
+extern const bac_body_kind bac_body_colony; /* named by the registry, kinds.c */
+
 const bac_body_kind bac_body_colony = {
     .name = "colony",
     .help = "the sliding colony of N rods",

@@ -172,6 +172,8 @@ static void flagellum_describe(const bac_body *self, char *buf, size_t cap)
 
 static const char *const flagellum_params[] = {"nlambda", "wave-angle", NULL};
 
+extern const bac_body_kind bac_body_flagellum; /* named by the registry, kinds.c */
+
 const bac_body_kind bac_body_flagellum = {
     .name = "flagellum",
     .help = "a flagellum of length nrods h and diameter h with a sine-generated wave",

@@ -1,6 +1,6 @@
 /*
  * kinds.c: the registries of body kinds and sliding-law kinds, see
- * kinds.h. Adding a kind is one line in one of the two lists.
+ * kinds.h. Adding a kind is one word in one of the two lists below.
  *
  * The words ("colony|flagellum") are joined once, on first use, behind
  * pthread_once (the parameter table is read from OpenMP threads and the
@@ -11,15 +11,20 @@
 #include <pthread.h>
 #include <string.h>
 
-static const bac_body_kind *const bodies[] = {
-    &bac_body_colony,
-    &bac_body_flagellum,
-};
+/* The registries, one line each: X(name) stands for the table bac_body_name
+ * (bac_sliding_name) that src/model/name.c (sliding_name.c) defines. */
+#define BODY_KINDS(X) X(colony) X(flagellum)
+#define SLIDING_KINDS(X) X(sine) X(tapered)
 
-static const bac_sliding_kind *const laws[] = {
-    &bac_sliding_sine,
-    &bac_sliding_tapered,
-};
+#define DECLARE_BODY(name) extern const bac_body_kind bac_body_##name;
+#define DECLARE_SLIDING(name) extern const bac_sliding_kind bac_sliding_##name;
+#define ENTRY_BODY(name) &bac_body_##name,
+#define ENTRY_SLIDING(name) &bac_sliding_##name,
+BODY_KINDS(DECLARE_BODY)
+SLIDING_KINDS(DECLARE_SLIDING)
+
+static const bac_body_kind *const bodies[] = {BODY_KINDS(ENTRY_BODY)};
+static const bac_sliding_kind *const laws[] = {SLIDING_KINDS(ENTRY_SLIDING)};
 
 #define COUNT(a) ((int)(sizeof a / sizeof a[0]))
 #define WORDS_CAP 512

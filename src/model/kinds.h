@@ -14,7 +14,7 @@
  * Nothing outside the registries tests which kind a body or a law is:
  * what a kind can or cannot do is a flag in its table, and the scene
  * parameters a body kind reads are listed in its table. Adding a kind is
- * one new file defining its table and one line in the registry below
+ * one new file defining its table and its name in the registry's list
  * (kinds.c); the words of the scene's body and sliding-law parameters are
  * made from the registries, in their order.
  *
@@ -109,8 +109,8 @@ const bac_sliding_kind *bac_sliding_kind_at(int index);
 const char *bac_body_words(void);
 const char *bac_sliding_words(void);
 
-/* The registered kinds, each defined in its own file. */
-extern const bac_body_kind bac_body_colony, bac_body_flagellum;
-extern const bac_sliding_kind bac_sliding_sine, bac_sliding_tapered;
+/* The kinds are defined each in its own file (bac_body_colony in
+ * colony.c, bac_sliding_sine in sliding_sine.c, ...) and named only by
+ * the registry. */
 
 #endif

@@ -27,6 +27,8 @@ static void sine_eval(const bac_sliding *self, double t, double *L, double *dL)
     }
 }
 
+extern const bac_sliding_kind bac_sliding_sine; /* named by the registry, kinds.c */
+
 const bac_sliding_kind bac_sliding_sine = {
     .name = "sine",
     .help = "travelling sine wave L_n = A sin(2 pi t + (n - 1) dphi) (the seed study)",

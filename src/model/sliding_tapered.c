@@ -33,6 +33,8 @@ static void tapered_eval(const bac_sliding *self, double t, double *L, double *d
     }
 }
 
+extern const bac_sliding_kind bac_sliding_tapered; /* named by the registry, kinds.c */
+
 const bac_sliding_kind bac_sliding_tapered = {
     .name = "tapered",
     .help = "sine wave with amplitude A sin(pi n / N) at interface n (smaller at the ends)",
