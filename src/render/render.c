@@ -175,12 +175,21 @@ static bac_status load_cmap(const char *path, float **rgb, int *n, bac_err *err)
 
 /* ---- shaders ---- */
 
-/* A GL info log on one line, for a one-line error message. */
-static void one_line(char *log)
+/* Did a compile or a link succeed (status GL_COMPILE_STATUS of a shader or
+ * GL_LINK_STATUS of a program, read with getiv)? If not, log gets the GL
+ * info log (read with getlog) on one line, for a one-line error message. */
+static int gl_succeeded(GLuint obj, GLenum status, PFNGLGETSHADERIVPROC getiv,
+                        PFNGLGETSHADERINFOLOGPROC getlog, char log[400])
 {
+    GLint ok = 0;
+    getiv(obj, status, &ok);
+    if (ok)
+        return 1;
+    getlog(obj, 400, NULL, log);
     for (char *c = log; *c; c++)
         if (*c == '\n')
             *c = ' ';
+    return 0;
 }
 
 static GLuint compile(GLenum type, const char *dir, const char *name, bac_err *err)
@@ -198,12 +207,8 @@ static GLuint compile(GLenum type, const char *dir, const char *name, bac_err *e
     glShaderSource(sh, 1, &s, NULL);
     glCompileShader(sh);
     free(src);
-    GLint ok = 0;
-    glGetShaderiv(sh, GL_COMPILE_STATUS, &ok);
-    if (!ok) {
-        char log[400] = "";
-        glGetShaderInfoLog(sh, sizeof log, NULL, log);
-        one_line(log);
+    char log[400] = "";
+    if (!gl_succeeded(sh, GL_COMPILE_STATUS, glGetShaderiv, glGetShaderInfoLog, log)) {
         glDeleteShader(sh);
         bac_fail(err, BAC_EINPUT, "render: '%s' does not compile: %s", path, log);
         return 0;
@@ -230,12 +235,8 @@ static GLuint program(const char *dir, const char *base, bac_err *err)
     glLinkProgram(p);
     glDeleteShader(vs);
     glDeleteShader(fs);
-    GLint ok = 0;
-    glGetProgramiv(p, GL_LINK_STATUS, &ok);
-    if (!ok) {
-        char log[400] = "";
-        glGetProgramInfoLog(p, sizeof log, NULL, log);
-        one_line(log);
+    char log[400] = "";
+    if (!gl_succeeded(p, GL_LINK_STATUS, glGetProgramiv, glGetProgramInfoLog, log)) {
         glDeleteProgram(p);
         bac_fail(err, BAC_EINPUT, "render: '%s/%s' + '%s' do not link: %s", dir, vn, fn, log);
         return 0;
@@ -258,90 +259,66 @@ bac_renderer *bac_render_new(int width, int height, const char *shader_dir,
     return r;
 }
 
-/* In bac_render_open, fail with status st (err already filled). */
-#define OPEN_FAIL(st)                                                                    \
-    do {                                                                                 \
-        bac_status fail_ = (st);                                                         \
-        free(cmap);                                                                      \
-        bac_render_free(r);                                                              \
-        return fail_;                                                                    \
-    } while (0)
-
-bac_status bac_render_open(bac_renderer **out, int width, int height, const char *shader_dir,
-                           const char *colormap_csv, bac_err *err)
+/* The OSMesa context on the renderer's colour buffer: OpenGL 3.3 core, RGBA,
+ * no depth, stencil or accumulation buffer; made current. */
+static bac_status open_context(bac_renderer *r, bac_err *err)
 {
-    *out = NULL;
-    if (width < 1 || width > BAC_RENDER_MAX_SIZE) {
-        return bac_fail(err, BAC_EINPUT, "render: width must be in 1..%d pixels, got %d",
-                        BAC_RENDER_MAX_SIZE, width);
-    }
-    if (height < 1 || height > BAC_RENDER_MAX_SIZE) {
-        return bac_fail(err, BAC_EINPUT, "render: height must be in 1..%d pixels, got %d",
-                        BAC_RENDER_MAX_SIZE, height);
-    }
-    if (!shader_dir || !*shader_dir || !colormap_csv || !*colormap_csv) {
-        return bac_fail(err, BAC_EINPUT, "render: no %s given",
-                        (!shader_dir || !*shader_dir) ? "shader folder" : "colormap file");
-    }
-    float *cmap = NULL;
-    int ncmap = 0;
-    bac_status st = load_cmap(colormap_csv, &cmap, &ncmap, err);
-    if (st != BAC_OK)
-        return st;
-
-    bac_renderer *r = calloc(1, sizeof *r);
-    size_t npix = (size_t)width * (size_t)height * 4;
-    if (r) {
-        r->osbuf = malloc(npix);
-        r->pixels = calloc(npix, 1);
-    }
-    if (!r || !r->osbuf || !r->pixels)
-        OPEN_FAIL(bac_fail(err, BAC_ENOMEM, "render: out of memory for a %d x %d frame", width,
-                           height));
-    r->w = width;
-    r->h = height;
     const int attr[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0,
                         OSMESA_STENCIL_BITS, 0, OSMESA_ACCUM_BITS, 0,
                         OSMESA_PROFILE, OSMESA_CORE_PROFILE,
                         OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
     r->ctx = OSMesaCreateContextAttribs(attr, NULL);
     if (!r->ctx || !make_current(r))
-        OPEN_FAIL(bac_fail(err, BAC_EIO, "render: OSMesa cannot make an OpenGL 3.3 core "
-                                         "context (%d x %d RGBA)", width, height));
+        return bac_fail(err, BAC_EIO, "render: OSMesa cannot make an OpenGL 3.3 core "
+                                      "context (%d x %d RGBA)", r->w, r->h);
     const char *ver = (const char *)glGetString(GL_VERSION);
     int major = 0, minor = 0;
     if (!ver || sscanf(ver, "%d.%d", &major, &minor) != 2 || major * 10 + minor < 33)
-        OPEN_FAIL(bac_fail(err, BAC_EIO, "render: OpenGL 3.3 core needed, OSMesa gave '%s'",
-                           ver ? ver : "(none)"));
+        return bac_fail(err, BAC_EIO, "render: OpenGL 3.3 core needed, OSMesa gave '%s'",
+                        ver ? ver : "(none)");
     glGetIntegerv(GL_MAX_TEXTURE_SIZE, &r->max_tex);
+    return BAC_OK;
+}
 
+/* The three programs, each of shader_dir/NAME.vert and NAME.frag; the first
+ * failure stops (err says which file). */
+static bac_status open_programs(bac_renderer *r, const char *shader_dir, bac_err *err)
+{
     r->prog_field = program(shader_dir, "field", err);
     if (r->prog_field)
         r->prog_rod = program(shader_dir, "rod", err);
     if (r->prog_rod)
         r->prog_line = program(shader_dir, "line", err);
-    if (!r->prog_line)
-        OPEN_FAIL(BAC_EINPUT);
+    return r->prog_line ? BAC_OK : BAC_EINPUT;
+}
 
-    /* The colormap: n x 1 float texture, linear between rows. */
-    glGenTextures(1, &r->tex_cmap);
-    glBindTexture(GL_TEXTURE_2D, r->tex_cmap);
+/* A new 2D texture, left bound: linear between texels, clamped at the edges. */
+static GLuint new_texture(void)
+{
+    GLuint tex = 0;
+    glGenTextures(1, &tex);
+    glBindTexture(GL_TEXTURE_2D, tex);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
     glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
+    return tex;
+}
+
+/* The colormap, an ncmap x 1 float texture (linear between rows; its low end
+ * kept as the clear colour), and the field's texture, filled per frame. */
+static void open_textures(bac_renderer *r, const float *cmap, int ncmap)
+{
+    r->tex_cmap = new_texture();
     glPixelStorei(GL_UNPACK_ALIGNMENT, 1);
     glTexImage2D(GL_TEXTURE_2D, 0, GL_RGB32F, ncmap, 1, 0, GL_RGB, GL_FLOAT, cmap);
     memcpy(r->cmap_low, cmap, sizeof r->cmap_low);
-    free(cmap);
+    r->tex_field = new_texture();
+}
 
-    glGenTextures(1, &r->tex_field);
-    glBindTexture(GL_TEXTURE_2D, r->tex_field);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MIN_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_MAG_FILTER, GL_LINEAR);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_S, GL_CLAMP_TO_EDGE);
-    glTexParameteri(GL_TEXTURE_2D, GL_TEXTURE_WRAP_T, GL_CLAMP_TO_EDGE);
-
+/* The vertex arrays of the quads, the rods and the lines. */
+static void open_buffers(bac_renderer *r)
+{
     /* Quads: 4 vertices (x, y, u, v) as a triangle strip, refilled per use. */
     glGenVertexArrays(1, &r->vao_quad);
     glGenBuffers(1, &r->vbo_quad);
@@ -383,16 +360,61 @@ bac_status bac_render_open(bac_renderer **out, int width, int height, const char
     glEnableVertexAttribArray(1);
     glEnableVertexAttribArray(2);
     glBindVertexArray(0);
+}
 
-    GLenum e = glGetError();
-    if (e != GL_NO_ERROR) {
-        bac_render_free(r);
-        return bac_fail(err, BAC_EIO, "render: GL error 0x%x while setting up", (unsigned)e);
+bac_status bac_render_open(bac_renderer **out, int width, int height, const char *shader_dir,
+                           const char *colormap_csv, bac_err *err)
+{
+    *out = NULL;
+    if (width < 1 || width > BAC_RENDER_MAX_SIZE) {
+        return bac_fail(err, BAC_EINPUT, "render: width must be in 1..%d pixels, got %d",
+                        BAC_RENDER_MAX_SIZE, width);
+    }
+    if (height < 1 || height > BAC_RENDER_MAX_SIZE) {
+        return bac_fail(err, BAC_EINPUT, "render: height must be in 1..%d pixels, got %d",
+                        BAC_RENDER_MAX_SIZE, height);
+    }
+    if (!shader_dir || !*shader_dir || !colormap_csv || !*colormap_csv) {
+        return bac_fail(err, BAC_EINPUT, "render: no %s given",
+                        (!shader_dir || !*shader_dir) ? "shader folder" : "colormap file");
+    }
+    float *cmap = NULL;
+    int ncmap = 0;
+    bac_status st = load_cmap(colormap_csv, &cmap, &ncmap, err);
+    if (st != BAC_OK)
+        return st;
+
+    bac_renderer *r = calloc(1, sizeof *r);
+    size_t npix = (size_t)width * (size_t)height * 4;
+    if (r) {
+        r->osbuf = malloc(npix);
+        r->pixels = calloc(npix, 1);
+    }
+    if (!r || !r->osbuf || !r->pixels) {
+        st = bac_fail(err, BAC_ENOMEM, "render: out of memory for a %d x %d frame", width,
+                      height);
+    } else {
+        r->w = width;
+        r->h = height;
+        st = open_context(r, err);
+    }
+    if (st == BAC_OK)
+        st = open_programs(r, shader_dir, err);
+    if (st == BAC_OK) {
+        open_textures(r, cmap, ncmap);
+        open_buffers(r);
+        GLenum e = glGetError();
+        if (e != GL_NO_ERROR)
+            st = bac_fail(err, BAC_EIO, "render: GL error 0x%x while setting up", (unsigned)e);
+    }
+    free(cmap);
+    if (st != BAC_OK) {
+        bac_render_free(r); /* NULL, or as far as it got */
+        return st;
     }
     *out = r;
     return BAC_OK;
 }
-#undef OPEN_FAIL
 
 void bac_render_free(bac_renderer *r)
 {
