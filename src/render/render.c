@@ -520,6 +520,15 @@ static void lv_push(bac_renderer *r, double x, double y, double edge, double hw,
     r->lv_len += LV;
 }
 
+/* The unit normal (the segment's direction turned a quarter left) of the
+ * segment from point i to point i + 1. */
+static void segment_normal(const double *x, const double *z, int i, double *nx, double *nz)
+{
+    double dx = x[i + 1] - x[i], dz = z[i + 1] - z[i], l = hypot(dx, dz);
+    *nx = -dz / l;
+    *nz = dx / l;
+}
+
 /* A polyline run of n finite points (already relative to the view centre),
  * px world units per pixel, as mitred quads: each vertex is offset along the
  * bisector of its two segments' normals by hw / cos(half the turn), capped
@@ -536,16 +545,10 @@ static int push_run(bac_renderer *r, int n, const double *x, const double *z, do
     for (int i = 0; i < n; i++) {
         /* Normals of the segments before and after point i. */
         double nbx = 0, nbz = 0, nax = 0, naz = 0;
-        if (i > 0) {
-            double dx = x[i] - x[i - 1], dz = z[i] - z[i - 1], l = hypot(dx, dz);
-            nbx = -dz / l;
-            nbz = dx / l;
-        }
-        if (i < n - 1) {
-            double dx = x[i + 1] - x[i], dz = z[i + 1] - z[i], l = hypot(dx, dz);
-            nax = -dz / l;
-            naz = dx / l;
-        }
+        if (i > 0)
+            segment_normal(x, z, i - 1, &nbx, &nbz);
+        if (i < n - 1)
+            segment_normal(x, z, i, &nax, &naz);
         if (i == 0) {
             nbx = nax;
             nbz = naz;
@@ -680,32 +683,45 @@ static void draw_lines(bac_renderer *r, const float xform[4])
 
 /* ---- drawing ---- */
 
-bac_status bac_render_draw(bac_renderer *r, const bac_render_scene *s, bac_err *err)
+/* A frame's view: the centre, world units per pixel (the larger of the two,
+ * so the whole rectangle shows), and the maps to clip space from world
+ * coordinates relative to the centre and from pixels (lower left origin). */
+typedef struct {
+    double cx, cz, px;
+    float world[4], pixel[4];
+} view;
+
+static view view_of(const bac_renderer *r, const bac_render_scene *s)
 {
-    if (!r || !s)
-        return bac_fail(err, BAC_EINPUT, "render: no renderer or no scene");
-    bac_status st = check_scene(r, s, err);
-    if (st != BAC_OK)
-        return st;
-    if (!make_current(r))
-        return bac_fail(err, BAC_EIO, "render: cannot make the OSMesa context current");
+    view vw;
+    vw.cx = 0.5 * (s->x0 + s->x1);
+    vw.cz = 0.5 * (s->z0 + s->z1);
+    vw.px = fmax((s->x1 - s->x0) / r->w, (s->z1 - s->z0) / r->h);
+    const float world[4] = {(float)(2.0 / (vw.px * r->w)), (float)(2.0 / (vw.px * r->h)),
+                            0, 0};
+    const float pixel[4] = {2.0f / (float)r->w, 2.0f / (float)r->h, -1, -1};
+    memcpy(vw.world, world, sizeof world);
+    memcpy(vw.pixel, pixel, sizeof pixel);
+    return vw;
+}
 
-    /* The view: centre, world units per pixel (the larger of the two, so the
-     * whole rectangle shows), and the map from relative world to clip. */
-    double cx = 0.5 * (s->x0 + s->x1), cz = 0.5 * (s->z0 + s->z1);
-    double px = fmax((s->x1 - s->x0) / r->w, (s->z1 - s->z0) / r->h);
-    float world[4] = {(float)(2.0 / (px * r->w)), (float)(2.0 / (px * r->h)), 0, 0};
-    float pixel[4] = {2.0f / (float)r->w, 2.0f / (float)r->h, -1, -1};
-
+/* Clear to the colormap's low end; blend straight alpha over, keeping the
+ * frame's alpha at 1. */
+static void begin_frame(bac_renderer *r)
+{
     glViewport(0, 0, r->w, r->h);
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_CULL_FACE);
     glClearColor(r->cmap_low[0], r->cmap_low[1], r->cmap_low[2], 1);
     glClear(GL_COLOR_BUFFER_BIT);
-    /* Straight alpha over, keeping the frame's alpha at 1. */
     glEnable(GL_BLEND);
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+}
 
+/* The field program with the scene's range, the field texture on unit 0 and
+ * the colormap on unit 1: set once, for the field and the colour bar. */
+static void use_field_program(bac_renderer *r, const bac_render_scene *s)
+{
     float scale = s->vmax > s->vmin ? 1.0f / (s->vmax - s->vmin) : 0.0f;
     glUseProgram(r->prog_field);
     glUniform1i(glGetUniformLocation(r->prog_field, "u_field"), 0);
@@ -716,98 +732,120 @@ bac_status bac_render_draw(bac_renderer *r, const bac_render_scene *s, bac_err *
     glBindTexture(GL_TEXTURE_2D, r->tex_cmap);
     glActiveTexture(GL_TEXTURE0);
     glBindTexture(GL_TEXTURE_2D, r->tex_field);
+}
 
-    /* The field: copied with non-finite values set to vmin (a NaN would
-     * spread to its neighbours through the bilinear filter). */
-    if (s->field) {
-        size_t nn = (size_t)s->field_nx * (size_t)s->field_nz;
-        if (nn > r->field_cap) {
-            float *p = realloc(r->field_copy, nn * sizeof *p);
-            if (!p)
-                return bac_fail(err, BAC_ENOMEM, "render: out of memory for the field");
-            r->field_copy = p;
-            r->field_cap = nn;
-        }
-        for (size_t i = 0; i < nn; i++)
-            r->field_copy[i] = isfinite(s->field[i]) ? s->field[i] : s->vmin;
-        glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
-        glTexImage2D(GL_TEXTURE_2D, 0, GL_R32F, s->field_nx, s->field_nz, 0, GL_RED, GL_FLOAT,
-                     r->field_copy);
-        /* Texel centres on the nodes: u = (i + 1/2) / nx. */
-        float hx = (float)(0.5 * (s->x1 - s->x0)), hz = (float)(0.5 * (s->z1 - s->z0));
-        float u0 = 0.5f / s->field_nx, u1 = 1 - u0, v0 = 0.5f / s->field_nz, v1 = 1 - v0;
-        float q[16] = {-hx, -hz, u0, v0, hx, -hz, u1, v0, -hx, hz, u0, v1, hx, hz, u1, v1};
-        glUniform4fv(glGetUniformLocation(r->prog_field, "u_xform"), 1, world);
-        glUniform1i(glGetUniformLocation(r->prog_field, "u_ramp"), 0);
-        draw_quad(r, q);
+/* The field (if any) over the view rectangle: copied with non-finite values
+ * set to vmin (a NaN would spread to its neighbours through the bilinear
+ * filter). The field program is in use. */
+static bac_status draw_field(bac_renderer *r, const bac_render_scene *s, const view *vw,
+                             bac_err *err)
+{
+    if (!s->field)
+        return BAC_OK;
+    size_t nn = (size_t)s->field_nx * (size_t)s->field_nz;
+    if (nn > r->field_cap) {
+        float *p = realloc(r->field_copy, nn * sizeof *p);
+        if (!p)
+            return bac_fail(err, BAC_ENOMEM, "render: out of memory for the field");
+        r->field_copy = p;
+        r->field_cap = nn;
     }
+    for (size_t i = 0; i < nn; i++)
+        r->field_copy[i] = isfinite(s->field[i]) ? s->field[i] : s->vmin;
+    glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
+    glTexImage2D(GL_TEXTURE_2D, 0, GL_R32F, s->field_nx, s->field_nz, 0, GL_RED, GL_FLOAT,
+                 r->field_copy);
+    /* Texel centres on the nodes: u = (i + 1/2) / nx. */
+    float hx = (float)(0.5 * (s->x1 - s->x0)), hz = (float)(0.5 * (s->z1 - s->z0));
+    float u0 = 0.5f / s->field_nx, u1 = 1 - u0, v0 = 0.5f / s->field_nz, v1 = 1 - v0;
+    float q[16] = {-hx, -hz, u0, v0, hx, -hz, u1, v0, -hx, hz, u0, v1, hx, hz, u1, v1};
+    glUniform4fv(glGetUniformLocation(r->prog_field, "u_xform"), 1, vw->world);
+    glUniform1i(glGetUniformLocation(r->prog_field, "u_ramp"), 0);
+    draw_quad(r, q);
+    return BAC_OK;
+}
 
-    /* Lines under the rods, the rods, lines over them and the arrows. */
-    if (!push_lines(r, s, 0, cx, cz, px))
+/* The lines under the rods (over 0), or those over them and the arrows. */
+static bac_status draw_line_layer(bac_renderer *r, const bac_render_scene *s, int over,
+                                  const view *vw, bac_err *err)
+{
+    if (!push_lines(r, s, over, vw->cx, vw->cz, vw->px))
         return bac_fail(err, BAC_ENOMEM, "render: out of memory for lines");
-    draw_lines(r, world);
-    /* The rods. */
-    if (s->nrods > 0) {
-        size_t need = 4 * (size_t)s->nrods;
-        if (need > r->rod_cap) {
-            float *p = realloc(r->rod_data, need * sizeof *p);
-            if (!p)
-                return bac_fail(err, BAC_ENOMEM, "render: out of memory for %d rods", s->nrods);
-            r->rod_data = p;
-            r->rod_cap = need;
-        }
-        for (int k = 0; k < s->nrods; k++) {
-            double ax = s->rod_ax[k], az = s->rod_az[k], l = hypot(ax, az);
-            r->rod_data[4 * k + 0] = (float)(s->rod_x[k] - cx);
-            r->rod_data[4 * k + 1] = (float)(s->rod_z[k] - cz);
-            r->rod_data[4 * k + 2] = (float)(ax / l);
-            r->rod_data[4 * k + 3] = (float)(az / l);
-        }
-        glUseProgram(r->prog_rod);
-        glUniform4fv(glGetUniformLocation(r->prog_rod, "u_xform"), 1, world);
-        glUniform1f(glGetUniformLocation(r->prog_rod, "u_half_len"), (float)(0.5 * s->rod_length));
-        glUniform1f(glGetUniformLocation(r->prog_rod, "u_radius"), (float)s->rod_radius);
-        glUniform1f(glGetUniformLocation(r->prog_rod, "u_px"), (float)px);
-        glUniform3f(glGetUniformLocation(r->prog_rod, "u_color"), BAC_RENDER_ROD_R,
-                    BAC_RENDER_ROD_G, BAC_RENDER_ROD_B);
-        glUniform3f(glGetUniformLocation(r->prog_rod, "u_light"), -0.3f, 0.4f, 0.866f);
-        glBindVertexArray(r->vao_rod);
-        glBindBuffer(GL_ARRAY_BUFFER, r->vbo_rod);
-        glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(need * sizeof(float)), r->rod_data,
-                     GL_STREAM_DRAW);
-        glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, s->nrods);
+    draw_lines(r, vw->world);
+    return BAC_OK;
+}
+
+/* The rods, one instance each: centre relative to the view, unit axis. */
+static bac_status draw_rods(bac_renderer *r, const bac_render_scene *s, const view *vw,
+                            bac_err *err)
+{
+    if (s->nrods <= 0)
+        return BAC_OK;
+    size_t need = 4 * (size_t)s->nrods;
+    if (need > r->rod_cap) {
+        float *p = realloc(r->rod_data, need * sizeof *p);
+        if (!p)
+            return bac_fail(err, BAC_ENOMEM, "render: out of memory for %d rods", s->nrods);
+        r->rod_data = p;
+        r->rod_cap = need;
     }
-
-    if (!push_lines(r, s, 1, cx, cz, px))
-        return bac_fail(err, BAC_ENOMEM, "render: out of memory for lines");
-    draw_lines(r, world);
-
-    /* The colour bar, in pixels from the lower left corner. */
-    if (s->colorbar) {
-        double bw = fmax(8, r->w / 40.0), margin = fmax(6, r->w / 60.0);
-        double x1 = r->w - margin, x0 = x1 - bw, y0 = 0.15 * r->h, y1 = 0.85 * r->h;
-        /* v runs from 0 at the bottom to 1 at the top (u unused). */
-        float q[16] = {(float)x0, (float)y0, 0, 0, (float)x1, (float)y0, 0, 0,
-                       (float)x0, (float)y1, 0, 1, (float)x1, (float)y1, 0, 1};
-        glUseProgram(r->prog_field);
-        glUniform4fv(glGetUniformLocation(r->prog_field, "u_xform"), 1, pixel);
-        glUniform1i(glGetUniformLocation(r->prog_field, "u_ramp"), 1);
-        draw_quad(r, q);
-        r->lv_len = 0;
-        double fx[5] = {x0, x1, x1, x0, x0}, fy[5] = {y0, y0, y1, y1, y0};
-        int ok = push_run(r, 5, fx, fy, 1.0, 0.6, white);
-        for (int t = 0; t <= 4 && ok; t++) {
-            double y = y0 + (y1 - y0) * t / 4.0;
-            double tx[2] = {x0 - 0.6 * bw, x0}, ty[2] = {y, y};
-            ok = push_run(r, 2, tx, ty, 1.0, 0.6, white);
-        }
-        if (!ok)
-            return bac_fail(err, BAC_ENOMEM, "render: out of memory for the colour bar");
-        draw_lines(r, pixel);
+    for (int k = 0; k < s->nrods; k++) {
+        double ax = s->rod_ax[k], az = s->rod_az[k], l = hypot(ax, az);
+        r->rod_data[4 * k + 0] = (float)(s->rod_x[k] - vw->cx);
+        r->rod_data[4 * k + 1] = (float)(s->rod_z[k] - vw->cz);
+        r->rod_data[4 * k + 2] = (float)(ax / l);
+        r->rod_data[4 * k + 3] = (float)(az / l);
     }
-    glBindVertexArray(0);
+    glUseProgram(r->prog_rod);
+    glUniform4fv(glGetUniformLocation(r->prog_rod, "u_xform"), 1, vw->world);
+    glUniform1f(glGetUniformLocation(r->prog_rod, "u_half_len"), (float)(0.5 * s->rod_length));
+    glUniform1f(glGetUniformLocation(r->prog_rod, "u_radius"), (float)s->rod_radius);
+    glUniform1f(glGetUniformLocation(r->prog_rod, "u_px"), (float)vw->px);
+    glUniform3f(glGetUniformLocation(r->prog_rod, "u_color"), BAC_RENDER_ROD_R,
+                BAC_RENDER_ROD_G, BAC_RENDER_ROD_B);
+    glUniform3f(glGetUniformLocation(r->prog_rod, "u_light"), -0.3f, 0.4f, 0.866f);
+    glBindVertexArray(r->vao_rod);
+    glBindBuffer(GL_ARRAY_BUFFER, r->vbo_rod);
+    glBufferData(GL_ARRAY_BUFFER, (GLsizeiptr)(need * sizeof(float)), r->rod_data,
+                 GL_STREAM_DRAW);
+    glDrawArraysInstanced(GL_TRIANGLE_STRIP, 0, 4, s->nrods);
+    return BAC_OK;
+}
 
-    /* One frame, one read: finish, read bottom row first, flip. */
+/* The colour bar (if asked), in pixels from the lower left corner: the ramp,
+ * a white frame and five ticks on its left. */
+static bac_status draw_colorbar(bac_renderer *r, const bac_render_scene *s, const view *vw,
+                                bac_err *err)
+{
+    if (!s->colorbar)
+        return BAC_OK;
+    double bw = fmax(8, r->w / 40.0), margin = fmax(6, r->w / 60.0);
+    double x1 = r->w - margin, x0 = x1 - bw, y0 = 0.15 * r->h, y1 = 0.85 * r->h;
+    /* v runs from 0 at the bottom to 1 at the top (u unused). */
+    float q[16] = {(float)x0, (float)y0, 0, 0, (float)x1, (float)y0, 0, 0,
+                   (float)x0, (float)y1, 0, 1, (float)x1, (float)y1, 0, 1};
+    glUseProgram(r->prog_field);
+    glUniform4fv(glGetUniformLocation(r->prog_field, "u_xform"), 1, vw->pixel);
+    glUniform1i(glGetUniformLocation(r->prog_field, "u_ramp"), 1);
+    draw_quad(r, q);
+    r->lv_len = 0;
+    double fx[5] = {x0, x1, x1, x0, x0}, fy[5] = {y0, y0, y1, y1, y0};
+    int ok = push_run(r, 5, fx, fy, 1.0, 0.6, white);
+    for (int t = 0; t <= 4 && ok; t++) {
+        double y = y0 + (y1 - y0) * t / 4.0;
+        double tx[2] = {x0 - 0.6 * bw, x0}, ty[2] = {y, y};
+        ok = push_run(r, 2, tx, ty, 1.0, 0.6, white);
+    }
+    if (!ok)
+        return bac_fail(err, BAC_ENOMEM, "render: out of memory for the colour bar");
+    draw_lines(r, vw->pixel);
+    return BAC_OK;
+}
+
+/* One frame, one read: finish, read bottom row first, flip to top row
+ * first, set alpha to 255. */
+static bac_status read_frame(bac_renderer *r, bac_err *err)
+{
     glFinish();
     glPixelStorei(GL_PACK_ALIGNMENT, 1);
     glReadPixels(0, 0, r->w, r->h, GL_RGBA, GL_UNSIGNED_BYTE, r->pixels);
@@ -826,6 +864,35 @@ bac_status bac_render_draw(bac_renderer *r, const bac_render_scene *s, bac_err *
     for (size_t i = 3; i < row * (size_t)r->h; i += 4)
         r->pixels[i] = 255;
     return BAC_OK;
+}
+
+bac_status bac_render_draw(bac_renderer *r, const bac_render_scene *s, bac_err *err)
+{
+    if (!r || !s)
+        return bac_fail(err, BAC_EINPUT, "render: no renderer or no scene");
+    bac_status st = check_scene(r, s, err);
+    if (st != BAC_OK)
+        return st;
+    if (!make_current(r))
+        return bac_fail(err, BAC_EIO, "render: cannot make the OSMesa context current");
+    view vw = view_of(r, s);
+    begin_frame(r);
+    use_field_program(r, s);
+    /* Back to front: the field, the lines under the rods, the rods, the
+     * lines over them with the arrows, the colour bar. */
+    st = draw_field(r, s, &vw, err);
+    if (st == BAC_OK)
+        st = draw_line_layer(r, s, 0, &vw, err);
+    if (st == BAC_OK)
+        st = draw_rods(r, s, &vw, err);
+    if (st == BAC_OK)
+        st = draw_line_layer(r, s, 1, &vw, err);
+    if (st == BAC_OK)
+        st = draw_colorbar(r, s, &vw, err);
+    if (st != BAC_OK)
+        return st;
+    glBindVertexArray(0);
+    return read_frame(r, err);
 }
 
 const unsigned char *bac_render_pixels(const bac_renderer *r) { return r->pixels; }
