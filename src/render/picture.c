@@ -70,6 +70,75 @@ static void panel_free(panel *pn)
     bac_period_free(&pn->period);
 }
 
+/* Steps of the centre of mass's trajectory (TRAJ_STEPS + 1 points). */
+#define TRAJ_STEPS 200
+
+/* The mean frame of a period: the lab rotated by -thbar, origin at
+ * com(0) = 0; c, s the cosine and sine of thbar. */
+typedef struct {
+    double c, s;
+} mean_frame;
+
+/* Lab (x, z) -> mean frame: R(thbar)^T applied, R(th) = [[c, s], [-s, c]]. */
+static void to_mean(const mean_frame *m, double x, double z, double *ox, double *oz)
+{
+    *ox = m->c * x - m->s * z;
+    *oz = m->s * x + m->c * z;
+}
+
+/* The trajectory of the centre of mass from 0 to t (in T), in the lab frame
+ * (m NULL) or in the mean frame m: x in traj[0..TRAJ_STEPS], z after it. */
+static void com_trajectory(const bac_period *p, double t, const mean_frame *m, double *traj)
+{
+    for (int i = 0; i <= TRAJ_STEPS; i++) {
+        double x, z;
+        bac_instant_com(p, t * i / TRAJ_STEPS, &x, &z);
+        if (m) {
+            to_mean(m, x, z, &traj[i], &traj[TRAJ_STEPS + 1 + i]);
+        } else {
+            traj[i] = x;
+            traj[TRAJ_STEPS + 1 + i] = z;
+        }
+    }
+}
+
+/* The trajectory as drawn: red, over the rods (it lies inside the colony). */
+static bac_render_line trajectory_line(const double *traj)
+{
+    return (bac_render_line){.n = TRAJ_STEPS + 1, .x = traj, .z = traj + TRAJ_STEPS + 1,
+                             .rgb = {0.9f, 0.1f, 0.1f}, .width_px = 2.5f, .over_rods = 1};
+}
+
+/* The upper end of the speed colour range: robust (the field near the rods
+ * is large), fixed per frame. */
+static float speed_range(const float *speed, int n)
+{
+    float vmax = 0.0f;
+    for (int i = 0; i < n; i++)
+        if (isfinite(speed[i]) && speed[i] > vmax)
+            vmax = speed[i];
+    return vmax > 0 ? 0.6f * vmax : 1.0f;
+}
+
+/* The two arrows (tail x, z, vector dx, dz each): the velocity at the centre
+ * of mass, and the rotation at the last rod. */
+static void panel_arrows(const panel *pn, const bac_instant *in, double arrows[8])
+{
+    double sc = 0.25 * pn->half_h / fmax(hypot(in->U[0], in->U[1]), 1e-12);
+    double vlen = hypot(in->U[0], in->U[1]) * sc;
+    if (vlen > 0.5 * pn->half_h)
+        sc *= 0.5 * pn->half_h / vlen;
+    int last = in->nrods - 1;
+    double ex = -in->rod_az[last], ez = in->rod_ax[last]; /* across the rods (e'_z) */
+    double tipx = in->rod_x[last] + 0.1 * ex, tipz = in->rod_z[last] + 0.1 * ez;
+    /* rotation arrow: along the leading rod, its length the rate relative to
+     * the period's peak (a full-length arrow at Omega_max) */
+    double om = in->Omega / fmax(pn->period.Omega_max, 1e-12) * 0.35 * pn->half_h;
+    double a[8] = {in->com_x, in->com_z, in->U[0] * sc, in->U[1] * sc, tipx, tipz,
+                   om * in->rod_ax[last], om * in->rod_az[last]};
+    memcpy(arrows, a, sizeof a);
+}
+
 /* Draw the panel's colony at time t. */
 static bac_status panel_draw(panel *pn, double t, bac_picture_times *tm, bac_err *err)
 {
@@ -95,47 +164,26 @@ static bac_status panel_draw(panel *pn, double t, bac_picture_times *tm, bac_err
     if ((st = bac_streamlines_compute(&f, dsep, 0.5, dsep / 4.0, 400, &sl, err)))
         goto done;
     double c3 = bac_clock_seconds();
-    /* the trajectory of the centre of mass from t = 0 */
-    int nt = 200;
-    traj = malloc(2 * (size_t)(nt + 1) * sizeof *traj);
+    traj = malloc(2 * (size_t)(TRAJ_STEPS + 1) * sizeof *traj);
     lines = malloc((size_t)(sl.count + 1) * sizeof *lines);
     if (!traj || !lines) {
         st = bac_fail(err, BAC_ENOMEM, "render: out of memory");
         goto done;
     }
-    for (int i = 0; i <= nt; i++)
-        bac_instant_com(&pn->period, t * i / nt, &traj[i], &traj[nt + 1 + i]);
+    /* white streamlines under the rods, then the trajectory from t = 0 */
+    com_trajectory(&pn->period, t, NULL, traj);
     for (int i = 0; i < sl.count; i++)
         lines[i] = (bac_render_line){.n = sl.lines[i].n, .x = sl.lines[i].x,
                                      .z = sl.lines[i].z, .rgb = {1.0f, 1.0f, 1.0f},
                                      .width_px = 1.2f, .over_rods = 0};
-    lines[sl.count] = (bac_render_line){.n = nt + 1, .x = traj, .z = traj + nt + 1,
-                                        .rgb = {0.9f, 0.1f, 0.1f}, .width_px = 2.5f,
-                                        .over_rods = 1};
-    /* speed colour range: robust upper end (the field near the rods is
-     * large), fixed per frame */
-    float vmax = 0.0f;
-    for (int i = 0; i < nx * nz; i++)
-        if (isfinite(f.speed[i]) && f.speed[i] > vmax)
-            vmax = f.speed[i];
-    vmax = vmax > 0 ? 0.6f * vmax : 1.0f;
-    /* arrows: velocity at the centre of mass; rotation at the last rod */
-    double sc = 0.25 * pn->half_h / fmax(hypot(in.U[0], in.U[1]), 1e-12);
-    double vlen = hypot(in.U[0], in.U[1]) * sc;
-    if (vlen > 0.5 * pn->half_h)
-        sc *= 0.5 * pn->half_h / vlen;
-    int last = in.nrods - 1;
-    double ex = -in.rod_az[last], ez = in.rod_ax[last]; /* across the rods (e'_z) */
-    double tipx = in.rod_x[last] + 0.1 * ex, tipz = in.rod_z[last] + 0.1 * ez;
-    /* rotation arrow: along the leading rod, its length the rate relative to
-     * the period's peak (a full-length arrow at Omega_max) */
-    double om = in.Omega / fmax(pn->period.Omega_max, 1e-12) * 0.35 * pn->half_h;
-    double arrows[8] = {cx, cz, in.U[0] * sc, in.U[1] * sc, tipx, tipz, om * in.rod_ax[last],
-                        om * in.rod_az[last]};
+    lines[sl.count] = trajectory_line(traj);
+    double arrows[8];
+    panel_arrows(pn, &in, arrows);
     float argb[6] = {0.2f, 0.9f, 0.3f, 1.0f, 0.6f, 0.1f};
     bac_render_scene rs = {
         .x0 = x0, .x1 = x1, .z0 = z0, .z1 = z1,
-        .field_nx = nx, .field_nz = nz, .field = f.speed, .vmin = 0.0f, .vmax = vmax,
+        .field_nx = nx, .field_nz = nz, .field = f.speed, .vmin = 0.0f,
+        .vmax = speed_range(f.speed, nx * nz),
         .nrods = in.nrods, .rod_x = in.rod_x, .rod_z = in.rod_z, .rod_ax = in.rod_ax,
         .rod_az = in.rod_az, .rod_length = in.rod_length, .rod_radius = in.rod_radius,
         .nlines = sl.count + 1, .lines = lines,
@@ -157,7 +205,6 @@ done:
     bac_instant_free(&in);
     return st;
 }
-
 
 bac_picture *bac_picture_new(const bac_scene *scene, int width, int height,
                              const char *shader_dir, const char *colormap_csv, bac_err *err)
@@ -207,107 +254,125 @@ void bac_picture_symmetric_instants(const bac_scene *scene, double tm[2], double
     }
 }
 
-bac_status bac_picture_chrono(bac_picture *pn, int instants, bac_err *err)
+/* A chronophotograph's overlaid instants, in the mean frame. */
+typedef struct {
+    int N, M;                      /* rods per instant; instants, the last 4 marked */
+    double *rx, *rz, *ax, *az;     /* rod centres and axes, N * M each, instant-major */
+    double lo_x, hi_x, lo_z, hi_z; /* what the rods cover (ends along x, centres along z) */
+    double rod_len, rod_rad;
+    double mark_x[4][2], mark_z[4][2]; /* each mark as a two-point line */
+} chrono;
+
+/* The chronophotograph's times (in T): `instants` evenly over the period,
+ * then the two mirror-symmetric and the two centrally symmetric instants. */
+static void chrono_times(const bac_scene *scene, int instants, double *times)
 {
-    const bac_period *p = &pn->period;
-    const int N = pn->scene.nrods;
     double tm[2], tc[2];
-    bac_picture_symmetric_instants(&pn->scene, tm, tc);
-    int M = instants + 4;
-    double *times = malloc((size_t)M * sizeof *times);
-    double *rods = malloc(4 * (size_t)N * M * sizeof *rods);
-    double *marks = malloc(16 * sizeof *marks); /* 4 marks, two end points each */
-    bac_render_line lines[5];
-    int nt = 200;
-    double *traj = malloc(2 * (size_t)(nt + 1) * sizeof *traj);
-    bac_status st = BAC_OK;
-    if (!times || !rods || !marks || !traj) {
-        st = bac_fail(err, BAC_ENOMEM, "render: out of memory");
-        goto done;
-    }
+    bac_picture_symmetric_instants(scene, tm, tc);
     for (int j = 0; j < instants; j++)
         times[j] = (double)j / instants;
     times[instants] = tm[0];
     times[instants + 1] = tm[1];
     times[instants + 2] = tc[0];
     times[instants + 3] = tc[1];
-    /* the mean frame: rotate the lab by -thbar, origin at com(0) = 0 */
-    double thb = atan2(p->e_z[0], p->e_z[1]), c = cos(thb), s = sin(thb);
-    /* lab (x, z) -> mean frame: R(thbar)^T applied, R(th) = [[c, s], [-s, c]] */
-#define TO_MEAN(X, Z, OX, OZ)                                                              \
-    do {                                                                                   \
-        double x_ = (X), z_ = (Z);                                                         \
-        OX = c * x_ - s * z_;                                                              \
-        OZ = s * x_ + c * z_;                                                              \
-    } while (0)
-    double *rx = rods, *rz = rods + (size_t)N * M, *ax = rz + (size_t)N * M, *az = ax + (size_t)N * M;
-    double lo_x = 1e30, hi_x = -1e30, lo_z = 1e30, hi_z = -1e30;
-    double rod_len = 0, rod_rad = 0;
-    for (int j = 0; j < M; j++) {
+}
+
+/* The rods of every instant in the mean frame mf, what they cover, and for
+ * each of the last 4 instants its mark through the centre of mass along the
+ * first rod: a mirror axis (the first two), or a short bar at the centre. */
+static bac_status chrono_poses(const panel *pn, const double *times, const mean_frame *mf,
+                               chrono *ch, bac_err *err)
+{
+    const int N = ch->N, instants = ch->M - 4;
+    ch->lo_x = 1e30, ch->hi_x = -1e30, ch->lo_z = 1e30, ch->hi_z = -1e30;
+    ch->rod_len = 0, ch->rod_rad = 0;
+    for (int j = 0; j < ch->M; j++) {
         bac_instant in;
-        if ((st = bac_instant_at(&pn->scene, p, times[j], &in, err)))
-            goto done;
-        rod_len = in.rod_length;
-        rod_rad = in.rod_radius;
+        bac_status st = bac_instant_at(&pn->scene, &pn->period, times[j], &in, err);
+        if (st)
+            return st;
+        ch->rod_len = in.rod_length;
+        ch->rod_rad = in.rod_radius;
         for (int n = 0; n < N; n++) {
             size_t q = (size_t)j * N + n;
-            TO_MEAN(in.rod_x[n], in.rod_z[n], rx[q], rz[q]);
-            TO_MEAN(in.rod_ax[n], in.rod_az[n], ax[q], az[q]);
-            lo_x = fmin(lo_x, rx[q] - 0.5 * rod_len);
-            hi_x = fmax(hi_x, rx[q] + 0.5 * rod_len);
-            lo_z = fmin(lo_z, rz[q]);
-            hi_z = fmax(hi_z, rz[q]);
+            to_mean(mf, in.rod_x[n], in.rod_z[n], &ch->rx[q], &ch->rz[q]);
+            to_mean(mf, in.rod_ax[n], in.rod_az[n], &ch->ax[q], &ch->az[q]);
+            ch->lo_x = fmin(ch->lo_x, ch->rx[q] - 0.5 * ch->rod_len);
+            ch->hi_x = fmax(ch->hi_x, ch->rx[q] + 0.5 * ch->rod_len);
+            ch->lo_z = fmin(ch->lo_z, ch->rz[q]);
+            ch->hi_z = fmax(ch->hi_z, ch->rz[q]);
         }
-        if (j >= instants) { /* marks: a mirror axis, or a cross at the centre */
-            double *m = marks + 4 * (j - instants);
+        if (j >= instants) {
+            int k = j - instants;
             double mx, mz, ux, uz;
-            TO_MEAN(in.com_x, in.com_z, mx, mz);
-            TO_MEAN(in.rod_ax[0], in.rod_az[0], ux, uz);
-            double hl = j < instants + 2 ? 0.5 * rod_len + 0.6 : 0.25;
-            m[0] = mx - hl * ux;
-            m[1] = mz - hl * uz;
-            m[2] = mx + hl * ux;
-            m[3] = mz + hl * uz;
+            to_mean(mf, in.com_x, in.com_z, &mx, &mz);
+            to_mean(mf, in.rod_ax[0], in.rod_az[0], &ux, &uz);
+            double hl = k < 2 ? 0.5 * ch->rod_len + 0.6 : 0.25;
+            ch->mark_x[k][0] = mx - hl * ux;
+            ch->mark_z[k][0] = mz - hl * uz;
+            ch->mark_x[k][1] = mx + hl * ux;
+            ch->mark_z[k][1] = mz + hl * uz;
         }
         bac_instant_free(&in);
     }
-    for (int i = 0; i <= nt; i++) {
-        double x, z;
-        bac_instant_com(p, (double)i / nt, &x, &z);
-        TO_MEAN(x, z, traj[i], traj[nt + 1 + i]);
-    }
-#undef TO_MEAN
-    double lx[4][2], lz[4][2]; /* each mark as a two-point line */
-    for (int k = 0; k < 4; k++) {
-        lx[k][0] = marks[4 * k];
-        lz[k][0] = marks[4 * k + 1];
-        lx[k][1] = marks[4 * k + 2];
-        lz[k][1] = marks[4 * k + 3];
-    }
-    lines[0] = (bac_render_line){.n = nt + 1, .x = traj, .z = traj + nt + 1,
-                                 .rgb = {0.9f, 0.1f, 0.1f}, .width_px = 2.5f, .over_rods = 1};
-    for (int k = 0; k < 4; k++)
-        lines[1 + k] = (bac_render_line){.n = 2, .x = lx[k], .z = lz[k],
-                                         .rgb = {k < 2 ? 0.2f : 1.0f, k < 2 ? 0.9f : 0.2f, 1.0f},
-                                         .width_px = 3.0f, .over_rods = 1};
-    double cxv = 0.5 * (lo_x + hi_x), czv = 0.5 * (lo_z + hi_z);
-    int W = bac_render_width(pn->r), H = bac_render_height(pn->r);
-    double hw = 0.55 * (hi_x - lo_x) + 0.3, hh = 0.55 * (hi_z - lo_z) + 0.3;
+    return BAC_OK;
+}
+
+/* The view: what the rods cover with a margin, widened to the frame's
+ * aspect (W x H pixels). */
+static void chrono_view(const chrono *ch, int W, int H, bac_render_scene *rs)
+{
+    double cxv = 0.5 * (ch->lo_x + ch->hi_x), czv = 0.5 * (ch->lo_z + ch->hi_z);
+    double hw = 0.55 * (ch->hi_x - ch->lo_x) + 0.3, hh = 0.55 * (ch->hi_z - ch->lo_z) + 0.3;
     if (hw / hh < (double)W / H)
         hw = hh * W / H;
     else
         hh = hw * H / W;
+    rs->x0 = cxv - hw;
+    rs->x1 = cxv + hw;
+    rs->z0 = czv - hh;
+    rs->z1 = czv + hh;
+}
+
+bac_status bac_picture_chrono(bac_picture *pn, int instants, bac_err *err)
+{
+    const bac_period *p = &pn->period;
+    const int N = pn->scene.nrods, M = instants + 4;
+    double *times = malloc((size_t)M * sizeof *times);
+    double *rods = malloc(4 * (size_t)N * M * sizeof *rods);
+    double *traj = malloc(2 * (size_t)(TRAJ_STEPS + 1) * sizeof *traj);
+    bac_status st = BAC_OK;
+    if (!times || !rods || !traj) {
+        st = bac_fail(err, BAC_ENOMEM, "render: out of memory");
+        goto done;
+    }
+    chrono_times(&pn->scene, instants, times);
+    /* the mean frame: rotate the lab by -thbar, origin at com(0) = 0 */
+    double thb = atan2(p->e_z[0], p->e_z[1]);
+    mean_frame mf = {cos(thb), sin(thb)};
+    chrono ch = {.N = N, .M = M, .rx = rods};
+    ch.rz = ch.rx + (size_t)N * M;
+    ch.ax = ch.rz + (size_t)N * M;
+    ch.az = ch.ax + (size_t)N * M;
+    if ((st = chrono_poses(pn, times, &mf, &ch, err)))
+        goto done;
+    com_trajectory(p, 1.0, &mf, traj);
+    bac_render_line lines[5];
+    lines[0] = trajectory_line(traj);
+    for (int k = 0; k < 4; k++) /* cyan axes, then magenta bars */
+        lines[1 + k] = (bac_render_line){.n = 2, .x = ch.mark_x[k], .z = ch.mark_z[k],
+                                         .rgb = {k < 2 ? 0.2f : 1.0f, k < 2 ? 0.9f : 0.2f, 1.0f},
+                                         .width_px = 3.0f, .over_rods = 1};
     bac_render_scene rs = {
-        .x0 = cxv - hw, .x1 = cxv + hw, .z0 = czv - hh, .z1 = czv + hh,
-        .nrods = N * M, .rod_x = rx, .rod_z = rz, .rod_ax = ax, .rod_az = az,
-        .rod_length = rod_len, .rod_radius = rod_rad,
+        .nrods = N * M, .rod_x = ch.rx, .rod_z = ch.rz, .rod_ax = ch.ax, .rod_az = ch.az,
+        .rod_length = ch.rod_len, .rod_radius = ch.rod_rad,
         .nlines = 5, .lines = lines,
     };
+    chrono_view(&ch, bac_render_width(pn->r), bac_render_height(pn->r), &rs);
     st = bac_render_draw(pn->r, &rs, err);
 done:
     free(times);
     free(rods);
-    free(marks);
     free(traj);
     return st;
 }
