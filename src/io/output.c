@@ -101,6 +101,75 @@ bac_status bac_out_write_atomic(const char *dir, const char *name, const char *d
 
 static json_t *real_or_null(double v) { return isfinite(v) ? json_real(v) : json_null(); }
 
+/* The units of the summary's numbers. */
+static json_t *summary_units(void)
+{
+    json_t *units = json_object();
+    json_object_set_new(units, "length", json_string("L_c = N h"));
+    json_object_set_new(units, "time", json_string("T"));
+    json_object_set_new(units, "velocity", json_string("L_c/T"));
+    json_object_set_new(units, "Omega_max", json_string("1/T"));
+    json_object_set_new(units, "power", json_string("mu L_c^3/T^2"));
+    json_object_set_new(units, "blob_layout", json_string("h"));
+    return units;
+}
+
+/* What makes the run reproducible: program, command, solver, sizes,
+ * threads, BLAS, the blob layout's rule and its friction error. */
+static json_t *summary_run(const bac_period *p, const bac_provenance *prov)
+{
+    json_t *run = json_object();
+    json_object_set_new(run, "program", json_string("bacillaria"));
+    json_object_set_new(run, "version", json_string(BAC_VERSION));
+    json_object_set_new(run, "commit", json_string(BAC_GIT));
+    if (prov && prov->command)
+        json_object_set_new(run, "command", json_string(prov->command));
+    json_object_set_new(run, "solver", json_string(bac_solver_description(p->method, p->mixed)));
+    if (p->method == BAC_METHOD_ITERATIVE) {
+        json_object_set_new(run, "cg_tolerance", json_real(p->tol));
+        json_object_set_new(run, "cg_iterations_mean", json_real(p->iterations_mean));
+        json_object_set_new(run, "cg_iterations_max", json_integer(p->iterations_max));
+    }
+    json_object_set_new(run, "path", json_string(p->planar ? "planar (x, z block)" : "3D"));
+    json_object_set_new(run, "blobs", json_integer(p->blobs));
+    json_object_set_new(run, "unknowns", json_integer(p->unknowns));
+    json_object_set_new(run, "solves", json_integer(p->solves));
+    json_object_set_new(run, "half_period_symmetry", json_boolean(p->solves * 2 == p->samples));
+    json_object_set_new(run, "threads", json_integer(p->threads));
+    json_object_set_new(run, "parallel", json_string(bac_parallel_name(p->parallel)));
+    json_object_set_new(run, "blas", json_string(openblas_get_config()));
+    json_object_set_new(run, "blas_core", json_string(openblas_get_corename()));
+    json_object_set_new(run, "layout_rule", json_string(bac_layout_rule_name(p->layout.rule)));
+    /* (blob - cylinder) / cylinder friction; null outside the reference */
+    json_t *fe = json_object();
+    json_object_set_new(fe, "par", real_or_null(p->layout.err_par));
+    json_object_set_new(fe, "perp", real_or_null(p->layout.err_perp));
+    json_object_set_new(fe, "rot", real_or_null(p->layout.err_rot));
+    json_object_set_new(run, "layout_friction_error", fe);
+    json_object_set_new(run, "t_Omega_max", json_real(p->t_Omega_max));
+    return run;
+}
+
+/* o as JSON text, keys in order, 17 digits, with a final newline
+ * (malloc'd), or NULL; o is released either way. */
+static char *dump_text(json_t *o)
+{
+    char *text = json_dumps(o, JSON_INDENT(2) | JSON_PRESERVE_ORDER | JSON_REAL_PRECISION(17));
+    json_decref(o);
+    if (!text)
+        return NULL;
+    /* jansson's allocator is malloc by default; add the final newline. */
+    size_t n = strlen(text);
+    char *out = realloc(text, n + 2);
+    if (!out) {
+        free(text);
+        return NULL;
+    }
+    out[n] = '\n';
+    out[n + 1] = '\0';
+    return out;
+}
+
 char *bac_summary_json(const bac_period *p, const bac_provenance *prov)
 {
     const bac_scene *s = &p->scene;
@@ -131,61 +200,9 @@ char *bac_summary_json(const bac_period *p, const bac_provenance *prov)
     json_object_set_new(o, "blob_radius", json_real(p->layout.blob_radius));
     json_object_set_new(o, "blob_spacing", json_real(p->layout.blob_spacing));
     json_object_set_new(o, "wall_seconds", json_real(p->wall_seconds));
-
-    json_t *units = json_object();
-    json_object_set_new(units, "length", json_string("L_c = N h"));
-    json_object_set_new(units, "time", json_string("T"));
-    json_object_set_new(units, "velocity", json_string("L_c/T"));
-    json_object_set_new(units, "Omega_max", json_string("1/T"));
-    json_object_set_new(units, "power", json_string("mu L_c^3/T^2"));
-    json_object_set_new(units, "blob_layout", json_string("h"));
-    json_object_set_new(o, "units", units);
-
-    json_t *run = json_object();
-    json_object_set_new(run, "program", json_string("bacillaria"));
-    json_object_set_new(run, "version", json_string(BAC_VERSION));
-    json_object_set_new(run, "commit", json_string(BAC_GIT));
-    if (prov && prov->command)
-        json_object_set_new(run, "command", json_string(prov->command));
-    json_object_set_new(run, "solver", json_string(bac_solver_description(p->method, p->mixed)));
-    if (p->method == BAC_METHOD_ITERATIVE) {
-        json_object_set_new(run, "cg_tolerance", json_real(p->tol));
-        json_object_set_new(run, "cg_iterations_mean", json_real(p->iterations_mean));
-        json_object_set_new(run, "cg_iterations_max", json_integer(p->iterations_max));
-    }
-    json_object_set_new(run, "path", json_string(p->planar ? "planar (x, z block)" : "3D"));
-    json_object_set_new(run, "blobs", json_integer(p->blobs));
-    json_object_set_new(run, "unknowns", json_integer(p->unknowns));
-    json_object_set_new(run, "solves", json_integer(p->solves));
-    json_object_set_new(run, "half_period_symmetry", json_boolean(p->solves * 2 == p->samples));
-    json_object_set_new(run, "threads", json_integer(p->threads));
-    json_object_set_new(run, "parallel", json_string(bac_parallel_name(p->parallel)));
-    json_object_set_new(run, "blas", json_string(openblas_get_config()));
-    json_object_set_new(run, "blas_core", json_string(openblas_get_corename()));
-    json_object_set_new(run, "layout_rule", json_string(bac_layout_rule_name(p->layout.rule)));
-    /* (blob - cylinder) / cylinder friction; null outside the reference */
-    json_t *fe = json_object();
-    json_object_set_new(fe, "par", real_or_null(p->layout.err_par));
-    json_object_set_new(fe, "perp", real_or_null(p->layout.err_perp));
-    json_object_set_new(fe, "rot", real_or_null(p->layout.err_rot));
-    json_object_set_new(run, "layout_friction_error", fe);
-    json_object_set_new(run, "t_Omega_max", json_real(p->t_Omega_max));
-    json_object_set_new(o, "run", run);
-
-    char *text = json_dumps(o, JSON_INDENT(2) | JSON_PRESERVE_ORDER | JSON_REAL_PRECISION(17));
-    json_decref(o);
-    if (!text)
-        return NULL;
-    /* jansson's allocator is malloc by default; add the final newline. */
-    size_t n = strlen(text);
-    char *out = realloc(text, n + 2);
-    if (!out) {
-        free(text);
-        return NULL;
-    }
-    out[n] = '\n';
-    out[n + 1] = '\0';
-    return out;
+    json_object_set_new(o, "units", summary_units());
+    json_object_set_new(o, "run", summary_run(p, prov));
+    return dump_text(o);
 }
 
 char *bac_timeseries_csv(const bac_period *p, size_t *len)
