@@ -196,66 +196,54 @@ static void pop_points(ctx *c, size_t from)
     }
 }
 
-/* Trace the line through seed (sx, sz); *accepted says whether it was
- * kept (appended to c->lines). Fails only for memory. */
-static bac_status trace(ctx *c, double sx, double sz, int *accepted, bac_err *err)
+/* One half of the line through the seed (sx, sz): forward (sign +1) or
+ * backward (-1), every point stored under `line` with arc coordinate
+ * s = sign k h and pushed onto b. Forward (closed not NULL), it watches for
+ * the return to the seed: once back within dtest of it, farther than two
+ * self windows along, its own points no longer stop it, and at the closest
+ * approach it stops with *closed = 1. 0 for out of memory. */
+static int trace_half(ctx *c, double sx, double sz, int line, double sign, buf2 *b,
+                      int *closed)
 {
-    int line = c->count;
-    size_t start = c->np;
-    *accepted = 0;
-    c->fw.n = c->bw.n = 0;
-    if (!store_point(c, sx, sz, line, 0.0))
-        goto nomem;
-
-    /* Forward, watching for the return to the seed. */
-    int closed = 0, closing = 0;
+    int closing = 0;
     double x = sx, z = sz, s = 0.0, dprev = 0.0;
     for (size_t k = 0; k < c->max_steps; k++) {
         double xn, zn;
-        if (!rk4(c, x, z, 1.0, &xn, &zn))
+        if (!rk4(c, x, z, sign, &xn, &zn))
             break;
-        s += c->h;
-        double ds = hypot(xn - sx, zn - sz);
-        if (closing) {
-            if (ds >= dprev) {
-                closed = 1;
-                break;
+        s += sign * c->h;
+        double ds = 0.0;
+        if (closed) {
+            ds = hypot(xn - sx, zn - sz);
+            if (closing) {
+                if (ds >= dprev) {
+                    *closed = 1;
+                    break;
+                }
+            } else if (s > 2.0 * c->selfwin && ds < c->dtest) {
+                closing = 1;
             }
-        } else if (s > 2.0 * c->selfwin && ds < c->dtest) {
-            closing = 1;
         }
         if (near(c, xn, zn, c->dtest, line, s, !closing))
             break;
-        if (!store_point(c, xn, zn, line, s) || !buf_push(&c->fw, xn, zn))
-            goto nomem;
+        if (!store_point(c, xn, zn, line, s) || !buf_push(b, xn, zn))
+            return 0;
         x = xn, z = zn, dprev = ds;
     }
-    if (!closed) {
-        x = sx, z = sz, s = 0.0;
-        for (size_t k = 0; k < c->max_steps; k++) {
-            double xn, zn;
-            if (!rk4(c, x, z, -1.0, &xn, &zn))
-                break;
-            s -= c->h;
-            if (near(c, xn, zn, c->dtest, line, s, 1))
-                break;
-            if (!store_point(c, xn, zn, line, s) || !buf_push(&c->bw, xn, zn))
-                goto nomem;
-            x = xn, z = zn;
-        }
-    }
+    return 1;
+}
 
-    size_t n = c->bw.n + 1 + c->fw.n + (size_t)closed;
-    if (n < 3) {
-        pop_points(c, start);
-        return BAC_OK;
-    }
+/* The traced line, n points, appended to c->lines: the backward half
+ * reversed, the seed, the forward half, and the seed again if closed.
+ * 0 for out of memory. */
+static int keep_line(ctx *c, size_t n, double sx, double sz, int closed)
+{
     if (n > INT32_MAX)
-        goto nomem;
+        return 0;
     size_t capl = (size_t)c->capl;
     void *pl = c->lines;
     if (!grow(&pl, &capl, (size_t)c->count + 1, sizeof(bac_polyline)))
-        goto nomem;
+        return 0;
     c->lines = pl;
     c->capl = (int)capl;
     bac_polyline *L = &c->lines[c->count];
@@ -265,7 +253,7 @@ static bac_status trace(ctx *c, double sx, double sz, int *accepted, bac_err *er
     if (L->x == NULL || L->z == NULL) {
         free(L->x);
         free(L->z);
-        goto nomem;
+        return 0;
     }
     size_t m = 0;
     for (size_t k = c->bw.n; k-- > 0; m++)
@@ -276,6 +264,28 @@ static bac_status trace(ctx *c, double sx, double sz, int *accepted, bac_err *er
     if (closed)
         L->x[m] = sx, L->z[m] = sz;
     c->count++;
+    return 1;
+}
+
+/* Trace the line through seed (sx, sz); *accepted says whether it was
+ * kept (appended to c->lines). Fails only for memory. */
+static bac_status trace(ctx *c, double sx, double sz, int *accepted, bac_err *err)
+{
+    int line = c->count, closed = 0;
+    size_t start = c->np;
+    *accepted = 0;
+    c->fw.n = c->bw.n = 0;
+    if (!store_point(c, sx, sz, line, 0.0) ||
+        !trace_half(c, sx, sz, line, 1.0, &c->fw, &closed) ||
+        (!closed && !trace_half(c, sx, sz, line, -1.0, &c->bw, NULL)))
+        goto nomem;
+    size_t n = c->bw.n + 1 + c->fw.n + (size_t)closed;
+    if (n < 3) {
+        pop_points(c, start);
+        return BAC_OK;
+    }
+    if (!keep_line(c, n, sx, sz, closed))
+        goto nomem;
     *accepted = 1;
     return BAC_OK;
 nomem:
@@ -303,11 +313,11 @@ static void ctx_free(ctx *c)
     free(c->bw.z);
 }
 
-bac_status bac_streamlines_compute(const bac_field *f, double dsep, double dtest_ratio,
-                                   double step, int max_lines, bac_streamlines *out,
-                                   bac_err *err)
+/* The arguments within the ranges of streamlines.h (err names the first
+ * that is not). */
+static bac_status check_args(const bac_field *f, double dsep, double dtest_ratio, double step,
+                             int max_lines, bac_err *err)
 {
-    memset(out, 0, sizeof *out);
     if (f == NULL || f->ux == NULL || f->uz == NULL || f->nx < 2 || f->nz < 2)
         return bac_fail(err, BAC_EINPUT, "streamlines: the field is empty (no bac_field_new?)");
     if (!(isfinite(dsep) && dsep > 0.0))
@@ -321,39 +331,114 @@ bac_status bac_streamlines_compute(const bac_field *f, double dsep, double dtest
     if (max_lines < 1)
         return bac_fail(err, BAC_EINPUT, "streamlines: max_lines must be >= 1, got %d",
                         max_lines);
+    return BAC_OK;
+}
 
-    ctx c;
-    memset(&c, 0, sizeof c);
-    c.f = f;
-    c.xmin = f->x0;
-    c.zmin = f->z0;
-    c.xmax = f->x0 + (f->nx - 1) * f->dx;
-    c.zmax = f->z0 + (f->nz - 1) * f->dz;
-    double lx = c.xmax - c.xmin, lz = c.zmax - c.zmin;
+/* c zeroed, then its domain (the field's node rectangle), background grid
+ * and distances; nothing allocated. BAC_EINPUT when dsep makes too many
+ * background cells. */
+static bac_status ctx_init(ctx *c, const bac_field *f, double dsep, double dtest_ratio,
+                           double step, bac_err *err)
+{
+    memset(c, 0, sizeof *c);
+    c->f = f;
+    c->xmin = f->x0;
+    c->zmin = f->z0;
+    c->xmax = f->x0 + (f->nx - 1) * f->dx;
+    c->zmax = f->z0 + (f->nz - 1) * f->dz;
+    double lx = c->xmax - c->xmin, lz = c->zmax - c->zmin;
     double ncx = floor(lx / dsep) + 1.0, ncz = floor(lz / dsep) + 1.0;
     if (ncx * ncz > MAX_CELLS)
         return bac_fail(err, BAC_EINPUT,
                         "streamlines: dsep = %g is too small for a %g x %g domain "
                         "(%.3g background cells, at most %.3g)",
                         dsep, lx, lz, ncx * ncz, MAX_CELLS);
-    c.ncx = (int)ncx;
-    c.ncz = (int)ncz;
-    c.dsep = dsep;
-    c.dtest = dtest_ratio * dsep;
-    c.h = step;
-    c.selfwin = 2.0 * c.dtest;
+    c->ncx = (int)ncx;
+    c->ncz = (int)ncz;
+    c->dsep = dsep;
+    c->dtest = dtest_ratio * dsep;
+    c->h = step;
+    c->selfwin = 2.0 * c->dtest;
     /* Safety cap only: evenly spaced lines cannot be longer in total than
      * about area / dtest plus the boundary. */
-    double steps = 2.0 * lx * lz / (c.dtest * step) + 4.0 * (lx + lz) / step + 16.0;
-    c.max_steps = steps < 1e9 ? (size_t)steps : (size_t)1e9;
+    double steps = 2.0 * lx * lz / (c->dtest * step) + 4.0 * (lx + lz) / step + 16.0;
+    c->max_steps = steps < 1e9 ? (size_t)steps : (size_t)1e9;
+    return BAC_OK;
+}
 
-    size_t m = (size_t)f->nx * (size_t)f->nz, kfast = 0;
+/* The grid's largest speed (0 where nothing flows; NaN never wins), and in
+ * *kfast the first node that has it. */
+static double fastest_node(const bac_field *f, size_t *kfast)
+{
+    size_t m = (size_t)f->nx * (size_t)f->nz;
     double vmax = 0.0;
+    *kfast = 0;
     for (size_t k = 0; k < m; k++) {
         double sp = hypot(f->ux[k], f->uz[k]);
-        if (sp > vmax) /* NaN never wins */
-            vmax = sp, kfast = k;
+        if (sp > vmax)
+            vmax = sp, *kfast = k;
     }
+    return vmax;
+}
+
+/* The first line: seeded at the domain centre or, if no line is kept
+ * there, at the fastest node kfast. */
+static bac_status first_line(ctx *c, size_t kfast, bac_err *err)
+{
+    const bac_field *f = c->f;
+    bac_status st = BAC_OK;
+    int acc = 0;
+    double cx = 0.5 * (c->xmin + c->xmax), cz = 0.5 * (c->zmin + c->zmax);
+    if (seed_ok(c, cx, cz))
+        st = trace(c, cx, cz, &acc, err);
+    if (st == BAC_OK && !acc) {
+        double fx = f->x0 + (double)(kfast % (size_t)f->nx) * f->dx;
+        double fz = f->z0 + (double)(kfast / (size_t)f->nx) * f->dz;
+        if (seed_ok(c, fx, fz))
+            st = trace(c, fx, fz, &acc, err);
+    }
+    return st;
+}
+
+/* The queue: every accepted line, in order, offers seeds on both sides
+ * of each of its points, until max_lines. */
+static bac_status seed_along_lines(ctx *c, int max_lines, bac_err *err)
+{
+    bac_status st = BAC_OK;
+    int acc = 0;
+    for (int li = 0; st == BAC_OK && li < c->count && c->count < max_lines; li++) {
+        for (int i = 0; st == BAC_OK && i < c->lines[li].n && c->count < max_lines; i++) {
+            const bac_polyline *L = &c->lines[li];
+            int i0 = i > 0 ? i - 1 : i, i1 = i + 1 < L->n ? i + 1 : i;
+            double tx = L->x[i1] - L->x[i0], tz = L->z[i1] - L->z[i0];
+            double tl = hypot(tx, tz);
+            if (!(tl > 0.0))
+                continue;
+            double nx = -tz / tl, nz = tx / tl, px = L->x[i], pz = L->z[i];
+            for (int side = -1; side <= 1 && st == BAC_OK && c->count < max_lines;
+                 side += 2) {
+                double qx = px + side * c->dsep * nx, qz = pz + side * c->dsep * nz;
+                if (seed_ok(c, qx, qz))
+                    st = trace(c, qx, qz, &acc, err);
+            }
+        }
+    }
+    return st;
+}
+
+bac_status bac_streamlines_compute(const bac_field *f, double dsep, double dtest_ratio,
+                                   double step, int max_lines, bac_streamlines *out,
+                                   bac_err *err)
+{
+    memset(out, 0, sizeof *out);
+    bac_status st = check_args(f, dsep, dtest_ratio, step, max_lines, err);
+    if (st != BAC_OK)
+        return st;
+    ctx c;
+    if ((st = ctx_init(&c, f, dsep, dtest_ratio, step, err)) != BAC_OK)
+        return st;
+    size_t kfast;
+    double vmax = fastest_node(f, &kfast);
     if (!(vmax > 0.0 && isfinite(vmax)))
         return BAC_OK; /* nothing flows: no lines */
     c.vmin = VMIN_REL * vmax;
@@ -367,47 +452,14 @@ bac_status bac_streamlines_compute(const bac_field *f, double dsep, double dtest
     for (size_t k = 0; k < (size_t)c.ncx * (size_t)c.ncz; k++)
         c.head[k] = -1;
 
-    bac_status st = BAC_OK;
-    int acc = 0;
-    double cx = 0.5 * (c.xmin + c.xmax), cz = 0.5 * (c.zmin + c.zmax);
-    if (seed_ok(&c, cx, cz))
-        st = trace(&c, cx, cz, &acc, err);
-    if (st == BAC_OK && !acc) {
-        double fx = f->x0 + (double)(kfast % (size_t)f->nx) * f->dx;
-        double fz = f->z0 + (double)(kfast / (size_t)f->nx) * f->dz;
-        if (seed_ok(&c, fx, fz))
-            st = trace(&c, fx, fz, &acc, err);
-    }
-
-    /* The queue: every accepted line, in order, offers seeds on both sides
-     * of each of its points. */
-    for (int li = 0; st == BAC_OK && li < c.count && c.count < max_lines; li++) {
-        for (int i = 0; st == BAC_OK && i < c.lines[li].n && c.count < max_lines; i++) {
-            const bac_polyline *L = &c.lines[li];
-            int i0 = i > 0 ? i - 1 : i, i1 = i + 1 < L->n ? i + 1 : i;
-            double tx = L->x[i1] - L->x[i0], tz = L->z[i1] - L->z[i0];
-            double tl = hypot(tx, tz);
-            if (!(tl > 0.0))
-                continue;
-            double nx = -tz / tl, nz = tx / tl, px = L->x[i], pz = L->z[i];
-            for (int side = -1; side <= 1 && st == BAC_OK && c.count < max_lines;
-                 side += 2) {
-                double qx = px + side * dsep * nx, qz = pz + side * dsep * nz;
-                if (seed_ok(&c, qx, qz))
-                    st = trace(&c, qx, qz, &acc, err);
-            }
-        }
-    }
-
-    if (st != BAC_OK) {
-        out->lines = c.lines;
-        out->count = c.count;
+    st = first_line(&c, kfast, err);
+    if (st == BAC_OK)
+        st = seed_along_lines(&c, max_lines, err);
+    /* The lines are the caller's; on failure none are. */
+    out->lines = c.lines;
+    out->count = c.count;
+    if (st != BAC_OK)
         bac_streamlines_free(out);
-        c.lines = NULL;
-    } else {
-        out->lines = c.lines;
-        out->count = c.count;
-    }
     ctx_free(&c);
     return st;
 }
