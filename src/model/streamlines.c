@@ -292,11 +292,17 @@ nomem:
     return bac_fail(err, BAC_ENOMEM, "streamlines: out of memory after %zu points", c->np);
 }
 
-static int seed_ok(const ctx *c, double x, double z)
+/* The line through seed (x, z) if the seed is taken: the flow moves there
+ * and no point of any line is closer than dsep. *accepted says whether a
+ * line was kept. Fails only for memory. */
+static bac_status try_seed(ctx *c, double x, double z, int *accepted, bac_err *err)
 {
     double tx, tz;
-    return direction(c, x, z, 1.0, &tx, &tz) &&
-           !near(c, x, z, c->dsep * (1.0 - SEED_SLACK), -1, 0.0, 0);
+    *accepted = 0;
+    if (!direction(c, x, z, 1.0, &tx, &tz) ||
+        near(c, x, z, c->dsep * (1.0 - SEED_SLACK), -1, 0.0, 0))
+        return BAC_OK;
+    return trace(c, x, z, accepted, err);
 }
 
 static void ctx_free(ctx *c)
@@ -386,16 +392,13 @@ static double fastest_node(const bac_field *f, size_t *kfast)
 static bac_status first_line(ctx *c, size_t kfast, bac_err *err)
 {
     const bac_field *f = c->f;
-    bac_status st = BAC_OK;
-    int acc = 0;
+    int acc;
     double cx = 0.5 * (c->xmin + c->xmax), cz = 0.5 * (c->zmin + c->zmax);
-    if (seed_ok(c, cx, cz))
-        st = trace(c, cx, cz, &acc, err);
+    bac_status st = try_seed(c, cx, cz, &acc, err);
     if (st == BAC_OK && !acc) {
         double fx = f->x0 + (double)(kfast % (size_t)f->nx) * f->dx;
         double fz = f->z0 + (double)(kfast / (size_t)f->nx) * f->dz;
-        if (seed_ok(c, fx, fz))
-            st = trace(c, fx, fz, &acc, err);
+        st = try_seed(c, fx, fz, &acc, err);
     }
     return st;
 }
@@ -405,7 +408,7 @@ static bac_status first_line(ctx *c, size_t kfast, bac_err *err)
 static bac_status seed_along_lines(ctx *c, int max_lines, bac_err *err)
 {
     bac_status st = BAC_OK;
-    int acc = 0;
+    int acc;
     for (int li = 0; st == BAC_OK && li < c->count && c->count < max_lines; li++) {
         for (int i = 0; st == BAC_OK && i < c->lines[li].n && c->count < max_lines; i++) {
             const bac_polyline *L = &c->lines[li];
@@ -418,8 +421,7 @@ static bac_status seed_along_lines(ctx *c, int max_lines, bac_err *err)
             for (int side = -1; side <= 1 && st == BAC_OK && c->count < max_lines;
                  side += 2) {
                 double qx = px + side * c->dsep * nx, qz = pz + side * c->dsep * nz;
-                if (seed_ok(c, qx, qz))
-                    st = trace(c, qx, qz, &acc, err);
+                st = try_seed(c, qx, qz, &acc, err);
             }
         }
     }
