@@ -491,6 +491,21 @@ static bac_status check_scene(const bac_renderer *r, const bac_render_scene *s, 
 
 /* ---- geometry ---- */
 
+/* Scratch *buf of *cap elements of elem bytes, grown to exactly need if it
+ * holds fewer (so a steady stream of frames stops reallocating); 0 when out
+ * of memory (*buf then kept). */
+static int fit(void **buf, size_t *cap, size_t need, size_t elem)
+{
+    if (need <= *cap)
+        return 1;
+    void *p = realloc(*buf, need * elem);
+    if (!p)
+        return 0;
+    *buf = p;
+    *cap = need;
+    return 1;
+}
+
 static int lv_reserve(bac_renderer *r, size_t more)
 {
     if (r->lv_len + more <= r->lv_cap)
@@ -641,13 +656,10 @@ static int push_lines(bac_renderer *r, const bac_render_scene *s, int over, doub
         if ((l->over_rods != 0) != over)
             continue;
         size_t need = 2 * (size_t)l->n;
-        if (need > r->pts_cap) {
-            double *p = realloc(r->pts, need * sizeof *p);
-            if (!p)
-                return 0;
-            r->pts = p;
-            r->pts_cap = need;
-        }
+        void *p = r->pts;
+        if (!fit(&p, &r->pts_cap, need, sizeof *r->pts))
+            return 0;
+        r->pts = p;
         if (!push_line(r, l, cx, cz, px, r->pts))
             return 0;
     }
@@ -743,13 +755,10 @@ static bac_status draw_field(bac_renderer *r, const bac_render_scene *s, const v
     if (!s->field)
         return BAC_OK;
     size_t nn = (size_t)s->field_nx * (size_t)s->field_nz;
-    if (nn > r->field_cap) {
-        float *p = realloc(r->field_copy, nn * sizeof *p);
-        if (!p)
-            return bac_fail(err, BAC_ENOMEM, "render: out of memory for the field");
-        r->field_copy = p;
-        r->field_cap = nn;
-    }
+    void *p = r->field_copy;
+    if (!fit(&p, &r->field_cap, nn, sizeof *r->field_copy))
+        return bac_fail(err, BAC_ENOMEM, "render: out of memory for the field");
+    r->field_copy = p;
     for (size_t i = 0; i < nn; i++)
         r->field_copy[i] = isfinite(s->field[i]) ? s->field[i] : s->vmin;
     glPixelStorei(GL_UNPACK_ALIGNMENT, 4);
@@ -782,13 +791,10 @@ static bac_status draw_rods(bac_renderer *r, const bac_render_scene *s, const vi
     if (s->nrods <= 0)
         return BAC_OK;
     size_t need = 4 * (size_t)s->nrods;
-    if (need > r->rod_cap) {
-        float *p = realloc(r->rod_data, need * sizeof *p);
-        if (!p)
-            return bac_fail(err, BAC_ENOMEM, "render: out of memory for %d rods", s->nrods);
-        r->rod_data = p;
-        r->rod_cap = need;
-    }
+    void *p = r->rod_data;
+    if (!fit(&p, &r->rod_cap, need, sizeof *r->rod_data))
+        return bac_fail(err, BAC_ENOMEM, "render: out of memory for %d rods", s->nrods);
+    r->rod_data = p;
     for (int k = 0; k < s->nrods; k++) {
         double ax = s->rod_ax[k], az = s->rod_az[k], l = hypot(ax, az);
         r->rod_data[4 * k + 0] = (float)(s->rod_x[k] - vw->cx);
