@@ -2,7 +2,7 @@
  * test_cg.c: the matrix-free conjugate-gradient mobility solve (src/core/cg.c).
  *
  * - CG at tol 1e-10 equals the dense Cholesky solution of the assembled
- *   mobility (rpy.c) to 1e-8 relative, planar and 3D, for a colony-like
+ *   RPY mobility (rpy.c) to 1e-8 relative, planar and 3D, for a colony-like
  *   set of parallel rods (with and without a shorter last block) and for
  *   random blobs, with and without the preconditioner;
  * - the block preconditioner needs far fewer iterations than plain CG, and
@@ -64,9 +64,9 @@ static void dense_solve(size_t n, const double *pos, int ncomp, int nrhs, double
     size_t m = (size_t)ncomp * n;
     double *A = calloc(m * m, sizeof *A);
     if (ncomp == 2)
-        bac_rpy_assemble_planar(n, pos, a, 1.0, A, m);
+        bac_mobility_rpy.assemble_planar(&bac_mobility_rpy, n, pos, a, 1.0, A, m);
     else
-        bac_rpy_assemble(n, pos, a, 1.0, A, m);
+        bac_mobility_rpy.assemble(&bac_mobility_rpy, n, pos, a, 1.0, A, m);
     for (size_t j = 0; j < m; j++) /* full-symmetrise (only L is read) */
         for (size_t i = 0; i < j; i++)
             A[i + j * m] = A[j + i * m];

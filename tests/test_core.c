@@ -28,6 +28,27 @@
 #include "core/rpy.h"
 #include "core/solver.h"
 
+/* The RPY blocks through the kernel's table: blob-blob for r = r_i - r_j,
+ * and blob-point (column q: the velocity at d of a unit force e_q on a blob
+ * at the origin). */
+static void rpy_block(const double r[3], double a, double m[9])
+{
+    static const double origin[3] = {0.0, 0.0, 0.0};
+    bac_mobility_rpy.pair(&bac_mobility_rpy, r, origin, a, 1.0, m);
+}
+
+static void rpy_point_block(const double d[3], double a, double m[9])
+{
+    static const double origin[3] = {0.0, 0.0, 0.0};
+    for (int q = 0; q < 3; q++) {
+        double lam[3] = {0.0, 0.0, 0.0}, u[3];
+        lam[q] = 1.0;
+        bac_mobility_rpy.velocity(&bac_mobility_rpy, 1, origin, lam, a, 1.0, d, u);
+        for (int p = 0; p < 3; p++)
+            m[3 * p + q] = u[p];
+    }
+}
+
 static double urand(unsigned *state)
 {
     *state = *state * 1103515245u + 12345u;
@@ -46,7 +67,7 @@ static void check_spd(size_t n, const double *pos, double a)
 {
     size_t m = 3 * n;
     double *A = calloc(m * m, sizeof *A), *ev = malloc(m * sizeof *ev);
-    bac_rpy_assemble(n, pos, a, 1.0, A, m);
+    bac_mobility_rpy.assemble(&bac_mobility_rpy, n, pos, a, 1.0, A, m);
     full_from_lower(m, A);
     /* Symmetry of the kernel itself, block by block. */
     for (size_t i = 0; i < n; i++)
@@ -56,8 +77,8 @@ static void check_spd(size_t n, const double *pos, double a)
                 r[c] = pos[3 * i + c] - pos[3 * j + c];
                 rt[c] = -r[c];
             }
-            bac_rpy_blob_blob(r, a, 1.0, mij);
-            bac_rpy_blob_blob(rt, a, 1.0, mji);
+            rpy_block(r, a, mij);
+            rpy_block(rt, a, mji);
             for (int p = 0; p < 3; p++)
                 for (int q = 0; q < 3; q++)
                     ASSERT_ABS(mij[3 * p + q], mji[3 * q + p], 1e-15);
@@ -210,7 +231,7 @@ static void test_force_torque_free(void **state)
                 double d[3], m[9];
                 for (int c = 0; c < 3; c++)
                     d[c] = pos[3 * i + c] - pos[3 * j + c];
-                bac_rpy_blob_blob(d, 0.4, 1.0, m);
+                rpy_block(d, 0.4, m);
                 for (int p = 0; p < 3; p++)
                     for (int q = 0; q < 3; q++)
                         u[p] += m[3 * p + q] * f[3 * j + q];
@@ -341,25 +362,25 @@ static void test_kernels_continuous_and_far(void **state)
     double in[9], out[9], r[3];
     for (int c = 0; c < 3; c++)
         r[c] = dir[c] * 2.0 * a * (1.0 - 1e-12);
-    bac_rpy_blob_blob(r, a, 1.0, in);
+    rpy_block(r, a, in);
     for (int c = 0; c < 3; c++)
         r[c] = dir[c] * 2.0 * a * (1.0 + 1e-12);
-    bac_rpy_blob_blob(r, a, 1.0, out);
+    rpy_block(r, a, out);
     for (int i = 0; i < 9; i++)
         ASSERT_ABS(in[i], out[i], 1e-12);
     for (int c = 0; c < 3; c++)
         r[c] = dir[c] * a * (1.0 - 1e-12);
-    bac_rpy_blob_point(r, a, 1.0, in);
+    rpy_point_block(r, a, in);
     for (int c = 0; c < 3; c++)
         r[c] = dir[c] * a * (1.0 + 1e-12);
-    bac_rpy_blob_point(r, a, 1.0, out);
+    rpy_point_block(r, a, out);
     for (int i = 0; i < 9; i++)
         ASSERT_ABS(in[i], out[i], 1e-12);
     const double R = 1e4 * a;
     for (int c = 0; c < 3; c++)
         r[c] = dir[c] * R;
-    bac_rpy_blob_point(r, a, 1.0, out);
-    bac_rpy_blob_blob(r, a, 1.0, in);
+    rpy_point_block(r, a, out);
+    rpy_block(r, a, in);
     for (int i = 0; i < 3; i++)
         for (int j = 0; j < 3; j++) {
             double oseen = ((i == j) + dir[i] * dir[j]) / (8.0 * 3.14159265358979 * R);
@@ -388,7 +409,7 @@ static void test_stokeslet_breaks_rpy_does_not(void **state)
         bac_solver *s = bac_solver_new(n, 1.0, 1.0, &err);
         bac_rigid r;
         assert_int_equal(bac_solver_solve(s, n, pos, w, &r, &err), BAC_OK);
-        bac_solver_set_kernel(s, BAC_KERNEL_STOKESLET);
+        bac_solver_set_kernel(s, bac_mobility_find("stokeslet"));
         bac_status st = bac_solver_solve(s, n, pos, w, &r, &err);
         if (k == 0) {
             assert_int_equal(st, BAC_OK);

@@ -3,7 +3,8 @@
  * (src/model/flow.c, src/model/streamlines.c; MODEL.md section 7).
  *
  * - bac_flow_velocity is the section-2 blob-point sum: equal to
- *   bac_rpy_velocity for one blob and for 40 random blobs, at points inside
+ *   a reference written here from MODEL.md section 2 (the 3x3 blob-point
+ *   block formed, then applied) for one blob and for 40 random blobs, at points inside
  *   and outside the blobs, to 1e-14 relative to |u| (measured: 1.4e-15 max,
  *   from cancellation among the 40 terms; 1e-16 for one blob);
  *   the float grid equals it to float rounding (2e-7 of the largest speed);
@@ -38,7 +39,6 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "core/rpy.h"
 #include "model/flow.h"
 #include "model/streamlines.h"
 
@@ -46,6 +46,30 @@ static double urand(unsigned *state)
 {
     *state = *state * 1103515245u + 12345u;
     return ((*state >> 8) & 0xffffff) / (double)0x1000000;
+}
+
+/* u(x) = sum_j M_bp(x - r_j) lambda_j with the block formed explicitly:
+ * another order of the arithmetic than the kernel's (src/core/rpy.c). */
+static void ref_velocity(size_t nb, const double *pos, const double *lam, double a, double mu,
+                         const double x[3], double u[3])
+{
+    const double pi = 3.14159265358979323846;
+    u[0] = u[1] = u[2] = 0.0;
+    for (size_t j = 0; j < nb; j++) {
+        double d[3] = {x[0] - pos[3 * j], x[1] - pos[3 * j + 1], x[2] - pos[3 * j + 2]};
+        double d2 = d[0] * d[0] + d[1] * d[1] + d[2] * d[2], c1, c2;
+        if (d2 < a * a) {
+            c1 = 1.0 / (6.0 * pi * mu * a);
+            c2 = 0.0;
+        } else {
+            double f = 1.0 / (8.0 * pi * mu * sqrt(d2)), q = a * a / d2;
+            c1 = f * (1.0 + q / 3.0);
+            c2 = f * (1.0 - q) / d2;
+        }
+        for (int p = 0; p < 3; p++)
+            for (int q = 0; q < 3; q++)
+                u[p] += ((p == q ? c1 : 0.0) + c2 * d[p] * d[q]) * lam[3 * j + (size_t)q];
+    }
 }
 
 static double norm3(const double *v)
@@ -60,7 +84,7 @@ static void check_direct_sum(size_t nb, const double *pos, const double *lam, do
     bac_flow_velocity(nb, pos, lam, a, mu, np, pts, u);
     for (size_t k = 0; k < np; k++) {
         double w[3];
-        bac_rpy_velocity(nb, pos, lam, a, mu, pts + 3 * k, w);
+        ref_velocity(nb, pos, lam, a, mu, pts + 3 * k, w);
         double e[3] = {u[3 * k] - w[0], u[3 * k + 1] - w[1], u[3 * k + 2] - w[2]};
         ASSERT_ABS(norm3(e) / norm3(w), 0.0, 1e-14);
     }
@@ -119,7 +143,7 @@ static void test_equals_direct_sum(void **state)
     for (int j = 0; j < f.nz; j += 5)
         for (int i = 0; i < f.nx; i += 3) {
             double x[3] = {-3.0 + 0.2 * i, 0.0, -2.0 + 0.2 * j}, w[3];
-            bac_rpy_velocity(NB, pos, lam, a, mu, x, w);
+            ref_velocity(NB, pos, lam, a, mu, x, w);
             int k = j * f.nx + i;
             ASSERT_ABS(f.ux[k], w[0], 2e-7 * vmax);
             ASSERT_ABS(f.uz[k], w[2], 2e-7 * vmax);

@@ -170,7 +170,7 @@ static void test_solver_reports_stokeslet(void **state)
     assert_non_null(s);
     bac_rigid r;
     assert_int_equal(bac_solver_solve(s, N, pos, w, &r, &err), BAC_OK);
-    bac_solver_set_kernel(s, BAC_KERNEL_STOKESLET);
+    bac_solver_set_kernel(s, bac_mobility_find("stokeslet"));
     memset(&err, 0, sizeof err);
     assert_int_equal(bac_solver_solve(s, N, pos, w, &r, &err), BAC_ENUM);
     assert_non_null(strstr(err.msg, "lapack: dpotrf failed"));

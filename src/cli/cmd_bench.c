@@ -66,7 +66,8 @@ static double potrf_rate(const bac_scene *sc, int threads, double *seconds)
         bac_blas_set_threads(threads);
         double best = 1e30;
         for (int r = 0; r < 3; r++) {
-            bac_rpy_assemble_planar((size_t)n, pos, col.layout.blob_radius, 1.0, A, m);
+            bac_mobility_rpy.assemble_planar(&bac_mobility_rpy, (size_t)n, pos,
+                                             col.layout.blob_radius, 1.0, A, m);
             double t0 = bac_clock_seconds();
             if (LAPACKE_dpotrf_work(LAPACK_COL_MAJOR, 'L', (lapack_int)m, A, (lapack_int)m))
                 break;

@@ -262,12 +262,11 @@ int bac_cmd_run(int argc, char **argv)
             }
             break;
         case OPT_KERNEL:
-            if (!strcmp(optarg, "rpy"))
-                popts.kernel = BAC_KERNEL_RPY;
-            else if (!strcmp(optarg, "stokeslet"))
-                popts.kernel = BAC_KERNEL_STOKESLET;
-            else {
-                snprintf(msg, sizeof msg, "--kernel must be rpy or stokeslet, got '%s'", optarg);
+            popts.kernel = bac_mobility_find(optarg);
+            if (!popts.kernel) {
+                char names[128];
+                bac_mobility_names(names, sizeof names, ", ", " or ");
+                snprintf(msg, sizeof msg, "--kernel must be %s, got '%s'", names, optarg);
                 return bac_cli_error(cmd, BAC_EINPUT, msg);
             }
             break;

@@ -209,7 +209,7 @@ static int study_kernel(const char *dir, bac_err *err, bac_status *st)
     sc.samples = 8;
     bac_period_opts o;
     bac_period_opts_default(&o);
-    o.kernel = BAC_KERNEL_STOKESLET;
+    o.kernel = bac_mobility_find("stokeslet");
     bac_period p;
     bac_err e2;
     bac_status s2 = bac_period_compute(&sc, &o, &p, &e2);

@@ -1,5 +1,5 @@
 /*
- * cg.c: preconditioned conjugate gradients for the RPY mobility, see cg.h.
+ * cg.c: preconditioned conjugate gradients for a blob mobility, see cg.h.
  *
  * Layout: inside the solver every vector of the nrhs columns is stored
  * row-interleaved (element (row, k) at row * nrhs + k), so the product's
@@ -7,13 +7,10 @@
  * memory. B and X are converted at entry and exit (O(m nrhs), nothing next
  * to one product).
  *
- * Kernel: the RPY coefficients of rpy.c (block = c1 I + c2 r r^T) are
- * copied into a static inline function here instead of calling
- * bac_rpy_blob_blob: that call builds a full 3x3 matrix through a function
- * call the compiler cannot inline from another file, for every one of the
- * n^2 pairs of every iteration, where the product needs only c1 and c2
- * (and the planar product only the x, z part). test_cg checks the two
- * against each other through the dense Cholesky solution.
+ * Kernel: the product is the kernel's matrix-free apply (mobility.h; RPY
+ * by default, rpy.c), which takes exactly this interleaved layout, and the
+ * preconditioner's blocks are the kernel's own dense assembly. test_cg
+ * checks the CG solution against the dense Cholesky one.
  *
  * Converged columns: when a column converges its slot is swapped with the
  * last active slot (a permutation remembers which column lives where), so
@@ -33,14 +30,6 @@
 
 #include "core/rpy.h"
 
-static const double PI = 3.14159265358979323846;
-
-/* Below this many blobs the product runs on one thread, so that small
- * solves never wake an OpenMP team (rpy.c's lesson). At 272 blobs two
- * threads already solve 1.8x faster (44 -> 25 ms); smaller sizes were not
- * measured. */
-#define BAC_CG_PAR_BLOBS 256
-
 /* Relative position tolerance for two blocks to share one factor. */
 #define BAC_CG_SAME_BLOCK 1e-12
 
@@ -51,6 +40,7 @@ typedef struct {
     int ncomp;
     size_t nb;     /* blobs */
     double scale;  /* max |relative coordinate|: the block's size */
+    double base[3]; /* the first blob (kernels that are not translation invariant) */
     double *rel;   /* 3 block */
     double *chol;  /* (3 block)^2; lower triangle of (ncomp nb)^2, ld ncomp nb */
 } cg_factor;
@@ -58,7 +48,7 @@ typedef struct {
 struct bac_cg {
     size_t cap; /* blobs */
     double a, mu;
-    double self, far, a2, four_a2; /* kernel constants */
+    const bac_mobility *kernel; /* has BAC_MOB_MATRIX_FREE */
 
     /* CG workspace, sized for mcap rows x rcap columns. */
     size_t mcap;
@@ -93,10 +83,7 @@ bac_cg *bac_cg_new(size_t nblobs_max, double a, double mu, bac_err *err)
     s->cap = nblobs_max;
     s->a = a;
     s->mu = mu;
-    s->self = 1.0 / (6.0 * PI * mu * a);
-    s->far = 1.0 / (8.0 * PI * mu);
-    s->a2 = a * a;
-    s->four_a2 = 4.0 * a * a;
+    s->kernel = &bac_mobility_rpy;
     /* Planar with up to 4 right-hand sides, the colony's case, up front. */
     s->mcap = 2 * nblobs_max;
     s->rcap = 4;
@@ -155,6 +142,21 @@ void bac_cg_free(bac_cg *self)
     free(self->col);
     free(self->iters);
     free(self);
+}
+
+bac_status bac_cg_set_kernel(bac_cg *self, const bac_mobility *kernel, bac_err *err)
+{
+    if (!kernel)
+        kernel = &bac_mobility_rpy;
+    if (!(kernel->flags & BAC_MOB_MATRIX_FREE) || !kernel->apply)
+        return bac_fail(err, BAC_EINPUT,
+                        "cg: the %s kernel has no matrix-free product (the iterative solver "
+                        "needs one)",
+                        kernel->name);
+    if (kernel != self->kernel)
+        drop_factors(self); /* the cached blocks were the old kernel's */
+    self->kernel = kernel;
+    return BAC_OK;
 }
 
 void bac_cg_set_blocks(bac_cg *self, int block)
@@ -225,139 +227,27 @@ static bac_status grow(bac_cg *s, size_t m, int nrhs, bac_err *err)
     return BAC_OK;
 }
 
-/* Source blobs are taken CHUNK at a time: a first loop turns separations
- * into the RPY coefficients (rpy.c's formulas, block = c1 I + c2 r r^T),
- * branch-free so that it can run several pairs per instruction; a second
- * loop applies them to every active column. (GCC vectorises the first loop
- * only with -fno-math-errno -fno-trapping-math: measured 1.4x faster solves
- * at 510 blobs. Without those flags the chunking still saves 10%.) The pair i == i (and coincident
- * distinct blobs, as in rpy.c) gets the self mobility: r2 = 0 selects
- * c1 = 1/(6 pi mu a), c2 = 0. */
-#define CHUNK 64
-
-typedef struct {
-    double self, far, a2, four_a2, near1, near2;
-} cg_kernel;
-
-static cg_kernel kernel_of(const bac_cg *s)
-{
-    cg_kernel k = {s->self, s->far, s->a2, s->four_a2, 9.0 / (32.0 * s->a),
-                   3.0 / (32.0 * s->a)};
-    return k;
-}
-
-/* c1[j], c2[j] for squared separations r2[j], j < len. */
-static inline void coeffs(const cg_kernel *kk, int len, const double *restrict r2,
-                          double *restrict c1, double *restrict c2)
-{
-    const double self = kk->self, far = kk->far, a2 = kk->a2, four_a2 = kk->four_a2,
-                 near1 = kk->near1, near2 = kk->near2;
-#pragma omp simd
-    for (int j = 0; j < len; j++) {
-        double q2 = r2[j] + (double)(r2[j] == 0.0); /* r2 = 0 -> 1: stays finite */
-        double r = sqrt(q2), ir = 1.0 / r, ir2 = ir * ir;
-        double f = far * ir, q = a2 * ir2;
-        double fc1 = f * (1.0 + (2.0 / 3.0) * q), fc2 = f * (1.0 - 2.0 * q) * ir2;
-        double nc1 = self * (1.0 - near1 * r), nc2 = self * near2 * ir;
-        /* selections as arithmetic: branches would stop vectorisation */
-        double is_far = (double)(r2[j] > four_a2), is_zero = (double)(r2[j] == 0.0);
-        double not_far = 1.0 - is_far, near = not_far * (1.0 - is_zero);
-        c1[j] = is_far * fc1 + near * nc1 + not_far * is_zero * self;
-        c2[j] = is_far * fc2 + near * nc2;
-    }
-}
-
-/* Q = M P on the first nact of ld interleaved columns, planar. */
-static void product_planar(const bac_cg *s, size_t n, const double *pos, int ld,
-                           int nact, const double *restrict P, double *restrict Q)
-{
-    const cg_kernel kk = kernel_of(s);
-    long nn = (long)n;
-#pragma omp parallel for schedule(static) if (n >= BAC_CG_PAR_BLOBS)
-    for (long i = 0; i < nn; i++) {
-        double *restrict qx = Q + (size_t)(2 * i) * (size_t)ld, *restrict qz = qx + ld;
-        for (int k = 0; k < nact; k++)
-            qx[k] = qz[k] = 0.0;
-        double xi = pos[3 * i], zi = pos[3 * i + 2];
-        double rx[CHUNK], rz[CHUNK], r2[CHUNK], c1[CHUNK], c2[CHUNK];
-        for (long j0 = 0; j0 < nn; j0 += CHUNK) {
-            int len = nn - j0 < CHUNK ? (int)(nn - j0) : CHUNK;
-            const double *pj = pos + 3 * j0;
-            for (int j = 0; j < len; j++) {
-                rx[j] = xi - pj[3 * j];
-                rz[j] = zi - pj[3 * j + 2];
-                r2[j] = rx[j] * rx[j] + rz[j] * rz[j];
-            }
-            coeffs(&kk, len, r2, c1, c2);
-            for (int j = 0; j < len; j++) {
-                const double *px = P + (size_t)(2 * (j0 + j)) * (size_t)ld, *pz = px + ld;
-                double a1 = c1[j], a2 = c2[j], ux = rx[j], uz = rz[j];
-#pragma omp simd
-                for (int k = 0; k < nact; k++) {
-                    double d = a2 * (ux * px[k] + uz * pz[k]);
-                    qx[k] += a1 * px[k] + d * ux;
-                    qz[k] += a1 * pz[k] + d * uz;
-                }
-            }
-        }
-    }
-}
-
-/* Q = M P, 3D. */
-static void product_3d(const bac_cg *s, size_t n, const double *pos, int ld, int nact,
-                       const double *restrict P, double *restrict Q)
-{
-    const cg_kernel kk = kernel_of(s);
-    long nn = (long)n;
-#pragma omp parallel for schedule(static) if (n >= BAC_CG_PAR_BLOBS)
-    for (long i = 0; i < nn; i++) {
-        double *restrict qx = Q + (size_t)(3 * i) * (size_t)ld, *restrict qy = qx + ld,
-                         *restrict qz = qy + ld;
-        for (int k = 0; k < nact; k++)
-            qx[k] = qy[k] = qz[k] = 0.0;
-        const double *ri = pos + 3 * i;
-        double rx[CHUNK], ry[CHUNK], rz[CHUNK], r2[CHUNK], c1[CHUNK], c2[CHUNK];
-        for (long j0 = 0; j0 < nn; j0 += CHUNK) {
-            int len = nn - j0 < CHUNK ? (int)(nn - j0) : CHUNK;
-            const double *pj = pos + 3 * j0;
-            for (int j = 0; j < len; j++) {
-                rx[j] = ri[0] - pj[3 * j];
-                ry[j] = ri[1] - pj[3 * j + 1];
-                rz[j] = ri[2] - pj[3 * j + 2];
-                r2[j] = rx[j] * rx[j] + ry[j] * ry[j] + rz[j] * rz[j];
-            }
-            coeffs(&kk, len, r2, c1, c2);
-            for (int j = 0; j < len; j++) {
-                const double *px = P + (size_t)(3 * (j0 + j)) * (size_t)ld, *py = px + ld,
-                             *pz = py + ld;
-                double a1 = c1[j], a2 = c2[j], ux = rx[j], uy = ry[j], uz = rz[j];
-#pragma omp simd
-                for (int k = 0; k < nact; k++) {
-                    double d = a2 * (ux * px[k] + uy * py[k] + uz * pz[k]);
-                    qx[k] += a1 * px[k] + d * ux;
-                    qy[k] += a1 * py[k] + d * uy;
-                    qz[k] += a1 * pz[k] + d * uz;
-                }
-            }
-        }
-    }
-}
-
+/* Q = M P on the first nact of ld interleaved columns: the kernel's
+ * matrix-free product (for RPY, rpy.c). */
 static void product(const bac_cg *s, size_t n, const double *pos, int ncomp, int ld,
                     int nact, const double *P, double *Q)
 {
-    if (ncomp == 2)
-        product_planar(s, n, pos, ld, nact, P, Q);
-    else
-        product_3d(s, n, pos, ld, nact, P, Q);
+    s->kernel->apply(s->kernel, n, pos, s->a, s->mu, ncomp, nact, P, Q, (size_t)ld);
 }
 
-/* Does the block of nb blobs at bp (packed xyz) have factor f's shape? */
-static int same_shape(const cg_factor *f, int ncomp, size_t nb, const double *bp)
+/* Does the block of nb blobs at bp (packed xyz) have factor f's shape? For a
+ * kernel that is not translation invariant it must also be in the same
+ * place. */
+static int same_shape(const bac_cg *s, const cg_factor *f, int ncomp, size_t nb,
+                      const double *bp)
 {
     if (!f->valid || f->ncomp != ncomp || f->nb != nb)
         return 0;
     double tol = BAC_CG_SAME_BLOCK * f->scale;
+    int moved = !(s->kernel->flags & BAC_MOB_TRANSLATION_INVARIANT);
+    for (int c = 0; c < 3 && moved; c++)
+        if ((ncomp == 3 || c != 1) && !(fabs(bp[c] - f->base[c]) <= tol))
+            return 0;
     for (size_t i = 0; i < nb; i++)
         for (int c = 0; c < 3; c++) {
             if (ncomp == 2 && c == 1)
@@ -382,12 +272,12 @@ static bac_status prepare_blocks(bac_cg *s, size_t n, const double *pos, int nco
         size_t start = b * bl, nb = start + bl <= n ? bl : n - start;
         const double *bp = pos + 3 * start;
         s->map[b] = -1;
-        if (last >= 0 && same_shape(&s->fac[last], ncomp, nb, bp)) {
+        if (last >= 0 && same_shape(s, &s->fac[last], ncomp, nb, bp)) {
             s->map[b] = last;
             continue;
         }
         for (size_t e = 0; e < s->nfac; e++)
-            if (same_shape(&s->fac[e], ncomp, nb, bp)) {
+            if (same_shape(s, &s->fac[e], ncomp, nb, bp)) {
                 s->map[b] = (int)e;
                 s->fac[e].used = 1;
                 last = (int)e;
@@ -401,7 +291,7 @@ static bac_status prepare_blocks(bac_cg *s, size_t n, const double *pos, int nco
         size_t start = b * bl, nb = start + bl <= n ? bl : n - start;
         const double *bp = pos + 3 * start;
         for (size_t e = 0; e < s->nfac && s->map[b] < 0; e++)
-            if (s->fac[e].used && same_shape(&s->fac[e], ncomp, nb, bp))
+            if (s->fac[e].used && same_shape(s, &s->fac[e], ncomp, nb, bp))
                 s->map[b] = (int)e;
         if (s->map[b] >= 0)
             continue;
@@ -426,10 +316,12 @@ static bac_status prepare_blocks(bac_cg *s, size_t n, const double *pos, int nco
                     f->scale = fmax(f->scale, fabs(d));
             }
         size_t mb = (size_t)ncomp * nb;
+        for (int c = 0; c < 3; c++)
+            f->base[c] = bp[c];
         if (ncomp == 2)
-            bac_rpy_assemble_planar(nb, bp, s->a, s->mu, f->chol, mb);
+            s->kernel->assemble_planar(s->kernel, nb, bp, s->a, s->mu, f->chol, mb);
         else
-            bac_rpy_assemble(nb, bp, s->a, s->mu, f->chol, mb);
+            s->kernel->assemble(s->kernel, nb, bp, s->a, s->mu, f->chol, mb);
         lapack_int info = LAPACKE_dpotrf_work(LAPACK_COL_MAJOR, 'L', (lapack_int)mb,
                                               f->chol, (lapack_int)mb);
         s->nfactorised++;

@@ -1,18 +1,19 @@
 /*
- * cg.h: matrix-free preconditioned conjugate gradients for the RPY blob
+ * cg.h: matrix-free preconditioned conjugate gradients for the blob
  * mobility, M X = B with many right-hand sides (MODEL.md section 2).
  *
- * What: the same matrix M that bac_rpy_assemble (3D, unknowns 3i..3i+2 are
- * x y z of blob i) and bac_rpy_assemble_planar (planar, unknown 2i is x of
- * blob i, 2i+1 its z; blobs in y = 0, y is ignored) build densely, applied
- * without ever being stored. Each column of B gets its own CG iteration.
- * What not: no rigid-body constraints (that is src/core/solver.c, which
- * still factorises M densely); no fast multipole or Ewald sums: one product
- * costs O(n^2 nrhs) (every blob pair, once per target blob, applied to all
- * active columns at once).
+ * What: the matrix M of a mobility kernel (mobility.h; RPY unless
+ * bac_cg_set_kernel says otherwise) that the kernel's assemble (3D,
+ * unknowns 3i..3i+2 are x y z of blob i) and assemble_planar (planar,
+ * unknown 2i is x of blob i, 2i+1 its z; blobs in y = 0, y is ignored)
+ * build densely, applied without ever being stored: the kernel's apply.
+ * Each column of B gets its own CG iteration.
+ * What not: no rigid-body constraints (that is src/core/solver.c); no fast
+ * multipole or Ewald sums: one RPY product costs O(n^2 nrhs) (every blob
+ * pair, once per target blob, applied to all active columns at once).
  *
- * Why CG works: M is symmetric positive definite for any blob positions
- * (MODEL.md section 2), so preconditioned CG converges monotonically in the
+ * Why CG works: the RPY M is symmetric positive definite for any blob
+ * positions (MODEL.md section 2), so preconditioned CG converges monotonically in the
  * M-norm, at a rate set by the condition number of P^-1 M.
  *
  * Preconditioner (bac_cg_set_blocks): block-diagonal by groups of `block`
@@ -35,9 +36,10 @@
  * Ownership and threads: the solver owns its workspace (allocated by
  * bac_cg_new, grown once by a solve that needs more right-hand sides or
  * 3 components than seen before; the iteration loop never allocates). One
- * bac_cg per thread. The product runs OpenMP-parallel over target blobs for
- * n >= 256 blobs; called from inside a parallel region it runs on the
- * calling thread, with bitwise the same result. Nothing here prints.
+ * bac_cg per thread. The product is the kernel's (RPY's runs OpenMP-parallel
+ * over target blobs for n >= 256 blobs; called from inside a parallel
+ * region it runs on the calling thread, with bitwise the same result).
+ * Nothing here prints.
  */
 #ifndef BAC_CG_H
 #define BAC_CG_H
@@ -45,6 +47,7 @@
 #include <stddef.h>
 
 #include "core/bac_err.h"
+#include "core/mobility.h"
 
 typedef struct bac_cg bac_cg;
 
@@ -62,6 +65,12 @@ typedef struct {
  * arguments or out of memory. */
 bac_cg *bac_cg_new(size_t nblobs_max, double a, double mu, bac_err *err);
 void bac_cg_free(bac_cg *self); /* NULL is a no-op */
+
+/* The kernel (NULL: RPY). It must have BAC_MOB_MATRIX_FREE, else
+ * BAC_EINPUT with words and the kernel is unchanged. A new kernel drops the
+ * cached block factors. For a kernel without BAC_MOB_TRANSLATION_INVARIANT
+ * a block shares a factor only with a block in the same place. */
+bac_status bac_cg_set_kernel(bac_cg *self, const bac_mobility *kernel, bac_err *err);
 
 /* Block-diagonal preconditioner by groups of `block` consecutive blobs;
  * block <= 0 means none (plain CG). Changing it drops the cached factors. */

@@ -2,51 +2,28 @@
  * flow.c: the fluid velocity at tracer points and on the mid-plane grid
  * (flow.h; MODEL.md sections 2 and 7).
  *
- * One static kernel, point_velocity(), sums the section-2 blob-point
- * mobility times the blob forces; it is the formula of bac_rpy_blob_point
- * with the 3x3 block never formed (u += c1 lambda + c2 d (d . lambda)).
- * Both the point API and the grid use it, so they agree to rounding with
- * bac_rpy_velocity (tests/test_flow.c: 1e-14 relative). Work is O(points x
- * blobs); parallel over points with OpenMP once that product passes 1e5
- * (below, thread start-up costs more than it saves). Nothing allocates in
- * the compute paths; nothing prints.
+ * The velocity at a point is the RPY kernel's tracer velocity (the
+ * blob-point mobility times the blob forces, written once in
+ * src/core/rpy.c); both the point API and the grid call it, so they agree
+ * to rounding (tests/test_flow.c). Work is O(points x blobs); parallel over
+ * points with OpenMP once that product passes 1e5 (below, thread start-up
+ * costs more than it saves). Nothing allocates in the compute paths;
+ * nothing prints.
  */
 #include <math.h>
 #include <stdint.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "core/rpy.h"
 #include "model/flow.h"
 
-static const double PI = 3.14159265358979323846;
-
+/* The RPY tracer velocity (rpy.c), the one formula of the blob-point
+ * mobility; called once per point, the blob loop inside it vectorises. */
 static void point_velocity(size_t nblobs, const double *pos, const double *lambda, double a,
                            double mu, const double x[3], double u[3])
 {
-    double self = 1.0 / (6.0 * PI * mu * a), a2 = a * a;
-    double u0 = 0.0, u1 = 0.0, u2 = 0.0;
-    for (size_t j = 0; j < nblobs; j++) {
-        double d0 = x[0] - pos[3 * j], d1 = x[1] - pos[3 * j + 1], d2 = x[2] - pos[3 * j + 2];
-        const double *l = lambda + 3 * j;
-        double r2 = d0 * d0 + d1 * d1 + d2 * d2;
-        double c1, c2;
-        if (r2 < a2) {
-            c1 = self;
-            c2 = 0.0;
-        } else {
-            double f = 1.0 / (8.0 * PI * mu * sqrt(r2));
-            double q = a2 / r2;
-            c1 = f * (1.0 + q / 3.0);
-            c2 = f * (1.0 - q) / r2;
-        }
-        double dl = c2 * (d0 * l[0] + d1 * l[1] + d2 * l[2]);
-        u0 += c1 * l[0] + dl * d0;
-        u1 += c1 * l[1] + dl * d1;
-        u2 += c1 * l[2] + dl * d2;
-    }
-    u[0] = u0;
-    u[1] = u1;
-    u[2] = u2;
+    bac_mobility_rpy.velocity(&bac_mobility_rpy, nblobs, pos, lambda, a, mu, x, u);
 }
 
 void bac_flow_velocity(size_t nblobs, const double *pos, const double *lambda, double a,

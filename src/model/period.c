@@ -252,7 +252,7 @@ typedef struct {
     const bac_colony *col;
     int K, nsolve, nblobs;
     bac_path path;
-    bac_kernel kernel;
+    const bac_mobility *kernel;
     bac_method method;
     double tol;
     int block;

@@ -58,7 +58,7 @@ typedef struct {
     bac_parallel parallel;
     int full_period;     /* 1: solve all K samples, no half-period shortcut */
     bac_path path;       /* BAC_PATH_3D forces the general path */
-    bac_kernel kernel;   /* BAC_KERNEL_RPY; the singular Stokeslet for studies */
+    const bac_mobility *kernel; /* NULL: RPY; the singular Stokeslet for studies */
     bac_solver_choice solver; /* auto: dense while its matrix fits in memory */
     double tol;          /* iterative: CG relative residual (0: 1e-8) */
 } bac_period_opts;

@@ -194,7 +194,7 @@ bac_status bac_stability_line_point(int nblobs, double a, double s, bac_stabilit
     line_positions(nblobs, s, pos);
 
     /* RPY: spectrum, condition, forward error. */
-    bac_mobility_assemble(BAC_KERNEL_RPY, 0, (size_t)nblobs, pos, a, 1.0, A, (size_t)m);
+    bac_mobility_rpy.assemble(&bac_mobility_rpy, (size_t)nblobs, pos, a, 1.0, A, (size_t)m);
     if ((st = eigenvalues(m, A, W, ev, err)))
         goto done;
     out->lmin_rpy = ev[0];
@@ -228,7 +228,8 @@ bac_status bac_stability_line_point(int nblobs, double a, double s, bac_stabilit
     }
 
     /* Stokeslet: spectrum and whether Cholesky goes through. */
-    bac_mobility_assemble(BAC_KERNEL_STOKESLET, 0, (size_t)nblobs, pos, a, 1.0, A, (size_t)m);
+    const bac_mobility *sk = bac_mobility_find("stokeslet");
+    sk->assemble(sk, (size_t)nblobs, pos, a, 1.0, A, (size_t)m);
     if ((st = eigenvalues(m, A, W, ev, err)))
         goto done;
     out->lmin_stokeslet = ev[0];

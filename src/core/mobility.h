@@ -1,0 +1,101 @@
+/*
+ * mobility.h: the blob mobility as a kind (STYLE.md rule 11). A kernel is a
+ * const table of functions with a name; mobility.c holds the registry
+ * (bac_mobility_find("rpy")). Kernels today: rpy (rpy.c, the model, MODEL.md
+ * section 2) and stokeslet (stokeslet.c, the singular Oseen tensor, for the
+ * stability study). The solver (solver.h), CG (cg.h), the flow field
+ * (model/flow.c) and the studies call a kernel only through its table and
+ * never ask which kernel it is: what a kernel cannot do is a flag.
+ *
+ * What a kernel computes, for n blobs of one radius a in viscosity mu at
+ * positions pos (packed xyz triples, 3n), lambda the force each blob exerts
+ * on the fluid and u = M lambda the blob velocities:
+ *   pair      the 3x3 block M(ri, rj), row-major: m[3p + q] is velocity
+ *             component p of the blob at ri per unit force component q on
+ *             the blob at rj. Both positions are given (a wall kernel
+ *             depends on the heights, not only on ri - rj); ri == rj (the
+ *             same three numbers) is the self mobility of a blob at ri.
+ *   assemble  the lower triangle of the 3n x 3n matrix, column-major with
+ *             leading dimension ld: row and column 3i + c are component c
+ *             (x y z) of blob i. Only the lower triangle is written (what
+ *             Cholesky, dpotrf 'L', reads).
+ *   assemble_planar  the same for blobs taken in y = 0 (y is not read):
+ *             2n x 2n, row 2i is x of blob i, 2i + 1 its z. Exact when the
+ *             kernel has BAC_MOB_KEEPS_PLANE_Y0; NULL otherwise.
+ *   apply     Q = M P without storing M, for ncol vectors at once (what CG
+ *             needs). Vectors are row-interleaved: P[row * ld + k] is row
+ *             `row` of vector k, k < ncol <= ld, rows as in assemble
+ *             (ncomp 3) or assemble_planar (ncomp 2). NULL unless
+ *             BAC_MOB_MATRIX_FREE.
+ *   velocity  the fluid velocity u[3] at a tracer point x (radius 0) from
+ *             the blob forces lambda (3n).
+ * Every method gets the kernel's own table first (so generic methods such
+ * as bac_mobility_assemble_pairs can call the kernel's pair).
+ *
+ * Units: whatever the caller uses consistently; M has units 1/(mu length).
+ * Nothing here allocates or prints. Methods may run OpenMP-parallel inside
+ * (each kernel's file says when); called from inside a parallel region they
+ * run on the calling thread.
+ *
+ * Adding a kernel: one new file defining `const bac_mobility
+ * bac_mobility_NAME = {...}` and one line in mobility.c's registry. A kernel
+ * without a fast dense assembly uses the generic ones below, built from its
+ * pair block.
+ */
+#ifndef BAC_MOBILITY_H
+#define BAC_MOBILITY_H
+
+#include <stddef.h>
+
+/* What a caller may rely on (bac_mobility.flags). */
+#define BAC_MOB_TRANSLATION_INVARIANT 0x1u /* M(ri + d, rj + d) = M(ri, rj): CG
+                                              reuses one block factor for
+                                              translated rods */
+#define BAC_MOB_KEEPS_PLANE_Y0 0x2u /* blobs and forces in y = 0 move in y = 0
+                                       (the xy and zy entries vanish there), so
+                                       the planar 2n x 2n problem is exact */
+#define BAC_MOB_ALWAYS_SPD 0x4u     /* M is positive definite for any distinct
+                                       positions: Cholesky cannot fail, and
+                                       mixed precision is allowed */
+#define BAC_MOB_MATRIX_FREE 0x8u    /* apply is provided: the iterative solver
+                                       can use this kernel */
+
+typedef struct bac_mobility bac_mobility;
+
+struct bac_mobility {
+    const char *name; /* as --kernel spells it */
+    const char *help; /* one line for --help */
+    unsigned flags;   /* BAC_MOB_* */
+    void (*pair)(const bac_mobility *self, const double ri[3], const double rj[3], double a,
+                 double mu, double m[9]);
+    void (*assemble)(const bac_mobility *self, size_t n, const double *pos, double a,
+                     double mu, double *mat, size_t ld);
+    void (*assemble_planar)(const bac_mobility *self, size_t n, const double *pos, double a,
+                            double mu, double *mat, size_t ld);
+    void (*apply)(const bac_mobility *self, size_t n, const double *pos, double a, double mu,
+                  int ncomp, int ncol, const double *P, double *Q, size_t ld);
+    void (*velocity)(const bac_mobility *self, size_t n, const double *pos,
+                     const double *lambda, double a, double mu, const double x[3],
+                     double u[3]);
+};
+
+/* The kernel called name, NULL if none. */
+const bac_mobility *bac_mobility_find(const char *name);
+/* Registered kernels, in registry order: i < bac_mobility_count(); NULL past
+ * the end. */
+size_t bac_mobility_count(void);
+const bac_mobility *bac_mobility_at(size_t i);
+/* The names joined by sep, the last two by last ("rpy or stokeslet" with
+ * ", " and " or "; "rpy|stokeslet" with "|" and "|"), truncated to fit size
+ * (always terminated when size > 0). */
+void bac_mobility_names(char *buf, size_t size, const char *sep, const char *last);
+
+/* Generic methods from self->pair, for kernels without faster ones: the
+ * lower triangle of the 3D and of the planar matrix (the planar one calls
+ * pair with y = 0). OpenMP-parallel over columns from 1024 blobs. */
+void bac_mobility_assemble_pairs(const bac_mobility *self, size_t n, const double *pos,
+                                 double a, double mu, double *mat, size_t ld);
+void bac_mobility_assemble_planar_pairs(const bac_mobility *self, size_t n, const double *pos,
+                                        double a, double mu, double *mat, size_t ld);
+
+#endif
