@@ -60,8 +60,9 @@ typedef struct {
     int converged;        /* 1 if every column reached tol */
 } bac_cg_stats;
 
-/* A solver for up to nblobs_max blobs of radius a in viscosity mu. No
- * preconditioner until bac_cg_set_blocks. NULL with err filled on bad
+/* A solver for up to nblobs_max blobs of radius a in viscosity mu, with the
+ * RPY kernel until bac_cg_set_kernel. No preconditioner until
+ * bac_cg_set_blocks. NULL with err filled on bad
  * arguments or out of memory. */
 bac_cg *bac_cg_new(size_t nblobs_max, double a, double mu, bac_err *err);
 void bac_cg_free(bac_cg *self); /* NULL is a no-op */

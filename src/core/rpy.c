@@ -14,14 +14,19 @@
  * assembly took the product's order, 28 when the 3D assembly took the
  * planar one, the CG scene's iteration counts when the product took the
  * planar one). The orders agree to a few ulp (tests/test_mobility.c):
- *   RPY_DIRECT  the 3D assembly and the pair block: 1/(8 pi mu r), divisions;
- *   RPY_SCALED  the planar assembly: (1/(8 pi mu)) / r;
+ *   RPY_DIRECT  the 3D assembly and the pair block: 1/(8 pi mu r),
+ *               divisions, and branches (that loop does not vectorise, so
+ *               only the branch taken is computed);
+ *   RPY_SCALED  the planar assembly: (1/(8 pi mu)) / r, both branches
+ *               computed and one selected with ?: (blends, no jumps:
+ *               measured 4x faster than a loop calling a coefficient
+ *               function);
  *   RPY_RECIP   the matrix-free product: one reciprocal 1/r, then only
- *               multiplications (what vectorises best).
- * All three are branch-free: both branches of the kernel are computed and
- * one is selected by arithmetic, so the loops vectorise (GCC needs
- * -fno-math-errno -fno-trapping-math, which the Makefile gives; measured
- * 4x on the planar assembly, 1.4x on the product).
+ *               multiplications, selected by arithmetic so that the chunk
+ *               loop vectorises (GCC needs -fno-math-errno
+ *               -fno-trapping-math, which the Makefile gives: measured 1.4x
+ *               faster solves at 510 blobs).
+ * Re-recording the golden numbers would let the three collapse into one.
  *
  * Threads: the assemblies parallelise over columns with OpenMP only for
  * n >= BAC_RPY_PAR_BLOBS: below that the assembly is under a millisecond,

@@ -38,9 +38,8 @@
  *
  * The solver holds its workspace; the dense matrix is allocated on the
  * first dense solve, and a solve allocates nothing else except the one time
- * a planar-sized solver first meets a 3D problem (or, iterative, a kind
- * with more right-hand sides) and the first time it is given more rods
- * than before.
+ * a planar-sized solver first meets a 3D problem (or the iterative method
+ * its first problem) and the first time it is given more rods than before.
  */
 #ifndef BAC_SOLVER_H
 #define BAC_SOLVER_H
