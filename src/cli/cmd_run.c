@@ -34,17 +34,19 @@ _Static_assert(sizeof(bac_parallel) == sizeof(int) && sizeof(bac_path) == sizeof
                    sizeof(bac_solver_choice) == sizeof(int),
                "enums stored as int");
 
-/* --kernel: the pair kernel by its name (one place, for the kernel registry). */
+/* --kernel: a name of the mobility registry (src/core/mobility.h); the
+ * metavar and the message list the registered names. */
+static char kernel_words[128];
+
 static bac_status parse_kernel(const char *text, void *field, bac_err *err)
 {
-    bac_kernel *k = field;
-    if (!strcmp(text, "rpy"))
-        *k = BAC_KERNEL_RPY;
-    else if (!strcmp(text, "stokeslet"))
-        *k = BAC_KERNEL_STOKESLET;
-    else
-        return bac_fail(err, BAC_EINPUT, "--kernel must be rpy or stokeslet, got '%s'", text);
-    return BAC_OK;
+    const bac_mobility **k = field;
+    *k = bac_mobility_find(text);
+    if (*k)
+        return BAC_OK;
+    char names[128];
+    bac_mobility_names(names, sizeof names, ", ", " or ");
+    return bac_fail(err, BAC_EINPUT, "--kernel must be %s, got '%s'", names, text);
 }
 
 #define S(f) offsetof(run_settings, f)
@@ -73,7 +75,7 @@ static const bac_opt run_opts[] = {
              "faster at every size that fits)"},
     {.name = "tol", .metavar = "T", .type = BAC_OPT_DOUBLE, .offset = S(popts.tol),
      .min = 1e-15, .max = 1e-2, .help = "iterative: CG relative residual (default 1e-8)"},
-    {.name = "kernel", .metavar = "rpy|stokeslet", .type = BAC_OPT_CUSTOM,
+    {.name = "kernel", .metavar = kernel_words, .type = BAC_OPT_CUSTOM,
      .offset = S(popts.kernel), .parse = parse_kernel,
      .help = "pair kernel (default rpy); the singular Stokeslet is for\n"
              "showing what regularisation prevents: with close blobs\n"
@@ -163,6 +165,7 @@ int bac_cmd_run(int argc, char **argv)
     bac_scene_defaults(&scene);
     run_settings rs = {.out = NULL};
     bac_period_opts_default(&rs.popts);
+    bac_mobility_names(kernel_words, sizeof kernel_words, "|", "|");
     int status = bac_cli_parse(&run_cmd, argc, argv, &rs, &scene);
     if (status != BAC_CLI_GO)
         return status;
