@@ -443,12 +443,10 @@ static void fill_stats(const bac_cg *s, int nrhs, int converged, bac_cg_stats *s
     stats->converged = converged;
 }
 
-bac_status bac_cg_solve(bac_cg *self, size_t n, const double *pos, int ncomp,
-                        int nrhs, const double *B, double *X, double tol,
-                        int maxit, bac_cg_stats *stats, bac_err *err)
+/* The arguments of bac_cg_solve, checked. */
+static bac_status check_args(const bac_cg *self, size_t n, const double *pos, int ncomp,
+                             int nrhs, double tol, int maxit, bac_err *err)
 {
-    if (stats)
-        memset(stats, 0, sizeof *stats);
     if (n == 0 || n > self->cap)
         return bac_fail(err, BAC_EINPUT, "cg: %zu blobs, capacity %zu", n, self->cap);
     if (ncomp != 2 && ncomp != 3)
@@ -458,19 +456,20 @@ bac_status bac_cg_solve(bac_cg *self, size_t n, const double *pos, int ncomp,
     if (!(tol > 0.0) || !(maxit >= 0))
         return bac_fail(err, BAC_EINPUT, "cg: need tol > 0 and maxit >= 0 (got %g, %d)",
                         tol, maxit);
-    size_t m = (size_t)ncomp * n;
-    bac_status st = grow(self, m, nrhs, err);
-    if (st)
-        return st;
     for (size_t i = 0; i < 3 * n; i++)
         if (!isfinite(pos[i]))
             return bac_fail(err, BAC_ENUM, "cg: non-finite position of blob %zu", i / 3);
-    if (self->block > 0 && (st = prepare_blocks(self, n, pos, ncomp, err)))
-        return st;
+    return BAC_OK;
+}
 
+/* The columns of B and the guesses X, interleaved into r and x; *any_guess
+ * says whether some guess is not zero. */
+static bac_status load_columns(bac_cg *self, size_t m, int nrhs, const double *B,
+                               const double *X, int *any_guess, bac_err *err)
+{
     const int ld = nrhs;
-    double *x = self->x, *r = self->r, *z = self->z, *p = self->p, *q = self->q;
-    int any_guess = 0;
+    double *x = self->x, *r = self->r;
+    *any_guess = 0;
     for (int k = 0; k < nrhs; k++) {
         self->col[k] = k;
         self->iters[k] = 0;
@@ -490,31 +489,22 @@ bac_status bac_cg_solve(bac_cg *self, size_t n, const double *pos, int ncomp,
             if (bb == 0.0)
                 *xi = 0.0; /* M x = 0 has only x = 0 */
             else if (*xi != 0.0)
-                any_guess = 1;
+                *any_guess = 1;
         }
     }
-    /* r = b - M x, skipping the product for a zero initial guess. */
-    if (any_guess) {
-        product(self, n, pos, ncomp, ld, nrhs, x, q);
-        for (size_t i = 0; i < m * (size_t)ld; i++)
-            r[i] -= q[i];
-    }
+    return BAC_OK;
+}
 
+/* The preconditioned CG iterations on the *nact active columns, from the
+ * residuals in r; columns retire as they converge. */
+static bac_status iterate(bac_cg *self, size_t n, const double *pos, int ncomp, int ld,
+                          int *nact_io, double tol, int maxit, bac_err *err)
+{
+    const size_t m = (size_t)ncomp * n;
+    double *x = self->x, *r = self->r, *z = self->z, *p = self->p, *q = self->q;
     double *rr = self->rr, *pq = self->al;
-    int nact = nrhs;
-    dots(m, ld, nact, r, r, rr);
-    for (int k = 0; k < nact; k++)
-        if (!isfinite(rr[k]))
-            return bac_fail(err, BAC_ENUM, "cg: non-finite initial residual in column %d", k);
-    retire(self, m, ld, &nact, tol);
-    if (nact > 0) {
-        if ((st = precondition(self, n, ncomp, ld, nact, r, z, err)))
-            goto out;
-        dots(m, ld, nact, r, z, self->rz);
-        for (size_t i = 0; i < m; i++)
-            memcpy(p + i * (size_t)ld, z + i * (size_t)ld, (size_t)nact * sizeof *p);
-    }
-
+    int nact = *nact_io;
+    bac_status st = BAC_OK;
     for (int it = 0; it < maxit && nact > 0; it++) {
         product(self, n, pos, ncomp, ld, nact, p, q);
         dots(m, ld, nact, p, q, pq);
@@ -555,20 +545,70 @@ bac_status bac_cg_solve(bac_cg *self, size_t n, const double *pos, int ncomp,
                 pi[k] = zi[k] + pq[k] * pi[k];
         }
     }
+out:
+    *nact_io = nact;
+    return st;
+}
 
-    if (nact > 0) {
-        int worst = 0;
-        for (int k = 1; k < nact; k++)
-            if (!(self->res[k] <= self->res[worst]))
-                worst = k;
-        if (!isfinite(self->res[worst]))
-            st = bac_fail(err, BAC_ENUM, "cg: non-finite residual in column %d after %d iterations",
-                          self->col[worst], self->iters[worst]);
-        else
-            st = bac_fail(err, BAC_ENUM,
-                          "cg: no convergence in %d iterations (residual %.3g > tol %.3g, column %d)",
-                          maxit, self->res[worst], tol, self->col[worst]);
+/* Columns still active after maxit iterations: the worst one, in words. */
+static bac_status unconverged(const bac_cg *self, int nact, double tol, int maxit, bac_err *err)
+{
+    int worst = 0;
+    for (int k = 1; k < nact; k++)
+        if (!(self->res[k] <= self->res[worst]))
+            worst = k;
+    if (!isfinite(self->res[worst]))
+        return bac_fail(err, BAC_ENUM, "cg: non-finite residual in column %d after %d iterations",
+                        self->col[worst], self->iters[worst]);
+    return bac_fail(err, BAC_ENUM,
+                    "cg: no convergence in %d iterations (residual %.3g > tol %.3g, column %d)",
+                    maxit, self->res[worst], tol, self->col[worst]);
+}
+
+bac_status bac_cg_solve(bac_cg *self, size_t n, const double *pos, int ncomp,
+                        int nrhs, const double *B, double *X, double tol,
+                        int maxit, bac_cg_stats *stats, bac_err *err)
+{
+    if (stats)
+        memset(stats, 0, sizeof *stats);
+    bac_status st = check_args(self, n, pos, ncomp, nrhs, tol, maxit, err);
+    if (st)
+        return st;
+    size_t m = (size_t)ncomp * n;
+    if ((st = grow(self, m, nrhs, err)))
+        return st;
+    if (self->block > 0 && (st = prepare_blocks(self, n, pos, ncomp, err)))
+        return st;
+
+    const int ld = nrhs;
+    double *x = self->x, *r = self->r, *z = self->z, *p = self->p, *q = self->q;
+    int any_guess;
+    if ((st = load_columns(self, m, nrhs, B, X, &any_guess, err)))
+        return st;
+    /* r = b - M x, skipping the product for a zero initial guess. */
+    if (any_guess) {
+        product(self, n, pos, ncomp, ld, nrhs, x, q);
+        for (size_t i = 0; i < m * (size_t)ld; i++)
+            r[i] -= q[i];
     }
+
+    int nact = nrhs;
+    dots(m, ld, nact, r, r, self->rr);
+    for (int k = 0; k < nact; k++)
+        if (!isfinite(self->rr[k]))
+            return bac_fail(err, BAC_ENUM, "cg: non-finite initial residual in column %d", k);
+    retire(self, m, ld, &nact, tol);
+    if (nact > 0) {
+        if ((st = precondition(self, n, ncomp, ld, nact, r, z, err)))
+            goto out;
+        dots(m, ld, nact, r, z, self->rz);
+        for (size_t i = 0; i < m; i++)
+            memcpy(p + i * (size_t)ld, z + i * (size_t)ld, (size_t)nact * sizeof *p);
+    }
+    if ((st = iterate(self, n, pos, ncomp, ld, &nact, tol, maxit, err)))
+        goto out;
+    if (nact > 0)
+        st = unconverged(self, nact, tol, maxit, err);
 out:
     write_back(self, m, nrhs, X);
     fill_stats(self, nrhs, st == BAC_OK && nact == 0, stats);

@@ -8,9 +8,10 @@
  *     u(x) = sum_j M_bp(x - r_j) lambda_j,
  *     M_bp(d) = 1/(8 pi mu d) [ (1 + a^2/(3d^2)) I + (1 - a^2/d^2) dd ]  (d >= a)
  *     M_bp(d) = I / (6 pi mu a)                                           (d <  a)
- * the same kernel as bac_rpy_blob_point / bac_rpy_velocity, written out so
- * the point loop vectorises. The velocity is in whatever frame lambda was
- * computed in (the solver's: lab frame, still fluid at infinity).
+ * the tracer velocity of the mobility kernel (src/core/mobility.h; RPY's is
+ * in rpy.c, the one place its formula is written). The velocity is in
+ * whatever frame lambda was computed in (the solver's: lab frame, still
+ * fluid at infinity).
  *
  * What not: no wall, no background flow, no time dependence, no rendering
  * (src/render draws a bac_field; model/streamlines.h traces it).
