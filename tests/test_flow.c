@@ -81,7 +81,7 @@ static void check_direct_sum(size_t nb, const double *pos, const double *lam, do
                              double mu, size_t np, const double *pts)
 {
     double *u = malloc(3 * np * sizeof *u);
-    bac_flow_velocity(nb, pos, lam, a, mu, np, pts, u);
+    bac_flow_velocity(NULL, nb, pos, lam, a, mu, np, pts, u);
     for (size_t k = 0; k < np; k++) {
         double w[3];
         ref_velocity(nb, pos, lam, a, mu, pts + 3 * k, w);
@@ -136,7 +136,7 @@ static void test_equals_direct_sum(void **state)
     bac_field f;
     bac_err err;
     assert_int_equal(bac_field_new(&f, 31, 21, -3.0, 3.0, -2.0, 2.0, &err), BAC_OK);
-    bac_field_compute(&f, NB, pos, lam, a, mu);
+    bac_field_compute(&f, NULL, NB, pos, lam, a, mu);
     double vmax = 0.0;
     for (int k = 0; k < f.nx * f.nz; k++)
         vmax = fmax(vmax, f.speed[k]);
@@ -161,7 +161,7 @@ static double decay_ratio(size_t nb, const double *pos, const double *lam, doubl
         pts[c] = r * dir[c];
         pts[3 + c] = 2.0 * r * dir[c];
     }
-    bac_flow_velocity(nb, pos, lam, 0.25, 1.0, 2, pts, u);
+    bac_flow_velocity(NULL, nb, pos, lam, 0.25, 1.0, 2, pts, u);
     return norm3(u) / norm3(u + 3);
 }
 
@@ -273,7 +273,7 @@ static void test_even_spacing_and_cover(void **state)
     bac_field f;
     bac_err err;
     assert_int_equal(bac_field_new(&f, 161, 161, -2.0, 2.0, -2.0, 2.0, &err), BAC_OK);
-    bac_field_compute(&f, 3, pos, lam, 0.2, 1.0);
+    bac_field_compute(&f, NULL, 3, pos, lam, 0.2, 1.0);
     const double dsep = 0.2, ratio = 0.5, step = 0.02;
     bac_streamlines s;
     assert_int_equal(bac_streamlines_compute(&f, dsep, ratio, step, 10000, &s, &err), BAC_OK);

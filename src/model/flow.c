@@ -2,10 +2,11 @@
  * flow.c: the fluid velocity at tracer points and on the mid-plane grid
  * (flow.h; MODEL.md sections 2 and 7).
  *
- * The velocity at a point is the RPY kernel's tracer velocity (the
- * blob-point mobility times the blob forces, written once in
- * src/core/rpy.c); both the point API and the grid call it, so they agree
- * to rounding (tests/test_flow.c). Work is O(points x blobs); parallel over
+ * The velocity at a point is the mobility kernel's tracer velocity
+ * (src/core/mobility.h; RPY unless the caller names another), the
+ * blob-point mobility times the blob forces, written once in the kernel's
+ * file; both the point API and the grid call it, so they agree to rounding
+ * (tests/test_flow.c). Work is O(points x blobs); parallel over
  * points with OpenMP once that product passes 1e5 (below, thread start-up
  * costs more than it saves). Nothing allocates in the compute paths;
  * nothing prints.
@@ -18,21 +19,20 @@
 #include "core/rpy.h"
 #include "model/flow.h"
 
-/* The RPY tracer velocity (rpy.c), the one formula of the blob-point
- * mobility; called once per point, the blob loop inside it vectorises. */
-static void point_velocity(size_t nblobs, const double *pos, const double *lambda, double a,
-                           double mu, const double x[3], double u[3])
+static const bac_mobility *or_rpy(const bac_mobility *kernel)
 {
-    bac_mobility_rpy.velocity(&bac_mobility_rpy, nblobs, pos, lambda, a, mu, x, u);
+    return kernel ? kernel : &bac_mobility_rpy;
 }
 
-void bac_flow_velocity(size_t nblobs, const double *pos, const double *lambda, double a,
-                       double mu, size_t npts, const double *pts, double *u)
+void bac_flow_velocity(const bac_mobility *kernel, size_t nblobs, const double *pos,
+                       const double *lambda, double a, double mu, size_t npts,
+                       const double *pts, double *u)
 {
+    const bac_mobility *k = or_rpy(kernel);
     long n = (long)npts;
 #pragma omp parallel for if ((double)npts * (double)nblobs > 1e5)
-    for (long k = 0; k < n; k++)
-        point_velocity(nblobs, pos, lambda, a, mu, pts + 3 * k, u + 3 * k);
+    for (long i = 0; i < n; i++)
+        k->velocity(k, nblobs, pos, lambda, a, mu, pts + 3 * i, u + 3 * i);
 }
 
 bac_status bac_field_new(bac_field *f, int nx, int nz, double x0, double x1, double z0,
@@ -64,15 +64,16 @@ bac_status bac_field_new(bac_field *f, int nx, int nz, double x0, double x1, dou
     return BAC_OK;
 }
 
-void bac_field_compute(bac_field *f, size_t nblobs, const double *pos, const double *lambda,
-                       double a, double mu)
+void bac_field_compute(bac_field *f, const bac_mobility *kernel, size_t nblobs,
+                       const double *pos, const double *lambda, double a, double mu)
 {
+    const bac_mobility *kk = or_rpy(kernel);
     long nx = f->nx, m = (long)f->nx * f->nz;
 #pragma omp parallel for if ((double)m * (double)nblobs > 1e5)
     for (long k = 0; k < m; k++) {
         double x[3] = {f->x0 + (double)(k % nx) * f->dx, 0.0, f->z0 + (double)(k / nx) * f->dz};
         double u[3];
-        point_velocity(nblobs, pos, lambda, a, mu, x, u);
+        kk->velocity(kk, nblobs, pos, lambda, a, mu, x, u);
         f->ux[k] = (float)u[0];
         f->uz[k] = (float)u[2];
         f->speed[k] = (float)sqrt(u[0] * u[0] + u[2] * u[2]);

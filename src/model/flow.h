@@ -37,12 +37,15 @@
 #include <stddef.h>
 
 #include "core/bac_err.h"
+#include "core/mobility.h"
 
 /* u[3k..3k+2] = fluid velocity at pts[3k..3k+2], k < npts, from nblobs blobs
  * at pos (3 per blob) carrying forces lambda (3 per blob), radius a,
- * viscosity mu. OpenMP over points when npts * nblobs > 1e5. */
-void bac_flow_velocity(size_t nblobs, const double *pos, const double *lambda, double a,
-                       double mu, size_t npts, const double *pts, double *u);
+ * viscosity mu, by the tracer velocity of kernel (NULL: RPY). OpenMP over
+ * points when npts * nblobs > 1e5. */
+void bac_flow_velocity(const bac_mobility *kernel, size_t nblobs, const double *pos,
+                       const double *lambda, double a, double mu, size_t npts,
+                       const double *pts, double *u);
 
 typedef struct {
     int nx, nz;           /* nodes along x and z, each >= 2 */
@@ -57,8 +60,8 @@ bac_status bac_field_new(bac_field *f, int nx, int nz, double x0, double x1, dou
 
 /* Fill ux, uz, speed at every node from the blobs (bac_flow_velocity at
  * y = 0). No allocation. */
-void bac_field_compute(bac_field *f, size_t nblobs, const double *pos, const double *lambda,
-                       double a, double mu);
+void bac_field_compute(bac_field *f, const bac_mobility *kernel, size_t nblobs,
+                       const double *pos, const double *lambda, double a, double mu);
 
 /* Bilinear interpolation of (ux, uz) at (x, z); (0, 0) outside the node
  * rectangle [x0, x0 + (nx-1) dx] x [z0, z0 + (nz-1) dz]. */

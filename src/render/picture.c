@@ -158,7 +158,7 @@ static bac_status panel_draw(panel *pn, double t, bac_picture_times *tm, bac_err
     if ((st = bac_field_new(&f, nx, nz, x0, x1, z0, z1, err)))
         goto done;
     double c1 = bac_clock_seconds();
-    bac_field_compute(&f, (size_t)in.nblobs, in.pos, in.lambda, in.blob_radius, 1.0);
+    bac_field_compute(&f, NULL, (size_t)in.nblobs, in.pos, in.lambda, in.blob_radius, 1.0);
     double c2 = bac_clock_seconds();
     double dsep = (x1 - x0) / 28.0;
     if ((st = bac_streamlines_compute(&f, dsep, 0.5, dsep / 4.0, 400, &sl, err)))
