@@ -49,6 +49,19 @@
 #define AUTO_BLOB_RADIUS 0.5
 #define LAYOUT_REL_TOL 1e-12
 
+/* A calibrated layout with its rule and its friction errors. */
+static bac_status from_calib(const bac_calib *c, bac_layout_rule rule, bac_layout *layout)
+{
+    if (layout != NULL) {
+        *layout = c->layout;
+        layout->rule = rule;
+        layout->err_par = c->err_par;
+        layout->err_perp = c->err_perp;
+        layout->err_rot = c->err_rot;
+    }
+    return BAC_OK;
+}
+
 /* A line longer than the cylinder reference (long_rule): the calibrated
  * line at aspect 30 sets a and s (the friction per length of a long line),
  * and n_b = max(2, round(L / s)) with (n_b - 1) s <= L. */
@@ -108,14 +121,7 @@ static bac_status rings(const bac_scene *scene, const bac_layout_target *tg,
     st = bac_calibrate_rings(len, m, bac_rings_default_count(len, m), &c, err);
     if (st)
         return st;
-    if (layout != NULL) {
-        *layout = c.layout;
-        layout->rule = BAC_LAYOUT_CALIBRATED;
-        layout->err_par = c.err_par;
-        layout->err_perp = c.err_perp;
-        layout->err_rot = c.err_rot;
-    }
-    return BAC_OK;
+    return from_calib(&c, BAC_LAYOUT_CALIBRATED, layout);
 }
 
 /* Calibrated against the cylinder (src/model/calibrate.h): radius and
@@ -133,15 +139,8 @@ static bac_status calibrated_line(const bac_scene *scene, const bac_layout_targe
                                     &c, err);
     if (st)
         return st;
-    if (layout != NULL) {
-        *layout = c.layout;
-        layout->rule = scene->blobs_per_rod ? BAC_LAYOUT_CALIBRATED_NB
-                                            : BAC_LAYOUT_CALIBRATED;
-        layout->err_par = c.err_par;
-        layout->err_perp = c.err_perp;
-        layout->err_rot = c.err_rot;
-    }
-    return BAC_OK;
+    return from_calib(&c, scene->blobs_per_rod ? BAC_LAYOUT_CALIBRATED_NB : BAC_LAYOUT_CALIBRATED,
+                      layout);
 }
 
 /* The uncalibrated fallback (or the given layout), with its frictions

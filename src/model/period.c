@@ -501,22 +501,16 @@ bac_status bac_period_finish_samples(const bac_body *body, int K, const bac_samp
     return BAC_OK;
 }
 
-bac_status bac_period_compute(const bac_scene *scene, const bac_period_opts *opts_in,
+bac_status bac_period_compute(const bac_scene *scene, const bac_period_opts *opts,
                               bac_period *out, bac_err *err)
 {
     double t_start = bac_clock_seconds();
-    bac_period_opts opts;
-    if (opts_in)
-        opts = *opts_in;
-    else
-        bac_period_opts_default(&opts);
     memset(out, 0, sizeof *out);
-
     bac_body body;
     bac_status st = bac_body_init(&body, scene, err);
     if (st)
         return st;
-    st = bac_period_compute_body(&body, &opts, out, err);
+    st = bac_period_compute_body(&body, opts, out, err);
     bac_body_free(&body);
     if (st)
         return st;
