@@ -9,6 +9,7 @@
 #include "model/kinds.h"
 
 #include <pthread.h>
+#include <stdio.h>
 #include <string.h>
 
 /* The registries, one line each: X(name) stands for the table bac_body_name
@@ -29,7 +30,7 @@ static const bac_sliding_kind *const laws[] = {SLIDING_KINDS(ENTRY_SLIDING)};
 #define COUNT(a) ((int)(sizeof a / sizeof a[0]))
 #define WORDS_CAP 512
 
-static char body_words[WORDS_CAP], law_words[WORDS_CAP];
+static char body_words[WORDS_CAP], law_words[WORDS_CAP], law_help[4 * WORDS_CAP];
 static pthread_once_t words_once = PTHREAD_ONCE_INIT;
 
 static void join(char *out, const char *name, int first)
@@ -45,6 +46,12 @@ static void make_words(void)
         join(body_words, bodies[i]->name, i == 0);
     for (int i = 0; i < COUNT(laws); i++)
         join(law_words, laws[i]->name, i == 0);
+    size_t n = 0;
+    for (int i = 0; i < COUNT(laws) && n < sizeof law_help; i++) {
+        int w = snprintf(law_help + n, sizeof law_help - n, "%s%s: %s", i ? "; " : "",
+                         laws[i]->name, laws[i]->help);
+        n += w > 0 ? (size_t)w : 0;
+    }
 }
 
 const bac_body_kind *bac_body_kind_at(int index)
@@ -67,4 +74,10 @@ const char *bac_sliding_words(void)
 {
     pthread_once(&words_once, make_words);
     return law_words;
+}
+
+const char *bac_sliding_helps(void)
+{
+    pthread_once(&words_once, make_words);
+    return law_help;
 }

@@ -108,6 +108,8 @@ const bac_sliding_kind *bac_sliding_kind_at(int index);
 /* "colony|flagellum", "sine|tapered": static storage. */
 const char *bac_body_words(void);
 const char *bac_sliding_words(void);
+/* "sine: <its help>; tapered: <its help>": static storage. */
+const char *bac_sliding_helps(void);
 
 /* The kinds are defined each in its own file (bac_body_colony in
  * colony.c, bac_sliding_sine in sliding_sine.c, ...) and named only by

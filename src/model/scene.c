@@ -132,8 +132,7 @@ static bac_param params[] = {
      "flagellum only: peak tangent angle psi0 of the wave psi = psi0 sin(k s + 2 pi t)",
      NULL, offsetof(bac_scene, wave_angle), NULL},
     {"sliding-law", "LAW", "1", BAC_PARAM_INT, 0, 0, 0, 0, 0, 0,
-     "colony only: the sliding law (sine: the travelling sine wave of the seed study; "
-     "tapered: its amplitude A sin(pi n / N) at interface n)", NULL,
+     NULL /* made from the registry: fill_table */, NULL,
      offsetof(bac_scene, sliding_law), NULL},
 };
 
@@ -155,10 +154,17 @@ static void fill_words(const char *name, const char *words)
     }
 }
 
+static char law_help[2048];
+
 static void fill_table(void)
 {
     fill_words("body", bac_body_words());
     fill_words("sliding-law", bac_sliding_words());
+    snprintf(law_help, sizeof law_help, "colony only: the sliding law; %s",
+             bac_sliding_helps());
+    for (size_t i = 0; i < NPARAMS; i++)
+        if (strcmp(params[i].name, "sliding-law") == 0)
+            params[i].help = law_help;
 }
 
 static void ensure_table(void) { pthread_once(&table_once, fill_table); }
