@@ -17,6 +17,7 @@
 #include <jansson.h>
 
 #include "io/png.h"
+#include "model/scene.h"
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -411,6 +412,39 @@ static void test_numerical_failure(void **state)
     assert_null(strstr(r.out, "U_swim"));
 }
 
+/* --sliding-law: every law of the registry runs as a user runs it, in text
+ * (which names a law other than the default) and in JSON, exit 0; an
+ * unknown law is refused with the registry's words. */
+static void test_sliding_laws(void **state)
+{
+    (void)state;
+    const bac_param *p = bac_param_find("sliding-law");
+    assert_non_null(p);
+    char words[256];
+    snprintf(words, sizeof words, "%s", p->choices);
+    int laws = 0;
+    for (char *sv, *w = strtok_r(words, "|", &sv); w; w = strtok_r(NULL, "|", &sv), laws++) {
+        result r;
+        run(&r, (const char *const[]){"run", "--sliding-law", w, "--nrods", "6", "--quality",
+                                      "preview", NULL});
+        if (r.status != 0)
+            print_error("run --sliding-law %s: status %d, stderr %s\n", w, r.status, r.err);
+        assert_int_equal(r.status, 0);
+        assert_non_null(strstr(r.out, "U_swim"));
+        if (laws > 0) {
+            char want[64];
+            snprintf(want, sizeof want, "sliding %s", w);
+            assert_non_null(strstr(r.out, want));
+        }
+        run(&r, (const char *const[]){"run", "--sliding-law", w, "--nrods", "6", "--quality",
+                                      "preview", "--format", "json", NULL});
+        assert_int_equal(r.status, 0);
+        assert_non_null(strstr(r.out, "\"U_swim\""));
+    }
+    assert_true(laws >= 2);
+    BAD("--sliding-law", p->choices, "--sliding-law", "wobbly");
+}
+
 /* --body flagellum: run writes its summary with body "flagellum"; the
  * commands that draw or model rods refuse it (exit 2, one line); a sweep
  * leaves the colony's U1_rft column empty; bad wave angles and the rings
@@ -498,6 +532,7 @@ int main(void)
         cmocka_unit_test(test_scene_file_then_flags),
         cmocka_unit_test(test_output_files),
         cmocka_unit_test(test_flagellum),
+        cmocka_unit_test(test_sliding_laws),
         cmocka_unit_test(test_unwritable_output),
         cmocka_unit_test(test_numerical_failure),
         cmocka_unit_test(test_help_and_version),

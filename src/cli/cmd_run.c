@@ -106,9 +106,8 @@ static void print_text(const bac_period *p)
 {
     const bac_scene *s = &p->scene;
     const bac_body_kind *kind = bac_scene_body_kind(s);
-    bac_body body = {.kind = kind, .scene = *s, .layout = p->layout};
     char what[256];
-    kind->describe(&body, what, sizeof what);
+    kind->describe(s, what, sizeof what);
     printf("bacillaria %s: %s\n", BAC_VERSION, what);
     static const char *rules[] = {"calibrated", "calibrated for this n_b", "given",
                                   "uncalibrated", "a, s calibrated at L/h = 30"};

@@ -113,14 +113,14 @@ static void colony_shape(const bac_body *self, double t, double *pos, double *w)
     }
 }
 
-static void colony_describe(const bac_body *self, char *buf, size_t cap)
+static void colony_describe(const bac_scene *s, char *buf, size_t cap)
 {
-    const bac_scene *s = &self->scene;
     int n = snprintf(buf, cap, "N = %d rods, L_r/h = %g, N_lambda = %g, alpha = %g", s->nrods,
                      s->aspect, s->nlambda, s->amplitude);
     const bac_param *law = bac_param_find("sliding-law");
-    if (n > 0 && (size_t)n < cap && s->sliding_law != (int)law->def)
-        snprintf(buf + n, cap - (size_t)n, ", sliding %s", self->law.kind->name);
+    const bac_sliding_kind *kind = bac_sliding_kind_at(s->sliding_law);
+    if (n > 0 && (size_t)n < cap && s->sliding_law != (int)law->def && kind)
+        snprintf(buf + n, cap - (size_t)n, ", sliding %s", kind->name);
 }
 
 static const char *const colony_params[] = {"aspect", "nlambda", "amplitude", "sliding-law",

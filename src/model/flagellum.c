@@ -163,9 +163,8 @@ static void flagellum_body_shape(const bac_body *self, double t, double *pos, do
                         (double)s->nrods, s->nlambda, s->wave_angle * PI / 180.0, t, pos, w);
 }
 
-static void flagellum_describe(const bac_body *self, char *buf, size_t cap)
+static void flagellum_describe(const bac_scene *s, char *buf, size_t cap)
 {
-    const bac_scene *s = &self->scene;
     snprintf(buf, cap, "flagellum L = %d h, diameter h, N_lambda = %g, psi0 = %g deg",
              s->nrods, s->nlambda, s->wave_angle);
 }

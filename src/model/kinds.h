@@ -72,7 +72,7 @@ typedef struct bac_body_kind {
     void (*rods)(const struct bac_body *self, double t, double *x, double *v);
     /* The scene in one line for a report ("N = 16 rods, L_r/h = 8.7, ...")
      * and the words for where the layout's blobs are ("per rod"). */
-    void (*describe)(const struct bac_body *self, char *buf, size_t cap);
+    void (*describe)(const struct bac_scene *scene, char *buf, size_t cap);
     const char *blobs_where;
 } bac_body_kind;
 
