@@ -2,8 +2,8 @@
  * period.c: the period analysis of MODEL.md section 5, see period.h.
  *
  * Internal units: h = 1, T = 1, mu = 1; the summary and the time series are
- * converted to L_c = N h at the end (velocities / N, lengths / N, power and
- * forces x length / N^3).
+ * converted to L_c, the body's length scale (bac_body_length: N h for both
+ * bodies), at the end: velocities and lengths / L_c, power / L_c^3.
  */
 #include "model/period.h"
 
