@@ -54,7 +54,7 @@ static const bac_opt run_opts[] = {
     {.name = "format", .type = BAC_OPT_CHOICE, .offset = S(json), .choices = "text|json",
      .group = "output", .help = "summary on standard output (default text)"},
     {.name = "out", .metavar = "DIR", .type = BAC_OPT_STR, .offset = S(out),
-     .help = "write DIR/summary.json and DIR/timeseries.csv"},
+     .help = "write DIR/summary.json, DIR/timeseries.csv and (colony) DIR/forces.csv"},
     {.name = "threads", .metavar = "T", .type = BAC_OPT_INT, .offset = S(popts.threads),
      .min = 1, .max = 1024, .group = "solver",
      .help = "threads (default: OMP_NUM_THREADS or all cores)"},
@@ -139,10 +139,20 @@ static void print_text(const bac_period *p)
     printf("P_swim     % .10e  mu L_c^3/T^2\n", p->P_swim);
     printf("P_pull     % .10e  mu L_c^3/T^2\n", p->P_pull);
     printf("eta        % .10e\n", p->eta);
+    if (isfinite(p->R_circle))
+        printf("dtheta     % .10e  rad a period (a circle of radius %.6g L_c)\n", p->dtheta,
+               p->R_circle);
+    else
+        printf("dtheta     % .10e  rad a period (a straight path)\n", p->dtheta);
+    if (p->forces)
+        printf("S_max      % .10e  mu L_c^2/T (sliding force, interface %d at t = %g T; "
+               "rms %.4e)\n",
+               p->S_max, p->S_max_interface, p->t_S_max, p->S_rms);
     printf("wall       %.4f s\n", p->wall_seconds);
 }
 
-/* Write DIR/timeseries.csv and DIR/summary.json; 0 or the exit status. */
+/* Write DIR/timeseries.csv, DIR/forces.csv (bodies of rods) and
+ * DIR/summary.json; 0 or the exit status. */
 static int write_files(const char *cmd, const char *out_dir, const bac_period *p,
                        const char *summary)
 {
@@ -151,6 +161,13 @@ static int write_files(const char *cmd, const char *out_dir, const bac_period *p
     char *csv = bac_timeseries_csv(p, &len);
     bac_status st = csv ? bac_out_write_atomic(out_dir, "timeseries.csv", csv, len, &err)
                         : bac_fail(&err, BAC_ENOMEM, "out of memory writing the time series");
+    if (!st && p->forces) {
+        size_t flen;
+        char *fcsv = bac_forces_csv(p, &flen);
+        st = fcsv ? bac_out_write_atomic(out_dir, "forces.csv", fcsv, flen, &err)
+                  : bac_fail(&err, BAC_ENOMEM, "out of memory writing the forces");
+        free(fcsv);
+    }
     if (!st)
         st = bac_out_write_atomic(out_dir, "summary.json", summary, strlen(summary), &err);
     free(csv);
@@ -195,7 +212,8 @@ int bac_cmd_run(int argc, char **argv)
     else
         print_text(&p);
     if (out_dir && !rs.json)
-        printf("wrote      %s/summary.json, %s/timeseries.csv\n", out_dir, out_dir);
+        printf("wrote      %s/summary.json, %s/timeseries.csv%s%s%s\n", out_dir, out_dir,
+               p.forces ? ", " : "", p.forces ? out_dir : "", p.forces ? "/forces.csv" : "");
 done:
     free(summary);
     free(command);

@@ -102,6 +102,19 @@ bac_status bac_out_write_atomic(const char *dir, const char *name, const char *d
 static json_t *real_or_null(double v) { return isfinite(v) ? json_real(v) : json_null(); }
 
 /* The units of the summary's numbers. */
+/* The net rotation and the circle it makes (null for a straight path), and
+ * the forces between cells (null for a body without rods). */
+static void summary_turn_and_forces(json_t *o, const bac_period *p)
+{
+    json_object_set_new(o, "dtheta", json_real(p->dtheta));
+    json_object_set_new(o, "R_circle", isfinite(p->R_circle) ? json_real(p->R_circle) : json_null());
+    json_object_set_new(o, "S_max", p->forces ? json_real(p->S_max) : json_null());
+    json_object_set_new(o, "S_rms", p->forces ? json_real(p->S_rms) : json_null());
+    json_object_set_new(o, "S_max_interface",
+                        p->forces ? json_integer(p->S_max_interface) : json_null());
+    json_object_set_new(o, "t_S_max", p->forces ? json_real(p->t_S_max) : json_null());
+}
+
 static json_t *summary_units(void)
 {
     json_t *units = json_object();
@@ -111,6 +124,9 @@ static json_t *summary_units(void)
     json_object_set_new(units, "Omega_max", json_string("1/T"));
     json_object_set_new(units, "power", json_string("mu L_c^3/T^2"));
     json_object_set_new(units, "blob_layout", json_string("h"));
+    json_object_set_new(units, "dtheta", json_string("rad"));
+    json_object_set_new(units, "force", json_string("mu L_c^2/T"));
+    json_object_set_new(units, "moment", json_string("mu L_c^3/T"));
     return units;
 }
 
@@ -185,6 +201,7 @@ char *bac_summary_json(const bac_period *p, const bac_provenance *prov)
     json_object_set_new(o, "P_swim", json_real(p->P_swim));
     json_object_set_new(o, "P_pull", json_real(p->P_pull));
     json_object_set_new(o, "Omega_max", json_real(p->Omega_max));
+    summary_turn_and_forces(o, p);
     json_object_set_new(o, "nrods", json_integer(s->nrods));
     json_object_set_new(o, "aspect", json_real(s->aspect));
     json_object_set_new(o, "nlambda", json_real(s->nlambda));
@@ -203,6 +220,31 @@ char *bac_summary_json(const bac_period *p, const bac_provenance *prov)
     json_object_set_new(o, "units", summary_units());
     json_object_set_new(o, "run", summary_run(p, prov));
     return dump_text(o);
+}
+
+char *bac_forces_csv(const bac_period *p, size_t *len)
+{
+    if (!p->forces)
+        return NULL;
+    char *buf = NULL;
+    size_t size = 0;
+    FILE *f = open_memstream(&buf, &size);
+    if (!f)
+        return NULL;
+    const int I = p->scene.nrods - 1;
+    fprintf(f, "t,interface,S_x,S_z,M\n");
+    for (int k = 0; k < p->samples; k++)
+        for (int n = 0; n < I; n++) {
+            size_t i = (size_t)k * I + n;
+            fprintf(f, "%.17g,%d,%.17g,%.17g,%.17g\n", p->t[k], n + 1, p->S_x[i], p->S_z[i],
+                    p->S_M[i]);
+        }
+    if (fclose(f) != 0) {
+        free(buf);
+        return NULL;
+    }
+    *len = size;
+    return buf;
 }
 
 char *bac_timeseries_csv(const bac_period *p, size_t *len)

@@ -10,6 +10,8 @@
  *   t, U'_x, U'_z, Omega, theta, com_x, com_z, U1'_x, U1'_z,
  *   M_UOmega_x, M_UOmega_z, gamma_dot, P
  * (see the README for the units of each).
+ * forces.csv (bodies of rods): the forces between cells, one row per sample
+ * and interface, t, interface, S_x, S_z, M (mu L_c^2/T, moment mu L_c^3/T).
  *
  * Files are written atomically: into DIR/.name.tmpXXXXXX, flushed, then
  * renamed over DIR/name, so an interrupted run never leaves a half file and
@@ -38,6 +40,11 @@ bac_status bac_out_write_atomic(const char *dir, const char *name, const char *d
 
 /* The summary as JSON text (malloc'd, caller frees), or NULL on ENOMEM. */
 char *bac_summary_json(const bac_period *p, const bac_provenance *prov);
+
+/* The forces between cells (bac_period.forces) as CSV text with a header
+ * line t,interface,S_x,S_z,M: one row per sample and interface n = 1..N-1
+ * (malloc'd), *len its size; NULL for a body without rods or on ENOMEM. */
+char *bac_forces_csv(const bac_period *p, size_t *len);
 
 /* The time series as CSV text with a header line (malloc'd), *len its size. */
 char *bac_timeseries_csv(const bac_period *p, size_t *len);

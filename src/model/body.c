@@ -3,6 +3,8 @@
  */
 #include "model/body.h"
 
+#include "core/solver.h"
+
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -160,6 +162,30 @@ void bac_body_rods(const bac_body *self, double t, double *x, double *v)
 int bac_body_has(const bac_body *self, unsigned flags)
 {
     return (self->kind->flags & flags) == flags;
+}
+
+void bac_body_rod_loads(const bac_body *self, double t, const double *pos,
+                        const double *lambda, double *loads)
+{
+    const int N = self->scene.nrods, nb = self->layout.blobs_per_rod;
+    size_t first[N + 1]; /* N <= 1000 by the parameter table */
+    double centre[3 * N], x[N], F[3 * N], T[3 * N];
+    bac_body_rods(self, t, x, NULL);
+    for (int n = 0; n <= N; n++)
+        first[n] = (size_t)n * (size_t)nb;
+    for (int n = 0; n < N; n++) {
+        centre[3 * n] = x[n];
+        centre[3 * n + 1] = 0.0;
+        centre[3 * n + 2] = n - 0.5 * (N - 1);
+    }
+    bac_blobs blobs = {.n = (size_t)N * (size_t)nb, .pos = pos, .nrods = (size_t)N,
+                       .rod_first = first, .rod_centre = centre};
+    bac_blobs_rod_forces(&blobs, lambda, F, T);
+    for (int n = 0; n < N; n++) {
+        loads[3 * n] = F[3 * n];
+        loads[3 * n + 1] = F[3 * n + 2];
+        loads[3 * n + 2] = T[3 * n + 1];
+    }
 }
 
 int bac_body_kind_uses(const bac_body_kind *kind, const char *name)

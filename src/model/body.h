@@ -61,6 +61,14 @@ void bac_body_shape(const bac_body *self, double t, double *pos, double *w);
 void bac_body_rods(const bac_body *self, double t, double *x, double *v);
 /* Whether the body's kind has every flag of `flags`. */
 int bac_body_has(const bac_body *self, unsigned flags);
+
+/* For a body with rods (BAC_KIND_RODS: its blobs laid out rod by rod,
+ * layout.blobs_per_rod each): the load each rod puts on the fluid from the
+ * blob forces lambda (3 blobs) at time t, in the plane: loads[3n + 0..2] =
+ * (F_x, F_z, T_y) of rod n, the torque about the rod centre (x'_n(t), 0,
+ * z'_n). Units those of lambda (and lambda times h). */
+void bac_body_rod_loads(const bac_body *self, double t, const double *pos,
+                        const double *lambda, double *loads);
 /* Whether a kind reads scene parameter `name` (e.g. "wave-angle"). */
 int bac_body_kind_uses(const bac_body_kind *kind, const char *name);
 

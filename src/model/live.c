@@ -134,8 +134,8 @@ bac_status bac_live_step(bac_live *self, bac_err *err)
     bac_body_rods(&self->body, tk, self->xr, NULL);
 
     if (++self->k == K) {
-        bac_period p;
-        st = bac_period_finish_samples(&self->body, K, self->raw, &p, err);
+        bac_period p = {0};
+        st = bac_period_finish_samples(&self->body, K, self->raw, NULL, &p, err);
         if (st)
             return st;
         p.blobs = self->nblobs;

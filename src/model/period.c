@@ -36,6 +36,9 @@ void bac_period_free(bac_period *p)
         free(*arrs[i]);
         *arrs[i] = NULL;
     }
+    free(p->S_x); /* S_z and S_M share its block */
+    p->S_x = p->S_z = p->S_M = NULL;
+    p->forces = 0;
 }
 
 double bac_physical_memory(void)
@@ -261,6 +264,7 @@ typedef struct {
     int mixed;
     int iterations_max;
     sample *out;
+    double *loads; /* 3 nrods a sample (bac_body_rod_loads), or NULL */
     int planar; /* and of all samples */
     bac_status st;
     bac_err err;
@@ -296,6 +300,9 @@ static void solve_range(solve_job *job, int first, int stride)
             if (st)
                 break;
             bac_sample_take(&job->out[k], &r);
+            if (job->loads)
+                bac_body_rod_loads(job->body, (double)k / job->K, pos, bac_solver_forces(s),
+                                   job->loads + 3 * (size_t)job->body->scene.nrods * k);
 #pragma omp atomic
             job->iterations += r.iterations;
 #pragma omp critical(bac_period_iter)
@@ -420,11 +427,58 @@ static bac_status means_drift(int K, const bac_sample *raw, double dtheta, bac_p
     return BAC_OK;
 }
 
+/* The forces between cells from the rods' loads (period.h), output units. */
+static bac_status interface_forces(const bac_body *body, int K, const double *loads, double L,
+                                   bac_period *out, bac_err *err)
+{
+    const int N = body->scene.nrods, I = N - 1;
+    double *S = malloc(3 * (size_t)K * (size_t)I * sizeof *S);
+    if (!S)
+        return bac_fail(err, BAC_ENOMEM, "period: out of memory for the forces between cells");
+    out->S_x = S;
+    out->S_z = S + (size_t)K * I;
+    out->S_M = S + 2 * (size_t)K * I;
+    out->forces = 1;
+    double x[1000], sum2 = 0.0;
+    for (int k = 0; k < K; k++) {
+        const double *ld = loads + 3 * (size_t)N * k;
+        bac_body_rods(body, (double)k / K, x, NULL);
+        double sx = 0.0, sz = 0.0, a = 0.0; /* a: sum of T_m + (r_m x F_m)_y */
+        for (int n = 0; n < N; n++) {
+            double z = n - 0.5 * (N - 1), fx = ld[3 * n], fz = ld[3 * n + 1];
+            sx += fx;
+            sz += fz;
+            a += ld[3 * n + 2] + z * fx - x[n] * fz;
+            if (n == N - 1)
+                break;
+            /* about the contact point c_n of rods n and n+1: the moment
+             * sum (r_m - c_n) x F_m = a - c_n x S_n */
+            double cx = 0.5 * (x[n] + x[n + 1]), cz = z + 0.5;
+            size_t i = (size_t)k * I + n;
+            out->S_x[i] = sx / (L * L);
+            out->S_z[i] = sz / (L * L);
+            out->S_M[i] = (a - (cz * sx - cx * sz)) / (L * L * L);
+            sum2 += out->S_x[i] * out->S_x[i];
+            if (fabs(out->S_x[i]) > out->S_max) {
+                out->S_max = fabs(out->S_x[i]);
+                out->S_max_interface = n + 1;
+                out->t_S_max = (double)k / K;
+            }
+        }
+        out->S_N_max = fmax(out->S_N_max, hypot(sx, sz) / (L * L));
+    }
+    out->S_rms = sqrt(sum2 / ((double)K * I));
+    return BAC_OK;
+}
+
 bac_status bac_period_finish_samples(const bac_body *body, int K, const bac_sample *raw,
-                                     bac_period *out, bac_err *err)
+                                     const double *loads, bac_period *out, bac_err *err)
 {
     const bac_scene *scene = &body->scene;
     const int N = scene->nrods;
+    out->S_x = out->S_z = out->S_M = NULL; /* until interface_forces */
+    out->forces = out->S_max_interface = 0;
+    out->S_max = out->S_rms = out->t_S_max = out->S_N_max = 0.0;
     bac_status st = alloc_series(out, K, err);
     if (st)
         return st;
@@ -467,6 +521,11 @@ bac_status bac_period_finish_samples(const bac_body *body, int K, const bac_samp
     out->eta = Pm > 0.0 ? Ppull / Pm : 0.0; /* amplitude 0: no stroke, no swimming */
     out->Omega_max = bac_trig_absmax(K, out->Omega, &out->t_Omega_max);
     out->dtheta = dtheta;
+    /* the centre of mass moves by d = U_bar T a period and turns by dtheta:
+     * a circle of radius |d| / (2 |sin(dtheta / 2)|) */
+    out->R_circle = fabs(dtheta) > BAC_DTHETA_STRAIGHT
+                        ? hypot(out->U_swim, out->U_x) / (2.0 * fabs(sin(0.5 * dtheta)))
+                        : NAN;
     out->e_z[0] = ez[0];
     out->e_z[1] = ez[1];
 
@@ -490,6 +549,10 @@ bac_status bac_period_finish_samples(const bac_body *body, int K, const bac_samp
     out->layout = body->layout;
     out->samples = K;
     out->length = L;
+    if (loads && (st = interface_forces(body, K, loads, L, out, err))) {
+        bac_period_free(out);
+        return st;
+    }
     int finite = isfinite(out->U_swim) && isfinite(out->U_x) && isfinite(out->eta) &&
                  isfinite(out->P_swim) && isfinite(out->Omega_max) &&
                  isfinite(out->U1_swim) && isfinite(out->U2_swim) && isfinite(dtheta);
@@ -579,9 +642,12 @@ static void run_solves(solve_job *job, const solve_plan *plan)
 }
 
 /* The second half period from the first by the mirror x' -> -x' (period.h
- * lists which quantities change sign). */
-static void mirror_half(sample *raw, int nsolve)
+ * lists which quantities change sign; every rod keeps its index, and its
+ * F_x and T_y change sign). */
+static void mirror_half(sample *raw, double *loads, int nrods, int nsolve)
 {
+    for (size_t i = 0; loads && i < 3 * (size_t)nrods * (size_t)nsolve; i++)
+        loads[3 * (size_t)nrods * (size_t)nsolve + i] = i % 3 == 1 ? loads[i] : -loads[i];
     for (int k = 0; k < nsolve; k++) {
         const sample *s = &raw[k];
         raw[k + nsolve] = (sample){.Ux = -s->Ux, .Uz = s->Uz, .Om = -s->Om,
@@ -615,10 +681,17 @@ bac_status bac_period_compute_body(const bac_body *body, const bac_period_opts *
     if (st)
         return st;
 
+    const int N = body->scene.nrods;
     sample *raw = calloc((size_t)K, sizeof *raw);
-    if (!raw)
+    double *loads = bac_body_has(body, BAC_KIND_RODS)
+                        ? malloc(3 * (size_t)N * (size_t)K * sizeof *loads)
+                        : NULL;
+    if (!raw || (!loads && bac_body_has(body, BAC_KIND_RODS))) {
+        free(raw);
+        free(loads);
         return bac_fail(err, BAC_ENOMEM, "period: out of memory for %d samples", K);
-    solve_job job = {.body = body, .K = K, .nsolve = nsolve, .nblobs = nblobs,
+    }
+    solve_job job = {.body = body, .K = K, .nsolve = nsolve, .nblobs = nblobs, .loads = loads,
                      .path = opts.path, .kernel = opts.kernel, .method = plan.method,
                      .tol = opts.tol > 0 ? opts.tol : 1e-8,
                      .block = bac_body_block(body), .out = raw, .planar = 1,
@@ -626,14 +699,16 @@ bac_status bac_period_compute_body(const bac_body *body, const bac_period_opts *
     run_solves(&job, &plan);
     if (job.st) {
         free(raw);
+        free(loads);
         if (err)
             *err = job.err;
         return job.st;
     }
     if (half)
-        mirror_half(raw, nsolve);
-    st = bac_period_finish_samples(body, K, raw, out, err);
+        mirror_half(raw, loads, N, nsolve);
+    st = bac_period_finish_samples(body, K, raw, loads, out, err);
     free(raw);
+    free(loads);
     if (st)
         return st;
 

@@ -78,6 +78,8 @@ typedef struct {
  * 8 m^2 bytes each (512 MB at 8000). */
 #define BAC_PAR_CROSSOVER_UNKNOWNS 8000
 
+#define BAC_DTHETA_STRAIGHT 1e-12
+
 typedef struct {
     /* scene and resolution */
     bac_scene scene;
@@ -98,6 +100,10 @@ typedef struct {
     double U_swim, U_x, U1_swim, U2_swim, eta, P_swim, P_pull, Omega_max;
     double t_Omega_max;    /* where |Omega| peaks, in T */
     double dtheta;         /* net rotation per period, rad (0 under the mirror symmetry) */
+    double R_circle;       /* radius of the long-time circular path of the centre
+                              of mass, |d| / (2 |sin(dtheta / 2)|), L_c; NAN when
+                              |dtheta| <= BAC_DTHETA_STRAIGHT (a straight path:
+                              a turn below round-off of the period's integral) */
     double e_z[2];         /* the mean frame's axis in the lab (x, z), unit */
     double length;         /* L_c in h: the body's length scale */
 
@@ -105,6 +111,22 @@ typedef struct {
     int samples;
     double *t, *Ux, *Uz, *Omega, *theta, *com_x, *com_z, *U1x, *U1z;
     double *MUOx, *MUOz, *gamma_dot, *P;
+
+    /* Forces between cells (MODEL.md section 9), for a body of rods (else
+     * forces = 0 and the arrays NULL): S_n, the force rod n+1 exerts on rod
+     * n, is the sum over rods m <= n of the force rod m exerts on the fluid
+     * (body frame); S_x the sliding force, S_z the normal one, S_M the
+     * moment about the contact point of the two rods (the midpoint of their
+     * centres), all at sample k and interface n = 1..N-1 at index
+     * k (N - 1) + n - 1, in mu L_c^2/T (forces) and mu L_c^3/T (moment). The
+     * power balance P(t) = -sum_n S_n,x dL_n/dt holds (tests/test_forces.c). */
+    int forces;
+    double *S_x, *S_z, *S_M;
+    double S_max, S_rms;   /* max and rms over samples and interfaces of |S_x| */
+    int S_max_interface;   /* the interface (1..N-1) of S_max */
+    double t_S_max;        /* and its sample time, T */
+    double S_N_max;        /* max over samples of |S_N| (the total force: 0 for a
+                              free swimmer; a check), mu L_c^2/T */
 } bac_period;
 
 void bac_period_opts_default(bac_period_opts *opts);

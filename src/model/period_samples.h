@@ -24,8 +24,11 @@ void bac_sample_take(bac_sample *s, const bac_rigid *r);
 
 /* Finish a period from K uniform samples raw[0..K-1] (t_k = k/K): fills the
  * summary, the time series, scene, layout and samples of out (which owns
- * its arrays); the solver fields of out are left to the caller. */
+ * its arrays); the solver fields of out are left to the caller. loads (or
+ * NULL) are the rods' loads on the fluid, 3 nrods per sample (F_x, F_z,
+ * T_y about the rod centre, bac_body_rod_loads): with them the forces
+ * between cells are filled. */
 bac_status bac_period_finish_samples(const bac_body *body, int K, const bac_sample *raw,
-                                     bac_period *out, bac_err *err);
+                                     const double *loads, bac_period *out, bac_err *err);
 
 #endif
