@@ -96,7 +96,7 @@ static void test_registry(void **state)
     bac_err err;
     assert_int_equal(bac_scene_set(&s, bac_param_find("sliding-law"), "wobbly", &err),
                      BAC_EINPUT);
-    assert_non_null(strstr(err.msg, "sliding-law must be one of sine|tapered"));
+    assert_non_null(strstr(err.msg, "sliding-law must be one of wave|tapered"));
 }
 
 static void test_rates_are_derivatives(void **state)
@@ -127,7 +127,7 @@ static void test_tapered(void **state)
     (void)state;
     bac_err err;
     /* N = 2: A_1 = A sin(pi / 2) = A, the sine law exactly */
-    bac_scene sine = scene_with("colony", "sine", 2, 0.0), tap = scene_with("colony", "tapered", 2, 0.0);
+    bac_scene sine = scene_with("colony", "wave", 2, 0.0), tap = scene_with("colony", "tapered", 2, 0.0);
     bac_period a, b;
     assert_int_equal(bac_period_compute(&sine, NULL, &a, &err), BAC_OK);
     assert_int_equal(bac_period_compute(&tap, NULL, &b, &err), BAC_OK);
@@ -171,10 +171,10 @@ static void test_tapered(void **state)
 }
 
 /* The sine law without its declaration, and a law with a second harmonic. */
-extern const bac_sliding_kind bac_sliding_sine; /* src/model/sliding_sine.c */
+extern const bac_sliding_kind bac_sliding_wave; /* src/model/sliding_wave.c */
 static void sine_eval(const bac_sliding *self, double t, double *L, double *dL)
 {
-    bac_sliding_sine.eval(self, t, L, dL);
+    bac_sliding_wave.eval(self, t, L, dL);
 }
 
 static const bac_sliding_kind undeclared_sine = {.name = "undeclared-sine", .eval = sine_eval};
@@ -198,7 +198,7 @@ static const bac_sliding_kind liar = {
 static void test_declaration_checked(void **state)
 {
     (void)state;
-    bac_scene s = scene_with("colony", "sine", 8, 0.5);
+    bac_scene s = scene_with("colony", "wave", 8, 0.5);
     bac_body body;
     bac_err err;
     assert_int_equal(bac_body_init(&body, &s, &err), BAC_OK);
@@ -210,7 +210,7 @@ static void test_declaration_checked(void **state)
 static void test_undeclared_sine_same_numbers(void **state)
 {
     (void)state;
-    bac_scene s = scene_with("colony", "sine", 10, 0.6);
+    bac_scene s = scene_with("colony", "wave", 10, 0.6);
     bac_err err;
     bac_period a, b;
     assert_int_equal(bac_period_compute(&s, NULL, &a, &err), BAC_OK);
@@ -251,7 +251,7 @@ static void rhs(const bac_period *p, double t, const double y[3], double dy[3])
  * the same samples' interpolants: returns |d - d_RK4|. */
 static double net_rotation_at(int K)
 {
-    bac_scene s = scene_with("colony", "sine", 10, 0.4);
+    bac_scene s = scene_with("colony", "wave", 10, 0.4);
     s.samples = K;
     bac_err err;
     bac_body body;
@@ -319,6 +319,127 @@ static void test_net_rotation(void **state)
     assert_true(d256 < d64 / 8);
 }
 
+/* ---- the waveform (issue 11) ------------------------------------------ */
+
+static bac_scene waveform_scene(const char *waveform, int nrods, double nlambda)
+{
+    bac_scene s = scene_with("colony", "wave", nrods, nlambda);
+    bac_err err;
+    assert_int_equal(bac_scene_set(&s, bac_param_find("waveform"), waveform, &err), BAC_OK);
+    return s;
+}
+
+/* The wave law without any declaration of symmetry (so the period is
+ * integrated whole, with the drift). */
+static void wave_eval(const bac_sliding *self, double t, double *L, double *dL)
+{
+    bac_sliding_wave.eval(self, t, L, dL);
+}
+
+static const bac_sliding_kind undeclared_wave = {.name = "undeclared-wave", .eval = wave_eval};
+
+static void period_undeclared(const bac_scene *s, bac_period *p)
+{
+    bac_err err;
+    bac_body body;
+    assert_int_equal(bac_body_init(&body, s, &err), BAC_OK);
+    assert_int_equal(bac_body_set_law(&body, &undeclared_wave, &err), BAC_OK);
+    assert_false(body.half_mirror);
+    assert_int_equal(bac_period_compute_body(&body, NULL, p, &err), BAC_OK);
+    bac_body_free(&body);
+}
+
+/* Odd harmonics: the shape at t + T/2 is the mirror image, so the colony
+ * does not turn and does not drift sideways, found without assuming it
+ * (the whole period integrated: measured |dtheta| ~1e-16, |U_x| ~1e-16;
+ * asserted 1e-12). An even harmonic breaks the symmetry: the colony turns,
+ * on a circle. The declaration follows the harmonics. */
+static void test_waveform_symmetry(void **state)
+{
+    (void)state;
+    bac_scene odd = waveform_scene("1:1:0,3:0.3:40", 10, 0.4);
+    bac_err err;
+    bac_body body;
+    assert_int_equal(bac_body_init(&body, &odd, &err), BAC_OK);
+    assert_true(body.half_mirror);
+    bac_body_free(&body);
+    bac_period p;
+    period_undeclared(&odd, &p);
+    print_message("waveform 1:1:0,3:0.3:40 (whole period): dtheta %.2g, U_x %.2g, U_swim %.6f\n",
+                  p.dtheta, p.U_x, p.U_swim);
+    ASSERT_ABS(p.dtheta, 0.0, 1e-12);
+    ASSERT_ABS(p.U_x, 0.0, 1e-12);
+    bac_period_free(&p);
+
+    bac_scene even = waveform_scene("1:1:0,2:0.3:45", 10, 0.4);
+    even.amplitude = 0.6; /* its peak, 1.26 A, must stay below L_r */
+    assert_int_equal(bac_body_init(&body, &even, &err), BAC_OK);
+    assert_false(body.half_mirror);
+    bac_body_free(&body);
+    assert_int_equal(bac_period_compute(&even, NULL, &p, &err), BAC_OK);
+    print_message("waveform 1:1:0,2:0.3:45: dtheta %.6f rad, R_circle %.4f L_c, U_swim %.6f\n",
+                  p.dtheta, p.R_circle, p.U_swim);
+    assert_int_equal(p.solves, p.samples);
+    assert_true(fabs(p.dtheta) > 1e-3);
+    assert_true(isfinite(p.R_circle) && p.R_circle > 0);
+    ASSERT_REL(p.R_circle, hypot(p.U_swim, p.U_x) / (2 * fabs(sin(0.5 * p.dtheta))), 1e-14);
+    bac_period_free(&p);
+}
+
+/* Stokes flow is reversible: the stroke played backwards, L_n(-t), swims
+ * the other way. For the wave law L_n(-t) is the wave of N_lambda -> -N_lambda
+ * with every (k, c, p) -> (k, -c, -p), sampled at the same instants, so
+ * U_swim changes sign to the solver's round-off (measured ~1e-15; asserted
+ * 1e-10), eta and P_swim stay. */
+static void test_time_reversal(void **state)
+{
+    (void)state;
+    bac_scene fwd = waveform_scene("1:1:0,3:0.3:40", 10, 0.3);
+    bac_scene rev = waveform_scene("1:-1:0,3:-0.3:-40", 10, -0.3);
+    bac_err err;
+    bac_period a, b;
+    assert_int_equal(bac_period_compute(&fwd, NULL, &a, &err), BAC_OK);
+    assert_int_equal(bac_period_compute(&rev, NULL, &b, &err), BAC_OK);
+    print_message("time reversal: U_swim %.12f and %.12f\n", a.U_swim, b.U_swim);
+    ASSERT_REL(b.U_swim, -a.U_swim, 1e-10);
+    ASSERT_REL(b.eta, a.eta, 1e-10);
+    ASSERT_REL(b.P_swim, a.P_swim, 1e-10);
+    bac_period_free(&a);
+    bac_period_free(&b);
+}
+
+/* The pure sine written as a waveform is the seed study's law, number for
+ * number; a waveform whose largest |L_n| reaches L_r is refused. */
+static void test_waveform_sine_and_overlap(void **state)
+{
+    (void)state;
+    bac_scene def = scene_with("colony", "wave", 8, 0.5);
+    bac_scene one = waveform_scene("1:1:0", 8, 0.5);
+    bac_err err;
+    bac_period a, b;
+    assert_int_equal(bac_period_compute(&def, NULL, &a, &err), BAC_OK);
+    assert_int_equal(bac_period_compute(&one, NULL, &b, &err), BAC_OK);
+    assert_true(a.U_swim == b.U_swim && a.eta == b.eta);
+    bac_period_free(&a);
+    bac_period_free(&b);
+    bac_scene big = waveform_scene("1:1:0,2:1:0", 8, 0.5);
+    bac_body body;
+    assert_int_equal(bac_body_init(&body, &big, &err), BAC_EINPUT);
+    assert_non_null(strstr(err.msg, "would no longer overlap"));
+    bac_scene s;
+    bac_scene_defaults(&s);
+    const bac_param *w = bac_param_find("waveform");
+    assert_int_equal(bac_scene_set(&s, w, "1:1", &err), BAC_EINPUT);
+    assert_int_equal(bac_scene_set(&s, w, "0:1:0", &err), BAC_EINPUT);
+    assert_int_equal(bac_scene_set(&s, w, "1:0:0", &err), BAC_EINPUT);
+    assert_int_equal(bac_scene_set(&s, w, "1:1:0,1:2:0", &err), BAC_EINPUT);
+    assert_int_equal(bac_scene_set(&s, w, "1:nan:0", &err), BAC_EINPUT);
+    assert_int_equal(bac_scene_set(&s, w, "1:1:0,2:0.3:45", &err), BAC_OK);
+    char text[128];
+    bac_waveform_format(&s.waveform, text, sizeof text);
+    assert_string_equal(text, "1:1:0,2:0.3:45");
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -328,6 +449,9 @@ int main(void)
         cmocka_unit_test(test_declaration_checked),
         cmocka_unit_test(test_undeclared_sine_same_numbers),
         cmocka_unit_test(test_net_rotation),
+        cmocka_unit_test(test_waveform_symmetry),
+        cmocka_unit_test(test_time_reversal),
+        cmocka_unit_test(test_waveform_sine_and_overlap),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -443,6 +443,11 @@ static void test_sliding_laws(void **state)
     }
     assert_true(laws >= 2);
     BAD("--sliding-law", p->choices, "--sliding-law", "wobbly");
+    /* --waveform: malformed terms, and a wave whose cells would part */
+    BAD("--waveform", "not k:c:p", "--waveform", "1:1");
+    BAD("--waveform", "given twice", "--waveform", "1:1:0,1:0.5:0");
+    BAD("--waveform", "not a number: 'x'", "--waveform", "1:x:0");
+    BAD("sliding law wave", "would no longer overlap", "--waveform", "1:1:0,2:1:0");
 }
 
 /* --body flagellum: run writes its summary with body "flagellum"; the

@@ -46,7 +46,7 @@ static bac_scene scene(const char *law, int nrods, double nlambda)
 static void test_power_balance(void **state)
 {
     (void)state;
-    const char *laws[2] = {"sine", "tapered"};
+    const char *laws[2] = {"wave", "tapered"};
     const double waves[3] = {0.2, 0.7, -0.4};
     for (int l = 0; l < 2; l++)
         for (int w = 0; w < 3; w++) {
@@ -84,7 +84,7 @@ static void test_power_balance(void **state)
 static void test_moments_independent(void **state)
 {
     (void)state;
-    bac_scene s = scene("sine", 6, 0.5);
+    bac_scene s = scene("wave", 6, 0.5);
     bac_err err;
     bac_period p;
     bac_body body;

@@ -88,7 +88,7 @@ static void test_symmetric_instants(void **state)
         bac_body c;
         bac_err err;
         assert_int_equal(bac_scene_set(&s, bac_param_find("sliding-law"),
-                                       i < 3 ? "sine" : "tapered", &err),
+                                       i < 3 ? "wave" : "tapered", &err),
                          BAC_OK);
         assert_int_equal(bac_body_init(&c, &s, &err), BAC_OK);
         double tm[2], tc[2], x[16];

@@ -67,15 +67,16 @@ static void test_table_order_and_defaults(void **state)
     static const char *names[] = {"nrods",   "aspect",        "nlambda",
                                   "amplitude", "samples",     "blobs-per-rod",
                                   "blob-radius", "blob-spacing", "rod-model",
-                                  "ring-blobs", "quality", "body", "wave-angle", "sliding-law"};
+                                  "ring-blobs", "quality", "body", "wave-angle", "sliding-law",
+                                  "waveform"};
     static const char *units[] = {"1", "1", "1", "L_r", "1", "1", "h", "h", "1", "1", "1",
-                                  "1", "deg", "1"};
+                                  "1", "deg", "1", "1"};
     static const char *metavars[] = {"N", "P", "X", "ALPHA", "K", "n", "a", "s",
                                      "line|rings", "m", "preview|standard|fine",
-                                     "colony|flagellum", "PSI", "sine|tapered"};
+                                     "colony|flagellum", "PSI", "wave|tapered", "k:c:p,..."};
     size_t n = 0;
     const bac_param *t = bac_params(&n);
-    assert_int_equal(n, 14);
+    assert_int_equal(n, 15);
     for (size_t i = 0; i < n; i++) {
         assert_string_equal(t[i].name, names[i]);
         assert_string_equal(t[i].unit, units[i]);
@@ -96,7 +97,7 @@ static void test_table_order_and_defaults(void **state)
     assert_string_equal(t[11].choices, "colony|flagellum");
     assert_true(t[12].type == BAC_PARAM_DOUBLE && t[12].min_open && t[12].max_open);
     /* the words of body and sliding-law are the registries' (kinds.h) */
-    assert_string_equal(t[13].choices, "sine|tapered");
+    assert_string_equal(t[13].choices, "wave|tapered");
     assert_true(t[11].max == 1 && t[13].max == 1);
 
     /* A word parameter stores the index of its word. */

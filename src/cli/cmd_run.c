@@ -134,7 +134,8 @@ static void print_text(const bac_period *p)
            p->U_swim);
     printf("U1_swim    % .10e  L_c/T   (rotation suppressed)\n", p->U1_swim);
     printf("U2_swim    % .10e  L_c/T   (from the rotation)\n", p->U2_swim);
-    printf("U_x        % .10e  L_c/T   (across the mean frame; 0 by symmetry)\n", p->U_x);
+    printf("U_x        % .10e  L_c/T   (across the mean frame%s)\n", p->U_x,
+           p->dtheta == 0.0 ? "; 0 by symmetry" : "");
     printf("Omega_max  % .10e  1/T     (at t = %.6f T)\n", p->Omega_max, p->t_Omega_max);
     printf("P_swim     % .10e  mu L_c^3/T^2\n", p->P_swim);
     printf("P_pull     % .10e  mu L_c^3/T^2\n", p->P_pull);

@@ -35,7 +35,10 @@ int bac_cli_scene_file(const char *cmd, const char *path, bac_scene *scene)
 static void param_text(const bac_param *p, char *text, size_t n)
 {
     char def[64], range[80];
-    if (p->choices) {
+    if (p->type == BAC_PARAM_WAVEFORM) {
+        snprintf(def, sizeof def, "%s", p->def_text);
+        snprintf(range, sizeof range, "at most %d harmonics", BAC_WAVEFORM_MAX);
+    } else if (p->choices) {
         /* the default is a word of the list */
         const char *c = p->choices;
         for (int k = 0; k < (int)p->def && strchr(c, '|'); k++)

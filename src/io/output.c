@@ -210,6 +210,13 @@ char *bac_summary_json(const bac_period *p, const bac_provenance *prov)
      * only where it applies (aspect and amplitude are then unused). */
     const bac_body_kind *kind = bac_scene_body_kind(s);
     json_object_set_new(o, "body", json_string(kind->name));
+    if (bac_body_kind_uses(kind, "sliding-law")) {
+        const bac_sliding_kind *law = bac_sliding_kind_at(s->sliding_law);
+        char w[256];
+        bac_waveform_format(&s->waveform, w, sizeof w);
+        json_object_set_new(o, "sliding_law", json_string(law ? law->name : "?"));
+        json_object_set_new(o, "waveform", json_string(w));
+    }
     if (bac_body_kind_uses(kind, "wave-angle"))
         json_object_set_new(o, "wave_angle", json_real(s->wave_angle));
     json_object_set_new(o, "samples", json_integer(p->samples));

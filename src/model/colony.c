@@ -45,10 +45,19 @@ static bac_status colony_init(bac_body *self, const bac_scene *scene, bac_err *e
     return bac_sliding_init(&self->law, scene, err);
 }
 
+/* The stroke's time scale shrinks with the highest harmonic k_max of the
+ * waveform, so the k1 term grows with it (k_max = 1 for the pure sine: the
+ * presets' rule). Measured (default colony, standard, alpha 0.6, against
+ * K = 320): waveform 1:1:0,2:0.3:45 gets K = 56 (U_swim 2e-6, dtheta 4e-6;
+ * K = 40 would give 2.4e-4 and 2e-3); 1:1:0,3:0.5:0 gets K = 80 (1e-4). */
 static int colony_samples(const bac_scene *scene, const bac_layout *layout)
 {
     bac_preset q = bac_quality_preset(scene->quality);
-    double need = q.k0 + q.k1 * scene->amplitude * layout->rings;
+    int kmax = 1;
+    for (int j = 0; j < scene->waveform.n; j++)
+        if (scene->waveform.c[j] != 0.0 && scene->waveform.k[j] > kmax)
+            kmax = scene->waveform.k[j];
+    double need = q.k0 + q.k1 * scene->amplitude * layout->rings * kmax;
     return 8 * (int)ceil(need / 8.0);
 }
 
@@ -120,11 +129,16 @@ static void colony_describe(const bac_scene *s, char *buf, size_t cap)
     const bac_param *law = bac_param_find("sliding-law");
     const bac_sliding_kind *kind = bac_sliding_kind_at(s->sliding_law);
     if (n > 0 && (size_t)n < cap && s->sliding_law != (int)law->def && kind)
-        snprintf(buf + n, cap - (size_t)n, ", sliding %s", kind->name);
+        n += snprintf(buf + n, cap - (size_t)n, ", sliding %s", kind->name);
+    if (n > 0 && (size_t)n < cap && !bac_waveform_is_sine(&s->waveform)) {
+        char w[256];
+        bac_waveform_format(&s->waveform, w, sizeof w);
+        snprintf(buf + n, cap - (size_t)n, ", waveform %s", w);
+    }
 }
 
 static const char *const colony_params[] = {"aspect", "nlambda", "amplitude", "sliding-law",
-                                            NULL};
+                                            "waveform", NULL};
 
 extern const bac_body_kind bac_body_colony; /* named by the registry, kinds.c */
 

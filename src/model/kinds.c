@@ -15,7 +15,7 @@
 /* The registries, one line each: X(name) stands for the table bac_body_name
  * (bac_sliding_name) that src/model/name.c (sliding_name.c) defines. */
 #define BODY_KINDS(X) X(colony) X(flagellum)
-#define SLIDING_KINDS(X) X(sine) X(tapered)
+#define SLIDING_KINDS(X) X(wave) X(tapered)
 
 #define DECLARE_BODY(name) extern const bac_body_kind bac_body_##name;
 #define DECLARE_SLIDING(name) extern const bac_sliding_kind bac_sliding_##name;

@@ -94,10 +94,16 @@ typedef struct bac_sliding_kind {
      * dL[0..N-2]; either may be NULL. */
     void (*eval)(const struct bac_sliding *self, double t, double *L, double *dL);
     void (*release)(struct bac_sliding *self); /* may be NULL */
+    /* Whether this law (with its parameters) declares the half-period
+     * antisymmetry; NULL: the flag BAC_SLIDING_HALF_ANTISYMMETRIC says. */
+    int (*antisymmetric)(const struct bac_sliding *self);
+    /* max over t and n of |L_n(t)| (h), for the overlap check (neighbours
+     * must keep overlapping: < L_r); NULL: not checked. */
+    double (*peak)(const struct bac_sliding *self);
     /* Instants (in [0, 1) T) where the colony's shape is mirror symmetric
-     * about its mid-plane (tm) and centrally symmetric (tc), two each; NULL
-     * for a law that has none. */
-    void (*symmetric_instants)(const struct bac_sliding *self, double tm[2], double tc[2]);
+     * about its mid-plane (tm) and centrally symmetric (tc), two each:
+     * returns 1, or 0 when this law has none; NULL: none. */
+    int (*symmetric_instants)(const struct bac_sliding *self, double tm[2], double tc[2]);
 } bac_sliding_kind;
 
 /* ---- the registries -------------------------------------------------- */
@@ -105,14 +111,14 @@ typedef struct bac_sliding_kind {
 /* Kinds by index in the order of the parameter's words; NULL outside. */
 const bac_body_kind *bac_body_kind_at(int index);
 const bac_sliding_kind *bac_sliding_kind_at(int index);
-/* "colony|flagellum", "sine|tapered": static storage. */
+/* "colony|flagellum", "wave|tapered": static storage. */
 const char *bac_body_words(void);
 const char *bac_sliding_words(void);
-/* "sine: <its help>; tapered: <its help>": static storage. */
+/* "wave: <its help>; tapered: <its help>": static storage. */
 const char *bac_sliding_helps(void);
 
 /* The kinds are defined each in its own file (bac_body_colony in
- * colony.c, bac_sliding_sine in sliding_sine.c, ...) and named only by
+ * colony.c, bac_sliding_wave in sliding_wave.c, ...) and named only by
  * the registry. */
 
 #endif

@@ -94,46 +94,50 @@
  * (ensure_table), so that a new kind is one line in its registry. */
 static bac_param params[] = {
     {"nrods", "N", "1", BAC_PARAM_INT, 2, 1000, 0, 0, 16, 0,
-     "number of rods in the colony", NULL, offsetof(bac_scene, nrods), NULL},
+     "number of rods in the colony", NULL, offsetof(bac_scene, nrods), NULL, NULL},
     {"aspect", "P", "1", BAC_PARAM_DOUBLE, 0, 1000, 1, 0, 8.7, 0,
-     "aspect ratio L_r / h of one rod", NULL, offsetof(bac_scene, aspect), NULL},
+     "aspect ratio L_r / h of one rod", NULL, offsetof(bac_scene, aspect), NULL, NULL},
     {"nlambda", "X", "1", BAC_PARAM_DOUBLE, -100, 100, 0, 0, 0.2, 0,
      "number of wavelengths along the colony", NULL,
-     offsetof(bac_scene, nlambda), NULL},
+     offsetof(bac_scene, nlambda), NULL, NULL},
     {"amplitude", "ALPHA", "L_r", BAC_PARAM_DOUBLE, 0, 1, 0, 1, 0.84, 0,
      "sliding amplitude A between neighbouring rods",
-     "neighbours would no longer overlap", offsetof(bac_scene, amplitude), NULL},
+     "neighbours would no longer overlap", offsetof(bac_scene, amplitude), NULL, NULL},
     {"samples", "K", "1", BAC_PARAM_INT, 2, 20000, 0, 0, 0, 1,
      "time samples per period (auto: the quality preset's rule, 48 for the default scene)", NULL,
-     offsetof(bac_scene, samples), NULL},
+     offsetof(bac_scene, samples), NULL, NULL},
     {"blobs-per-rod", "n", "1", BAC_PARAM_INT, 1, 10000, 0, 0, 0, 1,
      "line model: blobs per rod (auto: ceil(L_r / s*), s* the preset's spacing target, 0.55 h at standard)", NULL,
-     offsetof(bac_scene, blobs_per_rod), NULL},
+     offsetof(bac_scene, blobs_per_rod), NULL, NULL},
     {"blob-radius", "a", "h", BAC_PARAM_DOUBLE, 0, 100, 1, 0, 0, 1,
-     "line model: blob radius (auto: fitted to the cylinder frictions)", NULL, offsetof(bac_scene, blob_radius), NULL},
+     "line model: blob radius (auto: fitted to the cylinder frictions)", NULL, offsetof(bac_scene, blob_radius), NULL, NULL},
     {"blob-spacing", "s", "h", BAC_PARAM_DOUBLE, 0, 100, 1, 0, 0, 1,
      "line model: blob spacing along the axis (auto: fitted to the cylinder frictions)", NULL,
-     offsetof(bac_scene, blob_spacing), NULL},
+     offsetof(bac_scene, blob_spacing), NULL, NULL},
     {"rod-model", "line|rings", "1", BAC_PARAM_INT, 0, 1, 0, 0, 0, 0,
      "rod model: a line of blobs on the axis, or rings of blobs on the surface", NULL,
-     offsetof(bac_scene, rod_model), "line|rings"},
+     offsetof(bac_scene, rod_model), "line|rings", NULL},
     {"ring-blobs", "m", "1", BAC_PARAM_INT, 3, 64, 0, 0, 0, 1,
-     "rings model: blobs per ring (auto: 6)", NULL, offsetof(bac_scene, ring_blobs), NULL},
+     "rings model: blobs per ring (auto: 6)", NULL, offsetof(bac_scene, ring_blobs), NULL, NULL},
     {"quality", "preview|standard|fine", "1", BAC_PARAM_INT, 0, 2, 0, 0, 1, 0,
      "automatic resolution and samples; measured U_swim error (L_r/h 8.7, N 16 / 50, "
      "against the converged line model): preview 7e-3 / 5e-3, standard 1.0e-3 / 5.5e-4, "
      "fine 2.4e-4 / 1.4e-4", NULL,
-     offsetof(bac_scene, quality), "preview|standard|fine"},
+     offsetof(bac_scene, quality), "preview|standard|fine", NULL},
     {"body", "colony|flagellum", "1", BAC_PARAM_INT, 0, 0, 0, 0, 0, 0,
      "the swimmer: the sliding colony, or a flagellum of length nrods h and diameter h "
      "carrying a sine-generated travelling wave of nlambda wavelengths (aspect and "
-     "amplitude unused)", NULL, offsetof(bac_scene, body), NULL},
+     "amplitude unused)", NULL, offsetof(bac_scene, body), NULL, NULL},
     {"wave-angle", "PSI", "deg", BAC_PARAM_DOUBLE, 0, 90, 1, 1, 45, 0,
      "flagellum only: peak tangent angle psi0 of the wave psi = psi0 sin(k s + 2 pi t)",
-     NULL, offsetof(bac_scene, wave_angle), NULL},
+     NULL, offsetof(bac_scene, wave_angle), NULL, NULL},
     {"sliding-law", "LAW", "1", BAC_PARAM_INT, 0, 0, 0, 0, 0, 0,
      NULL /* made from the registry: fill_table */, NULL,
-     offsetof(bac_scene, sliding_law), NULL},
+     offsetof(bac_scene, sliding_law), NULL, NULL},
+    {"waveform", "k:c:p,...", "1", BAC_PARAM_WAVEFORM, 0, 0, 0, 0, 0, 0,
+     "colony: the travelling wave's shape g(s) = sum c sin(2 pi k s + p), harmonic k, "
+     "relative amplitude c, phase p in degrees (A = alpha L_r scales it all)", NULL,
+     offsetof(bac_scene, waveform), NULL, "1:1:0"},
 };
 
 #define NPARAMS (sizeof params / sizeof params[0])
@@ -204,6 +208,11 @@ static int *int_field(bac_scene *scene, const bac_param *p)
     return (int *)(void *)((char *)scene + p->offset);
 }
 
+static bac_waveform *waveform_field(bac_scene *scene, const bac_param *p)
+{
+    return (bac_waveform *)(void *)((char *)scene + p->offset);
+}
+
 static double *double_field(bac_scene *scene, const bac_param *p)
 {
     return (double *)(void *)((char *)scene + p->offset);
@@ -224,10 +233,15 @@ void bac_scene_defaults(bac_scene *scene)
     assert(scene != NULL);
     memset(scene, 0, sizeof *scene);
     for (size_t i = 0; i < NPARAMS; i++) {
-        if (params[i].type == BAC_PARAM_INT)
+        if (params[i].type == BAC_PARAM_WAVEFORM) {
+            bac_status st = bac_waveform_parse(params[i].def_text, waveform_field(scene, &params[i]), NULL);
+            assert(st == BAC_OK);
+            (void)st;
+        } else if (params[i].type == BAC_PARAM_INT) {
             *int_field(scene, &params[i]) = (int)params[i].def;
-        else
+        } else {
             *double_field(scene, &params[i]) = params[i].def;
+        }
     }
 }
 
@@ -395,6 +409,87 @@ static bac_status check_range(const bac_param *p, double v, int zero_is_auto,
                     lim, got);
 }
 
+/* ---- the waveform ------------------------------------------------------ */
+
+#define WAVEFORM_K_MAX 64
+
+/* A waveform filled by hand (a library user's) obeys the parser's rules. */
+static bac_status check_waveform(const bac_waveform *w, bac_err *err)
+{
+    if (w->n < 1 || w->n > BAC_WAVEFORM_MAX)
+        return bac_fail(err, BAC_EINPUT, "waveform: %d harmonics, need 1 to %d", w->n,
+                        BAC_WAVEFORM_MAX);
+    int any = 0;
+    for (int j = 0; j < w->n; j++) {
+        if (w->k[j] < 1 || w->k[j] > WAVEFORM_K_MAX)
+            return bac_fail(err, BAC_EINPUT, "waveform: harmonic %d: k must be in [1, %d], got %d",
+                            j + 1, WAVEFORM_K_MAX, w->k[j]);
+        if (!isfinite(w->c[j]) || !isfinite(w->p[j]))
+            return bac_fail(err, BAC_EINPUT, "waveform: harmonic %d: not finite", j + 1);
+        for (int i = 0; i < j; i++)
+            if (w->k[i] == w->k[j])
+                return bac_fail(err, BAC_EINPUT, "waveform: harmonic k = %d given twice",
+                                w->k[j]);
+        any = any || w->c[j] != 0.0;
+    }
+    if (!any)
+        return bac_fail(err, BAC_EINPUT, "waveform: every amplitude is 0 (no sliding)");
+    return BAC_OK;
+}
+
+bac_status bac_waveform_parse(const char *text, bac_waveform *out, bac_err *err)
+{
+    char q[QUOTE_SIZE], buf[1024];
+    if (strlen(text) >= sizeof buf)
+        return bac_fail(err, BAC_EINPUT, "waveform: too long: '%s'", quote(q, text));
+    snprintf(buf, sizeof buf, "%s", text);
+    bac_waveform w = {0};
+    char *save = NULL;
+    for (char *term = strtok_r(buf, ",", &save); term; term = strtok_r(NULL, ",", &save)) {
+        if (w.n == BAC_WAVEFORM_MAX)
+            return bac_fail(err, BAC_EINPUT, "waveform: more than %d harmonics in '%s'",
+                            BAC_WAVEFORM_MAX, quote(q, text));
+        char *f[3], *s2 = NULL;
+        int nf = 0;
+        for (char *x = strtok_r(term, ":", &s2); x && nf < 4; x = strtok_r(NULL, ":", &s2))
+            f[nf < 3 ? nf : 2] = x, nf++;
+        if (nf != 3)
+            return bac_fail(err, BAC_EINPUT,
+                            "waveform: term %d of '%s' is not k:c:p (harmonic:amplitude:phase)",
+                            w.n + 1, quote(q, text));
+        bac_status st;
+        if ((st = bac_parse_int(f[0], "waveform harmonic k", &w.k[w.n], err)) ||
+            (st = bac_parse_double(f[1], "waveform amplitude c", &w.c[w.n], err)) ||
+            (st = bac_parse_double(f[2], "waveform phase p", &w.p[w.n], err)))
+            return st;
+        w.n++;
+    }
+    if (w.n == 0)
+        return bac_fail(err, BAC_EINPUT, "waveform: no harmonic in '%s' (k:c:p,...)",
+                        quote(q, text));
+    bac_status st = check_waveform(&w, err);
+    if (!st)
+        *out = w;
+    return st;
+}
+
+void bac_waveform_format(const bac_waveform *w, char *buf, size_t cap)
+{
+    size_t n = 0;
+    buf[0] = '\0';
+    for (int j = 0; j < w->n && n < cap; j++) {
+        char c[32], p[32];
+        int m = snprintf(buf + n, cap - n, "%s%d:%s:%s", j ? "," : "", w->k[j],
+                         bac_format_double(c, w->c[j]), bac_format_double(p, w->p[j]));
+        n += m > 0 ? (size_t)m : 0;
+    }
+}
+
+int bac_waveform_is_sine(const bac_waveform *w)
+{
+    return w->n == 1 && w->k[0] == 1 && w->c[0] == 1.0 && w->p[0] == 0.0;
+}
+
 /* "auto" with optional surrounding blanks. */
 static int is_auto(const char *text)
 {
@@ -410,6 +505,9 @@ bac_status bac_scene_set(bac_scene *scene, const bac_param *p, const char *text,
 {
     assert(scene != NULL && p != NULL);
     bac_status st;
+
+    if (p->type == BAC_PARAM_WAVEFORM)
+        return bac_waveform_parse(text ? text : "", waveform_field(scene, p), err);
 
     if (text != NULL && p->auto_allowed && is_auto(text)) {
         if (p->type == BAC_PARAM_INT)
@@ -469,6 +567,13 @@ bac_status bac_scene_layout(const bac_scene *scene, bac_layout *layout,
     bac_status st;
 
     for (size_t i = 0; i < NPARAMS; i++) {
+        if (params[i].type == BAC_PARAM_WAVEFORM) {
+            if ((st = check_waveform((const bac_waveform *)(const void *)((const char *)scene +
+                                                                         params[i].offset),
+                                     err)))
+                return st;
+            continue;
+        }
         if ((st = check_range(&params[i], field_value(scene, &params[i]), 1,
                               err)) != BAC_OK)
             return st;

@@ -33,6 +33,17 @@
 #include "core/bac_err.h"
 #include "model/rod.h"
 
+/* A periodic waveform g(s) = sum_j c_j sin(2 pi k_j s + p_j) of at most
+ * BAC_WAVEFORM_MAX harmonics (MODEL.md section 9); phases p_j in degrees.
+ * The scene's text "k:c:p,..." (bac_waveform_parse); the default, the pure
+ * sine, is "1:1:0". */
+#define BAC_WAVEFORM_MAX 8
+typedef struct {
+    int n;
+    int k[BAC_WAVEFORM_MAX];
+    double c[BAC_WAVEFORM_MAX], p[BAC_WAVEFORM_MAX];
+} bac_waveform;
+
 typedef struct bac_scene {
     int nrods;            /* N >= 2 */
     double aspect;        /* L_r / h */
@@ -48,7 +59,17 @@ typedef struct bac_scene {
     int body;             /* index of the body kind in the registry (kinds.h) */
     double wave_angle;    /* flagellum: peak tangent angle psi0, degrees, (0, 90) */
     int sliding_law;      /* colony: index of the sliding law in the registry */
+    bac_waveform waveform;/* colony: the travelling wave's shape (sliding laws wave, tapered) */
 } bac_scene;
+
+/* Parse "k:c:p,..." (harmonic k an integer in 1..64, relative amplitude c
+ * and phase p in degrees finite numbers; at most BAC_WAVEFORM_MAX terms, no
+ * harmonic twice, not every c zero) into *w. BAC_EINPUT naming the term. */
+bac_status bac_waveform_parse(const char *text, bac_waveform *w, bac_err *err);
+/* The text of w ("1:1:0,2:0.3:45"), shortest round-tripping numbers. */
+void bac_waveform_format(const bac_waveform *w, char *buf, size_t cap);
+/* Whether w is the pure sine "1:1:0". */
+int bac_waveform_is_sine(const bac_waveform *w);
 
 typedef enum { BAC_QUALITY_PREVIEW = 0, BAC_QUALITY_STANDARD = 1, BAC_QUALITY_FINE = 2 } bac_quality;
 
@@ -64,7 +85,7 @@ typedef struct {
 
 bac_preset bac_quality_preset(int quality);
 
-typedef enum { BAC_PARAM_INT, BAC_PARAM_DOUBLE } bac_param_type;
+typedef enum { BAC_PARAM_INT, BAC_PARAM_DOUBLE, BAC_PARAM_WAVEFORM } bac_param_type;
 
 typedef struct {
     const char *name;     /* long flag and scene-file key, e.g. "blobs-per-rod" */
@@ -80,6 +101,7 @@ typedef struct {
     const char *why_range;/* reason shown when out of range, may be NULL */
     size_t offset;        /* offsetof(bac_scene, field) */
     const char *choices;  /* int parameters named by words, "line|rings"; else NULL */
+    const char *def_text; /* BAC_PARAM_WAVEFORM: the default as text ("1:1:0") */
 } bac_param;
 
 /* The table, its length in *count. Static storage, never freed. */

@@ -7,9 +7,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "model/scene.h"
-
-static const double PI = 3.14159265358979323846;
+static const double PI = BAC_SLIDING_PI;
 
 /* Instants at which a declared symmetry is checked: irregular, so that no
  * harmonic of a law hides between them. */
@@ -54,9 +52,21 @@ bac_status bac_sliding_init_kind(bac_sliding *self, const bac_sliding_kind *kind
     self->amplitude = scene->amplitude * scene->aspect;
     self->dphi = 2.0 * PI * scene->nlambda / (scene->nrods - 1);
     self->nlambda = scene->nlambda;
+    self->waveform = scene->waveform;
+    self->pure_sine = bac_waveform_is_sine(&scene->waveform);
+    for (int j = 0; j < scene->waveform.n; j++)
+        self->phase[j] = scene->waveform.p[j] * PI / 180.0;
     bac_status st = kind->init ? kind->init(self, scene, err) : BAC_OK;
-    if (!st && (kind->flags & BAC_SLIDING_HALF_ANTISYMMETRIC))
+    if (!st && bac_sliding_half_antisymmetric(self))
         st = check_antisymmetry(self, err);
+    if (!st && kind->peak) {
+        double peak = kind->peak(self);
+        if (!(peak < scene->aspect))
+            st = bac_fail(err, BAC_EINPUT,
+                          "sliding law %s: the largest |L_n| is %.6g L_r: neighbouring cells "
+                          "would no longer overlap (need < 1; lower amplitude or the waveform)",
+                          kind->name, peak / scene->aspect);
+    }
     if (st)
         bac_sliding_free(self);
     return st;
@@ -89,24 +99,86 @@ void bac_sliding_eval(const bac_sliding *self, double t, double *L, double *dL)
 
 int bac_sliding_symmetric_instants(const bac_sliding *self, double tm[2], double tc[2])
 {
-    if (!self->kind->symmetric_instants)
-        return 0;
-    self->kind->symmetric_instants(self, tm, tc);
-    return 1;
+    return self->kind->symmetric_instants && self->kind->symmetric_instants(self, tm, tc);
 }
 
-void bac_sliding_travelling_instants(const bac_sliding *self, double tm[2], double tc[2])
+int bac_sliding_travelling_instants(const bac_sliding *self, double tm[2], double tc[2])
 {
+    const bac_waveform *w = &self->waveform;
+    if (w->n != 1 || w->k[0] != 1)
+        return 0;
     const int N = self->interfaces + 1;
     double c = -self->nlambda * (N - 2) / (double)(N - 1);
+    double shift = self->pure_sine ? 0.0 : -self->phase[0] / (2.0 * PI);
     for (int k = 0; k < 2; k++) {
-        double a = 0.5 * c + 0.5 * k, b = a + 0.25;
+        double a = 0.5 * c + 0.5 * k + shift, b = a + 0.25;
         tm[k] = a - floor(a);
         tc[k] = b - floor(b);
     }
+    return 1;
+}
+
+void bac_sliding_waveform(const bac_sliding *self, double ph, double *g, double *dg)
+{
+    if (self->pure_sine) {
+        *g = sin(ph);
+        *dg = cos(ph);
+        return;
+    }
+    const bac_waveform *w = &self->waveform;
+    double s = 0.0, d = 0.0;
+    for (int j = 0; j < w->n; j++) {
+        double a = w->k[j] * ph + self->phase[j];
+        s += w->c[j] * sin(a);
+        d += w->k[j] * w->c[j] * cos(a);
+    }
+    *g = s;
+    *dg = d;
+}
+
+double bac_sliding_waveform_peak(const bac_sliding *self)
+{
+    if (self->pure_sine)
+        return 1.0;
+    const int M = 4096;
+    double best = 0.0, at = 0.0, g, dg;
+    for (int i = 0; i < M; i++) {
+        bac_sliding_waveform(self, 2.0 * PI * i / M, &g, &dg);
+        if (fabs(g) > best) {
+            best = fabs(g);
+            at = 2.0 * PI * i / M;
+        }
+    }
+    /* golden section on |g| within a sample step either side */
+    const double gr = 0.5 * (sqrt(5.0) - 1.0);
+    double lo = at - 2.0 * PI / M, hi = at + 2.0 * PI / M;
+    for (int it = 0; it < 60; it++) {
+        double x1 = hi - gr * (hi - lo), x2 = lo + gr * (hi - lo), g1, g2;
+        bac_sliding_waveform(self, x1, &g1, &dg);
+        bac_sliding_waveform(self, x2, &g2, &dg);
+        if (fabs(g1) > fabs(g2))
+            hi = x2;
+        else
+            lo = x1;
+    }
+    bac_sliding_waveform(self, 0.5 * (lo + hi), &g, &dg);
+    return fmax(best, fabs(g));
+}
+
+int bac_sliding_waveform_odd(const bac_sliding *self)
+{
+    const bac_waveform *w = &self->waveform;
+    for (int j = 0; j < w->n; j++)
+        if (w->c[j] != 0.0 && w->k[j] % 2 == 0)
+            return 0;
+    return 1;
 }
 
 int bac_sliding_half_antisymmetric(const bac_sliding *self)
 {
-    return self->kind && (self->kind->flags & BAC_SLIDING_HALF_ANTISYMMETRIC);
+    if (!self->kind)
+        return 0;
+    if (self->kind->antisymmetric)
+        return self->kind->antisymmetric(self);
+    return (self->kind->flags & BAC_SLIDING_HALF_ANTISYMMETRIC) != 0;
 }

@@ -23,6 +23,9 @@
 
 #include "core/bac_err.h"
 #include "model/kinds.h"
+#include "model/scene.h"
+
+#define BAC_SLIDING_PI 3.14159265358979323846
 
 typedef struct bac_sliding {
     const bac_sliding_kind *kind;
@@ -30,6 +33,9 @@ typedef struct bac_sliding {
     double amplitude; /* A = alpha L_r, h */
     double dphi;      /* phase step between neighbouring interfaces, rad */
     double nlambda;   /* the scene's N_lambda = (N - 1) dphi / (2 pi) */
+    bac_waveform waveform; /* the scene's (travelling-wave laws) */
+    double phase[BAC_WAVEFORM_MAX]; /* its phases in radians */
+    int pure_sine;    /* the waveform is "1:1:0" */
     void *data;       /* the kind's own, freed by its release */
 } bac_sliding;
 
@@ -47,14 +53,26 @@ void bac_sliding_eval(const bac_sliding *self, double t, double *L, double *dL);
  * the law has none. */
 int bac_sliding_symmetric_instants(const bac_sliding *self, double tm[2], double tc[2]);
 
+/* For travelling-wave laws: the waveform g = sum c sin(k ph + p) and its
+ * derivative dg/dph at the phase angle ph (rad); the pure sine is sin(ph)
+ * and cos(ph) exactly. */
+void bac_sliding_waveform(const bac_sliding *self, double ph, double *g, double *dg);
+/* max over s of |g(s)| (the pure sine: 1; else from 4096 phases, then
+ * refined by golden section around the largest). */
+double bac_sliding_waveform_peak(const bac_sliding *self);
+/* Every harmonic with c != 0 odd: g(s + 1/2) = -g(s). */
+int bac_sliding_waveform_odd(const bac_sliding *self);
+
 /* The symmetric instants of a travelling wave L_n = A_n g(t + (n - 1) dphi
- * / (2 pi)) with A_n = A_{N-n} and g(s + 1/2) = -g(s) (the sine law and
- * the tapered one share it): with c = -N_lambda (N-2)/(N-1) the shape at
+ * / (2 pi)) with A_n = A_{N-n} and g one harmonic, g = c sin(2 pi s + p)
+ * (the wave law and the tapered one share it; 0 for other waveforms): at
+ * phase p = 0, with c = -N_lambda (N-2)/(N-1) the shape at
  * c - t is the top-bottom mirror (z' -> -z') of the shape at t, and at
  * t + 1/2 its left-right mirror (x' -> -x'); so the shape is mirror
  * symmetric about the mid-plane z' = 0 at t = c/2 (mod 1/2) and centrally
- * symmetric at t = c/2 + 1/4 (mod 1/2). */
-void bac_sliding_travelling_instants(const bac_sliding *self, double tm[2], double tc[2]);
+ * symmetric at t = c/2 + 1/4 (mod 1/2); a phase p shifts them by
+ * -p / (2 pi). */
+int bac_sliding_travelling_instants(const bac_sliding *self, double tm[2], double tc[2]);
 
 /* The kind declares the half-period antisymmetry (and init verified it). */
 int bac_sliding_half_antisymmetric(const bac_sliding *self);
