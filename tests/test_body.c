@@ -37,6 +37,7 @@
 #include "model/period.h"
 #include "model/scene.h"
 #include "model/sliding.h"
+#include "model/sliding_table.h"
 #include "test_util.h"
 
 static const double PI = 3.14159265358979323846;
@@ -96,14 +97,31 @@ static void test_registry(void **state)
     bac_err err;
     assert_int_equal(bac_scene_set(&s, bac_param_find("sliding-law"), "wobbly", &err),
                      BAC_EINPUT);
-    assert_non_null(strstr(err.msg, "sliding-law must be one of wave|tapered"));
+    assert_non_null(strstr(err.msg, "sliding-law must be one of wave|tapered|table"));
+}
+
+/* Sliding data for the law "table": 10 non-uniform rows of a smooth stroke
+ * for 11 interfaces (the other laws ignore them). */
+static double table_t[10], table_L[10 * 11];
+static bac_sliding_data table_data = {.rows = 10, .interfaces = 11, .t = table_t, .L = table_L,
+                                      .source = "test"};
+
+static void fill_table(void)
+{
+    for (int j = 0; j < 10; j++) {
+        table_t[j] = (j + 0.3 * sin(2 * PI * j / 10.0) / (2 * PI)) / 10.0;
+        for (int n = 0; n < 11; n++)
+            table_L[j * 11 + n] = 3.0 * sin(2 * PI * table_t[j] + 0.4 * n);
+    }
 }
 
 static void test_rates_are_derivatives(void **state)
 {
     (void)state;
+    fill_table();
     for (int i = 0; bac_sliding_kind_at(i); i++) {
         bac_scene s = scene_with("colony", bac_sliding_kind_at(i)->name, 12, 0.7);
+        s.sliding_table = &table_data;
         bac_sliding law;
         bac_err err;
         assert_int_equal(bac_sliding_init(&law, &s, &err), BAC_OK);

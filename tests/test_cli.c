@@ -425,6 +425,21 @@ static void test_sliding_laws(void **state)
     int laws = 0;
     for (char *sv, *w = strtok_r(words, "|", &sv); w; w = strtok_r(NULL, "|", &sv), laws++) {
         result r;
+        if (!strcmp(w, "table")) { /* the law of sliding data: the sampled sine */
+            run(&r, (const char *const[]){"run", "--sliding", "assets/sliding/sine24_n16.csv",
+                                          "--quality", "preview", NULL});
+            if (r.status != 0)
+                print_error("run --sliding: status %d, stderr %s\n", r.status, r.err);
+            assert_int_equal(r.status, 0);
+            assert_non_null(strstr(r.out, "sliding data sine24_n16.csv (24 rows)"));
+            BAD("sliding-law table needs sliding data", NULL, "--sliding-law", "table");
+            BAD("sine24_n16.csv:1: the header has 16 columns", NULL, "--sliding",
+                "assets/sliding/sine24_n16.csv", "--nrods", "6");
+            BAD("--sliding-units must be L_r or h", NULL, "--sliding-units", "cm");
+            BAD("--period must be > 0", NULL, "--period", "-2");
+            BAD("describe a --sliding FILE", NULL, "--period", "20");
+            continue;
+        }
         run(&r, (const char *const[]){"run", "--sliding-law", w, "--nrods", "6", "--quality",
                                       "preview", NULL});
         if (r.status != 0)

@@ -73,7 +73,7 @@ static void test_table_order_and_defaults(void **state)
                                   "1", "deg", "1", "1"};
     static const char *metavars[] = {"N", "P", "X", "ALPHA", "K", "n", "a", "s",
                                      "line|rings", "m", "preview|standard|fine",
-                                     "colony|flagellum", "PSI", "wave|tapered", "k:c:p,..."};
+                                     "colony|flagellum", "PSI", "wave|tapered|table", "k:c:p,..."};
     size_t n = 0;
     const bac_param *t = bac_params(&n);
     assert_int_equal(n, 15);
@@ -97,8 +97,8 @@ static void test_table_order_and_defaults(void **state)
     assert_string_equal(t[11].choices, "colony|flagellum");
     assert_true(t[12].type == BAC_PARAM_DOUBLE && t[12].min_open && t[12].max_open);
     /* the words of body and sliding-law are the registries' (kinds.h) */
-    assert_string_equal(t[13].choices, "wave|tapered");
-    assert_true(t[11].max == 1 && t[13].max == 1);
+    assert_string_equal(t[13].choices, "wave|tapered|table");
+    assert_true(t[11].max == 1 && t[13].max == 2);
 
     /* A word parameter stores the index of its word. */
     {

@@ -25,7 +25,16 @@
 
 /* getopt_long values: a row of the command's table, a scene parameter
  * (index into bac_params()), --scene. */
-enum { OPT_OWN = 1000, OPT_PARAM = 2000, OPT_SCENE = 3000, MAX_OPTS = 128, HELP_COL = 22 };
+enum {
+    OPT_OWN = 1000,
+    OPT_PARAM = 2000,
+    OPT_SCENE = 3000,
+    OPT_SLIDING,       /* --sliding FILE, --period S, --sliding-units U: the  */
+    OPT_PERIOD,        /* sliding data, read once every flag is in (nrods may */
+    OPT_SLIDING_UNITS, /* come later): bac_cli_sliding_attach */
+    MAX_OPTS = 128,
+    HELP_COL = 22
+};
 
 static int own_row(const bac_opt *opts, const char *name)
 {
@@ -54,6 +63,9 @@ static void build_options(const bac_opt *opts, int with_scene, struct option *o)
             if (!own_row(opts, ps[i].name))
                 o[n++] = (struct option){ps[i].name, required_argument, NULL, OPT_PARAM + (int)i};
         o[n++] = (struct option){"scene", required_argument, NULL, OPT_SCENE};
+        o[n++] = (struct option){"sliding", required_argument, NULL, OPT_SLIDING};
+        o[n++] = (struct option){"period", required_argument, NULL, OPT_PERIOD};
+        o[n++] = (struct option){"sliding-units", required_argument, NULL, OPT_SLIDING_UNITS};
     }
     o[n] = (struct option){NULL, 0, NULL, 0};
 }
@@ -193,6 +205,8 @@ static int one_option(const bac_cli_cmd *cmd, int c, int argc, char **argv, void
         st = bac_cli_scene_set(cmd->name, &bac_params(&np)[c - OPT_PARAM], optarg, scene);
     else if (c == OPT_SCENE)
         st = bac_cli_scene_file(cmd->name, optarg, scene);
+    else if (c >= OPT_SLIDING && c <= OPT_SLIDING_UNITS)
+        st = bac_cli_sliding_flag(cmd->name, c - OPT_SLIDING, optarg);
     else
         return own_option(cmd, &cmd->opts[c - OPT_OWN], argc, argv, settings);
     return st ? st : BAC_CLI_GO;
@@ -222,6 +236,7 @@ int bac_cli_parse(const bac_cli_cmd *cmd, int argc, char **argv, void *settings,
     }
     opterr = 0;
     optind = 1;
+    bac_cli_sliding_flag(NULL, -1, NULL); /* forget an earlier parse's */
     for (;;) {
         int c = getopt_long(argc, argv, ":", o, NULL);
         if (c == ':' || c == '?')
@@ -233,7 +248,7 @@ int bac_cli_parse(const bac_cli_cmd *cmd, int argc, char **argv, void *settings,
             continue;
         }
         if (optind >= argc)
-            return BAC_CLI_GO;
+            return scene ? bac_cli_sliding_attach(cmd->name, scene) : BAC_CLI_GO;
         char msg[512];
         snprintf(msg, sizeof msg, "unexpected argument '%.200s' (see bacillaria %s --help)",
                  argv[optind], cmd->name);

@@ -8,10 +8,13 @@
  * prints the scene's part of --help. It parses no argv itself.
  */
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "cli/cli.h"
+#include "io/sliding_file.h"
 #include "io/scene_file.h"
+#include "model/kinds.h"
 
 int bac_cli_scene_set(const char *cmd, const bac_param *p, const char *text, bac_scene *scene)
 {
@@ -22,6 +25,72 @@ int bac_cli_scene_set(const char *cmd, const bac_param *p, const char *text, bac
     char msg[BAC_ERR_LEN + 128];
     snprintf(msg, sizeof msg, "--%s: %s", p->name, err.msg);
     return bac_cli_error(cmd, st, msg);
+}
+
+/* ---- sliding data (--sliding FILE, --period S, --sliding-units U) ------ */
+
+static struct {
+    const char *path;
+    double period; /* s; 0: t in periods */
+    int units_h;
+    bac_sliding_data *loaded; /* freed at exit */
+} sliding;
+
+static void free_sliding(void) { bac_sliding_file_free(sliding.loaded); }
+
+int bac_cli_sliding_flag(const char *cmd, int which, const char *text)
+{
+    bac_err err;
+    char msg[BAC_ERR_LEN + 64];
+    if (which < 0) {
+        sliding.path = NULL;
+        sliding.period = 0.0;
+        sliding.units_h = 0;
+        return BAC_EXIT_OK;
+    }
+    if (which == 0) {
+        sliding.path = text;
+        return BAC_EXIT_OK;
+    }
+    if (which == 1) {
+        if (bac_parse_double(text, "--period", &sliding.period, &err))
+            return bac_cli_error(cmd, BAC_EINPUT, err.msg);
+        if (!(sliding.period > 0.0)) {
+            snprintf(msg, sizeof msg, "--period must be > 0 (seconds), got %s", text);
+            return bac_cli_error(cmd, BAC_EINPUT, msg);
+        }
+        return BAC_EXIT_OK;
+    }
+    if (!strcmp(text, "L_r") || !strcmp(text, "h")) {
+        sliding.units_h = text[0] == 'h';
+        return BAC_EXIT_OK;
+    }
+    snprintf(msg, sizeof msg, "--sliding-units must be L_r or h, got '%.60s'", text);
+    return bac_cli_error(cmd, BAC_EINPUT, msg);
+}
+
+int bac_cli_sliding_attach(const char *cmd, bac_scene *scene)
+{
+    if (!sliding.path) {
+        if (sliding.period > 0.0 || sliding.units_h)
+            return bac_cli_error(cmd, BAC_EINPUT,
+                                 "--period and --sliding-units describe a --sliding FILE, and "
+                                 "none was given");
+        return BAC_CLI_GO;
+    }
+    bac_err err;
+    bac_sliding_data *tab;
+    bac_status st = bac_sliding_file_read(sliding.path, scene->nrods, scene->aspect,
+                                          sliding.period, sliding.units_h, &tab, &err);
+    if (st)
+        return bac_cli_error(cmd, st, err.msg);
+    if (!sliding.loaded)
+        atexit(free_sliding);
+    bac_sliding_file_free(sliding.loaded);
+    sliding.loaded = tab;
+    scene->sliding_table = tab;
+    scene->sliding_law = bac_sliding_kind_find("table");
+    return BAC_CLI_GO;
 }
 
 int bac_cli_scene_file(const char *cmd, const char *path, bac_scene *scene)
@@ -94,7 +163,13 @@ void bac_cli_scene_help_print(bac_cli_scene_help how, FILE *f)
         fprintf(f, "\n"
                    "  --scene FILE           read scene parameters from an INI file; flags "
                    "after it\n"
-                   "                         override it\n");
+                   "                         override it\n"
+                   "  --sliding FILE         sliding data (sliding law table): CSV with a header\n"
+                   "                         t,L1,...,L{N-1}, one period of rows, t in periods\n"
+                   "                         (or seconds with --period), L in L_r (or h with\n"
+                   "                         --sliding-units h); interpolated periodically\n"
+                   "  --period S             the sliding data's period in seconds (t in s)\n"
+                   "  --sliding-units L_r|h  the unit of the sliding data's L (default L_r)\n");
     } else if (how == BAC_CLI_SCENE_BRIEF) {
         fprintf(f, "scene (as bacillaria run; see bacillaria run --help for ranges):\n");
         for (size_t i = 0; i < np; i++)

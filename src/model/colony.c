@@ -32,6 +32,7 @@
 
 #include "model/body.h"
 #include "model/layout.h"
+#include "model/sliding_table.h"
 
 static bac_status colony_layout(const bac_scene *scene, bac_layout *layout, bac_err *err)
 {
@@ -49,7 +50,13 @@ static bac_status colony_init(bac_body *self, const bac_scene *scene, bac_err *e
  * waveform, so the k1 term grows with it (k_max = 1 for the pure sine: the
  * presets' rule). Measured (default colony, standard, alpha 0.6, against
  * K = 320): waveform 1:1:0,2:0.3:45 gets K = 56 (U_swim 2e-6, dtheta 4e-6;
- * K = 40 would give 2.4e-4 and 2e-3); 1:1:0,3:0.5:0 gets K = 80 (1e-4). */
+ * K = 40 would give 2.4e-4 and 2e-3); 1:1:0,3:0.5:0 gets K = 80 (1e-4).
+ *
+ * Sliding data (sliding_table.h) resolve features down to their row
+ * spacing: at least 4 samples a row. Measured on
+ * assets/sliding/fast_slow_n8.csv (40 rows, a stroke with dwell; N = 8,
+ * standard, against K = 384): K 48 gives U_swim 6e-3 and dtheta 78% off,
+ * 96: 3e-4 and 5e-2, 160 (the rule): 2e-5 and 2e-3, 192: 2e-5 and 5e-4. */
 static int colony_samples(const bac_scene *scene, const bac_layout *layout)
 {
     bac_preset q = bac_quality_preset(scene->quality);
@@ -58,6 +65,8 @@ static int colony_samples(const bac_scene *scene, const bac_layout *layout)
         if (scene->waveform.c[j] != 0.0 && scene->waveform.k[j] > kmax)
             kmax = scene->waveform.k[j];
     double need = q.k0 + q.k1 * scene->amplitude * layout->rings * kmax;
+    if (scene->sliding_table)
+        need = fmax(need, 4.0 * scene->sliding_table->rows);
     return 8 * (int)ceil(need / 8.0);
 }
 
@@ -124,6 +133,11 @@ static void colony_shape(const bac_body *self, double t, double *pos, double *w)
 
 static void colony_describe(const bac_scene *s, char *buf, size_t cap)
 {
+    if (s->sliding_table) {
+        snprintf(buf, cap, "N = %d rods, L_r/h = %g, sliding data %s (%d rows)", s->nrods,
+                 s->aspect, s->sliding_table->source, s->sliding_table->rows);
+        return;
+    }
     int n = snprintf(buf, cap, "N = %d rods, L_r/h = %g, N_lambda = %g, alpha = %g", s->nrods,
                      s->aspect, s->nlambda, s->amplitude);
     const bac_param *law = bac_param_find("sliding-law");

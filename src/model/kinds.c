@@ -15,7 +15,7 @@
 /* The registries, one line each: X(name) stands for the table bac_body_name
  * (bac_sliding_name) that src/model/name.c (sliding_name.c) defines. */
 #define BODY_KINDS(X) X(colony) X(flagellum)
-#define SLIDING_KINDS(X) X(wave) X(tapered)
+#define SLIDING_KINDS(X) X(wave) X(tapered) X(table)
 
 #define DECLARE_BODY(name) extern const bac_body_kind bac_body_##name;
 #define DECLARE_SLIDING(name) extern const bac_sliding_kind bac_sliding_##name;
@@ -62,6 +62,14 @@ const bac_body_kind *bac_body_kind_at(int index)
 const bac_sliding_kind *bac_sliding_kind_at(int index)
 {
     return index >= 0 && index < COUNT(laws) ? laws[index] : NULL;
+}
+
+int bac_sliding_kind_find(const char *name)
+{
+    for (int i = 0; i < COUNT(laws); i++)
+        if (strcmp(laws[i]->name, name) == 0)
+            return i;
+    return -1;
 }
 
 const char *bac_body_words(void)

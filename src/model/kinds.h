@@ -111,6 +111,8 @@ typedef struct bac_sliding_kind {
 /* Kinds by index in the order of the parameter's words; NULL outside. */
 const bac_body_kind *bac_body_kind_at(int index);
 const bac_sliding_kind *bac_sliding_kind_at(int index);
+/* The index of the law called name (the scene's sliding_law), -1 if none. */
+int bac_sliding_kind_find(const char *name);
 /* "colony|flagellum", "wave|tapered": static storage. */
 const char *bac_body_words(void);
 const char *bac_sliding_words(void);

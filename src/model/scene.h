@@ -60,6 +60,9 @@ typedef struct bac_scene {
     double wave_angle;    /* flagellum: peak tangent angle psi0, degrees, (0, 90) */
     int sliding_law;      /* colony: index of the sliding law in the registry */
     bac_waveform waveform;/* colony: the travelling wave's shape (sliding laws wave, tapered) */
+    /* colony, sliding law "table": the data (src/model/sliding_table.h),
+     * owned by whoever read them; not a parameter of the table below. */
+    const struct bac_sliding_data *sliding_table;
 } bac_scene;
 
 /* Parse "k:c:p,..." (harmonic k an integer in 1..64, relative amplitude c

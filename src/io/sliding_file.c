@@ -1,0 +1,269 @@
+/*
+ * sliding_file.c: sliding data from CSV, see sliding_file.h. Plain stdio
+ * and the strict number parser of the scene table (bac_parse_double): the
+ * format is a header and rows of numbers, no quoting, so a CSV library
+ * would add a dependency for nothing.
+ */
+#include "io/sliding_file.h"
+
+#include <errno.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "model/scene.h"
+
+#define LINE_MAX_BYTES 65536
+#define CLOSE_TOL 1e-9
+#define WRAP_FACTOR 4.0
+
+void bac_sliding_file_free(bac_sliding_data *tab)
+{
+    if (!tab)
+        return;
+    free(tab->t);
+    free(tab);
+}
+
+static char *trim(char *s)
+{
+    while (*s == ' ' || *s == '\t')
+        s++;
+    size_t n = strlen(s);
+    while (n && (s[n - 1] == ' ' || s[n - 1] == '\t' || s[n - 1] == '\r' || s[n - 1] == '\n'))
+        s[--n] = '\0';
+    return s;
+}
+
+/* Split line at commas into at most cap cells; returns the count. */
+static int split(char *line, char **cells, int cap)
+{
+    int n = 0;
+    char *p = line;
+    for (;;) {
+        char *c = strchr(p, ',');
+        if (n < cap)
+            cells[n] = p;
+        n++;
+        if (!c)
+            break;
+        *c = '\0';
+        p = c + 1;
+    }
+    for (int i = 0; i < n && i < cap; i++)
+        cells[i] = trim(cells[i]);
+    return n;
+}
+
+static bac_status check_header(const char *path, char *line, int I, bac_err *err)
+{
+    char *cells[1001];
+    int n = split(line, cells, 1001);
+    if (n != I + 1)
+        return bac_fail(err, BAC_EINPUT,
+                        "%s:1: the header has %d columns (L1..L%d), but nrods %d needs %d "
+                        "(t,L1,...,L%d)",
+                        path, n, n - 1, I + 1, I + 1, I);
+    if (strcmp(cells[0], "t") != 0)
+        return bac_fail(err, BAC_EINPUT, "%s:1: the first column must be t, got '%.40s'", path,
+                        cells[0]);
+    for (int i = 1; i <= I; i++) {
+        char want[16];
+        snprintf(want, sizeof want, "L%d", i);
+        if (strcmp(cells[i], want) != 0)
+            return bac_fail(err, BAC_EINPUT, "%s:1: column %d must be %s, got '%.40s'", path,
+                            i + 1, want, cells[i]);
+    }
+    return BAC_OK;
+}
+
+/* One data row into t and L (I values, in h). */
+static bac_status read_row(const char *path, int lineno, char *line, int I, double to_h,
+                           double *t, double *L, bac_err *err)
+{
+    char *cells[1001];
+    int n = split(line, cells, 1001);
+    if (n != I + 1)
+        return bac_fail(err, BAC_EINPUT, "%s:%d: %d columns, the header has %d", path, lineno,
+                        n, I + 1);
+    for (int i = 0; i <= I; i++) {
+        char what[64];
+        snprintf(what, sizeof what, "%s:%d: column %d", path, lineno, i + 1);
+        if (!cells[i][0])
+            return bac_fail(err, BAC_EINPUT, "%s is empty", what);
+        double v;
+        bac_status st = bac_parse_double(cells[i], what, &v, err);
+        if (st)
+            return st;
+        if (i == 0)
+            *t = v;
+        else
+            L[i - 1] = v * to_h;
+    }
+    return BAC_OK;
+}
+
+/* The rows read (rows + 1 allowed for a closing row), checked. */
+static bac_status check_rows(const char *path, const int *lines, int rows, int I, double aspect,
+                             double period, bac_sliding_data *tab, bac_err *err)
+{
+    double big = 0.0;
+    for (int j = 0; j < rows; j++) {
+        double t = tab->t[j];
+        if (!(t >= 0.0 && t <= period))
+            return bac_fail(err, BAC_EINPUT, "%s:%d: t = %g is outside one period [0, %g]", path,
+                            lines[j], t, period);
+        if (j && !(t > tab->t[j - 1]))
+            return bac_fail(err, BAC_EINPUT, "%s:%d: t = %g does not increase (the row before: %g)",
+                            path, lines[j], t, tab->t[j - 1]);
+        for (int n = 0; n < I; n++) {
+            double v = fabs(tab->L[(size_t)j * I + n]);
+            big = fmax(big, v);
+            if (!(v < aspect))
+                return bac_fail(err, BAC_EINPUT,
+                                "%s:%d: |L%d| = %g L_r: neighbouring cells would no longer "
+                                "overlap (need < 1)",
+                                path, lines[j], n + 1, v / aspect);
+        }
+    }
+    return big > 0.0 ? BAC_OK
+                     : bac_fail(err, BAC_EINPUT, "%s: every L is 0 (no sliding)", path);
+}
+
+/* A closing row is dropped after the check; otherwise the wrap is checked. */
+static bac_status check_closure(const char *path, const int *lines, int *rows, int I,
+                                double period, double to_h, bac_sliding_data *tab, bac_err *err)
+{
+    const char *unit = to_h == 1.0 ? "h" : "L_r";
+    int K = *rows;
+    double big = 0.0, step = 0.0;
+    for (size_t i = 0; i < (size_t)K * I; i++)
+        big = fmax(big, fabs(tab->L[i]));
+    if (tab->t[K - 1] == period) {
+        for (int n = 0; n < I; n++) {
+            double jump = tab->L[(size_t)(K - 1) * I + n] - tab->L[n];
+            if (fabs(jump) > CLOSE_TOL * big)
+                return bac_fail(err, BAC_EINPUT,
+                                "%s:%d: the data do not close over the period: L%d jumps by %g %s "
+                                "between the first row and the closing row",
+                                path, lines[K - 1], n + 1, jump / to_h, unit);
+        }
+        *rows = K - 1;
+        return BAC_OK;
+    }
+    for (int n = 0; n < I; n++) {
+        step = 0.0;
+        for (int j = 1; j < K; j++)
+            step = fmax(step, fabs(tab->L[(size_t)j * I + n] - tab->L[(size_t)(j - 1) * I + n]));
+        double jump = tab->L[n] - tab->L[(size_t)(K - 1) * I + n];
+        if (fabs(jump) > WRAP_FACTOR * step && fabs(jump) > CLOSE_TOL * big)
+            return bac_fail(err, BAC_EINPUT,
+                            "%s:%d: the data do not close over the period: L%d jumps by %g %s "
+                            "from the last row back to the first, more than %g times the "
+                            "largest step between rows (%g %s)",
+                            path, lines[K - 1], n + 1, jump / to_h, unit, WRAP_FACTOR,
+                            step / to_h, unit);
+    }
+    return BAC_OK;
+}
+
+/* Lines of the file into vals (1 + I numbers a row) and their line numbers. */
+static bac_status read_lines(const char *path, FILE *f, int I, double to_h, double **vals,
+                             int **lines, int *rows, bac_err *err)
+{
+    char *line = malloc(LINE_MAX_BYTES);
+    int cap = 64, header = 0, lineno = 0;
+    *rows = 0;
+    *vals = malloc((size_t)cap * (1 + (size_t)I) * sizeof **vals);
+    *lines = malloc((size_t)cap * sizeof **lines);
+    bac_status st = BAC_OK;
+    if (!line || !*vals || !*lines)
+        st = bac_fail(err, BAC_ENOMEM, "sliding: out of memory reading '%s'", path);
+    while (!st && fgets(line, LINE_MAX_BYTES, f)) {
+        lineno++;
+        char *s = trim(line);
+        if (!*s || *s == '#')
+            continue;
+        if (!header) {
+            st = check_header(path, s, I, err);
+            header = 1;
+            continue;
+        }
+        if (*rows == cap) {
+            cap *= 2;
+            double *nv = realloc(*vals, (size_t)cap * (1 + (size_t)I) * sizeof *nv);
+            int *nl = nv ? realloc(*lines, (size_t)cap * sizeof *nl) : NULL;
+            if (nv)
+                *vals = nv;
+            if (nl)
+                *lines = nl;
+            if (!nv || !nl) {
+                st = bac_fail(err, BAC_ENOMEM, "sliding: out of memory reading '%s'", path);
+                break;
+            }
+        }
+        double *v = *vals + (size_t)*rows * (1 + (size_t)I);
+        (*lines)[*rows] = lineno;
+        st = read_row(path, lineno, s, I, to_h, v, v + 1, err);
+        (*rows)++;
+    }
+    if (!st && !header)
+        st = bac_fail(err, BAC_EINPUT, "%s: empty (need a header t,L1,...,L%d and rows)", path, I);
+    free(line);
+    return st;
+}
+
+bac_status bac_sliding_file_read(const char *path, int nrods, double aspect, double period_s,
+                                 int units_h, bac_sliding_data **out, bac_err *err)
+{
+    *out = NULL;
+    FILE *f = fopen(path, "r");
+    if (!f)
+        return bac_fail(err, BAC_EINPUT, "sliding: cannot read '%s': %s", path, strerror(errno));
+    const int I = nrods - 1;
+    const double period = period_s > 0.0 ? period_s : 1.0, to_h = units_h ? 1.0 : aspect;
+    double *vals = NULL;
+    int *lines = NULL, rows = 0;
+    bac_status st = read_lines(path, f, I, to_h, &vals, &lines, &rows, err);
+    fclose(f);
+    bac_sliding_data *tab = NULL;
+    if (!st) {
+        tab = calloc(1, sizeof *tab);
+        if (tab)
+            tab->t = malloc((size_t)(rows ? rows : 1) * (1 + (size_t)I) * sizeof *tab->t);
+        if (!tab || !tab->t)
+            st = bac_fail(err, BAC_ENOMEM, "sliding: out of memory reading '%s'", path);
+    }
+    if (!st) {
+        tab->L = tab->t + rows;
+        tab->rows = rows;
+        tab->interfaces = I;
+        for (int j = 0; j < rows; j++) {
+            const double *v = vals + (size_t)j * (1 + (size_t)I);
+            tab->t[j] = v[0];
+            memcpy(tab->L + (size_t)j * I, v + 1, (size_t)I * sizeof *v);
+        }
+        const char *base = strrchr(path, '/');
+        snprintf(tab->source, sizeof tab->source, "%s", base ? base + 1 : path);
+        st = check_rows(path, lines, rows, I, aspect, period, tab, err);
+        if (!st)
+            st = check_closure(path, lines, &rows, I, period, to_h, tab, err);
+        if (!st && rows < 4)
+            st = bac_fail(err, BAC_EINPUT, "%s: %d rows of one period, need at least 4", path, rows);
+    }
+    if (!st) {
+        tab->rows = rows;
+        for (int j = 0; j < rows; j++)
+            tab->t[j] /= period; /* in T */
+        /* L follows the (possibly dropped) rows: move it up to t + rows */
+        memmove(tab->t + rows, tab->L, (size_t)rows * I * sizeof *tab->L);
+        tab->L = tab->t + rows;
+        *out = tab;
+    } else {
+        bac_sliding_file_free(tab);
+    }
+    free(vals);
+    free(lines);
+    return st;
+}

@@ -1,0 +1,31 @@
+/*
+ * sliding_file.h: sliding data from a CSV file (MODEL.md section 9), for
+ * the sliding law "table" (src/model/sliding_table.h).
+ *
+ * Format: a header t,L1,...,L{N-1} (N = nrods; blanks around names
+ * allowed), then one row per instant of one period: t in units of the
+ * period, in [0, 1] (or in seconds, in [0, period], when a period in
+ * seconds is given), strictly increasing; L in units of L_r (or of h).
+ * A last row at t = the period is the closing row: it must equal the first
+ * row (to 1e-9 of the largest |L|) and is dropped. Without one, the data
+ * must still close: for every interface the step from the last row back to
+ * the first may be at most 4 times its largest step between rows. Every |L_n| < L_r
+ * (neighbouring cells keep overlapping), at least 4 rows.
+ *
+ * Every problem is BAC_EINPUT with "file:line: what, the value"; nothing
+ * is returned from a file that failed. The table is malloc'd: free it with
+ * bac_sliding_file_free.
+ */
+#ifndef BAC_SLIDING_FILE_H
+#define BAC_SLIDING_FILE_H
+
+#include "core/bac_err.h"
+#include "model/sliding_table.h"
+
+/* period_s > 0: t in seconds over that period; 0: t in periods. units_h:
+ * L in h (else in L_r = aspect h). */
+bac_status bac_sliding_file_read(const char *path, int nrods, double aspect, double period_s,
+                                 int units_h, bac_sliding_data **out, bac_err *err);
+void bac_sliding_file_free(bac_sliding_data *tab); /* NULL is a no-op */
+
+#endif

@@ -1,0 +1,32 @@
+/*
+ * sliding_table.h: sliding given as data, one period of L_1..L_{N-1} at
+ * times t_j (MODEL.md section 9), e.g. measured on video.
+ *
+ * A table holds rows samples, 0 <= t_0 < t_1 < ... < t_{rows-1} < 1 (in T),
+ * and L[j * interfaces + n] = L_{n+1}(t_j) in h. The data close over the
+ * period: a row at t = 1 in a file is the closing row, equal to the first
+ * one (the reader checks it and drops it). The law "table"
+ * (sliding_table.c) interpolates periodically: trigonometric interpolation
+ * when the times are uniform (t_j = t_0 + j / rows to 1e-9), a periodic
+ * cubic spline otherwise; the rates are the interpolant's derivative. The
+ * solver's samples per period are the colony's rule, not the file's rows.
+ *
+ * The scene points to a table (bac_scene.sliding_table); whoever made it
+ * (src/io/sliding_file.c) owns it and keeps it alive while scenes use it.
+ */
+#ifndef BAC_SLIDING_TABLE_H
+#define BAC_SLIDING_TABLE_H
+
+#include "core/bac_err.h"
+
+typedef struct bac_sliding_data {
+    int rows, interfaces;
+    double *t; /* rows, in T */
+    double *L; /* rows x interfaces, in h */
+    char source[256]; /* where it came from, for messages and the record */
+} bac_sliding_data;
+
+/* Whether the times are uniform (to 1e-9 of a step). */
+int bac_sliding_data_uniform(const bac_sliding_data *tab);
+
+#endif

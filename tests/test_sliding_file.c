@@ -1,0 +1,191 @@
+/*
+ * test_sliding_file.c: sliding data (src/io/sliding_file.c, the law
+ * "table" of src/model/sliding_table.c).
+ *
+ * - assets/sliding/sine24_n16.csv, the seed study's sine sampled at 24
+ *   uniform instants, is the sine law again: U_swim, eta, Omega_max equal
+ *   the wave law's at the same samples (1e-6, the issue's bound; measured
+ *   2e-15: trigonometric interpolation of a sampled sine is the sine).
+ * - Non-uniform rows: the periodic spline passes through every row
+ *   (1e-12) and its rate is continuous at the rows (1e-9); a smooth
+ *   stroke sampled at 200 non-uniform rows is interpolated to 1e-6.
+ * - t in seconds with a period equals t in periods.
+ * - Every bad file of issue 11 is refused with file:line and the problem,
+ *   and nothing is returned.
+ */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include <cmocka.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+#include <unistd.h>
+
+#include "io/sliding_file.h"
+#include "model/body.h"
+#include "model/period.h"
+#include "model/scene.h"
+#include "test_util.h"
+
+static const double PI = 3.14159265358979323846;
+
+static void write_file(const char *path, const char *text)
+{
+    FILE *f = fopen(path, "w");
+    assert_non_null(f);
+    fputs(text, f);
+    fclose(f);
+}
+
+static void test_sampled_sine_is_the_sine(void **state)
+{
+    (void)state;
+    bac_scene s;
+    bac_scene_defaults(&s);
+    s.samples = 48;
+    bac_sliding_data *tab;
+    bac_err err;
+    assert_int_equal(bac_sliding_file_read("assets/sliding/sine24_n16.csv", s.nrods, s.aspect,
+                                           0.0, 0, &tab, &err),
+                     BAC_OK);
+    assert_int_equal(tab->rows, 24); /* the closing row dropped */
+    bac_period a, b;
+    assert_int_equal(bac_period_compute(&s, NULL, &a, &err), BAC_OK);
+    s.sliding_table = tab;
+    s.sliding_law = bac_sliding_kind_find("table");
+    assert_int_equal(bac_period_compute(&s, NULL, &b, &err), BAC_OK);
+    print_message("sine24: U_swim %.15f against %.15f, eta %.15g against %.15g\n", b.U_swim,
+                  a.U_swim, b.eta, a.eta);
+    ASSERT_REL(b.U_swim, a.U_swim, 1e-6);
+    ASSERT_REL(b.eta, a.eta, 1e-6);
+    ASSERT_REL(b.Omega_max, a.Omega_max, 1e-6);
+    bac_period_free(&a);
+    bac_period_free(&b);
+    bac_sliding_file_free(tab);
+}
+
+/* A smooth stroke g(t) = sin(2 pi t) + 0.4 cos(4 pi t + 1), rows at
+ * non-uniform times t_j = u + 0.1 sin(2 pi u) / (2 pi), u = j / rows. */
+static double stroke(double t) { return 0.5 * (sin(2 * PI * t) + 0.4 * cos(4 * PI * t + 1)); }
+
+static void write_stroke(const char *path, int rows, double period)
+{
+    FILE *f = fopen(path, "w");
+    assert_non_null(f);
+    fprintf(f, "t,L1,L2\n");
+    for (int j = 0; j <= rows; j++) {
+        double u = (double)j / rows, t = u + 0.1 * sin(2 * PI * u) / (2 * PI);
+        fprintf(f, "%.17g,%.17g,%.17g\n", t * period, stroke(t), -stroke(t + 0.25));
+    }
+    fclose(f);
+}
+
+static void test_spline(void **state)
+{
+    (void)state;
+    char path[] = "/tmp/bac_slidingXXXXXX";
+    int fd = mkstemp(path);
+    assert_true(fd >= 0);
+    close(fd);
+    bac_scene s;
+    bac_scene_defaults(&s);
+    s.nrods = 3;
+    bac_err err;
+    bac_sliding_data *tab, *tsec;
+    write_stroke(path, 200, 1.0);
+    assert_int_equal(bac_sliding_file_read(path, 3, s.aspect, 0.0, 1, &tab, &err), BAC_OK);
+    write_stroke(path, 200, 20.0);
+    assert_int_equal(bac_sliding_file_read(path, 3, s.aspect, 20.0, 1, &tsec, &err), BAC_OK);
+    for (int j = 0; j < tab->rows; j++)
+        ASSERT_ABS(tsec->t[j], tab->t[j], 1e-15);
+    s.sliding_table = tab;
+    s.sliding_law = bac_sliding_kind_find("table");
+    bac_sliding law;
+    assert_int_equal(bac_sliding_init(&law, &s, &err), BAC_OK);
+    double L[2], dL[2], Lm[2], dLm[2], Lp[2], dLp[2], worst = 0.0;
+    for (int j = 0; j < tab->rows; j++) {
+        bac_sliding_eval(&law, tab->t[j], L, NULL);
+        ASSERT_ABS(L[0], tab->L[2 * j], 1e-12);
+        ASSERT_ABS(L[1], tab->L[2 * j + 1], 1e-12);
+        bac_sliding_eval(&law, tab->t[j] - 1e-11, Lm, dLm);
+        bac_sliding_eval(&law, tab->t[j] + 1e-11, Lp, dLp);
+        ASSERT_ABS(dLm[0], dLp[0], 1e-9 * 2 * PI);
+    }
+    for (int i = 0; i < 997; i++) {
+        double t = i / 997.0;
+        bac_sliding_eval(&law, t, L, dL);
+        worst = fmax(worst, fabs(L[0] - stroke(t)));
+    }
+    print_message("spline, 200 non-uniform rows: max |L - stroke| = %.2g h\n", worst);
+    assert_true(worst < 1e-6);
+    bac_sliding_free(&law);
+    bac_sliding_file_free(tab);
+    bac_sliding_file_free(tsec);
+    unlink(path);
+}
+
+static void expect_bad(const char *text, int nrods, double period, const char *want)
+{
+    char path[] = "/tmp/bac_slidingXXXXXX";
+    int fd = mkstemp(path);
+    assert_true(fd >= 0);
+    close(fd);
+    write_file(path, text);
+    bac_sliding_data *tab = (bac_sliding_data *)1;
+    bac_err err;
+    bac_status st = bac_sliding_file_read(path, nrods, 8.7, period, 0, &tab, &err);
+    if (st != BAC_EINPUT || !strstr(err.msg, want) || !strstr(err.msg, path)) {
+        print_error("%s: status %d, '%s'; want '%s'\n", text, st, st ? err.msg : "", want);
+        fail();
+    }
+    assert_null(tab);
+    unlink(path);
+}
+
+static void test_bad_files(void **state)
+{
+    (void)state;
+    const char *four = "0,0.1,0.2\n0.25,0.2,0.1\n0.5,-0.1,-0.2\n0.75,-0.2,-0.1\n";
+    char text[512];
+    snprintf(text, sizeof text, "t,L1\n%s", "0,0.1\n0.25,0.2\n0.5,-0.1\n0.75,-0.2\n");
+    expect_bad(text, 3, 0, ":1: the header has 2 columns (L1..L1), but nrods 3 needs 3");
+    snprintf(text, sizeof text, "t,L1,X\n%s", four);
+    expect_bad(text, 3, 0, ":1: column 3 must be L2, got 'X'");
+    expect_bad("t,L1,L2\n0,0.1,0.2\n0.5,0.2,0.1\n0.25,-0.1,-0.2\n0.75,0.1,0.1\n", 3, 0,
+               ":4: t = 0.25 does not increase");
+    expect_bad("t,L1,L2\n0,0.1,0.2\n0.25,0.2,0.1\n0.5,-0.1,-0.2\n1.5,-0.2,-0.1\n", 3, 0,
+               ":5: t = 1.5 is outside one period [0, 1]");
+    expect_bad("t,L1,L2\n0,0.1,0.2\n0.25,nan,0.1\n0.5,-0.1,-0.2\n0.75,-0.2,-0.1\n", 3, 0,
+               ":3: column 2: not a finite number");
+    expect_bad("t,L1,L2\n0,0.1,0.2\n0.25,,0.1\n0.5,-0.1,-0.2\n0.75,-0.2,-0.1\n", 3, 0,
+               ":3: column 2 is empty");
+    expect_bad("t,L1,L2\n0,0.1,0.2\n0.25,0.2,0.1\n0.5,-0.1\n0.75,-0.2,-0.1\n", 3, 0,
+               ":4: 2 columns, the header has 3");
+    expect_bad("t,L1,L2\n0,0.1,0.2\n0.3,0.2,0.1\n0.6,-0.1,-0.2\n", 3, 0,
+               "3 rows of one period, need at least 4");
+    expect_bad("t,L1,L2\n0,0.1,0.2\n0.25,0.2,0.1\n0.5,-0.1,-0.2\n0.75,-0.2,-0.1\n1,0.3,0.2\n", 3, 0,
+               ":6: the data do not close over the period: L1 jumps by 0.2 L_r");
+    /* a ramp: each step 0.1, then 0.5 back to the start */
+    expect_bad("t,L1,L2\n0,0.1,0.1\n0.15,0.2,0.1\n0.3,0.3,-0.1\n0.45,0.4,-0.1\n0.6,0.5,0.1\n"
+               "0.75,0.6,0.1\n",
+               3, 0, ":7: the data do not close over the period: L1 jumps by -0.5 L_r");
+    expect_bad("t,L1,L2\n0,0.1,0.2\n0.25,1.0,0.1\n0.5,-0.1,-0.2\n0.75,-0.2,-0.1\n", 3, 0,
+               ":3: |L1| = 1 L_r: neighbouring cells would no longer overlap");
+    expect_bad("t,L1,L2\n0,0.1,0.2\n5,0.2,0.1\n10,-0.1,-0.2\n25,-0.2,-0.1\n", 3, 20.0,
+               ":5: t = 25 is outside one period [0, 20]");
+    expect_bad("", 3, 0, "empty");
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_sampled_sine_is_the_sine),
+        cmocka_unit_test(test_spline),
+        cmocka_unit_test(test_bad_files),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
