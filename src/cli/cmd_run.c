@@ -18,6 +18,7 @@
 #include "model/body.h"
 #include "io/output.h"
 #include "io/scene_file.h"
+#include "io/units.h"
 #include "model/scene.h"
 
 #include "io/version.h"
@@ -27,6 +28,7 @@ typedef struct {
     bac_period_opts popts;
     const char *out; /* NULL: no files */
     int json;        /* --format: 0 text, 1 json */
+    bac_units units; /* --units: all zero when not given */
 } run_settings;
 
 /* CHOICE rows store an int into these enums. */
@@ -49,12 +51,23 @@ static bac_status parse_kernel(const char *text, void *field, bac_err *err)
     return bac_fail(err, BAC_EINPUT, "--kernel must be %s, got '%s'", names, text);
 }
 
+/* --units "mu=PA_S,h=M,period=S": the summary in SI as well (src/io/units.h). */
+static bac_status parse_units(const char *text, void *field, bac_err *err)
+{
+    return bac_units_parse(text, "--units", field, err);
+}
+
 #define S(f) offsetof(run_settings, f)
 static const bac_opt run_opts[] = {
     {.name = "format", .type = BAC_OPT_CHOICE, .offset = S(json), .choices = "text|json",
      .group = "output", .help = "summary on standard output (default text)"},
     {.name = "out", .metavar = "DIR", .type = BAC_OPT_STR, .offset = S(out),
      .help = "write DIR/summary.json, DIR/timeseries.csv and (colony) DIR/forces.csv"},
+    {.name = "units", .metavar = "mu=PA_S,h=M,period=S", .type = BAC_OPT_CUSTOM,
+     .offset = S(units), .parse = parse_units,
+     .help = "the summary in SI as well: viscosity mu in Pa s,\n"
+             "cell height h in m, sliding period in s (water,\n"
+             "6 um cells, 20 s: mu=1e-3,h=6e-6,period=20)"},
     {.name = "threads", .metavar = "T", .type = BAC_OPT_INT, .offset = S(popts.threads),
      .min = 1, .max = 1024, .group = "solver",
      .help = "threads (default: OMP_NUM_THREADS or all cores)"},
@@ -99,10 +112,34 @@ static const bac_cli_cmd run_cmd = {
         "Units: lengths L_c = N h, times T (the sliding period), forces mu L_c^2/T,\n"
         "power mu L_c^3/T^2; blob layout in rod diameters h. The flagellum (length\n"
         "L = N h, diameter h) uses the same units, L_c = L, T the wave's period; its\n"
-        "gamma_dot column is 0 (the mean shear is the colony's). Exit status 2 for\n"
+        "gamma_dot column is 0 (the mean shear is the colony's). With --units the\n"
+        "summary adds the same numbers in SI (m/s, 1/s, W, N, m). Exit status 2 for\n"
         "bad input, 3 for a numerical failure.\n"};
 
-static void print_text(const bac_period *p)
+/* The text summary's SI lines: the same numbers times their units. */
+static void print_si(const bac_period *p, const bac_units *u)
+{
+    const bac_si_scale si = bac_units_scale(u, p->length);
+    printf("SI         mu = %g Pa s, h = %g m, T = %g s: L_c = %g h = %.6g m\n", u->mu, u->h,
+           u->period, p->length, si.length);
+    printf("           U_swim    % .10e  m/s\n", p->U_swim * si.velocity);
+    printf("           U1_swim   % .10e  m/s\n", p->U1_swim * si.velocity);
+    printf("           U2_swim   % .10e  m/s\n", p->U2_swim * si.velocity);
+    printf("           U_x       % .10e  m/s\n", p->U_x * si.velocity);
+    printf("           Omega_max % .10e  1/s\n", p->Omega_max * si.rate);
+    printf("           P_swim    % .10e  W\n", p->P_swim * si.power);
+    printf("           P_pull    % .10e  W\n", p->P_pull * si.power);
+    if (isfinite(p->R_circle))
+        printf("           dtheta    % .10e  rad a period (a circle of radius %.6g m)\n",
+               p->dtheta, p->R_circle * si.length);
+    else
+        printf("           dtheta    % .10e  rad a period (a straight path)\n", p->dtheta);
+    if (p->forces)
+        printf("           S_max     % .10e  N (rms %.4e N)\n", p->S_max * si.force,
+               p->S_rms * si.force);
+}
+
+static void print_text(const bac_period *p, const bac_units *units)
 {
     const bac_scene *s = &p->scene;
     const bac_body_kind *kind = bac_scene_body_kind(s);
@@ -149,6 +186,8 @@ static void print_text(const bac_period *p)
         printf("S_max      % .10e  mu L_c^2/T (sliding force, interface %d at t = %g T; "
                "rms %.4e)\n",
                p->S_max, p->S_max_interface, p->t_S_max, p->S_rms);
+    if (units)
+        print_si(p, units);
     printf("wall       %.4f s\n", p->wall_seconds);
 }
 
@@ -201,7 +240,8 @@ int bac_cmd_run(int argc, char **argv)
     char *command = bac_cli_join_args(argc, argv); /* argv[0] is "run" */
     bac_provenance prov = {.command = command};
     status = BAC_EXIT_OK;
-    char *summary = bac_summary_json(&p, &prov);
+    const bac_units *units = rs.units.mu > 0 ? &rs.units : NULL;
+    char *summary = bac_summary_json_si(&p, &prov, units);
     if (!summary) {
         status = bac_cli_error(cmd, BAC_ENOMEM, "out of memory writing the summary");
         goto done;
@@ -211,7 +251,7 @@ int bac_cmd_run(int argc, char **argv)
     if (rs.json)
         fputs(summary, stdout);
     else
-        print_text(&p);
+        print_text(&p, units);
     if (out_dir && !rs.json)
         printf("wrote      %s/summary.json, %s/timeseries.csv%s%s%s\n", out_dir, out_dir,
                p.forces ? ", " : "", p.forces ? out_dir : "", p.forces ? "/forces.csv" : "");

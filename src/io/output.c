@@ -1,6 +1,6 @@
 /*
- * output.c: summary.json and timeseries.csv, written atomically; see
- * output.h.
+ * output.c: summary.json, timeseries.csv and forces.csv, written
+ * atomically; see output.h.
  */
 #include "io/output.h"
 #include "model/body.h"
@@ -101,7 +101,6 @@ bac_status bac_out_write_atomic(const char *dir, const char *name, const char *d
 
 static json_t *real_or_null(double v) { return isfinite(v) ? json_real(v) : json_null(); }
 
-/* The units of the summary's numbers. */
 /* The net rotation and the circle it makes (null for a straight path), and
  * the forces between cells (null for a body without rods). */
 static void summary_turn_and_forces(json_t *o, const bac_period *p)
@@ -115,6 +114,7 @@ static void summary_turn_and_forces(json_t *o, const bac_period *p)
     json_object_set_new(o, "t_S_max", p->forces ? json_real(p->t_S_max) : json_null());
 }
 
+/* The units of the summary's numbers. */
 static json_t *summary_units(void)
 {
     json_t *units = json_object();
@@ -128,6 +128,32 @@ static json_t *summary_units(void)
     json_object_set_new(units, "force", json_string("mu L_c^2/T"));
     json_object_set_new(units, "moment", json_string("mu L_c^3/T"));
     return units;
+}
+
+/* The SI object: the units given, L_c, then the summary keys in SI, each
+ * named with its unit (units.h has the factors). */
+static json_t *summary_si(const bac_period *p, const bac_units *u)
+{
+    const bac_si_scale si = bac_units_scale(u, p->length);
+    json_t *o = json_object();
+    json_object_set_new(o, "mu_Pa_s", json_real(u->mu));
+    json_object_set_new(o, "h_m", json_real(u->h));
+    json_object_set_new(o, "period_s", json_real(u->period));
+    json_object_set_new(o, "L_c_m", json_real(si.length));
+    json_object_set_new(o, "U_swim_m_s", json_real(p->U_swim * si.velocity));
+    json_object_set_new(o, "U_x_m_s", json_real(p->U_x * si.velocity));
+    json_object_set_new(o, "U1_swim_m_s", json_real(p->U1_swim * si.velocity));
+    json_object_set_new(o, "U2_swim_m_s", json_real(p->U2_swim * si.velocity));
+    json_object_set_new(o, "Omega_max_1_s", json_real(p->Omega_max * si.rate));
+    json_object_set_new(o, "P_swim_W", json_real(p->P_swim * si.power));
+    json_object_set_new(o, "P_pull_W", json_real(p->P_pull * si.power));
+    json_object_set_new(o, "S_max_N", p->forces ? json_real(p->S_max * si.force) : json_null());
+    json_object_set_new(o, "S_rms_N", p->forces ? json_real(p->S_rms * si.force) : json_null());
+    json_object_set_new(o, "R_circle_m", isfinite(p->R_circle)
+                                             ? json_real(p->R_circle * si.length)
+                                             : json_null());
+    json_object_set_new(o, "dtheta_rad", json_real(p->dtheta));
+    return o;
 }
 
 /* What makes the run reproducible: program, command, solver, sizes,
@@ -188,6 +214,12 @@ static char *dump_text(json_t *o)
 
 char *bac_summary_json(const bac_period *p, const bac_provenance *prov)
 {
+    return bac_summary_json_si(p, prov, NULL);
+}
+
+char *bac_summary_json_si(const bac_period *p, const bac_provenance *prov,
+                          const bac_units *units)
+{
     const bac_scene *s = &p->scene;
     json_t *o = json_object();
     if (!o)
@@ -225,6 +257,8 @@ char *bac_summary_json(const bac_period *p, const bac_provenance *prov)
     json_object_set_new(o, "blob_spacing", json_real(p->layout.blob_spacing));
     json_object_set_new(o, "wall_seconds", json_real(p->wall_seconds));
     json_object_set_new(o, "units", summary_units());
+    if (units)
+        json_object_set_new(o, "si", summary_si(p, units));
     json_object_set_new(o, "run", summary_run(p, prov));
     return dump_text(o);
 }

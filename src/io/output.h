@@ -5,7 +5,10 @@
  * L_c, T, mu) with every parameter and what makes the run reproducible
  * (program version and commit, blob layout, samples, solver, threads);
  * "body" is "colony" or "flagellum", and the flagellum's summary adds
- * "wave_angle" (degrees).
+ * "wave_angle" (degrees). With units (`run --units`, src/io/units.h) it
+ * adds "si": the units given, L_c in m and the summary's numbers in SI
+ * (each key named with its unit, U_swim_m_s; null where the
+ * non-dimensional value is null).
  * timeseries.csv: one row per sample, columns
  *   t, U'_x, U'_z, Omega, theta, com_x, com_z, U1'_x, U1'_z,
  *   M_UOmega_x, M_UOmega_z, gamma_dot, P
@@ -24,6 +27,7 @@
 #include <stddef.h>
 
 #include "core/bac_err.h"
+#include "io/units.h"
 #include "model/period.h"
 
 typedef struct {
@@ -40,6 +44,10 @@ bac_status bac_out_write_atomic(const char *dir, const char *name, const char *d
 
 /* The summary as JSON text (malloc'd, caller frees), or NULL on ENOMEM. */
 char *bac_summary_json(const bac_period *p, const bac_provenance *prov);
+
+/* The same with the "si" object for units (NULL: none, as above). */
+char *bac_summary_json_si(const bac_period *p, const bac_provenance *prov,
+                          const bac_units *units);
 
 /* The forces between cells (bac_period.forces) as CSV text with a header
  * line t,interface,S_x,S_z,M: one row per sample and interface n = 1..N-1
