@@ -4,8 +4,10 @@
  * the flag (or file, line and key) and the value, and exit status 2; a
  * numerical failure gives exit status 3 and no number; nothing already
  * written is lost; a good run writes summary.json (every key) and
- * timeseries.csv (one row per sample, 13 columns); --body flagellum runs
- * and sweeps, and the commands that only know the colony refuse it.
+ * timeseries.csv (one row per sample, 13 columns); bad --units texts are
+ * refused like bad flags (test_units.c checks the SI numbers); --body
+ * flagellum runs and sweeps, and the commands that only know the colony
+ * refuse it.
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -129,6 +131,31 @@ static void test_bad_flags(void **state)
     BAD("--solver", "lu", "--solver", "lu");
     BAD("--tol", "0.5", "--tol", "0.5");
     expect_bad((const char *const[]){"frobnicate", NULL}, "unknown command", "frobnicate");
+}
+
+/* --units (issue 11): every bad text is refused before any solve, one line
+ * naming the key or the value, exit status 2. */
+static void test_bad_units(void **state)
+{
+    (void)state;
+    BAD("--units", "empty", "--units", "");
+    BAD("--units", "empty", "--units", "  ");
+    BAD("--units", "period (s) missing", "--units", "mu=1e-3,h=6e-6");
+    BAD("--units", "mu (Pa s) missing", "--units", "h=6e-6,period=20");
+    BAD("unknown key 'nu'", "mu, h, period", "--units", "nu=1e-6,h=6e-6,period=20");
+    BAD("unknown key 'T'", NULL, "--units", "mu=1e-3,h=6e-6,T=20");
+    BAD("--units", "mu given twice", "--units", "mu=1e-3,mu=1e-3,h=6e-6,period=20");
+    BAD("--units", "h must be > 0 (m), got -6e-6", "--units", "mu=1e-3,h=-6e-6,period=20");
+    BAD("--units", "period must be > 0 (s), got 0", "--units", "mu=1e-3,h=6e-6,period=0");
+    BAD("--units mu", "not a number: 'water'", "--units", "mu=water,h=6e-6,period=20");
+    BAD("--units mu", "not a number: '1e-3Pa'", "--units", "mu=1e-3Pa,h=6e-6,period=20");
+    BAD("--units h", "not a number: ''", "--units", "mu=1e-3,h=,period=20");
+    BAD("--units period", "not a finite number: 'inf'", "--units", "mu=1e-3,h=6e-6,period=inf");
+    BAD("--units mu", "not a finite number: 'nan'", "--units", "mu=nan,h=6e-6,period=20");
+    BAD("--units", "'mu' is not KEY=VALUE", "--units", "mu,h=6e-6,period=20");
+    BAD("--units", "empty item", "--units", "mu=1e-3,,h=6e-6,period=20");
+    BAD("--units", "empty item", "--units", "mu=1e-3,h=6e-6,period=20,");
+    BAD("needs a value", "--units", "--units");
 }
 
 /* render and movie: bad sizes, an unwritable folder and a missing ffmpeg
@@ -521,7 +548,7 @@ static void test_help_and_version(void **state)
     assert_int_equal(r.status, 0);
     const char *flags[] = {"--nrods", "--aspect", "--nlambda", "--amplitude", "--samples",
                            "--blobs-per-rod", "--blob-radius", "--blob-spacing", "--format",
-                           "--out", "--scene", "--body", "--wave-angle"};
+                           "--out", "--scene", "--body", "--wave-angle", "--units"};
     for (size_t i = 0; i < sizeof flags / sizeof flags[0]; i++)
         assert_non_null(strstr(r.out, flags[i]));
     run(&r, (const char *const[]){"--version", NULL});
@@ -533,6 +560,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_bad_flags),
+        cmocka_unit_test(test_bad_units),
         cmocka_unit_test(test_scene_file_errors),
         cmocka_unit_test(test_scene_file_then_flags),
         cmocka_unit_test(test_output_files),
