@@ -104,9 +104,58 @@ static void test_symmetric_instants(void **state)
     }
 }
 
+/* A colony that turns (an even harmonic, MODEL.md section 9): at the
+ * samples the instant is the period's own; one period later it has turned
+ * by dtheta and moved by d = com(T), two periods later by d + R(dtheta) d,
+ * and its blobs are those of one period before, turned and moved (1e-10:
+ * the same solve, rotated). */
+static void test_turning(void **state)
+{
+    (void)state;
+    bac_scene s;
+    bac_scene_defaults(&s);
+    s.nrods = 8;
+    s.amplitude = 0.6;
+    s.quality = BAC_QUALITY_PREVIEW;
+    bac_err err;
+    assert_int_equal(bac_scene_set(&s, bac_param_find("waveform"), "1:1:0,2:0.3:45", &err),
+                     BAC_OK);
+    bac_period p;
+    assert_int_equal(bac_period_compute(&s, NULL, &p, &err), BAC_OK);
+    assert_true(fabs(p.dtheta) > 1e-3);
+    for (int k = 0; k < p.samples; k += 5) {
+        double x, z;
+        bac_instant_com(&p, p.t[k], &x, &z);
+        ASSERT_ABS(x, p.com_x[k], 1e-12);
+        ASSERT_ABS(z, p.com_z[k], 1e-12);
+    }
+    const double d[2] = {p.U_swim * p.e_z[0] + p.U_x * p.e_z[1],
+                         p.U_swim * p.e_z[1] - p.U_x * p.e_z[0]};
+    double x1, z1, x2, z2, c = cos(p.dtheta), sn = sin(p.dtheta);
+    bac_instant_com(&p, 1.0, &x1, &z1);
+    bac_instant_com(&p, 2.0, &x2, &z2);
+    ASSERT_ABS(x1, d[0], 1e-12);
+    ASSERT_ABS(z1, d[1], 1e-12);
+    ASSERT_ABS(x2, d[0] + c * d[0] + sn * d[1], 1e-12);
+    ASSERT_ABS(z2, d[1] - sn * d[0] + c * d[1], 1e-12);
+    bac_instant a, b;
+    assert_int_equal(bac_instant_at(&s, &p, 0.37, &a, &err), BAC_OK);
+    assert_int_equal(bac_instant_at(&s, &p, 1.37, &b, &err), BAC_OK);
+    ASSERT_ABS(b.theta, a.theta + p.dtheta, 1e-12);
+    for (int i = 0; i < a.nblobs; i++) {
+        double ax = a.pos[3 * i], az = a.pos[3 * i + 2];
+        ASSERT_ABS(b.pos[3 * i], d[0] + c * ax + sn * az, 1e-10);
+        ASSERT_ABS(b.pos[3 * i + 2], d[1] - sn * ax + c * az, 1e-10);
+    }
+    bac_instant_free(&a);
+    bac_instant_free(&b);
+    bac_period_free(&p);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {cmocka_unit_test(test_instant),
-                                       cmocka_unit_test(test_symmetric_instants)};
+                                       cmocka_unit_test(test_symmetric_instants),
+                                       cmocka_unit_test(test_turning)};
     return cmocka_run_group_tests_name("instant", tests, NULL, NULL);
 }

@@ -21,11 +21,66 @@ static void drift(const bac_period *p, double *ux, double *uz)
     *uz = p->U_swim * ez[1] + p->U_x * ex[1];
 }
 
+/* A colony that turns by dtheta a period (MODEL.md section 9): the motion
+ * of period n is that of the first one turned by n dtheta and moved to
+ * where the earlier periods took it, com(t + n) = sum_{j<n} R(j dtheta) d +
+ * R(n dtheta) com(t), d = com(T). Within the first period com(t) - d t is
+ * interpolated (continuous over the wrap, not smooth: enough for pictures). */
+static void com_turning(const bac_period *p, double t, double ux, double uz, double *x,
+                        double *z)
+{
+    int K = p->samples;
+    double n = floor(t), tau = t - n;
+    double *px = malloc(2 * (size_t)K * sizeof *px);
+    double cx = ux * tau, cz = uz * tau;
+    if (px) {
+        double *pz = px + K;
+        for (int k = 0; k < K; k++) {
+            px[k] = p->com_x[k] - ux * p->t[k];
+            pz[k] = p->com_z[k] - uz * p->t[k];
+        }
+        cx += bac_trig_interp(K, px, tau);
+        cz += bac_trig_interp(K, pz, tau);
+        free(px);
+    }
+    /* R(phi) (x, z) = (cos x + sin z, -sin x + cos z), as the body frame turns */
+    double ox = 0.0, oz = 0.0;
+    for (long j = 0; j < (long)n; j++) {
+        double c = cos(j * p->dtheta), s = sin(j * p->dtheta);
+        ox += c * ux + s * uz;
+        oz += -s * ux + c * uz;
+    }
+    double c = cos(n * p->dtheta), s = sin(n * p->dtheta);
+    *x = ox + c * cx + s * cz;
+    *z = oz - s * cx + c * cz;
+}
+
+/* theta(t) = dtheta t + a periodic part (0 drift under the mirror symmetry). */
+static double theta_at(const bac_period *p, double t)
+{
+    int K = p->samples;
+    double tp = t - floor(t);
+    if (p->dtheta == 0.0)
+        return bac_trig_interp(K, p->theta, tp);
+    double *th = malloc((size_t)K * sizeof *th);
+    if (!th)
+        return p->dtheta * t;
+    for (int k = 0; k < K; k++)
+        th[k] = p->theta[k] - p->dtheta * p->t[k];
+    double v = bac_trig_interp(K, th, tp) + p->dtheta * t;
+    free(th);
+    return v;
+}
+
 void bac_instant_com(const bac_period *p, double t, double *x, double *z)
 {
     int K = p->samples;
     double ux, uz;
     drift(p, &ux, &uz);
+    if (p->dtheta != 0.0) {
+        com_turning(p, t, ux, uz, x, z);
+        return;
+    }
     double *px = malloc(2 * (size_t)K * sizeof *px);
     if (!px) {
         *x = ux * t;
@@ -93,7 +148,7 @@ bac_status bac_instant_at(const bac_scene *scene, const bac_period *p, double t,
         return st;
     }
     const double *f = bac_solver_forces(s);
-    double th = bac_trig_interp(p->samples, p->theta, tp);
+    double th = theta_at(p, t);
     double cx, cz;
     bac_instant_com(p, t, &cx, &cz);
     double c = cos(th), sn = sin(th);
