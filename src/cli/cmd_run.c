@@ -29,6 +29,7 @@ typedef struct {
     const char *out; /* NULL: no files */
     int json;        /* --format: 0 text, 1 json */
     bac_units units; /* --units: all zero when not given */
+    int periods;     /* --periods: periods of DIR/path.csv */
 } run_settings;
 
 /* CHOICE rows store an int into these enums. */
@@ -68,6 +69,10 @@ static const bac_opt run_opts[] = {
      .help = "the summary in SI as well: viscosity mu in Pa s,\n"
              "cell height h in m, sliding period in s (water,\n"
              "6 um cells, 20 s: mu=1e-3,h=6e-6,period=20)"},
+    {.name = "periods", .metavar = "P", .type = BAC_OPT_INT, .offset = S(periods), .min = 1,
+     .max = 10000, .def = "1",
+     .help = "with --out, DIR/path.csv follows the centre of mass and the orientation over P\n"
+             "periods (a colony that turns runs on a circle)"},
     {.name = "threads", .metavar = "T", .type = BAC_OPT_INT, .offset = S(popts.threads),
      .min = 1, .max = 1024, .group = "solver",
      .help = "threads (default: OMP_NUM_THREADS or all cores)"},
@@ -191,9 +196,9 @@ static void print_text(const bac_period *p, const bac_units *units)
     printf("wall       %.4f s\n", p->wall_seconds);
 }
 
-/* Write DIR/timeseries.csv, DIR/forces.csv (bodies of rods) and
- * DIR/summary.json; 0 or the exit status. */
-static int write_files(const char *cmd, const char *out_dir, const bac_period *p,
+/* Write DIR/timeseries.csv, DIR/forces.csv (bodies of rods), DIR/path.csv
+ * and DIR/summary.json; 0 or the exit status. */
+static int write_files(const char *cmd, const char *out_dir, const bac_period *p, int periods,
                        const char *summary)
 {
     bac_err err;
@@ -207,6 +212,13 @@ static int write_files(const char *cmd, const char *out_dir, const bac_period *p
         st = fcsv ? bac_out_write_atomic(out_dir, "forces.csv", fcsv, flen, &err)
                   : bac_fail(&err, BAC_ENOMEM, "out of memory writing the forces");
         free(fcsv);
+    }
+    if (!st) {
+        size_t plen;
+        char *pcsv = bac_path_csv(p, periods, &plen);
+        st = pcsv ? bac_out_write_atomic(out_dir, "path.csv", pcsv, plen, &err)
+                  : bac_fail(&err, BAC_ENOMEM, "out of memory writing the path");
+        free(pcsv);
     }
     if (!st)
         st = bac_out_write_atomic(out_dir, "summary.json", summary, strlen(summary), &err);
@@ -246,15 +258,16 @@ int bac_cmd_run(int argc, char **argv)
         status = bac_cli_error(cmd, BAC_ENOMEM, "out of memory writing the summary");
         goto done;
     }
-    if (out_dir && (status = write_files(cmd, out_dir, &p, summary)))
+    if (out_dir && (status = write_files(cmd, out_dir, &p, rs.periods, summary)))
         goto done;
     if (rs.json)
         fputs(summary, stdout);
     else
         print_text(&p, units);
     if (out_dir && !rs.json)
-        printf("wrote      %s/summary.json, %s/timeseries.csv%s%s%s\n", out_dir, out_dir,
-               p.forces ? ", " : "", p.forces ? out_dir : "", p.forces ? "/forces.csv" : "");
+        printf("wrote      %s/summary.json, %s/timeseries.csv%s%s%s, %s/path.csv\n", out_dir,
+               out_dir, p.forces ? ", " : "", p.forces ? out_dir : "",
+               p.forces ? "/forces.csv" : "", out_dir);
 done:
     free(summary);
     free(command);

@@ -4,6 +4,7 @@
  */
 #include "io/output.h"
 #include "model/body.h"
+#include "model/instant.h"
 
 #include <errno.h>
 #include <jansson.h>
@@ -280,6 +281,30 @@ char *bac_forces_csv(const bac_period *p, size_t *len)
             fprintf(f, "%.17g,%d,%.17g,%.17g,%.17g\n", p->t[k], n + 1, p->S_x[i], p->S_z[i],
                     p->S_M[i]);
         }
+    if (fclose(f) != 0) {
+        free(buf);
+        return NULL;
+    }
+    *len = size;
+    return buf;
+}
+
+char *bac_path_csv(const bac_period *p, int periods, size_t *len)
+{
+    char *buf = NULL;
+    size_t size = 0;
+    FILE *f = open_memstream(&buf, &size);
+    if (!f)
+        return NULL;
+    fprintf(f, "t,com_x,com_z,theta\n");
+    const int K = p->samples;
+    for (long i = 0; i <= (long)periods * K; i++) {
+        double t = (double)i / K, x, z;
+        bac_instant_com(p, t, &x, &z);
+        long n = i / K;
+        double th = i % K == 0 ? n * p->dtheta : p->theta[i % K] + n * p->dtheta;
+        fprintf(f, "%.17g,%.17g,%.17g,%.17g\n", t, x, z, th);
+    }
     if (fclose(f) != 0) {
         free(buf);
         return NULL;

@@ -54,6 +54,11 @@ char *bac_summary_json_si(const bac_period *p, const bac_provenance *prov,
  * (malloc'd), *len its size; NULL for a body without rods or on ENOMEM. */
 char *bac_forces_csv(const bac_period *p, size_t *len);
 
+/* The centre of mass and the orientation over `periods` periods in the lab
+ * frame, at the samples: t (T), com_x, com_z (L_c), theta (rad), one row
+ * a sample and the end point (malloc'd), *len its size. */
+char *bac_path_csv(const bac_period *p, int periods, size_t *len);
+
 /* The time series as CSV text with a header line (malloc'd), *len its size. */
 char *bac_timeseries_csv(const bac_period *p, size_t *len);
 
