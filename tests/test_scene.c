@@ -32,9 +32,12 @@
 #include <unistd.h>
 
 #include "core/bac_err.h"
+#include "test_util.h"
 #include "io/scene_file.h"
 #include "model/body.h"
+#include "model/kinds.h"
 #include "model/scene.h"
+#include "model/sliding_table.h"
 
 /* Fail with both strings shown when needle is not in hay. */
 #define assert_contains(hay, needle)                                          \
@@ -715,6 +718,66 @@ static void write_temp(char path[64], const char *bytes, size_t n)
     assert_int_equal(fclose(f), 0);
 }
 
+/* A [sliding] section names sliding data (relative to the scene file's
+ * folder) with its period and units: the scene then points to the data
+ * and its law is "table"; a bad section is refused with file and line and
+ * leaves the scene as it was. */
+static void test_sliding_section(void **state)
+{
+    (void)state;
+    char dir[] = "/tmp/bac_slsecXXXXXX";
+    assert_non_null(mkdtemp(dir));
+    char data[256], ini[256];
+    snprintf(data, sizeof data, "%s/stroke.csv", dir);
+    snprintf(ini, sizeof ini, "%s/scene.ini", dir);
+    FILE *f = fopen(data, "w");
+    assert_non_null(f);
+    fprintf(f, "t,L1,L2\n0,0.1,0.2\n5,0.2,-0.1\n10,-0.1,-0.2\n15,-0.2,0.1\n20,0.1,0.2\n");
+    fclose(f);
+    f = fopen(ini, "w");
+    assert_non_null(f);
+    fprintf(f, "[scene]\nnrods = 3\n\n[sliding]\nfile = stroke.csv\nperiod = 20\nunits = L_r\n");
+    fclose(f);
+    bac_scene s;
+    bac_err err;
+    bac_scene_defaults(&s);
+    assert_int_equal(bac_scene_read_file(ini, &s, &err), BAC_OK);
+    assert_non_null(s.sliding_table);
+    assert_int_equal(s.sliding_table->rows, 4);
+    ASSERT_ABS(s.sliding_table->t[1], 0.25, 1e-15);
+    ASSERT_ABS(s.sliding_table->L[2], 0.2 * s.aspect, 1e-12);
+    assert_string_equal(bac_sliding_kind_at(s.sliding_law)->name, "table");
+
+    bac_scene before = s;
+    const char *bad[][2] = {
+        {"[scene]\nnrods = 3\n[sliding]\nperiod = 20\n", "[sliding] needs a file = PATH key"},
+        {"[scene]\nnrods = 3\n[sliding]\nfile = stroke.csv\nperiod = -1\n",
+         ":5: [sliding] period must be > 0"},
+        {"[scene]\nnrods = 3\n[sliding]\nfile = stroke.csv\nunits = cm\n",
+         ":5: [sliding] units must be L_r or h"},
+        {"[scene]\nnrods = 3\n[sliding]\nfile = stroke.csv\nfps = 3\n",
+         ":5: unknown key 'fps' in [sliding]"},
+        {"[scene]\nnrods = 3\n[sliding]\nfile = stroke.csv\n", "stroke.csv:3: t = 5 is outside"},
+        {"[scene]\nnrods = 4\n[sliding]\nfile = stroke.csv\nperiod = 20\n",
+         "stroke.csv:1: the header has 3 columns"},
+        {"[scene]\n[slide]\n", ":2: unknown section [slide] (expected [scene] or [sliding])"},
+    };
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        f = fopen(ini, "w");
+        assert_non_null(f);
+        fputs(bad[i][0], f);
+        fclose(f);
+        if (bac_scene_read_file(ini, &s, &err) != BAC_EINPUT || !strstr(err.msg, bad[i][1])) {
+            print_error("case %zu: '%s', want '%s'\n", i, err.msg, bad[i][1]);
+            fail();
+        }
+        assert_memory_equal(&s, &before, sizeof s);
+    }
+    unlink(data);
+    unlink(ini);
+    rmdir(dir);
+}
+
 static void test_read_file_errors(void **state)
 {
     (void)state;
@@ -779,6 +842,7 @@ int main(void)
         cmocka_unit_test(test_file_long_line_and_null_name),
         cmocka_unit_test(test_read_file_good),
         cmocka_unit_test(test_read_file_errors),
+        cmocka_unit_test(test_sliding_section),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -46,6 +46,8 @@
 #include <ini.h>
 
 #include "io/scene_file.h"
+#include "io/sliding_file.h"
+#include "model/kinds.h"
 
 #define MAX_FILE_BYTES (1024L * 1024L)
 /* inih reads a line into INI_MAX_LINE bytes: content, '\n' and NUL. */
@@ -59,7 +61,39 @@ typedef struct {
     bac_scene scene;            /* working copy, committed on success */
     int failed;                 /* the handler refused a key */
     char msg[BAC_ERR_LEN];      /* ... with this message */
+    /* [sliding]: the data file (read once the whole file is in, for its
+     * nrods and aspect), its period in seconds (0: t in periods), units */
+    int sliding;
+    char sliding_file[1024];
+    double sliding_period;
+    int sliding_units_h;
 } read_state;
+
+/* Sliding data read for scene files live until the program exits (scenes
+ * point to them; bac_scene is a plain value). */
+static bac_sliding_data **loaded;
+static size_t nloaded;
+
+static void free_loaded(void)
+{
+    for (size_t i = 0; i < nloaded; i++)
+        bac_sliding_file_free(loaded[i]);
+    free(loaded);
+    loaded = NULL;
+    nloaded = 0;
+}
+
+static int keep_loaded(bac_sliding_data *tab)
+{
+    bac_sliding_data **n = realloc(loaded, (nloaded + 1) * sizeof *n);
+    if (!n)
+        return 0;
+    if (!loaded)
+        atexit(free_loaded);
+    loaded = n;
+    loaded[nloaded++] = tab;
+    return 1;
+}
 
 /* The first len bytes of s (stopping at a NUL) made safe to show in a
  * one-line message: control bytes escaped (\n, \t, \r, \xNN), cut after
@@ -91,6 +125,65 @@ static const char *quote(char out[QUOTE_SIZE], const char *s, size_t len)
     return out;
 }
 
+/* [sliding] file = PATH, period = S, units = L_r|h. Returns 0 to refuse. */
+static int sliding_key(read_state *st, const char *name, const char *value)
+{
+    char q[QUOTE_SIZE];
+    bac_err e;
+    st->sliding = 1;
+    if (strcmp(name, "file") == 0) {
+        snprintf(st->sliding_file, sizeof st->sliding_file, "%s", value);
+        return 1;
+    }
+    if (strcmp(name, "period") == 0) {
+        if (bac_parse_double(value, "period", &st->sliding_period, &e) == BAC_OK &&
+            st->sliding_period > 0.0)
+            return 1;
+        snprintf(st->msg, sizeof st->msg, "[sliding] period must be > 0 (seconds), got '%s'",
+                 quote(q, value, strlen(value)));
+    } else if (strcmp(name, "units") == 0) {
+        if (!strcmp(value, "L_r") || !strcmp(value, "h")) {
+            st->sliding_units_h = value[0] == 'h';
+            return 1;
+        }
+        snprintf(st->msg, sizeof st->msg, "[sliding] units must be L_r or h, got '%s'",
+                 quote(q, value, strlen(value)));
+    } else {
+        snprintf(st->msg, sizeof st->msg,
+                 "unknown key '%s' in [sliding] (file, period, units)",
+                 quote(q, name, strlen(name)));
+    }
+    st->failed = 1;
+    return 0;
+}
+
+/* The [sliding] data file, relative to the scene file's folder, read for
+ * the scene's nrods and aspect and attached to it. */
+static bac_status attach_sliding(read_state *st, const char *fname, bac_err *err)
+{
+    if (!st->sliding_file[0])
+        return bac_fail(err, BAC_EINPUT, "%s: [sliding] needs a file = PATH key", fname);
+    char path[2048];
+    const char *slash = strrchr(fname, '/');
+    if (st->sliding_file[0] != '/' && slash)
+        snprintf(path, sizeof path, "%.*s/%s", (int)(slash - fname), fname, st->sliding_file);
+    else
+        snprintf(path, sizeof path, "%s", st->sliding_file);
+    bac_sliding_data *tab;
+    bac_status status = bac_sliding_file_read(path, st->scene.nrods, st->scene.aspect,
+                                              st->sliding_period, st->sliding_units_h, &tab,
+                                              err);
+    if (status)
+        return status;
+    if (!keep_loaded(tab)) {
+        bac_sliding_file_free(tab);
+        return bac_fail(err, BAC_ENOMEM, "scene: out of memory reading '%s'", path);
+    }
+    st->scene.sliding_table = tab;
+    st->scene.sliding_law = bac_sliding_kind_find("table");
+    return BAC_OK;
+}
+
 /* inih handler: one "name = value" in section. Returns 0 to refuse. */
 static int on_key(void *user, const char *section, const char *name,
                   const char *value)
@@ -107,6 +200,8 @@ static int on_key(void *user, const char *section, const char *name,
         st->failed = 1;
         return 0;
     }
+    if (strcmp(section, "sliding") == 0)
+        return sliding_key(st, name, value);
     if (strcmp(section, "scene") != 0)
         return 1; /* the unknown section's header line is the error */
 
@@ -188,7 +283,8 @@ static void prepare(const char *text, char *out, int *long_line,
                 const char *close = find_or_comment(in + 1, eol, "]");
                 if (close < eol && *close == ']') {
                     size_t nlen = (size_t)(close - (in + 1));
-                    if (nlen != 5 || strncmp(in + 1, "scene", 5) != 0) {
+                    if (!(nlen == 5 && strncmp(in + 1, "scene", 5) == 0) &&
+                        !(nlen == 7 && strncmp(in + 1, "sliding", 7) == 0)) {
                         *bad_section = lineno;
                         char q[QUOTE_SIZE];
                         snprintf(section, section_size, "%s",
@@ -271,9 +367,8 @@ bac_status bac_scene_read_string(const char *text, const char *filename,
     prepare(text, copy, &long_line, &bad_section, section, sizeof section);
 
     read_state st;
+    memset(&st, 0, sizeof st);
     st.scene = *scene;
-    st.failed = 0;
-    st.msg[0] = '\0';
     int ret = ini_parse_string(copy, on_key, &st);
 
     bac_status status = BAC_OK;
@@ -288,16 +383,19 @@ bac_status bac_scene_read_string(const char *text, const char *filename,
             if (cand[i] > 0 && (first == 0 || cand[i] < first))
                 first = cand[i];
 
-        if (first == 0)
-            *scene = st.scene;
-        else if (first == long_line)
+        if (first == 0) {
+            if (st.sliding)
+                status = attach_sliding(&st, fname, err);
+            if (!status)
+                *scene = st.scene;
+        } else if (first == long_line)
             status = bac_fail(err, BAC_EINPUT,
                               "%s:%d: line too long (more than %d "
                               "characters)",
                               fname, first, MAX_LINE_CHARS);
         else if (first == bad_section)
             status = bac_fail(err, BAC_EINPUT,
-                              "%s:%d: unknown section [%s] (expected [scene])",
+                              "%s:%d: unknown section [%s] (expected [scene] or [sliding])",
                               fname, first, section);
         else
             status = explain_line(copy, first, &st, fname, err);

@@ -22,6 +22,19 @@
  * left untouched. Cross-parameter checks (bac_scene_layout) are the
  * caller's: a file may leave the layout to later flags.
  *
+ * An optional [sliding] section names sliding data (src/io/sliding_file.h)
+ * for the sliding law "table":
+ *
+ *     [sliding]
+ *     file = stroke.csv     ; relative to the scene file's folder
+ *     period = 20           ; t in seconds over this period (default: in T)
+ *     units = L_r           ; or h
+ *
+ * The data are read once the whole file is in (for its nrods and aspect),
+ * the scene then points to them and its law is "table"; a bad key or a bad
+ * data file is an error as above. The data stay allocated until the
+ * program exits (scenes are plain values that point to them).
+ *
  * Nothing here prints. No memory is handed to the caller.
  */
 #ifndef BAC_SCENE_FILE_H
