@@ -178,6 +178,12 @@ static void test_kill_and_resume(void **state)
                      2);
     assert_int_equal(run_sweep((const char *const[]){"--nlambda", "0:2:0.1", "--out", a, NULL}, 1),
                      2);
+    /* the waveform is part of the record: another one is another sweep */
+    assert_int_equal(run_sweep((const char *const[]){"--nlambda", "0:2:0.1", "--quality",
+                                                     "preview", "--waveform", "1:1:0,3:0.2:0",
+                                                     "--resume", "--out", a, NULL},
+                               1),
+                     2);
     const char *bad[] = {"0:2:0", "2:0:0.1", "a:b", ""};
     for (int i = 0; i < 4; i++)
         assert_int_equal(run_sweep((const char *const[]){"--nlambda", bad[i], "--out", a, NULL},

@@ -15,6 +15,7 @@
 
 #include "cli/cli.h"
 #include "cli/sweep.h"
+#include "model/sliding_table.h"
 #include "model/range.h"
 
 #define NSWEPT BAC_SWEEP_NSWEPT
@@ -159,11 +160,19 @@ char *bac_sweep_plan_manifest(const bac_sweep_plan *plan)
             swept |= !strcmp(ps[i].name, bac_sweep_names[k]);
         if (swept)
             continue;
-        if (ps[i].type == BAC_PARAM_INT)
+        if (ps[i].type == BAC_PARAM_WAVEFORM) {
+            char w[256];
+            bac_waveform_format((const bac_waveform *)(const void *)base, w, sizeof w);
+            json_object_set_new(f, ps[i].name, json_string(w));
+        } else if (ps[i].type == BAC_PARAM_INT) {
             json_object_set_new(f, ps[i].name, json_integer(*(const int *)(const void *)base));
-        else
+        } else {
             json_object_set_new(f, ps[i].name, json_real(*(const double *)(const void *)base));
+        }
     }
+    /* sliding data: which file, so a resume with other data is refused */
+    if (plan->fixed.sliding_table)
+        json_object_set_new(f, "sliding-data", json_string(plan->fixed.sliding_table->source));
     json_object_set_new(o, "program", json_string("bacillaria sweep"));
     json_object_set_new(o, "ranges", r);
     json_object_set_new(o, "fixed", f);
