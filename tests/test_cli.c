@@ -19,7 +19,9 @@
 #include <jansson.h>
 
 #include "io/png.h"
+#include "test_util.h"
 #include "model/scene.h"
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -442,6 +444,95 @@ static void test_numerical_failure(void **state)
 /* --sliding-law: every law of the registry runs as a user runs it, in text
  * (which names a law other than the default) and in JSON, exit 0; an
  * unknown law is refused with the registry's words. */
+/* --track: a colony's own predicted path (run --periods 3, a turning
+ * colony) read back as a measurement agrees with the prediction to
+ * round-off (the comparison turns every period's displacement into the
+ * colony's frame at its start: periods 2 and 3 are turned by dtheta and
+ * 2 dtheta; measured 1e-16, asserted 1e-12); the same track in seconds and
+ * metres with --units gives the same; a track whose lengths are scaled by
+ * 1.1 is off by 0.1 of the displacement; bad tracks exit 2. */
+static double track_number(const char *json, const char *key)
+{
+    json_error_t je;
+    json_t *j = json_loads(json, 0, &je);
+    assert_non_null(j);
+    json_t *tr = json_object_get(j, "track");
+    assert_non_null(tr);
+    double v = json_number_value(json_object_get(tr, key));
+    json_decref(j);
+    return v;
+}
+
+static void test_track(void **state)
+{
+    (void)state;
+    char dir[256], path[300], si[300], scaled[300];
+    tmpdir(dir, sizeof dir, "track");
+    snprintf(path, sizeof path, "%s/path.csv", dir);
+    snprintf(si, sizeof si, "%s/si.csv", dir);
+    snprintf(scaled, sizeof scaled, "%s/scaled.csv", dir);
+    const char *scene[] = {"--waveform", "1:1:0,2:0.3:45", "--amplitude", "0.6", "--nrods", "8",
+                           "--quality", "preview"};
+    result r;
+    run(&r, (const char *const[]){"run", scene[0], scene[1], scene[2], scene[3], scene[4],
+                                  scene[5], scene[6], scene[7], "--periods", "3", "--out", dir,
+                                  NULL});
+    assert_int_equal(r.status, 0);
+    /* the same path in seconds (T = 20 s) and metres (L_c = 8 x 6e-6 m), and scaled */
+    FILE *in = fopen(path, "r"), *fs = fopen(si, "w"), *fx = fopen(scaled, "w");
+    assert_true(in && fs && fx);
+    char line[512];
+    assert_non_null(fgets(line, sizeof line, in));
+    fputs("t,x,z,theta\n", fs);
+    fputs("t,x,z,theta\n", fx);
+    double t, x, z, th;
+    while (fscanf(in, "%lf,%lf,%lf,%lf", &t, &x, &z, &th) == 4) {
+        fprintf(fs, "%.17g,%.17g,%.17g,%.17g\n", 20 * t, 48e-6 * x, 48e-6 * z, th);
+        fprintf(fx, "%.17g,%.17g,%.17g,%.17g\n", t, 1.1 * x, 1.1 * z, th);
+    }
+    fclose(in);
+    fclose(fs);
+    fclose(fx);
+    run(&r, (const char *const[]){"run", scene[0], scene[1], scene[2], scene[3], scene[4],
+                                  scene[5], scene[6], scene[7], "--track", path, "--format",
+                                  "json", NULL});
+    assert_int_equal(r.status, 0);
+    assert_true(track_number(r.out, "periods") == 3);
+    assert_true(track_number(r.out, "d_error") <= 1e-12);
+    assert_true(fabs(track_number(r.out, "dtheta_error")) <= 1e-12);
+    run(&r, (const char *const[]){"run", scene[0], scene[1], scene[2], scene[3], scene[4],
+                                  scene[5], scene[6], scene[7], "--track", si, "--units",
+                                  "mu=1e-3,h=6e-6,period=20", "--format", "json", NULL});
+    assert_int_equal(r.status, 0);
+    assert_true(track_number(r.out, "d_error") <= 1e-12);
+    run(&r, (const char *const[]){"run", scene[0], scene[1], scene[2], scene[3], scene[4],
+                                  scene[5], scene[6], scene[7], "--track", scaled, "--format",
+                                  "json", NULL});
+    assert_int_equal(r.status, 0);
+    json_error_t je;
+    json_t *j = json_loads(r.out, 0, &je);
+    json_t *dp = json_object_get(json_object_get(j, "track"), "d_predicted");
+    double d = hypot(json_number_value(json_array_get(dp, 0)),
+                     json_number_value(json_array_get(dp, 1)));
+    json_decref(j);
+    ASSERT_REL(track_number(r.out, "d_error"), 0.1 * d, 1e-9);
+
+    char bad[300];
+    snprintf(bad, sizeof bad, "%s/bad.csv", dir);
+    write_file(bad, "t,x,y,theta\n0,0,0,0\n1,1,1,0\n");
+    BAD("bad.csv:1: the header must be t,x,z,theta", NULL, "--track", bad);
+    write_file(bad, "t,x,z,theta\n0,0,0,0\n0.5,1,1,0\n0.4,1,1,0\n");
+    BAD("bad.csv:4: t does not increase", NULL, "--track", bad);
+    write_file(bad, "t,x,z,theta\n0,0,0,0\n0.5,1,1,0\n");
+    BAD("no whole period", NULL, "--track", bad);
+    write_file(bad, "t,x,z,theta\n0,0,0,0\n");
+    BAD("1 rows, need at least 2", NULL, "--track", bad);
+    BAD("track: cannot read", NULL, "--track", "/nonexistent/track.csv");
+    char cmd[700];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", dir);
+    assert_int_equal(system(cmd), 0);
+}
+
 static void test_sliding_laws(void **state)
 {
     (void)state;
@@ -581,6 +672,7 @@ int main(void)
         cmocka_unit_test(test_output_files),
         cmocka_unit_test(test_flagellum),
         cmocka_unit_test(test_sliding_laws),
+        cmocka_unit_test(test_track),
         cmocka_unit_test(test_unwritable_output),
         cmocka_unit_test(test_numerical_failure),
         cmocka_unit_test(test_help_and_version),

@@ -18,7 +18,9 @@
 #include "model/body.h"
 #include "io/output.h"
 #include "io/scene_file.h"
+#include "io/track_file.h"
 #include "io/units.h"
+#include "model/track.h"
 #include "model/scene.h"
 
 #include "io/version.h"
@@ -30,6 +32,7 @@ typedef struct {
     int json;        /* --format: 0 text, 1 json */
     bac_units units; /* --units: all zero when not given */
     int periods;     /* --periods: periods of DIR/path.csv */
+    const char *track; /* --track FILE, or NULL */
 } run_settings;
 
 /* CHOICE rows store an int into these enums. */
@@ -69,6 +72,10 @@ static const bac_opt run_opts[] = {
      .help = "the summary in SI as well: viscosity mu in Pa s,\n"
              "cell height h in m, sliding period in s (water,\n"
              "6 um cells, 20 s: mu=1e-3,h=6e-6,period=20)"},
+    {.name = "track", .metavar = "FILE", .type = BAC_OPT_STR, .offset = S(track),
+     .help = "the colony's measured centre and orientation, CSV t,x,z,theta (t in T, x z\n"
+             "in L_c, theta in rad; with --units t in s and x z in m): predicted minus\n"
+             "measured displacement and rotation a period"},
     {.name = "periods", .metavar = "P", .type = BAC_OPT_INT, .offset = S(periods), .min = 1,
      .max = 10000, .def = "1",
      .help = "with --out, DIR/path.csv follows the centre of mass and the orientation over P\n"
@@ -245,14 +252,32 @@ int bac_cmd_run(int argc, char **argv)
     if (out_dir && (st = bac_out_prepare_dir(out_dir, &err)))
         return bac_cli_error(cmd, BAC_EINPUT, err.msg);
 
-    bac_period p;
-    if ((st = bac_period_compute(&scene, &rs.popts, &p, &err)))
+    const bac_units *units = rs.units.mu > 0 ? &rs.units : NULL;
+    /* --track is read before the solve: a bad file costs nothing */
+    int tn = 0;
+    double *tt = NULL, *tx = NULL, *tz = NULL, *tth = NULL;
+    if (rs.track && (st = bac_track_file_read(rs.track, units ? units->period : 0.0,
+                                              units ? scene.nrods * units->h : 0.0, &tn, &tt,
+                                              &tx, &tz, &tth, &err)))
         return bac_cli_error(cmd, st, err.msg);
 
+    bac_period p;
+    if ((st = bac_period_compute(&scene, &rs.popts, &p, &err))) {
+        free(tt);
+        return bac_cli_error(cmd, st, err.msg);
+    }
+    bac_track_result track;
+    if (rs.track && (st = bac_track_compare(&p, tn, tt, tx, tz, tth, &track, &err))) {
+        free(tt);
+        bac_period_free(&p);
+        return bac_cli_error(cmd, st, err.msg);
+    }
+    free(tt);
+
     char *command = bac_cli_join_args(argc, argv); /* argv[0] is "run" */
-    bac_provenance prov = {.command = command};
+    bac_provenance prov = {.command = command, .track = rs.track ? &track : NULL,
+                           .track_file = rs.track};
     status = BAC_EXIT_OK;
-    const bac_units *units = rs.units.mu > 0 ? &rs.units : NULL;
     char *summary = bac_summary_json_si(&p, &prov, units);
     if (!summary) {
         status = bac_cli_error(cmd, BAC_ENOMEM, "out of memory writing the summary");
@@ -264,6 +289,13 @@ int bac_cmd_run(int argc, char **argv)
         fputs(summary, stdout);
     else
         print_text(&p, units);
+    if (rs.track && !rs.json)
+        printf("track      %d periods of %s: displacement measured (%.6g, %.6g), predicted "
+               "(%.6g, %.6g) L_c a period, off by %.4g L_c; rotation measured %.6g, "
+               "predicted %.6g rad, off by %.4g\n",
+               track.periods, rs.track, track.d_measured[0], track.d_measured[1],
+               track.d_predicted[0], track.d_predicted[1], track.d_error,
+               track.dtheta_measured, p.dtheta, track.dtheta_error);
     if (out_dir && !rs.json)
         printf("wrote      %s/summary.json, %s/timeseries.csv%s%s%s, %s/path.csv\n", out_dir,
                out_dir, p.forces ? ", " : "", p.forces ? out_dir : "",

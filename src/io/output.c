@@ -5,6 +5,7 @@
 #include "io/output.h"
 #include "model/body.h"
 #include "model/instant.h"
+#include "model/track.h"
 
 #include <errno.h>
 #include <jansson.h>
@@ -116,6 +117,23 @@ static void summary_turn_and_forces(json_t *o, const bac_period *p)
 }
 
 /* The units of the summary's numbers. */
+/* run --track: measured against predicted, per period (src/model/track.h). */
+static json_t *summary_track(const bac_period *p, const bac_provenance *prov)
+{
+    const bac_track_result *r = prov->track;
+    json_t *t = json_object();
+    json_object_set_new(t, "file", json_string(prov->track_file ? prov->track_file : ""));
+    json_object_set_new(t, "periods", json_integer(r->periods));
+    json_object_set_new(t, "d_measured", json_pack("[ff]", r->d_measured[0], r->d_measured[1]));
+    json_object_set_new(t, "d_predicted",
+                        json_pack("[ff]", r->d_predicted[0], r->d_predicted[1]));
+    json_object_set_new(t, "d_error", json_real(r->d_error));
+    json_object_set_new(t, "dtheta_measured", json_real(r->dtheta_measured));
+    json_object_set_new(t, "dtheta_predicted", json_real(p->dtheta));
+    json_object_set_new(t, "dtheta_error", json_real(r->dtheta_error));
+    return t;
+}
+
 static json_t *summary_units(void)
 {
     json_t *units = json_object();
@@ -260,6 +278,8 @@ char *bac_summary_json_si(const bac_period *p, const bac_provenance *prov,
     json_object_set_new(o, "units", summary_units());
     if (units)
         json_object_set_new(o, "si", summary_si(p, units));
+    if (prov && prov->track)
+        json_object_set_new(o, "track", summary_track(p, prov));
     json_object_set_new(o, "run", summary_run(p, prov));
     return dump_text(o);
 }

@@ -30,8 +30,14 @@
 #include "io/units.h"
 #include "model/period.h"
 
+struct bac_track_result;
+
 typedef struct {
     const char *command; /* the command line, for the record (may be NULL) */
+    /* run --track: the measured motion against the prediction, and its
+     * file (both NULL without --track): a "track" object in the summary */
+    const struct bac_track_result *track;
+    const char *track_file;
 } bac_provenance;
 
 /* Create DIR (and parents) if missing and check it is a writable folder:
