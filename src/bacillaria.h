@@ -8,26 +8,32 @@
  *   if (bac_period_compute(&sc, NULL, &p, &e) == BAC_OK) { use p.U_swim; }
  *   bac_period_free(&p);
  *
- * core/: RPY kernels and the free-swimmer solver (blob positions and
- * velocities in, rigid motion out; knows nothing about diatoms).
- * model/: the scene parameters, the colony and the flagellum, the period
- * analysis.
+ * core/: the mobility kernels (rpy, stokeslet) and constraint kinds (free,
+ * prescribed) as tables, and the solver (blob positions and velocities in,
+ * rigid motion, blob forces and rod loads out; knows nothing about diatoms).
+ * model/: the scene parameters, the body kinds (colony, flagellum) and the
+ * sliding laws (wave, tapered, table) as tables in one registry, the
+ * period analysis with the forces between cells, tracks.
  */
 #ifndef BACILLARIA_H
 #define BACILLARIA_H
 
 #include "core/bac_clock.h"
 #include "core/bac_err.h"
+#include "core/constraint.h"
+#include "core/mobility.h"
 #include "core/rpy.h"
 #include "core/solver.h"
 #include "model/body.h"
-#include "model/kinds.h"
-#include "model/sliding.h"
-#include "model/rod.h"
-#include "model/layout.h"
-#include "model/frame.h"
 #include "model/flagellum.h"
+#include "model/frame.h"
+#include "model/kinds.h"
+#include "model/layout.h"
 #include "model/period.h"
+#include "model/rod.h"
 #include "model/scene.h"
+#include "model/sliding.h"
+#include "model/sliding_table.h"
+#include "model/track.h"
 
 #endif

@@ -19,6 +19,12 @@
  * aspect, amplitude, rod-model and ring-blobs are the colony's; the
  * flagellum ignores aspect and amplitude and refuses rod-model rings.
  *
+ * Sliding (MODEL.md section 9): sliding-law names the colony's law in the
+ * registry (kinds.h: wave, tapered, table), waveform its shape g as text
+ * "k:c:p,..." (BAC_PARAM_WAVEFORM), and sliding_table (not a parameter:
+ * set by whoever read the data, src/io/sliding_file.h) the data of the
+ * law table.
+ *
  * Blob layout: blobs_per_rod, blob_radius and blob_spacing are "auto" (0)
  * unless the user set them. bac_scene_layout() resolves them with the
  * provisional rule documented there (until the calibration issue lands).
