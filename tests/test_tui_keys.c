@@ -31,6 +31,47 @@ static void select_control(tui_state *s, int control)
         assert_int_equal(tui_handle_key(s, TUI_KEY_DOWN), TUI_ACT_REDRAW);
 }
 
+/* The waveform's second harmonic (c2, p2): a step adds the k = 2 term and
+ * restarts; stepping back to 0 removes it, so the scene is the pure sine
+ * again (bitwise the default); a phase alone keeps a term of amplitude 0;
+ * a harmonic that would part the cells is refused with the law's words;
+ * Home resets it. */
+static void test_second_harmonic(void **state)
+{
+    (void)state;
+    tui_state s;
+    tui_state_init(&s, NULL);
+    bac_scene def = s.scene;
+    select_control(&s, TUI_CTL_HARM2);
+    unsigned a = tui_handle_key(&s, TUI_KEY_RIGHT);
+    assert_true(a & TUI_ACT_RESTART);
+    assert_int_equal(s.scene.waveform.n, 2);
+    assert_int_equal(s.scene.waveform.k[1], 2);
+    assert_true(fabs(s.scene.waveform.c[1] - 0.05) < 1e-15);
+    tui_control_text t;
+    tui_describe(&s, TUI_CTL_HARM2, &t);
+    assert_string_equal(t.value, "0.05");
+    assert_true(tui_handle_key(&s, TUI_KEY_LEFT) & TUI_ACT_RESTART);
+    assert_int_equal(s.scene.waveform.n, 1);
+    assert_memory_equal(&s.scene.waveform, &def.waveform, sizeof def.waveform);
+    select_control(&s, TUI_CTL_PHASE2);
+    assert_true(tui_handle_key(&s, TUI_KEY_RIGHT) & TUI_ACT_RESTART);
+    assert_int_equal(s.scene.waveform.n, 2);
+    assert_true(s.scene.waveform.c[1] == 0.0 && s.scene.waveform.p[1] == 15.0);
+    tui_describe(&s, TUI_CTL_PHASE2, &t);
+    assert_string_equal(t.unit, "deg");
+    assert_true(tui_handle_key(&s, TUI_KEY_HOME) & TUI_ACT_RESTART);
+    assert_int_equal(s.scene.waveform.n, 1);
+    /* alpha 0.84: c2 = 1 would make the largest |L_n| 1.47 L_r */
+    select_control(&s, TUI_CTL_HARM2);
+    unsigned last = 0;
+    for (int i = 0; i < 4; i++)
+        last = tui_handle_key(&s, 'L');
+    assert_int_equal(last, TUI_ACT_REDRAW);
+    assert_non_null(strstr(s.message, "would no longer overlap"));
+    assert_true(s.scene.waveform.c[1] > 0.0 && s.scene.waveform.c[1] < 1.0);
+}
+
 static void test_nlambda_step_restarts(void **state)
 {
     (void)state;
@@ -280,6 +321,7 @@ int main(void)
         cmocka_unit_test(test_quality_cycles),
         cmocka_unit_test(test_speed_no_restart),
         cmocka_unit_test(test_actions),
+        cmocka_unit_test(test_second_harmonic),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

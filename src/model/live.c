@@ -186,6 +186,7 @@ void bac_live_get(const bac_live *self, bac_live_state *o)
         o->eta = p->eta;
         o->Omega_max = p->Omega_max;
         o->P_swim = p->P_swim;
+        o->dtheta = p->dtheta;
     }
 }
 

@@ -49,6 +49,7 @@ typedef struct {
     int unknowns;
     int have_period;       /* a period is complete: summary below is valid */
     double U_swim, U1_swim, U2_swim, eta, Omega_max, P_swim;
+    double dtheta;         /* net rotation a period, rad (0 under the mirror symmetry) */
 } bac_live_state;
 
 void bac_live_get(const bac_live *self, bac_live_state *out);

@@ -452,8 +452,9 @@ static void draw_summary(rect r, const tui_snapshot *sn)
         {"Omega_max", st->Omega_max, "1/T"},
         {"U1_swim", st->U1_swim, "L_c/T"},
         {"U2_swim", st->U2_swim, "L_c/T"},
+        {"dtheta", st->dtheta, "rad a period"},
     };
-    for (int i = 0; i < 5 && i < r.h - 2; i++)
+    for (int i = 0; i < 6 && i < r.h - 2; i++)
         put(r.y + 1 + i, x, iw - 2, i == 0 ? A_BOLD : 0, "%-10s %+.5e %s", rows[i].name, rows[i].v,
             rows[i].unit);
 }
@@ -613,7 +614,7 @@ static void draw(const tui_state *s, const tui_snapshot *sn, view *v, const tui_
     rect puz = {H - ph, LW / 2, ph, LW - LW / 2};
     rect ctl = {0, LW, TUI_NCTL + 2, RW};
     ctl_rect = ctl; /* for the mouse */
-    rect sum = {ctl.h, LW, 7, RW};
+    rect sum = {ctl.h, LW, 8, RW};
     rect res = {ctl.h + sum.h, LW, H - ctl.h - sum.h, RW};
 
     draw_colony(colony, sn, v);

@@ -76,6 +76,8 @@ typedef enum {
     TUI_CTL_NRODS,
     TUI_CTL_AMPLITUDE,
     TUI_CTL_QUALITY,
+    TUI_CTL_HARM2,  /* the waveform's second harmonic: relative amplitude c2 */
+    TUI_CTL_PHASE2, /* ... and its phase p2, degrees (MODEL.md section 9) */
     TUI_CTL_SPEED,
     TUI_NCTL
 } tui_control;

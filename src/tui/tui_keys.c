@@ -21,6 +21,7 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "model/body.h"
 #include "model/scene.h"
 #include "tui/tui.h"
 
@@ -31,7 +32,7 @@ static const double speeds[] = {1, 2, 5, 10, 20, 30, 60, 120, 250, 500, 1000, 0}
 
 typedef struct {
     const char *label;
-    const char *param; /* bac_params name, NULL for speed */
+    const char *param; /* bac_params name, NULL for speed and the harmonic */
     double fine, coarse;
 } control_def;
 
@@ -41,8 +42,69 @@ static const control_def controls[TUI_NCTL] = {
     [TUI_CTL_NRODS] = {"N", "nrods", 1, 10},
     [TUI_CTL_AMPLITUDE] = {"alpha", "amplitude", 0.01, 0.1},
     [TUI_CTL_QUALITY] = {"quality", "quality", 1, 1},
+    [TUI_CTL_HARM2] = {"c2", NULL, 0.05, 0.25},
+    [TUI_CTL_PHASE2] = {"p2", NULL, 15, 90},
     [TUI_CTL_SPEED] = {"speed", NULL, 1, 3},
 };
+
+/* ---- the waveform's second harmonic (the scene's waveform, k = 2) ----- */
+
+/* Its range: c2 in [-1, 1] (relative to the first harmonic's 1), p2 in
+ * [-180, 180] degrees; an even harmonic breaks the half-period symmetry,
+ * so the colony turns (dtheta in the summary). */
+static const double HARM_LO[2] = {-1.0, -180.0}, HARM_HI[2] = {1.0, 180.0};
+
+static int harm_index(int control) { return control == TUI_CTL_HARM2 ? 0 : 1; }
+
+static int is_harmonic(int control)
+{
+    return control == TUI_CTL_HARM2 || control == TUI_CTL_PHASE2;
+}
+
+static int term2(const bac_waveform *w)
+{
+    for (int j = 0; j < w->n; j++)
+        if (w->k[j] == 2)
+            return j;
+    return -1;
+}
+
+static double harm_get(const bac_scene *sc, int control)
+{
+    int j = term2(&sc->waveform);
+    if (j < 0)
+        return 0.0;
+    return harm_index(control) == 0 ? sc->waveform.c[j] : sc->waveform.p[j];
+}
+
+/* Set c2 or p2; the term is dropped again when both are 0 (so the default
+ * stays the pure sine, exactly). */
+static void harm_set(bac_scene *sc, int control, double v)
+{
+    bac_waveform *w = &sc->waveform;
+    int j = term2(w);
+    if (j < 0) {
+        if (v == 0.0 || w->n == BAC_WAVEFORM_MAX)
+            return;
+        j = w->n++;
+        w->k[j] = 2;
+        w->c[j] = w->p[j] = 0.0;
+    }
+    if (harm_index(control) == 0)
+        w->c[j] = v;
+    else
+        w->p[j] = v;
+    if (w->c[j] == 0.0 && w->p[j] == 0.0) {
+        for (int i = j; i + 1 < w->n; i++) {
+            w->k[i] = w->k[i + 1];
+            w->c[i] = w->c[i + 1];
+            w->p[i] = w->p[i + 1];
+        }
+        w->n--;
+        w->k[w->n] = 0; /* the free slot as the parser leaves it */
+        w->c[w->n] = w->p[w->n] = 0.0;
+    }
+}
 
 int tui_speed_count(void)
 {
@@ -150,6 +212,16 @@ void tui_describe(const tui_state *s, int control, tui_control_text *out)
         out->help = "solver steps per second, or as fast as the machine goes";
         return;
     }
+    if (is_harmonic(control)) {
+        int i = harm_index(control);
+        out->unit = i ? "deg" : "";
+        out->help = i ? "phase of the waveform's second harmonic (degrees)"
+                      : "second harmonic of the waveform, relative to the first: "
+                        "the colony turns";
+        snprintf(out->value, sizeof out->value, "%.6g", harm_get(&s->scene, control));
+        snprintf(out->range, sizeof out->range, "[%g, %g]", HARM_LO[i], HARM_HI[i]);
+        return;
+    }
     const bac_param *p = param_of(control);
     out->help = p->help;
     out->unit = strcmp(p->unit, "1") ? p->unit : "";
@@ -169,8 +241,48 @@ void tui_describe(const tui_state *s, int control, tui_control_text *out)
 
 /* Move a numeric slider by dir (+-1) steps of step; clamp to the table's
  * range; check the whole scene. */
+/* The whole scene, as the worker will make it: layout and sliding law (the
+ * overlap check of a waveform is the law's). */
+static int scene_ok(const bac_scene *trial, bac_err *err)
+{
+    bac_body b;
+    if (bac_body_init(&b, trial, err) != BAC_OK)
+        return 0;
+    bac_body_free(&b);
+    return 1;
+}
+
+static unsigned move_harmonic(tui_state *s, int control, int dir, int coarse)
+{
+    const control_def *c = &controls[control];
+    int i = harm_index(control);
+    double cur = harm_get(&s->scene, control);
+    double next = (round(cur / c->fine) + dir * round((coarse ? c->coarse : c->fine) / c->fine)) *
+                  c->fine;
+    if (next < HARM_LO[i])
+        next = HARM_LO[i];
+    if (next > HARM_HI[i])
+        next = HARM_HI[i];
+    if (next == cur) {
+        snprintf(s->message, sizeof s->message, "%s is at the %s of its range [%g, %g]",
+                 c->label, dir > 0 ? "top" : "bottom", HARM_LO[i], HARM_HI[i]);
+        return TUI_ACT_REDRAW;
+    }
+    bac_scene trial = s->scene;
+    harm_set(&trial, control, next);
+    bac_err err;
+    if (!scene_ok(&trial, &err)) {
+        snprintf(s->message, sizeof s->message, "%s = %.6g refused: %.400s", c->label, next, err.msg);
+        return TUI_ACT_REDRAW;
+    }
+    s->scene = trial;
+    return TUI_ACT_PARAM | TUI_ACT_RESTART | TUI_ACT_REDRAW;
+}
+
 static unsigned move_slider(tui_state *s, int control, int dir, int coarse)
 {
+    if (is_harmonic(control))
+        return move_harmonic(s, control, dir, coarse);
     const control_def *c = &controls[control];
     const bac_param *p = param_of(control);
     double cur = get_value(&s->scene, p);
@@ -239,6 +351,12 @@ static unsigned to_default(tui_state *s)
             return TUI_ACT_NONE;
         s->speed = SPEED_DEFAULT;
         return TUI_ACT_PARAM | TUI_ACT_SPEED | TUI_ACT_REDRAW;
+    }
+    if (is_harmonic(s->selected)) {
+        if (harm_get(&s->scene, s->selected) == 0.0)
+            return TUI_ACT_NONE;
+        harm_set(&s->scene, s->selected, 0.0);
+        return TUI_ACT_PARAM | TUI_ACT_RESTART | TUI_ACT_REDRAW;
     }
     const bac_param *p = param_of(s->selected);
     if (get_value(&s->scene, p) == p->def)
