@@ -6,14 +6,14 @@
 // the hemispherical cap's. Lighting: ambient + Lambert diffuse + Blinn-Phong
 // specular, light from the upper left and towards the viewer (u_light, in
 // image x, image y, towards the viewer), viewer along +z. The centre line
-// (normal towards the viewer) comes out at about u_color. Coverage of the
+// (normal towards the viewer) comes out at about the rod's colour v_color. Coverage of the
 // edge pixel is antialiased over one pixel.
 in vec2 v_local;
 flat in vec2 v_axis;
+flat in vec3 v_color;
 uniform float u_half_len;
 uniform float u_radius;
 uniform float u_px;
-uniform vec3 u_color;
 uniform vec3 u_light;
 out vec4 o_color;
 
@@ -33,6 +33,6 @@ void main()
     vec3 H = normalize(L + vec3(0.0, 0.0, 1.0));
     float diff = max(dot(n, L), 0.0);
     float spec = pow(max(dot(n, H), 0.0), 80.0);
-    vec3 c = u_color * (0.35 + 0.75 * diff) + vec3(0.25 * spec);
+    vec3 c = v_color * (0.35 + 0.75 * diff) + vec3(0.25 * spec);
     o_color = vec4(min(c, vec3(1.0)), cover);
 }

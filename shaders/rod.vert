@@ -5,12 +5,14 @@
 // antialiased edge. v_local: position along and across the rod, world units.
 layout(location = 0) in vec2 a_corner;
 layout(location = 1) in vec4 a_rod;
+layout(location = 2) in vec3 a_color; // the rod's colour
 uniform vec4 u_xform;
 uniform float u_half_len;  // half the tip-to-tip length
 uniform float u_radius;
 uniform float u_px;        // world units per pixel
 out vec2 v_local;
 flat out vec2 v_axis;
+flat out vec3 v_color;
 
 void main()
 {
@@ -19,6 +21,7 @@ void main()
     vec2 ext = vec2(u_half_len + 1.5 * u_px, u_radius + 1.5 * u_px);
     v_local = a_corner * ext;
     v_axis = a;
+    v_color = a_color;
     vec2 w = a_rod.xy + a * v_local.x + p * v_local.y;
     gl_Position = vec4(w * u_xform.xy + u_xform.zw, 0.0, 1.0);
 }

@@ -581,6 +581,8 @@ static void test_sliding_laws(void **state)
     BAD("--waveform", "given twice", "--waveform", "1:1:0,1:0.5:0");
     BAD("--waveform", "not a number: 'x'", "--waveform", "1:x:0");
     BAD("sliding law wave", "would no longer overlap", "--waveform", "1:1:0,2:1:0");
+    expect_bad((const char *const[]){"render", "--color-by", "speed", NULL}, "--color-by",
+               "none or force");
 }
 
 /* --body flagellum: run writes its summary with body "flagellum"; the

@@ -160,6 +160,12 @@ static void test_small_frame(void **state)
     assert_int_equal(px_at(r, 0, 0)[3], 255);
     /* x to the right: the mirror image of the rod centre is field, not rod. */
     assert_true(abs((int)px_at(r, 100, 60)[0] - (int)(LOW_R * 255)) <= 1);
+    /* A rod of its own colour (--color-by force): lit the same way, its
+     * centre comes out at that colour. */
+    const float red[3] = {0.9f, 0.2f, 0.1f};
+    m.s.rod_rgb = red;
+    assert_int_equal(bac_render_draw(r, &m.s, &err), BAC_OK);
+    assert_rgb_near(px_at(r, 60, 60), 0.9, 0.2, 0.1, 8, "a coloured rod's centre");
     bac_render_free(r);
 }
 

@@ -62,6 +62,7 @@ typedef struct {
     const char *out;
     grid_list grid;
     int chrono;
+    int color_by; /* --color-by: 0 none, 1 force */
 } render_opts;
 
 /* Place panel pixels side by side into one RGBA image. */
@@ -139,7 +140,11 @@ static bac_status parse_grid(const char *s, void *field, bac_err *err)
         {.name = "periods", .metavar = "P", .type = BAC_OPT_INT, .offset = S(periods),         \
          .min = 1, .max = 1000, .def = "1", .help = "periods"},                                \
         {.name = "size", .metavar = "WxH", .type = BAC_OPT_CUSTOM, .offset = S(size),         \
-         .parse = parse_size, .def = "1280x720", .help = "frame size in pixels"}
+         .parse = parse_size, .def = "1280x720", .help = "frame size in pixels"},              \
+        {.name = "color-by", .type = BAC_OPT_CHOICE, .offset = S(color_by),                    \
+         .choices = "none|force", .def = "none",                                               \
+         .help = "force: each rod coloured by the sliding force between it and the\n"          \
+                 "next (blue -S_max .. red +S_max of the period)"}
 
 static const bac_opt render_table[] = {
     FRAME_ROWS,
@@ -280,6 +285,7 @@ static int make_pictures(render_job *j)
             sp.nlambda = j->o.grid.nlambda[p];
         if (!(j->pns[p] = bac_picture_new(&sp, pw, j->o.size.height, shaders, cmap, &err)))
             return bac_cli_error(j->cmd, BAC_EIO, err.msg);
+        bac_picture_set_color_by_force(j->pns[p], j->o.color_by);
     }
     j->W = pw * j->npan;
     j->H = j->o.size.height;

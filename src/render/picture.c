@@ -20,6 +20,7 @@ struct bac_picture {
     bac_period period;
     bac_renderer *r;
     double half_w, half_h; /* view half extents, L_c */
+    int color_by_force;    /* rods coloured by their interface's sliding force */
 };
 typedef bac_picture panel;
 
@@ -109,6 +110,37 @@ static bac_render_line trajectory_line(const double *traj)
                              .rgb = {0.9f, 0.1f, 0.1f}, .width_px = 2.5f, .over_rods = 1};
 }
 
+/* Rods coloured by the sliding force S_n,x of the interface above them
+ * (rod n by interface n, between rods n and n+1; the top rod, which has
+ * none, by its lower one's reaction -S_{N-1},x), interpolated in time from
+ * the period's samples: blue (pushed towards -e'_x) through the base
+ * colour to red, one scale for the whole period (+-S_max), so frames
+ * compare. NULL where the period has no forces. */
+static const float *force_colours(const panel *pn, double t, float *rgb)
+{
+    const bac_period *p = &pn->period;
+    if (!p->forces || !(p->S_max > 0.0))
+        return NULL;
+    const int N = pn->scene.nrods, I = N - 1, K = p->samples;
+    double col[K];
+    static const float neg[3] = {0.15f, 0.35f, 0.95f}, pos[3] = {0.95f, 0.2f, 0.15f};
+    const float base[3] = {BAC_RENDER_ROD_R, BAC_RENDER_ROD_G, BAC_RENDER_ROD_B};
+    for (int n = 0; n < N; n++) {
+        int i = n < I ? n : I - 1;
+        for (int k = 0; k < K; k++)
+            col[k] = p->S_x[(size_t)k * I + i];
+        double s = bac_trig_interp(K, col, t - floor(t)) / p->S_max * (n < I ? 1.0 : -1.0);
+        s = s > 1.0 ? 1.0 : s < -1.0 ? -1.0 : s;
+        const float *end = s < 0 ? neg : pos;
+        float w = (float)fabs(s);
+        for (int c = 0; c < 3; c++)
+            rgb[3 * n + c] = (1.0f - w) * base[c] + w * end[c];
+    }
+    return rgb;
+}
+
+void bac_picture_set_color_by_force(bac_picture *p, int on) { p->color_by_force = on; }
+
 /* The upper end of the speed colour range: robust (the field near the rods
  * is large), fixed per frame. */
 static float speed_range(const float *speed, int n)
@@ -180,13 +212,15 @@ static bac_status panel_draw(panel *pn, double t, bac_picture_times *tm, bac_err
     double arrows[8];
     panel_arrows(pn, &in, arrows);
     float argb[6] = {0.2f, 0.9f, 0.3f, 1.0f, 0.6f, 0.1f};
+    float rod_rgb[3 * 1000];
+    const float *rgb = pn->color_by_force ? force_colours(pn, t, rod_rgb) : NULL;
     bac_render_scene rs = {
         .x0 = x0, .x1 = x1, .z0 = z0, .z1 = z1,
         .field_nx = nx, .field_nz = nz, .field = f.speed, .vmin = 0.0f,
         .vmax = speed_range(f.speed, nx * nz),
         .nrods = in.nrods, .rod_x = in.rod_x, .rod_z = in.rod_z, .rod_ax = in.rod_ax,
         .rod_az = in.rod_az, .rod_length = in.rod_length, .rod_radius = in.rod_radius,
-        .nlines = sl.count + 1, .lines = lines,
+        .rod_rgb = rgb, .nlines = sl.count + 1, .lines = lines,
         .narrows = 2, .arrow_xz = arrows, .arrow_rgb = argb,
         .colorbar = 1, .colorbar_label = "|u| (L_c/T)",
     };

@@ -35,6 +35,12 @@ bac_picture *bac_picture_new(const bac_scene *scene, int width, int height,
                              const char *shader_dir, const char *colormap_csv, bac_err *err);
 void bac_picture_free(bac_picture *p); /* NULL is a no-op */
 
+/* Colour the rods by the sliding force between neighbouring cells (on: 1)
+ * instead of one colour: rod n by interface n's S_x (the top rod by its
+ * lower neighbour's reaction), blue -S_max .. base colour 0 .. red +S_max
+ * of the period, one scale for every frame. */
+void bac_picture_set_color_by_force(bac_picture *p, int on);
+
 /* Draw the instant t (in T); times may be NULL. */
 bac_status bac_picture_draw(bac_picture *p, double t, bac_picture_times *times, bac_err *err);
 

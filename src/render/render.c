@@ -52,6 +52,9 @@ struct bac_renderer {
 /* Floats per line vertex: x, y, edge distance, half width, r, g, b. */
 #define LV 7
 
+/* Floats a rod instance carries: centre x, z, unit axis, colour r, g, b. */
+#define ROD_FLOATS 7
+
 static const float white[3] = {1, 1, 1};
 
 /* ---- files ---- */
@@ -342,9 +345,14 @@ static void open_buffers(bac_renderer *r)
     glVertexAttribPointer(0, 2, GL_FLOAT, GL_FALSE, 0, (void *)0);
     glEnableVertexAttribArray(0);
     glBindBuffer(GL_ARRAY_BUFFER, r->vbo_rod);
-    glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, 0, (void *)0);
+    /* per rod: centre and axis (4 floats), then its colour (3) */
+    glVertexAttribPointer(1, 4, GL_FLOAT, GL_FALSE, ROD_FLOATS * sizeof(float), (void *)0);
     glVertexAttribDivisor(1, 1);
     glEnableVertexAttribArray(1);
+    glVertexAttribPointer(2, 3, GL_FLOAT, GL_FALSE, ROD_FLOATS * sizeof(float),
+                          (void *)(4 * sizeof(float)));
+    glVertexAttribDivisor(2, 1);
+    glEnableVertexAttribArray(2);
 
     /* Lines: triangles of LV floats per vertex. */
     glGenVertexArrays(1, &r->vao_line);
@@ -790,25 +798,27 @@ static bac_status draw_rods(bac_renderer *r, const bac_render_scene *s, const vi
 {
     if (s->nrods <= 0)
         return BAC_OK;
-    size_t need = 4 * (size_t)s->nrods;
+    size_t need = ROD_FLOATS * (size_t)s->nrods;
     void *p = r->rod_data;
     if (!fit(&p, &r->rod_cap, need, sizeof *r->rod_data))
         return bac_fail(err, BAC_ENOMEM, "render: out of memory for %d rods", s->nrods);
     r->rod_data = p;
     for (int k = 0; k < s->nrods; k++) {
         double ax = s->rod_ax[k], az = s->rod_az[k], l = hypot(ax, az);
-        r->rod_data[4 * k + 0] = (float)(s->rod_x[k] - vw->cx);
-        r->rod_data[4 * k + 1] = (float)(s->rod_z[k] - vw->cz);
-        r->rod_data[4 * k + 2] = (float)(ax / l);
-        r->rod_data[4 * k + 3] = (float)(az / l);
+        float *d = r->rod_data + ROD_FLOATS * (size_t)k;
+        d[0] = (float)(s->rod_x[k] - vw->cx);
+        d[1] = (float)(s->rod_z[k] - vw->cz);
+        d[2] = (float)(ax / l);
+        d[3] = (float)(az / l);
+        d[4] = s->rod_rgb ? s->rod_rgb[3 * k] : BAC_RENDER_ROD_R;
+        d[5] = s->rod_rgb ? s->rod_rgb[3 * k + 1] : BAC_RENDER_ROD_G;
+        d[6] = s->rod_rgb ? s->rod_rgb[3 * k + 2] : BAC_RENDER_ROD_B;
     }
     glUseProgram(r->prog_rod);
     glUniform4fv(glGetUniformLocation(r->prog_rod, "u_xform"), 1, vw->world);
     glUniform1f(glGetUniformLocation(r->prog_rod, "u_half_len"), (float)(0.5 * s->rod_length));
     glUniform1f(glGetUniformLocation(r->prog_rod, "u_radius"), (float)s->rod_radius);
     glUniform1f(glGetUniformLocation(r->prog_rod, "u_px"), (float)vw->px);
-    glUniform3f(glGetUniformLocation(r->prog_rod, "u_color"), BAC_RENDER_ROD_R,
-                BAC_RENDER_ROD_G, BAC_RENDER_ROD_B);
     glUniform3f(glGetUniformLocation(r->prog_rod, "u_light"), -0.3f, 0.4f, 0.866f);
     glBindVertexArray(r->vao_rod);
     glBindBuffer(GL_ARRAY_BUFFER, r->vbo_rod);

@@ -88,6 +88,9 @@ typedef struct {
     int nrods;
     const double *rod_x, *rod_z, *rod_ax, *rod_az;
     double rod_length, rod_radius;
+    /* Each rod's colour (sRGB in [0,1], 3 nrods), or NULL: the base colour
+     * BAC_RENDER_ROD_*. Lit the same way. */
+    const float *rod_rgb;
     /* Polylines, drawn in order, under or over the rods as each asks. */
     int nlines;
     const bac_render_line *lines;
