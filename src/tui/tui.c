@@ -563,8 +563,9 @@ static const char *help_lines[] = {
     "Colony: lab frame, z up; rod 1 magenta; the centre of",
     "mass leaves a yellow trail. Plots: this period bright,",
     "the rest of the last one dim. Units: L_c = N h, T.",
-    "Changing N_lambda, L_r/h, N, alpha or quality starts",
-    "the scene again at t = 0; changing speed does not.",
+    "Changing N_lambda, L_r/h, N, alpha, quality, c2 or p2",
+    "starts the scene again at t = 0; speed does not. c2, p2:",
+    "the waveform's second harmonic; with it the colony turns.",
 };
 
 static void draw_help(void)
