@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "io/text.h"
 #include "model/scene.h"
 
 #define LINE_MAX_BYTES 65536
@@ -26,40 +27,10 @@ void bac_sliding_file_free(bac_sliding_data *tab)
     free(tab);
 }
 
-static char *trim(char *s)
-{
-    while (*s == ' ' || *s == '\t')
-        s++;
-    size_t n = strlen(s);
-    while (n && (s[n - 1] == ' ' || s[n - 1] == '\t' || s[n - 1] == '\r' || s[n - 1] == '\n'))
-        s[--n] = '\0';
-    return s;
-}
-
-/* Split line at commas into at most cap cells; returns the count. */
-static int split(char *line, char **cells, int cap)
-{
-    int n = 0;
-    char *p = line;
-    for (;;) {
-        char *c = strchr(p, ',');
-        if (n < cap)
-            cells[n] = p;
-        n++;
-        if (!c)
-            break;
-        *c = '\0';
-        p = c + 1;
-    }
-    for (int i = 0; i < n && i < cap; i++)
-        cells[i] = trim(cells[i]);
-    return n;
-}
-
 static bac_status check_header(const char *path, char *line, int I, bac_err *err)
 {
     char *cells[1001];
-    int n = split(line, cells, 1001);
+    int n = bac_text_split(line, ',', cells, 1001);
     if (n != I + 1)
         return bac_fail(err, BAC_EINPUT,
                         "%s:1: the header has %d columns (L1..L%d), but nrods %d needs %d "
@@ -83,7 +54,7 @@ static bac_status read_row(const char *path, int lineno, char *line, int I, doub
                            double *t, double *L, bac_err *err)
 {
     char *cells[1001];
-    int n = split(line, cells, 1001);
+    int n = bac_text_split(line, ',', cells, 1001);
     if (n != I + 1)
         return bac_fail(err, BAC_EINPUT, "%s:%d: %d columns, the header has %d", path, lineno,
                         n, I + 1);
@@ -182,7 +153,7 @@ static bac_status read_lines(const char *path, FILE *f, int I, double to_h, doub
         st = bac_fail(err, BAC_ENOMEM, "sliding: out of memory reading '%s'", path);
     while (!st && fgets(line, LINE_MAX_BYTES, f)) {
         lineno++;
-        char *s = trim(line);
+        char *s = bac_text_trim(line);
         if (!*s || *s == '#')
             continue;
         if (!header) {

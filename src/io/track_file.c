@@ -9,37 +9,8 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "io/text.h"
 #include "model/scene.h"
-
-static char *trim(char *s)
-{
-    while (*s == ' ' || *s == '\t')
-        s++;
-    size_t n = strlen(s);
-    while (n && (s[n - 1] == ' ' || s[n - 1] == '\t' || s[n - 1] == '\r' || s[n - 1] == '\n'))
-        s[--n] = '\0';
-    return s;
-}
-
-/* "a,b,c,d" into four trimmed cells; returns the count. */
-static int cells4(char *s, char *c[4])
-{
-    int n = 0;
-    for (char *p = s;; n++) {
-        char *comma = strchr(p, ',');
-        if (n < 4)
-            c[n] = p;
-        if (!comma) {
-            n++;
-            break;
-        }
-        *comma = '\0';
-        p = comma + 1;
-    }
-    for (int i = 0; i < n && i < 4; i++)
-        c[i] = trim(c[i]);
-    return n;
-}
 
 static bac_status read_rows(const char *path, FILE *f, double t_scale, double x_scale,
                             double *v, int cap, int *n, bac_err *err)
@@ -49,10 +20,10 @@ static bac_status read_rows(const char *path, FILE *f, double t_scale, double x_
     *n = 0;
     while (fgets(line, sizeof line, f)) {
         lineno++;
-        char *s = trim(line), *c[4];
+        char *s = bac_text_trim(line), *c[4];
         if (!*s || *s == '#')
             continue;
-        int k = cells4(s, c);
+        int k = bac_text_split(s, ',', c, 4);
         if (!header) {
             /* also run's own path.csv (t,com_x,com_z,theta) */
             int xz = k == 4 && ((!strcmp(c[1], "x") && !strcmp(c[2], "z")) ||

@@ -7,6 +7,7 @@
  * naming the key or the text at fault, never a guess.
  */
 #include "io/units.h"
+#include "io/text.h"
 
 #include <ctype.h>
 #include <stddef.h>
@@ -28,17 +29,6 @@ static const struct {
 };
 enum { NKEYS = sizeof keys / sizeof keys[0] };
 
-/* s without its leading and trailing blanks (in place). */
-static char *trim(char *s)
-{
-    while (isspace((unsigned char)*s))
-        s++;
-    size_t n = strlen(s);
-    while (n > 0 && isspace((unsigned char)s[n - 1]))
-        s[--n] = '\0';
-    return s;
-}
-
 bac_status bac_units_parse(const char *text, const char *what, bac_units *out,
                            bac_err *err)
 {
@@ -51,7 +41,7 @@ bac_status bac_units_parse(const char *text, const char *what, bac_units *out,
         return bac_fail(err, BAC_EINPUT, "%s: too long (%zu characters); " WANT, what,
                         strlen(text));
     strcpy(buf, text);
-    if (!*trim(buf))
+    if (!*bac_text_trim(buf))
         return bac_fail(err, BAC_EINPUT, "%s: empty; " WANT, what);
 
     bac_units u = {0};
@@ -62,13 +52,13 @@ bac_status bac_units_parse(const char *text, const char *what, bac_units *out,
         if (comma)
             *comma = '\0';
         char *eq = strchr(item, '=');
-        char *key = trim(item);
+        char *key = bac_text_trim(item);
         if (!*key)
             return bac_fail(err, BAC_EINPUT, "%s: empty item in '%.200s'; " WANT, what, text);
         if (!eq)
             return bac_fail(err, BAC_EINPUT, "%s: '%.60s' is not KEY=VALUE; " WANT, what, key);
         *eq = '\0';
-        key = trim(key);
+        key = bac_text_trim(key);
         int k = 0;
         while (k < NKEYS && strcmp(keys[k].key, key))
             k++;
@@ -85,7 +75,7 @@ bac_status bac_units_parse(const char *text, const char *what, bac_units *out,
             return st;
         if (!(v > 0))
             return bac_fail(err, BAC_EINPUT, "%s: %s must be > 0 (%s), got %.60s", what, key,
-                            keys[k].unit, trim(eq + 1));
+                            keys[k].unit, bac_text_trim(eq + 1));
         *(double *)((char *)&u + keys[k].offset) = v;
         given[k] = 1;
         if (!comma)

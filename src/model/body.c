@@ -12,9 +12,6 @@
 
 static const double PI = 3.14159265358979323846;
 
-/* Instants at which a declared mirror symmetry is checked (irregular). */
-static const double CHECK_T[4] = {0.0, 0.1234567, 0.3779, 0.6180339};
-#define SYMMETRY_TOL 1e-12
 
 const bac_body_kind *bac_scene_body_kind(const bac_scene *scene)
 {
@@ -51,8 +48,8 @@ static double mirror_mismatch(const bac_body *self)
         return -1.0;
     double *x0 = buf, *v0 = buf + n, *x1 = buf + 2 * n, *v1 = buf + 3 * n;
     double bad = 0.0, size = 0.0, speed = 0.0;
-    for (int c = 0; c < 4; c++) {
-        double t = CHECK_T[c];
+    for (int c = 0; c < BAC_SYMMETRY_CHECKS; c++) {
+        double t = bac_symmetry_instants[c];
         if (rods) {
             bac_body_rods(self, t, x0, v0);
             bac_body_rods(self, t + 0.5, x1, v1);
@@ -82,7 +79,7 @@ static bac_status verify_mirror(bac_body *self, bac_err *err)
     double m = mirror_mismatch(self);
     if (m < 0.0)
         return bac_fail(err, BAC_ENOMEM, "body: out of memory checking its symmetry");
-    if (m > SYMMETRY_TOL)
+    if (m > BAC_SYMMETRY_TOL)
         return bac_fail(err, BAC_EINPUT,
                         "body %s declares the half-period mirror symmetry, but its shape at "
                         "t + T/2 differs from the mirror image by %.3g of its size",

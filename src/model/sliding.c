@@ -9,10 +9,7 @@
 
 static const double PI = BAC_SLIDING_PI;
 
-/* Instants at which a declared symmetry is checked: irregular, so that no
- * harmonic of a law hides between them. */
-static const double CHECK_T[4] = {0.0, 0.1234567, 0.3779, 0.6180339};
-#define SYMMETRY_TOL 1e-12
+const double bac_symmetry_instants[BAC_SYMMETRY_CHECKS] = {0.0, 0.1234567, 0.3779, 0.6180339};
 
 /* |L_n(t + 1/2) + L_n(t)| and the same for the rates, within tol of the
  * amplitude, at the check instants. */
@@ -25,17 +22,17 @@ static bac_status check_antisymmetry(const bac_sliding *self, bac_err *err)
     double *L0 = buf, *d0 = buf + n, *L1 = buf + 2 * n, *d1 = buf + 3 * n;
     double scale = fmax(self->amplitude, 1e-300);
     bac_status st = BAC_OK;
-    for (int c = 0; c < 4 && !st; c++) {
-        bac_sliding_eval(self, CHECK_T[c], L0, d0);
-        bac_sliding_eval(self, CHECK_T[c] + 0.5, L1, d1);
+    for (int c = 0; c < BAC_SYMMETRY_CHECKS && !st; c++) {
+        bac_sliding_eval(self, bac_symmetry_instants[c], L0, d0);
+        bac_sliding_eval(self, bac_symmetry_instants[c] + 0.5, L1, d1);
         for (int i = 0; i < n && !st; i++) {
             double jump = fabs(L1[i] + L0[i]), rate = fabs(d1[i] + d0[i]) / (2.0 * PI);
-            if (jump > SYMMETRY_TOL * scale || rate > SYMMETRY_TOL * scale)
+            if (jump > BAC_SYMMETRY_TOL * scale || rate > BAC_SYMMETRY_TOL * scale)
                 st = bac_fail(err, BAC_EINPUT,
                               "sliding law %s declares L_n(t + T/2) = -L_n(t), but at "
                               "interface %d, t = %g T: L_n(t) + L_n(t + T/2) = %.3g h, "
                               "rates %.3g h/T",
-                              self->kind->name, i + 1, CHECK_T[c], L1[i] + L0[i],
+                              self->kind->name, i + 1, bac_symmetry_instants[c], L1[i] + L0[i],
                               d1[i] + d0[i]);
         }
     }

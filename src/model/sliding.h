@@ -27,6 +27,13 @@
 
 #define BAC_SLIDING_PI 3.14159265358979323846
 
+/* Where a declared half-period symmetry is checked (laws here, bodies in
+ * body.c): four irregular instants (in T), so that no harmonic hides
+ * between them, and the tolerance relative to the amplitude or size. */
+#define BAC_SYMMETRY_CHECKS 4
+extern const double bac_symmetry_instants[BAC_SYMMETRY_CHECKS];
+#define BAC_SYMMETRY_TOL 1e-12
+
 typedef struct bac_sliding {
     const bac_sliding_kind *kind;
     int interfaces;   /* N - 1 */
