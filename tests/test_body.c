@@ -21,6 +21,9 @@
  *   through the samples' interpolants (4000 steps), to the sampling error
  *   (measured in test_net_rotation), and U_swim = U1_swim + U2_swim holds
  *   (1e-10).
+ * - The second harmonic's phase: 180 degrees turns the other way (the
+ *   mirror image), 90 degrees does not turn (the stroke reversed is the
+ *   stroke turned by pi), to the sampling error.
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -404,6 +407,50 @@ static void test_waveform_symmetry(void **state)
     bac_period_free(&p);
 }
 
+/* Two symmetries of the second harmonic's phase p2 (waveform
+ * g = sin 2 pi s + c sin(4 pi s + p2)), found by the whole-period analysis:
+ * - p2 = 180 is p2 = 0 half a period later with L -> -L, the colony's
+ *   mirror image x' -> -x': it turns the other way, the same dtheta to
+ *   round-off (measured 1.3e-15 relative; asserted 1e-12);
+ * - p2 = 90: g(1/2 - s) = g(s), so the stroke played backwards is the
+ *   stroke of the colony turned by pi (interfaces in reverse order, L kept):
+ *   a rotation keeps Omega, reversal flips it, so dtheta = 0 exactly. The
+ *   number computed is the sampling error (the instants t and 1/2 - t are
+ *   not on one grid), measured 5.5e-5 (K 32), 6.2e-6 (64), 3.7e-8 (128),
+ *   1.2e-9 (256) rad at N = 10, preview; asserted: below 1e-8 at K 256 and
+ *   1e-3 of K 32's. (sweep --harmonic-phase shows both: accuracy.md) */
+static void test_harmonic_phase_symmetries(void **state)
+{
+    (void)state;
+    bac_err err;
+    bac_period a, b;
+    bac_scene s0 = waveform_scene("1:1:0,2:0.3:0", 10, 0.4);
+    bac_scene s180 = waveform_scene("1:1:0,2:0.3:180", 10, 0.4);
+    s0.amplitude = s180.amplitude = 0.6;
+    s0.samples = s180.samples = 64;
+    assert_int_equal(bac_period_compute(&s0, NULL, &a, &err), BAC_OK);
+    assert_int_equal(bac_period_compute(&s180, NULL, &b, &err), BAC_OK);
+    print_message("p2 0 and 180: dtheta %.17g and %.17g\n", a.dtheta, b.dtheta);
+    assert_true(fabs(a.dtheta) > 0.1);
+    ASSERT_REL(b.dtheta, -a.dtheta, 1e-12);
+    bac_period_free(&a);
+    bac_period_free(&b);
+    double d[2];
+    const int K[2] = {32, 256};
+    for (int i = 0; i < 2; i++) {
+        bac_scene s90 = waveform_scene("1:1:0,2:0.3:90", 10, 0.4);
+        s90.amplitude = 0.6;
+        s90.samples = K[i];
+        assert_int_equal(bac_period_compute(&s90, NULL, &a, &err), BAC_OK);
+        assert_false(a.solves < a.samples); /* no shortcut: the whole period */
+        d[i] = a.dtheta;
+        bac_period_free(&a);
+    }
+    print_message("p2 90: dtheta %.3g (K 32), %.3g (K 256)\n", d[0], d[1]);
+    assert_true(fabs(d[1]) < 1e-8);
+    assert_true(fabs(d[1]) < 1e-3 * fabs(d[0]));
+}
+
 /* Stokes flow is reversible: the stroke played backwards, L_n(-t), swims
  * the other way. For the wave law L_n(-t) is the wave of N_lambda -> -N_lambda
  * with every (k, c, p) -> (k, -c, -p), sampled at the same instants, so
@@ -468,6 +515,7 @@ int main(void)
         cmocka_unit_test(test_undeclared_sine_same_numbers),
         cmocka_unit_test(test_net_rotation),
         cmocka_unit_test(test_waveform_symmetry),
+        cmocka_unit_test(test_harmonic_phase_symmetries),
         cmocka_unit_test(test_time_reversal),
         cmocka_unit_test(test_waveform_sine_and_overlap),
     };

@@ -8,7 +8,12 @@
  *   once, and the same numbers as a sweep run in one go (the rows are
  *   deterministic: 1e-15);
  * - bad ranges, a --resume with other parameters, and a new sweep into a
- *   folder that holds one are refused (exit 2) and nothing is changed.
+ *   folder that holds one are refused (exit 2) and nothing is changed;
+ * - the waveform's harmonic swept (--harmonic-amplitude, --harmonic-phase):
+ *   every row is the period of that waveform computed on its own (the same
+ *   doubles), a dropped term is the pure sine (dtheta 0), an even harmonic
+ *   turns; a row that would part the cells is refused before anything is
+ *   written, and so are --harmonic alone and a resume with another K.
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -29,6 +34,7 @@
 
 #include "model/range.h"
 #include "model/optimize.h"
+#include "model/period.h"
 
 static const char *bin(void)
 {
@@ -310,6 +316,101 @@ static void test_optimize_map(void **state)
     assert_int_equal(system(cmd), 0);
 }
 
+/* The harmonic's amplitude and phase as swept parameters: each row is the
+ * period of its waveform, computed here on its own. */
+static void test_harmonic_sweep(void **state)
+{
+    (void)state;
+    char d[256], c[320], cmd[700];
+    snprintf(d, sizeof d, "/tmp/bac_harm_%d", (int)getpid());
+    snprintf(c, sizeof c, "%s/sweep.csv", d);
+    assert_int_equal(run_sweep((const char *const[]){"--amplitude", "0.5", "--nrods", "8",
+                                                     "--harmonic-amplitude", "0,0.3",
+                                                     "--harmonic-phase", "0,90", "--nlambda",
+                                                     "0.2,0.4", "--quality", "preview", "--out",
+                                                     d, NULL},
+                               1),
+                     0);
+    FILE *f = fopen(c, "r");
+    assert_non_null(f);
+    char line[2048];
+    assert_non_null(fgets(line, sizeof line, f));
+    size_t hl = strlen(line);
+    const char *tail = ",U1_rft,c2,p2,dtheta,R_circle\n";
+    assert_true(hl > strlen(tail) && !strcmp(line + hl - strlen(tail), tail));
+    int rows = 0, turned = 0;
+    while (fgets(line, sizeof line, f)) {
+        /* 0 row, 4 nlambda, 5 U_swim, 19 c2, 20 p2, 21 dtheta, 22 R_circle */
+        char *fld[24];
+        int nf = 0;
+        for (char *q = line; nf < 24;) {
+            fld[nf++] = q;
+            char *comma = strchr(q, ',');
+            if (!comma)
+                break;
+            *comma = '\0';
+            q = comma + 1;
+        }
+        assert_int_equal(nf, 23);
+        int r = atoi(fld[0]);
+        double nl = atof(fld[4]), u = atof(fld[5]), cc = atof(fld[19]), pp = atof(fld[20]);
+        double dth = atof(fld[21]);
+        /* row order: c2, then p2, then nlambda fastest */
+        assert_true(nl == (r % 2 ? 0.4 : 0.2));
+        assert_true(pp == (r / 2 % 2 ? 90.0 : 0.0));
+        assert_true(cc == (r / 4 ? 0.3 : 0.0));
+        bac_scene sc;
+        bac_scene_defaults(&sc);
+        sc.nrods = 8;
+        sc.amplitude = 0.5;
+        sc.nlambda = nl;
+        sc.quality = BAC_QUALITY_PREVIEW;
+        char w[64];
+        snprintf(w, sizeof w, cc == 0 ? "1:1:0" : "1:1:0,2:%.17g:%.17g", cc, pp);
+        bac_err err;
+        assert_int_equal(bac_waveform_parse(w, &sc.waveform, &err), BAC_OK);
+        bac_period p;
+        assert_int_equal(bac_period_compute(&sc, NULL, &p, &err), BAC_OK);
+        assert_true(u == p.U_swim);
+        assert_true(dth == p.dtheta);
+        if (cc == 0) { /* the term dropped: the sine, straight, R_circle empty */
+            assert_true(dth == 0.0);
+            assert_string_equal(fld[22], "\n");
+        } else if (pp == 0) {
+            turned += fabs(dth) > 0.1; /* measured 0.3 to 0.6 rad at these */
+            assert_true(fabs(atof(fld[22]) - p.R_circle) <= 1e-15 * p.R_circle);
+        }
+        bac_period_free(&p);
+        rows++;
+    }
+    fclose(f);
+    assert_int_equal(rows, 8);
+    assert_int_equal(turned, 2);
+    /* a resume with another harmonic is refused, the CSV untouched */
+    assert_int_equal(run_sweep((const char *const[]){"--amplitude", "0.5", "--nrods", "8",
+                                                     "--harmonic", "4", "--harmonic-amplitude",
+                                                     "0,0.3", "--harmonic-phase", "0,90",
+                                                     "--nlambda", "0.2,0.4", "--quality",
+                                                     "preview", "--resume", "--out", d, NULL},
+                               1),
+                     2);
+    assert_int_equal(count_lines(c), 9);
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", d);
+    assert_int_equal(system(cmd), 0);
+    /* a harmonic that parts the cells at one row: refused before any file */
+    assert_int_equal(run_sweep((const char *const[]){"--harmonic-amplitude", "0,0.5", "--out", d,
+                                                     NULL},
+                               1),
+                     2);
+    struct stat sb;
+    assert_true(stat(d, &sb) != 0);
+    /* --harmonic with nothing swept; a phase for a term not in the waveform */
+    assert_int_equal(run_sweep((const char *const[]){"--harmonic", "3", "--out", d, NULL}, 1), 2);
+    assert_int_equal(
+        run_sweep((const char *const[]){"--harmonic-phase", "0,90", "--out", d, NULL}, 1), 2);
+    assert_true(stat(d, &sb) != 0);
+}
+
 /* The MPI build: mpirun -n 2 (one coordinator, one worker) writes the same
  * sweep.csv as the serial sweep, row for row. */
 static void test_mpi_equals_serial(void **state)
@@ -352,6 +453,7 @@ int main(void)
         cmocka_unit_test(test_shards),
         cmocka_unit_test(test_optimize_map),
         cmocka_unit_test(test_series),
+        cmocka_unit_test(test_harmonic_sweep),
         cmocka_unit_test(test_mpi_equals_serial),
     };
     return cmocka_run_group_tests_name("sweep", tests, NULL, NULL);

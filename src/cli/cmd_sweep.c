@@ -7,7 +7,11 @@
  *
  * R is a range "start:stop:step" (stop included) or a list, combined with
  * commas ("10,16,20:60:10"). Rows run in a fixed order (nrods, aspect,
- * amplitude, then nlambda fastest), numbered from 0.
+ * amplitude, the waveform harmonic's amplitude and phase, then nlambda
+ * fastest), numbered from 0. --harmonic K (default 2) with
+ * --harmonic-amplitude R and/or --harmonic-phase R sweeps the term k = K
+ * of --waveform (MODEL.md section 9); the CSV then has columns cK, pK, and
+ * dtheta, R_circle whenever some row's colony can turn.
  *
  * Lossless and restartable: DIR/sweep.json (written atomically before the
  * first row) records the sweep; each finished row is appended to
@@ -65,12 +69,23 @@ static bac_status parse_shard(const char *text, void *field, bac_err *err)
     {.name = nm, .metavar = "R", .type = BAC_OPT_STR, .offset = S(ranges[k]), .def = d,        \
      .help = text}
 static const bac_opt sweep_opts[] = {
-    {.name = "nrods", .metavar = "R", .type = BAC_OPT_STR, .offset = S(ranges[0]), .def = "16",
+    {.name = "nrods", .metavar = "R", .type = BAC_OPT_STR, .offset = S(ranges[BAC_SW_NRODS]),
+     .def = "16",
      .group = "swept",
      .help = "N"},
-    RANGE_ROW(1, "aspect", "8.7", "L_r/h"),
-    RANGE_ROW(2, "amplitude", "0.84", "alpha"),
-    RANGE_ROW(3, "nlambda", "0.2", "N_lambda"),
+    RANGE_ROW(BAC_SW_ASPECT, "aspect", "8.7", "L_r/h"),
+    RANGE_ROW(BAC_SW_AMPLITUDE, "amplitude", "0.84", "alpha"),
+    RANGE_ROW(BAC_SW_NLAMBDA, "nlambda", "0.2", "N_lambda"),
+    RANGE_ROW(BAC_SW_HC, "harmonic-amplitude", NULL,
+              "c of the waveform's harmonic --harmonic (relative to\n"
+              "the amplitude; 0 drops the term); not swept by default"),
+    RANGE_ROW(BAC_SW_HP, "harmonic-phase", NULL,
+              "p of that harmonic, degrees; not swept by default"),
+    {.name = "harmonic", .metavar = "K", .type = BAC_OPT_INT, .offset = S(harmonic), .min = 1,
+     .max = 64,
+     .help = "the harmonic k of --waveform whose amplitude and phase\n"
+             "are swept (added to the waveform when not in it);\n"
+             "2 when not given"},
     {.name = "out", .metavar = "DIR", .type = BAC_OPT_STR, .offset = S(out), .group = "flags",
      .help = "the folder of sweep.csv and sweep.json; required"},
     {.name = "resume", .type = BAC_OPT_FLAG, .offset = S(resume),
@@ -99,6 +114,7 @@ static const bac_opt sweep_opts[] = {
 static const bac_cli_cmd sweep_cmd = {
     .name = "sweep",
     .usage = "usage: bacillaria sweep [--nlambda R] [--nrods R] [--aspect R] [--amplitude R]\n"
+             "                        [--harmonic K --harmonic-amplitude R --harmonic-phase R]\n"
              "                        [other scene flags] [--resume] --out DIR\n\n"
              "One period for every combination; one row each of DIR/sweep.csv with the\n"
              "summary of bacillaria run. R: start:stop:step (stop included) or a list,\n"

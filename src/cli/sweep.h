@@ -6,7 +6,14 @@
  * one CSV line and appended whole (sweep_row.c), by the driver in
  * cmd_sweep.c (the folder, its record, --resume, --shard, progress) or,
  * in the MPI build, by the ranks of sweep_mpi.c. Rows are numbered from 0
- * in a fixed order: nrods, aspect, amplitude, then nlambda fastest.
+ * in a fixed order: nrods, aspect, amplitude, the harmonic's amplitude and
+ * phase, then nlambda fastest.
+ *
+ * The waveform's harmonic (MODEL.md section 9): --harmonic K picks the term
+ * k = K of the scene's waveform (default 2), --harmonic-amplitude and
+ * --harmonic-phase sweep its c and p; a term with c = 0 is dropped, so that
+ * row is the waveform without it. Unswept, the two are one value each and
+ * the rows, the CSV and DIR/sweep.json are as they were before.
  */
 #ifndef BAC_CLI_SWEEP_H
 #define BAC_CLI_SWEEP_H
@@ -16,14 +23,18 @@
 #include "core/bac_err.h"
 #include "model/scene.h"
 
-enum { BAC_SWEEP_NSWEPT = 4 };
+enum { BAC_SWEEP_NSWEPT = 6 };
+/* The swept parameters, in row order (nlambda fastest). */
+enum { BAC_SW_NRODS, BAC_SW_ASPECT, BAC_SW_AMPLITUDE, BAC_SW_HC, BAC_SW_HP, BAC_SW_NLAMBDA };
 
-/* The swept parameters' names, in row order (nlambda fastest). */
+/* Their names (the flags without "--"). */
 extern const char *const bac_sweep_names[BAC_SWEEP_NSWEPT];
 
 /* What sweep's flags set (the table is in cmd_sweep.c). */
 typedef struct {
-    const char *ranges[BAC_SWEEP_NSWEPT]; /* "start:stop:step" or lists, by name */
+    const char *ranges[BAC_SWEEP_NSWEPT]; /* "start:stop:step" or lists, by name;
+                                             NULL: the harmonic's not swept */
+    int harmonic;                         /* --harmonic K */
     const char *out;                      /* the folder, required */
     const char *series;                   /* --series ROWS, or NULL */
     int resume, optimize, eta_only;
@@ -35,8 +46,11 @@ typedef struct {
 typedef struct {
     bac_scene fixed;
     const char *ranges[BAC_SWEEP_NSWEPT]; /* as recorded in DIR/sweep.json */
-    double *vals[BAC_SWEEP_NSWEPT];
+    double *vals[BAC_SWEEP_NSWEPT];       /* the harmonic's when swept, else NULL */
     int nv[BAC_SWEEP_NSWEPT];
+    int harmonic;           /* K when its amplitude or phase is swept, else 0 */
+    int turning;            /* the CSV has dtheta and R_circle (not the pure sine) */
+    char header[512];       /* the CSV's */
     long total;             /* rows: the product of nv */
     int optimize;           /* 0 a sweep; 1 --optimize; 2 --optimize --eta-only */
     int shard_k, shard_m;
@@ -54,6 +68,12 @@ void bac_sweep_plan_free(bac_sweep_plan *plan);
  * (malloc'd): the ranges' texts, the fixed scene, the columns, the shard. */
 const char *bac_sweep_plan_header(const bac_sweep_plan *plan);
 char *bac_sweep_plan_manifest(const bac_sweep_plan *plan);
+
+/* The scene of row `row`, and (plan->harmonic set) the harmonic's
+ * amplitude and phase there, as swept (a term dropped at c = 0 still has
+ * its row's phase). */
+bac_scene bac_sweep_plan_scene(const bac_sweep_plan *plan, long row);
+void bac_sweep_plan_harmonic(const bac_sweep_plan *plan, long row, double *c, double *p);
 
 /* Is row one of this shard's? */
 int bac_sweep_plan_mine(const bac_sweep_plan *plan, long row);

@@ -84,12 +84,10 @@ static int by_cost(const void *a, const void *b)
 static long pending_rows(const bac_sweep_plan *plan, const unsigned char *done, long *pend,
                          double *cost)
 {
-    const int *nv = plan->nv;
     long npend = 0;
     for (long row = 0; row < plan->total; row++) {
-        long q = row / nv[3] / nv[2]; /* (nrods, aspect) of the row */
-        double a = plan->vals[1][q % nv[1]], n = plan->vals[0][q / nv[1]];
-        cost[row] = pow(n * a, 3.0);
+        bac_scene sc = bac_sweep_plan_scene(plan, row); /* its (nrods, aspect) */
+        cost[row] = pow(sc.nrods * sc.aspect, 3.0);
         if (!done[row] && bac_sweep_plan_mine(plan, row))
             pend[npend++] = row;
     }

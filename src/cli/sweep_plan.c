@@ -3,9 +3,11 @@
  * row runs or any file is touched: each swept parameter's range parsed
  * (src/model/range.h) and every value in it checked against the scene
  * table, --optimize and --series checked against each other, the rows
- * counted (at most 1e7), and the record of the plan that DIR/sweep.json
- * keeps so a --resume with other parameters is refused. Errors are one
- * line, exit status 2. Nothing is computed here.
+ * counted (at most 1e7), every row's scene checked whole (its layout, and
+ * its body set up: a waveform that would part the cells, sliding data for
+ * another nrods) before any row runs, and the record of the plan that
+ * DIR/sweep.json keeps so a --resume with other parameters is refused.
+ * Errors are one line, exit status 2. Nothing is computed here.
  */
 #include <jansson.h>
 #include <math.h>
@@ -15,30 +17,82 @@
 
 #include "cli/cli.h"
 #include "cli/sweep.h"
+#include "model/body.h"
 #include "model/sliding_table.h"
 #include "model/range.h"
 
 #define NSWEPT BAC_SWEEP_NSWEPT
 
-const char *const bac_sweep_names[NSWEPT] = {"nrods", "aspect", "amplitude", "nlambda"};
+const char *const bac_sweep_names[NSWEPT] = {"nrods",          "aspect",
+                                             "amplitude",      "harmonic-amplitude",
+                                             "harmonic-phase", "nlambda"};
 
 static const char *HEADER = "row,nrods,aspect,amplitude,nlambda,U_swim,U_x,U1_swim,U2_swim,eta,"
                             "P_swim,P_pull,Omega_max,samples,blobs_per_rod,blob_radius,"
-                            "blob_spacing,wall_seconds,U1_rft\n";
+                            "blob_spacing,wall_seconds,U1_rft";
 
 static const char *HEADER_OPT = "row,nrods,aspect,amplitude,nlambda_eta_max,eta_max,"
                                 "nlambda_speed_max,U_swim_at_speed_max,evaluations,"
-                                "coarse_evaluations,seconds_coarse,seconds_refine\n";
+                                "coarse_evaluations,seconds_coarse,seconds_refine";
 
-/* Parameter k's values, each one the scene table accepts; 0 or the exit status. */
+/* Term k = K of w set to (c, p): changed, added at the end, or dropped when
+ * c = 0. 0, or -1 when w has no room for it. */
+static int set_harmonic(bac_waveform *w, int K, double c, double p)
+{
+    int j = 0;
+    while (j < w->n && w->k[j] != K)
+        j++;
+    if (c == 0.0) {
+        if (j < w->n) {
+            for (int i = j + 1; i < w->n; i++) {
+                w->k[i - 1] = w->k[i];
+                w->c[i - 1] = w->c[i];
+                w->p[i - 1] = w->p[i];
+            }
+            w->n--;
+        }
+        return 0;
+    }
+    if (j == w->n) {
+        if (w->n == BAC_WAVEFORM_MAX)
+            return -1;
+        w->n++;
+    }
+    w->k[j] = K;
+    w->c[j] = c;
+    w->p[j] = p;
+    return 0;
+}
+
+/* Which of the harmonic's two is swept, and the other from the waveform:
+ * its amplitude and phase there, or (0, 0) when it is not in it. */
+static void harmonic_now(const bac_waveform *w, int K, double *c, double *p)
+{
+    *c = 0.0;
+    *p = 0.0;
+    for (int j = 0; j < w->n; j++)
+        if (w->k[j] == K) {
+            *c = w->c[j];
+            *p = w->p[j];
+        }
+}
+
+/* Parameter k's values, each one the scene table accepts (the harmonic's:
+ * any finite number); 0 or the exit status. */
 static int plan_range(const char *cmd, bac_sweep_plan *plan, int k)
 {
     char flag[32], msg[BAC_ERR_LEN + 64];
     bac_err err;
     bac_status st;
     snprintf(flag, sizeof flag, "--%s", bac_sweep_names[k]);
+    if (!plan->ranges[k]) { /* the harmonic, not swept */
+        plan->nv[k] = 1;
+        return BAC_EXIT_OK;
+    }
     if ((st = bac_range_parse(plan->ranges[k], flag, &plan->vals[k], &plan->nv[k], &err)))
         return bac_cli_error(cmd, st, err.msg);
+    if (k == BAC_SW_HC || k == BAC_SW_HP)
+        return BAC_EXIT_OK;
     const bac_param *p = bac_param_find(bac_sweep_names[k]);
     for (int i = 0; i < plan->nv[k]; i++) {
         bac_scene probe = plan->fixed;
@@ -86,17 +140,106 @@ static int plan_series(const char *cmd, bac_sweep_plan *plan, const char *text)
     return BAC_EXIT_OK;
 }
 
+/* --harmonic K with its amplitude or phase swept: the body must have a
+ * waveform, the harmonic room in it, and a swept phase an amplitude. */
+static int plan_harmonic(const char *cmd, const bac_sweep_args *args, bac_sweep_plan *plan)
+{
+    int swept = args->ranges[BAC_SW_HC] || args->ranges[BAC_SW_HP];
+    char msg[BAC_ERR_LEN + 128], w[256];
+    if (!swept) {
+        if (args->harmonic)
+            return bac_cli_error(cmd, BAC_EINPUT,
+                                 "--harmonic: nothing to sweep (give --harmonic-amplitude or "
+                                 "--harmonic-phase)");
+        return BAC_EXIT_OK;
+    }
+    plan->harmonic = args->harmonic ? args->harmonic : 2;
+    const bac_body_kind *kind = bac_scene_body_kind(&plan->fixed);
+    if (!kind || !bac_body_kind_uses(kind, "waveform")) {
+        snprintf(msg, sizeof msg, "--harmonic-%s: body %s has no waveform",
+                 args->ranges[BAC_SW_HC] ? "amplitude" : "phase", kind ? kind->name : "?");
+        return bac_cli_error(cmd, BAC_EINPUT, msg);
+    }
+    double c, p;
+    harmonic_now(&plan->fixed.waveform, plan->harmonic, &c, &p);
+    bac_waveform_format(&plan->fixed.waveform, w, sizeof w);
+    if (!args->ranges[BAC_SW_HC] && c == 0.0) {
+        snprintf(msg, sizeof msg,
+                 "--harmonic-phase: harmonic %d is not in the waveform '%s' (give "
+                 "--harmonic-amplitude too)",
+                 plan->harmonic, w);
+        return bac_cli_error(cmd, BAC_EINPUT, msg);
+    }
+    bac_waveform probe = plan->fixed.waveform;
+    if (set_harmonic(&probe, plan->harmonic, 1.0, 0.0)) {
+        snprintf(msg, sizeof msg, "--harmonic %d: the waveform '%s' has %d harmonics already",
+                 plan->harmonic, w, BAC_WAVEFORM_MAX);
+        return bac_cli_error(cmd, BAC_EINPUT, msg);
+    }
+    return BAC_EXIT_OK;
+}
+
+/* Every row's scene whole, before any row runs: the scene's checks and the
+ * layout, then its body set up (a waveform that would part the cells,
+ * sliding data for another nrods are refused here, naming the values).
+ * The body does not depend on N_lambda but through the law's phase step,
+ * which every value passes: the first one stands for all. Also whether
+ * some row can turn (no half-period mirror): the CSV then has dtheta and
+ * R_circle. 0 or the exit status. */
+static int plan_scenes(const char *cmd, bac_sweep_plan *plan)
+{
+    long combos = plan->total / plan->nv[BAC_SW_NLAMBDA];
+    long stride = plan->nv[BAC_SW_NLAMBDA];
+    for (long i = 0; i < combos; i++) {
+        bac_scene sc = bac_sweep_plan_scene(plan, i * stride);
+        bac_err err;
+        bac_body body;
+        bac_status st = bac_scene_layout(&sc, NULL, &err);
+        if (!st)
+            st = bac_body_init(&body, &sc, &err);
+        if (st) {
+            char w[256], msg[BAC_ERR_LEN + 512];
+            bac_waveform_format(&sc.waveform, w, sizeof w);
+            snprintf(msg, sizeof msg, "row %ld (nrods %d, aspect %.12g, amplitude %.12g%s%s): %s",
+                     i * stride, sc.nrods, sc.aspect, sc.amplitude,
+                     plan->harmonic ? ", waveform " : "", plan->harmonic ? w : "", err.msg);
+            return bac_cli_error(cmd, st, msg);
+        }
+        plan->turning |= !body.half_mirror;
+        bac_body_free(&body);
+    }
+    return BAC_EXIT_OK;
+}
+
+/* The CSV's header: the base columns, the harmonic's (cK,pK), and dtheta,
+ * R_circle when some row can turn (the period analysis only; an optimum
+ * has no single dtheta). */
+static void plan_header(bac_sweep_plan *plan)
+{
+    size_t cap = sizeof plan->header;
+    int n = snprintf(plan->header, cap, "%s", plan->optimize ? HEADER_OPT : HEADER);
+    if (plan->harmonic)
+        n += snprintf(plan->header + n, cap - (size_t)n, ",c%d,p%d", plan->harmonic,
+                      plan->harmonic);
+    if (plan->turning && !plan->optimize)
+        n += snprintf(plan->header + n, cap - (size_t)n, ",dtheta,R_circle");
+    snprintf(plan->header + n, cap - (size_t)n, "\n");
+}
+
 static int plan_checked(const char *cmd, const bac_sweep_args *args, bac_sweep_plan *plan)
 {
     int status;
+    if ((status = plan_harmonic(cmd, args, plan)))
+        return status;
     for (int k = 0; k < NSWEPT; k++)
         if ((status = plan_range(cmd, plan, k)))
             return status;
     if (args->eta_only && !args->optimize)
         return bac_cli_error(cmd, BAC_EINPUT, "--eta-only needs --optimize");
     if (args->optimize) { /* N_lambda is what is optimised: not swept */
-        plan->nv[3] = 1;
-        plan->ranges[3] = args->eta_only ? "optimised in [0, 2], eta only" : "optimised in [0, 2]";
+        plan->nv[BAC_SW_NLAMBDA] = 1;
+        plan->ranges[BAC_SW_NLAMBDA] =
+            args->eta_only ? "optimised in [0, 2], eta only" : "optimised in [0, 2]";
         plan->optimize = args->eta_only ? 2 : 1;
     }
     plan->total = 1;
@@ -107,7 +250,48 @@ static int plan_checked(const char *cmd, const bac_sweep_args *args, bac_sweep_p
         snprintf(msg, sizeof msg, "%ld combinations is more than 1e7", plan->total);
         return bac_cli_error(cmd, BAC_EINPUT, msg);
     }
+    if ((status = plan_scenes(cmd, plan)))
+        return status;
+    plan_header(plan);
     return args->series ? plan_series(cmd, plan, args->series) : BAC_EXIT_OK;
+}
+
+/* Row `row`'s index into each swept parameter's values. */
+static void row_index(const bac_sweep_plan *plan, long row, int idx[NSWEPT])
+{
+    long q = row;
+    for (int k = NSWEPT - 1; k >= 0; k--) {
+        idx[k] = (int)(q % plan->nv[k]);
+        q /= plan->nv[k];
+    }
+}
+
+void bac_sweep_plan_harmonic(const bac_sweep_plan *plan, long row, double *c, double *p)
+{
+    int idx[NSWEPT];
+    row_index(plan, row, idx);
+    harmonic_now(&plan->fixed.waveform, plan->harmonic, c, p);
+    if (plan->vals[BAC_SW_HC])
+        *c = plan->vals[BAC_SW_HC][idx[BAC_SW_HC]];
+    if (plan->vals[BAC_SW_HP])
+        *p = plan->vals[BAC_SW_HP][idx[BAC_SW_HP]];
+}
+
+bac_scene bac_sweep_plan_scene(const bac_sweep_plan *plan, long row)
+{
+    int idx[NSWEPT];
+    row_index(plan, row, idx);
+    bac_scene sc = plan->fixed;
+    sc.nrods = (int)lround(plan->vals[BAC_SW_NRODS][idx[BAC_SW_NRODS]]);
+    sc.aspect = plan->vals[BAC_SW_ASPECT][idx[BAC_SW_ASPECT]];
+    sc.amplitude = plan->vals[BAC_SW_AMPLITUDE][idx[BAC_SW_AMPLITUDE]];
+    sc.nlambda = plan->vals[BAC_SW_NLAMBDA][idx[BAC_SW_NLAMBDA]];
+    if (plan->harmonic) {
+        double c, p;
+        bac_sweep_plan_harmonic(plan, row, &c, &p);
+        set_harmonic(&sc.waveform, plan->harmonic, c, p); /* room checked by the plan */
+    }
+    return sc;
 }
 
 int bac_sweep_plan_build(const char *cmd, const bac_sweep_args *args, const bac_scene *fixed,
@@ -138,7 +322,7 @@ void bac_sweep_plan_free(bac_sweep_plan *plan)
 
 const char *bac_sweep_plan_header(const bac_sweep_plan *plan)
 {
-    return plan->optimize ? HEADER_OPT : HEADER;
+    return plan->header;
 }
 
 int bac_sweep_plan_mine(const bac_sweep_plan *plan, long row)
@@ -150,7 +334,10 @@ char *bac_sweep_plan_manifest(const bac_sweep_plan *plan)
 {
     json_t *o = json_object(), *r = json_object(), *f = json_object();
     for (int i = 0; i < NSWEPT; i++)
-        json_object_set_new(r, bac_sweep_names[i], json_string(plan->ranges[i]));
+        if (plan->ranges[i]) /* the harmonic's only when swept: older records still match */
+            json_object_set_new(r, bac_sweep_names[i], json_string(plan->ranges[i]));
+    if (plan->harmonic)
+        json_object_set_new(o, "harmonic", json_integer(plan->harmonic));
     size_t np;
     const bac_param *ps = bac_params(&np);
     for (size_t i = 0; i < np; i++) {

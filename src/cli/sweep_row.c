@@ -22,23 +22,25 @@
 #include "model/period.h"
 #include "model/rft.h"
 
-#define NSWEPT BAC_SWEEP_NSWEPT
-
-/* The scene of row `row`: nlambda fastest, then amplitude, aspect, nrods. */
-static bac_scene row_scene(const bac_sweep_plan *plan, long row)
+/* The columns after the base ones (sweep_plan.c's header): the swept
+ * harmonic's amplitude and phase in the row, and dtheta, R_circle (empty for a straight path) of the
+ * period p when the plan's rows can turn. */
+static void extra_fields(const bac_sweep_plan *plan, long row, const bac_period *p, char *buf,
+                         size_t cap)
 {
-    long q = row;
-    int idx[NSWEPT];
-    for (int k = NSWEPT - 1; k >= 0; k--) {
-        idx[k] = (int)(q % plan->nv[k]);
-        q /= plan->nv[k];
+    int n = 0;
+    buf[0] = '\0';
+    if (plan->harmonic) {
+        double c, ph;
+        bac_sweep_plan_harmonic(plan, row, &c, &ph);
+        n += snprintf(buf + n, cap - (size_t)n, ",%.12g,%.12g", c, ph);
     }
-    bac_scene sc = plan->fixed;
-    sc.nrods = (int)lround(plan->vals[0][idx[0]]);
-    sc.aspect = plan->vals[1][idx[1]];
-    sc.amplitude = plan->vals[2][idx[2]];
-    sc.nlambda = plan->vals[3][idx[3]];
-    return sc;
+    if (plan->turning && p) {
+        char r[32] = "";
+        if (isfinite(p->R_circle))
+            snprintf(r, sizeof r, "%.17g", p->R_circle);
+        snprintf(buf + n, cap - (size_t)n, ",%.17g,%s", p->dtheta, r);
+    }
 }
 
 /* --optimize: the row's optimum over N_lambda. */
@@ -59,9 +61,12 @@ static bac_status optimum_line(const bac_sweep_plan *plan, const bac_scene *sc, 
     char speed[80] = ","; /* not asked (--eta-only): empty fields, not numbers */
     if (oo.speed)
         snprintf(speed, sizeof speed, "%.17g,%.17g", o.nlambda_speed_max, o.U_swim_at_speed_max);
-    *len = snprintf(line, cap, "%ld,%d,%.12g,%.12g,%.17g,%.17g,%s,%d,%d,%.6g,%.6g\n", row,
+    char extra[96];
+    extra_fields(plan, row, NULL, extra, sizeof extra);
+    *len = snprintf(line, cap, "%ld,%d,%.12g,%.12g,%.17g,%.17g,%s,%d,%d,%.6g,%.6g%s\n", row,
                     sc->nrods, sc->aspect, sc->amplitude, o.nlambda_eta_max, o.eta_max, speed,
-                    o.evaluations, o.coarse_evaluations, o.seconds_coarse, o.seconds_refine);
+                    o.evaluations, o.coarse_evaluations, o.seconds_coarse, o.seconds_refine,
+                    extra);
     return BAC_OK;
 }
 
@@ -106,13 +111,15 @@ static bac_status period_line(const bac_sweep_plan *plan, const bac_scene sc, lo
                  sc.nrods, sc.aspect, sc.amplitude, sc.nlambda, err.msg);
         return st;
     }
+    char extra[128];
+    extra_fields(plan, row, &p, extra, sizeof extra);
     *len = snprintf(line, cap,
                     "%ld,%d,%.12g,%.12g,%.12g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,"
-                    "%.17g,%d,%d,%.17g,%.17g,%.6g,%s\n",
+                    "%.17g,%d,%d,%.17g,%.17g,%.6g,%s%s\n",
                     row, sc.nrods, sc.aspect, sc.amplitude, sc.nlambda, p.U_swim, p.U_x,
                     p.U1_swim, p.U2_swim, p.eta, p.P_swim, p.P_pull, p.Omega_max, p.samples,
                     p.layout.blobs_per_rod, p.layout.blob_radius, p.layout.blob_spacing,
-                    p.wall_seconds, rft);
+                    p.wall_seconds, rft, extra);
     bac_period_free(&p);
     return BAC_OK;
 }
@@ -120,7 +127,7 @@ static bac_status period_line(const bac_sweep_plan *plan, const bac_scene sc, lo
 bac_status bac_sweep_row_line(const bac_sweep_plan *plan, long row, char *line, size_t cap,
                               int *len, char *msg, size_t msgcap)
 {
-    bac_scene sc = row_scene(plan, row);
+    bac_scene sc = bac_sweep_plan_scene(plan, row);
     if (plan->optimize)
         return optimum_line(plan, &sc, row, line, cap, len, msg, msgcap);
     return period_line(plan, sc, row, line, cap, len, msg, msgcap);
