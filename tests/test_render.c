@@ -17,6 +17,13 @@
  *   arrow, colour bar) renders; with BAC_RENDER_SAMPLE=path it is also
  *   written there (screenshots/render_test.png is made so).
  *
+ * - the camera (src/render/picture.c): over the frames of a period (the
+ *   default scene, N_lambda 1, a tall 360 x 640 frame) and of
+ *   three periods of a colony that turns, no rod pixel is on the frame's
+ *   border or in the colour bar's column, and the rods are there (their
+ *   pixels counted); the same frames at half the view's width do put rods
+ *   on the border, so the check can fail.
+ *
  * Run from the project root (shaders/ and assets/ are read from there).
  * Under `make check`, Mesa's own allocations that it never frees are not
  * ours: __lsan_default_suppressions below tells LeakSanitizer so
@@ -38,6 +45,7 @@
 #include <unistd.h>
 
 #include "io/png.h"
+#include "render/picture.h"
 #include "render/render.h"
 
 #define SHADERS "shaders"
@@ -407,6 +415,87 @@ static void test_sample_scene(void **state)
     bac_render_free(r);
 }
 
+/* A rod pixel: the lit tan of the rods (BAC_RENDER_ROD_*: R - G 28/255,
+ * G - B 51/255 at full light; darker towards the edges), told from
+ * everything else drawn: viridis (R < G, or B < 50), white lines over the
+ * field's yellow (R - G <= 19 and G > 200 where B > 50), the red path
+ * (G - B < 20), the arrows (B < 50 or R < G). */
+static int rod_pixel(const unsigned char *p)
+{
+    int r = p[0], g = p[1], b = p[2];
+    return r > 100 && b > 50 && g - b > 20 && (r - g > 19 || (r - g > 10 && g < 180));
+}
+
+/* Frames of the picture at `frames` instants over [0, span): rod pixels
+ * on the border (the outermost pixel all round) or in the colour bar's
+ * column (its ticks to the right edge) into *bad, all rod pixels into
+ * *rods. */
+static void camera_frames(bac_picture *pic, int W, int H, int frames, double span, long *bad,
+                          long *rods)
+{
+    bac_err err;
+    double bw = fmax(8, W / 40.0), margin = fmax(6, W / 60.0);
+    int bar = (int)floor(W - margin - 1.6 * bw);
+    *bad = *rods = 0;
+    for (int k = 0; k < frames; k++) {
+        if (bac_picture_draw(pic, span * k / frames, NULL, &err) != BAC_OK) {
+            print_error("%s\n", err.msg);
+            fail();
+        }
+        const unsigned char *px = bac_picture_pixels(pic);
+        for (int row = 0; row < H; row++)
+            for (int col = 0; col < W; col++) {
+                if (!rod_pixel(px + ((size_t)row * W + col) * 4))
+                    continue;
+                (*rods)++;
+                *bad += row == 0 || row == H - 1 || col == 0 || col >= bar;
+            }
+    }
+}
+
+static void camera_case(const char *what, const char *waveform, double nlambda, int W, int H,
+                        int periods)
+{
+    bac_scene sc;
+    bac_scene_defaults(&sc);
+    sc.quality = BAC_QUALITY_PREVIEW;
+    sc.nlambda = nlambda;
+    bac_err err;
+    if (waveform) {
+        assert_int_equal(bac_scene_set(&sc, bac_param_find("waveform"), waveform, &err), BAC_OK);
+        sc.amplitude = 0.6;
+    }
+    bac_picture *pic = bac_picture_new(&sc, W, H, SHADERS, CMAP, &err);
+    if (!pic) {
+        print_error("%s\n", err.msg);
+        fail();
+    }
+    assert_int_equal(bac_picture_fit(pic, periods, &err), BAC_OK);
+    long bad, rods;
+    int frames = 12 * periods;
+    camera_frames(pic, W, H, frames, periods, &bad, &rods);
+    print_message("camera, %s (%dx%d, %d periods): %ld rod pixels a frame, %ld on the border "
+                  "or the bar\n",
+                  what, W, H, periods, rods / frames, bad);
+    assert_int_equal(bad, 0);
+    assert_true(rods / frames > 300); /* the rods are there, drawn */
+    /* the control: at half the width the same frames do cross the border */
+    bac_picture_set_half_width(pic, 0.5 * bac_picture_half_width(pic));
+    camera_frames(pic, W, H, frames, periods, &bad, &rods);
+    print_message("  at half the view: %ld rod pixels on the border or the bar\n", bad);
+    assert_true(bad > 0);
+    bac_picture_free(pic);
+}
+
+static void test_camera_keeps_rods_in_view(void **state)
+{
+    (void)state;
+    camera_case("default", NULL, 0.2, 640, 360, 1);
+    camera_case("N_lambda 1", NULL, 1.0, 640, 360, 1);
+    camera_case("tall frame", NULL, 0.6, 360, 640, 1);
+    camera_case("turning, 1:1:0,2:0.3:45", "1:1:0,2:0.3:45", 0.2, 640, 360, 3);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -414,6 +503,7 @@ int main(void)
         cmocka_unit_test(test_png_roundtrip),
         cmocka_unit_test(test_bad_input),
         cmocka_unit_test(test_sample_scene),
+        cmocka_unit_test(test_camera_keeps_rods_in_view),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -14,7 +14,10 @@
  * centre-of-mass trajectory so far, an arrow for the colony velocity
  * (green) and one for its rotation (orange, at the leading rod end, across
  * the colony, length proportional to |Omega|). The view follows the centre
- * of mass with a fixed extent so the fluid moves past. Drawing is OpenGL
+ * of mass with a fixed extent that holds every rod, whole, in every frame
+ * (over all --periods: a turning colony sweeps a disc), clear of the colour
+ * bar, so the fluid moves past; --grid panels share the largest one's
+ * scale. Drawing is OpenGL
  * 3.3 core through OSMesa (src/render), frames are PNG, a movie is H.264
  * yuv420p by ffmpeg (plays in a browser). K is frames per period.
  *
@@ -287,6 +290,16 @@ static int make_pictures(render_job *j)
             return bac_cli_error(j->cmd, BAC_EIO, err.msg);
         bac_picture_set_color_by_force(j->pns[p], j->o.color_by);
     }
+    /* every rod in view over the frames drawn, every panel at one scale */
+    double span = j->o.time >= 0 ? j->o.time : (double)j->o.periods, hw = 0.0;
+    for (int p = 0; p < j->npan; p++) {
+        bac_status st = bac_picture_fit(j->pns[p], span, &err);
+        if (st)
+            return bac_cli_error(j->cmd, st, err.msg);
+        hw = fmax(hw, bac_picture_half_width(j->pns[p]));
+    }
+    for (int p = 0; p < j->npan; p++)
+        bac_picture_set_half_width(j->pns[p], hw);
     j->W = pw * j->npan;
     j->H = j->o.size.height;
     j->img = malloc((size_t)j->W * j->H * 4);

@@ -56,7 +56,7 @@ static void com_turning(const bac_period *p, double t, double ux, double uz, dou
 }
 
 /* theta(t) = dtheta t + a periodic part (0 drift under the mirror symmetry). */
-static double theta_at(const bac_period *p, double t)
+double bac_instant_theta(const bac_period *p, double t)
 {
     int K = p->samples;
     double tp = t - floor(t);
@@ -148,7 +148,7 @@ bac_status bac_instant_at(const bac_scene *scene, const bac_period *p, double t,
         return st;
     }
     const double *f = bac_solver_forces(s);
-    double th = theta_at(p, t);
+    double th = bac_instant_theta(p, t);
     double cx, cz;
     bac_instant_com(p, t, &cx, &cz);
     double c = cos(th), sn = sin(th);

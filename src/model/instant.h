@@ -39,6 +39,10 @@ bac_status bac_instant_at(const bac_scene *scene, const bac_period *p, double t,
                           bac_instant *out, bac_err *err);
 void bac_instant_free(bac_instant *in); /* NULL is a no-op */
 
+/* Orientation theta(t) from the period alone (no solve), rad: the
+ * periodic part interpolated, plus dtheta t for a colony that turns. */
+double bac_instant_theta(const bac_period *p, double t);
+
 /* Centre of mass at time t from the period alone (no solve), L_c. */
 void bac_instant_com(const bac_period *p, double t, double *x, double *z);
 

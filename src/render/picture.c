@@ -1,6 +1,7 @@
 /*
  * picture.c: one picture of a scene, see picture.h. The view is fixed for
- * the scene (it holds the whole stroke) and follows the centre of mass.
+ * the scene (it holds every rod over its span, bac_picture_fit) and follows
+ * the centre of mass.
  */
 #include "render/picture.h"
 
@@ -38,31 +39,68 @@ static bac_status panel_init(panel *pn, const bac_scene *scene, int w, int h,
     pn->r = bac_render_new(w, h, shaders, cmap, err);
     if (!pn->r)
         return BAC_EIO;
-    /* A fixed view, centred on the centre of mass, that holds the whole
-     * stroke along its width: 85% of the largest distance of a rod end from
-     * the centre over the period (body frame; the extreme staircase of a
-     * full stroke may be cropped at the frame's top and bottom). */
+    return bac_picture_fit(pn, 1.0, err);
+}
+
+/* The view: margins as fractions of the frame (picture.h). */
+#define VIEW_MARGIN 0.04
+#define VIEW_BAR 0.07
+#define VIEW_MAX_INSTANTS 4096
+
+bac_status bac_picture_fit(bac_picture *pn, double t_end, bac_err *err)
+{
+    const bac_scene *scene = &pn->scene;
+    const bac_period *p = &pn->period;
     bac_body col;
+    bac_status st;
     if ((st = bac_body_init(&col, scene, err)))
         return st;
-    int N = scene->nrods;
-    double *xr = malloc((size_t)N * sizeof *xr), reach = 0.0;
+    const int N = scene->nrods;
+    double *xr = malloc((size_t)N * sizeof *xr);
     if (!xr) {
         bac_body_free(&col);
         return bac_fail(err, BAC_ENOMEM, "render: out of memory");
     }
-    for (int k = 0; k < 64; k++) {
-        bac_body_rods(&col, k / 64.0, xr, NULL);
-        for (int n = 0; n < N; n++)
-            reach = fmax(reach, hypot(fabs(xr[n]) + 0.5 * scene->aspect, n - 0.5 * (N - 1)));
+    const double L = bac_body_length(&col), half = 0.5 * scene->aspect;
+    if (!(t_end >= 1.0))
+        t_end = 1.0;
+    long m = (long)ceil(64.0 * t_end);
+    if (m > VIEW_MAX_INSTANTS)
+        m = VIEW_MAX_INSTANTS;
+    double ex = 0.0, ez = 0.0; /* half extents of what the rods cover, h */
+    for (long i = 0; i <= m; i++) {
+        double t = t_end * (double)i / (double)m, th = bac_instant_theta(p, t);
+        double c = cos(th), sn = sin(th);
+        bac_body_rods(&col, t - floor(t), xr, NULL);
+        /* a rod's ends (axis (c, -sn)) and its radius 1/2 all round */
+        double rx = half * fabs(c) + 0.5, rz = half * fabs(sn) + 0.5;
+        for (int n = 0; n < N; n++) {
+            double bx = xr[n], bz = n - 0.5 * (N - 1);
+            ex = fmax(ex, fabs(c * bx + sn * bz) + rx);
+            ez = fmax(ez, fabs(-sn * bx + c * bz) + rz);
+        }
     }
     free(xr);
-    reach /= bac_body_length(&col); /* L_c */
     bac_body_free(&col);
-    double aspect = (double)w / h;
-    pn->half_w = 0.85 * reach * fmax(1.0, 1.0 / aspect);
-    pn->half_h = pn->half_w / aspect;
+    ex /= L;
+    ez /= L;
+    double aspect = (double)bac_render_width(pn->r) / bac_render_height(pn->r);
+    /* x: the rods within (1 - 2 margin - 2 bar) of the width, centred;
+     * z: within (1 - 2 margin) of the height */
+    double hw = fmax(ex / (1.0 - 2.0 * (VIEW_MARGIN + VIEW_BAR)),
+                     aspect * ez / (1.0 - 2.0 * VIEW_MARGIN));
+    pn->half_w = hw;
+    pn->half_h = hw / aspect;
     return BAC_OK;
+}
+
+double bac_picture_half_width(const bac_picture *p) { return p->half_w; }
+
+void bac_picture_set_half_width(bac_picture *p, double half_w)
+{
+    double aspect = p->half_w / p->half_h;
+    p->half_w = half_w;
+    p->half_h = half_w / aspect;
 }
 
 static void panel_free(panel *pn)

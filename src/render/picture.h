@@ -9,8 +9,9 @@
  * (one node per 6 pixels), evenly spaced streamlines (separation 1/28 of
  * the view's width), the centre-of-mass trajectory since t = 0, and draws
  * them with the rods and two arrows (velocity, green; rotation, orange).
- * The view holds the stroke (85% of the largest rod-end distance from the
- * centre over the period, across the width) and follows the centre of mass.
+ * The view follows the centre of mass and holds every rod whole, clear of
+ * the frame's edges and of the colour bar's column, at every instant of
+ * its span (one period unless bac_picture_fit says more).
  * Times of the last draw's stages are reported for benchmarks.
  *
  * One thread per picture (its renderer is one OpenGL context). Nothing
@@ -40,6 +41,19 @@ void bac_picture_free(bac_picture *p); /* NULL is a no-op */
  * lower neighbour's reaction), blue -S_max .. base colour 0 .. red +S_max
  * of the period, one scale for every frame. */
 void bac_picture_set_color_by_force(bac_picture *p, int on);
+
+/* The view for the instants [0, t_end] (in T; default 1): the box the
+ * rods sweep around the centre of mass in the lab frame, their ends and
+ * radius included, sampled 64 times a period (at most 4096 instants,
+ * evenly), with a 4% margin each side and the right 7% of the width (the
+ * colour bar and its ticks) kept clear. A colony that turns sweeps a disc
+ * over the periods. The frame's aspect ratio is kept: the tighter of the
+ * two directions sets the scale. */
+bac_status bac_picture_fit(bac_picture *p, double t_end, bac_err *err);
+/* The view's half width (L_c); set it larger to show several pictures of
+ * one frame size at one scale (movie --grid: the largest of the panels'). */
+double bac_picture_half_width(const bac_picture *p);
+void bac_picture_set_half_width(bac_picture *p, double half_w);
 
 /* Draw the instant t (in T); times may be NULL. */
 bac_status bac_picture_draw(bac_picture *p, double t, bac_picture_times *times, bac_err *err);
