@@ -71,15 +71,16 @@ static void test_table_order_and_defaults(void **state)
                                   "amplitude", "samples",     "blobs-per-rod",
                                   "blob-radius", "blob-spacing", "rod-model",
                                   "ring-blobs", "quality", "body", "wave-angle", "sliding-law",
-                                  "waveform"};
+                                  "waveform", "wall", "wall-gap"};
     static const char *units[] = {"1", "1", "1", "L_r", "1", "1", "h", "h", "1", "1", "1",
-                                  "1", "deg", "1", "1"};
+                                  "1", "deg", "1", "1", "1", "h"};
     static const char *metavars[] = {"N", "P", "X", "ALPHA", "K", "n", "a", "s",
                                      "line|rings", "m", "preview|standard|fine",
-                                     "colony|flagellum", "PSI", "wave|tapered|table", "k:c:p,..."};
+                                     "colony|flagellum", "PSI", "wave|tapered|table", "k:c:p,...",
+                                     "off|on", "G"};
     size_t n = 0;
     const bac_param *t = bac_params(&n);
-    assert_int_equal(n, 15);
+    assert_int_equal(n, 17);
     for (size_t i = 0; i < n; i++) {
         assert_string_equal(t[i].name, names[i]);
         assert_string_equal(t[i].unit, units[i]);
@@ -102,6 +103,28 @@ static void test_table_order_and_defaults(void **state)
     /* the words of body and sliding-law are the registries' (kinds.h) */
     assert_string_equal(t[13].choices, "wave|tapered|table");
     assert_true(t[11].max == 1 && t[13].max == 2);
+    /* wall: a flag whose bare form is on; both added later, so quiet */
+    assert_string_equal(t[15].bare, "on");
+    assert_true(t[15].quiet && t[16].quiet && !t[0].quiet);
+    {
+        bac_scene w;
+        bac_err e;
+        bac_scene_defaults(&w);
+        assert_int_equal(w.wall, 0);
+        assert_int_equal(bac_scene_set(&w, &t[15], NULL, &e), BAC_OK);
+        assert_int_equal(w.wall, 1);
+        assert_int_equal(bac_scene_set(&w, &t[15], "off", &e), BAC_OK);
+        assert_int_equal(w.wall, 0);
+        /* a gap without the wall, and the flagellum above a wall, are refused */
+        w.wall_gap = 0.5;
+        assert_int_equal(bac_scene_layout(&w, NULL, &e), BAC_EINPUT);
+        assert_non_null(strstr(e.msg, "only with the wall"));
+        w.wall_gap = 0.0;
+        w.wall = 1;
+        assert_int_equal(bac_scene_set(&w, bac_param_find("body"), "flagellum", &e), BAC_OK);
+        assert_int_equal(bac_scene_layout(&w, NULL, &e), BAC_EINPUT);
+        assert_non_null(strstr(e.msg, "cannot be anchored"));
+    }
 
     /* A word parameter stores the index of its word. */
     {

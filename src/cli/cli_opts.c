@@ -61,7 +61,9 @@ static void build_options(const bac_opt *opts, int with_scene, struct option *o)
         const bac_param *ps = bac_params(&np);
         for (size_t i = 0; i < np && n + 2 < MAX_OPTS; i++)
             if (!own_row(opts, ps[i].name))
-                o[n++] = (struct option){ps[i].name, required_argument, NULL, OPT_PARAM + (int)i};
+                o[n++] = (struct option){ps[i].name,
+                                         ps[i].bare ? optional_argument : required_argument,
+                                         NULL, OPT_PARAM + (int)i};
         o[n++] = (struct option){"scene", required_argument, NULL, OPT_SCENE};
         o[n++] = (struct option){"sliding", required_argument, NULL, OPT_SLIDING};
         o[n++] = (struct option){"period", required_argument, NULL, OPT_PERIOD};

@@ -151,6 +151,40 @@ static void print_si(const bac_period *p, const bac_units *u)
                p->S_rms * si.force);
 }
 
+/* The anchored colony's numbers (a held body, period.h): what it pumps
+ * and what the anchor holds instead of how it swims. */
+static void print_held(const bac_period *p, const bac_units *units)
+{
+    printf("Q_mean     % .10e  L_c^3/T (net pumping along +x; the flux through any x = X)\n",
+           p->Q_mean);
+    printf("Q_amp      % .10e  L_c^3/T (max |Q(t)|, at t = %.6f T)\n", p->Q_amplitude,
+           p->t_Q_max);
+    printf("P_swim     % .10e  mu L_c^3/T^2\n", p->P_swim);
+    printf("epsilon    % .10e  (mu Q_mean^2 / (P_swim L_c^3))\n", p->epsilon);
+    printf("F_anchor   % .10e  mu L_c^2/T (largest |force| the anchor holds)\n",
+           p->F_anchor_max);
+    printf("T_anchor   % .10e  mu L_c^3/T (largest |torque|, about the wall under rod 1)\n",
+           p->T_anchor_max);
+    if (p->forces)
+        printf("S_max      % .10e  mu L_c^2/T (sliding force, interface %d at t = %g T; "
+               "rms %.4e)\n",
+               p->S_max, p->S_max_interface, p->t_S_max, p->S_rms);
+    if (units) {
+        const bac_si_scale si = bac_units_scale(units, p->length);
+        printf("SI         mu = %g Pa s, h = %g m, T = %g s: L_c = %g h = %.6g m\n", units->mu,
+               units->h, units->period, p->length, si.length);
+        printf("           Q_mean    % .10e  m^3/s\n", p->Q_mean * si.flux);
+        printf("           Q_amp     % .10e  m^3/s\n", p->Q_amplitude * si.flux);
+        printf("           P_swim    % .10e  W\n", p->P_swim * si.power);
+        printf("           F_anchor  % .10e  N\n", p->F_anchor_max * si.force);
+        printf("           T_anchor  % .10e  N m\n", p->T_anchor_max * si.moment);
+        if (p->forces)
+            printf("           S_max     % .10e  N (rms %.4e N)\n", p->S_max * si.force,
+                   p->S_rms * si.force);
+    }
+    printf("wall       %.4f s\n", p->wall_seconds);
+}
+
 static void print_text(const bac_period *p, const bac_units *units)
 {
     const bac_scene *s = &p->scene;
@@ -179,6 +213,10 @@ static void print_text(const bac_period *p, const bac_units *units)
     if (p->method == BAC_METHOD_ITERATIVE)
         printf("           CG tolerance %.1e: %.1f iterations a solve on average, %d at most\n",
                p->tol, p->iterations_mean, p->iterations_max);
+    if (p->held) {
+        print_held(p, units);
+        return;
+    }
     printf("U_swim     % .10e  L_c/T   (negative: backward, the way the wave goes)\n",
            p->U_swim);
     printf("U1_swim    % .10e  L_c/T   (rotation suppressed)\n", p->U1_swim);
@@ -220,7 +258,7 @@ static int write_files(const char *cmd, const char *out_dir, const bac_period *p
                   : bac_fail(&err, BAC_ENOMEM, "out of memory writing the forces");
         free(fcsv);
     }
-    if (!st) {
+    if (!st && !p->held) { /* a held body does not move: no path */
         size_t plen;
         char *pcsv = bac_path_csv(p, periods, &plen);
         st = pcsv ? bac_out_write_atomic(out_dir, "path.csv", pcsv, plen, &err)
@@ -253,6 +291,10 @@ int bac_cmd_run(int argc, char **argv)
         return bac_cli_error(cmd, BAC_EINPUT, err.msg);
 
     const bac_units *units = rs.units.mu > 0 ? &rs.units : NULL;
+    if (rs.track && scene.wall)
+        return bac_cli_error(cmd, BAC_EINPUT,
+                             "--track: the anchored colony (--wall) does not move; a track is "
+                             "for a free colony");
     /* --track is read before the solve: a bad file costs nothing */
     int tn = 0;
     double *tt = NULL, *tx = NULL, *tz = NULL, *tth = NULL;

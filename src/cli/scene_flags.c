@@ -156,7 +156,10 @@ void bac_cli_scene_help_print(bac_cli_scene_help how, FILE *f)
         fprintf(f, "scene (also keys of a --scene file, in a [scene] section):\n");
         for (size_t i = 0; i < np; i++) {
             char flag[64], text[512];
-            snprintf(flag, sizeof flag, "--%s %s", ps[i].name, ps[i].metavar);
+            if (ps[i].bare)
+                snprintf(flag, sizeof flag, "--%s[=%s]", ps[i].name, ps[i].metavar);
+            else
+                snprintf(flag, sizeof flag, "--%s %s", ps[i].name, ps[i].metavar);
             param_text(&ps[i], text, sizeof text);
             print_wrapped(f, flag, text);
         }

@@ -347,6 +347,10 @@ char *bac_sweep_plan_manifest(const bac_sweep_plan *plan)
             swept |= !strcmp(ps[i].name, bac_sweep_names[k]);
         if (swept)
             continue;
+        if (ps[i].quiet && ps[i].type != BAC_PARAM_WAVEFORM &&
+            (ps[i].type == BAC_PARAM_INT ? *(const int *)(const void *)base == (int)ps[i].def
+                                         : *(const double *)(const void *)base == ps[i].def))
+            continue; /* added later: at its default, the record is as it was */
         if (ps[i].type == BAC_PARAM_WAVEFORM) {
             char w[256];
             bac_waveform_format((const bac_waveform *)(const void *)base, w, sizeof w);

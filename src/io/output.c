@@ -231,6 +231,77 @@ static char *dump_text(json_t *o)
     return out;
 }
 
+/* The scene's keys both summaries share: size, shape, the sliding. */
+static void summary_scene(json_t *o, const bac_period *p)
+{
+    const bac_scene *s = &p->scene;
+    json_object_set_new(o, "nrods", json_integer(s->nrods));
+    json_object_set_new(o, "aspect", json_real(s->aspect));
+    json_object_set_new(o, "nlambda", json_real(s->nlambda));
+    json_object_set_new(o, "amplitude", json_real(s->amplitude));
+}
+
+/* A held body's summary (the colony anchored above the wall, period.h):
+ * its pumping, power and the anchor's load instead of the swimming. */
+static char *summary_held(const bac_period *p, const bac_provenance *prov,
+                          const bac_units *units)
+{
+    const bac_scene *s = &p->scene;
+    json_t *o = json_object();
+    if (!o)
+        return NULL;
+    json_object_set_new(o, "Q_mean", json_real(p->Q_mean));
+    json_object_set_new(o, "Q_amplitude", json_real(p->Q_amplitude));
+    json_object_set_new(o, "t_Q_max", json_real(p->t_Q_max));
+    json_object_set_new(o, "P_swim", json_real(p->P_swim));
+    json_object_set_new(o, "epsilon", json_real(p->epsilon));
+    json_object_set_new(o, "F_anchor_max", json_real(p->F_anchor_max));
+    json_object_set_new(o, "T_anchor_max", json_real(p->T_anchor_max));
+    json_object_set_new(o, "S_max", p->forces ? json_real(p->S_max) : json_null());
+    json_object_set_new(o, "S_rms", p->forces ? json_real(p->S_rms) : json_null());
+    json_object_set_new(o, "S_max_interface",
+                        p->forces ? json_integer(p->S_max_interface) : json_null());
+    json_object_set_new(o, "t_S_max", p->forces ? json_real(p->t_S_max) : json_null());
+    summary_scene(o, p);
+    json_object_set_new(o, "body", json_string(bac_scene_body_kind(s)->name));
+    const bac_sliding_kind *law = bac_sliding_kind_at(s->sliding_law);
+    char w[256];
+    bac_waveform_format(&s->waveform, w, sizeof w);
+    json_object_set_new(o, "sliding_law", json_string(law ? law->name : "?"));
+    json_object_set_new(o, "waveform", json_string(w));
+    json_object_set_new(o, "wall", json_true());
+    json_object_set_new(o, "wall_gap", json_real(s->wall_gap));
+    json_object_set_new(o, "samples", json_integer(p->samples));
+    json_object_set_new(o, "blobs_per_rod", json_integer(p->layout.blobs_per_rod));
+    json_object_set_new(o, "blob_radius", json_real(p->layout.blob_radius));
+    json_object_set_new(o, "blob_spacing", json_real(p->layout.blob_spacing));
+    json_object_set_new(o, "wall_seconds", json_real(p->wall_seconds));
+    json_t *u = summary_units();
+    json_object_set_new(u, "flux", json_string("L_c^3/T"));
+    json_object_set_new(u, "wall_gap", json_string("h"));
+    json_object_set_new(o, "units", u);
+    if (units) {
+        const bac_si_scale si = bac_units_scale(units, p->length);
+        json_t *x = json_object();
+        json_object_set_new(x, "mu_Pa_s", json_real(units->mu));
+        json_object_set_new(x, "h_m", json_real(units->h));
+        json_object_set_new(x, "period_s", json_real(units->period));
+        json_object_set_new(x, "L_c_m", json_real(si.length));
+        json_object_set_new(x, "Q_mean_m3_s", json_real(p->Q_mean * si.flux));
+        json_object_set_new(x, "Q_amplitude_m3_s", json_real(p->Q_amplitude * si.flux));
+        json_object_set_new(x, "P_swim_W", json_real(p->P_swim * si.power));
+        json_object_set_new(x, "F_anchor_max_N", json_real(p->F_anchor_max * si.force));
+        json_object_set_new(x, "T_anchor_max_N_m", json_real(p->T_anchor_max * si.moment));
+        json_object_set_new(x, "S_max_N", p->forces ? json_real(p->S_max * si.force)
+                                                    : json_null());
+        json_object_set_new(x, "S_rms_N", p->forces ? json_real(p->S_rms * si.force)
+                                                    : json_null());
+        json_object_set_new(o, "si", x);
+    }
+    json_object_set_new(o, "run", summary_run(p, prov));
+    return dump_text(o);
+}
+
 char *bac_summary_json(const bac_period *p, const bac_provenance *prov)
 {
     return bac_summary_json_si(p, prov, NULL);
@@ -239,6 +310,8 @@ char *bac_summary_json(const bac_period *p, const bac_provenance *prov)
 char *bac_summary_json_si(const bac_period *p, const bac_provenance *prov,
                           const bac_units *units)
 {
+    if (p->held)
+        return summary_held(p, prov, units);
     const bac_scene *s = &p->scene;
     json_t *o = json_object();
     if (!o)
@@ -340,9 +413,16 @@ char *bac_timeseries_csv(const bac_period *p, size_t *len)
     FILE *f = open_memstream(&buf, &size);
     if (!f)
         return NULL;
-    fprintf(f, "t,U'_x,U'_z,Omega,theta,com_x,com_z,U1'_x,U1'_z,M_UOmega_x,"
-               "M_UOmega_z,gamma_dot,P\n");
-    for (int k = 0; k < p->samples; k++)
+    if (p->held) { /* the anchored colony: pumping and the anchor's load */
+        fprintf(f, "t,Q,P,F_anchor_x,F_anchor_z,T_anchor\n");
+        for (int k = 0; k < p->samples; k++)
+            fprintf(f, "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", p->t[k], p->Q[k], p->P[k],
+                    p->F_anchor_x[k], p->F_anchor_z[k], p->T_anchor[k]);
+    }
+    if (!p->held)
+        fprintf(f, "t,U'_x,U'_z,Omega,theta,com_x,com_z,U1'_x,U1'_z,M_UOmega_x,"
+                   "M_UOmega_z,gamma_dot,P\n");
+    for (int k = 0; !p->held && k < p->samples; k++)
         fprintf(f,
                 "%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,"
                 "%.17g,%.17g\n",

@@ -100,5 +100,6 @@ bac_si_scale bac_units_scale(const bac_units *u, double length_h)
         .force = u->mu * L * L / T,
         .moment = u->mu * L * L * L / T,
         .power = u->mu * L * L * L / (T * T),
+        .flux = L * L * L / T,
     };
 }

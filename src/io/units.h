@@ -39,6 +39,7 @@ typedef struct {
     double force;    /* mu L_c^2/T, N */
     double moment;   /* mu L_c^3/T, N m */
     double power;    /* mu L_c^3/T^2, W */
+    double flux;     /* L_c^3/T, m^3/s (the anchored colony's pumping) */
 } bac_si_scale;
 
 /* Parse "mu=VALUE,h=VALUE,period=VALUE" (keys in any order, each exactly

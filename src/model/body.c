@@ -15,7 +15,8 @@ static const double PI = 3.14159265358979323846;
 
 const bac_body_kind *bac_scene_body_kind(const bac_scene *scene)
 {
-    return bac_body_kind_at(scene->body);
+    const bac_body_kind *kind = bac_scene_kind(scene);
+    return kind ? kind : bac_body_kind_at(scene->body);
 }
 
 /* |a + s b| over n values at stride 1, largest. */
@@ -96,6 +97,7 @@ bac_status bac_body_init(bac_body *self, const bac_scene *scene, bac_err *err)
         return st;
     self->kind = bac_scene_body_kind(scene);
     self->scene = *scene;
+    self->rod_z0 = -0.5 * (scene->nrods - 1);
     if (self->kind->init && (st = self->kind->init(self, scene, err)))
         return st;
     if ((st = verify_mirror(self, err)))
@@ -173,7 +175,7 @@ void bac_body_rod_loads(const bac_body *self, double t, const double *pos,
     for (int n = 0; n < N; n++) {
         centre[3 * n] = x[n];
         centre[3 * n + 1] = 0.0;
-        centre[3 * n + 2] = n - 0.5 * (N - 1);
+        centre[3 * n + 2] = self->rod_z0 + n;
     }
     bac_blobs blobs = {.n = (size_t)N * (size_t)nb, .pos = pos, .nrods = (size_t)N,
                        .rod_first = first, .rod_centre = centre};
@@ -183,6 +185,16 @@ void bac_body_rod_loads(const bac_body *self, double t, const double *pos,
         loads[3 * n + 1] = F[3 * n + 2];
         loads[3 * n + 2] = T[3 * n + 1];
     }
+}
+
+const bac_constraint *bac_body_constraint(const bac_body *self)
+{
+    return self->kind->constraint ? bac_constraint_find(self->kind->constraint) : NULL;
+}
+
+const bac_mobility *bac_body_kernel(const bac_body *self)
+{
+    return self->kind->kernel ? bac_mobility_find(self->kind->kernel) : NULL;
 }
 
 int bac_body_kind_uses(const bac_body_kind *kind, const char *name)

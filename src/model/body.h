@@ -28,6 +28,8 @@
 #define BAC_BODY_H
 
 #include "core/bac_err.h"
+#include "core/constraint.h"
+#include "core/mobility.h"
 #include "model/kinds.h"
 #include "model/rod.h"
 #include "model/scene.h"
@@ -39,6 +41,9 @@ typedef struct bac_body {
     bac_layout layout;
     bac_sliding law;      /* kinds that slide (the colony); else zeroed */
     int half_mirror;      /* mirror symmetry declared and verified */
+    double rod_z0;        /* kinds with rods: rod n (0-based) has its axis at
+                             z'_n = rod_z0 + n (h): -(N - 1)/2 for the colony
+                             (centred), 1/2 + g above the wall when anchored */
 } bac_body;
 
 /* The kind a scene names, NULL if its index is outside the registry. */
@@ -69,6 +74,12 @@ int bac_body_has(const bac_body *self, unsigned flags);
  * z'_n). Units those of lambda (and lambda times h). */
 void bac_body_rod_loads(const bac_body *self, double t, const double *pos,
                         const double *lambda, double *loads);
+/* The constraint kind and the mobility kernel the body's kind names
+ * (kinds.h), found in the core's registries; NULL: free, and the caller's
+ * kernel (RPY). */
+const bac_constraint *bac_body_constraint(const bac_body *self);
+const bac_mobility *bac_body_kernel(const bac_body *self);
+
 /* Whether a kind reads scene parameter `name` (e.g. "wave-angle"). */
 int bac_body_kind_uses(const bac_body_kind *kind, const char *name);
 

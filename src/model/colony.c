@@ -155,6 +155,7 @@ static const char *const colony_params[] = {"aspect", "nlambda", "amplitude", "s
                                             "waveform", NULL};
 
 extern const bac_body_kind bac_body_colony; /* named by the registry, kinds.c */
+extern const bac_body_kind bac_body_anchored; /* anchored.c: above a wall */
 
 const bac_body_kind bac_body_colony = {
     .name = "colony",
@@ -171,4 +172,5 @@ const bac_body_kind bac_body_colony = {
     .rods = colony_rods,
     .describe = colony_describe,
     .blobs_where = "per rod",
+    .above_wall = &bac_body_anchored,
 };

@@ -67,13 +67,22 @@ typedef struct bac_body_kind {
      * frame, packed xyz) at t (T); w may be NULL. */
     void (*shape)(const struct bac_body *self, double t, double *pos, double *w);
     /* BAC_KIND_RODS kinds (else NULL): rod centres x'_n(t) along e'_x (rod
-     * n sits at z'_n = n - (N - 1)/2) and sliding velocities, nrods each
+     * n sits at z'_n = rod_z0 + n, body.h) and sliding velocities, nrods each
      * (either may be NULL). */
     void (*rods)(const struct bac_body *self, double t, double *x, double *v);
     /* The scene in one line for a report ("N = 16 rods, L_r/h = 8.7, ...")
      * and the words for where the layout's blobs are ("per rod"). */
     void (*describe)(const struct bac_scene *scene, char *buf, size_t cap);
     const char *blobs_where;
+    /* How the body is held and in which fluid (MODEL.md sections 4 and 10):
+     * the constraint kind's and the mobility kernel's registry names
+     * (src/core/constraint.h, mobility.h); NULL: free, and the kernel the
+     * period's options give (RPY). */
+    const char *constraint;
+    const char *kernel;
+    /* The same body anchored above the no-slip wall z = 0 (the scene's
+     * wall on), or NULL when the kind has no such form. */
+    const struct bac_body_kind *above_wall;
 } bac_body_kind;
 
 /* ---- sliding-law kinds ----------------------------------------------- */

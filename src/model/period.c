@@ -31,7 +31,8 @@ void bac_period_free(bac_period *p)
         return;
     double **arrs[] = {&p->t,    &p->Ux,   &p->Uz,   &p->Omega,     &p->theta,
                        &p->com_x, &p->com_z, &p->U1x, &p->U1z,       &p->MUOx,
-                       &p->MUOz, &p->gamma_dot, &p->P};
+                       &p->MUOz, &p->gamma_dot, &p->P, &p->Q, &p->F_anchor_x,
+                       &p->F_anchor_z, &p->T_anchor};
     for (size_t i = 0; i < sizeof arrs / sizeof arrs[0]; i++) {
         free(*arrs[i]);
         *arrs[i] = NULL;
@@ -252,8 +253,25 @@ void bac_sample_take(bac_sample *s, const bac_rigid *r)
     s->Rzz = r->R[2 * 6 + 2];
 }
 
+void bac_sample_take_held(bac_sample *s, size_t n, const double *pos, const double *lambda)
+{
+    double qz = 0.0, fx = 0.0, fz = 0.0, ty = 0.0;
+    for (size_t b = 0; b < n; b++) {
+        const double *r = pos + 3 * b, *l = lambda + 3 * b;
+        qz += r[2] * l[0];
+        fx += l[0];
+        fz += l[2];
+        ty += r[2] * l[0] - r[0] * l[2]; /* (r x lambda)_y */
+    }
+    s->Qz = qz;
+    s->Fx = fx;
+    s->Fz = fz;
+    s->Ty = ty;
+}
+
 typedef struct {
     const bac_body *body;
+    const bac_constraint *constraint; /* NULL: free (bac_solver_solve) */
     int K, nsolve, nblobs;
     bac_path path;
     const bac_mobility *kernel;
@@ -296,10 +314,20 @@ static void solve_range(solve_job *job, int first, int stride)
                 break;
             bac_rigid r;
             bac_body_shape(job->body, (double)k / job->K, pos, w);
-            st = bac_solver_solve(s, (size_t)job->nblobs, pos, w, &r, &err);
+            if (job->constraint) {
+                bac_blobs blobs = {.n = (size_t)job->nblobs, .pos = pos, .w = w};
+                bac_solution sol;
+                st = bac_solver_solve_with(s, job->constraint, &blobs, &sol, &err);
+                r = sol.rigid;
+            } else {
+                st = bac_solver_solve(s, (size_t)job->nblobs, pos, w, &r, &err);
+            }
             if (st)
                 break;
             bac_sample_take(&job->out[k], &r);
+            if (job->constraint)
+                bac_sample_take_held(&job->out[k], (size_t)job->nblobs, pos,
+                                     bac_solver_forces(s));
             if (job->loads)
                 bac_body_rod_loads(job->body, (double)k / job->K, pos, bac_solver_forces(s),
                                    job->loads + 3 * (size_t)job->body->scene.nrods * k);
@@ -427,11 +455,16 @@ static bac_status means_drift(int K, const bac_sample *raw, double dtheta, bac_p
     return BAC_OK;
 }
 
-/* The forces between cells from the rods' loads (period.h), output units. */
-static bac_status interface_forces(const bac_body *body, int K, const double *loads, double L,
-                                   bac_period *out, bac_err *err)
+/* The forces between cells from the rods' loads (period.h), output units.
+ * A free body's loads sum to 0, and S_n is the sum over rods m <= n; a
+ * held one's do not (the anchor at rod 1 takes the rest): S_n is then
+ * minus the sum over the rods above n, the bottom sum less the total. */
+bac_status bac_period_interface_forces(const bac_body *body, int K, const double *loads,
+                                       double L, bac_period *out, bac_err *err)
 {
     const int N = body->scene.nrods, I = N - 1;
+    const bac_constraint *con = bac_body_constraint(body);
+    const int held = con && !(con->flags & BAC_CON_FORCE_FREE);
     double *S = malloc(3 * (size_t)K * (size_t)I * sizeof *S);
     if (!S)
         return bac_fail(err, BAC_ENOMEM, "period: out of memory for the forces between cells");
@@ -443,21 +476,30 @@ static bac_status interface_forces(const bac_body *body, int K, const double *lo
     for (int k = 0; k < K; k++) {
         const double *ld = loads + 3 * (size_t)N * k;
         bac_body_rods(body, (double)k / K, x, NULL);
+        /* the totals a held body's anchor takes (0 and unused when free) */
+        double tx = 0.0, tz = 0.0, ta = 0.0;
+        for (int n = 0; held && n < N; n++) {
+            double z = body->rod_z0 + n, fx = ld[3 * n], fz = ld[3 * n + 1];
+            tx += fx;
+            tz += fz;
+            ta += ld[3 * n + 2] + z * fx - x[n] * fz;
+        }
         double sx = 0.0, sz = 0.0, a = 0.0; /* a: sum of T_m + (r_m x F_m)_y */
         for (int n = 0; n < N; n++) {
-            double z = n - 0.5 * (N - 1), fx = ld[3 * n], fz = ld[3 * n + 1];
+            double z = body->rod_z0 + n, fx = ld[3 * n], fz = ld[3 * n + 1];
             sx += fx;
             sz += fz;
             a += ld[3 * n + 2] + z * fx - x[n] * fz;
             if (n == N - 1)
                 break;
+            double bx = held ? sx - tx : sx, bz = held ? sz - tz : sz, ba = held ? a - ta : a;
             /* about the contact point c_n of rods n and n+1: the moment
              * sum (r_m - c_n) x F_m = a - c_n x S_n */
             double cx = 0.5 * (x[n] + x[n + 1]), cz = z + 0.5;
             size_t i = (size_t)k * I + n;
-            out->S_x[i] = sx / (L * L);
-            out->S_z[i] = sz / (L * L);
-            out->S_M[i] = (a - (cz * sx - cx * sz)) / (L * L * L);
+            out->S_x[i] = bx / (L * L);
+            out->S_z[i] = bz / (L * L);
+            out->S_M[i] = (ba - (cz * bx - cx * bz)) / (L * L * L);
             sum2 += out->S_x[i] * out->S_x[i];
             if (fabs(out->S_x[i]) > out->S_max) {
                 out->S_max = fabs(out->S_x[i]);
@@ -465,7 +507,8 @@ static bac_status interface_forces(const bac_body *body, int K, const double *lo
                 out->t_S_max = (double)k / K;
             }
         }
-        out->S_N_max = fmax(out->S_N_max, hypot(sx, sz) / (L * L));
+        if (!held)
+            out->S_N_max = fmax(out->S_N_max, hypot(sx, sz) / (L * L));
     }
     out->S_rms = sqrt(sum2 / ((double)K * I));
     return BAC_OK;
@@ -474,6 +517,9 @@ static bac_status interface_forces(const bac_body *body, int K, const double *lo
 bac_status bac_period_finish_samples(const bac_body *body, int K, const bac_sample *raw,
                                      const double *loads, bac_period *out, bac_err *err)
 {
+    const bac_constraint *con = bac_body_constraint(body);
+    if (con && !(con->flags & BAC_CON_RIGID_MOTION))
+        return bac_period_finish_held(body, K, raw, loads, out, err);
     const bac_scene *scene = &body->scene;
     const int N = scene->nrods;
     out->S_x = out->S_z = out->S_M = NULL; /* until interface_forces */
@@ -549,7 +595,7 @@ bac_status bac_period_finish_samples(const bac_body *body, int K, const bac_samp
     out->layout = body->layout;
     out->samples = K;
     out->length = L;
-    if (loads && (st = interface_forces(body, K, loads, L, out, err))) {
+    if (loads && (st = bac_period_interface_forces(body, K, loads, L, out, err))) {
         bac_period_free(out);
         return st;
     }
@@ -654,7 +700,8 @@ static void mirror_half(sample *raw, double *loads, int nrods, int nsolve)
                                    .U1x = -s->U1x, .U1z = s->U1z,
                                    .MUOx = s->MUOx, .MUOz = -s->MUOz,
                                    .P = s->P, .Rxx = s->Rxx, .Rxz = -s->Rxz,
-                                   .Rzz = s->Rzz};
+                                   .Rzz = s->Rzz, .Qz = -s->Qz, .Fx = -s->Fx,
+                                   .Fz = s->Fz, .Ty = -s->Ty};
     }
 }
 
@@ -691,8 +738,26 @@ bac_status bac_period_compute_body(const bac_body *body, const bac_period_opts *
         free(loads);
         return bac_fail(err, BAC_ENOMEM, "period: out of memory for %d samples", K);
     }
+    /* the body's constraint and kernel (the anchored colony: prescribed,
+     * wall); a kernel the options name must then be that one */
+    const bac_constraint *con = bac_body_constraint(body);
+    const bac_mobility *kernel = opts.kernel;
+    if (body->kind->kernel) {
+        const bac_mobility *need = bac_body_kernel(body);
+        const char *kn = body->kind->kernel;
+        if (!need || (kernel && kernel != need)) {
+            free(raw);
+            free(loads);
+            if (!need)
+                return bac_fail(err, BAC_EINPUT, "kernel %s is not built in", kn);
+            return bac_fail(err, BAC_EINPUT, "kernel: this body needs the %s kernel, not %s",
+                            kn, kernel->name);
+        }
+        kernel = need;
+    }
     solve_job job = {.body = body, .K = K, .nsolve = nsolve, .nblobs = nblobs, .loads = loads,
-                     .path = opts.path, .kernel = opts.kernel, .method = plan.method,
+                     .constraint = con && (con->flags & BAC_CON_RIGID_MOTION) ? NULL : con,
+                     .path = opts.path, .kernel = kernel, .method = plan.method,
                      .tol = opts.tol > 0 ? opts.tol : 1e-8,
                      .block = bac_body_block(body), .out = raw, .planar = 1,
                      .st = BAC_OK};

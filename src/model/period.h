@@ -27,6 +27,11 @@
  * dependencies). R(theta) rotates about e_y: a body vector (x, z) is
  * (cos th x + sin th z, -sin th x + cos th z) in the lab.
  *
+ * A body held by its constraint (no rigid motion: the anchored colony of
+ * MODEL.md section 10) reports its pumping and the anchor's load instead
+ * (the held fields below); the half-period mirror then flips Q, F_x and
+ * T_y and keeps P and F_z.
+ *
  * Mean frame (frame.h, the one place it is computed): e_z = normalised
  * mean of e'_z(t), e_x likewise. Reported (output units: lengths L_c, the
  * body's length scale (body.h: N h for both bodies), times T, forces
@@ -127,6 +132,22 @@ typedef struct {
     double t_S_max;        /* and its sample time, T */
     double S_N_max;        /* max over samples of |S_N| (the total force: 0 for a
                               free swimmer; a check), mu L_c^2/T */
+
+    /* A held body (MODEL.md section 10: the colony anchored above the
+     * wall, constraint prescribed): held = 1, and instead of the swimming
+     * quantities (U_swim ... and their series, which stay 0 and NULL) the
+     * pumping and the anchor's load. Q(t) = (1/(pi mu)) sum_b z_b
+     * lambda_b,x, the flux of the x-velocity through any half-plane x = X
+     * (L_c^3/T); Q_mean its period mean, Q_amplitude max_t |Q| of the
+     * interpolant; P_swim the mean power; epsilon = mu Q_mean^2 / (P_swim
+     * L_c^3); the anchor holds -sum lambda_b and -sum r_b x lambda_b (about
+     * the origin, on the wall under rod 1's centre): F_anchor (mu L_c^2/T,
+     * x and z), T_anchor (mu L_c^3/T, about e_y), their largest magnitudes
+     * over the period's samples. The forces between cells are summed from
+     * the top rod down (the anchor takes the rest at rod 1). */
+    int held;
+    double Q_mean, Q_amplitude, t_Q_max, epsilon, F_anchor_max, T_anchor_max;
+    double *Q, *F_anchor_x, *F_anchor_z, *T_anchor; /* K each, held only */
 } bac_period;
 
 void bac_period_opts_default(bac_period_opts *opts);

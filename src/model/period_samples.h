@@ -17,7 +17,22 @@
 
 typedef struct {
     double Ux, Uz, Om, U1x, U1z, MUOx, MUOz, P, Rxx, Rxz, Rzz;
+    /* a held body (period.h): sum_b z_b lambda_b,x, the total force on the
+     * fluid (x, z) and its torque about the origin (y) */
+    double Qz, Fx, Fz, Ty;
 } bac_sample;
+
+/* The held parts of one solve from the blob positions and forces (3n). */
+void bac_sample_take_held(bac_sample *s, size_t n, const double *pos, const double *lambda);
+
+/* Finish a held body's period (period_held.c; bac_period_finish_samples
+ * calls it for a body whose constraint has no rigid motion). */
+bac_status bac_period_finish_held(const bac_body *body, int K, const bac_sample *raw,
+                                  const double *loads, bac_period *out, bac_err *err);
+
+/* The forces between cells from the rods' loads (period.c), output units. */
+bac_status bac_period_interface_forces(const bac_body *body, int K, const double *loads,
+                                       double L, bac_period *out, bac_err *err);
 
 /* The in-plane parts of one solve. */
 void bac_sample_take(bac_sample *s, const bac_rigid *r);

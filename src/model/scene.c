@@ -94,50 +94,57 @@
  * (ensure_table), so that a new kind is one line in its registry. */
 static bac_param params[] = {
     {"nrods", "N", "1", BAC_PARAM_INT, 2, 1000, 0, 0, 16, 0,
-     "number of rods in the colony", NULL, offsetof(bac_scene, nrods), NULL, NULL},
+     "number of rods in the colony", NULL, offsetof(bac_scene, nrods), NULL, NULL, NULL, 0},
     {"aspect", "P", "1", BAC_PARAM_DOUBLE, 0, 1000, 1, 0, 8.7, 0,
-     "aspect ratio L_r / h of one rod", NULL, offsetof(bac_scene, aspect), NULL, NULL},
+     "aspect ratio L_r / h of one rod", NULL, offsetof(bac_scene, aspect), NULL, NULL, NULL, 0},
     {"nlambda", "X", "1", BAC_PARAM_DOUBLE, -100, 100, 0, 0, 0.2, 0,
      "number of wavelengths along the colony", NULL,
-     offsetof(bac_scene, nlambda), NULL, NULL},
+     offsetof(bac_scene, nlambda), NULL, NULL, NULL, 0},
     {"amplitude", "ALPHA", "L_r", BAC_PARAM_DOUBLE, 0, 1, 0, 1, 0.84, 0,
      "sliding amplitude A between neighbouring rods",
-     "neighbours would no longer overlap", offsetof(bac_scene, amplitude), NULL, NULL},
+     "neighbours would no longer overlap", offsetof(bac_scene, amplitude), NULL, NULL, NULL, 0},
     {"samples", "K", "1", BAC_PARAM_INT, 2, 20000, 0, 0, 0, 1,
      "time samples per period (auto: the quality preset's rule, 48 for the default scene)", NULL,
-     offsetof(bac_scene, samples), NULL, NULL},
+     offsetof(bac_scene, samples), NULL, NULL, NULL, 0},
     {"blobs-per-rod", "n", "1", BAC_PARAM_INT, 1, 10000, 0, 0, 0, 1,
      "line model: blobs per rod (auto: ceil(L_r / s*), s* the preset's spacing target, 0.55 h at standard)", NULL,
-     offsetof(bac_scene, blobs_per_rod), NULL, NULL},
+     offsetof(bac_scene, blobs_per_rod), NULL, NULL, NULL, 0},
     {"blob-radius", "a", "h", BAC_PARAM_DOUBLE, 0, 100, 1, 0, 0, 1,
-     "line model: blob radius (auto: fitted to the cylinder frictions)", NULL, offsetof(bac_scene, blob_radius), NULL, NULL},
+     "line model: blob radius (auto: fitted to the cylinder frictions)", NULL, offsetof(bac_scene, blob_radius), NULL, NULL, NULL, 0},
     {"blob-spacing", "s", "h", BAC_PARAM_DOUBLE, 0, 100, 1, 0, 0, 1,
      "line model: blob spacing along the axis (auto: fitted to the cylinder frictions)", NULL,
-     offsetof(bac_scene, blob_spacing), NULL, NULL},
+     offsetof(bac_scene, blob_spacing), NULL, NULL, NULL, 0},
     {"rod-model", "line|rings", "1", BAC_PARAM_INT, 0, 1, 0, 0, 0, 0,
      "rod model: a line of blobs on the axis, or rings of blobs on the surface", NULL,
-     offsetof(bac_scene, rod_model), "line|rings", NULL},
+     offsetof(bac_scene, rod_model), "line|rings", NULL, NULL, 0},
     {"ring-blobs", "m", "1", BAC_PARAM_INT, 3, 64, 0, 0, 0, 1,
-     "rings model: blobs per ring (auto: 6)", NULL, offsetof(bac_scene, ring_blobs), NULL, NULL},
+     "rings model: blobs per ring (auto: 6)", NULL, offsetof(bac_scene, ring_blobs), NULL, NULL, NULL, 0},
     {"quality", "preview|standard|fine", "1", BAC_PARAM_INT, 0, 2, 0, 0, 1, 0,
      "automatic resolution and samples; measured U_swim error (L_r/h 8.7, N 16 / 50, "
      "against the converged line model): preview 7e-3 / 5e-3, standard 1.0e-3 / 5.5e-4, "
      "fine 2.4e-4 / 1.4e-4", NULL,
-     offsetof(bac_scene, quality), "preview|standard|fine", NULL},
+     offsetof(bac_scene, quality), "preview|standard|fine", NULL, NULL, 0},
     {"body", "colony|flagellum", "1", BAC_PARAM_INT, 0, 0, 0, 0, 0, 0,
      "the swimmer: the sliding colony, or a flagellum of length nrods h and diameter h "
      "carrying a sine-generated travelling wave of nlambda wavelengths (aspect and "
-     "amplitude unused)", NULL, offsetof(bac_scene, body), NULL, NULL},
+     "amplitude unused)", NULL, offsetof(bac_scene, body), NULL, NULL, NULL, 0},
     {"wave-angle", "PSI", "deg", BAC_PARAM_DOUBLE, 0, 90, 1, 1, 45, 0,
      "flagellum only: peak tangent angle psi0 of the wave psi = psi0 sin(k s + 2 pi t)",
-     NULL, offsetof(bac_scene, wave_angle), NULL, NULL},
+     NULL, offsetof(bac_scene, wave_angle), NULL, NULL, NULL, 0},
     {"sliding-law", "LAW", "1", BAC_PARAM_INT, 0, 0, 0, 0, 0, 0,
      NULL /* made from the registry: fill_table */, NULL,
-     offsetof(bac_scene, sliding_law), NULL, NULL},
+     offsetof(bac_scene, sliding_law), NULL, NULL, NULL, 0},
     {"waveform", "k:c:p,...", "1", BAC_PARAM_WAVEFORM, 0, 0, 0, 0, 0, 0,
      "colony: the travelling wave's shape g(s) = sum c sin(2 pi k s + p), harmonic k, "
      "relative amplitude c, phase p in degrees (A = alpha L_r scales it all)", NULL,
-     offsetof(bac_scene, waveform), NULL, "1:1:0"},
+     offsetof(bac_scene, waveform), NULL, "1:1:0", NULL, 0},
+    {"wall", "off|on", "1", BAC_PARAM_INT, 0, 1, 0, 0, 0, 0,
+     "the colony anchored by rod 1 above a no-slip wall, the rods parallel to it and "
+     "stacked along its normal (MODEL.md section 10); --wall alone is on", NULL,
+     offsetof(bac_scene, wall), "off|on", NULL, "on", 1},
+    {"wall-gap", "G", "h", BAC_PARAM_DOUBLE, 0, 100, 0, 0, 0, 0,
+     "with --wall: the gap between rod 1's surface and the wall", NULL,
+     offsetof(bac_scene, wall_gap), NULL, NULL, NULL, 1},
 };
 
 #define NPARAMS (sizeof params / sizeof params[0])
@@ -506,6 +513,8 @@ bac_status bac_scene_set(bac_scene *scene, const bac_param *p, const char *text,
     assert(scene != NULL && p != NULL);
     bac_status st;
 
+    if (text == NULL && p->bare != NULL)
+        text = p->bare;
     if (p->type == BAC_PARAM_WAVEFORM)
         return bac_waveform_parse(text ? text : "", waveform_field(scene, p), err);
 
@@ -579,8 +588,23 @@ bac_status bac_scene_layout(const bac_scene *scene, bac_layout *layout,
             return st;
     }
 
-    const bac_body_kind *kind = bac_body_kind_at(scene->body);
+    if (!scene->wall && scene->wall_gap != 0.0)
+        return bac_fail(err, BAC_EINPUT, "wall-gap %g: only with the wall (--wall)",
+                        scene->wall_gap);
+    const bac_body_kind *kind = bac_scene_kind(scene);
+    if (!kind)
+        return bac_fail(err, BAC_EINPUT,
+                        "wall: body %s cannot be anchored above a wall (only the colony)",
+                        bac_body_kind_at(scene->body)->name);
     return kind->layout(scene, layout, err);
+}
+
+const bac_body_kind *bac_scene_kind(const bac_scene *scene)
+{
+    const bac_body_kind *kind = bac_body_kind_at(scene->body);
+    if (kind && scene->wall)
+        return kind->above_wall;
+    return kind;
 }
 
 bac_preset bac_quality_preset(int quality)
@@ -597,5 +621,5 @@ int bac_scene_samples(const bac_scene *scene, const bac_layout *layout)
 {
     if (scene->samples > 0)
         return scene->samples;
-    return bac_body_kind_at(scene->body)->samples(scene, layout);
+    return bac_scene_kind(scene)->samples(scene, layout);
 }

@@ -19,6 +19,10 @@
  * aspect, amplitude, rod-model and ring-blobs are the colony's; the
  * flagellum ignores aspect and amplitude and refuses rod-model rings.
  *
+ * Wall (MODEL.md section 10): wall on puts the body above the no-slip wall
+ * z = 0, anchored (the colony only: its kind's above_wall form, kinds.h),
+ * wall-gap g the gap between rod 1's surface and the wall in h.
+ *
  * Sliding (MODEL.md section 9): sliding-law names the colony's law in the
  * registry (kinds.h: wave, tapered, table), waveform its shape g as text
  * "k:c:p,..." (BAC_PARAM_WAVEFORM), and sliding_table (not a parameter:
@@ -69,6 +73,11 @@ typedef struct bac_scene {
     /* colony, sliding law "table": the data (src/model/sliding_table.h),
      * owned by whoever read them; not a parameter of the table below. */
     const struct bac_sliding_data *sliding_table;
+    /* MODEL.md section 10: the colony anchored by rod 1 above the no-slip
+     * wall z = 0 (its body kind's above_wall form, kinds.h), rod 1's
+     * surface wall_gap h above the wall. */
+    int wall;             /* 0 off, 1 on */
+    double wall_gap;      /* g, h, >= 0 */
 } bac_scene;
 
 /* Parse "k:c:p,..." (harmonic k an integer in 1..64, relative amplitude c
@@ -111,6 +120,11 @@ typedef struct {
     size_t offset;        /* offsetof(bac_scene, field) */
     const char *choices;  /* int parameters named by words, "line|rings"; else NULL */
     const char *def_text; /* BAC_PARAM_WAVEFORM: the default as text ("1:1:0") */
+    const char *bare;     /* the value of the flag given alone (--wall: "on"), or NULL:
+                             a value is required */
+    int quiet;            /* left out of records (summary.json's scene, sweep.json)
+                             while at its default: parameters added later, so that
+                             the records of scenes without them stay as they were */
 } bac_param;
 
 /* The table, its length in *count. Static storage, never freed. */
@@ -122,7 +136,13 @@ const bac_param *bac_param_find(const char *name);
 /* Every parameter at its default. */
 void bac_scene_defaults(bac_scene *scene);
 
-/* Parse text as the value of parameter p and store it in scene.
+/* The body kind of the scene: its body parameter's registered kind, or
+ * that kind's above_wall form when the scene's wall is on (NULL when the
+ * kind has none: bac_scene_layout refuses such a scene). */
+const struct bac_body_kind *bac_scene_kind(const bac_scene *scene);
+
+/* Parse text as the value of parameter p and store it in scene (text NULL:
+ * the parameter's bare value, for a flag given alone).
  * Errors (BAC_EINPUT) name the parameter and the text:
  *   "nrods must be >= 2, got 1", "aspect: not a number: 'abc'". */
 bac_status bac_scene_set(bac_scene *scene, const bac_param *p, const char *text,

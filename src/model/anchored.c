@@ -1,0 +1,155 @@
+/*
+ * anchored.c: the colony anchored above a no-slip wall (MODEL.md section
+ * 10) as a body kind (kinds.h): the colony's above_wall form, what a scene
+ * with wall on is made of.
+ *
+ * Internal units: lengths in h, times in T, mu = 1; the body frame is the
+ * lab frame, the wall the plane z = 0, the fluid z > 0. The N rods of the
+ * colony (length L_r = aspect h, one diameter apart) lie parallel to the
+ * wall along e_x, stacked along its normal: rod n (n = 1..N) has its axis
+ * at height
+ *     z_n = h/2 + g h + (n - 1) h          (g: the scene's wall-gap),
+ * so rod 1's surface is g h above the wall. Rod 1 is clamped, its centre at
+ * x = 0; the others slide with the colony's sliding law (sliding.h):
+ * x_{n+1} = x_n + L_n(t). Every blob velocity is prescribed, w_b = dx_n/dt
+ * e_x, and the blob forces solve M lambda = w with the wall mobility
+ * (constraint prescribed, kernel wall, src/core); the anchor holds the net
+ * force and torque. The blob layout, the qualities, the samples per period
+ * and the sliding laws are the free colony's (colony.c), and so is the
+ * length scale L_c = N h.
+ *
+ * Symmetry: under a law with L_n(t + T/2) = -L_n(t) the rods' x_n change
+ * sign half a period later, and the wall is mirror symmetric in x, so the
+ * kind declares the half-period mirror like the colony (body.c verifies
+ * it); the pumping Q then changes sign too and its mean vanishes (a test
+ * says so).
+ *
+ * The blobs must sit above the wall: a layout whose lowest blob centre is
+ * on or below z = 0 (the rings model touching the wall at gap 0) is
+ * refused, naming the height.
+ */
+#include <math.h>
+#include <stdio.h>
+
+#include "model/body.h"
+
+extern const bac_body_kind bac_body_colony; /* colony.c: its layout, rules and law */
+extern const bac_body_kind bac_body_anchored;
+
+static bac_status anchored_init(bac_body *self, const bac_scene *scene, bac_err *err)
+{
+    bac_status st = bac_body_colony.init(self, scene, err);
+    if (st)
+        return st;
+    self->rod_z0 = 0.5 + scene->wall_gap;
+    double low = INFINITY;
+    for (int i = 0; i < self->layout.blobs_per_rod; i++) {
+        double rel[3];
+        bac_rod_blob(&self->layout, i, rel);
+        low = fmin(low, rel[2]);
+    }
+    low += self->rod_z0;
+    if (!(low > 0.0)) {
+        bac_sliding_free(&self->law);
+        return bac_fail(err, BAC_EINPUT,
+                        "wall: rod 1's lowest blobs would sit %.3g h above the wall, on or "
+                        "below it (the rings model touches it at gap 0): give --wall-gap > 0 "
+                        "or --rod-model line",
+                        low);
+    }
+    return BAC_OK;
+}
+
+/* x_1 = 0, x_{n+1} = x_n + L_n, and the rates likewise (no mean taken
+ * out: rod 1 is held). */
+static void anchored_rods(const bac_body *self, double t, double *x, double *v)
+{
+    const int N = self->scene.nrods;
+    double L[N], dL[N]; /* N <= 1000 by the parameter table */
+    bac_sliding_eval(&self->law, t, x ? L : NULL, v ? dL : NULL);
+    double xs = 0.0, vs = 0.0;
+    for (int n = 0; n < N; n++) {
+        if (x)
+            x[n] = xs;
+        if (v)
+            v[n] = vs;
+        if (n + 1 < N) {
+            if (x)
+                xs += L[n];
+            if (v)
+                vs += dL[n];
+        }
+    }
+}
+
+static void anchored_shape(const bac_body *self, double t, double *pos, double *w)
+{
+    const int N = self->scene.nrods, nb = self->layout.blobs_per_rod;
+    double xr[N], vr[N];
+    anchored_rods(self, t, xr, vr);
+    for (int n = 0; n < N; n++) {
+        double z = self->rod_z0 + n;
+        for (int i = 0; i < nb; i++) {
+            int b = n * nb + i;
+            double rel[3];
+            bac_rod_blob(&self->layout, i, rel);
+            pos[3 * b] = xr[n] + rel[0];
+            pos[3 * b + 1] = rel[1];
+            pos[3 * b + 2] = z + rel[2];
+            if (w) {
+                w[3 * b] = vr[n];
+                w[3 * b + 1] = 0.0;
+                w[3 * b + 2] = 0.0;
+            }
+        }
+    }
+}
+
+static void anchored_describe(const bac_scene *s, char *buf, size_t cap)
+{
+    bac_body_colony.describe(s, buf, cap);
+    size_t n = 0;
+    while (n < cap && buf[n])
+        n++;
+    if (n < cap)
+        snprintf(buf + n, cap - n, ", anchored above a wall (gap %g h)", s->wall_gap);
+}
+
+static const char *const anchored_params[] = {"aspect",   "nlambda",  "amplitude",
+                                              "sliding-law", "waveform", "wall",
+                                              "wall-gap", NULL};
+
+static int colony_samples(const bac_scene *scene, const bac_layout *layout)
+{
+    return bac_body_colony.samples(scene, layout);
+}
+
+static int colony_blobs(const bac_body *self) { return bac_body_colony.blobs(self); }
+
+static int colony_block(const bac_body *self) { return bac_body_colony.block(self); }
+
+static double colony_length(const bac_body *self) { return bac_body_colony.length(self); }
+
+static bac_status colony_layout(const bac_scene *scene, bac_layout *layout, bac_err *err)
+{
+    return bac_body_colony.layout(scene, layout, err);
+}
+
+const bac_body_kind bac_body_anchored = {
+    .name = "colony",
+    .help = "the sliding colony anchored by rod 1 above a no-slip wall",
+    .flags = BAC_KIND_RODS | BAC_KIND_HALF_MIRROR,
+    .params = anchored_params,
+    .layout = colony_layout,
+    .init = anchored_init,
+    .samples = colony_samples,
+    .blobs = colony_blobs,
+    .block = colony_block,
+    .length = colony_length,
+    .shape = anchored_shape,
+    .rods = anchored_rods,
+    .describe = anchored_describe,
+    .blobs_where = "per rod",
+    .constraint = "prescribed",
+    .kernel = "wall",
+};
