@@ -65,6 +65,7 @@ typedef struct {
     const char *out;
     grid_list grid;
     int chrono;
+    int mean_flow; /* --mean-flow: the period-averaged flow */
     int color_by; /* --color-by: 0 none, 1 force */
 } render_opts;
 
@@ -156,6 +157,9 @@ static const bac_opt render_table[] = {
     {.name = "chronophotograph", .type = BAC_OPT_FLAG, .offset = S(chrono),
      .help = "8 instants of one period overlaid in the mean frame,\n"
              "the symmetric instants marked, to\nDIR/chronophotograph.png"},
+    {.name = "mean-flow", .type = BAC_OPT_FLAG, .offset = S(mean_flow),
+     .help = "with --wall: the flow averaged over the period (the\n"
+             "steady streaming), one solve a sample, to\nDIR/mean_flow.png"},
     {.name = "out", .metavar = "DIR", .type = BAC_OPT_STR, .offset = S(out), .def = "frames",
      .help = "where frame_00000.png, ... go"},
     {.name = "help", .type = BAC_OPT_HELP},
@@ -175,12 +179,14 @@ static const bac_opt movie_table[] = {
     "Frames of the colony in the lab frame: the fluid speed in the mid-plane as\n"             \
     "colour (viridis, with a colour bar), evenly spaced streamlines (white), the\n"            \
     "centre-of-mass trajectory (red), arrows for the colony velocity (green)\n"                \
-    "and rotation (orange).\n"
+    "and rotation (orange). With --wall, the anchored colony in side view: the\n"             \
+    "wall at the bottom, the flow above it.\n"
 
 static const bac_cli_cmd render_cmd = {
     .name = "render",
     .usage = "usage: bacillaria render [scene flags as for run] [--frames K] [--periods P]\n"
-             "       [--size WxH] [--time t | --chronophotograph] [--out DIR]\n\n" PICTURE_TEXT,
+             "       [--size WxH] [--time t | --chronophotograph | --mean-flow] [--out DIR]\n\n"
+             PICTURE_TEXT,
     .scene = BAC_CLI_SCENE_UNLISTED,
     .opts = render_table};
 
@@ -328,6 +334,23 @@ static int draw_chrono(render_job *j)
     return BAC_EXIT_OK;
 }
 
+/* --mean-flow: the period-averaged flow into DIR/mean_flow.png. */
+static int draw_mean_flow(render_job *j)
+{
+    bac_err err;
+    bac_status st;
+    double t0 = bac_clock_seconds();
+    if ((st = bac_picture_mean_flow(j->pns[0], &err)))
+        return bac_cli_error(j->cmd, st, err.msg);
+    char path[PATH_MAX + 96];
+    snprintf(path, sizeof path, "%s/mean_flow.png", j->dir);
+    if ((st = bac_png_write_rgba(path, j->W, j->H, bac_picture_pixels(j->pns[0]), &err)))
+        return bac_cli_error(j->cmd, BAC_EINPUT, err.msg);
+    printf("wrote %s: the flow averaged over %d samples of the period (%.1f s)\n", path,
+           bac_picture_period(j->pns[0])->samples, bac_clock_seconds() - t0);
+    return BAC_EXIT_OK;
+}
+
 /* Every frame (or the one at --time) as PNG; the drawing time in *t_draw. */
 static int draw_frames(render_job *j, int total, double *t_draw)
 {
@@ -402,6 +425,8 @@ static int render_job_run(render_job *j)
         return status;
     if (j->o.chrono)
         return draw_chrono(j);
+    if (j->o.mean_flow)
+        return draw_mean_flow(j);
     int total = j->o.time >= 0 ? 1 : j->o.frames * j->o.periods;
     double t_draw = 0.0;
     if ((status = draw_frames(j, total, &t_draw)) || (j->movie && (status = make_movie(j))))
@@ -431,6 +456,16 @@ static int render_main(int argc, char **argv, int movie)
     if ((st = bac_scene_layout(&scene, NULL, &err)) ||
         (st = bac_scene_require(&scene, BAC_KIND_RODS, cmd, &err)))
         return bac_cli_error(cmd, st, err.msg);
+    const char *clash = j.o.mean_flow && !scene.wall       ? "--mean-flow needs --wall (the "
+                                                             "anchored colony does not move)"
+                        : j.o.mean_flow && j.o.chrono     ? "--mean-flow or --chronophotograph, "
+                                                            "not both"
+                        : j.o.mean_flow && j.o.time >= 0 ? "--mean-flow or --time, not both"
+                        : j.o.chrono && scene.wall        ? "--chronophotograph: the anchored "
+                                                            "colony does not move (use --time)"
+                                                          : NULL;
+    if (clash)
+        return bac_cli_error(cmd, BAC_EINPUT, clash);
     j.cmd = cmd;
     j.movie = movie;
     j.scene = scene;

@@ -208,7 +208,7 @@ static void print_text(const bac_period *p, const bac_units *units)
     printf("solve      %d blobs, %d unknowns (%s), %d samples per period, %d solved%s\n",
            p->blobs, p->unknowns, p->planar ? "planar" : "3D", p->samples, p->solves,
            p->solves * 2 == p->samples ? " (half-period mirror symmetry)" : "");
-    printf("           %s; %d threads, %s\n", bac_solver_description(p->method, p->mixed), p->threads,
+    printf("           %s; %d threads, %s\n", bac_period_solver_description(p), p->threads,
            bac_parallel_name(p->parallel));
     if (p->method == BAC_METHOD_ITERATIVE)
         printf("           CG tolerance %.1e: %.1f iterations a solve on average, %d at most\n",
@@ -339,9 +339,9 @@ int bac_cmd_run(int argc, char **argv)
                track.d_predicted[0], track.d_predicted[1], track.d_error,
                track.dtheta_measured, p.dtheta, track.dtheta_error);
     if (out_dir && !rs.json)
-        printf("wrote      %s/summary.json, %s/timeseries.csv%s%s%s, %s/path.csv\n", out_dir,
-               out_dir, p.forces ? ", " : "", p.forces ? out_dir : "",
-               p.forces ? "/forces.csv" : "", out_dir);
+        printf("wrote      %s/summary.json, %s/timeseries.csv%s%s%s%s%s%s\n", out_dir, out_dir,
+               p.forces ? ", " : "", p.forces ? out_dir : "", p.forces ? "/forces.csv" : "",
+               p.held ? "" : ", ", p.held ? "" : out_dir, p.held ? "" : "/path.csv");
 done:
     free(summary);
     free(command);

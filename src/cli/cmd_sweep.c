@@ -76,6 +76,9 @@ static const bac_opt sweep_opts[] = {
     RANGE_ROW(BAC_SW_ASPECT, "aspect", "8.7", "L_r/h"),
     RANGE_ROW(BAC_SW_AMPLITUDE, "amplitude", "0.84", "alpha"),
     RANGE_ROW(BAC_SW_NLAMBDA, "nlambda", "0.2", "N_lambda"),
+    RANGE_ROW(BAC_SW_GAP, "wall-gap", NULL,
+              "with --wall: the gap between rod 1 and the wall, h;\n"
+              "not swept by default"),
     RANGE_ROW(BAC_SW_HC, "harmonic-amplitude", NULL,
               "c of the waveform's harmonic --harmonic (relative to\n"
               "the amplitude; 0 drops the term); not swept by default"),
@@ -115,6 +118,7 @@ static const bac_cli_cmd sweep_cmd = {
     .name = "sweep",
     .usage = "usage: bacillaria sweep [--nlambda R] [--nrods R] [--aspect R] [--amplitude R]\n"
              "                        [--harmonic K --harmonic-amplitude R --harmonic-phase R]\n"
+             "                        [--wall [--wall-gap R]]\n"
              "                        [other scene flags] [--resume] --out DIR\n\n"
              "One period for every combination; one row each of DIR/sweep.csv with the\n"
              "summary of bacillaria run. R: start:stop:step (stop included) or a list,\n"

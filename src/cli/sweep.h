@@ -6,8 +6,13 @@
  * one CSV line and appended whole (sweep_row.c), by the driver in
  * cmd_sweep.c (the folder, its record, --resume, --shard, progress) or,
  * in the MPI build, by the ranks of sweep_mpi.c. Rows are numbered from 0
- * in a fixed order: nrods, aspect, amplitude, the harmonic's amplitude and
- * phase, then nlambda fastest.
+ * in a fixed order: nrods, aspect, amplitude, the wall gap, the harmonic's
+ * amplitude and phase, then nlambda fastest.
+ *
+ * The anchored colony (--wall, MODEL.md section 10): its rows report the
+ * pumping (Q_mean, epsilon, ...) in their own columns, and --wall-gap R
+ * is a swept parameter (only with --wall); --optimize is the free
+ * colony's and is refused.
  *
  * The waveform's harmonic (MODEL.md section 9): --harmonic K picks the term
  * k = K of the scene's waveform (default 2), --harmonic-amplitude and
@@ -23,9 +28,17 @@
 #include "core/bac_err.h"
 #include "model/scene.h"
 
-enum { BAC_SWEEP_NSWEPT = 6 };
+enum { BAC_SWEEP_NSWEPT = 7 };
 /* The swept parameters, in row order (nlambda fastest). */
-enum { BAC_SW_NRODS, BAC_SW_ASPECT, BAC_SW_AMPLITUDE, BAC_SW_HC, BAC_SW_HP, BAC_SW_NLAMBDA };
+enum {
+    BAC_SW_NRODS,
+    BAC_SW_ASPECT,
+    BAC_SW_AMPLITUDE,
+    BAC_SW_GAP,
+    BAC_SW_HC,
+    BAC_SW_HP,
+    BAC_SW_NLAMBDA
+};
 
 /* Their names (the flags without "--"). */
 extern const char *const bac_sweep_names[BAC_SWEEP_NSWEPT];
@@ -46,10 +59,11 @@ typedef struct {
 typedef struct {
     bac_scene fixed;
     const char *ranges[BAC_SWEEP_NSWEPT]; /* as recorded in DIR/sweep.json */
-    double *vals[BAC_SWEEP_NSWEPT];       /* the harmonic's when swept, else NULL */
+    double *vals[BAC_SWEEP_NSWEPT];       /* the gap's and harmonic's when swept, else NULL */
     int nv[BAC_SWEEP_NSWEPT];
     int harmonic;           /* K when its amplitude or phase is swept, else 0 */
     int turning;            /* the CSV has dtheta and R_circle (not the pure sine) */
+    int held;               /* the anchored colony (--wall): the pumping columns */
     char header[512];       /* the CSV's */
     long total;             /* rows: the product of nv */
     int optimize;           /* 0 a sweep; 1 --optimize; 2 --optimize --eta-only */

@@ -24,12 +24,18 @@
 #define NSWEPT BAC_SWEEP_NSWEPT
 
 const char *const bac_sweep_names[NSWEPT] = {"nrods",          "aspect",
-                                             "amplitude",      "harmonic-amplitude",
-                                             "harmonic-phase", "nlambda"};
+                                             "amplitude",      "wall-gap",
+                                             "harmonic-amplitude", "harmonic-phase",
+                                             "nlambda"};
 
 static const char *HEADER = "row,nrods,aspect,amplitude,nlambda,U_swim,U_x,U1_swim,U2_swim,eta,"
                             "P_swim,P_pull,Omega_max,samples,blobs_per_rod,blob_radius,"
                             "blob_spacing,wall_seconds,U1_rft";
+
+static const char *HEADER_HELD = "row,nrods,aspect,amplitude,nlambda,wall_gap,Q_mean,"
+                                 "Q_amplitude,P_swim,epsilon,F_anchor_max,T_anchor_max,"
+                                 "S_max,samples,blobs_per_rod,blob_radius,blob_spacing,"
+                                 "wall_seconds";
 
 static const char *HEADER_OPT = "row,nrods,aspect,amplitude,nlambda_eta_max,eta_max,"
                                 "nlambda_speed_max,U_swim_at_speed_max,evaluations,"
@@ -85,7 +91,7 @@ static int plan_range(const char *cmd, bac_sweep_plan *plan, int k)
     bac_err err;
     bac_status st;
     snprintf(flag, sizeof flag, "--%s", bac_sweep_names[k]);
-    if (!plan->ranges[k]) { /* the harmonic, not swept */
+    if (!plan->ranges[k]) { /* the gap or the harmonic, not swept */
         plan->nv[k] = 1;
         return BAC_EXIT_OK;
     }
@@ -217,11 +223,12 @@ static int plan_scenes(const char *cmd, bac_sweep_plan *plan)
 static void plan_header(bac_sweep_plan *plan)
 {
     size_t cap = sizeof plan->header;
-    int n = snprintf(plan->header, cap, "%s", plan->optimize ? HEADER_OPT : HEADER);
+    int n = snprintf(plan->header, cap, "%s",
+                     plan->optimize ? HEADER_OPT : plan->held ? HEADER_HELD : HEADER);
     if (plan->harmonic)
         n += snprintf(plan->header + n, cap - (size_t)n, ",c%d,p%d", plan->harmonic,
                       plan->harmonic);
-    if (plan->turning && !plan->optimize)
+    if (plan->turning && !plan->optimize && !plan->held)
         n += snprintf(plan->header + n, cap - (size_t)n, ",dtheta,R_circle");
     snprintf(plan->header + n, cap - (size_t)n, "\n");
 }
@@ -229,6 +236,13 @@ static void plan_header(bac_sweep_plan *plan)
 static int plan_checked(const char *cmd, const bac_sweep_args *args, bac_sweep_plan *plan)
 {
     int status;
+    plan->held = plan->fixed.wall;
+    if (args->ranges[BAC_SW_GAP] && !plan->held)
+        return bac_cli_error(cmd, BAC_EINPUT, "--wall-gap: only with the wall (--wall)");
+    if (args->optimize && plan->held)
+        return bac_cli_error(cmd, BAC_EINPUT,
+                             "--optimize: the free colony's eta; the anchored colony (--wall) "
+                             "has none (sweep --nlambda instead)");
     if ((status = plan_harmonic(cmd, args, plan)))
         return status;
     for (int k = 0; k < NSWEPT; k++)
@@ -285,6 +299,8 @@ bac_scene bac_sweep_plan_scene(const bac_sweep_plan *plan, long row)
     sc.nrods = (int)lround(plan->vals[BAC_SW_NRODS][idx[BAC_SW_NRODS]]);
     sc.aspect = plan->vals[BAC_SW_ASPECT][idx[BAC_SW_ASPECT]];
     sc.amplitude = plan->vals[BAC_SW_AMPLITUDE][idx[BAC_SW_AMPLITUDE]];
+    if (plan->vals[BAC_SW_GAP])
+        sc.wall_gap = plan->vals[BAC_SW_GAP][idx[BAC_SW_GAP]];
     sc.nlambda = plan->vals[BAC_SW_NLAMBDA][idx[BAC_SW_NLAMBDA]];
     if (plan->harmonic) {
         double c, p;

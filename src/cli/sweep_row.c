@@ -35,7 +35,7 @@ static void extra_fields(const bac_sweep_plan *plan, long row, const bac_period 
         bac_sweep_plan_harmonic(plan, row, &c, &ph);
         n += snprintf(buf + n, cap - (size_t)n, ",%.12g,%.12g", c, ph);
     }
-    if (plan->turning && p) {
+    if (plan->turning && p && !plan->held) {
         char r[32] = "";
         if (isfinite(p->R_circle))
             snprintf(r, sizeof r, "%.17g", p->R_circle);
@@ -86,6 +86,21 @@ static bac_status write_series(const char *dir, long row, const bac_period *p, b
     return st;
 }
 
+/* The anchored colony's row: its pumping, power and the anchor's load. */
+static int held_line(const bac_sweep_plan *plan, const bac_scene *sc, const bac_period *p,
+                     long row, char *line, size_t cap)
+{
+    char extra[128];
+    extra_fields(plan, row, p, extra, sizeof extra);
+    return snprintf(line, cap,
+                    "%ld,%d,%.12g,%.12g,%.12g,%.12g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,"
+                    "%d,%d,%.17g,%.17g,%.6g%s\n",
+                    row, sc->nrods, sc->aspect, sc->amplitude, sc->nlambda, sc->wall_gap,
+                    p->Q_mean, p->Q_amplitude, p->P_swim, p->epsilon, p->F_anchor_max,
+                    p->T_anchor_max, p->S_max, p->samples, p->layout.blobs_per_rod,
+                    p->layout.blob_radius, p->layout.blob_spacing, p->wall_seconds, extra);
+}
+
 /* The period's numbers (and the colony's RFT U1) as the row's line. */
 static bac_status period_line(const bac_sweep_plan *plan, const bac_scene sc, long row,
                               char *line, size_t cap, int *len, char *msg, size_t msgcap)
@@ -96,7 +111,7 @@ static bac_status period_line(const bac_sweep_plan *plan, const bac_scene sc, lo
     bac_status st = bac_period_compute(&sc, NULL, &p, &err);
     /* U1_rft is the colony's RFT: left empty for body flagellum */
     char rft[32] = "";
-    if (st == BAC_OK && (bac_scene_body_kind(&sc)->flags & BAC_KIND_RODS)) {
+    if (st == BAC_OK && !p.held && (bac_scene_body_kind(&sc)->flags & BAC_KIND_RODS)) {
         st = bac_rft_u1(&sc, p.samples, BAC_RFT_RATIO, p.theta, NULL, NULL, &u1_rft, &err);
         if (st)
             bac_period_free(&p);
@@ -110,6 +125,11 @@ static bac_status period_line(const bac_sweep_plan *plan, const bac_scene sc, lo
         snprintf(msg, msgcap, "row %ld (nrods %d, aspect %g, amplitude %g, nlambda %g): %s", row,
                  sc.nrods, sc.aspect, sc.amplitude, sc.nlambda, err.msg);
         return st;
+    }
+    if (p.held) {
+        *len = held_line(plan, &sc, &p, row, line, cap);
+        bac_period_free(&p);
+        return BAC_OK;
     }
     char extra[128];
     extra_fields(plan, row, &p, extra, sizeof extra);

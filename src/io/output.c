@@ -42,6 +42,20 @@ const char *bac_solver_description(bac_method method, int mixed)
     return "dense Cholesky (LAPACKE dpotrf, one factorisation, dpotrs on [K | w])";
 }
 
+const char *bac_period_solver_description(const bac_period *p)
+{
+    if (!p->held)
+        return bac_solver_description(p->method, p->mixed);
+    /* a held body: one right-hand side, the prescribed velocities w */
+    if (p->method == BAC_METHOD_DENSE && p->mixed)
+        return "dense mixed-precision Cholesky (LAPACKE dsposv: spotrf refined to double "
+               "precision, on w)";
+    if (p->method == BAC_METHOD_ITERATIVE)
+        return "matrix-free preconditioned CG on w (rod block-diagonal preconditioner, warm "
+               "start from the previous sample)";
+    return "dense Cholesky (LAPACKE dpotrf, dpotrs on the prescribed velocities w)";
+}
+
 bac_status bac_out_prepare_dir(const char *dir, bac_err *err)
 {
     if (!dir || !*dir)
@@ -185,7 +199,7 @@ static json_t *summary_run(const bac_period *p, const bac_provenance *prov)
     json_object_set_new(run, "commit", json_string(BAC_GIT));
     if (prov && prov->command)
         json_object_set_new(run, "command", json_string(prov->command));
-    json_object_set_new(run, "solver", json_string(bac_solver_description(p->method, p->mixed)));
+    json_object_set_new(run, "solver", json_string(bac_period_solver_description(p)));
     if (p->method == BAC_METHOD_ITERATIVE) {
         json_object_set_new(run, "cg_tolerance", json_real(p->tol));
         json_object_set_new(run, "cg_iterations_mean", json_real(p->iterations_mean));

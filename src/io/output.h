@@ -71,5 +71,7 @@ char *bac_timeseries_csv(const bac_period *p, size_t *len);
 /* One-line names used in the records. */
 const char *bac_parallel_name(bac_parallel par);
 const char *bac_solver_description(bac_method method, int mixed);
+/* The same for the period's solves (a held body solves M lambda = w). */
+const char *bac_period_solver_description(const bac_period *p);
 
 #endif

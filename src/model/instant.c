@@ -139,8 +139,21 @@ bac_status bac_instant_at(const bac_scene *scene, const bac_period *p, double t,
         bac_body_free(&col);
         return BAC_ENOMEM;
     }
+    /* a held body (the anchored colony): its constraint and kernel, and
+     * the lab frame is the body frame (no rotation, no drift) */
+    const bac_constraint *con = bac_body_constraint(&col);
+    const int held = con && !(con->flags & BAC_CON_RIGID_MOTION);
+    out->kernel = bac_body_kernel(&col);
+    bac_solver_set_kernel(s, out->kernel);
     bac_rigid r;
-    st = bac_solver_solve(s, (size_t)nb, out->pos, w, &r, err);
+    if (held) {
+        bac_blobs blobs = {.n = (size_t)nb, .pos = out->pos, .w = w};
+        bac_solution sol;
+        st = bac_solver_solve_with(s, con, &blobs, &sol, err);
+        r = sol.rigid;
+    } else {
+        st = bac_solver_solve(s, (size_t)nb, out->pos, w, &r, err);
+    }
     if (st) {
         bac_solver_free(s);
         bac_instant_free(out);
@@ -148,9 +161,11 @@ bac_status bac_instant_at(const bac_scene *scene, const bac_period *p, double t,
         return st;
     }
     const double *f = bac_solver_forces(s);
-    double th = bac_instant_theta(p, t);
-    double cx, cz;
-    bac_instant_com(p, t, &cx, &cz);
+    double th = 0.0, cx = 0.0, cz = 0.0;
+    if (!held) {
+        th = bac_instant_theta(p, t);
+        bac_instant_com(p, t, &cx, &cz);
+    }
     double c = cos(th), sn = sin(th);
     /* body (h) -> lab (L_c): rotate about e_y by theta, scale, translate */
     for (int b = 0; b < nb; b++) {
@@ -166,7 +181,7 @@ bac_status bac_instant_at(const bac_scene *scene, const bac_period *p, double t,
     }
     bac_body_rods(&col, tp, xr, NULL);
     for (int n = 0; n < N; n++) {
-        double bx = xr[n], bz = n - 0.5 * (N - 1);
+        double bx = xr[n], bz = col.rod_z0 + n;
         out->rod_x[n] = cx + (c * bx + sn * bz) / L;
         out->rod_z[n] = cz + (-sn * bx + c * bz) / L;
         out->rod_ax[n] = c;

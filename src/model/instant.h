@@ -15,7 +15,11 @@
  * in L_c / T. The caller owns the arrays (bac_instant_free).
  *
  * Colony only: body flagellum is refused (BAC_EINPUT), the instant's rods
- * are the colony's.
+ * are the colony's. The colony anchored above a wall (a held body, MODEL.md
+ * section 10) is solved with its own constraint and kernel and does not
+ * move: theta = 0, the centre of mass at the origin, U = Omega = 0, and
+ * the lab frame is the body frame (the wall the plane z = 0); flows of it
+ * need the instant's kernel (the wall's).
  */
 #ifndef BAC_INSTANT_H
 #define BAC_INSTANT_H
@@ -33,6 +37,8 @@ typedef struct {
     int nrods;
     double rod_length, rod_radius;   /* L_c */
     double *rod_x, *rod_z, *rod_ax, *rod_az; /* nrods each */
+    const bac_mobility *kernel;      /* the fluid's (the body's kernel): for the
+                                        flow, bac_flow_velocity; NULL: RPY */
 } bac_instant;
 
 bac_status bac_instant_at(const bac_scene *scene, const bac_period *p, double t,

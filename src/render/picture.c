@@ -21,6 +21,10 @@ struct bac_picture {
     bac_period period;
     bac_renderer *r;
     double half_w, half_h; /* view half extents, L_c */
+    double off_x, off_z;   /* the view's centre from the centre of mass, L_c (a held
+                              body's: the middle of what its rods sweep) */
+    int held;              /* the colony anchored above the wall: side view, the
+                              wall at z = 0, no path or arrows */
     int color_by_force;    /* rods coloured by their interface's sliding force */
 };
 typedef bac_picture panel;
@@ -36,6 +40,7 @@ static bac_status panel_init(panel *pn, const bac_scene *scene, int w, int h,
     st = bac_period_compute(scene, NULL, &pn->period, err);
     if (st)
         return st;
+    pn->held = pn->period.held;
     pn->r = bac_render_new(w, h, shaders, cmap, err);
     if (!pn->r)
         return BAC_EIO;
@@ -46,6 +51,33 @@ static bac_status panel_init(panel *pn, const bac_scene *scene, int w, int h,
 #define VIEW_MARGIN 0.04
 #define VIEW_BAR 0.07
 #define VIEW_MAX_INSTANTS 4096
+
+/* A held body's view (the anchored colony): fixed, the lab frame; what
+ * the rods sweep over the period, with a fifth of its height of fluid
+ * above and on each side, and the wall's strip below z = 0. */
+static void fit_held(bac_picture *pn, bac_body *col, double *xr)
+{
+    const bac_scene *scene = &pn->scene;
+    const int N = scene->nrods;
+    const double L = bac_body_length(col), half = 0.5 * scene->aspect;
+    double lo = INFINITY, hi = -INFINITY;
+    for (int k = 0; k < 64; k++) {
+        bac_body_rods(col, k / 64.0, xr, NULL);
+        for (int n = 0; n < N; n++) {
+            lo = fmin(lo, xr[n] - half - 0.5);
+            hi = fmax(hi, xr[n] + half + 0.5);
+        }
+    }
+    double top = col->rod_z0 + (N - 1) + 0.5; /* the top rod's surface, h */
+    double w = (hi - lo) / L, hgt = top / L, pad = 0.2 * fmax(w, hgt);
+    double z0 = -0.06 * (hgt + 2 * pad), z1 = hgt + pad; /* the wall strip below 0 */
+    double aspect = (double)bac_render_width(pn->r) / bac_render_height(pn->r);
+    double hw = fmax((0.5 * w + pad) / (1.0 - 2.0 * VIEW_BAR), 0.5 * (z1 - z0) * aspect);
+    pn->half_w = hw;
+    pn->half_h = hw / aspect;
+    pn->off_x = 0.5 * (lo + hi) / L;
+    pn->off_z = z0 + pn->half_h; /* the wall strip at the bottom of the frame */
+}
 
 bac_status bac_picture_fit(bac_picture *pn, double t_end, bac_err *err)
 {
@@ -60,6 +92,12 @@ bac_status bac_picture_fit(bac_picture *pn, double t_end, bac_err *err)
     if (!xr) {
         bac_body_free(&col);
         return bac_fail(err, BAC_ENOMEM, "render: out of memory");
+    }
+    if (pn->held) {
+        fit_held(pn, &col, xr);
+        free(xr);
+        bac_body_free(&col);
+        return BAC_OK;
     }
     const double L = bac_body_length(&col), half = 0.5 * scene->aspect;
     if (!(t_end >= 1.0))
@@ -209,6 +247,121 @@ static void panel_arrows(const panel *pn, const bac_instant *in, double arrows[8
     memcpy(arrows, a, sizeof a);
 }
 
+/* A held body's wall: the line z = 0 and hatching below it, grey. */
+#define WALL_HATCH 24
+static int wall_lines(const panel *pn, double x0, double x1, double z0, double *buf,
+                      bac_render_line *lines)
+{
+    const float grey[3] = {0.72f, 0.72f, 0.72f};
+    buf[0] = x0;
+    buf[1] = x1;
+    buf[2] = buf[3] = 0.0;
+    lines[0] = (bac_render_line){.n = 2, .x = buf, .z = buf + 2, .rgb = {grey[0], grey[1], grey[2]},
+                                 .width_px = 4.0f, .over_rods = 0};
+    double d = (x1 - x0) / WALL_HATCH, depth = fmin(-z0, d);
+    (void)pn;
+    for (int i = 0; i <= WALL_HATCH; i++) {
+        double *q = buf + 4 + 4 * i;
+        q[0] = x0 + i * d - depth;
+        q[1] = x0 + i * d;
+        q[2] = -depth;
+        q[3] = 0.0;
+        lines[1 + i] = (bac_render_line){.n = 2, .x = q, .z = q + 2,
+                                         .rgb = {grey[0], grey[1], grey[2]},
+                                         .width_px = 1.5f, .over_rods = 0};
+    }
+    return WALL_HATCH + 2;
+}
+
+/* The view of the panel around the instant's centre of mass. */
+static void panel_view(const panel *pn, const bac_instant *in, double v[4])
+{
+    double cx = in->com_x + pn->off_x, cz = in->com_z + pn->off_z;
+    v[0] = cx - pn->half_w;
+    v[1] = cx + pn->half_w;
+    v[2] = cz - pn->half_h;
+    v[3] = cz + pn->half_h;
+}
+
+/* No fluid below a wall: nodes there are still and drawn as the low end. */
+static void mask_wall(bac_field *f)
+{
+    for (int j = 0; j < f->nz; j++) {
+        if (f->z0 + j * f->dz >= 0.0)
+            continue;
+        for (int i = 0; i < f->nx; i++) {
+            size_t q = (size_t)j * f->nx + i;
+            f->ux[q] = f->uz[q] = 0.0f;
+            f->speed[q] = NAN;
+        }
+    }
+}
+
+/* Draw the field f with its streamlines, the instant's rods and, for a
+ * free colony, the path since t = 0 and the two arrows; for a held one the
+ * wall. */
+static bac_status draw_scene(panel *pn, const bac_field *f, const bac_instant *in, double t,
+                             const double v[4], bac_err *err)
+{
+    int nx = f->nx, nz = f->nz;
+    bac_streamlines sl = {0, NULL};
+    double *traj = NULL;
+    bac_render_line *lines = NULL;
+    double dsep = (v[1] - v[0]) / 28.0;
+    bac_status st = bac_streamlines_compute(f, dsep, 0.5, dsep / 4.0, 400, &sl, err);
+    if (st)
+        return st;
+    size_t ntraj = pn->held ? 4 + 4 * (WALL_HATCH + 1) : 2 * (size_t)(TRAJ_STEPS + 1);
+    traj = malloc(ntraj * sizeof *traj);
+    lines = malloc((size_t)(sl.count + WALL_HATCH + 2) * sizeof *lines);
+    if (!traj || !lines) {
+        st = bac_fail(err, BAC_ENOMEM, "render: out of memory");
+        goto done;
+    }
+    /* white streamlines under the rods, then the trajectory from t = 0 */
+    for (int i = 0; i < sl.count; i++)
+        lines[i] = (bac_render_line){.n = sl.lines[i].n, .x = sl.lines[i].x,
+                                     .z = sl.lines[i].z, .rgb = {1.0f, 1.0f, 1.0f},
+                                     .width_px = 1.2f, .over_rods = 0};
+    int nl = sl.count, narrows = 0;
+    double arrows[8];
+    if (pn->held) {
+        nl += wall_lines(pn, v[0], v[1], v[2], traj, lines + nl);
+    } else {
+        com_trajectory(&pn->period, t, NULL, traj);
+        lines[nl++] = trajectory_line(traj);
+        panel_arrows(pn, in, arrows);
+        narrows = 2;
+    }
+    float argb[6] = {0.2f, 0.9f, 0.3f, 1.0f, 0.6f, 0.1f};
+    float rod_rgb[3 * 1000];
+    const float *rgb = pn->color_by_force ? force_colours(pn, t, rod_rgb) : NULL;
+    bac_render_scene rs = {
+        .x0 = v[0], .x1 = v[1], .z0 = v[2], .z1 = v[3],
+        .field_nx = nx, .field_nz = nz, .field = f->speed, .vmin = 0.0f,
+        .vmax = speed_range(f->speed, nx * nz),
+        .nrods = in->nrods, .rod_x = in->rod_x, .rod_z = in->rod_z, .rod_ax = in->rod_ax,
+        .rod_az = in->rod_az, .rod_length = in->rod_length, .rod_radius = in->rod_radius,
+        .rod_rgb = rgb, .nlines = nl, .lines = lines,
+        .narrows = narrows, .arrow_xz = arrows, .arrow_rgb = argb,
+        .colorbar = 1, .colorbar_label = "|u| (L_c/T)",
+    };
+    st = bac_render_draw(pn->r, &rs, err);
+done:
+    free(traj);
+    free(lines);
+    bac_streamlines_free(&sl);
+    return st;
+}
+
+/* The field's node grid for a frame of the panel's size. */
+static void field_size(const panel *pn, int *nx, int *nz)
+{
+    int W = bac_render_width(pn->r), H = bac_render_height(pn->r);
+    *nx = W / 6 < 16 ? 16 : W / 6;
+    *nz = H / 6 < 16 ? 16 : H / 6;
+}
+
 /* Draw the panel's colony at time t. */
 static bac_status panel_draw(panel *pn, double t, bac_picture_times *tm, bac_err *err)
 {
@@ -217,63 +370,82 @@ static bac_status panel_draw(panel *pn, double t, bac_picture_times *tm, bac_err
     bac_status st = bac_instant_at(&pn->scene, &pn->period, t, &in, err);
     if (st)
         return st;
-    double cx = in.com_x, cz = in.com_z;
-    double x0 = cx - pn->half_w, x1 = cx + pn->half_w, z0 = cz - pn->half_h, z1 = cz + pn->half_h;
-    int W = bac_render_width(pn->r), H = bac_render_height(pn->r);
-    int nx = W / 6 < 16 ? 16 : W / 6, nz = H / 6 < 16 ? 16 : H / 6;
+    double v[4];
+    panel_view(pn, &in, v);
+    int nx, nz;
+    field_size(pn, &nx, &nz);
     bac_field f;
-    bac_streamlines sl = {0, NULL};
-    double *traj = NULL;
-    bac_render_line *lines = NULL;
-    if ((st = bac_field_new(&f, nx, nz, x0, x1, z0, z1, err)))
+    if ((st = bac_field_new(&f, nx, nz, v[0], v[1], v[2], v[3], err)))
         goto done;
     double c1 = bac_clock_seconds();
-    bac_field_compute(&f, NULL, (size_t)in.nblobs, in.pos, in.lambda, in.blob_radius, 1.0);
+    bac_field_compute(&f, in.kernel, (size_t)in.nblobs, in.pos, in.lambda, in.blob_radius, 1.0);
+    if (pn->held)
+        mask_wall(&f);
     double c2 = bac_clock_seconds();
-    double dsep = (x1 - x0) / 28.0;
-    if ((st = bac_streamlines_compute(&f, dsep, 0.5, dsep / 4.0, 400, &sl, err)))
-        goto done;
-    double c3 = bac_clock_seconds();
-    traj = malloc(2 * (size_t)(TRAJ_STEPS + 1) * sizeof *traj);
-    lines = malloc((size_t)(sl.count + 1) * sizeof *lines);
-    if (!traj || !lines) {
-        st = bac_fail(err, BAC_ENOMEM, "render: out of memory");
-        goto done;
-    }
-    /* white streamlines under the rods, then the trajectory from t = 0 */
-    com_trajectory(&pn->period, t, NULL, traj);
-    for (int i = 0; i < sl.count; i++)
-        lines[i] = (bac_render_line){.n = sl.lines[i].n, .x = sl.lines[i].x,
-                                     .z = sl.lines[i].z, .rgb = {1.0f, 1.0f, 1.0f},
-                                     .width_px = 1.2f, .over_rods = 0};
-    lines[sl.count] = trajectory_line(traj);
-    double arrows[8];
-    panel_arrows(pn, &in, arrows);
-    float argb[6] = {0.2f, 0.9f, 0.3f, 1.0f, 0.6f, 0.1f};
-    float rod_rgb[3 * 1000];
-    const float *rgb = pn->color_by_force ? force_colours(pn, t, rod_rgb) : NULL;
-    bac_render_scene rs = {
-        .x0 = x0, .x1 = x1, .z0 = z0, .z1 = z1,
-        .field_nx = nx, .field_nz = nz, .field = f.speed, .vmin = 0.0f,
-        .vmax = speed_range(f.speed, nx * nz),
-        .nrods = in.nrods, .rod_x = in.rod_x, .rod_z = in.rod_z, .rod_ax = in.rod_ax,
-        .rod_az = in.rod_az, .rod_length = in.rod_length, .rod_radius = in.rod_radius,
-        .rod_rgb = rgb, .nlines = sl.count + 1, .lines = lines,
-        .narrows = 2, .arrow_xz = arrows, .arrow_rgb = argb,
-        .colorbar = 1, .colorbar_label = "|u| (L_c/T)",
-    };
-    st = bac_render_draw(pn->r, &rs, err);
+    st = draw_scene(pn, &f, &in, t, v, err);
     if (tm) {
         tm->solve = c1 - c0;
         tm->field = c2 - c1;
-        tm->streamlines = c3 - c2;
-        tm->draw = bac_clock_seconds() - c3;
+        tm->streamlines = 0.0; /* inside the drawing now */
+        tm->draw = bac_clock_seconds() - c2;
     }
 done:
-    free(traj);
-    free(lines);
-    bac_streamlines_free(&sl);
     bac_field_free(&f);
+    bac_instant_free(&in);
+    return st;
+}
+
+bac_status bac_picture_mean_flow(bac_picture *pn, bac_err *err)
+{
+    const bac_period *p = &pn->period;
+    const int K = p->samples;
+    bac_instant in;
+    bac_status st = bac_instant_at(&pn->scene, p, 0.0, &in, err);
+    if (st)
+        return st;
+    double v[4];
+    panel_view(pn, &in, v); /* the view of t = 0: fixed for a held body */
+    int nx, nz;
+    field_size(pn, &nx, &nz);
+    bac_field f, g;
+    memset(&g, 0, sizeof g);
+    size_t nn = (size_t)nx * nz;
+    double *acc = calloc(2 * nn, sizeof *acc);
+    if (!acc) {
+        bac_instant_free(&in);
+        return bac_fail(err, BAC_ENOMEM, "render: out of memory");
+    }
+    if ((st = bac_field_new(&f, nx, nz, v[0], v[1], v[2], v[3], err)) ||
+        (st = bac_field_new(&g, nx, nz, v[0], v[1], v[2], v[3], err)))
+        goto done;
+    /* the period mean of u at every node: the samples' mean (trapezoidal,
+     * spectrally accurate for the periodic flow), each one solve */
+    for (int k = 0; k < K && !st; k++) {
+        bac_instant ik;
+        if ((st = bac_instant_at(&pn->scene, p, (double)k / K, &ik, err)))
+            break;
+        bac_field_compute(&g, ik.kernel, (size_t)ik.nblobs, ik.pos, ik.lambda, ik.blob_radius,
+                          1.0);
+        for (size_t q = 0; q < nn; q++) {
+            acc[q] += g.ux[q] / K;
+            acc[nn + q] += g.uz[q] / K;
+        }
+        bac_instant_free(&ik);
+    }
+    if (st)
+        goto done;
+    for (size_t q = 0; q < nn; q++) {
+        f.ux[q] = (float)acc[q];
+        f.uz[q] = (float)acc[nn + q];
+        f.speed[q] = (float)hypot(acc[q], acc[nn + q]);
+    }
+    if (pn->held)
+        mask_wall(&f);
+    st = draw_scene(pn, &f, &in, 0.0, v, err);
+done:
+    free(acc);
+    bac_field_free(&f);
+    bac_field_free(&g);
     bac_instant_free(&in);
     return st;
 }

@@ -11,7 +11,11 @@
  * them with the rods and two arrows (velocity, green; rotation, orange).
  * The view follows the centre of mass and holds every rod whole, clear of
  * the frame's edges and of the colour bar's column, at every instant of
- * its span (one period unless bac_picture_fit says more).
+ * its span (one period unless bac_picture_fit says more). The colony
+ * anchored above a wall (scene wall on) is drawn in side view, the lab
+ * frame fixed: the wall at the bottom (a grey line, hatched below), the
+ * flow above it from the wall kernel, no path and no arrows (it does not
+ * move).
  * Times of the last draw's stages are reported for benchmarks.
  *
  * One thread per picture (its renderer is one OpenGL context). Nothing
@@ -57,6 +61,13 @@ void bac_picture_set_half_width(bac_picture *p, double half_w);
 
 /* Draw the instant t (in T); times may be NULL. */
 bac_status bac_picture_draw(bac_picture *p, double t, bac_picture_times *times, bac_err *err);
+
+/* The period-averaged flow (MODEL.md section 10: the steady streaming of
+ * the anchored colony; any colony in its own frame would need its motion
+ * taken out, so this is for a body that does not move): the mean of the
+ * velocity over the period's samples at every node (one solve each), its
+ * speed and streamlines, the rods at t = 0. */
+bac_status bac_picture_mean_flow(bac_picture *p, bac_err *err);
 
 /* RGBA, top row first, width * height * 4; valid until the next draw. */
 const unsigned char *bac_picture_pixels(const bac_picture *p);
