@@ -49,15 +49,15 @@
  * (BAC_MOB_MATRIX_FREE); it is not translation invariant (heights matter).
  * M is symmetric for any positions, and positive definite when every blob
  * is above the wall (z > 0, so b > 0) and no two blobs share an effective
- * position (x, y, max(z, a)): tested with dense random sets at heights
- * 1e-3 a .. 6 a overlapping the wall and each other (tests/test_wall.c),
- * not proven. It is NOT positive definite for every distinct set of
- * positions with z > 0: two blobs at the same (x, y) and both below z = a
- * have the same effective position, and the damping makes their 6x6 block
- * b_i b_j-weighted copies of one 3x3 block, which is singular (and nearly
- * so when they are close). A blob at z <= 0 has b = 0: its rows are zero.
- * So no BAC_MOB_ALWAYS_SPD: the solver keeps double precision and a
- * failed Cholesky is an error with words, not a bug.
+ * position (x, y, max(z, a)): tested (dpotrf and eigenvalues) with 64
+ * random sets of 5..60 blobs at heights 1e-3 a .. 7 a, overlapping the
+ * wall and each other (tests/test_wall.c), not proven. It is NOT positive
+ * definite for every set of distinct positions with z > 0: two blobs at
+ * the same (x, y), both below z = a, have the same effective position, and
+ * the damping makes their 6x6 matrix b_i b_j times one 3x3 block, which is
+ * singular (and nearly so when they are close). A blob at z <= 0 has
+ * b = 0: its rows are zero. So no BAC_MOB_ALWAYS_SPD: the solver keeps
+ * double precision, and a failed Cholesky is an error with words.
  *
  * Units: as rpy.h (M in 1/(mu length)). Nothing here allocates or prints;
  * wall.c says when the methods use OpenMP threads.
