@@ -348,6 +348,21 @@ static void test_far_from_wall_is_rpy(void **state)
         ASSERT_ABS(px, 1.0, 1.0 / (H * H)); /* measured 2/(9H^2) */
         ASSERT_ABS(pz, 1.0, 1.0 / (H * H)); /* measured 4/(9H^2) */
     }
+    /* The self block is the pair formula with the blob's own image (wall.c):
+     * it equals the closed form of wall.h, also below a (z' = a, b = z/a). */
+    double worst = 0.0;
+    for (double z = 0.05; z < 50.0; z *= 1.7) {
+        double r[3] = {0.4, 0.3, z * a}, m[9];
+        K->pair(K, r, r, a, mu, m);
+        double H = fmax(z, 1.0), b = fmin(z, 1.0);
+        double px = b * b * (1.0 - (9.0 / H - 2.0 / pow(H, 3) + 1.0 / pow(H, 5)) / 16.0);
+        double pz = b * b * (1.0 - (9.0 / H - 4.0 / pow(H, 3) + 1.0 / pow(H, 5)) / 8.0);
+        worst = fmax(worst, fmax(fabs(m[0] / mu0 - px), fabs(m[8] / mu0 - pz)));
+        ASSERT_ABS(m[0] / mu0, px, 1e-14);
+        ASSERT_ABS(m[4] / mu0, px, 1e-14);
+        ASSERT_ABS(m[8] / mu0, pz, 1e-14);
+    }
+    print_message("self block - closed form of wall.h: worst %.1e mu_0 (tol 1e-14)\n", worst);
     /* A cloud of blobs lifted to height H: max |M_wall - M_rpy| ~ c/H mu_0,
      * c -> 9/8 (the normal self correction is the largest entry). */
     enum { N = 12, M = 3 * N };

@@ -3,14 +3,17 @@
  * 10) as a mobility kind (mobility.h): pair block, dense 3D and planar
  * assembly, matrix-free product, tracer velocity.
  *
- * One block function, wall_block(), computes M_ij for every path (pair,
- * both assemblies, the product), so they agree to the last bit. It takes
- * the effective heights and the damping product b_i b_j, which the callers
- * compute per blob (wall_blob). The Swan-Brady coefficients are written
- * without c = z_j'/(z_i' + z_j'): c e_z = (z_j'/a)/R and (1 - c) e_z =
- * (z_i'/a)/R, and every c in A..E comes with an e_z, so a pair costs two
- * square roots and two divisions (the free-space part and the image), no
- * third for c.
+ * One loop, wall_blocks(), computes the blocks M_ij for every path (pair,
+ * both assemblies, the product), CHUNK pairs at a time, so the paths agree
+ * to the last bit. Its callers give it the separations, the effective
+ * heights and the damping products b_i b_j. The Swan-Brady coefficients
+ * are written without c = z_j'/(z_i' + z_j'): c e_z = (z_j'/a)/R and
+ * (1 - c) e_z = (z_i'/a)/R, and every c in A..E comes with an e_z, so a
+ * pair costs two square roots and two divisions (the free-space part and
+ * the image), no third for c. The loop has no calls and no branches
+ * (selections by ?:), and GCC vectorises it: the 3D assembly of 2000 blobs
+ * went from 22-27 ns to 11 ns per pair (2 threads; RPY's takes 7.5 ns,
+ * `bacillaria bench --kernels`).
  *
  * Threads: the assemblies parallelise over columns with OpenMP from
  * BAC_WALL_PAR_BLOBS blobs and the product over target blobs from
@@ -43,73 +46,81 @@ static wall_k wall_constants(double a, double mu)
     return k;
 }
 
-/* Effective height z' = max(z, a) and damping b = clamp(z/a, 0, 1). */
-static inline void wall_blob(const wall_k *k, double z, double *ze, double *b)
+/* Effective height z' = max(z, a) and damping b = clamp(z/a, 0, 1), as
+ * selections (no calls), so that the loops using them vectorise. */
+static inline double wall_zeff(const wall_k *k, double z) { return z > k->a ? z : k->a; }
+
+static inline double wall_damp(const wall_k *k, double z)
 {
-    *ze = z > k->a ? z : k->a;
     double q = z * k->ia;
-    *b = q < 0.0 ? 0.0 : q > 1.0 ? 1.0 : q;
+    q = q < 0.0 ? 0.0 : q;
+    return q > 1.0 ? 1.0 : q;
 }
 
-/* M_ij (row-major, m[3p + q]) for target i and source j at horizontal
- * separation (dx, dy) = (x_i - x_j, y_i - y_j), effective heights zi, zj,
- * damping product bb = b_i b_j. Coincident effective positions get the
- * self mobility and the self wall correction. */
-static inline void wall_block(const wall_k *k, double dx, double dy, double zi, double zj,
-                              double bb, double m[9])
+/* Pairs are computed CHUNK at a time: the caller fills the separations
+ * (dx, dy) = (x_i - x_j, y_i - y_j), the effective heights zi, zj and the
+ * damping products bb = b_i b_j, and wall_blocks() turns them into the
+ * nine entries m[3p + q][t] of each M_ij (p the target's component, q the
+ * source's) in one loop without calls or branches, which GCC vectorises
+ * (-fno-math-errno -fno-trapping-math, as for rpy.c's product).
+ *
+ * Coincident effective positions (r = 0) get the RPY self mobility; the
+ * wall part needs no case of its own there: the pair formula with a blob's
+ * own image (e = z, c = 1/2, R = 2H) is the self correction of wall.h. */
+#define CHUNK 64
+
+typedef struct {
+    double dx[CHUNK], dy[CHUNK], zi[CHUNK], zj[CHUNK], bb[CHUNK];
+    double m[9][CHUNK];
+} wall_chunk;
+
+static inline void wall_blocks(const wall_k *restrict k, int len, wall_chunk *restrict c)
 {
-    double dz = zi - zj, r2 = dx * dx + dy * dy + dz * dz;
-    double r[3] = {dx, dy, dz};
-    if (r2 == 0.0) {
-        double ih = k->a / zi, ih2 = ih * ih, ih3 = ih2 * ih, ih5 = ih3 * ih2;
-        double par = k->self * (1.0 - (9.0 * ih - 2.0 * ih3 + ih5) / 16.0);
-        double nor = k->self * (1.0 - (9.0 * ih - 4.0 * ih3 + ih5) / 8.0);
-        m[0] = bb * par;
-        m[4] = bb * par;
-        m[8] = bb * nor;
-        m[1] = m[2] = m[3] = m[5] = m[6] = m[7] = 0.0;
-        return;
+    const double self = k->self, f8 = k->f8, a2 = k->a2, ia = k->ia, four_a2 = 4.0 * a2,
+                 k9 = k->k9, k3 = k->k3;
+#pragma omp simd
+    for (int t = 0; t < len; t++) {
+        double dx = c->dx[t], dy = c->dy[t], zi = c->zi[t], zj = c->zj[t], bb = c->bb[t];
+        /* free-space RPY (rpy.h) at the effective positions */
+        double dz = zi - zj, r2 = dx * dx + dy * dy + dz * dz;
+        int zero = r2 == 0.0, far = r2 > four_a2;
+        double q2 = zero ? 1.0 : r2; /* every branch stays finite */
+        double rr = sqrt(q2), ir = 1.0 / rr, ir2 = ir * ir;
+        double fq = a2 * ir2;
+        double fc1 = f8 * ir * (1.0 + (2.0 / 3.0) * fq), fc2 = f8 * ir * (1.0 - 2.0 * fq) * ir2;
+        double nc1 = self * (1.0 - k9 * rr), nc2 = self * k3 * ir;
+        double c1 = far ? fc1 : zero ? self : nc1;
+        double c2 = far ? fc2 : zero ? 0.0 : nc2;
+        /* the Swan-Brady correction, R in units of a; c e_z = hj/R,
+         * (1 - c) e_z = hi/R */
+        double hi = zi * ia, hj = zj * ia, sx = dx * ia, sy = dy * ia, sz = hi + hj;
+        double iR = 1.0 / sqrt(sx * sx + sy * sy + sz * sz);
+        double iR2 = iR * iR, iR3 = iR2 * iR, iR5 = iR3 * iR2;
+        double ex = sx * iR, ey = sy * iR, ez = sz * iR, ez2 = ez * ez;
+        double cj = hj * iR, ci = hi * iR, p = ci * cj;
+        double g3 = 1.0 - 5.0 * ez2;
+        double A = -0.25 * (3.0 * (1.0 + 2.0 * p) * iR + 2.0 * (1.0 - 3.0 * ez2) * iR3 -
+                            2.0 * g3 * iR5);
+        double B = -0.25 * (3.0 * (1.0 - 6.0 * p) * iR - 6.0 * g3 * iR3 +
+                            10.0 * (1.0 - 7.0 * ez2) * iR5);
+        double C = 0.5 * (3.0 * cj * (1.0 - 6.0 * ci * ez) * iR +
+                          ez * (-6.0 * g3 * iR3 + 10.0 * (2.0 - 7.0 * ez2) * iR5));
+        double D = 0.5 * (3.0 * cj * iR - 10.0 * ez * iR5);
+        double E = -(3.0 * cj * cj * iR + 3.0 * ez2 * iR3 + (2.0 - 15.0 * ez2) * iR5);
+        /* M = bb [c1 I + c2 r r^T + mu_0 (A I + B e e^T + C e z^T + D z e^T + E z z^T)] */
+        double s = bb * self, u = bb * c2, d = bb * c1 + s * A;
+        double sB = s * B, xz = sB * ez + s * C, zx = sB * ez + s * D;
+        double uxy = u * dx * dy + sB * ex * ey;
+        c->m[0][t] = d + u * dx * dx + sB * ex * ex;
+        c->m[1][t] = uxy;
+        c->m[2][t] = u * dx * dz + xz * ex;
+        c->m[3][t] = uxy;
+        c->m[4][t] = d + u * dy * dy + sB * ey * ey;
+        c->m[5][t] = u * dy * dz + xz * ey;
+        c->m[6][t] = u * dz * dx + zx * ex;
+        c->m[7][t] = u * dz * dy + zx * ey;
+        c->m[8][t] = d + u * dz * dz + (sB * ez + s * (C + D)) * ez + s * E;
     }
-    /* free-space RPY at the effective positions (rpy.h) */
-    double c1, c2, rr = sqrt(r2);
-    if (rr > k->two_a) {
-        double f = k->f8 / rr, q = k->a2 / r2;
-        c1 = f * (1.0 + 2.0 * q / 3.0);
-        c2 = f * (1.0 - 2.0 * q) / r2;
-    } else {
-        c1 = k->self * (1.0 - k->k9 * rr);
-        c2 = k->self * k->k3 / rr;
-    }
-    /* the Swan-Brady correction, R in units of a */
-    double hi = zi * k->ia, hj = zj * k->ia;
-    double ex = dx * k->ia, ey = dy * k->ia, sz = hi + hj;
-    double R2 = ex * ex + ey * ey + sz * sz;
-    double iR = 1.0 / sqrt(R2), iR2 = iR * iR, iR3 = iR2 * iR, iR5 = iR3 * iR2;
-    ex *= iR;
-    ey *= iR;
-    double ez = sz * iR, ez2 = ez * ez;
-    double cj = hj * iR, ci = hi * iR, p = ci * cj; /* c e_z, (1-c) e_z, c(1-c) e_z^2 */
-    double A = -0.25 * (3.0 * (1.0 + 2.0 * p) * iR + 2.0 * (1.0 - 3.0 * ez2) * iR3 -
-                        2.0 * (1.0 - 5.0 * ez2) * iR5);
-    double B = -0.25 * (3.0 * (1.0 - 6.0 * p) * iR - 6.0 * (1.0 - 5.0 * ez2) * iR3 +
-                        10.0 * (1.0 - 7.0 * ez2) * iR5);
-    double C = 0.5 * (3.0 * cj * (1.0 - 6.0 * ci * ez) * iR +
-                      ez * (-6.0 * (1.0 - 5.0 * ez2) * iR3 + 10.0 * (2.0 - 7.0 * ez2) * iR5));
-    double D = 0.5 * (3.0 * cj * iR - 10.0 * ez * iR5);
-    double E = -(3.0 * cj * cj * iR + 3.0 * ez2 * iR3 + (2.0 - 15.0 * ez2) * iR5);
-    double e[3] = {ex, ey, ez};
-    double s = bb * k->self, t = bb * c2;
-    double u1 = bb * c1 + s * A;
-    for (int pp = 0; pp < 3; pp++)
-        for (int q = 0; q < 3; q++) {
-            double w = B * e[pp] * e[q];
-            if (q == 2)
-                w += C * e[pp];
-            if (pp == 2)
-                w += D * e[q];
-            m[3 * pp + q] = (pp == q ? u1 : 0.0) + t * r[pp] * r[q] + s * w;
-        }
-    m[8] += s * E;
 }
 
 static void wall_pair(const bac_mobility *self, const double ri[3], const double rj[3],
@@ -117,110 +128,144 @@ static void wall_pair(const bac_mobility *self, const double ri[3], const double
 {
     (void)self;
     const wall_k k = wall_constants(a, mu);
-    double zi, zj, bi, bj;
-    wall_blob(&k, ri[2], &zi, &bi);
-    wall_blob(&k, rj[2], &zj, &bj);
-    wall_block(&k, ri[0] - rj[0], ri[1] - rj[1], zi, zj, bi * bj, m);
+    wall_chunk c;
+    c.dx[0] = ri[0] - rj[0];
+    c.dy[0] = ri[1] - rj[1];
+    c.zi[0] = wall_zeff(&k, ri[2]);
+    c.zj[0] = wall_zeff(&k, rj[2]);
+    c.bb[0] = wall_damp(&k, ri[2]) * wall_damp(&k, rj[2]);
+    wall_blocks(&k, 1, &c);
+    for (int e = 0; e < 9; e++)
+        m[e] = c.m[e][0];
+}
+
+/* Column block j of the lower triangle, rows i >= j: ncomp 3 (xyz, rows
+ * 3i + p of columns 3j + q) or 2 (x, z of blobs in y = 0, rows 2i + p). */
+static void assemble_column(const wall_k *k, long n, long j, const double *pos, int ncomp,
+                            double *mat, size_t ld)
+{
+    wall_chunk c;
+    const double xj = pos[3 * j], yj = ncomp == 3 ? pos[3 * j + 1] : 0.0;
+    const double zj = wall_zeff(k, pos[3 * j + 2]), bj = wall_damp(k, pos[3 * j + 2]);
+    double *col[3];
+    for (int q = 0; q < ncomp; q++)
+        col[q] = mat + (size_t)(ncomp * j + q) * ld;
+    static const int comp3[3] = {0, 1, 2}, comp2[2] = {0, 2};
+    const int *comp = ncomp == 3 ? comp3 : comp2;
+    for (long i0 = j; i0 < n; i0 += CHUNK) {
+        int len = n - i0 < CHUNK ? (int)(n - i0) : CHUNK;
+        const double *pi = pos + 3 * i0;
+        for (int t = 0; t < len; t++) {
+            c.dx[t] = pi[3 * t] - xj;
+            c.dy[t] = ncomp == 3 ? pi[3 * t + 1] - yj : 0.0;
+            c.zi[t] = wall_zeff(k, pi[3 * t + 2]);
+            c.zj[t] = zj;
+            c.bb[t] = wall_damp(k, pi[3 * t + 2]) * bj;
+        }
+        wall_blocks(k, len, &c);
+        for (int q = 0; q < ncomp; q++) {
+            const double *mq[3] = {c.m[3 * comp[0] + comp[q]], c.m[3 * comp[1] + comp[q]],
+                                   ncomp == 3 ? c.m[3 * comp[2] + comp[q]] : NULL};
+            double *out = col[q] + (size_t)ncomp * (size_t)i0;
+            int t0 = 0;
+            if (i0 == j) { /* the diagonal block: its lower triangle */
+                for (int p = q; p < ncomp; p++)
+                    out[p] = mq[p][0];
+                t0 = 1;
+            }
+            if (ncomp == 3)
+                for (int t = t0; t < len; t++) {
+                    out[3 * t] = mq[0][t];
+                    out[3 * t + 1] = mq[1][t];
+                    out[3 * t + 2] = mq[2][t];
+                }
+            else
+                for (int t = t0; t < len; t++) {
+                    out[2 * t] = mq[0][t];
+                    out[2 * t + 1] = mq[1][t];
+                }
+        }
+    }
 }
 
 static void wall_assemble(const bac_mobility *self, size_t n, const double *pos, double a,
                           double mu, double *mat, size_t ld)
 {
     (void)self;
-    const wall_k kk = wall_constants(a, mu);
+    const wall_k k = wall_constants(a, mu);
     long nn = (long)n;
 #pragma omp parallel for schedule(dynamic, 16) if (n >= BAC_WALL_PAR_BLOBS)
-    for (long j = 0; j < nn; j++) {
-        const wall_k k = kk; /* a local of the loop: kept in registers */
-        const double *rj = pos + 3 * j;
-        double zj, bj;
-        wall_blob(&k, rj[2], &zj, &bj);
-        double *c0 = mat + (size_t)(3 * j) * ld, *c1 = c0 + ld, *c2 = c1 + ld;
-        for (long i = j; i < nn; i++) {
-            const double *ri = pos + 3 * i;
-            double zi, bi, m[9];
-            wall_blob(&k, ri[2], &zi, &bi);
-            wall_block(&k, ri[0] - rj[0], ri[1] - rj[1], zi, zj, bi * bj, m);
-            size_t r = 3 * (size_t)i;
-            c0[r] = m[0];
-            c0[r + 1] = m[3];
-            c0[r + 2] = m[6];
-            if (i > j)
-                c1[r] = m[1]; /* the upper triangle of the diagonal block is left */
-            c1[r + 1] = m[4];
-            c1[r + 2] = m[7];
-            if (i > j) {
-                c2[r] = m[2];
-                c2[r + 1] = m[5];
-            }
-            c2[r + 2] = m[8];
-        }
-    }
+    for (long j = 0; j < nn; j++)
+        assemble_column(&k, nn, j, pos, 3, mat, ld);
 }
 
 static void wall_assemble_planar(const bac_mobility *self, size_t n, const double *pos,
                                  double a, double mu, double *mat, size_t ld)
 {
     (void)self;
-    const wall_k kk = wall_constants(a, mu);
+    const wall_k k = wall_constants(a, mu);
     long nn = (long)n;
 #pragma omp parallel for schedule(dynamic, 16) if (n >= BAC_WALL_PAR_BLOBS)
-    for (long j = 0; j < nn; j++) {
-        const wall_k k = kk;
-        double xj = pos[3 * j], zj, bj;
-        wall_blob(&k, pos[3 * j + 2], &zj, &bj);
-        double *colx = mat + (size_t)(2 * j) * ld, *colz = colx + ld;
-        for (long i = j; i < nn; i++) {
-            double zi, bi, m[9];
-            wall_blob(&k, pos[3 * i + 2], &zi, &bi);
-            wall_block(&k, pos[3 * i] - xj, 0.0, zi, zj, bi * bj, m);
-            colx[2 * i] = m[0];
-            colx[2 * i + 1] = m[6];
-            if (i > j)
-                colz[2 * i] = m[2];
-            colz[2 * i + 1] = m[8];
-        }
-    }
+    for (long j = 0; j < nn; j++)
+        assemble_column(&k, nn, j, pos, 2, mat, ld);
 }
 
 /* Q = M P for ncol of ld interleaved vectors, ncomp 3 (xyz) or 2 (x, z of
- * blobs taken in y = 0), from the blocks. */
+ * blobs taken in y = 0): for each target blob, the blocks of CHUNK sources
+ * at a time, then applied to every vector. */
 static void wall_apply(const bac_mobility *self, size_t n, const double *pos, double a,
                        double mu, int ncomp, int ncol, const double *P, double *Q, size_t ld)
 {
     (void)self;
     const wall_k kk = wall_constants(a, mu);
     long nn = (long)n;
-    int planar = ncomp == 2;
+    const int planar = ncomp == 2;
 #pragma omp parallel for schedule(static) if (n >= BAC_WALL_APPLY_PAR_BLOBS)
     for (long i = 0; i < nn; i++) {
-        const wall_k k = kk;
-        double *q0 = Q + (size_t)(ncomp * i) * ld;
-        for (int p = 0; p < ncomp; p++)
-            for (int c = 0; c < ncol; c++)
-                q0[(size_t)p * ld + (size_t)c] = 0.0;
-        double zi, bi;
-        wall_blob(&k, pos[3 * i + 2], &zi, &bi);
-        for (long j = 0; j < nn; j++) {
-            double zj, bj, m[9];
-            wall_blob(&k, pos[3 * j + 2], &zj, &bj);
-            double dy = planar ? 0.0 : pos[3 * i + 1] - pos[3 * j + 1];
-            wall_block(&k, pos[3 * i] - pos[3 * j], dy, zi, zj, bi * bj, m);
-            const double *p0 = P + (size_t)(ncomp * j) * ld;
-            if (planar) {
-                const double *px = p0, *pz = p0 + ld;
-                double *qx = q0, *qz = q0 + ld;
-                for (int c = 0; c < ncol; c++) {
-                    qx[c] += m[0] * px[c] + m[2] * pz[c];
-                    qz[c] += m[6] * px[c] + m[8] * pz[c];
-                }
-            } else {
-                const double *px = p0, *py = p0 + ld, *pz = py + ld;
-                double *qx = q0, *qy = q0 + ld, *qz = qy + ld;
-                for (int c = 0; c < ncol; c++) {
-                    qx[c] += m[0] * px[c] + m[1] * py[c] + m[2] * pz[c];
-                    qy[c] += m[3] * px[c] + m[4] * py[c] + m[5] * pz[c];
-                    qz[c] += m[6] * px[c] + m[7] * py[c] + m[8] * pz[c];
+        const wall_k k = kk; /* a local of the loop: kept in registers */
+        wall_chunk c;
+        double *restrict qx = Q + (size_t)(ncomp * i) * ld;
+        double *restrict qy = planar ? NULL : qx + ld;
+        double *restrict qz = qx + (size_t)(ncomp - 1) * ld;
+        for (int v = 0; v < ncol; v++) {
+            qx[v] = qz[v] = 0.0;
+            if (!planar)
+                qy[v] = 0.0;
+        }
+        const double xi = pos[3 * i], yi = planar ? 0.0 : pos[3 * i + 1];
+        const double zi = wall_zeff(&k, pos[3 * i + 2]), bi = wall_damp(&k, pos[3 * i + 2]);
+        for (long j0 = 0; j0 < nn; j0 += CHUNK) {
+            int len = nn - j0 < CHUNK ? (int)(nn - j0) : CHUNK;
+            const double *pj = pos + 3 * j0;
+            for (int t = 0; t < len; t++) {
+                c.dx[t] = xi - pj[3 * t];
+                c.dy[t] = planar ? 0.0 : yi - pj[3 * t + 1];
+                c.zi[t] = zi;
+                c.zj[t] = wall_zeff(&k, pj[3 * t + 2]);
+                c.bb[t] = bi * wall_damp(&k, pj[3 * t + 2]);
+            }
+            wall_blocks(&k, len, &c);
+            for (int t = 0; t < len; t++) {
+                const double *px = P + (size_t)(ncomp * (j0 + t)) * ld;
+                const double *pz = px + (size_t)(ncomp - 1) * ld;
+                if (planar) {
+                    double mxx = c.m[0][t], mxz = c.m[2][t], mzx = c.m[6][t], mzz = c.m[8][t];
+#pragma omp simd
+                    for (int v = 0; v < ncol; v++) {
+                        qx[v] += mxx * px[v] + mxz * pz[v];
+                        qz[v] += mzx * px[v] + mzz * pz[v];
+                    }
+                } else {
+                    const double *py = px + ld;
+                    double m0 = c.m[0][t], m1 = c.m[1][t], m2 = c.m[2][t], m3 = c.m[3][t],
+                           m4 = c.m[4][t], m5 = c.m[5][t], m6 = c.m[6][t], m7 = c.m[7][t],
+                           m8 = c.m[8][t];
+#pragma omp simd
+                    for (int v = 0; v < ncol; v++) {
+                        qx[v] += m0 * px[v] + m1 * py[v] + m2 * pz[v];
+                        qy[v] += m3 * px[v] + m4 * py[v] + m5 * pz[v];
+                        qz[v] += m6 * px[v] + m7 * py[v] + m8 * pz[v];
+                    }
                 }
             }
         }
@@ -239,8 +284,7 @@ static void wall_velocity(const bac_mobility *self, size_t n, const double *pos,
     const double h = x[2], two_a2_3 = 2.0 * k.a2 / 3.0;
     double u0 = 0.0, u1 = 0.0, u2 = 0.0;
     for (size_t j = 0; j < n; j++) {
-        double s, b;
-        wall_blob(&k, pos[3 * j + 2], &s, &b);
+        double s = wall_zeff(&k, pos[3 * j + 2]), b = wall_damp(&k, pos[3 * j + 2]);
         double l0 = b * lambda[3 * j], l1 = b * lambda[3 * j + 1], l2 = b * lambda[3 * j + 2];
         double d0 = x[0] - pos[3 * j], d1 = x[1] - pos[3 * j + 1], d2 = h - s;
         /* free space: rpy.h's blob-point formula */
