@@ -7,7 +7,9 @@
  * (|U_swim(K) - U_swim(2K)| / |U_swim(2K)|, the sampling error estimate).
  * Then the GFLOP/s of one Cholesky factorisation (m^3/3 flops) of the
  * scene's mobility, next to the machine's DGEMM rate (2 n^3 flops, n =
- * 2000) measured here, with all threads. Timings are wall clock.
+ * 2000) measured here, with all threads. Then (also alone, --kernels) the
+ * dense assembly of each mobility kernel per blob pair, the wall kernel
+ * against RPY. Timings are wall clock.
  */
 #include <cblas.h>
 #include <stddef.h>
@@ -22,6 +24,7 @@
 #include "core/bac_clock.h"
 #include "core/rpy.h"
 #include "core/solver.h"
+#include "core/wall.h"
 #include "model/body.h"
 #include "io/datapath.h"
 #include "io/output.h"
@@ -187,9 +190,66 @@ static int bench_render(void)
     return BAC_EXIT_OK;
 }
 
+/* ns per blob pair of the dense assemblies (3D and planar) of RPY and of
+ * the wall kernel, best of 7 taken in turns, for a stack of 40 rods of 50
+ * blobs above the wall (radius 1, spacing 0.9, rod n at height 1 + 2n and shifted 3n in x,
+ * as the anchored colony of MODEL.md section 10 stands): 2000 blobs,
+ * n(n+1)/2 blocks. With all threads and with one. */
+static int bench_kernels(void)
+{
+    enum { RODS = 40, PER_ROD = 50, NBLOB = RODS * PER_ROD };
+    const size_t n = NBLOB, m = 3 * n;
+    double *pos = malloc(3 * n * sizeof *pos), *A = malloc(m * m * sizeof *A);
+    if (!pos || !A) {
+        free(pos);
+        free(A);
+        return bac_cli_error("bench", BAC_ENOMEM, "no memory for the 6000 x 6000 matrix");
+    }
+    for (int r = 0; r < RODS; r++)
+        for (int b = 0; b < PER_ROD; b++) {
+            double *p = pos + 3 * (r * PER_ROD + b);
+            p[0] = 3.0 * r + 0.9 * (b - 0.5 * (PER_ROD - 1));
+            p[1] = 0.0;
+            p[2] = 1.0 + 2.0 * r;
+        }
+    const bac_mobility *kinds[2] = {&bac_mobility_rpy, &bac_mobility_wall};
+    const double pairs = 0.5 * (double)n * (double)(n + 1);
+    int all = omp_get_max_threads();
+    printf("\nkernels: dense assembly of %zu blobs (%d rods above the wall), ns per blob pair, "
+           "best of 7\n",
+           n, RODS);
+    const int team[2] = {all, 1};
+    for (int t = 0; t < (all > 1 ? 2 : 1); t++) {
+        int threads = team[t];
+        omp_set_num_threads(threads);
+        for (int planar = 0; planar < 2; planar++) {
+            double best[2] = {1e30, 1e30}, ns[2];
+            for (int r = 0; r < 7; r++) /* interleaved: both see the same load */
+                for (int k = 0; k < 2; k++) {
+                    const bac_mobility *kk = kinds[k];
+                    double t0 = bac_clock_seconds();
+                    if (planar)
+                        kk->assemble_planar(kk, n, pos, 1.0, 1.0, A, 2 * n);
+                    else
+                        kk->assemble(kk, n, pos, 1.0, 1.0, A, m);
+                    best[k] = fmin(best[k], bac_clock_seconds() - t0);
+                }
+            for (int k = 0; k < 2; k++)
+                ns[k] = 1e9 * best[k] / pairs;
+            printf("  %-6s %d thread%s  rpy %6.2f  wall %6.2f  wall/rpy %.2f\n",
+                   planar ? "planar" : "3D", threads, threads > 1 ? "s" : " ", ns[0], ns[1],
+                   ns[1] / ns[0]);
+        }
+    }
+    omp_set_num_threads(all);
+    free(pos);
+    free(A);
+    return BAC_EXIT_OK;
+}
+
 /* What bench's flags set. */
 typedef struct {
-    int quick, stability, pareto, render;
+    int quick, stability, pareto, render, kernels;
     const char *out;
 } bench_settings;
 
@@ -212,6 +272,10 @@ static const bac_opt bench_opts[] = {
      .help = "time of a 1280x720 frame for N = 16 and N = 60, split\n"
              "into solve, flow field, streamlines and drawing (mean\n"
              "of 8 frames)"},
+    {.name = "kernels", .type = BAC_OPT_FLAG, .offset = S(kernels),
+     .help = "ns per blob pair of the dense assembly, the wall\n"
+             "kernel against RPY, 2000 blobs (also at the end of\n"
+             "the default benchmark)"},
     {.name = "out", .metavar = "DIR", .type = BAC_OPT_STR, .offset = S(out),
      .def = "screenshots", .help = "where --stability and --pareto write"},
     {.name = "help", .type = BAC_OPT_HELP},
@@ -223,7 +287,8 @@ static const bac_cli_cmd bench_cmd = {
     .usage = "usage: bacillaria bench [--quick]\n"
              "       bacillaria bench --stability [--out DIR]\n"
              "       bacillaria bench --pareto [--quick] [--out DIR]\n"
-             "       bacillaria bench --render\n\n"
+             "       bacillaria bench --render\n"
+             "       bacillaria bench --kernels\n\n"
              "Times one period of the benchmark scenes (default scene, the 10-rod\n"
              "scene, and with no --quick the largest paper scene N = 60, L_r/h =\n"
              "20.85), both threading strategies where sensible, the sampling error\n"
@@ -247,6 +312,8 @@ int bac_cmd_bench(int argc, char **argv)
         return bench_render();
     if (bs.pareto)
         return bac_bench_pareto(bs.out, bs.quick);
+    if (bs.kernels)
+        return bench_kernels();
     return bench_solver(bs.quick);
 }
 
@@ -345,6 +412,8 @@ static int bench_solver(int quick)
     int st = quick ? BAC_EXIT_OK : bench_crossover(threads);
     if (!st && !quick)
         st = bench_iterative(threads);
+    if (!st)
+        st = bench_kernels();
     if (st)
         return st;
     printf("\nfactorisation rates are to be read against DGEMM %.1f GFLOP/s\n", g);

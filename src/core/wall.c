@@ -9,11 +9,14 @@
  * heights and the damping products b_i b_j. The Swan-Brady coefficients
  * are written without c = z_j'/(z_i' + z_j'): c e_z = (z_j'/a)/R and
  * (1 - c) e_z = (z_i'/a)/R, and every c in A..E comes with an e_z, so a
- * pair costs two square roots and two divisions (the free-space part and
- * the image), no third for c. The loop has no calls and no branches
- * (selections by ?:), and GCC vectorises it: the 3D assembly of 2000 blobs
- * went from 22-27 ns to 11 ns per pair (2 threads; RPY's takes 7.5 ns,
- * `bacillaria bench --kernels`).
+ * pair costs two square roots and one division (1/r and 1/R from
+ * 1/(r R)), no division for c. The loop has no calls and no branches
+ * (selections by ?:; the planar variant is folded in by always_inline),
+ * and GCC vectorises it (SSE2). Measured with `bacillaria bench --kernels`
+ * (2000 blobs, 2 threads, a shared machine): 3D assembly 22-27 ns per pair
+ * before, 11-12 ns after (RPY 7-9 ns: 1.1 to 1.5 times RPY's time); planar
+ * 10-11 ns against RPY's 4.5 ns, whose planar loop computes two
+ * coefficients where this one computes seven (2.2 to 2.4 times).
  *
  * Threads: the assemblies parallelise over columns with OpenMP from
  * BAC_WALL_PAR_BLOBS blobs and the product over target blobs from
@@ -61,7 +64,8 @@ static inline double wall_damp(const wall_k *k, double z)
  * (dx, dy) = (x_i - x_j, y_i - y_j), the effective heights zi, zj and the
  * damping products bb = b_i b_j, and wall_blocks() turns them into the
  * nine entries m[3p + q][t] of each M_ij (p the target's component, q the
- * source's) in one loop without calls or branches, which GCC vectorises
+ * source's; with planar, a constant at every call, only the x and z ones,
+ * for blobs in y = 0) in one loop without calls or branches, which GCC vectorises
  * (-fno-math-errno -fno-trapping-math, as for rpy.c's product).
  *
  * Coincident effective positions (r = 0) get the RPY self mobility; the
@@ -74,52 +78,63 @@ typedef struct {
     double m[9][CHUNK];
 } wall_chunk;
 
-static inline void wall_blocks(const wall_k *restrict k, int len, wall_chunk *restrict c)
+#if defined(__GNUC__)
+#define WALL_INLINE inline __attribute__((always_inline))
+#else
+#define WALL_INLINE inline
+#endif
+
+static WALL_INLINE void wall_blocks(const wall_k *restrict k, int len, int planar,
+                                    wall_chunk *restrict c)
 {
     const double self = k->self, f8 = k->f8, a2 = k->a2, ia = k->ia, four_a2 = 4.0 * a2,
                  k9 = k->k9, k3 = k->k3;
 #pragma omp simd
     for (int t = 0; t < len; t++) {
-        double dx = c->dx[t], dy = c->dy[t], zi = c->zi[t], zj = c->zj[t], bb = c->bb[t];
+        double dx = c->dx[t], dy = planar ? 0.0 : c->dy[t], zi = c->zi[t], zj = c->zj[t];
+        double bb = c->bb[t];
         /* free-space RPY (rpy.h) at the effective positions */
         double dz = zi - zj, r2 = dx * dx + dy * dy + dz * dz;
         int zero = r2 == 0.0, far = r2 > four_a2;
         double q2 = zero ? 1.0 : r2; /* every branch stays finite */
-        double rr = sqrt(q2), ir = 1.0 / rr, ir2 = ir * ir;
+        /* the Swan-Brady image distance, R in units of a; c e_z = hj/R,
+         * (1 - c) e_z = hi/R */
+        double hi = zi * ia, hj = zj * ia, sx = dx * ia, sy = dy * ia, sz = hi + hj;
+        double RR = sqrt(sx * sx + sy * sy + sz * sz), rr = sqrt(q2);
+        double inv = 1.0 / (rr * RR); /* one division for 1/r and 1/R */
+        double ir = inv * RR, iR = inv * rr, ir2 = ir * ir;
         double fq = a2 * ir2;
         double fc1 = f8 * ir * (1.0 + (2.0 / 3.0) * fq), fc2 = f8 * ir * (1.0 - 2.0 * fq) * ir2;
         double nc1 = self * (1.0 - k9 * rr), nc2 = self * k3 * ir;
         double c1 = far ? fc1 : zero ? self : nc1;
         double c2 = far ? fc2 : zero ? 0.0 : nc2;
-        /* the Swan-Brady correction, R in units of a; c e_z = hj/R,
-         * (1 - c) e_z = hi/R */
-        double hi = zi * ia, hj = zj * ia, sx = dx * ia, sy = dy * ia, sz = hi + hj;
-        double iR = 1.0 / sqrt(sx * sx + sy * sy + sz * sz);
-        double iR2 = iR * iR, iR3 = iR2 * iR, iR5 = iR3 * iR2;
-        double ex = sx * iR, ey = sy * iR, ez = sz * iR, ez2 = ez * ez;
+        /* the Swan-Brady correction: A..E of wall.h divided by R, in
+         * Horner form in w = 1/R^2 */
+        double w = iR * iR;
+        double ex = sx * iR, ey = sy * iR, ez = sz * iR, u2 = ez * ez;
         double cj = hj * iR, ci = hi * iR, p = ci * cj;
-        double g3 = 1.0 - 5.0 * ez2;
-        double A = -0.25 * (3.0 * (1.0 + 2.0 * p) * iR + 2.0 * (1.0 - 3.0 * ez2) * iR3 -
-                            2.0 * g3 * iR5);
-        double B = -0.25 * (3.0 * (1.0 - 6.0 * p) * iR - 6.0 * g3 * iR3 +
-                            10.0 * (1.0 - 7.0 * ez2) * iR5);
-        double C = 0.5 * (3.0 * cj * (1.0 - 6.0 * ci * ez) * iR +
-                          ez * (-6.0 * g3 * iR3 + 10.0 * (2.0 - 7.0 * ez2) * iR5));
-        double D = 0.5 * (3.0 * cj * iR - 10.0 * ez * iR5);
-        double E = -(3.0 * cj * cj * iR + 3.0 * ez2 * iR3 + (2.0 - 15.0 * ez2) * iR5);
+        double g3 = 1.0 - 5.0 * u2;
+        double A = (-0.75 - 1.5 * p) + w * ((-0.5 + 1.5 * u2) + w * (0.5 * g3));
+        double B = (-0.75 + 4.5 * p) + w * (1.5 * g3 + w * (-2.5 + 17.5 * u2));
+        double C = 1.5 * cj * (1.0 - 6.0 * ci * ez) +
+                   ez * w * (-3.0 * g3 + w * (10.0 - 35.0 * u2));
+        double D = 1.5 * cj - 5.0 * ez * w * w;
+        double E = -3.0 * cj * cj + w * (-3.0 * u2 + w * (-2.0 + 15.0 * u2));
         /* M = bb [c1 I + c2 r r^T + mu_0 (A I + B e e^T + C e z^T + D z e^T + E z z^T)] */
-        double s = bb * self, u = bb * c2, d = bb * c1 + s * A;
+        double s = bb * self * iR, u = bb * c2, d = bb * c1 + s * A;
         double sB = s * B, xz = sB * ez + s * C, zx = sB * ez + s * D;
-        double uxy = u * dx * dy + sB * ex * ey;
         c->m[0][t] = d + u * dx * dx + sB * ex * ex;
-        c->m[1][t] = uxy;
         c->m[2][t] = u * dx * dz + xz * ex;
-        c->m[3][t] = uxy;
-        c->m[4][t] = d + u * dy * dy + sB * ey * ey;
-        c->m[5][t] = u * dy * dz + xz * ey;
         c->m[6][t] = u * dz * dx + zx * ex;
-        c->m[7][t] = u * dz * dy + zx * ey;
         c->m[8][t] = d + u * dz * dz + (sB * ez + s * (C + D)) * ez + s * E;
+        if (!planar) { /* folded away: planar is a constant at every call */
+            double uxy = u * dx * dy + sB * ex * ey;
+            c->m[1][t] = uxy;
+            c->m[3][t] = uxy;
+            c->m[4][t] = d + u * dy * dy + sB * ey * ey;
+            c->m[5][t] = u * dy * dz + xz * ey;
+            c->m[7][t] = u * dz * dy + zx * ey;
+        }
     }
 }
 
@@ -134,7 +149,7 @@ static void wall_pair(const bac_mobility *self, const double ri[3], const double
     c.zi[0] = wall_zeff(&k, ri[2]);
     c.zj[0] = wall_zeff(&k, rj[2]);
     c.bb[0] = wall_damp(&k, ri[2]) * wall_damp(&k, rj[2]);
-    wall_blocks(&k, 1, &c);
+    wall_blocks(&k, 1, 0, &c);
     for (int e = 0; e < 9; e++)
         m[e] = c.m[e][0];
 }
@@ -162,7 +177,10 @@ static void assemble_column(const wall_k *k, long n, long j, const double *pos, 
             c.zj[t] = zj;
             c.bb[t] = wall_damp(k, pi[3 * t + 2]) * bj;
         }
-        wall_blocks(k, len, &c);
+        if (ncomp == 3)
+            wall_blocks(k, len, 0, &c);
+        else
+            wall_blocks(k, len, 1, &c);
         for (int q = 0; q < ncomp; q++) {
             const double *mq[3] = {c.m[3 * comp[0] + comp[q]], c.m[3 * comp[1] + comp[q]],
                                    ncomp == 3 ? c.m[3 * comp[2] + comp[q]] : NULL};
@@ -244,7 +262,10 @@ static void wall_apply(const bac_mobility *self, size_t n, const double *pos, do
                 c.zj[t] = wall_zeff(&k, pj[3 * t + 2]);
                 c.bb[t] = bi * wall_damp(&k, pj[3 * t + 2]);
             }
-            wall_blocks(&k, len, &c);
+            if (planar)
+                wall_blocks(&k, len, 1, &c);
+            else
+                wall_blocks(&k, len, 0, &c);
             for (int t = 0; t < len; t++) {
                 const double *px = P + (size_t)(ncomp * (j0 + t)) * ld;
                 const double *pz = px + (size_t)(ncomp - 1) * ld;
