@@ -3,20 +3,21 @@
  * 10) as a mobility kind (mobility.h): pair block, dense 3D and planar
  * assembly, matrix-free product, tracer velocity.
  *
- * One loop, wall_blocks(), computes the blocks M_ij for every path (pair,
+ * One function, wall_blocks(), computes the blocks M_ij for every path (pair,
  * both assemblies, the product), CHUNK pairs at a time, so the paths agree
  * to the last bit. Its callers give it the separations, the effective
  * heights and the damping products b_i b_j. The Swan-Brady coefficients
  * are written without c = z_j'/(z_i' + z_j'): c e_z = (z_j'/a)/R and
  * (1 - c) e_z = (z_i'/a)/R, and every c in A..E comes with an e_z, so a
  * pair costs two square roots and one division (1/r and 1/R from
- * 1/(r R)), no division for c. The loop has no calls and no branches
+ * 1/(r R)), no division for c. Its loops have no calls and no branches
  * (selections by ?:; the planar variant is folded in by always_inline),
- * and GCC vectorises it (SSE2). Measured with `bacillaria bench --kernels`
- * (2000 blobs, 2 threads, a shared machine): 3D assembly 22-27 ns per pair
- * before, 11-12 ns after (RPY 7-9 ns: 1.1 to 1.5 times RPY's time); planar
- * 10-11 ns against RPY's 4.5 ns, whose planar loop computes two
- * coefficients where this one computes seven (2.2 to 2.4 times).
+ * and GCC vectorises them (SSE2). Measured with `bacillaria bench --kernels`
+ * (2000 blobs, 2 threads, a shared machine): the 3D assembly took 22-27 ns
+ * per pair as a scalar loop, now 9.5-9.9 ns against RPY's 8.9-9.1 (1.05 to
+ * 1.1 times RPY's time); planar 7.6-7.7 ns against RPY's 4.65, whose
+ * planar loop computes two coefficients where this one computes seven
+ * (1.65 times).
  *
  * Threads: the assemblies parallelise over columns with OpenMP from
  * BAC_WALL_PAR_BLOBS blobs and the product over target blobs from
@@ -65,8 +66,11 @@ static inline double wall_damp(const wall_k *k, double z)
  * damping products bb = b_i b_j, and wall_blocks() turns them into the
  * nine entries m[3p + q][t] of each M_ij (p the target's component, q the
  * source's; with planar, a constant at every call, only the x and z ones,
- * for blobs in y = 0) in one loop without calls or branches, which GCC vectorises
- * (-fno-math-errno -fno-trapping-math, as for rpy.c's product).
+ * for blobs in y = 0) in two loops without calls or branches, which GCC
+ * vectorises (-fno-math-errno -fno-trapping-math, as for rpy.c's product):
+ * the first the free-space RPY coefficients and the image distance, the
+ * second the wall correction and the entries. One loop doing both needed
+ * more registers than SSE2 has: split, both assemblies got 1.2x faster.
  *
  * Coincident effective positions (r = 0) get the RPY self mobility; the
  * wall part needs no case of its own there: the pair formula with a blob's
@@ -74,8 +78,9 @@ static inline double wall_damp(const wall_k *k, double z)
 #define CHUNK 64
 
 typedef struct {
-    double dx[CHUNK], dy[CHUNK], zi[CHUNK], zj[CHUNK], bb[CHUNK];
-    double m[9][CHUNK];
+    double dx[CHUNK], dy[CHUNK], zi[CHUNK], zj[CHUNK], bb[CHUNK]; /* in */
+    double c1[CHUNK], c2[CHUNK], iR[CHUNK]; /* between the two loops */
+    double m[9][CHUNK];                     /* out */
 } wall_chunk;
 
 #if defined(__GNUC__)
@@ -97,8 +102,7 @@ static WALL_INLINE void wall_blocks(const wall_k *restrict k, int len, int plana
         double dz = zi - zj, r2 = dx * dx + dy * dy + dz * dz;
         int zero = r2 == 0.0, far = r2 > four_a2;
         double q2 = zero ? 1.0 : r2; /* every branch stays finite */
-        /* the Swan-Brady image distance, R in units of a; c e_z = hj/R,
-         * (1 - c) e_z = hi/R */
+        /* the image distance R = |x_i - x_j, y_i - y_j, z_i' + z_j'| / a */
         double hi = zi * ia, hj = zj * ia, sx = dx * ia, sy = dy * ia, sz = hi + hj;
         double RR = sqrt(sx * sx + sy * sy + sz * sz), rr = sqrt(q2);
         double inv = 1.0 / (rr * RR); /* one division for 1/r and 1/R */
@@ -108,8 +112,17 @@ static WALL_INLINE void wall_blocks(const wall_k *restrict k, int len, int plana
         double nc1 = self * (1.0 - k9 * rr), nc2 = self * k3 * ir;
         double c1 = far ? fc1 : zero ? self : nc1;
         double c2 = far ? fc2 : zero ? 0.0 : nc2;
+        c->c1[t] = bb * c1;
+        c->c2[t] = bb * c2;
+        c->iR[t] = iR;
+    }
+#pragma omp simd
+    for (int t = 0; t < len; t++) {
+        double dx = c->dx[t], dy = planar ? 0.0 : c->dy[t], zi = c->zi[t], zj = c->zj[t];
+        double bb = c->bb[t], iR = c->iR[t], dz = zi - zj;
+        double hi = zi * ia, hj = zj * ia, sx = dx * ia, sy = dy * ia, sz = hi + hj;
         /* the Swan-Brady correction: A..E of wall.h divided by R, in
-         * Horner form in w = 1/R^2 */
+         * Horner form in w = 1/R^2; c e_z = hj/R, (1 - c) e_z = hi/R */
         double w = iR * iR;
         double ex = sx * iR, ey = sy * iR, ez = sz * iR, u2 = ez * ez;
         double cj = hj * iR, ci = hi * iR, p = ci * cj;
@@ -120,8 +133,8 @@ static WALL_INLINE void wall_blocks(const wall_k *restrict k, int len, int plana
                    ez * w * (-3.0 * g3 + w * (10.0 - 35.0 * u2));
         double D = 1.5 * cj - 5.0 * ez * w * w;
         double E = -3.0 * cj * cj + w * (-3.0 * u2 + w * (-2.0 + 15.0 * u2));
-        /* M = bb [c1 I + c2 r r^T + mu_0 (A I + B e e^T + C e z^T + D z e^T + E z z^T)] */
-        double s = bb * self * iR, u = bb * c2, d = bb * c1 + s * A;
+        /* M = bb [c1 I + c2 r r^T + mu_0 (A I + B ee^T + C ez^T + D ze^T + E zz^T)] */
+        double s = bb * self * iR, u = c->c2[t], d = c->c1[t] + s * A;
         double sB = s * B, xz = sB * ez + s * C, zx = sB * ez + s * D;
         c->m[0][t] = d + u * dx * dx + sB * ex * ex;
         c->m[2][t] = u * dx * dz + xz * ex;
