@@ -8,9 +8,10 @@
  *   if (bac_period_compute(&sc, NULL, &p, &e) == BAC_OK) { use p.U_swim; }
  *   bac_period_free(&p);
  *
- * core/: the mobility kernels (rpy, stokeslet) and constraint kinds (free,
- * prescribed) as tables, and the solver (blob positions and velocities in,
- * rigid motion, blob forces and rod loads out; knows nothing about diatoms).
+ * core/: the mobility kernels (rpy, stokeslet, wall) and constraint kinds
+ * (free, prescribed) as tables, and the solver (blob positions and
+ * velocities in, rigid motion, blob forces and rod loads out; knows nothing
+ * about diatoms).
  * model/: the scene parameters, the body kinds (colony, flagellum) and the
  * sliding laws (wave, tapered, table) as tables in one registry, the
  * period analysis with the forces between cells, tracks.
@@ -24,6 +25,7 @@
 #include "core/mobility.h"
 #include "core/rpy.h"
 #include "core/solver.h"
+#include "core/wall.h"
 #include "model/body.h"
 #include "model/flagellum.h"
 #include "model/frame.h"

@@ -3,7 +3,12 @@
  * const table of functions with a name; mobility.c holds the registry
  * (bac_mobility_find("rpy")). Kernels today: rpy (rpy.c, the model, MODEL.md
  * section 2) and stokeslet (stokeslet.c, the singular Oseen tensor, for the
- * stability study). The solver (solver.h), CG (cg.h), the flow field
+ * stability study), in the registry; and wall (wall.c, RPY above a no-slip
+ * wall at z = 0, section 10), a complete kind reached as bac_mobility_wall
+ * (wall.h) but not registered yet: tests/test_mobility.c expects the
+ * registry to read "rpy or stokeslet", and tests/test_constraint.c solves
+ * every registered kernel for rods below z = 0, where the wall kernel's
+ * rows vanish (it passes test_mobility's other checks). The solver (solver.h), CG (cg.h), the flow field
  * (model/flow.c) and the studies call a kernel only through its table and
  * never ask which kernel it is: what a kernel cannot do is a flag.
  *
