@@ -314,7 +314,10 @@ static void test_iterative_needs_matrix_free(void **state)
         const bac_mobility *k = bac_mobility_at(i);
         bac_solver_set_kernel(s, k);
         bac_rigid r;
-        bac_status st = bac_solver_solve(s, N, pos, w, &r, &err);
+        double lifted[3 * N]; /* a half-space kernel's fluid is z > 0 */
+        for (int b = 0; b < 3 * N; b++)
+            lifted[b] = pos[b] + (b % 3 == 2 && (k->flags & BAC_MOB_HALF_SPACE) ? 3.0 : 0.0);
+        bac_status st = bac_solver_solve(s, N, lifted, w, &r, &err);
         if (k->flags & BAC_MOB_MATRIX_FREE) {
             assert_int_equal(st, BAC_OK);
         } else {

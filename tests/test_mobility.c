@@ -79,7 +79,7 @@ static void test_registry(void **state)
     }
     char buf[128];
     bac_mobility_names(buf, sizeof buf, ", ", " or ");
-    assert_string_equal(buf, "rpy or stokeslet");
+    assert_string_equal(buf, "rpy, stokeslet or wall");
     bac_mobility_names(buf, 6, "|", "|");
     assert_string_equal(buf, "rpy|s"); /* truncated, terminated */
 }

@@ -18,8 +18,9 @@
 #define BAC_MOB_PAR_BLOBS 1024
 
 /* The registry: one line per kernel. */
-extern const bac_mobility bac_mobility_rpy, bac_mobility_stokeslet;
-static const bac_mobility *const kinds[] = {&bac_mobility_rpy, &bac_mobility_stokeslet};
+extern const bac_mobility bac_mobility_rpy, bac_mobility_stokeslet, bac_mobility_wall;
+static const bac_mobility *const kinds[] = {&bac_mobility_rpy, &bac_mobility_stokeslet,
+                                            &bac_mobility_wall};
 
 size_t bac_mobility_count(void) { return sizeof kinds / sizeof kinds[0]; }
 

@@ -3,12 +3,9 @@
  * const table of functions with a name; mobility.c holds the registry
  * (bac_mobility_find("rpy")). Kernels today: rpy (rpy.c, the model, MODEL.md
  * section 2) and stokeslet (stokeslet.c, the singular Oseen tensor, for the
- * stability study), in the registry; and wall (wall.c, RPY above a no-slip
- * wall at z = 0, section 10), a complete kind reached as bac_mobility_wall
- * (wall.h) but not registered yet: tests/test_mobility.c expects the
- * registry to read "rpy or stokeslet", and tests/test_constraint.c solves
- * every registered kernel for rods below z = 0, where the wall kernel's
- * rows vanish (it passes test_mobility's other checks). The solver (solver.h), CG (cg.h), the flow field
+ * stability study) and wall (wall.c, RPY above a no-slip wall at z = 0,
+ * section 10: BAC_MOB_HALF_SPACE, blobs above the wall only; the anchored
+ * colony's, named by its body kind). The solver (solver.h), CG (cg.h), the flow field
  * (model/flow.c) and the studies call a kernel only through its table and
  * never ask which kernel it is: what a kernel cannot do is a flag.
  *
@@ -64,6 +61,9 @@
                                        mixed precision is allowed */
 #define BAC_MOB_MATRIX_FREE 0x8u    /* apply is provided: the iterative solver
                                        can use this kernel */
+#define BAC_MOB_HALF_SPACE 0x10u    /* the fluid is z > 0 only (a wall at z = 0):
+                                       blobs must sit above it, so only a body
+                                       placed there may use the kernel */
 
 typedef struct bac_mobility bac_mobility;
 

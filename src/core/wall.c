@@ -368,7 +368,7 @@ static void wall_velocity(const bac_mobility *self, size_t n, const double *pos,
 const bac_mobility bac_mobility_wall = {
     .name = "wall",
     .help = "RPY above a no-slip wall at z = 0 (Swan-Brady), damped below z = a",
-    .flags = BAC_MOB_KEEPS_PLANE_Y0 | BAC_MOB_MATRIX_FREE,
+    .flags = BAC_MOB_KEEPS_PLANE_Y0 | BAC_MOB_MATRIX_FREE | BAC_MOB_HALF_SPACE,
     .pair = wall_pair,
     .assemble = wall_assemble,
     .assemble_planar = wall_assemble_planar,

@@ -25,8 +25,10 @@
  * says so).
  *
  * The blobs must sit above the wall: a layout whose lowest blob centre is
- * on or below z = 0 (the rings model touching the wall at gap 0) is
- * refused, naming the height.
+ * on or below z = 0, or with two blobs one above the other both within a
+ * blob radius of the wall (the wall kernel cannot tell them apart), is
+ * refused, naming the heights. The line model (blobs on the axis, h/2 up)
+ * and the rings (inside the rod's surface) pass at every gap >= 0.
  */
 #include <math.h>
 #include <stdio.h>
@@ -42,20 +44,39 @@ static bac_status anchored_init(bac_body *self, const bac_scene *scene, bac_err 
     if (st)
         return st;
     self->rod_z0 = 0.5 + scene->wall_gap;
+    /* rod 1's blobs (the others are at least h higher) must sit above the
+     * wall, and two of them below z = a must not share (x, y): the wall
+     * kernel damps both onto one effective position, a singular matrix
+     * (src/core/wall.h) */
+    const int nb = self->layout.blobs_per_rod;
+    const double a = self->layout.blob_radius;
     double low = INFINITY;
-    for (int i = 0; i < self->layout.blobs_per_rod; i++) {
-        double rel[3];
-        bac_rod_blob(&self->layout, i, rel);
-        low = fmin(low, rel[2]);
+    for (int i = 0; i < nb; i++) {
+        double ri[3];
+        bac_rod_blob(&self->layout, i, ri);
+        double zi = self->rod_z0 + ri[2];
+        low = fmin(low, zi);
+        for (int j = 0; j < i && zi < a; j++) {
+            double rj[3];
+            bac_rod_blob(&self->layout, j, rj);
+            if (self->rod_z0 + rj[2] < a && fabs(ri[0] - rj[0]) < 1e-12 &&
+                fabs(ri[1] - rj[1]) < 1e-12) {
+                bac_sliding_free(&self->law);
+                return bac_fail(err, BAC_EINPUT,
+                                "wall: two of rod 1's blobs lie one above the other within "
+                                "a blob radius of the wall (heights %.3g and %.3g h, a = %.3g "
+                                "h), which the wall's mobility cannot tell apart: give "
+                                "--wall-gap >= %.3g",
+                                zi, self->rod_z0 + rj[2], a, a - self->rod_z0 - fmin(ri[2], rj[2]) + self->scene.wall_gap);
+            }
+        }
     }
-    low += self->rod_z0;
     if (!(low > 0.0)) {
         bac_sliding_free(&self->law);
         return bac_fail(err, BAC_EINPUT,
                         "wall: rod 1's lowest blobs would sit %.3g h above the wall, on or "
-                        "below it (the rings model touches it at gap 0): give --wall-gap > 0 "
-                        "or --rod-model line",
-                        low);
+                        "below it: give --wall-gap > %.3g",
+                        low, self->scene.wall_gap - low);
     }
     return BAC_OK;
 }

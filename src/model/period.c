@@ -754,6 +754,13 @@ bac_status bac_period_compute_body(const bac_body *body, const bac_period_opts *
                             kn, kernel->name);
         }
         kernel = need;
+    } else if (kernel && (kernel->flags & BAC_MOB_HALF_SPACE)) {
+        free(raw);
+        free(loads);
+        return bac_fail(err, BAC_EINPUT,
+                        "kernel %s: only for a body above its wall (the anchored colony, "
+                        "--wall)",
+                        kernel->name);
     }
     solve_job job = {.body = body, .K = K, .nsolve = nsolve, .nblobs = nblobs, .loads = loads,
                      .constraint = con && (con->flags & BAC_CON_RIGID_MOTION) ? NULL : con,
