@@ -249,7 +249,7 @@ static int bench_kernels(void)
 
 /* What bench's flags set. */
 typedef struct {
-    int quick, stability, pareto, render, kernels;
+    int quick, stability, pareto, render, kernels, wall;
     const char *out;
 } bench_settings;
 
@@ -276,6 +276,10 @@ static const bac_opt bench_opts[] = {
      .help = "ns per blob pair of the dense assembly, the wall\n"
              "kernel against RPY, 2000 blobs (also at the end of\n"
              "the default benchmark)"},
+    {.name = "wall", .type = BAC_OPT_FLAG, .offset = S(wall),
+     .help = "ms a period of the anchored colony (--wall) and the\n"
+             "accuracy its samples buy (also at the end of the\n"
+             "default benchmark)"},
     {.name = "out", .metavar = "DIR", .type = BAC_OPT_STR, .offset = S(out),
      .def = "screenshots", .help = "where --stability and --pareto write"},
     {.name = "help", .type = BAC_OPT_HELP},
@@ -288,7 +292,8 @@ static const bac_cli_cmd bench_cmd = {
              "       bacillaria bench --stability [--out DIR]\n"
              "       bacillaria bench --pareto [--quick] [--out DIR]\n"
              "       bacillaria bench --render\n"
-             "       bacillaria bench --kernels\n\n"
+             "       bacillaria bench --kernels\n"
+             "       bacillaria bench --wall\n\n"
              "Times one period of the benchmark scenes (default scene, the 10-rod\n"
              "scene, and with no --quick the largest paper scene N = 60, L_r/h =\n"
              "20.85), both threading strategies where sensible, the sampling error\n"
@@ -298,6 +303,7 @@ static const bac_cli_cmd bench_cmd = {
 
 /* The main benchmark: the scenes, the crossover, dense against iterative. */
 static int bench_solver(int quick);
+static int bench_wall(void);
 
 int bac_cmd_bench(int argc, char **argv)
 {
@@ -314,6 +320,8 @@ int bac_cmd_bench(int argc, char **argv)
         return bac_bench_pareto(bs.out, bs.quick);
     if (bs.kernels)
         return bench_kernels();
+    if (bs.wall)
+        return bench_wall();
     return bench_solver(bs.quick);
 }
 
@@ -391,6 +399,50 @@ static int bench_iterative(int threads)
     return BAC_EXIT_OK;
 }
 
+/* The anchored colony (--wall, MODEL.md section 10): ms a period, best of
+ * 10, and what its default samples buy against 384 (Q_mean, Q_amplitude,
+ * P_swim), for the pure sine (which pumps nothing: the half-period
+ * shortcut) and a second harmonic (the whole period). */
+static int bench_wall(void)
+{
+    printf("\nanchored colony (--wall, N 16, L_r/h 8.7, standard): best of 10\n");
+    static const char *waves[2][2] = {{"1:1:0", "0.84"}, {"1:1:0,2:0.3:0", "0.6"}};
+    for (int w = 0; w < 2; w++) {
+        bac_scene sc;
+        bac_scene_defaults(&sc);
+        sc.wall = 1;
+        bac_err err;
+        if (bac_scene_set(&sc, bac_param_find("waveform"), waves[w][0], &err) ||
+            bac_scene_set(&sc, bac_param_find("amplitude"), waves[w][1], &err))
+            return bac_cli_error("bench", BAC_EINPUT, err.msg);
+        double best = 1e30;
+        bac_period p, ref;
+        for (int r = 0; r < 10; r++) {
+            bac_status st = bac_period_compute(&sc, NULL, &p, &err);
+            if (st)
+                return bac_cli_error("bench", st, err.msg);
+            best = fmin(best, p.wall_seconds);
+            if (r < 9)
+                bac_period_free(&p);
+        }
+        bac_scene fine = sc;
+        fine.samples = 384;
+        bac_status st = bac_period_compute(&fine, NULL, &ref, &err);
+        if (st) {
+            bac_period_free(&p);
+            return bac_cli_error("bench", st, err.msg);
+        }
+        printf("  waveform %-14s alpha %s: %6.1f ms/period, K %d (%d solved); against K 384: "
+               "Q_mean %.1e of Q_amplitude, Q_amplitude %.1e, P_swim %.1e\n",
+               waves[w][0], waves[w][1], 1e3 * best, p.samples, p.solves,
+               fabs(p.Q_mean - ref.Q_mean) / ref.Q_amplitude,
+               fabs(p.Q_amplitude / ref.Q_amplitude - 1.0), fabs(p.P_swim / ref.P_swim - 1.0));
+        bac_period_free(&p);
+        bac_period_free(&ref);
+    }
+    return BAC_EXIT_OK;
+}
+
 static int bench_solver(int quick)
 {
     int threads = omp_get_max_threads();
@@ -414,6 +466,8 @@ static int bench_solver(int quick)
         st = bench_iterative(threads);
     if (!st)
         st = bench_kernels();
+    if (!st)
+        st = bench_wall();
     if (st)
         return st;
     printf("\nfactorisation rates are to be read against DGEMM %.1f GFLOP/s\n", g);
