@@ -10,6 +10,8 @@
  * - a second harmonic breaks the symmetry and pumps (measured |Q_mean| 1.55%
  *   of the amplitude at 1:1:0,2:0.3:45, alpha 0.6, N 8), and the stroke played backwards
  *   pumps the other way by as much (1e-10);
+ * - at N_lambda = 0 the stroke is reciprocal and pumps nothing, to the
+ *   sampling error (which falls with K);
  * - Q(t) = (1/(pi mu)) sum z_b lambda_b,x from the blob forces is the flux
  *   of the computed flow through half-planes x = X beside the colony,
  *   integrated numerically (the trapezoid rule after y = c sinh s,
@@ -112,6 +114,33 @@ static void test_harmonic_pumps_and_reverses(void **state)
     ASSERT_REL(a.epsilon, a.Q_mean * a.Q_mean / a.P_swim, 1e-15);
     bac_period_free(&a);
     bac_period_free(&b);
+}
+
+/* N_lambda = 0: every interface slides in phase, the shape is one number
+ * going back and forth, a reciprocal stroke: Q_mean = 0 whatever the
+ * waveform (the scallop theorem). The number computed is the sampling
+ * error, measured 2.5e-5 (K 32), 5.4e-7 (64), 3.6e-8 (128), 2.2e-8 (256)
+ * of the amplitude at N 8, preview; asserted below 1e-7 at K 256 and
+ * 1e-2 of K 32's. */
+static void test_reciprocal_pumps_nothing(void **state)
+{
+    (void)state;
+    double q[2], amp = 0.0;
+    const int K[2] = {32, 256};
+    for (int i = 0; i < 2; i++) {
+        bac_scene s = anchored("1:1:0,2:0.3:45", 0.6);
+        s.nlambda = 0.0;
+        s.samples = K[i];
+        bac_period p;
+        period(&s, 0, &p);
+        q[i] = p.Q_mean;
+        amp = p.Q_amplitude;
+        bac_period_free(&p);
+    }
+    print_message("N_lambda 0: Q_mean %.3g (K 32), %.3g (K 256) of Q_amplitude %.4f\n",
+                  q[0] / amp, q[1] / amp, amp);
+    ASSERT_ABS(q[1], 0.0, 1e-7 * amp);
+    assert_true(fabs(q[1]) < 1e-2 * fabs(q[0]));
 }
 
 /* Flux of u_x through x = X (all y, z > 0): trapezoid rule in s, t with
@@ -256,6 +285,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_sine_pumps_nothing),
         cmocka_unit_test(test_harmonic_pumps_and_reverses),
+        cmocka_unit_test(test_reciprocal_pumps_nothing),
         cmocka_unit_test(test_q_is_the_flux),
         cmocka_unit_test(test_power_balance_and_anchor),
         cmocka_unit_test(test_bad_scenes),

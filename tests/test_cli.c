@@ -648,6 +648,65 @@ static void test_flagellum(void **state)
     assert_int_equal(system(cmd), 0);
 }
 
+/* The anchored colony (issue 12): run --wall writes its own summary and
+ * time series (no path), the SI object has the flux, and every bad
+ * combination exits 2 with the words. */
+static void test_wall(void **state)
+{
+    (void)state;
+    char dir[256], sj[300], ts[300], pc[300];
+    tmpdir(dir, sizeof dir, "wall");
+    snprintf(sj, sizeof sj, "%s/summary.json", dir);
+    snprintf(ts, sizeof ts, "%s/timeseries.csv", dir);
+    snprintf(pc, sizeof pc, "%s/path.csv", dir);
+    result r;
+    run(&r, (const char *const[]){"run", "--wall", "--nrods", "6", "--quality", "preview",
+                                  "--units", "mu=1e-3,h=6e-6,period=20", "--out", dir, NULL});
+    assert_int_equal(r.status, 0);
+    assert_non_null(strstr(r.out, "anchored above a wall"));
+    assert_non_null(strstr(r.out, "Q_mean"));
+    assert_null(strstr(r.out, "U_swim"));
+    json_error_t je;
+    json_t *j = json_load_file(sj, 0, &je);
+    assert_non_null(j);
+    const char *keys[] = {"Q_mean", "Q_amplitude", "t_Q_max", "P_swim", "epsilon",
+                          "F_anchor_max", "T_anchor_max", "S_max", "wall_gap"};
+    for (size_t i = 0; i < sizeof keys / sizeof keys[0]; i++)
+        if (!json_is_number(json_object_get(j, keys[i]))) {
+            print_error("summary.json (--wall): key %s missing or not a number\n", keys[i]);
+            fail();
+        }
+    assert_true(json_is_true(json_object_get(j, "wall")));
+    assert_null(json_object_get(j, "U_swim"));
+    /* SI: the flux is L_c^3 / T, L_c = 6 h */
+    json_t *si = json_object_get(j, "si");
+    double Lc = 6 * 6e-6, q = json_number_value(json_object_get(j, "Q_amplitude"));
+    ASSERT_REL(json_number_value(json_object_get(si, "Q_amplitude_m3_s")), q * Lc * Lc * Lc / 20,
+               1e-14);
+    json_decref(j);
+    FILE *f = fopen(ts, "r");
+    assert_non_null(f);
+    char line[1024];
+    assert_non_null(fgets(line, sizeof line, f));
+    assert_string_equal(line, "t,Q,P,F_anchor_x,F_anchor_z,T_anchor\n");
+    fclose(f);
+    assert_true(access(pc, F_OK) != 0); /* nothing moves: no path */
+    BAD("cannot be anchored", "flagellum", "--wall", "--body", "flagellum");
+    BAD("wall-gap", "-1", "--wall", "--wall-gap", "-1");
+    BAD("only with the wall", "wall-gap", "--wall-gap", "1");
+    BAD("kernel wall", "--wall", "--kernel", "wall");
+    BAD("needs the wall kernel", "stokeslet", "--wall", "--kernel", "stokeslet");
+    BAD("--track", "does not move", "--wall", "--track", "no-such-track.csv");
+    BAD("--wall", "maybe", "--wall=maybe");
+    expect_bad((const char *const[]){"render", "--mean-flow", NULL}, "--mean-flow", "--wall");
+    expect_bad((const char *const[]){"render", "--wall", "--chronophotograph", NULL},
+               "--chronophotograph", "does not move");
+    expect_bad((const char *const[]){"sweep", "--wall-gap", "0,1", "--out", dir, NULL},
+               "--wall-gap", "only with the wall");
+    expect_bad((const char *const[]){"sweep", "--wall", "--optimize", "--out", dir, NULL},
+               "--optimize", "anchored");
+}
+
 static void test_help_and_version(void **state)
 {
     (void)state;
@@ -677,6 +736,7 @@ int main(void)
         cmocka_unit_test(test_track),
         cmocka_unit_test(test_unwritable_output),
         cmocka_unit_test(test_numerical_failure),
+        cmocka_unit_test(test_wall),
         cmocka_unit_test(test_help_and_version),
         cmocka_unit_test(test_render_bad_input),
         cmocka_unit_test(test_render_small_frame),
