@@ -29,6 +29,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "core/bac_err.h"
@@ -585,6 +586,14 @@ static void test_file_good(void **state)
     assert_true(s.blob_radius == 0);
     assert_true(s.blob_spacing == 0.405);
 
+    /* CR-only line ends (old Mac files) are line ends */
+    bac_scene cr;
+    bac_scene_defaults(&cr);
+    assert_int_equal(bac_scene_read_string("[scene]\rnrods = 5\raspect = 4\r", "cr.ini", &cr,
+                                           &err),
+                     BAC_OK);
+    assert_true(cr.nrods == 5 && cr.aspect == 4.0);
+
     /* Empty files and comment-only files change nothing. */
     bac_scene before = s;
     assert_int_equal(bac_scene_read_string("", "e.ini", &s, &err), BAC_OK);
@@ -601,8 +610,13 @@ typedef struct {
 
 static const file_case file_cases[] = {
     {"[scene]\nnrods = 4\nnrod = 5\n", {"scene.ini:3: unknown key 'nrod'"}},
-    {"[scene]\nnrods = 4\naspect = 5\nnrods = 1\n",
-     {"scene.ini:4: nrods must be >= 2, got 1"}},
+    {"[scene]\nnrods = 4\naspect = 5\nsamples = 1\n",
+     {"scene.ini:4: samples must be >= 2, got 1"}},
+    /* issue 13: text after a header, CR-only line ends */
+    {"[scene] nrods = 4\n", {"scene.ini:1: text after the section header"}},
+    {"[scene]\nnrods = 4\n[sliding] file = x.csv\n",
+     {"scene.ini:3: text after the section header"}},
+    {"[scene]\rnrods = 4\rsamples = 1\r", {"scene.ini:3: samples must be >= 2, got 1"}},
     {"[scene]\nnrods = 4\n\n# comment\nnrods 16\n",
      {"scene.ini:5: malformed line (expected key = value)", "nrods 16"}},
     {"# a comment\n[foo]\nnrods = 4\n",
@@ -814,8 +828,15 @@ static void test_read_file_errors(void **state)
     assert_contains(err.msg, "scene: cannot read '/nonexistent/scene.ini': "
                              "No such file");
 
-    assert_int_equal(bac_scene_read_file("/tmp", &s, &err), BAC_EIO);
-    assert_contains(err.msg, "scene: cannot read '/tmp'");
+    /* a folder, a FIFO (which would block for a writer): not regular files */
+    assert_int_equal(bac_scene_read_file("/tmp", &s, &err), BAC_EINPUT);
+    assert_contains(err.msg, "scene: '/tmp' is not a regular file");
+    char fifo[64];
+    snprintf(fifo, sizeof fifo, "/tmp/bac_scene_fifo_%d", (int)getpid());
+    assert_int_equal(mkfifo(fifo, 0600), 0);
+    assert_int_equal(bac_scene_read_file(fifo, &s, &err), BAC_EINPUT);
+    assert_contains(err.msg, "is not a regular file");
+    remove(fifo);
 
     char path[64];
     write_temp(path, "[scene]\nnrods = 4\0\n", 19);

@@ -39,6 +39,9 @@
  */
 #include <ctype.h>
 #include <errno.h>
+#include <fcntl.h>
+#include <sys/stat.h>
+#include <unistd.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -253,23 +256,26 @@ static const char *find_or_comment(const char *s, const char *end,
  * strlen(text) + 1), sets *long_line / *bad_section to the first such line
  * (0 if none) and copies that section's name, quoted, into section. */
 static void prepare(const char *text, char *out, int *long_line,
-                    int *bad_section, char *section, size_t section_size)
+                    int *bad_section, char *section, size_t section_size,
+                    int *bad_header)
 {
     const char *in = text;
     int lineno = 0;
 
     *long_line = 0;
     *bad_section = 0;
+    *bad_header = 0;
+    const int cr_only = strchr(text, '\n') == NULL;
     if ((unsigned char)in[0] == 0xEF && (unsigned char)in[1] == 0xBB &&
         (unsigned char)in[2] == 0xBF)
         in += 3;
 
     while (*in != '\0') {
         lineno++;
-        const char *eol = strchr(in, '\n');
-        const char *next = eol != NULL ? eol + 1 : in + strlen(in);
-        if (eol == NULL)
-            eol = next;
+        /* a line ends at LF (a CR before it is a blank), or in a file
+         * without any LF at a CR (old Mac files) */
+        const char *eol = in + strcspn(in, cr_only ? "\r" : "\n");
+        const char *next = *eol == '\0' ? eol : eol + 1;
 
         while (in < eol && isspace((unsigned char)*in))
             in++;
@@ -282,6 +288,12 @@ static void prepare(const char *text, char *out, int *long_line,
             if (*in == '[' && *bad_section == 0) {
                 const char *close = find_or_comment(in + 1, eol, "]");
                 if (close < eol && *close == ']') {
+                    /* after the header only blanks or a comment */
+                    const char *t = close + 1;
+                    while (t < eol && isspace((unsigned char)*t))
+                        t++;
+                    if (t < eol && *t != ';' && *t != '#' && *bad_header == 0)
+                        *bad_header = lineno;
                     size_t nlen = (size_t)(close - (in + 1));
                     if (!(nlen == 5 && strncmp(in + 1, "scene", 5) == 0) &&
                         !(nlen == 7 && strncmp(in + 1, "sliding", 7) == 0)) {
@@ -295,7 +307,7 @@ static void prepare(const char *text, char *out, int *long_line,
             memcpy(out, in, len);
             out += len;
         }
-        if (*eol == '\n')
+        if (*eol != '\0')
             *out++ = '\n';
         in = next;
     }
@@ -362,9 +374,9 @@ bac_status bac_scene_read_string(const char *text, const char *filename,
         return bac_fail(err, BAC_ENOMEM, "scene: out of memory reading '%s'",
                         fname);
 
-    int long_line, bad_section;
+    int long_line, bad_section, bad_header;
     char section[QUOTE_SIZE] = "";
-    prepare(text, copy, &long_line, &bad_section, section, sizeof section);
+    prepare(text, copy, &long_line, &bad_section, section, sizeof section, &bad_header);
 
     read_state st;
     memset(&st, 0, sizeof st);
@@ -378,8 +390,8 @@ bac_status bac_scene_read_string(const char *text, const char *filename,
     } else {
         /* The first error in line order. */
         int first = 0;
-        int cand[3] = {long_line, bad_section, ret};
-        for (int i = 0; i < 3; i++)
+        int cand[4] = {long_line, bad_section, ret, bad_header};
+        for (int i = 0; i < 4; i++)
             if (cand[i] > 0 && (first == 0 || cand[i] < first))
                 first = cand[i];
 
@@ -393,6 +405,11 @@ bac_status bac_scene_read_string(const char *text, const char *filename,
                               "%s:%d: line too long (more than %d "
                               "characters)",
                               fname, first, MAX_LINE_CHARS);
+        else if (first == bad_header)
+            status = bac_fail(err, BAC_EINPUT,
+                              "%s:%d: text after the section header (one key = value a "
+                              "line, after the header's line)",
+                              fname, first);
         else if (first == bad_section)
             status = bac_fail(err, BAC_EINPUT,
                               "%s:%d: unknown section [%s] (expected [scene] or [sliding])",
@@ -407,10 +424,26 @@ bac_status bac_scene_read_string(const char *text, const char *filename,
 bac_status bac_scene_read_file(const char *path, bac_scene *scene,
                                bac_err *err)
 {
-    FILE *f = fopen(path, "rb");
-    if (f == NULL)
+    /* opened without blocking (a FIFO would wait for a writer forever),
+     * then required to be a regular file */
+    int fd = open(path, O_RDONLY | O_NONBLOCK);
+    if (fd < 0)
         return bac_fail(err, BAC_EIO, "scene: cannot read '%s': %s", path,
                         strerror(errno));
+    struct stat sb;
+    if (fstat(fd, &sb) != 0 || !S_ISREG(sb.st_mode)) {
+        close(fd);
+        return bac_fail(err, BAC_EINPUT, "scene: '%s' is not a regular file", path);
+    }
+    int fl = fcntl(fd, F_GETFL);
+    if (fl >= 0)
+        fcntl(fd, F_SETFL, fl & ~O_NONBLOCK);
+    FILE *f = fdopen(fd, "rb");
+    if (f == NULL) {
+        int e = errno;
+        close(fd);
+        return bac_fail(err, BAC_EIO, "scene: cannot read '%s': %s", path, strerror(e));
+    }
 
     char *buf = malloc((size_t)MAX_FILE_BYTES + 2);
     if (buf == NULL) {

@@ -14,8 +14,10 @@
  * order onto the scene passed in, so its values (defaults, or earlier CLI
  * flags) persist for keys the file does not mention; a key given twice takes
  * the last value. A key outside [scene], an unknown section (even empty), an
- * unknown key, a bad value, a malformed line or a line longer than 198
- * characters is an error (BAC_EINPUT) naming file and line:
+ * unknown key, a bad value, a malformed line, text after a section header
+ * on its line, or a line longer than 198 characters is an error
+ * (BAC_EINPUT) naming file and line (lines end at LF, CR LF, or in a file
+ * without LF at CR):
  *     "scene.ini:3: unknown key 'nrod'"
  *     "scene.ini:4: nrods must be >= 2, got 1"
  * Only the first error (in line order) is reported. On any error *scene is
@@ -34,6 +36,9 @@
  * the scene then points to them and its law is "table"; a bad key or a bad
  * data file is an error as above. The data stay allocated until the
  * program exits (scenes are plain values that point to them).
+ *
+ * bac_scene_read_file reads regular files only (a folder or a FIFO, which
+ * would wait for a writer, is BAC_EINPUT) of at most 1 MiB without NUL.
  *
  * Nothing here prints. No memory is handed to the caller.
  */
