@@ -707,6 +707,95 @@ static void test_wall(void **state)
                "--optimize", "anchored");
 }
 
+/* The whole file at path into a malloc'd string (NULL if unreadable). */
+static char *slurp(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    if (!f)
+        return NULL;
+    char *buf = malloc(1 << 20);
+    size_t n = buf ? fread(buf, 1, (1 << 20) - 1, f) : 0;
+    fclose(f);
+    if (buf)
+        buf[n] = '\0';
+    return buf;
+}
+
+/* A full disk (issue 13, items 4 and 6): on a small tmpfs, a run whose
+ * results do not fit exits 2 naming the real reason, the previous result's
+ * files stay as they were, together, and no temporary file is left; and
+ * standard output that cannot be written (/dev/full) is an error, for
+ * run, calibrate and --version alike. Needs root for the mount. */
+static void test_full_disk(void **state)
+{
+    (void)state;
+    if (geteuid() != 0) {
+        print_message("test_full_disk: not root, cannot mount a tmpfs: skipped\n");
+        skip();
+    }
+    char mnt[256], out[300], sj[320], ts[320], cmd[2048];
+    tmpdir(mnt, sizeof mnt, "full");
+    snprintf(out, sizeof out, "%s/r", mnt);
+    snprintf(sj, sizeof sj, "%s/summary.json", out);
+    snprintf(ts, sizeof ts, "%s/timeseries.csv", out);
+    assert_int_equal(mkdir(mnt, 0755), 0);
+    snprintf(cmd, sizeof cmd, "mount -t tmpfs -o size=96k tmpfs '%s'", mnt);
+    assert_int_equal(system(cmd), 0);
+    result r;
+    run(&r, (const char *const[]){"run", "--nrods", "4", "--samples", "12", "--quality",
+                                  "preview", "--out", out, NULL});
+    assert_int_equal(r.status, 0);
+    char *sum0 = slurp(sj), *ts0 = slurp(ts);
+    assert_non_null(sum0);
+    assert_non_null(ts0);
+    /* fill the disk but for a few kB */
+    snprintf(cmd, sizeof cmd,
+             "dd if=/dev/zero of='%s/filler' bs=1k count=1000 2>/dev/null; "
+             "rm -f '%s/filler'; dd if=/dev/zero of='%s/filler' bs=1k count=$(( $(df -k "
+             "--output=avail '%s' | tail -1) - 6 )) 2>/dev/null; true",
+             mnt, mnt, mnt, mnt);
+    assert_int_equal(system(cmd), 0);
+    run(&r, (const char *const[]){"run", "--nrods", "12", "--samples", "64", "--quality",
+                                  "preview", "--out", out, NULL});
+    print_message("full disk: status %d, '%s'\n", r.status, r.err);
+    assert_int_equal(r.status, 2);
+    assert_non_null(strstr(r.err, "No space left on device"));
+    char *sum1 = slurp(sj), *ts1 = slurp(ts);
+    assert_non_null(sum1);
+    assert_non_null(ts1);
+    assert_string_equal(sum1, sum0); /* the old pair, whole and together */
+    assert_string_equal(ts1, ts0);
+    free(sum0);
+    free(ts0);
+    free(sum1);
+    free(ts1);
+    snprintf(cmd, sizeof cmd, "ls -A '%s' | grep -c tmp", out);
+    FILE *ls = popen(cmd, "r");
+    int ntmp = -1;
+    assert_non_null(ls);
+    assert_int_equal(fscanf(ls, "%d", &ntmp), 1);
+    pclose(ls);
+    assert_int_equal(ntmp, 0);
+    snprintf(cmd, sizeof cmd, "umount '%s' && rmdir '%s'", mnt, mnt);
+    assert_int_equal(system(cmd), 0);
+    /* standard output on a full device */
+    const char *outs[][3] = {{"run --nrods 4 --samples 12 --quality preview --format json", "run"},
+                             {"calibrate --help", "calibrate"},
+                             {"--version", "--version"}};
+    for (int i = 0; i < 3; i++) {
+        char err[300];
+        tmpdir(err, sizeof err, "stderr.txt");
+        snprintf(cmd, sizeof cmd, "'%s' %s > /dev/full 2> '%s'", bin(), outs[i][0], err);
+        int st = system(cmd);
+        char *e = slurp(err);
+        print_message("%s > /dev/full: status %d, '%s'\n", outs[i][0], WEXITSTATUS(st), e);
+        assert_true(WIFEXITED(st) && WEXITSTATUS(st) == 2);
+        assert_non_null(strstr(e, "cannot write standard output: No space left on device"));
+        free(e);
+        remove(err);
+    }
+}
+
 static void test_help_and_version(void **state)
 {
     (void)state;
@@ -737,6 +826,7 @@ int main(void)
         cmocka_unit_test(test_unwritable_output),
         cmocka_unit_test(test_numerical_failure),
         cmocka_unit_test(test_wall),
+        cmocka_unit_test(test_full_disk),
         cmocka_unit_test(test_help_and_version),
         cmocka_unit_test(test_render_bad_input),
         cmocka_unit_test(test_render_small_frame),

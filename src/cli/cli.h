@@ -21,7 +21,10 @@
 #include "model/period.h"
 #include "model/scene.h"
 
-enum { BAC_EXIT_OK = 0, BAC_EXIT_INPUT = 2, BAC_EXIT_NUMERIC = 3 };
+/* Exit statuses: 0 success; 2 bad input, or output that cannot be written
+ * (a folder, a full disk, standard output); 3 a numerical failure; 4 out
+ * of memory. */
+enum { BAC_EXIT_OK = 0, BAC_EXIT_INPUT = 2, BAC_EXIT_NUMERIC = 3, BAC_EXIT_MEMORY = 4 };
 
 /* ---- One table per command's options (STYLE.md rule 12; src/cli/cli_opts.c).
  *

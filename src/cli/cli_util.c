@@ -1,7 +1,7 @@
 /*
  * cli_util.c: what several subcommands share that is not option parsing:
- * the one-line error and its exit status (0 success, 2 bad input, 3
- * numerical failure), the command line for the record, the gnuplot runner,
+ * the one-line error and its exit status (0 success, 2 bad input or output
+ * that cannot be written, 3 numerical failure, 4 out of memory), the command line for the record, the gnuplot runner,
  * data-file lookup, the progress bar and the folder/name split of an output
  * path. It depends on no cmd_*.c file, so none depends on another through
  * it. Option tables are src/cli/cli_opts.c; scene flags src/cli/scene_flags.c.
@@ -24,6 +24,7 @@ int bac_cli_exit_status(bac_status st)
     case BAC_OK: return BAC_EXIT_OK;
     case BAC_EINPUT:
     case BAC_EIO: return BAC_EXIT_INPUT;
+    case BAC_ENOMEM: return BAC_EXIT_MEMORY;
     default: return BAC_EXIT_NUMERIC;
     }
 }

@@ -242,33 +242,40 @@ static void print_text(const bac_period *p, const bac_units *units)
 }
 
 /* Write DIR/timeseries.csv, DIR/forces.csv (bodies of rods), DIR/path.csv
- * and DIR/summary.json; 0 or the exit status. */
+ * (bodies that move) and DIR/summary.json, the files of one result
+ * together or not at all: all staged first (a full disk shows there, and
+ * then nothing is replaced), then all renamed into place. 0 or the exit
+ * status. */
 static int write_files(const char *cmd, const char *out_dir, const bac_period *p, int periods,
                        const char *summary)
 {
     bac_err err;
-    size_t len;
-    char *csv = bac_timeseries_csv(p, &len);
-    bac_status st = csv ? bac_out_write_atomic(out_dir, "timeseries.csv", csv, len, &err)
-                        : bac_fail(&err, BAC_ENOMEM, "out of memory writing the time series");
-    if (!st && p->forces) {
-        size_t flen;
-        char *fcsv = bac_forces_csv(p, &flen);
-        st = fcsv ? bac_out_write_atomic(out_dir, "forces.csv", fcsv, flen, &err)
-                  : bac_fail(&err, BAC_ENOMEM, "out of memory writing the forces");
-        free(fcsv);
-    }
-    if (!st && !p->held) { /* a held body does not move: no path */
-        size_t plen;
-        char *pcsv = bac_path_csv(p, periods, &plen);
-        st = pcsv ? bac_out_write_atomic(out_dir, "path.csv", pcsv, plen, &err)
-                  : bac_fail(&err, BAC_ENOMEM, "out of memory writing the path");
-        free(pcsv);
-    }
-    if (!st)
-        st = bac_out_write_atomic(out_dir, "summary.json", summary, strlen(summary), &err);
-    free(csv);
-    return st ? bac_cli_error(cmd, st, err.msg) : BAC_EXIT_OK;
+    bac_out_staged st[4];
+    int n = 0;
+    char *text[3] = {NULL, NULL, NULL};
+    size_t len[3] = {0, 0, 0};
+    const char *names[3] = {"timeseries.csv", "forces.csv", "path.csv"};
+    text[0] = bac_timeseries_csv(p, &len[0]);
+    if (p->forces)
+        text[1] = bac_forces_csv(p, &len[1]);
+    if (!p->held)
+        text[2] = bac_path_csv(p, periods, &len[2]);
+    bac_status s = BAC_OK;
+    if (!text[0] || (p->forces && !text[1]) || (!p->held && !text[2]))
+        s = bac_fail(&err, BAC_ENOMEM, "out of memory writing the results");
+    for (int i = 0; i < 3 && !s; i++)
+        if (text[i] && !(s = bac_out_stage(out_dir, names[i], text[i], len[i], &st[n], &err)))
+            n++;
+    if (!s && !(s = bac_out_stage(out_dir, "summary.json", summary, strlen(summary), &st[n],
+                                  &err)))
+        n++;
+    if (s)
+        bac_out_discard(st, n);
+    else
+        s = bac_out_commit(st, n, &err);
+    for (int i = 0; i < 3; i++)
+        free(text[i]);
+    return s ? bac_cli_error(cmd, s, err.msg) : BAC_EXIT_OK;
 }
 
 int bac_cmd_run(int argc, char **argv)

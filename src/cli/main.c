@@ -2,6 +2,7 @@
  * main.c: bacillaria's entry point; dispatches to one file per subcommand,
  * found in one table (which also makes the usage's list of commands).
  */
+#include <errno.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -50,6 +51,25 @@ static int dispatch(int argc, char **argv);
 
 /* With the MPI build (make MPI=1) every rank runs the same command; only
  * rank 0 speaks (the sweep spreads its rows over the others). */
+/* Everything printed must have reached standard output: a write error
+ * (a full disk, /dev/full) found at the final flush or close is an error
+ * with its reason, not a silent exit 0. */
+static int close_stdout(int argc, char **argv, int status)
+{
+    errno = 0;
+    int bad = fflush(stdout) != 0 || ferror(stdout);
+    int e = errno;
+    if (fclose(stdout) != 0 && !bad) {
+        bad = 1;
+        e = errno;
+    }
+    if (!bad)
+        return status;
+    fprintf(stderr, "bacillaria%s%s: error: cannot write standard output: %s\n",
+            argc > 1 ? " " : "", argc > 1 ? argv[1] : "", strerror(e ? e : EIO));
+    return status ? status : BAC_EXIT_INPUT;
+}
+
 int main(int argc, char **argv)
 {
 #ifdef BAC_MPI
@@ -60,11 +80,11 @@ int main(int argc, char **argv)
         if (!freopen("/dev/null", "w", stdout) || !freopen("/dev/null", "w", stderr))
             return 2;
     }
-    int st = dispatch(argc, argv);
+    int st = close_stdout(argc, argv, dispatch(argc, argv));
     MPI_Finalize();
     return st;
 #else
-    return dispatch(argc, argv);
+    return close_stdout(argc, argv, dispatch(argc, argv));
 #endif
 }
 

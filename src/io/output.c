@@ -8,6 +8,7 @@
 #include "model/track.h"
 
 #include <errno.h>
+#include <fcntl.h>
 #include <jansson.h>
 #include <math.h>
 #include <stdio.h>
@@ -86,33 +87,102 @@ bac_status bac_out_prepare_dir(const char *dir, bac_err *err)
     return BAC_OK;
 }
 
-bac_status bac_out_write_atomic(const char *dir, const char *name, const char *data,
-                                size_t len, bac_err *err)
+/* All of data to fd: 0, or -1 with errno (a short write without one is
+ * reported as ENOSPC, what it means on a local disk). */
+static int write_all(int fd, const char *data, size_t len)
 {
-    char tmp[4200], dst[4200];
-    if (snprintf(dst, sizeof dst, "%s/%s", dir, name) >= (int)sizeof dst ||
-        snprintf(tmp, sizeof tmp, "%s/.%s.tmpXXXXXX", dir, name) >= (int)sizeof tmp)
+    while (len > 0) {
+        errno = 0;
+        ssize_t w = write(fd, data, len);
+        if (w < 0 && errno == EINTR)
+            continue;
+        if (w <= 0) {
+            if (errno == 0)
+                errno = ENOSPC;
+            return -1;
+        }
+        data += w;
+        len -= (size_t)w;
+    }
+    return 0;
+}
+
+bac_status bac_out_stage(const char *dir, const char *name, const char *data, size_t len,
+                         bac_out_staged *st, bac_err *err)
+{
+    st->tmp[0] = '\0';
+    if (snprintf(st->dst, sizeof st->dst, "%s/%s", dir, name) >= (int)sizeof st->dst ||
+        snprintf(st->tmp, sizeof st->tmp, "%s/.%s.tmpXXXXXX", dir, name) >= (int)sizeof st->tmp) {
+        st->tmp[0] = '\0';
         return bac_fail(err, BAC_EIO, "output: path too long for '%s'", name);
-    int fd = mkstemp(tmp);
-    if (fd < 0)
-        return bac_fail(err, BAC_EIO, "output: cannot write to '%s': %s", dir,
-                        strerror(errno));
+    }
+    int fd = mkstemp(st->tmp);
+    if (fd < 0) {
+        int e = errno;
+        st->tmp[0] = '\0';
+        return bac_fail(err, BAC_EIO, "output: cannot write to '%s': %s", dir, strerror(e));
+    }
     mode_t um = umask(0); /* mkstemp makes 0600; give the usual 0666 & ~umask */
     umask(um);
     fchmod(fd, 0666 & ~um);
-    FILE *f = fdopen(fd, "w");
-    int ok = f && fwrite(data, 1, len, f) == len && fflush(f) == 0 && fsync(fd) == 0;
-    int e = errno;
-    if (f)
-        ok = (fclose(f) == 0) && ok;
-    else
-        close(fd);
-    if (!ok || rename(tmp, dst) != 0) {
-        e = ok ? errno : e;
-        unlink(tmp);
-        return bac_fail(err, BAC_EIO, "output: cannot write '%s': %s", dst, strerror(e));
+    int e = 0;
+    if (write_all(fd, data, len) != 0 || fsync(fd) != 0)
+        e = errno;
+    if (close(fd) != 0 && !e)
+        e = errno;
+    if (e) {
+        unlink(st->tmp);
+        st->tmp[0] = '\0';
+        return bac_fail(err, BAC_EIO, "output: cannot write '%s': %s", st->dst, strerror(e));
     }
     return BAC_OK;
+}
+
+void bac_out_discard(bac_out_staged *st, int n)
+{
+    for (int i = 0; i < n; i++)
+        if (st[i].tmp[0]) {
+            unlink(st[i].tmp);
+            st[i].tmp[0] = '\0';
+        }
+}
+
+bac_status bac_out_commit(bac_out_staged *st, int n, bac_err *err)
+{
+    for (int i = 0; i < n; i++) {
+        if (!st[i].tmp[0])
+            continue;
+        if (rename(st[i].tmp, st[i].dst) != 0) {
+            int e = errno;
+            bac_out_discard(st + i, n - i);
+            return bac_fail(err, BAC_EIO, "output: cannot write '%s': %s", st[i].dst,
+                            strerror(e));
+        }
+        st[i].tmp[0] = '\0';
+    }
+    /* the renames themselves to disk: fsync the folder (of the first) */
+    if (n > 0) {
+        char dir[sizeof st[0].dst];
+        snprintf(dir, sizeof dir, "%s", st[0].dst);
+        char *slash = strrchr(dir, '/');
+        if (slash) {
+            *slash = '\0';
+            int dfd = open(dir[0] ? dir : "/", O_RDONLY | O_DIRECTORY);
+            if (dfd >= 0) {
+                fsync(dfd);
+                close(dfd);
+            }
+        }
+    }
+    return BAC_OK;
+}
+
+bac_status bac_out_write_atomic(const char *dir, const char *name, const char *data,
+                                size_t len, bac_err *err)
+{
+    bac_out_staged st;
+    bac_status s = bac_out_stage(dir, name, data, len, &st, err);
+    return s ? s : bac_out_commit(&st, 1, err);
 }
 
 static json_t *real_or_null(double v) { return isfinite(v) ? json_real(v) : json_null(); }

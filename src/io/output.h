@@ -48,6 +48,19 @@ bac_status bac_out_prepare_dir(const char *dir, bac_err *err);
 bac_status bac_out_write_atomic(const char *dir, const char *name, const char *data,
                                 size_t len, bac_err *err);
 
+/* The files of one result together or not at all: each is staged (written
+ * whole to a temporary file beside its place, fsync'd: where a full disk
+ * shows), then all are committed (renamed into place, the folder fsync'd);
+ * if any stage fails, the caller discards the others and nothing was
+ * replaced. The error names the file and the failing call's reason. */
+typedef struct {
+    char tmp[4200], dst[4200]; /* tmp[0] == 0: nothing staged */
+} bac_out_staged;
+bac_status bac_out_stage(const char *dir, const char *name, const char *data, size_t len,
+                         bac_out_staged *st, bac_err *err);
+bac_status bac_out_commit(bac_out_staged *st, int n, bac_err *err);
+void bac_out_discard(bac_out_staged *st, int n);
+
 /* The summary as JSON text (malloc'd, caller frees), or NULL on ENOMEM. */
 char *bac_summary_json(const bac_period *p, const bac_provenance *prov);
 
