@@ -25,6 +25,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <signal.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
 #include <unistd.h>
@@ -707,6 +708,148 @@ static void test_wall(void **state)
                "--optimize", "anchored");
 }
 
+/* A fake ffmpeg on PATH (issue 13, items 1 and 7): a shell script in a
+ * folder of the test's put before the real PATH. mode "copy SRC": copy SRC
+ * to the output and exit 0 (a tool that says it succeeded); mode "sleep":
+ * touch a marker and wait. */
+static void fake_ffmpeg(const char *dir, const char *body)
+{
+    char path[512], cmd[700];
+    snprintf(cmd, sizeof cmd, "mkdir -p '%s'", dir);
+    assert_int_equal(system(cmd), 0);
+    snprintf(path, sizeof path, "%s/ffmpeg", dir);
+    FILE *f = fopen(path, "w");
+    assert_non_null(f);
+    fprintf(f, "#!/bin/sh\nfor a; do last=$a; done\n%s\n", body);
+    fclose(f);
+    assert_int_equal(chmod(path, 0755), 0);
+}
+
+/* The program with PATH = dir:PATH and args, in the background. */
+static pid_t spawn_with_path(const char *dir, const char *const *args)
+{
+    pid_t pid = fork();
+    assert_true(pid >= 0);
+    if (pid == 0) {
+        char p[4096];
+        snprintf(p, sizeof p, "%s:%s", dir, getenv("PATH") ? getenv("PATH") : "/usr/bin:/bin");
+        setenv("PATH", p, 1);
+        if (!freopen("/dev/null", "w", stdout) || !freopen("/dev/null", "w", stderr))
+            _exit(126);
+        char *argv[32];
+        int k = 0;
+        argv[k++] = (char *)bin();
+        for (; args[k - 1] && k < 31; k++)
+            argv[k] = (char *)args[k - 1];
+        argv[k] = NULL;
+        execv(argv[0], argv);
+        _exit(127);
+    }
+    return pid;
+}
+
+/* Any .bacillaria-frames-* folder left in dir? */
+static int frames_left(const char *dir)
+{
+    char cmd[600];
+    snprintf(cmd, sizeof cmd, "ls -A '%s' | grep -q bacillaria-frames", dir);
+    return system(cmd) == 0;
+}
+
+static void test_movie_verified_and_cleaned(void **state)
+{
+    (void)state;
+    char fake[256], out[300], src[300], cmd[1200], base[256];
+    tmpdir(base, sizeof base, "movie");
+    tmpdir(fake, sizeof fake, "movie/bin");
+    snprintf(out, sizeof out, "%s/m.mp4", base);
+    snprintf(src, sizeof src, "%s/src.mp4", base);
+    snprintf(cmd, sizeof cmd, "mkdir -p '%s'", base);
+    assert_int_equal(system(cmd), 0);
+    write_file(out, "the old movie\n");
+    /* what ffmpeg "made", exit 0 each time: text; a cut-off MP4 (ftyp, then
+     * a moov box that claims 1000 bytes with 8 there); an MP4 without its
+     * index (ftyp and mdat, no moov) */
+    static const unsigned char ftyp[16] = {0, 0, 0, 16, 'f', 't', 'y', 'p',
+                                           'i', 's', 'o', 'm', 0, 0, 2, 0};
+    static const unsigned char cut[8] = {0, 0, 3, 0xe8, 'm', 'o', 'o', 'v'};
+    static const unsigned char mdat[16] = {0, 0, 0, 16, 'm', 'd', 'a', 't', 1, 2, 3, 4, 5, 6, 7, 8};
+    const char *why[3] = {"not an MP4", "cut off", "no index"};
+    for (int c = 0; c < 3; c++) {
+        FILE *f = fopen(src, "wb");
+        assert_non_null(f);
+        if (c == 0)
+            fputs("not a movie\n", f);
+        else {
+            fwrite(ftyp, 1, sizeof ftyp, f);
+            fwrite(c == 1 ? cut : mdat, 1, c == 1 ? sizeof cut : sizeof mdat, f);
+        }
+        fclose(f);
+        char body[400];
+        snprintf(body, sizeof body, "cp '%s' \"$last\"; exit 0", src);
+        fake_ffmpeg(fake, body);
+        pid_t pid = spawn_with_path(fake, (const char *const[]){"movie", "--frames", "2",
+                                                                "--size", "64x48", "--quality",
+                                                                "preview", "--out", out, NULL});
+        int st;
+        waitpid(pid, &st, 0);
+        assert_true(WIFEXITED(st) && WEXITSTATUS(st) == 2);
+        assert_true(file_equals(out, "the old movie\n")); /* not replaced */
+        assert_false(frames_left(base));
+        print_message("fake ffmpeg case %d (%s): refused, the old movie kept\n", c, why[c]);
+    }
+    /* the message says why: run once more in the foreground for stderr */
+    {
+        char line[1600];
+        snprintf(line, sizeof line,
+                 "PATH='%s':\"$PATH\" '%s' movie --frames 2 --size 64x48 --quality preview "
+                 "--out '%s' 2>&1 | grep -q 'no index'",
+                 fake, bin(), out);
+        assert_int_equal(system(line), 0);
+    }
+    /* every signal that ends the program removes the frames: while frames
+     * are drawn (SIGINT, SIGTERM, SIGHUP, SIGQUIT), and while ffmpeg runs
+     * (which is stopped too) */
+    char marker[320];
+    snprintf(marker, sizeof marker, "%s/ffmpeg-started", base);
+    char body[400];
+    snprintf(body, sizeof body, "touch '%s'; sleep 30; exit 0", marker);
+    fake_ffmpeg(fake, body);
+    const int sigs[4] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT};
+    for (int i = 0; i < 5; i++) {
+        remove(marker);
+        int frames = i < 4 ? 400 : 3;
+        char fr[16];
+        snprintf(fr, sizeof fr, "%d", frames);
+        pid_t pid = spawn_with_path(fake, (const char *const[]){"movie", "--frames", fr, "--size",
+                                                                "64x48", "--quality", "preview",
+                                                                "--out", out, NULL});
+        /* wait for frames on disk (or ffmpeg started), at most 30 s */
+        for (int t = 0; t < 300; t++) {
+            usleep(100000);
+            if (i < 4 ? frames_left(base) : access(marker, F_OK) == 0)
+                break;
+        }
+        usleep(300000);
+        int sig = i < 4 ? sigs[i] : SIGTERM;
+        kill(pid, sig);
+        int st;
+        waitpid(pid, &st, 0);
+        print_message("movie killed by signal %d %s: %s, frames left: %s\n", sig,
+                      i < 4 ? "while drawing" : "while ffmpeg ran",
+                      WIFSIGNALED(st) ? "died of it" : "exited", frames_left(base) ? "yes" : "no");
+        assert_true(WIFSIGNALED(st) && WTERMSIG(st) == sig);
+        assert_false(frames_left(base));
+        assert_true(file_equals(out, "the old movie\n"));
+    }
+    snprintf(cmd, sizeof cmd, "pkill -f 'sleep 30' ; rm -rf '%s'", base);
+    assert_true(system(cmd) >= 0);
+    expect_bad((const char *const[]){"movie", "--out", "/tmp/bac_dir_out/", NULL}, "--out",
+               "is a folder");
+    assert_true(access("/tmp/bac_dir_out", F_OK) != 0); /* nothing made */
+    expect_bad((const char *const[]){"movie", "--out", "/tmp/x.avi", NULL}, "--out", "FILE.mp4");
+}
+
 /* The whole file at path into a malloc'd string (NULL if unreadable). */
 static char *slurp(const char *path)
 {
@@ -826,6 +969,7 @@ int main(void)
         cmocka_unit_test(test_unwritable_output),
         cmocka_unit_test(test_numerical_failure),
         cmocka_unit_test(test_wall),
+        cmocka_unit_test(test_movie_verified_and_cleaned),
         cmocka_unit_test(test_full_disk),
         cmocka_unit_test(test_help_and_version),
         cmocka_unit_test(test_render_bad_input),

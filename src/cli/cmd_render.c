@@ -30,6 +30,7 @@
 #include <stddef.h>
 #include <limits.h>
 #include <math.h>
+#include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -41,6 +42,7 @@
 #include "model/body.h"
 #include "core/bac_clock.h"
 #include "io/output.h"
+#include "io/mp4_check.h"
 #include "io/png.h"
 #include "model/period.h"
 #include "render/picture.h"
@@ -198,8 +200,8 @@ static const bac_cli_cmd movie_cmd = {
     .scene = BAC_CLI_SCENE_UNLISTED,
     .opts = movie_table};
 
-/* ffmpeg on PATH? */
-static int have_ffmpeg(void)
+/* A program on PATH? */
+static int on_path(const char *prog)
 {
     const char *path = getenv("PATH");
     if (!path)
@@ -207,7 +209,7 @@ static int have_ffmpeg(void)
     char buf[PATH_MAX];
     for (const char *p = path; *p;) {
         size_t l = strcspn(p, ":");
-        snprintf(buf, sizeof buf, "%.*s/ffmpeg", (int)l, p);
+        snprintf(buf, sizeof buf, "%.*s/%s", (int)l, p, prog);
         if (access(buf, X_OK) == 0)
             return 1;
         p += l;
@@ -215,6 +217,54 @@ static int have_ffmpeg(void)
             p++;
     }
     return 0;
+}
+
+static int have_ffmpeg(void) { return on_path("ffmpeg"); }
+
+/* The child running now (ffmpeg, ffprobe), for the signal handler. */
+static volatile pid_t child_pid;
+
+/* ffprobe's count of the video frames of path and their size: 0, or -1 if
+ * it could not be run or said nothing usable. */
+static int probe_frames(const char *path, long *frames, long *w, long *h)
+{
+    int fd[2];
+    if (pipe(fd) != 0)
+        return -1;
+    pid_t pid = fork();
+    if (pid < 0) {
+        close(fd[0]);
+        close(fd[1]);
+        return -1;
+    }
+    if (pid == 0) {
+        dup2(fd[1], 1);
+        close(fd[0]);
+        close(fd[1]);
+        execlp("ffprobe", "ffprobe", "-v", "error", "-select_streams", "v:0", "-count_packets",
+               "-show_entries", "stream=width,height,nb_read_packets", "-of",
+               "default=noprint_wrappers=1", path, (char *)NULL);
+        _exit(127);
+    }
+    child_pid = pid;
+    close(fd[1]);
+    char buf[512];
+    size_t n = 0;
+    ssize_t r;
+    while (n + 1 < sizeof buf && (r = read(fd[0], buf + n, sizeof buf - 1 - n)) > 0)
+        n += (size_t)r;
+    buf[n] = '\0';
+    close(fd[0]);
+    int status;
+    waitpid(pid, &status, 0);
+    child_pid = 0;
+    *frames = *w = *h = -1;
+    for (char *line = strtok(buf, "\n"); line; line = strtok(NULL, "\n")) {
+        sscanf(line, "width=%ld", w);
+        sscanf(line, "height=%ld", h);
+        sscanf(line, "nb_read_packets=%ld", frames);
+    }
+    return WIFEXITED(status) && WEXITSTATUS(status) == 0 && *frames >= 0 ? 0 : -1;
 }
 
 static int run_ffmpeg(const char *dir, const char *out_tmp)
@@ -230,10 +280,69 @@ static int run_ffmpeg(const char *dir, const char *out_tmp)
                "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-f", "mp4", out_tmp, (char *)NULL);
         _exit(127);
     }
+    child_pid = pid;
     int status;
-    if (waitpid(pid, &status, 0) < 0)
+    pid_t w;
+    while ((w = waitpid(pid, &status, 0)) < 0 && errno == EINTR)
+        ;
+    child_pid = 0;
+    if (w < 0)
         return -1;
     return WIFEXITED(status) ? WEXITSTATUS(status) : -1;
+}
+
+/* A movie's temporary frames are removed on every signal that ends the
+ * program (SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE): the handler stops a
+ * running ffmpeg, unlinks the frames and the partial movie, removes the
+ * folder and dies of the signal. Only async-signal-safe calls; the paths
+ * are built by hand from a prefix made before. */
+static char sig_prefix[PATH_MAX + 96]; /* "TMPDIR/frame_" */
+static char sig_movie[PATH_MAX + 96];  /* "TMPDIR/movie.mp4" */
+static char sig_dir[PATH_MAX + 64];
+static volatile int sig_frames;        /* frames that may exist */
+
+static void movie_signal(int sig)
+{
+    pid_t c = child_pid;
+    if (c > 0) {
+        kill(c, SIGTERM);
+        waitpid(c, NULL, 0);
+    }
+    char path[sizeof sig_prefix + 16];
+    size_t pl = strlen(sig_prefix);
+    memcpy(path, sig_prefix, pl);
+    for (int k = 0; k <= sig_frames; k++) {
+        char d[8];
+        int v = k;
+        for (int i = 4; i >= 0; i--) {
+            d[i] = (char)('0' + v % 10);
+            v /= 10;
+        }
+        memcpy(path + pl, d, 5);
+        memcpy(path + pl + 5, ".png", 5);
+        unlink(path);
+    }
+    unlink(sig_movie);
+    rmdir(sig_dir);
+    signal(sig, SIG_DFL);
+    raise(sig);
+}
+
+static void movie_cleanup_on_signals(const char *tmpdir, int frames)
+{
+    snprintf(sig_prefix, sizeof sig_prefix, "%s/frame_", tmpdir);
+    snprintf(sig_movie, sizeof sig_movie, "%s/movie.mp4", tmpdir);
+    snprintf(sig_dir, sizeof sig_dir, "%s", tmpdir);
+    sig_frames = frames;
+    struct sigaction sa;
+    memset(&sa, 0, sizeof sa);
+    sa.sa_handler = movie_signal;
+    sigemptyset(&sa.sa_mask);
+    const int sigs[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE};
+    for (size_t i = 0; i < sizeof sigs / sizeof sigs[0]; i++)
+        sigaddset(&sa.sa_mask, sigs[i]);
+    for (size_t i = 0; i < sizeof sigs / sizeof sigs[0]; i++)
+        sigaction(sigs[i], &sa, NULL);
 }
 
 /* One render or movie: its options, the pictures and where they go. */
@@ -261,6 +370,20 @@ static int prepare_output(render_job *j)
     }
     if (!j->out)
         return bac_cli_error(j->cmd, BAC_EINPUT, "--out FILE.mp4 is required");
+    size_t ol = strlen(j->out);
+    struct stat sb;
+    if (ol == 0 || j->out[ol - 1] == '/' || (stat(j->out, &sb) == 0 && S_ISDIR(sb.st_mode))) {
+        char msg[PATH_MAX + 96];
+        snprintf(msg, sizeof msg, "--out '%s' is a folder: give the movie's file, FILE.mp4",
+                 j->out);
+        return bac_cli_error(j->cmd, BAC_EINPUT, msg);
+    }
+    if (ol < 4 || strcmp(j->out + ol - 4, ".mp4") != 0) {
+        char msg[PATH_MAX + 96];
+        snprintf(msg, sizeof msg, "--out '%s': a movie is H.264 in MP4, name it FILE.mp4",
+                 j->out);
+        return bac_cli_error(j->cmd, BAC_EINPUT, msg);
+    }
     if (!have_ffmpeg())
         return bac_cli_error(j->cmd, BAC_EINPUT,
                              "ffmpeg not found on PATH (Debian package ffmpeg)");
@@ -274,6 +397,7 @@ static int prepare_output(render_job *j)
         j->tmpdir[0] = '\0';
         return bac_cli_error(j->cmd, BAC_EINPUT, msg);
     }
+    movie_cleanup_on_signals(j->tmpdir, j->o.frames * j->o.periods);
     return BAC_EXIT_OK;
 }
 
@@ -370,7 +494,11 @@ static int draw_frames(render_job *j, int total, double *t_draw)
             snprintf(path, sizeof path, "%s/frame.png", j->dir);
         else
             snprintf(path, sizeof path, "%s/frame_%05d.png", j->movie ? j->tmpdir : j->dir, k);
-        if ((st = bac_png_write_rgba(path, j->W, j->H, j->img, &err)))
+        /* a movie's frames go to its private folder by their names alone
+         * (what the signal handler removes); render's frames atomically */
+        st = j->movie ? bac_png_write_rgba_in_place(path, j->W, j->H, j->img, &err)
+                      : bac_png_write_rgba(path, j->W, j->H, j->img, &err);
+        if (st)
             return bac_cli_error(j->cmd, BAC_EINPUT, err.msg);
         double el = bac_clock_seconds() - t0, left = el * (total - k - 1) / (k + 1);
         char tail[64];
@@ -387,7 +515,26 @@ static int make_movie(render_job *j)
     snprintf(tmp, sizeof tmp, "%s/movie.mp4", j->tmpdir);
     int rc = run_ffmpeg(j->tmpdir, tmp);
     if (rc != 0) {
-        snprintf(msg, sizeof msg, "ffmpeg failed (status %d) making '%s'", rc, j->out);
+        snprintf(msg, sizeof msg, "ffmpeg failed (status %d) making '%s'; nothing replaced", rc,
+                 j->out);
+        return bac_cli_error(j->cmd, BAC_EIO, msg);
+    }
+    /* what ffmpeg wrote, checked before it replaces anything: a whole MP4
+     * (it can exit 0 after a late write error), and with ffprobe the
+     * frames counted */
+    char why[256];
+    if (!bac_mp4_whole(tmp, why, sizeof why)) {
+        snprintf(msg, sizeof msg, "ffmpeg exited 0 but its movie is broken (%s); '%s' not "
+                 "replaced", why, j->out);
+        return bac_cli_error(j->cmd, BAC_EIO, msg);
+    }
+    long nf, fw, fh;
+    int total = j->o.frames * j->o.periods;
+    if (on_path("ffprobe") && probe_frames(tmp, &nf, &fw, &fh) == 0 &&
+        (nf != total || fw != j->W + (j->W & 1) || fh != j->H + (j->H & 1))) {
+        snprintf(msg, sizeof msg, "ffmpeg's movie has %ld frames of %ldx%ld, want %d of %dx%d; "
+                 "'%s' not replaced", nf, fw, fh, total, j->W + (j->W & 1), j->H + (j->H & 1),
+                 j->out);
         return bac_cli_error(j->cmd, BAC_EIO, msg);
     }
     if (rename(tmp, j->out) != 0) {

@@ -138,6 +138,18 @@ bac_status bac_out_stage(const char *dir, const char *name, const char *data, si
     return BAC_OK;
 }
 
+bac_status bac_out_write_plain(const char *path, const char *data, size_t len, bac_err *err)
+{
+    int fd = open(path, O_WRONLY | O_CREAT | O_TRUNC, 0666);
+    if (fd < 0)
+        return bac_fail(err, BAC_EIO, "output: cannot write '%s': %s", path, strerror(errno));
+    int e = write_all(fd, data, len) != 0 ? errno : 0;
+    if (close(fd) != 0 && !e)
+        e = errno;
+    return e ? bac_fail(err, BAC_EIO, "output: cannot write '%s': %s", path, strerror(e))
+             : BAC_OK;
+}
+
 void bac_out_discard(bac_out_staged *st, int n)
 {
     for (int i = 0; i < n; i++)

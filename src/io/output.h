@@ -61,6 +61,9 @@ bac_status bac_out_stage(const char *dir, const char *name, const char *data, si
 bac_status bac_out_commit(bac_out_staged *st, int n, bac_err *err);
 void bac_out_discard(bac_out_staged *st, int n);
 
+/* len bytes to path directly (no temporary file): for private files only. */
+bac_status bac_out_write_plain(const char *path, const char *data, size_t len, bac_err *err);
+
 /* The summary as JSON text (malloc'd, caller frees), or NULL on ENOMEM. */
 char *bac_summary_json(const bac_period *p, const bac_provenance *prov);
 

@@ -85,8 +85,8 @@ static int encode(png_mem *m, int width, int height, const unsigned char *rgba)
     return 0;
 }
 
-bac_status bac_png_write_rgba(const char *path, int width, int height,
-                              const unsigned char *rgba, bac_err *err)
+static bac_status write_png(const char *path, int width, int height, const unsigned char *rgba,
+                            int in_place, bac_err *err)
 {
     if (!path || !*path)
         return bac_fail(err, BAC_EINPUT, "png: empty file name");
@@ -118,9 +118,22 @@ bac_status bac_png_write_rgba(const char *path, int width, int height,
             return bac_fail(err, BAC_ENOMEM, "png: out of memory encoding '%s'", path);
         return bac_fail(err, BAC_EIO, "png: cannot encode '%s': %s", path, m.msg);
     }
-    bac_status st = bac_out_write_atomic(dir, name, (const char *)m.data, m.len, err);
+    bac_status st = in_place ? bac_out_write_plain(path, (const char *)m.data, m.len, err)
+                             : bac_out_write_atomic(dir, name, (const char *)m.data, m.len, err);
     free(m.data);
     return st;
+}
+
+bac_status bac_png_write_rgba(const char *path, int width, int height,
+                              const unsigned char *rgba, bac_err *err)
+{
+    return write_png(path, width, height, rgba, 0, err);
+}
+
+bac_status bac_png_write_rgba_in_place(const char *path, int width, int height,
+                                       const unsigned char *rgba, bac_err *err)
+{
+    return write_png(path, width, height, rgba, 1, err);
 }
 
 /* Decode f into *out; 0 on success (see encode for why a function). */

@@ -21,6 +21,12 @@
 bac_status bac_png_write_rgba(const char *path, int width, int height,
                               const unsigned char *rgba, bac_err *err);
 
+/* The same written straight to path, no temporary file beside it: for
+ * files in a private folder that nothing reads before they are whole (a
+ * movie's frames, whose names alone then say what to remove). */
+bac_status bac_png_write_rgba_in_place(const char *path, int width, int height,
+                                       const unsigned char *rgba, bac_err *err);
+
 /* Read path into *rgba (malloc'd, caller frees) and its size into *width,
  * *height. BAC_EIO when the file cannot be read or is not a PNG. */
 bac_status bac_png_read_rgba(const char *path, int *width, int *height,
