@@ -6,6 +6,13 @@
  * the period's reported numbers come from bac_period_finish_samples, the
  * same spectral analysis as `bacillaria run`, once the K-th sample is in.
  * The lab frame is not reset at period ends, so the trail is continuous.
+ *
+ * A held body (live.h) is solved as period.c's solve_range solves it: the
+ * body's constraint and kernel through bac_solver_solve_with, then
+ * bac_sample_take and bac_sample_take_held fill the raw sample, and
+ * bac_period_finish_samples dispatches to the held finish. Nothing moves,
+ * so the lab-frame stepping is skipped; the free colony's path is the one
+ * it always was.
  */
 #include "model/live.h"
 
@@ -23,6 +30,7 @@ struct bac_live {
     bac_body body;
     double length;   /* L_c, h */
     bac_solver *solver;
+    const bac_constraint *held; /* the constraint of a held body, else NULL (free) */
     int K, nblobs, unknowns;
     int k;           /* next sample */
     int periods;
@@ -32,6 +40,7 @@ struct bac_live {
     int have_last;
     bac_sample *raw; /* K: this period's samples */
     double *omega, *uz; /* K: series for the view (output units) */
+    double *q, *power;  /* K: a held body's Q(t_j), P(t_j) (output units) */
     double *pos;     /* 6 nblobs: positions and w */
     double *xr;      /* nrods: rod centres x' */
     double step_seconds;
@@ -52,6 +61,36 @@ bac_live *bac_live_new(const bac_scene *scene, const bac_period_opts *opts, bac_
         free(l);
         return NULL;
     }
+    /* the body's constraint and kernel, as bac_period_compute_body takes
+     * them: a kind that names a kernel (the anchored colony: wall) gets it,
+     * and a kernel the options name must then be that one; a half-space
+     * kernel is only for such a body */
+    const bac_constraint *con = bac_body_constraint(&l->body);
+    const bac_mobility *kernel = opts ? opts->kernel : NULL;
+    if (l->body.kind->kernel) {
+        const bac_mobility *need = bac_body_kernel(&l->body);
+        const char *kn = l->body.kind->kernel;
+        if (!need || (kernel && kernel != need)) {
+            if (!need)
+                bac_fail(err, BAC_EINPUT, "live: kernel %s is not built in", kn);
+            else
+                bac_fail(err, BAC_EINPUT, "live: this body needs the %s kernel, not %s", kn,
+                         kernel->name);
+            bac_body_free(&l->body);
+            free(l);
+            return NULL;
+        }
+        kernel = need;
+    } else if (kernel && (kernel->flags & BAC_MOB_HALF_SPACE)) {
+        bac_fail(err, BAC_EINPUT,
+                 "live: kernel %s is only for a body above its wall (the anchored colony, "
+                 "wall on)",
+                 kernel->name);
+        bac_body_free(&l->body);
+        free(l);
+        return NULL;
+    }
+    l->held = con && !(con->flags & BAC_CON_RIGID_MOTION) ? con : NULL;
     l->length = bac_body_length(&l->body);
     l->K = bac_body_samples(&l->body);
     l->nblobs = bac_body_blobs(&l->body);
@@ -59,7 +98,7 @@ bac_live *bac_live_new(const bac_scene *scene, const bac_period_opts *opts, bac_
     l->unknowns = (flat ? 2 : 3) * l->nblobs;
     l->solver = bac_solver_new((size_t)l->nblobs, l->body.layout.blob_radius, 1.0, err);
     l->raw = calloc((size_t)l->K, sizeof *l->raw);
-    l->omega = calloc(2 * (size_t)l->K, sizeof *l->omega);
+    l->omega = calloc(4 * (size_t)l->K, sizeof *l->omega);
     l->pos = malloc(6 * (size_t)l->nblobs * sizeof *l->pos);
     l->xr = malloc((size_t)scene->nrods * sizeof *l->xr);
     if (!l->solver || !l->raw || !l->omega || !l->pos || !l->xr) {
@@ -69,12 +108,15 @@ bac_live *bac_live_new(const bac_scene *scene, const bac_period_opts *opts, bac_
         return NULL;
     }
     l->uz = l->omega + l->K;
+    l->q = l->uz + l->K;
+    l->power = l->q + l->K;
     if (opts) {
         bac_solver_set_path(l->solver, opts->path);
-        bac_solver_set_kernel(l->solver, opts->kernel);
         if (opts->solver == BAC_SOLVER_ITERATIVE)
             bac_solver_set_method(l->solver, BAC_METHOD_ITERATIVE, opts->tol);
     }
+    if (opts || kernel)
+        bac_solver_set_kernel(l->solver, kernel);
     bac_solver_set_blocks(l->solver, bac_body_block(&l->body));
     bac_body_rods(&l->body, 0.0, l->xr, NULL);
     return l;
@@ -95,28 +137,14 @@ void bac_live_free(bac_live *self)
     free(self);
 }
 
-bac_status bac_live_step(bac_live *self, bac_err *err)
+/* A free body's lab frame: a trapezoidal step from the last sample to s
+ * (internal units). */
+static void step_lab(bac_live *self, const bac_sample *s)
 {
-    double t0 = bac_clock_seconds();
-    const int K = self->K;
-    const double L = self->length;
-    double tk = (double)self->k / K;
-    double *w = self->pos + 3 * self->nblobs;
-    bac_body_shape(&self->body, tk, self->pos, w);
-    bac_rigid r;
-    bac_status st = bac_solver_solve(self->solver, (size_t)self->nblobs, self->pos, w, &r, err);
-    if (st)
-        return st;
-    bac_sample *s = &self->raw[self->k];
-    bac_sample_take(s, &r);
-    self->omega[self->k] = s->Om;
-    self->uz[self->k] = s->Uz / L;
-
-    /* Lab frame: trapezoidal steps between samples (internal units). */
     double c = cos(self->theta), sn = sin(self->theta);
     double vx = c * s->Ux + sn * s->Uz, vz = -sn * s->Ux + c * s->Uz;
     if (self->have_last) {
-        double dt = 1.0 / K;
+        double dt = 1.0 / self->K;
         self->theta += 0.5 * (self->last_om + s->Om) * dt;
         /* re-rotate with the new angle for the end point of the step */
         c = cos(self->theta);
@@ -131,6 +159,43 @@ bac_status bac_live_step(bac_live *self, bac_err *err)
     self->last_vz = vz;
     self->last_om = s->Om;
     self->have_last = 1;
+}
+
+bac_status bac_live_step(bac_live *self, bac_err *err)
+{
+    double t0 = bac_clock_seconds();
+    const int K = self->K;
+    const double L = self->length;
+    double tk = (double)self->k / K;
+    double *w = self->pos + 3 * self->nblobs;
+    bac_body_shape(&self->body, tk, self->pos, w);
+    bac_rigid r;
+    bac_status st;
+    if (self->held) {
+        bac_blobs blobs = {.n = (size_t)self->nblobs, .pos = self->pos, .w = w};
+        bac_solution sol;
+        st = bac_solver_solve_with(self->solver, self->held, &blobs, &sol, err);
+        r = sol.rigid;
+    } else {
+        st = bac_solver_solve(self->solver, (size_t)self->nblobs, self->pos, w, &r, err);
+    }
+    if (st)
+        return st;
+    bac_sample *s = &self->raw[self->k];
+    bac_sample_take(s, &r);
+    self->omega[self->k] = s->Om;
+    self->uz[self->k] = s->Uz / L;
+    if (self->held) {
+        /* nothing moves: the lab frame is the wall's, the running time the
+         * sample's */
+        bac_sample_take_held(s, (size_t)self->nblobs, self->pos, bac_solver_forces(self->solver));
+        self->q[self->k] = bac_sample_flux(s, L);
+        self->power[self->k] = s->P / (L * L * L);
+        self->unknowns = (r.planar ? 2 : 3) * self->nblobs;
+        self->t = self->periods + tk;
+    } else {
+        step_lab(self, s);
+    }
     bac_body_rods(&self->body, tk, self->xr, NULL);
 
     if (++self->k == K) {
@@ -188,16 +253,45 @@ void bac_live_get(const bac_live *self, bac_live_state *o)
         o->P_swim = p->P_swim;
         o->dtheta = p->dtheta;
     }
+    if (self->held) {
+        o->held = 1;
+        const bac_sample *s = &self->raw[last];
+        o->Q = self->q[last];
+        o->P = self->power[last];
+        o->F_anchor_x = -s->Fx / (L * L); /* the anchor holds the opposite */
+        o->F_anchor_z = -s->Fz / (L * L);
+        if (self->have_period) {
+            const bac_period *p = &self->period;
+            o->Q_mean = p->Q_mean;
+            o->Q_amplitude = p->Q_amplitude;
+            o->epsilon = p->epsilon;
+            o->F_anchor_max = p->F_anchor_max;
+            o->T_anchor_max = p->T_anchor_max;
+        }
+    }
 }
 
 const double *bac_live_omega(const bac_live *self) { return self->omega; }
 
 const double *bac_live_uz(const bac_live *self) { return self->uz; }
 
+const double *bac_live_q(const bac_live *self) { return self->q; }
+
+const double *bac_live_power(const bac_live *self) { return self->power; }
+
 void bac_live_rods(const bac_live *self, double *x, double *z, double *ax, double *az)
 {
     const int N = self->scene.nrods;
     const double L = self->length;
+    if (self->held) {
+        for (int n = 0; n < N; n++) {
+            x[n] = self->xr[n] / L;
+            z[n] = (self->body.rod_z0 + n) / L;
+            ax[n] = 1.0;
+            az[n] = 0.0;
+        }
+        return;
+    }
     double c = cos(self->theta), sn = sin(self->theta);
     for (int n = 0; n < N; n++) {
         double bx = self->xr[n], bz = n - 0.5 * (N - 1); /* body frame, h */

@@ -29,6 +29,11 @@
 
 static const double PI = 3.14159265358979323846;
 
+double bac_sample_flux(const bac_sample *s, double L)
+{
+    return s->Qz / PI / (L * L * L);
+}
+
 bac_status bac_period_finish_held(const bac_body *body, int K, const bac_sample *raw,
                                   const double *loads, bac_period *out, bac_err *err)
 {
@@ -51,7 +56,7 @@ bac_status bac_period_finish_held(const bac_body *body, int K, const bac_sample 
     for (int k = 0; k < K; k++) {
         const bac_sample *s = &raw[k];
         out->t[k] = (double)k / K;
-        out->Q[k] = s->Qz / PI / L3;
+        out->Q[k] = bac_sample_flux(s, L);
         out->P[k] = s->P / L3;
         out->F_anchor_x[k] = -s->Fx / L2;
         out->F_anchor_z[k] = -s->Fz / L2;

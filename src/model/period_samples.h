@@ -25,6 +25,11 @@ typedef struct {
 /* The held parts of one solve from the blob positions and forces (3n). */
 void bac_sample_take_held(bac_sample *s, size_t n, const double *pos, const double *lambda);
 
+/* Q(t) of one held sample in output units, L_c^3/T, with L = L_c in h:
+ * (1/pi) sum_b z_b lambda_b,x / L^3 (period_held.c; bac_live's Q(t) at
+ * each sample is this one). */
+double bac_sample_flux(const bac_sample *s, double L);
+
 /* Finish a held body's period (period_held.c; bac_period_finish_samples
  * calls it for a body whose constraint has no rigid motion). */
 bac_status bac_period_finish_held(const bac_body *body, int K, const bac_sample *raw,
