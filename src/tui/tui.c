@@ -9,6 +9,11 @@
  *     largest extent seen in this scene, with the centre-of-mass trail;
  *   - Omega(t) and U'_z(t) over the current period, braille line plots
  *     (this period bright, the rest of the previous one dim);
+ *   - the anchored scene (key a; a held body, live.h) instead: a side view
+ *     in the wall's frame (the wall along the bottom, the rods stacked
+ *     from it, rod 1 clamped), Q(t) and P(t) plotted, and the summary
+ *     Q_mean, Q_amplitude, epsilon, P_swim, the anchor's force and the
+ *     current Q(t) (tui_summary_rows, tui_text.c), Q(t) on the status line;
  *   - the controls (value, unit, range from the parameter table), the last
  *     period's summary, the resolution and what it is worth (the measured
  *     error of the preset), the steps per second achieved; a scene whose
@@ -265,6 +270,7 @@ static void canvas_blit(const canvas *c, int y, int x)
 typedef struct {
     unsigned long generation; /* of the extent below */
     double extent;            /* largest colony radius seen, L_c */
+    double xlo, xhi;          /* anchored: the rods' x range seen, L_c */
     unsigned long message_seq;
     double message_since;
     int writing;
@@ -272,8 +278,91 @@ typedef struct {
 
 /* ---- panes ---- */
 
+/* The anchored colony (held body): a side view in the wall's frame, z up,
+ * the wall z = 0 along the bottom (a braille line and a hatched row under
+ * it), the rods stacked from it, rod 1 (clamped, its centre at x = 0)
+ * magenta with a tick down to the wall. x is scaled to the range the rods
+ * have swept in this scene, z to the stack; the dots are square unless the
+ * stack would get less than a cell row (4 dots) a rod, where z is
+ * stretched up to that (the title says by how much). */
+static void draw_side(rect r, const tui_snapshot *sn, view *v)
+{
+    const int N = sn->nrods;
+    double half = 0.5 * sn->scene.aspect / sn->scene.nrods; /* L_r / 2 in L_c */
+    char note[96];
+    snprintf(note, sizeof note, "t = %.2f T, gap %g h", sn->st.t, sn->scene.wall_gap);
+    int iw = r.w - 2, ih = r.h - 2;
+    double lo = 0.0, hi = 0.0, top = 0.0;
+    for (int n = 0; n < N; n++) {
+        lo = fmin(lo, sn->rod_x[n] - half);
+        hi = fmax(hi, sn->rod_x[n] + half);
+        top = fmax(top, sn->rod_z[n]);
+    }
+    top += 0.5 / N; /* the top rod's upper surface: rods are h = L_c / N thick */
+    if (v->generation != sn->generation || !(v->xhi > v->xlo)) {
+        v->generation = sn->generation;
+        v->xlo = lo;
+        v->xhi = hi;
+    }
+    v->xlo = fmin(v->xlo, lo);
+    v->xhi = fmax(v->xhi, hi);
+    int ch = ih - 1; /* canvas rows; the last inner row is the wall */
+    if (iw < 4 || ch < 2) {
+        frame(r, "side view above the wall", note);
+        return;
+    }
+    double dw = 2.0 * iw, dh = 4.0 * ch;
+    double sx = dw / (1.08 * (v->xhi - v->xlo)), szmax = (dh - 1) / (1.12 * top);
+    double s = fmin(sx, szmax), sz = s;
+    if (sz / N < 4.0) /* less than a cell row a rod: stretch z, as far as it fits */
+        sz = fmax(s, fmin(4.0 * N, szmax));
+    char title[96];
+    if (sz > 1.05 * s)
+        snprintf(title, sizeof title, "side view above the wall, z x%.1f", sz / s);
+    else
+        snprintf(title, sizeof title, "side view above the wall (z up)");
+    frame(r, title, note);
+    canvas c;
+    if (canvas_init(&c, iw, ch))
+        return;
+    double xc = 0.5 * (v->xlo + v->xhi);
+#define PX(xx) (0.5 * dw + ((xx) - xc) * s)
+#define PZ(zz) (dh - 1 - (zz) * sz)
+    line(&c, 0, PZ(0.0), dw - 1, PZ(0.0), PAIR_TITLE, 1);
+    if (N > 0)
+        for (double z = 0.0; z < sn->rod_z[0]; z += 0.5 / sz)
+            dot(&c, (int)lround(PX(0.0)), (int)lround(PZ(z)), PAIR_TRAIL, 0);
+    for (int n = 0; n < N; n++)
+        line(&c, PX(sn->rod_x[n] - half), PZ(sn->rod_z[n]), PX(sn->rod_x[n] + half),
+             PZ(sn->rod_z[n]), n == 0 ? PAIR_ROD1 : n % 2 ? PAIR_ROD : PAIR_ROD2, 1);
+#undef PX
+#undef PZ
+    canvas_blit(&c, r.y + 1, r.x + 1);
+    canvas_free(&c);
+    attr_t a = pair_attr(PAIR_TITLE) | A_DIM;
+    attron(a);
+    for (int i = 0; i < iw; i++)
+        mvaddstr(r.y + ih, r.x + 1 + i, "╱");
+    attroff(a);
+    /* scale bar: 0.5 L_c along x, top left */
+    int bar = (int)lround(0.5 * s / 2.0);
+    if (bar >= 2 && bar < iw - 12) {
+        attron(A_DIM);
+        mvaddstr(r.y + 1, r.x + 2, "├");
+        for (int i = 1; i < bar - 1; i++)
+            mvaddstr(r.y + 1, r.x + 2 + i, "─");
+        mvaddstr(r.y + 1, r.x + 1 + bar, "┤");
+        attroff(A_DIM);
+        put(r.y + 1, r.x + 3 + bar, iw - bar - 3, A_DIM, "L_c/2");
+    }
+}
+
 static void draw_colony(rect r, const tui_snapshot *sn, view *v)
 {
+    if (sn->have_live && sn->st.held && sn->nrods > 0) {
+        draw_side(r, sn, v);
+        return;
+    }
     char note[96] = "";
     if (sn->have_live)
         snprintf(note, sizeof note, "t = %.2f T, θ = %+.1f°", sn->st.t,
@@ -440,23 +529,19 @@ static void draw_summary(rect r, const tui_snapshot *sn)
                 mvaddstr(r.y + 2, x + i, i < fill ? "█" : "░");
         }
         put(r.y + 3, x, iw - 2, A_DIM, "the summary appears when it is in");
+        tui_row rows[1];
+        if (tui_summary_rows(st, rows, 1) == 1 && r.h - 2 >= 5) /* held: Q(t) now */
+            put(r.y + 5, x, iw - 2, 0, "%-11s %+.4e %s", rows[0].name, rows[0].value,
+                rows[0].unit);
         return;
     }
-    struct {
-        const char *name;
-        double v;
-        const char *unit;
-    } rows[] = {
-        {"U_swim", st->U_swim, "L_c/T"},
-        {"eta", st->eta, ""},
-        {"Omega_max", st->Omega_max, "1/T"},
-        {"U1_swim", st->U1_swim, "L_c/T"},
-        {"U2_swim", st->U2_swim, "L_c/T"},
-        {"dtheta", st->dtheta, "rad a period"},
-    };
-    for (int i = 0; i < 6 && i < r.h - 2; i++)
-        put(r.y + 1 + i, x, iw - 2, i == 0 ? A_BOLD : 0, "%-10s %+.5e %s", rows[i].name, rows[i].v,
-            rows[i].unit);
+    tui_row rows[8];
+    int n = tui_summary_rows(st, rows, 8);
+    /* the held rows' names and units are longer: a digit less */
+    int nw = st->held ? 11 : 10, digits = st->held ? 4 : 5;
+    for (int i = 0; i < n && i < r.h - 2; i++)
+        put(r.y + 1 + i, x, iw - 2, rows[i].bold ? A_BOLD : 0, "%-*s %+.*e %s", nw, rows[i].name,
+            digits, rows[i].value, rows[i].unit);
 }
 
 /* 0.001 -> "1e-3", 0.00024 -> "2.4e-4". */
@@ -485,26 +570,37 @@ static void draw_resolution(rect r, const tui_snapshot *sn, const view *v)
             put(y, x, w, 0, "planning the scene...");
         return;
     }
-    put(y++, x, w, 0, "%d blobs/rod, K %d, %d unknowns", st->layout.blobs_per_rod, st->K,
-        st->unknowns);
-    char eu[16], ee[16];
-    put(y++, x, w, A_DIM, "measured: U_swim ±%s, eta ±%s", short_exp(eu, preset_error[q].u_swim),
-        short_exp(ee, preset_error[q].eta));
-    /* the line model's own error against surface-resolved rods (README,
-     * "Model error: line against rings"); the rings model is the reference */
-    if (st->layout.model == BAC_ROD_LINE)
-        put(y++, x, w, A_DIM, "vs surface rods: U 1.6%%, eta 13%%");
+    /* every line only inside the box: at 80x24 it has two rows, and a
+     * scene too slow to step live says so before what its preset is worth */
+    const int end = r.y + r.h - 1;
     double now = tui_now();
     double busy = sn->busy == TUI_BUSY_STEP ? now - sn->busy_since : 0;
     int slow = st->step_seconds > LIVE_STEP_SECONDS || busy > LIVE_STEP_SECONDS;
+    int scarce = slow && r.h - 2 < 5;
+    if (y < end)
+        put(y++, x, w, 0, "%d blobs/rod, K %d, %d unknowns", st->layout.blobs_per_rod, st->K,
+            st->unknowns);
+    char eu[16], ee[16];
+    if (scarce)
+        ; /* the warning below needs the rows */
+    else if (y < end && st->held) /* the presets' errors were measured for the swimmer */
+        put(y++, x, w, A_DIM, "anchored: errors measured free only");
+    else if (y < end)
+        put(y++, x, w, A_DIM, "measured: U_swim ±%s, eta ±%s",
+            short_exp(eu, preset_error[q].u_swim), short_exp(ee, preset_error[q].eta));
+    /* the line model's own error against surface-resolved rods (README,
+     * "Model error: line against rings"); the rings model is the reference */
+    if (y < end && !scarce && !st->held && st->layout.model == BAC_ROD_LINE)
+        put(y++, x, w, A_DIM, "vs surface rods: U 1.6%%, eta 13%%");
     if (slow) {
         double ms = 1e3 * fmax(st->step_seconds, busy);
         char what[96];
         snprintf(what, sizeof what, "scene too large to step live: %s%.0f ms a step",
                  busy > st->step_seconds ? "> " : "", ms);
         int one = (int)strlen(what) <= w;
-        if (one || y + 1 >= r.y + r.h - 1) {
-            put(y++, x, w, pair_attr(PAIR_WARN) | A_BOLD, "%s", what);
+        if (one || y + 1 >= end) {
+            if (y < end)
+                put(y++, x, w, pair_attr(PAIR_WARN) | A_BOLD, "%s", what);
         } else {
             put(y++, x, w, pair_attr(PAIR_WARN) | A_BOLD, "scene too large to step live:");
             put(y++, x, w, pair_attr(PAIR_WARN) | A_BOLD, "%s%.0f ms a step",
@@ -557,15 +653,20 @@ static const char *help_lines[] = {
     "w                         write the last period's files",
     "                          (summary.json, timeseries.csv)",
     "g                         render this instant (PNG, OpenGL)",
+    "a                         anchored scene: the wall on / off",
+    "                          (restarts; gap: rod 1 to the wall)",
     "?                         this help; any key closes it",
     "q, Ctrl-C                 quit",
     "",
     "Colony: lab frame, z up; rod 1 magenta; the centre of",
     "mass leaves a yellow trail. Plots: this period bright,",
     "the rest of the last one dim. Units: L_c = N h, T.",
-    "Changing N_lambda, L_r/h, N, alpha, quality, c2 or p2",
+    "Changing N_lambda, L_r/h, N, alpha, quality, c2, p2 or gap",
     "starts the scene again at t = 0; speed does not. c2, p2:",
-    "the waveform's second harmonic; with it the colony turns.",
+    "the waveform's second harmonic; with it the colony turns,",
+    "and anchored it pumps. Anchored (a): a side view, the wall",
+    "at the bottom, rod 1 clamped; plots Q(t) (the flux, +x)",
+    "and P(t); the summary Q_mean, epsilon, P_swim, the anchor.",
 };
 
 static void draw_help(void)
@@ -620,8 +721,13 @@ static void draw(const tui_state *s, const tui_snapshot *sn, view *v, const tui_
 
     draw_colony(colony, sn, v);
     int K = sn->have_live ? sn->K : 0;
-    draw_plot(pom, "Omega(t)", "1/T", sn->omega, K, sn->st.k, 1, PAIR_OMEGA);
-    draw_plot(puz, "U'_z(t)", "L_c/T", sn->uz, K, sn->st.k, 0, PAIR_UZ);
+    if (sn->have_live && sn->st.held) { /* anchored: what it pumps, what it costs */
+        draw_plot(pom, "Q(t)", "L_c^3/T", sn->q, K, sn->st.k, 1, PAIR_OMEGA);
+        draw_plot(puz, "P(t)", "mu L_c^3/T^2", sn->power, K, sn->st.k, 0, PAIR_UZ);
+    } else {
+        draw_plot(pom, "Omega(t)", "1/T", sn->omega, K, sn->st.k, 1, PAIR_OMEGA);
+        draw_plot(puz, "U'_z(t)", "L_c/T", sn->uz, K, sn->st.k, 0, PAIR_UZ);
+    }
     draw_controls(ctl, s);
     draw_summary(sum, sn);
     draw_resolution(res, sn, v);
@@ -659,6 +765,8 @@ static void draw(const tui_state *s, const tui_snapshot *sn, view *v, const tui_
     if (sn->have_live)
         n += put(sy, 1 + n, COLS - 2 - n, 0, " t = %.3f T, sample %d/%d of period %d, %.0f steps/s",
                  sn->st.t, sn->st.k, sn->st.K, sn->st.periods + 1, s->paused ? 0.0 : sn->rate);
+    if (sn->have_live && sn->st.held)
+        n += put(sy, 1 + n, COLS - 2 - n, 0, ", Q(t) %+.3e", sn->st.Q);
     const char *keys = "? help  q quit";
     int kw = (int)strlen(keys);
     if (COLS - 1 - kw > n + 2)

@@ -78,6 +78,7 @@ typedef enum {
     TUI_CTL_QUALITY,
     TUI_CTL_HARM2,  /* the waveform's second harmonic: relative amplitude c2 */
     TUI_CTL_PHASE2, /* ... and its phase p2, degrees (MODEL.md section 9) */
+    TUI_CTL_GAP,    /* wall-gap g (h): with the wall on (key a) only */
     TUI_CTL_SPEED,
     TUI_NCTL
 } tui_control;
@@ -88,6 +89,8 @@ typedef struct {
     int paused;
     int speed;         /* index into the speed ladder (tui_speed_value) */
     int help;          /* help overlay shown */
+    double wall_gap;   /* the gap kept while the wall is off (the scene's
+                          wall_gap must then be 0), restored by a */
     char message[BAC_ERR_LEN + 64]; /* why the last change was refused, or "" */
 } tui_state;
 
@@ -95,7 +98,9 @@ typedef struct {
  * the default scene's 48 samples; watchable). */
 void tui_state_init(tui_state *s, const bac_scene *scene);
 
-/* Handle one key; returns TUI_ACT_* bits. */
+/* Handle one key; returns TUI_ACT_* bits. Key a (A) toggles the anchored
+ * scene: the scene's wall on or off (MODEL.md section 10), a restart; the
+ * gap control moves only while it is on, and its value is kept while off. */
 unsigned tui_handle_key(tui_state *s, int key);
 
 /* The mouse, where the terminal reports it: a click on control `row`
@@ -124,6 +129,23 @@ void tui_describe(const tui_state *s, int control, tui_control_text *out);
 /* Fine and coarse steps of a numeric control (1 and 1 for words). */
 void tui_control_steps(int control, double *fine, double *coarse);
 
+/* ---- what the panes say (tui_text.c) ---- */
+
+/* One row of the period summary: "U_swim  +1.23e-02 L_c/T". */
+typedef struct {
+    const char *name;
+    double value;
+    const char *unit;
+    int bold; /* the headline number */
+} tui_row;
+
+/* The summary rows for a live state, at most cap; returns the count.
+ * A free colony with a period: U_swim, eta, Omega_max, U1_swim, U2_swim,
+ * dtheta (none before the first period). A held one (anchored, st->held):
+ * Q_mean, Q_amplitude, epsilon, P_swim, F_anchor_max and the current Q(t)
+ * with a period; before it only Q(t). Pure: no curses. */
+int tui_summary_rows(const bac_live_state *st, tui_row *rows, int cap);
+
 /* ---- the worker (tui_worker.c) ---- */
 
 enum { TUI_BUSY_IDLE = 0, TUI_BUSY_STEP = 1, TUI_BUSY_BUILD = 2, TUI_BUSY_WRITE = 3 };
@@ -146,6 +168,7 @@ typedef struct {
     double target;            /* steps per second asked, 0: as fast as possible */
     int K, nrods;
     double *omega, *uz;       /* K each: Omega(t_j), U'_z(t_j) (live.h) */
+    double *q, *power;        /* K each: a held body's Q(t_j), P(t_j) (live.h) */
     double *rod_x, *rod_z, *rod_ax, *rod_az; /* nrods each, lab frame, L_c */
     int trail_n;              /* centre-of-mass points, oldest first */
     double *trail_x, *trail_z;

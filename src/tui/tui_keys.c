@@ -16,6 +16,12 @@
  * speed climbs a ladder of steps per second ending in "as fast as
  * possible". Every scene change asks for a rebuild (TUI_ACT_RESTART):
  * bac_live is planned for one scene; speed changes do not.
+ *
+ * The anchored scene (MODEL.md section 10): key a turns the scene's wall
+ * on or off, a scene change like the others. The scene refuses a gap
+ * without the wall, so the gap control is refused while the wall is off
+ * (the message says to press a), and toggling off keeps the gap in
+ * state->wall_gap to give it back when the wall comes on again.
  */
 #include <math.h>
 #include <stdio.h>
@@ -44,6 +50,7 @@ static const control_def controls[TUI_NCTL] = {
     [TUI_CTL_QUALITY] = {"quality", "quality", 1, 1},
     [TUI_CTL_HARM2] = {"c2", NULL, 0.05, 0.25},
     [TUI_CTL_PHASE2] = {"p2", NULL, 15, 90},
+    [TUI_CTL_GAP] = {"gap", "wall-gap", 0.05, 0.5},
     [TUI_CTL_SPEED] = {"speed", NULL, 1, 3},
 };
 
@@ -226,6 +233,13 @@ void tui_describe(const tui_state *s, int control, tui_control_text *out)
     out->help = p->help;
     out->unit = strcmp(p->unit, "1") ? p->unit : "";
     double v = get_value(&s->scene, p);
+    if (control == TUI_CTL_GAP && !s->scene.wall) {
+        snprintf(out->value, sizeof out->value, "off");
+        out->unit = "";
+        out->help = "the gap between rod 1 and the wall: turn the wall on first (a)";
+        snprintf(out->range, sizeof out->range, "a: wall on");
+        return;
+    }
     if (p->choices) {
         choice_word(p->choices, (int)v, out->value, sizeof out->value);
         char first[32], last[32];
@@ -250,6 +264,16 @@ static int scene_ok(const bac_scene *trial, bac_err *err)
         return 0;
     bac_body_free(&b);
     return 1;
+}
+
+/* What a slider checks: the layout; above the wall the whole body too
+ * (the anchored colony refuses blobs its wall kernel cannot tell apart,
+ * anchored.c). */
+static int layout_ok(const bac_scene *trial, bac_err *err)
+{
+    if (trial->wall)
+        return scene_ok(trial, err);
+    return bac_scene_layout(trial, NULL, err) == BAC_OK;
 }
 
 static unsigned move_harmonic(tui_state *s, int control, int dir, int coarse)
@@ -313,7 +337,7 @@ static unsigned move_slider(tui_state *s, int control, int dir, int coarse)
     bac_scene trial = s->scene;
     set_value(&trial, p, next);
     bac_err err;
-    if (bac_scene_layout(&trial, NULL, &err) != BAC_OK) {
+    if (!layout_ok(&trial, &err)) {
         snprintf(s->message, sizeof s->message, "%s = %.6g refused: %.400s", c->label, next, err.msg);
         return TUI_ACT_REDRAW;
     }
@@ -337,8 +361,40 @@ static unsigned move_speed(tui_state *s, int dir, int coarse)
     return TUI_ACT_PARAM | TUI_ACT_SPEED | TUI_ACT_REDRAW;
 }
 
+/* The gap without the wall: refused with the way to the wall. */
+static unsigned gap_needs_wall(tui_state *s)
+{
+    snprintf(s->message, sizeof s->message,
+             "gap: only for the anchored scene; press a to put the colony above the wall");
+    return TUI_ACT_REDRAW;
+}
+
+/* a: the anchored scene on or off. */
+static unsigned toggle_wall(tui_state *s)
+{
+    bac_scene trial = s->scene;
+    if (trial.wall) {
+        s->wall_gap = trial.wall_gap;
+        trial.wall = 0;
+        trial.wall_gap = 0.0;
+    } else {
+        trial.wall = 1;
+        trial.wall_gap = s->wall_gap;
+    }
+    bac_err err;
+    if (!scene_ok(&trial, &err)) {
+        snprintf(s->message, sizeof s->message, "wall %s refused: %.400s",
+                 trial.wall ? "on" : "off", err.msg);
+        return TUI_ACT_REDRAW;
+    }
+    s->scene = trial;
+    return TUI_ACT_PARAM | TUI_ACT_RESTART | TUI_ACT_REDRAW;
+}
+
 static unsigned change(tui_state *s, int dir, int coarse)
 {
+    if (s->selected == TUI_CTL_GAP && !s->scene.wall)
+        return gap_needs_wall(s);
     if (s->selected == TUI_CTL_SPEED)
         return move_speed(s, dir, coarse);
     return move_slider(s, s->selected, dir, coarse);
@@ -352,6 +408,12 @@ static unsigned to_default(tui_state *s)
         s->speed = SPEED_DEFAULT;
         return TUI_ACT_PARAM | TUI_ACT_SPEED | TUI_ACT_REDRAW;
     }
+    if (s->selected == TUI_CTL_GAP && !s->scene.wall) {
+        if (s->wall_gap == 0.0)
+            return TUI_ACT_NONE;
+        s->wall_gap = 0.0; /* the kept gap, for the next a */
+        return TUI_ACT_REDRAW;
+    }
     if (is_harmonic(s->selected)) {
         if (harm_get(&s->scene, s->selected) == 0.0)
             return TUI_ACT_NONE;
@@ -364,7 +426,7 @@ static unsigned to_default(tui_state *s)
     bac_scene trial = s->scene;
     set_value(&trial, p, p->def);
     bac_err err;
-    if (bac_scene_layout(&trial, NULL, &err) != BAC_OK) {
+    if (!layout_ok(&trial, &err)) {
         snprintf(s->message, sizeof s->message, "default refused: %.400s", err.msg);
         return TUI_ACT_REDRAW;
     }
@@ -438,6 +500,9 @@ unsigned tui_handle_key(tui_state *s, int key)
     case 'g':
     case 'G':
         return TUI_ACT_RENDER;
+    case 'a':
+    case 'A':
+        return toggle_wall(s);
     case TUI_KEY_ESC:
         return TUI_ACT_NONE;
     default:

@@ -100,10 +100,10 @@ static int grow_group(double **arrays[], int count, int *cap, int n)
  * a group that cannot be had is published empty. */
 static void snapshot_size(tui_snapshot *s, int K, int nrods, int trail)
 {
-    double **k[] = {&s->omega, &s->uz};
+    double **k[] = {&s->omega, &s->uz, &s->q, &s->power};
     double **r[] = {&s->rod_x, &s->rod_z, &s->rod_ax, &s->rod_az};
     double **t[] = {&s->trail_x, &s->trail_z};
-    s->K = grow_group(k, 2, &s->cap_K, K) ? 0 : K;
+    s->K = grow_group(k, 4, &s->cap_K, K) ? 0 : K;
     s->nrods = grow_group(r, 4, &s->cap_rods, nrods) ? 0 : nrods;
     s->trail_n = grow_group(t, 2, &s->cap_trail, trail) ? 0 : trail;
 }
@@ -114,6 +114,8 @@ void tui_snapshot_free(tui_snapshot *s)
         return;
     free(s->omega);
     free(s->uz);
+    free(s->q);
+    free(s->power);
     free(s->rod_x);
     free(s->rod_z);
     free(s->rod_ax);
@@ -131,6 +133,8 @@ static void snapshot_copy(tui_snapshot *dst, const tui_snapshot *src)
     if (K) {
         memcpy(dst->omega, src->omega, (size_t)K * sizeof(double));
         memcpy(dst->uz, src->uz, (size_t)K * sizeof(double));
+        memcpy(dst->q, src->q, (size_t)K * sizeof(double));
+        memcpy(dst->power, src->power, (size_t)K * sizeof(double));
     }
     if (nr) {
         memcpy(dst->rod_x, src->rod_x, (size_t)nr * sizeof(double));
@@ -147,6 +151,8 @@ static void snapshot_copy(tui_snapshot *dst, const tui_snapshot *src)
     *dst = *src;
     dst->omega = keep.omega;
     dst->uz = keep.uz;
+    dst->q = keep.q;
+    dst->power = keep.power;
     dst->rod_x = keep.rod_x;
     dst->rod_z = keep.rod_z;
     dst->rod_ax = keep.rod_ax;
@@ -178,6 +184,8 @@ static void publish(tui_worker *w)
     if (p->K) {
         memcpy(p->omega, bac_live_omega(w->live), (size_t)p->K * sizeof(double));
         memcpy(p->uz, bac_live_uz(w->live), (size_t)p->K * sizeof(double));
+        memcpy(p->q, bac_live_q(w->live), (size_t)p->K * sizeof(double));
+        memcpy(p->power, bac_live_power(w->live), (size_t)p->K * sizeof(double));
     }
     if (p->nrods)
         bac_live_rods(w->live, p->rod_x, p->rod_z, p->rod_ax, p->rod_az);
