@@ -6,7 +6,9 @@
  *
  * Checked: the controls and a period summary appear; raising N_lambda
  * shows the new value and a new summary; the help overlay opens and
- * closes; 'w' writes summary.json and timeseries.csv where --out says; a
+ * closes; 'w' writes summary.json and timeseries.csv where --out says; 'a'
+ * puts the colony above the wall (side view, Q(t) plotted, Q_mean in the
+ * summary) and takes it off again (U_swim back); a
  * too small window says so and recovers; q quits with status 0, SIGTERM
  * with 143; after either the terminal is back (alternate screen off,
  * cursor on) and nothing was printed on stderr.
@@ -246,6 +248,35 @@ static void test_explore_and_quit(void **state)
     expect_restored_and_quiet();
 }
 
+/* a: the anchored scene, live; a again: the free colony. */
+static void test_anchored_scene(void **state)
+{
+    (void)state;
+    start("--nrods 6 --aspect 4 --quality preview --waveform 1:1:0,2:0.3:45 --amplitude 0.6");
+    EXPECT_SCREEN("period 1 summary", NULL, 5);
+    EXPECT_SCREEN("U_swim", NULL, 1);
+    tmux(NULL, 0, "send-keys -t bac a");
+    EXPECT_SCREEN("side view above the wall", NULL, 3);
+    EXPECT_SCREEN("Q(t) L_c^3/T", "Omega(t)", 3);
+    EXPECT_SCREEN("Q_mean", "U_swim", 5);
+    EXPECT_SCREEN("Q_amplitude", NULL, 1);
+    EXPECT_SCREEN("epsilon", NULL, 1);
+    EXPECT_SCREEN("P_swim", NULL, 1);
+    EXPECT_SCREEN("gap      0 h", NULL, 1);
+    /* the gap moves now, and the scene restarts lifted off the wall */
+    tmux(NULL, 0, "send-keys -t bac Up Up Right");
+    EXPECT_SCREEN("gap      0.05 h", NULL, 3);
+    EXPECT_SCREEN("gap 0.05 h", NULL, 3);
+    EXPECT_SCREEN("Q_mean", NULL, 5);
+    tmux(NULL, 0, "send-keys -t bac a");
+    EXPECT_SCREEN("colony, lab frame", "side view", 3);
+    EXPECT_SCREEN("U_swim", "Q_mean", 5);
+    EXPECT_SCREEN("gap      off", NULL, 1);
+    tmux(NULL, 0, "send-keys -t bac q");
+    EXPECT_SCREEN("BAC_EXIT=0", NULL, 4);
+    expect_restored_and_quiet();
+}
+
 static void test_sigterm_restores(void **state)
 {
     (void)state;
@@ -273,6 +304,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test_setup_teardown(test_explore_and_quit, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_anchored_scene, setup, teardown),
         cmocka_unit_test_setup_teardown(test_sigterm_restores, setup, teardown),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

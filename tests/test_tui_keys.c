@@ -2,7 +2,9 @@
  * test_tui_keys.c: the explorer's keys and sliders without a terminal
  * (src/tui/tui_keys.c). Keys are plain ints (ASCII or TUI_KEY_*); the
  * returned TUI_ACT_* bits are what the main loop acts on. Ranges, units and
- * defaults must be the parameter table's (bac_params).
+ * defaults must be the parameter table's (bac_params). The anchored scene:
+ * key a toggles the wall and restarts, the gap control follows it, and the
+ * summary's rows (tui_summary_rows) say Q_mean when anchored.
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -13,6 +15,8 @@
 #include <stdio.h>
 #include <string.h>
 
+#include "model/body.h"
+#include "model/live.h"
 #include "model/scene.h"
 #include "tui/tui.h"
 
@@ -309,6 +313,119 @@ static void test_mouse(void **state)
     assert_int_equal(s.scene.nrods, 16);
 }
 
+/* a toggles the anchored scene: wall on, a restart; the gap moves only
+ * with the wall on, is kept while it is off and comes back with it; the
+ * scene the key leaves is always one the model accepts (a gap without the
+ * wall is refused by the scene). */
+static void test_wall_key(void **state)
+{
+    (void)state;
+    tui_state s;
+    fresh(&s);
+    bac_scene def = s.scene;
+    assert_int_equal(s.scene.wall, 0);
+    /* the gap without the wall: refused, saying how to get the wall */
+    select_control(&s, TUI_CTL_GAP);
+    tui_control_text t;
+    tui_describe(&s, TUI_CTL_GAP, &t);
+    assert_string_equal(t.value, "off");
+    assert_int_equal(tui_handle_key(&s, TUI_KEY_RIGHT), TUI_ACT_REDRAW);
+    assert_non_null(strstr(s.message, "press a"));
+    assert_true(s.scene.wall_gap == 0.0);
+
+    unsigned a = tui_handle_key(&s, 'a');
+    assert_int_equal(a, TUI_ACT_PARAM | TUI_ACT_RESTART | TUI_ACT_REDRAW);
+    assert_int_equal(s.scene.wall, 1);
+    bac_err err;
+    bac_body b;
+    assert_int_equal(bac_body_init(&b, &s.scene, &err), BAC_OK);
+    assert_non_null(bac_body_constraint(&b)); /* held: the anchored kind */
+    bac_body_free(&b);
+    /* now the gap moves (fine step 0.05 h) and restarts */
+    a = tui_handle_key(&s, TUI_KEY_RIGHT);
+    assert_true(a & TUI_ACT_RESTART);
+    ASSERT_ABS(s.scene.wall_gap, 0.05, 1e-15);
+    tui_describe(&s, TUI_CTL_GAP, &t);
+    assert_string_equal(t.value, "0.05");
+    assert_string_equal(t.unit, "h");
+    assert_string_equal(t.range, "[0, 100]");
+    tui_handle_key(&s, 'L'); /* coarse: 0.55 */
+    ASSERT_ABS(s.scene.wall_gap, 0.55, 1e-12);
+
+    /* off: the scene is the free colony again, bitwise the default; the gap
+     * is kept for the next a */
+    a = tui_handle_key(&s, 'A');
+    assert_true(a & TUI_ACT_RESTART);
+    assert_int_equal(s.scene.wall, 0);
+    assert_true(s.scene.wall_gap == 0.0);
+    assert_memory_equal(&s.scene, &def, sizeof def);
+    assert_int_equal(bac_scene_layout(&s.scene, NULL, &err), BAC_OK);
+    assert_true(tui_handle_key(&s, 'a') & TUI_ACT_RESTART);
+    ASSERT_ABS(s.scene.wall_gap, 0.55, 1e-12);
+    /* Home: the gap's default, touching the wall */
+    assert_true(tui_handle_key(&s, TUI_KEY_HOME) & TUI_ACT_RESTART);
+    assert_true(s.scene.wall_gap == 0.0);
+    assert_int_equal(s.scene.wall, 1);
+}
+
+/* The summary of an anchored scene says what it pumps: Q_mean first (the
+ * live period's, which is bac_period_compute's, test_live), Q_amplitude,
+ * epsilon, P_swim, the anchor, and Q(t) now; before the first period only
+ * Q(t). The free colony's rows are the swimming ones. A real bac_live of a
+ * small scene, stepped here, no terminal. */
+static void test_summary_anchored(void **state)
+{
+    (void)state;
+    tui_state s;
+    fresh(&s);
+    s.scene.nrods = 5;
+    s.scene.aspect = 4.0;
+    s.scene.samples = 16;
+    assert_true(tui_handle_key(&s, 'a') & TUI_ACT_RESTART);
+    bac_err err;
+    bac_live *l = bac_live_new(&s.scene, NULL, &err);
+    assert_non_null(l);
+    bac_live_state st;
+    tui_row rows[8];
+    assert_int_equal(bac_live_step(l, &err), BAC_OK);
+    bac_live_get(l, &st);
+    assert_true(st.held && !st.have_period);
+    assert_int_equal(tui_summary_rows(&st, rows, 8), 1);
+    assert_string_equal(rows[0].name, "Q(t)");
+    assert_true(rows[0].value == bac_live_q(l)[0]);
+    for (int k = 1; k < 16; k++)
+        assert_int_equal(bac_live_step(l, &err), BAC_OK);
+    bac_live_get(l, &st);
+    const bac_period *p = bac_live_period(l);
+    assert_non_null(p);
+    int n = tui_summary_rows(&st, rows, 8);
+    assert_int_equal(n, 6);
+    const char *want[] = {"Q_mean", "Q_amplitude", "epsilon", "P_swim", "F_anchor", "Q(t)"};
+    const double val[] = {p->Q_mean, p->Q_amplitude, p->epsilon, p->P_swim, p->F_anchor_max,
+                          p->Q[15]};
+    for (int i = 0; i < n; i++) {
+        assert_string_equal(rows[i].name, want[i]);
+        assert_true(rows[i].value == val[i]);
+        assert_null(strstr(rows[i].name, "U_swim"));
+    }
+    assert_true(rows[0].bold);
+    assert_int_equal(tui_summary_rows(&st, rows, 2), 2); /* cap */
+    bac_live_free(l);
+
+    /* the free colony: U_swim first */
+    assert_true(tui_handle_key(&s, 'a') & TUI_ACT_RESTART);
+    l = bac_live_new(&s.scene, NULL, &err);
+    assert_non_null(l);
+    for (int k = 0; k < 16; k++)
+        assert_int_equal(bac_live_step(l, &err), BAC_OK);
+    bac_live_get(l, &st);
+    assert_false(st.held);
+    assert_int_equal(tui_summary_rows(&st, rows, 8), 6);
+    assert_string_equal(rows[0].name, "U_swim");
+    assert_true(rows[0].value == bac_live_period(l)->U_swim);
+    bac_live_free(l);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -322,6 +439,8 @@ int main(void)
         cmocka_unit_test(test_speed_no_restart),
         cmocka_unit_test(test_actions),
         cmocka_unit_test(test_second_harmonic),
+        cmocka_unit_test(test_wall_key),
+        cmocka_unit_test(test_summary_anchored),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
