@@ -54,7 +54,8 @@ static const bac_cli_cmd tui_cmd = {
     .name = "tui",
     .usage = "usage: bacillaria tui [flags]\n\n"
              "The terminal explorer: watch the colony swim while it is computed, one time\n"
-             "sample a step, and change N_lambda, L_r/h, N, alpha, quality and speed live.\n"
+             "sample a step, and change N_lambda, L_r/h, N, alpha, quality and speed live;\n"
+             "a anchors it above a wall (--wall starts there) and shows what it pumps.\n"
              "Press ? inside for the keys.\n\n",
     .scene = BAC_CLI_SCENE_BRIEF,
     .opts = tui_opts,
