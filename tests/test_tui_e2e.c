@@ -277,9 +277,10 @@ static void test_anchored_scene(void **state)
     expect_restored_and_quiet();
 }
 
-static void test_sigterm_restores(void **state)
+/* The program (the pane shell's child) killed by sig: the terminal is
+ * restored and the exit status is 128 + sig. */
+static void signal_restores(int sig)
 {
-    (void)state;
     start("--nrods 6 --aspect 4 --quality preview");
     EXPECT_SCREEN("controls", NULL, 5);
     /* the program is the pane shell's child */
@@ -295,8 +296,31 @@ static void test_sigterm_restores(void **state)
     fclose(f);
     long pid = atol(kids);
     assert_true(pid > 0);
-    assert_int_equal(kill((pid_t)pid, SIGTERM), 0);
-    EXPECT_SCREEN("BAC_EXIT=143", NULL, 4);
+    assert_int_equal(kill((pid_t)pid, sig), 0);
+    char want[32];
+    snprintf(want, sizeof want, "BAC_EXIT=%d", 128 + sig);
+    EXPECT_SCREEN(want, NULL, 4);
+    expect_restored_and_quiet();
+}
+
+static void test_sigterm_restores(void **state)
+{
+    (void)state;
+    signal_restores(SIGTERM);
+}
+
+/* issue 13: SIGQUIT (by kill, and Ctrl-\ at the keyboard) and SIGHUP too */
+static void test_sigquit_sighup_restore(void **state)
+{
+    (void)state;
+    signal_restores(SIGQUIT);
+    tmux(NULL, 0, "kill-session -t bac");
+    signal_restores(SIGHUP);
+    tmux(NULL, 0, "kill-session -t bac");
+    start("--nrods 6 --aspect 4 --quality preview");
+    EXPECT_SCREEN("controls", NULL, 5);
+    tmux(NULL, 0, "send-keys -t bac C-\\\\");
+    EXPECT_SCREEN("BAC_EXIT=131", NULL, 4);
     expect_restored_and_quiet();
 }
 
@@ -306,6 +330,7 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_explore_and_quit, setup, teardown),
         cmocka_unit_test_setup_teardown(test_anchored_scene, setup, teardown),
         cmocka_unit_test_setup_teardown(test_sigterm_restores, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_sigquit_sighup_restore, setup, teardown),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -27,8 +27,9 @@
  * times out at the next frame), and after every key that changed something.
  * Each frame is built on stdscr and written with one refresh().
  *
- * The terminal is restored on every way out: quit keys, SIGINT, SIGTERM
- * and SIGHUP (the handlers only set a flag; the loop sees it within a
+ * The terminal is restored on every way out: quit keys, SIGINT, SIGTERM,
+ * SIGHUP, SIGQUIT (Ctrl-\ in cbreak mode) and SIGPIPE (the handlers only
+ * set a flag; the loop sees it within a
  * frame, ends curses, then stops the worker), and errors after the screen
  * was opened. newterm is used instead of initscr so that a terminal that
  * cannot be opened is an error value, not an exit.
@@ -893,14 +894,16 @@ bac_status bac_tui_run(const tui_options *o, bac_err *err)
     s.speed = tui_speed_index(o->steps_per_second);
 
     got_signal = 0;
-    struct sigaction sa, old_int, old_term, old_hup;
+    /* every signal that ends the program by default and can be caught;
+     * installed before newterm, so curses leaves them to us */
+    static const int sigs[] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT, SIGPIPE};
+    enum { NSIG_TUI = sizeof sigs / sizeof sigs[0] };
+    struct sigaction sa, old[NSIG_TUI];
     memset(&sa, 0, sizeof sa);
     sa.sa_handler = on_signal;
     sigemptyset(&sa.sa_mask);
-    /* installed before newterm, so curses leaves them to us */
-    sigaction(SIGINT, &sa, &old_int);
-    sigaction(SIGTERM, &sa, &old_term);
-    sigaction(SIGHUP, &sa, &old_hup);
+    for (int i = 0; i < NSIG_TUI; i++)
+        sigaction(sigs[i], &sa, &old[i]);
 
     bac_status st = BAC_OK;
     tui_worker *w = tui_worker_start(&s.scene, &o->opts, tui_speed_value(s.speed), 0, err);
@@ -940,9 +943,8 @@ bac_status bac_tui_run(const tui_options *o, bac_err *err)
     delscreen(scr);
     tui_worker_stop(w, 1.0);
 restore:
-    sigaction(SIGINT, &old_int, NULL);
-    sigaction(SIGTERM, &old_term, NULL);
-    sigaction(SIGHUP, &old_hup, NULL);
+    for (int i = 0; i < NSIG_TUI; i++)
+        sigaction(sigs[i], &old[i], NULL);
     return st;
 }
 
