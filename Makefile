@@ -178,8 +178,10 @@ test: deps
 	@$(MAKE) --no-print-directory $(TEST_BIN) \
 	  $(if $(filter $(TEST_RUNBIN),$(T)),$(BUILD)/bacillaria) \
 	  $(if $(filter test_library,$(T)),$(BUILD)/libbacillaria.a)
+	@# the MPI program always in build-mpi and without the caller's sanitizer flags
+	@# (make check's BUILD and CFLAGS would otherwise reach this sub-make)
 	@if [ -n "$(filter $(TEST_RUNMPI),$(T))" ] && command -v mpicc >/dev/null 2>&1; then \
-	  $(MAKE) --no-print-directory MPI=1 build-mpi/bacillaria; fi
+	  $(MAKE) --no-print-directory MPI=1 BUILD=build-mpi CFLAGS=-g LDFLAGS= build-mpi/bacillaria; fi
 	@$(MAKE) --no-print-directory test-links
 	@scripts/check-links
 	@scripts/check-includes

@@ -418,8 +418,13 @@ static void test_mpi_equals_serial(void **state)
     (void)state;
     const char *mbin = getenv("BAC_MPI_BIN") ? getenv("BAC_MPI_BIN") : "build-mpi/bacillaria";
     if (access(mbin, X_OK) != 0) {
-        print_error("%s missing: make test builds it with mpicc (OpenMPI, scripts/install-deps)\n",
-                    mbin);
+        /* MPI is optional: without mpicc there is no MPI build to test */
+        if (system("command -v mpicc >/dev/null 2>&1 && command -v mpirun >/dev/null 2>&1")) {
+            print_message("no mpicc/mpirun: the optional MPI build is not tested "
+                          "(scripts/install-deps installs OpenMPI)\n");
+            skip();
+        }
+        print_error("%s missing though mpicc is there: make test builds it\n", mbin);
         fail();
     }
     char d[2][256], c[2][600], cmd[1600];
