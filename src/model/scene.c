@@ -304,6 +304,43 @@ static int only_blanks(const char *s)
     return *s == '\0';
 }
 
+/* One decimal number, blanks around it: [+-] digits [. digits] [e [+-]
+ * digits] (a leading or trailing point allowed, "0.5", ".5", "5."). The
+ * one grammar of every number flag and key: strtod alone also takes
+ * hexadecimal ("0x10" would be 16 where the integer flags refuse it),
+ * "inf" and "nan". */
+static int decimal_syntax(const char *t)
+{
+    while (isspace((unsigned char)*t))
+        t++;
+    if (*t == '+' || *t == '-')
+        t++;
+    int digits = 0;
+    while (isdigit((unsigned char)*t)) {
+        t++;
+        digits++;
+    }
+    if (*t == '.') {
+        t++;
+        while (isdigit((unsigned char)*t)) {
+            t++;
+            digits++;
+        }
+    }
+    if (!digits)
+        return 0;
+    if (*t == 'e' || *t == 'E') {
+        t++;
+        if (*t == '+' || *t == '-')
+            t++;
+        if (!isdigit((unsigned char)*t))
+            return 0;
+        while (isdigit((unsigned char)*t))
+            t++;
+    }
+    return only_blanks(t);
+}
+
 bac_status bac_parse_double(const char *text, const char *what, double *out,
                             bac_err *err)
 {
@@ -338,6 +375,9 @@ bac_status bac_parse_double(const char *text, const char *what, double *out,
     if (!isfinite(v))
         return bac_fail(err, BAC_EINPUT, "%s: not a finite number: '%s'",
                         what, quote(q, text));
+    if (!decimal_syntax(text))
+        return bac_fail(err, BAC_EINPUT, "%s: not a decimal number: '%s'", what,
+                        quote(q, text));
     /* ERANGE: overflow (already caught as inf on glibc) or underflow to a
      * subnormal or zero; neither is a sensible scene value, and a silent
      * "1e-400" -> 0 would turn a layout parameter into "auto". */
