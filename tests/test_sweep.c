@@ -68,28 +68,60 @@ static void test_ranges(void **state)
     }
 }
 
-static int run_sweep(const char *const *args, int quiet)
+/* Start `bacillaria sweep args...` with its stdout and stderr into the
+ * files named (NULL: inherited); its pid. */
+static pid_t spawn_sweep(const char *const *args, const char *out, const char *errf)
 {
     pid_t pid = fork();
     assert_true(pid >= 0);
     if (pid == 0) {
-        if (quiet) {
-            freopen("/dev/null", "w", stdout);
-            freopen("/dev/null", "w", stderr);
-        }
-        char *argv[32];
+        if (out)
+            freopen(out, "w", stdout);
+        if (errf)
+            freopen(errf, "w", stderr);
+        char *argv[40];
         int k = 0;
         argv[k++] = (char *)bin();
         argv[k++] = "sweep";
-        for (; args[k - 2] && k < 31; k++)
+        for (; args[k - 2] && k < 39; k++)
             argv[k] = (char *)args[k - 2];
         argv[k] = NULL;
         execv(argv[0], argv);
         _exit(127);
     }
+    return pid;
+}
+
+static int wait_sweep(pid_t pid)
+{
     int st;
     waitpid(pid, &st, 0);
     return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+}
+
+static int run_sweep(const char *const *args, int quiet)
+{
+    return wait_sweep(spawn_sweep(args, quiet ? "/dev/null" : NULL, quiet ? "/dev/null" : NULL));
+}
+
+/* The same, stdout and stderr into out and errf. */
+static int run_sweep_to(const char *const *args, const char *out, const char *errf)
+{
+    return wait_sweep(spawn_sweep(args, out, errf));
+}
+
+/* The whole of a (small) file, NUL-terminated (malloc'd); "" if missing. */
+static char *slurp(const char *path)
+{
+    FILE *f = fopen(path, "rb");
+    char *buf = calloc(1, 1 << 20);
+    assert_non_null(buf);
+    if (f) {
+        size_t n = fread(buf, 1, (1 << 20) - 1, f);
+        buf[n] = '\0';
+        fclose(f);
+    }
+    return buf;
 }
 
 static int count_lines(const char *path)
@@ -411,6 +443,41 @@ static void test_harmonic_sweep(void **state)
     assert_true(stat(d, &sb) != 0);
 }
 
+/* Issue 13: every row's scene is checked before anything is written: a
+ * plan whose last rows are bad leaves an existing folder untouched and
+ * creates none; --optimize with --nlambda (the optimiser chooses N_lambda)
+ * is refused, naming both. */
+static void test_plan_refused_whole(void **state)
+{
+    (void)state;
+    char d[256], e[300], cmd[700];
+    snprintf(d, sizeof d, "/tmp/bac_refused_%d", (int)getpid());
+    snprintf(e, sizeof e, "/tmp/bac_refused_%d.err", (int)getpid());
+    assert_int_equal(mkdir(d, 0755), 0);
+    /* rows 4, 5 (c2 = 0.5) part the cells; rows 0 to 3 are fine */
+    const char *last_bad[] = {"--nlambda", "0,0.5", "--harmonic-amplitude", "0,0.2,0.5",
+                              "--quality", "preview", "--out", d, NULL};
+    assert_int_equal(run_sweep_to(last_bad, "/dev/null", e), 2);
+    char *msg = slurp(e);
+    assert_non_null(strstr(msg, "bacillaria sweep: error: row 4 "));
+    free(msg);
+    snprintf(cmd, sizeof cmd, "test -z \"$(ls -A '%s')\"", d); /* still empty: no lock, no record */
+    assert_int_equal(system(cmd), 0);
+    assert_int_equal(rmdir(d), 0);
+    assert_int_equal(run_sweep(last_bad, 1), 2);
+    struct stat sb;
+    assert_true(stat(d, &sb) != 0);
+    /* --optimize chooses N_lambda: a --nlambda given is a conflict */
+    const char *opt[] = {"--optimize", "--nlambda", "0.3", "--nrods", "4", "--quality",
+                         "preview", "--out", d, NULL};
+    assert_int_equal(run_sweep_to(opt, "/dev/null", e), 2);
+    msg = slurp(e);
+    assert_non_null(strstr(msg, "--nlambda 0.3: --optimize chooses N_lambda itself"));
+    free(msg);
+    assert_true(stat(d, &sb) != 0);
+    unlink(e);
+}
+
 /* The MPI build: mpirun -n 2 (one coordinator, one worker) writes the same
  * sweep.csv as the serial sweep, row for row. */
 static void test_mpi_equals_serial(void **state)
@@ -454,6 +521,7 @@ int main(void)
         cmocka_unit_test(test_optimize_map),
         cmocka_unit_test(test_series),
         cmocka_unit_test(test_harmonic_sweep),
+        cmocka_unit_test(test_plan_refused_whole),
         cmocka_unit_test(test_mpi_equals_serial),
     };
     return cmocka_run_group_tests_name("sweep", tests, NULL, NULL);

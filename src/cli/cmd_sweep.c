@@ -75,7 +75,9 @@ static const bac_opt sweep_opts[] = {
      .help = "N"},
     RANGE_ROW(BAC_SW_ASPECT, "aspect", "8.7", "L_r/h"),
     RANGE_ROW(BAC_SW_AMPLITUDE, "amplitude", "0.84", "alpha"),
-    RANGE_ROW(BAC_SW_NLAMBDA, "nlambda", "0.2", "N_lambda"),
+    /* no default in the table: the plan fills in 0.2, so that --optimize
+     * (which chooses N_lambda) can tell a --nlambda given and refuse it */
+    RANGE_ROW(BAC_SW_NLAMBDA, "nlambda", NULL, "N_lambda; 0.2 when not given (not with\n--optimize)"),
     RANGE_ROW(BAC_SW_GAP, "wall-gap", NULL,
               "with --wall: the gap between rod 1 and the wall, h;\n"
               "not swept by default"),

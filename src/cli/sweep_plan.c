@@ -18,6 +18,7 @@
 #include "cli/cli.h"
 #include "cli/sweep.h"
 #include "model/body.h"
+#include "model/optimize.h"
 #include "model/sliding_table.h"
 #include "model/range.h"
 
@@ -189,18 +190,36 @@ static int plan_harmonic(const char *cmd, const bac_sweep_args *args, bac_sweep_
  * layout, then its body set up (a waveform that would part the cells,
  * sliding data for another nrods are refused here, naming the values).
  * The body does not depend on N_lambda but through the law's phase step,
- * which every value passes: the first one stands for all. Also whether
+ * which every value passes: the first one stands for all. With --optimize
+ * the scene at the scan's coarse quality is checked as well. The period
+ * itself refuses nothing else as input before it solves (src/model/
+ * period.c: its memory check refuses a dense matrix that does not fit, but
+ * the sweep's solver is always auto, which goes iterative first; the
+ * kernel checks are the body kind's, the same for every row). Also whether
  * some row can turn (no half-period mirror): the CSV then has dtheta and
  * R_circle. 0 or the exit status. */
 static int plan_scenes(const char *cmd, bac_sweep_plan *plan)
 {
     long combos = plan->total / plan->nv[BAC_SW_NLAMBDA];
     long stride = plan->nv[BAC_SW_NLAMBDA];
+    /* --optimize scans at its coarse quality first: that scene must pass too */
+    bac_optimize_opts oo;
+    bac_optimize_opts_default(&oo);
+    int scan = plan->optimize && oo.coarse_quality >= 0;
     for (long i = 0; i < combos; i++) {
         bac_scene sc = bac_sweep_plan_scene(plan, i * stride);
         bac_err err;
         bac_body body;
-        bac_status st = bac_scene_layout(&sc, NULL, &err);
+        bac_status st = BAC_OK;
+        if (scan && oo.coarse_quality != sc.quality) {
+            bac_scene coarse = sc;
+            coarse.quality = oo.coarse_quality;
+            if (!(st = bac_scene_layout(&coarse, NULL, &err)) &&
+                !(st = bac_body_init(&body, &coarse, &err)))
+                bac_body_free(&body);
+        }
+        if (!st)
+            st = bac_scene_layout(&sc, NULL, &err);
         if (!st)
             st = bac_body_init(&body, &sc, &err);
         if (st) {
@@ -243,6 +262,13 @@ static int plan_checked(const char *cmd, const bac_sweep_args *args, bac_sweep_p
         return bac_cli_error(cmd, BAC_EINPUT,
                              "--optimize: the free colony's eta; the anchored colony (--wall) "
                              "has none (sweep --nlambda instead)");
+    if (args->optimize && args->ranges[BAC_SW_NLAMBDA]) {
+        char msg[128];
+        snprintf(msg, sizeof msg,
+                 "--nlambda %.40s: --optimize chooses N_lambda itself (drop --nlambda)",
+                 args->ranges[BAC_SW_NLAMBDA]);
+        return bac_cli_error(cmd, BAC_EINPUT, msg);
+    }
     if ((status = plan_harmonic(cmd, args, plan)))
         return status;
     for (int k = 0; k < NSWEPT; k++)
@@ -317,6 +343,8 @@ int bac_sweep_plan_build(const char *cmd, const bac_sweep_args *args, const bac_
     plan->fixed = *fixed;
     for (int k = 0; k < NSWEPT; k++)
         plan->ranges[k] = args->ranges[k];
+    if (!plan->ranges[BAC_SW_NLAMBDA])
+        plan->ranges[BAC_SW_NLAMBDA] = "0.2"; /* the scene's default, one value */
     plan->shard_k = args->shard[0];
     plan->shard_m = args->shard[1];
     plan->out = args->out;
