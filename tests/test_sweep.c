@@ -443,6 +443,182 @@ static void test_harmonic_sweep(void **state)
     assert_true(stat(d, &sb) != 0);
 }
 
+/* The lines of a file (at most max, their newlines kept), as malloc'd
+ * strings; how many. */
+static int load_lines(const char *path, char **lines, int max)
+{
+    FILE *f = fopen(path, "r");
+    assert_non_null(f);
+    char buf[4096];
+    int n = 0;
+    while (n < max && fgets(buf, sizeof buf, f))
+        lines[n++] = strdup(buf);
+    fclose(f);
+    return n;
+}
+
+static void free_lines(char **lines, int n)
+{
+    for (int i = 0; i < n; i++)
+        free(lines[i]);
+}
+
+/* line with field k replaced by val (val NULL: the line cut after k fields). */
+static char *edit_field(const char *line, int k, const char *val)
+{
+    char *out = calloc(1, strlen(line) + 64);
+    assert_non_null(out);
+    const char *q = line;
+    for (int i = 0; i < k && q; i++) {
+        const char *c = strchr(q, ',');
+        q = c ? c + 1 : NULL;
+    }
+    assert_non_null(q);
+    size_t pre = (size_t)(q - line);
+    if (!val) {
+        memcpy(out, line, pre - 1); /* without its comma */
+        strcat(out, "\n");
+        return out;
+    }
+    memcpy(out, line, pre);
+    strcat(out, val);
+    const char *rest = q + strcspn(q, ",\n");
+    strcat(out, rest);
+    return out;
+}
+
+/* Every row of want is in got once, the same but for the timing columns
+ * (wall_seconds, seconds_coarse, seconds_refine), and got has no other;
+ * the number of rows. */
+static int same_rows(const char *want, const char *got)
+{
+    char *a[2100], *b[2100];
+    int na = load_lines(want, a, 2100), nb = load_lines(got, b, 2100);
+    assert_true(na >= 1 && nb >= 1);
+    assert_string_equal(a[0], b[0]);
+    int timing[64] = {0}, col = 0;
+    for (const char *q = a[0]; *q; col++) {
+        size_t n = strcspn(q, ",\n");
+        timing[col] = (n == 12 && !strncmp(q, "wall_seconds", n)) ||
+                      (n == 14 && !strncmp(q, "seconds_coarse", n)) ||
+                      (n == 14 && !strncmp(q, "seconds_refine", n));
+        q += n;
+        if (*q)
+            q++;
+        if (*q == '\0' || q[-1] == '\n')
+            break;
+    }
+    for (int f = 0; f < 2; f++) /* blank the timing fields */
+        for (int i = 1; i < (f ? nb : na); i++) {
+            char *line = f ? b[i] : a[i];
+            for (int k = 0; k < 64; k++)
+                if (timing[k]) {
+                    char *e = edit_field(line, k, "T");
+                    free(line);
+                    line = e;
+                }
+            if (f)
+                b[i] = line;
+            else
+                a[i] = line;
+        }
+    assert_int_equal(na, nb);
+    for (int i = 1; i < na; i++) {
+        int found = 0;
+        for (int j = 1; j < nb; j++)
+            found += !strcmp(a[i], b[j]);
+        if (found != 1)
+            print_error("row line '%s' found %d times in %s\n", a[i], found, got);
+        assert_int_equal(found, 1);
+    }
+    free_lines(a, na);
+    free_lines(b, nb);
+    return na - 1;
+}
+
+/* Issue 13: a full disk mid-sweep. On a 64 kB tmpfs the CSV fills up: the
+ * sweep fails with the real error (ENOSPC, not a stale errno), the row that
+ * did not fit is taken back whole (the CSV ends with a whole line, every
+ * line whole), and after the space is freed --resume completes the sweep,
+ * equal to a sweep run in one go. Needs root (mount); skipped otherwise. */
+static char full_mount[256]; /* mounted by test_disk_full, until its teardown */
+
+static int unmount_full(void **state)
+{
+    (void)state;
+    if (full_mount[0]) {
+        char cmd[700];
+        snprintf(cmd, sizeof cmd, "umount '%s' 2>/dev/null; rm -rf '%s'", full_mount,
+                 full_mount);
+        if (system(cmd) != 0)
+            return -1;
+        full_mount[0] = '\0';
+    }
+    return 0;
+}
+
+static void test_disk_full(void **state)
+{
+    (void)state;
+    if (geteuid() != 0) {
+        print_message("skipped: mounting a small tmpfs needs root\n");
+        skip();
+    }
+    char m[256], d[300], c[320], ref[300], rc[320], o[300], e[300], cmd[1400];
+    snprintf(m, sizeof m, "/tmp/bac_full_%d", (int)getpid());
+    snprintf(d, sizeof d, "%s/s", m);
+    snprintf(c, sizeof c, "%s/sweep.csv", d);
+    snprintf(ref, sizeof ref, "/tmp/bac_full_%d_ref", (int)getpid());
+    snprintf(rc, sizeof rc, "%s/sweep.csv", ref);
+    snprintf(o, sizeof o, "/tmp/bac_full_%d.out", (int)getpid());
+    snprintf(e, sizeof e, "/tmp/bac_full_%d.err", (int)getpid());
+    mkdir(m, 0755);
+    snprintf(cmd, sizeof cmd, "mount -t tmpfs -o size=64k tmpfs '%s' 2>/dev/null", m);
+    if (system(cmd) != 0) {
+        rmdir(m);
+        print_message("skipped: mount -t tmpfs is not permitted here\n");
+        skip();
+    }
+    snprintf(full_mount, sizeof full_mount, "%s", m);
+    const int total = 501; /* about 260 bytes a row: 130 kB, twice the disk */
+    const char *args[] = {"--nlambda", "0:2:0.004", "--nrods", "4", "--aspect", "4",
+                          "--quality", "preview", "--out", d, NULL};
+    const char *resume[] = {"--nlambda", "0:2:0.004", "--nrods", "4", "--aspect", "4",
+                            "--quality", "preview", "--resume", "--out", d, NULL};
+    const char *clean[] = {"--nlambda", "0:2:0.004", "--nrods", "4", "--aspect", "4",
+                           "--quality", "preview", "--out", ref, NULL};
+    int st = run_sweep_to(args, o, e);
+    char *msg = slurp(e);
+    print_message("full: exit %d: %s", st, msg);
+    assert_int_equal(st, 2);
+    assert_non_null(strstr(msg, "No space left on device"));
+    assert_null(strstr(msg, "Inappropriate ioctl"));
+    free(msg);
+    char *text = slurp(c);
+    size_t n = strlen(text);
+    assert_true(n > 1000 && text[n - 1] == '\n');
+    int lines = 0;
+    for (char *q = text; *q;) { /* every line whole: 19 fields */
+        char *nl = strchr(q, '\n');
+        int commas = 0;
+        for (char *p = q; p < nl; p++)
+            commas += *p == ',';
+        assert_int_equal(commas, 18);
+        lines++;
+        q = nl + 1;
+    }
+    free(text);
+    print_message("%d rows fitted of %d\n", lines - 1, total);
+    assert_true(lines - 1 > 0 && lines - 1 < total);
+    snprintf(cmd, sizeof cmd, "mount -o remount,size=2m '%s'", m);
+    assert_int_equal(system(cmd), 0);
+    assert_int_equal(run_sweep_to(resume, o, e), 0);
+    assert_int_equal(run_sweep(clean, 1), 0);
+    assert_int_equal(same_rows(rc, c), total);
+    snprintf(cmd, sizeof cmd, "rm -rf '%s' '%s' '%s'", ref, o, e);
+    assert_int_equal(system(cmd), 0);
+}
+
 /* Issue 13: every row's scene is checked before anything is written: a
  * plan whose last rows are bad leaves an existing folder untouched and
  * creates none; --optimize with --nlambda (the optimiser chooses N_lambda)
@@ -521,6 +697,7 @@ int main(void)
         cmocka_unit_test(test_optimize_map),
         cmocka_unit_test(test_series),
         cmocka_unit_test(test_harmonic_sweep),
+        cmocka_unit_test_teardown(test_disk_full, unmount_full),
         cmocka_unit_test(test_plan_refused_whole),
         cmocka_unit_test(test_mpi_equals_serial),
     };

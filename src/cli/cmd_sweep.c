@@ -234,17 +234,19 @@ static int read_done(const char *cmd, const char *cpath, long total, unsigned ch
 static int open_csv(const char *cmd, const char *cpath, int csv_exists, const char *header,
                     int *fd)
 {
-    char msg[PATH_MAX + 128];
+    char msg[PATH_MAX + 320];
     struct stat sb;
     *fd = open(cpath, O_WRONLY | O_CREAT | O_APPEND, 0666);
     if (*fd < 0) {
-        snprintf(msg, sizeof msg, "output: cannot write '%s': %s", cpath, strerror(errno));
+        int e = errno;
+        snprintf(msg, sizeof msg, "output: cannot write '%s': %s", cpath, strerror(e));
         return bac_cli_error(cmd, BAC_EINPUT, msg);
     }
     if (csv_exists && !(fstat(*fd, &sb) == 0 && sb.st_size == 0))
         return BAC_EXIT_OK;
-    if (write(*fd, header, strlen(header)) != (ssize_t)strlen(header) || fsync(*fd) != 0) {
-        snprintf(msg, sizeof msg, "output: cannot write '%s': %s", cpath, strerror(errno));
+    char why[256];
+    if (bac_sweep_write_whole(*fd, header, strlen(header), why, sizeof why)) {
+        snprintf(msg, sizeof msg, "output: cannot write '%s': %s", cpath, why);
         return bac_cli_error(cmd, BAC_EINPUT, msg);
     }
     return BAC_EXIT_OK;

@@ -3,7 +3,10 @@
  * plan, its period (or, with --optimize, its N_lambda optimum) computed,
  * formatted as one CSV line, its time series written when --series asks,
  * and the line appended to the CSV whole (one write(2) on an O_APPEND file,
- * then fsync). Which rows run, and in what order, is the driver's.
+ * then fsync; a write that fails part-way, e.g. a full disk, is cut back
+ * off the file, so the CSV still ends with a whole row, and the error
+ * named is the failing call's). Which rows run, and in what order, is the
+ * driver's.
  */
 #include <errno.h>
 #include <limits.h>
@@ -153,11 +156,51 @@ bac_status bac_sweep_row_line(const bac_sweep_plan *plan, long row, char *line, 
     return period_line(plan, sc, row, line, cap, len, msg, msgcap);
 }
 
+int bac_sweep_write_whole(int fd, const char *data, size_t len, char *why, size_t cap)
+{
+    off_t before = lseek(fd, 0, SEEK_END);
+    if (before < 0) {
+        snprintf(why, cap, "%s", strerror(errno));
+        return -1;
+    }
+    size_t put = 0;
+    int e = 0; /* errno of the failing call, saved before any other call */
+    const char *call = "";
+    while (put < len) {
+        ssize_t w = write(fd, data + put, len - put);
+        if (w < 0 && errno == EINTR)
+            continue;
+        if (w < 0)
+            e = errno;
+        if (w <= 0)
+            break;
+        put += (size_t)w;
+    }
+    if (put == len) {
+        if (fsync(fd) == 0)
+            return 0;
+        e = errno;
+        call = "fsync: ";
+    }
+    int n = 0;
+    if (e && put > 0 && put < len)
+        n = snprintf(why, cap, "%s (wrote %zu of %zu bytes)", strerror(e), put, len);
+    else if (e)
+        n = snprintf(why, cap, "%s%s", call, strerror(e));
+    else
+        n = snprintf(why, cap, "wrote %zu of %zu bytes", put, len);
+    if (put > 0 && ftruncate(fd, before) != 0 && n >= 0 && (size_t)n < cap)
+        snprintf(why + n, cap - (size_t)n, "; and cutting the part written back failed: %s",
+                 strerror(errno));
+    return -1;
+}
+
 bac_status bac_sweep_row_append(bac_sweep_csv *csv, const char *line, int len, char *msg,
                                 size_t msgcap)
 {
-    if (write(csv->fd, line, (size_t)len) != len || fsync(csv->fd) != 0) {
-        snprintf(msg, msgcap, "output: cannot append to '%s': %s", csv->path, strerror(errno));
+    char why[256];
+    if (bac_sweep_write_whole(csv->fd, line, (size_t)len, why, sizeof why)) {
+        snprintf(msg, msgcap, "output: cannot append to '%s': %s", csv->path, why);
         return BAC_EIO;
     }
     csv->ndone++;
