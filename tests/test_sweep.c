@@ -13,7 +13,17 @@
  *   every row is the period of that waveform computed on its own (the same
  *   doubles), a dropped term is the pure sine (dtheta 0), an even harmonic
  *   turns; a row that would part the cells is refused before anything is
- *   written, and so are --harmonic alone and a resume with another K.
+ *   written, and so are --harmonic alone and a resume with another K;
+ * - issue 13: a second sweep on a folder in use (new or --resume) is
+ *   refused by the folder's lock, naming the first's pid, and the first's
+ *   rows are there once; --resume removes and recomputes every corrupt
+ *   row (cut short, a parameter not the plan's, twice, garbage, not a
+ *   number, empty where it must not be, out of range, partial) and keeps
+ *   the good ones in place, the result a clean sweep's row for row, with
+ *   no false alarm on clean sweeps of every kind; a full disk (a 64 kB
+ *   tmpfs, root only) fails with ENOSPC named, the CSV left ending with a
+ *   whole row, and --resume completes it; a plan whose last rows are bad
+ *   touches nothing; --optimize with --nlambda is refused.
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -536,6 +546,228 @@ static int same_rows(const char *want, const char *got)
     return na - 1;
 }
 
+/* Issue 13: two sweeps on one folder at once. The folder's lock refuses
+ * the second (a new sweep or a --resume) with the first's pid while the
+ * first runs (a long sweep, killed once the checks are done), and the
+ * first's CSV has each row once. Two new sweeps started together: one
+ * runs, the other is refused, and the CSV has every row once. */
+static void test_lock(void **state)
+{
+    (void)state;
+    char d[2][256], c[2][300], e[2][300];
+    for (int i = 0; i < 2; i++) {
+        snprintf(d[i], sizeof d[i], "/tmp/bac_lock_%d_%d", (int)getpid(), i);
+        snprintf(c[i], sizeof c[i], "%s/sweep.csv", d[i]);
+        snprintf(e[i], sizeof e[i], "/tmp/bac_lock_%d_err%d", (int)getpid(), i);
+    }
+    /* 2001 rows, some 25 s: still running whatever else loads the machine */
+    const char *args[] = {"--nlambda", "0:2:0.001", "--nrods", "6", "--quality", "preview",
+                          "--out", d[0], NULL};
+    const char *again[] = {"--nlambda", "0:2:0.001", "--nrods", "6", "--quality", "preview",
+                           "--resume", "--out", d[0], NULL};
+    pid_t first = spawn_sweep(args, "/dev/null", "/dev/null");
+    for (int i = 0; i < 20000 && count_lines(c[0]) < 2; i++) {
+        struct timespec ts = {0, 1000000};
+        nanosleep(&ts, NULL);
+    }
+    int r_new = run_sweep_to(args, "/dev/null", e[0]);
+    int r_resume = run_sweep_to(again, "/dev/null", e[1]);
+    int st;
+    pid_t ended = waitpid(first, &st, WNOHANG); /* else the test proved nothing */
+    if (ended != 0)
+        print_error("the first sweep ended before the second ran: make it slower\n");
+    assert_int_equal(ended, 0);
+    char want[64];
+    snprintf(want, sizeof want, "is in use by another sweep (pid %d)", (int)first);
+    for (int i = 0; i < 2; i++) {
+        char *msg = slurp(e[i]);
+        print_message("second sweep (exit %d): %s", i ? r_resume : r_new, msg);
+        assert_non_null(strstr(msg, want));
+        assert_non_null(strstr(msg, "bacillaria sweep: error: "));
+        free(msg);
+    }
+    assert_int_equal(r_new, 2);
+    assert_int_equal(r_resume, 2);
+    kill(first, SIGKILL);
+    waitpid(first, &st, 0);
+    double big[2001];
+    int have = read_rows(c[0], big, 2001); /* -1 on a row twice */
+    print_message("the first had %d rows when killed\n", have);
+    assert_true(have >= 1);
+    assert_int_equal(count_lines(c[0]), have + 1);
+    const int total = 101;
+    double rows[101];
+    /* two new sweeps at once into a fresh folder */
+    const char *fresh[] = {"--nlambda", "0:2:0.02", "--nrods", "6", "--quality", "preview",
+                           "--out", d[1], NULL};
+    pid_t a = spawn_sweep(fresh, "/dev/null", "/dev/null");
+    pid_t b = spawn_sweep(fresh, "/dev/null", "/dev/null");
+    int ra = wait_sweep(a), rb = wait_sweep(b);
+    print_message("two at once: exit %d and %d\n", ra, rb);
+    assert_true((ra == 0 && rb == 2) || (ra == 2 && rb == 0));
+    assert_int_equal(read_rows(c[1], rows, total), total);
+    assert_int_equal(count_lines(c[1]), total + 1);
+    char cmd[1400];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s' '%s' '%s' '%s'", d[0], d[1], e[0], e[1]);
+    assert_int_equal(system(cmd), 0);
+}
+
+/* A resume of a clean sweep keeps every row (no false alarm: the empty
+ * fields where the rows leave them empty); 0 computed, nothing said. */
+static void resume_clean(const char *const *args, const char *dir, const char *csv)
+{
+    char o[320], e[320], keep[340], cmd[1400];
+    snprintf(o, sizeof o, "%s.out", dir);
+    snprintf(e, sizeof e, "%s.err", dir);
+    snprintf(keep, sizeof keep, "%s.clean", dir);
+    assert_int_equal(run_sweep(args, 1), 0);
+    snprintf(cmd, sizeof cmd, "cp '%s' '%s'", csv, keep);
+    assert_int_equal(system(cmd), 0);
+    const char *ra[40];
+    int n = 0;
+    for (; args[n]; n++)
+        ra[n] = args[n];
+    ra[n++] = "--resume";
+    ra[n] = NULL;
+    assert_int_equal(run_sweep_to(ra, o, e), 0);
+    char *out = slurp(o), *err = slurp(e);
+    assert_non_null(strstr(out, "(0 computed now"));
+    assert_string_equal(err, "");
+    free(out);
+    free(err);
+    snprintf(cmd, sizeof cmd, "cmp -s '%s' '%s'", csv, keep);
+    assert_int_equal(system(cmd), 0);
+}
+
+/* Issue 13: --resume validates each row. A finished sweep's CSV corrupted
+ * (a row cut short, a parameter changed, a row twice, garbage, a field
+ * not a number, a number field empty, a row number out of range, a partial
+ * last line) is repaired: the bad lines removed and said, the good rows
+ * kept in place, the removed rows computed again; the result is a clean
+ * sweep's, row for row. Clean sweeps of every kind resume with nothing
+ * removed. */
+static void test_resume_validates(void **state)
+{
+    (void)state;
+    char d[256], c[300], clean[300], o[300], e[300], cmd[1400];
+    snprintf(d, sizeof d, "/tmp/bac_valid_%d", (int)getpid());
+    snprintf(c, sizeof c, "%s/sweep.csv", d);
+    snprintf(clean, sizeof clean, "%s.csv", d);
+    snprintf(o, sizeof o, "%s.out", d);
+    snprintf(e, sizeof e, "%s.err", d);
+    const char *args[] = {"--nlambda", "0:1:0.25", "--nrods", "4,5", "--aspect", "4",
+                          "--quality", "preview", "--out", d, NULL};
+    const char *resume[] = {"--nlambda", "0:1:0.25", "--nrods", "4,5", "--aspect", "4",
+                            "--quality", "preview", "--resume", "--out", d, NULL};
+    assert_int_equal(run_sweep(args, 1), 0);
+    snprintf(cmd, sizeof cmd, "cp '%s' '%s'", c, clean);
+    assert_int_equal(system(cmd), 0);
+    char *L[16];
+    assert_int_equal(load_lines(c, L, 16), 11); /* header, rows 0 to 9 */
+    FILE *f = fopen(c, "w");
+    assert_non_null(f);
+    char *cut = edit_field(L[3], 3, NULL);          /* row 2: 3 columns */
+    char *aspect = edit_field(L[5], 2, "5");        /* row 4: aspect 5, not 4 */
+    char *nan_text = edit_field(L[8], 6, "x1");     /* row 7: U_x not a number */
+    char *empty = edit_field(L[9], 18, "");         /* row 8: U1_rft empty */
+    char *far = edit_field(L[10], 0, "99");         /* row 99: not in the sweep */
+    const char *order[] = {L[0], L[1], L[2], cut, L[4], aspect, L[6], L[2] /* row 1 again */,
+                           "garbage text, not a row\n", L[7], nan_text, empty, far, L[10]};
+    for (size_t i = 0; i < sizeof order / sizeof order[0]; i++)
+        fputs(order[i], f);
+    fputs("3,4,4,0.8", f); /* a partial last line */
+    fclose(f);
+    free(cut), free(aspect), free(nan_text), free(empty), free(far);
+    free_lines(L, 11);
+    assert_int_equal(run_sweep_to(resume, o, e), 0);
+    char *out = slurp(o), *err = slurp(e);
+    print_message("%s", err);
+    const char *said[] = {"resume: row 2 is corrupt (3 columns, want 19): recomputed",
+                          "resume: row 4 is corrupt (aspect is 5, want 4): recomputed",
+                          "resume: row 1 is there twice (lines 3 and 8): line 8 removed",
+                          "resume: line 9 is not a row ('garbage text, not a row'): removed",
+                          "resume: row 7 is corrupt (U_x 'x1' is not a number): recomputed",
+                          "resume: row 8 is corrupt (U1_rft is empty): recomputed",
+                          "resume: line 13 is corrupt (row 99 is not in the sweep, 0 to 9)",
+                          "resume: a partial last line (9 bytes, no newline) removed"};
+    for (size_t i = 0; i < sizeof said / sizeof said[0]; i++) {
+        if (!strstr(err, said[i]))
+            print_error("missing: %s\n", said[i]);
+        assert_non_null(strstr(err, said[i]));
+    }
+    assert_non_null(strstr(out, "(4 computed now"));
+    free(out);
+    free(err);
+    assert_int_equal(same_rows(clean, c), 10);
+    /* the good rows stayed where they were, the recomputed ones after */
+    char *R[16];
+    assert_int_equal(load_lines(c, R, 16), 11);
+    const int rows[10] = {0, 1, 3, 5, 6, 9, 2, 4, 7, 8};
+    for (int i = 0; i < 10; i++)
+        assert_int_equal(atoi(R[i + 1]), rows[i]);
+    free_lines(R, 11);
+    snprintf(cmd, sizeof cmd, "rm -rf '%s' '%s' '%s' '%s'", d, clean, o, e);
+    assert_int_equal(system(cmd), 0);
+
+    /* no false alarms: the anchored colony, a swept harmonic (R_circle
+     * empty where straight), the flagellum (U1_rft empty), --eta-only
+     * (the speed columns empty), a shard */
+    const char *kinds[][24] = {
+        {"--wall", "--nrods", "4", "--aspect", "4", "--wall-gap", "1,2", "--nlambda", "0,0.5",
+         "--quality", "preview", "--out", d, NULL},
+        {"--amplitude", "0.5", "--nrods", "6", "--harmonic-amplitude", "0,0.3",
+         "--harmonic-phase", "0,90", "--nlambda", "0.2,0.4", "--quality", "preview", "--out", d,
+         NULL},
+        {"--body", "flagellum", "--nrods", "10", "--nlambda", "0,0.5", "--quality", "preview",
+         "--out", d, NULL},
+        {"--optimize", "--eta-only", "--nrods", "4,5", "--aspect", "4", "--quality", "preview",
+         "--out", d, NULL},
+        {"--nlambda", "0:1:0.25", "--nrods", "4", "--aspect", "4", "--quality", "preview",
+         "--shard", "2/3", "--out", d, NULL}};
+    const char *base[] = {"sweep", "sweep", "sweep", "optimize", "sweep"};
+    for (int k = 0; k < 5; k++) {
+        snprintf(c, sizeof c, "%s/%s.csv", d, base[k]);
+        resume_clean(kinds[k], d, c);
+        snprintf(cmd, sizeof cmd, "rm -rf '%s' '%s'.*", d, d);
+        assert_int_equal(system(cmd), 0);
+    }
+    /* and a number where the row leaves the field empty is corrupt: the
+     * flagellum's U1_rft, --eta-only's speed */
+    const int kind_of[2] = {2, 3}, field[2] = {18, 6};
+    const char *said2[2] = {"resume: row 1 is corrupt (U1_rft is '0.5', want it empty)",
+                            "resume: row 1 is corrupt (nlambda_speed_max is '0.5', want it "
+                            "empty)"};
+    for (int k = 0; k < 2; k++) {
+        const char *const *a = kinds[kind_of[k]];
+        snprintf(c, sizeof c, "%s/%s.csv", d, base[kind_of[k]]);
+        assert_int_equal(run_sweep(a, 1), 0);
+        snprintf(cmd, sizeof cmd, "cp '%s' '%s'", c, clean);
+        assert_int_equal(system(cmd), 0);
+        char *M[8];
+        int n = load_lines(c, M, 8);
+        assert_int_equal(n, 3);
+        char *bad = edit_field(M[2], field[k], "0.5");
+        f = fopen(c, "w");
+        fputs(M[0], f), fputs(M[1], f), fputs(bad, f);
+        fclose(f);
+        free(bad);
+        free_lines(M, n);
+        const char *ra[24];
+        int m = 0;
+        for (; a[m]; m++)
+            ra[m] = a[m];
+        ra[m++] = "--resume";
+        ra[m] = NULL;
+        assert_int_equal(run_sweep_to(ra, o, e), 0);
+        char *msg = slurp(e);
+        assert_non_null(strstr(msg, said2[k]));
+        free(msg);
+        assert_int_equal(same_rows(clean, c), 2);
+        snprintf(cmd, sizeof cmd, "rm -rf '%s' '%s' '%s' '%s'", d, clean, o, e);
+        assert_int_equal(system(cmd), 0);
+    }
+}
+
 /* Issue 13: a full disk mid-sweep. On a 64 kB tmpfs the CSV fills up: the
  * sweep fails with the real error (ENOSPC, not a stale errno), the row that
  * did not fit is taken back whole (the CSV ends with a whole line, every
@@ -697,6 +929,8 @@ int main(void)
         cmocka_unit_test(test_optimize_map),
         cmocka_unit_test(test_series),
         cmocka_unit_test(test_harmonic_sweep),
+        cmocka_unit_test(test_lock),
+        cmocka_unit_test(test_resume_validates),
         cmocka_unit_test_teardown(test_disk_full, unmount_full),
         cmocka_unit_test(test_plan_refused_whole),
         cmocka_unit_test(test_mpi_equals_serial),

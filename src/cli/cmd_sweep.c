@@ -130,35 +130,6 @@ static const bac_cli_cmd sweep_cmd = {
     .scene = BAC_CLI_SCENE_UNLISTED,
     .opts = sweep_opts};
 
-static char *read_all(const char *path, size_t *len)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return NULL;
-    char *buf = NULL;
-    size_t cap = 0, n = 0;
-    for (;;) {
-        if (n + 4096 > cap) {
-            cap = cap ? 2 * cap : 65536;
-            char *nb = realloc(buf, cap + 1);
-            if (!nb) {
-                free(buf);
-                fclose(f);
-                return NULL;
-            }
-            buf = nb;
-        }
-        size_t r = fread(buf + n, 1, cap - n, f);
-        n += r;
-        if (r == 0)
-            break;
-    }
-    fclose(f);
-    buf[n] = '\0';
-    *len = n;
-    return buf;
-}
-
 /* The folder and its record: a new sweep writes DIR/sweep.json, a resumed
  * one must match it. cpath gets the CSV's path, *csv_exists whether it is
  * there. 0 or the exit status; nothing is touched on an error. */
@@ -168,13 +139,11 @@ static int open_record(const char *cmd, const bac_sweep_plan *plan, int resume, 
     const char *out = plan->out, *base = plan->optimize ? "optimize" : "sweep";
     char msg[PATH_MAX + 128], mpath[PATH_MAX + 32];
     bac_err err;
-    if (bac_out_prepare_dir(out, &err))
-        return bac_cli_error(cmd, BAC_EINPUT, err.msg);
     char *man = bac_sweep_plan_manifest(plan);
     snprintf(mpath, sizeof mpath, "%s/%s.json", out, base);
     snprintf(cpath, n, "%s/%s.csv", out, base);
     size_t hlen = 0;
-    char *have = read_all(mpath, &hlen);
+    char *have = bac_sweep_read_all(mpath, &hlen);
     struct stat sb;
     *csv_exists = stat(cpath, &sb) == 0;
     msg[0] = '\0';
@@ -198,35 +167,47 @@ static int open_record(const char *cmd, const bac_sweep_plan *plan, int resume, 
     return status;
 }
 
-/* The rows already in the CSV (resume), whole lines only: a partial last
- * line, from a crash, is cut off the file. 0 or the exit status. */
-static int read_done(const char *cmd, const char *cpath, long total, unsigned char *done)
+/* The folder's lock, DIR/.sweep.lock: an advisory write lock (fcntl
+ * F_SETLK, which also holds on NFS) taken before the folder's record or CSV
+ * is read or written, and held until the process ends, so two sweeps (new
+ * or --resume) on one folder never run at once: the second is refused,
+ * naming the first's pid. The file stays (it holds that pid as text, for a
+ * person looking); a lock dies with its process, kill -9 included. *fd
+ * gets the file, kept open. 0 or the exit status. */
+static int lock_folder(const char *cmd, const char *out, int *fd)
 {
-    size_t clen = 0;
-    char *csv = read_all(cpath, &clen);
-    if (!csv)
-        return BAC_EXIT_OK;
-    size_t keep = clen;
-    while (keep > 0 && csv[keep - 1] != '\n')
-        keep--;
-    if (keep < clen && truncate(cpath, (off_t)keep) != 0) {
-        char msg[PATH_MAX + 128];
-        snprintf(msg, sizeof msg, "cannot repair '%s': %s", cpath, strerror(errno));
-        free(csv);
-        return bac_cli_error(cmd, BAC_EIO, msg);
+    char path[PATH_MAX + 32], msg[PATH_MAX + 160];
+    snprintf(path, sizeof path, "%s/.sweep.lock", out);
+    *fd = open(path, O_RDWR | O_CREAT, 0666);
+    if (*fd < 0) {
+        int e = errno;
+        snprintf(msg, sizeof msg, "output: cannot lock '%s': %s", path, strerror(e));
+        return bac_cli_error(cmd, BAC_EINPUT, msg);
     }
-    csv[keep] = '\0';
-    for (char *line = csv; *line;) {
-        char *nl = strchr(line, '\n');
-        char *endp;
-        long r = strtol(line, &endp, 10);
-        if (endp != line && *endp == ',' && r >= 0 && r < total)
-            done[r] = 1;
-        if (!nl)
-            break;
-        line = nl + 1;
+    struct flock fl = {.l_type = F_WRLCK, .l_whence = SEEK_SET, .l_start = 0, .l_len = 0};
+    if (fcntl(*fd, F_SETLK, &fl) != 0) {
+        int e = errno;
+        if (e == EACCES || e == EAGAIN) {
+            struct flock who = {.l_type = F_WRLCK, .l_whence = SEEK_SET};
+            char pid[48] = "";
+            if (fcntl(*fd, F_GETLK, &who) == 0 && who.l_type != F_UNLCK)
+                snprintf(pid, sizeof pid, " (pid %ld)", (long)who.l_pid);
+            snprintf(msg, sizeof msg,
+                     "'%s' is in use by another sweep%s; nothing changed (wait for it, or "
+                     "use another folder)",
+                     out, pid);
+        } else {
+            snprintf(msg, sizeof msg, "output: cannot lock '%s': %s", path, strerror(e));
+        }
+        close(*fd);
+        *fd = -1;
+        return bac_cli_error(cmd, BAC_EINPUT, msg);
     }
-    free(csv);
+    char text[32];
+    int n = snprintf(text, sizeof text, "%ld\n", (long)getpid());
+    if (ftruncate(*fd, 0) == 0 && pwrite(*fd, text, (size_t)n, 0) == n) {
+        /* the pid for a person; the lock itself is what counts */
+    }
     return BAC_EXIT_OK;
 }
 
@@ -278,14 +259,23 @@ static int run_rows(const char *cmd, const bac_sweep_plan *plan, const unsigned 
 static int drive(const char *cmd, const bac_sweep_plan *plan, int resume, int workers)
 {
     char cpath[PATH_MAX + 32];
-    int csv_exists = 0, status;
-    if ((status = open_record(cmd, plan, resume, cpath, sizeof cpath, &csv_exists)))
-        return status;
-    unsigned char *done = calloc((size_t)plan->total, 1);
-    if (!done)
-        return bac_cli_error(cmd, BAC_ENOMEM, "out of memory");
+    int csv_exists = 0, status, lock = -1;
+    bac_err err;
+    unsigned char *done = NULL;
     bac_sweep_csv csv = {.fd = -1, .path = cpath};
-    if ((csv_exists && (status = read_done(cmd, cpath, plan->total, done))) ||
+    if (bac_out_prepare_dir(plan->out, &err)) {
+        status = bac_cli_error(cmd, BAC_EINPUT, err.msg);
+        goto out;
+    }
+    if ((status = lock_folder(cmd, plan->out, &lock)) ||
+        (status = open_record(cmd, plan, resume, cpath, sizeof cpath, &csv_exists)))
+        goto out;
+    if (!(done = calloc((size_t)plan->total, 1))) {
+        status = bac_cli_error(cmd, BAC_ENOMEM, "out of memory");
+        goto out;
+    }
+    const char *name = plan->optimize ? "optimize.csv" : "sweep.csv";
+    if ((csv_exists && (status = bac_sweep_resume_read(cmd, plan, cpath, name, done))) ||
         (status = open_csv(cmd, cpath, csv_exists, bac_sweep_plan_header(plan), &csv.fd)))
         goto out;
     csv.t0 = bac_clock_seconds();
@@ -306,6 +296,8 @@ out:
         bac_sweep_mpi_stop_all(workers);
     if (csv.fd >= 0)
         close(csv.fd);
+    if (lock >= 0)
+        close(lock); /* the lock goes with it */
     free(done);
     return status;
 }

@@ -98,6 +98,17 @@ int bac_sweep_plan_mine(const bac_sweep_plan *plan, long row);
 bac_status bac_sweep_row_line(const bac_sweep_plan *plan, long row, char *line, size_t cap,
                               int *len, char *msg, size_t msgcap);
 
+/* The whole file at path (malloc'd, NUL-terminated, *len bytes), or NULL
+ * when it cannot be read. */
+char *bac_sweep_read_all(const char *path, size_t *len);
+
+/* --resume (sweep_resume.c): the rows of the CSV at cpath (DIR/name) that
+ * are the plan's, whole and valid, flagged in done; every other line
+ * removed (the file rewritten atomically, each removal said on stderr), so
+ * those rows are computed again. 0 or the exit status. */
+int bac_sweep_resume_read(const char *cmd, const bac_sweep_plan *plan, const char *cpath,
+                          const char *name, unsigned char *done);
+
 /* Write len bytes at the end of fd whole or not at all: on a failed or
  * short write, or a failed fsync, the file is cut back to its length
  * before (ftruncate) and why names the real error (errno of the failing
