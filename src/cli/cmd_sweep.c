@@ -16,17 +16,21 @@
  * Lossless and restartable: DIR/sweep.json (written atomically before the
  * first row) records the sweep; each finished row is appended to
  * DIR/sweep.csv with one write(2) of the whole line on an O_APPEND file
- * and then fsync'd, so a row is either there whole or not at all. After a
- * kill (SIGINT, SIGTERM, kill -9) `--resume` reads the rows that are
- * there, drops a trailing partial line should a crash have left one, and
+ * and then fsync'd, so a row is either there whole or not at all (a write
+ * that fails part-way, e.g. a full disk, is cut back off the file and its
+ * real error named). After a kill (SIGINT, SIGTERM, kill -9) `--resume`
+ * keeps the rows that are there and valid (src/cli/sweep_resume.c: a
+ * partial, corrupt, duplicated or foreign line is removed and said) and
  * computes only the rows that are missing. A --resume with other
  * parameters than sweep.json's, or a new sweep into a folder that already
- * has one, is refused (exit 2) and nothing is touched.
+ * has one, is refused (exit 2) and nothing is touched. One sweep at a time
+ * in a folder: a lock on DIR/.sweep.lock, held for the whole run, refuses
+ * a second (exit 2, naming the first's pid).
  *
  * The plan (ranges, rows, checks) is src/cli/sweep_plan.c, one row
- * src/cli/sweep_row.c, the MPI ranks src/cli/sweep_mpi.c; this file is the
- * driver: the flags, the folder and its record, --resume, --shard, the
- * rows in turn.
+ * src/cli/sweep_row.c, the MPI ranks src/cli/sweep_mpi.c, what --resume
+ * keeps src/cli/sweep_resume.c; this file is the driver: the flags, the
+ * folder, its lock and its record, --resume, --shard, the rows in turn.
  *
  * Threads: the configurations run one after another, each period using
  * both cores (samples in parallel): measured faster on 2 cores than two

@@ -4,8 +4,10 @@
  * swept value checked against the scene table, the rows counted, the rows
  * whose time series are kept), then each row is computed and formatted as
  * one CSV line and appended whole (sweep_row.c), by the driver in
- * cmd_sweep.c (the folder, its record, --resume, --shard, progress) or,
- * in the MPI build, by the ranks of sweep_mpi.c. Rows are numbered from 0
+ * cmd_sweep.c (the folder, its lock, its record, --resume, --shard,
+ * progress) or, in the MPI build, by the ranks of sweep_mpi.c (rank 0 is
+ * the driver, and holds the lock). --resume keeps only the rows of the CSV
+ * that are the plan's, whole and valid (sweep_resume.c). Rows are numbered from 0
  * in a fixed order: nrods, aspect, amplitude, the wall gap, the harmonic's
  * amplitude and phase, then nlambda fastest.
  *
