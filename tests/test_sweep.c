@@ -684,7 +684,7 @@ static void test_resume_validates(void **state)
     print_message("%s", err);
     const char *said[] = {"resume: row 2 is corrupt (3 columns, want 19): recomputed",
                           "resume: row 4 is corrupt (aspect is 5, want 4): recomputed",
-                          "resume: row 1 is there twice (lines 3 and 8): line 8 removed",
+                          "resume: row 1 is there twice: line 8 removed",
                           "resume: line 9 is not a row ('garbage text, not a row'): removed",
                           "resume: row 7 is corrupt (U_x 'x1' is not a number): recomputed",
                           "resume: row 8 is corrupt (U1_rft is empty): recomputed",

@@ -159,9 +159,10 @@ static void shown(const char *line, size_t len, char *buf, size_t cap)
 }
 
 /* Line `lineno` (len bytes, its newline cut) checked against the plan: its
- * row number, or -1 when it is to go (said on stderr). seen: the rows
+ * row number, or -1 when it is to go (said on stderr). done: the rows
  * already kept. */
-static long check_line(checker *c, char *line, size_t len, long lineno, const long *seen)
+static long check_line(checker *c, char *line, size_t len, long lineno,
+                       const unsigned char *done)
 {
     const bac_sweep_plan *plan = c->plan;
     char show[64];
@@ -238,9 +239,8 @@ static long check_line(checker *c, char *line, size_t len, long lineno, const lo
             }
         }
     }
-    if (seen[row] >= 0) {
-        note(c, "row %ld is there twice (lines %ld and %ld): line %ld removed", row, seen[row],
-             lineno, lineno);
+    if (done[row]) {
+        note(c, "row %ld is there twice: line %ld removed", row, lineno);
         return -1;
     }
     return row;
@@ -286,16 +286,11 @@ int bac_sweep_resume_read(const char *cmd, const bac_sweep_plan *plan, const cha
     checker_init(&c, cmd, plan);
     const char *header = bac_sweep_plan_header(plan);
     size_t hlen = strlen(header);
-    long *seen = malloc((size_t)plan->total * sizeof *seen);
     char *out = malloc(clen + hlen + 1);
-    if (!seen || !out) {
-        free(seen);
-        free(out);
+    if (!out) {
         free(csv);
         return bac_cli_error(cmd, BAC_ENOMEM, "out of memory");
     }
-    for (long r = 0; r < plan->total; r++)
-        seen[r] = -1;
     memcpy(out, header, hlen);
     size_t olen = hlen;
     int changed = 0;
@@ -323,12 +318,11 @@ int bac_sweep_resume_read(const char *cmd, const bac_sweep_plan *plan, const cha
         }
         memcpy(out + olen, line, len); /* before check_line cuts it into fields */
         line[len] = '\0';                /* its newline */
-        long row = check_line(&c, line, len, lineno, seen);
+        long row = check_line(&c, line, len, lineno, done);
         if (row < 0) {
             changed = 1;
             continue;
         }
-        seen[row] = lineno;
         done[row] = 1;
         olen += len;
         out[olen++] = '\n';
@@ -340,7 +334,6 @@ int bac_sweep_resume_read(const char *cmd, const bac_sweep_plan *plan, const cha
     bac_err err;
     if (changed && bac_out_write_atomic(plan->out, name, out, olen, &err))
         status = bac_cli_error(cmd, BAC_EIO, err.msg);
-    free(seen);
     free(out);
     free(csv);
     return status;
