@@ -23,7 +23,9 @@
  *   no false alarm on clean sweeps of every kind; a full disk (a 64 kB
  *   tmpfs, root only) fails with ENOSPC named, the CSV left ending with a
  *   whole row, and --resume completes it; a plan whose last rows are bad
- *   touches nothing; --optimize with --nlambda is refused.
+ *   touches nothing; --optimize with --nlambda is refused; the MPI
+ *   build's rank 0 holds the lock too (refused, no hang, while this test
+ *   holds it).
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -32,6 +34,7 @@
 
 #include <cmocka.h>
 
+#include <fcntl.h>
 #include <math.h>
 #include <signal.h>
 #include <stdio.h>
@@ -916,7 +919,30 @@ static void test_mpi_equals_serial(void **state)
     assert_int_equal(read_rows(c[1], b, 10), 10);
     for (int r = 0; r < 10; r++)
         assert_true(a[r] == b[r]);
-    snprintf(cmd, sizeof cmd, "rm -rf '%s' '%s'", d[0], d[1]);
+    /* rank 0 takes the folder's lock too: with the lock held here, the
+     * MPI sweep is refused naming this process, its worker stopped (no
+     * hang: a time limit), and the CSV untouched */
+    char lock[700], err[300];
+    snprintf(lock, sizeof lock, "%s/.sweep.lock", d[1]);
+    snprintf(err, sizeof err, "%s.err", d[1]);
+    int fd = open(lock, O_RDWR | O_CREAT, 0666);
+    assert_true(fd >= 0);
+    struct flock fl = {.l_type = F_WRLCK, .l_whence = SEEK_SET};
+    assert_int_equal(fcntl(fd, F_SETLK, &fl), 0);
+    snprintf(cmd, sizeof cmd,
+             "timeout 60 mpirun -n 2 --oversubscribe --allow-run-as-root %s sweep --nlambda "
+             "0:1:0.25 --nrods 5,8 --aspect 4 --resume --out %s > /dev/null 2> '%s'",
+             mbin, d[1], err);
+    int st = system(cmd);
+    close(fd);
+    assert_true(WIFEXITED(st) && WEXITSTATUS(st) != 0 && WEXITSTATUS(st) != 124);
+    char *msg = slurp(err), want[64];
+    snprintf(want, sizeof want, "is in use by another sweep (pid %d)", (int)getpid());
+    assert_non_null(strstr(msg, want));
+    free(msg);
+    assert_int_equal(read_rows(c[1], b, 10), 10);
+    assert_int_equal(count_lines(c[1]), 11);
+    snprintf(cmd, sizeof cmd, "rm -rf '%s' '%s' '%s'", d[0], d[1], err);
     assert_int_equal(system(cmd), 0);
 }
 
