@@ -4,8 +4,10 @@
  * swept value checked against the scene table, the rows counted, the rows
  * whose time series are kept), then each row is computed and formatted as
  * one CSV line and appended whole (sweep_row.c), by the driver in
- * cmd_sweep.c (the folder, its record, --resume, --shard, progress) or,
- * in the MPI build, by the ranks of sweep_mpi.c. Rows are numbered from 0
+ * cmd_sweep.c (the folder, its lock, its record, --resume, --shard,
+ * progress) or, in the MPI build, by the ranks of sweep_mpi.c (rank 0 is
+ * the driver, and holds the lock). --resume keeps only the rows of the CSV
+ * that are the plan's, whole and valid (sweep_resume.c). Rows are numbered from 0
  * in a fixed order: nrods, aspect, amplitude, the wall gap, the harmonic's
  * amplitude and phase, then nlambda fastest.
  *
@@ -98,8 +100,26 @@ int bac_sweep_plan_mine(const bac_sweep_plan *plan, long row);
 bac_status bac_sweep_row_line(const bac_sweep_plan *plan, long row, char *line, size_t cap,
                               int *len, char *msg, size_t msgcap);
 
+/* The whole file at path (malloc'd, NUL-terminated, *len bytes), or NULL
+ * when it cannot be read. */
+char *bac_sweep_read_all(const char *path, size_t *len);
+
+/* --resume (sweep_resume.c): the rows of the CSV at cpath (DIR/name) that
+ * are the plan's, whole and valid, flagged in done; every other line
+ * removed (the file rewritten atomically, each removal said on stderr), so
+ * those rows are computed again. 0 or the exit status. */
+int bac_sweep_resume_read(const char *cmd, const bac_sweep_plan *plan, const char *cpath,
+                          const char *name, unsigned char *done);
+
+/* Write len bytes at the end of fd whole or not at all: on a failed or
+ * short write, or a failed fsync, the file is cut back to its length
+ * before (ftruncate) and why names the real error (errno of the failing
+ * call, or "wrote N of M bytes" for a short write without one). 0 or -1. */
+int bac_sweep_write_whole(int fd, const char *data, size_t len, char *why, size_t cap);
+
 /* The CSV being written: one write(2) a whole line on an O_APPEND file,
- * then fsync, so a row is there whole or not at all. */
+ * then fsync, so a row is there whole or not at all (a failed write is
+ * taken back: bac_sweep_write_whole). */
 typedef struct {
     int fd;
     const char *path;
