@@ -107,6 +107,12 @@ static void expect_bad(const char *const *args, const char *n1, const char *n2)
 
 #define BAD(n1, n2, ...) expect_bad((const char *const[]){"run", __VA_ARGS__, NULL}, n1, n2)
 
+static const char *tmpdir(char *buf, size_t n, const char *name)
+{
+    snprintf(buf, n, "/tmp/bac_cli_%d_%s", (int)getpid(), name);
+    return buf;
+}
+
 static void test_bad_flags(void **state)
 {
     (void)state;
@@ -133,6 +139,24 @@ static void test_bad_flags(void **state)
     BAD("memory", "200000 blobs", "--nrods", "1000", "--aspect", "100", "--solver", "dense");
     BAD("--solver", "lu", "--solver", "lu");
     BAD("--tol", "0.5", "--tol", "0.5");
+    /* issue 13: one number grammar; conflicting flags are refused */
+    BAD("not a decimal number", "0x10", "--aspect", "0x10");
+    BAD("not an integer", "0x10", "--nrods", "0x10");
+    expect_bad((const char *const[]){"render", "--time", "0.3", "--chronophotograph", NULL},
+               "--chronophotograph or --time", NULL);
+    expect_bad((const char *const[]){"bench", "--pareto", "--stability", NULL}, "one study",
+               NULL);
+    /* issue 13: a failed run makes no folders; a file's folder must exist */
+    char fig[256], tab[300];
+    tmpdir(fig, sizeof fig, "figs_never");
+    expect_bad((const char *const[]){"figures", "--from", "/nonexistent", "--out", fig, NULL},
+               "cannot read", NULL);
+    assert_true(access(fig, F_OK) != 0);
+    expect_bad((const char *const[]){"figures", "--from", "", "--out", fig, NULL}, "--from",
+               "empty");
+    snprintf(tab, sizeof tab, "%s/sub/table.csv", fig);
+    expect_bad((const char *const[]){"calibrate", "--table", tab, NULL}, "No such file", NULL);
+    assert_true(access(fig, F_OK) != 0);
     expect_bad((const char *const[]){"frobnicate", NULL}, "unknown command", "frobnicate");
 }
 
@@ -287,11 +311,6 @@ static void test_figures(void **state)
     assert_int_equal(system(cmd), 0);
 }
 
-static const char *tmpdir(char *buf, size_t n, const char *name)
-{
-    snprintf(buf, n, "/tmp/bac_cli_%d_%s", (int)getpid(), name);
-    return buf;
-}
 
 static void write_file(const char *path, const char *text)
 {

@@ -311,6 +311,15 @@ int bac_cmd_bench(int argc, char **argv)
     int status = bac_cli_parse(&bench_cmd, argc, argv, &bs, NULL);
     if (status != BAC_CLI_GO)
         return status;
+    /* one study a run: two are a conflict, said, not one silently dropped */
+    int modes = bs.stability + bs.render + bs.pareto + bs.kernels + bs.wall;
+    if (modes > 1)
+        return bac_cli_error("bench", BAC_EINPUT,
+                             "--stability, --render, --pareto, --kernels and --wall are one "
+                             "study each: give one");
+    if (bs.quick && (bs.stability || bs.render || bs.kernels || bs.wall))
+        return bac_cli_error("bench", BAC_EINPUT,
+                             "--quick is for the default benchmark and --pareto only");
     setvbuf(stdout, NULL, _IOLBF, 0); /* progress as it goes, also into a file */
     if (bs.stability)
         return bac_bench_stability(bs.out);

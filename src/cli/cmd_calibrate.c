@@ -135,7 +135,7 @@ static int write_table(const char *cmd, const char *path)
         snprintf(msg, sizeof msg, "--table needs a file name, got '%s'", path);
         return bac_cli_error(cmd, BAC_EINPUT, msg);
     }
-    if ((st = bac_out_prepare_dir(dir, &err)))
+    if ((st = bac_out_check_dir(dir, &err)))
         return bac_cli_error(cmd, BAC_EINPUT, err.msg);
     char *csv = table_csv(&err, &st);
     if (!csv)

@@ -359,13 +359,20 @@ static int plot(const char *cmd, const char *data, const char *out, double rmean
     int code = bac_cli_gnuplot(script, expr);
     if (code != 0) {
         char msg[128];
-        snprintf(msg, sizeof msg, "gnuplot failed (status %d; is gnuplot installed? "
-                                  "scripts/install-deps)",
-                 code);
+        /* not started: gnuplot is missing; started and failed: its own
+         * messages above say what (the data or the script) */
+        if (code == -1 || code == 127)
+            snprintf(msg, sizeof msg, "gnuplot could not be run (not installed? "
+                                      "scripts/install-deps)");
+        else
+            snprintf(msg, sizeof msg, "gnuplot failed (status %d): its messages above say why",
+                     code);
         return bac_cli_error(cmd, code == -1 || code == 127 ? BAC_EINPUT : BAC_EIO, msg);
     }
     return BAC_EXIT_OK;
 }
+
+static int figures_in(const char *cmd, const figures_settings *fsp, const bac_scene *scp);
 
 int bac_cmd_figures(int argc, char **argv)
 {
@@ -385,8 +392,28 @@ int bac_cmd_figures(int argc, char **argv)
         snprintf(msg, sizeof msg, "--quality: %s", err.msg);
         return bac_cli_error(cmd, BAC_EINPUT, msg);
     }
+    if (fs.from && !*fs.from)
+        return bac_cli_error(cmd, BAC_EINPUT, "--from: empty folder name");
+    /* --from's data are checked before OUT is touched; an OUT this run made
+     * is removed again if it fails and leaves it empty */
+    if (fs.from && (st = check_data(cmd, fs.from)))
+        return st;
+    struct stat sb;
+    int made = stat(fs.out, &sb) != 0;
     if (bac_out_prepare_dir(fs.out, &err))
         return bac_cli_error(cmd, BAC_EINPUT, err.msg);
+    st = figures_in(cmd, &fs, &sc);
+    if (st && made)
+        rmdir(fs.out); /* only if empty */
+    return st;
+}
+
+/* The figures into fs->out, the folder there; 0 or the exit status. */
+static int figures_in(const char *cmd, const figures_settings *fsp, const bac_scene *scp)
+{
+    figures_settings fs = *fsp;
+    bac_scene sc = *scp;
+    int st;
     const char *data = fs.from ? fs.from : fs.out;
     if ((!fs.from && (st = compute_data(data, fs.quality))) || (st = check_data(cmd, data)))
         return st;

@@ -388,7 +388,7 @@ static int prepare_output(render_job *j)
         return bac_cli_error(j->cmd, BAC_EINPUT,
                              "ffmpeg not found on PATH (Debian package ffmpeg)");
     bac_cli_split_path(j->out, j->dir, sizeof j->dir);
-    if (bac_out_prepare_dir(j->dir, &err))
+    if (bac_out_check_dir(j->dir, &err)) /* a file's folder must be there */
         return bac_cli_error(j->cmd, BAC_EINPUT, err.msg);
     snprintf(j->tmpdir, sizeof j->tmpdir, "%s/.bacillaria-frames-XXXXXX", j->dir);
     if (!mkdtemp(j->tmpdir)) {
@@ -608,6 +608,8 @@ static int render_main(int argc, char **argv, int movie)
                         : j.o.mean_flow && j.o.chrono     ? "--mean-flow or --chronophotograph, "
                                                             "not both"
                         : j.o.mean_flow && j.o.time >= 0 ? "--mean-flow or --time, not both"
+                        : j.o.chrono && j.o.time >= 0     ? "--chronophotograph or --time, not "
+                                                            "both"
                         : j.o.chrono && scene.wall        ? "--chronophotograph: the anchored "
                                                             "colony does not move (use --time)"
                                                           : NULL;

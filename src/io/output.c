@@ -189,6 +189,18 @@ bac_status bac_out_commit(bac_out_staged *st, int n, bac_err *err)
     return BAC_OK;
 }
 
+bac_status bac_out_check_dir(const char *dir, bac_err *err)
+{
+    struct stat sb;
+    if (stat(dir, &sb) != 0)
+        return bac_fail(err, BAC_EIO, "output: folder '%s': %s", dir, strerror(errno));
+    if (!S_ISDIR(sb.st_mode))
+        return bac_fail(err, BAC_EIO, "output: '%s' is not a folder", dir);
+    if (access(dir, W_OK | X_OK) != 0)
+        return bac_fail(err, BAC_EIO, "output: cannot write to '%s': %s", dir, strerror(errno));
+    return BAC_OK;
+}
+
 bac_status bac_out_write_atomic(const char *dir, const char *name, const char *data,
                                 size_t len, bac_err *err)
 {

@@ -44,6 +44,11 @@ typedef struct {
  * BAC_EIO "output: cannot write to 'DIR': <reason>" otherwise. */
 bac_status bac_out_prepare_dir(const char *dir, bac_err *err);
 
+/* For an output FILE: its folder must exist and be writable (a file's
+ * missing parents are not made: a typo in a path is an error, not a new
+ * tree); BAC_EIO naming the folder and the reason. */
+bac_status bac_out_check_dir(const char *dir, bac_err *err);
+
 /* Write len bytes to DIR/name atomically (see above). */
 bac_status bac_out_write_atomic(const char *dir, const char *name, const char *data,
                                 size_t len, bac_err *err);
