@@ -869,6 +869,45 @@ static void test_movie_verified_and_cleaned(void **state)
     expect_bad((const char *const[]){"movie", "--out", "/tmp/x.avi", NULL}, "--out", "FILE.mp4");
 }
 
+/* Huge scenes (issue 13, item 11): under a memory limit a matrix that does
+ * not fit is refused at once with the numbers (OpenBLAS could spin without
+ * its buffers), a large scene says what it will take before it starts,
+ * and threads beyond the cores are capped with a note. */
+static void test_huge_scenes(void **state)
+{
+    (void)state;
+    char cmd[1024], out[2048];
+    /* 3 GB of address space: the 8.2 GB matrix of 1000 rods is refused */
+    snprintf(cmd, sizeof cmd,
+             "(ulimit -v 3000000; '%s' run --nrods 1000 --solver dense) 2>&1; echo rc=$?",
+             bin());
+    FILE *p = popen(cmd, "r");
+    assert_non_null(p);
+    size_t n = fread(out, 1, sizeof out - 1, p);
+    out[n] = '\0';
+    pclose(p);
+    print_message("ulimit -v 3 GB, 1000 rods: %s", out);
+    assert_non_null(strstr(out, "8.2 GB mobility matrix"));
+    assert_non_null(strstr(out, "may use"));
+    assert_non_null(strstr(out, "rc=2"));
+    /* without a limit: the announcement comes before any solve */
+    snprintf(cmd, sizeof cmd, "timeout -s KILL 4 '%s' run --nrods 1000 2>&1 | head -1", bin());
+    p = popen(cmd, "r");
+    assert_non_null(p);
+    n = fread(out, 1, sizeof out - 1, p);
+    out[n] = '\0';
+    pclose(p);
+    print_message("1000 rods: %s", out);
+    assert_non_null(strstr(out, "a large scene: 16000 blobs, 32000 unknowns"));
+    assert_non_null(strstr(out, "GB of matrices"));
+    /* --threads beyond the cores: capped, said */
+    result r;
+    run(&r, (const char *const[]){"run", "--nrods", "4", "--quality", "preview", "--threads",
+                                  "512", NULL});
+    assert_int_equal(r.status, 0);
+    assert_non_null(strstr(r.err, "--threads 512: using"));
+}
+
 /* The whole file at path into a malloc'd string (NULL if unreadable). */
 static char *slurp(const char *path)
 {
@@ -990,6 +1029,7 @@ int main(void)
         cmocka_unit_test(test_wall),
         cmocka_unit_test(test_movie_verified_and_cleaned),
         cmocka_unit_test(test_full_disk),
+        cmocka_unit_test(test_huge_scenes),
         cmocka_unit_test(test_help_and_version),
         cmocka_unit_test(test_render_bad_input),
         cmocka_unit_test(test_render_small_frame),

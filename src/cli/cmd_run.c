@@ -13,8 +13,10 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "cli/cli.h"
+#include "core/bac_clock.h"
 #include "model/body.h"
 #include "io/output.h"
 #include "io/scene_file.h"
@@ -127,6 +129,59 @@ static const bac_cli_cmd run_cmd = {
         "gamma_dot column is 0 (the mean shear is the colony's). With --units the\n"
         "summary adds the same numbers in SI (m/s, 1/s, W, N, m). Exit status 2 for\n"
         "bad input, 3 for a numerical failure.\n"};
+
+/* Progress of a long period on a terminal: samples solved, time left. */
+typedef struct {
+    double t0;
+} run_progress;
+
+static void on_progress(void *ctx, int done, int total)
+{
+    const run_progress *rp = ctx;
+    double el = bac_clock_seconds() - rp->t0, left = done ? el * (total - done) / done : 0.0;
+    char tail[64];
+    snprintf(tail, sizeof tail, "%.0f s, %.0f s left", el, left);
+    bac_cli_progress(done, total, "samples solved", tail);
+}
+
+/* Before a large period: what it will take, on stderr; and a progress bar
+ * on a terminal. 0, or the exit status of a scene refused for its size. */
+static int announce(const char *cmd, const bac_scene *scene, bac_period_opts *popts,
+                    run_progress *rp)
+{
+    bac_period_estimate e;
+    bac_err err;
+    bac_status st = bac_period_estimate_scene(scene, popts, &e, &err);
+    if (st)
+        return bac_cli_error(cmd, st, err.msg);
+    if (popts->threads > 0 && e.threads < popts->threads)
+        fprintf(stderr, "bacillaria %s: note: --threads %d: using %d, the machine's cores (each "
+                "thread more costs memory and no time)\n",
+                cmd, popts->threads, e.threads);
+    int big = e.seconds > 10.0 || (e.seconds < 0 && e.unknowns > 20000);
+    if (big) {
+        char when[64];
+        if (e.seconds < 0)
+            snprintf(when, sizeof when, "a time the iterative solver does not foretell");
+        else if (e.seconds < 120)
+            snprintf(when, sizeof when, "about %.0f s", e.seconds);
+        else if (e.seconds < 7200)
+            snprintf(when, sizeof when, "about %.0f min", e.seconds / 60);
+        else
+            snprintf(when, sizeof when, "about %.1f h", e.seconds / 3600);
+        fprintf(stderr,
+                "bacillaria %s: a large scene: %d blobs, %d unknowns, %d samples (%d solved), "
+                "%.2g GB of matrices of the %.3g GB this process may use; %s on %d threads\n",
+                cmd, e.blobs, e.unknowns, e.samples, e.solves, e.bytes / 1e9, e.budget / 1e9,
+                when, e.threads);
+    }
+    if ((big || e.seconds > 2.0) && isatty(2)) {
+        rp->t0 = bac_clock_seconds();
+        popts->progress = on_progress;
+        popts->progress_ctx = rp;
+    }
+    return BAC_EXIT_OK;
+}
 
 /* The text summary's SI lines: the same numbers times their units. */
 static void print_si(const bac_period *p, const bac_units *u)
@@ -310,6 +365,11 @@ int bac_cmd_run(int argc, char **argv)
                                               &tx, &tz, &tth, &err)))
         return bac_cli_error(cmd, st, err.msg);
 
+    run_progress rp;
+    if ((status = announce(cmd, &scene, &rs.popts, &rp))) {
+        free(tt);
+        return status;
+    }
     bac_period p;
     if ((st = bac_period_compute(&scene, &rs.popts, &p, &err))) {
         free(tt);

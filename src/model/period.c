@@ -9,8 +9,10 @@
 
 #include <math.h>
 #include <omp.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/resource.h>
 #include <unistd.h>
 
 #include "core/bac_clock.h"
@@ -46,6 +48,35 @@ double bac_physical_memory(void)
 {
     long pages = sysconf(_SC_PHYS_PAGES), size = sysconf(_SC_PAGESIZE);
     return pages > 0 && size > 0 ? (double)pages * (double)size : 0.0;
+}
+
+/* The least of b and a positive limit v (0 or less: none). */
+static double least(double b, double v)
+{
+    return v > 0 && (b <= 0 || v < b) ? v : b;
+}
+
+double bac_memory_budget(void)
+{
+    double b = bac_physical_memory();
+    struct rlimit rl;
+    if (getrlimit(RLIMIT_AS, &rl) == 0 && rl.rlim_cur != RLIM_INFINITY)
+        b = least(b, (double)rl.rlim_cur);
+    if (getrlimit(RLIMIT_DATA, &rl) == 0 && rl.rlim_cur != RLIM_INFINITY)
+        b = least(b, (double)rl.rlim_cur);
+    /* cgroup v2 (memory.max) or v1 (memory.limit_in_bytes) */
+    const char *files[] = {"/sys/fs/cgroup/memory.max",
+                           "/sys/fs/cgroup/memory/memory.limit_in_bytes"};
+    for (int i = 0; i < 2; i++) {
+        FILE *f = fopen(files[i], "r");
+        if (!f)
+            continue;
+        double v = 0;
+        if (fscanf(f, "%lf", &v) == 1 && v > 0 && v < 1e18)
+            b = least(b, v);
+        fclose(f);
+    }
+    return b;
 }
 
 /* ---- trigonometric series of K uniform samples over period 1 ---------- */
@@ -281,6 +312,9 @@ typedef struct {
     long iterations; /* summed over solves */
     int mixed;
     int iterations_max;
+    void (*progress)(void *ctx, int done, int total);
+    void *progress_ctx;
+    int done;        /* solves finished, for progress */
     sample *out;
     double *loads; /* 3 nrods a sample (bac_body_rod_loads), or NULL */
     int planar; /* and of all samples */
@@ -331,6 +365,13 @@ static void solve_range(solve_job *job, int first, int stride)
             if (job->loads)
                 bac_body_rod_loads(job->body, (double)k / job->K, pos, bac_solver_forces(s),
                                    job->loads + 3 * (size_t)job->body->scene.nrods * k);
+            if (job->progress) {
+#pragma omp critical(bac_period_progress)
+                {
+                    job->done++;
+                    job->progress(job->progress_ctx, job->done, job->nsolve);
+                }
+            }
 #pragma omp atomic
             job->iterations += r.iterations;
 #pragma omp critical(bac_period_iter)
@@ -641,16 +682,19 @@ static bac_status plan_solves(const bac_period_opts *opts, int nblobs, int unkno
                               solve_plan *plan, bac_err *err)
 {
     int threads = opts->threads > 0 ? opts->threads : omp_get_max_threads();
+    int cores = omp_get_num_procs();
+    if (cores > 0 && threads > cores)
+        threads = cores; /* more threads than cores do not help: each is a matrix */
     double mat_bytes = 8.0 * unknowns * (double)unknowns;
-    double ram = bac_physical_memory();
+    double ram = bac_memory_budget();
     bac_method method = opts->solver == BAC_SOLVER_ITERATIVE ? BAC_METHOD_ITERATIVE
                         : opts->solver == BAC_SOLVER_DENSE    ? BAC_METHOD_DENSE
                         : (ram > 0 && mat_bytes > 0.5 * ram) ? BAC_METHOD_ITERATIVE
                                                              : BAC_METHOD_DENSE;
     if (method == BAC_METHOD_DENSE && ram > 0 && mat_bytes > 0.9 * ram) {
         return bac_fail(err, BAC_EINPUT,
-                        "scene: %d blobs need a %.1f GB mobility matrix, more than this "
-                        "machine's %.1f GB memory (use the iterative solver)",
+                        "scene: %d blobs need a %.1f GB mobility matrix, more than the "
+                        "%.1f GB of memory this process may use (use the iterative solver)",
                         nblobs, mat_bytes / 1e9, ram / 1e9);
     }
     bac_parallel par = opts->parallel;
@@ -664,7 +708,78 @@ static bac_status plan_solves(const bac_period_opts *opts, int nblobs, int unkno
     }
     if (threads == 1 || nsolve == 1)
         par = BAC_PAR_BLAS;
+    int nt = threads < nsolve ? threads : nsolve;
+    if (par == BAC_PAR_SAMPLES && method == BAC_METHOD_DENSE && ram > 0 &&
+        nt * mat_bytes > 0.9 * ram)
+        return bac_fail(err, BAC_EINPUT,
+                        "--parallel samples: %d threads with a %.1f GB matrix each need more "
+                        "than the %.1f GB of memory this process may use (--parallel blas, or "
+                        "fewer --threads)",
+                        nt, mat_bytes / 1e9, ram / 1e9);
     *plan = (solve_plan){.threads = threads, .method = method, .par = par};
+    return BAC_OK;
+}
+
+/* The solves of a body's period: samples, how many are solved, unknowns
+ * and the plan. */
+static bac_status plan_period(const bac_body *body, const bac_period_opts *opts, int *K,
+                              int *nsolve, int *unknowns, solve_plan *plan, bac_err *err)
+{
+    *K = bac_body_samples(body);
+    const int nblobs = bac_body_blobs(body);
+    const int half = !opts->full_period && *K % 2 == 0 && body->half_mirror;
+    *nsolve = half ? *K / 2 : *K;
+    int flat = opts->path != BAC_PATH_3D && body->layout.model == BAC_ROD_LINE;
+    *unknowns = (flat ? 2 : 3) * nblobs;
+    *plan = (solve_plan){.threads = 1, .method = BAC_METHOD_DENSE, .par = BAC_PAR_BLAS};
+    return plan_solves(opts, nblobs, *unknowns, *nsolve, plan, err);
+}
+
+bac_status bac_period_estimate_scene(const bac_scene *scene, const bac_period_opts *opts_in,
+                                     bac_period_estimate *out, bac_err *err)
+{
+    bac_period_opts opts;
+    if (opts_in)
+        opts = *opts_in;
+    else
+        bac_period_opts_default(&opts);
+    memset(out, 0, sizeof *out);
+    bac_body body;
+    bac_status st = bac_body_init(&body, scene, err);
+    if (st)
+        return st;
+    int K, nsolve, m;
+    solve_plan plan;
+    st = plan_period(&body, &opts, &K, &nsolve, &m, &plan, err);
+    out->blobs = bac_body_blobs(&body);
+    bac_body_free(&body);
+    if (st)
+        return st;
+    out->unknowns = m;
+    out->samples = K;
+    out->solves = nsolve;
+    out->threads = plan.threads;
+    out->threads_asked = opts.threads > 0 ? opts.threads : omp_get_max_threads();
+    out->method = plan.method;
+    out->parallel = plan.par;
+    out->budget = bac_memory_budget();
+    double mat = 8.0 * m * (double)m, n = out->blobs;
+    int nt = plan.threads < nsolve ? plan.threads : nsolve;
+    if (plan.method == BAC_METHOD_ITERATIVE) {
+        out->bytes = 8.0 * 20.0 * m * (plan.par == BAC_PAR_SAMPLES ? nt : 1); /* O(n) vectors */
+        out->seconds = -1.0;
+        return BAC_OK;
+    }
+    /* the factorisation and the assembly of each solve */
+    double fact = (double)m * m * m / 3.0 / (BAC_EST_GFLOPS * 1e9);
+    double asmb = 0.5 * n * n * BAC_EST_NS_PAIR * 1e-9;
+    if (plan.par == BAC_PAR_SAMPLES) {
+        out->bytes = mat * nt;
+        out->seconds = ceil((double)nsolve / nt) * (fact + asmb);
+    } else {
+        out->bytes = mat;
+        out->seconds = nsolve * (fact / plan.threads + asmb);
+    }
     return BAC_OK;
 }
 
@@ -715,19 +830,13 @@ bac_status bac_period_compute_body(const bac_body *body, const bac_period_opts *
     else
         bac_period_opts_default(&opts);
     memset(out, 0, sizeof *out);
-    const int K = bac_body_samples(body);
     const int nblobs = bac_body_blobs(body);
-    /* The half-period shortcut only where the body's mirror symmetry was
-     * declared and verified (body.h); otherwise every sample is solved and
-     * the net rotation integrated. */
-    const int half = !opts.full_period && K % 2 == 0 && body->half_mirror;
-    const int nsolve = half ? K / 2 : K;
-    int flat = opts.path != BAC_PATH_3D && body->layout.model == BAC_ROD_LINE;
-    solve_plan plan = {.threads = 1, .method = BAC_METHOD_DENSE, .par = BAC_PAR_BLAS};
-    bac_status st = plan_solves(&opts, nblobs, (flat ? 2 : 3) * nblobs, nsolve, &plan, err);
+    int K, nsolve, unknowns;
+    solve_plan plan;
+    bac_status st = plan_period(body, &opts, &K, &nsolve, &unknowns, &plan, err);
     if (st)
         return st;
-
+    const int half = nsolve < K;
     const int N = body->scene.nrods;
     sample *raw = calloc((size_t)K, sizeof *raw);
     double *loads = bac_body_has(body, BAC_KIND_RODS)
@@ -767,6 +876,7 @@ bac_status bac_period_compute_body(const bac_body *body, const bac_period_opts *
                      .path = opts.path, .kernel = kernel, .method = plan.method,
                      .tol = opts.tol > 0 ? opts.tol : 1e-8,
                      .block = bac_body_block(body), .out = raw, .planar = 1,
+                     .progress = opts.progress, .progress_ctx = opts.progress_ctx,
                      .st = BAC_OK};
     run_solves(&job, &plan);
     if (job.st) {

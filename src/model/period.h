@@ -73,6 +73,11 @@ typedef struct {
     const bac_mobility *kernel; /* NULL: RPY; the singular Stokeslet for studies */
     bac_solver_choice solver; /* auto: dense while its matrix fits in memory */
     double tol;          /* iterative: CG relative residual (0: 1e-8) */
+    /* Called after every solved sample (from whichever thread solved it,
+     * one call at a time): done of total solves. NULL: none. The core
+     * never prints; a command shows progress through this. */
+    void (*progress)(void *ctx, int done, int total);
+    void *progress_ctx;
 } bac_period_opts;
 
 /* Under BAC_PAR_AUTO, scenes above this many unknowns solve samples in turn
@@ -165,10 +170,39 @@ bac_status bac_period_compute_body(const struct bac_body *body, const bac_period
 
 void bac_period_free(bac_period *p); /* frees the arrays; NULL is a no-op */
 
-/* Physical memory of this machine in bytes (0 if unknown). A scene whose
- * mobility matrix (8 m^2 bytes for m unknowns) would not fit in 90% of it is
- * refused as bad input before anything is allocated. */
+/* Physical memory of this machine in bytes (0 if unknown). */
 double bac_physical_memory(void);
+
+/* The memory this process may use, in bytes (0 if unknown): the least of
+ * the physical memory, the address-space and data limits (ulimit -v, -d)
+ * and the cgroup's memory.max. A scene whose mobility matrix (8 m^2 bytes
+ * for m unknowns) would not fit in 90% of it is refused as bad input before
+ * anything is allocated (under a limit, OpenBLAS would otherwise fail to
+ * get its buffers and can spin), and the samples run in parallel only while
+ * one matrix per thread fits in half of it. */
+double bac_memory_budget(void);
+
+/* What a period will cost, before it runs: the sizes, the plan (method,
+ * threads, strategy), the memory of the matrices and a time at a
+ * measured rate (BAC_EST_GFLOPS per thread for the factorisations and
+ * BAC_EST_NS_PAIR per blob pair for the assembly; 2 vCPU AMD EPYC: dpotrf
+ * ran at 85 to 91 GFLOP/s on 2 threads, the planar assembly at 4.7 ns a
+ * pair); the iterative method's time is not estimated (seconds < 0). The
+ * same refusals as bac_period_compute (BAC_EINPUT). Threads are capped at
+ * the machine's cores: more do not help (threads_asked says what was
+ * asked). */
+#define BAC_EST_GFLOPS 40.0
+#define BAC_EST_NS_PAIR 6.0
+typedef struct {
+    int blobs, unknowns, samples, solves, threads, threads_asked;
+    bac_method method;
+    bac_parallel parallel;
+    double bytes;   /* the matrices (one a thread when samples run in parallel) */
+    double budget;  /* bac_memory_budget() */
+    double seconds; /* estimated wall time, or -1 */
+} bac_period_estimate;
+bac_status bac_period_estimate_scene(const bac_scene *scene, const bac_period_opts *opts,
+                                     bac_period_estimate *out, bac_err *err);
 
 /* Spectral integral F_k = int_0^{t_k} f dt of K uniform periodic samples
  * over period T (exact for trigonometric polynomials of degree < K/2). */
