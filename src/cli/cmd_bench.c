@@ -281,7 +281,8 @@ static const bac_opt bench_opts[] = {
              "accuracy its samples buy (also at the end of the\n"
              "default benchmark)"},
     {.name = "out", .metavar = "DIR", .type = BAC_OPT_STR, .offset = S(out),
-     .def = "screenshots", .help = "where --stability and --pareto write"},
+     .def = "bench-out", .help = "where --stability and --pareto write (the project's\n"
+                                "committed ones: --out screenshots)"},
     {.name = "help", .type = BAC_OPT_HELP},
     {0}};
 #undef S

@@ -26,7 +26,7 @@
 #include "model/calibrate.h"
 #include "model/scene.h"
 
-#define TABLE_DEFAULT "assets/calibration_line.csv"
+#define TABLE_DEFAULT "calibration_line.csv" /* in the working folder, not the source tree */
 
 /* What calibrate's flags set. */
 typedef struct {
