@@ -908,6 +908,36 @@ static void test_huge_scenes(void **state)
     assert_non_null(strstr(r.err, "--threads 512: using"));
 }
 
+/* issue 14: the flagellum's own defaults (L = 50 h, one wavelength) where
+ * nothing was given, a note for flags a body ignores, and U_swim's note
+ * from its sign and the wave's direction. */
+static void test_body_defaults_and_notes(void **state)
+{
+    (void)state;
+    result r;
+    run(&r, (const char *const[]){"run", "--body", "flagellum", "--aspect", "5", "--quality",
+                                  "preview", NULL});
+    assert_int_equal(r.status, 0);
+    assert_non_null(strstr(r.out, "flagellum L = 50 h, diameter h, N_lambda = 1,"));
+    assert_non_null(strstr(r.err, "note: body flagellum does not use --aspect"));
+    run(&r, (const char *const[]){"run", "--body", "flagellum", "--nrods", "30", "--nlambda",
+                                  "0.5", "--quality", "preview", NULL});
+    assert_non_null(strstr(r.out, "flagellum L = 30 h, diameter h, N_lambda = 0.5,"));
+    assert_null(strstr(r.err, "note"));
+    const char *cases[][2] = {{"0.2", "(along -e_z: backward, the way the wave goes)"},
+                              {"0.8", "(along +e_z: forward, against the wave)"},
+                              {"-0.2", "(along +e_z: backward, the way the wave goes)"}};
+    for (int i = 0; i < 3; i++) {
+        run(&r, (const char *const[]){"run", "--nlambda", cases[i][0], "--nrods", "8",
+                                      "--quality", "preview", NULL});
+        assert_int_equal(r.status, 0);
+        if (!strstr(r.out, cases[i][1])) {
+            print_error("N_lambda %s: want '%s' in\n%s\n", cases[i][0], cases[i][1], r.out);
+            fail();
+        }
+    }
+}
+
 /* The whole file at path into a malloc'd string (NULL if unreadable). */
 static char *slurp(const char *path)
 {
@@ -1030,6 +1060,7 @@ int main(void)
         cmocka_unit_test(test_movie_verified_and_cleaned),
         cmocka_unit_test(test_full_disk),
         cmocka_unit_test(test_huge_scenes),
+        cmocka_unit_test(test_body_defaults_and_notes),
         cmocka_unit_test(test_help_and_version),
         cmocka_unit_test(test_render_bad_input),
         cmocka_unit_test(test_render_small_frame),

@@ -142,8 +142,10 @@ int bac_cli_gnuplot(const char *script, const char *expr);
  * and the path in path, or 0. */
 int bac_cli_find_data(const char *rel, char *path, size_t n);
 
-/* A progress bar on stderr when it is a terminal: "\r  [####    ] done/total
- * WHAT, " then tail (rates, time left); a newline when done == total. */
+/* Progress on stderr: on a terminal a bar, "\r  [####    ] done/total
+ * WHAT, " then tail (rates, time left), a newline when done == total; in a
+ * log a line "  done/total WHAT, tail" every 5 s (none for work that ends
+ * sooner). The clock starts at done <= 1. */
 void bac_cli_progress(int done, int total, const char *what, const char *tail);
 
 /* Split a file path into its folder ("." or "/" where it has none) and

@@ -21,6 +21,7 @@
 #include <string.h>
 
 #include "cli/cli.h"
+#include "model/kinds.h"
 #include "io/version.h"
 
 /* getopt_long values: a row of the command's table, a scene parameter
@@ -225,6 +226,23 @@ static int bad_flag(const char *cmd, int c, char **argv)
     return bac_cli_error(cmd, BAC_EINPUT, msg);
 }
 
+/* After the flags: the body kind's own defaults for what was not given, a
+ * note for given flags the body ignores, then the sliding data. */
+static int scene_done(const char *cmd, bac_scene *scene)
+{
+    bac_err err;
+    if (bac_scene_kind_defaults(scene, &err))
+        return bac_cli_error(cmd, BAC_EINPUT, err.msg);
+    char unused[256];
+    bac_scene_unused(scene, unused, sizeof unused);
+    if (unused[0]) {
+        const bac_body_kind *k = bac_scene_kind(scene);
+        fprintf(stderr, "bacillaria %s: note: body %s does not use %s (ignored)\n", cmd,
+                k ? k->name : "?", unused);
+    }
+    return bac_cli_sliding_attach(cmd, scene);
+}
+
 int bac_cli_parse(const bac_cli_cmd *cmd, int argc, char **argv, void *settings,
                   bac_scene *scene)
 {
@@ -250,7 +268,7 @@ int bac_cli_parse(const bac_cli_cmd *cmd, int argc, char **argv, void *settings,
             continue;
         }
         if (optind >= argc)
-            return scene ? bac_cli_sliding_attach(cmd->name, scene) : BAC_CLI_GO;
+            return scene ? scene_done(cmd->name, scene) : BAC_CLI_GO;
         char msg[512];
         snprintf(msg, sizeof msg, "unexpected argument '%.200s' (see bacillaria %s --help)",
                  argv[optind], cmd->name);

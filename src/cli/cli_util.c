@@ -14,6 +14,7 @@
 #include <unistd.h>
 
 #include "cli/cli.h"
+#include "core/bac_clock.h"
 #include "io/datapath.h"
 
 extern char **environ;
@@ -71,10 +72,23 @@ int bac_cli_gnuplot(const char *script, const char *expr)
     return WIFEXITED(ws) ? WEXITSTATUS(ws) : -1;
 }
 
+/* In a log (stderr not a terminal): a line every LOG_EVERY seconds, the
+ * first after that long, so short work prints nothing. */
+#define LOG_EVERY 5.0
+
 void bac_cli_progress(int done, int total, const char *what, const char *tail)
 {
-    if (!isatty(2))
+    if (!isatty(2)) {
+        static double t_first = -1.0, t_last = -1.0;
+        double now = bac_clock_seconds();
+        if (t_first < 0 || done <= 1)
+            t_first = t_last = now;
+        if (now - t_last >= LOG_EVERY || (done == total && now - t_first >= LOG_EVERY)) {
+            fprintf(stderr, "  %d/%d %s, %s\n", done, total, what, tail);
+            t_last = now;
+        }
         return;
+    }
     int width = 40, fill = total ? done * width / total : width;
     fprintf(stderr, "\r  [%.*s%*s] %d/%d %s, %s ", fill,
             "########################################", width - fill, "", done, total, what,

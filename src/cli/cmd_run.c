@@ -175,7 +175,7 @@ static int announce(const char *cmd, const bac_scene *scene, bac_period_opts *po
                 cmd, e.blobs, e.unknowns, e.samples, e.solves, e.bytes / 1e9, e.budget / 1e9,
                 when, e.threads);
     }
-    if ((big || e.seconds > 2.0) && isatty(2)) {
+    if (big || e.seconds > 2.0 || e.seconds < 0) { /* a bar, or in a log a line every 5 s */
         rp->t0 = bac_clock_seconds();
         popts->progress = on_progress;
         popts->progress_ctx = rp;
@@ -240,8 +240,31 @@ static void print_held(const bac_period *p, const bac_units *units)
     printf("wall       %.4f s\n", p->wall_seconds);
 }
 
+/* What U_swim's sign means: along -e_z or +e_z, and for a travelling wave
+ * of the sliding law (N_lambda != 0: the wave travels towards -e_z when
+ * N_lambda > 0, rod n's phase leading rod n+1's) backward, with the wave,
+ * or forward, against it. */
+static const char *swim_note(const bac_period *p, char *buf, size_t cap)
+{
+    const bac_scene *s = &p->scene;
+    const bac_body_kind *kind = bac_scene_body_kind(s);
+    const bac_sliding_kind *law = bac_sliding_kind_at(s->sliding_law);
+    int wave = bac_body_kind_uses(kind, "sliding-law") && !s->sliding_table && law &&
+               bac_body_kind_uses(kind, "nlambda") && s->nlambda != 0.0;
+    if (p->U_swim == 0.0)
+        return snprintf(buf, cap, "no net motion"), buf;
+    const char *dir = p->U_swim < 0 ? "along -e_z" : "along +e_z";
+    if (!wave)
+        return snprintf(buf, cap, "%s", dir), buf;
+    int with = (p->U_swim < 0) == (s->nlambda > 0); /* the wave goes to -e_z for N_lambda > 0 */
+    snprintf(buf, cap, "%s: %s", dir, with ? "backward, the way the wave goes"
+                                           : "forward, against the wave");
+    return buf;
+}
+
 static void print_text(const bac_period *p, const bac_units *units)
 {
+    char note[96];
     const bac_scene *s = &p->scene;
     const bac_body_kind *kind = bac_scene_body_kind(s);
     char what[256];
@@ -272,8 +295,7 @@ static void print_text(const bac_period *p, const bac_units *units)
         print_held(p, units);
         return;
     }
-    printf("U_swim     % .10e  L_c/T   (negative: backward, the way the wave goes)\n",
-           p->U_swim);
+    printf("U_swim     % .10e  L_c/T   (%s)\n", p->U_swim, swim_note(p, note, sizeof note));
     printf("U1_swim    % .10e  L_c/T   (rotation suppressed)\n", p->U1_swim);
     printf("U2_swim    % .10e  L_c/T   (from the rotation)\n", p->U2_swim);
     printf("U_x        % .10e  L_c/T   (across the mean frame%s)\n", p->U_x,

@@ -173,6 +173,11 @@ static const char *const flagellum_params[] = {"nlambda", "wave-angle", NULL};
 
 extern const bac_body_kind bac_body_flagellum; /* named by the registry, kinds.c */
 
+/* Its own defaults: a flagellum 50 h long (aspect 50, a sperm tail's) with
+ * one wavelength along it, where the colony's 16 h and 0.2 would be a
+ * short filament that barely swims. */
+static const char *const flagellum_defaults[] = {"nrods=50", "nlambda=1", NULL};
+
 const bac_body_kind bac_body_flagellum = {
     .name = "flagellum",
     .help = "a flagellum of length nrods h and diameter h with a sine-generated wave",
@@ -186,4 +191,5 @@ const bac_body_kind bac_body_flagellum = {
     .shape = flagellum_body_shape,
     .describe = flagellum_describe,
     .blobs_where = "along the flagellum",
+    .defaults = flagellum_defaults,
 };

@@ -83,6 +83,9 @@ typedef struct bac_body_kind {
     /* The same body anchored above the no-slip wall z = 0 (the scene's
      * wall on), or NULL when the kind has no such form. */
     const struct bac_body_kind *above_wall;
+    /* The kind's own defaults, "name=value", NULL-terminated (NULL: the
+     * table's): applied to the parameters the user did not give. */
+    const char *const *defaults;
 } bac_body_kind;
 
 /* ---- sliding-law kinds ----------------------------------------------- */

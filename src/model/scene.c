@@ -547,8 +547,71 @@ static int is_auto(const char *text)
     return only_blanks(text + 4);
 }
 
+static bac_status scene_set(bac_scene *scene, const bac_param *p, const char *text,
+                            bac_err *err);
+
 bac_status bac_scene_set(bac_scene *scene, const bac_param *p, const char *text,
                          bac_err *err)
+{
+    bac_status st = scene_set(scene, p, text, err);
+    size_t i = (size_t)(p - params);
+    if (!st && i < NPARAMS && i < 64)
+        scene->given |= 1ull << i;
+    return st;
+}
+
+/* Whether kind reads parameter name (its params list). */
+static int bac_kind_reads(const bac_body_kind *kind, const char *name)
+{
+    for (const char *const *p = kind->params; p && *p; p++)
+        if (strcmp(*p, name) == 0)
+            return 1;
+    return 0;
+}
+
+bac_status bac_scene_kind_defaults(bac_scene *scene, bac_err *err)
+{
+    const bac_body_kind *kind = bac_body_kind_at(scene->body);
+    for (const char *const *d = kind ? kind->defaults : NULL; d && *d; d++) {
+        char name[64];
+        const char *eq = strchr(*d, '=');
+        snprintf(name, sizeof name, "%.*s", eq ? (int)(eq - *d) : 0, *d);
+        const bac_param *p = bac_param_find(name);
+        size_t i = p ? (size_t)(p - params) : NPARAMS;
+        if (!p || !eq)
+            continue;
+        if (i < 64 && (scene->given >> i & 1))
+            continue;
+        bac_status st = scene_set(scene, p, eq + 1, err);
+        if (st)
+            return st;
+    }
+    return BAC_OK;
+}
+
+void bac_scene_unused(const bac_scene *scene, char *buf, size_t cap)
+{
+    ensure_table();
+    const bac_body_kind *kind = bac_scene_kind(scene);
+    size_t n = 0;
+    buf[0] = '\0';
+    for (size_t i = 0; i < NPARAMS && i < 64 && kind; i++) {
+        if (!(scene->given >> i & 1) || bac_kind_reads(kind, params[i].name))
+            continue;
+        int other = 0; /* a parameter some kind reads: a kind's own */
+        for (int k = 0; bac_body_kind_at(k); k++)
+            other |= bac_kind_reads(bac_body_kind_at(k), params[i].name);
+        if (!other)
+            continue;
+        int w = snprintf(buf + n, cap - n, "%s--%s", n ? ", " : "", params[i].name);
+        if (w < 0 || (size_t)w >= cap - n)
+            break;
+        n += (size_t)w;
+    }
+}
+
+static bac_status scene_set(bac_scene *scene, const bac_param *p, const char *text,
+                            bac_err *err)
 {
     assert(scene != NULL && p != NULL);
     bac_status st;

@@ -78,6 +78,11 @@ typedef struct bac_scene {
      * surface wall_gap h above the wall. */
     int wall;             /* 0 off, 1 on */
     double wall_gap;      /* g, h, >= 0 */
+    /* The parameters given explicitly (by bac_scene_set: a flag, a scene
+     * file's key), one bit each by index in the table: a body kind's own
+     * defaults fill only the others, and a given one the kind ignores is
+     * noted (bac_scene_kind_defaults, bac_scene_unused). */
+    unsigned long long given;
 } bac_scene;
 
 /* Parse "k:c:p,..." (harmonic k an integer in 1..64, relative amplitude c
@@ -140,6 +145,14 @@ void bac_scene_defaults(bac_scene *scene);
  * that kind's above_wall form when the scene's wall is on (NULL when the
  * kind has none: bac_scene_layout refuses such a scene). */
 const struct bac_body_kind *bac_scene_kind(const bac_scene *scene);
+
+/* The scene's body kind's own defaults (kinds.h: the flagellum's length
+ * and wave) for every parameter not given; BAC_OK or a message. */
+bac_status bac_scene_kind_defaults(bac_scene *scene, bac_err *err);
+/* The given parameters the scene's body kind does not read (and another
+ * kind does: "aspect" for the flagellum), as "--aspect, --amplitude" in buf
+ * (empty: none). */
+void bac_scene_unused(const bac_scene *scene, char *buf, size_t cap);
 
 /* Parse text as the value of parameter p and store it in scene (text NULL:
  * the parameter's bare value, for a flag given alone).
