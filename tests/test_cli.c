@@ -658,7 +658,9 @@ static void test_flagellum(void **state)
     assert_non_null(fgets(line, sizeof line, f)); /* header */
     while (fgets(line, sizeof line, f)) {
         size_t n = strlen(line);
-        assert_true(n >= 2 && line[n - 1] == '\n' && line[n - 2] == ','); /* U1_rft empty */
+        /* U1_rft empty, then the quality and body words */
+        const char *tail = ",,standard,flagellum\n";
+        assert_true(n > strlen(tail) && !strcmp(line + n - strlen(tail), tail));
         rows++;
     }
     fclose(f);

@@ -381,14 +381,15 @@ static void test_harmonic_sweep(void **state)
     char line[2048];
     assert_non_null(fgets(line, sizeof line, f));
     size_t hl = strlen(line);
-    const char *tail = ",U1_rft,c2,p2,dtheta,R_circle\n";
+    const char *tail = ",U1_rft,c2,p2,dtheta,R_circle,quality,body\n";
     assert_true(hl > strlen(tail) && !strcmp(line + hl - strlen(tail), tail));
     int rows = 0, turned = 0;
     while (fgets(line, sizeof line, f)) {
-        /* 0 row, 4 nlambda, 5 U_swim, 19 c2, 20 p2, 21 dtheta, 22 R_circle */
-        char *fld[24];
+        /* 0 row, 4 nlambda, 5 U_swim, 19 c2, 20 p2, 21 dtheta, 22 R_circle,
+         * 23 quality, 24 body */
+        char *fld[26];
         int nf = 0;
-        for (char *q = line; nf < 24;) {
+        for (char *q = line; nf < 26;) {
             fld[nf++] = q;
             char *comma = strchr(q, ',');
             if (!comma)
@@ -396,7 +397,9 @@ static void test_harmonic_sweep(void **state)
             *comma = '\0';
             q = comma + 1;
         }
-        assert_int_equal(nf, 23);
+        assert_int_equal(nf, 25);
+        assert_string_equal(fld[23], "preview");
+        assert_string_equal(fld[24], "colony\n");
         int r = atoi(fld[0]);
         double nl = atof(fld[4]), u = atof(fld[5]), cc = atof(fld[19]), pp = atof(fld[20]);
         double dth = atof(fld[21]);
@@ -420,7 +423,7 @@ static void test_harmonic_sweep(void **state)
         assert_true(dth == p.dtheta);
         if (cc == 0) { /* the term dropped: the sine, straight, R_circle empty */
             assert_true(dth == 0.0);
-            assert_string_equal(fld[22], "\n");
+            assert_string_equal(fld[22], "");
         } else if (pp == 0) {
             turned += fabs(dth) > 0.1; /* measured 0.3 to 0.6 rad at these */
             assert_true(fabs(atof(fld[22]) - p.R_circle) <= 1e-15 * p.R_circle);
@@ -685,7 +688,7 @@ static void test_resume_validates(void **state)
     assert_int_equal(run_sweep_to(resume, o, e), 0);
     char *out = slurp(o), *err = slurp(e);
     print_message("%s", err);
-    const char *said[] = {"resume: row 2 is corrupt (3 columns, want 19): recomputed",
+    const char *said[] = {"resume: row 2 is corrupt (3 columns, want 21): recomputed",
                           "resume: row 4 is corrupt (aspect is 5, want 4): recomputed",
                           "resume: row 1 is there twice: line 8 removed",
                           "resume: line 9 is not a row ('garbage text, not a row'): removed",
@@ -833,12 +836,12 @@ static void test_disk_full(void **state)
     size_t n = strlen(text);
     assert_true(n > 1000 && text[n - 1] == '\n');
     int lines = 0;
-    for (char *q = text; *q;) { /* every line whole: 19 fields */
+    for (char *q = text; *q;) { /* every line whole: 21 fields */
         char *nl = strchr(q, '\n');
         int commas = 0;
         for (char *p = q; p < nl; p++)
             commas += *p == ',';
-        assert_int_equal(commas, 18);
+        assert_int_equal(commas, 20);
         lines++;
         q = nl + 1;
     }
@@ -887,6 +890,44 @@ static void test_plan_refused_whole(void **state)
     free(msg);
     assert_true(stat(d, &sb) != 0);
     unlink(e);
+}
+
+/* A folder of the earlier record format (tests/data/sweep_legacy) resumes
+ * as it is: no row recomputed, the CSV and the record unchanged; a new
+ * sweep of the same plan has the words (quality, body columns; "preview",
+ * "colony", "auto" in the record). */
+static void test_legacy_folder_resumes(void **state)
+{
+    (void)state;
+    char d[256], cmd[800];
+    snprintf(d, sizeof d, "/tmp/bac_legacy_%d", (int)getpid());
+    snprintf(cmd, sizeof cmd, "rm -rf '%s' && cp -r tests/data/sweep_legacy '%s'", d, d);
+    assert_int_equal(system(cmd), 0);
+    assert_int_equal(run_sweep((const char *const[]){"--nrods", "4,8", "--nlambda", "0:1:0.5",
+                                                     "--quality", "preview", "--resume",
+                                                     "--out", d, NULL},
+                               1),
+                     0);
+    snprintf(cmd, sizeof cmd,
+             "cmp -s '%s/sweep.csv' tests/data/sweep_legacy/sweep.csv && "
+             "cmp -s '%s/sweep.json' tests/data/sweep_legacy/sweep.json",
+             d, d);
+    assert_int_equal(system(cmd), 0);
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", d);
+    assert_int_equal(system(cmd), 0);
+    assert_int_equal(run_sweep((const char *const[]){"--nrods", "4,8", "--nlambda", "0:1:0.5",
+                                                     "--quality", "preview", "--out", d, NULL},
+                               1),
+                     0);
+    snprintf(cmd, sizeof cmd,
+             "head -1 '%s/sweep.csv' | grep -q ',U1_rft,quality,body$' && "
+             "grep -q '\"quality\": \"preview\"' '%s/sweep.json' && "
+             "grep -q '\"blob-radius\": \"auto\"' '%s/sweep.json' && "
+             "grep -q ',preview,colony$' '%s/sweep.csv'",
+             d, d, d, d);
+    assert_int_equal(system(cmd), 0);
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", d);
+    assert_int_equal(system(cmd), 0);
 }
 
 /* The MPI build: mpirun -n 2 (one coordinator, one worker) writes the same
@@ -960,6 +1001,7 @@ int main(void)
         cmocka_unit_test(test_optimize_map),
         cmocka_unit_test(test_series),
         cmocka_unit_test(test_harmonic_sweep),
+        cmocka_unit_test(test_legacy_folder_resumes),
         cmocka_unit_test(test_lock),
         cmocka_unit_test(test_resume_validates),
         cmocka_unit_test_teardown(test_disk_full, unmount_full),

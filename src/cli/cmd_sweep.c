@@ -306,6 +306,29 @@ out:
     return status;
 }
 
+/* --resume of a folder recorded in the earlier format (numbers where the
+ * record now has words, no quality and body columns): the plan goes on in
+ * that format, so its rows stay valid. Every rank decides it the same way
+ * (the MPI workers format rows too). */
+static void decide_legacy(bac_sweep_plan *plan, int resume)
+{
+    if (!resume)
+        return;
+    char mpath[PATH_MAX + 32];
+    snprintf(mpath, sizeof mpath, "%s/%s.json", plan->out, plan->optimize ? "optimize" : "sweep");
+    size_t hlen = 0;
+    char *have = bac_sweep_read_all(mpath, &hlen), *now = bac_sweep_plan_manifest(plan);
+    if (have && now && strcmp(have, now) != 0) {
+        bac_sweep_plan_set_legacy(plan, 1);
+        char *old = bac_sweep_plan_manifest(plan);
+        if (!old || strcmp(have, old) != 0)
+            bac_sweep_plan_set_legacy(plan, 0); /* neither: open_record refuses it */
+        free(old);
+    }
+    free(have);
+    free(now);
+}
+
 int bac_cmd_sweep(int argc, char **argv)
 {
     const char *cmd = "sweep";
@@ -320,6 +343,7 @@ int bac_cmd_sweep(int argc, char **argv)
     bac_sweep_plan plan;
     if ((status = bac_sweep_plan_build(cmd, &args, &fixed, &plan)))
         return status;
+    decide_legacy(&plan, args.resume);
     int rank, size = bac_sweep_mpi_size(&rank);
     if (size > 1 && rank > 0)
         status = bac_sweep_mpi_worker(&plan);

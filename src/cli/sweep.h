@@ -66,6 +66,9 @@ typedef struct {
     int harmonic;           /* K when its amplitude or phase is swept, else 0 */
     int turning;            /* the CSV has dtheta and R_circle (not the pure sine) */
     int held;               /* the anchored colony (--wall): the pumping columns */
+    int legacy;             /* resuming a folder recorded before the records had
+                               words (numbers for quality, body, auto; no quality
+                               and body columns): its record and columns kept */
     char header[512];       /* the CSV's */
     long total;             /* rows: the product of nv */
     int optimize;           /* 0 a sweep; 1 --optimize; 2 --optimize --eta-only */
@@ -81,9 +84,18 @@ int bac_sweep_plan_build(const char *cmd, const bac_sweep_args *args, const bac_
 void bac_sweep_plan_free(bac_sweep_plan *plan);
 
 /* The CSV header of the plan's rows, and its record for DIR/sweep.json
- * (malloc'd): the ranges' texts, the fixed scene, the columns, the shard. */
+ * (malloc'd): the ranges' texts, the fixed scene (word parameters as their
+ * words, automatic ones as "auto"), the columns, the shard. The rows end
+ * with the scene's quality and body as words. With plan->legacy the
+ * record and header of the earlier format (numbers, no such columns), so
+ * that a folder made before still resumes; bac_sweep_plan_set_legacy
+ * switches and rebuilds the header. */
 const char *bac_sweep_plan_header(const bac_sweep_plan *plan);
 char *bac_sweep_plan_manifest(const bac_sweep_plan *plan);
+void bac_sweep_plan_set_legacy(bac_sweep_plan *plan, int legacy);
+/* The words the rows end with: ",standard,colony" (empty in legacy). */
+void bac_sweep_plan_words(const bac_sweep_plan *plan, const bac_scene *sc, char *buf,
+                          size_t cap);
 
 /* The scene of row `row`, and (plan->harmonic set) the harmonic's
  * amplitude and phase there, as swept (a term dropped at c = 0 still has

@@ -249,7 +249,41 @@ static void plan_header(bac_sweep_plan *plan)
                       plan->harmonic);
     if (plan->turning && !plan->optimize && !plan->held)
         n += snprintf(plan->header + n, cap - (size_t)n, ",dtheta,R_circle");
+    if (!plan->legacy)
+        n += snprintf(plan->header + n, cap - (size_t)n, ",quality,body");
     snprintf(plan->header + n, cap - (size_t)n, "\n");
+}
+
+void bac_sweep_plan_set_legacy(bac_sweep_plan *plan, int legacy)
+{
+    plan->legacy = legacy;
+    plan_header(plan);
+}
+
+/* Word idx of a "a|b|c" list into buf. */
+static const char *word_of(const char *choices, int idx, char *buf, size_t cap)
+{
+    const char *c = choices;
+    for (int i = 0; i < idx && c; i++) {
+        c = strchr(c, '|');
+        if (c)
+            c++;
+    }
+    snprintf(buf, cap, "%.*s", c ? (int)strcspn(c, "|") : 1, c ? c : "?");
+    return buf;
+}
+
+void bac_sweep_plan_words(const bac_sweep_plan *plan, const bac_scene *sc, char *buf,
+                          size_t cap)
+{
+    buf[0] = '\0';
+    if (plan->legacy)
+        return;
+    char q[32];
+    const bac_param *qp = bac_param_find("quality");
+    const bac_body_kind *k = bac_scene_body_kind(sc);
+    snprintf(buf, cap, ",%s,%s", word_of(qp->choices, sc->quality, q, sizeof q),
+             k ? k->name : "?");
 }
 
 static int plan_checked(const char *cmd, const bac_sweep_args *args, bac_sweep_plan *plan)
@@ -395,10 +429,18 @@ char *bac_sweep_plan_manifest(const bac_sweep_plan *plan)
             (ps[i].type == BAC_PARAM_INT ? *(const int *)(const void *)base == (int)ps[i].def
                                          : *(const double *)(const void *)base == ps[i].def))
             continue; /* added later: at its default, the record is as it was */
+        int iv = ps[i].type == BAC_PARAM_INT ? *(const int *)(const void *)base : 0;
+        double dv = ps[i].type == BAC_PARAM_DOUBLE ? *(const double *)(const void *)base : 0.0;
         if (ps[i].type == BAC_PARAM_WAVEFORM) {
             char w[256];
             bac_waveform_format((const bac_waveform *)(const void *)base, w, sizeof w);
             json_object_set_new(f, ps[i].name, json_string(w));
+        } else if (!plan->legacy && ps[i].choices) { /* words read as words */
+            char w[64];
+            json_object_set_new(f, ps[i].name, json_string(word_of(ps[i].choices, iv, w, sizeof w)));
+        } else if (!plan->legacy && ps[i].auto_allowed &&
+                   (ps[i].type == BAC_PARAM_INT ? iv == 0 : dv == 0.0)) {
+            json_object_set_new(f, ps[i].name, json_string("auto"));
         } else if (ps[i].type == BAC_PARAM_INT) {
             json_object_set_new(f, ps[i].name, json_integer(*(const int *)(const void *)base));
         } else {

@@ -11,7 +11,8 @@
  *     seen already in the file (the first whole copy is kept);
  *   - its parameters (nrods, aspect, amplitude, nlambda, wall_gap, cK, pK:
  *     whichever the header has) are the plan's for that row number, read
- *     back as the writer formats them (%d, %.12g).
+ *     back as the writer formats them (%d, %.12g), and its quality and body
+ *     words the plan's.
  * Everything else is removed: the file is rewritten atomically (a
  * temporary file, then rename) with the plan's header and the kept rows
  * in their order, and the rows removed are computed again. A trailing
@@ -44,7 +45,8 @@ typedef enum {
     COL_PARAM,     /* a swept parameter: must be the plan's */
     COL_RFT,       /* U1_rft: empty for a body without rods, else a number */
     COL_MAYBE,     /* R_circle: a number or empty */
-    COL_SPEED      /* --optimize's speed columns: empty with --eta-only */
+    COL_SPEED,     /* --optimize's speed columns: empty with --eta-only */
+    COL_WORDS      /* quality, body: the plan's words for the row */
 } col_kind;
 
 typedef struct {
@@ -103,6 +105,8 @@ static void checker_init(checker *c, const char *cmd, const bac_sweep_plan *plan
             k = COL_MAYBE;
         else if (!strcmp(name, "nlambda_speed_max") || !strcmp(name, "U_swim_at_speed_max"))
             k = COL_SPEED;
+        else if (!strcmp(name, "quality") || !strcmp(name, "body"))
+            k = COL_WORDS;
         c->kind[c->ncols++] = k;
         h += n;
         if (*h == ',')
@@ -215,6 +219,20 @@ static long check_line(checker *c, char *line, size_t len, long lineno,
                          (c->kind[i] == COL_SPEED && plan->optimize == 2);
         if (!*f && empty_ok)
             continue;
+        if (c->kind[i] == COL_WORDS) { /* the plan's words: ",quality,body" */
+            char words[64], want[32];
+            bac_sweep_plan_words(plan, &sc, words, sizeof words);
+            const char *w = strchr(words, ',');
+            if (!strcmp(name, "body") && w)
+                w = strchr(w + 1, ',');
+            snprintf(want, sizeof want, "%.*s", w ? (int)strcspn(w + 1, ",") : 0, w ? w + 1 : "");
+            if (strcmp(f, want) != 0) {
+                note(c, "row %ld is corrupt (%s is '%.20s', want %s): recomputed", row, name, f,
+                     want);
+                return -1;
+            }
+            continue;
+        }
         if (*f && empty_must) {
             note(c, "row %ld is corrupt (%s is '%.20s', want it empty): recomputed", row, name,
                  f);

@@ -64,12 +64,13 @@ static bac_status optimum_line(const bac_sweep_plan *plan, const bac_scene *sc, 
     char speed[80] = ","; /* not asked (--eta-only): empty fields, not numbers */
     if (oo.speed)
         snprintf(speed, sizeof speed, "%.17g,%.17g", o.nlambda_speed_max, o.U_swim_at_speed_max);
-    char extra[96];
+    char extra[96], words[64];
     extra_fields(plan, row, NULL, extra, sizeof extra);
-    *len = snprintf(line, cap, "%ld,%d,%.12g,%.12g,%.17g,%.17g,%s,%d,%d,%.6g,%.6g%s\n", row,
+    bac_sweep_plan_words(plan, sc, words, sizeof words);
+    *len = snprintf(line, cap, "%ld,%d,%.12g,%.12g,%.17g,%.17g,%s,%d,%d,%.6g,%.6g%s%s\n", row,
                     sc->nrods, sc->aspect, sc->amplitude, o.nlambda_eta_max, o.eta_max, speed,
                     o.evaluations, o.coarse_evaluations, o.seconds_coarse, o.seconds_refine,
-                    extra);
+                    extra, words);
     return BAC_OK;
 }
 
@@ -93,15 +94,17 @@ static bac_status write_series(const char *dir, long row, const bac_period *p, b
 static int held_line(const bac_sweep_plan *plan, const bac_scene *sc, const bac_period *p,
                      long row, char *line, size_t cap)
 {
-    char extra[128];
+    char extra[128], words[64];
     extra_fields(plan, row, p, extra, sizeof extra);
+    bac_sweep_plan_words(plan, sc, words, sizeof words);
     return snprintf(line, cap,
                     "%ld,%d,%.12g,%.12g,%.12g,%.12g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,"
-                    "%d,%d,%.17g,%.17g,%.6g%s\n",
+                    "%d,%d,%.17g,%.17g,%.6g%s%s\n",
                     row, sc->nrods, sc->aspect, sc->amplitude, sc->nlambda, sc->wall_gap,
                     p->Q_mean, p->Q_amplitude, p->P_swim, p->epsilon, p->F_anchor_max,
                     p->T_anchor_max, p->S_max, p->samples, p->layout.blobs_per_rod,
-                    p->layout.blob_radius, p->layout.blob_spacing, p->wall_seconds, extra);
+                    p->layout.blob_radius, p->layout.blob_spacing, p->wall_seconds, extra,
+                    words);
 }
 
 /* The period's numbers (and the colony's RFT U1) as the row's line. */
@@ -134,15 +137,16 @@ static bac_status period_line(const bac_sweep_plan *plan, const bac_scene sc, lo
         bac_period_free(&p);
         return BAC_OK;
     }
-    char extra[128];
+    char extra[128], words[64];
     extra_fields(plan, row, &p, extra, sizeof extra);
+    bac_sweep_plan_words(plan, &sc, words, sizeof words);
     *len = snprintf(line, cap,
                     "%ld,%d,%.12g,%.12g,%.12g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,"
-                    "%.17g,%d,%d,%.17g,%.17g,%.6g,%s%s\n",
+                    "%.17g,%d,%d,%.17g,%.17g,%.6g,%s%s%s\n",
                     row, sc.nrods, sc.aspect, sc.amplitude, sc.nlambda, p.U_swim, p.U_x,
                     p.U1_swim, p.U2_swim, p.eta, p.P_swim, p.P_pull, p.Omega_max, p.samples,
                     p.layout.blobs_per_rod, p.layout.blob_radius, p.layout.blob_spacing,
-                    p.wall_seconds, rft, extra);
+                    p.wall_seconds, rft, extra, words);
     bac_period_free(&p);
     return BAC_OK;
 }

@@ -211,6 +211,23 @@ bac_status bac_out_write_atomic(const char *dir, const char *name, const char *d
 
 static json_t *real_or_null(double v) { return isfinite(v) ? json_real(v) : json_null(); }
 
+/* The scene's quality as its word ("standard"), from the parameter table. */
+static const char *quality_word(int q)
+{
+    static char words[3][16];
+    const bac_param *p = bac_param_find("quality");
+    const char *c = p ? p->choices : NULL;
+    for (int i = 0; c && i < q; i++) {
+        c = strchr(c, '|');
+        if (c)
+            c++;
+    }
+    if (!c || q < 0 || q > 2)
+        return "?";
+    snprintf(words[q], sizeof words[q], "%.*s", (int)strcspn(c, "|"), c);
+    return words[q];
+}
+
 /* The net rotation and the circle it makes (null for a straight path), and
  * the forces between cells (null for a body without rods). */
 static void summary_turn_and_forces(json_t *o, const bac_period *p)
@@ -372,6 +389,7 @@ static char *summary_held(const bac_period *p, const bac_provenance *prov,
     json_object_set_new(o, "t_S_max", p->forces ? json_real(p->t_S_max) : json_null());
     summary_scene(o, p);
     json_object_set_new(o, "body", json_string(bac_scene_body_kind(s)->name));
+    json_object_set_new(o, "quality", json_string(quality_word(s->quality)));
     const bac_sliding_kind *law = bac_sliding_kind_at(s->sliding_law);
     char w[256];
     bac_waveform_format(&s->waveform, w, sizeof w);
@@ -442,6 +460,7 @@ char *bac_summary_json_si(const bac_period *p, const bac_provenance *prov,
      * only where it applies (aspect and amplitude are then unused). */
     const bac_body_kind *kind = bac_scene_body_kind(s);
     json_object_set_new(o, "body", json_string(kind->name));
+    json_object_set_new(o, "quality", json_string(quality_word(s->quality)));
     if (bac_body_kind_uses(kind, "sliding-law")) {
         const bac_sliding_kind *law = bac_sliding_kind_at(s->sliding_law);
         char w[256];
