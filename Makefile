@@ -72,7 +72,7 @@ HEADERS   := $(wildcard src/core/*.h src/model/*.h)
 # test compiles with all the packages' -I and -D flags (as the program does:
 # ncursesw's -D_DEFAULT_SOURCE is what gives some tests M_PI); only what it
 # links differs.
-TEST_IO     := test_scene test_cli test_sliding_file
+TEST_IO     := test_scene test_cli test_sliding_file test_vtk
 TEST_RENDER := test_render
 TEST_TUI    := test_tui_keys test_tui_threads
 TEST_CLI    := test_cli_opts
@@ -124,6 +124,9 @@ TPKGS_io     := $(TPKGS_lib) inih libpng
 TPKGS_render := $(TPKGS_io) osmesa
 TPKGS_tui    := $(PKGS) cmocka
 TPKGS_cli    := $(TPKGS_tui)
+# Packages one test alone needs (its own reference reader, not the program's):
+# test_vtk reads the VTK files back with expat.
+TPKGS_EXTRA_test_vtk := expat
 
 .PHONY: all deps run test test-fast test-run test-links check tsan bench bench-map fuzz install clean
 
@@ -153,9 +156,9 @@ $(A_IO) $(A_RENDER) $(A_TUI):
 .SECONDEXPANSION:
 $(BUILD)/tests/test_%: tests/test_%.c $$(LINK_$$(call test_kind,test_$$*))
 	@mkdir -p $(dir $@)
-	$(CC) $(ALL_CFLAGS) $(PKG_CFLAGS) -o $@ $< \
+	$(CC) $(ALL_CFLAGS) $(PKG_CFLAGS) $(if $(TPKGS_EXTRA_test_$*),$$(pkg-config --cflags $(TPKGS_EXTRA_test_$*))) -o $@ $< \
 	    $(LINK_$(call test_kind,test_$*)) $(LDFLAGS) \
-	    $$(pkg-config --libs $(TPKGS_$(call test_kind,test_$*))) -fopenmp -lpthread -lm
+	    $$(pkg-config --libs $(TPKGS_$(call test_kind,test_$*)) $(TPKGS_EXTRA_test_$*)) -fopenmp -lpthread -lm
 
 # The library as another program sees it: installed into $(BUILD)/stage and
 # compiled against with pkg-config alone (tests/lib_consumer.c).
