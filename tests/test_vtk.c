@@ -14,6 +14,11 @@
  *   connectivity 0..2N-1, offsets 2, 4, ..; cell data rod = index, radius;
  *   TimeValue = t exactly;
  * - blobs (.vtp): points and force (lambda) exactly, one vertex a blob;
+ * - a real instant (the default colony at t = 0.37 T): every blob centre
+ *   written lies within rod_radius of a rod segment written, between its
+ *   tips, and each rod holds nblobs / nrods of them (measured: the centres
+ *   lie on the axes, 4e-15 rod radii off), so centre +- (L/2) axis is the
+ *   rod the solver saw;
  * - lines (.vtp): points exactly, offsets the running counts, cell data
  *   line = index; no lines is a valid empty file;
  * - collection (.pvd): one DataSet a step and part given (a NULL part left
@@ -40,6 +45,8 @@
 #include <string.h>
 
 #include "io/vtk.h"
+#include "model/period.h"
+#include "model/scene.h"
 
 /* ---- a small tree of the document, built by expat's callbacks ---- */
 
@@ -454,6 +461,78 @@ static void test_blobs_read_back(void **state)
     free(text);
 }
 
+/* A real instant (the default colony, t = 0.37 T): the rods written as
+ * segments from centre, axis and length hold the blobs written beside
+ * them: every blob centre lies within rod_radius of a segment, between its
+ * tips, and each rod holds the same number of blobs. */
+static void test_rods_hold_their_blobs(void **state)
+{
+    (void)state;
+    bac_scene s;
+    bac_scene_defaults(&s);
+    s.samples = 24;
+    bac_period p;
+    bac_instant in;
+    bac_err err;
+    assert_int_equal(bac_period_compute(&s, NULL, &p, &err), BAC_OK);
+    assert_int_equal(bac_instant_at(&s, &p, 0.37, &in, &err), BAC_OK);
+    char *rt, *bt;
+    size_t rl, bl;
+    assert_int_equal(bac_vtk_rods_text(&in, &rt, &rl, &err), BAC_OK);
+    assert_int_equal(bac_vtk_blobs_text(&in, &bt, &bl, &err), BAC_OK);
+    xdoc rd, bd;
+    parse(rt, rl, &rd);
+    parse(bt, bl, &bd);
+    const int N = in.nrods, nb = in.nblobs;
+    double *seg = array(at(&rd, "VTKFile/PolyData/Piece/Points/DataArray", NULL), "Float64", 3,
+                        2 * N);
+    double *rad = array(at(&rd, "VTKFile/PolyData/Piece/CellData/DataArray", "radius"),
+                        "Float64", 1, N);
+    double *pos = array(at(&bd, "VTKFile/PolyData/Piece/Points/DataArray", NULL), "Float64", 3,
+                        nb);
+    int *held = calloc((size_t)N, sizeof *held);
+    assert_non_null(held);
+    double worst = 0;
+    for (int k = 0; k < nb; k++) {
+        const double *q = pos + 3 * k;
+        double best = INFINITY;
+        int who = -1;
+        for (int n = 0; n < N; n++) {
+            const double *a = seg + 6 * n, *b = a + 3;
+            double ab[3] = {b[0] - a[0], b[1] - a[1], b[2] - a[2]};
+            double aq[3] = {q[0] - a[0], q[1] - a[1], q[2] - a[2]};
+            double L2 = ab[0] * ab[0] + ab[1] * ab[1] + ab[2] * ab[2];
+            double u = (aq[0] * ab[0] + aq[1] * ab[1] + aq[2] * ab[2]) / L2;
+            if (u < -1e-12 || u > 1 + 1e-12)
+                continue; /* beyond this rod's tips */
+            double c[3] = {aq[0] - u * ab[0], aq[1] - u * ab[1], aq[2] - u * ab[2]};
+            double dist = sqrt(c[0] * c[0] + c[1] * c[1] + c[2] * c[2]);
+            if (dist < best) {
+                best = dist;
+                who = n;
+            }
+        }
+        assert_true(who >= 0);
+        worst = fmax(worst, best / rad[who]);
+        held[who]++;
+    }
+    print_message("%d rods, %d blobs: farthest blob centre %.3g rod radii from its rod's axis\n",
+                  N, nb, worst);
+    assert_true(worst <= 1 + 1e-9);
+    for (int n = 0; n < N; n++)
+        assert_int_equal(held[n], nb / N);
+    free(held);
+    free(seg);
+    free(rad);
+    free(pos);
+    xdoc_free(&rd);
+    xdoc_free(&bd);
+    free(rt);
+    free(bt);
+    bac_instant_free(&in);
+    bac_period_free(&p);
+}
+
 static void test_lines_read_back(void **state)
 {
     (void)state;
@@ -617,6 +696,7 @@ int main(void)
         cmocka_unit_test(test_field_reads_back),
         cmocka_unit_test(test_rods_read_back),
         cmocka_unit_test(test_blobs_read_back),
+        cmocka_unit_test(test_rods_hold_their_blobs),
         cmocka_unit_test(test_lines_read_back),
         cmocka_unit_test(test_collection_lists_the_series),
         cmocka_unit_test(test_refusals),

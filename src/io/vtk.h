@@ -17,11 +17,13 @@
  * Integers (connectivity, offsets, indices) as Int64 (VTK's id type).
  *
  * Non-finite values are refused, not written: BAC_ENUM naming the array
- * and the index. VTK's ASCII reader parses numbers with C++ istream >>,
- * which stops at "nan" or "inf": the array then reads short and ParaView
- * refuses the file ("data array too short"); writing 0 instead would draw
- * a still fluid where the computation failed. A non-finite flow is a bug
- * upstream, and the error says where.
+ * and the index. VTK 9.1's ASCII reader takes "nan" (checked with Debian's
+ * python3-vtk9), but older ones parse with C++ istream >>, which stops at
+ * "nan" or "inf": the array then reads short and ParaView refuses the file
+ * ("data array too short"); writing 0 instead would draw a still fluid
+ * where the computation failed. A non-finite flow means an upstream solve
+ * went wrong (the solver refuses non-finite results with BAC_ENUM too),
+ * and the error says where.
  *
  * Units (MODEL.md section 1, those of bac_instant): lengths L_c, velocities
  * L_c/T, blob forces mu L_c^2/T (bac_instant.lambda: the force each blob
