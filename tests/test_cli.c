@@ -150,7 +150,7 @@ static void test_bad_flags(void **state)
     char fig[256], tab[300];
     tmpdir(fig, sizeof fig, "figs_never");
     expect_bad((const char *const[]){"figures", "--from", "/nonexistent", "--out", fig, NULL},
-               "cannot read", NULL);
+               "no figure can be drawn", NULL);
     assert_true(access(fig, F_OK) != 0);
     expect_bad((const char *const[]){"figures", "--from", "", "--out", fig, NULL}, "--from",
                "empty");
@@ -303,10 +303,34 @@ static void test_figures(void **state)
     assert_int_equal(rows, 2);
     expect_bad((const char *const[]){"figures", NULL}, "--out", NULL);
     expect_bad((const char *const[]){"figures", "--from", "/nonexistent", "--out", fig, NULL},
-               "cannot read", "/nonexistent");
+               "no figure can be drawn", "/nonexistent");
     expect_bad((const char *const[]){"figures", "--quality", "best", "--out", fig, NULL},
                "--quality", "best");
-    char cmd[700];
+    /* issue 14: any sweep folder draws what it supports and lists the rest */
+    char one[200], fig1[220], cmd[700];
+    snprintf(one, sizeof one, "%s/sweep", d);
+    snprintf(fig1, sizeof fig1, "%s/out_one", d);
+    run(&r, (const char *const[]){"figures", "--from", one, "--out", fig1, NULL});
+    assert_int_equal(r.status, 0);
+    assert_non_null(strstr(r.out, "fig2_u_swim fig4_eta (.png, .pdf)"));
+    assert_non_null(strstr(r.out, "preview quality"));
+    assert_non_null(strstr(r.err, "not drawn: fig1_omega_max (no series/ data"));
+    assert_non_null(strstr(r.err, "not drawn: fig4_map (no map/ data"));
+    snprintf(path, sizeof path, "%s/fig2_u_swim.png", fig1);
+    assert_int_equal(access(path, R_OK), 0);
+    snprintf(path, sizeof path, "%s/fig1_omega_max.png", fig1);
+    assert_true(access(path, F_OK) != 0);
+    /* one figure set, one quality: a standard folder among preview ones */
+    snprintf(sub, sizeof sub, "%s/aspect", d);
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", sub);
+    assert_int_equal(system(cmd), 0);
+    run(&r, (const char *const[]){"sweep", "--nlambda", "0,1", "--nrods", "4", "--aspect",
+                                  "2.2,8.7", "--out", sub, NULL});
+    assert_int_equal(r.status, 0);
+    snprintf(fig1, sizeof fig1, "%s/out_mixed", d);
+    expect_bad((const char *const[]){"figures", "--from", d, "--out", fig1, NULL},
+               "mix qualities", "standard");
+    assert_true(access(fig1, F_OK) != 0);
     snprintf(cmd, sizeof cmd, "rm -rf '%s'", d);
     assert_int_equal(system(cmd), 0);
 }

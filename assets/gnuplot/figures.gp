@@ -1,6 +1,10 @@
 # figures.gp: the figures of MODEL.md section 8 from the sweep folders that
 # `bacillaria figures` computes (or by hand, after `bacillaria figures`):
 #   gnuplot -e "dir='DIR'; out='OUT'" assets/gnuplot/figures.gp
+# or with each folder named (what `bacillaria figures` passes; '' for one
+# that is not there: the figures that need it are left out), its quality
+# (said in the titles when not standard) and the L_r/h of the sweep family:
+#   gnuplot -e "dsweep='D1'; dseries=''; daspect=''; dflag=''; dmap=''; out='OUT'; quality='preview'; aspect0=8.7" ...
 # Reads DIR/sweep/sweep.csv (N family at L_r/h = 8.7), DIR/series/ (N = 16,
 # N_lambda 0..1, time series in series/row_R.csv), DIR/aspect/sweep.csv
 # (N = 50, five shapes), DIR/flagellum/sweep.csv, DIR/map/grid.csv and
@@ -18,12 +22,25 @@ if (!exists("out")) out = dir
 if (!exists("region_mean")) region_mean = NaN
 if (!exists("region_std")) region_std = NaN
 if (!exists("region_cells")) region_cells = 0
-f = dir."/sweep/sweep.csv"
-fs = dir."/series/sweep.csv"
-fa = dir."/aspect/sweep.csv"
-ff = dir."/flagellum/sweep.csv"
-fg = dir."/map/grid.csv"
-fr = dir."/map/region.csv"
+if (!exists("dsweep")) dsweep = dir."/sweep"
+if (!exists("dseries")) dseries = dir."/series"
+if (!exists("daspect")) daspect = dir."/aspect"
+if (!exists("dflag")) dflag = dir."/flagellum"
+if (!exists("dmap")) dmap = dir."/map"
+if (!exists("quality")) quality = "standard"
+if (!exists("aspect0")) aspect0 = 8.7
+# which figures: each needs its folders
+hsweep = strlen(dsweep) > 0
+hseries = strlen(dseries) > 0
+haspect = strlen(daspect) > 0 && strlen(dflag) > 0
+hmap = strlen(dmap) > 0
+qtag = quality eq "standard" ? "" : sprintf(" [%s quality]", quality)
+f = dsweep."/sweep.csv"
+fs = dseries."/sweep.csv"
+fa = daspect."/sweep.csv"
+ff = dflag."/sweep.csv"
+fg = dmap."/grid.csv"
+fr = dmap."/region.csv"
 set datafile separator ","
 set key autotitle columnhead
 set datafile missing ""
@@ -33,25 +50,25 @@ rgb(r, g, b) = 65536 * int(r) + 256 * int(g) + int(b)
 scale(x) = hsv2rgb(0.66 * (1 - x), 0.85, 0.85)
 uniq(file, c) = system(sprintf("tail -n +2 '%s' | cut -d, -f%d | sort -g | uniq | tr '\\n' ' '", file, c))
 
-sizes = uniq(f, 2)
+sizes = hsweep ? uniq(f, 2) : ""
 nN = words(sizes)
 col(i) = nN > 1 ? scale((i - 1.0) / (nN - 1)) : rgb(40, 80, 200)
-sel(n, c) = ($2 == n && $3 == 8.7) ? column(c) : NaN
+sel(n, c) = ($2 == n && abs($3 - aspect0) < 1e-9) ? column(c) : NaN
 
 # the series rows and their N_lambda
-nS = words(uniq(fs, 1))
+nS = hseries ? words(uniq(fs, 1)) : 0
 snl(i) = real(system(sprintf("awk -F, 'NR == %d { print $5 }' '%s'", i + 2, fs)))
-sfile(i) = sprintf("%s/series/series/row_%d.csv", dir, i)
+sfile(i) = sprintf("%s/series/row_%d.csv", dseries, i)
 scol(i) = nS > 1 ? scale(i / (nS - 1.0)) : rgb(40, 80, 200)
 
-shapes = uniq(fa, 3)
+shapes = haspect ? uniq(fa, 3) : ""
 nP = words(shapes)
 pcol(i) = nP > 1 ? scale((i - 1.0) / (nP - 1)) : rgb(40, 80, 200)
 asel(p, c) = (abs($3 - p) < 1e-9) ? column(c) : NaN
 
 # per-N maxima of eta and |U_swim| (figure 4's inset)
-array emax[nN]
-array umax[nN]
+array emax[nN > 0 ? nN : 1]
+array umax[nN > 0 ? nN : 1]
 do for [i=1:nN] {
     n = word(sizes, i) + 0
     stats f using (sel(n, 10)) nooutput
@@ -68,6 +85,7 @@ do for [term in "pngcairo pdfcairo"] {
     if (term eq "pngcairo") { set terminal pngcairo size 1400,700 font "DejaVu Sans,12" } else { set terminal pdfcairo size 10in,5in font "DejaVu Sans,10" }
 
     # ---- figure 1: Omega_max, with Omega(t) and <gamma_dot>(t) for N = 16
+    if (hsweep && hseries) {
     set output out."/fig1_omega_max".ext
     set multiplot
     set origin 0, 0
@@ -75,7 +93,7 @@ do for [term in "pngcairo pdfcairo"] {
     set xrange [0:2]
     set xlabel nlabel
     set ylabel "{/Symbol W}_{max} (1/T)"
-    set title "peak rotation rate (L_r/h = 8.7)"
+    set title sprintf("peak rotation rate (L_r/h = %g)", aspect0).qtag
     set key outside right top title "N" box
     plot for [i=1:nN] f using 5:(sel(word(sizes, i) + 0, 13)) with linespoints pt 7 ps 0.5 lw 2 lc rgb col(i) title word(sizes, i)
     set key outside right top title "N_{/Symbol l}" box font ",9" samplen 1.5
@@ -97,24 +115,28 @@ do for [term in "pngcairo pdfcairo"] {
     set size 1, 1
     unset rmargin
     set title font ""
+    }
     set xrange [0:2]
     set xlabel nlabel
 
     # ---- figure 2: U_swim with the backward and forward ranges shaded
+    if (hsweep) {
     set output out."/fig2_u_swim".ext
     set key outside right top title "N" box noopaque font ""
     set ylabel "U_{swim} (L_c / T)"
-    set title "swimming speed: backward (< 0, with the wave, red) and forward (blue) (L_r/h = 8.7)"
+    set title sprintf("swimming speed: backward (< 0, with the wave, red) and forward (blue) (L_r/h = %g)", aspect0).qtag
     set object 1 rect from graph 0, first -1e3 to graph 1, first 0 behind fc rgb "#f3e0e0" fs solid noborder
     set object 2 rect from graph 0, first 0 to graph 1, first 1e3 behind fc rgb "#e0ecf6" fs solid noborder
     plot for [i=1:nN] f using 5:(sel(word(sizes, i) + 0, 6)) with linespoints pt 7 ps 0.5 lw 2 lc rgb col(i) title word(sizes, i), \
          0 with lines lc "black" dt 2 notitle
     unset object 1
     unset object 2
+    }
 
     # ---- figure 3: the decomposition, and M_UOmega(t), Omega(t) for N = 16
+    if (hsweep && hseries) {
     set output out."/fig3_decomposition".ext
-    set multiplot layout 2, 2 title "N = 16, L_r/h = 8.7"
+    set multiplot layout 2, 2 title sprintf("N = 16, L_r/h = %g", aspect0).qtag
     set ylabel "velocity (L_c / T)"
     set title "(a) U_{swim} = U1_{swim} + U2_{swim}, and RFT's U1"
     set key inside bottom right title "" box opaque font ",9"
@@ -137,16 +159,18 @@ do for [term in "pngcairo pdfcairo"] {
     set ylabel "{/Symbol W} (1/T)"
     plot for [i=0:nS-1] sfile(i) using 1:4 with lines lw 2 lc rgb scol(i) notitle
     unset multiplot
+    }
     set xrange [0:2]
     set xlabel nlabel
 
     # ---- figure 4a: eta, inset eta / max versus U_swim / max
+    if (hsweep) {
     set output out."/fig4_eta".ext
     set multiplot
     set origin 0, 0
     set size 1, 1
     set ylabel "{/Symbol h} = P_{pull} / P_{swim}"
-    set title "efficiency (L_r/h = 8.7)"
+    set title sprintf("efficiency (L_r/h = %g)", aspect0).qtag
     set key outside right top title "N" box noopaque font ""
     plot for [i=1:nN] f using 5:(sel(word(sizes, i) + 0, 10)) with linespoints pt 7 ps 0.5 lw 2 lc rgb col(i) title word(sizes, i)
     set origin 0.43, 0.42
@@ -161,6 +185,7 @@ do for [term in "pngcairo pdfcairo"] {
     plot for [i=1:nN] f using (sel(word(sizes, i) + 0, 6) / umax[i]):(sel(word(sizes, i) + 0, 10) / emax[i]) with lines lw 1.5 lc rgb col(i) notitle
     unset object 3
     unset multiplot
+    }
     set origin 0, 0
     set size 1, 1
     set title font ""
@@ -170,14 +195,17 @@ do for [term in "pngcairo pdfcairo"] {
     set autoscale y
 
     # ---- figure 4b: eta against N_lambda for five shapes at N = 50, and the flagellum
+    if (haspect) {
     set output out."/fig4_aspect".ext
     set key outside right top title "L_r/h" box font ""
     set ylabel "{/Symbol h} = P_{pull} / P_{swim}"
-    set title "efficiency of the 50-cell colony by cell shape, and of a flagellum as long (50 h, diameter h)"
+    set title "efficiency of the 50-cell colony by cell shape, and of a flagellum as long (50 h, diameter h)".qtag
     plot for [i=1:nP] fa using 5:(asel(word(shapes, i) + 0, 10)) with linespoints pt 7 ps 0.5 lw 2 lc rgb pcol(i) title word(shapes, i), \
          ff using 5:10 with linespoints pt 6 ps 0.6 lw 2 dt 2 lc rgb "black" title "flagellum"
+    }
 
     # ---- figure 4c, 4d: the eta_max map and the shapes within 15% of each N's best
+    if (hmap) {
     set output out."/fig4_map".ext
     set multiplot
     set origin 0, 0
@@ -199,7 +227,7 @@ do for [term in "pngcairo pdfcairo"] {
     set ylabel "L_r / h"
     set cblabel "{/Symbol h}_{max} = max over N_{/Symbol l} of {/Symbol h}"
     set palette defined (0 '#440154', 0.125 '#472d7b', 0.25 '#3b528b', 0.375 '#2c728e', 0.5 '#21918c', 0.625 '#28ae80', 0.75 '#5ec962', 0.875 '#addc30', 1 '#fde725')  # viridis
-    set title "(c) {/Symbol h}_{max}; white: the band within 15% of each N's best, x: the best shape"
+    set title "(c) {/Symbol h}_{max}; white: the band within 15% of each N's best, x: the best shape".qtag
     set key inside bottom right box opaque font ",9" title ""
     plot fg using 1:2:5:6:7:8:3 with boxxyerror fs solid 1.0 noborder lc palette notitle, \
          fr using 1:5 with linespoints lw 2.5 pt 7 ps 0.6 lc rgb "white" notitle, \
@@ -221,6 +249,7 @@ do for [term in "pngcairo pdfcairo"] {
     unset object 4
     set offsets 0, 0, 0, 0
     unset multiplot
+    }
     set origin 0, 0
     set size 1, 1
     set title font ""

@@ -28,6 +28,7 @@
  * The fastest backward mode of figure 3 (N = 16, L_r/h = 8.7) is located by
  * bac_optimize to 1% of N_lambda and rendered as a chronophotograph.
  */
+#include <jansson.h>
 #include <limits.h>
 #include <stddef.h>
 #include <math.h>
@@ -295,21 +296,140 @@ static int compute_data(const char *data, const char *quality)
     return BAC_EXIT_OK;
 }
 
-/* Every data file the figures read is there; 0 or the exit status. */
-static int check_data(const char *cmd, const char *data)
+/* The data folders the figures read, found in DIR: the five of a
+ * figures run (DIR/sweep, series, aspect, flagellum, map), or DIR itself a
+ * sweep folder (DIR/sweep.csv: the sweep figures from it). Each one there,
+ * its folder ('' when absent) and its quality word. */
+enum { D_SWEEP, D_SERIES, D_ASPECT, D_FLAG, D_MAP, ND };
+static const char *const dnames[ND] = {"sweep", "series", "aspect", "flagellum", "map"};
+
+typedef struct {
+    char dir[ND][PATH_MAX];
+    char quality[ND][16];
+    double aspect0; /* the L_r/h of the sweep family drawn */
+} found_data;
+
+/* The quality a sweep folder's record names ("standard"; the earlier
+ * records' number 0, 1, 2 read as its word), or "" if unreadable. */
+static void folder_quality(const char *dir, const char *base, char *q, size_t cap)
 {
-    const char *need[] = {"sweep/sweep.csv", "series/sweep.csv", "aspect/sweep.csv",
-                          "flagellum/sweep.csv", "map/optimize.csv"};
-    for (size_t i = 0; i < sizeof need / sizeof need[0]; i++) {
-        char p[PATH_MAX + 64];
-        snprintf(p, sizeof p, "%s/%s", data, need[i]);
-        if (access(p, R_OK) != 0) {
-            char msg[2 * PATH_MAX];
-            snprintf(msg, sizeof msg, "cannot read '%s' (the data of the figures; run "
-                                      "figures without --from to compute them)",
-                     p);
+    static const char *const words[3] = {"preview", "standard", "fine"};
+    char path[PATH_MAX + 32];
+    snprintf(path, sizeof path, "%s/%s.json", dir, base);
+    q[0] = '\0';
+    json_error_t je;
+    json_t *j = json_load_file(path, 0, &je);
+    json_t *v = j ? json_object_get(json_object_get(j, "fixed"), "quality") : NULL;
+    if (json_is_string(v))
+        snprintf(q, cap, "%s", json_string_value(v));
+    else if (json_is_integer(v) && json_integer_value(v) >= 0 && json_integer_value(v) <= 2)
+        snprintf(q, cap, "%s", words[json_integer_value(v)]);
+    json_decref(j);
+}
+
+static int readable(const char *path) { return access(path, R_OK) == 0; }
+
+static void find_data(const char *data, found_data *fd)
+{
+    memset(fd, 0, sizeof *fd);
+    fd->aspect0 = 8.7;
+    char p[PATH_MAX + 64];
+    snprintf(p, sizeof p, "%s/sweep.csv", data);
+    if (readable(p)) { /* DIR is one sweep folder */
+        snprintf(fd->dir[D_SWEEP], sizeof fd->dir[0], "%s", data);
+        FILE *f = fopen(p, "r");
+        char line[4096];
+        if (f && fgets(line, sizeof line, f) && fgets(line, sizeof line, f)) {
+            double a;
+            if (sscanf(line, "%*d,%*d,%lf", &a) == 1)
+                fd->aspect0 = a;
+        }
+        if (f)
+            fclose(f);
+    } else {
+        for (int d = 0; d < ND; d++) {
+            const char *file = d == D_MAP ? "optimize.csv" : "sweep.csv";
+            snprintf(p, sizeof p, "%s/%s/%s", data, dnames[d], file);
+            if (d == D_SERIES && readable(p)) /* and its time series */
+                snprintf(p, sizeof p, "%s/series/series/row_0.csv", data);
+            if (readable(p))
+                snprintf(fd->dir[d], sizeof fd->dir[0], "%s/%s", data, dnames[d]);
+        }
+    }
+    for (int d = 0; d < ND; d++)
+        if (fd->dir[d][0])
+            folder_quality(fd->dir[d], d == D_MAP ? "optimize" : "sweep", fd->quality[d],
+                           sizeof fd->quality[0]);
+}
+
+/* The figures and the data each needs. */
+static const struct {
+    const char *name;
+    int need[2]; /* data folders, -1: none */
+} figs[] = {
+    {"fig1_omega_max", {D_SWEEP, D_SERIES}}, {"fig2_u_swim", {D_SWEEP, -1}},
+    {"fig3_decomposition", {D_SWEEP, D_SERIES}}, {"fig4_eta", {D_SWEEP, -1}},
+    {"fig4_aspect", {D_ASPECT, D_FLAG}}, {"fig4_map", {D_MAP, -1}},
+};
+enum { NFIGS = sizeof figs / sizeof figs[0] };
+
+static int fig_possible(const found_data *fd, int i)
+{
+    for (int k = 0; k < 2; k++)
+        if (figs[i].need[k] >= 0 && !fd->dir[figs[i].need[k]][0])
+            return 0;
+    return 1;
+}
+
+/* Which figures the data support (said on stderr for the others), one
+ * quality for all of them (into quality). 0, or the exit status when no
+ * figure can be drawn or the qualities differ; nothing is made then. */
+static int check_data(const char *cmd, const char *data, const found_data *fd, char *quality,
+                      size_t cap, int say)
+{
+    int any = 0;
+    for (int i = 0; i < NFIGS; i++)
+        any |= fig_possible(fd, i);
+    if (!any) {
+        char msg[2 * PATH_MAX];
+        snprintf(msg, sizeof msg,
+                 "no figure can be drawn from '%s': it holds neither a sweep folder's "
+                 "sweep.csv nor the folders sweep/, series/, aspect/, flagellum/, map/ of a "
+                 "figures run (run figures without --from to compute them)",
+                 data);
+        return bac_cli_error(cmd, BAC_EINPUT, msg);
+    }
+    quality[0] = '\0';
+    int first = -1;
+    for (int d = 0; d < ND; d++) {
+        if (!fd->dir[d][0] || !fd->quality[d][0])
+            continue;
+        if (first < 0) {
+            first = d;
+            snprintf(quality, cap, "%s", fd->quality[d]);
+        } else if (strcmp(fd->quality[d], quality) != 0) {
+            char msg[3 * PATH_MAX];
+            snprintf(msg, sizeof msg,
+                     "the data mix qualities: %s is %s, %s is %s (one figure set has one "
+                     "quality)",
+                     fd->dir[first], quality, fd->dir[d], fd->quality[d]);
             return bac_cli_error(cmd, BAC_EINPUT, msg);
         }
+    }
+    if (!quality[0])
+        snprintf(quality, cap, "standard");
+    for (int i = 0; i < NFIGS && say; i++) {
+        if (fig_possible(fd, i))
+            continue;
+        char why[256] = "";
+        for (int k = 0; k < 2; k++)
+            if (figs[i].need[k] >= 0 && !fd->dir[figs[i].need[k]][0]) {
+                size_t n = strlen(why);
+                snprintf(why + n, sizeof why - n, "%s%s/", n ? " and " : "",
+                         dnames[figs[i].need[k]]);
+            }
+        fprintf(stderr, "bacillaria %s: not drawn: %s (no %s data in '%s')\n", cmd,
+                figs[i].name, why, data);
     }
     return BAC_EXIT_OK;
 }
@@ -344,18 +464,24 @@ static int chronophotograph(const char *cmd, const bac_scene *sc, const char *qu
 }
 
 /* gnuplot draws every figure from data into out; 0 or the exit status. */
-static int plot(const char *cmd, const char *data, const char *out, double rmean, double rsd,
-                int rin, double nl_back)
+static int plot(const char *cmd, const found_data *fd, const char *quality, const char *out,
+                double rmean, double rsd, int rin, double nl_back)
 {
     char script[PATH_MAX];
     if (!bac_cli_find_data("assets/gnuplot/figures.gp", script, sizeof script))
         return bac_cli_error(cmd, BAC_EINPUT,
                              "cannot find assets/gnuplot/figures.gp (set BAC_DATA)");
-    char expr[2 * PATH_MAX + 256];
+    char expr[7 * PATH_MAX + 512], rm[32] = "NaN", rs[32] = "NaN"; /* gnuplot's NaN */
+    if (isfinite(rmean))
+        snprintf(rm, sizeof rm, "%.6g", rmean);
+    if (isfinite(rsd))
+        snprintf(rs, sizeof rs, "%.6g", rsd);
     snprintf(expr, sizeof expr,
-             "dir='%s'; out='%s'; region_mean=%.6g; region_std=%.6g; region_cells=%d; "
-             "nl_back=%.6g",
-             data, out, rmean, rsd, rin, nl_back);
+             "dsweep='%s'; dseries='%s'; daspect='%s'; dflag='%s'; dmap='%s'; out='%s'; "
+             "quality='%s'; aspect0=%.12g; region_mean=%s; region_std=%s; "
+             "region_cells=%d; nl_back=%.6g",
+             fd->dir[D_SWEEP], fd->dir[D_SERIES], fd->dir[D_ASPECT], fd->dir[D_FLAG],
+             fd->dir[D_MAP], out, quality, fd->aspect0, rm, rs, rin, nl_back);
     int code = bac_cli_gnuplot(script, expr);
     if (code != 0) {
         char msg[128];
@@ -396,8 +522,13 @@ int bac_cmd_figures(int argc, char **argv)
         return bac_cli_error(cmd, BAC_EINPUT, "--from: empty folder name");
     /* --from's data are checked before OUT is touched; an OUT this run made
      * is removed again if it fails and leaves it empty */
-    if (fs.from && (st = check_data(cmd, fs.from)))
-        return st;
+    found_data fd;
+    char quality[16];
+    if (fs.from) {
+        find_data(fs.from, &fd);
+        if ((st = check_data(cmd, fs.from, &fd, quality, sizeof quality, 1)))
+            return st;
+    }
     struct stat sb;
     int made = stat(fs.out, &sb) != 0;
     if (bac_out_prepare_dir(fs.out, &err))
@@ -415,23 +546,36 @@ static int figures_in(const char *cmd, const figures_settings *fsp, const bac_sc
     bac_scene sc = *scp;
     int st;
     const char *data = fs.from ? fs.from : fs.out;
-    if ((!fs.from && (st = compute_data(data, fs.quality))) || (st = check_data(cmd, data)))
+    if (!fs.from && (st = compute_data(data, fs.quality)))
         return st;
-    char msg[3 * PATH_MAX], mapdir[PATH_MAX];
-    snprintf(mapdir, sizeof mapdir, "%s/map", data);
-    double rmean, rsd;
-    int rin;
-    if ((st = map_region(mapdir, &rmean, &rsd, &rin, msg, sizeof msg)))
+    found_data fd;
+    char quality[16];
+    find_data(data, &fd);
+    if ((st = check_data(cmd, data, &fd, quality, sizeof quality, !fs.from)))
+        return st;
+    /* the chronophotograph at the data's quality: one set, one quality */
+    bac_err err;
+    if (bac_scene_set(&sc, bac_param_find("quality"), quality, &err))
+        return bac_cli_error(cmd, BAC_EINPUT, err.msg);
+    char msg[3 * PATH_MAX];
+    double rmean = NAN, rsd = NAN;
+    int rin = 0;
+    if (fd.dir[D_MAP][0] && (st = map_region(fd.dir[D_MAP], &rmean, &rsd, &rin, msg, sizeof msg)))
         return bac_cli_error(cmd, st < 0 ? BAC_ENOMEM : BAC_EINPUT, msg);
     bac_optimum o;
-    if ((st = chronophotograph(cmd, &sc, fs.quality, fs.out, &o)) ||
-        (st = plot(cmd, data, fs.out, rmean, rsd, rin, o.nlambda_speed_max)))
+    if ((st = chronophotograph(cmd, &sc, quality, fs.out, &o)) ||
+        (st = plot(cmd, &fd, quality, fs.out, rmean, rsd, rin, o.nlambda_speed_max)))
         return st;
-    printf("wrote %s/fig1_omega_max, fig2_u_swim, fig3_decomposition, fig4_eta, "
-           "fig4_aspect, fig4_map (.png, .pdf) and fig3_chronophotograph.png (N_lambda %.4f, "
-           "U_swim %.4f L_c/T) from %s\n"
-           "eta_max map: L_r/h within 15%% of each N's best: mean %.3g, standard deviation "
-           "%.3g (%d cells)\n",
-           fs.out, o.nlambda_speed_max, o.U_swim_at_speed_max, data, rmean, rsd, rin);
+    printf("wrote in %s:", fs.out);
+    for (int i = 0; i < NFIGS; i++)
+        if (fig_possible(&fd, i))
+            printf(" %s", figs[i].name);
+    printf(" (.png, .pdf) and fig3_chronophotograph.png (N_lambda %.4f, U_swim %.4f L_c/T), "
+           "%s quality, from %s\n",
+           o.nlambda_speed_max, o.U_swim_at_speed_max, quality, data);
+    if (fd.dir[D_MAP][0])
+        printf("eta_max map: L_r/h within 15%% of each N's best: mean %.3g, standard deviation "
+               "%.3g (%d cells)\n",
+               rmean, rsd, rin);
     return BAC_EXIT_OK;
 }
