@@ -768,6 +768,9 @@ static void draw(const tui_state *s, const tui_snapshot *sn, view *v, const tui_
                  sn->st.t, sn->st.k, sn->st.K, sn->st.periods + 1, s->paused ? 0.0 : sn->rate);
     if (sn->have_live && sn->st.held)
         n += put(sy, 1 + n, COLS - 2 - n, 0, ", Q(t) %+.3e", sn->st.Q);
+    if (sn->busy == TUI_BUSY_WRITE) /* w or g at work (a render of a large scene: its period) */
+        n += put(sy, 1 + n, COLS - 2 - n, A_BOLD, "  writing/rendering, %.0f s",
+                 tui_now() - sn->busy_since);
     const char *keys = "? help  q quit";
     int kw = (int)strlen(keys);
     if (COLS - 1 - kw > n + 2)
