@@ -27,7 +27,7 @@ endif
 BUILD     ?= build
 PREFIX    ?= /usr/local
 CC        ?= gcc
-PKGS      := openblas lapacke inih jansson ncursesw osmesa libpng
+PKGS      := openblas lapacke inih jansson ncursesw osmesa libpng freetype2
 TEST_PKGS := cmocka
 GIT_REV   := $(shell git rev-parse --short HEAD 2>/dev/null || echo unknown)
 
@@ -121,7 +121,7 @@ LINK_tui    = $(A_TUI) $(A_RENDER) $(A_IO) $(A_LIB)
 LINK_cli    = $(filter-out $(BUILD)/src/cli/main.o,$(CLI_OBJ)) $(LINK_tui)
 TPKGS_lib    := openblas lapacke jansson cmocka
 TPKGS_io     := $(TPKGS_lib) inih libpng
-TPKGS_render := $(TPKGS_io) osmesa
+TPKGS_render := $(TPKGS_io) osmesa freetype2
 TPKGS_tui    := $(PKGS) cmocka
 TPKGS_cli    := $(TPKGS_tui)
 

@@ -6,6 +6,7 @@
 #include "render/picture.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -26,8 +27,79 @@ struct bac_picture {
     int held;              /* the colony anchored above the wall: side view, the
                               wall at z = 0, no path or arrows */
     int color_by_force;    /* rods coloured by their interface's sliding force */
+    double color_max;      /* the speed scale's top, L_c/T; 0: not known yet */
+    int color_set;         /* color_max given (bac_picture_set_color_max) */
+    double last_vmax;      /* the scale of the last draw */
+    /* The text: a panel label, the scene's parameters (lines fitted to
+     * the width), the upper band they take and the colour bar's column. */
+    char label[96];
+    char params[4][192];
+    int nparams;
+    int band_px, bar_px, text_px, line_px;
 };
 typedef bac_picture panel;
+
+/* The margin text keeps from the frame's edges, pixels. */
+static int text_margin(const panel *pn)
+{
+    int W = bac_render_width(pn->r);
+    return W / 60 < 6 ? 6 : W / 60;
+}
+
+/* The first line of the upper band: the panel's label and the time (the
+ * widest time the format gives). */
+static void first_line(const panel *pn, const char *time, char *buf, size_t cap)
+{
+    snprintf(buf, cap, "%s%s%s", pn->label, pn->label[0] ? "    " : "", time);
+}
+
+/* The scene's parameters, one line, split at ", " into lines that fit
+ * the width left of the colour bar's column; the band they and the first
+ * line take. */
+static void panel_layout(panel *pn)
+{
+    const bac_scene *sc = &pn->scene;
+    char all[512], wf[160];
+    int n = snprintf(all, sizeof all, "N = %d, L_r/h = %g, N_lambda = %g, alpha = %g",
+                     sc->nrods, sc->aspect, sc->nlambda, sc->amplitude);
+    if (!bac_waveform_is_sine(&sc->waveform)) {
+        bac_waveform_format(&sc->waveform, wf, sizeof wf);
+        n += snprintf(all + n, sizeof all - (size_t)n, ", waveform %s", wf);
+    }
+    if (sc->wall)
+        snprintf(all + n, sizeof all - (size_t)n, ", anchored, gap %g h", sc->wall_gap);
+    pn->text_px = bac_render_text_px(pn->r);
+    pn->bar_px = bac_render_colorbar_column(pn->r, BAC_PICTURE_SPEED_LABEL);
+    int W = bac_render_width(pn->r), m = text_margin(pn), avail = W - pn->bar_px - 2 * m;
+    int w, h;
+    bac_render_text_size(pn->r, pn->text_px, "Ag", &w, &pn->line_px);
+    /* greedy: as many ", "-separated items on a line as fit */
+    pn->nparams = 0;
+    const char *p = all;
+    while (*p && pn->nparams < 4) {
+        char *line = pn->params[pn->nparams++];
+        line[0] = '\0';
+        size_t used = 0;
+        for (;;) {
+            const char *q = strstr(p, ", ");
+            size_t l = q ? (size_t)(q - p) : strlen(p);
+            char trial[192];
+            snprintf(trial, sizeof trial, "%s%s%.*s", line, used ? ", " : "", (int)l, p);
+            bac_render_text_size(pn->r, pn->text_px, trial, &w, &h);
+            if (used && w > avail)
+                break; /* the item starts the next line */
+            snprintf(line, 192, "%s", trial);
+            used++;
+            p += l;
+            if (!q) {
+                break;
+            }
+            p += 2;
+        }
+    }
+    int lines = 1 + pn->nparams;
+    pn->band_px = m + lines * pn->line_px + m / 2;
+}
 
 static bac_status panel_init(panel *pn, const bac_scene *scene, int w, int h,
                              const char *shaders, const char *cmap, bac_err *err)
@@ -41,16 +113,23 @@ static bac_status panel_init(panel *pn, const bac_scene *scene, int w, int h,
     if (st)
         return st;
     pn->held = pn->period.held;
-    pn->r = bac_render_new(w, h, shaders, cmap, err);
-    if (!pn->r)
-        return BAC_EIO;
+    if ((st = bac_render_open(&pn->r, w, h, shaders, cmap, err)))
+        return st;
+    panel_layout(pn);
     return bac_picture_fit(pn, 1.0, err);
 }
 
 /* The view: margins as fractions of the frame (picture.h). */
 #define VIEW_MARGIN 0.04
-#define VIEW_BAR 0.07
 #define VIEW_MAX_INSTANTS 4096
+
+/* The fractions of the width the colour bar's column takes and of the
+ * height the text band takes (at least the margin). */
+static double bar_frac(const panel *pn) { return (double)pn->bar_px / bac_render_width(pn->r); }
+static double band_frac(const panel *pn)
+{
+    return fmax(VIEW_MARGIN, (double)pn->band_px / bac_render_height(pn->r));
+}
 
 /* A held body's view (the anchored colony): fixed, the lab frame; what
  * the rods sweep over the period, with a fifth of its height of fluid
@@ -72,7 +151,11 @@ static void fit_held(bac_picture *pn, bac_body *col, double *xr)
     double w = (hi - lo) / L, hgt = top / L, pad = 0.2 * fmax(w, hgt);
     double z0 = -0.06 * (hgt + 2 * pad), z1 = hgt + pad; /* the wall strip below 0 */
     double aspect = (double)bac_render_width(pn->r) / bac_render_height(pn->r);
-    double hw = fmax((0.5 * w + pad) / (1.0 - 2.0 * VIEW_BAR), 0.5 * (z1 - z0) * aspect);
+    /* x: clear of the colour bar's column (both sides, centred); z: the
+     * top rod below the text band */
+    double hw = fmax((0.5 * w + pad) / (1.0 - 2.0 * (bar_frac(pn) + VIEW_MARGIN)),
+                     0.5 * (z1 - z0) * aspect);
+    hw = fmax(hw, 0.5 * aspect * (hgt - z0) / (1.0 - band_frac(pn)));
     pn->half_w = hw;
     pn->half_h = hw / aspect;
     pn->off_x = 0.5 * (lo + hi) / L;
@@ -124,9 +207,10 @@ bac_status bac_picture_fit(bac_picture *pn, double t_end, bac_err *err)
     ez /= L;
     double aspect = (double)bac_render_width(pn->r) / bac_render_height(pn->r);
     /* x: the rods within (1 - 2 margin - 2 bar) of the width, centred;
-     * z: within (1 - 2 margin) of the height */
-    double hw = fmax(ex / (1.0 - 2.0 * (VIEW_MARGIN + VIEW_BAR)),
-                     aspect * ez / (1.0 - 2.0 * VIEW_MARGIN));
+     * z: within (1 - 2 band) of the height, the band the text's (or the
+     * margin, if larger): the text above, the scale bar below */
+    double hw = fmax(ex / (1.0 - 2.0 * (VIEW_MARGIN + bar_frac(pn))),
+                     aspect * ez / (1.0 - 2.0 * band_frac(pn)));
     pn->half_w = hw;
     pn->half_h = hw / aspect;
     return BAC_OK;
@@ -217,8 +301,9 @@ static const float *force_colours(const panel *pn, double t, float *rgb)
 
 void bac_picture_set_color_by_force(bac_picture *p, int on) { p->color_by_force = on; }
 
-/* The upper end of the speed colour range: robust (the field near the rods
- * is large), fixed per frame. */
+/* The upper end of one frame's speed colour range: 0.6 of its peak (the
+ * field near the rods is large; the peak itself would leave the rest
+ * dark). */
 static float speed_range(const float *speed, int n)
 {
     float vmax = 0.0f;
@@ -297,11 +382,32 @@ static void mask_wall(bac_field *f)
     }
 }
 
+/* A scale bar's length: 1, 2 or 5 times a power of ten, at most a fifth
+ * of the view's width (L_c). */
+static double scale_length(double width)
+{
+    double x = 0.2 * width, p = pow(10.0, floor(log10(x)));
+    return x >= 5 * p ? 5 * p : x >= 2 * p ? 2 * p : p;
+}
+
+/* The upper band's strings (the label and the time, then the
+ * parameters), left-aligned in the upper left corner; *n of them. */
+static void band_texts(const panel *pn, const char *first, bac_render_text *tx, int *n)
+{
+    int m = text_margin(pn);
+    tx[0] = (bac_render_text){.text = first, .x = m, .y = m};
+    for (int i = 0; i < pn->nparams; i++)
+        tx[1 + i] = (bac_render_text){.text = pn->params[i], .x = m,
+                                      .y = m + (1 + i) * pn->line_px};
+    *n = 1 + pn->nparams;
+}
+
 /* Draw the field f with its streamlines, the instant's rods and, for a
  * free colony, the path since t = 0 and the two arrows; for a held one the
- * wall. */
+ * wall; the speed scale 0..vmax; the text: time (when) or `caption`. */
 static bac_status draw_scene(panel *pn, const bac_field *f, const bac_instant *in, double t,
-                             const double v[4], bac_err *err)
+                             const double v[4], double vmax, const char *caption,
+                             bac_err *err)
 {
     int nx = f->nx, nz = f->nz;
     bac_streamlines sl = {0, NULL};
@@ -336,15 +442,28 @@ static bac_status draw_scene(panel *pn, const bac_field *f, const bac_instant *i
     float argb[6] = {0.2f, 0.9f, 0.3f, 1.0f, 0.6f, 0.1f};
     float rod_rgb[3 * 1000];
     const float *rgb = pn->color_by_force ? force_colours(pn, t, rod_rgb) : NULL;
+    char time[64], first[192], bar[48];
+    if (caption)
+        snprintf(time, sizeof time, "%s", caption);
+    else
+        snprintf(time, sizeof time, "t = %.3f T", t);
+    first_line(pn, time, first, sizeof first);
+    bac_render_text tx[8];
+    int ntx;
+    band_texts(pn, first, tx, &ntx);
+    double sb = scale_length(v[1] - v[0]);
+    snprintf(bar, sizeof bar, "%g L_c", sb);
+    pn->last_vmax = vmax;
     bac_render_scene rs = {
         .x0 = v[0], .x1 = v[1], .z0 = v[2], .z1 = v[3],
         .field_nx = nx, .field_nz = nz, .field = f->speed, .vmin = 0.0f,
-        .vmax = speed_range(f->speed, nx * nz),
+        .vmax = (float)vmax,
         .nrods = in->nrods, .rod_x = in->rod_x, .rod_z = in->rod_z, .rod_ax = in->rod_ax,
         .rod_az = in->rod_az, .rod_length = in->rod_length, .rod_radius = in->rod_radius,
         .rod_rgb = rgb, .nlines = nl, .lines = lines,
         .narrows = narrows, .arrow_xz = arrows, .arrow_rgb = argb,
-        .colorbar = 1, .colorbar_label = "|u| (L_c/T)",
+        .colorbar = 1, .colorbar_label = BAC_PICTURE_SPEED_LABEL,
+        .scalebar = sb, .scalebar_label = bar, .ntexts = ntx, .texts = tx,
     };
     st = bac_render_draw(pn->r, &rs, err);
 done:
@@ -362,13 +481,79 @@ static void field_size(const panel *pn, int *nx, int *nz)
     *nz = H / 6 < 16 ? 16 : H / 6;
 }
 
+/* The instant t's speed on the panel's field grid, in f (made here). */
+static bac_status instant_field(panel *pn, double t, bac_instant *in, bac_field *f,
+                                double v[4], bac_err *err)
+{
+    bac_status st = bac_instant_at(&pn->scene, &pn->period, t, in, err);
+    if (st)
+        return st;
+    panel_view(pn, in, v);
+    int nx, nz;
+    field_size(pn, &nx, &nz);
+    if ((st = bac_field_new(f, nx, nz, v[0], v[1], v[2], v[3], err))) {
+        bac_instant_free(in);
+        return st;
+    }
+    bac_field_compute(f, in->kernel, (size_t)in->nblobs, in->pos, in->lambda, in->blob_radius,
+                      1.0);
+    if (pn->held)
+        mask_wall(f);
+    return BAC_OK;
+}
+
+/* The coarse pass for the period's speed scale: COLOR_INSTANTS evenly
+ * spaced instants, each frame's 0.6 x peak on the frames' own grid and
+ * view; the scale is the largest. */
+#define COLOR_INSTANTS 8
+
+bac_status bac_picture_color_range(bac_picture *pn, double *vmax, bac_err *err)
+{
+    if (!(pn->color_max > 0)) {
+        double top = 0.0;
+        for (int k = 0; k < COLOR_INSTANTS; k++) {
+            bac_instant in;
+            bac_field f;
+            double v[4];
+            bac_status st = instant_field(pn, (double)k / COLOR_INSTANTS, &in, &f, v, err);
+            if (st)
+                return st;
+            top = fmax(top, speed_range(f.speed, f.nx * f.nz));
+            bac_field_free(&f);
+            bac_instant_free(&in);
+        }
+        pn->color_max = top > 0 ? top : 1.0;
+    }
+    if (vmax)
+        *vmax = pn->color_max;
+    return BAC_OK;
+}
+
+void bac_picture_set_color_max(bac_picture *p, double vmax)
+{
+    p->color_max = vmax > 0 ? vmax : 0.0;
+    p->color_set = vmax > 0;
+}
+
+double bac_picture_last_color_max(const bac_picture *p) { return p->last_vmax; }
+
+void bac_picture_set_label(bac_picture *p, const char *label)
+{
+    snprintf(p->label, sizeof p->label, "%s", label ? label : "");
+}
+
+bac_renderer *bac_picture_renderer(bac_picture *p) { return p->r; }
+
 /* Draw the panel's colony at time t. */
 static bac_status panel_draw(panel *pn, double t, bac_picture_times *tm, bac_err *err)
 {
+    double vmax;
+    bac_status st = bac_picture_color_range(pn, &vmax, err);
+    if (st)
+        return st;
     double c0 = bac_clock_seconds();
     bac_instant in;
-    bac_status st = bac_instant_at(&pn->scene, &pn->period, t, &in, err);
-    if (st)
+    if ((st = bac_instant_at(&pn->scene, &pn->period, t, &in, err)))
         return st;
     double v[4];
     panel_view(pn, &in, v);
@@ -382,7 +567,7 @@ static bac_status panel_draw(panel *pn, double t, bac_picture_times *tm, bac_err
     if (pn->held)
         mask_wall(&f);
     double c2 = bac_clock_seconds();
-    st = draw_scene(pn, &f, &in, t, v, err);
+    st = draw_scene(pn, &f, &in, t, v, vmax, NULL, err);
     if (tm) {
         tm->solve = c1 - c0;
         tm->field = c2 - c1;
@@ -441,7 +626,10 @@ bac_status bac_picture_mean_flow(bac_picture *pn, bac_err *err)
     }
     if (pn->held)
         mask_wall(&f);
-    st = draw_scene(pn, &f, &in, 0.0, v, err);
+    /* its own scale (the mean flow is far weaker than the instants'),
+     * unless one was given */
+    double vmax = pn->color_set ? pn->color_max : speed_range(f.speed, nx * nz);
+    st = draw_scene(pn, &f, &in, 0.0, v, vmax, "mean over the period", err);
 done:
     free(acc);
     bac_field_free(&f);

@@ -59,6 +59,28 @@ bac_status bac_picture_fit(bac_picture *p, double t_end, bac_err *err);
 double bac_picture_half_width(const bac_picture *p);
 void bac_picture_set_half_width(bac_picture *p, double half_w);
 
+/* The speed colour scale (0 .. vmax, L_c/T), one for every frame of the
+ * picture: the one set (bac_picture_set_color_max), else the period's,
+ * computed once on the first call (or draw) after the view is set: the
+ * largest of 0.6 x the peak speed of the frames at 8 evenly spaced instants
+ * of the period (each frame's grid and view). */
+bac_status bac_picture_color_range(bac_picture *p, double *vmax, bac_err *err);
+/* Fix the scale's top (L_c/T; > 0), e.g. the user's --color-max or the
+ * largest of a grid's panels; <= 0: back to the period's. */
+void bac_picture_set_color_max(bac_picture *p, double vmax);
+/* The scale's top of the last draw (0 before any). */
+double bac_picture_last_color_max(const bac_picture *p);
+
+/* A panel's label, first in the upper band: "(a) N_lambda = 0" (copied;
+ * NULL or "" none). */
+void bac_picture_set_label(bac_picture *p, const char *label);
+
+/* The colour bar's label of the speed. */
+#define BAC_PICTURE_SPEED_LABEL "|u|\n(L_c/T)"
+
+/* The picture's renderer (its pixels, text boxes, colour bar column). */
+bac_renderer *bac_picture_renderer(bac_picture *p);
+
 /* Draw the instant t (in T); times may be NULL. */
 bac_status bac_picture_draw(bac_picture *p, double t, bac_picture_times *times, bac_err *err);
 

@@ -23,6 +23,7 @@
 #include <string.h>
 
 #include "io/png.h"
+#include "render/text.h"
 
 #define CMAP_MAX 4096
 
@@ -47,6 +48,11 @@ struct bac_renderer {
     double *pts; /* a line's points relative to the view centre */
     size_t pts_cap;
     int max_tex;
+    bac_font *font;
+    float *cmap; /* the colormap's rows, 3 floats each, for bac_render_colormap */
+    int ncmap;
+    int *boxes; /* the last frame's text boxes, 4 ints each */
+    int nboxes, boxes_cap;
 };
 
 /* Floats per line vertex: x, y, edge distance, half width, r, g, b. */
@@ -56,6 +62,7 @@ struct bac_renderer {
 #define ROD_FLOATS 7
 
 static const float white[3] = {1, 1, 1};
+static const float black[3] = {0, 0, 0};
 
 /* ---- files ---- */
 
@@ -408,9 +415,14 @@ bac_status bac_render_open(bac_renderer **out, int width, int height, const char
     }
     if (st == BAC_OK)
         st = open_programs(r, shader_dir, err);
+    if (st == BAC_OK)
+        st = bac_font_open(&r->font, err);
     if (st == BAC_OK) {
         open_textures(r, cmap, ncmap);
         open_buffers(r);
+        r->cmap = cmap;
+        r->ncmap = ncmap;
+        cmap = NULL;
         GLenum e = glGetError();
         if (e != GL_NO_ERROR)
             st = bac_fail(err, BAC_EIO, "render: GL error 0x%x while setting up", (unsigned)e);
@@ -449,6 +461,9 @@ void bac_render_free(bac_renderer *r)
     free(r->rod_data);
     free(r->field_copy);
     free(r->pts);
+    free(r->cmap);
+    free(r->boxes);
+    bac_font_free(r->font);
     free(r);
 }
 
@@ -494,6 +509,11 @@ static bac_status check_scene(const bac_renderer *r, const bac_render_scene *s, 
     }
     if (s->narrows < 0 || (s->narrows > 0 && !s->arrow_xz))
         return bac_fail(err, BAC_EINPUT, "render: %d arrows without their array", s->narrows);
+    if (s->ntexts < 0 || (s->ntexts > 0 && !s->texts))
+        return bac_fail(err, BAC_EINPUT, "render: %d strings without their array", s->ntexts);
+    if (!isfinite(s->scalebar))
+        return bac_fail(err, BAC_EINPUT, "render: scale bar length must be finite, got %g",
+                        s->scalebar);
     return BAC_OK;
 }
 
@@ -727,12 +747,15 @@ static view view_of(const bac_renderer *r, const bac_render_scene *s)
 
 /* Clear to the colormap's low end; blend straight alpha over, keeping the
  * frame's alpha at 1. */
-static void begin_frame(bac_renderer *r)
+static void begin_frame(bac_renderer *r, int light)
 {
     glViewport(0, 0, r->w, r->h);
     glDisable(GL_DEPTH_TEST);
     glDisable(GL_CULL_FACE);
-    glClearColor(r->cmap_low[0], r->cmap_low[1], r->cmap_low[2], 1);
+    if (light)
+        glClearColor(1, 1, 1, 1);
+    else
+        glClearColor(r->cmap_low[0], r->cmap_low[1], r->cmap_low[2], 1);
     glClear(GL_COLOR_BUFFER_BIT);
     glEnable(GL_BLEND);
     glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
@@ -828,15 +851,34 @@ static bac_status draw_rods(bac_renderer *r, const bac_render_scene *s, const vi
     return BAC_OK;
 }
 
+/* The colour bar's place, pixels from the lower left corner: the ramp
+ * x0..x1, y0..y1, its ticks 0.6 bw long on its left. */
+typedef struct {
+    double bw, margin, x0, x1, y0, y1;
+} bar_geometry;
+
+static bar_geometry bar_of(const bac_renderer *r)
+{
+    bar_geometry g;
+    g.bw = fmax(8, r->w / 40.0);
+    g.margin = fmax(6, r->w / 60.0);
+    g.x1 = r->w - g.margin;
+    g.x0 = g.x1 - g.bw;
+    g.y0 = 0.15 * r->h;
+    g.y1 = 0.85 * r->h;
+    return g;
+}
+
 /* The colour bar (if asked), in pixels from the lower left corner: the ramp,
- * a white frame and five ticks on its left. */
+ * a frame and five ticks on its left (white, black on a light frame). */
 static bac_status draw_colorbar(bac_renderer *r, const bac_render_scene *s, const view *vw,
                                 bac_err *err)
 {
     if (!s->colorbar)
         return BAC_OK;
-    double bw = fmax(8, r->w / 40.0), margin = fmax(6, r->w / 60.0);
-    double x1 = r->w - margin, x0 = x1 - bw, y0 = 0.15 * r->h, y1 = 0.85 * r->h;
+    const float *ink = s->light ? black : white;
+    bar_geometry g = bar_of(r);
+    double bw = g.bw, x1 = g.x1, x0 = g.x0, y0 = g.y0, y1 = g.y1;
     /* v runs from 0 at the bottom to 1 at the top (u unused). */
     float q[16] = {(float)x0, (float)y0, 0, 0, (float)x1, (float)y0, 0, 0,
                    (float)x0, (float)y1, 0, 1, (float)x1, (float)y1, 0, 1};
@@ -846,16 +888,194 @@ static bac_status draw_colorbar(bac_renderer *r, const bac_render_scene *s, cons
     draw_quad(r, q);
     r->lv_len = 0;
     double fx[5] = {x0, x1, x1, x0, x0}, fy[5] = {y0, y0, y1, y1, y0};
-    int ok = push_run(r, 5, fx, fy, 1.0, 0.6, white);
+    int ok = push_run(r, 5, fx, fy, 1.0, 0.6, ink);
     for (int t = 0; t <= 4 && ok; t++) {
         double y = y0 + (y1 - y0) * t / 4.0;
         double tx[2] = {x0 - 0.6 * bw, x0}, ty[2] = {y, y};
-        ok = push_run(r, 2, tx, ty, 1.0, 0.6, white);
+        ok = push_run(r, 2, tx, ty, 1.0, 0.6, ink);
     }
     if (!ok)
         return bac_fail(err, BAC_ENOMEM, "render: out of memory for the colour bar");
     draw_lines(r, vw->pixel);
     return BAC_OK;
+}
+
+/* ---- text ---- */
+
+int bac_render_text_px(const bac_renderer *r)
+{
+    int m = r->w < r->h ? r->w : r->h;
+    return m / 40 < 12 ? 12 : m / 40;
+}
+
+void bac_render_text_size(bac_renderer *r, int px, const char *s, int *width, int *height)
+{
+    int a, d;
+    bac_font_measure(r->font, px > 0 ? px : bac_render_text_px(r), s, width, &a, &d);
+    *height = a + d;
+}
+
+/* The widest line of a '\n'-separated text and the number of lines. */
+static int text_lines(bac_renderer *r, int px, const char *text, int *widest)
+{
+    int n = 0;
+    *widest = 0;
+    char line[256];
+    for (const char *p = text; p && *p;) {
+        size_t l = strcspn(p, "\n");
+        snprintf(line, sizeof line, "%.*s", (int)(l < 255 ? l : 255), p);
+        int w, h;
+        bac_render_text_size(r, px, line, &w, &h);
+        *widest = w > *widest ? w : *widest;
+        n++;
+        p += l;
+        if (*p)
+            p++;
+    }
+    return n;
+}
+
+int bac_render_colorbar_column(bac_renderer *r, const char *label)
+{
+    bar_geometry g = bar_of(r);
+    int px = bac_render_text_px(r), tw, th, lw = 0;
+    bac_render_text_size(r, px, "00.000", &tw, &th);
+    text_lines(r, px, label, &lw);
+    double gap = 0.3 * px;
+    double ticks = g.margin + 1.6 * g.bw + gap + tw, lab = g.margin + lw;
+    return (int)ceil(fmax(ticks, lab) + gap);
+}
+
+void bac_render_scalebar_box(bac_renderer *r, const char *label, int *w, int *h)
+{
+    int px = bac_render_text_px(r), tw, th;
+    bac_render_text_size(r, px, label ? label : "", &tw, &th);
+    double margin = fmax(6, r->w / 60.0);
+    *w = (int)ceil(margin + tw + 2);
+    *h = (int)ceil(margin + 4 + 0.3 * px + th + 2);
+}
+
+int bac_render_text_boxes(const bac_renderer *r, const int **boxes)
+{
+    *boxes = r->boxes;
+    return r->nboxes;
+}
+
+void bac_render_colormap(const bac_renderer *r, double v, float rgb[3])
+{
+    v = v < 0 ? 0 : v > 1 ? 1 : v;
+    double q = v * (r->ncmap - 1);
+    int i = (int)floor(q);
+    if (i >= r->ncmap - 1)
+        i = r->ncmap - 2;
+    double f = q - i;
+    for (int c = 0; c < 3; c++)
+        rgb[c] = (float)((1 - f) * r->cmap[3 * i + c] + f * r->cmap[3 * (i + 1) + c]);
+}
+
+/* One string onto the read-back pixels, anchored as bac_render_text says;
+ * its box kept. 0 when out of memory for the box. */
+static int put_text(bac_renderer *r, const char *text, double x, double y, int align,
+                    int valign, int px, int light)
+{
+    if (!text || !*text)
+        return 1;
+    int w, a, d;
+    bac_font_measure(r->font, px, text, &w, &a, &d);
+    int left = (int)lround(x - (align == 1 ? 0.5 * w : align == 2 ? w : 0));
+    int top = (int)lround(valign ? y - (a + d) : y);
+    static const unsigned char ink_w[3] = {255, 255, 255}, ink_b[3] = {0, 0, 0};
+    static const unsigned char halo[3] = {16, 16, 24};
+    bac_font_draw(r->font, px, text, r->pixels, r->w, r->h, left, top + a, light ? ink_b : ink_w,
+                  light ? NULL : halo);
+    if (r->nboxes >= r->boxes_cap) {
+        int cap = r->boxes_cap ? 2 * r->boxes_cap : 32;
+        int *b = realloc(r->boxes, (size_t)cap * 4 * sizeof *b);
+        if (!b)
+            return 0;
+        r->boxes = b;
+        r->boxes_cap = cap;
+    }
+    int *b = r->boxes + 4 * r->nboxes++;
+    b[0] = left - 1;
+    b[1] = top - 1;
+    b[2] = left + w + 1;
+    b[3] = top + a + d + 1;
+    return 1;
+}
+
+/* The colour bar's numbers (right-aligned left of the ticks, three
+ * significant digits of the larger end) and its label above it. */
+static int colorbar_text(bac_renderer *r, const bac_render_scene *s, int px)
+{
+    bar_geometry g = bar_of(r);
+    double big = fmax(fabs(s->vmin), fabs(s->vmax));
+    int dec = big > 0 ? 2 - (int)floor(log10(big)) : 2;
+    dec = dec < 0 ? 0 : dec > 6 ? 6 : dec;
+    double gap = 0.3 * px, tx = g.x0 - 0.6 * g.bw - gap;
+    int w, lh;
+    bac_render_text_size(r, px, "0", &w, &lh);
+    for (int t = 0; t <= 4; t++) {
+        char num[32];
+        double v = s->vmin + (s->vmax - s->vmin) * t / 4.0;
+        snprintf(num, sizeof num, "%.*f", dec, v);
+        double row = r->h - (g.y0 + (g.y1 - g.y0) * t / 4.0); /* from the top */
+        if (!put_text(r, num, tx, row - 0.5 * lh, 2, 0, px, s->light))
+            return 0;
+    }
+    if (!s->colorbar_label)
+        return 1;
+    int widest, n = text_lines(r, px, s->colorbar_label, &widest);
+    double bottom = r->h - g.y1 - gap; /* above the bar */
+    char line[256];
+    const char *p = s->colorbar_label;
+    for (int i = 0; i < n; i++) {
+        size_t l = strcspn(p, "\n");
+        snprintf(line, sizeof line, "%.*s", (int)(l < 255 ? l : 255), p);
+        if (!put_text(r, line, g.x1, bottom - (n - 1 - i) * lh, 2, 1, px, s->light))
+            return 0;
+        p += l;
+        if (*p)
+            p++;
+    }
+    return 1;
+}
+
+/* The scale bar in the lower left corner (GL, pixels): a bar 4 px thick,
+ * the label above it (on the pixels, after the read). */
+static bac_status draw_scalebar(bac_renderer *r, const bac_render_scene *s, const view *vw,
+                                bac_err *err)
+{
+    if (!(s->scalebar > 0))
+        return BAC_OK;
+    double margin = fmax(6, r->w / 60.0), len = s->scalebar / vw->px;
+    double bx[2] = {margin, margin + len}, by[2] = {margin + 2, margin + 2};
+    r->lv_len = 0;
+    const float *ink = s->light ? black : white;
+    if (!push_run(r, 2, bx, by, 1.0, 2.0, ink))
+        return bac_fail(err, BAC_ENOMEM, "render: out of memory for the scale bar");
+    draw_lines(r, vw->pixel);
+    return BAC_OK;
+}
+
+/* Every string of the frame, onto the pixels read back. */
+static bac_status draw_texts(bac_renderer *r, const bac_render_scene *s, bac_err *err)
+{
+    int px = bac_render_text_px(r), ok = 1;
+    r->nboxes = 0;
+    if (s->colorbar)
+        ok = colorbar_text(r, s, px);
+    if (ok && s->scalebar > 0 && s->scalebar_label) {
+        double margin = fmax(6, r->w / 60.0);
+        ok = put_text(r, s->scalebar_label, margin, r->h - (margin + 4 + 0.3 * px), 0, 1, px,
+                      s->light);
+    }
+    for (int i = 0; ok && i < s->ntexts; i++) {
+        const bac_render_text *t = &s->texts[i];
+        ok = put_text(r, t->text, t->x, t->y, t->align, t->valign,
+                      t->size_px > 0 ? t->size_px : px, s->light);
+    }
+    return ok ? BAC_OK : bac_fail(err, BAC_ENOMEM, "render: out of memory for text");
 }
 
 /* One frame, one read: finish, read bottom row first, flip to top row
@@ -892,7 +1112,7 @@ bac_status bac_render_draw(bac_renderer *r, const bac_render_scene *s, bac_err *
     if (!make_current(r))
         return bac_fail(err, BAC_EIO, "render: cannot make the OSMesa context current");
     view vw = view_of(r, s);
-    begin_frame(r);
+    begin_frame(r, s->light);
     use_field_program(r, s);
     /* Back to front: the field, the lines under the rods, the rods, the
      * lines over them with the arrows, the colour bar. */
@@ -905,10 +1125,14 @@ bac_status bac_render_draw(bac_renderer *r, const bac_render_scene *s, bac_err *
         st = draw_line_layer(r, s, 1, &vw, err);
     if (st == BAC_OK)
         st = draw_colorbar(r, s, &vw, err);
+    if (st == BAC_OK)
+        st = draw_scalebar(r, s, &vw, err);
     if (st != BAC_OK)
         return st;
     glBindVertexArray(0);
-    return read_frame(r, err);
+    if ((st = read_frame(r, err)))
+        return st;
+    return draw_texts(r, s, err);
 }
 
 const unsigned char *bac_render_pixels(const bac_renderer *r) { return r->pixels; }

@@ -19,9 +19,25 @@
  *     under or over the rods, as it asks;
  *   - arrows (a shaft and a triangular head), over everything but the bar;
  *   - optionally a vertical colour bar at the right edge with a frame and five
- *     tick marks (vmin, quarters, vmax). There is no text: no font library;
- *     colorbar_label is accepted and ignored (the caller writes the range in
- *     a caption or the file name).
+ *     tick marks (vmin, quarters, vmax), each tick's value written to its
+ *     left (three significant digits of vmax, one number of decimals for
+ *     all) and the bar's label (colorbar_label, '\n' between lines) above
+ *     it: all of it inside the right column of bac_render_colorbar_column
+ *     pixels, which a caller's camera keeps free;
+ *   - optionally a scale bar in the lower left corner, scalebar world units
+ *     long, its label (scalebar_label, e.g. "0.5 L_c") above it;
+ *   - the caller's strings (texts), each anchored at a pixel of the frame.
+ *
+ * Text (text.h): FreeType, DejaVu Sans, composited on the CPU onto the
+ * read-back frame (why: text.h), white with a dark one-pixel halo (black
+ * without a halo on a light frame), at bac_render_text_px pixels unless a
+ * string asks another size: 18 px at 1280 x 720, 12 px (the least) at
+ * 640 x 360 and below. Every box of text drawn is kept
+ * (bac_render_text_boxes) so tests can check what lies under it. Where
+ * text goes is the caller's choice, except the colour bar's (its column)
+ * and the scale bar's (the lower left corner, bac_render_scalebar_box);
+ * bacillaria's pictures (picture.h) put the time, the scene's parameters
+ * and a panel's label in the upper left band their camera keeps free.
  *
  * What it does not do: compute anything physical (the caller gives the field
  * values, streamlines and rod poses), nor keep scene data: bac_render_draw
@@ -37,6 +53,9 @@
  * returns the renderer's own buffer, valid until the next draw or free.
  * A renderer makes its context current on the calling thread in each call:
  * use one renderer from one thread at a time.
+ *
+ * A light frame (scene light 1: a figure for print) clears to white and
+ * draws the colour bar's frame, ticks, scale bar and text in black.
  *
  * Files: shader_dir holds field.vert/.frag, rod.vert/.frag, line.vert/.frag
  * (GLSL 330 core), read and compiled by bac_render_new; errors name the file
@@ -70,6 +89,17 @@ typedef struct {
     int over_rods;
 } bac_render_line;
 
+/* A string in the frame: its anchor (x, y) in pixels from the frame's
+ * upper left corner; align 0: x is the text's left end, 1: its middle,
+ * 2: its right end; valign 0: y is the top of the line's box, 1: its
+ * bottom. size_px 0: bac_render_text_px. ASCII. */
+typedef struct {
+    const char *text;
+    double x, y;
+    int align, valign;
+    int size_px;
+} bac_render_text;
+
 typedef struct {
     /* The view, world units: x0 < x1, z0 < z1 (aspect kept, see above). */
     double x0, x1, z0, z1;
@@ -100,10 +130,19 @@ typedef struct {
     int narrows;
     const double *arrow_xz;
     const float *arrow_rgb;
-    /* Non-zero: draw the colour bar (field range vmin..vmax, bottom to top).
-     * colorbar_label is ignored (no text rendering). */
+    /* Non-zero: draw the colour bar (field range vmin..vmax, bottom to top),
+     * its tick values and colorbar_label (may be NULL) above it. */
     int colorbar;
     const char *colorbar_label;
+    /* > 0: a scale bar this long (world units) in the lower left corner,
+     * with scalebar_label above it. */
+    double scalebar;
+    const char *scalebar_label;
+    /* Strings drawn last, over everything. */
+    int ntexts;
+    const bac_render_text *texts;
+    /* Non-zero: a light frame (white, black ink), see above. */
+    int light;
 } bac_render_scene;
 
 /* A renderer of width x height pixels (each in 1..BAC_RENDER_MAX_SIZE) with
@@ -129,6 +168,26 @@ bac_status bac_render_draw(bac_renderer *r, const bac_render_scene *s, bac_err *
 const unsigned char *bac_render_pixels(const bac_renderer *r);
 int bac_render_width(const bac_renderer *r);
 int bac_render_height(const bac_renderer *r);
+
+/* The size text is drawn at by default in this frame (pixels, the em):
+ * min(W, H) / 40, at least 12. */
+int bac_render_text_px(const bac_renderer *r);
+/* The width of s at px pixels (0: the default) and the height of its line
+ * (ascent + descent), pixels. */
+void bac_render_text_size(bac_renderer *r, int px, const char *s, int *width, int *height);
+/* The pixels the colour bar takes at the right edge, its tick values (at
+ * most 6 characters: three significant digits) and its label included,
+ * for a label of that text ('\n' between lines; NULL none). */
+int bac_render_colorbar_column(bac_renderer *r, const char *label);
+/* The lower left box the scale bar and its label take: its width w and
+ * height h in pixels from the frame's lower left corner, for a label. */
+void bac_render_scalebar_box(bac_renderer *r, const char *label, int *w, int *h);
+/* The boxes of text the last draw put in the frame, 4 ints each (x0, y0,
+ * x1, y1: columns x0..x1-1, rows y0..y1-1 from the top), halo included;
+ * *boxes owned by the renderer, valid until the next draw. Returns how many. */
+int bac_render_text_boxes(const bac_renderer *r, const int **boxes);
+/* The colormap at v in [0, 1] (clamped), linear between its rows, sRGB. */
+void bac_render_colormap(const bac_renderer *r, double v, float rgb[3]);
 
 /* The GL_VERSION and GL_RENDERER strings of the context (owned by GL). */
 const char *bac_render_gl_version(const bac_renderer *r);
