@@ -3,9 +3,9 @@
  * colony swimming (MODEL.md sections 7 and 8.5).
  *
  *   bacillaria render [scene flags] [--frames K] [--periods P] [--size WxH]
- *                     [--time t] [--out DIR]
+ *                     [--color-max V] [--time t] [--out DIR]
  *   bacillaria movie  [scene flags] [--frames K] [--periods P] [--size WxH]
- *                     [--grid nlambda=a,b,...] --out FILE.mp4
+ *                     [--color-max V] [--fps F] [--grid PARAM=a,b,...] --out FILE.mp4
  *
  * One period is computed first (bac_period_compute); each frame at time t
  * then costs one solve (bac_instant_at): blobs and forces in the lab frame,
@@ -17,7 +17,10 @@
  * of mass with a fixed extent that holds every rod, whole, in every frame
  * (over all --periods: a turning colony sweeps a disc), clear of the colour
  * bar, so the fluid moves past; --grid panels share the largest one's
- * scale. Drawing is OpenGL
+ * zoom and one speed scale (the largest panel's period scale, or
+ * --color-max), each labelled "(a) N_lambda = 0", ... with its value of
+ * the gridded scene parameter (any numeric one of the scene table, set
+ * with bac_scene_set: its ranges and errors). Drawing is OpenGL
  * 3.3 core through OSMesa (src/render), frames are PNG, a movie is H.264
  * yuv420p by ffmpeg (plays in a browser). K is frames per period.
  *
@@ -54,9 +57,12 @@ typedef struct {
     int width, height;
 } frame_size;
 
+/* --grid PARAM=a,b,...: the scene parameter and its values as given (each
+ * applied with bac_scene_set, so ranges and errors are the table's). */
 typedef struct {
     int n;
-    double nlambda[MAX_GRID];
+    const bac_param *param;
+    char value[MAX_GRID][32];
 } grid_list;
 
 /* What render's and movie's own flags set. */
@@ -69,6 +75,8 @@ typedef struct {
     int chrono;
     int mean_flow; /* --mean-flow: the period-averaged flow */
     int color_by; /* --color-by: 0 none, 1 force */
+    double color_max; /* --color-max: the speed scale's top, L_c/T; 0 the period's */
+    int fps;          /* movie --fps */
 } render_opts;
 
 /* Place panel pixels side by side into one RGBA image. */
@@ -103,39 +111,61 @@ static bac_status parse_size(const char *s, void *field, bac_err *err)
     return BAC_OK;
 }
 
-/* --grid nlambda=a,b,...: the values, by the flag's name or the symbol. */
-static int grid_values(const char *s, grid_list *g)
-{
-    if (!strncmp(s, "nlambda=", 8))
-        s += 8;
-    else if (!strncmp(s, "N_lambda=", 9))
-        s += 9;
-    else
-        return 0;
-    g->n = 0;
-    while (*s) {
-        char *end;
-        double v = strtod(s, &end);
-        if (end == s || !isfinite(v) || fabs(v) > 100 || g->n >= MAX_GRID)
-            return 0;
-        g->nlambda[g->n++] = v;
-        s = end;
-        if (*s == ',')
-            s++;
-        else if (*s)
-            return 0;
-    }
-    return g->n > 0;
-}
-
+/* --grid PARAM=a,b,...: PARAM a numeric scene parameter (by its flag's
+ * name, '_' for '-', or N_lambda), 1 to MAX_GRID values, each checked
+ * against the table on a default scene. */
 static bac_status parse_grid(const char *s, void *field, bac_err *err)
 {
-    if (grid_values(s, field))
-        return BAC_OK;
-    return bac_fail(err, BAC_EINPUT,
-                    "--grid must be nlambda=a,b,... or N_lambda=a,b,... (1 to %d values in "
-                    "[-100, 100]), got '%s'",
-                    MAX_GRID, s);
+    grid_list *g = field;
+    const char *eq = strchr(s, '=');
+    char name[48];
+    if (!eq || eq == s || (size_t)(eq - s) >= sizeof name)
+        return bac_fail(err, BAC_EINPUT, "--grid must be PARAM=a,b,... (e.g. nlambda=0,0.2 or "
+                                         "nrods=10,20), got '%s'", s);
+    snprintf(name, sizeof name, "%.*s", (int)(eq - s), s);
+    const bac_param *p = strcmp(name, "N_lambda") ? bac_param_find(name)
+                                                  : bac_param_find("nlambda");
+    if (!p)
+        return bac_fail(err, BAC_EINPUT, "--grid: no scene parameter '%s' (see run --help)",
+                        name);
+    if ((p->type != BAC_PARAM_INT && p->type != BAC_PARAM_DOUBLE) || p->choices)
+        return bac_fail(err, BAC_EINPUT, "--grid: '%s' is not a numeric scene parameter", name);
+    g->param = p;
+    g->n = 0;
+    for (const char *v = eq + 1;;) {
+        size_t l = strcspn(v, ",");
+        if (l == 0)
+            return bac_fail(err, BAC_EINPUT, "--grid %s: an empty value in '%s'", p->name, s);
+        if (g->n >= MAX_GRID)
+            return bac_fail(err, BAC_EINPUT, "--grid %s: at most %d values, got more in '%s'",
+                            p->name, MAX_GRID, s);
+        if (l >= sizeof g->value[0])
+            return bac_fail(err, BAC_EINPUT, "--grid %s: value too long: '%.40s'", p->name, v);
+        snprintf(g->value[g->n], sizeof g->value[0], "%.*s", (int)l, v);
+        bac_scene sc;
+        bac_scene_defaults(&sc);
+        bac_err e;
+        if (bac_scene_set(&sc, p, g->value[g->n], &e))
+            return bac_fail(err, BAC_EINPUT, "--grid: %s", e.msg);
+        g->n++;
+        v += l;
+        if (!*v)
+            break;
+        v++;
+    }
+    return BAC_OK;
+}
+
+/* A panel's label: "(a) N_lambda = 0", the parameter by its symbol. */
+static void grid_label(const grid_list *g, int i, char *buf, size_t cap)
+{
+    static const char *const sym[][2] = {
+        {"nlambda", "N_lambda"}, {"nrods", "N"}, {"aspect", "L_r/h"}, {"amplitude", "alpha"}};
+    const char *name = g->param->name;
+    for (size_t k = 0; k < sizeof sym / sizeof sym[0]; k++)
+        if (!strcmp(name, sym[k][0]))
+            name = sym[k][1];
+    snprintf(buf, cap, "(%c) %s = %s", 'a' + i, name, g->value[i]);
 }
 
 #define S(f) offsetof(render_opts, f)
@@ -150,7 +180,11 @@ static bac_status parse_grid(const char *s, void *field, bac_err *err)
         {.name = "color-by", .type = BAC_OPT_CHOICE, .offset = S(color_by),                    \
          .choices = "none|force", .def = "none",                                               \
          .help = "force: each rod coloured by the sliding force between it and the\n"          \
-                 "next (blue -S_max .. red +S_max of the period)"}
+                 "next (blue -S_max .. red +S_max of the period)"},                             \
+        {.name = "color-max", .metavar = "V", .type = BAC_OPT_DOUBLE, .offset = S(color_max),  \
+         .min = 0, .min_open = 1, .max = 1e12, .why = "(L_c/T)",                               \
+         .help = "the speed colour scale's top, L_c/T, for every frame (default: the\n"       \
+                 "period's, 0.6 x the largest peak of 8 instants)"}
 
 static const bac_opt render_table[] = {
     FRAME_ROWS,
@@ -169,8 +203,12 @@ static const bac_opt render_table[] = {
 
 static const bac_opt movie_table[] = {
     FRAME_ROWS,
-    {.name = "grid", .metavar = "nlambda=a,b,...", .type = BAC_OPT_CUSTOM, .offset = S(grid),
-     .parse = parse_grid, .help = "several N_lambda side by side, like the paper's panels"},
+    {.name = "fps", .metavar = "F", .type = BAC_OPT_INT, .offset = S(fps), .min = 1, .max = 120,
+     .def = "30", .help = "frames a second of the movie"},
+    {.name = "grid", .metavar = "PARAM=a,b,...", .type = BAC_OPT_CUSTOM, .offset = S(grid),
+     .parse = parse_grid,
+     .help = "1 to 8 values of a numeric scene parameter side by side, like the\n"
+             "paper's panels: nlambda=0,0.2,0.6,1, nrods=10,20,40, aspect=..."},
     {.name = "out", .metavar = "FILE.mp4", .type = BAC_OPT_STR, .offset = S(out),
      .help = "the movie; required"},
     {.name = "help", .type = BAC_OPT_HELP},
@@ -187,7 +225,8 @@ static const bac_opt movie_table[] = {
 static const bac_cli_cmd render_cmd = {
     .name = "render",
     .usage = "usage: bacillaria render [scene flags as for run] [--frames K] [--periods P]\n"
-             "       [--size WxH] [--time t | --chronophotograph | --mean-flow] [--out DIR]\n\n"
+             "       [--size WxH] [--color-max V] [--time t | --chronophotograph | --mean-flow]\n"
+             "       [--out DIR]\n\n"
              PICTURE_TEXT,
     .scene = BAC_CLI_SCENE_UNLISTED,
     .opts = render_table};
@@ -195,8 +234,9 @@ static const bac_cli_cmd render_cmd = {
 static const bac_cli_cmd movie_cmd = {
     .name = "movie",
     .usage = "usage: bacillaria movie [scene flags as for run] [--frames K] [--periods P]\n"
-             "       [--size WxH] [--grid nlambda=a,b,...] --out FILE.mp4\n\n" PICTURE_TEXT
-             "A movie is H.264, yuv420p, 30 frames a second (ffmpeg).\n",
+             "       [--size WxH] [--color-max V] [--fps F] [--grid PARAM=a,b,...]\n"
+             "       --out FILE.mp4\n\n" PICTURE_TEXT
+             "A movie is H.264, yuv420p, --fps frames a second (ffmpeg).\n",
     .scene = BAC_CLI_SCENE_UNLISTED,
     .opts = movie_table};
 
@@ -267,15 +307,16 @@ static int probe_frames(const char *path, long *frames, long *w, long *h)
     return WIFEXITED(status) && WEXITSTATUS(status) == 0 && *frames >= 0 ? 0 : -1;
 }
 
-static int run_ffmpeg(const char *dir, const char *out_tmp)
+static int run_ffmpeg(const char *dir, const char *out_tmp, int fps)
 {
-    char pattern[PATH_MAX + 128];
+    char pattern[PATH_MAX + 128], rate[16];
     snprintf(pattern, sizeof pattern, "%s/frame_%%05d.png", dir);
+    snprintf(rate, sizeof rate, "%d", fps);
     pid_t pid = fork();
     if (pid < 0)
         return -1;
     if (pid == 0) {
-        execlp("ffmpeg", "ffmpeg", "-y", "-loglevel", "error", "-framerate", "30", "-i",
+        execlp("ffmpeg", "ffmpeg", "-y", "-loglevel", "error", "-framerate", rate, "-i",
                pattern, "-c:v", "libx264", "-pix_fmt", "yuv420p", "-movflags", "+faststart",
                "-vf", "pad=ceil(iw/2)*2:ceil(ih/2)*2", "-f", "mp4", out_tmp, (char *)NULL);
         _exit(127);
@@ -414,11 +455,19 @@ static int make_pictures(render_job *j)
     int pw = j->o.size.width / j->npan;
     for (int p = 0; p < j->npan; p++) {
         bac_scene sp = j->scene;
-        if (j->movie && j->o.grid.n)
-            sp.nlambda = j->o.grid.nlambda[p];
+        char label[96] = "";
+        bac_status st;
+        if (j->movie && j->o.grid.n) {
+            /* the value was checked alone; the scene with it checked whole */
+            if ((st = bac_scene_set(&sp, j->o.grid.param, j->o.grid.value[p], &err)) ||
+                (st = bac_scene_layout(&sp, NULL, &err)))
+                return bac_cli_error(j->cmd, st, err.msg);
+            grid_label(&j->o.grid, p, label, sizeof label);
+        }
         if (!(j->pns[p] = bac_picture_new(&sp, pw, j->o.size.height, shaders, cmap, &err)))
             return bac_cli_error(j->cmd, BAC_EIO, err.msg);
         bac_picture_set_color_by_force(j->pns[p], j->o.color_by);
+        bac_picture_set_label(j->pns[p], label);
     }
     /* every rod in view over the frames drawn, every panel at one scale */
     double span = j->o.time >= 0 ? j->o.time : (double)j->o.periods, hw = 0.0;
@@ -430,6 +479,20 @@ static int make_pictures(render_job *j)
     }
     for (int p = 0; p < j->npan; p++)
         bac_picture_set_half_width(j->pns[p], hw);
+    /* one speed scale for every frame and panel: --color-max, or the
+     * largest of the panels' period scales (at the shared zoom) */
+    double vmax = j->o.color_max;
+    for (int p = 0; !(j->o.color_max > 0) && !j->o.chrono && !j->o.mean_flow && p < j->npan;
+         p++) {
+        double v;
+        bac_status st = bac_picture_color_range(j->pns[p], &v, &err);
+        if (st)
+            return bac_cli_error(j->cmd, st, err.msg);
+        vmax = fmax(vmax, v);
+    }
+    for (int p = 0; p < j->npan && vmax > 0; p++)
+        if (j->o.color_max > 0 || j->npan > 1)
+            bac_picture_set_color_max(j->pns[p], vmax);
     j->W = pw * j->npan;
     j->H = j->o.size.height;
     j->img = malloc((size_t)j->W * j->H * 4);
@@ -513,7 +576,7 @@ static int make_movie(render_job *j)
 {
     char tmp[PATH_MAX + 96], msg[2 * PATH_MAX + 128];
     snprintf(tmp, sizeof tmp, "%s/movie.mp4", j->tmpdir);
-    int rc = run_ffmpeg(j->tmpdir, tmp);
+    int rc = run_ffmpeg(j->tmpdir, tmp, j->o.fps > 0 ? j->o.fps : 30);
     if (rc != 0) {
         snprintf(msg, sizeof msg, "ffmpeg failed (status %d) making '%s'; nothing replaced", rc,
                  j->out);
