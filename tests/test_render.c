@@ -22,7 +22,14 @@
  *   three periods of a colony that turns, no rod pixel is on the frame's
  *   border or in the colour bar's column, and the rods are there (their
  *   pixels counted); the same frames at half the view's width do put rods
- *   on the border, so the check can fail.
+ *   on the border, so the check can fail; nor is any rod pixel under a box
+ *   of text (the time, the parameters, the scale bar, the colour bar's
+ *   numbers and label), at 640 x 360 and 1280 x 720 too;
+ * - text: the strings and the colour bar's numbers are drawn where asked,
+ *   in white, 12 px at 640 x 360 and 18 px at 1280 x 720; a missing font
+ *   (BAC_FONT pointing nowhere) is BAC_EINPUT naming it;
+ * - one speed scale: two instants of a picture have the same colour-bar
+ *   range, the period's; a scale set (--color-max) is the one drawn.
  *
  * Run from the project root (shaders/ and assets/ are read from there).
  * Under `make check`, Mesa's own allocations that it never frees are not
@@ -426,16 +433,27 @@ static int rod_pixel(const unsigned char *p)
     return r > 100 && b > 50 && g - b > 20 && (r - g > 19 || (r - g > 10 && g < 180));
 }
 
+/* Is (col, row) inside one of the frame's text boxes? */
+static int under_text(const bac_renderer *r, int col, int row)
+{
+    const int *b;
+    int n = bac_render_text_boxes(r, &b);
+    for (int i = 0; i < n; i++, b += 4)
+        if (col >= b[0] && col < b[2] && row >= b[1] && row < b[3])
+            return 1;
+    return 0;
+}
+
 /* Frames of the picture at `frames` instants over [0, span): rod pixels
- * on the border (the outermost pixel all round) or in the colour bar's
- * column (its ticks to the right edge) into *bad, all rod pixels into
- * *rods. */
+ * on the border (the outermost pixel all round), in the colour bar's
+ * column (its ticks, numbers and label to the right edge) or under any
+ * box of text into *bad, all rod pixels into *rods. */
 static void camera_frames(bac_picture *pic, int W, int H, int frames, double span, long *bad,
                           long *rods)
 {
     bac_err err;
-    double bw = fmax(8, W / 40.0), margin = fmax(6, W / 60.0);
-    int bar = (int)floor(W - margin - 1.6 * bw);
+    bac_renderer *r = bac_picture_renderer(pic);
+    int bar = W - bac_render_colorbar_column(r, BAC_PICTURE_SPEED_LABEL);
     *bad = *rods = 0;
     for (int k = 0; k < frames; k++) {
         if (bac_picture_draw(pic, span * k / frames, NULL, &err) != BAC_OK) {
@@ -448,7 +466,8 @@ static void camera_frames(bac_picture *pic, int W, int H, int frames, double spa
                 if (!rod_pixel(px + ((size_t)row * W + col) * 4))
                     continue;
                 (*rods)++;
-                *bad += row == 0 || row == H - 1 || col == 0 || col >= bar;
+                *bad += row == 0 || row == H - 1 || col == 0 || col >= bar ||
+                        under_text(r, col, row);
             }
     }
 }
@@ -475,14 +494,15 @@ static void camera_case(const char *what, const char *waveform, double nlambda, 
     int frames = 12 * periods;
     camera_frames(pic, W, H, frames, periods, &bad, &rods);
     print_message("camera, %s (%dx%d, %d periods): %ld rod pixels a frame, %ld on the border "
-                  "or the bar\n",
+                  "or the bar or under text\n",
                   what, W, H, periods, rods / frames, bad);
     assert_int_equal(bad, 0);
     assert_true(rods / frames > 300); /* the rods are there, drawn */
     /* the control: at half the width the same frames do cross the border */
     bac_picture_set_half_width(pic, 0.5 * bac_picture_half_width(pic));
     camera_frames(pic, W, H, frames, periods, &bad, &rods);
-    print_message("  at half the view: %ld rod pixels on the border or the bar\n", bad);
+    print_message("  at half the view: %ld rod pixels on the border, the bar or under text\n",
+                  bad);
     assert_true(bad > 0);
     bac_picture_free(pic);
 }
@@ -494,6 +514,97 @@ static void test_camera_keeps_rods_in_view(void **state)
     camera_case("N_lambda 1", NULL, 1.0, 640, 360, 1);
     camera_case("tall frame", NULL, 0.6, 360, 640, 1);
     camera_case("turning, 1:1:0,2:0.3:45", "1:1:0,2:0.3:45", 0.2, 640, 360, 3);
+    camera_case("1280 x 720", NULL, 0.2, 1280, 720, 1);
+}
+
+/* Text is drawn: the frame's strings and the colour bar's numbers have
+ * boxes, inside the frame, with white ink in them; at 640 x 360 the text
+ * is 12 px (legible), at 1280 x 720 18 px. A missing font is an error with
+ * words. */
+static void test_text(void **state)
+{
+    (void)state;
+    bac_err err = {{0}};
+    bac_renderer *r = bac_render_new(640, 360, SHADERS, CMAP, &err);
+    assert_non_null(r);
+    assert_int_equal(bac_render_text_px(r), 12);
+    small_scene m;
+    make_small(&m);
+    bac_render_text tx[2] = {{.text = "t = 0.300 T", .x = 8, .y = 8},
+                             {.text = "right", .x = 632, .y = 352, .align = 2, .valign = 1}};
+    m.s.texts = tx;
+    m.s.ntexts = 2;
+    m.s.colorbar = 1;
+    m.s.colorbar_label = "|u|\n(L_c/T)";
+    m.s.scalebar = 0.5;
+    m.s.scalebar_label = "0.5 L_c";
+    assert_int_equal(bac_render_draw(r, &m.s, &err), BAC_OK);
+    const int *b;
+    int n = bac_render_text_boxes(r, &b);
+    /* 5 tick values, 2 label lines, the scale bar's label, 2 strings */
+    assert_int_equal(n, 10);
+    for (int i = 0; i < n; i++) {
+        const int *q = b + 4 * i;
+        assert_true(q[0] >= 0 && q[1] >= 0 && q[2] <= 640 && q[3] <= 360);
+        assert_true(q[2] - q[0] > 4 && q[3] - q[1] >= 12);
+        int white = 0;
+        for (int y = q[1]; y < q[3]; y++)
+            for (int x = q[0]; x < q[2]; x++)
+                white += px_at(r, x, y)[0] > 240 && px_at(r, x, y)[2] > 240;
+        assert_true(white > 5);
+    }
+    /* the first string's box at its anchor */
+    assert_true(abs(b[4 * 8] - 7) <= 1 && abs(b[4 * 8 + 1] - 7) <= 1);
+    /* the second's right end and bottom at its anchor */
+    assert_true(abs(b[4 * 9 + 2] - 633) <= 1 && abs(b[4 * 9 + 3] - 353) <= 1);
+    bac_render_free(r);
+    r = bac_render_new(1280, 720, SHADERS, CMAP, &err);
+    assert_non_null(r);
+    assert_int_equal(bac_render_text_px(r), 18);
+    bac_render_free(r);
+    setenv("BAC_FONT", "/no/such/font.ttf", 1);
+    expect_new_fails(160, 120, SHADERS, CMAP, BAC_EINPUT, "font", "/no/such/font.ttf");
+    unsetenv("BAC_FONT");
+}
+
+/* One speed scale for every frame of a picture: two instants give the
+ * same colour bar range (the period's, bac_picture_color_range); a scale
+ * set (--color-max) is the one drawn, and a tiny one saturates the field. */
+static void test_color_scale_fixed(void **state)
+{
+    (void)state;
+    bac_scene sc;
+    bac_scene_defaults(&sc);
+    sc.quality = BAC_QUALITY_PREVIEW;
+    bac_err err;
+    bac_picture *pic = bac_picture_new(&sc, 320, 180, SHADERS, CMAP, &err);
+    if (!pic) {
+        print_error("%s\n", err.msg);
+        fail();
+    }
+    double period_max;
+    assert_int_equal(bac_picture_color_range(pic, &period_max, &err), BAC_OK);
+    assert_true(period_max > 0);
+    assert_int_equal(bac_picture_draw(pic, 0.1, NULL, &err), BAC_OK);
+    double a = bac_picture_last_color_max(pic);
+    assert_int_equal(bac_picture_draw(pic, 0.6, NULL, &err), BAC_OK);
+    double b = bac_picture_last_color_max(pic);
+    print_message("speed scale: %.4f at t = 0.1 and %.4f at t = 0.6 (period's %.4f)\n", a, b,
+                  period_max);
+    assert_true(a == b && a == period_max);
+    bac_picture_set_color_max(pic, 2.5);
+    assert_int_equal(bac_picture_draw(pic, 0.3, NULL, &err), BAC_OK);
+    assert_true(bac_picture_last_color_max(pic) == 2.5);
+    /* a scale far under the flow's speeds: most of the field at the top
+     * (yellow) end */
+    bac_picture_set_color_max(pic, 1e-4);
+    assert_int_equal(bac_picture_draw(pic, 0.3, NULL, &err), BAC_OK);
+    const unsigned char *px = bac_picture_pixels(pic);
+    long yellow = 0;
+    for (long i = 0; i < 320L * 180; i++)
+        yellow += px[4 * i] > 200 && px[4 * i + 1] > 200 && px[4 * i + 2] < 100;
+    assert_true(yellow > 320L * 180 / 2);
+    bac_picture_free(pic);
 }
 
 int main(void)
@@ -504,6 +615,8 @@ int main(void)
         cmocka_unit_test(test_bad_input),
         cmocka_unit_test(test_sample_scene),
         cmocka_unit_test(test_camera_keeps_rods_in_view),
+        cmocka_unit_test(test_text),
+        cmocka_unit_test(test_color_scale_fixed),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
