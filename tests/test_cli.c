@@ -201,6 +201,25 @@ static void test_render_bad_input(void **state)
     expect_bad((const char *const[]){"movie", "--grid", "nlambda=a", "--out", "/tmp/x.mp4", NULL},
                "--grid", "nlambda=a");
     expect_bad((const char *const[]){"movie", NULL}, "--out", NULL);
+    /* issue 14: --fps, --color-max, and --grid for any numeric scene
+     * parameter, its values checked by the scene table */
+    expect_bad((const char *const[]){"movie", "--fps", "0", "--out", "/tmp/x.mp4", NULL},
+               "--fps", "0");
+    expect_bad((const char *const[]){"movie", "--fps", "121", "--out", "/tmp/x.mp4", NULL},
+               "--fps", "121");
+    expect_bad((const char *const[]){"render", "--color-max", "0", NULL}, "--color-max", "0");
+    expect_bad((const char *const[]){"movie", "--color-max", "-1", "--out", "/tmp/x.mp4", NULL},
+               "--color-max", "-1");
+    expect_bad((const char *const[]){"movie", "--grid", "nrods=10,1", "--out", "/tmp/x.mp4",
+                                     NULL},
+               "--grid", "nrods must be >= 2");
+    expect_bad((const char *const[]){"movie", "--grid", "wall=1", "--out", "/tmp/x.mp4", NULL},
+               "--grid", "not a numeric scene parameter");
+    expect_bad((const char *const[]){"movie", "--grid", "nosuch=1", "--out", "/tmp/x.mp4", NULL},
+               "--grid", "nosuch");
+    expect_bad((const char *const[]){"movie", "--grid", "aspect=1,2,3,4,5,6,7,8,9", "--out",
+                                     "/tmp/x.mp4", NULL},
+               "--grid", "at most 8");
     /* ffmpeg missing: PATH without it */
     const char *old = getenv("PATH");
     char *saved = old ? strdup(old) : NULL;

@@ -146,7 +146,7 @@ static bac_status parse_grid(const char *s, void *field, bac_err *err)
         bac_scene_defaults(&sc);
         bac_err e;
         if (bac_scene_set(&sc, p, g->value[g->n], &e))
-            return bac_fail(err, BAC_EINPUT, "--grid: %s", e.msg);
+            return bac_fail(err, BAC_EINPUT, "--grid '%.80s': %s", s, e.msg);
         g->n++;
         v += l;
         if (!*v)
@@ -191,8 +191,9 @@ static const bac_opt render_table[] = {
     {.name = "time", .metavar = "t", .type = BAC_OPT_DOUBLE, .offset = S(time), .min = 0,
      .max = 1e6, .why = "(in T)", .help = "render the one instant t (in T) to DIR/frame.png"},
     {.name = "chronophotograph", .type = BAC_OPT_FLAG, .offset = S(chrono),
-     .help = "8 instants of one period overlaid in the mean frame,\n"
-             "the symmetric instants marked, to\nDIR/chronophotograph.png"},
+     .help = "12 snapshots along the lab-frame path, one a period, at\n"
+             "8 phases and the 4 symmetric instants (marked), coloured\n"
+             "by the phase t/T, to DIR/chronophotograph.png"},
     {.name = "mean-flow", .type = BAC_OPT_FLAG, .offset = S(mean_flow),
      .help = "with --wall: the flow averaged over the period (the\n"
              "steady streaming), one solve a sample, to\nDIR/mean_flow.png"},
@@ -514,9 +515,9 @@ static int draw_chrono(render_job *j)
         return bac_cli_error(j->cmd, BAC_EINPUT, err.msg);
     double tm[2], tc[2];
     bac_picture_symmetric_instants(&j->scene, tm, tc);
-    printf("wrote %s: 8 instants of one period in the mean frame; mirror-symmetric at "
-           "t = %.4f, %.4f T (cyan axes), centrally symmetric at t = %.4f, %.4f T "
-           "(magenta bars)\n",
+    printf("wrote %s: 8 phases of the period and the 4 symmetric ones, a snapshot a "
+           "period along the lab-frame path; mirror-symmetric at t = %.4f, %.4f T (red "
+           "axes), centrally symmetric at t = %.4f, %.4f T (black crosses)\n",
            path, tm[0], tm[1], tc[0], tc[1]);
     return BAC_EXIT_OK;
 }

@@ -684,125 +684,277 @@ void bac_picture_symmetric_instants(const bac_scene *scene, double tm[2], double
     }
 }
 
-/* A chronophotograph's overlaid instants, in the mean frame. */
+/* The chronophotograph (picture.h): MARK kinds of its snapshots. */
+enum { SNAP_PLAIN, SNAP_MIRROR, SNAP_CENTRAL };
+#define CHRONO_MAX_STRIDE 8
+#define CHRONO_PATH_PER_PERIOD 64
+
+/* Its snapshots: phases sorted in [0, 1) with their kinds, each drawn at
+ * time phase + i * stride periods. */
 typedef struct {
-    int N, M;                      /* rods per instant; instants, the last 4 marked */
-    double *rx, *rz, *ax, *az;     /* rod centres and axes, N * M each, instant-major */
-    double lo_x, hi_x, lo_z, hi_z; /* what the rods cover (ends along x, centres along z) */
+    int M, N, stride;
+    double phase[64 + 4];
+    int kind[64 + 4];
+    double *rx, *rz, *ax, *az; /* rods, turned, N * M each, snapshot-major */
+    double *cx, *cz;           /* each snapshot's centre of mass, turned */
+    float *rgb;                /* rods' colours */
+    double lo_x, hi_x, lo_z, hi_z;
     double rod_len, rod_rad;
-    double mark_x[4][2], mark_z[4][2]; /* each mark as a two-point line */
 } chrono;
 
-/* The chronophotograph's times (in T): `instants` evenly over the period,
- * then the two mirror-symmetric and the two centrally symmetric instants. */
-static void chrono_times(const bac_scene *scene, int instants, double *times)
+/* The phases: `instants` evenly, and the four symmetric instants, sorted. */
+static void chrono_phases(const bac_scene *scene, chrono *ch, int instants)
 {
     double tm[2], tc[2];
     bac_picture_symmetric_instants(scene, tm, tc);
-    for (int j = 0; j < instants; j++)
-        times[j] = (double)j / instants;
-    times[instants] = tm[0];
-    times[instants + 1] = tm[1];
-    times[instants + 2] = tc[0];
-    times[instants + 3] = tc[1];
+    int m = 0;
+    for (int j = 0; j < instants; j++) {
+        ch->phase[m] = (double)j / instants;
+        ch->kind[m++] = SNAP_PLAIN;
+    }
+    for (int k = 0; k < 2; k++) {
+        ch->phase[m] = tm[k] - floor(tm[k]);
+        ch->kind[m++] = SNAP_MIRROR;
+        ch->phase[m] = tc[k] - floor(tc[k]);
+        ch->kind[m++] = SNAP_CENTRAL;
+    }
+    for (int a = 1; a < m; a++) /* insertion sort, kinds along */
+        for (int b = a; b > 0 && ch->phase[b] < ch->phase[b - 1]; b--) {
+            double t = ch->phase[b];
+            ch->phase[b] = ch->phase[b - 1];
+            ch->phase[b - 1] = t;
+            int k = ch->kind[b];
+            ch->kind[b] = ch->kind[b - 1];
+            ch->kind[b - 1] = k;
+        }
+    ch->M = m;
 }
 
-/* The rods of every instant in the mean frame mf, what they cover, and for
- * each of the last 4 instants its mark through the centre of mass along the
- * first rod: a mirror axis (the first two), or a short bar at the centre. */
-static bac_status chrono_poses(const panel *pn, const double *times, const mean_frame *mf,
-                               chrono *ch, bac_err *err)
+/* Periods between snapshots: the colony's reach D (twice the farthest rod
+ * end from the centre of mass over the period) against its displacement d
+ * in one period; one period when half of D is covered, else enough that it
+ * is (at most CHRONO_MAX_STRIDE: a colony that hardly moves overlaps). */
+static int chrono_stride(const panel *pn, bac_err *err, bac_status *st)
 {
-    const int N = ch->N, instants = ch->M - 4;
-    ch->lo_x = 1e30, ch->hi_x = -1e30, ch->lo_z = 1e30, ch->hi_z = -1e30;
-    ch->rod_len = 0, ch->rod_rad = 0;
+    double x0, z0, x1, z1, reach = 0.0;
+    bac_instant_com(&pn->period, 0.0, &x0, &z0);
+    bac_instant_com(&pn->period, 1.0, &x1, &z1);
+    for (int k = 0; k < 8 && !*st; k++) {
+        bac_instant in;
+        if ((*st = bac_instant_at(&pn->scene, &pn->period, k / 8.0, &in, err)))
+            break;
+        for (int n = 0; n < in.nrods; n++)
+            reach = fmax(reach, hypot(in.rod_x[n] - in.com_x, in.rod_z[n] - in.com_z) +
+                                    0.5 * in.rod_length);
+        bac_instant_free(&in);
+    }
+    double d = hypot(x1 - x0, z1 - z0);
+    int k = d > 1e-9 ? (int)ceil(0.25 * reach / d - 1e-9) : CHRONO_MAX_STRIDE;
+    return k < 1 ? 1 : k > CHRONO_MAX_STRIDE ? CHRONO_MAX_STRIDE : k;
+}
+
+/* The poses of the snapshots, turned by rot (the lab frame turned so that
+ * the net displacement points right), coloured by their phase. */
+static bac_status chrono_poses(const panel *pn, const mean_frame *rot, chrono *ch,
+                               bac_err *err)
+{
+    const int N = ch->N;
+    ch->lo_x = ch->lo_z = 1e300;
+    ch->hi_x = ch->hi_z = -1e300;
     for (int j = 0; j < ch->M; j++) {
         bac_instant in;
-        bac_status st = bac_instant_at(&pn->scene, &pn->period, times[j], &in, err);
+        double t = ch->phase[j] + (double)j * ch->stride;
+        bac_status st = bac_instant_at(&pn->scene, &pn->period, t, &in, err);
         if (st)
             return st;
         ch->rod_len = in.rod_length;
         ch->rod_rad = in.rod_radius;
+        float rgb[3];
+        bac_render_colormap(pn->r, ch->phase[j], rgb);
+        to_mean(rot, in.com_x, in.com_z, &ch->cx[j], &ch->cz[j]);
         for (int n = 0; n < N; n++) {
             size_t q = (size_t)j * N + n;
-            to_mean(mf, in.rod_x[n], in.rod_z[n], &ch->rx[q], &ch->rz[q]);
-            to_mean(mf, in.rod_ax[n], in.rod_az[n], &ch->ax[q], &ch->az[q]);
-            ch->lo_x = fmin(ch->lo_x, ch->rx[q] - 0.5 * ch->rod_len);
-            ch->hi_x = fmax(ch->hi_x, ch->rx[q] + 0.5 * ch->rod_len);
-            ch->lo_z = fmin(ch->lo_z, ch->rz[q]);
-            ch->hi_z = fmax(ch->hi_z, ch->rz[q]);
-        }
-        if (j >= instants) {
-            int k = j - instants;
-            double mx, mz, ux, uz;
-            to_mean(mf, in.com_x, in.com_z, &mx, &mz);
-            to_mean(mf, in.rod_ax[0], in.rod_az[0], &ux, &uz);
-            double hl = k < 2 ? 0.5 * ch->rod_len + 0.6 : 0.25;
-            ch->mark_x[k][0] = mx - hl * ux;
-            ch->mark_z[k][0] = mz - hl * uz;
-            ch->mark_x[k][1] = mx + hl * ux;
-            ch->mark_z[k][1] = mz + hl * uz;
+            to_mean(rot, in.rod_x[n], in.rod_z[n], &ch->rx[q], &ch->rz[q]);
+            to_mean(rot, in.rod_ax[n], in.rod_az[n], &ch->ax[q], &ch->az[q]);
+            double l = hypot(ch->ax[q], ch->az[q]);
+            double ex = 0.5 * ch->rod_len * fabs(ch->ax[q]) / l + ch->rod_rad;
+            double ez = 0.5 * ch->rod_len * fabs(ch->az[q]) / l + ch->rod_rad;
+            ch->lo_x = fmin(ch->lo_x, ch->rx[q] - ex);
+            ch->hi_x = fmax(ch->hi_x, ch->rx[q] + ex);
+            ch->lo_z = fmin(ch->lo_z, ch->rz[q] - ez);
+            ch->hi_z = fmax(ch->hi_z, ch->rz[q] + ez);
+            memcpy(ch->rgb + 3 * q, rgb, sizeof rgb);
         }
         bac_instant_free(&in);
     }
     return BAC_OK;
 }
 
-/* The view: what the rods cover with a margin, widened to the frame's
- * aspect (W x H pixels). */
-static void chrono_view(const chrono *ch, int W, int H, bac_render_scene *rs)
+/* A snapshot's mark: a mirror axis (through the centre of mass along the
+ * first rod, as wide as the snapshot along it) or a short bar at the
+ * centre (across: along the first rod turned a quarter); two points into
+ * x[2], z[2]. */
+static void chrono_mark(const chrono *ch, int j, int across, double *x, double *z)
 {
-    double cxv = 0.5 * (ch->lo_x + ch->hi_x), czv = 0.5 * (ch->lo_z + ch->hi_z);
-    double hw = 0.55 * (ch->hi_x - ch->lo_x) + 0.3, hh = 0.55 * (ch->hi_z - ch->lo_z) + 0.3;
-    if (hw / hh < (double)W / H)
-        hw = hh * W / H;
-    else
-        hh = hw * H / W;
-    rs->x0 = cxv - hw;
-    rs->x1 = cxv + hw;
-    rs->z0 = czv - hh;
-    rs->z1 = czv + hh;
+    const int N = ch->N;
+    size_t q0 = (size_t)j * N;
+    double ux = ch->ax[q0], uz = ch->az[q0], l = hypot(ux, uz);
+    ux /= l;
+    uz /= l;
+    if (across) {
+        double t = ux;
+        ux = -uz;
+        uz = t;
+    }
+    double hl = 0.3 * ch->rod_len;
+    if (ch->kind[j] == SNAP_MIRROR) {
+        hl = 0.0;
+        for (int n = 0; n < N; n++) {
+            size_t q = q0 + n;
+            hl = fmax(hl, fabs((ch->rx[q] - ch->cx[j]) * ux + (ch->rz[q] - ch->cz[j]) * uz));
+        }
+        hl += 0.5 * ch->rod_len + 2 * ch->rod_rad;
+    }
+    x[0] = ch->cx[j] - hl * ux;
+    z[0] = ch->cz[j] - hl * uz;
+    x[1] = ch->cx[j] + hl * ux;
+    z[1] = ch->cz[j] + hl * uz;
 }
 
 bac_status bac_picture_chrono(bac_picture *pn, int instants, bac_err *err)
 {
     const bac_period *p = &pn->period;
-    const int N = pn->scene.nrods, M = instants + 4;
-    double *times = malloc((size_t)M * sizeof *times);
-    double *rods = malloc(4 * (size_t)N * M * sizeof *rods);
-    double *traj = malloc(2 * (size_t)(TRAJ_STEPS + 1) * sizeof *traj);
+    const int N = pn->scene.nrods;
+    if (instants < 1 || instants > 64)
+        return bac_fail(err, BAC_EINPUT, "render: a chronophotograph takes 1 to 64 instants, "
+                                         "got %d", instants);
+    chrono ch = {.N = N};
+    chrono_phases(&pn->scene, &ch, instants);
+    const int M = ch.M;
     bac_status st = BAC_OK;
-    if (!times || !rods || !traj) {
+    ch.stride = chrono_stride(pn, err, &st);
+    if (st)
+        return st;
+    double t_end = ch.phase[M - 1] + (double)(M - 1) * ch.stride;
+    int steps = (int)ceil(CHRONO_PATH_PER_PERIOD * (t_end - ch.phase[0]));
+    steps = steps < 2 ? 2 : steps > 8192 ? 8192 : steps;
+    double *buf = malloc((6 * (size_t)N * M + 2 * (size_t)M) * sizeof *buf);
+    double *path = malloc(2 * (size_t)(steps + 1) * sizeof *path);
+    float *rgb = malloc(3 * (size_t)N * M * sizeof *rgb);
+    double marks[8][4];
+    bac_render_line lines[9];
+    if (!buf || !path || !rgb) {
         st = bac_fail(err, BAC_ENOMEM, "render: out of memory");
         goto done;
     }
-    chrono_times(&pn->scene, instants, times);
-    /* the mean frame: rotate the lab by -thbar, origin at com(0) = 0 */
-    double thb = atan2(p->e_z[0], p->e_z[1]);
-    mean_frame mf = {cos(thb), sin(thb)};
-    chrono ch = {.N = N, .M = M, .rx = rods};
+    ch.rx = buf;
     ch.rz = ch.rx + (size_t)N * M;
     ch.ax = ch.rz + (size_t)N * M;
     ch.az = ch.ax + (size_t)N * M;
-    if ((st = chrono_poses(pn, times, &mf, &ch, err)))
+    ch.cx = ch.az + (size_t)N * M;
+    ch.cz = ch.cx + M;
+    ch.rgb = rgb;
+    /* the lab frame turned: the net displacement to the right */
+    double xa, za, xb, zb;
+    bac_instant_com(p, ch.phase[0], &xa, &za);
+    bac_instant_com(p, t_end, &xb, &zb);
+    double phi = hypot(xb - xa, zb - za) > 1e-9 ? atan2(zb - za, xb - xa) : 0.0;
+    mean_frame rot = {cos(phi), sin(phi)}; /* x' = c x + s z, z' = -s x + c z */
+    rot.s = -rot.s;
+    /* to_mean applies [[c, -s], [s, c]] with s = sin(-phi): a turn by -phi */
+    if ((st = chrono_poses(pn, &rot, &ch, err)))
         goto done;
-    com_trajectory(p, 1.0, &mf, traj);
-    bac_render_line lines[5];
-    lines[0] = trajectory_line(traj);
-    for (int k = 0; k < 4; k++) /* cyan axes, then magenta bars */
-        lines[1 + k] = (bac_render_line){.n = 2, .x = ch.mark_x[k], .z = ch.mark_z[k],
-                                         .rgb = {k < 2 ? 0.2f : 1.0f, k < 2 ? 0.9f : 0.2f, 1.0f},
-                                         .width_px = 3.0f, .over_rods = 1};
+    for (int i = 0; i <= steps; i++) {
+        double x, z, t = ch.phase[0] + (t_end - ch.phase[0]) * i / steps;
+        bac_instant_com(p, t, &x, &z);
+        to_mean(&rot, x, z, &path[i], &path[steps + 1 + i]);
+    }
+    int nl = 0;
+    lines[nl++] = (bac_render_line){.n = steps + 1, .x = path, .z = path + steps + 1,
+                                    .rgb = {0.45f, 0.45f, 0.45f}, .width_px = 2.0f,
+                                    .over_rods = 1};
+    int nm = 0; /* a red axis for a mirror-symmetric snapshot, a black cross
+                   at the centre of a centrally symmetric one */
+    for (int j = 0; j < M && nm < 8; j++) {
+        if (ch.kind[j] == SNAP_PLAIN)
+            continue;
+        int mirror = ch.kind[j] == SNAP_MIRROR;
+        for (int a = 0; a < (mirror ? 1 : 2) && nm < 8; a++) {
+            double *q = marks[nm++];
+            chrono_mark(&ch, j, a, q, q + 2);
+            lines[nl++] = (bac_render_line){.n = 2, .x = q, .z = q + 2,
+                                            .rgb = {mirror ? 0.85f : 0.0f,
+                                                    mirror ? 0.1f : 0.0f,
+                                                    mirror ? 0.1f : 0.0f},
+                                            .width_px = mirror ? 2.5f : 3.5f,
+                                            .over_rods = 1};
+        }
+    }
+    /* The view: the snapshots' box in the frame left free by the text
+     * (upper band: two lines and the mirror marks' labels; lower: the
+     * central marks' labels and the scale bar) and the colour bar. */
+    int W = bac_render_width(pn->r), H = bac_render_height(pn->r), m = text_margin(pn);
+    const char *bar_label = "t/T";
+    int bar_px = bac_render_colorbar_column(pn->r, bar_label), lh = pn->line_px;
+    int sbw, sbh;
+    bac_render_scalebar_box(pn->r, "0.5 L_c", &sbw, &sbh);
+    double top = m + (1 + pn->nparams + 1) * lh + lh + 0.5 * m, bottom = sbh + lh + 0.5 * m;
+    double aw = W - bar_px - 2.0 * m, ah = H - top - bottom;
+    if (aw < 8 || ah < 8) {
+        aw = W;
+        ah = H; /* a frame too small for the text: the snapshots alone */
+        top = bottom = 0;
+    }
+    double bw = ch.hi_x - ch.lo_x, bh = ch.hi_z - ch.lo_z;
+    double px = fmax(bw / aw, bh / ah) * 1.04;
+    double ccol = m + 0.5 * aw, crow = top + 0.5 * ah; /* the free area's centre */
+    if (top == 0)
+        ccol = 0.5 * W;
+    double x0 = 0.5 * (ch.lo_x + ch.hi_x) - ccol * px, z1 = 0.5 * (ch.lo_z + ch.hi_z) + crow * px;
+    /* the labels of the marked snapshots: mirror above the box, central
+     * below it, centred on the snapshot */
+    char words[4][64], sb_label[32], line2[160], line3[160];
+    bac_render_text tx[12];
+    int ntx = 0;
+    nm = 0;
+    for (int j = 0; j < M; j++) {
+        if (ch.kind[j] == SNAP_PLAIN || nm >= 4)
+            continue;
+        int mirror = ch.kind[j] == SNAP_MIRROR;
+        snprintf(words[nm], sizeof words[nm], "%s symmetric, t = %.3f T",
+                 mirror ? "mirror" : "centrally", ch.phase[j]);
+        double col = (ch.cx[j] - x0) / px;
+        double row = mirror ? (z1 - ch.hi_z) / px - 0.3 * lh : (z1 - ch.lo_z) / px + 0.3 * lh;
+        tx[ntx++] = (bac_render_text){.text = words[nm], .x = col, .y = row, .align = 1,
+                                      .valign = mirror ? 1 : 0};
+        nm++;
+    }
+    if (ch.stride == 1)
+        snprintf(line2, sizeof line2, "one snapshot a period, each at a later phase t/T "
+                 "(colour); lab frame, swimming right");
+    else
+        snprintf(line2, sizeof line2, "one snapshot every %d periods, each at a later phase "
+                 "t/T (colour); lab frame, swimming right", ch.stride);
+    snprintf(line3, sizeof line3, "red: mirror axis; black cross: centre of symmetry; grey: "
+             "the centre of mass's path");
+    tx[ntx++] = (bac_render_text){.text = line2, .x = m, .y = m};
+    tx[ntx++] = (bac_render_text){.text = line3, .x = m, .y = m + lh};
+    for (int i = 0; i < pn->nparams; i++)
+        tx[ntx++] = (bac_render_text){.text = pn->params[i], .x = m, .y = m + (2 + i) * lh};
+    double sb = scale_length(aw * px);
+    snprintf(sb_label, sizeof sb_label, "%g L_c", sb);
     bac_render_scene rs = {
+        .x0 = x0, .x1 = x0 + W * px, .z0 = z1 - H * px, .z1 = z1,
+        .vmin = 0.0f, .vmax = 1.0f, .colorbar = 1, .colorbar_label = bar_label,
         .nrods = N * M, .rod_x = ch.rx, .rod_z = ch.rz, .rod_ax = ch.ax, .rod_az = ch.az,
-        .rod_length = ch.rod_len, .rod_radius = ch.rod_rad,
-        .nlines = 5, .lines = lines,
+        .rod_length = ch.rod_len, .rod_radius = ch.rod_rad, .rod_rgb = rgb,
+        .nlines = nl, .lines = lines, .scalebar = sb, .scalebar_label = sb_label,
+        .ntexts = ntx, .texts = tx, .light = 1,
     };
-    chrono_view(&ch, bac_render_width(pn->r), bac_render_height(pn->r), &rs);
     st = bac_render_draw(pn->r, &rs, err);
 done:
-    free(times);
-    free(rods);
-    free(traj);
+    free(buf);
+    free(path);
+    free(rgb);
     return st;
 }

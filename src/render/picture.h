@@ -8,9 +8,13 @@
  * instant t (bac_instant_at), computes the mid-plane flow speed on a grid
  * (one node per 6 pixels), evenly spaced streamlines (separation 1/28 of
  * the view's width), the centre-of-mass trajectory since t = 0, and draws
- * them with the rods and two arrows (velocity, green; rotation, orange).
+ * them with the rods and two arrows (velocity, green; rotation, orange),
+ * on one speed scale for every frame (bac_picture_color_range), with the
+ * text: in the upper band, left, the panel's label and the time, then the
+ * scene's parameters (split into lines that fit); the colour bar's values
+ * and label at the right; a scale bar in the lower left corner.
  * The view follows the centre of mass and holds every rod whole, clear of
- * the frame's edges and of the colour bar's column, at every instant of
+ * the frame's edges, the colour bar's column and the text's band, at every instant of
  * its span (one period unless bac_picture_fit says more). The colony
  * anchored above a wall (scene wall on) is drawn in side view, the lab
  * frame fixed: the wall at the bottom (a grey line, hatched below), the
@@ -49,8 +53,12 @@ void bac_picture_set_color_by_force(bac_picture *p, int on);
 /* The view for the instants [0, t_end] (in T; default 1): the box the
  * rods sweep around the centre of mass in the lab frame, their ends and
  * radius included, sampled 64 times a period (at most 4096 instants,
- * evenly), with a 4% margin each side and the right 7% of the width (the
- * colour bar and its ticks) kept clear. A colony that turns sweeps a disc
+ * evenly), with a 4% margin each side, the colour bar's column (its
+ * ticks, values and label: bac_render_colorbar_column, some 10% of the
+ * width) kept clear on both sides, and the text's band (the label, time
+ * and parameters: 1 + lines of text; or the 4% margin if larger) at the
+ * top and, the view being centred, at the bottom, where the scale bar
+ * goes. A colony that turns sweeps a disc
  * over the periods. The frame's aspect ratio is kept: the tighter of the
  * two directions sets the scale. */
 bac_status bac_picture_fit(bac_picture *p, double t_end, bac_err *err);
@@ -99,11 +107,20 @@ const unsigned char *bac_picture_pixels(const bac_picture *p);
  * picture.c for the derivation from the sliding law). */
 void bac_picture_symmetric_instants(const bac_scene *scene, double tm[2], double tc[2]);
 
-/* The chronophotograph (MODEL.md section 8.3): the colony at `instants`
- * equally spaced times of one period and at the four symmetric instants,
- * overlaid in the mean frame (mean axis up), with the centre-of-mass path
- * (red), the mirror axes of the mirror-symmetric instants (cyan) and a
- * short bar through the centre of the centrally symmetric ones (magenta). */
+/* The chronophotograph (MODEL.md section 8.3, the seed paper's figure 3):
+ * snapshots of the colony at `instants` (1..64) evenly spaced phases of
+ * the period and at its four symmetric instants, sorted by phase, snapshot
+ * i drawn at time phase_i + i periods (stride periods apart instead when
+ * the colony moves less than a quarter of its reach in a period, at most
+ * 8), so they lie spaced along the lab-frame path of the centre of mass
+ * (grey) and each shows the shape at its phase. The lab frame is turned so
+ * that the net displacement points right; a light frame (white, for
+ * print); rods coloured by the phase t/T (viridis, with the colour bar as
+ * the legend); the mirror-symmetric snapshots marked by their mirror axis
+ * (red) and the centrally symmetric ones by a black cross at their centre,
+ * each labelled with its instant (above and below the snapshots); the
+ * scene's parameters and a legend in the upper band, a scale bar in the
+ * lower left. The view holds every snapshot. */
 bac_status bac_picture_chrono(bac_picture *p, int instants, bac_err *err);
 
 /* The period the picture computed. */
