@@ -184,7 +184,7 @@ static void grid_label(const grid_list *g, int i, char *buf, size_t cap)
         {.name = "color-max", .metavar = "V", .type = BAC_OPT_DOUBLE, .offset = S(color_max),  \
          .min = 0, .min_open = 1, .max = 1e12, .why = "(L_c/T)",                               \
          .help = "the speed colour scale's top, L_c/T, for every frame (default: the\n"       \
-                 "period's, 0.6 x the largest peak of 8 instants)"}
+                 "period's, 0.6 x the largest peak of 16 instants)"}
 
 static const bac_opt render_table[] = {
     FRAME_ROWS,

@@ -97,6 +97,10 @@ static void panel_layout(panel *pn)
             p += 2;
         }
     }
+    if (pn->color_by_force && pn->period.forces && pn->nparams < 4)
+        snprintf(pn->params[pn->nparams++], sizeof pn->params[0],
+                 "rods: sliding force, blue -S_max .. red +S_max = %.3g mu L_c^2/T",
+                 pn->period.S_max);
     int lines = 1 + pn->nparams;
     pn->band_px = m + lines * pn->line_px + m / 2;
 }
@@ -299,7 +303,13 @@ static const float *force_colours(const panel *pn, double t, float *rgb)
     return rgb;
 }
 
-void bac_picture_set_color_by_force(bac_picture *p, int on) { p->color_by_force = on; }
+/* (The band's text says what the colours mean: laid out again, before
+ * bac_picture_fit.) */
+void bac_picture_set_color_by_force(bac_picture *p, int on)
+{
+    p->color_by_force = on;
+    panel_layout(p);
+}
 
 /* The upper end of one frame's speed colour range: 0.6 of its peak (the
  * field near the rods is large; the peak itself would leave the rest
@@ -505,7 +515,7 @@ static bac_status instant_field(panel *pn, double t, bac_instant *in, bac_field 
 /* The coarse pass for the period's speed scale: COLOR_INSTANTS evenly
  * spaced instants, each frame's 0.6 x peak on the frames' own grid and
  * view; the scale is the largest. */
-#define COLOR_INSTANTS 8
+#define COLOR_INSTANTS 16
 
 bac_status bac_picture_color_range(bac_picture *pn, double *vmax, bac_err *err)
 {

@@ -47,7 +47,8 @@ void bac_picture_free(bac_picture *p); /* NULL is a no-op */
 /* Colour the rods by the sliding force between neighbouring cells (on: 1)
  * instead of one colour: rod n by interface n's S_x (the top rod by its
  * lower neighbour's reaction), blue -S_max .. base colour 0 .. red +S_max
- * of the period, one scale for every frame. */
+ * of the period, one scale for every frame, said in a line of the text.
+ * Call it before bac_picture_fit (the text's band may grow). */
 void bac_picture_set_color_by_force(bac_picture *p, int on);
 
 /* The view for the instants [0, t_end] (in T; default 1): the box the
@@ -70,8 +71,10 @@ void bac_picture_set_half_width(bac_picture *p, double half_w);
 /* The speed colour scale (0 .. vmax, L_c/T), one for every frame of the
  * picture: the one set (bac_picture_set_color_max), else the period's,
  * computed once on the first call (or draw) after the view is set: the
- * largest of 0.6 x the peak speed of the frames at 8 evenly spaced instants
- * of the period (each frame's grid and view). */
+ * largest of 0.6 x the peak speed of the frames at 16 evenly spaced
+ * instants of the period (each frame's grid and view): within 1.4% of the
+ * largest over 48 frames for N_lambda 0, 0.2, 0.6 and 1, where 8 instants
+ * missed N_lambda 0's by 23% (its peak is brief). */
 bac_status bac_picture_color_range(bac_picture *p, double *vmax, bac_err *err);
 /* Fix the scale's top (L_c/T; > 0), e.g. the user's --color-max or the
  * largest of a grid's panels; <= 0: back to the period's. */
