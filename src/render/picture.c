@@ -36,6 +36,7 @@ struct bac_picture {
     char params[4][192];
     int nparams;
     int band_px, bar_px, text_px, line_px;
+    int no_text; /* a frame too small for text: the colour bar alone */
 };
 typedef bac_picture panel;
 
@@ -103,6 +104,17 @@ static void panel_layout(panel *pn)
                  pn->period.S_max);
     int lines = 1 + pn->nparams;
     pn->band_px = m + lines * pn->line_px + m / 2;
+    /* A frame too small for legible text (the column over a quarter of the
+     * width or the band over a fifth of the height; a thumbnail, 96 x 64):
+     * no text, the colour bar's ticks alone in its 7% column, as before. */
+    int H = bac_render_height(pn->r);
+    pn->no_text = pn->bar_px > W / 4 || pn->band_px > H / 5;
+    if (pn->no_text) {
+        double bw = fmax(8, W / 40.0), bm = fmax(6, W / 60.0);
+        pn->bar_px = (int)ceil(bm + 1.6 * bw) + 1;
+        pn->band_px = 0;
+        pn->nparams = 0;
+    }
 }
 
 static bac_status panel_init(panel *pn, const bac_scene *scene, int w, int h,
@@ -475,6 +487,12 @@ static bac_status draw_scene(panel *pn, const bac_field *f, const bac_instant *i
         .colorbar = 1, .colorbar_label = BAC_PICTURE_SPEED_LABEL,
         .scalebar = sb, .scalebar_label = bar, .ntexts = ntx, .texts = tx,
     };
+    if (pn->no_text) {
+        rs.colorbar = 2; /* the bar and its ticks, no values */
+        rs.colorbar_label = NULL;
+        rs.scalebar = 0.0;
+        rs.ntexts = 0;
+    }
     st = bac_render_draw(pn->r, &rs, err);
 done:
     free(traj);

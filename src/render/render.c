@@ -1063,7 +1063,7 @@ static bac_status draw_texts(bac_renderer *r, const bac_render_scene *s, bac_err
 {
     int px = bac_render_text_px(r), ok = 1;
     r->nboxes = 0;
-    if (s->colorbar)
+    if (s->colorbar == 1)
         ok = colorbar_text(r, s, px);
     if (ok && s->scalebar > 0 && s->scalebar_label) {
         double margin = fmax(6, r->w / 60.0);

@@ -130,8 +130,9 @@ typedef struct {
     int narrows;
     const double *arrow_xz;
     const float *arrow_rgb;
-    /* Non-zero: draw the colour bar (field range vmin..vmax, bottom to top),
-     * its tick values and colorbar_label (may be NULL) above it. */
+    /* 1: draw the colour bar (field range vmin..vmax, bottom to top), its
+     * tick values and colorbar_label (may be NULL) above it; 2: the bar and
+     * its ticks alone (a thumbnail too small for text); 0: none. */
     int colorbar;
     const char *colorbar_label;
     /* > 0: a scale bar this long (world units) in the lower left corner,
