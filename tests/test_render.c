@@ -554,9 +554,9 @@ static void test_text(void **state)
         assert_true(white > 5);
     }
     /* the first string's box at its anchor */
-    assert_true(abs(b[4 * 8] - 7) <= 1 && abs(b[4 * 8 + 1] - 7) <= 1);
+    assert_true(abs(b[4 * 8] - 5) <= 1 && abs(b[4 * 8 + 1] - 7) <= 1);
     /* the second's right end and bottom at its anchor */
-    assert_true(abs(b[4 * 9 + 2] - 633) <= 1 && abs(b[4 * 9 + 3] - 353) <= 1);
+    assert_true(abs(b[4 * 9 + 2] - 635) <= 1 && abs(b[4 * 9 + 3] - 353) <= 1);
     bac_render_free(r);
     r = bac_render_new(1280, 720, SHADERS, CMAP, &err);
     assert_non_null(r);

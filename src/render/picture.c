@@ -952,6 +952,9 @@ bac_status bac_picture_chrono(bac_picture *pn, int instants, bac_err *err)
         snprintf(words[nm], sizeof words[nm], "%s symmetric, t = %.3f T",
                  mirror ? "mirror" : "centrally", ch.phase[j]);
         double col = (ch.cx[j] - x0) / px;
+        int lw, lh2; /* kept clear of the frame's edge and the colour bar */
+        bac_render_text_size(pn->r, pn->text_px, words[nm], &lw, &lh2);
+        col = fmin(fmax(col, m + 0.5 * lw), W - bar_px - m - 0.5 * lw);
         double row = mirror ? (z1 - ch.hi_z) / px - 0.3 * lh : (z1 - ch.lo_z) / px + 0.3 * lh;
         tx[ntx++] = (bac_render_text){.text = words[nm], .x = col, .y = row, .align = 1,
                                       .valign = mirror ? 1 : 0};

@@ -986,6 +986,13 @@ static int put_text(bac_renderer *r, const char *text, double x, double y, int a
     int top = (int)lround(valign ? y - (a + d) : y);
     static const unsigned char ink_w[3] = {255, 255, 255}, ink_b[3] = {0, 0, 0};
     static const unsigned char halo[3] = {16, 16, 24};
+    if (!light) /* a veil under the text: the field and streamlines dimmed to 60% */
+        for (int y = top < 0 ? 0 : top; y < top + a + d && y < r->h; y++)
+            for (int x = left - 3 < 0 ? 0 : left - 3; x < left + w + 3 && x < r->w; x++) {
+                unsigned char *q = r->pixels + ((size_t)y * r->w + x) * 4;
+                for (int c = 0; c < 3; c++)
+                    q[c] = (unsigned char)(q[c] * 3 / 5);
+            }
     bac_font_draw(r->font, px, text, r->pixels, r->w, r->h, left, top + a, light ? ink_b : ink_w,
                   light ? NULL : halo);
     if (r->nboxes >= r->boxes_cap) {
@@ -997,9 +1004,9 @@ static int put_text(bac_renderer *r, const char *text, double x, double y, int a
         r->boxes_cap = cap;
     }
     int *b = r->boxes + 4 * r->nboxes++;
-    b[0] = left - 1;
+    b[0] = left - 3;
     b[1] = top - 1;
-    b[2] = left + w + 1;
+    b[2] = left + w + 3;
     b[3] = top + a + d + 1;
     return 1;
 }

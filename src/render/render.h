@@ -29,8 +29,9 @@
  *   - the caller's strings (texts), each anchored at a pixel of the frame.
  *
  * Text (text.h): FreeType, DejaVu Sans, composited on the CPU onto the
- * read-back frame (why: text.h), white with a dark one-pixel halo (black
- * without a halo on a light frame), at bac_render_text_px pixels unless a
+ * read-back frame (why: text.h), white with a dark one-pixel halo over a
+ * veil that dims what is under its box to 60% (black, no halo or veil, on
+ * a light frame), at bac_render_text_px pixels unless a
  * string asks another size: 18 px at 1280 x 720, 12 px (the least) at
  * 640 x 360 and below. Every box of text drawn is kept
  * (bac_render_text_boxes) so tests can check what lies under it. Where
