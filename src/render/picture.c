@@ -1,7 +1,10 @@
 /*
  * picture.c: one picture of a scene, see picture.h. The view is fixed for
  * the scene (it holds every rod over its span, bac_picture_fit) and follows
- * the centre of mass.
+ * the centre of mass; the text's layout (the band's lines, the colour
+ * bar's column) is made once per picture (panel_layout), before the fit,
+ * which keeps the rods out of it; the speed scale is the period's, from a
+ * coarse pass before the first frame (bac_picture_color_range).
  */
 #include "render/picture.h"
 
@@ -250,33 +253,26 @@ static void panel_free(panel *pn)
 /* Steps of the centre of mass's trajectory (TRAJ_STEPS + 1 points). */
 #define TRAJ_STEPS 200
 
-/* The mean frame of a period: the lab rotated by -thbar, origin at
- * com(0) = 0; c, s the cosine and sine of thbar. */
+/* A turn of the plane (the chronophotograph's: the lab frame turned so
+ * that the net displacement points right): c, s the cosine and sine of
+ * the angle turned through. */
 typedef struct {
     double c, s;
 } mean_frame;
 
-/* Lab (x, z) -> mean frame: R(thbar)^T applied, R(th) = [[c, s], [-s, c]]. */
+/* (x, z) turned by m: [[c, -s], [s, c]] applied. */
 static void to_mean(const mean_frame *m, double x, double z, double *ox, double *oz)
 {
     *ox = m->c * x - m->s * z;
     *oz = m->s * x + m->c * z;
 }
 
-/* The trajectory of the centre of mass from 0 to t (in T), in the lab frame
- * (m NULL) or in the mean frame m: x in traj[0..TRAJ_STEPS], z after it. */
-static void com_trajectory(const bac_period *p, double t, const mean_frame *m, double *traj)
+/* The trajectory of the centre of mass from 0 to t (in T), in the lab
+ * frame: x in traj[0..TRAJ_STEPS], z after it. */
+static void com_trajectory(const bac_period *p, double t, double *traj)
 {
-    for (int i = 0; i <= TRAJ_STEPS; i++) {
-        double x, z;
-        bac_instant_com(p, t * i / TRAJ_STEPS, &x, &z);
-        if (m) {
-            to_mean(m, x, z, &traj[i], &traj[TRAJ_STEPS + 1 + i]);
-        } else {
-            traj[i] = x;
-            traj[TRAJ_STEPS + 1 + i] = z;
-        }
-    }
+    for (int i = 0; i <= TRAJ_STEPS; i++)
+        bac_instant_com(p, t * i / TRAJ_STEPS, &traj[i], &traj[TRAJ_STEPS + 1 + i]);
 }
 
 /* The trajectory as drawn: red, over the rods (it lies inside the colony). */
@@ -456,7 +452,7 @@ static bac_status draw_scene(panel *pn, const bac_field *f, const bac_instant *i
     if (pn->held) {
         nl += wall_lines(pn, v[0], v[1], v[2], traj, lines + nl);
     } else {
-        com_trajectory(&pn->period, t, NULL, traj);
+        com_trajectory(&pn->period, t, traj);
         lines[nl++] = trajectory_line(traj);
         panel_arrows(pn, in, arrows);
         narrows = 2;
@@ -887,9 +883,7 @@ bac_status bac_picture_chrono(bac_picture *pn, int instants, bac_err *err)
     bac_instant_com(p, ch.phase[0], &xa, &za);
     bac_instant_com(p, t_end, &xb, &zb);
     double phi = hypot(xb - xa, zb - za) > 1e-9 ? atan2(zb - za, xb - xa) : 0.0;
-    mean_frame rot = {cos(phi), sin(phi)}; /* x' = c x + s z, z' = -s x + c z */
-    rot.s = -rot.s;
-    /* to_mean applies [[c, -s], [s, c]] with s = sin(-phi): a turn by -phi */
+    mean_frame rot = {cos(phi), -sin(phi)}; /* a turn by -phi */
     if ((st = chrono_poses(pn, &rot, &ch, err)))
         goto done;
     for (int i = 0; i <= steps; i++) {
