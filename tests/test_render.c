@@ -490,6 +490,9 @@ static void camera_case(const char *what, const char *waveform, double nlambda, 
         fail();
     }
     assert_int_equal(bac_picture_fit(pic, periods, &err), BAC_OK);
+    /* the speed scale is not what this checks: a set one skips the
+     * period's pass (16 field evaluations) */
+    bac_picture_set_color_max(pic, 10.0);
     long bad, rods;
     int frames = 12 * periods;
     camera_frames(pic, W, H, frames, periods, &bad, &rods);
