@@ -1,11 +1,15 @@
 /*
  * picture.c: one picture of a scene, see picture.h. The view is fixed for
  * the scene (it holds every rod over its span, bac_picture_fit) and follows
- * the centre of mass.
+ * the centre of mass; the text's layout (the band's lines, the colour
+ * bar's column) is made once per picture (panel_layout), before the fit,
+ * which keeps the rods out of it; the speed scale is the period's, from a
+ * coarse pass before the first frame (bac_picture_color_range).
  */
 #include "render/picture.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -26,8 +30,95 @@ struct bac_picture {
     int held;              /* the colony anchored above the wall: side view, the
                               wall at z = 0, no path or arrows */
     int color_by_force;    /* rods coloured by their interface's sliding force */
+    double color_max;      /* the speed scale's top, L_c/T; 0: not known yet */
+    int color_set;         /* color_max given (bac_picture_set_color_max) */
+    double last_vmax;      /* the scale of the last draw */
+    /* The text: a panel label, the scene's parameters (lines fitted to
+     * the width), the upper band they take and the colour bar's column. */
+    char label[96];
+    char params[4][192];
+    int nparams;
+    int band_px, bar_px, text_px, line_px;
+    int no_text; /* a frame too small for text: the colour bar alone */
 };
 typedef bac_picture panel;
+
+/* The margin text keeps from the frame's edges, pixels. */
+static int text_margin(const panel *pn)
+{
+    int W = bac_render_width(pn->r);
+    return W / 60 < 6 ? 6 : W / 60;
+}
+
+/* The first line of the upper band: the panel's label and the time (the
+ * widest time the format gives). */
+static void first_line(const panel *pn, const char *time, char *buf, size_t cap)
+{
+    snprintf(buf, cap, "%s%s%s", pn->label, pn->label[0] ? "    " : "", time);
+}
+
+/* The scene's parameters, one line, split at ", " into lines that fit
+ * the width left of the colour bar's column; the band they and the first
+ * line take. */
+static void panel_layout(panel *pn)
+{
+    const bac_scene *sc = &pn->scene;
+    char all[512], wf[160];
+    int n = snprintf(all, sizeof all, "N = %d, L_r/h = %g, N_lambda = %g, alpha = %g",
+                     sc->nrods, sc->aspect, sc->nlambda, sc->amplitude);
+    if (!bac_waveform_is_sine(&sc->waveform)) {
+        bac_waveform_format(&sc->waveform, wf, sizeof wf);
+        n += snprintf(all + n, sizeof all - (size_t)n, ", waveform %s", wf);
+    }
+    if (sc->wall)
+        snprintf(all + n, sizeof all - (size_t)n, ", anchored, gap %g h", sc->wall_gap);
+    pn->text_px = bac_render_text_px(pn->r);
+    pn->bar_px = bac_render_colorbar_column(pn->r, BAC_PICTURE_SPEED_LABEL);
+    int W = bac_render_width(pn->r), m = text_margin(pn), avail = W - pn->bar_px - 2 * m;
+    int w, h;
+    bac_render_text_size(pn->r, pn->text_px, "Ag", &w, &pn->line_px);
+    /* greedy: as many ", "-separated items on a line as fit */
+    pn->nparams = 0;
+    const char *p = all;
+    while (*p && pn->nparams < 4) {
+        char *line = pn->params[pn->nparams++];
+        line[0] = '\0';
+        size_t used = 0;
+        for (;;) {
+            const char *q = strstr(p, ", ");
+            size_t l = q ? (size_t)(q - p) : strlen(p);
+            char trial[192];
+            snprintf(trial, sizeof trial, "%s%s%.*s", line, used ? ", " : "", (int)l, p);
+            bac_render_text_size(pn->r, pn->text_px, trial, &w, &h);
+            if (used && w > avail)
+                break; /* the item starts the next line */
+            snprintf(line, 192, "%s", trial);
+            used++;
+            p += l;
+            if (!q) {
+                break;
+            }
+            p += 2;
+        }
+    }
+    if (pn->color_by_force && pn->period.forces && pn->nparams < 4)
+        snprintf(pn->params[pn->nparams++], sizeof pn->params[0],
+                 "rods: sliding force, blue -S_max .. red +S_max = %.3g mu L_c^2/T",
+                 pn->period.S_max);
+    int lines = 1 + pn->nparams;
+    pn->band_px = m + lines * pn->line_px + m / 2;
+    /* A frame too small for legible text (the column over a quarter of the
+     * width or the band over a fifth of the height; a thumbnail, 96 x 64):
+     * no text, the colour bar's ticks alone in its 7% column, as before. */
+    int H = bac_render_height(pn->r);
+    pn->no_text = pn->bar_px > W / 4 || pn->band_px > H / 5;
+    if (pn->no_text) {
+        double bw = fmax(8, W / 40.0), bm = fmax(6, W / 60.0);
+        pn->bar_px = (int)ceil(bm + 1.6 * bw) + 1;
+        pn->band_px = 0;
+        pn->nparams = 0;
+    }
+}
 
 static bac_status panel_init(panel *pn, const bac_scene *scene, int w, int h,
                              const char *shaders, const char *cmap, bac_err *err)
@@ -41,16 +132,23 @@ static bac_status panel_init(panel *pn, const bac_scene *scene, int w, int h,
     if (st)
         return st;
     pn->held = pn->period.held;
-    pn->r = bac_render_new(w, h, shaders, cmap, err);
-    if (!pn->r)
-        return BAC_EIO;
+    if ((st = bac_render_open(&pn->r, w, h, shaders, cmap, err)))
+        return st;
+    panel_layout(pn);
     return bac_picture_fit(pn, 1.0, err);
 }
 
 /* The view: margins as fractions of the frame (picture.h). */
 #define VIEW_MARGIN 0.04
-#define VIEW_BAR 0.07
 #define VIEW_MAX_INSTANTS 4096
+
+/* The fractions of the width the colour bar's column takes and of the
+ * height the text band takes (at least the margin). */
+static double bar_frac(const panel *pn) { return (double)pn->bar_px / bac_render_width(pn->r); }
+static double band_frac(const panel *pn)
+{
+    return fmax(VIEW_MARGIN, (double)pn->band_px / bac_render_height(pn->r));
+}
 
 /* A held body's view (the anchored colony): fixed, the lab frame; what
  * the rods sweep over the period, with a fifth of its height of fluid
@@ -72,7 +170,11 @@ static void fit_held(bac_picture *pn, bac_body *col, double *xr)
     double w = (hi - lo) / L, hgt = top / L, pad = 0.2 * fmax(w, hgt);
     double z0 = -0.06 * (hgt + 2 * pad), z1 = hgt + pad; /* the wall strip below 0 */
     double aspect = (double)bac_render_width(pn->r) / bac_render_height(pn->r);
-    double hw = fmax((0.5 * w + pad) / (1.0 - 2.0 * VIEW_BAR), 0.5 * (z1 - z0) * aspect);
+    /* x: clear of the colour bar's column (both sides, centred); z: the
+     * top rod below the text band */
+    double hw = fmax((0.5 * w + pad) / (1.0 - 2.0 * (bar_frac(pn) + VIEW_MARGIN)),
+                     0.5 * (z1 - z0) * aspect);
+    hw = fmax(hw, 0.5 * aspect * (hgt - z0) / (1.0 - band_frac(pn)));
     pn->half_w = hw;
     pn->half_h = hw / aspect;
     pn->off_x = 0.5 * (lo + hi) / L;
@@ -124,9 +226,10 @@ bac_status bac_picture_fit(bac_picture *pn, double t_end, bac_err *err)
     ez /= L;
     double aspect = (double)bac_render_width(pn->r) / bac_render_height(pn->r);
     /* x: the rods within (1 - 2 margin - 2 bar) of the width, centred;
-     * z: within (1 - 2 margin) of the height */
-    double hw = fmax(ex / (1.0 - 2.0 * (VIEW_MARGIN + VIEW_BAR)),
-                     aspect * ez / (1.0 - 2.0 * VIEW_MARGIN));
+     * z: within (1 - 2 band) of the height, the band the text's (or the
+     * margin, if larger): the text above, the scale bar below */
+    double hw = fmax(ex / (1.0 - 2.0 * (VIEW_MARGIN + bar_frac(pn))),
+                     aspect * ez / (1.0 - 2.0 * band_frac(pn)));
     pn->half_w = hw;
     pn->half_h = hw / aspect;
     return BAC_OK;
@@ -150,33 +253,26 @@ static void panel_free(panel *pn)
 /* Steps of the centre of mass's trajectory (TRAJ_STEPS + 1 points). */
 #define TRAJ_STEPS 200
 
-/* The mean frame of a period: the lab rotated by -thbar, origin at
- * com(0) = 0; c, s the cosine and sine of thbar. */
+/* A turn of the plane (the chronophotograph's: the lab frame turned so
+ * that the net displacement points right): c, s the cosine and sine of
+ * the angle turned through. */
 typedef struct {
     double c, s;
 } mean_frame;
 
-/* Lab (x, z) -> mean frame: R(thbar)^T applied, R(th) = [[c, s], [-s, c]]. */
+/* (x, z) turned by m: [[c, -s], [s, c]] applied. */
 static void to_mean(const mean_frame *m, double x, double z, double *ox, double *oz)
 {
     *ox = m->c * x - m->s * z;
     *oz = m->s * x + m->c * z;
 }
 
-/* The trajectory of the centre of mass from 0 to t (in T), in the lab frame
- * (m NULL) or in the mean frame m: x in traj[0..TRAJ_STEPS], z after it. */
-static void com_trajectory(const bac_period *p, double t, const mean_frame *m, double *traj)
+/* The trajectory of the centre of mass from 0 to t (in T), in the lab
+ * frame: x in traj[0..TRAJ_STEPS], z after it. */
+static void com_trajectory(const bac_period *p, double t, double *traj)
 {
-    for (int i = 0; i <= TRAJ_STEPS; i++) {
-        double x, z;
-        bac_instant_com(p, t * i / TRAJ_STEPS, &x, &z);
-        if (m) {
-            to_mean(m, x, z, &traj[i], &traj[TRAJ_STEPS + 1 + i]);
-        } else {
-            traj[i] = x;
-            traj[TRAJ_STEPS + 1 + i] = z;
-        }
-    }
+    for (int i = 0; i <= TRAJ_STEPS; i++)
+        bac_instant_com(p, t * i / TRAJ_STEPS, &traj[i], &traj[TRAJ_STEPS + 1 + i]);
 }
 
 /* The trajectory as drawn: red, over the rods (it lies inside the colony). */
@@ -215,10 +311,17 @@ static const float *force_colours(const panel *pn, double t, float *rgb)
     return rgb;
 }
 
-void bac_picture_set_color_by_force(bac_picture *p, int on) { p->color_by_force = on; }
+/* (The band's text says what the colours mean: laid out again, before
+ * bac_picture_fit.) */
+void bac_picture_set_color_by_force(bac_picture *p, int on)
+{
+    p->color_by_force = on;
+    panel_layout(p);
+}
 
-/* The upper end of the speed colour range: robust (the field near the rods
- * is large), fixed per frame. */
+/* The upper end of one frame's speed colour range: 0.6 of its peak (the
+ * field near the rods is large; the peak itself would leave the rest
+ * dark). */
 static float speed_range(const float *speed, int n)
 {
     float vmax = 0.0f;
@@ -297,11 +400,32 @@ static void mask_wall(bac_field *f)
     }
 }
 
+/* A scale bar's length: 1, 2 or 5 times a power of ten, at most a fifth
+ * of the view's width (L_c). */
+static double scale_length(double width)
+{
+    double x = 0.2 * width, p = pow(10.0, floor(log10(x)));
+    return x >= 5 * p ? 5 * p : x >= 2 * p ? 2 * p : p;
+}
+
+/* The upper band's strings (the label and the time, then the
+ * parameters), left-aligned in the upper left corner; *n of them. */
+static void band_texts(const panel *pn, const char *first, bac_render_text *tx, int *n)
+{
+    int m = text_margin(pn);
+    tx[0] = (bac_render_text){.text = first, .x = m, .y = m};
+    for (int i = 0; i < pn->nparams; i++)
+        tx[1 + i] = (bac_render_text){.text = pn->params[i], .x = m,
+                                      .y = m + (1 + i) * pn->line_px};
+    *n = 1 + pn->nparams;
+}
+
 /* Draw the field f with its streamlines, the instant's rods and, for a
  * free colony, the path since t = 0 and the two arrows; for a held one the
- * wall. */
+ * wall; the speed scale 0..vmax; the text: time (when) or `caption`. */
 static bac_status draw_scene(panel *pn, const bac_field *f, const bac_instant *in, double t,
-                             const double v[4], bac_err *err)
+                             const double v[4], double vmax, const char *caption,
+                             bac_err *err)
 {
     int nx = f->nx, nz = f->nz;
     bac_streamlines sl = {0, NULL};
@@ -328,7 +452,7 @@ static bac_status draw_scene(panel *pn, const bac_field *f, const bac_instant *i
     if (pn->held) {
         nl += wall_lines(pn, v[0], v[1], v[2], traj, lines + nl);
     } else {
-        com_trajectory(&pn->period, t, NULL, traj);
+        com_trajectory(&pn->period, t, traj);
         lines[nl++] = trajectory_line(traj);
         panel_arrows(pn, in, arrows);
         narrows = 2;
@@ -336,16 +460,35 @@ static bac_status draw_scene(panel *pn, const bac_field *f, const bac_instant *i
     float argb[6] = {0.2f, 0.9f, 0.3f, 1.0f, 0.6f, 0.1f};
     float rod_rgb[3 * 1000];
     const float *rgb = pn->color_by_force ? force_colours(pn, t, rod_rgb) : NULL;
+    char time[64], first[192], bar[48];
+    if (caption)
+        snprintf(time, sizeof time, "%s", caption);
+    else
+        snprintf(time, sizeof time, "t = %.3f T", t);
+    first_line(pn, time, first, sizeof first);
+    bac_render_text tx[8];
+    int ntx;
+    band_texts(pn, first, tx, &ntx);
+    double sb = scale_length(v[1] - v[0]);
+    snprintf(bar, sizeof bar, "%g L_c", sb);
+    pn->last_vmax = vmax;
     bac_render_scene rs = {
         .x0 = v[0], .x1 = v[1], .z0 = v[2], .z1 = v[3],
         .field_nx = nx, .field_nz = nz, .field = f->speed, .vmin = 0.0f,
-        .vmax = speed_range(f->speed, nx * nz),
+        .vmax = (float)vmax,
         .nrods = in->nrods, .rod_x = in->rod_x, .rod_z = in->rod_z, .rod_ax = in->rod_ax,
         .rod_az = in->rod_az, .rod_length = in->rod_length, .rod_radius = in->rod_radius,
         .rod_rgb = rgb, .nlines = nl, .lines = lines,
         .narrows = narrows, .arrow_xz = arrows, .arrow_rgb = argb,
-        .colorbar = 1, .colorbar_label = "|u| (L_c/T)",
+        .colorbar = 1, .colorbar_label = BAC_PICTURE_SPEED_LABEL,
+        .scalebar = sb, .scalebar_label = bar, .ntexts = ntx, .texts = tx,
     };
+    if (pn->no_text) {
+        rs.colorbar = 2; /* the bar and its ticks, no values */
+        rs.colorbar_label = NULL;
+        rs.scalebar = 0.0;
+        rs.ntexts = 0;
+    }
     st = bac_render_draw(pn->r, &rs, err);
 done:
     free(traj);
@@ -362,13 +505,79 @@ static void field_size(const panel *pn, int *nx, int *nz)
     *nz = H / 6 < 16 ? 16 : H / 6;
 }
 
+/* The instant t's speed on the panel's field grid, in f (made here). */
+static bac_status instant_field(panel *pn, double t, bac_instant *in, bac_field *f,
+                                double v[4], bac_err *err)
+{
+    bac_status st = bac_instant_at(&pn->scene, &pn->period, t, in, err);
+    if (st)
+        return st;
+    panel_view(pn, in, v);
+    int nx, nz;
+    field_size(pn, &nx, &nz);
+    if ((st = bac_field_new(f, nx, nz, v[0], v[1], v[2], v[3], err))) {
+        bac_instant_free(in);
+        return st;
+    }
+    bac_field_compute(f, in->kernel, (size_t)in->nblobs, in->pos, in->lambda, in->blob_radius,
+                      1.0);
+    if (pn->held)
+        mask_wall(f);
+    return BAC_OK;
+}
+
+/* The coarse pass for the period's speed scale: COLOR_INSTANTS evenly
+ * spaced instants, each frame's 0.6 x peak on the frames' own grid and
+ * view; the scale is the largest. */
+#define COLOR_INSTANTS 16
+
+bac_status bac_picture_color_range(bac_picture *pn, double *vmax, bac_err *err)
+{
+    if (!(pn->color_max > 0)) {
+        double top = 0.0;
+        for (int k = 0; k < COLOR_INSTANTS; k++) {
+            bac_instant in;
+            bac_field f;
+            double v[4];
+            bac_status st = instant_field(pn, (double)k / COLOR_INSTANTS, &in, &f, v, err);
+            if (st)
+                return st;
+            top = fmax(top, speed_range(f.speed, f.nx * f.nz));
+            bac_field_free(&f);
+            bac_instant_free(&in);
+        }
+        pn->color_max = top > 0 ? top : 1.0;
+    }
+    if (vmax)
+        *vmax = pn->color_max;
+    return BAC_OK;
+}
+
+void bac_picture_set_color_max(bac_picture *p, double vmax)
+{
+    p->color_max = vmax > 0 ? vmax : 0.0;
+    p->color_set = vmax > 0;
+}
+
+double bac_picture_last_color_max(const bac_picture *p) { return p->last_vmax; }
+
+void bac_picture_set_label(bac_picture *p, const char *label)
+{
+    snprintf(p->label, sizeof p->label, "%s", label ? label : "");
+}
+
+bac_renderer *bac_picture_renderer(bac_picture *p) { return p->r; }
+
 /* Draw the panel's colony at time t. */
 static bac_status panel_draw(panel *pn, double t, bac_picture_times *tm, bac_err *err)
 {
+    double vmax;
+    bac_status st = bac_picture_color_range(pn, &vmax, err);
+    if (st)
+        return st;
     double c0 = bac_clock_seconds();
     bac_instant in;
-    bac_status st = bac_instant_at(&pn->scene, &pn->period, t, &in, err);
-    if (st)
+    if ((st = bac_instant_at(&pn->scene, &pn->period, t, &in, err)))
         return st;
     double v[4];
     panel_view(pn, &in, v);
@@ -382,7 +591,7 @@ static bac_status panel_draw(panel *pn, double t, bac_picture_times *tm, bac_err
     if (pn->held)
         mask_wall(&f);
     double c2 = bac_clock_seconds();
-    st = draw_scene(pn, &f, &in, t, v, err);
+    st = draw_scene(pn, &f, &in, t, v, vmax, NULL, err);
     if (tm) {
         tm->solve = c1 - c0;
         tm->field = c2 - c1;
@@ -441,7 +650,10 @@ bac_status bac_picture_mean_flow(bac_picture *pn, bac_err *err)
     }
     if (pn->held)
         mask_wall(&f);
-    st = draw_scene(pn, &f, &in, 0.0, v, err);
+    /* its own scale (the mean flow is far weaker than the instants'),
+     * unless one was given */
+    double vmax = pn->color_set ? pn->color_max : speed_range(f.speed, nx * nz);
+    st = draw_scene(pn, &f, &in, 0.0, v, vmax, "mean over the period", err);
 done:
     free(acc);
     bac_field_free(&f);
@@ -496,125 +708,278 @@ void bac_picture_symmetric_instants(const bac_scene *scene, double tm[2], double
     }
 }
 
-/* A chronophotograph's overlaid instants, in the mean frame. */
+/* The chronophotograph (picture.h): MARK kinds of its snapshots. */
+enum { SNAP_PLAIN, SNAP_MIRROR, SNAP_CENTRAL };
+#define CHRONO_MAX_STRIDE 8
+#define CHRONO_PATH_PER_PERIOD 64
+
+/* Its snapshots: phases sorted in [0, 1) with their kinds, each drawn at
+ * time phase + i * stride periods. */
 typedef struct {
-    int N, M;                      /* rods per instant; instants, the last 4 marked */
-    double *rx, *rz, *ax, *az;     /* rod centres and axes, N * M each, instant-major */
-    double lo_x, hi_x, lo_z, hi_z; /* what the rods cover (ends along x, centres along z) */
+    int M, N, stride;
+    double phase[64 + 4];
+    int kind[64 + 4];
+    double *rx, *rz, *ax, *az; /* rods, turned, N * M each, snapshot-major */
+    double *cx, *cz;           /* each snapshot's centre of mass, turned */
+    float *rgb;                /* rods' colours */
+    double lo_x, hi_x, lo_z, hi_z;
     double rod_len, rod_rad;
-    double mark_x[4][2], mark_z[4][2]; /* each mark as a two-point line */
 } chrono;
 
-/* The chronophotograph's times (in T): `instants` evenly over the period,
- * then the two mirror-symmetric and the two centrally symmetric instants. */
-static void chrono_times(const bac_scene *scene, int instants, double *times)
+/* The phases: `instants` evenly, and the four symmetric instants, sorted. */
+static void chrono_phases(const bac_scene *scene, chrono *ch, int instants)
 {
     double tm[2], tc[2];
     bac_picture_symmetric_instants(scene, tm, tc);
-    for (int j = 0; j < instants; j++)
-        times[j] = (double)j / instants;
-    times[instants] = tm[0];
-    times[instants + 1] = tm[1];
-    times[instants + 2] = tc[0];
-    times[instants + 3] = tc[1];
+    int m = 0;
+    for (int j = 0; j < instants; j++) {
+        ch->phase[m] = (double)j / instants;
+        ch->kind[m++] = SNAP_PLAIN;
+    }
+    for (int k = 0; k < 2; k++) {
+        ch->phase[m] = tm[k] - floor(tm[k]);
+        ch->kind[m++] = SNAP_MIRROR;
+        ch->phase[m] = tc[k] - floor(tc[k]);
+        ch->kind[m++] = SNAP_CENTRAL;
+    }
+    for (int a = 1; a < m; a++) /* insertion sort, kinds along */
+        for (int b = a; b > 0 && ch->phase[b] < ch->phase[b - 1]; b--) {
+            double t = ch->phase[b];
+            ch->phase[b] = ch->phase[b - 1];
+            ch->phase[b - 1] = t;
+            int k = ch->kind[b];
+            ch->kind[b] = ch->kind[b - 1];
+            ch->kind[b - 1] = k;
+        }
+    ch->M = m;
 }
 
-/* The rods of every instant in the mean frame mf, what they cover, and for
- * each of the last 4 instants its mark through the centre of mass along the
- * first rod: a mirror axis (the first two), or a short bar at the centre. */
-static bac_status chrono_poses(const panel *pn, const double *times, const mean_frame *mf,
-                               chrono *ch, bac_err *err)
+/* Periods between snapshots: the colony's reach D (twice the farthest rod
+ * end from the centre of mass over the period) against its displacement d
+ * in one period; one period when half of D is covered, else enough that it
+ * is (at most CHRONO_MAX_STRIDE: a colony that hardly moves overlaps). */
+static int chrono_stride(const panel *pn, bac_err *err, bac_status *st)
 {
-    const int N = ch->N, instants = ch->M - 4;
-    ch->lo_x = 1e30, ch->hi_x = -1e30, ch->lo_z = 1e30, ch->hi_z = -1e30;
-    ch->rod_len = 0, ch->rod_rad = 0;
+    double x0, z0, x1, z1, reach = 0.0;
+    bac_instant_com(&pn->period, 0.0, &x0, &z0);
+    bac_instant_com(&pn->period, 1.0, &x1, &z1);
+    for (int k = 0; k < 8 && !*st; k++) {
+        bac_instant in;
+        if ((*st = bac_instant_at(&pn->scene, &pn->period, k / 8.0, &in, err)))
+            break;
+        for (int n = 0; n < in.nrods; n++)
+            reach = fmax(reach, hypot(in.rod_x[n] - in.com_x, in.rod_z[n] - in.com_z) +
+                                    0.5 * in.rod_length);
+        bac_instant_free(&in);
+    }
+    double d = hypot(x1 - x0, z1 - z0);
+    int k = d > 1e-9 ? (int)ceil(0.25 * reach / d - 1e-9) : CHRONO_MAX_STRIDE;
+    return k < 1 ? 1 : k > CHRONO_MAX_STRIDE ? CHRONO_MAX_STRIDE : k;
+}
+
+/* The poses of the snapshots, turned by rot (the lab frame turned so that
+ * the net displacement points right), coloured by their phase. */
+static bac_status chrono_poses(const panel *pn, const mean_frame *rot, chrono *ch,
+                               bac_err *err)
+{
+    const int N = ch->N;
+    ch->lo_x = ch->lo_z = 1e300;
+    ch->hi_x = ch->hi_z = -1e300;
     for (int j = 0; j < ch->M; j++) {
         bac_instant in;
-        bac_status st = bac_instant_at(&pn->scene, &pn->period, times[j], &in, err);
+        double t = ch->phase[j] + (double)j * ch->stride;
+        bac_status st = bac_instant_at(&pn->scene, &pn->period, t, &in, err);
         if (st)
             return st;
         ch->rod_len = in.rod_length;
         ch->rod_rad = in.rod_radius;
+        float rgb[3];
+        bac_render_colormap(pn->r, ch->phase[j], rgb);
+        to_mean(rot, in.com_x, in.com_z, &ch->cx[j], &ch->cz[j]);
         for (int n = 0; n < N; n++) {
             size_t q = (size_t)j * N + n;
-            to_mean(mf, in.rod_x[n], in.rod_z[n], &ch->rx[q], &ch->rz[q]);
-            to_mean(mf, in.rod_ax[n], in.rod_az[n], &ch->ax[q], &ch->az[q]);
-            ch->lo_x = fmin(ch->lo_x, ch->rx[q] - 0.5 * ch->rod_len);
-            ch->hi_x = fmax(ch->hi_x, ch->rx[q] + 0.5 * ch->rod_len);
-            ch->lo_z = fmin(ch->lo_z, ch->rz[q]);
-            ch->hi_z = fmax(ch->hi_z, ch->rz[q]);
-        }
-        if (j >= instants) {
-            int k = j - instants;
-            double mx, mz, ux, uz;
-            to_mean(mf, in.com_x, in.com_z, &mx, &mz);
-            to_mean(mf, in.rod_ax[0], in.rod_az[0], &ux, &uz);
-            double hl = k < 2 ? 0.5 * ch->rod_len + 0.6 : 0.25;
-            ch->mark_x[k][0] = mx - hl * ux;
-            ch->mark_z[k][0] = mz - hl * uz;
-            ch->mark_x[k][1] = mx + hl * ux;
-            ch->mark_z[k][1] = mz + hl * uz;
+            to_mean(rot, in.rod_x[n], in.rod_z[n], &ch->rx[q], &ch->rz[q]);
+            to_mean(rot, in.rod_ax[n], in.rod_az[n], &ch->ax[q], &ch->az[q]);
+            double l = hypot(ch->ax[q], ch->az[q]);
+            double ex = 0.5 * ch->rod_len * fabs(ch->ax[q]) / l + ch->rod_rad;
+            double ez = 0.5 * ch->rod_len * fabs(ch->az[q]) / l + ch->rod_rad;
+            ch->lo_x = fmin(ch->lo_x, ch->rx[q] - ex);
+            ch->hi_x = fmax(ch->hi_x, ch->rx[q] + ex);
+            ch->lo_z = fmin(ch->lo_z, ch->rz[q] - ez);
+            ch->hi_z = fmax(ch->hi_z, ch->rz[q] + ez);
+            memcpy(ch->rgb + 3 * q, rgb, sizeof rgb);
         }
         bac_instant_free(&in);
     }
     return BAC_OK;
 }
 
-/* The view: what the rods cover with a margin, widened to the frame's
- * aspect (W x H pixels). */
-static void chrono_view(const chrono *ch, int W, int H, bac_render_scene *rs)
+/* A snapshot's mark: a mirror axis (through the centre of mass along the
+ * first rod, as wide as the snapshot along it) or a short bar at the
+ * centre (across: along the first rod turned a quarter); two points into
+ * x[2], z[2]. */
+static void chrono_mark(const chrono *ch, int j, int across, double *x, double *z)
 {
-    double cxv = 0.5 * (ch->lo_x + ch->hi_x), czv = 0.5 * (ch->lo_z + ch->hi_z);
-    double hw = 0.55 * (ch->hi_x - ch->lo_x) + 0.3, hh = 0.55 * (ch->hi_z - ch->lo_z) + 0.3;
-    if (hw / hh < (double)W / H)
-        hw = hh * W / H;
-    else
-        hh = hw * H / W;
-    rs->x0 = cxv - hw;
-    rs->x1 = cxv + hw;
-    rs->z0 = czv - hh;
-    rs->z1 = czv + hh;
+    const int N = ch->N;
+    size_t q0 = (size_t)j * N;
+    double ux = ch->ax[q0], uz = ch->az[q0], l = hypot(ux, uz);
+    ux /= l;
+    uz /= l;
+    if (across) {
+        double t = ux;
+        ux = -uz;
+        uz = t;
+    }
+    double hl = 0.3 * ch->rod_len;
+    if (ch->kind[j] == SNAP_MIRROR) {
+        hl = 0.0;
+        for (int n = 0; n < N; n++) {
+            size_t q = q0 + n;
+            hl = fmax(hl, fabs((ch->rx[q] - ch->cx[j]) * ux + (ch->rz[q] - ch->cz[j]) * uz));
+        }
+        hl += 0.5 * ch->rod_len + 2 * ch->rod_rad;
+    }
+    x[0] = ch->cx[j] - hl * ux;
+    z[0] = ch->cz[j] - hl * uz;
+    x[1] = ch->cx[j] + hl * ux;
+    z[1] = ch->cz[j] + hl * uz;
 }
 
 bac_status bac_picture_chrono(bac_picture *pn, int instants, bac_err *err)
 {
     const bac_period *p = &pn->period;
-    const int N = pn->scene.nrods, M = instants + 4;
-    double *times = malloc((size_t)M * sizeof *times);
-    double *rods = malloc(4 * (size_t)N * M * sizeof *rods);
-    double *traj = malloc(2 * (size_t)(TRAJ_STEPS + 1) * sizeof *traj);
+    const int N = pn->scene.nrods;
+    if (instants < 1 || instants > 64)
+        return bac_fail(err, BAC_EINPUT, "render: a chronophotograph takes 1 to 64 instants, "
+                                         "got %d", instants);
+    chrono ch = {.N = N};
+    chrono_phases(&pn->scene, &ch, instants);
+    const int M = ch.M;
     bac_status st = BAC_OK;
-    if (!times || !rods || !traj) {
+    ch.stride = chrono_stride(pn, err, &st);
+    if (st)
+        return st;
+    double t_end = ch.phase[M - 1] + (double)(M - 1) * ch.stride;
+    int steps = (int)ceil(CHRONO_PATH_PER_PERIOD * (t_end - ch.phase[0]));
+    steps = steps < 2 ? 2 : steps > 8192 ? 8192 : steps;
+    double *buf = malloc((6 * (size_t)N * M + 2 * (size_t)M) * sizeof *buf);
+    double *path = malloc(2 * (size_t)(steps + 1) * sizeof *path);
+    float *rgb = malloc(3 * (size_t)N * M * sizeof *rgb);
+    double marks[8][4];
+    bac_render_line lines[9];
+    if (!buf || !path || !rgb) {
         st = bac_fail(err, BAC_ENOMEM, "render: out of memory");
         goto done;
     }
-    chrono_times(&pn->scene, instants, times);
-    /* the mean frame: rotate the lab by -thbar, origin at com(0) = 0 */
-    double thb = atan2(p->e_z[0], p->e_z[1]);
-    mean_frame mf = {cos(thb), sin(thb)};
-    chrono ch = {.N = N, .M = M, .rx = rods};
+    ch.rx = buf;
     ch.rz = ch.rx + (size_t)N * M;
     ch.ax = ch.rz + (size_t)N * M;
     ch.az = ch.ax + (size_t)N * M;
-    if ((st = chrono_poses(pn, times, &mf, &ch, err)))
+    ch.cx = ch.az + (size_t)N * M;
+    ch.cz = ch.cx + M;
+    ch.rgb = rgb;
+    /* the lab frame turned: the net displacement to the right */
+    double xa, za, xb, zb;
+    bac_instant_com(p, ch.phase[0], &xa, &za);
+    bac_instant_com(p, t_end, &xb, &zb);
+    double phi = hypot(xb - xa, zb - za) > 1e-9 ? atan2(zb - za, xb - xa) : 0.0;
+    mean_frame rot = {cos(phi), -sin(phi)}; /* a turn by -phi */
+    if ((st = chrono_poses(pn, &rot, &ch, err)))
         goto done;
-    com_trajectory(p, 1.0, &mf, traj);
-    bac_render_line lines[5];
-    lines[0] = trajectory_line(traj);
-    for (int k = 0; k < 4; k++) /* cyan axes, then magenta bars */
-        lines[1 + k] = (bac_render_line){.n = 2, .x = ch.mark_x[k], .z = ch.mark_z[k],
-                                         .rgb = {k < 2 ? 0.2f : 1.0f, k < 2 ? 0.9f : 0.2f, 1.0f},
-                                         .width_px = 3.0f, .over_rods = 1};
+    for (int i = 0; i <= steps; i++) {
+        double x, z, t = ch.phase[0] + (t_end - ch.phase[0]) * i / steps;
+        bac_instant_com(p, t, &x, &z);
+        to_mean(&rot, x, z, &path[i], &path[steps + 1 + i]);
+    }
+    int nl = 0;
+    lines[nl++] = (bac_render_line){.n = steps + 1, .x = path, .z = path + steps + 1,
+                                    .rgb = {0.45f, 0.45f, 0.45f}, .width_px = 2.0f,
+                                    .over_rods = 1};
+    int nm = 0; /* a red axis for a mirror-symmetric snapshot, a black cross
+                   at the centre of a centrally symmetric one */
+    for (int j = 0; j < M && nm < 8; j++) {
+        if (ch.kind[j] == SNAP_PLAIN)
+            continue;
+        int mirror = ch.kind[j] == SNAP_MIRROR;
+        for (int a = 0; a < (mirror ? 1 : 2) && nm < 8; a++) {
+            double *q = marks[nm++];
+            chrono_mark(&ch, j, a, q, q + 2);
+            lines[nl++] = (bac_render_line){.n = 2, .x = q, .z = q + 2,
+                                            .rgb = {mirror ? 0.85f : 0.0f,
+                                                    mirror ? 0.1f : 0.0f,
+                                                    mirror ? 0.1f : 0.0f},
+                                            .width_px = mirror ? 2.5f : 3.5f,
+                                            .over_rods = 1};
+        }
+    }
+    /* The view: the snapshots' box in the frame left free by the text
+     * (upper band: two lines and the mirror marks' labels; lower: the
+     * central marks' labels and the scale bar) and the colour bar. */
+    int W = bac_render_width(pn->r), H = bac_render_height(pn->r), m = text_margin(pn);
+    const char *bar_label = "t/T";
+    int bar_px = bac_render_colorbar_column(pn->r, bar_label), lh = pn->line_px;
+    int sbw, sbh;
+    bac_render_scalebar_box(pn->r, "0.5 L_c", &sbw, &sbh);
+    double top = m + (1 + pn->nparams + 1) * lh + lh + 0.5 * m, bottom = sbh + lh + 0.5 * m;
+    double aw = W - bar_px - 2.0 * m, ah = H - top - bottom;
+    if (aw < 8 || ah < 8) {
+        aw = W;
+        ah = H; /* a frame too small for the text: the snapshots alone */
+        top = bottom = 0;
+    }
+    double bw = ch.hi_x - ch.lo_x, bh = ch.hi_z - ch.lo_z;
+    double px = fmax(bw / aw, bh / ah) * 1.04;
+    double ccol = m + 0.5 * aw, crow = top + 0.5 * ah; /* the free area's centre */
+    if (top == 0)
+        ccol = 0.5 * W;
+    double x0 = 0.5 * (ch.lo_x + ch.hi_x) - ccol * px, z1 = 0.5 * (ch.lo_z + ch.hi_z) + crow * px;
+    /* the labels of the marked snapshots: mirror above the box, central
+     * below it, centred on the snapshot */
+    char words[4][64], sb_label[32], line2[160], line3[160];
+    bac_render_text tx[12];
+    int ntx = 0;
+    nm = 0;
+    for (int j = 0; j < M; j++) {
+        if (ch.kind[j] == SNAP_PLAIN || nm >= 4)
+            continue;
+        int mirror = ch.kind[j] == SNAP_MIRROR;
+        snprintf(words[nm], sizeof words[nm], "%s symmetric, t = %.3f T",
+                 mirror ? "mirror" : "centrally", ch.phase[j]);
+        double col = (ch.cx[j] - x0) / px;
+        int lw, lh2; /* kept clear of the frame's edge and the colour bar */
+        bac_render_text_size(pn->r, pn->text_px, words[nm], &lw, &lh2);
+        col = fmin(fmax(col, m + 0.5 * lw), W - bar_px - m - 0.5 * lw);
+        double row = mirror ? (z1 - ch.hi_z) / px - 0.3 * lh : (z1 - ch.lo_z) / px + 0.3 * lh;
+        tx[ntx++] = (bac_render_text){.text = words[nm], .x = col, .y = row, .align = 1,
+                                      .valign = mirror ? 1 : 0};
+        nm++;
+    }
+    if (ch.stride == 1)
+        snprintf(line2, sizeof line2, "one snapshot a period, each at a later phase t/T "
+                 "(colour); lab frame, swimming right");
+    else
+        snprintf(line2, sizeof line2, "one snapshot every %d periods, each at a later phase "
+                 "t/T (colour); lab frame, swimming right", ch.stride);
+    snprintf(line3, sizeof line3, "red: mirror axis; black cross: centre of symmetry; grey: "
+             "the centre of mass's path");
+    tx[ntx++] = (bac_render_text){.text = line2, .x = m, .y = m};
+    tx[ntx++] = (bac_render_text){.text = line3, .x = m, .y = m + lh};
+    for (int i = 0; i < pn->nparams; i++)
+        tx[ntx++] = (bac_render_text){.text = pn->params[i], .x = m, .y = m + (2 + i) * lh};
+    double sb = scale_length(aw * px);
+    snprintf(sb_label, sizeof sb_label, "%g L_c", sb);
     bac_render_scene rs = {
+        .x0 = x0, .x1 = x0 + W * px, .z0 = z1 - H * px, .z1 = z1,
+        .vmin = 0.0f, .vmax = 1.0f, .colorbar = 1, .colorbar_label = bar_label,
         .nrods = N * M, .rod_x = ch.rx, .rod_z = ch.rz, .rod_ax = ch.ax, .rod_az = ch.az,
-        .rod_length = ch.rod_len, .rod_radius = ch.rod_rad,
-        .nlines = 5, .lines = lines,
+        .rod_length = ch.rod_len, .rod_radius = ch.rod_rad, .rod_rgb = rgb,
+        .nlines = nl, .lines = lines, .scalebar = sb, .scalebar_label = sb_label,
+        .ntexts = ntx, .texts = tx, .light = 1,
     };
-    chrono_view(&ch, bac_render_width(pn->r), bac_render_height(pn->r), &rs);
     st = bac_render_draw(pn->r, &rs, err);
 done:
-    free(times);
-    free(rods);
-    free(traj);
+    free(buf);
+    free(path);
+    free(rgb);
     return st;
 }

@@ -8,9 +8,13 @@
  * instant t (bac_instant_at), computes the mid-plane flow speed on a grid
  * (one node per 6 pixels), evenly spaced streamlines (separation 1/28 of
  * the view's width), the centre-of-mass trajectory since t = 0, and draws
- * them with the rods and two arrows (velocity, green; rotation, orange).
+ * them with the rods and two arrows (velocity, green; rotation, orange),
+ * on one speed scale for every frame (bac_picture_color_range), with the
+ * text: in the upper band, left, the panel's label and the time, then the
+ * scene's parameters (split into lines that fit); the colour bar's values
+ * and label at the right; a scale bar in the lower left corner.
  * The view follows the centre of mass and holds every rod whole, clear of
- * the frame's edges and of the colour bar's column, at every instant of
+ * the frame's edges, the colour bar's column and the text's band, at every instant of
  * its span (one period unless bac_picture_fit says more). The colony
  * anchored above a wall (scene wall on) is drawn in side view, the lab
  * frame fixed: the wall at the bottom (a grey line, hatched below), the
@@ -43,14 +47,19 @@ void bac_picture_free(bac_picture *p); /* NULL is a no-op */
 /* Colour the rods by the sliding force between neighbouring cells (on: 1)
  * instead of one colour: rod n by interface n's S_x (the top rod by its
  * lower neighbour's reaction), blue -S_max .. base colour 0 .. red +S_max
- * of the period, one scale for every frame. */
+ * of the period, one scale for every frame, said in a line of the text.
+ * Call it before bac_picture_fit (the text's band may grow). */
 void bac_picture_set_color_by_force(bac_picture *p, int on);
 
 /* The view for the instants [0, t_end] (in T; default 1): the box the
  * rods sweep around the centre of mass in the lab frame, their ends and
  * radius included, sampled 64 times a period (at most 4096 instants,
- * evenly), with a 4% margin each side and the right 7% of the width (the
- * colour bar and its ticks) kept clear. A colony that turns sweeps a disc
+ * evenly), with a 4% margin each side, the colour bar's column (its
+ * ticks, values and label: bac_render_colorbar_column, some 10% of the
+ * width) kept clear on both sides, and the text's band (the label, time
+ * and parameters: 1 + lines of text; or the 4% margin if larger) at the
+ * top and, the view being centred, at the bottom, where the scale bar
+ * goes. A colony that turns sweeps a disc
  * over the periods. The frame's aspect ratio is kept: the tighter of the
  * two directions sets the scale. */
 bac_status bac_picture_fit(bac_picture *p, double t_end, bac_err *err);
@@ -58,6 +67,30 @@ bac_status bac_picture_fit(bac_picture *p, double t_end, bac_err *err);
  * one frame size at one scale (movie --grid: the largest of the panels'). */
 double bac_picture_half_width(const bac_picture *p);
 void bac_picture_set_half_width(bac_picture *p, double half_w);
+
+/* The speed colour scale (0 .. vmax, L_c/T), one for every frame of the
+ * picture: the one set (bac_picture_set_color_max), else the period's,
+ * computed once on the first call (or draw) after the view is set: the
+ * largest of 0.6 x the peak speed of the frames at 16 evenly spaced
+ * instants of the period (each frame's grid and view): within 1.4% of the
+ * largest over 48 frames for N_lambda 0, 0.2, 0.6 and 1, where 8 instants
+ * missed N_lambda 0's by 23% (its peak is brief). */
+bac_status bac_picture_color_range(bac_picture *p, double *vmax, bac_err *err);
+/* Fix the scale's top (L_c/T; > 0), e.g. the user's --color-max or the
+ * largest of a grid's panels; <= 0: back to the period's. */
+void bac_picture_set_color_max(bac_picture *p, double vmax);
+/* The scale's top of the last draw (0 before any). */
+double bac_picture_last_color_max(const bac_picture *p);
+
+/* A panel's label, first in the upper band: "(a) N_lambda = 0" (copied;
+ * NULL or "" none). */
+void bac_picture_set_label(bac_picture *p, const char *label);
+
+/* The colour bar's label of the speed. */
+#define BAC_PICTURE_SPEED_LABEL "|u|\n(L_c/T)"
+
+/* The picture's renderer (its pixels, text boxes, colour bar column). */
+bac_renderer *bac_picture_renderer(bac_picture *p);
 
 /* Draw the instant t (in T); times may be NULL. */
 bac_status bac_picture_draw(bac_picture *p, double t, bac_picture_times *times, bac_err *err);
@@ -77,11 +110,20 @@ const unsigned char *bac_picture_pixels(const bac_picture *p);
  * picture.c for the derivation from the sliding law). */
 void bac_picture_symmetric_instants(const bac_scene *scene, double tm[2], double tc[2]);
 
-/* The chronophotograph (MODEL.md section 8.3): the colony at `instants`
- * equally spaced times of one period and at the four symmetric instants,
- * overlaid in the mean frame (mean axis up), with the centre-of-mass path
- * (red), the mirror axes of the mirror-symmetric instants (cyan) and a
- * short bar through the centre of the centrally symmetric ones (magenta). */
+/* The chronophotograph (MODEL.md section 8.3, the seed paper's figure 3):
+ * snapshots of the colony at `instants` (1..64) evenly spaced phases of
+ * the period and at its four symmetric instants, sorted by phase, snapshot
+ * i drawn at time phase_i + i periods (stride periods apart instead when
+ * the colony moves less than a quarter of its reach in a period, at most
+ * 8), so they lie spaced along the lab-frame path of the centre of mass
+ * (grey) and each shows the shape at its phase. The lab frame is turned so
+ * that the net displacement points right; a light frame (white, for
+ * print); rods coloured by the phase t/T (viridis, with the colour bar as
+ * the legend); the mirror-symmetric snapshots marked by their mirror axis
+ * (red) and the centrally symmetric ones by a black cross at their centre,
+ * each labelled with its instant (above and below the snapshots); the
+ * scene's parameters and a legend in the upper band, a scale bar in the
+ * lower left. The view holds every snapshot. */
 bac_status bac_picture_chrono(bac_picture *p, int instants, bac_err *err);
 
 /* The period the picture computed. */
