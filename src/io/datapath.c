@@ -30,6 +30,8 @@ int bac_data_find(const char *rel, char *path, size_t n)
         char *slash = strrchr(exe, '/');
         if (slash) {
             *slash = '\0';
+            /* the source tree of build/bacillaria, then the install
+             * prefix's share folder of PREFIX/bin/bacillaria */
             const char *up[2] = {"..", "../share/bacillaria"};
             for (int i = 0; i < 2; i++) {
                 int w = snprintf(path, n, "%s/%s/%s", exe, up[i], rel);

@@ -1,8 +1,20 @@
 /*
- * datapath.h: finding the program's data files by their path relative to
- * the project root (e.g. "shaders", "assets/colormap_viridis.csv"):
- * $BAC_DATA/rel, ./rel, <program dir>/../rel, <program dir>/../share/
- * bacillaria/rel, the first that exists. Nothing prints.
+ * datapath.h: finding the program's data files (shaders/, the colormaps,
+ * calibration table and gnuplot scripts of assets/) by their path relative
+ * to the project root, e.g. "shaders" or "assets/colormap_viridis.csv".
+ * The first of these that exists:
+ *
+ *   $BAC_DATA/rel                    a folder the user names
+ *   ./rel                            run from the source tree's root
+ *   BIN/../rel                       the source tree of build/bacillaria
+ *   BIN/../share/bacillaria/rel      an installed program: `make install
+ *                                    PREFIX=P` puts the program in P/bin and
+ *                                    the data in P/share/bacillaria
+ *
+ * where BIN is the folder of the running program (/proc/self/exe, links
+ * resolved), so an installed program finds its data from any folder, and a
+ * prefix moved whole (or installed with DESTDIR) still works. Nothing
+ * prints.
  */
 #ifndef BAC_DATAPATH_H
 #define BAC_DATAPATH_H
