@@ -47,8 +47,10 @@ static void cmd_add(api_call *c, const char *text)
     c->len += n;
 }
 
-/* " --name value", the value in single quotes unless it is a plain word. */
-static void cmd_flag(api_call *c, const char *name, const char *value)
+/* " --name value" (" --name=value" for a flag that may stand alone, as
+ * --wall: its value must be joined to it), the value in single quotes
+ * unless it is a plain word. */
+static void cmd_flag(api_call *c, const char *name, int joined, const char *value)
 {
     cmd_add(c, " --");
     cmd_add(c, name);
@@ -58,7 +60,7 @@ static void cmd_flag(api_call *c, const char *name, const char *value)
     for (const char *v = value; *v; v++)
         if (!isalnum((unsigned char)*v) && !strchr("._:,+-=/", *v))
             plain = 0;
-    cmd_add(c, " ");
+    cmd_add(c, joined ? "=" : " ");
     if (plain) {
         cmd_add(c, value);
         return;
@@ -83,13 +85,13 @@ static bac_status apply(api_call *c, bac_scene *scene, const char *key, const ch
         if (t < 1 || t > 1024)
             return bac_fail(err, BAC_EINPUT, "threads must be in [1, 1024], got %d", t);
         c->popts.threads = t;
-        cmd_flag(c, "threads", text);
+        cmd_flag(c, "threads", 0, text);
         return BAC_OK;
     }
     if (!strcmp(key, "units")) {
         bac_status st = bac_units_parse(text ? text : "", "units", &c->units, err);
         if (!st)
-            cmd_flag(c, "units", text);
+            cmd_flag(c, "units", 0, text);
         return st;
     }
     const bac_param *p = bac_param_find(key);
@@ -100,7 +102,7 @@ static bac_status apply(api_call *c, bac_scene *scene, const char *key, const ch
                         key);
     bac_status st = bac_scene_set(scene, p, text, err);
     if (!st)
-        cmd_flag(c, p->name, text);
+        cmd_flag(c, p->name, p->bare != NULL, text);
     return st;
 }
 
