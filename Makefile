@@ -1,6 +1,7 @@
 # bacillaria: swimming by sliding in Stokes flow.
 #
-#   make            build build/bacillaria and build/libbacillaria.a
+#   make            build build/bacillaria, build/libbacillaria.a and
+#                   build/libbacillaria.so (SHARED=0: without the .so)
 #   make run        install what is missing, build, run the default scene
 #   make test       install what is missing, build, run every test
 #   make test T=test_core          one test program (or several: T="a b"),
@@ -10,11 +11,14 @@
 #   make tsan       the explorer's threads under ThreadSanitizer (build-tsan/)
 #   make bench      benchmarks (timings with their accuracy)
 #   make fuzz       fuzz the scene-file and number parsers (FUZZ_SECONDS, 60)
-#   make install PREFIX=/usr/local   library, headers, bacillaria.pc, program
+#   make install PREFIX=/usr/local   program, libraries (static and shared),
+#                   headers, bacillaria.pc, the Python module, shaders and assets
 #
 # Layout: src/core (kernels, solvers) and src/model (colony, period) make the
 # library; src/io, src/render, src/tui and src/cli make the program. Objects
 # go to $(BUILD)/. docs/hacking.md explains the targets and the test tiers.
+# The shared library (core, model and io, for Python's ctypes: python/) is
+# made from position-independent objects of its own in $(BUILD)/pic/.
 
 VERSION   := 0.1.0
 # make MPI=1: the OpenMPI build (mpicc, -DBAC_MPI) in build-mpi/, where
@@ -26,6 +30,11 @@ MPI_FLAGS := -DBAC_MPI
 endif
 BUILD     ?= build
 PREFIX    ?= /usr/local
+# SHARED=1 (the default): build and install libbacillaria.so and the Python
+# module, and test them (test_python, test_install). make check sets 0: a
+# sanitized .so cannot be loaded into an unsanitized python3.
+SHARED    ?= 1
+SO_MAJOR  := 0
 CC        ?= gcc
 PKGS      := openblas lapacke inih jansson ncursesw osmesa libpng
 TEST_PKGS := cmocka
@@ -56,7 +65,13 @@ CLI_SRC   := $(wildcard src/cli/*.c)
 LIB_OBJ   := $(LIB_SRC:%.c=$(BUILD)/%.o)
 APP_OBJ   := $(APP_SRC:%.c=$(BUILD)/%.o)
 CLI_OBJ   := $(CLI_SRC:%.c=$(BUILD)/%.o)
-HEADERS   := $(wildcard src/core/*.h src/model/*.h)
+HEADERS   := $(wildcard src/core/*.h src/model/*.h) src/io/api.h
+# The shared library: core, model and io (bac_api_run, src/io/api.h), what
+# those link, and nothing of the terminal or GL.
+SO        := $(BUILD)/libbacillaria.so
+PIC_OBJ   := $(addprefix $(BUILD)/pic/,$(LIB_SRC:.c=.o) $(IO_SRC:.c=.o))
+SO_PKGS   := openblas lapacke jansson inih libpng
+PY_SRC    := $(wildcard python/bacillaria/*.py)
 
 # Tests: every tests/test_NAME.c is one program, $(BUILD)/tests/test_NAME.
 # What a test links follows from what it includes (docs/hacking.md):
@@ -76,10 +91,16 @@ TEST_IO     := test_scene test_cli test_sliding_file
 TEST_RENDER := test_render
 TEST_TUI    := test_tui_keys test_tui_threads
 TEST_CLI    := test_cli_opts
-TEST_NAMES  := $(patsubst tests/%.c,%,$(wildcard tests/test_*.c)) test_library
+# Script tests: every tests/test_NAME.sh runs as $(BUILD)/tests/test_NAME,
+# a wrapper made below (test_python: pytest on python/tests against the .so;
+# test_install: an install into a temporary prefix, used from another
+# folder). They print cmocka's summary lines, so test-summary counts them.
+# They need the shared library, so SHARED=0 (make check) leaves them out.
+TEST_SCRIPTS:= $(patsubst tests/%.sh,%,$(wildcard tests/test_*.sh))
+TEST_NAMES  := $(patsubst tests/%.c,%,$(wildcard tests/test_*.c)) test_library $(TEST_SCRIPTS)
 # Tests that run the program ($BAC_BIN) need it built first; test_sweep also
 # runs the MPI build when mpicc is there.
-TEST_RUNBIN := $(patsubst tests/%.c,%,$(shell grep -l BAC_BIN tests/test_*.c 2>/dev/null))
+TEST_RUNBIN := $(patsubst tests/%,%,$(basename $(shell grep -l BAC_BIN tests/test_*.c tests/test_*.sh 2>/dev/null)))
 TEST_RUNMPI := $(patsubst tests/%.c,%,$(shell grep -l build-mpi tests/test_*.c 2>/dev/null))
 
 # The fast tier, for the edit loop (make test-fast): the programs that take
@@ -107,6 +128,9 @@ TEST_FAST   := test_cg test_core test_flow test_instant test_library test_live \
 TEST_TIMEOUT ?= 120
 
 T ?= $(TEST_NAMES)
+ifneq ($(SHARED),1)
+override T := $(filter-out $(TEST_SCRIPTS),$(T))
+endif
 TEST_BIN  := $(addprefix $(BUILD)/tests/,$(T))
 
 A_LIB     := $(BUILD)/libbacillaria.a
@@ -127,7 +151,7 @@ TPKGS_cli    := $(TPKGS_tui)
 
 .PHONY: all deps run test test-fast test-run test-links check tsan bench bench-map fuzz install clean
 
-all: $(BUILD)/bacillaria $(BUILD)/libbacillaria.a
+all: $(BUILD)/bacillaria $(BUILD)/libbacillaria.a $(if $(filter 1,$(SHARED)),$(SO))
 
 deps:
 	@scripts/install-deps
@@ -135,6 +159,17 @@ deps:
 $(BUILD)/%.o: %.c
 	@mkdir -p $(dir $@)
 	$(CC) $(ALL_CFLAGS) $(PKG_CFLAGS) -c $< -o $@
+
+$(BUILD)/pic/%.o: %.c
+	@mkdir -p $(dir $@)
+	$(CC) $(ALL_CFLAGS) $(PKG_CFLAGS) -fPIC -c $< -o $@
+
+# soname libbacillaria.so.0: `make install` puts the file under its full
+# version with the .so.0 and .so links; --no-undefined: every symbol is
+# resolved here, so a foreign caller cannot meet a missing one at run time.
+$(SO): $(PIC_OBJ)
+	$(CC) -shared -Wl,-soname,libbacillaria.so.$(SO_MAJOR) -Wl,--no-undefined -o $@ $^ \
+	  $(LDFLAGS) $$(pkg-config --libs $(SO_PKGS)) -fopenmp -lpthread -lm
 
 $(BUILD)/libbacillaria.a: $(LIB_OBJ)
 	@rm -f $@
@@ -160,11 +195,29 @@ $(BUILD)/tests/test_%: tests/test_%.c $$(LINK_$$(call test_kind,test_$$*))
 # The library as another program sees it: installed into $(BUILD)/stage and
 # compiled against with pkg-config alone (tests/lib_consumer.c).
 STAGE := $(abspath $(BUILD))/stage
+# SHARED=0: the stage has the static library alone, which pkg-config --static
+# then links (with the .so beside it the linker would take the .so).
 $(BUILD)/tests/test_library: tests/lib_consumer.c $(BUILD)/libbacillaria.a $(HEADERS)
-	@$(MAKE) --no-print-directory install PREFIX=$(STAGE) >/dev/null
+	@$(MAKE) --no-print-directory install PREFIX=$(STAGE) SHARED=0 >/dev/null
 	@mkdir -p $(dir $@)
 	$(CC) -std=c11 $(OPT) $(WARN) $(CFLAGS) -o $@ $< $(LDFLAGS) \
 	  $$(PKG_CONFIG_PATH=$(STAGE)/lib/pkgconfig pkg-config --cflags --libs --static bacillaria cmocka)
+
+# The script tests' wrappers: the script with what it tests in its
+# environment. test_python: the .so of this build (BACILLARIA_LIB);
+# test_install: a prefix installed now (BAC_PREFIX), from a clean one.
+INSTALL_T := $(abspath $(BUILD))/prefix
+$(BUILD)/tests/test_python: tests/test_python.sh $(SO) $(PY_SRC)
+	@mkdir -p $(dir $@)
+	@printf '#!/bin/sh\nBACILLARIA_LIB=%s exec sh %s "$$@"\n' $(abspath $(SO)) $(abspath $<) > $@
+	@chmod +x $@
+$(BUILD)/tests/test_install: tests/test_install.sh $(BUILD)/bacillaria $(BUILD)/libbacillaria.a \
+    $(SO) $(PY_SRC) $(HEADERS) $(wildcard shaders/* assets/* assets/*/*)
+	@mkdir -p $(dir $@)
+	@rm -rf $(INSTALL_T)
+	@$(MAKE) --no-print-directory install PREFIX=$(INSTALL_T) >/dev/null
+	@printf '#!/bin/sh\nBAC_PREFIX=%s exec sh %s "$$@"\n' $(INSTALL_T) $(abspath $<) > $@
+	@chmod +x $@
 
 # In a terminal the explorer; otherwise (a pipe, CI) the default scene's summary.
 run: deps
@@ -203,13 +256,16 @@ test-run:
 # ncurses or GL in what they link (readelf) or in their symbols (nm).
 test-links:
 	@scripts/check-test-links $(addprefix $(BUILD)/tests/,$(filter $(T), \
-	  $(filter-out $(TEST_IO) $(TEST_RENDER) $(TEST_TUI) $(TEST_CLI),$(TEST_NAMES))))
+	  $(filter-out $(TEST_IO) $(TEST_RENDER) $(TEST_TUI) $(TEST_CLI) $(TEST_SCRIPTS),$(TEST_NAMES))))
 
 # Mesa (OSMesa) never frees a few blocks of its own: tests/lsan.supp names
-# them; leaks from our code are still reported.
+# them; leaks from our code are still reported. SHARED=0: no .so, and so no
+# test_python or test_install (python3 cannot load a sanitized library
+# without preloading the sanitizers' runtime); the code they call is the
+# same as the library tests' and test_cli's.
 check: deps
 	@LSAN_OPTIONS=suppressions=$(abspath tests/lsan.supp) \
-	  $(MAKE) --no-print-directory BUILD=build-san OPT=-O1 \
+	  $(MAKE) --no-print-directory BUILD=build-san OPT=-O1 SHARED=0 \
 	  CFLAGS="-g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined" \
 	  LDFLAGS="-fsanitize=address,undefined" TEST_TIMEOUT=$$(( $(TEST_TIMEOUT) * 4 )) test
 
@@ -241,14 +297,32 @@ fuzz:
 	cp -r tests/fuzz_corpus $(BUILD)/fuzz/corpus 2>/dev/null || mkdir -p $(BUILD)/fuzz/corpus
 	$(BUILD)/fuzz/fuzz_scene -max_total_time=$(FUZZ_SECONDS) $(BUILD)/fuzz/corpus
 
+# The program finds PREFIX/share/bacillaria from its own place
+# (src/io/datapath.h); Debian's python3 finds PREFIX/lib/python3/dist-packages
+# for PREFIX=/usr; for any other prefix (/usr/local included: Debian's
+# python3 reads /usr/local/lib/python3.X/dist-packages there) set
+# PYTHONPATH=PREFIX/lib/python3/dist-packages (docs/library.md).
+SHARE   = $(DESTDIR)$(PREFIX)/share/bacillaria
+PYDIR   = $(DESTDIR)$(PREFIX)/lib/python3/dist-packages/bacillaria
 install: all
 	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/lib/pkgconfig \
-	  $(DESTDIR)$(PREFIX)/include/bacillaria/core $(DESTDIR)$(PREFIX)/include/bacillaria/model
+	  $(DESTDIR)$(PREFIX)/include/bacillaria/core $(DESTDIR)$(PREFIX)/include/bacillaria/model \
+	  $(DESTDIR)$(PREFIX)/include/bacillaria/io
 	install -m 755 $(BUILD)/bacillaria $(DESTDIR)$(PREFIX)/bin/
 	install -m 644 $(BUILD)/libbacillaria.a $(DESTDIR)$(PREFIX)/lib/
 	install -m 644 src/bacillaria.h $(DESTDIR)$(PREFIX)/include/bacillaria/
 	install -m 644 $(wildcard src/core/*.h) $(DESTDIR)$(PREFIX)/include/bacillaria/core/
 	install -m 644 $(wildcard src/model/*.h) $(DESTDIR)$(PREFIX)/include/bacillaria/model/
+	install -m 644 src/io/api.h $(DESTDIR)$(PREFIX)/include/bacillaria/io/
+	find shaders assets -type f | while read -r f; do \
+	  install -D -m 644 "$$f" "$(SHARE)/$$f" || exit 1; done
+ifeq ($(SHARED),1)
+	install -m 755 $(SO) $(DESTDIR)$(PREFIX)/lib/libbacillaria.so.$(VERSION)
+	ln -sf libbacillaria.so.$(VERSION) $(DESTDIR)$(PREFIX)/lib/libbacillaria.so.$(SO_MAJOR)
+	ln -sf libbacillaria.so.$(SO_MAJOR) $(DESTDIR)$(PREFIX)/lib/libbacillaria.so
+	install -d $(PYDIR)
+	install -m 644 $(PY_SRC) $(PYDIR)/
+endif
 	printf '%s\n' 'prefix=$(PREFIX)' 'libdir=$${prefix}/lib' \
 	  'includedir=$${prefix}/include' '' 'Name: bacillaria' \
 	  'Description: swimming by sliding in Stokes flow (rigid multiblob core)' \
