@@ -87,7 +87,7 @@ PY_SRC    := $(wildcard python/bacillaria/*.py)
 # test compiles with all the packages' -I and -D flags (as the program does:
 # ncursesw's -D_DEFAULT_SOURCE is what gives some tests M_PI); only what it
 # links differs.
-TEST_IO     := test_scene test_cli test_sliding_file
+TEST_IO     := test_scene test_cli test_sliding_file test_api
 TEST_RENDER := test_render
 TEST_TUI    := test_tui_keys test_tui_threads
 TEST_CLI    := test_cli_opts
