@@ -116,8 +116,11 @@ TEST_RUNMPI := $(patsubst tests/%.c,%,$(shell grep -l build-mpi tests/test_*.c 2
 # The whole run was 42 s of tests (59 s with building the test programs and
 # the MPI program). A second run while other builds loaded the machine (load
 # 3.6 on 2 cores) took 73 s of tests, the fast tier 8.4 s of them, the
-# slowest program 22.8 s (test_optimize).
-TEST_FAST   := test_cg test_core test_flow test_instant test_library test_live \
+# slowest program 22.8 s (test_optimize). Issue 14's, on a machine loaded by
+# other builds (load 5 on 2 cores; the whole run 5.7 min from clean, 178 s
+# of tests): test_api 0.3 (fast), test_install 2.7 (with its install: the
+# wrapper's build), test_python 5.7 (pytest, 20 tests).
+TEST_FAST   := test_api test_cg test_core test_flow test_instant test_library test_live \
                test_period test_render test_rft test_scene test_stability \
                test_tui_keys test_tui_threads
 # A time limit per test program, so a hang fails with a line naming it
@@ -197,7 +200,9 @@ $(BUILD)/tests/test_%: tests/test_%.c $$(LINK_$$(call test_kind,test_$$*))
 STAGE := $(abspath $(BUILD))/stage
 # SHARED=0: the stage has the static library alone, which pkg-config --static
 # then links (with the .so beside it the linker would take the .so).
-$(BUILD)/tests/test_library: tests/lib_consumer.c $(BUILD)/libbacillaria.a $(HEADERS)
+# (The program too, so that this sub-make's `all` finds it made rather than
+# linking it while the outer make does.)
+$(BUILD)/tests/test_library: tests/lib_consumer.c $(BUILD)/libbacillaria.a $(BUILD)/bacillaria $(HEADERS)
 	@$(MAKE) --no-print-directory install PREFIX=$(STAGE) SHARED=0 >/dev/null
 	@mkdir -p $(dir $@)
 	$(CC) -std=c11 $(OPT) $(WARN) $(CFLAGS) -o $@ $< $(LDFLAGS) \
