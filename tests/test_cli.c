@@ -922,19 +922,28 @@ static void test_huge_scenes(void **state)
 {
     (void)state;
     char cmd[1024], out[2048];
+    FILE *p;
+    size_t n;
+#if defined(__SANITIZE_ADDRESS__)
+    /* AddressSanitizer's shadow memory needs terabytes of address space:
+     * an address-space limit stops the program before main. make test (no
+     * sanitizer) checks the refusal; here only the rest. */
+    print_message("under AddressSanitizer: the ulimit -v part is make test's\n");
+#else
     /* 3 GB of address space: the 8.2 GB matrix of 1000 rods is refused */
     snprintf(cmd, sizeof cmd,
              "(ulimit -v 3000000; '%s' run --nrods 1000 --solver dense) 2>&1; echo rc=$?",
              bin());
-    FILE *p = popen(cmd, "r");
+    p = popen(cmd, "r");
     assert_non_null(p);
-    size_t n = fread(out, 1, sizeof out - 1, p);
+    n = fread(out, 1, sizeof out - 1, p);
     out[n] = '\0';
     pclose(p);
     print_message("ulimit -v 3 GB, 1000 rods: %s", out);
     assert_non_null(strstr(out, "8.2 GB mobility matrix"));
     assert_non_null(strstr(out, "may use"));
     assert_non_null(strstr(out, "rc=2"));
+#endif
     /* without a limit: the announcement comes before any solve */
     snprintf(cmd, sizeof cmd, "timeout -s KILL 4 '%s' run --nrods 1000 2>&1 | head -1", bin());
     p = popen(cmd, "r");
@@ -981,6 +990,55 @@ static void test_body_defaults_and_notes(void **state)
             fail();
         }
     }
+}
+
+/* render/movie --vtk (issue 14): the frame's files and their series, read
+ * back by an independent XML reader (Debian's python3 xml.etree): the .pvd
+ * names four files a step that are there, the grid's extent gives its
+ * points and each has a 3-component velocity, the rods file one line a rod. */
+static void test_vtk_output(void **state)
+{
+    (void)state;
+    char d[256], cmd[2048];
+    tmpdir(d, sizeof d, "vtk");
+    result r;
+    run(&r, (const char *const[]){"movie", "--vtk", "--frames", "2", "--nrods", "6", "--quality",
+                                  "preview", "--size", "160x90", "--out", d, NULL});
+    assert_int_equal(r.status, 0);
+    assert_non_null(strstr(r.out, "frames.pvd"));
+    snprintf(cmd, sizeof cmd,
+             "/usr/bin/python3 - '%s' <<'EOF'\n"
+             "import sys, os, xml.etree.ElementTree as ET\n"
+             "d = sys.argv[1]\n"
+             "ds = ET.parse(os.path.join(d, 'frames.pvd')).getroot().find('Collection').findall('DataSet')\n"
+             "assert len(ds) == 8, len(ds)\n"
+             "assert sorted({float(e.get('timestep')) for e in ds}) == [0.0, 0.5]\n"
+             "for e in ds: assert os.path.exists(os.path.join(d, e.get('file'))), e.get('file')\n"
+             "g = ET.parse(os.path.join(d, 'frame_00001.vts')).getroot()\n"
+             "ext = [int(v) for v in g.find('StructuredGrid').get('WholeExtent').split()]\n"
+             "npts = (ext[1] + 1) * (ext[3] + 1) * (ext[5] + 1)\n"
+             "piece = g.find('StructuredGrid').find('Piece')\n"
+             "assert piece.get('Extent') == g.find('StructuredGrid').get('WholeExtent')\n"
+             "vel = [a for a in piece.find('PointData') if a.get('Name') == 'velocity'][0]\n"
+             "assert vel.get('NumberOfComponents') == '3' and len(vel.text.split()) == 3 * npts\n"
+             "rods = ET.parse(os.path.join(d, 'frame_00001_rods.vtp')).getroot().find('PolyData').find('Piece')\n"
+             "assert rods.get('NumberOfLines') == '6', rods.attrib\n"
+             "print('vtk ok', npts)\n"
+             "EOF",
+             d);
+    FILE *p = popen(cmd, "r");
+    assert_non_null(p);
+    char out[256] = "";
+    size_t n = fread(out, 1, sizeof out - 1, p);
+    out[n] = '\0';
+    int rc = pclose(p);
+    print_message("python xml.etree: %s", out);
+    assert_int_equal(rc, 0);
+    assert_non_null(strstr(out, "vtk ok"));
+    expect_bad((const char *const[]){"movie", "--vtk", "--grid", "nlambda=0,1", "--out", d, NULL},
+               "--vtk", "--grid");
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", d);
+    assert_int_equal(system(cmd), 0);
 }
 
 /* The whole file at path into a malloc'd string (NULL if unreadable). */
@@ -1106,6 +1164,7 @@ int main(void)
         cmocka_unit_test(test_full_disk),
         cmocka_unit_test(test_huge_scenes),
         cmocka_unit_test(test_body_defaults_and_notes),
+        cmocka_unit_test(test_vtk_output),
         cmocka_unit_test(test_help_and_version),
         cmocka_unit_test(test_render_bad_input),
         cmocka_unit_test(test_render_small_frame),

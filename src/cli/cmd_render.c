@@ -47,6 +47,7 @@
 #include "io/output.h"
 #include "io/mp4_check.h"
 #include "io/png.h"
+#include "io/vtk.h"
 #include "model/period.h"
 #include "render/picture.h"
 
@@ -74,6 +75,7 @@ typedef struct {
     grid_list grid;
     int chrono;
     int mean_flow; /* --mean-flow: the period-averaged flow */
+    int vtk;       /* --vtk: VTK XML files for ParaView instead of pictures */
     int color_by; /* --color-by: 0 none, 1 force */
     double color_max; /* --color-max: the speed scale's top, L_c/T; 0 the period's */
     int fps;          /* movie --fps */
@@ -184,7 +186,11 @@ static void grid_label(const grid_list *g, int i, char *buf, size_t cap)
         {.name = "color-max", .metavar = "V", .type = BAC_OPT_DOUBLE, .offset = S(color_max),  \
          .min = 0, .min_open = 1, .max = 1e12, .why = "(L_c/T)",                               \
          .help = "the speed colour scale's top, L_c/T, for every frame (default: the\n"       \
-                 "period's, 0.6 x the largest peak of 16 instants)"}
+                 "period's, 0.6 x the largest peak of 16 instants)"},                          \
+        {.name = "vtk", .type = BAC_OPT_FLAG, .offset = S(vtk),                                \
+         .help = "instead of pictures, each frame's flow (.vts), rods, blobs and\n"            \
+                 "streamlines (.vtp) for ParaView, and their series\n"                         \
+                 "frames.pvd, into the folder --out (movie too)"}
 
 static const bac_opt render_table[] = {
     FRAME_ROWS,
@@ -405,7 +411,9 @@ typedef struct {
 static int prepare_output(render_job *j)
 {
     bac_err err;
-    if (!j->movie) {
+    if (!j->movie || j->o.vtk) { /* a folder: render's, or a VTK series */
+        if (!j->out)
+            return bac_cli_error(j->cmd, BAC_EINPUT, "--out DIR is required");
         snprintf(j->dir, sizeof j->dir, "%s", j->out);
         return bac_out_prepare_dir(j->dir, &err) ? bac_cli_error(j->cmd, BAC_EINPUT, err.msg)
                                                  : BAC_EXIT_OK;
@@ -629,11 +637,65 @@ static void job_free(render_job *j)
 }
 
 /* The frames, the chronophotograph or the movie of a prepared job. */
+/* --vtk: each frame's files (bac_picture_vtk) and the series index
+ * DIR/frames.pvd; 0 or the exit status. */
+static int write_vtk(render_job *j, int total)
+{
+    bac_err err;
+    bac_status st;
+    double *times = malloc((size_t)total * sizeof *times);
+    char (*names)[64] = malloc((size_t)total * 4 * sizeof *names);
+    const char **files = malloc((size_t)total * 4 * sizeof *files);
+    if (!times || !names || !files) {
+        free(times);
+        free(names);
+        free(files);
+        return bac_cli_error(j->cmd, BAC_ENOMEM, "out of memory for the VTK series");
+    }
+    static const char *const ext[4] = {".vts", "_rods.vtp", "_blobs.vtp", "_lines.vtp"};
+    double t0 = bac_clock_seconds();
+    int status = BAC_EXIT_OK;
+    for (int k = 0; k < total && !status; k++) {
+        double t = j->o.time >= 0 ? j->o.time : (double)k / j->o.frames;
+        char stem[32];
+        snprintf(stem, sizeof stem, j->o.time >= 0 ? "frame" : "frame_%05d", k);
+        if ((st = bac_picture_vtk(j->pns[0], t, j->dir, stem, &err))) {
+            status = bac_cli_error(j->cmd, st, err.msg);
+            break;
+        }
+        times[k] = t;
+        for (int p = 0; p < 4; p++) {
+            snprintf(names[4 * k + p], sizeof names[0], "%s%s", stem, ext[p]);
+            files[4 * k + p] = names[4 * k + p];
+        }
+        double el = bac_clock_seconds() - t0;
+        char tail[64];
+        snprintf(tail, sizeof tail, "%.1f s, %.0f s left", el, el * (total - k - 1) / (k + 1));
+        bac_cli_progress(k + 1, total, "frames", tail);
+    }
+    char *pvd = NULL;
+    size_t len = 0;
+    if (!status && (st = bac_vtk_pvd_text(total, times, files, 4, &pvd, &len, &err)))
+        status = bac_cli_error(j->cmd, st, err.msg);
+    if (!status && (st = bac_out_write_atomic(j->dir, "frames.pvd", pvd, len, &err)))
+        status = bac_cli_error(j->cmd, st, err.msg);
+    if (!status)
+        printf("wrote %d frame%s as VTK to %s/ (frames.pvd: open it in ParaView)\n", total,
+               total > 1 ? "s" : "", j->dir);
+    free(pvd);
+    free(times);
+    free(names);
+    free(files);
+    return status;
+}
+
 static int render_job_run(render_job *j)
 {
     int status;
     if ((status = make_pictures(j)))
         return status;
+    if (j->o.vtk)
+        return write_vtk(j, j->o.time >= 0 ? 1 : j->o.frames * j->o.periods);
     if (j->o.chrono)
         return draw_chrono(j);
     if (j->o.mean_flow)
@@ -672,6 +734,10 @@ static int render_main(int argc, char **argv, int movie)
                         : j.o.mean_flow && j.o.chrono     ? "--mean-flow or --chronophotograph, "
                                                             "not both"
                         : j.o.mean_flow && j.o.time >= 0 ? "--mean-flow or --time, not both"
+                        : j.o.vtk && (j.o.chrono || j.o.mean_flow)
+                            ? "--vtk writes the frames' data: not with --chronophotograph or "
+                              "--mean-flow"
+                        : j.o.vtk && j.o.grid.n ? "--vtk: one scene a series (not --grid)"
                         : j.o.chrono && j.o.time >= 0     ? "--chronophotograph or --time, not "
                                                             "both"
                         : j.o.chrono && scene.wall        ? "--chronophotograph: the anchored "

@@ -18,6 +18,8 @@
 #include "model/flow.h"
 #include "model/instant.h"
 #include "model/streamlines.h"
+#include "io/output.h"
+#include "io/vtk.h"
 
 /* One panel: the scene, its period, a renderer of the panel's size. */
 struct bac_picture {
@@ -599,6 +601,61 @@ static bac_status panel_draw(panel *pn, double t, bac_picture_times *tm, bac_err
         tm->draw = bac_clock_seconds() - c2;
     }
 done:
+    bac_field_free(&f);
+    bac_instant_free(&in);
+    return st;
+}
+
+bac_status bac_picture_vtk(bac_picture *pn, double t, const char *dir, const char *stem,
+                           bac_err *err)
+{
+    bac_instant in;
+    bac_status st = bac_instant_at(&pn->scene, &pn->period, t, &in, err);
+    if (st)
+        return st;
+    double v[4];
+    panel_view(pn, &in, v);
+    int nx, nz;
+    field_size(pn, &nx, &nz);
+    bac_field f;
+    bac_streamlines sl = {0, NULL};
+    char *text[4] = {NULL, NULL, NULL, NULL};
+    size_t len[4] = {0, 0, 0, 0};
+    bac_out_staged stg[4];
+    int n = 0;
+    memset(&f, 0, sizeof f);
+    if ((st = bac_field_new(&f, nx, nz, v[0], v[1], v[2], v[3], err)))
+        goto done;
+    bac_field_compute(&f, in.kernel, (size_t)in.nblobs, in.pos, in.lambda, in.blob_radius, 1.0);
+    if (pn->held)
+        mask_wall(&f);
+    double dsep = (v[1] - v[0]) / 28.0; /* the picture's streamlines */
+    if ((st = bac_streamlines_compute(&f, dsep, 0.5, dsep / 4.0, 400, &sl, err)))
+        goto done;
+    if (pn->held) /* no flow below the wall: its nodes are still, speed 0 for VTK */
+        for (size_t q = 0; q < (size_t)nx * nz; q++)
+            if (!isfinite(f.speed[q]))
+                f.speed[q] = 0.0f;
+    if ((st = bac_vtk_field_text(&f, 0.0, &text[0], &len[0], err)) ||
+        (st = bac_vtk_rods_text(&in, &text[1], &len[1], err)) ||
+        (st = bac_vtk_blobs_text(&in, &text[2], &len[2], err)) ||
+        (st = bac_vtk_lines_text(&sl, 0.0, &text[3], &len[3], err)))
+        goto done;
+    static const char *const ext[4] = {".vts", "_rods.vtp", "_blobs.vtp", "_lines.vtp"};
+    for (int i = 0; i < 4 && !st; i++) {
+        char name[512];
+        snprintf(name, sizeof name, "%s%s", stem, ext[i]);
+        if (!(st = bac_out_stage(dir, name, text[i], len[i], &stg[n], err)))
+            n++;
+    }
+    if (st)
+        bac_out_discard(stg, n);
+    else
+        st = bac_out_commit(stg, n, err);
+done:
+    for (int i = 0; i < 4; i++)
+        free(text[i]);
+    bac_streamlines_free(&sl);
     bac_field_free(&f);
     bac_instant_free(&in);
     return st;

@@ -102,6 +102,14 @@ bac_status bac_picture_draw(bac_picture *p, double t, bac_picture_times *times, 
  * speed and streamlines, the rods at t = 0. */
 bac_status bac_picture_mean_flow(bac_picture *p, bac_err *err);
 
+/* The instant t as VTK XML for ParaView (src/io/vtk.h), what a frame
+ * shows: DIR/STEM.vts (the flow on the frame's node grid in the mid-plane
+ * y = 0: velocity and speed, L_c/T), STEM_rods.vtp (each rod a segment,
+ * L_c), STEM_blobs.vtp (the blobs and their forces, mu L_c^2/T) and
+ * STEM_lines.vtp (the streamlines), written together or not at all. */
+bac_status bac_picture_vtk(bac_picture *p, double t, const char *dir, const char *stem,
+                           bac_err *err);
+
 /* RGBA, top row first, width * height * 4; valid until the next draw. */
 const unsigned char *bac_picture_pixels(const bac_picture *p);
 
