@@ -899,7 +899,7 @@ static void test_plan_refused_whole(void **state)
 static void test_legacy_folder_resumes(void **state)
 {
     (void)state;
-    char d[256], cmd[800];
+    char d[256], cmd[2048];
     snprintf(d, sizeof d, "/tmp/bac_legacy_%d", (int)getpid());
     snprintf(cmd, sizeof cmd, "rm -rf '%s' && cp -r tests/data/sweep_legacy '%s'", d, d);
     assert_int_equal(system(cmd), 0);
