@@ -104,30 +104,29 @@ TEST_RUNBIN := $(patsubst tests/%,%,$(basename $(shell grep -l BAC_BIN tests/tes
 TEST_RUNMPI := $(patsubst tests/%.c,%,$(shell grep -l build-mpi tests/test_*.c 2>/dev/null))
 
 # The fast tier, for the edit loop (make test-fast): the programs that take
-# under a second each. Measured by `make test` on this machine (2 vCPU AMD
-# EPYC, shared; 2026-12-15), seconds per program:
-#   fast:  test_cg 0.5, test_core 0.3, test_flow 0.2, test_instant 0.2,
-#          test_library 0.0, test_live 0.1, test_period 0.6, test_render 0.4,
-#          test_rft 0.0, test_scene 0.0, test_stability 0.4,
-#          test_tui_keys 0.0, test_tui_threads 0.6        (3.3 s together)
-#   slow:  test_optimize 12.7, test_cli 7.5, test_golden 6.6,
-#          test_flagellum 3.4, test_sweep 3.2, test_calibrate 3.1,
-#          test_tui_e2e 2.0                               (38.5 s together)
-# The whole run was 42 s of tests (59 s with building the test programs and
-# the MPI program). A second run while other builds loaded the machine (load
-# 3.6 on 2 cores) took 73 s of tests, the fast tier 8.4 s of them, the
-# slowest program 22.8 s (test_optimize). Issue 14's, on a machine loaded by
-# other builds (load 5 on 2 cores; the whole run 5.7 min from clean, 178 s
-# of tests): test_api 0.3 (fast), test_install 2.7 (with its install: the
-# wrapper's build), test_python 5.7 (pytest, 20 tests).
-TEST_FAST   := test_api test_cg test_core test_flow test_instant test_library test_live \
-               test_period test_render test_rft test_scene test_stability \
-               test_tui_keys test_tui_threads
+# under a second each. Measured by `make test WERROR=1` on this machine (2
+# vCPU AMD EPYC, shared; 2026-12-15, nothing else running), seconds:
+#   fast:  test_anchored 0.3, test_api 0.1, test_cg 0.4, test_constraint 0.0,
+#          test_core 0.3, test_flow 0.1, test_forces 0.1, test_instant 0.1,
+#          test_library 0.0, test_live 0.1, test_mobility 0.1,
+#          test_period 0.5, test_rft 0.0, test_scene 0.0, test_stability 0.2,
+#          test_tui_keys 0.0, test_tui_threads 0.5, test_vtk 0.1,
+#          test_wall 0.2                                   (3.1 s together)
+#   slow:  test_cli 23.2, test_sweep 9.2, test_optimize 5.8, test_body 5.1,
+#          test_golden 4.9, test_tui_e2e 4.5, test_render 3.5,
+#          test_flagellum 3.1, test_calibrate 2.9, test_python 2.0,
+#          test_units 0.8, test_install 0.8 (with its install)
+# The whole run was 69 s of tests; .ci/run from a clean clone 176 s in all.
+# make check (the sanitizers; no shared library, so no test_python or
+# test_install) ran 200 s of tests, about 4 minutes with its build.
+TEST_FAST   := test_anchored test_api test_cg test_constraint test_core test_flow \
+               test_forces test_instant test_library test_live test_mobility \
+               test_period test_rft test_scene test_stability test_tui_keys \
+               test_tui_threads test_vtk test_wall
 # A time limit per test program, so a hang fails with a line naming it
-# instead of stalling. The slowest program took 12.7 s (test_optimize), 22.8 s
-# on the loaded machine; 120 s leaves five to ten times that. make check multiplies it by 4:
-# under the sanitizers the slowest took 57.9 s (test_calibrate; 155 s for
-# all the tests, 2026-12-15).
+# instead of stalling. The slowest program took 23.2 s (test_cli, with its
+# full-disk and movie cases), 120 s leaves five times that. make check
+# multiplies it by 4 (the sanitizers: 200 s for all the tests, 2026-12-15).
 TEST_TIMEOUT ?= 120
 
 T ?= $(TEST_NAMES)
