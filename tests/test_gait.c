@@ -1,0 +1,131 @@
+/*
+ * test_gait.c: the gait families (src/model/gait.c, MODEL.md section 11).
+ *
+ * - The family step at dphi = 2 pi N_lambda / (N - 1) is the seed study's
+ *   sine wave: its table, read by the law "table" (trigonometric
+ *   interpolation, exact for a sine from 3 rows on), gives the sine law's
+ *   U_swim and eta at the same samples to round-off (measured 4e-16;
+ *   asserted 1e-12); phases at phi_n = (n - 1) dphi and harmonics with one
+ *   harmonic are the same member.
+ * - Every member keeps the cells overlapping: max |L_n| over the table is
+ *   A = alpha L_r (the harmonics' waveform scaled to peak 1, 4096 phases:
+ *   the rows can only fall short of it, by less than 1e-3 here).
+ * - The objective is the period's: eta, |dtheta|; any phases of a sine keep
+ *   the half-period mirror and do not turn (1e-12), an even harmonic does.
+ */
+#include <setjmp.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdint.h>
+
+#include <cmocka.h>
+#include <math.h>
+#include <stdlib.h>
+
+#include "model/gait.h"
+#include "model/period.h"
+#include "test_util.h"
+
+static const double PI = 3.14159265358979323846;
+
+static bac_scene scene8(void)
+{
+    bac_scene s;
+    bac_scene_defaults(&s);
+    s.nrods = 8;
+    s.nlambda = 0.3;
+    s.quality = BAC_QUALITY_PREVIEW;
+    s.samples = 48;
+    return s;
+}
+
+static void test_step_is_the_sine(void **state)
+{
+    (void)state;
+    bac_scene s = scene8();
+    bac_err err;
+    bac_period sine;
+    assert_int_equal(bac_period_compute(&s, NULL, &sine, &err), BAC_OK);
+    double dphi = 2 * PI * s.nlambda / (s.nrods - 1);
+    bac_gait step = {.family = BAC_GAIT_STEP, .objective = BAC_GAIT_ETA};
+    bac_gait harm = {.family = BAC_GAIT_HARMONICS, .harmonics = 1, .objective = BAC_GAIT_ETA};
+    bac_gait ph = {.family = BAC_GAIT_PHASES, .objective = BAC_GAIT_ETA};
+    assert_int_equal(bac_gait_nparams(&step, 8), 1);
+    assert_int_equal(bac_gait_nparams(&ph, 8), 6);
+    assert_int_equal(bac_gait_nparams(&harm, 8), 1);
+    double xp[6];
+    for (int n = 0; n < 6; n++)
+        xp[n] = (n + 1) * dphi;
+    const bac_gait *g[3] = {&step, &harm, &ph};
+    const double *x[3] = {&dphi, &dphi, xp};
+    for (int i = 0; i < 3; i++) {
+        double v;
+        bac_period p;
+        assert_int_equal(bac_gait_value(g[i], &s, x[i], &v, &p, &err), BAC_OK);
+        print_message("family %d: U_swim %.15f (sine %.15f), eta %.3e\n", (int)g[i]->family,
+                      p.U_swim, sine.U_swim, p.eta);
+        ASSERT_REL(p.U_swim, sine.U_swim, 1e-12);
+        ASSERT_REL(p.eta, sine.eta, 1e-12);
+        ASSERT_REL(v, sine.eta, 1e-12);
+        bac_period_free(&p);
+    }
+    bac_period_free(&sine);
+}
+
+static void test_members_keep_overlap(void **state)
+{
+    (void)state;
+    bac_scene s = scene8();
+    bac_gait harm = {.family = BAC_GAIT_HARMONICS, .harmonics = 3};
+    double x[5] = {0.4, 0.7, 1.1, 0.3, -0.6};
+    bac_sliding_data tab;
+    bac_err err;
+    assert_int_equal(bac_gait_table(&harm, &s, x, 256, &tab, &err), BAC_OK);
+    double A = s.amplitude * s.aspect, m = 0.0;
+    for (int i = 0; i < tab.rows * tab.interfaces; i++)
+        m = fmax(m, fabs(tab.L[i]));
+    print_message("harmonics 3: max |L_n| %.6f of A %.6f\n", m, A);
+    assert_true(m <= A * (1 + 1e-12));
+    assert_true(m > A * (1 - 1e-3));
+    bac_gait_table_free(&tab);
+    /* too few rows for the highest harmonic is refused */
+    assert_int_equal(bac_gait_table(&harm, &s, x, 5, &tab, &err), BAC_EINPUT);
+}
+
+static void test_objectives(void **state)
+{
+    (void)state;
+    bac_scene s = scene8();
+    /* any phases of a sine: L_n(t + T/2) = -L_n(t), the mirror, no turn
+     * (measured ~1e-17, found with the whole period solved) */
+    bac_gait ph = {.family = BAC_GAIT_PHASES, .objective = BAC_GAIT_TURN};
+    double x[6] = {0.3, 1.9, 0.2, 2.5, 0.9, 1.4};
+    double v;
+    bac_period p;
+    bac_err err;
+    assert_int_equal(bac_gait_value(&ph, &s, x, &v, &p, &err), BAC_OK);
+    print_message("phases: |dtheta| %.3g, eta %.3e\n", v, p.eta);
+    ASSERT_ABS(v, 0.0, 1e-12);
+    bac_gait eta = ph;
+    eta.objective = BAC_GAIT_ETA;
+    ASSERT_REL(bac_gait_objective_of(&eta, &p), p.eta, 1e-15);
+    bac_period_free(&p);
+    /* an even harmonic breaks it: the objective turn is the period's |dtheta| */
+    bac_gait h2 = {.family = BAC_GAIT_HARMONICS, .harmonics = 2, .objective = BAC_GAIT_TURN};
+    double xh[3] = {0.3, 0.3, 0.8};
+    assert_int_equal(bac_gait_value(&h2, &s, xh, &v, &p, &err), BAC_OK);
+    print_message("harmonics 2: |dtheta| %.6f\n", v);
+    ASSERT_REL(v, fabs(p.dtheta), 1e-15);
+    assert_true(v > 1e-3);
+    bac_period_free(&p);
+}
+
+int main(void)
+{
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_step_is_the_sine),
+        cmocka_unit_test(test_members_keep_overlap),
+        cmocka_unit_test(test_objectives),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
