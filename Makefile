@@ -36,7 +36,7 @@ PREFIX    ?= /usr/local
 SHARED    ?= 1
 SO_MAJOR  := 0
 CC        ?= gcc
-PKGS      := openblas lapacke inih jansson ncursesw osmesa libpng freetype2
+PKGS      := openblas lapacke inih jansson ncursesw osmesa libpng freetype2 nlopt
 TEST_PKGS := cmocka
 GIT_REV   := $(shell git rev-parse --short HEAD 2>/dev/null || echo unknown)
 

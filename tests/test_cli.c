@@ -1041,6 +1041,58 @@ static void test_vtk_output(void **state)
     assert_int_equal(system(cmd), 0);
 }
 
+/* bacillaria gait (issue 15, first step): a short search of the phases
+ * family starts from the best sine wave and cannot end below it; its best
+ * member written as a --sliding file runs again through the library to the
+ * reported objective (the issue's 1e-6; measured 4e-16), the history has a
+ * line an evaluation; an objective of the other body is refused. */
+static void test_gait(void **state)
+{
+    (void)state;
+    char d[256], path[320];
+    tmpdir(d, sizeof d, "gait");
+    result r;
+    run(&r, (const char *const[]){"gait", "--family", "phases", "--nrods", "6", "--quality",
+                                  "preview", "--starts", "1", "--maxeval", "30", "--out", d,
+                                  NULL});
+    assert_int_equal(r.status, 0);
+    snprintf(path, sizeof path, "%s/gait.json", d);
+    json_error_t je;
+    json_t *j = json_load_file(path, 0, &je);
+    assert_non_null(j);
+    double best = json_number_value(json_object_get(j, "best"));
+    double base = json_number_value(json_object_get(j, "baseline"));
+    double again = json_number_value(json_object_get(j, "best_again_from_file"));
+    int evals = (int)json_integer_value(json_object_get(j, "evaluations"));
+    print_message("gait phases N 6: best %.6g, baseline %.6g, again %.6g, %d evaluations\n",
+                  best, base, again, evals);
+    assert_true(best >= base);
+    ASSERT_REL(again, best, 1e-6);
+    json_decref(j);
+    snprintf(path, sizeof path, "%s/gait.csv", d);
+    FILE *f = fopen(path, "r");
+    assert_non_null(f);
+    int lines = 0, c;
+    while ((c = fgetc(f)) != EOF)
+        lines += c == '\n';
+    fclose(f);
+    assert_int_equal(lines, evals + 1);
+    /* the written file through the program's --sliding */
+    snprintf(path, sizeof path, "%s/best_sliding.csv", d);
+    run(&r, (const char *const[]){"run", "--nrods", "6", "--quality", "preview", "--sliding",
+                                  path, "--format", "json", NULL});
+    assert_int_equal(r.status, 0);
+    json_t *sj = json_loads(r.out, 0, &je);
+    assert_non_null(sj);
+    ASSERT_REL(json_number_value(json_object_get(sj, "eta")), best, 1e-6);
+    json_decref(sj);
+    expect_bad((const char *const[]){"gait", "--objective", "pumping", "--out", d, NULL},
+               "pumping", "--wall");
+    char cmd[400];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", d);
+    assert_int_equal(system(cmd), 0);
+}
+
 /* The whole file at path into a malloc'd string (NULL if unreadable). */
 static char *slurp(const char *path)
 {
@@ -1165,6 +1217,7 @@ int main(void)
         cmocka_unit_test(test_huge_scenes),
         cmocka_unit_test(test_body_defaults_and_notes),
         cmocka_unit_test(test_vtk_output),
+        cmocka_unit_test(test_gait),
         cmocka_unit_test(test_help_and_version),
         cmocka_unit_test(test_render_bad_input),
         cmocka_unit_test(test_render_small_frame),

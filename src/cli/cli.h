@@ -157,6 +157,7 @@ int bac_cmd_bench(int argc, char **argv);
 int bac_cmd_calibrate(int argc, char **argv);
 int bac_cmd_render(int argc, char **argv);
 int bac_cmd_sweep(int argc, char **argv);
+int bac_cmd_gait(int argc, char **argv);
 int bac_cmd_optimize(int argc, char **argv);
 int bac_cmd_figures(int argc, char **argv);
 int bac_cmd_movie(int argc, char **argv);

@@ -24,6 +24,7 @@ static const struct {
     {"figures", bac_cmd_figures, "the sweep figures (gnuplot, PNG and PDF)"},
     {"optimize", bac_cmd_optimize, "the N_lambda of the largest eta and of the largest |U_swim|"},
     {"sweep", bac_cmd_sweep, "one period for every combination of parameter ranges (CSV)"},
+    {"gait", bac_cmd_gait, "search a family of sliding laws for a better gait (NLopt)"},
     {"render", bac_cmd_render, "frames of the colony, its flow and streamlines (PNG)"},
     {"movie", bac_cmd_movie, "the same as an H.264 movie (ffmpeg)"},
     {"calibrate", bac_cmd_calibrate, "blob layouts that behave like the cylinder, and their errors"},
