@@ -187,6 +187,28 @@ void bac_body_rod_loads(const bac_body *self, double t, const double *pos,
     }
 }
 
+void bac_body_place_rods(const bac_body *self, const double *xr, const double *vr, double *pos,
+                         double *w)
+{
+    const int N = self->scene.nrods, nb = self->layout.blobs_per_rod;
+    for (int n = 0; n < N; n++) {
+        double z = self->rod_z0 + n;
+        for (int i = 0; i < nb; i++) {
+            int b = n * nb + i;
+            double rel[3];
+            bac_rod_blob(&self->layout, i, rel);
+            pos[3 * b] = xr[n] + rel[0];
+            pos[3 * b + 1] = rel[1];
+            pos[3 * b + 2] = z + rel[2];
+            if (w) {
+                w[3 * b] = vr[n];
+                w[3 * b + 1] = 0.0;
+                w[3 * b + 2] = 0.0;
+            }
+        }
+    }
+}
+
 const bac_constraint *bac_body_constraint(const bac_body *self)
 {
     return self->kind->constraint ? bac_constraint_find(self->kind->constraint) : NULL;

@@ -74,6 +74,12 @@ int bac_body_has(const bac_body *self, unsigned flags);
  * z'_n). Units those of lambda (and lambda times h). */
 void bac_body_rod_loads(const bac_body *self, double t, const double *pos,
                         const double *lambda, double *loads);
+/* For kinds of rods: the blobs of rods at x'_n = xr[n], z'_n = rod_z0 + n
+ * sliding at vr[n] along e'_x (the layout's blobs of each rod, rod by
+ * rod) into pos and w (3 blobs each; w may be NULL). */
+void bac_body_place_rods(const bac_body *self, const double *xr, const double *vr, double *pos,
+                         double *w);
+
 /* The constraint kind and the mobility kernel the body's kind names
  * (kinds.h), found in the core's registries; NULL: free, and the caller's
  * kernel (RPY). */

@@ -110,25 +110,10 @@ static void colony_rods(const bac_body *self, double t, double *x, double *v)
 
 static void colony_shape(const bac_body *self, double t, double *pos, double *w)
 {
-    const int N = self->scene.nrods, nb = self->layout.blobs_per_rod;
+    const int N = self->scene.nrods;
     double xr[N], vr[N];
     colony_rods(self, t, xr, vr);
-    for (int n = 0; n < N; n++) {
-        double z = n - 0.5 * (N - 1);
-        for (int i = 0; i < nb; i++) {
-            int b = n * nb + i;
-            double rel[3];
-            bac_rod_blob(&self->layout, i, rel);
-            pos[3 * b] = xr[n] + rel[0];
-            pos[3 * b + 1] = rel[1];
-            pos[3 * b + 2] = z + rel[2];
-            if (w) {
-                w[3 * b] = vr[n];
-                w[3 * b + 1] = 0.0;
-                w[3 * b + 2] = 0.0;
-            }
-        }
-    }
+    bac_body_place_rods(self, xr, vr, pos, w);
 }
 
 static void colony_describe(const bac_scene *s, char *buf, size_t cap)
