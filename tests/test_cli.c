@@ -19,6 +19,7 @@
 #include <jansson.h>
 
 #include "io/png.h"
+#include "model/optimize.h"
 #include "test_util.h"
 #include "model/scene.h"
 #include <math.h>
@@ -1086,6 +1087,30 @@ static void test_gait(void **state)
     assert_non_null(sj);
     ASSERT_REL(json_number_value(json_object_get(sj, "eta")), best, 1e-6);
     json_decref(sj);
+    /* restricted to equal phase steps of a sine, the search finds optimize's
+     * eta maximum (the issue's 1e-3; measured 1.1e-5 at N 16, 0 at N 8:
+     * the same law at the same samples) */
+    run(&r, (const char *const[]){"gait", "--family", "step", "--nrods", "8", "--quality",
+                                  "preview", "--starts", "1", "--maxeval", "60", "--out", d,
+                                  NULL});
+    assert_int_equal(r.status, 0);
+    snprintf(path, sizeof path, "%s/gait.json", d);
+    j = json_load_file(path, 0, &je);
+    assert_non_null(j);
+    double step_best = json_number_value(json_object_get(j, "best"));
+    json_decref(j);
+    bac_scene sc;
+    bac_scene_defaults(&sc);
+    sc.nrods = 8;
+    sc.quality = BAC_QUALITY_PREVIEW;
+    bac_optimize_opts oo;
+    bac_optimize_opts_default(&oo);
+    bac_optimum o;
+    bac_err err;
+    assert_int_equal(bac_optimize(&sc, &oo, &o, &err), BAC_OK);
+    print_message("gait step N 8: eta %.9g, optimize %.9g\n", step_best, o.eta_max);
+    assert_true(step_best >= o.eta_max * (1 - 1e-12)); /* it starts there */
+    ASSERT_REL(step_best, o.eta_max, 1e-3);
     expect_bad((const char *const[]){"gait", "--objective", "pumping", "--out", d, NULL},
                "pumping", "--wall");
     char cmd[400];

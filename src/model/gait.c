@@ -50,8 +50,9 @@ bac_status bac_gait_table(const bac_gait *g, const bac_scene *scene, const doubl
 {
     memset(out, 0, sizeof *out);
     const int I = scene->nrods - 1, km = kmax(g);
-    if (rows <= 0)
-        rows = 4 * km + 8;
+    if (rows <= 0) /* the fewest that hold it exactly: the solver's samples stay the
+                      colony's rule (the table's rule asks 4 a row) */
+        rows = 2 * km + 1 > 4 ? 2 * km + 1 : 4; /* the table law takes 4 rows at least */
     if (rows < 2 * km + 1)
         return bac_fail(err, BAC_EINPUT, "gait: %d rows cannot hold harmonic %d", rows, km);
     out->rows = rows;

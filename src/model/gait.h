@@ -55,7 +55,9 @@ typedef struct {
 int bac_gait_nparams(const bac_gait *g, int nrods);
 
 /* The member x as a uniform table of `rows` rows (>= 2 k_max + 1; 0: the
- * default, 4 k_max + 8), L in h for the scene's amplitude and aspect.
+ * default, 2 k_max + 1 and at least 4, so that the samples per period stay the
+ * colony's rule and the step family is the sine law at the same samples),
+ * L in h for the scene's amplitude and aspect.
  * Owned by the caller (bac_gait_table_free). */
 bac_status bac_gait_table(const bac_gait *g, const bac_scene *scene, const double *x, int rows,
                           bac_sliding_data *out, bac_err *err);
