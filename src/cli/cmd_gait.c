@@ -302,18 +302,9 @@ int bac_cmd_gait(int argc, char **argv)
         free(mem);
         return bac_cli_error(cmd, st, err.msg);
     }
-    const char *fam = gait_opts[0].choices, *objw = gait_opts[2].choices;
     char fw[16], ow[16];
-    snprintf(fw, sizeof fw, "%.*s", (int)strcspn(fam, "|"), fam);
-    for (int i = 0; i < gs.family; i++) {
-        fam = strchr(fam, '|') + 1;
-        snprintf(fw, sizeof fw, "%.*s", (int)strcspn(fam, "|"), fam);
-    }
-    snprintf(ow, sizeof ow, "%.*s", (int)strcspn(objw, "|"), objw);
-    for (int i = 0; i < gs.objective; i++) {
-        objw = strchr(objw, '|') + 1;
-        snprintf(ow, sizeof ow, "%.*s", (int)strcspn(objw, "|"), objw);
-    }
+    bac_choice_word(gait_opts[0].choices, gs.family, fw, sizeof fw);
+    bac_choice_word(gait_opts[2].choices, gs.objective, ow, sizeof ow);
     json_t *j = json_object(), *xa = json_array();
     for (int i = 0; i < s.n; i++)
         json_array_append_new(xa, json_real(s.xbest[i]));

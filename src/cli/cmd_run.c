@@ -183,12 +183,28 @@ static int announce(const char *cmd, const bac_scene *scene, bac_period_opts *po
     return BAC_EXIT_OK;
 }
 
-/* The text summary's SI lines: the same numbers times their units. */
-static void print_si(const bac_period *p, const bac_units *u)
+/* The forces line, both summaries' (bodies of rods). */
+static void print_s_max(const bac_period *p)
+{
+    if (p->forces)
+        printf("S_max      % .10e  mu L_c^2/T (sliding force, interface %d at t = %g T; "
+               "rms %.4e)\n",
+               p->S_max, p->S_max_interface, p->t_S_max, p->S_rms);
+}
+
+/* The SI block's first line, both summaries': the units and L_c. */
+static bac_si_scale print_si_head(const bac_period *p, const bac_units *u)
 {
     const bac_si_scale si = bac_units_scale(u, p->length);
     printf("SI         mu = %g Pa s, h = %g m, T = %g s: L_c = %g h = %.6g m\n", u->mu, u->h,
            u->period, p->length, si.length);
+    return si;
+}
+
+/* The text summary's SI lines: the same numbers times their units. */
+static void print_si(const bac_period *p, const bac_units *u)
+{
+    const bac_si_scale si = print_si_head(p, u);
     printf("           U_swim    % .10e  m/s\n", p->U_swim * si.velocity);
     printf("           U1_swim   % .10e  m/s\n", p->U1_swim * si.velocity);
     printf("           U2_swim   % .10e  m/s\n", p->U2_swim * si.velocity);
@@ -220,14 +236,9 @@ static void print_held(const bac_period *p, const bac_units *units)
            p->F_anchor_max);
     printf("T_anchor   % .10e  mu L_c^3/T (largest |torque|, about the wall under rod 1)\n",
            p->T_anchor_max);
-    if (p->forces)
-        printf("S_max      % .10e  mu L_c^2/T (sliding force, interface %d at t = %g T; "
-               "rms %.4e)\n",
-               p->S_max, p->S_max_interface, p->t_S_max, p->S_rms);
+    print_s_max(p);
     if (units) {
-        const bac_si_scale si = bac_units_scale(units, p->length);
-        printf("SI         mu = %g Pa s, h = %g m, T = %g s: L_c = %g h = %.6g m\n", units->mu,
-               units->h, units->period, p->length, si.length);
+        const bac_si_scale si = print_si_head(p, units);
         printf("           Q_mean    % .10e  m^3/s\n", p->Q_mean * si.flux);
         printf("           Q_amp     % .10e  m^3/s\n", p->Q_amplitude * si.flux);
         printf("           P_swim    % .10e  W\n", p->P_swim * si.power);
@@ -309,10 +320,7 @@ static void print_text(const bac_period *p, const bac_units *units)
                p->R_circle);
     else
         printf("dtheta     % .10e  rad a period (a straight path)\n", p->dtheta);
-    if (p->forces)
-        printf("S_max      % .10e  mu L_c^2/T (sliding force, interface %d at t = %g T; "
-               "rms %.4e)\n",
-               p->S_max, p->S_max_interface, p->t_S_max, p->S_rms);
+    print_s_max(p);
     if (units)
         print_si(p, units);
     printf("wall       %.4f s\n", p->wall_seconds);

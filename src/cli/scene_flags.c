@@ -109,10 +109,7 @@ static void param_text(const bac_param *p, char *text, size_t n)
         snprintf(range, sizeof range, "at most %d harmonics", BAC_WAVEFORM_MAX);
     } else if (p->choices) {
         /* the default is a word of the list */
-        const char *c = p->choices;
-        for (int k = 0; k < (int)p->def && strchr(c, '|'); k++)
-            c = strchr(c, '|') + 1;
-        snprintf(def, sizeof def, "%.*s", (int)strcspn(c, "|"), c);
+        bac_choice_word(p->choices, (int)p->def, def, sizeof def);
         snprintf(range, sizeof range, "one of %s", p->choices);
     } else {
         if (p->auto_allowed)

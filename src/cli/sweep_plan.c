@@ -260,18 +260,6 @@ void bac_sweep_plan_set_legacy(bac_sweep_plan *plan, int legacy)
     plan_header(plan);
 }
 
-/* Word idx of a "a|b|c" list into buf. */
-static const char *word_of(const char *choices, int idx, char *buf, size_t cap)
-{
-    const char *c = choices;
-    for (int i = 0; i < idx && c; i++) {
-        c = strchr(c, '|');
-        if (c)
-            c++;
-    }
-    snprintf(buf, cap, "%.*s", c ? (int)strcspn(c, "|") : 1, c ? c : "?");
-    return buf;
-}
 
 void bac_sweep_plan_words(const bac_sweep_plan *plan, const bac_scene *sc, char *buf,
                           size_t cap)
@@ -282,7 +270,7 @@ void bac_sweep_plan_words(const bac_sweep_plan *plan, const bac_scene *sc, char 
     char q[32];
     const bac_param *qp = bac_param_find("quality");
     const bac_body_kind *k = bac_scene_body_kind(sc);
-    snprintf(buf, cap, ",%s,%s", word_of(qp->choices, sc->quality, q, sizeof q),
+    snprintf(buf, cap, ",%s,%s", bac_choice_word(qp->choices, sc->quality, q, sizeof q),
              k ? k->name : "?");
 }
 
@@ -437,7 +425,7 @@ char *bac_sweep_plan_manifest(const bac_sweep_plan *plan)
             json_object_set_new(f, ps[i].name, json_string(w));
         } else if (!plan->legacy && ps[i].choices) { /* words read as words */
             char w[64];
-            json_object_set_new(f, ps[i].name, json_string(word_of(ps[i].choices, iv, w, sizeof w)));
+            json_object_set_new(f, ps[i].name, json_string(bac_choice_word(ps[i].choices, iv, w, sizeof w)));
         } else if (!plan->legacy && ps[i].auto_allowed &&
                    (ps[i].type == BAC_PARAM_INT ? iv == 0 : dv == 0.0)) {
             json_object_set_new(f, ps[i].name, json_string("auto"));

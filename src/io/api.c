@@ -286,10 +286,8 @@ static json_t *default_value(const bac_param *p)
     if (p->auto_allowed)
         return json_string("auto");
     if (p->choices) {
-        const char *c = p->choices;
-        for (int k = 0; k < (int)p->def && strchr(c, '|'); k++)
-            c = strchr(c, '|') + 1;
-        return json_stringn(c, strcspn(c, "|"));
+        char w[64];
+        return json_string(bac_choice_word(p->choices, (int)p->def, w, sizeof w));
     }
     return p->type == BAC_PARAM_INT ? json_integer((json_int_t)p->def) : json_real(p->def);
 }

@@ -212,28 +212,26 @@ bac_status bac_out_write_atomic(const char *dir, const char *name, const char *d
 static json_t *real_or_null(double v) { return isfinite(v) ? json_real(v) : json_null(); }
 
 /* The scene's quality as its word ("standard"), from the parameter table. */
-static const char *quality_word(int q)
+static json_t *quality_word(int q)
 {
-    static char words[3][16];
-    const bac_param *p = bac_param_find("quality");
-    const char *c = p ? p->choices : NULL;
-    for (int i = 0; c && i < q; i++) {
-        c = strchr(c, '|');
-        if (c)
-            c++;
-    }
-    if (!c || q < 0 || q > 2)
-        return "?";
-    snprintf(words[q], sizeof words[q], "%.*s", (int)strcspn(c, "|"), c);
-    return words[q];
+    char w[32];
+    return json_string(bac_choice_word(bac_param_find("quality")->choices, q, w, sizeof w));
 }
 
 /* The net rotation and the circle it makes (null for a straight path), and
  * the forces between cells (null for a body without rods). */
+static void summary_forces(json_t *o, const bac_period *p);
+
 static void summary_turn_and_forces(json_t *o, const bac_period *p)
 {
     json_object_set_new(o, "dtheta", json_real(p->dtheta));
     json_object_set_new(o, "R_circle", isfinite(p->R_circle) ? json_real(p->R_circle) : json_null());
+    summary_forces(o, p);
+}
+
+/* The forces between cells (null for a body without rods). */
+static void summary_forces(json_t *o, const bac_period *p)
+{
     json_object_set_new(o, "S_max", p->forces ? json_real(p->S_max) : json_null());
     json_object_set_new(o, "S_rms", p->forces ? json_real(p->S_rms) : json_null());
     json_object_set_new(o, "S_max_interface",
@@ -274,16 +272,23 @@ static json_t *summary_units(void)
     return units;
 }
 
+/* An SI object's head, both summaries': the units given and L_c in m. */
+static json_t *si_head(const bac_units *u, const bac_si_scale *si)
+{
+    json_t *o = json_object();
+    json_object_set_new(o, "mu_Pa_s", json_real(u->mu));
+    json_object_set_new(o, "h_m", json_real(u->h));
+    json_object_set_new(o, "period_s", json_real(u->period));
+    json_object_set_new(o, "L_c_m", json_real(si->length));
+    return o;
+}
+
 /* The SI object: the units given, L_c, then the summary keys in SI, each
  * named with its unit (units.h has the factors). */
 static json_t *summary_si(const bac_period *p, const bac_units *u)
 {
     const bac_si_scale si = bac_units_scale(u, p->length);
-    json_t *o = json_object();
-    json_object_set_new(o, "mu_Pa_s", json_real(u->mu));
-    json_object_set_new(o, "h_m", json_real(u->h));
-    json_object_set_new(o, "period_s", json_real(u->period));
-    json_object_set_new(o, "L_c_m", json_real(si.length));
+    json_t *o = si_head(u, &si);
     json_object_set_new(o, "U_swim_m_s", json_real(p->U_swim * si.velocity));
     json_object_set_new(o, "U_x_m_s", json_real(p->U_x * si.velocity));
     json_object_set_new(o, "U1_swim_m_s", json_real(p->U1_swim * si.velocity));
@@ -382,14 +387,10 @@ static char *summary_held(const bac_period *p, const bac_provenance *prov,
     json_object_set_new(o, "epsilon", json_real(p->epsilon));
     json_object_set_new(o, "F_anchor_max", json_real(p->F_anchor_max));
     json_object_set_new(o, "T_anchor_max", json_real(p->T_anchor_max));
-    json_object_set_new(o, "S_max", p->forces ? json_real(p->S_max) : json_null());
-    json_object_set_new(o, "S_rms", p->forces ? json_real(p->S_rms) : json_null());
-    json_object_set_new(o, "S_max_interface",
-                        p->forces ? json_integer(p->S_max_interface) : json_null());
-    json_object_set_new(o, "t_S_max", p->forces ? json_real(p->t_S_max) : json_null());
+    summary_forces(o, p);
     summary_scene(o, p);
     json_object_set_new(o, "body", json_string(bac_scene_body_kind(s)->name));
-    json_object_set_new(o, "quality", json_string(quality_word(s->quality)));
+    json_object_set_new(o, "quality", quality_word(s->quality));
     const bac_sliding_kind *law = bac_sliding_kind_at(s->sliding_law);
     char w[256];
     bac_waveform_format(&s->waveform, w, sizeof w);
@@ -408,11 +409,7 @@ static char *summary_held(const bac_period *p, const bac_provenance *prov,
     json_object_set_new(o, "units", u);
     if (units) {
         const bac_si_scale si = bac_units_scale(units, p->length);
-        json_t *x = json_object();
-        json_object_set_new(x, "mu_Pa_s", json_real(units->mu));
-        json_object_set_new(x, "h_m", json_real(units->h));
-        json_object_set_new(x, "period_s", json_real(units->period));
-        json_object_set_new(x, "L_c_m", json_real(si.length));
+        json_t *x = si_head(units, &si);
         json_object_set_new(x, "Q_mean_m3_s", json_real(p->Q_mean * si.flux));
         json_object_set_new(x, "Q_amplitude_m3_s", json_real(p->Q_amplitude * si.flux));
         json_object_set_new(x, "P_swim_W", json_real(p->P_swim * si.power));
@@ -460,7 +457,7 @@ char *bac_summary_json_si(const bac_period *p, const bac_provenance *prov,
      * only where it applies (aspect and amplitude are then unused). */
     const bac_body_kind *kind = bac_scene_body_kind(s);
     json_object_set_new(o, "body", json_string(kind->name));
-    json_object_set_new(o, "quality", json_string(quality_word(s->quality)));
+    json_object_set_new(o, "quality", quality_word(s->quality));
     if (bac_body_kind_uses(kind, "sliding-law")) {
         const bac_sliding_kind *law = bac_sliding_kind_at(s->sliding_law);
         char w[256];

@@ -209,6 +209,34 @@ void bac_body_place_rods(const bac_body *self, const double *xr, const double *v
     }
 }
 
+const bac_constraint *bac_body_held(const bac_body *self)
+{
+    const bac_constraint *con = bac_body_constraint(self);
+    return con && !(con->flags & BAC_CON_RIGID_MOTION) ? con : NULL;
+}
+
+bac_status bac_body_solve_kernel(const bac_body *self, const bac_mobility *asked,
+                                 const bac_mobility **kernel, bac_err *err)
+{
+    *kernel = asked;
+    if (self->kind->kernel) {
+        const bac_mobility *need = bac_body_kernel(self);
+        const char *kn = self->kind->kernel;
+        if (!need)
+            return bac_fail(err, BAC_EINPUT, "kernel %s is not built in", kn);
+        if (asked && asked != need)
+            return bac_fail(err, BAC_EINPUT, "kernel: this body needs the %s kernel, not %s",
+                            kn, asked->name);
+        *kernel = need;
+    } else if (asked && (asked->flags & BAC_MOB_HALF_SPACE)) {
+        return bac_fail(err, BAC_EINPUT,
+                        "kernel %s: only for a body above its wall (the anchored colony, "
+                        "--wall)",
+                        asked->name);
+    }
+    return BAC_OK;
+}
+
 const bac_constraint *bac_body_constraint(const bac_body *self)
 {
     return self->kind->constraint ? bac_constraint_find(self->kind->constraint) : NULL;

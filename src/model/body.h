@@ -80,6 +80,17 @@ void bac_body_rod_loads(const bac_body *self, double t, const double *pos,
 void bac_body_place_rods(const bac_body *self, const double *xr, const double *vr, double *pos,
                          double *w);
 
+/* The body's constraint when it holds the body (no rigid motion: the
+ * anchored colony's prescribed), else NULL: a free swimmer. */
+const bac_constraint *bac_body_held(const bac_body *self);
+
+/* The kernel a solve of the body uses, given the one the caller asks for
+ * (NULL: the default, RPY): a kind that names a kernel (the anchored
+ * colony: wall) gets it, and an asked one must then be that one; a
+ * half-space kernel is only for such a body. BAC_EINPUT with words. */
+bac_status bac_body_solve_kernel(const bac_body *self, const bac_mobility *asked,
+                                 const bac_mobility **kernel, bac_err *err);
+
 /* The constraint kind and the mobility kernel the body's kind names
  * (kinds.h), found in the core's registries; NULL: free, and the caller's
  * kernel (RPY). */

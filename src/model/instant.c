@@ -141,8 +141,8 @@ bac_status bac_instant_at(const bac_scene *scene, const bac_period *p, double t,
     }
     /* a held body (the anchored colony): its constraint and kernel, and
      * the lab frame is the body frame (no rotation, no drift) */
-    const bac_constraint *con = bac_body_constraint(&col);
-    const int held = con && !(con->flags & BAC_CON_RIGID_MOTION);
+    const bac_constraint *con = bac_body_held(&col);
+    const int held = con != NULL;
     out->kernel = bac_body_kernel(&col);
     bac_solver_set_kernel(s, out->kernel);
     bac_rigid r;

@@ -61,36 +61,14 @@ bac_live *bac_live_new(const bac_scene *scene, const bac_period_opts *opts, bac_
         free(l);
         return NULL;
     }
-    /* the body's constraint and kernel, as bac_period_compute_body takes
-     * them: a kind that names a kernel (the anchored colony: wall) gets it,
-     * and a kernel the options name must then be that one; a half-space
-     * kernel is only for such a body */
-    const bac_constraint *con = bac_body_constraint(&l->body);
-    const bac_mobility *kernel = opts ? opts->kernel : NULL;
-    if (l->body.kind->kernel) {
-        const bac_mobility *need = bac_body_kernel(&l->body);
-        const char *kn = l->body.kind->kernel;
-        if (!need || (kernel && kernel != need)) {
-            if (!need)
-                bac_fail(err, BAC_EINPUT, "live: kernel %s is not built in", kn);
-            else
-                bac_fail(err, BAC_EINPUT, "live: this body needs the %s kernel, not %s", kn,
-                         kernel->name);
-            bac_body_free(&l->body);
-            free(l);
-            return NULL;
-        }
-        kernel = need;
-    } else if (kernel && (kernel->flags & BAC_MOB_HALF_SPACE)) {
-        bac_fail(err, BAC_EINPUT,
-                 "live: kernel %s is only for a body above its wall (the anchored colony, "
-                 "wall on)",
-                 kernel->name);
+    /* the body's kernel, as bac_period_compute_body takes it (body.h) */
+    const bac_mobility *kernel;
+    if (bac_body_solve_kernel(&l->body, opts ? opts->kernel : NULL, &kernel, err)) {
         bac_body_free(&l->body);
         free(l);
         return NULL;
     }
-    l->held = con && !(con->flags & BAC_CON_RIGID_MOTION) ? con : NULL;
+    l->held = bac_body_held(&l->body);
     l->length = bac_body_length(&l->body);
     l->K = bac_body_samples(&l->body);
     l->nblobs = bac_body_blobs(&l->body);

@@ -558,8 +558,7 @@ bac_status bac_period_interface_forces(const bac_body *body, int K, const double
 bac_status bac_period_finish_samples(const bac_body *body, int K, const bac_sample *raw,
                                      const double *loads, bac_period *out, bac_err *err)
 {
-    const bac_constraint *con = bac_body_constraint(body);
-    if (con && !(con->flags & BAC_CON_RIGID_MOTION))
+    if (bac_body_held(body))
         return bac_period_finish_held(body, K, raw, loads, out, err);
     const bac_scene *scene = &body->scene;
     const int N = scene->nrods;
@@ -847,32 +846,15 @@ bac_status bac_period_compute_body(const bac_body *body, const bac_period_opts *
         free(loads);
         return bac_fail(err, BAC_ENOMEM, "period: out of memory for %d samples", K);
     }
-    /* the body's constraint and kernel (the anchored colony: prescribed,
-     * wall); a kernel the options name must then be that one */
-    const bac_constraint *con = bac_body_constraint(body);
-    const bac_mobility *kernel = opts.kernel;
-    if (body->kind->kernel) {
-        const bac_mobility *need = bac_body_kernel(body);
-        const char *kn = body->kind->kernel;
-        if (!need || (kernel && kernel != need)) {
-            free(raw);
-            free(loads);
-            if (!need)
-                return bac_fail(err, BAC_EINPUT, "kernel %s is not built in", kn);
-            return bac_fail(err, BAC_EINPUT, "kernel: this body needs the %s kernel, not %s",
-                            kn, kernel->name);
-        }
-        kernel = need;
-    } else if (kernel && (kernel->flags & BAC_MOB_HALF_SPACE)) {
+    /* the body's kernel (the anchored colony: wall; body.h) */
+    const bac_mobility *kernel;
+    if ((st = bac_body_solve_kernel(body, opts.kernel, &kernel, err))) {
         free(raw);
         free(loads);
-        return bac_fail(err, BAC_EINPUT,
-                        "kernel %s: only for a body above its wall (the anchored colony, "
-                        "--wall)",
-                        kernel->name);
+        return st;
     }
     solve_job job = {.body = body, .K = K, .nsolve = nsolve, .nblobs = nblobs, .loads = loads,
-                     .constraint = con && (con->flags & BAC_CON_RIGID_MOTION) ? NULL : con,
+                     .constraint = bac_body_held(body),
                      .path = opts.path, .kernel = kernel, .method = plan.method,
                      .tol = opts.tol > 0 ? opts.tol : 1e-8,
                      .block = bac_body_block(body), .out = raw, .planar = 1,

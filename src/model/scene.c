@@ -252,6 +252,15 @@ void bac_scene_defaults(bac_scene *scene)
     }
 }
 
+const char *bac_choice_word(const char *choices, int n, char *buf, size_t cap)
+{
+    const char *c = choices;
+    for (int k = 0; k < n && strchr(c, '|'); k++)
+        c = strchr(c, '|') + 1;
+    snprintf(buf, cap, "%.*s", (int)strcspn(c, "|"), c);
+    return buf;
+}
+
 /* Shortest "%.*g" of v that reads back as v (15 digits usually do). */
 const char *bac_format_double(char buf[32], double v)
 {

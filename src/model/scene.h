@@ -171,6 +171,11 @@ bac_status bac_scene_layout(const bac_scene *scene, bac_layout *layout,
  * automatic rule (the presets above; measured in scene.c). */
 int bac_scene_samples(const bac_scene *scene, const bac_layout *layout);
 
+/* Word n (from 0) of a choice list "a|b|c" into buf (the last word for an
+ * n past the end): what an int parameter with choices, or any option of
+ * words, stores as n. Returns buf. */
+const char *bac_choice_word(const char *choices, int n, char *buf, size_t cap);
+
 /* Shortest "%.*g" of v that reads back as v (15 digits usually do). */
 const char *bac_format_double(char buf[32], double v);
 

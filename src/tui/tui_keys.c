@@ -185,14 +185,6 @@ static void set_value(bac_scene *sc, const bac_param *p, double v)
     }
 }
 
-/* The n-th word of "a|b|c" into buf. */
-static void choice_word(const char *choices, int n, char *buf, size_t cap)
-{
-    const char *c = choices;
-    for (int k = 0; k < n && strchr(c, '|'); k++)
-        c = strchr(c, '|') + 1;
-    snprintf(buf, cap, "%.*s", (int)strcspn(c, "|"), c);
-}
 
 static int choice_count(const char *choices)
 {
@@ -241,10 +233,10 @@ void tui_describe(const tui_state *s, int control, tui_control_text *out)
         return;
     }
     if (p->choices) {
-        choice_word(p->choices, (int)v, out->value, sizeof out->value);
+        bac_choice_word(p->choices, (int)v, out->value, sizeof out->value);
         char first[32], last[32];
-        choice_word(p->choices, 0, first, sizeof first);
-        choice_word(p->choices, choice_count(p->choices) - 1, last, sizeof last);
+        bac_choice_word(p->choices, 0, first, sizeof first);
+        bac_choice_word(p->choices, choice_count(p->choices) - 1, last, sizeof last);
         snprintf(out->range, sizeof out->range, "%.20s..%.20s", first, last);
         return;
     }
