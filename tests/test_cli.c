@@ -29,6 +29,7 @@
 #include <signal.h>
 #include <sys/stat.h>
 #include <sys/wait.h>
+#include <time.h>
 #include <unistd.h>
 
 static const char *bin(void)
@@ -1089,7 +1090,13 @@ static void test_gait(void **state)
     json_decref(sj);
     /* restricted to equal phase steps of a sine, the search finds optimize's
      * eta maximum (the issue's 1e-3; measured 1.1e-5 at N 16, 0 at N 8:
-     * the same law at the same samples) */
+     * the same law at the same samples); a new search needs a new folder */
+    expect_bad((const char *const[]){"gait", "--family", "step", "--nrods", "8", "--out", d,
+                                     NULL},
+               "already holds", "--resume");
+    char cmd[400];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", d);
+    assert_int_equal(system(cmd), 0);
     run(&r, (const char *const[]){"gait", "--family", "step", "--nrods", "8", "--quality",
                                   "preview", "--starts", "1", "--maxeval", "60", "--out", d,
                                   NULL});
@@ -1113,7 +1120,6 @@ static void test_gait(void **state)
     ASSERT_REL(step_best, o.eta_max, 1e-3);
     expect_bad((const char *const[]){"gait", "--objective", "pumping", "--out", d, NULL},
                "pumping", "--wall");
-    char cmd[400];
     snprintf(cmd, sizeof cmd, "rm -rf '%s'", d);
     assert_int_equal(system(cmd), 0);
 }
@@ -1130,6 +1136,169 @@ static char *slurp(const char *path)
     if (buf)
         buf[n] = '\0';
     return buf;
+}
+
+/* gait.csv without its seconds column (the one field a resumed search may
+ * differ in): the text of every other field, line by line. */
+static char *without_seconds(const char *text)
+{
+    char *out = malloc(strlen(text) + 1), *o = out;
+    int field = 0;
+    for (const char *p = text; *p; p++) {
+        if (*p == '\n')
+            field = 0;
+        else if (*p == ',' && ++field == 3) { /* skip ",seconds" */
+            while (p[1] && p[1] != ',' && p[1] != '\n')
+                p++;
+            field++;
+            continue;
+        }
+        *o++ = *p;
+    }
+    *o = '\0';
+    return out;
+}
+
+/* gait --resume (issue 15): a search killed with SIGKILL once 40
+ * evaluations are on record, a cut line appended, then resumed, has the same
+ * gait.csv as the search run in one go, every field but the seconds, and
+ * the same best; it replayed the record rather than computing it again.
+ * Refused (exit 2, nothing changed): --resume with other settings, a new
+ * search into its folder, --resume where there is none.
+ * --pareto: every member of pareto.csv is one no evaluated member beats in
+ * both eta and |U_swim|, the most efficient and the fastest are on it, the
+ * front starts from the best sine (its eta at least the sine's), and a
+ * member's sliding file runs again through `run --sliding` to its eta
+ * (1e-6). */
+static void test_gait_resume_and_pareto(void **state)
+{
+    (void)state;
+    char a[256], b[256], pa[320], pb[320], cmd[700];
+    tmpdir(a, sizeof a, "gait_a");
+    tmpdir(b, sizeof b, "gait_b");
+    const char *args[] = {"gait", "--family", "phases", "--nrods", "8", "--quality",
+                          "preview", "--starts", "2", "--maxeval", "150", "--out", NULL, NULL};
+    result r;
+    args[12] = a;
+    run(&r, args);
+    assert_int_equal(r.status, 0);
+    args[12] = b;
+    pid_t pid = spawn_with_path("/nonexistent", args);
+    snprintf(pb, sizeof pb, "%s/gait.csv", b);
+    int lines = 0;
+    for (int i = 0; i < 20000 && lines < 41; i++) {
+        struct timespec ts = {0, 500000};
+        nanosleep(&ts, NULL);
+        char *t = slurp(pb);
+        lines = 0;
+        for (char *q = t; q && *q; q++)
+            lines += *q == '\n';
+        free(t);
+    }
+    kill(pid, SIGKILL);
+    int ws;
+    waitpid(pid, &ws, 0);
+    print_message("gait killed with %d lines of gait.csv\n", lines);
+    assert_true(WIFSIGNALED(ws));
+    FILE *f = fopen(pb, "a");
+    assert_non_null(f);
+    fputs("999,0,0.01", f); /* a line cut short */
+    fclose(f);
+    const char *resume[] = {"gait", "--family", "phases", "--nrods", "8", "--quality", "preview",
+                            "--starts", "2", "--maxeval", "150", "--resume", "--out", b, NULL};
+    run(&r, resume);
+    assert_int_equal(r.status, 0);
+    assert_non_null(strstr(r.err, "cut short"));
+    snprintf(pa, sizeof pa, "%s/gait.csv", a);
+    char *ta = slurp(pa), *tb = slurp(pb);
+    char *sa = without_seconds(ta), *sb = without_seconds(tb);
+    assert_string_equal(sa, sb);
+    free(ta), free(tb), free(sa), free(sb);
+    snprintf(pa, sizeof pa, "%s/gait.json", a);
+    snprintf(pb, sizeof pb, "%s/gait.json", b);
+    json_error_t je;
+    json_t *ja = json_load_file(pa, 0, &je), *jb = json_load_file(pb, 0, &je);
+    assert_non_null(ja);
+    assert_non_null(jb);
+    assert_true(json_number_value(json_object_get(ja, "best")) ==
+                json_number_value(json_object_get(jb, "best")));
+    json_int_t rep = json_integer_value(json_object_get(jb, "evaluations_replayed"));
+    print_message("resumed: %lld of %lld evaluations replayed\n", (long long)rep,
+                  (long long)json_integer_value(json_object_get(jb, "evaluations")));
+    assert_true(rep >= 40);
+    json_decref(ja);
+    json_decref(jb);
+    /* refused */
+    resume[10] = "100";
+    expect_bad(resume, "other settings", NULL);
+    args[12] = b;
+    expect_bad(args, "already holds", NULL);
+    snprintf(cmd, sizeof cmd, "rm -rf '%s' '%s'", a, b);
+    assert_int_equal(system(cmd), 0);
+    resume[10] = "150";
+    expect_bad(resume, "no gait search", NULL);
+    /* --pareto */
+    run(&r, (const char *const[]){"gait", "--family", "phases", "--nrods", "6", "--quality",
+                                  "preview", "--pareto", "3", "--starts", "1", "--maxeval", "40",
+                                  "--out", a, NULL});
+    assert_int_equal(r.status, 0);
+    snprintf(pa, sizeof pa, "%s/gait.csv", a);
+    char *all = slurp(pa);
+    assert_non_null(all);
+    double ev[400][2];
+    int ne = 0;
+    for (char *q = strchr(all, '\n'); q && q[1] && ne < 400; q = strchr(q + 1, '\n')) {
+        double e, u;
+        assert_int_equal(sscanf(q + 1, "%*d,%*d,%*g,%*g,%lg,%lg", &e, &u), 2);
+        ev[ne][0] = e;
+        ev[ne++][1] = fabs(u);
+    }
+    free(all);
+    snprintf(pa, sizeof pa, "%s/pareto.csv", a);
+    f = fopen(pa, "r");
+    assert_non_null(f);
+    char line[512], first_file[128] = "";
+    double first_eta = 0.0, emax = 0.0, umax = 0.0;
+    int members = 0;
+    assert_non_null(fgets(line, sizeof line, f));
+    while (fgets(line, sizeof line, f)) {
+        double e, u, w;
+        int k;
+        char file[128];
+        assert_int_equal(sscanf(line, "%lg,%lg,%lg,%d,%127s", &e, &u, &w, &k, file), 5);
+        for (int i = 0; i < ne; i++)
+            assert_false(ev[i][0] > e && ev[i][1] > u);
+        emax = fmax(emax, e);
+        umax = fmax(umax, u);
+        if (!members++) {
+            first_eta = e;
+            snprintf(first_file, sizeof first_file, "%s", file);
+        }
+    }
+    fclose(f);
+    double e_all = 0.0, u_all = 0.0;
+    for (int i = 0; i < ne; i++) {
+        e_all = fmax(e_all, ev[i][0]);
+        u_all = fmax(u_all, ev[i][1]);
+    }
+    print_message("pareto: %d members of %d evaluated\n", members, ne);
+    assert_true(members >= 2);
+    assert_true(emax == e_all && umax == u_all);
+    snprintf(pa, sizeof pa, "%s/gait.json", a);
+    ja = json_load_file(pa, 0, &je);
+    assert_non_null(ja);
+    assert_true(emax >= json_number_value(json_object_get(ja, "sine_eta_max")) * (1 - 1e-12));
+    json_decref(ja);
+    snprintf(pa, sizeof pa, "%s/%s", a, first_file);
+    run(&r, (const char *const[]){"run", "--nrods", "6", "--quality", "preview", "--sliding", pa,
+                                  "--format", "json", NULL});
+    assert_int_equal(r.status, 0);
+    json_t *sj = json_loads(r.out, 0, &je);
+    assert_non_null(sj);
+    ASSERT_REL(json_number_value(json_object_get(sj, "eta")), first_eta, 1e-6);
+    json_decref(sj);
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", a);
+    assert_int_equal(system(cmd), 0);
 }
 
 /* A full disk (issue 13, items 4 and 6): on a small tmpfs, a run whose
@@ -1243,6 +1412,7 @@ int main(void)
         cmocka_unit_test(test_body_defaults_and_notes),
         cmocka_unit_test(test_vtk_output),
         cmocka_unit_test(test_gait),
+        cmocka_unit_test(test_gait_resume_and_pareto),
         cmocka_unit_test(test_help_and_version),
         cmocka_unit_test(test_render_bad_input),
         cmocka_unit_test(test_render_small_frame),

@@ -12,6 +12,11 @@
  *   the rows can only fall short of it, by less than 1e-3 here).
  * - The objective is the period's: eta, |dtheta|; any phases of a sine keep
  *   the half-period mirror and do not turn (1e-12), an even harmonic does.
+ * - The family interfaces (every interface its own peak, phase and
+ *   harmonics): its count 2 K_h (N - 1) - 1; the sine wave as its member
+ *   from bac_gait_bounds (every family's start) is the sine law again
+ *   (1e-12), at K_h = 1 and 2; a peak r_n is that interface's max |L_n|
+ *   (r_n A, the 256 rows short of it by less than 1e-3), the others keep A.
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -120,12 +125,64 @@ static void test_objectives(void **state)
     bac_period_free(&p);
 }
 
+static void test_interfaces(void **state)
+{
+    (void)state;
+    bac_scene s = scene8();
+    bac_err err;
+    bac_period sine;
+    assert_int_equal(bac_period_compute(&s, NULL, &sine, &err), BAC_OK);
+    double dphi = 2 * PI * s.nlambda / (s.nrods - 1);
+    const bac_gait fam[] = {{.family = BAC_GAIT_STEP},
+                            {.family = BAC_GAIT_PHASES},
+                            {.family = BAC_GAIT_HARMONICS, .harmonics = 3},
+                            {.family = BAC_GAIT_INTERFACES, .harmonics = 1},
+                            {.family = BAC_GAIT_INTERFACES, .harmonics = 2}};
+    const int count[] = {1, 6, 5, 13, 27};
+    for (int f = 0; f < 5; f++) {
+        assert_int_equal(bac_gait_nparams(&fam[f], 8), count[f]);
+        double lo[27], hi[27], x0[27], v;
+        bac_gait_bounds(&fam[f], 8, dphi, lo, hi, x0);
+        for (int i = 0; i < count[f]; i++)
+            assert_true(lo[i] <= x0[i] && x0[i] <= hi[i] && lo[i] < hi[i]);
+        bac_period p;
+        assert_int_equal(bac_gait_value(&fam[f], &s, x0, &v, &p, &err), BAC_OK);
+        print_message("family %d at the sine: U_swim %.15f (sine %.15f)\n", f, p.U_swim,
+                      sine.U_swim);
+        ASSERT_REL(p.U_swim, sine.U_swim, 1e-12);
+        ASSERT_REL(p.eta, sine.eta, 1e-12);
+        bac_period_free(&p);
+    }
+    bac_period_free(&sine);
+    /* a peak of its own: interface 3 at r = 0.5, with a second harmonic */
+    const bac_gait *g = &fam[4];
+    double lo[27], hi[27], x[27];
+    bac_gait_bounds(g, 8, dphi, lo, hi, x);
+    x[2] = 0.5;
+    for (int i = 13; i < 27; i += 2) {
+        x[i] = 0.4;
+        x[i + 1] = 0.3 * i;
+    }
+    bac_sliding_data tab;
+    assert_int_equal(bac_gait_table(g, &s, x, 256, &tab, &err), BAC_OK);
+    const double A = s.amplitude * s.aspect;
+    for (int n = 0; n < tab.interfaces; n++) {
+        double m = 0.0, want = n == 2 ? 0.5 * A : A;
+        for (int j = 0; j < tab.rows; j++)
+            m = fmax(m, fabs(tab.L[(size_t)j * tab.interfaces + n]));
+        assert_true(m <= want * (1 + 1e-12));
+        assert_true(m > want * (1 - 1e-3));
+    }
+    bac_gait_table_free(&tab);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_step_is_the_sine),
         cmocka_unit_test(test_members_keep_overlap),
         cmocka_unit_test(test_objectives),
+        cmocka_unit_test(test_interfaces),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -132,6 +132,18 @@ int bac_cli_error(const char *cmd, bac_status st, const char *msg);
 /* "bacillaria ARGV..." for the record (malloc'd). */
 char *bac_cli_join_args(int argc, char **argv);
 
+/* An advisory write lock (fcntl) on DIR/NAME, held until the process ends
+ * (*fd stays open), so two runs on one folder never overlap; the second is
+ * refused: "'DIR' is in use by another WHAT (pid P); nothing changed ...",
+ * exit 2. 0 or the exit status (printed). */
+int bac_cli_lock_folder(const char *cmd, const char *out, const char *name, const char *what,
+                        int *fd);
+
+/* Append data[0..len) to fd in whole (EINTR retried; fsync'd when sync):
+ * 0, or -1 with why (strerror and the bytes written); a part written is
+ * cut back off, so the file still ends where it did. */
+int bac_cli_write_whole(int fd, const char *data, size_t len, int sync, char *why, size_t cap);
+
 /* Run gnuplot -e expr script, without a shell (so folder names pass as
  * they are); returns its exit status, or -1 if it could not be started. */
 int bac_cli_gnuplot(const char *script, const char *expr);

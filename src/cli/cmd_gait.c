@@ -3,26 +3,50 @@
  * a better gait than the best travelling sine wave (MODEL.md section 11;
  * the families and objectives are src/model/gait.h).
  *
- *   bacillaria gait [scene flags] [--family step|phases|harmonics]
+ *   bacillaria gait [scene flags] [--family step|phases|harmonics|interfaces]
  *                   [--harmonics K] [--objective eta|speed|turn|pumping|epsilon]
- *                   [--starts S] [--maxeval M] [--seed S] --out DIR
+ *                   [--pareto W] [--starts S] [--maxeval M] [--seed S]
+ *                   [--resume] --out DIR
  *
  * The search is NLopt's (Debian libnlopt-dev; derivative-free: BOBYQA, or
  * COBYLA for one parameter), from S starts: the baseline mapped into the
  * family, then random members (seeded), each at most M evaluations, one
  * period each. The baseline: for eta and speed the best sine wave of
  * `optimize` (its N_lambda), else the scene's own sine; speed compares at
- * the baseline's power. Written: DIR/gait.csv (every evaluation: its
- * number, start, objective, seconds since the start), DIR/best_sliding.csv
- * (the best member as a --sliding file, t in periods, L in L_r, which
- * `run --sliding` reads back: checked here, the objective again) and
- * DIR/gait.json (family, objective, baseline, best, gain, the parameters,
- * evaluations and time). Progress on stderr.
+ * the baseline's power.
  *
- * Not yet: a checkpoint to resume from after a kill, --pareto, the family
- * of per-interface harmonics (issue 15 lists them).
+ * --pareto W: the front of |U_swim| against eta over the family. W runs
+ * (each of S starts), run k maximising w log(eta / eta_b) + (1 - w)
+ * log(|U_swim| / U_b), w = 1 - k / (W - 1) from eta alone to speed alone,
+ * eta_b and U_b the best sine waves'; the first start of each run is the
+ * best member of the run before (the eta-best sine for the first). The
+ * front is the members no other evaluated member beats in both.
+ *
+ * Written: DIR/gait_search.json (the search: settings, scene, columns; a
+ * --resume must match it), DIR/gait.csv (every evaluation as it is made:
+ * its number, start, objective, seconds since the search began, then eta
+ * and U_swim, or Q_mean and epsilon with --wall, then the parameters),
+ * DIR/best_sliding.csv (the best member as a --sliding file, t in periods,
+ * L in L_r, which `run --sliding` reads back: checked here, the objective
+ * again), DIR/gait_curves.csv (the best member's and the baseline's L_n(t)
+ * on 201 instants, for the figure), DIR/gait.json (family, objective,
+ * baseline, best, gain, the parameters, evaluations and time), the figure
+ * DIR/gait.png/.pdf (src/cli/gait_figure.c); with --pareto also
+ * DIR/pareto.csv, DIR/front/eNNNNNN.csv (every front member's sliding file),
+ * DIR/pareto_sine.csv and pareto.png/.pdf. Progress on stderr.
+ *
+ * Restart: every evaluation is appended to gait.csv as one whole line (a
+ * single write; fsync'd at most once a second: a killed process loses no
+ * written line, only a machine crash could). --resume reads the lines back
+ * and runs the same search again, answering NLopt from the record while
+ * it asks for the recorded members (bitwise: %.17g reads back exactly), so
+ * the search retraces its path at no cost and goes on computing where the
+ * record ends. A record that is not this search's is refused; a cut last
+ * line or a line that is not a record ends the record there (the rest is
+ * cut off the file, said on stderr). One search a folder: DIR/.gait.lock.
  */
 #include <errno.h>
+#include <fcntl.h>
 #include <jansson.h>
 #include <limits.h>
 #include <math.h>
@@ -31,8 +55,12 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
+#include <unistd.h>
 
 #include "cli/cli.h"
+#include "cli/gait_figure.h"
+#include "cli/sweep.h"
 #include "core/bac_clock.h"
 #include "io/output.h"
 #include "io/sliding_file.h"
@@ -40,112 +68,211 @@
 #include "model/gait.h"
 #include "model/kinds.h"
 #include "model/optimize.h"
+#include "model/sliding.h"
 
 static const double PI = 3.14159265358979323846;
 
 typedef struct {
-    int family, harmonics, objective, starts, maxeval, seed;
+    int family, harmonics, objective, pareto, starts, maxeval, seed, resume;
     const char *out;
 } gait_settings;
 
 #define S(f) offsetof(gait_settings, f)
 static const bac_opt gait_opts[] = {
     {.name = "family", .type = BAC_OPT_CHOICE, .offset = S(family),
-     .choices = "step|phases|harmonics", .def = "phases", .group = "search",
+     .choices = "step|phases|harmonics|interfaces", .def = "phases", .group = "search",
      .help = "step: the sine wave's phase step (what optimize\n"
              "searches); phases: every interface's own phase;\n"
-             "harmonics: a travelling wave of K harmonics"},
+             "harmonics: a travelling wave of K harmonics;\n"
+             "interfaces: every interface its own peak, phase\n"
+             "and K harmonics (2 K (N - 1) - 1 parameters)"},
     {.name = "harmonics", .metavar = "K", .type = BAC_OPT_INT, .offset = S(harmonics), .min = 1,
-     .max = 8, .def = "3", .help = "harmonics of the family harmonics"},
+     .max = 8, .def = "3", .help = "harmonics of the families harmonics and\ninterfaces"},
     {.name = "objective", .type = BAC_OPT_CHOICE, .offset = S(objective),
      .choices = "eta|speed|turn|pumping|epsilon", .def = "eta",
      .help = "what to maximise: eta; |U_swim| at the baseline's\n"
              "power; |dtheta|; with --wall |Q_mean| or epsilon"},
+    {.name = "pareto", .metavar = "W", .type = BAC_OPT_INT, .offset = S(pareto), .min = 0,
+     .max = 101, .def = "0",
+     .help = "the front of |U_swim| against eta instead: W runs\n"
+             "from eta alone to speed alone (W >= 2; 0: off)"},
     {.name = "starts", .metavar = "S", .type = BAC_OPT_INT, .offset = S(starts), .min = 1,
-     .max = 100, .def = "3", .help = "starts: the baseline, then random members"},
+     .max = 100, .def = "3", .help = "starts (a run): the baseline, then random members"},
     {.name = "maxeval", .metavar = "M", .type = BAC_OPT_INT, .offset = S(maxeval), .min = 2,
      .max = 100000, .def = "200", .help = "evaluations (periods) a start at most"},
     {.name = "seed", .metavar = "S", .type = BAC_OPT_INT, .offset = S(seed), .min = 0,
      .max = 1000000000, .def = "1", .help = "the random starts' seed"},
-    {.name = "out", .metavar = "DIR", .type = BAC_OPT_STR, .offset = S(out), .group = "flags",
-     .help = "where gait.csv, gait.json and best_sliding.csv go;\nrequired"},
+    {.name = "resume", .type = BAC_OPT_FLAG, .offset = S(resume), .group = "flags",
+     .help = "go on with the search in DIR after a kill"},
+    {.name = "out", .metavar = "DIR", .type = BAC_OPT_STR, .offset = S(out),
+     .help = "where the search's files go; required"},
     {.name = "help", .type = BAC_OPT_HELP},
     {0}};
 #undef S
 
 static const bac_cli_cmd gait_cmd = {
     .name = "gait",
-    .usage = "usage: bacillaria gait [scene flags] [--family step|phases|harmonics] "
-             "[--objective O] --out DIR\n\n"
+    .usage = "usage: bacillaria gait [scene flags] [--family F] [--objective O | --pareto W] "
+             "[--resume] --out DIR\n\n"
              "Search a family of sliding laws for a better gait than the best sine wave\n"
              "(NLopt, derivative-free, several starts), one period an evaluation; the best\n"
-             "as DIR/best_sliding.csv for run --sliding, the history in DIR/gait.csv.\n",
+             "as DIR/best_sliding.csv for run --sliding, the history in DIR/gait.csv\n"
+             "(--resume goes on from it after a kill).\n",
     .scene = BAC_CLI_SCENE_UNLISTED,
     .opts = gait_opts};
 
-/* One search's state, for the objective callback. */
+/* One evaluation: its run, objective, seconds and two of the period's
+ * numbers (eta and U_swim; Q_mean and epsilon for --wall); its parameters
+ * are row i of the search's X. */
+typedef struct {
+    int start;
+    double obj, secs, a, b;
+} record;
+
 typedef struct {
     bac_gait g;
     bac_scene scene;
-    FILE *csv;
-    int evals, total, start;
-    double t0, best;
-    double *xbest;
-    int n;
+    int n, wall;
+    double w, eta_ref, u_ref; /* --pareto: the run's weight, the references */
+    int fd;
+    char cpath[PATH_MAX + 32];
+    double t0, soff, synced;
+    record *R; /* every evaluation so far, replayed ones first */
+    double *X;
+    long nrec, cap;
+    long nreplay; /* records read back; R[pos..nreplay) still to be met */
+    long pos;
+    off_t *ends;  /* byte offset in gait.csv where record i ends */
+    off_t header_end;
+    int start, total;
+    long ibest, irun; /* the best so far, and the best of this run */
+    nlopt_opt opt;
     bac_status st;
-    bac_err err;
+    char msg[PATH_MAX + 320];
 } search;
+
+static double *xrow(const search *s, long i) { return s->X + (size_t)i * (size_t)s->n; }
+
+static double scalarised(const search *s, double eta, double u)
+{
+    return s->w * log(fmax(eta, 1e-300) / s->eta_ref) +
+           (1 - s->w) * log(fmax(fabs(u), 1e-300) / s->u_ref);
+}
+
+static int grow(search *s)
+{
+    if (s->nrec < s->cap)
+        return 0;
+    long cap = s->cap ? 2 * s->cap : 1024;
+    record *R = realloc(s->R, (size_t)cap * sizeof *R);
+    if (R)
+        s->R = R;
+    double *X = realloc(s->X, (size_t)cap * (size_t)(s->n ? s->n : 1) * sizeof *X);
+    if (X)
+        s->X = X;
+    off_t *E = realloc(s->ends, (size_t)cap * sizeof *E);
+    if (E)
+        s->ends = E;
+    if (!R || !X || !E)
+        return -1;
+    s->cap = cap;
+    return 0;
+}
+
+static void note_best(search *s, long i)
+{
+    if (s->ibest < 0 || s->R[i].obj > s->R[s->ibest].obj)
+        s->ibest = i;
+    if (s->irun < 0 || s->R[i].obj > s->R[s->irun].obj)
+        s->irun = i;
+}
+
+static double fail(search *s, bac_status st)
+{
+    s->st = st;
+    nlopt_force_stop(s->opt);
+    return -HUGE_VAL;
+}
 
 static double objective(unsigned n, const double *x, double *grad, void *data)
 {
     (void)grad;
     search *s = data;
-    double v = 0.0;
-    bac_err err;
-    bac_status st = bac_gait_value(&s->g, &s->scene, x, &v, NULL, &err);
-    if (st) {
-        s->st = st;
-        s->err = err;
+    if (s->st)
         return -HUGE_VAL;
+    if (s->pos < s->nreplay) { /* the record answers, while it is this path */
+        const record *r = &s->R[s->pos];
+        if (r->start == s->start && !memcmp(xrow(s, s->pos), x, n * sizeof *x)) {
+            note_best(s, s->pos);
+            return s->R[s->pos++].obj;
+        }
+        off_t at = s->pos ? s->ends[s->pos - 1] : s->header_end;
+        fprintf(stderr,
+                "bacillaria gait: resume: evaluation %ld is not the one recorded (another "
+                "build?): the record is cut there (%ld lines) and the search goes on\n",
+                s->pos + 1, s->nreplay - s->pos);
+        if (ftruncate(s->fd, at) != 0) {
+            snprintf(s->msg, sizeof s->msg, "output: cannot cut '%s': %s", s->cpath,
+                     strerror(errno));
+            return fail(s, BAC_EIO);
+        }
+        s->nreplay = s->nrec = s->pos;
     }
-    s->evals++;
-    double el = bac_clock_seconds() - s->t0;
-    fprintf(s->csv, "%d,%d,%.17g,%.3f\n", s->evals, s->start, v, el);
-    if (v > s->best) {
-        s->best = v;
-        memcpy(s->xbest, x, n * sizeof *x);
+    bac_err err;
+    double v = 0.0;
+    bac_period p;
+    bac_status st = bac_gait_value(&s->g, &s->scene, x, &v, &p, &err);
+    if (st) {
+        snprintf(s->msg, sizeof s->msg, "%s", err.msg);
+        return fail(s, st);
     }
+    double a = s->wall ? p.Q_mean : p.eta, b = s->wall ? p.epsilon : p.U_swim;
+    bac_period_free(&p);
+    if (s->w >= 0)
+        v = scalarised(s, a, b);
+    if (grow(s)) {
+        snprintf(s->msg, sizeof s->msg, "out of memory for the search's record");
+        return fail(s, BAC_ENOMEM);
+    }
+    double now = bac_clock_seconds(), el = s->soff + (now - s->t0);
+    long i = s->nrec++;
+    s->R[i] = (record){.start = s->start, .obj = v, .secs = el, .a = a, .b = b};
+    memcpy(xrow(s, i), x, n * sizeof *x);
+    char *line = NULL;
+    size_t len = 0;
+    FILE *f = open_memstream(&line, &len);
+    if (!f) {
+        snprintf(s->msg, sizeof s->msg, "out of memory for a line of gait.csv");
+        return fail(s, BAC_ENOMEM);
+    }
+    fprintf(f, "%ld,%d,%.17g,%.3f,%.17g,%.17g", i + 1, s->start, v, el, a, b);
+    for (unsigned k = 0; k < n; k++)
+        fprintf(f, ",%.17g", x[k]);
+    fprintf(f, "\n");
+    fclose(f);
+    char why[256];
+    int sync = now - s->synced > 1.0;
+    int bad = bac_cli_write_whole(s->fd, line, len, sync, why, sizeof why);
+    free(line);
+    if (bad) {
+        snprintf(s->msg, sizeof s->msg, "output: cannot append to '%s': %s", s->cpath, why);
+        return fail(s, BAC_EIO);
+    }
+    if (sync)
+        s->synced = now;
+    s->ends[i] = lseek(s->fd, 0, SEEK_END);
+    s->pos = s->nrec;
+    note_best(s, i);
     char tail[96];
-    snprintf(tail, sizeof tail, "best %.6g, %.0f s", s->best, el);
-    bac_cli_progress(s->evals, s->total, "evaluations", tail);
+    snprintf(tail, sizeof tail, "best %.6g, %.0f s", s->R[s->ibest].obj, el);
+    bac_cli_progress((int)s->nrec, s->total, "evaluations", tail);
     return v;
 }
 
-/* The family's bounds and the baseline (a sine of phase step dphi) in it. */
-static void bounds(const bac_gait *g, int n, double dphi, double *lo, double *hi, double *x0)
-{
-    for (int i = 0; i < n; i++) {
-        lo[i] = -2 * PI;
-        hi[i] = 2 * PI;
-        x0[i] = g->family == BAC_GAIT_PHASES ? (i + 1) * dphi : dphi;
-    }
-    if (g->family == BAC_GAIT_HARMONICS)
-        for (int k = 2; k <= g->harmonics; k++) {
-            lo[2 * k - 3] = -1.0; /* relative amplitude */
-            hi[2 * k - 3] = 1.0;
-            x0[2 * k - 3] = 0.0;
-            lo[2 * k - 2] = -PI; /* phase */
-            hi[2 * k - 2] = PI;
-            x0[2 * k - 2] = 0.0;
-        }
-    for (int i = 0; i < n; i++) /* a start inside the bounds */
-        x0[i] = fmin(hi[i], fmax(lo[i], x0[i]));
-}
-
-/* DIR/best_sliding.csv: the member as sliding data, L in L_r, the closing
- * row at t = 1 (the reader's rule). */
-static bac_status write_sliding(const char *dir, const bac_sliding_data *tab, double Lr,
-                                bac_err *err)
+/* DIR/NAME: the member as sliding data, L in L_r, the closing row at t = 1
+ * (the reader's rule). */
+static bac_status write_sliding(const char *dir, const char *name, const bac_sliding_data *tab,
+                                double Lr, bac_err *err)
 {
     char *buf = NULL;
     size_t size = 0;
@@ -164,37 +291,425 @@ static bac_status write_sliding(const char *dir, const bac_sliding_data *tab, do
         fprintf(f, "\n");
     }
     fclose(f);
-    bac_status st = bac_out_write_atomic(dir, "best_sliding.csv", buf, size, err);
+    bac_status st = bac_out_write_atomic(dir, name, buf, size, err);
     free(buf);
     return st;
 }
 
-/* The baseline: the best sine of optimize for eta and speed, else the
- * scene's own; its phase step, value and power. */
-static int baseline(const char *cmd, const bac_gait *g, const bac_scene *sc, double *dphi,
-                    double *value, double *power, double *nl)
+/* The member x of g as sliding data in DIR/NAME. */
+static bac_status write_member(const bac_gait *g, const bac_scene *sc, const double *x,
+                               const char *dir, const char *name, bac_err *err)
+{
+    bac_sliding_data tab;
+    bac_status st = bac_gait_table(g, sc, x, 0, &tab, err);
+    if (!st)
+        st = write_sliding(dir, name, &tab, sc->aspect, err);
+    bac_gait_table_free(&tab);
+    return st;
+}
+
+/* DIR/gait_curves.csv: L_n(t) / L_r of the best member (the law table the
+ * solver reads, trigonometric interpolation) and of the baseline sine, 201
+ * instants an interface, a blank line between interfaces (gnuplot's grid
+ * blocks). */
+static bac_status write_curves(const bac_gait *g, const bac_scene *sc, const double *x,
+                               double dphi, const char *dir, bac_err *err)
+{
+    bac_sliding_data tab;
+    bac_status st = bac_gait_table(g, sc, x, 0, &tab, err);
+    if (st)
+        return st;
+    bac_scene tsc = *sc, ssc = *sc;
+    tsc.sliding_table = &tab;
+    tsc.sliding_law = bac_sliding_kind_find("table");
+    ssc.sliding_law = bac_sliding_kind_find("wave");
+    ssc.nlambda = dphi * (sc->nrods - 1) / (2 * PI);
+    bac_waveform_parse("1:1:0", &ssc.waveform, err);
+    bac_sliding lb = {0}, ls = {0};
+    const int I = sc->nrods - 1;
+    double *L = malloc(2 * (size_t)I * sizeof *L);
+    char *buf = NULL;
+    size_t size = 0;
+    FILE *f = NULL;
+    if (!L || !(f = open_memstream(&buf, &size)))
+        st = bac_fail(err, BAC_ENOMEM, "gait: out of memory for the curves");
+    if (!st && !(st = bac_sliding_init(&lb, &tsc, err)) && !(st = bac_sliding_init(&ls, &ssc, err))) {
+        fprintf(f, "t,interface,L_best,L_baseline\n");
+        double *Lb = L, *Ls = L + I;
+        for (int n = 0; n < I; n++) {
+            if (n)
+                fprintf(f, "\n");
+            for (int j = 0; j <= 200; j++) {
+                double t = j / 200.0;
+                bac_sliding_eval(&lb, t, Lb, NULL);
+                bac_sliding_eval(&ls, t, Ls, NULL);
+                fprintf(f, "%.4f,%d,%.10g,%.10g\n", t, n + 1, Lb[n] / sc->aspect,
+                        Ls[n] / sc->aspect);
+            }
+        }
+    }
+    if (f)
+        fclose(f);
+    if (!st)
+        st = bac_out_write_atomic(dir, "gait_curves.csv", buf, size, err);
+    free(buf);
+    free(L);
+    bac_sliding_free(&lb);
+    bac_sliding_free(&ls);
+    bac_gait_table_free(&tab);
+    return st;
+}
+
+/* The baselines: the best sine of optimize for eta and speed (--pareto:
+ * both), else the scene's own; the phase step, value and power of the one
+ * the search starts from. */
+typedef struct {
+    double dphi, value, power, nlambda;
+    double eta_max, nl_eta, speed_max, nl_speed; /* --pareto */
+} base_line;
+
+static int baseline(const char *cmd, const bac_gait *g, const bac_scene *sc, int pareto,
+                    base_line *bl)
 {
     bac_err err;
     bac_status st;
     bac_scene b = *sc;
-    if (g->objective == BAC_GAIT_ETA || g->objective == BAC_GAIT_SPEED) {
+    if (pareto || g->objective == BAC_GAIT_ETA || g->objective == BAC_GAIT_SPEED) {
         bac_optimize_opts oo;
         bac_optimize_opts_default(&oo);
+        if (pareto)
+            oo.speed = 1;
         bac_optimum o;
         if ((st = bac_optimize(sc, &oo, &o, &err)))
             return bac_cli_error(cmd, st, err.msg);
-        b.nlambda = g->objective == BAC_GAIT_ETA ? o.nlambda_eta_max : o.nlambda_speed_max;
+        b.nlambda = g->objective == BAC_GAIT_SPEED ? o.nlambda_speed_max : o.nlambda_eta_max;
+        bl->eta_max = o.eta_max;
+        bl->nl_eta = o.nlambda_eta_max;
+        bl->speed_max = fabs(o.U_swim_at_speed_max);
+        bl->nl_speed = o.nlambda_speed_max;
     }
-    *nl = b.nlambda;
-    *dphi = 2 * PI * b.nlambda / (sc->nrods - 1);
+    bl->nlambda = b.nlambda;
+    bl->dphi = 2 * PI * b.nlambda / (sc->nrods - 1);
     bac_gait step = *g;
     step.family = BAC_GAIT_STEP;
     bac_period p;
-    if ((st = bac_gait_value(&step, &b, dphi, value, &p, &err)))
+    if ((st = bac_gait_value(&step, &b, &bl->dphi, &bl->value, &p, &err)))
         return bac_cli_error(cmd, st, err.msg);
-    *power = p.P_swim;
+    bl->power = p.P_swim;
     bac_period_free(&p);
     return BAC_EXIT_OK;
+}
+
+/* gait_search.json: what makes this search this search. */
+static char *search_record(const gait_settings *gs, const bac_scene *sc, const char *header)
+{
+    char fw[16], ow[16];
+    json_t *o = json_object();
+    json_object_set_new(o, "program", json_string("bacillaria gait"));
+    json_object_set_new(o, "family",
+                        json_string(bac_choice_word(gait_opts[0].choices, gs->family, fw, sizeof fw)));
+    json_object_set_new(o, "harmonics", json_integer(gs->harmonics));
+    json_object_set_new(o, "objective", gs->pareto ? json_string("pareto")
+                                                   : json_string(bac_choice_word(
+                                                         gait_opts[2].choices, gs->objective, ow,
+                                                         sizeof ow)));
+    json_object_set_new(o, "pareto", json_integer(gs->pareto));
+    json_object_set_new(o, "starts", json_integer(gs->starts));
+    json_object_set_new(o, "maxeval", json_integer(gs->maxeval));
+    json_object_set_new(o, "seed", json_integer(gs->seed));
+    json_object_set_new(o, "columns", json_string(header));
+    json_object_set_new(o, "scene", bac_sweep_scene_record(sc, 0, 0));
+    char *t = json_dumps(o, JSON_INDENT(2) | JSON_SORT_KEYS | JSON_REAL_PRECISION(17));
+    json_decref(o);
+    return t;
+}
+
+/* --resume: the records of gait.csv (text, its header known), as far as
+ * they are whole, valid and in order; the rest is cut off the file. */
+static int read_records(const char *cmd, search *s, const char *text, size_t len,
+                        const char *header, int runs)
+{
+    size_t hl = strlen(header);
+    if (len < hl + 1 || memcmp(text, header, hl) || text[hl] != '\n') {
+        char msg[PATH_MAX + 96];
+        snprintf(msg, sizeof msg, "--resume: '%s' does not begin with this search's header",
+                 s->cpath);
+        return bac_cli_error(cmd, BAC_EINPUT, msg);
+    }
+    size_t at = hl + 1;
+    s->header_end = (off_t)at;
+    long line = 1;
+    const char *why = NULL;
+    while (at < len) {
+        const char *nl = memchr(text + at, '\n', len - at);
+        line++;
+        if (!nl) {
+            why = "cut short (no newline)";
+            break;
+        }
+        if (grow(s)) {
+            return bac_cli_error(cmd, BAC_ENOMEM, "out of memory for the search's record");
+        }
+        char *end;
+        const char *p = text + at;
+        long e = strtol(p, &end, 10);
+        record r = {0};
+        int ok = end != p && *end == ',' && e == s->nrec + 1;
+        if (ok) {
+            p = end + 1;
+            long st = strtol(p, &end, 10);
+            ok = end != p && *end == ',' && st >= 0 && st < runs &&
+                 (s->nrec == 0 || st >= s->R[s->nrec - 1].start);
+            r.start = (int)st;
+        }
+        double *dst[4] = {&r.obj, &r.secs, &r.a, &r.b};
+        for (int k = 0; ok && k < 4 + s->n; k++) {
+            p = end + 1;
+            double v = strtod(p, &end);
+            ok = end != p && isfinite(v) && (*end == ',' || (*end == '\n' && k == 3 + s->n));
+            if (k < 4)
+                *dst[k] = v;
+            else
+                xrow(s, s->nrec)[k - 4] = v;
+        }
+        ok = ok && end == nl;
+        if (!ok) {
+            why = "a line that is not a record";
+            break;
+        }
+        s->R[s->nrec] = r;
+        at = (size_t)(nl - text) + 1;
+        s->ends[s->nrec++] = (off_t)at;
+    }
+    if (why) {
+        long lines = 0; /* whole lines after the bad one */
+        for (size_t k = at; k < len; k++)
+            lines += text[k] == '\n';
+        if (lines > 1)
+            fprintf(stderr,
+                    "bacillaria gait: resume: line %ld of %s is %s: it and the %ld lines after "
+                    "it are cut off\n",
+                    line, s->cpath, why, lines - 1);
+        else
+            fprintf(stderr, "bacillaria gait: resume: line %ld of %s is %s: it is cut off\n",
+                    line, s->cpath, why);
+        if (truncate(s->cpath, (off_t)at) != 0) {
+            char msg[PATH_MAX + 96];
+            snprintf(msg, sizeof msg, "output: cannot cut '%s': %s", s->cpath, strerror(errno));
+            return bac_cli_error(cmd, BAC_EINPUT, msg);
+        }
+    }
+    s->nreplay = s->nrec;
+    s->soff = s->nrec ? s->R[s->nrec - 1].secs : 0.0;
+    return BAC_EXIT_OK;
+}
+
+/* The folder: its lock, its record (new, or the same for --resume), the
+ * CSV opened for appending (records read back for --resume). */
+static int open_search(const char *cmd, const gait_settings *gs, search *s, const char *header,
+                       int runs, int *lock)
+{
+    int status = bac_cli_lock_folder(cmd, gs->out, ".gait.lock", "gait search", lock);
+    if (status)
+        return status;
+    char mpath[PATH_MAX + 32], msg[PATH_MAX + 160];
+    snprintf(mpath, sizeof mpath, "%s/gait_search.json", gs->out);
+    snprintf(s->cpath, sizeof s->cpath, "%s/gait.csv", gs->out);
+    char *now = search_record(gs, &s->scene, header);
+    size_t hlen = 0, clen = 0;
+    char *have = bac_sweep_read_all(mpath, &hlen);
+    char *csv = bac_sweep_read_all(s->cpath, &clen);
+    msg[0] = '\0';
+    if (!now)
+        status = bac_cli_error(cmd, BAC_ENOMEM, "out of memory");
+    else if (gs->resume && !have)
+        snprintf(msg, sizeof msg, "--resume: no gait search in '%s' (no gait_search.json)",
+                 gs->out);
+    else if (gs->resume && strcmp(have, now) != 0)
+        snprintf(msg, sizeof msg,
+                 "--resume: '%s' was made with other settings or another scene; nothing "
+                 "changed",
+                 mpath);
+    else if (!gs->resume && (have || csv))
+        snprintf(msg, sizeof msg,
+                 "'%s' already holds a gait search (use --resume, or another folder); nothing "
+                 "changed",
+                 gs->out);
+    if (msg[0])
+        status = bac_cli_error(cmd, BAC_EINPUT, msg);
+    bac_err err;
+    if (!status && !gs->resume &&
+        bac_out_write_atomic(gs->out, "gait_search.json", now, strlen(now), &err))
+        status = bac_cli_error(cmd, BAC_EINPUT, err.msg);
+    if (!status && gs->resume && csv)
+        status = read_records(cmd, s, csv, clen, header, runs);
+    free(now);
+    free(have);
+    if (!status) {
+        s->fd = open(s->cpath, O_WRONLY | O_CREAT | O_APPEND, 0666);
+        if (s->fd < 0) {
+            snprintf(msg, sizeof msg, "output: cannot write '%s': %s", s->cpath,
+                     strerror(errno));
+            status = bac_cli_error(cmd, BAC_EINPUT, msg);
+        } else if (!(gs->resume && csv)) {
+            char line[1024], why[256];
+            int n = snprintf(line, sizeof line, "%s\n", header);
+            if (bac_cli_write_whole(s->fd, line, (size_t)n, 1, why, sizeof why)) {
+                snprintf(s->msg, sizeof s->msg, "output: cannot write '%s': %s", s->cpath, why);
+                status = bac_cli_error(cmd, BAC_EINPUT, s->msg);
+            }
+            s->header_end = (off_t)n;
+        }
+    }
+    free(csv);
+    return status;
+}
+
+/* The front: members no other evaluated member beats in both eta (a) and
+ * |U_swim| (b), by eta ascending. idx gets their indices; their count. */
+static const search *sort_ctx; /* qsort has no context argument */
+static int by_eta(const void *pa, const void *pb) /* eta descending, then speed */
+{
+    const record *a = &sort_ctx->R[*(const long *)pa], *b = &sort_ctx->R[*(const long *)pb];
+    if (a->a != b->a)
+        return a->a < b->a ? 1 : -1;
+    return fabs(a->b) < fabs(b->b) ? 1 : fabs(a->b) > fabs(b->b) ? -1 : 0;
+}
+
+static long front(const search *s, long *idx)
+{
+    long *all = malloc((size_t)(s->nrec ? s->nrec : 1) * sizeof *all);
+    if (!all)
+        return -1;
+    for (long i = 0; i < s->nrec; i++)
+        all[i] = i;
+    sort_ctx = s;
+    qsort(all, (size_t)s->nrec, sizeof *all, by_eta); /* eta descending */
+    long m = 0;
+    double umax = -1.0;
+    for (long k = 0; k < s->nrec; k++) { /* on the front: faster than every more efficient one */
+        double u = fabs(s->R[all[k]].b);
+        if (u > umax) {
+            idx[m++] = all[k];
+            umax = u;
+        }
+    }
+    free(all);
+    for (long k = 0; k < m / 2; k++) { /* eta ascending */
+        long t = idx[k];
+        idx[k] = idx[m - 1 - k];
+        idx[m - 1 - k] = t;
+    }
+    return m;
+}
+
+/* The pareto files: pareto.csv, front/eNNNNNN.csv, pareto_sine.csv. */
+static int write_pareto(const char *cmd, const search *s, int W, int S, long *nfront)
+{
+    bac_err err;
+    long *idx = malloc((size_t)(s->nrec ? s->nrec : 1) * sizeof *idx);
+    long m = idx ? front(s, idx) : -1;
+    if (m < 0) {
+        free(idx);
+        return bac_cli_error(cmd, BAC_ENOMEM, "out of memory for the front");
+    }
+    *nfront = m;
+    const char *out = s->cpath; /* DIR/gait.csv */
+    char dir[PATH_MAX + 16], fdir[PATH_MAX + 32];
+    snprintf(dir, sizeof dir, "%.*s", (int)(strrchr(out, '/') - out), out);
+    snprintf(fdir, sizeof fdir, "%s/front", dir);
+    bac_status st = bac_out_prepare_dir(fdir, &err);
+    char *buf = NULL;
+    size_t size = 0;
+    FILE *f = st ? NULL : open_memstream(&buf, &size);
+    if (!st && !f)
+        st = bac_fail(&err, BAC_ENOMEM, "out of memory for pareto.csv");
+    if (f)
+        fprintf(f, "eta,speed,weight,evaluation,sliding_file\n");
+    for (long k = 0; !st && k < m; k++) {
+        const record *r = &s->R[idx[k]];
+        int run = r->start / S;
+        double w = W > 1 ? 1.0 - (double)run / (W - 1) : 1.0;
+        char name[32];
+        snprintf(name, sizeof name, "e%06ld.csv", idx[k] + 1);
+        fprintf(f, "%.17g,%.17g,%.4f,%ld,front/%s\n", r->a, fabs(r->b), w, idx[k] + 1, name);
+        st = write_member(&s->g, &s->scene, xrow(s, idx[k]), fdir, name, &err);
+    }
+    if (f)
+        fclose(f);
+    if (!st)
+        st = bac_out_write_atomic(dir, "pareto.csv", buf, size, &err);
+    free(buf);
+    free(idx);
+    if (st)
+        return bac_cli_error(cmd, st, err.msg);
+    /* the sine waves over optimize's N_lambda range, for comparison */
+    bac_optimize_opts oo;
+    bac_optimize_opts_default(&oo);
+    buf = NULL;
+    f = open_memstream(&buf, &size);
+    if (!f)
+        return bac_cli_error(cmd, BAC_ENOMEM, "out of memory for pareto_sine.csv");
+    fprintf(f, "nlambda,eta,speed\n");
+    bac_gait step = s->g;
+    step.family = BAC_GAIT_STEP;
+    for (int k = 0; k <= 60 && !st; k++) {
+        double nl = oo.lo + (oo.hi - oo.lo) * k / 60.0, dphi = 2 * PI * nl / (s->scene.nrods - 1),
+               v;
+        bac_period p;
+        if (!(st = bac_gait_value(&step, &s->scene, &dphi, &v, &p, &err))) {
+            fprintf(f, "%.4f,%.10g,%.10g\n", nl, p.eta, fabs(p.U_swim));
+            bac_period_free(&p);
+        }
+    }
+    fclose(f);
+    if (!st)
+        st = bac_out_write_atomic(dir, "pareto_sine.csv", buf, size, &err);
+    free(buf);
+    return st ? bac_cli_error(cmd, st, err.msg) : BAC_EXIT_OK;
+}
+
+/* The search itself: every run and start, NLopt asking, the record
+ * answering while it can. */
+static void run_search(search *s, const gait_settings *gs, const double *lo, const double *hi,
+                       const double *x0)
+{
+    const int W = gs->pareto ? gs->pareto : 1;
+    double *x = calloc((size_t)(s->n ? s->n : 1), sizeof *x);
+    double *warm = calloc((size_t)(s->n ? s->n : 1), sizeof *warm);
+    if (!x || !warm) {
+        s->st = BAC_ENOMEM;
+        snprintf(s->msg, sizeof s->msg, "out of memory");
+        free(x);
+        free(warm);
+        return;
+    }
+    memcpy(warm, x0, (size_t)s->n * sizeof *warm);
+    srand((unsigned)gs->seed);
+    for (int k = 0; k < W && !s->st; k++) {
+        s->w = gs->pareto ? 1.0 - (double)k / (W - 1) : -1.0;
+        s->irun = -1;
+        s->ibest = gs->pareto ? -1 : s->ibest; /* --pareto: a run's own best */
+        for (int j = 0; j < gs->starts && !s->st; j++) {
+            for (int i = 0; i < s->n; i++)
+                x[i] = j == 0 ? warm[i] : lo[i] + (hi[i] - lo[i]) * rand() / (double)RAND_MAX;
+            s->start = k * gs->starts + j;
+            s->opt = nlopt_create(s->n >= 2 ? NLOPT_LN_BOBYQA : NLOPT_LN_COBYLA, (unsigned)s->n);
+            nlopt_set_lower_bounds(s->opt, lo);
+            nlopt_set_upper_bounds(s->opt, hi);
+            nlopt_set_max_objective(s->opt, objective, s);
+            nlopt_set_maxeval(s->opt, gs->maxeval);
+            nlopt_set_xtol_abs1(s->opt, 1e-4);
+            double fx;
+            nlopt_optimize(s->opt, x, &fx);
+            nlopt_destroy(s->opt);
+            s->opt = NULL;
+        }
+        if (s->irun >= 0) /* the next weight starts from this one's best */
+            memcpy(warm, xrow(s, s->irun), (size_t)s->n * sizeof *warm);
+    }
+    free(x);
+    free(warm);
 }
 
 int bac_cmd_gait(int argc, char **argv)
@@ -215,7 +730,13 @@ int bac_cmd_gait(int argc, char **argv)
     if (!bac_body_kind_uses(bac_scene_body_kind(&scene), "sliding-law"))
         return bac_cli_error(cmd, BAC_EINPUT, "gait: the body has no sliding law (the colony)");
     int wallobj = gs.objective == BAC_GAIT_PUMPING || gs.objective == BAC_GAIT_EPSILON;
-    if (wallobj != scene.wall)
+    if (gs.pareto == 1)
+        return bac_cli_error(cmd, BAC_EINPUT, "--pareto 1: a front needs 2 runs or more (W >= 2)");
+    if (gs.pareto && scene.wall)
+        return bac_cli_error(cmd, BAC_EINPUT,
+                             "--pareto is the front of speed against eta, the free colony's: "
+                             "drop --wall");
+    if (!gs.pareto && wallobj != scene.wall)
         return bac_cli_error(cmd, BAC_EINPUT,
                              wallobj ? "--objective pumping and epsilon are the anchored "
                                        "colony's: add --wall"
@@ -224,65 +745,72 @@ int bac_cmd_gait(int argc, char **argv)
     if (bac_out_prepare_dir(gs.out, &err))
         return bac_cli_error(cmd, BAC_EINPUT, err.msg);
     search s = {.g = {.family = gs.family, .harmonics = gs.harmonics,
-                      .objective = gs.objective},
-                .scene = scene, .best = -HUGE_VAL, .st = BAC_OK};
+                      .objective = gs.pareto ? BAC_GAIT_ETA : gs.objective},
+                .scene = scene, .wall = scene.wall, .w = -1.0, .fd = -1, .ibest = -1,
+                .irun = -1, .st = BAC_OK};
     s.n = bac_gait_nparams(&s.g, scene.nrods);
-    double dphi = 0.0, base = 0.0, power = 0.0, nl = 0.0;
-    if ((status = baseline(cmd, &s.g, &scene, &dphi, &base, &power, &nl)))
+    if (s.n < 1)
+        return bac_cli_error(cmd, BAC_EINPUT, "gait: the family has no parameters for this N");
+    const int W = gs.pareto ? gs.pareto : 1, runs = W * gs.starts;
+    char header[1024];
+    int hl = snprintf(header, sizeof header, "evaluation,start,objective,seconds,%s",
+                      scene.wall ? "Q_mean,epsilon" : "eta,U_swim");
+    for (int i = 0; i < s.n && hl < (int)sizeof header - 8; i++)
+        hl += snprintf(header + hl, sizeof header - (size_t)hl, ",x%d", i + 1);
+    if (hl >= (int)sizeof header - 8)
+        return bac_cli_error(cmd, BAC_EINPUT, "gait: too many parameters for gait.csv's header");
+    int lock = -1;
+    if ((status = open_search(cmd, &gs, &s, header, runs, &lock))) {
+        free(s.R), free(s.X), free(s.ends);
         return status;
-    s.g.p_ref = power;
-    double *mem = calloc(4 * (size_t)(s.n > 0 ? s.n : 1), sizeof *mem);
+    }
+    base_line bl = {0};
+    if ((status = baseline(cmd, &s.g, &scene, gs.pareto, &bl))) {
+        free(s.R), free(s.X), free(s.ends);
+        return status;
+    }
+    s.g.p_ref = bl.power;
+    s.eta_ref = bl.eta_max;
+    s.u_ref = bl.speed_max;
+    double *mem = calloc(3 * (size_t)s.n, sizeof *mem);
     if (!mem)
         return bac_cli_error(cmd, BAC_ENOMEM, "out of memory");
     double *lo = mem, *hi = mem + s.n, *x0 = mem + 2 * s.n;
-    s.xbest = mem + 3 * s.n;
-    bounds(&s.g, s.n, dphi, lo, hi, x0);
-    char cpath[PATH_MAX + 32];
-    snprintf(cpath, sizeof cpath, "%s/gait.csv", gs.out);
-    s.csv = fopen(cpath, "w");
-    if (!s.csv) {
-        free(mem);
-        char msg[PATH_MAX + 96];
-        snprintf(msg, sizeof msg, "output: cannot write '%s': %s", cpath, strerror(errno));
-        return bac_cli_error(cmd, BAC_EINPUT, msg);
+    bac_gait_bounds(&s.g, scene.nrods, bl.dphi, lo, hi, x0);
+    s.t0 = s.synced = bac_clock_seconds();
+    s.total = runs * gs.maxeval;
+    if (s.nreplay)
+        fprintf(stderr, "bacillaria gait: resume: %ld evaluations on record (%.0f s)\n",
+                s.nreplay, s.soff);
+    run_search(&s, &gs, lo, hi, x0);
+    if (s.fd >= 0) {
+        fsync(s.fd);
+        close(s.fd);
     }
-    fprintf(s.csv, "evaluation,start,objective,seconds\n");
-    s.t0 = bac_clock_seconds();
-    s.total = gs.starts * gs.maxeval;
-    srand((unsigned)gs.seed);
-    for (int k = 0; k < gs.starts && !s.st; k++) {
-        double *x = calloc((size_t)s.n, sizeof *x);
-        if (!x)
-            break;
-        for (int i = 0; i < s.n; i++)
-            x[i] = k == 0 ? x0[i] : lo[i] + (hi[i] - lo[i]) * rand() / (double)RAND_MAX;
-        s.start = k;
-        nlopt_opt o = nlopt_create(s.n >= 2 ? NLOPT_LN_BOBYQA : NLOPT_LN_COBYLA, (unsigned)s.n);
-        nlopt_set_lower_bounds(o, lo);
-        nlopt_set_upper_bounds(o, hi);
-        nlopt_set_max_objective(o, objective, &s);
-        nlopt_set_maxeval(o, gs.maxeval);
-        nlopt_set_xtol_abs1(o, 1e-4);
-        double fx;
-        nlopt_optimize(o, x, &fx);
-        nlopt_destroy(o);
-        free(x);
+    double seconds = s.soff + bac_clock_seconds() - s.t0;
+    long replayed = s.nreplay < s.pos ? s.nreplay : s.pos;
+    if (!s.st && s.ibest < 0) {
+        s.st = BAC_ENUM;
+        snprintf(s.msg, sizeof s.msg, "gait: the search evaluated nothing");
     }
-    fclose(s.csv);
-    double seconds = bac_clock_seconds() - s.t0;
     if (s.st) {
-        free(mem);
-        return bac_cli_error(cmd, s.st, s.err.msg);
+        free(mem), free(s.R), free(s.X), free(s.ends);
+        return bac_cli_error(cmd, s.st, s.msg);
     }
+    /* the best (--pareto: the most efficient member) */
+    long ib = s.ibest;
+    if (gs.pareto)
+        for (long i = 0; i < s.nrec; i++)
+            if (s.R[i].a > s.R[ib].a)
+                ib = i;
+    const double *xbest = xrow(&s, ib);
+    double best = gs.pareto ? s.R[ib].a : s.R[ib].obj;
     /* the best as a --sliding file, read back and run again */
-    bac_sliding_data tab;
-    if ((st = bac_gait_table(&s.g, &scene, s.xbest, 0, &tab, &err)) ||
-        (st = write_sliding(gs.out, &tab, scene.aspect, &err))) {
-        bac_gait_table_free(&tab);
-        free(mem);
+    if ((st = write_member(&s.g, &scene, xbest, gs.out, "best_sliding.csv", &err)) ||
+        (st = write_curves(&s.g, &scene, xbest, bl.dphi, gs.out, &err))) {
+        free(mem), free(s.R), free(s.X), free(s.ends);
         return bac_cli_error(cmd, st, err.msg);
     }
-    bac_gait_table_free(&tab);
     char spath[PATH_MAX + 32];
     snprintf(spath, sizeof spath, "%s/best_sliding.csv", gs.out);
     bac_sliding_data *back = NULL;
@@ -298,26 +826,48 @@ int bac_cmd_gait(int argc, char **argv)
         }
         bac_sliding_file_free(back);
     }
-    if (st) {
-        free(mem);
-        return bac_cli_error(cmd, st, err.msg);
+    long nfront = 0;
+    if (!st && gs.pareto)
+        status = write_pareto(cmd, &s, W, gs.starts, &nfront);
+    if (st || status) {
+        free(mem), free(s.R), free(s.X), free(s.ends);
+        return st ? bac_cli_error(cmd, st, err.msg) : status;
     }
     char fw[16], ow[16];
     bac_choice_word(gait_opts[0].choices, gs.family, fw, sizeof fw);
-    bac_choice_word(gait_opts[2].choices, gs.objective, ow, sizeof ow);
+    if (gs.pareto)
+        snprintf(ow, sizeof ow, "pareto");
+    else
+        bac_choice_word(gait_opts[2].choices, gs.objective, ow, sizeof ow);
+    double base = gs.pareto ? bl.eta_max : bl.value;
+    int has_gain = fabs(base) > 1e-9 * fabs(best); /* the sine pumps nothing: no ratio */
+    double umax = 0.0; /* --pareto: the fastest member */
+    for (long i = 0; i < s.nrec; i++)
+        umax = fmax(umax, fabs(s.R[i].b));
     json_t *j = json_object(), *xa = json_array();
     for (int i = 0; i < s.n; i++)
-        json_array_append_new(xa, json_real(s.xbest[i]));
+        json_array_append_new(xa, json_real(xbest[i]));
     json_object_set_new(j, "family", json_string(fw));
+    json_object_set_new(j, "harmonics", json_integer(gs.harmonics));
     json_object_set_new(j, "objective", json_string(ow));
     json_object_set_new(j, "baseline", json_real(base));
-    json_object_set_new(j, "baseline_nlambda", json_real(nl));
-    json_object_set_new(j, "best", json_real(s.best));
+    json_object_set_new(j, "baseline_nlambda", json_real(gs.pareto ? bl.nl_eta : bl.nlambda));
+    json_object_set_new(j, "best", json_real(best));
     json_object_set_new(j, "best_again_from_file", json_real(again));
-    json_object_set_new(j, "gain", fabs(base) > 1e-9 * fabs(s.best) ? json_real(s.best / base)
-                                                                    : json_null());
+    json_object_set_new(j, "gain", has_gain ? json_real(best / base) : json_null());
+    if (gs.pareto) {
+        json_object_set_new(j, "front_members", json_integer(nfront));
+        json_object_set_new(j, "sine_eta_max", json_real(bl.eta_max));
+        json_object_set_new(j, "sine_nlambda_eta_max", json_real(bl.nl_eta));
+        json_object_set_new(j, "sine_speed_max", json_real(bl.speed_max));
+        json_object_set_new(j, "sine_nlambda_speed_max", json_real(bl.nl_speed));
+        json_object_set_new(j, "speed_max", json_real(umax));
+        json_object_set_new(j, "speed_gain", json_real(umax / bl.speed_max));
+    }
     json_object_set_new(j, "parameters", xa);
-    json_object_set_new(j, "evaluations", json_integer(s.evals));
+    json_object_set_new(j, "evaluation_of_best", json_integer(ib + 1));
+    json_object_set_new(j, "evaluations", json_integer(s.nrec));
+    json_object_set_new(j, "evaluations_replayed", json_integer(replayed));
     json_object_set_new(j, "starts", json_integer(gs.starts));
     json_object_set_new(j, "seconds", json_real(seconds));
     json_object_set_new(j, "sliding_file", json_string("best_sliding.csv"));
@@ -326,17 +876,29 @@ int bac_cmd_gait(int argc, char **argv)
     st = text ? bac_out_write_atomic(gs.out, "gait.json", text, strlen(text), &err)
               : bac_fail(&err, BAC_ENOMEM, "out of memory");
     free(text);
-    free(mem);
+    free(mem), free(s.R), free(s.X), free(s.ends);
     if (st)
         return bac_cli_error(cmd, st, err.msg);
     char gain[64];
-    if (fabs(base) > 1e-9 * fabs(s.best)) /* the sine pumps nothing: no ratio */
-        snprintf(gain, sizeof gain, "gain %.4gx", s.best / base);
+    if (has_gain)
+        snprintf(gain, sizeof gain, "gain %.4gx", best / base);
     else
         snprintf(gain, sizeof gain, "the sine gives 0 (by symmetry)");
-    printf("gait %s, objective %s: best %.10g, baseline (sine, N_lambda %.4f) %.10g, %s; %d "
+    printf("gait %s, objective %s: best %.10g, baseline (sine, N_lambda %.4f) %.10g, %s; %ld "
            "evaluations in %.1f s; %s/best_sliding.csv runs again to %.10g (relative %.1e)\n",
-           fw, ow, s.best, nl, base, gain, s.evals, seconds, gs.out, again,
-           fabs(again - s.best) / fmax(fabs(s.best), 1e-300));
+           fw, gs.pareto ? "eta (pareto)" : ow, best, gs.pareto ? bl.nl_eta : bl.nlambda, base,
+           gain, s.nrec, seconds, gs.out, again, fabs(again - best) / fmax(fabs(best), 1e-300));
+    if (gs.pareto)
+        printf("pareto: %ld members on the front of %ld evaluated; fastest |U_swim| %.6g (the "
+               "fastest sine %.6g, N_lambda %.4f)\n",
+               nfront, s.nrec, umax, bl.speed_max, bl.nl_speed);
+    bac_gait_figure fig = {.family = fw, .objective = ow, .baseline = base, .best = best,
+                           .nlambda = gs.pareto ? bl.nl_eta : bl.nlambda,
+                           .alpha = scene.amplitude, .nrods = scene.nrods, .pareto = gs.pareto};
+    bac_gait_figures(gs.out, &fig);
+    if (replayed)
+        printf("resumed: %ld evaluations from the record, %ld computed now\n", replayed,
+               s.nrec - replayed);
+    (void)lock; /* held until exit */
     return BAC_EXIT_OK;
 }

@@ -171,50 +171,6 @@ static int open_record(const char *cmd, const bac_sweep_plan *plan, int resume, 
     return status;
 }
 
-/* The folder's lock, DIR/.sweep.lock: an advisory write lock (fcntl
- * F_SETLK, which also holds on NFS) taken before the folder's record or CSV
- * is read or written, and held until the process ends, so two sweeps (new
- * or --resume) on one folder never run at once: the second is refused,
- * naming the first's pid. The file stays (it holds that pid as text, for a
- * person looking); a lock dies with its process, kill -9 included. *fd
- * gets the file, kept open. 0 or the exit status. */
-static int lock_folder(const char *cmd, const char *out, int *fd)
-{
-    char path[PATH_MAX + 32], msg[PATH_MAX + 160];
-    snprintf(path, sizeof path, "%s/.sweep.lock", out);
-    *fd = open(path, O_RDWR | O_CREAT, 0666);
-    if (*fd < 0) {
-        int e = errno;
-        snprintf(msg, sizeof msg, "output: cannot lock '%s': %s", path, strerror(e));
-        return bac_cli_error(cmd, BAC_EINPUT, msg);
-    }
-    struct flock fl = {.l_type = F_WRLCK, .l_whence = SEEK_SET, .l_start = 0, .l_len = 0};
-    if (fcntl(*fd, F_SETLK, &fl) != 0) {
-        int e = errno;
-        if (e == EACCES || e == EAGAIN) {
-            struct flock who = {.l_type = F_WRLCK, .l_whence = SEEK_SET};
-            char pid[48] = "";
-            if (fcntl(*fd, F_GETLK, &who) == 0 && who.l_type != F_UNLCK)
-                snprintf(pid, sizeof pid, " (pid %ld)", (long)who.l_pid);
-            snprintf(msg, sizeof msg,
-                     "'%s' is in use by another sweep%s; nothing changed (wait for it, or "
-                     "use another folder)",
-                     out, pid);
-        } else {
-            snprintf(msg, sizeof msg, "output: cannot lock '%s': %s", path, strerror(e));
-        }
-        close(*fd);
-        *fd = -1;
-        return bac_cli_error(cmd, BAC_EINPUT, msg);
-    }
-    char text[32];
-    int n = snprintf(text, sizeof text, "%ld\n", (long)getpid());
-    if (ftruncate(*fd, 0) == 0 && pwrite(*fd, text, (size_t)n, 0) == n) {
-        /* the pid for a person; the lock itself is what counts */
-    }
-    return BAC_EXIT_OK;
-}
-
 /* The CSV opened for appending, its header written if it is new or empty. */
 static int open_csv(const char *cmd, const char *cpath, int csv_exists, const char *header,
                     int *fd)
@@ -271,7 +227,7 @@ static int drive(const char *cmd, const bac_sweep_plan *plan, int resume, int wo
         status = bac_cli_error(cmd, BAC_EINPUT, err.msg);
         goto out;
     }
-    if ((status = lock_folder(cmd, plan->out, &lock)) ||
+    if ((status = bac_cli_lock_folder(cmd, plan->out, ".sweep.lock", "sweep", &lock)) ||
         (status = open_record(cmd, plan, resume, cpath, sizeof cpath, &csv_exists)))
         goto out;
     if (!(done = calloc((size_t)plan->total, 1))) {

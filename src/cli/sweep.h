@@ -25,6 +25,7 @@
 #ifndef BAC_CLI_SWEEP_H
 #define BAC_CLI_SWEEP_H
 
+#include <jansson.h>
 #include <stddef.h>
 
 #include "core/bac_err.h"
@@ -114,6 +115,12 @@ bac_status bac_sweep_row_line(const bac_sweep_plan *plan, long row, char *line, 
 
 /* The whole file at path (malloc'd, NUL-terminated, *len bytes), or NULL
  * when it cannot be read. */
+/* The scene's parameters as a JSON object for a folder's record (every
+ * parameter by name, choices as words unless legacy, "auto" where it is
+ * auto; skip_swept: not the swept ones; the sliding data's source).
+ * sweep.json's "fixed", and gait_search.json's "scene". */
+json_t *bac_sweep_scene_record(const bac_scene *sc, int legacy, int skip_swept);
+
 char *bac_sweep_read_all(const char *path, size_t *len);
 
 /* --resume (sweep_resume.c): the rows of the CSV at cpath (DIR/name) that

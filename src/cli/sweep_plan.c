@@ -396,21 +396,16 @@ int bac_sweep_plan_mine(const bac_sweep_plan *plan, long row)
     return row % plan->shard_m == plan->shard_k - 1;
 }
 
-char *bac_sweep_plan_manifest(const bac_sweep_plan *plan)
+json_t *bac_sweep_scene_record(const bac_scene *sc, int legacy, int skip_swept)
 {
-    json_t *o = json_object(), *r = json_object(), *f = json_object();
-    for (int i = 0; i < NSWEPT; i++)
-        if (plan->ranges[i]) /* the harmonic's only when swept: older records still match */
-            json_object_set_new(r, bac_sweep_names[i], json_string(plan->ranges[i]));
-    if (plan->harmonic)
-        json_object_set_new(o, "harmonic", json_integer(plan->harmonic));
+    json_t *f = json_object();
     size_t np;
     const bac_param *ps = bac_params(&np);
     for (size_t i = 0; i < np; i++) {
-        const char *base = (const char *)&plan->fixed + ps[i].offset;
+        const char *base = (const char *)sc + ps[i].offset;
         int swept = 0;
         for (int k = 0; k < NSWEPT; k++)
-            swept |= !strcmp(ps[i].name, bac_sweep_names[k]);
+            swept |= skip_swept && !strcmp(ps[i].name, bac_sweep_names[k]);
         if (swept)
             continue;
         if (ps[i].quiet && ps[i].type != BAC_PARAM_WAVEFORM &&
@@ -423,10 +418,10 @@ char *bac_sweep_plan_manifest(const bac_sweep_plan *plan)
             char w[256];
             bac_waveform_format((const bac_waveform *)(const void *)base, w, sizeof w);
             json_object_set_new(f, ps[i].name, json_string(w));
-        } else if (!plan->legacy && ps[i].choices) { /* words read as words */
+        } else if (!legacy && ps[i].choices) { /* words read as words */
             char w[64];
             json_object_set_new(f, ps[i].name, json_string(bac_choice_word(ps[i].choices, iv, w, sizeof w)));
-        } else if (!plan->legacy && ps[i].auto_allowed &&
+        } else if (!legacy && ps[i].auto_allowed &&
                    (ps[i].type == BAC_PARAM_INT ? iv == 0 : dv == 0.0)) {
             json_object_set_new(f, ps[i].name, json_string("auto"));
         } else if (ps[i].type == BAC_PARAM_INT) {
@@ -436,8 +431,20 @@ char *bac_sweep_plan_manifest(const bac_sweep_plan *plan)
         }
     }
     /* sliding data: which file, so a resume with other data is refused */
-    if (plan->fixed.sliding_table)
-        json_object_set_new(f, "sliding-data", json_string(plan->fixed.sliding_table->source));
+    if (sc->sliding_table)
+        json_object_set_new(f, "sliding-data", json_string(sc->sliding_table->source));
+    return f;
+}
+
+char *bac_sweep_plan_manifest(const bac_sweep_plan *plan)
+{
+    json_t *o = json_object(), *r = json_object();
+    for (int i = 0; i < NSWEPT; i++)
+        if (plan->ranges[i]) /* the harmonic's only when swept: older records still match */
+            json_object_set_new(r, bac_sweep_names[i], json_string(plan->ranges[i]));
+    if (plan->harmonic)
+        json_object_set_new(o, "harmonic", json_integer(plan->harmonic));
+    json_t *f = bac_sweep_scene_record(&plan->fixed, plan->legacy, 1);
     json_object_set_new(o, "program", json_string("bacillaria sweep"));
     json_object_set_new(o, "ranges", r);
     json_object_set_new(o, "fixed", f);

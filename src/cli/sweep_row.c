@@ -162,41 +162,7 @@ bac_status bac_sweep_row_line(const bac_sweep_plan *plan, long row, char *line, 
 
 int bac_sweep_write_whole(int fd, const char *data, size_t len, char *why, size_t cap)
 {
-    off_t before = lseek(fd, 0, SEEK_END);
-    if (before < 0) {
-        snprintf(why, cap, "%s", strerror(errno));
-        return -1;
-    }
-    size_t put = 0;
-    int e = 0; /* errno of the failing call, saved before any other call */
-    const char *call = "";
-    while (put < len) {
-        ssize_t w = write(fd, data + put, len - put);
-        if (w < 0 && errno == EINTR)
-            continue;
-        if (w < 0)
-            e = errno;
-        if (w <= 0)
-            break;
-        put += (size_t)w;
-    }
-    if (put == len) {
-        if (fsync(fd) == 0)
-            return 0;
-        e = errno;
-        call = "fsync: ";
-    }
-    int n = 0;
-    if (e && put > 0 && put < len)
-        n = snprintf(why, cap, "%s (wrote %zu of %zu bytes)", strerror(e), put, len);
-    else if (e)
-        n = snprintf(why, cap, "%s%s", call, strerror(e));
-    else
-        n = snprintf(why, cap, "wrote %zu of %zu bytes", put, len);
-    if (put > 0 && ftruncate(fd, before) != 0 && n >= 0 && (size_t)n < cap)
-        snprintf(why + n, cap - (size_t)n, "; and cutting the part written back failed: %s",
-                 strerror(errno));
-    return -1;
+    return bac_cli_write_whole(fd, data, len, 1, why, cap);
 }
 
 bac_status bac_sweep_row_append(bac_sweep_csv *csv, const char *line, int len, char *msg,

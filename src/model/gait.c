@@ -18,22 +18,104 @@ int bac_gait_nparams(const bac_gait *g, int nrods)
     case BAC_GAIT_STEP: return 1;
     case BAC_GAIT_PHASES: return nrods - 2 > 0 ? nrods - 2 : 0;
     case BAC_GAIT_HARMONICS: return 2 * (g->harmonics > 1 ? g->harmonics : 1) - 1;
+    case BAC_GAIT_INTERFACES:
+        return nrods > 1 ? 2 * (g->harmonics > 1 ? g->harmonics : 1) * (nrods - 1) - 1 : 0;
     }
     return 0;
 }
 
 static int kmax(const bac_gait *g)
 {
-    return g->family == BAC_GAIT_HARMONICS && g->harmonics > 1 ? g->harmonics : 1;
+    return (g->family == BAC_GAIT_HARMONICS || g->family == BAC_GAIT_INTERFACES) &&
+                   g->harmonics > 1
+               ? g->harmonics
+               : 1;
 }
 
-/* The harmonics family's waveform at phase s (in periods), unscaled. */
-static double waveform(const bac_gait *g, const double *x, double s)
+/* The interfaces family's layout (gait.h): where interface n's numbers are. */
+static double ifc_peak(const double *x, int n) { return x[n]; }
+static double ifc_phase(const double *x, int I, int n) { return n ? x[I + n - 1] : 0.0; }
+static const double *ifc_harm(const bac_gait *g, const double *x, int I, int n)
 {
-    double v = sin(2 * PI * s);
-    for (int k = 2; k <= g->harmonics; k++)
-        v += x[2 * k - 3] * sin(2 * PI * k * s + x[2 * k - 2]);
+    return x + 2 * I - 1 + (size_t)n * 2 * (kmax(g) - 1); /* c_n2, p_n2, ... */
+}
+
+void bac_gait_bounds(const bac_gait *g, int nrods, double dphi, double *lo, double *hi,
+                     double *x0)
+{
+    const int n = bac_gait_nparams(g, nrods), I = nrods - 1;
+    for (int i = 0; i < n; i++) {
+        lo[i] = -2 * PI;
+        hi[i] = 2 * PI;
+        x0[i] = g->family == BAC_GAIT_PHASES ? remainder((i + 1) * dphi, 2 * PI) : dphi;
+    }
+    if (g->family == BAC_GAIT_HARMONICS)
+        for (int k = 2; k <= g->harmonics; k++) {
+            lo[2 * k - 3] = -1.0; /* relative amplitude */
+            hi[2 * k - 3] = 1.0;
+            x0[2 * k - 3] = 0.0;
+            lo[2 * k - 2] = -PI; /* phase */
+            hi[2 * k - 2] = PI;
+            x0[2 * k - 2] = 0.0;
+        }
+    if (g->family == BAC_GAIT_INTERFACES) {
+        for (int m = 0; m < I; m++) {
+            lo[m] = 0.05; /* the peak, a fraction of alpha L_r */
+            hi[m] = 1.0;
+            x0[m] = 1.0;
+            if (m)
+                x0[I + m - 1] = remainder(m * dphi, 2 * PI);
+        }
+        for (int i = 2 * I - 1; i < n; i += 2) {
+            lo[i] = -1.0;
+            hi[i] = 1.0;
+            x0[i] = 0.0;
+            lo[i + 1] = -PI;
+            hi[i + 1] = PI;
+            x0[i + 1] = 0.0;
+        }
+    }
+    for (int i = 0; i < n; i++) /* a start inside the box */
+        x0[i] = fmin(hi[i], fmax(lo[i], x0[i]));
+}
+
+/* A waveform at phase s (in periods), unscaled: sin(2 pi s + phase) +
+ * sum_{k=2..K} c_k sin(2 pi k s + p_k), cp = c_2, p_2, ... */
+static double wave(double s, double phase, const double *cp, int K)
+{
+    double v = sin(2 * PI * s + phase);
+    for (int k = 2; k <= K; k++)
+        v += cp[2 * k - 4] * sin(2 * PI * k * s + cp[2 * k - 3]);
     return v;
+}
+
+/* Its peak max_s |w(s)|: a sine's is 1; else the best of 4096 phases,
+ * refined by golden section in the cells either side (to round-off: the
+ * grid alone falls short by up to (pi / 4096)^2 / 2, 3e-7, and the member
+ * would break max |L_n| <= A by that). */
+static double wave_peak(double phase, const double *cp, int K)
+{
+    int best = 0;
+    double peak = -1.0;
+    for (int i = 0; i < 4096; i++) {
+        double v = fabs(wave(i / 4096.0, phase, cp, K));
+        if (v > peak) {
+            peak = v;
+            best = i;
+        }
+    }
+    if (K <= 1)
+        return 1.0;
+    const double gr = 0.6180339887498949;
+    double a = (best - 1) / 4096.0, b = (best + 1) / 4096.0;
+    for (int it = 0; it < 60; it++) {
+        double c = b - gr * (b - a), d = a + gr * (b - a);
+        if (fabs(wave(c, phase, cp, K)) > fabs(wave(d, phase, cp, K)))
+            b = d;
+        else
+            a = c;
+    }
+    return fmax(peak, fabs(wave(0.5 * (a + b), phase, cp, K)));
 }
 
 void bac_gait_table_free(bac_sliding_data *tab)
@@ -65,15 +147,24 @@ bac_status bac_gait_table(const bac_gait *g, const bac_scene *scene, const doubl
     }
     snprintf(out->source, sizeof out->source, "gait");
     const double A = scene->amplitude * scene->aspect;
-    /* the harmonics family's peak over a fine grid, so max |L_n| = A */
-    double peak = 1.0;
-    if (g->family == BAC_GAIT_HARMONICS) {
-        peak = 0.0;
-        for (int i = 0; i < 4096; i++)
-            peak = fmax(peak, fabs(waveform(g, x, i / 4096.0)));
-        if (!(peak > 0.0)) {
+    /* the scale of every interface: max |L_n| = A (r_n A for interfaces) */
+    double *scale = malloc((size_t)I * sizeof *scale);
+    if (!scale) {
+        bac_gait_table_free(out);
+        return bac_fail(err, BAC_ENOMEM, "gait: out of memory for a table");
+    }
+    for (int n = 0; n < I; n++) {
+        if (g->family == BAC_GAIT_STEP || g->family == BAC_GAIT_PHASES)
+            scale[n] = 1.0;
+        else if (g->family == BAC_GAIT_HARMONICS) /* one waveform for all */
+            scale[n] = n ? scale[0] : wave_peak(0.0, x + 1, km);
+        else
+            scale[n] = wave_peak(ifc_phase(x, I, n), ifc_harm(g, x, I, n), km) / ifc_peak(x, n);
+        if (!(scale[n] > 0.0) || !isfinite(scale[n])) {
+            free(scale);
             bac_gait_table_free(out);
-            return bac_fail(err, BAC_EINPUT, "gait: a waveform that is zero everywhere");
+            return bac_fail(err, BAC_EINPUT, "gait: interface %d's waveform is zero everywhere",
+                            n + 1);
         }
     }
     for (int j = 0; j < rows; j++) {
@@ -85,11 +176,14 @@ bac_status bac_gait_table(const bac_gait *g, const bac_scene *scene, const doubl
                 v = sin(2 * PI * t + n * x[0]);
             else if (g->family == BAC_GAIT_PHASES)
                 v = sin(2 * PI * t + (n ? x[n - 1] : 0.0));
+            else if (g->family == BAC_GAIT_HARMONICS)
+                v = wave(t + n * x[0] / (2 * PI), 0.0, x + 1, km) / scale[n];
             else
-                v = waveform(g, x, t + n * x[0] / (2 * PI)) / peak;
+                v = wave(t, ifc_phase(x, I, n), ifc_harm(g, x, I, n), km) / scale[n];
             out->L[(size_t)j * I + n] = A * v;
         }
     }
+    free(scale);
     return BAC_OK;
 }
 

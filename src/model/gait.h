@@ -22,6 +22,16 @@
  *   harmonics the travelling wave of section 9 with K_h harmonics: the phase
  *             step dphi, then for k = 2..K_h a relative amplitude and a
  *             phase (2 K_h - 1 parameters), the waveform scaled to peak 1.
+ *   interfaces every interface its own waveform of K_h harmonics (issue
+ *             15's family c): its peak r_n (a fraction of alpha L_r, in
+ *             [0.05, 1]: the constraint max |L_n| <= alpha L_r as the
+ *             inequality it is), its phase phi_n (the first is 0), and for
+ *             k = 2..K_h a relative amplitude c_nk and phase p_nk:
+ *             L_n = r_n A w_n(t) / max|w_n|, w_n = sin(2 pi t + phi_n) +
+ *             sum_k c_nk sin(2 pi k t + p_nk); 2 K_h (N - 1) - 1
+ *             parameters, laid out r_1..r_{N-1}, phi_2..phi_{N-1}, then
+ *             interface by interface c_n2, p_n2, ..., c_nK, p_nK. With
+ *             K_h = 1: amplitude and phase of every interface, 2 (N - 1) - 1.
  *
  * Units: lengths h, times T; x in radians (phases) and 1 (amplitudes).
  * Nothing prints.
@@ -34,7 +44,12 @@
 #include "model/scene.h"
 #include "model/sliding_table.h"
 
-typedef enum { BAC_GAIT_STEP, BAC_GAIT_PHASES, BAC_GAIT_HARMONICS } bac_gait_family;
+typedef enum {
+    BAC_GAIT_STEP,
+    BAC_GAIT_PHASES,
+    BAC_GAIT_HARMONICS,
+    BAC_GAIT_INTERFACES
+} bac_gait_family;
 
 typedef enum {
     BAC_GAIT_ETA,     /* eta (free colony) */
@@ -46,13 +61,18 @@ typedef enum {
 
 typedef struct {
     bac_gait_family family;
-    int harmonics;  /* K_h, family harmonics */
+    int harmonics;  /* K_h, families harmonics and interfaces */
     bac_gait_objective objective;
     double p_ref;   /* BAC_GAIT_SPEED: the power to compare at */
 } bac_gait;
 
 /* Parameters of the family for N rods. */
 int bac_gait_nparams(const bac_gait *g, int nrods);
+
+/* The family's box (lo, hi) and the sine wave of phase step dphi as its
+ * member x0 (phases wrapped into (-pi, pi], inside the box). */
+void bac_gait_bounds(const bac_gait *g, int nrods, double dphi, double *lo, double *hi,
+                     double *x0);
 
 /* The member x as a uniform table of `rows` rows (>= 2 k_max + 1; 0: the
  * default, 2 k_max + 1 and at least 4, so that the samples per period stay the
