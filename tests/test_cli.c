@@ -1223,6 +1223,60 @@ static void test_help_and_version(void **state)
     assert_non_null(strstr(r.out, "bacillaria"));
 }
 
+/* The text summary without its timing line ("wall ... s"). */
+static void drop_wall_line(char *out)
+{
+    char *w = strstr(out, "\nwall ");
+    if (w) {
+        char *e = strchr(w + 1, '\n');
+        memmove(w + 1, e ? e + 1 : w + strlen(w), strlen(e ? e + 1 : w + strlen(w)) + 1);
+    }
+}
+
+/* --sliding DIR (issue 15: the explorer loads a gait): a folder stands for
+ * the best_sliding.csv that bacillaria gait --out DIR writes, the same
+ * summary as the file named; a folder without one is a one-line error
+ * naming the folder, exit 2, for every command that takes --sliding. */
+static void test_sliding_folder(void **state)
+{
+    (void)state;
+    char d[256], empty[256], file[320], cmd[1024];
+    tmpdir(d, sizeof d, "gaitdir");
+    tmpdir(empty, sizeof empty, "nogait");
+    snprintf(file, sizeof file, "%s/best_sliding.csv", d);
+    snprintf(cmd, sizeof cmd, "mkdir -p '%s' '%s' && cp assets/sliding/sine24_n16.csv '%s'", d,
+             empty, file);
+    assert_int_equal(system(cmd), 0);
+    static result by_file, by_dir;
+    run(&by_file, (const char *const[]){"run", "--sliding", file, "--quality", "preview", NULL});
+    assert_int_equal(by_file.status, 0);
+    assert_non_null(strstr(by_file.out, "sliding data best_sliding.csv (24 rows)"));
+    run(&by_dir, (const char *const[]){"run", "--sliding", d, "--quality", "preview", NULL});
+    if (by_dir.status != 0)
+        print_error("run --sliding DIR: status %d, stderr %s\n", by_dir.status, by_dir.err);
+    assert_int_equal(by_dir.status, 0);
+    drop_wall_line(by_file.out);
+    drop_wall_line(by_dir.out);
+    assert_string_equal(by_dir.out, by_file.out);
+    /* a trailing slash is the same folder */
+    char slash[300];
+    snprintf(slash, sizeof slash, "%s/", d);
+    run(&by_dir, (const char *const[]){"run", "--sliding", slash, "--quality", "preview", NULL});
+    assert_int_equal(by_dir.status, 0);
+    drop_wall_line(by_dir.out);
+    assert_string_equal(by_dir.out, by_file.out);
+    /* the data's own errors name the file in the folder */
+    BAD("best_sliding.csv:1: the header has 16 columns", d, "--sliding", d, "--nrods", "6");
+    /* a folder without the gait file */
+    BAD("has no best_sliding.csv", empty, "--sliding", empty);
+    expect_bad((const char *const[]){"tui", "--sliding", empty, NULL}, "has no best_sliding.csv",
+               empty);
+    expect_bad((const char *const[]){"render", "--sliding", empty, NULL},
+               "has no best_sliding.csv", empty);
+    snprintf(cmd, sizeof cmd, "rm -rf '%s' '%s'", d, empty);
+    assert_int_equal(system(cmd), 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -1233,6 +1287,7 @@ int main(void)
         cmocka_unit_test(test_output_files),
         cmocka_unit_test(test_flagellum),
         cmocka_unit_test(test_sliding_laws),
+        cmocka_unit_test(test_sliding_folder),
         cmocka_unit_test(test_track),
         cmocka_unit_test(test_unwritable_output),
         cmocka_unit_test(test_numerical_failure),

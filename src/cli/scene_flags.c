@@ -27,7 +27,7 @@ int bac_cli_scene_set(const char *cmd, const bac_param *p, const char *text, bac
     return bac_cli_error(cmd, st, msg);
 }
 
-/* ---- sliding data (--sliding FILE, --period S, --sliding-units U) ------ */
+/* ---- sliding data (--sliding FILE|DIR, --period S, --sliding-units U) -- */
 
 static struct {
     const char *path;
@@ -167,7 +167,9 @@ void bac_cli_scene_help_print(bac_cli_scene_help how, FILE *f)
                    "  --sliding FILE         sliding data (sliding law table): CSV with a header\n"
                    "                         t,L1,...,L{N-1}, one period of rows, t in periods\n"
                    "                         (or seconds with --period), L in L_r (or h with\n"
-                   "                         --sliding-units h); interpolated periodically\n"
+                   "                         --sliding-units h); interpolated periodically;\n"
+                   "                         a folder means its best_sliding.csv (a gait's\n"
+                   "                         --out DIR)\n"
                    "  --period S             the sliding data's period in seconds (t in s)\n"
                    "  --sliding-units L_r|h  the unit of the sliding data's L (default L_r)\n");
     } else if (how == BAC_CLI_SCENE_BRIEF) {

@@ -11,6 +11,7 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 
 #include "io/text.h"
 #include "model/scene.h"
@@ -185,13 +186,49 @@ static bac_status read_lines(const char *path, FILE *f, int I, double to_h, doub
     return st;
 }
 
-bac_status bac_sliding_file_read(const char *path, int nrods, double aspect, double period_s,
+/* A folder stands for the gait file in it (bacillaria gait --out DIR):
+ * *file = DIR/best_sliding.csv, malloc'd, or an error naming the folder.
+ * Anything else: *file = NULL, the path itself is read. */
+static bac_status resolve(const char *path, char **file, bac_err *err)
+{
+    struct stat sb;
+    *file = NULL;
+    if (stat(path, &sb) != 0 || !S_ISDIR(sb.st_mode))
+        return BAC_OK; /* fopen names what is wrong */
+    size_t n = strlen(path);
+    while (n > 1 && path[n - 1] == '/')
+        n--;
+    char *buf = malloc(n + sizeof "/" BAC_SLIDING_GAIT_FILE);
+    if (!buf)
+        return bac_fail(err, BAC_ENOMEM, "sliding: out of memory");
+    memcpy(buf, path, n);
+    memcpy(buf + n, "/" BAC_SLIDING_GAIT_FILE, sizeof "/" BAC_SLIDING_GAIT_FILE);
+    if (stat(buf, &sb) != 0 || !S_ISREG(sb.st_mode)) {
+        free(buf);
+        return bac_fail(err, BAC_EINPUT,
+                        "sliding: the folder '%s' has no " BAC_SLIDING_GAIT_FILE
+                        " (a folder stands for a bacillaria gait --out DIR)",
+                        path);
+    }
+    *file = buf;
+    return BAC_OK;
+}
+
+bac_status bac_sliding_file_read(const char *given, int nrods, double aspect, double period_s,
                                  int units_h, bac_sliding_data **out, bac_err *err)
 {
     *out = NULL;
+    char *in_folder;
+    bac_status rs = resolve(given, &in_folder, err);
+    if (rs)
+        return rs;
+    const char *path = in_folder ? in_folder : given;
     FILE *f = fopen(path, "r");
-    if (!f)
-        return bac_fail(err, BAC_EINPUT, "sliding: cannot read '%s': %s", path, strerror(errno));
+    if (!f) {
+        rs = bac_fail(err, BAC_EINPUT, "sliding: cannot read '%s': %s", path, strerror(errno));
+        free(in_folder);
+        return rs;
+    }
     const int I = nrods - 1;
     const double period = period_s > 0.0 ? period_s : 1.0, to_h = units_h ? 1.0 : aspect;
     double *vals = NULL;
@@ -236,5 +273,6 @@ bac_status bac_sliding_file_read(const char *path, int nrods, double aspect, dou
     }
     free(vals);
     free(lines);
+    free(in_folder);
     return st;
 }

@@ -12,6 +12,11 @@
  * the first may be at most 4 times its largest step between rows. Every |L_n| < L_r
  * (neighbouring cells keep overlapping), at least 4 rows.
  *
+ * A folder given as the path stands for the gait file in it,
+ * FOLDER/best_sliding.csv (what `bacillaria gait --out FOLDER` writes); a
+ * folder without one is an error naming the folder. Messages about the
+ * data then name FOLDER/best_sliding.csv.
+ *
  * Every problem is BAC_EINPUT with "file:line: what, the value"; nothing
  * is returned from a file that failed. The table is malloc'd: free it with
  * bac_sliding_file_free.
@@ -21,6 +26,8 @@
 
 #include "core/bac_err.h"
 #include "model/sliding_table.h"
+
+#define BAC_SLIDING_GAIT_FILE "best_sliding.csv" /* in a gait's --out folder */
 
 /* period_s > 0: t in seconds over that period; 0: t in periods. units_h:
  * L in h (else in L_r = aspect h). */
