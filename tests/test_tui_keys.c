@@ -16,8 +16,10 @@
 #include <string.h>
 
 #include "model/body.h"
+#include "model/kinds.h"
 #include "model/live.h"
 #include "model/scene.h"
+#include "model/sliding_table.h"
 #include "tui/tui.h"
 
 #include "test_util.h"
@@ -426,6 +428,81 @@ static void test_summary_anchored(void **state)
     bac_live_free(l);
 }
 
+/* Sliding data (law table, tui --sliding FILE): N_lambda, alpha, c2 and
+ * p2 are shown unused and refuse to move, N and L_r/h are fixed by the
+ * data (Right and Home refused, the scene unchanged, the message names the
+ * file); quality and the wall still work; the controls' title names the
+ * law and the file. Before: N moved, and the rebuild failed on the data's
+ * columns ("no scene"); N_lambda moved and did nothing. */
+static int same_sliding(const bac_scene *a, const bac_scene *b)
+{
+    return a->nlambda == b->nlambda && a->amplitude == b->amplitude && a->nrods == b->nrods &&
+           a->aspect == b->aspect && a->sliding_law == b->sliding_law &&
+           a->sliding_table == b->sliding_table &&
+           !memcmp(&a->waveform, &b->waveform, sizeof a->waveform);
+}
+
+static void test_sliding_data(void **state)
+{
+    (void)state;
+    double t[4] = {0, 0.25, 0.5, 0.75}, L[4 * 15];
+    for (int j = 0; j < 4; j++)
+        for (int n = 0; n < 15; n++)
+            L[j * 15 + n] = 0.5 * (j == 1 ? 1 : j == 3 ? -1 : 0);
+    bac_sliding_data tab = {.rows = 4, .interfaces = 15, .t = t, .L = L};
+    snprintf(tab.source, sizeof tab.source, "best_sliding.csv");
+    bac_scene sc;
+    bac_scene_defaults(&sc);
+    sc.sliding_table = &tab;
+    sc.sliding_law = bac_sliding_kind_find("table");
+    tui_state s;
+    tui_state_init(&s, &sc);
+    char law[128];
+    tui_law_text(&s, law, sizeof law);
+    assert_string_equal(law, "table (best_sliding.csv)");
+    tui_control_text tx;
+    const int unused[] = {TUI_CTL_NLAMBDA, TUI_CTL_AMPLITUDE, TUI_CTL_HARM2, TUI_CTL_PHASE2};
+    for (int i = 0; i < 4; i++) {
+        tui_describe(&s, unused[i], &tx);
+        assert_string_equal(tx.value, "-");
+        assert_string_equal(tx.range, "unused (table)");
+        assert_true(tx.inactive);
+        select_control(&s, unused[i]);
+        assert_int_equal(tui_handle_key(&s, TUI_KEY_RIGHT), TUI_ACT_REDRAW);
+        assert_non_null(strstr(s.message, "is unused: best_sliding.csv"));
+        assert_int_equal(tui_handle_key(&s, TUI_KEY_HOME), TUI_ACT_REDRAW);
+        assert_true(same_sliding(&s.scene, &sc));
+    }
+    select_control(&s, TUI_CTL_NRODS);
+    tui_describe(&s, TUI_CTL_NRODS, &tx);
+    assert_string_equal(tx.value, "16");
+    assert_string_equal(tx.range, "fixed by data");
+    assert_false(tx.inactive);
+    assert_int_equal(tui_handle_key(&s, TUI_KEY_RIGHT), TUI_ACT_REDRAW);
+    assert_non_null(strstr(s.message, "N = 16 is fixed by best_sliding.csv (L1..L15)"));
+    assert_int_equal(tui_handle_click(&s, TUI_CTL_NRODS, -1), TUI_ACT_REDRAW); /* the wheel */
+    assert_int_equal(s.scene.nrods, 16);
+    select_control(&s, TUI_CTL_ASPECT);
+    assert_int_equal(tui_handle_key(&s, TUI_KEY_LEFT), TUI_ACT_REDRAW);
+    assert_non_null(strstr(s.message, "L_r/h = 8.7 is fixed"));
+    assert_true(same_sliding(&s.scene, &sc));
+    /* what the data leave free still moves */
+    select_control(&s, TUI_CTL_QUALITY);
+    assert_true(tui_handle_key(&s, TUI_KEY_RIGHT) & TUI_ACT_RESTART);
+    assert_true(tui_handle_key(&s, 'a') & TUI_ACT_RESTART);
+    assert_int_equal(s.scene.wall, 1);
+    /* another law than the default is named; the default is not */
+    tui_state d;
+    fresh(&d);
+    tui_law_text(&d, law, sizeof law);
+    assert_string_equal(law, "");
+    d.scene.sliding_law = bac_sliding_kind_find("tapered");
+    tui_law_text(&d, law, sizeof law);
+    assert_string_equal(law, "law tapered");
+    tui_describe(&d, TUI_CTL_NLAMBDA, &tx);
+    assert_false(tx.inactive);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -441,6 +518,7 @@ int main(void)
         cmocka_unit_test(test_second_harmonic),
         cmocka_unit_test(test_wall_key),
         cmocka_unit_test(test_summary_anchored),
+        cmocka_unit_test(test_sliding_data),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

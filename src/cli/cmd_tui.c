@@ -7,8 +7,10 @@
  * ./bacillaria-out), --speed S (solver steps per second, or max) and
  * --threads. The scene is validated before the screen opens, so a bad flag
  * is a one-line error and exit status 2, like run. Errors from inside the
- * explorer are printed after the terminal is restored. A SIGTERM or SIGHUP
- * exits with 128 + the signal; Ctrl-C is a way to quit (status 0).
+ * explorer are printed after the terminal is restored. --sliding FILE|DIR
+ * (scene_flags.c) is read here, before the screen opens, like run's. A
+ * SIGTERM or SIGHUP exits with 128 + the signal; Ctrl-C is a way to quit
+ * (status 0).
  */
 #include <stddef.h>
 #include <stdio.h>
@@ -56,7 +58,9 @@ static const bac_cli_cmd tui_cmd = {
              "The terminal explorer: watch the colony swim while it is computed, one time\n"
              "sample a step, and change N_lambda, L_r/h, N, alpha, quality and speed live;\n"
              "a anchors it above a wall (--wall starts there) and shows what it pumps.\n"
-             "Press ? inside for the keys.\n\n",
+             "--sliding FILE|DIR runs sliding data (as run; DIR: a gait's --out DIR,\n"
+             "its best_sliding.csv): the law table, N and L_r/h fixed by the data,\n"
+             "N_lambda, alpha, c2 and p2 unused. Press ? inside for the keys.\n\n",
     .scene = BAC_CLI_SCENE_BRIEF,
     .opts = tui_opts,
     .epilogue = "\nNeeds a terminal of at least 80x24 with UTF-8 (braille drawing).\n"};

@@ -91,8 +91,11 @@ typedef struct bac_body_kind {
 /* ---- sliding-law kinds ----------------------------------------------- */
 
 enum {
-    BAC_SLIDING_HALF_ANTISYMMETRIC = 1 << 0 /* declares L_n(t + T/2) = -L_n(t) for every n
-                                               (odd harmonics only); verified at set-up */
+    BAC_SLIDING_HALF_ANTISYMMETRIC = 1 << 0, /* declares L_n(t + T/2) = -L_n(t) for every n
+                                                (odd harmonics only); verified at set-up */
+    BAC_SLIDING_DATA = 1 << 1 /* the law is the scene's sliding data (sliding_table): nlambda,
+                                 amplitude and the waveform are unused, the data's columns fix
+                                 nrods (and, read in L_r, the aspect they were read with) */
 };
 
 typedef struct bac_sliding_kind {

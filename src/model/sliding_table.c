@@ -244,6 +244,7 @@ static double table_peak(const bac_sliding *self)
 extern const bac_sliding_kind bac_sliding_table; /* named by the registry, kinds.c */
 const bac_sliding_kind bac_sliding_table = {
     .name = "table",
+    .flags = BAC_SLIDING_DATA,
     .help = "sliding data (--sliding FILE), interpolated periodically (trigonometric for "
             "uniform times, a periodic cubic spline otherwise)",
     .init = table_init,

@@ -14,7 +14,9 @@
  *     from it, rod 1 clamped), Q(t) and P(t) plotted, and the summary
  *     Q_mean, Q_amplitude, epsilon, P_swim, the anchor's force and the
  *     current Q(t) (tui_summary_rows, tui_text.c), Q(t) on the status line;
- *   - the controls (value, unit, range from the parameter table), the last
+ *   - the controls (value, unit, range from the parameter table; the title
+ *     names a law other than the default, "table (best_sliding.csv)" for
+ *     sliding data, whose unused controls are dim), the last
  *     period's summary, the resolution and what it is worth (the measured
  *     error of the preset), the steps per second achieved; a scene whose
  *     step takes longer than 1/30 s says so and shows its progress.
@@ -494,13 +496,17 @@ static int control_at(int y, int x)
 
 static void draw_controls(rect r, const tui_state *s)
 {
-    frame(r, "controls", "↑↓ ←→");
+    char law[160], title[192] = "controls";
+    tui_law_text(s, law, sizeof law);
+    if (law[0])
+        snprintf(title, sizeof title, "controls: %s", law);
+    frame(r, title, "↑↓ ←→");
     int iw = r.w - 2;
     for (int c = 0; c < TUI_NCTL && c < r.h - 2; c++) {
         tui_control_text t;
         tui_describe(s, c, &t);
         int sel = c == s->selected;
-        attr_t a = sel ? (pair_attr(PAIR_SELECT) | A_BOLD) : 0;
+        attr_t a = sel ? (pair_attr(PAIR_SELECT) | A_BOLD) : t.inactive ? A_DIM : 0;
         int y = r.y + 1 + c, x = r.x + 1;
         char value[64];
         snprintf(value, sizeof value, "%s%s%s", t.value, t.unit[0] ? " " : "", t.unit);

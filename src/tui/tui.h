@@ -122,9 +122,18 @@ typedef struct {
     const char *unit;
     char range[48];
     const char *help;
+    int inactive; /* without effect in this scene (sliding data: N_lambda...) */
 } tui_control_text;
 
+/* With sliding data (law table) N_lambda, alpha, c2 and p2 are inactive
+ * ("-", "unused (table)") and N, L_r/h "fixed by data"; changing any of
+ * them is refused with a message (tui_keys.c says why). */
 void tui_describe(const tui_state *s, int control, tui_control_text *out);
+
+/* The sliding law, for the controls' title: "table (best_sliding.csv)"
+ * for sliding data (the file's name), "law tapered" for another law than
+ * the default, "" for the default. */
+void tui_law_text(const tui_state *s, char *buf, size_t cap);
 
 /* Fine and coarse steps of a numeric control (1 and 1 for words). */
 void tui_control_steps(int control, double *fine, double *coarse);

@@ -22,13 +22,23 @@
  * without the wall, so the gap control is refused while the wall is off
  * (the message says to press a), and toggling off keeps the gap in
  * state->wall_gap to give it back when the wall comes on again.
+ *
+ * Sliding data (the law "table", `tui --sliding FILE|DIR`, a law kind with
+ * BAC_SLIDING_DATA): the data give every L_n(t), so N_lambda, alpha, c2
+ * and p2 are shown as unused and refuse to move; the data's columns fix N,
+ * and their L were read in L_r of the starting L_r/h, so N and L_r/h are
+ * fixed too (a refusal says to start again with other flags): what runs
+ * is always what `bacillaria run` with the same flags runs. There is no
+ * control for the law itself.
  */
 #include <math.h>
 #include <stdio.h>
 #include <string.h>
 
 #include "model/body.h"
+#include "model/kinds.h"
 #include "model/scene.h"
+#include "model/sliding_table.h"
 #include "tui/tui.h"
 
 /* Steps per second; the last rung (0) is "as fast as possible". */
@@ -156,6 +166,56 @@ void tui_control_steps(int control, double *fine, double *coarse)
     *coarse = controls[control].coarse;
 }
 
+/* The sliding data the scene's law is, or NULL for a law of parameters. */
+static const bac_sliding_data *law_data(const bac_scene *sc)
+{
+    const bac_sliding_kind *k = bac_sliding_kind_at(sc->sliding_law);
+    return k && (k->flags & BAC_SLIDING_DATA) ? sc->sliding_table : NULL;
+}
+
+/* Controls the data leave without effect, and those the data fix. */
+static int unused_by_data(int control)
+{
+    return control == TUI_CTL_NLAMBDA || control == TUI_CTL_AMPLITUDE ||
+           control == TUI_CTL_HARM2 || control == TUI_CTL_PHASE2;
+}
+
+static int fixed_by_data(int control)
+{
+    return control == TUI_CTL_NRODS || control == TUI_CTL_ASPECT;
+}
+
+void tui_law_text(const tui_state *s, char *buf, size_t cap)
+{
+    const bac_sliding_data *tab = law_data(&s->scene);
+    const bac_param *law = bac_param_find("sliding-law");
+    const bac_sliding_kind *k = bac_sliding_kind_at(s->scene.sliding_law);
+    if (tab)
+        snprintf(buf, cap, "%s (%s)", k->name, tab->source);
+    else if (k && law && s->scene.sliding_law != (int)law->def)
+        snprintf(buf, cap, "law %s", k->name);
+    else if (cap)
+        buf[0] = '\0';
+}
+
+/* A control the data leave unused or fix: refused, saying why. */
+static unsigned refuse_for_data(tui_state *s, int control, const bac_sliding_data *tab)
+{
+    const char *label = controls[control].label;
+    if (control == TUI_CTL_NRODS)
+        snprintf(s->message, sizeof s->message,
+                 "N = %d is fixed by %.200s (L1..L%d): restart with other --nrods and data",
+                 s->scene.nrods, tab->source, tab->interfaces);
+    else if (control == TUI_CTL_ASPECT)
+        snprintf(s->message, sizeof s->message,
+                 "L_r/h = %g is fixed by %.200s (read in L_r): restart with --aspect",
+                 s->scene.aspect, tab->source);
+    else
+        snprintf(s->message, sizeof s->message,
+                 "%s is unused: %.200s gives every L_n(t) (law table)", label, tab->source);
+    return TUI_ACT_REDRAW;
+}
+
 static const bac_param *param_of(int control)
 {
     return controls[control].param ? bac_param_find(controls[control].param) : NULL;
@@ -211,6 +271,14 @@ void tui_describe(const tui_state *s, int control, tui_control_text *out)
         out->help = "solver steps per second, or as fast as the machine goes";
         return;
     }
+    if (law_data(&s->scene) && unused_by_data(control)) {
+        snprintf(out->value, sizeof out->value, "-");
+        out->unit = "";
+        snprintf(out->range, sizeof out->range, "unused (table)");
+        out->help = "unused: the sliding data give every L_n(t)";
+        out->inactive = 1;
+        return;
+    }
     if (is_harmonic(control)) {
         int i = harm_index(control);
         out->unit = i ? "deg" : "";
@@ -241,6 +309,13 @@ void tui_describe(const tui_state *s, int control, tui_control_text *out)
         return;
     }
     snprintf(out->value, sizeof out->value, "%.6g", v);
+    if (law_data(&s->scene) && fixed_by_data(control)) {
+        snprintf(out->range, sizeof out->range, "fixed by data");
+        out->help = control == TUI_CTL_NRODS
+                        ? "fixed by the sliding data (N - 1 columns): start with other data"
+                        : "fixed by the sliding data (read in L_r): start with --aspect";
+        return;
+    }
     snprintf(out->range, sizeof out->range, "%c%g, %g%c", p->min_open ? '(' : '[', p->min, p->max,
              p->max_open ? ')' : ']');
 }
@@ -385,6 +460,9 @@ static unsigned toggle_wall(tui_state *s)
 
 static unsigned change(tui_state *s, int dir, int coarse)
 {
+    const bac_sliding_data *tab = law_data(&s->scene);
+    if (tab && (unused_by_data(s->selected) || fixed_by_data(s->selected)))
+        return refuse_for_data(s, s->selected, tab);
     if (s->selected == TUI_CTL_GAP && !s->scene.wall)
         return gap_needs_wall(s);
     if (s->selected == TUI_CTL_SPEED)
@@ -400,6 +478,9 @@ static unsigned to_default(tui_state *s)
         s->speed = SPEED_DEFAULT;
         return TUI_ACT_PARAM | TUI_ACT_SPEED | TUI_ACT_REDRAW;
     }
+    const bac_sliding_data *tab = law_data(&s->scene);
+    if (tab && (unused_by_data(s->selected) || fixed_by_data(s->selected)))
+        return refuse_for_data(s, s->selected, tab);
     if (s->selected == TUI_CTL_GAP && !s->scene.wall) {
         if (s->wall_gap == 0.0)
             return TUI_ACT_NONE;
