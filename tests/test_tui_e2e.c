@@ -8,7 +8,9 @@
  * shows the new value and a new summary; the help overlay opens and
  * closes; 'w' writes summary.json and timeseries.csv where --out says; 'a'
  * puts the colony above the wall (side view, Q(t) plotted, Q_mean in the
- * summary) and takes it off again (U_swim back); a
+ * summary) and takes it off again (U_swim back); a gait's folder
+ * (--sliding DIR) runs the law table, says so with the file, keeps N fixed
+ * and swims at run's U_swim; a
  * too small window says so and recovers; q quits with status 0, SIGTERM
  * with 143; after either the terminal is back (alternate screen off,
  * cursor on) and nothing was printed on stderr.
@@ -23,6 +25,7 @@
 #include <stdint.h>
 
 #include <cmocka.h>
+#include <math.h>
 #include <signal.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -277,6 +280,49 @@ static void test_anchored_scene(void **state)
     expect_restored_and_quiet();
 }
 
+/* issue 15, "the explorer can load a gait file and run it": a gait made by
+ * the real program (bacillaria gait --out DIR), loaded as --sliding DIR;
+ * the controls say the law is the table of best_sliding.csv, the
+ * wave's sliders are unused, N refuses to move with a message, and the
+ * period summary's U_swim is run --sliding DIR/best_sliding.csv's to the
+ * digits shown. */
+static void test_gait_file(void **state)
+{
+    (void)state;
+    char cmd[1024], file[160], want[64];
+    snprintf(cmd, sizeof cmd,
+             "%s gait --quality preview --maxeval 20 --starts 1 --out %s/g >/dev/null 2>&1",
+             bin(), tmpdir);
+    assert_int_equal(system(cmd), 0);
+    snprintf(file, sizeof file, "%s/g/best_sliding.csv", tmpdir);
+    snprintf(cmd, sizeof cmd, "%s run --sliding %s --quality preview 2>&1", bin(), file);
+    FILE *p = popen(cmd, "r");
+    assert_non_null(p);
+    char line[512];
+    double u = NAN;
+    while (fgets(line, sizeof line, p))
+        if (!strncmp(line, "U_swim ", 7))
+            u = strtod(line + 7, NULL);
+    assert_int_equal(pclose(p), 0);
+    assert_true(isfinite(u));
+    snprintf(want, sizeof want, "U_swim     %+.5e L_c/T", u); /* the summary's format */
+
+    char args[256];
+    snprintf(args, sizeof args, "--sliding %s/g --quality preview", tmpdir);
+    start(args);
+    EXPECT_SCREEN("controls: table (best_sliding.csv)", NULL, 5);
+    EXPECT_SCREEN("N_lambda -            unused (table)", NULL, 1);
+    EXPECT_SCREEN("N        16           fixed by data", NULL, 1);
+    EXPECT_SCREEN("period 1 summary", NULL, 5);
+    EXPECT_SCREEN(want, NULL, 1);
+    tmux(NULL, 0, "send-keys -t bac Down Down Right");
+    EXPECT_SCREEN("N = 16 is fixed by best_sliding.csv (L1..L15)", NULL, 2);
+    EXPECT_SCREEN(want, "no scene", 2); /* still running the same scene */
+    tmux(NULL, 0, "send-keys -t bac q");
+    EXPECT_SCREEN("BAC_EXIT=0", NULL, 4);
+    expect_restored_and_quiet();
+}
+
 /* The program (the pane shell's child) killed by sig: the terminal is
  * restored and the exit status is 128 + sig. */
 static void signal_restores(int sig)
@@ -329,6 +375,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test_setup_teardown(test_explore_and_quit, setup, teardown),
         cmocka_unit_test_setup_teardown(test_anchored_scene, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_gait_file, setup, teardown),
         cmocka_unit_test_setup_teardown(test_sigterm_restores, setup, teardown),
         cmocka_unit_test_setup_teardown(test_sigquit_sighup_restore, setup, teardown),
     };
