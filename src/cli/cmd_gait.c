@@ -806,13 +806,13 @@ int bac_cmd_gait(int argc, char **argv)
     const double *xbest = xrow(&s, ib);
     double best = gs.pareto ? s.R[ib].a : s.R[ib].obj;
     /* the best as a --sliding file, read back and run again */
-    if ((st = write_member(&s.g, &scene, xbest, gs.out, "best_sliding.csv", &err)) ||
+    if ((st = write_member(&s.g, &scene, xbest, gs.out, BAC_SLIDING_GAIT_FILE, &err)) ||
         (st = write_curves(&s.g, &scene, xbest, bl.dphi, gs.out, &err))) {
         free(mem), free(s.R), free(s.X), free(s.ends);
         return bac_cli_error(cmd, st, err.msg);
     }
     char spath[PATH_MAX + 32];
-    snprintf(spath, sizeof spath, "%s/best_sliding.csv", gs.out);
+    snprintf(spath, sizeof spath, "%s/%s", gs.out, BAC_SLIDING_GAIT_FILE);
     bac_sliding_data *back = NULL;
     bac_period p;
     double again = NAN;
@@ -870,7 +870,7 @@ int bac_cmd_gait(int argc, char **argv)
     json_object_set_new(j, "evaluations_replayed", json_integer(replayed));
     json_object_set_new(j, "starts", json_integer(gs.starts));
     json_object_set_new(j, "seconds", json_real(seconds));
-    json_object_set_new(j, "sliding_file", json_string("best_sliding.csv"));
+    json_object_set_new(j, "sliding_file", json_string(BAC_SLIDING_GAIT_FILE));
     char *text = json_dumps(j, JSON_INDENT(2) | JSON_PRESERVE_ORDER | JSON_REAL_PRECISION(17));
     json_decref(j);
     st = text ? bac_out_write_atomic(gs.out, "gait.json", text, strlen(text), &err)
