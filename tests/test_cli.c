@@ -1120,6 +1120,15 @@ static void test_gait(void **state)
     ASSERT_REL(step_best, o.eta_max, 1e-3);
     expect_bad((const char *const[]){"gait", "--objective", "pumping", "--out", d, NULL},
                "pumping", "--wall");
+    /* a family of sines cannot pump or turn (the half-period mirror): refused,
+     * saying why (measured: 1000 members of phases, step and interfaces
+     * with one harmonic all gave |Q_mean| < 7e-15 h^3/T, of Q_amplitude 50) */
+    expect_bad((const char *const[]){"gait", "--wall", "--objective", "pumping", "--family",
+                                     "phases", "--out", d, NULL},
+               "antisymmetric", "pumps nothing");
+    expect_bad((const char *const[]){"gait", "--objective", "turn", "--family", "interfaces",
+                                     "--harmonics", "1", "--out", d, NULL},
+               "antisymmetric", "never turns");
     snprintf(cmd, sizeof cmd, "rm -rf '%s'", d);
     assert_int_equal(system(cmd), 0);
 }

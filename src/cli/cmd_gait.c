@@ -742,6 +742,23 @@ int bac_cmd_gait(int argc, char **argv)
                                        "colony's: add --wall"
                                      : "--wall: the anchored colony's objectives are pumping "
                                        "and epsilon");
+    /* a family of sines (any phases, peaks) keeps L_n(t + T/2) = -L_n(t): the
+     * colony's mirror half a period on, so nothing turns or pumps, by symmetry */
+    int odd = gs.family == BAC_GAIT_STEP || gs.family == BAC_GAIT_PHASES || gs.harmonics == 1;
+    if (!gs.pareto && odd &&
+        (wallobj || gs.objective == BAC_GAIT_TURN)) {
+        char fw[16], msg[400];
+        snprintf(msg, sizeof msg,
+                 "--objective %s: every member of the family %s%s is half-period "
+                 "antisymmetric (L_n(t + T/2) = -L_n(t)), which %s by symmetry; search "
+                 "--family harmonics or interfaces with --harmonics 2 or more",
+                 gs.objective == BAC_GAIT_TURN ? "turn" : wallobj && gs.objective == BAC_GAIT_PUMPING ? "pumping" : "epsilon",
+                 bac_choice_word(gait_opts[0].choices, gs.family, fw, sizeof fw),
+                 gs.family >= BAC_GAIT_HARMONICS ? " with --harmonics 1" : "",
+                 gs.objective == BAC_GAIT_TURN ? "never turns (dtheta = 0)"
+                                               : "pumps nothing (Q_mean = 0)");
+        return bac_cli_error(cmd, BAC_EINPUT, msg);
+    }
     if (bac_out_prepare_dir(gs.out, &err))
         return bac_cli_error(cmd, BAC_EINPUT, err.msg);
     search s = {.g = {.family = gs.family, .harmonics = gs.harmonics,
