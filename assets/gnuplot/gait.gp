@@ -13,12 +13,18 @@
 #                        (0..1), interface n = 1..N-1, L_n(t) / L_r of the
 #                        best gait and of the sine wave; rows by interface
 #                        then t, one blank line between interfaces
-#   DIR/gait.csv         header evaluation,start,objective,seconds,...: one row
-#                        per evaluation in order (further columns ignored)
+#   DIR/gait.csv         header evaluation,start,objective,seconds,eta,...: one
+#                        row per evaluation in order (further columns ignored)
+# objective='pareto' (--pareto W): start k is the weighted run k, weight
+# w = 1 - k / (W - 1) on log eta (from eta alone to speed alone); the
+# objective column is the weighted objective, so panel (c) draws the column
+# eta instead, and best and baseline are eta values (the most efficient front
+# member and the sine's best eta).
 # Panels:
 #   (a) the best gait, L_n(t) / L_r as a heat map (t / T against interface n);
 #   (b) the baseline sine wave (the best sine for eta and speed), same colour scale (symmetric, [-alpha, alpha]);
 #   (c) the search history: every evaluation (colour: start), the best so far,
+#       (pareto: eta of every evaluation, colour: run),
 #       the baseline (dashed); linear from a floor near the baseline (values
 #       under it drawn on it as open triangles), or, when the sine gives ~0,
 #       a log axis if the values span > 1.5 decades;
@@ -39,20 +45,24 @@ set datafile columnheaders
 set datafile missing "nan"
 ni = nrods - 1
 
+pareto = objective eq "pareto" ? 1 : 0
+ocol = pareto ? "eta" : "objective"
 objlabel = objective eq "eta" ? "{/Symbol h}" : \
            objective eq "pumping" ? "|<Q>|  (h^3/T)" : \
            objective eq "speed" ? "|U_{swim}| at the sine's power  (L_c/T)" : \
            objective eq "turn" ? "|{/Symbol D}{/Symbol q}| per period  (rad)" : \
            objective eq "epsilon" ? "{/Symbol e}" : \
-           objective eq "pareto" ? "weighted objective" : objective
+           pareto ? "{/Symbol h} of each evaluation" : objective
 objname = objective eq "eta" ? "{/Symbol h}" : \
           objective eq "pumping" ? "|<Q>|" : \
           objective eq "speed" ? "speed" : \
           objective eq "turn" ? "turning" : \
-          objective eq "epsilon" ? "{/Symbol e}" : objective
+          objective eq "epsilon" ? "{/Symbol e}" : \
+          pareto ? "Pareto" : objective
 zero_base = (baseline == baseline && best == best) ? (baseline == 0 || abs(baseline) < 1e-9 * abs(best)) : 0
 gain = (baseline == baseline && best == best && !zero_base) ? \
-       sprintf("best / sine = %.4g / %.4g = %.4gx", best, baseline, best / baseline) : \
+       sprintf(pareto ? "{/Symbol h} of the most efficient front member / sine = %.4g / %.4g = %.4gx" \
+                      : "best / sine = %.4g / %.4g = %.4gx", best, baseline, best / baseline) : \
        zero_base ? sprintf("best %.4g; the sine gives 0", best) : "gain unknown"
 figtitle = sprintf("bacillaria gait: family %s, objective %s, N = %d:  %s", family, objname, nrods, gain)
 
@@ -61,7 +71,7 @@ stats fh using 2 nooutput
 nstart = int(STATS_max) + 1
 stats fh using 1 nooutput
 emax = STATS_max
-stats fh using 3 nooutput
+stats fh using (column(ocol)) nooutput
 omin = STATS_min
 omax = STATS_max
 # The axis of (c). With a baseline: linear, from a floor near it (the gain
@@ -80,7 +90,7 @@ if (havebase) {
   ycut = omin
   logy = (omin > 0 && omax / omin > 30) ? 1 : 0
 }
-stats fh using ($3 < ycut ? 1 : 0) nooutput
+stats fh using (column(ocol) < ycut ? 1 : 0) nooutput
 nbelow = int(STATS_sum)
 krows = (nstart > 6 ? 1 : nstart) + 2 + (nbelow > 0 ? 1 : 0)
 kf = 0.075 * krows + 0.04
@@ -93,7 +103,11 @@ if (logy) {
   ylo = ycut - kf / (1 - kf) * 1.08 * span - 0.02 * span; yhi = topv + 0.06 * span
 }
 startcol(s) = word("#1f77b4 #d62728 #2ca02c #ff7f0e #9467bd #8c564b #e377c2 #17becf #bcbd22 #7f7f7f", s % 10 + 1)
-starttitle(s) = nstart > 6 ? (s == 0 ? sprintf("evaluations (starts 0..%d)", nstart - 1) : "") : \
+runw(s) = nstart > 1 ? 1.0 - s / (nstart - 1.0) : 1.0
+starttitle(s) = pareto ? \
+                (nstart > 6 ? (s == 0 ? sprintf("evaluations (runs 0..%d, w = 1..0)", nstart - 1) : "") : \
+                 sprintf("run %d, w = %.3g%s", s, runw(s), s == 0 ? " (from the sine)" : "")) : \
+                nstart > 6 ? (s == 0 ? sprintf("evaluations (starts 0..%d)", nstart - 1) : "") : \
                 s == 0 ? "start 0 (from the sine)" : sprintf("start %d (random)", s)
 runmax(v) = (v == v && v > bsf) ? (bsf = v) : bsf
 
@@ -130,7 +144,7 @@ do for [fmt in "png pdf"] {
   set tmargin at screen 0.89
   set bmargin at screen 0.58
 
-  set title "(a) the best gait found"
+  set title pareto ? "(a) the most efficient front member" : "(a) the best gait found"
   set lmargin at screen 0.07
   set rmargin at screen 0.44
   unset colorbox
@@ -153,7 +167,8 @@ do for [fmt in "png pdf"] {
   set bmargin at screen 0.08
   set lmargin at screen 0.07
   set rmargin at screen 0.44
-  set title "(c) the search"
+  set title pareto ? "(c) the search: {/Symbol h} of each evaluation (the weighted runs, w on log {/Symbol h})" \
+                   : "(c) the search"
   set xlabel "evaluation"
   set ylabel objlabel
   set xrange [0 : emax + 1]
@@ -173,22 +188,25 @@ do for [fmt in "png pdf"] {
     set arrow 3 from graph 0, first ycut to graph 1, first ycut nohead lw 1 dt 3 lc rgb "gray40"
   }
   bsf = -1e300
-  plot fh using 1:(runmax(column(3))) with steps lw 2 lc rgb "black" title "best so far", \
-       for [s=0:nstart-1] fh using 1:($2 == s && $3 >= ycut ? $3 : NaN) with points pt 7 ps 0.45 \
+  plot fh using 1:(runmax(column(ocol))) with steps lw 2 lc rgb "black" \
+           title (pareto ? "highest {/Symbol h} so far" : "best so far"), \
+       for [s=0:nstart-1] fh using 1:($2 == s && column(ocol) >= ycut ? column(ocol) : NaN) with points pt 7 ps 0.45 \
            lc rgb startcol(s) title starttitle(s), \
-       for [s=0:nstart-1] fh using 1:($2 == s && $3 < ycut ? ycut : NaN) with points pt 10 ps 0.6 \
+       for [s=0:nstart-1] fh using 1:($2 == s && column(ocol) < ycut ? ycut : NaN) with points pt 10 ps 0.6 \
            lc rgb startcol(s) title (s == 0 && nbelow > 0 ? sprintf("%d below %.3g (on the dotted line)", nbelow, ycut) : ""), \
        (baseline == baseline && !(logy && baseline <= 0)) ? baseline : NaN \
            with lines dt 2 lw 2 lc rgb "gray30" \
            title (logy && baseline <= 0) ? sprintf("the sine wave: %.3g (off the log axis)", baseline) \
-                                         : sprintf("the sine wave (%.4g)", baseline)
+                                         : sprintf(pareto ? "the sine wave's best {/Symbol h} (%.4g)" \
+                                                          : "the sine wave (%.4g)", baseline)
   unset logscale y
   unset arrow 3
 
   # (d) a few interfaces ------------------------------------------------
   set lmargin at screen 0.52
   set rmargin at screen 0.89
-  set title "(d) L_n(t): best (solid) and sine (dashed)"
+  set title pareto ? "(d) L_n(t): most efficient front member (solid) and sine (dashed)" \
+                   : "(d) L_n(t): best (solid) and sine (dashed)"
   set xlabel "t / T"
   set ylabel "L_n / L_r"
   set xrange [0 : 1]
