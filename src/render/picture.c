@@ -17,6 +17,8 @@
 #include "model/body.h"
 #include "model/flow.h"
 #include "model/instant.h"
+#include "model/kinds.h"
+#include "model/sliding_table.h"
 #include "model/streamlines.h"
 #include "io/output.h"
 #include "io/vtk.h"
@@ -66,9 +68,13 @@ static void panel_layout(panel *pn)
 {
     const bac_scene *sc = &pn->scene;
     char all[512], wf[160];
-    int n = snprintf(all, sizeof all, "N = %d, L_r/h = %g, N_lambda = %g, alpha = %g",
-                     sc->nrods, sc->aspect, sc->nlambda, sc->amplitude);
-    if (!bac_waveform_is_sine(&sc->waveform)) {
+    const bac_sliding_kind *law = bac_sliding_kind_at(sc->sliding_law);
+    int data = law && (law->flags & BAC_SLIDING_DATA) && sc->sliding_table;
+    int n = data ? snprintf(all, sizeof all, "N = %d, L_r/h = %g, sliding data %s", sc->nrods,
+                            sc->aspect, sc->sliding_table->source)
+                 : snprintf(all, sizeof all, "N = %d, L_r/h = %g, N_lambda = %g, alpha = %g",
+                            sc->nrods, sc->aspect, sc->nlambda, sc->amplitude);
+    if (!data && !bac_waveform_is_sine(&sc->waveform)) {
         bac_waveform_format(&sc->waveform, wf, sizeof wf);
         n += snprintf(all + n, sizeof all - (size_t)n, ", waveform %s", wf);
     }
