@@ -1306,7 +1306,40 @@ static void test_gait_resume_and_pareto(void **state)
     assert_non_null(sj);
     ASSERT_REL(json_number_value(json_object_get(sj, "eta")), first_eta, 1e-6);
     json_decref(sj);
+    /* --from: a search of the interfaces family goes on from the harmonics
+     * family's best, its first evaluation that member (1e-12) */
     snprintf(cmd, sizeof cmd, "rm -rf '%s'", a);
+    assert_int_equal(system(cmd), 0);
+    run(&r, (const char *const[]){"gait", "--family", "harmonics", "--harmonics", "2", "--nrods",
+                                  "6", "--quality", "preview", "--starts", "1", "--maxeval", "30",
+                                  "--out", a, NULL});
+    assert_int_equal(r.status, 0);
+    snprintf(pa, sizeof pa, "%s/gait.json", a);
+    ja = json_load_file(pa, 0, &je);
+    assert_non_null(ja);
+    double hbest = json_number_value(json_object_get(ja, "best"));
+    json_decref(ja);
+    run(&r, (const char *const[]){"gait", "--family", "interfaces", "--harmonics", "2", "--from",
+                                  a, "--nrods", "6", "--quality", "preview", "--starts", "1",
+                                  "--maxeval", "40", "--out", b, NULL});
+    assert_int_equal(r.status, 0);
+    snprintf(pb, sizeof pb, "%s/gait.csv", b);
+    tb = slurp(pb);
+    assert_non_null(tb);
+    double first = 0.0;
+    assert_int_equal(sscanf(strchr(tb, '\n') + 1, "1,0,%lg,", &first), 1);
+    free(tb);
+    snprintf(pb, sizeof pb, "%s/gait.json", b);
+    jb = json_load_file(pb, 0, &je);
+    assert_non_null(jb);
+    print_message("--from: harmonics best %.12g, interfaces first %.12g, best %.12g\n", hbest,
+                  first, json_number_value(json_object_get(jb, "best")));
+    ASSERT_REL(first, hbest, 1e-12);
+    assert_true(json_number_value(json_object_get(jb, "best")) >= hbest * (1 - 1e-12));
+    json_decref(jb);
+    expect_bad((const char *const[]){"gait", "--family", "phases", "--from", a, "--out", b, NULL},
+               "--from", "does not hold");
+    snprintf(cmd, sizeof cmd, "rm -rf '%s' '%s'", a, b);
     assert_int_equal(system(cmd), 0);
 }
 

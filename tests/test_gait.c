@@ -17,6 +17,10 @@
  *   from bac_gait_bounds (every family's start) is the sine law again
  *   (1e-12), at K_h = 1 and 2; a peak r_n is that interface's max |L_n|
  *   (r_n A, the 256 rows short of it by less than 1e-3), the others keep A.
+ * - A member of one family embedded in a family that holds it (step in any,
+ *   phases and harmonics in interfaces, fewer harmonics in more) is the same
+ *   sliding: its period again to 1e-12; one that does not hold it (phases
+ *   as harmonics, three harmonics in two) is refused.
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -176,6 +180,45 @@ static void test_interfaces(void **state)
     bac_gait_table_free(&tab);
 }
 
+static void test_embed(void **state)
+{
+    (void)state;
+    bac_scene s = scene8();
+    bac_err err;
+    const bac_gait step = {.family = BAC_GAIT_STEP}, ph = {.family = BAC_GAIT_PHASES},
+                   h3 = {.family = BAC_GAIT_HARMONICS, .harmonics = 3},
+                   i1 = {.family = BAC_GAIT_INTERFACES, .harmonics = 1},
+                   i3 = {.family = BAC_GAIT_INTERFACES, .harmonics = 3},
+                   i4 = {.family = BAC_GAIT_INTERFACES, .harmonics = 4};
+    double xs[1] = {0.9}, xp[6] = {0.3, 1.9, 0.2, 2.5, 0.9, 1.4},
+           xh[5] = {0.7, 0.3, 1.1, -0.36, -2.0}, xi[13], lo[13], hi[13];
+    bac_gait_bounds(&i1, 8, 0.4, lo, hi, xi); /* a sine, then peaks of its own */
+    for (int m = 0; m < 7; m++)
+        xi[m] = 0.5 + 0.07 * m;
+    const struct {
+        const bac_gait *f, *t;
+        const double *x;
+    } pair[] = {{&step, &ph, xs}, {&step, &i4, xs}, {&ph, &i1, xp},
+                {&h3, &i3, xh},   {&h3, &i4, xh},  {&i1, &i3, xi}};
+    for (size_t k = 0; k < sizeof pair / sizeof pair[0]; k++) {
+        double xt[64], va, vb;
+        bac_period pa, pb;
+        assert_int_equal(bac_gait_embed(pair[k].f, pair[k].x, pair[k].t, 8, xt, &err), BAC_OK);
+        assert_int_equal(bac_gait_value(pair[k].f, &s, pair[k].x, &va, &pa, &err), BAC_OK);
+        assert_int_equal(bac_gait_value(pair[k].t, &s, xt, &vb, &pb, &err), BAC_OK);
+        print_message("embed %zu: U_swim %.15f and %.15f\n", k, pa.U_swim, pb.U_swim);
+        ASSERT_REL(pb.U_swim, pa.U_swim, 1e-12);
+        ASSERT_REL(pb.eta, pa.eta, 1e-12);
+        bac_period_free(&pa);
+        bac_period_free(&pb);
+    }
+    double xt[64];
+    const bac_gait h2 = {.family = BAC_GAIT_HARMONICS, .harmonics = 2};
+    assert_int_equal(bac_gait_embed(&ph, xp, &h3, 8, xt, &err), BAC_EINPUT);
+    assert_int_equal(bac_gait_embed(&h3, xh, &h2, 8, xt, &err), BAC_EINPUT);
+    assert_int_equal(bac_gait_embed(&i3, xt, &ph, 8, xt, &err), BAC_EINPUT);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -183,6 +226,7 @@ int main(void)
         cmocka_unit_test(test_members_keep_overlap),
         cmocka_unit_test(test_objectives),
         cmocka_unit_test(test_interfaces),
+        cmocka_unit_test(test_embed),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -74,7 +74,7 @@ static const double PI = 3.14159265358979323846;
 
 typedef struct {
     int family, harmonics, objective, pareto, starts, maxeval, seed, resume;
-    const char *out;
+    const char *out, *from;
 } gait_settings;
 
 #define S(f) offsetof(gait_settings, f)
@@ -102,6 +102,10 @@ static const bac_opt gait_opts[] = {
      .max = 100000, .def = "200", .help = "evaluations (periods) a start at most"},
     {.name = "seed", .metavar = "S", .type = BAC_OPT_INT, .offset = S(seed), .min = 0,
      .max = 1000000000, .def = "1", .help = "the random starts' seed"},
+    {.name = "from", .metavar = "DIR", .type = BAC_OPT_STR, .offset = S(from),
+     .help = "the first start is the best member of the gait\n"
+             "search in DIR (its gait.json), in this family\n"
+             "(step in any; phases, harmonics in interfaces)"},
     {.name = "resume", .type = BAC_OPT_FLAG, .offset = S(resume), .group = "flags",
      .help = "go on with the search in DIR after a kill"},
     {.name = "out", .metavar = "DIR", .type = BAC_OPT_STR, .offset = S(out),
@@ -401,7 +405,8 @@ static int baseline(const char *cmd, const bac_gait *g, const bac_scene *sc, int
 }
 
 /* gait_search.json: what makes this search this search. */
-static char *search_record(const gait_settings *gs, const bac_scene *sc, const char *header)
+static char *search_record(const gait_settings *gs, const bac_scene *sc, const char *header,
+                           const json_t *from)
 {
     char fw[16], ow[16];
     json_t *o = json_object();
@@ -419,6 +424,8 @@ static char *search_record(const gait_settings *gs, const bac_scene *sc, const c
     json_object_set_new(o, "seed", json_integer(gs->seed));
     json_object_set_new(o, "columns", json_string(header));
     json_object_set_new(o, "scene", bac_sweep_scene_record(sc, 0, 0));
+    if (from)
+        json_object_set(o, "from", (json_t *)from);
     char *t = json_dumps(o, JSON_INDENT(2) | JSON_SORT_KEYS | JSON_REAL_PRECISION(17));
     json_decref(o);
     return t;
@@ -507,7 +514,7 @@ static int read_records(const char *cmd, search *s, const char *text, size_t len
 /* The folder: its lock, its record (new, or the same for --resume), the
  * CSV opened for appending (records read back for --resume). */
 static int open_search(const char *cmd, const gait_settings *gs, search *s, const char *header,
-                       int runs, int *lock)
+                       int runs, const json_t *from, int *lock)
 {
     int status = bac_cli_lock_folder(cmd, gs->out, ".gait.lock", "gait search", lock);
     if (status)
@@ -515,7 +522,7 @@ static int open_search(const char *cmd, const gait_settings *gs, search *s, cons
     char mpath[PATH_MAX + 32], msg[PATH_MAX + 160];
     snprintf(mpath, sizeof mpath, "%s/gait_search.json", gs->out);
     snprintf(s->cpath, sizeof s->cpath, "%s/gait.csv", gs->out);
-    char *now = search_record(gs, &s->scene, header);
+    char *now = search_record(gs, &s->scene, header, from);
     size_t hlen = 0, clen = 0;
     char *have = bac_sweep_read_all(mpath, &hlen);
     char *csv = bac_sweep_read_all(s->cpath, &clen);
@@ -563,6 +570,65 @@ static int open_search(const char *cmd, const gait_settings *gs, search *s, cons
     }
     free(csv);
     return status;
+}
+
+/* --from DIR: the best member of the search in DIR/gait.json as a member
+ * of g (x), and what the record keeps of it (*rec: family, harmonics,
+ * parameters). 0 or the exit status. */
+static int read_from(const char *cmd, const char *dir, const bac_gait *g, int nrods, double *x,
+                     json_t **rec)
+{
+    char path[PATH_MAX + 32], msg[2 * PATH_MAX + 400];
+    snprintf(path, sizeof path, "%s/gait.json", dir);
+    json_error_t je;
+    json_t *j = json_load_file(path, 0, &je);
+    if (!j) {
+        snprintf(msg, sizeof msg, "--from: cannot read '%s': %s", path, je.text);
+        return bac_cli_error(cmd, BAC_EINPUT, msg);
+    }
+    const char *fam = json_string_value(json_object_get(j, "family"));
+    json_t *h = json_object_get(j, "harmonics"), *pa = json_object_get(j, "parameters");
+    bac_gait from = {.harmonics = json_is_integer(h) ? (int)json_integer_value(h) : 1};
+    char w[16];
+    int f = -1;
+    for (int i = 0; fam && i < 4; i++)
+        if (!strcmp(fam, bac_choice_word(gait_opts[0].choices, i, w, sizeof w)))
+            f = i;
+    from.family = (bac_gait_family)(f < 0 ? 0 : f);
+    int n = f < 0 ? 0 : bac_gait_nparams(&from, nrods);
+    if (f < 0 || !json_is_array(pa) || from.harmonics < 1 || from.harmonics > 8) {
+        snprintf(msg, sizeof msg, "--from: '%s' is not a gait search's (family '%s')", path,
+                 fam ? fam : "none");
+        json_decref(j);
+        return bac_cli_error(cmd, BAC_EINPUT, msg);
+    }
+    if ((int)json_array_size(pa) != n) {
+        snprintf(msg, sizeof msg,
+                 "--from: '%s' has %zu parameters, and the family %s holds %d for N = %d (another "
+                 "N?)",
+                 path, json_array_size(pa), fam, n, nrods);
+        json_decref(j);
+        return bac_cli_error(cmd, BAC_EINPUT, msg);
+    }
+    double *xf = malloc((size_t)n * sizeof *xf);
+    if (!xf) {
+        json_decref(j);
+        return bac_cli_error(cmd, BAC_ENOMEM, "out of memory");
+    }
+    for (int i = 0; i < n; i++)
+        xf[i] = json_number_value(json_array_get(pa, (size_t)i));
+    bac_err err;
+    bac_status st = bac_gait_embed(&from, xf, g, nrods, x, &err);
+    free(xf);
+    if (st) {
+        snprintf(msg, sizeof msg, "--from '%s': %s", dir, err.msg);
+        json_decref(j);
+        return bac_cli_error(cmd, st, msg);
+    }
+    *rec = json_pack("{s:s, s:i, s:O}", "family", fam, "harmonics", from.harmonics,
+                     "parameters", pa);
+    json_decref(j);
+    return BAC_EXIT_OK;
 }
 
 /* The front: members no other evaluated member beats in both eta (a) and
@@ -776,24 +842,34 @@ int bac_cmd_gait(int argc, char **argv)
         hl += snprintf(header + hl, sizeof header - (size_t)hl, ",x%d", i + 1);
     if (hl >= (int)sizeof header - 8)
         return bac_cli_error(cmd, BAC_EINPUT, "gait: too many parameters for gait.csv's header");
+    double *mem = calloc(4 * (size_t)s.n, sizeof *mem);
+    if (!mem)
+        return bac_cli_error(cmd, BAC_ENOMEM, "out of memory");
+    double *lo = mem, *hi = mem + s.n, *x0 = mem + 2 * s.n, *xfrom = mem + 3 * s.n;
+    json_t *from = NULL;
+    if (gs.from && (status = read_from(cmd, gs.from, &s.g, scene.nrods, xfrom, &from))) {
+        free(mem);
+        return status;
+    }
     int lock = -1;
-    if ((status = open_search(cmd, &gs, &s, header, runs, &lock))) {
-        free(s.R), free(s.X), free(s.ends);
+    status = open_search(cmd, &gs, &s, header, runs, from, &lock);
+    json_decref(from);
+    if (status) {
+        free(mem), free(s.R), free(s.X), free(s.ends);
         return status;
     }
     base_line bl = {0};
     if ((status = baseline(cmd, &s.g, &scene, gs.pareto, &bl))) {
-        free(s.R), free(s.X), free(s.ends);
+        free(mem), free(s.R), free(s.X), free(s.ends);
         return status;
     }
     s.g.p_ref = bl.power;
     s.eta_ref = bl.eta_max;
     s.u_ref = bl.speed_max;
-    double *mem = calloc(3 * (size_t)s.n, sizeof *mem);
-    if (!mem)
-        return bac_cli_error(cmd, BAC_ENOMEM, "out of memory");
-    double *lo = mem, *hi = mem + s.n, *x0 = mem + 2 * s.n;
     bac_gait_bounds(&s.g, scene.nrods, bl.dphi, lo, hi, x0);
+    if (gs.from) /* the other search's best, inside the box */
+        for (int i = 0; i < s.n; i++)
+            x0[i] = fmin(hi[i], fmax(lo[i], xfrom[i]));
     s.t0 = s.synced = bac_clock_seconds();
     s.total = runs * gs.maxeval;
     if (s.nreplay)

@@ -118,6 +118,62 @@ static double wave_peak(double phase, const double *cp, int K)
     return fmax(peak, fabs(wave(0.5 * (a + b), phase, cp, K)));
 }
 
+static const char *family_name(bac_gait_family f)
+{
+    static const char *names[] = {"step", "phases", "harmonics", "interfaces"};
+    return names[f];
+}
+
+bac_status bac_gait_embed(const bac_gait *from, const double *xf, const bac_gait *to,
+                          int nrods, double *xt, bac_err *err)
+{
+    const int I = nrods - 1, kf = kmax(from), kt = kmax(to), nt = bac_gait_nparams(to, nrods);
+    const bac_gait_family f = from->family, t = to->family;
+    int ok = f == BAC_GAIT_STEP || f == t ||
+             (f == BAC_GAIT_PHASES && t == BAC_GAIT_INTERFACES) ||
+             (f == BAC_GAIT_HARMONICS && t == BAC_GAIT_INTERFACES);
+    if (!ok)
+        return bac_fail(err, BAC_EINPUT, "gait: the family %s does not hold the members of %s",
+                        family_name(t), family_name(f));
+    if (kf > kt)
+        return bac_fail(err, BAC_EINPUT, "gait: %d harmonics cannot hold the %d of a member of %s",
+                        kt, kf, family_name(f));
+    for (int i = 0; i < nt; i++)
+        xt[i] = 0.0;
+    /* every interface's phase and harmonics in from's terms */
+    double dphi = f == BAC_GAIT_STEP || f == BAC_GAIT_HARMONICS ? xf[0] : 0.0;
+    if (t == BAC_GAIT_STEP) {
+        xt[0] = xf[0];
+    } else if (t == BAC_GAIT_PHASES) {
+        for (int m = 1; m < I; m++)
+            xt[m - 1] = f == BAC_GAIT_PHASES ? xf[m - 1] : remainder(m * dphi, 2 * PI);
+    } else if (t == BAC_GAIT_HARMONICS) {
+        xt[0] = xf[0];
+        for (int i = 1; i < 2 * kf - 1; i++)
+            xt[i] = xf[i];
+    } else if (f == BAC_GAIT_INTERFACES) { /* interfaces to interfaces: pad the harmonics */
+        for (int i = 0; i < 2 * I - 1; i++)
+            xt[i] = xf[i];
+        for (int m = 0; m < I; m++)
+            for (int i = 0; i < 2 * (kf - 1); i++)
+                ((double *)ifc_harm(to, xt, I, m))[i] = ifc_harm(from, xf, I, m)[i];
+    } else { /* step, phases or harmonics as interfaces */
+        for (int m = 0; m < I; m++) {
+            xt[m] = 1.0;
+            if (m)
+                xt[I + m - 1] = f == BAC_GAIT_PHASES ? xf[m - 1] : remainder(m * dphi, 2 * PI);
+            if (f != BAC_GAIT_HARMONICS)
+                continue;
+            double *h = (double *)ifc_harm(to, xt, I, m);
+            for (int k = 2; k <= kf; k++) { /* sin(2 pi k (t + m dphi / 2 pi) + p_k) */
+                h[2 * k - 4] = xf[2 * k - 3];
+                h[2 * k - 3] = remainder(xf[2 * k - 2] + k * m * dphi, 2 * PI);
+            }
+        }
+    }
+    return BAC_OK;
+}
+
 void bac_gait_table_free(bac_sliding_data *tab)
 {
     if (!tab)

@@ -74,6 +74,14 @@ int bac_gait_nparams(const bac_gait *g, int nrods);
 void bac_gait_bounds(const bac_gait *g, int nrods, double dphi, double *lo, double *hi,
                      double *x0);
 
+/* The member xf of family `from` as the same member xt of family `to`
+ * (the sliding law itself unchanged, e.g. a harmonics member as an
+ * interfaces member of as many harmonics or more: its phases k (n - 1)
+ * dphi + p_k written per interface), for a search that goes on from another
+ * family's best. BAC_EINPUT when `to` does not hold `from`'s members. */
+bac_status bac_gait_embed(const bac_gait *from, const double *xf, const bac_gait *to,
+                          int nrods, double *xt, bac_err *err);
+
 /* The member x as a uniform table of `rows` rows (>= 2 k_max + 1; 0: the
  * default, 2 k_max + 1 and at least 4, so that the samples per period stay the
  * colony's rule and the step family is the sine law at the same samples),
