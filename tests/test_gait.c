@@ -48,14 +48,21 @@ static bac_scene scene8(void)
     return s;
 }
 
+/* The scene's sine law: its period, and its phase step. */
+static double the_sine(const bac_scene *s, bac_period *sine)
+{
+    bac_err err;
+    assert_int_equal(bac_period_compute(s, NULL, sine, &err), BAC_OK);
+    return 2 * PI * s->nlambda / (s->nrods - 1);
+}
+
 static void test_step_is_the_sine(void **state)
 {
     (void)state;
     bac_scene s = scene8();
     bac_err err;
     bac_period sine;
-    assert_int_equal(bac_period_compute(&s, NULL, &sine, &err), BAC_OK);
-    double dphi = 2 * PI * s.nlambda / (s.nrods - 1);
+    double dphi = the_sine(&s, &sine);
     bac_gait step = {.family = BAC_GAIT_STEP, .objective = BAC_GAIT_ETA};
     bac_gait harm = {.family = BAC_GAIT_HARMONICS, .harmonics = 1, .objective = BAC_GAIT_ETA};
     bac_gait ph = {.family = BAC_GAIT_PHASES, .objective = BAC_GAIT_ETA};
@@ -135,8 +142,7 @@ static void test_interfaces(void **state)
     bac_scene s = scene8();
     bac_err err;
     bac_period sine;
-    assert_int_equal(bac_period_compute(&s, NULL, &sine, &err), BAC_OK);
-    double dphi = 2 * PI * s.nlambda / (s.nrods - 1);
+    double dphi = the_sine(&s, &sine);
     const bac_gait fam[] = {{.family = BAC_GAIT_STEP},
                             {.family = BAC_GAIT_PHASES},
                             {.family = BAC_GAIT_HARMONICS, .harmonics = 3},

@@ -148,6 +148,13 @@ int bac_cli_write_whole(int fd, const char *data, size_t len, int sync, char *wh
  * they are); returns its exit status, or -1 if it could not be started. */
 int bac_cli_gnuplot(const char *script, const char *expr);
 
+/* Run gnuplot on script with expr (it writes DIR/NAME.png and .pdf) and
+ * print its outcome on stdout, one line after lead: "figure: DIR/NAME.png
+ * and DIR/NAME.pdf", or SKIPPED (no gnuplot) or FAILED (its exit status);
+ * never fails the command. */
+void bac_cli_gnuplot_figure(const char *script, const char *expr, const char *lead,
+                            const char *dir, const char *name);
+
 /* Find a data file or folder by its path relative to the project root
  * (e.g. "shaders", "assets/colormap_viridis.csv"): $BAC_DATA/rel, ./rel,
  * <program dir>/../rel, <program dir>/../share/bacillaria/rel. Returns 1

@@ -193,3 +193,18 @@ int bac_cli_write_whole(int fd, const char *data, size_t len, int sync, char *wh
                  strerror(errno));
     return -1;
 }
+
+void bac_cli_gnuplot_figure(const char *script, const char *expr, const char *lead,
+                            const char *dir, const char *name)
+{
+    int rc = bac_cli_gnuplot(script, expr);
+    if (rc == -1 || rc == 127)
+        printf("%sfigure: SKIPPED (gnuplot is not installed or could not be started); "
+               "the CSVs are written\n",
+               lead);
+    else if (rc != 0)
+        printf("%sfigure: FAILED (gnuplot exited %d on %s); the CSVs are written\n", lead, rc,
+               script);
+    else
+        printf("%sfigure: %s/%s.png and %s/%s.pdf\n", lead, dir, name, dir, name);
+}

@@ -316,14 +316,7 @@ static void figure(const char *dir)
     }
     char expr[PATH_MAX + 16];
     snprintf(expr, sizeof expr, "dir='%s'", dir);
-    int rc = bac_cli_gnuplot(script, expr);
-    if (rc == -1 || rc == 127)
-        printf("\nfigure: SKIPPED (gnuplot is not installed or could not be started); "
-               "the CSVs are written\n");
-    else if (rc != 0)
-        printf("\nfigure: FAILED (gnuplot exited %d on %s); the CSVs are written\n", rc, script);
-    else
-        printf("\nfigure: %s/stability.png and %s/stability.pdf\n", dir, dir);
+    bac_cli_gnuplot_figure(script, expr, "\n", dir, "stability");
 }
 
 int bac_bench_stability(const char *out_dir)

@@ -76,14 +76,7 @@ static void figure(const char *dir, const bac_gait_figure *f, const char *script
     k += put_number(expr + k, sizeof expr - k, "nlambda", f->nlambda);
     k += put_number(expr + k, sizeof expr - k, "alpha", f->alpha);
     snprintf(expr + k, sizeof expr - k, "; nrods=%d", f->nrods);
-    int rc = bac_cli_gnuplot(script, expr);
-    if (rc == -1 || rc == 127)
-        printf("figure: SKIPPED (gnuplot is not installed or could not be started); "
-               "the CSVs are written\n");
-    else if (rc != 0)
-        printf("figure: FAILED (gnuplot exited %d on %s); the CSVs are written\n", rc, script);
-    else
-        printf("figure: %s/%s.png and %s/%s.pdf\n", dir, out, dir, out);
+    bac_cli_gnuplot_figure(script, expr, "", dir, out);
 }
 
 void bac_gait_figures(const char *dir, const bac_gait_figure *f)
