@@ -10,6 +10,7 @@
 #   make check      the tests again under AddressSanitizer + UBSan (build-san/)
 #   make tsan       the explorer's threads under ThreadSanitizer (build-tsan/)
 #   make bench      benchmarks (timings with their accuracy)
+#   make bench-gait the gait search of issue 15 (29 parameters, standard; ~3 min)
 #   make fuzz       fuzz the scene-file and number parsers (FUZZ_SECONDS, 60)
 #   make install PREFIX=/usr/local   program, libraries (static and shared),
 #                   headers, bacillaria.pc, the Python module, shaders and assets
@@ -154,7 +155,7 @@ TPKGS_cli    := $(TPKGS_tui)
 # test_vtk reads the VTK files back with expat.
 TPKGS_EXTRA_test_vtk := expat
 
-.PHONY: all deps run test test-fast test-run test-links check tsan bench bench-map fuzz install clean
+.PHONY: all deps run test test-fast test-run test-links check tsan bench bench-gait bench-map fuzz install clean
 
 all: $(BUILD)/bacillaria $(BUILD)/libbacillaria.a $(if $(filter 1,$(SHARED)),$(SO))
 
@@ -286,6 +287,13 @@ bench:
 	@scripts/install-deps --figures
 	@$(MAKE) --no-print-directory all
 	$(BUILD)/bacillaria bench
+
+# Issue 15's gait search: 29 parameters at standard quality (about 3
+# minutes on 2 cores; the target is under 15).
+bench-gait:
+	@scripts/install-deps --figures
+	@$(MAKE) --no-print-directory all
+	$(BUILD)/bacillaria bench --gait --out bench-out
 
 # The eta_max map of issue 6 at standard quality (about 20 minutes on 2
 # cores): its time against a dense N_lambda grid's. Resumes after a kill.

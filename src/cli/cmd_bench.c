@@ -12,6 +12,9 @@
  * against RPY. Timings are wall clock.
  */
 #include <cblas.h>
+#include <jansson.h>
+#include <limits.h>
+#include <unistd.h>
 #include <stddef.h>
 #include <lapacke.h>
 #include <math.h>
@@ -249,7 +252,7 @@ static int bench_kernels(void)
 
 /* What bench's flags set. */
 typedef struct {
-    int quick, stability, pareto, render, kernels, wall;
+    int quick, stability, pareto, render, kernels, wall, gait;
     const char *out;
 } bench_settings;
 
@@ -280,9 +283,15 @@ static const bac_opt bench_opts[] = {
      .help = "ms a period of the anchored colony (--wall) and the\n"
              "accuracy its samples buy (also at the end of the\n"
              "default benchmark)"},
+    {.name = "gait", .type = BAC_OPT_FLAG, .offset = S(gait),
+     .help = "the gait search of issue 15's target: 2 (N - 1) - 1\n"
+             "parameters (family interfaces, one harmonic), N 16,\n"
+             "standard quality, 3 starts of 1500 evaluations, in\n"
+             "a new folder in DIR; its evaluations and time\n"
+             "against the 15 minutes"},
     {.name = "out", .metavar = "DIR", .type = BAC_OPT_STR, .offset = S(out),
-     .def = "bench-out", .help = "where --stability and --pareto write (the project's\n"
-                                "committed ones: --out screenshots)"},
+     .def = "bench-out", .help = "where --stability, --pareto and --gait write (the\n"
+                                "project's committed ones: --out screenshots)"},
     {.name = "help", .type = BAC_OPT_HELP},
     {0}};
 #undef S
@@ -294,7 +303,8 @@ static const bac_cli_cmd bench_cmd = {
              "       bacillaria bench --pareto [--quick] [--out DIR]\n"
              "       bacillaria bench --render\n"
              "       bacillaria bench --kernels\n"
-             "       bacillaria bench --wall\n\n"
+             "       bacillaria bench --wall\n"
+             "       bacillaria bench --gait [--out DIR]\n\n"
              "Times one period of the benchmark scenes (default scene, the 10-rod\n"
              "scene, and with no --quick the largest paper scene N = 60, L_r/h =\n"
              "20.85), both threading strategies where sensible, the sampling error\n"
@@ -305,6 +315,7 @@ static const bac_cli_cmd bench_cmd = {
 /* The main benchmark: the scenes, the crossover, dense against iterative. */
 static int bench_solver(int quick);
 static int bench_wall(void);
+static int bench_gait(const char *out);
 
 int bac_cmd_bench(int argc, char **argv)
 {
@@ -313,12 +324,12 @@ int bac_cmd_bench(int argc, char **argv)
     if (status != BAC_CLI_GO)
         return status;
     /* one study a run: two are a conflict, said, not one silently dropped */
-    int modes = bs.stability + bs.render + bs.pareto + bs.kernels + bs.wall;
+    int modes = bs.stability + bs.render + bs.pareto + bs.kernels + bs.wall + bs.gait;
     if (modes > 1)
         return bac_cli_error("bench", BAC_EINPUT,
-                             "--stability, --render, --pareto, --kernels and --wall are one "
-                             "study each: give one");
-    if (bs.quick && (bs.stability || bs.render || bs.kernels || bs.wall))
+                             "--stability, --render, --pareto, --kernels, --wall and --gait are "
+                             "one study each: give one");
+    if (bs.quick && (bs.stability || bs.render || bs.kernels || bs.wall || bs.gait))
         return bac_cli_error("bench", BAC_EINPUT,
                              "--quick is for the default benchmark and --pareto only");
     setvbuf(stdout, NULL, _IOLBF, 0); /* progress as it goes, also into a file */
@@ -332,7 +343,47 @@ int bac_cmd_bench(int argc, char **argv)
         return bench_kernels();
     if (bs.wall)
         return bench_wall();
+    if (bs.gait)
+        return bench_gait(bs.out);
     return bench_solver(bs.quick);
+}
+
+/* Issue 15's target: a search of 2 (N - 1) - 1 parameters at standard
+ * quality under 15 minutes on this machine. `gait` itself, in a folder of
+ * its own (DIR/gait-XXXXXX), and what its gait.json says. */
+static int bench_gait(const char *out)
+{
+    bac_err err;
+    if (bac_out_prepare_dir(out, &err))
+        return bac_cli_error("bench", BAC_EINPUT, err.msg);
+    char dir[PATH_MAX];
+    if (snprintf(dir, sizeof dir, "%s/gait-XXXXXX", out) >= (int)sizeof dir || !mkdtemp(dir))
+        return bac_cli_error("bench", BAC_EINPUT, "output: cannot make a folder for the search");
+    rmdir(dir); /* gait makes it, and wants it new */
+    char *argv[] = {"gait", "--family", "interfaces", "--harmonics", "1", "--quality",
+                    "standard", "--starts", "3", "--maxeval", "1500", "--out", dir, NULL};
+    printf("gait: bacillaria gait --family interfaces --harmonics 1 --quality standard "
+           "--starts 3 --maxeval 1500 --out %s\n",
+           dir);
+    int status = bac_cmd_gait(13, argv);
+    if (status)
+        return status;
+    char path[PATH_MAX + 16];
+    snprintf(path, sizeof path, "%s/gait.json", dir);
+    json_error_t je;
+    json_t *j = json_load_file(path, 0, &je);
+    if (!j)
+        return bac_cli_error("bench", BAC_EIO, "bench: the search wrote no gait.json");
+    double sec = json_number_value(json_object_get(j, "seconds"));
+    long ev = (long)json_integer_value(json_object_get(j, "evaluations"));
+    size_t np = json_array_size(json_object_get(j, "parameters"));
+    printf("\ngait search: %zu parameters, %ld evaluations (periods) in %.1f s, %.1f ms an "
+           "evaluation; eta %.6g, %.4gx the best sine; target under 15 minutes: %s\n",
+           np, ev, sec, 1e3 * sec / (double)(ev > 0 ? ev : 1),
+           json_number_value(json_object_get(j, "best")),
+           json_number_value(json_object_get(j, "gain")), sec < 900 ? "met" : "NOT met");
+    json_decref(j);
+    return BAC_EXIT_OK;
 }
 
 /* ms per solved sample of both threading strategies around the crossover. */
