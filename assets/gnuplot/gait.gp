@@ -181,6 +181,10 @@ do for [fmt in "png pdf"] {
   } else {
     unset logscale y
     set format y "%.3g"
+    # numbers only from the floor up: the band under it is the key's, not values
+    yst = 10.0**floor(log10(span))
+    if (span / yst < 2) { yst = yst / 5.0 } else { if (span / yst < 4) { yst = yst / 2.0 } }
+    set ytics ceil(ycut / yst) * yst, yst
   }
   set yrange [ylo : yhi]
   set key bottom right box opaque font ",10" samplen 2 spacing 1.1
@@ -197,6 +201,7 @@ do for [fmt in "png pdf"] {
        (baseline == baseline && !(logy && baseline <= 0)) ? baseline : NaN \
            with lines dt 2 lw 2 lc rgb "gray30" \
            title (logy && baseline <= 0) ? sprintf("the sine wave: %.3g (off the log axis)", baseline) \
+                                         : zero_base ? "the sine wave (0, by symmetry)" \
                                          : sprintf(pareto ? "the sine wave's best {/Symbol h} (%.4g)" \
                                                           : "the sine wave (%.4g)", baseline)
   unset logscale y
