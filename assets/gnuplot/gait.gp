@@ -106,9 +106,10 @@ startcol(s) = word("#1f77b4 #d62728 #2ca02c #ff7f0e #9467bd #8c564b #e377c2 #17b
 runw(s) = nstart > 1 ? 1.0 - s / (nstart - 1.0) : 1.0
 starttitle(s) = pareto ? \
                 (nstart > 6 ? (s == 0 ? sprintf("evaluations (runs 0..%d, w = 1..0)", nstart - 1) : "") : \
-                 sprintf("run %d, w = %.3g%s", s, runw(s), s == 0 ? " (from the sine)" : "")) : \
+                 sprintf("run %d, w = %.3g%s", s, runw(s), s == 0 ? start0 : "")) : \
                 nstart > 6 ? (s == 0 ? sprintf("evaluations (starts 0..%d)", nstart - 1) : "") : \
-                s == 0 ? "start 0 (from the sine)" : sprintf("start %d (random)", s)
+                s == 0 ? "start 0".start0 : sprintf("start %d (random)", s)
+start0 = (exists("from") && from) ? " (from --from's best)" : " (from the sine)"
 runmax(v) = (v == v && v > bsf) ? (bsf = v) : bsf
 
 # Three interfaces for panel (d).

@@ -987,7 +987,8 @@ int bac_cmd_gait(int argc, char **argv)
                nfront, s.nrec, umax, bl.speed_max, bl.nl_speed);
     bac_gait_figure fig = {.family = fw, .objective = ow, .baseline = base, .best = best,
                            .nlambda = gs.pareto ? bl.nl_eta : bl.nlambda,
-                           .alpha = scene.amplitude, .nrods = scene.nrods, .pareto = gs.pareto};
+                           .alpha = scene.amplitude, .nrods = scene.nrods, .pareto = gs.pareto,
+                           .from = gs.from != NULL};
     bac_gait_figures(gs.out, &fig);
     if (replayed)
         printf("resumed: %ld evaluations from the record, %ld computed now\n", replayed,

@@ -75,7 +75,7 @@ static void figure(const char *dir, const bac_gait_figure *f, const char *script
     k += put_number(expr + k, sizeof expr - k, "best", f->best);
     k += put_number(expr + k, sizeof expr - k, "nlambda", f->nlambda);
     k += put_number(expr + k, sizeof expr - k, "alpha", f->alpha);
-    snprintf(expr + k, sizeof expr - k, "; nrods=%d", f->nrods);
+    snprintf(expr + k, sizeof expr - k, "; nrods=%d; from=%d", f->nrods, f->from ? 1 : 0);
     bac_cli_gnuplot_figure(script, expr, "", dir, out);
 }
 

@@ -29,6 +29,7 @@ typedef struct {
     double alpha;          /* amplitude A/L_r: the bound max|L_n| <= alpha L_r */
     int nrods;             /* N; interfaces are N-1 */
     int pareto;            /* nonzero: also draw the pareto figure */
+    int from;              /* nonzero: the first start was --from's member, not the sine */
 } bac_gait_figure;
 
 /* gnuplot assets/gnuplot/gait.gp on DIR (and gait_pareto.gp when pareto):
