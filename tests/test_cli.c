@@ -1129,6 +1129,12 @@ static void test_gait(void **state)
     expect_bad((const char *const[]){"gait", "--objective", "turn", "--family", "interfaces",
                                      "--harmonics", "1", "--out", d, NULL},
                "antisymmetric", "never turns");
+    /* the family gives the sliding: the scene's own would be ignored */
+    expect_bad((const char *const[]){"gait", "--waveform", "1:1:0,2:0.2:0", "--out", d, NULL},
+               "--waveform", "default");
+    snprintf(path, sizeof path, "%s/best_sliding.csv", d);
+    expect_bad((const char *const[]){"gait", "--nrods", "8", "--sliding", path, "--out", d, NULL},
+               "--sliding", "--from");
     snprintf(cmd, sizeof cmd, "rm -rf '%s'", d);
     assert_int_equal(system(cmd), 0);
 }

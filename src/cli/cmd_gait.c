@@ -28,7 +28,8 @@
  * and U_swim, or Q_mean and epsilon with --wall, then the parameters),
  * DIR/best_sliding.csv (the best member as a --sliding file, t in periods,
  * L in L_r, which `run --sliding` reads back: checked here, the objective
- * again), DIR/gait_curves.csv (the best member's and the baseline's L_n(t)
+ * again; its period's summary, as `run` writes it, DIR/best_summary.json),
+ * DIR/gait_curves.csv (the best member's and the baseline's L_n(t)
  * on 201 instants, for the figure), DIR/gait.json (family, objective,
  * baseline, best, gain, the parameters, evaluations and time), the figure
  * DIR/gait.png/.pdf (src/cli/gait_figure.c); with --pareto also
@@ -796,6 +797,17 @@ int bac_cmd_gait(int argc, char **argv)
     if (!bac_body_kind_uses(bac_scene_body_kind(&scene), "sliding-law"))
         return bac_cli_error(cmd, BAC_EINPUT, "gait: the body has no sliding law (the colony)");
     int wallobj = gs.objective == BAC_GAIT_PUMPING || gs.objective == BAC_GAIT_EPSILON;
+    /* the family gives the sliding: a law, a waveform or data of the scene's
+     * would be ignored, or worse, be the baseline */
+    if (scene.sliding_table || scene.sliding_law != bac_sliding_kind_find("wave") ||
+        !bac_waveform_is_sine(&scene.waveform))
+        return bac_cli_error(cmd, BAC_EINPUT,
+                             scene.sliding_table
+                                 ? "--sliding: a search makes its own sliding (its family's); to "
+                                   "start from a gait, --from its search's folder"
+                                 : "--sliding-law and --waveform: a search makes its own sliding "
+                                   "(its family's) and compares it with the sine wave; leave them "
+                                   "at the default");
     if (gs.pareto == 1)
         return bac_cli_error(cmd, BAC_EINPUT, "--pareto 1: a front needs 2 runs or more (W >= 2)");
     if (gs.pareto && scene.wall)
@@ -915,6 +927,13 @@ int bac_cmd_gait(int argc, char **argv)
         sc.sliding_law = bac_sliding_kind_find("table");
         if ((st = bac_period_compute(&sc, NULL, &p, &err)) == 0) {
             again = bac_gait_objective_of(&s.g, &p);
+            char *cl = bac_cli_join_args(argc, argv);
+            bac_provenance prov = {.command = cl};
+            char *sum = bac_summary_json(&p, &prov);
+            st = sum ? bac_out_write_atomic(gs.out, "best_summary.json", sum, strlen(sum), &err)
+                     : bac_fail(&err, BAC_ENOMEM, "out of memory for best_summary.json");
+            free(sum);
+            free(cl);
             bac_period_free(&p);
         }
         bac_sliding_file_free(back);
