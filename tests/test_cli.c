@@ -1243,6 +1243,22 @@ static void test_gait_resume_and_pareto(void **state)
     assert_true(rep >= 40);
     json_decref(ja);
     json_decref(jb);
+    /* killed before the header was whole: an empty gait.csv is no record, and
+     * the search resumes from nothing to the same end */
+    snprintf(cmd, sizeof cmd, "rm -f '%s/gait.json' && : > '%s/gait.csv'", b, b);
+    assert_int_equal(system(cmd), 0);
+    run(&r, resume);
+    assert_int_equal(r.status, 0);
+    ta = slurp(pa), tb = slurp(pb);
+    assert_non_null(ta);
+    assert_non_null(tb);
+    jb = json_loads(tb, 0, &je);
+    ja = json_loads(ta, 0, &je);
+    assert_true(json_number_value(json_object_get(ja, "best")) ==
+                json_number_value(json_object_get(jb, "best")));
+    json_decref(ja);
+    json_decref(jb);
+    free(ta), free(tb);
     /* refused */
     resume[10] = "100";
     expect_bad(resume, "other settings", NULL);
@@ -1345,6 +1361,16 @@ static void test_gait_resume_and_pareto(void **state)
     json_decref(jb);
     expect_bad((const char *const[]){"gait", "--family", "phases", "--from", a, "--out", b, NULL},
                "--from", "does not hold");
+    /* a gait.json whose parameters are not numbers is not a start */
+    snprintf(pa, sizeof pa, "%s/gait.json", a);
+    ja = json_load_file(pa, 0, &je);
+    assert_non_null(ja);
+    json_array_set_new(json_object_get(ja, "parameters"), 0, json_string("a"));
+    assert_int_equal(json_dump_file(ja, pa, 0), 0);
+    json_decref(ja);
+    expect_bad((const char *const[]){"gait", "--family", "interfaces", "--harmonics", "2",
+                                     "--from", a, "--nrods", "6", "--out", b, NULL},
+               "parameter 1", "not a finite number");
     snprintf(cmd, sizeof cmd, "rm -rf '%s' '%s'", a, b);
     assert_int_equal(system(cmd), 0);
 }

@@ -104,6 +104,22 @@ static void test_members_keep_overlap(void **state)
     assert_true(m <= A * (1 + 1e-12));
     assert_true(m > A * (1 - 1e-3));
     bac_gait_table_free(&tab);
+    /* two near-equal maxima of the waveform (found by a review's search):
+     * refining only the grid's best missed the peak by 6.4e-7 of A; every
+     * local maximum is refined now, 2^16 rows see it */
+    bac_scene s3 = s;
+    s3.nrods = 3;
+    bac_gait h4 = {.family = BAC_GAIT_HARMONICS, .harmonics = 4};
+    const double x4[7] = {0.3, 0.39961099689808255, -1.0672507664554571, 0.17496470509793838,
+                          0.89828379121238111, 0.98120655770469756, -1.283539876522678};
+    assert_int_equal(bac_gait_table(&h4, &s3, x4, 1 << 16, &tab, &err), BAC_OK);
+    m = 0.0;
+    for (int i = 0; i < tab.rows * tab.interfaces; i++)
+        m = fmax(m, fabs(tab.L[i]));
+    print_message("harmonics 4, near-equal maxima: max |L_n| / A - 1 = %.2e\n", m / A - 1);
+    assert_true(m <= A * (1 + 1e-12));
+    assert_true(m > A * (1 - 1e-6));
+    bac_gait_table_free(&tab);
     /* too few rows for the highest harmonic is refused */
     assert_int_equal(bac_gait_table(&harm, &s, x, 5, &tab, &err), BAC_EINPUT);
 }

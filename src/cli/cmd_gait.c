@@ -233,6 +233,11 @@ static double objective(unsigned n, const double *x, double *grad, void *data)
     }
     double a = s->wall ? p.Q_mean : p.eta, b = s->wall ? p.epsilon : p.U_swim;
     bac_period_free(&p);
+    if (!isfinite(a) || !isfinite(b)) {
+        snprintf(s->msg, sizeof s->msg, "gait: evaluation %ld: %s is not finite", s->nrec + 1,
+                 !isfinite(a) ? (s->wall ? "Q_mean" : "eta") : (s->wall ? "epsilon" : "U_swim"));
+        return fail(s, BAC_ENUM);
+    }
     if (s->w >= 0)
         v = scalarised(s, a, b);
     if (grow(s)) {
@@ -405,6 +410,12 @@ static int baseline(const char *cmd, const bac_gait *g, const bac_scene *sc, int
     return BAC_EXIT_OK;
 }
 
+/* Whether the family reads --harmonics (step and phases are sines). */
+static int uses_harmonics(const gait_settings *gs)
+{
+    return gs->family == BAC_GAIT_HARMONICS || gs->family == BAC_GAIT_INTERFACES;
+}
+
 /* gait_search.json: what makes this search this search. */
 static char *search_record(const gait_settings *gs, const bac_scene *sc, const char *header,
                            const json_t *from)
@@ -414,7 +425,7 @@ static char *search_record(const gait_settings *gs, const bac_scene *sc, const c
     json_object_set_new(o, "program", json_string("bacillaria gait"));
     json_object_set_new(o, "family",
                         json_string(bac_choice_word(gait_opts[0].choices, gs->family, fw, sizeof fw)));
-    json_object_set_new(o, "harmonics", json_integer(gs->harmonics));
+    json_object_set_new(o, "harmonics", json_integer(uses_harmonics(gs) ? gs->harmonics : 1));
     json_object_set_new(o, "objective", gs->pareto ? json_string("pareto")
                                                    : json_string(bac_choice_word(
                                                          gait_opts[2].choices, gs->objective, ow,
@@ -549,12 +560,18 @@ static int open_search(const char *cmd, const gait_settings *gs, search *s, cons
     if (!status && !gs->resume &&
         bac_out_write_atomic(gs->out, "gait_search.json", now, strlen(now), &err))
         status = bac_cli_error(cmd, BAC_EINPUT, err.msg);
+    size_t hl = strlen(header);
+    if (csv && clen <= hl && !memcmp(csv, header, clen)) { /* killed before the header was
+                                                              whole: no record yet */
+        free(csv);
+        csv = NULL;
+    }
     if (!status && gs->resume && csv)
         status = read_records(cmd, s, csv, clen, header, runs);
     free(now);
     free(have);
     if (!status) {
-        s->fd = open(s->cpath, O_WRONLY | O_CREAT | O_APPEND, 0666);
+        s->fd = open(s->cpath, O_WRONLY | O_CREAT | O_APPEND | (csv ? 0 : O_TRUNC), 0666);
         if (s->fd < 0) {
             snprintf(msg, sizeof msg, "output: cannot write '%s': %s", s->cpath,
                      strerror(errno));
@@ -589,7 +606,7 @@ static int read_from(const char *cmd, const char *dir, const bac_gait *g, int nr
     }
     const char *fam = json_string_value(json_object_get(j, "family"));
     json_t *h = json_object_get(j, "harmonics"), *pa = json_object_get(j, "parameters");
-    bac_gait from = {.harmonics = json_is_integer(h) ? (int)json_integer_value(h) : 1};
+    bac_gait from = {.harmonics = json_is_integer(h) ? (int)json_integer_value(h) : h ? -1 : 1};
     char w[16];
     int f = -1;
     for (int i = 0; fam && i < 4; i++)
@@ -598,8 +615,10 @@ static int read_from(const char *cmd, const char *dir, const bac_gait *g, int nr
     from.family = (bac_gait_family)(f < 0 ? 0 : f);
     int n = f < 0 ? 0 : bac_gait_nparams(&from, nrods);
     if (f < 0 || !json_is_array(pa) || from.harmonics < 1 || from.harmonics > 8) {
-        snprintf(msg, sizeof msg, "--from: '%s' is not a gait search's (family '%s')", path,
-                 fam ? fam : "none");
+        snprintf(msg, sizeof msg,
+                 "--from: '%s' is not a gait search's (it needs a family, harmonics an integer "
+                 "1 to 8 and the parameters; family '%s')",
+                 path, fam ? fam : "none");
         json_decref(j);
         return bac_cli_error(cmd, BAC_EINPUT, msg);
     }
@@ -616,8 +635,17 @@ static int read_from(const char *cmd, const char *dir, const bac_gait *g, int nr
         json_decref(j);
         return bac_cli_error(cmd, BAC_ENOMEM, "out of memory");
     }
-    for (int i = 0; i < n; i++)
-        xf[i] = json_number_value(json_array_get(pa, (size_t)i));
+    for (int i = 0; i < n; i++) {
+        json_t *v = json_array_get(pa, (size_t)i);
+        xf[i] = json_is_number(v) ? json_number_value(v) : NAN;
+        if (!isfinite(xf[i])) {
+            snprintf(msg, sizeof msg, "--from: '%s': parameter %d is not a finite number", path,
+                     i + 1);
+            free(xf);
+            json_decref(j);
+            return bac_cli_error(cmd, BAC_EINPUT, msg);
+        }
+    }
     bac_err err;
     bac_status st = bac_gait_embed(&from, xf, g, nrods, x, &err);
     free(xf);
@@ -640,7 +668,10 @@ static int by_eta(const void *pa, const void *pb) /* eta descending, then speed 
     const record *a = &sort_ctx->R[*(const long *)pa], *b = &sort_ctx->R[*(const long *)pb];
     if (a->a != b->a)
         return a->a < b->a ? 1 : -1;
-    return fabs(a->b) < fabs(b->b) ? 1 : fabs(a->b) > fabs(b->b) ? -1 : 0;
+    if (fabs(a->b) != fabs(b->b))
+        return fabs(a->b) < fabs(b->b) ? 1 : -1;
+    long ia = *(const long *)pa, ib = *(const long *)pb; /* a member met twice: its first */
+    return ia < ib ? -1 : ia > ib;
 }
 
 static long front(const search *s, long *idx)
@@ -960,7 +991,7 @@ int bac_cmd_gait(int argc, char **argv)
     for (int i = 0; i < s.n; i++)
         json_array_append_new(xa, json_real(xbest[i]));
     json_object_set_new(j, "family", json_string(fw));
-    json_object_set_new(j, "harmonics", json_integer(gs.harmonics));
+    json_object_set_new(j, "harmonics", json_integer(uses_harmonics(&gs) ? gs.harmonics : 1));
     json_object_set_new(j, "objective", json_string(ow));
     json_object_set_new(j, "baseline", json_real(base));
     json_object_set_new(j, "baseline_nlambda", json_real(gs.pareto ? bl.nl_eta : bl.nlambda));

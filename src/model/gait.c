@@ -89,25 +89,15 @@ static double wave(double s, double phase, const double *cp, int K)
     return v;
 }
 
-/* Its peak max_s |w(s)|: a sine's is 1; else the best of 4096 phases,
- * refined by golden section in the cells either side (to round-off: the
- * grid alone falls short by up to (pi / 4096)^2 / 2, 3e-7, and the member
- * would break max |L_n| <= A by that). */
-static double wave_peak(double phase, const double *cp, int K)
+/* Its peak max_s |w(s)|: a sine's is 1; else every local maximum of |w| on
+ * 4096 phases refined by golden section in the cells either side, the
+ * largest (to round-off). The grid alone falls short by up to
+ * (pi K / 4096)^2 / 2, and two near-equal maxima can swap on it, so
+ * refining only the grid's best can miss the peak (measured: 6.4e-7 over
+ * alpha L_r at K = 4); there are at most 4 K local maxima. */
+static double golden_max(double a, double b, double phase, const double *cp, int K)
 {
-    int best = 0;
-    double peak = -1.0;
-    for (int i = 0; i < 4096; i++) {
-        double v = fabs(wave(i / 4096.0, phase, cp, K));
-        if (v > peak) {
-            peak = v;
-            best = i;
-        }
-    }
-    if (K <= 1)
-        return 1.0;
     const double gr = 0.6180339887498949;
-    double a = (best - 1) / 4096.0, b = (best + 1) / 4096.0;
     for (int it = 0; it < 60; it++) {
         double c = b - gr * (b - a), d = a + gr * (b - a);
         if (fabs(wave(c, phase, cp, K)) > fabs(wave(d, phase, cp, K)))
@@ -115,7 +105,23 @@ static double wave_peak(double phase, const double *cp, int K)
         else
             a = c;
     }
-    return fmax(peak, fabs(wave(0.5 * (a + b), phase, cp, K)));
+    return fabs(wave(0.5 * (a + b), phase, cp, K));
+}
+
+static double wave_peak(double phase, const double *cp, int K)
+{
+    if (K <= 1)
+        return 1.0;
+    enum { M = 4096 };
+    double v[M], peak = 0.0;
+    for (int i = 0; i < M; i++)
+        v[i] = fabs(wave((double)i / M, phase, cp, K));
+    for (int i = 0; i < M; i++) {
+        double l = v[(i + M - 1) % M], r = v[(i + 1) % M];
+        if (v[i] >= l && v[i] >= r) /* a local maximum of the grid */
+            peak = fmax(peak, fmax(v[i], golden_max((i - 1.0) / M, (i + 1.0) / M, phase, cp, K)));
+    }
+    return peak;
 }
 
 static const char *family_name(bac_gait_family f)
