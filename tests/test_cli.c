@@ -1043,6 +1043,21 @@ static void test_vtk_output(void **state)
     assert_int_equal(system(cmd), 0);
 }
 
+/* A number of DIR/gait.json, the file and the number asserted there. */
+static double gait_number(const char *dir, const char *key)
+{
+    char path[320];
+    snprintf(path, sizeof path, "%s/gait.json", dir);
+    json_error_t je;
+    json_t *j = json_load_file(path, 0, &je);
+    assert_non_null(j);
+    json_t *v = json_object_get(j, key);
+    assert_true(json_is_number(v));
+    double x = json_number_value(v);
+    json_decref(j);
+    return x;
+}
+
 /* bacillaria gait (issue 15, first step): a short search of the phases
  * family starts from the best sine wave and cannot end below it; its best
  * member written as a --sliding file runs again through the library to the
@@ -1101,11 +1116,7 @@ static void test_gait(void **state)
                                   "preview", "--starts", "1", "--maxeval", "60", "--out", d,
                                   NULL});
     assert_int_equal(r.status, 0);
-    snprintf(path, sizeof path, "%s/gait.json", d);
-    j = json_load_file(path, 0, &je);
-    assert_non_null(j);
-    double step_best = json_number_value(json_object_get(j, "best"));
-    json_decref(j);
+    double step_best = gait_number(d, "best");
     bac_scene sc;
     bac_scene_defaults(&sc);
     sc.nrods = 8;
@@ -1229,36 +1240,18 @@ static void test_gait_resume_and_pareto(void **state)
     char *sa = without_seconds(ta), *sb = without_seconds(tb);
     assert_string_equal(sa, sb);
     free(ta), free(tb), free(sa), free(sb);
-    snprintf(pa, sizeof pa, "%s/gait.json", a);
-    snprintf(pb, sizeof pb, "%s/gait.json", b);
-    json_error_t je;
-    json_t *ja = json_load_file(pa, 0, &je), *jb = json_load_file(pb, 0, &je);
-    assert_non_null(ja);
-    assert_non_null(jb);
-    assert_true(json_number_value(json_object_get(ja, "best")) ==
-                json_number_value(json_object_get(jb, "best")));
-    json_int_t rep = json_integer_value(json_object_get(jb, "evaluations_replayed"));
-    print_message("resumed: %lld of %lld evaluations replayed\n", (long long)rep,
-                  (long long)json_integer_value(json_object_get(jb, "evaluations")));
+    assert_true(gait_number(a, "best") == gait_number(b, "best"));
+    double rep = gait_number(b, "evaluations_replayed");
+    print_message("resumed: %.0f of %.0f evaluations replayed\n", rep,
+                  gait_number(b, "evaluations"));
     assert_true(rep >= 40);
-    json_decref(ja);
-    json_decref(jb);
     /* killed before the header was whole: an empty gait.csv is no record, and
      * the search resumes from nothing to the same end */
     snprintf(cmd, sizeof cmd, "rm -f '%s/gait.json' && : > '%s/gait.csv'", b, b);
     assert_int_equal(system(cmd), 0);
     run(&r, resume);
     assert_int_equal(r.status, 0);
-    ta = slurp(pa), tb = slurp(pb);
-    assert_non_null(ta);
-    assert_non_null(tb);
-    jb = json_loads(tb, 0, &je);
-    ja = json_loads(ta, 0, &je);
-    assert_true(json_number_value(json_object_get(ja, "best")) ==
-                json_number_value(json_object_get(jb, "best")));
-    json_decref(ja);
-    json_decref(jb);
-    free(ta), free(tb);
+    assert_true(gait_number(a, "best") == gait_number(b, "best"));
     /* refused */
     resume[10] = "100";
     expect_bad(resume, "other settings", NULL);
@@ -1315,15 +1308,12 @@ static void test_gait_resume_and_pareto(void **state)
     print_message("pareto: %d members of %d evaluated\n", members, ne);
     assert_true(members >= 2);
     assert_true(emax == e_all && umax == u_all);
-    snprintf(pa, sizeof pa, "%s/gait.json", a);
-    ja = json_load_file(pa, 0, &je);
-    assert_non_null(ja);
-    assert_true(emax >= json_number_value(json_object_get(ja, "sine_eta_max")) * (1 - 1e-12));
-    json_decref(ja);
+    assert_true(emax >= gait_number(a, "sine_eta_max") * (1 - 1e-12));
     snprintf(pa, sizeof pa, "%s/%s", a, first_file);
     run(&r, (const char *const[]){"run", "--nrods", "6", "--quality", "preview", "--sliding", pa,
                                   "--format", "json", NULL});
     assert_int_equal(r.status, 0);
+    json_error_t je;
     json_t *sj = json_loads(r.out, 0, &je);
     assert_non_null(sj);
     ASSERT_REL(json_number_value(json_object_get(sj, "eta")), first_eta, 1e-6);
@@ -1336,11 +1326,7 @@ static void test_gait_resume_and_pareto(void **state)
                                   "6", "--quality", "preview", "--starts", "1", "--maxeval", "30",
                                   "--out", a, NULL});
     assert_int_equal(r.status, 0);
-    snprintf(pa, sizeof pa, "%s/gait.json", a);
-    ja = json_load_file(pa, 0, &je);
-    assert_non_null(ja);
-    double hbest = json_number_value(json_object_get(ja, "best"));
-    json_decref(ja);
+    double hbest = gait_number(a, "best");
     run(&r, (const char *const[]){"gait", "--family", "interfaces", "--harmonics", "2", "--from",
                                   a, "--nrods", "6", "--quality", "preview", "--starts", "1",
                                   "--maxeval", "40", "--out", b, NULL});
@@ -1351,19 +1337,16 @@ static void test_gait_resume_and_pareto(void **state)
     double first = 0.0;
     assert_int_equal(sscanf(strchr(tb, '\n') + 1, "1,0,%lg,", &first), 1);
     free(tb);
-    snprintf(pb, sizeof pb, "%s/gait.json", b);
-    jb = json_load_file(pb, 0, &je);
-    assert_non_null(jb);
+    double ibest = gait_number(b, "best");
     print_message("--from: harmonics best %.12g, interfaces first %.12g, best %.12g\n", hbest,
-                  first, json_number_value(json_object_get(jb, "best")));
+                  first, ibest);
     ASSERT_REL(first, hbest, 1e-12);
-    assert_true(json_number_value(json_object_get(jb, "best")) >= hbest * (1 - 1e-12));
-    json_decref(jb);
+    assert_true(ibest >= hbest * (1 - 1e-12));
     expect_bad((const char *const[]){"gait", "--family", "phases", "--from", a, "--out", b, NULL},
                "--from", "does not hold");
     /* a gait.json whose parameters are not numbers is not a start */
     snprintf(pa, sizeof pa, "%s/gait.json", a);
-    ja = json_load_file(pa, 0, &je);
+    json_t *ja = json_load_file(pa, 0, &je);
     assert_non_null(ja);
     json_array_set_new(json_object_get(ja, "parameters"), 0, json_string("a"));
     assert_int_equal(json_dump_file(ja, pa, 0), 0);

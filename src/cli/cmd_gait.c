@@ -81,7 +81,7 @@ typedef struct {
 #define S(f) offsetof(gait_settings, f)
 static const bac_opt gait_opts[] = {
     {.name = "family", .type = BAC_OPT_CHOICE, .offset = S(family),
-     .choices = "step|phases|harmonics|interfaces", .def = "phases", .group = "search",
+     .choices = BAC_GAIT_FAMILIES, .def = "phases", .group = "search",
      .help = "step: the sine wave's phase step (what optimize\n"
              "searches); phases: every interface's own phase;\n"
              "harmonics: a travelling wave of K harmonics;\n"
@@ -155,6 +155,9 @@ typedef struct {
     bac_status st;
     char msg[PATH_MAX + 320];
 } search;
+
+/* --pareto W: run k's weight on log eta, from 1 (eta alone) to 0 (speed). */
+static double run_weight(int k, int W) { return W > 1 ? 1.0 - (double)k / (W - 1) : 1.0; }
 
 static double *xrow(const search *s, long i) { return s->X + (size_t)i * (size_t)s->n; }
 
@@ -702,7 +705,8 @@ static long front(const search *s, long *idx)
 }
 
 /* The pareto files: pareto.csv, front/eNNNNNN.csv, pareto_sine.csv. */
-static int write_pareto(const char *cmd, const search *s, int W, int S, long *nfront)
+static int write_pareto(const char *cmd, const search *s, const char *dir, int W, int S,
+                        long *nfront)
 {
     bac_err err;
     long *idx = malloc((size_t)(s->nrec ? s->nrec : 1) * sizeof *idx);
@@ -712,9 +716,7 @@ static int write_pareto(const char *cmd, const search *s, int W, int S, long *nf
         return bac_cli_error(cmd, BAC_ENOMEM, "out of memory for the front");
     }
     *nfront = m;
-    const char *out = s->cpath; /* DIR/gait.csv */
-    char dir[PATH_MAX + 16], fdir[PATH_MAX + 32];
-    snprintf(dir, sizeof dir, "%.*s", (int)(strrchr(out, '/') - out), out);
+    char fdir[PATH_MAX + 32];
     snprintf(fdir, sizeof fdir, "%s/front", dir);
     bac_status st = bac_out_prepare_dir(fdir, &err);
     char *buf = NULL;
@@ -727,7 +729,7 @@ static int write_pareto(const char *cmd, const search *s, int W, int S, long *nf
     for (long k = 0; !st && k < m; k++) {
         const record *r = &s->R[idx[k]];
         int run = r->start / S;
-        double w = W > 1 ? 1.0 - (double)run / (W - 1) : 1.0;
+        double w = run_weight(run, W);
         char name[32];
         snprintf(name, sizeof name, "e%06ld.csv", idx[k] + 1);
         fprintf(f, "%.17g,%.17g,%.4f,%ld,front/%s\n", r->a, fabs(r->b), w, idx[k] + 1, name);
@@ -767,6 +769,16 @@ static int write_pareto(const char *cmd, const search *s, int W, int S, long *nf
     return st ? bac_cli_error(cmd, st, err.msg) : BAC_EXIT_OK;
 }
 
+/* What a search holds, freed, and the exit status passed through. */
+static int finish(search *s, double *mem, int status)
+{
+    free(mem);
+    free(s->R);
+    free(s->X);
+    free(s->ends);
+    return status;
+}
+
 /* The search itself: every run and start, NLopt asking, the record
  * answering while it can. */
 static void run_search(search *s, const gait_settings *gs, const double *lo, const double *hi,
@@ -785,7 +797,7 @@ static void run_search(search *s, const gait_settings *gs, const double *lo, con
     memcpy(warm, x0, (size_t)s->n * sizeof *warm);
     srand((unsigned)gs->seed);
     for (int k = 0; k < W && !s->st; k++) {
-        s->w = gs->pareto ? 1.0 - (double)k / (W - 1) : -1.0;
+        s->w = gs->pareto ? run_weight(k, W) : -1.0;
         s->irun = -1;
         s->ibest = gs->pareto ? -1 : s->ibest; /* --pareto: a run's own best */
         for (int j = 0; j < gs->starts && !s->st; j++) {
@@ -856,12 +868,12 @@ int bac_cmd_gait(int argc, char **argv)
     int odd = gs.family == BAC_GAIT_STEP || gs.family == BAC_GAIT_PHASES || gs.harmonics == 1;
     if (!gs.pareto && odd &&
         (wallobj || gs.objective == BAC_GAIT_TURN)) {
-        char fw[16], msg[400];
+        char fw[16], ow[16], msg[400];
         snprintf(msg, sizeof msg,
                  "--objective %s: every member of the family %s%s is half-period "
                  "antisymmetric (L_n(t + T/2) = -L_n(t)), which %s by symmetry; search "
                  "--family harmonics or interfaces with --harmonics 2 or more",
-                 gs.objective == BAC_GAIT_TURN ? "turn" : wallobj && gs.objective == BAC_GAIT_PUMPING ? "pumping" : "epsilon",
+                 bac_choice_word(gait_opts[2].choices, gs.objective, ow, sizeof ow),
                  bac_choice_word(gait_opts[0].choices, gs.family, fw, sizeof fw),
                  gs.family >= BAC_GAIT_HARMONICS ? " with --harmonics 1" : "",
                  gs.objective == BAC_GAIT_TURN ? "never turns (dtheta = 0)"
@@ -890,22 +902,14 @@ int bac_cmd_gait(int argc, char **argv)
         return bac_cli_error(cmd, BAC_ENOMEM, "out of memory");
     double *lo = mem, *hi = mem + s.n, *x0 = mem + 2 * s.n, *xfrom = mem + 3 * s.n;
     json_t *from = NULL;
-    if (gs.from && (status = read_from(cmd, gs.from, &s.g, scene.nrods, xfrom, &from))) {
-        free(mem);
-        return status;
-    }
+    if (gs.from && (status = read_from(cmd, gs.from, &s.g, scene.nrods, xfrom, &from)))
+        return finish(&s, mem, status);
     int lock = -1;
     status = open_search(cmd, &gs, &s, header, runs, from, &lock);
     json_decref(from);
-    if (status) {
-        free(mem), free(s.R), free(s.X), free(s.ends);
-        return status;
-    }
     base_line bl = {0};
-    if ((status = baseline(cmd, &s.g, &scene, gs.pareto, &bl))) {
-        free(mem), free(s.R), free(s.X), free(s.ends);
-        return status;
-    }
+    if (status || (status = baseline(cmd, &s.g, &scene, gs.pareto, &bl)))
+        return finish(&s, mem, status);
     s.g.p_ref = bl.power;
     s.eta_ref = bl.eta_max;
     s.u_ref = bl.speed_max;
@@ -929,10 +933,8 @@ int bac_cmd_gait(int argc, char **argv)
         s.st = BAC_ENUM;
         snprintf(s.msg, sizeof s.msg, "gait: the search evaluated nothing");
     }
-    if (s.st) {
-        free(mem), free(s.R), free(s.X), free(s.ends);
-        return bac_cli_error(cmd, s.st, s.msg);
-    }
+    if (s.st)
+        return finish(&s, mem, bac_cli_error(cmd, s.st, s.msg));
     /* the best (--pareto: the most efficient member) */
     long ib = s.ibest;
     if (gs.pareto)
@@ -943,10 +945,8 @@ int bac_cmd_gait(int argc, char **argv)
     double best = gs.pareto ? s.R[ib].a : s.R[ib].obj;
     /* the best as a --sliding file, read back and run again */
     if ((st = write_member(&s.g, &scene, xbest, gs.out, BAC_SLIDING_GAIT_FILE, &err)) ||
-        (st = write_curves(&s.g, &scene, xbest, bl.dphi, gs.out, &err))) {
-        free(mem), free(s.R), free(s.X), free(s.ends);
-        return bac_cli_error(cmd, st, err.msg);
-    }
+        (st = write_curves(&s.g, &scene, xbest, bl.dphi, gs.out, &err)))
+        return finish(&s, mem, bac_cli_error(cmd, st, err.msg));
     char spath[PATH_MAX + 32];
     snprintf(spath, sizeof spath, "%s/%s", gs.out, BAC_SLIDING_GAIT_FILE);
     bac_sliding_data *back = NULL;
@@ -971,11 +971,9 @@ int bac_cmd_gait(int argc, char **argv)
     }
     long nfront = 0;
     if (!st && gs.pareto)
-        status = write_pareto(cmd, &s, W, gs.starts, &nfront);
-    if (st || status) {
-        free(mem), free(s.R), free(s.X), free(s.ends);
-        return st ? bac_cli_error(cmd, st, err.msg) : status;
-    }
+        status = write_pareto(cmd, &s, gs.out, W, gs.starts, &nfront);
+    if (st || status)
+        return finish(&s, mem, st ? bac_cli_error(cmd, st, err.msg) : status);
     char fw[16], ow[16];
     bac_choice_word(gait_opts[0].choices, gs.family, fw, sizeof fw);
     if (gs.pareto)
@@ -1019,7 +1017,7 @@ int bac_cmd_gait(int argc, char **argv)
     st = text ? bac_out_write_atomic(gs.out, "gait.json", text, strlen(text), &err)
               : bac_fail(&err, BAC_ENOMEM, "out of memory");
     free(text);
-    free(mem), free(s.R), free(s.X), free(s.ends);
+    finish(&s, mem, BAC_EXIT_OK);
     if (st)
         return bac_cli_error(cmd, st, err.msg);
     char gain[64];

@@ -124,12 +124,6 @@ static double wave_peak(double phase, const double *cp, int K)
     return peak;
 }
 
-static const char *family_name(bac_gait_family f)
-{
-    static const char *names[] = {"step", "phases", "harmonics", "interfaces"};
-    return names[f];
-}
-
 bac_status bac_gait_embed(const bac_gait *from, const double *xf, const bac_gait *to,
                           int nrods, double *xt, bac_err *err)
 {
@@ -138,12 +132,15 @@ bac_status bac_gait_embed(const bac_gait *from, const double *xf, const bac_gait
     int ok = f == BAC_GAIT_STEP || f == t ||
              (f == BAC_GAIT_PHASES && t == BAC_GAIT_INTERFACES) ||
              (f == BAC_GAIT_HARMONICS && t == BAC_GAIT_INTERFACES);
+    char wf[16], wt[16];
+    bac_choice_word(BAC_GAIT_FAMILIES, (int)f, wf, sizeof wf);
+    bac_choice_word(BAC_GAIT_FAMILIES, (int)t, wt, sizeof wt);
     if (!ok)
         return bac_fail(err, BAC_EINPUT, "gait: the family %s does not hold the members of %s",
-                        family_name(t), family_name(f));
+                        wt, wf);
     if (kf > kt)
         return bac_fail(err, BAC_EINPUT, "gait: %d harmonics cannot hold the %d of a member of %s",
-                        kt, kf, family_name(f));
+                        kt, kf, wf);
     for (int i = 0; i < nt; i++)
         xt[i] = 0.0;
     /* every interface's phase and harmonics in from's terms */

@@ -44,6 +44,10 @@
 #include "model/scene.h"
 #include "model/sliding_table.h"
 
+/* The families' names, in the order of bac_gait_family (a choice list:
+ * bac_choice_word, the option --family). */
+#define BAC_GAIT_FAMILIES "step|phases|harmonics|interfaces"
+
 typedef enum {
     BAC_GAIT_STEP,
     BAC_GAIT_PHASES,
