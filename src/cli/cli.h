@@ -139,9 +139,11 @@ char *bac_cli_join_args(int argc, char **argv);
 int bac_cli_lock_folder(const char *cmd, const char *out, const char *name, const char *what,
                         int *fd);
 
-/* Append data[0..len) to fd in whole (EINTR retried; fsync'd when sync):
- * 0, or -1 with why (strerror and the bytes written); a part written is
- * cut back off, so the file still ends where it did. */
+/* Append data[0..len) to fd whole or not at all (EINTR retried; fsync'd
+ * when sync): on a failed or short write, or a failed fsync, the file is
+ * cut back to its length before (ftruncate) and why names the real error
+ * (errno of the failing call, or "wrote N of M bytes" for a short write
+ * without one). 0 or -1. */
 int bac_cli_write_whole(int fd, const char *data, size_t len, int sync, char *why, size_t cap);
 
 /* Run gnuplot -e expr script, without a shell (so folder names pass as

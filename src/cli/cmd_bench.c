@@ -362,10 +362,11 @@ static int bench_gait(const char *out)
     rmdir(dir); /* gait makes it, and wants it new */
     char *argv[] = {"gait", "--family", "interfaces", "--harmonics", "1", "--quality",
                     "standard", "--starts", "3", "--maxeval", "1500", "--out", dir, NULL};
-    printf("gait: bacillaria gait --family interfaces --harmonics 1 --quality standard "
-           "--starts 3 --maxeval 1500 --out %s\n",
-           dir);
-    int status = bac_cmd_gait(13, argv);
+    const int argc = (int)(sizeof argv / sizeof argv[0]) - 1;
+    char *line = bac_cli_join_args(argc, argv);
+    printf("gait: %s\n", line ? line : "bacillaria gait");
+    free(line);
+    int status = bac_cmd_gait(argc, argv);
     if (status)
         return status;
     char path[PATH_MAX + 16];

@@ -186,7 +186,7 @@ static int open_csv(const char *cmd, const char *cpath, int csv_exists, const ch
     if (csv_exists && !(fstat(*fd, &sb) == 0 && sb.st_size == 0))
         return BAC_EXIT_OK;
     char why[256];
-    if (bac_sweep_write_whole(*fd, header, strlen(header), why, sizeof why)) {
+    if (bac_cli_write_whole(*fd, header, strlen(header), 1, why, sizeof why)) {
         snprintf(msg, sizeof msg, "output: cannot write '%s': %s", cpath, why);
         return bac_cli_error(cmd, BAC_EINPUT, msg);
     }

@@ -130,15 +130,9 @@ char *bac_sweep_read_all(const char *path, size_t *len);
 int bac_sweep_resume_read(const char *cmd, const bac_sweep_plan *plan, const char *cpath,
                           const char *name, unsigned char *done);
 
-/* Write len bytes at the end of fd whole or not at all: on a failed or
- * short write, or a failed fsync, the file is cut back to its length
- * before (ftruncate) and why names the real error (errno of the failing
- * call, or "wrote N of M bytes" for a short write without one). 0 or -1. */
-int bac_sweep_write_whole(int fd, const char *data, size_t len, char *why, size_t cap);
-
 /* The CSV being written: one write(2) a whole line on an O_APPEND file,
  * then fsync, so a row is there whole or not at all (a failed write is
- * taken back: bac_sweep_write_whole). */
+ * taken back: bac_cli_write_whole, cli.h). */
 typedef struct {
     int fd;
     const char *path;

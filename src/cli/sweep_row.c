@@ -160,16 +160,11 @@ bac_status bac_sweep_row_line(const bac_sweep_plan *plan, long row, char *line, 
     return period_line(plan, sc, row, line, cap, len, msg, msgcap);
 }
 
-int bac_sweep_write_whole(int fd, const char *data, size_t len, char *why, size_t cap)
-{
-    return bac_cli_write_whole(fd, data, len, 1, why, cap);
-}
-
 bac_status bac_sweep_row_append(bac_sweep_csv *csv, const char *line, int len, char *msg,
                                 size_t msgcap)
 {
     char why[256];
-    if (bac_sweep_write_whole(csv->fd, line, (size_t)len, why, sizeof why)) {
+    if (bac_cli_write_whole(csv->fd, line, (size_t)len, 1, why, sizeof why)) {
         snprintf(msg, msgcap, "output: cannot append to '%s': %s", csv->path, why);
         return BAC_EIO;
     }
