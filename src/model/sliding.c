@@ -69,6 +69,12 @@ bac_status bac_sliding_init_kind(bac_sliding *self, const bac_sliding_kind *kind
     return st;
 }
 
+const struct bac_sliding_data *bac_scene_sliding_data(const struct bac_scene *scene)
+{
+    const bac_sliding_kind *k = bac_sliding_kind_at(scene->sliding_law);
+    return k && (k->flags & BAC_SLIDING_DATA) ? scene->sliding_table : NULL;
+}
+
 bac_status bac_sliding_init(bac_sliding *self, const bac_scene *scene, bac_err *err)
 {
     const bac_sliding_kind *kind = bac_sliding_kind_at(scene->sliding_law);

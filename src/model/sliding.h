@@ -53,6 +53,10 @@ bac_status bac_sliding_init_kind(bac_sliding *self, const bac_sliding_kind *kind
                                  const struct bac_scene *scene, bac_err *err);
 void bac_sliding_free(bac_sliding *self); /* NULL and a zeroed law are no-ops */
 
+/* The sliding data the scene's law is (a kind with BAC_SLIDING_DATA and the
+ * scene's sliding_table), or NULL for a law of parameters. */
+const struct bac_sliding_data *bac_scene_sliding_data(const struct bac_scene *scene);
+
 /* L_n(t) and dL_n/dt into L[0..N-2], dL[0..N-2] (either may be NULL). */
 void bac_sliding_eval(const bac_sliding *self, double t, double *L, double *dL);
 

@@ -17,7 +17,7 @@
 #include "model/body.h"
 #include "model/flow.h"
 #include "model/instant.h"
-#include "model/kinds.h"
+#include "model/sliding.h"
 #include "model/sliding_table.h"
 #include "model/streamlines.h"
 #include "io/output.h"
@@ -68,10 +68,9 @@ static void panel_layout(panel *pn)
 {
     const bac_scene *sc = &pn->scene;
     char all[512], wf[160];
-    const bac_sliding_kind *law = bac_sliding_kind_at(sc->sliding_law);
-    int data = law && (law->flags & BAC_SLIDING_DATA) && sc->sliding_table;
+    const bac_sliding_data *data = bac_scene_sliding_data(sc);
     int n = data ? snprintf(all, sizeof all, "N = %d, L_r/h = %g, sliding data %s", sc->nrods,
-                            sc->aspect, sc->sliding_table->source)
+                            sc->aspect, data->source)
                  : snprintf(all, sizeof all, "N = %d, L_r/h = %g, N_lambda = %g, alpha = %g",
                             sc->nrods, sc->aspect, sc->nlambda, sc->amplitude);
     if (!data && !bac_waveform_is_sine(&sc->waveform)) {

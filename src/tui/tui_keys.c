@@ -38,6 +38,7 @@
 #include "model/body.h"
 #include "model/kinds.h"
 #include "model/scene.h"
+#include "model/sliding.h"
 #include "model/sliding_table.h"
 #include "tui/tui.h"
 
@@ -166,13 +167,6 @@ void tui_control_steps(int control, double *fine, double *coarse)
     *coarse = controls[control].coarse;
 }
 
-/* The sliding data the scene's law is, or NULL for a law of parameters. */
-static const bac_sliding_data *law_data(const bac_scene *sc)
-{
-    const bac_sliding_kind *k = bac_sliding_kind_at(sc->sliding_law);
-    return k && (k->flags & BAC_SLIDING_DATA) ? sc->sliding_table : NULL;
-}
-
 /* Controls the data leave without effect, and those the data fix. */
 static int unused_by_data(int control)
 {
@@ -187,7 +181,7 @@ static int fixed_by_data(int control)
 
 void tui_law_text(const tui_state *s, char *buf, size_t cap)
 {
-    const bac_sliding_data *tab = law_data(&s->scene);
+    const bac_sliding_data *tab = bac_scene_sliding_data(&s->scene);
     const bac_param *law = bac_param_find("sliding-law");
     const bac_sliding_kind *k = bac_sliding_kind_at(s->scene.sliding_law);
     if (tab)
@@ -271,7 +265,7 @@ void tui_describe(const tui_state *s, int control, tui_control_text *out)
         out->help = "solver steps per second, or as fast as the machine goes";
         return;
     }
-    if (law_data(&s->scene) && unused_by_data(control)) {
+    if (bac_scene_sliding_data(&s->scene) && unused_by_data(control)) {
         snprintf(out->value, sizeof out->value, "-");
         out->unit = "";
         snprintf(out->range, sizeof out->range, "unused (table)");
@@ -309,7 +303,7 @@ void tui_describe(const tui_state *s, int control, tui_control_text *out)
         return;
     }
     snprintf(out->value, sizeof out->value, "%.6g", v);
-    if (law_data(&s->scene) && fixed_by_data(control)) {
+    if (bac_scene_sliding_data(&s->scene) && fixed_by_data(control)) {
         snprintf(out->range, sizeof out->range, "fixed by data");
         out->help = control == TUI_CTL_NRODS
                         ? "fixed by the sliding data (N - 1 columns): start with other data"
@@ -460,7 +454,7 @@ static unsigned toggle_wall(tui_state *s)
 
 static unsigned change(tui_state *s, int dir, int coarse)
 {
-    const bac_sliding_data *tab = law_data(&s->scene);
+    const bac_sliding_data *tab = bac_scene_sliding_data(&s->scene);
     if (tab && (unused_by_data(s->selected) || fixed_by_data(s->selected)))
         return refuse_for_data(s, s->selected, tab);
     if (s->selected == TUI_CTL_GAP && !s->scene.wall)
@@ -478,7 +472,7 @@ static unsigned to_default(tui_state *s)
         s->speed = SPEED_DEFAULT;
         return TUI_ACT_PARAM | TUI_ACT_SPEED | TUI_ACT_REDRAW;
     }
-    const bac_sliding_data *tab = law_data(&s->scene);
+    const bac_sliding_data *tab = bac_scene_sliding_data(&s->scene);
     if (tab && (unused_by_data(s->selected) || fixed_by_data(s->selected)))
         return refuse_for_data(s, s->selected, tab);
     if (s->selected == TUI_CTL_GAP && !s->scene.wall) {
