@@ -199,9 +199,10 @@ do for [fmt in "png pdf"] {
            lc rgb startcol(s) title starttitle(s), \
        for [s=0:nstart-1] fh using 1:($2 == s && column(ocol) < ycut ? ycut : NaN) with points pt 10 ps 0.6 \
            lc rgb startcol(s) title (s == 0 && nbelow > 0 ? sprintf("%d below %.3g (on the dotted line)", nbelow, ycut) : ""), \
-       (baseline == baseline && !(logy && baseline <= 0)) ? baseline : NaN \
+       (baseline == baseline && !(logy && (baseline <= 0 || zero_base))) ? baseline : NaN \
            with lines dt 2 lw 2 lc rgb "gray30" \
-           title (logy && baseline <= 0) ? sprintf("the sine wave: %.3g (off the log axis)", baseline) \
+           title (logy && zero_base) ? "the sine wave: 0, by symmetry (off the log axis)" \
+                 : (logy && baseline <= 0) ? sprintf("the sine wave: %.3g (off the log axis)", baseline) \
                                          : zero_base ? "the sine wave (0, by symmetry)" \
                                          : sprintf(pareto ? "the sine wave's best {/Symbol h} (%.4g)" \
                                                           : "the sine wave (%.4g)", baseline)

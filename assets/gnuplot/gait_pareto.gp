@@ -44,6 +44,9 @@ do for [i=1:4] {
 }
 near(v) = (abs(v - tg[1]) == dm[1] || abs(v - tg[2]) == dm[2] || \
            abs(v - tg[3]) == dm[3] || abs(v - tg[4]) == dm[4])
+# N_lambda 0.5 and 1 lie close together on the sines' way back: 0.5's label
+# goes below right of its point, the others above right
+below(v) = abs(v - tg[3]) == dm[3]
 
 frontcol = "#d62728"
 zoomcol = "#1f4e9c"
@@ -111,9 +114,12 @@ do for [fmt in "png pdf"] {
            title "travelling sine waves (N_{/Symbol l} marked)", \
        fs using (near(column("nlambda")) ? column("eta") : NaN):(column("speed")) \
            with points pt 7 ps 0.8 lc rgb "black" notitle, \
-       fs using (near(column("nlambda")) ? column("eta") : NaN):(column("speed")): \
-           (sprintf("N_{/Symbol l} = %.2g", column("nlambda"))) \
+       fs using (near(column("nlambda")) && !below(column("nlambda")) ? column("eta") : NaN): \
+           (column("speed")):(sprintf("N_{/Symbol l} = %.2g", column("nlambda"))) \
            with labels left offset 0.8, 0.5 font ",10" tc rgb "black" notitle, \
+       fs using (below(column("nlambda")) ? column("eta") : NaN):(column("speed")): \
+           (sprintf("N_{/Symbol l} = %.2g", column("nlambda"))) \
+           with labels left offset 1.0, -1.0 font ",10" tc rgb "black" notitle, \
        fp using (column("eta")):(column("speed")) with linespoints lw 2 pt 7 ps 0.8 \
            lc rgb frontcol title sprintf("the Pareto front of the search (%d members)", nfront), \
        NaN with lines lw 1.5 lc rgb zoomcol title "the window of (b)"
