@@ -878,8 +878,13 @@ static void test_movie_verified_and_cleaned(void **state)
      * (which is stopped too) */
     char marker[320];
     snprintf(marker, sizeof marker, "%s/ffmpeg-started", base);
-    char body[400];
-    snprintf(body, sizeof body, "touch '%s'; sleep 30; exit 0", marker);
+    /* the fake ffmpeg is the sleep itself (exec), its pid in a file: the
+     * movie stops it, and whatever outlives the test is signalled by that
+     * pid, never by name */
+    char pidfile[340];
+    snprintf(pidfile, sizeof pidfile, "%s/ffmpeg-pid", base);
+    char body[800];
+    snprintf(body, sizeof body, "echo $$ > '%s'; touch '%s'; exec sleep 30", pidfile, marker);
     fake_ffmpeg(fake, body);
     const int sigs[4] = {SIGINT, SIGTERM, SIGHUP, SIGQUIT};
     for (int i = 0; i < 5; i++) {
@@ -908,8 +913,17 @@ static void test_movie_verified_and_cleaned(void **state)
         assert_false(frames_left(base));
         assert_true(file_equals(out, "the old movie\n"));
     }
-    snprintf(cmd, sizeof cmd, "pkill -f 'sleep 30' ; rm -rf '%s'", base);
-    assert_true(system(cmd) >= 0);
+    FILE *pf = fopen(pidfile, "r");
+    long fpid = 0;
+    if (pf) {
+        if (fscanf(pf, "%ld", &fpid) != 1)
+            fpid = 0;
+        fclose(pf);
+    }
+    if (fpid > 0 && kill((pid_t)fpid, 0) == 0)
+        kill((pid_t)fpid, SIGKILL); /* a fake ffmpeg the movie did not stop */
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", base);
+    assert_int_equal(system(cmd), 0);
     expect_bad((const char *const[]){"movie", "--out", "/tmp/bac_dir_out/", NULL}, "--out",
                "is a folder");
     assert_true(access("/tmp/bac_dir_out", F_OK) != 0); /* nothing made */
