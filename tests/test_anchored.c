@@ -1,5 +1,5 @@
 /*
- * test_anchored.c: the colony anchored above a no-slip wall (MODEL.md
+ * test_anchored.c: the colony anchored above a no-slip wall (docs/model.md
  * section 10; src/model/anchored.c, period_held.c, the wall kernel
  * src/core/wall.c), its physics:
  *

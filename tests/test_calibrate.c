@@ -1,5 +1,5 @@
 /*
- * test_calibrate.c: blob rods that behave like the cylinder (MODEL.md
+ * test_calibrate.c: blob rods that behave like the cylinder (docs/model.md
  * section 3, src/model/calibrate.c).
  *
  * - the cylinder reference reproduces the formulas (values computed

@@ -3,7 +3,7 @@
  *
  * - the RPY mobility is symmetric and positive definite, for random and for
  *   overlapping blobs (Cholesky succeeds, smallest eigenvalue > 0);
- * - the 14-blob line of MODEL.md section 3 reproduces its 6 x 6 body
+ * - the 14-blob line of docs/model.md section 3 reproduces its 6 x 6 body
  *   mobility diagonal to 1e-8 relative (tests/data/README.md: origin);
  * - a free swimmer is force and torque free to 1e-10 relative to the blob
  *   force scale (sum |lambda_b|, and that times the body size for torque);
@@ -155,7 +155,7 @@ static void line_diag(double sp, double diag[6])
         diag[i] = mob[i * 6 + i];
 }
 
-/* MODEL.md section 3. The spacing printed there, 0.81 a, is rounded: the
+/* docs/model.md section 3. The spacing printed there, 0.81 a, is rounded: the
  * reference is reproduced to 1e-9 with s = 0.148419597 = 0.8100237 a (found
  * by fitting the first entry alone; the other four then agree to 1e-9 with
  * no further freedom). See tests/data/README.md. */

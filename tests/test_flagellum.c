@@ -1,5 +1,5 @@
 /*
- * test_flagellum.c: the finite flagellum of MODEL.md section 6
+ * test_flagellum.c: the finite flagellum of docs/model.md section 6
  * (src/model/flagellum.c, --body flagellum), through the same free-swimmer
  * core and period analysis as the colony.
  *

@@ -1,9 +1,9 @@
 /*
  * test_flow.c: the flow field and its evenly spaced streamlines
- * (src/model/flow.c, src/model/streamlines.c; MODEL.md section 7).
+ * (src/model/flow.c, src/model/streamlines.c; docs/model.md section 7).
  *
  * - bac_flow_velocity is the section-2 blob-point sum: equal to
- *   a reference written here from MODEL.md section 2 (the 3x3 blob-point
+ *   a reference written here from docs/model.md section 2 (the 3x3 blob-point
  *   block formed, then applied) for one blob and for 40 random blobs, at points inside
  *   and outside the blobs, to 1e-14 relative to |u| (measured: 1.4e-15 max,
  *   from cancellation among the 40 terms; 1e-16 for one blob);

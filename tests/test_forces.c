@@ -1,5 +1,5 @@
 /*
- * test_forces.c: the forces between cells (MODEL.md section 9,
+ * test_forces.c: the forces between cells (docs/model.md section 9,
  * src/model/period.h).
  *
  * - The power balance: the power the fluid dissipates equals the power the

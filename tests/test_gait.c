@@ -1,5 +1,5 @@
 /*
- * test_gait.c: the gait families (src/model/gait.c, MODEL.md section 11).
+ * test_gait.c: the gait families (src/model/gait.c, docs/model.md section 11).
  *
  * - The family step at dphi = 2 pi N_lambda / (N - 1) is the seed study's
  *   sine wave: its table, read by the law "table" (trigonometric

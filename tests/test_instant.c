@@ -104,7 +104,7 @@ static void test_symmetric_instants(void **state)
     }
 }
 
-/* A colony that turns (an even harmonic, MODEL.md section 9): at the
+/* A colony that turns (an even harmonic, docs/model.md section 9): at the
  * samples the instant is the period's own; one period later it has turned
  * by dtheta and moved by d = com(T), two periods later by d + R(dtheta) d,
  * and its blobs are those of one period before, turned and moved (1e-10:

@@ -4,7 +4,7 @@
  * $BAC_BIN) is run as a user runs it; what is checked:
  *
  * - every SI value of "si" is the non-dimensional value of the same
- *   summary times its unit, computed here from MODEL.md section 1 alone
+ *   summary times its unit, computed here from docs/model.md section 1 alone
  *   (L_c = N h, velocity L_c/T, rate 1/T, force mu L_c^2/T, power
  *   mu L_c^3/T^2), to 1e-14 relative: for the default colony, a colony
  *   that turns (R_circle_m a number) and the flagellum (S_max_N, S_rms_N
@@ -131,7 +131,7 @@ static void expect_si(const json_t *j, const char *key, const char *si_key, doub
     ASSERT_REL(num(si, si_key), num(j, key) * unit, 1e-14);
 }
 
-/* Every SI value of j against its non-dimensional value and MODEL.md's
+/* Every SI value of j against its non-dimensional value and docs/model.md's
  * units, for the body's length scale L_c = nrods h. */
 static void expect_si_all(const json_t *j)
 {

@@ -1,9 +1,9 @@
 /*
  * test_wall.c: the blob mobility above a no-slip wall (src/core/wall.h,
- * MODEL.md section 10). Every tolerance is printed with the measured value
+ * docs/model.md section 10). Every tolerance is printed with the measured value
  * it was chosen from.
  *
- * - Peers: libMobility's stored reference values (MODEL.md section 10,
+ * - Peers: libMobility's stored reference values (docs/model.md section 10,
  *   a = 1, in units of mu_0 = 1/(6 pi mu a)): the self mobility at z = a,
  *   4.8 a, 9.6 a and the coupling block of two blobs at height a, 3a apart,
  *   to 1e-9 (they are printed to 12 and 10 digits; measured: agree to

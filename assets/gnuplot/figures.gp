@@ -1,4 +1,4 @@
-# figures.gp: the figures of MODEL.md section 8 from the sweep folders that
+# figures.gp: the figures of docs/model.md section 8 from the sweep folders that
 # `bacillaria figures` computes (or by hand, after `bacillaria figures`):
 #   gnuplot -e "dir='DIR'; out='OUT'" assets/gnuplot/figures.gp
 # or with each folder named (what `bacillaria figures` passes; '' for one

@@ -1,4 +1,4 @@
-# pumping.gp: what the colony anchored above a no-slip wall pumps (MODEL.md
+# pumping.gp: what the colony anchored above a no-slip wall pumps (docs/model.md
 # section 10), from two `bacillaria sweep --wall` folders (scripts/
 # make-pumping-figure): DIR/nlambda/sweep.csv over N_lambda, the second
 # harmonic's amplitude c2 and phase p2; DIR/gap/sweep.csv over the gap.

@@ -6,7 +6,7 @@
 # Panels:
 #   (a) relative error of U_swim and of the net displacement D over a period
 #       against the samples K: explicit Euler against the spectral quadrature
-#       (MODEL.md section 5), with K^-1, K^-2, K^-3 guides;
+#       (docs/model.md section 5), with K^-1, K^-2, K^-3 guides;
 #   (b) smallest eigenvalue of the mobility of a line of 20 blobs against the
 #       spacing s/a, RPY and the singular Stokeslet (|lambda_min| on a log axis,
 #       negative values drawn as open circles; shaded: Cholesky fails);

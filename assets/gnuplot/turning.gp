@@ -1,5 +1,5 @@
 # turning.gp: the centre-of-mass path over many periods for several
-# waveforms (MODEL.md section 9), from `bacillaria run --waveform W
+# waveforms (docs/model.md section 9), from `bacillaria run --waveform W
 # --periods P --out DIR` (DIR/path.csv: t, com_x, com_z, theta).
 #   gnuplot -e "dir='screenshots/turning'; out='screenshots/turning.png'" assets/gnuplot/turning.gp
 # Odd harmonics keep the half-period symmetry and swim straight; an even

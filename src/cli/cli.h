@@ -26,7 +26,7 @@
  * of memory. */
 enum { BAC_EXIT_OK = 0, BAC_EXIT_INPUT = 2, BAC_EXIT_NUMERIC = 3, BAC_EXIT_MEMORY = 4 };
 
-/* ---- One table per command's options (STYLE.md rule 12; src/cli/cli_opts.c).
+/* ---- One table per command's options (docs/hacking.md "one table per command"; src/cli/cli_opts.c).
  *
  * Every option of a command is one row: its name, the value's metavar, its
  * type, where the value goes (an offset into the command's own settings

@@ -1,6 +1,6 @@
 /*
- * cli_opts.c: the option-table mechanism every subcommand uses (STYLE.md
- * rule 12, after redis config.c): a command describes each of its options
+ * cli_opts.c: the option-table mechanism every subcommand uses (docs/hacking.md
+ * "one table per command", after redis config.c): a command describes each of its options
  * in one row of a bac_opt table (cli.h); this file turns the table into
  * getopt_long options (adding the scene parameters of src/model/scene.h and
  * --scene FILE for commands that take a scene), reads argv in order into

@@ -196,7 +196,7 @@ static int bench_render(void)
 /* ns per blob pair of the dense assemblies (3D and planar) of RPY and of
  * the wall kernel, best of 7 taken in turns, for a stack of 40 rods of 50
  * blobs above the wall (radius 1, spacing 0.9, rod n at height 1 + 2n and shifted 3n in x,
- * as the anchored colony of MODEL.md section 10 stands): 2000 blobs,
+ * as the anchored colony of docs/model.md section 10 stands): 2000 blobs,
  * n(n+1)/2 blocks. With all threads and with one. */
 static int bench_kernels(void)
 {
@@ -461,7 +461,7 @@ static int bench_iterative(int threads)
     return BAC_EXIT_OK;
 }
 
-/* The anchored colony (--wall, MODEL.md section 10): ms a period, best of
+/* The anchored colony (--wall, docs/model.md section 10): ms a period, best of
  * 10, and what its default samples buy against 384 (Q_mean, Q_amplitude,
  * P_swim), for the pure sine (which pumps nothing: the half-period
  * shortcut) and a second harmonic (the whole period). */

@@ -1,6 +1,6 @@
 /*
  * cmd_calibrate.c: `bacillaria calibrate`, blob rods that behave like the
- * cylinder (MODEL.md section 3, src/model/calibrate.h).
+ * cylinder (docs/model.md section 3, src/model/calibrate.h).
  *
  *   bacillaria calibrate --aspect P [--blobs-per-rod n] [--format text|json]
  *       the layout (default rule, or fitted for the given n_b) and its three

@@ -1,6 +1,6 @@
 /*
  * cmd_figures.c: `bacillaria figures [--from DIR] [--quality Q] --out DIR`,
- * every figure of MODEL.md section 8 (PNG and PDF) drawn by gnuplot from
+ * every figure of docs/model.md section 8 (PNG and PDF) drawn by gnuplot from
  * sweep data with assets/gnuplot/figures.gp (restyle it there), plus the
  * chronophotograph of figure 3 from the renderer.
  *

@@ -1,6 +1,6 @@
 /*
  * cmd_gait.c: `bacillaria gait`, a search of a family of sliding laws for
- * a better gait than the best travelling sine wave (MODEL.md section 11;
+ * a better gait than the best travelling sine wave (docs/model.md section 11;
  * the families and objectives are src/model/gait.h).
  *
  *   bacillaria gait [scene flags] [--family step|phases|harmonics|interfaces]

@@ -1,6 +1,6 @@
 /*
  * cmd_render.c: `bacillaria render` and `bacillaria movie`, frames of the
- * colony swimming (MODEL.md sections 7 and 8.5).
+ * colony swimming (docs/model.md sections 7 and 8.5).
  *
  *   bacillaria render [scene flags] [--frames K] [--periods P] [--size WxH]
  *                     [--color-max V] [--time t] [--out DIR]

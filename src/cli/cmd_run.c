@@ -1,5 +1,5 @@
 /*
- * cmd_run.c: `bacillaria run`, one scene, one period (MODEL.md section 5).
+ * cmd_run.c: `bacillaria run`, one scene, one period (docs/model.md section 5).
  *
  * Flags are read in order: the scene parameters come from the one table in
  * src/model/scene.c (so --help, the flags and the scene-file keys always

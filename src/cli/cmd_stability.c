@@ -75,7 +75,7 @@ static int study_euler(const char *dir, bac_err *err, bac_status *st)
     bac_scene sc;
     bac_scene_defaults(&sc);
     bac_stability_euler e;
-    printf("\n(a) explicit Euler against the quadrature of MODEL.md 5, default scene\n");
+    printf("\n(a) explicit Euler against the quadrature of docs/model.md section 5, default scene\n");
     *st = bac_stability_euler_study(&sc, 8, 256, 1024, 0, &e, err);
     if (*st)
         return 1;

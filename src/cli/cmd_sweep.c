@@ -1,6 +1,6 @@
 /*
  * cmd_sweep.c: `bacillaria sweep`, one period for every combination of the
- * swept parameters, one row of DIR/sweep.csv each (MODEL.md section 8).
+ * swept parameters, one row of DIR/sweep.csv each (docs/model.md section 8).
  *
  *   bacillaria sweep [--nlambda R] [--nrods R] [--aspect R] [--amplitude R]
  *                    [other scene flags] [--resume] --out DIR
@@ -10,7 +10,7 @@
  * amplitude, the waveform harmonic's amplitude and phase, then nlambda
  * fastest), numbered from 0. --harmonic K (default 2) with
  * --harmonic-amplitude R and/or --harmonic-phase R sweeps the term k = K
- * of --waveform (MODEL.md section 9); the CSV then has columns cK, pK, and
+ * of --waveform (docs/model.md section 9); the CSV then has columns cK, pK, and
  * dtheta, R_circle whenever some row's colony can turn.
  *
  * Lossless and restartable: DIR/sweep.json (written atomically before the

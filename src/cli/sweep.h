@@ -11,12 +11,12 @@
  * in a fixed order: nrods, aspect, amplitude, the wall gap, the harmonic's
  * amplitude and phase, then nlambda fastest.
  *
- * The anchored colony (--wall, MODEL.md section 10): its rows report the
+ * The anchored colony (--wall, docs/model.md section 10): its rows report the
  * pumping (Q_mean, epsilon, ...) in their own columns, and --wall-gap R
  * is a swept parameter (only with --wall); --optimize is the free
  * colony's and is refused.
  *
- * The waveform's harmonic (MODEL.md section 9): --harmonic K picks the term
+ * The waveform's harmonic (docs/model.md section 9): --harmonic K picks the term
  * k = K of the scene's waveform (default 2), --harmonic-amplitude and
  * --harmonic-phase sweep its c and p; a term with c = 0 is dropped, so that
  * row is the waveform without it. Unswept, the two are one value each and

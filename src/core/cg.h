@@ -1,6 +1,6 @@
 /*
  * cg.h: matrix-free preconditioned conjugate gradients for the blob
- * mobility, M X = B with many right-hand sides (MODEL.md section 2).
+ * mobility, M X = B with many right-hand sides (docs/model.md section 2).
  *
  * What: the matrix M of a mobility kernel (mobility.h; RPY unless
  * bac_cg_set_kernel says otherwise) that the kernel's assemble (3D,
@@ -13,7 +13,7 @@
  * pair, once per target blob, applied to all active columns at once).
  *
  * Why CG works: the RPY M is symmetric positive definite for any blob
- * positions (MODEL.md section 2), so preconditioned CG converges monotonically in the
+ * positions (docs/model.md section 2), so preconditioned CG converges monotonically in the
  * M-norm, at a rate set by the condition number of P^-1 M.
  *
  * Preconditioner (bac_cg_set_blocks): block-diagonal by groups of `block`

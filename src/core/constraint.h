@@ -1,5 +1,5 @@
 /*
- * constraint.h: how a body's blobs are held, as a kind (STYLE.md rule 11):
+ * constraint.h: how a body's blobs are held, as a kind (docs/hacking.md "kinds as tables"):
  * a const table of functions with a name, found in one registry
  * (constraint.c). The solver (solver.h) sets up the blob mobility M, asks
  * the kind for the right-hand sides, solves M X = B once for all of them
@@ -8,7 +8,7 @@
  * The solver then reports, for every kind, the power sum lambda . w, the
  * total force and torque on the fluid and the force and torque per rod.
  *
- * Kinds (MODEL.md sections 4 and 10):
+ * Kinds (docs/model.md sections 4 and 10):
  *   free        constraint_free.c: a free swimmer. Blob velocities
  *               U + Omega x r_b + w_b with (U, Omega) unknown, force and
  *               torque free; (U, Omega) = -R^+ K^T M^-1 w with the

@@ -1,6 +1,6 @@
 /*
  * constraint_free.c: the constraint kind `free` (constraint.h), the free
- * swimmer of MODEL.md section 4.
+ * swimmer of docs/model.md section 4.
  *
  * Blobs at body-frame positions r_b (relative to the point about which
  * torques and rotations are taken, normally the centre of mass) move at

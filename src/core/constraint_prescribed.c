@@ -1,7 +1,7 @@
 /*
  * constraint_prescribed.c: the constraint kind `prescribed` (constraint.h):
  * every blob velocity w_b is given, and the blob forces solve M lambda = w
- * (MODEL.md section 10: the colony anchored above a wall, whose rods slide
+ * (docs/model.md section 10: the colony anchored above a wall, whose rods slide
  * at known velocities). One right-hand side, w itself; lambda = X. The
  * solver then reports the power sum lambda . w and the force and torque on
  * the fluid (whatever holds the body, an anchor, takes the opposite). A

@@ -1,7 +1,7 @@
 /*
- * mobility.h: the blob mobility as a kind (STYLE.md rule 11). A kernel is a
+ * mobility.h: the blob mobility as a kind (docs/hacking.md "kinds as tables"). A kernel is a
  * const table of functions with a name; mobility.c holds the registry
- * (bac_mobility_find("rpy")). Kernels today: rpy (rpy.c, the model, MODEL.md
+ * (bac_mobility_find("rpy")). Kernels today: rpy (rpy.c, the model, docs/model.md
  * section 2) and stokeslet (stokeslet.c, the singular Oseen tensor, for the
  * stability study) and wall (wall.c, RPY above a no-slip wall at z = 0,
  * section 10: BAC_MOB_HALF_SPACE, blobs above the wall only; the anchored

@@ -1,5 +1,5 @@
 /*
- * rpy.c: the Rotne-Prager-Yamakawa kernel (rpy.h, MODEL.md section 2) as a
+ * rpy.c: the Rotne-Prager-Yamakawa kernel (rpy.h, docs/model.md section 2) as a
  * mobility kind (mobility.h): pair block, dense 3D and planar assembly,
  * matrix-free product, tracer velocity. Every RPY formula of the program is
  * in this file and nowhere else.

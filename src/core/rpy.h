@@ -1,5 +1,5 @@
 /*
- * rpy.h: the Rotne-Prager-Yamakawa blob mobility (MODEL.md section 2), the
+ * rpy.h: the Rotne-Prager-Yamakawa blob mobility (docs/model.md section 2), the
  * model's kernel and the default of every solver; a mobility kind
  * (mobility.h), also found as bac_mobility_find("rpy").
  *

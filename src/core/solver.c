@@ -1,5 +1,5 @@
 /*
- * solver.c: the blob solve of one instant, see solver.h (MODEL.md sections
+ * solver.c: the blob solve of one instant, see solver.h (docs/model.md sections
  * 4 and 10).
  *
  * A path is a list of the blob velocity components it keeps (x z, or

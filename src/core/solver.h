@@ -1,5 +1,5 @@
 /*
- * solver.h: a body of blobs at one instant in Stokes flow (MODEL.md
+ * solver.h: a body of blobs at one instant in Stokes flow (docs/model.md
  * sections 4 and 10): the blob mobility solve and the constraint that holds
  * the body, dense and direct or iterative.
  *

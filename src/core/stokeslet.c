@@ -1,6 +1,6 @@
 /*
  * stokeslet.c: the singular Stokeslet as a mobility kind (mobility.h), there
- * to show what happens without regularisation (MODEL.md section 2, the
+ * to show what happens without regularisation (docs/model.md section 2, the
  * stability study of `bacillaria bench --stability`).
  *
  * Pair block: the Oseen tensor (I + rr)/(8 pi mu r) between distinct blobs

@@ -1,5 +1,5 @@
 /*
- * wall.c: the blob mobility above a no-slip wall (wall.h, MODEL.md section
+ * wall.c: the blob mobility above a no-slip wall (wall.h, docs/model.md section
  * 10) as a mobility kind (mobility.h): pair block, dense 3D and planar
  * assembly, matrix-free product, tracer velocity.
  *

@@ -1,5 +1,5 @@
 /*
- * wall.h: the blob mobility above a no-slip wall (MODEL.md section 10), a
+ * wall.h: the blob mobility above a no-slip wall (docs/model.md section 10), a
  * mobility kind (mobility.h) for the anchored colony: blobs of radius a in
  * fluid z > 0 above the plane z = 0; the z component of a position is its
  * height.

@@ -1,7 +1,7 @@
 /*
  * output.h: the files `bacillaria run --out DIR` writes, and how.
  *
- * summary.json: the period summary (MODEL.md section 5, output units
+ * summary.json: the period summary (docs/model.md section 5, output units
  * L_c, T, mu) with every parameter and what makes the run reproducible
  * (program version and commit, blob layout, samples, solver, threads);
  * "body" is "colony" or "flagellum", and the flagellum's summary adds

@@ -1,5 +1,5 @@
 /*
- * sliding_file.h: sliding data from a CSV file (MODEL.md section 9), for
+ * sliding_file.h: sliding data from a CSV file (docs/model.md section 9), for
  * the sliding law "table" (src/model/sliding_table.h).
  *
  * Format: a header t,L1,...,L{N-1} (N = nrods; blanks around names

@@ -2,7 +2,7 @@
  * units.h: the summary in SI units, beside the non-dimensional one
  * (`bacillaria run --units "mu=1e-3,h=6e-6,period=20"`, issue 11).
  *
- * The model computes in the units of MODEL.md section 1: lengths in
+ * The model computes in the units of docs/model.md section 1: lengths in
  * L_c = N h (bac_period.length is L_c in h), times in the sliding period T,
  * forces in mu L_c^2/T. Given the viscosity mu (Pa s), the cell height h
  * (the rod diameter, m) and the period T (s), each output unit is a number

@@ -25,7 +25,7 @@
  * went wrong (the solver refuses non-finite results with BAC_ENUM too),
  * and the error says where.
  *
- * Units (MODEL.md section 1, those of bac_instant): lengths L_c, velocities
+ * Units (docs/model.md section 1, those of bac_instant): lengths L_c, velocities
  * L_c/T, blob forces mu L_c^2/T (bac_instant.lambda: the force each blob
  * exerts on the fluid), time T. Nothing is converted: a bac_field computed
  * in other units is written in those.

@@ -1,5 +1,5 @@
 /*
- * anchored.c: the colony anchored above a no-slip wall (MODEL.md section
+ * anchored.c: the colony anchored above a no-slip wall (docs/model.md section
  * 10) as a body kind (kinds.h): the colony's above_wall form, what a scene
  * with wall on is made of.
  *

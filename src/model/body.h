@@ -9,7 +9,7 @@
  *
  * Units: lengths in h (the rod diameter), times in T, mu = 1, the body
  * frame centred on the centre of mass. bac_body_length is the length
- * scale L_c in h: output lengths are in L_c (MODEL.md section 1), and this
+ * scale L_c in h: output lengths are in L_c (docs/model.md section 1), and this
  * is the one place that says what L_c is.
  *
  * Symmetry. A kind with BAC_KIND_HALF_MIRROR declares that its shape at

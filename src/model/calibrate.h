@@ -1,5 +1,5 @@
 /*
- * calibrate.h: blob rods that behave like the cylinder (MODEL.md section 3).
+ * calibrate.h: blob rods that behave like the cylinder (docs/model.md section 3).
  *
  * The cylinder reference: friction coefficients of a finite cylinder of
  * length L = p d, diameter d (Tirado, Lopez Martinez & Garcia de la Torre,

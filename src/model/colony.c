@@ -1,5 +1,5 @@
 /*
- * colony.c: the Bacillaria colony of MODEL.md section 1 as a body kind
+ * colony.c: the Bacillaria colony of docs/model.md section 1 as a body kind
  * (kinds.h).
  *
  * Internal units: lengths in rod diameters h, times in periods T, mu = 1.

@@ -1,5 +1,5 @@
 /*
- * flagellum.h: the finite flagellum of MODEL.md section 6, the classical
+ * flagellum.h: the finite flagellum of docs/model.md section 6, the classical
  * undulatory swimmer the colony is compared with (`--body flagellum`).
  *
  * Internal units: h = 1 (the filament's diameter), T = 1 (the wave's

@@ -1,6 +1,6 @@
 /*
  * flow.c: the fluid velocity at tracer points and on the mid-plane grid
- * (flow.h; MODEL.md sections 2 and 7).
+ * (flow.h; docs/model.md sections 2 and 7).
  *
  * The velocity at a point is the mobility kernel's tracer velocity
  * (src/core/mobility.h; RPY unless the caller names another), the

@@ -1,5 +1,5 @@
 /*
- * flow.h: the fluid velocity around the colony at an instant (MODEL.md
+ * flow.h: the fluid velocity around the colony at an instant (docs/model.md
  * section 7), at arbitrary points and on a grid in the mid-plane y = 0.
  *
  * What: given blob positions and the blob forces lambda that the solver
@@ -24,7 +24,7 @@
  * colony with in-plane forces u_y = 0 by symmetry, so this is |u|). Stored
  * as float (7 digits: enough for a picture); computed in double.
  *
- * Units: those of the caller (MODEL.md: lengths in h, forces and mu
+ * Units: those of the caller (docs/model.md: lengths in h, forces and mu
  * consistent with the solver), velocity = force / (mu * length).
  *
  * Ownership: bac_field_new allocates the three arrays, bac_field_free

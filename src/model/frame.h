@@ -1,6 +1,6 @@
 /*
  * frame.h: the mean frame of a period and integrals over a period of a
- * colony that turns (MODEL.md sections 5 and 9).
+ * colony that turns (docs/model.md sections 5 and 9).
  *
  * Lab vectors in the (x, z) plane are written as complex numbers x + i z;
  * the body frame turned by theta about e_y maps a body vector b to

@@ -1,6 +1,6 @@
 /*
  * gait.h: families of sliding laws to search for better gaits than a
- * travelling sine wave (MODEL.md section 11), and the objective of one
+ * travelling sine wave (docs/model.md section 11), and the objective of one
  * member. The search itself (NLopt) is `bacillaria gait`
  * (src/cli/cmd_gait.c); this is what it evaluates.
  *

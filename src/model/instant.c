@@ -21,7 +21,7 @@ static void drift(const bac_period *p, double *ux, double *uz)
     *uz = p->U_swim * ez[1] + p->U_x * ex[1];
 }
 
-/* A colony that turns by dtheta a period (MODEL.md section 9): the motion
+/* A colony that turns by dtheta a period (docs/model.md section 9): the motion
  * of period n is that of the first one turned by n dtheta and moved to
  * where the earlier periods took it, com(t + n) = sum_{j<n} R(j dtheta) d +
  * R(n dtheta) com(t), d = com(T). Within the first period com(t) - d t is

@@ -10,12 +10,12 @@
  * periodic after its mean drift U_bar t is taken out, and moves by U_bar T
  * each period), so a movie of many periods costs one solve a frame.
  *
- * Units (MODEL.md section 1): lengths L_c, blob forces mu L_c^2 / T, so
+ * Units (docs/model.md section 1): lengths L_c, blob forces mu L_c^2 / T, so
  * bac_flow_velocity with the blob radius in L_c gives the fluid velocity
  * in L_c / T. The caller owns the arrays (bac_instant_free).
  *
  * Colony only: body flagellum is refused (BAC_EINPUT), the instant's rods
- * are the colony's. The colony anchored above a wall (a held body, MODEL.md
+ * are the colony's. The colony anchored above a wall (a held body, docs/model.md
  * section 10) is solved with its own constraint and kernel and does not
  * move: theta = 0, the centre of mass at the origin, U = Omega = 0, and
  * the lab frame is the body frame (the wall the plane z = 0); flows of it

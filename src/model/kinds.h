@@ -1,15 +1,15 @@
 /*
  * kinds.h: the kinds of body and of sliding law as tables of functions
- * (STYLE.md rule 11), and the one registry of each.
+ * (docs/hacking.md "kinds as tables"), and the one registry of each.
  *
  * A body kind says what a swimmer made of blobs must say so that the core
- * can solve it (MODEL.md sections 1, 4 and 6): the core
+ * can solve it (docs/model.md sections 1, 4 and 6): the core
  * (src/core/solver.h) takes blob positions and deformation velocities in
  * the body frame at time t and knows nothing else; the period analysis,
  * the pictures, RFT and the forces between cells ask the body through its
  * table (src/model/body.h wraps it). A sliding law gives, for every
  * interface n = 1..N-1 between rods n and n+1, the relative displacement
- * L_n(t) and its rate (MODEL.md section 9; src/model/sliding.h wraps it).
+ * L_n(t) and its rate (docs/model.md section 9; src/model/sliding.h wraps it).
  *
  * Nothing outside the registries tests which kind a body or a law is:
  * what a kind can or cannot do is a flag in its table, and the scene
@@ -74,7 +74,7 @@ typedef struct bac_body_kind {
      * and the words for where the layout's blobs are ("per rod"). */
     void (*describe)(const struct bac_scene *scene, char *buf, size_t cap);
     const char *blobs_where;
-    /* How the body is held and in which fluid (MODEL.md sections 4 and 10):
+    /* How the body is held and in which fluid (docs/model.md sections 4 and 10):
      * the constraint kind's and the mobility kernel's registry names
      * (src/core/constraint.h, mobility.h); NULL: free, and the kernel the
      * period's options give (RPY). */

@@ -1,5 +1,5 @@
 /*
- * layout.h: the blob layout rules the bodies share (MODEL.md sections 2
+ * layout.h: the blob layout rules the bodies share (docs/model.md sections 2
  * and 3): given the scene's layout parameters and the length of the line
  * of blobs, resolve a rod's bac_layout (src/model/rod.h).
  *

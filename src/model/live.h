@@ -15,7 +15,7 @@
  *   - free (the colony): the free-swimmer problem; the lab-frame
  *     orientation theta and centre of mass advance by the trapezoidal rule,
  *     for drawing; the period gives spectral theta, U_swim, eta, ...;
- *   - held (the colony anchored above a wall, scene wall on, MODEL.md
+ *   - held (the colony anchored above a wall, scene wall on, docs/model.md
  *     section 10: a constraint without rigid motion, bac_body_constraint):
  *     each sample is solved with the body's constraint and kernel (the
  *     wall's), nothing moves (theta 0, the "centre" the anchor point (0, 0)

@@ -1,5 +1,5 @@
 /*
- * period.c: the period analysis of MODEL.md section 5, see period.h.
+ * period.c: the period analysis of docs/model.md section 5, see period.h.
  *
  * Internal units: h = 1, T = 1, mu = 1; the summary and the time series are
  * converted to L_c, the body's length scale (bac_body_length: N h for both
@@ -453,7 +453,7 @@ static void means_periodic(int K, const bac_sample *raw, bac_period *out, double
     bac_spectral_integrate(K, 1.0, Vz, out->com_z);
 }
 
-/* With a net rotation dtheta per period (MODEL.md section 9), theta(t) =
+/* With a net rotation dtheta per period (docs/model.md section 9), theta(t) =
  * dtheta t + theta_p(t), theta_p periodic: a lab vector e^{-i theta} b(t)
  * is e^{-i dtheta t} times the periodic e^{-i theta_p} b, and the
  * deviatoric part D = (a - d)/2 + i b of the resistance turns as

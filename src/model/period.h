@@ -1,5 +1,5 @@
 /*
- * period.h: one period of the colony's swimming (MODEL.md section 5).
+ * period.h: one period of the colony's swimming (docs/model.md section 5).
  *
  * K uniform samples t_k = k T / K. At each the core solves the free-swimmer
  * problem (src/core/solver.h) for the body-frame U'(t), Omega(t), U1'(t),
@@ -14,7 +14,7 @@
  * and only the first K/2 samples are solved, and the colony turns by no
  * net angle. Otherwise every sample is solved and theta(t) = dtheta t +
  * a periodic part, dtheta = int_0^T Omega dt the net rotation per period
- * (MODEL.md section 9); the period means and the centre of mass are then
+ * (docs/model.md section 9); the period means and the centre of mass are then
  * integrated with that drift exactly for the samples' interpolant
  * (src/model/frame.h). gamma_dot is 0 for a body without rods (a colony
  * quantity).
@@ -28,7 +28,7 @@
  * (cos th x + sin th z, -sin th x + cos th z) in the lab.
  *
  * A body held by its constraint (no rigid motion: the anchored colony of
- * MODEL.md section 10) reports its pumping and the anchor's load instead
+ * docs/model.md section 10) reports its pumping and the anchor's load instead
  * (the held fields below); the half-period mirror then flips Q, F_x and
  * T_y and keeps P and F_z.
  *
@@ -122,7 +122,7 @@ typedef struct {
     double *t, *Ux, *Uz, *Omega, *theta, *com_x, *com_z, *U1x, *U1z;
     double *MUOx, *MUOz, *gamma_dot, *P;
 
-    /* Forces between cells (MODEL.md section 9), for a body of rods (else
+    /* Forces between cells (docs/model.md section 9), for a body of rods (else
      * forces = 0 and the arrays NULL): S_n, the force rod n+1 exerts on rod
      * n, is the sum over rods m <= n of the force rod m exerts on the fluid
      * (body frame); S_x the sliding force, S_z the normal one, S_M the
@@ -138,7 +138,7 @@ typedef struct {
     double S_N_max;        /* max over samples of |S_N| (the total force: 0 for a
                               free swimmer; a check), mu L_c^2/T */
 
-    /* A held body (MODEL.md section 10: the colony anchored above the
+    /* A held body (docs/model.md section 10: the colony anchored above the
      * wall, constraint prescribed): held = 1, and instead of the swimming
      * quantities (U_swim ... and their series, which stay 0 and NULL) the
      * pumping and the anchor's load. Q(t) = (1/(pi mu)) sum_b z_b

@@ -1,6 +1,6 @@
 /*
  * period_held.c: the period of a held body (period.h): the colony anchored
- * above a no-slip wall (MODEL.md section 10), whose every blob velocity is
+ * above a no-slip wall (docs/model.md section 10), whose every blob velocity is
  * prescribed, so that nothing swims and what the period reports is what
  * the rods do to the fluid and what the anchor must hold.
  *

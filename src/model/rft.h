@@ -1,5 +1,5 @@
 /*
- * rft.h: resistive force theory for subproblem 1 (MODEL.md section 6), the
+ * rft.h: resistive force theory for subproblem 1 (docs/model.md section 6), the
  * cheapest estimate of how the colony swims.
  *
  * The curve through the rod centres, (x'_n(t), z'_n), is a filament with

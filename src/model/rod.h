@@ -1,6 +1,6 @@
 /*
  * rod.h: one rod's blob layout, the geometry shared by every body made of
- * blobs on a straight axis (MODEL.md sections 2 and 3).
+ * blobs on a straight axis (docs/model.md sections 2 and 3).
  *
  * A layout says how many blobs a rod has, their radius and spacing (units
  * of the rod diameter h), the rod model (a line of blobs on the axis, or

@@ -1,6 +1,6 @@
 /*
  * scene.c: the scene parameter table, strict number parsing, and the
- * provisional blob layout rule (MODEL.md sections 1 and 2).
+ * provisional blob layout rule (docs/model.md sections 1 and 2).
  *
  * What it does
  *   - bac_params(): the one table of scene parameters (name = long CLI flag =
@@ -140,7 +140,7 @@ static bac_param params[] = {
      offsetof(bac_scene, waveform), NULL, "1:1:0", NULL, 0},
     {"wall", "off|on", "1", BAC_PARAM_INT, 0, 1, 0, 0, 0, 0,
      "the colony anchored by rod 1 above a no-slip wall, the rods parallel to it and "
-     "stacked along its normal (MODEL.md section 10); --wall alone is on", NULL,
+     "stacked along its normal (docs/model.md section 10); --wall alone is on", NULL,
      offsetof(bac_scene, wall), "off|on", NULL, "on", 1},
     {"wall-gap", "G", "h", BAC_PARAM_DOUBLE, 0, 100, 0, 0, 0, 0,
      "with --wall: the gap between rod 1's surface and the wall", NULL,

@@ -1,6 +1,6 @@
 /*
  * scene.h: the parameters of one bacillaria scene and the one table that
- * names them (MODEL.md section 1 and 2).
+ * names them (docs/model.md section 1 and 2).
  *
  * The parameter table (bac_params) is the single source of truth for every
  * scene parameter: its name (the long CLI flag and the scene-file key), unit,
@@ -12,18 +12,18 @@
  * diameter h; the amplitude is A / L_r; nlambda is the number of wavelengths
  * along the colony (or along the flagellum); wave-angle is in degrees.
  *
- * Bodies (MODEL.md section 6): body colony is the sliding colony of section
+ * Bodies (docs/model.md section 6): body colony is the sliding colony of section
  * 1; body flagellum is a slender filament of diameter h and length
  * L = nrods h carrying a sine-generated travelling wave of nlambda
  * wavelengths and peak tangent angle wave-angle (src/model/flagellum.h).
  * aspect, amplitude, rod-model and ring-blobs are the colony's; the
  * flagellum ignores aspect and amplitude and refuses rod-model rings.
  *
- * Wall (MODEL.md section 10): wall on puts the body above the no-slip wall
+ * Wall (docs/model.md section 10): wall on puts the body above the no-slip wall
  * z = 0, anchored (the colony only: its kind's above_wall form, kinds.h),
  * wall-gap g the gap between rod 1's surface and the wall in h.
  *
- * Sliding (MODEL.md section 9): sliding-law names the colony's law in the
+ * Sliding (docs/model.md section 9): sliding-law names the colony's law in the
  * registry (kinds.h: wave, tapered, table), waveform its shape g as text
  * "k:c:p,..." (BAC_PARAM_WAVEFORM), and sliding_table (not a parameter:
  * set by whoever read the data, src/io/sliding_file.h) the data of the
@@ -44,7 +44,7 @@
 #include "model/rod.h"
 
 /* A periodic waveform g(s) = sum_j c_j sin(2 pi k_j s + p_j) of at most
- * BAC_WAVEFORM_MAX harmonics (MODEL.md section 9); phases p_j in degrees.
+ * BAC_WAVEFORM_MAX harmonics (docs/model.md section 9); phases p_j in degrees.
  * The scene's text "k:c:p,..." (bac_waveform_parse); the default, the pure
  * sine, is "1:1:0". */
 #define BAC_WAVEFORM_MAX 8
@@ -73,7 +73,7 @@ typedef struct bac_scene {
     /* colony, sliding law "table": the data (src/model/sliding_table.h),
      * owned by whoever read them; not a parameter of the table below. */
     const struct bac_sliding_data *sliding_table;
-    /* MODEL.md section 10: the colony anchored by rod 1 above the no-slip
+    /* docs/model.md section 10: the colony anchored by rod 1 above the no-slip
      * wall z = 0 (its body kind's above_wall form, kinds.h), rod 1's
      * surface wall_gap h above the wall. */
     int wall;             /* 0 off, 1 on */

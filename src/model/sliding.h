@@ -1,6 +1,6 @@
 /*
  * sliding.h: a sliding law of the colony, as an instance of a law kind of
- * kinds.h (MODEL.md sections 1 and 9).
+ * kinds.h (docs/model.md sections 1 and 9).
  *
  * A law gives, for every interface n = 1..N-1 (between rods n and n+1), the
  * relative displacement L_n(t) = x'_{n+1}(t) - x'_n(t) and its rate, with

@@ -1,6 +1,6 @@
 /*
  * sliding_table.h: sliding given as data, one period of L_1..L_{N-1} at
- * times t_j (MODEL.md section 9), e.g. measured on video.
+ * times t_j (docs/model.md section 9), e.g. measured on video.
  *
  * A table holds rows samples, 0 <= t_0 < t_1 < ... < t_{rows-1} < 1 (in T),
  * and L[j * interfaces + n] = L_{n+1}(t_j) in h. The data close over the

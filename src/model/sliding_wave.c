@@ -1,5 +1,5 @@
 /*
- * sliding_wave.c: the travelling wave of the seed study (MODEL.md sections
+ * sliding_wave.c: the travelling wave of the seed study (docs/model.md sections
  * 1 and 9), of any waveform:
  *
  *     L_n(t) = A g(t + (n - 1) dphi / (2 pi)),

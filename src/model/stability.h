@@ -1,6 +1,6 @@
 /*
  * stability.h: where each numerical method of bacillaria breaks, measured
- * (the accuracy issue, part 3; MODEL.md sections 2, 4 and 5).
+ * (the accuracy issue, part 3; docs/model.md sections 2, 4 and 5).
  *
  * Four studies, each a computation that returns numbers (nothing here
  * prints; `bacillaria bench --stability`, src/cli/cmd_stability.c, prints
@@ -11,7 +11,7 @@
  *       explicit Euler, what a naive integrator does,
  *         theta_{k+1} = theta_k + Omega_k dt,
  *         com_{k+1}   = com_k + R(theta_k) U'_k dt,   dt = T / K,
- *       against the quadrature of MODEL.md section 5 (src/model/period.c):
+ *       against the quadrature of docs/model.md section 5 (src/model/period.c):
  *         theta spectral from the trigonometric series of Omega, the mean
  *         lab velocity by the trapezoidal rule (the sample mean).
  *     Both give U_swim (mean velocity along the mean e_z) and the net
@@ -22,7 +22,7 @@
  * (b) The singular Stokeslet in place of RPY: the smallest eigenvalue of the
  *     full 3n x 3n mobility of a straight line of blobs (LAPACKE dsyev)
  *     against the spacing s/a. RPY is positive definite at any spacing
- *     (MODEL.md section 2); the Stokeslet is not once blobs come close.
+ *     (docs/model.md section 2); the Stokeslet is not once blobs come close.
  * (c) Conditioning of the RPY mobility of the same line: the 1-norm
  *     condition number (LAPACKE_dlansy, dpotrf, dpocon: kappa_1 = 1/rcond),
  *     and the relative forward error ||x^ - x||_inf / ||x||_inf of the
@@ -31,7 +31,7 @@
  * (d) Matrix-free CG (src/core/cg.h) on the planar colony mobility, plain
  *     and with the rod block-diagonal preconditioner, for the four planar
  *     right-hand sides the free-swimmer solve needs (the columns of K for
- *     U'_x, U'_z, Omega_y, and w; MODEL.md section 4).
+ *     U'_x, U'_z, Omega_y, and w; docs/model.md section 4).
  *
  * Units: (a) output units (lengths L_c = N h, times T); (b), (c) lengths
  * in the blob radius a, mu = 1, eigenvalues in 1/(mu a); (d) the colony's
@@ -48,7 +48,7 @@
 
 typedef enum {
     BAC_STEP_EULER = 0,   /* explicit Euler, first order */
-    BAC_STEP_SPECTRAL = 1 /* MODEL.md section 5, as src/model/period.c */
+    BAC_STEP_SPECTRAL = 1 /* docs/model.md section 5, as src/model/period.c */
 } bac_step_method;
 
 /* What one integration of one period gives (output units). */

@@ -1,5 +1,5 @@
 /*
- * streamlines.h: evenly spaced streamlines of a bac_field (MODEL.md
+ * streamlines.h: evenly spaced streamlines of a bac_field (docs/model.md
  * section 7), after Jobard & Lefer (1997), "Creating evenly-spaced
  * streamlines of arbitrary density", Visualization in Scientific Computing
  * '97, pp. 43-55.

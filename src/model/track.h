@@ -1,5 +1,5 @@
 /*
- * track.h: a colony's measured motion against the prediction (MODEL.md
+ * track.h: a colony's measured motion against the prediction (docs/model.md
  * section 9): the centre of mass x, z and the orientation theta at times t
  * over one or more periods, in the model's units (t in T, lengths in L_c,
  * theta in rad; src/io/track_file.c converts from a file). The measurement

@@ -1,7 +1,7 @@
 /*
  * picture.h: one picture of a scene at an instant, drawn by the renderer:
  * what `bacillaria render`, `bacillaria movie` and the explorer's render key
- * show (MODEL.md section 7).
+ * show (docs/model.md section 7).
  *
  * bac_picture_new computes the scene's period once (bac_period_compute) and
  * opens a renderer of the given size; bac_picture_draw(t) then solves the
@@ -95,7 +95,7 @@ bac_renderer *bac_picture_renderer(bac_picture *p);
 /* Draw the instant t (in T); times may be NULL. */
 bac_status bac_picture_draw(bac_picture *p, double t, bac_picture_times *times, bac_err *err);
 
-/* The period-averaged flow (MODEL.md section 10: the steady streaming of
+/* The period-averaged flow (docs/model.md section 10: the steady streaming of
  * the anchored colony; any colony in its own frame would need its motion
  * taken out, so this is for a body that does not move): the mean of the
  * velocity over the period's samples at every node (one solve each), its
@@ -118,7 +118,7 @@ const unsigned char *bac_picture_pixels(const bac_picture *p);
  * picture.c for the derivation from the sliding law). */
 void bac_picture_symmetric_instants(const bac_scene *scene, double tm[2], double tc[2]);
 
-/* The chronophotograph (MODEL.md section 8.3, the seed paper's figure 3):
+/* The chronophotograph (docs/model.md section 8.3, the seed paper's figure 3):
  * snapshots of the colony at `instants` (1..64) evenly spaced phases of
  * the period and at its four symmetric instants, sorted by phase, snapshot
  * i drawn at time phase_i + i periods (stride periods apart instead when

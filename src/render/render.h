@@ -6,7 +6,7 @@
  *
  * What it draws, back to front:
  *   - a clear to the colormap's low end;
- *   - the scalar field (e.g. the flow speed, MODEL.md section 7) given on a
+ *   - the scalar field (e.g. the flow speed, docs/model.md section 7) given on a
  *     node grid over the view rectangle, as a float texture (R32F, bilinear
  *     between nodes) mapped through the colormap (assets/colormap_viridis.csv)
  *     in the fragment shader;

@@ -77,7 +77,7 @@ typedef enum {
     TUI_CTL_AMPLITUDE,
     TUI_CTL_QUALITY,
     TUI_CTL_HARM2,  /* the waveform's second harmonic: relative amplitude c2 */
-    TUI_CTL_PHASE2, /* ... and its phase p2, degrees (MODEL.md section 9) */
+    TUI_CTL_PHASE2, /* ... and its phase p2, degrees (docs/model.md section 9) */
     TUI_CTL_GAP,    /* wall-gap g (h): with the wall on (key a) only */
     TUI_CTL_SPEED,
     TUI_NCTL
@@ -99,7 +99,7 @@ typedef struct {
 void tui_state_init(tui_state *s, const bac_scene *scene);
 
 /* Handle one key; returns TUI_ACT_* bits. Key a (A) toggles the anchored
- * scene: the scene's wall on or off (MODEL.md section 10), a restart; the
+ * scene: the scene's wall on or off (docs/model.md section 10), a restart; the
  * gap control moves only while it is on, and its value is kept while off. */
 unsigned tui_handle_key(tui_state *s, int key);
 

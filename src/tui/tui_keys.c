@@ -17,7 +17,7 @@
  * possible". Every scene change asks for a rebuild (TUI_ACT_RESTART):
  * bac_live is planned for one scene; speed changes do not.
  *
- * The anchored scene (MODEL.md section 10): key a turns the scene's wall
+ * The anchored scene (docs/model.md section 10): key a turns the scene's wall
  * on or off, a scene change like the others. The scene refuses a gap
  * without the wall, so the gap control is refused while the wall is off
  * (the message says to press a), and toggling off keeps the gap in

@@ -4,7 +4,7 @@
  * (tests/test_tui_keys.c) read them without a terminal.
  *
  * A free colony reports how it swims (U_swim first); a held one, the
- * colony anchored above the wall (MODEL.md section 10; live.h), what it
+ * colony anchored above the wall (docs/model.md section 10; live.h), what it
  * pumps: Q_mean first, its amplitude, the efficiency epsilon, the mean
  * power and the anchor's largest force, and the flux Q(t) at the sample
  * just solved. Units are bac_live's (L_c = N h, T, mu). No curses, no
