@@ -7,6 +7,7 @@
 #   make test T=test_core          one test program (or several: T="a b"),
 #                                  building only what it needs
 #   make test-fast  the fast tier, for the edit loop (under a minute)
+#   make test-docs  every command the README and docs/ print, run and compared
 #   make check      the tests again under AddressSanitizer + UBSan (build-san/)
 #   make tsan       the explorer's threads under ThreadSanitizer (build-tsan/)
 #   make bench      benchmarks (timings with their accuracy)
@@ -155,7 +156,7 @@ TPKGS_cli    := $(TPKGS_tui)
 # test_vtk reads the VTK files back with expat.
 TPKGS_EXTRA_test_vtk := expat
 
-.PHONY: all deps run test test-fast test-run test-links check tsan bench bench-gait bench-map fuzz install clean
+.PHONY: all deps run test test-fast test-docs test-run test-links check tsan bench bench-gait bench-map fuzz install clean
 
 all: $(BUILD)/bacillaria $(BUILD)/libbacillaria.a $(if $(filter 1,$(SHARED)),$(SO))
 
@@ -227,6 +228,15 @@ $(BUILD)/tests/test_install: tests/test_install.sh $(BUILD)/bacillaria $(BUILD)/
 	@printf '#!/bin/sh\nBAC_PREFIX=%s exec sh %s "$$@"\n' $(INSTALL_T) $(abspath $<) > $@
 	@chmod +x $@
 
+# test_docs: the manual's examples (scripts/doc-test) against this build's
+# program and shared library (BAC_DOC_BUILD); it depends on the docs, so an
+# edited page runs again.
+$(BUILD)/tests/test_docs: tests/test_docs.sh scripts/doc-test $(BUILD)/bacillaria $(SO) $(PY_SRC) \
+    README.md $(wildcard docs/*.md)
+	@mkdir -p $(dir $@)
+	@printf '#!/bin/sh\nBAC_DOC_BUILD=%s exec sh %s "$$@"\n' $(abspath $(BUILD)) $(abspath $<) > $@
+	@chmod +x $@
+
 # In a terminal the explorer; otherwise (a pipe, CI) the default scene's summary.
 run: deps
 	@$(MAKE) --no-print-directory all
@@ -250,6 +260,11 @@ test: deps
 
 test-fast:
 	@$(MAKE) --no-print-directory test T="$(TEST_FAST)"
+
+# Every command and Python example the README and docs/ print, run and
+# compared (part of make test too).
+test-docs:
+	@$(MAKE) --no-print-directory test T=test_docs
 
 # Each program runs under `timeout`; test-summary names one that timed out.
 test-run:
