@@ -48,7 +48,7 @@ ni = nrods - 1
 pareto = objective eq "pareto" ? 1 : 0
 ocol = pareto ? "eta" : "objective"
 objlabel = objective eq "eta" ? "{/Symbol h}" : \
-           objective eq "pumping" ? "|<Q>|  (h^3/T)" : \
+           objective eq "pumping" ? "|<Q>|  (L_c^3/T)" : \
            objective eq "speed" ? "|U_{swim}| at the sine's power  (L_c/T)" : \
            objective eq "turn" ? "|{/Symbol D}{/Symbol q}| per period  (rad)" : \
            objective eq "epsilon" ? "{/Symbol e}" : \
