@@ -15,7 +15,7 @@
  *   writing into a missing folder gives BAC_EIO naming the path;
  * - a 640 x 360 synthetic scene (rods, field, streamlines, trajectory,
  *   arrow, colour bar) renders; with BAC_RENDER_SAMPLE=path it is also
- *   written there (screenshots/render_test.png is made so).
+ *   written there (tests/data/render_sample.png is made so).
  *
  * - the camera (src/render/picture.c): over the frames of a period (the
  *   default scene, N_lambda 1, a tall 360 x 640 frame) and of
