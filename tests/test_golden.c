@@ -26,6 +26,8 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+#include "test_util.h"
 #include <sys/wait.h>
 #include <unistd.h>
 
@@ -103,29 +105,10 @@ static int compare(const char *scene, const char *path, json_t *want, json_t *go
     return 0;
 }
 
-static char *slurp(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return NULL;
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *s = malloc((size_t)n + 1);
-    if (s && fread(s, 1, (size_t)n, f) != (size_t)n) {
-        free(s);
-        s = NULL;
-    }
-    if (s)
-        s[n] = '\0';
-    fclose(f);
-    return s;
-}
-
 /* timeseries.csv: the same header and, cell by cell, the same numbers. */
 static int compare_csv(const char *scene, const char *want_path, const char *got_path)
 {
-    char *w = slurp(want_path), *g = slurp(got_path);
+    char *w = test_slurp(want_path), *g = test_slurp(got_path);
     if (!w || !g) {
         print_error("%s: cannot read %s or %s\n", scene, want_path, got_path);
         free(w);

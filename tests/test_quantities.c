@@ -33,6 +33,7 @@
 #include <string.h>
 
 #include "model/quantity.h"
+#include "test_util.h"
 
 static const char *bin(void)
 {
@@ -56,21 +57,6 @@ static int same_unit(const char *a, const char *b)
     squeeze(a, x, sizeof x);
     squeeze(b, y, sizeof y);
     return strcmp(x, y) == 0;
-}
-
-static char *slurp(const char *path)
-{
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return NULL;
-    fseek(f, 0, SEEK_END);
-    long n = ftell(f);
-    fseek(f, 0, SEEK_SET);
-    char *s = malloc((size_t)n + 1);
-    size_t got = fread(s, 1, (size_t)n, f);
-    s[got] = 0;
-    fclose(f);
-    return s;
 }
 
 static char *run_out(const char *args)
@@ -383,7 +369,7 @@ static int check_label(const char *file, int line, const char *label, int *check
 /* Every string literal of a gnuplot script. */
 static int check_script(const char *path, int *checked)
 {
-    char *s = slurp(path);
+    char *s = test_slurp(path);
     assert_non_null(s);
     int bad = 0, line = 1;
     for (char *p = s; *p; p++) {
@@ -473,7 +459,7 @@ static int cells(const char *row, char c[][512], int cap)
 
 static int check_doc(const char *path, int *checked)
 {
-    char *s = slurp(path);
+    char *s = test_slurp(path);
     assert_non_null(s);
     int bad = 0, lineno = 0, unit_col = -1;
     regex_t paren, in;
