@@ -10,25 +10,44 @@
 
 #include <ctype.h>
 #include <jansson.h>
+#include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "core/bac_err.h"
 #include "io/output.h"
+#include "io/sliding_file.h"
 #include "io/units.h"
 #include "io/version.h"
+#include "model/flow.h"
+#include "model/instant.h"
 #include "model/period.h"
 #include "model/scene.h"
+#include "model/kinds.h"
 
-/* What one call collects besides the scene: run's two flags and the
- * command line that gives the same numbers (for summary.json's record). */
+/* What one call collects besides the scene: run's flags (threads, units,
+ * and the sliding data's period and sliding_units) and the command line
+ * that gives the same numbers (for summary.json's record). */
 typedef struct {
     bac_period_opts popts;
     bac_units units; /* mu == 0: none */
+    double period_s; /* the sliding data's period in s (0: t in T) */
+    int units_h;     /* the sliding data's L in h (else L_r) */
+    int nrods_given; /* nrods was among the parameters */
     char *command;   /* "bacillaria run --nrods 8 ...", malloc'd */
     size_t len, cap;
 } api_call;
+
+/* A computed period, kept for the flow at an instant (api.h). The scene
+ * points to tab (NULL without sliding data), which the handle owns. */
+struct bac_api_period {
+    bac_scene scene;
+    bac_sliding_data *tab;
+    bac_period p;
+    bac_units units;
+    char *command;
+};
 
 /* Append text to the command (a failed realloc leaves it shorter: the
  * record is then incomplete, the numbers are not affected). */
@@ -94,6 +113,24 @@ static bac_status apply(api_call *c, bac_scene *scene, const char *key, const ch
             cmd_flag(c, "units", 0, text);
         return st;
     }
+    /* the sliding data's units, as run's --period and --sliding-units */
+    if (!strcmp(key, "period")) {
+        bac_status st = bac_parse_double(text ? text : "", "period", &c->period_s, err);
+        if (st)
+            return st;
+        if (!(c->period_s > 0.0))
+            return bac_fail(err, BAC_EINPUT, "period must be > 0 (seconds), got %s", text);
+        cmd_flag(c, "period", 0, text);
+        return BAC_OK;
+    }
+    if (!strcmp(key, "sliding_units") || !strcmp(key, "sliding-units")) {
+        if (!text || (strcmp(text, "L_r") && strcmp(text, "h")))
+            return bac_fail(err, BAC_EINPUT, "sliding-units must be L_r or h, got '%.60s'",
+                            text ? text : "");
+        c->units_h = text[0] == 'h';
+        cmd_flag(c, "sliding-units", 0, text);
+        return BAC_OK;
+    }
     const bac_param *p = bac_param_find(key);
     if (!p)
         return bac_fail(err, BAC_EINPUT,
@@ -103,6 +140,8 @@ static bac_status apply(api_call *c, bac_scene *scene, const char *key, const ch
     bac_status st = bac_scene_set(scene, p, text, err);
     if (!st)
         cmd_flag(c, p->name, p->bare != NULL, text);
+    if (p == bac_param_find("nrods"))
+        c->nrods_given = 1;
     return st;
 }
 
@@ -211,19 +250,51 @@ static bac_status apply_json(api_call *c, bac_scene *scene, const char *text, ba
     return st;
 }
 
-int bac_api_run(const char *params, char **summary_json, char **timeseries_csv, char *errmsg,
-                size_t cap)
+/* Copy the error into the caller's buffer; the status. */
+static int fail_out(bac_status st, const bac_err *err, char *errmsg, size_t cap)
 {
-    if (summary_json)
-        *summary_json = NULL;
-    if (timeseries_csv)
-        *timeseries_csv = NULL;
+    if (errmsg && cap)
+        snprintf(errmsg, cap, "%s", err->msg);
+    return (int)st;
+}
+
+/* The sliding data of the call (rows x cols, row-major) attached to the
+ * scene as run's --sliding attaches a file's: nrods is the columns' N
+ * (a conflicting nrods is refused), the law "table". */
+static bac_status attach_array(api_call *c, bac_api_period *h, const double *sliding, int rows,
+                               int cols, bac_err *err)
+{
+    if (c->nrods_given && cols != h->scene.nrods)
+        return bac_fail(err, BAC_EINPUT,
+                        "nrods %d, but the sliding data have %d columns (t,L1,...,L%d: nrods %d)",
+                        h->scene.nrods, cols, cols - 1, cols);
+    bac_status st = bac_sliding_data_from_array(sliding, rows, cols, h->scene.aspect, c->period_s,
+                                                c->units_h, &h->tab, err);
+    if (st)
+        return st;
+    h->scene.nrods = cols;
+    h->scene.sliding_table = h->tab;
+    h->scene.sliding_law = bac_sliding_kind_find("table");
+    char what[64];
+    snprintf(what, sizeof what, "ARRAY(%dx%d)", rows, cols);
+    cmd_flag(c, "sliding", 0, what);
+    return BAC_OK;
+}
+
+int bac_api_period_new(const char *params, const double *sliding, int rows, int cols,
+                       bac_api_period **out, char *errmsg, size_t cap)
+{
     if (errmsg && cap)
         errmsg[0] = '\0';
-
     bac_err err;
-    bac_scene scene;
-    bac_scene_defaults(&scene);
+    if (!out)
+        return fail_out(bac_fail(&err, BAC_EINPUT, "bac_api_period_new: out is NULL"), &err,
+                        errmsg, cap);
+    *out = NULL;
+    bac_api_period *h = calloc(1, sizeof *h);
+    if (!h)
+        return fail_out(bac_fail(&err, BAC_ENOMEM, "out of memory"), &err, errmsg, cap);
+    bac_scene_defaults(&h->scene);
     api_call c = {.command = NULL};
     bac_period_opts_default(&c.popts);
     cmd_add(&c, "bacillaria run");
@@ -231,41 +302,136 @@ int bac_api_run(const char *params, char **summary_json, char **timeseries_csv, 
     const char *t = params ? params : "";
     while (isspace((unsigned char)*t))
         t++;
-    bac_status st = *t == '{' ? apply_json(&c, &scene, t, &err) : apply_pairs(&c, &scene, t, &err);
+    bac_status st = *t == '{' ? apply_json(&c, &h->scene, t, &err)
+                              : apply_pairs(&c, &h->scene, t, &err);
+    if (!st && sliding)
+        st = attach_array(&c, h, sliding, rows, cols, &err);
+    else if (!st && (c.period_s > 0.0 || c.units_h))
+        st = bac_fail(&err, BAC_EINPUT,
+                      "period and sliding_units describe sliding data, and none were given");
     if (!st)
-        st = bac_scene_layout(&scene, NULL, &err);
-    bac_period p;
-    int have_p = 0;
-    if (!st && !(st = bac_period_compute(&scene, &c.popts, &p, &err)))
-        have_p = 1;
-    char *summary = NULL, *series = NULL;
-    if (!st) {
-        bac_provenance prov = {.command = c.command};
-        size_t len = 0;
-        summary = bac_summary_json_si(&p, &prov, c.units.mu > 0 ? &c.units : NULL);
-        series = bac_timeseries_csv(&p, &len);
-        if (!summary || !series)
-            st = bac_fail(&err, BAC_ENOMEM, "out of memory writing the results");
-    }
-    if (have_p)
-        bac_period_free(&p);
-    free(c.command);
+        st = bac_scene_layout(&h->scene, NULL, &err);
+    if (!st)
+        st = bac_period_compute(&h->scene, &c.popts, &h->p, &err);
     if (st) {
-        free(summary);
-        free(series);
-        if (errmsg && cap)
-            snprintf(errmsg, cap, "%s", err.msg);
-        return (int)st;
+        free(c.command);
+        bac_sliding_file_free(h->tab);
+        free(h);
+        return fail_out(st, &err, errmsg, cap);
     }
-    if (summary_json)
-        *summary_json = summary;
-    else
-        free(summary);
-    if (timeseries_csv)
-        *timeseries_csv = series;
-    else
-        free(series);
+    h->units = c.units;
+    h->command = c.command;
+    *out = h;
     return BAC_OK;
+}
+
+void bac_api_period_free(bac_api_period *h)
+{
+    if (!h)
+        return;
+    bac_period_free(&h->p);
+    bac_sliding_file_free(h->tab);
+    free(h->command);
+    free(h);
+}
+
+int bac_api_period_texts(const bac_api_period *h, char **summary_json, char **timeseries_csv,
+                         char **forces_csv, char *errmsg, size_t cap)
+{
+    char **outs[3] = {summary_json, timeseries_csv, forces_csv};
+    for (int i = 0; i < 3; i++)
+        if (outs[i])
+            *outs[i] = NULL;
+    if (errmsg && cap)
+        errmsg[0] = '\0';
+    bac_err err;
+    if (!h)
+        return fail_out(bac_fail(&err, BAC_EINPUT, "bac_api_period_texts: no period (NULL)"),
+                        &err, errmsg, cap);
+    const bac_period *p = &h->p;
+    bac_provenance prov = {.command = h->command};
+    size_t len = 0;
+    char *text[3] = {NULL, NULL, NULL};
+    int missing = 0;
+    if (summary_json && !(text[0] = bac_summary_json_si(p, &prov,
+                                                        h->units.mu > 0 ? &h->units : NULL)))
+        missing = 1;
+    if (timeseries_csv && !(text[1] = bac_timeseries_csv(p, &len)))
+        missing = 1;
+    if (forces_csv && p->forces && !(text[2] = bac_forces_csv(p, &len)))
+        missing = 1;
+    if (missing) {
+        for (int i = 0; i < 3; i++)
+            free(text[i]);
+        return fail_out(bac_fail(&err, BAC_ENOMEM, "out of memory writing the results"), &err,
+                        errmsg, cap);
+    }
+    for (int i = 0; i < 3; i++)
+        if (outs[i])
+            *outs[i] = text[i];
+    return BAC_OK;
+}
+
+int bac_api_flow(const bac_api_period *h, double t, size_t npts, const double *pts, double *u,
+                 char *errmsg, size_t cap)
+{
+    if (errmsg && cap)
+        errmsg[0] = '\0';
+    bac_err err;
+    if (!h)
+        return fail_out(bac_fail(&err, BAC_EINPUT, "flow: no period (NULL)"), &err, errmsg, cap);
+    if (!(t >= 0.0 && isfinite(t)))
+        return fail_out(bac_fail(&err, BAC_EINPUT, "flow: t must be a finite time >= 0 (T), "
+                                                   "got %g",
+                                 t),
+                        &err, errmsg, cap);
+    if (npts && (!pts || !u))
+        return fail_out(bac_fail(&err, BAC_EINPUT, "flow: points or velocities NULL"), &err,
+                        errmsg, cap);
+    for (size_t k = 0; k < npts; k++) {
+        const double *x = pts + 3 * k;
+        if (!isfinite(x[0]) || !isfinite(x[1]) || !isfinite(x[2]))
+            return fail_out(bac_fail(&err, BAC_EINPUT,
+                                     "flow: point %zu (%g, %g, %g) is not finite", k, x[0],
+                                     x[1], x[2]),
+                            &err, errmsg, cap);
+        if (h->p.held && x[2] < 0.0)
+            return fail_out(bac_fail(&err, BAC_EINPUT,
+                                     "flow: point %zu (%g, %g, %g) is below the wall (z = 0): "
+                                     "no fluid there",
+                                     k, x[0], x[1], x[2]),
+                            &err, errmsg, cap);
+    }
+    bac_instant in;
+    bac_status st = bac_instant_at(&h->scene, &h->p, t, &in, &err);
+    if (st)
+        return fail_out(st, &err, errmsg, cap);
+    bac_flow_velocity(in.kernel, (size_t)in.nblobs, in.pos, in.lambda, in.blob_radius, 1.0, npts,
+                      pts, u);
+    bac_instant_free(&in);
+    for (size_t k = 0; k < 3 * npts; k++)
+        if (!isfinite(u[k]))
+            return fail_out(bac_fail(&err, BAC_ENUM, "flow: the velocity at point %zu is not "
+                                                     "finite",
+                                     k / 3),
+                            &err, errmsg, cap);
+    return BAC_OK;
+}
+
+int bac_api_run(const char *params, char **summary_json, char **timeseries_csv, char *errmsg,
+                size_t cap)
+{
+    if (summary_json)
+        *summary_json = NULL;
+    if (timeseries_csv)
+        *timeseries_csv = NULL;
+    bac_api_period *h;
+    int st = bac_api_period_new(params, NULL, 0, 0, &h, errmsg, cap);
+    if (st)
+        return st;
+    st = bac_api_period_texts(h, summary_json, timeseries_csv, NULL, errmsg, cap);
+    bac_api_period_free(h);
+    return st;
 }
 
 void bac_api_free(char *text) { free(text); }

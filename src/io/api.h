@@ -28,12 +28,15 @@
  *     texts, numbers as their shortest round-trip text (so a double arrives
  *     exactly), true "on", false "off", null "auto".
  * Later keys override earlier ones, as flags do. Besides the scene
- * parameters (bacillaria run --help lists them) two of run's flags:
+ * parameters (bacillaria run --help lists them) four of run's flags:
  *   threads  threads of the period (default: OMP_NUM_THREADS or all cores;
  *            the numbers do not depend on it)
  *   units    "mu=PA_S,h=M,period=S": the summary's "si" object, as --units
- * Not here: --scene and --sliding files (read them with src/io and call
- * bac_period_compute), --track, forces.csv and path.csv.
+ *            (in the JSON form: in the list form its commas start pairs)
+ *   period, sliding_units   the units of sliding data (bac_api_period_new's
+ *            array), as --period S and --sliding-units L_r|h
+ * Not here: --scene files (read them with src/io and call
+ * bac_period_compute), --track and path.csv.
  *
  * Returns a bac_status (0 BAC_OK; BAC_EINPUT for bad parameters, BAC_ENUM
  * for a numerical failure, BAC_ENOMEM). On BAC_OK *summary_json and
@@ -52,6 +55,52 @@
 
 int bac_api_run(const char *params, char **summary_json, char **timeseries_csv, char *errmsg,
                 size_t cap);
+
+/*
+ * A computed period held for more questions (plan, then ask: the texts,
+ * the flow at any instant), for Python's bacillaria.run and its Result.
+ *
+ * bac_api_period_new: params as bac_api_run's; sliding (NULL: none) the
+ * sliding data as numbers, rows x cols doubles row-major, each row
+ * t, L1..L{N-1} exactly as a --sliding file's rows (t in T, or in seconds
+ * with the key period=S; L in L_r, or in h with sliding_units=h), checked
+ * as a file is (src/io/sliding_file.h: bac_sliding_data_from_array; a
+ * message names the row, "sliding data[3]: t = 0.2 does not increase
+ * (the row before: 0.25)"). The colony then slides by the law "table", and
+ * nrods is cols (a different nrods among params is refused); the record's
+ * command says --sliding 'ARRAY(rowsxcols)'. The same data through a file
+ * give the same numbers bit for bit (tests/test_api.c). Returns a
+ * bac_status; on BAC_OK *out is the handle (free it with
+ * bac_api_period_free; NULL is a no-op), else *out is NULL and errmsg has
+ * the line.
+ *
+ * bac_api_period_texts: what `bacillaria run --out DIR` writes, as
+ * bac_api_run returns it, and DIR/forces.csv (the forces between cells:
+ * t,interface,S_x,S_z,M, one row a sample and interface; docs/commands.md
+ * "forces.csv"): *forces_csv is NULL for a body without rods (the
+ * flagellum), and so is any output given as NULL. Free each with
+ * bac_api_free.
+ *
+ * bac_api_flow: the fluid velocity u (3 npts doubles, L_c/T) at npts
+ * points pts (3 each, x y z, L_c) at time t (T, any t >= 0) of the
+ * period: one solve at t, then the tracer velocity of the body's kernel
+ * (src/model/flow.h: bac_flow_velocity; RPY, or Blake's images above the
+ * wall) from the blob forces, exactly as `bacillaria render` computes its
+ * field (src/model/instant.h). Points and velocities are in the frame of
+ * render's pictures: the lab frame, the colony's centre of mass at the
+ * origin at t = 0, still fluid at infinity; for the colony anchored above
+ * the wall (wall=on) the body frame, the wall the plane z = 0, and a point
+ * below it is refused. The colony only (the flagellum is refused).
+ */
+typedef struct bac_api_period bac_api_period;
+
+int bac_api_period_new(const char *params, const double *sliding, int rows, int cols,
+                       bac_api_period **out, char *errmsg, size_t cap);
+int bac_api_period_texts(const bac_api_period *h, char **summary_json, char **timeseries_csv,
+                         char **forces_csv, char *errmsg, size_t cap);
+int bac_api_flow(const bac_api_period *h, double t, size_t npts, const double *pts, double *u,
+                 char *errmsg, size_t cap);
+void bac_api_period_free(bac_api_period *h);
 
 /* Release a text returned by this API; NULL is a no-op. */
 void bac_api_free(char *text);

@@ -76,27 +76,39 @@ static bac_status read_row(const char *path, int lineno, char *line, int I, doub
     return BAC_OK;
 }
 
+/* Where row j is, for messages: "path:LINE" for a file, "sliding
+ * data[j]" (row j from 0) for an array (lines NULL, path "sliding data"). */
+static const char *row_at(char *buf, size_t n, const char *path, const int *lines, int j)
+{
+    if (lines)
+        snprintf(buf, n, "%s:%d", path, lines[j]);
+    else
+        snprintf(buf, n, "%s[%d]", path, j);
+    return buf;
+}
+
 /* The rows read (rows + 1 allowed for a closing row), checked. */
 static bac_status check_rows(const char *path, const int *lines, int rows, int I, double aspect,
                              double period, bac_sliding_data *tab, bac_err *err)
 {
+    char at[300];
     double big = 0.0;
     for (int j = 0; j < rows; j++) {
         double t = tab->t[j];
         if (!(t >= 0.0 && t <= period))
-            return bac_fail(err, BAC_EINPUT, "%s:%d: t = %g is outside one period [0, %g]", path,
-                            lines[j], t, period);
+            return bac_fail(err, BAC_EINPUT, "%s: t = %g is outside one period [0, %g]",
+                            row_at(at, sizeof at, path, lines, j), t, period);
         if (j && !(t > tab->t[j - 1]))
-            return bac_fail(err, BAC_EINPUT, "%s:%d: t = %g does not increase (the row before: %g)",
-                            path, lines[j], t, tab->t[j - 1]);
+            return bac_fail(err, BAC_EINPUT, "%s: t = %g does not increase (the row before: %g)",
+                            row_at(at, sizeof at, path, lines, j), t, tab->t[j - 1]);
         for (int n = 0; n < I; n++) {
             double v = fabs(tab->L[(size_t)j * I + n]);
             big = fmax(big, v);
             if (!(v < aspect))
                 return bac_fail(err, BAC_EINPUT,
-                                "%s:%d: |L%d| = %g L_r: neighbouring cells would no longer "
+                                "%s: |L%d| = %g L_r: neighbouring cells would no longer "
                                 "overlap (need < 1)",
-                                path, lines[j], n + 1, v / aspect);
+                                row_at(at, sizeof at, path, lines, j), n + 1, v / aspect);
         }
     }
     return big > 0.0 ? BAC_OK
@@ -108,6 +120,7 @@ static bac_status check_closure(const char *path, const int *lines, int *rows, i
                                 double period, double to_h, bac_sliding_data *tab, bac_err *err)
 {
     const char *unit = to_h == 1.0 ? "h" : "L_r";
+    char at[300];
     int K = *rows;
     double big = 0.0, step = 0.0;
     for (size_t i = 0; i < (size_t)K * I; i++)
@@ -117,9 +130,10 @@ static bac_status check_closure(const char *path, const int *lines, int *rows, i
             double jump = tab->L[(size_t)(K - 1) * I + n] - tab->L[n];
             if (fabs(jump) > CLOSE_TOL * big)
                 return bac_fail(err, BAC_EINPUT,
-                                "%s:%d: the data do not close over the period: L%d jumps by %g %s "
+                                "%s: the data do not close over the period: L%d jumps by %g %s "
                                 "between the first row and the closing row",
-                                path, lines[K - 1], n + 1, jump / to_h, unit);
+                                row_at(at, sizeof at, path, lines, K - 1), n + 1, jump / to_h,
+                                unit);
         }
         *rows = K - 1;
         return BAC_OK;
@@ -131,11 +145,11 @@ static bac_status check_closure(const char *path, const int *lines, int *rows, i
         double jump = tab->L[n] - tab->L[(size_t)(K - 1) * I + n];
         if (fabs(jump) > WRAP_FACTOR * step && fabs(jump) > CLOSE_TOL * big)
             return bac_fail(err, BAC_EINPUT,
-                            "%s:%d: the data do not close over the period: L%d jumps by %g %s "
+                            "%s: the data do not close over the period: L%d jumps by %g %s "
                             "from the last row back to the first, more than %g times the "
                             "largest step between rows (%g %s)",
-                            path, lines[K - 1], n + 1, jump / to_h, unit, WRAP_FACTOR,
-                            step / to_h, unit);
+                            row_at(at, sizeof at, path, lines, K - 1), n + 1, jump / to_h, unit,
+                            WRAP_FACTOR, step / to_h, unit);
     }
     return BAC_OK;
 }
@@ -214,6 +228,48 @@ static bac_status resolve(const char *path, char **file, bac_err *err)
     return BAC_OK;
 }
 
+/* The table from rows of 1 + I numbers (vals: t, then L already in h),
+ * checked (check_rows, check_closure, at least 4 rows) and with t in T;
+ * lines: each row's line in the file, or NULL for an array. */
+static bac_status make_table(const char *path, const int *lines, const double *vals, int rows,
+                             int I, double aspect, double period, double to_h,
+                             const char *source, bac_sliding_data **out, bac_err *err)
+{
+    bac_sliding_data *tab = calloc(1, sizeof *tab);
+    if (tab)
+        tab->t = malloc((size_t)(rows ? rows : 1) * (1 + (size_t)I) * sizeof *tab->t);
+    if (!tab || !tab->t) {
+        bac_sliding_file_free(tab);
+        return bac_fail(err, BAC_ENOMEM, "sliding: out of memory reading '%s'", path);
+    }
+    tab->L = tab->t + rows;
+    tab->rows = rows;
+    tab->interfaces = I;
+    for (int j = 0; j < rows; j++) {
+        const double *v = vals + (size_t)j * (1 + (size_t)I);
+        tab->t[j] = v[0];
+        memcpy(tab->L + (size_t)j * I, v + 1, (size_t)I * sizeof *v);
+    }
+    snprintf(tab->source, sizeof tab->source, "%s", source);
+    bac_status st = check_rows(path, lines, rows, I, aspect, period, tab, err);
+    if (!st)
+        st = check_closure(path, lines, &rows, I, period, to_h, tab, err);
+    if (!st && rows < 4)
+        st = bac_fail(err, BAC_EINPUT, "%s: %d rows of one period, need at least 4", path, rows);
+    if (st) {
+        bac_sliding_file_free(tab);
+        return st;
+    }
+    tab->rows = rows;
+    for (int j = 0; j < rows; j++)
+        tab->t[j] /= period; /* in T */
+    /* L follows the (possibly dropped) rows: move it up to t + rows */
+    memmove(tab->t + rows, tab->L, (size_t)rows * I * sizeof *tab->L);
+    tab->L = tab->t + rows;
+    *out = tab;
+    return BAC_OK;
+}
+
 bac_status bac_sliding_file_read(const char *given, int nrods, double aspect, double period_s,
                                  int units_h, bac_sliding_data **out, bac_err *err)
 {
@@ -235,44 +291,44 @@ bac_status bac_sliding_file_read(const char *given, int nrods, double aspect, do
     int *lines = NULL, rows = 0;
     bac_status st = read_lines(path, f, I, to_h, &vals, &lines, &rows, err);
     fclose(f);
-    bac_sliding_data *tab = NULL;
     if (!st) {
-        tab = calloc(1, sizeof *tab);
-        if (tab)
-            tab->t = malloc((size_t)(rows ? rows : 1) * (1 + (size_t)I) * sizeof *tab->t);
-        if (!tab || !tab->t)
-            st = bac_fail(err, BAC_ENOMEM, "sliding: out of memory reading '%s'", path);
-    }
-    if (!st) {
-        tab->L = tab->t + rows;
-        tab->rows = rows;
-        tab->interfaces = I;
-        for (int j = 0; j < rows; j++) {
-            const double *v = vals + (size_t)j * (1 + (size_t)I);
-            tab->t[j] = v[0];
-            memcpy(tab->L + (size_t)j * I, v + 1, (size_t)I * sizeof *v);
-        }
         const char *base = strrchr(path, '/');
-        snprintf(tab->source, sizeof tab->source, "%s", base ? base + 1 : path);
-        st = check_rows(path, lines, rows, I, aspect, period, tab, err);
-        if (!st)
-            st = check_closure(path, lines, &rows, I, period, to_h, tab, err);
-        if (!st && rows < 4)
-            st = bac_fail(err, BAC_EINPUT, "%s: %d rows of one period, need at least 4", path, rows);
-    }
-    if (!st) {
-        tab->rows = rows;
-        for (int j = 0; j < rows; j++)
-            tab->t[j] /= period; /* in T */
-        /* L follows the (possibly dropped) rows: move it up to t + rows */
-        memmove(tab->t + rows, tab->L, (size_t)rows * I * sizeof *tab->L);
-        tab->L = tab->t + rows;
-        *out = tab;
-    } else {
-        bac_sliding_file_free(tab);
+        st = make_table(path, lines, vals, rows, I, aspect, period, to_h, base ? base + 1 : path,
+                        out, err);
     }
     free(vals);
     free(lines);
     free(in_folder);
+    return st;
+}
+
+bac_status bac_sliding_data_from_array(const double *v, int rows, int cols, double aspect,
+                                       double period_s, int units_h,
+                                       bac_sliding_data **out, bac_err *err)
+{
+    *out = NULL;
+    const char *path = "sliding data";
+    if (cols < 2 || cols > 1000)
+        return bac_fail(err, BAC_EINPUT,
+                        "%s: %d columns, need t,L1,...,L{N-1}: N columns, 2 <= N <= 1000 "
+                        "(N is nrods)",
+                        path, cols);
+    if (rows < 1 || !v)
+        return bac_fail(err, BAC_EINPUT, "%s: no rows (need at least 4)", path);
+    const int I = cols - 1;
+    const double period = period_s > 0.0 ? period_s : 1.0, to_h = units_h ? 1.0 : aspect;
+    double *vals = malloc((size_t)rows * cols * sizeof *vals);
+    if (!vals)
+        return bac_fail(err, BAC_ENOMEM, "sliding: out of memory copying the %s", path);
+    bac_status st = BAC_OK;
+    for (size_t k = 0; k < (size_t)rows * cols && !st; k++) {
+        if (!isfinite(v[k]))
+            st = bac_fail(err, BAC_EINPUT, "%s[%zu, %zu]: %g is not a finite number", path,
+                          k / (size_t)cols, k % (size_t)cols, v[k]);
+        vals[k] = k % (size_t)cols ? v[k] * to_h : v[k]; /* L in h, as read_row does */
+    }
+    if (!st)
+        st = make_table(path, NULL, vals, rows, I, aspect, period, to_h, "array", out, err);
+    free(vals);
     return st;
 }

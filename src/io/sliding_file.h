@@ -35,4 +35,16 @@ bac_status bac_sliding_file_read(const char *path, int nrods, double aspect, dou
                                  int units_h, bac_sliding_data **out, bac_err *err);
 void bac_sliding_file_free(bac_sliding_data *tab); /* NULL is a no-op */
 
+/* The same data given as numbers (a program's own, Python's array through
+ * src/io/api.h): rows x cols values, row-major, each row t, L1..L{N-1}
+ * with N = cols the number of rods, in the units of a file (t in periods,
+ * or in seconds over period_s > 0; L in L_r, or in h with units_h). The
+ * same checks as a file's rows (a closing row, the wrap, |L_n| < L_r, at
+ * least 4 rows), and every value finite; messages name the row as
+ * "sliding data[j]" (j from 0). The table's source is "array"; free it
+ * with bac_sliding_file_free. */
+bac_status bac_sliding_data_from_array(const double *v, int rows, int cols, double aspect,
+                                       double period_s, int units_h,
+                                       bac_sliding_data **out, bac_err *err);
+
 #endif
