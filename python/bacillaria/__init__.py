@@ -5,26 +5,39 @@ Stokes flow, from Python.
     >>> r = bacillaria.run(nrods=8, nlambda=0.6)
     >>> r.summary["U_swim"], r.summary["eta"]
     >>> r.timeseries["t"], r.timeseries["Omega"]
+    >>> r.forces["S_x"]                      # forces.csv's columns
+    >>> r.flow(0.3, [[0.5, 0.0, 0.2]])       # fluid velocity at points
 
 run() takes the scene parameters of `bacillaria run` as keyword arguments,
 '_' for '-' (blob_radius=0.5, sliding_law="tapered", wall=True,
 waveform="1:1:0,3:0.2:0"), plus threads and units ("mu=1e-3,h=6e-6,
 period=20"); every value goes to the library as the text of the flag, so
-the names, ranges and messages are the CLI's. It returns a Result with
+the names, ranges and messages are the CLI's. sliding= gives sliding data
+as an array, rows (t, L_1, ..., L_{N-1}) as in a `--sliding` file (t in T,
+L in L_r; period=S: t in seconds, sliding_units="h": L in h): N is its
+number of columns, and the data are checked as a file's are. It returns a
+Result with
 
     summary      dict: json.loads of what `run --out DIR` writes to
                  DIR/summary.json (run.command is the equivalent command line)
     timeseries   dict: column name of DIR/timeseries.csv -> numpy array
-    summary_text, timeseries_text: the two texts, byte for byte run's
+    forces       dict: column name of DIR/forces.csv (t, interface, S_x,
+                 S_z, M: the forces between cells) -> numpy array; None for
+                 the flagellum
+    summary_text, timeseries_text, forces_text: the texts, byte for byte run's
+    flow(t, points)  the fluid velocity (L_c/T) at points (x, y, z in L_c,
+                 an (n, 3) array or one point) at time t (T) of the period,
+                 in the frame of render's pictures (src/io/api.h: bac_api_flow)
 
 and raises ValueError with the library's message for bad input (it names
 the parameter: "nrods must be >= 2, got 1"), RuntimeError for a numerical
 failure, MemoryError when memory runs out.
 
-The library, libbacillaria.so (src/io/api.h: bac_api_run), is found at
-$BACILLARIA_LIB (a path), else next to this file, else in the lib/ folder
-of the prefix this module is installed in (PREFIX/lib/python3/dist-packages/
-bacillaria -> PREFIX/lib), else by the loader's search (ctypes.util,
+The library, libbacillaria.so (src/io/api.h), is found at $BACILLARIA_LIB
+(a path, and then only there); else, installed (`make install` writes
+_install.py beside this file), in the lib/ folder of the prefix; else, in a
+source tree (python/bacillaria), the tree's build/libbacillaria.so; else
+beside this file; else by the loader's search (ctypes.util,
 "libbacillaria.so.0"). Calls are serialised by a lock (the library does not
 promise that periods in several threads at once are safe); the lock is held
 while the period runs and released by ctypes' call, so other Python threads
@@ -53,9 +66,15 @@ def _candidates():
         # back silently to another library
         return [env]
     here = os.path.dirname(os.path.abspath(__file__))
-    out = [os.path.join(here, n) for n in ("libbacillaria.so", "libbacillaria.so.0")]
-    prefix_lib = os.path.normpath(os.path.join(here, "..", "..", ".."))
-    out.append(os.path.join(prefix_lib, "libbacillaria.so.0"))
+    out = []
+    try:  # installed: the prefix's lib/, relative to this folder (Makefile)
+        from . import _install
+        out.append(os.path.normpath(os.path.join(here, _install.LIBDIR, "libbacillaria.so.0")))
+    except ImportError:  # a source tree: python/bacillaria beside build/
+        tree = os.path.normpath(os.path.join(here, "..", ".."))
+        if os.path.exists(os.path.join(tree, "src", "io", "api.h")):
+            out.append(os.path.join(tree, "build", "libbacillaria.so"))
+    out += [os.path.join(here, n) for n in ("libbacillaria.so", "libbacillaria.so.0")]
     found = ctypes.util.find_library("bacillaria")
     if found:
         out.append(found)
@@ -85,9 +104,23 @@ def _load():
         lib.bac_api_version.restype = ctypes.c_char_p
         lib.bac_api_params.argtypes = []
         lib.bac_api_params.restype = ctypes.c_void_p
+        _dp = ctypes.POINTER(ctypes.c_double)
+        lib.bac_api_period_new.argtypes = [ctypes.c_char_p, _dp, ctypes.c_int, ctypes.c_int,
+                                           ctypes.POINTER(ctypes.c_void_p), ctypes.c_char_p,
+                                           ctypes.c_size_t]
+        lib.bac_api_period_new.restype = ctypes.c_int
+        lib.bac_api_period_texts.argtypes = [ctypes.c_void_p] + [ctypes.POINTER(ctypes.c_void_p)] * 3 + [
+            ctypes.c_char_p, ctypes.c_size_t]
+        lib.bac_api_period_texts.restype = ctypes.c_int
+        lib.bac_api_flow.argtypes = [ctypes.c_void_p, ctypes.c_double, ctypes.c_size_t, _dp, _dp,
+                                     ctypes.c_char_p, ctypes.c_size_t]
+        lib.bac_api_flow.restype = ctypes.c_int
+        lib.bac_api_period_free.argtypes = [ctypes.c_void_p]
+        lib.bac_api_period_free.restype = None
         return lib, c
-    raise ImportError("bacillaria: cannot load libbacillaria.so (set BACILLARIA_LIB to its "
-                      "path, or install it: make install PREFIX=...): " + "; ".join(errors))
+    raise ImportError("bacillaria: cannot load libbacillaria.so (in a source tree run make; "
+                      "or set BACILLARIA_LIB to its path, or install it: make install "
+                      "PREFIX=...): " + "; ".join(errors))
 
 
 _lib, _lib_path = _load()
@@ -139,23 +172,74 @@ def _value(v):
 
 
 def _parse_csv(text):
+    if text is None:
+        return None
     lines = text.splitlines()
     names = lines[0].split(",")
     data = np.loadtxt(io.StringIO(text), delimiter=",", skiprows=1, ndmin=2, dtype=np.float64)
     return {n: data[:, i].copy() for i, n in enumerate(names)}
 
 
+def _raise(st, err):
+    msg = err.value.decode("utf-8", "replace")
+    if st in (_BAC_EINPUT, _BAC_EIO):
+        raise ValueError(msg)
+    if st == _BAC_ENOMEM:
+        raise MemoryError(msg)
+    raise RuntimeError(msg)
+
+
 class Result:
-    """One period: summary (dict), timeseries (dict of numpy arrays), and the
-    texts summary_text and timeseries_text as `bacillaria run --out` writes."""
+    """One period: summary (dict), timeseries and forces (dicts of numpy
+    arrays; forces None without rods), the texts summary_text,
+    timeseries_text and forces_text as `bacillaria run --out` writes them,
+    and flow(t, points), the fluid velocity at an instant."""
 
-    __slots__ = ("summary", "timeseries", "summary_text", "timeseries_text")
+    __slots__ = ("summary", "timeseries", "forces", "summary_text", "timeseries_text",
+                 "forces_text", "_handle", "_free")
 
-    def __init__(self, summary_text, timeseries_text):
-        self.summary_text = summary_text
-        self.timeseries_text = timeseries_text
-        self.summary = json.loads(summary_text)
-        self.timeseries = _parse_csv(timeseries_text)
+    def __init__(self, handle):
+        self._handle = handle
+        self._free = _lib.bac_api_period_free
+        out = [ctypes.c_void_p() for _ in range(3)]
+        err = ctypes.create_string_buffer(_ERR_CAP)
+        st = _lib.bac_api_period_texts(handle, *[ctypes.byref(o) for o in out], err, _ERR_CAP)
+        texts = [_take(o.value) for o in out]
+        if st != 0:
+            _raise(st, err)
+        self.summary_text, self.timeseries_text, self.forces_text = texts
+        self.summary = json.loads(self.summary_text)
+        self.timeseries = _parse_csv(self.timeseries_text)
+        self.forces = _parse_csv(self.forces_text)
+
+    def __del__(self):
+        h = getattr(self, "_handle", None)
+        if h:
+            self._free(h)
+            self._handle = None
+
+    def flow(self, t, points):
+        """The fluid velocity (L_c/T) at points (x, y, z in L_c: one point,
+        or an (n, 3) array) at time t (T, any t >= 0) of this period, as
+        `bacillaria render` computes its field: the lab frame with the
+        centre of mass at the origin at t = 0 (the anchored colony: the
+        wall is z = 0, points below it are refused). The colony only.
+        Returns an array of the shape of points."""
+        pts = np.ascontiguousarray(points, dtype=np.float64)
+        shape = pts.shape
+        if pts.ndim == 0 or shape[-1] != 3:
+            raise ValueError("bacillaria: points must be (x, y, z) or an (n, 3) array, got "
+                             "shape %s" % (shape,))
+        pts = pts.reshape(-1, 3)
+        u = np.empty_like(pts)
+        err = ctypes.create_string_buffer(_ERR_CAP)
+        dp = ctypes.POINTER(ctypes.c_double)
+        with _lock:
+            st = _lib.bac_api_flow(self._handle, float(t), pts.shape[0], pts.ctypes.data_as(dp),
+                                   u.ctypes.data_as(dp), err, _ERR_CAP)
+        if st != 0:
+            _raise(st, err)
+        return u.reshape(shape)
 
     def __repr__(self):
         s = self.summary
@@ -166,23 +250,27 @@ class Result:
             s.get("body"), s.get("nrods"), s.get("Q_mean", float("nan")))
 
 
-def run(**kwargs):
+def run(sliding=None, **kwargs):
     """One period of the scene given by the keywords (the parameters of
-    `bacillaria run --help`, '_' for '-'; also threads and units); the
-    default scene without any. Returns a Result. ValueError for bad input."""
+    `bacillaria run --help`, '_' for '-'; also threads and units; with
+    sliding data period and sliding_units); the default scene without any.
+    sliding: an array of rows (t, L_1, ..., L_{N-1}), as a --sliding file's.
+    Returns a Result. ValueError for bad input."""
     spec = json.dumps({k: _value(v) for k, v in kwargs.items()})
-    summary = ctypes.c_void_p()
-    series = ctypes.c_void_p()
+    dp = ctypes.POINTER(ctypes.c_double)
+    data, rows, cols = None, 0, 0
+    if sliding is not None:
+        arr = np.ascontiguousarray(sliding, dtype=np.float64)
+        if arr.ndim != 2:
+            raise ValueError("bacillaria: sliding must be a 2-D array of rows (t, L1, ..., "
+                             "L{N-1}), got shape %s" % (arr.shape,))
+        rows, cols = arr.shape
+        data = arr.ctypes.data_as(dp)
+    handle = ctypes.c_void_p()
     err = ctypes.create_string_buffer(_ERR_CAP)
     with _lock:
-        st = _lib.bac_api_run(spec.encode("utf-8"), ctypes.byref(summary), ctypes.byref(series),
-                              err, _ERR_CAP)
-    s_text, t_text = _take(summary.value), _take(series.value)
+        st = _lib.bac_api_period_new(spec.encode("utf-8"), data, rows, cols,
+                                     ctypes.byref(handle), err, _ERR_CAP)
     if st != 0:
-        msg = err.value.decode("utf-8", "replace")
-        if st in (_BAC_EINPUT, _BAC_EIO):
-            raise ValueError(msg)
-        if st == _BAC_ENOMEM:
-            raise MemoryError(msg)
-        raise RuntimeError(msg)
-    return Result(s_text, t_text)
+        _raise(st, err)
+    return Result(handle.value)
