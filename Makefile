@@ -13,7 +13,8 @@
 #   make bench-gait the gait search of issue 15 (29 parameters, standard; ~3 min)
 #   make fuzz       fuzz the scene-file and number parsers (FUZZ_SECONDS, 60)
 #   make install PREFIX=/usr/local   program, libraries (static and shared),
-#                   headers, bacillaria.pc, the Python module, shaders and assets
+#                   headers, bacillaria.pc, the Python module (where PYTHON,
+#                   /usr/bin/python3, looks), shaders and assets
 #
 # Layout: src/core (kernels, solvers) and src/model (colony, period) make the
 # library; src/io, src/render, src/tui and src/cli make the program. Objects
@@ -213,18 +214,23 @@ $(BUILD)/tests/test_library: tests/lib_consumer.c $(BUILD)/libbacillaria.a $(BUI
 
 # The script tests' wrappers: the script with what it tests in its
 # environment. test_python: the .so of this build (BACILLARIA_LIB);
-# test_install: a prefix installed now (BAC_PREFIX), from a clean one.
+# test_install: a prefix installed now (BAC_PREFIX), from a clean one, and
+# PREFIX=/usr/local installed into a DESTDIR (BAC_DESTDIR: where the module
+# goes for /usr/local, without writing to /usr/local).
 INSTALL_T := $(abspath $(BUILD))/prefix
+INSTALL_D := $(abspath $(BUILD))/destdir
 $(BUILD)/tests/test_python: tests/test_python.sh $(SO) $(PY_SRC)
 	@mkdir -p $(dir $@)
 	@printf '#!/bin/sh\nBACILLARIA_LIB=%s exec sh %s "$$@"\n' $(abspath $(SO)) $(abspath $<) > $@
 	@chmod +x $@
 $(BUILD)/tests/test_install: tests/test_install.sh $(BUILD)/bacillaria $(BUILD)/libbacillaria.a \
-    $(SO) $(PY_SRC) $(HEADERS) $(wildcard shaders/* assets/* assets/*/*)
+    $(SO) $(PY_SRC) $(HEADERS) scripts/python-site $(wildcard shaders/* assets/* assets/*/*)
 	@mkdir -p $(dir $@)
-	@rm -rf $(INSTALL_T)
+	@rm -rf $(INSTALL_T) $(INSTALL_D)
 	@$(MAKE) --no-print-directory install PREFIX=$(INSTALL_T) >/dev/null
-	@printf '#!/bin/sh\nBAC_PREFIX=%s exec sh %s "$$@"\n' $(INSTALL_T) $(abspath $<) > $@
+	@$(MAKE) --no-print-directory install PREFIX=/usr/local DESTDIR=$(INSTALL_D) >/dev/null
+	@printf '#!/bin/sh\nBAC_PREFIX=%s BAC_DESTDIR=%s exec sh %s "$$@"\n' $(INSTALL_T) $(INSTALL_D) \
+	  $(abspath $<) > $@
 	@chmod +x $@
 
 # In a terminal the explorer; otherwise (a pipe, CI) the default scene's summary.
@@ -313,12 +319,19 @@ fuzz:
 	$(BUILD)/fuzz/fuzz_scene -max_total_time=$(FUZZ_SECONDS) $(BUILD)/fuzz/corpus
 
 # The program finds PREFIX/share/bacillaria from its own place
-# (src/io/datapath.h); Debian's python3 finds PREFIX/lib/python3/dist-packages
-# for PREFIX=/usr; for any other prefix (/usr/local included: Debian's
-# python3 reads /usr/local/lib/python3.X/dist-packages there) set
-# PYTHONPATH=PREFIX/lib/python3/dist-packages (docs/library.md).
+# (src/io/datapath.h). The Python module goes where the interpreter looks:
+# scripts/python-site asks PYTHON (Debian's /usr/bin/python3 unless given)
+# for its site folders and takes the one under PREFIX/lib (/usr/local:
+# /usr/local/lib/python3.X/dist-packages; /usr: /usr/lib/python3/
+# dist-packages; ~/.local: the user's site; a virtualenv's folder: its
+# site-packages); for any other prefix PREFIX/lib/python3.X/site-packages,
+# which PYTHONPATH must then name (install says so; docs/library.md). Its
+# _install.py holds the way from the module to PREFIX/lib (relative, so
+# a prefix moved whole or installed with DESTDIR still finds its library).
+PYTHON ?= /usr/bin/python3
 SHARE   = $(DESTDIR)$(PREFIX)/share/bacillaria
-PYDIR   = $(DESTDIR)$(PREFIX)/lib/python3/dist-packages/bacillaria
+PYSITE  = $(shell $(PYTHON) scripts/python-site '$(PREFIX)' 2>/dev/null)
+PYDIR   = $(word 1,$(PYSITE))
 install: all
 	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/lib/pkgconfig \
 	  $(DESTDIR)$(PREFIX)/include/bacillaria/core $(DESTDIR)$(PREFIX)/include/bacillaria/model \
@@ -335,8 +348,12 @@ ifeq ($(SHARED),1)
 	install -m 755 $(SO) $(DESTDIR)$(PREFIX)/lib/libbacillaria.so.$(VERSION)
 	ln -sf libbacillaria.so.$(VERSION) $(DESTDIR)$(PREFIX)/lib/libbacillaria.so.$(SO_MAJOR)
 	ln -sf libbacillaria.so.$(SO_MAJOR) $(DESTDIR)$(PREFIX)/lib/libbacillaria.so
-	install -d $(PYDIR)
-	install -m 644 $(PY_SRC) $(PYDIR)/
+	@[ -n "$(PYDIR)" ] || { echo "make install: $(PYTHON) cannot say where Python modules go (set PYTHON=...)" >&2; exit 2; }
+	install -d $(DESTDIR)$(PYDIR)/bacillaria
+	install -m 644 $(PY_SRC) $(DESTDIR)$(PYDIR)/bacillaria/
+	printf '%s\n' '# written by make install: the way from this folder to PREFIX/lib' \
+	  "LIBDIR = '$$($(PYTHON) -c 'import os, sys; print(os.path.relpath(sys.argv[1], sys.argv[2]))' \
+	    '$(PREFIX)/lib' '$(PYDIR)/bacillaria')'" > $(DESTDIR)$(PYDIR)/bacillaria/_install.py
 endif
 	printf '%s\n' 'prefix=$(PREFIX)' 'libdir=$${prefix}/lib' \
 	  'includedir=$${prefix}/include' '' 'Name: bacillaria' \
@@ -344,6 +361,9 @@ endif
 	  'Version: $(VERSION)' 'Requires.private: openblas lapacke' \
 	  'Cflags: -I$${includedir}/bacillaria -fopenmp' 'Libs: -L$${libdir} -lbacillaria' \
 	  'Libs.private: -fopenmp -lm' > $(DESTDIR)$(PREFIX)/lib/pkgconfig/bacillaria.pc
+ifeq ($(SHARED),1)
+	@echo "python module: $(PYDIR)/bacillaria$(if $(filter PYTHONPATH,$(PYSITE)), ($(PYTHON) does not look there: set PYTHONPATH=$(PYDIR)), (where $(PYTHON) looks))"
+endif
 
 clean:
 	rm -rf build build-san build-tsan build-mpi
