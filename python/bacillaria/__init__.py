@@ -94,29 +94,34 @@ def _load():
         except OSError as e:
             errors.append(str(e))
             continue
-        lib.bac_api_run.argtypes = [ctypes.c_char_p, ctypes.POINTER(ctypes.c_void_p),
-                                    ctypes.POINTER(ctypes.c_void_p), ctypes.c_char_p,
-                                    ctypes.c_size_t]
-        lib.bac_api_run.restype = ctypes.c_int
-        lib.bac_api_free.argtypes = [ctypes.c_void_p]
-        lib.bac_api_free.restype = None
-        lib.bac_api_version.argtypes = []
-        lib.bac_api_version.restype = ctypes.c_char_p
-        lib.bac_api_params.argtypes = []
-        lib.bac_api_params.restype = ctypes.c_void_p
-        _dp = ctypes.POINTER(ctypes.c_double)
-        lib.bac_api_period_new.argtypes = [ctypes.c_char_p, _dp, ctypes.c_int, ctypes.c_int,
-                                           ctypes.POINTER(ctypes.c_void_p), ctypes.c_char_p,
-                                           ctypes.c_size_t]
-        lib.bac_api_period_new.restype = ctypes.c_int
-        lib.bac_api_period_texts.argtypes = [ctypes.c_void_p] + [ctypes.POINTER(ctypes.c_void_p)] * 3 + [
-            ctypes.c_char_p, ctypes.c_size_t]
-        lib.bac_api_period_texts.restype = ctypes.c_int
-        lib.bac_api_flow.argtypes = [ctypes.c_void_p, ctypes.c_double, ctypes.c_size_t, _dp, _dp,
-                                     ctypes.c_char_p, ctypes.c_size_t]
-        lib.bac_api_flow.restype = ctypes.c_int
-        lib.bac_api_period_free.argtypes = [ctypes.c_void_p]
-        lib.bac_api_period_free.restype = None
+        try:
+            lib.bac_api_run.argtypes = [ctypes.c_char_p, ctypes.POINTER(ctypes.c_void_p),
+                                        ctypes.POINTER(ctypes.c_void_p), ctypes.c_char_p,
+                                        ctypes.c_size_t]
+            lib.bac_api_run.restype = ctypes.c_int
+            lib.bac_api_free.argtypes = [ctypes.c_void_p]
+            lib.bac_api_free.restype = None
+            lib.bac_api_version.argtypes = []
+            lib.bac_api_version.restype = ctypes.c_char_p
+            lib.bac_api_params.argtypes = []
+            lib.bac_api_params.restype = ctypes.c_void_p
+            _dp = ctypes.POINTER(ctypes.c_double)
+            lib.bac_api_period_new.argtypes = [ctypes.c_char_p, _dp, ctypes.c_int, ctypes.c_int,
+                                               ctypes.POINTER(ctypes.c_void_p), ctypes.c_char_p,
+                                               ctypes.c_size_t]
+            lib.bac_api_period_new.restype = ctypes.c_int
+            _pp = ctypes.POINTER(ctypes.c_void_p)
+            lib.bac_api_period_texts.argtypes = [ctypes.c_void_p, _pp, _pp, _pp, ctypes.c_char_p,
+                                                 ctypes.c_size_t]
+            lib.bac_api_period_texts.restype = ctypes.c_int
+            lib.bac_api_flow.argtypes = [ctypes.c_void_p, ctypes.c_double, ctypes.c_size_t, _dp,
+                                         _dp, ctypes.c_char_p, ctypes.c_size_t]
+            lib.bac_api_flow.restype = ctypes.c_int
+            lib.bac_api_period_free.argtypes = [ctypes.c_void_p]
+            lib.bac_api_period_free.restype = None
+        except AttributeError as e:  # an older library without the handle
+            errors.append("%s: %s" % (c, e))
+            continue
         return lib, c
     raise ImportError("bacillaria: cannot load libbacillaria.so (in a source tree run make; "
                       "or set BACILLARIA_LIB to its path, or install it: make install "
