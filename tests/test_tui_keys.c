@@ -4,7 +4,10 @@
  * returned TUI_ACT_* bits are what the main loop acts on. Ranges, units and
  * defaults must be the parameter table's (bac_params). The anchored scene:
  * key a toggles the wall and restarts, the gap control follows it, and the
- * summary's rows (tui_summary_rows) say Q_mean when anchored.
+ * summary's rows (tui_summary_rows) say Q_mean when anchored. Issue 20,
+ * section 5: a stepped value is the decimal it shows (c2 0.1 + 0.05 is
+ * 0.15), the recorded `bacillaria run` command gives back the scene, the
+ * c2 hint fits the scene, and the message line shows each result in turn.
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -13,6 +16,7 @@
 
 #include <cmocka.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
 
 #include "model/body.h"
@@ -503,6 +507,204 @@ static void test_sliding_data(void **state)
     assert_false(tx.inactive);
 }
 
+/* A `bacillaria run ...` command's flags applied to the defaults, as the
+ * option parser applies them (--name value, --name=value, --name alone). */
+static void scene_of_command(const char *cmd, bac_scene *out)
+{
+    bac_scene_defaults(out);
+    const char *head = "bacillaria run";
+    assert_int_equal(strncmp(cmd, head, strlen(head)), 0);
+    char buf[2048];
+    snprintf(buf, sizeof buf, "%s", cmd + strlen(head));
+    char *save = NULL, *tok = strtok_r(buf, " ", &save);
+    while (tok) {
+        assert_int_equal(strncmp(tok, "--", 2), 0);
+        char *name = tok + 2, *eq = strchr(name, '='), *val = NULL;
+        if (eq)
+            *eq = '\0', val = eq + 1;
+        const bac_param *p = bac_param_find(name);
+        if (!p)
+            print_error("no parameter --%s in '%s'\n", name, cmd);
+        assert_non_null(p);
+        if (!eq && !p->bare)
+            val = strtok_r(NULL, " ", &save);
+        bac_err err;
+        if (bac_scene_set(out, p, val, &err) != BAC_OK)
+            print_error("--%s %s: %s\n", name, val ? val : "", err.msg);
+        tok = strtok_r(NULL, " ", &save);
+    }
+}
+
+/* The parameters of a and b, bitwise (the waveform by its terms). */
+static void assert_same_scene(const bac_scene *a, const bac_scene *b)
+{
+    size_t n;
+    const bac_param *ps = bac_params(&n);
+    for (size_t i = 0; i < n; i++) {
+        const char *x = (const char *)a + ps[i].offset, *y = (const char *)b + ps[i].offset;
+        size_t size = ps[i].type == BAC_PARAM_INT      ? sizeof(int)
+                      : ps[i].type == BAC_PARAM_DOUBLE ? sizeof(double)
+                                                       : sizeof(bac_waveform);
+        if (memcmp(x, y, size)) {
+            print_error("parameter %s differs\n", ps[i].name);
+            fail();
+        }
+    }
+}
+
+/* Issue 20, section 5: c2 raised from 0.1 by Right is the double 0.15
+ * (--waveform ...,2:0.15:0 reads the same), shown "0.15", written "0.15"
+ * in the waveform, and the waveform text parses back to the scene run. */
+static void test_harmonic_shortest(void **state)
+{
+    (void)state;
+    bac_scene sc;
+    bac_scene_defaults(&sc);
+    assert_int_equal(bac_waveform_parse("1:1:0,2:0.1:0", &sc.waveform, NULL), BAC_OK);
+    sc.amplitude = 0.5; /* room for c2 = 0.4 (at 0.84 the cells would part) */
+    tui_state s;
+    tui_state_init(&s, &sc);
+    select_control(&s, TUI_CTL_HARM2);
+    assert_true(tui_handle_key(&s, TUI_KEY_RIGHT) & TUI_ACT_RESTART);
+    assert_true(s.scene.waveform.c[1] == strtod("0.15", NULL));
+    tui_control_text t;
+    tui_describe(&s, TUI_CTL_HARM2, &t);
+    assert_string_equal(t.value, "0.15");
+    char w[256];
+    bac_waveform_format(&s.scene.waveform, w, sizeof w);
+    assert_string_equal(w, "1:1:0,2:0.15:0");
+    bac_waveform back;
+    assert_int_equal(bac_waveform_parse(w, &back, NULL), BAC_OK);
+    assert_memory_equal(&back, &s.scene.waveform, sizeof back);
+    /* a coarse step and back: the decimal grid, not 0.15 + 0.25 - 0.25 */
+    tui_handle_key(&s, TUI_KEY_PPAGE);
+    tui_describe(&s, TUI_CTL_HARM2, &t);
+    assert_string_equal(t.value, "0.4");
+    tui_handle_key(&s, TUI_KEY_NPAGE);
+    assert_true(s.scene.waveform.c[1] == 0.15);
+}
+
+/* Issue 20, section 5: the command 'w' records is `bacillaria run` with
+ * the flags of the scene on screen, in the shortest exact form; read back
+ * as run reads it, it is the same scene, bitwise, after any walk of the
+ * sliders (every control, fine and coarse steps, the wall on and off). */
+static void test_run_command_reproduces(void **state)
+{
+    (void)state;
+    tui_state s;
+    fresh(&s);
+    char *cmd = tui_run_command(&s.scene, NULL);
+    assert_non_null(cmd);
+    assert_string_equal(cmd, "bacillaria run"); /* the defaults: no flag */
+    free(cmd);
+
+    select_control(&s, TUI_CTL_HARM2);
+    tui_handle_key(&s, TUI_KEY_RIGHT);
+    tui_handle_key(&s, TUI_KEY_RIGHT);
+    tui_handle_key(&s, TUI_KEY_RIGHT);
+    tui_handle_key(&s, 'a');
+    select_control(&s, TUI_CTL_GAP);
+    tui_handle_key(&s, TUI_KEY_RIGHT);
+    cmd = tui_run_command(&s.scene, NULL);
+    assert_string_equal(cmd, "bacillaria run --waveform 1:1:0,2:0.15:0 --wall --wall-gap 0.05");
+    free(cmd);
+
+    /* a pseudo-random walk (a fixed LCG: the same walk every run) */
+    static const int keys[] = {TUI_KEY_RIGHT, TUI_KEY_LEFT, TUI_KEY_PPAGE, TUI_KEY_NPAGE,
+                               TUI_KEY_DOWN, TUI_KEY_DOWN, TUI_KEY_UP, 'a'};
+    unsigned long x = 12345;
+    int checked = 0;
+    for (int i = 0; i < 400; i++) {
+        x = x * 6364136223846793005ul + 1442695040888963407ul;
+        int key = keys[(x >> 33) % (sizeof keys / sizeof keys[0])];
+        if (key == 'a' && (x >> 40) % 4) /* the wall less often */
+            key = TUI_KEY_RIGHT;
+        tui_handle_key(&s, key);
+        if (i % 10)
+            continue;
+        cmd = tui_run_command(&s.scene, NULL);
+        assert_non_null(cmd);
+        bac_scene back;
+        scene_of_command(cmd, &back);
+        assert_same_scene(&back, &s.scene);
+        /* no number printed with round-off digits */
+        assert_null(strstr(cmd, "0000000"));
+        assert_null(strstr(cmd, "9999999"));
+        free(cmd);
+        checked++;
+    }
+    assert_true(checked == 40);
+
+    /* the sliding data's flags go after the scene's */
+    cmd = tui_run_command(&s.scene, "--sliding g/best_sliding.csv");
+    assert_non_null(strstr(cmd, " --sliding g/best_sliding.csv"));
+    free(cmd);
+}
+
+/* Issue 20, section 5: the hint line of c2 says what it does in the scene
+ * on screen: the free colony turns; the anchored one cannot, it pumps. */
+static void test_harmonic_hint(void **state)
+{
+    (void)state;
+    tui_state s;
+    fresh(&s);
+    tui_control_text t;
+    tui_describe(&s, TUI_CTL_HARM2, &t);
+    assert_non_null(strstr(t.help, "the colony turns"));
+    tui_handle_key(&s, 'a');
+    assert_true(s.scene.wall);
+    tui_describe(&s, TUI_CTL_HARM2, &t);
+    assert_null(strstr(t.help, "turn"));
+    assert_non_null(strstr(t.help, "pumps"));
+}
+
+/* A snapshot with messages 1..n posted ("message 1", ...). */
+static void post(tui_snapshot *sn, unsigned long n)
+{
+    for (unsigned long i = sn->message_seq + 1; i <= n; i++)
+        snprintf(sn->messages[(i - 1) % TUI_MESSAGE_KEEP], TUI_MESSAGE_LEN, "message %lu", i);
+    sn->message_seq = n;
+}
+
+/* Issue 20, section 5: the g message is not overwritten at once by the
+ * next one. Two results that come together (a render, then the write that
+ * waited for it) are each on the line for TUI_MESSAGE_MIN seconds, the
+ * last for TUI_MESSAGE_HOLD; with another job in hand the last gives way
+ * after TUI_MESSAGE_MIN; results that dropped out of the ring are skipped. */
+static void test_message_line(void **state)
+{
+    (void)state;
+    static tui_snapshot sn; /* large: static */
+    memset(&sn, 0, sizeof sn);
+    tui_message_line m = {0};
+    assert_null(tui_message_pick(&m, &sn, 0.0));
+    post(&sn, 2); /* "rendered ...", then "wrote ..." in the same frame */
+    assert_string_equal(tui_message_pick(&m, &sn, 1.0), "message 1");
+    assert_string_equal(tui_message_pick(&m, &sn, 1.0 + 0.9 * TUI_MESSAGE_MIN), "message 1");
+    assert_string_equal(tui_message_pick(&m, &sn, 1.0 + TUI_MESSAGE_MIN), "message 2");
+    double t2 = 1.0 + TUI_MESSAGE_MIN;
+    assert_string_equal(tui_message_pick(&m, &sn, t2 + 0.9 * TUI_MESSAGE_HOLD), "message 2");
+    assert_null(tui_message_pick(&m, &sn, t2 + TUI_MESSAGE_HOLD));
+    /* a new one at once, although the last went off only now */
+    post(&sn, 3);
+    double t3 = t2 + TUI_MESSAGE_HOLD + 0.05;
+    assert_string_equal(tui_message_pick(&m, &sn, t3), "message 3");
+    /* a job in hand: the line shows it after the minimum */
+    sn.jobs = TUI_JOB_RENDER;
+    assert_string_equal(tui_message_pick(&m, &sn, t3 + 0.5 * TUI_MESSAGE_MIN), "message 3");
+    assert_null(tui_message_pick(&m, &sn, t3 + TUI_MESSAGE_MIN));
+    sn.jobs = 0;
+    /* more than the ring keeps: the oldest still kept comes next */
+    post(&sn, 3 + TUI_MESSAGE_KEEP + 2);
+    double t4 = t3 + 2 * TUI_MESSAGE_MIN;
+    char want[32];
+    snprintf(want, sizeof want, "message %d", 3 + 2 + 1);
+    assert_string_equal(tui_message_pick(&m, &sn, t4), want);
+    assert_null(tui_snapshot_message(&sn, 3));
+    assert_null(tui_snapshot_message(&sn, 0));
+    assert_null(tui_snapshot_message(&sn, sn.message_seq + 1));
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -519,6 +721,10 @@ int main(void)
         cmocka_unit_test(test_wall_key),
         cmocka_unit_test(test_summary_anchored),
         cmocka_unit_test(test_sliding_data),
+        cmocka_unit_test(test_harmonic_shortest),
+        cmocka_unit_test(test_run_command_reproduces),
+        cmocka_unit_test(test_harmonic_hint),
+        cmocka_unit_test(test_message_line),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -114,6 +114,11 @@ int bac_cli_scene_set(const char *cmd, const bac_param *p, const char *text, bac
  * exit status). The data live until the program exits. */
 int bac_cli_sliding_flag(const char *cmd, int which, const char *text);
 int bac_cli_sliding_attach(const char *cmd, bac_scene *scene);
+/* The sliding-data flags given, as run reads them ("--sliding 'my dir'
+ * --period 20 --sliding-units h"; "" when none; the path quoted for a
+ * shell where it needs it): what a scene with sliding data adds to its
+ * reproducing command (the scene's flags cannot say which file). */
+void bac_cli_sliding_args(char *buf, size_t cap);
 
 int bac_cli_scene_file(const char *cmd, const char *path, bac_scene *scene);
 

@@ -5,7 +5,9 @@
  * FILE applies where it stands, so later flags override it), plus --out
  * DIR (where 'w' writes summary.json and timeseries.csv, default
  * ./bacillaria-out), --speed S (solver steps per second, or max) and
- * --threads. The scene is validated before the screen opens, so a bad flag
+ * --threads. 'w' records in summary.json the `bacillaria run` command
+ * that computes the written period (its scene's flags, and the --sliding
+ * flags given here), not this command line. The scene is validated before the screen opens, so a bad flag
  * is a one-line error and exit status 2, like run. Errors from inside the
  * explorer are printed after the terminal is restored. --sliding FILE|DIR
  * (scene_flags.c) is read here, before the screen opens, like run's. A
@@ -81,10 +83,13 @@ int bac_cmd_tui(int argc, char **argv)
         (st = bac_scene_require(&o.scene, BAC_KIND_RODS, cmd, &err)))
         return bac_cli_error(cmd, st, err.msg);
 
-    char *command = bac_cli_join_args(argc, argv);
-    o.command = command;
+    /* 'w' records the `bacillaria run` that reproduces the scene on screen:
+     * the scene's flags (tui_run_command) and the sliding data's, which the
+     * scene cannot say */
+    char extra[4400];
+    bac_cli_sliding_args(extra, sizeof extra);
+    o.run_extra = extra[0] ? extra : NULL;
     st = bac_tui_run(&o, &err);
-    free(command);
     if (st)
         return bac_cli_error(cmd, st, err.msg);
     int sig = bac_tui_signal();

@@ -93,6 +93,41 @@ int bac_cli_sliding_attach(const char *cmd, bac_scene *scene)
     return BAC_CLI_GO;
 }
 
+void bac_cli_sliding_args(char *buf, size_t cap)
+{
+    if (!cap)
+        return;
+    buf[0] = '\0';
+    if (!sliding.path)
+        return;
+    /* a path of plain characters as it is, any other in single quotes */
+    const char *safe = "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_./-+,:=@%";
+    char q[4200];
+    size_t n = 0;
+    if (*sliding.path && strspn(sliding.path, safe) == strlen(sliding.path)) {
+        n = (size_t)snprintf(q, sizeof q, "%s", sliding.path);
+    } else {
+        q[n++] = '\'';
+        for (const char *c = sliding.path; *c && n + 6 < sizeof q; c++) {
+            if (*c == '\'') {
+                memcpy(q + n, "'\\''", 4);
+                n += 4;
+            } else {
+                q[n++] = *c;
+            }
+        }
+        q[n++] = '\'';
+        q[n] = '\0';
+    }
+    char num[32];
+    int k = snprintf(buf, cap, "--sliding %s", q);
+    if (k > 0 && (size_t)k < cap && sliding.period > 0.0)
+        k += snprintf(buf + k, cap - (size_t)k, " --period %s",
+                      bac_format_double(num, sliding.period));
+    if (k > 0 && (size_t)k < cap && sliding.units_h)
+        snprintf(buf + k, cap - (size_t)k, " --sliding-units h");
+}
+
 int bac_cli_scene_file(const char *cmd, const char *path, bac_scene *scene)
 {
     bac_err err;

@@ -341,14 +341,58 @@ static json_t *summary_run(const bac_period *p, const bac_provenance *prov)
     return run;
 }
 
-/* o as JSON text, keys in order, 17 digits, with a final newline
- * (malloc'd), or NULL; o is released either way. */
+/* The keys whose numbers a person sets: the scene's (flags, scene files,
+ * the explorer's sliders) and the SI units given (--units). */
+static const char *const set_keys[] = {"aspect",   "nlambda", "amplitude", "wave_angle",
+                                       "wall_gap", "mu_Pa_s", "h_m",       "period_s",
+                                       NULL};
+
+/* In jansson's text, each number of a set_keys key in its shortest exact
+ * form (bac_format_double, scene.h: "aspect": 8.7, where 17 digits say
+ * 8.6999999999999993; the same double either way), kept a real (8.0, not
+ * 8, as jansson writes a whole real). In place: the text only shrinks. */
+static void shorten_set_numbers(char *text)
+{
+    for (int k = 0; set_keys[k]; k++) {
+        char pat[64];
+        int pl = snprintf(pat, sizeof pat, "\"%s\": ", set_keys[k]);
+        for (char *at = strstr(text, pat); at; at = strstr(at + 1, pat)) {
+            if (at == text || (at[-1] != ' ' && at[-1] != '\n'))
+                continue; /* inside a string, not a key */
+            char *num = at + pl, *end = num;
+            while (*end && strchr("+-.0123456789eE", *end))
+                end++;
+            char tok[64], out[40];
+            size_t len = (size_t)(end - num);
+            if (len == 0 || len >= sizeof tok)
+                continue;
+            memcpy(tok, num, len);
+            tok[len] = '\0';
+            double v;
+            if (bac_parse_double(tok, set_keys[k], &v, NULL) != BAC_OK)
+                continue;
+            bac_format_double(out, v);
+            if (!strpbrk(out, ".eEn")) /* nan, inf are not JSON; jansson refuses them */
+                strcat(out, ".0");
+            size_t ol = strlen(out);
+            if (ol > len)
+                continue;
+            memcpy(num, out, ol);
+            memmove(num + ol, end, strlen(end) + 1);
+        }
+    }
+}
+
+/* o as JSON text, keys in order, 17 digits (the numbers a person set in
+ * their shortest exact form), with a final newline (malloc'd), or NULL; o
+ * is released either way. */
 static char *dump_text(json_t *o)
 {
     char *text = json_dumps(o, JSON_INDENT(2) | JSON_PRESERVE_ORDER | JSON_REAL_PRECISION(17));
     json_decref(o);
     if (!text)
         return NULL;
+    shorten_set_numbers(text);
     /* jansson's allocator is malloc by default; add the final newline. */
     size_t n = strlen(text);
     char *out = realloc(text, n + 2);

@@ -118,13 +118,16 @@ static void colony_shape(const bac_body *self, double t, double *pos, double *w)
 
 static void colony_describe(const bac_scene *s, char *buf, size_t cap)
 {
+    /* the numbers a person set, in their shortest exact form (scene.h) */
+    char ar[32], nl[32], al[32];
+    bac_format_double(ar, s->aspect);
     if (s->sliding_table) {
-        snprintf(buf, cap, "N = %d rods, L_r/h = %g, sliding data %s (%d rows)", s->nrods,
-                 s->aspect, s->sliding_table->source, s->sliding_table->rows);
+        snprintf(buf, cap, "N = %d rods, L_r/h = %s, sliding data %s (%d rows)", s->nrods, ar,
+                 s->sliding_table->source, s->sliding_table->rows);
         return;
     }
-    int n = snprintf(buf, cap, "N = %d rods, L_r/h = %g, N_lambda = %g, alpha = %g", s->nrods,
-                     s->aspect, s->nlambda, s->amplitude);
+    int n = snprintf(buf, cap, "N = %d rods, L_r/h = %s, N_lambda = %s, alpha = %s", s->nrods,
+                     ar, bac_format_double(nl, s->nlambda), bac_format_double(al, s->amplitude));
     const bac_param *law = bac_param_find("sliding-law");
     const bac_sliding_kind *kind = bac_sliding_kind_at(s->sliding_law);
     if (n > 0 && (size_t)n < cap && s->sliding_law != (int)law->def && kind)

@@ -13,6 +13,10 @@
  * bac_period_finish_samples dispatches to the held finish. Nothing moves,
  * so the lab-frame stepping is skipped; the free colony's path is the one
  * it always was.
+ *
+ * Each sample's rod loads are kept (bac_body_rod_loads, as period.c keeps
+ * them), so the finished period has the forces between cells (S_max,
+ * S_rms: period.h) that `bacillaria run` reports, free or held.
  */
 #include "model/live.h"
 
@@ -41,6 +45,8 @@ struct bac_live {
     bac_sample *raw; /* K: this period's samples */
     double *omega, *uz; /* K: series for the view (output units) */
     double *q, *power;  /* K: a held body's Q(t_j), P(t_j) (output units) */
+    double *loads;   /* 3 nrods K: the rods' loads on the fluid (bac_body_rod_loads),
+                        for the forces between cells as run reports them */
     double *pos;     /* 6 nblobs: positions and w */
     double *xr;      /* nrods: rod centres x' */
     double step_seconds;
@@ -79,7 +85,8 @@ bac_live *bac_live_new(const bac_scene *scene, const bac_period_opts *opts, bac_
     l->omega = calloc(4 * (size_t)l->K, sizeof *l->omega);
     l->pos = malloc(6 * (size_t)l->nblobs * sizeof *l->pos);
     l->xr = malloc((size_t)scene->nrods * sizeof *l->xr);
-    if (!l->solver || !l->raw || !l->omega || !l->pos || !l->xr) {
+    l->loads = malloc(3 * (size_t)scene->nrods * (size_t)l->K * sizeof *l->loads);
+    if (!l->solver || !l->raw || !l->omega || !l->pos || !l->xr || !l->loads) {
         if (l->solver)
             bac_fail(err, BAC_ENOMEM, "live: out of memory for %d blobs", l->nblobs);
         bac_live_free(l);
@@ -109,6 +116,7 @@ void bac_live_free(bac_live *self)
     free(self->omega);
     free(self->pos);
     free(self->xr);
+    free(self->loads);
     bac_body_free(&self->body);
     if (self->have_period)
         bac_period_free(&self->period);
@@ -174,11 +182,13 @@ bac_status bac_live_step(bac_live *self, bac_err *err)
     } else {
         step_lab(self, s);
     }
+    bac_body_rod_loads(&self->body, tk, self->pos, bac_solver_forces(self->solver),
+                       self->loads + 3 * (size_t)self->scene.nrods * self->k);
     bac_body_rods(&self->body, tk, self->xr, NULL);
 
     if (++self->k == K) {
         bac_period p = {0};
-        st = bac_period_finish_samples(&self->body, K, self->raw, NULL, &p, err);
+        st = bac_period_finish_samples(&self->body, K, self->raw, self->loads, &p, err);
         if (st)
             return st;
         p.blobs = self->nblobs;

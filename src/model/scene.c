@@ -67,7 +67,8 @@
  * "0.84" never depends on LC_NUMERIC.
  *
  * Memory: the table is static storage, never freed. Nothing here allocates
- * except the transient C locale object in bac_parse_double().
+ * except the transient C locale object in bac_parse_double() and
+ * bac_format_double().
  */
 #ifndef _POSIX_C_SOURCE
 #define _POSIX_C_SOURCE 200809L
@@ -261,13 +262,23 @@ const char *bac_choice_word(const char *choices, int n, char *buf, size_t cap)
     return buf;
 }
 
-/* Shortest "%.*g" of v that reads back as v (15 digits usually do). */
+/* Shortest "%.*g" of v that reads back as v (15 digits usually do), in
+ * the C locale whatever the caller set (the explorer calls setlocale), as
+ * bac_parse_double reads it. */
 const char *bac_format_double(char buf[32], double v)
 {
+    locale_t c_loc = newlocale(LC_NUMERIC_MASK, "C", (locale_t)0);
+    locale_t old = (locale_t)0;
+    if (c_loc != (locale_t)0)
+        old = uselocale(c_loc);
     for (int prec = 15; prec <= 17; prec++) {
         snprintf(buf, 32, "%.*g", prec, v);
         if (strtod(buf, NULL) == v)
             break;
+    }
+    if (c_loc != (locale_t)0) {
+        uselocale(old);
+        freelocale(c_loc);
     }
     return buf;
 }
@@ -617,6 +628,57 @@ void bac_scene_unused(const bac_scene *scene, char *buf, size_t cap)
             break;
         n += (size_t)w;
     }
+}
+
+/* Parameter p's value in scene as its flag's text: "0.15", "rings",
+ * "auto", "1:1:0,2:0.3:45". */
+static void value_text(const bac_scene *scene, const bac_param *p, char *buf, size_t cap)
+{
+    const char *base = (const char *)scene + p->offset;
+    double v = p->type == BAC_PARAM_WAVEFORM ? 0.0 : field_value(scene, p);
+    char num[32];
+    if (p->type == BAC_PARAM_WAVEFORM)
+        bac_waveform_format((const bac_waveform *)(const void *)base, buf, cap);
+    else if (p->choices)
+        bac_choice_word(p->choices, (int)v, buf, cap);
+    else if (p->auto_allowed && v == 0.0)
+        snprintf(buf, cap, "auto");
+    else
+        snprintf(buf, cap, "%s", bac_format_double(num, v));
+}
+
+int bac_scene_flags(const bac_scene *scene, char *buf, size_t cap)
+{
+    ensure_table();
+    /* the defaults of this scene's body kind: what run starts from */
+    bac_scene ref;
+    bac_scene_defaults(&ref);
+    ref.body = scene->body;
+    bac_scene_kind_defaults(&ref, NULL);
+    size_t n = 0;
+    if (cap)
+        buf[0] = '\0';
+    for (size_t i = 0; i < NPARAMS; i++) {
+        const bac_param *p = &params[i];
+        if (scene->sliding_table && strcmp(p->name, "sliding-law") == 0)
+            continue;
+        char have[512], want[512];
+        value_text(scene, p, have, sizeof have);
+        value_text(&ref, p, want, sizeof want);
+        int same = p->type == BAC_PARAM_WAVEFORM
+                       ? strcmp(have, want) == 0
+                       : field_value(scene, p) == field_value(&ref, p);
+        if (same)
+            continue;
+        int w;
+        if (p->bare && strcmp(have, p->bare) == 0)
+            w = snprintf(buf + (n < cap ? n : cap), n < cap ? cap - n : 0, " --%s", p->name);
+        else
+            w = snprintf(buf + (n < cap ? n : cap), n < cap ? cap - n : 0, " --%s%s%s",
+                         p->name, p->bare ? "=" : " ", have);
+        n += w > 0 ? (size_t)w : 0;
+    }
+    return (int)n;
 }
 
 static bac_status scene_set(bac_scene *scene, const bac_param *p, const char *text,

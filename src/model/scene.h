@@ -154,6 +154,17 @@ bac_status bac_scene_kind_defaults(bac_scene *scene, bac_err *err);
  * (empty: none). */
 void bac_scene_unused(const bac_scene *scene, char *buf, size_t cap);
 
+/* The flags that make scene from the defaults, as `bacillaria run` reads
+ * them, each after a blank: " --nlambda 0.25 --waveform 1:1:0,2:0.15:0
+ * --wall" ("" for the default scene). Every parameter whose value differs
+ * from its default (the body kind's own default where the kind has one),
+ * in table order; numbers in their shortest exact form (bac_format_double),
+ * words as words, a flag that may stand alone as --name or --name=value.
+ * The sliding data (sliding_table) are not a parameter: the file read is
+ * the caller's to name (--sliding FILE), and sliding-law is then left
+ * out. Returns the length the text needs (as snprintf; cut at cap). */
+int bac_scene_flags(const bac_scene *scene, char *buf, size_t cap);
+
 /* Parse text as the value of parameter p and store it in scene (text NULL:
  * the parameter's bare value, for a flag given alone).
  * Errors (BAC_EINPUT) name the parameter and the text:
@@ -176,7 +187,11 @@ int bac_scene_samples(const bac_scene *scene, const bac_layout *layout);
  * words, stores as n. Returns buf. */
 const char *bac_choice_word(const char *choices, int n, char *buf, size_t cap);
 
-/* Shortest "%.*g" of v that reads back as v (15 digits usually do). */
+/* Shortest "%.*g" of v that reads back as v (15 digits usually do), in
+ * the C locale. The one form of every number a person sets (a flag, a
+ * scene file's key, an explorer slider) wherever it is printed: frame
+ * captions, summary.json's scene record, the explorer's text, the
+ * reproducing command (bac_scene_flags). Returns buf. */
 const char *bac_format_double(char buf[32], double v);
 
 /* Strict number parsers: the whole text must be one finite number

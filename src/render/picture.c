@@ -67,18 +67,23 @@ static void first_line(const panel *pn, const char *time, char *buf, size_t cap)
 static void panel_layout(panel *pn)
 {
     const bac_scene *sc = &pn->scene;
-    char all[512], wf[160];
+    char all[512], wf[160], ar[32], nl[32], al[32], gap[32];
+    /* the numbers a person set, in their shortest exact form (scene.h) */
+    bac_format_double(ar, sc->aspect);
+    bac_format_double(nl, sc->nlambda);
+    bac_format_double(al, sc->amplitude);
+    bac_format_double(gap, sc->wall_gap);
     const bac_sliding_data *data = bac_scene_sliding_data(sc);
-    int n = data ? snprintf(all, sizeof all, "N = %d, L_r/h = %g, sliding data %s", sc->nrods,
-                            sc->aspect, data->source)
-                 : snprintf(all, sizeof all, "N = %d, L_r/h = %g, N_lambda = %g, alpha = %g",
-                            sc->nrods, sc->aspect, sc->nlambda, sc->amplitude);
+    int n = data ? snprintf(all, sizeof all, "N = %d, L_r/h = %s, sliding data %s", sc->nrods,
+                            ar, data->source)
+                 : snprintf(all, sizeof all, "N = %d, L_r/h = %s, N_lambda = %s, alpha = %s",
+                            sc->nrods, ar, nl, al);
     if (!data && !bac_waveform_is_sine(&sc->waveform)) {
         bac_waveform_format(&sc->waveform, wf, sizeof wf);
         n += snprintf(all + n, sizeof all - (size_t)n, ", waveform %s", wf);
     }
     if (sc->wall)
-        snprintf(all + n, sizeof all - (size_t)n, ", anchored, gap %g h", sc->wall_gap);
+        snprintf(all + n, sizeof all - (size_t)n, ", anchored, gap %s h", gap);
     pn->text_px = bac_render_text_px(pn->r);
     pn->bar_px = bac_render_colorbar_column(pn->r, BAC_PICTURE_SPEED_LABEL);
     int W = bac_render_width(pn->r), m = text_margin(pn), avail = W - pn->bar_px - 2 * m;

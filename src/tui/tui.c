@@ -274,9 +274,7 @@ typedef struct {
     unsigned long generation; /* of the extent below */
     double extent;            /* largest colony radius seen, L_c */
     double xlo, xhi;          /* anchored: the rods' x range seen, L_c */
-    unsigned long message_seq;
-    double message_since;
-    int writing;
+    tui_message_line results; /* which result of w and g is on the message line */
 } view;
 
 /* ---- panes ---- */
@@ -292,8 +290,9 @@ static void draw_side(rect r, const tui_snapshot *sn, view *v)
 {
     const int N = sn->nrods;
     double half = 0.5 * sn->scene.aspect / sn->scene.nrods; /* L_r / 2 in L_c */
-    char note[96];
-    snprintf(note, sizeof note, "t = %.2f T, gap %g h", sn->st.t, sn->scene.wall_gap);
+    char note[96], gap[32];
+    snprintf(note, sizeof note, "t = %.2f T, gap %s h", sn->st.t,
+             bac_format_double(gap, sn->scene.wall_gap));
     int iw = r.w - 2, ih = r.h - 2;
     double lo = 0.0, hi = 0.0, top = 0.0;
     for (int n = 0; n < N; n++) {
@@ -739,24 +738,30 @@ static void draw(const tui_state *s, const tui_snapshot *sn, view *v, const tui_
     draw_summary(sum, sn);
     draw_resolution(res, sn, v);
 
-    /* message line: refusal > error > write result > help of the control */
+    /* message line: refusal > error > the results of w and g, each in
+     * turn (tui_message_pick) > the one in hand > help of the control */
     int my = LINES - 2;
     double now = tui_now();
-    if (sn->message_seq != v->message_seq) {
-        v->message_seq = sn->message_seq;
-        v->message_since = now;
-        v->writing = 0;
-    }
+    /* w and g asked (tui_worker_write and _render set jobs at once) or at work */
+    int render = sn->busy == TUI_BUSY_RENDER ||
+                 (sn->busy != TUI_BUSY_WRITE && (sn->jobs & TUI_JOB_RENDER));
+    int in_hand = sn->jobs || sn->busy == TUI_BUSY_WRITE || sn->busy == TUI_BUSY_RENDER;
+    const char *result = NULL;
     if (s->message[0])
         put(my, 1, COLS - 2, pair_attr(PAIR_WARN) | A_BOLD, "%s", s->message);
     else if (sn->error[0])
         put(my, 1, COLS - 2, pair_attr(PAIR_ERROR) | A_BOLD, "error: %s", sn->error);
-    else if (v->writing)
+    else if ((result = tui_message_pick(&v->results, sn, now)))
+        put(my, 1, COLS - 2,
+            strncmp(result, "wrote", 5) && strncmp(result, "rendered", 8)
+                ? pair_attr(PAIR_WARN)
+                : pair_attr(PAIR_GOOD) | A_BOLD,
+            "%s", result);
+    else if (in_hand && render)
+        put(my, 1, COLS - 2, 0, "rendering t = %.3f T to %s ... (its period, the flow)",
+            sn->st.t, o->out_dir);
+    else if (in_hand)
         put(my, 1, COLS - 2, 0, "writing to %s ...", o->out_dir);
-    else if (sn->message[0] && now - v->message_since < 10.0)
-        put(my, 1, COLS - 2, strncmp(sn->message, "wrote", 5) ? pair_attr(PAIR_WARN)
-                                                                : pair_attr(PAIR_GOOD) | A_BOLD,
-            "%s", sn->message);
     else {
         tui_control_text t;
         tui_describe(s, s->selected, &t);
@@ -774,9 +779,10 @@ static void draw(const tui_state *s, const tui_snapshot *sn, view *v, const tui_
                  sn->st.t, sn->st.k, sn->st.K, sn->st.periods + 1, s->paused ? 0.0 : sn->rate);
     if (sn->have_live && sn->st.held)
         n += put(sy, 1 + n, COLS - 2 - n, 0, ", Q(t) %+.3e", sn->st.Q);
-    if (sn->busy == TUI_BUSY_WRITE) /* w or g at work (a render of a large scene: its period) */
-        n += put(sy, 1 + n, COLS - 2 - n, A_BOLD, "  writing/rendering, %.0f s",
-                 tui_now() - sn->busy_since);
+    if (sn->busy == TUI_BUSY_WRITE || sn->busy == TUI_BUSY_RENDER) /* w or g at work (a
+                                    render of a large scene: its period) */
+        n += put(sy, 1 + n, COLS - 2 - n, A_BOLD, "  %s, %.0f s",
+                 sn->busy == TUI_BUSY_RENDER ? "rendering" : "writing", tui_now() - sn->busy_since);
     const char *keys = "? help  q quit";
     int kw = (int)strlen(keys);
     if (COLS - 1 - kw > n + 2)
@@ -874,10 +880,8 @@ static void run_loop(tui_state *s, tui_worker *w, const tui_options *o)
             tui_worker_set_paused(w, s->paused);
         if (act & TUI_ACT_STEP)
             tui_worker_step(w);
-        if (act & TUI_ACT_WRITE) {
-            tui_worker_write(w, out_dir, o->command);
-            v.writing = 1;
-        }
+        if (act & TUI_ACT_WRITE)
+            tui_worker_write(w, out_dir, o->run_extra);
         if (act & TUI_ACT_RENDER)
             tui_worker_render(w, out_dir);
         if (ch == KEY_RESIZE)

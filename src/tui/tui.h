@@ -155,9 +155,29 @@ typedef struct {
  * with a period; before it only Q(t). Pure: no curses. */
 int tui_summary_rows(const bac_live_state *st, tui_row *rows, int cap);
 
+/* The `bacillaria run` command that computes the period of scene: "bacillaria
+ * run" and the scene's flags (bac_scene_flags: every parameter off its
+ * default, numbers in their shortest exact form), then extra (the flags
+ * the scene cannot say itself: --sliding FILE ..., may be NULL). What 'w'
+ * records as summary.json's run.command. malloc'd (NULL: out of memory). */
+char *tui_run_command(const bac_scene *scene, const char *extra);
+
 /* ---- the worker (tui_worker.c) ---- */
 
-enum { TUI_BUSY_IDLE = 0, TUI_BUSY_STEP = 1, TUI_BUSY_BUILD = 2, TUI_BUSY_WRITE = 3 };
+enum {
+    TUI_BUSY_IDLE = 0,
+    TUI_BUSY_STEP = 1,
+    TUI_BUSY_BUILD = 2,
+    TUI_BUSY_WRITE = 3, /* w: summary.json, timeseries.csv */
+    TUI_BUSY_RENDER = 4 /* g: a picture (a period, the flow: seconds for a large scene) */
+};
+
+/* w and g asked for and not yet begun (tui_snapshot.jobs, bits). */
+enum { TUI_JOB_WRITE = 1, TUI_JOB_RENDER = 2 };
+
+/* The results of w and g kept (the message line shows each in turn). */
+#define TUI_MESSAGE_KEEP 4
+#define TUI_MESSAGE_LEN (BAC_ERR_LEN + 512)
 
 #define TUI_TRAIL_MAX 4096 /* centre-of-mass points kept */
 
@@ -182,8 +202,13 @@ typedef struct {
     int trail_n;              /* centre-of-mass points, oldest first */
     double *trail_x, *trail_z;
     char error[BAC_ERR_LEN];  /* the last failure (build or step), or "" */
-    char message[BAC_ERR_LEN + 512]; /* the last write's result, or "" */
-    unsigned long message_seq;/* increments with each new message */
+    int jobs;                 /* TUI_JOB_* asked and not yet begun */
+    /* The results of w and g ("wrote ...", "rendered ...", or why not):
+     * message_seq of them so far; the last TUI_MESSAGE_KEEP are kept,
+     * number n (1 .. message_seq) at messages[(n - 1) % TUI_MESSAGE_KEEP]
+     * (tui_snapshot_message). */
+    char messages[TUI_MESSAGE_KEEP][TUI_MESSAGE_LEN];
+    unsigned long message_seq;
     /* capacities of the arrays (private to tui_worker.c) */
     int cap_K, cap_rods, cap_trail;
 } tui_snapshot;
@@ -207,13 +232,36 @@ void tui_worker_set_speed(tui_worker *w, double steps_per_second);
 void tui_worker_set_paused(tui_worker *w, int paused);
 void tui_worker_step(tui_worker *w); /* one sample (when paused) */
 /* Write the last completed period's summary.json and timeseries.csv to dir
- * (created if missing); the result comes back in the snapshot's message.
- * command is recorded in summary.json (may be NULL). */
-void tui_worker_write(tui_worker *w, const char *dir, const char *command);
+ * (created if missing); the result comes back as the snapshot's next
+ * message. summary.json records as its command the `bacillaria run` that
+ * computes that period (tui_run_command of the period's scene and extra,
+ * which may be NULL). */
+void tui_worker_write(tui_worker *w, const char *dir, const char *extra);
 
 /* Render the current instant with the headless renderer (src/render) into
- * DIR/frame_<t>.png, 1280x720; the message line says where (or why not). */
+ * DIR/frame_<t>.png, 1280x720; the next message says where (or why not). */
 void tui_worker_render(tui_worker *w, const char *dir);
+
+/* Message n of the snapshot (1 .. message_seq), or NULL when there is none
+ * or it is no longer kept. */
+const char *tui_snapshot_message(const tui_snapshot *s, unsigned long n);
+
+/* The message line's results, shown one after the other (pure logic, no
+ * curses; tui.c draws what it returns). A result stays at least
+ * TUI_MESSAGE_MIN seconds before the next replaces it, so one that comes
+ * right after another (w pressed while g renders) is read too; the last
+ * stays TUI_MESSAGE_HOLD seconds, or TUI_MESSAGE_MIN once another w or g
+ * is in hand (its progress is then shown). Zero the struct first. */
+#define TUI_MESSAGE_MIN 3.0
+#define TUI_MESSAGE_HOLD 10.0
+typedef struct {
+    unsigned long shown; /* the message number on the line, 0: none yet */
+    double since;        /* when it came on the line (tui_now) */
+} tui_message_line;
+
+/* The result to show at time now, or NULL (then the line shows the job in
+ * hand, or the selected control's help). */
+const char *tui_message_pick(tui_message_line *m, const tui_snapshot *sn, double now);
 
 /* Copy the published state into *out (zero it before the first call). */
 void tui_worker_snapshot(tui_worker *w, tui_snapshot *out);
@@ -232,7 +280,8 @@ typedef struct {
     bac_period_opts opts;
     double steps_per_second; /* initial speed, 0: as fast as possible */
     const char *out_dir;     /* where 'w' writes, default "bacillaria-out" */
-    const char *command;     /* the command line, recorded in summary.json */
+    const char *run_extra;   /* appended to the reproducing `bacillaria run`
+                                command (tui_run_command): --sliding FILE ..., or NULL */
 } tui_options;
 
 /* Run the explorer until the user quits or a signal (SIGINT, SIGTERM,

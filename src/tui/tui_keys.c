@@ -196,14 +196,15 @@ void tui_law_text(const tui_state *s, char *buf, size_t cap)
 static unsigned refuse_for_data(tui_state *s, int control, const bac_sliding_data *tab)
 {
     const char *label = controls[control].label;
+    char num[32];
     if (control == TUI_CTL_NRODS)
         snprintf(s->message, sizeof s->message,
                  "N = %d is fixed by %.200s (L1..L%d): restart with other --nrods and data",
                  s->scene.nrods, tab->source, tab->interfaces);
     else if (control == TUI_CTL_ASPECT)
         snprintf(s->message, sizeof s->message,
-                 "L_r/h = %g is fixed by %.200s (read in L_r): restart with --aspect",
-                 s->scene.aspect, tab->source);
+                 "L_r/h = %s is fixed by %.200s (read in L_r): restart with --aspect",
+                 bac_format_double(num, s->scene.aspect), tab->source);
     else
         snprintf(s->message, sizeof s->message,
                  "%s is unused: %.200s gives every L_n(t) (law table)", label, tab->source);
@@ -276,10 +277,15 @@ void tui_describe(const tui_state *s, int control, tui_control_text *out)
     if (is_harmonic(control)) {
         int i = harm_index(control);
         out->unit = i ? "deg" : "";
+        /* what it does depends on the scene: an even harmonic breaks the
+         * half-period symmetry; free, the colony then turns; anchored it
+         * cannot, and pumps instead (the sine's Q_mean is 0 by symmetry) */
         out->help = i ? "phase of the waveform's second harmonic (degrees)"
-                      : "second harmonic of the waveform, relative to the first: "
-                        "the colony turns";
-        snprintf(out->value, sizeof out->value, "%.6g", harm_get(&s->scene, control));
+                    : s->scene.wall ? "second harmonic of the waveform, relative to the first: "
+                                      "anchored, it pumps (Q_mean)"
+                                    : "second harmonic of the waveform, relative to the first: "
+                                      "the colony turns";
+        bac_format_double(out->value, harm_get(&s->scene, control));
         snprintf(out->range, sizeof out->range, "[%g, %g]", HARM_LO[i], HARM_HI[i]);
         return;
     }
@@ -302,7 +308,7 @@ void tui_describe(const tui_state *s, int control, tui_control_text *out)
         snprintf(out->range, sizeof out->range, "%.20s..%.20s", first, last);
         return;
     }
-    snprintf(out->value, sizeof out->value, "%.6g", v);
+    bac_format_double(out->value, v);
     if (bac_scene_sliding_data(&s->scene) && fixed_by_data(control)) {
         snprintf(out->range, sizeof out->range, "fixed by data");
         out->help = control == TUI_CTL_NRODS
@@ -337,13 +343,26 @@ static int layout_ok(const bac_scene *trial, bac_err *err)
     return bac_scene_layout(trial, NULL, err) == BAC_OK;
 }
 
+/* cur moved by units fine steps, on the fine step's decimal grid: for a
+ * step below 1 the value is an integer / (1 / step), so that 3 steps of
+ * 0.05 are 3 / 20, the double 0.15 that `--waveform 1:1:0,2:0.15:0` reads
+ * (3 * 0.05 is 0.15000000000000002), and the value shown, the value
+ * written and the value run are one double; a whole step (N, p2's 15 deg)
+ * is a multiple of it, exact as it is. */
+static double on_grid(double cur, double units, double fine)
+{
+    if (fine >= 1.0)
+        return (round(cur / fine) + units) * fine;
+    double inv = round(1.0 / fine);
+    return (round(cur * inv) + units) / inv;
+}
+
 static unsigned move_harmonic(tui_state *s, int control, int dir, int coarse)
 {
     const control_def *c = &controls[control];
     int i = harm_index(control);
     double cur = harm_get(&s->scene, control);
-    double next = (round(cur / c->fine) + dir * round((coarse ? c->coarse : c->fine) / c->fine)) *
-                  c->fine;
+    double next = on_grid(cur, dir * round((coarse ? c->coarse : c->fine) / c->fine), c->fine);
     if (next < HARM_LO[i])
         next = HARM_LO[i];
     if (next > HARM_HI[i])
@@ -356,8 +375,10 @@ static unsigned move_harmonic(tui_state *s, int control, int dir, int coarse)
     bac_scene trial = s->scene;
     harm_set(&trial, control, next);
     bac_err err;
+    char num[32];
     if (!scene_ok(&trial, &err)) {
-        snprintf(s->message, sizeof s->message, "%s = %.6g refused: %.400s", c->label, next, err.msg);
+        snprintf(s->message, sizeof s->message, "%s = %s refused: %.400s", c->label,
+                 bac_format_double(num, next), err.msg);
         return TUI_ACT_REDRAW;
     }
     s->scene = trial;
@@ -377,12 +398,9 @@ static unsigned move_slider(tui_state *s, int control, int dir, int coarse)
         next = (((int)cur + dir) % n + n) % n;
     } else {
         double step = coarse ? c->coarse : c->fine;
-        double inv = round(1.0 / c->fine); /* grid of the fine step */
-        double units = round(step * inv);
-        double g = round(cur * inv) + dir * units;
         double lo = p->min_open ? p->min + c->fine : p->min;
         double hi = p->max_open ? p->max - c->fine : p->max;
-        next = g / inv;
+        next = on_grid(cur, dir * round(step / c->fine), c->fine);
         if (next < lo)
             next = lo;
         if (next > hi)
@@ -398,8 +416,10 @@ static unsigned move_slider(tui_state *s, int control, int dir, int coarse)
     bac_scene trial = s->scene;
     set_value(&trial, p, next);
     bac_err err;
+    char num[32];
     if (!layout_ok(&trial, &err)) {
-        snprintf(s->message, sizeof s->message, "%s = %.6g refused: %.400s", c->label, next, err.msg);
+        snprintf(s->message, sizeof s->message, "%s = %s refused: %.400s", c->label,
+                 bac_format_double(num, next), err.msg);
         return TUI_ACT_REDRAW;
     }
     s->scene = trial;

@@ -56,7 +56,7 @@ struct tui_worker {
     int quit;
     int want_write;
     char *render_dir; /* non-NULL: render the current instant there */
-    char *write_dir, *write_command; /* malloc'd, owned by the worker struct */
+    char *write_dir, *write_extra; /* malloc'd, owned by the worker struct */
     int exited;
     int detached;
 
@@ -257,24 +257,36 @@ static void build(tui_worker *w)
 }
 
 /* Called with the lock held; returns with it held. */
+/* Under lock: the next message (a result of w or g) into the ring. */
+static void post_message(tui_worker *w, const char *msg)
+{
+    tui_snapshot *p = &w->pub;
+    snprintf(p->messages[p->message_seq % TUI_MESSAGE_KEEP], TUI_MESSAGE_LEN, "%s", msg);
+    p->message_seq++;
+}
+
 static void write_files(tui_worker *w)
 {
-    char *dir = w->write_dir, *command = w->write_command;
-    w->write_dir = w->write_command = NULL;
+    char *dir = w->write_dir, *extra = w->write_extra;
+    w->write_dir = w->write_extra = NULL;
     w->want_write = 0;
+    w->pub.jobs &= ~TUI_JOB_WRITE;
     w->pub.busy = TUI_BUSY_WRITE;
     w->pub.busy_since = tui_now();
     pthread_mutex_unlock(&w->lock);
 
-    char msg[sizeof w->pub.message];
+    char msg[TUI_MESSAGE_LEN];
     const bac_period *p = w->live ? bac_live_period(w->live) : NULL;
     bac_err err;
     bac_status st = BAC_OK;
     if (!p) {
         snprintf(msg, sizeof msg, "nothing to write yet: no period has completed");
     } else if ((st = bac_out_prepare_dir(dir, &err)) == BAC_OK) {
+        /* the command that computes this period: its scene's flags */
+        char *command = tui_run_command(&p->scene, extra);
         bac_provenance prov = {.command = command};
-        char *summary = bac_summary_json(p, &prov);
+        char *summary = command ? bac_summary_json(p, &prov) : NULL;
+        free(command);
         size_t len = 0;
         char *csv = bac_timeseries_csv(p, &len);
         if (!summary || !csv)
@@ -292,11 +304,10 @@ static void write_files(tui_worker *w)
     if (st)
         snprintf(msg, sizeof msg, "write failed: %s", err.msg);
     free(dir);
-    free(command);
+    free(extra);
 
     pthread_mutex_lock(&w->lock);
-    memcpy(w->pub.message, msg, sizeof msg);
-    w->pub.message_seq++;
+    post_message(w, msg);
     w->pub.busy = TUI_BUSY_IDLE;
 }
 
@@ -307,13 +318,14 @@ static void render_frame(tui_worker *w)
 {
     char *dir = w->render_dir;
     w->render_dir = NULL;
-    w->pub.busy = TUI_BUSY_WRITE;
+    w->pub.jobs &= ~TUI_JOB_RENDER;
+    w->pub.busy = TUI_BUSY_RENDER;
     w->pub.busy_since = tui_now();
     bac_scene scene = w->pub.scene;
     double t = w->st.t;
     pthread_mutex_unlock(&w->lock);
 
-    char msg[sizeof w->pub.message], shaders[PATH_MAX], cmap[PATH_MAX], path[PATH_MAX];
+    char msg[TUI_MESSAGE_LEN], shaders[PATH_MAX], cmap[PATH_MAX], path[PATH_MAX];
     bac_err err;
     bac_status st = BAC_OK;
     if (!bac_data_find("shaders", shaders, sizeof shaders) ||
@@ -335,8 +347,7 @@ static void render_frame(tui_worker *w)
     free(dir);
 
     pthread_mutex_lock(&w->lock);
-    memcpy(w->pub.message, msg, sizeof msg);
-    w->pub.message_seq++;
+    post_message(w, msg);
     w->pub.busy = TUI_BUSY_IDLE;
 }
 
@@ -564,16 +575,18 @@ static char *dup_or_null(const char *s)
     return d;
 }
 
-void tui_worker_write(tui_worker *w, const char *dir, const char *command)
+void tui_worker_write(tui_worker *w, const char *dir, const char *extra)
 {
     char *d = dup_or_null(dir ? dir : "bacillaria-out");
-    char *c = dup_or_null(command);
+    char *c = dup_or_null(extra);
     pthread_mutex_lock(&w->lock);
     free(w->write_dir);
-    free(w->write_command);
+    free(w->write_extra);
     w->write_dir = d;
-    w->write_command = c;
+    w->write_extra = c;
     w->want_write = d != NULL;
+    if (d)
+        w->pub.jobs |= TUI_JOB_WRITE;
     pthread_cond_signal(&w->wake);
     pthread_mutex_unlock(&w->lock);
 }
@@ -584,6 +597,8 @@ void tui_worker_render(tui_worker *w, const char *dir)
     pthread_mutex_lock(&w->lock);
     free(w->render_dir);
     w->render_dir = d;
+    if (d)
+        w->pub.jobs |= TUI_JOB_RENDER;
     pthread_cond_signal(&w->wake);
     pthread_mutex_unlock(&w->lock);
 }
@@ -622,7 +637,7 @@ int tui_worker_stop(tui_worker *w, double timeout)
     bac_live_free(w->live);
     tui_snapshot_free(&w->pub);
     free(w->write_dir);
-    free(w->write_command);
+    free(w->write_extra);
     free(w->render_dir);
     free(w->tx);
     free(w->tz);
