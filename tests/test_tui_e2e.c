@@ -11,7 +11,10 @@
  * summary) and takes it off again (U_swim back); a gait's folder
  * (--sliding DIR) runs the law table, says so with the file, keeps N fixed
  * and swims at run's U_swim; a
- * too small window says so and recovers; q quits with status 0, SIGTERM
+ * too small window says so and recovers; c2 raised with the keys is 0.15
+ * on screen and in summary.json, whose recorded `bacillaria run` command
+ * gives the same summary (free and anchored, S_max written), and the
+ * messages of g and w pressed together are each shown; q quits with status 0, SIGTERM
  * with 143; after either the terminal is back (alternate screen off,
  * cursor on) and nothing was printed on stderr.
  *
@@ -25,6 +28,7 @@
 #include <stdint.h>
 
 #include <cmocka.h>
+#include <jansson.h>
 #include <math.h>
 #include <signal.h>
 #include <stdio.h>
@@ -323,6 +327,160 @@ static void test_gait_file(void **state)
     expect_restored_and_quiet();
 }
 
+/* The text of a file (static buffer), or "" if it cannot be read. */
+static const char *slurp(const char *path)
+{
+    static char text[1 << 16];
+    text[0] = '\0';
+    FILE *f = fopen(path, "r");
+    if (!f)
+        return text;
+    size_t n = fread(text, 1, sizeof text - 1, f);
+    text[n] = '\0';
+    fclose(f);
+    return text;
+}
+
+/* Press w until out/summary.json is the scene whose waveform is want (the
+ * new scene's first period can take a moment); the summary, parsed. */
+static json_t *write_until(const char *want_waveform, int want_wall)
+{
+    char path[160];
+    snprintf(path, sizeof path, "%s/out/summary.json", tmpdir);
+    for (int i = 0; i < 100; i++) {
+        unlink(path);
+        tmux(NULL, 0, "send-keys -t bac w");
+        for (int j = 0; j < 10 && access(path, R_OK) != 0; j++)
+            nap(0.05);
+        json_t *j = json_loads(slurp(path), 0, NULL);
+        const char *w = json_string_value(json_object_get(j, "waveform"));
+        int wall = json_is_true(json_object_get(j, "wall"));
+        if (w && !strcmp(w, want_waveform) && wall == want_wall)
+            return j;
+        json_decref(j);
+        nap(0.1);
+    }
+    print_error("no summary.json of waveform %s, wall %d was written; the screen:\n%s\n",
+                want_waveform, want_wall, capture());
+    fail();
+    return NULL;
+}
+
+/* Run the command a summary records (with the program under test) into
+ * DIR/name; its summary, parsed. */
+static json_t *run_recorded(json_t *sum, const char *name)
+{
+    const char *cmd = json_string_value(json_object_get(json_object_get(sum, "run"), "command"));
+    assert_non_null(cmd);
+    const char *head = "bacillaria run";
+    if (strncmp(cmd, head, strlen(head))) {
+        print_error("the recorded command is not a run: '%s'\n", cmd);
+        fail();
+    }
+    char line[2048], path[160];
+    snprintf(line, sizeof line, "%s%s --out %s/%s >%s/%s.log 2>&1", bin(), cmd + strlen("bacillaria"),
+             tmpdir, name, tmpdir, name);
+    int st = system(line);
+    if (st != 0) {
+        print_error("'%s' failed (%d)\n", line, st);
+        fail();
+    }
+    snprintf(path, sizeof path, "%s/%s/summary.json", tmpdir, name);
+    json_t *j = json_loads(slurp(path), 0, NULL);
+    assert_non_null(j);
+    return j;
+}
+
+/* Every number of the explorer's summary against run's: the same period
+ * (live solves each sample as run does; tolerance below), strings equal;
+ * run's own record (times, threads, solves) and wall_seconds aside.
+ * Returns the largest relative difference. */
+static double compare_summaries(json_t *tui, json_t *run)
+{
+    const char *key;
+    json_t *v;
+    double worst = 0.0;
+    json_object_foreach(tui, key, v) {
+        if (!strcmp(key, "run") || !strcmp(key, "wall_seconds"))
+            continue;
+        json_t *r = json_object_get(run, key);
+        if (!r) {
+            print_error("run's summary has no %s\n", key);
+            fail();
+        }
+        if (json_is_real(v) && json_is_real(r)) {
+            double a = json_real_value(v), b = json_real_value(r);
+            double d = fabs(a - b);
+            if (!(d <= 1e-10 * fabs(b) + 1e-13)) {
+                print_error("%s: the explorer wrote %.17g, run gives %.17g\n", key, a, b);
+                fail();
+            }
+            if (fabs(b) > 1e-10)
+                worst = fmax(worst, d / fabs(b));
+        } else if (!json_equal(v, r)) {
+            char *x = json_dumps(v, JSON_ENCODE_ANY), *y = json_dumps(r, JSON_ENCODE_ANY);
+            print_error("%s: the explorer wrote %s, run gives %s\n", key, x, y);
+            free(x);
+            free(y);
+            fail();
+        }
+    }
+    return worst;
+}
+
+/* Issue 20, section 5: c2 raised with the arrow keys shows, captions and
+ * writes 0.15 (not 0.15000000000000002); summary.json records the
+ * `bacillaria run` command of the scene on screen, and running it gives
+ * the same summary, free and anchored; anchored, S_max is written (not
+ * null); a g and a w pressed together each get their message on screen. */
+static void test_written_command(void **state)
+{
+    (void)state;
+    start("--nrods 6 --aspect 4 --quality preview --waveform 1:1:0,2:0.1:0 --amplitude 0.6");
+    EXPECT_SCREEN("period 1 summary", NULL, 5);
+    tmux(NULL, 0, "send-keys -t bac Down Down Down Down Down Right");
+    EXPECT_SCREEN("c2       0.15 ", NULL, 3);
+
+    json_t *tui = write_until("1:1:0,2:0.15:0", 0);
+    EXPECT_SCREEN("wrote", NULL, 3);
+    char path[160];
+    snprintf(path, sizeof path, "%s/out/summary.json", tmpdir);
+    assert_null(strstr(slurp(path), "0000000")); /* no round-off digits in what was set */
+    assert_true(json_is_real(json_object_get(tui, "S_max")));
+    const char *cmd = json_string_value(json_object_get(json_object_get(tui, "run"), "command"));
+    assert_string_equal(cmd, "bacillaria run --nrods 6 --aspect 4 --amplitude 0.6 --quality "
+                             "preview --waveform 1:1:0,2:0.15:0");
+    json_t *run = run_recorded(tui, "run_free");
+    double d = compare_summaries(tui, run);
+    print_message("free colony: the explorer's summary against run's, largest relative "
+                  "difference %.2g\n", d);
+    json_decref(tui);
+    json_decref(run);
+
+    /* anchored: the same, and the forces between cells are written */
+    tmux(NULL, 0, "send-keys -t bac a");
+    EXPECT_SCREEN("side view above the wall", NULL, 3);
+    tui = write_until("1:1:0,2:0.15:0", 1);
+    assert_true(json_is_real(json_object_get(tui, "S_max")));
+    assert_true(json_is_real(json_object_get(tui, "S_rms")));
+    cmd = json_string_value(json_object_get(json_object_get(tui, "run"), "command"));
+    assert_non_null(strstr(cmd, " --waveform 1:1:0,2:0.15:0 --wall"));
+    run = run_recorded(tui, "run_wall");
+    d = compare_summaries(tui, run);
+    print_message("anchored: largest relative difference %.2g\n", d);
+    json_decref(tui);
+    json_decref(run);
+
+    /* g and w at once (the last write's message still up): the render's
+     * message comes and stays to be read, then the write's */
+    tmux(NULL, 0, "send-keys -t bac g w");
+    EXPECT_SCREEN("rendered ", NULL, 20);
+    EXPECT_SCREEN("wrote", "rendered ", 8);
+    tmux(NULL, 0, "send-keys -t bac q");
+    EXPECT_SCREEN("BAC_EXIT=0", NULL, 4);
+    expect_restored_and_quiet();
+}
+
 /* The program (the pane shell's child) killed by sig: the terminal is
  * restored and the exit status is 128 + sig. */
 static void signal_restores(int sig)
@@ -376,6 +534,7 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_explore_and_quit, setup, teardown),
         cmocka_unit_test_setup_teardown(test_anchored_scene, setup, teardown),
         cmocka_unit_test_setup_teardown(test_gait_file, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_written_command, setup, teardown),
         cmocka_unit_test_setup_teardown(test_sigterm_restores, setup, teardown),
         cmocka_unit_test_setup_teardown(test_sigquit_sighup_restore, setup, teardown),
     };

@@ -9,7 +9,9 @@
  * mass is the mean of the rod centres, the last trail point is the centre
  * of mass, the rod axes are unit vectors); a parameter change mid-run
  * rebuilds with the new scene at once; pause, single step and write do
- * what they say; a scene the model refuses is reported, not fatal.
+ * what they say (summary.json with S_max and the `bacillaria run` command
+ * of the period's scene; a render and a write: both results kept, in
+ * the order asked); a scene the model refuses is reported, not fatal.
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -173,18 +175,44 @@ static void test_worker_steps_and_rebuilds(void **state)
     assert_true(sn.steps - steps >= 3 && sn.steps - steps <= 20);
     tui_worker_set_speed(w, 0);
 
-    /* write: the files of `run --out` */
+    /* write: the files of `run --out`, asked with a render that fails at
+     * once (a folder that cannot be made): both results are kept, in the
+     * order asked */
     char dir[] = "/tmp/bac_tui_writeXXXXXX";
     assert_non_null(mkdtemp(dir));
     unsigned long mseq = sn.message_seq;
-    tui_worker_write(w, dir, "bacillaria tui (test)");
-    assert_true(wait_for(w, &sn, has_message, &mseq, 1.0));
-    assert_non_null(strstr(sn.message, "wrote"));
+    tui_worker_render(w, "/proc/bac_no_such/frames");
+    tui_worker_write(w, dir, NULL);
+    tui_worker_snapshot(w, &sn);
+    assert_true(sn.jobs || sn.busy == TUI_BUSY_RENDER || sn.busy == TUI_BUSY_WRITE ||
+                sn.message_seq > mseq); /* in hand from the request on */
+    unsigned long two = mseq + 1;
+    assert_true(wait_for(w, &sn, has_message, &two, 1.0));
+    assert_int_equal(sn.message_seq, mseq + 2);
+    assert_int_equal(sn.jobs, 0);
+    const char *m1 = tui_snapshot_message(&sn, mseq + 1), *m2 = tui_snapshot_message(&sn, mseq + 2);
+    assert_true(m1 && m2);
+    assert_non_null(strstr(m1, "render failed")); /* served in the order asked */
+    assert_non_null(strstr(m2, "wrote"));
     char path[256];
     struct stat stt;
     snprintf(path, sizeof path, "%s/summary.json", dir);
     assert_int_equal(stat(path, &stt), 0);
     assert_true(stt.st_size > 100);
+    /* the summary: the forces between cells (not null), the command that
+     * computes this period (sc2's flags), its numbers as they were set */
+    FILE *f = fopen(path, "r");
+    assert_non_null(f);
+    static char text[65536];
+    size_t len = fread(text, 1, sizeof text - 1, f);
+    text[len] = '\0';
+    fclose(f);
+    assert_null(strstr(text, "\"S_max\": null"));
+    assert_non_null(strstr(text, "\"S_max\": "));
+    assert_non_null(strstr(text, "\"command\": \"bacillaria run --nrods 5 --aspect 3 "
+                                 "--nlambda 0.4 --quality preview\""));
+    assert_non_null(strstr(text, "\"nlambda\": 0.4,"));
+    assert_non_null(strstr(text, "\"aspect\": 3.0,"));
     unlink(path);
     snprintf(path, sizeof path, "%s/timeseries.csv", dir);
     assert_int_equal(stat(path, &stt), 0);

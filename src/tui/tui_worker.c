@@ -17,6 +17,12 @@
  * at once; one in the middle of a long solve takes effect when that solve
  * ends (bac_live_step cannot be interrupted).
  *
+ * Jobs: w (write) and g (render) run on this thread between steps, in
+ * the order asked; each result is the snapshot's next message (a ring of
+ * TUI_MESSAGE_KEEP, so one that follows another at once is not lost).
+ * The command summary.json records is built here from the period's own
+ * scene (tui_run_command), the scene that was run.
+ *
  * A scene change or reset rebuilds at once (the old bac_live is freed
  * first, to keep memory to one scene). A failed build or step is
  * published as the snapshot's error, and the worker waits for the next
@@ -56,6 +62,7 @@ struct tui_worker {
     int quit;
     int want_write;
     char *render_dir; /* non-NULL: render the current instant there */
+    unsigned long asks, write_ask, render_ask; /* w and g are served in the order asked */
     char *write_dir, *write_extra; /* malloc'd, owned by the worker struct */
     int exited;
     int detached;
@@ -419,7 +426,7 @@ static void *worker_main(void *arg)
             due = tui_now();
             continue;
         }
-        if (w->want_write) {
+        if (w->want_write && !(w->render_dir && w->render_ask < w->write_ask)) {
             write_files(w);
             continue;
         }
@@ -585,6 +592,7 @@ void tui_worker_write(tui_worker *w, const char *dir, const char *extra)
     w->write_dir = d;
     w->write_extra = c;
     w->want_write = d != NULL;
+    w->write_ask = ++w->asks;
     if (d)
         w->pub.jobs |= TUI_JOB_WRITE;
     pthread_cond_signal(&w->wake);
@@ -597,6 +605,7 @@ void tui_worker_render(tui_worker *w, const char *dir)
     pthread_mutex_lock(&w->lock);
     free(w->render_dir);
     w->render_dir = d;
+    w->render_ask = ++w->asks;
     if (d)
         w->pub.jobs |= TUI_JOB_RENDER;
     pthread_cond_signal(&w->wake);
