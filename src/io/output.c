@@ -372,8 +372,16 @@ static void shorten_set_numbers(char *text)
             if (bac_parse_double(tok, set_keys[k], &v, NULL) != BAC_OK)
                 continue;
             bac_format_double(out, v);
-            if (!strpbrk(out, ".eEn")) /* nan, inf are not JSON; jansson refuses them */
+            char *e = strchr(out, 'e');
+            if (e) { /* jansson's exponent: no '+', no leading zeros (6e-6) */
+                char *d = e + 1 + (e[1] == '-');
+                char *from = e[1] == '+' ? e + 2 : d;
+                while (*from == '0' && from[1])
+                    from++;
+                memmove(d, from, strlen(from) + 1);
+            } else if (!strchr(out, '.')) { /* a whole real stays a real: 8.0 */
                 strcat(out, ".0");
+            }
             size_t ol = strlen(out);
             if (ol > len)
                 continue;
