@@ -125,7 +125,8 @@ static void test_pairs(void **state)
     char *s, *t, line[256];
     run_ok(" nrods=4 , wall, quality=preview,nlambda=0.6,nlambda=0.4,", &s, &t);
     assert_string_equal(line_of(s, "wall", line, sizeof line), "\"wall\": true,");
-    assert_string_equal(line_of(s, "nlambda", line, sizeof line), "\"nlambda\": 0.40000000000000002,");
+    /* as set: its shortest exact form (issue 20, section 5), the double 0.4 */
+    assert_string_equal(line_of(s, "nlambda", line, sizeof line), "\"nlambda\": 0.4,");
     assert_string_equal(line_of(s, "command", line, sizeof line),
                         "\"command\": \"bacillaria run --nrods 4 --wall --quality preview "
                         "--nlambda 0.6 --nlambda 0.4\",");
