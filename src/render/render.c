@@ -61,6 +61,9 @@ struct bac_renderer {
 /* Floats a rod instance carries: centre x, z, unit axis, colour r, g, b. */
 #define ROD_FLOATS 7
 
+/* The least radius, pixels, of a rod drawn in its own colour. */
+#define ROD_MIN_KEYED_PX 2.5
+
 static const float white[3] = {1, 1, 1};
 static const float black[3] = {0, 0, 0};
 
@@ -511,6 +514,12 @@ static bac_status check_scene(const bac_renderer *r, const bac_render_scene *s, 
         return bac_fail(err, BAC_EINPUT, "render: %d arrows without their array", s->narrows);
     if (s->ntexts < 0 || (s->ntexts > 0 && !s->texts))
         return bac_fail(err, BAC_EINPUT, "render: %d strings without their array", s->ntexts);
+    if (s->rod_key && (s->rod_key->ncolors < 2 || s->rod_key->ncolors > 16 ||
+                       !s->rod_key->rgb || !isfinite(s->rod_key->vmin) ||
+                       !isfinite(s->rod_key->vmax) || !(s->rod_key->vmax > s->rod_key->vmin)))
+        return bac_fail(err, BAC_EINPUT, "render: the rods' key needs 2..16 colours and "
+                        "vmin < vmax, got %d, %g..%g", s->rod_key->ncolors, s->rod_key->vmin,
+                        s->rod_key->vmax);
     if (!isfinite(s->scalebar))
         return bac_fail(err, BAC_EINPUT, "render: scale bar length must be finite, got %g",
                         s->scalebar);
@@ -673,6 +682,46 @@ static int push_arrow(bac_renderer *r, double x, double z, double dx, double dz,
     return 1;
 }
 
+/* Line l's arrowhead (head_px > 0): a filled triangle head_px long and
+ * 0.8 of that wide, centred on the point at half the line's length (its
+ * finite runs end to end), pointing along the segment there; none on a
+ * line shorter than 3 heads. Relative to (cx, cz), px world per pixel. */
+static int push_head(bac_renderer *r, const bac_render_line *l, double cx, double cz,
+                     double px)
+{
+    if (!(l->head_px > 0) || l->n < 2)
+        return 1;
+    double total = 0.0;
+    for (int i = 0; i + 1 < l->n; i++) {
+        double d = hypot(l->x[i + 1] - l->x[i], l->z[i + 1] - l->z[i]);
+        if (isfinite(d))
+            total += d;
+    }
+    double head = l->head_px * px;
+    if (!(total >= 3.0 * head))
+        return 1;
+    double half = 0.5 * total, run = 0.0;
+    for (int i = 0; i + 1 < l->n; i++) {
+        double dx = l->x[i + 1] - l->x[i], dz = l->z[i + 1] - l->z[i], d = hypot(dx, dz);
+        if (!isfinite(d) || d <= 0.0)
+            continue;
+        if (run + d < half) {
+            run += d;
+            continue;
+        }
+        double f = (half - run) / d, ux = dx / d, uz = dz / d;
+        double mx = l->x[i] + f * dx - cx, mz = l->z[i] + f * dz - cz;
+        double w = 0.4 * head;
+        if (!lv_reserve(r, 3 * LV))
+            return 0;
+        lv_push(r, mx + 0.5 * head * ux, mz + 0.5 * head * uz, 0, 1e4, l->rgb);
+        lv_push(r, mx - 0.5 * head * ux - w * uz, mz - 0.5 * head * uz + w * ux, 0, 1e4, l->rgb);
+        lv_push(r, mx - 0.5 * head * ux + w * uz, mz - 0.5 * head * uz - w * ux, 0, 1e4, l->rgb);
+        return 1;
+    }
+    return 1;
+}
+
 /* Into the (emptied) vertex scratch: the lines with over_rods == over, and
  * with over also the arrows. 0 when out of memory. */
 static int push_lines(bac_renderer *r, const bac_render_scene *s, int over, double cx,
@@ -688,7 +737,7 @@ static int push_lines(bac_renderer *r, const bac_render_scene *s, int over, doub
         if (!fit(&p, &r->pts_cap, need, sizeof *r->pts))
             return 0;
         r->pts = p;
-        if (!push_line(r, l, cx, cz, px, r->pts))
+        if (!push_line(r, l, cx, cz, px, r->pts) || !push_head(r, l, cx, cz, px))
             return 0;
     }
     for (int a = 0; over && a < s->narrows; a++) {
@@ -837,10 +886,17 @@ static bac_status draw_rods(bac_renderer *r, const bac_render_scene *s, const vi
         d[5] = s->rod_rgb ? s->rod_rgb[3 * k + 1] : BAC_RENDER_ROD_G;
         d[6] = s->rod_rgb ? s->rod_rgb[3 * k + 2] : BAC_RENDER_ROD_B;
     }
+    /* rods of their own colours at least ROD_MIN_KEYED_PX in radius, longer
+     * by as much (the caps): thinner, the lighting leaves no colour to see */
+    double rad = s->rod_radius, hl = 0.5 * s->rod_length;
+    if (s->rod_rgb && rad < ROD_MIN_KEYED_PX * vw->px) {
+        hl += ROD_MIN_KEYED_PX * vw->px - rad;
+        rad = ROD_MIN_KEYED_PX * vw->px;
+    }
     glUseProgram(r->prog_rod);
     glUniform4fv(glGetUniformLocation(r->prog_rod, "u_xform"), 1, vw->world);
-    glUniform1f(glGetUniformLocation(r->prog_rod, "u_half_len"), (float)(0.5 * s->rod_length));
-    glUniform1f(glGetUniformLocation(r->prog_rod, "u_radius"), (float)s->rod_radius);
+    glUniform1f(glGetUniformLocation(r->prog_rod, "u_half_len"), (float)hl);
+    glUniform1f(glGetUniformLocation(r->prog_rod, "u_radius"), (float)rad);
     glUniform1f(glGetUniformLocation(r->prog_rod, "u_px"), (float)vw->px);
     glUniform3f(glGetUniformLocation(r->prog_rod, "u_light"), -0.3f, 0.4f, 0.866f);
     glBindVertexArray(r->vao_rod);
@@ -869,6 +925,24 @@ static bar_geometry bar_of(const bac_renderer *r)
     return g;
 }
 
+static bar_geometry bar_in(bac_renderer *r, const bac_render_scene *s);
+static double bar_cap(bac_renderer *r);
+
+/* The triangle on top of the bar that says the field goes above its top
+ * (colorbar_extend): the colormap's high end, outlined in ink. */
+static int push_extend(bac_renderer *r, const bar_geometry *g, double tip, const float ink[3])
+{
+    const float *top = r->cmap + 3 * (r->ncmap - 1);
+    double xm = 0.5 * (g->x0 + g->x1);
+    if (!lv_reserve(r, 3 * LV))
+        return 0;
+    lv_push(r, g->x0, g->y1, 0, 1e4, top);
+    lv_push(r, g->x1, g->y1, 0, 1e4, top);
+    lv_push(r, xm, g->y1 + tip, 0, 1e4, top);
+    double ex[3] = {g->x0, xm, g->x1}, ey[3] = {g->y1, g->y1 + tip, g->y1};
+    return push_run(r, 3, ex, ey, 1.0, 0.6, ink);
+}
+
 /* The colour bar (if asked), in pixels from the lower left corner: the ramp,
  * a frame and five ticks on its left (white, black on a light frame). */
 static bac_status draw_colorbar(bac_renderer *r, const bac_render_scene *s, const view *vw,
@@ -877,7 +951,7 @@ static bac_status draw_colorbar(bac_renderer *r, const bac_render_scene *s, cons
     if (!s->colorbar)
         return BAC_OK;
     const float *ink = s->light ? black : white;
-    bar_geometry g = bar_of(r);
+    bar_geometry g = bar_in(r, s);
     double bw = g.bw, x1 = g.x1, x0 = g.x0, y0 = g.y0, y1 = g.y1;
     /* v runs from 0 at the bottom to 1 at the top (u unused). */
     float q[16] = {(float)x0, (float)y0, 0, 0, (float)x1, (float)y0, 0, 0,
@@ -894,8 +968,49 @@ static bac_status draw_colorbar(bac_renderer *r, const bac_render_scene *s, cons
         double tx[2] = {x0 - 0.6 * bw, x0}, ty[2] = {y, y};
         ok = push_run(r, 2, tx, ty, 1.0, 0.6, ink);
     }
+    if (ok && s->colorbar_extend)
+        ok = push_extend(r, &g, fmin(0.8 * bw, bar_cap(r)), ink);
     if (!ok)
         return bac_fail(err, BAC_ENOMEM, "render: out of memory for the colour bar");
+    draw_lines(r, vw->pixel);
+    return BAC_OK;
+}
+
+static bar_geometry key_in(bac_renderer *r, const bac_render_scene *s);
+
+/* The key to the rods' colours (rod_key) under the colour bar: its colours
+ * as a gradient (flat-shaded triangles, linear between the colours), a
+ * frame and five ticks, as the bar. */
+static bac_status draw_key(bac_renderer *r, const bac_render_scene *s, const view *vw,
+                           bac_err *err)
+{
+    const bac_render_key *k = s->rod_key;
+    if (s->colorbar != 1 || !k)
+        return BAC_OK;
+    const float *ink = s->light ? black : white;
+    bar_geometry g = key_in(r, s);
+    r->lv_len = 0;
+    int ok = lv_reserve(r, 6 * (size_t)(k->ncolors - 1) * LV);
+    for (int i = 0; ok && i + 1 < k->ncolors; i++) {
+        double ya = g.y0 + (g.y1 - g.y0) * i / (k->ncolors - 1);
+        double yb = g.y0 + (g.y1 - g.y0) * (i + 1) / (k->ncolors - 1);
+        const float *ca = k->rgb + 3 * i, *cb = k->rgb + 3 * (i + 1);
+        lv_push(r, g.x0, ya, 0, 1e4, ca);
+        lv_push(r, g.x1, ya, 0, 1e4, ca);
+        lv_push(r, g.x1, yb, 0, 1e4, cb);
+        lv_push(r, g.x0, ya, 0, 1e4, ca);
+        lv_push(r, g.x1, yb, 0, 1e4, cb);
+        lv_push(r, g.x0, yb, 0, 1e4, cb);
+    }
+    double fx[5] = {g.x0, g.x1, g.x1, g.x0, g.x0}, fy[5] = {g.y0, g.y0, g.y1, g.y1, g.y0};
+    ok = ok && push_run(r, 5, fx, fy, 1.0, 0.6, ink);
+    for (int t = 0; t <= 4 && ok; t++) {
+        double y = g.y0 + (g.y1 - g.y0) * t / 4.0;
+        double tx[2] = {g.x0 - 0.6 * g.bw, g.x0}, ty[2] = {y, y};
+        ok = push_run(r, 2, tx, ty, 1.0, 0.6, ink);
+    }
+    if (!ok)
+        return bac_fail(err, BAC_ENOMEM, "render: out of memory for the key");
     draw_lines(r, vw->pixel);
     return BAC_OK;
 }
@@ -905,7 +1020,7 @@ static bac_status draw_colorbar(bac_renderer *r, const bac_render_scene *s, cons
 int bac_render_text_px(const bac_renderer *r)
 {
     int m = r->w < r->h ? r->w : r->h;
-    return m / 40 < 12 ? 12 : m / 40;
+    return m / 40 < BAC_RENDER_MIN_TEXT_PX ? BAC_RENDER_MIN_TEXT_PX : m / 40;
 }
 
 void bac_render_text_size(bac_renderer *r, int px, const char *s, int *width, int *height)
@@ -933,6 +1048,59 @@ static int text_lines(bac_renderer *r, int px, const char *text, int *widest)
             p++;
     }
     return n;
+}
+
+/* The line height of text at the frame's size, pixels. */
+static int line_height(bac_renderer *r)
+{
+    int w, lh;
+    bac_render_text_size(r, 0, "0", &w, &lh);
+    return lh;
+}
+
+/* The room above the bar's top kept for the extend triangle and the top
+ * value's upper half, pixels: the bar's label goes above it. */
+static double bar_cap(bac_renderer *r)
+{
+    return fmax(0.8 * bar_of(r).bw, 0.5 * line_height(r));
+}
+
+/* The colour bar's place for the scene: the whole height, or with a key
+ * the upper part of it, the key (key_in) under it; between them the bar's
+ * lowest value, the key's label and its top value, each clear of the
+ * next. */
+static void bars_keyed(bac_renderer *r, const char *key_label, bar_geometry *bar,
+                       bar_geometry *key)
+{
+    *bar = *key = bar_of(r);
+    int px = bac_render_text_px(r), lh = line_height(r), w;
+    int nl = text_lines(r, px, key_label, &w);
+    double gap = 0.3 * px, need = 0.5 * lh + gap + nl * lh + gap + 0.5 * lh + gap;
+    double each = 0.5 * (bar->y1 - bar->y0 - need);
+    bar->y0 = bar->y1 - each;
+    key->y1 = key->y0 + each;
+}
+
+static bar_geometry bar_in(bac_renderer *r, const bac_render_scene *s)
+{
+    bar_geometry bar, key;
+    if (!s->rod_key || s->colorbar != 1)
+        return bar_of(r);
+    bars_keyed(r, s->rod_key->label, &bar, &key);
+    return bar;
+}
+
+static bar_geometry key_in(bac_renderer *r, const bac_render_scene *s)
+{
+    bar_geometry bar, key;
+    bars_keyed(r, s->rod_key->label, &bar, &key);
+    return key;
+}
+
+int bac_render_colorbar_key_column(bac_renderer *r, const char *label, const char *key_label)
+{
+    int a = bac_render_colorbar_column(r, label), b = bac_render_colorbar_column(r, key_label);
+    return a > b ? a : b;
 }
 
 int bac_render_colorbar_column(bac_renderer *r, const char *label)
@@ -1015,7 +1183,7 @@ static int put_text(bac_renderer *r, const char *text, double x, double y, int a
  * significant digits of the larger end) and its label above it. */
 static int colorbar_text(bac_renderer *r, const bac_render_scene *s, int px)
 {
-    bar_geometry g = bar_of(r);
+    bar_geometry g = bar_in(r, s);
     double big = fmax(fabs(s->vmin), fabs(s->vmax));
     int dec = big > 0 ? 2 - (int)floor(log10(big)) : 2;
     dec = dec < 0 ? 0 : dec > 6 ? 6 : dec;
@@ -1033,10 +1201,44 @@ static int colorbar_text(bac_renderer *r, const bac_render_scene *s, int px)
     if (!s->colorbar_label)
         return 1;
     int widest, n = text_lines(r, px, s->colorbar_label, &widest);
-    double bottom = r->h - g.y1 - gap; /* above the bar */
+    double bottom = r->h - g.y1 - bar_cap(r) - gap; /* above the bar and its top value */
     char line[256];
     const char *p = s->colorbar_label;
     for (int i = 0; i < n; i++) {
+        size_t l = strcspn(p, "\n");
+        snprintf(line, sizeof line, "%.*s", (int)(l < 255 ? l : 255), p);
+        if (!put_text(r, line, g.x1, bottom - (n - 1 - i) * lh, 2, 1, px, s->light))
+            return 0;
+        p += l;
+        if (*p)
+            p++;
+    }
+    return 1;
+}
+
+/* The key's numbers (as the bar's, linear from vmin to vmax) and its
+ * label above it, clear of its top value. */
+static int key_text(bac_renderer *r, const bac_render_scene *s, int px)
+{
+    const bac_render_key *k = s->rod_key;
+    bar_geometry g = key_in(r, s);
+    double big = fmax(fabs(k->vmin), fabs(k->vmax));
+    int dec = big > 0 ? 2 - (int)floor(log10(big)) : 2;
+    dec = dec < 0 ? 0 : dec > 6 ? 6 : dec;
+    double gap = 0.3 * px, tx = g.x0 - 0.6 * g.bw - gap;
+    int lh = line_height(r);
+    for (int t = 0; t <= 4; t++) {
+        char num[32];
+        snprintf(num, sizeof num, "%.*f", dec, k->vmin + (k->vmax - k->vmin) * t / 4.0);
+        double row = r->h - (g.y0 + (g.y1 - g.y0) * t / 4.0);
+        if (!put_text(r, num, tx, row - 0.5 * lh, 2, 0, px, s->light))
+            return 0;
+    }
+    int widest, n = text_lines(r, px, k->label, &widest);
+    double bottom = r->h - g.y1 - 0.5 * lh - gap;
+    const char *p = k->label;
+    for (int i = 0; p && i < n; i++) {
+        char line[256];
         size_t l = strcspn(p, "\n");
         snprintf(line, sizeof line, "%.*s", (int)(l < 255 ? l : 255), p);
         if (!put_text(r, line, g.x1, bottom - (n - 1 - i) * lh, 2, 1, px, s->light))
@@ -1072,6 +1274,8 @@ static bac_status draw_texts(bac_renderer *r, const bac_render_scene *s, bac_err
     r->nboxes = 0;
     if (s->colorbar == 1)
         ok = colorbar_text(r, s, px);
+    if (ok && s->colorbar == 1 && s->rod_key)
+        ok = key_text(r, s, px);
     if (ok && s->scalebar > 0 && s->scalebar_label) {
         double margin = fmax(6, r->w / 60.0);
         ok = put_text(r, s->scalebar_label, margin, r->h - (margin + 4 + 0.3 * px), 0, 1, px,
@@ -1132,6 +1336,8 @@ bac_status bac_render_draw(bac_renderer *r, const bac_render_scene *s, bac_err *
         st = draw_line_layer(r, s, 1, &vw, err);
     if (st == BAC_OK)
         st = draw_colorbar(r, s, &vw, err);
+    if (st == BAC_OK)
+        st = draw_key(r, s, &vw, err);
     if (st == BAC_OK)
         st = draw_scalebar(r, s, &vw, err);
     if (st != BAC_OK)

@@ -13,16 +13,21 @@
  *   - the lines that go under the rods;
  *   - the rods, as lit capped cylinders seen from above (each a quad whose
  *     fragment shader computes the cylinder normal across its width and the
- *     hemispherical caps at its ends; diffuse + specular lighting);
+ *     hemispherical caps at its ends; diffuse + specular lighting); rods
+ *     of their own colours at least 5 px across, so the colour shows;
  *   - polylines of a given pixel width (streamlines, trajectories), expanded
- *     to mitred quads on the CPU, antialiased across their width; each
+ *     to mitred quads on the CPU, antialiased across their width, with an
+ *     arrowhead at the middle if asked (a streamline's direction); each
  *     under or over the rods, as it asks;
  *   - arrows (a shaft and a triangular head), over everything but the bar;
  *   - optionally a vertical colour bar at the right edge with a frame and five
  *     tick marks (vmin, quarters, vmax), each tick's value written to its
  *     left (three significant digits of vmax, one number of decimals for
  *     all) and the bar's label (colorbar_label, '\n' between lines) above
- *     it: all of it inside the right column of bac_render_colorbar_column
+ *     it, clear of the top value; a triangle on top when the field goes
+ *     above vmax (clipped to the top colour); optionally a second bar under
+ *     it, the key to the rods' colours (bac_render_key): all of it inside
+ *     the right column of bac_render_colorbar_column (or _key_column)
  *     pixels, which a caller's camera keeps free;
  *   - optionally a scale bar in the lower left corner, scalebar world units
  *     long, its label (scalebar_label, e.g. "0.5 L_c") above it;
@@ -32,8 +37,8 @@
  * read-back frame (why: text.h), white with a dark one-pixel halo over a
  * veil that dims what is under its box to 60% (black, no halo or veil, on
  * a light frame), at bac_render_text_px pixels unless a
- * string asks another size: 18 px at 1280 x 720, 12 px (the least) at
- * 640 x 360 and below. Every box of text drawn is kept
+ * string asks another size: 18 px at 1280 x 720, 14 px (the least, still
+ * legible in a movie frame) at 640 x 360 and below. Every box of text drawn is kept
  * (bac_render_text_boxes) so tests can check what lies under it. Where
  * text goes is the caller's choice, except the colour bar's (its column)
  * and the scale bar's (the lower left corner, bac_render_scalebar_box);
@@ -88,7 +93,24 @@ typedef struct {
     float rgb[3];
     float width_px;
     int over_rods;
+    /* > 0: an arrowhead this many pixels long (a filled triangle, as wide
+     * as it is long, of the line's colour) at the middle of the line's
+     * length, pointing the way its points run (a streamline's direction);
+     * none on a line shorter than 3 heads. */
+    float head_px;
 } bac_render_line;
+
+/* A second colour bar, the key to the rods' own colours (rod_rgb, e.g. the
+ * sliding force): ncolors colours (sRGB, 3 each, 2 to 16) spaced evenly
+ * from vmin (bottom) to vmax (top), linear between; drawn in the colour
+ * bar's column under the first bar (which then takes the column's upper
+ * part), with its five tick values and label the same way. */
+typedef struct {
+    int ncolors;
+    const float *rgb;
+    double vmin, vmax;
+    const char *label;
+} bac_render_key;
 
 /* A string in the frame: its anchor (x, y) in pixels from the frame's
  * upper left corner; align 0: x is the text's left end, 1: its middle,
@@ -136,6 +158,11 @@ typedef struct {
      * its ticks alone (a thumbnail too small for text); 0: none. */
     int colorbar;
     const char *colorbar_label;
+    /* Non-zero: the field has values above vmax, drawn at the top colour:
+     * a triangle of that colour on top of the bar says so. */
+    int colorbar_extend;
+    /* The key to rod_rgb under the colour bar, or NULL (colorbar 1 only). */
+    const bac_render_key *rod_key;
     /* > 0: a scale bar this long (world units) in the lower left corner,
      * with scalebar_label above it. */
     double scalebar;
@@ -172,7 +199,8 @@ int bac_render_width(const bac_renderer *r);
 int bac_render_height(const bac_renderer *r);
 
 /* The size text is drawn at by default in this frame (pixels, the em):
- * min(W, H) / 40, at least 12. */
+ * min(W, H) / 40, at least BAC_RENDER_MIN_TEXT_PX. */
+#define BAC_RENDER_MIN_TEXT_PX 14
 int bac_render_text_px(const bac_renderer *r);
 /* The width of s at px pixels (0: the default) and the height of its line
  * (ascent + descent), pixels. */
@@ -181,6 +209,9 @@ void bac_render_text_size(bac_renderer *r, int px, const char *s, int *width, in
  * most 6 characters: three significant digits) and its label included,
  * for a label of that text ('\n' between lines; NULL none). */
 int bac_render_colorbar_column(bac_renderer *r, const char *label);
+/* The same for a column that holds a key under the bar (bac_render_key)
+ * with that label: the wider of the two. */
+int bac_render_colorbar_key_column(bac_renderer *r, const char *label, const char *key_label);
 /* The lower left box the scale bar and its label take: its width w and
  * height h in pixels from the frame's lower left corner, for a label. */
 void bac_render_scalebar_box(bac_renderer *r, const char *label, int *w, int *h);
