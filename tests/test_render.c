@@ -26,7 +26,7 @@
  *   of text (the time, the parameters, the scale bar, the colour bar's
  *   numbers and label), at 640 x 360 and 1280 x 720 too;
  * - text: the strings and the colour bar's numbers are drawn where asked,
- *   in white, 12 px at 640 x 360 and 18 px at 1280 x 720; a missing font
+ *   in white, 14 px (the least) at 640 x 360 and 18 px at 1280 x 720; a missing font
  *   (BAC_FONT pointing nowhere) is BAC_EINPUT naming it;
  * - one speed scale: two instants of a picture have the same colour-bar
  *   range, the period's; a scale set (--color-max) is the one drawn.
@@ -426,11 +426,13 @@ static void test_sample_scene(void **state)
  * G - B 51/255 at full light; darker towards the edges), told from
  * everything else drawn: viridis (R < G, or B < 50), white lines over the
  * field's yellow (R - G <= 19 and G > 200 where B > 50), the red path
- * (G - B < 20), the arrows (B < 50 or R < G). */
+ * (G - B < 20), the arrows (B < 50 or R < G), the colour bar's top
+ * triangle's edge over its yellow (B < 0.45 G; the rods' B/G is 0.74). */
 static int rod_pixel(const unsigned char *p)
 {
     int r = p[0], g = p[1], b = p[2];
-    return r > 100 && b > 50 && g - b > 20 && (r - g > 19 || (r - g > 10 && g < 180));
+    return r > 100 && b > 50 && g - b > 20 && 100 * b > 45 * g &&
+           (r - g > 19 || (r - g > 10 && g < 180));
 }
 
 /* Is (col, row) inside one of the frame's text boxes? */
@@ -466,8 +468,9 @@ static void camera_frames(bac_picture *pic, int W, int H, int frames, double spa
                 if (!rod_pixel(px + ((size_t)row * W + col) * 4))
                     continue;
                 (*rods)++;
-                *bad += row == 0 || row == H - 1 || col == 0 || col >= bar ||
+                int b = row == 0 || row == H - 1 || col == 0 || col >= bar ||
                         under_text(r, col, row);
+                *bad += b;
             }
     }
 }
@@ -522,7 +525,7 @@ static void test_camera_keeps_rods_in_view(void **state)
 
 /* Text is drawn: the frame's strings and the colour bar's numbers have
  * boxes, inside the frame, with white ink in them; at 640 x 360 the text
- * is 12 px (legible), at 1280 x 720 18 px. A missing font is an error with
+ * is 14 px (the least, legible in a movie), at 1280 x 720 18 px. A missing font is an error with
  * words. */
 static void test_text(void **state)
 {
@@ -530,7 +533,7 @@ static void test_text(void **state)
     bac_err err = {{0}};
     bac_renderer *r = bac_render_new(640, 360, SHADERS, CMAP, &err);
     assert_non_null(r);
-    assert_int_equal(bac_render_text_px(r), 12);
+    assert_int_equal(bac_render_text_px(r), BAC_RENDER_MIN_TEXT_PX);
     small_scene m;
     make_small(&m);
     bac_render_text tx[2] = {{.text = "t = 0.300 T", .x = 8, .y = 8},
@@ -549,7 +552,7 @@ static void test_text(void **state)
     for (int i = 0; i < n; i++) {
         const int *q = b + 4 * i;
         assert_true(q[0] >= 0 && q[1] >= 0 && q[2] <= 640 && q[3] <= 360);
-        assert_true(q[2] - q[0] > 4 && q[3] - q[1] >= 12);
+        assert_true(q[2] - q[0] > 4 && q[3] - q[1] >= BAC_RENDER_MIN_TEXT_PX);
         int white = 0;
         for (int y = q[1]; y < q[3]; y++)
             for (int x = q[0]; x < q[2]; x++)

@@ -77,6 +77,7 @@ typedef struct {
     int mean_flow; /* --mean-flow: the period-averaged flow */
     int vtk;       /* --vtk: VTK XML files for ParaView instead of pictures */
     int color_by; /* --color-by: 0 none, 1 force */
+    int view;     /* --view: 0 colony, 1 flow (bac_picture_view) */
     double color_max; /* --color-max: the speed scale's top, L_c/T; 0 the period's */
     int fps;          /* movie --fps */
 } render_opts;
@@ -183,6 +184,11 @@ static void grid_label(const grid_list *g, int i, char *buf, size_t cap)
          .choices = "none|force", .def = "none",                                               \
          .help = "force: each rod coloured by the sliding force between it and the\n"          \
                  "next (blue -S_max .. red +S_max of the period)"},                             \
+        {.name = "view", .type = BAC_OPT_CHOICE, .offset = S(view), .choices = "colony|flow", \
+         .def = "colony",                                                                      \
+         .help = "with --wall: colony frames what the rods sweep over the period,\n"           \
+                 "as large as the frame holds; flow adds a fifth of that of fluid\n"          \
+                 "round it (the mean flow's eddies whole)"},                                   \
         {.name = "color-max", .metavar = "V", .type = BAC_OPT_DOUBLE, .offset = S(color_max),  \
          .min = 0, .min_open = 1, .max = 1e12, .why = "(L_c/T)",                               \
          .help = "the speed colour scale's top, L_c/T, for every frame (default: the\n"       \
@@ -232,8 +238,8 @@ static const bac_opt movie_table[] = {
 static const bac_cli_cmd render_cmd = {
     .name = "render",
     .usage = "usage: bacillaria render [scene flags as for run] [--frames K] [--periods P]\n"
-             "       [--size WxH] [--color-max V] [--time t | --chronophotograph | --mean-flow]\n"
-             "       [--out DIR]\n\n"
+             "       [--size WxH] [--view colony|flow] [--color-max V]\n"
+             "       [--time t | --chronophotograph | --mean-flow] [--out DIR]\n\n"
              PICTURE_TEXT,
     .scene = BAC_CLI_SCENE_UNLISTED,
     .opts = render_table};
@@ -476,6 +482,8 @@ static int make_pictures(render_job *j)
         if (!(j->pns[p] = bac_picture_new(&sp, pw, j->o.size.height, shaders, cmap, &err)))
             return bac_cli_error(j->cmd, BAC_EIO, err.msg);
         bac_picture_set_color_by_force(j->pns[p], j->o.color_by);
+        bac_picture_set_view(j->pns[p], j->o.view ? BAC_PICTURE_VIEW_FLOW
+                                                  : BAC_PICTURE_VIEW_COLONY);
         bac_picture_set_label(j->pns[p], label);
     }
     /* every rod in view over the frames drawn, every panel at one scale */

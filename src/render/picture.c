@@ -31,9 +31,15 @@ struct bac_picture {
     double half_w, half_h; /* view half extents, L_c */
     double off_x, off_z;   /* the view's centre from the centre of mass, L_c (a held
                               body's: the middle of what its rods sweep) */
+    double off_px_x, off_px_z; /* and in pixels (a free body's: the rods in the part
+                                  of the frame the text leaves) */
+    bac_picture_view view; /* what a held body's view frames */
     int held;              /* the colony anchored above the wall: side view, the
                               wall at z = 0, no path or arrows */
     int color_by_force;    /* rods coloured by their interface's sliding force */
+    const double *mask;    /* the mean flow's masked stadiums: x0, x1, z, radius
+                              each (L_c), nmask of them; drawn by draw_scene */
+    int nmask;
     double color_max;      /* the speed scale's top, L_c/T; 0: not known yet */
     int color_set;         /* color_max given (bac_picture_set_color_max) */
     double last_vmax;      /* the scale of the last draw */
@@ -61,6 +67,9 @@ static void first_line(const panel *pn, const char *time, char *buf, size_t cap)
     snprintf(buf, cap, "%s%s%s", pn->label, pn->label[0] ? "    " : "", time);
 }
 
+/* Lines of parameters the band always keeps room for. */
+#define BAND_PARAM_LINES 2
+
 /* The scene's parameters, one line, split at ", " into lines that fit
  * the width left of the colour bar's column; the band they and the first
  * line take. */
@@ -80,7 +89,10 @@ static void panel_layout(panel *pn)
     if (sc->wall)
         snprintf(all + n, sizeof all - (size_t)n, ", anchored, gap %g h", sc->wall_gap);
     pn->text_px = bac_render_text_px(pn->r);
-    pn->bar_px = bac_render_colorbar_column(pn->r, BAC_PICTURE_SPEED_LABEL);
+    /* the column holds the force's key too (--color-by force), whether
+     * drawn or not: the view is the same with it and without */
+    pn->bar_px = bac_render_colorbar_key_column(pn->r, BAC_PICTURE_SPEED_LABEL,
+                                                BAC_PICTURE_FORCE_LABEL);
     int W = bac_render_width(pn->r), m = text_margin(pn), avail = W - pn->bar_px - 2 * m;
     int w, h;
     bac_render_text_size(pn->r, pn->text_px, "Ag", &w, &pn->line_px);
@@ -108,11 +120,10 @@ static void panel_layout(panel *pn)
             p += 2;
         }
     }
-    if (pn->color_by_force && pn->period.forces && pn->nparams < 4)
-        snprintf(pn->params[pn->nparams++], sizeof pn->params[0],
-                 "rods: sliding force, blue -S_max .. red +S_max = %.3g mu L_c^2/T",
-                 pn->period.S_max);
-    int lines = 1 + pn->nparams;
+    /* the band kept free: the first line and BAND_PARAM_LINES lines of
+     * parameters, or more if they take more: a caption that fits never
+     * changes the zoom */
+    int lines = 1 + (pn->nparams > BAND_PARAM_LINES ? pn->nparams : BAND_PARAM_LINES);
     pn->band_px = m + lines * pn->line_px + m / 2;
     /* A frame too small for legible text (the column over a quarter of the
      * width or the band over a fifth of the height; a thumbnail, 96 x 64):
@@ -157,7 +168,95 @@ static double band_frac(const panel *pn)
     return fmax(VIEW_MARGIN, (double)pn->band_px / bac_render_height(pn->r));
 }
 
-/* A held body's view (the anchored colony): fixed, the lab frame; what
+/* The part of the frame the rods may take, pixels (columns x0..x1, rows
+ * y0..y1 from the top): inside the 4% margins, left of the colour bar's
+ * column, below the text's band and above `bottom` pixels (the scale
+ * bar's box, or the wall's strip). */
+static void free_area(const panel *pn, double bottom, double *x0, double *x1, double *y0,
+                      double *y1)
+{
+    int W = bac_render_width(pn->r), H = bac_render_height(pn->r);
+    double mw = VIEW_MARGIN * W, mh = VIEW_MARGIN * H;
+    *x0 = mw;
+    *x1 = W - pn->bar_px - mw;
+    *y0 = fmax(mh, pn->band_px);
+    *y1 = H - fmax(mh, bottom);
+}
+
+/* The height of the scale bar's box at the lower left, pixels (none in a
+ * frame without text). */
+static double scalebar_rows(const panel *pn)
+{
+    int w, h;
+    if (pn->no_text)
+        return 0.0;
+    bac_render_scalebar_box(pn->r, "0.5 L_c", &w, &h);
+    return h;
+}
+
+/* A free body's view: the box of half extents ex, ez (L_c) about the
+ * centre of mass, as large as the frame's free part holds and centred in
+ * it (the view's centre off the centre of mass by pixels, so that a
+ * wider view, bac_picture_set_half_width, keeps it there). Up and down the
+ * text's band is kept free on both sides (the colony's arrows reach out
+ * of its box, and stay clear of the text so). */
+static void place_free(panel *pn, double ex, double ez)
+{
+    int W = bac_render_width(pn->r), H = bac_render_height(pn->r);
+    double x0, x1, y0, y1;
+    free_area(pn, scalebar_rows(pn), &x0, &x1, &y0, &y1);
+    y1 = H - fmax(y0, H - y1);
+    double px = fmax(2.0 * ex / (x1 - x0), 2.0 * ez / (y1 - y0)); /* L_c a pixel */
+    pn->half_w = 0.5 * W * px;
+    pn->half_h = 0.5 * H * px;
+    pn->off_x = pn->off_z = 0.0;
+    pn->off_px_x = 0.5 * W - 0.5 * (x0 + x1);
+    pn->off_px_z = 0.5 * (y0 + y1) - 0.5 * H;
+}
+
+/* What a held body's rods sweep over the period, L_c: x from *lo to *hi
+ * (their ends and radius), z from 0 (the wall) to *top (the top rod's
+ * surface); 64 instants. */
+static void held_sweep(const panel *pn, bac_body *col, double *xr, double *lo, double *hi,
+                       double *top)
+{
+    const int N = pn->scene.nrods;
+    const double L = bac_body_length(col), half = 0.5 * pn->scene.aspect;
+    *lo = INFINITY;
+    *hi = -INFINITY;
+    for (int k = 0; k < 64; k++) {
+        bac_body_rods(col, k / 64.0, xr, NULL);
+        for (int n = 0; n < N; n++) {
+            *lo = fmin(*lo, (xr[n] - half - 0.5) / L);
+            *hi = fmax(*hi, (xr[n] + half + 0.5) / L);
+        }
+    }
+    *top = (col->rod_z0 + (N - 1) + 0.5) / L;
+}
+
+/* A held body's view of the colony (BAC_PICTURE_VIEW_COLONY): fixed, the
+ * lab frame; what the rods sweep over the period as large as the frame's
+ * free part holds, the wall at the top of a strip at the bottom as tall as
+ * the scale bar's box (which it holds), the sweep centred across. */
+static void fit_held_colony(panel *pn, bac_body *col, double *xr)
+{
+    int W = bac_render_width(pn->r), H = bac_render_height(pn->r);
+    double lo, hi, top, x0, x1, y0, y1;
+    held_sweep(pn, col, xr, &lo, &hi, &top);
+    double strip = fmax(VIEW_MARGIN * H, scalebar_rows(pn));
+    free_area(pn, strip, &x0, &x1, &y0, &y1);
+    double px = fmax((hi - lo) / (x1 - x0), top / (y1 - y0)); /* L_c a pixel */
+    pn->half_w = 0.5 * W * px;
+    pn->half_h = 0.5 * H * px;
+    pn->off_px_x = pn->off_px_z = 0.0;
+    pn->off_x = 0.5 * (lo + hi) + (0.5 * W - 0.5 * (x0 + x1)) * px;
+    pn->off_z = -strip * px + pn->half_h; /* the wall at `strip` pixels up */
+}
+
+void bac_picture_set_view(bac_picture *p, bac_picture_view view) { p->view = view; }
+
+/* A held body's view (the anchored colony) of the flow
+ * (BAC_PICTURE_VIEW_FLOW): fixed, the lab frame; what
  * the rods sweep over the period, with a fifth of its height of fluid
  * above and on each side, and the wall's strip below z = 0. */
 static void fit_held(bac_picture *pn, bac_body *col, double *xr)
@@ -203,7 +302,10 @@ bac_status bac_picture_fit(bac_picture *pn, double t_end, bac_err *err)
         return bac_fail(err, BAC_ENOMEM, "render: out of memory");
     }
     if (pn->held) {
-        fit_held(pn, &col, xr);
+        if (pn->view == BAC_PICTURE_VIEW_FLOW)
+            fit_held(pn, &col, xr);
+        else
+            fit_held_colony(pn, &col, xr);
         free(xr);
         bac_body_free(&col);
         return BAC_OK;
@@ -229,16 +331,7 @@ bac_status bac_picture_fit(bac_picture *pn, double t_end, bac_err *err)
     }
     free(xr);
     bac_body_free(&col);
-    ex /= L;
-    ez /= L;
-    double aspect = (double)bac_render_width(pn->r) / bac_render_height(pn->r);
-    /* x: the rods within (1 - 2 margin - 2 bar) of the width, centred;
-     * z: within (1 - 2 band) of the height, the band the text's (or the
-     * margin, if larger): the text above, the scale bar below */
-    double hw = fmax(ex / (1.0 - 2.0 * (VIEW_MARGIN + bar_frac(pn))),
-                     aspect * ez / (1.0 - 2.0 * band_frac(pn)));
-    pn->half_w = hw;
-    pn->half_h = hw / aspect;
+    place_free(pn, ex / L, ez / L);
     return BAC_OK;
 }
 
@@ -295,6 +388,10 @@ static bac_render_line trajectory_line(const double *traj)
  * the period's samples: blue (pushed towards -e'_x) through the base
  * colour to red, one scale for the whole period (+-S_max), so frames
  * compare. NULL where the period has no forces. */
+/* The force's colours: -S_max, 0 (the rods' own), +S_max; its key. */
+static const float force_key_rgb[9] = {0.15f, 0.35f, 0.95f, BAC_RENDER_ROD_R, BAC_RENDER_ROD_G,
+                                       BAC_RENDER_ROD_B, 0.95f, 0.2f, 0.15f};
+
 static const float *force_colours(const panel *pn, double t, float *rgb)
 {
     const bac_period *p = &pn->period;
@@ -302,8 +399,7 @@ static const float *force_colours(const panel *pn, double t, float *rgb)
         return NULL;
     const int N = pn->scene.nrods, I = N - 1, K = p->samples;
     double col[K];
-    static const float neg[3] = {0.15f, 0.35f, 0.95f}, pos[3] = {0.95f, 0.2f, 0.15f};
-    const float base[3] = {BAC_RENDER_ROD_R, BAC_RENDER_ROD_G, BAC_RENDER_ROD_B};
+    const float *neg = force_key_rgb, *pos = force_key_rgb + 6, *base = force_key_rgb + 3;
     for (int n = 0; n < N; n++) {
         int i = n < I ? n : I - 1;
         for (int k = 0; k < K; k++)
@@ -342,27 +438,58 @@ static float speed_range(const float *speed, int n)
  * of mass, and the rotation at the last rod. */
 static void panel_arrows(const panel *pn, const bac_instant *in, double arrows[8])
 {
-    double sc = 0.25 * pn->half_h / fmax(hypot(in->U[0], in->U[1]), 1e-12);
+    /* lengths from the view's shorter half extent (a tall frame's height
+     * would draw them out of the colony's box, into the text) */
+    const double hs = fmin(pn->half_w, pn->half_h);
+    double sc = 0.25 * hs / fmax(hypot(in->U[0], in->U[1]), 1e-12);
     double vlen = hypot(in->U[0], in->U[1]) * sc;
-    if (vlen > 0.5 * pn->half_h)
-        sc *= 0.5 * pn->half_h / vlen;
+    if (vlen > 0.5 * hs)
+        sc *= 0.5 * hs / vlen;
     int last = in->nrods - 1;
     double ex = -in->rod_az[last], ez = in->rod_ax[last]; /* across the rods (e'_z) */
     double tipx = in->rod_x[last] + 0.1 * ex, tipz = in->rod_z[last] + 0.1 * ez;
     /* rotation arrow: along the leading rod, its length the rate relative to
      * the period's peak (a full-length arrow at Omega_max) */
-    double om = in->Omega / fmax(pn->period.Omega_max, 1e-12) * 0.35 * pn->half_h;
+    double om = in->Omega / fmax(pn->period.Omega_max, 1e-12) * 0.35 * hs;
     double a[8] = {in->com_x, in->com_z, in->U[0] * sc, in->U[1] * sc, tipx, tipz,
                    om * in->rod_ax[last], om * in->rod_az[last]};
     memcpy(arrows, a, sizeof a);
 }
 
-/* A held body's wall: the line z = 0 and hatching below it, grey. */
+/* A held body's wall: a dark grey strip below z = 0 over whatever the
+ * flow drew there (the field's last row blends across it; streamlines
+ * end on it), the line z = 0 and hatching, grey. The strip is bands of at
+ * most WALL_BAND_PX pixels (a line's width is limited), WALL_BANDS at most
+ * (a strip 8192 px deep). */
 #define WALL_HATCH 24
+#define WALL_BAND_PX 400.0
+#define WALL_BANDS 21
+#define WALL_LINES (WALL_HATCH + 2 + WALL_BANDS)
+#define WALL_DOUBLES (4 * (WALL_HATCH + 2 + WALL_BANDS))
+static int wall_fill(const panel *pn, double x0, double x1, double z0, double *buf,
+                     bac_render_line *lines)
+{
+    double px = (x1 - x0) / bac_render_width(pn->r), depth = -z0 + 2.0 * px;
+    int nb = (int)ceil(depth / px / WALL_BAND_PX);
+    nb = nb < 1 ? 1 : nb > WALL_BANDS ? WALL_BANDS : nb;
+    double t = depth / nb;
+    for (int i = 0; i < nb; i++) {
+        double *q = buf + 4 * i;
+        q[0] = x0 - 2.0 * px;
+        q[1] = x1 + 2.0 * px;
+        q[2] = q[3] = -(i + 0.5) * t;
+        lines[i] = (bac_render_line){.n = 2, .x = q, .z = q + 2, .rgb = {0.3f, 0.3f, 0.3f},
+                                     .width_px = (float)(t / px + 1.0), .over_rods = 0};
+    }
+    return nb;
+}
+
 static int wall_lines(const panel *pn, double x0, double x1, double z0, double *buf,
                       bac_render_line *lines)
 {
     const float grey[3] = {0.72f, 0.72f, 0.72f};
+    int nb = wall_fill(pn, x0, x1, z0, buf + 4 + 4 * (WALL_HATCH + 1), lines);
+    lines += nb;
     buf[0] = x0;
     buf[1] = x1;
     buf[2] = buf[3] = 0.0;
@@ -380,13 +507,15 @@ static int wall_lines(const panel *pn, double x0, double x1, double z0, double *
                                          .rgb = {grey[0], grey[1], grey[2]},
                                          .width_px = 1.5f, .over_rods = 0};
     }
-    return WALL_HATCH + 2;
+    return nb + WALL_HATCH + 2;
 }
 
 /* The view of the panel around the instant's centre of mass. */
 static void panel_view(const panel *pn, const bac_instant *in, double v[4])
 {
-    double cx = in->com_x + pn->off_x, cz = in->com_z + pn->off_z;
+    double px = 2.0 * pn->half_w / bac_render_width(pn->r);
+    double cx = in->com_x + pn->off_x + pn->off_px_x * px;
+    double cz = in->com_z + pn->off_z + pn->off_px_z * px;
     v[0] = cx - pn->half_w;
     v[1] = cx + pn->half_w;
     v[2] = cz - pn->half_h;
@@ -413,6 +542,55 @@ static double scale_length(double width)
 {
     double x = 0.2 * width, p = pow(10.0, floor(log10(x)));
     return x >= 5 * p ? 5 * p : x >= 2 * p ? 2 * p : p;
+}
+
+/* Does the field go above vmax anywhere (the colour bar's top clips)? */
+static int faster_than(const bac_field *f, double vmax)
+{
+    for (size_t q = 0; q < (size_t)f->nx * f->nz; q++)
+        if (isfinite(f->speed[q]) && f->speed[q] > vmax)
+            return 1;
+    return 0;
+}
+
+/* A streamline's sharp turns (more than KINK_DEG between two steps: near
+ * an eddy's centre the direction of a slow flow turns within a step, and
+ * the line hooks) cut off: the shorter side of each is dropped (its
+ * points set non-finite, which the renderer skips). */
+#define KINK_DEG 50.0
+static void unkink(bac_polyline *pl)
+{
+    const double cmin = cos(KINK_DEG * M_PI / 180.0);
+    for (int i = 1; i + 1 < pl->n; i++) {
+        double ax = pl->x[i] - pl->x[i - 1], az = pl->z[i] - pl->z[i - 1];
+        double bx = pl->x[i + 1] - pl->x[i], bz = pl->z[i + 1] - pl->z[i];
+        double la = hypot(ax, az), lb = hypot(bx, bz);
+        if (!(la > 0 && lb > 0) || (ax * bx + az * bz) / (la * lb) >= cmin)
+            continue;
+        int from = i < pl->n / 2 ? 0 : i + 1, to = i < pl->n / 2 ? i : pl->n;
+        for (int k = from; k < to; k++)
+            pl->x[k] = pl->z[k] = NAN;
+    }
+}
+
+/* The mean flow's masked region (pn->mask: each rod's stadium from its
+ * leftmost to its rightmost place), flat grey over the field and the
+ * streamlines, under the rods: a thick segment each, its ends out by the
+ * radius (a rectangle, so it covers the stadium). buf: 4 doubles a
+ * stadium. */
+static int mask_lines(const panel *pn, const double v[4], double *buf, bac_render_line *lines)
+{
+    double px = (v[1] - v[0]) / bac_render_width(pn->r);
+    for (int i = 0; i < pn->nmask; i++) {
+        const double *m = pn->mask + 4 * i;
+        double *q = buf + 4 * i;
+        q[0] = m[0] - m[3];
+        q[1] = m[1] + m[3];
+        q[2] = q[3] = m[2];
+        lines[i] = (bac_render_line){.n = 2, .x = q, .z = q + 2, .rgb = {0.6f, 0.6f, 0.6f},
+                                     .width_px = (float)fmin(1000.0, 2.0 * m[3] / px + 1.0)};
+    }
+    return pn->nmask;
 }
 
 /* The upper band's strings (the label and the time, then the
@@ -442,21 +620,27 @@ static bac_status draw_scene(panel *pn, const bac_field *f, const bac_instant *i
     bac_status st = bac_streamlines_compute(f, dsep, 0.5, dsep / 4.0, 400, &sl, err);
     if (st)
         return st;
-    size_t ntraj = pn->held ? 4 + 4 * (WALL_HATCH + 1) : 2 * (size_t)(TRAJ_STEPS + 1);
+    size_t ntraj = pn->held ? WALL_DOUBLES + 4 * (size_t)pn->nmask
+                            : 2 * (size_t)(TRAJ_STEPS + 1);
     traj = malloc(ntraj * sizeof *traj);
-    lines = malloc((size_t)(sl.count + WALL_HATCH + 2) * sizeof *lines);
+    lines = malloc((size_t)(sl.count + WALL_LINES + pn->nmask) * sizeof *lines);
     if (!traj || !lines) {
         st = bac_fail(err, BAC_ENOMEM, "render: out of memory");
         goto done;
     }
-    /* white streamlines under the rods, then the trajectory from t = 0 */
-    for (int i = 0; i < sl.count; i++)
+    /* white streamlines under the rods, each with its arrowhead, then the
+     * trajectory from t = 0 */
+    float head = (float)fmax(7.0, 0.5 * pn->text_px);
+    for (int i = 0; i < sl.count; i++) {
+        unkink(&sl.lines[i]);
         lines[i] = (bac_render_line){.n = sl.lines[i].n, .x = sl.lines[i].x,
                                      .z = sl.lines[i].z, .rgb = {1.0f, 1.0f, 1.0f},
-                                     .width_px = 1.2f, .over_rods = 0};
+                                     .width_px = 1.2f, .over_rods = 0, .head_px = head};
+    }
     int nl = sl.count, narrows = 0;
     double arrows[8];
     if (pn->held) {
+        nl += mask_lines(pn, v, traj + WALL_DOUBLES, lines + nl);
         nl += wall_lines(pn, v[0], v[1], v[2], traj, lines + nl);
     } else {
         com_trajectory(&pn->period, t, traj);
@@ -479,6 +663,8 @@ static bac_status draw_scene(panel *pn, const bac_field *f, const bac_instant *i
     double sb = scale_length(v[1] - v[0]);
     snprintf(bar, sizeof bar, "%g L_c", sb);
     pn->last_vmax = vmax;
+    bac_render_key key = {.ncolors = 3, .rgb = force_key_rgb, .vmin = -pn->period.S_max,
+                          .vmax = pn->period.S_max, .label = BAC_PICTURE_FORCE_LABEL};
     bac_render_scene rs = {
         .x0 = v[0], .x1 = v[1], .z0 = v[2], .z1 = v[3],
         .field_nx = nx, .field_nz = nz, .field = f->speed, .vmin = 0.0f,
@@ -488,6 +674,7 @@ static bac_status draw_scene(panel *pn, const bac_field *f, const bac_instant *i
         .rod_rgb = rgb, .nlines = nl, .lines = lines,
         .narrows = narrows, .arrow_xz = arrows, .arrow_rgb = argb,
         .colorbar = 1, .colorbar_label = BAC_PICTURE_SPEED_LABEL,
+        .colorbar_extend = faster_than(f, vmax), .rod_key = rgb ? &key : NULL,
         .scalebar = sb, .scalebar_label = bar, .ntexts = ntx, .texts = tx,
     };
     if (pn->no_text) {
@@ -666,6 +853,69 @@ done:
     return st;
 }
 
+/* Instants a held body's sweep is sampled at for the mean flow's mask. */
+#define MASK_INSTANTS 256
+
+/* The region a held body's rods pass over during the period: rod n's
+ * stadium (its axis at z_n from its leftmost to its rightmost centre,
+ * half its length less the radius beyond each, the radius all round),
+ * MASK_INSTANTS instants; *mask (x0, x1, z, radius each, N of them,
+ * malloc'd) for drawing, and the field's nodes inside it masked (still,
+ * speed NaN: neither coloured nor followed by a streamline). */
+static bac_status mask_swept(panel *pn, bac_field *f, double **mask, bac_err *err)
+{
+    bac_body col;
+    bac_status st = bac_body_init(&col, &pn->scene, err);
+    if (st)
+        return st;
+    const int N = pn->scene.nrods;
+    const double L = bac_body_length(&col);
+    double *xr = malloc((size_t)N * sizeof *xr), *m = malloc(4 * (size_t)N * sizeof *m);
+    if (!xr || !m) {
+        free(xr);
+        free(m);
+        bac_body_free(&col);
+        return bac_fail(err, BAC_ENOMEM, "render: out of memory");
+    }
+    double r = 0.5 / L, a = 0.5 * pn->scene.aspect / L - r; /* radius, half axis */
+    for (int n = 0; n < N; n++) {
+        m[4 * n] = INFINITY;
+        m[4 * n + 1] = -INFINITY;
+        m[4 * n + 2] = (col.rod_z0 + n) / L;
+        m[4 * n + 3] = r;
+    }
+    for (int k = 0; k < MASK_INSTANTS; k++) {
+        bac_body_rods(&col, (double)k / MASK_INSTANTS, xr, NULL);
+        for (int n = 0; n < N; n++) {
+            m[4 * n] = fmin(m[4 * n], xr[n] / L - a);
+            m[4 * n + 1] = fmax(m[4 * n + 1], xr[n] / L + a);
+        }
+    }
+    for (int j = 0; j < f->nz; j++)
+        for (int i = 0; i < f->nx; i++) {
+            double x = f->x0 + i * f->dx, z = f->z0 + j * f->dz;
+            for (int n = 0; n < N; n++) {
+                const double *q = m + 4 * n;
+                double cx = fmin(fmax(x, q[0]), q[1]);
+                if (hypot(x - cx, z - q[2]) <= q[3]) {
+                    size_t p = (size_t)j * f->nx + i;
+                    f->ux[p] = f->uz[p] = 0.0f;
+                    f->speed[p] = NAN;
+                    break;
+                }
+            }
+        }
+    /* drawn a node spacing wider: the field's bilinear blend with a masked
+     * node goes that far */
+    for (int n = 0; n < N; n++)
+        m[4 * n + 3] = r + fmax(f->dx, f->dz);
+    free(xr);
+    bac_body_free(&col);
+    *mask = m;
+    pn->nmask = N;
+    return BAC_OK;
+}
+
 bac_status bac_picture_mean_flow(bac_picture *pn, bac_err *err)
 {
     const bac_period *p = &pn->period;
@@ -710,12 +960,23 @@ bac_status bac_picture_mean_flow(bac_picture *pn, bac_err *err)
         f.uz[q] = (float)acc[nn + q];
         f.speed[q] = (float)hypot(acc[q], acc[nn + q]);
     }
-    if (pn->held)
+    double *mask = NULL;
+    if (pn->held) {
         mask_wall(&f);
+        if ((st = mask_swept(pn, &f, &mask, err)))
+            goto done;
+    }
     /* its own scale (the mean flow is far weaker than the instants'),
      * unless one was given */
     double vmax = pn->color_set ? pn->color_max : speed_range(f.speed, nx * nz);
-    st = draw_scene(pn, &f, &in, 0.0, v, vmax, "mean over the period", err);
+    pn->mask = mask;
+    st = draw_scene(pn, &f, &in, 0.0, v, vmax,
+                    mask ? "mean over the period; grey: where the rods pass (masked)"
+                         : "mean over the period",
+                    err);
+    pn->mask = NULL;
+    pn->nmask = 0;
+    free(mask);
 done:
     free(acc);
     bac_field_free(&f);

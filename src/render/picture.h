@@ -9,17 +9,22 @@
  * (one node per 6 pixels), evenly spaced streamlines (separation 1/28 of
  * the view's width), the centre-of-mass trajectory since t = 0, and draws
  * them with the rods and two arrows (velocity, green; rotation, orange),
- * on one speed scale for every frame (bac_picture_color_range), with the
- * text: in the upper band, left, the panel's label and the time, then the
- * scene's parameters (split into lines that fit); the colour bar's values
- * and label at the right; a scale bar in the lower left corner.
+ * each streamline with an arrowhead at its middle (the flow's direction),
+ * on one speed scale for every frame (bac_picture_color_range; a triangle
+ * on the colour bar's top when the frame has faster flow, drawn at the top
+ * colour), with the text: in the upper band, left, the panel's label and
+ * the time, then the scene's parameters (split into lines that fit); the
+ * colour bar's values and label at the right; a scale bar in the lower
+ * left corner.
  * The view follows the centre of mass and holds every rod whole, clear of
- * the frame's edges, the colour bar's column and the text's band, at every instant of
- * its span (one period unless bac_picture_fit says more). The colony
- * anchored above a wall (scene wall on) is drawn in side view, the lab
- * frame fixed: the wall at the bottom (a grey line, hatched below), the
- * flow above it from the wall kernel, no path and no arrows (it does not
- * move).
+ * the frame's edges, the colour bar's column, the text's band and the
+ * scale bar's corner, at every instant of its span (one period unless
+ * bac_picture_fit says more). The colony anchored above a wall (scene
+ * wall on) is drawn in side view, the lab frame fixed: the wall at the
+ * bottom (a grey line, a dark grey strip hatched below it over which
+ * nothing of the flow is drawn), the flow above it from the wall kernel,
+ * no path and no arrows (it does not move); the view frames the colony
+ * (bac_picture_set_view).
  * Times of the last draw's stages are reported for benchmarks.
  *
  * One thread per picture (its renderer is one OpenGL context). Nothing
@@ -47,8 +52,9 @@ void bac_picture_free(bac_picture *p); /* NULL is a no-op */
 /* Colour the rods by the sliding force between neighbouring cells (on: 1)
  * instead of one colour: rod n by interface n's S_x (the top rod by its
  * lower neighbour's reaction), blue -S_max .. base colour 0 .. red +S_max
- * of the period, one scale for every frame, said in a line of the text.
- * Call it before bac_picture_fit (the text's band may grow). */
+ * of the period, one scale for every frame, its key a second colour bar
+ * under the speed's (BAC_PICTURE_FORCE_LABEL). The view does not change:
+ * the colour bar's column has room for the key either way. */
 void bac_picture_set_color_by_force(bac_picture *p, int on);
 
 /* The view for the instants [0, t_end] (in T; default 1): the box the
@@ -86,8 +92,21 @@ double bac_picture_last_color_max(const bac_picture *p);
  * NULL or "" none). */
 void bac_picture_set_label(bac_picture *p, const char *label);
 
-/* The colour bar's label of the speed. */
+/* The colour bar's label of the speed, and of the key to the rods'
+ * colours under it with --color-by force (the sliding force S_x). */
 #define BAC_PICTURE_SPEED_LABEL "|u|\n(L_c/T)"
+#define BAC_PICTURE_FORCE_LABEL "force\nS_x (mu\nL_c^2/T)"
+
+/* What the view of the colony anchored above the wall frames (a free
+ * colony's is always the box its rods sweep): COLONY (the default) the
+ * box its rods sweep over the period, as large as the frame's free part
+ * holds (the text's band above, the colour bar's column at the right, the
+ * wall's strip below); FLOW that with a fifth of its size of fluid on each
+ * side and above (the eddies of the mean flow whole). */
+typedef enum { BAC_PICTURE_VIEW_COLONY, BAC_PICTURE_VIEW_FLOW } bac_picture_view;
+/* Set it before bac_picture_fit (which a new picture has done for the
+ * default). */
+void bac_picture_set_view(bac_picture *p, bac_picture_view view);
 
 /* The picture's renderer (its pixels, text boxes, colour bar column). */
 bac_renderer *bac_picture_renderer(bac_picture *p);
@@ -99,7 +118,10 @@ bac_status bac_picture_draw(bac_picture *p, double t, bac_picture_times *times, 
  * the anchored colony; any colony in its own frame would need its motion
  * taken out, so this is for a body that does not move): the mean of the
  * velocity over the period's samples at every node (one solve each), its
- * speed and streamlines, the rods at t = 0. */
+ * speed and streamlines, the rods at t = 0. Where the rods pass during the
+ * period the Eulerian mean mixes rod and fluid: for a held body that
+ * region (each rod's stadium from its leftmost to its rightmost place,
+ * 256 instants) is masked, drawn flat grey and said in the first line. */
 bac_status bac_picture_mean_flow(bac_picture *p, bac_err *err);
 
 /* The instant t as VTK XML for ParaView (src/io/vtk.h), what a frame
