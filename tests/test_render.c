@@ -181,6 +181,13 @@ static void test_small_frame(void **state)
     m.s.rod_rgb = red;
     assert_int_equal(bac_render_draw(r, &m.s, &err), BAC_OK);
     assert_rgb_near(px_at(r, 60, 60), 0.9, 0.2, 0.1, 8, "a coloured rod's centre");
+    /* a coloured rod thinner than 5 px (radius 0.8 px) is drawn 5 px
+     * across: its colour shows at its centre (measured 16/255 darker than
+     * asked, the lighting of a 2.5 px radius) and 1.5 px off it */
+    m.s.rod_radius = 0.02;
+    assert_int_equal(bac_render_draw(r, &m.s, &err), BAC_OK);
+    assert_rgb_near(px_at(r, 60, 60), 0.9, 0.2, 0.1, 22, "a thin coloured rod's centre");
+    assert_true(px_at(r, 60, 58)[0] > 150 && px_at(r, 60, 61)[0] > 150);
     bac_render_free(r);
 }
 
@@ -613,6 +620,329 @@ static void test_color_scale_fixed(void **state)
     bac_picture_free(pic);
 }
 
+/* A streamline's arrowhead (bac_render_line.head_px): a line along x at
+ * row 60 of the 160 x 120 frame, its middle at column 80; the head (12 px
+ * long, 9.6 px wide) is wide at its base, behind the middle, and narrow at
+ * its tip, ahead of it, the way the line's points run: 3 px off the line
+ * it is white 4 px behind the middle and not 4 px ahead; drawn the other
+ * way round, the other way. Without head_px, neither. */
+static void test_arrowheads(void **state)
+{
+    (void)state;
+    bac_err err = {{0}};
+    bac_renderer *r = bac_render_new(160, 120, SHADERS, CMAP, &err);
+    assert_non_null(r);
+    double x[2] = {-1.5, 1.5}, z[2] = {-0.0125, -0.0125}, xb[2] = {1.5, -1.5};
+    bac_render_line l = {.n = 2, .x = x, .z = z, .rgb = {1, 1, 1}, .width_px = 1.2f,
+                         .head_px = 12};
+    bac_render_scene s = {.x0 = -2, .x1 = 2, .z0 = -1.5, .z1 = 1.5, .nlines = 1, .lines = &l};
+    assert_int_equal(bac_render_draw(r, &s, &err), BAC_OK);
+    const unsigned char *behind = px_at(r, 76, 57), *ahead = px_at(r, 84, 57);
+    print_message("arrowhead: 3 px off the line, %d behind its middle, %d ahead\n", behind[1],
+                  ahead[1]);
+    assert_true(behind[1] > 200 && ahead[1] < 60);
+    l.x = xb; /* right to left */
+    assert_int_equal(bac_render_draw(r, &s, &err), BAC_OK);
+    assert_true(px_at(r, 84, 57)[1] > 200 && px_at(r, 76, 57)[1] < 60);
+    l.head_px = 0;
+    assert_int_equal(bac_render_draw(r, &s, &err), BAC_OK);
+    assert_true(px_at(r, 84, 57)[1] < 60 && px_at(r, 76, 57)[1] < 60);
+    bac_render_free(r);
+}
+
+/* Do two of the frame's boxes of text intersect? How many pairs. */
+static int overlapping_boxes(const bac_renderer *r)
+{
+    const int *b;
+    int n = bac_render_text_boxes(r, &b), pairs = 0;
+    for (int i = 0; i < n; i++)
+        for (int j = i + 1; j < n; j++) {
+            const int *p = b + 4 * i, *q = b + 4 * j;
+            if (p[0] < q[2] && q[0] < p[2] && p[1] < q[3] && q[1] < p[3]) {
+                print_message("  text boxes %d (%d,%d)-(%d,%d) and %d (%d,%d)-(%d,%d) meet\n", i,
+                              p[0], p[1], p[2], p[3], j, q[0], q[1], q[2], q[3]);
+                pairs++;
+            }
+        }
+    return pairs;
+}
+
+/* The colour bar's marks: with colorbar_extend a triangle of the top
+ * colour sits on the bar's top (without it, the field there); a key under
+ * the bar (bac_render_key) shows its colours, blue at its bottom and red at
+ * its top; every box of text (both bars' values and labels, the scale
+ * bar's) is apart from every other, at 640 x 360 and at a movie panel's
+ * 400 x 450. */
+static void test_colorbar_marks(void **state)
+{
+    (void)state;
+    static const int sizes[2][2] = {{640, 360}, {400, 450}};
+    for (int k = 0; k < 2; k++) {
+        int W = sizes[k][0], H = sizes[k][1];
+        bac_err err = {{0}};
+        bac_renderer *r = bac_render_new(W, H, SHADERS, CMAP, &err);
+        assert_non_null(r);
+        small_scene m;
+        make_small(&m);
+        m.s.colorbar = 1;
+        m.s.colorbar_label = BAC_PICTURE_SPEED_LABEL;
+        m.s.scalebar = 0.5;
+        m.s.scalebar_label = "0.5 L_c";
+        double bw = fmax(8, W / 40.0), margin = fmax(6, W / 60.0);
+        int cx = (int)(W - margin - 0.5 * bw), above = (int)(0.15 * H) - 3;
+        assert_int_equal(bac_render_draw(r, &m.s, &err), BAC_OK);
+        unsigned char plain[3];
+        memcpy(plain, px_at(r, cx, above), 3);
+        assert_int_equal(overlapping_boxes(r), 0);
+        m.s.colorbar_extend = 1;
+        assert_int_equal(bac_render_draw(r, &m.s, &err), BAC_OK);
+        assert_rgb_near(px_at(r, cx, above), 0.993248, 0.906157, 0.143936, 12,
+                        "the extend triangle");
+        assert_true(abs(plain[0] - px_at(r, cx, above)[0]) > 60);
+        assert_int_equal(overlapping_boxes(r), 0);
+        static const float rgb[9] = {0.1f, 0.2f, 1.0f, 0.8f, 0.8f, 0.8f, 1.0f, 0.1f, 0.1f};
+        bac_render_key key = {.ncolors = 3, .rgb = rgb, .vmin = -35.3, .vmax = 35.3,
+                              .label = BAC_PICTURE_FORCE_LABEL};
+        m.s.rod_key = &key;
+        assert_int_equal(bac_render_draw(r, &m.s, &err), BAC_OK);
+        const int *b;
+        int n = bac_render_text_boxes(r, &b);
+        /* 5 + 2 the bar's, 5 + 3 the key's, the scale bar's */
+        assert_int_equal(n, 16);
+        assert_int_equal(overlapping_boxes(r), 0);
+        /* the key's bottom (blue) and top (red): 4 px inside its ends, found
+         * as the last box's rows: the key's lowest value is box 11 */
+        int bottom = (int)(0.85 * H) - 4;
+        const unsigned char *lo = px_at(r, cx, bottom);
+        print_message("key at %dx%d: bottom pixel %d %d %d\n", W, H, lo[0], lo[1], lo[2]);
+        assert_true(lo[2] > 200 && lo[0] < 80);
+        int top_row = b[4 * 11 + 1] + (b[4 * 11 + 3] - b[4 * 11 + 1]) / 2 + 4;
+        const unsigned char *hi = px_at(r, cx, top_row);
+        assert_true(hi[0] > 200 && hi[2] < 80);
+        /* every box inside the frame */
+        for (int i = 0; i < n; i++)
+            assert_true(b[4 * i] >= 0 && b[4 * i + 1] >= 0 && b[4 * i + 2] <= W &&
+                        b[4 * i + 3] <= H);
+        bac_render_free(r);
+    }
+}
+
+/* The anchored colony of docs/model.md's pictures (waveform 1:1:0,2:0.3:0,
+ * alpha 0.6), at preview quality. */
+static bac_scene anchored_scene(void)
+{
+    bac_scene sc;
+    bac_scene_defaults(&sc);
+    sc.quality = BAC_QUALITY_PREVIEW;
+    sc.wall = 1;
+    sc.amplitude = 0.6;
+    bac_err err;
+    assert_int_equal(bac_scene_set(&sc, bac_param_find("waveform"), "1:1:0,2:0.3:0", &err),
+                     BAC_OK);
+    return sc;
+}
+
+/* The wall line's lowest row: the last row most of whose pixels are its
+ * grey (0.72); -1 if none. */
+static int wall_row(const unsigned char *px, int W, int H)
+{
+    int last = -1;
+    for (int row = 0; row < H; row++) {
+        int n = 0;
+        for (int col = 0; col < W; col++) {
+            const unsigned char *p = px + ((size_t)row * W + col) * 4;
+            n += abs(p[0] - 184) <= 12 && abs(p[1] - 184) <= 12 && abs(p[2] - 184) <= 12;
+        }
+        if (n > 0.8 * W)
+            last = row;
+    }
+    return last;
+}
+
+/* Pixels below the wall line (a row under its lowest, for its soft edge)
+ * that are not the wall's (neutral grey, R = G = B to 3, at most 200: its
+ * strip, hatching, line; white streamlines and the field's colours are
+ * not), outside the scale bar's corner (its white bar and label, as wide
+ * as a fifth of the frame) and the text's boxes. */
+static long below_wall(const bac_renderer *r, const unsigned char *px, int W, int H)
+{
+    int wr = wall_row(px, W, H), sbw, sbh;
+    if (wr < 0)
+        return -1;
+    bac_render_scalebar_box((bac_renderer *)r, "2 L_c", &sbw, &sbh);
+    double corner = fmax(6, W / 60.0) + 0.2 * W + 4;
+    long bad = 0;
+    for (int row = wr + 2; row < H; row++)
+        for (int col = 0; col < W; col++) {
+            const unsigned char *p = px + ((size_t)row * W + col) * 4;
+            if ((col < corner && row >= H - sbh) || under_text(r, col, row))
+                continue;
+            bad += !(abs(p[0] - p[1]) <= 3 && abs(p[1] - p[2]) <= 3 && p[0] <= 200);
+        }
+    return bad;
+}
+
+/* Frames of an anchored picture at `frames` instants of the period: the
+ * columns its rod pixels span (*lo..*hi), rod pixels on the border, in the
+ * colour bar's column or under text, pairs of text boxes that meet (*bad),
+ * pixels below the wall not the wall's (*below); the rod pixels of all
+ * the frames into swept (W * H, may be NULL): 2 those of t = 0, 1 the
+ * others'. */
+static void wall_frames(bac_picture *pic, int W, int H, int frames, int *lo, int *hi,
+                        long *bad, long *below, unsigned char *swept)
+{
+    bac_err err;
+    bac_renderer *r = bac_picture_renderer(pic);
+    int bar = W - bac_render_colorbar_column(r, BAC_PICTURE_SPEED_LABEL);
+    *lo = W;
+    *hi = -1;
+    *bad = *below = 0;
+    for (int k = 0; k < frames; k++) {
+        assert_int_equal(bac_picture_draw(pic, (double)k / frames, NULL, &err), BAC_OK);
+        const unsigned char *px = bac_picture_pixels(pic);
+        for (int row = 0; row < H; row++)
+            for (int col = 0; col < W; col++) {
+                if (!rod_pixel(px + ((size_t)row * W + col) * 4))
+                    continue;
+                *lo = col < *lo ? col : *lo;
+                *hi = col > *hi ? col : *hi;
+                *bad += row == 0 || row == H - 1 || col == 0 || col >= bar ||
+                        under_text(r, col, row);
+                if (swept && swept[(size_t)row * W + col] != 2)
+                    swept[(size_t)row * W + col] = k == 0 ? 2 : 1;
+            }
+        *bad += overlapping_boxes(r);
+        long b = below_wall(r, px, W, H);
+        assert_true(b >= 0); /* the wall line is found */
+        *below += b;
+    }
+}
+
+/* The anchored colony's pictures (issue 20 section 3), 1280 x 720:
+ * - by default (--view colony) the rods' pixels over the period span at
+ *   least half the frame's width, none on the border, in the colour bar's
+ *   column or under text; --view flow shows more fluid (a narrower span);
+ * - nothing of the flow below the wall: every pixel below the wall line is
+ *   the wall's grey, in the frames and in the mean flow;
+ * - the mean flow's mask: every pixel a rod took in 24 frames of the
+ *   period is, in the mean flow's picture, the mask's grey or a rod (at
+ *   t = 0), and the mask is not much more than that (under 2x the pixels:
+ *   it is drawn a node spacing wider than the rods' stadiums). */
+static void test_wall_pictures(void **state)
+{
+    (void)state;
+    enum { W = 1280, H = 720 };
+    bac_scene sc = anchored_scene();
+    bac_err err;
+    bac_picture *pic = bac_picture_new(&sc, W, H, SHADERS, CMAP, &err);
+    if (!pic) {
+        print_error("%s\n", err.msg);
+        fail();
+    }
+    bac_picture_set_color_max(pic, 30.0); /* skip the period's pass */
+    unsigned char *swept = calloc((size_t)W * H, 1);
+    assert_non_null(swept);
+    int lo, hi;
+    long bad, below;
+    wall_frames(pic, W, H, 24, &lo, &hi, &bad, &below, swept);
+    print_message("anchored, --view colony: rods span columns %d..%d of %d (%.0f%%), %ld on the "
+                  "border, bar or under text or boxes meeting, %ld pixels below the wall not "
+                  "the wall's\n", lo, hi, W, 100.0 * (hi - lo + 1) / W, bad, below);
+    assert_true(hi - lo + 1 >= W / 2);
+    assert_int_equal(bad, 0);
+    assert_int_equal(below, 0);
+    bac_picture_set_view(pic, BAC_PICTURE_VIEW_FLOW);
+    assert_int_equal(bac_picture_fit(pic, 1.0, &err), BAC_OK);
+    int flo, fhi;
+    wall_frames(pic, W, H, 6, &flo, &fhi, &bad, &below, NULL);
+    print_message("anchored, --view flow: rods span columns %d..%d (%.0f%%), %ld bad, %ld below "
+                  "the wall\n", flo, fhi, 100.0 * (fhi - flo + 1) / W, bad, below);
+    assert_true(fhi - flo < hi - lo);
+    assert_int_equal(bad, 0);
+    assert_int_equal(below, 0);
+    /* the mean flow, in the default view */
+    bac_picture_set_view(pic, BAC_PICTURE_VIEW_COLONY);
+    assert_int_equal(bac_picture_fit(pic, 1.0, &err), BAC_OK);
+    bac_picture_set_color_max(pic, 0.0);
+    assert_int_equal(bac_picture_mean_flow(pic, &err), BAC_OK);
+    const unsigned char *px = bac_picture_pixels(pic);
+    bac_renderer *r = bac_picture_renderer(pic);
+    long uncovered = 0, nswept = 0, nmask = 0;
+    for (size_t q = 0; q < (size_t)W * H; q++) {
+        const unsigned char *p = px + 4 * q;
+        int grey = abs(p[0] - 153) <= 6 && abs(p[1] - 153) <= 6 && abs(p[2] - 153) <= 6;
+        nmask += grey;
+        if (!swept[q])
+            continue;
+        nswept++;
+        /* the rods of t = 0 are drawn over the mask: their soft, shaded
+         * edges and caps (2 px) are neither */
+        int col = (int)(q % W), row = (int)(q / W), near0 = 0;
+        for (int dy = -2; dy <= 2 && !near0; dy++)
+            for (int dx = -2; dx <= 2 && !near0; dx++) {
+                int c = col + dx, w = row + dy;
+                near0 = c >= 0 && c < W && w >= 0 && w < H && swept[(size_t)w * W + c] == 2;
+            }
+        if (near0)
+            continue;
+        if (!grey && !rod_pixel(p) && uncovered < 12)
+            print_message("  not masked (%d, %d): %d %d %d\n", col, row, p[0], p[1], p[2]);
+        uncovered += !grey && !rod_pixel(p);
+    }
+    below = below_wall(r, px, W, H);
+    print_message("mean flow: %ld pixels swept by the rods, %ld of them not masked; %ld mask "
+                  "pixels; %ld below the wall not the wall's; boxes meeting %d\n", nswept,
+                  uncovered, nmask, below, overlapping_boxes(r));
+    assert_true(nswept > 1000);
+    assert_int_equal(uncovered, 0);
+    assert_true(nmask < 2 * nswept);
+    assert_int_equal(below, 0);
+    assert_int_equal(overlapping_boxes(r), 0);
+    free(swept);
+    bac_picture_free(pic);
+}
+
+/* A longer caption never changes the view (issue 20 section 4): the
+ * default colony with --color-by force (its key a second colour bar) and
+ * a panel's label has the same half width (so zoom and scale bar) as
+ * without, at 1280 x 720, 960 x 540 and a 1600 x 450 movie's 400 x 450
+ * panel; the frames' text boxes are apart from each other, the key's
+ * included. */
+static void test_caption_keeps_view(void **state)
+{
+    (void)state;
+    static const int sizes[3][2] = {{1280, 720}, {960, 540}, {400, 450}};
+    for (int k = 0; k < 3; k++) {
+        int W = sizes[k][0], H = sizes[k][1];
+        bac_scene sc;
+        bac_scene_defaults(&sc);
+        sc.quality = BAC_QUALITY_PREVIEW;
+        sc.nlambda = 1.0;
+        bac_err err;
+        bac_picture *a = bac_picture_new(&sc, W, H, SHADERS, CMAP, &err);
+        bac_picture *b = bac_picture_new(&sc, W, H, SHADERS, CMAP, &err);
+        assert_non_null(a);
+        assert_non_null(b);
+        bac_picture_set_color_by_force(b, 1);
+        bac_picture_set_label(b, "(d) N_lambda = 1");
+        assert_int_equal(bac_picture_fit(a, 1.0, &err), BAC_OK);
+        assert_int_equal(bac_picture_fit(b, 1.0, &err), BAC_OK);
+        double ha = bac_picture_half_width(a), hb = bac_picture_half_width(b);
+        bac_picture_set_color_max(b, 6.0);
+        assert_int_equal(bac_picture_draw(b, 0.3, NULL, &err), BAC_OK);
+        bac_renderer *r = bac_picture_renderer(b);
+        const int *box;
+        int n = bac_render_text_boxes(r, &box), meet = overlapping_boxes(r);
+        print_message("%dx%d: half width %.6f L_c plain, %.6f with the force key and a label; "
+                      "%d text boxes, %d pairs meeting\n", W, H, ha, hb, n, meet);
+        assert_true(ha == hb);
+        assert_true(n >= 17); /* time, parameters, 5 + 2 and 5 + 3 the bars' */
+        assert_int_equal(meet, 0);
+        bac_picture_free(a);
+        bac_picture_free(b);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -623,6 +953,10 @@ int main(void)
         cmocka_unit_test(test_camera_keeps_rods_in_view),
         cmocka_unit_test(test_text),
         cmocka_unit_test(test_color_scale_fixed),
+        cmocka_unit_test(test_arrowheads),
+        cmocka_unit_test(test_colorbar_marks),
+        cmocka_unit_test(test_wall_pictures),
+        cmocka_unit_test(test_caption_keeps_view),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -96,6 +96,7 @@ static void panel_layout(panel *pn)
     int W = bac_render_width(pn->r), m = text_margin(pn), avail = W - pn->bar_px - 2 * m;
     int w, h;
     bac_render_text_size(pn->r, pn->text_px, "Ag", &w, &pn->line_px);
+    pn->line_px += 2; /* the boxes' halos apart */
     /* greedy: as many ", "-separated items on a line as fit */
     pn->nparams = 0;
     const char *p = all;

@@ -969,7 +969,7 @@ static bac_status draw_colorbar(bac_renderer *r, const bac_render_scene *s, cons
         ok = push_run(r, 2, tx, ty, 1.0, 0.6, ink);
     }
     if (ok && s->colorbar_extend)
-        ok = push_extend(r, &g, fmin(0.8 * bw, bar_cap(r)), ink);
+        ok = push_extend(r, &g, fmin(0.6 * bw, bar_cap(r)), ink);
     if (!ok)
         return bac_fail(err, BAC_ENOMEM, "render: out of memory for the colour bar");
     draw_lines(r, vw->pixel);
@@ -1062,7 +1062,7 @@ static int line_height(bac_renderer *r)
  * value's upper half, pixels: the bar's label goes above it. */
 static double bar_cap(bac_renderer *r)
 {
-    return fmax(0.8 * bar_of(r).bw, 0.5 * line_height(r));
+    return fmax(0.6 * bar_of(r).bw, 0.5 * line_height(r));
 }
 
 /* The colour bar's place for the scene: the whole height, or with a key
@@ -1075,7 +1075,7 @@ static void bars_keyed(bac_renderer *r, const char *key_label, bar_geometry *bar
     *bar = *key = bar_of(r);
     int px = bac_render_text_px(r), lh = line_height(r), w;
     int nl = text_lines(r, px, key_label, &w);
-    double gap = 0.3 * px, need = 0.5 * lh + gap + nl * lh + gap + 0.5 * lh + gap;
+    double gap = 0.3 * px, need = 0.5 * lh + gap + nl * (lh + 2) + gap + 0.5 * lh + gap;
     double each = 0.5 * (bar->y1 - bar->y0 - need);
     bar->y0 = bar->y1 - each;
     key->y1 = key->y0 + each;
@@ -1207,7 +1207,7 @@ static int colorbar_text(bac_renderer *r, const bac_render_scene *s, int px)
     for (int i = 0; i < n; i++) {
         size_t l = strcspn(p, "\n");
         snprintf(line, sizeof line, "%.*s", (int)(l < 255 ? l : 255), p);
-        if (!put_text(r, line, g.x1, bottom - (n - 1 - i) * lh, 2, 1, px, s->light))
+        if (!put_text(r, line, g.x1, bottom - (n - 1 - i) * (lh + 2), 2, 1, px, s->light))
             return 0;
         p += l;
         if (*p)
@@ -1241,7 +1241,7 @@ static int key_text(bac_renderer *r, const bac_render_scene *s, int px)
         char line[256];
         size_t l = strcspn(p, "\n");
         snprintf(line, sizeof line, "%.*s", (int)(l < 255 ? l : 255), p);
-        if (!put_text(r, line, g.x1, bottom - (n - 1 - i) * lh, 2, 1, px, s->light))
+        if (!put_text(r, line, g.x1, bottom - (n - 1 - i) * (lh + 2), 2, 1, px, s->light))
             return 0;
         p += l;
         if (*p)
