@@ -3,9 +3,10 @@
  * colony swimming (MODEL.md sections 7 and 8.5).
  *
  *   bacillaria render [scene flags] [--frames K] [--periods P] [--size WxH]
- *                     [--color-max V] [--time t] [--out DIR]
+ *                     [--view colony|flow] [--color-max V] [--time t] [--out DIR]
  *   bacillaria movie  [scene flags] [--frames K] [--periods P] [--size WxH]
- *                     [--color-max V] [--fps F] [--grid PARAM=a,b,...] --out FILE.mp4
+ *                     [--view colony|flow] [--color-max V] [--fps F]
+ *                     [--grid PARAM=a,b,...] --out FILE.mp4
  *
  * One period is computed first (bac_period_compute); each frame at time t
  * then costs one solve (bac_instant_at): blobs and forces in the lab frame,
@@ -16,7 +17,9 @@
  * the colony, length proportional to |Omega|). The view follows the centre
  * of mass with a fixed extent that holds every rod, whole, in every frame
  * (over all --periods: a turning colony sweeps a disc), clear of the colour
- * bar, so the fluid moves past; --grid panels share the largest one's
+ * bar, so the fluid moves past (the anchored colony, --wall: a fixed side
+ * view of what its rods sweep, --view colony, or of the flow round it,
+ * --view flow); --grid panels share the largest one's
  * zoom and one speed scale (the largest panel's period scale, or
  * --color-max), each labelled "(a) N_lambda = 0", ... with its value of
  * the gridded scene parameter (any numeric one of the scene table, set
@@ -188,7 +191,7 @@ static void grid_label(const grid_list *g, int i, char *buf, size_t cap)
          .def = "colony",                                                                      \
          .help = "with --wall: colony frames what the rods sweep over the period,\n"           \
                  "as large as the frame holds; flow adds a fifth of that of fluid\n"          \
-                 "round it (the mean flow's eddies whole)"},                                   \
+                 "on each side and above"},                                                    \
         {.name = "color-max", .metavar = "V", .type = BAC_OPT_DOUBLE, .offset = S(color_max),  \
          .min = 0, .min_open = 1, .max = 1e12, .why = "(L_c/T)",                               \
          .help = "the speed colour scale's top, L_c/T, for every frame (default: the\n"       \
@@ -208,7 +211,8 @@ static const bac_opt render_table[] = {
              "by the phase t/T, to DIR/chronophotograph.png"},
     {.name = "mean-flow", .type = BAC_OPT_FLAG, .offset = S(mean_flow),
      .help = "with --wall: the flow averaged over the period (the\n"
-             "steady streaming), one solve a sample, to\nDIR/mean_flow.png"},
+             "steady streaming), one solve a sample, to\nDIR/mean_flow.png; "
+             "where the rods pass is masked (grey)"},
     {.name = "out", .metavar = "DIR", .type = BAC_OPT_STR, .offset = S(out), .def = "frames",
      .help = "where frame_00000.png, ... go"},
     {.name = "help", .type = BAC_OPT_HELP},
@@ -230,10 +234,10 @@ static const bac_opt movie_table[] = {
 
 #define PICTURE_TEXT                                                                           \
     "Frames of the colony in the lab frame: the fluid speed in the mid-plane as\n"             \
-    "colour (viridis, with a colour bar), evenly spaced streamlines (white), the\n"            \
-    "centre-of-mass trajectory (red), arrows for the colony velocity (green)\n"                \
-    "and rotation (orange). With --wall, the anchored colony in side view: the\n"             \
-    "wall at the bottom, the flow above it.\n"
+    "colour (viridis, with a colour bar), evenly spaced streamlines (white, an\n"              \
+    "arrowhead each), the centre-of-mass trajectory (red), arrows for the colony\n"           \
+    "velocity (green) and rotation (orange). With --wall, the anchored colony in\n"           \
+    "side view: the wall at the bottom, the flow above it.\n"
 
 static const bac_cli_cmd render_cmd = {
     .name = "render",
@@ -247,8 +251,8 @@ static const bac_cli_cmd render_cmd = {
 static const bac_cli_cmd movie_cmd = {
     .name = "movie",
     .usage = "usage: bacillaria movie [scene flags as for run] [--frames K] [--periods P]\n"
-             "       [--size WxH] [--color-max V] [--fps F] [--grid PARAM=a,b,...]\n"
-             "       --out FILE.mp4\n\n" PICTURE_TEXT
+             "       [--size WxH] [--view colony|flow] [--color-max V] [--fps F]\n"
+             "       [--grid PARAM=a,b,...] --out FILE.mp4\n\n" PICTURE_TEXT
              "A movie is H.264, yuv420p, --fps frames a second (ffmpeg).\n",
     .scene = BAC_CLI_SCENE_UNLISTED,
     .opts = movie_table};

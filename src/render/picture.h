@@ -60,14 +60,16 @@ void bac_picture_set_color_by_force(bac_picture *p, int on);
 /* The view for the instants [0, t_end] (in T; default 1): the box the
  * rods sweep around the centre of mass in the lab frame, their ends and
  * radius included, sampled 64 times a period (at most 4096 instants,
- * evenly), with a 4% margin each side, the colour bar's column (its
- * ticks, values and label: bac_render_colorbar_column, some 10% of the
- * width) kept clear on both sides, and the text's band (the label, time
- * and parameters: 1 + lines of text; or the 4% margin if larger) at the
- * top and, the view being centred, at the bottom, where the scale bar
- * goes. A colony that turns sweeps a disc
- * over the periods. The frame's aspect ratio is kept: the tighter of the
- * two directions sets the scale. */
+ * evenly), as large as the frame's free part holds and centred in it:
+ * inside a 4% margin, left of the colour bar's column (its ticks, values
+ * and label, with room for the force's key whether drawn or not:
+ * bac_render_colorbar_key_column, some 10% of the width), below the
+ * text's band (the label and time, and at least 2 lines of parameters, so
+ * that a caption that fits them never changes the view) and, the box
+ * centred up and down, as far above the bottom (where the scale bar
+ * goes). A colony that turns sweeps a disc over the periods. The frame's
+ * aspect ratio is kept: the tighter of the two directions sets the scale.
+ * A held body's view: bac_picture_set_view. */
 bac_status bac_picture_fit(bac_picture *p, double t_end, bac_err *err);
 /* The view's half width (L_c); set it larger to show several pictures of
  * one frame size at one scale (movie --grid: the largest of the panels'). */
