@@ -29,7 +29,16 @@
  *   in white, 14 px (the least) at 640 x 360 and 18 px at 1280 x 720; a missing font
  *   (BAC_FONT pointing nowhere) is BAC_EINPUT naming it;
  * - one speed scale: two instants of a picture have the same colour-bar
- *   range, the period's; a scale set (--color-max) is the one drawn.
+ *   range, the period's; a scale set (--color-max) is the one drawn;
+ * - streamlines' arrowheads point the way the line runs; the colour bar's
+ *   top triangle (field above vmax) and the key to the rods' colours are
+ *   drawn, every box of text apart from every other;
+ * - the anchored colony (issue 20 section 3): framed by default (its rods
+ *   over the period span >= half the width, none clipped or under text),
+ *   nothing but the wall below the wall line, the mean flow's mask covers
+ *   every pixel a rod takes over the period;
+ * - a longer caption (the force key, a panel label) leaves the view as it
+ *   is; a coloured rod is drawn at least 5 px across.
  *
  * Run from the project root (shaders/ and assets/ are read from there).
  * Under `make check`, Mesa's own allocations that it never frees are not
