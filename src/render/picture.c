@@ -262,19 +262,9 @@ void bac_picture_set_view(bac_picture *p, bac_picture_view view) { p->view = vie
  * above and on each side, and the wall's strip below z = 0. */
 static void fit_held(bac_picture *pn, bac_body *col, double *xr)
 {
-    const bac_scene *scene = &pn->scene;
-    const int N = scene->nrods;
-    const double L = bac_body_length(col), half = 0.5 * scene->aspect;
-    double lo = INFINITY, hi = -INFINITY;
-    for (int k = 0; k < 64; k++) {
-        bac_body_rods(col, k / 64.0, xr, NULL);
-        for (int n = 0; n < N; n++) {
-            lo = fmin(lo, xr[n] - half - 0.5);
-            hi = fmax(hi, xr[n] + half + 0.5);
-        }
-    }
-    double top = col->rod_z0 + (N - 1) + 0.5; /* the top rod's surface, h */
-    double w = (hi - lo) / L, hgt = top / L, pad = 0.2 * fmax(w, hgt);
+    double lo, hi, hgt;
+    held_sweep(pn, col, xr, &lo, &hi, &hgt);
+    double w = hi - lo, pad = 0.2 * fmax(w, hgt);
     double z0 = -0.06 * (hgt + 2 * pad), z1 = hgt + pad; /* the wall strip below 0 */
     double aspect = (double)bac_render_width(pn->r) / bac_render_height(pn->r);
     /* x: clear of the colour bar's column (both sides, centred); z: the
@@ -284,7 +274,7 @@ static void fit_held(bac_picture *pn, bac_body *col, double *xr)
     hw = fmax(hw, 0.5 * aspect * (hgt - z0) / (1.0 - band_frac(pn)));
     pn->half_w = hw;
     pn->half_h = hw / aspect;
-    pn->off_x = 0.5 * (lo + hi) / L;
+    pn->off_x = 0.5 * (lo + hi);
     pn->off_z = z0 + pn->half_h; /* the wall strip at the bottom of the frame */
 }
 
