@@ -3,9 +3,10 @@
  * colony swimming (docs/model.md sections 7 and 8.5).
  *
  *   bacillaria render [scene flags] [--frames K] [--periods P] [--size WxH]
- *                     [--color-max V] [--time t] [--out DIR]
+ *                     [--view colony|flow] [--color-max V] [--time t] [--out DIR]
  *   bacillaria movie  [scene flags] [--frames K] [--periods P] [--size WxH]
- *                     [--color-max V] [--fps F] [--grid PARAM=a,b,...] --out FILE.mp4
+ *                     [--view colony|flow] [--color-max V] [--fps F]
+ *                     [--grid PARAM=a,b,...] --out FILE.mp4
  *
  * One period is computed first (bac_period_compute); each frame at time t
  * then costs one solve (bac_instant_at): blobs and forces in the lab frame,
@@ -16,7 +17,9 @@
  * the colony, length proportional to |Omega|). The view follows the centre
  * of mass with a fixed extent that holds every rod, whole, in every frame
  * (over all --periods: a turning colony sweeps a disc), clear of the colour
- * bar, so the fluid moves past; --grid panels share the largest one's
+ * bar, so the fluid moves past (the anchored colony, --wall: a fixed side
+ * view of what its rods sweep, --view colony, or of the flow round it,
+ * --view flow); --grid panels share the largest one's
  * zoom and one speed scale (the largest panel's period scale, or
  * --color-max), each labelled "(a) N_lambda = 0", ... with its value of
  * the gridded scene parameter (any numeric one of the scene table, set
@@ -77,6 +80,7 @@ typedef struct {
     int mean_flow; /* --mean-flow: the period-averaged flow */
     int vtk;       /* --vtk: VTK XML files for ParaView instead of pictures */
     int color_by; /* --color-by: 0 none, 1 force */
+    int view;     /* --view: 0 colony, 1 flow (bac_picture_view) */
     double color_max; /* --color-max: the speed scale's top, L_c/T; 0 the period's */
     int fps;          /* movie --fps */
 } render_opts;
@@ -183,6 +187,11 @@ static void grid_label(const grid_list *g, int i, char *buf, size_t cap)
          .choices = "none|force", .def = "none",                                               \
          .help = "force: each rod coloured by the sliding force between it and the\n"          \
                  "next (blue -S_max .. red +S_max of the period)"},                             \
+        {.name = "view", .type = BAC_OPT_CHOICE, .offset = S(view), .choices = "colony|flow", \
+         .def = "colony",                                                                      \
+         .help = "with --wall: colony frames what the rods sweep over the period,\n"           \
+                 "as large as the frame holds; flow adds a fifth of that of fluid\n"          \
+                 "on each side and above"},                                                    \
         {.name = "color-max", .metavar = "V", .type = BAC_OPT_DOUBLE, .offset = S(color_max),  \
          .min = 0, .min_open = 1, .max = 1e12, .why = "(L_c/T)",                               \
          .help = "the speed colour scale's top, L_c/T, for every frame (default: the\n"       \
@@ -202,7 +211,8 @@ static const bac_opt render_table[] = {
              "by the phase t/T, to DIR/chronophotograph.png"},
     {.name = "mean-flow", .type = BAC_OPT_FLAG, .offset = S(mean_flow),
      .help = "with --wall: the flow averaged over the period (the\n"
-             "steady streaming), one solve a sample, to\nDIR/mean_flow.png"},
+             "steady streaming), one solve a sample, to\nDIR/mean_flow.png; "
+             "where the rods pass is masked (grey)"},
     {.name = "out", .metavar = "DIR", .type = BAC_OPT_STR, .offset = S(out), .def = "frames",
      .help = "where frame_00000.png, ... go"},
     {.name = "help", .type = BAC_OPT_HELP},
@@ -224,16 +234,16 @@ static const bac_opt movie_table[] = {
 
 #define PICTURE_TEXT                                                                           \
     "Frames of the colony in the lab frame: the fluid speed in the mid-plane as\n"             \
-    "colour (viridis, with a colour bar), evenly spaced streamlines (white), the\n"            \
-    "centre-of-mass trajectory (red), arrows for the colony velocity (green)\n"                \
-    "and rotation (orange). With --wall, the anchored colony in side view: the\n"             \
-    "wall at the bottom, the flow above it.\n"
+    "colour (viridis, with a colour bar), evenly spaced streamlines (white, an\n"              \
+    "arrowhead each), the centre-of-mass trajectory (red), arrows for the colony\n"           \
+    "velocity (green) and rotation (orange). With --wall, the anchored colony in\n"           \
+    "side view: the wall at the bottom, the flow above it.\n"
 
 static const bac_cli_cmd render_cmd = {
     .name = "render",
     .usage = "usage: bacillaria render [scene flags as for run] [--frames K] [--periods P]\n"
-             "       [--size WxH] [--color-max V] [--time t | --chronophotograph | --mean-flow]\n"
-             "       [--out DIR]\n\n"
+             "       [--size WxH] [--view colony|flow] [--color-max V]\n"
+             "       [--time t | --chronophotograph | --mean-flow] [--out DIR]\n\n"
              PICTURE_TEXT,
     .scene = BAC_CLI_SCENE_UNLISTED,
     .opts = render_table};
@@ -241,8 +251,8 @@ static const bac_cli_cmd render_cmd = {
 static const bac_cli_cmd movie_cmd = {
     .name = "movie",
     .usage = "usage: bacillaria movie [scene flags as for run] [--frames K] [--periods P]\n"
-             "       [--size WxH] [--color-max V] [--fps F] [--grid PARAM=a,b,...]\n"
-             "       --out FILE.mp4\n\n" PICTURE_TEXT
+             "       [--size WxH] [--view colony|flow] [--color-max V] [--fps F]\n"
+             "       [--grid PARAM=a,b,...] --out FILE.mp4\n\n" PICTURE_TEXT
              "A movie is H.264, yuv420p, --fps frames a second (ffmpeg).\n",
     .scene = BAC_CLI_SCENE_UNLISTED,
     .opts = movie_table};
@@ -476,6 +486,8 @@ static int make_pictures(render_job *j)
         if (!(j->pns[p] = bac_picture_new(&sp, pw, j->o.size.height, shaders, cmap, &err)))
             return bac_cli_error(j->cmd, BAC_EIO, err.msg);
         bac_picture_set_color_by_force(j->pns[p], j->o.color_by);
+        bac_picture_set_view(j->pns[p], j->o.view ? BAC_PICTURE_VIEW_FLOW
+                                                  : BAC_PICTURE_VIEW_COLONY);
         bac_picture_set_label(j->pns[p], label);
     }
     /* every rod in view over the frames drawn, every panel at one scale */
