@@ -29,7 +29,15 @@
  *   in white, 12 px at 640 x 360 and 18 px at 1280 x 720; a missing font
  *   (BAC_FONT pointing nowhere) is BAC_EINPUT naming it;
  * - one speed scale: two instants of a picture have the same colour-bar
- *   range, the period's; a scale set (--color-max) is the one drawn.
+ *   range, the period's; a scale set (--color-max) is the one drawn;
+ * - the chronophotograph (issue 20), the default scene at 1280 x 720 and
+ *   N_lambda 0.6 at 1200 x 900 (what the figures use): every one of its
+ *   12 snapshots is drawn, no two of them share a rod pixel (each drawn
+ *   alone in the figure's layout), no text box meets another or a rod
+ *   pixel, every box is inside the frame, and every snapshot carries a
+ *   label (the boxes counted); drawn at their lab-frame places instead
+ *   (no moving frame, as before) the snapshots do share pixels, so the
+ *   check can fail.
  *
  * Run from the project root (shaders/ and assets/ are read from there).
  * Under `make check`, Mesa's own allocations that it never frees are not
@@ -610,6 +618,125 @@ static void test_color_scale_fixed(void **state)
     bac_picture_free(pic);
 }
 
+/* The chronophotograph's rod pixels and text boxes: covered pixels shared
+ * by two snapshots into *shared, under a box of text into *under; the
+ * pairs of boxes that meet into *meet; every snapshot's own pixels at
+ * least `least`. */
+static void chrono_case(const char *what, double nlambda, int W, int H)
+{
+    bac_scene sc;
+    bac_scene_defaults(&sc);
+    sc.quality = BAC_QUALITY_PREVIEW;
+    sc.nlambda = nlambda;
+    bac_err err;
+    bac_picture *pic = bac_picture_new(&sc, W, H, SHADERS, CMAP, &err);
+    if (!pic) {
+        print_error("%s\n", err.msg);
+        fail();
+    }
+    unsigned char *owner = malloc((size_t)W * H);
+    assert_non_null(owner);
+    if (bac_picture_chrono_owners(pic, 8, 0, owner, &err) != BAC_OK) {
+        print_error("%s\n", err.msg);
+        fail();
+    }
+    const int M = 12;
+    long own[13] = {0}, shared = 0, under = 0, edge = 0;
+    bac_renderer *r = bac_picture_renderer(pic);
+    int bar = W - bac_render_colorbar_column(r, "t/T");
+    for (int row = 0; row < H; row++)
+        for (int col = 0; col < W; col++) {
+            unsigned char o = owner[(size_t)row * W + col];
+            if (!o)
+                continue;
+            shared += o == 255;
+            if (o <= M)
+                own[o]++;
+            under += under_text(r, col, row);
+            edge += row == 0 || row == H - 1 || col == 0 || col >= bar;
+        }
+    const int *b;
+    int n = bac_render_text_boxes(r, &b), meet = 0, outside = 0;
+    for (int i = 0; i < n; i++) {
+        const int *p = b + 4 * i;
+        outside += p[0] < 0 || p[1] < 0 || p[2] > W || p[3] > H;
+        for (int k = i + 1; k < n; k++) {
+            const int *q = b + 4 * k;
+            int m2 = p[0] < q[2] && q[0] < p[2] && p[1] < q[3] && q[1] < p[3];
+            if (m2)
+                print_message("  boxes %d (%d %d %d %d) and %d (%d %d %d %d) meet\n", i, p[0],
+                              p[1], p[2], p[3], k, q[0], q[1], q[2], q[3]);
+            meet += m2;
+        }
+    }
+    long least = own[1];
+    for (int j = 1; j <= M; j++)
+        least = own[j] < least ? own[j] : least;
+    print_message("chronophotograph, %s (%dx%d): %d text boxes, %d pairs meeting, %d outside; "
+                  "rod pixels: %ld shared by two snapshots, %ld under text, %ld on the border "
+                  "or the bar; the least a snapshot has %ld\n",
+                  what, W, H, n, meet, outside, shared, under, edge, least);
+    /* the band's lines: the topmost box and those below it at its left,
+     * a line (and the 2 px boxes take beyond it) apart */
+    int first = 0, lw, lh, band = 0;
+    for (int i = 1; i < n; i++)
+        first = b[4 * i + 1] < b[4 * first + 1] ? i : first;
+    bac_render_text_size(r, 0, "Ag", &lw, &lh);
+    for (int again = 1; again;) {
+        again = 0;
+        for (int i = 0; i < n; i++)
+            if (b[4 * i] == b[4 * first] && b[4 * i + 1] == b[4 * first + 1] + band * (lh + 2)) {
+                band++;
+                again = 1;
+            }
+    }
+    /* the colour bar's 5 values and label, the scale bar's label, the
+     * band's lines and the 12 snapshots' labels */
+    /* each label (not the band, the colour bar's or the scale bar's text)
+     * sits by a snapshot: within two lines of a rod pixel */
+    int sbw, sbh, far = 0;
+    bac_render_scalebar_box(r, "2 L_c", &sbw, &sbh);
+    for (int i = 0; i < n; i++) {
+        const int *p = b + 4 * i;
+        if ((p[0] == b[4 * first] && p[1] < b[4 * first + 1] + band * (lh + 2)) ||
+            p[2] > bar || p[1] >= H - sbh)
+            continue;
+        int reach = 2 * lh, near = 0;
+        for (int row = p[1] - reach; row < p[3] + reach && !near; row++)
+            for (int col = p[0] - reach; col < p[2] + reach && !near; col++)
+                near = row >= 0 && col >= 0 && row < H && col < W &&
+                       owner[(size_t)row * W + col] != 0;
+        far += !near;
+    }
+    print_message("  %d lines in the band, %d labels, %d of them farther than two lines from "
+                  "any rod\n", band, n - 7 - band, far);
+    assert_int_equal(far, 0);
+    assert_true(band >= 4);
+    assert_int_equal(n, 5 + 1 + 1 + band + M);
+    assert_int_equal(meet, 0);
+    assert_int_equal(outside, 0);
+    assert_int_equal(shared, 0);
+    assert_int_equal(under, 0);
+    assert_int_equal(edge, 0);
+    assert_true(least > 100);
+    /* the control: at their lab-frame places they cross */
+    assert_int_equal(bac_picture_chrono_owners(pic, 8, 1, owner, &err), BAC_OK);
+    shared = 0;
+    for (size_t i = 0; i < (size_t)W * H; i++)
+        shared += owner[i] == 255;
+    print_message("  at the lab-frame places: %ld rod pixels shared\n", shared);
+    assert_true(shared > 200);
+    free(owner);
+    bac_picture_free(pic);
+}
+
+static void test_chronophotograph(void **state)
+{
+    (void)state;
+    chrono_case("default", 0.2, 1280, 720);
+    chrono_case("N_lambda 0.6", 0.6, 1200, 900);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -620,6 +747,7 @@ int main(void)
         cmocka_unit_test(test_camera_keeps_rods_in_view),
         cmocka_unit_test(test_text),
         cmocka_unit_test(test_color_scale_fixed),
+        cmocka_unit_test(test_chronophotograph),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -197,9 +197,11 @@ static const bac_opt render_table[] = {
     {.name = "time", .metavar = "t", .type = BAC_OPT_DOUBLE, .offset = S(time), .min = 0,
      .max = 1e6, .why = "(in T)", .help = "render the one instant t (in T) to DIR/frame.png"},
     {.name = "chronophotograph", .type = BAC_OPT_FLAG, .offset = S(chrono),
-     .help = "12 snapshots along the lab-frame path, one a period, at\n"
-             "8 phases and the 4 symmetric instants (marked), coloured\n"
-             "by the phase t/T, to DIR/chronophotograph.png"},
+     .help = "12 snapshots along the path, one a period, at 8 phases\n"
+             "and the 4 symmetric instants (marked), coloured by the\n"
+             "phase t/T and labelled with it, spaced apart by a frame\n"
+             "moving left where they would cross, to\n"
+             "DIR/chronophotograph.png"},
     {.name = "mean-flow", .type = BAC_OPT_FLAG, .offset = S(mean_flow),
      .help = "with --wall: the flow averaged over the period (the\n"
              "steady streaming), one solve a sample, to\nDIR/mean_flow.png"},
@@ -524,7 +526,7 @@ static int draw_chrono(render_job *j)
     double tm[2], tc[2];
     bac_picture_symmetric_instants(&j->scene, tm, tc);
     printf("wrote %s: 8 phases of the period and the 4 symmetric ones, a snapshot a "
-           "period along the lab-frame path; mirror-symmetric at t = %.4f, %.4f T (red "
+           "period along the path; mirror-symmetric at t = %.4f, %.4f T (red "
            "axes), centrally symmetric at t = %.4f, %.4f T (black crosses)\n",
            path, tm[0], tm[1], tc[0], tc[1]);
     return BAC_EXIT_OK;

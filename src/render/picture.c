@@ -774,18 +774,23 @@ void bac_picture_symmetric_instants(const bac_scene *scene, double tm[2], double
 enum { SNAP_PLAIN, SNAP_MIRROR, SNAP_CENTRAL };
 #define CHRONO_MAX_STRIDE 8
 #define CHRONO_PATH_PER_PERIOD 64
+#define CHRONO_MAX (64 + 4)
+/* Pixels kept clear between two snapshots' rods, and around a label. */
+#define CHRONO_GAP_PX 4.0
+#define CHRONO_LABEL_PAD 3
 
 /* Its snapshots: phases sorted in [0, 1) with their kinds, each drawn at
- * time phase + i * stride periods. */
+ * time t = phase + i * stride periods, moved right by drift (t - t[0]). */
 typedef struct {
     int M, N, stride;
-    double phase[64 + 4];
-    int kind[64 + 4];
+    double phase[CHRONO_MAX], t[CHRONO_MAX];
+    int kind[CHRONO_MAX];
     double *rx, *rz, *ax, *az; /* rods, turned, N * M each, snapshot-major */
     double *cx, *cz;           /* each snapshot's centre of mass, turned */
     float *rgb;                /* rods' colours */
-    double lo_x, hi_x, lo_z, hi_z;
+    double lo_x, hi_x, lo_z, hi_z; /* the box of every snapshot, drift included */
     double rod_len, rod_rad;
+    double drift; /* L_c/T: the frame drawn moves left at this speed */
 } chrono;
 
 /* The phases: `instants` evenly, and the four symmetric instants, sorted. */
@@ -839,18 +844,17 @@ static int chrono_stride(const panel *pn, bac_err *err, bac_status *st)
     return k < 1 ? 1 : k > CHRONO_MAX_STRIDE ? CHRONO_MAX_STRIDE : k;
 }
 
-/* The poses of the snapshots, turned by rot (the lab frame turned so that
- * the net displacement points right), coloured by their phase. */
+/* The poses of the snapshots at their lab-frame places, turned by rot
+ * (the lab frame turned so that the net displacement points right),
+ * coloured by their phase. */
 static bac_status chrono_poses(const panel *pn, const mean_frame *rot, chrono *ch,
                                bac_err *err)
 {
     const int N = ch->N;
-    ch->lo_x = ch->lo_z = 1e300;
-    ch->hi_x = ch->hi_z = -1e300;
     for (int j = 0; j < ch->M; j++) {
         bac_instant in;
-        double t = ch->phase[j] + (double)j * ch->stride;
-        bac_status st = bac_instant_at(&pn->scene, &pn->period, t, &in, err);
+        ch->t[j] = ch->phase[j] + (double)j * ch->stride;
+        bac_status st = bac_instant_at(&pn->scene, &pn->period, ch->t[j], &in, err);
         if (st)
             return st;
         ch->rod_len = in.rod_length;
@@ -862,6 +866,155 @@ static bac_status chrono_poses(const panel *pn, const mean_frame *rot, chrono *c
             size_t q = (size_t)j * N + n;
             to_mean(rot, in.rod_x[n], in.rod_z[n], &ch->rx[q], &ch->rz[q]);
             to_mean(rot, in.rod_ax[n], in.rod_az[n], &ch->ax[q], &ch->az[q]);
+            memcpy(ch->rgb + 3 * q, rgb, sizeof rgb);
+        }
+        bac_instant_free(&in);
+    }
+    return BAC_OK;
+}
+
+/* Rod q's axis segment (the cylinder's, caps excluded: its ends are the
+ * caps' centres), moved dx right. */
+static void chrono_segment(const chrono *ch, size_t q, double dx, double s[4])
+{
+    double l = hypot(ch->ax[q], ch->az[q]), h = 0.5 * ch->rod_len - ch->rod_rad;
+    double ux = h * ch->ax[q] / l, uz = h * ch->az[q] / l;
+    s[0] = ch->rx[q] - ux + dx;
+    s[1] = ch->rz[q] - uz;
+    s[2] = ch->rx[q] + ux + dx;
+    s[3] = ch->rz[q] + uz;
+}
+
+/* The distance from point (px, pz) to segment a (x0, z0, x1, z1). */
+static double point_segment(double px, double pz, const double *a)
+{
+    double dx = a[2] - a[0], dz = a[3] - a[1], l2 = dx * dx + dz * dz;
+    double s = l2 > 0 ? ((px - a[0]) * dx + (pz - a[1]) * dz) / l2 : 0.0;
+    s = s < 0 ? 0 : s > 1 ? 1 : s;
+    double ex = px - a[0] - s * dx, ez = pz - a[1] - s * dz;
+    return sqrt(ex * ex + ez * ez); /* not hypot: no overflow here, and it was 36% of the time */
+}
+
+/* The distance between segments a and b (0 when they cross). */
+static double segment_segment(const double *a, const double *b)
+{
+    double d1x = a[2] - a[0], d1z = a[3] - a[1], d2x = b[2] - b[0], d2z = b[3] - b[1];
+    double den = d1x * d2z - d1z * d2x;
+    if (fabs(den) > 1e-300) {
+        double s = ((b[0] - a[0]) * d2z - (b[1] - a[1]) * d2x) / den;
+        double u = ((b[0] - a[0]) * d1z - (b[1] - a[1]) * d1x) / den;
+        if (s >= 0 && s <= 1 && u >= 0 && u <= 1)
+            return 0.0;
+    }
+    return fmin(fmin(point_segment(a[0], a[1], b), point_segment(a[2], a[3], b)),
+                fmin(point_segment(b[0], b[1], a), point_segment(b[2], b[3], a)));
+}
+
+/* The shifts s (world, to the right) of rod qb for which it comes within
+ * R of rod qa: an interval (*lo, *hi), the distance being convex in s;
+ * 0 when there is none. */
+static int chrono_clash(const chrono *ch, size_t qa, size_t qb, double R, double *lo,
+                        double *hi)
+{
+    double a[4], b[4];
+    chrono_segment(ch, qa, 0.0, a);
+    chrono_segment(ch, qb, 0.0, b);
+    if (fmin(a[1], a[3]) - fmax(b[1], b[3]) >= R || fmin(b[1], b[3]) - fmax(a[1], a[3]) >= R)
+        return 0;
+    *lo = *hi = 0.0;
+    double s0 = fmin(a[0], a[2]) - fmax(b[0], b[2]) - R, s1 = fmax(a[0], a[2]) - fmin(b[0], b[2]) + R;
+    double g = 0.5 * (sqrt(5.0) - 1.0), l = s0, r = s1;
+    for (int it = 0; it < 40; it++) { /* golden section, to 1e-8 of the range */
+        double m1 = r - g * (r - l), m2 = l + g * (r - l), b1[4], b2[4];
+        chrono_segment(ch, qb, m1, b1);
+        chrono_segment(ch, qb, m2, b2);
+        if (segment_segment(a, b1) < segment_segment(a, b2))
+            r = m2;
+        else
+            l = m1;
+    }
+    double smin = 0.5 * (l + r), bm[4];
+    chrono_segment(ch, qb, smin, bm);
+    if (segment_segment(a, bm) >= R)
+        return 0;
+    double e[2] = {s0, s1};
+    for (int side = 0; side < 2; side++) { /* bisect each end: outside, inside */
+        double out = e[side], in = smin;
+        for (int it = 0; it < 32; it++) { /* to 1e-9 of the range */
+            double mid = 0.5 * (out + in), bb[4];
+            chrono_segment(ch, qb, mid, bb);
+            if (segment_segment(a, bb) < R)
+                in = mid;
+            else
+                out = mid;
+        }
+        *(side ? hi : lo) = out;
+    }
+    return 1;
+}
+
+static int cmp_interval(const void *a, const void *b)
+{
+    double x = ((const double *)a)[0], y = ((const double *)b)[0];
+    return (x > y) - (x < y);
+}
+
+/* The least drift V >= 0 (L_c/T) at which no two snapshots' rods come
+ * within 2 radii + gap of each other, snapshot k moved right by
+ * V (t_k - t_0): every pair of rods of two snapshots j < k clashes for
+ * shifts in an interval, so for V in (lo, hi) / (t_k - t_j); V is the
+ * first point no interval holds. -1 when out of memory. */
+static double chrono_drift(const chrono *ch, double gap)
+{
+    const int N = ch->N, M = ch->M;
+    size_t cap = 1024, n = 0;
+    double *iv = malloc(2 * cap * sizeof *iv), R = 2.0 * ch->rod_rad + gap;
+    if (!iv)
+        return -1.0;
+    for (int j = 0; j < M; j++)
+        for (int k = j + 1; k < M; k++) {
+            double dt = ch->t[k] - ch->t[j];
+            for (int a = 0; a < N; a++)
+                for (int b = 0; b < N; b++) {
+                    double lo, hi;
+                    if (!chrono_clash(ch, (size_t)j * N + a, (size_t)k * N + b, R, &lo, &hi) ||
+                        hi <= 0)
+                        continue;
+                    if (n == cap) {
+                        double *more = realloc(iv, 4 * cap * sizeof *iv);
+                        if (!more) {
+                            free(iv);
+                            return -1.0;
+                        }
+                        iv = more;
+                        cap *= 2;
+                    }
+                    iv[2 * n] = lo / dt;
+                    iv[2 * n + 1] = hi / dt;
+                    n++;
+                }
+        }
+    qsort(iv, n, 2 * sizeof *iv, cmp_interval);
+    double V = 0.0;
+    for (size_t i = 0; i < n && iv[2 * i] < V + 1e-12; i++)
+        V = fmax(V, iv[2 * i + 1]);
+    free(iv);
+    return V > 0 ? V * (1.0 + 1e-9) : 0.0;
+}
+
+/* The drift applied (each snapshot moved right by drift (t - t_0) from its
+ * lab-frame place, ch->rx and cx holding those) and the box of it all. */
+static void chrono_spread(chrono *ch, const double *rx0, const double *cx0)
+{
+    const int N = ch->N;
+    ch->lo_x = ch->lo_z = 1e300;
+    ch->hi_x = ch->hi_z = -1e300;
+    for (int j = 0; j < ch->M; j++) {
+        double dx = ch->drift * (ch->t[j] - ch->t[0]);
+        ch->cx[j] = cx0[j] + dx;
+        for (int n = 0; n < N; n++) {
+            size_t q = (size_t)j * N + n;
+            ch->rx[q] = rx0[q] + dx;
             double l = hypot(ch->ax[q], ch->az[q]);
             double ex = 0.5 * ch->rod_len * fabs(ch->ax[q]) / l + ch->rod_rad;
             double ez = 0.5 * ch->rod_len * fabs(ch->az[q]) / l + ch->rod_rad;
@@ -869,11 +1022,8 @@ static bac_status chrono_poses(const panel *pn, const mean_frame *rot, chrono *c
             ch->hi_x = fmax(ch->hi_x, ch->rx[q] + ex);
             ch->lo_z = fmin(ch->lo_z, ch->rz[q] - ez);
             ch->hi_z = fmax(ch->hi_z, ch->rz[q] + ez);
-            memcpy(ch->rgb + 3 * q, rgb, sizeof rgb);
         }
-        bac_instant_free(&in);
     }
-    return BAC_OK;
 }
 
 /* A snapshot's mark: a mirror axis (through the centre of mass along the
@@ -907,7 +1057,238 @@ static void chrono_mark(const chrono *ch, int j, int across, double *x, double *
     z[1] = ch->cz[j] + hl * uz;
 }
 
-bac_status bac_picture_chrono(bac_picture *pn, int instants, bac_err *err)
+/* Where the labels may go: a mask of the frame's pixels (1: taken, by a
+ * rod or a line with a margin, or outside the free area) and its summed
+ * table, so that a box is free in four looks; the view's x0, z1 and px. */
+typedef struct {
+    int W, H;
+    unsigned char *taken;
+    int *sum; /* (W + 1) * (H + 1) */
+    double x0, z1, px;
+} label_room;
+
+/* A capsule (segment s in world units, radius r in pixels) marked taken. */
+static void room_capsule(label_room *lr, const double *s, double r)
+{
+    double a[4] = {(s[0] - lr->x0) / lr->px, (lr->z1 - s[1]) / lr->px,
+                   (s[2] - lr->x0) / lr->px, (lr->z1 - s[3]) / lr->px};
+    int c0 = (int)floor(fmin(a[0], a[2]) - r), c1 = (int)ceil(fmax(a[0], a[2]) + r);
+    int r0 = (int)floor(fmin(a[1], a[3]) - r), r1 = (int)ceil(fmax(a[1], a[3]) + r);
+    for (int y = r0 < 0 ? 0 : r0; y <= r1 && y < lr->H; y++)
+        for (int x = c0 < 0 ? 0 : c0; x <= c1 && x < lr->W; x++)
+            if (point_segment(x + 0.5, y + 0.5, a) <= r)
+                lr->taken[(size_t)y * lr->W + x] = 1;
+}
+
+static void room_sum(label_room *lr)
+{
+    const int W = lr->W;
+    for (int x = 0; x <= W; x++)
+        lr->sum[x] = 0;
+    for (int y = 0; y < lr->H; y++) {
+        int row = 0;
+        lr->sum[(size_t)(y + 1) * (W + 1)] = 0;
+        for (int x = 0; x < W; x++) {
+            row += lr->taken[(size_t)y * W + x];
+            lr->sum[(size_t)(y + 1) * (W + 1) + x + 1] = lr->sum[(size_t)y * (W + 1) + x + 1] + row;
+        }
+    }
+}
+
+/* Is the box [x0, x1) x [y0, y1) (pixels) free of everything taken? */
+static int room_free(const label_room *lr, int x0, int y0, int x1, int y1)
+{
+    if (x0 < 0 || y0 < 0 || x1 > lr->W || y1 > lr->H)
+        return 0;
+    const int w = lr->W + 1;
+    return lr->sum[(size_t)y1 * w + x1] - lr->sum[(size_t)y0 * w + x1] -
+               lr->sum[(size_t)y1 * w + x0] + lr->sum[(size_t)y0 * w + x0] == 0;
+}
+
+/* The distance (pixels) from the box to the rods of snapshot j: the
+ * least over its rods of the box's distance to the axis, less a radius. */
+static double box_to_snapshot(const label_room *lr, const chrono *ch, int j, const double *box)
+{
+    double best = 1e300;
+    for (int n = 0; n < ch->N; n++) {
+        double s[4], a[4];
+        chrono_segment(ch, (size_t)j * ch->N + n, 0.0, s);
+        a[0] = (s[0] - lr->x0) / lr->px;
+        a[1] = (lr->z1 - s[1]) / lr->px;
+        a[2] = (s[2] - lr->x0) / lr->px;
+        a[3] = (lr->z1 - s[3]) / lr->px;
+        double d;
+        int inside = 0;
+        for (int e = 0; e < 2; e++)
+            inside |= a[2 * e] >= box[0] && a[2 * e] <= box[2] && a[2 * e + 1] >= box[1] &&
+                      a[2 * e + 1] <= box[3];
+        if (inside) {
+            d = 0.0;
+        } else {
+            double edges[4][4] = {{box[0], box[1], box[2], box[1]}, {box[2], box[1], box[2], box[3]},
+                                  {box[2], box[3], box[0], box[3]}, {box[0], box[3], box[0], box[1]}};
+            d = 1e300;
+            for (int e = 0; e < 4; e++)
+                d = fmin(d, segment_segment(a, edges[e]));
+        }
+        best = fmin(best, d - ch->rod_rad / lr->px);
+    }
+    return best;
+}
+
+/* Snapshot j's label (w x h pixels, the text's box) placed in the free
+ * room, clear of the boxes placed so far: of the free places near it, the
+ * one nearest its own rods, a place nearer another snapshot's rods than
+ * its own costing twice the difference. The text's anchor (its middle,
+ * top) into *x, *y; 0 when no place is free. */
+static int place_label(const label_room *lr, const chrono *ch, int j, int w, int h,
+                       const int *placed, int nplaced, double *x, double *y)
+{
+    const int pad = CHRONO_LABEL_PAD, bw = w + 6 + 2 * pad, bh = h + 2 + 2 * pad;
+    *x = *y = 0.0;
+    double best = 1e300, sb[4] = {1e300, 1e300, -1e300, -1e300}; /* the snapshot's box */
+    for (int n = 0; n < ch->N; n++) {
+        double s[4];
+        chrono_segment(ch, (size_t)j * ch->N + n, 0.0, s);
+        for (int e = 0; e < 2; e++) {
+            double c = (s[2 * e] - lr->x0) / lr->px, r = (lr->z1 - s[2 * e + 1]) / lr->px;
+            sb[0] = fmin(sb[0], c);
+            sb[1] = fmin(sb[1], r);
+            sb[2] = fmax(sb[2], c);
+            sb[3] = fmax(sb[3], r);
+        }
+    }
+    int found = 0;
+    for (int y0 = 0; y0 + bh <= lr->H; y0 += 3) /* on a 3 px grid */
+        for (int x0 = 0; x0 + bw <= lr->W; x0 += 3) {
+            /* the distance to the snapshot's box: no nearer to its rods */
+            double gx = fmax(0.0, fmax(sb[0] - (x0 + bw - pad), x0 + pad - sb[2]));
+            double gy = fmax(0.0, fmax(sb[1] - (y0 + bh - pad), y0 + pad - sb[3]));
+            if (hypot(gx, gy) - ch->rod_rad / lr->px >= best ||
+                !room_free(lr, x0, y0, x0 + bw, y0 + bh))
+                continue;
+            int clash = 0;
+            for (int i = 0; i < nplaced && !clash; i++) {
+                const int *b = placed + 4 * i;
+                clash = x0 < b[2] && b[0] < x0 + bw && y0 < b[3] && b[1] < y0 + bh;
+            }
+            if (clash)
+                continue;
+            double box[4] = {x0 + pad, y0 + pad, x0 + bw - pad, y0 + bh - pad};
+            double own = box_to_snapshot(lr, ch, j, box);
+            if (own >= best)
+                continue;
+            double other = 1e300;
+            for (int k = 0; k < ch->M; k++)
+                if (k != j && abs(k - j) <= 3)
+                    other = fmin(other, box_to_snapshot(lr, ch, k, box));
+            double cost = own + 2.0 * fmax(0.0, own - other);
+            if (cost < best) {
+                best = cost;
+                *x = x0 + 0.5 * bw;
+                *y = y0 + pad + 1;
+                found = 1;
+            }
+        }
+    return found;
+}
+
+/* Which snapshot's rods cover each pixel (bac_picture_chrono_owners):
+ * each snapshot's rods drawn alone on the white frame, in the figure's
+ * layout; a pixel not white is covered. */
+static bac_status chrono_owners(panel *pn, const bac_render_scene *fig, const chrono *ch,
+                                unsigned char *owner, bac_err *err)
+{
+    const int N = ch->N;
+    const size_t np = (size_t)bac_render_width(pn->r) * bac_render_height(pn->r);
+    memset(owner, 0, np);
+    for (int j = 0; j < ch->M; j++) {
+        bac_render_scene rs = *fig;
+        rs.nrods = N;
+        rs.rod_x = ch->rx + (size_t)j * N;
+        rs.rod_z = ch->rz + (size_t)j * N;
+        rs.rod_ax = ch->ax + (size_t)j * N;
+        rs.rod_az = ch->az + (size_t)j * N;
+        rs.rod_rgb = ch->rgb + 3 * (size_t)j * N;
+        rs.nlines = rs.ntexts = rs.colorbar = 0;
+        rs.scalebar = 0.0;
+        bac_status st = bac_render_draw(pn->r, &rs, err);
+        if (st)
+            return st;
+        const unsigned char *px = bac_render_pixels(pn->r);
+        for (size_t i = 0; i < np; i++)
+            if (px[4 * i] < 250 || px[4 * i + 1] < 250 || px[4 * i + 2] < 250)
+                owner[i] = owner[i] ? 255 : (unsigned char)(j + 1);
+    }
+    return BAC_OK;
+}
+
+static const char *const quality_words[3] = {"preview", "standard", "fine"};
+
+/* text split at blanks into lines no wider than avail pixels (a word
+ * wider than that alone on its line), appended to lines[*n..max-1]. */
+#define CHRONO_LINE 200
+static void wrap_text(bac_renderer *r, int px, const char *text, int avail,
+                      char (*lines)[CHRONO_LINE], int *n, int max)
+{
+    const char *p = text;
+    while (*p && *n < max) {
+        char *line = lines[(*n)++];
+        line[0] = '\0';
+        for (;;) {
+            size_t l = strcspn(p, " ");
+            char trial[CHRONO_LINE];
+            snprintf(trial, sizeof trial, "%s%s%.*s", line, line[0] ? " " : "", (int)l, p);
+            int w, h;
+            bac_render_text_size(r, px, trial, &w, &h);
+            if (line[0] && w > avail)
+                break; /* the word starts the next line */
+            snprintf(line, CHRONO_LINE, "%s", trial);
+            p += l;
+            while (*p == ' ')
+                p++;
+            if (!*p)
+                break;
+        }
+    }
+}
+
+/* The upper band: the title's three sentences, each wrapped to avail
+ * pixels, and the scene's parameters; lines into band, how many. */
+static int chrono_band(const panel *pn, const chrono *ch, double speed, int avail,
+                       char (*band)[CHRONO_LINE])
+{
+    char sentence[3][240], qual[32] = "";
+    int n = 0;
+    if (pn->scene.quality != BAC_QUALITY_STANDARD)
+        snprintf(qual, sizeof qual, ", %s quality", quality_words[pn->scene.quality % 3]);
+    if (ch->stride == 1)
+        snprintf(sentence[0], sizeof sentence[0], "Chronophotograph%s: a snapshot a period, "
+                 "each at a later phase t/T (colour; the number by it)", qual);
+    else
+        snprintf(sentence[0], sizeof sentence[0], "Chronophotograph%s: a snapshot every %d "
+                 "periods, each at a later phase t/T (colour; the number by it)", qual,
+                 ch->stride);
+    if (ch->drift > 0)
+        snprintf(sentence[1], sizeof sentence[1], "seen from a frame moving left at %.2f "
+                 "L_c/T, which spaces them; the colony swims right at %.3f L_c/T", ch->drift,
+                 speed);
+    else
+        snprintf(sentence[1], sizeof sentence[1], "lab frame; the colony swims right at %.3f "
+                 "L_c/T", speed);
+    snprintf(sentence[2], sizeof sentence[2], "red: mirror axis; black cross: centre of "
+             "symmetry; grey: the centre of mass's path");
+    for (int i = 0; i < 3; i++)
+        wrap_text(pn->r, pn->text_px, sentence[i], avail, band, &n, 8);
+    for (int i = 0; i < pn->nparams && n < 8; i++)
+        snprintf(band[n++], CHRONO_LINE, "%s", pn->params[i]);
+    return n;
+}
+
+/* The chronophotograph; lab_frame: no moving frame; owner non-NULL:
+ * chrono_owners's map as well (the figure drawn last). */
+static bac_status chrono_draw(bac_picture *pn, int instants, int lab_frame,
+                              unsigned char *owner, bac_err *err)
 {
     const bac_period *p = &pn->period;
     const int N = pn->scene.nrods;
@@ -924,12 +1305,16 @@ bac_status bac_picture_chrono(bac_picture *pn, int instants, bac_err *err)
     double t_end = ch.phase[M - 1] + (double)(M - 1) * ch.stride;
     int steps = (int)ceil(CHRONO_PATH_PER_PERIOD * (t_end - ch.phase[0]));
     steps = steps < 2 ? 2 : steps > 8192 ? 8192 : steps;
-    double *buf = malloc((6 * (size_t)N * M + 2 * (size_t)M) * sizeof *buf);
+    int W = bac_render_width(pn->r), H = bac_render_height(pn->r), m = text_margin(pn);
+    double *buf = malloc((7 * (size_t)N * M + 3 * (size_t)M) * sizeof *buf);
     double *path = malloc(2 * (size_t)(steps + 1) * sizeof *path);
     float *rgb = malloc(3 * (size_t)N * M * sizeof *rgb);
+    label_room lr = {.W = W, .H = H};
+    lr.taken = calloc((size_t)W * H, 1);
+    lr.sum = malloc((size_t)(W + 1) * (H + 1) * sizeof *lr.sum);
     double marks[8][4];
     bac_render_line lines[9];
-    if (!buf || !path || !rgb) {
+    if (!buf || !path || !rgb || !lr.taken || !lr.sum) {
         st = bac_fail(err, BAC_ENOMEM, "render: out of memory");
         goto done;
     }
@@ -939,19 +1324,65 @@ bac_status bac_picture_chrono(bac_picture *pn, int instants, bac_err *err)
     ch.az = ch.ax + (size_t)N * M;
     ch.cx = ch.az + (size_t)N * M;
     ch.cz = ch.cx + M;
+    double *rx0 = ch.cz + M, *cx0 = rx0 + (size_t)N * M; /* the lab-frame places */
     ch.rgb = rgb;
     /* the lab frame turned: the net displacement to the right */
     double xa, za, xb, zb;
     bac_instant_com(p, ch.phase[0], &xa, &za);
     bac_instant_com(p, t_end, &xb, &zb);
     double phi = hypot(xb - xa, zb - za) > 1e-9 ? atan2(zb - za, xb - xa) : 0.0;
+    double speed = hypot(xb - xa, zb - za) / (t_end - ch.phase[0]);
     mean_frame rot = {cos(phi), -sin(phi)}; /* a turn by -phi */
     if ((st = chrono_poses(pn, &rot, &ch, err)))
         goto done;
+    memcpy(rx0, ch.rx, (size_t)N * M * sizeof *rx0);
+    memcpy(cx0, ch.cx, (size_t)M * sizeof *cx0);
+    /* The free area: below the upper band (the title's three lines and
+     * the parameters), above the scale bar, left of the colour bar; the
+     * snapshots' box in it, a line of text's room for labels above and
+     * below. */
+    const char *bar_label = "t/T";
+    int bar_px = bac_render_colorbar_column(pn->r, bar_label), lh = pn->line_px;
+    int sbw, sbh;
+    bac_render_scalebar_box(pn->r, "0.5 L_c", &sbw, &sbh);
+    char band[8][CHRONO_LINE];
+    ch.drift = 10.0; /* the band's lines with the longest words: the drift's are not known yet */
+    int nband = chrono_band(pn, &ch, speed, W - bar_px - 2 * m, band);
+    double top = m + nband * (lh + 2) + 0.5 * m, bottom = sbh + 0.5 * m;
+    double aw = W - bar_px - 2.0 * m, ah = H - top - bottom - 3.0 * lh;
+    if (aw < 8 || ah < 8) {
+        aw = W;
+        ah = H; /* a frame too small for the text: the snapshots alone */
+        top = bottom = 0;
+    }
+    /* The moving frame: the least drift that keeps CHRONO_GAP_PX between
+     * the snapshots, the gap's world length from the scale it gives
+     * (twice over: the scale shrinks as the drift grows) */
+    double px = 0.0, gap = 2.0 * ch.rod_rad;
+    for (int it = 0; it < 4; it++) {
+        memcpy(ch.rx, rx0, (size_t)N * M * sizeof *rx0); /* from the lab-frame places */
+        ch.drift = lab_frame ? 0.0 : chrono_drift(&ch, gap);
+        if (ch.drift < 0) {
+            st = bac_fail(err, BAC_ENOMEM, "render: out of memory");
+            goto done;
+        }
+        chrono_spread(&ch, rx0, cx0);
+        px = fmax((ch.hi_x - ch.lo_x) / aw, (ch.hi_z - ch.lo_z) / ah) * 1.04;
+        if (gap >= CHRONO_GAP_PX * px)
+            break;
+        gap = CHRONO_GAP_PX * px * 1.25;
+    }
+    double ccol = m + 0.5 * aw, crow = top + 1.5 * lh + 0.5 * ah; /* the free area's centre */
+    if (top == 0) {
+        ccol = 0.5 * W;
+        crow = 0.5 * H;
+    }
+    double x0 = 0.5 * (ch.lo_x + ch.hi_x) - ccol * px, z1 = 0.5 * (ch.lo_z + ch.hi_z) + crow * px;
     for (int i = 0; i <= steps; i++) {
         double x, z, t = ch.phase[0] + (t_end - ch.phase[0]) * i / steps;
         bac_instant_com(p, t, &x, &z);
         to_mean(&rot, x, z, &path[i], &path[steps + 1 + i]);
+        path[i] += ch.drift * (t - ch.t[0]);
     }
     int nl = 0;
     lines[nl++] = (bac_render_line){.n = steps + 1, .x = path, .z = path + steps + 1,
@@ -974,60 +1405,54 @@ bac_status bac_picture_chrono(bac_picture *pn, int instants, bac_err *err)
                                             .over_rods = 1};
         }
     }
-    /* The view: the snapshots' box in the frame left free by the text
-     * (upper band: two lines and the mirror marks' labels; lower: the
-     * central marks' labels and the scale bar) and the colour bar. */
-    int W = bac_render_width(pn->r), H = bac_render_height(pn->r), m = text_margin(pn);
-    const char *bar_label = "t/T";
-    int bar_px = bac_render_colorbar_column(pn->r, bar_label), lh = pn->line_px;
-    int sbw, sbh;
-    bac_render_scalebar_box(pn->r, "0.5 L_c", &sbw, &sbh);
-    double top = m + (1 + pn->nparams + 1) * lh + lh + 0.5 * m, bottom = sbh + lh + 0.5 * m;
-    double aw = W - bar_px - 2.0 * m, ah = H - top - bottom;
-    if (aw < 8 || ah < 8) {
-        aw = W;
-        ah = H; /* a frame too small for the text: the snapshots alone */
-        top = bottom = 0;
-    }
-    double bw = ch.hi_x - ch.lo_x, bh = ch.hi_z - ch.lo_z;
-    double px = fmax(bw / aw, bh / ah) * 1.04;
-    double ccol = m + 0.5 * aw, crow = top + 0.5 * ah; /* the free area's centre */
-    if (top == 0)
-        ccol = 0.5 * W;
-    double x0 = 0.5 * (ch.lo_x + ch.hi_x) - ccol * px, z1 = 0.5 * (ch.lo_z + ch.hi_z) + crow * px;
-    /* the labels of the marked snapshots: mirror above the box, central
-     * below it, centred on the snapshot */
-    char words[4][64], sb_label[32], line2[160], line3[160];
-    bac_render_text tx[12];
+    char words[CHRONO_MAX][48], sb_label[32];
+    bac_render_text tx[CHRONO_MAX + 16];
     int ntx = 0;
-    nm = 0;
-    for (int j = 0; j < M; j++) {
-        if (ch.kind[j] == SNAP_PLAIN || nm >= 4)
-            continue;
-        int mirror = ch.kind[j] == SNAP_MIRROR;
-        snprintf(words[nm], sizeof words[nm], "%s symmetric, t = %.3f T",
-                 mirror ? "mirror" : "centrally", ch.phase[j]);
-        double col = (ch.cx[j] - x0) / px;
-        int lw, lh2; /* kept clear of the frame's edge and the colour bar */
-        bac_render_text_size(pn->r, pn->text_px, words[nm], &lw, &lh2);
-        col = fmin(fmax(col, m + 0.5 * lw), W - bar_px - m - 0.5 * lw);
-        double row = mirror ? (z1 - ch.hi_z) / px - 0.3 * lh : (z1 - ch.lo_z) / px + 0.3 * lh;
-        tx[ntx++] = (bac_render_text){.text = words[nm], .x = col, .y = row, .align = 1,
-                                      .valign = mirror ? 1 : 0};
-        nm++;
+    nband = chrono_band(pn, &ch, speed, W - bar_px - 2 * m, band); /* no more lines than laid out */
+    for (int i = 0; i < nband; i++) /* lines of boxes apart (a box is 2 px taller) */
+        tx[ntx++] = (bac_render_text){.text = band[i], .x = m, .y = m + i * (lh + 2)};
+    /* Each snapshot's label (its t/T), placed clear of every rod, line and
+     * other text: the free room is below the band and above the scale bar,
+     * left of the colour bar; the marked snapshots first (longer words). */
+    lr.x0 = x0;
+    lr.z1 = z1;
+    lr.px = px;
+    for (int y = 0; y < H; y++)
+        for (int x = 0; x < W; x++)
+            lr.taken[(size_t)y * W + x] = top > 0 && (y < top || y >= H - bottom ||
+                                                      x < m || x >= W - bar_px);
+    for (size_t q = 0; q < (size_t)N * M; q++) {
+        double s[4];
+        chrono_segment(&ch, q, 0.0, s);
+        room_capsule(&lr, s, ch.rod_rad / px + CHRONO_GAP_PX);
     }
-    if (ch.stride == 1)
-        snprintf(line2, sizeof line2, "one snapshot a period, each at a later phase t/T "
-                 "(colour); lab frame, swimming right");
-    else
-        snprintf(line2, sizeof line2, "one snapshot every %d periods, each at a later phase "
-                 "t/T (colour); lab frame, swimming right", ch.stride);
-    snprintf(line3, sizeof line3, "red: mirror axis; black cross: centre of symmetry; grey: "
-             "the centre of mass's path");
-    tx[ntx++] = (bac_render_text){.text = line2, .x = m, .y = m};
-    tx[ntx++] = (bac_render_text){.text = line3, .x = m, .y = m + lh};
-    for (int i = 0; i < pn->nparams; i++)
-        tx[ntx++] = (bac_render_text){.text = pn->params[i], .x = m, .y = m + (2 + i) * lh};
+    for (int i = 0; i < nl; i++)
+        for (int k = 0; k + 1 < lines[i].n; k++) {
+            double s[4] = {lines[i].x[k], lines[i].z[k], lines[i].x[k + 1], lines[i].z[k + 1]};
+            room_capsule(&lr, s, 0.5 * lines[i].width_px + 2.0);
+        }
+    room_sum(&lr);
+    int placed[4 * CHRONO_MAX], np = 0;
+    for (int pass = 0; pass < 2 && top > 0; pass++)
+        for (int j = 0; j < M; j++) {
+            if ((ch.kind[j] == SNAP_PLAIN) != pass)
+                continue;
+            snprintf(words[j], sizeof words[j], "%.3f%s", ch.phase[j],
+                     ch.kind[j] == SNAP_MIRROR    ? " (mirror)"
+                     : ch.kind[j] == SNAP_CENTRAL ? " (central)"
+                                                  : "");
+            int lw, lh2;
+            bac_render_text_size(pn->r, pn->text_px, words[j], &lw, &lh2);
+            double x, y;
+            if (!place_label(&lr, &ch, j, lw, lh2, placed, np, &x, &y))
+                continue; /* no room: the colour says the phase */
+            int *b = placed + 4 * np++;
+            b[0] = (int)floor(x - 0.5 * lw) - 3 - CHRONO_LABEL_PAD;
+            b[1] = (int)floor(y) - 1 - CHRONO_LABEL_PAD;
+            b[2] = (int)ceil(x + 0.5 * lw) + 3 + CHRONO_LABEL_PAD;
+            b[3] = (int)ceil(y) + lh2 + 1 + CHRONO_LABEL_PAD;
+            tx[ntx++] = (bac_render_text){.text = words[j], .x = x, .y = y, .align = 1};
+        }
     double sb = scale_length(aw * px);
     snprintf(sb_label, sizeof sb_label, "%g L_c", sb);
     bac_render_scene rs = {
@@ -1038,10 +1463,25 @@ bac_status bac_picture_chrono(bac_picture *pn, int instants, bac_err *err)
         .nlines = nl, .lines = lines, .scalebar = sb, .scalebar_label = sb_label,
         .ntexts = ntx, .texts = tx, .light = 1,
     };
+    if (owner && (st = chrono_owners(pn, &rs, &ch, owner, err)))
+        goto done;
     st = bac_render_draw(pn->r, &rs, err);
 done:
     free(buf);
     free(path);
     free(rgb);
+    free(lr.taken);
+    free(lr.sum);
     return st;
+}
+
+bac_status bac_picture_chrono(bac_picture *pn, int instants, bac_err *err)
+{
+    return chrono_draw(pn, instants, 0, NULL, err);
+}
+
+bac_status bac_picture_chrono_owners(bac_picture *pn, int instants, int lab_frame,
+                                     unsigned char *owner, bac_err *err)
+{
+    return chrono_draw(pn, instants, lab_frame, owner, err);
 }

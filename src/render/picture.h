@@ -121,18 +121,33 @@ void bac_picture_symmetric_instants(const bac_scene *scene, double tm[2], double
 /* The chronophotograph (MODEL.md section 8.3, the seed paper's figure 3):
  * snapshots of the colony at `instants` (1..64) evenly spaced phases of
  * the period and at its four symmetric instants, sorted by phase, snapshot
- * i drawn at time phase_i + i periods (stride periods apart instead when
- * the colony moves less than a quarter of its reach in a period, at most
- * 8), so they lie spaced along the lab-frame path of the centre of mass
- * (grey) and each shows the shape at its phase. The lab frame is turned so
- * that the net displacement points right; a light frame (white, for
- * print); rods coloured by the phase t/T (viridis, with the colour bar as
- * the legend); the mirror-symmetric snapshots marked by their mirror axis
- * (red) and the centrally symmetric ones by a black cross at their centre,
- * each labelled with its instant (above and below the snapshots); the
- * scene's parameters and a legend in the upper band, a scale bar in the
- * lower left. The view holds every snapshot. */
+ * i taken at time t_i = phase_i + i periods (stride periods apart instead
+ * when the colony moves less than a quarter of its reach in a period, at
+ * most 8), so they lie along the path of the centre of mass (grey) and
+ * each shows the shape at its phase. The lab frame is turned so that the
+ * net displacement points right, and seen from a frame moving left at the
+ * least speed V that keeps 4 px between any two snapshots' rods (snapshot
+ * i moved right by V (t_i - t_0); V = 0 when they do not cross anyway),
+ * said in the text. A light frame (white, for print); rods coloured by
+ * the phase t/T (viridis, with the colour bar as the legend); the
+ * mirror-symmetric snapshots marked by their mirror axis (red) and the
+ * centrally symmetric ones by a black cross at their centre; each
+ * snapshot labelled with its t/T ("(mirror)", "(central)" for the marked),
+ * placed where it is nearest its own rods and clear of every rod, line and
+ * other text; the title (with the quality when not standard), the legend
+ * and the scene's parameters in the upper band, a scale bar in the lower
+ * left. The view holds every snapshot. */
 bac_status bac_picture_chrono(bac_picture *p, int instants, bac_err *err);
+
+/* For a test of the chronophotograph: bac_picture_chrono, and which
+ * snapshot covers each pixel, into owner (width * height bytes, top row
+ * first): 0 none, j + 1 snapshot j (in phase order) alone, 255 two or more
+ * (each snapshot's rods drawn alone in the figure's layout; a pixel not
+ * white is covered). lab_frame 1: the snapshots at their lab-frame places,
+ * no moving frame (the figure as it was, a control). The pixels and text
+ * boxes are then the figure's. */
+bac_status bac_picture_chrono_owners(bac_picture *p, int instants, int lab_frame,
+                                     unsigned char *owner, bac_err *err);
 
 /* The period the picture computed. */
 const bac_period *bac_picture_period(const bac_picture *p);
