@@ -37,7 +37,13 @@
  *   pixel, every box is inside the frame, and every snapshot carries a
  *   label (the boxes counted); drawn at their lab-frame places instead
  *   (no moving frame, as before) the snapshots do share pixels, so the
- *   check can fail.
+ *   check can fail;
+ * - --units: the scale bar, read off the pixels (its white run in the
+ *   lower left), is 1, 2 or 5 times a power of ten micrometres long
+ *   (L_c = N h), and without units as many L_c, the two lengths apart;
+ * - --color-scale log: the range drawn is four decades, its top the first
+ *   decade above the period's peak; the far field, at the colour map's
+ *   low end in most of a linear frame, is lifted off it in the log one.
  *
  * Run from the project root (shaders/ and assets/ are read from there).
  * Under `make check`, Mesa's own allocations that it never frees are not
@@ -730,6 +736,103 @@ static void chrono_case(const char *what, double nlambda, int W, int H)
     bac_picture_free(pic);
 }
 
+/* The scale bar's length in pixels: the longest run of white pixels in
+ * the rows of the lower left corner where the renderer draws it. */
+static int scalebar_px(const bac_picture *pic, int W, int H)
+{
+    const unsigned char *px = bac_picture_pixels(pic);
+    int best = 0;
+    for (int row = H - 30; row < H; row++) {
+        int run = 0;
+        for (int col = 0; col < W / 2; col++) {
+            const unsigned char *q = px + ((size_t)row * W + col) * 4;
+            run = q[0] > 240 && q[1] > 240 && q[2] > 240 ? run + 1 : 0;
+            best = run > best ? run : best;
+        }
+    }
+    return best;
+}
+
+/* x is 1, 2 or 5 times a power of ten, to tol relative. */
+static int one_two_five(double x, double tol)
+{
+    double p = pow(10.0, floor(log10(x) + 1e-9)), m = x / p;
+    return fabs(m - 1) < tol || fabs(m - 2) < 2 * tol || fabs(m - 5) < 5 * tol ||
+           fabs(m - 10) < 10 * tol;
+}
+
+static void test_units_scale_bar(void **state)
+{
+    (void)state;
+    enum { W = 1280, H = 720 };
+    bac_scene sc;
+    bac_scene_defaults(&sc);
+    sc.quality = BAC_QUALITY_PREVIEW;
+    bac_err err;
+    bac_picture *pic = bac_picture_new(&sc, W, H, SHADERS, CMAP, &err);
+    assert_non_null(pic);
+    bac_picture_set_color_max(pic, 10.0);
+    double lc = sc.nrods * 6e-6; /* h = 6 um */
+    double um_per_px = 2.0 * bac_picture_half_width(pic) / W * lc * 1e6;
+    assert_int_equal(bac_picture_draw(pic, 0.3, NULL, &err), BAC_OK);
+    int plain = scalebar_px(pic, W, H);
+    bac_picture_set_units(pic, lc);
+    assert_int_equal(bac_picture_draw(pic, 0.3, NULL, &err), BAC_OK);
+    int si = scalebar_px(pic, W, H);
+    double um = si * um_per_px, in_lc = plain * um_per_px / (lc * 1e6);
+    print_message("scale bar: %d px = %.4g L_c without units, %d px = %.4g um with h = 6 um "
+                  "(L_c = %.0f um, %.4f um a pixel)\n",
+                  plain, in_lc, si, um, lc * 1e6, um_per_px);
+    /* to a pixel and a half of some 160 (measured: 0.2%) */
+    assert_true(one_two_five(um, 0.01));
+    assert_true(one_two_five(in_lc, 0.01));
+    assert_true(abs(si - plain) >= 4);
+    bac_picture_free(pic);
+}
+
+/* The fraction of a frame's pixels within 12/255 of the colour map's low
+ * end. */
+static double low_end_fraction(const bac_picture *pic, int W, int H)
+{
+    const unsigned char *px = bac_picture_pixels(pic);
+    long n = 0;
+    for (long i = 0; i < (long)W * H; i++)
+        n += fabs(px[4 * i] - LOW_R * 255) < 12 && fabs(px[4 * i + 1] - LOW_G * 255) < 12 &&
+             fabs(px[4 * i + 2] - LOW_B * 255) < 12;
+    return (double)n / ((double)W * H);
+}
+
+static void test_log_color_scale(void **state)
+{
+    (void)state;
+    enum { W = 320, H = 180 };
+    bac_scene sc;
+    bac_scene_defaults(&sc);
+    sc.quality = BAC_QUALITY_PREVIEW;
+    bac_err err;
+    bac_picture *pic = bac_picture_new(&sc, W, H, SHADERS, CMAP, &err);
+    assert_non_null(pic);
+    double top;
+    assert_int_equal(bac_picture_color_range(pic, &top, &err), BAC_OK);
+    assert_int_equal(bac_picture_draw(pic, 0.3, NULL, &err), BAC_OK);
+    double lin_low = low_end_fraction(pic, W, H);
+    assert_true(bac_picture_last_color_min(pic) == 0.0);
+    bac_picture_set_color_log(pic, 1);
+    assert_int_equal(bac_picture_draw(pic, 0.3, NULL, &err), BAC_OK);
+    double log_low = low_end_fraction(pic, W, H);
+    double lo = bac_picture_last_color_min(pic), hi = bac_picture_last_color_max(pic);
+    double peak = top / 0.6;
+    print_message("log scale: %g .. %g L_c/T (the period's peak %.4g); pixels at the low end: "
+                  "%.1f%% linear, %.1f%% log\n",
+                  lo, hi, peak, 100 * lin_low, 100 * log_low);
+    ASSERT_REL(hi / lo, 1e4, 1e-12);
+    ASSERT_ABS(log10(hi), round(log10(hi)), 1e-12);
+    assert_true(hi >= peak && hi < 10 * peak);
+    assert_true(lin_low > 0.3);
+    assert_true(log_low < 0.5 * lin_low);
+    bac_picture_free(pic);
+}
+
 static void test_chronophotograph(void **state)
 {
     (void)state;
@@ -748,6 +851,8 @@ int main(void)
         cmocka_unit_test(test_text),
         cmocka_unit_test(test_color_scale_fixed),
         cmocka_unit_test(test_chronophotograph),
+        cmocka_unit_test(test_units_scale_bar),
+        cmocka_unit_test(test_log_color_scale),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -47,6 +47,7 @@
 #include "io/output.h"
 #include "io/mp4_check.h"
 #include "io/png.h"
+#include "io/units.h"
 #include "io/vtk.h"
 #include "model/period.h"
 #include "render/picture.h"
@@ -79,6 +80,9 @@ typedef struct {
     int color_by; /* --color-by: 0 none, 1 force */
     double color_max; /* --color-max: the speed scale's top, L_c/T; 0 the period's */
     int fps;          /* movie --fps */
+    bac_units units;  /* --units: the scale bar in micrometres; all zero when not given */
+    int color_log;    /* --color-scale: 0 linear, 1 log */
+    frame_size vtk_grid; /* --vtk-grid NXxNZ: the VTK files' nodes; 0 the frame's */
 } render_opts;
 
 /* Place panel pixels side by side into one RGBA image. */
@@ -111,6 +115,33 @@ static bac_status parse_size(const char *s, void *field, bac_err *err)
     fs->width = (int)a;
     fs->height = (int)b;
     return BAC_OK;
+}
+
+/* --vtk-grid NXxNZ: the VTK files' node grid, 2 <= NX, NZ <= MAX_VTK_GRID. */
+#define MAX_VTK_GRID 4096
+static bac_status parse_vtk_grid(const char *s, void *field, bac_err *err)
+{
+    frame_size *fs = field;
+    char *end;
+    long a = strtol(s, &end, 10), b = 0;
+    int ok = end != s && (*end == 'x' || *end == 'X');
+    if (ok) {
+        const char *p = end + 1;
+        b = strtol(p, &end, 10);
+        ok = end != p && !*end && a >= 2 && b >= 2 && a <= MAX_VTK_GRID && b <= MAX_VTK_GRID;
+    }
+    if (!ok)
+        return bac_fail(err, BAC_EINPUT, "--vtk-grid must be NXxNZ nodes with 2 <= NX, NZ <= %d, "
+                        "got '%s'", MAX_VTK_GRID, s);
+    fs->width = (int)a;
+    fs->height = (int)b;
+    return BAC_OK;
+}
+
+/* --units "mu=PA_S,h=M,period=S" (src/io/units.h): the scale bar in um. */
+static bac_status parse_units(const char *text, void *field, bac_err *err)
+{
+    return bac_units_parse(text, "--units", field, err);
 }
 
 /* --grid PARAM=a,b,...: PARAM a numeric scene parameter (by its flag's
@@ -172,6 +203,11 @@ static void grid_label(const grid_list *g, int i, char *buf, size_t cap)
 
 #define S(f) offsetof(render_opts, f)
 /* The rows render and movie share. */
+#define GRID_ROW                                                                               \
+    {.name = "grid", .metavar = "PARAM=a,b,...", .type = BAC_OPT_CUSTOM, .offset = S(grid),    \
+     .parse = parse_grid,                                                                      \
+     .help = "1 to 8 values of a numeric scene parameter side by side, like the\n"             \
+             "paper's panels: nlambda=0,0.2,0.6,1, nrods=10,20,40, aspect=..."}
 #define FRAME_ROWS                                                                             \
     {.name = "frames", .metavar = "K", .type = BAC_OPT_INT, .offset = S(frames), .min = 1,     \
      .max = 10000, .def = "48", .group = "frames", .help = "frames per period"},               \
@@ -190,7 +226,20 @@ static void grid_label(const grid_list *g, int i, char *buf, size_t cap)
         {.name = "vtk", .type = BAC_OPT_FLAG, .offset = S(vtk),                                \
          .help = "instead of pictures, each frame's flow (.vts), rods, blobs and\n"            \
                  "streamlines (.vtp) for ParaView, and their series\n"                         \
-                 "frames.pvd, into the folder --out (movie too)"}
+                 "frames.pvd, into the folder --out (movie too); with\n"                       \
+                 "--mean-flow the period-averaged flow, mean_flow.vts"},                         \
+        {.name = "vtk-grid", .metavar = "NXxNZ", .type = BAC_OPT_CUSTOM, .offset = S(vtk_grid), \
+         .parse = parse_vtk_grid,                                                              \
+         .help = "with --vtk: the flow on NX x NZ nodes over the frame's view\n"               \
+                 "(default: one node per 6 pixels of --size)"},                                 \
+        {.name = "color-scale", .type = BAC_OPT_CHOICE, .offset = S(color_log),                \
+         .choices = "linear|log", .def = "linear",                                             \
+         .help = "log: the speed on four decades, the colour bar's ticks the\n"               \
+                 "decades, its top the first at or above the peak (or --color-max)"},           \
+        {.name = "units", .metavar = "mu=PA_S,h=M,period=S", .type = BAC_OPT_CUSTOM,          \
+         .offset = S(units), .parse = parse_units,                                             \
+         .help = "the scale bar in micrometres, L_c = N h (as for run --units)"},              \
+        GRID_ROW
 
 static const bac_opt render_table[] = {
     FRAME_ROWS,
@@ -214,10 +263,6 @@ static const bac_opt movie_table[] = {
     FRAME_ROWS,
     {.name = "fps", .metavar = "F", .type = BAC_OPT_INT, .offset = S(fps), .min = 1, .max = 120,
      .def = "30", .help = "frames a second of the movie"},
-    {.name = "grid", .metavar = "PARAM=a,b,...", .type = BAC_OPT_CUSTOM, .offset = S(grid),
-     .parse = parse_grid,
-     .help = "1 to 8 values of a numeric scene parameter side by side, like the\n"
-             "paper's panels: nlambda=0,0.2,0.6,1, nrods=10,20,40, aspect=..."},
     {.name = "out", .metavar = "FILE.mp4", .type = BAC_OPT_STR, .offset = S(out),
      .help = "the movie; required"},
     {.name = "help", .type = BAC_OPT_HELP},
@@ -234,8 +279,9 @@ static const bac_opt movie_table[] = {
 static const bac_cli_cmd render_cmd = {
     .name = "render",
     .usage = "usage: bacillaria render [scene flags as for run] [--frames K] [--periods P]\n"
-             "       [--size WxH] [--color-max V] [--time t | --chronophotograph | --mean-flow]\n"
-             "       [--out DIR]\n\n"
+             "       [--size WxH] [--color-max V] [--color-scale linear|log] [--units U]\n"
+             "       [--grid PARAM=a,b,...] [--vtk [--vtk-grid NXxNZ]]\n"
+             "       [--time t | --chronophotograph | --mean-flow] [--out DIR]\n\n"
              PICTURE_TEXT,
     .scene = BAC_CLI_SCENE_UNLISTED,
     .opts = render_table};
@@ -243,8 +289,8 @@ static const bac_cli_cmd render_cmd = {
 static const bac_cli_cmd movie_cmd = {
     .name = "movie",
     .usage = "usage: bacillaria movie [scene flags as for run] [--frames K] [--periods P]\n"
-             "       [--size WxH] [--color-max V] [--fps F] [--grid PARAM=a,b,...]\n"
-             "       --out FILE.mp4\n\n" PICTURE_TEXT
+             "       [--size WxH] [--color-max V] [--color-scale linear|log] [--units U]\n"
+             "       [--fps F] [--grid PARAM=a,b,...] --out FILE.mp4\n\n" PICTURE_TEXT
              "A movie is H.264, yuv420p, --fps frames a second (ffmpeg).\n",
     .scene = BAC_CLI_SCENE_UNLISTED,
     .opts = movie_table};
@@ -468,7 +514,7 @@ static int make_pictures(render_job *j)
         bac_scene sp = j->scene;
         char label[96] = "";
         bac_status st;
-        if (j->movie && j->o.grid.n) {
+        if (j->o.grid.n) {
             /* the value was checked alone; the scene with it checked whole */
             if ((st = bac_scene_set(&sp, j->o.grid.param, j->o.grid.value[p], &err)) ||
                 (st = bac_scene_layout(&sp, NULL, &err)))
@@ -479,6 +525,12 @@ static int make_pictures(render_job *j)
             return bac_cli_error(j->cmd, BAC_EIO, err.msg);
         bac_picture_set_color_by_force(j->pns[p], j->o.color_by);
         bac_picture_set_label(j->pns[p], label);
+        bac_picture_set_color_log(j->pns[p], j->o.color_log);
+        bac_picture_set_vtk_grid(j->pns[p], j->o.vtk_grid.width, j->o.vtk_grid.height);
+        if (j->o.units.mu > 0) { /* L_c = N h of the panel's scene */
+            double n_h = bac_picture_period(j->pns[p])->length;
+            bac_picture_set_units(j->pns[p], bac_units_scale(&j->o.units, n_h).length);
+        }
     }
     /* every rod in view over the frames drawn, every panel at one scale */
     double span = j->o.time >= 0 ? j->o.time : (double)j->o.periods, hw = 0.0;
@@ -538,14 +590,31 @@ static int draw_mean_flow(render_job *j)
     bac_err err;
     bac_status st;
     double t0 = bac_clock_seconds();
-    if ((st = bac_picture_mean_flow(j->pns[0], &err)))
-        return bac_cli_error(j->cmd, st, err.msg);
+    for (int p = 0; p < j->npan; p++)
+        if ((st = bac_picture_mean_flow(j->pns[p], &err)))
+            return bac_cli_error(j->cmd, st, err.msg);
+    composite(j->pns, j->npan, j->img, j->W, j->H);
     char path[PATH_MAX + 96];
     snprintf(path, sizeof path, "%s/mean_flow.png", j->dir);
-    if ((st = bac_png_write_rgba(path, j->W, j->H, bac_picture_pixels(j->pns[0]), &err)))
+    if ((st = bac_png_write_rgba(path, j->W, j->H, j->img, &err)))
         return bac_cli_error(j->cmd, BAC_EINPUT, err.msg);
     printf("wrote %s: the flow averaged over %d samples of the period (%.1f s)\n", path,
            bac_picture_period(j->pns[0])->samples, bac_clock_seconds() - t0);
+    return BAC_EXIT_OK;
+}
+
+/* --vtk --mean-flow: the period-averaged flow as DIR/mean_flow.vts, its
+ * rods and streamlines. */
+static int write_mean_flow_vtk(render_job *j)
+{
+    bac_err err;
+    bac_status st;
+    double t0 = bac_clock_seconds();
+    if ((st = bac_picture_mean_flow_vtk(j->pns[0], j->dir, "mean_flow", &err)))
+        return bac_cli_error(j->cmd, st, err.msg);
+    printf("wrote %s/mean_flow.vts, mean_flow_rods.vtp and mean_flow_lines.vtp: the flow "
+           "averaged over %d samples of the period (%.1f s)\n",
+           j->dir, bac_picture_period(j->pns[0])->samples, bac_clock_seconds() - t0);
     return BAC_EXIT_OK;
 }
 
@@ -696,6 +765,8 @@ static int render_job_run(render_job *j)
     int status;
     if ((status = make_pictures(j)))
         return status;
+    if (j->o.vtk && j->o.mean_flow)
+        return write_mean_flow_vtk(j);
     if (j->o.vtk)
         return write_vtk(j, j->o.time >= 0 ? 1 : j->o.frames * j->o.periods);
     if (j->o.chrono)
@@ -736,10 +807,14 @@ static int render_main(int argc, char **argv, int movie)
                         : j.o.mean_flow && j.o.chrono     ? "--mean-flow or --chronophotograph, "
                                                             "not both"
                         : j.o.mean_flow && j.o.time >= 0 ? "--mean-flow or --time, not both"
-                        : j.o.vtk && (j.o.chrono || j.o.mean_flow)
-                            ? "--vtk writes the frames' data: not with --chronophotograph or "
-                              "--mean-flow"
+                        : j.o.vtk && j.o.chrono
+                            ? "--vtk writes the frames' data: not with --chronophotograph"
                         : j.o.vtk && j.o.grid.n ? "--vtk: one scene a series (not --grid)"
+                        : j.o.vtk_grid.width && !j.o.vtk ? "--vtk-grid sets the VTK files' grid: "
+                                                           "give --vtk"
+                        : j.o.chrono && j.o.grid.n ? "--chronophotograph: one scene (not --grid)"
+                        : j.o.chrono && j.o.color_log ? "--color-scale: the chronophotograph is "
+                                                        "coloured by the phase, not the speed"
                         : j.o.chrono && j.o.time >= 0     ? "--chronophotograph or --time, not "
                                                             "both"
                         : j.o.chrono && scene.wall        ? "--chronophotograph: the anchored "
@@ -753,7 +828,7 @@ static int render_main(int argc, char **argv, int movie)
     j.out = j.o.out;
     if ((status = prepare_output(&j)))
         return status;
-    j.npan = movie && j.o.grid.n ? j.o.grid.n : 1;
+    j.npan = j.o.grid.n ? j.o.grid.n : 1;
     if (j.o.size.width / j.npan < 16) {
         char msg[128];
         snprintf(msg, sizeof msg, "--size %dx%d is too narrow for %d panels", j.o.size.width,

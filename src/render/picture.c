@@ -44,6 +44,10 @@ struct bac_picture {
     int nparams;
     int band_px, bar_px, text_px, line_px;
     int no_text; /* a frame too small for text: the colour bar alone */
+    double units_lc;  /* L_c in metres: the scale bar in micrometres; 0: in L_c */
+    int color_log;    /* the speed on a log scale, four decades */
+    double last_vmin; /* the scale's bottom of the last draw (log: its lowest decade) */
+    int vtk_nx, vtk_nz; /* the VTK files' node grid; 0: the frame's */
 };
 typedef bac_picture panel;
 
@@ -415,6 +419,49 @@ static double scale_length(double width)
     return x >= 5 * p ? 5 * p : x >= 2 * p ? 2 * p : p;
 }
 
+/* The scale bar for a view `width` L_c wide: its length (L_c) and label,
+ * a 1-2-5 length of L_c, or of micrometres with units set
+ * (bac_picture_set_units). */
+static double scale_bar(const panel *pn, double width, char *label, size_t cap)
+{
+    if (pn->units_lc > 0) {
+        double um = pn->units_lc * 1e6, len = scale_length(width * um);
+        snprintf(label, cap, "%g um", len);
+        return len / um;
+    }
+    double len = scale_length(width);
+    snprintf(label, cap, "%g L_c", len);
+    return len;
+}
+
+/* The speed on the log scale (bac_picture_set_color_log): log10 of the
+ * n speeds into lg (0 and non-finite: NaN, drawn as the low end), the
+ * scene's range the four decades below the first decade at or above top
+ * (L_c/T), so its five ticks are decades, written into words. */
+static void log_scale(panel *pn, const float *speed, int n, double top, float *lg,
+                      bac_render_scene *rs, char (*words)[16], const char **ticks)
+{
+    int b = (int)ceil(log10(top > 0 ? top : 1.0) - 1e-9), a = b - 4;
+    for (int i = 0; i < n; i++)
+        lg[i] = isfinite(speed[i]) && speed[i] > 0 ? log10f(speed[i]) : NAN;
+    rs->field = lg;
+    rs->vmin = (float)a;
+    rs->vmax = (float)b;
+    for (int t = 0; t <= 4; t++) {
+        int k = a + t;
+        if (k >= -4 && k <= 4)
+            snprintf(words[t], 16, "%g", pow(10.0, k));
+        else
+            snprintf(words[t], 16, "1e%d", k);
+        ticks[t] = words[t];
+    }
+    rs->colorbar_ticks = ticks;
+    if (rs->colorbar_label)
+        rs->colorbar_label = BAC_PICTURE_SPEED_LOG_LABEL;
+    pn->last_vmin = pow(10.0, a);
+    pn->last_vmax = pow(10.0, b);
+}
+
 /* The upper band's strings (the label and the time, then the
  * parameters), left-aligned in the upper left corner; *n of them. */
 static void band_texts(const panel *pn, const char *first, bac_render_text *tx, int *n)
@@ -476,9 +523,9 @@ static bac_status draw_scene(panel *pn, const bac_field *f, const bac_instant *i
     bac_render_text tx[8];
     int ntx;
     band_texts(pn, first, tx, &ntx);
-    double sb = scale_length(v[1] - v[0]);
-    snprintf(bar, sizeof bar, "%g L_c", sb);
+    double sb = scale_bar(pn, v[1] - v[0], bar, sizeof bar);
     pn->last_vmax = vmax;
+    pn->last_vmin = 0.0;
     bac_render_scene rs = {
         .x0 = v[0], .x1 = v[1], .z0 = v[2], .z1 = v[3],
         .field_nx = nx, .field_nz = nz, .field = f->speed, .vmin = 0.0f,
@@ -496,7 +543,20 @@ static bac_status draw_scene(panel *pn, const bac_field *f, const bac_instant *i
         rs.scalebar = 0.0;
         rs.ntexts = 0;
     }
+    /* the log scale: its top the period's peak (the linear scale's 0.6 of
+     * it) or the one given */
+    char words[5][16];
+    const char *ticks[5];
+    float *lg = pn->color_log ? malloc((size_t)nx * nz * sizeof *lg) : NULL;
+    if (pn->color_log && !lg) {
+        st = bac_fail(err, BAC_ENOMEM, "render: out of memory");
+        goto done;
+    }
+    if (lg)
+        log_scale(pn, f->speed, nx * nz, pn->color_set ? vmax : vmax / 0.6, lg, &rs, words,
+                  ticks);
     st = bac_render_draw(pn->r, &rs, err);
+    free(lg);
 done:
     free(traj);
     free(lines);
@@ -510,6 +570,18 @@ static void field_size(const panel *pn, int *nx, int *nz)
     int W = bac_render_width(pn->r), H = bac_render_height(pn->r);
     *nx = W / 6 < 16 ? 16 : W / 6;
     *nz = H / 6 < 16 ? 16 : H / 6;
+}
+
+/* The VTK files' node grid: the one set (bac_picture_set_vtk_grid), else
+ * the frame's. */
+static void vtk_size(const panel *pn, int *nx, int *nz)
+{
+    if (pn->vtk_nx >= 2 && pn->vtk_nz >= 2) {
+        *nx = pn->vtk_nx;
+        *nz = pn->vtk_nz;
+    } else {
+        field_size(pn, nx, nz);
+    }
 }
 
 /* The instant t's speed on the panel's field grid, in f (made here). */
@@ -568,6 +640,21 @@ void bac_picture_set_color_max(bac_picture *p, double vmax)
 
 double bac_picture_last_color_max(const bac_picture *p) { return p->last_vmax; }
 
+void bac_picture_set_units(bac_picture *p, double lc_metres)
+{
+    p->units_lc = lc_metres > 0 ? lc_metres : 0.0;
+}
+
+void bac_picture_set_color_log(bac_picture *p, int on) { p->color_log = on; }
+
+double bac_picture_last_color_min(const bac_picture *p) { return p->last_vmin; }
+
+void bac_picture_set_vtk_grid(bac_picture *p, int nx, int nz)
+{
+    p->vtk_nx = nx >= 2 ? nx : 0;
+    p->vtk_nz = nz >= 2 ? nz : 0;
+}
+
 void bac_picture_set_label(bac_picture *p, const char *label)
 {
     snprintf(p->label, sizeof p->label, "%s", label ? label : "");
@@ -621,7 +708,7 @@ bac_status bac_picture_vtk(bac_picture *pn, double t, const char *dir, const cha
     double v[4];
     panel_view(pn, &in, v);
     int nx, nz;
-    field_size(pn, &nx, &nz);
+    vtk_size(pn, &nx, &nz);
     bac_field f;
     bac_streamlines sl = {0, NULL};
     char *text[4] = {NULL, NULL, NULL, NULL};
@@ -666,31 +753,28 @@ done:
     return st;
 }
 
-bac_status bac_picture_mean_flow(bac_picture *pn, bac_err *err)
+/* The period-averaged flow on an nx x nz grid over the view v, into f
+ * (made here): the mean of u over the period's samples at every node
+ * (trapezoidal, spectrally accurate for the periodic flow), one solve
+ * each; below a wall masked. */
+static bac_status mean_field(panel *pn, const double v[4], int nx, int nz, bac_field *f,
+                             bac_err *err)
 {
     const bac_period *p = &pn->period;
     const int K = p->samples;
-    bac_instant in;
-    bac_status st = bac_instant_at(&pn->scene, p, 0.0, &in, err);
-    if (st)
-        return st;
-    double v[4];
-    panel_view(pn, &in, v); /* the view of t = 0: fixed for a held body */
-    int nx, nz;
-    field_size(pn, &nx, &nz);
-    bac_field f, g;
+    bac_field g;
     memset(&g, 0, sizeof g);
     size_t nn = (size_t)nx * nz;
     double *acc = calloc(2 * nn, sizeof *acc);
-    if (!acc) {
-        bac_instant_free(&in);
+    if (!acc)
         return bac_fail(err, BAC_ENOMEM, "render: out of memory");
+    bac_status st;
+    if ((st = bac_field_new(f, nx, nz, v[0], v[1], v[2], v[3], err))) {
+        free(acc);
+        return st;
     }
-    if ((st = bac_field_new(&f, nx, nz, v[0], v[1], v[2], v[3], err)) ||
-        (st = bac_field_new(&g, nx, nz, v[0], v[1], v[2], v[3], err)))
+    if ((st = bac_field_new(&g, nx, nz, v[0], v[1], v[2], v[3], err)))
         goto done;
-    /* the period mean of u at every node: the samples' mean (trapezoidal,
-     * spectrally accurate for the periodic flow), each one solve */
     for (int k = 0; k < K && !st; k++) {
         bac_instant ik;
         if ((st = bac_instant_at(&pn->scene, p, (double)k / K, &ik, err)))
@@ -706,20 +790,91 @@ bac_status bac_picture_mean_flow(bac_picture *pn, bac_err *err)
     if (st)
         goto done;
     for (size_t q = 0; q < nn; q++) {
-        f.ux[q] = (float)acc[q];
-        f.uz[q] = (float)acc[nn + q];
-        f.speed[q] = (float)hypot(acc[q], acc[nn + q]);
+        f->ux[q] = (float)acc[q];
+        f->uz[q] = (float)acc[nn + q];
+        f->speed[q] = (float)hypot(acc[q], acc[nn + q]);
     }
     if (pn->held)
-        mask_wall(&f);
+        mask_wall(f);
+done:
+    if (st)
+        bac_field_free(f);
+    bac_field_free(&g);
+    free(acc);
+    return st;
+}
+
+bac_status bac_picture_mean_flow(bac_picture *pn, bac_err *err)
+{
+    bac_instant in;
+    bac_status st = bac_instant_at(&pn->scene, &pn->period, 0.0, &in, err);
+    if (st)
+        return st;
+    double v[4];
+    panel_view(pn, &in, v); /* the view of t = 0: fixed for a held body */
+    int nx, nz;
+    field_size(pn, &nx, &nz);
+    bac_field f;
+    if ((st = mean_field(pn, v, nx, nz, &f, err))) {
+        bac_instant_free(&in);
+        return st;
+    }
     /* its own scale (the mean flow is far weaker than the instants'),
      * unless one was given */
     double vmax = pn->color_set ? pn->color_max : speed_range(f.speed, nx * nz);
     st = draw_scene(pn, &f, &in, 0.0, v, vmax, "mean over the period", err);
-done:
-    free(acc);
     bac_field_free(&f);
-    bac_field_free(&g);
+    bac_instant_free(&in);
+    return st;
+}
+
+bac_status bac_picture_mean_flow_vtk(bac_picture *pn, const char *dir, const char *stem,
+                                     bac_err *err)
+{
+    bac_instant in;
+    bac_status st = bac_instant_at(&pn->scene, &pn->period, 0.0, &in, err);
+    if (st)
+        return st;
+    double v[4];
+    panel_view(pn, &in, v);
+    int nx, nz;
+    vtk_size(pn, &nx, &nz);
+    bac_field f;
+    bac_streamlines sl = {0, NULL};
+    char *text[3] = {NULL, NULL, NULL};
+    size_t len[3] = {0, 0, 0};
+    bac_out_staged stg[3];
+    int n = 0;
+    if ((st = mean_field(pn, v, nx, nz, &f, err))) {
+        bac_instant_free(&in);
+        return st;
+    }
+    double dsep = (v[1] - v[0]) / 28.0; /* the picture's streamlines */
+    if ((st = bac_streamlines_compute(&f, dsep, 0.5, dsep / 4.0, 400, &sl, err)))
+        goto done;
+    for (size_t q = 0; q < (size_t)nx * nz; q++) /* no flow below the wall: speed 0 */
+        if (!isfinite(f.speed[q]))
+            f.speed[q] = 0.0f;
+    if ((st = bac_vtk_field_text(&f, 0.0, &text[0], &len[0], err)) ||
+        (st = bac_vtk_rods_text(&in, &text[1], &len[1], err)) ||
+        (st = bac_vtk_lines_text(&sl, 0.0, &text[2], &len[2], err)))
+        goto done;
+    static const char *const ext[3] = {".vts", "_rods.vtp", "_lines.vtp"};
+    for (int i = 0; i < 3 && !st; i++) {
+        char name[512];
+        snprintf(name, sizeof name, "%s%s", stem, ext[i]);
+        if (!(st = bac_out_stage(dir, name, text[i], len[i], &stg[n], err)))
+            n++;
+    }
+    if (st)
+        bac_out_discard(stg, n);
+    else
+        st = bac_out_commit(stg, n, err);
+done:
+    for (int i = 0; i < 3; i++)
+        free(text[i]);
+    bac_streamlines_free(&sl);
+    bac_field_free(&f);
     bac_instant_free(&in);
     return st;
 }
@@ -922,7 +1077,8 @@ static int chrono_clash(const chrono *ch, size_t qa, size_t qb, double R, double
     if (fmin(a[1], a[3]) - fmax(b[1], b[3]) >= R || fmin(b[1], b[3]) - fmax(a[1], a[3]) >= R)
         return 0;
     *lo = *hi = 0.0;
-    double s0 = fmin(a[0], a[2]) - fmax(b[0], b[2]) - R, s1 = fmax(a[0], a[2]) - fmin(b[0], b[2]) + R;
+    double s0 = fmin(a[0], a[2]) - fmax(b[0], b[2]) - R;
+    double s1 = fmax(a[0], a[2]) - fmin(b[0], b[2]) + R;
     double g = 0.5 * (sqrt(5.0) - 1.0), l = s0, r = s1;
     for (int it = 0; it < 40; it++) { /* golden section, to 1e-8 of the range */
         double m1 = r - g * (r - l), m2 = l + g * (r - l), b1[4], b2[4];
@@ -1125,8 +1281,10 @@ static double box_to_snapshot(const label_room *lr, const chrono *ch, int j, con
         if (inside) {
             d = 0.0;
         } else {
-            double edges[4][4] = {{box[0], box[1], box[2], box[1]}, {box[2], box[1], box[2], box[3]},
-                                  {box[2], box[3], box[0], box[3]}, {box[0], box[3], box[0], box[1]}};
+            double edges[4][4] = {{box[0], box[1], box[2], box[1]},
+                                  {box[2], box[1], box[2], box[3]},
+                                  {box[2], box[3], box[0], box[3]},
+                                  {box[0], box[3], box[0], box[1]}};
             d = 1e300;
             for (int e = 0; e < 4; e++)
                 d = fmin(d, segment_segment(a, edges[e]));
@@ -1453,8 +1611,7 @@ static bac_status chrono_draw(bac_picture *pn, int instants, int lab_frame,
             b[3] = (int)ceil(y) + lh2 + 1 + CHRONO_LABEL_PAD;
             tx[ntx++] = (bac_render_text){.text = words[j], .x = x, .y = y, .align = 1};
         }
-    double sb = scale_length(aw * px);
-    snprintf(sb_label, sizeof sb_label, "%g L_c", sb);
+    double sb = scale_bar(pn, aw * px, sb_label, sizeof sb_label);
     bac_render_scene rs = {
         .x0 = x0, .x1 = x0 + W * px, .z0 = z1 - H * px, .z1 = z1,
         .vmin = 0.0f, .vmax = 1.0f, .colorbar = 1, .colorbar_label = bar_label,

@@ -86,8 +86,28 @@ double bac_picture_last_color_max(const bac_picture *p);
  * NULL or "" none). */
 void bac_picture_set_label(bac_picture *p, const char *label);
 
-/* The colour bar's label of the speed. */
+/* The colour bar's label of the speed, and on the log scale. */
 #define BAC_PICTURE_SPEED_LABEL "|u|\n(L_c/T)"
+#define BAC_PICTURE_SPEED_LOG_LABEL "|u|, log\n(L_c/T)"
+
+/* The scale bar in micrometres (render --units): lc_metres the length L_c
+ * in metres (N h); <= 0: in L_c, the default. Its length is 1, 2 or 5
+ * times a power of ten of the unit, about a fifth of the view. */
+void bac_picture_set_units(bac_picture *p, double lc_metres);
+
+/* The speed on a logarithmic colour scale (on: 1): four decades, the top
+ * the first decade at or above the period's peak speed (the linear
+ * scale's top / 0.6) or at or above --color-max; the colour bar's five
+ * ticks are the decades, written 0.001 .. 10. Speeds below the lowest
+ * decade are drawn as the low end. */
+void bac_picture_set_color_log(bac_picture *p, int on);
+/* The scale's bottom of the last draw: 0 on the linear scale, the lowest
+ * decade on the log one (with bac_picture_last_color_max its top). */
+double bac_picture_last_color_min(const bac_picture *p);
+
+/* The VTK files' node grid (render --vtk-grid): nx x nz nodes (each >= 2)
+ * over the frame's view; 0: the frame's own (one node per 6 pixels). */
+void bac_picture_set_vtk_grid(bac_picture *p, int nx, int nz);
 
 /* The picture's renderer (its pixels, text boxes, colour bar column). */
 bac_renderer *bac_picture_renderer(bac_picture *p);
@@ -101,6 +121,12 @@ bac_status bac_picture_draw(bac_picture *p, double t, bac_picture_times *times, 
  * velocity over the period's samples at every node (one solve each), its
  * speed and streamlines, the rods at t = 0. */
 bac_status bac_picture_mean_flow(bac_picture *p, bac_err *err);
+/* The same as VTK XML (render --vtk --mean-flow): DIR/STEM.vts (the mean
+ * velocity and its speed on the VTK grid, L_c/T; 0 below a wall),
+ * STEM_rods.vtp (the rods at t = 0) and STEM_lines.vtp (the mean flow's
+ * streamlines), written together or not at all. */
+bac_status bac_picture_mean_flow_vtk(bac_picture *p, const char *dir, const char *stem,
+                                     bac_err *err);
 
 /* The instant t as VTK XML for ParaView (src/io/vtk.h), what a frame
  * shows: DIR/STEM.vts (the flow on the frame's node grid in the mid-plane

@@ -1025,7 +1025,10 @@ static int colorbar_text(bac_renderer *r, const bac_render_scene *s, int px)
     for (int t = 0; t <= 4; t++) {
         char num[32];
         double v = s->vmin + (s->vmax - s->vmin) * t / 4.0;
-        snprintf(num, sizeof num, "%.*f", dec, v);
+        if (s->colorbar_ticks && s->colorbar_ticks[t])
+            snprintf(num, sizeof num, "%s", s->colorbar_ticks[t]);
+        else
+            snprintf(num, sizeof num, "%.*f", dec, v);
         double row = r->h - (g.y0 + (g.y1 - g.y0) * t / 4.0); /* from the top */
         if (!put_text(r, num, tx, row - 0.5 * lh, 2, 0, px, s->light))
             return 0;

@@ -136,6 +136,9 @@ typedef struct {
      * its ticks alone (a thumbnail too small for text); 0: none. */
     int colorbar;
     const char *colorbar_label;
+    /* NULL: the five ticks' values written as numbers; else five strings
+     * written instead, bottom up (a log scale's decades). */
+    const char *const *colorbar_ticks;
     /* > 0: a scale bar this long (world units) in the lower left corner,
      * with scalebar_label above it. */
     double scalebar;
