@@ -1043,6 +1043,139 @@ static void test_vtk_output(void **state)
     assert_int_equal(system(cmd), 0);
 }
 
+/* render --vtk --mean-flow (issue 20): mean_flow.vts on the --vtk-grid
+ * asked is the mean of the frames' flows at the period's samples (the
+ * same instants, render --vtk --frames K), read back by python3's
+ * xml.etree: to float rounding (measured ~1e-9 of the largest speed),
+ * while the first frame alone is far from it; --vtk-grid without --vtk
+ * and a 1-node grid are refused. */
+static void test_vtk_mean_flow(void **state)
+{
+    (void)state;
+    char d[256], dm[300], df[300], cmd[4096];
+    tmpdir(d, sizeof d, "vtkmean");
+    snprintf(dm, sizeof dm, "%s/mean", d);
+    snprintf(df, sizeof df, "%s/frames", d);
+    result r;
+    run(&r, (const char *const[]){"render", "--wall", "--nrods", "4", "--quality", "preview",
+                                  "--vtk", "--mean-flow", "--vtk-grid", "21x9", "--out", dm,
+                                  NULL});
+    if (r.status != 0)
+        print_error("%s", r.err);
+    assert_int_equal(r.status, 0);
+    const char *k = strstr(r.out, "averaged over ");
+    assert_non_null(k);
+    int K = atoi(k + strlen("averaged over "));
+    assert_true(K >= 8);
+    char frames[16];
+    snprintf(frames, sizeof frames, "%d", K);
+    run(&r, (const char *const[]){"render", "--wall", "--nrods", "4", "--quality", "preview",
+                                  "--vtk", "--frames", frames, "--vtk-grid", "21x9", "--out", df,
+                                  NULL});
+    assert_int_equal(r.status, 0);
+    snprintf(cmd, sizeof cmd,
+             "/usr/bin/python3 - '%s' '%s' %d <<'EOF'\n"
+             "import sys, os, xml.etree.ElementTree as ET\n"
+             "dm, df, K = sys.argv[1], sys.argv[2], int(sys.argv[3])\n"
+             "def read(path):\n"
+             "    g = ET.parse(path).getroot().find('StructuredGrid')\n"
+             "    piece = g.find('Piece')\n"
+             "    v = [a for a in piece.find('PointData') if a.get('Name') == 'velocity'][0]\n"
+             "    pts = piece.find('Points').find('DataArray').text.split()\n"
+             "    return g.get('WholeExtent'), [float(x) for x in v.text.split()], pts\n"
+             "ext, mean, pts = read(os.path.join(dm, 'mean_flow.vts'))\n"
+             "assert ext == '0 20 0 0 0 8', ext\n"
+             "assert len(mean) == 3 * 21 * 9\n"
+             "for f in ('mean_flow_rods.vtp', 'mean_flow_lines.vtp'):\n"
+             "    ET.parse(os.path.join(dm, f))\n"
+             "names = sorted(f for f in os.listdir(df) if f.endswith('.vts'))\n"
+             "assert len(names) == K, len(names)\n"
+             "acc = [0.0] * len(mean)\n"
+             "for n in names:\n"
+             "    e, v, p = read(os.path.join(df, n))\n"
+             "    assert e == ext and p == pts, n\n"
+             "    acc = [a + x / K for a, x in zip(acc, v)]\n"
+             "big = max(abs(x) for x in mean)\n"
+             "err = max(abs(a - b) for a, b in zip(acc, mean))\n"
+             "first = read(os.path.join(df, names[0]))[1]\n"
+             "off = max(abs(a - b) for a, b in zip(first, mean))\n"
+             "print('mean ok: largest %%.4g, mean of the frames off by %%.3g, the first frame by %%.3g' %% (big, err, off))\n"
+             "assert big > 0 and err <= 1e-6 * big and off > 0.1 * big\n"
+             "EOF",
+             dm, df, K);
+    FILE *p = popen(cmd, "r");
+    assert_non_null(p);
+    char out[512] = "";
+    size_t n = fread(out, 1, sizeof out - 1, p);
+    out[n] = '\0';
+    int rc = pclose(p);
+    print_message("python xml.etree: %s", out);
+    assert_int_equal(rc, 0);
+    assert_non_null(strstr(out, "mean ok"));
+    expect_bad((const char *const[]){"render", "--vtk-grid", "8x8", "--out", d, NULL},
+               "--vtk-grid", "--vtk");
+    expect_bad((const char *const[]){"render", "--vtk", "--vtk-grid", "1x8", "--out", d, NULL},
+               "--vtk-grid", "1x8");
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", d);
+    assert_int_equal(system(cmd), 0);
+}
+
+/* A rod's lit tan (tests/test_render.c's rod_pixel): told from viridis,
+ * white streamlines, the red path and the arrows. */
+static int rod_pixel(const unsigned char *p)
+{
+    int r = p[0], g = p[1], b = p[2];
+    return r > 100 && b > 50 && g - b > 20 && (r - g > 19 || (r - g > 10 && g < 180));
+}
+
+/* render --grid (issue 20): two panels side by side in one frame of the
+ * size asked, each with its rods (counted in each half); a single scene's
+ * frame has its rods in the middle only, so the check can fail; refused
+ * with --chronophotograph. */
+static void test_render_grid(void **state)
+{
+    (void)state;
+    char d[256], png[300];
+    tmpdir(d, sizeof d, "rgrid");
+    snprintf(png, sizeof png, "%s/frame.png", d);
+    long half[2][2] = {{0, 0}, {0, 0}}; /* [grid or not][left quarter, right quarter] */
+    for (int g = 0; g < 2; g++) {
+        result r;
+        if (g)
+            run(&r, (const char *const[]){"render", "--grid", "nlambda=0,1", "--time", "0.3",
+                                          "--nrods", "6", "--quality", "preview", "--size",
+                                          "640x240", "--out", d, NULL});
+        else
+            run(&r, (const char *const[]){"render", "--time", "0.3", "--nrods", "6", "--quality",
+                                          "preview", "--size", "640x240", "--out", d, NULL});
+        if (r.status != 0)
+            print_error("%s", r.err);
+        assert_int_equal(r.status, 0);
+        int w = 0, h = 0;
+        unsigned char *px = NULL;
+        bac_err err;
+        assert_int_equal(bac_png_read_rgba(png, &w, &h, &px, &err), BAC_OK);
+        assert_int_equal(w, 640);
+        assert_int_equal(h, 240);
+        /* the middles of the two halves: columns 80..240 and 400..560 */
+        for (int row = 0; row < h; row++)
+            for (int col = 0; col < w; col++)
+                if (((col >= 80 && col < 240) || (col >= 400 && col < 560)) &&
+                    rod_pixel(px + ((size_t)row * w + col) * 4))
+                    half[g][col >= 320]++;
+        free(px);
+    }
+    print_message("render --grid nlambda=0,1: rod pixels %ld left, %ld right; one scene: %ld, "
+                  "%ld\n", half[1][0], half[1][1], half[0][0], half[0][1]);
+    assert_true(half[1][0] > 30 && half[1][1] > 30);
+    assert_true(half[0][0] + half[0][1] < 30);
+    expect_bad((const char *const[]){"render", "--grid", "nlambda=0,1", "--chronophotograph",
+                                     "--out", d, NULL},
+               "--chronophotograph", "--grid");
+    unlink(png);
+    rmdir(d);
+}
+
 /* A number of DIR/gait.json, the file and the number asserted there. */
 static double gait_number(const char *dir, const char *key)
 {
@@ -1528,6 +1661,8 @@ int main(void)
         cmocka_unit_test(test_help_and_version),
         cmocka_unit_test(test_render_bad_input),
         cmocka_unit_test(test_render_small_frame),
+        cmocka_unit_test(test_render_grid),
+        cmocka_unit_test(test_vtk_mean_flow),
         cmocka_unit_test(test_figures),
     };
     return cmocka_run_group_tests_name("cli", tests, NULL, NULL);
