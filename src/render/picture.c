@@ -1383,8 +1383,9 @@ static bac_status chrono_owners(panel *pn, const bac_render_scene *fig, const ch
 
 static const char *const quality_words[3] = {"preview", "standard", "fine"};
 
-/* text split at blanks into lines no wider than avail pixels (a word
- * wider than that alone on its line), appended to lines[*n..max-1]. */
+/* text split into lines no wider than avail pixels, appended to
+ * lines[*n..max-1]: at "; " where it can (whole clauses on a line, as many
+ * as fit), else at blanks (a word wider than avail alone on its line). */
 #define CHRONO_LINE 200
 static void wrap_text(bac_renderer *r, int px, const char *text, int avail,
                       char (*lines)[CHRONO_LINE], int *n, int max)
@@ -1393,16 +1394,34 @@ static void wrap_text(bac_renderer *r, int px, const char *text, int avail,
     while (*p && *n < max) {
         char *line = lines[(*n)++];
         line[0] = '\0';
+        int clauses = 1; /* whole clauses so far: try the next clause whole */
         for (;;) {
-            size_t l = strcspn(p, " ");
+            const char *semi = strstr(p, "; "), *blank = strchr(p, ' ');
+            size_t lc = semi ? (size_t)(semi - p) + 1 : strlen(p); /* the clause, its ';' */
+            size_t lw = blank ? (size_t)(blank - p) : strlen(p);
             char trial[CHRONO_LINE];
-            snprintf(trial, sizeof trial, "%s%s%.*s", line, line[0] ? " " : "", (int)l, p);
             int w, h;
-            bac_render_text_size(r, px, trial, &w, &h);
-            if (line[0] && w > avail)
-                break; /* the word starts the next line */
+            size_t l = lc;
+            if (clauses) {
+                snprintf(trial, sizeof trial, "%s%s%.*s", line, line[0] ? " " : "", (int)lc, p);
+                bac_render_text_size(r, px, trial, &w, &h);
+                if (w > avail) {
+                    if (line[0])
+                        break; /* the clause starts the next line */
+                    clauses = 0; /* a clause too long alone: by words */
+                }
+            }
+            if (!clauses) {
+                l = lw;
+                snprintf(trial, sizeof trial, "%s%s%.*s", line, line[0] ? " " : "", (int)lw, p);
+                bac_render_text_size(r, px, trial, &w, &h);
+                if (line[0] && w > avail)
+                    break; /* the word starts the next line */
+            }
             snprintf(line, CHRONO_LINE, "%s", trial);
             p += l;
+            if (!clauses && p[-1] == ';')
+                clauses = 1; /* the long clause ended: whole clauses again */
             while (*p == ' ')
                 p++;
             if (!*p)
@@ -1422,18 +1441,17 @@ static int chrono_band(const panel *pn, const chrono *ch, double speed, int avai
         snprintf(qual, sizeof qual, ", %s quality", quality_words[pn->scene.quality % 3]);
     if (ch->stride == 1)
         snprintf(sentence[0], sizeof sentence[0], "Chronophotograph%s: a snapshot a period, "
-                 "each at a later phase t/T (colour; the number by it)", qual);
+                 "each at a later phase t/T (colour and label)", qual);
     else
         snprintf(sentence[0], sizeof sentence[0], "Chronophotograph%s: a snapshot every %d "
-                 "periods, each at a later phase t/T (colour; the number by it)", qual,
-                 ch->stride);
+                 "periods, each at a later phase t/T (colour and label)", qual, ch->stride);
     if (ch->drift > 0)
-        snprintf(sentence[1], sizeof sentence[1], "seen from a frame moving left at %.2f "
-                 "L_c/T, which spaces them; the colony swims right at %.3f L_c/T", ch->drift,
-                 speed);
+        snprintf(sentence[1], sizeof sentence[1], "the colony swims right at %.3f L_c/T; seen "
+                 "from a frame moving left at %.2f L_c/T, which spaces the snapshots", speed,
+                 ch->drift);
     else
-        snprintf(sentence[1], sizeof sentence[1], "lab frame; the colony swims right at %.3f "
-                 "L_c/T", speed);
+        snprintf(sentence[1], sizeof sentence[1], "the colony swims right at %.3f L_c/T (lab "
+                 "frame)", speed);
     snprintf(sentence[2], sizeof sentence[2], "red: mirror axis; black cross: centre of "
              "symmetry; grey: the centre of mass's path");
     for (int i = 0; i < 3; i++)
