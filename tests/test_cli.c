@@ -1058,20 +1058,20 @@ static void test_vtk_mean_flow(void **state)
     snprintf(df, sizeof df, "%s/frames", d);
     result r;
     run(&r, (const char *const[]){"render", "--wall", "--nrods", "4", "--quality", "preview",
-                                  "--vtk", "--mean-flow", "--vtk-grid", "21x9", "--out", dm,
-                                  NULL});
+                                  "--samples", "8", "--vtk", "--mean-flow", "--vtk-grid", "21x9",
+                                  "--out", dm, NULL});
     if (r.status != 0)
         print_error("%s", r.err);
     assert_int_equal(r.status, 0);
     const char *k = strstr(r.out, "averaged over ");
     assert_non_null(k);
     int K = atoi(k + strlen("averaged over "));
-    assert_true(K >= 8);
+    assert_int_equal(K, 8); /* --samples 8: eight solves, not the preset's 32 */
     char frames[16];
     snprintf(frames, sizeof frames, "%d", K);
     run(&r, (const char *const[]){"render", "--wall", "--nrods", "4", "--quality", "preview",
-                                  "--vtk", "--frames", frames, "--vtk-grid", "21x9", "--out", df,
-                                  NULL});
+                                  "--samples", "8", "--vtk", "--frames", frames, "--vtk-grid",
+                                  "21x9", "--out", df, NULL});
     assert_int_equal(r.status, 0);
     snprintf(cmd, sizeof cmd,
              "/usr/bin/python3 - '%s' '%s' %d <<'EOF'\n"

@@ -553,6 +553,8 @@ static int make_pictures(render_job *j)
             return bac_cli_error(j->cmd, st, err.msg);
         vmax = fmax(vmax, v);
     }
+    if (j->o.color_log && !(j->o.color_max > 0))
+        vmax /= 0.6; /* a top given to the log scale is its peak (bac_picture_set_color_log) */
     for (int p = 0; p < j->npan && vmax > 0; p++)
         if (j->o.color_max > 0 || j->npan > 1)
             bac_picture_set_color_max(j->pns[p], vmax);

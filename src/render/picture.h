@@ -97,9 +97,10 @@ void bac_picture_set_units(bac_picture *p, double lc_metres);
 
 /* The speed on a logarithmic colour scale (on: 1): four decades, the top
  * the first decade at or above the period's peak speed (the linear
- * scale's top / 0.6) or at or above --color-max; the colour bar's five
- * ticks are the decades, written 0.001 .. 10. Speeds below the lowest
- * decade are drawn as the low end. */
+ * scale's top / 0.6) or at or above the top set (bac_picture_set_color_max:
+ * --color-max, or a grid's largest peak); the colour bar's five ticks are
+ * the decades, written 0.001 .. 10. Speeds below the lowest decade are
+ * drawn as the low end. */
 void bac_picture_set_color_log(bac_picture *p, int on);
 /* The scale's bottom of the last draw: 0 on the linear scale, the lowest
  * decade on the log one (with bac_picture_last_color_max its top). */
