@@ -1584,7 +1584,9 @@ static bac_status chrono_draw(bac_picture *pn, int instants, int lab_frame,
     char words[CHRONO_MAX][48], sb_label[32];
     bac_render_text tx[CHRONO_MAX + 16];
     int ntx = 0;
-    nband = chrono_band(pn, &ch, speed, W - bar_px - 2 * m, band); /* no more lines than laid out */
+    int laid = nband; /* the lines laid out for: no more (a drift of 10 or more words the same) */
+    nband = chrono_band(pn, &ch, speed, W - bar_px - 2 * m, band);
+    nband = nband < laid ? nband : laid;
     for (int i = 0; i < nband; i++) /* lines of boxes apart (a box is 2 px taller) */
         tx[ntx++] = (bac_render_text){.text = band[i], .x = m, .y = m + i * (lh + 2)};
     /* Each snapshot's label (its t/T), placed clear of every rod, line and
