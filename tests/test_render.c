@@ -38,7 +38,21 @@
  *   nothing but the wall below the wall line, the mean flow's mask covers
  *   every pixel a rod takes over the period;
  * - a longer caption (the force key, a panel label) leaves the view as it
- *   is; a coloured rod is drawn at least 5 px across.
+ *   is; a coloured rod is drawn at least 5 px across;
+ * - the chronophotograph (issue 20), the default scene at 1280 x 720 and
+ *   N_lambda 0.6 at 1200 x 900 (what the figures use): every one of its
+ *   12 snapshots is drawn, no two of them share a rod pixel (each drawn
+ *   alone in the figure's layout), no text box meets another or a rod
+ *   pixel, every box is inside the frame, and every snapshot carries a
+ *   label (the boxes counted); drawn at their lab-frame places instead
+ *   (no moving frame, as before) the snapshots do share pixels, so the
+ *   check can fail;
+ * - --units: the scale bar, read off the pixels (its white run in the
+ *   lower left), is 1, 2 or 5 times a power of ten micrometres long
+ *   (L_c = N h), and without units as many L_c, the two lengths apart;
+ * - --color-scale log: the range drawn is four decades, its top the first
+ *   decade above the period's peak; the far field, at the colour map's
+ *   low end in most of a linear frame, is lifted off it in the log one.
  *
  * Run from the project root (shaders/ and assets/ are read from there).
  * Under `make check`, Mesa's own allocations that it never frees are not
@@ -952,6 +966,229 @@ static void test_caption_keeps_view(void **state)
     }
 }
 
+/* The chronophotograph's rod pixels and text boxes: covered pixels shared
+ * by two snapshots into *shared, under a box of text into *under; the
+ * pairs of boxes that meet into *meet; every snapshot's own pixels at
+ * least `least`. */
+static void chrono_case(const char *what, double nlambda, int W, int H)
+{
+    bac_scene sc;
+    bac_scene_defaults(&sc);
+    sc.quality = BAC_QUALITY_PREVIEW;
+    sc.nlambda = nlambda;
+    bac_err err;
+    bac_picture *pic = bac_picture_new(&sc, W, H, SHADERS, CMAP, &err);
+    if (!pic) {
+        print_error("%s\n", err.msg);
+        fail();
+    }
+    unsigned char *owner = malloc((size_t)W * H);
+    assert_non_null(owner);
+    if (bac_picture_chrono_owners(pic, 8, 0, owner, &err) != BAC_OK) {
+        print_error("%s\n", err.msg);
+        fail();
+    }
+    const int M = 12;
+    long own[13] = {0}, shared = 0, under = 0, edge = 0;
+    bac_renderer *r = bac_picture_renderer(pic);
+    int bar = W - bac_render_colorbar_column(r, "t/T");
+    for (int row = 0; row < H; row++)
+        for (int col = 0; col < W; col++) {
+            unsigned char o = owner[(size_t)row * W + col];
+            if (!o)
+                continue;
+            shared += o == 255;
+            if (o <= M)
+                own[o]++;
+            under += under_text(r, col, row);
+            edge += row == 0 || row == H - 1 || col == 0 || col >= bar;
+        }
+    const int *b;
+    int n = bac_render_text_boxes(r, &b), meet = 0, outside = 0;
+    for (int i = 0; i < n; i++) {
+        const int *p = b + 4 * i;
+        outside += p[0] < 0 || p[1] < 0 || p[2] > W || p[3] > H;
+        for (int k = i + 1; k < n; k++) {
+            const int *q = b + 4 * k;
+            int m2 = p[0] < q[2] && q[0] < p[2] && p[1] < q[3] && q[1] < p[3];
+            if (m2)
+                print_message("  boxes %d (%d %d %d %d) and %d (%d %d %d %d) meet\n", i, p[0],
+                              p[1], p[2], p[3], k, q[0], q[1], q[2], q[3]);
+            meet += m2;
+        }
+    }
+    long least = own[1];
+    for (int j = 1; j <= M; j++)
+        least = own[j] < least ? own[j] : least;
+    print_message("chronophotograph, %s (%dx%d): %d text boxes, %d pairs meeting, %d outside; "
+                  "rod pixels: %ld shared by two snapshots, %ld under text, %ld on the border "
+                  "or the bar; the least a snapshot has %ld\n",
+                  what, W, H, n, meet, outside, shared, under, edge, least);
+    /* the band's lines: the topmost box and those below it at its left,
+     * a line (and the 2 px boxes take beyond it) apart */
+    int first = 0, lw, lh, band = 0;
+    for (int i = 1; i < n; i++)
+        first = b[4 * i + 1] < b[4 * first + 1] ? i : first;
+    bac_render_text_size(r, 0, "Ag", &lw, &lh);
+    /* the band's lines: boxes at the first's left, each a line pitch below
+     * the one before (more than half the renderer's default line, at most
+     * three: the picture's text is larger at larger frames) */
+    int band_end = b[4 * first + 1];
+    band = 1;
+    for (int again = 1; again;) {
+        again = 0;
+        for (int i = 0; i < n; i++)
+            if (b[4 * i] == b[4 * first] && b[4 * i + 1] > band_end + lh / 2 &&
+                b[4 * i + 1] <= band_end + 3 * lh) {
+                band++;
+                band_end = b[4 * i + 1];
+                again = 1;
+            }
+    }
+    /* the colour bar's 5 values and label, the scale bar's label, the
+     * band's lines and the 12 snapshots' labels */
+    /* each label (not the band, the colour bar's or the scale bar's text)
+     * sits by a snapshot: within two lines of a rod pixel */
+    int sbw, sbh, far = 0;
+    bac_render_scalebar_box(r, "2 L_c", &sbw, &sbh);
+    for (int i = 0; i < n; i++) {
+        const int *p = b + 4 * i;
+        if ((p[0] == b[4 * first] && p[1] <= band_end) ||
+            p[2] > bar || p[1] >= H - sbh)
+            continue;
+        int reach = 2 * lh, near = 0;
+        for (int row = p[1] - reach; row < p[3] + reach && !near; row++)
+            for (int col = p[0] - reach; col < p[2] + reach && !near; col++)
+                near = row >= 0 && col >= 0 && row < H && col < W &&
+                       owner[(size_t)row * W + col] != 0;
+        far += !near;
+    }
+    print_message("  %d lines in the band, %d labels, %d of them farther than two lines from "
+                  "any rod\n", band, n - 7 - band, far);
+    assert_int_equal(far, 0);
+    assert_true(band >= 4);
+    assert_int_equal(n, 5 + 1 + 1 + band + M);
+    assert_int_equal(meet, 0);
+    assert_int_equal(outside, 0);
+    assert_int_equal(shared, 0);
+    assert_int_equal(under, 0);
+    assert_int_equal(edge, 0);
+    assert_true(least > 100);
+    /* the control: at their lab-frame places they cross */
+    assert_int_equal(bac_picture_chrono_owners(pic, 8, 1, owner, &err), BAC_OK);
+    shared = 0;
+    for (size_t i = 0; i < (size_t)W * H; i++)
+        shared += owner[i] == 255;
+    print_message("  at the lab-frame places: %ld rod pixels shared\n", shared);
+    assert_true(shared > 200);
+    free(owner);
+    bac_picture_free(pic);
+}
+
+/* The scale bar's length in pixels: the longest run of white pixels in
+ * the rows of the lower left corner where the renderer draws it. */
+static int scalebar_px(const bac_picture *pic, int W, int H)
+{
+    const unsigned char *px = bac_picture_pixels(pic);
+    int best = 0;
+    for (int row = H - 30; row < H; row++) {
+        int run = 0;
+        for (int col = 0; col < W / 2; col++) {
+            const unsigned char *q = px + ((size_t)row * W + col) * 4;
+            run = q[0] > 240 && q[1] > 240 && q[2] > 240 ? run + 1 : 0;
+            best = run > best ? run : best;
+        }
+    }
+    return best;
+}
+
+/* x is 1, 2 or 5 times a power of ten, to tol relative. */
+static int one_two_five(double x, double tol)
+{
+    double p = pow(10.0, floor(log10(x) + 1e-9)), m = x / p;
+    return fabs(m - 1) < tol || fabs(m - 2) < 2 * tol || fabs(m - 5) < 5 * tol ||
+           fabs(m - 10) < 10 * tol;
+}
+
+static void test_units_scale_bar(void **state)
+{
+    (void)state;
+    enum { W = 1280, H = 720 };
+    bac_scene sc;
+    bac_scene_defaults(&sc);
+    sc.quality = BAC_QUALITY_PREVIEW;
+    bac_err err;
+    bac_picture *pic = bac_picture_new(&sc, W, H, SHADERS, CMAP, &err);
+    assert_non_null(pic);
+    bac_picture_set_color_max(pic, 10.0);
+    double lc = sc.nrods * 6e-6; /* h = 6 um */
+    double um_per_px = 2.0 * bac_picture_half_width(pic) / W * lc * 1e6;
+    assert_int_equal(bac_picture_draw(pic, 0.3, NULL, &err), BAC_OK);
+    int plain = scalebar_px(pic, W, H);
+    bac_picture_set_units(pic, lc);
+    assert_int_equal(bac_picture_draw(pic, 0.3, NULL, &err), BAC_OK);
+    int si = scalebar_px(pic, W, H);
+    double um = si * um_per_px, in_lc = plain * um_per_px / (lc * 1e6);
+    print_message("scale bar: %d px = %.4g L_c without units, %d px = %.4g um with h = 6 um "
+                  "(L_c = %.0f um, %.4f um a pixel)\n",
+                  plain, in_lc, si, um, lc * 1e6, um_per_px);
+    /* to a pixel and a half of some 160 (measured: 0.2%) */
+    assert_true(one_two_five(um, 0.01));
+    assert_true(one_two_five(in_lc, 0.01));
+    assert_true(abs(si - plain) >= 4);
+    bac_picture_free(pic);
+}
+
+/* The fraction of a frame's pixels within 12/255 of the colour map's low
+ * end. */
+static double low_end_fraction(const bac_picture *pic, int W, int H)
+{
+    const unsigned char *px = bac_picture_pixels(pic);
+    long n = 0;
+    for (long i = 0; i < (long)W * H; i++)
+        n += fabs(px[4 * i] - LOW_R * 255) < 12 && fabs(px[4 * i + 1] - LOW_G * 255) < 12 &&
+             fabs(px[4 * i + 2] - LOW_B * 255) < 12;
+    return (double)n / ((double)W * H);
+}
+
+static void test_log_color_scale(void **state)
+{
+    (void)state;
+    enum { W = 320, H = 180 };
+    bac_scene sc;
+    bac_scene_defaults(&sc);
+    sc.quality = BAC_QUALITY_PREVIEW;
+    bac_err err;
+    bac_picture *pic = bac_picture_new(&sc, W, H, SHADERS, CMAP, &err);
+    assert_non_null(pic);
+    double top;
+    assert_int_equal(bac_picture_color_range(pic, &top, &err), BAC_OK);
+    assert_int_equal(bac_picture_draw(pic, 0.3, NULL, &err), BAC_OK);
+    double lin_low = low_end_fraction(pic, W, H);
+    assert_true(bac_picture_last_color_min(pic) == 0.0);
+    bac_picture_set_color_log(pic, 1);
+    assert_int_equal(bac_picture_draw(pic, 0.3, NULL, &err), BAC_OK);
+    double log_low = low_end_fraction(pic, W, H);
+    double lo = bac_picture_last_color_min(pic), hi = bac_picture_last_color_max(pic);
+    double peak = top / 0.6;
+    print_message("log scale: %g .. %g L_c/T (the period's peak %.4g); pixels at the low end: "
+                  "%.1f%% linear, %.1f%% log\n",
+                  lo, hi, peak, 100 * lin_low, 100 * log_low);
+    ASSERT_REL(hi / lo, 1e4, 1e-12);
+    ASSERT_ABS(log10(hi), round(log10(hi)), 1e-12);
+    assert_true(hi >= peak && hi < 10 * peak);
+    assert_true(lin_low > 0.3);
+    assert_true(log_low < 0.5 * lin_low);
+    bac_picture_free(pic);
+}
+
+static void test_chronophotograph(void **state)
+{
+    (void)state;
+    chrono_case("default", 0.2, 1280, 720);
+    chrono_case("N_lambda 0.6", 0.6, 1200, 900);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -966,6 +1203,9 @@ int main(void)
         cmocka_unit_test(test_colorbar_marks),
         cmocka_unit_test(test_wall_pictures),
         cmocka_unit_test(test_caption_keeps_view),
+        cmocka_unit_test(test_chronophotograph),
+        cmocka_unit_test(test_units_scale_bar),
+        cmocka_unit_test(test_log_color_scale),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -110,6 +110,29 @@ typedef enum { BAC_PICTURE_VIEW_COLONY, BAC_PICTURE_VIEW_FLOW } bac_picture_view
  * default). */
 void bac_picture_set_view(bac_picture *p, bac_picture_view view);
 
+/* The speed's colour bar label on the log scale (--color-scale log). */
+#define BAC_PICTURE_SPEED_LOG_LABEL "|u|, log\n(L_c/T)"
+
+/* The scale bar in micrometres (render --units): lc_metres the length L_c
+ * in metres (N h); <= 0: in L_c, the default. Its length is 1, 2 or 5
+ * times a power of ten of the unit, about a fifth of the view. */
+void bac_picture_set_units(bac_picture *p, double lc_metres);
+
+/* The speed on a logarithmic colour scale (on: 1): four decades, the top
+ * the first decade at or above the period's peak speed (the linear
+ * scale's top / 0.6) or at or above the top set (bac_picture_set_color_max:
+ * --color-max, or a grid's largest peak); the colour bar's five ticks are
+ * the decades, written 0.001 .. 10. Speeds below the lowest decade are
+ * drawn as the low end. */
+void bac_picture_set_color_log(bac_picture *p, int on);
+/* The scale's bottom of the last draw: 0 on the linear scale, the lowest
+ * decade on the log one (with bac_picture_last_color_max its top). */
+double bac_picture_last_color_min(const bac_picture *p);
+
+/* The VTK files' node grid (render --vtk-grid): nx x nz nodes (each >= 2)
+ * over the frame's view; 0: the frame's own (one node per 6 pixels). */
+void bac_picture_set_vtk_grid(bac_picture *p, int nx, int nz);
+
 /* The picture's renderer (its pixels, text boxes, colour bar column). */
 bac_renderer *bac_picture_renderer(bac_picture *p);
 
@@ -125,6 +148,12 @@ bac_status bac_picture_draw(bac_picture *p, double t, bac_picture_times *times, 
  * region (each rod's stadium from its leftmost to its rightmost place,
  * 256 instants) is masked, drawn flat grey and said in the first line. */
 bac_status bac_picture_mean_flow(bac_picture *p, bac_err *err);
+/* The same as VTK XML (render --vtk --mean-flow): DIR/STEM.vts (the mean
+ * velocity and its speed on the VTK grid, L_c/T; 0 below a wall),
+ * STEM_rods.vtp (the rods at t = 0) and STEM_lines.vtp (the mean flow's
+ * streamlines), written together or not at all. */
+bac_status bac_picture_mean_flow_vtk(bac_picture *p, const char *dir, const char *stem,
+                                     bac_err *err);
 
 /* The instant t as VTK XML for ParaView (src/io/vtk.h), what a frame
  * shows: DIR/STEM.vts (the flow on the frame's node grid in the mid-plane
@@ -145,18 +174,33 @@ void bac_picture_symmetric_instants(const bac_scene *scene, double tm[2], double
 /* The chronophotograph (docs/model.md section 8.3, the seed paper's figure 3):
  * snapshots of the colony at `instants` (1..64) evenly spaced phases of
  * the period and at its four symmetric instants, sorted by phase, snapshot
- * i drawn at time phase_i + i periods (stride periods apart instead when
- * the colony moves less than a quarter of its reach in a period, at most
- * 8), so they lie spaced along the lab-frame path of the centre of mass
- * (grey) and each shows the shape at its phase. The lab frame is turned so
- * that the net displacement points right; a light frame (white, for
- * print); rods coloured by the phase t/T (viridis, with the colour bar as
- * the legend); the mirror-symmetric snapshots marked by their mirror axis
- * (red) and the centrally symmetric ones by a black cross at their centre,
- * each labelled with its instant (above and below the snapshots); the
- * scene's parameters and a legend in the upper band, a scale bar in the
- * lower left. The view holds every snapshot. */
+ * i taken at time t_i = phase_i + i periods (stride periods apart instead
+ * when the colony moves less than a quarter of its reach in a period, at
+ * most 8), so they lie along the path of the centre of mass (grey) and
+ * each shows the shape at its phase. The lab frame is turned so that the
+ * net displacement points right, and seen from a frame moving left at the
+ * least speed V that keeps 4 px between any two snapshots' rods (snapshot
+ * i moved right by V (t_i - t_0); V = 0 when they do not cross anyway),
+ * said in the text. A light frame (white, for print); rods coloured by
+ * the phase t/T (viridis, with the colour bar as the legend); the
+ * mirror-symmetric snapshots marked by their mirror axis (red) and the
+ * centrally symmetric ones by a black cross at their centre; each
+ * snapshot labelled with its t/T ("(mirror)", "(central)" for the marked),
+ * placed where it is nearest its own rods and clear of every rod, line and
+ * other text; the title (with the quality when not standard), the legend
+ * and the scene's parameters in the upper band, a scale bar in the lower
+ * left. The view holds every snapshot. */
 bac_status bac_picture_chrono(bac_picture *p, int instants, bac_err *err);
+
+/* For a test of the chronophotograph: bac_picture_chrono, and which
+ * snapshot covers each pixel, into owner (width * height bytes, top row
+ * first): 0 none, j + 1 snapshot j (in phase order) alone, 255 two or more
+ * (each snapshot's rods drawn alone in the figure's layout; a pixel not
+ * white is covered). lab_frame 1: the snapshots at their lab-frame places,
+ * no moving frame (the figure as it was, a control). The pixels and text
+ * boxes are then the figure's. */
+bac_status bac_picture_chrono_owners(bac_picture *p, int instants, int lab_frame,
+                                     unsigned char *owner, bac_err *err);
 
 /* The period the picture computed. */
 const bac_period *bac_picture_period(const bac_picture *p);

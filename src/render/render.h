@@ -163,6 +163,9 @@ typedef struct {
     int colorbar_extend;
     /* The key to rod_rgb under the colour bar, or NULL (colorbar 1 only). */
     const bac_render_key *rod_key;
+    /* NULL: the five ticks' values written as numbers; else five strings
+     * written instead, bottom up (a log scale's decades). */
+    const char *const *colorbar_ticks;
     /* > 0: a scale bar this long (world units) in the lower left corner,
      * with scalebar_label above it. */
     double scalebar;
