@@ -13,27 +13,34 @@
 #   (c) RPY conditioning: forward error of the Cholesky solve next to
 #       kappa_1 eps (left axis), kappa_1 itself on the right axis;
 #   (d) CG iterations against the number of rods N, plain and preconditioned.
+# Columns are read by their header names (columns.gp checks them first).
 # Restyle freely; the numbers are in the CSVs.
 if (!exists("dir")) dir = "screenshots"
 fe = dir."/stability_euler.csv"
 fk = dir."/stability_kernel.csv"
 fc = dir."/stability_cg.csv"
+gpdir = "."
+do for [i = strlen(ARG0):1:-1] { if (ARG0[i:i] eq "/") { gpdir = ARG0[1:i-1]; break } }
+hint = "bacillaria bench --stability --out DIR writes them"
+call gpdir."/columns.gp" "stability.gp" fe "K err_U_euler err_U_quad err_D_euler err_D_quad" hint
+call gpdir."/columns.gp" "stability.gp" fk "s_over_a lambda_min_rpy lambda_min_stokeslet fwd_err_rpy cond1_eps_rpy" hint
+call gpdir."/columns.gp" "stability.gp" fc "nrods it_plain it_prec" hint
 set datafile separator ","
 set datafile columnheaders
 eps = 2.220446049250313e-16
 
 # Anchors of the guide lines (last rows of the Euler table).
-stats fe using 1 nooutput
+stats fe using (column("K")) nooutput
 Kmax = STATS_max
 Kmin = STATS_min
-stats fe using ($1 == Kmax ? $6 : NaN) nooutput
+stats fe using (column("K") == Kmax ? column("err_D_euler") : NaN) nooutput
 eD = STATS_max
-stats fe using ($1 == Kmax ? $4 : NaN) nooutput
+stats fe using (column("K") == Kmax ? column("err_U_euler") : NaN) nooutput
 eU = STATS_max
-stats fe using ($1 == Kmax ? $5 : NaN) nooutput
+stats fe using (column("K") == Kmax ? column("err_U_quad") : NaN) nooutput
 eQ = STATS_max
 # Where the Stokeslet's lambda_min changes sign (first negative on the grid).
-stats fk using ($3 < 0 ? $1 : NaN) nooutput
+stats fk using (column("lambda_min_stokeslet") < 0 ? column("s_over_a") : NaN) nooutput
 s_fail = STATS_max
 
 do for [fmt in "png pdf"] {
@@ -61,10 +68,10 @@ do for [fmt in "png pdf"] {
   set label 11 "K^{-1}" at first Kmax * 1.05, first g * eD left font ",9" tc rgb "gray20"
   set label 12 "K^{-2}" at first Kmax * 1.05, first g * eU left font ",9" tc rgb "gray20"
   set label 13 "K^{-3}" at first Kmax * 1.05, first g * eQ left font ",9" tc rgb "gray20"
-  plot fe using 1:6 with linespoints lw 2 pt 7 lc rgb "#d62728" title "Euler, net displacement D", \
-       fe using 1:4 with linespoints lw 2 pt 5 dt 2 lc rgb "#d62728" title "Euler, U_{swim}", \
-       fe using 1:7 with linespoints lw 2 pt 7 lc rgb "#1f77b4" title "quadrature, D", \
-       fe using 1:5 with linespoints lw 2 pt 5 dt 2 lc rgb "#1f77b4" title "quadrature, U_{swim}", \
+  plot fe using (column("K")):(column("err_D_euler")) with linespoints lw 2 pt 7 lc rgb "#d62728" title "Euler, net displacement D", \
+       fe using (column("K")):(column("err_U_euler")) with linespoints lw 2 pt 5 dt 2 lc rgb "#d62728" title "Euler, U_{swim}", \
+       fe using (column("K")):(column("err_D_quad")) with linespoints lw 2 pt 7 lc rgb "#1f77b4" title "quadrature, D", \
+       fe using (column("K")):(column("err_U_quad")) with linespoints lw 2 pt 5 dt 2 lc rgb "#1f77b4" title "quadrature, U_{swim}", \
        [x=24:Kmax] g * eD * Kmax / x with lines lw 1.5 dt 3 lc rgb "gray20" title "slopes K^{-1}, K^{-2}, K^{-3}", \
        [x=24:Kmax] g * eU * (Kmax / x)**2 with lines lw 1.5 dt 3 lc rgb "gray20" notitle, \
        [x=48:Kmax] g * eQ * (Kmax / x)**3 with lines lw 1.5 dt 3 lc rgb "gray20" notitle
@@ -87,9 +94,9 @@ do for [fmt in "png pdf"] {
   set label 1 sprintf("Stokeslet: indefinite, Cholesky fails\n(grid s/a = 4, 3.95, ...: first at s = %.2f a)", s_fail) \
       at first 0.011, first 30 left font ",10"
   set key bottom right box opaque font ",10"
-  plot fk using 1:2 with linespoints lw 2 pt 7 ps 0.6 lc rgb "#1f77b4" title "RPY ({/Symbol l}_{min} > 0)", \
-       fk using 1:($3 > 0 ? $3 : NaN) with linespoints lw 2 pt 7 ps 0.6 lc rgb "#d62728" title "Stokeslet, {/Symbol l}_{min} > 0", \
-       fk using 1:($3 < 0 ? -$3 : NaN) with linespoints lw 2 pt 6 ps 0.8 dt 2 lc rgb "#d62728" title "Stokeslet, {/Symbol l}_{min} < 0 (magnitude)"
+  plot fk using (column("s_over_a")):(column("lambda_min_rpy")) with linespoints lw 2 pt 7 ps 0.6 lc rgb "#1f77b4" title "RPY ({/Symbol l}_{min} > 0)", \
+       fk using (column("s_over_a")):(column("lambda_min_stokeslet") > 0 ? column("lambda_min_stokeslet") : NaN) with linespoints lw 2 pt 7 ps 0.6 lc rgb "#d62728" title "Stokeslet, {/Symbol l}_{min} > 0", \
+       fk using (column("s_over_a")):(column("lambda_min_stokeslet") < 0 ? -column("lambda_min_stokeslet") : NaN) with linespoints lw 2 pt 6 ps 0.8 dt 2 lc rgb "#d62728" title "Stokeslet, {/Symbol l}_{min} < 0 (magnitude)"
   unset object 1
   unset label 1
 
@@ -106,8 +113,8 @@ do for [fmt in "png pdf"] {
   set y2tics format "10^{%L}"
   set ytics nomirror
   set key top right box opaque font ",10"
-  plot fk using 1:6 with lines lw 2 lc rgb "#2ca02c" title "{/Symbol k}_1 {/Symbol e} (right axis: {/Symbol k}_1)", \
-       fk using 1:5 with points pt 7 ps 0.7 lc rgb "#1f77b4" title "forward error of the solve"
+  plot fk using (column("s_over_a")):(column("cond1_eps_rpy")) with lines lw 2 lc rgb "#2ca02c" title "{/Symbol k}_1 {/Symbol e} (right axis: {/Symbol k}_1)", \
+       fk using (column("s_over_a")):(column("fwd_err_rpy")) with points pt 7 ps 0.7 lc rgb "#1f77b4" title "forward error of the solve"
   unset y2range
   unset y2tics
   unset y2label
@@ -127,10 +134,10 @@ do for [fmt in "png pdf"] {
   set yrange [0 : 100]
   set xtics (4, 8, 16, 32, 64)
   set key bottom right box opaque font ",10"
-  plot fc using 1:4 with linespoints lw 2 pt 7 lc rgb "#d62728" title "plain CG", \
-       fc using 1:5 with linespoints lw 2 pt 5 lc rgb "#1f77b4" title "rod block-diagonal preconditioner", \
-       fc using 1:4:(sprintf("%d", $4)) with labels offset 0,1 font ",9" notitle, \
-       fc using 1:5:(sprintf("%d", $5)) with labels offset 0,1 font ",9" notitle
+  plot fc using (column("nrods")):(column("it_plain")) with linespoints lw 2 pt 7 lc rgb "#d62728" title "plain CG", \
+       fc using (column("nrods")):(column("it_prec")) with linespoints lw 2 pt 5 lc rgb "#1f77b4" title "rod block-diagonal preconditioner", \
+       fc using (column("nrods")):(column("it_plain")):(sprintf("%d", column("it_plain"))) with labels offset 0,1 font ",9" notitle, \
+       fc using (column("nrods")):(column("it_prec")):(sprintf("%d", column("it_prec"))) with labels offset 0,1 font ",9" notitle
   unset multiplot
   unset output
   unset xrange
