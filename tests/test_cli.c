@@ -53,15 +53,10 @@ static void drain(int fd, char *buf, size_t cap)
     buf[n] = '\0';
 }
 
-/* Run bin() with args (NULL-terminated), capture stdout and stderr. */
-static void run(result *res, const char *const *args)
+/* Run argv[0] (a path, or a name found on PATH) with argv, capture stdout
+ * and stderr. */
+static void spawn(result *res, char *const *argv)
 {
-    char *argv[64];
-    int n = 0;
-    argv[n++] = (char *)bin();
-    for (; args[n - 1] && n < 63; n++)
-        argv[n] = (char *)args[n - 1];
-    argv[n] = NULL;
     char tout[] = "/tmp/bac_cli_outXXXXXX", terr[] = "/tmp/bac_cli_errXXXXXX";
     int fo = mkstemp(tout), fe = mkstemp(terr);
     assert_true(fo >= 0 && fe >= 0);
@@ -70,7 +65,7 @@ static void run(result *res, const char *const *args)
     if (pid == 0) {
         dup2(fo, 1);
         dup2(fe, 2);
-        execv(argv[0], argv);
+        execvp(argv[0], argv);
         _exit(127);
     }
     int st;
@@ -84,6 +79,18 @@ static void run(result *res, const char *const *args)
     close(fe);
     unlink(tout);
     unlink(terr);
+}
+
+/* Run bin() with args (NULL-terminated), capture stdout and stderr. */
+static void run(result *res, const char *const *args)
+{
+    char *argv[64];
+    int n = 0;
+    argv[n++] = (char *)bin();
+    for (; args[n - 1] && n < 63; n++)
+        argv[n] = (char *)args[n - 1];
+    argv[n] = NULL;
+    spawn(res, argv);
 }
 
 static int one_line(const char *s)
@@ -356,6 +363,153 @@ static void test_figures(void **state)
     assert_int_equal(system(cmd), 0);
 }
 
+
+/* gnuplot -e EXPR assets/gnuplot/SCRIPT, as a user draws a figure. */
+static void gnuplot(result *r, const char *script, const char *expr)
+{
+    char path[128];
+    snprintf(path, sizeof path, "assets/gnuplot/%s", script);
+    char *argv[] = {"gnuplot", "-e", (char *)expr, path, NULL};
+    spawn(r, argv);
+}
+
+/* SCRIPT drew PNG: exit 0, nothing on stderr, a PNG of w x h pixels. */
+static void expect_drawn(const char *script, const char *expr, const char *png, int w, int h)
+{
+    result r;
+    unlink(png);
+    gnuplot(&r, script, expr);
+    if (r.status != 0 || r.err[0])
+        print_error("gnuplot %s (%s): status %d, stderr '%s'\n", script, expr, r.status, r.err);
+    assert_int_equal(r.status, 0);
+    assert_string_equal(r.err, "");
+    int pw = 0, ph = 0;
+    unsigned char *px = NULL;
+    bac_err err;
+    assert_int_equal(bac_png_read_rgba(png, &pw, &ph, &px, &err), BAC_OK);
+    assert_int_equal(pw, w);
+    assert_int_equal(ph, h);
+    free(px);
+}
+
+/* SCRIPT refused its data: exit 2, one line on stderr with both needles,
+ * and no picture. */
+static void expect_refused(const char *script, const char *expr, const char *png,
+                           const char *n1, const char *n2)
+{
+    result r;
+    unlink(png);
+    gnuplot(&r, script, expr);
+    if (r.status != 2 || !one_line(r.err) || !strstr(r.err, n1) || (n2 && !strstr(r.err, n2)))
+        print_error("gnuplot %s (%s): status %d, stderr '%s'; want 2 and '%s' '%s'\n", script,
+                    expr, r.status, r.err, n1, n2 ? n2 : "");
+    assert_int_equal(r.status, 2);
+    assert_true(one_line(r.err));
+    assert_non_null(strstr(r.err, n1));
+    if (n2)
+        assert_non_null(strstr(r.err, n2));
+    assert_true(access(png, F_OK) != 0);
+}
+
+/* Issue 20: every gnuplot script reads its columns by name and draws from a
+ * real folder (free and --wall runs, turning paths, pumping sweeps at
+ * preview; the committed bench CSVs for stability and pareto); a folder of
+ * the other kind (a free run's for the wall script, a --wall run's for the
+ * free one, a free sweep for the pumping figure) is refused with one line
+ * naming the missing columns and the script to use, and no picture. */
+static void test_gnuplot_scripts(void **state)
+{
+    (void)state;
+    char d[128], sub[200], png[240], expr[700], cmd[700];
+    tmpdir(d, sizeof d, "gnuplot");
+    snprintf(cmd, sizeof cmd, "rm -rf '%s' && mkdir -p '%s'", d, d);
+    assert_int_equal(system(cmd), 0);
+    result r;
+    /* the time series of a free and an anchored run */
+    snprintf(sub, sizeof sub, "%s/free", d);
+    run(&r, (const char *const[]){"run", "--quality", "preview", "--out", sub, NULL});
+    assert_int_equal(r.status, 0);
+    snprintf(sub, sizeof sub, "%s/wall", d);
+    run(&r, (const char *const[]){"run", "--wall", "--quality", "preview", "--out", sub, NULL});
+    assert_int_equal(r.status, 0);
+    snprintf(png, sizeof png, "%s/free/timeseries.png", d);
+    snprintf(expr, sizeof expr, "dir='%s/free'", d);
+    expect_drawn("timeseries.gp", expr, png, 1200, 900);
+    snprintf(png, sizeof png, "%s/wall/timeseries.png", d);
+    snprintf(expr, sizeof expr, "dir='%s/wall'", d);
+    expect_drawn("timeseries_wall.gp", expr, png, 1200, 900);
+    expect_refused("timeseries.gp", expr, png, "has no column U'_x", "timeseries_wall.gp");
+    snprintf(png, sizeof png, "%s/free/timeseries.png", d);
+    snprintf(expr, sizeof expr, "dir='%s/free'", d);
+    expect_refused("timeseries_wall.gp", expr, png, "has no column Q,", "timeseries.gp");
+    snprintf(png, sizeof png, "%s/none.png", d);
+    snprintf(expr, sizeof expr, "dir='%s/none'; out='%s'", d, png);
+    expect_refused("timeseries.gp", expr, png, "cannot read", "none/timeseries.csv");
+    /* the turning paths: four waveforms, two periods each */
+    const char *waves[] = {"1:1:0", "1:1:0,3:0.3:40", "1:1:0,2:0.3:45", "1:1:0,2:0.3:-45"};
+    const char *folders[] = {"1_1_0", "1_1_0-3_0.3_40", "1_1_0-2_0.3_45", "1_1_0-2_0.3_-45"};
+    for (int i = 0; i < 4; i++) {
+        snprintf(sub, sizeof sub, "%s/turning/%s", d, folders[i]);
+        run(&r, (const char *const[]){"run", "--waveform", waves[i], "--amplitude", "0.6",
+                                      "--periods", "2", "--quality", "preview", "--out", sub,
+                                      NULL});
+        assert_int_equal(r.status, 0);
+    }
+    snprintf(png, sizeof png, "%s/turning.png", d);
+    snprintf(expr, sizeof expr, "dir='%s/turning'", d);
+    expect_drawn("turning.gp", expr, png, 1000, 900);
+    /* the pumping sweeps (--wall), and a free sweep in their place */
+    const char *const pump[][16] = {
+        {"sweep", "--wall", "--amplitude", "0.6", "--nlambda", "0,0.2", "--harmonic-amplitude",
+         "0.15,0.3", "--harmonic-phase", "0,90", "--quality", "preview", "--out", "nlambda", NULL},
+        {"sweep", "--wall", "--amplitude", "0.6", "--wall-gap", "0,1", "--harmonic-amplitude",
+         "0.3", "--harmonic-phase", "0", "--quality", "preview", "--out", "gap", NULL},
+        {"sweep", "--amplitude", "0.6", "--nlambda", "0,0.2", "--harmonic-amplitude", "0.3",
+         "--harmonic-phase", "0", "--quality", "preview", "--out", "free/nlambda", NULL},
+    };
+    for (int i = 0; i < 3; i++) {
+        const char *a[16];
+        int k = 0;
+        for (; pump[i][k]; k++)
+            a[k] = pump[i][k];
+        snprintf(sub, sizeof sub, "%s/pumping/%s", d, pump[i][k - 1]);
+        a[k - 1] = sub;
+        a[k] = NULL;
+        run(&r, a);
+        if (r.status != 0)
+            print_error("%s: %s\n", sub, r.err);
+        assert_int_equal(r.status, 0);
+    }
+    snprintf(png, sizeof png, "%s/pumping.png", d);
+    snprintf(expr, sizeof expr, "dir='%s/pumping'", d);
+    expect_drawn("pumping.gp", expr, png, 1500, 620);
+    snprintf(expr, sizeof expr, "dir='%s/pumping/free'; out='%s'", d, png);
+    expect_refused("pumping.gp", expr, png, "has no column Q_mean, epsilon", "sweep --wall");
+    /* stability and pareto: the CSVs bench wrote for screenshots/ */
+    snprintf(cmd, sizeof cmd,
+             "mkdir -p '%s/bench' && cp screenshots/stability_euler.csv "
+             "screenshots/stability_kernel.csv screenshots/stability_cg.csv "
+             "screenshots/pareto.csv '%s/bench/'",
+             d, d);
+    assert_int_equal(system(cmd), 0);
+    snprintf(png, sizeof png, "%s/bench/stability.png", d);
+    snprintf(expr, sizeof expr, "dir='%s/bench'", d);
+    expect_drawn("stability.gp", expr, png, 1400, 1000);
+    snprintf(png, sizeof png, "%s/bench/pareto.png", d);
+    expect_drawn("pareto.gp", expr, png, 1500, 620);
+    /* a table of the wrong kind in its place */
+    snprintf(cmd, sizeof cmd, "cp '%s/bench/stability_euler.csv' '%s/bench/stability_cg.csv'", d,
+             d);
+    assert_int_equal(system(cmd), 0);
+    snprintf(png, sizeof png, "%s/bench/stability.png", d);
+    expect_refused("stability.gp", expr, png, "stability_cg.csv has no column nrods", NULL);
+    /* gait.gp given a run's folder */
+    snprintf(png, sizeof png, "%s/free/gait.png", d);
+    snprintf(expr, sizeof expr, "dir='%s/free'", d);
+    expect_refused("gait.gp", expr, png, "cannot read", "gait_curves.csv");
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", d);
+    assert_int_equal(system(cmd), 0);
+}
 
 static void write_file(const char *path, const char *text)
 {
@@ -1087,6 +1241,9 @@ static void test_gait(void **state)
                                   "preview", "--starts", "1", "--maxeval", "30", "--out", d,
                                   NULL});
     assert_int_equal(r.status, 0);
+    /* gait.gp drew its figure (a failing gnuplot is reported, not fatal) */
+    snprintf(path, sizeof path, "figure: %s/gait.png and %s/gait.pdf\n", d, d);
+    assert_non_null(strstr(r.out, path));
     snprintf(path, sizeof path, "%s/gait.json", d);
     json_error_t je;
     json_t *j = json_load_file(path, 0, &je);
@@ -1280,6 +1437,8 @@ static void test_gait_resume_and_pareto(void **state)
                                   "preview", "--pareto", "3", "--starts", "1", "--maxeval", "40",
                                   "--out", a, NULL});
     assert_int_equal(r.status, 0);
+    snprintf(pa, sizeof pa, "figure: %s/pareto.png and %s/pareto.pdf\n", a, a);
+    assert_non_null(strstr(r.out, pa));
     snprintf(pa, sizeof pa, "%s/gait.csv", a);
     char *all = slurp(pa);
     assert_non_null(all);
@@ -1543,6 +1702,7 @@ int main(void)
         cmocka_unit_test(test_render_bad_input),
         cmocka_unit_test(test_render_small_frame),
         cmocka_unit_test(test_figures),
+        cmocka_unit_test(test_gnuplot_scripts),
     };
     return cmocka_run_group_tests_name("cli", tests, NULL, NULL);
 }

@@ -15,6 +15,9 @@
 #                        then t, one blank line between interfaces
 #   DIR/gait.csv         header evaluation,start,objective,seconds,eta,...: one
 #                        row per evaluation in order (further columns ignored)
+# Columns are read by their header names (columns.gp checks them first).
+# The objective's unit on (c)'s axis: eta and epsilon 1, pumping |<Q>| L_c^3/T
+# (Q_mean of run --wall), speed L_c/T, turn rad a period.
 # objective='pareto' (--pareto W): start k is the weighted run k, weight
 # w = 1 - k / (W - 1) on log eta (from eta alone to speed alone); the
 # objective column is the weighted objective, so panel (c) draws the column
@@ -40,13 +43,17 @@ if (!exists("alpha")) alpha = 1.0
 if (!exists("nrods")) nrods = 16
 fc = dir."/gait_curves.csv"
 fh = dir."/gait.csv"
+pareto = objective eq "pareto" ? 1 : 0
+ocol = pareto ? "eta" : "objective"
+gpdir = "."
+do for [i = strlen(ARG0):1:-1] { if (ARG0[i:i] eq "/") { gpdir = ARG0[1:i-1]; break } }
+call gpdir."/columns.gp" "gait.gp" fc "t interface L_best L_baseline" "bacillaria gait --out DIR writes it"
+call gpdir."/columns.gp" "gait.gp" fh "evaluation start ".ocol "bacillaria gait --out DIR writes it"
 set datafile separator ","
 set datafile columnheaders
 set datafile missing "nan"
 ni = nrods - 1
 
-pareto = objective eq "pareto" ? 1 : 0
-ocol = pareto ? "eta" : "objective"
 objlabel = objective eq "eta" ? "{/Symbol h}" : \
            objective eq "pumping" ? "|<Q>|  (L_c^3/T)" : \
            objective eq "speed" ? "|U_{swim}| at the sine's power  (L_c/T)" : \
@@ -67,9 +74,9 @@ gain = (baseline == baseline && best == best && !zero_base) ? \
 figtitle = sprintf("bacillaria gait: family %s, objective %s, N = %d:  %s", family, objname, nrods, gain)
 
 # The history: how many starts, the range of the objective (log axis if wide).
-stats fh using 2 nooutput
+stats fh using (column("start")) nooutput
 nstart = int(STATS_max) + 1
-stats fh using 1 nooutput
+stats fh using (column("evaluation")) nooutput
 emax = STATS_max
 stats fh using (column(ocol)) nooutput
 omin = STATS_min
@@ -149,7 +156,7 @@ do for [fmt in "png pdf"] {
   set lmargin at screen 0.07
   set rmargin at screen 0.44
   unset colorbox
-  plot fc using 1:2:3 with image notitle
+  plot fc using (column("t")):(column("interface")):(column("L_best")) with image notitle
 
   set title sprintf("(b) the baseline sine wave, N_{/Symbol l} = %.4g", nlambda)
   set lmargin at screen 0.52
@@ -157,7 +164,7 @@ do for [fmt in "png pdf"] {
   set colorbox user origin screen 0.905, screen 0.58 size screen 0.015, screen 0.31
   set cbtics format "%.2g"
   set cblabel "L_n / L_r" offset 0.5,0
-  plot fc using 1:2:4 with image notitle
+  plot fc using (column("t")):(column("interface")):(column("L_baseline")) with image notitle
   unset colorbox
 
   # (c) the search history ----------------------------------------------
@@ -193,11 +200,11 @@ do for [fmt in "png pdf"] {
     set arrow 3 from graph 0, first ycut to graph 1, first ycut nohead lw 1 dt 3 lc rgb "gray40"
   }
   bsf = -1e300
-  plot fh using 1:(runmax(column(ocol))) with steps lw 2 lc rgb "black" \
+  plot fh using (column("evaluation")):(runmax(column(ocol))) with steps lw 2 lc rgb "black" \
            title (pareto ? "highest {/Symbol h} so far" : "best so far"), \
-       for [s=0:nstart-1] fh using 1:($2 == s && column(ocol) >= ycut ? column(ocol) : NaN) with points pt 7 ps 0.45 \
+       for [s=0:nstart-1] fh using (column("evaluation")):(column("start") == s && column(ocol) >= ycut ? column(ocol) : NaN) with points pt 7 ps 0.45 \
            lc rgb startcol(s) title starttitle(s), \
-       for [s=0:nstart-1] fh using 1:($2 == s && column(ocol) < ycut ? ycut : NaN) with points pt 10 ps 0.6 \
+       for [s=0:nstart-1] fh using (column("evaluation")):(column("start") == s && column(ocol) < ycut ? ycut : NaN) with points pt 10 ps 0.6 \
            lc rgb startcol(s) title (s == 0 && nbelow > 0 ? sprintf("%d below %.3g (on the dotted line)", nbelow, ycut) : ""), \
        (baseline == baseline && !(logy && (baseline <= 0 || zero_base))) ? baseline : NaN \
            with lines dt 2 lw 2 lc rgb "gray30" \
@@ -225,9 +232,9 @@ do for [fmt in "png pdf"] {
   set key top center horizontal box opaque font ",10" samplen 2 width 1
   set arrow 1 from 0, alpha to 1, alpha nohead lw 1 dt 3 lc rgb "gray50"
   set arrow 2 from 0, -alpha to 1, -alpha nohead lw 1 dt 3 lc rgb "gray50"
-  plot for [i=1:3] fc using 1:($2 == (i == 1 ? sel1 : i == 2 ? sel2 : sel3) ? $3 : NaN) \
+  plot for [i=1:3] fc using (column("t")):(column("interface") == (i == 1 ? sel1 : i == 2 ? sel2 : sel3) ? column("L_best") : NaN) \
            with lines lw 2 lc rgb selcol(i) title sprintf("n = %d", i == 1 ? sel1 : i == 2 ? sel2 : sel3), \
-       for [i=1:3] fc using 1:($2 == (i == 1 ? sel1 : i == 2 ? sel2 : sel3) ? $4 : NaN) \
+       for [i=1:3] fc using (column("t")):(column("interface") == (i == 1 ? sel1 : i == 2 ? sel2 : sel3) ? column("L_baseline") : NaN) \
            with lines lw 1.5 dt 2 lc rgb selcol(i) notitle
   unset arrow 1
   unset arrow 2

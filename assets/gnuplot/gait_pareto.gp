@@ -6,7 +6,8 @@
 # writes DIR/pareto.png (pngcairo) and DIR/pareto.pdf (pdfcairo). The other
 # variables gait_figure.c passes (objective, baseline, best, nlambda, alpha)
 # are not used here.
-# Reads (columns by their header names; others are ignored):
+# Reads (columns by their header names, checked first by columns.gp; others
+# are ignored):
 #   DIR/gait.csv         evaluation,start,objective,seconds,eta,U_swim,x1,...:
 #                        every evaluated member, eta (1), U_swim (L_c/T,
 #                        signed: |U_swim| is drawn)
@@ -31,6 +32,12 @@ if (!exists("nrods")) nrods = 16
 fh = dir."/gait.csv"
 fp = dir."/pareto.csv"
 fs = dir."/pareto_sine.csv"
+gpdir = "."
+do for [i = strlen(ARG0):1:-1] { if (ARG0[i:i] eq "/") { gpdir = ARG0[1:i-1]; break } }
+hint = "bacillaria gait --pareto W --out DIR writes it"
+call gpdir."/columns.gp" "gait_pareto.gp" fh "eta U_swim" hint
+call gpdir."/columns.gp" "gait_pareto.gp" fp "eta speed" hint
+call gpdir."/columns.gp" "gait_pareto.gp" fs "nlambda eta speed" hint
 set datafile separator ","
 set datafile columnheaders
 set datafile missing "nan"
