@@ -1242,8 +1242,9 @@ static void test_gait(void **state)
                                   NULL});
     assert_int_equal(r.status, 0);
     /* gait.gp drew its figure (a failing gnuplot is reported, not fatal) */
-    snprintf(path, sizeof path, "figure: %s/gait.png and %s/gait.pdf\n", d, d);
-    assert_non_null(strstr(r.out, path));
+    char want[600];
+    snprintf(want, sizeof want, "figure: %s/gait.png and %s/gait.pdf\n", d, d);
+    assert_non_null(strstr(r.out, want));
     snprintf(path, sizeof path, "%s/gait.json", d);
     json_error_t je;
     json_t *j = json_load_file(path, 0, &je);
@@ -1437,8 +1438,8 @@ static void test_gait_resume_and_pareto(void **state)
                                   "preview", "--pareto", "3", "--starts", "1", "--maxeval", "40",
                                   "--out", a, NULL});
     assert_int_equal(r.status, 0);
-    snprintf(pa, sizeof pa, "figure: %s/pareto.png and %s/pareto.pdf\n", a, a);
-    assert_non_null(strstr(r.out, pa));
+    snprintf(cmd, sizeof cmd, "figure: %s/pareto.png and %s/pareto.pdf\n", a, a);
+    assert_non_null(strstr(r.out, cmd));
     snprintf(pa, sizeof pa, "%s/gait.csv", a);
     char *all = slurp(pa);
     assert_non_null(all);
