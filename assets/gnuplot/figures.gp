@@ -114,9 +114,9 @@ do for [term in "pngcairo pdfcairo"] {
     set xlabel nlabel
     set ylabel "{/Symbol W}_{max} (1/T)"
     set title sprintf("peak rotation rate (L_r/h = %g)", aspect0).qtag
-    set key outside right top title "N" box
+    set key outside right top title "N" box width 1
     plot for [i=1:nN] f using (column("nlambda")):(sel(word(sizes, i) + 0, "Omega_max")) with linespoints pt 7 ps 0.5 lw 2 lc rgb col(i) title word(sizes, i)
-    set key outside right top title "N_{/Symbol l}" box font ",9" samplen 1.5
+    set key outside right top title "N_{/Symbol l}" box font ",9" samplen 1.5 width 1
     set xrange [0:1]
     set xlabel "t / T"
     set rmargin at screen 0.92
@@ -142,8 +142,8 @@ do for [term in "pngcairo pdfcairo"] {
     # ---- figure 2: U_swim with the backward and forward ranges shaded
     if (hsweep) {
     set output out."/fig2_u_swim".ext
-    set key outside right top title "N" box noopaque font ""
-    set ylabel "U_{swim} (L_c / T)"
+    set key outside right top title "N" box noopaque font "" width 1
+    set ylabel "U_{swim} (L_c/T)"
     set title sprintf("swimming speed: backward (< 0, with the wave, red) and forward (blue) (L_r/h = %g)", aspect0).qtag
     set object 1 rect from graph 0, first -1e3 to graph 1, first 0 behind fc rgb "#f3e0e0" fs solid noborder
     set object 2 rect from graph 0, first 0 to graph 1, first 1e3 behind fc rgb "#e0ecf6" fs solid noborder
@@ -157,7 +157,7 @@ do for [term in "pngcairo pdfcairo"] {
     if (hsweep && hseries) {
     set output out."/fig3_decomposition".ext
     set multiplot layout 2, 2 title sprintf("N = 16, L_r/h = %g", aspect0).qtag
-    set ylabel "velocity (L_c / T)"
+    set ylabel "velocity (L_c/T)"
     set title "(a) U_{swim} = U1_{swim} + U2_{swim}, and RFT's U1"
     set key inside bottom right title "" box opaque font ",9"
     plot f using (column("nlambda")):(sel(16, "U_swim")) with linespoints pt 7 ps 0.5 lw 2 lc rgb "#222222" title "U_{swim}", \
@@ -167,7 +167,7 @@ do for [term in "pngcairo pdfcairo"] {
          0 with lines lc "black" dt 2 notitle
     set xrange [0:1]
     set xlabel "t / T"
-    set key outside right top title "N_{/Symbol l}" box font ",9" samplen 1.5
+    set key outside right top title "N_{/Symbol l}" box font ",9" samplen 1.5 width 1
     set title "(b) coupling M_{U{/Symbol W},z}(t)"
     set ylabel "M_{U{/Symbol W},z} (L_c)"
     plot for [i=0:nS-1] sfile(i) using (column("t")):(column("M_UOmega_z")) with lines lw 2 lc rgb scol(i) title sprintf("%.1f", snl(i))
@@ -191,7 +191,7 @@ do for [term in "pngcairo pdfcairo"] {
     set size 1, 1
     set ylabel "{/Symbol h} = P_{pull} / P_{swim}"
     set title sprintf("efficiency (L_r/h = %g)", aspect0).qtag
-    set key outside right top title "N" box noopaque font ""
+    set key outside right top title "N" box noopaque font "" width 1
     plot for [i=1:nN] f using (column("nlambda")):(sel(word(sizes, i) + 0, "eta")) with linespoints pt 7 ps 0.5 lw 2 lc rgb col(i) title word(sizes, i)
     set origin 0.43, 0.42
     set size 0.36, 0.5
@@ -217,7 +217,7 @@ do for [term in "pngcairo pdfcairo"] {
     # ---- figure 4b: eta against N_lambda for five shapes at N = 50, and the flagellum
     if (haspect) {
     set output out."/fig4_aspect".ext
-    set key outside right top title "L_r/h" box font ""
+    set key outside right top title "L_r/h" box font "" width 1
     set ylabel "{/Symbol h} = P_{pull} / P_{swim}"
     set title "efficiency of the 50-cell colony by cell shape, and of a flagellum as long (50 h, diameter h)".qtag
     plot for [i=1:nP] fa using (column("nlambda")):(asel(word(shapes, i) + 0, "eta")) with linespoints pt 7 ps 0.5 lw 2 lc rgb pcol(i) title word(shapes, i), \
