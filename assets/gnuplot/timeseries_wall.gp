@@ -21,13 +21,18 @@ set datafile separator ","
 set datafile columnheaders
 stats f using (column("Q")) nooutput
 qmean = STATS_mean
+# a mean at round-off of the flux amplitude (the sine: zero by its mirror
+# symmetry) is said to be so, not printed as a number
+qamp = STATS_max > -STATS_min ? STATS_max : -STATS_min
+qtext = abs(qmean) < 1e-9 * qamp ? sprintf("mean 0 to round-off (%.1e)", qmean) : \
+        sprintf("mean %.4g L_c^3/T", qmean)
 set terminal pngcairo size 1200,900 font "DejaVu Sans,11"
 set output out
 set multiplot layout 2,2 title "bacillaria run --wall: one period of the anchored colony (".dir.")" font ",13"
 set grid
 set xlabel "t / T"
 set xrange [0:1]
-set title sprintf("(a) flux through a plane x = X across the wall, mean %.4g L_c^3/T", qmean)
+set title "(a) flux through a plane x = X across the wall, ".qtext
 set ylabel "Q (L_c^3/T)"
 set key below horizontal samplen 3 width 1
 set bmargin 5.5
