@@ -7,7 +7,8 @@
  * timeseries.csv (one row per sample, 13 columns); bad --units texts are
  * refused like bad flags (test_units.c checks the SI numbers); --body
  * flagellum runs and sweeps, and the commands that only know the colony
- * refuse it.
+ * refuse it; every gnuplot script of assets/gnuplot draws from a real
+ * folder and refuses a folder of the other kind (issue 20).
  */
 #include <setjmp.h>
 #include <stdarg.h>
