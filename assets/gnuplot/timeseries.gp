@@ -32,7 +32,7 @@ plot f using (column("t")):(column("U'_x")) with lines lw 2 title "U'_x", \
      f using (column("t")):(column("U1'_x")) with lines dt 2 lw 2 title "U1'_x", \
      f using (column("t")):(column("U1'_z")) with lines dt 2 lw 2 title "U1'_z"
 set title "(b) rotation rate and mean shear"
-set ylabel "rate (1/T)"
+set ylabel "{/Symbol W} and <d{/Symbol g}/dt> (1/T)"
 plot f using (column("t")):(column("Omega")) with lines lw 2 title "{/Symbol W}", \
      f using (column("t")):(column("gamma_dot")) with lines lw 2 title "<d{/Symbol g}/dt>"
 unset key
