@@ -8,7 +8,7 @@
  *     line "NAME value UNIT ..." names a quantity of the table and carries
  *     its unit, or its SI unit in the SI block;
  *   - summary.json: `units` (by dimension) and the `si` keys' unit suffixes;
- *   - every axis label of assets/gnuplot/*.gp that ends in a unit in
+ *   - every axis label of the gnuplot scripts (assets/gnuplot) that ends in a unit in
  *     parentheses names a quantity of the table and carries its unit;
  *   - the docs' tables with a unit column, and "`KEY` (`UNIT`)" and
  *     "`KEY` in `UNIT`" in their prose.
