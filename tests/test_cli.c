@@ -771,7 +771,7 @@ static void test_sliding_laws(void **state)
             assert_int_equal(r.status, 0);
             assert_non_null(strstr(r.out, "sliding data sine24_n16.csv (24 rows)"));
             BAD("sliding-law table needs sliding data", NULL, "--sliding-law", "table");
-            BAD("sine24_n16.csv:1: the header has 16 columns", NULL, "--sliding",
+            BAD("nrods 6 conflicts with the sliding data", "fixes N = 16", "--sliding",
                 "assets/sliding/sine24_n16.csv", "--nrods", "6");
             BAD("--sliding-units must be L_r or h", NULL, "--sliding-units", "cm");
             BAD("--period must be > 0", NULL, "--period", "-2");
@@ -1450,8 +1450,8 @@ static void test_gait(void **state)
     expect_bad((const char *const[]){"gait", "--waveform", "1:1:0,2:0.2:0", "--out", d, NULL},
                "--waveform", "default");
     snprintf(path, sizeof path, "%s/best_sliding.csv", d);
-    expect_bad((const char *const[]){"gait", "--nrods", "8", "--sliding", path, "--out", d, NULL},
-               "--sliding", "--from");
+    expect_bad((const char *const[]){"gait", "--sliding", path, "--out", d, NULL}, "--sliding",
+               "--from");
     snprintf(cmd, sizeof cmd, "rm -rf '%s'", d);
     assert_int_equal(system(cmd), 0);
 }
@@ -1757,6 +1757,105 @@ static void test_help_and_version(void **state)
     assert_non_null(strstr(r.out, "bacillaria"));
 }
 
+/* A mistyped flag is answered with the nearest one, for every command
+ * (issue 20): a swap of two letters, a letter left out; a flag far from
+ * every name is only unknown. */
+static void test_did_you_mean(void **state)
+{
+    (void)state;
+    const char *cmds[] = {"run",   "figures", "optimize",  "sweep", "gait",
+                          "render", "movie",  "calibrate", "bench", "tui"};
+    for (size_t i = 0; i < sizeof cmds / sizeof cmds[0]; i++)
+        expect_bad((const char *const[]){cmds[i], "--hepl", NULL},
+                   "unknown flag '--hepl': did you mean --help?", cmds[i]);
+    /* the scene's flags, in every command that takes a scene */
+    const char *scene_cmds[] = {"run", "optimize", "sweep", "gait", "render", "movie", "tui"};
+    for (size_t i = 0; i < sizeof scene_cmds / sizeof scene_cmds[0]; i++)
+        expect_bad((const char *const[]){scene_cmds[i], "--nlamda", "0.3", NULL},
+                   "unknown flag '--nlamda': did you mean --nlambda?", NULL);
+    BAD("'--amplitdue=0.5': did you mean --amplitude?", NULL, "--amplitdue=0.5");
+    expect_bad((const char *const[]){"sweep", "--reusme", "--out", "x", NULL},
+               "did you mean --resume?", NULL);
+    expect_bad((const char *const[]){"figures", "--qualty", "preview", NULL},
+               "did you mean --quality?", NULL);
+    result r;
+    run(&r, (const char *const[]){"run", "--frobnicate", NULL});
+    assert_int_equal(r.status, 2);
+    assert_null(strstr(r.err, "did you mean"));
+}
+
+/* The sliding data's header fixes N (issue 20): no --nrods is needed, a
+ * --nrods that differs is refused, for every command that takes a scene
+ * and for a scene file's [sliding] file; t in seconds without --period is
+ * refused with the advice to give it. */
+static void test_sliding_header_fixes_n(void **state)
+{
+    (void)state;
+    const char *F = "assets/sliding/fast_slow_n8.csv";
+    result r;
+    run(&r, (const char *const[]){"run", "--sliding", F, "--period", "20", "--quality",
+                                  "preview", NULL});
+    if (r.status != 0) {
+        print_error("run --sliding %s: status %d, %s\n", F, r.status, r.err);
+        fail();
+    }
+    assert_non_null(strstr(r.out, "N = 8 rods"));
+    run(&r, (const char *const[]){"run", "--sliding", F, "--period", "20", "--nrods", "8",
+                                  "--quality", "preview", NULL});
+    assert_int_equal(r.status, 0);
+    expect_bad((const char *const[]){"optimize", "--sliding", F, "--period", "20", "--nrods", "6",
+                                     NULL},
+               "nrods 6 conflicts with the sliding data", "t,L1,...,L7 fixes N = 8");
+    const char *cmds[] = {"run", "sweep", "render", "movie", "tui"};
+    for (size_t i = 0; i < sizeof cmds / sizeof cmds[0]; i++) {
+        expect_bad((const char *const[]){cmds[i], "--sliding", F, "--period", "20", "--nrods",
+                                         "6", "--out", "/tmp/bac_cli_unused", NULL},
+                   "nrods 6 conflicts with the sliding data", "t,L1,...,L7 fixes N = 8");
+        expect_bad((const char *const[]){cmds[i], "--sliding", F, "--out", "/tmp/bac_cli_unused",
+                                         NULL},
+                   "fast_slow_n8.csv:5: t = 1.38439 is outside one period [0, 1]",
+                   "give the period in seconds (--period S");
+    }
+    /* sweep: the rows take the header's N */
+    char d[256], cmd[1024], ini[300];
+    tmpdir(d, sizeof d, "slidingn");
+    run(&r, (const char *const[]){"sweep", "--sliding", F, "--period", "20", "--quality",
+                                  "preview", "--amplitude", "0.5", "--out", d, NULL});
+    if (r.status != 0) {
+        print_error("sweep --sliding %s: status %d, %s\n", F, r.status, r.err);
+        fail();
+    }
+    char path[300];
+    snprintf(path, sizeof path, "%s/sweep.csv", d);
+    FILE *f = fopen(path, "r");
+    assert_non_null(f);
+    char line[4096];
+    assert_non_null(fgets(line, sizeof line, f));
+    assert_non_null(fgets(line, sizeof line, f));
+    fclose(f);
+    assert_true(strncmp(line, "0,8,", 4) == 0);
+    /* a scene file's [sliding] file: N from its header too */
+    snprintf(ini, sizeof ini, "%s/scene.ini", d);
+    f = fopen(ini, "w");
+    assert_non_null(f);
+    fprintf(f, "[scene]\nquality = preview\n[sliding]\nfile = %s/%s\nperiod = 20\n",
+            getcwd(line, sizeof line), F);
+    fclose(f);
+    run(&r, (const char *const[]){"run", "--scene", ini, NULL});
+    assert_int_equal(r.status, 0);
+    assert_non_null(strstr(r.out, "N = 8 rods"));
+    BAD("nrods 6 conflicts with the sliding data", "fixes N = 8", "--nrods", "6", "--scene", ini);
+    BAD("nrods 6 conflicts with the scene file's sliding data", "fixes N = 8", "--scene", ini,
+        "--nrods", "6");
+    f = fopen(ini, "w");
+    assert_non_null(f);
+    fprintf(f, "[scene]\nnrods = 6\n[sliding]\nfile = %s/%s\nperiod = 20\n", line, F);
+    fclose(f);
+    BAD("nrods 6 conflicts with the sliding data", "fixes N = 8", "--scene", ini);
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", d);
+    assert_int_equal(system(cmd), 0);
+}
+
 /* The text summary without its timing line ("wall ... s"). */
 static void drop_wall_line(char *out)
 {
@@ -1800,7 +1899,8 @@ static void test_sliding_folder(void **state)
     drop_wall_line(by_dir.out);
     assert_string_equal(by_dir.out, by_file.out);
     /* the data's own errors name the file in the folder */
-    BAD("best_sliding.csv:1: the header has 16 columns", d, "--sliding", d, "--nrods", "6");
+    BAD("nrods 6 conflicts with the sliding data", "best_sliding.csv", "--sliding", d, "--nrods",
+        "6");
     /* a folder without the gait file */
     BAD("has no best_sliding.csv", empty, "--sliding", empty);
     expect_bad((const char *const[]){"tui", "--sliding", empty, NULL}, "has no best_sliding.csv",
@@ -1834,6 +1934,8 @@ int main(void)
         cmocka_unit_test(test_gait),
         cmocka_unit_test(test_gait_resume_and_pareto),
         cmocka_unit_test(test_help_and_version),
+        cmocka_unit_test(test_did_you_mean),
+        cmocka_unit_test(test_sliding_header_fixes_n),
         cmocka_unit_test(test_render_bad_input),
         cmocka_unit_test(test_render_small_frame),
         cmocka_unit_test(test_render_grid),

@@ -3,7 +3,8 @@
  * table of its own (not a real command's): defaults are parsed before argv,
  * values land where their rows say in command-line order, every error is
  * the one line its row implies (range, words, missing value, unknown flag,
- * stray argument) with exit status 2, a command's row named like a scene
+ * stray argument; a mistyped flag gets the nearest name) with exit status
+ * 2, a command's row named like a scene
  * parameter takes its place, and --help is printed from the same rows.
  */
 #include <setjmp.h>
@@ -176,6 +177,23 @@ static void test_errors(void **state)
     ERR("bacillaria toy: error: --pair must be K/M, got 'x'\n", "--pair", "x");
     ERR("bacillaria toy: error: flag '--out' needs a value\n", "--out");
     ERR("bacillaria toy: error: unknown flag '--frob' (see bacillaria toy --help)\n", "--frob");
+    /* near one name: that name (a swap, a letter left out, one added, one
+     * wrong); far from every name, or as near to two: nothing */
+    ERR("bacillaria toy: error: unknown flag '--farmes': did you mean --frames? (see "
+        "bacillaria toy --help)\n",
+        "--farmes", "3");
+    ERR("bacillaria toy: error: unknown flag '--tabe=x.csv': did you mean --table? (see "
+        "bacillaria toy --help)\n",
+        "--tabe=x.csv");
+    ERR("bacillaria toy: error: unknown flag '--flags': did you mean --flag? (see "
+        "bacillaria toy --help)\n",
+        "--flags");
+    ERR("bacillaria toy: error: unknown flag '--nlamda': did you mean --nlambda? (see "
+        "bacillaria toy --help)\n",
+        "--nlamda", "0.3"); /* a scene parameter */
+    ERR("bacillaria toy: error: unknown flag '--xy' (see bacillaria toy --help)\n", "--xy");
+    ERR("bacillaria toy: error: unknown flag '--pairs-of-frames' (see bacillaria toy --help)\n",
+        "--pairs-of-frames");
     ERR("bacillaria toy: error: unexpected argument 'extra' (see bacillaria toy --help)\n",
         "extra");
 }

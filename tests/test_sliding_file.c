@@ -9,7 +9,9 @@
  * - Non-uniform rows: the periodic spline passes through every row
  *   (1e-12) and its rate is continuous at the rows (1e-9); a smooth
  *   stroke sampled at 200 non-uniform rows is interpolated to 1e-6.
- * - t in seconds with a period equals t in periods.
+ * - t in seconds with a period equals t in periods; without a period,
+ *   t past 1 is refused with the advice to give one.
+ * - The header fixes N: no nrods need be given, a different one is refused.
  * - Every bad file of issue 11 is refused with file:line and the problem,
  *   and nothing is returned.
  */
@@ -159,6 +161,9 @@ static void test_bad_files(void **state)
                ":4: t = 0.25 does not increase");
     expect_bad("t,L1,L2\n0,0.1,0.2\n0.25,0.2,0.1\n0.5,-0.1,-0.2\n1.5,-0.2,-0.1\n", 3, 0,
                ":5: t = 1.5 is outside one period [0, 1]");
+    /* t past 1 without a period: the message says how to give one */
+    expect_bad("t,L1,L2\n0,0.1,0.2\n0.25,0.2,0.1\n0.5,-0.1,-0.2\n1.5,-0.2,-0.1\n", 3, 0,
+               "if t is in seconds, give the period in seconds (--period S");
     expect_bad("t,L1,L2\n0,0.1,0.2\n0.25,nan,0.1\n0.5,-0.1,-0.2\n0.75,-0.2,-0.1\n", 3, 0,
                ":3: column 2: not a finite number");
     expect_bad("t,L1,L2\n0,0.1,0.2\n0.25,,0.1\n0.5,-0.1,-0.2\n0.75,-0.2,-0.1\n", 3, 0,
@@ -180,12 +185,81 @@ static void test_bad_files(void **state)
     expect_bad("", 3, 0, "empty");
 }
 
+/* The header fixes N (issue 20): read_for takes it from there, so no nrods
+ * need be given; a given nrods that differs is refused, one that agrees is
+ * taken; a header that is not t,L1,...,L{N-1} is refused as the reader
+ * refuses it. */
+static void test_header_fixes_n(void **state)
+{
+    (void)state;
+    int n = 0;
+    bac_err err;
+    assert_int_equal(bac_sliding_file_nrods("assets/sliding/fast_slow_n8.csv", &n, &err), BAC_OK);
+    assert_int_equal(n, 8);
+    assert_int_equal(bac_sliding_file_nrods("assets/sliding/sine24_n16.csv", &n, &err), BAC_OK);
+    assert_int_equal(n, 16);
+
+    bac_scene s;
+    bac_scene_defaults(&s);
+    const bac_param *nrods = bac_param_find("nrods");
+    assert_int_equal(bac_scene_set(&s, nrods, "6", &err), BAC_OK);
+    bac_sliding_data *tab = (bac_sliding_data *)1;
+    assert_int_equal(bac_sliding_file_read_for("assets/sliding/fast_slow_n8.csv", &s, 20.0, 0,
+                                               &tab, &err),
+                     BAC_EINPUT);
+    assert_null(tab);
+    assert_non_null(strstr(err.msg, "nrods 6 conflicts with the sliding data"));
+    assert_non_null(strstr(err.msg, "t,L1,...,L7 fixes N = 8"));
+    assert_int_equal(s.nrods, 6); /* nothing changed */
+
+    bac_scene_defaults(&s); /* nrods 16 by default, not given */
+    assert_false(bac_scene_given(&s, "nrods"));
+    assert_int_equal(bac_sliding_file_read_for("assets/sliding/fast_slow_n8.csv", &s, 20.0, 0,
+                                               &tab, &err),
+                     BAC_OK);
+    assert_int_equal(s.nrods, 8);
+    assert_int_equal(tab->interfaces, 7);
+    assert_int_equal(tab->rows, 40);
+    bac_sliding_file_free(tab);
+
+    bac_scene_defaults(&s);
+    assert_int_equal(bac_scene_set(&s, nrods, "8", &err), BAC_OK);
+    assert_int_equal(bac_sliding_file_read_for("assets/sliding/fast_slow_n8.csv", &s, 20.0, 0,
+                                               &tab, &err),
+                     BAC_OK);
+    bac_sliding_file_free(tab);
+
+    /* seconds without their period: the advice names --period */
+    bac_scene_defaults(&s);
+    assert_int_equal(bac_sliding_file_read_for("assets/sliding/fast_slow_n8.csv", &s, 0.0, 0,
+                                               &tab, &err),
+                     BAC_EINPUT);
+    assert_non_null(strstr(err.msg, "fast_slow_n8.csv:5: t = 1.38439 is outside one period"));
+    assert_non_null(strstr(err.msg, "--period S"));
+
+    char path[] = "/tmp/bac_slidingXXXXXX";
+    int fd = mkstemp(path);
+    assert_true(fd >= 0);
+    close(fd);
+    write_file(path, "# a comment first\n\nt,L1,L3\n0,0.1,0.2\n");
+    assert_int_equal(bac_sliding_file_nrods(path, &n, &err), BAC_EINPUT);
+    assert_non_null(strstr(err.msg, "column 3 must be L2, got 'L3'"));
+    write_file(path, "t\n0\n");
+    assert_int_equal(bac_sliding_file_nrods(path, &n, &err), BAC_EINPUT);
+    assert_non_null(strstr(err.msg, "N >= 2"));
+    write_file(path, "");
+    assert_int_equal(bac_sliding_file_nrods(path, &n, &err), BAC_EINPUT);
+    assert_non_null(strstr(err.msg, "empty"));
+    unlink(path);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_sampled_sine_is_the_sine),
         cmocka_unit_test(test_spline),
         cmocka_unit_test(test_bad_files),
+        cmocka_unit_test(test_header_fixes_n),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

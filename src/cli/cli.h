@@ -109,9 +109,10 @@ int bac_cli_scene_set(const char *cmd, const bac_param *p, const char *text, bac
 /* Apply the scene file at path; 0, or the exit status of the error printed. */
 /* The sliding-data flags (which 0 --sliding FILE, 1 --period S, 2
  * --sliding-units L_r|h; which -1 forgets them): remembered until
- * bac_cli_sliding_attach reads the file for the scene's nrods and aspect,
- * points the scene to it and selects the law "table" (BAC_CLI_GO or the
- * exit status). The data live until the program exits. */
+ * bac_cli_sliding_attach takes N from the file's header (refusing a --nrods
+ * that differs), reads it for the scene's aspect, points the scene to it and
+ * selects the law "table" (BAC_CLI_GO or the exit status). The data live
+ * until the program exits. */
 int bac_cli_sliding_flag(const char *cmd, int which, const char *text);
 int bac_cli_sliding_attach(const char *cmd, bac_scene *scene);
 /* The sliding-data flags given, as run reads them ("--sliding 'my dir'

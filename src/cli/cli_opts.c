@@ -11,7 +11,9 @@
  * row's range ("--threads must be in [1, 1024], got 0"), a word not among a
  * row's choices ("--format must be text or json, got 'xml'"), a flag
  * without its value, an unknown flag, a stray argument. A command's own
- * row named like a scene parameter takes its place (sweep's ranges).
+ * row named like a scene parameter takes its place (sweep's ranges). An
+ * unknown flag within two edits of one of the command's names is answered
+ * with that name: "unknown flag '--nlamda': did you mean --nlambda?".
  * What the values mean is the commands' business, not this file's.
  */
 #include <getopt.h>
@@ -215,11 +217,69 @@ static int one_option(const bac_cli_cmd *cmd, int c, int argc, char **argv, void
     return st ? st : BAC_CLI_GO;
 }
 
-static int bad_flag(const char *cmd, int c, char **argv)
+/* The edit distance between a and b[0..nb) (optimal string alignment:
+ * insertions, deletions, substitutions and swaps of two neighbours each
+ * cost 1), capped at 9 for names longer than 63 characters. */
+static int edit_distance(const char *a, const char *b, size_t nb)
+{
+    size_t na = strlen(a);
+    if (na > 63 || nb > 63)
+        return 9;
+    int d[64][64];
+    for (size_t i = 0; i <= na; i++)
+        d[i][0] = (int)i;
+    for (size_t j = 0; j <= nb; j++)
+        d[0][j] = (int)j;
+    for (size_t i = 1; i <= na; i++)
+        for (size_t j = 1; j <= nb; j++) {
+            int sub = d[i - 1][j - 1] + (a[i - 1] != b[j - 1]);
+            int del = d[i - 1][j] + 1, ins = d[i][j - 1] + 1;
+            int v = sub < del ? sub : del;
+            v = v < ins ? v : ins;
+            if (i > 1 && j > 1 && a[i - 1] == b[j - 2] && a[i - 2] == b[j - 1] &&
+                d[i - 2][j - 2] + 1 < v)
+                v = d[i - 2][j - 2] + 1;
+            d[i][j] = v;
+        }
+    return d[na][nb];
+}
+
+/* The option nearest to the mistyped flag given ("--nlamda=0.3"): within
+ * 2 edits and at most a third of its letters, so "--frob" suggests
+ * nothing; NULL when none is that near or two are equally near. */
+static const char *nearest_flag(const struct option *o, const char *given)
+{
+    if (strncmp(given, "--", 2) != 0)
+        return NULL;
+    given += 2;
+    size_t n = strcspn(given, "=");
+    const char *best = NULL;
+    int best_d = 99, ties = 0;
+    for (size_t i = 0; o[i].name; i++) {
+        int d = edit_distance(o[i].name, given, n);
+        if (d < best_d) {
+            best = o[i].name;
+            best_d = d;
+            ties = 0;
+        } else if (d == best_d) {
+            ties++;
+        }
+    }
+    if (!best || ties || best_d > 2 || 3 * best_d > (int)strlen(best))
+        return NULL;
+    return best;
+}
+
+static int bad_flag(const char *cmd, int c, char **argv, const struct option *o)
 {
     char msg[512];
+    const char *near = c == ':' ? NULL : nearest_flag(o, argv[optind - 1]);
     if (c == ':')
         snprintf(msg, sizeof msg, "flag '%.200s' needs a value", argv[optind - 1]);
+    else if (near)
+        snprintf(msg, sizeof msg,
+                 "unknown flag '%.200s': did you mean --%s? (see bacillaria %s --help)",
+                 argv[optind - 1], near, cmd);
     else
         snprintf(msg, sizeof msg, "unknown flag '%.200s' (see bacillaria %s --help)",
                  argv[optind - 1], cmd);
@@ -260,7 +320,7 @@ int bac_cli_parse(const bac_cli_cmd *cmd, int argc, char **argv, void *settings,
     for (;;) {
         int c = getopt_long(argc, argv, ":", o, NULL);
         if (c == ':' || c == '?')
-            return bad_flag(cmd->name, c, argv);
+            return bad_flag(cmd->name, c, argv, o);
         if (c != -1) {
             int st = one_option(cmd, c, argc, argv, settings, scene);
             if (st != BAC_CLI_GO)

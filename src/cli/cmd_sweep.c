@@ -73,10 +73,10 @@ static bac_status parse_shard(const char *text, void *field, bac_err *err)
     {.name = nm, .metavar = "R", .type = BAC_OPT_STR, .offset = S(ranges[k]), .def = d,        \
      .help = text}
 static const bac_opt sweep_opts[] = {
+    /* no default in the table: --sliding data fix N by their header */
     {.name = "nrods", .metavar = "R", .type = BAC_OPT_STR, .offset = S(ranges[BAC_SW_NRODS]),
-     .def = "16",
      .group = "swept",
-     .help = "N"},
+     .help = "N (default 16, or the N of the --sliding data)"},
     RANGE_ROW(BAC_SW_ASPECT, "aspect", "8.7", "L_r/h"),
     RANGE_ROW(BAC_SW_AMPLITUDE, "amplitude", "0.84", "alpha"),
     /* no default in the table: the plan fills in 0.2, so that --optimize

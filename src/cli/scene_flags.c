@@ -76,12 +76,24 @@ int bac_cli_sliding_attach(const char *cmd, bac_scene *scene)
             return bac_cli_error(cmd, BAC_EINPUT,
                                  "--period and --sliding-units describe a --sliding FILE, and "
                                  "none was given");
+        if (scene->sliding_table && scene->sliding_law == bac_sliding_kind_find("table") &&
+            scene->sliding_table->interfaces != scene->nrods - 1) {
+            /* a scene file's [sliding] data, and --nrods after it */
+            char msg[BAC_ERR_LEN + 160];
+            snprintf(msg, sizeof msg,
+                     "nrods %d conflicts with the scene file's sliding data '%s', whose "
+                     "header fixes N = %d (leave nrods out)",
+                     scene->nrods, scene->sliding_table->source,
+                     scene->sliding_table->interfaces + 1);
+            return bac_cli_error(cmd, BAC_EINPUT, msg);
+        }
         return BAC_CLI_GO;
     }
     bac_err err;
     bac_sliding_data *tab;
-    bac_status st = bac_sliding_file_read(sliding.path, scene->nrods, scene->aspect,
-                                          sliding.period, sliding.units_h, &tab, &err);
+    /* N from the file's header; a --nrods that differs is refused */
+    bac_status st = bac_sliding_file_read_for(sliding.path, scene, sliding.period,
+                                              sliding.units_h, &tab, &err);
     if (st)
         return bac_cli_error(cmd, st, err.msg);
     if (!sliding.loaded)
@@ -200,7 +212,8 @@ void bac_cli_scene_help_print(bac_cli_scene_help how, FILE *f)
                    "after it\n"
                    "                         override it\n"
                    "  --sliding FILE         sliding data (sliding law table): CSV with a header\n"
-                   "                         t,L1,...,L{N-1}, one period of rows, t in periods\n"
+                   "                         t,L1,...,L{N-1} (it fixes N: no --nrods needed),\n"
+                   "                         one period of rows, t in periods\n"
                    "                         (or seconds with --period), L in L_r (or h with\n"
                    "                         --sliding-units h); interpolated periodically;\n"
                    "                         a folder means its best_sliding.csv (a gait's\n"

@@ -17,6 +17,7 @@
 
 #include "cli/cli.h"
 #include "cli/sweep.h"
+#include "model/kinds.h"
 #include "model/body.h"
 #include "model/optimize.h"
 #include "model/sliding_table.h"
@@ -211,6 +212,16 @@ static int plan_scenes(const char *cmd, bac_sweep_plan *plan)
         bac_err err;
         bac_body body;
         bac_status st = BAC_OK;
+        const bac_sliding_data *tab = sc.sliding_table;
+        if (tab && sc.sliding_law == bac_sliding_kind_find("table") &&
+            sc.nrods != tab->interfaces + 1) {
+            char msg[BAC_ERR_LEN + 160];
+            snprintf(msg, sizeof msg,
+                     "--nrods %d conflicts with the sliding data '%s', whose header "
+                     "t,L1,...,L%d fixes N = %d (leave --nrods out)",
+                     sc.nrods, tab->source, tab->interfaces, tab->interfaces + 1);
+            return bac_cli_error(cmd, BAC_EINPUT, msg);
+        }
         if (scan && oo.coarse_quality != sc.quality) {
             bac_scene coarse = sc;
             coarse.quality = oo.coarse_quality;
@@ -367,6 +378,14 @@ int bac_sweep_plan_build(const char *cmd, const bac_sweep_args *args, const bac_
         plan->ranges[k] = args->ranges[k];
     if (!plan->ranges[BAC_SW_NLAMBDA])
         plan->ranges[BAC_SW_NLAMBDA] = "0.2"; /* the scene's default, one value */
+    if (!plan->ranges[BAC_SW_NRODS]) {
+        /* 16, or the N that the sliding data's header fixes (one plan a
+         * process: the text lives in static storage, as argv's do) */
+        static char header_n[16];
+        int table = fixed->sliding_table && fixed->sliding_law == bac_sliding_kind_find("table");
+        snprintf(header_n, sizeof header_n, "%d", table ? fixed->nrods : 16);
+        plan->ranges[BAC_SW_NRODS] = header_n;
+    }
     plan->shard_k = args->shard[0];
     plan->shard_m = args->shard[1];
     plan->out = args->out;

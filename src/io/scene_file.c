@@ -161,7 +161,8 @@ static int sliding_key(read_state *st, const char *name, const char *value)
 }
 
 /* The [sliding] data file, relative to the scene file's folder, read for
- * the scene's nrods and aspect and attached to it. */
+ * the scene's aspect (N from its header; a given nrods that differs is
+ * refused) and attached to it. */
 static bac_status attach_sliding(read_state *st, const char *fname, bac_err *err)
 {
     if (!st->sliding_file[0])
@@ -173,9 +174,8 @@ static bac_status attach_sliding(read_state *st, const char *fname, bac_err *err
     else
         snprintf(path, sizeof path, "%s", st->sliding_file);
     bac_sliding_data *tab;
-    bac_status status = bac_sliding_file_read(path, st->scene.nrods, st->scene.aspect,
-                                              st->sliding_period, st->sliding_units_h, &tab,
-                                              err);
+    bac_status status = bac_sliding_file_read_for(path, &st->scene, st->sliding_period,
+                                                  st->sliding_units_h, &tab, err);
     if (status)
         return status;
     if (!keep_loaded(tab)) {

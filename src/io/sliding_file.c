@@ -87,14 +87,22 @@ static const char *row_at(char *buf, size_t n, const char *path, const int *line
     return buf;
 }
 
-/* The rows read (rows + 1 allowed for a closing row), checked. */
+/* The rows read (rows + 1 allowed for a closing row), checked;
+ * seconds_hint: no period was given, so t past 1 is likely in seconds. */
 static bac_status check_rows(const char *path, const int *lines, int rows, int I, double aspect,
-                             double period, bac_sliding_data *tab, bac_err *err)
+                             double period, int seconds_hint, bac_sliding_data *tab,
+                             bac_err *err)
 {
     char at[300];
     double big = 0.0;
     for (int j = 0; j < rows; j++) {
         double t = tab->t[j];
+        if (!(t >= 0.0 && t <= period) && seconds_hint && t > period)
+            return bac_fail(err, BAC_EINPUT,
+                            "%s: t = %g is outside one period [0, 1] (t in periods); if t "
+                            "is in seconds, give the period in seconds (--period S, or "
+                            "period = S in a scene file's [sliding])",
+                            row_at(at, sizeof at, path, lines, j), t);
         if (!(t >= 0.0 && t <= period))
             return bac_fail(err, BAC_EINPUT, "%s: t = %g is outside one period [0, %g]",
                             row_at(at, sizeof at, path, lines, j), t, period);
@@ -232,7 +240,7 @@ static bac_status resolve(const char *path, char **file, bac_err *err)
  * checked (check_rows, check_closure, at least 4 rows) and with t in T;
  * lines: each row's line in the file, or NULL for an array. */
 static bac_status make_table(const char *path, const int *lines, const double *vals, int rows,
-                             int I, double aspect, double period, double to_h,
+                             int I, double aspect, double period, double to_h, int seconds_hint,
                              const char *source, bac_sliding_data **out, bac_err *err)
 {
     bac_sliding_data *tab = calloc(1, sizeof *tab);
@@ -251,7 +259,7 @@ static bac_status make_table(const char *path, const int *lines, const double *v
         memcpy(tab->L + (size_t)j * I, v + 1, (size_t)I * sizeof *v);
     }
     snprintf(tab->source, sizeof tab->source, "%s", source);
-    bac_status st = check_rows(path, lines, rows, I, aspect, period, tab, err);
+    bac_status st = check_rows(path, lines, rows, I, aspect, period, seconds_hint, tab, err);
     if (!st)
         st = check_closure(path, lines, &rows, I, period, to_h, tab, err);
     if (!st && rows < 4)
@@ -293,8 +301,8 @@ bac_status bac_sliding_file_read(const char *given, int nrods, double aspect, do
     fclose(f);
     if (!st) {
         const char *base = strrchr(path, '/');
-        st = make_table(path, lines, vals, rows, I, aspect, period, to_h, base ? base + 1 : path,
-                        out, err);
+        st = make_table(path, lines, vals, rows, I, aspect, period, to_h, !(period_s > 0.0),
+                        base ? base + 1 : path, out, err);
     }
     free(vals);
     free(lines);
@@ -328,7 +336,74 @@ bac_status bac_sliding_data_from_array(const double *v, int rows, int cols, doub
         vals[k] = k % (size_t)cols ? v[k] * to_h : v[k]; /* L in h, as read_row does */
     }
     if (!st)
-        st = make_table(path, NULL, vals, rows, I, aspect, period, to_h, "array", out, err);
+        st = make_table(path, NULL, vals, rows, I, aspect, period, to_h, 0, "array", out, err);
     free(vals);
+    return st;
+}
+
+bac_status bac_sliding_file_nrods(const char *given, int *nrods, bac_err *err)
+{
+    *nrods = 0;
+    char *in_folder;
+    bac_status st = resolve(given, &in_folder, err);
+    if (st)
+        return st;
+    const char *path = in_folder ? in_folder : given;
+    FILE *f = fopen(path, "r");
+    char *line = f ? malloc(LINE_MAX_BYTES) : NULL;
+    if (!f)
+        st = bac_fail(err, BAC_EINPUT, "sliding: cannot read '%s': %s", path, strerror(errno));
+    else if (!line)
+        st = bac_fail(err, BAC_ENOMEM, "sliding: out of memory reading '%s'", path);
+    char *s = NULL;
+    while (!st && fgets(line, LINE_MAX_BYTES, f)) {
+        s = bac_text_trim(line);
+        if (*s && *s != '#')
+            break;
+        s = NULL;
+    }
+    if (!st && !s)
+        st = bac_fail(err, BAC_EINPUT, "%s: empty (need a header t,L1,...,L{N-1} and rows)",
+                      path);
+    if (!st) {
+        /* the columns, counted on a copy: check_header splits in place */
+        int columns = 1;
+        for (const char *c = s; *c; c++)
+            columns += *c == ',';
+        if (columns < 2)
+            st = bac_fail(err, BAC_EINPUT,
+                          "%s:1: the header has %d column; it needs t,L1,...,L{N-1} (N >= 2)",
+                          path, columns);
+        else if (!(st = check_header(path, s, columns - 1, err)))
+            *nrods = columns;
+    }
+    free(line);
+    if (f)
+        fclose(f);
+    free(in_folder);
+    return st;
+}
+
+bac_status bac_sliding_file_read_for(const char *path, bac_scene *scene, double period_s,
+                                     int units_h, bac_sliding_data **out, bac_err *err)
+{
+    *out = NULL;
+    int n;
+    char *in_folder;
+    bac_status st = resolve(path, &in_folder, err);
+    if (st)
+        return st;
+    const char *file = in_folder ? in_folder : path; /* the messages name the file */
+    st = bac_sliding_file_nrods(file, &n, err);
+    if (!st && bac_scene_given(scene, "nrods") && scene->nrods != n)
+        st = bac_fail(err, BAC_EINPUT,
+                      "nrods %d conflicts with the sliding data '%s', whose header "
+                      "t,L1,...,L%d fixes N = %d (leave nrods out)",
+                      scene->nrods, file, n - 1, n);
+    if (!st) {
+        scene->nrods = n;
+        st = bac_sliding_file_read(file, n, scene->aspect, period_s, units_h, out, err);
+    }
+    free(in_folder);
     return st;
 }

@@ -6,6 +6,9 @@
  * allowed), then one row per instant of one period: t in units of the
  * period, in [0, 1] (or in seconds, in [0, period], when a period in
  * seconds is given), strictly increasing; L in units of L_r (or of h).
+ * The header fixes N: bac_sliding_file_read_for takes it from there. Data
+ * whose t runs past 1 without a period in seconds are refused with the
+ * advice to give one (--period S, or period = S in [sliding]).
  * A last row at t = the period is the closing row: it must equal the first
  * row (to 1e-9 of the largest |L|) and is dropped. Without one, the data
  * must still close: for every interface the step from the last row back to
@@ -25,6 +28,7 @@
 #define BAC_SLIDING_FILE_H
 
 #include "core/bac_err.h"
+#include "model/scene.h"
 #include "model/sliding_table.h"
 
 #define BAC_SLIDING_GAIT_FILE "best_sliding.csv" /* in a gait's --out folder */
@@ -46,5 +50,17 @@ void bac_sliding_file_free(bac_sliding_data *tab); /* NULL is a no-op */
 bac_status bac_sliding_data_from_array(const double *v, int rows, int cols, double aspect,
                                        double period_s, int units_h,
                                        bac_sliding_data **out, bac_err *err);
+
+/* The N the file's header fixes (t,L1,...,L{N-1}: N columns), so that N
+ * need not be given again: the header checked as the reader checks it, a
+ * folder standing for its best_sliding.csv. */
+bac_status bac_sliding_file_nrods(const char *path, int *nrods, bac_err *err);
+
+/* Sliding data read for a scene: N from the header (a given nrods that
+ * differs is refused: "nrods 6 conflicts with FILE, whose header
+ * t,L1,...,L7 fixes N = 8"), then the data for the scene's aspect. The
+ * scene's nrods becomes the header's; *out as bac_sliding_file_read. */
+bac_status bac_sliding_file_read_for(const char *path, bac_scene *scene, double period_s,
+                                     int units_h, bac_sliding_data **out, bac_err *err);
 
 #endif

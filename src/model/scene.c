@@ -580,6 +580,13 @@ bac_status bac_scene_set(bac_scene *scene, const bac_param *p, const char *text,
     return st;
 }
 
+int bac_scene_given(const bac_scene *scene, const char *name)
+{
+    const bac_param *p = bac_param_find(name);
+    size_t i = p ? (size_t)(p - params) : 64;
+    return i < 64 && (scene->given >> i & 1);
+}
+
 /* Whether kind reads parameter name (its params list). */
 static int bac_kind_reads(const bac_body_kind *kind, const char *name)
 {

@@ -153,6 +153,9 @@ bac_status bac_scene_kind_defaults(bac_scene *scene, bac_err *err);
  * kind does: "aspect" for the flagellum), as "--aspect, --amplitude" in buf
  * (empty: none). */
 void bac_scene_unused(const bac_scene *scene, char *buf, size_t cap);
+/* Whether parameter name was given explicitly (a flag, a scene file's key):
+ * sliding data whose header fixes N refuse a given nrods that differs. */
+int bac_scene_given(const bac_scene *scene, const char *name);
 
 /* The flags that make scene from the defaults, as `bacillaria run` reads
  * them, each after a blank: " --nlambda 0.25 --waveform 1:1:0,2:0.15:0
