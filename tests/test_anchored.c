@@ -6,7 +6,9 @@
  * - the pure sine is mirror symmetric half a period later, so it pumps
  *   nothing: found without assuming it (the whole period solved), |Q_mean|
  *   below 1e-12 of Q_amplitude (measured ~1e-16); the half-period shortcut
- *   gives the whole period's numbers (1e-12);
+ *   gives the whole period's numbers (1e-12); the period says so
+ *   (half_mirror, from the law: the summaries print "0 (mirror symmetry)"),
+ *   for odd harmonics too (1:1:0,3:0.2:30), never for an even one;
  * - a second harmonic breaks the symmetry and pumps (measured |Q_mean| 1.55%
  *   of the amplitude at 1:1:0,2:0.3:45, alpha 0.6, N 8), and the stroke played backwards
  *   pumps the other way by as much (1e-10);
@@ -86,6 +88,10 @@ static void test_sine_pumps_nothing(void **state)
     assert_int_equal(2 * half.solves, half.samples);
     assert_true(full.Q_amplitude > 1.0);
     ASSERT_ABS(full.Q_mean, 0.0, 1e-12 * full.Q_amplitude);
+    /* the law declares the mirror and the body verifies it: Q_mean and
+     * epsilon are reported 0 by it, whichever way the period was solved */
+    assert_int_equal(full.half_mirror, 1);
+    assert_int_equal(half.half_mirror, 1);
     ASSERT_REL(half.Q_amplitude, full.Q_amplitude, 1e-12);
     ASSERT_REL(half.P_swim, full.P_swim, 1e-12);
     ASSERT_REL(half.F_anchor_max, full.F_anchor_max, 1e-12);
@@ -93,6 +99,22 @@ static void test_sine_pumps_nothing(void **state)
     ASSERT_REL(half.S_max, full.S_max, 1e-12);
     bac_period_free(&full);
     bac_period_free(&half);
+}
+
+/* Odd harmonics only (L_n(t + T/2) = -L_n(t), a wave that is not the
+ * sine): the law declares the mirror, so the flag is set, and the whole
+ * period solved (no shortcut assumed) pumps nothing to round-off. */
+static void test_odd_harmonics_mirror(void **state)
+{
+    (void)state;
+    bac_scene s = anchored("1:1:0,3:0.2:30", 0.6);
+    bac_period full;
+    period(&s, 1, &full);
+    print_message("1:1:0,3:0.2:30, whole period: Q_mean %.3g of Q_amplitude %.6f\n",
+                  full.Q_mean, full.Q_amplitude);
+    assert_int_equal(full.half_mirror, 1);
+    ASSERT_ABS(full.Q_mean, 0.0, 1e-12 * full.Q_amplitude);
+    bac_period_free(&full);
 }
 
 static void test_harmonic_pumps_and_reverses(void **state)
@@ -109,6 +131,8 @@ static void test_harmonic_pumps_and_reverses(void **state)
                   a.Q_mean, 100 * fabs(a.Q_mean) / a.Q_amplitude, a.Q_amplitude, a.epsilon,
                   b.Q_mean);
     assert_true(fabs(a.Q_mean) > 1e-2 * a.Q_amplitude);
+    assert_int_equal(a.half_mirror, 0); /* an even harmonic: no mirror, nothing 0 by it */
+    assert_int_equal(b.half_mirror, 0);
     ASSERT_REL(b.Q_mean, -a.Q_mean, 1e-10);
     ASSERT_REL(b.P_swim, a.P_swim, 1e-10);
     ASSERT_REL(a.epsilon, a.Q_mean * a.Q_mean / a.P_swim, 1e-15);
@@ -284,6 +308,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_sine_pumps_nothing),
+        cmocka_unit_test(test_odd_harmonics_mirror),
         cmocka_unit_test(test_harmonic_pumps_and_reverses),
         cmocka_unit_test(test_reciprocal_pumps_nothing),
         cmocka_unit_test(test_q_is_the_flux),

@@ -900,6 +900,17 @@ static void test_wall(void **state)
         }
     assert_true(json_is_true(json_object_get(j, "wall")));
     assert_null(json_object_get(j, "U_swim"));
+    /* the sine's mirror makes Q_mean and epsilon 0 (issue 20): the words in
+     * the text, the computed round-off and the flag in the JSON */
+    assert_non_null(strstr(r.out, "Q_mean      0 (mirror symmetry)  L_c^3/T"));
+    assert_non_null(strstr(r.out, "epsilon     0 (mirror symmetry)"));
+    assert_non_null(strstr(r.out, "Q_mean     0 (mirror symmetry)  m^3/s"));
+    assert_true(fabs(json_number_value(json_object_get(j, "Q_mean"))) <
+                1e-12 * json_number_value(json_object_get(j, "Q_amplitude")));
+    assert_string_equal(json_string_value(json_object_get(j, "Q_mean_zero_by")),
+                        "mirror symmetry");
+    assert_string_equal(json_string_value(json_object_get(j, "epsilon_zero_by")),
+                        "mirror symmetry");
     /* SI: the flux is L_c^3 / T, L_c = 6 h */
     json_t *si = json_object_get(j, "si");
     double Lc = 6 * 6e-6, q = json_number_value(json_object_get(j, "Q_amplitude"));
@@ -913,6 +924,19 @@ static void test_wall(void **state)
     assert_string_equal(line, "t,Q,P,F_anchor_x,F_anchor_z,T_anchor\n");
     fclose(f);
     assert_true(access(pc, F_OK) != 0); /* nothing moves: no path */
+    /* an even harmonic breaks the mirror: numbers, and null flags */
+    run(&r, (const char *const[]){"run", "--wall", "--nrods", "6", "--quality", "preview",
+                                  "--amplitude", "0.6", "--waveform", "1:1:0,2:0.3:45",
+                                  "--out", dir, NULL});
+    assert_int_equal(r.status, 0);
+    assert_null(strstr(r.out, "mirror symmetry)"));
+    j = json_load_file(sj, 0, &je);
+    assert_non_null(j);
+    assert_true(json_is_null(json_object_get(j, "Q_mean_zero_by")));
+    assert_true(json_is_null(json_object_get(j, "epsilon_zero_by")));
+    assert_true(fabs(json_number_value(json_object_get(j, "Q_mean"))) >
+                1e-3 * json_number_value(json_object_get(j, "Q_amplitude")));
+    json_decref(j);
     BAD("cannot be anchored", "flagellum", "--wall", "--body", "flagellum");
     BAD("wall-gap", "-1", "--wall", "--wall-gap", "-1");
     BAD("only with the wall", "wall-gap", "--wall-gap", "1");

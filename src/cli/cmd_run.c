@@ -224,14 +224,28 @@ static void print_si(const bac_period *p, const bac_units *u)
 
 /* The anchored colony's numbers (a held body, period.h): what it pumps
  * and what the anchor holds instead of how it swims. */
+/* A number, or " 0 (mirror symmetry)" when the law's verified half-period
+ * mirror makes it 0 (period.h: decided from the law; the computed value,
+ * round-off, stays in summary.json). */
+static const char *value_or_zero(char buf[40], double v, int zero_by_mirror)
+{
+    if (zero_by_mirror)
+        snprintf(buf, 40, " 0 (" BAC_ZERO_BY_MIRROR ")");
+    else
+        snprintf(buf, 40, "% .10e", v);
+    return buf;
+}
+
 static void print_held(const bac_period *p, const bac_units *units)
 {
-    printf("Q_mean     % .10e  L_c^3/T (net pumping along +x; the flux through any x = X)\n",
-           p->Q_mean);
+    char v[40];
+    printf("Q_mean     %s  L_c^3/T (net pumping along +x; the flux through any x = X)\n",
+           value_or_zero(v, p->Q_mean, p->half_mirror));
     printf("Q_amp      % .10e  L_c^3/T (max |Q(t)|, at t = %.6f T)\n", p->Q_amplitude,
            p->t_Q_max);
     printf("P_swim     % .10e  mu L_c^3/T^2\n", p->P_swim);
-    printf("epsilon    % .10e  (mu Q_mean^2 / (P_swim L_c^3))\n", p->epsilon);
+    printf("epsilon    %s  (mu Q_mean^2 / (P_swim L_c^3))\n",
+           value_or_zero(v, p->epsilon, p->half_mirror));
     printf("F_anchor   % .10e  mu L_c^2/T (largest |force| the anchor holds)\n",
            p->F_anchor_max);
     printf("T_anchor   % .10e  mu L_c^3/T (largest |torque|, about the wall under rod 1)\n",
@@ -239,7 +253,8 @@ static void print_held(const bac_period *p, const bac_units *units)
     print_s_max(p);
     if (units) {
         const bac_si_scale si = print_si_head(p, units);
-        printf("           Q_mean    % .10e  m^3/s\n", p->Q_mean * si.flux);
+        printf("           Q_mean    %s  m^3/s\n",
+               value_or_zero(v, p->Q_mean * si.flux, p->half_mirror));
         printf("           Q_amp     % .10e  m^3/s\n", p->Q_amplitude * si.flux);
         printf("           P_swim    % .10e  W\n", p->P_swim * si.power);
         printf("           F_anchor  % .10e  N\n", p->F_anchor_max * si.force);

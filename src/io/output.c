@@ -423,6 +423,14 @@ static void summary_scene(json_t *o, const bac_period *p)
     json_object_set_new(o, "amplitude", json_real(s->amplitude));
 }
 
+/* The symmetry that makes a quantity 0 (period.h: the law's verified
+ * half-period mirror), beside its computed value: "mirror symmetry", or
+ * null when nothing makes it 0. */
+static json_t *zero_by(const bac_period *p)
+{
+    return p->half_mirror ? json_string(BAC_ZERO_BY_MIRROR) : json_null();
+}
+
 /* A held body's summary (the colony anchored above the wall, period.h):
  * its pumping, power and the anchor's load instead of the swimming. */
 static char *summary_held(const bac_period *p, const bac_provenance *prov,
@@ -433,10 +441,12 @@ static char *summary_held(const bac_period *p, const bac_provenance *prov,
     if (!o)
         return NULL;
     json_object_set_new(o, "Q_mean", json_real(p->Q_mean));
+    json_object_set_new(o, "Q_mean_zero_by", zero_by(p));
     json_object_set_new(o, "Q_amplitude", json_real(p->Q_amplitude));
     json_object_set_new(o, "t_Q_max", json_real(p->t_Q_max));
     json_object_set_new(o, "P_swim", json_real(p->P_swim));
     json_object_set_new(o, "epsilon", json_real(p->epsilon));
+    json_object_set_new(o, "epsilon_zero_by", zero_by(p));
     json_object_set_new(o, "F_anchor_max", json_real(p->F_anchor_max));
     json_object_set_new(o, "T_anchor_max", json_real(p->T_anchor_max));
     summary_forces(o, p);
@@ -494,6 +504,7 @@ char *bac_summary_json_si(const bac_period *p, const bac_provenance *prov,
     /* The summary keys, flat, in output units. */
     json_object_set_new(o, "U_swim", json_real(p->U_swim));
     json_object_set_new(o, "U_x", json_real(p->U_x));
+    json_object_set_new(o, "U_x_zero_by", zero_by(p));
     json_object_set_new(o, "U1_swim", json_real(p->U1_swim));
     json_object_set_new(o, "U2_swim", json_real(p->U2_swim));
     json_object_set_new(o, "eta", json_real(p->eta));

@@ -8,7 +8,10 @@
  * "wave_angle" (degrees). With units (`run --units`, src/io/units.h) it
  * adds "si": the units given, L_c in m and the summary's numbers in SI
  * (each key named with its unit, U_swim_m_s; null where the
- * non-dimensional value is null).
+ * non-dimensional value is null). A quantity that the law's verified
+ * half-period mirror makes 0 (period.h: U_x of a free body, Q_mean and
+ * epsilon of a held one) keeps its computed value (round-off) and adds
+ * NAME_zero_by: BAC_ZERO_BY_MIRROR, or null when nothing makes it 0.
  * timeseries.csv: one row per sample, columns
  *   t, U'_x, U'_z, Omega, theta, com_x, com_z, U1'_x, U1'_z,
  *   M_UOmega_x, M_UOmega_z, gamma_dot, P
@@ -31,6 +34,10 @@
 #include "model/period.h"
 
 struct bac_track_result;
+
+/* The words for a quantity 0 by the half-period mirror (period.h), in the
+ * text summary ("0 (mirror symmetry)") and summary.json's NAME_zero_by. */
+#define BAC_ZERO_BY_MIRROR "mirror symmetry"
 
 typedef struct {
     const char *command; /* the command line, for the record (may be NULL) */

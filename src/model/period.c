@@ -607,6 +607,7 @@ bac_status bac_period_finish_samples(const bac_body *body, int K, const bac_samp
     out->eta = Pm > 0.0 ? Ppull / Pm : 0.0; /* amplitude 0: no stroke, no swimming */
     out->Omega_max = bac_trig_absmax(K, out->Omega, &out->t_Omega_max);
     out->dtheta = dtheta;
+    out->half_mirror = body->half_mirror;
     /* the centre of mass moves by d = U_bar T a period and turns by dtheta:
      * a circle of radius |d| / (2 |sin(dtheta / 2)|) */
     out->R_circle = fabs(dtheta) > BAC_DTHETA_STRAIGHT

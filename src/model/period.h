@@ -115,6 +115,14 @@ typedef struct {
                               |dtheta| <= BAC_DTHETA_STRAIGHT (a straight path:
                               a turn below round-off of the period's integral) */
     double e_z[2];         /* the mean frame's axis in the lab (x, z), unit */
+    /* The body's half-period mirror symmetry holds: declared by its law
+     * (L_n(t + T/2) = -L_n(t): a wave of odd harmonics only) and verified
+     * (body.h). Then U_x and dtheta of a free body, Q_mean and epsilon of
+     * a held one, are 0 by that symmetry (the mirror flips U'_x, Omega and
+     * Q): what is computed for them is round-off, and the summaries say
+     * "0 (mirror symmetry)". Decided from the law, never from the size of
+     * the number. */
+    int half_mirror;
     double length;         /* L_c in h: the body's length scale */
 
     /* time series, K = scene.samples entries each, owned by this struct */

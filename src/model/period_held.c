@@ -74,6 +74,7 @@ bac_status bac_period_finish_held(const bac_body *body, int K, const bac_sample 
     out->F_anchor_max = Fmax;
     out->T_anchor_max = Tmax;
     out->dtheta = 0.0;
+    out->half_mirror = body->half_mirror;
     out->R_circle = NAN;
     out->e_z[0] = 0.0;
     out->e_z[1] = 1.0;
