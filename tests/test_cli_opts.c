@@ -18,7 +18,11 @@
 
 #include <cmocka.h>
 
+#include <math.h>
+
 #include "cli/cli.h"
+
+#define ASSERT_REL_LOCAL(a, b, tol) assert_true(fabs((a) - (b)) <= (tol) * fabs(b))
 
 typedef struct {
     int frames, flag, word;
@@ -227,12 +231,67 @@ static void test_help(void **state)
     free(text);
 }
 
+/* The time left of a progress bar (cli_util.c): rows whose cost grows as
+ * size^3 (a sweep over N, the dense solve), done smallest first as a sweep
+ * does them. After 60% of the rows, the model fitted to the rows done
+ * predicts the rest to 10% (synthetic costs with +-5% noise); the plain
+ * mean of the rows done (what the sweep said before: "36 s left" that
+ * took 140 s) is off by more than half. Equal sizes give the plain mean,
+ * and no row done gives no estimate. */
+static void test_cost_model(void **state)
+{
+    (void)state;
+    enum { ROWS = 40, DONE = 24 };
+    double size[ROWS], secs[ROWS];
+    double truth = 0.0, mean = 0.0;
+    unsigned r = 12345u;
+    for (int i = 0; i < ROWS; i++) {
+        size[i] = 4 + i; /* N = 4 .. 43 */
+        r = r * 1103515245u + 12345u;
+        double noise = 1.0 + 0.05 * (2.0 * ((r >> 8) & 0xffff) / 65535.0 - 1.0);
+        secs[i] = 2e-4 * size[i] * size[i] * size[i] * noise + 0.01;
+        if (i >= DONE)
+            truth += secs[i];
+        else
+            mean += secs[i] / DONE;
+    }
+    bac_cli_cost c = bac_cli_cost_fit(DONE, size, secs);
+    double fitted = bac_cli_cost_predict(&c, ROWS - DONE, size + DONE);
+    double plain = mean * (ROWS - DONE);
+    print_message("cost model: p = %.3f; left %.2f s, predicted %.2f s (model), %.2f s (mean)\n",
+                  c.p, truth, fitted, plain);
+    assert_int_equal(c.n, DONE);
+    assert_true(c.p > 2.0 && c.p <= 3.0);
+    assert_true(fabs(fitted - truth) < 0.10 * truth);
+    assert_true(fabs(plain - truth) > 0.5 * truth);
+    assert_true(fabs(fitted - truth) < 0.2 * fabs(plain - truth));
+
+    /* the bar's own estimate is the same model over its items */
+    bac_cli_bar b;
+    bac_cli_bar_begin(&b, "rows", ROWS, size);
+    assert_true(bac_cli_bar_left(&b) < 0); /* nothing done: no estimate */
+    for (int i = 0; i < DONE; i++)
+        bac_cli_bar_step(&b, i, secs[i]);
+    ASSERT_REL_LOCAL(bac_cli_bar_left(&b), fitted, 1e-12);
+    bac_cli_bar_end(&b);
+
+    /* equal sizes: the mean of the items done times the items left */
+    double one[5] = {1, 1, 1, 1, 1}, t[3] = {2.0, 3.0, 4.0};
+    c = bac_cli_cost_fit(3, one, t);
+    ASSERT_REL_LOCAL(bac_cli_cost_predict(&c, 2, one), 6.0, 1e-12);
+    bac_cli_bar_begin(&b, "frames", 5, NULL);
+    for (int i = 0; i < 3; i++)
+        bac_cli_bar_step(&b, i, t[i]);
+    ASSERT_REL_LOCAL(bac_cli_bar_left(&b), 6.0, 1e-12);
+    bac_cli_bar_end(&b);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_defaults_and_values), cmocka_unit_test(test_optional_value),
         cmocka_unit_test(test_scene_and_own_rows),  cmocka_unit_test(test_errors),
-        cmocka_unit_test(test_help),
+        cmocka_unit_test(test_help),          cmocka_unit_test(test_cost_model),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

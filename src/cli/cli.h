@@ -175,6 +175,62 @@ int bac_cli_find_data(const char *rel, char *path, size_t n);
  * sooner). The clock starts at done <= 1. */
 void bac_cli_progress(int done, int total, const char *what, const char *tail);
 
+/* ---- Progress bars with a time left from the measured cost (cli_util.c).
+ *
+ * Work of many items whose costs differ (a sweep's rows grow with N and
+ * the quality): the time left is predicted from the items done, by a cost
+ * model fitted to their measured seconds against each item's size (any
+ * positive measure the cost grows with, e.g. a period's estimated seconds
+ * or solves x blobs^3), summed over the sizes of the items left. So the
+ * estimate of a sweep whose last rows are its largest does not run low.
+ *
+ * The model: seconds = a size^p, p fitted by least squares on the logs,
+ * each item weighted by its seconds (the costly items, like those left,
+ * steer p; a fixed overhead of the small ones much less), p kept in
+ * [0, 3] (1 when the sizes are all alike or one item is done),
+ * then a = sum secs / sum size^p, so the model's total over the items done
+ * is their measured total: with equal sizes, the plain mean. */
+typedef struct {
+    double a, p;
+    int n; /* items fitted; 0: none, no estimate */
+} bac_cli_cost;
+
+bac_cli_cost bac_cli_cost_fit(int n, const double *size, const double *secs);
+/* The seconds m items of these sizes take by the model (0 when n is 0). */
+double bac_cli_cost_predict(const bac_cli_cost *c, int m, const double *size);
+
+/* One job's bar on stderr. On a terminal, once the job has run 1 s (so
+ * every job over 2 s shows one), at most 5 times a second and at the end:
+ * "\r  [#####     ] done/total WHAT, 12 s, about 40 s left"; in a log
+ * (stderr not a terminal) a line every 5 s, none for work that ends
+ * sooner. */
+typedef struct {
+    const char *what;
+    int total, done;
+    double *size, *secs; /* total each (malloc'd); secs < 0: not done */
+    double t0, t_last, t_drawn;
+    int tty, drawn;
+} bac_cli_bar;
+
+/* size: each item's size (NULL: all alike); copied. Never fails: without
+ * memory the bar shows no estimate. */
+void bac_cli_bar_begin(bac_cli_bar *b, const char *what, int total, const double *size);
+/* Item i (0..total-1) is done after secs seconds (< 0: the time since the
+ * previous item, or the begin: items done one after another). */
+void bac_cli_bar_step(bac_cli_bar *b, int i, double secs);
+/* The time left by the model, s (-1 before any item is done). */
+double bac_cli_bar_left(const bac_cli_bar *b);
+/* The newline after a bar drawn; frees. */
+void bac_cli_bar_end(bac_cli_bar *b);
+
+/* Work that reports no steps (one library call, e.g. render --mean-flow):
+ * a thread draws the bar by the clock against expected seconds (the
+ * estimate; <= 0: elapsed time only) until stop. NULL when no bar is shown
+ * (stderr not a terminal) or no thread could be started. */
+typedef struct bac_cli_busy bac_cli_busy;
+bac_cli_busy *bac_cli_busy_start(const char *what, double expected);
+void bac_cli_busy_stop(bac_cli_busy *b); /* NULL is a no-op */
+
 /* Split a file path into its folder ("." or "/" where it has none) and
  * name, for the atomic writes of src/io/output.h; returns the name. */
 const char *bac_cli_split_path(const char *path, char *dir, size_t n);

@@ -2,13 +2,16 @@
  * cli_util.c: what several subcommands share that is not option parsing:
  * the one-line error and its exit status (0 success, 2 bad input or output
  * that cannot be written, 3 numerical failure, 4 out of memory), the command line for the record, the gnuplot runner,
- * data-file lookup, the progress bar and the folder/name split of an output
+ * data-file lookup, the progress bars (with the cost model of their time
+ * left, cli.h) and the folder/name split of an output
  * path, a folder's lock and a whole-line append. It depends on no cmd_*.c file, so none depends on another through
  * it. Option tables are src/cli/cli_opts.c; scene flags src/cli/scene_flags.c.
  */
 #include <errno.h>
 #include <fcntl.h>
 #include <limits.h>
+#include <math.h>
+#include <pthread.h>
 #include <spawn.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -99,6 +102,242 @@ void bac_cli_progress(int done, int total, const char *what, const char *tail)
     if (done == total)
         fputc('\n', stderr);
     fflush(stderr);
+}
+
+/* ---- Progress bars with a time left from the measured cost (cli.h) ---- */
+
+#define BAR_AFTER 1.0  /* s: a terminal's bar once the job has run this long */
+#define BAR_EVERY 0.2  /* s: redrawn at most this often */
+#define BAR_WIDTH 30
+
+bac_cli_cost bac_cli_cost_fit(int n, const double *size, const double *secs)
+{
+    bac_cli_cost c = {0.0, 1.0, 0};
+    /* weighted by the seconds: the costly items, like those left, steer
+     * the exponent, and a fixed overhead of the small ones much less */
+    double sw = 0, sx = 0, sy = 0, sxx = 0, sxy = 0;
+    int m = 0;
+    for (int i = 0; i < n; i++) {
+        if (!(size[i] > 0.0 && secs[i] > 0.0))
+            continue;
+        double x = log(size[i]), y = log(secs[i]), w = secs[i];
+        sw += w;
+        sx += w * x;
+        sy += w * y;
+        sxx += w * x * x;
+        sxy += w * x * y;
+        m++;
+    }
+    if (m == 0) { /* nothing measurable (zero times): no estimate yet */
+        for (int i = 0; i < n; i++)
+            c.n += secs[i] >= 0.0;
+        return c;
+    }
+    double var = sxx / sw - (sx / sw) * (sx / sw);
+    if (m > 1 && var > 1e-9) {
+        c.p = (sxy / sw - sx / sw * sy / sw) / var;
+        c.p = c.p < 0.0 ? 0.0 : c.p > 3.0 ? 3.0 : c.p;
+    }
+    double num = 0, den = 0;
+    for (int i = 0; i < n; i++)
+        if (size[i] > 0.0 && secs[i] >= 0.0) {
+            num += secs[i];
+            den += pow(size[i], c.p);
+        }
+    c.a = den > 0.0 ? num / den : 0.0;
+    c.n = m;
+    return c;
+}
+
+double bac_cli_cost_predict(const bac_cli_cost *c, int m, const double *size)
+{
+    double t = 0.0;
+    for (int i = 0; c->n > 0 && i < m; i++)
+        if (size[i] > 0.0)
+            t += c->a * pow(size[i], c->p);
+    return t;
+}
+
+/* "1.5 s", "12 s", "3.5 min", "1.2 h" */
+static void say_time(double s, char *buf, size_t n)
+{
+    if (s < 9.95)
+        snprintf(buf, n, "%.1f s", s);
+    else if (s < 100)
+        snprintf(buf, n, "%.0f s", s);
+    else if (s < 6000)
+        snprintf(buf, n, "%.1f min", s / 60);
+    else
+        snprintf(buf, n, "%.1f h", s / 3600);
+}
+
+/* One bar or log line: fill in [0, 1]; done < 0: no count. */
+static void bar_draw(int tty, double fill, int done, int total, const char *what, double el,
+                     double left, int end)
+{
+    char count[64] = "", e[32], l[48] = "";
+    if (done >= 0)
+        snprintf(count, sizeof count, "%d/%d ", done, total);
+    say_time(el, e, sizeof e);
+    if (left >= 0 && !end) {
+        char t[32];
+        say_time(left, t, sizeof t);
+        snprintf(l, sizeof l, ", about %s left", t);
+    }
+    if (!tty) {
+        fprintf(stderr, "  %s%s, %s%s\n", count, what, e, l);
+        return;
+    }
+    int k = (int)(fill * BAR_WIDTH + 0.5);
+    k = k < 0 ? 0 : k > BAR_WIDTH ? BAR_WIDTH : k;
+    fprintf(stderr, "\r  [%.*s%*s] %s%s, %s%s\033[K", k,
+            "##############################", BAR_WIDTH - k, "", count, what, e, l);
+    if (end)
+        fputc('\n', stderr);
+    fflush(stderr);
+}
+
+void bac_cli_bar_begin(bac_cli_bar *b, const char *what, int total, const double *size)
+{
+    memset(b, 0, sizeof *b);
+    b->what = what;
+    b->total = total;
+    b->tty = isatty(2);
+    b->t0 = b->t_last = b->t_drawn = bac_clock_seconds();
+    if (total > 0) {
+        b->size = malloc((size_t)total * sizeof *b->size);
+        b->secs = malloc((size_t)total * sizeof *b->secs);
+    }
+    if (!b->size || !b->secs) {
+        free(b->size);
+        free(b->secs);
+        b->size = b->secs = NULL;
+        return;
+    }
+    for (int i = 0; i < total; i++) {
+        b->size[i] = size ? size[i] : 1.0;
+        b->secs[i] = -1.0;
+    }
+}
+
+double bac_cli_bar_left(const bac_cli_bar *b)
+{
+    if (!b->size || b->done == 0)
+        return -1.0;
+    int n = b->total;
+    double *left = malloc((size_t)n * sizeof *left);
+    if (!left)
+        return -1.0;
+    int m = 0;
+    for (int i = 0; i < n; i++)
+        if (b->secs[i] < 0.0)
+            left[m++] = b->size[i];
+    bac_cli_cost c = bac_cli_cost_fit(n, b->size, b->secs);
+    double t = c.n > 0 ? bac_cli_cost_predict(&c, m, left) : -1.0;
+    free(left);
+    return t;
+}
+
+void bac_cli_bar_step(bac_cli_bar *b, int i, double secs)
+{
+    double now = bac_clock_seconds();
+    if (secs < 0.0)
+        secs = now - b->t_last;
+    b->t_last = now;
+    if (b->secs && i >= 0 && i < b->total && b->secs[i] < 0.0)
+        b->secs[i] = secs;
+    b->done++;
+    int end = b->done >= b->total;
+    double el = now - b->t0;
+    if (b->tty ? el < BAR_AFTER || (!end && now - b->t_drawn < BAR_EVERY)
+               : now - b->t_drawn < LOG_EVERY && !(end && b->drawn))
+        return;
+    b->t_drawn = now;
+    b->drawn = 1;
+    bar_draw(b->tty, b->total ? (double)b->done / b->total : 1.0, b->done, b->total, b->what, el,
+             bac_cli_bar_left(b), end);
+}
+
+void bac_cli_bar_end(bac_cli_bar *b)
+{
+    if (b->drawn && b->tty && b->done < b->total)
+        fputc('\n', stderr); /* stopped early (an error): the message on its own line */
+    free(b->size);
+    free(b->secs);
+    b->size = b->secs = NULL;
+}
+
+struct bac_cli_busy {
+    pthread_t thread;
+    pthread_mutex_t lock;
+    pthread_cond_t wake;
+    int stop;
+    const char *what;
+    double expected, t0;
+};
+
+static void *busy_loop(void *arg)
+{
+    bac_cli_busy *b = arg;
+    struct timespec ts;
+    int drawn = 0;
+    pthread_mutex_lock(&b->lock);
+    while (!b->stop) {
+        clock_gettime(CLOCK_REALTIME, &ts);
+        ts.tv_nsec += 250000000L;
+        if (ts.tv_nsec >= 1000000000L) {
+            ts.tv_sec++;
+            ts.tv_nsec -= 1000000000L;
+        }
+        pthread_cond_timedwait(&b->wake, &b->lock, &ts);
+        double el = bac_clock_seconds() - b->t0;
+        if (b->stop || el < BAR_AFTER)
+            continue;
+        /* past the estimate the bar waits at 99% and says nothing of time left */
+        double fill = b->expected > 0 ? fmin(el / b->expected, 0.99) : 0.0;
+        double left = b->expected > el ? b->expected - el : -1.0;
+        bar_draw(1, fill, -1, 0, b->what, el, left, 0);
+        drawn = 1;
+    }
+    if (drawn)
+        bar_draw(1, 1.0, -1, 0, b->what, bac_clock_seconds() - b->t0, -1.0, 1);
+    pthread_mutex_unlock(&b->lock);
+    return NULL;
+}
+
+bac_cli_busy *bac_cli_busy_start(const char *what, double expected)
+{
+    if (!isatty(2))
+        return NULL;
+    bac_cli_busy *b = calloc(1, sizeof *b);
+    if (!b)
+        return NULL;
+    b->what = what;
+    b->expected = expected;
+    b->t0 = bac_clock_seconds();
+    pthread_mutex_init(&b->lock, NULL);
+    pthread_cond_init(&b->wake, NULL);
+    if (pthread_create(&b->thread, NULL, busy_loop, b)) {
+        pthread_mutex_destroy(&b->lock);
+        pthread_cond_destroy(&b->wake);
+        free(b);
+        return NULL;
+    }
+    return b;
+}
+
+void bac_cli_busy_stop(bac_cli_busy *b)
+{
+    if (!b)
+        return;
+    pthread_mutex_lock(&b->lock);
+    b->stop = 1;
+    pthread_cond_signal(&b->wake);
+    pthread_mutex_unlock(&b->lock);
+    pthread_join(b->thread, NULL);
+    pthread_mutex_destroy(&b->lock);
+    pthread_cond_destroy(&b->wake);
+    free(b);
 }
 
 const char *bac_cli_split_path(const char *path, char *dir, size_t n)

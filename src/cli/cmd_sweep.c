@@ -245,6 +245,7 @@ static int drive(const char *cmd, const bac_sweep_plan *plan, int resume, int wo
             csv.ndone += done[row];
         }
     csv.first = csv.ndone;
+    bac_sweep_csv_bar(&csv, plan, done);
     if (workers > 0) {
         status = bac_sweep_mpi_master(cmd, plan, done, &csv, workers);
         workers = 0; /* stopped */
@@ -252,6 +253,7 @@ static int drive(const char *cmd, const bac_sweep_plan *plan, int resume, int wo
         status = run_rows(cmd, plan, done, &csv);
     }
 out:
+    bac_sweep_csv_end(&csv);
     if (workers > 0)
         bac_sweep_mpi_stop_all(workers);
     if (csv.fd >= 0)

@@ -28,6 +28,7 @@
 #include <jansson.h>
 #include <stddef.h>
 
+#include "cli/cli.h"
 #include "core/bac_err.h"
 #include "model/scene.h"
 
@@ -139,7 +140,23 @@ typedef struct {
     long mine;          /* this shard's rows */
     int ndone, first;   /* rows there now, rows there at the start */
     double t0;          /* when this run started */
+    /* the progress bar over the rows missing at the start (rows: their
+     * numbers, increasing; NULL: no bar), its time left from their sizes */
+    long *rows;
+    bac_cli_bar bar;
 } bac_sweep_csv;
+
+/* The bar over the rows of this shard not done (done: a flag a row), each
+ * sized by bac_sweep_plan_row_size; bac_sweep_csv_end ends it. */
+void bac_sweep_csv_bar(bac_sweep_csv *csv, const bac_sweep_plan *plan,
+                       const unsigned char *done);
+void bac_sweep_csv_end(bac_sweep_csv *csv);
+
+/* What a row costs, for the time left: its period's estimated seconds
+ * (src/model/period.h: the blobs, samples and solves of the row's scene at
+ * its quality; an --optimize row runs a number of such periods); any
+ * positive measure that grows with the cost. */
+double bac_sweep_plan_row_size(const bac_sweep_plan *plan, long row);
 
 /* Append one line; 0 or BAC_EIO with the message in msg. Shows progress. */
 bac_status bac_sweep_row_append(bac_sweep_csv *csv, const char *line, int len, char *msg,

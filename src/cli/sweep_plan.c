@@ -473,3 +473,17 @@ char *bac_sweep_plan_manifest(const bac_sweep_plan *plan)
     json_decref(o);
     return t;
 }
+
+double bac_sweep_plan_row_size(const bac_sweep_plan *plan, long row)
+{
+    bac_scene sc = bac_sweep_plan_scene(plan, row);
+    bac_period_estimate e;
+    bac_err err;
+    if (bac_period_estimate_scene(&sc, NULL, &e, &err) != BAC_OK)
+        return pow((double)sc.nrods * sc.aspect, 3.0) * 1e-9;
+    if (e.seconds > 0.0)
+        return e.seconds;
+    /* the iterative solver's time is not foretold: in the same unit, its
+     * matrix-vector products (about 100 a solve, a pair each) */
+    return (double)e.solves * e.blobs * e.blobs * 100.0 * BAC_EST_NS_PAIR * 1e-9;
+}

@@ -169,11 +169,48 @@ bac_status bac_sweep_row_append(bac_sweep_csv *csv, const char *line, int len, c
         return BAC_EIO;
     }
     csv->ndone++;
-    double el = bac_clock_seconds() - csv->t0;
-    double rate = el > 0 ? (csv->ndone - csv->first) / el : 0.0;
-    double left = rate > 0 ? (csv->mine - csv->ndone) / rate : 0.0;
-    char tail[64];
-    snprintf(tail, sizeof tail, "%.2f rows/s, %.0f s left", rate, left);
-    bac_cli_progress(csv->ndone, (int)csv->mine, "rows", tail);
+    if (csv->rows) { /* the line starts with its row: the bar's item */
+        long row = strtol(line, NULL, 10), lo = 0, hi = csv->bar.total - 1;
+        while (lo < hi) {
+            long mid = (lo + hi) / 2;
+            if (csv->rows[mid] < row)
+                lo = mid + 1;
+            else
+                hi = mid;
+        }
+        bac_cli_bar_step(&csv->bar, (int)lo, -1.0);
+    }
     return BAC_OK;
+}
+
+void bac_sweep_csv_bar(bac_sweep_csv *csv, const bac_sweep_plan *plan,
+                       const unsigned char *done)
+{
+    long n = 0;
+    for (long row = 0; row < plan->total; row++)
+        n += !done[row] && bac_sweep_plan_mine(plan, row);
+    csv->rows = n > 0 ? malloc((size_t)n * sizeof *csv->rows) : NULL;
+    double *size = n > 0 ? malloc((size_t)n * sizeof *size) : NULL;
+    if (!csv->rows || !size) {
+        free(csv->rows);
+        free(size);
+        csv->rows = NULL;
+        return;
+    }
+    n = 0;
+    for (long row = 0; row < plan->total; row++)
+        if (!done[row] && bac_sweep_plan_mine(plan, row)) {
+            csv->rows[n] = row;
+            size[n++] = bac_sweep_plan_row_size(plan, row);
+        }
+    bac_cli_bar_begin(&csv->bar, "rows", (int)n, size);
+    free(size);
+}
+
+void bac_sweep_csv_end(bac_sweep_csv *csv)
+{
+    if (csv->rows)
+        bac_cli_bar_end(&csv->bar);
+    free(csv->rows);
+    csv->rows = NULL;
 }
