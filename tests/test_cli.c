@@ -1880,6 +1880,83 @@ static void test_sliding_header_fixes_n(void **state)
     assert_int_equal(system(cmd), 0);
 }
 
+/* Run bin() ARGS with stderr on a terminal (script(1) gives it a pty) and
+ * $BAC_PROGRESS_AFTER=0 (the bar at once, not after 1 s: the test's jobs
+ * are short); what the terminal showed into out. 0, or -1 without script. */
+static int on_tty(const char *args, char *out, size_t cap)
+{
+    if (system("command -v script > /dev/null 2>&1") != 0)
+        return -1;
+    char ts[] = "/tmp/bac_cli_ttyXXXXXX", cmd[2048];
+    int fd = mkstemp(ts);
+    assert_true(fd >= 0);
+    snprintf(cmd, sizeof cmd,
+             "script -qec \"env BAC_PROGRESS_AFTER=0 %s %s\" %s > /dev/null 2>&1", bin(), args,
+             ts);
+    int rc = system(cmd);
+    drain(fd, out, cap);
+    close(fd);
+    unlink(ts);
+    if (rc != 0) {
+        print_error("on a tty: %s: status %d\n%s\n", args, rc, out);
+        fail();
+    }
+    return 0;
+}
+
+/* Progress (issue 20): on a terminal every long job shows a bar (done/total,
+ * the time, the time left), in each command that runs many steps; with
+ * stderr in a file, no bar (and for jobs under 5 s no line either). */
+static void test_progress_bars(void **state)
+{
+    (void)state;
+    char d[256], args[1024], cmd[1024];
+    static char out[65536];
+    tmpdir(d, sizeof d, "bars");
+    struct {
+        const char *args, *what;
+    } jobs[] = {
+        {"sweep --nrods 4:12:4 --quality preview --out %s/sw", "] 3/3 rows, "},
+        {"sweep --optimize --eta-only --nrods 4,6 --quality preview --out %s/op", "/2 rows, "},
+        {"calibrate --scan --aspect 3", "/8 layouts, "},
+        {"optimize --nrods 6 --quality preview", " periods, "},
+        {"gait --nrods 6 --quality preview --starts 1 --maxeval 12 --out %s/g",
+         " evaluations (at most), "},
+        {"render --nrods 6 --quality preview --frames 3 --size 160x90 --out %s/r",
+         "] 3/3 frames, "},
+        {"render --wall --nrods 6 --quality preview --mean-flow --size 320x180 --out %s/mf",
+         "] the mean flow, "},
+    };
+    for (size_t i = 0; i < sizeof jobs / sizeof jobs[0]; i++) {
+        snprintf(args, sizeof args, jobs[i].args, d);
+        if (on_tty(args, out, sizeof out) < 0) {
+            print_message("script(1) not found: the terminal half skipped\n");
+            break;
+        }
+        if (!strstr(out, "\r  [") || !strstr(out, jobs[i].what)) {
+            print_error("%s on a tty: no bar with '%s' in:\n%s\n", args, jobs[i].what, out);
+            fail();
+        }
+    }
+    /* the same with stderr in a file: no bar */
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", d);
+    assert_int_equal(system(cmd), 0);
+    char sw[300];
+    snprintf(sw, sizeof sw, "%s/sw", d);
+    setenv("BAC_PROGRESS_AFTER", "0", 1);
+    result r;
+    run(&r, (const char *const[]){"sweep", "--nrods", "4:12:4", "--quality", "preview", "--out",
+                                  sw, NULL});
+    run(&r, (const char *const[]){"calibrate", "--scan", "--aspect", "3", NULL});
+    unsetenv("BAC_PROGRESS_AFTER");
+    assert_int_equal(r.status, 0);
+    assert_null(strchr(r.err, '\r'));
+    assert_null(strstr(r.err, "[#"));
+    assert_string_equal(r.err, "");
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", d);
+    assert_int_equal(system(cmd), 0);
+}
+
 /* The text summary without its timing line ("wall ... s"). */
 static void drop_wall_line(char *out)
 {
@@ -1960,6 +2037,7 @@ int main(void)
         cmocka_unit_test(test_help_and_version),
         cmocka_unit_test(test_did_you_mean),
         cmocka_unit_test(test_sliding_header_fixes_n),
+        cmocka_unit_test(test_progress_bars),
         cmocka_unit_test(test_render_bad_input),
         cmocka_unit_test(test_render_small_frame),
         cmocka_unit_test(test_render_grid),

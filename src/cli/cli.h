@@ -200,16 +200,21 @@ bac_cli_cost bac_cli_cost_fit(int n, const double *size, const double *secs);
 double bac_cli_cost_predict(const bac_cli_cost *c, int m, const double *size);
 
 /* One job's bar on stderr. On a terminal, once the job has run 1 s (so
- * every job over 2 s shows one), at most 5 times a second and at the end:
- * "\r  [#####     ] done/total WHAT, 12 s, about 40 s left"; in a log
+ * every job over 2 s shows one), at most 5 times a second, and its last
+ * state at bac_cli_bar_end (which ends the line):
+ * "\r  [#####     ] done/total WHAT, 12 s, about 40 s left" (the 1 s is
+ * $BAC_PROGRESS_AFTER when set, for tests); in a log
  * (stderr not a terminal) a line every 5 s, none for work that ends
  * sooner. */
 typedef struct {
     const char *what;
-    int total, done;
-    double *size, *secs; /* total each (malloc'd); secs < 0: not done */
+    int total, done;     /* total: as foreseen, raised when more are done */
+    int items;           /* of size and secs (malloc'd); secs < 0: not done */
+    double *size, *secs;
     double t0, t_last, t_drawn;
     int tty, drawn;
+    double after; /* s before a terminal's first draw: 1, or $BAC_PROGRESS_AFTER */
+    char note[64]; /* the caller's, drawn after the time ("best 0.0107"); may be "" */
 } bac_cli_bar;
 
 /* size: each item's size (NULL: all alike); copied. Never fails: without
@@ -220,7 +225,8 @@ void bac_cli_bar_begin(bac_cli_bar *b, const char *what, int total, const double
 void bac_cli_bar_step(bac_cli_bar *b, int i, double secs);
 /* The time left by the model, s (-1 before any item is done). */
 double bac_cli_bar_left(const bac_cli_bar *b);
-/* The newline after a bar drawn; frees. */
+/* The bar's last state and the newline, if one was drawn; frees. Call
+ * it before printing anything else (an error) after the bar. */
 void bac_cli_bar_end(bac_cli_bar *b);
 
 /* Work that reports no steps (one library call, e.g. render --mean-flow):
@@ -230,6 +236,12 @@ void bac_cli_bar_end(bac_cli_bar *b);
 typedef struct bac_cli_busy bac_cli_busy;
 bac_cli_busy *bac_cli_busy_start(const char *what, double expected);
 void bac_cli_busy_stop(bac_cli_busy *b); /* NULL is a no-op */
+
+/* What render --mean-flow will take, s: a solve and the flow on the
+ * frame's node grid (a node every 6 pixels, at least 16 a side, as
+ * src/render draws it) a sample, at the measured cost a blob-node pair
+ * (wall: the Blake image kernel). */
+double bac_cli_mean_flow_seconds(int samples, int blobs, int width, int height, int wall);
 
 /* Split a file path into its folder ("." or "/" where it has none) and
  * name, for the atomic writes of src/io/output.h; returns the name. */

@@ -173,9 +173,9 @@ static void say_time(double s, char *buf, size_t n)
 
 /* One bar or log line: fill in [0, 1]; done < 0: no count. */
 static void bar_draw(int tty, double fill, int done, int total, const char *what, double el,
-                     double left, int end)
+                     double left, int end, const char *note)
 {
-    char count[64] = "", e[32], l[48] = "";
+    char count[64] = "", e[32], l[128] = "";
     if (done >= 0)
         snprintf(count, sizeof count, "%d/%d ", done, total);
     say_time(el, e, sizeof e);
@@ -183,6 +183,10 @@ static void bar_draw(int tty, double fill, int done, int total, const char *what
         char t[32];
         say_time(left, t, sizeof t);
         snprintf(l, sizeof l, ", about %s left", t);
+    }
+    if (note && *note) {
+        size_t u = strlen(l);
+        snprintf(l + u, sizeof l - u, ", %.64s", note);
     }
     if (!tty) {
         fprintf(stderr, "  %s%s, %s%s\n", count, what, e, l);
@@ -201,12 +205,14 @@ void bac_cli_bar_begin(bac_cli_bar *b, const char *what, int total, const double
 {
     memset(b, 0, sizeof *b);
     b->what = what;
-    b->total = total;
+    b->total = total > 0 ? total : 0;
     b->tty = isatty(2);
     b->t0 = b->t_last = b->t_drawn = bac_clock_seconds();
-    if (total > 0) {
-        b->size = malloc((size_t)total * sizeof *b->size);
-        b->secs = malloc((size_t)total * sizeof *b->secs);
+    const char *after = getenv("BAC_PROGRESS_AFTER"); /* tests: a bar at once */
+    b->after = after && atof(after) >= 0 ? atof(after) : BAR_AFTER;
+    if (b->total > 0) {
+        b->size = malloc((size_t)b->total * sizeof *b->size);
+        b->secs = malloc((size_t)b->total * sizeof *b->secs);
     }
     if (!b->size || !b->secs) {
         free(b->size);
@@ -214,7 +220,8 @@ void bac_cli_bar_begin(bac_cli_bar *b, const char *what, int total, const double
         b->size = b->secs = NULL;
         return;
     }
-    for (int i = 0; i < total; i++) {
+    b->items = b->total;
+    for (int i = 0; i < b->items; i++) {
         b->size[i] = size ? size[i] : 1.0;
         b->secs[i] = -1.0;
     }
@@ -224,7 +231,7 @@ double bac_cli_bar_left(const bac_cli_bar *b)
 {
     if (!b->size || b->done == 0)
         return -1.0;
-    int n = b->total;
+    int n = b->items;
     double *left = malloc((size_t)n * sizeof *left);
     if (!left)
         return -1.0;
@@ -238,33 +245,38 @@ double bac_cli_bar_left(const bac_cli_bar *b)
     return t;
 }
 
+static void bar_now(bac_cli_bar *b, double now, int end)
+{
+    b->t_drawn = now;
+    b->drawn = 1;
+    bar_draw(b->tty, b->total ? (double)b->done / b->total : 1.0, b->done, b->total, b->what,
+             now - b->t0, end ? -1.0 : bac_cli_bar_left(b), end, b->note);
+}
+
 void bac_cli_bar_step(bac_cli_bar *b, int i, double secs)
 {
     double now = bac_clock_seconds();
     if (secs < 0.0)
         secs = now - b->t_last;
     b->t_last = now;
-    if (b->secs && i >= 0 && i < b->total && b->secs[i] < 0.0)
+    if (b->secs && i >= 0 && i < b->items && b->secs[i] < 0.0)
         b->secs[i] = secs;
-    b->done++;
-    int end = b->done >= b->total;
-    double el = now - b->t0;
-    if (b->tty ? el < BAR_AFTER || (!end && now - b->t_drawn < BAR_EVERY)
-               : now - b->t_drawn < LOG_EVERY && !(end && b->drawn))
+    if (++b->done > b->total) /* more than foreseen (a search that goes on) */
+        b->total = b->done;
+    if (b->tty ? now - b->t0 < b->after || (b->drawn && now - b->t_drawn < BAR_EVERY)
+               : now - b->t_drawn < LOG_EVERY)
         return;
-    b->t_drawn = now;
-    b->drawn = 1;
-    bar_draw(b->tty, b->total ? (double)b->done / b->total : 1.0, b->done, b->total, b->what, el,
-             bac_cli_bar_left(b), end);
+    bar_now(b, now, 0);
 }
 
 void bac_cli_bar_end(bac_cli_bar *b)
 {
-    if (b->drawn && b->tty && b->done < b->total)
-        fputc('\n', stderr); /* stopped early (an error): the message on its own line */
+    if (b->drawn) /* the last state, and the line ended */
+        bar_now(b, bac_clock_seconds(), 1);
     free(b->size);
     free(b->secs);
     b->size = b->secs = NULL;
+    b->drawn = 0;
 }
 
 struct bac_cli_busy {
@@ -273,7 +285,7 @@ struct bac_cli_busy {
     pthread_cond_t wake;
     int stop;
     const char *what;
-    double expected, t0;
+    double expected, t0, after;
 };
 
 static void *busy_loop(void *arg)
@@ -291,16 +303,16 @@ static void *busy_loop(void *arg)
         }
         pthread_cond_timedwait(&b->wake, &b->lock, &ts);
         double el = bac_clock_seconds() - b->t0;
-        if (b->stop || el < BAR_AFTER)
+        if (b->stop || el < b->after)
             continue;
         /* past the estimate the bar waits at 99% and says nothing of time left */
-        double fill = b->expected > 0 ? fmin(el / b->expected, 0.99) : 0.0;
+        double fill = b->expected > 0 ? fmin(el / b->expected, 0.97) : 0.0;
         double left = b->expected > el ? b->expected - el : -1.0;
-        bar_draw(1, fill, -1, 0, b->what, el, left, 0);
+        bar_draw(1, fill, -1, 0, b->what, el, left, 0, NULL);
         drawn = 1;
     }
     if (drawn)
-        bar_draw(1, 1.0, -1, 0, b->what, bac_clock_seconds() - b->t0, -1.0, 1);
+        bar_draw(1, 1.0, -1, 0, b->what, bac_clock_seconds() - b->t0, -1.0, 1, NULL);
     pthread_mutex_unlock(&b->lock);
     return NULL;
 }
@@ -315,6 +327,8 @@ bac_cli_busy *bac_cli_busy_start(const char *what, double expected)
     b->what = what;
     b->expected = expected;
     b->t0 = bac_clock_seconds();
+    const char *after = getenv("BAC_PROGRESS_AFTER");
+    b->after = after && atof(after) >= 0 ? atof(after) : BAR_AFTER;
     pthread_mutex_init(&b->lock, NULL);
     pthread_cond_init(&b->wake, NULL);
     if (pthread_create(&b->thread, NULL, busy_loop, b)) {
@@ -338,6 +352,18 @@ void bac_cli_busy_stop(bac_cli_busy *b)
     pthread_mutex_destroy(&b->lock);
     pthread_cond_destroy(&b->wake);
     free(b);
+}
+
+/* render --wall --mean-flow's cost a blob-node pair, including the solve a
+ * sample: 2 vCPU AMD EPYC, shared (load ~10), 2026-12-21: 29.3 s for 48
+ * samples x 256 blobs x 213 x 120 nodes (standard, 1280x720): 93 ns. */
+#define MEAN_FLOW_NS_PAIR_WALL 93.0
+
+double bac_cli_mean_flow_seconds(int samples, int blobs, int width, int height, int wall)
+{
+    int nx = width / 6 < 16 ? 16 : width / 6, nz = height / 6 < 16 ? 16 : height / 6;
+    double ns = wall ? MEAN_FLOW_NS_PAIR_WALL : MEAN_FLOW_NS_PAIR_WALL / 4;
+    return (double)samples * blobs * nx * nz * ns * 1e-9;
 }
 
 const char *bac_cli_split_path(const char *path, char *dir, size_t n)

@@ -109,13 +109,21 @@ static char *table_csv(bac_err *err, bac_status *st)
                "2047 (1984).\n"
                "aspect,blobs_per_rod,blob_radius,blob_spacing,err_par,err_perp,err_rot\n");
     *st = BAC_OK;
+    /* a bar: a fit's cost grows with the rod's blobs, about P / 0.55 */
+    double sizes[281];
+    for (int ip = 20; ip <= 300; ip++)
+        sizes[ip - 20] = ip / 10.0;
+    bac_cli_bar bar;
+    bac_cli_bar_begin(&bar, "aspect ratios", 281, sizes);
     for (int ip = 20; ip <= 300 && !*st; ip++) {
         bac_calib c;
         if ((*st = bac_calibrate_default(ip / 10.0, &c, err)))
             break;
         fprintf(f, "%.1f,%d,%.12f,%.12f,%.12e,%.12e,%.12e\n", c.aspect, c.layout.blobs_per_rod,
                 c.layout.blob_radius, c.layout.blob_spacing, c.err_par, c.err_perp, c.err_rot);
+        bac_cli_bar_step(&bar, ip - 20, -1.0);
     }
+    bac_cli_bar_end(&bar);
     fclose(f);
     if (*st) {
         free(buf);
@@ -165,17 +173,26 @@ static int scan(const char *cmd, double p, int json)
     json_t *arr = json_array();
     if (!json)
         printf("%s", HEADER);
-    for (int n = 2; n <= (int)ceil(3 * p); n++) {
+    int last = (int)ceil(3 * p);
+    double size[92]; /* n_b = 2 .. 3 P <= 90 */
+    for (int n = 2; n <= last && n - 2 < 92; n++)
+        size[n - 2] = n;
+    bac_cli_bar bar;
+    bac_cli_bar_begin(&bar, "layouts", last - 1, size);
+    for (int n = 2; n <= last; n++) {
         bac_calib cb;
         if ((st = bac_calibrate_line(p, n, NULL, &cb, &err))) {
+            bac_cli_bar_end(&bar);
             json_decref(arr);
             return bac_cli_error(cmd, st, err.msg);
         }
+        bac_cli_bar_step(&bar, n - 2, -1.0);
         if (json)
             json_array_append_new(arr, calib_json(&cb));
         else
             print_calib(&cb);
     }
+    bac_cli_bar_end(&bar);
     if (json)
         print_json(arr);
     else

@@ -150,6 +150,7 @@ typedef struct {
     off_t *ends;  /* byte offset in gait.csv where record i ends */
     off_t header_end;
     int start, total;
+    bac_cli_bar bar; /* over the evaluations to compute (total less those on record) */
     long ibest, irun; /* the best so far, and the best of this run */
     nlopt_opt opt;
     bac_status st;
@@ -276,9 +277,10 @@ static double objective(unsigned n, const double *x, double *grad, void *data)
     s->ends[i] = lseek(s->fd, 0, SEEK_END);
     s->pos = s->nrec;
     note_best(s, i);
-    char tail[96];
-    snprintf(tail, sizeof tail, "best %.6g, %.0f s", s->R[s->ibest].obj, el);
-    bac_cli_progress((int)s->nrec, s->total, "evaluations", tail);
+    /* every evaluation costs alike (one period of one scene): NLopt may
+     * stop before the total, so the time left is at most what is said */
+    snprintf(s->bar.note, sizeof s->bar.note, "best %.6g", s->R[s->ibest].obj);
+    bac_cli_bar_step(&s->bar, (int)(i - s->nreplay), -1.0);
     return v;
 }
 
@@ -922,7 +924,10 @@ int bac_cmd_gait(int argc, char **argv)
     if (s.nreplay)
         fprintf(stderr, "bacillaria gait: resume: %ld evaluations on record (%.0f s)\n",
                 s.nreplay, s.soff);
+    bac_cli_bar_begin(&s.bar, "evaluations (at most)",
+                      s.total > s.nreplay ? (int)(s.total - s.nreplay) : 1, NULL);
     run_search(&s, &gs, lo, hi, x0);
+    bac_cli_bar_end(&s.bar);
     if (s.fd >= 0) {
         fsync(s.fd);
         close(s.fd);

@@ -88,6 +88,50 @@ static void print_json(const bac_scene *scene, const bac_optimum *o)
     json_decref(j);
 }
 
+/* The bar over the periods: the scan's at the coarse quality, then about
+ * REFINE_EXPECTED at the scene's (the bracket and Brent's steps for both
+ * objectives: 31 periods in all at preview, 21 of them the grid), each
+ * sized by its period's estimate, so the scan's measured cost foretells
+ * the refinement's. Brent may take more: the count then runs past the
+ * total and the time left says 0. */
+#define REFINE_EXPECTED 12
+
+typedef struct {
+    bac_cli_bar bar;
+    int ncoarse, nrefine, coarse_seen, refine_seen;
+} optimize_progress;
+
+static void on_period(void *ctx, int coarse)
+{
+    optimize_progress *op = ctx;
+    int i = coarse ? op->coarse_seen++ : op->ncoarse + op->refine_seen++;
+    bac_cli_bar_step(&op->bar, i < op->ncoarse + op->nrefine ? i : -1, -1.0);
+}
+
+static void progress_begin(optimize_progress *op, const bac_scene *scene,
+                           bac_optimize_opts *oo)
+{
+    bac_scene coarse = *scene;
+    if (oo->coarse_quality >= 0)
+        coarse.quality = oo->coarse_quality;
+    int same = coarse.quality == scene->quality;
+    memset(op, 0, sizeof *op);
+    op->ncoarse = same ? 0 : oo->coarse + 1;
+    op->nrefine = (same ? oo->coarse + 1 : 0) + REFINE_EXPECTED;
+    bac_period_estimate ec, ef;
+    bac_err err;
+    double sc = bac_period_estimate_scene(&coarse, NULL, &ec, &err) == BAC_OK ? ec.seconds : 1;
+    double sf = bac_period_estimate_scene(scene, NULL, &ef, &err) == BAC_OK ? ef.seconds : 1;
+    int total = op->ncoarse + op->nrefine;
+    double *size = malloc((size_t)total * sizeof *size);
+    for (int i = 0; size && i < total; i++)
+        size[i] = i < op->ncoarse ? (sc > 0 ? sc : 1) : (sf > 0 ? sf : 1);
+    bac_cli_bar_begin(&op->bar, "periods", total, size);
+    free(size);
+    oo->progress = on_period;
+    oo->progress_ctx = op;
+}
+
 int bac_cmd_optimize(int argc, char **argv)
 {
     const char *cmd = "optimize";
@@ -103,7 +147,11 @@ int bac_cmd_optimize(int argc, char **argv)
     if ((st = bac_scene_layout(&scene, NULL, &err)))
         return bac_cli_error(cmd, st, err.msg);
     bac_optimum o;
-    if ((st = bac_optimize(&scene, &os.oo, &o, &err)))
+    optimize_progress op;
+    progress_begin(&op, &scene, &os.oo);
+    st = bac_optimize(&scene, &os.oo, &o, &err);
+    bac_cli_bar_end(&op.bar);
+    if (st)
         return bac_cli_error(cmd, st, err.msg);
     if (os.json) {
         print_json(&scene, &o);

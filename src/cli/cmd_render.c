@@ -604,9 +604,22 @@ static int draw_mean_flow(render_job *j)
     bac_err err;
     bac_status st;
     double t0 = bac_clock_seconds();
-    for (int p = 0; p < j->npan; p++)
-        if ((st = bac_picture_mean_flow(j->pns[p], &err)))
-            return bac_cli_error(j->cmd, st, err.msg);
+    /* one library call a panel, a solve and a field a sample: a bar by
+     * the clock (cli.h), against the samples' measured cost */
+    double expected = 0.0;
+    for (int p = 0; p < j->npan; p++) {
+        const bac_period *pp = bac_picture_period(j->pns[p]);
+        const bac_renderer *r = bac_picture_renderer(j->pns[p]);
+        expected += bac_cli_mean_flow_seconds(pp->samples, pp->blobs, bac_render_width(r),
+                                              bac_render_height(r), 1);
+    }
+    bac_cli_busy *bar = bac_cli_busy_start("the mean flow", expected);
+    st = BAC_OK;
+    for (int p = 0; p < j->npan && !st; p++)
+        st = bac_picture_mean_flow(j->pns[p], &err);
+    bac_cli_busy_stop(bar);
+    if (st)
+        return bac_cli_error(j->cmd, st, err.msg);
     composite(j->pns, j->npan, j->img, j->W, j->H);
     char path[PATH_MAX + 96];
     snprintf(path, sizeof path, "%s/mean_flow.png", j->dir);
@@ -624,7 +637,12 @@ static int write_mean_flow_vtk(render_job *j)
     bac_err err;
     bac_status st;
     double t0 = bac_clock_seconds();
-    if ((st = bac_picture_mean_flow_vtk(j->pns[0], j->dir, "mean_flow", &err)))
+    const bac_period *pp = bac_picture_period(j->pns[0]);
+    bac_cli_busy *bar = bac_cli_busy_start(
+        "the mean flow", bac_cli_mean_flow_seconds(pp->samples, pp->blobs, j->W, j->H, 1));
+    st = bac_picture_mean_flow_vtk(j->pns[0], j->dir, "mean_flow", &err);
+    bac_cli_busy_stop(bar);
+    if (st)
         return bac_cli_error(j->cmd, st, err.msg);
     printf("wrote %s/mean_flow.vts, mean_flow_rods.vtp and mean_flow_lines.vtp: the flow "
            "averaged over %d samples of the period (%.1f s)\n",
@@ -637,13 +655,16 @@ static int draw_frames(render_job *j, int total, double *t_draw)
 {
     bac_err err;
     bac_status st;
-    double t0 = bac_clock_seconds();
+    bac_cli_bar bar; /* frames cost alike */
+    bac_cli_bar_begin(&bar, "frames", total, NULL);
     for (int k = 0; k < total; k++) {
         double t = j->o.time >= 0 ? j->o.time : (double)k / j->o.frames;
         double td = bac_clock_seconds();
         for (int p = 0; p < j->npan; p++)
-            if ((st = bac_picture_draw(j->pns[p], t, NULL, &err)))
+            if ((st = bac_picture_draw(j->pns[p], t, NULL, &err))) {
+                bac_cli_bar_end(&bar);
                 return bac_cli_error(j->cmd, st, err.msg);
+            }
         *t_draw += bac_clock_seconds() - td;
         composite(j->pns, j->npan, j->img, j->W, j->H);
         char path[PATH_MAX + 96];
@@ -655,13 +676,13 @@ static int draw_frames(render_job *j, int total, double *t_draw)
          * (what the signal handler removes); render's frames atomically */
         st = j->movie ? bac_png_write_rgba_in_place(path, j->W, j->H, j->img, &err)
                       : bac_png_write_rgba(path, j->W, j->H, j->img, &err);
-        if (st)
+        if (st) {
+            bac_cli_bar_end(&bar);
             return bac_cli_error(j->cmd, BAC_EINPUT, err.msg);
-        double el = bac_clock_seconds() - t0, left = el * (total - k - 1) / (k + 1);
-        char tail[64];
-        snprintf(tail, sizeof tail, "%.1f s, %.0f s left", el, left);
-        bac_cli_progress(k + 1, total, "frames", tail);
+        }
+        bac_cli_bar_step(&bar, k, -1.0);
     }
+    bac_cli_bar_end(&bar);
     return BAC_EXIT_OK;
 }
 

@@ -205,9 +205,12 @@ static int run_rows(const char *cmd, const bac_sweep_plan *plan, const unsigned 
         char line[1024];
         int len = 0;
         if ((st = bac_sweep_row_line(plan, row, line, sizeof line, &len, msg, sizeof msg)) ||
-            (st = bac_sweep_row_append(csv, line, len, msg, sizeof msg)))
+            (st = bac_sweep_row_append(csv, line, len, msg, sizeof msg))) {
+            bac_sweep_csv_end(csv); /* the bar's line ended before the error's */
             return bac_cli_error(cmd, st, msg);
+        }
     }
+    bac_sweep_csv_end(csv);
     printf("wrote %s: %ld rows%s (%d computed now, %.1f s)\n", csv->path, csv->mine,
            plan->shard_m > 1 ? " of this shard" : "", csv->ndone - csv->first,
            bac_clock_seconds() - csv->t0);

@@ -147,6 +147,7 @@ int bac_sweep_mpi_master(const char *cmd, const bac_sweep_plan *plan, const unsi
     int status = serve(cmd, pend, npend, csv, workers);
     free(pend);
     free(cost);
+    bac_sweep_csv_end(csv);
     if (!status)
         printf("wrote %s: %ld rows (%d computed now by %d ranks, %.1f s)\n", csv->path,
                csv->mine, csv->ndone - csv->first, workers, bac_clock_seconds() - csv->t0);

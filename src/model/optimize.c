@@ -15,6 +15,7 @@
 typedef struct {
     bac_scene scene; /* at the refinement quality */
     int evaluations;
+    const bac_optimize_opts *opts; /* its progress callback */
     int ncache;
     double cx[CACHE_MAX], ceta[CACHE_MAX], cu[CACHE_MAX];
 } ctx;
@@ -47,6 +48,8 @@ static bac_status eval(ctx *c, double x, double *eta, double *u, bac_err *err)
     if (st)
         return st;
     c->evaluations++;
+    if (c->opts->progress)
+        c->opts->progress(c->opts->progress_ctx, 0);
     if (c->ncache < CACHE_MAX) {
         c->cx[c->ncache] = x;
         c->ceta[c->ncache] = *eta;
@@ -204,6 +207,7 @@ bac_status bac_optimize(const bac_scene *base, const bac_optimize_opts *o, bac_o
     }
     c->scene = *base;
     c->evaluations = 0;
+    c->opts = o;
     c->ncache = 0;
     bac_scene coarse = *base;
     if (o->coarse_quality >= 0)
@@ -220,6 +224,8 @@ bac_status bac_optimize(const bac_scene *base, const bac_optimize_opts *o, bac_o
         } else {
             st = period_at(&coarse, x[i], &eta[i], &u[i], err);
             ncoarse++;
+            if (!st && o->progress)
+                o->progress(o->progress_ctx, 1);
         }
         if (!st && eta[i] > eta[ie])
             ie = i;

@@ -39,6 +39,10 @@ typedef struct {
     int coarse_quality;  /* bac_quality of the scan; -1: the scene's own */
     double tol_rel, tol_abs; /* location: |x - x*| <= tol_rel |x*| + tol_abs */
     int speed;           /* also locate the largest |U_swim| */
+    /* Called after each period computed (coarse: 1 for the scan's), or
+     * NULL: a command shows progress through this; nothing prints here. */
+    void (*progress)(void *ctx, int coarse);
+    void *progress_ctx;
 } bac_optimize_opts;
 
 /* [0, 2], 20 steps at preview, 1% of N_lambda (plus 1e-4), both objectives. */
