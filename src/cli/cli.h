@@ -212,7 +212,7 @@ typedef struct {
     int items;           /* of size and secs (malloc'd); secs < 0: not done */
     double *size, *secs;
     double t0, t_last, t_drawn;
-    int tty, drawn;
+    int tty, drawn, drawn_done; /* drawn_done: done at the last draw */
     double after; /* s before a terminal's first draw: 1, or $BAC_PROGRESS_AFTER */
     char note[64]; /* the caller's, drawn after the time ("best 0.0107"); may be "" */
 } bac_cli_bar;

@@ -249,8 +249,10 @@ static void bar_now(bac_cli_bar *b, double now, int end)
 {
     b->t_drawn = now;
     b->drawn = 1;
+    b->drawn_done = b->done;
+    int all = b->done >= b->total; /* nothing left to foretell */
     bar_draw(b->tty, b->total ? (double)b->done / b->total : 1.0, b->done, b->total, b->what,
-             now - b->t0, end ? -1.0 : bac_cli_bar_left(b), end, b->note);
+             now - b->t0, end || all ? -1.0 : bac_cli_bar_left(b), end, b->note);
 }
 
 void bac_cli_bar_step(bac_cli_bar *b, int i, double secs)
@@ -271,7 +273,8 @@ void bac_cli_bar_step(bac_cli_bar *b, int i, double secs)
 
 void bac_cli_bar_end(bac_cli_bar *b)
 {
-    if (b->drawn) /* the last state, and the line ended */
+    /* the last state, and the line ended (a log's line only if new) */
+    if (b->drawn && (b->tty || b->drawn_done != b->done))
         bar_now(b, bac_clock_seconds(), 1);
     free(b->size);
     free(b->secs);

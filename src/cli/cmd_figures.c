@@ -443,7 +443,11 @@ static int chronophotograph(const char *cmd, const bac_scene *sc, const char *qu
     bac_optimize_opts_default(&oo);
     bac_err err;
     int st;
-    if ((st = bac_optimize(sc, &oo, o, &err)))
+    /* a few seconds at standard: the elapsed time on a terminal meanwhile */
+    bac_cli_busy *bar = bac_cli_busy_start("figure 3: the fastest backward mode", 0.0);
+    st = bac_optimize(sc, &oo, o, &err);
+    bac_cli_busy_stop(bar);
+    if (st)
         return bac_cli_error(cmd, st, err.msg);
     char nl[32], chrono[PATH_MAX + 16];
     snprintf(nl, sizeof nl, "%.6f", o->nlambda_speed_max);
