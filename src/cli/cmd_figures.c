@@ -266,8 +266,9 @@ static const bac_cli_cmd figures_cmd = {
              "mode. The data are five sweep folders (sweep, series, aspect, flagellum,\n"
              "map): read from DIR (--from, as a previous run left them in its OUT), or\n"
              "computed first into OUT at --quality (default standard; restartable: run\n"
-             "the same command again after a kill). At standard this takes about 20\n"
-             "minutes on 2 cores, 14 of them the eta_max map.\n",
+             "the same command again after a kill; each sweep shows its progress bar).\n"
+             "Time on 2 idle cores: preview about 4 minutes, standard about 20 (14 of\n"
+             "them the eta_max map), fine about 2.7 hours.\n",
     .scene = BAC_CLI_SCENE_NONE,
     .opts = figures_opts};
 
