@@ -1779,6 +1779,15 @@ static void test_help_and_version(void **state)
     run(&r, (const char *const[]){"--version", NULL});
     assert_int_equal(r.status, 0);
     assert_non_null(strstr(r.out, "bacillaria"));
+    /* figures --help says what each quality costs (issue 20) */
+    run(&r, (const char *const[]){"figures", "--help", NULL});
+    assert_int_equal(r.status, 0);
+    const char *times[] = {"preview about ", "standard about ", "fine about "};
+    for (size_t i = 0; i < sizeof times / sizeof times[0]; i++)
+        if (!strstr(r.out, times[i])) {
+            print_error("figures --help says no '%s...' time:\n%s\n", times[i], r.out);
+            fail();
+        }
 }
 
 /* A mistyped flag is answered with the nearest one, for every command
