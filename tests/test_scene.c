@@ -795,8 +795,9 @@ static void test_sliding_section(void **state)
         {"[scene]\nnrods = 3\n[sliding]\nfile = stroke.csv\nfps = 3\n",
          ":5: unknown key 'fps' in [sliding]"},
         {"[scene]\nnrods = 3\n[sliding]\nfile = stroke.csv\n", "stroke.csv:3: t = 5 is outside"},
+        /* the header fixes N: a scene's nrods that differs is refused */
         {"[scene]\nnrods = 4\n[sliding]\nfile = stroke.csv\nperiod = 20\n",
-         "stroke.csv:1: the header has 3 columns"},
+         "nrods 4 conflicts with the sliding data"},
         {"[scene]\n[slide]\n", ":2: unknown section [slide] (expected [scene] or [sliding])"},
     };
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {

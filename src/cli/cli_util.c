@@ -297,23 +297,25 @@ static void *busy_loop(void *arg)
     struct timespec ts;
     int drawn = 0;
     pthread_mutex_lock(&b->lock);
-    while (!b->stop) {
+    do { /* once at least, however soon the work ends */
+        double el = bac_clock_seconds() - b->t0;
+        if (el >= b->after) {
+            /* past the estimate the bar waits short of full and says
+             * nothing of the time left */
+            double fill = b->expected > 0 ? fmin(el / b->expected, 0.97) : 0.0;
+            double left = b->expected > el ? b->expected - el : -1.0;
+            bar_draw(1, fill, -1, 0, b->what, el, left, 0, NULL);
+            drawn = 1;
+        }
         clock_gettime(CLOCK_REALTIME, &ts);
         ts.tv_nsec += 250000000L;
         if (ts.tv_nsec >= 1000000000L) {
             ts.tv_sec++;
             ts.tv_nsec -= 1000000000L;
         }
-        pthread_cond_timedwait(&b->wake, &b->lock, &ts);
-        double el = bac_clock_seconds() - b->t0;
-        if (b->stop || el < b->after)
-            continue;
-        /* past the estimate the bar waits at 99% and says nothing of time left */
-        double fill = b->expected > 0 ? fmin(el / b->expected, 0.97) : 0.0;
-        double left = b->expected > el ? b->expected - el : -1.0;
-        bar_draw(1, fill, -1, 0, b->what, el, left, 0, NULL);
-        drawn = 1;
-    }
+        if (!b->stop)
+            pthread_cond_timedwait(&b->wake, &b->lock, &ts);
+    } while (!b->stop);
     if (drawn)
         bar_draw(1, 1.0, -1, 0, b->what, bac_clock_seconds() - b->t0, -1.0, 1, NULL);
     pthread_mutex_unlock(&b->lock);
