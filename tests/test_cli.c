@@ -771,7 +771,7 @@ static void test_sliding_laws(void **state)
             assert_int_equal(r.status, 0);
             assert_non_null(strstr(r.out, "sliding data sine24_n16.csv (24 rows)"));
             BAD("sliding-law table needs sliding data", NULL, "--sliding-law", "table");
-            BAD("sine24_n16.csv:1: the header has 16 columns", NULL, "--sliding",
+            BAD("nrods 6 conflicts with the sliding data", "fixes N = 16", "--sliding",
                 "assets/sliding/sine24_n16.csv", "--nrods", "6");
             BAD("--sliding-units must be L_r or h", NULL, "--sliding-units", "cm");
             BAD("--period must be > 0", NULL, "--period", "-2");
@@ -900,6 +900,17 @@ static void test_wall(void **state)
         }
     assert_true(json_is_true(json_object_get(j, "wall")));
     assert_null(json_object_get(j, "U_swim"));
+    /* the sine's mirror makes Q_mean and epsilon 0 (issue 20): the words in
+     * the text, the computed round-off and the flag in the JSON */
+    assert_non_null(strstr(r.out, "Q_mean      0 (mirror symmetry)  L_c^3/T"));
+    assert_non_null(strstr(r.out, "epsilon     0 (mirror symmetry)"));
+    assert_non_null(strstr(r.out, "Q_mean     0 (mirror symmetry)  m^3/s"));
+    assert_true(fabs(json_number_value(json_object_get(j, "Q_mean"))) <
+                1e-12 * json_number_value(json_object_get(j, "Q_amplitude")));
+    assert_string_equal(json_string_value(json_object_get(j, "Q_mean_zero_by")),
+                        "mirror symmetry");
+    assert_string_equal(json_string_value(json_object_get(j, "epsilon_zero_by")),
+                        "mirror symmetry");
     /* SI: the flux is L_c^3 / T, L_c = 6 h */
     json_t *si = json_object_get(j, "si");
     double Lc = 6 * 6e-6, q = json_number_value(json_object_get(j, "Q_amplitude"));
@@ -913,6 +924,19 @@ static void test_wall(void **state)
     assert_string_equal(line, "t,Q,P,F_anchor_x,F_anchor_z,T_anchor\n");
     fclose(f);
     assert_true(access(pc, F_OK) != 0); /* nothing moves: no path */
+    /* an even harmonic breaks the mirror: numbers, and null flags */
+    run(&r, (const char *const[]){"run", "--wall", "--nrods", "6", "--quality", "preview",
+                                  "--amplitude", "0.6", "--waveform", "1:1:0,2:0.3:45",
+                                  "--out", dir, NULL});
+    assert_int_equal(r.status, 0);
+    assert_null(strstr(r.out, "mirror symmetry)"));
+    j = json_load_file(sj, 0, &je);
+    assert_non_null(j);
+    assert_true(json_is_null(json_object_get(j, "Q_mean_zero_by")));
+    assert_true(json_is_null(json_object_get(j, "epsilon_zero_by")));
+    assert_true(fabs(json_number_value(json_object_get(j, "Q_mean"))) >
+                1e-3 * json_number_value(json_object_get(j, "Q_amplitude")));
+    json_decref(j);
     BAD("cannot be anchored", "flagellum", "--wall", "--body", "flagellum");
     BAD("wall-gap", "-1", "--wall", "--wall-gap", "-1");
     BAD("only with the wall", "wall-gap", "--wall-gap", "1");
@@ -1450,8 +1474,8 @@ static void test_gait(void **state)
     expect_bad((const char *const[]){"gait", "--waveform", "1:1:0,2:0.2:0", "--out", d, NULL},
                "--waveform", "default");
     snprintf(path, sizeof path, "%s/best_sliding.csv", d);
-    expect_bad((const char *const[]){"gait", "--nrods", "8", "--sliding", path, "--out", d, NULL},
-               "--sliding", "--from");
+    expect_bad((const char *const[]){"gait", "--sliding", path, "--out", d, NULL}, "--sliding",
+               "--from");
     snprintf(cmd, sizeof cmd, "rm -rf '%s'", d);
     assert_int_equal(system(cmd), 0);
 }
@@ -1755,6 +1779,191 @@ static void test_help_and_version(void **state)
     run(&r, (const char *const[]){"--version", NULL});
     assert_int_equal(r.status, 0);
     assert_non_null(strstr(r.out, "bacillaria"));
+    /* figures --help says what each quality costs (issue 20) */
+    run(&r, (const char *const[]){"figures", "--help", NULL});
+    assert_int_equal(r.status, 0);
+    const char *times[] = {"preview about ", "standard about ", "fine about "};
+    for (size_t i = 0; i < sizeof times / sizeof times[0]; i++)
+        if (!strstr(r.out, times[i])) {
+            print_error("figures --help says no '%s...' time:\n%s\n", times[i], r.out);
+            fail();
+        }
+}
+
+/* A mistyped flag is answered with the nearest one, for every command
+ * (issue 20): a swap of two letters, a letter left out; a flag far from
+ * every name is only unknown. */
+static void test_did_you_mean(void **state)
+{
+    (void)state;
+    const char *cmds[] = {"run",   "figures", "optimize",  "sweep", "gait",
+                          "render", "movie",  "calibrate", "bench", "tui"};
+    for (size_t i = 0; i < sizeof cmds / sizeof cmds[0]; i++)
+        expect_bad((const char *const[]){cmds[i], "--hepl", NULL},
+                   "unknown flag '--hepl': did you mean --help?", cmds[i]);
+    /* the scene's flags, in every command that takes a scene */
+    const char *scene_cmds[] = {"run", "optimize", "sweep", "gait", "render", "movie", "tui"};
+    for (size_t i = 0; i < sizeof scene_cmds / sizeof scene_cmds[0]; i++)
+        expect_bad((const char *const[]){scene_cmds[i], "--nlamda", "0.3", NULL},
+                   "unknown flag '--nlamda': did you mean --nlambda?", NULL);
+    BAD("'--amplitdue=0.5': did you mean --amplitude?", NULL, "--amplitdue=0.5");
+    expect_bad((const char *const[]){"sweep", "--reusme", "--out", "x", NULL},
+               "did you mean --resume?", NULL);
+    expect_bad((const char *const[]){"figures", "--qualty", "preview", NULL},
+               "did you mean --quality?", NULL);
+    result r;
+    run(&r, (const char *const[]){"run", "--frobnicate", NULL});
+    assert_int_equal(r.status, 2);
+    assert_null(strstr(r.err, "did you mean"));
+}
+
+/* The sliding data's header fixes N (issue 20): no --nrods is needed, a
+ * --nrods that differs is refused, for every command that takes a scene
+ * and for a scene file's [sliding] file; t in seconds without --period is
+ * refused with the advice to give it. */
+static void test_sliding_header_fixes_n(void **state)
+{
+    (void)state;
+    const char *F = "assets/sliding/fast_slow_n8.csv";
+    result r;
+    run(&r, (const char *const[]){"run", "--sliding", F, "--period", "20", "--quality",
+                                  "preview", NULL});
+    if (r.status != 0) {
+        print_error("run --sliding %s: status %d, %s\n", F, r.status, r.err);
+        fail();
+    }
+    assert_non_null(strstr(r.out, "N = 8 rods"));
+    run(&r, (const char *const[]){"run", "--sliding", F, "--period", "20", "--nrods", "8",
+                                  "--quality", "preview", NULL});
+    assert_int_equal(r.status, 0);
+    expect_bad((const char *const[]){"optimize", "--sliding", F, "--period", "20", "--nrods", "6",
+                                     NULL},
+               "nrods 6 conflicts with the sliding data", "t,L1,...,L7 fixes N = 8");
+    const char *cmds[] = {"run", "sweep", "render", "movie", "tui"};
+    for (size_t i = 0; i < sizeof cmds / sizeof cmds[0]; i++) {
+        expect_bad((const char *const[]){cmds[i], "--sliding", F, "--period", "20", "--nrods",
+                                         "6", "--out", "/tmp/bac_cli_unused", NULL},
+                   "nrods 6 conflicts with the sliding data", "t,L1,...,L7 fixes N = 8");
+        expect_bad((const char *const[]){cmds[i], "--sliding", F, "--out", "/tmp/bac_cli_unused",
+                                         NULL},
+                   "fast_slow_n8.csv:5: t = 1.38439 is outside one period [0, 1]",
+                   "give the period in seconds (--period S");
+    }
+    /* sweep: the rows take the header's N */
+    char d[256], cmd[1024], ini[300];
+    tmpdir(d, sizeof d, "slidingn");
+    run(&r, (const char *const[]){"sweep", "--sliding", F, "--period", "20", "--quality",
+                                  "preview", "--amplitude", "0.5", "--out", d, NULL});
+    if (r.status != 0) {
+        print_error("sweep --sliding %s: status %d, %s\n", F, r.status, r.err);
+        fail();
+    }
+    char path[300];
+    snprintf(path, sizeof path, "%s/sweep.csv", d);
+    FILE *f = fopen(path, "r");
+    assert_non_null(f);
+    char line[4096];
+    assert_non_null(fgets(line, sizeof line, f));
+    assert_non_null(fgets(line, sizeof line, f));
+    fclose(f);
+    assert_true(strncmp(line, "0,8,", 4) == 0);
+    /* a scene file's [sliding] file: N from its header too */
+    snprintf(ini, sizeof ini, "%s/scene.ini", d);
+    f = fopen(ini, "w");
+    assert_non_null(f);
+    fprintf(f, "[scene]\nquality = preview\n[sliding]\nfile = %s/%s\nperiod = 20\n",
+            getcwd(line, sizeof line), F);
+    fclose(f);
+    run(&r, (const char *const[]){"run", "--scene", ini, NULL});
+    assert_int_equal(r.status, 0);
+    assert_non_null(strstr(r.out, "N = 8 rods"));
+    BAD("nrods 6 conflicts with the sliding data", "fixes N = 8", "--nrods", "6", "--scene", ini);
+    BAD("nrods 6 conflicts with the scene file's sliding data", "fixes N = 8", "--scene", ini,
+        "--nrods", "6");
+    f = fopen(ini, "w");
+    assert_non_null(f);
+    fprintf(f, "[scene]\nnrods = 6\n[sliding]\nfile = %s/%s\nperiod = 20\n", line, F);
+    fclose(f);
+    BAD("nrods 6 conflicts with the sliding data", "fixes N = 8", "--scene", ini);
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", d);
+    assert_int_equal(system(cmd), 0);
+}
+
+/* Run bin() ARGS with stderr on a terminal (script(1) gives it a pty) and
+ * $BAC_PROGRESS_AFTER=0 (the bar at once, not after 1 s: the test's jobs
+ * are short); what the terminal showed into out. 0, or -1 without script. */
+static int on_tty(const char *args, char *out, size_t cap)
+{
+    if (system("command -v script > /dev/null 2>&1") != 0)
+        return -1;
+    char ts[] = "/tmp/bac_cli_ttyXXXXXX", cmd[2048];
+    int fd = mkstemp(ts);
+    assert_true(fd >= 0);
+    snprintf(cmd, sizeof cmd,
+             "script -qec \"env BAC_PROGRESS_AFTER=0 %s %s\" %s > /dev/null 2>&1", bin(), args,
+             ts);
+    int rc = system(cmd);
+    drain(fd, out, cap);
+    close(fd);
+    unlink(ts);
+    if (rc != 0) {
+        print_error("on a tty: %s: status %d\n%s\n", args, rc, out);
+        fail();
+    }
+    return 0;
+}
+
+/* Progress (issue 20): on a terminal every long job shows a bar (done/total,
+ * the time, the time left), in each command that runs many steps; with
+ * stderr in a file, no bar (and for jobs under 5 s no line either). */
+static void test_progress_bars(void **state)
+{
+    (void)state;
+    char d[256], args[1024], cmd[1024];
+    static char out[65536];
+    tmpdir(d, sizeof d, "bars");
+    struct {
+        const char *args, *what;
+    } jobs[] = {
+        {"sweep --nrods 4:12:4 --quality preview --out %s/sw", "] 3/3 rows, "},
+        {"sweep --optimize --eta-only --nrods 4,6 --quality preview --out %s/op", "/2 rows, "},
+        {"calibrate --scan --aspect 3", "/8 layouts, "},
+        {"optimize --nrods 6 --quality preview", " periods, "},
+        {"gait --nrods 6 --quality preview --starts 1 --maxeval 12 --out %s/g",
+         " evaluations (at most), "},
+        {"render --nrods 6 --quality preview --frames 3 --size 160x90 --out %s/r",
+         "] 3/3 frames, "},
+        {"render --wall --nrods 6 --quality preview --mean-flow --size 320x180 --out %s/mf",
+         "] the mean flow, "},
+    };
+    for (size_t i = 0; i < sizeof jobs / sizeof jobs[0]; i++) {
+        snprintf(args, sizeof args, jobs[i].args, d);
+        if (on_tty(args, out, sizeof out) < 0) {
+            print_message("script(1) not found: the terminal half skipped\n");
+            break;
+        }
+        if (!strstr(out, "\r  [") || !strstr(out, jobs[i].what)) {
+            print_error("%s on a tty: no bar with '%s' in:\n%s\n", args, jobs[i].what, out);
+            fail();
+        }
+    }
+    /* the same with stderr in a file: no bar */
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", d);
+    assert_int_equal(system(cmd), 0);
+    char sw[300];
+    snprintf(sw, sizeof sw, "%s/sw", d);
+    setenv("BAC_PROGRESS_AFTER", "0", 1);
+    result r;
+    run(&r, (const char *const[]){"sweep", "--nrods", "4:12:4", "--quality", "preview", "--out",
+                                  sw, NULL});
+    run(&r, (const char *const[]){"calibrate", "--scan", "--aspect", "3", NULL});
+    unsetenv("BAC_PROGRESS_AFTER");
+    assert_int_equal(r.status, 0);
+    assert_null(strchr(r.err, '\r'));
+    assert_null(strstr(r.err, "[#"));
+    assert_string_equal(r.err, "");
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", d);
+    assert_int_equal(system(cmd), 0);
 }
 
 /* The text summary without its timing line ("wall ... s"). */
@@ -1800,7 +2009,8 @@ static void test_sliding_folder(void **state)
     drop_wall_line(by_dir.out);
     assert_string_equal(by_dir.out, by_file.out);
     /* the data's own errors name the file in the folder */
-    BAD("best_sliding.csv:1: the header has 16 columns", d, "--sliding", d, "--nrods", "6");
+    BAD("nrods 6 conflicts with the sliding data", "best_sliding.csv", "--sliding", d, "--nrods",
+        "6");
     /* a folder without the gait file */
     BAD("has no best_sliding.csv", empty, "--sliding", empty);
     expect_bad((const char *const[]){"tui", "--sliding", empty, NULL}, "has no best_sliding.csv",
@@ -1834,6 +2044,9 @@ int main(void)
         cmocka_unit_test(test_gait),
         cmocka_unit_test(test_gait_resume_and_pareto),
         cmocka_unit_test(test_help_and_version),
+        cmocka_unit_test(test_did_you_mean),
+        cmocka_unit_test(test_sliding_header_fixes_n),
+        cmocka_unit_test(test_progress_bars),
         cmocka_unit_test(test_render_bad_input),
         cmocka_unit_test(test_render_small_frame),
         cmocka_unit_test(test_render_grid),

@@ -73,10 +73,10 @@ static bac_status parse_shard(const char *text, void *field, bac_err *err)
     {.name = nm, .metavar = "R", .type = BAC_OPT_STR, .offset = S(ranges[k]), .def = d,        \
      .help = text}
 static const bac_opt sweep_opts[] = {
+    /* no default in the table: --sliding data fix N by their header */
     {.name = "nrods", .metavar = "R", .type = BAC_OPT_STR, .offset = S(ranges[BAC_SW_NRODS]),
-     .def = "16",
      .group = "swept",
-     .help = "N"},
+     .help = "N (default 16, or the N of the --sliding data)"},
     RANGE_ROW(BAC_SW_ASPECT, "aspect", "8.7", "L_r/h"),
     RANGE_ROW(BAC_SW_AMPLITUDE, "amplitude", "0.84", "alpha"),
     /* no default in the table: the plan fills in 0.2, so that --optimize
@@ -205,9 +205,12 @@ static int run_rows(const char *cmd, const bac_sweep_plan *plan, const unsigned 
         char line[1024];
         int len = 0;
         if ((st = bac_sweep_row_line(plan, row, line, sizeof line, &len, msg, sizeof msg)) ||
-            (st = bac_sweep_row_append(csv, line, len, msg, sizeof msg)))
+            (st = bac_sweep_row_append(csv, line, len, msg, sizeof msg))) {
+            bac_sweep_csv_end(csv); /* the bar's line ended before the error's */
             return bac_cli_error(cmd, st, msg);
+        }
     }
+    bac_sweep_csv_end(csv);
     printf("wrote %s: %ld rows%s (%d computed now, %.1f s)\n", csv->path, csv->mine,
            plan->shard_m > 1 ? " of this shard" : "", csv->ndone - csv->first,
            bac_clock_seconds() - csv->t0);
@@ -245,6 +248,7 @@ static int drive(const char *cmd, const bac_sweep_plan *plan, int resume, int wo
             csv.ndone += done[row];
         }
     csv.first = csv.ndone;
+    bac_sweep_csv_bar(&csv, plan, done);
     if (workers > 0) {
         status = bac_sweep_mpi_master(cmd, plan, done, &csv, workers);
         workers = 0; /* stopped */
@@ -252,6 +256,7 @@ static int drive(const char *cmd, const bac_sweep_plan *plan, int resume, int wo
         status = run_rows(cmd, plan, done, &csv);
     }
 out:
+    bac_sweep_csv_end(&csv);
     if (workers > 0)
         bac_sweep_mpi_stop_all(workers);
     if (csv.fd >= 0)
