@@ -1322,8 +1322,9 @@ static int rod_pixel(const unsigned char *p)
 }
 
 /* render --grid (issue 20): two panels side by side in one frame of the
- * size asked, each with its rods (counted in each half); a single scene's
- * frame has its rods in the middle only, so the check can fail; refused
+ * size asked, each with its rods (counted in the middle of each half); a
+ * single scene's frame has rods in one of those two places at most, so the
+ * check can fail; refused
  * with --chronophotograph. */
 static void test_render_grid(void **state)
 {
@@ -1361,7 +1362,9 @@ static void test_render_grid(void **state)
     print_message("render --grid nlambda=0,1: rod pixels %ld left, %ld right; one scene: %ld, "
                   "%ld\n", half[1][0], half[1][1], half[0][0], half[0][1]);
     assert_true(half[1][0] > 30 && half[1][1] > 30);
-    assert_true(half[0][0] + half[0][1] < 30);
+    /* one scene (drawn left of its colour bar's column) has rods in one
+     * of the two places at most */
+    assert_true(half[0][0] < 30 || half[0][1] < 30);
     expect_bad((const char *const[]){"render", "--grid", "nlambda=0,1", "--chronophotograph",
                                      "--out", d, NULL},
                "--chronophotograph", "--grid");
