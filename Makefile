@@ -108,29 +108,32 @@ TEST_RUNMPI := $(patsubst tests/%.c,%,$(shell grep -l build-mpi tests/test_*.c 2
 
 # The fast tier, for the edit loop (make test-fast): the programs that take
 # under a second each. Measured by `make test WERROR=1` on this machine (2
-# vCPU AMD EPYC, shared; 2026-12-15, nothing else running), seconds:
+# vCPU AMD EPYC; 2026-12-21, nothing else running), seconds:
 #   fast:  test_anchored 0.3, test_api 0.1, test_cg 0.4, test_cli_opts 0.1,
 #          test_constraint 0.0, test_core 0.2, test_flow 0.1, test_forces 0.1,
 #          test_gait 0.1, test_instant 0.0, test_library 0.0, test_live 0.1,
-#          test_mobility 0.1, test_period 0.4, test_rft 0.0, test_scene 0.0,
-#          test_sliding_file 0.1, test_stability 0.3, test_tui_keys 0.0,
-#          test_tui_threads 0.5, test_vtk 0.1, test_wall 0.1  (3.3 s together)
-#   slow:  test_cli 25.5, test_sweep 7.7, test_tui_e2e 5.8, test_optimize 5.2,
-#          test_body 4.6, test_golden 4.3, test_render 3.2, test_flagellum 2.5,
-#          test_calibrate 2.3, test_python 1.5, test_units 0.6,
-#          test_install 0.6 (with its install)
-# The whole run was 67 s of tests (2026-12-18); .ci/run from a clean clone
-# 138 s in all. make check (the sanitizers; no shared library, so no
-# test_python or test_install) ran 143 s of tests, 2.6 minutes with its build.
+#          test_mobility 0.1, test_period 0.5, test_quantities 0.6, test_rft 0.0,
+#          test_scene 0.0, test_sliding_file 0.1, test_stability 0.3,
+#          test_tui_keys 0.1, test_tui_threads 0.5, test_vtk 0.1, test_wall 0.1
+#          (3.9 s together)
+#   slow:  test_cli 40.7, test_tui_e2e 21.0, test_docs 11.8, test_sweep 9.8,
+#          test_render 9.2, test_optimize 5.8, test_golden 4.7, test_body 4.7,
+#          test_python 3.3, test_flagellum 2.9, test_calibrate 2.8,
+#          test_install 1.0 (with its install), test_units 0.8
+# The whole run was 122 s of tests (2026-12-21), 2 min 53 s with the test
+# programs' build; 162 to 308 s of tests under a load average of 12 to 14.
 TEST_FAST   := test_anchored test_api test_cg test_cli_opts test_constraint test_core \
                test_flow test_forces test_gait test_instant test_library test_live \
-               test_mobility test_period test_rft test_scene test_sliding_file \
-               test_stability test_tui_keys test_tui_threads test_vtk test_wall
+               test_mobility test_period test_quantities test_rft test_scene \
+               test_sliding_file test_stability test_tui_keys test_tui_threads test_vtk \
+               test_wall
 # A time limit per test program, so a hang fails with a line naming it
-# instead of stalling. The slowest program took 25.5 s (test_cli, with its
-# full-disk, movie and gait cases), 120 s leaves four times that. make check
-# multiplies it by 4 (the sanitizers: 143 s for all the tests, 2026-12-18).
-TEST_TIMEOUT ?= 120
+# instead of stalling. The slowest program took 40.7 s idle (test_cli, with
+# its full-disk, movie, gait and gnuplot cases) and up to 175 s under a load
+# average of 13; 300 s is seven times the one and above the other. make
+# check multiplies it by 4 (the sanitizers: 244 s for all the tests loaded,
+# 2026-12-15).
+TEST_TIMEOUT ?= 300
 
 T ?= $(TEST_NAMES)
 ifneq ($(SHARED),1)
