@@ -118,6 +118,11 @@ static int check_summary_text(const char *text, int *checked)
         }
         while (*end == ' ')
             end++;
+        /* a zero by a verified symmetry says so before its unit */
+        static const char zero_by[] = "(mirror symmetry)";
+        if (strncmp(end, zero_by, sizeof zero_by - 1) == 0)
+            for (end += sizeof zero_by - 1; *end == ' ';)
+                end++;
         const char *want = si ? q->si : q->unit;
         int ok;
         if (strcmp(want, "1") == 0)
@@ -152,6 +157,7 @@ static void test_summary_text(void **state)
         "run --wall --quality preview --waveform 1:1:0,2:0.3:0 --amplitude 0.6 "
         "--units mu=1e-3,h=6e-6,period=20",
         "run --body flagellum --nrods 20 --quality preview",
+        "run --wall --quality preview --units mu=1e-3,h=6e-6,period=20", /* Q_mean 0 by symmetry */
     };
     for (size_t i = 0; i < sizeof runs / sizeof runs[0]; i++) {
         char *out = run_out(runs[i]);
