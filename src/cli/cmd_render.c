@@ -101,23 +101,30 @@ static void composite(bac_picture **pns, int n, unsigned char *img, int W, int H
     }
 }
 
-/* --size WxH, 16 <= W, H <= MAX_SIZE. */
-static bac_status parse_size(const char *s, void *field, bac_err *err)
+/* "AxB" with lo <= A, B <= hi into *fs; 0 if s is not that. */
+static int parse_pair(const char *s, long lo, long hi, frame_size *fs)
 {
-    frame_size *fs = field;
     char *end;
     long a = strtol(s, &end, 10), b = 0;
     int ok = end != s && (*end == 'x' || *end == 'X');
     if (ok) {
         const char *p = end + 1;
         b = strtol(p, &end, 10);
-        ok = end != p && !*end && a >= 16 && b >= 16 && a <= MAX_SIZE && b <= MAX_SIZE;
+        ok = end != p && !*end && a >= lo && b >= lo && a <= hi && b <= hi;
     }
-    if (!ok)
+    if (ok) {
+        fs->width = (int)a;
+        fs->height = (int)b;
+    }
+    return ok;
+}
+
+/* --size WxH, 16 <= W, H <= MAX_SIZE. */
+static bac_status parse_size(const char *s, void *field, bac_err *err)
+{
+    if (!parse_pair(s, 16, MAX_SIZE, field))
         return bac_fail(err, BAC_EINPUT, "--size must be WxH with 16 <= W, H <= %d, got '%s'",
                         MAX_SIZE, s);
-    fs->width = (int)a;
-    fs->height = (int)b;
     return BAC_OK;
 }
 
@@ -125,20 +132,9 @@ static bac_status parse_size(const char *s, void *field, bac_err *err)
 #define MAX_VTK_GRID 4096
 static bac_status parse_vtk_grid(const char *s, void *field, bac_err *err)
 {
-    frame_size *fs = field;
-    char *end;
-    long a = strtol(s, &end, 10), b = 0;
-    int ok = end != s && (*end == 'x' || *end == 'X');
-    if (ok) {
-        const char *p = end + 1;
-        b = strtol(p, &end, 10);
-        ok = end != p && !*end && a >= 2 && b >= 2 && a <= MAX_VTK_GRID && b <= MAX_VTK_GRID;
-    }
-    if (!ok)
+    if (!parse_pair(s, 2, MAX_VTK_GRID, field))
         return bac_fail(err, BAC_EINPUT, "--vtk-grid must be NXxNZ nodes with 2 <= NX, NZ <= %d, "
                         "got '%s'", MAX_VTK_GRID, s);
-    fs->width = (int)a;
-    fs->height = (int)b;
     return BAC_OK;
 }
 

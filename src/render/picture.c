@@ -881,6 +881,27 @@ done:
     return st;
 }
 
+/* DIR/STEM+ext[i] holding text[i] (len[i] bytes), i < n (at most 4): all
+ * of them in place or none (staged, then renamed in). */
+static bac_status write_files(const char *dir, const char *stem, const char *const *ext,
+                              char *const *text, const size_t *len, int n, bac_err *err)
+{
+    bac_out_staged stg[4];
+    bac_status st = BAC_OK;
+    int k = 0;
+    for (int i = 0; i < n && !st; i++) {
+        char name[512];
+        snprintf(name, sizeof name, "%s%s", stem, ext[i]);
+        if (!(st = bac_out_stage(dir, name, text[i], len[i], &stg[k], err)))
+            k++;
+    }
+    if (st)
+        bac_out_discard(stg, k);
+    else
+        st = bac_out_commit(stg, k, err);
+    return st;
+}
+
 bac_status bac_picture_vtk(bac_picture *pn, double t, const char *dir, const char *stem,
                            bac_err *err)
 {
@@ -896,8 +917,6 @@ bac_status bac_picture_vtk(bac_picture *pn, double t, const char *dir, const cha
     bac_streamlines sl = {0, NULL};
     char *text[4] = {NULL, NULL, NULL, NULL};
     size_t len[4] = {0, 0, 0, 0};
-    bac_out_staged stg[4];
-    int n = 0;
     memset(&f, 0, sizeof f);
     if ((st = bac_field_new(&f, nx, nz, v[0], v[1], v[2], v[3], err)))
         goto done;
@@ -917,16 +936,7 @@ bac_status bac_picture_vtk(bac_picture *pn, double t, const char *dir, const cha
         (st = bac_vtk_lines_text(&sl, 0.0, &text[3], &len[3], err)))
         goto done;
     static const char *const ext[4] = {".vts", "_rods.vtp", "_blobs.vtp", "_lines.vtp"};
-    for (int i = 0; i < 4 && !st; i++) {
-        char name[512];
-        snprintf(name, sizeof name, "%s%s", stem, ext[i]);
-        if (!(st = bac_out_stage(dir, name, text[i], len[i], &stg[n], err)))
-            n++;
-    }
-    if (st)
-        bac_out_discard(stg, n);
-    else
-        st = bac_out_commit(stg, n, err);
+    st = write_files(dir, stem, ext, text, len, 4, err);
 done:
     for (int i = 0; i < 4; i++)
         free(text[i]);
@@ -1104,8 +1114,6 @@ bac_status bac_picture_mean_flow_vtk(bac_picture *pn, const char *dir, const cha
     bac_streamlines sl = {0, NULL};
     char *text[3] = {NULL, NULL, NULL};
     size_t len[3] = {0, 0, 0};
-    bac_out_staged stg[3];
-    int n = 0;
     if ((st = mean_field(pn, v, nx, nz, &f, err))) {
         bac_instant_free(&in);
         return st;
@@ -1121,16 +1129,7 @@ bac_status bac_picture_mean_flow_vtk(bac_picture *pn, const char *dir, const cha
         (st = bac_vtk_lines_text(&sl, 0.0, &text[2], &len[2], err)))
         goto done;
     static const char *const ext[3] = {".vts", "_rods.vtp", "_lines.vtp"};
-    for (int i = 0; i < 3 && !st; i++) {
-        char name[512];
-        snprintf(name, sizeof name, "%s%s", stem, ext[i]);
-        if (!(st = bac_out_stage(dir, name, text[i], len[i], &stg[n], err)))
-            n++;
-    }
-    if (st)
-        bac_out_discard(stg, n);
-    else
-        st = bac_out_commit(stg, n, err);
+    st = write_files(dir, stem, ext, text, len, 3, err);
 done:
     for (int i = 0; i < 3; i++)
         free(text[i]);

@@ -1179,6 +1179,26 @@ static int put_text(bac_renderer *r, const char *text, double x, double y, int a
     return 1;
 }
 
+/* A label's n lines ('\n' apart) right-aligned at x, the last one's
+ * baseline row at bottom, lh + 2 px apart (the boxes' halos clear);
+ * 0 when a line cannot be drawn. */
+static int label_lines(bac_renderer *r, const char *label, int n, double x, double bottom,
+                       int lh, int px, int light)
+{
+    const char *p = label;
+    for (int i = 0; p && i < n; i++) {
+        char line[256];
+        size_t l = strcspn(p, "\n");
+        snprintf(line, sizeof line, "%.*s", (int)(l < 255 ? l : 255), p);
+        if (!put_text(r, line, x, bottom - (n - 1 - i) * (lh + 2), 2, 1, px, light))
+            return 0;
+        p += l;
+        if (*p)
+            p++;
+    }
+    return 1;
+}
+
 /* The colour bar's numbers (right-aligned left of the ticks, three
  * significant digits of the larger end) and its label above it. */
 static int colorbar_text(bac_renderer *r, const bac_render_scene *s, int px)
@@ -1205,18 +1225,7 @@ static int colorbar_text(bac_renderer *r, const bac_render_scene *s, int px)
         return 1;
     int widest, n = text_lines(r, px, s->colorbar_label, &widest);
     double bottom = r->h - g.y1 - bar_cap(r) - gap; /* above the bar and its top value */
-    char line[256];
-    const char *p = s->colorbar_label;
-    for (int i = 0; i < n; i++) {
-        size_t l = strcspn(p, "\n");
-        snprintf(line, sizeof line, "%.*s", (int)(l < 255 ? l : 255), p);
-        if (!put_text(r, line, g.x1, bottom - (n - 1 - i) * (lh + 2), 2, 1, px, s->light))
-            return 0;
-        p += l;
-        if (*p)
-            p++;
-    }
-    return 1;
+    return label_lines(r, s->colorbar_label, n, g.x1, bottom, lh, px, s->light);
 }
 
 /* The key's numbers (as the bar's, linear from vmin to vmax) and its
@@ -1239,18 +1248,7 @@ static int key_text(bac_renderer *r, const bac_render_scene *s, int px)
     }
     int widest, n = text_lines(r, px, k->label, &widest);
     double bottom = r->h - g.y1 - 0.5 * lh - gap;
-    const char *p = k->label;
-    for (int i = 0; p && i < n; i++) {
-        char line[256];
-        size_t l = strcspn(p, "\n");
-        snprintf(line, sizeof line, "%.*s", (int)(l < 255 ? l : 255), p);
-        if (!put_text(r, line, g.x1, bottom - (n - 1 - i) * (lh + 2), 2, 1, px, s->light))
-            return 0;
-        p += l;
-        if (*p)
-            p++;
-    }
-    return 1;
+    return label_lines(r, k->label, n, g.x1, bottom, lh, px, s->light);
 }
 
 /* The scale bar in the lower left corner (GL, pixels): a bar 4 px thick,
