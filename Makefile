@@ -291,12 +291,13 @@ test-links:
 	  $(filter-out $(TEST_IO) $(TEST_RENDER) $(TEST_TUI) $(TEST_CLI) $(TEST_SCRIPTS),$(TEST_NAMES))))
 
 # Mesa (OSMesa) never frees a few blocks of its own: tests/lsan.supp names
-# them; leaks from our code are still reported. SHARED=0: no .so, and so no
+# them (print_suppressions=0: a program whose stderr a test reads says
+# nothing of them); leaks from our code are still reported. SHARED=0: no .so, and so no
 # test_python or test_install (python3 cannot load a sanitized library
 # without preloading the sanitizers' runtime); the code they call is the
 # same as the library tests' and test_cli's.
 check: deps
-	@LSAN_OPTIONS=suppressions=$(abspath tests/lsan.supp) \
+	@LSAN_OPTIONS=suppressions=$(abspath tests/lsan.supp):print_suppressions=0 \
 	  $(MAKE) --no-print-directory BUILD=build-san OPT=-O1 SHARED=0 \
 	  CFLAGS="-g -fsanitize=address,undefined -fno-omit-frame-pointer -fno-sanitize-recover=undefined" \
 	  LDFLAGS="-fsanitize=address,undefined" TEST_TIMEOUT=$$(( $(TEST_TIMEOUT) * 4 )) test
