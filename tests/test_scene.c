@@ -868,6 +868,43 @@ static void test_read_file_errors(void **state)
     assert_memory_equal(&s, &before, sizeof s);
 }
 
+/* Malformed waveforms are refused with the term named (issue 21, item 9):
+ * an empty field or term was merged away by strtok before ("1:1::0" and
+ * ":1:1:0" ran as "1:1:0", "1:1:0,,3:0.2:0" as "1:1:0,3:0.2:0"), and an
+ * amplitude of 1e300 reached the law's symmetry check with a message about
+ * its declaration. A well-formed one still reads back. */
+static void test_waveform_malformed(void **state)
+{
+    (void)state;
+    static const char *bad[][2] = {
+        {"1:1::0", "term 1 of '1:1::0' is not k:c:p"},
+        {":1:1:0", "term 1 of ':1:1:0' is not k:c:p"},
+        {"1:1:0:", "term 1 of '1:1:0:' is not k:c:p"},
+        {"1:1:0,,3:0.2:0", "term 2 of '1:1:0,,3:0.2:0' is empty"},
+        {"1:1:0,", "term 2 of '1:1:0,' is empty"},
+        {",1:1:0", "term 1 of ',1:1:0' is empty"},
+        {"1:1:0, ,3:0.2:0", "term 2 of '1:1:0, ,3:0.2:0' is empty"},
+        {"", "term 1 of '' is empty"},
+        {"1:1e300:0", "amplitude c and phase p must be in [-1e+06, 1e+06], got 1e+300 and 0"},
+        {"1:1:-1e7", "got 1 and -1e+07"},
+    };
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        bac_waveform w;
+        bac_err err = {{0}};
+        assert_int_equal(bac_waveform_parse(bad[i][0], &w, &err), BAC_EINPUT);
+        if (!strstr(err.msg, bad[i][1])) {
+            print_error("'%s': got '%s', want '%s'\n", bad[i][0], err.msg, bad[i][1]);
+            fail();
+        }
+    }
+    bac_waveform w;
+    bac_err err = {{0}};
+    assert_int_equal(bac_waveform_parse(" 1:1:0 , 3 : 0.2 : 30 ", &w, &err), BAC_OK);
+    assert_int_equal(w.n, 2);
+    assert_int_equal(w.k[1], 3);
+    assert_true(w.c[1] == 0.2 && w.p[1] == 30.0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -888,6 +925,7 @@ int main(void)
         cmocka_unit_test(test_read_file_good),
         cmocka_unit_test(test_read_file_errors),
         cmocka_unit_test(test_sliding_section),
+        cmocka_unit_test(test_waveform_malformed),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -504,6 +504,11 @@ static bac_status check_waveform(const bac_waveform *w, bac_err *err)
     return BAC_OK;
 }
 
+/* The largest |c| and |p| (degrees) a waveform term may have: beyond them
+ * the wave's samples overflow long before any check of the law could say
+ * why. */
+#define WAVEFORM_VALUE_MAX 1e6
+
 bac_status bac_waveform_parse(const char *text, bac_waveform *out, bac_err *err)
 {
     char q[QUOTE_SIZE], buf[1024];
@@ -511,30 +516,52 @@ bac_status bac_waveform_parse(const char *text, bac_waveform *out, bac_err *err)
         return bac_fail(err, BAC_EINPUT, "waveform: too long: '%s'", quote(q, text));
     snprintf(buf, sizeof buf, "%s", text);
     bac_waveform w = {0};
-    char *save = NULL;
-    for (char *term = strtok_r(buf, ",", &save); term; term = strtok_r(NULL, ",", &save)) {
+    /* terms split at every comma, fields at every colon: an empty term or
+     * field is an error, never skipped (strtok would merge "1:1::0" into
+     * "1:1:0" and drop the empty term of "1:1:0,,3:0.2:0") */
+    int term_no = 0;
+    for (char *term = buf; term;) {
+        char *next = strchr(term, ',');
+        if (next)
+            *next++ = '\0';
+        term_no++;
+        if (only_blanks(term))
+            return bac_fail(err, BAC_EINPUT, "waveform: term %d of '%s' is empty (k:c:p,...)",
+                            term_no, quote(q, text));
         if (w.n == BAC_WAVEFORM_MAX)
             return bac_fail(err, BAC_EINPUT, "waveform: more than %d harmonics in '%s'",
                             BAC_WAVEFORM_MAX, quote(q, text));
-        char *f[3], *s2 = NULL;
-        int nf = 0;
-        for (char *x = strtok_r(term, ":", &s2); x && nf < 4; x = strtok_r(NULL, ":", &s2))
-            f[nf < 3 ? nf : 2] = x, nf++;
-        if (nf != 3)
+        char *f[3] = {NULL, NULL, NULL};
+        int nf = 0, empty = 0;
+        for (char *x = term; x;) {
+            char *colon = strchr(x, ':');
+            if (colon)
+                *colon++ = '\0';
+            empty |= only_blanks(x);
+            if (nf < 3)
+                f[nf] = x;
+            nf++;
+            x = colon;
+        }
+        if (nf != 3 || empty)
             return bac_fail(err, BAC_EINPUT,
                             "waveform: term %d of '%s' is not k:c:p (harmonic:amplitude:phase)",
-                            w.n + 1, quote(q, text));
+                            term_no, quote(q, text));
         bac_status st;
         if ((st = bac_parse_int(f[0], "waveform harmonic k", &w.k[w.n], err)) ||
             (st = bac_parse_double(f[1], "waveform amplitude c", &w.c[w.n], err)) ||
             (st = bac_parse_double(f[2], "waveform phase p", &w.p[w.n], err)))
             return st;
+        if (!(fabs(w.c[w.n]) <= WAVEFORM_VALUE_MAX) || !(fabs(w.p[w.n]) <= WAVEFORM_VALUE_MAX))
+            return bac_fail(err, BAC_EINPUT,
+                            "waveform: term %d of '%s': amplitude c and phase p must be in "
+                            "[-%g, %g], got %g and %g",
+                            term_no, quote(q, text), WAVEFORM_VALUE_MAX, WAVEFORM_VALUE_MAX,
+                            w.c[w.n], w.p[w.n]);
         w.n++;
+        term = next;
     }
-    if (w.n == 0)
-        return bac_fail(err, BAC_EINPUT, "waveform: no harmonic in '%s' (k:c:p,...)",
-                        quote(q, text));
-    bac_status st = check_waveform(&w, err);
+    bac_status st = check_waveform(&w, err); /* every term is one harmonic: n >= 1 */
     if (!st)
         *out = w;
     return st;
