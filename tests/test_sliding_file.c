@@ -25,9 +25,11 @@
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/stat.h>
 #include <unistd.h>
 
 #include "io/sliding_file.h"
+#include "io/track_file.h"
 #include "model/body.h"
 #include "model/period.h"
 #include "model/scene.h"
@@ -253,6 +255,43 @@ static void test_header_fixes_n(void **state)
     unlink(path);
 }
 
+/* What is not a regular file is refused at once (issue 21, item 3): a
+ * FIFO (which fopen would wait on for a writer forever) and /dev/zero
+ * (which never ends), as --sliding, a scene's [sliding] file and --track;
+ * before, each hung. An alarm turns a hang into a failure. */
+static void test_not_regular_files(void **state)
+{
+    (void)state;
+    char fifo[] = "/tmp/bac_fifo_XXXXXX";
+    assert_non_null(mkdtemp(fifo));
+    char path[64];
+    snprintf(path, sizeof path, "%s/f", fifo);
+    assert_int_equal(mkfifo(path, 0600), 0);
+    const char *paths[2] = {path, "/dev/zero"};
+    alarm(20);
+    for (int i = 0; i < 2; i++) {
+        bac_err err = {{0}};
+        bac_sliding_data *tab = NULL;
+        assert_int_equal(bac_sliding_file_read(paths[i], 4, 8.7, 0.0, 0, &tab, &err),
+                         BAC_EINPUT);
+        assert_non_null(strstr(err.msg, "is not a regular file"));
+        assert_non_null(strstr(err.msg, paths[i]));
+        int nrods;
+        assert_int_equal(bac_sliding_file_nrods(paths[i], &nrods, &err), BAC_EINPUT);
+        assert_non_null(strstr(err.msg, "is not a regular file"));
+        int n;
+        double *t = NULL, *x = NULL, *z = NULL, *th = NULL;
+        assert_int_equal(bac_track_file_read(paths[i], 0.0, 0.0, &n, &t, &x, &z, &th, &err),
+                         BAC_EINPUT);
+        assert_non_null(strstr(err.msg, "track: '"));
+        assert_non_null(strstr(err.msg, "is not a regular file"));
+        print_message("%s: %s\n", paths[i], err.msg);
+    }
+    alarm(0);
+    unlink(path);
+    rmdir(fifo);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -260,6 +299,7 @@ int main(void)
         cmocka_unit_test(test_spline),
         cmocka_unit_test(test_bad_files),
         cmocka_unit_test(test_header_fixes_n),
+        cmocka_unit_test(test_not_regular_files),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

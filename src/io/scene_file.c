@@ -49,6 +49,7 @@
 #include <ini.h>
 
 #include "io/scene_file.h"
+#include "io/text.h"
 #include "io/sliding_file.h"
 #include "model/kinds.h"
 
@@ -424,26 +425,10 @@ bac_status bac_scene_read_string(const char *text, const char *filename,
 bac_status bac_scene_read_file(const char *path, bac_scene *scene,
                                bac_err *err)
 {
-    /* opened without blocking (a FIFO would wait for a writer forever),
-     * then required to be a regular file */
-    int fd = open(path, O_RDONLY | O_NONBLOCK);
-    if (fd < 0)
-        return bac_fail(err, BAC_EIO, "scene: cannot read '%s': %s", path,
-                        strerror(errno));
-    struct stat sb;
-    if (fstat(fd, &sb) != 0 || !S_ISREG(sb.st_mode)) {
-        close(fd);
-        return bac_fail(err, BAC_EINPUT, "scene: '%s' is not a regular file", path);
-    }
-    int fl = fcntl(fd, F_GETFL);
-    if (fl >= 0)
-        fcntl(fd, F_SETFL, fl & ~O_NONBLOCK);
-    FILE *f = fdopen(fd, "rb");
-    if (f == NULL) {
-        int e = errno;
-        close(fd);
-        return bac_fail(err, BAC_EIO, "scene: cannot read '%s': %s", path, strerror(e));
-    }
+    FILE *f;
+    bac_status ost = bac_text_open_regular(path, "scene", BAC_EIO, &f, err);
+    if (ost)
+        return ost;
 
     char *buf = malloc((size_t)MAX_FILE_BYTES + 2);
     if (buf == NULL) {

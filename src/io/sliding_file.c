@@ -287,9 +287,8 @@ bac_status bac_sliding_file_read(const char *given, int nrods, double aspect, do
     if (rs)
         return rs;
     const char *path = in_folder ? in_folder : given;
-    FILE *f = fopen(path, "r");
-    if (!f) {
-        rs = bac_fail(err, BAC_EINPUT, "sliding: cannot read '%s': %s", path, strerror(errno));
+    FILE *f;
+    if ((rs = bac_text_open_regular(path, "sliding", BAC_EINPUT, &f, err))) {
         free(in_folder);
         return rs;
     }
@@ -349,11 +348,10 @@ bac_status bac_sliding_file_nrods(const char *given, int *nrods, bac_err *err)
     if (st)
         return st;
     const char *path = in_folder ? in_folder : given;
-    FILE *f = fopen(path, "r");
+    FILE *f;
+    st = bac_text_open_regular(path, "sliding", BAC_EINPUT, &f, err);
     char *line = f ? malloc(LINE_MAX_BYTES) : NULL;
-    if (!f)
-        st = bac_fail(err, BAC_EINPUT, "sliding: cannot read '%s': %s", path, strerror(errno));
-    else if (!line)
+    if (!st && !line)
         st = bac_fail(err, BAC_ENOMEM, "sliding: out of memory reading '%s'", path);
     char *s = NULL;
     while (!st && fgets(line, LINE_MAX_BYTES, f)) {

@@ -67,9 +67,10 @@ bac_status bac_track_file_read(const char *path, double period_s, double L_c_m, 
                                bac_err *err)
 {
     enum { CAP = 1000000 };
-    FILE *f = fopen(path, "r");
-    if (!f)
-        return bac_fail(err, BAC_EINPUT, "track: cannot read '%s': %s", path, strerror(errno));
+    FILE *f;
+    bac_status ost = bac_text_open_regular(path, "track", BAC_EINPUT, &f, err);
+    if (ost)
+        return ost;
     int cap = 4096;
     double *v = NULL;
     bac_status st;
