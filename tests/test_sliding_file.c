@@ -292,6 +292,42 @@ static void test_not_regular_files(void **state)
     rmdir(fifo);
 }
 
+/* A NUL byte in a row and a line longer than 64 KiB are refused with the
+ * file and line (issue 21, item 11); before, the NUL ended the row
+ * unseen, and fgets split the long line into two rows, both valid (the
+ * second one padded out to the buffer's end). */
+static void test_nul_and_long_lines(void **state)
+{
+    (void)state;
+    const char *path = "/tmp/bac_sliding_bytes.csv";
+    FILE *f = fopen(path, "wb");
+    assert_non_null(f);
+    static const char nul[] = "t,L1,L2,L3\n0,0,0,0\n0.25,0.1\0junk,0.1,0.1\n0.5,0,0,0\n"
+                              "0.75,-0.1,-0.1,-0.1\n";
+    fwrite(nul, 1, sizeof nul - 1, f);
+    fclose(f);
+    bac_err err = {{0}};
+    bac_sliding_data *tab = NULL;
+    assert_int_equal(bac_sliding_file_read(path, 4, 8.7, 0.0, 0, &tab, &err), BAC_EINPUT);
+    print_message("NUL: %s\n", err.msg);
+    assert_non_null(strstr(err.msg, ":3: a NUL byte"));
+    /* one physical line holding two rows, the second past 64 KiB */
+    f = fopen(path, "wb");
+    assert_non_null(f);
+    fputs("t,L1,L2,L3\n0,0,0,0\n0.2,0.1,0.1,0.1", f);
+    for (int i = 0; i < 65536 - 15; i++)
+        fputc(' ', f);
+    fputs("0.4,0.1,0.1,0.1\n0.6,0,0,0\n0.8,-0.1,-0.1,-0.1\n", f);
+    fclose(f);
+    assert_int_equal(bac_sliding_file_read(path, 4, 8.7, 0.0, 0, &tab, &err), BAC_EINPUT);
+    print_message("long: %s\n", err.msg);
+    assert_non_null(strstr(err.msg, ":3: line longer than 65536 bytes"));
+    int nrods;
+    assert_int_equal(bac_sliding_file_nrods(path, &nrods, &err), BAC_OK); /* the header is fine */
+    assert_int_equal(nrods, 4);
+    remove(path);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -300,6 +336,7 @@ int main(void)
         cmocka_unit_test(test_bad_files),
         cmocka_unit_test(test_header_fixes_n),
         cmocka_unit_test(test_not_regular_files),
+        cmocka_unit_test(test_nul_and_long_lines),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -12,6 +12,7 @@
 #include <stdlib.h>
 #include <string.h>
 #include <sys/stat.h>
+#include <sys/types.h>
 
 #include "io/text.h"
 #include "model/scene.h"
@@ -163,18 +164,49 @@ static bac_status check_closure(const char *path, const int *lines, int *rows, i
 }
 
 /* Lines of the file into vals (1 + I numbers a row) and their line numbers. */
+/* The next line of f into *line (getline's buffer, *cap its size): 1, or
+ * 0 at the end or on an error (*st set). A line with a NUL byte (which
+ * would end the row there unseen) or longer than LINE_MAX_BYTES (which
+ * fgets would split into two rows) is refused, naming the file and line. */
+static int next_line(const char *path, FILE *f, int lineno, char **line, size_t *cap,
+                     bac_status *st, bac_err *err)
+{
+    errno = 0;
+    ssize_t n = getline(line, cap, f);
+    if (n < 0) {
+        if (errno == ENOMEM)
+            *st = bac_fail(err, BAC_ENOMEM, "sliding: out of memory reading '%s'", path);
+        else if (ferror(f))
+            *st = bac_fail(err, BAC_EIO, "sliding: cannot read '%s': %s", path,
+                           strerror(errno ? errno : EIO));
+        return 0;
+    }
+    if (n > LINE_MAX_BYTES) {
+        *st = bac_fail(err, BAC_EINPUT, "%s:%d: line longer than %d bytes", path, lineno,
+                       LINE_MAX_BYTES);
+        return 0;
+    }
+    if (strlen(*line) != (size_t)n) {
+        *st = bac_fail(err, BAC_EINPUT, "%s:%d: a NUL byte in the line (not text)", path,
+                       lineno);
+        return 0;
+    }
+    return 1;
+}
+
 static bac_status read_lines(const char *path, FILE *f, int I, double to_h, double **vals,
                              int **lines, int *rows, bac_err *err)
 {
-    char *line = malloc(LINE_MAX_BYTES);
+    char *line = NULL;
+    size_t line_cap = 0;
     int cap = 64, header = 0, lineno = 0;
     *rows = 0;
     *vals = malloc((size_t)cap * (1 + (size_t)I) * sizeof **vals);
     *lines = malloc((size_t)cap * sizeof **lines);
     bac_status st = BAC_OK;
-    if (!line || !*vals || !*lines)
+    if (!*vals || !*lines)
         st = bac_fail(err, BAC_ENOMEM, "sliding: out of memory reading '%s'", path);
-    while (!st && fgets(line, LINE_MAX_BYTES, f)) {
+    while (!st && next_line(path, f, lineno + 1, &line, &line_cap, &st, err)) {
         lineno++;
         char *s = bac_text_trim(line);
         if (!*s || *s == '#')
@@ -350,11 +382,11 @@ bac_status bac_sliding_file_nrods(const char *given, int *nrods, bac_err *err)
     const char *path = in_folder ? in_folder : given;
     FILE *f;
     st = bac_text_open_regular(path, "sliding", BAC_EINPUT, &f, err);
-    char *line = f ? malloc(LINE_MAX_BYTES) : NULL;
-    if (!st && !line)
-        st = bac_fail(err, BAC_ENOMEM, "sliding: out of memory reading '%s'", path);
+    char *line = NULL;
+    size_t line_cap = 0;
     char *s = NULL;
-    while (!st && fgets(line, LINE_MAX_BYTES, f)) {
+    for (int lineno = 1; !st && next_line(path, f, lineno, &line, &line_cap, &st, err);
+         lineno++) {
         s = bac_text_trim(line);
         if (*s && *s != '#')
             break;
