@@ -232,6 +232,33 @@ static void test_text_summary(void **state)
     free(plain);
 }
 
+/* Units whose SI factors overflow or underflow are refused before any
+ * number is printed (issue 21, item 5): mu=1e300,h=1e300,period=1e-300
+ * printed U_swim -inf m/s with exit 0 and summary.json dropped eight si
+ * keys; now exit 2 and nothing on standard output. Extreme but
+ * representable units still run. */
+static void test_extreme_units(void **state)
+{
+    (void)state;
+    static const char *bad[] = {"mu=1e300,h=1e300,period=1e-300", "mu=1e-3,h=1e-160,period=20",
+                                "mu=1e-3,h=6e-6,period=1e-200"};
+    for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
+        char *out;
+        assert_int_equal(run(&out, (const char *const[]){"--quality", "preview", "--units",
+                                                         bad[i], NULL}),
+                         2);
+        assert_string_equal(out, "");
+        free(out);
+    }
+    char *out;
+    assert_int_equal(run(&out, (const char *const[]){"--quality", "preview", "--units",
+                                                     "mu=1e-9,h=1e-9,period=1e9", NULL}),
+                     0);
+    assert_null(strstr(out, "inf"));
+    assert_null(strstr(out, "nan"));
+    free(out);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -239,6 +266,7 @@ int main(void)
         cmocka_unit_test(test_turning_colony),
         cmocka_unit_test(test_flagellum),
         cmocka_unit_test(test_text_summary),
+        cmocka_unit_test(test_extreme_units),
     };
     return cmocka_run_group_tests_name("units", tests, NULL, NULL);
 }

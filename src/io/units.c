@@ -86,6 +86,24 @@ bac_status bac_units_parse(const char *text, const char *what, bac_units *out,
         if (!given[k])
             return bac_fail(err, BAC_EINPUT, "%s: %s (%s) missing; " WANT, what, keys[k].key,
                             keys[k].unit);
+    /* every factor, for any length scale a scene can have (L_c from 2 to
+     * 1000 h), inside [1e-150, 1e150]: the program's numbers (|x| < 1e100)
+     * times it stay finite and above the doubles' floor, so no SI value
+     * becomes inf or 0 (mu=1e300,h=1e300,period=1e-300 printed -inf m/s) */
+    static const double lengths[2] = {2.0, 1000.0};
+    for (int i = 0; i < 2; i++) {
+        const bac_si_scale si = bac_units_scale(&u, lengths[i]);
+        const double f[7] = {si.length, si.velocity, si.rate,  si.force,
+                             si.moment, si.power,    si.flux};
+        static const char *const names[7] = {"L_c", "velocity", "rate", "force",
+                                             "moment", "power", "flux"};
+        for (int j = 0; j < 7; j++)
+            if (!(f[j] >= 1e-150 && f[j] <= 1e150))
+                return bac_fail(err, BAC_EINPUT,
+                                "%s: the %s unit is %g in SI for L_c = %g h, outside "
+                                "[1e-150, 1e150] (mu, h and period too extreme to convert)",
+                                what, names[j], f[j], lengths[i]);
+    }
     *out = u;
     return BAC_OK;
 }
