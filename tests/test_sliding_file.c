@@ -328,6 +328,43 @@ static void test_nul_and_long_lines(void **state)
     remove(path);
 }
 
+/* Sliding data of more rows than a period's samples can resolve (4 a row,
+ * at most 20000 samples: BAC_SLIDING_ROWS_MAX) are refused, and a huge
+ * file as soon as the reader sees one row too many (issue 21, item 2):
+ * before, 10000 rows ran 40000 samples, past the documented maximum, for
+ * 541 s, and 10^6 rows were silent after 120 s. The largest table allowed
+ * still reads. */
+static void test_too_many_rows(void **state)
+{
+    (void)state;
+    const char *path = "/tmp/bac_sliding_rows.csv";
+    const int counts[3] = {BAC_SLIDING_ROWS_MAX, BAC_SLIDING_ROWS_MAX + 1, 200000};
+    for (int c = 0; c < 3; c++) {
+        FILE *f = fopen(path, "w");
+        assert_non_null(f);
+        fputs("t,L1,L2\n", f);
+        for (int j = 0; j < counts[c]; j++) {
+            double t = (double)j / counts[c];
+            fprintf(f, "%.17g,%.6f,%.6f\n", t, 0.5 * sin(2 * M_PI * t),
+                    0.5 * sin(2 * M_PI * t + 0.3));
+        }
+        fclose(f);
+        bac_err err = {{0}};
+        bac_sliding_data *tab = NULL;
+        bac_status st = bac_sliding_file_read(path, 3, 8.7, 0.0, 0, &tab, &err);
+        if (c == 0) {
+            assert_int_equal(st, BAC_OK);
+            assert_int_equal(tab->rows, BAC_SLIDING_ROWS_MAX);
+            bac_sliding_file_free(tab);
+        } else {
+            assert_int_equal(st, BAC_EINPUT);
+            print_message("%d rows: %s\n", counts[c], err.msg);
+            assert_non_null(strstr(err.msg, "resample the data to 5000 rows or fewer"));
+        }
+    }
+    remove(path);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -337,6 +374,7 @@ int main(void)
         cmocka_unit_test(test_header_fixes_n),
         cmocka_unit_test(test_not_regular_files),
         cmocka_unit_test(test_nul_and_long_lines),
+        cmocka_unit_test(test_too_many_rows),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

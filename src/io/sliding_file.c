@@ -164,6 +164,16 @@ static bac_status check_closure(const char *path, const int *lines, int *rows, i
 }
 
 /* Lines of the file into vals (1 + I numbers a row) and their line numbers. */
+/* Sliding data of more rows than the samples can resolve. */
+static bac_status too_many_rows(const char *path, int rows, bac_err *err)
+{
+    return bac_fail(err, BAC_EINPUT,
+                    "%s: %s%d rows, more than the %d that the at most 20000 samples of a "
+                    "period resolve (4 a row): resample the data to %d rows or fewer",
+                    path, rows > BAC_SLIDING_ROWS_MAX + 1 ? "" : "at least ", rows,
+                    BAC_SLIDING_ROWS_MAX, BAC_SLIDING_ROWS_MAX);
+}
+
 /* The next line of f into *line (getline's buffer, *cap its size): 1, or
  * 0 at the end or on an error (*st set). A line with a NUL byte (which
  * would end the row there unseen) or longer than LINE_MAX_BYTES (which
@@ -215,6 +225,10 @@ static bac_status read_lines(const char *path, FILE *f, int I, double to_h, doub
             st = check_header(path, s, I, err);
             header = 1;
             continue;
+        }
+        if (*rows == BAC_SLIDING_ROWS_MAX) { /* one more: refused before reading on */
+            st = too_many_rows(path, *rows + 1, err);
+            break;
         }
         if (*rows == cap) {
             cap *= 2;
@@ -275,6 +289,8 @@ static bac_status make_table(const char *path, const int *lines, const double *v
                              int I, double aspect, double period, double to_h, int seconds_hint,
                              const char *source, bac_sliding_data **out, bac_err *err)
 {
+    if (rows > BAC_SLIDING_ROWS_MAX)
+        return too_many_rows(path, rows, err);
     bac_sliding_data *tab = calloc(1, sizeof *tab);
     if (tab)
         tab->t = malloc((size_t)(rows ? rows : 1) * (1 + (size_t)I) * sizeof *tab->t);

@@ -19,6 +19,13 @@
 
 #include "core/bac_err.h"
 
+/* The most rows sliding data may have: the colony's rule solves at least 4
+ * samples a row (src/model/colony.c), and a period has at most 20000
+ * samples (the scene's samples range), so more rows could not be resolved;
+ * the readers refuse them (resample the data) as soon as they see one too
+ * many, so that a huge file costs no more than this to refuse. */
+#define BAC_SLIDING_ROWS_MAX 5000
+
 typedef struct bac_sliding_data {
     int rows, interfaces;
     double *t; /* rows, in T */
