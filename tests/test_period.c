@@ -332,6 +332,36 @@ static void test_bad_scene(void **state)
     assert_non_null(strstr(err.msg, "nrods"));
 }
 
+/* A U_swim below the solve's round-off is flagged (issue 21, item 12), so
+ * that no direction is read into it: 2 rods (which do not swim: the pair
+ * slides, its centre stays) and amplitude 1e-20 (where the alpha^2 law
+ * gives 1e-40) are flagged, the default scene and amplitude 1e-6 (U_swim
+ * ~1e-12, real, 3e-7 of the rods' sliding speed) are not, nor a colony at
+ * rest (amplitude 0: U_swim exactly 0, no velocity to be round-off of). */
+static void test_u_swim_roundoff(void **state)
+{
+    (void)state;
+    static const struct {
+        int nrods;
+        double amplitude;
+        int flagged;
+    } cases[] = {{2, 0.84, 1}, {16, 1e-20, 1}, {16, 0.84, 0}, {16, 1e-6, 0}, {16, 0.0, 0}};
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        bac_scene s;
+        bac_scene_defaults(&s);
+        s.quality = BAC_QUALITY_PREVIEW;
+        s.nrods = cases[i].nrods;
+        s.amplitude = cases[i].amplitude;
+        bac_period p;
+        bac_err err;
+        assert_int_equal(bac_period_compute(&s, NULL, &p, &err), BAC_OK);
+        print_message("N %d, amplitude %g: U_swim %.3g, round-off %d\n", s.nrods, s.amplitude,
+                      p.U_swim, p.U_swim_roundoff);
+        assert_int_equal(p.U_swim_roundoff, cases[i].flagged);
+        bac_period_free(&p);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -347,6 +377,7 @@ int main(void)
         cmocka_unit_test(test_trig_absmax),
         cmocka_unit_test(test_no_stroke),
         cmocka_unit_test(test_bad_scene),
+        cmocka_unit_test(test_u_swim_roundoff),
     };
     return cmocka_run_group_tests_name("period", tests, NULL, NULL);
 }

@@ -118,11 +118,13 @@ static int check_summary_text(const char *text, int *checked)
         }
         while (*end == ' ')
             end++;
-        /* a zero by a verified symmetry says so before its unit */
-        static const char zero_by[] = "(mirror symmetry)";
-        if (strncmp(end, zero_by, sizeof zero_by - 1) == 0)
-            for (end += sizeof zero_by - 1; *end == ' ';)
-                end++;
+        /* a zero by a verified symmetry, or below round-off, says so
+         * before its unit */
+        static const char *const zero_by[] = {"(mirror symmetry)", "(round-off)"};
+        for (int z = 0; z < 2; z++)
+            if (strncmp(end, zero_by[z], strlen(zero_by[z])) == 0)
+                for (end += strlen(zero_by[z]); *end == ' ';)
+                    end++;
         const char *want = si ? q->si : q->unit;
         int ok;
         if (strcmp(want, "1") == 0)
@@ -158,6 +160,7 @@ static void test_summary_text(void **state)
         "--units mu=1e-3,h=6e-6,period=20",
         "run --body flagellum --nrods 20 --quality preview",
         "run --wall --quality preview --units mu=1e-3,h=6e-6,period=20", /* Q_mean 0 by symmetry */
+        "run --nrods 2 --quality preview --units mu=1e-3,h=6e-6,period=20", /* U_swim round-off */
     };
     for (size_t i = 0; i < sizeof runs / sizeof runs[0]; i++) {
         char *out = run_out(runs[i]);

@@ -205,7 +205,10 @@ static bac_si_scale print_si_head(const bac_period *p, const bac_units *u)
 static void print_si(const bac_period *p, const bac_units *u)
 {
     const bac_si_scale si = print_si_head(p, u);
-    printf("           U_swim    % .10e  m/s\n", p->U_swim * si.velocity);
+    if (p->U_swim_roundoff)
+        printf("           U_swim     0 (" BAC_ZERO_BY_ROUNDOFF ")  m/s\n");
+    else
+        printf("           U_swim    % .10e  m/s\n", p->U_swim * si.velocity);
     printf("           U1_swim   % .10e  m/s\n", p->U1_swim * si.velocity);
     printf("           U2_swim   % .10e  m/s\n", p->U2_swim * si.velocity);
     printf("           U_x       % .10e  m/s\n", p->U_x * si.velocity);
@@ -321,7 +324,14 @@ static void print_text(const bac_period *p, const bac_units *units)
         print_held(p, units);
         return;
     }
-    printf("U_swim     % .10e  L_c/T   (%s)\n", p->U_swim, swim_note(p, note, sizeof note));
+    char zv[40];
+    if (p->U_swim_roundoff)
+        printf("U_swim      0 (" BAC_ZERO_BY_ROUNDOFF ")  L_c/T   (no net motion: |U_swim| %.2g "
+               "is below %g of the largest sample velocity)\n",
+               fabs(p->U_swim), BAC_ROUNDOFF_REL);
+    else
+        printf("U_swim     %s  L_c/T   (%s)\n", value_or_zero(zv, p->U_swim, 0),
+               swim_note(p, note, sizeof note));
     printf("U1_swim    % .10e  L_c/T   (rotation suppressed)\n", p->U1_swim);
     printf("U2_swim    % .10e  L_c/T   (from the rotation)\n", p->U2_swim);
     printf("U_x        % .10e  L_c/T   (across the mean frame%s)\n", p->U_x,

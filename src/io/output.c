@@ -503,6 +503,8 @@ char *bac_summary_json_si(const bac_period *p, const bac_provenance *prov,
         return NULL;
     /* The summary keys, flat, in output units. */
     json_object_set_new(o, "U_swim", json_real(p->U_swim));
+    json_object_set_new(o, "U_swim_zero_by",
+                        p->U_swim_roundoff ? json_string(BAC_ZERO_BY_ROUNDOFF) : json_null());
     json_object_set_new(o, "U_x", json_real(p->U_x));
     json_object_set_new(o, "U_x_zero_by", zero_by(p));
     json_object_set_new(o, "U1_swim", json_real(p->U1_swim));

@@ -616,12 +616,14 @@ bac_status bac_period_finish_samples(const bac_body *body, int K, const bac_samp
     out->e_z[0] = ez[0];
     out->e_z[1] = ez[1];
 
-    double vr[1000];
+    double vr[1000], vmax = 0.0; /* the rods' largest sliding speed, h/T */
     for (int k = 0; k < K; k++) {
         const sample *s = &raw[k];
         out->t[k] = (double)k / K;
         bac_body_rods(body, out->t[k], NULL, vr);
         out->gamma_dot[k] = (vr[N - 1] - vr[0]) / (N - 1);
+        for (int n = 0; n < N; n++)
+            vmax = fmax(vmax, fabs(vr[n]));
         out->Ux[k] = s->Ux / L;
         out->Uz[k] = s->Uz / L;
         out->U1x[k] = s->U1x / L;
@@ -632,6 +634,13 @@ bac_status bac_period_finish_samples(const bac_body *body, int K, const bac_samp
         out->com_x[k] /= L;
         out->com_z[k] /= L;
     }
+    /* the velocities the mean comes from, the colony's and its rods'
+     * sliding (a pair of rods slides but its centre does not move): their
+     * round-off */
+    double umax = vmax / L;
+    for (int k = 0; k < K; k++)
+        umax = fmax(umax, hypot(out->Ux[k], out->Uz[k]));
+    out->U_swim_roundoff = umax > 0.0 && fabs(out->U_swim) <= BAC_ROUNDOFF_REL * umax;
     out->scene = *scene;
     out->layout = body->layout;
     out->samples = K;

@@ -90,6 +90,11 @@ typedef struct {
 
 #define BAC_DTHETA_STRAIGHT 1e-12
 
+/* U_swim at most this fraction of the largest sample velocity is the
+ * solve's round-off (U_swim_roundoff below), and its word in summaries. */
+#define BAC_ROUNDOFF_REL 1e-12
+#define BAC_ZERO_BY_ROUNDOFF "round-off"
+
 typedef struct {
     /* scene and resolution */
     bac_scene scene;
@@ -123,6 +128,13 @@ typedef struct {
      * "0 (mirror symmetry)". Decided from the law, never from the size of
      * the number. */
     int half_mirror;
+    /* U_swim is below the solve's round-off: |U_swim| <= 1e-12 of the
+     * largest velocity of the samples, the colony's |U'(t_k)| or a rod's
+     * sliding speed, in L_c/T (a colony of 2 rods, which does not
+     * swim, gave -1.9e-17; amplitude 1e-20 gave -1.2e-37 where the alpha^2
+     * law says +1.5e-40). The summaries then say "0 (round-off)" and give
+     * no direction; the computed value stays in summary.json. */
+    int U_swim_roundoff;
     double length;         /* L_c in h: the body's length scale */
 
     /* time series, K = scene.samples entries each, owned by this struct */
