@@ -326,20 +326,33 @@ static bac_status make_table(const char *path, const int *lines, const double *v
     return BAC_OK;
 }
 
+/* The data file given names (a folder: its gait file, resolve), opened as
+ * a regular file: *f, *path (given or *in_folder, which the caller frees),
+ * or an error with nothing left open or allocated. */
+static bac_status open_data(const char *given, char **in_folder, const char **path, FILE **f,
+                            bac_err *err)
+{
+    bac_status st = resolve(given, in_folder, err);
+    if (st)
+        return st;
+    *path = *in_folder ? *in_folder : given;
+    if ((st = bac_text_open_regular(*path, "sliding", BAC_EINPUT, f, err))) {
+        free(*in_folder);
+        *in_folder = NULL;
+    }
+    return st;
+}
+
 bac_status bac_sliding_file_read(const char *given, int nrods, double aspect, double period_s,
                                  int units_h, bac_sliding_data **out, bac_err *err)
 {
     *out = NULL;
     char *in_folder;
-    bac_status rs = resolve(given, &in_folder, err);
+    const char *path;
+    FILE *f;
+    bac_status rs = open_data(given, &in_folder, &path, &f, err);
     if (rs)
         return rs;
-    const char *path = in_folder ? in_folder : given;
-    FILE *f;
-    if ((rs = bac_text_open_regular(path, "sliding", BAC_EINPUT, &f, err))) {
-        free(in_folder);
-        return rs;
-    }
     const int I = nrods - 1;
     const double period = period_s > 0.0 ? period_s : 1.0, to_h = units_h ? 1.0 : aspect;
     double *vals = NULL;
@@ -392,12 +405,11 @@ bac_status bac_sliding_file_nrods(const char *given, int *nrods, bac_err *err)
 {
     *nrods = 0;
     char *in_folder;
-    bac_status st = resolve(given, &in_folder, err);
+    const char *path;
+    FILE *f;
+    bac_status st = open_data(given, &in_folder, &path, &f, err);
     if (st)
         return st;
-    const char *path = in_folder ? in_folder : given;
-    FILE *f;
-    st = bac_text_open_regular(path, "sliding", BAC_EINPUT, &f, err);
     char *line = NULL;
     size_t line_cap = 0;
     char *s = NULL;
@@ -424,8 +436,7 @@ bac_status bac_sliding_file_nrods(const char *given, int *nrods, bac_err *err)
             *nrods = columns;
     }
     free(line);
-    if (f)
-        fclose(f);
+    fclose(f);
     free(in_folder);
     return st;
 }
