@@ -156,3 +156,38 @@ def test_params_table():
     assert names[:4] == ["nrods", "aspect", "nlambda", "amplitude"]
     assert "blob-radius" in names
     assert bacillaria.library_version() == bacillaria.__version__
+
+
+MEMORY_CHILD = r"""
+import resource, sys
+sys.path.insert(0, sys.argv[1])
+import bacillaria
+def mapped():
+    for line in open("/proc/self/status"):
+        if line.startswith("VmSize:"):
+            return int(line.split()[1]) * 1024
+soft, hard = resource.getrlimit(resource.RLIMIT_AS)
+resource.setrlimit(resource.RLIMIT_AS, (mapped() + 40 * 2**20, hard))
+try:
+    bacillaria.run(nrods=8, quality="preview", threads=1)
+    print("ran")
+except MemoryError as e:
+    print("MemoryError:", e)
+resource.setrlimit(resource.RLIMIT_AS, (soft, hard))
+print("U_swim", bacillaria.run(nrods=8, quality="preview", threads=1).summary["U_swim"])
+"""
+
+
+def test_memory_limit_is_memory_error():
+    """Issue 21, item 1: under an address-space limit too small for
+    OpenBLAS's work buffer (128 MiB) the old module hung in OpenBLAS; now a
+    MemoryError naming the limit, at once, and once the limit is lifted the
+    same process runs the scene. A fresh interpreter: the limit is set just
+    above what it has mapped after the import."""
+    here = os.path.join(os.path.dirname(os.path.abspath(__file__)), "..")
+    p = subprocess.run([sys.executable, "-c", MEMORY_CHILD, here], capture_output=True,
+                       text=True, timeout=60)
+    assert p.returncode == 0, p.stderr
+    lines = p.stdout.splitlines()
+    assert lines[0].startswith("MemoryError:") and "ulimit -v" in lines[0], p.stdout
+    assert lines[1].startswith("U_swim ") and float(lines[1].split()[1]) != 0.0

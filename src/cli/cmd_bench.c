@@ -45,6 +45,11 @@ static double dgemm_rate(int n, int threads)
         b[i] = 1.0 / (2.0 + (double)(i % 89));
     }
     bac_blas_set_threads(threads);
+    bac_err err;
+    if (bac_blas_enter(&err)) { /* no room for OpenBLAS's buffers: no rate */
+        free(a);
+        return NAN;
+    }
     double best = 1e30;
     for (int r = 0; r < 3; r++) {
         double t0 = bac_clock_seconds();
@@ -52,6 +57,7 @@ static double dgemm_rate(int n, int threads)
                     c, n);
         best = fmin(best, bac_clock_seconds() - t0);
     }
+    bac_blas_leave();
     free(a);
     return 2.0 * n * (double)n * n / best * 1e-9;
 }
@@ -67,9 +73,9 @@ static double potrf_rate(const bac_scene *sc, int threads, double *seconds)
     size_t m = 2 * (size_t)n;
     double *pos = malloc(6 * (size_t)n * sizeof *pos), *A = malloc(m * m * sizeof *A);
     double rate = NAN;
-    if (pos && A) {
+    bac_blas_set_threads(threads);
+    if (pos && A && bac_blas_enter(&err) == BAC_OK) {
         bac_body_shape(&col, 0.1, pos, pos + 3 * n);
-        bac_blas_set_threads(threads);
         double best = 1e30;
         for (int r = 0; r < 3; r++) {
             bac_mobility_rpy.assemble_planar(&bac_mobility_rpy, (size_t)n, pos,
@@ -79,6 +85,7 @@ static double potrf_rate(const bac_scene *sc, int threads, double *seconds)
                 break;
             best = fmin(best, bac_clock_seconds() - t0);
         }
+        bac_blas_leave();
         *seconds = best;
         rate = (double)m * m * m / 3.0 / best * 1e-9;
     }

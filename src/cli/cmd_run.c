@@ -154,7 +154,12 @@ static int announce(const char *cmd, const bac_scene *scene, bac_period_opts *po
     bac_status st = bac_period_estimate_scene(scene, popts, &e, &err);
     if (st)
         return bac_cli_error(cmd, st, err.msg);
-    if (popts->threads > 0 && e.threads < popts->threads)
+    if (e.threads_fitted)
+        fprintf(stderr,
+                "bacillaria %s: note: %d thread%s of %d, what this process's address "
+                "space holds (ulimit -v, ulimit -d)\n",
+                cmd, e.threads, e.threads == 1 ? "" : "s", e.threads_asked);
+    else if (popts->threads > 0 && e.threads < popts->threads)
         fprintf(stderr, "bacillaria %s: note: --threads %d: using %d, the machine's cores (each "
                 "thread more costs memory and no time)\n",
                 cmd, popts->threads, e.threads);

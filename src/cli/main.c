@@ -4,9 +4,12 @@
  */
 #include <errno.h>
 #include <stdio.h>
+#include <stdlib.h>
 #include <string.h>
+#include <unistd.h>
 
 #include "cli/cli.h"
+#include "core/blas_guard.h"
 
 #ifdef BAC_MPI
 #include <mpi.h>
@@ -71,8 +74,28 @@ static int close_stdout(int argc, char **argv, int status)
     return status ? status : BAC_EXIT_INPUT;
 }
 
+/* Under a tight address-space limit OpenBLAS's worker threads, started as
+ * the library loads, can fail to map their work buffers and then retry
+ * forever, and the exit waits for them (docs/hacking.md, "Memory"). So
+ * when this process may map less than two buffers more and
+ * OPENBLAS_NUM_THREADS is not set, it runs again with OpenBLAS on one
+ * thread, which starts no worker as it loads; bac_blas_set_threads starts
+ * one later only where it fits. */
+static void tight_memory_rerun(char **argv)
+{
+    if (getenv("OPENBLAS_NUM_THREADS"))
+        return;
+    double room = bac_address_room();
+    if (room < 0 || room > 2.0 * BAC_BLAS_BUFFER_BYTES)
+        return;
+    if (setenv("OPENBLAS_NUM_THREADS", "1", 1) == 0)
+        execv("/proc/self/exe", argv);
+    /* no exec: on as we are */
+}
+
 int main(int argc, char **argv)
 {
+    tight_memory_rerun(argv);
 #ifdef BAC_MPI
     MPI_Init(&argc, &argv);
     int rank = 0;

@@ -12,7 +12,7 @@
  *   BAC_EINPUT  bad input (flag, scene file, output folder)   -> exit 2
  *   BAC_EIO     a file could not be read or written            -> exit 2
  *   BAC_ENUM    a numerical failure (factorisation, non-finite)-> exit 3
- *   BAC_ENOMEM  out of memory                                  -> exit 3
+ *   BAC_ENOMEM  out of memory (also an address-space limit)    -> exit 4
  */
 #ifndef BAC_ERR_H
 #define BAC_ERR_H

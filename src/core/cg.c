@@ -22,6 +22,7 @@
  * solution to make sure.
  */
 #include "core/cg.h"
+#include "core/blas_guard.h"
 
 #include <lapacke.h>
 #include <math.h>
@@ -322,8 +323,12 @@ static bac_status prepare_blocks(bac_cg *s, size_t n, const double *pos, int nco
             s->kernel->assemble_planar(s->kernel, nb, bp, s->a, s->mu, f->chol, mb);
         else
             s->kernel->assemble(s->kernel, nb, bp, s->a, s->mu, f->chol, mb);
+        bac_status st = bac_blas_enter(err);
+        if (st)
+            return st;
         lapack_int info = LAPACKE_dpotrf_work(LAPACK_COL_MAJOR, 'L', (lapack_int)mb,
                                               f->chol, (lapack_int)mb);
+        bac_blas_leave();
         s->nfactorised++;
         if (info != 0)
             return bac_fail(err, BAC_ENUM,
@@ -355,8 +360,12 @@ static bac_status precondition(bac_cg *s, size_t n, int ncomp, int ld, int nact,
         for (size_t i = 0; i < mb; i++)
             for (int k = 0; k < nact; k++)
                 W[i + (size_t)k * mb] = R[(r0 + i) * (size_t)ld + (size_t)k];
+        bac_status st = bac_blas_enter(err);
+        if (st)
+            return st;
         lapack_int info = LAPACKE_dpotrs_work(LAPACK_COL_MAJOR, 'L', (lapack_int)mb, nact,
                                               f->chol, (lapack_int)mb, W, (lapack_int)mb);
+        bac_blas_leave();
         if (info != 0)
             return bac_fail(err, BAC_ENUM, "cg: dpotrs failed on block %zu (info %d)", b,
                             (int)info);

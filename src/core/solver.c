@@ -183,8 +183,12 @@ bac_status bac_sym_pinv_solve(int k, const double *A, const double *b,
 {
     double v[36], ev[6], work[64];
     memcpy(v, A, (size_t)(k * k) * sizeof *v);
+    bac_status st = bac_blas_enter(err);
+    if (st)
+        return st;
     lapack_int info = LAPACKE_dsyev_work(LAPACK_ROW_MAJOR, 'V', 'U', k, v, k, ev,
                                          work, 64);
+    bac_blas_leave();
     if (info != 0)
         return bac_fail(err, BAC_ENUM, "lapack: dsyev failed (info %d) on a %dx%d body matrix",
                         (int)info, k, k);
@@ -243,6 +247,9 @@ static bac_status solve_iterative(bac_solver *s, const bac_system *sys,
     return BAC_OK;
 }
 
+static bac_status factor_solve(bac_solver *s, size_t m, int ncols, double *A, double *B,
+                               int *mixed, bac_err *err);
+
 /* Dense: assemble M (lower triangle), Cholesky, solve in place in B. */
 static bac_status solve_dense(bac_solver *s, const bac_system *sys, int ncols, double *B,
                               int *mixed, bac_err *err)
@@ -257,6 +264,18 @@ static bac_status solve_dense(bac_solver *s, const bac_system *sys, int ncols, d
         k->assemble_planar(k, sys->n, sys->pos, s->a, s->mu, A, m);
     else
         k->assemble(k, sys->n, sys->pos, s->a, s->mu, A, m);
+    if ((st = bac_blas_enter(err)))
+        return st;
+    st = factor_solve(s, m, ncols, A, B, mixed, err);
+    bac_blas_leave();
+    return st;
+}
+
+/* The factorisation and the solve of solve_dense, inside OpenBLAS. */
+static bac_status factor_solve(bac_solver *s, size_t m, int ncols, double *A, double *B,
+                               int *mixed, bac_err *err)
+{
+    const bac_mobility *k = s->kernel;
     if (s->mixed && m >= BAC_MIXED_MIN_UNKNOWNS && (k->flags & BAC_MOB_ALWAYS_SPD)) {
         /* Single-precision Cholesky refined to double (LAPACK dsposv): the
          * factorisation at twice the rate, the solution to double
@@ -438,6 +457,3 @@ bac_status bac_solver_solve(bac_solver *self, size_t n, const double *pos,
     return st;
 }
 
-void bac_blas_set_threads(int threads) { openblas_set_num_threads(threads); }
-
-int bac_blas_get_threads(void) { return openblas_get_num_threads(); }

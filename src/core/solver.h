@@ -47,6 +47,7 @@
 #include <stddef.h>
 
 #include "core/bac_err.h"
+#include "core/blas_guard.h"
 #include "core/constraint.h"
 #include "core/mobility.h"
 
@@ -144,8 +145,5 @@ void bac_blobs_rod_forces(const bac_blobs *body, const double *lambda, double *F
 bac_status bac_sym_pinv_solve(int k, const double *A, const double *b,
                               double *x, double rcond, bac_err *err);
 
-/* Number of threads BLAS may use in the calling thread (OpenBLAS). */
-void bac_blas_set_threads(int threads);
-int bac_blas_get_threads(void);
 
 #endif

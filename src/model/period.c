@@ -682,11 +682,30 @@ typedef struct {
     int threads;
     bac_method method;
     bac_parallel par;
+    int fitted; /* threads fewer than asked: the address space holds no more */
 } solve_plan;
 
 /* Dense while one matrix fits in half the memory (measured: dense is
  * faster at every size that fits, see solver.h), else iterative; samples
  * in parallel unless one matrix per thread would not fit (period.h). */
+/* The address space a period's solves will add, in bytes: OpenBLAS's new
+ * work buffers (core/blas_guard.h), the matrices, and for each thread
+ * started a stack and a malloc arena (glibc reserves 64 MiB a thread). */
+static double address_need(bac_method method, bac_parallel par, int threads, int nsolve,
+                           double mat_bytes, int unknowns)
+{
+    int nt = par == BAC_PAR_SAMPLES ? (threads < nsolve ? threads : nsolve) : 1;
+    int blas = par == BAC_PAR_SAMPLES ? 1 : threads;
+    struct rlimit rl;
+    double stack = getrlimit(RLIMIT_STACK, &rl) == 0 && rl.rlim_cur != RLIM_INFINITY
+                       ? (double)rl.rlim_cur
+                       : 8388608.0;
+    double per_thread = stack + 67108864.0;
+    double mats = method == BAC_METHOD_DENSE ? nt * mat_bytes : 8.0 * 20.0 * unknowns * nt;
+    int started = par == BAC_PAR_SAMPLES ? nt - 1 : 2 * (threads - 1); /* BLAS: OpenMP too */
+    return bac_blas_growth_bytes(nt, blas) + mats + started * per_thread + 16e6;
+}
+
 static bac_status plan_solves(const bac_period_opts *opts, int nblobs, int unknowns, int nsolve,
                               solve_plan *plan, bac_err *err)
 {
@@ -717,6 +736,22 @@ static bac_status plan_solves(const bac_period_opts *opts, int nblobs, int unkno
     }
     if (threads == 1 || nsolve == 1)
         par = BAC_PAR_BLAS;
+    /* fewer threads when the address space would not hold them */
+    double room = bac_address_room(), need;
+    int fitted = 0;
+    while (room >= 0 && (need = address_need(method, par, threads, nsolve, mat_bytes,
+                                             unknowns)) > room) {
+        if (threads == 1)
+            return bac_fail(err, BAC_ENOMEM,
+                            "period: %d unknowns need %.0f MB more address space (OpenBLAS's "
+                            "work buffers of %.0f MB, the matrix) and this process may map "
+                            "%.0f MB more (ulimit -v, ulimit -d)",
+                            unknowns, need / 1e6, BAC_BLAS_BUFFER_BYTES / 1e6, room / 1e6);
+        threads--;
+        fitted = 1;
+        if (threads == 1)
+            par = BAC_PAR_BLAS;
+    }
     int nt = threads < nsolve ? threads : nsolve;
     if (par == BAC_PAR_SAMPLES && method == BAC_METHOD_DENSE && ram > 0 &&
         nt * mat_bytes > 0.9 * ram)
@@ -725,7 +760,7 @@ static bac_status plan_solves(const bac_period_opts *opts, int nblobs, int unkno
                         "than the %.1f GB of memory this process may use (--parallel blas, or "
                         "fewer --threads)",
                         nt, mat_bytes / 1e9, ram / 1e9);
-    *plan = (solve_plan){.threads = threads, .method = method, .par = par};
+    *plan = (solve_plan){.threads = threads, .method = method, .par = par, .fitted = fitted};
     return BAC_OK;
 }
 
@@ -768,6 +803,7 @@ bac_status bac_period_estimate_scene(const bac_scene *scene, const bac_period_op
     out->samples = K;
     out->solves = nsolve;
     out->threads = plan.threads;
+    out->threads_fitted = plan.fitted;
     out->threads_asked = opts.threads > 0 ? opts.threads : omp_get_max_threads();
     out->method = plan.method;
     out->parallel = plan.par;
@@ -870,6 +906,15 @@ bac_status bac_period_compute_body(const bac_body *body, const bac_period_opts *
                      .block = bac_body_block(body), .out = raw, .planar = 1,
                      .progress = opts.progress, .progress_ctx = opts.progress_ctx,
                      .st = BAC_OK};
+    int callers = plan.par == BAC_PAR_SAMPLES && plan.threads < nsolve ? plan.threads
+                  : plan.par == BAC_PAR_SAMPLES                      ? nsolve
+                                                                     : 1;
+    bac_blas_set_threads(plan.par == BAC_PAR_SAMPLES ? 1 : plan.threads);
+    if ((st = bac_blas_reserve(callers, err))) {
+        free(raw);
+        free(loads);
+        return st;
+    }
     run_solves(&job, &plan);
     if (job.st) {
         free(raw);

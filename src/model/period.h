@@ -197,9 +197,10 @@ double bac_physical_memory(void);
  * the physical memory, the address-space and data limits (ulimit -v, -d)
  * and the cgroup's memory.max. A scene whose mobility matrix (8 m^2 bytes
  * for m unknowns) would not fit in 90% of it is refused as bad input before
- * anything is allocated (under a limit, OpenBLAS would otherwise fail to
- * get its buffers and can spin), and the samples run in parallel only while
- * one matrix per thread fits in half of it. */
+ * anything is allocated, and the samples run in parallel only while one
+ * matrix per thread fits in half of it. Under ulimit -v or -d the threads
+ * are also fitted to the address space left, and a period that does not
+ * fit on one thread is BAC_ENOMEM (core/blas_guard.h). */
 double bac_memory_budget(void);
 
 /* What a period will cost, before it runs: the sizes, the plan (method,
@@ -210,11 +211,12 @@ double bac_memory_budget(void);
  * pair); the iterative method's time is not estimated (seconds < 0). The
  * same refusals as bac_period_compute (BAC_EINPUT). Threads are capped at
  * the machine's cores: more do not help (threads_asked says what was
- * asked). */
+ * asked), and fewer when the address space would not hold their buffers
+ * (threads_fitted; core/blas_guard.h). */
 #define BAC_EST_GFLOPS 40.0
 #define BAC_EST_NS_PAIR 6.0
 typedef struct {
-    int blobs, unknowns, samples, solves, threads, threads_asked;
+    int blobs, unknowns, samples, solves, threads, threads_asked, threads_fitted;
     bac_method method;
     bac_parallel parallel;
     double bytes;   /* the matrices (one a thread when samples run in parallel) */

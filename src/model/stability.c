@@ -16,6 +16,7 @@
 #include <string.h>
 
 #include "core/bac_clock.h"
+#include "core/blas_guard.h"
 #include "core/cg.h"
 #include "core/rpy.h"
 #include "model/body.h"
@@ -181,6 +182,10 @@ bac_status bac_stability_line_point(int nblobs, double a, double s, bac_stabilit
     double *A = malloc((2 * mm + 6 * (size_t)m) * sizeof *A);
     if (!A)
         return bac_fail(err, BAC_ENOMEM, "stability: out of memory for %d blobs", nblobs);
+    if ((st = bac_blas_enter(err))) {
+        free(A);
+        return st;
+    }
     double *W = A + mm, *ev = W + mm, *x = ev + m, *b = x + m, *pos = b + m; /* pos: 3n = m */
     out->nblobs = nblobs;
     out->s_over_a = s / a;
@@ -229,6 +234,7 @@ bac_status bac_stability_line_point(int nblobs, double a, double s, bac_stabilit
     memcpy(W, A, mm * sizeof *W);
     out->potrf_stokeslet = (int)LAPACKE_dpotrf(LAPACK_COL_MAJOR, 'L', m, W, m);
 done:
+    bac_blas_leave();
     free(A);
     return st;
 }
