@@ -905,6 +905,96 @@ static void test_waveform_malformed(void **state)
     assert_true(w.c[1] == 0.2 && w.p[1] == 30.0);
 }
 
+/* Issue 21, item 10: a scene file deep in folders names its [sliding] data
+ * by the whole joined path, never one cut short. The old reader joined
+ * into 2048 bytes: in a folder of 2038 characters 'file = good.csv.bak'
+ * read good.csv (N = 4 here, where the .bak says N = 5). A join longer
+ * than PATH_MAX is refused, saying so. */
+static void write_text(const char *path, const char *text)
+{
+    FILE *f = fopen(path, "w");
+    assert_non_null(f);
+    fputs(text, f);
+    assert_int_equal(fclose(f), 0);
+}
+
+static void test_sliding_long_path(void **state)
+{
+    (void)state;
+    static char deep[8192];
+    char base[] = "/tmp/bac_longXXXXXX";
+    assert_non_null(mkdtemp(base));
+    char part[201];
+    memset(part, 'd', 200);
+    part[200] = '\0';
+    int n = snprintf(deep, sizeof deep, "%s", base);
+    int made[32], nmade = 0;
+    while (n < 2038 - 201) { /* the folder: 2038 characters */
+        n += snprintf(deep + n, sizeof deep - (size_t)n, "/%s", part);
+        assert_int_equal(mkdir(deep, 0700), 0);
+        made[nmade++] = n;
+    }
+    int pad = 2038 - n - 1;
+    n += snprintf(deep + n, sizeof deep - (size_t)n, "/%.*s", pad, part);
+    assert_int_equal(mkdir(deep, 0700), 0);
+    made[nmade++] = n;
+    assert_int_equal(n, 2038);
+    static char path[8192 + 64];
+    snprintf(path, sizeof path, "%s/good.csv", deep);
+    write_text(path, "t,L1,L2,L3\n0,0,0,0\n0.25,0.1,0.1,0.1\n0.5,0,0,0\n0.75,-0.1,-0.1,-0.1\n");
+    snprintf(path, sizeof path, "%s/good.csv.bak", deep);
+    write_text(path, "t,L1,L2,L3,L4\n0,0,0,0,0\n0.25,0.1,0.1,0.1,0.1\n0.5,0,0,0,0\n"
+                     "0.75,-0.1,-0.1,-0.1,-0.1\n");
+    snprintf(path, sizeof path, "%s/s.ini", deep);
+    write_text(path, "[scene]\nquality = preview\n[sliding]\nfile = good.csv.bak\n");
+    bac_scene sc;
+    bac_scene_defaults(&sc);
+    bac_err err;
+    bac_status st = bac_scene_read_file(path, &sc, &err);
+    if (st)
+        print_error("%s\n", err.msg + (strlen(err.msg) > 120 ? strlen(err.msg) - 120 : 0));
+    assert_int_equal(st, BAC_OK);
+    assert_int_equal(sc.nrods, 5);
+    assert_non_null(sc.sliding_table);
+    assert_int_equal(sc.sliding_table->interfaces, 4);
+
+    /* deeper, and a name that takes the join past PATH_MAX: refused */
+    char longname[151]; /* a scene file's line holds at most 198 characters */
+    memset(longname, 'f', 150);
+    longname[150] = '\0';
+    while (n < 4096 - 148) {
+        int k = 4096 - 148 - n < 201 ? 4096 - 148 - n - 1 : 200;
+        n += snprintf(deep + n, sizeof deep - (size_t)n, "/%.*s", k, part);
+        assert_int_equal(mkdir(deep, 0700), 0);
+        made[nmade++] = n;
+    }
+    snprintf(path, sizeof path, "%s/s.ini", deep);
+    char ini[512];
+    snprintf(ini, sizeof ini, "[scene]\nquality = preview\n[sliding]\nfile = %s\n", longname);
+    write_text(path, ini);
+    bac_scene_defaults(&sc);
+    st = bac_scene_read_file(path, &sc, &err);
+    assert_int_equal(st, BAC_EINPUT);
+    assert_non_null(strstr(err.msg, "PATH_MAX"));
+    assert_null(sc.sliding_table);
+
+    /* clean up, deepest first */
+    unlink(path);
+    for (int i = nmade - 1; i >= 0; i--) {
+        deep[made[i]] = '\0';
+        if (i == 0 || made[i - 1] < 2038) {
+            snprintf(path, sizeof path, "%s/good.csv", deep);
+            unlink(path);
+            snprintf(path, sizeof path, "%s/good.csv.bak", deep);
+            unlink(path);
+            snprintf(path, sizeof path, "%s/s.ini", deep);
+            unlink(path);
+        }
+        assert_int_equal(rmdir(deep), 0);
+    }
+    assert_int_equal(rmdir(base), 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -926,6 +1016,7 @@ int main(void)
         cmocka_unit_test(test_read_file_errors),
         cmocka_unit_test(test_sliding_section),
         cmocka_unit_test(test_waveform_malformed),
+        cmocka_unit_test(test_sliding_long_path),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -81,13 +81,15 @@ int bac_cli_sliding_attach(const char *cmd, bac_scene *scene)
             /* a scene file's [sliding] data, and --nrods after it */
             char msg[BAC_ERR_LEN + 160];
             snprintf(msg, sizeof msg,
-                     "nrods %d conflicts with the scene file's sliding data '%s', whose "
+                     "nrods %d conflicts with the scene file's sliding data '%.300s', whose "
                      "header fixes N = %d (leave nrods out)",
                      scene->nrods, scene->sliding_table->source,
                      scene->sliding_table->interfaces + 1);
             return bac_cli_error(cmd, BAC_EINPUT, msg);
         }
-        return BAC_CLI_GO;
+        bac_err err;
+        bac_status st = bac_scene_file_sliding_final(scene, &err); /* for the final aspect */
+        return st ? bac_cli_error(cmd, st, err.msg) : BAC_CLI_GO;
     }
     bac_err err;
     bac_sliding_data *tab;

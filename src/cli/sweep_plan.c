@@ -217,7 +217,7 @@ static int plan_scenes(const char *cmd, bac_sweep_plan *plan)
             sc.nrods != tab->interfaces + 1) {
             char msg[BAC_ERR_LEN + 160];
             snprintf(msg, sizeof msg,
-                     "--nrods %d conflicts with the sliding data '%s', whose header "
+                     "--nrods %d conflicts with the sliding data '%.300s', whose header "
                      "t,L1,...,L%d fixes N = %d (leave --nrods out)",
                      sc.nrods, tab->source, tab->interfaces, tab->interfaces + 1);
             return bac_cli_error(cmd, BAC_EINPUT, msg);

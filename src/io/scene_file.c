@@ -42,6 +42,7 @@
 #include <fcntl.h>
 #include <sys/stat.h>
 #include <unistd.h>
+#include <limits.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -74,29 +75,60 @@ typedef struct {
 } read_state;
 
 /* Sliding data read for scene files live until the program exits (scenes
- * point to them; bac_scene is a plain value). */
-static bac_sliding_data **loaded;
+ * point to them; bac_scene is a plain value), each with how it was read,
+ * so that it can be read again for the final scene. */
+typedef struct {
+    bac_sliding_data *tab;
+    char path[PATH_MAX];
+    double period, aspect; /* the aspect its L were read with */
+    int units_h;
+} loaded_data;
+static loaded_data *loaded;
 static size_t nloaded;
 
 static void free_loaded(void)
 {
     for (size_t i = 0; i < nloaded; i++)
-        bac_sliding_file_free(loaded[i]);
+        bac_sliding_file_free(loaded[i].tab);
     free(loaded);
     loaded = NULL;
     nloaded = 0;
 }
 
-static int keep_loaded(bac_sliding_data *tab)
+static int keep_loaded(bac_sliding_data *tab, const char *path, double period, double aspect,
+                       int units_h)
 {
-    bac_sliding_data **n = realloc(loaded, (nloaded + 1) * sizeof *n);
+    loaded_data *n = realloc(loaded, (nloaded + 1) * sizeof *n);
     if (!n)
         return 0;
     if (!loaded)
         atexit(free_loaded);
     loaded = n;
-    loaded[nloaded++] = tab;
+    loaded_data *d = &loaded[nloaded++];
+    *d = (loaded_data){.tab = tab, .period = period, .aspect = aspect, .units_h = units_h};
+    snprintf(d->path, sizeof d->path, "%s", path); /* < PATH_MAX: attach_sliding */
     return 1;
+}
+
+bac_status bac_scene_file_sliding_final(bac_scene *scene, bac_err *err)
+{
+    for (size_t i = 0; i < nloaded; i++) {
+        loaded_data d = loaded[i];
+        if (d.tab != scene->sliding_table || d.aspect == scene->aspect)
+            continue;
+        bac_sliding_data *tab;
+        bac_status st = bac_sliding_file_read(d.path, scene->nrods, scene->aspect, d.period,
+                                              d.units_h, &tab, err);
+        if (st)
+            return st;
+        if (!keep_loaded(tab, d.path, d.period, scene->aspect, d.units_h)) {
+            bac_sliding_file_free(tab);
+            return bac_fail(err, BAC_ENOMEM, "scene: out of memory reading '%s'", d.path);
+        }
+        scene->sliding_table = tab;
+        return BAC_OK;
+    }
+    return BAC_OK;
 }
 
 /* The first len bytes of s (stopping at a NUL) made safe to show in a
@@ -168,18 +200,23 @@ static bac_status attach_sliding(read_state *st, const char *fname, bac_err *err
 {
     if (!st->sliding_file[0])
         return bac_fail(err, BAC_EINPUT, "%s: [sliding] needs a file = PATH key", fname);
-    char path[2048];
+    char path[PATH_MAX];
     const char *slash = strrchr(fname, '/');
-    if (st->sliding_file[0] != '/' && slash)
-        snprintf(path, sizeof path, "%.*s/%s", (int)(slash - fname), fname, st->sliding_file);
-    else
-        snprintf(path, sizeof path, "%s", st->sliding_file);
+    int n = st->sliding_file[0] != '/' && slash
+                ? snprintf(path, sizeof path, "%.*s/%s", (int)(slash - fname), fname,
+                           st->sliding_file)
+                : snprintf(path, sizeof path, "%s", st->sliding_file);
+    if (n < 0 || (size_t)n >= sizeof path) /* never a path cut short: it would name another */
+        return bac_fail(err, BAC_EINPUT,
+                        "scene: [sliding] file '%.60s' in the scene file's folder is a path of "
+                        "%d bytes, longer than the system's PATH_MAX (%d): %s",
+                        st->sliding_file, n, PATH_MAX - 1, fname);
     bac_sliding_data *tab;
     bac_status status = bac_sliding_file_read_for(path, &st->scene, st->sliding_period,
                                                   st->sliding_units_h, &tab, err);
     if (status)
         return status;
-    if (!keep_loaded(tab)) {
+    if (!keep_loaded(tab, path, st->sliding_period, st->scene.aspect, st->sliding_units_h)) {
         bac_sliding_file_free(tab);
         return bac_fail(err, BAC_ENOMEM, "scene: out of memory reading '%s'", path);
     }

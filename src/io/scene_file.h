@@ -41,6 +41,12 @@
  * would wait for a writer, is BAC_EINPUT) of at most 1 MiB without NUL.
  *
  * Nothing here prints. No memory is handed to the caller.
+ *
+ * The data's L are converted with the scene's aspect (L in L_r) and
+ * checked against it, so once the scene is final (flags after the file,
+ * a second file) bac_scene_file_sliding_final reads them again if its
+ * aspect is not the one they were read with: the numbers are then the same
+ * in every order of flags and files.
  */
 #ifndef BAC_SCENE_FILE_H
 #define BAC_SCENE_FILE_H
@@ -57,5 +63,9 @@ bac_status bac_scene_read_string(const char *text, const char *filename,
  * above. An unreadable file is BAC_EIO: "scene: cannot read 'path': ...". */
 bac_status bac_scene_read_file(const char *path, bac_scene *scene,
                                bac_err *err);
+
+/* The scene's [sliding] data read again for its final aspect (a no-op if
+ * they were read with it, or are not a scene file's). */
+bac_status bac_scene_file_sliding_final(bac_scene *scene, bac_err *err);
 
 #endif

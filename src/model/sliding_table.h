@@ -17,6 +17,8 @@
 #ifndef BAC_SLIDING_TABLE_H
 #define BAC_SLIDING_TABLE_H
 
+#include <limits.h>
+
 #include "core/bac_err.h"
 
 /* The most rows sliding data may have: the colony's rule solves at least 4
@@ -30,7 +32,7 @@ typedef struct bac_sliding_data {
     int rows, interfaces;
     double *t; /* rows, in T */
     double *L; /* rows x interfaces, in h */
-    char source[256]; /* where it came from, for messages and the record */
+    char source[PATH_MAX]; /* where it came from (a whole path: the record names it) */
 } bac_sliding_data;
 
 /* Whether the times are uniform (to 1e-9 of a step). */
