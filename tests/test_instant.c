@@ -152,10 +152,49 @@ static void test_turning(void **state)
     bac_period_free(&p);
 }
 
+/* The centre of mass at many times, the interpolant prepared once (issue
+ * 21, item 2: path.csv took 47 s for 2000 samples, each point recomputing
+ * the O(K^2) coefficients): the same values as one at a time, to the bit,
+ * straight and turning, and bac_trig_eval as bac_trig_interp. */
+static void test_com_path_same_bits(void **state)
+{
+    (void)state;
+    const char *waves[2] = {"1:1:0", "1:1:0,2:0.3:45"};
+    for (int w = 0; w < 2; w++) {
+        bac_scene s;
+        bac_scene_defaults(&s);
+        s.nrods = 8;
+        s.amplitude = 0.6;
+        s.quality = BAC_QUALITY_PREVIEW;
+        bac_err err;
+        assert_int_equal(bac_scene_set(&s, bac_param_find("waveform"), waves[w], &err), BAC_OK);
+        bac_period p;
+        assert_int_equal(bac_period_compute(&s, NULL, &p, &err), BAC_OK);
+        assert_true(w == 0 ? p.dtheta == 0.0 : fabs(p.dtheta) > 1e-3);
+        enum { NT = 97 };
+        double t[NT], x[NT], z[NT];
+        for (int i = 0; i < NT; i++)
+            t[i] = -0.5 + 3.7 * i / (NT - 1.0);
+        assert_int_equal(bac_instant_com_path(&p, NT, t, x, z, &err), BAC_OK);
+        for (int i = 0; i < NT; i++) {
+            double x1, z1;
+            bac_instant_com(&p, t[i], &x1, &z1);
+            assert_true(x1 == x[i] && z1 == z[i]);
+        }
+        bac_trig tr;
+        assert_int_equal(bac_trig_prepare(&tr, p.samples, p.theta, &err), BAC_OK);
+        for (int i = 0; i < NT; i++)
+            assert_true(bac_trig_eval(&tr, t[i]) == bac_trig_interp(p.samples, p.theta, t[i]));
+        bac_trig_free(&tr);
+        bac_period_free(&p);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {cmocka_unit_test(test_instant),
                                        cmocka_unit_test(test_symmetric_instants),
-                                       cmocka_unit_test(test_turning)};
+                                       cmocka_unit_test(test_turning),
+                                       cmocka_unit_test(test_com_path_same_bits)};
     return cmocka_run_group_tests_name("instant", tests, NULL, NULL);
 }

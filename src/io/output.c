@@ -10,6 +10,7 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <jansson.h>
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -580,14 +581,26 @@ char *bac_path_csv(const bac_period *p, int periods, size_t *len)
         return NULL;
     fprintf(f, "t,com_x,com_z,theta\n");
     const int K = p->samples;
-    for (long i = 0; i <= (long)periods * K; i++) {
-        double t = (double)i / K, x, z;
-        bac_instant_com(p, t, &x, &z);
+    const long n_pts = (long)periods * K + 1;
+    /* the interpolant prepared once for every point (O(K) each, not O(K^2)) */
+    double *t = malloc(3 * (size_t)n_pts * sizeof *t);
+    if (!t || n_pts > INT_MAX) {
+        free(t);
+        fclose(f);
+        free(buf);
+        return NULL;
+    }
+    double *x = t + n_pts, *z = x + n_pts;
+    for (long i = 0; i < n_pts; i++)
+        t[i] = (double)i / K;
+    int ok = bac_instant_com_path(p, (int)n_pts, t, x, z, NULL) == BAC_OK;
+    for (long i = 0; ok && i < n_pts; i++) {
         long n = i / K;
         double th = i % K == 0 ? n * p->dtheta : p->theta[i % K] + n * p->dtheta;
-        fprintf(f, "%.17g,%.17g,%.17g,%.17g\n", t, x, z, th);
+        fprintf(f, "%.17g,%.17g,%.17g,%.17g\n", t[i], x[i], z[i], th);
     }
-    if (fclose(f) != 0) {
+    free(t);
+    if (fclose(f) != 0 || !ok) {
         free(buf);
         return NULL;
     }

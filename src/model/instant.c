@@ -21,28 +21,43 @@ static void drift(const bac_period *p, double *ux, double *uz)
     *uz = p->U_swim * ez[1] + p->U_x * ex[1];
 }
 
+/* com(t) - U_bar t over the first period, prepared once (instant.h). */
+typedef struct {
+    double ux, uz;
+    bac_trig x, z;
+} com_interp;
+
+static bac_status com_prepare(const bac_period *p, com_interp *ci, bac_err *err)
+{
+    int K = p->samples;
+    drift(p, &ci->ux, &ci->uz);
+    ci->x.a = ci->z.a = NULL;
+    double *px = malloc(2 * (size_t)K * sizeof *px);
+    if (!px)
+        return bac_fail(err, BAC_ENOMEM, "instant: out of memory for %d samples", K);
+    double *pz = px + K;
+    for (int k = 0; k < K; k++) {
+        px[k] = p->com_x[k] - ci->ux * p->t[k];
+        pz[k] = p->com_z[k] - ci->uz * p->t[k];
+    }
+    bac_status st = bac_trig_prepare(&ci->x, K, px, err);
+    if (!st && (st = bac_trig_prepare(&ci->z, K, pz, err)))
+        bac_trig_free(&ci->x);
+    free(px);
+    return st;
+}
+
 /* A colony that turns by dtheta a period (docs/model.md section 9): the motion
  * of period n is that of the first one turned by n dtheta and moved to
  * where the earlier periods took it, com(t + n) = sum_{j<n} R(j dtheta) d +
  * R(n dtheta) com(t), d = com(T). Within the first period com(t) - d t is
  * interpolated (continuous over the wrap, not smooth: enough for pictures). */
-static void com_turning(const bac_period *p, double t, double ux, double uz, double *x,
+static void com_turning(const bac_period *p, const com_interp *ci, double t, double *x,
                         double *z)
 {
-    int K = p->samples;
+    const double ux = ci->ux, uz = ci->uz;
     double n = floor(t), tau = t - n;
-    double *px = malloc(2 * (size_t)K * sizeof *px);
-    double cx = ux * tau, cz = uz * tau;
-    if (px) {
-        double *pz = px + K;
-        for (int k = 0; k < K; k++) {
-            px[k] = p->com_x[k] - ux * p->t[k];
-            pz[k] = p->com_z[k] - uz * p->t[k];
-        }
-        cx += bac_trig_interp(K, px, tau);
-        cz += bac_trig_interp(K, pz, tau);
-        free(px);
-    }
+    double cx = ux * tau + bac_trig_eval(&ci->x, tau), cz = uz * tau + bac_trig_eval(&ci->z, tau);
     /* R(phi) (x, z) = (cos x + sin z, -sin x + cos z), as the body frame turns */
     double ox = 0.0, oz = 0.0;
     for (long j = 0; j < (long)n; j++) {
@@ -53,6 +68,30 @@ static void com_turning(const bac_period *p, double t, double ux, double uz, dou
     double c = cos(n * p->dtheta), s = sin(n * p->dtheta);
     *x = ox + c * cx + s * cz;
     *z = oz - s * cx + c * cz;
+}
+
+static void com_at(const bac_period *p, const com_interp *ci, double t, double *x, double *z)
+{
+    if (p->dtheta != 0.0) {
+        com_turning(p, ci, t, x, z);
+        return;
+    }
+    *x = bac_trig_eval(&ci->x, t) + ci->ux * t;
+    *z = bac_trig_eval(&ci->z, t) + ci->uz * t;
+}
+
+bac_status bac_instant_com_path(const bac_period *p, int n, const double *t, double *x,
+                                double *z, bac_err *err)
+{
+    com_interp ci;
+    bac_status st = com_prepare(p, &ci, err);
+    if (st)
+        return st;
+    for (int i = 0; i < n; i++)
+        com_at(p, &ci, t[i], &x[i], &z[i]);
+    bac_trig_free(&ci.x);
+    bac_trig_free(&ci.z);
+    return BAC_OK;
 }
 
 /* theta(t) = dtheta t + a periodic part (0 drift under the mirror symmetry). */
@@ -74,27 +113,12 @@ double bac_instant_theta(const bac_period *p, double t)
 
 void bac_instant_com(const bac_period *p, double t, double *x, double *z)
 {
-    int K = p->samples;
-    double ux, uz;
-    drift(p, &ux, &uz);
-    if (p->dtheta != 0.0) {
-        com_turning(p, t, ux, uz, x, z);
-        return;
-    }
-    double *px = malloc(2 * (size_t)K * sizeof *px);
-    if (!px) {
+    if (bac_instant_com_path(p, 1, &t, x, z, NULL)) { /* no memory: the drift alone */
+        double ux, uz;
+        drift(p, &ux, &uz);
         *x = ux * t;
         *z = uz * t;
-        return;
     }
-    double *pz = px + K;
-    for (int k = 0; k < K; k++) {
-        px[k] = p->com_x[k] - ux * p->t[k];
-        pz[k] = p->com_z[k] - uz * p->t[k];
-    }
-    *x = bac_trig_interp(K, px, t) + ux * t;
-    *z = bac_trig_interp(K, pz, t) + uz * t;
-    free(px);
 }
 
 void bac_instant_free(bac_instant *in)

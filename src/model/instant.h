@@ -52,4 +52,10 @@ double bac_instant_theta(const bac_period *p, double t);
 /* Centre of mass at time t from the period alone (no solve), L_c. */
 void bac_instant_com(const bac_period *p, double t, double *x, double *z);
 
+/* The same at n times t[i] into x[i], z[i], the interpolant prepared once:
+ * O(K^2 + n K) instead of n times O(K^2) (path.csv, trajectories). The
+ * values of bac_instant_com to the last bit. BAC_OK or BAC_ENOMEM. */
+bac_status bac_instant_com_path(const bac_period *p, int n, const double *t, double *x,
+                                double *z, bac_err *err);
+
 #endif

@@ -128,6 +128,31 @@ static double trig_eval(int K, const double *a, const double *b, double t)
     return v;
 }
 
+bac_status bac_trig_prepare(bac_trig *tr, int K, const double *f, bac_err *err)
+{
+    int M = K / 2;
+    tr->K = K;
+    tr->a = malloc(2 * (size_t)(M + 1) * sizeof *tr->a);
+    if (!tr->a)
+        return bac_fail(err, BAC_ENOMEM, "period: out of memory for an interpolant of %d", K);
+    tr->b = tr->a + M + 1;
+    trig_coeffs(K, f, tr->a, tr->b);
+    return BAC_OK;
+}
+
+double bac_trig_eval(const bac_trig *tr, double t)
+{
+    return trig_eval(tr->K, tr->a, tr->b, t - floor(t));
+}
+
+void bac_trig_free(bac_trig *tr)
+{
+    if (!tr)
+        return;
+    free(tr->a);
+    tr->a = tr->b = NULL;
+}
+
 double bac_trig_interp(int K, const double *f, double t)
 {
     int M = K / 2;

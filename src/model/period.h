@@ -234,6 +234,16 @@ void bac_spectral_integrate(int K, double T, const double *f, double *F);
  * at any t (O(K^2): for a few values per frame). */
 double bac_trig_interp(int K, const double *f, double t);
 
+/* The same interpolant prepared once (its coefficients, O(K^2)) for many
+ * t (O(K) each), with the values of bac_trig_interp to the last bit. */
+typedef struct {
+    int K;
+    double *a, *b;
+} bac_trig;
+bac_status bac_trig_prepare(bac_trig *tr, int K, const double *f, bac_err *err);
+double bac_trig_eval(const bac_trig *tr, double t); /* t in T, any: periodic */
+void bac_trig_free(bac_trig *tr);                     /* NULL or freed: a no-op */
+
 /* Maximum of |f(t)| of the trigonometric interpolant of K uniform periodic
  * samples over period 1; the location in *tmax (may be NULL). */
 double bac_trig_absmax(int K, const double *f, double *tmax);

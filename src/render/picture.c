@@ -371,8 +371,12 @@ static void to_mean(const mean_frame *m, double x, double z, double *ox, double 
  * frame: x in traj[0..TRAJ_STEPS], z after it. */
 static void com_trajectory(const bac_period *p, double t, double *traj)
 {
+    double ts[TRAJ_STEPS + 1];
     for (int i = 0; i <= TRAJ_STEPS; i++)
-        bac_instant_com(p, t * i / TRAJ_STEPS, &traj[i], &traj[TRAJ_STEPS + 1 + i]);
+        ts[i] = t * i / TRAJ_STEPS;
+    if (bac_instant_com_path(p, TRAJ_STEPS + 1, ts, traj, traj + TRAJ_STEPS + 1, NULL))
+        for (int i = 0; i <= TRAJ_STEPS; i++)
+            bac_instant_com(p, ts[i], &traj[i], &traj[TRAJ_STEPS + 1 + i]);
 }
 
 /* The trajectory as drawn: red, over the rods (it lies inside the colony). */
