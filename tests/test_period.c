@@ -358,6 +358,34 @@ static void test_u_swim_roundoff(void **state)
         print_message("N %d, amplitude %g: U_swim %.3g, round-off %d\n", s.nrods, s.amplitude,
                       p.U_swim, p.U_swim_roundoff);
         assert_int_equal(p.U_swim_roundoff, cases[i].flagged);
+        /* P_pull and eta go with U_swim; at N = 2 and amplitude 1e-20 U1_swim
+         * and U2_swim are noise as well (N = 2: -5.4e-18, 2.1e-18) */
+        assert_int_equal(p.eta_roundoff, cases[i].flagged);
+        assert_int_equal(p.U1_swim_roundoff, cases[i].flagged);
+        assert_int_equal(p.U2_swim_roundoff, cases[i].flagged);
+        assert_int_equal(p.dtheta_roundoff, 0); /* 0 exactly: the mirror */
+        bac_period_free(&p);
+    }
+    /* a turning wave (an even harmonic, no mirror) at amplitude 1e-20: U_x
+     * and dtheta are noise too (-4.7e-37 and -1.0e-34 where the alpha^2 law
+     * gives about 1e-40); at amplitude 0.6 they are real (a turn of 0.26) */
+    const double amps[2] = {1e-20, 0.6};
+    for (int i = 0; i < 2; i++) {
+        bac_scene s;
+        bac_scene_defaults(&s);
+        s.quality = BAC_QUALITY_PREVIEW;
+        s.amplitude = amps[i];
+        bac_err err;
+        assert_int_equal(bac_scene_set(&s, bac_param_find("waveform"), "1:1:0,2:0.3:45", &err),
+                         BAC_OK);
+        bac_period p;
+        assert_int_equal(bac_period_compute(&s, NULL, &p, &err), BAC_OK);
+        print_message("turning, amplitude %g: U_x %.3g, dtheta %.3g\n", amps[i], p.U_x,
+                      p.dtheta);
+        assert_int_equal(p.dtheta_roundoff, i == 0);
+        assert_int_equal(p.U_x_roundoff, i == 0);
+        assert_int_equal(p.U_swim_roundoff, i == 0);
+        assert_true(i == 0 ? isnan(p.R_circle) : isfinite(p.R_circle));
         bac_period_free(&p);
     }
 }

@@ -379,6 +379,40 @@ static void test_wall_key(void **state)
  * epsilon, P_swim, the anchor, and Q(t) now; before the first period only
  * Q(t). The free colony's rows are the swimming ones. A real bac_live of a
  * small scene, stepped here, no terminal. */
+/* Issue 21, item 12: in the explorer too, a colony of 2 rods (which does
+ * not swim) shows U_swim, U1_swim, U2_swim and eta as 0 (round-off), not
+ * as noise with a sign; the default scene's numbers stay numbers. */
+static void test_summary_roundoff(void **state)
+{
+    (void)state;
+    for (int c = 0; c < 2; c++) {
+        bac_scene sc;
+        bac_scene_defaults(&sc);
+        sc.quality = BAC_QUALITY_PREVIEW;
+        sc.nrods = c == 0 ? 2 : 16;
+        bac_err err;
+        bac_live *l = bac_live_new(&sc, NULL, &err);
+        assert_non_null(l);
+        bac_live_state st;
+        do {
+            assert_int_equal(bac_live_step(l, &err), BAC_OK);
+            bac_live_get(l, &st);
+        } while (!st.have_period);
+        tui_row rows[8];
+        int n = tui_summary_rows(&st, rows, 8);
+        assert_int_equal(n, 6);
+        for (int i = 0; i < n; i++) {
+            int noise = c == 0 && strcmp(rows[i].name, "Omega_max") &&
+                        strcmp(rows[i].name, "dtheta");
+            if (noise)
+                assert_string_equal(rows[i].zero_by, "round-off");
+            else
+                assert_null(rows[i].zero_by);
+        }
+        bac_live_free(l);
+    }
+}
+
 static void test_summary_anchored(void **state)
 {
     (void)state;
@@ -720,6 +754,7 @@ int main(void)
         cmocka_unit_test(test_second_harmonic),
         cmocka_unit_test(test_wall_key),
         cmocka_unit_test(test_summary_anchored),
+        cmocka_unit_test(test_summary_roundoff),
         cmocka_unit_test(test_sliding_data),
         cmocka_unit_test(test_harmonic_shortest),
         cmocka_unit_test(test_run_command_reproduces),

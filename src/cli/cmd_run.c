@@ -206,6 +206,17 @@ static bac_si_scale print_si_head(const bac_period *p, const bac_units *u)
     return si;
 }
 
+/* A number, or " 0 (round-off)" when it is below the solve's round-off
+ * (period.h: the computed value stays in summary.json). */
+static const char *value_or_roundoff(char buf[40], double v, int roundoff)
+{
+    if (roundoff)
+        snprintf(buf, 40, " 0 (" BAC_ZERO_BY_ROUNDOFF ")");
+    else
+        snprintf(buf, 40, "% .10e", v);
+    return buf;
+}
+
 /* The text summary's SI lines: the same numbers times their units. */
 static void print_si(const bac_period *p, const bac_units *u)
 {
@@ -214,17 +225,23 @@ static void print_si(const bac_period *p, const bac_units *u)
         printf("           U_swim     0 (" BAC_ZERO_BY_ROUNDOFF ")  m/s\n");
     else
         printf("           U_swim    % .10e  m/s\n", p->U_swim * si.velocity);
-    printf("           U1_swim   % .10e  m/s\n", p->U1_swim * si.velocity);
-    printf("           U2_swim   % .10e  m/s\n", p->U2_swim * si.velocity);
-    printf("           U_x       % .10e  m/s\n", p->U_x * si.velocity);
+    char zv[40];
+    printf("           U1_swim   %s  m/s\n",
+           value_or_roundoff(zv, p->U1_swim * si.velocity, p->U1_swim_roundoff));
+    printf("           U2_swim   %s  m/s\n",
+           value_or_roundoff(zv, p->U2_swim * si.velocity, p->U2_swim_roundoff));
+    printf("           U_x       %s  m/s\n",
+           value_or_roundoff(zv, p->U_x * si.velocity, p->U_x_roundoff && p->dtheta != 0.0));
     printf("           Omega_max % .10e  1/s\n", p->Omega_max * si.rate);
     printf("           P_swim    % .10e  W\n", p->P_swim * si.power);
-    printf("           P_pull    % .10e  W\n", p->P_pull * si.power);
-    if (isfinite(p->R_circle))
+    printf("           P_pull    %s  W\n",
+           value_or_roundoff(zv, p->P_pull * si.power, p->eta_roundoff));
+    if (isfinite(p->R_circle) && !p->dtheta_roundoff)
         printf("           dtheta    % .10e  rad a period (a circle of radius %.6g m)\n",
                p->dtheta, p->R_circle * si.length);
     else
-        printf("           dtheta    % .10e  rad a period (a straight path)\n", p->dtheta);
+        printf("           dtheta    %s  rad a period (a straight path)\n",
+               value_or_roundoff(zv, p->dtheta, p->dtheta_roundoff));
     if (p->forces)
         printf("           S_max     % .10e  N (rms %.4e N)\n", p->S_max * si.force,
                p->S_rms * si.force);
@@ -337,19 +354,23 @@ static void print_text(const bac_period *p, const bac_units *units)
     else
         printf("U_swim     %s  L_c/T   (%s)\n", value_or_zero(zv, p->U_swim, 0),
                swim_note(p, note, sizeof note));
-    printf("U1_swim    % .10e  L_c/T   (rotation suppressed)\n", p->U1_swim);
-    printf("U2_swim    % .10e  L_c/T   (from the rotation)\n", p->U2_swim);
-    printf("U_x        % .10e  L_c/T   (across the mean frame%s)\n", p->U_x,
+    printf("U1_swim    %s  L_c/T   (rotation suppressed)\n",
+           value_or_roundoff(zv, p->U1_swim, p->U1_swim_roundoff));
+    printf("U2_swim    %s  L_c/T   (from the rotation)\n",
+           value_or_roundoff(zv, p->U2_swim, p->U2_swim_roundoff));
+    printf("U_x        %s  L_c/T   (across the mean frame%s)\n",
+           value_or_roundoff(zv, p->U_x, p->U_x_roundoff && p->dtheta != 0.0),
            p->dtheta == 0.0 ? "; 0 by symmetry" : "");
     printf("Omega_max  % .10e  1/T     (at t = %.6f T)\n", p->Omega_max, p->t_Omega_max);
     printf("P_swim     % .10e  mu L_c^3/T^2\n", p->P_swim);
-    printf("P_pull     % .10e  mu L_c^3/T^2\n", p->P_pull);
-    printf("eta        % .10e\n", p->eta);
-    if (isfinite(p->R_circle))
+    printf("P_pull     %s  mu L_c^3/T^2\n", value_or_roundoff(zv, p->P_pull, p->eta_roundoff));
+    printf("eta        %s\n", value_or_roundoff(zv, p->eta, p->eta_roundoff));
+    if (isfinite(p->R_circle) && !p->dtheta_roundoff)
         printf("dtheta     % .10e  rad a period (a circle of radius %.6g L_c)\n", p->dtheta,
                p->R_circle);
     else
-        printf("dtheta     % .10e  rad a period (a straight path)\n", p->dtheta);
+        printf("dtheta     %s  rad a period (a straight path)\n",
+               value_or_roundoff(zv, p->dtheta, p->dtheta_roundoff));
     print_s_max(p);
     if (units)
         print_si(p, units);

@@ -223,9 +223,20 @@ static json_t *quality_word(int q)
  * the forces between cells (null for a body without rods). */
 static void summary_forces(json_t *o, const bac_period *p);
 
+/* Why a quantity is 0: the mirror symmetry, the solve's round-off
+ * (period.h), or null. */
+static json_t *zero_because(int mirror, int roundoff)
+{
+    return mirror     ? json_string(BAC_ZERO_BY_MIRROR)
+           : roundoff ? json_string(BAC_ZERO_BY_ROUNDOFF)
+                      : json_null();
+}
+
 static void summary_turn_and_forces(json_t *o, const bac_period *p)
 {
     json_object_set_new(o, "dtheta", json_real(p->dtheta));
+    json_object_set_new(o, "dtheta_zero_by",
+                        zero_because(p->half_mirror, p->dtheta_roundoff));
     json_object_set_new(o, "R_circle", isfinite(p->R_circle) ? json_real(p->R_circle) : json_null());
     summary_forces(o, p);
 }
@@ -507,12 +518,16 @@ char *bac_summary_json_si(const bac_period *p, const bac_provenance *prov,
     json_object_set_new(o, "U_swim_zero_by",
                         p->U_swim_roundoff ? json_string(BAC_ZERO_BY_ROUNDOFF) : json_null());
     json_object_set_new(o, "U_x", json_real(p->U_x));
-    json_object_set_new(o, "U_x_zero_by", zero_by(p));
+    json_object_set_new(o, "U_x_zero_by", zero_because(p->half_mirror, p->U_x_roundoff));
     json_object_set_new(o, "U1_swim", json_real(p->U1_swim));
+    json_object_set_new(o, "U1_swim_zero_by", zero_because(0, p->U1_swim_roundoff));
     json_object_set_new(o, "U2_swim", json_real(p->U2_swim));
+    json_object_set_new(o, "U2_swim_zero_by", zero_because(0, p->U2_swim_roundoff));
     json_object_set_new(o, "eta", json_real(p->eta));
+    json_object_set_new(o, "eta_zero_by", zero_because(0, p->eta_roundoff));
     json_object_set_new(o, "P_swim", json_real(p->P_swim));
     json_object_set_new(o, "P_pull", json_real(p->P_pull));
+    json_object_set_new(o, "P_pull_zero_by", zero_because(0, p->eta_roundoff));
     json_object_set_new(o, "Omega_max", json_real(p->Omega_max));
     summary_turn_and_forces(o, p);
     json_object_set_new(o, "nrods", json_integer(s->nrods));

@@ -240,6 +240,11 @@ void bac_live_get(const bac_live *self, bac_live_state *o)
         o->Omega_max = p->Omega_max;
         o->P_swim = p->P_swim;
         o->dtheta = p->dtheta;
+        o->U_swim_roundoff = p->U_swim_roundoff;
+        o->U1_swim_roundoff = p->U1_swim_roundoff;
+        o->U2_swim_roundoff = p->U2_swim_roundoff;
+        o->eta_roundoff = p->eta_roundoff;
+        o->dtheta_roundoff = p->dtheta_roundoff;
     }
     if (self->held) {
         o->held = 1;

@@ -61,6 +61,8 @@ typedef struct {
     int have_period;       /* a period is complete: summary below is valid */
     double U_swim, U1_swim, U2_swim, eta, Omega_max, P_swim;
     double dtheta;         /* net rotation a period, rad (0 under the mirror symmetry) */
+    /* below the solve's round-off: shown as 0 (period.h) */
+    int U_swim_roundoff, U1_swim_roundoff, U2_swim_roundoff, eta_roundoff, dtheta_roundoff;
     /* a held body (held = 1; then U_swim ... dtheta are 0): at the last
      * solved sample Q(t) (L_c^3/T), P(t) (mu L_c^3/T^2) and the anchor's
      * force (mu L_c^2/T); with have_period the period's summary (period.h) */

@@ -665,7 +665,16 @@ bac_status bac_period_finish_samples(const bac_body *body, int K, const bac_samp
     double umax = vmax / L;
     for (int k = 0; k < K; k++)
         umax = fmax(umax, hypot(out->Ux[k], out->Uz[k]));
-    out->U_swim_roundoff = umax > 0.0 && fabs(out->U_swim) <= BAC_ROUNDOFF_REL * umax;
+#define ROUNDOFF(v, scale) ((scale) > 0.0 && fabs(v) <= BAC_ROUNDOFF_REL * (scale))
+    out->U_swim_roundoff = ROUNDOFF(out->U_swim, umax);
+    out->U1_swim_roundoff = ROUNDOFF(out->U1_swim, umax);
+    out->U2_swim_roundoff = ROUNDOFF(out->U2_swim, umax);
+    out->U_x_roundoff = ROUNDOFF(out->U_x, umax);
+    out->eta_roundoff = out->U_swim_roundoff;
+    out->dtheta_roundoff = dtheta != 0.0 && ROUNDOFF(dtheta, out->Omega_max);
+#undef ROUNDOFF
+    if (out->dtheta_roundoff)
+        out->R_circle = NAN; /* a straight path */
     out->scene = *scene;
     out->layout = body->layout;
     out->samples = K;

@@ -135,6 +135,11 @@ typedef struct {
      * law says +1.5e-40). The summaries then say "0 (round-off)" and give
      * no direction; the computed value stays in summary.json. */
     int U_swim_roundoff;
+    /* The same test for U1_swim, U2_swim and U_x; P_pull and eta are the
+     * power to pull the body at U_swim and its share (P_pull ~ U_swim^2),
+     * round-off with it; dtheta when |dtheta| <= 1e-12 of max |Omega| x T
+     * (its integral's round-off). Each says "0 (round-off)" the same way. */
+    int U1_swim_roundoff, U2_swim_roundoff, U_x_roundoff, eta_roundoff, dtheta_roundoff;
     double length;         /* L_c in h: the body's length scale */
 
     /* time series, K = scene.samples entries each, owned by this struct */

@@ -546,8 +546,12 @@ static void draw_summary(rect r, const tui_snapshot *sn)
     /* the held rows' names and units are longer: a digit less */
     int nw = st->held ? 11 : 10, digits = st->held ? 4 : 5;
     for (int i = 0; i < n && i < r.h - 2; i++)
-        put(r.y + 1 + i, x, iw - 2, rows[i].bold ? A_BOLD : 0, "%-*s %+.*e %s", nw, rows[i].name,
-            digits, rows[i].value, rows[i].unit);
+        if (rows[i].zero_by) /* below round-off: 0, saying why */
+            put(r.y + 1 + i, x, iw - 2, rows[i].bold ? A_BOLD : 0, "%-*s  0 (%s) %s", nw,
+                rows[i].name, rows[i].zero_by, rows[i].unit);
+        else
+            put(r.y + 1 + i, x, iw - 2, rows[i].bold ? A_BOLD : 0, "%-*s %+.*e %s", nw,
+                rows[i].name, digits, rows[i].value, rows[i].unit);
 }
 
 /* 0.001 -> "1e-3", 0.00024 -> "2.4e-4". */

@@ -146,6 +146,7 @@ typedef struct {
     double value;
     const char *unit;
     int bold; /* the headline number */
+    const char *zero_by; /* NULL, or why it is shown as 0 ("round-off": period.h) */
 } tui_row;
 
 /* The summary rows for a live state, at most cap; returns the count.

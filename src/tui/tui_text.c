@@ -35,20 +35,24 @@ int tui_summary_rows(const bac_live_state *st, tui_row *rows, int cap)
     int n = 0;
     if (st->held) {
         if (st->have_period) {
-            all[n++] = (tui_row){"Q_mean", st->Q_mean, "L_c^3/T", 1};
-            all[n++] = (tui_row){"Q_amplitude", st->Q_amplitude, "L_c^3/T", 0};
-            all[n++] = (tui_row){"epsilon", st->epsilon, "", 0};
-            all[n++] = (tui_row){"P_swim", st->P_swim, "mu L_c^3/T^2", 0};
-            all[n++] = (tui_row){"F_anchor", st->F_anchor_max, "mu L_c^2/T", 0};
+            all[n++] = (tui_row){"Q_mean", st->Q_mean, "L_c^3/T", 1, NULL};
+            all[n++] = (tui_row){"Q_amplitude", st->Q_amplitude, "L_c^3/T", 0, NULL};
+            all[n++] = (tui_row){"epsilon", st->epsilon, "", 0, NULL};
+            all[n++] = (tui_row){"P_swim", st->P_swim, "mu L_c^3/T^2", 0, NULL};
+            all[n++] = (tui_row){"F_anchor", st->F_anchor_max, "mu L_c^2/T", 0, NULL};
         }
-        all[n++] = (tui_row){"Q(t)", st->Q, "L_c^3/T now", 0};
+        all[n++] = (tui_row){"Q(t)", st->Q, "L_c^3/T now", 0, NULL};
     } else if (st->have_period) {
-        all[n++] = (tui_row){"U_swim", st->U_swim, "L_c/T", 1};
-        all[n++] = (tui_row){"eta", st->eta, "", 0};
-        all[n++] = (tui_row){"Omega_max", st->Omega_max, "1/T", 0};
-        all[n++] = (tui_row){"U1_swim", st->U1_swim, "L_c/T", 0};
-        all[n++] = (tui_row){"U2_swim", st->U2_swim, "L_c/T", 0};
-        all[n++] = (tui_row){"dtheta", st->dtheta, "rad a period", 0};
+        const char *ro = BAC_ZERO_BY_ROUNDOFF; /* below the solve's round-off (period.h) */
+        all[n++] = (tui_row){"U_swim", st->U_swim, "L_c/T", 1, st->U_swim_roundoff ? ro : NULL};
+        all[n++] = (tui_row){"eta", st->eta, "", 0, st->eta_roundoff ? ro : NULL};
+        all[n++] = (tui_row){"Omega_max", st->Omega_max, "1/T", 0, NULL};
+        all[n++] = (tui_row){"U1_swim", st->U1_swim, "L_c/T", 0,
+                             st->U1_swim_roundoff ? ro : NULL};
+        all[n++] = (tui_row){"U2_swim", st->U2_swim, "L_c/T", 0,
+                             st->U2_swim_roundoff ? ro : NULL};
+        all[n++] = (tui_row){"dtheta", st->dtheta, "rad a period", 0,
+                             st->dtheta_roundoff ? ro : NULL};
     }
     if (n > cap)
         n = cap > 0 ? cap : 0;
