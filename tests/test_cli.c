@@ -1575,9 +1575,14 @@ static void test_gait_resume_and_pareto(void **state)
     free(ta), free(tb), free(sa), free(sb);
     assert_true(gait_number(a, "best") == gait_number(b, "best"));
     double rep = gait_number(b, "evaluations_replayed");
-    print_message("resumed: %.0f of %.0f evaluations replayed\n", rep,
-                  gait_number(b, "evaluations"));
+    print_message("resumed: %.0f of %.0f evaluations replayed, %.0f run again: largest relative "
+                  "difference %.3g\n",
+                  rep, gait_number(b, "evaluations"), gait_number(b, "evaluations_checked"),
+                  gait_number(b, "checked_max_relative"));
     assert_true(rep >= 40);
+    /* the replayed lines run again reproduce (issue 21, item 6; measured 0) */
+    assert_true(gait_number(b, "evaluations_checked") >= 1);
+    assert_true(gait_number(b, "checked_max_relative") <= 1e-10);
     /* killed before the header was whole: an empty gait.csv is no record, and
      * the search resumes from nothing to the same end */
     snprintf(cmd, sizeof cmd, "rm -f '%s/gait.json' && : > '%s/gait.csv'", b, b);
@@ -1690,6 +1695,228 @@ static void test_gait_resume_and_pareto(void **state)
                                      "--from", a, "--nrods", "6", "--out", b, NULL},
                "parameter 1", "not a finite number");
     snprintf(cmd, sizeof cmd, "rm -rf '%s' '%s'", a, b);
+    assert_int_equal(system(cmd), 0);
+}
+
+/* Field `field` (from 0) of line `line` (from 1) of the CSV file at path
+ * set to the text `value`; the rest of the file unchanged. */
+static void csv_set(const char *path, int line, int field, const char *value)
+{
+    char *t = slurp(path);
+    assert_non_null(t);
+    char *out = malloc(strlen(t) + strlen(value) + 1), *o = out;
+    int ln = 1, fd = 0, done = 0;
+    for (const char *p = t; *p; p++) {
+        if (ln == line && fd == field && !done) {
+            o += sprintf(o, "%s", value);
+            while (*p && *p != ',' && *p != '\n')
+                p++;
+            done = 1;
+            if (!*p)
+                break;
+        }
+        *o++ = *p;
+        if (*p == '\n')
+            ln++, fd = 0;
+        else if (*p == ',')
+            fd++;
+    }
+    *o = '\0';
+    assert_true(done);
+    FILE *f = fopen(path, "w");
+    assert_non_null(f);
+    fputs(out, f);
+    fclose(f);
+    free(out);
+    free(t);
+}
+
+/* Field `field` of line `line` of the CSV file at path, as a number. */
+static double csv_get(const char *path, int line, int field)
+{
+    char *t = slurp(path), *p = t;
+    assert_non_null(t);
+    for (int ln = 1; ln < line; ln++) {
+        p = strchr(p, '\n');
+        assert_non_null(p);
+        p++;
+    }
+    for (int k = 0; k < field; k++) {
+        p = strchr(p, ',');
+        assert_non_null(p);
+        p++;
+    }
+    double v = strtod(p, NULL);
+    free(t);
+    return v;
+}
+
+/* Whether the files NAME of folders a and b are the same bytes. */
+static int same_file(const char *a, const char *b, const char *name)
+{
+    char pa[320], pb[320];
+    snprintf(pa, sizeof pa, "%s/%s", a, name);
+    snprintf(pb, sizeof pb, "%s/%s", b, name);
+    char *ta = slurp(pa), *tb = slurp(pb);
+    int same = ta && tb && !strcmp(ta, tb);
+    free(ta);
+    free(tb);
+    return same;
+}
+
+/* Folder from copied to folder to, afresh. */
+static void copy_dir(const char *from, const char *to)
+{
+    char cmd[1024];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s' && cp -a '%s' '%s'", to, from, to);
+    assert_int_equal(system(cmd), 0);
+}
+
+/* gait --resume checks what it trusts (issue 21, item 6). A search in one go
+ * (a), its folder copied and edited, resumed:
+ *  - evaluation 50's objective and eta set to 0.5 (the issue's edit; the
+ *    search goes another way after it): exit 2 naming gait.csv:51, with the
+ *    recorded and the re-run value; gait.csv, gait.json and best_sliding.csv
+ *    as they were;
+ *  - the last evaluation's objective and eta raised by 1e-8 relative (the
+ *    search never goes past it): exit 2 naming its line (the tolerance is
+ *    1e-10; an honest resume measured 0);
+ *  - with --pareto, the fastest member's U_swim made ten times larger (its
+ *    objective kept, so the search retraces its path and the member would
+ *    lead the front): exit 2 naming its line;
+ *  - an evaluation's parameters changed: the search asks another member
+ *    there, the lines from there on are dropped, saying which and why, and
+ *    computed again to the one-go search's gait.csv and best;
+ *  - a line past the search's end: dropped, saying so;
+ *  - nothing edited: exit 0, the one-go search's best, the lines run again
+ *    all reproduce (gait.json's evaluations_checked, checked_max_relative).
+ * Each was accepted with exit 0 before (the best 0.5 in gait.json; lines
+ * dropped without a word, or kept). */
+static void test_gait_resume_check(void **state)
+{
+    (void)state;
+    char a[256], b[256], c[256], pa[320], pb[320], want[400];
+    tmpdir(a, sizeof a, "gchk_a");
+    tmpdir(b, sizeof b, "gchk_b");
+    tmpdir(c, sizeof c, "gchk_c");
+    const char *args[] = {"gait", "--family", "phases", "--nrods", "6", "--quality", "preview",
+                          "--starts", "2", "--maxeval", "60", "--resume", "--out", NULL, NULL};
+    const char *fresh[] = {"gait", "--family", "phases", "--nrods", "6", "--quality", "preview",
+                           "--starts", "2", "--maxeval", "60", "--out", a, NULL};
+    result r;
+    run(&r, fresh);
+    assert_int_equal(r.status, 0);
+    int evals = (int)gait_number(a, "evaluations");
+    double best = gait_number(a, "best");
+    assert_true(evals > 80);
+    snprintf(pa, sizeof pa, "%s/gait.csv", a);
+    snprintf(pb, sizeof pb, "%s/gait.csv", b);
+    args[13] = b;
+
+    /* the issue's edit */
+    copy_dir(a, b);
+    csv_set(pb, 51, 2, "0.5");
+    csv_set(pb, 51, 4, "0.5");
+    copy_dir(b, c); /* what the folder held */
+    run(&r, args);
+    print_message("evaluation 50 edited: status %d, %s", r.status, r.err);
+    assert_int_equal(r.status, 2);
+    snprintf(want, sizeof want, "%s:51: evaluation 50", pb);
+    assert_non_null(strstr(r.err, want));
+    assert_non_null(strstr(r.err, "does not reproduce"));
+    assert_non_null(strstr(r.err, "0.5 on record"));
+    assert_true(same_file(b, c, "gait.csv") && same_file(b, c, "gait.json") &&
+                same_file(b, c, "best_sliding.csv"));
+
+    /* the last line, by 1e-8 */
+    copy_dir(a, b);
+    char v[64];
+    snprintf(v, sizeof v, "%.17g", csv_get(pb, evals + 1, 2) * (1 + 1e-8));
+    csv_set(pb, evals + 1, 2, v);
+    csv_set(pb, evals + 1, 4, v);
+    copy_dir(b, c);
+    run(&r, args);
+    assert_int_equal(r.status, 2);
+    snprintf(want, sizeof want, "%s:%d: evaluation %d", pb, evals + 1, evals);
+    assert_non_null(strstr(r.err, want));
+    assert_true(same_file(b, c, "gait.csv") && same_file(b, c, "gait.json"));
+
+    /* parameters edited: dropped from there, said, computed again */
+    copy_dir(a, b);
+    csv_set(pb, 81, 6, "0.1");
+    run(&r, args);
+    print_message("evaluation 80's x1 edited: status %d, %s", r.status, r.err);
+    assert_int_equal(r.status, 0);
+    snprintf(want, sizeof want, "%s lines 81-%d dropped", pb, evals + 1);
+    assert_non_null(strstr(r.err, want));
+    assert_non_null(strstr(r.err, "asks another member"));
+    char *ta = slurp(pa), *tb = slurp(pb);
+    char *sa = without_seconds(ta), *sb = without_seconds(tb);
+    assert_string_equal(sa, sb);
+    free(ta), free(tb), free(sa), free(sb);
+    assert_true(gait_number(b, "best") == best);
+
+    /* a line past the end */
+    copy_dir(a, b);
+    ta = slurp(pa);
+    char *last = ta + strlen(ta) - 1;
+    while (last > ta && last[-1] != '\n')
+        last--;
+    FILE *f = fopen(pb, "a");
+    assert_non_null(f);
+    fprintf(f, "%d%s", evals + 1, strchr(last, ','));
+    fclose(f);
+    run(&r, args);
+    assert_int_equal(r.status, 0);
+    snprintf(want, sizeof want, "%s line %d dropped", pb, evals + 2);
+    assert_non_null(strstr(r.err, want));
+    assert_non_null(strstr(r.err, "ended before"));
+    tb = slurp(pb);
+    assert_string_equal(ta, tb); /* nothing computed: the same bytes */
+    free(ta), free(tb);
+    assert_true(gait_number(b, "evaluations") == evals);
+
+    /* nothing edited */
+    copy_dir(a, b);
+    run(&r, args);
+    assert_int_equal(r.status, 0);
+    assert_true(gait_number(b, "best") == best);
+    double checked = gait_number(b, "evaluations_checked"),
+           rel = gait_number(b, "checked_max_relative");
+    print_message("honest resume: %.0f lines run again, largest relative difference %.3g\n",
+                  checked, rel);
+    assert_true(checked >= 2);
+    assert_true(rel <= 1e-10);
+
+    /* --pareto: a front member's U_swim */
+    const char *par[] = {"gait", "--family", "phases", "--nrods", "6", "--quality", "preview",
+                         "--pareto", "3", "--starts", "1", "--maxeval", "30", "--out", a,
+                         NULL, NULL}; /* [15]: --resume */
+    char cmd[1024];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s'", a);
+    assert_int_equal(system(cmd), 0);
+    run(&r, par);
+    assert_int_equal(r.status, 0);
+    copy_dir(a, b);
+    int pevals = (int)gait_number(a, "evaluations"), fast = 0;
+    double umax = 0.0;
+    for (int i = 2; i <= pevals + 1; i++)
+        if (fabs(csv_get(pb, i, 5)) > umax)
+            umax = fabs(csv_get(pb, i, 5)), fast = i;
+    snprintf(v, sizeof v, "%.17g", 10 * csv_get(pb, fast, 5));
+    csv_set(pb, fast, 5, v);
+    copy_dir(b, c);
+    par[14] = b;
+    par[15] = "--resume";
+    run(&r, par);
+    print_message("pareto, the fastest member's U_swim edited: status %d, %s", r.status, r.err);
+    assert_int_equal(r.status, 2);
+    snprintf(want, sizeof want, "%s:%d: evaluation %d", pb, fast, fast - 1);
+    assert_non_null(strstr(r.err, want));
+    assert_non_null(strstr(r.err, "U_swim"));
+    assert_true(same_file(b, c, "gait.csv") && same_file(b, c, "gait.json") &&
+                same_file(b, c, "pareto.csv"));
+    snprintf(cmd, sizeof cmd, "rm -rf '%s' '%s' '%s'", a, b, c);
     assert_int_equal(system(cmd), 0);
 }
 
@@ -2046,6 +2273,7 @@ int main(void)
         cmocka_unit_test(test_vtk_output),
         cmocka_unit_test(test_gait),
         cmocka_unit_test(test_gait_resume_and_pareto),
+        cmocka_unit_test(test_gait_resume_check),
         cmocka_unit_test(test_help_and_version),
         cmocka_unit_test(test_did_you_mean),
         cmocka_unit_test(test_sliding_header_fixes_n),

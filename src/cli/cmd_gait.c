@@ -43,8 +43,22 @@
  * it asks for the recorded members (bitwise: %.17g reads back exactly), so
  * the search retraces its path at no cost and goes on computing where the
  * record ends. A record that is not this search's is refused; a cut last
- * line or a line that is not a record ends the record there (the rest is
- * cut off the file, said on stderr). One search a folder: DIR/.gait.lock.
+ * line or a line that is not a record ends the record there. One search a
+ * folder: DIR/.gait.lock.
+ *
+ * What the record answers is checked (issue 21): when the replay ends (the
+ * search asks past the record, asks another member than the one recorded,
+ * or ends before the record does), and before anything is cut off or
+ * appended to gait.csv, the lines the results can come from are run again:
+ * the best so far and the last line met (the one that steered the search
+ * last), with --pareto every member of the front of the lines met (the
+ * final front's members from the record are among them). Each must
+ * reproduce its objective and its two numbers within RERUN_TOL, else the
+ * run is refused, naming file:line and both values (exit 2, nothing
+ * changed). Then every line not replayed is dropped, a note naming the file,
+ * the lines and why. The best is run again at the end from the file
+ * written (best_sliding.csv, staged: the result's files are replaced
+ * together, gait.json last, only once it reproduces).
  */
 #include <errno.h>
 #include <fcntl.h>
@@ -72,6 +86,17 @@
 #include "model/sliding.h"
 
 static const double PI = 3.14159265358979323846;
+
+/* How closely a line of gait.csv must reproduce when run again (relative,
+ * the largest over the objective and the line's two numbers; the weighted
+ * objective of --pareto, a sum of logarithms, absolutely). Measured: an
+ * honest resume runs every line again bitwise (0: all 120 lines of a
+ * phases search at N = 6, preview, and all 8 at N = 16, standard, with 1 or
+ * 2 threads: one thread a sample and one BLAS thread each, so no sum changes
+ * order), and the best read back from best_sliding.csv to 4e-16 to 1e-15
+ * (the file's %.17g of L / L_r); 1e-10 is five decades above that, for
+ * another build's round-off, and the printed objective's tenth digit. */
+#define RERUN_TOL 1e-10
 
 typedef struct {
     int family, harmonics, objective, pareto, starts, maxeval, seed, resume;
@@ -138,6 +163,7 @@ typedef struct {
     bac_gait g;
     bac_scene scene;
     int n, wall;
+    int W, starts;            /* runs (--pareto W, else 1) and starts a run */
     double w, eta_ref, u_ref; /* --pareto: the run's weight, the references */
     int fd;
     char cpath[PATH_MAX + 32];
@@ -149,12 +175,21 @@ typedef struct {
     long pos;
     off_t *ends;  /* byte offset in gait.csv where record i ends */
     off_t header_end;
+    unsigned char *checked; /* record i was run again and reproduced */
+    long ncheck;            /* lines run again */
+    double check_max;       /* their largest difference (RERUN_TOL's measure) */
+    int replay_over;        /* the record is checked and cut to what was met */
+    /* --resume: gait.csv's tail after the last whole record (from byte
+     * tail_at, its lines tail_first..tail_last), and why it is no record */
+    off_t tail_at;
+    long tail_first, tail_last;
+    const char *tail_why;
     int start, total;
     bac_cli_bar bar; /* over the evaluations to compute (total less those on record) */
     long ibest, irun; /* the best so far, and the best of this run */
     nlopt_opt opt;
     bac_status st;
-    char msg[PATH_MAX + 320];
+    char msg[PATH_MAX + 1024];
 } search;
 
 /* --pareto W: run k's weight on log eta, from 1 (eta alone) to 0 (speed). */
@@ -162,10 +197,10 @@ static double run_weight(int k, int W) { return W > 1 ? 1.0 - (double)k / (W - 1
 
 static double *xrow(const search *s, long i) { return s->X + (size_t)i * (size_t)s->n; }
 
-static double scalarised(const search *s, double eta, double u)
+static double scalarised(const search *s, double w, double eta, double u)
 {
-    return s->w * log(fmax(eta, 1e-300) / s->eta_ref) +
-           (1 - s->w) * log(fmax(fabs(u), 1e-300) / s->u_ref);
+    return w * log(fmax(eta, 1e-300) / s->eta_ref) +
+           (1 - w) * log(fmax(fabs(u), 1e-300) / s->u_ref);
 }
 
 static int grow(search *s)
@@ -182,7 +217,12 @@ static int grow(search *s)
     off_t *E = realloc(s->ends, (size_t)cap * sizeof *E);
     if (E)
         s->ends = E;
-    if (!R || !X || !E)
+    unsigned char *C = realloc(s->checked, (size_t)cap);
+    if (C) {
+        memset(C + s->cap, 0, (size_t)(cap - s->cap));
+        s->checked = C;
+    }
+    if (!R || !X || !E || !C)
         return -1;
     s->cap = cap;
     return 0;
@@ -203,6 +243,127 @@ static double fail(search *s, bac_status st)
     return -HUGE_VAL;
 }
 
+/* Record i (line i + 2 of gait.csv) run again: its member's period, and
+ * the objective of its run's weight. BAC_EINPUT, naming the line and both
+ * values, when it does not reproduce within RERUN_TOL. */
+static bac_status check_line(search *s, long i)
+{
+    if (s->checked[i])
+        return BAC_OK;
+    bac_err err;
+    double v = 0.0;
+    bac_period p;
+    bac_status st = bac_gait_value(&s->g, &s->scene, xrow(s, i), &v, &p, &err);
+    if (st) {
+        snprintf(s->msg, sizeof s->msg, "--resume: %s:%ld: evaluation %ld run again: %s",
+                 s->cpath, i + 2, i + 1, err.msg);
+        return st;
+    }
+    const record *r = &s->R[i];
+    double a = s->wall ? p.Q_mean : p.eta, b = s->wall ? p.epsilon : p.U_swim;
+    bac_period_free(&p);
+    int weighted = s->W > 1; /* --pareto: a sum of logarithms, compared absolutely */
+    if (weighted)
+        v = scalarised(s, run_weight(r->start / s->starts, s->W), a, b);
+    const char *names[3] = {"objective", s->wall ? "Q_mean" : "eta",
+                            s->wall ? "epsilon" : "U_swim"};
+    const double rec[3] = {r->obj, r->a, r->b}, again[3] = {v, a, b};
+    int worst = 0;
+    double dmax = -1.0;
+    for (int k = 0; k < 3; k++) {
+        double scale = k == 0 && weighted ? 1.0 : fmax(fabs(rec[k]), fabs(again[k]));
+        double d = rec[k] == again[k] ? 0.0 : fabs(rec[k] - again[k]) / scale;
+        if (!(d <= dmax)) { /* NaN is the worst */
+            dmax = d;
+            worst = k;
+        }
+    }
+    s->ncheck++;
+    if (!(dmax <= RERUN_TOL)) {
+        snprintf(s->msg, sizeof s->msg,
+                 "--resume: %s:%ld: evaluation %ld does not reproduce: %s %.10g on record, "
+                 "%.10g run again (%s difference %.1e, tolerance %.0e): the file was edited, or "
+                 "written by another build; nothing changed",
+                 s->cpath, i + 2, i + 1, names[worst], rec[worst], again[worst],
+                 worst == 0 && weighted ? "absolute" : "relative", dmax, RERUN_TOL);
+        return BAC_EINPUT;
+    }
+    s->check_max = fmax(s->check_max, dmax);
+    s->checked[i] = 1;
+    return BAC_OK;
+}
+
+static long front(const search *s, long m, long *idx);
+
+/* The replay is over (why: the reason the records not met are dropped):
+ * the lines met that a result can come from are run again (the best, the
+ * last, with --pareto the front), then gait.csv is cut to the lines met, a
+ * note naming every line dropped and why. Once; 0, or the search's status
+ * set (nothing changed in the file). */
+static int end_replay(search *s, const char *why)
+{
+    if (s->replay_over)
+        return 0;
+    s->replay_over = 1;
+    long m = s->pos < s->nreplay ? s->pos : s->nreplay;
+    if (m > 0) {
+        long ib = 0;
+        for (long i = 1; i < m; i++)
+            if (s->R[i].obj > s->R[ib].obj)
+                ib = i;
+        bac_status st = check_line(s, ib);
+        if (!st)
+            st = check_line(s, m - 1);
+        if (!st && s->W > 1) { /* the front of the lines met */
+            long *idx = malloc((size_t)m * sizeof *idx);
+            long nf = idx ? front(s, m, idx) : -1;
+            if (nf < 0) {
+                snprintf(s->msg, sizeof s->msg, "out of memory for the front");
+                st = BAC_ENOMEM;
+            }
+            for (long k = 0; !st && k < nf; k++)
+                st = check_line(s, idx[k]);
+            free(idx);
+        }
+        if (st) {
+            s->st = st;
+            return -1;
+        }
+        fprintf(stderr,
+                "bacillaria gait: resume: %ld of the %ld evaluations replayed run again: they "
+                "reproduce (largest relative difference %.1e, tolerance %.0e)\n",
+                s->ncheck, m, s->check_max, RERUN_TOL);
+    }
+    if (m < s->nreplay) {
+        if (s->nreplay - m > 1)
+            fprintf(stderr, "bacillaria gait: resume: %s lines %ld-%ld dropped (evaluations "
+                            "%ld-%ld): %s; the search computes what it asks\n",
+                    s->cpath, m + 2, s->nreplay + 1, m + 1, s->nreplay, why);
+        else
+            fprintf(stderr, "bacillaria gait: resume: %s line %ld dropped (evaluation %ld): %s\n",
+                    s->cpath, m + 2, m + 1, why);
+    }
+    if (s->tail_why) {
+        if (s->tail_last > s->tail_first)
+            fprintf(stderr, "bacillaria gait: resume: %s lines %ld-%ld dropped: line %ld is %s\n",
+                    s->cpath, s->tail_first, s->tail_last, s->tail_first, s->tail_why);
+        else
+            fprintf(stderr, "bacillaria gait: resume: %s line %ld dropped: it is %s\n", s->cpath,
+                    s->tail_first, s->tail_why);
+    }
+    if (m < s->nreplay || s->tail_why) {
+        off_t at = m ? s->ends[m - 1] : s->header_end;
+        if (ftruncate(s->fd, at) != 0) {
+            snprintf(s->msg, sizeof s->msg, "output: cannot cut '%s': %s", s->cpath,
+                     strerror(errno));
+            s->st = BAC_EIO;
+            return -1;
+        }
+    }
+    s->nreplay = s->nrec = m;
+    return 0;
+}
+
 static double objective(unsigned n, const double *x, double *grad, void *data)
 {
     (void)grad;
@@ -215,17 +376,15 @@ static double objective(unsigned n, const double *x, double *grad, void *data)
             note_best(s, s->pos);
             return s->R[s->pos++].obj;
         }
-        off_t at = s->pos ? s->ends[s->pos - 1] : s->header_end;
-        fprintf(stderr,
-                "bacillaria gait: resume: evaluation %ld is not the one recorded (another "
-                "build?): the record is cut there (%ld lines) and the search goes on\n",
-                s->pos + 1, s->nreplay - s->pos);
-        if (ftruncate(s->fd, at) != 0) {
-            snprintf(s->msg, sizeof s->msg, "output: cannot cut '%s': %s", s->cpath,
-                     strerror(errno));
-            return fail(s, BAC_EIO);
-        }
-        s->nreplay = s->nrec = s->pos;
+    }
+    if (!s->replay_over) {
+        char why[160];
+        snprintf(why, sizeof why,
+                 "the search asks another member at evaluation %ld than the one recorded "
+                 "(another build of the program or of NLopt, or the line was edited)",
+                 s->pos + 1);
+        if (end_replay(s, why))
+            return fail(s, s->st);
     }
     bac_err err;
     double v = 0.0;
@@ -243,7 +402,7 @@ static double objective(unsigned n, const double *x, double *grad, void *data)
         return fail(s, BAC_ENUM);
     }
     if (s->w >= 0)
-        v = scalarised(s, a, b);
+        v = scalarised(s, s->w, a, b);
     if (grow(s)) {
         snprintf(s->msg, sizeof s->msg, "out of memory for the search's record");
         return fail(s, BAC_ENOMEM);
@@ -284,14 +443,14 @@ static double objective(unsigned n, const double *x, double *grad, void *data)
     return v;
 }
 
-/* DIR/NAME: the member as sliding data, L in L_r, the closing row at t = 1
- * (the reader's rule). */
-static bac_status write_sliding(const char *dir, const char *name, const bac_sliding_data *tab,
-                                double Lr, bac_err *err)
+/* The member as the text of sliding data (*buf malloc'd), L in L_r, the
+ * closing row at t = 1 (the reader's rule). */
+static bac_status sliding_text(const bac_sliding_data *tab, double Lr, char **buf, size_t *size,
+                               bac_err *err)
 {
-    char *buf = NULL;
-    size_t size = 0;
-    FILE *f = open_memstream(&buf, &size);
+    *buf = NULL;
+    *size = 0;
+    FILE *f = open_memstream(buf, size);
     if (!f)
         return bac_fail(err, BAC_ENOMEM, "gait: out of memory for the sliding file");
     fprintf(f, "t");
@@ -306,8 +465,19 @@ static bac_status write_sliding(const char *dir, const char *name, const bac_sli
         fprintf(f, "\n");
     }
     fclose(f);
-    bac_status st = bac_out_write_atomic(dir, name, buf, size, err);
-    free(buf);
+    return BAC_OK;
+}
+
+/* The member x of g as the text of sliding data (*buf malloc'd). */
+static bac_status member_text(const bac_gait *g, const bac_scene *sc, const double *x,
+                              char **buf, size_t *size, bac_err *err)
+{
+    bac_sliding_data tab;
+    bac_status st = bac_gait_table(g, sc, x, 0, &tab, err);
+    *buf = NULL;
+    if (!st)
+        st = sliding_text(&tab, sc->aspect, buf, size, err);
+    bac_gait_table_free(&tab);
     return st;
 }
 
@@ -315,20 +485,21 @@ static bac_status write_sliding(const char *dir, const char *name, const bac_sli
 static bac_status write_member(const bac_gait *g, const bac_scene *sc, const double *x,
                                const char *dir, const char *name, bac_err *err)
 {
-    bac_sliding_data tab;
-    bac_status st = bac_gait_table(g, sc, x, 0, &tab, err);
+    char *buf;
+    size_t size;
+    bac_status st = member_text(g, sc, x, &buf, &size, err);
     if (!st)
-        st = write_sliding(dir, name, &tab, sc->aspect, err);
-    bac_gait_table_free(&tab);
+        st = bac_out_write_atomic(dir, name, buf, size, err);
+    free(buf);
     return st;
 }
 
-/* DIR/gait_curves.csv: L_n(t) / L_r of the best member (the law table the
- * solver reads, trigonometric interpolation) and of the baseline sine, 201
- * instants an interface, a blank line between interfaces (gnuplot's grid
- * blocks). */
-static bac_status write_curves(const bac_gait *g, const bac_scene *sc, const double *x,
-                               double dphi, const char *dir, bac_err *err)
+/* gait_curves.csv, staged in DIR: L_n(t) / L_r of the best member (the
+ * law table the solver reads, trigonometric interpolation) and of the
+ * baseline sine, 201 instants an interface, a blank line between interfaces
+ * (gnuplot's grid blocks). */
+static bac_status stage_curves(const bac_gait *g, const bac_scene *sc, const double *x,
+                               double dphi, const char *dir, bac_out_staged *stg, bac_err *err)
 {
     bac_sliding_data tab;
     bac_status st = bac_gait_table(g, sc, x, 0, &tab, err);
@@ -366,7 +537,7 @@ static bac_status write_curves(const bac_gait *g, const bac_scene *sc, const dou
     if (f)
         fclose(f);
     if (!st)
-        st = bac_out_write_atomic(dir, "gait_curves.csv", buf, size, err);
+        st = bac_out_stage(dir, "gait_curves.csv", buf, size, stg, err);
     free(buf);
     free(L);
     bac_sliding_free(&lb);
@@ -449,7 +620,8 @@ static char *search_record(const gait_settings *gs, const bac_scene *sc, const c
 }
 
 /* --resume: the records of gait.csv (text, its header known), as far as
- * they are whole, valid and in order; the rest is cut off the file. */
+ * they are whole, valid and in order; the rest (s->tail_*) is cut off the
+ * file when the replay ends (end_replay), after the check. */
 static int read_records(const char *cmd, search *s, const char *text, size_t len,
                         const char *header, int runs)
 {
@@ -505,23 +677,15 @@ static int read_records(const char *cmd, search *s, const char *text, size_t len
         at = (size_t)(nl - text) + 1;
         s->ends[s->nrec++] = (off_t)at;
     }
-    if (why) {
-        long lines = 0; /* whole lines after the bad one */
+    if (why) { /* dropped once the record is checked (end_replay), not before */
+        long lines = 0; /* the lines from the bad one on, a last one without newline too */
         for (size_t k = at; k < len; k++)
             lines += text[k] == '\n';
-        if (lines > 1)
-            fprintf(stderr,
-                    "bacillaria gait: resume: line %ld of %s is %s: it and the %ld lines after "
-                    "it are cut off\n",
-                    line, s->cpath, why, lines - 1);
-        else
-            fprintf(stderr, "bacillaria gait: resume: line %ld of %s is %s: it is cut off\n",
-                    line, s->cpath, why);
-        if (truncate(s->cpath, (off_t)at) != 0) {
-            char msg[PATH_MAX + 96];
-            snprintf(msg, sizeof msg, "output: cannot cut '%s': %s", s->cpath, strerror(errno));
-            return bac_cli_error(cmd, BAC_EINPUT, msg);
-        }
+        lines += text[len - 1] != '\n';
+        s->tail_at = (off_t)at;
+        s->tail_first = line;
+        s->tail_last = line + lines - 1;
+        s->tail_why = why;
     }
     s->nreplay = s->nrec;
     s->soff = s->nrec ? s->R[s->nrec - 1].secs : 0.0;
@@ -665,8 +829,9 @@ static int read_from(const char *cmd, const char *dir, const bac_gait *g, int nr
     return BAC_EXIT_OK;
 }
 
-/* The front: members no other evaluated member beats in both eta (a) and
- * |U_swim| (b), by eta ascending. idx gets their indices; their count. */
+/* The front of the first m records: members no other of them beats in
+ * both eta (a) and |U_swim| (b), by eta ascending. idx gets their indices;
+ * their count, -1 out of memory. */
 static const search *sort_ctx; /* qsort has no context argument */
 static int by_eta(const void *pa, const void *pb) /* eta descending, then speed */
 {
@@ -679,18 +844,18 @@ static int by_eta(const void *pa, const void *pb) /* eta descending, then speed 
     return ia < ib ? -1 : ia > ib;
 }
 
-static long front(const search *s, long *idx)
+static long front(const search *s, long nr, long *idx)
 {
-    long *all = malloc((size_t)(s->nrec ? s->nrec : 1) * sizeof *all);
+    long *all = malloc((size_t)(nr ? nr : 1) * sizeof *all);
     if (!all)
         return -1;
-    for (long i = 0; i < s->nrec; i++)
+    for (long i = 0; i < nr; i++)
         all[i] = i;
     sort_ctx = s;
-    qsort(all, (size_t)s->nrec, sizeof *all, by_eta); /* eta descending */
+    qsort(all, (size_t)nr, sizeof *all, by_eta); /* eta descending */
     long m = 0;
     double umax = -1.0;
-    for (long k = 0; k < s->nrec; k++) { /* on the front: faster than every more efficient one */
+    for (long k = 0; k < nr; k++) { /* on the front: faster than every more efficient one */
         double u = fabs(s->R[all[k]].b);
         if (u > umax) {
             idx[m++] = all[k];
@@ -712,7 +877,7 @@ static int write_pareto(const char *cmd, const search *s, const char *dir, int W
 {
     bac_err err;
     long *idx = malloc((size_t)(s->nrec ? s->nrec : 1) * sizeof *idx);
-    long m = idx ? front(s, idx) : -1;
+    long m = idx ? front(s, s->nrec, idx) : -1;
     if (m < 0) {
         free(idx);
         return bac_cli_error(cmd, BAC_ENOMEM, "out of memory for the front");
@@ -778,6 +943,7 @@ static int finish(search *s, double *mem, int status)
     free(s->R);
     free(s->X);
     free(s->ends);
+    free(s->checked);
     return status;
 }
 
@@ -887,7 +1053,8 @@ int bac_cmd_gait(int argc, char **argv)
     search s = {.g = {.family = gs.family, .harmonics = gs.harmonics,
                       .objective = gs.pareto ? BAC_GAIT_ETA : gs.objective},
                 .scene = scene, .wall = scene.wall, .w = -1.0, .fd = -1, .ibest = -1,
-                .irun = -1, .st = BAC_OK};
+                .irun = -1, .st = BAC_OK, .W = gs.pareto ? gs.pareto : 1,
+                .starts = gs.starts};
     s.n = bac_gait_nparams(&s.g, scene.nrods);
     if (s.n < 1)
         return bac_cli_error(cmd, BAC_EINPUT, "gait: the family has no parameters for this N");
@@ -927,6 +1094,8 @@ int bac_cmd_gait(int argc, char **argv)
     bac_cli_bar_begin(&s.bar, "evaluations (at most)",
                       s.total > s.nreplay ? (int)(s.total - s.nreplay) : 1, NULL);
     run_search(&s, &gs, lo, hi, x0);
+    if (!s.st) /* the search is over before the record: checked, and the rest dropped */
+        end_replay(&s, "the search ended before it asked for them");
     bac_cli_bar_end(&s.bar);
     if (s.fd >= 0) {
         fsync(s.fd);
@@ -946,18 +1115,28 @@ int bac_cmd_gait(int argc, char **argv)
         for (long i = 0; i < s.nrec; i++)
             if (s.R[i].a > s.R[ib].a)
                 ib = i;
+    /* a best from the record was run again when the replay ended (end_replay);
+     * so it is, whatever the path to here */
+    if (ib < replayed && (st = check_line(&s, ib)))
+        return finish(&s, mem, bac_cli_error(cmd, st, s.msg));
     const double *xbest = xrow(&s, ib);
     double best = gs.pareto ? s.R[ib].a : s.R[ib].obj;
-    /* the best as a --sliding file, read back and run again */
-    if ((st = write_member(&s.g, &scene, xbest, gs.out, BAC_SLIDING_GAIT_FILE, &err)) ||
-        (st = write_curves(&s.g, &scene, xbest, bl.dphi, gs.out, &err)))
-        return finish(&s, mem, bac_cli_error(cmd, st, err.msg));
-    char spath[PATH_MAX + 32];
-    snprintf(spath, sizeof spath, "%s/%s", gs.out, BAC_SLIDING_GAIT_FILE);
+    /* the result's files, staged (replaced together, once the best reproduces):
+     * the best as a --sliding file, read back and run again */
+    bac_out_staged stg[4];
+    int nst = 0;
+    char *text = NULL;
+    size_t tlen = 0;
+    if (!(st = member_text(&s.g, &scene, xbest, &text, &tlen, &err)))
+        st = bac_out_stage(gs.out, BAC_SLIDING_GAIT_FILE, text, tlen, &stg[nst++], &err);
+    free(text);
+    if (!st)
+        st = stage_curves(&s.g, &scene, xbest, bl.dphi, gs.out, &stg[nst++], &err);
     bac_sliding_data *back = NULL;
     bac_period p;
     double again = NAN;
-    if ((st = bac_sliding_file_read(spath, scene.nrods, scene.aspect, 0.0, 0, &back, &err)) == 0) {
+    if (!st && (st = bac_sliding_file_read(stg[0].tmp, scene.nrods, scene.aspect, 0.0, 0, &back,
+                                           &err)) == 0) {
         bac_scene sc = scene;
         sc.sliding_table = back;
         sc.sliding_law = bac_sliding_kind_find("table");
@@ -966,7 +1145,8 @@ int bac_cmd_gait(int argc, char **argv)
             char *cl = bac_cli_join_args(argc, argv);
             bac_provenance prov = {.command = cl};
             char *sum = bac_summary_json(&p, &prov);
-            st = sum ? bac_out_write_atomic(gs.out, "best_summary.json", sum, strlen(sum), &err)
+            st = sum ? bac_out_stage(gs.out, "best_summary.json", sum, strlen(sum), &stg[nst++],
+                                     &err)
                      : bac_fail(&err, BAC_ENOMEM, "out of memory for best_summary.json");
             free(sum);
             free(cl);
@@ -974,11 +1154,21 @@ int bac_cmd_gait(int argc, char **argv)
         }
         bac_sliding_file_free(back);
     }
+    double again_rel = fabs(again - best) / fmax(fabs(best), 1e-300);
+    if (!st && !(again_rel <= RERUN_TOL))
+        st = bac_fail(&err, BAC_ENUM,
+                      "gait: the best member (evaluation %ld, %.10g) written as %s runs again to "
+                      "%.10g (relative difference %.1e, tolerance %.0e); nothing changed",
+                      ib + 1, best, BAC_SLIDING_GAIT_FILE, again, again_rel, RERUN_TOL);
+    if (st) {
+        bac_out_discard(stg, nst);
+        return finish(&s, mem, bac_cli_error(cmd, st, err.msg));
+    }
     long nfront = 0;
-    if (!st && gs.pareto)
-        status = write_pareto(cmd, &s, gs.out, W, gs.starts, &nfront);
-    if (st || status)
-        return finish(&s, mem, st ? bac_cli_error(cmd, st, err.msg) : status);
+    if (gs.pareto && (status = write_pareto(cmd, &s, gs.out, W, gs.starts, &nfront))) {
+        bac_out_discard(stg, nst);
+        return finish(&s, mem, status);
+    }
     char fw[16], ow[16];
     bac_choice_word(gait_opts[0].choices, gs.family, fw, sizeof fw);
     if (gs.pareto)
@@ -1014,14 +1204,20 @@ int bac_cmd_gait(int argc, char **argv)
     json_object_set_new(j, "evaluation_of_best", json_integer(ib + 1));
     json_object_set_new(j, "evaluations", json_integer(s.nrec));
     json_object_set_new(j, "evaluations_replayed", json_integer(replayed));
+    json_object_set_new(j, "evaluations_checked", json_integer(s.ncheck));
+    json_object_set_new(j, "checked_max_relative", json_real(s.check_max));
     json_object_set_new(j, "starts", json_integer(gs.starts));
     json_object_set_new(j, "seconds", json_real(seconds));
     json_object_set_new(j, "sliding_file", json_string(BAC_SLIDING_GAIT_FILE));
-    char *text = json_dumps(j, JSON_INDENT(2) | JSON_PRESERVE_ORDER | JSON_REAL_PRECISION(17));
+    text = json_dumps(j, JSON_INDENT(2) | JSON_PRESERVE_ORDER | JSON_REAL_PRECISION(17));
     json_decref(j);
-    st = text ? bac_out_write_atomic(gs.out, "gait.json", text, strlen(text), &err)
+    st = text ? bac_out_stage(gs.out, "gait.json", text, strlen(text), &stg[nst++], &err)
               : bac_fail(&err, BAC_ENOMEM, "out of memory");
     free(text);
+    if (st) /* gait.json last: a reader that sees it sees the files it names */
+        bac_out_discard(stg, nst);
+    else
+        st = bac_out_commit(stg, nst, &err);
     finish(&s, mem, BAC_EXIT_OK);
     if (st)
         return bac_cli_error(cmd, st, err.msg);
@@ -1033,7 +1229,7 @@ int bac_cmd_gait(int argc, char **argv)
     printf("gait %s, objective %s: best %.10g, baseline (sine, N_lambda %.4f) %.10g, %s; %ld "
            "evaluations in %.1f s; %s/best_sliding.csv runs again to %.10g (relative %.1e)\n",
            fw, gs.pareto ? "eta (pareto)" : ow, best, gs.pareto ? bl.nl_eta : bl.nlambda, base,
-           gain, s.nrec, seconds, gs.out, again, fabs(again - best) / fmax(fabs(best), 1e-300));
+           gain, s.nrec, seconds, gs.out, again, again_rel);
     if (gs.pareto)
         printf("pareto: %ld members on the front of %ld evaluated; fastest |U_swim| %.6g (the "
                "fastest sine %.6g, N_lambda %.4f)\n",
@@ -1044,8 +1240,9 @@ int bac_cmd_gait(int argc, char **argv)
                            .from = gs.from != NULL};
     bac_gait_figures(gs.out, &fig);
     if (replayed)
-        printf("resumed: %ld evaluations from the record, %ld computed now\n", replayed,
-               s.nrec - replayed);
+        printf("resumed: %ld evaluations from the record (%ld of them run again: they "
+               "reproduce to %.1e), %ld computed now\n",
+               replayed, s.ncheck, s.check_max, s.nrec - replayed);
     (void)lock; /* held until exit */
     return BAC_EXIT_OK;
 }
