@@ -1849,7 +1849,7 @@ static void test_gait_resume_check(void **state)
     assert_int_equal(r.status, 0);
     snprintf(want, sizeof want, "%s lines 81-%d dropped", pb, evals + 1);
     assert_non_null(strstr(r.err, want));
-    assert_non_null(strstr(r.err, "asks another member"));
+    assert_non_null(strstr(r.err, "asks for another member"));
     char *ta = slurp(pa), *tb = slurp(pb);
     char *sa = without_seconds(ta), *sb = without_seconds(tb);
     assert_string_equal(sa, sb);

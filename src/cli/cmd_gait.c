@@ -179,9 +179,8 @@ typedef struct {
     long ncheck;            /* lines run again */
     double check_max;       /* their largest difference (RERUN_TOL's measure) */
     int replay_over;        /* the record is checked and cut to what was met */
-    /* --resume: gait.csv's tail after the last whole record (from byte
-     * tail_at, its lines tail_first..tail_last), and why it is no record */
-    off_t tail_at;
+    /* --resume: gait.csv's tail after the last whole record (its lines
+     * tail_first..tail_last), and why it is no record (NULL: no tail) */
     long tail_first, tail_last;
     const char *tail_why;
     int start, total;
@@ -380,7 +379,7 @@ static double objective(unsigned n, const double *x, double *grad, void *data)
     if (!s->replay_over) {
         char why[160];
         snprintf(why, sizeof why,
-                 "the search asks another member at evaluation %ld than the one recorded "
+                 "at evaluation %ld the search asks for another member than the one recorded "
                  "(another build of the program or of NLopt, or the line was edited)",
                  s->pos + 1);
         if (end_replay(s, why))
@@ -682,7 +681,6 @@ static int read_records(const char *cmd, search *s, const char *text, size_t len
         for (size_t k = at; k < len; k++)
             lines += text[k] == '\n';
         lines += text[len - 1] != '\n';
-        s->tail_at = (off_t)at;
         s->tail_first = line;
         s->tail_last = line + lines - 1;
         s->tail_why = why;
