@@ -1122,6 +1122,8 @@ int bac_cmd_gait(int argc, char **argv)
     /* the result's files, staged (replaced together, once the best reproduces):
      * the best as a --sliding file, read back and run again */
     bac_out_staged stg[4];
+    for (int k = 0; k < 4; k++)
+        stg[k].tmp[0] = '\0'; /* nothing staged (a step may fail before its stage) */
     int nst = 0;
     char *text = NULL;
     size_t tlen = 0;
