@@ -1157,9 +1157,10 @@ int bac_cmd_gait(int argc, char **argv)
     double again_rel = fabs(again - best) / fmax(fabs(best), 1e-300);
     if (!st && !(again_rel <= RERUN_TOL))
         st = bac_fail(&err, BAC_ENUM,
-                      "gait: the best member (evaluation %ld, %.10g) written as %s runs again to "
-                      "%.10g (relative difference %.1e, tolerance %.0e); nothing changed",
-                      ib + 1, best, BAC_SLIDING_GAIT_FILE, again, again_rel, RERUN_TOL);
+                      "gait: the best member (%s:%ld, evaluation %ld, %.10g) written as %s runs "
+                      "again to %.10g (relative difference %.1e, tolerance %.0e); nothing changed",
+                      s.cpath, ib + 2, ib + 1, best, BAC_SLIDING_GAIT_FILE, again, again_rel,
+                      RERUN_TOL);
     if (st) {
         bac_out_discard(stg, nst);
         return finish(&s, mem, bac_cli_error(cmd, st, err.msg));
