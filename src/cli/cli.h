@@ -243,6 +243,24 @@ void bac_cli_busy_stop(bac_cli_busy *b); /* NULL is a no-op */
  * (wall: the Blake image kernel). */
 double bac_cli_mean_flow_seconds(int samples, int blobs, int width, int height, int wall);
 
+/* Before work that may take long: one line on stderr when it is estimated
+ * at over 10 s (or, for the iterative solver, whose time is not foretold,
+ * when one period has over 20000 unknowns), saying what one period of the
+ * scene needs (e: bac_period_estimate_scene) and the time of all of it,
+ * seconds (< 0: not foretold), for_what (e.g. "for 120 periods"; "" for
+ * one):
+ * "bacillaria CMD: a large scene: B blobs, M unknowns, K samples (S
+ * solved), X GB of matrices of the Y GB this process may use; about T on N
+ * threads for_what". Returns whether it spoke. */
+int bac_cli_say_large(const char *cmd, const bac_period_estimate *e, double seconds,
+                      const char *for_what);
+
+/* The same for n periods of one scene ("for n periods", "for at most n
+ * periods" with at_most): 0, or the exit status of a scene refused for its
+ * size (bac_cli_error has spoken). */
+int bac_cli_announce_periods(const char *cmd, const bac_scene *scene,
+                             const bac_period_opts *popts, double n, int at_most);
+
 /* Split a file path into its folder ("." or "/" where it has none) and
  * name, for the atomic writes of src/io/output.h; returns the name. */
 const char *bac_cli_split_path(const char *path, char *dir, size_t n);

@@ -478,3 +478,43 @@ void bac_cli_gnuplot_figure(const char *script, const char *expr, const char *le
     else
         printf("%sfigure: %s/%s.png and %s/%s.pdf\n", lead, dir, name, dir, name);
 }
+
+/* ---- What long work will take, said before it starts (cli.h) ---- */
+
+int bac_cli_say_large(const char *cmd, const bac_period_estimate *e, double seconds,
+                      const char *for_what)
+{
+    if (!(seconds > 10.0 || (seconds < 0 && e->unknowns > 20000)))
+        return 0;
+    char when[64];
+    if (seconds < 0)
+        snprintf(when, sizeof when, "a time the iterative solver does not foretell");
+    else if (seconds < 120)
+        snprintf(when, sizeof when, "about %.0f s", seconds);
+    else if (seconds < 7200)
+        snprintf(when, sizeof when, "about %.0f min", seconds / 60);
+    else
+        snprintf(when, sizeof when, "about %.1f h", seconds / 3600);
+    fprintf(stderr,
+            "bacillaria %s: a large scene: %d blobs, %d unknowns, %d samples (%d solved), "
+            "%.2g GB of matrices of the %.3g GB this process may use; %s on %d threads%s%s\n",
+            cmd, e->blobs, e->unknowns, e->samples, e->solves, e->bytes / 1e9, e->budget / 1e9,
+            when, e->threads, for_what && *for_what ? " " : "", for_what ? for_what : "");
+    return 1;
+}
+
+int bac_cli_announce_periods(const char *cmd, const bac_scene *scene,
+                             const bac_period_opts *popts, double n, int at_most)
+{
+    bac_period_estimate e;
+    bac_err err;
+    bac_status st = bac_period_estimate_scene(scene, popts, &e, &err);
+    if (st)
+        return bac_cli_error(cmd, st, err.msg);
+    char what[64] = "";
+    if (n != 1 || at_most)
+        snprintf(what, sizeof what, "for %s%.0f period%s", at_most ? "at most " : "", n,
+                 n == 1 ? "" : "s");
+    bac_cli_say_large(cmd, &e, e.seconds < 0 ? -1.0 : e.seconds * n, what);
+    return BAC_EXIT_OK;
+}

@@ -1046,6 +1046,12 @@ int bac_cmd_gait(int argc, char **argv)
                                                : "pumps nothing (Q_mean = 0)");
         return bac_cli_error(cmd, BAC_EINPUT, msg);
     }
+    /* at most maxeval evaluations a start, a period each, and the baseline
+     * and the best's re-run: said first when that is long */
+    if ((status = bac_cli_announce_periods(
+             cmd, &scene, NULL,
+             (double)(gs.pareto ? gs.pareto : 1) * gs.starts * gs.maxeval + 2.0, 1)))
+        return status;
     if (bac_out_prepare_dir(gs.out, &err))
         return bac_cli_error(cmd, BAC_EINPUT, err.msg);
     search s = {.g = {.family = gs.family, .harmonics = gs.harmonics,

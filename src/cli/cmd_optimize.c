@@ -123,6 +123,13 @@ static void progress_begin(optimize_progress *op, const bac_scene *scene,
     double sc = bac_period_estimate_scene(&coarse, NULL, &ec, &err) == BAC_OK ? ec.seconds : 1;
     double sf = bac_period_estimate_scene(scene, NULL, &ef, &err) == BAC_OK ? ef.seconds : 1;
     int total = op->ncoarse + op->nrefine;
+    if (bac_period_estimate_scene(scene, NULL, &ef, &err) == BAC_OK) { /* said when long */
+        char what[96];
+        snprintf(what, sizeof what, "for about %d periods (%d at the coarse quality)", total,
+                 op->ncoarse);
+        bac_cli_say_large("optimize", &ef,
+                          sc < 0 || sf < 0 ? -1.0 : op->ncoarse * sc + op->nrefine * sf, what);
+    }
     double *size = malloc((size_t)total * sizeof *size);
     for (int i = 0; size && i < total; i++)
         size[i] = i < op->ncoarse ? (sc > 0 ? sc : 1) : (sf > 0 ? sf : 1);

@@ -163,23 +163,7 @@ static int announce(const char *cmd, const bac_scene *scene, bac_period_opts *po
         fprintf(stderr, "bacillaria %s: note: --threads %d: using %d, the machine's cores (each "
                 "thread more costs memory and no time)\n",
                 cmd, popts->threads, e.threads);
-    int big = e.seconds > 10.0 || (e.seconds < 0 && e.unknowns > 20000);
-    if (big) {
-        char when[64];
-        if (e.seconds < 0)
-            snprintf(when, sizeof when, "a time the iterative solver does not foretell");
-        else if (e.seconds < 120)
-            snprintf(when, sizeof when, "about %.0f s", e.seconds);
-        else if (e.seconds < 7200)
-            snprintf(when, sizeof when, "about %.0f min", e.seconds / 60);
-        else
-            snprintf(when, sizeof when, "about %.1f h", e.seconds / 3600);
-        fprintf(stderr,
-                "bacillaria %s: a large scene: %d blobs, %d unknowns, %d samples (%d solved), "
-                "%.2g GB of matrices of the %.3g GB this process may use; %s on %d threads\n",
-                cmd, e.blobs, e.unknowns, e.samples, e.solves, e.bytes / 1e9, e.budget / 1e9,
-                when, e.threads);
-    }
+    int big = bac_cli_say_large(cmd, &e, e.seconds, "");
     if (big || e.seconds > 2.0 || e.seconds < 0) { /* a bar, or in a log a line every 5 s */
         rp->t0 = bac_clock_seconds();
         popts->progress = on_progress;

@@ -198,11 +198,30 @@ void bac_sweep_csv_bar(bac_sweep_csv *csv, const bac_sweep_plan *plan,
         return;
     }
     n = 0;
+    double all = 0.0, most = 0.0;
+    long big = -1;
     for (long row = 0; row < plan->total; row++)
         if (!done[row] && bac_sweep_plan_mine(plan, row)) {
             csv->rows[n] = row;
-            size[n++] = bac_sweep_plan_row_size(plan, row);
+            size[n] = bac_sweep_plan_row_size(plan, row);
+            all += size[n];
+            if (size[n] > most) {
+                most = size[n];
+                big = row;
+            }
+            n++;
         }
+    /* what it will take, when that is long: the rows' periods estimated
+     * (bac_period_estimate_scene), the largest one's scene */
+    bac_period_estimate e;
+    bac_err err;
+    bac_scene sc;
+    if (big >= 0 && (sc = bac_sweep_plan_scene(plan, big), 1) &&
+        bac_period_estimate_scene(&sc, NULL, &e, &err) == BAC_OK) {
+        char what[96];
+        snprintf(what, sizeof what, "for %ld rows (the largest row's scene)", n);
+        bac_cli_say_large("sweep", &e, e.seconds < 0 ? -1.0 : all, what);
+    }
     bac_cli_bar_begin(&csv->bar, "rows", (int)n, size);
     free(size);
 }
