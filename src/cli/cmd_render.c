@@ -469,8 +469,11 @@ static int prepare_output(render_job *j)
         if (!j->out)
             return bac_cli_error(j->cmd, BAC_EINPUT, "--out DIR is required");
         snprintf(j->dir, sizeof j->dir, "%s", j->out);
-        return bac_out_prepare_dir(j->dir, &err) ? bac_cli_error(j->cmd, BAC_EINPUT, err.msg)
-                                                 : BAC_EXIT_OK;
+        /* a VTK series is a result replaced whole (write_vtk): a folder
+         * made for it is marked as bacillaria's */
+        bac_status st = j->o.vtk ? bac_out_result_prepare(j->dir, &err)
+                                 : bac_out_prepare_dir(j->dir, &err);
+        return st ? bac_cli_error(j->cmd, BAC_EINPUT, err.msg) : BAC_EXIT_OK;
     }
     if (!j->out)
         return bac_cli_error(j->cmd, BAC_EINPUT, "--out FILE.mp4 is required");
@@ -626,18 +629,57 @@ static int draw_mean_flow(render_job *j)
     return BAC_EXIT_OK;
 }
 
+/* The VTK results (bac_out_kind, src/io/output.h): a series, frames.pvd
+ * (its seal) and frame_NNNNN.vts, frame_NNNNN_{rods,blobs,lines}.vtp or
+ * (--time) frame.*; the mean flow's three files, mean_flow.vts its seal.
+ * Only these names are replaced or removed in DIR: a shorter series
+ * leaves no frame of a longer one. */
+static const char *const frame_ext[4] = {".vts", "_rods.vtp", "_blobs.vtp", "_lines.vtp"};
+
+static int series_owns(const char *name)
+{
+    if (!strcmp(name, "frames.pvd"))
+        return 1;
+    if (strncmp(name, "frame", 5))
+        return 0;
+    const char *s = name + 5;
+    if (*s == '_' && s[1] >= '0' && s[1] <= '9')
+        for (s++; *s >= '0' && *s <= '9'; s++)
+            ;
+    for (int i = 0; i < 4; i++)
+        if (!strcmp(s, frame_ext[i]))
+            return 1;
+    return 0;
+}
+
+static int mean_flow_owns(const char *name)
+{
+    return !strcmp(name, "mean_flow.vts") || !strcmp(name, "mean_flow_rods.vtp") ||
+           !strcmp(name, "mean_flow_lines.vtp");
+}
+
+static const bac_out_kind series_kind = {.seal = "frames.pvd", .owns = series_owns};
+static const bac_out_kind mean_flow_kind = {.seal = "mean_flow.vts", .owns = mean_flow_owns};
+
 /* --vtk --mean-flow: the period-averaged flow as DIR/mean_flow.vts, its
- * rods and streamlines. */
+ * rods and streamlines, the three replacing the last three as a whole. */
 static int write_mean_flow_vtk(render_job *j)
 {
     bac_err err;
     bac_status st;
     double t0 = bac_clock_seconds();
     const bac_period *pp = bac_picture_period(j->pns[0]);
+    bac_out_result *res;
+    if ((st = bac_out_result_begin(j->dir, &mean_flow_kind, &res, &err)))
+        return bac_cli_error(j->cmd, st, err.msg);
     bac_cli_busy *bar = bac_cli_busy_start(
         "the mean flow", bac_cli_mean_flow_seconds(pp->samples, pp->blobs, j->W, j->H, 1));
-    st = bac_picture_mean_flow_vtk(j->pns[0], j->dir, "mean_flow", &err);
+    st = bac_picture_mean_flow_vtk(j->pns[0], bac_out_result_dir(res), "mean_flow", &err);
     bac_cli_busy_stop(bar);
+    if (st)
+        bac_out_result_abort(res);
+    else
+        st = bac_out_result_commit(res, &err);
     if (st)
         return bac_cli_error(j->cmd, st, err.msg);
     printf("wrote %s/mean_flow.vts, mean_flow_rods.vtp and mean_flow_lines.vtp: the flow "
@@ -738,9 +780,11 @@ static void job_free(render_job *j)
     rmdir(j->tmpdir);
 }
 
-/* The frames, the chronophotograph or the movie of a prepared job. */
-/* --vtk: each frame's files (bac_picture_vtk) and the series index
- * DIR/frames.pvd; 0 or the exit status. */
+/* --vtk: each frame's files (bac_picture_vtk, each written whole by a
+ * temporary and a rename) and the series index DIR/frames.pvd, all into a
+ * private folder first, then in one step in place of the last series
+ * (bac_out_result, src/io/output.h): a kill leaves the old series or the
+ * new one, never a mix; 0 or the exit status. */
 static int write_vtk(render_job *j, int total)
 {
     bac_err err;
@@ -754,20 +798,22 @@ static int write_vtk(render_job *j, int total)
         free(files);
         return bac_cli_error(j->cmd, BAC_ENOMEM, "out of memory for the VTK series");
     }
-    static const char *const ext[4] = {".vts", "_rods.vtp", "_blobs.vtp", "_lines.vtp"};
-    double t0 = bac_clock_seconds();
+    bac_out_result *res = NULL;
     int status = BAC_EXIT_OK;
+    if ((st = bac_out_result_begin(j->dir, &series_kind, &res, &err)))
+        status = bac_cli_error(j->cmd, st, err.msg);
+    double t0 = bac_clock_seconds();
     for (int k = 0; k < total && !status; k++) {
         double t = j->o.time >= 0 ? j->o.time : (double)k / j->o.frames;
         char stem[32];
         snprintf(stem, sizeof stem, j->o.time >= 0 ? "frame" : "frame_%05d", k);
-        if ((st = bac_picture_vtk(j->pns[0], t, j->dir, stem, &err))) {
+        if ((st = bac_picture_vtk(j->pns[0], t, bac_out_result_dir(res), stem, &err))) {
             status = bac_cli_error(j->cmd, st, err.msg);
             break;
         }
         times[k] = t;
         for (int p = 0; p < 4; p++) {
-            snprintf(names[4 * k + p], sizeof names[0], "%s%s", stem, ext[p]);
+            snprintf(names[4 * k + p], sizeof names[0], "%s%s", stem, frame_ext[p]);
             files[4 * k + p] = names[4 * k + p];
         }
         double el = bac_clock_seconds() - t0;
@@ -779,7 +825,11 @@ static int write_vtk(render_job *j, int total)
     size_t len = 0;
     if (!status && (st = bac_vtk_pvd_text(total, times, files, 4, &pvd, &len, &err)))
         status = bac_cli_error(j->cmd, st, err.msg);
-    if (!status && (st = bac_out_write_atomic(j->dir, "frames.pvd", pvd, len, &err)))
+    if (!status && (st = bac_out_result_write(res, "frames.pvd", pvd, len, &err)))
+        status = bac_cli_error(j->cmd, st, err.msg);
+    if (status)
+        bac_out_result_abort(res);
+    else if ((st = bac_out_result_commit(res, &err)))
         status = bac_cli_error(j->cmd, st, err.msg);
     if (!status)
         printf("wrote %d frame%s as VTK to %s/ (frames.pvd: open it in ParaView)\n", total,
@@ -791,6 +841,7 @@ static int write_vtk(render_job *j, int total)
     return status;
 }
 
+/* The frames, the chronophotograph or the movie of a prepared job. */
 static int render_job_run(render_job *j)
 {
     int status;

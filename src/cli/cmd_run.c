@@ -351,38 +351,53 @@ static void print_text(const bac_period *p, const bac_units *units)
     printf("wall       %.4f s\n", p->wall_seconds);
 }
 
+/* The files run --out writes, summary.json the seal (bac_out_kind,
+ * src/io/output.h): only these names are ever replaced or removed in DIR. */
+static const char *const run_files[] = {"timeseries.csv", "forces.csv", "path.csv",
+                                        "summary.json"};
+
+static int run_owns(const char *name)
+{
+    for (size_t i = 0; i < sizeof run_files / sizeof run_files[0]; i++)
+        if (!strcmp(name, run_files[i]))
+            return 1;
+    return 0;
+}
+
+static const bac_out_kind run_kind = {.seal = "summary.json", .owns = run_owns};
+
 /* Write DIR/timeseries.csv, DIR/forces.csv (bodies of rods), DIR/path.csv
- * (bodies that move) and DIR/summary.json, the files of one result
- * together or not at all: all staged first (a full disk shows there, and
- * then nothing is replaced), then all renamed into place. 0 or the exit
- * status. */
+ * (bodies that move) and DIR/summary.json as one result (bac_out_result,
+ * src/io/output.h): all written first into a private folder (a full disk
+ * shows there, and then nothing is replaced), then in one step in place
+ * of the last result, whose files of another kind go with it. 0 or the
+ * exit status. */
 static int write_files(const char *cmd, const char *out_dir, const bac_period *p, int periods,
                        const char *summary)
 {
     bac_err err;
-    bac_out_staged st[4];
-    int n = 0;
     char *text[3] = {NULL, NULL, NULL};
     size_t len[3] = {0, 0, 0};
-    const char *names[3] = {"timeseries.csv", "forces.csv", "path.csv"};
     text[0] = bac_timeseries_csv(p, &len[0]);
     if (p->forces)
         text[1] = bac_forces_csv(p, &len[1]);
     if (!p->held)
         text[2] = bac_path_csv(p, periods, &len[2]);
     bac_status s = BAC_OK;
+    bac_out_result *res = NULL;
     if (!text[0] || (p->forces && !text[1]) || (!p->held && !text[2]))
         s = bac_fail(&err, BAC_ENOMEM, "out of memory writing the results");
-    for (int i = 0; i < 3 && !s; i++)
-        if (text[i] && !(s = bac_out_stage(out_dir, names[i], text[i], len[i], &st[n], &err)))
-            n++;
-    if (!s && !(s = bac_out_stage(out_dir, "summary.json", summary, strlen(summary), &st[n],
-                                  &err)))
-        n++;
-    if (s)
-        bac_out_discard(st, n);
     else
-        s = bac_out_commit(st, n, &err);
+        s = bac_out_result_begin(out_dir, &run_kind, &res, &err);
+    for (int i = 0; i < 3 && !s; i++)
+        if (text[i])
+            s = bac_out_result_write(res, run_files[i], text[i], len[i], &err);
+    if (!s)
+        s = bac_out_result_write(res, "summary.json", summary, strlen(summary), &err);
+    if (s)
+        bac_out_result_abort(res);
+    else
+        s = bac_out_result_commit(res, &err);
     for (int i = 0; i < 3; i++)
         free(text[i]);
     return s ? bac_cli_error(cmd, s, err.msg) : BAC_EXIT_OK;
@@ -404,7 +419,7 @@ int bac_cmd_run(int argc, char **argv)
     bac_status st;
     if ((st = bac_scene_layout(&scene, NULL, &err)))
         return bac_cli_error(cmd, st, err.msg);
-    if (out_dir && (st = bac_out_prepare_dir(out_dir, &err)))
+    if (out_dir && (st = bac_out_result_prepare(out_dir, &err)))
         return bac_cli_error(cmd, BAC_EINPUT, err.msg);
 
     const bac_units *units = rs.units.mu > 0 ? &rs.units : NULL;

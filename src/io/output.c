@@ -1,20 +1,26 @@
 /*
  * output.c: summary.json, timeseries.csv and forces.csv, written
- * atomically; see output.h.
+ * atomically, and result folders replaced as a whole; see output.h.
  */
+#define _GNU_SOURCE /* renameat2 and RENAME_EXCHANGE (glibc 2.28, Linux 3.15) */
 #include "io/output.h"
+#include "core/bac_clock.h"
 #include "model/body.h"
 #include "model/instant.h"
 #include "model/track.h"
 
+#include <dirent.h>
 #include <errno.h>
 #include <fcntl.h>
 #include <jansson.h>
+#include <limits.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+#include <sys/file.h>
 #include <sys/stat.h>
+#include <time.h>
 #include <unistd.h>
 
 #include "io/version.h"
@@ -207,6 +213,450 @@ bac_status bac_out_write_atomic(const char *dir, const char *name, const char *d
     bac_out_staged st;
     bac_status s = bac_out_stage(dir, name, data, len, &st, err);
     return s ? s : bac_out_commit(&st, 1, err);
+}
+
+/* ---- A result folder, replaced as a whole (output.h) ------------------ */
+
+#define MARKER ".bacillaria-out"
+#define STAGE_IN ".bacillaria-stage-"  /* + 6 of mkdtemp's characters, inside DIR */
+#define STAGE_BESIDE ".bacillaria-"     /* .NAME + this + 6, beside DIR */
+#define LOCK_WAIT_S 10.0
+
+static const char marker_text[] =
+    "This folder was made by bacillaria. The next run (or render --vtk) into it\n"
+    "replaces it whole, in one step, while it holds nothing but bacillaria's own\n"
+    "files; put other files here and bacillaria replaces its own files in place\n"
+    "instead (docs/commands.md, run --out).\n";
+
+struct bac_out_result {
+    const bac_out_kind *kind;
+    char dir[PATH_MAX];        /* DIR as given, without trailing slashes */
+    char parent[PATH_MAX];     /* its folder ("." for a bare name) */
+    const char *name;          /* its last component, in dir */
+    char stage[PATH_MAX];      /* the private folder the files are written to */
+    int stage_fd;              /* flock'd while this process lives: not dead */
+    int beside;                /* stage is PARENT/.NAME.bacillaria-XXXXXX */
+};
+
+/* name is mkdtemp's XXXXXX after prefix: the stage's pattern. */
+static int is_stage_name(const char *name, const char *prefix)
+{
+    size_t pl = strlen(prefix);
+    return strncmp(name, prefix, pl) == 0 && strlen(name + pl) == 6;
+}
+
+/* A temporary of bac_out_stage (".NAME.tmpXXXXXX") for a name the kind
+ * writes: what runs before this scheme left in DIR, and what a kill
+ * leaves of bac_out_write_atomic. */
+static int is_kind_tmp(const bac_out_kind *kind, const char *name)
+{
+    size_t n = strlen(name);
+    if (n < 1 + 4 + 6 + 1 || name[0] != '.' || strncmp(name + n - 10, ".tmp", 4) != 0)
+        return 0;
+    char base[NAME_MAX + 1];
+    size_t bl = n - 1 - 10;
+    if (bl == 0 || bl > NAME_MAX)
+        return 0;
+    memcpy(base, name + 1, bl);
+    base[bl] = '\0';
+    return kind->owns(base);
+}
+
+/* In the folder at fd: the files bacillaria may have put there: with a
+ * kind, its files, their temporaries and the marker; with NULL (a staging
+ * folder: bacillaria's alone, a mkdtemp folder under a bacillaria name)
+ * every file and link. Folders in it stay. */
+static void remove_files(int fd, const bac_out_kind *kind)
+{
+    int dfd = dup(fd);
+    DIR *d = dfd >= 0 ? fdopendir(dfd) : NULL;
+    if (!d) {
+        if (dfd >= 0)
+            close(dfd);
+        return;
+    }
+    struct dirent *e;
+    while ((e = readdir(d))) {
+        struct stat sb;
+        if (fstatat(fd, e->d_name, &sb, AT_SYMLINK_NOFOLLOW) != 0 ||
+            !(S_ISREG(sb.st_mode) || S_ISLNK(sb.st_mode)))
+            continue;
+        if (!kind || kind->owns(e->d_name) || is_kind_tmp(kind, e->d_name) ||
+            !strcmp(e->d_name, MARKER))
+            unlinkat(fd, e->d_name, 0);
+    }
+    closedir(d);
+}
+
+/* Remove a staging folder whose process is gone (nobody holds its flock);
+ * a live one is left alone. */
+static void remove_dead_stage(const char *path)
+{
+    int fd = open(path, O_RDONLY | O_DIRECTORY | O_NOFOLLOW | O_CLOEXEC);
+    if (fd < 0)
+        return;
+    if (flock(fd, LOCK_EX | LOCK_NB) == 0) { /* else its run is live */
+        remove_files(fd, NULL);
+        rmdir(path);
+    }
+    close(fd);
+}
+
+/* What dead runs left: staging folders beside DIR and inside it, and the
+ * kind's temporaries in DIR. */
+static void clean_dead(const bac_out_result *r)
+{
+    char prefix[NAME_MAX + 32], path[PATH_MAX + NAME_MAX + 2];
+    snprintf(prefix, sizeof prefix, ".%s" STAGE_BESIDE, r->name);
+    DIR *d = opendir(r->parent);
+    struct dirent *e;
+    while (d && (e = readdir(d)))
+        if (is_stage_name(e->d_name, prefix)) {
+            snprintf(path, sizeof path, "%s/%s", r->parent, e->d_name);
+            remove_dead_stage(path);
+        }
+    if (d)
+        closedir(d);
+    d = opendir(r->dir);
+    while (d && (e = readdir(d))) {
+        snprintf(path, sizeof path, "%s/%s", r->dir, e->d_name);
+        if (is_stage_name(e->d_name, STAGE_IN))
+            remove_dead_stage(path);
+        else if (is_kind_tmp(r->kind, e->d_name))
+            unlink(path);
+    }
+    if (d)
+        closedir(d);
+}
+
+/* DIR can be replaced whole: a folder (not a link) bacillaria made (its
+ * marker) holding nothing but the kind's files, on its parent's file
+ * system, not the current folder, its parent writable. */
+static int swappable(const bac_out_result *r)
+{
+    struct stat ds, ps, cs, ms;
+    char path[PATH_MAX + NAME_MAX + 2];
+    if (!strcmp(r->name, ".") || !strcmp(r->name, "..") || !strcmp(r->name, "/"))
+        return 0;
+    if (lstat(r->dir, &ds) != 0 || !S_ISDIR(ds.st_mode) || stat(r->parent, &ps) != 0 ||
+        ps.st_dev != ds.st_dev || access(r->parent, W_OK | X_OK) != 0)
+        return 0;
+    if (stat(".", &cs) == 0 && cs.st_dev == ds.st_dev && cs.st_ino == ds.st_ino)
+        return 0;
+    snprintf(path, sizeof path, "%s/" MARKER, r->dir);
+    if (lstat(path, &ms) != 0 || !S_ISREG(ms.st_mode))
+        return 0;
+    DIR *d = opendir(r->dir);
+    if (!d)
+        return 0;
+    int ok = 1;
+    struct dirent *e;
+    while (ok && (e = readdir(d))) {
+        if (!strcmp(e->d_name, ".") || !strcmp(e->d_name, "..") || !strcmp(e->d_name, MARKER))
+            continue;
+        struct stat sb;
+        snprintf(path, sizeof path, "%s/%s", r->dir, e->d_name);
+        ok = lstat(path, &sb) == 0 && S_ISREG(sb.st_mode) &&
+             (r->kind->owns(e->d_name) || is_kind_tmp(r->kind, e->d_name));
+    }
+    closedir(d);
+    return ok;
+}
+
+/* Make the staging folder (its path in r->stage, open and flock'd in
+ * r->stage_fd): beside DIR when DIR can be replaced whole, else inside. A
+ * folder removed by another run's clean_dead between mkdtemp and flock
+ * (it looked dead) is made again. */
+static bac_status make_stage(bac_out_result *r, bac_err *err)
+{
+    for (int attempt = 0; attempt < 8; attempt++) {
+        int n = r->beside ? snprintf(r->stage, sizeof r->stage, "%s/.%s" STAGE_BESIDE "XXXXXX",
+                                     r->parent, r->name)
+                          : snprintf(r->stage, sizeof r->stage, "%s/" STAGE_IN "XXXXXX", r->dir);
+        if (n >= (int)sizeof r->stage)
+            return bac_fail(err, BAC_EIO, "output: path too long: '%.40s...'", r->dir);
+        if (!mkdtemp(r->stage)) {
+            if (r->beside) { /* the parent refuses: write inside DIR instead */
+                r->beside = 0;
+                continue;
+            }
+            return bac_fail(err, BAC_EIO, "output: cannot write to '%s': %s", r->dir,
+                            strerror(errno));
+        }
+        r->stage_fd = open(r->stage, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+        struct stat a, b;
+        if (r->stage_fd >= 0 && flock(r->stage_fd, LOCK_EX | LOCK_NB) == 0 &&
+            fstat(r->stage_fd, &a) == 0 && stat(r->stage, &b) == 0 && a.st_dev == b.st_dev &&
+            a.st_ino == b.st_ino)
+            return BAC_OK;
+        if (r->stage_fd >= 0)
+            close(r->stage_fd);
+        r->stage_fd = -1;
+    }
+    return bac_fail(err, BAC_EIO, "output: cannot make a private folder for '%s'", r->dir);
+}
+
+bac_status bac_out_result_prepare(const char *dir, bac_err *err)
+{
+    struct stat sb;
+    int existed = dir && *dir && lstat(dir, &sb) == 0;
+    bac_status st = bac_out_prepare_dir(dir, err);
+    if (st || existed)
+        return st;
+    char path[PATH_MAX];
+    if (snprintf(path, sizeof path, "%s/" MARKER, dir) >= (int)sizeof path)
+        return bac_fail(err, BAC_EIO, "output: folder name too long: '%.40s...'", dir);
+    return bac_out_write_plain(path, marker_text, sizeof marker_text - 1, err);
+}
+
+bac_status bac_out_result_begin(const char *dir, const bac_out_kind *kind, bac_out_result **res,
+                                bac_err *err)
+{
+    *res = NULL;
+    if (!dir || !*dir)
+        return bac_fail(err, BAC_EIO, "output: empty folder name");
+    bac_out_result *r = calloc(1, sizeof *r);
+    if (!r)
+        return bac_fail(err, BAC_ENOMEM, "output: out of memory");
+    r->kind = kind;
+    r->stage_fd = -1;
+    if (strlen(dir) >= sizeof r->dir) {
+        free(r);
+        return bac_fail(err, BAC_EIO, "output: folder name too long: '%.40s...'", dir);
+    }
+    strcpy(r->dir, dir);
+    size_t n = strlen(r->dir);
+    while (n > 1 && r->dir[n - 1] == '/')
+        r->dir[--n] = '\0';
+    char *slash = strrchr(r->dir, '/');
+    if (!slash) {
+        strcpy(r->parent, ".");
+        r->name = r->dir;
+    } else {
+        size_t pl = slash == r->dir ? 1 : (size_t)(slash - r->dir);
+        memcpy(r->parent, r->dir, pl);
+        r->parent[pl] = '\0';
+        r->name = slash[1] ? slash + 1 : "/";
+    }
+    clean_dead(r);
+    r->beside = swappable(r);
+    bac_status st = make_stage(r, err);
+    if (!st && r->beside) /* the folder that replaces DIR is bacillaria's too */
+        st = bac_out_result_write(r, MARKER, marker_text, sizeof marker_text - 1, err);
+    if (st) {
+        bac_out_result_abort(r);
+        return st;
+    }
+    *res = r;
+    return BAC_OK;
+}
+
+const char *bac_out_result_dir(const bac_out_result *r) { return r->stage; }
+
+bac_status bac_out_result_write(bac_out_result *r, const char *name, const char *data,
+                                size_t len, bac_err *err)
+{
+    int fd = openat(r->stage_fd, name, O_WRONLY | O_CREAT | O_TRUNC | O_CLOEXEC, 0666);
+    int e = fd < 0 ? errno : 0;
+    if (!e && (write_all(fd, data, len) != 0 || fsync(fd) != 0))
+        e = errno;
+    if (fd >= 0 && close(fd) != 0 && !e)
+        e = errno;
+    return e ? bac_fail(err, BAC_EIO, "output: cannot write '%s/%s': %s", r->dir, name,
+                        strerror(e))
+             : BAC_OK;
+}
+
+static void fsync_dir(const char *path)
+{
+    int fd = open(path, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+    if (fd >= 0) {
+        fsync(fd);
+        close(fd);
+    }
+}
+
+/* The commit lock: a flock on DIR, held while files move (milliseconds),
+ * so that two commits into one folder do not interleave. DIR replaced
+ * while we waited is opened again. -1 when DIR cannot be opened (then no
+ * lock: nothing else can either); *busy when another holds it past
+ * LOCK_WAIT_S (a stopped process). */
+static int lock_dir(const char *dir, int *busy)
+{
+    double t0 = bac_clock_seconds();
+    *busy = 0;
+    for (;;) {
+        int fd = open(dir, O_RDONLY | O_DIRECTORY | O_CLOEXEC);
+        if (fd < 0)
+            return -1;
+        while (flock(fd, LOCK_EX | LOCK_NB) != 0) {
+            if (errno != EWOULDBLOCK && errno != EINTR) {
+                close(fd);
+                return -1;
+            }
+            if (bac_clock_seconds() - t0 > LOCK_WAIT_S) {
+                close(fd);
+                *busy = 1;
+                return -1;
+            }
+            nanosleep(&(struct timespec){0, 10000000}, NULL);
+        }
+        struct stat a, b;
+        if (fstat(fd, &a) == 0 && stat(dir, &b) == 0 && a.st_dev == b.st_dev &&
+            a.st_ino == b.st_ino)
+            return fd;
+        close(fd);
+    }
+}
+
+/* Replace DIR (open at dfd) by the stage in one step (renameat2
+ * RENAME_EXCHANGE), then remove the old folder, now at the stage's name.
+ * -1 when the file system cannot exchange (nothing changed: replace in
+ * place instead), else BAC_OK or an error after the exchange. */
+static int swap_in(bac_out_result *r, int dfd, bac_err *err)
+{
+    struct stat ds;
+    if (fstat(dfd, &ds) != 0)
+        return -1;
+    fchmod(r->stage_fd, ds.st_mode & 07777); /* the folder keeps its permissions */
+    if (renameat2(AT_FDCWD, r->stage, AT_FDCWD, r->dir, RENAME_EXCHANGE) != 0)
+        return -1;
+    /* the stage is DIR now: nothing of it is removed from here on */
+    char old[sizeof r->stage];
+    memcpy(old, r->stage, sizeof old);
+    r->stage[0] = '\0';
+    fsync_dir(r->parent);
+    /* the old folder (dfd) held the kind's files and the marker alone */
+    remove_files(dfd, r->kind);
+    if (rmdir(old) != 0 && errno != ENOENT)
+        return bac_fail(err, BAC_EIO, "output: '%s' is replaced; the folder it replaced holds "
+                        "files bacillaria did not write and is kept as '%s'", r->dir, old);
+    return BAC_OK;
+}
+
+/* The names of the kind's regular files in the folder at fd (malloc'd
+ * array of malloc'd names, *n of them; NULL with *n 0 when there are none). */
+static char **kind_files(int fd, const bac_out_kind *kind, int *n, int *oom)
+{
+    *n = 0;
+    int dfd = dup(fd);
+    DIR *d = dfd >= 0 ? fdopendir(dfd) : NULL;
+    if (!d) {
+        if (dfd >= 0)
+            close(dfd);
+        return NULL;
+    }
+    char **names = NULL;
+    int cap = 0;
+    struct dirent *e;
+    while ((e = readdir(d))) {
+        struct stat sb;
+        if (!kind->owns(e->d_name) || fstatat(fd, e->d_name, &sb, AT_SYMLINK_NOFOLLOW) != 0 ||
+            !S_ISREG(sb.st_mode))
+            continue;
+        if (*n == cap) {
+            cap = cap ? 2 * cap : 16;
+            char **t = realloc(names, (size_t)cap * sizeof *t);
+            if (!t)
+                break;
+            names = t;
+        }
+        if (!(names[*n] = strdup(e->d_name)))
+            break;
+        (*n)++;
+    }
+    *oom = e != NULL;
+    closedir(d);
+    return names;
+}
+
+static void free_names(char **names, int n)
+{
+    for (int i = 0; i < n; i++)
+        free(names[i]);
+    free(names);
+}
+
+/* Replace the kind's files in DIR (open at dfd) one by one, the seal
+ * last: the seal is removed first, then the kind's files the stage does
+ * not have (stale, of an earlier result), then the staged files are moved
+ * in, then the seal. Whenever the seal is there, the kind's files beside
+ * it are its result's. */
+static bac_status replace_in_place(bac_out_result *r, int dfd, bac_err *err)
+{
+    const char *seal = r->kind->seal;
+    int ns = 0, nd = 0, oom_s = 0, oom_d = 0;
+    char **staged = kind_files(r->stage_fd, r->kind, &ns, &oom_s);
+    char **old = kind_files(dfd, r->kind, &nd, &oom_d);
+    bac_status st = BAC_OK;
+    if (oom_s || oom_d) {
+        st = bac_fail(err, BAC_ENOMEM, "output: out of memory");
+        goto done;
+    }
+    if (unlinkat(dfd, seal, 0) != 0 && errno != ENOENT) {
+        st = bac_fail(err, BAC_EIO, "output: cannot replace '%s/%s': %s", r->dir, seal,
+                      strerror(errno));
+        goto done;
+    }
+    fsync(dfd);
+    for (int i = 0; i < nd; i++)
+        if (strcmp(old[i], seal) && faccessat(r->stage_fd, old[i], F_OK, AT_SYMLINK_NOFOLLOW))
+            unlinkat(dfd, old[i], 0); /* stale: not of this result */
+    int have_seal = 0;
+    for (int i = 0; i < ns && !st; i++) {
+        if (!strcmp(staged[i], seal)) {
+            have_seal = 1;
+            continue;
+        }
+        if (renameat(r->stage_fd, staged[i], dfd, staged[i]) != 0)
+            st = bac_fail(err, BAC_EIO, "output: cannot write '%s/%s': %s (the folder has no "
+                          "%s now: its result is not whole)", r->dir, staged[i],
+                          strerror(errno), seal);
+    }
+    fsync(dfd);
+    if (!st && have_seal && renameat(r->stage_fd, seal, dfd, seal) != 0)
+        st = bac_fail(err, BAC_EIO, "output: cannot write '%s/%s': %s", r->dir, seal,
+                      strerror(errno));
+    fsync(dfd);
+done:
+    free_names(staged, ns);
+    free_names(old, nd);
+    return st;
+}
+
+bac_status bac_out_result_commit(bac_out_result *r, bac_err *err)
+{
+    int busy;
+    int dfd = lock_dir(r->dir, &busy);
+    bac_status st = BAC_OK;
+    if (busy) {
+        st = bac_fail(err, BAC_EIO, "output: '%s' is being written by another bacillaria "
+                      "(locked for %.0f s); nothing replaced", r->dir, LOCK_WAIT_S);
+    } else if (dfd < 0) {
+        st = bac_fail(err, BAC_EIO, "output: cannot open '%s': %s", r->dir, strerror(errno));
+    } else {
+        fsync(r->stage_fd); /* the stage's entries on disk before they are seen */
+        int s = r->beside && swappable(r) ? swap_in(r, dfd, err) : -1;
+        /* else replace in place (from a stage beside or inside alike) */
+        st = s < 0 ? replace_in_place(r, dfd, err) : (bac_status)s;
+    }
+    bac_out_result_abort(r); /* the stage's leftovers, the locks */
+    if (dfd >= 0)
+        close(dfd);
+    return st;
+}
+
+void bac_out_result_abort(bac_out_result *r)
+{
+    if (!r)
+        return;
+    if (r->stage[0] && r->stage_fd >= 0) { /* stage[0] 0: it became DIR */
+        remove_files(r->stage_fd, NULL);
+        rmdir(r->stage);
+    }
+    if (r->stage_fd >= 0)
+        close(r->stage_fd);
+    free(r);
 }
 
 static json_t *real_or_null(double v) { return isfinite(v) ? json_real(v) : json_null(); }

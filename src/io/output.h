@@ -21,8 +21,10 @@
  *
  * Files are written atomically: into DIR/.name.tmpXXXXXX, flushed, then
  * renamed over DIR/name, so an interrupted run never leaves a half file and
- * never destroys the previous one. JSON is made with jansson (Debian
- * libjansson); the CSV is plain fprintf (%.17g round-trips every double).
+ * never destroys the previous one. The files of one result (run --out's,
+ * a VTK series) are replaced as a whole: bac_out_result below. JSON is
+ * made with jansson (Debian libjansson); the CSV is plain fprintf (%.17g
+ * round-trips every double).
  */
 #ifndef BAC_OUTPUT_H
 #define BAC_OUTPUT_H
@@ -72,6 +74,78 @@ bac_status bac_out_stage(const char *dir, const char *name, const char *data, si
                          bac_out_staged *st, bac_err *err);
 bac_status bac_out_commit(bac_out_staged *st, int n, bac_err *err);
 void bac_out_discard(bac_out_staged *st, int n);
+
+/* A result folder (issue 21: run --out DIR, render --vtk --out DIR): the
+ * files of one result replace those of the last as a whole, never a mix.
+ *
+ * A kind names its files: owns(name) is 1 for every name the result may
+ * write (run: timeseries.csv, forces.csv, path.csv, summary.json; a VTK
+ * series: frames.pvd and frame*.vts/.vtp), and seal is the one that says
+ * the result is there (summary.json, frames.pvd). Only names a kind owns
+ * are ever replaced or removed in DIR.
+ *
+ * Use: bac_out_result_prepare(DIR) before the work (makes DIR if missing,
+ * and then marks it as bacillaria's: DIR/.bacillaria-out); at the end
+ * bac_out_result_begin, the files written into bac_out_result_dir (a
+ * private staging folder; bac_out_result_write, or any writer such as
+ * bac_out_write_atomic), then bac_out_result_commit, or _abort (nothing
+ * replaced). Two ways, chosen at begin and checked again at commit:
+ *
+ *   whole: DIR is bacillaria's (the marker), holds nothing but the kind's
+ *   files, is not the current folder nor a link nor a mount point, and its
+ *   parent is writable. The stage is PARENT/.NAME.bacillaria-XXXXXX; the
+ *   commit exchanges it with DIR in one renameat2(RENAME_EXCHANGE) and
+ *   removes the old folder's files. A kill at any moment leaves the old
+ *   result or the new one, whole. (A shell whose current folder was DIR
+ *   is left in the old folder, removed: `cd .` again.)
+ *
+ *   in place: any other folder (the user's, with files of their own, or
+ *   `--out .`). The stage is DIR/.bacillaria-stage-XXXXXX; the commit
+ *   removes the seal, then the kind's files this result does not have
+ *   (stale: an earlier result of another kind, frames of a longer
+ *   series), moves the staged files in and the seal last. The seal there
+ *   means the kind's files beside it are its result's; a kill between
+ *   leaves no seal (nothing claims to be whole) until the next run.
+ *
+ * Dead runs: a stage is flock'd by its process while it lives; begin
+ * removes the stages nobody holds (beside DIR and in it) and the kind's
+ * old temporaries (DIR/.NAME.tmpXXXXXX). A stage of a run live now is
+ * left alone. The commits of two runs into one folder take turns (a flock
+ * on DIR, held milliseconds; after 10 s of waiting, BAC_EIO). The
+ * explorer's `w` (tui) writes timeseries.csv and summary.json with
+ * bac_out_write_atomic without these locks: its temporaries of those
+ * names are removed by a run that begins at that moment, and its write
+ * then fails with an error (nothing half).
+ *
+ * Errors: BAC_EIO naming DIR and the reason; nothing in DIR is changed
+ * before commit. */
+typedef struct {
+    const char *seal;
+    int (*owns)(const char *name);
+} bac_out_kind;
+
+typedef struct bac_out_result bac_out_result;
+
+/* bac_out_prepare_dir, and a folder made now marked as bacillaria's. */
+bac_status bac_out_result_prepare(const char *dir, bac_err *err);
+
+/* Clean what dead runs left, choose the way, make the stage: *res (the
+ * caller ends it with _commit or _abort). */
+bac_status bac_out_result_begin(const char *dir, const bac_out_kind *kind, bac_out_result **res,
+                                bac_err *err);
+
+/* The staging folder: where this result's files are written. */
+const char *bac_out_result_dir(const bac_out_result *r);
+
+/* len bytes as the staged file name (written and fsync'd). */
+bac_status bac_out_result_write(bac_out_result *r, const char *name, const char *data,
+                                size_t len, bac_err *err);
+
+/* The staged files into DIR (see above); r is freed either way. */
+bac_status bac_out_result_commit(bac_out_result *r, bac_err *err);
+
+/* Nothing replaced: the stage removed, r freed (NULL: a no-op). */
+void bac_out_result_abort(bac_out_result *r);
 
 /* len bytes to path directly (no temporary file): for private files only. */
 bac_status bac_out_write_plain(const char *path, const char *data, size_t len, bac_err *err);
