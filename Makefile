@@ -119,7 +119,9 @@ TEST_RUNMPI := $(patsubst tests/%.c,%,$(shell grep -l build-mpi tests/test_*.c 2
 #   slow:  test_cli 40.7, test_tui_e2e 21.0, test_docs 11.8, test_sweep 9.8,
 #          test_render 9.2, test_optimize 5.8, test_golden 4.7, test_body 4.7,
 #          test_python 3.3, test_flagellum 2.9, test_calibrate 2.8,
-#          test_install 1.0 (with its install), test_units 0.8
+#          test_install 1.0 (with its install), test_units 0.8; test_outdir
+#          (about 100 short runs, some killed by strace) 23 s under a load
+#          average of 3.7 (2026-12-21, measured alone)
 # The whole run was 122 s of tests (2026-12-21), 2 min 53 s with the test
 # programs' build; 162 to 308 s of tests under a load average of 12 to 14.
 TEST_FAST   := test_anchored test_api test_cg test_cli_opts test_constraint test_core \

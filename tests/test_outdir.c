@@ -28,7 +28,8 @@
  * mean_flow_rods.vtp from one run).
  *
  * A staging folder that a live bacillaria holds (its flock) is left alone
- * by another run; once released it is removed.
+ * by another run; once released it is removed, as are the temporaries
+ * (.NAME.tmpXXXXXX) that earlier versions left of run's names.
  *
  * Without strace (Debian package strace) the killed-run tests are skipped
  * and say so. The runs are at --quality preview, a few samples: about 0.2 s
@@ -69,18 +70,20 @@ static const char *bin(void)
     return bin_path;
 }
 
-/* Run the program with args in folder cwd (NULL: here); with sc, under
- * strace killing it at the k-th call of the syscall sc. Output to
- * /dev/null. The exit status, or 128 + the signal that ended it. */
-static int runv(const char *cwd, const char *sc, int k, const char *const *args)
+/* Run the program with args in folder cwd (NULL: here), under strace with
+ * the injection inject (strace's -e inject=..., on the syscall trace) when
+ * given. Output to /dev/null. The exit status, or 128 + the signal that
+ * ended it. */
+static int run_traced(const char *cwd, const char *trace, const char *inject,
+                      const char *const *args)
 {
     char *argv[80];
     int n = 0;
-    char trace[64], inject[128];
-    if (sc) {
-        snprintf(trace, sizeof trace, "trace=%s", sc);
-        snprintf(inject, sizeof inject, "inject=%s:signal=SIGKILL:when=%d", sc, k);
-        const char *pre[] = {"strace", "-f", "-qq", "-o", "/dev/null", "-e", trace, "-e", inject};
+    char tr[64], in[128];
+    if (inject) {
+        snprintf(tr, sizeof tr, "trace=%s", trace);
+        snprintf(in, sizeof in, "inject=%s", inject);
+        const char *pre[] = {"strace", "-f", "-qq", "-o", "/dev/null", "-e", tr, "-e", in};
         for (size_t i = 0; i < sizeof pre / sizeof pre[0]; i++)
             argv[n++] = (char *)pre[i];
     }
@@ -102,6 +105,15 @@ static int runv(const char *cwd, const char *sc, int k, const char *const *args)
     int st;
     assert_int_equal(waitpid(pid, &st, 0), pid);
     return WIFEXITED(st) ? WEXITSTATUS(st) : 128 + WTERMSIG(st);
+}
+
+/* The same killed (SIGKILL) at the k-th call of the syscall sc, when sc. */
+static int runv(const char *cwd, const char *sc, int k, const char *const *args)
+{
+    char in[128];
+    if (sc)
+        snprintf(in, sizeof in, "%s:signal=SIGKILL:when=%d", sc, k);
+    return run_traced(cwd, sc, sc ? in : NULL, args);
 }
 
 static void sh(const char *fmt, ...)
@@ -265,7 +277,7 @@ static void expect_run(const char *dir, int samples, int nrods, int held, int fo
  * files of their own), "cwd" (the same as the current folder, --out .). */
 static void kinds_in(const char *where)
 {
-    char d[PATH_MAX];
+    char d[512];
     fresh(d, sizeof d, where);
     int user = strcmp(where, "made") != 0, cwd = !strcmp(where, "cwd");
     if (user)
@@ -427,7 +439,7 @@ static int state_run(const char *dir)
 /* A free run A, then a wall run B (another kind: no path.csv) killed. */
 static void killed_in(const char *where)
 {
-    char d[PATH_MAX];
+    char d[512];
     fresh(d, sizeof d, where);
     int user = strcmp(where, "made") != 0;
     if (user)
@@ -438,6 +450,10 @@ static void killed_in(const char *where)
                              "--samples", "16", "--out", d, NULL};
     kill_case kc = {where, d, a, b, expect_run_a, expect_run_b, state_run, user};
     kill_points(&kc);
+    /* a file system that cannot exchange two folders (renameat2 EINVAL):
+     * the files are put in place one by one instead, summary.json last */
+    assert_int_equal(run_traced(NULL, "renameat2", "renameat2:error=EINVAL", b), 0);
+    expect_run_b(d);
     if (user)
         user_files_kept(d);
 }
@@ -588,7 +604,7 @@ static int state_series(const char *dir)
  * after a series leaves no frame_NNNNN behind. */
 static void series_in(const char *where)
 {
-    char d[PATH_MAX];
+    char d[512];
     fresh(d, sizeof d, where);
     int user = strcmp(where, "made") != 0;
     if (user)
@@ -683,7 +699,7 @@ static void expect_mean_b(const char *dir)
 static void test_mean_flow(void **state)
 {
     (void)state;
-    char d[PATH_MAX];
+    char d[512];
     fresh(d, sizeof d, "mean");
     const char *const a[] = {"render", "--vtk", "--mean-flow", "--wall", "--nrods", "6",
                              "--samples", "8", "--vtk-grid", "21x9", "--quality", "preview",
@@ -712,11 +728,12 @@ static void test_mean_flow(void **state)
 
 /* A staging folder a live bacillaria holds is not removed by another run
  * into the same folder; once its holder is gone (here: the lock
- * released), the next run removes it. */
+ * released), the next run removes it, and the temporaries of run's names
+ * that earlier versions left. */
 static void test_live_staging(void **state)
 {
     (void)state;
-    char d[PATH_MAX], stage[PATH_MAX], file[PATH_MAX + 32];
+    char d[512], stage[512], file[600];
     fresh(d, sizeof d, "live");
     const char *const a[] = {"run", "--quality", "preview", "--nrods", "4", "--samples", "12",
                              "--out", d, NULL};
@@ -734,8 +751,17 @@ static void test_live_staging(void **state)
     assert_int_equal(runv(NULL, NULL, 0, a), 0);
     assert_int_equal(access(file, F_OK), 0); /* a live run's: kept */
     close(fd);                                /* its holder is gone */
+    /* and the temporaries earlier versions left (.NAME.tmpXXXXXX) of the
+     * names run writes; one of another name is not run's and stays */
+    char tmp[600], other[600];
+    snprintf(tmp, sizeof tmp, "%s/.summary.json.tmpAb12Cd", d);
+    snprintf(other, sizeof other, "%s/.notes.txt.tmpAb12Cd", d);
+    sh("printf '{' > '%s' && printf 'mine' > '%s'", tmp, other);
     assert_int_equal(runv(NULL, NULL, 0, a), 0);
     assert_true(access(stage, F_OK) != 0);
+    assert_true(access(tmp, F_OK) != 0);
+    assert_int_equal(access(other, F_OK), 0);
+    assert_int_equal(unlink(other), 0);
     expect_run(d, 12, 4, 0, 1);
 }
 

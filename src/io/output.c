@@ -268,7 +268,7 @@ static int is_kind_tmp(const bac_out_kind *kind, const char *name)
  * every file and link. Folders in it stay. */
 static void remove_files(int fd, const bac_out_kind *kind)
 {
-    int dfd = dup(fd);
+    int dfd = openat(fd, ".", O_RDONLY | O_DIRECTORY | O_CLOEXEC); /* its own offset */
     DIR *d = dfd >= 0 ? fdopendir(dfd) : NULL;
     if (!d) {
         if (dfd >= 0)
@@ -539,7 +539,7 @@ static int swap_in(bac_out_result *r, int dfd, bac_err *err)
 static char **kind_files(int fd, const bac_out_kind *kind, int *n, int *oom)
 {
     *n = 0;
-    int dfd = dup(fd);
+    int dfd = openat(fd, ".", O_RDONLY | O_DIRECTORY | O_CLOEXEC); /* its own offset */
     DIR *d = dfd >= 0 ? fdopendir(dfd) : NULL;
     if (!d) {
         if (dfd >= 0)
@@ -599,9 +599,11 @@ static bac_status replace_in_place(bac_out_result *r, int dfd, bac_err *err)
         goto done;
     }
     fsync(dfd);
-    for (int i = 0; i < nd; i++)
-        if (strcmp(old[i], seal) && faccessat(r->stage_fd, old[i], F_OK, AT_SYMLINK_NOFOLLOW))
-            unlinkat(dfd, old[i], 0); /* stale: not of this result */
+    for (int i = 0; i < nd; i++) {
+        struct stat sb; /* stale: a file of the kind this result does not have */
+        if (strcmp(old[i], seal) && fstatat(r->stage_fd, old[i], &sb, AT_SYMLINK_NOFOLLOW))
+            unlinkat(dfd, old[i], 0);
+    }
     int have_seal = 0;
     for (int i = 0; i < ns && !st; i++) {
         if (!strcmp(staged[i], seal)) {
