@@ -70,6 +70,17 @@ static const char *bin(void)
     return bin_path;
 }
 
+/* In a child about to run under strace: LeakSanitizer cannot work under
+ * ptrace (make check's build; it says so and exits 1), so a traced run
+ * checks no leaks; the untraced runs still do. */
+static void no_leak_check_under_ptrace(void)
+{
+    const char *o = getenv("ASAN_OPTIONS");
+    char buf[1024];
+    snprintf(buf, sizeof buf, "%s%sdetect_leaks=0", o ? o : "", o && *o ? ":" : "");
+    setenv("ASAN_OPTIONS", buf, 1);
+}
+
 /* Run the program with args in folder cwd (NULL: here), under strace with
  * the injection inject (strace's -e inject=..., on the syscall trace) when
  * given. Output to /dev/null. The exit status, or 128 + the signal that
@@ -99,6 +110,8 @@ static int run_traced(const char *cwd, const char *trace, const char *inject,
         dup2(nul, 2);
         if (cwd && chdir(cwd) != 0)
             _exit(126);
+        if (inject)
+            no_leak_check_under_ptrace();
         execvp(argv[0], argv);
         _exit(127);
     }
@@ -350,6 +363,7 @@ static void count_calls(const kill_case *kc, int *n)
         int nul = open("/dev/null", O_WRONLY);
         dup2(nul, 1);
         dup2(nul, 2);
+        no_leak_check_under_ptrace();
         execvp(argv[0], argv);
         _exit(127);
     }
@@ -409,9 +423,9 @@ static void kill_points(const kill_case *kc)
             none += !got;
         }
     }
-    print_message("%s, %s folder (calls: %s): %d kills left the old result %d times, the new "
-                  "%d, none %d\n",
-                  kc->b[0], kc->where, counts, kills, olds, news, none);
+    print_message("%s %s %s ..., %s folder (calls: %s): %d kills left the old result %d "
+                  "times, the new %d, none %d\n",
+                  kc->b[0], kc->b[1], kc->b[2], kc->where, counts, kills, olds, news, none);
     assert_true(kills >= 2); /* kills happened: the test can fail */
     /* the next run removes what the last kill left */
     assert_int_equal(runv(NULL, NULL, 0, kc->a), 0);
