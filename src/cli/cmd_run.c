@@ -363,18 +363,6 @@ static void print_text(const bac_period *p, const bac_units *units)
 
 /* The files run --out writes, summary.json the seal (bac_out_kind,
  * src/io/output.h): only these names are ever replaced or removed in DIR. */
-static const char *const run_files[] = {"timeseries.csv", "forces.csv", "path.csv",
-                                        "summary.json"};
-
-static int run_owns(const char *name)
-{
-    for (size_t i = 0; i < sizeof run_files / sizeof run_files[0]; i++)
-        if (!strcmp(name, run_files[i]))
-            return 1;
-    return 0;
-}
-
-static const bac_out_kind run_kind = {.seal = "summary.json", .owns = run_owns};
 
 /* Write DIR/timeseries.csv, DIR/forces.csv (bodies of rods), DIR/path.csv
  * (bodies that move) and DIR/summary.json as one result (bac_out_result,
@@ -398,10 +386,10 @@ static int write_files(const char *cmd, const char *out_dir, const bac_period *p
     if (!text[0] || (p->forces && !text[1]) || (!p->held && !text[2]))
         s = bac_fail(&err, BAC_ENOMEM, "out of memory writing the results");
     else
-        s = bac_out_result_begin(out_dir, &run_kind, &res, &err);
+        s = bac_out_result_begin(out_dir, &bac_out_run_kind, &res, &err);
     for (int i = 0; i < 3 && !s; i++)
         if (text[i])
-            s = bac_out_result_write(res, run_files[i], text[i], len[i], &err);
+            s = bac_out_result_write(res, bac_out_run_files[i], text[i], len[i], &err);
     if (!s)
         s = bac_out_result_write(res, "summary.json", summary, strlen(summary), &err);
     if (s)

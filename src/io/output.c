@@ -396,6 +396,22 @@ static bac_status make_stage(bac_out_result *r, bac_err *err)
     return bac_fail(err, BAC_EIO, "output: cannot make a private folder for '%s'", r->dir);
 }
 
+/* One period's result: run --out's files, and the explorer's w (its
+ * timeseries.csv and summary.json: a run's forces.csv and path.csv beside
+ * them would be another period's, so they go). */
+const char *const bac_out_run_files[4] = {"timeseries.csv", "forces.csv", "path.csv",
+                                          "summary.json"};
+
+static int run_owns(const char *name)
+{
+    for (size_t i = 0; i < 4; i++)
+        if (!strcmp(name, bac_out_run_files[i]))
+            return 1;
+    return 0;
+}
+
+const bac_out_kind bac_out_run_kind = {.seal = "summary.json", .owns = run_owns};
+
 bac_status bac_out_result_prepare(const char *dir, bac_err *err)
 {
     struct stat sb;

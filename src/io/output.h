@@ -112,10 +112,8 @@ void bac_out_discard(bac_out_staged *st, int n);
  * old temporaries (DIR/.NAME.tmpXXXXXX). A stage of a run live now is
  * left alone. The commits of two runs into one folder take turns (a flock
  * on DIR, held milliseconds; after 10 s of waiting, BAC_EIO). The
- * explorer's `w` (tui) writes timeseries.csv and summary.json with
- * bac_out_write_atomic without these locks: its temporaries of those
- * names are removed by a run that begins at that moment, and its write
- * then fails with an error (nothing half).
+ * explorer's `w` (tui) commits its timeseries.csv and summary.json the
+ * same way, as a result of bac_out_run_kind.
  *
  * Errors: BAC_EIO naming DIR and the reason; nothing in DIR is changed
  * before commit. */
@@ -123,6 +121,11 @@ typedef struct {
     const char *seal;
     int (*owns)(const char *name);
 } bac_out_kind;
+
+/* A period's result (run --out, the explorer's w): timeseries.csv,
+ * forces.csv, path.csv and the seal summary.json. */
+extern const char *const bac_out_run_files[4];
+extern const bac_out_kind bac_out_run_kind;
 
 typedef struct bac_out_result bac_out_result;
 

@@ -288,7 +288,7 @@ static void write_files(tui_worker *w)
     bac_status st = BAC_OK;
     if (!p) {
         snprintf(msg, sizeof msg, "nothing to write yet: no period has completed");
-    } else if ((st = bac_out_prepare_dir(dir, &err)) == BAC_OK) {
+    } else if ((st = bac_out_result_prepare(dir, &err)) == BAC_OK) {
         /* the command that computes this period: its scene's flags */
         char *command = tui_run_command(&p->scene, extra);
         bac_provenance prov = {.command = command};
@@ -296,12 +296,20 @@ static void write_files(tui_worker *w)
         free(command);
         size_t len = 0;
         char *csv = bac_timeseries_csv(p, &len);
+        bac_out_result *res = NULL;
         if (!summary || !csv)
             st = bac_fail(&err, BAC_ENOMEM, "output: out of memory");
+        /* one result, as run --out's (src/io/output.h): both or neither */
         if (!st)
-            st = bac_out_write_atomic(dir, "timeseries.csv", csv, len, &err);
+            st = bac_out_result_begin(dir, &bac_out_run_kind, &res, &err);
         if (!st)
-            st = bac_out_write_atomic(dir, "summary.json", summary, strlen(summary), &err);
+            st = bac_out_result_write(res, "timeseries.csv", csv, len, &err);
+        if (!st)
+            st = bac_out_result_write(res, "summary.json", summary, strlen(summary), &err);
+        if (st)
+            bac_out_result_abort(res);
+        else
+            st = bac_out_result_commit(res, &err);
         free(summary);
         free(csv);
         if (!st)
