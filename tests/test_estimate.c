@@ -1,8 +1,8 @@
 /*
  * test_estimate.c: every command that can take long says what it will
  * take before it starts (issue 21, item 2). The old program said it for
- * `run` alone; `gait`, `sweep` and `optimize` on a scene of minutes said
- * nothing. Each command here gets a scene estimated at minutes; its first
+ * `run` alone; `gait`, `sweep`, `optimize`, `render` and `movie` on a
+ * scene of minutes said nothing. Each command here gets a scene estimated at minutes; its first
  * line on stderr must be the estimate ("a large scene: ... about T on N
  * threads for ..."), within 30 s, and then the child is killed by its pid.
  * The estimate's accuracy is docs/commands.md's (conservative by 1.6x).
@@ -49,7 +49,9 @@ static void first_line(const char *const *args, char *line, size_t cap)
         int n = 0;
         argv[n++] = (char *)bin();
         for (int i = 0; args[i] && n < 31; i++)
-            argv[n++] = (char *)(strcmp(args[i], "DIR") ? args[i] : out);
+            argv[n++] = !strcmp(args[i], "DIR")       ? out
+                        : !strcmp(args[i], "DIR.mp4") ? strcat(out, ".mp4")
+                                                      : (char *)args[i];
         argv[n] = NULL;
         execv(argv[0], argv);
         _exit(127);
@@ -103,6 +105,12 @@ static void test_long_commands_say_so(void **state)
                     "sweep", "for 4 rows");
     expect_estimate((const char *const[]){"optimize", "--nrods", "300", NULL}, "optimize",
                     "periods");
+    expect_estimate((const char *const[]){"render", "--nrods", "400", "--frames", "1", "--out",
+                                          "DIR", NULL},
+                    "render", NULL);
+    expect_estimate((const char *const[]){"movie", "--nrods", "400", "--frames", "2", "--out",
+                                          "DIR.mp4", NULL},
+                    "movie", NULL);
 }
 
 int main(void)

@@ -518,6 +518,10 @@ static int make_pictures(render_job *j)
         return bac_cli_error(j->cmd, BAC_EINPUT,
                              "cannot find shaders/ and assets/colormap_viridis.csv (set "
                              "BAC_DATA to the project folder)");
+    /* the periods (one a panel, each computed first): said when long */
+    int said = bac_cli_announce_periods(j->cmd, &j->scene, NULL, j->npan, 0);
+    if (said)
+        return said;
     int pw = j->o.size.width / j->npan;
     for (int p = 0; p < j->npan; p++) {
         bac_scene sp = j->scene;
