@@ -109,21 +109,22 @@ TEST_RUNMPI := $(patsubst tests/%.c,%,$(shell grep -l build-mpi tests/test_*.c 2
 # The fast tier, for the edit loop (make test-fast): the programs that take
 # under a second each. Measured by `make test WERROR=1` on this machine (2
 # vCPU AMD EPYC; 2026-12-21, nothing else running), seconds:
-#   fast:  test_anchored 0.3, test_api 0.1, test_cg 0.4, test_cli_opts 0.1,
-#          test_constraint 0.0, test_core 0.2, test_flow 0.1, test_forces 0.1,
-#          test_gait 0.1, test_instant 0.0, test_library 0.0, test_live 0.1,
-#          test_mobility 0.1, test_period 0.5, test_quantities 0.6, test_rft 0.0,
-#          test_scene 0.0, test_sliding_file 0.1, test_stability 0.3,
+#   fast:  test_anchored 0.4, test_api 0.1, test_cg 0.5, test_cli_opts 0.1,
+#          test_constraint 0.0, test_core 0.3, test_flow 0.2, test_forces 0.1,
+#          test_gait 0.1, test_instant 0.1, test_library 0.0, test_live 0.0,
+#          test_mobility 0.1, test_period 0.5, test_quantities 1.0, test_rft 0.0,
+#          test_scene 0.1, test_sliding_file 0.4, test_stability 0.2,
 #          test_tui_keys 0.1, test_tui_threads 0.5, test_vtk 0.1, test_wall 0.1
-#          (3.9 s together)
-#   slow:  test_cli 40.7, test_tui_e2e 21.0, test_docs 11.8, test_sweep 9.8,
-#          test_render 9.2, test_optimize 5.8, test_golden 4.7, test_body 4.7,
-#          test_python 3.3, test_flagellum 2.9, test_calibrate 2.8,
-#          test_install 1.0 (with its install), test_units 0.8; test_outdir
-#          (about 100 short runs, some killed by strace) 23 s under a load
-#          average of 3.7 (2026-12-21, measured alone)
-# The whole run was 122 s of tests (2026-12-21), 2 min 53 s with the test
-# programs' build; 162 to 308 s of tests under a load average of 12 to 14.
+#          (5.0 s together)
+#   slow:  test_cli 48.9, test_tui_e2e 21.7, test_outdir 20.2 (about 100 short
+#          runs, some killed by strace), test_docs 12.5, test_render 9.9,
+#          test_sweep 9.6, test_optimize 6.8, test_golden 6.0, test_body 4.9,
+#          test_python 3.7, test_flagellum 3.4, test_calibrate 3.0,
+#          test_order 1.7, test_units 1.2, test_install 1.2 (with its install),
+#          test_memory 1.0, test_estimate 0.7 (these three run the program
+#          under limits or kill it: not for the edit loop)
+# The whole run was 161 s of tests (2026-12-21, load average about 1.5),
+# 3 min 23 s with the test programs' build; 122 s before issue 21's tests.
 TEST_FAST   := test_anchored test_api test_cg test_cli_opts test_constraint test_core \
                test_flow test_forces test_gait test_instant test_library test_live \
                test_mobility test_period test_quantities test_rft test_scene \

@@ -83,11 +83,14 @@ static void set_as(rlim_t soft)
     assert_int_equal(setrlimit(RLIMIT_AS, &rl), 0);
 }
 
-static void small_scene(bac_scene *s)
+/* A small scene (8 rods, preview) on one thread. */
+static void small_scene(bac_scene *s, bac_period_opts *o)
 {
     bac_scene_defaults(s);
     s->nrods = 8;
     s->quality = BAC_QUALITY_PREVIEW;
+    bac_period_opts_default(o);
+    o->threads = 1;
 }
 
 /* Room for less than one buffer: the guard says out of memory at once
@@ -99,10 +102,8 @@ static void test_guard_refuses_then_recovers(void **state)
     if (skip_asan())
         return;
     bac_scene s;
-    small_scene(&s);
     bac_period_opts o;
-    bac_period_opts_default(&o);
-    o.threads = 1;
+    small_scene(&s, &o);
     bac_err err;
     if (bac_blas_growth_bytes(1, 1) == 0) {
         print_message("skipped: the pool already holds a buffer\n");
@@ -132,10 +133,8 @@ static void test_threads_fitted(void **state)
     if (skip_asan())
         return;
     bac_scene s;
-    small_scene(&s);
     bac_period_opts o;
-    bac_period_opts_default(&o);
-    o.threads = 1;
+    small_scene(&s, &o);
     bac_err err;
     bac_period one;
     assert_int_equal(bac_period_compute(&s, &o, &one, &err), BAC_OK);

@@ -190,15 +190,21 @@ static bac_si_scale print_si_head(const bac_period *p, const bac_units *u)
     return si;
 }
 
-/* A number, or " 0 (round-off)" when it is below the solve's round-off
- * (period.h: the computed value stays in summary.json). */
-static const char *value_or_roundoff(char buf[40], double v, int roundoff)
+/* A number, or " 0 (WHY)" when it is 0 for a reason (the law's mirror, the
+ * solve's round-off: period.h; the computed value stays in summary.json). */
+static const char *value_or(char buf[40], double v, const char *why)
 {
-    if (roundoff)
-        snprintf(buf, 40, " 0 (" BAC_ZERO_BY_ROUNDOFF ")");
+    if (why)
+        snprintf(buf, 40, " 0 (%s)", why);
     else
         snprintf(buf, 40, "% .10e", v);
     return buf;
+}
+
+/* value_or for the round-off */
+static const char *value_or_roundoff(char buf[40], double v, int roundoff)
+{
+    return value_or(buf, v, roundoff ? BAC_ZERO_BY_ROUNDOFF : NULL);
 }
 
 /* The text summary's SI lines: the same numbers times their units. */
@@ -238,11 +244,7 @@ static void print_si(const bac_period *p, const bac_units *u)
  * round-off, stays in summary.json). */
 static const char *value_or_zero(char buf[40], double v, int zero_by_mirror)
 {
-    if (zero_by_mirror)
-        snprintf(buf, 40, " 0 (" BAC_ZERO_BY_MIRROR ")");
-    else
-        snprintf(buf, 40, "% .10e", v);
-    return buf;
+    return value_or(buf, v, zero_by_mirror ? BAC_ZERO_BY_MIRROR : NULL);
 }
 
 static void print_held(const bac_period *p, const bac_units *units)
