@@ -27,6 +27,7 @@
 #include "core/bac_clock.h"
 #include "core/solver.h"
 #include "model/body.h"
+#include "model/period_held.h"
 #include "model/period_samples.h"
 
 struct bac_live {

@@ -19,13 +19,17 @@
  * epsilon = mu Q_mean^2 / (P_swim L_c^3) (Osterman & Vilfan's form of a
  * pumping efficiency, with L_c). Output units: L_c = N h, T, mu.
  *
- * Nothing prints; a non-finite result is BAC_ENUM with the numbers named.
+ * Nothing prints; a non-finite result is BAC_ENUM with the numbers named,
+ * and on any failure the caller frees out (what was filled).
  */
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "model/period_samples.h"
+#include "model/period_held.h"
+
+#include "model/cell_forces.h"
+#include "model/spectral.h"
 
 static const double PI = 3.14159265358979323846;
 
@@ -47,10 +51,8 @@ bac_status bac_period_finish_held(const bac_body *body, int K, const bac_sample 
     out->F_anchor_z = malloc((size_t)K * sizeof *out->F_anchor_z);
     out->T_anchor = malloc((size_t)K * sizeof *out->T_anchor);
     if (!out->t || !out->P || !out->Q || !out->F_anchor_x || !out->F_anchor_z ||
-        !out->T_anchor) {
-        bac_period_free(out);
+        !out->T_anchor)
         return bac_fail(err, BAC_ENOMEM, "period: out of memory for %d samples", K);
-    }
     const double L = bac_body_length(body), L2 = L * L, L3 = L2 * L;
     double Qm = 0.0, Pm = 0.0, Fmax = 0.0, Tmax = 0.0;
     for (int k = 0; k < K; k++) {
@@ -83,15 +85,11 @@ bac_status bac_period_finish_held(const bac_body *body, int K, const bac_sample 
     out->samples = K;
     out->length = L;
     bac_status st;
-    if (loads && (st = bac_period_interface_forces(body, K, loads, L, out, err))) {
-        bac_period_free(out);
+    if (loads && (st = bac_period_interface_forces(body, K, loads, L, out, err)))
         return st;
-    }
     if (!(isfinite(Qm) && isfinite(Pm) && isfinite(out->Q_amplitude) && isfinite(Fmax) &&
           isfinite(Tmax))) {
-        double q = Qm, p = Pm;
-        bac_period_free(out);
-        return bac_fail(err, BAC_ENUM, "period: non-finite pumping (Q_mean %g, P %g)", q, p);
+        return bac_fail(err, BAC_ENUM, "period: non-finite pumping (Q_mean %g, P %g)", Qm, Pm);
     }
     return BAC_OK;
 }

@@ -13,7 +13,7 @@
 
 #include "core/solver.h"
 #include "model/body.h"
-#include "model/period.h"
+#include "model/period_types.h"
 
 typedef struct {
     double Ux, Uz, Om, U1x, U1z, MUOx, MUOz, P, Rxx, Rxz, Rzz;
@@ -24,20 +24,6 @@ typedef struct {
 
 /* The held parts of one solve from the blob positions and forces (3n). */
 void bac_sample_take_held(bac_sample *s, size_t n, const double *pos, const double *lambda);
-
-/* Q(t) of one held sample in output units, L_c^3/T, with L = L_c in h:
- * (1/pi) sum_b z_b lambda_b,x / L^3 (period_held.c; bac_live's Q(t) at
- * each sample is this one). */
-double bac_sample_flux(const bac_sample *s, double L);
-
-/* Finish a held body's period (period_held.c; bac_period_finish_samples
- * calls it for a body whose constraint has no rigid motion). */
-bac_status bac_period_finish_held(const bac_body *body, int K, const bac_sample *raw,
-                                  const double *loads, bac_period *out, bac_err *err);
-
-/* The forces between cells from the rods' loads (period.c), output units. */
-bac_status bac_period_interface_forces(const bac_body *body, int K, const double *loads,
-                                       double L, bac_period *out, bac_err *err);
 
 /* The in-plane parts of one solve. */
 void bac_sample_take(bac_sample *s, const bac_rigid *r);
