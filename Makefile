@@ -268,6 +268,7 @@ test: deps
 	@$(MAKE) --no-print-directory test-links
 	@scripts/check-links
 	@scripts/check-includes
+	@scripts/check-layers
 	@$(MAKE) --no-print-directory test-run
 
 test-fast:
