@@ -311,6 +311,82 @@ static bac_status means_drift(int K, const bac_sample *raw, double dtheta, bac_p
     return BAC_OK;
 }
 
+/* The summary from the period's means (internal units) in output units. */
+static void summary_from_means(const bac_body *body, int K, const means *m, double dtheta,
+                               bac_period *out)
+{
+    const double *ez = m->ez, ex[2] = {m->ez[1], -m->ez[0]};
+    const double *Ub = m->Ub, *Rl = m->Rl, Pm = m->Pm;
+    double Ppull = Ub[0] * (Rl[0] * Ub[0] + Rl[1] * Ub[1]) +
+                   Ub[1] * (Rl[1] * Ub[0] + Rl[2] * Ub[1]);
+    const double L = bac_body_length(body), L3 = L * L * L; /* L_c in h */
+    out->U_swim = (Ub[0] * ez[0] + Ub[1] * ez[1]) / L;
+    out->U_x = (Ub[0] * ex[0] + Ub[1] * ex[1]) / L;
+    out->U1_swim = (m->U1b[0] * ez[0] + m->U1b[1] * ez[1]) / L;
+    out->U2_swim = (m->U2b[0] * ez[0] + m->U2b[1] * ez[1]) / L;
+    out->P_swim = Pm / L3;
+    out->P_pull = Ppull / L3;
+    out->eta = Pm > 0.0 ? Ppull / Pm : 0.0; /* amplitude 0: no stroke, no swimming */
+    out->Omega_max = bac_trig_absmax(K, out->Omega, &out->t_Omega_max);
+    out->dtheta = dtheta;
+    out->half_mirror = body->half_mirror;
+    /* the centre of mass moves by d = U_bar T a period and turns by dtheta:
+     * a circle of radius |d| / (2 |sin(dtheta / 2)|) */
+    out->R_circle = fabs(dtheta) > BAC_DTHETA_STRAIGHT
+                        ? hypot(out->U_swim, out->U_x) / (2.0 * fabs(sin(0.5 * dtheta)))
+                        : NAN;
+    out->e_z[0] = ez[0];
+    out->e_z[1] = ez[1];
+}
+
+/* The time series in output units; returns the largest velocity of the
+ * samples, L_c/T: the colony's |U'(t_k)| or a rod's sliding speed (a pair
+ * of rods slides but its centre does not move). */
+static double series_output_units(const bac_body *body, int K, const bac_sample *raw,
+                                  bac_period *out)
+{
+    const int N = body->scene.nrods;
+    const double L = bac_body_length(body), L3 = L * L * L;
+    double vr[1000], vmax = 0.0; /* the rods' largest sliding speed, h/T */
+    for (int k = 0; k < K; k++) {
+        const sample *s = &raw[k];
+        out->t[k] = (double)k / K;
+        bac_body_rods(body, out->t[k], NULL, vr);
+        out->gamma_dot[k] = (vr[N - 1] - vr[0]) / (N - 1);
+        for (int n = 0; n < N; n++)
+            vmax = fmax(vmax, fabs(vr[n]));
+        out->Ux[k] = s->Ux / L;
+        out->Uz[k] = s->Uz / L;
+        out->U1x[k] = s->U1x / L;
+        out->U1z[k] = s->U1z / L;
+        out->MUOx[k] = s->MUOx / L;
+        out->MUOz[k] = s->MUOz / L;
+        out->P[k] = s->P / L3;
+        out->com_x[k] /= L;
+        out->com_z[k] /= L;
+    }
+    double umax = vmax / L;
+    for (int k = 0; k < K; k++)
+        umax = fmax(umax, hypot(out->Ux[k], out->Uz[k]));
+    return umax;
+}
+
+/* Which numbers are below the solve's round-off (period.h), given the
+ * period's largest sample velocity umax. */
+static void flag_roundoff(double umax, bac_period *out)
+{
+#define ROUNDOFF(v, scale) ((scale) > 0.0 && fabs(v) <= BAC_ROUNDOFF_REL * (scale))
+    out->U_swim_roundoff = ROUNDOFF(out->U_swim, umax);
+    out->U1_swim_roundoff = ROUNDOFF(out->U1_swim, umax);
+    out->U2_swim_roundoff = ROUNDOFF(out->U2_swim, umax);
+    out->U_x_roundoff = ROUNDOFF(out->U_x, umax);
+    out->eta_roundoff = out->U_swim_roundoff;
+    out->dtheta_roundoff = out->dtheta != 0.0 && ROUNDOFF(out->dtheta, out->Omega_max);
+#undef ROUNDOFF
+    if (out->dtheta_roundoff)
+        out->R_circle = NAN; /* a straight path */
+}
+
 bac_status bac_period_finish_samples(const bac_body *body, int K, const bac_sample *raw,
                                      const double *loads, bac_period *out, bac_err *err)
 {
@@ -320,8 +396,6 @@ bac_status bac_period_finish_samples(const bac_body *body, int K, const bac_samp
             bac_period_free(out);
         return held;
     }
-    const bac_scene *scene = &body->scene;
-    const int N = scene->nrods;
     out->S_x = out->S_z = out->S_M = NULL; /* until interface_forces */
     out->forces = out->S_max_interface = 0;
     out->S_max = out->S_rms = out->t_S_max = out->S_N_max = 0.0;
@@ -352,65 +426,10 @@ bac_status bac_period_finish_samples(const bac_body *body, int K, const bac_samp
         return st;
     }
     free(work);
-    const double *ez = m.ez, ex[2] = {m.ez[1], -m.ez[0]};
-    const double *Ub = m.Ub, *Rl = m.Rl, Pm = m.Pm;
-
-    double Ppull = Ub[0] * (Rl[0] * Ub[0] + Rl[1] * Ub[1]) +
-                   Ub[1] * (Rl[1] * Ub[0] + Rl[2] * Ub[1]);
-    const double L = bac_body_length(body), L3 = L * L * L; /* L_c in h */
-    out->U_swim = (Ub[0] * ez[0] + Ub[1] * ez[1]) / L;
-    out->U_x = (Ub[0] * ex[0] + Ub[1] * ex[1]) / L;
-    out->U1_swim = (m.U1b[0] * ez[0] + m.U1b[1] * ez[1]) / L;
-    out->U2_swim = (m.U2b[0] * ez[0] + m.U2b[1] * ez[1]) / L;
-    out->P_swim = Pm / L3;
-    out->P_pull = Ppull / L3;
-    out->eta = Pm > 0.0 ? Ppull / Pm : 0.0; /* amplitude 0: no stroke, no swimming */
-    out->Omega_max = bac_trig_absmax(K, out->Omega, &out->t_Omega_max);
-    out->dtheta = dtheta;
-    out->half_mirror = body->half_mirror;
-    /* the centre of mass moves by d = U_bar T a period and turns by dtheta:
-     * a circle of radius |d| / (2 |sin(dtheta / 2)|) */
-    out->R_circle = fabs(dtheta) > BAC_DTHETA_STRAIGHT
-                        ? hypot(out->U_swim, out->U_x) / (2.0 * fabs(sin(0.5 * dtheta)))
-                        : NAN;
-    out->e_z[0] = ez[0];
-    out->e_z[1] = ez[1];
-
-    double vr[1000], vmax = 0.0; /* the rods' largest sliding speed, h/T */
-    for (int k = 0; k < K; k++) {
-        const sample *s = &raw[k];
-        out->t[k] = (double)k / K;
-        bac_body_rods(body, out->t[k], NULL, vr);
-        out->gamma_dot[k] = (vr[N - 1] - vr[0]) / (N - 1);
-        for (int n = 0; n < N; n++)
-            vmax = fmax(vmax, fabs(vr[n]));
-        out->Ux[k] = s->Ux / L;
-        out->Uz[k] = s->Uz / L;
-        out->U1x[k] = s->U1x / L;
-        out->U1z[k] = s->U1z / L;
-        out->MUOx[k] = s->MUOx / L;
-        out->MUOz[k] = s->MUOz / L;
-        out->P[k] = s->P / L3;
-        out->com_x[k] /= L;
-        out->com_z[k] /= L;
-    }
-    /* the velocities the mean comes from, the colony's and its rods'
-     * sliding (a pair of rods slides but its centre does not move): their
-     * round-off */
-    double umax = vmax / L;
-    for (int k = 0; k < K; k++)
-        umax = fmax(umax, hypot(out->Ux[k], out->Uz[k]));
-#define ROUNDOFF(v, scale) ((scale) > 0.0 && fabs(v) <= BAC_ROUNDOFF_REL * (scale))
-    out->U_swim_roundoff = ROUNDOFF(out->U_swim, umax);
-    out->U1_swim_roundoff = ROUNDOFF(out->U1_swim, umax);
-    out->U2_swim_roundoff = ROUNDOFF(out->U2_swim, umax);
-    out->U_x_roundoff = ROUNDOFF(out->U_x, umax);
-    out->eta_roundoff = out->U_swim_roundoff;
-    out->dtheta_roundoff = dtheta != 0.0 && ROUNDOFF(dtheta, out->Omega_max);
-#undef ROUNDOFF
-    if (out->dtheta_roundoff)
-        out->R_circle = NAN; /* a straight path */
-    out->scene = *scene;
+    summary_from_means(body, K, &m, dtheta, out);
+    flag_roundoff(series_output_units(body, K, raw, out), out);
+    const double L = bac_body_length(body);
+    out->scene = body->scene;
     out->layout = body->layout;
     out->samples = K;
     out->length = L;
