@@ -131,6 +131,53 @@ void bac_instant_free(bac_instant *in)
     in->rod_x = in->rod_z = in->rod_ax = in->rod_az = NULL;
 }
 
+/* The body's solve at the instant (blobs at out->pos, velocities w): the
+ * rigid motion r, the forces in the solver; a held body (the anchored
+ * colony) by its constraint and kernel. */
+static bac_status solve_instant(const bac_body *col, bac_solver *s, double *w,
+                                bac_instant *out, bac_rigid *r, bac_err *err)
+{
+    const int nb = bac_body_blobs(col);
+    const bac_constraint *con = bac_body_held(col);
+    out->kernel = bac_body_kernel(col);
+    bac_solver_set_kernel(s, out->kernel);
+    if (!con)
+        return bac_solver_solve(s, (size_t)nb, out->pos, w, r, err);
+    bac_blobs blobs = {.n = (size_t)nb, .pos = out->pos, .w = w};
+    bac_solution sol;
+    bac_status st = bac_solver_solve_with(s, con, &blobs, &sol, err);
+    *r = sol.rigid;
+    return st;
+}
+
+/* Body frame (h) to lab (L_c): rotate about e_y by theta, scale by L,
+ * translate to the centre of mass (cx, cz): the blobs, their forces f and
+ * the rods at body-frame x xr. */
+static void to_lab(const bac_body *col, const double *f, const double *xr, double th,
+                   double cx, double cz, bac_instant *out)
+{
+    const int nb = bac_body_blobs(col), N = col->scene.nrods;
+    const double L = bac_body_length(col), c = cos(th), sn = sin(th);
+    for (int b = 0; b < nb; b++) {
+        double *q = out->pos + 3 * b, *l = out->lambda + 3 * b;
+        double bx = q[0], by = q[1], bz = q[2];
+        q[0] = cx + (c * bx + sn * bz) / L;
+        q[1] = by / L;
+        q[2] = cz + (-sn * bx + c * bz) / L;
+        const double *fb = f + 3 * b;
+        l[0] = (c * fb[0] + sn * fb[2]) / (L * L);
+        l[1] = fb[1] / (L * L);
+        l[2] = (-sn * fb[0] + c * fb[2]) / (L * L);
+    }
+    for (int n = 0; n < N; n++) {
+        double bx = xr[n], bz = col->rod_z0 + n;
+        out->rod_x[n] = cx + (c * bx + sn * bz) / L;
+        out->rod_z[n] = cz + (-sn * bx + c * bz) / L;
+        out->rod_ax[n] = c;
+        out->rod_az[n] = -sn;
+    }
+}
+
 bac_status bac_instant_at(const bac_scene *scene, const bac_period *p, double t,
                           bac_instant *out, bac_err *err)
 {
@@ -145,10 +192,13 @@ bac_status bac_instant_at(const bac_scene *scene, const bac_period *p, double t,
     const double L = bac_body_length(&col);
     out->pos = malloc(9 * (size_t)nb * sizeof *out->pos);
     out->rod_x = malloc(5 * (size_t)N * sizeof *out->rod_x);
-    if (!out->pos || !out->rod_x) {
+    bac_solver *s = out->pos && out->rod_x
+                        ? bac_solver_new((size_t)nb, col.layout.blob_radius, 1.0, err)
+                        : NULL;
+    if (!s) {
         bac_instant_free(out);
         bac_body_free(&col);
-        return bac_fail(err, BAC_ENOMEM, "instant: out of memory");
+        return bac_fail(err, BAC_ENOMEM, "instant: out of memory for %d blobs", nb);
     }
     out->lambda = out->pos + 3 * nb;
     double *w = out->lambda + 3 * nb, *xr = out->rod_x + 4 * N;
@@ -157,60 +207,22 @@ bac_status bac_instant_at(const bac_scene *scene, const bac_period *p, double t,
     out->rod_az = out->rod_ax + N;
     double tp = t - floor(t);
     bac_body_shape(&col, tp, out->pos, w);
-    bac_solver *s = bac_solver_new((size_t)nb, col.layout.blob_radius, 1.0, err);
-    if (!s) {
-        bac_instant_free(out);
-        bac_body_free(&col);
-        return BAC_ENOMEM;
-    }
-    /* a held body (the anchored colony): its constraint and kernel, and
-     * the lab frame is the body frame (no rotation, no drift) */
-    const bac_constraint *con = bac_body_held(&col);
-    const int held = con != NULL;
-    out->kernel = bac_body_kernel(&col);
-    bac_solver_set_kernel(s, out->kernel);
     bac_rigid r;
-    if (held) {
-        bac_blobs blobs = {.n = (size_t)nb, .pos = out->pos, .w = w};
-        bac_solution sol;
-        st = bac_solver_solve_with(s, con, &blobs, &sol, err);
-        r = sol.rigid;
-    } else {
-        st = bac_solver_solve(s, (size_t)nb, out->pos, w, &r, err);
-    }
-    if (st) {
+    if ((st = solve_instant(&col, s, w, out, &r, err))) {
         bac_solver_free(s);
         bac_instant_free(out);
         bac_body_free(&col);
         return st;
     }
-    const double *f = bac_solver_forces(s);
+    /* a held body's lab frame is its body frame (no rotation, no drift) */
     double th = 0.0, cx = 0.0, cz = 0.0;
-    if (!held) {
+    if (!bac_body_held(&col)) {
         th = bac_instant_theta(p, t);
         bac_instant_com(p, t, &cx, &cz);
     }
-    double c = cos(th), sn = sin(th);
-    /* body (h) -> lab (L_c): rotate about e_y by theta, scale, translate */
-    for (int b = 0; b < nb; b++) {
-        double *q = out->pos + 3 * b, *l = out->lambda + 3 * b;
-        double bx = q[0], by = q[1], bz = q[2];
-        q[0] = cx + (c * bx + sn * bz) / L;
-        q[1] = by / L;
-        q[2] = cz + (-sn * bx + c * bz) / L;
-        const double *fb = f + 3 * b;
-        l[0] = (c * fb[0] + sn * fb[2]) / (L * L);
-        l[1] = fb[1] / (L * L);
-        l[2] = (-sn * fb[0] + c * fb[2]) / (L * L);
-    }
     bac_body_rods(&col, tp, xr, NULL);
-    for (int n = 0; n < N; n++) {
-        double bx = xr[n], bz = col.rod_z0 + n;
-        out->rod_x[n] = cx + (c * bx + sn * bz) / L;
-        out->rod_z[n] = cz + (-sn * bx + c * bz) / L;
-        out->rod_ax[n] = c;
-        out->rod_az[n] = -sn;
-    }
+    to_lab(&col, bac_solver_forces(s), xr, th, cx, cz, out);
+    double c = cos(th), sn = sin(th);
     out->t = t;
     out->theta = th;
     out->com_x = cx;
