@@ -705,6 +705,65 @@ static void draw_too_small(void)
     put(y + 2 < LINES ? y + 2 : 0, 0, COLS, A_DIM, "q quits");
 }
 
+/* The message line: refusal > error > the results of w and g, each in
+ * turn (tui_message_pick) > the one in hand > help of the control. */
+static void draw_message(const tui_state *s, const tui_snapshot *sn, view *v,
+                         const tui_options *o)
+{
+    int my = LINES - 2;
+    double now = tui_now();
+    /* w and g asked (tui_worker_write and _render set jobs at once) or at work */
+    int render = sn->busy == TUI_BUSY_RENDER ||
+                 (sn->busy != TUI_BUSY_WRITE && (sn->jobs & TUI_JOB_RENDER));
+    int in_hand = sn->jobs || sn->busy == TUI_BUSY_WRITE || sn->busy == TUI_BUSY_RENDER;
+    const char *result = NULL;
+    if (s->message[0])
+        put(my, 1, COLS - 2, pair_attr(PAIR_WARN) | A_BOLD, "%s", s->message);
+    else if (sn->error[0])
+        put(my, 1, COLS - 2, pair_attr(PAIR_ERROR) | A_BOLD, "error: %s", sn->error);
+    else if ((result = tui_message_pick(&v->results, sn, now)))
+        put(my, 1, COLS - 2,
+            strncmp(result, "wrote", 5) && strncmp(result, "rendered", 8)
+                ? pair_attr(PAIR_WARN)
+                : pair_attr(PAIR_GOOD) | A_BOLD,
+            "%s", result);
+    else if (in_hand && render)
+        put(my, 1, COLS - 2, 0, "rendering t = %.3f T to %s ... (its period, the flow)",
+            sn->st.t, o->out_dir);
+    else if (in_hand)
+        put(my, 1, COLS - 2, 0, "writing to %s ...", o->out_dir);
+    else {
+        tui_control_text t;
+        tui_describe(s, s->selected, &t);
+        put(my, 1, COLS - 2, A_DIM, "%s: %s", t.label, t.help);
+    }
+
+}
+
+/* The status line: state, time and sample, rate, work in hand, keys. */
+static void draw_status(const tui_state *s, const tui_snapshot *sn)
+{
+    int sy = LINES - 1;
+    const char *state = sn->busy == TUI_BUSY_BUILD ? "planning"
+                        : s->paused                 ? "paused"
+                                                    : "running";
+    int n = put(sy, 1, COLS - 2, A_REVERSE | A_BOLD, " %s ", state);
+    if (sn->have_live)
+        n += put(sy, 1 + n, COLS - 2 - n, 0, " t = %.3f T, sample %d/%d of period %d, %.0f steps/s",
+                 sn->st.t, sn->st.k, sn->st.K, sn->st.periods + 1, s->paused ? 0.0 : sn->rate);
+    if (sn->have_live && sn->st.held)
+        n += put(sy, 1 + n, COLS - 2 - n, 0, ", Q(t) %+.3e", sn->st.Q);
+    if (sn->busy == TUI_BUSY_WRITE || sn->busy == TUI_BUSY_RENDER) /* w or g at work (a
+                                    render of a large scene: its period) */
+        n += put(sy, 1 + n, COLS - 2 - n, A_BOLD, "  %s, %.0f s",
+                 sn->busy == TUI_BUSY_RENDER ? "rendering" : "writing", tui_now() - sn->busy_since);
+    const char *keys = "? help  q quit";
+    int kw = (int)strlen(keys);
+    if (COLS - 1 - kw > n + 2)
+        put(sy, COLS - 1 - kw, kw, A_DIM, "%s", keys);
+
+}
+
 static void draw(const tui_state *s, const tui_snapshot *sn, view *v, const tui_options *o)
 {
     erase();
@@ -742,56 +801,8 @@ static void draw(const tui_state *s, const tui_snapshot *sn, view *v, const tui_
     draw_summary(sum, sn);
     draw_resolution(res, sn, v);
 
-    /* message line: refusal > error > the results of w and g, each in
-     * turn (tui_message_pick) > the one in hand > help of the control */
-    int my = LINES - 2;
-    double now = tui_now();
-    /* w and g asked (tui_worker_write and _render set jobs at once) or at work */
-    int render = sn->busy == TUI_BUSY_RENDER ||
-                 (sn->busy != TUI_BUSY_WRITE && (sn->jobs & TUI_JOB_RENDER));
-    int in_hand = sn->jobs || sn->busy == TUI_BUSY_WRITE || sn->busy == TUI_BUSY_RENDER;
-    const char *result = NULL;
-    if (s->message[0])
-        put(my, 1, COLS - 2, pair_attr(PAIR_WARN) | A_BOLD, "%s", s->message);
-    else if (sn->error[0])
-        put(my, 1, COLS - 2, pair_attr(PAIR_ERROR) | A_BOLD, "error: %s", sn->error);
-    else if ((result = tui_message_pick(&v->results, sn, now)))
-        put(my, 1, COLS - 2,
-            strncmp(result, "wrote", 5) && strncmp(result, "rendered", 8)
-                ? pair_attr(PAIR_WARN)
-                : pair_attr(PAIR_GOOD) | A_BOLD,
-            "%s", result);
-    else if (in_hand && render)
-        put(my, 1, COLS - 2, 0, "rendering t = %.3f T to %s ... (its period, the flow)",
-            sn->st.t, o->out_dir);
-    else if (in_hand)
-        put(my, 1, COLS - 2, 0, "writing to %s ...", o->out_dir);
-    else {
-        tui_control_text t;
-        tui_describe(s, s->selected, &t);
-        put(my, 1, COLS - 2, A_DIM, "%s: %s", t.label, t.help);
-    }
-
-    /* status line */
-    int sy = LINES - 1;
-    const char *state = sn->busy == TUI_BUSY_BUILD ? "planning"
-                        : s->paused                 ? "paused"
-                                                    : "running";
-    int n = put(sy, 1, COLS - 2, A_REVERSE | A_BOLD, " %s ", state);
-    if (sn->have_live)
-        n += put(sy, 1 + n, COLS - 2 - n, 0, " t = %.3f T, sample %d/%d of period %d, %.0f steps/s",
-                 sn->st.t, sn->st.k, sn->st.K, sn->st.periods + 1, s->paused ? 0.0 : sn->rate);
-    if (sn->have_live && sn->st.held)
-        n += put(sy, 1 + n, COLS - 2 - n, 0, ", Q(t) %+.3e", sn->st.Q);
-    if (sn->busy == TUI_BUSY_WRITE || sn->busy == TUI_BUSY_RENDER) /* w or g at work (a
-                                    render of a large scene: its period) */
-        n += put(sy, 1 + n, COLS - 2 - n, A_BOLD, "  %s, %.0f s",
-                 sn->busy == TUI_BUSY_RENDER ? "rendering" : "writing", tui_now() - sn->busy_since);
-    const char *keys = "? help  q quit";
-    int kw = (int)strlen(keys);
-    if (COLS - 1 - kw > n + 2)
-        put(sy, COLS - 1 - kw, kw, A_DIM, "%s", keys);
-
+    draw_message(s, sn, v, o);
+    draw_status(s, sn);
     if (s->help)
         draw_help();
     refresh();
