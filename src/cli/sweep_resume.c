@@ -162,20 +162,10 @@ static void shown(const char *line, size_t len, char *buf, size_t cap)
     buf[n] = '\0';
 }
 
-/* Line `lineno` (len bytes, its newline cut) checked against the plan: its
- * row number, or -1 when it is to go (said on stderr). done: the rows
- * already kept. */
-static long check_line(checker *c, char *line, size_t len, long lineno,
-                       const unsigned char *done)
+/* The line's fields, split at its commas in place: their count (fields
+ * past MAX_COLS are counted, not kept). */
+static int split_fields(char *line, char *fld[MAX_COLS + 1])
 {
-    const bac_sweep_plan *plan = c->plan;
-    char show[64];
-    shown(line, len, show, sizeof show);
-    if (memchr(line, '\0', len)) {
-        note(c, "line %ld is not a row ('%s'): removed", lineno, show);
-        return -1;
-    }
-    char *fld[MAX_COLS + 1];
     int nf = 0;
     for (char *q = line;;) {
         if (nf <= MAX_COLS)
@@ -183,13 +173,20 @@ static long check_line(checker *c, char *line, size_t len, long lineno,
         nf++;
         char *comma = strchr(q, ',');
         if (!comma)
-            break;
+            return nf;
         *comma = '\0';
         q = comma + 1;
     }
+}
+
+/* The row number of a line's first field, or -1 when it is no row of this
+ * sweep's (or shard's; said on stderr). */
+static long row_of(checker *c, const char *f0, long lineno, const char *show)
+{
+    const bac_sweep_plan *plan = c->plan;
     char *end;
-    long row = strtol(fld[0], &end, 10);
-    if (end == fld[0] || *end || fld[0][0] == '-' || fld[0][0] == '+' || fld[0][0] == ' ') {
+    long row = strtol(f0, &end, 10);
+    if (end == f0 || *end || f0[0] == '-' || f0[0] == '+' || f0[0] == ' ') {
         note(c, "line %ld is not a row ('%s'): removed", lineno, show);
         return -1;
     }
@@ -203,60 +200,85 @@ static long check_line(checker *c, char *line, size_t len, long lineno,
              plan->shard_k, plan->shard_m);
         return -1;
     }
+    return row;
+}
+
+/* Field i of row's line (f) against the plan: 0 when it holds, -1 (said on
+ * stderr) when the row is to be recomputed. rods: the row's body has rods
+ * (else its RFT columns are empty). */
+static int check_field(checker *c, long row, int i, const char *f, const bac_scene *sc,
+                       int rods)
+{
+    const bac_sweep_plan *plan = c->plan;
+    const char *name = c->names[i];
+    double v;
+    int empty_must = (c->kind[i] == COL_RFT && !rods) ||
+                     (c->kind[i] == COL_SPEED && plan->optimize == 2);
+    int empty_ok = c->kind[i] == COL_MAYBE || empty_must;
+    if (!*f && empty_ok)
+        return 0;
+    if (c->kind[i] == COL_WORDS) { /* the plan's words: ",quality,body" */
+        char words[64], want[32];
+        bac_sweep_plan_words(plan, sc, words, sizeof words);
+        const char *w = strchr(words, ',');
+        if (!strcmp(name, "body") && w)
+            w = strchr(w + 1, ',');
+        snprintf(want, sizeof want, "%.*s", w ? (int)strcspn(w + 1, ",") : 0, w ? w + 1 : "");
+        if (strcmp(f, want) == 0)
+            return 0;
+        note(c, "row %ld is corrupt (%s is '%.20s', want %s): recomputed", row, name, f, want);
+        return -1;
+    }
+    if (*f && empty_must) {
+        note(c, "row %ld is corrupt (%s is '%.20s', want it empty): recomputed", row, name, f);
+        return -1;
+    }
+    if (!is_number(f, &v)) {
+        if (*f)
+            note(c, "row %ld is corrupt (%s '%.20s' is not a number): recomputed", row, name, f);
+        else
+            note(c, "row %ld is corrupt (%s is empty): recomputed", row, name);
+        return -1;
+    }
+    if (c->kind[i] == COL_PARAM) {
+        char want[64];
+        double w;
+        param_text(c, name, row, want, sizeof want);
+        if (!is_number(want, &w) || v != w) {
+            note(c, "row %ld is corrupt (%s is %.20s, want %s): recomputed", row, name, f, want);
+            return -1;
+        }
+    }
+    return 0;
+}
+
+/* Line `lineno` (len bytes, its newline cut) checked against the plan: its
+ * row number, or -1 when it is to go (said on stderr). done: the rows
+ * already kept. */
+static long check_line(checker *c, char *line, size_t len, long lineno,
+                       const unsigned char *done)
+{
+    char show[64];
+    shown(line, len, show, sizeof show);
+    if (memchr(line, '\0', len)) {
+        note(c, "line %ld is not a row ('%s'): removed", lineno, show);
+        return -1;
+    }
+    char *fld[MAX_COLS + 1];
+    int nf = split_fields(line, fld);
+    long row = row_of(c, fld[0], lineno, show);
+    if (row < 0)
+        return -1;
     if (nf != c->ncols) {
         note(c, "row %ld is corrupt (%d columns, want %d): recomputed", row, nf, c->ncols);
         return -1;
     }
-    bac_scene sc = bac_sweep_plan_scene(plan, row);
+    bac_scene sc = bac_sweep_plan_scene(c->plan, row);
     const bac_body_kind *bk = bac_scene_body_kind(&sc);
     int rods = bk && (bk->flags & BAC_KIND_RODS);
-    for (int i = 1; i < nf; i++) {
-        const char *f = fld[i], *name = c->names[i];
-        double v;
-        int empty_ok = c->kind[i] == COL_MAYBE || (c->kind[i] == COL_RFT && !rods) ||
-                       (c->kind[i] == COL_SPEED && plan->optimize == 2);
-        int empty_must = (c->kind[i] == COL_RFT && !rods) ||
-                         (c->kind[i] == COL_SPEED && plan->optimize == 2);
-        if (!*f && empty_ok)
-            continue;
-        if (c->kind[i] == COL_WORDS) { /* the plan's words: ",quality,body" */
-            char words[64], want[32];
-            bac_sweep_plan_words(plan, &sc, words, sizeof words);
-            const char *w = strchr(words, ',');
-            if (!strcmp(name, "body") && w)
-                w = strchr(w + 1, ',');
-            snprintf(want, sizeof want, "%.*s", w ? (int)strcspn(w + 1, ",") : 0, w ? w + 1 : "");
-            if (strcmp(f, want) != 0) {
-                note(c, "row %ld is corrupt (%s is '%.20s', want %s): recomputed", row, name, f,
-                     want);
-                return -1;
-            }
-            continue;
-        }
-        if (*f && empty_must) {
-            note(c, "row %ld is corrupt (%s is '%.20s', want it empty): recomputed", row, name,
-                 f);
+    for (int i = 1; i < nf; i++)
+        if (check_field(c, row, i, fld[i], &sc, rods))
             return -1;
-        }
-        if (!is_number(f, &v)) {
-            if (*f)
-                note(c, "row %ld is corrupt (%s '%.20s' is not a number): recomputed", row, name,
-                     f);
-            else
-                note(c, "row %ld is corrupt (%s is empty): recomputed", row, name);
-            return -1;
-        }
-        if (c->kind[i] == COL_PARAM) {
-            char want[64];
-            double w;
-            param_text(c, name, row, want, sizeof want);
-            if (!is_number(want, &w) || v != w) {
-                note(c, "row %ld is corrupt (%s is %.20s, want %s): recomputed", row, name, f,
-                     want);
-                return -1;
-            }
-        }
-    }
     if (done[row]) {
         note(c, "row %ld is there twice: line %ld removed", row, lineno);
         return -1;
