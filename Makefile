@@ -269,6 +269,7 @@ test: deps
 	@scripts/check-links
 	@scripts/check-includes
 	@scripts/check-layers
+	@scripts/check-functions
 	@$(MAKE) --no-print-directory test-run
 
 test-fast:

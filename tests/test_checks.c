@@ -2,7 +2,8 @@
  * test_checks.c: the architecture checks that `make test` runs can fail
  * (issue 22, item 6). scripts/check-layers refuses an include from a lower
  * layer to a higher one (core < model < io < render < tui < cli), and
- * scripts/check-includes a cycle between two source files; each is run on
+ * scripts/check-includes a cycle between two source files, and
+ * scripts/check-functions a function of over 80 lines; each is run on
  * a small tree made here that breaks its rule (it must exit 1 and name
  * the file) and on one that keeps it (exit 0), and check-layers on the
  * project itself.
@@ -44,8 +45,8 @@ static void put(const char *rel, const char *text)
 static int run(const char *script, char *out, size_t cap)
 {
     char cmd[512];
-    if (!strcmp(script, "check-layers"))
-        snprintf(cmd, sizeof cmd, "scripts/check-layers '%s' 2>&1", root);
+    if (strcmp(script, "check-includes"))
+        snprintf(cmd, sizeof cmd, "scripts/%s '%s' 2>&1", script, root);
     else
         snprintf(cmd, sizeof cmd,
                  "mkdir -p '%s/scripts' && cp scripts/%s '%s/scripts/' && '%s/scripts/%s' 2>&1",
@@ -106,6 +107,29 @@ static void test_cycles(void **state)
     assert_int_equal(system(rm), 0);
 }
 
+/* A function's body of 81 lines fails, of 80 passes. */
+static void test_function_length(void **state)
+{
+    (void)state;
+    char out[4096];
+    for (int body = 81; body >= 80; body--) {
+        fresh();
+        char text[8192];
+        int n = snprintf(text, sizeof text, "static int f(void)\n{\n");
+        for (int i = 0; i < body - 1; i++)
+            n += snprintf(text + n, sizeof text - (size_t)n, "    (void)0;\n");
+        snprintf(text + n, sizeof text - (size_t)n, "    return 0;\n}\n");
+        put("src/model/f.c", text);
+        int st = run("check-functions", out, sizeof out);
+        if (body == 81) {
+            assert_int_equal(st, 1);
+            assert_non_null(strstr(out, "src/model/f.c:f is 81 lines, over 80"));
+        } else {
+            assert_int_equal(st, 0);
+        }
+    }
+}
+
 int main(void)
 {
     if (!mkdtemp(root))
@@ -113,6 +137,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_layers),
         cmocka_unit_test(test_cycles),
+        cmocka_unit_test(test_function_length),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
