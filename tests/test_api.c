@@ -707,9 +707,51 @@ static void test_flow_no_slip_at_the_wall(void **state)
     bac_api_period_free(h);
 }
 
+/* Issue 22, item 2: a result is one row of the quantity table. P_cell,
+ * the mean power a cell spends (P_swim / N), was added as that one row
+ * (src/model/quantity.c) and nothing else: summary.json has it after
+ * P_pull, the SI object as P_cell_W, and a body without cells (the
+ * flagellum) has null. */
+static void test_result_is_one_row(void **state)
+{
+    (void)state;
+    const char *bodies[2] = {"colony", "flagellum"};
+    for (int b = 0; b < 2; b++) {
+        bac_scene s;
+        bac_scene_defaults(&s);
+        s.quality = BAC_QUALITY_PREVIEW;
+        s.nrods = 6;
+        bac_err err;
+        assert_int_equal(bac_scene_set(&s, bac_param_find("body"), bodies[b], &err), BAC_OK);
+        assert_int_equal(bac_scene_layout(&s, NULL, &err), BAC_OK);
+        bac_period p;
+        assert_int_equal(bac_period_compute(&s, NULL, &p, &err), BAC_OK);
+        bac_units u = {.mu = 1e-3, .h = 6e-6, .period = 20};
+        char *js = bac_summary_json_si(&p, NULL, &u);
+        assert_non_null(js);
+        const char *pull = strstr(js, "\"P_pull\":"), *cell = strstr(js, "\"P_cell\":");
+        assert_non_null(cell);
+        assert_true(pull && pull < cell);
+        const char *si = strstr(js, "\"P_cell_W\":");
+        assert_non_null(si);
+        if (b == 0) {
+            ASSERT_REL(strtod(cell + 9, NULL), p.P_swim / 6, 1e-15);
+            const char *sw = strstr(js, "\"P_swim_W\":");
+            assert_non_null(sw);
+            ASSERT_REL(strtod(si + 11, NULL), strtod(sw + 11, NULL) / 6, 1e-15);
+        } else {
+            assert_true(strncmp(cell + 9, " null", 5) == 0);
+            assert_true(strncmp(si + 11, " null", 5) == 0);
+        }
+        free(js);
+        bac_period_free(&p);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_result_is_one_row),
         cmocka_unit_test(test_forms_agree_with_the_library),
         cmocka_unit_test(test_pairs),
         cmocka_unit_test(test_bad_input),

@@ -7,6 +7,7 @@
 #include "core/bac_clock.h"
 #include "model/body.h"
 #include "model/instant.h"
+#include "model/quantity.h"
 #include "model/track.h"
 
 #include <dirent.h>
@@ -15,6 +16,7 @@
 #include <jansson.h>
 #include <limits.h>
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -686,36 +688,32 @@ static json_t *quality_word(int q)
     return json_string(bac_choice_word(bac_param_find("quality")->choices, q, w, sizeof w));
 }
 
-/* The net rotation and the circle it makes (null for a straight path), and
- * the forces between cells (null for a body without rods). */
-static void summary_forces(json_t *o, const bac_period *p);
-
-/* Why a quantity is 0: the mirror symmetry, the solve's round-off
- * (period.h), or null. */
-static json_t *zero_because(int mirror, int roundoff)
+/* The summary numbers of the quantity table (model/quantity.h) whose
+ * places (BAC_IN_*) include all of want, in the table's order: KEY: value
+ * (null for a force between cells of a body without rods, and for a
+ * nullable one that is not finite), and KEY_zero_by for a row that can be
+ * 0 for a reason (null when it is a number). */
+static void summary_rows(json_t *o, const bac_period *p, unsigned want)
 {
-    return mirror     ? json_string(BAC_ZERO_BY_MIRROR)
-           : roundoff ? json_string(BAC_ZERO_BY_ROUNDOFF)
-                      : json_null();
-}
-
-static void summary_turn_and_forces(json_t *o, const bac_period *p)
-{
-    json_object_set_new(o, "dtheta", json_real(p->dtheta));
-    json_object_set_new(o, "dtheta_zero_by",
-                        zero_because(p->half_mirror, p->dtheta_roundoff));
-    json_object_set_new(o, "R_circle", isfinite(p->R_circle) ? json_real(p->R_circle) : json_null());
-    summary_forces(o, p);
-}
-
-/* The forces between cells (null for a body without rods). */
-static void summary_forces(json_t *o, const bac_period *p)
-{
-    json_object_set_new(o, "S_max", p->forces ? json_real(p->S_max) : json_null());
-    json_object_set_new(o, "S_rms", p->forces ? json_real(p->S_rms) : json_null());
-    json_object_set_new(o, "S_max_interface",
-                        p->forces ? json_integer(p->S_max_interface) : json_null());
-    json_object_set_new(o, "t_S_max", p->forces ? json_real(p->t_S_max) : json_null());
+    int n;
+    const bac_quantity *q = bac_quantities(&n);
+    char key[96];
+    for (int i = 0; i < n; i++) {
+        if (!q[i].value || (q[i].in & want) != want)
+            continue;
+        double v = q[i].value(p);
+        int none = ((q[i].in & BAC_IN_FORCES) && !p->forces) ||
+                   ((q[i].in & BAC_IN_NULLABLE) && !isfinite(v));
+        json_object_set_new(o, q[i].key,
+                            none                            ? json_null()
+                            : (q[i].in & BAC_IN_INTEGER) ? json_integer((json_int_t)v)
+                                                            : json_real(v));
+        if (q[i].zero_by) {
+            const char *why = q[i].zero_by(p);
+            snprintf(key, sizeof key, "%s_zero_by", q[i].key);
+            json_object_set_new(o, key, why ? json_string(why) : json_null());
+        }
+    }
 }
 
 /* The units of the summary's numbers. */
@@ -762,25 +760,54 @@ static json_t *si_head(const bac_units *u, const bac_si_scale *si)
     return o;
 }
 
+/* The SI object's key of a quantity: KEY_ and its SI unit with '/' and
+ * ' ' as '_' and '^' dropped (m/s: U_swim_m_s; m^3/s: Q_mean_m3_s). */
+static void si_key(const char *key, const char *si, char *out, size_t cap)
+{
+    size_t n = (size_t)snprintf(out, cap, "%s_", key);
+    for (const char *c = si; *c && n + 1 < cap; c++)
+        if (*c != '^')
+            out[n++] = *c == '/' || *c == ' ' ? '_' : *c;
+    out[n] = '\0';
+}
+
+/* The factor from a unit of the program's (quantity.h) to SI. */
+static double si_factor(const char *unit, const bac_si_scale *si)
+{
+    static const struct {
+        const char *unit;
+        size_t offset;
+    } by[] = {{"L_c/T", offsetof(bac_si_scale, velocity)},
+              {"1/T", offsetof(bac_si_scale, rate)},
+              {"mu L_c^3/T^2", offsetof(bac_si_scale, power)},
+              {"mu L_c^2/T", offsetof(bac_si_scale, force)},
+              {"mu L_c^3/T", offsetof(bac_si_scale, moment)},
+              {"L_c^3/T", offsetof(bac_si_scale, flux)},
+              {"L_c", offsetof(bac_si_scale, length)}};
+    for (size_t i = 0; i < sizeof by / sizeof by[0]; i++)
+        if (!strcmp(unit, by[i].unit))
+            return *(const double *)((const char *)si + by[i].offset);
+    return 1.0; /* rad, and pure numbers */
+}
+
 /* The SI object: the units given, L_c, then the summary keys in SI, each
  * named with its unit (units.h has the factors). */
 static json_t *summary_si(const bac_period *p, const bac_units *u)
 {
     const bac_si_scale si = bac_units_scale(u, p->length);
     json_t *o = si_head(u, &si);
-    json_object_set_new(o, "U_swim_m_s", json_real(p->U_swim * si.velocity));
-    json_object_set_new(o, "U_x_m_s", json_real(p->U_x * si.velocity));
-    json_object_set_new(o, "U1_swim_m_s", json_real(p->U1_swim * si.velocity));
-    json_object_set_new(o, "U2_swim_m_s", json_real(p->U2_swim * si.velocity));
-    json_object_set_new(o, "Omega_max_1_s", json_real(p->Omega_max * si.rate));
-    json_object_set_new(o, "P_swim_W", json_real(p->P_swim * si.power));
-    json_object_set_new(o, "P_pull_W", json_real(p->P_pull * si.power));
-    json_object_set_new(o, "S_max_N", p->forces ? json_real(p->S_max * si.force) : json_null());
-    json_object_set_new(o, "S_rms_N", p->forces ? json_real(p->S_rms * si.force) : json_null());
-    json_object_set_new(o, "R_circle_m", isfinite(p->R_circle)
-                                             ? json_real(p->R_circle * si.length)
-                                             : json_null());
-    json_object_set_new(o, "dtheta_rad", json_real(p->dtheta));
+    int n;
+    const bac_quantity *q = bac_quantities(&n);
+    for (int i = 0; i < n; i++) {
+        if (!q[i].value || !(q[i].in & BAC_IN_FREE) || !(q[i].in & BAC_IN_SI))
+            continue;
+        char key[96];
+        si_key(q[i].key, q[i].si, key, sizeof key);
+        double v = q[i].value(p), f = si_factor(q[i].unit, &si);
+        int none = ((q[i].in & BAC_IN_FORCES) && !p->forces) ||
+                   ((q[i].in & BAC_IN_NULLABLE) && !isfinite(v));
+        json_object_set_new(o, key, none ? json_null() : json_real(v * f));
+    }
     return o;
 }
 
@@ -928,7 +955,7 @@ static char *summary_held(const bac_period *p, const bac_provenance *prov,
     json_object_set_new(o, "epsilon_zero_by", zero_by(p));
     json_object_set_new(o, "F_anchor_max", json_real(p->F_anchor_max));
     json_object_set_new(o, "T_anchor_max", json_real(p->T_anchor_max));
-    summary_forces(o, p);
+    summary_rows(o, p, BAC_IN_FORCES);
     summary_scene(o, p);
     json_object_set_new(o, "body", json_string(bac_scene_body_kind(s)->name));
     json_object_set_new(o, "quality", quality_word(s->quality));
@@ -980,23 +1007,8 @@ char *bac_summary_json_si(const bac_period *p, const bac_provenance *prov,
     json_t *o = json_object();
     if (!o)
         return NULL;
-    /* The summary keys, flat, in output units. */
-    json_object_set_new(o, "U_swim", json_real(p->U_swim));
-    json_object_set_new(o, "U_swim_zero_by",
-                        p->U_swim_roundoff ? json_string(BAC_ZERO_BY_ROUNDOFF) : json_null());
-    json_object_set_new(o, "U_x", json_real(p->U_x));
-    json_object_set_new(o, "U_x_zero_by", zero_because(p->half_mirror, p->U_x_roundoff));
-    json_object_set_new(o, "U1_swim", json_real(p->U1_swim));
-    json_object_set_new(o, "U1_swim_zero_by", zero_because(0, p->U1_swim_roundoff));
-    json_object_set_new(o, "U2_swim", json_real(p->U2_swim));
-    json_object_set_new(o, "U2_swim_zero_by", zero_because(0, p->U2_swim_roundoff));
-    json_object_set_new(o, "eta", json_real(p->eta));
-    json_object_set_new(o, "eta_zero_by", zero_because(0, p->eta_roundoff));
-    json_object_set_new(o, "P_swim", json_real(p->P_swim));
-    json_object_set_new(o, "P_pull", json_real(p->P_pull));
-    json_object_set_new(o, "P_pull_zero_by", zero_because(0, p->eta_roundoff));
-    json_object_set_new(o, "Omega_max", json_real(p->Omega_max));
-    summary_turn_and_forces(o, p);
+    /* The summary keys, flat, in output units: the quantity table's. */
+    summary_rows(o, p, BAC_IN_FREE);
     json_object_set_new(o, "nrods", json_integer(s->nrods));
     json_object_set_new(o, "aspect", json_real(s->aspect));
     json_object_set_new(o, "nlambda", json_real(s->nlambda));

@@ -37,9 +37,6 @@
 
 struct bac_track_result;
 
-/* The words for a quantity 0 by the half-period mirror (period.h), in the
- * text summary ("0 (mirror symmetry)") and summary.json's NAME_zero_by. */
-#define BAC_ZERO_BY_MIRROR "mirror symmetry"
 
 typedef struct {
     const char *command; /* the command line, for the record (may be NULL) */

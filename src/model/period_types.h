@@ -53,6 +53,9 @@ typedef struct {
  * solve's round-off (U_swim_roundoff below), and its word in summaries. */
 #define BAC_ROUNDOFF_REL 1e-12
 #define BAC_ZERO_BY_ROUNDOFF "round-off"
+/* The words for a quantity 0 by the half-period mirror (half_mirror below),
+ * in the text summary ("0 (mirror symmetry)") and summary.json's NAME_zero_by. */
+#define BAC_ZERO_BY_MIRROR "mirror symmetry"
 
 typedef struct {
     /* scene and resolution */

@@ -19,12 +19,32 @@
 #ifndef BAC_QUANTITY_H
 #define BAC_QUANTITY_H
 
+#include "model/period_types.h"
+
+/* Where a summary number is reported (bac_quantity.in). */
+enum {
+    BAC_IN_FREE = 1,     /* the free body's summary.json, in table order */
+    BAC_IN_SI = 2,       /* and its "si" object, as KEY_SIUNIT (m/s: _m_s) */
+    BAC_IN_FORCES = 4,   /* a force between cells: null for a body without rods */
+    BAC_IN_NULLABLE = 8, /* null when not finite (R_circle of a straight path) */
+    BAC_IN_INTEGER = 16  /* an integer (an interface's index) */
+};
+
 typedef struct {
     const char *key;     /* summary.json key or CSV column */
     const char *unit;    /* in the program's units; "1" for a pure number */
     const char *si;      /* its SI unit ("1" for a pure number) */
     const char *aliases; /* other names, separated by ";", or "" */
     const char *meaning;
+    /* A number of a period's summary (NULL for a time series' column): its
+     * value in the program's units, why it is 0 when it is (NULL, or a
+     * function giving NULL for a number, else "mirror symmetry" or
+     * "round-off": period.h; summary.json's KEY_zero_by), and where it is
+     * reported (BAC_IN_*). The summary's writers read these rows, so a new
+     * result is one row here (docs/hacking.md). */
+    double (*value)(const bac_period *p);
+    const char *(*zero_by)(const bac_period *p);
+    unsigned in;
 } bac_quantity;
 
 /* The rows, in no particular order; n set to their number. */
