@@ -270,6 +270,7 @@ test: deps
 	@scripts/check-includes
 	@scripts/check-layers
 	@scripts/check-functions
+	@sh tests/check_kind_names.sh && scripts/check-kind-names
 	@$(MAKE) --no-print-directory test-run
 
 test-fast:

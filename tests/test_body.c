@@ -118,6 +118,55 @@ static void fill_table(void)
     }
 }
 
+/* Kinds by role (kinds.h, issue 22 item 3): the registry's functions, not
+ * names, give the default law, the law that takes data and a wall form's
+ * free form, and a law of data tells the colony its samples and words. */
+static void test_roles(void **state)
+{
+    (void)state;
+    fill_table();
+    int def = bac_sliding_kind_default(), data = bac_sliding_kind_for_data();
+    assert_int_equal(def, (int)bac_param_find("sliding-law")->def);
+    assert_false(bac_sliding_kind_has(def, BAC_SLIDING_DATA));
+    assert_true(data >= 0);
+    assert_true(bac_sliding_kind_has(data, BAC_SLIDING_DATA));
+    for (int i = 0; i < data; i++) /* the first that takes data */
+        assert_false(bac_sliding_kind_has(i, BAC_SLIDING_DATA));
+    assert_false(bac_sliding_kind_has(-1, 0));
+    for (int i = 0; bac_sliding_kind_at(i); i++)
+        assert_true(bac_sliding_kind_has(i, 0));
+    /* the law of data: 4 samples a row, its words in the colony's line */
+    bac_scene s = scene_with("colony", bac_sliding_kind_at(data)->name, 12, 0.7);
+    const bac_sliding_kind *law = bac_sliding_kind_at(data);
+    char buf[256];
+    assert_int_equal(law->samples(&s), 0);             /* no data given */
+    assert_int_equal(law->describe(&s, buf, sizeof buf), 0);
+    s.sliding_table = &table_data;
+    assert_int_equal(law->samples(&s), 40);
+    assert_int_equal(law->describe(&s, buf, sizeof buf), 1);
+    assert_string_equal(buf, "sliding data test (10 rows)");
+    bac_scene_kind(&s)->describe(&s, buf, sizeof buf);
+    assert_string_equal(buf, "N = 12 rods, L_r/h = 8.7, sliding data test (10 rows)");
+    bac_layout lay;
+    bac_err err;
+    assert_int_equal(bac_scene_layout(&s, &lay, &err), BAC_OK);
+    assert_int_equal(bac_scene_samples(&s, &lay), 40); /* preview's rule gives fewer */
+    s.sliding_law = def;                               /* the data unused: the wave's rule */
+    assert_true(bac_scene_samples(&s, &lay) < 40);
+    /* a body's wall form reuses its free form through the registry */
+    int forms = 0;
+    for (int i = 0; bac_body_kind_at(i); i++) {
+        const bac_body_kind *k = bac_body_kind_at(i);
+        assert_null(bac_body_kind_free_form(k));
+        if (k->above_wall) {
+            assert_ptr_equal(bac_body_kind_free_form(k->above_wall), k);
+            forms++;
+        }
+    }
+    assert_true(forms > 0);
+    assert_null(bac_body_kind_free_form(NULL));
+}
+
 static void test_rates_are_derivatives(void **state)
 {
     (void)state;
@@ -510,6 +559,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_registry),
         cmocka_unit_test(test_rates_are_derivatives),
+        cmocka_unit_test(test_roles),
         cmocka_unit_test(test_tapered),
         cmocka_unit_test(test_declaration_checked),
         cmocka_unit_test(test_undeclared_sine_same_numbers),

@@ -329,6 +329,35 @@ static void test_iterative_needs_matrix_free(void **state)
     bac_solver_free(s);
 }
 
+/* The default constraint (constraint.h) is the registry's first, the free
+ * swimmer: rigid motion found and force free, and what bac_solver_solve and
+ * a NULL kind use (the same numbers). */
+static void test_default(void **state)
+{
+    (void)state;
+    const bac_constraint *def = bac_constraint_default();
+    assert_ptr_equal(def, bac_constraint_at(0));
+    assert_int_equal(def->flags & (BAC_CON_RIGID_MOTION | BAC_CON_FORCE_FREE),
+                     BAC_CON_RIGID_MOTION | BAC_CON_FORCE_FREE);
+    double pos[3 * N], w[3 * N], centre[3 * NRODS];
+    size_t first[NRODS + 1];
+    rod_body(0, 17u, pos, w, first, centre);
+    bac_blobs body = {.n = N, .pos = pos, .w = w};
+    bac_err err;
+    bac_solver *s = bac_solver_new(N, A, 1.0, &err);
+    assert_non_null(s);
+    bac_solution a, b;
+    bac_rigid r;
+    assert_int_equal(bac_solver_solve_with(s, def, &body, &a, &err), BAC_OK);
+    assert_int_equal(bac_solver_solve_with(s, NULL, &body, &b, &err), BAC_OK);
+    assert_int_equal(bac_solver_solve(s, N, pos, w, &r, &err), BAC_OK);
+    for (int i = 0; i < 3; i++) {
+        assert_true(a.rigid.U[i] == b.rigid.U[i] && a.rigid.U[i] == r.U[i]);
+        assert_true(a.rigid.Omega[i] == r.Omega[i]);
+    }
+    bac_solver_free(s);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -336,6 +365,7 @@ int main(void)
         cmocka_unit_test(test_prescribed_rigid_motion_is_resistance),
         cmocka_unit_test(test_free_with_rods),
         cmocka_unit_test(test_kinds_honour_flags),
+        cmocka_unit_test(test_default),
         cmocka_unit_test(test_bad_rods),
         cmocka_unit_test(test_iterative_needs_matrix_free),
     };

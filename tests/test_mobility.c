@@ -292,10 +292,45 @@ static void test_always_spd(void **state)
     }
 }
 
+/* Kernels by role (mobility.h): the default is the model's, positive
+ * definite; bac_mobility_with honours both masks in registry order; the
+ * stability study's counterexample is a free-space kernel without
+ * BAC_MOB_ALWAYS_SPD, and its dense matrix of two overlapping blobs is
+ * indeed not positive definite where RPY's is. */
+static void test_roles(void **state)
+{
+    (void)state;
+    const bac_mobility *def = bac_mobility_default();
+    assert_ptr_equal(def, bac_mobility_at(0));
+    assert_true(def->flags & BAC_MOB_ALWAYS_SPD);
+    assert_ptr_equal(bac_mobility_with(0, 0), def);
+    assert_null(bac_mobility_with(~0u, 0));
+    const bac_mobility *wall = bac_mobility_with(BAC_MOB_HALF_SPACE, 0);
+    assert_non_null(wall);
+    assert_true(wall->flags & BAC_MOB_HALF_SPACE);
+    for (size_t i = 0; bac_mobility_at(i) != wall; i++)
+        assert_false(bac_mobility_at(i)->flags & BAC_MOB_HALF_SPACE);
+    const bac_mobility *sk = bac_mobility_not_spd();
+    assert_non_null(sk);
+    assert_false(sk->flags & (BAC_MOB_ALWAYS_SPD | BAC_MOB_HALF_SPACE));
+    /* a line of 8 blobs at spacing 0.5 a: the singular kernel fails Cholesky */
+    enum { NB = 8, M = 3 * NB };
+    double pos[3 * NB], A[M * M];
+    for (int b = 0; b < NB; b++) {
+        pos[3 * b] = 0.5 * b;
+        pos[3 * b + 1] = pos[3 * b + 2] = 0.0;
+    }
+    sk->assemble(sk, NB, pos, 1.0, 1.0, A, M);
+    assert_true(LAPACKE_dpotrf(LAPACK_COL_MAJOR, 'L', M, A, M) > 0);
+    def->assemble(def, NB, pos, 1.0, 1.0, A, M);
+    assert_int_equal(LAPACKE_dpotrf(LAPACK_COL_MAJOR, 'L', M, A, M), 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_registry),
+        cmocka_unit_test(test_roles),
         cmocka_unit_test(test_pair_symmetry_translation),
         cmocka_unit_test(test_assembly_equals_pairs),
         cmocka_unit_test(test_planar_equals_3d_rows),

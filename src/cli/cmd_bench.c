@@ -25,9 +25,8 @@
 
 #include "cli/cli.h"
 #include "core/bac_clock.h"
-#include "core/rpy.h"
+#include "core/mobility.h"
 #include "core/solver.h"
-#include "core/wall.h"
 #include "model/body.h"
 #include "io/datapath.h"
 #include "io/output.h"
@@ -78,8 +77,8 @@ static double potrf_rate(const bac_scene *sc, int threads, double *seconds)
         bac_body_shape(&col, 0.1, pos, pos + 3 * n);
         double best = 1e30;
         for (int r = 0; r < 3; r++) {
-            bac_mobility_rpy.assemble_planar(&bac_mobility_rpy, (size_t)n, pos,
-                                             col.layout.blob_radius, 1.0, A, m);
+            const bac_mobility *rpy = bac_mobility_default();
+            rpy->assemble_planar(rpy, (size_t)n, pos, col.layout.blob_radius, 1.0, A, m);
             double t0 = bac_clock_seconds();
             if (LAPACKE_dpotrf_work(LAPACK_COL_MAJOR, 'L', (lapack_int)m, A, (lapack_int)m))
                 break;
@@ -222,7 +221,14 @@ static int bench_kernels(void)
             p[1] = 0.0;
             p[2] = 1.0 + 2.0 * r;
         }
-    const bac_mobility *kinds[2] = {&bac_mobility_rpy, &bac_mobility_wall};
+    /* the model's kernel and the wall's (the first with a half space) */
+    const bac_mobility *kinds[2] = {bac_mobility_default(),
+                                    bac_mobility_with(BAC_MOB_HALF_SPACE, 0)};
+    if (!kinds[1]) {
+        free(pos);
+        free(A);
+        return bac_cli_error("bench", BAC_EINPUT, "no registered kernel has a wall");
+    }
     const double pairs = 0.5 * (double)n * (double)(n + 1);
     int all = omp_get_max_threads();
     printf("\nkernels: dense assembly of %zu blobs (%d rods above the wall), ns per blob pair, "

@@ -506,8 +506,8 @@ static bac_status stage_curves(const bac_gait *g, const bac_scene *sc, const dou
         return st;
     bac_scene tsc = *sc, ssc = *sc;
     tsc.sliding_table = &tab;
-    tsc.sliding_law = bac_sliding_kind_find("table");
-    ssc.sliding_law = bac_sliding_kind_find("wave");
+    tsc.sliding_law = bac_sliding_kind_for_data();
+    ssc.sliding_law = bac_sliding_kind_default(); /* the baseline: the sine wave */
     ssc.nlambda = dphi * (sc->nrods - 1) / (2 * PI);
     bac_waveform_parse("1:1:0", &ssc.waveform, err);
     bac_sliding lb = {0}, ls = {0};
@@ -1008,7 +1008,7 @@ int bac_cmd_gait(int argc, char **argv)
     int wallobj = gs.objective == BAC_GAIT_PUMPING || gs.objective == BAC_GAIT_EPSILON;
     /* the family gives the sliding: a law, a waveform or data of the scene's
      * would be ignored, or worse, be the baseline */
-    if (scene.sliding_table || scene.sliding_law != bac_sliding_kind_find("wave") ||
+    if (scene.sliding_table || scene.sliding_law != bac_sliding_kind_default() ||
         !bac_waveform_is_sine(&scene.waveform))
         return bac_cli_error(cmd, BAC_EINPUT,
                              scene.sliding_table
@@ -1145,7 +1145,7 @@ int bac_cmd_gait(int argc, char **argv)
                                            &err)) == 0) {
         bac_scene sc = scene;
         sc.sliding_table = back;
-        sc.sliding_law = bac_sliding_kind_find("table");
+        sc.sliding_law = bac_sliding_kind_for_data();
         if ((st = bac_period_compute(&sc, NULL, &p, &err)) == 0) {
             again = bac_gait_objective_of(&s.g, &p);
             char *cl = bac_cli_join_args(argc, argv);

@@ -204,19 +204,21 @@ static void kernel_run_report(void)
     sc.samples = 8;
     bac_period_opts o;
     bac_period_opts_default(&o);
-    o.kernel = bac_mobility_find("stokeslet");
+    o.kernel = bac_mobility_not_spd(); /* the Stokeslet */
+    if (!o.kernel)
+        return; /* no such kernel registered: nothing to show */
     bac_period p;
     bac_err e2;
     bac_status s2 = bac_period_compute(&sc, &o, &p, &e2);
     if (s2 == BAC_OK) {
-        printf("    bacillaria run --kernel stokeslet --samples 8: no failure, U_swim = %g "
-               "(unexpected)\n", p.U_swim);
+        printf("    bacillaria run --kernel %s --samples 8: no failure, U_swim = %g "
+               "(unexpected)\n", o.kernel->name, p.U_swim);
         bac_period_free(&p);
     } else {
-        printf("    bacillaria run --kernel stokeslet --samples 8 (default colony) exits %d:\n"
+        printf("    bacillaria run --kernel %s --samples 8 (default colony) exits %d:\n"
                "      \"%s: %s\"\n",
-               bac_cli_exit_status(s2), s2 == BAC_ENUM ? "numerical failure" : "error",
-               e2.msg);
+               o.kernel->name, bac_cli_exit_status(s2),
+               s2 == BAC_ENUM ? "numerical failure" : "error", e2.msg);
     }
 }
 

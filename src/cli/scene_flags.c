@@ -15,6 +15,7 @@
 #include "io/sliding_file.h"
 #include "io/scene_file.h"
 #include "model/kinds.h"
+#include "model/sliding.h"
 
 int bac_cli_scene_set(const char *cmd, const bac_param *p, const char *text, bac_scene *scene)
 {
@@ -76,7 +77,7 @@ int bac_cli_sliding_attach(const char *cmd, bac_scene *scene)
             return bac_cli_error(cmd, BAC_EINPUT,
                                  "--period and --sliding-units describe a --sliding FILE, and "
                                  "none was given");
-        if (scene->sliding_table && scene->sliding_law == bac_sliding_kind_find("table") &&
+        if (bac_scene_sliding_data(scene) &&
             scene->sliding_table->interfaces != scene->nrods - 1) {
             /* a scene file's [sliding] data, and --nrods after it */
             char msg[BAC_ERR_LEN + 160];
@@ -103,7 +104,7 @@ int bac_cli_sliding_attach(const char *cmd, bac_scene *scene)
     bac_sliding_file_free(sliding.loaded);
     sliding.loaded = tab;
     scene->sliding_table = tab;
-    scene->sliding_law = bac_sliding_kind_find("table");
+    scene->sliding_law = bac_sliding_kind_for_data();
     return BAC_CLI_GO;
 }
 

@@ -213,7 +213,7 @@ static int plan_scenes(const char *cmd, bac_sweep_plan *plan)
         bac_body body;
         bac_status st = BAC_OK;
         const bac_sliding_data *tab = sc.sliding_table;
-        if (tab && sc.sliding_law == bac_sliding_kind_find("table") &&
+        if (tab && bac_sliding_kind_has(sc.sliding_law, BAC_SLIDING_DATA) &&
             sc.nrods != tab->interfaces + 1) {
             char msg[BAC_ERR_LEN + 160];
             snprintf(msg, sizeof msg,
@@ -382,7 +382,8 @@ int bac_sweep_plan_build(const char *cmd, const bac_sweep_args *args, const bac_
         /* 16, or the N that the sliding data's header fixes (one plan a
          * process: the text lives in static storage, as argv's do) */
         static char header_n[16];
-        int table = fixed->sliding_table && fixed->sliding_law == bac_sliding_kind_find("table");
+        int table = fixed->sliding_table && bac_sliding_kind_has(fixed->sliding_law,
+                                                                 BAC_SLIDING_DATA);
         snprintf(header_n, sizeof header_n, "%d", table ? fixed->nrods : 16);
         plan->ranges[BAC_SW_NRODS] = header_n;
     }

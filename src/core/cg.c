@@ -29,7 +29,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "core/rpy.h"
+#include "core/mobility.h"
 
 /* Relative position tolerance for two blocks to share one factor. */
 #define BAC_CG_SAME_BLOCK 1e-12
@@ -84,7 +84,7 @@ bac_cg *bac_cg_new(size_t nblobs_max, double a, double mu, bac_err *err)
     s->cap = nblobs_max;
     s->a = a;
     s->mu = mu;
-    s->kernel = &bac_mobility_rpy;
+    s->kernel = bac_mobility_default();
     /* Planar with up to 4 right-hand sides, the colony's case, up front. */
     s->mcap = 2 * nblobs_max;
     s->rcap = 4;
@@ -148,7 +148,7 @@ void bac_cg_free(bac_cg *self)
 bac_status bac_cg_set_kernel(bac_cg *self, const bac_mobility *kernel, bac_err *err)
 {
     if (!kernel)
-        kernel = &bac_mobility_rpy;
+        kernel = bac_mobility_default();
     if (!(kernel->flags & BAC_MOB_MATRIX_FREE) || !kernel->apply)
         return bac_fail(err, BAC_EINPUT,
                         "cg: the %s kernel has no matrix-free product (the iterative solver "

@@ -91,11 +91,17 @@ struct bac_constraint {
 
 /* The kind called name, NULL if none. */
 const bac_constraint *bac_constraint_find(const char *name);
+/* The default, the first registered: the free swimmer (BAC_CON_RIGID_MOTION
+ * and BAC_CON_FORCE_FREE), a body's when its kind names none and
+ * bac_solver_solve's. */
+const bac_constraint *bac_constraint_default(void);
 /* Registered kinds in registry order: i < bac_constraint_count(); NULL past
  * the end. */
 size_t bac_constraint_count(void);
 const bac_constraint *bac_constraint_at(size_t i);
 
+/* The kinds' tables, for the registry and the tests of each kind (elsewhere
+ * they are found by role or name: scripts/check-kind-names). */
 extern const bac_constraint bac_constraint_free, bac_constraint_prescribed;
 
 #endif

@@ -17,7 +17,7 @@
  * measurement: waking a team costs more than small assemblies). */
 #define BAC_MOB_PAR_BLOBS 1024
 
-/* The registry: one line per kernel. */
+/* The registry: one line per kernel; the first is the default. */
 extern const bac_mobility bac_mobility_rpy, bac_mobility_stokeslet, bac_mobility_wall;
 static const bac_mobility *const kinds[] = {&bac_mobility_rpy, &bac_mobility_stokeslet,
                                             &bac_mobility_wall};
@@ -35,6 +35,21 @@ const bac_mobility *bac_mobility_find(const char *name)
         if (strcmp(kinds[i]->name, name) == 0)
             return kinds[i];
     return NULL;
+}
+
+const bac_mobility *bac_mobility_default(void) { return kinds[0]; }
+
+const bac_mobility *bac_mobility_with(unsigned has, unsigned lacks)
+{
+    for (size_t i = 0; i < bac_mobility_count(); i++)
+        if ((kinds[i]->flags & has) == has && !(kinds[i]->flags & lacks))
+            return kinds[i];
+    return NULL;
+}
+
+const bac_mobility *bac_mobility_not_spd(void)
+{
+    return bac_mobility_with(0, BAC_MOB_ALWAYS_SPD | BAC_MOB_HALF_SPACE);
 }
 
 void bac_mobility_names(char *buf, size_t size, const char *sep, const char *last)

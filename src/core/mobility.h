@@ -1,13 +1,15 @@
 /*
  * mobility.h: the blob mobility as a kind (docs/hacking.md "kinds as tables"). A kernel is a
  * const table of functions with a name; mobility.c holds the registry
- * (bac_mobility_find("rpy")). Kernels today: rpy (rpy.c, the model, docs/model.md
+ * (bac_mobility_find for the user's --kernel word; by role, bac_mobility_default
+ * and bac_mobility_with). Kernels today: rpy (rpy.c, the model, docs/model.md
  * section 2) and stokeslet (stokeslet.c, the singular Oseen tensor, for the
  * stability study) and wall (wall.c, RPY above a no-slip wall at z = 0,
  * section 10: BAC_MOB_HALF_SPACE, blobs above the wall only; the anchored
  * colony's, named by its body kind). The solver (solver.h), CG (cg.h), the flow field
  * (model/flow.c) and the studies call a kernel only through its table and
- * never ask which kernel it is: what a kernel cannot do is a flag.
+ * never ask which kernel it is: what a kernel cannot do is a flag, and a
+ * kernel with a role is found by its flags (scripts/check-kind-names).
  *
  * What a kernel computes, for n blobs of one radius a in viscosity mu at
  * positions pos (packed xyz triples, 3n), lambda the force each blob exerts
@@ -84,8 +86,18 @@ struct bac_mobility {
                      double u[3]);
 };
 
-/* The kernel called name, NULL if none. */
+/* The kernel called name (the user's --kernel word), NULL if none. */
 const bac_mobility *bac_mobility_find(const char *name);
+/* The model's kernel, the first registered (RPY, docs/model.md section 2):
+ * every solver's, CG's and the flow field's when none is named. */
+const bac_mobility *bac_mobility_default(void);
+/* The first registered kernel with every flag of has and none of lacks,
+ * NULL if none (bac_mobility_with(BAC_MOB_HALF_SPACE, 0): a wall's). */
+const bac_mobility *bac_mobility_with(unsigned has, unsigned lacks);
+/* The stability study's counterexample: the first free-space kernel that
+ * is not always positive definite (without BAC_MOB_ALWAYS_SPD and
+ * BAC_MOB_HALF_SPACE: the Stokeslet), NULL if none. */
+const bac_mobility *bac_mobility_not_spd(void);
 /* Registered kernels, in registry order: i < bac_mobility_count(); NULL past
  * the end. */
 size_t bac_mobility_count(void);

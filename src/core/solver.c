@@ -18,7 +18,7 @@
 #include <string.h>
 
 #include "core/cg.h"
-#include "core/rpy.h"
+#include "core/mobility.h"
 
 struct bac_solver {
     size_t cap;     /* blobs */
@@ -62,7 +62,7 @@ bac_solver *bac_solver_new(size_t nblobs, double a, double mu, bac_err *err)
     s->cap = nblobs;
     s->a = a;
     s->mu = mu;
-    s->kernel = &bac_mobility_rpy;
+    s->kernel = bac_mobility_default();
     s->tol = 1e-8;
     s->mixed = 1;
     s->rcap = 2 * nblobs;
@@ -96,7 +96,7 @@ void bac_solver_set_path(bac_solver *self, bac_path path) { self->path = path; }
 
 void bac_solver_set_kernel(bac_solver *self, const bac_mobility *kernel)
 {
-    self->kernel = kernel ? kernel : &bac_mobility_rpy;
+    self->kernel = kernel ? kernel : bac_mobility_default();
 }
 
 void bac_solver_set_method(bac_solver *self, bac_method method, double tol)
@@ -415,7 +415,7 @@ bac_status bac_solver_solve_with(bac_solver *self, const bac_constraint *kind,
                                  const bac_blobs *body, bac_solution *out, bac_err *err)
 {
     if (!kind)
-        kind = &bac_constraint_free;
+        kind = bac_constraint_default();
     bac_status st = check_body(self, body, err);
     if (st)
         return st;
@@ -451,7 +451,7 @@ bac_status bac_solver_solve(bac_solver *self, size_t n, const double *pos,
 {
     bac_blobs body = {.n = n, .pos = pos, .w = w};
     bac_solution sol;
-    bac_status st = bac_solver_solve_with(self, &bac_constraint_free, &body, &sol, err);
+    bac_status st = bac_solver_solve_with(self, bac_constraint_default(), &body, &sol, err);
     if (st == BAC_OK)
         *out = sol.rigid;
     return st;

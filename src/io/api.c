@@ -260,7 +260,7 @@ static int fail_out(bac_status st, const bac_err *err, char *errmsg, size_t cap)
 
 /* The sliding data of the call (rows x cols, row-major) attached to the
  * scene as run's --sliding attaches a file's: nrods is the columns' N
- * (a conflicting nrods is refused), the law "table". */
+ * (a conflicting nrods is refused), the law that takes data. */
 static bac_status attach_array(api_call *c, bac_api_period *h, const double *sliding, int rows,
                                int cols, bac_err *err)
 {
@@ -274,7 +274,7 @@ static bac_status attach_array(api_call *c, bac_api_period *h, const double *sli
         return st;
     h->scene.nrods = cols;
     h->scene.sliding_table = h->tab;
-    h->scene.sliding_law = bac_sliding_kind_find("table");
+    h->scene.sliding_law = bac_sliding_kind_for_data();
     char what[64];
     snprintf(what, sizeof what, "ARRAY(%dx%d)", rows, cols);
     cmd_flag(c, "sliding", 0, what);

@@ -35,12 +35,15 @@
 
 #include "model/body.h"
 
-extern const bac_body_kind bac_body_colony; /* colony.c: its layout, rules and law */
 extern const bac_body_kind bac_body_anchored;
+
+/* The free colony, whose above_wall form this is (the registry finds it):
+ * its layout, rules and law. */
+static const bac_body_kind *colony(void) { return bac_body_kind_free_form(&bac_body_anchored); }
 
 static bac_status anchored_init(bac_body *self, const bac_scene *scene, bac_err *err)
 {
-    bac_status st = bac_body_colony.init(self, scene, err);
+    bac_status st = colony()->init(self, scene, err);
     if (st)
         return st;
     self->rod_z0 = 0.5 + scene->wall_gap;
@@ -113,7 +116,7 @@ static void anchored_shape(const bac_body *self, double t, double *pos, double *
 
 static void anchored_describe(const bac_scene *s, char *buf, size_t cap)
 {
-    bac_body_colony.describe(s, buf, cap);
+    colony()->describe(s, buf, cap);
     size_t n = 0;
     while (n < cap && buf[n])
         n++;
@@ -127,18 +130,18 @@ static const char *const anchored_params[] = {"aspect",   "nlambda",  "amplitude
 
 static int colony_samples(const bac_scene *scene, const bac_layout *layout)
 {
-    return bac_body_colony.samples(scene, layout);
+    return colony()->samples(scene, layout);
 }
 
-static int colony_blobs(const bac_body *self) { return bac_body_colony.blobs(self); }
+static int colony_blobs(const bac_body *self) { return colony()->blobs(self); }
 
-static int colony_block(const bac_body *self) { return bac_body_colony.block(self); }
+static int colony_block(const bac_body *self) { return colony()->block(self); }
 
-static double colony_length(const bac_body *self) { return bac_body_colony.length(self); }
+static double colony_length(const bac_body *self) { return colony()->length(self); }
 
 static bac_status colony_layout(const bac_scene *scene, bac_layout *layout, bac_err *err)
 {
-    return bac_body_colony.layout(scene, layout, err);
+    return colony()->layout(scene, layout, err);
 }
 
 const bac_body_kind bac_body_anchored = {

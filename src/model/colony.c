@@ -32,7 +32,6 @@
 
 #include "model/body.h"
 #include "model/layout.h"
-#include "model/sliding_table.h"
 
 static bac_status colony_layout(const bac_scene *scene, bac_layout *layout, bac_err *err)
 {
@@ -52,8 +51,9 @@ static bac_status colony_init(bac_body *self, const bac_scene *scene, bac_err *e
  * K = 320): waveform 1:1:0,2:0.3:45 gets K = 56 (U_swim 2e-6, dtheta 4e-6;
  * K = 40 would give 2.4e-4 and 2e-3); 1:1:0,3:0.5:0 gets K = 80 (1e-4).
  *
- * Sliding data (sliding_table.h) resolve features down to their row
- * spacing: at least 4 samples a row. Measured on
+ * A law may need more (its kind's samples, kinds.h): sliding data
+ * (sliding_table.c) resolve features down to their row spacing, at least
+ * 4 samples a row. Measured on
  * assets/sliding/fast_slow_n8.csv (40 rows, a stroke with dwell; N = 8,
  * standard, against K = 384): K 48 gives U_swim 6e-3 and dtheta 78% off,
  * 96: 3e-4 and 5e-2, 160 (the rule): 2e-5 and 2e-3, 192: 2e-5 and 5e-4. */
@@ -65,8 +65,9 @@ static int colony_samples(const bac_scene *scene, const bac_layout *layout)
         if (scene->waveform.c[j] != 0.0 && scene->waveform.k[j] > kmax)
             kmax = scene->waveform.k[j];
     double need = q.k0 + q.k1 * scene->amplitude * layout->rings * kmax;
-    if (scene->sliding_table)
-        need = fmax(need, 4.0 * scene->sliding_table->rows);
+    const bac_sliding_kind *law = bac_sliding_kind_at(scene->sliding_law);
+    if (law && law->samples)
+        need = fmax(need, law->samples(scene));
     return 8 * (int)ceil(need / 8.0);
 }
 
@@ -121,15 +122,14 @@ static void colony_describe(const bac_scene *s, char *buf, size_t cap)
     /* the numbers a person set, in their shortest exact form (scene.h) */
     char ar[32], nl[32], al[32];
     bac_format_double(ar, s->aspect);
-    if (s->sliding_table) {
-        snprintf(buf, cap, "N = %d rods, L_r/h = %s, sliding data %s (%d rows)", s->nrods, ar,
-                 s->sliding_table->source, s->sliding_table->rows);
-        return;
-    }
+    const bac_sliding_kind *kind = bac_sliding_kind_at(s->sliding_law);
+    int head = snprintf(buf, cap, "N = %d rods, L_r/h = %s, ", s->nrods, ar);
+    if (head > 0 && (size_t)head < cap && kind && kind->describe &&
+        kind->describe(s, buf + head, cap - (size_t)head))
+        return; /* the law's own words (sliding data) */
     int n = snprintf(buf, cap, "N = %d rods, L_r/h = %s, N_lambda = %s, alpha = %s", s->nrods,
                      ar, bac_format_double(nl, s->nlambda), bac_format_double(al, s->amplitude));
     const bac_param *law = bac_param_find("sliding-law");
-    const bac_sliding_kind *kind = bac_sliding_kind_at(s->sliding_law);
     if (n > 0 && (size_t)n < cap && s->sliding_law != (int)law->def && kind)
         n += snprintf(buf + n, cap - (size_t)n, ", sliding %s", kind->name);
     if (n > 0 && (size_t)n < cap && !bac_waveform_is_sine(&s->waveform)) {

@@ -3,7 +3,7 @@
  * (flow.h; docs/model.md sections 2 and 7).
  *
  * The velocity at a point is the mobility kernel's tracer velocity
- * (src/core/mobility.h; RPY unless the caller names another), the
+ * (src/core/mobility.h; the registry's default, RPY, unless the caller names another), the
  * blob-point mobility times the blob forces, written once in the kernel's
  * file; both the point API and the grid call it, so they agree to rounding
  * (tests/test_flow.c). Work is O(points x blobs); parallel over
@@ -16,19 +16,19 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "core/rpy.h"
+#include "core/mobility.h"
 #include "model/flow.h"
 
-static const bac_mobility *or_rpy(const bac_mobility *kernel)
+static const bac_mobility *or_default(const bac_mobility *kernel)
 {
-    return kernel ? kernel : &bac_mobility_rpy;
+    return kernel ? kernel : bac_mobility_default();
 }
 
 void bac_flow_velocity(const bac_mobility *kernel, size_t nblobs, const double *pos,
                        const double *lambda, double a, double mu, size_t npts,
                        const double *pts, double *u)
 {
-    const bac_mobility *k = or_rpy(kernel);
+    const bac_mobility *k = or_default(kernel);
     long n = (long)npts;
 #pragma omp parallel for if ((double)npts * (double)nblobs > 1e5)
     for (long i = 0; i < n; i++)
@@ -67,7 +67,7 @@ bac_status bac_field_new(bac_field *f, int nx, int nz, double x0, double x1, dou
 void bac_field_compute(bac_field *f, const bac_mobility *kernel, size_t nblobs,
                        const double *pos, const double *lambda, double a, double mu)
 {
-    const bac_mobility *kk = or_rpy(kernel);
+    const bac_mobility *kk = or_default(kernel);
     long nx = f->nx, m = (long)f->nx * f->nz;
 #pragma omp parallel for if ((double)m * (double)nblobs > 1e5)
     for (long k = 0; k < m; k++) {

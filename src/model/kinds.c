@@ -1,6 +1,7 @@
 /*
  * kinds.c: the registries of body kinds and sliding-law kinds, see
- * kinds.h. Adding a kind is one word in one of the two lists below.
+ * kinds.h. Adding a kind is one word in one of the two lists below; the
+ * first law is the default (bac_sliding_kind_default).
  *
  * The words ("colony|flagellum") are joined once, on first use, behind
  * pthread_once (the parameter table is read from OpenMP threads and the
@@ -70,6 +71,30 @@ int bac_sliding_kind_find(const char *name)
         if (strcmp(laws[i]->name, name) == 0)
             return i;
     return -1;
+}
+
+int bac_sliding_kind_default(void) { return 0; }
+
+int bac_sliding_kind_for_data(void)
+{
+    for (int i = 0; i < COUNT(laws); i++)
+        if (laws[i]->flags & BAC_SLIDING_DATA)
+            return i;
+    return -1;
+}
+
+int bac_sliding_kind_has(int index, unsigned flags)
+{
+    const bac_sliding_kind *k = bac_sliding_kind_at(index);
+    return k && (k->flags & flags) == flags;
+}
+
+const bac_body_kind *bac_body_kind_free_form(const bac_body_kind *form)
+{
+    for (int i = 0; form && i < COUNT(bodies); i++)
+        if (bodies[i]->above_wall == form)
+            return bodies[i];
+    return NULL;
 }
 
 const char *bac_body_words(void)

@@ -12,8 +12,11 @@
  * L_n(t) and its rate (docs/model.md section 9; src/model/sliding.h wraps it).
  *
  * Nothing outside the registries tests which kind a body or a law is:
- * what a kind can or cannot do is a flag in its table, and the scene
- * parameters a body kind reads are listed in its table. Adding a kind is
+ * what a kind can or cannot do is a flag in its table, the scene
+ * parameters a body kind reads are listed in its table, and a kind with a
+ * role (the default law, the law that takes data) is found by a registry
+ * function below, never by its name (scripts/check-kind-names, run by
+ * `make test`, holds src/ to this). Adding a kind is
  * one new file defining its table and its name in the registry's list
  * (kinds.c); the words of the scene's body and sliding-law parameters are
  * made from the registries, in their order.
@@ -93,9 +96,11 @@ typedef struct bac_body_kind {
 enum {
     BAC_SLIDING_HALF_ANTISYMMETRIC = 1 << 0, /* declares L_n(t + T/2) = -L_n(t) for every n
                                                 (odd harmonics only); verified at set-up */
-    BAC_SLIDING_DATA = 1 << 1 /* the law is the scene's sliding data (sliding_table): nlambda,
-                                 amplitude and the waveform are unused, the data's columns fix
-                                 nrods (and, read in L_r, the aspect they were read with) */
+    BAC_SLIDING_DATA = 1 << 1 /* its L_n(t) are given as data, the scene's sliding_table:
+                                 nlambda, amplitude and the waveform are unused, the data's
+                                 columns fix nrods (and, read in L_r, the aspect they were read
+                                 with); whoever loads sliding data sets the scene's law to
+                                 bac_sliding_kind_for_data() */
 };
 
 typedef struct bac_sliding_kind {
@@ -119,6 +124,15 @@ typedef struct bac_sliding_kind {
      * about its mid-plane (tm) and centrally symmetric (tc), two each:
      * returns 1, or 0 when this law has none; NULL: none. */
     int (*symmetric_instants)(const struct bac_sliding *self, double tm[2], double tc[2]);
+    /* The fewest time samples per period the scene's law needs (a law of
+     * data: 4 a row), which a body kind's samples rule takes as a floor;
+     * NULL: none of its own. */
+    int (*samples)(const struct bac_scene *scene);
+    /* The law in the words of a body's one-line description, in place of
+     * the travelling wave's N_lambda and alpha ("sliding data FILE (40
+     * rows)"): returns 1 when it wrote them, 0 to leave the parameters to
+     * the body; NULL: 0. */
+    int (*describe)(const struct bac_scene *scene, char *buf, size_t cap);
 } bac_sliding_kind;
 
 /* ---- the registries -------------------------------------------------- */
@@ -126,8 +140,23 @@ typedef struct bac_sliding_kind {
 /* Kinds by index in the order of the parameter's words; NULL outside. */
 const bac_body_kind *bac_body_kind_at(int index);
 const bac_sliding_kind *bac_sliding_kind_at(int index);
-/* The index of the law called name (the scene's sliding_law), -1 if none. */
+/* The index of the law called name (the scene's sliding_law), -1 if none:
+ * for the user's word (--sliding-law, a scene file), never a literal. */
 int bac_sliding_kind_find(const char *name);
+/* Kinds by role, from the registry's order and flags:
+ * - the default law, the first registered (the travelling sine wave of
+ *   docs/model.md section 1): the scene's default sliding-law and the
+ *   reference a gait search compares with;
+ * - the first law with BAC_SLIDING_DATA, what sliding data are read with
+ *   (-1 if none);
+ * - whether the law at index has every flag of flags (0 outside). */
+int bac_sliding_kind_default(void);
+int bac_sliding_kind_for_data(void);
+int bac_sliding_kind_has(int index, unsigned flags);
+/* The registered body kind whose above_wall form is form (the free colony
+ * for the anchored one), NULL if none: what a kind's wall form reuses of
+ * its free form goes through that table. */
+const bac_body_kind *bac_body_kind_free_form(const bac_body_kind *form);
 /* "colony|flagellum", "wave|tapered": static storage. */
 const char *bac_body_words(void);
 const char *bac_sliding_words(void);

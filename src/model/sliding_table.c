@@ -17,6 +17,7 @@
  * coefficients, in self->data, freed by release.
  */
 #include <math.h>
+#include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -241,6 +242,23 @@ static double table_peak(const bac_sliding *self)
     return m;
 }
 
+/* Sliding data resolve features down to their row spacing: at least 4
+ * samples a row (colony.c's samples rule gives the measurement). */
+static int table_samples(const bac_scene *scene)
+{
+    const bac_sliding_data *d = bac_scene_sliding_data(scene);
+    return d ? 4 * d->rows : 0;
+}
+
+static int table_describe(const bac_scene *scene, char *buf, size_t cap)
+{
+    const bac_sliding_data *d = bac_scene_sliding_data(scene);
+    if (!d)
+        return 0;
+    snprintf(buf, cap, "sliding data %s (%d rows)", d->source, d->rows);
+    return 1;
+}
+
 extern const bac_sliding_kind bac_sliding_table; /* named by the registry, kinds.c */
 const bac_sliding_kind bac_sliding_table = {
     .name = "table",
@@ -252,4 +270,6 @@ const bac_sliding_kind bac_sliding_table = {
     .release = table_release,
     .antisymmetric = table_antisymmetric,
     .peak = table_peak,
+    .samples = table_samples,
+    .describe = table_describe,
 };

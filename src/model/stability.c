@@ -4,7 +4,9 @@
  * (a) reuses bac_period_compute once, at K_ref samples, and integrates
  * subsampled copies of its body-frame series both ways; (b), (c) assemble
  * small dense matrices (3n x 3n for a line of n blobs) and ask LAPACKE about
- * them; (d) runs src/core/cg.c twice on the same colony shape. Nothing here
+ * them (the RPY of the registry's default and the Stokeslet, its kernel
+ * without BAC_MOB_ALWAYS_SPD: mobility.h); (d) runs src/core/cg.c twice on
+ * the same colony shape. Nothing here
  * prints; all memory is freed before returning.
  */
 #include "model/stability.h"
@@ -18,7 +20,7 @@
 #include "core/bac_clock.h"
 #include "core/blas_guard.h"
 #include "core/cg.h"
-#include "core/rpy.h"
+#include "core/mobility.h"
 #include "model/body.h"
 #include "model/frame.h"
 #include "model/period.h"
@@ -177,6 +179,13 @@ bac_status bac_stability_line_point(int nblobs, double a, double s, bac_stabilit
     bac_status st = check_line(nblobs, a, s, err);
     if (st)
         return st;
+    /* the model's kernel and the registry's kernel that is not always
+     * positive definite (the Stokeslet), found by their flags */
+    const bac_mobility *rpy = bac_mobility_default(), *sk = bac_mobility_not_spd();
+    if (!sk)
+        return bac_fail(err, BAC_EINPUT,
+                        "stability: no registered kernel lacks BAC_MOB_ALWAYS_SPD "
+                        "(src/core/mobility.c)");
     const int m = 3 * nblobs;
     const size_t mm = (size_t)m * m;
     double *A = malloc((2 * mm + 6 * (size_t)m) * sizeof *A);
@@ -192,7 +201,7 @@ bac_status bac_stability_line_point(int nblobs, double a, double s, bac_stabilit
     line_positions(nblobs, s, pos);
 
     /* RPY: spectrum, condition, forward error. */
-    bac_mobility_rpy.assemble(&bac_mobility_rpy, (size_t)nblobs, pos, a, 1.0, A, (size_t)m);
+    rpy->assemble(rpy, (size_t)nblobs, pos, a, 1.0, A, (size_t)m);
     if ((st = eigenvalues(m, A, W, ev, err)))
         goto done;
     out->lmin_rpy = ev[0];
@@ -226,7 +235,6 @@ bac_status bac_stability_line_point(int nblobs, double a, double s, bac_stabilit
     }
 
     /* Stokeslet: spectrum and whether Cholesky goes through. */
-    const bac_mobility *sk = bac_mobility_find("stokeslet");
     sk->assemble(sk, (size_t)nblobs, pos, a, 1.0, A, (size_t)m);
     if ((st = eigenvalues(m, A, W, ev, err)))
         goto done;
