@@ -125,7 +125,9 @@ static void test_roles(void **state)
 {
     (void)state;
     fill_table();
-    int def = bac_sliding_kind_default(), data = bac_sliding_kind_for_data();
+    int def = bac_sliding_kind_default(), data = bac_sliding_kind_for_data(-1);
+    assert_int_equal(bac_sliding_kind_for_data(def), data); /* a law of parameters: the data's */
+    assert_int_equal(bac_sliding_kind_for_data(data), data);
     assert_int_equal(def, (int)bac_param_find("sliding-law")->def);
     assert_false(bac_sliding_kind_has(def, BAC_SLIDING_DATA));
     assert_true(data >= 0);

@@ -506,7 +506,7 @@ static bac_status stage_curves(const bac_gait *g, const bac_scene *sc, const dou
         return st;
     bac_scene tsc = *sc, ssc = *sc;
     tsc.sliding_table = &tab;
-    tsc.sliding_law = bac_sliding_kind_for_data();
+    tsc.sliding_law = bac_sliding_kind_for_data(-1);
     ssc.sliding_law = bac_sliding_kind_default(); /* the baseline: the sine wave */
     ssc.nlambda = dphi * (sc->nrods - 1) / (2 * PI);
     bac_waveform_parse("1:1:0", &ssc.waveform, err);
@@ -1145,7 +1145,7 @@ int bac_cmd_gait(int argc, char **argv)
                                            &err)) == 0) {
         bac_scene sc = scene;
         sc.sliding_table = back;
-        sc.sliding_law = bac_sliding_kind_for_data();
+        sc.sliding_law = bac_sliding_kind_for_data(-1);
         if ((st = bac_period_compute(&sc, NULL, &p, &err)) == 0) {
             again = bac_gait_objective_of(&s.g, &p);
             char *cl = bac_cli_join_args(argc, argv);

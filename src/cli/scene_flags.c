@@ -104,7 +104,7 @@ int bac_cli_sliding_attach(const char *cmd, bac_scene *scene)
     bac_sliding_file_free(sliding.loaded);
     sliding.loaded = tab;
     scene->sliding_table = tab;
-    scene->sliding_law = bac_sliding_kind_for_data();
+    scene->sliding_law = bac_sliding_kind_for_data(scene->sliding_law);
     return BAC_CLI_GO;
 }
 

@@ -274,7 +274,7 @@ static bac_status attach_array(api_call *c, bac_api_period *h, const double *sli
         return st;
     h->scene.nrods = cols;
     h->scene.sliding_table = h->tab;
-    h->scene.sliding_law = bac_sliding_kind_for_data();
+    h->scene.sliding_law = bac_sliding_kind_for_data(h->scene.sliding_law);
     char what[64];
     snprintf(what, sizeof what, "ARRAY(%dx%d)", rows, cols);
     cmd_flag(c, "sliding", 0, what);

@@ -221,7 +221,7 @@ static bac_status attach_sliding(read_state *st, const char *fname, bac_err *err
         return bac_fail(err, BAC_ENOMEM, "scene: out of memory reading '%s'", path);
     }
     st->scene.sliding_table = tab;
-    st->scene.sliding_law = bac_sliding_kind_for_data();
+    st->scene.sliding_law = bac_sliding_kind_for_data(st->scene.sliding_law);
     return BAC_OK;
 }
 

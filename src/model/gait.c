@@ -268,7 +268,7 @@ bac_status bac_gait_value(const bac_gait *g, const bac_scene *scene, const doubl
         return st;
     bac_scene sc = *scene;
     sc.sliding_table = &tab;
-    sc.sliding_law = bac_sliding_kind_for_data();
+    sc.sliding_law = bac_sliding_kind_for_data(-1); /* the gait's own data */
     bac_period local, *out = p ? p : &local;
     st = bac_period_compute(&sc, NULL, out, err);
     bac_gait_table_free(&tab);

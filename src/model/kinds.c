@@ -75,8 +75,10 @@ int bac_sliding_kind_find(const char *name)
 
 int bac_sliding_kind_default(void) { return 0; }
 
-int bac_sliding_kind_for_data(void)
+int bac_sliding_kind_for_data(int chosen)
 {
+    if (bac_sliding_kind_has(chosen, BAC_SLIDING_DATA))
+        return chosen;
     for (int i = 0; i < COUNT(laws); i++)
         if (laws[i]->flags & BAC_SLIDING_DATA)
             return i;

@@ -100,7 +100,7 @@ enum {
                                  nlambda, amplitude and the waveform are unused, the data's
                                  columns fix nrods (and, read in L_r, the aspect they were read
                                  with); whoever loads sliding data sets the scene's law to
-                                 bac_sliding_kind_for_data() */
+                                 bac_sliding_kind_for_data(its law) */
 };
 
 typedef struct bac_sliding_kind {
@@ -147,11 +147,12 @@ int bac_sliding_kind_find(const char *name);
  * - the default law, the first registered (the travelling sine wave of
  *   docs/model.md section 1): the scene's default sliding-law and the
  *   reference a gait search compares with;
- * - the first law with BAC_SLIDING_DATA, what sliding data are read with
- *   (-1 if none);
+ * - the law sliding data are read with: chosen when it takes data
+ *   (BAC_SLIDING_DATA: the user named such a law), else the first
+ *   registered law that does; -1 if none (pass -1 for the registry's);
  * - whether the law at index has every flag of flags (0 outside). */
 int bac_sliding_kind_default(void);
-int bac_sliding_kind_for_data(void);
+int bac_sliding_kind_for_data(int chosen);
 int bac_sliding_kind_has(int index, unsigned flags);
 /* The registered body kind whose above_wall form is form (the free colony
  * for the anchored one), NULL if none: what a kind's wall form reuses of
