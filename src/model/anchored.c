@@ -39,7 +39,10 @@ extern const bac_body_kind bac_body_anchored;
 
 /* The free colony, whose above_wall form this is (the registry finds it):
  * its layout, rules and law. */
-static const bac_body_kind *colony(void) { return bac_body_kind_free_form(&bac_body_anchored); }
+static const bac_body_kind *colony(void)
+{
+    return bac_body_kind_free_form(&bac_body_anchored);
+}
 
 static bac_status anchored_init(bac_body *self, const bac_scene *scene, bac_err *err)
 {
