@@ -147,11 +147,12 @@ static void expect_si_all(const json_t *j)
     expect_si(j, "Omega_max", "Omega_max_1_s", 1 / T);
     expect_si(j, "P_swim", "P_swim_W", MU * L * L * L / (T * T));
     expect_si(j, "P_pull", "P_pull_W", MU * L * L * L / (T * T));
+    expect_si(j, "P_cell", "P_cell_W", MU * L * L * L / (T * T));
     expect_si(j, "S_max", "S_max_N", MU * L * L / T);
     expect_si(j, "S_rms", "S_rms_N", MU * L * L / T);
     expect_si(j, "R_circle", "R_circle_m", L);
     expect_si(j, "dtheta", "dtheta_rad", 1.0);
-    assert_int_equal(json_object_size(si), 15);
+    assert_int_equal(json_object_size(si), 16);
 }
 
 /* The default colony: SI = non-dimensional times the unit; the hand-made
