@@ -20,6 +20,7 @@
 #include "model/kinds.h"
 #include "model/body.h"
 #include "model/optimize.h"
+#include "model/quantity.h"
 #include "model/sliding_table.h"
 #include "model/range.h"
 
@@ -30,9 +31,11 @@ const char *const bac_sweep_names[NSWEPT] = {"nrods",          "aspect",
                                              "harmonic-amplitude", "harmonic-phase",
                                              "nlambda"};
 
-static const char *HEADER = "row,nrods,aspect,amplitude,nlambda,U_swim,U_x,U1_swim,U2_swim,eta,"
-                            "P_swim,P_pull,Omega_max,samples,blobs_per_rod,blob_radius,"
-                            "blob_spacing,wall_seconds,U1_rft";
+/* A free body's columns: the scene's, the period's numbers the quantity
+ * table marks BAC_IN_SWEEP (model/quantity.h, in its order), the layout's. */
+static const char *HEADER_HEAD = "row,nrods,aspect,amplitude,nlambda";
+static const char *HEADER_TAIL = ",samples,blobs_per_rod,blob_radius,blob_spacing,wall_seconds,"
+                                 "U1_rft";
 
 static const char *HEADER_HELD = "row,nrods,aspect,amplitude,nlambda,wall_gap,Q_mean,"
                                  "Q_amplitude,P_swim,epsilon,F_anchor_max,T_anchor_max,"
@@ -253,13 +256,18 @@ static int plan_scenes(const char *cmd, bac_sweep_plan *plan)
 static void plan_header(bac_sweep_plan *plan)
 {
     size_t cap = sizeof plan->header;
-    int n = snprintf(plan->header, cap, "%s",
-                     plan->optimize ? HEADER_OPT : plan->held ? HEADER_HELD : HEADER);
+    char results[256];
+    bac_quantity_keys(BAC_IN_SWEEP, results, sizeof results);
+    int n = plan->optimize || plan->held
+                ? snprintf(plan->header, cap, "%s", plan->optimize ? HEADER_OPT : HEADER_HELD)
+                : snprintf(plan->header, cap, "%s%s%s", HEADER_HEAD, results, HEADER_TAIL);
     if (plan->harmonic)
         n += snprintf(plan->header + n, cap - (size_t)n, ",c%d,p%d", plan->harmonic,
                       plan->harmonic);
-    if (plan->turning && !plan->optimize && !plan->held)
-        n += snprintf(plan->header + n, cap - (size_t)n, ",dtheta,R_circle");
+    if (plan->turning && !plan->optimize && !plan->held) { /* dtheta, R_circle */
+        bac_quantity_keys(BAC_IN_SWEEP_TURN, results, sizeof results);
+        n += snprintf(plan->header + n, cap - (size_t)n, "%s", results);
+    }
     if (!plan->legacy)
         n += snprintf(plan->header + n, cap - (size_t)n, ",quality,body");
     snprintf(plan->header + n, cap - (size_t)n, "\n");

@@ -34,9 +34,17 @@
 #include "cli/cli.h"
 #include "cli/sweep.h"
 #include "io/output.h"
+#include "model/quantity.h"
 #include "model/body.h"
 
 enum { MAX_COLS = 64, MAX_NOTES = 20 };
+
+/* A column the quantity table says may be empty (model/quantity.h). */
+static int nullable(const char *name)
+{
+    const bac_quantity *q = bac_quantity_find(name);
+    return q && (q->in & BAC_IN_NULLABLE);
+}
 
 /* What a column holds, from its name in the plan's header. */
 typedef enum {
@@ -101,7 +109,7 @@ static void checker_init(checker *c, const char *cmd, const bac_sweep_plan *plan
             k = COL_PARAM;
         else if (!strcmp(name, "U1_rft"))
             k = COL_RFT;
-        else if (!strcmp(name, "R_circle"))
+        else if (nullable(name)) /* R_circle: a number or empty */
             k = COL_MAYBE;
         else if (!strcmp(name, "nlambda_speed_max") || !strcmp(name, "U_swim_at_speed_max"))
             k = COL_SPEED;

@@ -23,6 +23,7 @@
 #include "model/body.h"
 #include "model/optimize.h"
 #include "model/period.h"
+#include "model/quantity.h"
 #include "model/rft.h"
 
 /* The columns after the base ones (sweep_plan.c's header): the swept
@@ -38,12 +39,8 @@ static void extra_fields(const bac_sweep_plan *plan, long row, const bac_period 
         bac_sweep_plan_harmonic(plan, row, &c, &ph);
         n += snprintf(buf + n, cap - (size_t)n, ",%.12g,%.12g", c, ph);
     }
-    if (plan->turning && p && !plan->held) {
-        char r[32] = "";
-        if (isfinite(p->R_circle))
-            snprintf(r, sizeof r, "%.17g", p->R_circle);
-        snprintf(buf + n, cap - (size_t)n, ",%.17g,%s", p->dtheta, r);
-    }
+    if (plan->turning && p && !plan->held) /* dtheta, R_circle (empty: straight) */
+        bac_quantity_values(BAC_IN_SWEEP_TURN, p, buf + n, cap - (size_t)n);
 }
 
 /* --optimize: the row's optimum over N_lambda. */
@@ -137,14 +134,12 @@ static bac_status period_line(const bac_sweep_plan *plan, const bac_scene sc, lo
         bac_period_free(&p);
         return BAC_OK;
     }
-    char extra[128], words[64];
+    char extra[128], words[64], results[512];
     extra_fields(plan, row, &p, extra, sizeof extra);
     bac_sweep_plan_words(plan, &sc, words, sizeof words);
-    *len = snprintf(line, cap,
-                    "%ld,%d,%.12g,%.12g,%.12g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,"
-                    "%.17g,%d,%d,%.17g,%.17g,%.6g,%s%s%s\n",
-                    row, sc.nrods, sc.aspect, sc.amplitude, sc.nlambda, p.U_swim, p.U_x,
-                    p.U1_swim, p.U2_swim, p.eta, p.P_swim, p.P_pull, p.Omega_max, p.samples,
+    bac_quantity_values(BAC_IN_SWEEP, &p, results, sizeof results); /* the header's */
+    *len = snprintf(line, cap, "%ld,%d,%.12g,%.12g,%.12g%s,%d,%d,%.17g,%.17g,%.6g,%s%s%s\n",
+                    row, sc.nrods, sc.aspect, sc.amplitude, sc.nlambda, results, p.samples,
                     p.layout.blobs_per_rod, p.layout.blob_radius, p.layout.blob_spacing,
                     p.wall_seconds, rft, extra, words);
     bac_period_free(&p);

@@ -10,6 +10,7 @@
 #include "model/quantity.h"
 
 #include <math.h>
+#include <stdio.h>
 #include <string.h>
 
 #include "model/period.h"
@@ -48,32 +49,38 @@ static const char *dtheta_zero(const bac_period *p)
     return why(p->half_mirror, p->dtheta_roundoff);
 }
 
-enum { FREE = BAC_IN_FREE, SI = BAC_IN_SI, FORCES = BAC_IN_FORCES };
+enum {
+    FREE = BAC_IN_FREE,
+    SI = BAC_IN_SI,
+    FORCES = BAC_IN_FORCES,
+    SWEEP = BAC_IN_SWEEP,
+    TURN = BAC_IN_SWEEP_TURN
+};
 
 static const bac_quantity rows[] = {
     /* the free colony's period: summary.json in this order, the text summary */
     {"U_swim", "L_c/T", "m/s", "|U_swim|", "mean swimming speed along the mean axis e_z'",
-     .value = u_swim, .zero_by = u_swim_zero, .in = FREE | SI},
+     .value = u_swim, .zero_by = u_swim_zero, .in = SWEEP | FREE | SI},
     {"U_x", "L_c/T", "m/s", "", "mean velocity across the mean frame", .value = u_x,
-     .zero_by = u_x_zero, .in = FREE | SI},
+     .zero_by = u_x_zero, .in = SWEEP | FREE | SI},
     {"U1_swim", "L_c/T", "m/s", "U1", "swimming speed with the rotation suppressed",
-     .value = u1_swim, .zero_by = u1_zero, .in = FREE | SI},
+     .value = u1_swim, .zero_by = u1_zero, .in = SWEEP | FREE | SI},
     {"U2_swim", "L_c/T", "m/s", "", "the part of U_swim that comes from the rotation",
-     .value = u2_swim, .zero_by = u2_zero, .in = FREE | SI},
+     .value = u2_swim, .zero_by = u2_zero, .in = SWEEP | FREE | SI},
     {"eta", "1", "1", "eta_max", "swimming efficiency P_pull / P_swim", .value = eta,
-     .zero_by = eta_zero, .in = FREE},
+     .zero_by = eta_zero, .in = SWEEP | FREE},
     {"P_swim", "mu L_c^3/T^2", "W", "", "mean power the colony spends", .value = p_swim,
-     .in = FREE | SI},
+     .in = SWEEP | FREE | SI},
     {"P_pull", "mu L_c^3/T^2", "W", "", "power to pull the rigid colony at U_swim",
-     .value = p_pull, .zero_by = eta_zero, .in = FREE | SI},
+     .value = p_pull, .zero_by = eta_zero, .in = SWEEP | FREE | SI},
     {"P_cell", "mu L_c^3/T^2", "W", "", "mean power a cell spends, P_swim / N", .value = p_cell,
      .in = FREE | SI | BAC_IN_NULLABLE},
     {"Omega_max", "1/T", "1/s", "", "largest |Omega(t)| over the period", .value = omega_max,
-     .in = FREE | SI},
+     .in = SWEEP | FREE | SI},
     {"dtheta", "rad", "rad", "", "net rotation a period", .value = dtheta,
-     .zero_by = dtheta_zero, .in = FREE | SI},
+     .zero_by = dtheta_zero, .in = TURN | FREE | SI},
     {"R_circle", "L_c", "m", "", "radius of the circle a turning colony runs on",
-     .value = r_circle, .in = FREE | SI | BAC_IN_NULLABLE},
+     .value = r_circle, .in = TURN | FREE | SI | BAC_IN_NULLABLE},
     {"S_max", "mu L_c^2/T", "N", "", "largest sliding force between neighbouring cells",
      .value = s_max, .in = FREE | SI | FORCES},
     {"S_rms", "mu L_c^2/T", "N", "", "rms sliding force between neighbouring cells",
@@ -148,6 +155,30 @@ const bac_quantity *bac_quantity_find(const char *name)
         if (in_list(q[i].aliases, name))
             return &q[i];
     return NULL;
+}
+
+void bac_quantity_keys(unsigned want, char *buf, size_t cap)
+{
+    size_t n = 0;
+    buf[0] = '\0';
+    for (size_t i = 0; i < sizeof rows / sizeof rows[0] && n < cap; i++)
+        if (rows[i].value && (rows[i].in & want) == want)
+            n += (size_t)snprintf(buf + n, cap - n, ",%s", rows[i].key);
+}
+
+void bac_quantity_values(unsigned want, const bac_period *p, char *buf, size_t cap)
+{
+    size_t n = 0;
+    buf[0] = '\0';
+    for (size_t i = 0; i < sizeof rows / sizeof rows[0] && n < cap; i++) {
+        if (!rows[i].value || (rows[i].in & want) != want)
+            continue;
+        double v = rows[i].value(p);
+        if ((rows[i].in & BAC_IN_NULLABLE) && !isfinite(v))
+            n += (size_t)snprintf(buf + n, cap - n, ",");
+        else
+            n += (size_t)snprintf(buf + n, cap - n, ",%.17g", v);
+    }
 }
 
 const char *bac_quantity_unit(const char *name)

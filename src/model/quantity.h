@@ -19,6 +19,8 @@
 #ifndef BAC_QUANTITY_H
 #define BAC_QUANTITY_H
 
+#include <stddef.h>
+
 #include "model/period_types.h"
 
 /* Where a summary number is reported (bac_quantity.in). */
@@ -27,7 +29,9 @@ enum {
     BAC_IN_SI = 2,       /* and its "si" object, as KEY_SIUNIT (m/s: _m_s) */
     BAC_IN_FORCES = 4,   /* a force between cells: null for a body without rods */
     BAC_IN_NULLABLE = 8, /* null when not finite (R_circle of a straight path) */
-    BAC_IN_INTEGER = 16  /* an integer (an interface's index) */
+    BAC_IN_INTEGER = 16, /* an integer (an interface's index) */
+    BAC_IN_SWEEP = 32,   /* a column of a free body's sweep.csv, in table order */
+    BAC_IN_SWEEP_TURN = 64 /* ... and of a sweep whose rows can turn, at its end */
 };
 
 typedef struct {
@@ -52,6 +56,14 @@ const bac_quantity *bac_quantities(int *n);
 
 /* The row whose key or one of whose aliases is name exactly, or NULL. */
 const bac_quantity *bac_quantity_find(const char *name);
+
+/* The keys of the rows reported in all of the places want (BAC_IN_*), in
+ * table order, each after a comma (",U_swim,U_x"): a CSV header's part. */
+void bac_quantity_keys(unsigned want, char *buf, size_t cap);
+
+/* Their values for the period p, each after a comma as %.17g (a nullable
+ * one that is not finite: empty): the same CSV row's part. */
+void bac_quantity_values(unsigned want, const bac_period *p, char *buf, size_t cap);
 
 /* The unit of the quantity named name (key or alias), or NULL. */
 const char *bac_quantity_unit(const char *name);
