@@ -11,6 +11,7 @@
 #   make check      the tests again under AddressSanitizer + UBSan (build-san/)
 #   make tsan       the explorer's threads under ThreadSanitizer (build-tsan/)
 #   make bench      benchmarks (timings with their accuracy)
+#   make bench-startup  whole-process times of --version, run, render
 #   make bench-gait the gait search of issue 15 (29 parameters, standard; ~3 min)
 #   make fuzz       fuzz the scene-file and number parsers (FUZZ_SECONDS, 60)
 #   make install PREFIX=/usr/local   program, libraries (static and shared),
@@ -18,8 +19,10 @@
 #                   /usr/bin/python3, looks), shaders and assets
 #
 # Layout: src/core (kernels, solvers) and src/model (colony, period) make the
-# library; src/io, src/render, src/tui and src/cli make the program. Objects
-# go to $(BUILD)/. docs/hacking.md explains the targets and the test tiers.
+# library; src/io, src/tui and src/cli make the program; src/render (OSMesa,
+# OpenGL, FreeType) makes the renderer module $(BUILD)/bacillaria-render.so,
+# which the program loads only when it draws (src/render/load.c, the one
+# render file in the program). Objects go to $(BUILD)/. docs/hacking.md explains the targets and the test tiers.
 # The shared library (core, model and io, for Python's ctypes: python/) is
 # made from position-independent objects of its own in $(BUILD)/pic/.
 
@@ -40,6 +43,9 @@ SHARED    ?= 1
 SO_MAJOR  := 0
 CC        ?= gcc
 PKGS      := openblas lapacke inih jansson ncursesw osmesa libpng freetype2 nlopt
+# What the program links: all but the renderer module's (MOD_PKGS).
+MOD_PKGS  := osmesa freetype2
+PROG_PKGS := $(filter-out $(MOD_PKGS),$(PKGS))
 TEST_PKGS := cmocka
 GIT_REV   := $(shell git rev-parse --short HEAD 2>/dev/null || echo unknown)
 
@@ -56,14 +62,14 @@ ALL_CFLAGS = -std=c11 $(OPT) $(WARN) -fopenmp -fno-math-errno -fno-trapping-math
              -DBAC_VERSION='"$(VERSION)"' -DBAC_GIT='"$(GIT_REV)"' -Isrc -MMD -MP $(MPI_FLAGS) $(CFLAGS)
 # Recursive (=) so pkg-config runs after `make deps` installed the packages.
 PKG_CFLAGS = $(shell pkg-config --cflags $(PKGS))
-PKG_LIBS   = $(shell pkg-config --libs $(PKGS))
+PKG_LIBS   = $(shell pkg-config --libs $(PROG_PKGS))
 LDLIBS     = $(PKG_LIBS) -fopenmp -lpthread -lm
 
 LIB_SRC   := $(wildcard src/core/*.c src/model/*.c)
 IO_SRC    := $(wildcard src/io/*.c)
 RENDER_SRC:= $(wildcard src/render/*.c)
 TUI_SRC   := $(wildcard src/tui/*.c)
-APP_SRC   := $(IO_SRC) $(TUI_SRC) $(RENDER_SRC)
+APP_SRC   := $(IO_SRC) $(TUI_SRC) src/render/load.c
 CLI_SRC   := $(wildcard src/cli/*.c)
 LIB_OBJ   := $(LIB_SRC:%.c=$(BUILD)/%.o)
 APP_OBJ   := $(APP_SRC:%.c=$(BUILD)/%.o)
@@ -75,6 +81,14 @@ SO        := $(BUILD)/libbacillaria.so
 PIC_OBJ   := $(addprefix $(BUILD)/pic/,$(LIB_SRC:.c=.o) $(IO_SRC:.c=.o))
 SO_PKGS   := openblas lapacke jansson inih libpng
 PY_SRC    := $(wildcard python/bacillaria/*.py)
+# The renderer module (src/render/module.h): src/render but load.c, built
+# position-independent with hidden visibility (it exports bac_render_module
+# alone) and linked with OSMesa and FreeType; what it calls of the library
+# and io it takes from the program, which is linked from the objects (not
+# the archive, so every one is there) and exports its bac_* symbols.
+# Installed as PREFIX/lib/bacillaria/bacillaria-render.so.
+MODULE    := $(BUILD)/bacillaria-render.so
+MOD_OBJ   := $(addprefix $(BUILD)/pic/,$(filter-out src/render/load.o,$(RENDER_SRC:.c=.o)))
 
 # Tests: every tests/test_NAME.c is one program, $(BUILD)/tests/test_NAME.
 # What a test links follows from what it includes (docs/hacking.md):
@@ -163,9 +177,9 @@ TPKGS_cli    := $(TPKGS_tui)
 # test_vtk reads the VTK files back with expat.
 TPKGS_EXTRA_test_vtk := expat
 
-.PHONY: all deps run test test-fast test-docs test-run test-links check tsan bench bench-gait bench-map fuzz install clean
+.PHONY: all deps run test test-fast test-docs test-run test-links check tsan bench bench-gait bench-map bench-startup fuzz install clean
 
-all: $(BUILD)/bacillaria $(BUILD)/libbacillaria.a $(if $(filter 1,$(SHARED)),$(SO))
+all: $(BUILD)/bacillaria $(MODULE) $(BUILD)/libbacillaria.a $(if $(filter 1,$(SHARED)),$(SO))
 
 deps:
 	@scripts/install-deps
@@ -189,8 +203,15 @@ $(BUILD)/libbacillaria.a: $(LIB_OBJ)
 	@rm -f $@
 	ar rcs $@ $^
 
-$(BUILD)/bacillaria: $(CLI_OBJ) $(APP_OBJ) $(BUILD)/libbacillaria.a
-	$(CC) $(ALL_CFLAGS) -o $@ $(CLI_OBJ) $(APP_OBJ) $(BUILD)/libbacillaria.a $(LDFLAGS) $(LDLIBS)
+# The module comes with the program (order-only: a new module does not
+# relink the program), so whatever runs the program can draw.
+$(BUILD)/bacillaria: $(CLI_OBJ) $(APP_OBJ) $(LIB_OBJ) | $(MODULE)
+	$(CC) $(ALL_CFLAGS) -o $@ $(CLI_OBJ) $(APP_OBJ) $(LIB_OBJ) \
+	  -Wl,--export-dynamic-symbol='bac_*' $(LDFLAGS) $(LDLIBS)
+
+$(MOD_OBJ): ALL_CFLAGS += -fvisibility=hidden
+$(MODULE): $(MOD_OBJ)
+	$(CC) -shared -o $@ $^ $(LDFLAGS) $$(pkg-config --libs $(MOD_PKGS)) -lm
 
 $(A_IO): $(IO_SRC:%.c=$(BUILD)/%.o)
 $(A_RENDER): $(RENDER_SRC:%.c=$(BUILD)/%.o)
@@ -230,7 +251,7 @@ $(BUILD)/tests/test_python: tests/test_python.sh $(SO) $(PY_SRC)
 	@mkdir -p $(dir $@)
 	@printf '#!/bin/sh\nBACILLARIA_LIB=%s exec sh %s "$$@"\n' $(abspath $(SO)) $(abspath $<) > $@
 	@chmod +x $@
-$(BUILD)/tests/test_install: tests/test_install.sh $(BUILD)/bacillaria $(BUILD)/libbacillaria.a \
+$(BUILD)/tests/test_install: tests/test_install.sh $(BUILD)/bacillaria $(MODULE) $(BUILD)/libbacillaria.a \
     $(SO) $(PY_SRC) $(HEADERS) scripts/python-site $(wildcard shaders/* assets/* assets/*/*)
 	@mkdir -p $(dir $@)
 	@rm -rf $(INSTALL_T) $(INSTALL_D)
@@ -316,6 +337,12 @@ bench:
 	@$(MAKE) --no-print-directory all
 	$(BUILD)/bacillaria bench
 
+# The whole-process time of --version, the 10-rod run and a one-frame
+# render, 50 runs each (scripts/bench-startup; docs/hacking.md "Building").
+bench-startup:
+	@$(MAKE) --no-print-directory all
+	scripts/bench-startup $(BUILD)/bacillaria
+
 # Issue 15's gait search: 29 parameters at standard quality (about 3
 # minutes on 2 cores; the target is under 15).
 bench-gait:
@@ -359,6 +386,8 @@ install: all
 	  $(DESTDIR)$(PREFIX)/include/bacillaria/core $(DESTDIR)$(PREFIX)/include/bacillaria/model \
 	  $(DESTDIR)$(PREFIX)/include/bacillaria/io
 	install -m 755 $(BUILD)/bacillaria $(DESTDIR)$(PREFIX)/bin/
+	install -d $(DESTDIR)$(PREFIX)/lib/bacillaria
+	install -m 755 $(MODULE) $(DESTDIR)$(PREFIX)/lib/bacillaria/
 	install -m 644 $(BUILD)/libbacillaria.a $(DESTDIR)$(PREFIX)/lib/
 	install -m 644 src/bacillaria.h $(DESTDIR)$(PREFIX)/include/bacillaria/
 	install -m 644 $(wildcard src/core/*.h) $(DESTDIR)$(PREFIX)/include/bacillaria/core/

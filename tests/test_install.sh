@@ -3,9 +3,9 @@
 # and 20). Run by `make test` as $(BUILD)/tests/test_install, a wrapper
 # that installed this build into a fresh prefix (BAC_PREFIX) and, with
 # PREFIX=/usr/local, into a DESTDIR (BAC_DESTDIR). From another folder (/),
-# with no BAC_DATA, BACILLARIA_LIB or LD_LIBRARY_PATH: the installed program
-# renders a frame (it must find P/share/bacillaria: shaders and the
-# colormap); Debian's python3 imports the installed module given only the
+# with no BAC_DATA, BAC_RENDER_MODULE, BACILLARIA_LIB or LD_LIBRARY_PATH:
+# the installed program renders a frame (it must find its renderer module in
+# P/lib/bacillaria and P/share/bacillaria: shaders and the colormap); Debian's python3 imports the installed module given only the
 # PYTHONPATH that docs/library.md tells the user to set for such a prefix,
 # and runs a small scene on the installed .so; for PREFIX=/usr/local the
 # module went to the folder that python3 itself names
@@ -18,7 +18,7 @@ PY=/usr/bin/python3
 DOC="$(dirname "$0")/../docs/library.md"
 tmp=$(mktemp -d) || exit 1
 trap 'rm -rf "$tmp"' EXIT
-unset BAC_DATA BACILLARIA_LIB LD_LIBRARY_PATH PYTHONPATH
+unset BAC_DATA BAC_RENDER_MODULE BACILLARIA_LIB LD_LIBRARY_PATH PYTHONPATH
 pass=0; fail=0
 ok() { pass=$((pass + 1)); echo "[       OK ] $1"; }
 bad() { fail=$((fail + 1)); echo "[  FAILED  ] $1: $2"; }
@@ -37,7 +37,7 @@ else
 fi
 
 # the files, and the shared library's name and links
-for f in bin/bacillaria lib/libbacillaria.a lib/libbacillaria.so.0.1.0 \
+for f in bin/bacillaria lib/bacillaria/bacillaria-render.so lib/libbacillaria.a lib/libbacillaria.so.0.1.0 \
     include/bacillaria/bacillaria.h include/bacillaria/io/api.h lib/pkgconfig/bacillaria.pc \
     "${pypath#$P/}/bacillaria/__init__.py" share/bacillaria/shaders/rod.frag \
     share/bacillaria/assets/colormap_viridis.csv share/bacillaria/assets/gnuplot/figures.gp; do
@@ -48,7 +48,9 @@ done
     readelf -d "$P/lib/libbacillaria.so.0.1.0" | grep -q 'SONAME.*\[libbacillaria.so.0\]' &&
     ok "files, soname libbacillaria.so.0 and its links" || bad files "links or soname"
 
-# the installed program from /: a frame needs shaders/ and the colormap
+# the installed program from /: a frame needs the renderer module
+# (P/lib/bacillaria/bacillaria-render.so, found from the program's place),
+# shaders/ and the colormap
 # (a PNG of 160 x 90 pixels: its signature and IHDR's width and height)
 if (cd / && "$P/bin/bacillaria" render --time 0.3 --size 160x90 --quality preview \
         --out "$tmp/frames") >"$tmp/render.log" 2>&1 &&

@@ -31,7 +31,7 @@
 #include "model/body.h"
 #include "io/datapath.h"
 #include "io/output.h"
-#include "render/picture.h"
+#include "render/load.h"
 #include "model/period.h"
 
 static double dgemm_rate(int n, int threads)
@@ -170,6 +170,10 @@ static int bench_render(void)
     if (!bac_data_find("shaders", shaders, sizeof shaders) ||
         !bac_data_find("assets/colormap_viridis.csv", cmap, sizeof cmap))
         return bac_cli_error("bench", BAC_EINPUT, "cannot find shaders/ and assets/ (set BAC_DATA)");
+    bac_err lerr;
+    const bac_render_api *gl = bac_render_load(&lerr);
+    if (!gl)
+        return bac_cli_error("bench", BAC_EINPUT, lerr.msg);
     printf("1280x720 frames, mean of 8 (s): solve, field, streamlines, drawing, total\n");
     const int ns[2] = {16, 60};
     for (int i = 0; i < 2; i++) {
@@ -177,14 +181,14 @@ static int bench_render(void)
         bac_scene_defaults(&sc);
         sc.nrods = ns[i];
         bac_err err;
-        bac_picture *pic = bac_picture_new(&sc, 1280, 720, shaders, cmap, &err);
+        bac_picture *pic = gl->picture_new(&sc, 1280, 720, shaders, cmap, &err);
         if (!pic)
             return bac_cli_error("bench", BAC_EIO, err.msg);
         bac_picture_times sum = {0, 0, 0, 0}, t;
         for (int k = 0; k < 8; k++) {
-            bac_status st = bac_picture_draw(pic, 0.1 + k / 8.0, &t, &err);
+            bac_status st = gl->picture_draw(pic, 0.1 + k / 8.0, &t, &err);
             if (st) {
-                bac_picture_free(pic);
+                gl->picture_free(pic);
                 return bac_cli_error("bench", st, err.msg);
             }
             sum.solve += t.solve / 8;
@@ -195,7 +199,7 @@ static int bench_render(void)
         printf("  --nrods %2d: %.4f  %.4f  %.4f  %.4f  = %.4f s a frame\n", ns[i], sum.solve,
                sum.field, sum.streamlines, sum.draw,
                sum.solve + sum.field + sum.streamlines + sum.draw);
-        bac_picture_free(pic);
+        gl->picture_free(pic);
     }
     return BAC_EXIT_OK;
 }

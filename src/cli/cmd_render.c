@@ -53,7 +53,11 @@
 #include "io/units.h"
 #include "io/vtk.h"
 #include "model/period.h"
-#include "render/picture.h"
+#include "render/load.h"
+
+/* The renderer module's functions (render/module.h), loaded by render_main
+ * once the flags are checked: a command refused for its flags loads nothing. */
+static const bac_render_api *gl;
 
 #define MAX_SIZE 8192
 #define MAX_GRID 8
@@ -94,7 +98,7 @@ static void composite(bac_picture **pns, int n, unsigned char *img, int W, int H
 {
     int pw = W / n;
     for (int p = 0; p < n; p++) {
-        const unsigned char *src = bac_picture_pixels(pns[p]);
+        const unsigned char *src = gl->picture_pixels(pns[p]);
         for (int y = 0; y < H; y++)
             memcpy(img + ((size_t)y * W + (size_t)p * pw) * 4, src + (size_t)y * pw * 4,
                    (size_t)pw * 4);
@@ -534,36 +538,36 @@ static int make_pictures(render_job *j)
                 return bac_cli_error(j->cmd, st, err.msg);
             grid_label(&j->o.grid, p, label, sizeof label);
         }
-        if (!(j->pns[p] = bac_picture_new(&sp, pw, j->o.size.height, shaders, cmap, &err)))
+        if (!(j->pns[p] = gl->picture_new(&sp, pw, j->o.size.height, shaders, cmap, &err)))
             return bac_cli_error(j->cmd, BAC_EIO, err.msg);
-        bac_picture_set_color_by_force(j->pns[p], j->o.color_by);
-        bac_picture_set_view(j->pns[p], j->o.view ? BAC_PICTURE_VIEW_FLOW
+        gl->picture_set_color_by_force(j->pns[p], j->o.color_by);
+        gl->picture_set_view(j->pns[p], j->o.view ? BAC_PICTURE_VIEW_FLOW
                                                   : BAC_PICTURE_VIEW_COLONY);
-        bac_picture_set_label(j->pns[p], label);
-        bac_picture_set_color_log(j->pns[p], j->o.color_log);
-        bac_picture_set_vtk_grid(j->pns[p], j->o.vtk_grid.width, j->o.vtk_grid.height);
+        gl->picture_set_label(j->pns[p], label);
+        gl->picture_set_color_log(j->pns[p], j->o.color_log);
+        gl->picture_set_vtk_grid(j->pns[p], j->o.vtk_grid.width, j->o.vtk_grid.height);
         if (j->o.units.mu > 0) { /* L_c = N h of the panel's scene */
-            double n_h = bac_picture_period(j->pns[p])->length;
-            bac_picture_set_units(j->pns[p], bac_units_scale(&j->o.units, n_h).length);
+            double n_h = gl->picture_period(j->pns[p])->length;
+            gl->picture_set_units(j->pns[p], bac_units_scale(&j->o.units, n_h).length);
         }
     }
     /* every rod in view over the frames drawn, every panel at one scale */
     double span = j->o.time >= 0 ? j->o.time : (double)j->o.periods, hw = 0.0;
     for (int p = 0; p < j->npan; p++) {
-        bac_status st = bac_picture_fit(j->pns[p], span, &err);
+        bac_status st = gl->picture_fit(j->pns[p], span, &err);
         if (st)
             return bac_cli_error(j->cmd, st, err.msg);
-        hw = fmax(hw, bac_picture_half_width(j->pns[p]));
+        hw = fmax(hw, gl->picture_half_width(j->pns[p]));
     }
     for (int p = 0; p < j->npan; p++)
-        bac_picture_set_half_width(j->pns[p], hw);
+        gl->picture_set_half_width(j->pns[p], hw);
     /* one speed scale for every frame and panel: --color-max, or the
      * largest of the panels' period scales (at the shared zoom) */
     double vmax = j->o.color_max;
     for (int p = 0; !(j->o.color_max > 0) && !j->o.chrono && !j->o.mean_flow && p < j->npan;
          p++) {
         double v;
-        bac_status st = bac_picture_color_range(j->pns[p], &v, &err);
+        bac_status st = gl->picture_color_range(j->pns[p], &v, &err);
         if (st)
             return bac_cli_error(j->cmd, st, err.msg);
         vmax = fmax(vmax, v);
@@ -572,7 +576,7 @@ static int make_pictures(render_job *j)
         vmax /= 0.6; /* a top given to the log scale is its peak (bac_picture_set_color_log) */
     for (int p = 0; p < j->npan && vmax > 0; p++)
         if (j->o.color_max > 0 || j->npan > 1)
-            bac_picture_set_color_max(j->pns[p], vmax);
+            gl->picture_set_color_max(j->pns[p], vmax);
     j->W = pw * j->npan;
     j->H = j->o.size.height;
     j->img = malloc((size_t)j->W * j->H * 4);
@@ -586,14 +590,14 @@ static int draw_chrono(render_job *j)
 {
     bac_err err;
     bac_status st;
-    if ((st = bac_picture_chrono(j->pns[0], 8, &err)))
+    if ((st = gl->picture_chrono(j->pns[0], 8, &err)))
         return bac_cli_error(j->cmd, st, err.msg);
     char path[PATH_MAX + 96];
     snprintf(path, sizeof path, "%s/chronophotograph.png", j->dir);
-    if ((st = bac_png_write_rgba(path, j->W, j->H, bac_picture_pixels(j->pns[0]), &err)))
+    if ((st = bac_png_write_rgba(path, j->W, j->H, gl->picture_pixels(j->pns[0]), &err)))
         return bac_cli_error(j->cmd, BAC_EINPUT, err.msg);
     double tm[2], tc[2];
-    bac_picture_symmetric_instants(&j->scene, tm, tc);
+    gl->picture_symmetric_instants(&j->scene, tm, tc);
     printf("wrote %s: 8 phases of the period and the 4 symmetric ones, a snapshot a "
            "period along the path; mirror-symmetric at t = %.4f, %.4f T (red "
            "axes), centrally symmetric at t = %.4f, %.4f T (black crosses)\n",
@@ -611,15 +615,15 @@ static int draw_mean_flow(render_job *j)
      * the clock (cli.h), against the samples' measured cost */
     double expected = 0.0;
     for (int p = 0; p < j->npan; p++) {
-        const bac_period *pp = bac_picture_period(j->pns[p]);
-        const bac_renderer *r = bac_picture_renderer(j->pns[p]);
-        expected += bac_cli_mean_flow_seconds(pp->samples, pp->blobs, bac_render_width(r),
-                                              bac_render_height(r), 1);
+        const bac_period *pp = gl->picture_period(j->pns[p]);
+        const bac_renderer *r = gl->picture_renderer(j->pns[p]);
+        expected += bac_cli_mean_flow_seconds(pp->samples, pp->blobs, gl->render_width(r),
+                                              gl->render_height(r), 1);
     }
     bac_cli_busy *bar = bac_cli_busy_start("the mean flow", expected);
     st = BAC_OK;
     for (int p = 0; p < j->npan && !st; p++)
-        st = bac_picture_mean_flow(j->pns[p], &err);
+        st = gl->picture_mean_flow(j->pns[p], &err);
     bac_cli_busy_stop(bar);
     if (st)
         return bac_cli_error(j->cmd, st, err.msg);
@@ -629,7 +633,7 @@ static int draw_mean_flow(render_job *j)
     if ((st = bac_png_write_rgba(path, j->W, j->H, j->img, &err)))
         return bac_cli_error(j->cmd, BAC_EINPUT, err.msg);
     printf("wrote %s: the flow averaged over %d samples of the period (%.1f s)\n", path,
-           bac_picture_period(j->pns[0])->samples, bac_clock_seconds() - t0);
+           gl->picture_period(j->pns[0])->samples, bac_clock_seconds() - t0);
     return BAC_EXIT_OK;
 }
 
@@ -672,13 +676,13 @@ static int write_mean_flow_vtk(render_job *j)
     bac_err err;
     bac_status st;
     double t0 = bac_clock_seconds();
-    const bac_period *pp = bac_picture_period(j->pns[0]);
+    const bac_period *pp = gl->picture_period(j->pns[0]);
     bac_out_result *res;
     if ((st = bac_out_result_begin(j->dir, &mean_flow_kind, &res, &err)))
         return bac_cli_error(j->cmd, st, err.msg);
     bac_cli_busy *bar = bac_cli_busy_start(
         "the mean flow", bac_cli_mean_flow_seconds(pp->samples, pp->blobs, j->W, j->H, 1));
-    st = bac_picture_mean_flow_vtk(j->pns[0], bac_out_result_dir(res), "mean_flow", &err);
+    st = gl->picture_mean_flow_vtk(j->pns[0], bac_out_result_dir(res), "mean_flow", &err);
     bac_cli_busy_stop(bar);
     if (st)
         bac_out_result_abort(res);
@@ -688,7 +692,7 @@ static int write_mean_flow_vtk(render_job *j)
         return bac_cli_error(j->cmd, st, err.msg);
     printf("wrote %s/mean_flow.vts, mean_flow_rods.vtp and mean_flow_lines.vtp: the flow "
            "averaged over %d samples of the period (%.1f s)\n",
-           j->dir, bac_picture_period(j->pns[0])->samples, bac_clock_seconds() - t0);
+           j->dir, gl->picture_period(j->pns[0])->samples, bac_clock_seconds() - t0);
     return BAC_EXIT_OK;
 }
 
@@ -703,7 +707,7 @@ static int draw_frames(render_job *j, int total, double *t_draw)
         double t = j->o.time >= 0 ? j->o.time : (double)k / j->o.frames;
         double td = bac_clock_seconds();
         for (int p = 0; p < j->npan; p++)
-            if ((st = bac_picture_draw(j->pns[p], t, NULL, &err))) {
+            if ((st = gl->picture_draw(j->pns[p], t, NULL, &err))) {
                 bac_cli_bar_end(&bar);
                 return bac_cli_error(j->cmd, st, err.msg);
             }
@@ -769,7 +773,7 @@ static void job_free(render_job *j)
 {
     free(j->img);
     for (int p = 0; p < j->npan; p++)
-        bac_picture_free(j->pns[p]);
+        gl->picture_free(j->pns[p]);
     if (!j->tmpdir[0])
         return;
     for (int k = 0;; k++) {
@@ -811,7 +815,7 @@ static int write_vtk(render_job *j, int total)
         double t = j->o.time >= 0 ? j->o.time : (double)k / j->o.frames;
         char stem[32];
         snprintf(stem, sizeof stem, j->o.time >= 0 ? "frame" : "frame_%05d", k);
-        if ((st = bac_picture_vtk(j->pns[0], t, bac_out_result_dir(res), stem, &err))) {
+        if ((st = gl->picture_vtk(j->pns[0], t, bac_out_result_dir(res), stem, &err))) {
             status = bac_cli_error(j->cmd, st, err.msg);
             break;
         }
@@ -908,6 +912,8 @@ static int render_main(int argc, char **argv, int movie)
                                                           : NULL;
     if (clash)
         return bac_cli_error(cmd, BAC_EINPUT, clash);
+    if (!(gl = bac_render_load(&err)))
+        return bac_cli_error(cmd, BAC_EINPUT, err.msg);
     j.cmd = cmd;
     j.movie = movie;
     j.scene = scene;

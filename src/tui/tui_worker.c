@@ -42,7 +42,7 @@
 #include "io/datapath.h"
 #include "io/output.h"
 #include "io/png.h"
-#include "render/picture.h"
+#include "render/load.h"
 #include "tui/tui.h"
 
 #define RATE_WINDOW 64 /* step times kept to measure the rate */
@@ -343,17 +343,20 @@ static void render_frame(tui_worker *w)
     char msg[TUI_MESSAGE_LEN], shaders[PATH_MAX], cmap[PATH_MAX], path[PATH_MAX];
     bac_err err;
     bac_status st = BAC_OK;
+    const bac_render_api *gl = NULL; /* the renderer module, loaded on the first render */
     if (!bac_data_find("shaders", shaders, sizeof shaders) ||
         !bac_data_find("assets/colormap_viridis.csv", cmap, sizeof cmap)) {
         st = bac_fail(&err, BAC_EINPUT, "cannot find shaders/ and assets/ (set BAC_DATA)");
+    } else if (!(gl = bac_render_load(&err))) {
+        st = BAC_EINPUT;
     } else if ((st = bac_out_prepare_dir(dir, &err)) == BAC_OK) {
-        bac_picture *pic = bac_picture_new(&scene, 1280, 720, shaders, cmap, &err);
-        st = pic ? bac_picture_draw(pic, t, NULL, &err) : BAC_EIO;
+        bac_picture *pic = gl->picture_new(&scene, 1280, 720, shaders, cmap, &err);
+        st = pic ? gl->picture_draw(pic, t, NULL, &err) : BAC_EIO;
         if (!st) {
             snprintf(path, sizeof path, "%s/frame_t%.3f.png", dir, t);
-            st = bac_png_write_rgba(path, 1280, 720, bac_picture_pixels(pic), &err);
+            st = bac_png_write_rgba(path, 1280, 720, gl->picture_pixels(pic), &err);
         }
-        bac_picture_free(pic);
+        gl->picture_free(pic);
     }
     if (st)
         snprintf(msg, sizeof msg, "render failed: %s", err.msg);
