@@ -10,8 +10,8 @@
  * limit is lifted, and a period whose second thread would not fit runs on
  * one with the same numbers. Through the program: the default scene runs
  * at 600 MB (the old floor was 730 MB: measured 2026-12-21, the new one
- * 394 MB), and at 300 MB, or with 100 MB of data, it exits 4 naming the
- * limit. Each child is killed (by its pid) after 60 s, and that fails.
+ * 394 MB; 205 MB since the program maps no GL, issue 22 item 7), and at
+ * 150 MB, or with 100 MB of data, it exits 4 naming the limit. Each child is killed (by its pid) after 60 s, and that fails.
  *
  * AddressSanitizer maps terabytes of shadow memory: under make check no
  * limit can be set, so these cases are skipped there, saying so.
@@ -231,11 +231,14 @@ static void test_program_under_limits(void **state)
         print_error("ulimit -v 600000: status %d after %.1f s: %s\n", c.status, c.seconds,
                     c.err);
     assert_int_equal(c.status, 0);
-    /* out of memory, said in one line, at 300 MB and with 100 MB of data */
+    /* out of memory, said in one line, at 150 MB and with 100 MB of data
+     * (the program without the renderer's libraries, issue 22 item 7, runs
+     * down to 205 MB and says it from 200 MB to below 80 MB; it ran down to
+     * 393 MB with them, so this limit was 300 MB) */
     const struct {
         int resource;
         long kb;
-    } low[] = {{RLIMIT_AS, 300000}, {RLIMIT_DATA, 100000}};
+    } low[] = {{RLIMIT_AS, 150000}, {RLIMIT_DATA, 100000}};
     for (int i = 0; i < 2; i++) {
         run_limited(low[i].resource, low[i].kb, def, &c);
         if (c.status != 4)
