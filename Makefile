@@ -22,7 +22,8 @@
 # library; src/io, src/tui and src/cli make the program; src/render (OSMesa,
 # OpenGL, FreeType) makes the renderer module $(BUILD)/bacillaria-render.so,
 # which the program loads only when it draws (src/render/load.c, the one
-# render file in the program). Objects go to $(BUILD)/. docs/hacking.md explains the targets and the test tiers.
+# render file in the program). Objects go to $(BUILD)/. docs/hacking.md
+# explains the targets and the test tiers.
 # The shared library (core, model and io, for Python's ctypes: python/) is
 # made from position-independent objects of its own in $(BUILD)/pic/.
 
