@@ -49,9 +49,38 @@ import ctypes.util
 import io
 import json
 import os
+import sys
 import threading
 
-import numpy as np
+
+def _single_blas_under_a_limit():
+    """Under an address-space limit (ulimit -v, -d) with less than 1.07 GB
+    left, OpenBLAS on one thread, as the program does (docs/hacking.md,
+    "Memory"): its worker threads take a 128 MiB buffer each whenever they
+    run, which the library must then count for. Only before OpenBLAS is
+    loaded (by numpy, imported below, or by the library), and only when
+    OPENBLAS_NUM_THREADS is not set."""
+    if "OPENBLAS_NUM_THREADS" in os.environ or "numpy" in sys.modules:
+        return
+    try:
+        import resource
+        room = None
+        for lim, field in ((resource.RLIMIT_AS, "VmSize:"), (resource.RLIMIT_DATA, "VmData:")):
+            soft = resource.getrlimit(lim)[0]
+            if soft == resource.RLIM_INFINITY:
+                continue
+            with open("/proc/self/status") as f:
+                used = next(int(l.split()[1]) * 1024 for l in f if l.startswith(field))
+            room = soft - used if room is None else min(room, soft - used)
+        if room is not None and room < 8 * (128 * 2**20 + 8192):
+            os.environ["OPENBLAS_NUM_THREADS"] = "1"
+    except (OSError, ValueError, StopIteration, ImportError):
+        pass
+
+
+_single_blas_under_a_limit()
+
+import numpy as np  # noqa: E402
 
 __all__ = ["run", "params", "Result", "library_version", "library_path"]
 

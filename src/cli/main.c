@@ -74,19 +74,24 @@ static int close_stdout(int argc, char **argv, int status)
     return status ? status : BAC_EXIT_INPUT;
 }
 
-/* Under a tight address-space limit OpenBLAS's worker threads, started as
- * the library loads, can fail to map their work buffers and then retry
- * forever, and the exit waits for them (docs/hacking.md, "Memory"). So
- * when this process may map less than two buffers more and
+/* Under an address-space limit OpenBLAS's worker threads, started as the
+ * library loads, take a work buffer each whenever their thread runs: they
+ * can fail to map it and then retry forever (the exit waits for them), and
+ * the guard must count a buffer for each (docs/hacking.md, "Memory"). So
+ * when this process may map less than BAC_BLAS_RERUN_BUFFERS buffers more
+ * (1.07 GB; a period that would use OpenBLAS's threads, over 8000
+ * unknowns, needs more than that for its matrix alone) and
  * OPENBLAS_NUM_THREADS is not set, it runs again with OpenBLAS on one
- * thread, which starts no worker as it loads; bac_blas_set_threads starts
- * one later only where it fits. */
+ * thread, which starts no worker; the samples still run in parallel on
+ * OpenMP's threads, and bac_blas_set_threads starts a worker later only
+ * where it fits. */
+#define BAC_BLAS_RERUN_BUFFERS 8.0
 static void tight_memory_rerun(char **argv)
 {
     if (getenv("OPENBLAS_NUM_THREADS"))
         return;
     double room = bac_address_room();
-    if (room < 0 || room > 2.0 * BAC_BLAS_BUFFER_BYTES)
+    if (room < 0 || room > BAC_BLAS_RERUN_BUFFERS * BAC_BLAS_BUFFER_BYTES)
         return;
     if (setenv("OPENBLAS_NUM_THREADS", "1", 1) == 0)
         execv("/proc/self/exe", argv);

@@ -38,19 +38,21 @@ static void *seen[POOL_MAX]; /* the pool's buffers, as taken when free */
 static int nseen;
 static int inside;      /* threads between enter and leave */
 static int peak;        /* the most threads that wanted to be inside at once */
-static int blas_first;  /* the threads OpenBLAS began with */
 static int blas_most;   /* the most threads OpenBLAS has been allowed */
 
-/* OpenBLAS's worker threads started after it was loaded: those it starts
- * at load (one fewer than the threads it begins with) take their buffers
- * then (measured: 2 cores, one worker, 128 MiB mapped before main); each
- * started later by a higher bac_blas_set_threads takes one more. */
+/* OpenBLAS's worker threads, one fewer than the threads it may use, each
+ * holding a buffer of the pool for its life. When a worker takes it is
+ * not ours to know: it may have mapped its own before the first call, or
+ * take one of the free ones the pool was grown with (measured: a worker
+ * that took a grown buffer left a caller to map, under a limit a hang).
+ * So the pool counts a buffer for every worker as well as one for every
+ * caller. */
 static int workers(int blas_threads)
 {
-    if (blas_first == 0)
-        blas_first = blas_most = openblas_get_num_threads();
+    if (blas_most == 0)
+        blas_most = openblas_get_num_threads();
     int most = blas_threads > blas_most ? blas_threads : blas_most;
-    return most > blas_first ? most - blas_first : 0;
+    return most > 1 ? most - 1 : 0;
 }
 
 /* A field of /proc/self/status in bytes, or -1. */
@@ -112,7 +114,9 @@ static bac_status grow(int want, bac_err *err)
     int nheld = 0;
     bac_status st = BAC_OK;
     while (nseen < want && nheld < POOL_MAX) {
-        if (!can_map(BAC_BLAS_BUFFER_BYTES)) {
+        /* room for this buffer and for a worker that maps its own now
+         * (every free one is held here) */
+        if (!can_map((1 + workers(0)) * BAC_BLAS_BUFFER_BYTES)) {
             double room = bac_address_room();
             st = bac_fail(err, BAC_ENOMEM,
                           "blas: OpenBLAS needs a work buffer of %.0f MB for each of %d threads "

@@ -12,8 +12,8 @@
  * after checking that the address space can take it, and returns
  * BAC_ENOMEM when it cannot; the pool never shrinks, so a thread inside
  * never makes OpenBLAS map. OpenBLAS's own worker threads hold a buffer
- * each: those it starts at load took theirs before main, and each one more
- * that bac_blas_set_threads allows is counted as a buffer more.
+ * each, taken when OpenBLAS's thread schedules it (before main, or from
+ * the grown pool): the pool counts one for each worker too.
  *
  * bac_address_room tells how much more this process may map, for a plan
  * that wants to fit (fewer threads) before it has to fail.
