@@ -10,7 +10,7 @@
  * limit is lifted, and a period whose second thread would not fit runs on
  * one with the same numbers. Through the program: the default scene runs
  * at 600 MB (the old floor was 730 MB: measured 2026-12-21, the new one
- * 394 MB; 205 MB since the program maps no GL, issue 22 item 7), and at
+ * 394 MB; 204 MB since the program maps no GL, issue 22 item 7), and at
  * 150 MB, or with 100 MB of data, it exits 4 naming the limit. Each child is killed (by its pid) after 60 s, and that fails.
  *
  * AddressSanitizer maps terabytes of shadow memory: under make check no
@@ -225,12 +225,22 @@ static void test_program_under_limits(void **state)
         return;
     const char *const def[] = {"run", NULL};
     child c;
-    /* runs at 600 MB (hung below 730 MB) */
-    run_limited(RLIMIT_AS, 600000, def, &c);
-    if (c.status != 0)
-        print_error("ulimit -v 600000: status %d after %.1f s: %s\n", c.status, c.seconds,
-                    c.err);
-    assert_int_equal(c.status, 0);
+    /* runs at 600 MB (hung below 730 MB), and at every limit of the band
+     * where OpenBLAS's worker is counted (440 to 530 MB: a worker taking a
+     * grown buffer hung about one run in five there) and of the one thread
+     * below it, each once */
+    long limits[64];
+    int nl = 0;
+    limits[nl++] = 600000;
+    for (long kb = 210000; kb <= 530000 && nl < 64; kb += 8000)
+        limits[nl++] = kb;
+    for (int i = 0; i < nl; i++) {
+        run_limited(RLIMIT_AS, limits[i], def, &c);
+        if (c.status != 0)
+            print_error("ulimit -v %ld: status %d after %.1f s: %s\n", limits[i], c.status,
+                        c.seconds, c.err);
+        assert_int_equal(c.status, 0);
+    }
     /* out of memory, said in one line, at 150 MB and with 100 MB of data
      * (the program without the renderer's libraries, issue 22 item 7, runs
      * down to 205 MB and says it from 200 MB to below 80 MB; it ran down to
