@@ -11,7 +11,10 @@
  * one with the same numbers. Through the program: the default scene runs
  * at 600 MB (the old floor was 730 MB: measured 2026-12-21, the new one
  * 394 MB; 204 MB since the program maps no GL, issue 22 item 7), and at
- * 150 MB, or with 100 MB of data, it exits 4 naming the limit. Each child is killed (by its pid) after 60 s, and that fails.
+ * 150 MB, or with 100 MB of data, it exits 4 naming the limit; at 41
+ * limits from 210 to 530 MB each run ends (a worker of OpenBLAS taking a
+ * grown buffer hung about one run in five between 440 and 530 MB). Each
+ * child is killed (by its pid) after 60 s, and that fails.
  *
  * AddressSanitizer maps terabytes of shadow memory: under make check no
  * limit can be set, so these cases are skipped there, saying so.
