@@ -137,9 +137,12 @@ TEST_RUNMPI := $(patsubst tests/%.c,%,$(shell grep -l build-mpi tests/test_*.c 2
 #          test_python 3.7, test_flagellum 3.4, test_calibrate 3.0,
 #          test_order 1.7, test_units 1.2, test_install 1.2 (with its install),
 #          test_memory 1.0, test_estimate 0.7 (these three run the program
-#          under limits or kill it: not for the edit loop)
+#          under limits or kill it: not for the edit loop); test_checks 2.9
+#          (the architecture checks on made trees), test_startup 0.4 (what
+#          the program loads), measured in the later run below
 # The whole run was 161 s of tests (2026-12-21, load average about 1.5),
-# 3 min 23 s with the test programs' build; 122 s before issue 21's tests.
+# 3 min 23 s with the test programs' build; 122 s before issue 21's tests;
+# 153 s with issue 22's first parts (test_memory 4.5 s with its band).
 TEST_FAST   := test_anchored test_api test_cg test_cli_opts test_constraint test_core \
                test_flow test_forces test_gait test_instant test_library test_live \
                test_mobility test_period test_quantities test_rft test_scene \
