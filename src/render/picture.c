@@ -655,6 +655,35 @@ static void band_texts(const panel *pn, const char *first, bac_render_text *tx, 
 /* Draw the field f with its streamlines, the instant's rods and, for a
  * free colony, the path since t = 0 and the two arrows; for a held one the
  * wall; the speed scale 0..vmax; the text: time (when) or `caption`. */
+/* The scene's lines: white streamlines under the rods, each with its
+ * arrowhead, then the trajectory from t = 0 and the velocity arrows (a
+ * free body), or the wall and the mean flow's mask (a held one), into
+ * lines (traj: their points); their count. */
+static int scene_lines(panel *pn, const bac_instant *in, double t, const double v[4],
+                       bac_streamlines *sl, double *traj, bac_render_line *lines,
+                       double arrows[8], int *narrows)
+{
+    float head = (float)fmax(7.0, 0.5 * pn->text_px);
+    for (int i = 0; i < sl->count; i++) {
+        unkink(&sl->lines[i]);
+        lines[i] = (bac_render_line){.n = sl->lines[i].n, .x = sl->lines[i].x,
+                                     .z = sl->lines[i].z, .rgb = {1.0f, 1.0f, 1.0f},
+                                     .width_px = 1.2f, .over_rods = 0, .head_px = head};
+    }
+    int nl = sl->count;
+    *narrows = 0;
+    if (pn->held) {
+        nl += mask_lines(pn, v, traj + WALL_DOUBLES, lines + nl);
+        nl += wall_lines(pn, v[0], v[1], v[2], traj, lines + nl);
+    } else {
+        com_trajectory(&pn->period, t, traj);
+        lines[nl++] = trajectory_line(traj);
+        panel_arrows(pn, in, arrows);
+        *narrows = 2;
+    }
+    return nl;
+}
+
 static bac_status draw_scene(panel *pn, const bac_field *f, const bac_instant *in, double t,
                              const double v[4], double vmax, const char *caption,
                              bac_err *err)
@@ -675,26 +704,9 @@ static bac_status draw_scene(panel *pn, const bac_field *f, const bac_instant *i
         st = bac_fail(err, BAC_ENOMEM, "render: out of memory");
         goto done;
     }
-    /* white streamlines under the rods, each with its arrowhead, then the
-     * trajectory from t = 0 */
-    float head = (float)fmax(7.0, 0.5 * pn->text_px);
-    for (int i = 0; i < sl.count; i++) {
-        unkink(&sl.lines[i]);
-        lines[i] = (bac_render_line){.n = sl.lines[i].n, .x = sl.lines[i].x,
-                                     .z = sl.lines[i].z, .rgb = {1.0f, 1.0f, 1.0f},
-                                     .width_px = 1.2f, .over_rods = 0, .head_px = head};
-    }
-    int nl = sl.count, narrows = 0;
+    int narrows = 0;
     double arrows[8];
-    if (pn->held) {
-        nl += mask_lines(pn, v, traj + WALL_DOUBLES, lines + nl);
-        nl += wall_lines(pn, v[0], v[1], v[2], traj, lines + nl);
-    } else {
-        com_trajectory(&pn->period, t, traj);
-        lines[nl++] = trajectory_line(traj);
-        panel_arrows(pn, in, arrows);
-        narrows = 2;
-    }
+    int nl = scene_lines(pn, in, t, v, &sl, traj, lines, arrows, &narrows);
     float argb[6] = {0.2f, 0.9f, 0.3f, 1.0f, 0.6f, 0.1f};
     float rod_rgb[3 * 1000];
     const float *rgb = pn->color_by_force ? force_colours(pn, t, rod_rgb) : NULL;
