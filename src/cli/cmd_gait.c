@@ -988,6 +988,109 @@ static void run_search(search *s, const gait_settings *gs, const double *lo, con
     free(warm);
 }
 
+/* The refusals of a search's flags, before anything is written: 0, or the
+ * exit status (said). The scene's layout is made here. */
+static int check_request(const char *cmd, const gait_settings *gs, bac_scene *scene)
+{
+    bac_err err;
+    bac_status st;
+    if (!gs->out)
+        return bac_cli_error(cmd, BAC_EINPUT, "--out DIR is required");
+    if ((st = bac_scene_layout(scene, NULL, &err)))
+        return bac_cli_error(cmd, st, err.msg);
+    if (!bac_body_kind_uses(bac_scene_body_kind(scene), "sliding-law"))
+        return bac_cli_error(cmd, BAC_EINPUT, "gait: the body has no sliding law (the colony)");
+    int wallobj = gs->objective == BAC_GAIT_PUMPING || gs->objective == BAC_GAIT_EPSILON;
+    /* the family gives the sliding: a law, a waveform or data of the scene's
+     * would be ignored, or worse, be the baseline */
+    if (scene->sliding_table || scene->sliding_law != bac_sliding_kind_default() ||
+        !bac_waveform_is_sine(&scene->waveform))
+        return bac_cli_error(cmd, BAC_EINPUT,
+                             scene->sliding_table
+                                 ? "--sliding: a search makes its own sliding (its family's); to "
+                                   "start from a gait, --from its search's folder"
+                                 : "--sliding-law and --waveform: a search makes its own sliding "
+                                   "(its family's) and compares it with the sine wave; leave them "
+                                   "at the default");
+    if (gs->pareto == 1)
+        return bac_cli_error(cmd, BAC_EINPUT, "--pareto 1: a front needs 2 runs or more (W >= 2)");
+    if (gs->pareto && scene->wall)
+        return bac_cli_error(cmd, BAC_EINPUT,
+                             "--pareto is the front of speed against eta, the free colony's: "
+                             "drop --wall");
+    if (!gs->pareto && wallobj != scene->wall)
+        return bac_cli_error(cmd, BAC_EINPUT,
+                             wallobj ? "--objective pumping and epsilon are the anchored "
+                                       "colony's: add --wall"
+                                     : "--wall: the anchored colony's objectives are pumping "
+                                       "and epsilon");
+    /* a family of sines (any phases, peaks) keeps L_n(t + T/2) = -L_n(t): the
+     * colony's mirror half a period on, so nothing turns or pumps, by symmetry */
+    int odd = gs->family == BAC_GAIT_STEP || gs->family == BAC_GAIT_PHASES || gs->harmonics == 1;
+    if (!gs->pareto && odd &&
+        (wallobj || gs->objective == BAC_GAIT_TURN)) {
+        char fw[16], ow[16], msg[400];
+        snprintf(msg, sizeof msg,
+                 "--objective %s: every member of the family %s%s is half-period "
+                 "antisymmetric (L_n(t + T/2) = -L_n(t)), which %s by symmetry; search "
+                 "--family harmonics or interfaces with --harmonics 2 or more",
+                 bac_choice_word(gait_opts[2].choices, gs->objective, ow, sizeof ow),
+                 bac_choice_word(gait_opts[0].choices, gs->family, fw, sizeof fw),
+                 gs->family >= BAC_GAIT_HARMONICS ? " with --harmonics 1" : "",
+                 gs->objective == BAC_GAIT_TURN ? "never turns (dtheta = 0)"
+                                               : "pumps nothing (Q_mean = 0)");
+        return bac_cli_error(cmd, BAC_EINPUT, msg);
+    }
+    return BAC_EXIT_OK;
+}
+
+/* What a finished search found (bac_cmd_gait): the best member, its
+ * re-run, the baseline and the counts, for gait.json and the summary. */
+typedef struct {
+    const base_line *bl;
+    const double *xbest;
+    long ib, nfront, replayed;
+    double best, again, base, umax, seconds;
+    int has_gain;
+    char fw[16], ow[16];
+} outcome;
+
+/* gait.json's object (the caller dumps and frees it). */
+static json_t *result_json(const search *s, const gait_settings *gs, const outcome *o)
+{
+    json_t *j = json_object(), *xa = json_array();
+    for (int i = 0; i < s->n; i++)
+        json_array_append_new(xa, json_real(o->xbest[i]));
+    json_object_set_new(j, "family", json_string(o->fw));
+    json_object_set_new(j, "harmonics", json_integer(uses_harmonics(gs) ? gs->harmonics : 1));
+    json_object_set_new(j, "objective", json_string(o->ow));
+    json_object_set_new(j, "baseline", json_real(o->base));
+    json_object_set_new(j, "baseline_nlambda",
+                        json_real(gs->pareto ? o->bl->nl_eta : o->bl->nlambda));
+    json_object_set_new(j, "best", json_real(o->best));
+    json_object_set_new(j, "best_again_from_file", json_real(o->again));
+    json_object_set_new(j, "gain", o->has_gain ? json_real(o->best / o->base) : json_null());
+    if (gs->pareto) {
+        json_object_set_new(j, "front_members", json_integer(o->nfront));
+        json_object_set_new(j, "sine_eta_max", json_real(o->bl->eta_max));
+        json_object_set_new(j, "sine_nlambda_eta_max", json_real(o->bl->nl_eta));
+        json_object_set_new(j, "sine_speed_max", json_real(o->bl->speed_max));
+        json_object_set_new(j, "sine_nlambda_speed_max", json_real(o->bl->nl_speed));
+        json_object_set_new(j, "speed_max", json_real(o->umax));
+        json_object_set_new(j, "speed_gain", json_real(o->umax / o->bl->speed_max));
+    }
+    json_object_set_new(j, "parameters", xa);
+    json_object_set_new(j, "evaluation_of_best", json_integer(o->ib + 1));
+    json_object_set_new(j, "evaluations", json_integer(s->nrec));
+    json_object_set_new(j, "evaluations_replayed", json_integer(o->replayed));
+    json_object_set_new(j, "evaluations_checked", json_integer(s->ncheck));
+    json_object_set_new(j, "checked_max_relative", json_real(s->check_max));
+    json_object_set_new(j, "starts", json_integer(gs->starts));
+    json_object_set_new(j, "seconds", json_real(o->seconds));
+    json_object_set_new(j, "sliding_file", json_string(BAC_SLIDING_GAIT_FILE));
+    return j;
+}
+
 int bac_cmd_gait(int argc, char **argv)
 {
     const char *cmd = "gait";
@@ -997,55 +1100,10 @@ int bac_cmd_gait(int argc, char **argv)
     int status = bac_cli_parse(&gait_cmd, argc, argv, &gs, &scene);
     if (status != BAC_CLI_GO)
         return status;
+    if ((status = check_request(cmd, &gs, &scene)))
+        return status;
     bac_err err;
     bac_status st;
-    if (!gs.out)
-        return bac_cli_error(cmd, BAC_EINPUT, "--out DIR is required");
-    if ((st = bac_scene_layout(&scene, NULL, &err)))
-        return bac_cli_error(cmd, st, err.msg);
-    if (!bac_body_kind_uses(bac_scene_body_kind(&scene), "sliding-law"))
-        return bac_cli_error(cmd, BAC_EINPUT, "gait: the body has no sliding law (the colony)");
-    int wallobj = gs.objective == BAC_GAIT_PUMPING || gs.objective == BAC_GAIT_EPSILON;
-    /* the family gives the sliding: a law, a waveform or data of the scene's
-     * would be ignored, or worse, be the baseline */
-    if (scene.sliding_table || scene.sliding_law != bac_sliding_kind_default() ||
-        !bac_waveform_is_sine(&scene.waveform))
-        return bac_cli_error(cmd, BAC_EINPUT,
-                             scene.sliding_table
-                                 ? "--sliding: a search makes its own sliding (its family's); to "
-                                   "start from a gait, --from its search's folder"
-                                 : "--sliding-law and --waveform: a search makes its own sliding "
-                                   "(its family's) and compares it with the sine wave; leave them "
-                                   "at the default");
-    if (gs.pareto == 1)
-        return bac_cli_error(cmd, BAC_EINPUT, "--pareto 1: a front needs 2 runs or more (W >= 2)");
-    if (gs.pareto && scene.wall)
-        return bac_cli_error(cmd, BAC_EINPUT,
-                             "--pareto is the front of speed against eta, the free colony's: "
-                             "drop --wall");
-    if (!gs.pareto && wallobj != scene.wall)
-        return bac_cli_error(cmd, BAC_EINPUT,
-                             wallobj ? "--objective pumping and epsilon are the anchored "
-                                       "colony's: add --wall"
-                                     : "--wall: the anchored colony's objectives are pumping "
-                                       "and epsilon");
-    /* a family of sines (any phases, peaks) keeps L_n(t + T/2) = -L_n(t): the
-     * colony's mirror half a period on, so nothing turns or pumps, by symmetry */
-    int odd = gs.family == BAC_GAIT_STEP || gs.family == BAC_GAIT_PHASES || gs.harmonics == 1;
-    if (!gs.pareto && odd &&
-        (wallobj || gs.objective == BAC_GAIT_TURN)) {
-        char fw[16], ow[16], msg[400];
-        snprintf(msg, sizeof msg,
-                 "--objective %s: every member of the family %s%s is half-period "
-                 "antisymmetric (L_n(t + T/2) = -L_n(t)), which %s by symmetry; search "
-                 "--family harmonics or interfaces with --harmonics 2 or more",
-                 bac_choice_word(gait_opts[2].choices, gs.objective, ow, sizeof ow),
-                 bac_choice_word(gait_opts[0].choices, gs.family, fw, sizeof fw),
-                 gs.family >= BAC_GAIT_HARMONICS ? " with --harmonics 1" : "",
-                 gs.objective == BAC_GAIT_TURN ? "never turns (dtheta = 0)"
-                                               : "pumps nothing (Q_mean = 0)");
-        return bac_cli_error(cmd, BAC_EINPUT, msg);
-    }
     /* at most maxeval evaluations a start, a period each, and the baseline
      * and the best's re-run: said first when that is long */
     if ((status = bac_cli_announce_periods(
@@ -1187,35 +1245,12 @@ int bac_cmd_gait(int argc, char **argv)
     double umax = 0.0; /* --pareto: the fastest member */
     for (long i = 0; i < s.nrec; i++)
         umax = fmax(umax, fabs(s.R[i].b));
-    json_t *j = json_object(), *xa = json_array();
-    for (int i = 0; i < s.n; i++)
-        json_array_append_new(xa, json_real(xbest[i]));
-    json_object_set_new(j, "family", json_string(fw));
-    json_object_set_new(j, "harmonics", json_integer(uses_harmonics(&gs) ? gs.harmonics : 1));
-    json_object_set_new(j, "objective", json_string(ow));
-    json_object_set_new(j, "baseline", json_real(base));
-    json_object_set_new(j, "baseline_nlambda", json_real(gs.pareto ? bl.nl_eta : bl.nlambda));
-    json_object_set_new(j, "best", json_real(best));
-    json_object_set_new(j, "best_again_from_file", json_real(again));
-    json_object_set_new(j, "gain", has_gain ? json_real(best / base) : json_null());
-    if (gs.pareto) {
-        json_object_set_new(j, "front_members", json_integer(nfront));
-        json_object_set_new(j, "sine_eta_max", json_real(bl.eta_max));
-        json_object_set_new(j, "sine_nlambda_eta_max", json_real(bl.nl_eta));
-        json_object_set_new(j, "sine_speed_max", json_real(bl.speed_max));
-        json_object_set_new(j, "sine_nlambda_speed_max", json_real(bl.nl_speed));
-        json_object_set_new(j, "speed_max", json_real(umax));
-        json_object_set_new(j, "speed_gain", json_real(umax / bl.speed_max));
-    }
-    json_object_set_new(j, "parameters", xa);
-    json_object_set_new(j, "evaluation_of_best", json_integer(ib + 1));
-    json_object_set_new(j, "evaluations", json_integer(s.nrec));
-    json_object_set_new(j, "evaluations_replayed", json_integer(replayed));
-    json_object_set_new(j, "evaluations_checked", json_integer(s.ncheck));
-    json_object_set_new(j, "checked_max_relative", json_real(s.check_max));
-    json_object_set_new(j, "starts", json_integer(gs.starts));
-    json_object_set_new(j, "seconds", json_real(seconds));
-    json_object_set_new(j, "sliding_file", json_string(BAC_SLIDING_GAIT_FILE));
+    outcome oc = {.bl = &bl, .xbest = xbest, .ib = ib, .nfront = nfront, .replayed = replayed,
+                  .best = best, .again = again, .base = base, .umax = umax,
+                  .seconds = seconds, .has_gain = has_gain};
+    snprintf(oc.fw, sizeof oc.fw, "%s", fw);
+    snprintf(oc.ow, sizeof oc.ow, "%s", ow);
+    json_t *j = result_json(&s, &gs, &oc);
     text = json_dumps(j, JSON_INDENT(2) | JSON_PRESERVE_ORDER | JSON_REAL_PRECISION(17));
     json_decref(j);
     st = text ? bac_out_stage(gs.out, "gait.json", text, strlen(text), &stg[nst++], &err)
