@@ -1050,7 +1050,7 @@ typedef struct {
     const base_line *bl;
     const double *xbest;
     long ib, nfront, replayed;
-    double best, again, base, umax, seconds;
+    double best, again, again_rel, base, umax, seconds;
     int has_gain;
     char fw[16], ow[16];
 } outcome;
@@ -1089,6 +1089,36 @@ static json_t *result_json(const search *s, const gait_settings *gs, const outco
     json_object_set_new(j, "seconds", json_real(o->seconds));
     json_object_set_new(j, "sliding_file", json_string(BAC_SLIDING_GAIT_FILE));
     return j;
+}
+
+/* The search's lines on stdout and its figures (gait_figure.c). */
+static void print_outcome(const search *s, const gait_settings *gs, const bac_scene *scene,
+                          const outcome *o)
+{
+    char gain[64];
+    if (o->has_gain)
+        snprintf(gain, sizeof gain, "gain %.4gx", o->best / o->base);
+    else
+        snprintf(gain, sizeof gain, "the sine gives 0 (by symmetry)");
+    printf("gait %s, objective %s: best %.10g, baseline (sine, N_lambda %.4f) %.10g, %s; %ld "
+           "evaluations in %.1f s; %s/best_sliding.csv runs again to %.10g (relative %.1e)\n",
+           o->fw, gs->pareto ? "eta (pareto)" : o->ow, o->best,
+           gs->pareto ? o->bl->nl_eta : o->bl->nlambda, o->base, gain, s->nrec, o->seconds,
+           gs->out, o->again, o->again_rel);
+    if (gs->pareto)
+        printf("pareto: %ld members on the front of %ld evaluated; fastest |U_swim| %.6g (the "
+               "fastest sine %.6g, N_lambda %.4f)\n",
+               o->nfront, s->nrec, o->umax, o->bl->speed_max, o->bl->nl_speed);
+    bac_gait_figure fig = {.family = o->fw, .objective = o->ow, .baseline = o->base,
+                           .best = o->best,
+                           .nlambda = gs->pareto ? o->bl->nl_eta : o->bl->nlambda,
+                           .alpha = scene->amplitude, .nrods = scene->nrods, .pareto = gs->pareto,
+                           .from = gs->from != NULL};
+    bac_gait_figures(gs->out, &fig);
+    if (o->replayed)
+        printf("resumed: %ld evaluations from the record (%ld of them run again: they "
+               "reproduce to %.1e), %ld computed now\n",
+               o->replayed, s->ncheck, s->check_max, s->nrec - o->replayed);
 }
 
 int bac_cmd_gait(int argc, char **argv)
@@ -1246,7 +1276,7 @@ int bac_cmd_gait(int argc, char **argv)
     for (long i = 0; i < s.nrec; i++)
         umax = fmax(umax, fabs(s.R[i].b));
     outcome oc = {.bl = &bl, .xbest = xbest, .ib = ib, .nfront = nfront, .replayed = replayed,
-                  .best = best, .again = again, .base = base, .umax = umax,
+                  .best = best, .again = again, .again_rel = again_rel, .base = base, .umax = umax,
                   .seconds = seconds, .has_gain = has_gain};
     snprintf(oc.fw, sizeof oc.fw, "%s", fw);
     snprintf(oc.ow, sizeof oc.ow, "%s", ow);
@@ -1263,28 +1293,7 @@ int bac_cmd_gait(int argc, char **argv)
     finish(&s, mem, BAC_EXIT_OK);
     if (st)
         return bac_cli_error(cmd, st, err.msg);
-    char gain[64];
-    if (has_gain)
-        snprintf(gain, sizeof gain, "gain %.4gx", best / base);
-    else
-        snprintf(gain, sizeof gain, "the sine gives 0 (by symmetry)");
-    printf("gait %s, objective %s: best %.10g, baseline (sine, N_lambda %.4f) %.10g, %s; %ld "
-           "evaluations in %.1f s; %s/best_sliding.csv runs again to %.10g (relative %.1e)\n",
-           fw, gs.pareto ? "eta (pareto)" : ow, best, gs.pareto ? bl.nl_eta : bl.nlambda, base,
-           gain, s.nrec, seconds, gs.out, again, again_rel);
-    if (gs.pareto)
-        printf("pareto: %ld members on the front of %ld evaluated; fastest |U_swim| %.6g (the "
-               "fastest sine %.6g, N_lambda %.4f)\n",
-               nfront, s.nrec, umax, bl.speed_max, bl.nl_speed);
-    bac_gait_figure fig = {.family = fw, .objective = ow, .baseline = base, .best = best,
-                           .nlambda = gs.pareto ? bl.nl_eta : bl.nlambda,
-                           .alpha = scene.amplitude, .nrods = scene.nrods, .pareto = gs.pareto,
-                           .from = gs.from != NULL};
-    bac_gait_figures(gs.out, &fig);
-    if (replayed)
-        printf("resumed: %ld evaluations from the record (%ld of them run again: they "
-               "reproduce to %.1e), %ld computed now\n",
-               replayed, s.ncheck, s.check_max, s.nrec - replayed);
+    print_outcome(&s, &gs, &scene, &oc);
     (void)lock; /* held until exit */
     return BAC_EXIT_OK;
 }
