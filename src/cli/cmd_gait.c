@@ -1121,6 +1121,47 @@ static void print_outcome(const search *s, const gait_settings *gs, const bac_sc
                o->replayed, s->ncheck, s->check_max, s->nrec - o->replayed);
 }
 
+/* Stage the best member's files in out (best_sliding.csv, the curves,
+ * best_summary.json: stg[0 .. *nst - 1]) and run it again from the
+ * sliding file as written: *again its objective then. BAC_OK or the
+ * failure (err); what is staged the caller commits or discards. */
+static bac_status stage_best(const search *s, const bac_scene *scene, const double *xbest,
+                             double dphi, const char *out, int argc, char **argv,
+                             bac_out_staged *stg, int *nst, double *again, bac_err *err)
+{
+    bac_status st;
+    char *text = NULL;
+    size_t tlen = 0;
+    if (!(st = member_text(&s->g, scene, xbest, &text, &tlen, err)))
+        st = bac_out_stage(out, BAC_SLIDING_GAIT_FILE, text, tlen, &stg[(*nst)++], err);
+    free(text);
+    if (!st)
+        st = stage_curves(&s->g, scene, xbest, dphi, out, &stg[(*nst)++], err);
+    bac_sliding_data *back = NULL;
+    bac_period p;
+    *again = NAN;
+    if (!st && (st = bac_sliding_file_read(stg[0].tmp, scene->nrods, scene->aspect, 0.0, 0, &back,
+                                           err)) == 0) {
+        bac_scene sc = *scene;
+        sc.sliding_table = back;
+        sc.sliding_law = bac_sliding_kind_for_data(-1);
+        if ((st = bac_period_compute(&sc, NULL, &p, err)) == 0) {
+            *again = bac_gait_objective_of(&s->g, &p);
+            char *cl = bac_cli_join_args(argc, argv);
+            bac_provenance prov = {.command = cl};
+            char *sum = bac_summary_json(&p, &prov);
+            st = sum ? bac_out_stage(out, "best_summary.json", sum, strlen(sum), &stg[(*nst)++],
+                                     err)
+                     : bac_fail(err, BAC_ENOMEM, "out of memory for best_summary.json");
+            free(sum);
+            free(cl);
+            bac_period_free(&p);
+        }
+        bac_sliding_file_free(back);
+    }
+    return st;
+}
+
 int bac_cmd_gait(int argc, char **argv)
 {
     const char *cmd = "gait";
@@ -1219,35 +1260,8 @@ int bac_cmd_gait(int argc, char **argv)
     for (int k = 0; k < 4; k++)
         stg[k].tmp[0] = '\0'; /* nothing staged (a step may fail before its stage) */
     int nst = 0;
-    char *text = NULL;
-    size_t tlen = 0;
-    if (!(st = member_text(&s.g, &scene, xbest, &text, &tlen, &err)))
-        st = bac_out_stage(gs.out, BAC_SLIDING_GAIT_FILE, text, tlen, &stg[nst++], &err);
-    free(text);
-    if (!st)
-        st = stage_curves(&s.g, &scene, xbest, bl.dphi, gs.out, &stg[nst++], &err);
-    bac_sliding_data *back = NULL;
-    bac_period p;
-    double again = NAN;
-    if (!st && (st = bac_sliding_file_read(stg[0].tmp, scene.nrods, scene.aspect, 0.0, 0, &back,
-                                           &err)) == 0) {
-        bac_scene sc = scene;
-        sc.sliding_table = back;
-        sc.sliding_law = bac_sliding_kind_for_data(-1);
-        if ((st = bac_period_compute(&sc, NULL, &p, &err)) == 0) {
-            again = bac_gait_objective_of(&s.g, &p);
-            char *cl = bac_cli_join_args(argc, argv);
-            bac_provenance prov = {.command = cl};
-            char *sum = bac_summary_json(&p, &prov);
-            st = sum ? bac_out_stage(gs.out, "best_summary.json", sum, strlen(sum), &stg[nst++],
-                                     &err)
-                     : bac_fail(&err, BAC_ENOMEM, "out of memory for best_summary.json");
-            free(sum);
-            free(cl);
-            bac_period_free(&p);
-        }
-        bac_sliding_file_free(back);
-    }
+    double again;
+    st = stage_best(&s, &scene, xbest, bl.dphi, gs.out, argc, argv, stg, &nst, &again, &err);
     double again_rel = fabs(again - best) / fmax(fabs(best), 1e-300);
     if (!st && !(again_rel <= RERUN_TOL))
         st = bac_fail(&err, BAC_ENUM,
@@ -1281,7 +1295,7 @@ int bac_cmd_gait(int argc, char **argv)
     snprintf(oc.fw, sizeof oc.fw, "%s", fw);
     snprintf(oc.ow, sizeof oc.ow, "%s", ow);
     json_t *j = result_json(&s, &gs, &oc);
-    text = json_dumps(j, JSON_INDENT(2) | JSON_PRESERVE_ORDER | JSON_REAL_PRECISION(17));
+    char *text = json_dumps(j, JSON_INDENT(2) | JSON_PRESERVE_ORDER | JSON_REAL_PRECISION(17));
     json_decref(j);
     st = text ? bac_out_stage(gs.out, "gait.json", text, strlen(text), &stg[nst++], &err)
               : bac_fail(&err, BAC_ENOMEM, "out of memory");
