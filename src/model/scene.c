@@ -149,6 +149,14 @@ static bac_param params[] = {
 };
 
 #define NPARAMS (sizeof params / sizeof params[0])
+_Static_assert(NPARAMS <= BAC_SCENE_PARAMS_MAX,
+               "bac_scene.given has no bit for every parameter");
+
+/* Parameter i was given (bac_scene.given). */
+static int is_given(const bac_scene *scene, size_t i)
+{
+    return i < NPARAMS && (scene->given[i / 64] >> (i % 64) & 1);
+}
 
 static pthread_once_t table_once = PTHREAD_ONCE_INIT;
 
@@ -602,16 +610,15 @@ bac_status bac_scene_set(bac_scene *scene, const bac_param *p, const char *text,
 {
     bac_status st = scene_set(scene, p, text, err);
     size_t i = (size_t)(p - params);
-    if (!st && i < NPARAMS && i < 64)
-        scene->given |= 1ull << i;
+    if (!st && i < NPARAMS)
+        scene->given[i / 64] |= 1ull << (i % 64);
     return st;
 }
 
 int bac_scene_given(const bac_scene *scene, const char *name)
 {
     const bac_param *p = bac_param_find(name);
-    size_t i = p ? (size_t)(p - params) : 64;
-    return i < 64 && (scene->given >> i & 1);
+    return p && is_given(scene, (size_t)(p - params));
 }
 
 /* Whether kind reads parameter name (its params list). */
@@ -634,7 +641,7 @@ bac_status bac_scene_kind_defaults(bac_scene *scene, bac_err *err)
         size_t i = p ? (size_t)(p - params) : NPARAMS;
         if (!p || !eq)
             continue;
-        if (i < 64 && (scene->given >> i & 1))
+        if (is_given(scene, i))
             continue;
         bac_status st = scene_set(scene, p, eq + 1, err);
         if (st)
@@ -649,8 +656,8 @@ void bac_scene_unused(const bac_scene *scene, char *buf, size_t cap)
     const bac_body_kind *kind = bac_scene_kind(scene);
     size_t n = 0;
     buf[0] = '\0';
-    for (size_t i = 0; i < NPARAMS && i < 64 && kind; i++) {
-        if (!(scene->given >> i & 1) || bac_kind_reads(kind, params[i].name))
+    for (size_t i = 0; i < NPARAMS && kind; i++) {
+        if (!is_given(scene, i) || bac_kind_reads(kind, params[i].name))
             continue;
         int other = 0; /* a parameter some kind reads: a kind's own */
         for (int k = 0; bac_body_kind_at(k); k++)

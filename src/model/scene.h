@@ -48,6 +48,9 @@
  * The scene's text "k:c:p,..." (bac_waveform_parse); the default, the pure
  * sine, is "1:1:0". */
 #define BAC_WAVEFORM_MAX 8
+/* The most parameters the table may have (bac_scene.given). */
+#define BAC_SCENE_PARAMS_MAX 256
+
 typedef struct {
     int n;
     int k[BAC_WAVEFORM_MAX];
@@ -81,8 +84,11 @@ typedef struct bac_scene {
     /* The parameters given explicitly (by bac_scene_set: a flag, a scene
      * file's key), one bit each by index in the table: a body kind's own
      * defaults fill only the others, and a given one the kind ignores is
-     * noted (bac_scene_kind_defaults, bac_scene_unused). */
-    unsigned long long given;
+     * noted (bac_scene_kind_defaults, bac_scene_unused). Room for
+     * BAC_SCENE_PARAMS_MAX parameters: scene.c fails to compile with more
+     * in its table (it was a 64-bit mask that a 65th would have passed by
+     * silently). */
+    unsigned long long given[BAC_SCENE_PARAMS_MAX / 64];
 } bac_scene;
 
 /* Parse "k:c:p,..." (harmonic k an integer in 1..64, relative amplitude c
