@@ -702,8 +702,7 @@ static void summary_rows(json_t *o, const bac_period *p, unsigned want)
         if (!q[i].value || (q[i].in & want) != want)
             continue;
         double v = q[i].value(p);
-        int none = ((q[i].in & BAC_IN_FORCES) && !p->forces) ||
-                   ((q[i].in & BAC_IN_NULLABLE) && !isfinite(v));
+        int none = bac_quantity_absent(&q[i], p, v);
         json_object_set_new(o, q[i].key,
                             none                            ? json_null()
                             : (q[i].in & BAC_IN_INTEGER) ? json_integer((json_int_t)v)
@@ -804,8 +803,7 @@ static json_t *summary_si(const bac_period *p, const bac_units *u)
         char key[96];
         si_key(q[i].key, q[i].si, key, sizeof key);
         double v = q[i].value(p), f = si_factor(q[i].unit, &si);
-        int none = ((q[i].in & BAC_IN_FORCES) && !p->forces) ||
-                   ((q[i].in & BAC_IN_NULLABLE) && !isfinite(v));
+        int none = bac_quantity_absent(&q[i], p, v);
         json_object_set_new(o, key, none ? json_null() : json_real(v * f));
     }
     return o;

@@ -157,6 +157,12 @@ const bac_quantity *bac_quantity_find(const char *name)
     return NULL;
 }
 
+int bac_quantity_absent(const bac_quantity *q, const bac_period *p, double v)
+{
+    return ((q->in & BAC_IN_FORCES) && !p->forces) ||
+           ((q->in & BAC_IN_NULLABLE) && !isfinite(v));
+}
+
 void bac_quantity_keys(unsigned want, char *buf, size_t cap)
 {
     size_t n = 0;
@@ -174,7 +180,7 @@ void bac_quantity_values(unsigned want, const bac_period *p, char *buf, size_t c
         if (!rows[i].value || (rows[i].in & want) != want)
             continue;
         double v = rows[i].value(p);
-        if ((rows[i].in & BAC_IN_NULLABLE) && !isfinite(v))
+        if (bac_quantity_absent(&rows[i], p, v))
             n += (size_t)snprintf(buf + n, cap - n, ",");
         else
             n += (size_t)snprintf(buf + n, cap - n, ",%.17g", v);

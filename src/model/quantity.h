@@ -57,6 +57,11 @@ const bac_quantity *bac_quantities(int *n);
 /* The row whose key or one of whose aliases is name exactly, or NULL. */
 const bac_quantity *bac_quantity_find(const char *name);
 
+/* Whether row q's number is absent for the period p, reported as null (an
+ * empty CSV field): a force between cells of a body without rods
+ * (BAC_IN_FORCES), a nullable one that is not finite (BAC_IN_NULLABLE). */
+int bac_quantity_absent(const bac_quantity *q, const bac_period *p, double v);
+
 /* The keys of the rows reported in all of the places want (BAC_IN_*), in
  * table order, each after a comma (",U_swim,U_x"): a CSV header's part. */
 void bac_quantity_keys(unsigned want, char *buf, size_t cap);
