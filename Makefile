@@ -18,13 +18,15 @@
 #                   headers, bacillaria.pc, the Python module (where PYTHON,
 #                   /usr/bin/python3, looks), shaders and assets
 #
-# Layout: src/core (kernels, solvers) and src/model (colony, period) make the
-# library; src/io, src/tui and src/cli make the program; src/render (OSMesa,
+# Layout: src/core (kernels, solvers), src/model (the scene, the kinds'
+# interfaces and registries), src/kinds (the bodies and sliding laws),
+# src/period (a period's analyses), src/flow (the flow field) and src/study
+# (studies over many periods) make the library; src/io, src/tui and src/cli make the program; src/render (OSMesa,
 # OpenGL, FreeType) makes the renderer module $(BUILD)/bacillaria-render.so,
 # which the program loads only when it draws (src/render/load.c, the one
 # render file in the program). Objects go to $(BUILD)/. docs/hacking.md
 # explains the targets and the test tiers.
-# The shared library (core, model and io, for Python's ctypes: python/) is
+# The shared library (the library's folders and io, for Python's ctypes: python/) is
 # made from position-independent objects of its own in $(BUILD)/pic/.
 
 VERSION   := 0.1.0
@@ -66,7 +68,8 @@ PKG_CFLAGS = $(shell pkg-config --cflags $(PKGS))
 PKG_LIBS   = $(shell pkg-config --libs $(PROG_PKGS))
 LDLIBS     = $(PKG_LIBS) -fopenmp -lpthread -lm
 
-LIB_SRC   := $(wildcard src/core/*.c src/model/*.c)
+LIB_DIRS  := core model kinds period flow study
+LIB_SRC   := $(wildcard $(LIB_DIRS:%=src/%/*.c))
 IO_SRC    := $(wildcard src/io/*.c)
 RENDER_SRC:= $(wildcard src/render/*.c)
 TUI_SRC   := $(wildcard src/tui/*.c)
@@ -75,8 +78,8 @@ CLI_SRC   := $(wildcard src/cli/*.c)
 LIB_OBJ   := $(LIB_SRC:%.c=$(BUILD)/%.o)
 APP_OBJ   := $(APP_SRC:%.c=$(BUILD)/%.o)
 CLI_OBJ   := $(CLI_SRC:%.c=$(BUILD)/%.o)
-HEADERS   := $(wildcard src/core/*.h src/model/*.h) src/io/api.h
-# The shared library: core, model and io (bac_api_run, src/io/api.h), what
+HEADERS   := $(wildcard $(LIB_DIRS:%=src/%/*.h)) src/io/api.h
+# The shared library: the library's folders and io (bac_api_run, src/io/api.h), what
 # those link, and nothing of the terminal or GL.
 SO        := $(BUILD)/libbacillaria.so
 PIC_OBJ   := $(addprefix $(BUILD)/pic/,$(LIB_SRC:.c=.o) $(IO_SRC:.c=.o))
@@ -390,15 +393,14 @@ PYSITE  = $(shell $(PYTHON) scripts/python-site '$(PREFIX)' 2>/dev/null)
 PYDIR   = $(word 1,$(PYSITE))
 install: all
 	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/lib/pkgconfig \
-	  $(DESTDIR)$(PREFIX)/include/bacillaria/core $(DESTDIR)$(PREFIX)/include/bacillaria/model \
+	  $(LIB_DIRS:%=$(DESTDIR)$(PREFIX)/include/bacillaria/%) \
 	  $(DESTDIR)$(PREFIX)/include/bacillaria/io
 	install -m 755 $(BUILD)/bacillaria $(DESTDIR)$(PREFIX)/bin/
 	install -d $(DESTDIR)$(PREFIX)/lib/bacillaria
 	install -m 755 $(MODULE) $(DESTDIR)$(PREFIX)/lib/bacillaria/
 	install -m 644 $(BUILD)/libbacillaria.a $(DESTDIR)$(PREFIX)/lib/
 	install -m 644 src/bacillaria.h $(DESTDIR)$(PREFIX)/include/bacillaria/
-	install -m 644 $(wildcard src/core/*.h) $(DESTDIR)$(PREFIX)/include/bacillaria/core/
-	install -m 644 $(wildcard src/model/*.h) $(DESTDIR)$(PREFIX)/include/bacillaria/model/
+	for d in $(LIB_DIRS); do install -m 644 src/$$d/*.h $(DESTDIR)$(PREFIX)/include/bacillaria/$$d/ || exit 1; done
 	install -m 644 src/io/api.h $(DESTDIR)$(PREFIX)/include/bacillaria/io/
 	find shaders assets -type f | while read -r f; do \
 	  install -D -m 644 "$$f" "$(SHARE)/$$f" || exit 1; done

@@ -43,7 +43,7 @@ expect_pass() {
 fresh
 if out=$("$CHECK" "$tmp/tree" 2>&1); then ok "the tree passes"; else bad "the tree passes" "$out"; fi
 
-expect_fail "a literal to the sliding registry's find" src/model/gait.c \
+expect_fail "a literal to the sliding registry's find" src/study/gait.c \
     '    int k = bac_sliding_kind_find("table");'
 expect_fail "a literal to the kernels' find" src/cli/cmd_stability.c \
     'static const bac_mobility *sk(void) { return bac_mobility_find("stokeslet"); }'
@@ -53,9 +53,9 @@ expect_fail "the RPY table as a default" src/core/cg.c \
     'static const bac_mobility *k(void) { return &bac_mobility_rpy; }'
 expect_fail "the free constraint's table as a default" src/core/solver.c \
     'static const bac_constraint *c(void) { return &bac_constraint_free; }'
-expect_fail "a body kind's functions through its table's name" src/model/anchored.c \
+expect_fail "a body kind's functions through its table's name" src/kinds/anchored.c \
     'static int b(const bac_body *s) { return bac_body_colony.blobs(s); }'
-expect_fail "a sliding law's table used outside its file" src/model/colony.c \
+expect_fail "a sliding law's table used outside its file" src/kinds/colony.c \
     'static const void *t(void) { return &bac_sliding_table; }'
 expect_fail "a kind's name compared" src/cli/cmd_run.c \
     'static int w(const bac_sliding_kind *k) { return strcmp(k->name, "wave") == 0; }'
@@ -80,10 +80,10 @@ EOF
 printf '%s\n' 'static int o(const bac_mobility *k) { return !strcmp(k->name, "oseen"); }' \
     >>"$tmp/tree/src/cli/cmd_run.c"
 printf '%s\n' 'static const bac_mobility *p(void) { return &bac_mobility_oseen; }' \
-    >>"$tmp/tree/src/model/flow.c"
+    >>"$tmp/tree/src/flow/flow.c"
 out=$("$CHECK" "$tmp/tree" 2>&1)
 if [ $? -ne 0 ] && printf '%s\n' "$out" | grep -q 'src/cli/cmd_run.c:.*"oseen"' &&
-   printf '%s\n' "$out" | grep -q 'src/model/flow.c:.*&bac_mobility_oseen'; then
+   printf '%s\n' "$out" | grep -q 'src/flow/flow.c:.*&bac_mobility_oseen'; then
     ok "a new kernel's name and table are checked"
 else
     bad "a new kernel's name and table are checked" "$out"

@@ -1,6 +1,6 @@
 /*
  * test_anchored.c: the colony anchored above a no-slip wall (docs/model.md
- * section 10; src/model/anchored.c, period_held.c, the wall kernel
+ * section 10; src/kinds/anchored.c, period_held.c, the wall kernel
  * src/core/wall.c), its physics:
  *
  * - the pure sine is mirror symmetric half a period later, so it pumps
@@ -40,9 +40,9 @@
 #include <string.h>
 
 #include "model/body.h"
-#include "model/flow.h"
-#include "model/instant.h"
-#include "model/period.h"
+#include "flow/flow.h"
+#include "period/instant.h"
+#include "period/period.h"
 #include "model/scene.h"
 #include "test_util.h"
 

@@ -42,10 +42,10 @@
 #include "io/api.h"
 #include "io/output.h"
 #include "io/sliding_file.h"
-#include "model/flow.h"
-#include "model/instant.h"
+#include "flow/flow.h"
+#include "period/instant.h"
 #include "model/kinds.h"
-#include "model/period.h"
+#include "period/period.h"
 #include "model/scene.h"
 #include "test_util.h"
 
@@ -709,7 +709,7 @@ static void test_flow_no_slip_at_the_wall(void **state)
 
 /* Issue 22, item 2: a result is one row of the quantity table. P_cell,
  * the mean power a cell spends (P_swim / N), was added as that one row
- * (src/model/quantity.c) and nothing else: summary.json has it after
+ * (src/period/quantity.c) and nothing else: summary.json has it after
  * P_pull, the SI object as P_cell_W, and a body without cells (the
  * flagellum) has null. */
 static void test_result_is_one_row(void **state)

@@ -37,10 +37,10 @@
 
 #include "model/body.h"
 #include "model/kinds.h"
-#include "model/period.h"
+#include "period/period.h"
 #include "model/scene.h"
 #include "model/sliding.h"
-#include "model/sliding_table.h"
+#include "kinds/sliding_table.h"
 #include "test_util.h"
 
 static const double PI = 3.14159265358979323846;
@@ -243,7 +243,7 @@ static void test_tapered(void **state)
 }
 
 /* The sine law without its declaration, and a law with a second harmonic. */
-extern const bac_sliding_kind bac_sliding_wave; /* src/model/sliding_wave.c */
+extern const bac_sliding_kind bac_sliding_wave; /* src/kinds/sliding_wave.c */
 static void sine_eval(const bac_sliding *self, double t, double *L, double *dL)
 {
     bac_sliding_wave.eval(self, t, L, dL);

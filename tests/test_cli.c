@@ -20,7 +20,7 @@
 #include <jansson.h>
 
 #include "io/png.h"
-#include "model/optimize.h"
+#include "study/optimize.h"
 #include "test_util.h"
 #include "model/scene.h"
 #include <math.h>

@@ -1,6 +1,6 @@
 /*
  * test_flagellum.c: the finite flagellum of docs/model.md section 6
- * (src/model/flagellum.c, --body flagellum), through the same free-swimmer
+ * (src/kinds/flagellum.c, --body flagellum), through the same free-swimmer
  * core and period analysis as the colony.
  *
  * - the deformation velocities w are the time derivative of the blob
@@ -39,10 +39,10 @@
 
 #include "model/calibrate.h"
 #include "model/body.h"
-#include "model/instant.h"
-#include "model/live.h"
-#include "model/period.h"
-#include "model/rft.h"
+#include "period/instant.h"
+#include "period/live.h"
+#include "period/period.h"
+#include "period/rft.h"
 
 static const double PI = 3.14159265358979323846;
 

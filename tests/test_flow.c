@@ -1,6 +1,6 @@
 /*
  * test_flow.c: the flow field and its evenly spaced streamlines
- * (src/model/flow.c, src/model/streamlines.c; docs/model.md section 7).
+ * (src/flow/flow.c, src/flow/streamlines.c; docs/model.md section 7).
  *
  * - bac_flow_velocity is the section-2 blob-point sum: equal to
  *   a reference written here from docs/model.md section 2 (the 3x3 blob-point
@@ -39,8 +39,8 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "model/flow.h"
-#include "model/streamlines.h"
+#include "flow/flow.h"
+#include "flow/streamlines.h"
 
 static double urand(unsigned *state)
 {

@@ -1,6 +1,6 @@
 /*
  * test_forces.c: the forces between cells (docs/model.md section 9,
- * src/model/period.h).
+ * src/period/period.h).
  *
  * - The power balance: the power the fluid dissipates equals the power the
  *   interfaces deliver, P(t) = -sum_n S_n,x dL_n/dt, at every sample, for
@@ -27,7 +27,7 @@
 
 #include "core/solver.h"
 #include "model/body.h"
-#include "model/period.h"
+#include "period/period.h"
 #include "model/scene.h"
 #include "test_util.h"
 

@@ -1,5 +1,5 @@
 /*
- * test_gait.c: the gait families (src/model/gait.c, docs/model.md section 11).
+ * test_gait.c: the gait families (src/study/gait.c, docs/model.md section 11).
  *
  * - The family step at dphi = 2 pi N_lambda / (N - 1) is the seed study's
  *   sine wave: its table, read by the law "table" (trigonometric
@@ -31,8 +31,8 @@
 #include <math.h>
 #include <stdlib.h>
 
-#include "model/gait.h"
-#include "model/period.h"
+#include "study/gait.h"
+#include "period/period.h"
 #include "test_util.h"
 
 static const double PI = 3.14159265358979323846;

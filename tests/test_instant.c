@@ -1,5 +1,5 @@
 /*
- * test_instant.c: the colony at any instant (src/model/instant.c).
+ * test_instant.c: the colony at any instant (src/period/instant.c).
  *
  * - at a sample time the interpolated orientation and centre of mass are
  *   the period's own (1e-12), and one period later the colony is where the
@@ -22,7 +22,7 @@
 #include "test_util.h"
 
 #include "model/body.h"
-#include "model/instant.h"
+#include "period/instant.h"
 
 static void test_instant(void **state)
 {

@@ -1,5 +1,5 @@
 /*
- * test_live.c: the colony stepped one sample at a time (src/model/live.c).
+ * test_live.c: the colony stepped one sample at a time (src/period/live.c).
  *
  * - after K steps the period's numbers are those of bac_period_compute with
  *   every sample solved (same solves, same finishing: 1e-12);
@@ -30,7 +30,7 @@
 
 #include "test_util.h"
 
-#include "model/live.h"
+#include "period/live.h"
 
 static bac_scene small(void)
 {

@@ -34,7 +34,7 @@
 #include <unistd.h>
 
 #include "core/blas_guard.h"
-#include "model/period.h"
+#include "period/period.h"
 #include "model/scene.h"
 #include "test_util.h"
 

@@ -1,5 +1,5 @@
 /*
- * test_optimize.c: the best N_lambda (src/model/optimize.c) against a dense
+ * test_optimize.c: the best N_lambda (src/study/optimize.c) against a dense
  * grid of 801 periods over [0, 2] (step 0.0025, its peak placed by the
  * parabola through the best three grid points), for a small colony (6 rods,
  * L_r/h = 4):
@@ -23,8 +23,8 @@
 
 #include <math.h>
 
-#include "model/optimize.h"
-#include "model/period.h"
+#include "study/optimize.h"
+#include "period/period.h"
 
 /* The maximum of a dense grid, located by the parabola through the best
  * grid point and its neighbours (the grid step is 0.0025: the parabola puts

@@ -1,5 +1,5 @@
 /*
- * test_period.c: physical laws of the period analysis (src/model/period.c).
+ * test_period.c: physical laws of the period analysis (src/period/period.c).
  *
  * - a reciprocal stroke (N_lambda = 0, or any stroke of two rods) does not
  *   swim: U_swim = 0 to 1e-10 relative to the velocity scale;
@@ -27,7 +27,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "model/period.h"
+#include "period/period.h"
 
 static const double PI = 3.14159265358979323846;
 

@@ -1,6 +1,6 @@
 /*
  * test_quantities.c: every unit the program, its figures and its manual
- * print is the unit of src/model/quantity.c's table, the one place that owns
+ * print is the unit of src/period/quantity.c's table, the one place that owns
  * it (issue 20: Q_mean was printed in L_c^3/T and labelled h^3/T in a
  * figure and three docs, a factor N^3 = 4096 apart).
  *
@@ -32,7 +32,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "model/quantity.h"
+#include "period/quantity.h"
 #include "test_util.h"
 
 static const char *bin(void)

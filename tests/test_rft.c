@@ -1,5 +1,5 @@
 /*
- * test_rft.c: resistive force theory for subproblem 1 (src/model/rft.c).
+ * test_rft.c: resistive force theory for subproblem 1 (src/period/rft.c).
  *
  * - isotropic drag (xi_perp = xi_par) cannot swim: U1 = 0 at every instant;
  * - no wave (N_lambda = 0) and two rods (one shape degree of freedom) give
@@ -21,7 +21,7 @@
 
 #include "test_util.h"
 
-#include "model/rft.h"
+#include "period/rft.h"
 
 static bac_scene scene(int nrods, double nlambda)
 {

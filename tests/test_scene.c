@@ -38,7 +38,7 @@
 #include "model/body.h"
 #include "model/kinds.h"
 #include "model/scene.h"
-#include "model/sliding_table.h"
+#include "kinds/sliding_table.h"
 
 /* Fail with both strings shown when needle is not in hay. */
 #define assert_contains(hay, needle)                                          \

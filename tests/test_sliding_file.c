@@ -1,6 +1,6 @@
 /*
  * test_sliding_file.c: sliding data (src/io/sliding_file.c, the law
- * "table" of src/model/sliding_table.c).
+ * "table" of src/kinds/sliding_table.c).
  *
  * - assets/sliding/sine24_n16.csv, the seed study's sine sampled at 24
  *   uniform instants, is the sine law again: U_swim, eta, Omega_max equal
@@ -31,7 +31,7 @@
 #include "io/sliding_file.h"
 #include "io/track_file.h"
 #include "model/body.h"
-#include "model/period.h"
+#include "period/period.h"
 #include "model/scene.h"
 #include "test_util.h"
 

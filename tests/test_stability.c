@@ -1,6 +1,6 @@
 /*
  * test_stability.c: where each method breaks, and that the program says so
- * (src/model/stability.c; the figure is `bacillaria bench --stability`).
+ * (src/study/stability.c; the figure is `bacillaria bench --stability`).
  *
  * - the spectral integrator of stability.c is the period analysis's own:
  *   same U_swim as bac_period_compute (1e-12 relative);
@@ -42,8 +42,8 @@
 #include <string.h>
 
 #include "core/solver.h"
-#include "model/period.h"
-#include "model/stability.h"
+#include "period/period.h"
+#include "study/stability.h"
 
 static bac_scene small_scene(void)
 {

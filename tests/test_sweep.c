@@ -1,5 +1,5 @@
 /*
- * test_sweep.c: sweep ranges and `bacillaria sweep` (src/model/range.c,
+ * test_sweep.c: sweep ranges and `bacillaria sweep` (src/study/range.c,
  * src/cli/cmd_sweep.c), run as a user runs it.
  *
  * - ranges: start:stop:step includes stop, lists combine, bad texts are
@@ -45,9 +45,9 @@
 #include <time.h>
 #include <unistd.h>
 
-#include "model/range.h"
-#include "model/optimize.h"
-#include "model/period.h"
+#include "study/range.h"
+#include "study/optimize.h"
+#include "period/period.h"
 
 static const char *bin(void)
 {

@@ -21,9 +21,9 @@
 
 #include "model/body.h"
 #include "model/kinds.h"
-#include "model/live.h"
+#include "period/live.h"
 #include "model/scene.h"
-#include "model/sliding_table.h"
+#include "kinds/sliding_table.h"
 #include "tui/tui.h"
 
 #include "test_util.h"

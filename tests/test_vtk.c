@@ -45,7 +45,7 @@
 #include <string.h>
 
 #include "io/vtk.h"
-#include "model/period.h"
+#include "period/period.h"
 #include "model/scene.h"
 
 /* ---- a small tree of the document, built by expat's callbacks ---- */

@@ -18,7 +18,7 @@
 #include <stdio.h>
 
 #include "core/bac_err.h"
-#include "model/period.h"
+#include "period/period.h"
 #include "model/scene.h"
 
 /* Exit statuses: 0 success; 2 bad input, or output that cannot be written

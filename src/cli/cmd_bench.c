@@ -31,7 +31,7 @@
 #include "io/datapath.h"
 #include "io/output.h"
 #include "render/load.h"
-#include "model/period.h"
+#include "period/period.h"
 
 static double dgemm_rate(int n, int threads)
 {

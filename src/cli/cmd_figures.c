@@ -40,7 +40,7 @@
 
 #include "cli/cli.h"
 #include "io/output.h"
-#include "model/optimize.h"
+#include "study/optimize.h"
 
 #define MAP_MAX 4096
 

@@ -1,7 +1,7 @@
 /*
  * cmd_gait.c: `bacillaria gait`, a search of a family of sliding laws for
  * a better gait than the best travelling sine wave (docs/model.md section 11;
- * the families and objectives are src/model/gait.h).
+ * the families and objectives are src/study/gait.h).
  *
  *   bacillaria gait [scene flags] [--family step|phases|harmonics|interfaces]
  *                   [--harmonics K] [--objective eta|speed|turn|pumping|epsilon]
@@ -80,9 +80,9 @@
 #include "io/output.h"
 #include "io/sliding_file.h"
 #include "model/body.h"
-#include "model/gait.h"
+#include "study/gait.h"
 #include "model/kinds.h"
-#include "model/optimize.h"
+#include "study/optimize.h"
 #include "model/sliding.h"
 
 static const double PI = 3.14159265358979323846;

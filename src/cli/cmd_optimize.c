@@ -1,6 +1,6 @@
 /*
  * cmd_optimize.c: `bacillaria optimize`, the N_lambda that maximises eta and
- * the one that maximises |U_swim| for a colony (src/model/optimize.h): a
+ * the one that maximises |U_swim| for a colony (src/study/optimize.h): a
  * coarse scan of [0, 2] in 20 steps at preview quality (--coarse-quality),
  * then, at the scene's quality, a bracket on that grid and Brent's method
  * until the maximum is located to 1% of N_lambda (--tol), instead of a
@@ -13,7 +13,7 @@
 #include <string.h>
 
 #include "cli/cli.h"
-#include "model/optimize.h"
+#include "study/optimize.h"
 
 /* What optimize's own flags set. */
 typedef struct {

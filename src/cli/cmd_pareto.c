@@ -34,8 +34,8 @@
 #include "core/bac_clock.h"
 #include "io/output.h"
 #include "model/calibrate.h"
-#include "model/period.h"
-#include "model/rft.h"
+#include "period/period.h"
+#include "period/rft.h"
 #include "model/scene.h"
 
 typedef struct {

@@ -52,7 +52,7 @@
 #include "io/png.h"
 #include "io/units.h"
 #include "io/vtk.h"
-#include "model/period.h"
+#include "period/period.h"
 #include "render/load.h"
 
 /* The renderer module's functions (render/module.h), loaded by render_main

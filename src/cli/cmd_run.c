@@ -22,7 +22,7 @@
 #include "io/scene_file.h"
 #include "io/track_file.h"
 #include "io/units.h"
-#include "model/track.h"
+#include "period/track.h"
 #include "model/scene.h"
 
 #include "io/version.h"

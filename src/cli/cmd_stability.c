@@ -1,6 +1,6 @@
 /*
  * cmd_stability.c: `bacillaria bench --stability [--out DIR]`, where each
- * method breaks, with numbers (the studies are src/model/stability.h; this
+ * method breaks, with numbers (the studies are src/study/stability.h; this
  * file only runs them, prints a short table of each, writes the CSVs and
  * draws the figure).
  *
@@ -38,7 +38,7 @@
 #include "cli/cli.h"
 #include "core/bac_clock.h"
 #include "io/output.h"
-#include "model/stability.h"
+#include "study/stability.h"
 
 
 /* s/a = 4.00, 3.95, ..., 0.25 (the Stokeslet's failure is near 2), then a

@@ -153,7 +153,7 @@ void bac_sweep_csv_bar(bac_sweep_csv *csv, const bac_sweep_plan *plan,
 void bac_sweep_csv_end(bac_sweep_csv *csv);
 
 /* What a row costs, for the time left: its period's estimated seconds
- * (src/model/period.h: the blobs, samples and solves of the row's scene at
+ * (src/period/period.h: the blobs, samples and solves of the row's scene at
  * its quality; an --optimize row runs a number of such periods); any
  * positive measure that grows with the cost. */
 double bac_sweep_plan_row_size(const bac_sweep_plan *plan, long row);

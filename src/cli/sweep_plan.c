@@ -1,7 +1,7 @@
 /*
  * sweep_plan.c: the plan of a sweep (src/cli/sweep.h), made before any
  * row runs or any file is touched: each swept parameter's range parsed
- * (src/model/range.h) and every value in it checked against the scene
+ * (src/study/range.h) and every value in it checked against the scene
  * table, --optimize and --series checked against each other, the rows
  * counted (at most 1e7), every row's scene checked whole (its layout, and
  * its body set up: a waveform that would part the cells, sliding data for
@@ -19,10 +19,10 @@
 #include "cli/sweep.h"
 #include "model/kinds.h"
 #include "model/body.h"
-#include "model/optimize.h"
-#include "model/quantity.h"
-#include "model/sliding_table.h"
-#include "model/range.h"
+#include "study/optimize.h"
+#include "period/quantity.h"
+#include "kinds/sliding_table.h"
+#include "study/range.h"
 
 #define NSWEPT BAC_SWEEP_NSWEPT
 
@@ -32,7 +32,7 @@ const char *const bac_sweep_names[NSWEPT] = {"nrods",          "aspect",
                                              "nlambda"};
 
 /* A free body's columns: the scene's, the period's numbers the quantity
- * table marks BAC_IN_SWEEP (model/quantity.h, in its order), the layout's. */
+ * table marks BAC_IN_SWEEP (period/quantity.h, in its order), the layout's. */
 static const char *HEADER_HEAD = "row,nrods,aspect,amplitude,nlambda";
 static const char *HEADER_TAIL = ",samples,blobs_per_rod,blob_radius,blob_spacing,wall_seconds,"
                                  "U1_rft";

@@ -34,12 +34,12 @@
 #include "cli/cli.h"
 #include "cli/sweep.h"
 #include "io/output.h"
-#include "model/quantity.h"
+#include "period/quantity.h"
 #include "model/body.h"
 
 enum { MAX_COLS = 64, MAX_NOTES = 20 };
 
-/* A column the quantity table says may be empty (model/quantity.h). */
+/* A column the quantity table says may be empty (period/quantity.h). */
 static int nullable(const char *name)
 {
     const bac_quantity *q = bac_quantity_find(name);

@@ -21,10 +21,10 @@
 #include "core/bac_clock.h"
 #include "io/output.h"
 #include "model/body.h"
-#include "model/optimize.h"
-#include "model/period.h"
-#include "model/quantity.h"
-#include "model/rft.h"
+#include "study/optimize.h"
+#include "period/period.h"
+#include "period/quantity.h"
+#include "period/rft.h"
 
 /* The columns after the base ones (sweep_plan.c's header): the swept
  * harmonic's amplitude and phase in the row, and dtheta, R_circle (empty for a straight path) of the

@@ -7,7 +7,7 @@
  * stability study) and wall (wall.c, RPY above a no-slip wall at z = 0,
  * section 10: BAC_MOB_HALF_SPACE, blobs above the wall only; the anchored
  * colony's, named by its body kind). The solver (solver.h), CG (cg.h), the flow field
- * (model/flow.c) and the studies call a kernel only through its table and
+ * (flow/flow.c) and the studies call a kernel only through its table and
  * never ask which kernel it is: what a kernel cannot do is a flag, and a
  * kernel with a role is found by its flags (scripts/check-kind-names).
  *

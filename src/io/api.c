@@ -20,9 +20,9 @@
 #include "io/sliding_file.h"
 #include "io/units.h"
 #include "io/version.h"
-#include "model/flow.h"
-#include "model/instant.h"
-#include "model/period.h"
+#include "flow/flow.h"
+#include "period/instant.h"
+#include "period/period.h"
 #include "model/scene.h"
 #include "model/kinds.h"
 

@@ -84,9 +84,9 @@ int bac_api_run(const char *params, char **summary_json, char **timeseries_csv, 
  * bac_api_flow: the fluid velocity u (3 npts doubles, L_c/T) at npts
  * points pts (3 each, x y z, L_c) at time t (T, any t >= 0) of the
  * period: one solve at t, then the tracer velocity of the body's kernel
- * (src/model/flow.h: bac_flow_velocity; RPY, or Blake's images above the
+ * (src/flow/flow.h: bac_flow_velocity; RPY, or Blake's images above the
  * wall) from the blob forces, exactly as `bacillaria render` computes its
- * field (src/model/instant.h). Points and velocities are in the frame of
+ * field (src/period/instant.h). Points and velocities are in the frame of
  * render's pictures: the lab frame, the colony's centre of mass at the
  * origin at t = 0, still fluid at infinity; for the colony anchored above
  * the wall (wall=on) the body frame, the wall the plane z = 0, and a point

@@ -6,9 +6,9 @@
 #include "io/output.h"
 #include "core/bac_clock.h"
 #include "model/body.h"
-#include "model/instant.h"
-#include "model/quantity.h"
-#include "model/track.h"
+#include "period/instant.h"
+#include "period/quantity.h"
+#include "period/track.h"
 
 #include <dirent.h>
 #include <errno.h>
@@ -688,7 +688,7 @@ static json_t *quality_word(int q)
     return json_string(bac_choice_word(bac_param_find("quality")->choices, q, w, sizeof w));
 }
 
-/* The summary numbers of the quantity table (model/quantity.h) whose
+/* The summary numbers of the quantity table (period/quantity.h) whose
  * places (BAC_IN_*) include all of want, in the table's order: KEY: value
  * (null for a force between cells of a body without rods, and for a
  * nullable one that is not finite), and KEY_zero_by for a row that can be
@@ -716,7 +716,7 @@ static void summary_rows(json_t *o, const bac_period *p, unsigned want)
 }
 
 /* The units of the summary's numbers. */
-/* run --track: measured against predicted, per period (src/model/track.h). */
+/* run --track: measured against predicted, per period (src/period/track.h). */
 static json_t *summary_track(const bac_period *p, const bac_provenance *prov)
 {
     const bac_track_result *r = prov->track;

@@ -33,7 +33,7 @@
 
 #include "core/bac_err.h"
 #include "io/units.h"
-#include "model/period.h"
+#include "period/period.h"
 
 struct bac_track_result;
 

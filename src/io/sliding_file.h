@@ -1,6 +1,6 @@
 /*
  * sliding_file.h: sliding data from a CSV file (docs/model.md section 9), for
- * the sliding law "table" (src/model/sliding_table.h).
+ * the sliding law "table" (src/kinds/sliding_table.h).
  *
  * Format: a header t,L1,...,L{N-1} (N = nrods; blanks around names
  * allowed), then one row per instant of one period: t in units of the
@@ -29,7 +29,7 @@
 
 #include "core/bac_err.h"
 #include "model/scene.h"
-#include "model/sliding_table.h"
+#include "kinds/sliding_table.h"
 
 #define BAC_SLIDING_GAIT_FILE "best_sliding.csv" /* in a gait's --out folder */
 

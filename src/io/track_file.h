@@ -1,6 +1,6 @@
 /*
  * track_file.h: a colony's measured motion from CSV, for bac_track_compare
- * (src/model/track.h).
+ * (src/period/track.h).
  *
  * Format: a header t,x,z,theta (or t,com_x,com_z,theta, as run's own
  * path.csv), then rows: t in periods (or in seconds

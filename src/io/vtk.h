@@ -90,9 +90,9 @@
 #include <stddef.h>
 
 #include "core/bac_err.h"
-#include "model/flow.h"
-#include "model/instant.h"
-#include "model/streamlines.h"
+#include "flow/flow.h"
+#include "period/instant.h"
+#include "flow/streamlines.h"
 
 /* The grid of f (nx, nz >= 2, its arrays set) in the plane y as a .vts. */
 bac_status bac_vtk_field_text(const bac_field *f, double y, char **text, size_t *len,

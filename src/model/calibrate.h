@@ -16,7 +16,7 @@
  * three coefficients match in the least-squares sense of their log ratios.
  * Two parameters for three targets: the residual is what remains, and
  * bac_calib reports all three relative errors. The rings model (blobs on
- * the cylinder's surface, src/model/colony.c bac_rod_blob) also fits the
+ * the cylinder's surface, src/kinds/colony.c bac_rod_blob) also fits the
  * ring radius: three parameters, and the three frictions match to round-off.
  *
  * Units: lengths in the rod diameter h (d = 1), mu = 1. Nothing prints.

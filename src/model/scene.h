@@ -15,7 +15,7 @@
  * Bodies (docs/model.md section 6): body colony is the sliding colony of section
  * 1; body flagellum is a slender filament of diameter h and length
  * L = nrods h carrying a sine-generated travelling wave of nlambda
- * wavelengths and peak tangent angle wave-angle (src/model/flagellum.h).
+ * wavelengths and peak tangent angle wave-angle (src/kinds/flagellum.h).
  * aspect, amplitude, rod-model and ring-blobs are the colony's; the
  * flagellum ignores aspect and amplitude and refuses rod-model rings.
  *
@@ -73,7 +73,7 @@ typedef struct bac_scene {
     double wave_angle;    /* flagellum: peak tangent angle psi0, degrees, (0, 90) */
     int sliding_law;      /* colony: index of the sliding law in the registry */
     bac_waveform waveform;/* colony: the travelling wave's shape (sliding laws wave, tapered) */
-    /* colony, sliding law "table": the data (src/model/sliding_table.h),
+    /* colony, sliding law "table": the data (src/kinds/sliding_table.h),
      * owned by whoever read them; not a parameter of the table below. */
     const struct bac_sliding_data *sliding_table;
     /* docs/model.md section 10: the colony anchored by rod 1 above the no-slip

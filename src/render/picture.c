@@ -15,11 +15,11 @@
 
 #include "core/bac_clock.h"
 #include "model/body.h"
-#include "model/flow.h"
-#include "model/instant.h"
+#include "flow/flow.h"
+#include "period/instant.h"
 #include "model/sliding.h"
-#include "model/sliding_table.h"
-#include "model/streamlines.h"
+#include "kinds/sliding_table.h"
+#include "flow/streamlines.h"
 #include "io/output.h"
 #include "io/vtk.h"
 

@@ -35,7 +35,7 @@
 #define BAC_PICTURE_H
 
 #include "core/bac_err.h"
-#include "model/period.h"
+#include "period/period.h"
 #include "model/scene.h"
 #include "render/render.h"
 

@@ -13,7 +13,7 @@
  *    why in state->message.
  *
  * 2. The worker (tui_worker.c): one thread that owns a bac_live
- *    (src/model/live.h) and steps it at a target rate, rebuilding it at
+ *    (src/period/live.h) and steps it at a target rate, rebuilding it at
  *    once when told of a new scene. After every step it publishes a
  *    tui_snapshot under its mutex; any other thread reads a copy with
  *    tui_worker_snapshot, which never waits for a solve (the lock is held
@@ -31,8 +31,8 @@
 #include <stddef.h>
 
 #include "core/bac_err.h"
-#include "model/live.h"
-#include "model/period.h"
+#include "period/live.h"
+#include "period/period.h"
 #include "model/scene.h"
 
 /* ---- keys and sliders (tui_keys.c) ---- */

@@ -39,7 +39,7 @@
 #include "model/kinds.h"
 #include "model/scene.h"
 #include "model/sliding.h"
-#include "model/sliding_table.h"
+#include "kinds/sliding_table.h"
 #include "tui/tui.h"
 
 /* Steps per second; the last rung (0) is "as fast as possible". */
