@@ -46,6 +46,21 @@
 
 static const double PI = 3.14159265358979323846;
 
+/* The flagellum's own parameter wave-angle (src/kinds/flagellum.c), set
+ * by hand as a library user fills a scene: through its row's offset into
+ * the scene (bac_scene_layout checks it later). */
+static void set_wave_angle(bac_scene *s, double deg)
+{
+    const bac_param *p = bac_param_find("wave-angle");
+    assert_non_null(p);
+    memcpy((char *)s + p->offset, &deg, sizeof deg);
+}
+
+static double wave_angle(const bac_scene *s)
+{
+    return bac_scene_value(s, bac_param_find("wave-angle"));
+}
+
 static bac_scene flagellum(int nrods, double nlambda, double psi0_deg)
 {
     bac_scene s;
@@ -54,7 +69,7 @@ static bac_scene flagellum(int nrods, double nlambda, double psi0_deg)
     assert_int_equal(bac_scene_set(&s, bac_param_find("body"), "flagellum", &err), BAC_OK);
     s.nrods = nrods;
     s.nlambda = nlambda;
-    s.wave_angle = psi0_deg;
+    set_wave_angle(&s, psi0_deg);
     return s;
 }
 
@@ -299,7 +314,7 @@ static void test_small_amplitude_law(void **state)
     bac_scene s = flagellum(50, 1.0, 5.0);
     bac_period p5, p10;
     compute(&s, 0, &p5);
-    s.wave_angle = 10.0;
+    set_wave_angle(&s, 10.0);
     compute(&s, 0, &p10);
     double r = p10.U_swim / p5.U_swim;
     print_message("U(10 deg) / U(5 deg) = %.5f\n", r);
@@ -357,7 +372,7 @@ static void test_bad_input(void **state)
     bac_scene s;
     bac_scene_defaults(&s);
     assert_string_equal(bac_scene_body_kind(&s)->name, "colony");
-    assert_true(s.wave_angle == 45.0);
+    assert_true(wave_angle(&s) == 45.0);
     bac_err err;
     const bac_param *wa = bac_param_find("wave-angle"), *body = bac_param_find("body");
     assert_non_null(wa);

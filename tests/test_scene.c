@@ -151,7 +151,7 @@ static void test_table_order_and_defaults(void **state)
     assert_true(s.blob_radius == 0);
     assert_true(s.blob_spacing == 0);
     assert_string_equal(bac_scene_body_kind(&s)->name, "colony");
-    assert_true(s.wave_angle == 45.0);
+    assert_true(bac_scene_value(&s, bac_param_find("wave-angle")) == 45.0);
 
     /* The defaults pass the whole-scene check. */
     bac_err err;

@@ -937,6 +937,23 @@ static json_t *zero_by(const bac_period *p)
 
 /* A held body's summary (the colony anchored above the wall, period.h):
  * its pumping, power and the anchor's load instead of the swimming. */
+
+/* The body kind's own parameters (kinds.h: own), keys with '_' for '-':
+ * the flagellum's "wave_angle" (degrees). */
+static void scene_own_json(json_t *o, const bac_scene *s, const bac_body_kind *kind)
+{
+    for (const bac_param *r = kind->own; r && r->name; r++) {
+        const bac_param *p = bac_param_find(r->name);
+        char key[64];
+        snprintf(key, sizeof key, "%s", r->name);
+        for (char *c = key; *c; c++)
+            *c = *c == '-' ? '_' : *c;
+        double v = bac_scene_value(s, p);
+        json_object_set_new(o, key, p->type == BAC_PARAM_INT ? json_integer((json_int_t)v)
+                                                             : json_real(v));
+    }
+}
+
 static char *summary_held(const bac_period *p, const bac_provenance *prov,
                           const bac_units *units)
 {
@@ -1023,8 +1040,7 @@ char *bac_summary_json_si(const bac_period *p, const bac_provenance *prov,
         json_object_set_new(o, "sliding_law", json_string(law ? law->name : "?"));
         json_object_set_new(o, "waveform", json_string(w));
     }
-    if (bac_body_kind_uses(kind, "wave-angle"))
-        json_object_set_new(o, "wave_angle", json_real(s->wave_angle));
+    scene_own_json(o, s, kind);
     json_object_set_new(o, "samples", json_integer(p->samples));
     json_object_set_new(o, "blobs_per_rod", json_integer(p->layout.blobs_per_rod));
     json_object_set_new(o, "blob_radius", json_real(p->layout.blob_radius));

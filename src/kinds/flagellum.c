@@ -156,22 +156,38 @@ static int flagellum_block(const bac_body *self)
 
 static double flagellum_length(const bac_body *self) { return self->scene.nrods; }
 
+extern const bac_body_kind bac_body_flagellum; /* named by the registry, kinds.c */
+
+/* The flagellum's own parameters (its rows below): the scene holds them,
+ * bac_body_own and bac_scene_block find them. */
+typedef struct {
+    double wave_angle; /* psi0, degrees, (0, 90) */
+} flagellum_own;
+
+static const bac_param flagellum_rows[] = {
+    {.name = "wave-angle", .metavar = "PSI", .unit = "deg", .type = BAC_PARAM_DOUBLE,
+     .min = 0, .max = 90, .min_open = 1, .max_open = 1, .def = 45,
+     .help = "flagellum only: peak tangent angle psi0 of the wave psi = psi0 sin(k s + 2 pi t)",
+     .offset = offsetof(flagellum_own, wave_angle)},
+    {.name = NULL},
+};
+
 static void flagellum_body_shape(const bac_body *self, double t, double *pos, double *w)
 {
     const bac_scene *s = &self->scene;
+    const flagellum_own *own = bac_body_own(self);
     bac_flagellum_shape(self->layout.blobs_per_rod, self->layout.blob_spacing,
-                        (double)s->nrods, s->nlambda, s->wave_angle * PI / 180.0, t, pos, w);
+                        (double)s->nrods, s->nlambda, own->wave_angle * PI / 180.0, t, pos, w);
 }
 
 static void flagellum_describe(const bac_scene *s, char *buf, size_t cap)
 {
+    const flagellum_own *own = bac_scene_block(s, &bac_body_flagellum);
     snprintf(buf, cap, "flagellum L = %d h, diameter h, N_lambda = %g, psi0 = %g deg",
-             s->nrods, s->nlambda, s->wave_angle);
+             s->nrods, s->nlambda, own->wave_angle);
 }
 
-static const char *const flagellum_params[] = {"nlambda", "wave-angle", NULL};
-
-extern const bac_body_kind bac_body_flagellum; /* named by the registry, kinds.c */
+static const char *const flagellum_params[] = {"nlambda", NULL};
 
 /* Its own defaults: a flagellum 50 h long (aspect 50, a sperm tail's) with
  * one wavelength along it, where the colony's 16 h and 0.2 would be a
@@ -183,6 +199,8 @@ const bac_body_kind bac_body_flagellum = {
     .help = "a flagellum of length nrods h and diameter h with a sine-generated wave",
     .flags = BAC_KIND_HALF_MIRROR,
     .params = flagellum_params,
+    .own = flagellum_rows,
+    .own_size = sizeof(flagellum_own),
     .layout = flagellum_layout,
     .samples = flagellum_samples,
     .blobs = flagellum_blobs,

@@ -98,8 +98,10 @@ bac_status bac_body_init(bac_body *self, const bac_scene *scene, bac_err *err)
     self->kind = bac_scene_body_kind(scene);
     self->scene = *scene;
     self->rod_z0 = -0.5 * (scene->nrods - 1);
-    if (self->kind->init && (st = self->kind->init(self, scene, err)))
+    if (self->kind->init && (st = self->kind->init(self, scene, err))) {
+        bac_body_free(self);
         return st;
+    }
     if ((st = verify_mirror(self, err)))
         bac_body_free(self);
     return st;
@@ -122,9 +124,15 @@ bac_status bac_body_set_law(bac_body *self, const bac_sliding_kind *kind, bac_er
 
 void bac_body_free(bac_body *self)
 {
-    if (self)
-        bac_sliding_free(&self->law);
+    if (!self)
+        return;
+    bac_sliding_free(&self->law);
+    if (self->kind && self->kind->release && self->state)
+        self->kind->release(self);
+    self->state = NULL;
 }
+
+const void *bac_body_own(const bac_body *self) { return bac_scene_block(&self->scene, self->kind); }
 
 int bac_body_blobs(const bac_body *self) { return self->kind->blobs(self); }
 
@@ -251,6 +259,9 @@ int bac_body_kind_uses(const bac_body_kind *kind, const char *name)
 {
     for (const char *const *p = kind->params; p && *p; p++)
         if (strcmp(*p, name) == 0)
+            return 1;
+    for (const bac_param *r = kind->own; r && r->name; r++)
+        if (strcmp(r->name, name) == 0)
             return 1;
     return 0;
 }

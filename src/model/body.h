@@ -44,6 +44,8 @@ typedef struct bac_body {
     double rod_z0;        /* kinds with rods: rod n (0-based) has its axis at
                              z'_n = rod_z0 + n (h): -(N - 1)/2 for the colony
                              (centred), 1/2 + g above the wall when anchored */
+    void *state;          /* what the kind's init made from its parameters (kinds.h),
+                             released by its release; NULL for kinds without */
 } bac_body;
 
 /* The kind a scene names, NULL if its index is outside the registry. */
@@ -54,6 +56,10 @@ void bac_body_free(bac_body *self);
 /* Give a sliding body (the colony) a law of any kind, registered or not
  * (a library's, a test's), and verify its symmetry again. */
 bac_status bac_body_set_law(bac_body *self, const bac_sliding_kind *kind, bac_err *err);
+
+/* The body kind's own parameters (its struct: kinds.h, own), NULL when it
+ * declares none: bac_scene_block of the scene it was made from. */
+const void *bac_body_own(const bac_body *self);
 
 int bac_body_blobs(const bac_body *self);
 int bac_body_block(const bac_body *self);

@@ -1,7 +1,9 @@
 /*
  * kinds.c: the registries of body kinds and sliding-law kinds, see
- * kinds.h. Adding a kind is one word in one of the two lists below; the
- * first law is the default (bac_sliding_kind_default).
+ * kinds.h. Adding a kind is one word in one of the two lists below (or,
+ * for a kind defined outside src/kinds, a library's or a test's, one call
+ * of bac_body_kind_register before the first scene); the first law is the
+ * default (bac_sliding_kind_default).
  *
  * The words ("colony|flagellum") are joined once, on first use, behind
  * pthread_once (the parameter table is read from OpenMP threads and the
@@ -25,14 +27,22 @@
 BODY_KINDS(DECLARE_BODY)
 SLIDING_KINDS(DECLARE_SLIDING)
 
-static const bac_body_kind *const bodies[] = {BODY_KINDS(ENTRY_BODY)};
-static const bac_sliding_kind *const laws[] = {SLIDING_KINDS(ENTRY_SLIDING)};
+/* Room for kinds registered at run time (bac_body_kind_register). */
+#define KINDS_MAX 32
 
-#define COUNT(a) ((int)(sizeof a / sizeof a[0]))
+static const bac_body_kind *bodies[KINDS_MAX] = {BODY_KINDS(ENTRY_BODY)};
+static const bac_sliding_kind *laws[KINDS_MAX] = {SLIDING_KINDS(ENTRY_SLIDING)};
+static const bac_body_kind *const builtin_bodies[] = {BODY_KINDS(ENTRY_BODY)};
+static const bac_sliding_kind *const builtin_laws[] = {SLIDING_KINDS(ENTRY_SLIDING)};
+
+#define COUNT_OF(a) ((int)(sizeof a / sizeof a[0]))
+static int nbodies = COUNT_OF(builtin_bodies), nlaws = COUNT_OF(builtin_laws);
 #define WORDS_CAP 512
 
 static char body_words[WORDS_CAP], law_words[WORDS_CAP], law_help[4 * WORDS_CAP];
 static pthread_once_t words_once = PTHREAD_ONCE_INIT;
+static pthread_mutex_t registry_lock = PTHREAD_MUTEX_INITIALIZER;
+static int frozen;
 
 static void join(char *out, const char *name, int first)
 {
@@ -43,31 +53,82 @@ static void join(char *out, const char *name, int first)
 
 static void make_words(void)
 {
-    for (int i = 0; i < COUNT(bodies); i++)
+    pthread_mutex_lock(&registry_lock);
+    frozen = 1;
+    pthread_mutex_unlock(&registry_lock);
+    for (int i = 0; i < nbodies; i++)
         join(body_words, bodies[i]->name, i == 0);
-    for (int i = 0; i < COUNT(laws); i++)
+    for (int i = 0; i < nlaws; i++)
         join(law_words, laws[i]->name, i == 0);
     size_t n = 0;
-    for (int i = 0; i < COUNT(laws) && n < sizeof law_help; i++) {
+    for (int i = 0; i < nlaws && n < sizeof law_help; i++) {
         int w = snprintf(law_help + n, sizeof law_help - n, "%s%s: %s", i ? "; " : "",
                          laws[i]->name, laws[i]->help);
         n += w > 0 ? (size_t)w : 0;
     }
 }
 
+void bac_kinds_freeze(void) { pthread_once(&words_once, make_words); }
+
+/* Whether a kind called name may join a registry of n kinds, taken(name)
+ * saying whether the name is in it; under registry_lock. */
+static bac_status may_add(int n, const char *name, int (*taken)(const char *),
+                          const char *what, bac_err *err)
+{
+    if (frozen)
+        return bac_fail(err, BAC_EINPUT, "%s %s: registered after the first scene was made",
+                        what, name);
+    if (taken(name))
+        return bac_fail(err, BAC_EINPUT, "%s %s: the name is taken", what, name);
+    if (n == KINDS_MAX)
+        return bac_fail(err, BAC_EINPUT, "%s %s: the registry holds %d kinds already", what,
+                        name, KINDS_MAX);
+    return BAC_OK;
+}
+
+static int body_taken(const char *name)
+{
+    for (int i = 0; i < nbodies; i++)
+        if (strcmp(bodies[i]->name, name) == 0)
+            return 1;
+    return 0;
+}
+
+static int law_taken(const char *name) { return bac_sliding_kind_find(name) >= 0; }
+
+bac_status bac_body_kind_register(const bac_body_kind *kind, bac_err *err)
+{
+    pthread_mutex_lock(&registry_lock);
+    bac_status st = may_add(nbodies, kind->name, body_taken, "body kind", err);
+    if (!st)
+        bodies[nbodies++] = kind;
+    pthread_mutex_unlock(&registry_lock);
+    return st;
+}
+
+bac_status bac_sliding_kind_register(const bac_sliding_kind *kind, bac_err *err)
+{
+    pthread_mutex_lock(&registry_lock);
+    bac_status st = may_add(nlaws, kind->name, law_taken, "sliding law", err);
+    if (!st)
+        laws[nlaws++] = kind;
+    pthread_mutex_unlock(&registry_lock);
+    return st;
+}
+
 const bac_body_kind *bac_body_kind_at(int index)
 {
-    return index >= 0 && index < COUNT(bodies) ? bodies[index] : NULL;
+    return index >= 0 && index < nbodies ? bodies[index] : NULL;
 }
 
 const bac_sliding_kind *bac_sliding_kind_at(int index)
 {
-    return index >= 0 && index < COUNT(laws) ? laws[index] : NULL;
+    return index >= 0 && index < nlaws ? laws[index] : NULL;
 }
 
 int bac_sliding_kind_find(const char *name)
 {
-    for (int i = 0; i < COUNT(laws); i++)
+    for (int i = 0; i < nlaws; i++)
         if (strcmp(laws[i]->name, name) == 0)
             return i;
     return -1;
@@ -79,7 +140,7 @@ int bac_sliding_kind_for_data(int chosen)
 {
     if (bac_sliding_kind_has(chosen, BAC_SLIDING_DATA))
         return chosen;
-    for (int i = 0; i < COUNT(laws); i++)
+    for (int i = 0; i < nlaws; i++)
         if (laws[i]->flags & BAC_SLIDING_DATA)
             return i;
     return -1;
@@ -93,7 +154,7 @@ int bac_sliding_kind_has(int index, unsigned flags)
 
 const bac_body_kind *bac_body_kind_free_form(const bac_body_kind *form)
 {
-    for (int i = 0; form && i < COUNT(bodies); i++)
+    for (int i = 0; form && i < nbodies; i++)
         if (bodies[i]->above_wall == form)
             return bodies[i];
     return NULL;

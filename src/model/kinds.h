@@ -36,6 +36,7 @@
 struct bac_scene;
 struct bac_body;
 struct bac_sliding;
+struct bac_param;
 
 /* ---- body kinds ------------------------------------------------------ */
 
@@ -50,15 +51,26 @@ typedef struct bac_body_kind {
     const char *name; /* the word of the scene's body parameter */
     const char *help; /* one line */
     unsigned flags;
-    /* Scene parameters this kind reads beyond nrods, the layout and the
-     * samples: names of the parameter table (scene.h), NULL-terminated. */
+    /* Scene parameters this kind reads beyond nrods, the layout, the
+     * samples and its own: names of the parameter table (scene.h),
+     * NULL-terminated. */
     const char *const *params;
+    /* Its own parameters (NULL: none): rows of the parameter table
+     * (scene.h: name, unit, range, default, help), ended by a row whose
+     * name is NULL, each row's offset an offsetof into the kind's struct of
+     * parameters (own_size bytes). The table lists them after the row that
+     * chooses the kind; every scene holds the block (bac_scene_block). */
+    const struct bac_param *own;
+    size_t own_size;
     /* The blob layout for the scene (ranges already checked); layout may be
      * NULL (check only). */
     bac_status (*layout)(const struct bac_scene *scene, bac_layout *layout, bac_err *err);
     /* Kind-specific set-up once the layout is known (the colony makes its
-     * sliding law); may be NULL. */
+     * sliding law): what it allocates from its parameters goes in
+     * self->state, released by release (called when state is not NULL);
+     * either may be NULL. */
     bac_status (*init)(struct bac_body *self, const struct bac_scene *scene, bac_err *err);
+    void (*release)(struct bac_body *self);
     /* Time samples per period when the scene does not set them. */
     int (*samples)(const struct bac_scene *scene, const bac_layout *layout);
     int (*blobs)(const struct bac_body *self);
@@ -107,6 +119,9 @@ typedef struct bac_sliding_kind {
     const char *name; /* the word of the scene's sliding-law parameter */
     const char *help; /* one line */
     unsigned flags;
+    /* Its own parameters, as a body kind's (own, own_size above). */
+    const struct bac_param *own;
+    size_t own_size;
     /* Set up the law for the scene (amplitude A, the wave...); may be NULL.
      * What it allocates goes in self->data and is freed by release. */
     bac_status (*init)(struct bac_sliding *self, const struct bac_scene *scene, bac_err *err);
@@ -158,6 +173,15 @@ int bac_sliding_kind_has(int index, unsigned flags);
  * for the anchored one), NULL if none: what a kind's wall form reuses of
  * its free form goes through that table. */
 const bac_body_kind *bac_body_kind_free_form(const bac_body_kind *form);
+/* A kind of a library's or a test's, after the registered ones: one line
+ * of the caller's, as a line of the lists in kinds.c is for the kinds of
+ * src/kinds. Only before the first scene is made (the parameter table and
+ * the words are built from the registries once, then fixed): BAC_EINPUT
+ * then, or when the name is taken or the registry is full. */
+bac_status bac_body_kind_register(const bac_body_kind *kind, bac_err *err);
+bac_status bac_sliding_kind_register(const bac_sliding_kind *kind, bac_err *err);
+/* Fix the registries (the parameter table calls it when it is built). */
+void bac_kinds_freeze(void);
 /* "colony|flagellum", "wave|tapered": static storage. */
 const char *bac_body_words(void);
 const char *bac_sliding_words(void);

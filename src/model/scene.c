@@ -6,7 +6,9 @@
  *   - bac_params(): the one table of scene parameters (name = long CLI flag =
  *     scene-file key, metavar, unit, range, default, help). The CLI, the
  *     scene-file reader and the TUI all read it; nothing else hard-codes a
- *     range.
+ *     range. It is built once from the common rows below and the kinds'
+ *     own rows (kinds.h: own), each kind's after the row that chooses it,
+ *     their offsets moved into the kind's block of bac_scene.kinds.
  *   - bac_scene_set(): parse one value (strictly: the whole text must be one
  *     finite number, an int for int parameters), check its range, store it
  *     through the table's offset.
@@ -80,6 +82,7 @@
 #include <limits.h>
 #include <locale.h>
 #include <math.h>
+#include <stdint.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
@@ -93,64 +96,95 @@
 /* The table. The words of body and sliding-law (and so their maxima) come
  * from the registries (kinds.h), filled in once on first use
  * (ensure_table), so that a new kind is one line in its registry. */
-static bac_param params[] = {
-    {"nrods", "N", "1", BAC_PARAM_INT, 2, 1000, 0, 0, 16, 0,
-     "number of rods in the colony", NULL, offsetof(bac_scene, nrods), NULL, NULL, NULL, 0},
-    {"aspect", "P", "1", BAC_PARAM_DOUBLE, 0, 1000, 1, 0, 8.7, 0,
-     "aspect ratio L_r / h of one rod", NULL, offsetof(bac_scene, aspect), NULL, NULL, NULL, 0},
-    {"nlambda", "X", "1", BAC_PARAM_DOUBLE, -100, 100, 0, 0, 0.2, 0,
-     "number of wavelengths along the colony", NULL,
-     offsetof(bac_scene, nlambda), NULL, NULL, NULL, 0},
-    {"amplitude", "ALPHA", "L_r", BAC_PARAM_DOUBLE, 0, 1, 0, 1, 0.84, 0,
-     "sliding amplitude A between neighbouring rods",
-     "neighbours would no longer overlap", offsetof(bac_scene, amplitude), NULL, NULL, NULL, 0},
-    {"samples", "K", "1", BAC_PARAM_INT, 2, 20000, 0, 0, 0, 1,
-     "time samples per period (auto: the quality preset's rule, 48 for the default scene)", NULL,
-     offsetof(bac_scene, samples), NULL, NULL, NULL, 0},
-    {"blobs-per-rod", "n", "1", BAC_PARAM_INT, 1, 10000, 0, 0, 0, 1,
-     "line model: blobs per rod (auto: ceil(L_r / s*), s* the preset's spacing target, 0.55 h at standard)", NULL,
-     offsetof(bac_scene, blobs_per_rod), NULL, NULL, NULL, 0},
-    {"blob-radius", "a", "h", BAC_PARAM_DOUBLE, 0, 100, 1, 0, 0, 1,
-     "line model: blob radius (auto: fitted to the cylinder frictions)", NULL, offsetof(bac_scene, blob_radius), NULL, NULL, NULL, 0},
-    {"blob-spacing", "s", "h", BAC_PARAM_DOUBLE, 0, 100, 1, 0, 0, 1,
-     "line model: blob spacing along the axis (auto: fitted to the cylinder frictions)", NULL,
-     offsetof(bac_scene, blob_spacing), NULL, NULL, NULL, 0},
-    {"rod-model", "line|rings", "1", BAC_PARAM_INT, 0, 1, 0, 0, 0, 0,
-     "rod model: a line of blobs on the axis, or rings of blobs on the surface", NULL,
-     offsetof(bac_scene, rod_model), "line|rings", NULL, NULL, 0},
-    {"ring-blobs", "m", "1", BAC_PARAM_INT, 3, 64, 0, 0, 0, 1,
-     "rings model: blobs per ring (auto: 6)", NULL, offsetof(bac_scene, ring_blobs), NULL, NULL, NULL, 0},
-    {"quality", "preview|standard|fine", "1", BAC_PARAM_INT, 0, 2, 0, 0, 1, 0,
-     "automatic resolution and samples; measured U_swim error (L_r/h 8.7, N 16 / 50, "
-     "against the converged line model): preview 7e-3 / 5e-3, standard 1.0e-3 / 5.5e-4, "
-     "fine 2.4e-4 / 1.4e-4", NULL,
-     offsetof(bac_scene, quality), "preview|standard|fine", NULL, NULL, 0},
-    {"body", "colony|flagellum", "1", BAC_PARAM_INT, 0, 0, 0, 0, 0, 0,
-     "the swimmer: the sliding colony, or a flagellum of length nrods h and diameter h "
-     "carrying a sine-generated travelling wave of nlambda wavelengths (aspect and "
-     "amplitude unused)", NULL, offsetof(bac_scene, body), NULL, NULL, NULL, 0},
-    {"wave-angle", "PSI", "deg", BAC_PARAM_DOUBLE, 0, 90, 1, 1, 45, 0,
-     "flagellum only: peak tangent angle psi0 of the wave psi = psi0 sin(k s + 2 pi t)",
-     NULL, offsetof(bac_scene, wave_angle), NULL, NULL, NULL, 0},
-    {"sliding-law", "LAW", "1", BAC_PARAM_INT, 0, 0, 0, 0, 0, 0,
-     NULL /* made from the registry: fill_table */, NULL,
-     offsetof(bac_scene, sliding_law), NULL, NULL, NULL, 0},
-    {"waveform", "k:c:p,...", "1", BAC_PARAM_WAVEFORM, 0, 0, 0, 0, 0, 0,
-     "colony: the travelling wave's shape g(s) = sum c sin(2 pi k s + p), harmonic k, "
-     "relative amplitude c, phase p in degrees (A = alpha L_r scales it all)", NULL,
-     offsetof(bac_scene, waveform), NULL, "1:1:0", NULL, 0},
-    {"wall", "off|on", "1", BAC_PARAM_INT, 0, 1, 0, 0, 0, 0,
-     "the colony anchored by rod 1 above a no-slip wall, the rods parallel to it and "
-     "stacked along its normal (docs/model.md section 10); --wall alone is on", NULL,
-     offsetof(bac_scene, wall), "off|on", NULL, "on", 1},
-    {"wall-gap", "G", "h", BAC_PARAM_DOUBLE, 0, 100, 0, 0, 0, 0,
-     "with --wall: the gap between rod 1's surface and the wall", NULL,
-     offsetof(bac_scene, wall_gap), NULL, NULL, NULL, 1},
+static const bac_param common[] = {
+    {.name = "nrods", .metavar = "N", .unit = "1", .type = BAC_PARAM_INT,
+     .min = 2, .max = 1000, .def = 16,
+     .help = "number of rods in the colony",
+     .offset = offsetof(bac_scene, nrods)},
+    {.name = "aspect", .metavar = "P", .unit = "1", .type = BAC_PARAM_DOUBLE,
+     .min = 0, .max = 1000, .min_open = 1, .def = 8.7,
+     .help = "aspect ratio L_r / h of one rod",
+     .offset = offsetof(bac_scene, aspect)},
+    {.name = "nlambda", .metavar = "X", .unit = "1", .type = BAC_PARAM_DOUBLE,
+     .min = -100, .max = 100, .def = 0.2,
+     .help = "number of wavelengths along the colony",
+     .offset = offsetof(bac_scene, nlambda)},
+    {.name = "amplitude", .metavar = "ALPHA", .unit = "L_r", .type = BAC_PARAM_DOUBLE,
+     .min = 0, .max = 1, .max_open = 1, .def = 0.84,
+     .help = "sliding amplitude A between neighbouring rods",
+     .why_range = "neighbours would no longer overlap",
+     .offset = offsetof(bac_scene, amplitude)},
+    {.name = "samples", .metavar = "K", .unit = "1", .type = BAC_PARAM_INT,
+     .min = 2, .max = 20000, .def = 0, .auto_allowed = 1,
+     .help = "time samples per period (auto: the quality preset's rule, 48 for the default scene)",
+     .offset = offsetof(bac_scene, samples)},
+    {.name = "blobs-per-rod", .metavar = "n", .unit = "1", .type = BAC_PARAM_INT,
+     .min = 1, .max = 10000, .def = 0, .auto_allowed = 1,
+     .help = "line model: blobs per rod (auto: ceil(L_r / s*), s* the preset's spacing target, 0.55 h at standard)",
+     .offset = offsetof(bac_scene, blobs_per_rod)},
+    {.name = "blob-radius", .metavar = "a", .unit = "h", .type = BAC_PARAM_DOUBLE,
+     .min = 0, .max = 100, .min_open = 1, .def = 0, .auto_allowed = 1,
+     .help = "line model: blob radius (auto: fitted to the cylinder frictions)",
+     .offset = offsetof(bac_scene, blob_radius)},
+    {.name = "blob-spacing", .metavar = "s", .unit = "h", .type = BAC_PARAM_DOUBLE,
+     .min = 0, .max = 100, .min_open = 1, .def = 0, .auto_allowed = 1,
+     .help = "line model: blob spacing along the axis (auto: fitted to the cylinder frictions)",
+     .offset = offsetof(bac_scene, blob_spacing)},
+    {.name = "rod-model", .metavar = "line|rings", .unit = "1", .type = BAC_PARAM_INT,
+     .min = 0, .max = 1, .def = 0,
+     .help = "rod model: a line of blobs on the axis, or rings of blobs on the surface",
+     .offset = offsetof(bac_scene, rod_model), .choices = "line|rings"},
+    {.name = "ring-blobs", .metavar = "m", .unit = "1", .type = BAC_PARAM_INT,
+     .min = 3, .max = 64, .def = 0, .auto_allowed = 1,
+     .help = "rings model: blobs per ring (auto: 6)",
+     .offset = offsetof(bac_scene, ring_blobs)},
+    {.name = "quality", .metavar = "preview|standard|fine", .unit = "1", .type = BAC_PARAM_INT,
+     .min = 0, .max = 2, .def = 1,
+     .help = "automatic resolution and samples; measured U_swim error (L_r/h 8.7, N 16 / 50, "
+             "against the converged line model): preview 7e-3 / 5e-3, standard 1.0e-3 / 5.5e-4, "
+             "fine 2.4e-4 / 1.4e-4",
+     .offset = offsetof(bac_scene, quality), .choices = "preview|standard|fine"},
+    {.name = "body", .metavar = "colony|flagellum", .unit = "1", .type = BAC_PARAM_INT,
+     .min = 0, .max = 0, .def = 0,
+     .help = "the swimmer: the sliding colony, or a flagellum of length nrods h and diameter h "
+             "carrying a sine-generated travelling wave of nlambda wavelengths (aspect and "
+             "amplitude unused)",
+     .offset = offsetof(bac_scene, body), .selects = BAC_PARAM_SELECTS_BODY},
+    {.name = "sliding-law", .metavar = "LAW", .unit = "1", .type = BAC_PARAM_INT,
+     .min = 0, .max = 0, .def = 0,
+     .offset = offsetof(bac_scene, sliding_law), .selects = BAC_PARAM_SELECTS_LAW},
+    {.name = "waveform", .metavar = "k:c:p,...", .unit = "1", .type = BAC_PARAM_WAVEFORM,
+     .min = 0, .max = 0, .def = 0,
+     .help = "colony: the travelling wave's shape g(s) = sum c sin(2 pi k s + p), harmonic k, "
+             "relative amplitude c, phase p in degrees (A = alpha L_r scales it all)",
+     .offset = offsetof(bac_scene, waveform), .def_text = "1:1:0"},
+    {.name = "wall", .metavar = "off|on", .unit = "1", .type = BAC_PARAM_INT,
+     .min = 0, .max = 1, .def = 0,
+     .help = "the colony anchored by rod 1 above a no-slip wall, the rods parallel to it and "
+             "stacked along its normal (docs/model.md section 10); --wall alone is on",
+     .offset = offsetof(bac_scene, wall), .choices = "off|on", .bare = "on", .quiet = 1,
+     .selects = BAC_PARAM_SELECTS_WALL_FORM},
+    {.name = "wall-gap", .metavar = "G", .unit = "h", .type = BAC_PARAM_DOUBLE,
+     .min = 0, .max = 100, .def = 0,
+     .help = "with --wall: the gap between rod 1's surface and the wall",
+     .offset = offsetof(bac_scene, wall_gap), .quiet = 1},
 };
 
-#define NPARAMS (sizeof params / sizeof params[0])
-_Static_assert(NPARAMS <= BAC_SCENE_PARAMS_MAX,
-               "bac_scene.given has no bit for every parameter");
+#define NCOMMON (sizeof common / sizeof common[0])
+
+/* The table: the common rows, each row that chooses a kind followed by the
+ * own rows of the kinds it chooses among (registry order), built once
+ * (ensure_table). owner[i] is the kind whose own row params[i] is (NULL:
+ * common); blocks[] where each kind's block starts in bac_scene.kinds. */
+static bac_param params[BAC_SCENE_PARAMS_MAX];
+static const void *owner[BAC_SCENE_PARAMS_MAX];
+static size_t nparams;
+static struct {
+    const void *kind;
+    size_t base;
+} blocks[BAC_SCENE_PARAMS_MAX];
+static size_t nblocks, kinds_used;
+#define NPARAMS nparams
 
 /* Parameter i was given (bac_scene.given). */
 static int is_given(const bac_scene *scene, size_t i)
@@ -159,6 +193,46 @@ static int is_given(const bac_scene *scene, size_t i)
 }
 
 static pthread_once_t table_once = PTHREAD_ONCE_INIT;
+
+static void add_row(const bac_param *row, const void *kind)
+{
+    /* BAC_SCENE_PARAMS_MAX: bac_scene.given's bits (scene.h) */
+    assert(nparams < BAC_SCENE_PARAMS_MAX && "more parameters than bac_scene.given holds");
+    owner[nparams] = kind;
+    params[nparams++] = *row;
+}
+
+/* kind's own rows into the table, its block after the last one. */
+static void add_own(const void *kind, const bac_param *own, size_t size)
+{
+    if (own == NULL || own[0].name == NULL)
+        return;
+    size_t align = sizeof(double) > sizeof(void *) ? sizeof(double) : sizeof(void *);
+    size_t base = (kinds_used + align - 1) / align * align;
+    assert(base + size <= BAC_SCENE_KINDS_BYTES && "the kinds' parameters pass bac_scene.kinds");
+    blocks[nblocks].kind = kind;
+    blocks[nblocks++].base = base;
+    kinds_used = base + size;
+    for (const bac_param *r = own; r->name != NULL; r++) {
+        add_row(r, kind);
+        params[nparams - 1].offset = offsetof(bac_scene, kinds) + base + r->offset;
+    }
+}
+
+/* The own rows of the kinds a row chooses among. */
+static void add_chosen(bac_param_selects selects)
+{
+    for (int k = 0; selects == BAC_PARAM_SELECTS_LAW && bac_sliding_kind_at(k); k++)
+        add_own(bac_sliding_kind_at(k), bac_sliding_kind_at(k)->own,
+                bac_sliding_kind_at(k)->own_size);
+    for (int k = 0; selects != BAC_PARAM_SELECTS_LAW && bac_body_kind_at(k); k++) {
+        const bac_body_kind *b = bac_body_kind_at(k);
+        if (selects == BAC_PARAM_SELECTS_WALL_FORM)
+            b = b->above_wall;
+        if (b != NULL)
+            add_own(b, b->own, b->own_size);
+    }
+}
 
 /* Words from a registry into a row: its choices, metavar and maximum. */
 static void fill_words(const char *name, const char *words)
@@ -178,6 +252,12 @@ static char law_help[2048];
 
 static void fill_table(void)
 {
+    bac_kinds_freeze();
+    for (size_t i = 0; i < NCOMMON; i++) {
+        add_row(&common[i], NULL);
+        if (common[i].selects)
+            add_chosen(common[i].selects);
+    }
     fill_words("body", bac_body_words());
     fill_words("sliding-law", bac_sliding_words());
     snprintf(law_help, sizeof law_help, "colony only: the sliding law; %s",
@@ -188,6 +268,27 @@ static void fill_table(void)
 }
 
 static void ensure_table(void) { pthread_once(&table_once, fill_table); }
+
+const void *bac_param_owner(const bac_param *p)
+{
+    ensure_table();
+    size_t i = (size_t)(p - params);
+    return p >= params && i < NPARAMS ? owner[i] : NULL;
+}
+
+const void *bac_scene_block(const bac_scene *scene, const void *kind)
+{
+    ensure_table();
+    for (size_t i = 0; i < nblocks; i++)
+        if (blocks[i].kind == kind)
+            return scene->kinds.bytes + blocks[i].base;
+    return NULL;
+}
+
+void *bac_scene_block_mut(bac_scene *scene, const void *kind)
+{
+    return (void *)(uintptr_t)bac_scene_block(scene, kind);
+}
 
 const bac_param *bac_params(size_t *count)
 {
@@ -241,6 +342,11 @@ static double field_value(const bac_scene *scene, const bac_param *p)
     if (p->type == BAC_PARAM_INT)
         return (double)*(const int *)(const void *)base;
     return *(const double *)(const void *)base;
+}
+
+double bac_scene_value(const bac_scene *scene, const bac_param *p)
+{
+    return p->type == BAC_PARAM_WAVEFORM ? 0.0 : field_value(scene, p);
 }
 
 void bac_scene_defaults(bac_scene *scene)
@@ -621,11 +727,13 @@ int bac_scene_given(const bac_scene *scene, const char *name)
     return p && is_given(scene, (size_t)(p - params));
 }
 
-/* Whether kind reads parameter name (its params list). */
-static int bac_kind_reads(const bac_body_kind *kind, const char *name)
+/* Whether kind reads parameter i (its params list, or its own row). */
+static int bac_kind_reads(const bac_body_kind *kind, size_t i)
 {
+    if (owner[i] == kind)
+        return 1;
     for (const char *const *p = kind->params; p && *p; p++)
-        if (strcmp(*p, name) == 0)
+        if (strcmp(*p, params[i].name) == 0)
             return 1;
     return 0;
 }
@@ -657,11 +765,11 @@ void bac_scene_unused(const bac_scene *scene, char *buf, size_t cap)
     size_t n = 0;
     buf[0] = '\0';
     for (size_t i = 0; i < NPARAMS && kind; i++) {
-        if (!is_given(scene, i) || bac_kind_reads(kind, params[i].name))
+        if (!is_given(scene, i) || bac_kind_reads(kind, i))
             continue;
         int other = 0; /* a parameter some kind reads: a kind's own */
         for (int k = 0; bac_body_kind_at(k); k++)
-            other |= bac_kind_reads(bac_body_kind_at(k), params[i].name);
+            other |= bac_kind_reads(bac_body_kind_at(k), i);
         if (!other)
             continue;
         int w = snprintf(buf + n, cap - n, "%s--%s", n ? ", " : "", params[i].name);

@@ -15,7 +15,9 @@
  * Bodies (docs/model.md section 6): body colony is the sliding colony of section
  * 1; body flagellum is a slender filament of diameter h and length
  * L = nrods h carrying a sine-generated travelling wave of nlambda
- * wavelengths and peak tangent angle wave-angle (src/kinds/flagellum.h).
+ * wavelengths and peak tangent angle wave-angle (src/kinds/flagellum.h),
+ * a parameter of the flagellum's own: its row is in src/kinds/flagellum.c,
+ * its value in the scene's block of the flagellum (bac_scene_block).
  * aspect, amplitude, rod-model and ring-blobs are the colony's; the
  * flagellum ignores aspect and amplitude and refuses rod-model rings.
  *
@@ -48,8 +50,13 @@
  * The scene's text "k:c:p,..." (bac_waveform_parse); the default, the pure
  * sine, is "1:1:0". */
 #define BAC_WAVEFORM_MAX 8
-/* The most parameters the table may have (bac_scene.given). */
+/* The most parameters the table may have, the common rows and every
+ * kind's own (bac_scene.given), and the bytes of every kind's own
+ * parameters together (bac_scene.kinds): the table is built from the
+ * registries once and stops the program with an assertion when a kind
+ * would pass either (tests/test_kind_params.c builds it). */
 #define BAC_SCENE_PARAMS_MAX 256
+#define BAC_SCENE_KINDS_BYTES 1024
 
 typedef struct {
     int n;
@@ -70,7 +77,6 @@ typedef struct bac_scene {
     int ring_blobs;       /* rings model: blobs per ring, 0 = auto (6) */
     int quality;          /* bac_quality: the automatic resolution and samples */
     int body;             /* index of the body kind in the registry (kinds.h) */
-    double wave_angle;    /* flagellum: peak tangent angle psi0, degrees, (0, 90) */
     int sliding_law;      /* colony: index of the sliding law in the registry */
     bac_waveform waveform;/* colony: the travelling wave's shape (sliding laws wave, tapered) */
     /* colony, sliding law "table": the data (src/kinds/sliding_table.h),
@@ -89,6 +95,16 @@ typedef struct bac_scene {
      * in its table (it was a 64-bit mask that a 65th would have passed by
      * silently). */
     unsigned long long given[BAC_SCENE_PARAMS_MAX / 64];
+    /* The kinds' own parameters (a kind's `own` rows, kinds.h): one block
+     * for each kind that declares any, laid out when the table is built,
+     * read through bac_scene_block. Plain bytes, so a scene copies by
+     * value with every kind's parameters in it. */
+    union {
+        unsigned char bytes[BAC_SCENE_KINDS_BYTES];
+        double align_double;
+        long long align_ll;
+        void *align_ptr;
+    } kinds;
 } bac_scene;
 
 /* Parse "k:c:p,..." (harmonic k an integer in 1..64, relative amplitude c
@@ -116,7 +132,21 @@ bac_preset bac_quality_preset(int quality);
 
 typedef enum { BAC_PARAM_INT, BAC_PARAM_DOUBLE, BAC_PARAM_WAVEFORM } bac_param_type;
 
-typedef struct {
+/* A row that chooses a kind (body, sliding-law, wall): the own rows of the
+ * kinds it chooses among follow it in the table (bac_params). */
+typedef enum {
+    BAC_PARAM_SELECTS_NONE = 0,
+    BAC_PARAM_SELECTS_BODY,     /* the registry's body kinds */
+    BAC_PARAM_SELECTS_LAW,      /* the registry's sliding laws */
+    BAC_PARAM_SELECTS_WALL_FORM /* the body kinds' above_wall forms */
+} bac_param_selects;
+
+/* One parameter. The common rows are scene.c's, with offsets into
+ * bac_scene; a kind's own rows (kinds.h: own) are written with offsets into
+ * its own struct of parameters, and the table built from them carries
+ * offsets into the scene (into bac_scene.kinds), so every reader of the
+ * table (flags, scene files, Python, the explorer) treats both alike. */
+typedef struct bac_param {
     const char *name;     /* long flag and scene-file key, e.g. "blobs-per-rod" */
     const char *metavar;  /* e.g. "N", "P" (for --help) */
     const char *unit;     /* e.g. "h", "1", "L_r" */
@@ -136,6 +166,7 @@ typedef struct {
     int quiet;            /* left out of records (summary.json's scene, sweep.json)
                              while at its default: parameters added later, so that
                              the records of scenes without them stay as they were */
+    bac_param_selects selects; /* a row that chooses a kind, else 0 */
 } bac_param;
 
 /* The table, its length in *count. Static storage, never freed. */
@@ -143,6 +174,19 @@ const bac_param *bac_params(size_t *count);
 
 /* Look up by name (accepts '_' for '-'); NULL if unknown. */
 const bac_param *bac_param_find(const char *name);
+
+/* The kind (a bac_body_kind or bac_sliding_kind table) whose own row p is,
+ * NULL for a common row. */
+const void *bac_param_owner(const bac_param *p);
+
+/* The block of kind's own parameters in scene (its struct, as its own rows'
+ * offsets describe it), NULL when the kind declares none. kind is a
+ * bac_body_kind or bac_sliding_kind table. */
+const void *bac_scene_block(const bac_scene *scene, const void *kind);
+void *bac_scene_block_mut(bac_scene *scene, const void *kind);
+
+/* The value of a number parameter p in scene (an int's exactly). */
+double bac_scene_value(const bac_scene *scene, const bac_param *p);
 
 /* Every parameter at its default. */
 void bac_scene_defaults(bac_scene *scene);

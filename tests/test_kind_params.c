@@ -1,0 +1,502 @@
+/*
+ * test_kind_params.c: a kind owns its parameters (issue 22, item 1;
+ * docs/hacking.md "Adding a kind").
+ *
+ * A throwaway body kind, the three-sphere swimmer of Najafi and
+ * Golestanian (three blobs on a line, the two arms stretching and
+ * shrinking out of phase), is defined in this one file with three
+ * parameters of its own (arm, stroke, lag) and joins the registry with
+ * one line (bac_body_kind_register in main). Nothing else in src/ knows
+ * it. The tests check that its rows are rows of the one table (found by
+ * name, defaults, range messages, flags, unused-parameter notes), that its
+ * init makes an instance from them, and that the period it swims obeys
+ * the laws of a three-sphere swimmer:
+ *   - the scallop theorem: with lag 0 the stroke is reciprocal and the net
+ *     speed is zero (to round-off: the samples' velocities are odd in t);
+ *   - U(-lag) = -U(lag) (the mirror image of the stroke);
+ *   - U ~ stroke^2 at small strokes (the leading order of the swimmer's
+ *     speed is the product of the two arms' amplitudes).
+ * The flagellum's wave-angle, the first real kind's own parameter, is
+ * checked the same way through the table.
+ */
+#include <math.h>
+#include <stdarg.h>
+#include <stddef.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include <setjmp.h>
+#include <cmocka.h>
+
+#include "model/body.h"
+#include "model/kinds.h"
+#include "model/scene.h"
+#include "model/sliding.h"
+#include "period/period.h"
+
+/* ---- the throwaway kind: this file and one registry line --------------- */
+
+typedef struct {
+    double arm;    /* rest length of each arm, h */
+    double stroke; /* relative amplitude of each arm's change */
+    double lag;    /* phase of the second arm behind the first, degrees */
+} spheres_own;
+
+static const bac_param spheres_rows[] = {
+    {.name = "arm", .metavar = "L", .unit = "h", .type = BAC_PARAM_DOUBLE,
+     .min = 1, .max = 100, .def = 4,
+     .help = "three spheres: rest length of each arm",
+     .offset = offsetof(spheres_own, arm)},
+    {.name = "stroke", .metavar = "E", .unit = "1", .type = BAC_PARAM_DOUBLE,
+     .min = 0, .max = 0.5, .max_open = 1, .def = 0.1,
+     .help = "three spheres: relative amplitude of each arm's stroke",
+     .offset = offsetof(spheres_own, stroke)},
+    {.name = "lag", .metavar = "PHI", .unit = "deg", .type = BAC_PARAM_DOUBLE,
+     .min = -180, .max = 180, .def = 90,
+     .help = "three spheres: phase lag of the second arm",
+     .offset = offsetof(spheres_own, lag)},
+    {.name = NULL},
+};
+
+extern const bac_body_kind spheres_kind;
+
+/* The instance: what init makes from the parameters (radians, h). */
+typedef struct {
+    double arm, amp, lag_rad;
+} spheres_state;
+
+static int inits, releases;
+
+static bac_status spheres_layout(const bac_scene *scene, bac_layout *layout, bac_err *err)
+{
+    (void)scene;
+    (void)err;
+    if (layout) {
+        memset(layout, 0, sizeof *layout);
+        layout->blobs_per_rod = 3;
+        layout->blob_radius = 0.5;
+        layout->rings = 3;
+        layout->ring_blobs = 1;
+    }
+    return BAC_OK;
+}
+
+static bac_status spheres_init(bac_body *self, const bac_scene *scene, bac_err *err)
+{
+    const spheres_own *own = bac_scene_block(scene, &spheres_kind);
+    if (own->arm * (1.0 - own->stroke) < 1.0)
+        return bac_fail(err, BAC_EINPUT, "three spheres: arm %g with stroke %g: the spheres touch",
+                        own->arm, own->stroke);
+    spheres_state *s = malloc(sizeof *s);
+    if (!s)
+        return bac_fail(err, BAC_ENOMEM, "three spheres: out of memory");
+    s->arm = own->arm;
+    s->amp = own->stroke * own->arm;
+    s->lag_rad = own->lag * M_PI / 180.0;
+    self->state = s;
+    inits++;
+    return BAC_OK;
+}
+
+static void spheres_release(bac_body *self)
+{
+    free(self->state);
+    releases++;
+}
+
+static int spheres_samples(const bac_scene *scene, const bac_layout *layout)
+{
+    (void)scene;
+    (void)layout;
+    return 64;
+}
+
+static int spheres_blobs(const bac_body *self)
+{
+    (void)self;
+    return 3;
+}
+
+static double spheres_length(const bac_body *self)
+{
+    return 2.0 * ((const spheres_state *)self->state)->arm;
+}
+
+/* Spheres at z = -(L + A cos 2 pi t), 0, L + A cos(2 pi t - lag): along
+ * e_z, the direction U_swim is measured in (docs/model.md section 5). */
+static void spheres_shape(const bac_body *self, double t, double *pos, double *w)
+{
+    const spheres_state *s = self->state;
+    double a1 = 2 * M_PI * t, a2 = 2 * M_PI * t - s->lag_rad;
+    memset(pos, 0, 9 * sizeof *pos);
+    pos[2] = -(s->arm + s->amp * cos(a1));
+    pos[8] = s->arm + s->amp * cos(a2);
+    if (w) {
+        memset(w, 0, 9 * sizeof *w);
+        w[2] = 2 * M_PI * s->amp * sin(a1);
+        w[8] = -2 * M_PI * s->amp * sin(a2);
+    }
+}
+
+static void spheres_describe(const bac_scene *scene, char *buf, size_t cap)
+{
+    const spheres_own *own = bac_scene_block(scene, &spheres_kind);
+    snprintf(buf, cap, "three spheres, arms %g h, stroke %g, lag %g deg", own->arm, own->stroke,
+             own->lag);
+}
+
+const bac_body_kind spheres_kind = {
+    .name = "spheres",
+    .help = "three spheres on a line, the arms stroking out of phase",
+    .own = spheres_rows,
+    .own_size = sizeof(spheres_own),
+    .layout = spheres_layout,
+    .init = spheres_init,
+    .release = spheres_release,
+    .samples = spheres_samples,
+    .blobs = spheres_blobs,
+    .block = spheres_blobs,
+    .length = spheres_length,
+    .shape = spheres_shape,
+    .describe = spheres_describe,
+    .blobs_where = "in all",
+};
+
+/* ---- a throwaway sliding law with a parameter of its own ----------------- */
+
+/* A standing wave L_n = A sin(2 pi t) cos(pi q (n - 1/2) / (N - 1)) of mode
+ * q (n = 1..N-1): every interface slides in phase, so the stroke goes
+ * back and forth along one path. */
+typedef struct {
+    int mode;
+} standing_own;
+
+static const bac_param standing_rows[] = {
+    {.name = "mode", .metavar = "Q", .unit = "1", .type = BAC_PARAM_INT,
+     .min = 0, .max = 10, .def = 1,
+     .help = "standing law: the mode q of the standing wave",
+     .offset = offsetof(standing_own, mode)},
+    {.name = NULL},
+};
+
+extern const bac_sliding_kind standing_law;
+
+static bac_status standing_init(bac_sliding *self, const bac_scene *scene, bac_err *err)
+{
+    (void)err;
+    const standing_own *own = bac_scene_block(scene, &standing_law);
+    double *q = malloc(sizeof *q);
+    if (!q)
+        return bac_fail(err, BAC_ENOMEM, "standing: out of memory");
+    *q = own->mode;
+    self->data = q;
+    return BAC_OK;
+}
+
+static void standing_eval(const bac_sliding *self, double t, double *L, double *dL)
+{
+    double q = *(const double *)self->data, m = self->interfaces;
+    for (int n = 0; n < self->interfaces; n++) {
+        double c = self->amplitude * cos(M_PI * q * (n + 0.5) / m);
+        if (L)
+            L[n] = c * sin(2 * M_PI * t);
+        if (dL)
+            dL[n] = c * 2 * M_PI * cos(2 * M_PI * t);
+    }
+}
+
+static void standing_release(bac_sliding *self) { free(self->data); }
+
+static double standing_peak(const bac_sliding *self) { return self->amplitude; }
+
+const bac_sliding_kind standing_law = {
+    .name = "standing",
+    .help = "a standing wave of mode q",
+    .flags = BAC_SLIDING_HALF_ANTISYMMETRIC,
+    .own = standing_rows,
+    .own_size = sizeof(standing_own),
+    .init = standing_init,
+    .eval = standing_eval,
+    .release = standing_release,
+    .peak = standing_peak,
+};
+
+/* ---- helpers ------------------------------------------------------------ */
+
+static void set(bac_scene *s, const char *name, const char *text)
+{
+    bac_err err;
+    const bac_param *p = bac_param_find(name);
+    assert_non_null(p);
+    if (bac_scene_set(s, p, text, &err)) {
+        print_error("%s = %s: %s\n", name, text, err.msg);
+        fail();
+    }
+}
+
+static bac_scene spheres(const char *stroke, const char *lag)
+{
+    bac_scene s;
+    bac_scene_defaults(&s);
+    set(&s, "body", "spheres");
+    set(&s, "stroke", stroke);
+    set(&s, "lag", lag);
+    return s;
+}
+
+static double u_swim(const bac_scene *s)
+{
+    bac_period_opts o;
+    bac_period_opts_default(&o);
+    bac_period p;
+    bac_err err;
+    if (bac_period_compute(s, &o, &p, &err)) {
+        print_error("%s\n", err.msg);
+        fail();
+    }
+    double u = p.U_swim;
+    bac_period_free(&p);
+    return u;
+}
+
+/* ---- the table ---------------------------------------------------------- */
+
+/* The kind's rows are rows of the one table, after the row that chooses
+ * the body, with the kind as their owner; the scene holds their defaults
+ * in the kind's block, and bac_scene_set writes there. */
+static void test_rows_in_the_table(void **state)
+{
+    (void)state;
+    size_t n = 0;
+    const bac_param *table = bac_params(&n);
+    size_t body = n, arm = n;
+    for (size_t i = 0; i < n; i++) {
+        if (strcmp(table[i].name, "body") == 0)
+            body = i;
+        if (strcmp(table[i].name, "arm") == 0)
+            arm = i;
+    }
+    assert_true(body < n && arm < n && arm > body);
+    const bac_param *p = bac_param_find("arm");
+    assert_ptr_equal(p, &table[arm]);
+    assert_ptr_equal(bac_param_owner(p), &spheres_kind);
+    assert_null(bac_param_owner(bac_param_find("nrods")));
+    assert_string_equal(p->unit, "h");
+    /* the body row's words come from the registry, the new kind among them */
+    assert_non_null(strstr(bac_param_find("body")->choices, "spheres"));
+
+    bac_scene s;
+    bac_scene_defaults(&s);
+    const spheres_own *own = bac_scene_block(&s, &spheres_kind);
+    assert_non_null(own);
+    assert_true(own->arm == 4.0 && own->stroke == 0.1 && own->lag == 90.0);
+    set(&s, "arm", "6.5");
+    set(&s, "lag", "-30");
+    own = bac_scene_block(&s, &spheres_kind);
+    assert_true(own->arm == 6.5 && own->lag == -30.0);
+    assert_true(bac_scene_value(&s, p) == 6.5);
+    assert_true(bac_scene_given(&s, "arm"));
+    /* a copy of the scene carries the kind's parameters */
+    bac_scene copy = s;
+    assert_true(((const spheres_own *)bac_scene_block(&copy, &spheres_kind))->arm == 6.5);
+    /* a kind without own rows has no block */
+    assert_null(bac_scene_block(&s, bac_body_kind_at(0)));
+}
+
+/* Range checks and messages come from the kind's rows. */
+static void test_range_messages(void **state)
+{
+    (void)state;
+    bac_scene s;
+    bac_scene_defaults(&s);
+    bac_err err;
+    assert_int_equal(bac_scene_set(&s, bac_param_find("arm"), "0.5", &err), BAC_EINPUT);
+    assert_string_equal(err.msg, "arm must be >= 1, got 0.5");
+    assert_int_equal(bac_scene_set(&s, bac_param_find("stroke"), "0.5", &err), BAC_EINPUT);
+    assert_string_equal(err.msg, "stroke must be < 0.5, got 0.5");
+    assert_int_equal(bac_scene_set(&s, bac_param_find("lag"), "x", &err), BAC_EINPUT);
+    assert_string_equal(err.msg, "lag: not a number: 'x'");
+    /* a library user's scene filled by hand is checked by the same rows */
+    set(&s, "body", "spheres");
+    ((spheres_own *)bac_scene_block_mut(&s, &spheres_kind))->stroke = 0.7;
+    bac_layout layout;
+    assert_int_equal(bac_scene_layout(&s, &layout, &err), BAC_EINPUT);
+    assert_string_equal(err.msg, "stroke must be < 0.5, got 0.7");
+}
+
+/* The flags that give a scene name the kind's parameters that differ from
+ * the defaults; one given to another kind is noted as unused. */
+static void test_flags_and_unused(void **state)
+{
+    (void)state;
+    bac_scene s = spheres("0.2", "90");
+    char buf[512];
+    bac_scene_flags(&s, buf, sizeof buf);
+    assert_non_null(strstr(buf, " --stroke 0.2"));
+    assert_null(strstr(buf, "--lag"));
+    bac_scene_unused(&s, buf, sizeof buf);
+    assert_string_equal(buf, "");
+
+    bac_scene c;
+    bac_scene_defaults(&c);
+    set(&c, "arm", "5");
+    set(&c, "wave-angle", "30");
+    bac_scene_unused(&c, buf, sizeof buf);
+    assert_string_equal(buf, "--wave-angle, --arm");
+}
+
+/* The instance: init makes it from the parameters, bac_body_free releases
+ * it, and an init that refuses the parameters leaves nothing behind. */
+static void test_instance(void **state)
+{
+    (void)state;
+    bac_scene s = spheres("0.1", "90");
+    set(&s, "arm", "3");
+    bac_body b;
+    bac_err err;
+    int i0 = inits, r0 = releases;
+    assert_int_equal(bac_body_init(&b, &s, &err), BAC_OK);
+    assert_int_equal(inits, i0 + 1);
+    const spheres_state *st = b.state;
+    assert_true(st->arm == 3.0 && fabs(st->amp - 0.3) < 1e-15);
+    assert_true(bac_body_length(&b) == 6.0);
+    bac_body_free(&b);
+    assert_int_equal(releases, r0 + 1);
+
+    set(&s, "arm", "1.5");
+    set(&s, "stroke", "0.4");
+    assert_int_equal(bac_body_init(&b, &s, &err), BAC_EINPUT);
+    assert_string_equal(err.msg, "three spheres: arm 1.5 with stroke 0.4: the spheres touch");
+    assert_int_equal(releases, r0 + 1);
+}
+
+/* The period it swims. Measured here (64 samples, RPY, a = h/2, arms 4 h):
+ * U(lag 90) = 1.228e-3 L_c/T; U(lag 0) = 2e-19 (the scallop theorem: the
+ * tolerance is 1e-14 of U(90), round-off of 64 terms); U(-90) + U(90) =
+ * 1.9e-17 (tolerance 1e-12 of U(90)); U(0.1) / U(0.05) = 4.0215 and
+ * U(0.05) / U(0.025) = 4.0054: U = c stroke^2 (1 + d stroke^2), the
+ * ratios' distance from 4 shrinking fourfold with each halving (4.02
+ * measured; 3.8 to 4.2 accepted) and the second within 1e-2 of 4. */
+static void test_three_sphere_laws(void **state)
+{
+    (void)state;
+    bac_scene s = spheres("0.1", "90");
+    double u90 = u_swim(&s), u0, um90, u_half;
+    s = spheres("0.1", "0");
+    u0 = u_swim(&s);
+    s = spheres("0.1", "-90");
+    um90 = u_swim(&s);
+    s = spheres("0.05", "90");
+    u_half = u_swim(&s);
+    s = spheres("0.025", "90");
+    double u_quarter = u_swim(&s);
+    print_message("three spheres: U(lag 90) = %.6e, U(0) = %.1e, U(-90) + U(90) = %.1e, "
+                  "U(0.1) / U(0.05) = %.6f, U(0.05) / U(0.025) = %.6f\n",
+                  u90, u0, um90 + u90, u90 / u_half, u_half / u_quarter);
+    assert_true(fabs(u90) > 1e-4);
+    assert_true(fabs(u0) < 1e-14 * fabs(u90));
+    assert_true(fabs(um90 + u90) < 1e-12 * fabs(u90));
+    double r1 = u90 / u_half - 4.0, r2 = u_half / u_quarter - 4.0;
+    assert_true(fabs(r2) < 1e-2);
+    assert_true(r1 / r2 > 3.8 && r1 / r2 < 4.2);
+}
+
+/* The flagellum's wave-angle is its own row too: the table finds it after
+ * the body row, the default is in the flagellum's block, and the summary
+ * text of its scene says it. */
+static void test_flagellum_wave_angle(void **state)
+{
+    (void)state;
+    const bac_param *p = bac_param_find("wave-angle");
+    assert_non_null(p);
+    const bac_body_kind *owner = bac_param_owner(p);
+    assert_non_null(owner);
+    assert_true(bac_body_kind_uses(owner, "wave-angle"));
+    bac_scene s;
+    bac_scene_defaults(&s);
+    assert_true(bac_scene_value(&s, p) == 45.0);
+    set(&s, "body", "flagellum");
+    set(&s, "wave-angle", "30");
+    char buf[256];
+    owner->describe(&s, buf, sizeof buf);
+    assert_non_null(strstr(buf, "psi0 = 30 deg"));
+}
+
+/* A sliding law's own row follows the sliding-law row; the colony's law
+ * reads it; and the standing stroke, reciprocal, swims nowhere: measured
+ * (N = 6, mode 1) U_swim = -8e-18 against |U(t)| up to 2.1 L_c/T, the
+ * tolerance 1e-12 of the largest sample speed (the round-off test of
+ * docs/commands.md). Mode 2 is symmetric about the mid-plane and does
+ * not move along e_z at any instant (|U(t)| ~ 1e-15), so mode 1. */
+static void test_sliding_law_own_row(void **state)
+{
+    (void)state;
+    size_t n = 0;
+    const bac_param *table = bac_params(&n);
+    const bac_param *mode = bac_param_find("mode");
+    assert_non_null(mode);
+    assert_ptr_equal(bac_param_owner(mode), &standing_law);
+    assert_string_equal(mode[-1].name, "sliding-law");
+    (void)table;
+
+    bac_scene s;
+    bac_scene_defaults(&s);
+    set(&s, "nrods", "6");
+    set(&s, "sliding-law", "standing");
+    set(&s, "mode", "1");
+    bac_body b;
+    bac_err err;
+    assert_int_equal(bac_body_init(&b, &s, &err), BAC_OK);
+    double L[5];
+    bac_sliding_eval(&b.law, 0.25, L, NULL);
+    double A = s.amplitude * s.aspect;
+    for (int k = 0; k < 5; k++)
+        assert_true(fabs(L[k] - A * cos(M_PI * (k + 0.5) / 5)) < 1e-14 * A);
+    bac_body_free(&b);
+
+    bac_period_opts o;
+    bac_period_opts_default(&o);
+    bac_period p;
+    assert_int_equal(bac_period_compute(&s, &o, &p, &err), BAC_OK);
+    double umax = 0;
+    for (int k = 0; k < p.samples; k++)
+        umax = fmax(umax, hypot(p.Ux[k], p.Uz[k]));
+    print_message("standing law, mode 1: U_swim = %.1e, largest |U(t)| = %.2e\n", p.U_swim,
+                  umax);
+    assert_true(umax > 1e-4);
+    assert_true(fabs(p.U_swim) < 1e-12 * umax);
+    bac_period_free(&p);
+}
+
+/* Too late: the table is built, the registry is fixed. */
+static void test_register_after_first_scene(void **state)
+{
+    (void)state;
+    static const bac_body_kind late = {.name = "late"};
+    bac_err err;
+    assert_int_equal(bac_body_kind_register(&late, &err), BAC_EINPUT);
+    assert_string_equal(err.msg, "body kind late: registered after the first scene was made");
+}
+
+int main(void)
+{
+    bac_err err;
+    /* the one registry line of each throwaway kind */
+    if (bac_body_kind_register(&spheres_kind, &err) ||
+        bac_sliding_kind_register(&standing_law, &err)) {
+        fprintf(stderr, "%s\n", err.msg);
+        return 1;
+    }
+    const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_rows_in_the_table),
+        cmocka_unit_test(test_range_messages),
+        cmocka_unit_test(test_flags_and_unused),
+        cmocka_unit_test(test_instance),
+        cmocka_unit_test(test_three_sphere_laws),
+        cmocka_unit_test(test_flagellum_wave_angle),
+        cmocka_unit_test(test_sliding_law_own_row),
+        cmocka_unit_test(test_register_after_first_scene),
+    };
+    return cmocka_run_group_tests(tests, NULL, NULL);
+}
