@@ -100,7 +100,9 @@ static void test_registry(void **state)
     bac_err err;
     assert_int_equal(bac_scene_set(&s, bac_param_find("sliding-law"), "wobbly", &err),
                      BAC_EINPUT);
-    assert_non_null(strstr(err.msg, "sliding-law must be one of wave|tapered|table"));
+    char want[256];
+    snprintf(want, sizeof want, "sliding-law must be one of %s", bac_sliding_words());
+    assert_non_null(strstr(err.msg, want));
 }
 
 /* Sliding data for the law "table": 10 non-uniform rows of a smooth stroke

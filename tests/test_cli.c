@@ -23,6 +23,7 @@
 #include "study/optimize.h"
 #include "test_util.h"
 #include "model/scene.h"
+#include "model/kinds.h"
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -840,7 +841,7 @@ static void test_flagellum(void **state)
     expect_bad((const char *const[]){"tui", "--body", "flagellum", NULL}, "tui:", refuse);
     BAD("--wave-angle", "must be > 0", "--body", "flagellum", "--wave-angle", "0");
     BAD("--wave-angle", "must be < 90", "--body", "flagellum", "--wave-angle", "90");
-    BAD("--body", "colony|flagellum", "--body", "worm");
+    BAD("--body", bac_body_words(), "--body", "worm");
     BAD("flagellum", "rings", "--body", "flagellum", "--rod-model", "rings");
 
     char sw[256], csv[300];

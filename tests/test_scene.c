@@ -77,7 +77,8 @@ static void test_table_order_and_defaults(void **state)
                                   "1", "deg", "1", "1", "1", "h"};
     static const char *metavars[] = {"N", "P", "X", "ALPHA", "K", "n", "a", "s",
                                      "line|rings", "m", "preview|standard|fine",
-                                     "colony|flagellum", "PSI", "wave|tapered|table", "k:c:p,...",
+                                     NULL /* body: the registry's */, "PSI",
+                                     NULL /* sliding-law: the registry's */, "k:c:p,...",
                                      "off|on", "G"};
     size_t n = 0;
     const bac_param *t = bac_params(&n);
@@ -85,7 +86,7 @@ static void test_table_order_and_defaults(void **state)
     for (size_t i = 0; i < n; i++) {
         assert_string_equal(t[i].name, names[i]);
         assert_string_equal(t[i].unit, units[i]);
-        assert_string_equal(t[i].metavar, metavars[i]);
+        assert_string_equal(t[i].metavar, metavars[i] ? metavars[i] : t[i].choices);
         assert_non_null(t[i].help);
         assert_true(bac_param_find(names[i]) == &t[i]);
     }
@@ -99,11 +100,18 @@ static void test_table_order_and_defaults(void **state)
     assert_true(t[5].auto_allowed && t[6].auto_allowed && t[7].auto_allowed);
     assert_false(t[0].auto_allowed);
     assert_string_equal(t[8].choices, "line|rings");
-    assert_string_equal(t[11].choices, "colony|flagellum");
+    assert_string_equal(t[11].choices, bac_body_words());
     assert_true(t[12].type == BAC_PARAM_DOUBLE && t[12].min_open && t[12].max_open);
     /* the words of body and sliding-law are the registries' (kinds.h) */
-    assert_string_equal(t[13].choices, "wave|tapered|table");
-    assert_true(t[11].max == 1 && t[13].max == 2);
+    assert_string_equal(t[13].choices, bac_sliding_words());
+    /* the largest index is the number of words less one */
+    for (int k = 0; k < 2; k++) {
+        const char *w = t[k ? 13 : 11].choices;
+        int bars = 0;
+        for (; *w; w++)
+            bars += *w == '|';
+        assert_true(t[k ? 13 : 11].max == bars && bars >= 1);
+    }
     /* wall: a flag whose bare form is on; both added later, so quiet */
     assert_string_equal(t[15].bare, "on");
     assert_true(t[15].quiet && t[16].quiet && !t[0].quiet);
