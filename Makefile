@@ -83,7 +83,7 @@ HEADERS   := $(wildcard $(LIB_DIRS:%=src/%/*.h)) src/io/api.h
 # those link, and nothing of the terminal or GL.
 SO        := $(BUILD)/libbacillaria.so
 PIC_OBJ   := $(addprefix $(BUILD)/pic/,$(LIB_SRC:.c=.o) $(IO_SRC:.c=.o))
-SO_PKGS   := openblas lapacke jansson inih libpng
+SO_PKGS   := openblas lapacke jansson inih libpng nlopt
 PY_SRC    := $(wildcard python/bacillaria/*.py)
 # The renderer module (src/render/module.h): src/render but load.c, built
 # position-independent with hidden visibility (it exports bac_render_module
@@ -175,7 +175,7 @@ LINK_io     = $(A_IO) $(A_LIB)
 LINK_render = $(A_RENDER) $(A_IO) $(A_LIB)
 LINK_tui    = $(A_TUI) $(A_RENDER) $(A_IO) $(A_LIB)
 LINK_cli    = $(filter-out $(BUILD)/src/cli/main.o,$(CLI_OBJ)) $(LINK_tui)
-TPKGS_lib    := openblas lapacke jansson cmocka
+TPKGS_lib    := openblas lapacke jansson nlopt cmocka
 TPKGS_io     := $(TPKGS_lib) inih libpng
 TPKGS_render := $(TPKGS_io) osmesa freetype2
 TPKGS_tui    := $(PKGS) cmocka
@@ -418,7 +418,7 @@ endif
 	printf '%s\n' 'prefix=$(PREFIX)' 'libdir=$${prefix}/lib' \
 	  'includedir=$${prefix}/include' '' 'Name: bacillaria' \
 	  'Description: swimming by sliding in Stokes flow (rigid multiblob core)' \
-	  'Version: $(VERSION)' 'Requires.private: openblas lapacke' \
+	  'Version: $(VERSION)' 'Requires.private: openblas lapacke nlopt' \
 	  'Cflags: -I$${includedir}/bacillaria -fopenmp' 'Libs: -L$${libdir} -lbacillaria' \
 	  'Libs.private: -fopenmp -lm' > $(DESTDIR)$(PREFIX)/lib/pkgconfig/bacillaria.pc
 ifeq ($(SHARED),1)

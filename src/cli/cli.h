@@ -271,6 +271,18 @@ int bac_cmd_calibrate(int argc, char **argv);
 int bac_cmd_render(int argc, char **argv);
 int bac_cmd_sweep(int argc, char **argv);
 int bac_cmd_gait(int argc, char **argv);
+
+/* `bacillaria gait` after its flags are parsed (src/cli/cmd_gait.c): the
+ * search of src/study/gait_search.h for the scene (laid out here) with
+ * these settings, its files in out; command is the command line recorded
+ * in best_summary.json. The exit status (said). For commands that run a
+ * search (bench --gait) without going through argv. */
+typedef struct {
+    int family, harmonics, objective, pareto, starts, maxeval, seed, resume;
+    const char *out, *from;
+} bac_cli_gait_settings;
+int bac_cli_gait(const char *cmd, bac_scene *scene, const bac_cli_gait_settings *gs,
+                 const char *command);
 int bac_cmd_optimize(int argc, char **argv);
 int bac_cmd_figures(int argc, char **argv);
 int bac_cmd_movie(int argc, char **argv);

@@ -32,6 +32,7 @@
 #include "io/output.h"
 #include "render/load.h"
 #include "period/period.h"
+#include "study/gait.h"
 
 static double dgemm_rate(int n, int threads)
 {
@@ -366,8 +367,9 @@ int bac_cmd_bench(int argc, char **argv)
 }
 
 /* Issue 15's target: a search of 2 (N - 1) - 1 parameters at standard
- * quality under 15 minutes on this machine. `gait` itself, in a folder of
- * its own (DIR/gait-XXXXXX), and what its gait.json says. */
+ * quality under 15 minutes on this machine. The gait search of `gait`
+ * (bac_cli_gait, its files and lines), in a folder of its own
+ * (DIR/gait-XXXXXX), and what its gait.json says. */
 static int bench_gait(const char *out)
 {
     bac_err err;
@@ -376,14 +378,22 @@ static int bench_gait(const char *out)
     char dir[PATH_MAX];
     if (snprintf(dir, sizeof dir, "%s/gait-XXXXXX", out) >= (int)sizeof dir || !mkdtemp(dir))
         return bac_cli_error("bench", BAC_EINPUT, "output: cannot make a folder for the search");
-    rmdir(dir); /* gait makes it, and wants it new */
-    char *argv[] = {"gait", "--family", "interfaces", "--harmonics", "1", "--quality",
-                    "standard", "--starts", "3", "--maxeval", "1500", "--out", dir, NULL};
-    const int argc = (int)(sizeof argv / sizeof argv[0]) - 1;
-    char *line = bac_cli_join_args(argc, argv);
+    rmdir(dir); /* the search makes it, and wants it new */
+    bac_cli_gait_settings gs = {.family = BAC_GAIT_INTERFACES, .harmonics = 1,
+                                .objective = BAC_GAIT_ETA, .starts = 3, .maxeval = 1500,
+                                .seed = 1, .out = dir};
+    bac_scene scene;
+    bac_scene_defaults(&scene);
+    if (bac_scene_set(&scene, bac_param_find("quality"), "standard", &err) ||
+        bac_scene_kind_defaults(&scene, &err))
+        return bac_cli_error("bench", BAC_EINPUT, err.msg);
+    /* the command that makes the same search, for the record */
+    char *words[] = {"gait", "--family", "interfaces", "--harmonics", "1", "--quality",
+                     "standard", "--starts", "3", "--maxeval", "1500", "--out", dir, NULL};
+    char *line = bac_cli_join_args((int)(sizeof words / sizeof words[0]) - 1, words);
     printf("gait: %s\n", line ? line : "bacillaria gait");
+    int status = bac_cli_gait("gait", &scene, &gs, line ? line : "bacillaria gait");
     free(line);
-    int status = bac_cmd_gait(argc, argv);
     if (status)
         return status;
     char path[PATH_MAX + 16];
