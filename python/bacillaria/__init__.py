@@ -308,3 +308,74 @@ def run(sliding=None, **kwargs):
     if st != 0:
         _raise(st, err)
     return Result(handle.value)
+
+
+# --- the gait search (src/io/api.h: bac_api_gait) ---------------------------
+
+try:
+    _lib.bac_api_gait.argtypes = [ctypes.c_char_p, ctypes.POINTER(ctypes.c_double), ctypes.c_int,
+                                  ctypes.c_int, ctypes.POINTER(ctypes.c_void_p), ctypes.c_char_p,
+                                  ctypes.c_size_t]
+    _lib.bac_api_gait.restype = ctypes.c_int
+except AttributeError:  # an older library without the search
+    pass
+
+__all__.append("gait")
+
+
+def gait(prior=None, **kwargs):
+    """The gait search of `bacillaria gait` (src/study/gait_search.h)
+    without its folder: keywords are its settings (family, harmonics,
+    objective, pareto, starts, maxeval, seed; as its flags, the same
+    defaults) and scene parameters (as run()'s). prior: a resumed search's
+    earlier evaluations, gait.csv's rows as an array (or the 'evaluations'
+    dict of an earlier result, cut to its first k rows), replayed and
+    checked as `gait --resume` does. Returns a dict: gait.json's numbers
+    (best, baseline, gain, parameters as an array, evaluation_of_best,
+    ...; no best_again_from_file), 'evaluations' (gait.csv's columns by
+    name as numpy arrays; 'columns' their order), 'x' (the parameters, one
+    row an evaluation), 'sine_baseline' (the baselines), and with pareto
+    'front' (pareto.csv's columns) and 'sine' (pareto_sine.csv's), else
+    None. The numbers are the doubles the command writes. ValueError for
+    bad input (a prior row that does not reproduce among it)."""
+    if not hasattr(_lib.bac_api_gait, "argtypes"):
+        raise RuntimeError("bacillaria: the library %s has no gait search" % _lib_path)
+    spec = json.dumps({k: _value(v) for k, v in kwargs.items()})
+    dp = ctypes.POINTER(ctypes.c_double)
+    data, rows, cols = None, 0, 0
+    if prior is not None:
+        if isinstance(prior, dict):
+            prior = np.column_stack([np.asarray(prior[c], dtype=np.float64)
+                                     for c in prior["columns"]]) if len(prior["evaluation"]) \
+                else np.zeros((0, len(prior["columns"])))
+        arr = np.ascontiguousarray(prior, dtype=np.float64)
+        if arr.ndim != 2:
+            raise ValueError("bacillaria: prior must be a 2-D array of gait.csv's rows, got "
+                             "shape %s" % (arr.shape,))
+        rows, cols = arr.shape
+        data = arr.ctypes.data_as(dp) if rows else None
+    out = ctypes.c_void_p()
+    err = ctypes.create_string_buffer(_ERR_CAP)
+    with _lock:
+        st = _lib.bac_api_gait(spec.encode("utf-8"), data, rows, cols, ctypes.byref(out), err,
+                               _ERR_CAP)
+    text = _take(out.value)
+    if st != 0:
+        _raise(st, err)
+    res = json.loads(text)
+    ev = res["evaluations"]
+    table = {"columns": ev["columns"]}
+    for c in ev["columns"]:
+        table[c] = np.asarray(ev[c], dtype=np.int64 if c in ("evaluation", "start")
+                              else np.float64)
+    res["evaluations"] = table
+    xs = [c for c in ev["columns"] if c.startswith("x")]
+    res["x"] = np.column_stack([table[c] for c in xs]) if len(table["evaluation"]) \
+        else np.zeros((0, len(xs)))
+    res["parameters"] = np.asarray(res["parameters"], dtype=np.float64)
+    for key in ("front", "sine"):
+        if key in res:
+            res[key] = {k: np.asarray(v) for k, v in res[key].items()}
+        else:
+            res[key] = None
+    return res

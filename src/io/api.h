@@ -115,4 +115,32 @@ const char *bac_api_version(void);
  * help. NULL on ENOMEM. */
 char *bac_api_params(void);
 
+/*
+ * The gait search (src/io/api_gait.c; src/study/gait_search.h), for
+ * Python's bacillaria.gait: `bacillaria gait` without the folder.
+ *
+ * params: a JSON object (NULL or "": the defaults) of the search's
+ * settings, as gait's flags (family "step|phases|harmonics|interfaces",
+ * harmonics 1-8, objective "eta|speed|turn|pumping|epsilon", pareto 0 or
+ * 2-101, starts 1-100, maxeval 2-100000, seed; the CLI's defaults), and
+ * scene parameters as bac_api_run's JSON form. prior (NULL, rows 0: none):
+ * a resumed search's earlier evaluations as the numbers of gait.csv's
+ * rows (rows x cols doubles row-major: evaluation, start, objective,
+ * seconds, the two numbers, the parameters), replayed and checked as
+ * `gait --resume` does. On BAC_OK *result_json (bac_api_free) is a JSON
+ * object: gait.json's numbers (family, harmonics, objective, baseline,
+ * baseline_nlambda, best, gain, parameters, evaluation_of_best,
+ * evaluations_replayed, evaluations_checked, checked_max_relative, starts,
+ * seconds) but best_again_from_file (no file here), speed_max,
+ * sine_baseline (the baselines: dphi, value, power, nlambda, eta_max,
+ * nlambda_eta_max, speed_max, nlambda_speed_max), evaluations (gait.csv's
+ * columns by name as arrays, and "columns", their names in order), and
+ * with pareto front (pareto.csv's evaluation, eta, speed, weight) and
+ * sine (pareto_sine.csv's nlambda, eta, speed). Numbers at 17 digits:
+ * they read back as the doubles gait.csv and gait.json hold. Errors as
+ * bac_api_run's (a prior evaluation that does not reproduce: BAC_EINPUT).
+ */
+int bac_api_gait(const char *params, const double *prior, int rows, int cols, char **result_json,
+                 char *errmsg, size_t cap);
+
 #endif
