@@ -1,8 +1,8 @@
 /*
  * gait.h: families of sliding laws to search for better gaits than a
  * travelling sine wave (docs/model.md section 11), and the objective of one
- * member. The search itself (NLopt) is `bacillaria gait`
- * (src/cli/cmd_gait.c); this is what it evaluates.
+ * member. The search itself (NLopt) is src/study/gait_search.h; this is
+ * what it evaluates.
  *
  * A member is a parameter vector x; it becomes sliding data (a uniform
  * table, src/kinds/sliding_table.h, read by the law "table" with
