@@ -128,15 +128,15 @@ char *bac_api_params(void);
  * rows (rows x cols doubles row-major: evaluation, start, objective,
  * seconds, the two numbers, the parameters), replayed and checked as
  * `gait --resume` does. On BAC_OK *result_json (bac_api_free) is a JSON
- * object: gait.json's numbers (family, harmonics, objective, baseline,
+ * object: gait.json's family, harmonics, objective, baseline,
  * baseline_nlambda, best, gain, parameters, evaluation_of_best,
  * evaluations_replayed, evaluations_checked, checked_max_relative, starts,
- * seconds) but best_again_from_file (no file here), speed_max,
- * sine_baseline (the baselines: dphi, value, power, nlambda, eta_max,
- * nlambda_eta_max, speed_max, nlambda_speed_max), evaluations (gait.csv's
- * columns by name as arrays, and "columns", their names in order), and
- * with pareto front (pareto.csv's evaluation, eta, speed, weight) and
- * sine (pareto_sine.csv's nlambda, eta, speed). Numbers at 17 digits:
+ * seconds and speed_max (not best_again_from_file: no file is written
+ * here); sine_baseline (the baselines: dphi, value, power, nlambda,
+ * eta_max, nlambda_eta_max, speed_max, nlambda_speed_max); evaluations
+ * (gait.csv's columns by name as arrays, and "columns", their names in
+ * order); with pareto front (pareto.csv's evaluation, eta, speed, weight)
+ * and sine (pareto_sine.csv's nlambda, eta, speed). Numbers at 17 digits:
  * they read back as the doubles gait.csv and gait.json hold. Errors as
  * bac_api_run's (a prior evaluation that does not reproduce: BAC_EINPUT).
  */
