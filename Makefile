@@ -143,8 +143,9 @@ TEST_RUNMPI := $(patsubst tests/%.c,%,$(shell grep -l build-mpi tests/test_*.c 2
 #          under limits or kill it: not for the edit loop); test_checks 2.9
 #          (the architecture checks on made trees), test_startup 0.4 (what
 #          the program loads), measured in the later run below;
-#          test_gait_search 4.3 (issue 22's gait search as a library call;
-#          measured under a load average of 6, when test_python took 10.5)
+#          test_gait_search 1.6 (issue 22's gait search as a library call;
+#          4.3 under a load average of 6), test_python 5.3 with its gait
+#          searches (python/tests/test_gait.py)
 # The whole run was 161 s of tests (2026-12-21, load average about 1.5),
 # 3 min 23 s with the test programs' build; 122 s before issue 21's tests;
 # 153 s with issue 22's first parts (test_memory 4.5 s with its band).
