@@ -83,7 +83,7 @@ HEADERS   := $(wildcard $(LIB_DIRS:%=src/%/*.h)) src/io/api.h
 # those link, and nothing of the terminal or GL.
 SO        := $(BUILD)/libbacillaria.so
 PIC_OBJ   := $(addprefix $(BUILD)/pic/,$(LIB_SRC:.c=.o) $(IO_SRC:.c=.o))
-SO_PKGS   := openblas lapacke jansson inih libpng
+SO_PKGS   := openblas lapacke jansson inih libpng nlopt
 PY_SRC    := $(wildcard python/bacillaria/*.py)
 # The renderer module (src/render/module.h): src/render but load.c, built
 # position-independent with hidden visibility (it exports bac_render_module
@@ -143,7 +143,10 @@ TEST_RUNMPI := $(patsubst tests/%.c,%,$(shell grep -l build-mpi tests/test_*.c 2
 #          test_memory 1.0, test_estimate 0.7 (these three run the program
 #          under limits or kill it: not for the edit loop); test_checks 2.9
 #          (the architecture checks on made trees), test_startup 0.4 (what
-#          the program loads), measured in the later run below
+#          the program loads), measured in the later run below;
+#          test_gait_search 1.6 (issue 22's gait search as a library call;
+#          4.3 under a load average of 6), test_python 5.3 with its gait
+#          searches (python/tests/test_gait.py)
 # The whole run was 161 s of tests (2026-12-21, load average about 1.5),
 # 3 min 23 s with the test programs' build; 122 s before issue 21's tests;
 # 153 s with issue 22's first parts (test_memory 4.5 s with its band).
@@ -176,7 +179,7 @@ LINK_io     = $(A_IO) $(A_LIB)
 LINK_render = $(A_RENDER) $(A_IO) $(A_LIB)
 LINK_tui    = $(A_TUI) $(A_RENDER) $(A_IO) $(A_LIB)
 LINK_cli    = $(filter-out $(BUILD)/src/cli/main.o,$(CLI_OBJ)) $(LINK_tui)
-TPKGS_lib    := openblas lapacke jansson cmocka
+TPKGS_lib    := openblas lapacke jansson nlopt cmocka
 TPKGS_io     := $(TPKGS_lib) inih libpng
 TPKGS_render := $(TPKGS_io) osmesa freetype2
 TPKGS_tui    := $(PKGS) cmocka
@@ -419,7 +422,7 @@ endif
 	printf '%s\n' 'prefix=$(PREFIX)' 'libdir=$${prefix}/lib' \
 	  'includedir=$${prefix}/include' '' 'Name: bacillaria' \
 	  'Description: swimming by sliding in Stokes flow (rigid multiblob core)' \
-	  'Version: $(VERSION)' 'Requires.private: openblas lapacke' \
+	  'Version: $(VERSION)' 'Requires.private: openblas lapacke nlopt' \
 	  'Cflags: -I$${includedir}/bacillaria -fopenmp' 'Libs: -L$${libdir} -lbacillaria' \
 	  'Libs.private: -fopenmp -lm' > $(DESTDIR)$(PREFIX)/lib/pkgconfig/bacillaria.pc
 ifeq ($(SHARED),1)
