@@ -1737,12 +1737,206 @@ static int chrono_band(const panel *pn, const chrono *ch, double speed, int avai
     return n;
 }
 
+/* A chronophotograph's frame, as chrono_fit lays it out: the picture's
+ * size, margin and colour-bar column, the band of text above (nband of
+ * its lines laid out), the free area (top and bottom margins, aw x ah
+ * pixels; top 0 when the frame is too small for the text), the world's
+ * scale px (L_c a pixel) and its top-left corner (x0, z1). */
+typedef struct {
+    int W, H, m, bar_px, nband;
+    double top, bottom, aw, ah, px, x0, z1;
+    double t_end, speed; /* the last snapshot's time, the net speed (L_c/T) */
+    mean_frame rot;      /* the lab frame turned: the net displacement right */
+    char band[8][CHRONO_LINE];
+} chrono_frame;
+
+/* The band, the free area and the moving frame's drift: the least that
+ * keeps CHRONO_GAP_PX between the snapshots, the gap's world length from
+ * the scale it gives (twice over: the scale shrinks as the drift grows);
+ * the snapshots spread by it from their lab-frame places rx0, cx0; then
+ * the scale and the view's corner. 0, or -1 when out of memory. */
+static int chrono_fit(bac_picture *pn, chrono *ch, const double *rx0, const double *cx0,
+                      int lab_frame, chrono_frame *f)
+{
+    const int N = ch->N, M = ch->M;
+    /* The free area: below the upper band (the title's three lines and
+     * the parameters), above the scale bar, left of the colour bar; the
+     * snapshots' box in it, a line of text's room for labels above and
+     * below. */
+    f->bar_px = bac_render_colorbar_column(pn->r, "t/T");
+    int lh = pn->line_px;
+    int sbw, sbh;
+    bac_render_scalebar_box(pn->r, "0.5 L_c", &sbw, &sbh);
+    ch->drift = 10.0; /* the band's lines with the longest words: the drift's are not known yet */
+    f->nband = chrono_band(pn, ch, f->speed, f->W - f->bar_px - 2 * f->m, f->band);
+    f->top = f->m + f->nband * (lh + 2) + 0.5 * f->m;
+    f->bottom = sbh + 0.5 * f->m;
+    f->aw = f->W - f->bar_px - 2.0 * f->m;
+    f->ah = f->H - f->top - f->bottom - 3.0 * lh;
+    if (f->aw < 8 || f->ah < 8) {
+        f->aw = f->W;
+        f->ah = f->H; /* a frame too small for the text: the snapshots alone */
+        f->top = f->bottom = 0;
+    }
+    double px = 0.0, gap = 2.0 * ch->rod_rad;
+    for (int it = 0; it < 4; it++) {
+        memcpy(ch->rx, rx0, (size_t)N * M * sizeof *rx0); /* from the lab-frame places */
+        ch->drift = lab_frame ? 0.0 : chrono_drift(ch, gap);
+        if (ch->drift < 0)
+            return -1;
+        chrono_spread(ch, rx0, cx0);
+        px = fmax((ch->hi_x - ch->lo_x) / f->aw, (ch->hi_z - ch->lo_z) / f->ah) * 1.04;
+        if (gap >= CHRONO_GAP_PX * px)
+            break;
+        gap = CHRONO_GAP_PX * px * 1.25;
+    }
+    /* the free area's centre */
+    double ccol = f->m + 0.5 * f->aw, crow = f->top + 1.5 * lh + 0.5 * f->ah;
+    if (f->top == 0) {
+        ccol = 0.5 * f->W;
+        crow = 0.5 * f->H;
+    }
+    f->px = px;
+    f->x0 = 0.5 * (ch->lo_x + ch->hi_x) - ccol * px;
+    f->z1 = 0.5 * (ch->lo_z + ch->hi_z) + crow * px;
+    return 0;
+}
+
+/* The lines over the rods: the centre of mass's path (grey, steps + 1
+ * points into path, in the moving frame), a red axis for a
+ * mirror-symmetric snapshot, a black cross at the centre of a centrally
+ * symmetric one (their ends in marks). Their number. */
+static int chrono_lines(const bac_period *p, const chrono *ch, const chrono_frame *f,
+                        int steps, double *path, double marks[8][4], bac_render_line lines[9])
+{
+    for (int i = 0; i <= steps; i++) {
+        double x, z, t = ch->phase[0] + (f->t_end - ch->phase[0]) * i / steps;
+        bac_instant_com(p, t, &x, &z);
+        to_mean(&f->rot, x, z, &path[i], &path[steps + 1 + i]);
+        path[i] += ch->drift * (t - ch->t[0]);
+    }
+    int nl = 0;
+    lines[nl++] = (bac_render_line){.n = steps + 1, .x = path, .z = path + steps + 1,
+                                    .rgb = {0.45f, 0.45f, 0.45f}, .width_px = 2.0f,
+                                    .over_rods = 1};
+    int nm = 0;
+    for (int j = 0; j < ch->M && nm < 8; j++) {
+        if (ch->kind[j] == SNAP_PLAIN)
+            continue;
+        int mirror = ch->kind[j] == SNAP_MIRROR;
+        for (int a = 0; a < (mirror ? 1 : 2) && nm < 8; a++) {
+            double *q = marks[nm++];
+            chrono_mark(ch, j, a, q, q + 2);
+            lines[nl++] = (bac_render_line){.n = 2, .x = q, .z = q + 2,
+                                            .rgb = {mirror ? 0.85f : 0.0f,
+                                                    mirror ? 0.1f : 0.0f,
+                                                    mirror ? 0.1f : 0.0f},
+                                            .width_px = mirror ? 2.5f : 3.5f,
+                                            .over_rods = 1};
+        }
+    }
+    return nl;
+}
+
+/* Where labels may go (lr, its mask and sums filled): the free room
+ * below the band and above the scale bar, left of the colour bar, less
+ * every rod and line with a margin. */
+static void chrono_room(const chrono *ch, const chrono_frame *f, const bac_render_line *lines,
+                        int nl, label_room *lr)
+{
+    const int W = f->W, H = f->H;
+    lr->x0 = f->x0;
+    lr->z1 = f->z1;
+    lr->px = f->px;
+    for (int y = 0; y < H; y++)
+        for (int x = 0; x < W; x++)
+            lr->taken[(size_t)y * W + x] =
+                f->top > 0 && (y < f->top || y >= H - f->bottom || x < f->m || x >= W - f->bar_px);
+    for (size_t q = 0; q < (size_t)ch->N * ch->M; q++) {
+        double s[4];
+        chrono_segment(ch, q, 0.0, s);
+        room_capsule(lr, s, ch->rod_rad / f->px + CHRONO_GAP_PX);
+    }
+    for (int i = 0; i < nl; i++)
+        for (int k = 0; k + 1 < lines[i].n; k++) {
+            double s[4] = {lines[i].x[k], lines[i].z[k], lines[i].x[k + 1], lines[i].z[k + 1]};
+            room_capsule(lr, s, 0.5 * lines[i].width_px + 2.0);
+        }
+    room_sum(lr);
+}
+
+/* The texts: the band's lines (again, with the drift now known: no more
+ * lines than were laid out for), then each snapshot's label (its t/T)
+ * placed clear of every rod, line and other text, the marked snapshots
+ * first (longer words); a label with no room is left out (the colour
+ * says the phase). Their number, into tx (words holds the labels). */
+static int chrono_texts(bac_picture *pn, const chrono *ch, chrono_frame *f,
+                        const label_room *lr, char words[][48], bac_render_text *tx)
+{
+    int ntx = 0, lh = pn->line_px;
+    int laid = f->nband; /* the lines laid out for: no more (a drift of 10 or more words the same) */
+    int nband = chrono_band(pn, ch, f->speed, f->W - f->bar_px - 2 * f->m, f->band);
+    nband = nband < laid ? nband : laid;
+    for (int i = 0; i < nband; i++) /* lines of boxes apart (a box is 2 px taller) */
+        tx[ntx++] = (bac_render_text){.text = f->band[i], .x = f->m, .y = f->m + i * (lh + 2)};
+    int placed[4 * CHRONO_MAX], np = 0;
+    for (int pass = 0; pass < 2 && f->top > 0; pass++)
+        for (int j = 0; j < ch->M; j++) {
+            if ((ch->kind[j] == SNAP_PLAIN) != pass)
+                continue;
+            snprintf(words[j], 48, "%.3f%s", ch->phase[j],
+                     ch->kind[j] == SNAP_MIRROR    ? " (mirror)"
+                     : ch->kind[j] == SNAP_CENTRAL ? " (central)"
+                                                   : "");
+            int lw, lh2;
+            bac_render_text_size(pn->r, pn->text_px, words[j], &lw, &lh2);
+            double x, y;
+            if (!place_label(lr, ch, j, lw, lh2, placed, np, &x, &y))
+                continue;
+            int *b = placed + 4 * np++;
+            b[0] = (int)floor(x - 0.5 * lw) - 3 - CHRONO_LABEL_PAD;
+            b[1] = (int)floor(y) - 1 - CHRONO_LABEL_PAD;
+            b[2] = (int)ceil(x + 0.5 * lw) + 3 + CHRONO_LABEL_PAD;
+            b[3] = (int)ceil(y) + lh2 + 1 + CHRONO_LABEL_PAD;
+            tx[ntx++] = (bac_render_text){.text = words[j], .x = x, .y = y, .align = 1};
+        }
+    return ntx;
+}
+
+/* The snapshots at their lab-frame places (ch's arrays in buf, the
+ * places kept in rx0, cx0), the lab frame turned so that the net
+ * displacement from the first snapshot to the last points right. */
+static bac_status chrono_place(bac_picture *pn, chrono *ch, double *buf, chrono_frame *f,
+                               double **rx0, double **cx0, bac_err *err)
+{
+    const size_t NM = (size_t)ch->N * ch->M;
+    ch->rx = buf;
+    ch->rz = ch->rx + NM;
+    ch->ax = ch->rz + NM;
+    ch->az = ch->ax + NM;
+    ch->cx = ch->az + NM;
+    ch->cz = ch->cx + ch->M;
+    *rx0 = ch->cz + ch->M;
+    *cx0 = *rx0 + NM;
+    double xa, za, xb, zb;
+    bac_instant_com(&pn->period, ch->phase[0], &xa, &za);
+    bac_instant_com(&pn->period, f->t_end, &xb, &zb);
+    double phi = hypot(xb - xa, zb - za) > 1e-9 ? atan2(zb - za, xb - xa) : 0.0;
+    f->speed = hypot(xb - xa, zb - za) / (f->t_end - ch->phase[0]);
+    f->rot = (mean_frame){cos(phi), -sin(phi)}; /* a turn by -phi */
+    bac_status st = chrono_poses(pn, &f->rot, ch, err);
+    if (st)
+        return st;
+    memcpy(*rx0, ch->rx, NM * sizeof **rx0);
+    memcpy(*cx0, ch->cx, (size_t)ch->M * sizeof **cx0);
+    return BAC_OK;
+}
+
 /* The chronophotograph; lab_frame: no moving frame; owner non-NULL:
  * chrono_owners's map as well (the figure drawn last). */
 static bac_status chrono_draw(bac_picture *pn, int instants, int lab_frame,
                               unsigned char *owner, bac_err *err)
 {
-    const bac_period *p = &pn->period;
     const int N = pn->scene.nrods;
     if (instants < 1 || instants > 64)
         return bac_fail(err, BAC_EINPUT, "render: a chronophotograph takes 1 to 64 instants, "
@@ -1754,163 +1948,39 @@ static bac_status chrono_draw(bac_picture *pn, int instants, int lab_frame,
     ch.stride = chrono_stride(pn, err, &st);
     if (st)
         return st;
-    double t_end = ch.phase[M - 1] + (double)(M - 1) * ch.stride;
-    int steps = (int)ceil(CHRONO_PATH_PER_PERIOD * (t_end - ch.phase[0]));
+    chrono_frame f = {.W = bac_render_width(pn->r), .H = bac_render_height(pn->r),
+                      .m = text_margin(pn)};
+    f.t_end = ch.phase[M - 1] + (double)(M - 1) * ch.stride;
+    int steps = (int)ceil(CHRONO_PATH_PER_PERIOD * (f.t_end - ch.phase[0]));
     steps = steps < 2 ? 2 : steps > 8192 ? 8192 : steps;
-    int W = bac_render_width(pn->r), H = bac_render_height(pn->r), m = text_margin(pn);
     double *buf = malloc((7 * (size_t)N * M + 3 * (size_t)M) * sizeof *buf);
     double *path = malloc(2 * (size_t)(steps + 1) * sizeof *path);
     float *rgb = malloc(3 * (size_t)N * M * sizeof *rgb);
-    label_room lr = {.W = W, .H = H};
-    lr.taken = calloc((size_t)W * H, 1);
-    lr.sum = malloc((size_t)(W + 1) * (H + 1) * sizeof *lr.sum);
-    double marks[8][4];
+    label_room lr = {.W = f.W, .H = f.H};
+    lr.taken = calloc((size_t)f.W * f.H, 1);
+    lr.sum = malloc((size_t)(f.W + 1) * (f.H + 1) * sizeof *lr.sum);
+    double marks[8][4], *rx0, *cx0;
     bac_render_line lines[9];
+    char words[CHRONO_MAX][48], sb_label[32];
+    bac_render_text tx[CHRONO_MAX + 16];
     if (!buf || !path || !rgb || !lr.taken || !lr.sum) {
         st = bac_fail(err, BAC_ENOMEM, "render: out of memory");
         goto done;
     }
-    ch.rx = buf;
-    ch.rz = ch.rx + (size_t)N * M;
-    ch.ax = ch.rz + (size_t)N * M;
-    ch.az = ch.ax + (size_t)N * M;
-    ch.cx = ch.az + (size_t)N * M;
-    ch.cz = ch.cx + M;
-    double *rx0 = ch.cz + M, *cx0 = rx0 + (size_t)N * M; /* the lab-frame places */
     ch.rgb = rgb;
-    /* the lab frame turned: the net displacement to the right */
-    double xa, za, xb, zb;
-    bac_instant_com(p, ch.phase[0], &xa, &za);
-    bac_instant_com(p, t_end, &xb, &zb);
-    double phi = hypot(xb - xa, zb - za) > 1e-9 ? atan2(zb - za, xb - xa) : 0.0;
-    double speed = hypot(xb - xa, zb - za) / (t_end - ch.phase[0]);
-    mean_frame rot = {cos(phi), -sin(phi)}; /* a turn by -phi */
-    if ((st = chrono_poses(pn, &rot, &ch, err)))
+    if ((st = chrono_place(pn, &ch, buf, &f, &rx0, &cx0, err)))
         goto done;
-    memcpy(rx0, ch.rx, (size_t)N * M * sizeof *rx0);
-    memcpy(cx0, ch.cx, (size_t)M * sizeof *cx0);
-    /* The free area: below the upper band (the title's three lines and
-     * the parameters), above the scale bar, left of the colour bar; the
-     * snapshots' box in it, a line of text's room for labels above and
-     * below. */
-    const char *bar_label = "t/T";
-    int bar_px = bac_render_colorbar_column(pn->r, bar_label), lh = pn->line_px;
-    int sbw, sbh;
-    bac_render_scalebar_box(pn->r, "0.5 L_c", &sbw, &sbh);
-    char band[8][CHRONO_LINE];
-    ch.drift = 10.0; /* the band's lines with the longest words: the drift's are not known yet */
-    int nband = chrono_band(pn, &ch, speed, W - bar_px - 2 * m, band);
-    double top = m + nband * (lh + 2) + 0.5 * m, bottom = sbh + 0.5 * m;
-    double aw = W - bar_px - 2.0 * m, ah = H - top - bottom - 3.0 * lh;
-    if (aw < 8 || ah < 8) {
-        aw = W;
-        ah = H; /* a frame too small for the text: the snapshots alone */
-        top = bottom = 0;
+    if (chrono_fit(pn, &ch, rx0, cx0, lab_frame, &f) != 0) {
+        st = bac_fail(err, BAC_ENOMEM, "render: out of memory");
+        goto done;
     }
-    /* The moving frame: the least drift that keeps CHRONO_GAP_PX between
-     * the snapshots, the gap's world length from the scale it gives
-     * (twice over: the scale shrinks as the drift grows) */
-    double px = 0.0, gap = 2.0 * ch.rod_rad;
-    for (int it = 0; it < 4; it++) {
-        memcpy(ch.rx, rx0, (size_t)N * M * sizeof *rx0); /* from the lab-frame places */
-        ch.drift = lab_frame ? 0.0 : chrono_drift(&ch, gap);
-        if (ch.drift < 0) {
-            st = bac_fail(err, BAC_ENOMEM, "render: out of memory");
-            goto done;
-        }
-        chrono_spread(&ch, rx0, cx0);
-        px = fmax((ch.hi_x - ch.lo_x) / aw, (ch.hi_z - ch.lo_z) / ah) * 1.04;
-        if (gap >= CHRONO_GAP_PX * px)
-            break;
-        gap = CHRONO_GAP_PX * px * 1.25;
-    }
-    double ccol = m + 0.5 * aw, crow = top + 1.5 * lh + 0.5 * ah; /* the free area's centre */
-    if (top == 0) {
-        ccol = 0.5 * W;
-        crow = 0.5 * H;
-    }
-    double x0 = 0.5 * (ch.lo_x + ch.hi_x) - ccol * px, z1 = 0.5 * (ch.lo_z + ch.hi_z) + crow * px;
-    for (int i = 0; i <= steps; i++) {
-        double x, z, t = ch.phase[0] + (t_end - ch.phase[0]) * i / steps;
-        bac_instant_com(p, t, &x, &z);
-        to_mean(&rot, x, z, &path[i], &path[steps + 1 + i]);
-        path[i] += ch.drift * (t - ch.t[0]);
-    }
-    int nl = 0;
-    lines[nl++] = (bac_render_line){.n = steps + 1, .x = path, .z = path + steps + 1,
-                                    .rgb = {0.45f, 0.45f, 0.45f}, .width_px = 2.0f,
-                                    .over_rods = 1};
-    int nm = 0; /* a red axis for a mirror-symmetric snapshot, a black cross
-                   at the centre of a centrally symmetric one */
-    for (int j = 0; j < M && nm < 8; j++) {
-        if (ch.kind[j] == SNAP_PLAIN)
-            continue;
-        int mirror = ch.kind[j] == SNAP_MIRROR;
-        for (int a = 0; a < (mirror ? 1 : 2) && nm < 8; a++) {
-            double *q = marks[nm++];
-            chrono_mark(&ch, j, a, q, q + 2);
-            lines[nl++] = (bac_render_line){.n = 2, .x = q, .z = q + 2,
-                                            .rgb = {mirror ? 0.85f : 0.0f,
-                                                    mirror ? 0.1f : 0.0f,
-                                                    mirror ? 0.1f : 0.0f},
-                                            .width_px = mirror ? 2.5f : 3.5f,
-                                            .over_rods = 1};
-        }
-    }
-    char words[CHRONO_MAX][48], sb_label[32];
-    bac_render_text tx[CHRONO_MAX + 16];
-    int ntx = 0;
-    int laid = nband; /* the lines laid out for: no more (a drift of 10 or more words the same) */
-    nband = chrono_band(pn, &ch, speed, W - bar_px - 2 * m, band);
-    nband = nband < laid ? nband : laid;
-    for (int i = 0; i < nband; i++) /* lines of boxes apart (a box is 2 px taller) */
-        tx[ntx++] = (bac_render_text){.text = band[i], .x = m, .y = m + i * (lh + 2)};
-    /* Each snapshot's label (its t/T), placed clear of every rod, line and
-     * other text: the free room is below the band and above the scale bar,
-     * left of the colour bar; the marked snapshots first (longer words). */
-    lr.x0 = x0;
-    lr.z1 = z1;
-    lr.px = px;
-    for (int y = 0; y < H; y++)
-        for (int x = 0; x < W; x++)
-            lr.taken[(size_t)y * W + x] = top > 0 && (y < top || y >= H - bottom ||
-                                                      x < m || x >= W - bar_px);
-    for (size_t q = 0; q < (size_t)N * M; q++) {
-        double s[4];
-        chrono_segment(&ch, q, 0.0, s);
-        room_capsule(&lr, s, ch.rod_rad / px + CHRONO_GAP_PX);
-    }
-    for (int i = 0; i < nl; i++)
-        for (int k = 0; k + 1 < lines[i].n; k++) {
-            double s[4] = {lines[i].x[k], lines[i].z[k], lines[i].x[k + 1], lines[i].z[k + 1]};
-            room_capsule(&lr, s, 0.5 * lines[i].width_px + 2.0);
-        }
-    room_sum(&lr);
-    int placed[4 * CHRONO_MAX], np = 0;
-    for (int pass = 0; pass < 2 && top > 0; pass++)
-        for (int j = 0; j < M; j++) {
-            if ((ch.kind[j] == SNAP_PLAIN) != pass)
-                continue;
-            snprintf(words[j], sizeof words[j], "%.3f%s", ch.phase[j],
-                     ch.kind[j] == SNAP_MIRROR    ? " (mirror)"
-                     : ch.kind[j] == SNAP_CENTRAL ? " (central)"
-                                                  : "");
-            int lw, lh2;
-            bac_render_text_size(pn->r, pn->text_px, words[j], &lw, &lh2);
-            double x, y;
-            if (!place_label(&lr, &ch, j, lw, lh2, placed, np, &x, &y))
-                continue; /* no room: the colour says the phase */
-            int *b = placed + 4 * np++;
-            b[0] = (int)floor(x - 0.5 * lw) - 3 - CHRONO_LABEL_PAD;
-            b[1] = (int)floor(y) - 1 - CHRONO_LABEL_PAD;
-            b[2] = (int)ceil(x + 0.5 * lw) + 3 + CHRONO_LABEL_PAD;
-            b[3] = (int)ceil(y) + lh2 + 1 + CHRONO_LABEL_PAD;
-            tx[ntx++] = (bac_render_text){.text = words[j], .x = x, .y = y, .align = 1};
-        }
-    double sb = scale_bar(pn, aw * px, sb_label, sizeof sb_label);
+    int nl = chrono_lines(&pn->period, &ch, &f, steps, path, marks, lines);
+    chrono_room(&ch, &f, lines, nl, &lr);
+    int ntx = chrono_texts(pn, &ch, &f, &lr, words, tx);
+    double sb = scale_bar(pn, f.aw * f.px, sb_label, sizeof sb_label);
     bac_render_scene rs = {
-        .x0 = x0, .x1 = x0 + W * px, .z0 = z1 - H * px, .z1 = z1,
-        .vmin = 0.0f, .vmax = 1.0f, .colorbar = 1, .colorbar_label = bar_label,
+        .x0 = f.x0, .x1 = f.x0 + f.W * f.px, .z0 = f.z1 - f.H * f.px, .z1 = f.z1,
+        .vmin = 0.0f, .vmax = 1.0f, .colorbar = 1, .colorbar_label = "t/T",
         .nrods = N * M, .rod_x = ch.rx, .rod_z = ch.rz, .rod_ax = ch.ax, .rod_az = ch.az,
         .rod_length = ch.rod_len, .rod_radius = ch.rod_rad, .rod_rgb = rgb,
         .nlines = nl, .lines = lines, .scalebar = sb, .scalebar_label = sb_label,
