@@ -466,7 +466,21 @@ static int cells(const char *row, char c[][512], int cap)
     return n;
 }
 
+/* The (key, unit) pairs of a page's tables with a unit column, as
+ * check_doc reads them (NULL: not kept). */
+typedef struct {
+    int n;
+    char key[256][96], unit[256][96];
+} doc_pairs;
+
+static int check_doc_pairs(const char *path, int *checked, doc_pairs *found);
+
 static int check_doc(const char *path, int *checked)
+{
+    return check_doc_pairs(path, checked, NULL);
+}
+
+static int check_doc_pairs(const char *path, int *checked, doc_pairs *found)
 {
     char *s = test_slurp(path);
     assert_non_null(s);
@@ -518,6 +532,10 @@ static int check_doc(const char *path, int *checked)
                 if (!q || !unit)
                     continue;
                 squeeze(unit, u, sizeof u);
+                if (found && found->n < 256) {
+                    snprintf(found->key[found->n], 96, "%s", keys[i]);
+                    snprintf(found->unit[found->n++], 96, "%s", u);
+                }
                 if (!u[0] || !strcmp(u, "1") || !strcmp(u, "unit"))
                     continue;
                 (*checked)++;
@@ -590,6 +608,42 @@ static void test_docs_units(void **state)
     remove("/tmp/bac_quantities_doc.md");
 }
 
+/* Every row of the table is in one of docs/commands.md's tables of
+ * outputs (a row whose first cell names its key, or an alias, in
+ * backticks) with its unit (or its SI unit; a pure number "1" or none):
+ * a new result without its line in the docs fails here. */
+static void test_every_row_documented(void **state)
+{
+    (void)state;
+    static doc_pairs found;
+    int checked = 0, bad = 0, n;
+    found.n = 0;
+    assert_int_equal(check_doc_pairs("docs/commands.md", &checked, &found), 0);
+    const bac_quantity *q = bac_quantities(&n);
+    for (int i = 0; i < n; i++) {
+        int at = -1;
+        for (int k = 0; k < found.n && at < 0; k++)
+            if (bac_quantity_find(found.key[k]) == &q[i])
+                at = k;
+        if (at < 0) {
+            print_error("docs/commands.md: no table of outputs has `%s` (%s)\n", q[i].key,
+                        q[i].unit);
+            bad++;
+            continue;
+        }
+        const char *u = found.unit[at];
+        int pure = !strcmp(q[i].unit, "1") && (!u[0] || !strcmp(u, "1"));
+        if (!pure && !same_unit(u, q[i].unit) && !same_unit(u, q[i].si)) {
+            print_error("docs/commands.md: `%s` is in %s, its table says '%s'\n", q[i].key,
+                        q[i].unit, u);
+            bad++;
+        }
+    }
+    print_message("%d rows, %d documented with their units, %d missing or wrong\n", n,
+                  n - bad, bad);
+    assert_int_equal(bad, 0);
+}
+
 static void test_table_itself(void **state)
 {
     (void)state;
@@ -612,7 +666,7 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_table_itself),     cmocka_unit_test(test_summary_text),
         cmocka_unit_test(test_summary_json),     cmocka_unit_test(test_figure_labels),
-        cmocka_unit_test(test_docs_units),
+        cmocka_unit_test(test_docs_units),       cmocka_unit_test(test_every_row_documented),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
