@@ -655,6 +655,14 @@ static void test_table_itself(void **state)
         assert_true(q[i].unit[0] && q[i].si[0] && q[i].meaning[0]);
         /* keys and aliases are unique across the table */
         assert_ptr_equal(bac_quantity_find(q[i].key), &q[i]);
+        /* a text line's label names a quantity in the row's unit, and a
+         * line is a summary number's */
+        if (q[i].text.line) {
+            const char *label = q[i].text.label ? q[i].text.label : q[i].key;
+            assert_non_null(bac_quantity_find(label));
+            assert_string_equal(bac_quantity_find(label)->unit, q[i].unit);
+            assert_non_null(q[i].value);
+        }
     }
     assert_string_equal(bac_quantity_unit("Q_mean"), "L_c^3/T");
     assert_string_equal(bac_quantity_unit("Q_amp"), "L_c^3/T");

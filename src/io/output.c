@@ -789,16 +789,17 @@ static double si_factor(const char *unit, const bac_si_scale *si)
     return 1.0; /* rad, and pure numbers */
 }
 
-/* The SI object: the units given, L_c, then the summary keys in SI, each
- * named with its unit (units.h has the factors). */
-static json_t *summary_si(const bac_period *p, const bac_units *u)
+/* The SI object: the units given, L_c, then the summary keys of the body's
+ * summary (BAC_IN_FREE or BAC_IN_HELD) in SI, each named with its unit
+ * (units.h has the factors). */
+static json_t *summary_si(const bac_period *p, const bac_units *u, unsigned body)
 {
     const bac_si_scale si = bac_units_scale(u, p->length);
     json_t *o = si_head(u, &si);
     int n;
     const bac_quantity *q = bac_quantities(&n);
     for (int i = 0; i < n; i++) {
-        if (!q[i].value || !(q[i].in & BAC_IN_FREE) || !(q[i].in & BAC_IN_SI))
+        if (!q[i].value || !(q[i].in & body) || !(q[i].in & BAC_IN_SI))
             continue;
         char key[96];
         si_key(q[i].key, q[i].si, key, sizeof key);
@@ -927,14 +928,6 @@ static void summary_scene(json_t *o, const bac_period *p)
     json_object_set_new(o, "amplitude", json_real(s->amplitude));
 }
 
-/* The symmetry that makes a quantity 0 (period.h: the law's verified
- * half-period mirror), beside its computed value: "mirror symmetry", or
- * null when nothing makes it 0. */
-static json_t *zero_by(const bac_period *p)
-{
-    return p->half_mirror ? json_string(BAC_ZERO_BY_MIRROR) : json_null();
-}
-
 /* A held body's summary (the colony anchored above the wall, period.h):
  * its pumping, power and the anchor's load instead of the swimming. */
 static char *summary_held(const bac_period *p, const bac_provenance *prov,
@@ -944,16 +937,7 @@ static char *summary_held(const bac_period *p, const bac_provenance *prov,
     json_t *o = json_object();
     if (!o)
         return NULL;
-    json_object_set_new(o, "Q_mean", json_real(p->Q_mean));
-    json_object_set_new(o, "Q_mean_zero_by", zero_by(p));
-    json_object_set_new(o, "Q_amplitude", json_real(p->Q_amplitude));
-    json_object_set_new(o, "t_Q_max", json_real(p->t_Q_max));
-    json_object_set_new(o, "P_swim", json_real(p->P_swim));
-    json_object_set_new(o, "epsilon", json_real(p->epsilon));
-    json_object_set_new(o, "epsilon_zero_by", zero_by(p));
-    json_object_set_new(o, "F_anchor_max", json_real(p->F_anchor_max));
-    json_object_set_new(o, "T_anchor_max", json_real(p->T_anchor_max));
-    summary_rows(o, p, BAC_IN_FORCES);
+    summary_rows(o, p, BAC_IN_HELD); /* the quantity table's */
     summary_scene(o, p);
     json_object_set_new(o, "body", json_string(bac_scene_body_kind(s)->name));
     json_object_set_new(o, "quality", quality_word(s->quality));
@@ -973,22 +957,72 @@ static char *summary_held(const bac_period *p, const bac_provenance *prov,
     json_object_set_new(u, "flux", json_string("L_c^3/T"));
     json_object_set_new(u, "wall_gap", json_string("h"));
     json_object_set_new(o, "units", u);
-    if (units) {
-        const bac_si_scale si = bac_units_scale(units, p->length);
-        json_t *x = si_head(units, &si);
-        json_object_set_new(x, "Q_mean_m3_s", json_real(p->Q_mean * si.flux));
-        json_object_set_new(x, "Q_amplitude_m3_s", json_real(p->Q_amplitude * si.flux));
-        json_object_set_new(x, "P_swim_W", json_real(p->P_swim * si.power));
-        json_object_set_new(x, "F_anchor_max_N", json_real(p->F_anchor_max * si.force));
-        json_object_set_new(x, "T_anchor_max_N_m", json_real(p->T_anchor_max * si.moment));
-        json_object_set_new(x, "S_max_N", p->forces ? json_real(p->S_max * si.force)
-                                                    : json_null());
-        json_object_set_new(x, "S_rms_N", p->forces ? json_real(p->S_rms * si.force)
-                                                    : json_null());
-        json_object_set_new(o, "si", x);
-    }
+    if (units)
+        json_object_set_new(o, "si", summary_si(p, units, BAC_IN_HELD));
     json_object_set_new(o, "run", summary_run(p, prov));
     return dump_text(o);
+}
+
+/* One line of the text summary (quantity.h, bac_quantity_text): in the
+ * program's units (si NULL) or in SI. */
+static void text_line(FILE *f, const bac_quantity *q, const bac_period *p,
+                      const bac_si_scale *si)
+{
+    const bac_quantity_text *t = &q->text;
+    const char *why = t->zero_by ? t->zero_by(p) : q->zero_by ? q->zero_by(p) : NULL;
+    char value[64], note[256] = "";
+    if (why)
+        snprintf(value, sizeof value, " 0 (%s)", why);
+    else
+        snprintf(value, sizeof value, t->fmt ? t->fmt : "% .10e",
+                 si ? q->value(p) * si_factor(q->unit, si) : q->value(p));
+    if (t->note)
+        t->note(p, si, note, sizeof note);
+    else if (t->remark && !si)
+        snprintf(note, sizeof note, "%s", t->remark);
+    const char *label = t->label ? t->label : q->key;
+    const char *unit = si ? (t->si ? t->si : q->si) : (t->unit ? t->unit : q->unit);
+    if (si)
+        fprintf(f, "           %-10s%s", label, value);
+    else
+        fprintf(f, "%-11s%s", label, value);
+    if (note[0] && unit[0])
+        fprintf(f, si ? "  %s %s" : "  %-7s %s", unit, note);
+    else if (unit[0] || note[0])
+        fprintf(f, "  %s", unit[0] ? unit : note);
+    fputc('\n', f);
+}
+
+/* The lines of the body's summary in the order of their line numbers: the
+ * ones after the SI block (BAC_TEXT_LAST) or the others, in SI (si) only
+ * those that are in the SI block. */
+static void text_lines(FILE *f, const bac_period *p, const bac_si_scale *si, int last)
+{
+    int n;
+    const bac_quantity *q = bac_quantities(&n);
+    unsigned body = p->held ? BAC_IN_HELD : BAC_IN_FREE;
+    for (int line = 1; line <= n; line++)
+        for (int i = 0; i < n; i++) {
+            const bac_quantity_text *t = &q[i].text;
+            int is_last = (t->flags & BAC_TEXT_LAST) != 0;
+            if (t->line != line || !q[i].value || is_last != last ||
+                (!is_last && !(q[i].in & body)) || (si && !(t->flags & BAC_TEXT_SI)) ||
+                bac_quantity_absent(&q[i], p, q[i].value(p)))
+                continue;
+            text_line(f, &q[i], p, si);
+        }
+}
+
+void bac_summary_text(FILE *f, const bac_period *p, const bac_units *units)
+{
+    text_lines(f, p, NULL, 0);
+    if (units) {
+        const bac_si_scale si = bac_units_scale(units, p->length);
+        fprintf(f, "SI         mu = %g Pa s, h = %g m, T = %g s: L_c = %g h = %.6g m\n",
+                units->mu, units->h, units->period, p->length, si.length);
+        text_lines(f, p, &si, 0);
+    }
+    text_lines(f, p, NULL, 1);
 }
 
 char *bac_summary_json(const bac_period *p, const bac_provenance *prov)
@@ -1032,7 +1066,7 @@ char *bac_summary_json_si(const bac_period *p, const bac_provenance *prov,
     json_object_set_new(o, "wall_seconds", json_real(p->wall_seconds));
     json_object_set_new(o, "units", summary_units());
     if (units)
-        json_object_set_new(o, "si", summary_si(p, units));
+        json_object_set_new(o, "si", summary_si(p, units, BAC_IN_FREE));
     if (prov && prov->track)
         json_object_set_new(o, "track", summary_track(p, prov));
     json_object_set_new(o, "run", summary_run(p, prov));

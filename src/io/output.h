@@ -30,6 +30,7 @@
 #define BAC_OUTPUT_H
 
 #include <stddef.h>
+#include <stdio.h>
 
 #include "core/bac_err.h"
 #include "io/units.h"
@@ -156,6 +157,13 @@ char *bac_summary_json(const bac_period *p, const bac_provenance *prov);
 /* The same with the "si" object for units (NULL: none, as above). */
 char *bac_summary_json_si(const bac_period *p, const bac_provenance *prov,
                           const bac_units *units);
+
+/* The quantities of `bacillaria run`'s text summary to f: the lines of
+ * the body's summary numbers (the free or the held body's), with units
+ * the SI block (its head line and the numbers in SI), then the wall time;
+ * every line made from the quantity table's rows (period/quantity.h,
+ * bac_quantity_text). */
+void bac_summary_text(FILE *f, const bac_period *p, const bac_units *units);
 
 /* The forces between cells (bac_period.forces) as CSV text with a header
  * line t,interface,S_x,S_z,M: one row per sample and interface n = 1..N-1

@@ -23,6 +23,7 @@
 #define BAC_UNITS_H
 
 #include "core/bac_err.h"
+#include "period/quantity.h"
 
 /* What the user gives: all three positive and finite. */
 typedef struct {
@@ -31,16 +32,7 @@ typedef struct {
     double period; /* sliding period T, s */
 } bac_units;
 
-/* The SI value of one output unit of a body whose length scale is L_c. */
-typedef struct {
-    double length;   /* L_c, m */
-    double velocity; /* L_c/T, m/s */
-    double rate;     /* 1/T, 1/s */
-    double force;    /* mu L_c^2/T, N */
-    double moment;   /* mu L_c^3/T, N m */
-    double power;    /* mu L_c^3/T^2, W */
-    double flux;     /* L_c^3/T, m^3/s (the anchored colony's pumping) */
-} bac_si_scale;
+/* bac_si_scale, the SI value of one output unit: period/quantity.h. */
 
 /* Parse "mu=VALUE,h=VALUE,period=VALUE" (keys in any order, each exactly
  * once, blanks around keys and values allowed) into *out. On bad text

@@ -10,11 +10,14 @@
  * same number goes by (the text summary's short names, the figures'
  * symbols after gnuplot's markup is stripped) and a line of meaning.
  *
- * The text summary, summary.json's `units`, the gnuplot figures' axes and
- * the docs' column tables are checked against these rows by
- * tests/test_quantities.c, so a label that says h^3/T for a number in
- * L_c^3/T (a factor N^3) fails a test. Nothing here prints; the strings are
- * static.
+ * A summary number's row also says how `bacillaria run`'s text summary
+ * prints it (bac_quantity_text); summary.json, the text summary, the
+ * sweep's columns and its resume check are written from the rows, and the
+ * rows are checked against the docs' tables of outputs, the gnuplot
+ * figures' axes and the Python module's result by tests/test_quantities.c
+ * and python/tests/test_rows.py, so a label that says h^3/T for a number
+ * in L_c^3/T (a factor N^3), or a row without its line in the docs, fails
+ * a test. Nothing here prints; the strings are static.
  */
 #ifndef BAC_QUANTITY_H
 #define BAC_QUANTITY_H
@@ -31,8 +34,50 @@ enum {
     BAC_IN_NULLABLE = 8, /* null when not finite (R_circle of a straight path) */
     BAC_IN_INTEGER = 16, /* an integer (an interface's index) */
     BAC_IN_SWEEP = 32,   /* a column of a free body's sweep.csv, in table order */
-    BAC_IN_SWEEP_TURN = 64 /* ... and of a sweep whose rows can turn, at its end */
+    BAC_IN_SWEEP_TURN = 64, /* ... and of a sweep whose rows can turn, at its end */
+    BAC_IN_HELD = 128    /* the held body's summary.json, in table order (BAC_IN_SI:
+                            and its "si" object) */
 };
+
+/* The SI value of one output unit of a body whose length scale is L_c
+ * (src/io/units.h makes it from the --units given). */
+typedef struct {
+    double length;   /* L_c, m */
+    double velocity; /* L_c/T, m/s */
+    double rate;     /* 1/T, 1/s */
+    double force;    /* mu L_c^2/T, N */
+    double moment;   /* mu L_c^3/T, N m */
+    double power;    /* mu L_c^3/T^2, W */
+    double flux;     /* L_c^3/T, m^3/s (the anchored colony's pumping) */
+} bac_si_scale;
+
+/* Where a text line is printed (bac_quantity_text.flags). */
+enum {
+    BAC_TEXT_SI = 1,  /* in the SI block too (--units) */
+    BAC_TEXT_LAST = 2 /* after the SI block, for every body (the wall time) */
+};
+
+/* How a summary number reads in `bacillaria run`'s text summary: the line
+ *   LABEL      VALUE  UNIT    NOTE      (LABEL padded to 11, UNIT to 7)
+ * and in the SI block (BAC_TEXT_SI)
+ *              LABEL     VALUE  SI_UNIT NOTE
+ * VALUE "% .10e" (or fmt), or " 0 (WHY)" when zero_by (else the row's)
+ * gives a reason; no UNIT nor NOTE when both are empty. A body prints the
+ * lines of its summary (BAC_IN_FREE or BAC_IN_HELD) in the order of line,
+ * a number absent for it (bac_quantity_absent) not at all. */
+typedef struct {
+    int line;           /* its place among the lines, from 1; 0: not printed */
+    const char *label;  /* its name there (NULL: the key) */
+    const char *unit;   /* the unit as printed (NULL: the row's; "": none) */
+    const char *si;     /* in the SI block (NULL: the row's SI unit) */
+    const char *fmt;    /* the value's format (NULL: "% .10e") */
+    const char *remark; /* the note in the program's units, "(...)", or NULL */
+    /* the note written to buf when it depends on the period (si: NULL in
+     * the program's units, else the SI factors); NULL: remark alone */
+    void (*note)(const bac_period *p, const bac_si_scale *si, char *buf, size_t cap);
+    const char *(*zero_by)(const bac_period *p); /* NULL: the row's */
+    unsigned flags;                               /* BAC_TEXT_* */
+} bac_quantity_text;
 
 typedef struct {
     const char *key;     /* summary.json key or CSV column */
@@ -49,10 +94,15 @@ typedef struct {
     double (*value)(const bac_period *p);
     const char *(*zero_by)(const bac_period *p);
     unsigned in;
+    bac_quantity_text text; /* its line in the text summary (line 0: none) */
 } bac_quantity;
 
 /* The rows, in no particular order; n set to their number. */
 const bac_quantity *bac_quantities(int *n);
+
+/* Row i (0 <= i < bac_quantities' n), else NULL: for a caller that cannot
+ * index the array (the Python module's tests, through ctypes). */
+const bac_quantity *bac_quantity_at(int i);
 
 /* The row whose key or one of whose aliases is name exactly, or NULL. */
 const bac_quantity *bac_quantity_find(const char *name);
