@@ -32,6 +32,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "period/quantity.h"
 #include "test_util.h"
 
 #define UNITS "mu=1e-3,h=6e-6,period=20"
@@ -152,7 +153,15 @@ static void expect_si_all(const json_t *j)
     expect_si(j, "S_rms", "S_rms_N", MU * L * L / T);
     expect_si(j, "R_circle", "R_circle_m", L);
     expect_si(j, "dtheta", "dtheta_rad", 1.0);
-    assert_int_equal(json_object_size(si), 16);
+    /* and nothing else: the head's 4 keys, then one a row of the quantity
+     * table reported in the free body's si (a row's own unit is checked
+     * by tests/test_quantities.c), so that a new row needs no line here */
+    int n, rows = 0;
+    const bac_quantity *q = bac_quantities(&n);
+    for (int i = 0; i < n; i++)
+        rows += q[i].value && (q[i].in & BAC_IN_FREE) && (q[i].in & BAC_IN_SI);
+    assert_true(rows >= 12);
+    assert_int_equal(json_object_size(si), 4 + rows);
 }
 
 /* The default colony: SI = non-dimensional times the unit; the hand-made
