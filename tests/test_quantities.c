@@ -27,12 +27,15 @@
 #include <ctype.h>
 #include <dirent.h>
 #include <jansson.h>
+#include <math.h>
 #include <regex.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "period/period.h"
 #include "period/quantity.h"
+#include "model/scene.h"
 #include "test_util.h"
 
 static const char *bin(void)
@@ -644,6 +647,77 @@ static void test_every_row_documented(void **state)
     assert_int_equal(bad, 0);
 }
 
+/* ---- a result: gamma_dot_max ---- */
+
+/* One period of the colony N rods of L_r/h = aspect, N_lambda nlambda,
+ * K samples (the default sine law, alpha 0.84), or of the flagellum. */
+static void period_of(int N, double aspect, double nlambda, int K, int flagellum, bac_period *p)
+{
+    bac_scene s;
+    bac_scene_defaults(&s);
+    s.nrods = N;
+    s.aspect = aspect;
+    s.nlambda = nlambda;
+    s.samples = K;
+    s.quality = BAC_QUALITY_PREVIEW; /* the kinematics do not depend on it */
+    bac_err err;
+    if (flagellum)
+        assert_int_equal(bac_scene_set(&s, bac_param_find("body"), "flagellum", &err), BAC_OK);
+    bac_period_opts o;
+    bac_period_opts_default(&o);
+    o.threads = 1;
+    if (bac_period_compute(&s, &o, p, &err) != BAC_OK) {
+        print_error("%s\n", err.msg);
+        fail();
+    }
+}
+
+/* The peak mean shear against the sliding law's kinematics (docs/model.md
+ * section 1): L_n = x'_{n+1} - x'_n = A sin(2 pi t + (n - 1) dphi), so
+ * gamma_dot = (v_N - v_1) / ((N - 1) h) = sum_n dL_n/dt / ((N - 1) h)
+ * = 2 pi (A/h) Re(e^{2 pi i t} sum_{n<N} e^{i (n-1) dphi}) / (N - 1), whose
+ * largest modulus is 2 pi alpha (L_r/h) |sin(pi N_lambda)| /
+ * ((N - 1) |sin(pi N_lambda / (N - 1))|) (N_lambda = (N - 1) dphi / 2 pi;
+ * 2 pi alpha L_r/h when it is 0: the interfaces in phase). A pure first
+ * harmonic: its interpolant is exact from K >= 3 samples, so the two agree
+ * to round-off (measured: 4.4e-16 at most; tolerance 1e-12). The flagellum,
+ * which has no rods, has none (null in summary.json). */
+static void test_gamma_dot_max(void **state)
+{
+    (void)state;
+    const double PI = 3.14159265358979323846, alpha = 0.84;
+    const struct {
+        int N;
+        double aspect, nlambda;
+        int K;
+    } c[] = {{16, 8.7, 0.2, 16}, {6, 4.0, 0.3, 8}, {10, 6.0, 0.0, 8}, {8, 5.0, 1.5, 12},
+             {5, 3.0, -0.7, 7}};
+    const bac_quantity *q = bac_quantity_find("gamma_dot_max");
+    assert_non_null(q);
+    assert_non_null(q->value);
+    assert_true((q->in & BAC_IN_FREE) && (q->in & BAC_IN_SI));
+    assert_string_equal(q->unit, "1/T");
+    double worst = 0.0;
+    for (size_t i = 0; i < sizeof c / sizeof c[0]; i++) {
+        bac_period p;
+        period_of(c[i].N, c[i].aspect, c[i].nlambda, c[i].K, 0, &p);
+        double x = PI * c[i].nlambda, m = c[i].N - 1;
+        double sum = c[i].nlambda == 0.0 ? m : fabs(sin(x) / sin(x / m));
+        double want = 2.0 * PI * alpha * c[i].aspect * sum / m, got = q->value(&p);
+        double rel = fabs(got - want) / want;
+        print_message("N %d, L_r/h %g, N_lambda %g: gamma_dot_max %.15g, the law %.15g, "
+                      "relative %.1e\n", c[i].N, c[i].aspect, c[i].nlambda, got, want, rel);
+        worst = fmax(worst, rel);
+        assert_false(bac_quantity_absent(q, &p, got));
+        bac_period_free(&p);
+    }
+    assert_true(worst < 1e-12);
+    bac_period f;
+    period_of(20, 8.7, 1.0, 8, 1, &f);
+    assert_true(bac_quantity_absent(q, &f, q->value(&f)));
+    bac_period_free(&f);
+}
+
 static void test_table_itself(void **state)
 {
     (void)state;
@@ -675,6 +749,7 @@ int main(void)
         cmocka_unit_test(test_table_itself),     cmocka_unit_test(test_summary_text),
         cmocka_unit_test(test_summary_json),     cmocka_unit_test(test_figure_labels),
         cmocka_unit_test(test_docs_units),       cmocka_unit_test(test_every_row_documented),
+        cmocka_unit_test(test_gamma_dot_max),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -35,6 +35,9 @@ GET(s_rms, p->S_rms)
 GET(s_max_interface, p->S_max_interface)
 GET(t_s_max, p->t_S_max)
 GET(wall_seconds, p->wall_seconds)
+/* the peak of the colony's mean shear (docs/model.md section 5), of the
+ * samples' trigonometric interpolant; a body without rods has none */
+GET(gamma_dot_max, p->forces ? bac_trig_absmax(p->samples, p->gamma_dot, NULL) : NAN)
 GET(q_mean, p->Q_mean) /* the held body's */
 GET(q_amplitude, p->Q_amplitude)
 GET(t_q_max, p->t_Q_max)
@@ -187,6 +190,8 @@ static const bac_quantity rows[] = {
      .in = FREE | SI | BAC_IN_NULLABLE},
     {"Omega_max", "1/T", "1/s", "", "largest |Omega(t)| over the period", .value = omega_max,
      .in = SWEEP | FREE | SI, LINE(5, .note = omega_max_note, .flags = TXT_SI)},
+    {"gamma_dot_max", "1/T", "1/s", "", "largest |gamma_dot(t)|, the peak mean shear",
+     .value = gamma_dot_max, .in = FREE | SI | BAC_IN_NULLABLE},
     {"dtheta", "rad", "rad", "", "net rotation a period", .value = dtheta,
      .zero_by = dtheta_zero, .in = TURN | FREE | SI,
      LINE(11, .unit = "rad a period", .si = "rad a period", .note = dtheta_note,
