@@ -5,7 +5,9 @@
  * mu L_c^3/T^2, the anchored colony's flux L_c^3/T (docs/model.md section
  * 10). Aliases are the text summary's short names (Q_amp, F_anchor, ...) and
  * the figures' names for the same numbers, as they read once gnuplot's
- * markup is taken off ({/Symbol W} is Omega, U_{swim} is U_swim).
+ * markup is taken off ({/Symbol W} is Omega, U_{swim} is U_swim). A row's
+ * LINE is its line in `bacillaria run`'s text summary (bac_quantity_text):
+ * the free body's and the held body's lines share one numbering.
  */
 #include "period/quantity.h"
 
