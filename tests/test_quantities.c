@@ -27,12 +27,15 @@
 #include <ctype.h>
 #include <dirent.h>
 #include <jansson.h>
+#include <math.h>
 #include <regex.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
+#include "period/period.h"
 #include "period/quantity.h"
+#include "model/scene.h"
 #include "test_util.h"
 
 static const char *bin(void)
@@ -466,7 +469,21 @@ static int cells(const char *row, char c[][512], int cap)
     return n;
 }
 
+/* The (key, unit) pairs of a page's tables with a unit column, as
+ * check_doc reads them (NULL: not kept). */
+typedef struct {
+    int n;
+    char key[256][96], unit[256][96];
+} doc_pairs;
+
+static int check_doc_pairs(const char *path, int *checked, doc_pairs *found);
+
 static int check_doc(const char *path, int *checked)
+{
+    return check_doc_pairs(path, checked, NULL);
+}
+
+static int check_doc_pairs(const char *path, int *checked, doc_pairs *found)
 {
     char *s = test_slurp(path);
     assert_non_null(s);
@@ -518,6 +535,10 @@ static int check_doc(const char *path, int *checked)
                 if (!q || !unit)
                     continue;
                 squeeze(unit, u, sizeof u);
+                if (found && found->n < 256) {
+                    snprintf(found->key[found->n], 96, "%s", keys[i]);
+                    snprintf(found->unit[found->n++], 96, "%s", u);
+                }
                 if (!u[0] || !strcmp(u, "1") || !strcmp(u, "unit"))
                     continue;
                 (*checked)++;
@@ -590,6 +611,113 @@ static void test_docs_units(void **state)
     remove("/tmp/bac_quantities_doc.md");
 }
 
+/* Every row of the table is in one of docs/commands.md's tables of
+ * outputs (a row whose first cell names its key, or an alias, in
+ * backticks) with its unit (or its SI unit; a pure number "1" or none):
+ * a new result without its line in the docs fails here. */
+static void test_every_row_documented(void **state)
+{
+    (void)state;
+    static doc_pairs found;
+    int checked = 0, bad = 0, n;
+    found.n = 0;
+    assert_int_equal(check_doc_pairs("docs/commands.md", &checked, &found), 0);
+    const bac_quantity *q = bac_quantities(&n);
+    for (int i = 0; i < n; i++) {
+        int at = -1;
+        for (int k = 0; k < found.n && at < 0; k++)
+            if (bac_quantity_find(found.key[k]) == &q[i])
+                at = k;
+        if (at < 0) {
+            print_error("docs/commands.md: no table of outputs has `%s` (%s)\n", q[i].key,
+                        q[i].unit);
+            bad++;
+            continue;
+        }
+        const char *u = found.unit[at];
+        int pure = !strcmp(q[i].unit, "1") && (!u[0] || !strcmp(u, "1"));
+        if (!pure && !same_unit(u, q[i].unit) && !same_unit(u, q[i].si)) {
+            print_error("docs/commands.md: `%s` is in %s, its table says '%s'\n", q[i].key,
+                        q[i].unit, u);
+            bad++;
+        }
+    }
+    print_message("%d rows, %d documented with their units, %d missing or wrong\n", n,
+                  n - bad, bad);
+    assert_int_equal(bad, 0);
+}
+
+/* ---- a result: gamma_dot_max ---- */
+
+/* One period of the colony N rods of L_r/h = aspect, N_lambda nlambda,
+ * K samples (the default sine law, alpha 0.84), or of the flagellum. */
+static void period_of(int N, double aspect, double nlambda, int K, int flagellum, bac_period *p)
+{
+    bac_scene s;
+    bac_scene_defaults(&s);
+    s.nrods = N;
+    s.aspect = aspect;
+    s.nlambda = nlambda;
+    s.samples = K;
+    s.quality = BAC_QUALITY_PREVIEW; /* the kinematics do not depend on it */
+    bac_err err;
+    if (flagellum)
+        assert_int_equal(bac_scene_set(&s, bac_param_find("body"), "flagellum", &err), BAC_OK);
+    bac_period_opts o;
+    bac_period_opts_default(&o);
+    o.threads = 1;
+    if (bac_period_compute(&s, &o, p, &err) != BAC_OK) {
+        print_error("%s\n", err.msg);
+        fail();
+    }
+}
+
+/* The peak mean shear against the sliding law's kinematics (docs/model.md
+ * section 1): L_n = x'_{n+1} - x'_n = A sin(2 pi t + (n - 1) dphi), so
+ * gamma_dot = (v_N - v_1) / ((N - 1) h) = sum_n dL_n/dt / ((N - 1) h)
+ * = 2 pi (A/h) Re(e^{2 pi i t} sum_{n<N} e^{i (n-1) dphi}) / (N - 1), whose
+ * largest modulus is 2 pi alpha (L_r/h) |sin(pi N_lambda)| /
+ * ((N - 1) |sin(pi N_lambda / (N - 1))|) (N_lambda = (N - 1) dphi / 2 pi;
+ * 2 pi alpha L_r/h when it is 0: the interfaces in phase). A pure first
+ * harmonic: its interpolant is exact from K >= 3 samples, so the two agree
+ * to round-off (measured: 4.4e-16 at most; tolerance 1e-12). The flagellum,
+ * which has no rods, has none (null in summary.json). */
+static void test_gamma_dot_max(void **state)
+{
+    (void)state;
+    const double PI = 3.14159265358979323846, alpha = 0.84;
+    const struct {
+        int N;
+        double aspect, nlambda;
+        int K;
+    } c[] = {{16, 8.7, 0.2, 16}, {6, 4.0, 0.3, 8}, {10, 6.0, 0.0, 8}, {8, 5.0, 1.5, 12},
+             {5, 3.0, -0.7, 7}};
+    const bac_quantity *q = bac_quantity_find("gamma_dot_max");
+    assert_non_null(q);
+    assert_non_null(q->value);
+    assert_true((q->in & BAC_IN_FREE) && (q->in & BAC_IN_SI));
+    assert_string_equal(q->unit, "1/T");
+    double worst = 0.0;
+    for (size_t i = 0; i < sizeof c / sizeof c[0]; i++) {
+        bac_period p;
+        period_of(c[i].N, c[i].aspect, c[i].nlambda, c[i].K, 0, &p);
+        double x = PI * c[i].nlambda, m = c[i].N - 1;
+        double sum = c[i].nlambda == 0.0 ? m : fabs(sin(x) / sin(x / m));
+        double want = 2.0 * PI * alpha * c[i].aspect * sum / m, got = q->value(&p);
+        double rel = fabs(got - want) / want;
+        print_message("N %d, L_r/h %g, N_lambda %g: gamma_dot_max %.15g, the law %.15g, "
+                      "relative %.1e\n", c[i].N, c[i].aspect, c[i].nlambda, got, want, rel);
+        worst = fmax(worst, rel);
+        assert_false(bac_quantity_absent(q, &p, got));
+        bac_period_free(&p);
+    }
+    assert_true(worst < 1e-12);
+    bac_period f;
+    period_of(20, 8.7, 1.0, 8, 1, &f);
+    assert_true(bac_quantity_absent(q, &f, q->value(&f)));
+    bac_period_free(&f);
+}
+
 static void test_table_itself(void **state)
 {
     (void)state;
@@ -601,6 +729,14 @@ static void test_table_itself(void **state)
         assert_true(q[i].unit[0] && q[i].si[0] && q[i].meaning[0]);
         /* keys and aliases are unique across the table */
         assert_ptr_equal(bac_quantity_find(q[i].key), &q[i]);
+        /* a text line's label names a quantity in the row's unit, and a
+         * line is a summary number's */
+        if (q[i].text.line) {
+            const char *label = q[i].text.label ? q[i].text.label : q[i].key;
+            assert_non_null(bac_quantity_find(label));
+            assert_string_equal(bac_quantity_find(label)->unit, q[i].unit);
+            assert_non_null(q[i].value);
+        }
     }
     assert_string_equal(bac_quantity_unit("Q_mean"), "L_c^3/T");
     assert_string_equal(bac_quantity_unit("Q_amp"), "L_c^3/T");
@@ -612,7 +748,8 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_table_itself),     cmocka_unit_test(test_summary_text),
         cmocka_unit_test(test_summary_json),     cmocka_unit_test(test_figure_labels),
-        cmocka_unit_test(test_docs_units),
+        cmocka_unit_test(test_docs_units),       cmocka_unit_test(test_every_row_documented),
+        cmocka_unit_test(test_gamma_dot_max),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }
