@@ -27,10 +27,11 @@
  * in a folder: a lock on DIR/.sweep.lock, held for the whole run, refuses
  * a second (exit 2, naming the first's pid).
  *
- * The plan (ranges, rows, checks) is src/cli/sweep_plan.c, one row
- * src/cli/sweep_row.c, the MPI ranks src/cli/sweep_mpi.c, what --resume
- * keeps src/cli/sweep_resume.c; this file is the driver: the flags, the
- * folder, its lock and its record, --resume, --shard, the rows in turn.
+ * The engine is the library's (src/study/sweep.h: the plan, one row, what
+ * --resume keeps, the shards); the files around it are src/cli/
+ * sweep_files.c, the MPI ranks src/cli/sweep_mpi.c; this file is the
+ * driver: the flags, the folder, its lock and its record, --resume,
+ * --shard, the rows in turn.
  *
  * Threads: the configurations run one after another, each period using
  * both cores (samples in parallel): measured faster on 2 cores than two
@@ -70,11 +71,11 @@ static bac_status parse_shard(const char *text, void *field, bac_err *err)
 #define S(f) offsetof(bac_sweep_args, f)
 /* The swept parameters take ranges in place of the scene's single values. */
 #define RANGE_ROW(k, nm, d, text)                                                             \
-    {.name = nm, .metavar = "R", .type = BAC_OPT_STR, .offset = S(ranges[k]), .def = d,        \
+    {.name = nm, .metavar = "R", .type = BAC_OPT_STR, .offset = S(spec.ranges[k]), .def = d,        \
      .help = text}
 static const bac_opt sweep_opts[] = {
     /* no default in the table: --sliding data fix N by their header */
-    {.name = "nrods", .metavar = "R", .type = BAC_OPT_STR, .offset = S(ranges[BAC_SW_NRODS]),
+    {.name = "nrods", .metavar = "R", .type = BAC_OPT_STR, .offset = S(spec.ranges[BAC_SW_NRODS]),
      .group = "swept",
      .help = "N (default 16, or the N of the --sliding data)"},
     RANGE_ROW(BAC_SW_ASPECT, "aspect", "8.7", "L_r/h"),
@@ -90,7 +91,7 @@ static const bac_opt sweep_opts[] = {
               "the amplitude; 0 drops the term); not swept by default"),
     RANGE_ROW(BAC_SW_HP, "harmonic-phase", NULL,
               "p of that harmonic, degrees; not swept by default"),
-    {.name = "harmonic", .metavar = "K", .type = BAC_OPT_INT, .offset = S(harmonic), .min = 1,
+    {.name = "harmonic", .metavar = "K", .type = BAC_OPT_INT, .offset = S(spec.harmonic), .min = 1,
      .max = 64,
      .help = "the harmonic k of --waveform whose amplitude and phase\n"
              "are swept (added to the waveform when not in it);\n"
@@ -99,19 +100,19 @@ static const bac_opt sweep_opts[] = {
      .help = "the folder of sweep.csv and sweep.json; required"},
     {.name = "resume", .type = BAC_OPT_FLAG, .offset = S(resume),
      .help = "compute only the rows missing from DIR"},
-    {.name = "optimize", .type = BAC_OPT_FLAG, .offset = S(optimize),
+    {.name = "optimize", .type = BAC_OPT_FLAG, .offset = S(spec.optimize),
      .help = "instead of every N_lambda, the N_lambda of the largest\n"
              "eta and of the largest |U_swim| for each (nrods,\n"
              "aspect, amplitude), into DIR/optimize.csv (the eta_max\n"
              "map): a scan at preview, then Brent's method at\n"
              "--quality to 1% of N_lambda, as bacillaria optimize"},
-    {.name = "eta-only", .type = BAC_OPT_FLAG, .offset = S(eta_only),
+    {.name = "eta-only", .type = BAC_OPT_FLAG, .offset = S(spec.eta_only),
      .help = "with --optimize, only the eta maximum (the speed\ncolumns are left empty)"},
-    {.name = "series", .metavar = "ROWS", .type = BAC_OPT_STR, .offset = S(series),
+    {.name = "series", .metavar = "ROWS", .type = BAC_OPT_STR, .offset = S(spec.series),
      .help = "also the time series of these rows (row numbers as a\n"
              "list or range, e.g. 0,5,10:20:1, or all) into\n"
              "DIR/series/row_R.csv, the columns of bacillaria run's\ntimeseries.csv"},
-    {.name = "shard", .metavar = "K/M", .type = BAC_OPT_CUSTOM, .offset = S(shard),
+    {.name = "shard", .metavar = "K/M", .type = BAC_OPT_CUSTOM, .offset = S(spec.shard),
      .parse = parse_shard, .def = "1/1",
      .help = "compute only the rows r with r mod M = K - 1 (a job\n"
              "array's task K of M; give each its own DIR and\nconcatenate the CSVs)"},
@@ -137,10 +138,10 @@ static const bac_cli_cmd sweep_cmd = {
 /* The folder and its record: a new sweep writes DIR/sweep.json, a resumed
  * one must match it. cpath gets the CSV's path, *csv_exists whether it is
  * there. 0 or the exit status; nothing is touched on an error. */
-static int open_record(const char *cmd, const bac_sweep_plan *plan, int resume, char *cpath,
-                       size_t n, int *csv_exists)
+static int open_record(const char *cmd, const bac_sweep_plan *plan, const char *out, int resume,
+                       char *cpath, size_t n, int *csv_exists)
 {
-    const char *out = plan->out, *base = plan->optimize ? "optimize" : "sweep";
+    const char *base = plan->optimize ? "optimize" : "sweep";
     char msg[PATH_MAX + 128], mpath[PATH_MAX + 32];
     bac_err err;
     char *man = bac_sweep_plan_manifest(plan);
@@ -194,8 +195,8 @@ static int open_csv(const char *cmd, const char *cpath, int csv_exists, const ch
 }
 
 /* This shard's missing rows, one after another. */
-static int run_rows(const char *cmd, const bac_sweep_plan *plan, const unsigned char *done,
-                    bac_sweep_csv *csv)
+static int run_rows(const char *cmd, const bac_sweep_plan *plan, const char *out,
+                    const unsigned char *done, bac_sweep_csv *csv)
 {
     char msg[PATH_MAX + BAC_ERR_LEN + 128];
     bac_status st;
@@ -204,7 +205,7 @@ static int run_rows(const char *cmd, const bac_sweep_plan *plan, const unsigned 
             continue;
         char line[1024];
         int len = 0;
-        if ((st = bac_sweep_row_line(plan, row, line, sizeof line, &len, msg, sizeof msg)) ||
+        if ((st = bac_sweep_row_line(plan, out, row, line, sizeof line, &len, msg, sizeof msg)) ||
             (st = bac_sweep_row_append(csv, line, len, msg, sizeof msg))) {
             bac_sweep_csv_end(csv); /* the bar's line ended before the error's */
             return bac_cli_error(cmd, st, msg);
@@ -219,26 +220,27 @@ static int run_rows(const char *cmd, const bac_sweep_plan *plan, const unsigned 
 
 /* Rank 0 (or the only one): the record, the rows already there, the rows
  * missing, by this process or by the workers. */
-static int drive(const char *cmd, const bac_sweep_plan *plan, int resume, int workers)
+static int drive(const char *cmd, const bac_sweep_plan *plan, const char *out, int resume,
+                 int workers)
 {
     char cpath[PATH_MAX + 32];
     int csv_exists = 0, status, lock = -1;
     bac_err err;
     unsigned char *done = NULL;
     bac_sweep_csv csv = {.fd = -1, .path = cpath};
-    if (bac_out_prepare_dir(plan->out, &err)) {
+    if (bac_out_prepare_dir(out, &err)) {
         status = bac_cli_error(cmd, BAC_EINPUT, err.msg);
         goto out;
     }
-    if ((status = bac_cli_lock_folder(cmd, plan->out, ".sweep.lock", "sweep", &lock)) ||
-        (status = open_record(cmd, plan, resume, cpath, sizeof cpath, &csv_exists)))
+    if ((status = bac_cli_lock_folder(cmd, out, ".sweep.lock", "sweep", &lock)) ||
+        (status = open_record(cmd, plan, out, resume, cpath, sizeof cpath, &csv_exists)))
         goto out;
     if (!(done = calloc((size_t)plan->total, 1))) {
         status = bac_cli_error(cmd, BAC_ENOMEM, "out of memory");
         goto out;
     }
     const char *name = plan->optimize ? "optimize.csv" : "sweep.csv";
-    if ((csv_exists && (status = bac_sweep_resume_read(cmd, plan, cpath, name, done))) ||
+    if ((csv_exists && (status = bac_sweep_resume_read(cmd, plan, out, cpath, name, done))) ||
         (status = open_csv(cmd, cpath, csv_exists, bac_sweep_plan_header(plan), &csv.fd)))
         goto out;
     csv.t0 = bac_clock_seconds();
@@ -253,7 +255,7 @@ static int drive(const char *cmd, const bac_sweep_plan *plan, int resume, int wo
         status = bac_sweep_mpi_master(cmd, plan, done, &csv, workers);
         workers = 0; /* stopped */
     } else {
-        status = run_rows(cmd, plan, done, &csv);
+        status = run_rows(cmd, plan, out, done, &csv);
     }
 out:
     bac_sweep_csv_end(&csv);
@@ -271,12 +273,12 @@ out:
  * record now has words, no quality and body columns): the plan goes on in
  * that format, so its rows stay valid. Every rank decides it the same way
  * (the MPI workers format rows too). */
-static void decide_legacy(bac_sweep_plan *plan, int resume)
+static void decide_legacy(bac_sweep_plan *plan, const char *out, int resume)
 {
     if (!resume)
         return;
     char mpath[PATH_MAX + 32];
-    snprintf(mpath, sizeof mpath, "%s/%s.json", plan->out, plan->optimize ? "optimize" : "sweep");
+    snprintf(mpath, sizeof mpath, "%s/%s.json", out, plan->optimize ? "optimize" : "sweep");
     size_t hlen = 0;
     char *have = bac_sweep_read_all(mpath, &hlen), *now = bac_sweep_plan_manifest(plan);
     if (have && now && strcmp(have, now) != 0) {
@@ -290,6 +292,23 @@ static void decide_legacy(bac_sweep_plan *plan, int resume)
     free(now);
 }
 
+int bac_sweep_drive(const char *cmd, const bac_sweep_args *args, const bac_scene *fixed)
+{
+    bac_sweep_plan plan;
+    bac_err err;
+    bac_status st = bac_sweep_plan_build(&args->spec, fixed, &plan, &err);
+    if (st)
+        return bac_cli_error(cmd, st, err.msg);
+    decide_legacy(&plan, args->out, args->resume);
+    int status, rank, size = bac_sweep_mpi_size(&rank);
+    if (size > 1 && rank > 0)
+        status = bac_sweep_mpi_worker(&plan, args->out);
+    else
+        status = drive(cmd, &plan, args->out, args->resume, size - 1);
+    bac_sweep_plan_free(&plan);
+    return status;
+}
+
 int bac_cmd_sweep(int argc, char **argv)
 {
     const char *cmd = "sweep";
@@ -301,15 +320,5 @@ int bac_cmd_sweep(int argc, char **argv)
         return status;
     if (!args.out)
         return bac_cli_error(cmd, BAC_EINPUT, "--out DIR is required");
-    bac_sweep_plan plan;
-    if ((status = bac_sweep_plan_build(cmd, &args, &fixed, &plan)))
-        return status;
-    decide_legacy(&plan, args.resume);
-    int rank, size = bac_sweep_mpi_size(&rank);
-    if (size > 1 && rank > 0)
-        status = bac_sweep_mpi_worker(&plan);
-    else
-        status = drive(cmd, &plan, args.resume, size - 1);
-    bac_sweep_plan_free(&plan);
-    return status;
+    return bac_sweep_drive(cmd, &args, &fixed);
 }

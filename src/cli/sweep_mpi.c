@@ -5,7 +5,7 @@
  * ~ (nrods aspect)^3, the dense solve), and appends each line a worker
  * sends back exactly as the serial driver would; the CSV is the serial
  * one, row for row, in another order. A worker computes the rows it is
- * given (sweep_row.c) and stops when told. Without BAC_MPI there is one
+ * given (src/study/sweep.h) and stops when told. Without BAC_MPI there is one
  * rank and the functions here have nothing to do.
  */
 #include <limits.h>
@@ -40,7 +40,7 @@ int bac_sweep_mpi_size(int *rank)
 
 /* Ask rank 0 for a row, compute it, send the line back with the next
  * request ("!" and a message on failure); stop on row -1. */
-int bac_sweep_mpi_worker(const bac_sweep_plan *plan)
+int bac_sweep_mpi_worker(const bac_sweep_plan *plan, const char *dir)
 {
     char buf[1024] = "";
     int n = 1;
@@ -52,7 +52,7 @@ int bac_sweep_mpi_worker(const bac_sweep_plan *plan)
             return BAC_EXIT_OK;
         int len = 0;
         char msg[900];
-        if (bac_sweep_row_line(plan, task, buf, sizeof buf, &len, msg, sizeof msg)) {
+        if (bac_sweep_row_line(plan, dir, task, buf, sizeof buf, &len, msg, sizeof msg)) {
             snprintf(buf, sizeof buf, "!%s", msg);
             len = (int)strlen(buf);
         }
@@ -162,9 +162,9 @@ int bac_sweep_mpi_size(int *rank)
     return 1;
 }
 
-int bac_sweep_mpi_worker(const bac_sweep_plan *plan)
+int bac_sweep_mpi_worker(const bac_sweep_plan *plan, const char *dir)
 {
-    (void)plan;
+    (void)plan, (void)dir;
     return BAC_EXIT_OK;
 }
 

@@ -1,27 +1,25 @@
 /*
- * sweep_plan.c: the plan of a sweep (src/cli/sweep.h), made before any
- * row runs or any file is touched: each swept parameter's range parsed
- * (src/study/range.h) and every value in it checked against the scene
- * table, --optimize and --series checked against each other, the rows
- * counted (at most 1e7), every row's scene checked whole (its layout, and
- * its body set up: a waveform that would part the cells, sliding data for
- * another nrods) before any row runs, and the record of the plan that
- * DIR/sweep.json keeps so a --resume with other parameters is refused.
- * Errors are one line, exit status 2. Nothing is computed here.
+ * sweep.c: the plan of a sweep (src/study/sweep.h), made before any row
+ * runs: each swept parameter's range parsed (src/study/range.h) and every
+ * value in it checked against the scene table, optimize and series checked
+ * against each other, the rows counted (at most 1e7), every row's scene
+ * checked whole (its layout, and its body set up: a waveform that would
+ * part the cells, sliding data for another nrods) before any row runs, and
+ * the columns of the rows. Errors are one line (BAC_EINPUT). Nothing is
+ * computed here, nothing prints.
  */
-#include <jansson.h>
 #include <math.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "cli/cli.h"
-#include "cli/sweep.h"
-#include "model/kinds.h"
-#include "model/body.h"
-#include "study/optimize.h"
-#include "period/quantity.h"
+#include "study/sweep.h"
 #include "kinds/sliding_table.h"
+#include "model/body.h"
+#include "model/kinds.h"
+#include "period/period.h"
+#include "period/quantity.h"
+#include "study/optimize.h"
 #include "study/range.h"
 
 #define NSWEPT BAC_SWEEP_NSWEPT
@@ -89,8 +87,8 @@ static void harmonic_now(const bac_waveform *w, int K, double *c, double *p)
 }
 
 /* Parameter k's values, each one the scene table accepts (the harmonic's:
- * any finite number); 0 or the exit status. */
-static int plan_range(const char *cmd, bac_sweep_plan *plan, int k)
+ * any finite number); BAC_OK or the error. */
+static bac_status plan_range(bac_sweep_plan *plan, int k, bac_err *out)
 {
     char flag[32], msg[BAC_ERR_LEN + 64];
     bac_err err;
@@ -98,12 +96,12 @@ static int plan_range(const char *cmd, bac_sweep_plan *plan, int k)
     snprintf(flag, sizeof flag, "--%s", bac_sweep_names[k]);
     if (!plan->ranges[k]) { /* the gap or the harmonic, not swept */
         plan->nv[k] = 1;
-        return BAC_EXIT_OK;
+        return BAC_OK;
     }
     if ((st = bac_range_parse(plan->ranges[k], flag, &plan->vals[k], &plan->nv[k], &err)))
-        return bac_cli_error(cmd, st, err.msg);
+        return bac_fail(out, st, "%s", err.msg);
     if (k == BAC_SW_HC || k == BAC_SW_HP)
-        return BAC_EXIT_OK;
+        return BAC_OK;
     const bac_param *p = bac_param_find(bac_sweep_names[k]);
     for (int i = 0; i < plan->nv[k]; i++) {
         bac_scene probe = plan->fixed;
@@ -111,65 +109,64 @@ static int plan_range(const char *cmd, bac_sweep_plan *plan, int k)
         snprintf(text, sizeof text, "%.17g", plan->vals[k][i]);
         if ((st = bac_scene_set(&probe, p, text, &err))) {
             snprintf(msg, sizeof msg, "%s: %s", flag, err.msg);
-            return bac_cli_error(cmd, st, msg);
+            return bac_fail(out, st, "%s", msg);
         }
     }
-    return BAC_EXIT_OK;
+    return BAC_OK;
 }
 
-/* --series ROWS: the rows whose time series are kept; 0 or the exit status. */
-static int plan_series(const char *cmd, bac_sweep_plan *plan, const char *text)
+/* --series ROWS: the rows whose time series are kept; BAC_OK or the error. */
+static bac_status plan_series(bac_sweep_plan *plan, const char *text, bac_err *out)
 {
     if (plan->optimize)
-        return bac_cli_error(cmd, BAC_EINPUT,
-                             "--series: an optimisation has no time series (drop --optimize)");
+        return bac_fail(out, BAC_EINPUT, "%s", "--series: an optimisation has no time series (drop --optimize)");
     long total = plan->total;
     plan->series = calloc((size_t)total, 1);
     if (!plan->series)
-        return bac_cli_error(cmd, BAC_ENOMEM, "out of memory");
+        return bac_fail(out, BAC_ENOMEM, "%s", "out of memory");
     if (!strcmp(text, "all")) {
         memset(plan->series, 1, (size_t)total);
-        return BAC_EXIT_OK;
+        return BAC_OK;
     }
     double *rv = NULL;
     int nr = 0;
     bac_err err;
     bac_status st;
     if ((st = bac_range_parse(text, "--series", &rv, &nr, &err)))
-        return bac_cli_error(cmd, st, err.msg);
+        return bac_fail(out, st, "%s", err.msg);
     for (int i = 0; i < nr; i++) {
         if (!(rv[i] >= 0 && rv[i] < total && rv[i] == floor(rv[i]))) {
             char msg[128];
             snprintf(msg, sizeof msg, "--series: %.17g is not a row number (0 to %ld)", rv[i],
                      total - 1);
             free(rv);
-            return bac_cli_error(cmd, BAC_EINPUT, msg);
+            return bac_fail(out, BAC_EINPUT, "%s", msg);
         }
         plan->series[(long)rv[i]] = 1;
     }
     free(rv);
-    return BAC_EXIT_OK;
+    return BAC_OK;
 }
 
 /* --harmonic K with its amplitude or phase swept: the body must have a
  * waveform, the harmonic room in it, and a swept phase an amplitude. */
-static int plan_harmonic(const char *cmd, const bac_sweep_args *args, bac_sweep_plan *plan)
+static bac_status plan_harmonic(const bac_sweep_spec *args, bac_sweep_plan *plan,
+                                bac_err *out)
 {
     int swept = args->ranges[BAC_SW_HC] || args->ranges[BAC_SW_HP];
     char msg[BAC_ERR_LEN + 128], w[256];
     if (!swept) {
         if (args->harmonic)
-            return bac_cli_error(cmd, BAC_EINPUT,
-                                 "--harmonic: nothing to sweep (give --harmonic-amplitude or "
+            return bac_fail(out, BAC_EINPUT, "%s", "--harmonic: nothing to sweep (give --harmonic-amplitude or "
                                  "--harmonic-phase)");
-        return BAC_EXIT_OK;
+        return BAC_OK;
     }
     plan->harmonic = args->harmonic ? args->harmonic : 2;
     const bac_body_kind *kind = bac_scene_body_kind(&plan->fixed);
     if (!kind || !bac_body_kind_uses(kind, "waveform")) {
         snprintf(msg, sizeof msg, "--harmonic-%s: body %s has no waveform",
                  args->ranges[BAC_SW_HC] ? "amplitude" : "phase", kind ? kind->name : "?");
-        return bac_cli_error(cmd, BAC_EINPUT, msg);
+        return bac_fail(out, BAC_EINPUT, "%s", msg);
     }
     double c, p;
     harmonic_now(&plan->fixed.waveform, plan->harmonic, &c, &p);
@@ -179,15 +176,15 @@ static int plan_harmonic(const char *cmd, const bac_sweep_args *args, bac_sweep_
                  "--harmonic-phase: harmonic %d is not in the waveform '%s' (give "
                  "--harmonic-amplitude too)",
                  plan->harmonic, w);
-        return bac_cli_error(cmd, BAC_EINPUT, msg);
+        return bac_fail(out, BAC_EINPUT, "%s", msg);
     }
     bac_waveform probe = plan->fixed.waveform;
     if (set_harmonic(&probe, plan->harmonic, 1.0, 0.0)) {
         snprintf(msg, sizeof msg, "--harmonic %d: the waveform '%s' has %d harmonics already",
                  plan->harmonic, w, BAC_WAVEFORM_MAX);
-        return bac_cli_error(cmd, BAC_EINPUT, msg);
+        return bac_fail(out, BAC_EINPUT, "%s", msg);
     }
-    return BAC_EXIT_OK;
+    return BAC_OK;
 }
 
 /* Every row's scene whole, before any row runs: the scene's checks and the
@@ -201,8 +198,8 @@ static int plan_harmonic(const char *cmd, const bac_sweep_args *args, bac_sweep_
  * the sweep's solver is always auto, which goes iterative first; the
  * kernel checks are the body kind's, the same for every row). Also whether
  * some row can turn (no half-period mirror): the CSV then has dtheta and
- * R_circle. 0 or the exit status. */
-static int plan_scenes(const char *cmd, bac_sweep_plan *plan)
+ * R_circle. BAC_OK or the error. */
+static bac_status plan_scenes(bac_sweep_plan *plan, bac_err *out)
 {
     long combos = plan->total / plan->nv[BAC_SW_NLAMBDA];
     long stride = plan->nv[BAC_SW_NLAMBDA];
@@ -223,7 +220,7 @@ static int plan_scenes(const char *cmd, bac_sweep_plan *plan)
                      "--nrods %d conflicts with the sliding data '%.300s', whose header "
                      "t,L1,...,L%d fixes N = %d (leave --nrods out)",
                      sc.nrods, tab->source, tab->interfaces, tab->interfaces + 1);
-            return bac_cli_error(cmd, BAC_EINPUT, msg);
+            return bac_fail(out, BAC_EINPUT, "%s", msg);
         }
         if (scan && oo.coarse_quality != sc.quality) {
             bac_scene coarse = sc;
@@ -242,12 +239,73 @@ static int plan_scenes(const char *cmd, bac_sweep_plan *plan)
             snprintf(msg, sizeof msg, "row %ld (nrods %d, aspect %.12g, amplitude %.12g%s%s): %s",
                      i * stride, sc.nrods, sc.aspect, sc.amplitude,
                      plan->harmonic ? ", waveform " : "", plan->harmonic ? w : "", err.msg);
-            return bac_cli_error(cmd, st, msg);
+            return bac_fail(out, st, "%s", msg);
         }
         plan->turning |= !body.half_mirror;
         bac_body_free(&body);
     }
-    return BAC_EXIT_OK;
+    return BAC_OK;
+}
+
+/* How column `name` is written and checked (the writer is sweep_row.c):
+ * the swept parameters %.12g, the counts %d, the times %.6g, the results
+ * %.17g; its role in the resume check (sweep.h). */
+static void column_kind(const bac_sweep_plan *plan, bac_sweep_col *c)
+{
+    static const char *const ints[] = {"row", "nrods", "samples", "blobs_per_rod",
+                                       "evaluations", "coarse_evaluations"};
+    static const char *const swept[] = {"aspect", "amplitude", "nlambda", "wall_gap"};
+    static const char *const secs[] = {"wall_seconds", "seconds_coarse", "seconds_refine"};
+    char hk[16] = "", hp[16] = "";
+    if (plan->harmonic) {
+        snprintf(hk, sizeof hk, "c%d", plan->harmonic);
+        snprintf(hp, sizeof hp, "p%d", plan->harmonic);
+    }
+    const char *n = c->name;
+    const bac_quantity *q = bac_quantity_find(n);
+    c->format = BAC_SWEEP_REAL;
+    c->role = BAC_SWEEP_NUMBER;
+    for (size_t i = 0; i < sizeof ints / sizeof ints[0]; i++)
+        if (!strcmp(n, ints[i]))
+            c->format = BAC_SWEEP_INT;
+    for (size_t i = 0; i < sizeof secs / sizeof secs[0]; i++)
+        if (!strcmp(n, secs[i]))
+            c->format = BAC_SWEEP_SHORT;
+    for (size_t i = 0; i < sizeof swept / sizeof swept[0]; i++)
+        if (!strcmp(n, swept[i]))
+            c->format = BAC_SWEEP_PARAM;
+    if ((hk[0] && !strcmp(n, hk)) || (hp[0] && !strcmp(n, hp)))
+        c->format = BAC_SWEEP_PARAM;
+    if (!strcmp(n, "row"))
+        c->role = BAC_SWEEP_ROW;
+    else if (!strcmp(n, "nrods") || c->format == BAC_SWEEP_PARAM)
+        c->role = BAC_SWEEP_SWEPT;
+    else if (!strcmp(n, "U1_rft"))
+        c->role = BAC_SWEEP_RFT;
+    else if (q && (q->in & BAC_IN_NULLABLE)) /* R_circle: a number or empty */
+        c->role = BAC_SWEEP_MAYBE;
+    else if (!strcmp(n, "nlambda_speed_max") || !strcmp(n, "U_swim_at_speed_max"))
+        c->role = BAC_SWEEP_SPEED;
+    else if (!strcmp(n, "quality") || !strcmp(n, "body"))
+        c->role = BAC_SWEEP_WORDS;
+    if (c->role == BAC_SWEEP_WORDS)
+        c->format = BAC_SWEEP_WORD;
+}
+
+/* The header's columns, each with its format and role. */
+static void plan_columns(bac_sweep_plan *plan)
+{
+    const char *h = plan->header;
+    plan->ncols = 0;
+    while (*h && *h != '\n' && plan->ncols < BAC_SWEEP_COLS_MAX) {
+        size_t n = strcspn(h, ",\n");
+        bac_sweep_col *c = &plan->cols[plan->ncols++];
+        snprintf(c->name, sizeof c->name, "%.*s", (int)n, h);
+        column_kind(plan, c);
+        h += n;
+        if (*h == ',')
+            h++;
+    }
 }
 
 /* The CSV's header: the base columns, the harmonic's (cK,pK), and dtheta,
@@ -271,6 +329,7 @@ static void plan_header(bac_sweep_plan *plan)
     if (!plan->legacy)
         n += snprintf(plan->header + n, cap - (size_t)n, ",quality,body");
     snprintf(plan->header + n, cap - (size_t)n, "\n");
+    plan_columns(plan);
 }
 
 void bac_sweep_plan_set_legacy(bac_sweep_plan *plan, int legacy)
@@ -293,30 +352,29 @@ void bac_sweep_plan_words(const bac_sweep_plan *plan, const bac_scene *sc, char 
              k ? k->name : "?");
 }
 
-static int plan_checked(const char *cmd, const bac_sweep_args *args, bac_sweep_plan *plan)
+static bac_status plan_checked(const bac_sweep_spec *args, bac_sweep_plan *plan, bac_err *out)
 {
-    int status;
+    bac_status status;
     plan->held = plan->fixed.wall;
     if (args->ranges[BAC_SW_GAP] && !plan->held)
-        return bac_cli_error(cmd, BAC_EINPUT, "--wall-gap: only with the wall (--wall)");
+        return bac_fail(out, BAC_EINPUT, "%s", "--wall-gap: only with the wall (--wall)");
     if (args->optimize && plan->held)
-        return bac_cli_error(cmd, BAC_EINPUT,
-                             "--optimize: the free colony's eta; the anchored colony (--wall) "
+        return bac_fail(out, BAC_EINPUT, "%s", "--optimize: the free colony's eta; the anchored colony (--wall) "
                              "has none (sweep --nlambda instead)");
     if (args->optimize && args->ranges[BAC_SW_NLAMBDA]) {
         char msg[128];
         snprintf(msg, sizeof msg,
                  "--nlambda %.40s: --optimize chooses N_lambda itself (drop --nlambda)",
                  args->ranges[BAC_SW_NLAMBDA]);
-        return bac_cli_error(cmd, BAC_EINPUT, msg);
+        return bac_fail(out, BAC_EINPUT, "%s", msg);
     }
-    if ((status = plan_harmonic(cmd, args, plan)))
+    if ((status = plan_harmonic(args, plan, out)))
         return status;
     for (int k = 0; k < NSWEPT; k++)
-        if ((status = plan_range(cmd, plan, k)))
+        if ((status = plan_range(plan, k, out)))
             return status;
     if (args->eta_only && !args->optimize)
-        return bac_cli_error(cmd, BAC_EINPUT, "--eta-only needs --optimize");
+        return bac_fail(out, BAC_EINPUT, "%s", "--eta-only needs --optimize");
     if (args->optimize) { /* N_lambda is what is optimised: not swept */
         plan->nv[BAC_SW_NLAMBDA] = 1;
         plan->ranges[BAC_SW_NLAMBDA] =
@@ -329,12 +387,12 @@ static int plan_checked(const char *cmd, const bac_sweep_args *args, bac_sweep_p
     if (plan->total > 10000000) {
         char msg[64];
         snprintf(msg, sizeof msg, "%ld combinations is more than 1e7", plan->total);
-        return bac_cli_error(cmd, BAC_EINPUT, msg);
+        return bac_fail(out, BAC_EINPUT, "%s", msg);
     }
-    if ((status = plan_scenes(cmd, plan)))
+    if ((status = plan_scenes(plan, out)))
         return status;
     plan_header(plan);
-    return args->series ? plan_series(cmd, plan, args->series) : BAC_EXIT_OK;
+    return args->series ? plan_series(plan, args->series, out) : BAC_OK;
 }
 
 /* Row `row`'s index into each swept parameter's values. */
@@ -377,31 +435,34 @@ bac_scene bac_sweep_plan_scene(const bac_sweep_plan *plan, long row)
     return sc;
 }
 
-int bac_sweep_plan_build(const char *cmd, const bac_sweep_args *args, const bac_scene *fixed,
-                         bac_sweep_plan *plan)
+bac_status bac_sweep_plan_build(const bac_sweep_spec *spec, const bac_scene *fixed,
+                                bac_sweep_plan *plan, bac_err *err)
 {
     memset(plan, 0, sizeof *plan);
     plan->fixed = *fixed;
     for (int k = 0; k < NSWEPT; k++)
-        plan->ranges[k] = args->ranges[k];
+        plan->ranges[k] = spec->ranges[k];
     if (!plan->ranges[BAC_SW_NLAMBDA])
         plan->ranges[BAC_SW_NLAMBDA] = "0.2"; /* the scene's default, one value */
     if (!plan->ranges[BAC_SW_NRODS]) {
-        /* 16, or the N that the sliding data's header fixes (one plan a
-         * process: the text lives in static storage, as argv's do) */
-        static char header_n[16];
+        /* 16, or the N that the sliding data's header fixes */
         int table = fixed->sliding_table && bac_sliding_kind_has(fixed->sliding_law,
                                                                  BAC_SLIDING_DATA);
-        snprintf(header_n, sizeof header_n, "%d", table ? fixed->nrods : 16);
-        plan->ranges[BAC_SW_NRODS] = header_n;
+        snprintf(plan->nrods_default, sizeof plan->nrods_default, "%d",
+                 table ? fixed->nrods : 16);
+        plan->ranges[BAC_SW_NRODS] = plan->nrods_default;
     }
-    plan->shard_k = args->shard[0];
-    plan->shard_m = args->shard[1];
-    plan->out = args->out;
-    int status = plan_checked(cmd, args, plan);
-    if (status)
+    plan->shard_k = spec->shard[1] > 0 ? spec->shard[0] : 1;
+    plan->shard_m = spec->shard[1] > 0 ? spec->shard[1] : 1;
+    bac_status st = BAC_OK;
+    if (plan->shard_k < 1 || plan->shard_k > plan->shard_m)
+        st = bac_fail(err, BAC_EINPUT, "--shard must be K/M with 1 <= K <= M, got '%d/%d'",
+                      spec->shard[0], spec->shard[1]);
+    if (!st)
+        st = plan_checked(spec, plan, err);
+    if (st)
         bac_sweep_plan_free(plan);
-    return status;
+    return st;
 }
 
 void bac_sweep_plan_free(bac_sweep_plan *plan)
@@ -422,65 +483,6 @@ const char *bac_sweep_plan_header(const bac_sweep_plan *plan)
 int bac_sweep_plan_mine(const bac_sweep_plan *plan, long row)
 {
     return row % plan->shard_m == plan->shard_k - 1;
-}
-
-json_t *bac_sweep_scene_record(const bac_scene *sc, int legacy, int skip_swept)
-{
-    json_t *f = json_object();
-    size_t np;
-    const bac_param *ps = bac_params(&np);
-    for (size_t i = 0; i < np; i++) {
-        const char *base = (const char *)sc + ps[i].offset;
-        int swept = 0;
-        for (int k = 0; k < NSWEPT; k++)
-            swept |= skip_swept && !strcmp(ps[i].name, bac_sweep_names[k]);
-        if (swept)
-            continue;
-        if (ps[i].quiet && ps[i].type != BAC_PARAM_WAVEFORM &&
-            (ps[i].type == BAC_PARAM_INT ? *(const int *)(const void *)base == (int)ps[i].def
-                                         : *(const double *)(const void *)base == ps[i].def))
-            continue; /* added later: at its default, the record is as it was */
-        int iv = ps[i].type == BAC_PARAM_INT ? *(const int *)(const void *)base : 0;
-        double dv = ps[i].type == BAC_PARAM_DOUBLE ? *(const double *)(const void *)base : 0.0;
-        if (ps[i].type == BAC_PARAM_WAVEFORM) {
-            char w[256];
-            bac_waveform_format((const bac_waveform *)(const void *)base, w, sizeof w);
-            json_object_set_new(f, ps[i].name, json_string(w));
-        } else if (!legacy && ps[i].choices) { /* words read as words */
-            char w[64];
-            json_object_set_new(f, ps[i].name, json_string(bac_choice_word(ps[i].choices, iv, w, sizeof w)));
-        } else if (!legacy && ps[i].auto_allowed &&
-                   (ps[i].type == BAC_PARAM_INT ? iv == 0 : dv == 0.0)) {
-            json_object_set_new(f, ps[i].name, json_string("auto"));
-        } else if (ps[i].type == BAC_PARAM_INT) {
-            json_object_set_new(f, ps[i].name, json_integer(*(const int *)(const void *)base));
-        } else {
-            json_object_set_new(f, ps[i].name, json_real(*(const double *)(const void *)base));
-        }
-    }
-    /* sliding data: which file, so a resume with other data is refused */
-    if (sc->sliding_table)
-        json_object_set_new(f, "sliding-data", json_string(sc->sliding_table->source));
-    return f;
-}
-
-char *bac_sweep_plan_manifest(const bac_sweep_plan *plan)
-{
-    json_t *o = json_object(), *r = json_object();
-    for (int i = 0; i < NSWEPT; i++)
-        if (plan->ranges[i]) /* the harmonic's only when swept: older records still match */
-            json_object_set_new(r, bac_sweep_names[i], json_string(plan->ranges[i]));
-    if (plan->harmonic)
-        json_object_set_new(o, "harmonic", json_integer(plan->harmonic));
-    json_t *f = bac_sweep_scene_record(&plan->fixed, plan->legacy, 1);
-    json_object_set_new(o, "program", json_string("bacillaria sweep"));
-    json_object_set_new(o, "ranges", r);
-    json_object_set_new(o, "fixed", f);
-    json_object_set_new(o, "columns", json_string(bac_sweep_plan_header(plan)));
-    json_object_set_new(o, "shard", json_pack("[ii]", plan->shard_k, plan->shard_m));
-    char *t = json_dumps(o, JSON_INDENT(2) | JSON_SORT_KEYS | JSON_REAL_PRECISION(17));
-    json_decref(o);
-    return t;
 }
 
 double bac_sweep_plan_row_size(const bac_sweep_plan *plan, long row)

@@ -1,69 +1,29 @@
 /*
- * sweep_resume.c: what `sweep --resume` keeps of the CSV that is there
- * (src/cli/sweep.h). A line ending in a newline is not enough: a row is
- * kept only when it is one the plan would write, i.e.
- *   - it has the header's number of columns;
- *   - every field is a number (strtod takes it whole), except the fields
- *     the rows leave empty: U1_rft for a body without rods (and only
- *     there), R_circle for a straight path, the two speed columns of
- *     --optimize --eta-only (and only there);
- *   - its row number is a row of the plan and of this shard, and not one
- *     seen already in the file (the first whole copy is kept);
- *   - its parameters (nrods, aspect, amplitude, nlambda, wall_gap, cK, pK:
- *     whichever the header has) are the plan's for that row number, read
- *     back as the writer formats them (%d, %.12g), and its quality and body
- *     words the plan's.
- * Everything else is removed: the file is rewritten atomically (a
- * temporary file, then rename) with the plan's header and the kept rows
- * in their order, and the rows removed are computed again. A trailing
- * partial line (a crash mid-write) is removed the same way. Each removal
- * is said on stderr, one line each (the first 20, then a count): these are
- * notices, not errors, and the sweep goes on.
- *
- * The driver holds the folder's lock (cmd_sweep.c) while this runs, so no
- * other sweep appends meanwhile.
+ * sweep_resume.c: what a resumed sweep keeps of the CSV that is there
+ * (src/study/sweep.h: bac_sweep_resume_check). A line ending in a newline
+ * is not enough: a row is kept only when it is one the plan would write
+ * (the rules are in sweep.h). Everything else is removed: the text
+ * returned has the plan's header and the kept rows in their order, and the
+ * rows removed are computed again. Each removal is one notice for the
+ * caller (`bacillaria sweep` prints them on stderr: notices, not errors,
+ * and the sweep goes on). Nothing prints here and no file is touched.
  */
 #include <errno.h>
-#include <limits.h>
-#include <math.h>
 #include <stdarg.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
-#include "cli/cli.h"
-#include "cli/sweep.h"
-#include "io/output.h"
-#include "period/quantity.h"
 #include "model/body.h"
+#include "study/sweep.h"
 
-enum { MAX_COLS = 64, MAX_NOTES = 20 };
-
-/* A column the quantity table says may be empty (period/quantity.h). */
-static int nullable(const char *name)
-{
-    const bac_quantity *q = bac_quantity_find(name);
-    return q && (q->in & BAC_IN_NULLABLE);
-}
-
-/* What a column holds, from its name in the plan's header. */
-typedef enum {
-    COL_NUMBER,    /* any number */
-    COL_ROW,       /* the row number */
-    COL_PARAM,     /* a swept parameter: must be the plan's */
-    COL_RFT,       /* U1_rft: empty for a body without rods, else a number */
-    COL_MAYBE,     /* R_circle: a number or empty */
-    COL_SPEED,     /* --optimize's speed columns: empty with --eta-only */
-    COL_WORDS      /* quality, body: the plan's words for the row */
-} col_kind;
+enum { MAX_COLS = BAC_SWEEP_COLS_MAX, MAX_NOTES = BAC_SWEEP_NOTES };
 
 typedef struct {
     const bac_sweep_plan *plan;
-    const char *cmd;
-    int ncols;
-    char names[MAX_COLS][32];
-    col_kind kind[MAX_COLS];
-    int notes; /* notices printed */
+    void (*say)(void *ctx, const char *line);
+    void *ctx;
+    int notes; /* notices made */
 } checker;
 
 static void note(checker *c, const char *fmt, ...)
@@ -74,52 +34,14 @@ static void note(checker *c, const char *fmt, ...)
 
 static void note(checker *c, const char *fmt, ...)
 {
-    if (c->notes++ >= MAX_NOTES)
+    if (c->notes++ >= MAX_NOTES || !c->say)
         return;
+    char line[256];
     va_list ap;
     va_start(ap, fmt);
-    fprintf(stderr, "bacillaria %s: resume: ", c->cmd);
-    vfprintf(stderr, fmt, ap);
-    fputc('\n', stderr);
+    vsnprintf(line, sizeof line, fmt, ap);
     va_end(ap);
-}
-
-static void checker_init(checker *c, const char *cmd, const bac_sweep_plan *plan)
-{
-    memset(c, 0, sizeof *c);
-    c->plan = plan;
-    c->cmd = cmd;
-    const char *h = bac_sweep_plan_header(plan);
-    char hk[16] = "", hp[16] = "";
-    if (plan->harmonic) {
-        snprintf(hk, sizeof hk, "c%d", plan->harmonic);
-        snprintf(hp, sizeof hp, "p%d", plan->harmonic);
-    }
-    while (*h && *h != '\n' && c->ncols < MAX_COLS) {
-        size_t n = strcspn(h, ",\n");
-        char *name = c->names[c->ncols];
-        snprintf(name, sizeof c->names[0], "%.*s", (int)n, h);
-        col_kind k = COL_NUMBER;
-        if (!strcmp(name, "row"))
-            k = COL_ROW;
-        else if (!strcmp(name, "nrods") || !strcmp(name, "aspect") ||
-                 !strcmp(name, "amplitude") || !strcmp(name, "nlambda") ||
-                 !strcmp(name, "wall_gap") || (hk[0] && !strcmp(name, hk)) ||
-                 (hp[0] && !strcmp(name, hp)))
-            k = COL_PARAM;
-        else if (!strcmp(name, "U1_rft"))
-            k = COL_RFT;
-        else if (nullable(name)) /* R_circle: a number or empty */
-            k = COL_MAYBE;
-        else if (!strcmp(name, "nlambda_speed_max") || !strcmp(name, "U_swim_at_speed_max"))
-            k = COL_SPEED;
-        else if (!strcmp(name, "quality") || !strcmp(name, "body"))
-            k = COL_WORDS;
-        c->kind[c->ncols++] = k;
-        h += n;
-        if (*h == ',')
-            h++;
-    }
+    c->say(c->ctx, line);
 }
 
 /* The value the writer (sweep_row.c) puts in parameter column `name` of
@@ -218,14 +140,15 @@ static int check_field(checker *c, long row, int i, const char *f, const bac_sce
                        int rods)
 {
     const bac_sweep_plan *plan = c->plan;
-    const char *name = c->names[i];
+    const char *name = c->plan->cols[i].name;
+    bac_sweep_role role = c->plan->cols[i].role;
     double v;
-    int empty_must = (c->kind[i] == COL_RFT && !rods) ||
-                     (c->kind[i] == COL_SPEED && plan->optimize == 2);
-    int empty_ok = c->kind[i] == COL_MAYBE || empty_must;
+    int empty_must = (role == BAC_SWEEP_RFT && !rods) ||
+                     (role == BAC_SWEEP_SPEED && plan->optimize == 2);
+    int empty_ok = role == BAC_SWEEP_MAYBE || empty_must;
     if (!*f && empty_ok)
         return 0;
-    if (c->kind[i] == COL_WORDS) { /* the plan's words: ",quality,body" */
+    if (role == BAC_SWEEP_WORDS) { /* the plan's words: ",quality,body" */
         char words[64], want[32];
         bac_sweep_plan_words(plan, sc, words, sizeof words);
         const char *w = strchr(words, ',');
@@ -248,7 +171,7 @@ static int check_field(checker *c, long row, int i, const char *f, const bac_sce
             note(c, "row %ld is corrupt (%s is empty): recomputed", row, name);
         return -1;
     }
-    if (c->kind[i] == COL_PARAM) {
+    if (role == BAC_SWEEP_SWEPT) {
         char want[64];
         double w;
         param_text(c, name, row, want, sizeof want);
@@ -277,8 +200,8 @@ static long check_line(checker *c, char *line, size_t len, long lineno,
     long row = row_of(c, fld[0], lineno, show);
     if (row < 0)
         return -1;
-    if (nf != c->ncols) {
-        note(c, "row %ld is corrupt (%d columns, want %d): recomputed", row, nf, c->ncols);
+    if (nf != c->plan->ncols) {
+        note(c, "row %ld is corrupt (%d columns, want %d): recomputed", row, nf, c->plan->ncols);
         return -1;
     }
     bac_scene sc = bac_sweep_plan_scene(c->plan, row);
@@ -294,60 +217,40 @@ static long check_line(checker *c, char *line, size_t len, long lineno,
     return row;
 }
 
-char *bac_sweep_read_all(const char *path, size_t *len)
+/* Line `lineno` of the text (len bytes at line, its newline cut there)
+ * kept in kept->text, or not; whether it was. */
+static int keep_line(checker *c, char *line, size_t len, long lineno, unsigned char *done,
+                     bac_sweep_kept *kept)
 {
-    FILE *f = fopen(path, "rb");
-    if (!f)
-        return NULL;
-    char *buf = NULL;
-    size_t cap = 0, n = 0;
-    for (;;) {
-        if (n + 4096 > cap) {
-            cap = cap ? 2 * cap : 65536;
-            char *nb = realloc(buf, cap + 1);
-            if (!nb) {
-                free(buf);
-                fclose(f);
-                return NULL;
-            }
-            buf = nb;
-        }
-        size_t r = fread(buf + n, 1, cap - n, f);
-        n += r;
-        if (r == 0)
-            break;
-    }
-    fclose(f);
-    buf[n] = '\0';
-    *len = n;
-    return buf;
+    memcpy(kept->text + kept->len, line, len); /* before check_line cuts it into fields */
+    line[len] = '\0';                          /* its newline */
+    long row = check_line(c, line, len, lineno, done);
+    if (row < 0)
+        return 0;
+    done[row] = 1;
+    kept->len += len;
+    kept->text[kept->len++] = '\n';
+    return 1;
 }
 
-int bac_sweep_resume_read(const char *cmd, const bac_sweep_plan *plan, const char *cpath,
-                          const char *name, unsigned char *done)
+bac_status bac_sweep_resume_check(const bac_sweep_plan *plan, char *csv, size_t clen,
+                                  unsigned char *done, void (*say)(void *ctx, const char *line),
+                                  void *ctx, bac_sweep_kept *kept, bac_err *err)
 {
-    size_t clen = 0;
-    char *csv = bac_sweep_read_all(cpath, &clen);
-    if (!csv)
-        return BAC_EXIT_OK; /* not there: every row to do */
-    checker c;
-    checker_init(&c, cmd, plan);
+    checker c = {.plan = plan, .say = say, .ctx = ctx};
     const char *header = bac_sweep_plan_header(plan);
     size_t hlen = strlen(header);
-    char *out = malloc(clen + hlen + 1);
-    if (!out) {
-        free(csv);
-        return bac_cli_error(cmd, BAC_ENOMEM, "out of memory");
-    }
-    memcpy(out, header, hlen);
-    size_t olen = hlen;
-    int changed = 0;
+    memset(kept, 0, sizeof *kept);
+    if (!(kept->text = malloc(clen + hlen + 1)))
+        return bac_fail(err, BAC_ENOMEM, "out of memory");
+    memcpy(kept->text, header, hlen);
+    kept->len = hlen;
     size_t keep = clen; /* whole lines only */
     while (keep > 0 && csv[keep - 1] != '\n')
         keep--;
     if (keep < clen) {
         note(&c, "a partial last line (%zu bytes, no newline) removed", clen - keep);
-        changed = 1;
+        kept->changed = 1;
     }
     long lineno = 0;
     for (size_t at = 0; at < keep;) {
@@ -360,29 +263,14 @@ int bac_sweep_resume_read(const char *cmd, const bac_sweep_plan *plan, const cha
             continue; /* the header, as the plan's */
         if (lineno == 1) {
             note(&c, "the header is missing or not this sweep's: rewritten");
-            changed = 1;
+            kept->changed = 1;
             if (len == 0 || line[0] < '0' || line[0] > '9')
                 continue; /* a header gone wrong, not a row */
         }
-        memcpy(out + olen, line, len); /* before check_line cuts it into fields */
-        line[len] = '\0';                /* its newline */
-        long row = check_line(&c, line, len, lineno, done);
-        if (row < 0) {
-            changed = 1;
-            continue;
-        }
-        done[row] = 1;
-        olen += len;
-        out[olen++] = '\n';
+        if (!keep_line(&c, line, len, lineno, done, kept))
+            kept->changed = 1;
     }
-    if (c.notes > MAX_NOTES)
-        fprintf(stderr, "bacillaria %s: resume: and %d more lines removed\n", cmd,
-                c.notes - MAX_NOTES);
-    int status = BAC_EXIT_OK;
-    bac_err err;
-    if (changed && bac_out_write_atomic(plan->out, name, out, olen, &err))
-        status = bac_cli_error(cmd, BAC_EIO, err.msg);
-    free(out);
-    free(csv);
-    return status;
+    kept->text[kept->len] = '\0';
+    kept->notes = c.notes;
+    return BAC_OK;
 }
