@@ -39,33 +39,47 @@
 #include <unistd.h>
 
 #include "cli/cli.h"
+#include "cli/sweep.h"
 #include "io/output.h"
 #include "study/optimize.h"
 
 #define MAP_MAX 4096
 
-/* Run sweep into DIR/sub with the given arguments, resuming what is there. */
-static int run_sweep(const char *data, const char *sub, const char *base, const char *quality,
-                     const char *const *args)
+/* One data folder: what its sweep sweeps (NULL: the sweep's default) and
+ * its fixed scene's body (NULL: the colony). */
+typedef struct {
+    const char *sub, *nlambda, *nrods, *aspect, *body, *series;
+    int optimize; /* 2: --optimize --eta-only */
+} data_set;
+
+/* The sweep of set into DIR/sub at the quality, resuming what is there,
+ * through the sweep's driver (src/cli/sweep.h) as `bacillaria sweep`
+ * with those flags runs it: the same files and lines. */
+static int run_sweep(const char *data, const data_set *set, const char *quality)
 {
     char dir[PATH_MAX], json[PATH_MAX + 32];
-    snprintf(dir, sizeof dir, "%s/%s", data, sub);
-    snprintf(json, sizeof json, "%s/%s.json", dir, base);
+    snprintf(dir, sizeof dir, "%s/%s", data, set->sub);
+    snprintf(json, sizeof json, "%s/%s.json", dir, set->optimize ? "optimize" : "sweep");
     struct stat sb;
-    char *argv[40];
-    int n = 0;
-    argv[n++] = "sweep";
-    for (int i = 0; args[i] && n < 32; i++)
-        argv[n++] = (char *)args[i];
-    argv[n++] = "--quality";
-    argv[n++] = (char *)quality;
-    argv[n++] = "--out";
-    argv[n++] = dir;
-    if (stat(json, &sb) == 0)
-        argv[n++] = "--resume";
-    argv[n] = NULL;
+    bac_sweep_args args = {.out = dir, .resume = stat(json, &sb) == 0};
+    args.spec.ranges[BAC_SW_NLAMBDA] = set->nlambda;
+    args.spec.ranges[BAC_SW_NRODS] = set->nrods;
+    args.spec.ranges[BAC_SW_ASPECT] = set->aspect ? set->aspect : "8.7"; /* sweep's defaults */
+    args.spec.ranges[BAC_SW_AMPLITUDE] = "0.84";
+    args.spec.series = set->series;
+    args.spec.optimize = set->optimize != 0;
+    args.spec.eta_only = set->optimize == 2;
+    args.spec.shard[0] = args.spec.shard[1] = 1;
+    bac_scene fixed;
+    bac_err err;
+    bac_status st;
+    bac_scene_defaults(&fixed);
+    if ((set->body && (st = bac_scene_set(&fixed, bac_param_find("body"), set->body, &err))) ||
+        (st = bac_scene_set(&fixed, bac_param_find("quality"), quality, &err)) ||
+        (st = bac_scene_kind_defaults(&fixed, &err)))
+        return bac_cli_error("sweep", st, err.msg);
     fprintf(stderr, "figures: data %s\n", dir);
-    return bac_cmd_sweep(n, argv);
+    return bac_sweep_drive("sweep", &args, &fixed);
 }
 
 typedef struct {
@@ -275,25 +289,20 @@ static const bac_cli_cmd figures_cmd = {
 /* The five sweep folders into data, each resumed where it stopped. */
 static int compute_data(const char *data, const char *quality)
 {
-    int st;
-    if ((st = run_sweep(data, "sweep", "sweep", quality,
-                        (const char *const[]){"--nlambda", "0:2:0.05", "--nrods",
-                                              "10,16,20:60:10", "--aspect", "8.7", NULL})) ||
-        (st = run_sweep(data, "series", "sweep", quality,
-                        (const char *const[]){"--nlambda", "0:1:0.2", "--nrods", "16",
-                                              "--aspect", "8.7", "--series", "all", NULL})) ||
-        (st = run_sweep(data, "aspect", "sweep", quality,
-                        (const char *const[]){"--nlambda", "0:2:0.05", "--nrods", "50",
-                                              "--aspect", "2.2,4,8.7,12.8,20.85", NULL})) ||
-        (st = run_sweep(data, "flagellum", "sweep", quality,
-                        (const char *const[]){"--body", "flagellum", "--nlambda", "0:2:0.05",
-                                              "--nrods", "50", NULL})) ||
-        (st = run_sweep(data, "map", "optimize", quality,
-                        (const char *const[]){"--optimize", "--eta-only", "--nrods", "10:60:5",
-                                              "--aspect",
-                                              "2.2,2.7,3.3,4,4.8,5.8,7,8.7,10.5,12.8,16,20.85",
-                                              NULL})))
-        return st;
+    static const data_set sets[] = {
+        {.sub = "sweep", .nlambda = "0:2:0.05", .nrods = "10,16,20:60:10", .aspect = "8.7"},
+        {.sub = "series", .nlambda = "0:1:0.2", .nrods = "16", .aspect = "8.7",
+         .series = "all"},
+        {.sub = "aspect", .nlambda = "0:2:0.05", .nrods = "50",
+         .aspect = "2.2,4,8.7,12.8,20.85"},
+        {.sub = "flagellum", .body = "flagellum", .nlambda = "0:2:0.05", .nrods = "50"},
+        {.sub = "map", .optimize = 2, .nrods = "10:60:5",
+         .aspect = "2.2,2.7,3.3,4,4.8,5.8,7,8.7,10.5,12.8,16,20.85"}};
+    for (size_t i = 0; i < sizeof sets / sizeof sets[0]; i++) {
+        int st = run_sweep(data, &sets[i], quality);
+        if (st)
+            return st;
+    }
     return BAC_EXIT_OK;
 }
 

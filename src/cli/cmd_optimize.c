@@ -7,12 +7,12 @@
  * dense grid. Every reported number is at the scene's quality.
  */
 #include <stddef.h>
-#include <jansson.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
 
 #include "cli/cli.h"
+#include "io/study_text.h"
 #include "study/optimize.h"
 
 /* What optimize's own flags set. */
@@ -68,24 +68,14 @@ static const bac_cli_cmd optimize_cmd = {
     .scene = BAC_CLI_SCENE_UNLISTED,
     .opts = optimize_opts};
 
-/* The optimum as JSON on standard output. */
+/* The optimum as JSON on standard output (src/io/study_text.h, as
+ * Python's bacillaria.optimize reads it). */
 static void print_json(const bac_scene *scene, const bac_optimum *o)
 {
-    json_t *j = json_object();
-    json_object_set_new(j, "nlambda_eta_max", json_real(o->nlambda_eta_max));
-    json_object_set_new(j, "eta_max", json_real(o->eta_max));
-    json_object_set_new(j, "nlambda_speed_max", json_real(o->nlambda_speed_max));
-    json_object_set_new(j, "U_swim_at_speed_max", json_real(o->U_swim_at_speed_max));
-    json_object_set_new(j, "evaluations", json_integer(o->evaluations));
-    json_object_set_new(j, "coarse_evaluations", json_integer(o->coarse_evaluations));
-    json_object_set_new(j, "nrods", json_integer(scene->nrods));
-    json_object_set_new(j, "aspect", json_real(scene->aspect));
-    json_object_set_new(j, "seconds", json_real(o->seconds_coarse + o->seconds_refine));
-    char *t = json_dumps(j, JSON_INDENT(2) | JSON_PRESERVE_ORDER | JSON_REAL_PRECISION(17));
+    char *t = bac_optimum_json(scene, o);
     if (t)
         printf("%s\n", t);
     free(t);
-    json_decref(j);
 }
 
 /* The bar over the periods: the scan's at the coarse quality, then about

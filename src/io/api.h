@@ -116,3 +116,40 @@ const char *bac_api_version(void);
 char *bac_api_params(void);
 
 #endif
+
+/* ---- Studies over many periods (src/io/api_study.c): a sweep and an
+ * optimum, as the texts `bacillaria sweep` and `bacillaria optimize` give;
+ * what python/bacillaria's sweep() and optimize() call. ---- */
+#ifndef BAC_API_STUDY_H
+#define BAC_API_STUDY_H
+
+#include <stddef.h>
+
+/*
+ * params: NULL or blanks (the defaults), or a JSON object: the scene's
+ * parameters as bac_api_run's JSON form takes them ({"nrods": 8, "wall":
+ * true, "quality": "preview"}; '_' may stand for '-'), and the command's
+ * own keys:
+ *   bac_api_sweep: the swept parameters of `bacillaria sweep` (nrods,
+ *     aspect, amplitude, nlambda, wall_gap, harmonic_amplitude,
+ *     harmonic_phase), each a range's text ("0:2:0.05", "10,16,20:60:10"),
+ *     one number, or an array of numbers; harmonic (an integer K), optimize
+ *     and eta_only (true/false), shard ("K/M"). Unswept as the command's:
+ *     nrods 16 (or the N of the sliding data), aspect 8.7, amplitude 0.84,
+ *     nlambda 0.2.
+ *   bac_api_optimize: coarse_quality (a quality's word, or "same") and tol
+ *     (in (0, 0.5]), as optimize's --coarse-quality and --tol.
+ * On BAC_OK: *csv is the text `sweep --out DIR` writes to DIR/sweep.csv
+ * (DIR/optimize.csv with optimize): its header and the rows of the shard in
+ * row order, every number the same bytes (wall_seconds and the optimum's
+ * seconds are times); *json is what `optimize --format json` prints
+ * without its final newline. Free either with bac_api_free. On an error
+ * NULL, a bac_status, and errmsg (cap bytes; may be NULL) one line naming
+ * the parameter and the value ("--nlambda: step must be > 0 in '0:2:0'").
+ * Nothing prints, no file is written (so no --series, --resume). The rows
+ * run one after another; a long sweep returns when all are done.
+ */
+int bac_api_sweep(const char *params, char **csv, char *errmsg, size_t cap);
+int bac_api_optimize(const char *params, char **json, char *errmsg, size_t cap);
+
+#endif

@@ -1,0 +1,321 @@
+/*
+ * api_study.c: the studies over many periods for foreign callers (api.h,
+ * "Studies"): a sweep as the text of its sweep.csv, an optimum as the text
+ * of `optimize --format json`, from the library's engines (src/study/
+ * sweep.h, src/study/optimize.h) exactly as the commands run them, so the
+ * numbers are the same bytes. Nothing prints and no file is touched.
+ */
+#include "io/api.h"
+
+#include <jansson.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+#include "core/bac_err.h"
+#include "io/study_text.h"
+#include "model/scene.h"
+#include "study/optimize.h"
+#include "study/sweep.h"
+
+enum { STUDY_SWEEP, STUDY_OPTIMIZE };
+
+/* What one call collects besides the scene: the sweep's spec (its range
+ * texts owned here) or optimize's options. */
+typedef struct {
+    int which;
+    bac_sweep_spec spec;
+    char *ranges[BAC_SWEEP_NSWEPT];
+    char shard[32];
+    bac_optimize_opts oo;
+} study_call;
+
+/* key with '_' for '-', into buf. */
+static const char *dashed(const char *key, char *buf, size_t cap)
+{
+    snprintf(buf, cap, "%s", key);
+    for (char *c = buf; *c; c++)
+        if (*c == '_')
+            *c = '-';
+    return buf;
+}
+
+/* A JSON value as the text of its flag: strings as they are, numbers in
+ * their shortest exact form, true "on", false "off", null "auto". */
+static bac_status value_text(const char *key, const json_t *v, char num[64], const char **text,
+                             bac_err *err)
+{
+    *text = num;
+    if (json_is_string(v))
+        *text = json_string_value(v);
+    else if (json_is_integer(v))
+        snprintf(num, 64, "%lld", (long long)json_integer_value(v));
+    else if (json_is_real(v))
+        bac_format_double(num, json_real_value(v));
+    else if (json_is_true(v))
+        *text = "on";
+    else if (json_is_false(v))
+        *text = "off";
+    else if (json_is_null(v))
+        *text = "auto";
+    else
+        return bac_fail(err, BAC_EINPUT,
+                        "%.60s: a value must be a string, a number, true, false or null", key);
+    return BAC_OK;
+}
+
+/* A swept parameter's range: a range's text, one number, or an array of
+ * numbers (a list: "8,10,12"); malloc'd into *out. */
+static bac_status range_text(const char *key, const json_t *v, char **out, bac_err *err)
+{
+    char num[64];
+    const char *text;
+    if (!json_is_array(v)) {
+        bac_status st = json_is_boolean(v) || json_is_null(v)
+                            ? bac_fail(err, BAC_EINPUT,
+                                       "%.60s: a range must be a text, a number or a list of "
+                                       "numbers", key)
+                            : value_text(key, v, num, &text, err);
+        if (!st && !(*out = strdup(text)))
+            st = bac_fail(err, BAC_ENOMEM, "out of memory");
+        return st;
+    }
+    size_t n = json_array_size(v), len = 0;
+    if (n == 0)
+        return bac_fail(err, BAC_EINPUT, "%.60s: empty list", key);
+    if (!(*out = malloc(n * 33 + 1)))
+        return bac_fail(err, BAC_ENOMEM, "out of memory");
+    for (size_t i = 0; i < n; i++) {
+        const json_t *e = json_array_get(v, i);
+        if (!json_is_number(e))
+            return bac_fail(err, BAC_EINPUT, "%.60s[%zu]: not a number", key, i);
+        bac_format_double(num, json_number_value(e));
+        len += (size_t)snprintf(*out + len, 33, "%s%.31s", i ? "," : "", num);
+    }
+    return BAC_OK;
+}
+
+/* The sweep's own keys (bacillaria sweep's flags); *mine whether key was one. */
+static bac_status sweep_key(study_call *c, const char *name, const json_t *v, int *mine,
+                            bac_err *err)
+{
+    *mine = 1;
+    for (int k = 0; k < BAC_SWEEP_NSWEPT; k++)
+        if (!strcmp(name, bac_sweep_names[k])) {
+            free(c->ranges[k]);
+            c->ranges[k] = NULL;
+            bac_status st = range_text(name, v, &c->ranges[k], err);
+            c->spec.ranges[k] = c->ranges[k];
+            return st;
+        }
+    if (!strcmp(name, "harmonic")) {
+        if (!json_is_integer(v) || json_integer_value(v) < 1 || json_integer_value(v) > 64)
+            return bac_fail(err, BAC_EINPUT, "harmonic must be an integer in [1, 64]");
+        c->spec.harmonic = (int)json_integer_value(v);
+    } else if (!strcmp(name, "optimize") || !strcmp(name, "eta-only")) {
+        if (!json_is_boolean(v))
+            return bac_fail(err, BAC_EINPUT, "%s must be true or false", name);
+        *(name[0] == 'o' ? &c->spec.optimize : &c->spec.eta_only) = json_is_true(v);
+    } else if (!strcmp(name, "shard")) {
+        char *end;
+        const char *t = json_is_string(v) ? json_string_value(v) : "";
+        long k = strtol(t, &end, 10), m = 0;
+        if (end != t && *end == '/')
+            m = strtol(end + 1, &end, 10);
+        if (*end || k < 1 || m < 1 || k > m || m > 100000)
+            return bac_fail(err, BAC_EINPUT, "shard must be \"K/M\" with 1 <= K <= M, got '%.40s'",
+                            t);
+        c->spec.shard[0] = (int)k;
+        c->spec.shard[1] = (int)m;
+    } else {
+        *mine = 0;
+    }
+    return BAC_OK;
+}
+
+/* optimize's own keys (its flags --coarse-quality, --tol). */
+static bac_status optimize_key(study_call *c, const char *name, const char *text, int *mine,
+                               bac_err *err)
+{
+    *mine = 1;
+    if (!strcmp(name, "coarse-quality")) {
+        if (!strcmp(text, "same")) {
+            c->oo.coarse_quality = -1;
+            return BAC_OK;
+        }
+        bac_scene probe;
+        bac_scene_defaults(&probe);
+        bac_err e;
+        if (bac_scene_set(&probe, bac_param_find("quality"), text, &e))
+            return bac_fail(err, BAC_EINPUT, "coarse-quality: %.400s (or same)", e.msg);
+        c->oo.coarse_quality = probe.quality;
+    } else if (!strcmp(name, "tol")) {
+        double t;
+        bac_status st = bac_parse_double(text, "tol", &t, err);
+        if (st)
+            return st;
+        if (!(t > 0.0 && t <= 0.5))
+            return bac_fail(err, BAC_EINPUT, "tol must be in (0, 0.5], got %s", text);
+        c->oo.tol_rel = t;
+    } else {
+        *mine = 0;
+    }
+    return BAC_OK;
+}
+
+/* One key of the object: the study's own, or a scene parameter. */
+static bac_status apply_key(study_call *c, bac_scene *scene, const char *key, const json_t *v,
+                            bac_err *err)
+{
+    char name[64], num[64];
+    const char *text;
+    int mine = 0;
+    dashed(key, name, sizeof name);
+    bac_status st = c->which == STUDY_SWEEP ? sweep_key(c, name, v, &mine, err) : BAC_OK;
+    if (st || mine)
+        return st;
+    if ((st = value_text(key, v, num, &text, err)))
+        return st;
+    if (c->which == STUDY_OPTIMIZE && ((st = optimize_key(c, name, text, &mine, err)) || mine))
+        return st;
+    const bac_param *p = bac_param_find(key);
+    if (!p)
+        return bac_fail(err, BAC_EINPUT,
+                        "unknown parameter '%.60s' (the scene parameters of bacillaria run "
+                        "--help, '_' for '-'; or %s's own: %s)",
+                        key, c->which == STUDY_SWEEP ? "sweep" : "optimize",
+                        c->which == STUDY_SWEEP ? "the swept ranges, harmonic, optimize, "
+                                                  "eta_only, shard"
+                                                : "coarse_quality, tol");
+    return bac_scene_set(scene, p, text, err);
+}
+
+/* The parameters (a JSON object, or NULL or blanks: none) onto the default
+ * scene, then its body kind's defaults, as a command's flags are applied. */
+static bac_status read_params(const char *params, study_call *c, bac_scene *scene,
+                              bac_err *err)
+{
+    bac_scene_defaults(scene);
+    const char *t = params ? params : "";
+    t += strspn(t, " \t\r\n");
+    bac_status st = BAC_OK;
+    if (*t) {
+        json_error_t je;
+        json_t *o = json_loads(t, JSON_REJECT_DUPLICATES, &je);
+        if (!o)
+            return bac_fail(err, BAC_EINPUT, "params: not JSON: %s (line %d, column %d)",
+                            je.text, je.line, je.column);
+        const char *key;
+        json_t *v;
+        if (!json_is_object(o))
+            st = bac_fail(err, BAC_EINPUT, "params: JSON must be an object of parameters");
+        else
+            json_object_foreach(o, key, v) {
+                if ((st = apply_key(c, scene, key, v, err)))
+                    break;
+            }
+        json_decref(o);
+    }
+    return st ? st : bac_scene_kind_defaults(scene, err);
+}
+
+/* Text grown by appending (a failed realloc: BAC_ENOMEM). */
+static bac_status append(char **buf, size_t *len, size_t *cap, const char *s, size_t n,
+                         bac_err *err)
+{
+    if (*len + n + 1 > *cap) {
+        size_t nc = 2 * (*len + n + 1);
+        char *nb = realloc(*buf, nc);
+        if (!nb)
+            return bac_fail(err, BAC_ENOMEM, "out of memory for the sweep's rows");
+        *buf = nb;
+        *cap = nc;
+    }
+    memcpy(*buf + *len, s, n);
+    *len += n;
+    (*buf)[*len] = '\0';
+    return BAC_OK;
+}
+
+/* The plan's rows of its shard, in order, after its header. */
+static bac_status sweep_rows(const bac_sweep_plan *plan, char **csv, bac_err *err)
+{
+    size_t len = 0, cap = 0;
+    const char *h = bac_sweep_plan_header(plan);
+    bac_status st = append(csv, &len, &cap, h, strlen(h), err);
+    for (long row = 0; !st && row < plan->total; row++) {
+        if (!bac_sweep_plan_mine(plan, row))
+            continue;
+        bac_sweep_row r;
+        char line[2048];
+        if ((st = bac_sweep_row_compute(plan, row, &r, NULL, NULL, err)))
+            break;
+        int n = bac_sweep_row_format(plan, &r, line, sizeof line);
+        st = n < (int)sizeof line
+                 ? append(csv, &len, &cap, line, (size_t)n, err)
+                 : bac_fail(err, BAC_ENOMEM, "row %ld: its line is longer than %zu bytes", row,
+                            sizeof line);
+    }
+    return st;
+}
+
+/* The call's error into the caller's buffer; the status. */
+static int study_fail(bac_status st, const bac_err *err, char *errmsg, size_t cap)
+{
+    if (errmsg && cap)
+        snprintf(errmsg, cap, "%s", err->msg);
+    return (int)st;
+}
+
+int bac_api_sweep(const char *params, char **csv, char *errmsg, size_t cap)
+{
+    bac_err err;
+    if (errmsg && cap)
+        errmsg[0] = '\0';
+    if (!csv)
+        return study_fail(bac_fail(&err, BAC_EINPUT, "bac_api_sweep: csv is NULL"), &err,
+                          errmsg, cap);
+    *csv = NULL;
+    study_call c = {.which = STUDY_SWEEP};
+    c.spec.ranges[BAC_SW_ASPECT] = "8.7"; /* sweep's defaults (cmd_sweep.c) */
+    c.spec.ranges[BAC_SW_AMPLITUDE] = "0.84";
+    bac_scene fixed;
+    bac_sweep_plan plan;
+    bac_status st = read_params(params, &c, &fixed, &err);
+    if (!st && !(st = bac_sweep_plan_build(&c.spec, &fixed, &plan, &err))) {
+        st = sweep_rows(&plan, csv, &err);
+        bac_sweep_plan_free(&plan);
+    }
+    for (int k = 0; k < BAC_SWEEP_NSWEPT; k++)
+        free(c.ranges[k]);
+    if (st) {
+        free(*csv);
+        *csv = NULL;
+        return study_fail(st, &err, errmsg, cap);
+    }
+    return BAC_OK;
+}
+
+int bac_api_optimize(const char *params, char **json, char *errmsg, size_t cap)
+{
+    bac_err err;
+    if (errmsg && cap)
+        errmsg[0] = '\0';
+    if (!json)
+        return study_fail(bac_fail(&err, BAC_EINPUT, "bac_api_optimize: json is NULL"), &err,
+                          errmsg, cap);
+    *json = NULL;
+    study_call c = {.which = STUDY_OPTIMIZE};
+    bac_optimize_opts_default(&c.oo);
+    bac_scene scene;
+    bac_optimum o;
+    bac_status st = read_params(params, &c, &scene, &err);
+    if (!st)
+        st = bac_scene_layout(&scene, NULL, &err);
+    if (!st)
+        st = bac_optimize(&scene, &c.oo, &o, &err);
+    if (!st && !(*json = bac_optimum_json(&scene, &o)))
+        st = bac_fail(&err, BAC_ENOMEM, "out of memory");
+    return st ? study_fail(st, &err, errmsg, cap) : BAC_OK;
+}
