@@ -308,3 +308,103 @@ def run(sliding=None, **kwargs):
     if st != 0:
         _raise(st, err)
     return Result(handle.value)
+
+
+# ---- Studies over many periods: sweep() and optimize() (src/io/api.h,
+# "Studies"; src/io/api_study.c) ----
+
+_SWEPT = ("nrods", "aspect", "amplitude", "nlambda", "wall_gap", "harmonic_amplitude",
+          "harmonic_phase")
+_WORD_COLUMNS = ("quality", "body")
+
+try:
+    for _f in (_lib.bac_api_sweep, _lib.bac_api_optimize):
+        _f.argtypes = [ctypes.c_char_p, ctypes.POINTER(ctypes.c_void_p), ctypes.c_char_p,
+                       ctypes.c_size_t]
+        _f.restype = ctypes.c_int
+    _studies = True
+except AttributeError:  # an older library without them
+    _studies = False
+
+__all__ += ["sweep", "optimize"]
+
+
+def _range(v):
+    """A swept parameter's value as the library reads it: a range's text
+    ("0:2:0.05"), one number, or a list (any sequence or array) of numbers."""
+    if isinstance(v, np.ndarray):
+        v = v.tolist()
+    if isinstance(v, (list, tuple)):
+        return [_value(x) for x in v]
+    return _value(v)
+
+
+def _study(entry, spec):
+    if not _studies:
+        raise RuntimeError("bacillaria: the library %s has no sweep/optimize (rebuild it)"
+                           % _lib_path)
+    out = ctypes.c_void_p()
+    err = ctypes.create_string_buffer(_ERR_CAP)
+    with _lock:
+        st = entry(json.dumps(spec).encode("utf-8"), ctypes.byref(out), err, _ERR_CAP)
+    text = _take(out.value)
+    if st != 0:
+        _raise(st, err)
+    return text
+
+
+def _sweep_columns(text):
+    """sweep.csv's text as a dict: column -> numpy array of float64 (an
+    empty field is NaN), but quality and body -> lists of words."""
+    lines = text.splitlines()
+    names = lines[0].split(",")
+    rows = [l.split(",") for l in lines[1:]]
+    out = {}
+    for i, n in enumerate(names):
+        col = [r[i] for r in rows]
+        if n in _WORD_COLUMNS:
+            out[n] = col
+        else:
+            out[n] = np.array([float(x) if x else np.nan for x in col], dtype=np.float64)
+    return out
+
+
+def sweep(text=False, **kwargs):
+    """One period for every combination of the swept parameters, as
+    `bacillaria sweep` computes them (nothing is written to disk).
+
+    The swept parameters, each a range's text ("0:2:0.05", "10,16,20:60:10"),
+    one number, or a list of numbers: nrods, aspect, amplitude, nlambda,
+    wall_gap (with wall=True), harmonic_amplitude, harmonic_phase (with
+    harmonic=K, default 2). Unswept as the command's: nrods 16, aspect 8.7,
+    amplitude 0.84, nlambda 0.2. optimize=True: each row the N_lambda of
+    the largest eta and of the largest |U_swim| (eta_only=True: eta only),
+    as `sweep --optimize`. shard="K/M": the rows r with r mod M = K - 1.
+    Every other keyword is a scene parameter, as run()'s (quality="preview",
+    body="flagellum", ...).
+
+    Returns a dict with one entry a column of the command's DIR/sweep.csv
+    (DIR/optimize.csv with optimize), in the rows' order (row numbers in
+    "row"): a numpy array of float64 (NaN where the CSV's field is empty:
+    R_circle of a straight path, U1_rft of a body without rods), but
+    "quality" and "body" lists of words. The numbers are the file's, to the
+    bit. text=True: the CSV's text instead, byte for byte the file's but
+    for the wall times. ValueError for bad input, naming the flag
+    ("--nlambda: step must be > 0 in '0:2:0'")."""
+    spec = {}
+    for k, v in kwargs.items():
+        spec[k] = _range(v) if k.replace("-", "_") in _SWEPT else _value(v)
+    csv = _study(_lib.bac_api_sweep, spec)
+    return csv if text else _sweep_columns(csv)
+
+
+def optimize(**kwargs):
+    """The N_lambda in [0, 2] that maximises eta and the one that maximises
+    |U_swim| for the scene given by the keywords (scene parameters as
+    run()'s), as `bacillaria optimize` locates them; also coarse_quality
+    (a quality's word, or "same"; default "preview") and tol (default
+    0.01), as its --coarse-quality and --tol. Returns the dict
+    `optimize --format json` prints: nlambda_eta_max, eta_max,
+    nlambda_speed_max, U_swim_at_speed_max, evaluations, coarse_evaluations,
+    nrods, aspect, seconds (a time)."""
+    return json.loads(_study(_lib.bac_api_optimize, {k: _value(v) for k, v in kwargs.items()}))
