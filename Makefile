@@ -132,7 +132,8 @@ TEST_RUNMPI := $(patsubst tests/%.c,%,$(shell grep -l build-mpi tests/test_*.c 2
 #          test_gait 0.1, test_instant 0.1, test_library 0.0, test_live 0.0,
 #          test_mobility 0.1, test_period 0.5, test_quantities 1.0, test_rft 0.0,
 #          test_scene 0.1, test_sliding_file 0.4, test_stability 0.2,
-#          test_tui_keys 0.1, test_tui_threads 0.5, test_vtk 0.1, test_wall 0.1
+#          test_sweep_api 0.3 (alone, later), test_tui_keys 0.1,
+#          test_tui_threads 0.5, test_vtk 0.1, test_wall 0.1
 #          (5.0 s together)
 #   slow:  test_cli 48.9, test_tui_e2e 21.7, test_outdir 20.2 (about 100 short
 #          runs, some killed by strace), test_docs 12.5, test_render 9.9,
@@ -149,8 +150,8 @@ TEST_RUNMPI := $(patsubst tests/%.c,%,$(shell grep -l build-mpi tests/test_*.c 2
 TEST_FAST   := test_anchored test_api test_cg test_cli_opts test_constraint test_core \
                test_flow test_forces test_gait test_instant test_library test_live \
                test_mobility test_period test_quantities test_rft test_scene \
-               test_sliding_file test_stability test_tui_keys test_tui_threads test_vtk \
-               test_wall
+               test_sliding_file test_stability test_sweep_api test_tui_keys \
+               test_tui_threads test_vtk test_wall
 # A time limit per test program, so a hang fails with a line naming it
 # instead of stalling. The slowest program took 40.7 s idle (test_cli, with
 # its full-disk, movie, gait and gnuplot cases) and up to 175 s under a load
