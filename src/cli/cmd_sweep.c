@@ -19,7 +19,7 @@
  * and then fsync'd, so a row is either there whole or not at all (a write
  * that fails part-way, e.g. a full disk, is cut back off the file and its
  * real error named). After a kill (SIGINT, SIGTERM, kill -9) `--resume`
- * keeps the rows that are there and valid (src/cli/sweep_resume.c: a
+ * keeps the rows that are there and valid (src/study/sweep_resume.c: a
  * partial, corrupt, duplicated or foreign line is removed and said) and
  * computes only the rows that are missing. A --resume with other
  * parameters than sweep.json's, or a new sweep into a folder that already

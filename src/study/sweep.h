@@ -101,7 +101,8 @@ typedef struct {
 } bac_sweep_col;
 
 /* A planned sweep. Built by bac_sweep_plan_build, freed by
- * bac_sweep_plan_free. */
+ * bac_sweep_plan_free; not to be copied (ranges[BAC_SW_NRODS] may point
+ * into nrods_default). */
 typedef struct {
     bac_scene fixed;
     const char *ranges[BAC_SWEEP_NSWEPT]; /* as DIR/sweep.json records them */
