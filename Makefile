@@ -21,7 +21,9 @@
 # Layout: src/core (kernels, solvers), src/model (the scene, the kinds'
 # interfaces and registries), src/kinds (the bodies and sliding laws),
 # src/period (a period's analyses), src/flow (the flow field) and src/study
-# (studies over many periods) make the library; src/io, src/tui and src/cli make the program; src/render (OSMesa,
+# (studies over many periods) make the library; src/io, src/tui, src/cli (the
+# option tables and what commands share) and src/cmd (the commands and main.c)
+# make the program; src/render (OSMesa,
 # OpenGL, FreeType) makes the renderer module $(BUILD)/bacillaria-render.so,
 # which the program loads only when it draws (src/render/load.c, the one
 # render file in the program). Objects go to $(BUILD)/. docs/hacking.md
@@ -74,7 +76,7 @@ IO_SRC    := $(wildcard src/io/*.c)
 RENDER_SRC:= $(wildcard src/render/*.c)
 TUI_SRC   := $(wildcard src/tui/*.c)
 APP_SRC   := $(IO_SRC) $(TUI_SRC) src/render/load.c
-CLI_SRC   := $(wildcard src/cli/*.c)
+CLI_SRC   := $(wildcard src/cli/*.c src/cmd/*.c)
 LIB_OBJ   := $(LIB_SRC:%.c=$(BUILD)/%.o)
 APP_OBJ   := $(APP_SRC:%.c=$(BUILD)/%.o)
 CLI_OBJ   := $(CLI_SRC:%.c=$(BUILD)/%.o)
@@ -103,7 +105,7 @@ MOD_OBJ   := $(addprefix $(BUILD)/pic/,$(filter-out src/render/load.o,$(RENDER_S
 #   io      + the src/io objects (inih, jansson, libpng)
 #   render  + src/render and src/io (OSMesa, libpng)
 #   tui     + src/tui, src/render and src/io (ncurses)
-#   cli     + src/cli without main.c, and all of the above (the option tables)
+#   cli     + src/cli and src/cmd without main.c, and all of the above
 # Each layer is an archive, so a test pulls only the objects it calls. Every
 # test compiles with all the packages' -I and -D flags (as the program does:
 # ncursesw's -D_DEFAULT_SOURCE is what gives some tests M_PI); only what it
@@ -178,7 +180,7 @@ LINK_lib    = $(A_LIB)
 LINK_io     = $(A_IO) $(A_LIB)
 LINK_render = $(A_RENDER) $(A_IO) $(A_LIB)
 LINK_tui    = $(A_TUI) $(A_RENDER) $(A_IO) $(A_LIB)
-LINK_cli    = $(filter-out $(BUILD)/src/cli/main.o,$(CLI_OBJ)) $(LINK_tui)
+LINK_cli    = $(filter-out $(BUILD)/src/cmd/main.o,$(CLI_OBJ)) $(LINK_tui)
 TPKGS_lib    := openblas lapacke jansson nlopt cmocka
 TPKGS_io     := $(TPKGS_lib) inih libpng
 TPKGS_render := $(TPKGS_io) osmesa freetype2

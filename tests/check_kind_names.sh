@@ -45,7 +45,7 @@ if out=$("$CHECK" "$tmp/tree" 2>&1); then ok "the tree passes"; else bad "the tr
 
 expect_fail "a literal to the sliding registry's find" src/study/gait.c \
     '    int k = bac_sliding_kind_find("table");'
-expect_fail "a literal to the kernels' find" src/cli/cmd_stability.c \
+expect_fail "a literal to the kernels' find" src/cmd/cmd_stability.c \
     'static const bac_mobility *sk(void) { return bac_mobility_find("stokeslet"); }'
 expect_fail "a literal to the constraints' find" src/core/solver.c \
     'static const bac_constraint *c(void) { return bac_constraint_find("free"); }'
@@ -57,10 +57,10 @@ expect_fail "a body kind's functions through its table's name" src/kinds/anchore
     'static int b(const bac_body *s) { return bac_body_colony.blobs(s); }'
 expect_fail "a sliding law's table used outside its file" src/kinds/colony.c \
     'static const void *t(void) { return &bac_sliding_table; }'
-expect_fail "a kind's name compared" src/cli/cmd_run.c \
+expect_fail "a kind's name compared" src/cmd/cmd_run.c \
     'static int w(const bac_sliding_kind *k) { return strcmp(k->name, "wave") == 0; }'
 
-expect_pass "the user's word to a find" src/cli/cmd_run.c \
+expect_pass "the user's word to a find" src/cmd/cmd_run.c \
     'static const bac_mobility *k(const char *text) { return bac_mobility_find(text); }'
 expect_pass "a literal in the registry" src/model/kinds.c \
     'static int t(void) { return bac_sliding_kind_find("table"); }'
@@ -78,11 +78,11 @@ const bac_mobility bac_mobility_oseen = {
 };
 EOF
 printf '%s\n' 'static int o(const bac_mobility *k) { return !strcmp(k->name, "oseen"); }' \
-    >>"$tmp/tree/src/cli/cmd_run.c"
+    >>"$tmp/tree/src/cmd/cmd_run.c"
 printf '%s\n' 'static const bac_mobility *p(void) { return &bac_mobility_oseen; }' \
     >>"$tmp/tree/src/flow/flow.c"
 out=$("$CHECK" "$tmp/tree" 2>&1)
-if [ $? -ne 0 ] && printf '%s\n' "$out" | grep -q 'src/cli/cmd_run.c:.*"oseen"' &&
+if [ $? -ne 0 ] && printf '%s\n' "$out" | grep -q 'src/cmd/cmd_run.c:.*"oseen"' &&
    printf '%s\n' "$out" | grep -q 'src/flow/flow.c:.*&bac_mobility_oseen'; then
     ok "a new kernel's name and table are checked"
 else

@@ -1,6 +1,6 @@
 /*
  * test_sweep.c: sweep ranges and `bacillaria sweep` (src/study/range.c,
- * src/cli/cmd_sweep.c), run as a user runs it.
+ * src/cmd/cmd_sweep.c), run as a user runs it.
  *
  * - ranges: start:stop:step includes stop, lists combine, bad texts are
  *   refused with the flag and the text named;

@@ -1,5 +1,5 @@
 /*
- * sweep.h: the parts of `bacillaria sweep` (src/cli/cmd_sweep.c), private
+ * sweep.h: the parts of `bacillaria sweep` (src/cmd/cmd_sweep.c), private
  * to src/cli. The engine is the library's (src/study/sweep.h: the plan, one
  * row, the resume check, the shards); here are the files and the screen:
  * the folder's record DIR/sweep.json, the CSV read back for --resume and

@@ -4,7 +4,7 @@
  * section 11), as a library call that returns its results in memory:
  * every evaluation, the best, the baseline sine, and with W > 1 the
  * Pareto front and the sine waves' curve. `bacillaria gait`
- * (src/cli/cmd_gait.c) parses, calls this and writes the files;
+ * (src/cmd/cmd_gait.c) parses, calls this and writes the files;
  * Python's bacillaria.gait (src/io/api.h: bac_api_gait) calls it too.
  *
  * The search is NLopt's (Debian libnlopt-dev; derivative-free: BOBYQA,

@@ -3,7 +3,7 @@
  * (the accuracy issue, part 3; docs/model.md sections 2, 4 and 5).
  *
  * Four studies, each a computation that returns numbers (nothing here
- * prints; `bacillaria bench --stability`, src/cli/cmd_stability.c, prints
+ * prints; `bacillaria bench --stability`, src/cmd/cmd_stability.c, prints
  * them and draws the figure):
  *
  * (a) Time integration over a period. From the same K uniform body-frame

@@ -38,7 +38,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "cli/cli.h"
+#include "cmd/cmd.h"
 #include "cli/sweep.h"
 #include "io/output.h"
 #include "study/optimize.h"

@@ -30,7 +30,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "cli/cli.h"
+#include "cmd/cmd.h"
 #include "core/bac_clock.h"
 #include "io/output.h"
 #include "model/calibrate.h"

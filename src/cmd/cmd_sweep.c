@@ -48,7 +48,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "cli/cli.h"
+#include "cmd/cmd.h"
 #include "cli/sweep.h"
 #include "core/bac_clock.h"
 #include "io/output.h"

@@ -23,7 +23,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "cli/cli.h"
+#include "cmd/cmd.h"
 #include "core/bac_clock.h"
 #include "core/mobility.h"
 #include "core/solver.h"

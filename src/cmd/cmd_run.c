@@ -15,7 +15,7 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "cli/cli.h"
+#include "cmd/cmd.h"
 #include "core/bac_clock.h"
 #include "model/body.h"
 #include "io/output.h"

@@ -19,7 +19,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "cli/cli.h"
+#include "cmd/cmd.h"
 #include "model/body.h"
 #include "io/scene_file.h"
 #include "model/scene.h"

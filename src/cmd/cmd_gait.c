@@ -53,7 +53,7 @@
 #include <sys/stat.h>
 #include <unistd.h>
 
-#include "cli/cli.h"
+#include "cmd/cmd.h"
 #include "cli/gait_figure.h"
 #include "cli/sweep.h"
 #include "core/bac_clock.h"

@@ -11,7 +11,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "cli/cli.h"
+#include "cmd/cmd.h"
 #include "io/study_text.h"
 #include "study/optimize.h"
 

@@ -35,7 +35,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "cli/cli.h"
+#include "cmd/cmd.h"
 #include "core/bac_clock.h"
 #include "io/output.h"
 #include "study/stability.h"

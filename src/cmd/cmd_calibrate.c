@@ -21,7 +21,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "cli/cli.h"
+#include "cmd/cmd.h"
 #include "io/output.h"
 #include "model/calibrate.h"
 #include "model/scene.h"

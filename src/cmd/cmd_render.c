@@ -44,7 +44,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
-#include "cli/cli.h"
+#include "cmd/cmd.h"
 #include "model/body.h"
 #include "core/bac_clock.h"
 #include "io/output.h"
