@@ -59,6 +59,7 @@
 #include "core/bac_clock.h"
 #include "io/output.h"
 #include "io/sliding_file.h"
+#include "io/study_text.h"
 #include "model/kinds.h"
 #include "model/sliding.h"
 #include "study/gait.h"
@@ -679,43 +680,6 @@ typedef struct {
     char fw[16], ow[16];
 } outcome;
 
-/* gait.json's object (the caller dumps and frees it). */
-static json_t *result_json(const bac_cli_gait_settings *gs, const outcome *o)
-{
-    const bac_gait_result *r = o->res;
-    const bac_gait_baseline *bl = &r->base;
-    json_t *j = json_object(), *xa = json_array();
-    for (int i = 0; i < r->nparams; i++)
-        json_array_append_new(xa, json_real(o->xbest[i]));
-    json_object_set_new(j, "family", json_string(o->fw));
-    json_object_set_new(j, "harmonics", json_integer(uses_harmonics(gs) ? gs->harmonics : 1));
-    json_object_set_new(j, "objective", json_string(o->ow));
-    json_object_set_new(j, "baseline", json_real(o->base));
-    json_object_set_new(j, "baseline_nlambda", json_real(gs->pareto ? bl->nl_eta : bl->nlambda));
-    json_object_set_new(j, "best", json_real(r->best));
-    json_object_set_new(j, "best_again_from_file", json_real(o->again));
-    json_object_set_new(j, "gain", o->has_gain ? json_real(r->best / o->base) : json_null());
-    if (gs->pareto) {
-        json_object_set_new(j, "front_members", json_integer(r->nfront));
-        json_object_set_new(j, "sine_eta_max", json_real(bl->eta_max));
-        json_object_set_new(j, "sine_nlambda_eta_max", json_real(bl->nl_eta));
-        json_object_set_new(j, "sine_speed_max", json_real(bl->speed_max));
-        json_object_set_new(j, "sine_nlambda_speed_max", json_real(bl->nl_speed));
-        json_object_set_new(j, "speed_max", json_real(r->umax));
-        json_object_set_new(j, "speed_gain", json_real(r->umax / bl->speed_max));
-    }
-    json_object_set_new(j, "parameters", xa);
-    json_object_set_new(j, "evaluation_of_best", json_integer(r->ibest + 1));
-    json_object_set_new(j, "evaluations", json_integer(r->n));
-    json_object_set_new(j, "evaluations_replayed", json_integer(r->replayed));
-    json_object_set_new(j, "evaluations_checked", json_integer(r->ncheck));
-    json_object_set_new(j, "checked_max_relative", json_real(r->check_max));
-    json_object_set_new(j, "starts", json_integer(gs->starts));
-    json_object_set_new(j, "seconds", json_real(r->seconds));
-    json_object_set_new(j, "sliding_file", json_string(BAC_SLIDING_GAIT_FILE));
-    return j;
-}
-
 /* The search's lines on stdout and its figures (gait_figure.c). */
 static void print_outcome(const bac_cli_gait_settings *gs, const bac_scene *scene,
                           const outcome *o)
@@ -824,8 +788,11 @@ static int write_results(const char *cmd, const bac_cli_gait_settings *gs, const
         bac_choice_word(BAC_GAIT_OBJECTIVES, gs->objective, oc.ow, sizeof oc.ow);
     oc.base = gs->pareto ? res->base.eta_max : res->base.value;
     oc.has_gain = fabs(oc.base) > 1e-9 * fabs(res->best); /* the sine pumps nothing: no ratio */
-    json_t *j = result_json(gs, &oc);
-    char *text = json_dumps(j, JSON_INDENT(2) | JSON_PRESERVE_ORDER | JSON_REAL_PRECISION(17));
+    bac_gait_search_opts so;
+    search_opts(gs, &so);
+    json_t *j = bac_gait_json(res, &so, &oc.again);
+    char *text =
+        j ? json_dumps(j, JSON_INDENT(2) | JSON_PRESERVE_ORDER | JSON_REAL_PRECISION(17)) : NULL;
     json_decref(j);
     st = text ? bac_out_stage(gs->out, "gait.json", text, strlen(text), &stg[nst++], &err)
               : bac_fail(&err, BAC_ENOMEM, "out of memory");

@@ -17,6 +17,7 @@
 #include "model/scene.h"
 #include "study/gait.h"
 #include "study/gait_search.h"
+#include "io/study_text.h"
 
 /* A search setting: its key, where it goes, its range (the CLI's). */
 typedef struct {
@@ -228,36 +229,17 @@ static void pareto_parts(json_t *j, const bac_gait_result *r, const bac_gait_sea
                                                               3)));
 }
 
-/* The result as JSON: gait.json's numbers (but the re-run from a file),
- * the evaluations, the baseline, with pareto the front and sine curve. */
+/* The result as JSON: gait.json's object (study_text.h; no re-run from a
+ * file), speed_max, the baseline sines, the evaluations (in place of
+ * their count), with pareto the front and sine curve. */
 static char *result_text(const bac_gait_result *r, const bac_gait_search_opts *o, int wall)
 {
     const bac_gait_baseline *bl = &r->base;
-    char fw[16], ow[16];
-    int harm = o->family == BAC_GAIT_HARMONICS || o->family == BAC_GAIT_INTERFACES;
-    double base = o->pareto ? bl->eta_max : bl->value;
-    int has_gain = fabs(base) > 1e-9 * fabs(r->best); /* as gait.json: no ratio to a zero */
-    json_t *j = json_object();
-    json_object_set_new(j, "family", json_string(bac_choice_word(BAC_GAIT_FAMILIES, o->family, fw,
-                                                                 sizeof fw)));
-    json_object_set_new(j, "harmonics", json_integer(harm ? o->harmonics : 1));
-    json_object_set_new(j, "objective", json_string(o->pareto ? "pareto"
-                                                              : bac_choice_word(
-                                                                    BAC_GAIT_OBJECTIVES,
-                                                                    o->objective, ow, sizeof ow)));
-    json_object_set_new(j, "baseline", json_real(base));
-    json_object_set_new(j, "baseline_nlambda", json_real(o->pareto ? bl->nl_eta : bl->nlambda));
-    json_object_set_new(j, "best", json_real(r->best));
-    json_object_set_new(j, "gain", has_gain ? json_real(r->best / base) : json_null());
-    json_object_set_new(j, "parameters",
-                        numbers(r->x + (size_t)r->ibest * (size_t)r->nparams, r->nparams, 1));
-    json_object_set_new(j, "evaluation_of_best", json_integer(r->ibest + 1));
-    json_object_set_new(j, "evaluations_replayed", json_integer(r->replayed));
-    json_object_set_new(j, "evaluations_checked", json_integer(r->ncheck));
-    json_object_set_new(j, "checked_max_relative", json_real(r->check_max));
-    json_object_set_new(j, "starts", json_integer(o->starts));
-    json_object_set_new(j, "seconds", json_real(r->seconds));
-    json_object_set_new(j, "speed_max", json_real(r->umax));
+    json_t *j = bac_gait_json(r, o, NULL);
+    if (!j)
+        return NULL;
+    if (!o->pareto)
+        json_object_set_new(j, "speed_max", json_real(r->umax));
     json_object_set_new(j, "sine_baseline",
                         json_pack("{s:f, s:f, s:f, s:f, s:f, s:f, s:f, s:f}", "dphi", bl->dphi,
                                   "value", bl->value, "power", bl->power, "nlambda", bl->nlambda,
