@@ -7,6 +7,9 @@ Stokes flow, from Python.
     >>> r.timeseries["t"], r.timeseries["Omega"]
     >>> r.forces["S_x"]                      # forces.csv's columns
     >>> r.flow(0.3, [[0.5, 0.0, 0.2]])       # fluid velocity at points
+    >>> bacillaria.sweep(nrods=[4, 6], nlambda="0.2:1:0.4")   # sweep.csv's columns
+    >>> bacillaria.optimize(nrods=6)         # optimize --format json's dict
+    >>> bacillaria.gait(family="phases", nrods=6, maxeval=12)  # gait.json and gait.csv
 
 run() takes the scene parameters of `bacillaria run` as keyword arguments,
 '_' for '-' (blob_radius=0.5, sliding_law="tapered", wall=True,
