@@ -17,7 +17,11 @@
  *   - U ~ stroke^2 at small strokes (the leading order of the swimmer's
  *     speed is the product of the two arms' amplitudes).
  * The flagellum's wave-angle, the first real kind's own parameter, is
- * checked the same way through the table.
+ * checked the same way through the table. A throwaway sliding law
+ * (standing, with its own row mode) joins the same way, and a kernel
+ * gets instances: two copies of one kernel's table with data of their own
+ * (a factor on RPY), used in one process, give a free swimmer the same
+ * kinematics and powers in the ratio of the factors.
  */
 #include <math.h>
 #include <stdarg.h>
@@ -29,6 +33,7 @@
 #include <setjmp.h>
 #include <cmocka.h>
 
+#include "core/mobility.h"
 #include "model/body.h"
 #include "model/kinds.h"
 #include "model/scene.h"
@@ -220,6 +225,54 @@ const bac_sliding_kind standing_law = {
     .eval = standing_eval,
     .release = standing_release,
     .peak = standing_peak,
+};
+
+/* ---- a kernel with instance data ----------------------------------------- */
+
+/* RPY times a factor s, the instance's data: the mobility of a fluid of
+ * viscosity mu / s. Its methods read s through self->data; the base
+ * kernel is the registry's default. */
+static double scale_of(const bac_mobility *self) { return *(const double *)self->data; }
+
+static void scaled_pair(const bac_mobility *self, const double ri[3], const double rj[3],
+                        double a, double mu, double m[9])
+{
+    const bac_mobility *base = bac_mobility_default();
+    base->pair(base, ri, rj, a, mu, m);
+    for (int k = 0; k < 9; k++)
+        m[k] *= scale_of(self);
+}
+
+static void scale_block(double *mat, size_t rows, size_t ld, double s)
+{
+    for (size_t j = 0; j < rows; j++)
+        for (size_t i = 0; i < rows; i++)
+            mat[j * ld + i] *= s;
+}
+
+static void scaled_assemble(const bac_mobility *self, size_t n, const double *pos, double a,
+                            double mu, double *mat, size_t ld)
+{
+    const bac_mobility *base = bac_mobility_default();
+    base->assemble(base, n, pos, a, mu, mat, ld);
+    scale_block(mat, 3 * n, ld, scale_of(self));
+}
+
+static void scaled_assemble_planar(const bac_mobility *self, size_t n, const double *pos,
+                                   double a, double mu, double *mat, size_t ld)
+{
+    const bac_mobility *base = bac_mobility_default();
+    base->assemble_planar(base, n, pos, a, mu, mat, ld);
+    scale_block(mat, 2 * n, ld, scale_of(self));
+}
+
+static const bac_mobility scaled_kind = {
+    .name = "scaled",
+    .help = "RPY times the instance's factor",
+    .flags = BAC_MOB_TRANSLATION_INVARIANT | BAC_MOB_KEEPS_PLANE_Y0 | BAC_MOB_ALWAYS_SPD,
+    .pair = scaled_pair,
+    .assemble = scaled_assemble,
+    .assemble_planar = scaled_assemble_planar,
 };
 
 /* ---- helpers ------------------------------------------------------------ */
@@ -469,6 +522,45 @@ static void test_sliding_law_own_row(void **state)
     bac_period_free(&p);
 }
 
+/* Two instances of one kernel, each with its own data, in one process: a
+ * free swimmer's kinematics do not depend on the viscosity (the velocities
+ * are those of the shape's change), its power does, as mu. With M times s
+ * (mu / s): U_swim, eta and Omega_max equal, P_swim divided by s. Measured
+ * (N = 6, s = 2 and 0.5, dense solver): relative differences ~1e-15 in U
+ * and in s P; tolerance 1e-12. */
+static void test_kernel_instances(void **state)
+{
+    (void)state;
+    static const double two = 2.0, half = 0.5;
+    bac_mobility k2 = scaled_kind, k_half = scaled_kind;
+    k2.data = &two;
+    k_half.data = &half;
+    bac_scene s;
+    bac_scene_defaults(&s);
+    set(&s, "nrods", "6");
+    bac_period_opts o;
+    bac_period_opts_default(&o);
+    bac_period p[3];
+    bac_err err;
+    const bac_mobility *kernels[3] = {NULL, &k2, &k_half};
+    for (int i = 0; i < 3; i++) {
+        o.kernel = kernels[i];
+        assert_int_equal(bac_period_compute(&s, &o, &p[i], &err), BAC_OK);
+    }
+    const double scale[3] = {1.0, 2.0, 0.5};
+    for (int i = 1; i < 3; i++) {
+        double du = fabs(p[i].U_swim - p[0].U_swim) / fabs(p[0].U_swim);
+        double dp = fabs(scale[i] * p[i].P_swim - p[0].P_swim) / p[0].P_swim;
+        print_message("kernel x %g: U_swim off by %.1e, s P_swim off by %.1e\n", scale[i], du,
+                      dp);
+        assert_true(du < 1e-12 && dp < 1e-12);
+        assert_true(fabs(p[i].eta - p[0].eta) < 1e-12 * p[0].eta);
+        assert_true(fabs(p[i].Omega_max - p[0].Omega_max) < 1e-12 * p[0].Omega_max);
+    }
+    for (int i = 0; i < 3; i++)
+        bac_period_free(&p[i]);
+}
+
 /* Too late: the table is built, the registry is fixed. */
 static void test_register_after_first_scene(void **state)
 {
@@ -496,6 +588,7 @@ int main(void)
         cmocka_unit_test(test_three_sphere_laws),
         cmocka_unit_test(test_flagellum_wave_angle),
         cmocka_unit_test(test_sliding_law_own_row),
+        cmocka_unit_test(test_kernel_instances),
         cmocka_unit_test(test_register_after_first_scene),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -87,6 +87,9 @@ struct bac_constraint {
      * the solver zeroed). BAC_ENUM with words on failure. */
     bac_status (*finish)(const bac_constraint *self, const bac_system *sys, const double *X,
                          double *lambda, bac_rigid *out, bac_err *err);
+    /* An instance's data, as a kernel's (mobility.h): read by the methods
+     * through self; NULL in the registered tables. */
+    const void *data;
 };
 
 /* The kind called name, NULL if none. */

@@ -84,6 +84,12 @@ struct bac_mobility {
     void (*velocity)(const bac_mobility *self, size_t n, const double *pos,
                      const double *lambda, double a, double mu, const double x[3],
                      double u[3]);
+    /* An instance's data, which its methods read through self (a wall's
+     * height, a shear rate, a box); NULL in the registered tables. An
+     * instance is a copy of a kind's table with data set, owned by whoever
+     * made it and alive as long as the solves that use it
+     * (tests/test_kind_params.c makes two of one kernel). */
+    const void *data;
 };
 
 /* The kernel called name (the user's --kernel word), NULL if none. */
