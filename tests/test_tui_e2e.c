@@ -266,7 +266,7 @@ static void test_anchored_scene(void **state)
     EXPECT_SCREEN("side view above the wall", NULL, 3);
     EXPECT_SCREEN("Q(t) L_c^3/T", "Omega(t)", 3);
     EXPECT_SCREEN("Q_mean", "U_swim", 5);
-    EXPECT_SCREEN("Q_amplitude", NULL, 1);
+    EXPECT_SCREEN("Q_amp ", NULL, 1);
     EXPECT_SCREEN("epsilon", NULL, 1);
     EXPECT_SCREEN("P_swim", NULL, 1);
     EXPECT_SCREEN("gap      0 h", NULL, 1);

@@ -440,7 +440,7 @@ static void test_summary_anchored(void **state)
     assert_non_null(p);
     int n = tui_summary_rows(&st, rows, 8);
     assert_int_equal(n, 6);
-    const char *want[] = {"Q_mean", "Q_amplitude", "epsilon", "P_swim", "F_anchor", "Q(t)"};
+    const char *want[] = {"Q_mean", "Q_amp", "epsilon", "P_swim", "F_anchor", "Q(t)"};
     const double val[] = {p->Q_mean, p->Q_amplitude, p->epsilon, p->P_swim, p->F_anchor_max,
                           p->Q[15]};
     for (int i = 0; i < n; i++) {

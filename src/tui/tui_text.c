@@ -9,7 +9,9 @@
  * colony anchored above the wall (docs/model.md section 10; live.h), what it
  * pumps: Q_mean first, its amplitude, the efficiency epsilon, the mean
  * power and the anchor's largest force, and the flux Q(t) at the sample
- * just solved. Units are bac_live's (L_c = N h, T, mu).
+ * just solved. Units are bac_live's (L_c = N h, T, mu); the names and
+ * units are the quantity rows' (src/period/quantity.c), as the text
+ * summary of `bacillaria run` prints them.
  *
  * The command: what reproduces the scene on screen is `bacillaria run`
  * with the flags of the scene the written period ran (bac_scene_flags),
@@ -27,32 +29,48 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "period/quantity.h"
 #include "tui/tui.h"
+
+/* The row of the summary for the quantity key (src/period/quantity.c):
+ * its name and unit as the text summary prints them (the row's label and
+ * printed unit, else its key and unit, "1" shown as nothing). */
+static tui_row quantity_row(const char *key, double v, int bold, const char *zero_by)
+{
+    const bac_quantity *q = bac_quantity_find(key);
+    tui_row r = {key, v, "", bold, zero_by};
+    if (!q)
+        return r;
+    r.name = q->text.label ? q->text.label : q->key;
+    r.unit = q->text.unit ? q->text.unit : strcmp(q->unit, "1") ? q->unit : "";
+    return r;
+}
 
 int tui_summary_rows(const bac_live_state *st, tui_row *rows, int cap)
 {
+    static char q_now[64];
     tui_row all[8];
     int n = 0;
     if (st->held) {
         if (st->have_period) {
-            all[n++] = (tui_row){"Q_mean", st->Q_mean, "L_c^3/T", 1, NULL};
-            all[n++] = (tui_row){"Q_amplitude", st->Q_amplitude, "L_c^3/T", 0, NULL};
-            all[n++] = (tui_row){"epsilon", st->epsilon, "", 0, NULL};
-            all[n++] = (tui_row){"P_swim", st->P_swim, "mu L_c^3/T^2", 0, NULL};
-            all[n++] = (tui_row){"F_anchor", st->F_anchor_max, "mu L_c^2/T", 0, NULL};
+            all[n++] = quantity_row("Q_mean", st->Q_mean, 1, NULL);
+            all[n++] = quantity_row("Q_amplitude", st->Q_amplitude, 0, NULL);
+            all[n++] = quantity_row("epsilon", st->epsilon, 0, NULL);
+            all[n++] = quantity_row("P_swim", st->P_swim, 0, NULL);
+            all[n++] = quantity_row("F_anchor_max", st->F_anchor_max, 0, NULL);
         }
-        all[n++] = (tui_row){"Q(t)", st->Q, "L_c^3/T now", 0, NULL};
+        /* the flux at the sample just solved: the timeseries' column Q */
+        const char *u = bac_quantity_unit("Q");
+        snprintf(q_now, sizeof q_now, "%s now", u ? u : "");
+        all[n++] = (tui_row){"Q(t)", st->Q, q_now, 0, NULL};
     } else if (st->have_period) {
         const char *ro = BAC_ZERO_BY_ROUNDOFF; /* below the solve's round-off (period.h) */
-        all[n++] = (tui_row){"U_swim", st->U_swim, "L_c/T", 1, st->U_swim_roundoff ? ro : NULL};
-        all[n++] = (tui_row){"eta", st->eta, "", 0, st->eta_roundoff ? ro : NULL};
-        all[n++] = (tui_row){"Omega_max", st->Omega_max, "1/T", 0, NULL};
-        all[n++] = (tui_row){"U1_swim", st->U1_swim, "L_c/T", 0,
-                             st->U1_swim_roundoff ? ro : NULL};
-        all[n++] = (tui_row){"U2_swim", st->U2_swim, "L_c/T", 0,
-                             st->U2_swim_roundoff ? ro : NULL};
-        all[n++] = (tui_row){"dtheta", st->dtheta, "rad a period", 0,
-                             st->dtheta_roundoff ? ro : NULL};
+        all[n++] = quantity_row("U_swim", st->U_swim, 1, st->U_swim_roundoff ? ro : NULL);
+        all[n++] = quantity_row("eta", st->eta, 0, st->eta_roundoff ? ro : NULL);
+        all[n++] = quantity_row("Omega_max", st->Omega_max, 0, NULL);
+        all[n++] = quantity_row("U1_swim", st->U1_swim, 0, st->U1_swim_roundoff ? ro : NULL);
+        all[n++] = quantity_row("U2_swim", st->U2_swim, 0, st->U2_swim_roundoff ? ro : NULL);
+        all[n++] = quantity_row("dtheta", st->dtheta, 0, st->dtheta_roundoff ? ro : NULL);
     }
     if (n > cap)
         n = cap > 0 ? cap : 0;
