@@ -156,7 +156,7 @@ static void check_held(const bac_scene *s, int full_period, double tol_mean)
         bac_live_rods(l, x, z, ax, az);
         assert_true(x[0] == 0.0); /* rod 1 is clamped */
         for (int n = 0; n < N; n++) {
-            ASSERT_ABS(z[n], (0.5 + s->wall_gap + n) / N, 1e-15);
+            ASSERT_ABS(z[n], (0.5 + bac_scene_get(s, "wall-gap") + n) / N, 1e-15);
             assert_true(ax[n] == 1.0 && az[n] == 0.0);
         }
         assert_int_equal(st.have_period, k == K - 1);
@@ -190,7 +190,7 @@ static void test_held_equals_compute(void **state)
     (void)state;
     bac_scene s = anchored();
     check_held(&s, 1, 1e-12);
-    s.wall_gap = 0.5; /* and lifted off the wall */
+    bac_scene_put(&s, "wall-gap", 0.5); /* and lifted off the wall */
     check_held(&s, 1, 1e-12);
 }
 

@@ -125,10 +125,10 @@ static void test_table_order_and_defaults(void **state)
         assert_int_equal(bac_scene_set(&w, &t[15], "off", &e), BAC_OK);
         assert_int_equal(w.wall, 0);
         /* a gap without the wall, and the flagellum above a wall, are refused */
-        w.wall_gap = 0.5;
+        bac_scene_put(&w, "wall-gap", 0.5);
         assert_int_equal(bac_scene_layout(&w, NULL, &e), BAC_EINPUT);
         assert_non_null(strstr(e.msg, "only with the wall"));
-        w.wall_gap = 0.0;
+        bac_scene_put(&w, "wall-gap", 0.0);
         w.wall = 1;
         assert_int_equal(bac_scene_set(&w, bac_param_find("body"), "flagellum", &e), BAC_OK);
         assert_int_equal(bac_scene_layout(&w, NULL, &e), BAC_EINPUT);

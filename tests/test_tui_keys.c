@@ -337,7 +337,7 @@ static void test_wall_key(void **state)
     assert_string_equal(t.value, "off");
     assert_int_equal(tui_handle_key(&s, TUI_KEY_RIGHT), TUI_ACT_REDRAW);
     assert_non_null(strstr(s.message, "press a"));
-    assert_true(s.scene.wall_gap == 0.0);
+    assert_true(bac_scene_get(&s.scene, "wall-gap") == 0.0);
 
     unsigned a = tui_handle_key(&s, 'a');
     assert_int_equal(a, TUI_ACT_PARAM | TUI_ACT_RESTART | TUI_ACT_REDRAW);
@@ -350,27 +350,27 @@ static void test_wall_key(void **state)
     /* now the gap moves (fine step 0.05 h) and restarts */
     a = tui_handle_key(&s, TUI_KEY_RIGHT);
     assert_true(a & TUI_ACT_RESTART);
-    ASSERT_ABS(s.scene.wall_gap, 0.05, 1e-15);
+    ASSERT_ABS(bac_scene_get(&s.scene, "wall-gap"), 0.05, 1e-15);
     tui_describe(&s, TUI_CTL_GAP, &t);
     assert_string_equal(t.value, "0.05");
     assert_string_equal(t.unit, "h");
     assert_string_equal(t.range, "[0, 100]");
     tui_handle_key(&s, 'L'); /* coarse: 0.55 */
-    ASSERT_ABS(s.scene.wall_gap, 0.55, 1e-12);
+    ASSERT_ABS(bac_scene_get(&s.scene, "wall-gap"), 0.55, 1e-12);
 
     /* off: the scene is the free colony again, bitwise the default; the gap
      * is kept for the next a */
     a = tui_handle_key(&s, 'A');
     assert_true(a & TUI_ACT_RESTART);
     assert_int_equal(s.scene.wall, 0);
-    assert_true(s.scene.wall_gap == 0.0);
+    assert_true(bac_scene_get(&s.scene, "wall-gap") == 0.0);
     assert_memory_equal(&s.scene, &def, sizeof def);
     assert_int_equal(bac_scene_layout(&s.scene, NULL, &err), BAC_OK);
     assert_true(tui_handle_key(&s, 'a') & TUI_ACT_RESTART);
-    ASSERT_ABS(s.scene.wall_gap, 0.55, 1e-12);
+    ASSERT_ABS(bac_scene_get(&s.scene, "wall-gap"), 0.55, 1e-12);
     /* Home: the gap's default, touching the wall */
     assert_true(tui_handle_key(&s, TUI_KEY_HOME) & TUI_ACT_RESTART);
-    assert_true(s.scene.wall_gap == 0.0);
+    assert_true(bac_scene_get(&s.scene, "wall-gap") == 0.0);
     assert_int_equal(s.scene.wall, 1);
 }
 

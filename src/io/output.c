@@ -964,7 +964,7 @@ static char *summary_held(const bac_period *p, const bac_provenance *prov,
     json_object_set_new(o, "sliding_law", json_string(law ? law->name : "?"));
     json_object_set_new(o, "waveform", json_string(w));
     json_object_set_new(o, "wall", json_true());
-    json_object_set_new(o, "wall_gap", json_real(s->wall_gap));
+    json_object_set_new(o, "wall_gap", json_real(bac_scene_get(s, "wall-gap")));
     json_object_set_new(o, "samples", json_integer(p->samples));
     json_object_set_new(o, "blobs_per_rod", json_integer(p->layout.blobs_per_rod));
     json_object_set_new(o, "blob_radius", json_real(p->layout.blob_radius));

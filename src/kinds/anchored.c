@@ -37,6 +37,24 @@
 
 extern const bac_body_kind bac_body_anchored;
 
+/* The anchored form's own parameter (its row below; bac_scene_block). */
+typedef struct {
+    double wall_gap; /* g: rod 1's surface above the wall, h */
+} anchored_own;
+
+static const bac_param anchored_rows[] = {
+    {.name = "wall-gap", .metavar = "G", .unit = "h", .type = BAC_PARAM_DOUBLE,
+     .min = 0, .max = 100, .def = 0,
+     .help = "with --wall: the gap between rod 1's surface and the wall",
+     .offset = offsetof(anchored_own, wall_gap), .quiet = 1},
+    {.name = NULL},
+};
+
+static double gap_of(const bac_scene *scene)
+{
+    return ((const anchored_own *)bac_scene_block(scene, &bac_body_anchored))->wall_gap;
+}
+
 /* The free colony, whose above_wall form this is (the registry finds it):
  * its layout, rules and law. */
 static const bac_body_kind *colony(void)
@@ -49,7 +67,7 @@ static bac_status anchored_init(bac_body *self, const bac_scene *scene, bac_err 
     bac_status st = colony()->init(self, scene, err);
     if (st)
         return st;
-    self->rod_z0 = 0.5 + scene->wall_gap;
+    self->rod_z0 = 0.5 + gap_of(scene);
     /* rod 1's blobs (the others are at least h higher) must sit above the
      * wall, and two of them below z = a must not share (x, y): the wall
      * kernel damps both onto one effective position, a singular matrix
@@ -73,7 +91,7 @@ static bac_status anchored_init(bac_body *self, const bac_scene *scene, bac_err 
                                 "a blob radius of the wall (heights %.3g and %.3g h, a = %.3g "
                                 "h), which the wall's mobility cannot tell apart: give "
                                 "--wall-gap >= %.3g",
-                                zi, self->rod_z0 + rj[2], a, a - self->rod_z0 - fmin(ri[2], rj[2]) + self->scene.wall_gap);
+                                zi, self->rod_z0 + rj[2], a, a - self->rod_z0 - fmin(ri[2], rj[2]) + gap_of(&self->scene));
             }
         }
     }
@@ -82,7 +100,7 @@ static bac_status anchored_init(bac_body *self, const bac_scene *scene, bac_err 
         return bac_fail(err, BAC_EINPUT,
                         "wall: rod 1's lowest blobs would sit %.3g h above the wall, on or "
                         "below it: give --wall-gap > %.3g",
-                        low, self->scene.wall_gap - low);
+                        low, gap_of(&self->scene) - low);
     }
     return BAC_OK;
 }
@@ -124,12 +142,11 @@ static void anchored_describe(const bac_scene *s, char *buf, size_t cap)
     while (n < cap && buf[n])
         n++;
     if (n < cap)
-        snprintf(buf + n, cap - n, ", anchored above a wall (gap %g h)", s->wall_gap);
+        snprintf(buf + n, cap - n, ", anchored above a wall (gap %g h)", gap_of(s));
 }
 
 static const char *const anchored_params[] = {"aspect",   "nlambda",  "amplitude",
-                                              "sliding-law", "waveform", "wall",
-                                              "wall-gap", NULL};
+                                              "sliding-law", "waveform", "wall", NULL};
 
 static int colony_samples(const bac_scene *scene, const bac_layout *layout)
 {
@@ -152,6 +169,8 @@ const bac_body_kind bac_body_anchored = {
     .help = "the sliding colony anchored by rod 1 above a no-slip wall",
     .flags = BAC_KIND_RODS | BAC_KIND_HALF_MIRROR,
     .params = anchored_params,
+    .own = anchored_rows,
+    .own_size = sizeof(anchored_own),
     .layout = colony_layout,
     .init = anchored_init,
     .samples = colony_samples,

@@ -164,10 +164,6 @@ static const bac_param common[] = {
              "stacked along its normal (docs/model.md section 10); --wall alone is on",
      .offset = offsetof(bac_scene, wall), .choices = "off|on", .bare = "on", .quiet = 1,
      .selects = BAC_PARAM_SELECTS_WALL_FORM},
-    {.name = "wall-gap", .metavar = "G", .unit = "h", .type = BAC_PARAM_DOUBLE,
-     .min = 0, .max = 100, .def = 0,
-     .help = "with --wall: the gap between rod 1's surface and the wall",
-     .offset = offsetof(bac_scene, wall_gap), .quiet = 1},
 };
 
 #define NCOMMON (sizeof common / sizeof common[0])
@@ -347,6 +343,26 @@ static double field_value(const bac_scene *scene, const bac_param *p)
 double bac_scene_value(const bac_scene *scene, const bac_param *p)
 {
     return p->type == BAC_PARAM_WAVEFORM ? 0.0 : field_value(scene, p);
+}
+
+double bac_scene_get(const bac_scene *scene, const char *name)
+{
+    const bac_param *p = bac_param_find(name);
+    if (!p || p->type == BAC_PARAM_WAVEFORM)
+        return NAN;
+    return field_value(scene, p);
+}
+
+int bac_scene_put(bac_scene *scene, const char *name, double v)
+{
+    const bac_param *p = bac_param_find(name);
+    if (!p || p->type == BAC_PARAM_WAVEFORM)
+        return -1;
+    if (p->type == BAC_PARAM_INT)
+        *int_field(scene, p) = (int)v;
+    else
+        *double_field(scene, p) = v;
+    return 0;
 }
 
 void bac_scene_defaults(bac_scene *scene)
@@ -911,9 +927,9 @@ bac_status bac_scene_layout(const bac_scene *scene, bac_layout *layout,
             return st;
     }
 
-    if (!scene->wall && scene->wall_gap != 0.0)
-        return bac_fail(err, BAC_EINPUT, "wall-gap %g: only with the wall (--wall)",
-                        scene->wall_gap);
+    double gap = bac_scene_get(scene, "wall-gap");
+    if (!scene->wall && gap != 0.0 && !isnan(gap))
+        return bac_fail(err, BAC_EINPUT, "wall-gap %g: only with the wall (--wall)", gap);
     const bac_body_kind *kind = bac_scene_kind(scene);
     if (!kind)
         return bac_fail(err, BAC_EINPUT,

@@ -83,10 +83,10 @@ typedef struct bac_scene {
      * owned by whoever read them; not a parameter of the table below. */
     const struct bac_sliding_data *sliding_table;
     /* docs/model.md section 10: the colony anchored by rod 1 above the no-slip
-     * wall z = 0 (its body kind's above_wall form, kinds.h), rod 1's
-     * surface wall_gap h above the wall. */
+     * wall z = 0 (its body kind's above_wall form, kinds.h); rod 1's
+     * surface is wall-gap h above the wall, a parameter of the anchored
+     * form's own (src/kinds/anchored.c). */
     int wall;             /* 0 off, 1 on */
-    double wall_gap;      /* g, h, >= 0 */
     /* The parameters given explicitly (by bac_scene_set: a flag, a scene
      * file's key), one bit each by index in the table: a body kind's own
      * defaults fill only the others, and a given one the kind ignores is
@@ -187,6 +187,13 @@ void *bac_scene_block_mut(bac_scene *scene, const void *kind);
 
 /* The value of a number parameter p in scene (an int's exactly). */
 double bac_scene_value(const bac_scene *scene, const bac_param *p);
+/* By name: the value of the number parameter called name, NAN when there
+ * is none; and v written into its field as a hand-filled scene has it (no
+ * range check: bac_scene_layout checks), 0, or -1 when there is none. For
+ * a kind's own parameter read or set from outside the kind (the sweep's
+ * wall-gap column, the explorer's gap). */
+double bac_scene_get(const bac_scene *scene, const char *name);
+int bac_scene_put(bac_scene *scene, const char *name, double v);
 
 /* Every parameter at its default. */
 void bac_scene_defaults(bac_scene *scene);

@@ -85,7 +85,7 @@ static void panel_layout(panel *pn)
     bac_format_double(ar, sc->aspect);
     bac_format_double(nl, sc->nlambda);
     bac_format_double(al, sc->amplitude);
-    bac_format_double(gap, sc->wall_gap);
+    bac_format_double(gap, bac_scene_get(sc, "wall-gap"));
     const bac_sliding_data *data = bac_scene_sliding_data(sc);
     int n = data ? snprintf(all, sizeof all, "N = %d, L_r/h = %s, sliding data %s", sc->nrods,
                             ar, data->source)

@@ -425,7 +425,7 @@ bac_scene bac_sweep_plan_scene(const bac_sweep_plan *plan, long row)
     sc.aspect = plan->vals[BAC_SW_ASPECT][idx[BAC_SW_ASPECT]];
     sc.amplitude = plan->vals[BAC_SW_AMPLITUDE][idx[BAC_SW_AMPLITUDE]];
     if (plan->vals[BAC_SW_GAP])
-        sc.wall_gap = plan->vals[BAC_SW_GAP][idx[BAC_SW_GAP]];
+        bac_scene_put(&sc, "wall-gap", plan->vals[BAC_SW_GAP][idx[BAC_SW_GAP]]);
     sc.nlambda = plan->vals[BAC_SW_NLAMBDA][idx[BAC_SW_NLAMBDA]];
     if (plan->harmonic) {
         double c, p;

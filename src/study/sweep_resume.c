@@ -61,7 +61,7 @@ static void param_text(const checker *c, const char *name, long row, char *buf, 
     else if (!strcmp(name, "nlambda"))
         snprintf(buf, cap, "%.12g", sc.nlambda);
     else if (!strcmp(name, "wall_gap"))
-        snprintf(buf, cap, "%.12g", sc.wall_gap);
+        snprintf(buf, cap, "%.12g", bac_scene_get(&sc, "wall-gap"));
     else if (name[0] == 'c')
         snprintf(buf, cap, "%.12g", hc);
     else

@@ -134,7 +134,7 @@ static void held_row(const bac_sweep_plan *plan, const bac_scene *sc, const bac_
 {
     put_scene(r, row, sc);
     put(r, sc->nlambda);
-    put(r, sc->wall_gap);
+    put(r, bac_scene_get(sc, "wall-gap"));
     const double v[] = {p->Q_mean, p->Q_amplitude, p->P_swim,  p->epsilon,
                         p->F_anchor_max, p->T_anchor_max, p->S_max};
     for (size_t i = 0; i < sizeof v / sizeof v[0]; i++)

@@ -292,7 +292,7 @@ static void draw_side(rect r, const tui_snapshot *sn, view *v)
     double half = 0.5 * sn->scene.aspect / sn->scene.nrods; /* L_r / 2 in L_c */
     char note[96], gap[32];
     snprintf(note, sizeof note, "t = %.2f T, gap %s h", sn->st.t,
-             bac_format_double(gap, sn->scene.wall_gap));
+             bac_format_double(gap, bac_scene_get(&sn->scene, "wall-gap")));
     int iw = r.w - 2, ih = r.h - 2;
     double lo = 0.0, hi = 0.0, top = 0.0;
     for (int n = 0; n < N; n++) {

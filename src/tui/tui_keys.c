@@ -455,12 +455,12 @@ static unsigned toggle_wall(tui_state *s)
 {
     bac_scene trial = s->scene;
     if (trial.wall) {
-        s->wall_gap = trial.wall_gap;
+        s->wall_gap = bac_scene_get(&trial, "wall-gap");
         trial.wall = 0;
-        trial.wall_gap = 0.0;
+        bac_scene_put(&trial, "wall-gap", 0.0);
     } else {
         trial.wall = 1;
-        trial.wall_gap = s->wall_gap;
+        bac_scene_put(&trial, "wall-gap", s->wall_gap);
     }
     bac_err err;
     if (!scene_ok(&trial, &err)) {
