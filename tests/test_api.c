@@ -180,7 +180,8 @@ static void test_bad_input(void **state)
         {"nrod=6", "unknown parameter 'nrod'"},
         {"=6", "a value without a key"},
         {"waveform=1:1", "waveform"},
-        {"threads=0", "threads must be in [1, 1024], got 0"},
+        {"threads=0", "threads must be >= 1, got 0"},
+        {"threads=2000", "threads must be <= 1024, got 2000"},
         {"units=mu=1", "units"},
         {"body=whale", "body must be one of"},
         {"{\"nrods\": 1}", "nrods must be >= 2, got 1"},
@@ -456,7 +457,7 @@ static void test_bad_arrays(void **state)
         {v + SL_N, ROWS, SL_N, "nrods=8",
          "nrods 8, but the sliding data have 6 columns (t,L1,...,L5: nrods 6)"},
         {NULL, 0, 0, "period=20", "period and sliding_units describe sliding data"},
-        {NULL, 0, 0, "sliding_units=cm", "sliding-units must be L_r or h, got 'cm'"},
+        {NULL, 0, 0, "sliding_units=cm", "sliding-units must be one of L_r|h, got 'cm'"},
         {NULL, 0, 0, "period=-1", "period must be > 0 (seconds), got -1"},
     };
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {

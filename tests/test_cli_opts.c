@@ -21,6 +21,8 @@
 #include <math.h>
 
 #include "cli/cli.h"
+#include "cmd/cmd.h"
+#include "io/api.h"
 
 #define ASSERT_REL_LOCAL(a, b, tol) assert_true(fabs((a) - (b)) <= (tol) * fabs(b))
 
@@ -41,21 +43,21 @@ static bac_status parse_pair(const char *text, void *field, bac_err *err)
 }
 
 #define S(f) offsetof(toy_settings, f)
-static const bac_opt toy_opts[] = {
-    {.name = "frames", .metavar = "K", .type = BAC_OPT_INT, .offset = S(frames), .min = 1,
-     .max = 10000, .def = "48", .group = "toy", .help = "frames per period"},
-    {.name = "tol", .metavar = "T", .type = BAC_OPT_DOUBLE, .offset = S(tol), .min = 0,
+static const bac_param toy_opts[] = {
+    {.name = "frames", .metavar = "K", .type = BAC_PARAM_INT, .offset = S(frames), .min = 1,
+     .max = 10000, .def_text = "48", .group = "toy", .help = "frames per period"},
+    {.name = "tol", .metavar = "T", .type = BAC_PARAM_DOUBLE, .offset = S(tol), .min = 0,
      .max = 1e-2, .min_open = 1, .why = "(relative)", .help = "tolerance\nsecond line"},
-    {.name = "word", .type = BAC_OPT_CHOICE, .offset = S(word), .choices = "auto|samples|blas",
+    {.name = "word", .type = BAC_PARAM_INT, .offset = S(word), .choices = "auto|samples|blas",
      .help = "a word"},
-    {.name = "flag", .type = BAC_OPT_FLAG, .offset = S(flag), .help = "a flag"},
-    {.name = "out", .metavar = "DIR", .type = BAC_OPT_STR, .offset = S(out), .def = "frames"},
-    {.name = "table", .metavar = "[FILE]", .type = BAC_OPT_STR, .offset = S(table),
-     .optional = 1, .def = "default.csv", .help = "optional value"},
-    {.name = "nrods", .metavar = "R", .type = BAC_OPT_STR, .offset = S(nrods), .help = "a range"},
-    {.name = "pair", .metavar = "K/M", .type = BAC_OPT_CUSTOM, .offset = S(pair),
-     .parse = parse_pair, .def = "1/1", .help = "a pair"},
-    {.name = "help", .type = BAC_OPT_HELP},
+    {.name = "flag", .type = BAC_PARAM_FLAG, .offset = S(flag), .help = "a flag"},
+    {.name = "out", .metavar = "DIR", .type = BAC_PARAM_STR, .offset = S(out), .def_text = "frames"},
+    {.name = "table", .metavar = "[FILE]", .type = BAC_PARAM_STR, .offset = S(table),
+     .optional = 1, .bare = "default.csv", .help = "optional value"},
+    {.name = "nrods", .metavar = "R", .type = BAC_PARAM_STR, .offset = S(nrods), .help = "a range"},
+    {.name = "pair", .metavar = "K/M", .type = BAC_PARAM_CUSTOM, .offset = S(pair),
+     .parse = parse_pair, .def_text = "1/1", .help = "a pair"},
+    {.name = "help", .type = BAC_PARAM_HELP},
     {0}};
 #undef S
 
@@ -173,11 +175,13 @@ static void expect_error(const char *const *args, const char *want)
 static void test_errors(void **state)
 {
     (void)state;
-    ERR("bacillaria toy: error: --frames must be in [1, 10000], got 0\n", "--frames", "0");
-    ERR("bacillaria toy: error: frames: not an integer: 'x'\n", "--frames", "x");
-    ERR("bacillaria toy: error: --tol must be in (0, 1e-2] (relative), got 0\n", "--tol", "0");
-    ERR("bacillaria toy: error: --word must be auto, samples or blas, got 'lu'\n", "--word",
-        "lu");
+    ERR("bacillaria toy: error: --frames: frames must be >= 1, got 0\n", "--frames", "0");
+    ERR("bacillaria toy: error: --frames: frames: not an integer: 'x'\n", "--frames", "x");
+    ERR("bacillaria toy: error: --tol: tol must be > 0 (relative), got 0\n", "--tol", "0");
+    ERR("bacillaria toy: error: --tol: tol must be <= 0.01 (relative), got 0.5\n", "--tol",
+        "0.5");
+    ERR("bacillaria toy: error: --word: word must be one of auto|samples|blas, got 'lu'\n",
+        "--word", "lu");
     ERR("bacillaria toy: error: --pair must be K/M, got 'x'\n", "--pair", "x");
     ERR("bacillaria toy: error: flag '--out' needs a value\n", "--out");
     ERR("bacillaria toy: error: unknown flag '--frob' (see bacillaria toy --help)\n", "--frob");
@@ -200,6 +204,145 @@ static void test_errors(void **state)
         "--pairs-of-frames");
     ERR("bacillaria toy: error: unexpected argument 'extra' (see bacillaria toy --help)\n",
         "extra");
+}
+
+/* Issue 22 item 5: one option mechanism. A command's row and a scene
+ * parameter out of range, or given a word not among theirs, are said by
+ * the same check in the same shape: "--NAME: NAME must be >= 2, got 1". */
+static void test_one_message_style(void **state)
+{
+    (void)state;
+    ERR("bacillaria toy: error: --frames: frames must be >= 1, got 0\n", "--frames", "0");
+    ERR("bacillaria toy: error: --aspect: aspect must be > 0, got 0\n", "--aspect", "0");
+    ERR("bacillaria toy: error: --frames: frames must be <= 10000, got 10001\n", "--frames",
+        "10001");
+    ERR("bacillaria toy: error: --nlambda: nlambda must be <= 100, got 101\n", "--nlambda",
+        "101");
+    ERR("bacillaria toy: error: --word: word must be one of auto|samples|blas, got 'lu'\n",
+        "--word", "lu");
+    ERR("bacillaria toy: error: --rod-model: rod-model must be one of line|rings, got 'x'\n",
+        "--rod-model", "x");
+    ERR("bacillaria toy: error: --frames: frames: not an integer: 'x'\n", "--frames", "x");
+    ERR("bacillaria toy: error: --samples: samples: not an integer: 'x'\n", "--samples", "x");
+}
+
+/* The same rows: a command's row and a scene parameter are one type,
+ * stored by one function at any base (a command's settings, a scene) with
+ * the one range check; the CLI's message is "--NAME: " and that
+ * function's. --scene, --sliding, --period and --sliding-units are rows of
+ * tables the parser reads (with help, printed by the flags' printer), and
+ * --period and --sliding-units the very rows the API reads its keys with. */
+static void test_one_row_type(void **state)
+{
+    (void)state;
+    toy_settings s = {0};
+    bac_scene scene;
+    bac_scene_defaults(&scene);
+    bac_err e1, e2;
+    assert_int_equal(bac_param_set(&toy_opts[0], &s, "0", &e1), BAC_EINPUT);
+    assert_int_equal(bac_param_set(bac_param_find("nrods"), &scene, "1", &e2), BAC_EINPUT);
+    assert_string_equal(e1.msg, "frames must be >= 1, got 0");
+    assert_string_equal(e2.msg, "nrods must be >= 2, got 1");
+    assert_int_equal(bac_param_set(&toy_opts[0], &s, "12", &e1), BAC_OK);
+    assert_int_equal(s.frames, 12);
+    assert_int_equal(bac_param_set(bac_param_find("nrods"), &scene, "12", &e2), BAC_OK);
+    assert_int_equal(scene.nrods, 12);
+    /* the check alone, for a command's row and a scene's: one shape */
+    assert_int_equal(bac_param_check(&toy_opts[1], 1.0, &e1), BAC_EINPUT);
+    assert_string_equal(e1.msg, "tol must be <= 0.01 (relative), got 1");
+    assert_int_equal(bac_param_check(bac_param_find("amplitude"), 1.0, &e2), BAC_EINPUT);
+    assert_string_equal(e2.msg, "amplitude must be < 1 (neighbours would no longer overlap), "
+                                "got 1");
+
+    static const char *four[] = {"scene", "sliding", "period", "sliding-units"};
+    for (int i = 0; i < 4; i++) {
+        const bac_param *r = bac_cli_row(&toy_cmd, four[i]);
+        assert_non_null(r);
+        assert_non_null(r->help);
+        assert_true(strlen(r->help) > 10);
+        char *text = NULL;
+        size_t len = 0;
+        FILE *f = open_memstream(&text, &len);
+        bac_cli_help_row(f, r);
+        fclose(f);
+        char flag[64];
+        snprintf(flag, sizeof flag, "  --%s ", four[i]);
+        assert_int_equal(strncmp(text, flag, strlen(flag)), 0);
+        free(text);
+    }
+    assert_ptr_equal(bac_cli_row(&toy_cmd, "period"), bac_param_in(bac_sliding_rows, "period"));
+    assert_ptr_equal(bac_cli_row(&toy_cmd, "sliding-units"),
+                     bac_param_in(bac_sliding_rows, "sliding_units"));
+    assert_ptr_equal(bac_cli_row(&toy_cmd, "nrods"), &toy_opts[6]); /* the command's own first */
+    assert_ptr_equal(bac_cli_row(&toy_cmd, "aspect"), bac_param_find("aspect"));
+    assert_null(bac_cli_row(&toy_cmd, "nosuch"));
+    /* stored where the rows say; without --sliding FILE they are refused
+     * once every flag is in */
+    char err[1024];
+    assert_int_equal(PARSE("--sliding-units", "h", "--period", "20"), BAC_EXIT_INPUT);
+    assert_int_equal(bac_cli_sliding()->units_h, 1);
+    assert_true(bac_cli_sliding()->period == 20.0);
+    assert_non_null(strstr(err, "describe a --sliding FILE"));
+    assert_int_equal(PARSE("--nrods", "x"), BAC_CLI_GO);
+    assert_int_equal(bac_cli_sliding()->units_h, 0); /* each parse starts from the defaults */
+    assert_true(bac_cli_sliding()->period == 0.0);
+}
+
+/* args' stderr ("run" first) through bac_cmd_run, which stops at the bad flag. */
+static int run_stderr(const char *const *args, char *err, size_t n)
+{
+    char *argv[16];
+    int argc = 0;
+    while (args[argc] && argc < 15) {
+        argv[argc] = (char *)args[argc];
+        argc++;
+    }
+    argv[argc] = NULL;
+    char path[] = "/tmp/bac_cli_opts_XXXXXX";
+    int fd = mkstemp(path);
+    assert_true(fd >= 0);
+    fflush(stderr);
+    int saved = dup(2);
+    dup2(fd, 2);
+    int st = bac_cmd_run(argc, argv);
+    fflush(stderr);
+    dup2(saved, 2);
+    close(saved);
+    lseek(fd, 0, SEEK_SET);
+    ssize_t r = read(fd, err, n - 1);
+    err[r > 0 ? r : 0] = '\0';
+    close(fd);
+    unlink(path);
+    return st;
+}
+
+/* Python's keys period, sliding_units and threads (src/io/api.c) are run's
+ * flags: the same rows, so the same message, which the command line says
+ * after "--NAME: ". */
+static void test_api_says_what_run_says(void **state)
+{
+    (void)state;
+    static const char *cases[][4] = {
+        {"--period", "-1", "period=-1", "period"},
+        {"--period", "abc", "period=abc", "period"},
+        {"--sliding-units", "cm", "sliding_units=cm", "sliding-units"},
+        {"--threads", "0", "threads=0", "threads"},
+        {"--threads", "2000", "threads=2000", "threads"},
+    };
+    for (size_t i = 0; i < sizeof cases / sizeof cases[0]; i++) {
+        char api[512], cli[1024], want[1024];
+        bac_api_period *h = NULL;
+        assert_int_equal(bac_api_period_new(cases[i][2], NULL, 0, 0, &h, api, sizeof api),
+                         BAC_EINPUT);
+        assert_int_equal(run_stderr((const char *const[]){"run", cases[i][0], cases[i][1], NULL},
+                                    cli, sizeof cli),
+                         BAC_EXIT_INPUT);
+        snprintf(want, sizeof want, "bacillaria run: error: --%s: %s\n", cases[i][3], api);
+        if (strcmp(cli, want)) {
+            print_error("%s %s: got '%s', want '%s'\n", cases[i][0], cases[i][1], cli, want);
+            fail();
+        }
+    }
 }
 
 static void test_help(void **state)
@@ -292,6 +435,8 @@ int main(void)
         cmocka_unit_test(test_defaults_and_values), cmocka_unit_test(test_optional_value),
         cmocka_unit_test(test_scene_and_own_rows),  cmocka_unit_test(test_errors),
         cmocka_unit_test(test_help),          cmocka_unit_test(test_cost_model),
+        cmocka_unit_test(test_one_message_style), cmocka_unit_test(test_api_says_what_run_says),
+        cmocka_unit_test(test_one_row_type),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -20,6 +20,7 @@
 #include "core/bac_err.h"
 #include "period/period.h"
 #include "model/scene.h"
+#include "io/run_opts.h"
 
 /* Exit statuses: 0 success; 2 bad input, or output that cannot be written
  * (a folder, a full disk, standard output); 3 a numerical failure; 4 out
@@ -28,48 +29,19 @@ enum { BAC_EXIT_OK = 0, BAC_EXIT_INPUT = 2, BAC_EXIT_NUMERIC = 3, BAC_EXIT_MEMOR
 
 /* ---- One table per command's options (docs/hacking.md "one table per command"; src/cli/cli_opts.c).
  *
- * Every option of a command is one row: its name, the value's metavar, its
- * type, where the value goes (an offset into the command's own settings
+ * Every option of a command is one row (bac_param, src/model/param.h: the
+ * row type of the scene's parameters too): its name, the value's metavar,
+ * its type, where the value goes (an offset into the command's own settings
  * struct), its bounds or words, its default and its help. bac_cli_parse
- * builds the getopt_long options from the table (plus the scene parameters
- * of src/model/scene.h, when the command takes a scene), stores each value
- * where its row says, checks it against the row's bounds and prints the
- * range error from them; bac_cli_help prints --help from the same rows.
- * No command hand-writes a getopt loop or a second list of its flags. */
-typedef enum {
-    BAC_OPT_FLAG,    /* no value: the int field becomes 1 */
-    BAC_OPT_STR,     /* const char *: the text as given (argv's storage) */
-    BAC_OPT_INT,     /* int within [min, max] */
-    BAC_OPT_DOUBLE,  /* double within min..max (min_open, max_open exclude an end) */
-    BAC_OPT_CHOICE,  /* int: the index of the word in choices, "text|json" -> 0, 1 */
-    BAC_OPT_CUSTOM,  /* parse(): a syntax of the command's own (--size WxH, --shard K/M) */
-    BAC_OPT_HELP,    /* print the command's --help; the command exits 0 */
-    BAC_OPT_VERSION  /* print "bacillaria VERSION"; the command exits 0 */
-} bac_opt_type;
-
-/* A CUSTOM row's parser: store text's value in *field, or return
- * BAC_EINPUT with the whole one-line message in err. */
-typedef bac_status (*bac_opt_parse_fn)(const char *text, void *field, bac_err *err);
-
-typedef struct {
-    const char *name;     /* the long flag without "--"; NULL ends the table */
-    const char *metavar;  /* the value in --help ("DIR"); NULL: no value, or a CHOICE's words */
-    bac_opt_type type;
-    size_t offset;        /* offsetof(settings struct, field) */
-    double min, max;      /* INT, DOUBLE: the allowed range ... */
-    int min_open, max_open; /* ... with these ends excluded */
-    const char *choices;  /* CHOICE: the words, "auto|samples|blas" */
-    bac_opt_parse_fn parse; /* CUSTOM */
-    const char *def;      /* default, as text: parsed into the field before argv
-                             is read and shown in --help; NULL: the field's
-                             initial value (the help says it in words). With
-                             optional: the value of the flag given alone. */
-    int optional;         /* the value may be left out (--table [FILE]) */
-    const char *help;     /* lines separated by '\n'; NULL: not listed */
-    const char *group;    /* a heading in --help before this row, e.g. "solver" */
-    const char *why;      /* said in the range error, e.g. "(in T)" */
-} bac_opt;
-
+ * builds the getopt_long options from the command's table, then, when the
+ * command takes a scene, the scene's (src/model/scene.h), --scene FILE
+ * (bac_cli_scene_rows) and the sliding data's (src/io/run_opts.h); a name
+ * taken by an earlier table is not read from a later one. Each value is
+ * stored by bac_param_set (bac_scene_set for the scene's), the one store
+ * and range check of every row, and a bad one said as "--NAME: " and the
+ * row's message ("--threads: threads must be >= 1, got 0"), or a CUSTOM
+ * row's own line; bac_cli_help prints --help from the same rows. No
+ * command hand-writes a getopt loop or a second list of its flags. */
 /* How a command's --help shows the scene parameters it takes. */
 typedef enum {
     BAC_CLI_SCENE_NONE,     /* the command takes no scene flags */
@@ -82,7 +54,7 @@ typedef struct {
     const char *name;        /* "run": in messages and --help */
     const char *usage;       /* --help before the flags: usage lines and prose */
     bac_cli_scene_help scene;
-    const bac_opt *opts;     /* the table, ended by a row with name NULL */
+    const bac_param *opts;   /* the table, ended by a row with name NULL */
     const char *epilogue;    /* --help after the flags, or NULL */
 } bac_cli_cmd;
 
@@ -99,21 +71,28 @@ int bac_cli_parse(const bac_cli_cmd *cmd, int argc, char **argv, void *settings,
 
 /* The command's --help, from its table. */
 void bac_cli_help(const bac_cli_cmd *cmd, FILE *f);
+/* One row of --help in the flags' layout: the flag, then its help's lines
+ * (and its default) in a column. */
+void bac_cli_help_row(FILE *f, const bac_param *r);
+
+/* The row bac_cli_parse reads --name with for cmd (its own, else the
+ * scene's and the scene's other flags when it takes a scene), or NULL. */
+const bac_param *bac_cli_row(const bac_cli_cmd *cmd, const char *name);
 
 /* ---- What the table parser uses of the scene (src/cli/scene_flags.c). */
 
-/* Apply text to scene parameter p; 0, or the exit status of the one-line
- * error printed ("--NAME: " and the scene's message). */
-int bac_cli_scene_set(const char *cmd, const bac_param *p, const char *text, bac_scene *scene);
+/* --scene FILE: the scene file applied to the scene where it stands (a
+ * CUSTOM row, base the scene); a row with name NULL ends. */
+extern const bac_param bac_cli_scene_rows[];
+/* Where the sliding data's rows (bac_sliding_rows) are stored while
+ * bac_cli_parse reads argv; it resets them first. */
+bac_sliding_opts *bac_cli_sliding(void);
 
-/* Apply the scene file at path; 0, or the exit status of the error printed. */
-/* The sliding-data flags (which 0 --sliding FILE, 1 --period S, 2
- * --sliding-units L_r|h; which -1 forgets them): remembered until
- * bac_cli_sliding_attach takes N from the file's header (refusing a --nrods
- * that differs), reads it for the scene's aspect, points the scene to it and
- * selects the law "table" (BAC_CLI_GO or the exit status). The data live
- * until the program exits. */
-int bac_cli_sliding_flag(const char *cmd, int which, const char *text);
+/* After the flags: the sliding data given (--sliding FILE, --period S,
+ * --sliding-units L_r|h): bac_cli_sliding_attach takes N from the file's
+ * header (refusing a --nrods that differs), reads it for the scene's
+ * aspect, points the scene to it and selects the law "table" (BAC_CLI_GO
+ * or the exit status). The data live until the program exits. */
 int bac_cli_sliding_attach(const char *cmd, bac_scene *scene);
 /* The sliding-data flags given, as run reads them ("--sliding 'my dir'
  * --period 20 --sliding-units h"; "" when none; the path quoted for a
@@ -121,9 +100,8 @@ int bac_cli_sliding_attach(const char *cmd, bac_scene *scene);
  * reproducing command (the scene's flags cannot say which file). */
 void bac_cli_sliding_args(char *buf, size_t cap);
 
-int bac_cli_scene_file(const char *cmd, const char *path, bac_scene *scene);
-
-/* The scene's part of --help, in the given form (FULL or BRIEF). */
+/* The scene's part of --help, in the given form (FULL or BRIEF): its
+ * parameters, then the rows of --scene and of the sliding data. */
 void bac_cli_scene_help_print(bac_cli_scene_help how, FILE *f);
 
 /* ---- Shared helpers (src/cli/cli_util.c). */

@@ -1,19 +1,23 @@
 /*
  * cli_opts.c: the option-table mechanism every subcommand uses (docs/hacking.md
  * "one table per command", after redis config.c): a command describes each of its options
- * in one row of a bac_opt table (cli.h); this file turns the table into
- * getopt_long options (adding the scene parameters of src/model/scene.h and
- * --scene FILE for commands that take a scene), reads argv in order into
- * the command's settings struct, checks every value against its row and
- * prints the range errors and --help from the same rows.
+ * in one row of a table of bac_param (src/model/param.h, the scene
+ * parameters' row type); this file turns the tables into getopt_long
+ * options: the command's, then for commands that take a scene the scene's
+ * parameters (src/model/scene.h), --scene FILE and the sliding data's
+ * flags (src/io/run_opts.h), each table with the struct its offsets point
+ * into. It reads argv in order, stores every value with the one store of
+ * every row (bac_param_set; bac_scene_set for the scene's, which also
+ * notes it given) and prints --help from the same rows.
  *
- * The errors are one line on stderr, exit status 2: a value out of its
- * row's range ("--threads must be in [1, 1024], got 0"), a word not among a
- * row's choices ("--format must be text or json, got 'xml'"), a flag
- * without its value, an unknown flag, a stray argument. A command's own
- * row named like a scene parameter takes its place (sweep's ranges). An
- * unknown flag within two edits of one of the command's names is answered
- * with that name: "unknown flag '--nlamda': did you mean --nlambda?".
+ * The errors are one line on stderr, exit status 2: a bad value, said as
+ * "--NAME: " and the row's message ("--threads: threads must be >= 1, got
+ * 0", "--format: format must be one of text|json, got 'xml'"; a CUSTOM
+ * row's parser writes its whole line), a flag without its value, an
+ * unknown flag, a stray argument. A command's own row named like a scene
+ * parameter takes its place (sweep's ranges). An unknown flag within two
+ * edits of one of the command's names is answered with that name:
+ * "unknown flag '--nlamda': did you mean --nlambda?".
  * What the values mean is the commands' business, not this file's.
  */
 #include <getopt.h>
@@ -26,194 +30,114 @@
 #include "model/kinds.h"
 #include "io/version.h"
 
-/* getopt_long values: a row of the command's table, a scene parameter
- * (index into bac_params()), --scene. */
-enum {
-    OPT_OWN = 1000,
-    OPT_PARAM = 2000,
-    OPT_SCENE = 3000,
-    OPT_SLIDING,       /* --sliding FILE, --period S, --sliding-units U: the  */
-    OPT_PERIOD,        /* sliding data, read once every flag is in (nrods may */
-    OPT_SLIDING_UNITS, /* come later): bac_cli_sliding_attach */
-    MAX_OPTS = 128,
-    HELP_COL = 22
-};
+/* The tables argv is read with, in order, each with the struct its
+ * offsets point into; getopt_long's value for row i of table t is
+ * ROWS_PER * (t + 1) + i. */
+enum { T_CMD, T_PARAMS, T_SCENE, T_SLIDING, NTABLES, ROWS_PER = 1000, MAX_OPTS = 128,
+       HELP_COL = 22 };
 
-static int own_row(const bac_opt *opts, const char *name)
+typedef struct {
+    const bac_param *rows;
+    size_t n;
+    void *base;
+} table;
+
+static size_t count_rows(const bac_param *rows)
 {
-    for (size_t i = 0; opts[i].name; i++)
-        if (!strcmp(opts[i].name, name))
-            return 1;
+    size_t n = 0;
+    while (rows[n].name)
+        n++;
+    return n;
+}
+
+/* The tables of cmd; those of the scene only with_scene (else empty). */
+static void tables(const bac_cli_cmd *cmd, void *settings, bac_scene *scene, int with_scene,
+                   table *t)
+{
+    t[T_CMD] = (table){cmd->opts, count_rows(cmd->opts), settings};
+    size_t np = 0;
+    const bac_param *ps = bac_params(&np);
+    t[T_PARAMS] = (table){ps, with_scene ? np : 0, scene};
+    t[T_SCENE] = (table){bac_cli_scene_rows, with_scene ? count_rows(bac_cli_scene_rows) : 0,
+                         scene};
+    t[T_SLIDING] = (table){bac_sliding_rows, with_scene ? count_rows(bac_sliding_rows) : 0,
+                           bac_cli_sliding()};
+}
+
+/* Whether a table before t has a row called name. */
+static int taken(const table *tabs, int t, const char *name)
+{
+    for (int u = 0; u < t; u++)
+        for (size_t i = 0; i < tabs[u].n; i++)
+            if (!strcmp(tabs[u].rows[i].name, name))
+                return 1;
     return 0;
 }
 
-/* The getopt_long options of the table, then of the scene (with_scene). */
-static void build_options(const bac_opt *opts, int with_scene, struct option *o)
+/* The getopt_long options of every table. */
+static void build_options(const table *tabs, struct option *o)
 {
     size_t n = 0;
-    for (size_t i = 0; opts[i].name && n + 3 < MAX_OPTS; i++) {
-        bac_opt_type t = opts[i].type;
-        int has = t == BAC_OPT_FLAG || t == BAC_OPT_HELP || t == BAC_OPT_VERSION
-                      ? no_argument
-                  : opts[i].optional ? optional_argument
-                                     : required_argument;
-        o[n++] = (struct option){opts[i].name, has, NULL, OPT_OWN + (int)i};
-    }
-    if (with_scene) {
-        size_t np;
-        const bac_param *ps = bac_params(&np);
-        for (size_t i = 0; i < np && n + 2 < MAX_OPTS; i++)
-            if (!own_row(opts, ps[i].name))
-                o[n++] = (struct option){ps[i].name,
-                                         ps[i].bare ? optional_argument : required_argument,
-                                         NULL, OPT_PARAM + (int)i};
-        o[n++] = (struct option){"scene", required_argument, NULL, OPT_SCENE};
-        o[n++] = (struct option){"sliding", required_argument, NULL, OPT_SLIDING};
-        o[n++] = (struct option){"period", required_argument, NULL, OPT_PERIOD};
-        o[n++] = (struct option){"sliding-units", required_argument, NULL, OPT_SLIDING_UNITS};
-    }
+    for (int t = 0; t < NTABLES; t++)
+        for (size_t i = 0; i < tabs[t].n && n + 1 < MAX_OPTS; i++) {
+            const bac_param *r = &tabs[t].rows[i];
+            if (taken(tabs, t, r->name))
+                continue;
+            bac_param_type ty = r->type;
+            int has = ty == BAC_PARAM_FLAG || ty == BAC_PARAM_HELP || ty == BAC_PARAM_VERSION
+                          ? no_argument
+                      : r->bare ? optional_argument
+                                : required_argument;
+            o[n++] = (struct option){r->name, has, NULL, ROWS_PER * (t + 1) + (int)i};
+        }
     o[n] = (struct option){NULL, 0, NULL, 0};
 }
 
-/* A bound as people write it: 2, 0.5, 1e-2, 1e6. */
-static void fmt_bound(double v, char *buf, size_t n)
+const bac_param *bac_cli_row(const bac_cli_cmd *cmd, const char *name)
 {
-    snprintf(buf, n, "%g", v);
-    if (v != 0 && fabs(v) < 0.1 && !strchr(buf, 'e')) {
-        int e = (int)floor(log10(fabs(v)));
-        snprintf(buf, n, "%ge%d", v / pow(10, e), e);
-        return;
-    }
-    char *e = strchr(buf, 'e');
-    if (!e)
-        return;
-    /* "1e+06" -> "1e6", "1e-05" -> "1e-5" */
-    char *d = e + 1, *s = e + 1;
-    if (*s == '+')
-        s++;
-    else if (*s == '-')
-        *d++ = *s++;
-    while (*s == '0' && s[1])
-        s++;
-    memmove(d, s, strlen(s) + 1);
+    table tabs[NTABLES];
+    tables(cmd, NULL, NULL, cmd->scene != BAC_CLI_SCENE_NONE, tabs);
+    for (int t = 0; t < NTABLES; t++)
+        for (size_t i = 0; i < tabs[t].n; i++)
+            if (!strcmp(tabs[t].rows[i].name, name))
+                return &tabs[t].rows[i];
+    return NULL;
 }
 
-static int range_error(const char *cmd, const bac_opt *r, const char *text)
+/* Store text as row r's value in table t's struct; 0 or the error's exit
+ * status (printed: "--NAME: " and the row's message). */
+static int store(const char *cmd, const table *t, int is_scene, const bac_param *r,
+                 const char *text)
 {
-    char lo[32], hi[32], msg[512];
-    fmt_bound(r->min, lo, sizeof lo);
-    fmt_bound(r->max, hi, sizeof hi);
-    snprintf(msg, sizeof msg, "--%s must be in %c%s, %s%c%s%s, got %.200s", r->name,
-             r->min_open ? '(' : '[', lo, hi, r->max_open ? ')' : ']', r->why ? " " : "",
-             r->why ? r->why : "", text);
-    return bac_cli_error(cmd, BAC_EINPUT, msg);
-}
-
-static int in_range(const bac_opt *r, double v)
-{
-    return (r->min_open ? v > r->min : v >= r->min) && (r->max_open ? v < r->max : v <= r->max);
-}
-
-/* The index of text among the row's words, or the error "a, b or c". */
-static int choose(const char *cmd, const bac_opt *r, const char *text, int *index)
-{
-    char words[256] = "";
-    const char *w = r->choices;
-    for (int k = 0;; k++) {
-        size_t len = strcspn(w, "|");
-        if (len == strlen(text) && !strncmp(w, text, len)) {
-            *index = k;
-            return BAC_EXIT_OK;
-        }
-        size_t used = strlen(words);
-        snprintf(words + used, sizeof words - used, "%s%.*s",
-                 k == 0 ? "" : w[len] ? ", " : " or ", (int)len, w);
-        if (!w[len])
-            break;
-        w += len + 1;
-    }
-    char msg[512];
-    snprintf(msg, sizeof msg, "--%s must be %s, got '%.200s'", r->name, words, text);
-    return bac_cli_error(cmd, BAC_EINPUT, msg);
-}
-
-/* Store text as row r's value in settings; 0 or the error's exit status. */
-static int store(const char *cmd, const bac_opt *r, const char *text, void *settings)
-{
-    void *field = (char *)settings + r->offset;
     bac_err err;
-    bac_status st = BAC_OK;
-    int iv;
-    double dv;
-    switch (r->type) {
-    case BAC_OPT_FLAG:
-        *(int *)field = 1;
-        break;
-    case BAC_OPT_STR:
-        *(const char **)field = text;
-        break;
-    case BAC_OPT_INT:
-        if ((st = bac_parse_int(text, r->name, &iv, &err)))
-            break;
-        if (!in_range(r, iv))
-            return range_error(cmd, r, text);
-        *(int *)field = iv;
-        break;
-    case BAC_OPT_DOUBLE:
-        if ((st = bac_parse_double(text, r->name, &dv, &err)))
-            break;
-        if (!in_range(r, dv))
-            return range_error(cmd, r, text);
-        *(double *)field = dv;
-        break;
-    case BAC_OPT_CHOICE:
-        if (choose(cmd, r, text, &iv))
-            return BAC_EXIT_INPUT;
-        *(int *)field = iv;
-        break;
-    case BAC_OPT_CUSTOM:
-        st = r->parse(text, field, &err);
-        break;
-    case BAC_OPT_HELP:
-    case BAC_OPT_VERSION:
-        break;
-    }
-    return st ? bac_cli_error(cmd, st, err.msg) : BAC_EXIT_OK;
+    bac_status st = is_scene ? bac_scene_set(t->base, r, text, &err)
+                             : bac_param_set(r, t->base, text, &err);
+    if (!st)
+        return BAC_EXIT_OK;
+    if (r->type == BAC_PARAM_CUSTOM) /* its parser wrote the whole line */
+        return bac_cli_error(cmd, st, err.msg);
+    char msg[BAC_ERR_LEN + 128];
+    snprintf(msg, sizeof msg, "--%s: %s", r->name, err.msg);
+    return bac_cli_error(cmd, st, msg);
 }
 
-/* A row of the command's own: BAC_CLI_GO, or the exit status. */
-static int own_option(const bac_cli_cmd *cmd, const bac_opt *r, int argc, char **argv,
-                      void *settings)
+/* One option getopt_long returned: BAC_CLI_GO, or the exit status. */
+static int one_option(const bac_cli_cmd *cmd, const table *tabs, int c, int argc, char **argv)
 {
-    if (r->type == BAC_OPT_HELP) {
+    int t = c / ROWS_PER - 1;
+    const bac_param *r = &tabs[t].rows[c % ROWS_PER];
+    if (r->type == BAC_PARAM_HELP) {
         bac_cli_help(cmd, stdout);
         return BAC_EXIT_OK;
     }
-    if (r->type == BAC_OPT_VERSION) {
+    if (r->type == BAC_PARAM_VERSION) {
         printf("bacillaria %s\n", BAC_VERSION);
         return BAC_EXIT_OK;
     }
     const char *text = optarg;
-    if (r->optional && !text) /* --table FILE as well as --table=FILE */
-        text = optind < argc && argv[optind][0] != '-' ? argv[optind++] : r->def;
-    int st = store(cmd->name, r, text, settings);
-    return st ? st : BAC_CLI_GO;
-}
-
-/* One option getopt_long returned: BAC_CLI_GO, or the exit status. */
-static int one_option(const bac_cli_cmd *cmd, int c, int argc, char **argv, void *settings,
-                      bac_scene *scene)
-{
-    size_t np;
-    int st;
-    if (c >= OPT_PARAM && c < OPT_SCENE)
-        st = bac_cli_scene_set(cmd->name, &bac_params(&np)[c - OPT_PARAM], optarg, scene);
-    else if (c == OPT_SCENE)
-        st = bac_cli_scene_file(cmd->name, optarg, scene);
-    else if (c >= OPT_SLIDING && c <= OPT_SLIDING_UNITS)
-        st = bac_cli_sliding_flag(cmd->name, c - OPT_SLIDING, optarg);
-    else
-        return own_option(cmd, &cmd->opts[c - OPT_OWN], argc, argv, settings);
+    if (r->optional && !text && optind < argc && argv[optind][0] != '-')
+        text = argv[optind++]; /* --table FILE as well as --table=FILE */
+    int st = store(cmd->name, &tabs[t], t == T_PARAMS, r, text);
     return st ? st : BAC_CLI_GO;
 }
 
@@ -303,26 +227,39 @@ static int scene_done(const char *cmd, bac_scene *scene)
     return bac_cli_sliding_attach(cmd, scene);
 }
 
+/* The defaults of the rows that have them as text, before argv (the
+ * scene's own come from bac_scene_defaults, the caller's). */
+static int defaults(const char *cmd, const table *tabs)
+{
+    *bac_cli_sliding() = (bac_sliding_opts){0}; /* forget an earlier parse's */
+    for (int t = 0; t < NTABLES; t++)
+        for (size_t i = 0; i < tabs[t].n && t != T_PARAMS; i++) {
+            const bac_param *r = &tabs[t].rows[i];
+            int st = r->def_text ? store(cmd, &tabs[t], 0, r, r->def_text) : 0;
+            if (st)
+                return st;
+        }
+    return BAC_EXIT_OK;
+}
+
 int bac_cli_parse(const bac_cli_cmd *cmd, int argc, char **argv, void *settings,
                   bac_scene *scene)
 {
     struct option o[MAX_OPTS];
-    build_options(cmd->opts, scene != NULL, o);
-    for (size_t i = 0; cmd->opts[i].name; i++) {
-        const bac_opt *r = &cmd->opts[i];
-        int st = r->def && !r->optional ? store(cmd->name, r, r->def, settings) : 0;
-        if (st)
-            return st;
-    }
+    table tabs[NTABLES];
+    tables(cmd, settings, scene, scene != NULL, tabs);
+    build_options(tabs, o);
+    int st = defaults(cmd->name, tabs);
+    if (st)
+        return st;
     opterr = 0;
     optind = 1;
-    bac_cli_sliding_flag(NULL, -1, NULL); /* forget an earlier parse's */
     for (;;) {
         int c = getopt_long(argc, argv, ":", o, NULL);
         if (c == ':' || c == '?')
             return bad_flag(cmd->name, c, argv, o);
         if (c != -1) {
-            int st = one_option(cmd, c, argc, argv, settings, scene);
+            st = one_option(cmd, tabs, c, argc, argv);
             if (st != BAC_CLI_GO)
                 return st;
             continue;
@@ -337,22 +274,23 @@ int bac_cli_parse(const bac_cli_cmd *cmd, int argc, char **argv, void *settings,
 }
 
 /* One row of --help: the flag, then its lines (and default) in a column. */
-static void print_row(FILE *f, const bac_opt *r)
+void bac_cli_help_row(FILE *f, const bac_param *r)
 {
     char flag[128], text[1024];
-    const char *value = r->metavar ? r->metavar : r->type == BAC_OPT_CHOICE ? r->choices : NULL;
+    const char *value = r->metavar ? r->metavar : r->choices;
+    const char *def = r->def_text ? r->def_text : r->optional ? r->bare : NULL;
     snprintf(flag, sizeof flag, "--%s%s%s", r->name, value ? " " : "", value ? value : "");
     if (!*r->help) {
         fprintf(f, "  %s\n", flag);
         return;
     }
     snprintf(text, sizeof text, "%s", r->help);
-    if (r->def) {
+    if (def) {
         const char *last = strrchr(text, '\n');
-        size_t len = strlen(last ? last + 1 : text) + strlen(r->def) + 11;
+        size_t len = strlen(last ? last + 1 : text) + strlen(def) + 11;
         size_t used = strlen(text);
         snprintf(text + used, sizeof text - used, "%s(default %s)", len > 53 ? "\n" : " ",
-                 r->def);
+                 def);
     }
     const char *t = text;
     if (strlen(flag) > HELP_COL)
@@ -373,7 +311,7 @@ void bac_cli_help(const bac_cli_cmd *cmd, FILE *f)
             continue;
         if (cmd->opts[i].group)
             fprintf(f, "\n%s:\n", cmd->opts[i].group);
-        print_row(f, &cmd->opts[i]);
+        bac_cli_help_row(f, &cmd->opts[i]);
     }
     if (cmd->epilogue)
         fputs(cmd->epilogue, f);

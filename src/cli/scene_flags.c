@@ -2,10 +2,12 @@
  * scene_flags.c: the scene parameters as command-line flags, for every
  * subcommand that takes a scene. The parameters come from the one table in
  * src/model/scene.c (bac_params: name, unit, range, default, help), so the
- * flags, the scene-file keys and --help always agree; this file applies one
- * flag or one --scene FILE to a scene (the option parser of cli_opts.c
- * calls it in command-line order, so flags after --scene override it) and
- * prints the scene's part of --help. It parses no argv itself.
+ * flags, the scene-file keys and --help always agree. This file holds the
+ * row of --scene FILE (applied where it stands in argv, so flags after it
+ * override it) and where the sliding data's rows (src/io/run_opts.h) are
+ * stored while the option parser of cli_opts.c reads argv; it attaches
+ * the sliding data once every flag is in, and prints the scene's part of
+ * --help from those rows. It parses no argv itself.
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -17,63 +19,34 @@
 #include "model/kinds.h"
 #include "model/sliding.h"
 
-int bac_cli_scene_set(const char *cmd, const bac_param *p, const char *text, bac_scene *scene)
-{
-    bac_err err;
-    bac_status st = bac_scene_set(scene, p, text, &err);
-    if (!st)
-        return BAC_EXIT_OK;
-    char msg[BAC_ERR_LEN + 128];
-    snprintf(msg, sizeof msg, "--%s: %s", p->name, err.msg);
-    return bac_cli_error(cmd, st, msg);
-}
-
 /* ---- sliding data (--sliding FILE|DIR, --period S, --sliding-units U) -- */
 
 static struct {
-    const char *path;
-    double period; /* s; 0: t in periods */
-    int units_h;
+    bac_sliding_opts given;   /* the rows' (src/io/run_opts.h), set while argv is read */
     bac_sliding_data *loaded; /* freed at exit */
 } sliding;
 
 static void free_sliding(void) { bac_sliding_file_free(sliding.loaded); }
 
-int bac_cli_sliding_flag(const char *cmd, int which, const char *text)
+bac_sliding_opts *bac_cli_sliding(void) { return &sliding.given; }
+
+/* --scene FILE: the file applied to the scene (field) where it stands. */
+static bac_status read_scene(const char *text, void *field, bac_err *err)
 {
-    bac_err err;
-    char msg[BAC_ERR_LEN + 64];
-    if (which < 0) {
-        sliding.path = NULL;
-        sliding.period = 0.0;
-        sliding.units_h = 0;
-        return BAC_EXIT_OK;
-    }
-    if (which == 0) {
-        sliding.path = text;
-        return BAC_EXIT_OK;
-    }
-    if (which == 1) {
-        if (bac_parse_double(text, "--period", &sliding.period, &err))
-            return bac_cli_error(cmd, BAC_EINPUT, err.msg);
-        if (!(sliding.period > 0.0)) {
-            snprintf(msg, sizeof msg, "--period must be > 0 (seconds), got %s", text);
-            return bac_cli_error(cmd, BAC_EINPUT, msg);
-        }
-        return BAC_EXIT_OK;
-    }
-    if (!strcmp(text, "L_r") || !strcmp(text, "h")) {
-        sliding.units_h = text[0] == 'h';
-        return BAC_EXIT_OK;
-    }
-    snprintf(msg, sizeof msg, "--sliding-units must be L_r or h, got '%.60s'", text);
-    return bac_cli_error(cmd, BAC_EINPUT, msg);
+    bac_status st = bac_scene_read_file(text, field, err);
+    return st == BAC_EIO ? BAC_EINPUT : st;
 }
+
+const bac_param bac_cli_scene_rows[] = {
+    {.name = "scene", .metavar = "FILE", .type = BAC_PARAM_CUSTOM, .parse = read_scene,
+     .help = "read scene parameters from an INI file; flags after it\n"
+             "override it"},
+    {0}};
 
 int bac_cli_sliding_attach(const char *cmd, bac_scene *scene)
 {
-    if (!sliding.path) {
-        if (sliding.period > 0.0 || sliding.units_h)
+    if (!sliding.given.path) {
+        if (sliding.given.period > 0.0 || sliding.given.units_h)
             return bac_cli_error(cmd, BAC_EINPUT,
                                  "--period and --sliding-units describe a --sliding FILE, and "
                                  "none was given");
@@ -95,8 +68,8 @@ int bac_cli_sliding_attach(const char *cmd, bac_scene *scene)
     bac_err err;
     bac_sliding_data *tab;
     /* N from the file's header; a --nrods that differs is refused */
-    bac_status st = bac_sliding_file_read_for(sliding.path, scene, sliding.period,
-                                              sliding.units_h, &tab, &err);
+    bac_status st = bac_sliding_file_read_for(sliding.given.path, scene, sliding.given.period,
+                                              sliding.given.units_h, &tab, &err);
     if (st)
         return bac_cli_error(cmd, st, err.msg);
     if (!sliding.loaded)
@@ -113,17 +86,17 @@ void bac_cli_sliding_args(char *buf, size_t cap)
     if (!cap)
         return;
     buf[0] = '\0';
-    if (!sliding.path)
+    if (!sliding.given.path)
         return;
     /* a path of plain characters as it is, any other in single quotes */
     const char *safe = "abcdefghijklmnopqrstuvwxyzABCDEFGHIJKLMNOPQRSTUVWXYZ0123456789_./-+,:=@%";
     char q[4200];
     size_t n = 0;
-    if (*sliding.path && strspn(sliding.path, safe) == strlen(sliding.path)) {
-        n = (size_t)snprintf(q, sizeof q, "%s", sliding.path);
+    if (*sliding.given.path && strspn(sliding.given.path, safe) == strlen(sliding.given.path)) {
+        n = (size_t)snprintf(q, sizeof q, "%s", sliding.given.path);
     } else {
         q[n++] = '\'';
-        for (const char *c = sliding.path; *c && n + 6 < sizeof q; c++) {
+        for (const char *c = sliding.given.path; *c && n + 6 < sizeof q; c++) {
             if (*c == '\'') {
                 memcpy(q + n, "'\\''", 4);
                 n += 4;
@@ -136,18 +109,11 @@ void bac_cli_sliding_args(char *buf, size_t cap)
     }
     char num[32];
     int k = snprintf(buf, cap, "--sliding %s", q);
-    if (k > 0 && (size_t)k < cap && sliding.period > 0.0)
+    if (k > 0 && (size_t)k < cap && sliding.given.period > 0.0)
         k += snprintf(buf + k, cap - (size_t)k, " --period %s",
-                      bac_format_double(num, sliding.period));
-    if (k > 0 && (size_t)k < cap && sliding.units_h)
+                      bac_format_double(num, sliding.given.period));
+    if (k > 0 && (size_t)k < cap && sliding.given.units_h)
         snprintf(buf + k, cap - (size_t)k, " --sliding-units h");
-}
-
-int bac_cli_scene_file(const char *cmd, const char *path, bac_scene *scene)
-{
-    bac_err err;
-    bac_status st = bac_scene_read_file(path, scene, &err);
-    return st ? bac_cli_error(cmd, st == BAC_EIO ? BAC_EINPUT : st, err.msg) : BAC_EXIT_OK;
 }
 
 /* One parameter's help: its text, unit, default and range in one line. */
@@ -210,25 +176,16 @@ void bac_cli_scene_help_print(bac_cli_scene_help how, FILE *f)
             param_text(&ps[i], text, sizeof text);
             print_wrapped(f, flag, text);
         }
-        fprintf(f, "\n"
-                   "  --scene FILE           read scene parameters from an INI file; flags "
-                   "after it\n"
-                   "                         override it\n"
-                   "  --sliding FILE         sliding data (sliding law table): CSV with a header\n"
-                   "                         t,L1,...,L{N-1} (it fixes N: no --nrods needed),\n"
-                   "                         one period of rows, t in periods\n"
-                   "                         (or seconds with --period), L in L_r (or h with\n"
-                   "                         --sliding-units h); interpolated periodically;\n"
-                   "                         a folder means its best_sliding.csv (a gait's\n"
-                   "                         --out DIR)\n"
-                   "  --period S             the sliding data's period in seconds (t in s)\n"
-                   "  --sliding-units L_r|h  the unit of the sliding data's L (default L_r)\n");
+        fprintf(f, "\n");
     } else if (how == BAC_CLI_SCENE_BRIEF) {
         fprintf(f, "scene (as bacillaria run; see bacillaria run --help for ranges):\n");
         for (size_t i = 0; i < np; i++)
             fprintf(f, "  --%-20s %s\n", ps[i].name, ps[i].help);
-        fprintf(f, "  --%-20s read scene parameters from an INI file; later flags override "
-                   "it\n",
-                "scene FILE");
+    } else {
+        return;
     }
+    for (const bac_param *r = bac_cli_scene_rows; r->name; r++)
+        bac_cli_help_row(f, r);
+    for (const bac_param *r = bac_sliding_rows; r->name; r++)
+        bac_cli_help_row(f, r);
 }

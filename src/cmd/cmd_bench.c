@@ -275,42 +275,42 @@ typedef struct {
 } bench_settings;
 
 #define S(f) offsetof(bench_settings, f)
-static const bac_opt bench_opts[] = {
-    {.name = "quick", .type = BAC_OPT_FLAG, .offset = S(quick), .group = "flags",
+static const bac_param bench_opts[] = {
+    {.name = "quick", .type = BAC_PARAM_FLAG, .offset = S(quick), .group = "flags",
      .help = "leave out the largest paper scene (with --pareto:\nfewer, cheaper points)"},
-    {.name = "stability", .type = BAC_OPT_FLAG, .offset = S(stability),
+    {.name = "stability", .type = BAC_PARAM_FLAG, .offset = S(stability),
      .help = "where each method breaks (explicit Euler against the\n"
              "quadrature, the singular Stokeslet, conditioning\n"
              "against blob spacing, CG iterations with and without\n"
              "the preconditioner), as CSV and a figure in DIR"},
-    {.name = "pareto", .type = BAC_OPT_FLAG, .offset = S(pareto),
+    {.name = "pareto", .type = BAC_PARAM_FLAG, .offset = S(pareto),
      .help = "relative error of U_swim and eta against a converged\n"
              "reference and wall time per period, for blob\n"
              "resolution, samples, CG tolerance, the rings model,\n"
              "the quality presets and RFT, for N = 16 and N = 50:\n"
              "DIR/pareto.csv and the chart DIR/pareto.png, .pdf"},
-    {.name = "render", .type = BAC_OPT_FLAG, .offset = S(render),
+    {.name = "render", .type = BAC_PARAM_FLAG, .offset = S(render),
      .help = "time of a 1280x720 frame for N = 16 and N = 60, split\n"
              "into solve, flow field, streamlines and drawing (mean\n"
              "of 8 frames)"},
-    {.name = "kernels", .type = BAC_OPT_FLAG, .offset = S(kernels),
+    {.name = "kernels", .type = BAC_PARAM_FLAG, .offset = S(kernels),
      .help = "ns per blob pair of the dense assembly, the wall\n"
              "kernel against RPY, 2000 blobs (also at the end of\n"
              "the default benchmark)"},
-    {.name = "wall", .type = BAC_OPT_FLAG, .offset = S(wall),
+    {.name = "wall", .type = BAC_PARAM_FLAG, .offset = S(wall),
      .help = "ms a period of the anchored colony (--wall) and the\n"
              "accuracy its samples buy (also at the end of the\n"
              "default benchmark)"},
-    {.name = "gait", .type = BAC_OPT_FLAG, .offset = S(gait),
+    {.name = "gait", .type = BAC_PARAM_FLAG, .offset = S(gait),
      .help = "the gait search of issue 15's target: 2 (N - 1) - 1\n"
              "parameters (family interfaces, one harmonic), N 16,\n"
              "standard quality, 3 starts of 1500 evaluations, in\n"
              "a new folder in DIR; its evaluations and time\n"
              "against the 15 minutes"},
-    {.name = "out", .metavar = "DIR", .type = BAC_OPT_STR, .offset = S(out),
-     .def = "bench-out", .help = "where --stability, --pareto and --gait write (the\n"
+    {.name = "out", .metavar = "DIR", .type = BAC_PARAM_STR, .offset = S(out),
+     .def_text = "bench-out", .help = "where --stability, --pareto and --gait write (the\n"
                                 "project's committed ones: --out screenshots)"},
-    {.name = "help", .type = BAC_OPT_HELP},
+    {.name = "help", .type = BAC_PARAM_HELP},
     {0}};
 #undef S
 

@@ -37,23 +37,23 @@ typedef struct {
 } calibrate_settings;
 
 #define S(f) offsetof(calibrate_settings, f)
-static const bac_opt calibrate_opts[] = {
-    {.name = "aspect", .metavar = "P", .type = BAC_OPT_DOUBLE, .offset = S(aspect),
+static const bac_param calibrate_opts[] = {
+    {.name = "aspect", .metavar = "P", .type = BAC_PARAM_DOUBLE, .offset = S(aspect),
      .min = BAC_CALIB_P_MIN, .max = BAC_CALIB_P_MAX, .why = "(the cylinder reference)",
      .group = "flags", .help = "aspect ratio, in [2, 30]"},
-    {.name = "blobs-per-rod", .metavar = "n", .type = BAC_OPT_INT, .offset = S(nb), .min = 2,
+    {.name = "blobs-per-rod", .metavar = "n", .type = BAC_PARAM_INT, .offset = S(nb), .min = 2,
      .max = 10000,
      .help = "fit for this n_b (>= 2) instead of the default rule:\n"
              "n_b = max(2, ceil(P / 0.55)), or where that line misses\n"
              "by more than 2%, the n_b <= that with the smallest error"},
-    {.name = "scan", .type = BAC_OPT_FLAG, .offset = S(scan),
+    {.name = "scan", .type = BAC_PARAM_FLAG, .offset = S(scan),
      .help = "the fit for every n_b from 2 to 3 P"},
-    {.name = "format", .type = BAC_OPT_CHOICE, .offset = S(json), .choices = "text|json",
+    {.name = "format", .type = BAC_PARAM_INT, .offset = S(json), .choices = "text|json",
      .help = "output format (default text)"},
-    {.name = "table", .metavar = "[FILE]", .type = BAC_OPT_STR, .offset = S(table),
-     .optional = 1, .def = TABLE_DEFAULT,
+    {.name = "table", .metavar = "[FILE]", .type = BAC_PARAM_STR, .offset = S(table),
+     .optional = 1, .bare = TABLE_DEFAULT,
      .help = "write the default layouts for P = 2.0, 2.1, ..., 30.0 as CSV"},
-    {.name = "help", .type = BAC_OPT_HELP},
+    {.name = "help", .type = BAC_PARAM_HELP},
     {0}};
 #undef S
 

@@ -259,15 +259,15 @@ typedef struct {
 } figures_settings;
 
 #define S(f) offsetof(figures_settings, f)
-static const bac_opt figures_opts[] = {
-    {.name = "from", .metavar = "DIR", .type = BAC_OPT_STR, .offset = S(from), .group = "flags",
+static const bac_param figures_opts[] = {
+    {.name = "from", .metavar = "DIR", .type = BAC_PARAM_STR, .offset = S(from), .group = "flags",
      .help = "read the five sweep folders from DIR (as a previous\nrun left them in its OUT)"},
-    {.name = "quality", .metavar = "preview|standard|fine", .type = BAC_OPT_STR,
-     .offset = S(quality), .def = "standard",
+    {.name = "quality", .metavar = "preview|standard|fine", .type = BAC_PARAM_STR,
+     .offset = S(quality), .def_text = "standard",
      .help = "the quality of the sweeps computed into OUT"},
-    {.name = "out", .metavar = "DIR", .type = BAC_OPT_STR, .offset = S(out),
+    {.name = "out", .metavar = "DIR", .type = BAC_PARAM_STR, .offset = S(out),
      .help = "where the figures (and the data, without --from) go;\nrequired"},
-    {.name = "help", .type = BAC_OPT_HELP},
+    {.name = "help", .type = BAC_PARAM_HELP},
     {0}};
 #undef S
 

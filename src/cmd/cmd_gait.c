@@ -67,39 +67,39 @@
 static const double PI = 3.14159265358979323846;
 
 #define S(f) offsetof(bac_cli_gait_settings, f)
-static const bac_opt gait_opts[] = {
-    {.name = "family", .type = BAC_OPT_CHOICE, .offset = S(family),
-     .choices = BAC_GAIT_FAMILIES, .def = "phases", .group = "search",
+static const bac_param gait_opts[] = {
+    {.name = "family", .type = BAC_PARAM_INT, .offset = S(family),
+     .choices = BAC_GAIT_FAMILIES, .def_text = "phases", .group = "search",
      .help = "step: the sine wave's phase step (what optimize\n"
              "searches); phases: every interface's own phase;\n"
              "harmonics: a travelling wave of K harmonics;\n"
              "interfaces: every interface its own peak, phase\n"
              "and K harmonics (2 K (N - 1) - 1 parameters)"},
-    {.name = "harmonics", .metavar = "K", .type = BAC_OPT_INT, .offset = S(harmonics), .min = 1,
-     .max = 8, .def = "3", .help = "harmonics of the families harmonics and\ninterfaces"},
-    {.name = "objective", .type = BAC_OPT_CHOICE, .offset = S(objective),
-     .choices = BAC_GAIT_OBJECTIVES, .def = "eta",
+    {.name = "harmonics", .metavar = "K", .type = BAC_PARAM_INT, .offset = S(harmonics), .min = 1,
+     .max = 8, .def_text = "3", .help = "harmonics of the families harmonics and\ninterfaces"},
+    {.name = "objective", .type = BAC_PARAM_INT, .offset = S(objective),
+     .choices = BAC_GAIT_OBJECTIVES, .def_text = "eta",
      .help = "what to maximise: eta; |U_swim| at the baseline's\n"
              "power; |dtheta|; with --wall |Q_mean| or epsilon"},
-    {.name = "pareto", .metavar = "W", .type = BAC_OPT_INT, .offset = S(pareto), .min = 0,
-     .max = 101, .def = "0",
+    {.name = "pareto", .metavar = "W", .type = BAC_PARAM_INT, .offset = S(pareto), .min = 0,
+     .max = 101, .def_text = "0",
      .help = "the front of |U_swim| against eta instead: W runs\n"
              "from eta alone to speed alone (W >= 2; 0: off)"},
-    {.name = "starts", .metavar = "S", .type = BAC_OPT_INT, .offset = S(starts), .min = 1,
-     .max = 100, .def = "3", .help = "starts (a run): the baseline, then random members"},
-    {.name = "maxeval", .metavar = "M", .type = BAC_OPT_INT, .offset = S(maxeval), .min = 2,
-     .max = 100000, .def = "200", .help = "evaluations (periods) a start at most"},
-    {.name = "seed", .metavar = "S", .type = BAC_OPT_INT, .offset = S(seed), .min = 0,
-     .max = 1000000000, .def = "1", .help = "the random starts' seed"},
-    {.name = "from", .metavar = "DIR", .type = BAC_OPT_STR, .offset = S(from),
+    {.name = "starts", .metavar = "S", .type = BAC_PARAM_INT, .offset = S(starts), .min = 1,
+     .max = 100, .def_text = "3", .help = "starts (a run): the baseline, then random members"},
+    {.name = "maxeval", .metavar = "M", .type = BAC_PARAM_INT, .offset = S(maxeval), .min = 2,
+     .max = 100000, .def_text = "200", .help = "evaluations (periods) a start at most"},
+    {.name = "seed", .metavar = "S", .type = BAC_PARAM_INT, .offset = S(seed), .min = 0,
+     .max = 1000000000, .def_text = "1", .help = "the random starts' seed"},
+    {.name = "from", .metavar = "DIR", .type = BAC_PARAM_STR, .offset = S(from),
      .help = "the first start is the best member of the gait\n"
              "search in DIR (its gait.json), in this family\n"
              "(step in any; phases, harmonics in interfaces)"},
-    {.name = "resume", .type = BAC_OPT_FLAG, .offset = S(resume), .group = "flags",
+    {.name = "resume", .type = BAC_PARAM_FLAG, .offset = S(resume), .group = "flags",
      .help = "go on with the search in DIR after a kill"},
-    {.name = "out", .metavar = "DIR", .type = BAC_OPT_STR, .offset = S(out),
+    {.name = "out", .metavar = "DIR", .type = BAC_PARAM_STR, .offset = S(out),
      .help = "where the search's files go; required"},
-    {.name = "help", .type = BAC_OPT_HELP},
+    {.name = "help", .type = BAC_PARAM_HELP},
     {0}};
 #undef S
 

@@ -41,16 +41,16 @@ static bac_status parse_coarse(const char *text, void *field, bac_err *err)
 }
 
 #define S(f) offsetof(optimize_settings, f)
-static const bac_opt optimize_opts[] = {
-    {.name = "coarse-quality", .metavar = "preview|standard|fine|same", .type = BAC_OPT_CUSTOM,
+static const bac_param optimize_opts[] = {
+    {.name = "coarse-quality", .metavar = "preview|standard|fine|same", .type = BAC_PARAM_CUSTOM,
      .offset = S(oo.coarse_quality), .parse = parse_coarse, .group = "flags",
      .help = "the quality of the coarse scan (default preview;\nsame: the scene's --quality)"},
-    {.name = "tol", .metavar = "REL", .type = BAC_OPT_DOUBLE, .offset = S(oo.tol_rel),
+    {.name = "tol", .metavar = "REL", .type = BAC_PARAM_DOUBLE, .offset = S(oo.tol_rel),
      .min = 0, .max = 0.5, .min_open = 1,
      .help = "locate the maxima to REL of N_lambda (default 0.01)"},
-    {.name = "format", .type = BAC_OPT_CHOICE, .offset = S(json), .choices = "text|json",
+    {.name = "format", .type = BAC_PARAM_INT, .offset = S(json), .choices = "text|json",
      .help = "output format (default text)"},
-    {.name = "help", .type = BAC_OPT_HELP},
+    {.name = "help", .type = BAC_PARAM_HELP},
     {0}};
 #undef S
 

@@ -142,11 +142,6 @@ static bac_status parse_vtk_grid(const char *s, void *field, bac_err *err)
     return BAC_OK;
 }
 
-/* --units "mu=PA_S,h=M,period=S" (src/io/units.h): the scale bar in um. */
-static bac_status parse_units(const char *text, void *field, bac_err *err)
-{
-    return bac_units_parse(text, "--units", field, err);
-}
 
 /* --grid PARAM=a,b,...: PARAM a numeric scene parameter (by its flag's
  * name, '_' for '-', or N_lambda), 1 to MAX_GRID values, each checked
@@ -208,74 +203,73 @@ static void grid_label(const grid_list *g, int i, char *buf, size_t cap)
 #define S(f) offsetof(render_opts, f)
 /* The rows render and movie share. */
 #define GRID_ROW                                                                               \
-    {.name = "grid", .metavar = "PARAM=a,b,...", .type = BAC_OPT_CUSTOM, .offset = S(grid),    \
+    {.name = "grid", .metavar = "PARAM=a,b,...", .type = BAC_PARAM_CUSTOM, .offset = S(grid),    \
      .parse = parse_grid,                                                                      \
      .help = "1 to 8 values of a numeric scene parameter side by side, like the\n"             \
              "paper's panels: nlambda=0,0.2,0.6,1, nrods=10,20,40, aspect=..."}
 #define FRAME_ROWS                                                                             \
-    {.name = "frames", .metavar = "K", .type = BAC_OPT_INT, .offset = S(frames), .min = 1,     \
-     .max = 10000, .def = "48", .group = "frames", .help = "frames per period"},               \
-        {.name = "periods", .metavar = "P", .type = BAC_OPT_INT, .offset = S(periods),         \
-         .min = 1, .max = 1000, .def = "1", .help = "periods"},                                \
-        {.name = "size", .metavar = "WxH", .type = BAC_OPT_CUSTOM, .offset = S(size),         \
-         .parse = parse_size, .def = "1280x720", .help = "frame size in pixels"},              \
-        {.name = "color-by", .type = BAC_OPT_CHOICE, .offset = S(color_by),                    \
-         .choices = "none|force", .def = "none",                                               \
+    {.name = "frames", .metavar = "K", .type = BAC_PARAM_INT, .offset = S(frames), .min = 1,     \
+     .max = 10000, .def_text = "48", .group = "frames", .help = "frames per period"},               \
+        {.name = "periods", .metavar = "P", .type = BAC_PARAM_INT, .offset = S(periods),         \
+         .min = 1, .max = 1000, .def_text = "1", .help = "periods"},                                \
+        {.name = "size", .metavar = "WxH", .type = BAC_PARAM_CUSTOM, .offset = S(size),         \
+         .parse = parse_size, .def_text = "1280x720", .help = "frame size in pixels"},              \
+        {.name = "color-by", .type = BAC_PARAM_INT, .offset = S(color_by),                    \
+         .choices = "none|force", .def_text = "none",                                               \
          .help = "force: each rod coloured by the sliding force between it and the\n"          \
                  "next (blue -S_max .. red +S_max of the period)"},                             \
-        {.name = "view", .type = BAC_OPT_CHOICE, .offset = S(view), .choices = "colony|flow", \
-         .def = "colony",                                                                      \
+        {.name = "view", .type = BAC_PARAM_INT, .offset = S(view), .choices = "colony|flow", \
+         .def_text = "colony",                                                                      \
          .help = "with --wall: colony frames what the rods sweep over the period,\n"           \
                  "as large as the frame holds; flow adds a fifth of that of fluid\n"          \
                  "on each side and above"},                                                    \
-        {.name = "color-max", .metavar = "V", .type = BAC_OPT_DOUBLE, .offset = S(color_max),  \
+        {.name = "color-max", .metavar = "V", .type = BAC_PARAM_DOUBLE, .offset = S(color_max),  \
          .min = 0, .min_open = 1, .max = 1e12, .why = "(L_c/T)",                               \
          .help = "the speed colour scale's top, L_c/T, for every frame (default: the\n"       \
                  "period's, 0.6 x the largest peak of 16 instants)"},                          \
-        {.name = "vtk", .type = BAC_OPT_FLAG, .offset = S(vtk),                                \
+        {.name = "vtk", .type = BAC_PARAM_FLAG, .offset = S(vtk),                                \
          .help = "instead of pictures, each frame's flow (.vts), rods, blobs and\n"            \
                  "streamlines (.vtp) for ParaView, and their series\n"                         \
                  "frames.pvd, into the folder --out (movie too); with\n"                       \
                  "--mean-flow the period-averaged flow, mean_flow.vts"},                         \
-        {.name = "vtk-grid", .metavar = "NXxNZ", .type = BAC_OPT_CUSTOM, .offset = S(vtk_grid), \
+        {.name = "vtk-grid", .metavar = "NXxNZ", .type = BAC_PARAM_CUSTOM, .offset = S(vtk_grid), \
          .parse = parse_vtk_grid,                                                              \
          .help = "with --vtk: the flow on NX x NZ nodes over the frame's view\n"               \
                  "(default: one node per 6 pixels of --size)"},                                 \
-        {.name = "color-scale", .type = BAC_OPT_CHOICE, .offset = S(color_log),                \
-         .choices = "linear|log", .def = "linear",                                             \
+        {.name = "color-scale", .type = BAC_PARAM_INT, .offset = S(color_log),                \
+         .choices = "linear|log", .def_text = "linear",                                             \
          .help = "log: the speed on four decades, the colour bar's ticks the\n"               \
                  "decades, its top the first at or above the peak (or --color-max)"},           \
-        {.name = "units", .metavar = "mu=PA_S,h=M,period=S", .type = BAC_OPT_CUSTOM,          \
-         .offset = S(units), .parse = parse_units,                                             \
+        {BAC_ROW_UNITS, .offset = S(units),                                                   \
          .help = "the scale bar in micrometres, L_c = N h (as for run --units)"},              \
         GRID_ROW
 
-static const bac_opt render_table[] = {
+static const bac_param render_table[] = {
     FRAME_ROWS,
-    {.name = "time", .metavar = "t", .type = BAC_OPT_DOUBLE, .offset = S(time), .min = 0,
+    {.name = "time", .metavar = "t", .type = BAC_PARAM_DOUBLE, .offset = S(time), .min = 0,
      .max = 1e6, .why = "(in T)", .help = "render the one instant t (in T) to DIR/frame.png"},
-    {.name = "chronophotograph", .type = BAC_OPT_FLAG, .offset = S(chrono),
+    {.name = "chronophotograph", .type = BAC_PARAM_FLAG, .offset = S(chrono),
      .help = "12 snapshots along the path, one a period, at 8 phases\n"
              "and the 4 symmetric instants (marked), coloured by the\n"
              "phase t/T and labelled with it, spaced apart by a frame\n"
              "moving left where they would cross, to\n"
              "DIR/chronophotograph.png"},
-    {.name = "mean-flow", .type = BAC_OPT_FLAG, .offset = S(mean_flow),
+    {.name = "mean-flow", .type = BAC_PARAM_FLAG, .offset = S(mean_flow),
      .help = "with --wall: the flow averaged over the period (the\n"
              "steady streaming), one solve a sample, to\nDIR/mean_flow.png; "
              "where the rods pass is masked (grey)"},
-    {.name = "out", .metavar = "DIR", .type = BAC_OPT_STR, .offset = S(out), .def = "frames",
+    {.name = "out", .metavar = "DIR", .type = BAC_PARAM_STR, .offset = S(out), .def_text = "frames",
      .help = "where frame_00000.png, ... go"},
-    {.name = "help", .type = BAC_OPT_HELP},
+    {.name = "help", .type = BAC_PARAM_HELP},
     {0}};
 
-static const bac_opt movie_table[] = {
+static const bac_param movie_table[] = {
     FRAME_ROWS,
-    {.name = "fps", .metavar = "F", .type = BAC_OPT_INT, .offset = S(fps), .min = 1, .max = 120,
-     .def = "30", .help = "frames a second of the movie"},
-    {.name = "out", .metavar = "FILE.mp4", .type = BAC_OPT_STR, .offset = S(out),
+    {.name = "fps", .metavar = "F", .type = BAC_PARAM_INT, .offset = S(fps), .min = 1, .max = 120,
+     .def_text = "30", .help = "frames a second of the movie"},
+    {.name = "out", .metavar = "FILE.mp4", .type = BAC_PARAM_STR, .offset = S(out),
      .help = "the movie; required"},
-    {.name = "help", .type = BAC_OPT_HELP},
+    {.name = "help", .type = BAC_PARAM_HELP},
     {0}};
 #undef S
 

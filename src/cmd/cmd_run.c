@@ -57,58 +57,50 @@ static bac_status parse_kernel(const char *text, void *field, bac_err *err)
     return bac_fail(err, BAC_EINPUT, "--kernel must be %s, got '%s'", names, text);
 }
 
-/* --units "mu=PA_S,h=M,period=S": the summary in SI as well (src/io/units.h). */
-static bac_status parse_units(const char *text, void *field, bac_err *err)
-{
-    return bac_units_parse(text, "--units", field, err);
-}
-
 #define S(f) offsetof(run_settings, f)
-static const bac_opt run_opts[] = {
-    {.name = "format", .type = BAC_OPT_CHOICE, .offset = S(json), .choices = "text|json",
+static const bac_param run_opts[] = {
+    {.name = "format", .type = BAC_PARAM_INT, .offset = S(json), .choices = "text|json",
      .group = "output", .help = "summary on standard output (default text)"},
-    {.name = "out", .metavar = "DIR", .type = BAC_OPT_STR, .offset = S(out),
+    {.name = "out", .metavar = "DIR", .type = BAC_PARAM_STR, .offset = S(out),
      .help = "write DIR/summary.json, DIR/timeseries.csv and (colony) DIR/forces.csv"},
-    {.name = "units", .metavar = "mu=PA_S,h=M,period=S", .type = BAC_OPT_CUSTOM,
-     .offset = S(units), .parse = parse_units,
+    {BAC_ROW_UNITS, .offset = S(units),
      .help = "the summary in SI as well: viscosity mu in Pa s,\n"
              "cell height h in m, sliding period in s (water,\n"
              "6 um cells, 20 s: mu=1e-3,h=6e-6,period=20)"},
-    {.name = "track", .metavar = "FILE", .type = BAC_OPT_STR, .offset = S(track),
+    {.name = "track", .metavar = "FILE", .type = BAC_PARAM_STR, .offset = S(track),
      .help = "the colony's measured centre and orientation, CSV t,x,z,theta (t in T, x z\n"
              "in L_c, theta in rad; with --units t in s and x z in m): predicted minus\n"
              "measured displacement and rotation a period"},
-    {.name = "periods", .metavar = "P", .type = BAC_OPT_INT, .offset = S(periods), .min = 1,
-     .max = 10000, .def = "1",
+    {.name = "periods", .metavar = "P", .type = BAC_PARAM_INT, .offset = S(periods), .min = 1,
+     .max = 10000, .def_text = "1",
      .help = "with --out, DIR/path.csv follows the centre of mass and the orientation over P\n"
              "periods (a colony that turns runs on a circle)"},
-    {.name = "threads", .metavar = "T", .type = BAC_OPT_INT, .offset = S(popts.threads),
-     .min = 1, .max = 1024, .group = "solver",
+    {BAC_ROW_THREADS, .offset = S(popts.threads), .group = "solver",
      .help = "threads (default: OMP_NUM_THREADS or all cores)"},
-    {.name = "parallel", .type = BAC_OPT_CHOICE, .offset = S(popts.parallel),
+    {.name = "parallel", .type = BAC_PARAM_INT, .offset = S(popts.parallel),
      .choices = "auto|samples|blas",
      .help = "solve samples in parallel (1 BLAS thread each) or in\n"
              "turn with threaded BLAS (default auto: by size)"},
-    {.name = "full-period", .type = BAC_OPT_FLAG, .offset = S(popts.full_period),
+    {.name = "full-period", .type = BAC_PARAM_FLAG, .offset = S(popts.full_period),
      .help = "solve every sample (default: solve half a period and\n"
              "use the mirror symmetry, when samples is even)"},
-    {.name = "path", .type = BAC_OPT_CHOICE, .offset = S(popts.path), .choices = "auto|3d",
+    {.name = "path", .type = BAC_PARAM_INT, .offset = S(popts.path), .choices = "auto|3d",
      .help = "3d forces the general path (default: planar when planar)"},
-    {.name = "solver", .type = BAC_OPT_CHOICE, .offset = S(popts.solver),
+    {.name = "solver", .type = BAC_PARAM_INT, .offset = S(popts.solver),
      .choices = "auto|dense|iterative",
      .help = "dense Cholesky, or matrix-free CG with the rod\n"
              "block-diagonal preconditioner (default auto: dense\n"
              "while its matrix fits in half the memory; measured\n"
              "faster at every size that fits)"},
-    {.name = "tol", .metavar = "T", .type = BAC_OPT_DOUBLE, .offset = S(popts.tol),
+    {.name = "tol", .metavar = "T", .type = BAC_PARAM_DOUBLE, .offset = S(popts.tol),
      .min = 1e-15, .max = 1e-2, .help = "iterative: CG relative residual (default 1e-8)"},
-    {.name = "kernel", .metavar = kernel_words, .type = BAC_OPT_CUSTOM,
+    {.name = "kernel", .metavar = kernel_words, .type = BAC_PARAM_CUSTOM,
      .offset = S(popts.kernel), .parse = parse_kernel,
      .help = "pair kernel (default rpy); the singular Stokeslet is for\n"
              "showing what regularisation prevents: with close blobs\n"
              "its matrix is not positive definite (exit status 3)"},
-    {.name = "help", .type = BAC_OPT_HELP},
-    {.name = "version", .type = BAC_OPT_VERSION},
+    {.name = "help", .type = BAC_PARAM_HELP},
+    {.name = "version", .type = BAC_PARAM_VERSION},
     {0}};
 #undef S
 

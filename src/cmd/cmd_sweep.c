@@ -71,11 +71,11 @@ static bac_status parse_shard(const char *text, void *field, bac_err *err)
 #define S(f) offsetof(bac_sweep_args, f)
 /* The swept parameters take ranges in place of the scene's single values. */
 #define RANGE_ROW(k, nm, d, text)                                                             \
-    {.name = nm, .metavar = "R", .type = BAC_OPT_STR, .offset = S(spec.ranges[k]), .def = d,        \
+    {.name = nm, .metavar = "R", .type = BAC_PARAM_STR, .offset = S(spec.ranges[k]), .def_text = d,        \
      .help = text}
-static const bac_opt sweep_opts[] = {
+static const bac_param sweep_opts[] = {
     /* no default in the table: --sliding data fix N by their header */
-    {.name = "nrods", .metavar = "R", .type = BAC_OPT_STR, .offset = S(spec.ranges[BAC_SW_NRODS]),
+    {.name = "nrods", .metavar = "R", .type = BAC_PARAM_STR, .offset = S(spec.ranges[BAC_SW_NRODS]),
      .group = "swept",
      .help = "N (default 16, or the N of the --sliding data)"},
     RANGE_ROW(BAC_SW_ASPECT, "aspect", "8.7", "L_r/h"),
@@ -91,32 +91,32 @@ static const bac_opt sweep_opts[] = {
               "the amplitude; 0 drops the term); not swept by default"),
     RANGE_ROW(BAC_SW_HP, "harmonic-phase", NULL,
               "p of that harmonic, degrees; not swept by default"),
-    {.name = "harmonic", .metavar = "K", .type = BAC_OPT_INT, .offset = S(spec.harmonic), .min = 1,
+    {.name = "harmonic", .metavar = "K", .type = BAC_PARAM_INT, .offset = S(spec.harmonic), .min = 1,
      .max = 64,
      .help = "the harmonic k of --waveform whose amplitude and phase\n"
              "are swept (added to the waveform when not in it);\n"
              "2 when not given"},
-    {.name = "out", .metavar = "DIR", .type = BAC_OPT_STR, .offset = S(out), .group = "flags",
+    {.name = "out", .metavar = "DIR", .type = BAC_PARAM_STR, .offset = S(out), .group = "flags",
      .help = "the folder of sweep.csv and sweep.json; required"},
-    {.name = "resume", .type = BAC_OPT_FLAG, .offset = S(resume),
+    {.name = "resume", .type = BAC_PARAM_FLAG, .offset = S(resume),
      .help = "compute only the rows missing from DIR"},
-    {.name = "optimize", .type = BAC_OPT_FLAG, .offset = S(spec.optimize),
+    {.name = "optimize", .type = BAC_PARAM_FLAG, .offset = S(spec.optimize),
      .help = "instead of every N_lambda, the N_lambda of the largest\n"
              "eta and of the largest |U_swim| for each (nrods,\n"
              "aspect, amplitude), into DIR/optimize.csv (the eta_max\n"
              "map): a scan at preview, then Brent's method at\n"
              "--quality to 1% of N_lambda, as bacillaria optimize"},
-    {.name = "eta-only", .type = BAC_OPT_FLAG, .offset = S(spec.eta_only),
+    {.name = "eta-only", .type = BAC_PARAM_FLAG, .offset = S(spec.eta_only),
      .help = "with --optimize, only the eta maximum (the speed\ncolumns are left empty)"},
-    {.name = "series", .metavar = "ROWS", .type = BAC_OPT_STR, .offset = S(spec.series),
+    {.name = "series", .metavar = "ROWS", .type = BAC_PARAM_STR, .offset = S(spec.series),
      .help = "also the time series of these rows (row numbers as a\n"
              "list or range, e.g. 0,5,10:20:1, or all) into\n"
              "DIR/series/row_R.csv, the columns of bacillaria run's\ntimeseries.csv"},
-    {.name = "shard", .metavar = "K/M", .type = BAC_OPT_CUSTOM, .offset = S(spec.shard),
-     .parse = parse_shard, .def = "1/1",
+    {.name = "shard", .metavar = "K/M", .type = BAC_PARAM_CUSTOM, .offset = S(spec.shard),
+     .parse = parse_shard, .def_text = "1/1",
      .help = "compute only the rows r with r mod M = K - 1 (a job\n"
              "array's task K of M; give each its own DIR and\nconcatenate the CSVs)"},
-    {.name = "help", .type = BAC_OPT_HELP},
+    {.name = "help", .type = BAC_PARAM_HELP},
     {0}};
 #undef RANGE_ROW
 #undef S

@@ -42,15 +42,15 @@ static bac_status parse_speed(const char *text, void *field, bac_err *err)
 }
 
 #define S(f) offsetof(tui_options, f)
-static const bac_opt tui_opts[] = {
-    {.name = "out", .metavar = "DIR", .type = BAC_OPT_STR, .offset = S(out_dir),
-     .def = "bacillaria-out", .group = "explorer",
+static const bac_param tui_opts[] = {
+    {.name = "out", .metavar = "DIR", .type = BAC_PARAM_STR, .offset = S(out_dir),
+     .def_text = "bacillaria-out", .group = "explorer",
      .help = "where w writes summary.json, timeseries.csv"},
-    {.name = "speed", .metavar = "S|max", .type = BAC_OPT_CUSTOM, .offset = S(steps_per_second),
-     .parse = parse_speed, .def = "60", .help = "solver steps per second"},
-    {.name = "threads", .metavar = "T", .type = BAC_OPT_INT, .offset = S(opts.threads),
-     .min = 1, .max = 1024, .help = "solver threads (default: OMP_NUM_THREADS or cores)"},
-    {.name = "help", .type = BAC_OPT_HELP, .help = ""},
+    {.name = "speed", .metavar = "S|max", .type = BAC_PARAM_CUSTOM, .offset = S(steps_per_second),
+     .parse = parse_speed, .def_text = "60", .help = "solver steps per second"},
+    {BAC_ROW_THREADS, .offset = S(opts.threads),
+     .help = "solver threads (default: OMP_NUM_THREADS or cores)"},
+    {.name = "help", .type = BAC_PARAM_HELP, .help = ""},
     {0}};
 #undef S
 

@@ -17,6 +17,7 @@
 
 #include "core/bac_err.h"
 #include "io/output.h"
+#include "io/run_opts.h"
 #include "io/sliding_file.h"
 #include "io/units.h"
 #include "io/version.h"
@@ -32,8 +33,7 @@
 typedef struct {
     bac_period_opts popts;
     bac_units units; /* mu == 0: none */
-    double period_s; /* the sliding data's period in s (0: t in T) */
-    int units_h;     /* the sliding data's L in h (else L_r) */
+    bac_sliding_opts sliding; /* period and sliding_units (no path: the data are an array) */
     int nrods_given; /* nrods was among the parameters */
     char *command;   /* "bacillaria run --nrods 8 ...", malloc'd */
     size_t len, cap;
@@ -92,44 +92,35 @@ static void cmd_flag(api_call *c, const char *name, int joined, const char *valu
     cmd_add(c, "'");
 }
 
+/* run's flags among the keys: the rows run reads them with (run_opts.h). */
+static const bac_param call_rows[] = {
+    {BAC_ROW_THREADS, .offset = offsetof(api_call, popts.threads)},
+    {BAC_ROW_UNITS, .offset = offsetof(api_call, units)},
+    {0}};
+
+/* The row of run's flag key, and where its field is; NULL for a scene's. */
+static const bac_param *call_row(api_call *c, const char *key, void **base)
+{
+    const bac_param *r = bac_param_in(call_rows, key);
+    *base = c;
+    if (r)
+        return r;
+    r = bac_param_in(bac_sliding_rows, key);
+    *base = &c->sliding;
+    return r && r->type != BAC_PARAM_STR ? r : NULL; /* sliding FILE: here an array */
+}
+
 /* One key and its text (NULL: the key alone, the flag's bare value). */
 static bac_status apply(api_call *c, bac_scene *scene, const char *key, const char *text,
                         bac_err *err)
 {
-    if (!strcmp(key, "threads")) {
-        int t = 0;
-        bac_status st = bac_parse_int(text ? text : "", "threads", &t, err);
-        if (st)
-            return st;
-        if (t < 1 || t > 1024)
-            return bac_fail(err, BAC_EINPUT, "threads must be in [1, 1024], got %d", t);
-        c->popts.threads = t;
-        cmd_flag(c, "threads", 0, text);
-        return BAC_OK;
-    }
-    if (!strcmp(key, "units")) {
-        bac_status st = bac_units_parse(text ? text : "", "units", &c->units, err);
+    void *base;
+    const bac_param *r = call_row(c, key, &base);
+    if (r) {
+        bac_status st = bac_param_set(r, base, text, err);
         if (!st)
-            cmd_flag(c, "units", 0, text);
+            cmd_flag(c, r->name, 0, text);
         return st;
-    }
-    /* the sliding data's units, as run's --period and --sliding-units */
-    if (!strcmp(key, "period")) {
-        bac_status st = bac_parse_double(text ? text : "", "period", &c->period_s, err);
-        if (st)
-            return st;
-        if (!(c->period_s > 0.0))
-            return bac_fail(err, BAC_EINPUT, "period must be > 0 (seconds), got %s", text);
-        cmd_flag(c, "period", 0, text);
-        return BAC_OK;
-    }
-    if (!strcmp(key, "sliding_units") || !strcmp(key, "sliding-units")) {
-        if (!text || (strcmp(text, "L_r") && strcmp(text, "h")))
-            return bac_fail(err, BAC_EINPUT, "sliding-units must be L_r or h, got '%.60s'",
-                            text ? text : "");
-        c->units_h = text[0] == 'h';
-        cmd_flag(c, "sliding-units", 0, text);
-        return BAC_OK;
     }
     const bac_param *p = bac_param_find(key);
     if (!p)
@@ -268,8 +259,8 @@ static bac_status attach_array(api_call *c, bac_api_period *h, const double *sli
         return bac_fail(err, BAC_EINPUT,
                         "nrods %d, but the sliding data have %d columns (t,L1,...,L%d: nrods %d)",
                         h->scene.nrods, cols, cols - 1, cols);
-    bac_status st = bac_sliding_data_from_array(sliding, rows, cols, h->scene.aspect, c->period_s,
-                                                c->units_h, &h->tab, err);
+    bac_status st = bac_sliding_data_from_array(sliding, rows, cols, h->scene.aspect, c->sliding.period,
+                                                c->sliding.units_h, &h->tab, err);
     if (st)
         return st;
     h->scene.nrods = cols;
@@ -306,7 +297,7 @@ int bac_api_period_new(const char *params, const double *sliding, int rows, int 
                               : apply_pairs(&c, &h->scene, t, &err);
     if (!st && sliding)
         st = attach_array(&c, h, sliding, rows, cols, &err);
-    else if (!st && (c.period_s > 0.0 || c.units_h))
+    else if (!st && (c.sliding.period > 0.0 || c.sliding.units_h))
         st = bac_fail(&err, BAC_EINPUT,
                       "period and sliding_units describe sliding data, and none were given");
     if (!st)

@@ -43,13 +43,9 @@
 #include <stddef.h>
 
 #include "core/bac_err.h"
+#include "model/param.h"
 #include "model/rod.h"
 
-/* A periodic waveform g(s) = sum_j c_j sin(2 pi k_j s + p_j) of at most
- * BAC_WAVEFORM_MAX harmonics (docs/model.md section 9); phases p_j in degrees.
- * The scene's text "k:c:p,..." (bac_waveform_parse); the default, the pure
- * sine, is "1:1:0". */
-#define BAC_WAVEFORM_MAX 8
 /* The most parameters the table may have, the common rows and every
  * kind's own (bac_scene.given), and the bytes of every kind's own
  * parameters together (bac_scene.kinds): the table is built from the
@@ -57,12 +53,6 @@
  * would pass either (tests/test_kind_params.c builds it). */
 #define BAC_SCENE_PARAMS_MAX 256
 #define BAC_SCENE_KINDS_BYTES 1024
-
-typedef struct {
-    int n;
-    int k[BAC_WAVEFORM_MAX];
-    double c[BAC_WAVEFORM_MAX], p[BAC_WAVEFORM_MAX];
-} bac_waveform;
 
 typedef struct bac_scene {
     int nrods;            /* N >= 2 */
@@ -107,15 +97,6 @@ typedef struct bac_scene {
     } kinds;
 } bac_scene;
 
-/* Parse "k:c:p,..." (harmonic k an integer in 1..64, relative amplitude c
- * and phase p in degrees finite numbers; at most BAC_WAVEFORM_MAX terms, no
- * harmonic twice, not every c zero) into *w. BAC_EINPUT naming the term. */
-bac_status bac_waveform_parse(const char *text, bac_waveform *w, bac_err *err);
-/* The text of w ("1:1:0,2:0.3:45"), shortest round-tripping numbers. */
-void bac_waveform_format(const bac_waveform *w, char *buf, size_t cap);
-/* Whether w is the pure sine "1:1:0". */
-int bac_waveform_is_sine(const bac_waveform *w);
-
 typedef enum { BAC_QUALITY_PREVIEW = 0, BAC_QUALITY_STANDARD = 1, BAC_QUALITY_FINE = 2 } bac_quality;
 
 /* What a preset sets where the user did not: the spacing target of the
@@ -130,44 +111,7 @@ typedef struct {
 
 bac_preset bac_quality_preset(int quality);
 
-typedef enum { BAC_PARAM_INT, BAC_PARAM_DOUBLE, BAC_PARAM_WAVEFORM } bac_param_type;
-
-/* A row that chooses a kind (body, sliding-law, wall): the own rows of the
- * kinds it chooses among follow it in the table (bac_params). */
-typedef enum {
-    BAC_PARAM_SELECTS_NONE = 0,
-    BAC_PARAM_SELECTS_BODY,     /* the registry's body kinds */
-    BAC_PARAM_SELECTS_LAW,      /* the registry's sliding laws */
-    BAC_PARAM_SELECTS_WALL_FORM /* the body kinds' above_wall forms */
-} bac_param_selects;
-
-/* One parameter. The common rows are scene.c's, with offsets into
- * bac_scene; a kind's own rows (kinds.h: own) are written with offsets into
- * its own struct of parameters, and the table built from them carries
- * offsets into the scene (into bac_scene.kinds), so every reader of the
- * table (flags, scene files, Python, the explorer) treats both alike. */
-typedef struct bac_param {
-    const char *name;     /* long flag and scene-file key, e.g. "blobs-per-rod" */
-    const char *metavar;  /* e.g. "N", "P" (for --help) */
-    const char *unit;     /* e.g. "h", "1", "L_r" */
-    bac_param_type type;
-    double min, max;      /* allowed closed range [min, max] ... */
-    int min_open;         /* ... except min excluded when set (e.g. aspect > 0) */
-    int max_open;         /* ... max excluded when set (e.g. amplitude < 1) */
-    double def;           /* default; for layout params 0 means "auto" */
-    int auto_allowed;     /* default is "auto" (layout parameters) */
-    const char *help;     /* one line */
-    const char *why_range;/* reason shown when out of range, may be NULL */
-    size_t offset;        /* offsetof(bac_scene, field) */
-    const char *choices;  /* int parameters named by words, "line|rings"; else NULL */
-    const char *def_text; /* BAC_PARAM_WAVEFORM: the default as text ("1:1:0") */
-    const char *bare;     /* the value of the flag given alone (--wall: "on"), or NULL:
-                             a value is required */
-    int quiet;            /* left out of records (summary.json's scene, sweep.json)
-                             while at its default: parameters added later, so that
-                             the records of scenes without them stay as they were */
-    bac_param_selects selects; /* a row that chooses a kind, else 0 */
-} bac_param;
+/* The rows (bac_param) are param.h's: the one row type of every setting. */
 
 /* The table, its length in *count. Static storage, never freed. */
 const bac_param *bac_params(size_t *count);
@@ -219,7 +163,8 @@ int bac_scene_given(const bac_scene *scene, const char *name);
 int bac_scene_flags(const bac_scene *scene, char *buf, size_t cap);
 
 /* Parse text as the value of parameter p and store it in scene (text NULL:
- * the parameter's bare value, for a flag given alone).
+ * the parameter's bare value, for a flag given alone): bac_param_set at
+ * the scene, and p noted as given.
  * Errors (BAC_EINPUT) name the parameter and the text:
  *   "nrods must be >= 2, got 1", "aspect: not a number: 'abc'". */
 bac_status bac_scene_set(bac_scene *scene, const bac_param *p, const char *text,
@@ -234,24 +179,5 @@ bac_status bac_scene_layout(const bac_scene *scene, bac_layout *layout,
 /* Time samples per period: scene->samples if set, else the body kind's
  * automatic rule (the presets above; measured in scene.c). */
 int bac_scene_samples(const bac_scene *scene, const bac_layout *layout);
-
-/* Word n (from 0) of a choice list "a|b|c" into buf (the last word for an
- * n past the end): what an int parameter with choices, or any option of
- * words, stores as n. Returns buf. */
-const char *bac_choice_word(const char *choices, int n, char *buf, size_t cap);
-
-/* Shortest "%.*g" of v that reads back as v (15 digits usually do), in
- * the C locale. The one form of every number a person sets (a flag, a
- * scene file's key, an explorer slider) wherever it is printed: frame
- * captions, summary.json's scene record, the explorer's text, the
- * reproducing command (bac_scene_flags). Returns buf. */
-const char *bac_format_double(char buf[32], double v);
-
-/* Strict number parsers: the whole text must be one finite number
- * (leading/trailing blanks allowed). what names the value in the message. */
-bac_status bac_parse_double(const char *text, const char *what, double *out,
-                            bac_err *err);
-bac_status bac_parse_int(const char *text, const char *what, int *out,
-                         bac_err *err);
 
 #endif
