@@ -774,8 +774,9 @@ static void test_sliding_laws(void **state)
             BAD("sliding-law table needs sliding data", NULL, "--sliding-law", "table");
             BAD("nrods 6 conflicts with the sliding data", "fixes N = 16", "--sliding",
                 "assets/sliding/sine24_n16.csv", "--nrods", "6");
-            BAD("--sliding-units must be L_r or h", NULL, "--sliding-units", "cm");
-            BAD("--period must be > 0", NULL, "--period", "-2");
+            BAD("--sliding-units: sliding-units must be one of L_r|h, got 'cm'", NULL,
+                "--sliding-units", "cm");
+            BAD("--period: period must be > 0 (seconds), got -2", NULL, "--period", "-2");
             BAD("describe a --sliding FILE", NULL, "--period", "20");
             continue;
         }
@@ -803,7 +804,7 @@ static void test_sliding_laws(void **state)
     BAD("--waveform", "not a number: 'x'", "--waveform", "1:x:0");
     BAD("sliding law wave", "would no longer overlap", "--waveform", "1:1:0,2:1:0");
     expect_bad((const char *const[]){"render", "--color-by", "speed", NULL}, "--color-by",
-               "none or force");
+               "must be one of none|force, got 'speed'");
 }
 
 /* --body flagellum: run writes its summary with body "flagellum"; the

@@ -797,9 +797,9 @@ static void test_sliding_section(void **state)
     const char *bad[][2] = {
         {"[scene]\nnrods = 3\n[sliding]\nperiod = 20\n", "[sliding] needs a file = PATH key"},
         {"[scene]\nnrods = 3\n[sliding]\nfile = stroke.csv\nperiod = -1\n",
-         ":5: [sliding] period must be > 0"},
+         ":5: [sliding] period must be > 0 (seconds), got -1"},
         {"[scene]\nnrods = 3\n[sliding]\nfile = stroke.csv\nunits = cm\n",
-         ":5: [sliding] units must be L_r or h"},
+         ":5: [sliding] units: sliding-units must be one of L_r|h, got 'cm'"},
         {"[scene]\nnrods = 3\n[sliding]\nfile = stroke.csv\nfps = 3\n",
          ":5: unknown key 'fps' in [sliding]"},
         {"[scene]\nnrods = 3\n[sliding]\nfile = stroke.csv\n", "stroke.csv:3: t = 5 is outside"},

@@ -20,6 +20,7 @@
  * "unknown flag '--nlamda': did you mean --nlambda?".
  * What the values mean is the commands' business, not this file's.
  */
+#include <assert.h>
 #include <getopt.h>
 #include <math.h>
 #include <stdio.h>
@@ -33,7 +34,7 @@
 /* The tables argv is read with, in order, each with the struct its
  * offsets point into; getopt_long's value for row i of table t is
  * ROWS_PER * (t + 1) + i. */
-enum { T_CMD, T_PARAMS, T_SCENE, T_SLIDING, NTABLES, ROWS_PER = 1000, MAX_OPTS = 128,
+enum { T_CMD, T_PARAMS, T_SCENE, T_SLIDING, NTABLES, ROWS_PER = 1000, MAX_OPTS = 256,
        HELP_COL = 22 };
 
 typedef struct {
@@ -79,10 +80,11 @@ static void build_options(const table *tabs, struct option *o)
 {
     size_t n = 0;
     for (int t = 0; t < NTABLES; t++)
-        for (size_t i = 0; i < tabs[t].n && n + 1 < MAX_OPTS; i++) {
+        for (size_t i = 0; i < tabs[t].n; i++) {
             const bac_param *r = &tabs[t].rows[i];
             if (taken(tabs, t, r->name))
                 continue;
+            assert(n + 1 < MAX_OPTS && i < ROWS_PER && "more flags than MAX_OPTS");
             bac_param_type ty = r->type;
             int has = ty == BAC_PARAM_FLAG || ty == BAC_PARAM_HELP || ty == BAC_PARAM_VERSION
                           ? no_argument

@@ -51,6 +51,7 @@
 
 #include "io/scene_file.h"
 #include "io/text.h"
+#include "io/run_opts.h"
 #include "io/sliding_file.h"
 #include "model/kinds.h"
 
@@ -70,8 +71,7 @@ typedef struct {
      * nrods and aspect), its period in seconds (0: t in periods), units */
     int sliding;
     char sliding_file[1024];
-    double sliding_period;
-    int sliding_units_h;
+    bac_sliding_opts sliding_opts; /* period and units (not the path) */
 } read_state;
 
 /* Sliding data read for scene files live until the program exits (scenes
@@ -161,7 +161,9 @@ static const char *quote(char out[QUOTE_SIZE], const char *s, size_t len)
     return out;
 }
 
-/* [sliding] file = PATH, period = S, units = L_r|h. Returns 0 to refuse. */
+/* [sliding] file = PATH, period = S, units = L_r|h: period and units read
+ * by the rows of --period and --sliding-units (src/io/run_opts.h), so
+ * they take and refuse the same values. Returns 0 to refuse. */
 static int sliding_key(read_state *st, const char *name, const char *value)
 {
     char q[QUOTE_SIZE];
@@ -171,24 +173,19 @@ static int sliding_key(read_state *st, const char *name, const char *value)
         snprintf(st->sliding_file, sizeof st->sliding_file, "%s", value);
         return 1;
     }
-    if (strcmp(name, "period") == 0) {
-        if (bac_parse_double(value, "period", &st->sliding_period, &e) == BAC_OK &&
-            st->sliding_period > 0.0)
-            return 1;
-        snprintf(st->msg, sizeof st->msg, "[sliding] period must be > 0 (seconds), got '%s'",
-                 quote(q, value, strlen(value)));
-    } else if (strcmp(name, "units") == 0) {
-        if (!strcmp(value, "L_r") || !strcmp(value, "h")) {
-            st->sliding_units_h = value[0] == 'h';
-            return 1;
-        }
-        snprintf(st->msg, sizeof st->msg, "[sliding] units must be L_r or h, got '%s'",
-                 quote(q, value, strlen(value)));
-    } else {
+    const char *row = !strcmp(name, "period") ? "period" : !strcmp(name, "units") ? "sliding-units"
+                                                                                 : NULL;
+    const bac_param *r = row ? bac_param_in(bac_sliding_rows, row) : NULL;
+    if (r && bac_param_set(r, &st->sliding_opts, value, &e) == BAC_OK)
+        return 1;
+    if (r && strcmp(r->name, name) == 0)
+        snprintf(st->msg, sizeof st->msg, "[sliding] %.400s", e.msg);
+    else if (r)
+        snprintf(st->msg, sizeof st->msg, "[sliding] %s: %.400s", name, e.msg);
+    else
         snprintf(st->msg, sizeof st->msg,
                  "unknown key '%s' in [sliding] (file, period, units)",
                  quote(q, name, strlen(name)));
-    }
     st->failed = 1;
     return 0;
 }
@@ -212,11 +209,12 @@ static bac_status attach_sliding(read_state *st, const char *fname, bac_err *err
                         "%d bytes, longer than the system's PATH_MAX (%d): %s",
                         st->sliding_file, n, PATH_MAX - 1, fname);
     bac_sliding_data *tab;
-    bac_status status = bac_sliding_file_read_for(path, &st->scene, st->sliding_period,
-                                                  st->sliding_units_h, &tab, err);
+    bac_status status = bac_sliding_file_read_for(path, &st->scene, st->sliding_opts.period,
+                                                  st->sliding_opts.units_h, &tab, err);
     if (status)
         return status;
-    if (!keep_loaded(tab, path, st->sliding_period, st->scene.aspect, st->sliding_units_h)) {
+    if (!keep_loaded(tab, path, st->sliding_opts.period, st->scene.aspect,
+                     st->sliding_opts.units_h)) {
         bac_sliding_file_free(tab);
         return bac_fail(err, BAC_ENOMEM, "scene: out of memory reading '%s'", path);
     }
