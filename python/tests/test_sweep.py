@@ -139,7 +139,7 @@ def test_bad_input():
         bacillaria.sweep(nrod=4)
     with pytest.raises(ValueError, match="--optimize chooses N_lambda"):
         bacillaria.sweep(optimize=True, nlambda=0.3)
-    with pytest.raises(ValueError, match="tol must be in"):
+    with pytest.raises(ValueError, match=r"tol must be <= 0\.5, got 0\.9"):
         bacillaria.optimize(tol=0.9)
     with pytest.raises(ValueError, match="shard must be"):
         bacillaria.sweep(shard="3/2")

@@ -12,6 +12,7 @@
 #include <string.h>
 
 #include "cmd/cmd.h"
+#include "io/run_opts.h"
 #include "io/study_text.h"
 #include "study/optimize.h"
 
@@ -21,32 +22,11 @@ typedef struct {
     int json; /* --format: 0 text, 1 json */
 } optimize_settings;
 
-/* --coarse-quality: a quality's word from the scene table, or same (-1). */
-static bac_status parse_coarse(const char *text, void *field, bac_err *err)
-{
-    int *quality = field;
-    if (!strcmp(text, "same")) {
-        *quality = -1;
-        return BAC_OK;
-    }
-    bac_scene probe;
-    bac_scene_defaults(&probe);
-    if (bac_scene_set(&probe, bac_param_find("quality"), text, err)) {
-        char why[BAC_ERR_LEN];
-        snprintf(why, sizeof why, "%s", err->msg);
-        return bac_fail(err, BAC_EINPUT, "--coarse-quality: %.400s (or same)", why);
-    }
-    *quality = probe.quality;
-    return BAC_OK;
-}
-
 #define S(f) offsetof(optimize_settings, f)
 static const bac_param optimize_opts[] = {
-    {.name = "coarse-quality", .metavar = "preview|standard|fine|same", .type = BAC_PARAM_CUSTOM,
-     .offset = S(oo.coarse_quality), .parse = parse_coarse, .group = "flags",
+    {BAC_ROW_COARSE_QUALITY, .offset = S(oo.coarse_quality), .group = "flags",
      .help = "the quality of the coarse scan (default preview;\nsame: the scene's --quality)"},
-    {.name = "tol", .metavar = "REL", .type = BAC_PARAM_DOUBLE, .offset = S(oo.tol_rel),
-     .min = 0, .max = 0.5, .min_open = 1,
+    {BAC_ROW_TOL, .offset = S(oo.tol_rel),
      .help = "locate the maxima to REL of N_lambda (default 0.01)"},
     {.name = "format", .type = BAC_PARAM_INT, .offset = S(json), .choices = "text|json",
      .help = "output format (default text)"},

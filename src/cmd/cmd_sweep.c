@@ -49,24 +49,10 @@
 #include <unistd.h>
 
 #include "cmd/cmd.h"
+#include "io/run_opts.h"
 #include "cli/sweep.h"
 #include "core/bac_clock.h"
 #include "io/output.h"
-
-/* --shard K/M, 1 <= K <= M <= 100000. */
-static bac_status parse_shard(const char *text, void *field, bac_err *err)
-{
-    int *km = field;
-    char *end;
-    long k = strtol(text, &end, 10), m = 0;
-    if (end != text && *end == '/')
-        m = strtol(end + 1, &end, 10);
-    if (*end || k < 1 || m < 1 || k > m || m > 100000)
-        return bac_fail(err, BAC_EINPUT, "--shard must be K/M with 1 <= K <= M, got '%s'", text);
-    km[0] = (int)k;
-    km[1] = (int)m;
-    return BAC_OK;
-}
 
 #define S(f) offsetof(bac_sweep_args, f)
 /* The swept parameters take ranges in place of the scene's single values. */
@@ -112,8 +98,7 @@ static const bac_param sweep_opts[] = {
      .help = "also the time series of these rows (row numbers as a\n"
              "list or range, e.g. 0,5,10:20:1, or all) into\n"
              "DIR/series/row_R.csv, the columns of bacillaria run's\ntimeseries.csv"},
-    {.name = "shard", .metavar = "K/M", .type = BAC_PARAM_CUSTOM, .offset = S(spec.shard),
-     .parse = parse_shard, .def_text = "1/1",
+    {BAC_ROW_SHARD, .offset = S(spec.shard),
      .help = "compute only the rows r with r mod M = K - 1 (a job\n"
              "array's task K of M; give each its own DIR and\nconcatenate the CSVs)"},
     {.name = "help", .type = BAC_PARAM_HELP},

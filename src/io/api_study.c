@@ -6,6 +6,7 @@
  * numbers are the same bytes. Nothing prints and no file is touched.
  */
 #include "io/api.h"
+#include "io/run_opts.h"
 
 #include <jansson.h>
 #include <math.h>
@@ -118,16 +119,8 @@ static bac_status sweep_key(study_call *c, const char *name, const json_t *v, in
             return bac_fail(err, BAC_EINPUT, "%s must be true or false", name);
         *(name[0] == 'o' ? &c->spec.optimize : &c->spec.eta_only) = json_is_true(v);
     } else if (!strcmp(name, "shard")) {
-        char *end;
-        const char *t = json_is_string(v) ? json_string_value(v) : "";
-        long k = strtol(t, &end, 10), m = 0;
-        if (end != t && *end == '/')
-            m = strtol(end + 1, &end, 10);
-        if (*end || k < 1 || m < 1 || k > m || m > 100000)
-            return bac_fail(err, BAC_EINPUT, "shard must be \"K/M\" with 1 <= K <= M, got '%.40s'",
-                            t);
-        c->spec.shard[0] = (int)k;
-        c->spec.shard[1] = (int)m;
+        static const bac_param row = {BAC_ROW_SHARD, .offset = offsetof(study_call, spec.shard)};
+        return bac_param_set(&row, c, json_is_string(v) ? json_string_value(v) : "", err);
     } else {
         *mine = 0;
     }
@@ -139,28 +132,15 @@ static bac_status optimize_key(study_call *c, const char *name, const char *text
                                bac_err *err)
 {
     *mine = 1;
-    if (!strcmp(name, "coarse-quality")) {
-        if (!strcmp(text, "same")) {
-            c->oo.coarse_quality = -1;
-            return BAC_OK;
-        }
-        bac_scene probe;
-        bac_scene_defaults(&probe);
-        bac_err e;
-        if (bac_scene_set(&probe, bac_param_find("quality"), text, &e))
-            return bac_fail(err, BAC_EINPUT, "coarse-quality: %.400s (or same)", e.msg);
-        c->oo.coarse_quality = probe.quality;
-    } else if (!strcmp(name, "tol")) {
-        double t;
-        bac_status st = bac_parse_double(text, "tol", &t, err);
-        if (st)
-            return st;
-        if (!(t > 0.0 && t <= 0.5))
-            return bac_fail(err, BAC_EINPUT, "tol must be in (0, 0.5], got %s", text);
-        c->oo.tol_rel = t;
-    } else {
-        *mine = 0;
-    }
+    /* the rows of optimize's --coarse-quality and --tol (run_opts.h) */
+    static const bac_param coarse = {BAC_ROW_COARSE_QUALITY,
+                                     .offset = offsetof(study_call, oo.coarse_quality)};
+    static const bac_param tol = {BAC_ROW_TOL, .offset = offsetof(study_call, oo.tol_rel)};
+    if (!strcmp(name, "coarse-quality"))
+        return bac_param_set(&coarse, c, text, err);
+    if (!strcmp(name, "tol"))
+        return bac_param_set(&tol, c, text, err);
+    *mine = 0;
     return BAC_OK;
 }
 

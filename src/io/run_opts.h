@@ -13,7 +13,9 @@
  * (its sliding data are an array, not a FILE). threads and units sit in
  * each command's own table, where their offsets are: BAC_ROW_THREADS and
  * BAC_ROW_UNITS are the rows' fields but the offset and the help (which
- * says what the command does with them).
+ * says what the command does with them). The studies' flags that the
+ * API's sweep and optimize take (src/io/api_study.c: shard, tol,
+ * coarse-quality) are rows' fields the same way (BAC_ROW_SHARD, ...).
  */
 #ifndef BAC_RUN_OPTS_H
 #define BAC_RUN_OPTS_H
@@ -40,5 +42,22 @@ bac_status bac_units_row_parse(const char *text, void *field, bac_err *err);
 #define BAC_ROW_UNITS                                                                              \
     .name = "units", .metavar = "mu=PA_S,h=M,period=S", .type = BAC_PARAM_CUSTOM,                  \
     .parse = bac_units_row_parse
+
+/* --shard K/M, 1 <= K <= M <= 100000, into int[2] (K, M). */
+bac_status bac_shard_row_parse(const char *text, void *field, bac_err *err);
+#define BAC_ROW_SHARD                                                                              \
+    .name = "shard", .metavar = "K/M", .type = BAC_PARAM_CUSTOM, .parse = bac_shard_row_parse,    \
+    .def_text = "1/1"
+
+/* optimize's tolerance on N_lambda, relative: (0, 0.5]. */
+#define BAC_ROW_TOL                                                                                \
+    .name = "tol", .metavar = "REL", .type = BAC_PARAM_DOUBLE, .min = 0, .max = 0.5, .min_open = 1
+
+/* --coarse-quality: a word of the scene's quality row, or same (-1: the
+ * scene's own), into an int. */
+bac_status bac_coarse_row_parse(const char *text, void *field, bac_err *err);
+#define BAC_ROW_COARSE_QUALITY                                                                     \
+    .name = "coarse-quality", .metavar = "preview|standard|fine|same", .type = BAC_PARAM_CUSTOM,  \
+    .parse = bac_coarse_row_parse
 
 #endif
