@@ -72,7 +72,8 @@ LDLIBS     = $(PKG_LIBS) -fopenmp -lpthread -lm
 
 LIB_DIRS  := core model kinds period flow study
 LIB_SRC   := $(wildcard $(LIB_DIRS:%=src/%/*.c))
-IO_SRC    := $(wildcard src/io/*.c)
+# src/api (the flat entry for foreign callers) links with src/io.
+IO_SRC    := $(wildcard src/io/*.c src/api/*.c)
 RENDER_SRC:= $(wildcard src/render/*.c)
 TUI_SRC   := $(wildcard src/tui/*.c)
 APP_SRC   := $(IO_SRC) $(TUI_SRC) src/render/load.c
@@ -80,8 +81,8 @@ CLI_SRC   := $(wildcard src/cli/*.c src/cmd/*.c)
 LIB_OBJ   := $(LIB_SRC:%.c=$(BUILD)/%.o)
 APP_OBJ   := $(APP_SRC:%.c=$(BUILD)/%.o)
 CLI_OBJ   := $(CLI_SRC:%.c=$(BUILD)/%.o)
-HEADERS   := $(wildcard $(LIB_DIRS:%=src/%/*.h)) src/io/api.h
-# The shared library: the library's folders and io (bac_api_run, src/io/api.h), what
+HEADERS   := $(wildcard $(LIB_DIRS:%=src/%/*.h)) src/api/api.h
+# The shared library: the library's folders and io (bac_api_run, src/api/api.h), what
 # those link, and nothing of the terminal or GL.
 SO        := $(BUILD)/libbacillaria.so
 PIC_OBJ   := $(addprefix $(BUILD)/pic/,$(LIB_SRC:.c=.o) $(IO_SRC:.c=.o))
@@ -102,7 +103,7 @@ MOD_OBJ   := $(addprefix $(BUILD)/pic/,$(filter-out src/render/load.o,$(RENDER_S
 #           with BLAS/LAPACKE, jansson and cmocka: no ncurses, no GL. Tests
 #           that only run the program (test_golden, test_sweep, test_tui_e2e)
 #           are lib tests too; they need the program, which is built for them.
-#   io      + the src/io objects (inih, jansson, libpng)
+#   io      + the src/io and src/api objects (inih, jansson, libpng)
 #   render  + src/render and src/io (OSMesa, libpng)
 #   tui     + src/tui, src/render and src/io (ncurses)
 #   cli     + src/cli and src/cmd without main.c, and all of the above
@@ -400,14 +401,14 @@ PYDIR   = $(word 1,$(PYSITE))
 install: all
 	install -d $(DESTDIR)$(PREFIX)/bin $(DESTDIR)$(PREFIX)/lib/pkgconfig \
 	  $(LIB_DIRS:%=$(DESTDIR)$(PREFIX)/include/bacillaria/%) \
-	  $(DESTDIR)$(PREFIX)/include/bacillaria/io
+	  $(DESTDIR)$(PREFIX)/include/bacillaria/api
 	install -m 755 $(BUILD)/bacillaria $(DESTDIR)$(PREFIX)/bin/
 	install -d $(DESTDIR)$(PREFIX)/lib/bacillaria
 	install -m 755 $(MODULE) $(DESTDIR)$(PREFIX)/lib/bacillaria/
 	install -m 644 $(BUILD)/libbacillaria.a $(DESTDIR)$(PREFIX)/lib/
 	install -m 644 src/bacillaria.h $(DESTDIR)$(PREFIX)/include/bacillaria/
 	for d in $(LIB_DIRS); do install -m 644 src/$$d/*.h $(DESTDIR)$(PREFIX)/include/bacillaria/$$d/ || exit 1; done
-	install -m 644 src/io/api.h $(DESTDIR)$(PREFIX)/include/bacillaria/io/
+	install -m 644 src/api/api.h $(DESTDIR)$(PREFIX)/include/bacillaria/api/
 	find shaders assets -type f | while read -r f; do \
 	  install -D -m 644 "$$f" "$(SHARE)/$$f" || exit 1; done
 ifeq ($(SHARED),1)

@@ -15,7 +15,7 @@
  * model/: the scene parameters, the body kinds (colony, flagellum) and the
  * sliding laws (wave, tapered, table) as tables in one registry, the
  * period analysis with the forces between cells, tracks.
- * io/api.h: bac_api_run, one period from a text of parameters to the texts
+ * api/api.h: bac_api_run, one period from a text of parameters to the texts
  * of summary.json and timeseries.csv, for foreign callers (Python's ctypes);
  * it is in libbacillaria.so (core, model and io), not in libbacillaria.a.
  */
@@ -29,7 +29,7 @@
 #include "core/rpy.h"
 #include "core/solver.h"
 #include "core/wall.h"
-#include "io/api.h"
+#include "api/api.h"
 #include "model/body.h"
 #include "kinds/flagellum.h"
 #include "model/frame.h"

@@ -1,5 +1,5 @@
 /*
- * test_api.c: the flat entry point bac_api_run (src/io/api.c) as a foreign
+ * test_api.c: the flat entry point bac_api_run (src/api/api.c) as a foreign
  * caller uses it.
  *
  * What is tested: the two forms of the parameters (key=value list and JSON)
@@ -39,7 +39,7 @@
 #include <string.h>
 #include <unistd.h>
 
-#include "io/api.h"
+#include "api/api.h"
 #include "io/output.h"
 #include "io/sliding_file.h"
 #include "flow/flow.h"

@@ -22,7 +22,7 @@
 
 #include "cli/cli.h"
 #include "cmd/cmd.h"
-#include "io/api.h"
+#include "api/api.h"
 
 #define ASSERT_REL_LOCAL(a, b, tol) assert_true(fabs((a) - (b)) <= (tol) * fabs(b))
 
@@ -316,7 +316,7 @@ static int run_stderr(const char *const *args, char *err, size_t n)
     return st;
 }
 
-/* Python's keys period, sliding_units and threads (src/io/api.c) are run's
+/* Python's keys period, sliding_units and threads (src/api/api.c) are run's
  * flags: the same rows, so the same message, which the command line says
  * after "--NAME: ". */
 static void test_api_says_what_run_says(void **state)

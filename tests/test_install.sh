@@ -38,7 +38,7 @@ fi
 
 # the files, and the shared library's name and links
 for f in bin/bacillaria lib/bacillaria/bacillaria-render.so lib/libbacillaria.a lib/libbacillaria.so.0.1.0 \
-    include/bacillaria/bacillaria.h include/bacillaria/io/api.h lib/pkgconfig/bacillaria.pc \
+    include/bacillaria/bacillaria.h include/bacillaria/api/api.h lib/pkgconfig/bacillaria.pc \
     "${pypath#$P/}/bacillaria/__init__.py" share/bacillaria/shaders/rod.frag \
     share/bacillaria/assets/colormap_viridis.csv share/bacillaria/assets/gnuplot/figures.gp; do
     [ -f "$P/$f" ] || { bad files "$P/$f missing"; }

@@ -30,13 +30,13 @@ Result with
     summary_text, timeseries_text, forces_text: the texts, byte for byte run's
     flow(t, points)  the fluid velocity (L_c/T) at points (x, y, z in L_c,
                  an (n, 3) array or one point) at time t (T) of the period,
-                 in the frame of render's pictures (src/io/api.h: bac_api_flow)
+                 in the frame of render's pictures (src/api/api.h: bac_api_flow)
 
 and raises ValueError with the library's message for bad input (it names
 the parameter: "nrods must be >= 2, got 1"), RuntimeError for a numerical
 failure, MemoryError when memory runs out.
 
-The library, libbacillaria.so (src/io/api.h), is found at $BACILLARIA_LIB
+The library, libbacillaria.so (src/api/api.h), is found at $BACILLARIA_LIB
 (a path, and then only there); else, installed (`make install` writes
 _install.py beside this file), in the lib/ folder of the prefix; else, in a
 source tree (python/bacillaria), the tree's build/libbacillaria.so; else
@@ -104,7 +104,7 @@ def _candidates():
         out.append(os.path.normpath(os.path.join(here, _install.LIBDIR, "libbacillaria.so.0")))
     except ImportError:  # a source tree: python/bacillaria beside build/
         tree = os.path.normpath(os.path.join(here, "..", ".."))
-        if os.path.exists(os.path.join(tree, "src", "io", "api.h")):
+        if os.path.exists(os.path.join(tree, "src", "api", "api.h")):
             out.append(os.path.join(tree, "build", "libbacillaria.so"))
     out += [os.path.join(here, n) for n in ("libbacillaria.so", "libbacillaria.so.0")]
     found = ctypes.util.find_library("bacillaria")
@@ -313,7 +313,7 @@ def run(sliding=None, **kwargs):
     return Result(handle.value)
 
 
-# --- the gait search (src/io/api.h: bac_api_gait) ---------------------------
+# --- the gait search (src/api/api.h: bac_api_gait) ---------------------------
 
 try:
     _lib.bac_api_gait.argtypes = [ctypes.c_char_p, ctypes.POINTER(ctypes.c_double), ctypes.c_int,
@@ -384,8 +384,8 @@ def gait(prior=None, **kwargs):
     return res
 
 
-# ---- Studies over many periods: sweep() and optimize() (src/io/api.h,
-# "Studies"; src/io/api_study.c) ----
+# ---- Studies over many periods: sweep() and optimize() (src/api/api.h,
+# "Studies"; src/api/api_study.c) ----
 
 _SWEPT = ("nrods", "aspect", "amplitude", "nlambda", "wall_gap", "harmonic_amplitude",
           "harmonic_phase")

@@ -1,6 +1,6 @@
 /*
  * run_opts.h: the flags of `bacillaria run` that the library's API takes
- * as keys too (src/io/api.c: threads, units, period, sliding_units), as
+ * as keys too (src/api/api.c: threads, units, period, sliding_units), as
  * rows (src/model/param.h), so the command line and the API parse and
  * check them alike and say the same message ("period must be > 0
  * (seconds), got -1"; run says it after "--period: ").
@@ -14,7 +14,7 @@
  * each command's own table, where their offsets are: BAC_ROW_THREADS and
  * BAC_ROW_UNITS are the rows' fields but the offset and the help (which
  * says what the command does with them). The studies' flags that the
- * API's sweep and optimize take (src/io/api_study.c: shard, tol,
+ * API's sweep and optimize take (src/api/api_study.c: shard, tol,
  * coarse-quality) are rows' fields the same way (BAC_ROW_SHARD, ...).
  */
 #ifndef BAC_RUN_OPTS_H

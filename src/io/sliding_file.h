@@ -40,7 +40,7 @@ bac_status bac_sliding_file_read(const char *path, int nrods, double aspect, dou
 void bac_sliding_file_free(bac_sliding_data *tab); /* NULL is a no-op */
 
 /* The same data given as numbers (a program's own, Python's array through
- * src/io/api.h): rows x cols values, row-major, each row t, L1..L{N-1}
+ * src/api/api.h): rows x cols values, row-major, each row t, L1..L{N-1}
  * with N = cols the number of rods, in the units of a file (t in periods,
  * or in seconds over period_s > 0; L in L_r, or in h with units_h). The
  * same checks as a file's rows (a closing row, the wrap, |L_n| < L_r, at

@@ -5,7 +5,7 @@
  *
  * A scene parameter (src/model/scene.c's table, a kind's own rows), a
  * command's flag (the tables of src/cmd/cmd_*.c), the sliding data's flags
- * (src/io/sliding_file.h) and the keys of the library's API (src/io/api.c)
+ * (src/io/sliding_file.h) and the keys of the library's API (src/api/api.c)
  * are all bac_param rows: a name, a type, an offset into some struct (the
  * scene, a command's settings, the sliding data's options), the range or
  * the words, the default and the help. bac_param_set parses a text into a

@@ -5,7 +5,7 @@
  * every evaluation, the best, the baseline sine, and with W > 1 the
  * Pareto front and the sine waves' curve. `bacillaria gait`
  * (src/cmd/cmd_gait.c) parses, calls this and writes the files;
- * Python's bacillaria.gait (src/io/api.h: bac_api_gait) calls it too.
+ * Python's bacillaria.gait (src/api/api.h: bac_api_gait) calls it too.
  *
  * The search is NLopt's (Debian libnlopt-dev; derivative-free: BOBYQA,
  * or COBYLA for one parameter, xtol_abs 1e-4), from S starts: the

@@ -3,7 +3,7 @@
  * (docs/model.md section 8), as a library: the plan, one row computed into
  * memory, the resume check of rows already computed, the shards. No file
  * is opened and nothing prints here; `bacillaria sweep` (src/cmd/cmd_sweep.c)
- * writes DIR/sweep.csv and DIR/sweep.json from these, and src/io/api_study.c
+ * writes DIR/sweep.csv and DIR/sweep.json from these, and src/api/api_study.c
  * returns the CSV as text (Python's bacillaria.sweep).
  *
  * The plan (sweep.c): each swept parameter's range parsed (src/study/

@@ -116,7 +116,7 @@ const char *bac_api_version(void);
 char *bac_api_params(void);
 
 /*
- * The gait search (src/io/api_gait.c; src/study/gait_search.h), for
+ * The gait search (src/api/api_gait.c; src/study/gait_search.h), for
  * Python's bacillaria.gait: `bacillaria gait` without the folder.
  *
  * params: a JSON object (NULL or "": the defaults) of the search's
@@ -145,7 +145,7 @@ int bac_api_gait(const char *params, const double *prior, int rows, int cols, ch
 
 #endif
 
-/* ---- Studies over many periods (src/io/api_study.c): a sweep and an
+/* ---- Studies over many periods (src/api/api_study.c): a sweep and an
  * optimum, as the texts `bacillaria sweep` and `bacillaria optimize` give;
  * what python/bacillaria's sweep() and optimize() call. ---- */
 #ifndef BAC_API_STUDY_H

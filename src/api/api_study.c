@@ -5,7 +5,7 @@
  * sweep.h, src/study/optimize.h) exactly as the commands run them, so the
  * numbers are the same bytes. Nothing prints and no file is touched.
  */
-#include "io/api.h"
+#include "api/api.h"
 #include "io/run_opts.h"
 
 #include <jansson.h>

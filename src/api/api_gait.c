@@ -5,7 +5,7 @@
  * resumed search, come as the numbers of gait.csv's rows. Nothing prints
  * and nothing is written.
  */
-#include "io/api.h"
+#include "api/api.h"
 
 #include <jansson.h>
 #include <math.h>

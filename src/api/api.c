@@ -6,7 +6,7 @@
  * the period (the size announcement, the progress bar, the files) is left
  * out. Nothing prints.
  */
-#include "io/api.h"
+#include "api/api.h"
 
 #include <ctype.h>
 #include <jansson.h>
