@@ -129,39 +129,34 @@ TEST_RUNMPI := $(patsubst tests/%.c,%,$(shell grep -l build-mpi tests/test_*.c 2
 
 # The fast tier, for the edit loop (make test-fast): the programs that take
 # under a second each. Measured by `make test WERROR=1` on this machine (2
-# vCPU AMD EPYC; 2026-12-21, nothing else running), seconds:
-#   fast:  test_anchored 0.4, test_api 0.1, test_cg 0.5, test_cli_opts 0.1,
-#          test_constraint 0.0, test_core 0.3, test_flow 0.2, test_forces 0.1,
-#          test_gait 0.1, test_instant 0.1, test_library 0.0, test_live 0.0,
-#          test_mobility 0.1, test_period 0.5, test_quantities 1.0, test_rft 0.0,
-#          test_scene 0.1, test_sliding_file 0.4, test_stability 0.2,
-#          test_sweep_api 0.3 (alone, later), test_tui_keys 0.1,
-#          test_tui_threads 0.5, test_vtk 0.1, test_wall 0.1, test_kind_params 0.1
-#          (5.0 s together)
-#   slow:  test_cli 48.9, test_tui_e2e 21.7, test_outdir 20.2 (about 100 short
-#          runs, some killed by strace), test_docs 12.5, test_render 9.9,
-#          test_sweep 9.6, test_optimize 6.8, test_golden 6.0, test_body 4.9,
-#          test_python 3.7, test_flagellum 3.4, test_calibrate 3.0,
-#          test_order 1.7, test_units 1.2, test_install 1.2 (with its install),
-#          test_memory 1.0, test_estimate 0.7 (these three run the program
-#          under limits or kill it: not for the edit loop); test_checks 2.9
-#          (the architecture checks on made trees), test_startup 0.4 (what
-#          the program loads), measured in the later run below;
-#          test_gait_search 1.6 (issue 22's gait search as a library call;
-#          4.3 under a load average of 6), test_python 5.3 with its gait
-#          searches (python/tests/test_gait.py)
-# The whole run was 161 s of tests (2026-12-21, load average about 1.5),
-# 3 min 23 s with the test programs' build; 122 s before issue 21's tests;
-# 153 s with issue 22's first parts (test_memory 4.5 s with its band).
+# vCPU AMD EPYC; 2026-12-21, a helper's build running beside it), seconds:
+#   fast:  test_anchored 0.3, test_api 0.1, test_cg 0.4, test_cli_opts 0.0,
+#          test_constraint 0.0, test_core 0.2, test_flow 0.1, test_forces 0.0,
+#          test_gait 0.1, test_instant 0.0, test_library 0.0, test_live 0.0,
+#          test_mobility 0.1, test_period 0.4, test_quantities 0.3, test_rft
+#          0.0, test_scene 0.0, test_sliding_file 0.3, test_stability 0.2,
+#          test_sweep_api 0.1, test_tui_keys 0.1, test_tui_threads 0.5,
+#          test_vtk 0.1, test_wall 0.1, test_kind_params 0.1 (3.5 s together)
+#   slow:  test_cli 27.3, test_tui_e2e 20.0, test_outdir 12.6, test_docs 10.5,
+#          test_render 7.9, test_sweep 6.7, test_optimize 5.5, test_body 4.7,
+#          test_memory 4.5, test_python 3.9, test_golden 3.3, test_calibrate
+#          2.8, test_flagellum 2.8, test_checks 2.3, test_install 0.9,
+#          test_gait_search 0.7, test_units 0.5, test_startup 0.4,
+#          test_estimate 0.3, test_order 0.3 (test_outdir, test_memory and
+#          test_estimate run the program under limits or kill it: not for the
+#          edit loop; test_checks runs the architecture checks on made trees,
+#          test_startup looks at what the program loads)
+# The whole run was 121 s of tests (390 cases passed), 2026-12-21.
 TEST_FAST   := test_anchored test_api test_cg test_cli_opts test_constraint test_core \
                test_flow test_forces test_gait test_instant test_library test_live \
                test_mobility test_period test_quantities test_rft test_scene \
                test_sliding_file test_stability test_sweep_api test_tui_keys \
                test_tui_threads test_vtk test_wall test_kind_params
 # A time limit per test program, so a hang fails with a line naming it
-# instead of stalling. The slowest program took 40.7 s idle (test_cli, with
-# its full-disk, movie, gait and gnuplot cases) and up to 175 s under a load
-# average of 13; 300 s is seven times the one and above the other. make
+# instead of stalling. The slowest program took 27.3 s (test_cli, with its
+# full-disk, movie, gait and gnuplot cases; the times above; 40.7 to 48.9 s
+# in earlier runs) and up to 175 s under a load average of 13; 300 s is six
+# times the slowest unloaded time and above the loaded one. make
 # check multiplies it by 4 (the sanitizers: 244 s for all the tests loaded,
 # 2026-12-15).
 TEST_TIMEOUT ?= 300
