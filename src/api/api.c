@@ -7,6 +7,7 @@
  * out. Nothing prints.
  */
 #include "api/api.h"
+#include "api/api_json.h"
 
 #include <ctype.h>
 #include <jansson.h>
@@ -215,30 +216,35 @@ static bac_status apply_json(api_call *c, bac_scene *scene, const char *text, ba
     bac_status st = BAC_OK;
     json_object_foreach(o, key, v) {
         char num[64];
-        const char *val = num;
-        if (json_is_string(v))
-            val = json_string_value(v);
-        else if (json_is_integer(v))
-            snprintf(num, sizeof num, "%lld", (long long)json_integer_value(v));
-        else if (json_is_real(v))
-            bac_format_double(num, json_real_value(v));
-        else if (json_is_true(v))
-            val = "on";
-        else if (json_is_false(v))
-            val = "off";
-        else if (json_is_null(v))
-            val = "auto";
-        else {
-            st = bac_fail(err, BAC_EINPUT,
-                          "%.60s: a value must be a string, a number, true, false or null",
-                          key);
-            break;
-        }
-        if ((st = apply(c, scene, key, val, err)))
+        const char *val;
+        if ((st = bac_api_value_text(key, v, num, &val, err)) ||
+            (st = apply(c, scene, key, val, err)))
             break;
     }
     json_decref(o);
     return st;
+}
+
+bac_status bac_api_value_text(const char *key, const json_t *v, char num[64], const char **text,
+                              bac_err *err)
+{
+    *text = num;
+    if (json_is_string(v))
+        *text = json_string_value(v);
+    else if (json_is_integer(v))
+        snprintf(num, 64, "%lld", (long long)json_integer_value(v));
+    else if (json_is_real(v))
+        bac_format_double(num, json_real_value(v));
+    else if (json_is_true(v))
+        *text = "on";
+    else if (json_is_false(v))
+        *text = "off";
+    else if (json_is_null(v))
+        *text = "auto";
+    else
+        return bac_fail(err, BAC_EINPUT,
+                        "%.60s: a value must be a string, a number, true, false or null", key);
+    return BAC_OK;
 }
 
 /* Copy the error into the caller's buffer; the status. */

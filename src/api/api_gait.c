@@ -6,6 +6,7 @@
  * and nothing is written.
  */
 #include "api/api.h"
+#include "api/api_json.h"
 
 #include <jansson.h>
 #include <math.h>
@@ -76,19 +77,9 @@ static bac_status set_param(bac_scene *sc, const char *key, json_t *v, bac_err *
                         "--help, '_' for '-', or family, harmonics, objective, pareto, starts, "
                         "maxeval, seed)",
                         key);
-    const char *val = num;
-    if (json_is_string(v))
-        val = json_string_value(v);
-    else if (json_is_integer(v))
-        snprintf(num, sizeof num, "%lld", (long long)json_integer_value(v));
-    else if (json_is_real(v))
-        bac_format_double(num, json_real_value(v));
-    else if (json_is_boolean(v) || json_is_null(v))
-        val = json_is_true(v) ? "on" : json_is_false(v) ? "off" : "auto";
-    else
-        return bac_fail(err, BAC_EINPUT,
-                        "%.60s: a value must be a string, a number, true, false or null", key);
-    return bac_scene_set(sc, p, val, err);
+    const char *val;
+    bac_status st = bac_api_value_text(key, v, num, &val, err);
+    return st ? st : bac_scene_set(sc, p, val, err);
 }
 
 /* The settings and the scene from params (a JSON object; NULL: defaults). */

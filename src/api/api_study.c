@@ -6,6 +6,7 @@
  * numbers are the same bytes. Nothing prints and no file is touched.
  */
 #include "api/api.h"
+#include "api/api_json.h"
 #include "io/run_opts.h"
 
 #include <jansson.h>
@@ -42,30 +43,6 @@ static const char *dashed(const char *key, char *buf, size_t cap)
     return buf;
 }
 
-/* A JSON value as the text of its flag: strings as they are, numbers in
- * their shortest exact form, true "on", false "off", null "auto". */
-static bac_status value_text(const char *key, const json_t *v, char num[64], const char **text,
-                             bac_err *err)
-{
-    *text = num;
-    if (json_is_string(v))
-        *text = json_string_value(v);
-    else if (json_is_integer(v))
-        snprintf(num, 64, "%lld", (long long)json_integer_value(v));
-    else if (json_is_real(v))
-        bac_format_double(num, json_real_value(v));
-    else if (json_is_true(v))
-        *text = "on";
-    else if (json_is_false(v))
-        *text = "off";
-    else if (json_is_null(v))
-        *text = "auto";
-    else
-        return bac_fail(err, BAC_EINPUT,
-                        "%.60s: a value must be a string, a number, true, false or null", key);
-    return BAC_OK;
-}
-
 /* A swept parameter's range: a range's text, one number, or an array of
  * numbers (a list: "8,10,12"); malloc'd into *out. */
 static bac_status range_text(const char *key, const json_t *v, char **out, bac_err *err)
@@ -77,7 +54,7 @@ static bac_status range_text(const char *key, const json_t *v, char **out, bac_e
                             ? bac_fail(err, BAC_EINPUT,
                                        "%.60s: a range must be a text, a number or a list of "
                                        "numbers", key)
-                            : value_text(key, v, num, &text, err);
+                            : bac_api_value_text(key, v, num, &text, err);
         if (!st && !(*out = strdup(text)))
             st = bac_fail(err, BAC_ENOMEM, "out of memory");
         return st;
@@ -155,7 +132,7 @@ static bac_status apply_key(study_call *c, bac_scene *scene, const char *key, co
     bac_status st = c->which == STUDY_SWEEP ? sweep_key(c, name, v, &mine, err) : BAC_OK;
     if (st || mine)
         return st;
-    if ((st = value_text(key, v, num, &text, err)))
+    if ((st = bac_api_value_text(key, v, num, &text, err)))
         return st;
     if (c->which == STUDY_OPTIMIZE && ((st = optimize_key(c, name, text, &mine, err)) || mine))
         return st;
