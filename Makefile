@@ -375,6 +375,7 @@ fuzz:
 	@mkdir -p $(BUILD)/fuzz
 	clang -g -O1 -fsanitize=fuzzer,address,undefined -std=c11 -D_POSIX_C_SOURCE=200809L \
 	  -fopenmp -Isrc tests/fuzz_scene.c $(LIB_SRC) src/io/scene_file.c src/io/sliding_file.c src/io/text.c \
+	  src/io/run_opts.c src/io/units.c \
 	  $$(pkg-config --cflags --libs $(PKGS)) -lm -o $(BUILD)/fuzz/fuzz_scene
 	cp -r tests/fuzz_corpus $(BUILD)/fuzz/corpus 2>/dev/null || mkdir -p $(BUILD)/fuzz/corpus
 	$(BUILD)/fuzz/fuzz_scene -max_total_time=$(FUZZ_SECONDS) $(BUILD)/fuzz/corpus
