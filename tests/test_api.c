@@ -385,7 +385,7 @@ static void test_array_is_the_file(void **state)
         free(ft);
         free(ff);
         bac_period_free(&p);
-        bac_sliding_file_free(tab);
+        bac_sliding_data_release(tab);
         free(v);
     }
     bac_api_period_free(NULL);

@@ -69,7 +69,7 @@ static void test_sampled_sine_is_the_sine(void **state)
     ASSERT_REL(b.Omega_max, a.Omega_max, 1e-6);
     bac_period_free(&a);
     bac_period_free(&b);
-    bac_sliding_file_free(tab);
+    bac_sliding_data_release(tab);
 }
 
 /* A smooth stroke g(t) = sin(2 pi t) + 0.4 cos(4 pi t + 1), rows at
@@ -127,8 +127,8 @@ static void test_spline(void **state)
     print_message("spline, 200 non-uniform rows: max |L - stroke| = %.2g h\n", worst);
     assert_true(worst < 1e-6);
     bac_sliding_free(&law);
-    bac_sliding_file_free(tab);
-    bac_sliding_file_free(tsec);
+    bac_sliding_data_release(tab);
+    bac_sliding_data_release(tsec);
     unlink(path);
 }
 
@@ -222,14 +222,14 @@ static void test_header_fixes_n(void **state)
     assert_int_equal(s.nrods, 8);
     assert_int_equal(tab->interfaces, 7);
     assert_int_equal(tab->rows, 40);
-    bac_sliding_file_free(tab);
+    bac_sliding_data_release(tab);
 
     bac_scene_defaults(&s);
     assert_int_equal(bac_scene_set(&s, nrods, "8", &err), BAC_OK);
     assert_int_equal(bac_sliding_file_read_for("assets/sliding/fast_slow_n8.csv", &s, 20.0, 0,
                                                &tab, &err),
                      BAC_OK);
-    bac_sliding_file_free(tab);
+    bac_sliding_data_release(tab);
 
     /* seconds without their period: the advice names --period */
     bac_scene_defaults(&s);
@@ -355,7 +355,7 @@ static void test_too_many_rows(void **state)
         if (c == 0) {
             assert_int_equal(st, BAC_OK);
             assert_int_equal(tab->rows, BAC_SLIDING_ROWS_MAX);
-            bac_sliding_file_free(tab);
+            bac_sliding_data_release(tab);
         } else {
             assert_int_equal(st, BAC_EINPUT);
             print_message("%d rows: %s\n", counts[c], err.msg);

@@ -39,11 +39,11 @@ typedef struct {
     size_t len, cap;
 } api_call;
 
-/* A computed period, kept for the flow at an instant (api.h). The scene
- * points to tab (NULL without sliding data), which the handle owns. */
+/* A computed period, kept for the flow at an instant (api.h). The handle's
+ * scene owns its sliding data (src/model/scene.h; none without), which the
+ * period's scene borrows: bac_api_period_free clears it last. */
 struct bac_api_period {
     bac_scene scene;
-    bac_sliding_data *tab;
     bac_period p;
     bac_units units;
     char *command;
@@ -259,13 +259,13 @@ static bac_status attach_array(api_call *c, bac_api_period *h, const double *sli
         return bac_fail(err, BAC_EINPUT,
                         "nrods %d, but the sliding data have %d columns (t,L1,...,L%d: nrods %d)",
                         h->scene.nrods, cols, cols - 1, cols);
+    bac_sliding_data *tab;
     bac_status st = bac_sliding_data_from_array(sliding, rows, cols, h->scene.aspect, c->sliding.period,
-                                                c->sliding.units_h, &h->tab, err);
+                                                c->sliding.units_h, &tab, err);
     if (st)
         return st;
     h->scene.nrods = cols;
-    h->scene.sliding_table = h->tab;
-    h->scene.sliding_law = bac_sliding_kind_for_data(h->scene.sliding_law);
+    bac_scene_take_sliding(&h->scene, tab); /* the handle's scene owns them */
     char what[64];
     snprintf(what, sizeof what, "ARRAY(%dx%d)", rows, cols);
     cmd_flag(c, "sliding", 0, what);
@@ -306,7 +306,7 @@ int bac_api_period_new(const char *params, const double *sliding, int rows, int 
         st = bac_period_compute(&h->scene, &c.popts, &h->p, &err);
     if (st) {
         free(c.command);
-        bac_sliding_file_free(h->tab);
+        bac_scene_clear(&h->scene);
         free(h);
         return fail_out(st, &err, errmsg, cap);
     }
@@ -321,7 +321,7 @@ void bac_api_period_free(bac_api_period *h)
     if (!h)
         return;
     bac_period_free(&h->p);
-    bac_sliding_file_free(h->tab);
+    bac_scene_clear(&h->scene); /* after the period, which borrowed its data */
     free(h->command);
     free(h);
 }

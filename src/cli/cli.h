@@ -65,7 +65,11 @@ enum { BAC_CLI_GO = -1 };
  * into settings as its table says (defaults first). Returns BAC_CLI_GO when
  * the command is to go on; else the exit status to return, having printed
  * --help or --version (0) or the one-line error (a bad value, a flag
- * without its value, an unknown flag, a stray argument). */
+ * without its value, an unknown flag, a stray argument).
+ * scene (from bac_scene_defaults) then owns the sliding data read for it
+ * (--sliding, a --scene file's [sliding]; src/model/scene.h): after
+ * BAC_CLI_GO the command clears it (bac_scene_clear) when it is done;
+ * after any other return it holds nothing. */
 int bac_cli_parse(const bac_cli_cmd *cmd, int argc, char **argv, void *settings,
                   bac_scene *scene);
 
@@ -91,8 +95,9 @@ bac_sliding_opts *bac_cli_sliding(void);
 /* After the flags: the sliding data given (--sliding FILE, --period S,
  * --sliding-units L_r|h): bac_cli_sliding_attach takes N from the file's
  * header (refusing a --nrods that differs), reads it for the scene's
- * aspect, points the scene to it and selects the law "table" (BAC_CLI_GO
- * or the exit status). The data live until the program exits. */
+ * aspect, hands it to the scene (which owns it from then on, releasing a
+ * scene file's) and selects the law "table" (BAC_CLI_GO or the exit
+ * status). */
 int bac_cli_sliding_attach(const char *cmd, bac_scene *scene);
 /* The sliding-data flags given, as run reads them ("--sliding 'my dir'
  * --period 20 --sliding-units h"; "" when none; the path quoted for a

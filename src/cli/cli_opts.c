@@ -244,8 +244,8 @@ static int defaults(const char *cmd, const table *tabs)
     return BAC_EXIT_OK;
 }
 
-int bac_cli_parse(const bac_cli_cmd *cmd, int argc, char **argv, void *settings,
-                  bac_scene *scene)
+static int parse_argv(const bac_cli_cmd *cmd, int argc, char **argv, void *settings,
+                      bac_scene *scene)
 {
     struct option o[MAX_OPTS];
     table tabs[NTABLES];
@@ -273,6 +273,15 @@ int bac_cli_parse(const bac_cli_cmd *cmd, int argc, char **argv, void *settings,
                  argv[optind], cmd->name);
         return bac_cli_error(cmd->name, BAC_EINPUT, msg);
     }
+}
+
+int bac_cli_parse(const bac_cli_cmd *cmd, int argc, char **argv, void *settings,
+                  bac_scene *scene)
+{
+    int st = parse_argv(cmd, argc, argv, settings, scene);
+    if (scene && st != BAC_CLI_GO)
+        bac_scene_clear(scene); /* the command stops here: it keeps no data */
+    return st;
 }
 
 /* One row of --help: the flag, then its lines (and default) in a column. */

@@ -6,8 +6,9 @@
  * row of --scene FILE (applied where it stands in argv, so flags after it
  * override it) and where the sliding data's rows (src/io/run_opts.h) are
  * stored while the option parser of cli_opts.c reads argv; it attaches
- * the sliding data once every flag is in, and prints the scene's part of
- * --help from those rows. It parses no argv itself.
+ * the sliding data once every flag is in (handed to the scene, which owns
+ * them: src/model/scene.h), and prints the scene's part of --help from
+ * those rows. It parses no argv itself.
  */
 #include <stdio.h>
 #include <stdlib.h>
@@ -21,12 +22,11 @@
 
 /* ---- sliding data (--sliding FILE|DIR, --period S, --sliding-units U) -- */
 
+/* The rows' storage (src/io/run_opts.h), set while argv is read: the
+ * flags as given, never data (the data go to the scene, which owns them). */
 static struct {
-    bac_sliding_opts given;   /* the rows' (src/io/run_opts.h), set while argv is read */
-    bac_sliding_data *loaded; /* freed at exit */
+    bac_sliding_opts given;
 } sliding;
-
-static void free_sliding(void) { bac_sliding_file_free(sliding.loaded); }
 
 bac_sliding_opts *bac_cli_sliding(void) { return &sliding.given; }
 
@@ -72,12 +72,7 @@ int bac_cli_sliding_attach(const char *cmd, bac_scene *scene)
                                               sliding.given.units_h, &tab, &err);
     if (st)
         return bac_cli_error(cmd, st, err.msg);
-    if (!sliding.loaded)
-        atexit(free_sliding);
-    bac_sliding_file_free(sliding.loaded);
-    sliding.loaded = tab;
-    scene->sliding_table = tab;
-    scene->sliding_law = bac_sliding_kind_for_data(scene->sliding_law);
+    bac_scene_take_sliding(scene, tab); /* a scene file's data, if any, released */
     return BAC_CLI_GO;
 }
 

@@ -745,7 +745,7 @@ static bac_status stage_best(const bac_gait *g, const bac_scene *scene, const do
             free(sum);
             bac_period_free(&p);
         }
-        bac_sliding_file_free(back);
+        bac_sliding_data_release(back); /* ours; sc and p only borrowed it */
     }
     return st;
 }
@@ -911,16 +911,24 @@ int bac_cli_gait(const char *cmd, bac_scene *scene, const bac_cli_gait_settings 
     return status;
 }
 
+static int gait_scene(int argc, char **argv, bac_scene *scene)
+{
+    bac_cli_gait_settings gs = {.out = NULL};
+    int status = bac_cli_parse(&gait_cmd, argc, argv, &gs, scene);
+    if (status != BAC_CLI_GO)
+        return status;
+    char *command = bac_cli_join_args(argc, argv);
+    status = bac_cli_gait("gait", scene, &gs, command);
+    free(command);
+    return status;
+}
+
+/* The scene owns the sliding data the parse read (src/model/scene.h). */
 int bac_cmd_gait(int argc, char **argv)
 {
     bac_scene scene;
     bac_scene_defaults(&scene);
-    bac_cli_gait_settings gs = {.out = NULL};
-    int status = bac_cli_parse(&gait_cmd, argc, argv, &gs, &scene);
-    if (status != BAC_CLI_GO)
-        return status;
-    char *command = bac_cli_join_args(argc, argv);
-    status = bac_cli_gait("gait", &scene, &gs, command);
-    free(command);
+    int status = gait_scene(argc, argv, &scene);
+    bac_scene_clear(&scene);
     return status;
 }

@@ -109,36 +109,44 @@ static void progress_begin(optimize_progress *op, const bac_scene *scene,
     oo->progress_ctx = op;
 }
 
-int bac_cmd_optimize(int argc, char **argv)
+static int optimize_scene(int argc, char **argv, bac_scene *scene)
 {
     const char *cmd = "optimize";
-    bac_scene scene;
-    bac_scene_defaults(&scene);
     optimize_settings os = {.json = 0};
     bac_optimize_opts_default(&os.oo);
-    int status = bac_cli_parse(&optimize_cmd, argc, argv, &os, &scene);
+    int status = bac_cli_parse(&optimize_cmd, argc, argv, &os, scene);
     if (status != BAC_CLI_GO)
         return status;
     bac_err err;
     bac_status st;
-    if ((st = bac_scene_layout(&scene, NULL, &err)))
+    if ((st = bac_scene_layout(scene, NULL, &err)))
         return bac_cli_error(cmd, st, err.msg);
     bac_optimum o;
     optimize_progress op;
-    progress_begin(&op, &scene, &os.oo);
-    st = bac_optimize(&scene, &os.oo, &o, &err);
+    progress_begin(&op, scene, &os.oo);
+    st = bac_optimize(scene, &os.oo, &o, &err);
     bac_cli_bar_end(&op.bar);
     if (st)
         return bac_cli_error(cmd, st, err.msg);
     if (os.json) {
-        print_json(&scene, &o);
+        print_json(scene, &o);
     } else {
         printf("N = %d, L_r/h = %g: eta is largest, %.6e, at N_lambda = %.4f; |U_swim| is "
                "largest, U_swim = %.6e L_c/T, at N_lambda = %.4f (%d periods computed, %d of "
                "them at the coarse quality; %.2f s)\n",
-               scene.nrods, scene.aspect, o.eta_max, o.nlambda_eta_max, o.U_swim_at_speed_max,
+               scene->nrods, scene->aspect, o.eta_max, o.nlambda_eta_max, o.U_swim_at_speed_max,
                o.nlambda_speed_max, o.evaluations, o.coarse_evaluations,
                o.seconds_coarse + o.seconds_refine);
     }
     return BAC_EXIT_OK;
+}
+
+/* The scene owns the sliding data the parse read (src/model/scene.h). */
+int bac_cmd_optimize(int argc, char **argv)
+{
+    bac_scene scene;
+    bac_scene_defaults(&scene);
+    int status = optimize_scene(argc, argv, &scene);
+    bac_scene_clear(&scene);
+    return status;
 }

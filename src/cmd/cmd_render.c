@@ -870,23 +870,21 @@ static int render_job_run(render_job *j)
     return BAC_EXIT_OK;
 }
 
-static int render_main(int argc, char **argv, int movie)
+static int render_scene(int argc, char **argv, int movie, bac_scene *scene)
 {
     static render_job j; /* large (paths); one a process */
     memset(&j, 0, sizeof j);
     const char *cmd = movie ? "movie" : "render";
-    bac_scene scene;
-    bac_scene_defaults(&scene);
     j.o.time = -1.0;
-    int status = bac_cli_parse(movie ? &movie_cmd : &render_cmd, argc, argv, &j.o, &scene);
+    int status = bac_cli_parse(movie ? &movie_cmd : &render_cmd, argc, argv, &j.o, scene);
     if (status != BAC_CLI_GO)
         return status;
     bac_err err;
     bac_status st;
-    if ((st = bac_scene_layout(&scene, NULL, &err)) ||
-        (st = bac_scene_require(&scene, BAC_KIND_RODS, cmd, &err)))
+    if ((st = bac_scene_layout(scene, NULL, &err)) ||
+        (st = bac_scene_require(scene, BAC_KIND_RODS, cmd, &err)))
         return bac_cli_error(cmd, st, err.msg);
-    const char *clash = j.o.mean_flow && !scene.wall       ? "--mean-flow needs --wall (the "
+    const char *clash = j.o.mean_flow && !scene->wall       ? "--mean-flow needs --wall (the "
                                                              "anchored colony does not move)"
                         : j.o.mean_flow && j.o.chrono     ? "--mean-flow or --chronophotograph, "
                                                             "not both"
@@ -901,7 +899,7 @@ static int render_main(int argc, char **argv, int movie)
                                                         "coloured by the phase, not the speed"
                         : j.o.chrono && j.o.time >= 0     ? "--chronophotograph or --time, not "
                                                             "both"
-                        : j.o.chrono && scene.wall        ? "--chronophotograph: the anchored "
+                        : j.o.chrono && scene->wall        ? "--chronophotograph: the anchored "
                                                             "colony does not move (use --time)"
                                                           : NULL;
     if (clash)
@@ -910,7 +908,7 @@ static int render_main(int argc, char **argv, int movie)
         return bac_cli_error(cmd, BAC_EINPUT, err.msg);
     j.cmd = cmd;
     j.movie = movie;
-    j.scene = scene;
+    j.scene = *scene; /* a borrow: the job ends before the scene */
     j.out = j.o.out;
     if ((status = prepare_output(&j)))
         return status;
@@ -924,6 +922,16 @@ static int render_main(int argc, char **argv, int movie)
         status = render_job_run(&j);
     }
     job_free(&j);
+    return status;
+}
+
+/* The scene owns the sliding data the parse read (src/model/scene.h). */
+static int render_main(int argc, char **argv, int movie)
+{
+    bac_scene scene;
+    bac_scene_defaults(&scene);
+    int status = render_scene(argc, argv, movie, &scene);
+    bac_scene_clear(&scene);
     return status;
 }
 

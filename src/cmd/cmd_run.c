@@ -235,27 +235,25 @@ static int write_files(const char *cmd, const char *out_dir, const bac_period *p
     return s ? bac_cli_error(cmd, s, err.msg) : BAC_EXIT_OK;
 }
 
-int bac_cmd_run(int argc, char **argv)
+static int run_scene(int argc, char **argv, bac_scene *scene)
 {
     const char *cmd = "run";
-    bac_scene scene;
-    bac_scene_defaults(&scene);
     run_settings rs = {.out = NULL};
     bac_period_opts_default(&rs.popts);
     bac_mobility_names(kernel_words, sizeof kernel_words, "|", "|");
-    int status = bac_cli_parse(&run_cmd, argc, argv, &rs, &scene);
+    int status = bac_cli_parse(&run_cmd, argc, argv, &rs, scene);
     if (status != BAC_CLI_GO)
         return status;
     const char *out_dir = rs.out;
     bac_err err;
     bac_status st;
-    if ((st = bac_scene_layout(&scene, NULL, &err)))
+    if ((st = bac_scene_layout(scene, NULL, &err)))
         return bac_cli_error(cmd, st, err.msg);
     if (out_dir && (st = bac_out_result_prepare(out_dir, &err)))
         return bac_cli_error(cmd, BAC_EINPUT, err.msg);
 
     const bac_units *units = rs.units.mu > 0 ? &rs.units : NULL;
-    if (rs.track && scene.wall)
+    if (rs.track && scene->wall)
         return bac_cli_error(cmd, BAC_EINPUT,
                              "--track: the anchored colony (--wall) does not move; a track is "
                              "for a free colony");
@@ -263,17 +261,17 @@ int bac_cmd_run(int argc, char **argv)
     int tn = 0;
     double *tt = NULL, *tx = NULL, *tz = NULL, *tth = NULL;
     if (rs.track && (st = bac_track_file_read(rs.track, units ? units->period : 0.0,
-                                              units ? scene.nrods * units->h : 0.0, &tn, &tt,
+                                              units ? scene->nrods * units->h : 0.0, &tn, &tt,
                                               &tx, &tz, &tth, &err)))
         return bac_cli_error(cmd, st, err.msg);
 
     run_progress rp;
-    if ((status = announce(cmd, &scene, &rs.popts, &rp))) {
+    if ((status = announce(cmd, scene, &rs.popts, &rp))) {
         free(tt);
         return status;
     }
     bac_period p;
-    if ((st = bac_period_compute(&scene, &rs.popts, &p, &err))) {
+    if ((st = bac_period_compute(scene, &rs.popts, &p, &err))) {
         free(tt);
         return bac_cli_error(cmd, st, err.msg);
     }
@@ -315,5 +313,15 @@ done:
     free(summary);
     free(command);
     bac_period_free(&p);
+    return status;
+}
+
+/* The scene owns the sliding data the parse read (src/model/scene.h). */
+int bac_cmd_run(int argc, char **argv)
+{
+    bac_scene scene;
+    bac_scene_defaults(&scene);
+    int status = run_scene(argc, argv, &scene);
+    bac_scene_clear(&scene);
     return status;
 }

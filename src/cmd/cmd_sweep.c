@@ -294,16 +294,24 @@ int bac_sweep_drive(const char *cmd, const bac_sweep_args *args, const bac_scene
     return status;
 }
 
-int bac_cmd_sweep(int argc, char **argv)
+static int sweep_scene(int argc, char **argv, bac_scene *fixed)
 {
     const char *cmd = "sweep";
-    bac_scene fixed;
-    bac_scene_defaults(&fixed);
     bac_sweep_args args = {.out = NULL};
-    int status = bac_cli_parse(&sweep_cmd, argc, argv, &args, &fixed);
+    int status = bac_cli_parse(&sweep_cmd, argc, argv, &args, fixed);
     if (status != BAC_CLI_GO)
         return status;
     if (!args.out)
         return bac_cli_error(cmd, BAC_EINPUT, "--out DIR is required");
-    return bac_sweep_drive(cmd, &args, &fixed);
+    return bac_sweep_drive(cmd, &args, fixed);
+}
+
+/* The scene owns the sliding data the parse read (src/model/scene.h). */
+int bac_cmd_sweep(int argc, char **argv)
+{
+    bac_scene fixed;
+    bac_scene_defaults(&fixed);
+    int status = sweep_scene(argc, argv, &fixed);
+    bac_scene_clear(&fixed);
+    return status;
 }

@@ -67,9 +67,10 @@ static const bac_cli_cmd tui_cmd = {
     .opts = tui_opts,
     .epilogue = "\nNeeds a terminal of at least 80x24 with UTF-8 (braille drawing).\n"};
 
+static int tui_scene(tui_options *o);
+
 int bac_cmd_tui(int argc, char **argv)
 {
-    const char *cmd = "tui";
     tui_options o;
     memset(&o, 0, sizeof o);
     bac_scene_defaults(&o.scene);
@@ -77,10 +78,19 @@ int bac_cmd_tui(int argc, char **argv)
     int status = bac_cli_parse(&tui_cmd, argc, argv, &o, &o.scene);
     if (status != BAC_CLI_GO)
         return status;
+    status = tui_scene(&o);
+    bac_scene_clear(&o.scene); /* it owns the sliding data the parse read (src/model/scene.h) */
+    return status;
+}
+
+/* The explorer on the parsed options; their scene stays theirs. */
+static int tui_scene(tui_options *o)
+{
+    const char *cmd = "tui";
     bac_err err;
     bac_status st;
-    if ((st = bac_scene_layout(&o.scene, NULL, &err)) ||
-        (st = bac_scene_require(&o.scene, BAC_KIND_RODS, cmd, &err)))
+    if ((st = bac_scene_layout(&o->scene, NULL, &err)) ||
+        (st = bac_scene_require(&o->scene, BAC_KIND_RODS, cmd, &err)))
         return bac_cli_error(cmd, st, err.msg);
 
     /* 'w' records the `bacillaria run` that reproduces the scene on screen:
@@ -88,8 +98,8 @@ int bac_cmd_tui(int argc, char **argv)
      * scene cannot say */
     char extra[4400];
     bac_cli_sliding_args(extra, sizeof extra);
-    o.run_extra = extra[0] ? extra : NULL;
-    st = bac_tui_run(&o, &err);
+    o->run_extra = extra[0] ? extra : NULL;
+    st = bac_tui_run(o, &err);
     if (st)
         return bac_cli_error(cmd, st, err.msg);
     int sig = bac_tui_signal();

@@ -35,7 +35,9 @@
  * printing, no writing of scene files.
  *
  * Memory: the text copy (and the file buffer in bac_scene_read_file) are
- * freed before return; nothing is handed to the caller.
+ * freed before return. A [sliding] section's data are handed to the scene
+ * (bac_scene_take_sliding: it releases the data it owned); a file that
+ * fails leaves the scene and its data untouched.
  */
 #include <ctype.h>
 #include <errno.h>
@@ -74,61 +76,17 @@ typedef struct {
     bac_sliding_opts sliding_opts; /* period and units (not the path) */
 } read_state;
 
-/* Sliding data read for scene files live until the program exits (scenes
- * point to them; bac_scene is a plain value), each with how it was read,
- * so that it can be read again for the final scene. */
-typedef struct {
-    bac_sliding_data *tab;
-    char path[PATH_MAX];
-    double period, aspect; /* the aspect its L were read with */
-    int units_h;
-} loaded_data;
-static loaded_data *loaded;
-static size_t nloaded;
-
-static void free_loaded(void)
-{
-    for (size_t i = 0; i < nloaded; i++)
-        bac_sliding_file_free(loaded[i].tab);
-    free(loaded);
-    loaded = NULL;
-    nloaded = 0;
-}
-
-static int keep_loaded(bac_sliding_data *tab, const char *path, double period, double aspect,
-                       int units_h)
-{
-    loaded_data *n = realloc(loaded, (nloaded + 1) * sizeof *n);
-    if (!n)
-        return 0;
-    if (!loaded)
-        atexit(free_loaded);
-    loaded = n;
-    loaded_data *d = &loaded[nloaded++];
-    *d = (loaded_data){.tab = tab, .period = period, .aspect = aspect, .units_h = units_h};
-    snprintf(d->path, sizeof d->path, "%s", path); /* < PATH_MAX: attach_sliding */
-    return 1;
-}
-
 bac_status bac_scene_file_sliding_final(bac_scene *scene, bac_err *err)
 {
-    for (size_t i = 0; i < nloaded; i++) {
-        loaded_data d = loaded[i];
-        if (d.tab != scene->sliding_table || d.aspect == scene->aspect)
-            continue;
-        bac_sliding_data *tab;
-        bac_status st = bac_sliding_file_read(d.path, scene->nrods, scene->aspect, d.period,
-                                              d.units_h, &tab, err);
-        if (st)
-            return st;
-        if (!keep_loaded(tab, d.path, d.period, scene->aspect, d.units_h)) {
-            bac_sliding_file_free(tab);
-            return bac_fail(err, BAC_ENOMEM, "scene: out of memory reading '%s'", d.path);
-        }
-        scene->sliding_table = tab;
-        return BAC_OK;
-    }
-    return BAC_OK;
+    const bac_sliding_data *old = scene->sliding_table;
+    if (!old || !old->from.path[0] || old->from.aspect == scene->aspect)
+        return BAC_OK; /* none, not a file's, or read with this aspect */
+    bac_sliding_data *tab;
+    bac_status st = bac_sliding_file_read(old->from.path, scene->nrods, scene->aspect,
+                                          old->from.period_s, old->from.units_h, &tab, err);
+    if (!st)
+        bac_scene_take_sliding(scene, tab); /* the old data released */
+    return st;
 }
 
 /* The first len bytes of s (stopping at a NUL) made safe to show in a
@@ -192,8 +150,9 @@ static int sliding_key(read_state *st, const char *name, const char *value)
 
 /* The [sliding] data file, relative to the scene file's folder, read for
  * the scene's aspect (N from its header; a given nrods that differs is
- * refused) and attached to it. */
-static bac_status attach_sliding(read_state *st, const char *fname, bac_err *err)
+ * refused) into *tab, a new table (the caller's reference). */
+static bac_status read_sliding(read_state *st, const char *fname, bac_sliding_data **tab,
+                               bac_err *err)
 {
     if (!st->sliding_file[0])
         return bac_fail(err, BAC_EINPUT, "%s: [sliding] needs a file = PATH key", fname);
@@ -208,19 +167,8 @@ static bac_status attach_sliding(read_state *st, const char *fname, bac_err *err
                         "scene: [sliding] file '%.60s' in the scene file's folder is a path of "
                         "%d bytes, longer than the system's PATH_MAX (%d): %s",
                         st->sliding_file, n, PATH_MAX - 1, fname);
-    bac_sliding_data *tab;
-    bac_status status = bac_sliding_file_read_for(path, &st->scene, st->sliding_opts.period,
-                                                  st->sliding_opts.units_h, &tab, err);
-    if (status)
-        return status;
-    if (!keep_loaded(tab, path, st->sliding_opts.period, st->scene.aspect,
-                     st->sliding_opts.units_h)) {
-        bac_sliding_file_free(tab);
-        return bac_fail(err, BAC_ENOMEM, "scene: out of memory reading '%s'", path);
-    }
-    st->scene.sliding_table = tab;
-    st->scene.sliding_law = bac_sliding_kind_for_data(st->scene.sliding_law);
-    return BAC_OK;
+    return bac_sliding_file_read_for(path, &st->scene, st->sliding_opts.period,
+                                     st->sliding_opts.units_h, tab, err);
 }
 
 /* inih handler: one "name = value" in section. Returns 0 to refuse. */
@@ -432,10 +380,14 @@ bac_status bac_scene_read_string(const char *text, const char *filename,
                 first = cand[i];
 
         if (first == 0) {
+            bac_sliding_data *tab = NULL;
             if (st.sliding)
-                status = attach_sliding(&st, fname, err);
-            if (!status)
-                *scene = st.scene;
+                status = read_sliding(&st, fname, &tab, err);
+            if (!status) {
+                *scene = st.scene; /* the data it owned still its own */
+                if (tab)
+                    bac_scene_take_sliding(scene, tab); /* ... now these instead */
+            }
         } else if (first == long_line)
             status = bac_fail(err, BAC_EINPUT,
                               "%s:%d: line too long (more than %d "

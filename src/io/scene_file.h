@@ -33,14 +33,15 @@
  *     units = L_r           ; or h
  *
  * The data are read once the whole file is in (for its nrods and aspect),
- * the scene then points to them and its law is "table"; a bad key or a bad
- * data file is an error as above. The data stay allocated until the
- * program exits (scenes are plain values that point to them).
+ * the scene then owns them (bac_scene_take_sliding, src/model/scene.h:
+ * the data it had are released; the scene passed in must own its data)
+ * and its law is "table"; a bad key or a bad data file is an error as
+ * above. Whoever holds the scene clears it (bac_scene_clear).
  *
  * bac_scene_read_file reads regular files only (a folder or a FIFO, which
  * would wait for a writer, is BAC_EINPUT) of at most 1 MiB without NUL.
  *
- * Nothing here prints. No memory is handed to the caller.
+ * Nothing here prints. No memory is handed to the caller but the data.
  *
  * The data's L are converted with the scene's aspect (L in L_r) and
  * checked against it, so once the scene is final (flags after the file,
@@ -64,8 +65,9 @@ bac_status bac_scene_read_string(const char *text, const char *filename,
 bac_status bac_scene_read_file(const char *path, bac_scene *scene,
                                bac_err *err);
 
-/* The scene's [sliding] data read again for its final aspect (a no-op if
- * they were read with it, or are not a scene file's). */
+/* The scene's sliding data read again for its final aspect (a no-op if
+ * they were read with it, or are not a file's: from.path ""), the new data
+ * replacing the old in the scene (released). */
 bac_status bac_scene_file_sliding_final(bac_scene *scene, bac_err *err);
 
 #endif

@@ -21,14 +21,6 @@
 #define CLOSE_TOL 1e-9
 #define WRAP_FACTOR 4.0
 
-void bac_sliding_file_free(bac_sliding_data *tab)
-{
-    if (!tab)
-        return;
-    free(tab->t);
-    free(tab);
-}
-
 static bac_status check_header(const char *path, char *line, int I, bac_err *err)
 {
     char *cells[1001];
@@ -291,16 +283,9 @@ static bac_status make_table(const char *path, const int *lines, const double *v
 {
     if (rows > BAC_SLIDING_ROWS_MAX)
         return too_many_rows(path, rows, err);
-    bac_sliding_data *tab = calloc(1, sizeof *tab);
-    if (tab)
-        tab->t = malloc((size_t)(rows ? rows : 1) * (1 + (size_t)I) * sizeof *tab->t);
-    if (!tab || !tab->t) {
-        bac_sliding_file_free(tab);
+    bac_sliding_data *tab = bac_sliding_data_new(rows, I); /* ours until *out */
+    if (!tab)
         return bac_fail(err, BAC_ENOMEM, "sliding: out of memory reading '%s'", path);
-    }
-    tab->L = tab->t + rows;
-    tab->rows = rows;
-    tab->interfaces = I;
     for (int j = 0; j < rows; j++) {
         const double *v = vals + (size_t)j * (1 + (size_t)I);
         tab->t[j] = v[0];
@@ -313,7 +298,7 @@ static bac_status make_table(const char *path, const int *lines, const double *v
     if (!st && rows < 4)
         st = bac_fail(err, BAC_EINPUT, "%s: %d rows of one period, need at least 4", path, rows);
     if (st) {
-        bac_sliding_file_free(tab);
+        bac_sliding_data_release(tab);
         return st;
     }
     tab->rows = rows;
@@ -363,6 +348,13 @@ bac_status bac_sliding_file_read(const char *given, int nrods, double aspect, do
         const char *base = strrchr(path, '/');
         st = make_table(path, lines, vals, rows, I, aspect, period, to_h, !(period_s > 0.0),
                         base ? base + 1 : path, out, err);
+    }
+    if (!st) { /* how, so that a scene file's data can be read again (sliding.h) */
+        bac_sliding_data *tab = *out;
+        snprintf(tab->from.path, sizeof tab->from.path, "%s", given);
+        tab->from.period_s = period_s;
+        tab->from.aspect = aspect;
+        tab->from.units_h = units_h;
     }
     free(vals);
     free(lines);

@@ -21,8 +21,11 @@
  * data then name FOLDER/best_sliding.csv.
  *
  * Every problem is BAC_EINPUT with "file:line: what, the value"; nothing
- * is returned from a file that failed. The table is malloc'd: free it with
- * bac_sliding_file_free.
+ * is returned from a file that failed. *out is a new table
+ * (bac_sliding_data_new, src/model/sliding.h) whose one reference is the
+ * caller's: hand it to a scene (bac_scene_take_sliding) or drop it
+ * (bac_sliding_data_release). A file's table records how it was read
+ * (its from: path, period_s, aspect, units_h).
  */
 #ifndef BAC_SLIDING_FILE_H
 #define BAC_SLIDING_FILE_H
@@ -37,7 +40,6 @@
  * L in h (else in L_r = aspect h). */
 bac_status bac_sliding_file_read(const char *path, int nrods, double aspect, double period_s,
                                  int units_h, bac_sliding_data **out, bac_err *err);
-void bac_sliding_file_free(bac_sliding_data *tab); /* NULL is a no-op */
 
 /* The same data given as numbers (a program's own, Python's array through
  * src/api/api.h): rows x cols values, row-major, each row t, L1..L{N-1}
@@ -45,8 +47,8 @@ void bac_sliding_file_free(bac_sliding_data *tab); /* NULL is a no-op */
  * or in seconds over period_s > 0; L in L_r, or in h with units_h). The
  * same checks as a file's rows (a closing row, the wrap, |L_n| < L_r, at
  * least 4 rows), and every value finite; messages name the row as
- * "sliding data[j]" (j from 0). The table's source is "array"; free it
- * with bac_sliding_file_free. */
+ * "sliding data[j]" (j from 0). The table's source is "array", its
+ * from.path ""; *out as a file's (the caller's reference). */
 bac_status bac_sliding_data_from_array(const double *v, int rows, int cols, double aspect,
                                        double period_s, int units_h,
                                        bac_sliding_data **out, bac_err *err);

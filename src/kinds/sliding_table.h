@@ -11,8 +11,12 @@
  * cubic spline otherwise; the rates are the interpolant's derivative. The
  * solver's samples per period are the colony's rule, not the file's rows.
  *
- * The scene points to a table (bac_scene.sliding_table); whoever made it
- * (src/io/sliding_file.c) owns it and keeps it alive while scenes use it.
+ * Who frees a table: the data type and its ownership are model/sliding_data.h's
+ * (bac_sliding_data: made once by bac_sliding_data_new, immutable after,
+ * counted by bac_sliding_data_retain / bac_sliding_data_release). A scene
+ * owns one reference to its sliding_table (src/model/scene.h: copies by
+ * value borrow it, bac_scene_copy / bac_scene_clear take and drop one); the
+ * law's instance here only borrows it from the scene it was made from.
  */
 #ifndef BAC_SLIDING_TABLE_H
 #define BAC_SLIDING_TABLE_H
@@ -20,6 +24,7 @@
 #include <limits.h>
 
 #include "core/bac_err.h"
+#include "model/sliding_data.h"
 
 /* The most rows sliding data may have: the colony's rule solves at least 4
  * samples a row (src/kinds/colony.c), and a period has at most 20000
@@ -27,13 +32,6 @@
  * the readers refuse them (resample the data) as soon as they see one too
  * many, so that a huge file costs no more than this to refuse. */
 #define BAC_SLIDING_ROWS_MAX 5000
-
-typedef struct bac_sliding_data {
-    int rows, interfaces;
-    double *t; /* rows, in T */
-    double *L; /* rows x interfaces, in h */
-    char source[PATH_MAX]; /* where it came from (a whole path: the record names it) */
-} bac_sliding_data;
 
 /* Whether the times are uniform (to 1e-9 of a step). */
 int bac_sliding_data_uniform(const bac_sliding_data *tab);

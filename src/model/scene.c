@@ -82,6 +82,7 @@
 #include <pthread.h>
 
 #include "model/kinds.h"
+#include "model/sliding_data.h"
 
 /* The table. The words of body and sliding-law (and so their maxima) come
  * from the registries (kinds.h), filled in once on first use
@@ -342,6 +343,26 @@ int bac_scene_put(bac_scene *scene, const char *name, double v)
     else
         *double_field(scene, p) = v;
     return 0;
+}
+
+void bac_scene_copy(bac_scene *dst, const bac_scene *src)
+{
+    *dst = *src;
+    bac_sliding_data_retain(src->sliding_table);
+}
+
+void bac_scene_clear(bac_scene *scene)
+{
+    bac_sliding_data_release(scene->sliding_table);
+    scene->sliding_table = NULL;
+}
+
+void bac_scene_take_sliding(bac_scene *scene, const bac_sliding_data *tab)
+{
+    bac_sliding_data_release(scene->sliding_table);
+    scene->sliding_table = tab;
+    if (tab)
+        scene->sliding_law = bac_sliding_kind_for_data(scene->sliding_law);
 }
 
 void bac_scene_defaults(bac_scene *scene)

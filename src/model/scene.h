@@ -28,8 +28,20 @@
  * Sliding (docs/model.md section 9): sliding-law names the colony's law in the
  * registry (kinds.h: wave, tapered, table), waveform its shape g as text
  * "k:c:p,..." (BAC_PARAM_WAVEFORM), and sliding_table (not a parameter:
- * set by whoever read the data, src/io/sliding_file.h) the data of the
- * law table.
+ * read by src/io/sliding_file.h) the data of the law table.
+ *
+ * Who owns the sliding data (model/sliding.h: counted, immutable). A scene
+ * that a maker fills owns one reference to its sliding_table: the CLI's
+ * parse (bac_cli_parse: the command clears its scene at the end), the
+ * scene-file reader, the API's handle (src/api/api.c), the explorer's
+ * worker and its snapshots (src/tui/tui_worker.c). Such a scene is given
+ * its data by bac_scene_take_sliding and drops them with bac_scene_clear.
+ * A copy by value (bac_scene b = a) is a borrow: valid while a keeps its
+ * reference, never cleared; every study, period, body and sweep row copies
+ * its scene so, inside the call that was handed it. A copy that must
+ * outlive the scene it came from, or that another thread holds while the
+ * original may change, is made by bac_scene_copy and cleared by its holder.
+ * A scene from bac_scene_defaults owns nothing (no data).
  *
  * Blob layout: blobs_per_rod, blob_radius and blob_spacing are "auto" (0)
  * unless the user set them. bac_scene_layout() resolves them with the
@@ -70,7 +82,8 @@ typedef struct bac_scene {
     int sliding_law;      /* colony: index of the sliding law in the registry */
     bac_waveform waveform;/* colony: the travelling wave's shape (sliding laws wave, tapered) */
     /* colony, sliding law "table": the data (src/kinds/sliding_table.h),
-     * owned by whoever read them; not a parameter of the table below. */
+     * one reference of the scene's or borrowed (the ownership rule above);
+     * not a parameter of the table below. */
     const struct bac_sliding_data *sliding_table;
     /* docs/model.md section 10: the colony anchored by rod 1 above the no-slip
      * wall z = 0 (its body kind's above_wall form, kinds.h); rod 1's
@@ -141,6 +154,17 @@ int bac_scene_put(bac_scene *scene, const char *name, double v);
 
 /* Every parameter at its default. */
 void bac_scene_defaults(bac_scene *scene);
+
+/* The ownership of the sliding data (the rule in the header comment).
+ * bac_scene_copy: *dst = *src, and dst takes a reference of its own (dst
+ * holds none before: fresh storage, or cleared). bac_scene_clear: the
+ * scene's reference dropped, sliding_table NULL (the rest kept).
+ * bac_scene_take_sliding: the caller's reference to tab (new data from a
+ * reader) handed to the scene, which drops the one it held, and the law
+ * becomes one that reads data (bac_sliding_kind_for_data). */
+void bac_scene_copy(bac_scene *dst, const bac_scene *src);
+void bac_scene_clear(bac_scene *scene);
+void bac_scene_take_sliding(bac_scene *scene, const struct bac_sliding_data *tab);
 
 /* The body kind of the scene: its body parameter's registered kind, or
  * that kind's above_wall form when the scene's wall is on (NULL when the

@@ -188,7 +188,8 @@ typedef struct {
     unsigned long seq;        /* publishes so far */
     unsigned long generation; /* builds so far (scene changes and resets) */
     int have_live;            /* a bac_live exists; else see error */
-    bac_scene scene;          /* the scene of this generation */
+    bac_scene scene;          /* the scene of this generation (its own reference to
+                               * the sliding data: tui_snapshot_free drops it) */
     bac_live_state st;        /* valid when have_live */
     long steps;               /* steps in this generation */
     double rate;              /* steps per second achieved, recent */

@@ -28,6 +28,13 @@
  * published as the snapshot's error, and the worker waits for the next
  * scene: it never exits on its own.
  *
+ * The sliding data (src/model/scene.h's ownership rule): every scene the
+ * worker keeps owns a reference of its own (bac_scene_copy): the request
+ * want_scene, the published pub.scene (the bac_live and the jobs borrow
+ * it, on this thread), and each snapshot's copy (snapshot_copy retains,
+ * tui_snapshot_free releases). So the caller may clear its scene while the
+ * worker runs, and a worker left detached at exit reads nothing freed.
+ *
  * Nothing here prints or touches the terminal.
  */
 #include <limits.h>
@@ -42,6 +49,7 @@
 #include "io/datapath.h"
 #include "io/output.h"
 #include "io/png.h"
+#include "model/sliding_data.h"
 #include "render/load.h"
 #include "tui/tui.h"
 
@@ -129,6 +137,7 @@ void tui_snapshot_free(tui_snapshot *s)
     free(s->rod_az);
     free(s->trail_x);
     free(s->trail_z);
+    bac_scene_clear(&s->scene); /* its reference (snapshot_copy's) */
     memset(s, 0, sizeof *s);
 }
 
@@ -153,9 +162,12 @@ static void snapshot_copy(tui_snapshot *dst, const tui_snapshot *src)
         memcpy(dst->trail_x, src->trail_x, (size_t)nt * sizeof(double));
         memcpy(dst->trail_z, src->trail_z, (size_t)nt * sizeof(double));
     }
-    /* the scalar fields, keeping dst's arrays and capacities */
+    /* the scalar fields, keeping dst's arrays and capacities; dst's scene
+     * holds a reference of its own (the worker may drop src's) */
     tui_snapshot keep = *dst;
     *dst = *src;
+    bac_sliding_data_retain(dst->scene.sliding_table);
+    bac_sliding_data_release(keep.scene.sliding_table);
     dst->omega = keep.omega;
     dst->uz = keep.uz;
     dst->q = keep.q;
@@ -232,7 +244,8 @@ static void trail_push(tui_worker *w, double x, double z)
 /* Called with the lock held; returns with it held. */
 static void build(tui_worker *w)
 {
-    bac_scene scene = w->want_scene;
+    bac_scene scene;
+    bac_scene_copy(&scene, &w->want_scene); /* ours while unlocked: a new request may replace it */
     w->want_build = 0;
     w->pub.busy = TUI_BUSY_BUILD;
     w->pub.busy_since = tui_now();
@@ -254,7 +267,8 @@ static void build(tui_worker *w)
     pthread_mutex_lock(&w->lock);
     w->live = live;
     w->pub.generation++;
-    w->pub.scene = scene;
+    bac_scene_clear(&w->pub.scene);
+    w->pub.scene = scene; /* our reference, now the published scene's (the live borrows it) */
     if (live)
         w->pub.error[0] = '\0';
     else
@@ -500,11 +514,11 @@ tui_worker *tui_worker_start(const bac_scene *scene, const bac_period_opts *opts
         w->opts = *opts;
     else
         bac_period_opts_default(&w->opts);
-    w->want_scene = *scene;
+    bac_scene_copy(&w->want_scene, scene); /* the worker's own: the caller's may go */
     w->want_build = 1;
     w->target = steps_per_second > 0 ? steps_per_second : 0;
     w->paused = paused;
-    w->pub.scene = *scene;
+    bac_scene_copy(&w->pub.scene, scene);
     w->pub.paused = paused;
     w->pub.target = w->target;
     w->pub.busy = TUI_BUSY_BUILD;
@@ -528,6 +542,8 @@ tui_worker *tui_worker_start(const bac_scene *scene, const bac_period_opts *opts
         pthread_mutex_destroy(&w->lock);
         pthread_cond_destroy(&w->wake);
         pthread_cond_destroy(&w->done);
+        bac_scene_clear(&w->want_scene);
+        bac_scene_clear(&w->pub.scene);
         free(w->tx);
         free(w->tz);
         free(w);
@@ -539,7 +555,8 @@ tui_worker *tui_worker_start(const bac_scene *scene, const bac_period_opts *opts
 void tui_worker_set_scene(tui_worker *w, const bac_scene *scene)
 {
     pthread_mutex_lock(&w->lock);
-    w->want_scene = *scene;
+    bac_scene_clear(&w->want_scene);
+    bac_scene_copy(&w->want_scene, scene);
     w->want_build = 1;
     w->steps_wanted = 0;
     pthread_cond_signal(&w->wake);
@@ -655,7 +672,8 @@ int tui_worker_stop(tui_worker *w, double timeout)
     pthread_mutex_unlock(&w->lock);
     pthread_join(w->thread, NULL);
     bac_live_free(w->live);
-    tui_snapshot_free(&w->pub);
+    tui_snapshot_free(&w->pub); /* with pub.scene's reference */
+    bac_scene_clear(&w->want_scene);
     free(w->write_dir);
     free(w->write_extra);
     free(w->render_dir);
