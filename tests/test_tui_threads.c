@@ -11,7 +11,9 @@
  * rebuilds with the new scene at once; pause, single step and write do
  * what they say (summary.json with S_max and the `bacillaria run` command
  * of the period's scene; a render and a write: both results kept, in
- * the order asked); a scene the model refuses is reported, not fatal.
+ * the order asked); a scene the model refuses is reported, not fatal; the
+ * worker keeps references of its own to a scene's sliding data, so the
+ * caller may clear its scene while the worker runs it.
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -28,7 +30,9 @@
 #include <unistd.h>
 
 #include "core/solver.h"
+#include "io/sliding_file.h"
 #include "model/scene.h"
+#include "model/sliding_data.h"
 #include "tui/tui.h"
 
 #include "test_util.h"
@@ -116,6 +120,46 @@ static int has_error(const tui_snapshot *sn, const void *arg)
 {
     (void)arg;
     return sn->error[0] && !sn->have_live && sn->busy == TUI_BUSY_IDLE;
+}
+
+/* The worker owns what it keeps of a scene (src/tui/tui_worker.c): its
+ * copies of a scene with sliding data hold references of their own, so
+ * the caller may clear its scene at once and the worker still runs the
+ * data; the snapshot holds one too; stopping the worker and freeing the
+ * snapshot drop them all. Before, the worker copied the scene by value and
+ * read the caller's table: with the caller's reference dropped the count
+ * was 1 (this test's own) here, and without it the worker read freed data. */
+static void test_worker_owns_sliding_data(void **state)
+{
+    (void)state;
+    double v[8 * 4]; /* 4 rods: t, L1..L3 in L_r, a travelling sine */
+    for (int j = 0; j < 8; j++) {
+        v[4 * j] = j / 8.0;
+        for (int n = 1; n < 4; n++)
+            v[4 * j + n] = 0.3 * sin(2 * M_PI * j / 8.0 + n);
+    }
+    bac_err err;
+    bac_sliding_data *made;
+    assert_int_equal(bac_sliding_data_from_array(v, 8, 4, 3.0, 0.0, 0, &made, &err), BAC_OK);
+    bac_scene sc;
+    small_scene(&sc); /* 4 rods, L_r = 3 h */
+    bac_scene_take_sliding(&sc, made);
+    const bac_sliding_data *tab = bac_sliding_data_retain(sc.sliding_table); /* to watch it */
+    tui_worker *w = tui_worker_start(&sc, NULL, 0, 0, &err);
+    assert_non_null(w);
+    bac_scene_clear(&sc); /* the caller's scene is gone */
+    tui_snapshot sn;
+    memset(&sn, 0, sizeof sn);
+    assert_true(wait_for(w, &sn, has_period, NULL, 5.0));
+    assert_ptr_equal(sn.scene.sliding_table, tab);
+    assert_true(isfinite(sn.st.U_swim) && sn.st.U_swim != 0);
+    /* ours, the worker's request and published scene, the snapshot's */
+    assert_int_equal(bac_sliding_data_refs(tab), 4);
+    tui_snapshot_free(&sn);
+    assert_int_equal(bac_sliding_data_refs(tab), 3);
+    assert_int_equal(tui_worker_stop(w, 5.0), 0);
+    assert_int_equal(bac_sliding_data_refs(tab), 1); /* only ours is left */
+    bac_sliding_data_release(tab);
 }
 
 static void test_worker_steps_and_rebuilds(void **state)
@@ -271,6 +315,7 @@ int main(void)
     bac_blas_set_threads(1); /* small matrices; and keeps TSan to our threads */
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_worker_steps_and_rebuilds),
+        cmocka_unit_test(test_worker_owns_sliding_data),
         cmocka_unit_test(test_request_storm),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -2,7 +2,7 @@
  * sliding_data.h: sliding data, the L_n(t) of the law "table" given as one
  * period of rows (docs/model.md section 9; src/kinds/sliding_table.h says
  * what the numbers mean), as a value scenes share, and who frees it
- * (docs/library.md, "Who frees sliding data").
+ * (docs/library.md, "Sliding laws": who frees sliding data).
  *
  * A table is made once, by bac_sliding_data_new (one block: the
  * count, the struct, its t and L), filled by its maker (src/io/
