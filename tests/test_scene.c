@@ -819,6 +819,7 @@ static void test_sliding_section(void **state)
         }
         assert_memory_equal(&s, &before, sizeof s);
     }
+    bac_scene_clear(&s); /* the data it owns (src/model/scene.h) */
     unlink(data);
     unlink(ini);
     rmdir(dir);
@@ -980,6 +981,7 @@ static void test_sliding_long_path(void **state)
     char ini[512];
     snprintf(ini, sizeof ini, "[scene]\nquality = preview\n[sliding]\nfile = %s\n", longname);
     write_text(path, ini);
+    bac_scene_clear(&sc);
     bac_scene_defaults(&sc);
     st = bac_scene_read_file(path, &sc, &err);
     assert_int_equal(st, BAC_EINPUT);

@@ -14,6 +14,11 @@
  * - The header fixes N: no nrods need be given, a different one is refused.
  * - Every bad file of issue 11 is refused with file:line and the problem,
  *   and nothing is returned.
+ * - A table's count (src/model/sliding_data.h): a scene copied and cleared
+ *   a million times on each of 4 OpenMP threads at once leaves it at the
+ *   one reference it started with (a plain int count tried instead lost
+ *   updates: 6 left); the last release frees it (LeakSanitizer under
+ *   make check sees nothing left).
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -33,6 +38,7 @@
 #include "model/body.h"
 #include "period/period.h"
 #include "model/scene.h"
+#include "model/sliding_data.h"
 #include "test_util.h"
 
 static const double PI = 3.14159265358979323846;
@@ -365,10 +371,49 @@ static void test_too_many_rows(void **state)
     remove(path);
 }
 
+/* Copies of one scene in many threads at once, as OpenMP's sweep rows and
+ * the explorer's worker make them: the atomic count loses no update. */
+static void test_count_across_threads(void **state)
+{
+    (void)state;
+    bac_scene s;
+    bac_scene_defaults(&s);
+    bac_sliding_data *tab;
+    bac_err err;
+    assert_int_equal(bac_sliding_file_read("assets/sliding/sine24_n16.csv", s.nrods, s.aspect,
+                                           0.0, 0, &tab, &err),
+                     BAC_OK);
+    bac_scene_take_sliding(&s, tab);
+    assert_int_equal(bac_sliding_data_refs(tab), 1);
+    int threads = 0;
+#pragma omp parallel num_threads(4)
+    {
+#pragma omp atomic
+        threads++;
+        for (int i = 0; i < 1000000; i++) {
+            bac_scene mine;
+            bac_scene_copy(&mine, &s);
+            assert_true(mine.sliding_table == tab);
+            bac_scene_clear(&mine);
+        }
+    }
+    print_message("%d threads, 1000000 copies each: %d reference left\n", threads,
+                  bac_sliding_data_refs(tab));
+    assert_int_equal(bac_sliding_data_refs(tab), 1);
+    bac_scene copy;
+    bac_scene_copy(&copy, &s);
+    bac_scene_clear(&s); /* the original gone: the copy keeps the data */
+    assert_int_equal(bac_sliding_data_refs(tab), 1);
+    assert_int_equal(copy.sliding_table->rows, 24);
+    bac_scene_clear(&copy); /* the last: freed */
+    assert_null(copy.sliding_table);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_sampled_sine_is_the_sine),
+        cmocka_unit_test(test_count_across_threads),
         cmocka_unit_test(test_spline),
         cmocka_unit_test(test_bad_files),
         cmocka_unit_test(test_header_fixes_n),
