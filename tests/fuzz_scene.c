@@ -67,6 +67,7 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
         if (st != BAC_OK && strncmp(err.msg, "blob layout:", 12) != 0)
             abort();
     }
+    bac_scene_clear(&scene); /* sliding data a [sliding] section read are the scene's */
 
     double d;
     int i;
