@@ -90,7 +90,9 @@ bac_status bac_gait_embed(const bac_gait *from, const double *xf, const bac_gait
  * default, 2 k_max + 1 and at least 4, so that the samples per period stay the
  * colony's rule and the step family is the sine law at the same samples),
  * L in h for the scene's amplitude and aspect.
- * Owned by the caller (bac_gait_table_free). */
+ * Owned by the caller (bac_gait_table_free); *out is the caller's struct,
+ * not a counted table, so a scene may only borrow it (scene.h: the scene
+ * does not own it, and bac_scene_copy must not be asked to keep it). */
 bac_status bac_gait_table(const bac_gait *g, const bac_scene *scene, const double *x, int rows,
                           bac_sliding_data *out, bac_err *err);
 void bac_gait_table_free(bac_sliding_data *tab);
