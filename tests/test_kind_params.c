@@ -33,6 +33,10 @@
 #include <setjmp.h>
 #include <cmocka.h>
 
+#include <signal.h>
+#include <sys/wait.h>
+#include <unistd.h>
+
 #include "core/mobility.h"
 #include "model/body.h"
 #include "model/kinds.h"
@@ -561,6 +565,64 @@ static void test_kernel_instances(void **state)
         bac_period_free(&p[i]);
 }
 
+/* The room of a scene is checked where the table is built (scene.h): a
+ * kind with more rows than bac_scene.given has bits, or a block larger
+ * than bac_scene.kinds, stops a child process with the assertion that
+ * names it. Runs first, before this process builds its own table. */
+static void room_child(int rows, size_t size, int fd)
+{
+    static bac_body_kind big;
+    bac_param *r = calloc((size_t)rows + 1, sizeof *r);
+    for (int i = 0; i < rows; i++)
+        r[i] = (bac_param){.name = "big", .unit = "1", .type = BAC_PARAM_DOUBLE, .max = 1};
+    big = spheres_kind;
+    big.name = "big";
+    big.own = r;
+    big.own_size = size;
+    dup2(fd, 2);
+    bac_err err;
+    if (bac_body_kind_register(&big, &err))
+        _exit(3);
+    size_t n;
+    bac_params(&n);
+    _exit(0); /* the table was built: the room was not checked */
+}
+
+static void expect_room_refused(int rows, size_t size, const char *words)
+{
+    int fd[2];
+    assert_int_equal(pipe(fd), 0);
+    pid_t pid = fork();
+    assert_true(pid >= 0);
+    if (pid == 0) {
+        close(fd[0]);
+        room_child(rows, size, fd[1]);
+    }
+    close(fd[1]);
+    char out[2048] = "";
+    size_t got = 0;
+    ssize_t k;
+    while ((k = read(fd[0], out + got, sizeof out - 1 - got)) > 0)
+        got += (size_t)k;
+    out[got] = '\0';
+    close(fd[0]);
+    int status = 0;
+    assert_int_equal(waitpid(pid, &status, 0), pid);
+    print_message("%d rows, %zu bytes: %s", rows, size,
+                  WIFSIGNALED(status) ? strsignal(WTERMSIG(status)) : "exit");
+    print_message(" (%s)\n", strstr(out, words) ? words : "?");
+    assert_true(WIFSIGNALED(status) && WTERMSIG(status) == SIGABRT);
+    assert_non_null(strstr(out, words));
+}
+
+static void test_room_is_checked(void **state)
+{
+    (void)state;
+    expect_room_refused(BAC_SCENE_PARAMS_MAX, sizeof(double),
+                        "more parameters than bac_scene.given holds");
+    expect_room_refused(1, BAC_SCENE_KINDS_BYTES + 1, "the kinds' parameters pass bac_scene.kinds");
+}
+
 /* Too late: the table is built, the registry is fixed. */
 static void test_register_after_first_scene(void **state)
 {
@@ -581,6 +643,7 @@ int main(void)
         return 1;
     }
     const struct CMUnitTest tests[] = {
+        cmocka_unit_test(test_room_is_checked), /* first: before this process's table */
         cmocka_unit_test(test_rows_in_the_table),
         cmocka_unit_test(test_range_messages),
         cmocka_unit_test(test_flags_and_unused),

@@ -62,7 +62,7 @@
  * kind's own (bac_scene.given), and the bytes of every kind's own
  * parameters together (bac_scene.kinds): the table is built from the
  * registries once and stops the program with an assertion when a kind
- * would pass either (tests/test_kind_params.c builds it). */
+ * would pass either (tests/test_kind_params.c, test_room_is_checked). */
 #define BAC_SCENE_PARAMS_MAX 256
 #define BAC_SCENE_KINDS_BYTES 1024
 
