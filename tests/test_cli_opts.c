@@ -70,26 +70,23 @@ static const bac_cli_cmd toy_cmd = {.name = "toy",
                                     .opts = toy_opts,
                                     .epilogue = "end\n"};
 
-/* bac_cli_parse on args (NULL-terminated, "toy" first), its stderr in err. */
-static int parse(const char *const *args, toy_settings *s, bac_scene *scene, char *err,
-                 size_t n)
+/* What a call writes on stderr, into err (n bytes): fn(arg)'s status. */
+typedef struct {
+    int argc;
+    char **argv;
+    toy_settings *s;
+    bac_scene *scene;
+} call_args;
+
+static int with_stderr(int (*fn)(call_args *), call_args *a, char *err, size_t n)
 {
-    char *argv[32];
-    int argc = 0;
-    while (args[argc] && argc < 31) {
-        argv[argc] = (char *)args[argc];
-        argc++;
-    }
-    argv[argc] = NULL;
-    memset(s, 0, sizeof *s);
-    bac_scene_defaults(scene);
     char path[] = "/tmp/bac_cli_opts_XXXXXX";
     int fd = mkstemp(path);
     assert_true(fd >= 0);
     fflush(stderr);
     int saved = dup(2);
     dup2(fd, 2);
-    int st = bac_cli_parse(&toy_cmd, argc, argv, s, scene);
+    int st = fn(a);
     fflush(stderr);
     dup2(saved, 2);
     close(saved);
@@ -99,6 +96,34 @@ static int parse(const char *const *args, toy_settings *s, bac_scene *scene, cha
     close(fd);
     unlink(path);
     return st;
+}
+
+/* args (NULL-terminated, at most max - 1) as an argv. */
+static int to_argv(const char *const *args, char **argv, int max)
+{
+    int argc = 0;
+    while (args[argc] && argc < max - 1) {
+        argv[argc] = (char *)args[argc];
+        argc++;
+    }
+    argv[argc] = NULL;
+    return argc;
+}
+
+static int call_parse(call_args *a)
+{
+    return bac_cli_parse(&toy_cmd, a->argc, a->argv, a->s, a->scene);
+}
+
+/* bac_cli_parse on args (NULL-terminated, "toy" first), its stderr in err. */
+static int parse(const char *const *args, toy_settings *s, bac_scene *scene, char *err,
+                 size_t n)
+{
+    char *argv[32];
+    call_args a = {.argc = to_argv(args, argv, 32), .argv = argv, .s = s, .scene = scene};
+    memset(s, 0, sizeof *s);
+    bac_scene_defaults(scene);
+    return with_stderr(call_parse, &a, err, n);
 }
 
 #define PARSE(...) parse((const char *const[]){"toy", __VA_ARGS__, NULL}, &s, &scene, err, sizeof err)
@@ -382,32 +407,14 @@ static void test_one_row_type(void **state)
     assert_true(bac_cli_sliding()->period == 0.0);
 }
 
+static int call_run(call_args *a) { return bac_cmd_run(a->argc, a->argv); }
+
 /* args' stderr ("run" first) through bac_cmd_run, which stops at the bad flag. */
 static int run_stderr(const char *const *args, char *err, size_t n)
 {
     char *argv[16];
-    int argc = 0;
-    while (args[argc] && argc < 15) {
-        argv[argc] = (char *)args[argc];
-        argc++;
-    }
-    argv[argc] = NULL;
-    char path[] = "/tmp/bac_cli_opts_XXXXXX";
-    int fd = mkstemp(path);
-    assert_true(fd >= 0);
-    fflush(stderr);
-    int saved = dup(2);
-    dup2(fd, 2);
-    int st = bac_cmd_run(argc, argv);
-    fflush(stderr);
-    dup2(saved, 2);
-    close(saved);
-    lseek(fd, 0, SEEK_SET);
-    ssize_t r = read(fd, err, n - 1);
-    err[r > 0 ? r : 0] = '\0';
-    close(fd);
-    unlink(path);
-    return st;
+    call_args a = {.argc = to_argv(args, argv, 16), .argv = argv};
+    return with_stderr(call_run, &a, err, n);
 }
 
 /* Python's keys period, sliding_units and threads (src/api/api.c) are run's
