@@ -554,7 +554,7 @@ static void test_waveform_sine_and_overlap(void **state)
     assert_int_equal(bac_scene_set(&s, w, "1:nan:0", &err), BAC_EINPUT);
     assert_int_equal(bac_scene_set(&s, w, "1:1:0,2:0.3:45", &err), BAC_OK);
     char text[128];
-    bac_waveform_format(&s.waveform, text, sizeof text);
+    bac_waveform_format(bac_scene_waveform(&s), text, sizeof text);
     assert_string_equal(text, "1:1:0,2:0.3:45");
 }
 

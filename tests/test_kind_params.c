@@ -494,8 +494,15 @@ static void test_sliding_law_own_row(void **state)
     const bac_param *mode = bac_param_find("mode");
     assert_non_null(mode);
     assert_ptr_equal(bac_param_owner(mode), &standing_law);
-    assert_string_equal(mode[-1].name, "sliding-law");
-    (void)table;
+    /* among the laws' rows: after the sliding-law row, before the wall's */
+    size_t law = n, wall = n;
+    for (size_t i = 0; i < n; i++) {
+        if (strcmp(table[i].name, "sliding-law") == 0)
+            law = i;
+        if (strcmp(table[i].name, "wall") == 0)
+            wall = i;
+    }
+    assert_true(law < (size_t)(mode - table) && (size_t)(mode - table) < wall);
 
     bac_scene s;
     bac_scene_defaults(&s);
@@ -623,6 +630,38 @@ static void test_room_is_checked(void **state)
     expect_room_refused(1, BAC_SCENE_KINDS_BYTES + 1, "the kinds' parameters pass bac_scene.kinds");
 }
 
+/* Kinds that name the same rows share one block: the travelling-wave laws'
+ * waveform is one row, after sliding-law, owned by the first of them, and
+ * every law naming those rows reads the scene's one waveform. */
+static void test_shared_rows(void **state)
+{
+    (void)state;
+    bac_scene s;
+    bac_scene_defaults(&s);
+    set(&s, "waveform", "1:1:0,2:0.25:30");
+    const bac_sliding_kind *first = bac_sliding_kind_at(bac_sliding_kind_default());
+    assert_non_null(first->own);
+    const void *block = bac_scene_block(&s, first);
+    assert_ptr_equal(block, bac_scene_waveform(&s));
+    assert_ptr_equal(bac_param_owner(bac_param_find("waveform")), first);
+    int sharing = 0;
+    for (int k = 0; bac_sliding_kind_at(k); k++) {
+        const bac_sliding_kind *law = bac_sliding_kind_at(k);
+        if (law->own != first->own)
+            continue;
+        sharing++;
+        assert_ptr_equal(bac_scene_block(&s, law), block);
+    }
+    assert_true(sharing >= 2); /* wave and tapered */
+    assert_int_equal(bac_scene_waveform(&s)->n, 2);
+    assert_true(bac_scene_waveform(&s)->c[1] == 0.25);
+    size_t n = 0, count = 0;
+    const bac_param *t = bac_params(&n);
+    for (size_t i = 0; i < n; i++)
+        count += strcmp(t[i].name, "waveform") == 0;
+    assert_int_equal(count, 1);
+}
+
 /* Too late: the table is built, the registry is fixed. */
 static void test_register_after_first_scene(void **state)
 {
@@ -652,6 +691,7 @@ int main(void)
         cmocka_unit_test(test_flagellum_wave_angle),
         cmocka_unit_test(test_sliding_law_own_row),
         cmocka_unit_test(test_kernel_instances),
+        cmocka_unit_test(test_shared_rows),
         cmocka_unit_test(test_register_after_first_scene),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -118,10 +118,10 @@ static bac_scene anchored(void)
     bac_scene s = small();
     s.wall = 1;
     s.amplitude = 0.6;
-    s.waveform.n = 2;
-    s.waveform.k[1] = 2;
-    s.waveform.c[1] = 0.3;
-    s.waveform.p[1] = 45.0;
+    bac_scene_waveform(&s)->n = 2;
+    bac_scene_waveform(&s)->k[1] = 2;
+    bac_scene_waveform(&s)->c[1] = 0.3;
+    bac_scene_waveform(&s)->p[1] = 45.0;
     return s;
 }
 

@@ -416,7 +416,7 @@ static void test_harmonic_sweep(void **state)
         char w[64];
         snprintf(w, sizeof w, cc == 0 ? "1:1:0" : "1:1:0,2:%.17g:%.17g", cc, pp);
         bac_err err;
-        assert_int_equal(bac_waveform_parse(w, &sc.waveform, &err), BAC_OK);
+        assert_int_equal(bac_waveform_parse(w, bac_scene_waveform(&sc), &err), BAC_OK);
         bac_period p;
         assert_int_equal(bac_period_compute(&sc, NULL, &p, &err), BAC_OK);
         assert_true(u == p.U_swim);

@@ -55,23 +55,23 @@ static void test_second_harmonic(void **state)
     select_control(&s, TUI_CTL_HARM2);
     unsigned a = tui_handle_key(&s, TUI_KEY_RIGHT);
     assert_true(a & TUI_ACT_RESTART);
-    assert_int_equal(s.scene.waveform.n, 2);
-    assert_int_equal(s.scene.waveform.k[1], 2);
-    assert_true(fabs(s.scene.waveform.c[1] - 0.05) < 1e-15);
+    assert_int_equal(bac_scene_waveform(&s.scene)->n, 2);
+    assert_int_equal(bac_scene_waveform(&s.scene)->k[1], 2);
+    assert_true(fabs(bac_scene_waveform(&s.scene)->c[1] - 0.05) < 1e-15);
     tui_control_text t;
     tui_describe(&s, TUI_CTL_HARM2, &t);
     assert_string_equal(t.value, "0.05");
     assert_true(tui_handle_key(&s, TUI_KEY_LEFT) & TUI_ACT_RESTART);
-    assert_int_equal(s.scene.waveform.n, 1);
-    assert_memory_equal(&s.scene.waveform, &def.waveform, sizeof def.waveform);
+    assert_int_equal(bac_scene_waveform(&s.scene)->n, 1);
+    assert_memory_equal(bac_scene_waveform(&s.scene), bac_scene_waveform(&def), sizeof *bac_scene_waveform(&def));
     select_control(&s, TUI_CTL_PHASE2);
     assert_true(tui_handle_key(&s, TUI_KEY_RIGHT) & TUI_ACT_RESTART);
-    assert_int_equal(s.scene.waveform.n, 2);
-    assert_true(s.scene.waveform.c[1] == 0.0 && s.scene.waveform.p[1] == 15.0);
+    assert_int_equal(bac_scene_waveform(&s.scene)->n, 2);
+    assert_true(bac_scene_waveform(&s.scene)->c[1] == 0.0 && bac_scene_waveform(&s.scene)->p[1] == 15.0);
     tui_describe(&s, TUI_CTL_PHASE2, &t);
     assert_string_equal(t.unit, "deg");
     assert_true(tui_handle_key(&s, TUI_KEY_HOME) & TUI_ACT_RESTART);
-    assert_int_equal(s.scene.waveform.n, 1);
+    assert_int_equal(bac_scene_waveform(&s.scene)->n, 1);
     /* alpha 0.84: c2 = 1 would make the largest |L_n| 1.47 L_r */
     select_control(&s, TUI_CTL_HARM2);
     unsigned last = 0;
@@ -79,7 +79,7 @@ static void test_second_harmonic(void **state)
         last = tui_handle_key(&s, 'L');
     assert_int_equal(last, TUI_ACT_REDRAW);
     assert_non_null(strstr(s.message, "would no longer overlap"));
-    assert_true(s.scene.waveform.c[1] > 0.0 && s.scene.waveform.c[1] < 1.0);
+    assert_true(bac_scene_waveform(&s.scene)->c[1] > 0.0 && bac_scene_waveform(&s.scene)->c[1] < 1.0);
 }
 
 static void test_nlambda_step_restarts(void **state)
@@ -477,7 +477,7 @@ static int same_sliding(const bac_scene *a, const bac_scene *b)
     return a->nlambda == b->nlambda && a->amplitude == b->amplitude && a->nrods == b->nrods &&
            a->aspect == b->aspect && a->sliding_law == b->sliding_law &&
            a->sliding_table == b->sliding_table &&
-           !memcmp(&a->waveform, &b->waveform, sizeof a->waveform);
+           !memcmp(bac_scene_waveform(a), bac_scene_waveform(b), sizeof *bac_scene_waveform(a));
 }
 
 static void test_sliding_data(void **state)
@@ -594,28 +594,28 @@ static void test_harmonic_shortest(void **state)
     (void)state;
     bac_scene sc;
     bac_scene_defaults(&sc);
-    assert_int_equal(bac_waveform_parse("1:1:0,2:0.1:0", &sc.waveform, NULL), BAC_OK);
+    assert_int_equal(bac_waveform_parse("1:1:0,2:0.1:0", bac_scene_waveform(&sc), NULL), BAC_OK);
     sc.amplitude = 0.5; /* room for c2 = 0.4 (at 0.84 the cells would part) */
     tui_state s;
     tui_state_init(&s, &sc);
     select_control(&s, TUI_CTL_HARM2);
     assert_true(tui_handle_key(&s, TUI_KEY_RIGHT) & TUI_ACT_RESTART);
-    assert_true(s.scene.waveform.c[1] == strtod("0.15", NULL));
+    assert_true(bac_scene_waveform(&s.scene)->c[1] == strtod("0.15", NULL));
     tui_control_text t;
     tui_describe(&s, TUI_CTL_HARM2, &t);
     assert_string_equal(t.value, "0.15");
     char w[256];
-    bac_waveform_format(&s.scene.waveform, w, sizeof w);
+    bac_waveform_format(bac_scene_waveform(&s.scene), w, sizeof w);
     assert_string_equal(w, "1:1:0,2:0.15:0");
     bac_waveform back;
     assert_int_equal(bac_waveform_parse(w, &back, NULL), BAC_OK);
-    assert_memory_equal(&back, &s.scene.waveform, sizeof back);
+    assert_memory_equal(&back, bac_scene_waveform(&s.scene), sizeof back);
     /* a coarse step and back: the decimal grid, not 0.15 + 0.25 - 0.25 */
     tui_handle_key(&s, TUI_KEY_PPAGE);
     tui_describe(&s, TUI_CTL_HARM2, &t);
     assert_string_equal(t.value, "0.4");
     tui_handle_key(&s, TUI_KEY_NPAGE);
-    assert_true(s.scene.waveform.c[1] == 0.15);
+    assert_true(bac_scene_waveform(&s.scene)->c[1] == 0.15);
 }
 
 /* Issue 20, section 5: the command 'w' records is `bacillaria run` with

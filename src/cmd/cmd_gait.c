@@ -305,7 +305,7 @@ static bac_status stage_curves(const bac_gait *g, const bac_scene *sc, const dou
     tsc.sliding_law = bac_sliding_kind_for_data(-1);
     ssc.sliding_law = bac_sliding_kind_default(); /* the baseline: the sine wave */
     ssc.nlambda = dphi * (sc->nrods - 1) / (2 * PI);
-    bac_waveform_parse("1:1:0", &ssc.waveform, err);
+    bac_waveform_parse("1:1:0", bac_scene_waveform(&ssc), err);
     bac_sliding lb = {0}, ls = {0};
     const int I = sc->nrods - 1;
     double *L = malloc(2 * (size_t)I * sizeof *L);

@@ -960,7 +960,7 @@ static char *summary_held(const bac_period *p, const bac_provenance *prov,
     json_object_set_new(o, "quality", quality_word(s->quality));
     const bac_sliding_kind *law = bac_sliding_kind_at(s->sliding_law);
     char w[256];
-    bac_waveform_format(&s->waveform, w, sizeof w);
+    bac_waveform_format(bac_scene_waveform(s), w, sizeof w);
     json_object_set_new(o, "sliding_law", json_string(law ? law->name : "?"));
     json_object_set_new(o, "waveform", json_string(w));
     json_object_set_new(o, "wall", json_true());
@@ -1070,7 +1070,7 @@ char *bac_summary_json_si(const bac_period *p, const bac_provenance *prov,
     if (bac_body_kind_uses(kind, "sliding-law")) {
         const bac_sliding_kind *law = bac_sliding_kind_at(s->sliding_law);
         char w[256];
-        bac_waveform_format(&s->waveform, w, sizeof w);
+        bac_waveform_format(bac_scene_waveform(s), w, sizeof w);
         json_object_set_new(o, "sliding_law", json_string(law ? law->name : "?"));
         json_object_set_new(o, "waveform", json_string(w));
     }

@@ -61,9 +61,10 @@ static int colony_samples(const bac_scene *scene, const bac_layout *layout)
 {
     bac_preset q = bac_quality_preset(scene->quality);
     int kmax = 1;
-    for (int j = 0; j < scene->waveform.n; j++)
-        if (scene->waveform.c[j] != 0.0 && scene->waveform.k[j] > kmax)
-            kmax = scene->waveform.k[j];
+    const bac_waveform *wf = bac_scene_waveform(scene);
+    for (int j = 0; j < wf->n; j++)
+        if (wf->c[j] != 0.0 && wf->k[j] > kmax)
+            kmax = wf->k[j];
     double need = q.k0 + q.k1 * scene->amplitude * layout->rings * kmax;
     const bac_sliding_kind *law = bac_sliding_kind_at(scene->sliding_law);
     if (law && law->samples)
@@ -132,9 +133,9 @@ static void colony_describe(const bac_scene *s, char *buf, size_t cap)
     const bac_param *law = bac_param_find("sliding-law");
     if (n > 0 && (size_t)n < cap && s->sliding_law != (int)law->def && kind)
         n += snprintf(buf + n, cap - (size_t)n, ", sliding %s", kind->name);
-    if (n > 0 && (size_t)n < cap && !bac_waveform_is_sine(&s->waveform)) {
+    if (n > 0 && (size_t)n < cap && !bac_waveform_is_sine(bac_scene_waveform(s))) {
         char w[256];
-        bac_waveform_format(&s->waveform, w, sizeof w);
+        bac_waveform_format(bac_scene_waveform(s), w, sizeof w);
         snprintf(buf + n, cap - (size_t)n, ", waveform %s", w);
     }
 }

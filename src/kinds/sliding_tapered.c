@@ -44,6 +44,8 @@ static double tapered_peak(const bac_sliding *self)
 extern const bac_sliding_kind bac_sliding_tapered; /* named by the registry, kinds.c */
 const bac_sliding_kind bac_sliding_tapered = {
     .name = "tapered",
+    .own = bac_travelling_rows,
+    .own_size = sizeof(bac_travelling_own),
     .help = "the travelling wave with amplitude A sin(pi n / N) at interface n (smaller at the "
             "ends)",
     .eval = tapered_eval,

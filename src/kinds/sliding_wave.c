@@ -35,6 +35,8 @@ static double wave_peak(const bac_sliding *self)
 extern const bac_sliding_kind bac_sliding_wave; /* named by the registry, kinds.c */
 const bac_sliding_kind bac_sliding_wave = {
     .name = "wave",
+    .own = bac_travelling_rows,
+    .own_size = sizeof(bac_travelling_own),
     .help = "travelling wave L_n = A g(t + (n - 1) dphi / (2 pi)), g the waveform (default the "
             "pure sine of the seed study)",
     .eval = wave_eval,

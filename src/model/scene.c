@@ -144,11 +144,6 @@ static const bac_param common[] = {
     {.name = "sliding-law", .metavar = "LAW", .unit = "1", .type = BAC_PARAM_INT,
      .min = 0, .max = 0, .def = 0,
      .offset = offsetof(bac_scene, sliding_law), .selects = BAC_PARAM_SELECTS_LAW},
-    {.name = "waveform", .metavar = "k:c:p,...", .unit = "1", .type = BAC_PARAM_WAVEFORM,
-     .min = 0, .max = 0, .def = 0,
-     .help = "colony: the travelling wave's shape g(s) = sum c sin(2 pi k s + p), harmonic k, "
-             "relative amplitude c, phase p in degrees (A = alpha L_r scales it all)",
-     .offset = offsetof(bac_scene, waveform), .def_text = "1:1:0"},
     {.name = "wall", .metavar = "off|on", .unit = "1", .type = BAC_PARAM_INT,
      .min = 0, .max = 1, .def = 0,
      .help = "the colony anchored by rod 1 above a no-slip wall, the rods parallel to it and "
@@ -168,6 +163,7 @@ static const void *owner[BAC_SCENE_PARAMS_MAX];
 static size_t nparams;
 static struct {
     const void *kind;
+    const bac_param *own;
     size_t base;
 } blocks[BAC_SCENE_PARAMS_MAX];
 static size_t nblocks, kinds_used;
@@ -194,10 +190,21 @@ static void add_own(const void *kind, const bac_param *own, size_t size)
 {
     if (own == NULL || own[0].name == NULL)
         return;
+    /* kinds that name the same rows share one block and its rows (the
+     * travelling-wave laws' waveform): the first one's */
+    for (size_t i = 0; i < nblocks; i++)
+        if (blocks[i].own == own) {
+            assert(nblocks < BAC_SCENE_PARAMS_MAX);
+            blocks[nblocks].kind = kind;
+            blocks[nblocks].own = own;
+            blocks[nblocks++].base = blocks[i].base;
+            return;
+        }
     size_t align = sizeof(double) > sizeof(void *) ? sizeof(double) : sizeof(void *);
     size_t base = (kinds_used + align - 1) / align * align;
     assert(base + size <= BAC_SCENE_KINDS_BYTES && "the kinds' parameters pass bac_scene.kinds");
     blocks[nblocks].kind = kind;
+    blocks[nblocks].own = own;
     blocks[nblocks++].base = base;
     kinds_used = base + size;
     for (const bac_param *r = own; r->name != NULL; r++) {
@@ -323,6 +330,13 @@ static double field_value(const bac_scene *scene, const bac_param *p)
 double bac_scene_value(const bac_scene *scene, const bac_param *p)
 {
     return p->type == BAC_PARAM_WAVEFORM ? 0.0 : field_value(scene, p);
+}
+
+bac_waveform *bac_scene_waveform(const bac_scene *scene)
+{
+    const bac_param *row = bac_param_find("waveform");
+    assert(row && row->type == BAC_PARAM_WAVEFORM);
+    return (bac_waveform *)(uintptr_t)((const char *)scene + row->offset);
 }
 
 double bac_scene_get(const bac_scene *scene, const char *name)

@@ -27,7 +27,8 @@
  *
  * Sliding (docs/model.md section 9): sliding-law names the colony's law in the
  * registry (kinds.h: wave, tapered, table), waveform its shape g as text
- * "k:c:p,..." (BAC_PARAM_WAVEFORM), and sliding_table (not a parameter:
+ * "k:c:p,..." (BAC_PARAM_WAVEFORM; the travelling-wave laws' own row,
+ * src/model/sliding.c, read by bac_scene_waveform), and sliding_table (not a parameter:
  * read by src/io/sliding_file.h) the data of the law table.
  *
  * Who owns the sliding data (model/sliding.h: counted, immutable). A scene
@@ -80,7 +81,6 @@ typedef struct bac_scene {
     int quality;          /* bac_quality: the automatic resolution and samples */
     int body;             /* index of the body kind in the registry (kinds.h) */
     int sliding_law;      /* colony: index of the sliding law in the registry */
-    bac_waveform waveform;/* colony: the travelling wave's shape (sliding laws wave, tapered) */
     /* colony, sliding law "table": the data (src/kinds/sliding_table.h),
      * one reference of the scene's or borrowed (the ownership rule above);
      * not a parameter of the table below. */
@@ -150,6 +150,10 @@ double bac_scene_value(const bac_scene *scene, const bac_param *p);
  * a kind's own parameter read or set from outside the kind (the sweep's
  * wall-gap column, the explorer's gap). */
 double bac_scene_get(const bac_scene *scene, const char *name);
+/* The scene's waveform, the travelling-wave laws' own parameter (the row
+ * of src/model/sliding.c, in the block the laws wave and tapered share):
+ * the pointer is into scene, writable when scene is (as strchr's). */
+bac_waveform *bac_scene_waveform(const bac_scene *scene);
 int bac_scene_put(bac_scene *scene, const char *name, double v);
 
 /* Every parameter at its default. */

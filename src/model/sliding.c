@@ -3,6 +3,8 @@
  */
 #include "model/sliding.h"
 
+#include <stddef.h>
+
 #include <math.h>
 #include <stdlib.h>
 #include <string.h>
@@ -13,6 +15,14 @@ const double bac_symmetry_instants[BAC_SYMMETRY_CHECKS] = {0.0, 0.1234567, 0.377
 
 /* |L_n(t + 1/2) + L_n(t)| and the same for the rates, within tol of the
  * amplitude, at the check instants. */
+const bac_param bac_travelling_rows[] = {
+    {.name = "waveform", .metavar = "k:c:p,...", .unit = "1", .type = BAC_PARAM_WAVEFORM,
+     .help = "colony: the travelling wave's shape g(s) = sum c sin(2 pi k s + p), harmonic k, "
+             "relative amplitude c, phase p in degrees (A = alpha L_r scales it all)",
+     .offset = offsetof(bac_travelling_own, waveform), .def_text = "1:1:0"},
+    {.name = NULL},
+};
+
 static bac_status check_antisymmetry(const bac_sliding *self, bac_err *err)
 {
     int n = self->interfaces;
@@ -49,10 +59,10 @@ bac_status bac_sliding_init_kind(bac_sliding *self, const bac_sliding_kind *kind
     self->amplitude = scene->amplitude * scene->aspect;
     self->dphi = 2.0 * PI * scene->nlambda / (scene->nrods - 1);
     self->nlambda = scene->nlambda;
-    self->waveform = scene->waveform;
-    self->pure_sine = bac_waveform_is_sine(&scene->waveform);
-    for (int j = 0; j < scene->waveform.n; j++)
-        self->phase[j] = scene->waveform.p[j] * PI / 180.0;
+    self->waveform = *bac_scene_waveform(scene);
+    self->pure_sine = bac_waveform_is_sine(&self->waveform);
+    for (int j = 0; j < self->waveform.n; j++)
+        self->phase[j] = self->waveform.p[j] * PI / 180.0;
     bac_status st = kind->init ? kind->init(self, scene, err) : BAC_OK;
     if (!st && bac_sliding_half_antisymmetric(self))
         st = check_antisymmetry(self, err);

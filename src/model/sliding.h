@@ -64,6 +64,15 @@ void bac_sliding_eval(const bac_sliding *self, double t, double *L, double *dL);
  * the law has none. */
 int bac_sliding_symmetric_instants(const bac_sliding *self, double tm[2], double tc[2]);
 
+/* The travelling-wave laws' own parameter, the waveform (docs/model.md
+ * section 9): one row, which the laws wave and tapered both name as their
+ * own (kinds.h: own), so they share one block of the scene
+ * (bac_scene_waveform reads it). */
+typedef struct {
+    bac_waveform waveform;
+} bac_travelling_own;
+extern const struct bac_param bac_travelling_rows[];
+
 /* For travelling-wave laws: the waveform g = sum c sin(k ph + p) and its
  * derivative dg/dph at the phase angle ph (rad); the pure sine is sin(ph)
  * and cos(ph) exactly. */

@@ -91,8 +91,8 @@ static void panel_layout(panel *pn)
                             ar, data->source)
                  : snprintf(all, sizeof all, "N = %d, L_r/h = %s, N_lambda = %s, alpha = %s",
                             sc->nrods, ar, nl, al);
-    if (!data && !bac_waveform_is_sine(&sc->waveform)) {
-        bac_waveform_format(&sc->waveform, wf, sizeof wf);
+    if (!data && !bac_waveform_is_sine(bac_scene_waveform(sc))) {
+        bac_waveform_format(bac_scene_waveform(sc), wf, sizeof wf);
         n += snprintf(all + n, sizeof all - (size_t)n, ", waveform %s", wf);
     }
     if (sc->wall)

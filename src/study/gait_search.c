@@ -387,7 +387,7 @@ bac_status bac_gait_search_check(const bac_scene *scene, const bac_gait_search_o
     /* the family gives the sliding: a law, a waveform or data of the scene's
      * would be ignored, or worse, be the baseline */
     if (scene->sliding_table || scene->sliding_law != bac_sliding_kind_default() ||
-        !bac_waveform_is_sine(&scene->waveform))
+        !bac_waveform_is_sine(bac_scene_waveform(scene)))
         return bac_fail(err, BAC_EINPUT, "%s",
                         scene->sliding_table
                             ? "--sliding: a search makes its own sliding (its family's); to "

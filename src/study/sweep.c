@@ -169,8 +169,8 @@ static bac_status plan_harmonic(const bac_sweep_spec *args, bac_sweep_plan *plan
         return bac_fail(out, BAC_EINPUT, "%s", msg);
     }
     double c, p;
-    harmonic_now(&plan->fixed.waveform, plan->harmonic, &c, &p);
-    bac_waveform_format(&plan->fixed.waveform, w, sizeof w);
+    harmonic_now(bac_scene_waveform(&plan->fixed), plan->harmonic, &c, &p);
+    bac_waveform_format(bac_scene_waveform(&plan->fixed), w, sizeof w);
     if (!args->ranges[BAC_SW_HC] && c == 0.0) {
         snprintf(msg, sizeof msg,
                  "--harmonic-phase: harmonic %d is not in the waveform '%s' (give "
@@ -178,7 +178,7 @@ static bac_status plan_harmonic(const bac_sweep_spec *args, bac_sweep_plan *plan
                  plan->harmonic, w);
         return bac_fail(out, BAC_EINPUT, "%s", msg);
     }
-    bac_waveform probe = plan->fixed.waveform;
+    bac_waveform probe = *bac_scene_waveform(&plan->fixed);
     if (set_harmonic(&probe, plan->harmonic, 1.0, 0.0)) {
         snprintf(msg, sizeof msg, "--harmonic %d: the waveform '%s' has %d harmonics already",
                  plan->harmonic, w, BAC_WAVEFORM_MAX);
@@ -235,7 +235,7 @@ static bac_status plan_scenes(bac_sweep_plan *plan, bac_err *out)
             st = bac_body_init(&body, &sc, &err);
         if (st) {
             char w[256], msg[BAC_ERR_LEN + 512];
-            bac_waveform_format(&sc.waveform, w, sizeof w);
+            bac_waveform_format(bac_scene_waveform(&sc), w, sizeof w);
             snprintf(msg, sizeof msg, "row %ld (nrods %d, aspect %.12g, amplitude %.12g%s%s): %s",
                      i * stride, sc.nrods, sc.aspect, sc.amplitude,
                      plan->harmonic ? ", waveform " : "", plan->harmonic ? w : "", err.msg);
@@ -409,7 +409,7 @@ void bac_sweep_plan_harmonic(const bac_sweep_plan *plan, long row, double *c, do
 {
     int idx[NSWEPT];
     row_index(plan, row, idx);
-    harmonic_now(&plan->fixed.waveform, plan->harmonic, c, p);
+    harmonic_now(bac_scene_waveform(&plan->fixed), plan->harmonic, c, p);
     if (plan->vals[BAC_SW_HC])
         *c = plan->vals[BAC_SW_HC][idx[BAC_SW_HC]];
     if (plan->vals[BAC_SW_HP])
@@ -430,7 +430,7 @@ bac_scene bac_sweep_plan_scene(const bac_sweep_plan *plan, long row)
     if (plan->harmonic) {
         double c, p;
         bac_sweep_plan_harmonic(plan, row, &c, &p);
-        set_harmonic(&sc.waveform, plan->harmonic, c, p); /* room checked by the plan */
+        set_harmonic(bac_scene_waveform(&sc), plan->harmonic, c, p); /* room checked by the plan */
     }
     return sc;
 }

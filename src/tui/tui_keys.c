@@ -89,17 +89,17 @@ static int term2(const bac_waveform *w)
 
 static double harm_get(const bac_scene *sc, int control)
 {
-    int j = term2(&sc->waveform);
+    int j = term2(bac_scene_waveform(sc));
     if (j < 0)
         return 0.0;
-    return harm_index(control) == 0 ? sc->waveform.c[j] : sc->waveform.p[j];
+    return harm_index(control) == 0 ? bac_scene_waveform(sc)->c[j] : bac_scene_waveform(sc)->p[j];
 }
 
 /* Set c2 or p2; the term is dropped again when both are 0 (so the default
  * stays the pure sine, exactly). */
 static void harm_set(bac_scene *sc, int control, double v)
 {
-    bac_waveform *w = &sc->waveform;
+    bac_waveform *w = bac_scene_waveform(sc);
     int j = term2(w);
     if (j < 0) {
         if (v == 0.0 || w->n == BAC_WAVEFORM_MAX)
