@@ -786,10 +786,9 @@ static int write_results(const char *cmd, const bac_cli_gait_settings *gs, const
         snprintf(oc.ow, sizeof oc.ow, "pareto");
     else
         bac_choice_word(BAC_GAIT_OBJECTIVES, gs->objective, oc.ow, sizeof oc.ow);
-    oc.base = gs->pareto ? res->base.eta_max : res->base.value;
-    oc.has_gain = fabs(oc.base) > 1e-9 * fabs(res->best); /* the sine pumps nothing: no ratio */
     bac_gait_search_opts so;
     search_opts(gs, &so);
+    oc.base = bac_gait_baseline_of(res, &so, &oc.has_gain);
     json_t *j = bac_gait_json(res, &so, &oc.again);
     char *text =
         j ? json_dumps(j, JSON_INDENT(2) | JSON_PRESERVE_ORDER | JSON_REAL_PRECISION(17)) : NULL;

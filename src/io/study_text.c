@@ -4,7 +4,6 @@
 #include "io/study_text.h"
 
 #include <jansson.h>
-#include <math.h>
 
 #include "io/sliding_file.h"
 
@@ -44,8 +43,8 @@ json_t *bac_gait_json(const bac_gait_result *r, const bac_gait_search_opts *o,
     const bac_gait_baseline *bl = &r->base;
     char fw[16], ow[16];
     int harm = o->family == BAC_GAIT_HARMONICS || o->family == BAC_GAIT_INTERFACES;
-    double base = o->pareto ? bl->eta_max : bl->value;
-    int has_gain = fabs(base) > 1e-9 * fabs(r->best); /* the sine pumps nothing: no ratio */
+    int has_gain;
+    double base = bac_gait_baseline_of(r, o, &has_gain);
     json_t *j = json_object(), *xa = json_array();
     if (!j || !xa) {
         json_decref(j);

@@ -55,6 +55,14 @@ void bac_gait_search_opts_default(bac_gait_search_opts *o)
 
 const char *bac_gait_pair_names(int wall) { return wall ? "Q_mean,epsilon" : "eta,U_swim"; }
 
+double bac_gait_baseline_of(const bac_gait_result *r, const bac_gait_search_opts *o,
+                            int *has_gain)
+{
+    double base = o->pareto ? r->base.eta_max : r->base.value;
+    *has_gain = fabs(base) > 1e-9 * fabs(r->best); /* the sine pumps nothing: no ratio */
+    return base;
+}
+
 double bac_gait_run_weight(int k, int W) { return W > 1 ? 1.0 - (double)k / (W - 1) : 1.0; }
 
 static double *xrow(const search *s, long i) { return s->X + (size_t)i * (size_t)s->n; }

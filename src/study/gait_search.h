@@ -155,6 +155,13 @@ bac_status bac_gait_search_check(const bac_scene *scene, const bac_gait_search_o
 /* The names of an evaluation's a and b, "eta,U_swim" or "Q_mean,epsilon". */
 const char *bac_gait_pair_names(int wall);
 
+/* What a finished search r is compared with: the baseline sine's
+ * objective (its eta_max with pareto), and in *has_gain whether the ratio
+ * best / baseline means anything (not when the sine gives nothing: a
+ * baseline within 1e-9 of the best's size of 0). */
+double bac_gait_baseline_of(const bac_gait_result *r, const bac_gait_search_opts *o,
+                            int *has_gain);
+
 /* pareto W: run k's weight on log eta, from 1 (eta alone) to 0 (speed). */
 double bac_gait_run_weight(int k, int W);
 
