@@ -997,8 +997,8 @@ static void text_line(FILE *f, const bac_quantity *q, const bac_period *p,
         t->note(p, si, note, sizeof note);
     else if (t->remark && !si)
         snprintf(note, sizeof note, "%s", t->remark);
-    const char *label = t->label ? t->label : q->key;
-    const char *unit = si ? (t->si ? t->si : q->si) : (t->unit ? t->unit : q->unit);
+    const char *label = bac_quantity_label(q);
+    const char *unit = bac_quantity_printed_unit(q, si != NULL);
     if (si)
         fprintf(f, "           %-10s%s", label, value);
     else

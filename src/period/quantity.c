@@ -308,6 +308,18 @@ void bac_quantity_values(unsigned want, const bac_period *p, char *buf, size_t c
     }
 }
 
+const char *bac_quantity_label(const bac_quantity *q)
+{
+    return q->text.label ? q->text.label : q->key;
+}
+
+const char *bac_quantity_printed_unit(const bac_quantity *q, int si)
+{
+    if (si)
+        return q->text.si ? q->text.si : q->si;
+    return q->text.unit ? q->text.unit : q->unit;
+}
+
 const char *bac_quantity_unit(const char *name)
 {
     const bac_quantity *q = bac_quantity_find(name);

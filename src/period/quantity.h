@@ -123,4 +123,9 @@ void bac_quantity_values(unsigned want, const bac_period *p, char *buf, size_t c
 /* The unit of the quantity named name (key or alias), or NULL. */
 const char *bac_quantity_unit(const char *name);
 
+/* How the text summary names q and its unit: its line's label (else the
+ * key), and its printed unit (else the row's unit), the SI ones when si. */
+const char *bac_quantity_label(const bac_quantity *q);
+const char *bac_quantity_printed_unit(const bac_quantity *q, int si);
+
 #endif

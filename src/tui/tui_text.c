@@ -33,16 +33,15 @@
 #include "tui/tui.h"
 
 /* The row of the summary for the quantity key (src/period/quantity.c):
- * its name and unit as the text summary prints them (the row's label and
- * printed unit, else its key and unit, "1" shown as nothing). */
+ * its name and unit as the text summary prints them. */
 static tui_row quantity_row(const char *key, double v, int bold, const char *zero_by)
 {
     const bac_quantity *q = bac_quantity_find(key);
     tui_row r = {key, v, "", bold, zero_by};
-    if (!q)
-        return r;
-    r.name = q->text.label ? q->text.label : q->key;
-    r.unit = q->text.unit ? q->text.unit : strcmp(q->unit, "1") ? q->unit : "";
+    if (q) {
+        r.name = bac_quantity_label(q);
+        r.unit = bac_quantity_printed_unit(q, 0);
+    }
     return r;
 }
 
