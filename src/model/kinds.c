@@ -16,7 +16,7 @@
 #include <string.h>
 
 /* The registries, one line each: X(name) stands for the table bac_body_name
- * (bac_sliding_name) that src/model/name.c (sliding_name.c) defines. */
+ * (bac_sliding_name) that src/kinds/name.c (sliding_name.c) defines. */
 #define BODY_KINDS(X) X(colony) X(flagellum)
 #define SLIDING_KINDS(X) X(wave) X(tapered) X(table)
 
@@ -32,11 +32,9 @@ SLIDING_KINDS(DECLARE_SLIDING)
 
 static const bac_body_kind *bodies[KINDS_MAX] = {BODY_KINDS(ENTRY_BODY)};
 static const bac_sliding_kind *laws[KINDS_MAX] = {SLIDING_KINDS(ENTRY_SLIDING)};
-static const bac_body_kind *const builtin_bodies[] = {BODY_KINDS(ENTRY_BODY)};
-static const bac_sliding_kind *const builtin_laws[] = {SLIDING_KINDS(ENTRY_SLIDING)};
 
-#define COUNT_OF(a) ((int)(sizeof a / sizeof a[0]))
-static int nbodies = COUNT_OF(builtin_bodies), nlaws = COUNT_OF(builtin_laws);
+#define ONE(name) +1
+static int nbodies = 0 BODY_KINDS(ONE), nlaws = 0 SLIDING_KINDS(ONE);
 #define WORDS_CAP 512
 
 static char body_words[WORDS_CAP], law_words[WORDS_CAP], law_help[4 * WORDS_CAP];

@@ -167,12 +167,11 @@ static struct {
     size_t base;
 } blocks[BAC_SCENE_PARAMS_MAX];
 static size_t nblocks, kinds_used;
-#define NPARAMS nparams
 
 /* Parameter i was given (bac_scene.given). */
 static int is_given(const bac_scene *scene, size_t i)
 {
-    return i < NPARAMS && (scene->given[i / 64] >> (i % 64) & 1);
+    return i < nparams && (scene->given[i / 64] >> (i % 64) & 1);
 }
 
 static pthread_once_t table_once = PTHREAD_ONCE_INIT;
@@ -231,7 +230,7 @@ static void add_chosen(bac_param_selects selects)
 /* Words from a registry into a row: its choices, metavar and maximum. */
 static void fill_words(const char *name, const char *words)
 {
-    for (size_t i = 0; i < NPARAMS; i++) {
+    for (size_t i = 0; i < nparams; i++) {
         if (strcmp(params[i].name, name) != 0)
             continue;
         int n = 1;
@@ -256,7 +255,7 @@ static void fill_table(void)
     fill_words("sliding-law", bac_sliding_words());
     snprintf(law_help, sizeof law_help, "colony only: the sliding law; %s",
              bac_sliding_helps());
-    for (size_t i = 0; i < NPARAMS; i++)
+    for (size_t i = 0; i < nparams; i++)
         if (strcmp(params[i].name, "sliding-law") == 0)
             params[i].help = law_help;
 }
@@ -267,7 +266,7 @@ const void *bac_param_owner(const bac_param *p)
 {
     ensure_table();
     size_t i = (size_t)(p - params);
-    return p >= params && i < NPARAMS ? owner[i] : NULL;
+    return p >= params && i < nparams ? owner[i] : NULL;
 }
 
 const void *bac_scene_block(const bac_scene *scene, const void *kind)
@@ -288,7 +287,7 @@ const bac_param *bac_params(size_t *count)
 {
     ensure_table();
     if (count != NULL)
-        *count = NPARAMS;
+        *count = nparams;
     return params;
 }
 
@@ -297,7 +296,7 @@ const bac_param *bac_param_find(const char *name)
     ensure_table();
     if (name == NULL)
         return NULL;
-    for (size_t i = 0; i < NPARAMS; i++)
+    for (size_t i = 0; i < nparams; i++)
         if (bac_param_name_is(name, params[i].name))
             return &params[i];
     return NULL;
@@ -342,9 +341,7 @@ bac_waveform *bac_scene_waveform(const bac_scene *scene)
 double bac_scene_get(const bac_scene *scene, const char *name)
 {
     const bac_param *p = bac_param_find(name);
-    if (!p || p->type == BAC_PARAM_WAVEFORM)
-        return NAN;
-    return field_value(scene, p);
+    return p && p->type != BAC_PARAM_WAVEFORM ? bac_scene_value(scene, p) : NAN;
 }
 
 int bac_scene_put(bac_scene *scene, const char *name, double v)
@@ -384,7 +381,7 @@ void bac_scene_defaults(bac_scene *scene)
     ensure_table();
     assert(scene != NULL);
     memset(scene, 0, sizeof *scene);
-    for (size_t i = 0; i < NPARAMS; i++) {
+    for (size_t i = 0; i < nparams; i++) {
         if (params[i].type == BAC_PARAM_WAVEFORM) {
             bac_status st = bac_waveform_parse(params[i].def_text, waveform_field(scene, &params[i]), NULL);
             assert(st == BAC_OK);
@@ -403,7 +400,7 @@ bac_status bac_scene_set(bac_scene *scene, const bac_param *p, const char *text,
 {
     bac_status st = bac_param_set(p, scene, text, err);
     size_t i = (size_t)(p - params);
-    if (!st && i < NPARAMS)
+    if (!st && i < nparams)
         scene->given[i / 64] |= 1ull << (i % 64);
     return st;
 }
@@ -433,7 +430,7 @@ bac_status bac_scene_kind_defaults(bac_scene *scene, bac_err *err)
         const char *eq = strchr(*d, '=');
         snprintf(name, sizeof name, "%.*s", eq ? (int)(eq - *d) : 0, *d);
         const bac_param *p = bac_param_find(name);
-        size_t i = p ? (size_t)(p - params) : NPARAMS;
+        size_t i = p ? (size_t)(p - params) : nparams;
         if (!p || !eq)
             continue;
         if (is_given(scene, i))
@@ -451,7 +448,7 @@ void bac_scene_unused(const bac_scene *scene, char *buf, size_t cap)
     const bac_body_kind *kind = bac_scene_kind(scene);
     size_t n = 0;
     buf[0] = '\0';
-    for (size_t i = 0; i < NPARAMS && kind; i++) {
+    for (size_t i = 0; i < nparams && kind; i++) {
         if (!is_given(scene, i) || bac_kind_reads(kind, i))
             continue;
         int other = 0; /* a parameter some kind reads: a kind's own */
@@ -494,7 +491,7 @@ int bac_scene_flags(const bac_scene *scene, char *buf, size_t cap)
     size_t n = 0;
     if (cap)
         buf[0] = '\0';
-    for (size_t i = 0; i < NPARAMS; i++) {
+    for (size_t i = 0; i < nparams; i++) {
         const bac_param *p = &params[i];
         if (scene->sliding_table && strcmp(p->name, "sliding-law") == 0)
             continue;
@@ -525,7 +522,7 @@ bac_status bac_scene_layout(const bac_scene *scene, bac_layout *layout,
     assert(scene != NULL);
     bac_status st;
 
-    for (size_t i = 0; i < NPARAMS; i++) {
+    for (size_t i = 0; i < nparams; i++) {
         if (params[i].type == BAC_PARAM_WAVEFORM) {
             if ((st = bac_waveform_check((const bac_waveform *)(const void *)((const char *)scene +
                                                                              params[i].offset),
