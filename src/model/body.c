@@ -255,17 +255,6 @@ const bac_mobility *bac_body_kernel(const bac_body *self)
     return self->kind->kernel ? bac_mobility_find(self->kind->kernel) : NULL;
 }
 
-int bac_body_kind_uses(const bac_body_kind *kind, const char *name)
-{
-    for (const char *const *p = kind->params; p && *p; p++)
-        if (strcmp(*p, name) == 0)
-            return 1;
-    for (const bac_param *r = kind->own; r && r->name; r++)
-        if (strcmp(r->name, name) == 0)
-            return 1;
-    return 0;
-}
-
 bac_status bac_scene_require(const bac_scene *scene, unsigned flags, const char *what,
                              bac_err *err)
 {

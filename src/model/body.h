@@ -103,8 +103,6 @@ bac_status bac_body_solve_kernel(const bac_body *self, const bac_mobility *asked
 const bac_constraint *bac_body_constraint(const bac_body *self);
 const bac_mobility *bac_body_kernel(const bac_body *self);
 
-/* Whether a kind reads scene parameter `name` (e.g. "wave-angle"). */
-int bac_body_kind_uses(const bac_body_kind *kind, const char *name);
 
 /* BAC_EINPUT "<what>: body <name> is not supported, only the <names of the
  * kinds that have them>" unless the scene's body kind has every flag of

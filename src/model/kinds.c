@@ -11,6 +11,8 @@
  */
 #include "model/kinds.h"
 
+#include "model/param.h"
+
 #include <pthread.h>
 #include <stdio.h>
 #include <string.h>
@@ -156,6 +158,17 @@ const bac_body_kind *bac_body_kind_free_form(const bac_body_kind *form)
         if (bodies[i]->above_wall == form)
             return bodies[i];
     return NULL;
+}
+
+int bac_body_kind_uses(const bac_body_kind *kind, const char *name)
+{
+    for (const char *const *p = kind->params; p && *p; p++)
+        if (strcmp(*p, name) == 0)
+            return 1;
+    for (const bac_param *r = kind->own; r && r->name; r++)
+        if (strcmp(r->name, name) == 0)
+            return 1;
+    return 0;
 }
 
 const char *bac_body_words(void)

@@ -182,6 +182,9 @@ bac_status bac_body_kind_register(const bac_body_kind *kind, bac_err *err);
 bac_status bac_sliding_kind_register(const bac_sliding_kind *kind, bac_err *err);
 /* Fix the registries (the parameter table calls it when it is built). */
 void bac_kinds_freeze(void);
+/* Whether a body kind reads scene parameter name: one of its params or of
+ * its own rows (e.g. "wave-angle"). */
+int bac_body_kind_uses(const bac_body_kind *kind, const char *name);
 /* "colony|flagellum", "wave|tapered": static storage. */
 const char *bac_body_words(void);
 const char *bac_sliding_words(void);

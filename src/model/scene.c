@@ -414,12 +414,7 @@ int bac_scene_given(const bac_scene *scene, const char *name)
 /* Whether kind reads parameter i (its params list, or its own row). */
 static int bac_kind_reads(const bac_body_kind *kind, size_t i)
 {
-    if (owner[i] == kind)
-        return 1;
-    for (const char *const *p = kind->params; p && *p; p++)
-        if (strcmp(*p, params[i].name) == 0)
-            return 1;
-    return 0;
+    return bac_body_kind_uses(kind, params[i].name);
 }
 
 bac_status bac_scene_kind_defaults(bac_scene *scene, bac_err *err)
