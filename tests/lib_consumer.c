@@ -21,7 +21,7 @@ static void test_period_through_library(void **state)
     bac_scene sc;
     bac_scene_defaults(&sc);
     sc.nrods = 5;
-    sc.aspect = 4.0;
+    bac_rods_of(&sc)->aspect = 4.0;
     sc.samples = 16;
     bac_period p;
     bac_err err;

@@ -54,7 +54,7 @@ static bac_scene anchored(const char *waveform, double amplitude)
     bac_scene_defaults(&s);
     s.wall = 1;
     s.nrods = 8;
-    s.amplitude = amplitude;
+    bac_sliding_of(&s)->amplitude = amplitude;
     s.quality = BAC_QUALITY_PREVIEW;
     bac_err err;
     if (waveform)

@@ -307,11 +307,12 @@ static bac_status period_from_file(const char *path, double period_s, int units_
     bac_scene_defaults(&sc);
     assert_int_equal(bac_scene_set(&sc, bac_param_find("nrods"), "6", err), BAC_OK);
     assert_int_equal(bac_scene_set(&sc, bac_param_find("quality"), "preview", err), BAC_OK);
-    bac_status st = bac_sliding_file_read(path, sc.nrods, sc.aspect, period_s, units_h, tab, err);
+    bac_status st = bac_sliding_file_read(path, sc.nrods, bac_rods_of(&sc)->aspect, period_s,
+                                          units_h, tab, err);
     if (st || !p)
         return st;
-    sc.sliding_table = *tab;
-    sc.sliding_law = bac_sliding_kind_find("table");
+    bac_sliding_of(&sc)->sliding_table = *tab;
+    bac_sliding_of(&sc)->sliding_law = bac_sliding_kind_find("table");
     assert_int_equal(bac_scene_layout(&sc, NULL, err), BAC_OK);
     bac_period_opts o;
     bac_period_opts_default(&o);

@@ -145,7 +145,7 @@ static void test_roles(void **state)
     char buf[256];
     assert_int_equal(law->samples(&s), 0);             /* no data given */
     assert_int_equal(law->describe(&s, buf, sizeof buf), 0);
-    s.sliding_table = &table_data;
+    bac_sliding_of(&s)->sliding_table = &table_data;
     assert_int_equal(law->samples(&s), 40);
     assert_int_equal(law->describe(&s, buf, sizeof buf), 1);
     assert_string_equal(buf, "sliding data test (10 rows)");
@@ -155,7 +155,7 @@ static void test_roles(void **state)
     bac_err err;
     assert_int_equal(bac_scene_layout(&s, &lay, &err), BAC_OK);
     assert_int_equal(bac_scene_samples(&s, &lay), 40); /* preview's rule gives fewer */
-    s.sliding_law = def;                               /* the data unused: the wave's rule */
+    bac_sliding_of(&s)->sliding_law = def; /* the data unused: the wave's rule */
     assert_true(bac_scene_samples(&s, &lay) < 40);
     /* a body's wall form reuses its free form through the registry */
     int forms = 0;
@@ -177,7 +177,7 @@ static void test_rates_are_derivatives(void **state)
     fill_table();
     for (int i = 0; bac_sliding_kind_at(i); i++) {
         bac_scene s = scene_with("colony", bac_sliding_kind_at(i)->name, 12, 0.7);
-        s.sliding_table = &table_data;
+        bac_sliding_of(&s)->sliding_table = &table_data;
         bac_sliding law;
         bac_err err;
         assert_int_equal(bac_sliding_init(&law, &s, &err), BAC_OK);
@@ -446,7 +446,7 @@ static void test_waveform_symmetry(void **state)
     bac_period_free(&p);
 
     bac_scene even = waveform_scene("1:1:0,2:0.3:45", 10, 0.4);
-    even.amplitude = 0.6; /* its peak, 1.26 A, must stay below L_r */
+    bac_sliding_of(&even)->amplitude = 0.6; /* its peak, 1.26 A, must stay below L_r */
     assert_int_equal(bac_body_init(&body, &even, &err), BAC_OK);
     assert_false(body.half_mirror);
     bac_body_free(&body);
@@ -479,7 +479,7 @@ static void test_harmonic_phase_symmetries(void **state)
     bac_period a, b;
     bac_scene s0 = waveform_scene("1:1:0,2:0.3:0", 10, 0.4);
     bac_scene s180 = waveform_scene("1:1:0,2:0.3:180", 10, 0.4);
-    s0.amplitude = s180.amplitude = 0.6;
+    bac_sliding_of(&s0)->amplitude = bac_sliding_of(&s180)->amplitude = 0.6;
     s0.samples = s180.samples = 64;
     assert_int_equal(bac_period_compute(&s0, NULL, &a, &err), BAC_OK);
     assert_int_equal(bac_period_compute(&s180, NULL, &b, &err), BAC_OK);
@@ -492,7 +492,7 @@ static void test_harmonic_phase_symmetries(void **state)
     const int K[2] = {32, 256};
     for (int i = 0; i < 2; i++) {
         bac_scene s90 = waveform_scene("1:1:0,2:0.3:90", 10, 0.4);
-        s90.amplitude = 0.6;
+        bac_sliding_of(&s90)->amplitude = 0.6;
         s90.samples = K[i];
         assert_int_equal(bac_period_compute(&s90, NULL, &a, &err), BAC_OK);
         assert_false(a.solves < a.samples); /* no shortcut: the whole period */

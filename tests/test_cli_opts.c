@@ -181,7 +181,7 @@ static void test_scene_and_own_rows(void **state)
     assert_int_equal(PARSE("--nrods", "10:20:5", "--aspect", "4"), BAC_CLI_GO);
     assert_string_equal(s.nrods, "10:20:5");
     assert_int_equal(scene.nrods, 16);
-    assert_true(scene.aspect == 4.0);
+    assert_true(bac_rods_of(&scene)->aspect == 4.0);
     assert_int_equal(PARSE("--aspect", "0"), BAC_EXIT_INPUT);
     assert_non_null(strstr(err, "bacillaria toy: error: --aspect"));
 }
@@ -228,18 +228,18 @@ static void test_sliding_owned_by_scene(void **state)
     char err[1024];
 
     assert_int_equal(PARSE("--scene", ini), BAC_CLI_GO);
-    const bac_sliding_data *tab = scene.sliding_table;
+    const bac_sliding_data *tab = bac_sliding_of(&scene)->sliding_table;
     assert_non_null(tab);
     assert_int_equal(bac_sliding_data_refs(tab), 1); /* the scene's, nobody else's */
     assert_int_equal(scene.nrods, 4);
     assert_true(tab->from.aspect == 5.0);
     assert_true(tab->L[1] == 0.3 * sin(1.0) * 5.0); /* L_2(0) in h */
     bac_scene_clear(&scene);
-    assert_null(scene.sliding_table);
+    assert_null(bac_sliding_of(&scene)->sliding_table);
 
     /* read again for the final aspect: the scene holds the new data only */
     assert_int_equal(PARSE("--scene", ini, "--aspect", "6"), BAC_CLI_GO);
-    tab = scene.sliding_table;
+    tab = bac_sliding_of(&scene)->sliding_table;
     assert_true(tab->from.aspect == 6.0);
     assert_true(tab->L[1] == 0.3 * sin(1.0) * 6.0);
     assert_int_equal(bac_sliding_data_refs(tab), 1);
@@ -247,7 +247,7 @@ static void test_sliding_owned_by_scene(void **state)
 
     /* --sliding after the scene file: its data replace the file's */
     assert_int_equal(PARSE("--scene", ini, "--sliding", csv, "--sliding-units", "h"), BAC_CLI_GO);
-    tab = scene.sliding_table;
+    tab = bac_sliding_of(&scene)->sliding_table;
     assert_string_equal(tab->from.path, csv);
     assert_true(tab->from.units_h && tab->L[1] == 0.3 * sin(1.0));
     assert_int_equal(bac_sliding_data_refs(tab), 1);
@@ -255,7 +255,7 @@ static void test_sliding_owned_by_scene(void **state)
 
     /* a parse that stops the command leaves the scene holding nothing */
     assert_int_equal(PARSE("--scene", ini, "--frames", "0"), BAC_EXIT_INPUT);
-    assert_null(scene.sliding_table);
+    assert_null(bac_sliding_of(&scene)->sliding_table);
 
     /* every table freed by its owner: the heap stays where it was */
     assert_int_equal(PARSE("--scene", ini, "--aspect", "6"), BAC_CLI_GO);

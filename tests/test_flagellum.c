@@ -390,7 +390,7 @@ static void test_bad_input(void **state)
     bac_scene f = flagellum(20, 1.0, 90.0);
     assert_int_equal(bac_scene_layout(&f, NULL, &err), BAC_EINPUT);
     f = flagellum(20, 1.0, 45.0);
-    f.rod_model = BAC_ROD_RINGS;
+    bac_rods_of(&f)->rod_model = BAC_ROD_RINGS;
     assert_int_equal(bac_scene_layout(&f, NULL, &err), BAC_EINPUT);
     assert_non_null(strstr(err.msg, "rings"));
 

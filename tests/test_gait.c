@@ -97,7 +97,7 @@ static void test_members_keep_overlap(void **state)
     bac_sliding_data tab;
     bac_err err;
     assert_int_equal(bac_gait_table(&harm, &s, x, 256, &tab, &err), BAC_OK);
-    double A = s.amplitude * s.aspect, m = 0.0;
+    double A = bac_sliding_of(&s)->amplitude * bac_rods_of(&s)->aspect, m = 0.0;
     for (int i = 0; i < tab.rows * tab.interfaces; i++)
         m = fmax(m, fabs(tab.L[i]));
     print_message("harmonics 3: max |L_n| %.6f of A %.6f\n", m, A);
@@ -191,7 +191,7 @@ static void test_interfaces(void **state)
     }
     bac_sliding_data tab;
     assert_int_equal(bac_gait_table(g, &s, x, 256, &tab, &err), BAC_OK);
-    const double A = s.amplitude * s.aspect;
+    const double A = bac_sliding_of(&s)->amplitude * bac_rods_of(&s)->aspect;
     for (int n = 0; n < tab.interfaces; n++) {
         double m = 0.0, want = n == 2 ? 0.5 * A : A;
         for (int j = 0; j < tab.rows; j++)

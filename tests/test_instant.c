@@ -30,7 +30,7 @@ static void test_instant(void **state)
     bac_scene s;
     bac_scene_defaults(&s);
     s.nrods = 5;
-    s.aspect = 4.0;
+    bac_rods_of(&s)->aspect = 4.0;
     s.nlambda = 0.4;
     s.samples = 24;
     bac_period p;
@@ -115,7 +115,7 @@ static void test_turning(void **state)
     bac_scene s;
     bac_scene_defaults(&s);
     s.nrods = 8;
-    s.amplitude = 0.6;
+    bac_sliding_of(&s)->amplitude = 0.6;
     s.quality = BAC_QUALITY_PREVIEW;
     bac_err err;
     assert_int_equal(bac_scene_set(&s, bac_param_find("waveform"), "1:1:0,2:0.3:45", &err),
@@ -164,7 +164,7 @@ static void test_com_path_same_bits(void **state)
         bac_scene s;
         bac_scene_defaults(&s);
         s.nrods = 8;
-        s.amplitude = 0.6;
+        bac_sliding_of(&s)->amplitude = 0.6;
         s.quality = BAC_QUALITY_PREVIEW;
         bac_err err;
         assert_int_equal(bac_scene_set(&s, bac_param_find("waveform"), waves[w], &err), BAC_OK);

@@ -514,7 +514,7 @@ static void test_sliding_law_own_row(void **state)
     assert_int_equal(bac_body_init(&b, &s, &err), BAC_OK);
     double L[5];
     bac_sliding_eval(&b.law, 0.25, L, NULL);
-    double A = s.amplitude * s.aspect;
+    double A = bac_sliding_of(&s)->amplitude * bac_rods_of(&s)->aspect;
     for (int k = 0; k < 5; k++)
         assert_true(fabs(L[k] - A * cos(M_PI * (k + 0.5) / 5)) < 1e-14 * A);
     bac_body_free(&b);
@@ -662,6 +662,51 @@ static void test_shared_rows(void **state)
     assert_int_equal(count, 1);
 }
 
+/* The shared row sets (the rods', the sliding's): their rows keep the
+ * places the common table gives them (the order of --help and of every
+ * recorded command), they are no kind's own, and each is a block of its
+ * own in the scene, apart from the kinds' blocks and from each other. */
+static void test_row_sets(void **state)
+{
+    (void)state;
+    static const char *const order[] = {"nrods", "aspect", "nlambda", "amplitude", "samples",
+                                        "blobs-per-rod", "blob-radius", "blob-spacing",
+                                        "rod-model", "ring-blobs", "quality", "body"};
+    size_t n = 0;
+    const bac_param *t = bac_params(&n);
+    assert_true(n > 12);
+    for (size_t i = 0; i < 12; i++)
+        assert_string_equal(t[i].name, order[i]);
+    const bac_param *law = bac_param_find("sliding-law");
+    assert_string_equal(law[1].name, "waveform"); /* the law's rows after the law */
+    assert_null(bac_param_owner(bac_param_find("aspect")));
+    assert_null(bac_param_owner(law));
+    bac_scene s;
+    bac_scene_defaults(&s);
+    assert_true(bac_rods_of(&s)->aspect == 8.7 && bac_sliding_of(&s)->amplitude == 0.84);
+    set(&s, "aspect", "12.5");
+    set(&s, "rod-model", "rings");
+    set(&s, "ring-blobs", "9");
+    set(&s, "amplitude", "0.3");
+    set(&s, "sliding-law", "tapered");
+    set(&s, "waveform", "1:1:0,3:0.5:10");
+    set(&s, "wall-gap", "2.5");
+    const bac_scene c = s; /* a copy carries every block */
+    const bac_rod_params *r = bac_rods_of(&c);
+    const bac_sliding_params *sl = bac_sliding_of(&c);
+    assert_ptr_equal(r, bac_scene_set_block(&c, &bac_rod_set));
+    assert_true(r->aspect == 12.5 && r->rod_model == BAC_ROD_RINGS && r->ring_blobs == 9);
+    assert_true(sl->amplitude == 0.3 && sl->sliding_table == NULL);
+    assert_string_equal(bac_sliding_kind_at(sl->sliding_law)->name, "tapered");
+    assert_true(bac_scene_waveform(&c)->n == 2 && bac_scene_get(&c, "wall-gap") == 2.5);
+    assert_true(bac_scene_get(&c, "aspect") == 12.5 && bac_scene_get(&c, "amplitude") == 0.3);
+    /* apart: the blocks do not overlap */
+    const char *rb = (const char *)r, *sb = (const char *)sl;
+    assert_true(rb + sizeof *r <= sb || sb + sizeof *sl <= rb);
+    bac_rods_of(&s)->aspect = 3.0; /* the mutable accessor writes the scene's */
+    assert_true(bac_scene_get(&s, "aspect") == 3.0 && bac_rods_of(&c)->aspect == 12.5);
+}
+
 /* Too late: the table is built, the registry is fixed. */
 static void test_register_after_first_scene(void **state)
 {
@@ -692,6 +737,7 @@ int main(void)
         cmocka_unit_test(test_sliding_law_own_row),
         cmocka_unit_test(test_kernel_instances),
         cmocka_unit_test(test_shared_rows),
+        cmocka_unit_test(test_row_sets),
         cmocka_unit_test(test_register_after_first_scene),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

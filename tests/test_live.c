@@ -37,7 +37,7 @@ static bac_scene small(void)
     bac_scene s;
     bac_scene_defaults(&s);
     s.nrods = 5;
-    s.aspect = 4.0;
+    bac_rods_of(&s)->aspect = 4.0;
     s.nlambda = 0.45;
     s.samples = 16;
     return s;
@@ -117,7 +117,7 @@ static bac_scene anchored(void)
 {
     bac_scene s = small();
     s.wall = 1;
-    s.amplitude = 0.6;
+    bac_sliding_of(&s)->amplitude = 0.6;
     bac_scene_waveform(&s)->n = 2;
     bac_scene_waveform(&s)->k[1] = 2;
     bac_scene_waveform(&s)->c[1] = 0.3;

@@ -82,7 +82,7 @@ static bac_scene small_colony(int quality)
     bac_scene s;
     bac_scene_defaults(&s);
     s.nrods = 6;
-    s.aspect = 4.0;
+    bac_rods_of(&s)->aspect = 4.0;
     s.quality = quality;
     return s;
 }
@@ -127,7 +127,7 @@ static void test_two_levels_backward_peak(void **state)
     (void)state;
     bac_scene s = small_colony(BAC_QUALITY_STANDARD);
     s.nrods = 10;
-    s.aspect = 8.7;
+    bac_rods_of(&s)->aspect = 8.7;
     bac_optimize_opts oo;
     bac_optimize_opts_default(&oo);
     bac_optimum o;

@@ -36,7 +36,7 @@ static bac_scene small_scene(double nlambda, int samples)
     bac_scene s;
     bac_scene_defaults(&s);
     s.nrods = 6;
-    s.aspect = 4.0;
+    bac_rods_of(&s)->aspect = 4.0;
     s.nlambda = nlambda;
     s.samples = samples;
     return s;
@@ -136,8 +136,8 @@ static void test_rings_half_equals_full(void **state)
     (void)state;
     bac_scene s = small_scene(0.4, 16);
     s.nrods = 4;
-    s.aspect = 3.0;
-    s.rod_model = BAC_ROD_RINGS;
+    bac_rods_of(&s)->aspect = 3.0;
+    bac_rods_of(&s)->rod_model = BAC_ROD_RINGS;
     bac_period h, f;
     compute(&s, 0, BAC_PATH_AUTO, &h);
     compute(&s, 1, BAC_PATH_AUTO, &f);
@@ -164,8 +164,8 @@ static void test_dense_equals_iterative(void **state)
         bac_scene s = small_scene(0.5, 12);
         if (rings) {
             s.nrods = 3;
-            s.aspect = 2.5;
-            s.rod_model = BAC_ROD_RINGS;
+            bac_rods_of(&s)->aspect = 2.5;
+            bac_rods_of(&s)->rod_model = BAC_ROD_RINGS;
         }
         bac_period d;
         compute(&s, 0, BAC_PATH_AUTO, &d);
@@ -312,7 +312,7 @@ static void test_no_stroke(void **state)
 {
     (void)state;
     bac_scene s = small_scene(0.3, 8);
-    s.amplitude = 0.0;
+    bac_sliding_of(&s)->amplitude = 0.0;
     bac_period p;
     compute(&s, 0, BAC_PATH_AUTO, &p);
     ASSERT_ABS(p.U_swim, 0.0, 1e-300);
@@ -351,11 +351,12 @@ static void test_u_swim_roundoff(void **state)
         bac_scene_defaults(&s);
         s.quality = BAC_QUALITY_PREVIEW;
         s.nrods = cases[i].nrods;
-        s.amplitude = cases[i].amplitude;
+        bac_sliding_of(&s)->amplitude = cases[i].amplitude;
         bac_period p;
         bac_err err;
         assert_int_equal(bac_period_compute(&s, NULL, &p, &err), BAC_OK);
-        print_message("N %d, amplitude %g: U_swim %.3g, round-off %d\n", s.nrods, s.amplitude,
+        print_message("N %d, amplitude %g: U_swim %.3g, round-off %d\n", s.nrods,
+                      bac_sliding_of(&s)->amplitude,
                       p.U_swim, p.U_swim_roundoff);
         assert_int_equal(p.U_swim_roundoff, cases[i].flagged);
         /* P_pull and eta go with U_swim; at N = 2 and amplitude 1e-20 U1_swim
@@ -374,7 +375,7 @@ static void test_u_swim_roundoff(void **state)
         bac_scene s;
         bac_scene_defaults(&s);
         s.quality = BAC_QUALITY_PREVIEW;
-        s.amplitude = amps[i];
+        bac_sliding_of(&s)->amplitude = amps[i];
         bac_err err;
         assert_int_equal(bac_scene_set(&s, bac_param_find("waveform"), "1:1:0,2:0.3:45", &err),
                          BAC_OK);

@@ -656,7 +656,7 @@ static void period_of(int N, double aspect, double nlambda, int K, int flagellum
     bac_scene s;
     bac_scene_defaults(&s);
     s.nrods = N;
-    s.aspect = aspect;
+    bac_rods_of(&s)->aspect = aspect;
     s.nlambda = nlambda;
     s.samples = K;
     s.quality = BAC_QUALITY_PREVIEW; /* the kinematics do not depend on it */

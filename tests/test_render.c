@@ -515,7 +515,7 @@ static void camera_case(const char *what, const char *waveform, double nlambda, 
     bac_err err;
     if (waveform) {
         assert_int_equal(bac_scene_set(&sc, bac_param_find("waveform"), waveform, &err), BAC_OK);
-        sc.amplitude = 0.6;
+        bac_sliding_of(&sc)->amplitude = 0.6;
     }
     bac_picture *pic = bac_picture_new(&sc, W, H, SHADERS, CMAP, &err);
     if (!pic) {
@@ -758,7 +758,7 @@ static bac_scene anchored_scene(void)
     bac_scene_defaults(&sc);
     sc.quality = BAC_QUALITY_PREVIEW;
     sc.wall = 1;
-    sc.amplitude = 0.6;
+    bac_sliding_of(&sc)->amplitude = 0.6;
     bac_err err;
     assert_int_equal(bac_scene_set(&sc, bac_param_find("waveform"), "1:1:0,2:0.3:0", &err),
                      BAC_OK);

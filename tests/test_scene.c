@@ -140,9 +140,9 @@ static void test_table_order_and_defaults(void **state)
         bac_scene w;
         bac_err e;
         bac_scene_defaults(&w);
-        assert_int_equal(w.rod_model, BAC_ROD_LINE);
+        assert_int_equal(bac_rods_of(&w)->rod_model, BAC_ROD_LINE);
         assert_int_equal(bac_scene_set(&w, &t[8], " rings ", &e), BAC_OK);
-        assert_int_equal(w.rod_model, BAC_ROD_RINGS);
+        assert_int_equal(bac_rods_of(&w)->rod_model, BAC_ROD_RINGS);
         assert_int_equal(bac_scene_set(&w, &t[8], "ring", &e), BAC_EINPUT);
         assert_non_null(strstr(e.msg, "rod-model must be one of line|rings, got 'ring'"));
         assert_int_equal(bac_scene_set(&w, &t[9], "2", &e), BAC_EINPUT);
@@ -151,9 +151,9 @@ static void test_table_order_and_defaults(void **state)
     bac_scene s;
     bac_scene_defaults(&s);
     assert_int_equal(s.nrods, 16);
-    assert_true(s.aspect == 8.7);
+    assert_true(bac_rods_of(&s)->aspect == 8.7);
     assert_true(s.nlambda == 0.2);
-    assert_true(s.amplitude == 0.84);
+    assert_true(bac_sliding_of(&s)->amplitude == 0.84);
     assert_int_equal(s.samples, 0); /* auto */
     assert_int_equal(s.blobs_per_rod, 0);
     assert_true(s.blob_radius == 0);
@@ -285,12 +285,12 @@ static void test_set_accepts_good_values(void **state)
     assert_int_equal(s.nrods, 2);
     assert_int_equal(bac_scene_set(&s, param("aspect"), "6.075", &err),
                      BAC_OK);
-    assert_true(s.aspect == 6.075);
+    assert_true(bac_rods_of(&s)->aspect == 6.075);
     assert_int_equal(bac_scene_set(&s, param("aspect"), "1000", &err), BAC_OK);
-    assert_true(s.aspect == 1000);
+    assert_true(bac_rods_of(&s)->aspect == 1000);
     assert_int_equal(bac_scene_set(&s, param("aspect"), "1e-3\t", &err),
                      BAC_OK);
-    assert_true(s.aspect == 1e-3);
+    assert_true(bac_rods_of(&s)->aspect == 1e-3);
     assert_int_equal(bac_scene_set(&s, param("nlambda"), "-2.5", &err),
                      BAC_OK);
     assert_true(s.nlambda == -2.5);
@@ -299,10 +299,10 @@ static void test_set_accepts_good_values(void **state)
     assert_true(s.nlambda == -100);
     assert_int_equal(bac_scene_set(&s, param("amplitude"), "0", &err),
                      BAC_OK);
-    assert_true(s.amplitude == 0);
+    assert_true(bac_sliding_of(&s)->amplitude == 0);
     assert_int_equal(bac_scene_set(&s, param("amplitude"), "0.999", &err),
                      BAC_OK);
-    assert_true(s.amplitude == 0.999);
+    assert_true(bac_sliding_of(&s)->amplitude == 0.999);
     assert_int_equal(bac_scene_set(&s, param("samples"), "2", &err), BAC_OK);
     assert_int_equal(s.samples, 2);
     assert_int_equal(bac_scene_set(&s, param("samples"), "20000", &err),
@@ -410,25 +410,25 @@ static void test_layout_auto_rule(void **state)
     assert_close(l.blob_spacing, 0.551053, 1e-5);
     assert_true(fabs(l.err_par) < 0.01 && fabs(l.err_perp) < 0.01 && fabs(l.err_rot) < 0.01);
     /* The centre line is shorter than the rod. */
-    assert_true((l.blobs_per_rod - 1) * l.blob_spacing < s.aspect);
+    assert_true((l.blobs_per_rod - 1) * l.blob_spacing < bac_rods_of(&s)->aspect);
     /* Automatic samples (standard): 8 ceil((16 + 2 * 0.84 * 16) / 8) = 48;
      * a set value is kept. */
     assert_int_equal(bac_scene_samples(&s, &l), 48);
-    s.aspect = 20.85; /* n_b = 38: 16 + 63.8 = 79.8 -> 80 */
+    bac_rods_of(&s)->aspect = 20.85; /* n_b = 38: 16 + 63.8 = 79.8 -> 80 */
     assert_int_equal(bac_scene_layout(&s, &l, &err), BAC_OK);
     assert_int_equal(l.blobs_per_rod, 38);
     assert_int_equal(bac_scene_samples(&s, &l), 80);
     s.samples = 10;
     assert_int_equal(bac_scene_samples(&s, &l), 10);
     s.samples = 0;
-    s.aspect = 8.7;
+    bac_rods_of(&s)->aspect = 8.7;
 
     /* A set n_b alone: still calibrated, for that n_b. */
     s.blobs_per_rod = 10;
     assert_int_equal(bac_scene_layout(&s, &l, &err), BAC_OK);
     assert_int_equal(l.rule, BAC_LAYOUT_CALIBRATED_NB);
     assert_int_equal(l.blobs_per_rod, 10);
-    assert_true((l.blobs_per_rod - 1) * l.blob_spacing <= s.aspect);
+    assert_true((l.blobs_per_rod - 1) * l.blob_spacing <= bac_rods_of(&s)->aspect);
     s.blobs_per_rod = 0;
 
     /* A set radius: the uncalibrated fallback; radius drives n_b, and the
@@ -451,7 +451,7 @@ static void test_layout_auto_rule(void **state)
 
     /* A short rod gets one blob, spacing L_r (irrelevant). */
     bac_scene_defaults(&s);
-    s.aspect = 0.2;
+    bac_rods_of(&s)->aspect = 0.2;
     assert_int_equal(bac_scene_layout(&s, &l, &err), BAC_OK);
     assert_int_equal(l.blobs_per_rod, 1);
     assert_true(l.blob_spacing == 0.2);
@@ -492,7 +492,7 @@ static void test_layout_too_long_rejected(void **state)
     bac_layout l = {.blobs_per_rod = -1, .blob_radius = -1, .blob_spacing = -1};
     bac_err err;
     bac_scene_defaults(&s);
-    s.aspect = 6.075;
+    bac_rods_of(&s)->aspect = 6.075;
     s.blobs_per_rod = 14;
     s.blob_spacing = 0.5; /* 13 * 0.5 = 6.5 > 6.075 */
     assert_int_equal(bac_scene_layout(&s, &l, &err), BAC_EINPUT);
@@ -504,7 +504,7 @@ static void test_layout_too_long_rejected(void **state)
 
     /* Too many automatic blobs: 1000 / 0.001 = 1e6 > 10000. */
     bac_scene_defaults(&s);
-    s.aspect = 1000;
+    bac_rods_of(&s)->aspect = 1000;
     s.blob_radius = 1e-3;
     assert_int_equal(bac_scene_layout(&s, &l, &err), BAC_EINPUT);
     assert_contains(err.msg, "blob layout");
@@ -525,17 +525,17 @@ static void test_layout_rechecks_ranges(void **state)
     assert_contains(err.msg, "nrods must be >= 2, got 1");
 
     bac_scene_defaults(&s);
-    s.aspect = 0;
+    bac_rods_of(&s)->aspect = 0;
     assert_int_equal(bac_scene_layout(&s, NULL, &err), BAC_EINPUT);
     assert_contains(err.msg, "aspect must be > 0, got 0");
 
     bac_scene_defaults(&s);
-    s.aspect = NAN;
+    bac_rods_of(&s)->aspect = NAN;
     assert_int_equal(bac_scene_layout(&s, NULL, &err), BAC_EINPUT);
     assert_contains(err.msg, "aspect: not a finite number");
 
     bac_scene_defaults(&s);
-    s.amplitude = 1.5;
+    bac_sliding_of(&s)->amplitude = 1.5;
     assert_int_equal(bac_scene_layout(&s, NULL, &err), BAC_EINPUT);
     assert_contains(err.msg, "amplitude must be < 1 (neighbours would no "
                              "longer overlap), got 1.5");
@@ -586,9 +586,9 @@ static void test_file_good(void **state)
     assert_int_equal(bac_scene_read_string(text, "scene.ini", &s, &err),
                      BAC_OK);
     assert_int_equal(s.nrods, 12);
-    assert_true(s.aspect == 6.075);
+    assert_true(bac_rods_of(&s)->aspect == 6.075);
     assert_true(s.nlambda == -0.5);
-    assert_true(s.amplitude == 0.5);
+    assert_true(bac_sliding_of(&s)->amplitude == 0.5);
     assert_int_equal(s.samples, 64);
     assert_int_equal(s.blobs_per_rod, 14);
     assert_true(s.blob_radius == 0);
@@ -600,7 +600,7 @@ static void test_file_good(void **state)
     assert_int_equal(bac_scene_read_string("[scene]\rnrods = 5\raspect = 4\r", "cr.ini", &cr,
                                            &err),
                      BAC_OK);
-    assert_true(cr.nrods == 5 && cr.aspect == 4.0);
+    assert_true(cr.nrods == 5 && bac_rods_of(&cr)->aspect == 4.0);
 
     /* Empty files and comment-only files change nothing. */
     bac_scene before = s;
@@ -741,9 +741,9 @@ static void test_read_file_good(void **state)
     if (st != BAC_OK)
         fail_msg("%s: %s", path, err.msg);
     assert_int_equal(s.nrods, 12);
-    assert_true(s.aspect == 6.075);
+    assert_true(bac_rods_of(&s)->aspect == 6.075);
     assert_true(s.nlambda == -0.5);
-    assert_true(s.amplitude == 0.5);
+    assert_true(bac_sliding_of(&s)->amplitude == 0.5);
     assert_int_equal(s.samples, 64);
     assert_int_equal(bac_scene_layout(&s, &l, &err), BAC_OK);
     assert_int_equal(l.blobs_per_rod, 14);
@@ -787,11 +787,11 @@ static void test_sliding_section(void **state)
     bac_err err;
     bac_scene_defaults(&s);
     assert_int_equal(bac_scene_read_file(ini, &s, &err), BAC_OK);
-    assert_non_null(s.sliding_table);
-    assert_int_equal(s.sliding_table->rows, 4);
-    ASSERT_ABS(s.sliding_table->t[1], 0.25, 1e-15);
-    ASSERT_ABS(s.sliding_table->L[2], 0.2 * s.aspect, 1e-12);
-    assert_string_equal(bac_sliding_kind_at(s.sliding_law)->name, "table");
+    assert_non_null(bac_sliding_of(&s)->sliding_table);
+    assert_int_equal(bac_sliding_of(&s)->sliding_table->rows, 4);
+    ASSERT_ABS(bac_sliding_of(&s)->sliding_table->t[1], 0.25, 1e-15);
+    ASSERT_ABS(bac_sliding_of(&s)->sliding_table->L[2], 0.2 * bac_rods_of(&s)->aspect, 1e-12);
+    assert_string_equal(bac_sliding_kind_at(bac_sliding_of(&s)->sliding_law)->name, "table");
 
     bac_scene before = s;
     const char *bad[][2] = {
@@ -964,8 +964,8 @@ static void test_sliding_long_path(void **state)
         print_error("%s\n", err.msg + (strlen(err.msg) > 120 ? strlen(err.msg) - 120 : 0));
     assert_int_equal(st, BAC_OK);
     assert_int_equal(sc.nrods, 5);
-    assert_non_null(sc.sliding_table);
-    assert_int_equal(sc.sliding_table->interfaces, 4);
+    assert_non_null(bac_sliding_of(&sc)->sliding_table);
+    assert_int_equal(bac_sliding_of(&sc)->sliding_table->interfaces, 4);
 
     /* deeper, and a name that takes the join past PATH_MAX: refused */
     char longname[151]; /* a scene file's line holds at most 198 characters */
@@ -986,7 +986,7 @@ static void test_sliding_long_path(void **state)
     st = bac_scene_read_file(path, &sc, &err);
     assert_int_equal(st, BAC_EINPUT);
     assert_non_null(strstr(err.msg, "PATH_MAX"));
-    assert_null(sc.sliding_table);
+    assert_null(bac_sliding_of(&sc)->sliding_table);
 
     /* clean up, deepest first */
     unlink(path);

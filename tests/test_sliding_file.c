@@ -59,14 +59,15 @@ static void test_sampled_sine_is_the_sine(void **state)
     s.samples = 48;
     bac_sliding_data *tab;
     bac_err err;
-    assert_int_equal(bac_sliding_file_read("assets/sliding/sine24_n16.csv", s.nrods, s.aspect,
+    assert_int_equal(bac_sliding_file_read("assets/sliding/sine24_n16.csv", s.nrods,
+                                           bac_rods_of(&s)->aspect,
                                            0.0, 0, &tab, &err),
                      BAC_OK);
     assert_int_equal(tab->rows, 24); /* the closing row dropped */
     bac_period a, b;
     assert_int_equal(bac_period_compute(&s, NULL, &a, &err), BAC_OK);
-    s.sliding_table = tab;
-    s.sliding_law = bac_sliding_kind_find("table");
+    bac_sliding_of(&s)->sliding_table = tab;
+    bac_sliding_of(&s)->sliding_law = bac_sliding_kind_find("table");
     assert_int_equal(bac_period_compute(&s, NULL, &b, &err), BAC_OK);
     print_message("sine24: U_swim %.15f against %.15f, eta %.15g against %.15g\n", b.U_swim,
                   a.U_swim, b.eta, a.eta);
@@ -107,13 +108,15 @@ static void test_spline(void **state)
     bac_err err;
     bac_sliding_data *tab, *tsec;
     write_stroke(path, 200, 1.0);
-    assert_int_equal(bac_sliding_file_read(path, 3, s.aspect, 0.0, 1, &tab, &err), BAC_OK);
+    assert_int_equal(bac_sliding_file_read(path, 3, bac_rods_of(&s)->aspect, 0.0, 1, &tab, &err),
+                     BAC_OK);
     write_stroke(path, 200, 20.0);
-    assert_int_equal(bac_sliding_file_read(path, 3, s.aspect, 20.0, 1, &tsec, &err), BAC_OK);
+    assert_int_equal(bac_sliding_file_read(path, 3, bac_rods_of(&s)->aspect, 20.0, 1, &tsec, &err),
+                     BAC_OK);
     for (int j = 0; j < tab->rows; j++)
         ASSERT_ABS(tsec->t[j], tab->t[j], 1e-15);
-    s.sliding_table = tab;
-    s.sliding_law = bac_sliding_kind_find("table");
+    bac_sliding_of(&s)->sliding_table = tab;
+    bac_sliding_of(&s)->sliding_law = bac_sliding_kind_find("table");
     bac_sliding law;
     assert_int_equal(bac_sliding_init(&law, &s, &err), BAC_OK);
     double L[2], dL[2], Lm[2], dLm[2], Lp[2], dLp[2], worst = 0.0;
@@ -380,7 +383,8 @@ static void test_count_across_threads(void **state)
     bac_scene_defaults(&s);
     bac_sliding_data *tab;
     bac_err err;
-    assert_int_equal(bac_sliding_file_read("assets/sliding/sine24_n16.csv", s.nrods, s.aspect,
+    assert_int_equal(bac_sliding_file_read("assets/sliding/sine24_n16.csv", s.nrods,
+                                           bac_rods_of(&s)->aspect,
                                            0.0, 0, &tab, &err),
                      BAC_OK);
     bac_scene_take_sliding(&s, tab);
@@ -393,7 +397,7 @@ static void test_count_across_threads(void **state)
         for (int i = 0; i < 1000000; i++) {
             bac_scene mine;
             bac_scene_copy(&mine, &s);
-            assert_true(mine.sliding_table == tab);
+            assert_true(bac_sliding_of(&mine)->sliding_table == tab);
             bac_scene_clear(&mine);
         }
     }
@@ -404,9 +408,9 @@ static void test_count_across_threads(void **state)
     bac_scene_copy(&copy, &s);
     bac_scene_clear(&s); /* the original gone: the copy keeps the data */
     assert_int_equal(bac_sliding_data_refs(tab), 1);
-    assert_int_equal(copy.sliding_table->rows, 24);
+    assert_int_equal(bac_sliding_of(&copy)->sliding_table->rows, 24);
     bac_scene_clear(&copy); /* the last: freed */
-    assert_null(copy.sliding_table);
+    assert_null(bac_sliding_of(&copy)->sliding_table);
 }
 
 int main(void)

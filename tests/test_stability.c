@@ -50,7 +50,7 @@ static bac_scene small_scene(void)
     bac_scene s;
     bac_scene_defaults(&s);
     s.nrods = 6;
-    s.aspect = 4.0;
+    bac_rods_of(&s)->aspect = 4.0;
     return s;
 }
 

@@ -343,7 +343,7 @@ static void test_optimize_map(void **state)
         bac_scene sc;
         bac_scene_defaults(&sc);
         sc.nrods = n;
-        sc.aspect = a;
+        bac_rods_of(&sc)->aspect = a;
         sc.quality = BAC_QUALITY_PREVIEW;
         bac_optimize_opts oo;
         bac_optimize_opts_default(&oo);
@@ -410,7 +410,7 @@ static void test_harmonic_sweep(void **state)
         bac_scene sc;
         bac_scene_defaults(&sc);
         sc.nrods = 8;
-        sc.amplitude = 0.5;
+        bac_sliding_of(&sc)->amplitude = 0.5;
         sc.nlambda = nl;
         sc.quality = BAC_QUALITY_PREVIEW;
         char w[64];

@@ -117,9 +117,9 @@ static void test_aspect_stays_exact(void **state)
     fresh(&s);
     select_control(&s, TUI_CTL_ASPECT);
     tui_handle_key(&s, TUI_KEY_RIGHT);
-    ASSERT_ABS(s.scene.aspect, 8.8, 1e-12);
+    ASSERT_ABS(bac_rods_of(&s.scene)->aspect, 8.8, 1e-12);
     tui_handle_key(&s, TUI_KEY_LEFT);
-    assert_true(s.scene.aspect == 8.7); /* what --aspect 8.7 reads */
+    assert_true(bac_rods_of(&s.scene)->aspect == 8.7); /* what --aspect 8.7 reads */
 }
 
 /* Hold a key until nothing changes; return the last action. */
@@ -140,14 +140,14 @@ static void test_clamp_to_table(void **state)
     select_control(&s, TUI_CTL_AMPLITUDE);
     unsigned a = hold(&s, TUI_KEY_PPAGE, 50);
     /* the range [0, 1) is open at 1: one fine step inside */
-    assert_true(s.scene.amplitude < amp->max);
-    ASSERT_ABS(s.scene.amplitude, 0.99, 1e-12);
+    assert_true(bac_sliding_of(&s.scene)->amplitude < amp->max);
+    ASSERT_ABS(bac_sliding_of(&s.scene)->amplitude, 0.99, 1e-12);
     assert_false(a & TUI_ACT_PARAM);
     assert_true(a & TUI_ACT_REDRAW);
     assert_non_null(strstr(s.message, "top of its range"));
     hold(&s, TUI_KEY_NPAGE, 50);
-    assert_true(s.scene.amplitude >= amp->min);
-    ASSERT_ABS(s.scene.amplitude, 0.0, 1e-12);
+    assert_true(bac_sliding_of(&s.scene)->amplitude >= amp->min);
+    ASSERT_ABS(bac_sliding_of(&s.scene)->amplitude, 0.0, 1e-12);
 
     const bac_param *nr = bac_param_find("nrods");
     select_control(&s, TUI_CTL_NRODS);
@@ -168,7 +168,7 @@ static void test_clamp_to_table(void **state)
     select_control(&s, TUI_CTL_ASPECT);
     hold(&s, TUI_KEY_NPAGE, 50);
     hold(&s, TUI_KEY_LEFT, 200);
-    assert_true(s.scene.aspect > 0);
+    assert_true(bac_rods_of(&s.scene)->aspect > 0);
     bac_err err;
     assert_int_equal(bac_scene_layout(&s.scene, NULL, &err), BAC_OK);
 
@@ -419,7 +419,7 @@ static void test_summary_anchored(void **state)
     tui_state s;
     fresh(&s);
     s.scene.nrods = 5;
-    s.scene.aspect = 4.0;
+    bac_rods_of(&s.scene)->aspect = 4.0;
     s.scene.samples = 16;
     assert_true(tui_handle_key(&s, 'a') & TUI_ACT_RESTART);
     bac_err err;
@@ -474,9 +474,10 @@ static void test_summary_anchored(void **state)
  * columns ("no scene"); N_lambda moved and did nothing. */
 static int same_sliding(const bac_scene *a, const bac_scene *b)
 {
-    return a->nlambda == b->nlambda && a->amplitude == b->amplitude && a->nrods == b->nrods &&
-           a->aspect == b->aspect && a->sliding_law == b->sliding_law &&
-           a->sliding_table == b->sliding_table &&
+    const bac_sliding_params *sa = bac_sliding_of(a), *sb = bac_sliding_of(b);
+    return a->nlambda == b->nlambda && sa->amplitude == sb->amplitude && a->nrods == b->nrods &&
+           bac_rods_of(a)->aspect == bac_rods_of(b)->aspect && sa->sliding_law == sb->sliding_law &&
+           sa->sliding_table == sb->sliding_table &&
            !memcmp(bac_scene_waveform(a), bac_scene_waveform(b), sizeof *bac_scene_waveform(a));
 }
 
@@ -491,8 +492,8 @@ static void test_sliding_data(void **state)
     snprintf(tab.source, sizeof tab.source, "best_sliding.csv");
     bac_scene sc;
     bac_scene_defaults(&sc);
-    sc.sliding_table = &tab;
-    sc.sliding_law = bac_sliding_kind_find("table");
+    bac_sliding_of(&sc)->sliding_table = &tab;
+    bac_sliding_of(&sc)->sliding_law = bac_sliding_kind_find("table");
     tui_state s;
     tui_state_init(&s, &sc);
     char law[128];
@@ -534,7 +535,7 @@ static void test_sliding_data(void **state)
     fresh(&d);
     tui_law_text(&d, law, sizeof law);
     assert_string_equal(law, "");
-    d.scene.sliding_law = bac_sliding_kind_find("tapered");
+    bac_sliding_of(&d.scene)->sliding_law = bac_sliding_kind_find("tapered");
     tui_law_text(&d, law, sizeof law);
     assert_string_equal(law, "law tapered");
     tui_describe(&d, TUI_CTL_NLAMBDA, &tx);
@@ -595,7 +596,7 @@ static void test_harmonic_shortest(void **state)
     bac_scene sc;
     bac_scene_defaults(&sc);
     assert_int_equal(bac_waveform_parse("1:1:0,2:0.1:0", bac_scene_waveform(&sc), NULL), BAC_OK);
-    sc.amplitude = 0.5; /* room for c2 = 0.4 (at 0.84 the cells would part) */
+    bac_sliding_of(&sc)->amplitude = 0.5; /* room for c2 = 0.4 (at 0.84 the cells would part) */
     tui_state s;
     tui_state_init(&s, &sc);
     select_control(&s, TUI_CTL_HARM2);

@@ -41,7 +41,7 @@ static void small_scene(bac_scene *s)
 {
     bac_scene_defaults(s);
     s->nrods = 4;
-    s->aspect = 3;
+    bac_rods_of(s)->aspect = 3;
     s->quality = BAC_QUALITY_PREVIEW;
 }
 
@@ -144,14 +144,15 @@ static void test_worker_owns_sliding_data(void **state)
     bac_scene sc;
     small_scene(&sc); /* 4 rods, L_r = 3 h */
     bac_scene_take_sliding(&sc, made);
-    const bac_sliding_data *tab = bac_sliding_data_retain(sc.sliding_table); /* to watch it */
+    /* to watch it */
+    const bac_sliding_data *tab = bac_sliding_data_retain(bac_sliding_of(&sc)->sliding_table);
     tui_worker *w = tui_worker_start(&sc, NULL, 0, 0, &err);
     assert_non_null(w);
     bac_scene_clear(&sc); /* the caller's scene is gone */
     tui_snapshot sn;
     memset(&sn, 0, sizeof sn);
     assert_true(wait_for(w, &sn, has_period, NULL, 5.0));
-    assert_ptr_equal(sn.scene.sliding_table, tab);
+    assert_ptr_equal(bac_sliding_of(&sn.scene)->sliding_table, tab);
     assert_true(isfinite(sn.st.U_swim) && sn.st.U_swim != 0);
     /* ours, the worker's request and published scene, the snapshot's */
     assert_int_equal(bac_sliding_data_refs(tab), 4);

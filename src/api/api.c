@@ -266,7 +266,8 @@ static bac_status attach_array(api_call *c, bac_api_period *h, const double *sli
                         "nrods %d, but the sliding data have %d columns (t,L1,...,L%d: nrods %d)",
                         h->scene.nrods, cols, cols - 1, cols);
     bac_sliding_data *tab;
-    bac_status st = bac_sliding_data_from_array(sliding, rows, cols, h->scene.aspect, c->sliding.period,
+    bac_status st = bac_sliding_data_from_array(sliding, rows, cols,
+                                                bac_rods_of(&h->scene)->aspect, c->sliding.period,
                                                 c->sliding.units_h, &tab, err);
     if (st)
         return st;

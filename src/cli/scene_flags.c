@@ -51,14 +51,14 @@ int bac_cli_sliding_attach(const char *cmd, bac_scene *scene)
                                  "--period and --sliding-units describe a --sliding FILE, and "
                                  "none was given");
         if (bac_scene_sliding_data(scene) &&
-            scene->sliding_table->interfaces != scene->nrods - 1) {
+            bac_sliding_of(scene)->sliding_table->interfaces != scene->nrods - 1) {
             /* a scene file's [sliding] data, and --nrods after it */
             char msg[BAC_ERR_LEN + 160];
             snprintf(msg, sizeof msg,
                      "nrods %d conflicts with the scene file's sliding data '%.300s', whose "
                      "header fixes N = %d (leave nrods out)",
-                     scene->nrods, scene->sliding_table->source,
-                     scene->sliding_table->interfaces + 1);
+                     scene->nrods, bac_sliding_of(scene)->sliding_table->source,
+                     bac_sliding_of(scene)->sliding_table->interfaces + 1);
             return bac_cli_error(cmd, BAC_EINPUT, msg);
         }
         bac_err err;

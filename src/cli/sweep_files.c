@@ -59,8 +59,9 @@ json_t *bac_sweep_scene_record(const bac_scene *sc, int legacy, int skip_swept)
         }
     }
     /* sliding data: which file, so a resume with other data is refused */
-    if (sc->sliding_table)
-        json_object_set_new(f, "sliding-data", json_string(sc->sliding_table->source));
+    if (bac_sliding_of(sc)->sliding_table)
+        json_object_set_new(f, "sliding-data",
+                            json_string(bac_sliding_of(sc)->sliding_table->source));
     return f;
 }
 
@@ -177,7 +178,8 @@ bac_status bac_sweep_row_line(const bac_sweep_plan *plan, const char *dir, long 
         if (st) {
             bac_scene sc = bac_sweep_plan_scene(plan, row);
             snprintf(msg, msgcap, "row %ld (nrods %d, aspect %g, amplitude %g, nlambda %g): %s",
-                     row, sc.nrods, sc.aspect, sc.amplitude, sc.nlambda, err.msg);
+                     row, sc.nrods, bac_rods_of(&sc)->aspect, bac_sliding_of(&sc)->amplitude,
+                     sc.nlambda, err.msg);
             return st;
         }
     }

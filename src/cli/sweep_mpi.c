@@ -87,7 +87,7 @@ static long pending_rows(const bac_sweep_plan *plan, const unsigned char *done, 
     long npend = 0;
     for (long row = 0; row < plan->total; row++) {
         bac_scene sc = bac_sweep_plan_scene(plan, row); /* its (nrods, aspect) */
-        cost[row] = pow(sc.nrods * sc.aspect, 3.0);
+        cost[row] = pow(sc.nrods * bac_rods_of(&sc)->aspect, 3.0);
         if (!done[row] && bac_sweep_plan_mine(plan, row))
             pend[npend++] = row;
     }

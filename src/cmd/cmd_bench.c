@@ -110,7 +110,7 @@ static int bench_one(const bench_scene *b, int threads, double dgemm)
     bac_scene sc;
     bac_scene_defaults(&sc);
     sc.nrods = b->nrods;
-    sc.aspect = b->aspect;
+    bac_rods_of(&sc)->aspect = b->aspect;
     sc.blobs_per_rod = b->nb;
     sc.blob_radius = b->a;
     sc.blob_spacing = b->s;
@@ -423,7 +423,7 @@ static int bench_crossover(int threads)
         bac_scene sc;
         bac_scene_defaults(&sc);
         sc.nrods = cs[i][0];
-        sc.aspect = cs[i][1] ? 20.85 : 8.7;
+        bac_rods_of(&sc)->aspect = cs[i][1] ? 20.85 : 8.7;
         sc.samples = 16;
         double best[2] = {1e30, 1e30};
         int unknowns = 0;
@@ -445,7 +445,7 @@ static int bench_crossover(int threads)
         }
         printf("  --nrods %2d --aspect %-5g  unknowns %5d  samples in parallel %8.1f  "
                "threaded BLAS %8.1f  (%s)\n",
-               sc.nrods, sc.aspect, unknowns, 1e3 * best[0], 1e3 * best[1],
+               sc.nrods, bac_rods_of(&sc)->aspect, unknowns, 1e3 * best[0], 1e3 * best[1],
                best[0] <= best[1] ? "samples faster" : "BLAS faster");
     }
     return BAC_EXIT_OK;

@@ -271,7 +271,7 @@ static bac_status member_text(const bac_gait *g, const bac_scene *sc, const doub
     bac_status st = bac_gait_table(g, sc, x, 0, &tab, err);
     *buf = NULL;
     if (!st)
-        st = sliding_text(&tab, sc->aspect, buf, size, err);
+        st = sliding_text(&tab, bac_rods_of(sc)->aspect, buf, size, err);
     bac_gait_table_free(&tab);
     return st;
 }
@@ -301,9 +301,10 @@ static bac_status stage_curves(const bac_gait *g, const bac_scene *sc, const dou
     if (st)
         return st;
     bac_scene tsc = *sc, ssc = *sc;
-    tsc.sliding_table = &tab;
-    tsc.sliding_law = bac_sliding_kind_for_data(-1);
-    ssc.sliding_law = bac_sliding_kind_default(); /* the baseline: the sine wave */
+    bac_sliding_of(&tsc)->sliding_table = &tab;
+    bac_sliding_of(&tsc)->sliding_law = bac_sliding_kind_for_data(-1);
+    /* the baseline: the sine wave */
+    bac_sliding_of(&ssc)->sliding_law = bac_sliding_kind_default();
     ssc.nlambda = dphi * (sc->nrods - 1) / (2 * PI);
     bac_waveform_parse("1:1:0", bac_scene_waveform(&ssc), err);
     bac_sliding lb = {0}, ls = {0};
@@ -324,8 +325,8 @@ static bac_status stage_curves(const bac_gait *g, const bac_scene *sc, const dou
                 double t = j / 200.0;
                 bac_sliding_eval(&lb, t, Lb, NULL);
                 bac_sliding_eval(&ls, t, Ls, NULL);
-                fprintf(f, "%.4f,%d,%.10g,%.10g\n", t, n + 1, Lb[n] / sc->aspect,
-                        Ls[n] / sc->aspect);
+                fprintf(f, "%.4f,%d,%.10g,%.10g\n", t, n + 1, Lb[n] / bac_rods_of(sc)->aspect,
+                        Ls[n] / bac_rods_of(sc)->aspect);
             }
         }
     }
@@ -702,7 +703,8 @@ static void print_outcome(const bac_cli_gait_settings *gs, const bac_scene *scen
                r->nfront, r->n, r->umax, bl->speed_max, bl->nl_speed);
     bac_gait_figure fig = {.family = o->fw, .objective = o->ow, .baseline = o->base,
                            .best = r->best, .nlambda = gs->pareto ? bl->nl_eta : bl->nlambda,
-                           .alpha = scene->amplitude, .nrods = scene->nrods, .pareto = gs->pareto,
+                           .alpha = bac_sliding_of(scene)->amplitude, .nrods = scene->nrods,
+                           .pareto = gs->pareto,
                            .from = gs->from != NULL};
     bac_gait_figures(gs->out, &fig);
     if (r->replayed)
@@ -730,11 +732,12 @@ static bac_status stage_best(const bac_gait *g, const bac_scene *scene, const do
     bac_sliding_data *back = NULL;
     bac_period p;
     *again = NAN;
-    if (!st && (st = bac_sliding_file_read(stg[0].tmp, scene->nrods, scene->aspect, 0.0, 0, &back,
+    if (!st && (st = bac_sliding_file_read(stg[0].tmp, scene->nrods, bac_rods_of(scene)->aspect,
+                                           0.0, 0, &back,
                                            err)) == 0) {
         bac_scene sc = *scene;
-        sc.sliding_table = back;
-        sc.sliding_law = bac_sliding_kind_for_data(-1);
+        bac_sliding_of(&sc)->sliding_table = back;
+        bac_sliding_of(&sc)->sliding_law = bac_sliding_kind_for_data(-1);
         if ((st = bac_period_compute(&sc, NULL, &p, err)) == 0) {
             *again = bac_gait_objective_of(g, &p);
             bac_provenance prov = {.command = command};

@@ -134,8 +134,8 @@ static int optimize_scene(int argc, char **argv, bac_scene *scene)
         printf("N = %d, L_r/h = %g: eta is largest, %.6e, at N_lambda = %.4f; |U_swim| is "
                "largest, U_swim = %.6e L_c/T, at N_lambda = %.4f (%d periods computed, %d of "
                "them at the coarse quality; %.2f s)\n",
-               scene->nrods, scene->aspect, o.eta_max, o.nlambda_eta_max, o.U_swim_at_speed_max,
-               o.nlambda_speed_max, o.evaluations, o.coarse_evaluations,
+               scene->nrods, bac_rods_of(scene)->aspect, o.eta_max, o.nlambda_eta_max,
+               o.U_swim_at_speed_max, o.nlambda_speed_max, o.evaluations, o.coarse_evaluations,
                o.seconds_coarse + o.seconds_refine);
     }
     return BAC_EXIT_OK;

@@ -144,8 +144,8 @@ static int make_points(int nrods, int quick, point *pts)
     if (nrods <= 16 && !quick) {
         point *pt = &pts[n++];
         *pt = (point){"rings m", "rings m 6", base_scene(nrods), {0}, 1, 0};
-        pt->scene.rod_model = BAC_ROD_RINGS;
-        pt->scene.ring_blobs = 6;
+        bac_rods_of(&pt->scene)->rod_model = BAC_ROD_RINGS;
+        bac_rods_of(&pt->scene)->ring_blobs = 6;
     }
     point *pt = &pts[n++];
     *pt = (point){"RFT", "RFT", base_scene(nrods), {0}, 1, 1};
@@ -210,8 +210,8 @@ int bac_bench_pareto(const char *out_dir, int quick)
                 rl.blobs, rl.unknowns, rl.samples, rl.wall, rl.U, rl.eta);
         if (nrods <= 16 && !quick) {
             point ref_rings = {"reference", "rings m 8", base_scene(nrods), {0}, 1, 0};
-            ref_rings.scene.rod_model = BAC_ROD_RINGS;
-            ref_rings.scene.ring_blobs = 8;
+            bac_rods_of(&ref_rings.scene)->rod_model = BAC_ROD_RINGS;
+            bac_rods_of(&ref_rings.scene)->ring_blobs = 8;
             if (run_point(&ref_rings, &rr)) {
                 fclose(f);
                 free(buf);

@@ -923,9 +923,9 @@ static void summary_scene(json_t *o, const bac_period *p)
 {
     const bac_scene *s = &p->scene;
     json_object_set_new(o, "nrods", json_integer(s->nrods));
-    json_object_set_new(o, "aspect", json_real(s->aspect));
+    json_object_set_new(o, "aspect", json_real(bac_rods_of(s)->aspect));
     json_object_set_new(o, "nlambda", json_real(s->nlambda));
-    json_object_set_new(o, "amplitude", json_real(s->amplitude));
+    json_object_set_new(o, "amplitude", json_real(bac_sliding_of(s)->amplitude));
 }
 
 /* A held body's summary (the colony anchored above the wall, period.h):
@@ -958,7 +958,7 @@ static char *summary_held(const bac_period *p, const bac_provenance *prov,
     summary_scene(o, p);
     json_object_set_new(o, "body", json_string(bac_scene_body_kind(s)->name));
     json_object_set_new(o, "quality", quality_word(s->quality));
-    const bac_sliding_kind *law = bac_sliding_kind_at(s->sliding_law);
+    const bac_sliding_kind *law = bac_sliding_kind_at(bac_sliding_of(s)->sliding_law);
     char w[256];
     bac_waveform_format(bac_scene_waveform(s), w, sizeof w);
     json_object_set_new(o, "sliding_law", json_string(law ? law->name : "?"));
@@ -1059,16 +1059,16 @@ char *bac_summary_json_si(const bac_period *p, const bac_provenance *prov,
     /* The summary keys, flat, in output units: the quantity table's. */
     summary_rows(o, p, BAC_IN_FREE);
     json_object_set_new(o, "nrods", json_integer(s->nrods));
-    json_object_set_new(o, "aspect", json_real(s->aspect));
+    json_object_set_new(o, "aspect", json_real(bac_rods_of(s)->aspect));
     json_object_set_new(o, "nlambda", json_real(s->nlambda));
-    json_object_set_new(o, "amplitude", json_real(s->amplitude));
+    json_object_set_new(o, "amplitude", json_real(bac_sliding_of(s)->amplitude));
     /* body "colony" or "flagellum"; the flagellum's wave angle (degrees)
      * only where it applies (aspect and amplitude are then unused). */
     const bac_body_kind *kind = bac_scene_body_kind(s);
     json_object_set_new(o, "body", json_string(kind->name));
     json_object_set_new(o, "quality", quality_word(s->quality));
     if (bac_body_kind_uses(kind, "sliding-law")) {
-        const bac_sliding_kind *law = bac_sliding_kind_at(s->sliding_law);
+        const bac_sliding_kind *law = bac_sliding_kind_at(bac_sliding_of(s)->sliding_law);
         char w[256];
         bac_waveform_format(bac_scene_waveform(s), w, sizeof w);
         json_object_set_new(o, "sliding_law", json_string(law ? law->name : "?"));

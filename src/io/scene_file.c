@@ -78,11 +78,11 @@ typedef struct {
 
 bac_status bac_scene_file_sliding_final(bac_scene *scene, bac_err *err)
 {
-    const bac_sliding_data *old = scene->sliding_table;
-    if (!old || !old->from.path[0] || old->from.aspect == scene->aspect)
+    const bac_sliding_data *old = bac_sliding_of(scene)->sliding_table;
+    if (!old || !old->from.path[0] || old->from.aspect == bac_rods_of(scene)->aspect)
         return BAC_OK; /* none, not a file's, or read with this aspect */
     bac_sliding_data *tab;
-    bac_status st = bac_sliding_file_read(old->from.path, scene->nrods, scene->aspect,
+    bac_status st = bac_sliding_file_read(old->from.path, scene->nrods, bac_rods_of(scene)->aspect,
                                           old->from.period_s, old->from.units_h, &tab, err);
     if (!st)
         bac_scene_take_sliding(scene, tab); /* the old data released */

@@ -451,7 +451,8 @@ bac_status bac_sliding_file_read_for(const char *path, bac_scene *scene, double 
                       scene->nrods, file, n - 1, n);
     if (!st) {
         scene->nrods = n;
-        st = bac_sliding_file_read(file, n, scene->aspect, period_s, units_h, out, err);
+        st = bac_sliding_file_read(file, n, bac_rods_of(scene)->aspect, period_s, units_h, out,
+                                   err);
     }
     free(in_folder);
     return st;

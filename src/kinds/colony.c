@@ -35,8 +35,8 @@
 
 static bac_status colony_layout(const bac_scene *scene, bac_layout *layout, bac_err *err)
 {
-    const bac_layout_target rod = {.len = scene->aspect, .what = "rod L_r", .symbol = "L_r",
-                                   .refine = 1.0, .long_rule = 0};
+    const bac_layout_target rod = {.len = bac_rods_of(scene)->aspect, .what = "rod L_r",
+                                   .symbol = "L_r", .refine = 1.0, .long_rule = 0};
     return bac_layout_resolve(scene, &rod, layout, err);
 }
 
@@ -65,8 +65,8 @@ static int colony_samples(const bac_scene *scene, const bac_layout *layout)
     for (int j = 0; j < wf->n; j++)
         if (wf->c[j] != 0.0 && wf->k[j] > kmax)
             kmax = wf->k[j];
-    double need = q.k0 + q.k1 * scene->amplitude * layout->rings * kmax;
-    const bac_sliding_kind *law = bac_sliding_kind_at(scene->sliding_law);
+    double need = q.k0 + q.k1 * bac_sliding_of(scene)->amplitude * layout->rings * kmax;
+    const bac_sliding_kind *law = bac_sliding_kind_at(bac_sliding_of(scene)->sliding_law);
     if (law && law->samples)
         need = fmax(need, law->samples(scene));
     return 8 * (int)ceil(need / 8.0);
@@ -122,16 +122,17 @@ static void colony_describe(const bac_scene *s, char *buf, size_t cap)
 {
     /* the numbers a person set, in their shortest exact form (scene.h) */
     char ar[32], nl[32], al[32];
-    bac_format_double(ar, s->aspect);
-    const bac_sliding_kind *kind = bac_sliding_kind_at(s->sliding_law);
+    bac_format_double(ar, bac_rods_of(s)->aspect);
+    const bac_sliding_kind *kind = bac_sliding_kind_at(bac_sliding_of(s)->sliding_law);
     int head = snprintf(buf, cap, "N = %d rods, L_r/h = %s, ", s->nrods, ar);
     if (head > 0 && (size_t)head < cap && kind && kind->describe &&
         kind->describe(s, buf + head, cap - (size_t)head))
         return; /* the law's own words (sliding data) */
     int n = snprintf(buf, cap, "N = %d rods, L_r/h = %s, N_lambda = %s, alpha = %s", s->nrods,
-                     ar, bac_format_double(nl, s->nlambda), bac_format_double(al, s->amplitude));
+                     ar, bac_format_double(nl, s->nlambda),
+                     bac_format_double(al, bac_sliding_of(s)->amplitude));
     const bac_param *law = bac_param_find("sliding-law");
-    if (n > 0 && (size_t)n < cap && s->sliding_law != (int)law->def && kind)
+    if (n > 0 && (size_t)n < cap && bac_sliding_of(s)->sliding_law != (int)law->def && kind)
         n += snprintf(buf + n, cap - (size_t)n, ", sliding %s", kind->name);
     if (n > 0 && (size_t)n < cap && !bac_waveform_is_sine(bac_scene_waveform(s))) {
         char w[256];

@@ -126,7 +126,7 @@ void bac_flagellum_shape(int nblobs, double spacing, double length, double nlamb
 
 static bac_status flagellum_layout(const bac_scene *scene, bac_layout *layout, bac_err *err)
 {
-    if (scene->rod_model == BAC_ROD_RINGS)
+    if (bac_rods_of(scene)->rod_model == BAC_ROD_RINGS)
         return bac_fail(err, BAC_EINPUT,
                         "body flagellum: rod-model rings is for the colony's rods; the "
                         "flagellum is a line of blobs (rod-model line)");

@@ -167,7 +167,7 @@ static void table_release(bac_sliding *self)
 
 static bac_status table_init(bac_sliding *self, const bac_scene *scene, bac_err *err)
 {
-    const bac_sliding_data *tab = scene->sliding_table;
+    const bac_sliding_data *tab = bac_sliding_of(scene)->sliding_table;
     if (!tab)
         return bac_fail(err, BAC_EINPUT, "sliding-law table needs sliding data (--sliding FILE)");
     if (tab->interfaces != self->interfaces)

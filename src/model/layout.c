@@ -116,7 +116,7 @@ static bac_status rings(const bac_scene *scene, const bac_layout_target *tg,
                         "reference it is calibrated to), got %s",
                         BAC_CALIB_P_MIN, BAC_CALIB_P_MAX, bac_format_double(lb, len));
     }
-    int m = scene->ring_blobs ? scene->ring_blobs : 6;
+    int m = bac_rods_of(scene)->ring_blobs ? bac_rods_of(scene)->ring_blobs : 6;
     bac_calib c;
     st = bac_calibrate_rings(len, m, bac_rings_default_count(len, m), &c, err);
     if (st)
@@ -218,7 +218,7 @@ bac_status bac_layout_resolve(const bac_scene *scene, const bac_layout_target *t
     const int automatic = scene->blob_radius == 0 && scene->blob_spacing == 0;
     if (tg->long_rule && automatic && scene->blobs_per_rod == 0 && tg->len > BAC_CALIB_P_MAX)
         return long_line(scene, tg, layout, err);
-    if (scene->rod_model == BAC_ROD_RINGS)
+    if (bac_rods_of(scene)->rod_model == BAC_ROD_RINGS)
         return rings(scene, tg, layout, err);
     if (automatic && scene->blobs_per_rod != 1 && tg->len >= BAC_CALIB_P_MIN &&
         tg->len <= BAC_CALIB_P_MAX)

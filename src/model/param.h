@@ -115,7 +115,20 @@ typedef struct bac_param {
                              (--table FILE as well as --table=FILE) */
     const char *group;    /* a heading in --help before this row, e.g. "solver" */
     const char *why;      /* said after the bound at either end, e.g. "(in T)" */
+    const struct bac_row_set *set; /* the scene's common table only: this place
+                             shows the row of that name of a shared set (below) */
 } bac_param;
+
+/* A set of scene rows that several kinds read (the rods' aspect and model,
+ * src/model/rod.c; the sliding amplitude and law, src/model/sliding.c):
+ * its rows' offsets are into a struct of size bytes of its own, which every
+ * scene holds as one block of bac_scene.kinds, as it holds a kind's own
+ * rows. The common table (src/model/scene.c) says where each of its rows
+ * appears, so the table's order is the common table's. */
+typedef struct bac_row_set {
+    const bac_param *rows; /* ended by a row whose name is NULL */
+    size_t size;
+} bac_row_set;
 
 /* Parse text as the value of row p and store it at base + p->offset (text
  * NULL: the row's bare value, for a flag given alone). INT and DOUBLE rows

@@ -5,6 +5,9 @@
 #include "model/rod.h"
 
 #include <math.h>
+#include <stddef.h>
+
+#include "model/param.h"
 
 static const double PI = 3.14159265358979323846;
 
@@ -49,3 +52,23 @@ const char *bac_layout_rule_name(bac_layout_rule rule)
                "n_b = max(1, round(L_r / a)), s = L_r / n_b";
     }
 }
+
+/* The rods' rows (rod.h: bac_rod_params); the scene's common table says
+ * where in the table each appears (src/model/scene.c). */
+static const bac_param rod_rows[] = {
+    {.name = "aspect", .metavar = "P", .unit = "1", .type = BAC_PARAM_DOUBLE,
+     .min = 0, .max = 1000, .min_open = 1, .def = 8.7,
+     .help = "aspect ratio L_r / h of one rod",
+     .offset = offsetof(bac_rod_params, aspect)},
+    {.name = "rod-model", .metavar = "line|rings", .unit = "1", .type = BAC_PARAM_INT,
+     .min = 0, .max = 1, .def = 0,
+     .help = "rod model: a line of blobs on the axis, or rings of blobs on the surface",
+     .offset = offsetof(bac_rod_params, rod_model), .choices = "line|rings"},
+    {.name = "ring-blobs", .metavar = "m", .unit = "1", .type = BAC_PARAM_INT,
+     .min = 3, .max = 64, .def = 0, .auto_allowed = 1,
+     .help = "rings model: blobs per ring (auto: 6)",
+     .offset = offsetof(bac_rod_params, ring_blobs)},
+    {.name = NULL},
+};
+
+const bac_row_set bac_rod_set = {.rows = rod_rows, .size = sizeof(bac_rod_params)};

@@ -58,4 +58,17 @@ void bac_rod_blob(const bac_layout *layout, int b, double rel[3]);
 
 /* One line naming a layout rule. */
 const char *bac_layout_rule_name(bac_layout_rule rule);
+
+/* The rods' parameters, read by the kinds made of rods that slide (the
+ * colony and its anchored form; the flagellum reads rod-model to refuse
+ * rings): a shared row set (model/param.h: bac_row_set), so they live in
+ * a block of the scene (bac_rods_of, scene.h), not in bac_scene itself.
+ * Its rows, with their ranges and help, are in rod.c. */
+typedef struct bac_rod_params {
+    double aspect;  /* L_r / h */
+    int rod_model;  /* bac_rod_model: line of blobs, or rings on the surface */
+    int ring_blobs; /* rings model: blobs per ring, 0 = auto (6) */
+} bac_rod_params;
+
+extern const struct bac_row_set bac_rod_set;
 #endif

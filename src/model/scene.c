@@ -92,19 +92,12 @@ static const bac_param common[] = {
      .min = 2, .max = 1000, .def = 16,
      .help = "number of rods in the colony",
      .offset = offsetof(bac_scene, nrods)},
-    {.name = "aspect", .metavar = "P", .unit = "1", .type = BAC_PARAM_DOUBLE,
-     .min = 0, .max = 1000, .min_open = 1, .def = 8.7,
-     .help = "aspect ratio L_r / h of one rod",
-     .offset = offsetof(bac_scene, aspect)},
+    {.name = "aspect", .set = &bac_rod_set},
     {.name = "nlambda", .metavar = "X", .unit = "1", .type = BAC_PARAM_DOUBLE,
      .min = -100, .max = 100, .def = 0.2,
      .help = "number of wavelengths along the colony",
      .offset = offsetof(bac_scene, nlambda)},
-    {.name = "amplitude", .metavar = "ALPHA", .unit = "L_r", .type = BAC_PARAM_DOUBLE,
-     .min = 0, .max = 1, .max_open = 1, .def = 0.84,
-     .help = "sliding amplitude A between neighbouring rods",
-     .why_range = "neighbours would no longer overlap",
-     .offset = offsetof(bac_scene, amplitude)},
+    {.name = "amplitude", .set = &bac_sliding_set},
     {.name = "samples", .metavar = "K", .unit = "1", .type = BAC_PARAM_INT,
      .min = 2, .max = 20000, .def = 0, .auto_allowed = 1,
      .help = "time samples per period (auto: the quality preset's rule, 48 for the default scene)",
@@ -121,14 +114,8 @@ static const bac_param common[] = {
      .min = 0, .max = 100, .min_open = 1, .def = 0, .auto_allowed = 1,
      .help = "line model: blob spacing along the axis (auto: fitted to the cylinder frictions)",
      .offset = offsetof(bac_scene, blob_spacing)},
-    {.name = "rod-model", .metavar = "line|rings", .unit = "1", .type = BAC_PARAM_INT,
-     .min = 0, .max = 1, .def = 0,
-     .help = "rod model: a line of blobs on the axis, or rings of blobs on the surface",
-     .offset = offsetof(bac_scene, rod_model), .choices = "line|rings"},
-    {.name = "ring-blobs", .metavar = "m", .unit = "1", .type = BAC_PARAM_INT,
-     .min = 3, .max = 64, .def = 0, .auto_allowed = 1,
-     .help = "rings model: blobs per ring (auto: 6)",
-     .offset = offsetof(bac_scene, ring_blobs)},
+    {.name = "rod-model", .set = &bac_rod_set},
+    {.name = "ring-blobs", .set = &bac_rod_set},
     {.name = "quality", .metavar = "preview|standard|fine", .unit = "1", .type = BAC_PARAM_INT,
      .min = 0, .max = 2, .def = 1,
      .help = "automatic resolution and samples; measured U_swim error (L_r/h 8.7, N 16 / 50, "
@@ -141,9 +128,7 @@ static const bac_param common[] = {
              "carrying a sine-generated travelling wave of nlambda wavelengths (aspect and "
              "amplitude unused)",
      .offset = offsetof(bac_scene, body), .selects = BAC_PARAM_SELECTS_BODY},
-    {.name = "sliding-law", .metavar = "LAW", .unit = "1", .type = BAC_PARAM_INT,
-     .min = 0, .max = 0, .def = 0,
-     .offset = offsetof(bac_scene, sliding_law), .selects = BAC_PARAM_SELECTS_LAW},
+    {.name = "sliding-law", .set = &bac_sliding_set},
     {.name = "wall", .metavar = "off|on", .unit = "1", .type = BAC_PARAM_INT,
      .min = 0, .max = 1, .def = 0,
      .help = "the colony anchored by rod 1 above a no-slip wall, the rods parallel to it and "
@@ -184,32 +169,71 @@ static void add_row(const bac_param *row, const void *kind)
     params[nparams++] = *row;
 }
 
+/* The block of the rows own (a kind's own, or a shared set's: who is the
+ * kind or the set), laid out after the last one on first use; kinds that
+ * name the same rows share one block (the travelling-wave laws' waveform),
+ * the first one's. Its base in bac_scene.kinds; *fresh when just laid out. */
+static size_t block_of(const void *who, const bac_param *own, size_t size, int *fresh)
+{
+    *fresh = 0;
+    for (size_t i = 0; i < nblocks; i++) {
+        if (blocks[i].own != own)
+            continue;
+        for (size_t j = i; j < nblocks; j++)
+            if (blocks[j].kind == who)
+                return blocks[i].base;
+        assert(nblocks < BAC_SCENE_PARAMS_MAX);
+        blocks[nblocks].kind = who;
+        blocks[nblocks].own = own;
+        blocks[nblocks++].base = blocks[i].base;
+        return blocks[i].base;
+    }
+    size_t align = sizeof(double) > sizeof(void *) ? sizeof(double) : sizeof(void *);
+    size_t base = (kinds_used + align - 1) / align * align;
+    assert(base + size <= BAC_SCENE_KINDS_BYTES && "the kinds' parameters pass bac_scene.kinds");
+    assert(nblocks < BAC_SCENE_PARAMS_MAX);
+    blocks[nblocks].kind = who;
+    blocks[nblocks].own = own;
+    blocks[nblocks++].base = base;
+    kinds_used = base + size;
+    *fresh = 1;
+    return base;
+}
+
+/* A row of a block into the table, its offset moved into the block. */
+static void add_block_row(const bac_param *r, const void *kind, size_t base)
+{
+    add_row(r, kind);
+    params[nparams - 1].offset = offsetof(bac_scene, kinds) + base + r->offset;
+}
+
 /* kind's own rows into the table, its block after the last one. */
 static void add_own(const void *kind, const bac_param *own, size_t size)
 {
     if (own == NULL || own[0].name == NULL)
         return;
-    /* kinds that name the same rows share one block and its rows (the
-     * travelling-wave laws' waveform): the first one's */
-    for (size_t i = 0; i < nblocks; i++)
-        if (blocks[i].own == own) {
-            assert(nblocks < BAC_SCENE_PARAMS_MAX);
-            blocks[nblocks].kind = kind;
-            blocks[nblocks].own = own;
-            blocks[nblocks++].base = blocks[i].base;
-            return;
-        }
-    size_t align = sizeof(double) > sizeof(void *) ? sizeof(double) : sizeof(void *);
-    size_t base = (kinds_used + align - 1) / align * align;
-    assert(base + size <= BAC_SCENE_KINDS_BYTES && "the kinds' parameters pass bac_scene.kinds");
-    blocks[nblocks].kind = kind;
-    blocks[nblocks].own = own;
-    blocks[nblocks++].base = base;
-    kinds_used = base + size;
-    for (const bac_param *r = own; r->name != NULL; r++) {
-        add_row(r, kind);
-        params[nparams - 1].offset = offsetof(bac_scene, kinds) + base + r->offset;
-    }
+    int fresh;
+    size_t base = block_of(kind, own, size, &fresh);
+    for (const bac_param *r = own; fresh && r->name != NULL; r++)
+        add_block_row(r, kind, base);
+}
+
+static void add_chosen(bac_param_selects selects);
+
+/* The row named by a place of the common table in its shared set (a
+ * common row: no kind's own), then the own rows of the kinds it chooses. */
+static void add_set_row(const bac_param *place)
+{
+    const bac_row_set *set = place->set;
+    const bac_param *r = set->rows;
+    while (r->name != NULL && strcmp(r->name, place->name) != 0)
+        r++;
+    assert(r->name != NULL && "a place of the common table names no row of its set");
+    int fresh;
+    size_t base = block_of(set, set->rows, set->size, &fresh);
+    add_block_row(r, NULL, base);
+    if (r->selects)
+        add_chosen(r->selects);
 }
 
 /* The own rows of the kinds a row chooses among. */
@@ -247,6 +271,10 @@ static void fill_table(void)
 {
     bac_kinds_freeze();
     for (size_t i = 0; i < NCOMMON; i++) {
+        if (common[i].set != NULL) {
+            add_set_row(&common[i]);
+            continue;
+        }
         add_row(&common[i], NULL);
         if (common[i].selects)
             add_chosen(common[i].selects);
@@ -281,6 +309,16 @@ const void *bac_scene_block(const bac_scene *scene, const void *kind)
 void *bac_scene_block_mut(bac_scene *scene, const void *kind)
 {
     return (void *)(uintptr_t)bac_scene_block(scene, kind);
+}
+
+const void *bac_scene_set_block(const bac_scene *scene, const bac_row_set *set)
+{
+    return bac_scene_block(scene, set);
+}
+
+void *bac_scene_set_block_mut(bac_scene *scene, const bac_row_set *set)
+{
+    return (void *)(uintptr_t)bac_scene_block(scene, set);
 }
 
 const bac_param *bac_params(size_t *count)
@@ -359,21 +397,23 @@ int bac_scene_put(bac_scene *scene, const char *name, double v)
 void bac_scene_copy(bac_scene *dst, const bac_scene *src)
 {
     *dst = *src;
-    bac_sliding_data_retain(src->sliding_table);
+    bac_sliding_data_retain(bac_sliding_of(src)->sliding_table);
 }
 
 void bac_scene_clear(bac_scene *scene)
 {
-    bac_sliding_data_release(scene->sliding_table);
-    scene->sliding_table = NULL;
+    bac_sliding_params *sl = bac_sliding_of(scene);
+    bac_sliding_data_release(sl->sliding_table);
+    sl->sliding_table = NULL;
 }
 
 void bac_scene_take_sliding(bac_scene *scene, const bac_sliding_data *tab)
 {
-    bac_sliding_data_release(scene->sliding_table);
-    scene->sliding_table = tab;
+    bac_sliding_params *sl = bac_sliding_of(scene);
+    bac_sliding_data_release(sl->sliding_table);
+    sl->sliding_table = tab;
     if (tab)
-        scene->sliding_law = bac_sliding_kind_for_data(scene->sliding_law);
+        sl->sliding_law = bac_sliding_kind_for_data(sl->sliding_law);
 }
 
 void bac_scene_defaults(bac_scene *scene)
@@ -488,7 +528,7 @@ int bac_scene_flags(const bac_scene *scene, char *buf, size_t cap)
         buf[0] = '\0';
     for (size_t i = 0; i < nparams; i++) {
         const bac_param *p = &params[i];
-        if (scene->sliding_table && strcmp(p->name, "sliding-law") == 0)
+        if (bac_sliding_of(scene)->sliding_table && strcmp(p->name, "sliding-law") == 0)
             continue;
         char have[512], want[512];
         value_text(scene, p, have, sizeof have);

@@ -18,15 +18,20 @@
  * wavelengths and peak tangent angle wave-angle (src/kinds/flagellum.h),
  * a parameter of the flagellum's own: its row is in src/kinds/flagellum.c,
  * its value in the scene's block of the flagellum (bac_scene_block).
- * aspect, amplitude, rod-model and ring-blobs are the colony's; the
- * flagellum ignores aspect and amplitude and refuses rod-model rings.
+ * aspect, rod-model and ring-blobs are the rods' (model/rod.h:
+ * bac_rod_params, read by bac_rods_of), amplitude and sliding-law the
+ * sliding's (model/sliding.h: bac_sliding_params, bac_sliding_of): shared
+ * row sets that the colony and its anchored form read, each a block of
+ * bac_scene.kinds and not a field of bac_scene; the flagellum ignores
+ * aspect and amplitude and refuses rod-model rings.
  *
  * Wall (docs/model.md section 10): wall on puts the body above the no-slip wall
  * z = 0, anchored (the colony only: its kind's above_wall form, kinds.h),
  * wall-gap g the gap between rod 1's surface and the wall in h.
  *
  * Sliding (docs/model.md section 9): sliding-law names the colony's law in the
- * registry (kinds.h: wave, tapered, table), waveform its shape g as text
+ * registry (kinds.h: wave, tapered, table; bac_sliding_of(scene)->sliding_law),
+ * waveform its shape g as text
  * "k:c:p,..." (BAC_PARAM_WAVEFORM; the travelling-wave laws' own row,
  * src/model/sliding.c, read by bac_scene_waveform), and sliding_table (not a parameter:
  * read by src/io/sliding_file.h) the data of the law table.
@@ -67,24 +72,17 @@
 #define BAC_SCENE_PARAMS_MAX 256
 #define BAC_SCENE_KINDS_BYTES 1024
 
+struct bac_sliding_data; /* model/sliding_data.h */
+
 typedef struct bac_scene {
     int nrods;            /* N >= 2 */
-    double aspect;        /* L_r / h */
     double nlambda;       /* N_lambda = (N - 1) dphi / (2 pi) */
-    double amplitude;     /* alpha = A / L_r, in [0, 1) */
     int samples;          /* time samples per period, >= 2; 0 = auto */
     int blobs_per_rod;    /* n_b, 0 = auto */
     double blob_radius;   /* a / h, 0 = auto */
     double blob_spacing;  /* s / h, 0 = auto */
-    int rod_model;        /* bac_rod_model: line of blobs, or rings on the surface */
-    int ring_blobs;       /* rings model: blobs per ring, 0 = auto (6) */
     int quality;          /* bac_quality: the automatic resolution and samples */
     int body;             /* index of the body kind in the registry (kinds.h) */
-    int sliding_law;      /* colony: index of the sliding law in the registry */
-    /* colony, sliding law "table": the data (src/kinds/sliding_table.h),
-     * one reference of the scene's or borrowed (the ownership rule above);
-     * not a parameter of the table below. */
-    const struct bac_sliding_data *sliding_table;
     /* docs/model.md section 10: the colony anchored by rod 1 above the no-slip
      * wall z = 0 (its body kind's above_wall form, kinds.h); rod 1's
      * surface is wall-gap h above the wall, a parameter of the anchored
@@ -98,10 +96,12 @@ typedef struct bac_scene {
      * in its table (it was a 64-bit mask that a 65th would have passed by
      * silently). */
     unsigned long long given[BAC_SCENE_PARAMS_MAX / 64];
-    /* The kinds' own parameters (a kind's `own` rows, kinds.h): one block
-     * for each kind that declares any, laid out when the table is built,
-     * read through bac_scene_block. Plain bytes, so a scene copies by
-     * value with every kind's parameters in it. */
+    /* The kinds' own parameters (a kind's `own` rows, kinds.h) and the
+     * shared row sets' (param.h: bac_row_set; the rods', bac_rods_of, and
+     * the sliding's, bac_sliding_of in sliding.h): one block for each kind
+     * or set that declares any, laid out when the table is built, read
+     * through bac_scene_block and bac_scene_set_block. Plain bytes, so a
+     * scene copies by value with every kind's parameters in it. */
     union {
         unsigned char bytes[BAC_SCENE_KINDS_BYTES];
         double align_double;
@@ -135,6 +135,39 @@ const bac_param *bac_param_find(const char *name);
 /* The kind (a bac_body_kind or bac_sliding_kind table) whose own row p is,
  * NULL for a common row. */
 const void *bac_param_owner(const bac_param *p);
+
+/* The block of a shared row set's parameters in scene (its struct, as its
+ * rows' offsets describe it): every scene has one for each set. */
+const void *bac_scene_set_block(const bac_scene *scene, const bac_row_set *set);
+void *bac_scene_set_block_mut(bac_scene *scene, const bac_row_set *set);
+
+/* The rods' parameters of scene (rod.h: bac_rod_params), const for a const
+ * scene: bac_rods_of(scene)->aspect. */
+#define bac_rods_of(scene)                                                                         \
+    _Generic((scene), const bac_scene *: (const bac_rod_params *)bac_scene_set_block(             \
+                                            (const bac_scene *)(scene), &bac_rod_set),             \
+             default: (bac_rod_params *)bac_scene_set_block_mut((bac_scene *)(scene), &bac_rod_set))
+
+/* The sliding's parameters, read by the kinds whose rods slide (the colony
+ * and its anchored form) and by every law: a shared row set (param.h:
+ * bac_row_set, its rows in model/sliding.c), so they live in a block of the
+ * scene, not in bac_scene itself. bac_sliding_of(scene) is the block, const
+ * for a const scene. */
+typedef struct bac_sliding_params {
+    double amplitude; /* alpha = A / L_r, in [0, 1) */
+    int sliding_law;  /* index of the sliding law in the registry (kinds.h) */
+    /* the law table's data (src/kinds/sliding_table.h), one reference of
+     * the scene's or borrowed (the ownership rule in scene.h); not a row */
+    const struct bac_sliding_data *sliding_table;
+} bac_sliding_params;
+
+extern const bac_row_set bac_sliding_set;
+
+#define bac_sliding_of(scene)                                                                      \
+    _Generic((scene), const bac_scene *: (const bac_sliding_params *)bac_scene_set_block(         \
+                                            (const bac_scene *)(scene), &bac_sliding_set),         \
+             default: (bac_sliding_params *)bac_scene_set_block_mut((bac_scene *)(scene),          \
+                                                                    &bac_sliding_set))
 
 /* The block of kind's own parameters in scene (its struct, as its own rows'
  * offsets describe it), NULL when the kind declares none. kind is a

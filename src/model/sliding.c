@@ -13,8 +13,23 @@ static const double PI = BAC_SLIDING_PI;
 
 const double bac_symmetry_instants[BAC_SYMMETRY_CHECKS] = {0.0, 0.1234567, 0.3779, 0.6180339};
 
-/* |L_n(t + 1/2) + L_n(t)| and the same for the rates, within tol of the
- * amplitude, at the check instants. */
+/* The sliding's rows (sliding.h: bac_sliding_params); the scene's common
+ * table says where in the table each appears (src/model/scene.c). The
+ * law's help (its registry's words) is filled in when the table is built. */
+static const bac_param sliding_rows[] = {
+    {.name = "amplitude", .metavar = "ALPHA", .unit = "L_r", .type = BAC_PARAM_DOUBLE,
+     .min = 0, .max = 1, .max_open = 1, .def = 0.84,
+     .help = "sliding amplitude A between neighbouring rods",
+     .why_range = "neighbours would no longer overlap",
+     .offset = offsetof(bac_sliding_params, amplitude)},
+    {.name = "sliding-law", .metavar = "LAW", .unit = "1", .type = BAC_PARAM_INT,
+     .min = 0, .max = 0, .def = 0,
+     .offset = offsetof(bac_sliding_params, sliding_law), .selects = BAC_PARAM_SELECTS_LAW},
+    {.name = NULL},
+};
+
+const bac_row_set bac_sliding_set = {.rows = sliding_rows, .size = sizeof(bac_sliding_params)};
+
 const bac_param bac_travelling_rows[] = {
     {.name = "waveform", .metavar = "k:c:p,...", .unit = "1", .type = BAC_PARAM_WAVEFORM,
      .help = "colony: the travelling wave's shape g(s) = sum c sin(2 pi k s + p), harmonic k, "
@@ -23,6 +38,8 @@ const bac_param bac_travelling_rows[] = {
     {.name = NULL},
 };
 
+/* |L_n(t + 1/2) + L_n(t)| and the same for the rates, within tol of the
+ * amplitude, at the check instants. */
 static bac_status check_antisymmetry(const bac_sliding *self, bac_err *err)
 {
     int n = self->interfaces;
@@ -56,7 +73,7 @@ bac_status bac_sliding_init_kind(bac_sliding *self, const bac_sliding_kind *kind
     memset(self, 0, sizeof *self);
     self->kind = kind;
     self->interfaces = scene->nrods - 1;
-    self->amplitude = scene->amplitude * scene->aspect;
+    self->amplitude = bac_sliding_of(scene)->amplitude * bac_rods_of(scene)->aspect;
     self->dphi = 2.0 * PI * scene->nlambda / (scene->nrods - 1);
     self->nlambda = scene->nlambda;
     self->waveform = *bac_scene_waveform(scene);
@@ -68,11 +85,11 @@ bac_status bac_sliding_init_kind(bac_sliding *self, const bac_sliding_kind *kind
         st = check_antisymmetry(self, err);
     if (!st && kind->peak) {
         double peak = kind->peak(self);
-        if (!(peak < scene->aspect))
+        if (!(peak < bac_rods_of(scene)->aspect))
             st = bac_fail(err, BAC_EINPUT,
                           "sliding law %s: the largest |L_n| is %.6g L_r: neighbouring cells "
                           "would no longer overlap (need < 1; lower amplitude or the waveform)",
-                          kind->name, peak / scene->aspect);
+                          kind->name, peak / bac_rods_of(scene)->aspect);
     }
     if (st)
         bac_sliding_free(self);
@@ -81,17 +98,17 @@ bac_status bac_sliding_init_kind(bac_sliding *self, const bac_sliding_kind *kind
 
 const struct bac_sliding_data *bac_scene_sliding_data(const struct bac_scene *scene)
 {
-    const bac_sliding_kind *k = bac_sliding_kind_at(scene->sliding_law);
-    return k && (k->flags & BAC_SLIDING_DATA) ? scene->sliding_table : NULL;
+    const bac_sliding_kind *k = bac_sliding_kind_at(bac_sliding_of(scene)->sliding_law);
+    return k && (k->flags & BAC_SLIDING_DATA) ? bac_sliding_of(scene)->sliding_table : NULL;
 }
 
 bac_status bac_sliding_init(bac_sliding *self, const bac_scene *scene, bac_err *err)
 {
-    const bac_sliding_kind *kind = bac_sliding_kind_at(scene->sliding_law);
+    const bac_sliding_kind *kind = bac_sliding_kind_at(bac_sliding_of(scene)->sliding_law);
     if (!kind) {
         memset(self, 0, sizeof *self);
         return bac_fail(err, BAC_EINPUT, "sliding-law must be one of %s, got index %d",
-                        bac_sliding_words(), scene->sliding_law);
+                        bac_sliding_words(), bac_sliding_of(scene)->sliding_law);
     }
     return bac_sliding_init_kind(self, kind, scene, err);
 }

@@ -233,7 +233,7 @@ bac_status bac_instant_at(const bac_scene *scene, const bac_period *p, double t,
     out->nblobs = nb;
     out->blob_radius = col.layout.blob_radius / L;
     out->nrods = N;
-    out->rod_length = scene->aspect / L;
+    out->rod_length = bac_rods_of(scene)->aspect / L;
     out->rod_radius = 0.5 / L;
     bac_solver_free(s);
     bac_body_free(&col);

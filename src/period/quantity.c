@@ -77,12 +77,13 @@ static void u_swim_note(const bac_period *p, const bac_si_scale *si, char *buf, 
 {
     const bac_scene *s = &p->scene;
     const bac_body_kind *kind = bac_scene_body_kind(s);
-    const bac_sliding_kind *law = bac_sliding_kind_at(s->sliding_law);
+    const bac_sliding_kind *law = bac_sliding_kind_at(bac_sliding_of(s)->sliding_law);
     /* what U_swim's sign means: along -e_z or +e_z, and for a travelling
      * wave of the sliding law (N_lambda != 0: the wave travels towards
      * -e_z when N_lambda > 0, rod n's phase leading rod n+1's) backward,
      * with the wave, or forward, against it */
-    int wave = bac_body_kind_uses(kind, "sliding-law") && !s->sliding_table && law &&
+    int wave = bac_body_kind_uses(kind,
+                                  "sliding-law") && !bac_sliding_of(s)->sliding_table && law &&
                bac_body_kind_uses(kind, "nlambda") && s->nlambda != 0.0;
     const char *dir = p->U_swim < 0 ? "along -e_z" : "along +e_z";
     int with = (p->U_swim < 0) == (s->nlambda > 0);

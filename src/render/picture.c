@@ -82,9 +82,9 @@ static void panel_layout(panel *pn)
     const bac_scene *sc = &pn->scene;
     char all[512], wf[160], ar[32], nl[32], al[32], gap[32];
     /* the numbers a person set, in their shortest exact form (scene.h) */
-    bac_format_double(ar, sc->aspect);
+    bac_format_double(ar, bac_rods_of(sc)->aspect);
     bac_format_double(nl, sc->nlambda);
-    bac_format_double(al, sc->amplitude);
+    bac_format_double(al, bac_sliding_of(sc)->amplitude);
     bac_format_double(gap, bac_scene_get(sc, "wall-gap"));
     const bac_sliding_data *data = bac_scene_sliding_data(sc);
     int n = data ? snprintf(all, sizeof all, "N = %d, L_r/h = %s, sliding data %s", sc->nrods,
@@ -231,7 +231,7 @@ static void held_sweep(const panel *pn, bac_body *col, double *xr, double *lo, d
                        double *top)
 {
     const int N = pn->scene.nrods;
-    const double L = bac_body_length(col), half = 0.5 * pn->scene.aspect;
+    const double L = bac_body_length(col), half = 0.5 * bac_rods_of(&pn->scene)->aspect;
     *lo = INFINITY;
     *hi = -INFINITY;
     for (int k = 0; k < 64; k++) {
@@ -310,7 +310,7 @@ bac_status bac_picture_fit(bac_picture *pn, double t_end, bac_err *err)
         bac_body_free(&col);
         return BAC_OK;
     }
-    const double L = bac_body_length(&col), half = 0.5 * scene->aspect;
+    const double L = bac_body_length(&col), half = 0.5 * bac_rods_of(scene)->aspect;
     if (!(t_end >= 1.0))
         t_end = 1.0;
     long m = (long)ceil(64.0 * t_end);
@@ -986,7 +986,7 @@ static bac_status mask_swept(panel *pn, bac_field *f, double **mask, bac_err *er
         bac_body_free(&col);
         return bac_fail(err, BAC_ENOMEM, "render: out of memory");
     }
-    double r = 0.5 / L, a = 0.5 * pn->scene.aspect / L - r; /* radius, half axis */
+    double r = 0.5 / L, a = 0.5 * bac_rods_of(&pn->scene)->aspect / L - r; /* radius, half axis */
     for (int n = 0; n < N; n++) {
         m[4 * n] = INFINITY;
         m[4 * n + 1] = -INFINITY;

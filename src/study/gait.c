@@ -205,7 +205,7 @@ bac_status bac_gait_table(const bac_gait *g, const bac_scene *scene, const doubl
         return bac_fail(err, BAC_ENOMEM, "gait: out of memory for a table");
     }
     snprintf(out->source, sizeof out->source, "gait");
-    const double A = scene->amplitude * scene->aspect;
+    const double A = bac_sliding_of(scene)->amplitude * bac_rods_of(scene)->aspect;
     /* the scale of every interface: max |L_n| = A (r_n A for interfaces) */
     double *scale = malloc((size_t)I * sizeof *scale);
     if (!scale) {
@@ -267,14 +267,15 @@ bac_status bac_gait_value(const bac_gait *g, const bac_scene *scene, const doubl
     if (st)
         return st;
     bac_scene sc = *scene;
-    sc.sliding_table = &tab;
-    sc.sliding_law = bac_sliding_kind_for_data(-1); /* the gait's own data */
+    bac_sliding_of(&sc)->sliding_table = &tab;
+    bac_sliding_of(&sc)->sliding_law = bac_sliding_kind_for_data(-1); /* the gait's own data */
     bac_period local, *out = p ? p : &local;
     st = bac_period_compute(&sc, NULL, out, err);
     bac_gait_table_free(&tab);
     if (st)
         return st;
-    out->scene.sliding_table = NULL; /* the table is gone; the period keeps its numbers */
+    /* the table is gone; the period keeps its numbers */
+    bac_sliding_of(&out->scene)->sliding_table = NULL;
     *value = bac_gait_objective_of(g, out);
     if (!p)
         bac_period_free(&local);

@@ -394,10 +394,11 @@ bac_status bac_gait_search_check(const bac_scene *scene, const bac_gait_search_o
     int wallobj = o->objective == BAC_GAIT_PUMPING || o->objective == BAC_GAIT_EPSILON;
     /* the family gives the sliding: a law, a waveform or data of the scene's
      * would be ignored, or worse, be the baseline */
-    if (scene->sliding_table || scene->sliding_law != bac_sliding_kind_default() ||
+    const bac_sliding_params *sl = bac_sliding_of(scene);
+    if (sl->sliding_table || sl->sliding_law != bac_sliding_kind_default() ||
         !bac_waveform_is_sine(bac_scene_waveform(scene)))
         return bac_fail(err, BAC_EINPUT, "%s",
-                        scene->sliding_table
+                        bac_sliding_of(scene)->sliding_table
                             ? "--sliding: a search makes its own sliding (its family's); to "
                               "start from a gait, --from its search's folder"
                             : "--sliding-law and --waveform: a search makes its own sliding "

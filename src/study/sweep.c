@@ -212,8 +212,8 @@ static bac_status plan_scenes(bac_sweep_plan *plan, bac_err *out)
         bac_err err;
         bac_body body;
         bac_status st = BAC_OK;
-        const bac_sliding_data *tab = sc.sliding_table;
-        if (tab && bac_sliding_kind_has(sc.sliding_law, BAC_SLIDING_DATA) &&
+        const bac_sliding_data *tab = bac_sliding_of(&sc)->sliding_table;
+        if (tab && bac_sliding_kind_has(bac_sliding_of(&sc)->sliding_law, BAC_SLIDING_DATA) &&
             sc.nrods != tab->interfaces + 1) {
             char msg[BAC_ERR_LEN + 160];
             snprintf(msg, sizeof msg,
@@ -237,7 +237,7 @@ static bac_status plan_scenes(bac_sweep_plan *plan, bac_err *out)
             char w[256], msg[BAC_ERR_LEN + 512];
             bac_waveform_format(bac_scene_waveform(&sc), w, sizeof w);
             snprintf(msg, sizeof msg, "row %ld (nrods %d, aspect %.12g, amplitude %.12g%s%s): %s",
-                     i * stride, sc.nrods, sc.aspect, sc.amplitude,
+                     i * stride, sc.nrods, bac_rods_of(&sc)->aspect, bac_sliding_of(&sc)->amplitude,
                      plan->harmonic ? ", waveform " : "", plan->harmonic ? w : "", err.msg);
             return bac_fail(out, st, "%s", msg);
         }
@@ -422,8 +422,8 @@ bac_scene bac_sweep_plan_scene(const bac_sweep_plan *plan, long row)
     row_index(plan, row, idx);
     bac_scene sc = plan->fixed;
     sc.nrods = (int)lround(plan->vals[BAC_SW_NRODS][idx[BAC_SW_NRODS]]);
-    sc.aspect = plan->vals[BAC_SW_ASPECT][idx[BAC_SW_ASPECT]];
-    sc.amplitude = plan->vals[BAC_SW_AMPLITUDE][idx[BAC_SW_AMPLITUDE]];
+    bac_rods_of(&sc)->aspect = plan->vals[BAC_SW_ASPECT][idx[BAC_SW_ASPECT]];
+    bac_sliding_of(&sc)->amplitude = plan->vals[BAC_SW_AMPLITUDE][idx[BAC_SW_AMPLITUDE]];
     if (plan->vals[BAC_SW_GAP])
         bac_scene_put(&sc, "wall-gap", plan->vals[BAC_SW_GAP][idx[BAC_SW_GAP]]);
     sc.nlambda = plan->vals[BAC_SW_NLAMBDA][idx[BAC_SW_NLAMBDA]];
@@ -446,8 +446,8 @@ bac_status bac_sweep_plan_build(const bac_sweep_spec *spec, const bac_scene *fix
         plan->ranges[BAC_SW_NLAMBDA] = "0.2"; /* the scene's default, one value */
     if (!plan->ranges[BAC_SW_NRODS]) {
         /* 16, or the N that the sliding data's header fixes */
-        int table = fixed->sliding_table && bac_sliding_kind_has(fixed->sliding_law,
-                                                                 BAC_SLIDING_DATA);
+        const bac_sliding_params *sl = bac_sliding_of(fixed);
+        int table = sl->sliding_table && bac_sliding_kind_has(sl->sliding_law, BAC_SLIDING_DATA);
         snprintf(plan->nrods_default, sizeof plan->nrods_default, "%d",
                  table ? fixed->nrods : 16);
         plan->ranges[BAC_SW_NRODS] = plan->nrods_default;
@@ -491,7 +491,7 @@ double bac_sweep_plan_row_size(const bac_sweep_plan *plan, long row)
     bac_period_estimate e;
     bac_err err;
     if (bac_period_estimate_scene(&sc, NULL, &e, &err) != BAC_OK)
-        return pow((double)sc.nrods * sc.aspect, 3.0) * 1e-9;
+        return pow((double)sc.nrods * bac_rods_of(&sc)->aspect, 3.0) * 1e-9;
     if (e.seconds > 0.0)
         return e.seconds;
     /* the iterative solver's time is not foretold: in the same unit, its

@@ -55,9 +55,9 @@ static void param_text(const checker *c, const char *name, long row, char *buf, 
     if (!strcmp(name, "nrods"))
         snprintf(buf, cap, "%d", sc.nrods);
     else if (!strcmp(name, "aspect"))
-        snprintf(buf, cap, "%.12g", sc.aspect);
+        snprintf(buf, cap, "%.12g", bac_rods_of(&sc)->aspect);
     else if (!strcmp(name, "amplitude"))
-        snprintf(buf, cap, "%.12g", sc.amplitude);
+        snprintf(buf, cap, "%.12g", bac_sliding_of(&sc)->amplitude);
     else if (!strcmp(name, "nlambda"))
         snprintf(buf, cap, "%.12g", sc.nlambda);
     else if (!strcmp(name, "wall_gap"))

@@ -57,8 +57,8 @@ static void put_scene(bac_sweep_row *r, long row, const bac_scene *sc)
 {
     put(r, (double)row);
     put(r, sc->nrods);
-    put(r, sc->aspect);
-    put(r, sc->amplitude);
+    put(r, bac_rods_of(sc)->aspect);
+    put(r, bac_sliding_of(sc)->amplitude);
 }
 
 /* The columns after the body's own: the swept harmonic's amplitude and
@@ -109,7 +109,7 @@ static bac_status optimum_row(const bac_sweep_plan *plan, const bac_scene *sc, l
     bac_status st = bac_optimize(sc, &oo, &o, &e);
     if (st)
         return bac_fail(err, st, "row %ld (nrods %d, aspect %g, amplitude %g): %s", row,
-                        sc->nrods, sc->aspect, sc->amplitude, e.msg);
+                        sc->nrods, bac_rods_of(sc)->aspect, bac_sliding_of(sc)->amplitude, e.msg);
     put_scene(r, row, sc);
     put(r, o.nlambda_eta_max);
     put(r, o.eta_max);
@@ -172,7 +172,8 @@ static bac_status period_row(const bac_sweep_plan *plan, const bac_scene *sc, lo
         bac_period_free(&p);
     if (st)
         return bac_fail(err, st, "row %ld (nrods %d, aspect %g, amplitude %g, nlambda %g): %s",
-                        row, sc->nrods, sc->aspect, sc->amplitude, sc->nlambda, e.msg);
+                        row, sc->nrods, bac_rods_of(sc)->aspect, bac_sliding_of(sc)->amplitude,
+                        sc->nlambda, e.msg);
     if (p.held)
         held_row(plan, sc, &p, row, r);
     else

@@ -289,7 +289,7 @@ typedef struct {
 static void draw_side(rect r, const tui_snapshot *sn, view *v)
 {
     const int N = sn->nrods;
-    double half = 0.5 * sn->scene.aspect / sn->scene.nrods; /* L_r / 2 in L_c */
+    double half = 0.5 * bac_rods_of(&sn->scene)->aspect / sn->scene.nrods; /* L_r / 2 in L_c */
     char note[96], gap[32];
     snprintf(note, sizeof note, "t = %.2f T, gap %s h", sn->st.t,
              bac_format_double(gap, bac_scene_get(&sn->scene, "wall-gap")));
@@ -379,7 +379,7 @@ static void draw_colony(rect r, const tui_snapshot *sn, view *v)
         return;
     }
     double cx = sn->st.com_x, cz = sn->st.com_z;
-    double half = 0.5 * sn->scene.aspect / sn->scene.nrods; /* L_r / 2 in L_c */
+    double half = 0.5 * bac_rods_of(&sn->scene)->aspect / sn->scene.nrods; /* L_r / 2 in L_c */
     double ext = 0.55;
     for (int n = 0; n < sn->nrods; n++) {
         double d = hypot(sn->rod_x[n] - cx, sn->rod_z[n] - cz) + half;

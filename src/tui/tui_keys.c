@@ -183,10 +183,10 @@ void tui_law_text(const tui_state *s, char *buf, size_t cap)
 {
     const bac_sliding_data *tab = bac_scene_sliding_data(&s->scene);
     const bac_param *law = bac_param_find("sliding-law");
-    const bac_sliding_kind *k = bac_sliding_kind_at(s->scene.sliding_law);
+    const bac_sliding_kind *k = bac_sliding_kind_at(bac_sliding_of(&s->scene)->sliding_law);
     if (tab)
         snprintf(buf, cap, "%s (%s)", k->name, tab->source);
-    else if (k && law && s->scene.sliding_law != (int)law->def)
+    else if (k && law && bac_sliding_of(&s->scene)->sliding_law != (int)law->def)
         snprintf(buf, cap, "law %s", k->name);
     else if (cap)
         buf[0] = '\0';
@@ -204,7 +204,7 @@ static unsigned refuse_for_data(tui_state *s, int control, const bac_sliding_dat
     else if (control == TUI_CTL_ASPECT)
         snprintf(s->message, sizeof s->message,
                  "L_r/h = %s is fixed by %.200s (read in L_r): restart with --aspect",
-                 bac_format_double(num, s->scene.aspect), tab->source);
+                 bac_format_double(num, bac_rods_of(&s->scene)->aspect), tab->source);
     else
         snprintf(s->message, sizeof s->message,
                  "%s is unused: %.200s gives every L_n(t) (law table)", label, tab->source);

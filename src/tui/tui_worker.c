@@ -166,8 +166,8 @@ static void snapshot_copy(tui_snapshot *dst, const tui_snapshot *src)
      * holds a reference of its own (the worker may drop src's) */
     tui_snapshot keep = *dst;
     *dst = *src;
-    bac_sliding_data_retain(dst->scene.sliding_table);
-    bac_sliding_data_release(keep.scene.sliding_table);
+    bac_sliding_data_retain(bac_sliding_of(&dst->scene)->sliding_table);
+    bac_sliding_data_release(bac_sliding_of(&keep.scene)->sliding_table);
     dst->omega = keep.omega;
     dst->uz = keep.uz;
     dst->q = keep.q;
