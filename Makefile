@@ -47,7 +47,7 @@ PREFIX    ?= /usr/local
 SHARED    ?= 1
 SO_MAJOR  := 0
 CC        ?= gcc
-PKGS      := openblas lapacke inih jansson ncursesw osmesa libpng freetype2 nlopt
+PKGS      := openblas lapacke inih jansson ncursesw osmesa libpng freetype2 nlopt gsl
 # What the program links: all but the renderer module's (MOD_PKGS).
 MOD_PKGS  := osmesa freetype2
 PROG_PKGS := $(filter-out $(MOD_PKGS),$(PKGS))
@@ -70,7 +70,7 @@ PKG_CFLAGS = $(shell pkg-config --cflags $(PKGS))
 PKG_LIBS   = $(shell pkg-config --libs $(PROG_PKGS))
 LDLIBS     = $(PKG_LIBS) -fopenmp -lpthread -lm
 
-LIB_DIRS  := core model kinds period flow study
+LIB_DIRS  := core model kinds period flow evolve study
 LIB_SRC   := $(wildcard $(LIB_DIRS:%=src/%/*.c))
 # src/api (the flat entry for foreign callers) links with src/io.
 IO_SRC    := $(wildcard src/io/*.c src/api/*.c)
@@ -86,7 +86,7 @@ HEADERS   := $(wildcard $(LIB_DIRS:%=src/%/*.h)) src/api/api.h
 # those link, and nothing of the terminal or GL.
 SO        := $(BUILD)/libbacillaria.so
 PIC_OBJ   := $(addprefix $(BUILD)/pic/,$(LIB_SRC:.c=.o) $(IO_SRC:.c=.o))
-SO_PKGS   := openblas lapacke jansson inih libpng nlopt
+SO_PKGS   := openblas lapacke jansson inih libpng nlopt gsl
 PY_SRC    := $(wildcard python/bacillaria/*.py)
 # The renderer module (src/render/module.h): src/render but load.c, built
 # position-independent with hidden visibility (it exports bac_render_module
@@ -177,7 +177,7 @@ LINK_io     = $(A_IO) $(A_LIB)
 LINK_render = $(A_RENDER) $(A_IO) $(A_LIB)
 LINK_tui    = $(A_TUI) $(A_RENDER) $(A_IO) $(A_LIB)
 LINK_cli    = $(filter-out $(BUILD)/src/cmd/main.o,$(CLI_OBJ)) $(LINK_tui)
-TPKGS_lib    := openblas lapacke jansson nlopt cmocka
+TPKGS_lib    := openblas lapacke jansson nlopt gsl cmocka
 TPKGS_io     := $(TPKGS_lib) inih libpng
 TPKGS_render := $(TPKGS_io) osmesa freetype2
 TPKGS_tui    := $(PKGS) cmocka
@@ -421,7 +421,7 @@ endif
 	printf '%s\n' 'prefix=$(PREFIX)' 'libdir=$${prefix}/lib' \
 	  'includedir=$${prefix}/include' '' 'Name: bacillaria' \
 	  'Description: swimming by sliding in Stokes flow (rigid multiblob core)' \
-	  'Version: $(VERSION)' 'Requires.private: openblas lapacke nlopt' \
+	  'Version: $(VERSION)' 'Requires.private: openblas lapacke nlopt gsl' \
 	  'Cflags: -I$${includedir}/bacillaria -fopenmp' 'Libs: -L$${libdir} -lbacillaria' \
 	  'Libs.private: -fopenmp -lm' > $(DESTDIR)$(PREFIX)/lib/pkgconfig/bacillaria.pc
 ifeq ($(SHARED),1)
