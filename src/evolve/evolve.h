@@ -1,0 +1,74 @@
+/*
+ * evolve.h: a scene of bodies integrated in time (docs/model.md section 13).
+ *
+ * Each body is made from a scene (its kind, its sliding, its blobs) and
+ * starts from a pose: its centre of mass and its orientation, a unit
+ * quaternion from the body's frame (model/body.h: the frame its shape is
+ * given in, centred on the centre of mass) to the lab's, and a phase (the
+ * time of its sliding at t = 0, in periods). The poses are advanced by an
+ * integrator (integrate.h) whose rates are the instant solves: at each
+ * rate call every body's shape at its time, its rigid velocity from the
+ * mobility problem, turned into the lab frame.
+ *
+ * What is built: one free body in free space at rest. Its problem does not
+ * depend on where it is or how it is turned (section 4), so each rate
+ * call solves it in the body's frame, planar where the body is (section
+ * 4's planar path), and turns (U, Omega) by the pose. Several bodies, the
+ * wall and background flows need the coupled lab-frame solve of section
+ * 13 and are refused here (BAC_EINPUT, saying so) until it is.
+ *
+ * Units: lengths in L_c of the first body (bac_body_length: N h for the
+ * colony), times in the sliding period T, as `bacillaria run` reports
+ * them. The result's trajectory is the poses at every output time
+ * t_k = k / steps (k = 0 .. periods x steps).
+ *
+ * Memory: bac_evolve_run fills a result the caller frees with
+ * bac_evolve_result_free. Nothing prints; progress through the callback.
+ */
+#ifndef BAC_EVOLVE_H
+#define BAC_EVOLVE_H
+
+#include <stddef.h>
+
+#include "core/bac_err.h"
+#include "core/mobility.h"
+#include "evolve/integrate.h"
+#include "model/scene.h"
+
+typedef struct {
+    bac_scene scene; /* a borrow (scene.h): its sliding data live as long as the run */
+    bac_pose start;  /* centre in L_c, orientation body -> lab */
+    double phase;    /* the sliding's time at t = 0, in T */
+} bac_evolve_body;
+
+typedef struct {
+    bac_integrator_method method;
+    int steps;       /* output times (and fixed-step steps) a period, >= 2 */
+    double periods;  /* the span, in T, > 0 */
+    double tol;      /* rkck: the error allowed in a step (integrate.h) */
+    /* After every output time: t reached of t_end (from the calling
+     * thread). NULL: none. */
+    void (*progress)(void *ctx, double t, double t_end);
+    void *progress_ctx;
+} bac_evolve_opts;
+
+typedef struct {
+    size_t nbodies;
+    size_t nrows;              /* output times: periods x steps + 1 */
+    double *t;                 /* nrows, in T */
+    bac_pose *pose;            /* nrows x nbodies: row r, body b at [r nbodies + b] */
+    double length;             /* the length unit L_c, in h */
+    int blobs, unknowns;       /* of the bodies together; unknowns of one solve */
+    int planar;                /* every solve took the planar path */
+    bac_integrator_stats stats;
+    double seconds;            /* wall time of the integration */
+} bac_evolve_result;
+
+void bac_evolve_opts_default(bac_evolve_opts *opts);
+
+bac_status bac_evolve_run(const bac_evolve_body *bodies, size_t nbodies,
+                          const bac_evolve_opts *opts, bac_evolve_result *out, bac_err *err);
+
+void bac_evolve_result_free(bac_evolve_result *r); /* NULL or zeroed: a no-op */
+
+#endif
