@@ -29,7 +29,7 @@ enum { BAC_EXIT_OK = 0, BAC_EXIT_INPUT = 2, BAC_EXIT_NUMERIC = 3, BAC_EXIT_MEMOR
 
 /* ---- One table per command's options (docs/hacking.md "one table per command"; src/cli/cli_opts.c).
  *
- * Every option of a command is one row (bac_param, src/model/param.h: the
+ * Every option of a command is one row (bac_param, src/core/param.h: the
  * row type of the scene's parameters too): its name, the value's metavar,
  * its type, where the value goes (an offset into the command's own settings
  * struct), its bounds or words, its default and its help. bac_cli_parse

@@ -1,7 +1,7 @@
 /*
  * cli_opts.c: the option-table mechanism every subcommand uses (docs/hacking.md
  * "one table per command", after redis config.c): a command describes each of its options
- * in one row of a table of bac_param (src/model/param.h, the scene
+ * in one row of a table of bac_param (src/core/param.h, the scene
  * parameters' row type); this file turns the tables into getopt_long
  * options: the command's, then for commands that take a scene the scene's
  * parameters (src/model/scene.h), --scene FILE and the sliding data's

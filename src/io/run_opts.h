@@ -1,7 +1,7 @@
 /*
  * run_opts.h: the flags of `bacillaria run` that the library's API takes
  * as keys too (src/api/api.c: threads, units, period, sliding_units), as
- * rows (src/model/param.h), so the command line and the API parse and
+ * rows (src/core/param.h), so the command line and the API parse and
  * check them alike and say the same message ("period must be > 0
  * (seconds), got -1"; run says it after "--period: ").
  *
@@ -21,7 +21,7 @@
 #define BAC_RUN_OPTS_H
 
 #include "core/bac_err.h"
-#include "model/param.h"
+#include "core/param.h"
 
 /* The sliding data's options: the file (NULL: none), its period in s (0:
  * t in periods) and whether its L are in h (else L_r). */

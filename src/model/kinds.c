@@ -11,7 +11,7 @@
  */
 #include "model/kinds.h"
 
-#include "model/param.h"
+#include "core/param.h"
 
 #include <pthread.h>
 #include <stdio.h>

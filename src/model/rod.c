@@ -7,7 +7,7 @@
 #include <math.h>
 #include <stddef.h>
 
-#include "model/param.h"
+#include "core/param.h"
 
 static const double PI = 3.14159265358979323846;
 

@@ -61,7 +61,7 @@ const char *bac_layout_rule_name(bac_layout_rule rule);
 
 /* The rods' parameters, read by the kinds made of rods that slide (the
  * colony and its anchored form; the flagellum reads rod-model to refuse
- * rings): a shared row set (model/param.h: bac_row_set), so they live in
+ * rings): a shared row set (core/param.h: bac_row_set), so they live in
  * a block of the scene (bac_rods_of, scene.h), not in bac_scene itself.
  * Its rows, with their ranges and help, are in rod.c. */
 typedef struct bac_rod_params {

@@ -61,7 +61,7 @@
 #include <stddef.h>
 
 #include "core/bac_err.h"
-#include "model/param.h"
+#include "core/param.h"
 #include "model/rod.h"
 
 /* The most parameters the table may have, the common rows and every

@@ -26,7 +26,7 @@
 #include <stdlib.h>
 #include <string.h>
 
-#include "model/param.h"
+#include "core/param.h"
 
 const char *bac_choice_word(const char *choices, int n, char *buf, size_t cap)
 {
