@@ -37,6 +37,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "core/constraint.h"
 #include "core/mobility.h"
 #include "model/body.h"
 #include "model/kinds.h"
@@ -235,8 +236,27 @@ const bac_sliding_kind standing_law = {
 
 /* RPY times a factor s, the instance's data: the mobility of a fluid of
  * viscosity mu / s. Its methods read s through self->data; the base
- * kernel is the registry's default. */
-static double scale_of(const bac_mobility *self) { return *(const double *)self->data; }
+ * kernel is the registry's default. It declares s as a row of its own
+ * (kernel-scale) and joins the kernels' registry in main, so a solve with
+ * the registered table gets an instance whose data is the row's block in
+ * the body's scene (body.h); a copy given data of its own by the caller
+ * is an instance already and is used as it is. */
+typedef struct {
+    double scale;
+} scaled_own;
+
+static const bac_param scaled_rows[] = {
+    {.name = "kernel-scale", .metavar = "S", .unit = "1", .type = BAC_PARAM_DOUBLE,
+     .min = 0, .max = 100, .min_open = 1, .def = 1,
+     .help = "scaled kernel: the factor on RPY (the fluid's viscosity mu / S)",
+     .offset = offsetof(scaled_own, scale)},
+    {.name = NULL},
+};
+
+static double scale_of(const bac_mobility *self)
+{
+    return ((const scaled_own *)self->data)->scale;
+}
 
 static void scaled_pair(const bac_mobility *self, const double ri[3], const double rj[3],
                         double a, double mu, double m[9])
@@ -277,7 +297,31 @@ static const bac_mobility scaled_kind = {
     .pair = scaled_pair,
     .assemble = scaled_assemble,
     .assemble_planar = scaled_assemble_planar,
+    .own = scaled_rows,
+    .own_size = sizeof(scaled_own),
 };
+
+/* ---- a constraint with a row of its own ---------------------------------- */
+
+/* A free swimmer (the default constraint's methods) with a row, tether-length,
+ * that its methods do not read: what is tested is the registration, the
+ * row's place and owner, its block in the scene and the instance a body
+ * whose kind names the constraint gets (its data: that block), not an
+ * effect on the solve. */
+typedef struct {
+    double length;
+} tether_own;
+
+static const bac_param tether_rows[] = {
+    {.name = "tether-length", .metavar = "L", .unit = "h", .type = BAC_PARAM_DOUBLE,
+     .min = 0, .max = 1000, .def = 10,
+     .help = "tether constraint: the tether's length",
+     .offset = offsetof(tether_own, length)},
+    {.name = NULL},
+};
+
+static bac_constraint tether; /* the free constraint's methods, filled in main */
+static bac_body_kind tethered_spheres; /* the spheres, held by the tether: main */
 
 /* ---- helpers ------------------------------------------------------------ */
 
@@ -572,6 +616,137 @@ static void test_kernel_instances(void **state)
         bac_period_free(&p[i]);
 }
 
+/* A registered kernel's own row is a row of the one table, after every
+ * common row, owned by the kernel; a period computed with the registered
+ * table reads its factor from the scene (the instance the body makes):
+ * with kernel-scale 2, U_swim as with RPY and 2 P_swim = P_swim(RPY), to
+ * 1e-12 as test_kernel_instances measured (~1e-15). */
+static void test_kernel_own_row(void **state)
+{
+    (void)state;
+    size_t n = 0;
+    const bac_param *table = bac_params(&n);
+    const bac_param *p = bac_param_find("kernel-scale");
+    assert_non_null(p);
+    assert_ptr_equal(bac_param_owner(p), &scaled_kind);
+    for (size_t i = 0; i < n; i++)
+        if (bac_param_owner(&table[i]) == NULL)
+            assert_true(i < (size_t)(p - table));
+    assert_ptr_equal(bac_mobility_find("scaled"), &scaled_kind);
+    assert_ptr_equal(bac_mobility_at(bac_mobility_count() - 1), &scaled_kind);
+    char names[256];
+    bac_mobility_names(names, sizeof names, "|", "|");
+    assert_non_null(strstr(names, "|scaled"));
+
+    bac_scene s;
+    bac_scene_defaults(&s);
+    set(&s, "nrods", "6");
+    const scaled_own *own = bac_scene_block(&s, &scaled_kind);
+    assert_non_null(own);
+    assert_true(own->scale == 1.0);
+    bac_err err;
+    assert_int_equal(bac_scene_set(&s, p, "0", &err), BAC_EINPUT);
+    assert_string_equal(err.msg, "kernel-scale must be > 0, got 0");
+    bac_period_opts o;
+    bac_period_opts_default(&o);
+    bac_period p0, p2;
+    assert_int_equal(bac_period_compute(&s, &o, &p0, &err), BAC_OK);
+    set(&s, "kernel-scale", "2");
+    assert_true(((const scaled_own *)bac_scene_block(&s, &scaled_kind))->scale == 2.0);
+    o.kernel = bac_mobility_find("scaled");
+    assert_int_equal(bac_period_compute(&s, &o, &p2, &err), BAC_OK);
+    double du = fabs(p2.U_swim - p0.U_swim) / fabs(p0.U_swim);
+    double dp = fabs(2.0 * p2.P_swim - p0.P_swim) / p0.P_swim;
+    print_message("registered kernel, kernel-scale 2: U_swim off by %.1e, 2 P_swim off by "
+                  "%.1e\n", du, dp);
+    assert_true(du < 1e-12 && dp < 1e-12);
+    bac_period_free(&p0);
+    bac_period_free(&p2);
+}
+
+/* A registered constraint's own row follows the kernels' rows; a body whose
+ * kind names the constraint gets an instance of it whose data is the row's
+ * block in the body's scene; the registered table itself carries none. */
+static void test_constraint_own_row(void **state)
+{
+    (void)state;
+    const bac_param *p = bac_param_find("tether-length");
+    assert_non_null(p);
+    assert_ptr_equal(bac_param_owner(p), &tether);
+    assert_true(p > bac_param_find("kernel-scale"));
+    assert_ptr_equal(bac_constraint_find("tether"), &tether);
+    assert_ptr_equal(bac_constraint_at(bac_constraint_count() - 1), &tether);
+    bac_scene s;
+    bac_scene_defaults(&s);
+    assert_true(((const tether_own *)bac_scene_block(&s, &tether))->length == 10.0);
+    set(&s, "body", "spheres-tethered");
+    set(&s, "tether-length", "3.5");
+    bac_body b;
+    bac_err err;
+    assert_int_equal(bac_body_init(&b, &s, &err), BAC_OK);
+    const bac_constraint *con = bac_body_constraint(&b);
+    assert_non_null(con);
+    assert_true(con != &tether && tether.data == NULL);
+    assert_string_equal(con->name, "tether");
+    assert_ptr_equal(con->data, bac_scene_block(&b.scene, &tether));
+    assert_true(((const tether_own *)con->data)->length == 3.5);
+    assert_null(bac_body_held(&b)); /* a free swimmer's flags */
+    bac_body_free(&b);
+}
+
+/* The registries of kernels and constraints are bounded: a child process
+ * registers kernels until one is refused, with words, before its first
+ * scene (the child's exit status: how many it took). */
+static void test_kernel_registry_full(void **state)
+{
+    (void)state;
+    int fd[2];
+    assert_int_equal(pipe(fd), 0);
+    pid_t pid = fork();
+    assert_true(pid >= 0);
+    if (pid == 0) {
+        close(fd[0]);
+        static bac_mobility k[64];
+        static char name[64][16];
+        bac_err err = {0};
+        int i = 0;
+        for (; i < 64; i++) {
+            snprintf(name[i], sizeof name[i], "extra%d", i);
+            k[i] = scaled_kind;
+            k[i].name = name[i];
+            if (bac_mobility_register(&k[i], &err))
+                break;
+        }
+        ssize_t w = write(fd[1], err.msg, strlen(err.msg));
+        (void)w;
+        _exit(i);
+    }
+    close(fd[1]);
+    char out[512] = "";
+    ssize_t got = read(fd[0], out, sizeof out - 1);
+    out[got > 0 ? got : 0] = '\0';
+    close(fd[0]);
+    int status = 0;
+    assert_int_equal(waitpid(pid, &status, 0), pid);
+    assert_true(WIFEXITED(status));
+    print_message("kernels registered in the child: %d more (%s)\n", WEXITSTATUS(status), out);
+    assert_true(WEXITSTATUS(status) > 0 && WEXITSTATUS(status) < 64);
+    assert_non_null(strstr(out, "the registry holds"));
+}
+
+/* A duplicate name is refused (main tries it, before the first scene). */
+static bac_status dup_kernel, dup_constraint;
+static char dup_kernel_msg[256], dup_constraint_msg[256];
+
+static void test_duplicate_names(void **state)
+{
+    (void)state;
+    assert_int_equal(dup_kernel, BAC_EINPUT);
+    assert_string_equal(dup_kernel_msg, "kernel scaled: the name is taken");
+    assert_int_equal(dup_constraint, BAC_EINPUT);
+    assert_string_equal(dup_constraint_msg, "constraint free: the name is taken");
+}
+
 /* The room of a scene is checked where the table is built (scene.h): a
  * kind with more rows than bac_scene.given has bits, or a block larger
  * than bac_scene.kinds, stops a child process with the assertion that
@@ -715,6 +890,43 @@ static void test_register_after_first_scene(void **state)
     bac_err err;
     assert_int_equal(bac_body_kind_register(&late, &err), BAC_EINPUT);
     assert_string_equal(err.msg, "body kind late: registered after the first scene was made");
+    static const bac_mobility late_kernel = {.name = "late"};
+    assert_int_equal(bac_mobility_register(&late_kernel, &err), BAC_EINPUT);
+    assert_string_equal(err.msg, "kernel late: registered after the first scene was made");
+    assert_null(bac_mobility_find("late"));
+    static const bac_constraint late_con = {.name = "late"};
+    assert_int_equal(bac_constraint_register(&late_con, &err), BAC_EINPUT);
+    assert_string_equal(err.msg, "constraint late: registered after the first scene was made");
+    assert_null(bac_constraint_find("late"));
+}
+
+/* The lines of main that make and register the tether and its body. */
+static bac_status register_tether(bac_err *err)
+{
+    const bac_constraint *free_con = bac_constraint_default();
+    tether = *free_con;
+    tether.name = "tether";
+    tether.help = "a free swimmer with a tether-length row";
+    tether.own = tether_rows;
+    tether.own_size = sizeof(tether_own);
+    tethered_spheres = spheres_kind;
+    tethered_spheres.name = "spheres-tethered";
+    tethered_spheres.constraint = "tether";
+    bac_status st = bac_constraint_register(&tether, err);
+    return st ? st : bac_body_kind_register(&tethered_spheres, err);
+}
+
+static void try_duplicates(void)
+{
+    bac_err err = {0};
+    static bac_mobility again;
+    again = scaled_kind;
+    dup_kernel = bac_mobility_register(&again, &err);
+    snprintf(dup_kernel_msg, sizeof dup_kernel_msg, "%s", err.msg);
+    static bac_constraint free_again;
+    free_again = *bac_constraint_default();
+    dup_constraint = bac_constraint_register(&free_again, &err);
+    snprintf(dup_constraint_msg, sizeof dup_constraint_msg, "%s", err.msg);
 }
 
 int main(void)
@@ -722,12 +934,15 @@ int main(void)
     bac_err err;
     /* the one registry line of each throwaway kind */
     if (bac_body_kind_register(&spheres_kind, &err) ||
-        bac_sliding_kind_register(&standing_law, &err)) {
+        bac_sliding_kind_register(&standing_law, &err) ||
+        bac_mobility_register(&scaled_kind, &err) || register_tether(&err)) {
         fprintf(stderr, "%s\n", err.msg);
         return 1;
     }
+    try_duplicates();
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_room_is_checked), /* first: before this process's table */
+        cmocka_unit_test(test_kernel_registry_full), /* so is this */
         cmocka_unit_test(test_rows_in_the_table),
         cmocka_unit_test(test_range_messages),
         cmocka_unit_test(test_flags_and_unused),
@@ -736,6 +951,9 @@ int main(void)
         cmocka_unit_test(test_flagellum_wave_angle),
         cmocka_unit_test(test_sliding_law_own_row),
         cmocka_unit_test(test_kernel_instances),
+        cmocka_unit_test(test_kernel_own_row),
+        cmocka_unit_test(test_constraint_own_row),
+        cmocka_unit_test(test_duplicate_names),
         cmocka_unit_test(test_shared_rows),
         cmocka_unit_test(test_row_sets),
         cmocka_unit_test(test_register_after_first_scene),

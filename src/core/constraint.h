@@ -25,8 +25,14 @@
  * BAC_CON_MAX_COLUMNS right-hand sides.
  *
  * Adding a kind: one new file defining `const bac_constraint
- * bac_constraint_NAME = {...}` and one line in constraint.c's registry.
- * Nothing here allocates or prints.
+ * bac_constraint_NAME = {...}` and one line in constraint.c's registry (a
+ * library's or a test's: bac_constraint_register before the first scene).
+ * A kind may declare parameter rows of its own (own, own_size), as a
+ * kernel may (mobility.h): the scene's table lists them after the
+ * kernels', and a body whose kind names a constraint with rows is held by
+ * an instance (data = the rows' block in the body's scene,
+ * src/model/body.h). free and prescribed have no parameter and declare
+ * none. Nothing here allocates or prints.
  */
 #ifndef BAC_CONSTRAINT_H
 #define BAC_CONSTRAINT_H
@@ -73,6 +79,7 @@ typedef struct {
 #define BAC_CON_FORCE_FREE 0x2u   /* total force and torque on the fluid are 0 */
 
 typedef struct bac_constraint bac_constraint;
+struct bac_param;
 
 struct bac_constraint {
     const char *name; /* "free", "prescribed" */
@@ -90,6 +97,9 @@ struct bac_constraint {
     /* An instance's data, as a kernel's (mobility.h): read by the methods
      * through self; NULL in the registered tables. */
     const void *data;
+    /* Its own parameters (NULL: none), as a kernel's (mobility.h). */
+    const struct bac_param *own;
+    size_t own_size;
 };
 
 /* The kind called name, NULL if none. */
@@ -102,6 +112,14 @@ const bac_constraint *bac_constraint_default(void);
  * the end. */
 size_t bac_constraint_count(void);
 const bac_constraint *bac_constraint_at(size_t i);
+
+/* A kind of a library's or a test's, after the registered ones, as
+ * bac_mobility_register (mobility.h): only before the first scene
+ * (bac_constraint_freeze), for a free name, BAC_CON_KINDS_MAX in all;
+ * BAC_EINPUT otherwise. */
+#define BAC_CON_KINDS_MAX 16
+bac_status bac_constraint_register(const bac_constraint *kind, bac_err *err);
+void bac_constraint_freeze(void);
 
 /* The kinds' tables, for the registry and the tests of each kind (elsewhere
  * they are found by role or name: scripts/check-kind-names). */

@@ -6,10 +6,13 @@
  * error message and --help read it. The generic assemblies write exactly
  * what a pair block says, entry by entry, so a kernel that uses them has the
  * same dense matrix as its pair function (tests/test_mobility.c checks every
- * registered kernel). Nothing allocates or prints.
+ * registered kernel). Kernels of a library's or a test's join the list at
+ * run time (bac_mobility_register) until the first scene fixes it.
+ * Nothing allocates or prints.
  */
 #include "core/mobility.h"
 
+#include <pthread.h>
 #include <stdio.h>
 #include <string.h>
 
@@ -17,12 +20,42 @@
  * measurement: waking a team costs more than small assemblies). */
 #define BAC_MOB_PAR_BLOBS 1024
 
-/* The registry: one line per kernel; the first is the default. */
+/* The registry: one line per kernel; the first is the default. Room for
+ * the kernels registered at run time after them (bac_mobility_register). */
 extern const bac_mobility bac_mobility_rpy, bac_mobility_stokeslet, bac_mobility_wall;
-static const bac_mobility *const kinds[] = {&bac_mobility_rpy, &bac_mobility_stokeslet,
-                                            &bac_mobility_wall};
+#define BUILT_IN &bac_mobility_rpy, &bac_mobility_stokeslet, &bac_mobility_wall
+static const bac_mobility *const built_in[] = {BUILT_IN};
+static const bac_mobility *kinds[BAC_MOB_KINDS_MAX] = {BUILT_IN};
+static size_t nkinds = sizeof built_in / sizeof built_in[0];
+static pthread_mutex_t registry_lock = PTHREAD_MUTEX_INITIALIZER;
+static int frozen;
 
-size_t bac_mobility_count(void) { return sizeof kinds / sizeof kinds[0]; }
+bac_status bac_mobility_register(const bac_mobility *kernel, bac_err *err)
+{
+    bac_status st = BAC_OK;
+    pthread_mutex_lock(&registry_lock);
+    if (frozen)
+        st = bac_fail(err, BAC_EINPUT, "kernel %s: registered after the first scene was made",
+                      kernel->name);
+    else if (bac_mobility_find(kernel->name))
+        st = bac_fail(err, BAC_EINPUT, "kernel %s: the name is taken", kernel->name);
+    else if (nkinds == BAC_MOB_KINDS_MAX)
+        st = bac_fail(err, BAC_EINPUT, "kernel %s: the registry holds %d kernels already",
+                      kernel->name, BAC_MOB_KINDS_MAX);
+    else
+        kinds[nkinds++] = kernel;
+    pthread_mutex_unlock(&registry_lock);
+    return st;
+}
+
+void bac_mobility_freeze(void)
+{
+    pthread_mutex_lock(&registry_lock);
+    frozen = 1;
+    pthread_mutex_unlock(&registry_lock);
+}
+
+size_t bac_mobility_count(void) { return nkinds; }
 
 const bac_mobility *bac_mobility_at(size_t i)
 {

@@ -42,14 +42,26 @@
  * run on the calling thread.
  *
  * Adding a kernel: one new file defining `const bac_mobility
- * bac_mobility_NAME = {...}` and one line in mobility.c's registry. A kernel
- * without a fast dense assembly uses the generic ones below, built from its
- * pair block.
+ * bac_mobility_NAME = {...}` and one line in mobility.c's registry (a
+ * library's or a test's kernel: bac_mobility_register before the first
+ * scene). A kernel without a fast dense assembly uses the generic ones
+ * below, built from its pair block.
+ *
+ * Parameters: a kernel may declare rows of its own (own, own_size, as a
+ * body kind's: src/model/kinds.h); the scene's table lists them after its
+ * common rows, and a body solving with a registered kernel that has rows
+ * uses an instance of it, the table with data = the rows' block in the
+ * body's scene (src/model/body.h). No built-in kernel has a parameter
+ * today: rpy, stokeslet and wall declare none and are used as registered.
  */
 #ifndef BAC_MOBILITY_H
 #define BAC_MOBILITY_H
 
 #include <stddef.h>
+
+#include "core/bac_err.h"
+
+struct bac_param;
 
 /* What a caller may rely on (bac_mobility.flags). */
 #define BAC_MOB_TRANSLATION_INVARIANT 0x1u /* M(ri + d, rj + d) = M(ri, rj): CG
@@ -90,6 +102,11 @@ struct bac_mobility {
      * made it and alive as long as the solves that use it
      * (tests/test_kind_params.c makes two of one kernel). */
     const void *data;
+    /* Its own parameters (NULL: none): rows (core/param.h) ended by a row
+     * whose name is NULL, each offset an offsetof into the kernel's struct
+     * of parameters (own_size bytes), the struct an instance's data. */
+    const struct bac_param *own;
+    size_t own_size;
 };
 
 /* The kernel called name (the user's --kernel word), NULL if none. */
@@ -112,6 +129,16 @@ const bac_mobility *bac_mobility_at(size_t i);
  * ", " and " or "; "rpy|stokeslet" with "|" and "|"), truncated to fit size
  * (always terminated when size > 0). */
 void bac_mobility_names(char *buf, size_t size, const char *sep, const char *last);
+
+/* A kernel of a library's or a test's, after the registered ones: only
+ * before the first scene is made (the scene's table lists the kernels'
+ * rows once, then the registry is fixed by bac_mobility_freeze):
+ * BAC_EINPUT then, or when the name is taken or the registry is full
+ * (BAC_MOB_KINDS_MAX kernels). Registration and the freeze are behind a
+ * lock; the readers above read a registry that no longer changes. */
+#define BAC_MOB_KINDS_MAX 16
+bac_status bac_mobility_register(const bac_mobility *kernel, bac_err *err);
+void bac_mobility_freeze(void);
 
 /* Generic methods from self->pair, for kernels without faster ones: the
  * lower triangle of the 3D and of the planar matrix (the planar one calls

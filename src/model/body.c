@@ -89,6 +89,47 @@ static bac_status verify_mirror(bac_body *self, bac_err *err)
     return BAC_OK;
 }
 
+/* Whether a kernel's or constraint's rows call for an instance: it
+ * declares some and carries no data of its own. */
+static int wants_instance(const struct bac_param *own, const void *data)
+{
+    return own && own->name && !data;
+}
+
+/* The body's instance of kernel k (its data the block of k's rows in the
+ * body's scene), or k itself when it needs none. */
+static bac_status kernel_instance(bac_body *self, const bac_mobility *k,
+                                  const bac_mobility **out, bac_err *err)
+{
+    *out = k;
+    if (!k || !wants_instance(k->own, k->data))
+        return BAC_OK;
+    const void *data = bac_scene_block(&self->scene, k);
+    if (!data)
+        return bac_fail(err, BAC_EINPUT,
+                        "kernel %s: has parameters but is not registered "
+                        "(bac_mobility_register before the first scene)",
+                        k->name);
+    self->kernel_inst = *k;
+    self->kernel_inst.data = data;
+    *out = &self->kernel_inst;
+    return BAC_OK;
+}
+
+/* The instances of the constraint and the kernel the body's kind names
+ * (registered: their rows are in every scene). */
+static bac_status make_instances(bac_body *self, bac_err *err)
+{
+    const char *cn = self->kind->constraint, *kn = self->kind->kernel;
+    const bac_constraint *con = cn ? bac_constraint_find(cn) : NULL;
+    if (con && wants_instance(con->own, con->data)) {
+        self->constraint_inst = *con;
+        self->constraint_inst.data = bac_scene_block(&self->scene, con);
+    }
+    const bac_mobility *k;
+    return kernel_instance(self, kn ? bac_mobility_find(kn) : NULL, &k, err);
+}
+
 bac_status bac_body_init(bac_body *self, const bac_scene *scene, bac_err *err)
 {
     memset(self, 0, sizeof *self);
@@ -98,6 +139,8 @@ bac_status bac_body_init(bac_body *self, const bac_scene *scene, bac_err *err)
     self->kind = bac_scene_body_kind(scene);
     self->scene = *scene;
     self->rod_z0 = -0.5 * (scene->nrods - 1);
+    if ((st = make_instances(self, err)))
+        return st;
     if (self->kind->init && (st = self->kind->init(self, scene, err))) {
         bac_body_free(self);
         return st;
@@ -223,7 +266,7 @@ const bac_constraint *bac_body_held(const bac_body *self)
     return con && !(con->flags & BAC_CON_RIGID_MOTION) ? con : NULL;
 }
 
-bac_status bac_body_solve_kernel(const bac_body *self, const bac_mobility *asked,
+bac_status bac_body_solve_kernel(bac_body *self, const bac_mobility *asked,
                                  const bac_mobility **kernel, bac_err *err)
 {
     *kernel = asked;
@@ -232,7 +275,7 @@ bac_status bac_body_solve_kernel(const bac_body *self, const bac_mobility *asked
         const char *kn = self->kind->kernel;
         if (!need)
             return bac_fail(err, BAC_EINPUT, "kernel %s is not built in", kn);
-        if (asked && asked != need)
+        if (asked && asked != need && asked != bac_mobility_find(kn))
             return bac_fail(err, BAC_EINPUT, "kernel: this body needs the %s kernel, not %s",
                             kn, asked->name);
         *kernel = need;
@@ -241,18 +284,24 @@ bac_status bac_body_solve_kernel(const bac_body *self, const bac_mobility *asked
                         "kernel %s: only for a body above its wall (the anchored colony, "
                         "--wall)",
                         asked->name);
+    } else {
+        return kernel_instance(self, asked, kernel, err);
     }
     return BAC_OK;
 }
 
 const bac_constraint *bac_body_constraint(const bac_body *self)
 {
+    if (self->constraint_inst.name)
+        return &self->constraint_inst;
     return self->kind->constraint ? bac_constraint_find(self->kind->constraint) : NULL;
 }
 
 const bac_mobility *bac_body_kernel(const bac_body *self)
 {
-    return self->kind->kernel ? bac_mobility_find(self->kind->kernel) : NULL;
+    if (!self->kind->kernel)
+        return NULL;
+    return self->kernel_inst.name ? &self->kernel_inst : bac_mobility_find(self->kind->kernel);
 }
 
 bac_status bac_scene_require(const bac_scene *scene, unsigned flags, const char *what,

@@ -46,6 +46,15 @@ typedef struct bac_body {
                              (centred), 1/2 + g above the wall when anchored */
     void *state;          /* what the kind's init made from its parameters (kinds.h),
                              released by its release; NULL for kinds without */
+    /* The instances of a kernel and a constraint that declare rows of their
+     * own (core/mobility.h, constraint.h: own): the registered table with
+     * data = its rows' block in scene above, made by bac_body_init (the
+     * kind's constraint and kernel) and bac_body_solve_kernel (the asked
+     * kernel); zeroed (name NULL) when unused. Valid while the body lives,
+     * where it was made (a bac_body moved by value keeps pointing at the
+     * old one's). */
+    bac_mobility kernel_inst;
+    bac_constraint constraint_inst;
 } bac_body;
 
 /* The kind a scene names, NULL if its index is outside the registry. */
@@ -93,13 +102,20 @@ const bac_constraint *bac_body_held(const bac_body *self);
 /* The kernel a solve of the body uses, given the one the caller asks for
  * (NULL: the default, RPY): a kind that names a kernel (the anchored
  * colony: wall) gets it, and an asked one must then be that one; a
- * half-space kernel is only for such a body. BAC_EINPUT with words. */
-bac_status bac_body_solve_kernel(const bac_body *self, const bac_mobility *asked,
+ * half-space kernel is only for such a body. A registered kernel that
+ * declares rows of its own and carries no data comes back as the body's
+ * instance of it (kernel_inst: its data the rows' block in the body's
+ * scene); one that carries data is an instance already (the caller's) and
+ * comes back as it is; a kernel without rows comes back as asked (rpy,
+ * stokeslet, wall). BAC_EINPUT with words, also for a kernel with rows
+ * that is not registered (its rows are in no scene). */
+bac_status bac_body_solve_kernel(bac_body *self, const bac_mobility *asked,
                                  const bac_mobility **kernel, bac_err *err);
 
 /* The constraint kind and the mobility kernel the body's kind names
  * (kinds.h), found in the core's registries; NULL: free, and the caller's
- * kernel (RPY). */
+ * kernel (RPY). One that declares rows of its own is the body's instance
+ * of it (constraint_inst, kernel_inst), made by bac_body_init. */
 const bac_constraint *bac_body_constraint(const bac_body *self);
 const bac_mobility *bac_body_kernel(const bac_body *self);
 

@@ -8,7 +8,9 @@
  *     scene-file reader and the TUI all read it; nothing else hard-codes a
  *     range. It is built once from the common rows below and the kinds'
  *     own rows (kinds.h: own), each kind's after the row that chooses it,
- *     their offsets moved into the kind's block of bac_scene.kinds.
+ *     then the kernels' and the constraints' own rows (core/mobility.h,
+ *     core/constraint.h), their offsets moved into the kind's block of
+ *     bac_scene.kinds. Building it fixes every one of those registries.
  *   - bac_scene_set(): parse one value (strictly: the whole text must be one
  *     finite number, an int for int parameters), check its range, store it
  *     through the table's offset.
@@ -81,6 +83,8 @@
 
 #include <pthread.h>
 
+#include "core/constraint.h"
+#include "core/mobility.h"
 #include "model/kinds.h"
 #include "model/sliding_data.h"
 
@@ -267,9 +271,23 @@ static void fill_words(const char *name, const char *words)
 
 static char law_help[2048];
 
+/* After every common row (and the kinds' rows they place): each kernel's
+ * own rows, then each constraint's, in registry order (mobility.h,
+ * constraint.h), owned by the kernel's or constraint's table. */
+static void add_core_kinds(void)
+{
+    for (size_t k = 0; k < bac_mobility_count(); k++)
+        add_own(bac_mobility_at(k), bac_mobility_at(k)->own, bac_mobility_at(k)->own_size);
+    for (size_t k = 0; k < bac_constraint_count(); k++)
+        add_own(bac_constraint_at(k), bac_constraint_at(k)->own,
+                bac_constraint_at(k)->own_size);
+}
+
 static void fill_table(void)
 {
     bac_kinds_freeze();
+    bac_mobility_freeze();
+    bac_constraint_freeze();
     for (size_t i = 0; i < NCOMMON; i++) {
         if (common[i].set != NULL) {
             add_set_row(&common[i]);
@@ -279,6 +297,7 @@ static void fill_table(void)
         if (common[i].selects)
             add_chosen(common[i].selects);
     }
+    add_core_kinds();
     fill_words("body", bac_body_words());
     fill_words("sliding-law", bac_sliding_words());
     snprintf(law_help, sizeof law_help, "colony only: the sliding law; %s",

@@ -4,6 +4,7 @@
 #include "period/instant.h"
 
 #include <math.h>
+#include <stddef.h>
 #include <stdlib.h>
 #include <string.h>
 
@@ -127,8 +128,33 @@ void bac_instant_free(bac_instant *in)
         return;
     free(in->pos);
     free(in->rod_x);
+    free(in->kernel_copy);
+    in->kernel_copy = NULL;
     in->pos = in->lambda = NULL;
     in->rod_x = in->rod_z = in->rod_ax = in->rod_az = NULL;
+}
+
+/* The instant's kernel, the body's (body.h), kept past the body: an
+ * instance (a kernel with rows of its own, its data in the body's scene)
+ * is copied with its data into memory the instant owns. */
+static bac_status keep_kernel(const bac_body *col, bac_instant *out, bac_err *err)
+{
+    const bac_mobility *k = bac_body_kernel(col);
+    out->kernel = k;
+    if (!k || k != &col->kernel_inst)
+        return BAC_OK;
+    const size_t align = sizeof(max_align_t);
+    const size_t head = (sizeof *k + align - 1) / align * align;
+    unsigned char *mem = malloc(head + k->own_size);
+    if (!mem)
+        return bac_fail(err, BAC_ENOMEM, "instant: out of memory for kernel %s", k->name);
+    bac_mobility *copy = (bac_mobility *)(void *)mem;
+    *copy = *k;
+    memcpy(mem + head, k->data, k->own_size);
+    copy->data = mem + head;
+    out->kernel_copy = mem;
+    out->kernel = copy;
+    return BAC_OK;
 }
 
 /* The body's solve at the instant (blobs at out->pos, velocities w): the
@@ -139,13 +165,15 @@ static bac_status solve_instant(const bac_body *col, bac_solver *s, double *w,
 {
     const int nb = bac_body_blobs(col);
     const bac_constraint *con = bac_body_held(col);
-    out->kernel = bac_body_kernel(col);
+    bac_status st = keep_kernel(col, out, err);
+    if (st)
+        return st;
     bac_solver_set_kernel(s, out->kernel);
     if (!con)
         return bac_solver_solve(s, (size_t)nb, out->pos, w, r, err);
     bac_blobs blobs = {.n = (size_t)nb, .pos = out->pos, .w = w};
     bac_solution sol;
-    bac_status st = bac_solver_solve_with(s, con, &blobs, &sol, err);
+    st = bac_solver_solve_with(s, con, &blobs, &sol, err);
     *r = sol.rigid;
     return st;
 }

@@ -39,6 +39,9 @@ typedef struct {
     double *rod_x, *rod_z, *rod_ax, *rod_az; /* nrods each */
     const bac_mobility *kernel;      /* the fluid's (the body's kernel): for the
                                         flow, bac_flow_velocity; NULL: RPY */
+    void *kernel_copy;               /* owned: the kernel when it is an instance
+                                        (body.h), copied with its data so that
+                                        it outlives the body; else NULL */
 } bac_instant;
 
 bac_status bac_instant_at(const bac_scene *scene, const bac_period *p, double t,

@@ -653,7 +653,7 @@ static void mirror_half(sample *raw, double *loads, int nrods, int nsolve)
     }
 }
 
-bac_status bac_period_compute_body(const bac_body *body, const bac_period_opts *opts_in,
+bac_status bac_period_compute_body(bac_body *body, const bac_period_opts *opts_in,
                                    bac_period *out, bac_err *err)
 {
     double t_start = bac_clock_seconds();

@@ -63,9 +63,10 @@ bac_status bac_period_compute(const bac_scene *scene, const bac_period_opts *opt
                               bac_period *out, bac_err *err);
 
 /* The same for a body already made (body.h): for a body whose law is not
- * in the registry (bac_body_set_law). */
+ * in the registry (bac_body_set_law). Not const: the body keeps the
+ * instance of a kernel with rows of its own (bac_body_solve_kernel). */
 struct bac_body;
-bac_status bac_period_compute_body(const struct bac_body *body, const bac_period_opts *opts,
+bac_status bac_period_compute_body(struct bac_body *body, const bac_period_opts *opts,
                                    bac_period *out, bac_err *err);
 
 void bac_period_free(bac_period *p); /* frees the arrays; NULL is a no-op */
