@@ -21,7 +21,10 @@
  * (standing, with its own row mode) joins the same way, and a kernel
  * gets instances: two copies of one kernel's table with data of their own
  * (a factor on RPY), used in one process, give a free swimmer the same
- * kinematics and powers in the ratio of the factors.
+ * kinematics and powers in the ratio of the factors. The same kernel,
+ * registered with a row of its own (kernel-scale), gets its factor from
+ * the scene through the instance the body makes; a constraint registered
+ * with a row (tether-length) is checked for its row, block and instance.
  */
 #include <math.h>
 #include <stdarg.h>
