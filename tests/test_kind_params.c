@@ -739,7 +739,7 @@ static void test_kernel_registry_full(void **state)
 
 /* A duplicate name is refused (main tries it, before the first scene). */
 static bac_status dup_kernel, dup_constraint;
-static char dup_kernel_msg[256], dup_constraint_msg[256];
+static char dup_kernel_msg[BAC_ERR_LEN], dup_constraint_msg[BAC_ERR_LEN];
 
 static void test_duplicate_names(void **state)
 {
