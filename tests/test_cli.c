@@ -2253,6 +2253,92 @@ static void test_sliding_folder(void **state)
     assert_int_equal(system(cmd), 0);
 }
 
+/* The lines of a text file and the cells of its line k (0: the header). */
+static int count_lines(const char *path)
+{
+    char *t = test_slurp(path);
+    assert_non_null(t);
+    int n = 0;
+    for (const char *c = t; *c; c++)
+        n += *c == '\n';
+    free(t);
+    return n;
+}
+
+/* Cell col (0-based) of line k of a CSV file, as a number. */
+static double csv_cell(const char *path, int k, int col)
+{
+    char *t = test_slurp(path);
+    assert_non_null(t);
+    char *line = t;
+    for (int i = 0; i < k && line; i++)
+        line = strchr(line, '\n') ? strchr(line, '\n') + 1 : NULL;
+    assert_non_null(line);
+    for (int i = 0; i < col && line; i++)
+        line = strchr(line, ',') ? strchr(line, ',') + 1 : NULL;
+    assert_non_null(line);
+    double v = strtod(line, NULL);
+    free(t);
+    return v;
+}
+
+/* bacillaria evolve (issue 23): its three files, their rows and columns,
+ * the period it integrates against run's path (at 512 samples, whose own
+ * error is 7e-8: tests/test_evolve.c), and its bad input. */
+static void test_evolve_command(void **state)
+{
+    (void)state;
+    char d[256], rd[256], f[320];
+    tmpdir(d, sizeof d, "evolve");
+    tmpdir(rd, sizeof rd, "evolve_run");
+    result r;
+    run(&r, (const char *const[]){"evolve", "--nrods", "6", "--quality", "preview", "--periods",
+                                  "2", "--steps", "192", "--out", d, NULL});
+    assert_int_equal(r.status, 0);
+    assert_non_null(strstr(r.out, "evolve     1 body, rk4, 192 steps a period, 2 periods: 384 "
+                                  "steps, 1536 solves (planar"));
+    snprintf(f, sizeof f, "%s/trajectory.csv", d);
+    assert_int_equal(count_lines(f), 1 + 2 * 192 + 1);
+    char *t = test_slurp(f);
+    assert_true(strncmp(t, "t,body,x,y,z,qw,qx,qy,qz\n0,1,0,0,0,1,0,0,0\n", 43) == 0);
+    free(t);
+    assert_true(csv_cell(f, 385, 0) == 2.0);
+    snprintf(f, sizeof f, "%s/periods.csv", d);
+    assert_int_equal(count_lines(f), 3);
+    double dx = csv_cell(f, 1, 2), dz = csv_cell(f, 1, 4);
+    snprintf(f, sizeof f, "%s/summary.json", d);
+    json_error_t je;
+    json_t *j = json_load_file(f, 0, &je);
+    assert_non_null(j);
+    json_t *in = json_object_get(j, "integrator");
+    assert_int_equal(json_integer_value(json_object_get(in, "steps")), 384);
+    assert_int_equal(json_integer_value(json_object_get(in, "rate_calls")), 1536);
+    json_t *v = json_object_get(json_array_get(json_object_get(j, "bodies"), 0), "mean_velocity");
+    assert_int_equal(json_array_size(v), 3);
+    json_decref(j);
+    run(&r, (const char *const[]){"run", "--nrods", "6", "--quality", "preview", "--samples",
+                                  "512", "--out", rd, NULL});
+    assert_int_equal(r.status, 0);
+    snprintf(f, sizeof f, "%s/path.csv", rd);
+    double rx = csv_cell(f, 513, 1), rz = csv_cell(f, 513, 2);
+    assert_true(csv_cell(f, 513, 0) == 1.0);
+    print_message("evolve's first period (%.9f, %.9f) L_c, run's (%.9f, %.9f)\n", dx, dz, rx, rz);
+    assert_true(fabs(dx - rx) < 1e-6 && fabs(dz - rz) < 1e-6);
+#define EBAD(n1, n2, ...) expect_bad((const char *const[]){"evolve", __VA_ARGS__, NULL}, n1, n2)
+    EBAD("steps must be <= 100000", "got 200000", "--steps", "200000");
+    EBAD("--integrator", "euler", "--integrator", "euler");
+    EBAD("--centre must be 3 numbers", "'1,2'", "--centre", "1,2");
+    EBAD("--centre", "'x'", "--centre", "1,x,2");
+    EBAD("--orientation: the quaternion '0,0,0,0' has length 0", NULL, "--orientation",
+         "0,0,0,0");
+    EBAD("periods must be > 0", "got 0", "--periods", "0");
+    EBAD("the wall needs the coupled lab-frame solve", NULL, "--wall", "--nrods", "4");
+#undef EBAD
+    char cmd[600];
+    snprintf(cmd, sizeof cmd, "rm -rf '%s' '%s'", d, rd);
+    assert_int_equal(system(cmd), 0);
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -2286,6 +2372,7 @@ int main(void)
         cmocka_unit_test(test_vtk_mean_flow),
         cmocka_unit_test(test_figures),
         cmocka_unit_test(test_gnuplot_scripts),
+        cmocka_unit_test(test_evolve_command),
     };
     return cmocka_run_group_tests_name("cli", tests, NULL, NULL);
 }

@@ -29,6 +29,7 @@ typedef struct {
 int bac_cli_gait(const char *cmd, bac_scene *scene, const bac_cli_gait_settings *gs,
                  const char *command);
 int bac_cmd_optimize(int argc, char **argv);
+int bac_cmd_evolve(int argc, char **argv); /* src/cmd/cmd_evolve.c */
 int bac_cmd_figures(int argc, char **argv);
 int bac_cmd_movie(int argc, char **argv);
 int bac_cmd_tui(int argc, char **argv); /* src/cmd/cmd_tui.c: the explorer */

@@ -24,6 +24,7 @@ static const struct {
     const char *about;
 } commands[] = {
     {"run", bac_cmd_run, "one scene, one period: its summary and time series"},
+    {"evolve", bac_cmd_evolve, "the scene integrated in time: poses, trajectory, periods"},
     {"figures", bac_cmd_figures, "the sweep figures (gnuplot, PNG and PDF)"},
     {"optimize", bac_cmd_optimize, "the N_lambda of the largest eta and of the largest |U_swim|"},
     {"sweep", bac_cmd_sweep, "one period for every combination of parameter ranges (CSV)"},

@@ -1,0 +1,182 @@
+/*
+ * evolve_out.c: the files of `bacillaria evolve --out DIR`, see evolve_out.h.
+ */
+#include "io/evolve_out.h"
+
+#include <jansson.h>
+#include <math.h>
+#include <stdio.h>
+#include <stdlib.h>
+#include <string.h>
+
+const char *const bac_out_evolve_files[3] = {"trajectory.csv", "periods.csv", "summary.json"};
+
+static int evolve_owns(const char *name)
+{
+    for (size_t i = 0; i < 3; i++)
+        if (!strcmp(name, bac_out_evolve_files[i]))
+            return 1;
+    return 0;
+}
+
+const bac_out_kind bac_out_evolve_kind = {.seal = "summary.json", .owns = evolve_owns};
+
+int bac_evolve_whole_periods(const bac_evolve_result *r, int steps)
+{
+    return r->nrows ? (int)((r->nrows - 1) / (size_t)steps) : 0;
+}
+
+static const bac_pose *pose_at(const bac_evolve_result *r, size_t row, size_t b)
+{
+    return &r->pose[row * r->nbodies + b];
+}
+
+/* The rotation from a to b (b = d a): its angle in [0, pi] and lab axis. */
+static double turn_between(const double a[4], const double b[4], double axis[3])
+{
+    double ai[4] = {a[0], -a[1], -a[2], -a[3]}, d[4];
+    bac_quat_mul(b, ai, d);
+    if (d[0] < 0)
+        for (int i = 0; i < 4; i++)
+            d[i] = -d[i];
+    double s = sqrt(d[1] * d[1] + d[2] * d[2] + d[3] * d[3]);
+    for (int i = 0; i < 3; i++)
+        axis[i] = s > 0 ? d[1 + i] / s : 0.0;
+    return 2.0 * atan2(s, d[0]);
+}
+
+/* The stream's text once closed (open_memstream sets buf and size at
+ * fclose), NULL on failure. */
+static char *close_text(FILE *f, char **buf, size_t *size, size_t *len)
+{
+    if (fclose(f) != 0) {
+        free(*buf);
+        return NULL;
+    }
+    *len = *size;
+    return *buf;
+}
+
+char *bac_evolve_trajectory_csv(const bac_evolve_result *r, size_t *len)
+{
+    char *buf = NULL;
+    size_t size = 0;
+    FILE *f = open_memstream(&buf, &size);
+    if (!f)
+        return NULL;
+    fprintf(f, "t,body,x,y,z,qw,qx,qy,qz\n");
+    for (size_t row = 0; row < r->nrows; row++)
+        for (size_t b = 0; b < r->nbodies; b++) {
+            const bac_pose *p = pose_at(r, row, b);
+            fprintf(f, "%.17g,%zu,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", r->t[row],
+                    b + 1, p->x[0], p->x[1], p->x[2], p->q[0], p->q[1], p->q[2], p->q[3]);
+        }
+    return close_text(f, &buf, &size, len);
+}
+
+/* Period k of body b: lab displacement d, the same in the body's frame at
+ * the start, the turn and its axis. */
+static double period_motion(const bac_evolve_result *r, int steps, size_t b, int k, double d[3],
+                            double db[3], double axis[3])
+{
+    const bac_pose *p0 = pose_at(r, (size_t)k * steps, b), *p1 = pose_at(r, (size_t)(k + 1) * steps, b);
+    for (int i = 0; i < 3; i++)
+        d[i] = p1->x[i] - p0->x[i];
+    double inv[4] = {p0->q[0], -p0->q[1], -p0->q[2], -p0->q[3]};
+    bac_quat_rotate(inv, d, db);
+    return turn_between(p0->q, p1->q, axis);
+}
+
+char *bac_evolve_periods_csv(const bac_evolve_result *r, int steps, size_t *len)
+{
+    char *buf = NULL;
+    size_t size = 0;
+    FILE *f = open_memstream(&buf, &size);
+    if (!f)
+        return NULL;
+    fprintf(f, "body,period,dx,dy,dz,dx_body,dy_body,dz_body,turn,axis_x,axis_y,axis_z\n");
+    int W = bac_evolve_whole_periods(r, steps);
+    for (size_t b = 0; b < r->nbodies; b++)
+        for (int k = 0; k < W; k++) {
+            double d[3], db[3], ax[3];
+            double turn = period_motion(r, steps, b, k, d, db, ax);
+            fprintf(f, "%zu,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n",
+                    b + 1, k + 1, d[0], d[1], d[2], db[0], db[1], db[2], turn, ax[0], ax[1],
+                    ax[2]);
+        }
+    return close_text(f, &buf, &size, len);
+}
+
+static json_t *vec(const double *v, int n)
+{
+    json_t *a = json_array();
+    for (int i = 0; i < n; i++)
+        json_array_append_new(a, json_real(v[i]));
+    return a;
+}
+
+static json_t *pose_json(const bac_pose *p)
+{
+    json_t *o = json_object();
+    json_object_set_new(o, "centre", vec(p->x, 3));
+    json_object_set_new(o, "quaternion", vec(p->q, 4));
+    return o;
+}
+
+/* One body: its poses, and its means over the whole periods (null when
+ * there is none). */
+static json_t *body_json(const bac_evolve_result *r, int steps, size_t b)
+{
+    json_t *o = json_object();
+    json_object_set_new(o, "start", pose_json(pose_at(r, 0, b)));
+    json_object_set_new(o, "end", pose_json(pose_at(r, r->nrows - 1, b)));
+    int W = bac_evolve_whole_periods(r, steps);
+    double v[3] = {0, 0, 0}, turn = 0.0, d[3], db[3], ax[3];
+    for (int k = 0; k < W; k++)
+        turn += period_motion(r, steps, b, k, d, db, ax) / W;
+    for (int i = 0; W > 0 && i < 3; i++)
+        v[i] = (pose_at(r, (size_t)W * steps, b)->x[i] - pose_at(r, 0, b)->x[i]) / W;
+    json_object_set_new(o, "mean_velocity", W ? vec(v, 3) : json_null());
+    json_object_set_new(o, "mean_turn_per_period", W ? json_real(turn) : json_null());
+    return o;
+}
+
+static json_t *integrator_json(const bac_evolve_result *r, const bac_evolve_opts *o)
+{
+    json_t *in = json_object();
+    json_object_set_new(in, "method", json_string(bac_integrator_name(o->method)));
+    json_object_set_new(in, "steps_per_period", json_integer(o->steps));
+    json_object_set_new(in, "periods", json_real(o->periods));
+    json_object_set_new(in, "tol", o->method == BAC_INTEGRATOR_RKCK ? json_real(o->tol)
+                                                                     : json_null());
+    json_object_set_new(in, "steps", json_integer(r->stats.steps));
+    json_object_set_new(in, "rejected", json_integer(r->stats.rejected));
+    json_object_set_new(in, "rate_calls", json_integer(r->stats.rates));
+    return in;
+}
+
+char *bac_evolve_summary_json(const bac_evolve_result *r, const bac_evolve_opts *o,
+                              const char *command)
+{
+    json_t *root = json_object();
+    json_object_set_new(root, "integrator", integrator_json(r, o));
+    json_t *bodies = json_array();
+    for (size_t b = 0; b < r->nbodies; b++)
+        json_array_append_new(bodies, body_json(r, o->steps, b));
+    json_object_set_new(root, "bodies", bodies);
+    json_object_set_new(root, "length_unit_h", json_real(r->length));
+    json_object_set_new(root, "wall_seconds", json_real(r->seconds));
+    json_t *run = json_object();
+    json_object_set_new(run, "program", json_string("bacillaria"));
+    json_object_set_new(run, "version", json_string(BAC_VERSION));
+    json_object_set_new(run, "commit", json_string(BAC_GIT));
+    if (command)
+        json_object_set_new(run, "command", json_string(command));
+    json_object_set_new(run, "blobs", json_integer(r->blobs));
+    json_object_set_new(run, "unknowns", json_integer(r->unknowns));
+    json_object_set_new(run, "path", json_string(r->planar ? "planar (x, z block)" : "3D"));
+    json_object_set_new(root, "run", run);
+    char *text = json_dumps(root, JSON_INDENT(2) | JSON_REAL_PRECISION(17));
+    json_decref(root);
+    return text;
+}
