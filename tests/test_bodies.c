@@ -14,9 +14,10 @@
  *   rotation co-rotates with lambda = 0, and so does a line, without its
  *   axial spin (the minimum-norm answer).
  * - The axial-spin trap: a line of blobs in shear solves, does not spin
- *   about its axis, and its rates along z and x give one Bretherton B in
- *   (0, 1); the threshold BAC_BODIES_RCOND: a line bent by 1e-8 of its size
- *   is a line, one bent by 1e-3 is not.
+ *   about its axis, and moves with the fluid (Bretherton's B = 1 exactly,
+ *   along z and along x); a rod of rings of blobs has one B in (0, 1) from
+ *   both orientations. The threshold BAC_BODIES_RCOND: a line bent by 1e-4
+ *   of its spacing is bent, one bent by 1e-8 is a line.
  * - A prescribed body beside a free one: the balance of the free one and
  *   the prescribed velocities of the other's blobs hold.
  * - The wall kernel: a blob's velocity is the wall self-mobility times the

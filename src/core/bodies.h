@@ -35,9 +35,11 @@
  * alone: the 6x6 G_b = K_b'^T K_b', with the rotations scaled by the body's
  * size ell_b (the rms distance of its blobs from c_b, at least a) so that
  * every entry is a number of blobs, has its eigenvalues below
- * BAC_BODIES_RCOND times its largest dropped (a line's spread off its axis
- * below about 1e-6 of its size; LAPACKE dsyev). N is reduced to the other
- * eigenvectors, where it is positive definite. Y_f is then the
+ * BAC_BODIES_RCOND times its largest dropped (LAPACKE dsyev): a spin about
+ * an axis through c_b is dropped when the blobs' rms distance from that
+ * axis is below 1e-6 ell_b, which moves them by less than 1e-6 ell_b |Omega|.
+ * N is reduced to the kept eigenvectors, where it is positive definite
+ * (tests/test_bodies.c, test_threshold, shows the cut). Y_f is then the
  * minimum-norm solution (in (U, ell Omega)): an undetermined spin is 0, and
  * the part of an external torque about a line's axis is ignored (no such
  * body can hold it).
