@@ -1,6 +1,6 @@
 /*
  * test_bodies.c: several rigid bodies at one instant in the lab frame
- * (src/core/bodies.h; docs/model.md section 13). Tolerances are what was
+ * (src/evolve/bodies.h; docs/model.md section 13). Tolerances are what was
  * measured times a margin, both stated at each check.
  *
  * - One free colony agrees with the body-frame solver (bac_solver, free,
@@ -37,7 +37,7 @@
 #include <string.h>
 
 #include "core/bac_clock.h"
-#include "core/bodies.h"
+#include "evolve/bodies.h"
 #include "core/solver.h"
 #include "model/body.h"
 #include "model/scene.h"

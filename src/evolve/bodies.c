@@ -20,7 +20,7 @@
  * is known of M lambda - K_f Y_f, so lambda = M^-1 (v + K_f Y_f) and the
  * balance K_f^T lambda = F gives N Y_f = F - K_f^T M^-1 v.
  */
-#include "core/bodies.h"
+#include "evolve/bodies.h"
 
 #include <cblas.h>
 #include <lapacke.h>
