@@ -2332,7 +2332,28 @@ static void test_evolve_command(void **state)
     EBAD("--orientation: the quaternion '0,0,0,0' has length 0", NULL, "--orientation",
          "0,0,0,0");
     EBAD("periods must be > 0", "got 0", "--periods", "0");
-    EBAD("the wall needs the coupled lab-frame solve", NULL, "--wall", "--nrods", "4");
+    EBAD("evolve: at the start: bodies: blob", "not above the wall", "--above-wall", "--nrods",
+         "4");
+    EBAD("--shear: shear must be <= 1000000 (1/T), got 2000000", NULL, "--shear", "2e6");
+    /* tracers: their file, their paths, and a later result without them
+     * takes tracers.csv away with the rest of the old one */
+    char tf[300], bad[300];
+    snprintf(tf, sizeof tf, "%s/tr.csv", rd);
+    snprintf(bad, sizeof bad, "%s/bad.csv", rd);
+    write_file(tf, "x,y,z\n0.3,0.2,0.1\n# a comment\n\n-1,0,0.5\n");
+    write_file(bad, "0.3,0.2,0.1\n1,2\n");
+    run(&r, (const char *const[]){"evolve", "--nrods", "6", "--quality", "preview", "--tracers",
+                                  tf, "--out", d, NULL});
+    assert_int_equal(r.status, 0);
+    snprintf(f, sizeof f, "%s/tracers.csv", d);
+    assert_int_equal(count_lines(f), 1 + 2 * 49);
+    assert_true(csv_cell(f, 2, 2) == -1.0 && csv_cell(f, 97, 1) == 1.0);
+    run(&r, (const char *const[]){"evolve", "--nrods", "6", "--quality", "preview", "--out", d,
+                                  NULL});
+    assert_int_equal(r.status, 0);
+    assert_int_equal(access(f, F_OK), -1);
+    EBAD("bad.csv:2: a tracer is x,y,z (3 numbers), got 2 cells", NULL, "--tracers", bad);
+    EBAD("tracers: '/dev/zero' is not a regular file", NULL, "--tracers", "/dev/zero");
 #undef EBAD
     char cmd[600];
     snprintf(cmd, sizeof cmd, "rm -rf '%s' '%s'", d, rd);

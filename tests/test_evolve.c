@@ -164,19 +164,236 @@ static void test_turning_colony(void **state)
     check_against_period(1);
 }
 
+/* One run of bodies (nb) over P periods at K rk4 steps; the last poses. */
+static void run_bodies(const bac_evolve_body *b, size_t nb, const bac_evolve_opts *o0, int K,
+                       double P, bac_pose *last)
+{
+    bac_evolve_opts o = *o0;
+    o.steps = K;
+    o.periods = P;
+    bac_evolve_result r;
+    bac_err err;
+    bac_status st = bac_evolve_run(b, nb, &o, &r, &err);
+    if (st)
+        print_message("%s\n", err.msg);
+    assert_int_equal(st, BAC_OK);
+    memcpy(last, r.pose + (r.nrows - 1) * nb, nb * sizeof *last);
+    bac_evolve_result_free(&r);
+}
+
+static bac_evolve_body at(const bac_scene *s, double x, double y, double z, const double q[4])
+{
+    bac_evolve_body b = {.scene = *s, .start = {{x, y, z}, {q[0], q[1], q[2], q[3]}}};
+    return b;
+}
+
+static const double ID[4] = {1, 0, 0, 0};
+
+/* The lab-frame solve of every body (bodies.h) gives one free body the
+ * motion of the body-frame shortcut, turned and placed anywhere. */
+static void test_lab_frame_equals_shortcut(void **state)
+{
+    (void)state;
+    bac_scene s;
+    colony(&s, 1);
+    const double q0[4] = {0.5, 0.5, -0.5, 0.5}; /* turned out of the plane */
+    bac_evolve_body b = at(&s, 0.3, -2.0, 1.5, q0);
+    bac_evolve_opts o;
+    bac_evolve_opts_default(&o);
+    bac_pose fast, lab;
+    run_bodies(&b, 1, &o, 48, 1.0, &fast);
+    o.lab_frame = 1;
+    run_bodies(&b, 1, &o, 48, 1.0, &lab);
+    double e = pose_error(&fast, &lab);
+    print_message("one turning colony, lab frame against the shortcut: %.1e\n", e);
+    assert_true(e < 1e-11);
+}
+
+/* Two colonies, mirror images across x = 0 (a planar body's mirror image
+ * is it turned by pi about z): their motion stays mirrored. */
+static void test_mirror_pair(void **state)
+{
+    (void)state;
+    bac_scene s;
+    colony(&s, 0);
+    const double flip[4] = {0, 0, 0, 1};
+    bac_evolve_body b[2] = {at(&s, 0.8, 0, 0, ID), at(&s, -0.8, 0, 0, flip)};
+    bac_evolve_opts o;
+    bac_evolve_opts_default(&o);
+    bac_pose p[2];
+    run_bodies(b, 2, &o, 48, 1.0, p);
+    double dx = fabs(p[0].x[0] + p[1].x[0]), dz = fabs(p[0].x[2] - p[1].x[2]);
+    double moved = fabs(p[0].x[2]) + fabs(p[0].x[0] - 0.8);
+    double y = fmax(fabs(p[0].x[1]), fabs(p[1].x[1]));
+    print_message("mirror pair 1.6 L_c apart: moved %.4f L_c; |x1 + x2| %.1e, |z1 - z2| %.1e, "
+                  "|y| %.1e\n",
+                  moved, dx, dz, y);
+    /* measured 2.7e-13, 4.9e-14; out of the plane 9.4e-12: the 3D solve's
+     * round-off turns the bodies off y = 0 by ~1e-13 rad a step, and the
+     * turn grows with the path */
+    assert_true(moved > 0.1 && dx < 1e-12 && dz < 1e-12 && y < 1e-10);
+}
+
+/* Two colonies far apart move as each alone. One instant's disturbance of
+ * a force-free swimmer falls like a stresslet's, 1/d^2; the difference in
+ * a period's motion measured here falls faster, like d^-3.06 between 20
+ * and 40 L_c: the check is that rate, within 0.25. */
+static void test_far_pair(void **state)
+{
+    (void)state;
+    bac_scene s;
+    colony(&s, 0);
+    bac_evolve_opts o;
+    bac_evolve_opts_default(&o);
+    bac_pose alone;
+    bac_evolve_body one = at(&s, 0, 0, 0, ID);
+    run_bodies(&one, 1, &o, 24, 1.0, &alone);
+    double e[2], d[2] = {20.0, 40.0};
+    for (int i = 0; i < 2; i++) {
+        bac_evolve_body b[2] = {at(&s, 0, 0, 0, ID), at(&s, d[i], 0, 0, ID)};
+        bac_pose p[2];
+        run_bodies(b, 2, &o, 24, 1.0, p);
+        e[i] = pose_error(&p[0], &alone);
+        print_message("two colonies %g L_c apart: body 1 off its lone path by %.2e\n", d[i], e[i]);
+    }
+    double slope = log(e[1] / e[0]) / log(d[1] / d[0]);
+    print_message("  slope %.2f\n", slope);
+    assert_true(fabs(slope + 3.06) < 0.25 && e[0] < 1e-3);
+}
+
+/* A passive colony (amplitude 0: a rigid stack of rods) in a rigid
+ * rotation of the fluid, u = Omega x r, turns with it about the origin:
+ * X(t) = R(Omega t) X0, q(t) = exp(Omega t / 2) q0. */
+static void test_rotating_flow(void **state)
+{
+    (void)state;
+    bac_scene s;
+    colony(&s, 0);
+    set(&s, "amplitude", "0");
+    const double w = 2.0 * 3.14159265358979323846 * 0.3; /* about y */
+    bac_evolve_opts o;
+    bac_evolve_opts_default(&o);
+    o.grad[2] = w;  /* u_x = w z */
+    o.grad[6] = -w; /* u_z = -w x */
+    bac_evolve_body b = at(&s, 1.0, 0.0, 0.5, ID);
+    double c = cos(w), sn = sin(w), e[2];
+    bac_pose want = {{c * 1.0 + sn * 0.5, 0.0, -sn * 1.0 + c * 0.5},
+                     {cos(0.5 * w), 0.0, sin(0.5 * w), 0.0}};
+    for (int i = 0; i < 2; i++) {
+        bac_pose p;
+        run_bodies(&b, 1, &o, 24 << i, 1.0, &p);
+        e[i] = pose_error(&p, &want);
+        print_message("passive colony in a rotating fluid, one period, %d rk4 steps: %.2e\n",
+                      24 << i, e[i]);
+    }
+    /* the rates are smooth here: rk4's order at once */
+    assert_true(fabs(log2(e[0] / e[1]) - 4.0) < 0.2 && e[1] < 1e-7);
+}
+
+/* Flat above the wall (rods along x, stacked along y: its plane parallel
+ * to the wall) at height H, a colony tends to its free-space motion. */
+static void test_wall_far(void **state)
+{
+    (void)state;
+    bac_scene s;
+    colony(&s, 0);
+    const double flat[4] = {sqrt(0.5), -sqrt(0.5), 0, 0}; /* body z -> lab y */
+    bac_evolve_opts o;
+    bac_evolve_opts_default(&o);
+    bac_pose free_p, p;
+    bac_evolve_body b = at(&s, 0, 0, 0, flat);
+    run_bodies(&b, 1, &o, 24, 1.0, &free_p);
+    o.above_wall = 1;
+    double e[2], H[2] = {4.0, 8.0};
+    for (int i = 0; i < 2; i++) {
+        b = at(&s, 0, 0, H[i], flat);
+        run_bodies(&b, 1, &o, 24, 1.0, &p);
+        p.x[2] -= H[i];
+        e[i] = pose_error(&p, &free_p);
+        print_message("flat colony %g L_c above the wall: off its free-space period by %.2e\n",
+                      H[i], e[i]);
+    }
+    double slope = log(e[1] / e[0]) / log(H[1] / H[0]);
+    print_message("  slope %.2f\n", slope);
+    /* measured -3.72 between 4 and 8 L_c */
+    assert_true(fabs(slope + 3.72) < 0.5 && e[1] < 1e-3);
+}
+
+/* Tracers. In a rigidly rotating fluid around a passive colony turning
+ * with it, they turn with the fluid exactly (the blobs exert no force).
+ * Beside a swimming colony the flow is incompressible: four tracers
+ * spanning a small tetrahedron keep its volume (to first order in its
+ * size). */
+static void test_tracers(void **state)
+{
+    (void)state;
+    bac_scene s;
+    colony(&s, 0);
+    set(&s, "amplitude", "0");
+    const double w = 2.0 * 3.14159265358979323846 * 0.3;
+    bac_evolve_opts o;
+    bac_evolve_opts_default(&o);
+    o.grad[2] = w;
+    o.grad[6] = -w;
+    const double pts[6] = {2.0, 0.5, 0.0, -1.0, -0.3, 1.5};
+    o.ntracers = 2;
+    o.tracers = pts;
+    o.steps = 48;
+    bac_evolve_body b = at(&s, 1.0, 0.0, 0.5, ID);
+    bac_evolve_result r;
+    bac_err err;
+    assert_int_equal(bac_evolve_run(&b, 1, &o, &r, &err), BAC_OK);
+    assert_int_equal(r.ntracers, 2);
+    double e = 0.0, c = cos(w), sn = sin(w);
+    for (int j = 0; j < 2; j++) {
+        const double *x0 = pts + 3 * j, *x = r.tracer + 3 * ((r.nrows - 1) * 2 + j);
+        double want[3] = {c * x0[0] + sn * x0[2], x0[1], -sn * x0[0] + c * x0[2]};
+        for (int i = 0; i < 3; i++)
+            e = fmax(e, fabs(x[i] - want[i]));
+    }
+    print_message("tracers in the rotating fluid, one period at 48 steps: %.1e from exact\n", e);
+    assert_true(e < 1e-7);
+    bac_evolve_result_free(&r);
+
+    colony(&s, 0); /* swimming, at rest */
+    bac_evolve_opts_default(&o);
+    const double h = 1e-4;
+    const double tet[12] = {0.3, 0.2, 0.1, 0.3 + h, 0.2, 0.1, 0.3, 0.2 + h, 0.1, 0.3, 0.2, 0.1 + h};
+    o.ntracers = 4;
+    o.tracers = tet;
+    o.steps = 96;
+    b = at(&s, 0, 0, 0, ID);
+    assert_int_equal(bac_evolve_run(&b, 1, &o, &r, &err), BAC_OK);
+    const double *x = r.tracer + 3 * 4 * (r.nrows - 1);
+    double d[3][3];
+    for (int k = 0; k < 3; k++)
+        for (int i = 0; i < 3; i++)
+            d[k][i] = (x[3 * (k + 1) + i] - x[i]) / h;
+    double det = d[0][0] * (d[1][1] * d[2][2] - d[1][2] * d[2][1]) -
+                 d[0][1] * (d[1][0] * d[2][2] - d[1][2] * d[2][0]) +
+                 d[0][2] * (d[1][0] * d[2][1] - d[1][1] * d[2][0]);
+    double moved = fabs(x[0] - tet[0]) + fabs(x[2] - tet[2]);
+    print_message("a tetrahedron of tracers beside the colony: moved %.3f L_c, volume ratio "
+                  "%.6f\n",
+                  moved, det);
+    /* measured 1 - 2.1e-4 at h = 1e-4 L_c and 1 - 2.0e-3 at 1e-3, the same at
+     * 96 and 384 steps: the tetrahedron's size, not the integration */
+    assert_true(moved > 1e-3 && fabs(det - 1.0) < 5e-4);
+    bac_evolve_result_free(&r);
+}
+
 static void test_refused(void **state)
 {
     (void)state;
     bac_scene s;
     colony(&s, 0);
-    bac_evolve_body b[2] = {{.scene = s, .start = {{0, 0, 0}, {1, 0, 0, 0}}},
-                            {.scene = s, .start = {{0, 0, 5}, {1, 0, 0, 0}}}};
+    bac_evolve_body b[1] = {at(&s, 0, 0, 0, ID)};
     bac_evolve_opts o;
     bac_evolve_opts_default(&o);
     bac_evolve_result r;
     bac_err err;
-    assert_int_equal(bac_evolve_run(b, 2, &o, &r, &err), BAC_EINPUT);
-    assert_non_null(strstr(err.msg, "2 bodies: several bodies need the coupled"));
+    assert_int_equal(bac_evolve_run(b, 0, &o, &r, &err), BAC_EINPUT);
+    assert_non_null(strstr(err.msg, "bodies must be 1 to 64, got 0"));
     o.steps = 1;
     assert_int_equal(bac_evolve_run(b, 1, &o, &r, &err), BAC_EINPUT);
     assert_non_null(strstr(err.msg, "steps must be in [2, 100000], got 1"));
@@ -185,9 +402,20 @@ static void test_refused(void **state)
     assert_int_equal(bac_evolve_run(b, 1, &o, &r, &err), BAC_EINPUT);
     assert_non_null(strstr(err.msg, "not a rotation"));
     b[0].start.q[0] = 1.0;
-    set(&b[0].scene, "wall", "on");
+    o.grad[0] = 1.0; /* a gradient with a trace: not incompressible */
     assert_int_equal(bac_evolve_run(b, 1, &o, &r, &err), BAC_EINPUT);
-    assert_non_null(strstr(err.msg, "the wall needs the coupled lab-frame solve"));
+    assert_non_null(strstr(err.msg, "not incompressible"));
+    o.grad[0] = 0.0;
+    o.grad[6] = 1.0; /* u_z = x above the wall: not no-slip there */
+    o.above_wall = 1;
+    b[0].start.x[2] = 3.0;
+    assert_int_equal(bac_evolve_run(b, 1, &o, &r, &err), BAC_EINPUT);
+    assert_non_null(strstr(err.msg, "a shear along it"));
+    o.grad[6] = 0.0;
+    b[0].start.x[2] = 0.0; /* through the wall */
+    assert_int_equal(bac_evolve_run(b, 1, &o, &r, &err), BAC_EINPUT);
+    print_message("through the wall: %s\n", err.msg);
+    assert_non_null(strstr(err.msg, "at the start: "));
     bac_evolve_result_free(&r);
 }
 
@@ -196,6 +424,12 @@ int main(void)
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_straight_colony),
         cmocka_unit_test(test_turning_colony),
+        cmocka_unit_test(test_lab_frame_equals_shortcut),
+        cmocka_unit_test(test_mirror_pair),
+        cmocka_unit_test(test_far_pair),
+        cmocka_unit_test(test_rotating_flow),
+        cmocka_unit_test(test_wall_far),
+        cmocka_unit_test(test_tracers),
         cmocka_unit_test(test_refused),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -1,7 +1,7 @@
 /*
  * cmd_evolve.c: `bacillaria evolve`, a scene integrated in time
  * (docs/model.md section 13; the engine src/evolve/evolve.h, the files
- * src/io/evolve_out.h).
+ * src/io/evolve_files.h).
  *
  * Flags as run's for the scene, then the integration's own; everything is
  * checked and the output folder made before the first solve. The text
@@ -16,7 +16,7 @@
 
 #include "cmd/cmd.h"
 #include "evolve/evolve.h"
-#include "io/evolve_out.h"
+#include "io/evolve_files.h"
 #include "io/output.h"
 
 typedef struct {
@@ -25,6 +25,8 @@ typedef struct {
     double centre[3];
     double orientation[4];
     double phase;
+    double shear; /* --shear G: u = G z e_x, 1/T */
+    const char *tracers; /* --tracers FILE */
 } evolve_settings;
 
 _Static_assert(sizeof(bac_integrator_method) == sizeof(int), "enum stored as int");
@@ -93,8 +95,21 @@ static const bac_param evolve_opts[] = {
              "(default 1,0,0,0)"},
     {.name = "phase", .metavar = "S", .type = BAC_PARAM_DOUBLE, .offset = S(phase), .min = -1e6,
      .max = 1e6, .why = "(in T)", .help = "the sliding's time at t = 0 (default 0)"},
+    {.name = "shear", .metavar = "G", .type = BAC_PARAM_DOUBLE, .offset = S(shear), .min = -1e6,
+     .max = 1e6, .why = "(1/T)",
+     .help = "a simple shear u = G z e_x of the fluid, 1/T (default 0:\nat rest; with "
+             "--above-wall the shear along the wall)"},
+    {.name = "above-wall", .type = BAC_PARAM_FLAG, .offset = S(eo.above_wall),
+     .help = "the no-slip wall z = 0 under the free body (its blobs\nmust start above "
+             "it: --centre with z > 0)"},
+    {.name = "lab-frame", .type = BAC_PARAM_FLAG, .offset = S(eo.lab_frame),
+     .help = "solve in the lab frame even where the body frame would\ndo (a check)"},
+    {.name = "tracers", .metavar = "FILE", .type = BAC_PARAM_STR, .offset = S(tracers),
+     .help = "points carried by the fluid, one x,y,z a line (L_c,\nt = 0): their paths in "
+             "DIR/tracers.csv"},
     {.name = "out", .metavar = "DIR", .type = BAC_PARAM_STR, .offset = S(out),
-     .help = "write trajectory.csv, periods.csv and summary.json into DIR"},
+     .help = "write trajectory.csv, periods.csv, tracers.csv (with\n--tracers) and "
+             "summary.json into DIR"},
     {.name = "help", .type = BAC_PARAM_HELP},
     {0}};
 #undef S
@@ -103,12 +118,13 @@ static const bac_cli_cmd evolve_cmd = {
     .name = "evolve",
     .usage = "usage: bacillaria evolve [scene flags] [--periods P] [--steps K]\n"
              "       [--integrator midpoint|rk4|rkck] [--tol T] [--centre X,Y,Z]\n"
-             "       [--orientation W,X,Y,Z] [--phase S] [--out DIR]\n\n"
+             "       [--orientation W,X,Y,Z] [--phase S] [--shear G] [--above-wall]\n"
+             "       [--lab-frame] [--tracers FILE] [--out DIR]\n\n"
              "The scene's body integrated in time: its pose (centre and orientation)\n"
-             "advanced from the instant solves, each made where the body is. Lengths\n"
-             "in L_c, times in T. One free body in free space for now (the wall and\n"
-             "several bodies need the coupled solve, not built yet). Scene flags as\n"
-             "for bacillaria run (see bacillaria run --help).\n",
+             "advanced from the instant solves, each made where the body is: in free\n"
+             "space, above the wall, in a shear. Lengths in L_c, times in T. Scene\n"
+             "flags as for bacillaria run (see bacillaria run --help); --wall is the\n"
+             "anchored colony, held where it is.\n",
     .scene = BAC_CLI_SCENE_UNLISTED,
     .opts = evolve_opts};
 
@@ -128,26 +144,29 @@ static int write_files(const char *cmd, const char *dir, const bac_evolve_result
                        const bac_evolve_opts *o, const char *command)
 {
     bac_err err;
-    char *text[3] = {NULL, NULL, NULL};
-    size_t len[3] = {0, 0, 0};
+    char *text[4] = {NULL, NULL, NULL, NULL};
+    size_t len[4] = {0, 0, 0, 0};
     text[0] = bac_evolve_trajectory_csv(r, &len[0]);
     text[1] = bac_evolve_periods_csv(r, o->steps, &len[1]);
-    text[2] = bac_evolve_summary_json(r, o, command);
-    if (text[2])
-        len[2] = strlen(text[2]);
+    if (r->ntracers)
+        text[2] = bac_evolve_tracers_csv(r, &len[2]);
+    text[3] = bac_evolve_summary_json(r, o, command);
+    if (text[3])
+        len[3] = strlen(text[3]);
     bac_status s = BAC_OK;
     bac_out_result *res = NULL;
-    if (!text[0] || !text[1] || !text[2])
+    if (!text[0] || !text[1] || (r->ntracers && !text[2]) || !text[3])
         s = bac_fail(&err, BAC_ENOMEM, "out of memory writing the results");
     else
         s = bac_out_result_begin(dir, &bac_out_evolve_kind, &res, &err);
-    for (int i = 0; i < 3 && !s; i++)
-        s = bac_out_result_write(res, bac_out_evolve_files[i], text[i], len[i], &err);
+    for (int i = 0; i < 4 && !s; i++)
+        if (text[i])
+            s = bac_out_result_write(res, bac_out_evolve_files[i], text[i], len[i], &err);
     if (s)
         bac_out_result_abort(res);
     else
         s = bac_out_result_commit(res, &err);
-    for (int i = 0; i < 3; i++)
+    for (int i = 0; i < 4; i++)
         free(text[i]);
     return s ? bac_cli_error(cmd, s, err.msg) : BAC_EXIT_OK;
 }
@@ -185,8 +204,17 @@ static int evolve_scene(int argc, char **argv, bac_scene *scene)
     bac_status st;
     if ((st = bac_scene_layout(scene, NULL, &err)))
         return bac_cli_error(cmd, st, err.msg);
-    if (es.out && (st = bac_out_result_prepare(es.out, &err)))
+    double *tracers = NULL;
+    size_t ntr = 0;
+    if (es.tracers && (st = bac_tracers_read(es.tracers, &tracers, &ntr, &err)))
+        return bac_cli_error(cmd, st, err.msg);
+    es.eo.tracers = tracers;
+    es.eo.ntracers = ntr;
+    if (es.out && (st = bac_out_result_prepare(es.out, &err))) {
+        free(tracers);
         return bac_cli_error(cmd, BAC_EINPUT, err.msg);
+    }
+    es.eo.grad[2] = es.shear; /* u_x = G z */
     bac_evolve_body body = {.scene = *scene, .phase = es.phase};
     memcpy(body.start.x, es.centre, sizeof es.centre);
     memcpy(body.start.q, es.orientation, sizeof es.orientation);
@@ -197,6 +225,7 @@ static int evolve_scene(int argc, char **argv, bac_scene *scene)
     bac_evolve_result r;
     st = bac_evolve_run(&body, 1, &es.eo, &r, &err);
     bac_cli_bar_end(&ep.bar);
+    free(tracers);
     if (st) {
         bac_evolve_result_free(&r);
         return bac_cli_error(cmd, st, err.msg);
@@ -205,8 +234,9 @@ static int evolve_scene(int argc, char **argv, bac_scene *scene)
     char *command = bac_cli_join_args(argc, argv);
     status = es.out ? write_files(cmd, es.out, &r, &es.eo, command) : BAC_EXIT_OK;
     if (es.out && status == BAC_EXIT_OK)
-        printf("wrote      %s/trajectory.csv, %s/periods.csv, %s/summary.json\n", es.out,
-               es.out, es.out);
+        printf("wrote      %s/trajectory.csv, %s/periods.csv%s%s%s, %s/summary.json\n", es.out,
+               es.out, r.ntracers ? ", " : "", r.ntracers ? es.out : "",
+               r.ntracers ? "/tracers.csv" : "", es.out);
     free(command);
     bac_evolve_result_free(&r);
     return status;

@@ -10,12 +10,17 @@
  * rate call every body's shape at its time, its rigid velocity from the
  * mobility problem, turned into the lab frame.
  *
- * What is built: one free body in free space at rest. Its problem does not
- * depend on where it is or how it is turned (section 4), so each rate
- * call solves it in the body's frame, planar where the body is (section
- * 4's planar path), and turns (U, Omega) by the pose. Several bodies, the
- * wall and background flows need the coupled lab-frame solve of section
- * 13 and are refused here (BAC_EINPUT, saying so) until it is.
+ * Two ways to a rate call. One free body in free space at rest: its
+ * problem does not depend on where it is or how it is turned (section 4),
+ * so it is solved in the body's frame, planar where the body is, and
+ * (U, Omega) turned by the pose. Anything else (several bodies, the wall,
+ * a background flow, or lab_frame asked): the lab-frame solve of every
+ * body at once (bodies.h), each free body force- and torque-free, a held
+ * body (the anchored colony: its frame is the wall's, its pose fixed)
+ * prescribed. A free body above the wall that reaches it fails the
+ * integration (BAC_ENUM, at the time): nothing keeps it off yet (the
+ * steric repulsion of section 13 is to come); at the start it is bad
+ * input (BAC_EINPUT).
  *
  * Units: lengths in L_c of the first body (bac_body_length: N h for the
  * colony), times in the sliding period T, as `bacillaria run` reports
@@ -35,6 +40,9 @@
 #include "evolve/integrate.h"
 #include "model/scene.h"
 
+#define BAC_EVOLVE_BODIES_MAX 64
+#define BAC_EVOLVE_TRACERS_MAX 100000
+
 typedef struct {
     bac_scene scene; /* a borrow (scene.h): its sliding data live as long as the run */
     bac_pose start;  /* centre in L_c, orientation body -> lab */
@@ -46,6 +54,19 @@ typedef struct {
     int steps;       /* output times (and fixed-step steps) a period, >= 2 */
     double periods;  /* the span, in T, > 0 */
     double tol;      /* rkck: the error allowed in a step (integrate.h) */
+    double grad[9];  /* background flow u_inf = G r, row-major (u_i = G_ij r_j), 1/T,
+                        lab frame, r from the origin; traceless; all 0: at rest.
+                        Above the wall only G_xz and G_yz (a shear along it) */
+    int above_wall;  /* the no-slip wall z = 0 under the bodies (the wall kernel);
+                        implied by a held body */
+    int lab_frame;   /* 1: the lab-frame solve even for one free body (a check of
+                        the shortcut) */
+    /* Tracers: points (radius 0) carried by the fluid, dx/dt = u_inf(x) +
+     * the bodies' flow at x (the kernel's tracer velocity of the blob
+     * forces, docs/model.md section 7); ntracers points, 3 each, L_c, lab
+     * frame, at t = 0. A tracer asks for the lab-frame solve. */
+    size_t ntracers;
+    const double *tracers;
     /* After every output time: t reached of t_end (from the calling
      * thread). NULL: none. */
     void (*progress)(void *ctx, double t, double t_end);
@@ -57,6 +78,9 @@ typedef struct {
     size_t nrows;              /* output times: periods x steps + 1 */
     double *t;                 /* nrows, in T */
     bac_pose *pose;            /* nrows x nbodies: row r, body b at [r nbodies + b] */
+    size_t ntracers;
+    double *tracer;            /* nrows x ntracers x 3: row r, tracer j at
+                                  [3 (r ntracers + j)], L_c; NULL without */
     double length;             /* the length unit L_c, in h */
     int blobs, unknowns;       /* of the bodies together; unknowns of one solve */
     int planar;                /* every solve took the planar path */

@@ -1,7 +1,10 @@
 /*
- * evolve_out.c: the files of `bacillaria evolve --out DIR`, see evolve_out.h.
+ * evolve_files.c: the files of `bacillaria evolve --out DIR`, see evolve_files.h.
  */
-#include "io/evolve_out.h"
+#include "io/evolve_files.h"
+
+#include "core/param.h"
+#include "io/text.h"
 
 #include <jansson.h>
 #include <math.h>
@@ -9,11 +12,12 @@
 #include <stdlib.h>
 #include <string.h>
 
-const char *const bac_out_evolve_files[3] = {"trajectory.csv", "periods.csv", "summary.json"};
+const char *const bac_out_evolve_files[4] = {"trajectory.csv", "periods.csv", "tracers.csv",
+                                             "summary.json"};
 
 static int evolve_owns(const char *name)
 {
-    for (size_t i = 0; i < 3; i++)
+    for (size_t i = 0; i < 4; i++)
         if (!strcmp(name, bac_out_evolve_files[i]))
             return 1;
     return 0;
@@ -55,6 +59,94 @@ static char *close_text(FILE *f, char **buf, size_t *size, size_t *len)
     }
     *len = *size;
     return *buf;
+}
+
+/* One line of a tracer file into p[3]: 1 a point, 0 nothing (blank,
+ * comment, the header), or the error. */
+static bac_status tracer_line(const char *path, int line, char *s, double p[3], int *got,
+                              bac_err *err)
+{
+    *got = 0;
+    char *hash = strchr(s, '#');
+    if (hash)
+        *hash = '\0';
+    s[strcspn(s, "\r\n")] = '\0';
+    if (s[strspn(s, " \t")] == '\0')
+        return BAC_OK;
+    char *c[4];
+    int k = bac_text_split(s, ',', c, 4);
+    if (line == 1 && k == 3 && strstr(c[0], "x") && strstr(c[1], "y") && strstr(c[2], "z"))
+        return BAC_OK;
+    if (k != 3)
+        return bac_fail(err, BAC_EINPUT, "%s:%d: a tracer is x,y,z (3 numbers), got %d cells",
+                        path, line, k);
+    for (int i = 0; i < 3; i++) {
+        bac_err e;
+        if (bac_parse_double(c[i], "x", &p[i], &e))
+            return bac_fail(err, BAC_EINPUT, "%s:%d: not a number: '%.40s'", path, line, c[i]);
+    }
+    *got = 1;
+    return BAC_OK;
+}
+
+bac_status bac_tracers_read(const char *path, double **pts, size_t *n, bac_err *err)
+{
+    *pts = NULL;
+    *n = 0;
+    FILE *f;
+    bac_status st = bac_text_open_regular(path, "tracers", BAC_EINPUT, &f, err);
+    if (st)
+        return st;
+    size_t cap = 0;
+    char buf[1024];
+    for (int line = 1; !st && fgets(buf, sizeof buf, f); line++) {
+        double p[3];
+        int got;
+        st = tracer_line(path, line, buf, p, &got, err);
+        if (st || !got)
+            continue;
+        if (*n == BAC_EVOLVE_TRACERS_MAX) {
+            st = bac_fail(err, BAC_EINPUT, "%s:%d: more than %d tracers", path, line,
+                          BAC_EVOLVE_TRACERS_MAX);
+            break;
+        }
+        if (*n == cap) {
+            cap = cap ? 2 * cap : 64;
+            double *np = realloc(*pts, 3 * cap * sizeof *np);
+            if (!np) {
+                st = bac_fail(err, BAC_ENOMEM, "tracers: out of memory reading '%s'", path);
+                break;
+            }
+            *pts = np;
+        }
+        memcpy(*pts + 3 * *n, p, sizeof p);
+        ++*n;
+    }
+    fclose(f);
+    if (!st && *n == 0)
+        st = bac_fail(err, BAC_EINPUT, "%s: no tracer in it", path);
+    if (st) {
+        free(*pts);
+        *pts = NULL;
+        *n = 0;
+    }
+    return st;
+}
+
+char *bac_evolve_tracers_csv(const bac_evolve_result *r, size_t *len)
+{
+    char *buf = NULL;
+    size_t size = 0;
+    FILE *f = open_memstream(&buf, &size);
+    if (!f)
+        return NULL;
+    fprintf(f, "t,tracer,x,y,z\n");
+    for (size_t row = 0; row < r->nrows; row++)
+        for (size_t j = 0; j < r->ntracers; j++) {
+            const double *x = r->tracer + 3 * (row * r->ntracers + j);
+            fprintf(f, "%.17g,%zu,%.17g,%.17g,%.17g\n", r->t[row], j + 1, x[0], x[1], x[2]);
+        }
+    return close_text(f, &buf, &size, len);
 }
 
 char *bac_evolve_trajectory_csv(const bac_evolve_result *r, size_t *len)
@@ -164,6 +256,7 @@ char *bac_evolve_summary_json(const bac_evolve_result *r, const bac_evolve_opts 
     for (size_t b = 0; b < r->nbodies; b++)
         json_array_append_new(bodies, body_json(r, o->steps, b));
     json_object_set_new(root, "bodies", bodies);
+    json_object_set_new(root, "tracers", json_integer((json_int_t)r->ntracers));
     json_object_set_new(root, "length_unit_h", json_real(r->length));
     json_object_set_new(root, "wall_seconds", json_real(r->seconds));
     json_t *run = json_object();

@@ -1,7 +1,14 @@
 /*
- * evolve_out.h: the files of `bacillaria evolve --out DIR` (docs/commands.md
- * "evolve", columns and units there): one result (output.h: bac_out_result)
- * of three files, summary.json the seal.
+ * evolve_files.h: the files of `bacillaria evolve` (docs/commands.md
+ * "evolve", columns and units there): the tracers it reads (--tracers
+ * FILE) and what --out DIR writes, one result (output.h: bac_out_result)
+ * of three or four files, summary.json the seal.
+ *
+ *   --tracers FILE  one point a line, x,y,z in L_c (lab frame, t = 0);
+ *                   an optional header line x,y,z; blank lines and lines
+ *                   from '#' skipped; at most BAC_EVOLVE_TRACERS_MAX
+ *                   points (a larger file is refused at the line past it,
+ *                   without reading on); a regular file only
  *
  *   trajectory.csv  t,body,x,y,z,qw,qx,qy,qz: every body's pose at every
  *                   output time (t in T; the centre in L_c; the unit
@@ -12,6 +19,8 @@
  *                   at the period's start (L_c), the angle it turned by
  *                   (rad, in [0, pi]) and the axis (lab; 0 0 0 when the
  *                   turn is 0)
+ *   tracers.csv     t,tracer,x,y,z: every tracer at every output time
+ *                   (with tracers only; L_c)
  *   summary.json    the integrator and its work, the solves' size, each
  *                   body's start and end poses, its mean velocity (L_c/T)
  *                   and mean turn per period over the whole periods, and
@@ -21,8 +30,8 @@
  * double. Nothing here touches the disk except through output.h; the
  * texts are malloc'd for the caller.
  */
-#ifndef BAC_EVOLVE_OUT_H
-#define BAC_EVOLVE_OUT_H
+#ifndef BAC_EVOLVE_FILES_H
+#define BAC_EVOLVE_FILES_H
 
 #include <stddef.h>
 
@@ -30,12 +39,17 @@
 #include "io/output.h"
 
 extern const bac_out_kind bac_out_evolve_kind;
-extern const char *const bac_out_evolve_files[3]; /* the seal last */
+extern const char *const bac_out_evolve_files[4]; /* the seal last */
 
 /* The whole periods of a result (rows at multiples of steps). */
 int bac_evolve_whole_periods(const bac_evolve_result *r, int steps);
 
+/* The tracers of path into *pts (3 *n, malloc'd): BAC_EINPUT naming the
+ * file and line, BAC_EIO, BAC_ENOMEM. */
+bac_status bac_tracers_read(const char *path, double **pts, size_t *n, bac_err *err);
+
 char *bac_evolve_trajectory_csv(const bac_evolve_result *r, size_t *len);
+char *bac_evolve_tracers_csv(const bac_evolve_result *r, size_t *len);
 char *bac_evolve_periods_csv(const bac_evolve_result *r, int steps, size_t *len);
 char *bac_evolve_summary_json(const bac_evolve_result *r, const bac_evolve_opts *o,
                               const char *command);
