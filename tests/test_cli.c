@@ -2335,6 +2335,21 @@ static void test_evolve_command(void **state)
     EBAD("evolve: at the start: bodies: blob", "not above the wall", "--above-wall", "--nrods",
          "4");
     EBAD("--shear: shear must be <= 1000000 (1/T), got 2000000", NULL, "--shear", "2e6");
+    /* above the wall: periods.csv says the height and the tilt; flat
+     * (the colony's plane parallel to the wall: body z along lab y) */
+    run(&r, (const char *const[]){"evolve", "--nrods", "4", "--quality", "preview", "--above-wall",
+                                  "--centre", "0,0,2", "--orientation", "1,-1,0,0", "--steps", "12",
+                                  "--out", d, NULL});
+    assert_int_equal(r.status, 0);
+    snprintf(f, sizeof f, "%s/periods.csv", d);
+    t = test_slurp(f);
+    assert_non_null(strstr(t, "axis_z,height,tilt\n"));
+    free(t);
+    double height = csv_cell(f, 1, 12), tilt = csv_cell(f, 1, 13);
+    snprintf(f, sizeof f, "%s/trajectory.csv", d);
+    print_message("flat above the wall at 2 L_c: after a period at %.4f L_c, tilted %.2f deg\n",
+                  height, tilt);
+    assert_true(height == csv_cell(f, 13, 4) && tilt >= 0.0 && tilt < 90.0);
     /* tracers: their file, their paths, and a later result without them
      * takes tracers.csv away with the rest of the old one */
     char tf[300], bad[300];

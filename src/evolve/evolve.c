@@ -436,6 +436,7 @@ bac_status bac_evolve_run(const bac_evolve_body *bodies, size_t nbodies,
         st = integrate(&e, opts, state, out, err);
         out->seconds = bac_clock_seconds() - t0;
         out->planar = e.planar;
+        out->wall = e.kernel != NULL;
         out->unknowns = (e.planar ? 2 : 3) * (int)e.nblobs;
     } else {
         bac_evolve_result_free(out);

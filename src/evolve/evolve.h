@@ -84,6 +84,7 @@ typedef struct {
     double length;             /* the length unit L_c, in h */
     int blobs, unknowns;       /* of the bodies together; unknowns of one solve */
     int planar;                /* every solve took the planar path */
+    int wall;                  /* the bodies were above the wall z = 0 */
     bac_integrator_stats stats;
     double seconds;            /* wall time of the integration */
 } bac_evolve_result;

@@ -179,6 +179,15 @@ static double period_motion(const bac_evolve_result *r, int steps, size_t b, int
     return turn_between(p0->q, p1->q, axis);
 }
 
+double bac_evolve_tilt(const bac_pose *p)
+{
+    const double ey[3] = {0, 1, 0};
+    double n[3];
+    bac_quat_rotate(p->q, ey, n);
+    double c = fabs(n[2]) > 1.0 ? 1.0 : fabs(n[2]);
+    return acos(c) * 180.0 / 3.14159265358979323846;
+}
+
 char *bac_evolve_periods_csv(const bac_evolve_result *r, int steps, size_t *len)
 {
     char *buf = NULL;
@@ -186,15 +195,19 @@ char *bac_evolve_periods_csv(const bac_evolve_result *r, int steps, size_t *len)
     FILE *f = open_memstream(&buf, &size);
     if (!f)
         return NULL;
-    fprintf(f, "body,period,dx,dy,dz,dx_body,dy_body,dz_body,turn,axis_x,axis_y,axis_z\n");
+    fprintf(f, "body,period,dx,dy,dz,dx_body,dy_body,dz_body,turn,axis_x,axis_y,axis_z%s\n",
+            r->wall ? ",height,tilt" : "");
     int W = bac_evolve_whole_periods(r, steps);
     for (size_t b = 0; b < r->nbodies; b++)
         for (int k = 0; k < W; k++) {
             double d[3], db[3], ax[3];
             double turn = period_motion(r, steps, b, k, d, db, ax);
-            fprintf(f, "%zu,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n",
-                    b + 1, k + 1, d[0], d[1], d[2], db[0], db[1], db[2], turn, ax[0], ax[1],
-                    ax[2]);
+            fprintf(f, "%zu,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g", b + 1,
+                    k + 1, d[0], d[1], d[2], db[0], db[1], db[2], turn, ax[0], ax[1], ax[2]);
+            const bac_pose *end = pose_at(r, (size_t)(k + 1) * steps, b);
+            if (r->wall)
+                fprintf(f, ",%.17g,%.17g", end->x[2], bac_evolve_tilt(end));
+            fputc('\n', f);
         }
     return close_text(f, &buf, &size, len);
 }

@@ -18,7 +18,11 @@
  *                   of the centre in the lab frame and in the body's frame
  *                   at the period's start (L_c), the angle it turned by
  *                   (rad, in [0, pi]) and the axis (lab; 0 0 0 when the
- *                   turn is 0)
+ *                   turn is 0); above the wall also height (the centre's
+ *                   z at the period's end, L_c) and tilt (the angle between
+ *                   the body's plane, its frame's x-z plane, and the wall
+ *                   at the period's end, degrees: 0 lying flat, 90
+ *                   standing)
  *   tracers.csv     t,tracer,x,y,z: every tracer at every output time
  *                   (with tracers only; L_c)
  *   summary.json    the integrator and its work, the solves' size, each
@@ -40,6 +44,10 @@
 
 extern const bac_out_kind bac_out_evolve_kind;
 extern const char *const bac_out_evolve_files[4]; /* the seal last */
+
+/* The angle between the body's plane (its frame's x-z plane) and the wall
+ * z = 0, degrees in [0, 90]: 0 lying flat, 90 standing. */
+double bac_evolve_tilt(const bac_pose *p);
 
 /* The whole periods of a result (rows at multiples of steps). */
 int bac_evolve_whole_periods(const bac_evolve_result *r, int steps);
