@@ -159,6 +159,26 @@ static void test_rk4_order(void **state)
     check_order(BAC_INTEGRATOR_RK4, (const int[]){8, 16, 32}, 4.0, 4);
 }
 
+/* ab4: order 4, and one rate call a step after rk4's first three (4 each). */
+static void test_ab4_order(void **state)
+{
+    (void)state;
+    const int K[3] = {16, 32, 64};
+    double e[3];
+    for (int i = 0; i < 3; i++) {
+        bac_integrator_stats st;
+        e[i] = run_a(BAC_INTEGRATOR_AB4, K[i], 2.0, &st);
+        assert_int_equal(st.steps, 2 * K[i]);
+        assert_int_equal(st.rates, 3 * 4 + (2 * K[i] - 3));
+        print_message("ab4: %d steps a unit, error %.3e", K[i], e[i]);
+        if (i)
+            print_message(", order %.3f", log2(e[i - 1] / e[i]));
+        print_message("\n");
+    }
+    for (int i = 1; i < 3; i++)
+        assert_true(fabs(log2(e[i - 1] / e[i]) - 4.0) < 0.15);
+}
+
 static void test_rkck_tolerance(void **state)
 {
     (void)state;
@@ -179,7 +199,7 @@ static void test_two_bodies(void **state)
     (void)state;
     const swimmer both[3] = {SW_A, SW_B, {{0}, {0}}}, only_b[2] = {SW_B, {{0}, {0}}};
     bac_err err;
-    for (int m = 0; m < 3; m++) {
+    for (int m = 0; m < 4; m++) {
         bac_integrator_opts o = {.method = (bac_integrator_method)m, .dt = 0.05, .tol = 1e-8};
         rate_ctx c2 = {both, INFINITY, 0}, c1 = {only_b, INFINITY, 0};
         bac_integrator *i2, *i1;
@@ -195,8 +215,8 @@ static void test_two_bodies(void **state)
                       bac_integrator_name(o.method), pose_error(&p2[1], &ref));
         if (m != BAC_INTEGRATOR_RKCK) /* rkck's steps follow both bodies' errors */
             assert_memory_equal(&p2[1], &p1, sizeof p1);
-        /* measured 5.2e-4, 3.5e-7, 1.6e-9: about 2 to 6 times under */
-        const double bound[3] = {1e-3, 1e-6, 1e-8};
+        /* measured 5.2e-4, 3.5e-7, 1.6e-9, 3.3e-4: 2 to 6 times under */
+        const double bound[4] = {1e-3, 1e-6, 1e-8, 1e-3};
         assert_true(pose_error(&p2[1], &ref) < bound[m]);
         bac_integrator_free(i2);
         bac_integrator_free(i1);
@@ -210,13 +230,13 @@ static void test_bad_options(void **state)
     rate_ctx c = {sws, INFINITY, 0};
     bac_integrator *in = (bac_integrator *)&c;
     bac_err err;
-    bac_integrator_opts bad[] = {{.method = 3, .dt = 0.1},
+    bac_integrator_opts bad[] = {{.method = 4, .dt = 0.1},
                                  {.method = BAC_INTEGRATOR_RK4, .dt = 0.0},
                                  {.method = BAC_INTEGRATOR_RK4, .dt = NAN},
                                  {.method = BAC_INTEGRATOR_RKCK, .dt = 0.1, .tol = 0.0},
                                  {.method = BAC_INTEGRATOR_RKCK, .dt = 0.1, .tol = 1e-6,
                                   .dt_min = -1}};
-    const char *words[] = {"method must be one of midpoint|rk4|rkck, got 3", "dt must be > 0, got 0",
+    const char *words[] = {"method must be one of midpoint|rk4|rkck|ab4, got 4", "dt must be > 0, got 0",
                            "dt must be > 0, got nan", "tol must be > 0, got 0",
                            "dt_min must be >= 0, got -1"};
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {
@@ -236,13 +256,14 @@ static void test_bad_options(void **state)
 }
 
 /* The rate fails past t = 0.52: its status and message come back, the
- * time reached is before the failure, and the poses are that time's. */
+ * time reached is before the failure (ab4: at most a step after), and the
+ * poses are that time's. */
 static void test_rate_failure(void **state)
 {
     (void)state;
     const swimmer sws[2] = {SW_A, {{0}, {0}}};
     bac_err err;
-    for (int m = 0; m < 3; m++)
+    for (int m = 0; m < 4; m++)
         for (int nan = 0; nan < 2; nan++) {
             rate_ctx c = {sws, 0.52, nan};
             bac_integrator_opts o = {.method = (bac_integrator_method)m, .dt = 0.1, .tol = 1e-8};
@@ -254,7 +275,9 @@ static void test_rate_failure(void **state)
             print_message("%s, %s: stopped at t = %g: %s\n", bac_integrator_name(o.method),
                           nan ? "NaN rate" : "failing rate", t, err.msg);
             assert_non_null(strstr(err.msg, nan ? "velocity at t = " : "test rate: failed"));
-            assert_true(t <= 0.52 && t > 0.2);
+            /* ab4 takes a step on the rates before it, so it may reach the
+             * step after the failure's time */
+            assert_true(t <= 0.52 + (m == BAC_INTEGRATOR_AB4 ? o.dt : 0.0) && t > 0.2);
             bac_pose ref;
             exact_pose(&SW_A, &START_A, t, &ref);
             assert_true(pose_error(&p, &ref) < 1e-2);
@@ -266,6 +289,7 @@ int main(void)
 {
     const struct CMUnitTest tests[] = {
         cmocka_unit_test(test_midpoint_order), cmocka_unit_test(test_rk4_order),
+        cmocka_unit_test(test_ab4_order),
         cmocka_unit_test(test_rkck_tolerance), cmocka_unit_test(test_two_bodies),
         cmocka_unit_test(test_bad_options),    cmocka_unit_test(test_rate_failure),
     };

@@ -32,6 +32,9 @@ struct bac_integrator {
     double *vel;      /* 6 nbodies */
     double *k;        /* fixed-step stages: 4 x 7 nbodies */
     double *stage;    /* 7 nbodies */
+    double *hist;     /* ab4: the rates at the last 4 steps, newest first (4 x 7 nbodies) */
+    int nhist;        /* how many of them hold (0 to 4) */
+    double hist_h;    /* the step they were taken with */
     gsl_odeiv2_step *step;
     gsl_odeiv2_control *control;
     gsl_odeiv2_evolve *evolve;
@@ -39,7 +42,7 @@ struct bac_integrator {
     bac_err *err;
 };
 
-static const char *const names[] = {"midpoint", "rk4", "rkck"};
+static const char *const names[] = {"midpoint", "rk4", "rkck", "ab4"};
 #define NMETHODS (sizeof names / sizeof names[0])
 
 int bac_integrator_find(const char *name)
@@ -55,7 +58,7 @@ const char *bac_integrator_name(bac_integrator_method method)
     return (size_t)method < NMETHODS ? names[method] : "?";
 }
 
-const char *bac_integrator_words(void) { return "midpoint|rk4|rkck"; }
+const char *bac_integrator_words(void) { return "midpoint|rk4|rkck|ab4"; }
 
 void bac_quat_mul(const double a[4], const double b[4], double out[4])
 {
@@ -146,6 +149,19 @@ static void combine(size_t n, const double *y, double h, const double *a, const 
     }
 }
 
+/* ab4's history: the rate at this step (in k) becomes the newest. */
+static void remember(bac_integrator *self, const double *k, double h, size_t n)
+{
+    /* another step (not one that differs in its last bits, as the spans
+     * between output times do): the old rates no longer fit */
+    if (self->nhist > 0 && fabs(self->hist_h - h) > 1e-12 * h)
+        self->nhist = 0;
+    memmove(self->hist + n, self->hist, 3 * n * sizeof *self->hist);
+    memcpy(self->hist, k, n * sizeof *k);
+    self->hist_h = h;
+    self->nhist = self->nhist < 4 ? self->nhist + 1 : 4;
+}
+
 /* One step of a fixed-step method from (t, y), y updated in place. */
 static bac_status fixed_step(bac_integrator *self, double t, double h, double *y, bac_err *err)
 {
@@ -154,6 +170,14 @@ static bac_status fixed_step(bac_integrator *self, double t, double h, double *y
     bac_status st;
     if ((st = derivative(self, t, y, k, err)))
         return st;
+    if (self->opts.method == BAC_INTEGRATOR_AB4) {
+        remember(self, k, h, n);
+        if (self->nhist == 4) {
+            combine(n, y, h, (const double[]){55.0 / 24, -59.0 / 24, 37.0 / 24, -9.0 / 24},
+                    self->hist, 4, y);
+            return BAC_OK;
+        }
+    }
     if (self->opts.method == BAC_INTEGRATOR_MIDPOINT) {
         combine(n, y, 0.5 * h, (const double[]){1.0}, k, 1, s);
         if ((st = derivative(self, t + 0.5 * h, s, k + n, err)))
@@ -217,6 +241,8 @@ bac_status bac_integrator_new(const bac_integrator_opts *opts, size_t nbodies,
         self->vel = malloc(6 * nbodies * sizeof *self->vel);
         self->k = malloc(4 * n * sizeof *self->k);
         self->stage = malloc(n * sizeof *self->stage);
+        self->hist = opts->method == BAC_INTEGRATOR_AB4 ? malloc(4 * n * sizeof *self->hist)
+                                                        : NULL;
     }
     if (self && opts->method == BAC_INTEGRATOR_RKCK) {
         self->step = gsl_odeiv2_step_alloc(gsl_odeiv2_step_rkck, n);
@@ -224,6 +250,7 @@ bac_status bac_integrator_new(const bac_integrator_opts *opts, size_t nbodies,
         self->evolve = gsl_odeiv2_evolve_alloc(n);
     }
     if (!self || !self->unit || !self->vel || !self->k || !self->stage ||
+        (opts->method == BAC_INTEGRATOR_AB4 && !self->hist) ||
         (opts->method == BAC_INTEGRATOR_RKCK && (!self->step || !self->control || !self->evolve))) {
         bac_integrator_free(self);
         return bac_fail(err, BAC_ENOMEM, "integrator: out of memory for %zu bodies", nbodies);
@@ -316,5 +343,6 @@ void bac_integrator_free(bac_integrator *self)
     free(self->vel);
     free(self->k);
     free(self->stage);
+    free(self->hist);
     free(self);
 }

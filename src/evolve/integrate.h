@@ -17,6 +17,10 @@
  *             multiblob codes). 2 rate calls a step.
  *   rk4       fixed step, the classical Runge-Kutta method, order 4.
  *             4 rate calls a step.
+ *   ab4       fixed step, the 4-step Adams-Bashforth method, order 4: the
+ *             step from the rates at this and the last three steps, so 1
+ *             rate call a step once it has them; started (and restarted
+ *             whenever the step changes) by rk4.
  *   rkck      GSL's embedded Cash-Karp pair 4(5) (gsl_odeiv2_step_rkck),
  *             the step chosen by GSL's control so that the estimated
  *             error of every pose component in a step stays under tol
@@ -60,7 +64,8 @@ typedef bac_status (*bac_pose_rate_fn)(void *ctx, double t, const bac_pose *pose
 typedef enum {
     BAC_INTEGRATOR_MIDPOINT = 0,
     BAC_INTEGRATOR_RK4 = 1,
-    BAC_INTEGRATOR_RKCK = 2
+    BAC_INTEGRATOR_RKCK = 2,
+    BAC_INTEGRATOR_AB4 = 3
 } bac_integrator_method;
 
 typedef struct {
@@ -95,7 +100,7 @@ bac_integrator_stats bac_integrator_stats_of(const bac_integrator *self);
 
 void bac_integrator_free(bac_integrator *self); /* NULL is a no-op */
 
-/* The method called name ("midpoint", "rk4", "rkck"), -1 if none; its
+/* The method called name ("midpoint", "rk4", "rkck", "ab4"), -1 if none; its
  * name; the names joined by '|'. */
 int bac_integrator_find(const char *name);
 const char *bac_integrator_name(bac_integrator_method method);
