@@ -8,9 +8,97 @@
 
 #include <jansson.h>
 #include <math.h>
+#include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
 #include <string.h>
+
+void bac_evolve_settings_default(bac_evolve_settings *s)
+{
+    memset(s, 0, sizeof *s);
+    bac_evolve_opts_default(&s->eo);
+    s->orientation[0] = 1.0;
+}
+
+void bac_evolve_settings_flow(bac_evolve_settings *s) { s->eo.grad[2] = s->shear; }
+
+/* n numbers separated by commas into field: centre, orientation. */
+static bac_status parse_numbers(const char *s, int n, const char *name, double *field,
+                                bac_err *err)
+{
+    char buf[256], what[32];
+    snprintf(what, sizeof what, "--%s", name);
+    if (strlen(s) >= sizeof buf)
+        return bac_fail(err, BAC_EINPUT, "--%s: too long, got '%.40s...'", name, s);
+    strcpy(buf, s);
+    char *cell = buf;
+    for (int i = 0; i < n; i++) {
+        char *comma = strchr(cell, ',');
+        if ((comma == NULL) != (i == n - 1))
+            return bac_fail(err, BAC_EINPUT, "--%s must be %d numbers a,b%s, got '%s'", name,
+                            n, n == 3 ? ",c" : ",c,d", s);
+        if (comma)
+            *comma = '\0';
+        if (bac_parse_double(cell, what, &field[i], err))
+            return BAC_EINPUT;
+        cell = comma ? comma + 1 : cell;
+    }
+    return BAC_OK;
+}
+
+static bac_status parse_centre(const char *s, void *field, bac_err *err)
+{
+    return parse_numbers(s, 3, "centre", field, err);
+}
+
+static bac_status parse_orientation(const char *s, void *field, bac_err *err)
+{
+    double *q = field;
+    bac_status st = parse_numbers(s, 4, "orientation", q, err);
+    double n = st ? 0 : sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    if (!st && !(n > 0 && isfinite(n)))
+        return bac_fail(err, BAC_EINPUT, "--orientation: the quaternion '%s' has length 0",
+                        s);
+    return st;
+}
+
+_Static_assert(sizeof(bac_integrator_method) == sizeof(int), "enum stored as int");
+
+#define S(f) offsetof(bac_evolve_settings, f)
+const bac_param bac_evolve_rows[] = {
+    {.name = "periods", .metavar = "P", .type = BAC_PARAM_DOUBLE, .offset = S(eo.periods),
+     .min = 0, .min_open = 1, .max = 1e6, .why = "(in T)", .group = "flags",
+     .help = "integrate over P sliding periods (default 1)"},
+    {.name = "steps", .metavar = "K", .type = BAC_PARAM_INT, .offset = S(eo.steps), .min = 2,
+     .max = 100000, .help = "steps a period (midpoint, rk4, ab4) and output times\n"
+                            "a period (all; default 48)"},
+    {.name = "integrator", .type = BAC_PARAM_INT, .offset = S(eo.method),
+     .choices = "midpoint|rk4|rkck|ab4",
+     .help = "midpoint (order 2), rk4 (order 4, default), rkck\n"
+             "(GSL's Cash-Karp 4(5) pair, its step under --tol), or\n"
+             "ab4 (Adams-Bashforth, order 4, one solve a step)"},
+    {.name = "tol", .metavar = "T", .type = BAC_PARAM_DOUBLE, .offset = S(eo.tol), .min = 0,
+     .min_open = 1, .max = 1e-2,
+     .help = "rkck: the error allowed in a step, on every pose\ncomponent (default 1e-8)"},
+    {.name = "centre", .metavar = "X,Y,Z", .type = BAC_PARAM_CUSTOM, .offset = S(centre),
+     .parse = parse_centre, .help = "the body's centre of mass at t = 0, L_c (default 0,0,0)"},
+    {.name = "orientation", .metavar = "W,X,Y,Z", .type = BAC_PARAM_CUSTOM,
+     .offset = S(orientation), .parse = parse_orientation,
+     .help = "the quaternion from the body's frame to the lab's at\nt = 0, normalised "
+             "(default 1,0,0,0)"},
+    {.name = "phase", .metavar = "S", .type = BAC_PARAM_DOUBLE, .offset = S(phase), .min = -1e6,
+     .max = 1e6, .why = "(in T)", .help = "the sliding's time at t = 0 (default 0)"},
+    {.name = "shear", .metavar = "G", .type = BAC_PARAM_DOUBLE, .offset = S(shear), .min = -1e6,
+     .max = 1e6, .why = "(1/T)",
+     .help = "a simple shear u = G z e_x of the fluid, 1/T (default 0:\nat rest; with "
+             "--above-wall the shear along the wall)"},
+    {.name = "above-wall", .type = BAC_PARAM_FLAG, .offset = S(eo.above_wall),
+     .help = "the no-slip wall z = 0 under the free body (its blobs\nmust start above "
+             "it: --centre with z > 0)"},
+    {.name = "lab-frame", .type = BAC_PARAM_FLAG, .offset = S(eo.lab_frame),
+     .help = "solve in the lab frame even where the body frame would\ndo (a check)"},
+    {.name = NULL}};
+#undef S
 
 const char *const bac_out_evolve_files[4] = {"trajectory.csv", "periods.csv", "tracers.csv",
                                              "summary.json"};

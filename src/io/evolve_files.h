@@ -42,6 +42,26 @@
 #include "evolve/evolve.h"
 #include "io/output.h"
 
+/* What evolve's own settings are, wherever they are given (the command's
+ * flags, the library's API keys): the rows below store into it. */
+typedef struct {
+    bac_evolve_opts eo;
+    double centre[3];      /* the body's start, L_c */
+    double orientation[4]; /* body -> lab, normalised where used */
+    double phase;          /* T */
+    double shear;          /* u = G z e_x, 1/T: into eo.grad by bac_evolve_settings_flow */
+} bac_evolve_settings;
+
+void bac_evolve_settings_default(bac_evolve_settings *s);
+/* The shear into the options' gradient. */
+void bac_evolve_settings_flow(bac_evolve_settings *s);
+
+/* evolve's rows (core/param.h), offsets into bac_evolve_settings, ended by
+ * a row whose name is NULL: periods, steps, integrator, tol, centre,
+ * orientation, phase, shear, above-wall, lab-frame. The command's table
+ * and the API read them (their help and ranges are here). */
+extern const bac_param bac_evolve_rows[];
+
 extern const bac_out_kind bac_out_evolve_kind;
 extern const char *const bac_out_evolve_files[4]; /* the seal last */
 
