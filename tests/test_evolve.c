@@ -217,20 +217,21 @@ static void test_mirror_pair(void **state)
     bac_scene s;
     colony(&s, 0);
     const double flip[4] = {0, 0, 0, 1};
-    bac_evolve_body b[2] = {at(&s, 0.8, 0, 0, ID), at(&s, -0.8, 0, 0, flip)};
+    bac_evolve_body b[2] = {at(&s, 3.0, 0, 0, ID), at(&s, -3.0, 0, 0, flip)};
     bac_evolve_opts o;
     bac_evolve_opts_default(&o);
     bac_pose p[2];
     run_bodies(b, 2, &o, 48, 1.0, p);
     double dx = fabs(p[0].x[0] + p[1].x[0]), dz = fabs(p[0].x[2] - p[1].x[2]);
-    double moved = fabs(p[0].x[2]) + fabs(p[0].x[0] - 0.8);
+    double moved = fabs(p[0].x[2]) + fabs(p[0].x[0] - 3.0);
     double y = fmax(fabs(p[0].x[1]), fabs(p[1].x[1]));
-    print_message("mirror pair 1.6 L_c apart: moved %.4f L_c; |x1 + x2| %.1e, |z1 - z2| %.1e, "
+    print_message("mirror pair 6 L_c apart: moved %.4f L_c; |x1 + x2| %.1e, |z1 - z2| %.1e, "
                   "|y| %.1e\n",
                   moved, dx, dz, y);
-    /* measured 2.7e-13, 4.9e-14; out of the plane 9.4e-12: the 3D solve's
+    /* measured 0, 2.8e-17 and 5.2e-17 here (at 1.6 L_c apart, without the
+     * repulsion, 2.7e-13, 4.9e-14 and 9.4e-12 out of the plane: the 3D solve's
      * round-off turns the bodies off y = 0 by ~1e-13 rad a step, and the
-     * turn grows with the path */
+     * turn grows with the path) */
     assert_true(moved > 0.1 && dx < 1e-12 && dz < 1e-12 && y < 1e-10);
 }
 
@@ -382,6 +383,38 @@ static void test_tracers(void **state)
     bac_evolve_result_free(&r);
 }
 
+/* The steric repulsion keeps a colony off the wall. Standing on its
+ * edge (its plane normal to the wall), lowest rod 0.18 h above it, a
+ * 6-rod colony (N_lambda 0.6) rocks its lower edge into the wall:
+ * without the repulsion its blobs reach -0.455 h (overlapping the wall
+ * by most of their radius), with it they stay 0.127 h off (measured). */
+static void test_steric_wall(void **state)
+{
+    (void)state;
+    bac_scene s;
+    colony(&s, 0);
+    double gap[2];
+    for (int off = 0; off < 2; off++) {
+        bac_evolve_opts o;
+        bac_evolve_opts_default(&o);
+        o.above_wall = 1;
+        o.steps = 96;
+        o.no_steric = off;
+        bac_evolve_body b = at(&s, 0, 0, 0.53, ID);
+        bac_evolve_result r;
+        bac_err err;
+        assert_int_equal(bac_evolve_run(&b, 1, &o, &r, &err), BAC_OK);
+        assert_int_equal(r.min_gap.kind, BAC_STERIC_GAP_WALL);
+        gap[off] = r.min_gap.gap;
+        char where[160];
+        print_message("standing colony, repulsion %s: smallest gap %s at t = %.3f T\n",
+                      off ? "off" : "on", bac_steric_gap_text(&r.min_gap, where, sizeof where),
+                      r.min_gap_t);
+        bac_evolve_result_free(&r);
+    }
+    assert_true(gap[0] > 0.05 && gap[1] < -0.3);
+}
+
 static void test_refused(void **state)
 {
     (void)state;
@@ -430,6 +463,7 @@ int main(void)
         cmocka_unit_test(test_rotating_flow),
         cmocka_unit_test(test_wall_far),
         cmocka_unit_test(test_tracers),
+        cmocka_unit_test(test_steric_wall),
         cmocka_unit_test(test_refused),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

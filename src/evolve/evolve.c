@@ -48,6 +48,12 @@ typedef struct {
     size_t nblobs;
     double a;             /* the blob radius, h */
     size_t ntr;           /* tracers, after the bodies in the state */
+    int steric;           /* the repulsion acts (lab frame) */
+    bac_steric law;
+    size_t *first, *count; /* the bodies' blob ranges, for steric.h */
+    double *rep;          /* 3 nblobs: each blob's repulsion */
+    bac_steric_gap gap;   /* the smallest so far */
+    double gap_t;
     double *tr_pts, *tr_u; /* 3 ntr each, h and h/T */
     int planar;           /* every solve planar (the shortcut's) */
 } engine;
@@ -128,11 +134,29 @@ static void tracer_rates(engine *e, const bac_pose *tr, double *vel)
     }
 }
 
+/* The smallest gap, and with the repulsion on its load on every free
+ * body. */
+static void repel(engine *e, double t)
+{
+    bac_steric_gap g;
+    bac_steric_forces(&e->law, e->a, e->nblobs, e->pos, e->nb, e->first, e->count,
+                      e->kernel != NULL, e->rep, &g);
+    if (g.kind != BAC_STERIC_GAP_NONE && (e->gap.kind == BAC_STERIC_GAP_NONE || g.gap < e->gap.gap)) {
+        e->gap = g;
+        e->gap_t = t;
+    }
+    for (size_t k = 0; e->steric && k < e->nb; k++)
+        if (!e->b[k].held)
+            bac_steric_body_load(e->pos, e->rep, e->b[k].first, e->b[k].count, e->bb[k].centre,
+                                 e->bb[k].force, e->bb[k].torque);
+}
+
 static bac_status rate_lab(engine *e, double t, const bac_pose *poses, double *vel,
                            bac_err *err)
 {
     for (size_t k = 0; k < e->nb; k++)
         place(e, k, t, &poses[k]);
+    repel(e, t);
     bac_status st = bac_bodies_solve(e->bodies, e->nblobs, e->pos, e->w,
                                      e->flow ? e->grad : NULL, e->nb, e->bb, e->lambda, err);
     if (st)
@@ -264,8 +288,29 @@ static bac_status engine_plan(engine *e, const bac_evolve_opts *o, bac_err *err)
     e->body_pos = malloc(6 * most * sizeof *e->body_pos);
     e->pos = malloc((9 * e->nblobs + 6 * e->ntr) * sizeof *e->pos);
     e->bb = calloc(e->nb, sizeof *e->bb);
-    if (!e->body_pos || !e->pos || !e->bb)
+    e->first = calloc(2 * e->nb, sizeof *e->first);
+    e->rep = malloc(3 * e->nblobs * sizeof *e->rep);
+    if (!e->body_pos || !e->pos || !e->bb || !e->first || !e->rep)
         return bac_fail(err, BAC_ENOMEM, "evolve: out of memory for %zu blobs", e->nblobs);
+    e->count = e->first + e->nb;
+    for (size_t k = 0; k < e->nb; k++) {
+        e->first[k] = e->b[k].first;
+        e->count[k] = e->b[k].count;
+    }
+    bac_steric d;
+    bac_steric_default(&d);
+    e->law = o->steric; /* its fields left 0: the defaults (the cutoff 20 ranges) */
+    if (e->law.strength == 0.0)
+        e->law.strength = d.strength;
+    if (e->law.range == 0.0)
+        e->law.range = d.range;
+    if (e->law.cutoff == 0.0)
+        e->law.cutoff = e->law.contact + 20.0 * e->law.range;
+    if ((st = bac_steric_check(&e->law, err)))
+        return st;
+    e->steric = !o->no_steric;
+    e->gap.kind = BAC_STERIC_GAP_NONE;
+    e->gap.gap = INFINITY;
     e->body_w = e->body_pos + 3 * most;
     e->w = e->pos + 3 * e->nblobs;
     e->lambda = e->w + 3 * e->nblobs;
@@ -293,6 +338,8 @@ static void engine_free(engine *e)
     free(e->body_pos);
     free(e->pos);
     free(e->bb);
+    free(e->first);
+    free(e->rep);
     for (size_t k = 0; e->b && k < e->nb; k++)
         bac_body_free(&e->b[k].body);
     free(e->b);
@@ -437,6 +484,8 @@ bac_status bac_evolve_run(const bac_evolve_body *bodies, size_t nbodies,
         out->seconds = bac_clock_seconds() - t0;
         out->planar = e.planar;
         out->wall = e.kernel != NULL;
+        out->min_gap = e.gap;
+        out->min_gap_t = e.gap_t;
         out->unknowns = (e.planar ? 2 : 3) * (int)e.nblobs;
     } else {
         bac_evolve_result_free(out);

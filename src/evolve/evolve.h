@@ -38,6 +38,7 @@
 #include "core/bac_err.h"
 #include "core/mobility.h"
 #include "evolve/integrate.h"
+#include "evolve/steric.h"
 #include "model/scene.h"
 
 #define BAC_EVOLVE_BODIES_MAX 64
@@ -61,6 +62,13 @@ typedef struct {
                         implied by a held body */
     int lab_frame;   /* 1: the lab-frame solve even for one free body (a check of
                         the shortcut) */
+    /* The steric repulsion between blobs of different bodies and from the
+     * wall (steric.h): its law's parameters, a field left 0 steric.h's
+     * default (the cutoff: contact + 20 ranges); no_steric 1: none (the
+     * smallest gap is measured all the same). Each free body's load is
+     * its blobs' repulsion, about its centre. */
+    bac_steric steric;
+    int no_steric;
     /* Tracers: points (radius 0) carried by the fluid, dx/dt = u_inf(x) +
      * the bodies' flow at x (the kernel's tracer velocity of the blob
      * forces, docs/model.md section 7); ntracers points, 3 each, L_c, lab
@@ -85,6 +93,10 @@ typedef struct {
     int blobs, unknowns;       /* of the bodies together; unknowns of one solve */
     int planar;                /* every solve took the planar path */
     int wall;                  /* the bodies were above the wall z = 0 */
+    bac_steric_gap min_gap;    /* the smallest gap between bodies or to the wall
+                                  at any solve (steps' stages included), h;
+                                  kind NONE with one body and no wall */
+    double min_gap_t;          /* when, in T */
     bac_integrator_stats stats;
     double seconds;            /* wall time of the integration */
 } bac_evolve_result;

@@ -95,6 +95,17 @@ const bac_param bac_evolve_rows[] = {
     {.name = "above-wall", .type = BAC_PARAM_FLAG, .offset = S(eo.above_wall),
      .help = "the no-slip wall z = 0 under the free body (its blobs\nmust start above "
              "it: --centre with z > 0)"},
+    {.name = "steric-strength", .metavar = "F0", .type = BAC_PARAM_DOUBLE,
+     .offset = S(eo.steric.strength), .min = 0, .min_open = 1, .max = 1e12,
+     .why = "(mu h^2/T)",
+     .help = "the repulsion at contact and below, mu h^2/T (default\n5000: 3 times the "
+             "default colony's largest blob force)"},
+    {.name = "steric-range", .metavar = "D", .type = BAC_PARAM_DOUBLE,
+     .offset = S(eo.steric.range), .min = 0, .min_open = 1, .max = 100, .why = "(h)",
+     .help = "its e-folding length, h (default 0.1); none beyond 20 D"},
+    {.name = "no-steric", .type = BAC_PARAM_FLAG, .offset = S(eo.no_steric),
+     .help = "no repulsion between bodies or from the wall (the\nsmallest gap is still "
+             "measured)"},
     {.name = "lab-frame", .type = BAC_PARAM_FLAG, .offset = S(eo.lab_frame),
      .help = "solve in the lab frame even where the body frame would\ndo (a check)"},
     {.name = NULL}};
@@ -358,6 +369,17 @@ char *bac_evolve_summary_json(const bac_evolve_result *r, const bac_evolve_opts 
         json_array_append_new(bodies, body_json(r, o->steps, b));
     json_object_set_new(root, "bodies", bodies);
     json_object_set_new(root, "tracers", json_integer((json_int_t)r->ntracers));
+    json_t *gap = json_null();
+    if (r->min_gap.kind != BAC_STERIC_GAP_NONE) {
+        char where[160];
+        gap = json_object();
+        json_object_set_new(gap, "gap_h", json_real(r->min_gap.gap));
+        json_object_set_new(gap, "t", json_real(r->min_gap_t));
+        json_object_set_new(gap, "where",
+                            json_string(bac_steric_gap_text(&r->min_gap, where, sizeof where)));
+    }
+    json_object_set_new(root, "smallest_gap", gap);
+    json_object_set_new(root, "steric", json_boolean(!o->no_steric));
     json_object_set_new(root, "length_unit_h", json_real(r->length));
     json_object_set_new(root, "wall_seconds", json_real(r->seconds));
     json_t *run = json_object();

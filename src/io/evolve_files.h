@@ -25,7 +25,10 @@
  *                   standing)
  *   tracers.csv     t,tracer,x,y,z: every tracer at every output time
  *                   (with tracers only; L_c)
- *   summary.json    the integrator and its work, the solves' size, each
+ *   summary.json    the integrator and its work, the smallest gap between
+ *                   bodies or to the wall at any solve (h, when, where;
+ *                   null with one body and no wall) and whether the
+ *                   repulsion acted, the solves' size, each
  *                   body's start and end poses, its mean velocity (L_c/T)
  *                   and mean turn per period over the whole periods, and
  *                   the record (program, version, commit, command)
@@ -58,7 +61,8 @@ void bac_evolve_settings_flow(bac_evolve_settings *s);
 
 /* evolve's rows (core/param.h), offsets into bac_evolve_settings, ended by
  * a row whose name is NULL: periods, steps, integrator, tol, centre,
- * orientation, phase, shear, above-wall, lab-frame. The command's table
+ * orientation, phase, shear, above-wall, steric-strength, steric-range,
+ * no-steric, lab-frame. The command's table
  * and the API read them (their help and ranges are here). */
 extern const bac_param bac_evolve_rows[];
 
