@@ -482,3 +482,76 @@ def optimize(**kwargs):
     nlambda_speed_max, U_swim_at_speed_max, evaluations, coarse_evaluations,
     nrods, aspect, seconds (a time)."""
     return json.loads(_study(_lib.bac_api_optimize, {k: _value(v) for k, v in kwargs.items()}))
+
+
+# ---- Scenes that evolve in time: evolve() (src/api/api.h, "Scenes that
+# evolve in time"; src/api/api_evolve.c) ----
+
+try:
+    _pp = ctypes.POINTER(ctypes.c_void_p)
+    _lib.bac_api_evolve.argtypes = [ctypes.c_char_p, ctypes.POINTER(ctypes.c_double),
+                                    ctypes.c_size_t, _pp, _pp, _pp, _pp, ctypes.c_char_p,
+                                    ctypes.c_size_t]
+    _lib.bac_api_evolve.restype = ctypes.c_int
+    _evolves = True
+except AttributeError:  # an older library without it
+    _evolves = False
+
+__all__.append("evolve")
+
+
+def _evolve_value(v):
+    """A centre or an orientation may be a sequence of numbers."""
+    if isinstance(v, np.ndarray):
+        v = v.tolist()
+    if isinstance(v, (list, tuple)):
+        return [_value(x) for x in v]
+    return _value(v)
+
+
+def evolve(bodies=None, tracers=None, text=False, **kwargs):
+    """The scene integrated in time, as `bacillaria evolve` integrates it
+    (nothing is written to disk). Keywords: the scene's parameters, as
+    run()'s, and evolve's own, as its flags ('_' for '-'): periods, steps,
+    integrator ("midpoint", "rk4", "rkck", "ab4"), tol, centre and
+    orientation (sequences of 3 and 4 numbers, or their texts), phase,
+    shear, above_wall, steric_strength, steric_range, no_steric, lab_frame.
+    bodies: a list of dicts, one a body, each of scene parameters and
+    centre, orientation, phase over the keywords' (several bodies; without
+    it one body). tracers: an array of points (n x 3, L_c) the fluid
+    carries.
+
+    Returns a dict: "trajectory", "periods" and "tracers" (None without
+    tracers) the columns of the command's DIR/trajectory.csv, periods.csv
+    and tracers.csv as numpy arrays of float64, the numbers the files' to
+    the bit; "summary" its summary.json as a dict (without run.command).
+    text=True: the files' texts instead. ValueError for bad input, naming
+    the parameter."""
+    if not _evolves:
+        raise RuntimeError("bacillaria: the library %s has no evolve (rebuild it)" % _lib_path)
+    spec = {k: _evolve_value(v) for k, v in kwargs.items()}
+    if bodies is not None:
+        spec["bodies"] = [{k: _evolve_value(v) for k, v in b.items()} for b in bodies]
+    dp = ctypes.POINTER(ctypes.c_double)
+    pts, n = None, 0
+    if tracers is not None:
+        arr = np.ascontiguousarray(tracers, dtype=np.float64)
+        if arr.ndim != 2 or arr.shape[1] != 3:
+            raise ValueError("bacillaria: tracers must be an array of points (n x 3), got "
+                             "shape %s" % (arr.shape,))
+        n = arr.shape[0]
+        pts = arr.ctypes.data_as(dp)
+    outs = [ctypes.c_void_p() for _ in range(4)]
+    err = ctypes.create_string_buffer(_ERR_CAP)
+    with _lock:
+        st = _lib.bac_api_evolve(json.dumps(spec).encode("utf-8"), pts, n,
+                                 *[ctypes.byref(o) for o in outs], err, _ERR_CAP)
+    texts = [_take(o.value) for o in outs]
+    if st != 0:
+        _raise(st, err)
+    names = ("trajectory", "periods", "tracers", "summary")
+    if text:
+        return dict(zip(names, texts))
+    res = {k: _parse_csv(t) for k, t in zip(names[:3], texts[:3])}
+    res["summary"] = json.loads(texts[3])
+    return res

@@ -181,3 +181,34 @@ int bac_api_sweep(const char *params, char **csv, char *errmsg, size_t cap);
 int bac_api_optimize(const char *params, char **json, char *errmsg, size_t cap);
 
 #endif
+
+/* ---- Scenes that evolve in time (src/api/api_evolve.c): what
+ * python/bacillaria's evolve() calls. ---- */
+#ifndef BAC_API_EVOLVE_H
+#define BAC_API_EVOLVE_H
+
+#include <stddef.h>
+
+/*
+ * bac_api_evolve: `bacillaria evolve` without its folder. params: NULL or
+ * blanks (the defaults), or a JSON object: the scene's parameters as
+ * bac_api_run's JSON form; evolve's own keys as its flags ('_' for '-':
+ * periods, steps, integrator, tol, centre and orientation (a text "x,y,z"
+ * or an array of numbers), phase, shear, above_wall, steric_strength,
+ * steric_range, no_steric, lab_frame); and bodies, a list of 1 to 64
+ * objects, each of scene keys and centre, orientation, phase, applied over
+ * the top level's (several bodies: without it, one body of the top level's
+ * scene and start). tracers (NULL, or ntracers points x,y,z in L_c, 3
+ * doubles each): points carried by the fluid, as --tracers gives them.
+ * On BAC_OK the texts `evolve --out DIR` writes: *trajectory_csv,
+ * *periods_csv, *tracers_csv (NULL without tracers; tracers_csv itself may
+ * be NULL: not wanted) and *summary_json (without run.command), every
+ * number the same bytes but wall_seconds; free each with bac_api_free. On
+ * an error all NULL, a bac_status, and errmsg (cap bytes; may be NULL) one
+ * line naming the parameter and the value.
+ */
+int bac_api_evolve(const char *params, const double *tracers, size_t ntracers,
+                   char **trajectory_csv, char **periods_csv, char **tracers_csv,
+                   char **summary_json, char *errmsg, size_t cap);
+
+#endif

@@ -19,7 +19,10 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include <omp.h>
+
 #include "core/bac_clock.h"
+#include "core/blas_guard.h"
 #include "core/solver.h"
 #include "evolve/bodies.h"
 #include "flow/flow.h"
@@ -201,6 +204,9 @@ static bac_status check(const bac_evolve_body *bodies, size_t nbodies, const bac
     if (nbodies < 1 || nbodies > BAC_EVOLVE_BODIES_MAX)
         return bac_fail(err, BAC_EINPUT, "evolve: bodies must be 1 to %d, got %zu",
                         BAC_EVOLVE_BODIES_MAX, nbodies);
+    if (o->threads < 0 || o->threads > 1024)
+        return bac_fail(err, BAC_EINPUT, "evolve: threads must be in [0, 1024], got %d",
+                        o->threads);
     if (o->steps < 2 || o->steps > 100000)
         return bac_fail(err, BAC_EINPUT, "evolve: steps must be in [2, 100000], got %d",
                         o->steps);
@@ -479,9 +485,16 @@ bac_status bac_evolve_run(const bac_evolve_body *bodies, size_t nbodies,
     if (!st) {
         out->length = e.length;
         out->blobs = (int)e.nblobs;
+        int blas_saved = bac_blas_get_threads(), omp_saved = omp_get_max_threads();
+        int nt = opts->threads > 0 ? opts->threads : omp_saved;
+        bac_blas_set_threads(nt);
+        omp_set_num_threads(nt);
+        out->threads = nt;
         double t0 = bac_clock_seconds();
         st = integrate(&e, opts, state, out, err);
         out->seconds = bac_clock_seconds() - t0;
+        omp_set_num_threads(omp_saved);
+        bac_blas_set_threads(blas_saved);
         out->planar = e.planar;
         out->wall = e.kernel != NULL;
         out->min_gap = e.gap;

@@ -69,6 +69,10 @@ typedef struct {
      * its blobs' repulsion, about its centre. */
     bac_steric steric;
     int no_steric;
+    /* Threads of the solves (OpenBLAS's and the kernels' assembly), 0:
+     * OpenMP's default. The numbers depend on it in their last bits (a
+     * threaded factorisation adds in another order). */
+    int threads;
     /* Tracers: points (radius 0) carried by the fluid, dx/dt = u_inf(x) +
      * the bodies' flow at x (the kernel's tracer velocity of the blob
      * forces, docs/model.md section 7); ntracers points, 3 each, L_c, lab
@@ -93,6 +97,7 @@ typedef struct {
     int blobs, unknowns;       /* of the bodies together; unknowns of one solve */
     int planar;                /* every solve took the planar path */
     int wall;                  /* the bodies were above the wall z = 0 */
+    int threads;               /* of the solves */
     bac_steric_gap min_gap;    /* the smallest gap between bodies or to the wall
                                   at any solve (steps' stages included), h;
                                   kind NONE with one body and no wall */

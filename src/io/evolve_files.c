@@ -4,6 +4,7 @@
 #include "io/evolve_files.h"
 
 #include "core/param.h"
+#include "io/run_opts.h"
 #include "io/text.h"
 
 #include <jansson.h>
@@ -106,6 +107,9 @@ const bac_param bac_evolve_rows[] = {
     {.name = "no-steric", .type = BAC_PARAM_FLAG, .offset = S(eo.no_steric),
      .help = "no repulsion between bodies or from the wall (the\nsmallest gap is still "
              "measured)"},
+    {BAC_ROW_THREADS, .offset = S(eo.threads),
+     .help = "threads of the solves (default: OpenMP's, OMP_NUM_THREADS\nor the cores); "
+             "the last bits depend on it"},
     {.name = "lab-frame", .type = BAC_PARAM_FLAG, .offset = S(eo.lab_frame),
      .help = "solve in the lab frame even where the body frame would\ndo (a check)"},
     {.name = NULL}};
@@ -388,6 +392,7 @@ char *bac_evolve_summary_json(const bac_evolve_result *r, const bac_evolve_opts 
     json_object_set_new(run, "commit", json_string(BAC_GIT));
     if (command)
         json_object_set_new(run, "command", json_string(command));
+    json_object_set_new(run, "threads", json_integer(r->threads));
     json_object_set_new(run, "blobs", json_integer(r->blobs));
     json_object_set_new(run, "unknowns", json_integer(r->unknowns));
     json_object_set_new(run, "path", json_string(r->planar ? "planar (x, z block)" : "3D"));
