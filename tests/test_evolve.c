@@ -445,6 +445,14 @@ static void test_refused(void **state)
     assert_int_equal(bac_evolve_run(b, 1, &o, &r, &err), BAC_EINPUT);
     assert_non_null(strstr(err.msg, "a shear along it"));
     o.grad[6] = 0.0;
+    o.above_wall = 0;
+    b[0].start.x[2] = 0.0;
+    bac_evolve_body two[2] = {b[0], at(&s, 0.05, 0, 0, ID)}; /* one in the other */
+    assert_int_equal(bac_evolve_run(two, 2, &o, &r, &err), BAC_EINPUT);
+    print_message("overlapping: %s\n", err.msg);
+    assert_non_null(strstr(err.msg, "at the start the bodies overlap: a gap of -"));
+    assert_non_null(strstr(err.msg, "of body 1 and blob"));
+    o.above_wall = 1;
     b[0].start.x[2] = 0.0; /* through the wall */
     assert_int_equal(bac_evolve_run(b, 1, &o, &r, &err), BAC_EINPUT);
     print_message("through the wall: %s\n", err.msg);

@@ -397,9 +397,10 @@ static void record(bac_evolve_result *out, size_t r, const bac_pose *state)
                3 * sizeof(double));
 }
 
-/* The start is checked by one rate call there: bodies that overlap a wall
- * are bad input; later, the same is a failure of the integration (a body
- * reached the wall: nothing keeps it off yet), at the time it happened. */
+/* The start is checked by one rate call there: bodies through the wall,
+ * or blobs of two bodies (or of a body and the wall) that overlap, are bad
+ * input; later, a blob through the wall is a failure of the integration
+ * (the repulsion did not keep it off, or was off), at its time. */
 static bac_status check_start(engine *e, const bac_pose *state, bac_err *err)
 {
     double *vel = malloc(6 * (e->nb + e->ntr) * sizeof *vel);
@@ -410,6 +411,11 @@ static bac_status check_start(engine *e, const bac_pose *state, bac_err *err)
     free(vel);
     if (st)
         return bac_fail(err, st, "evolve: at the start: %s", inner.msg);
+    if (e->gap.kind != BAC_STERIC_GAP_NONE && e->gap.gap < 0.0) {
+        char where[160];
+        return bac_fail(err, BAC_EINPUT, "evolve: at the start the bodies overlap: a gap of %s",
+                        bac_steric_gap_text(&e->gap, where, sizeof where));
+    }
     return BAC_OK;
 }
 
