@@ -21,7 +21,9 @@
 
 #include <cmocka.h>
 
+#include "evolve/bodies.h"
 #include "evolve/evolve.h"
+#include "model/body.h"
 #include "period/instant.h"
 #include "period/period.h"
 
@@ -415,6 +417,70 @@ static void test_steric_wall(void **state)
     assert_true(gap[0] > 0.05 && gap[1] < -0.3);
 }
 
+/* Jeffery: a passive rod (of rings: a line of blobs follows the flow)
+ * in the shear u = G z e_x tumbles in the shear plane with the period
+ * T_J = (2 pi / G)(r_e + 1 / r_e), r_e = sqrt((1 + B) / (1 - B)), where
+ * Bretherton's B comes from one solve of the same rod in pure strain
+ * u = e (z, 0, x): lying along x it turns at Omega_y = -B e. The rod's
+ * rings (6 blobs each) make it transversely isotropic, so the law holds
+ * for it exactly; what is left is the integrator's error. */
+static void test_jeffery(void **state)
+{
+    (void)state;
+    bac_scene s;
+    bac_scene_defaults(&s);
+    set(&s, "body", "rod");
+    set(&s, "aspect", "4");
+    set(&s, "rod-model", "rings");
+    set(&s, "quality", "preview");
+    bac_err err;
+    assert_int_equal(bac_scene_layout(&s, NULL, &err), BAC_OK);
+    bac_body body;
+    assert_int_equal(bac_body_init(&body, &s, &err), BAC_OK);
+    size_t n = (size_t)bac_body_blobs(&body);
+    double pos[3 * 512], w[3 * 512];
+    assert_true(n <= 512);
+    bac_body_shape(&body, 0.0, pos, w);
+    bac_bodies *h = bac_bodies_new(n, 1, body.layout.blob_radius, 1.0, &err);
+    assert_non_null(h);
+    const double strain[9] = {0, 0, 1, 0, 0, 0, 1, 0, 0};
+    bac_bodies_body one = {.first = 0, .count = n, .motion = BAC_BODIES_FREE};
+    assert_int_equal(bac_bodies_solve(h, n, pos, w, strain, 1, &one, NULL, &err), BAC_OK);
+    double B = -one.Omega[1];
+    bac_bodies_free(h);
+    bac_body_free(&body);
+    double re = sqrt((1 + B) / (1 - B)), TJ = 2 * 3.14159265358979323846 * (re + 1 / re);
+    bac_evolve_opts o;
+    bac_evolve_opts_default(&o);
+    o.grad[2] = 1.0; /* G = 1/T */
+    o.steps = 8;
+    o.periods = ceil(0.6 * TJ);
+    bac_evolve_body b = at(&s, 0, 0, 0, ID);
+    bac_evolve_result r;
+    assert_int_equal(bac_evolve_run(&b, 1, &o, &r, &err), BAC_OK);
+    /* the axis's angle in the shear plane, unwrapped; half a period turns
+     * it by pi (a rod's ends are alike) */
+    double prev = 0.0, phi = 0.0, half = NAN;
+    const double ex[3] = {1, 0, 0};
+    for (size_t i = 1; i < r.nrows && isnan(half); i++) {
+        double a[3];
+        bac_quat_rotate(r.pose[i].q, ex, a);
+        double ang = atan2(-a[2], a[0]), d = ang - prev;
+        d -= 2 * 3.14159265358979323846 * round(d / (2 * 3.14159265358979323846));
+        double next = phi + d;
+        if (fabs(next) >= 3.14159265358979323846) /* crossed: interpolate */
+            half = r.t[i - 1] + (r.t[i] - r.t[i - 1]) * (3.14159265358979323846 - fabs(phi)) /
+                                    (fabs(next) - fabs(phi));
+        phi = next;
+        prev = ang;
+    }
+    print_message("rod of rings, B = %.6f: Jeffery's period %.6f T, evolve's %.6f T (%.1e)\n", B,
+                  TJ, 2 * half, fabs(2 * half - TJ) / TJ);
+    assert_true(B > 0.5 && B < 1.0);
+    assert_true(fabs(2 * half - TJ) < 1e-5 * TJ); /* measured 4.7e-7 */
+    bac_evolve_result_free(&r);
+}
+
 static void test_refused(void **state)
 {
     (void)state;
@@ -472,6 +538,7 @@ int main(void)
         cmocka_unit_test(test_wall_far),
         cmocka_unit_test(test_tracers),
         cmocka_unit_test(test_steric_wall),
+        cmocka_unit_test(test_jeffery),
         cmocka_unit_test(test_refused),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
