@@ -24,6 +24,7 @@
 #include <string.h>
 
 #include "cmd/cmd.h"
+#include "evolve/evolve.h"
 #include "core/bac_clock.h"
 #include "core/mobility.h"
 #include "core/solver.h"
@@ -270,7 +271,7 @@ static int bench_kernels(void)
 
 /* What bench's flags set. */
 typedef struct {
-    int quick, stability, pareto, render, kernels, wall, gait;
+    int quick, stability, pareto, render, kernels, wall, gait, evolve;
     const char *out;
 } bench_settings;
 
@@ -301,6 +302,11 @@ static const bac_param bench_opts[] = {
      .help = "ms a period of the anchored colony (--wall) and the\n"
              "accuracy its samples buy (also at the end of the\n"
              "default benchmark)"},
+    {.name = "evolve", .type = BAC_PARAM_FLAG, .offset = S(evolve),
+     .help = "the default colony lying flat 2 L_c above the wall,\n"
+             "integrated 10 periods by ab4 at 96 steps a period (about\n"
+             "1e-4 L_c a period): solves per second, their GFLOP/s\n"
+             "against DGEMM's, and the time 100 periods would take"},
     {.name = "gait", .type = BAC_PARAM_FLAG, .offset = S(gait),
      .help = "the gait search of issue 15's target: 2 (N - 1) - 1\n"
              "parameters (family interfaces, one harmonic), N 16,\n"
@@ -322,6 +328,7 @@ static const bac_cli_cmd bench_cmd = {
              "       bacillaria bench --render\n"
              "       bacillaria bench --kernels\n"
              "       bacillaria bench --wall\n"
+             "       bacillaria bench --evolve\n"
              "       bacillaria bench --gait [--out DIR]\n\n"
              "Times one period of the benchmark scenes (default scene, the 10-rod\n"
              "scene, and with no --quick the largest paper scene N = 60, L_r/h =\n"
@@ -334,6 +341,7 @@ static const bac_cli_cmd bench_cmd = {
 static int bench_solver(int quick);
 static int bench_wall(void);
 static int bench_gait(const char *out);
+static int bench_evolve(void);
 
 int bac_cmd_bench(int argc, char **argv)
 {
@@ -342,12 +350,13 @@ int bac_cmd_bench(int argc, char **argv)
     if (status != BAC_CLI_GO)
         return status;
     /* one study a run: two are a conflict, said, not one silently dropped */
-    int modes = bs.stability + bs.render + bs.pareto + bs.kernels + bs.wall + bs.gait;
+    int modes = bs.stability + bs.render + bs.pareto + bs.kernels + bs.wall + bs.gait +
+                bs.evolve;
     if (modes > 1)
         return bac_cli_error("bench", BAC_EINPUT,
-                             "--stability, --render, --pareto, --kernels, --wall and --gait are "
-                             "one study each: give one");
-    if (bs.quick && (bs.stability || bs.render || bs.kernels || bs.wall || bs.gait))
+                             "--stability, --render, --pareto, --kernels, --wall, --gait and "
+                             "--evolve are one study each: give one");
+    if (bs.quick && (bs.stability || bs.render || bs.kernels || bs.wall || bs.gait || bs.evolve))
         return bac_cli_error("bench", BAC_EINPUT,
                              "--quick is for the default benchmark and --pareto only");
     setvbuf(stdout, NULL, _IOLBF, 0); /* progress as it goes, also into a file */
@@ -363,7 +372,48 @@ int bac_cmd_bench(int argc, char **argv)
         return bench_wall();
     if (bs.gait)
         return bench_gait(bs.out);
+    if (bs.evolve)
+        return bench_evolve();
     return bench_solver(bs.quick);
+}
+
+/* Issue 23's target: the default colony above the wall, 100 periods at
+ * about 1e-4 L_c a period (ab4 at 96 steps: 9.2e-5 against rk4 at 96,
+ * docs/performance.md) in under 60 s. Here 10 periods, timed; a solve's
+ * flops counted as the Cholesky's m^3/3 (the assembly and the solves'
+ * O(m^2) left out), against DGEMM at the same m. */
+static int bench_evolve(void)
+{
+    bac_scene sc;
+    bac_scene_defaults(&sc);
+    bac_err err;
+    bac_status st = bac_scene_layout(&sc, NULL, &err);
+    if (st)
+        return bac_cli_error("bench", st, err.msg);
+    bac_evolve_body b = {.scene = sc,
+                         .start = {{0, 0, 2.0}, {sqrt(0.5), -sqrt(0.5), 0, 0}}};
+    bac_evolve_opts o;
+    bac_evolve_opts_default(&o);
+    o.above_wall = 1;
+    o.method = BAC_INTEGRATOR_AB4;
+    o.steps = 96;
+    o.periods = 10;
+    bac_evolve_result r;
+    if ((st = bac_evolve_run(&b, 1, &o, &r, &err)))
+        return bac_cli_error("bench", st, err.msg);
+    int m = r.unknowns, threads = r.threads;
+    double rate = (double)r.stats.rates / r.seconds;
+    double gflops = rate * (double)m * m * m / 3.0 / 1e9, g = dgemm_rate(m, threads);
+    printf("evolve: the default colony flat 2 L_c above the wall, ab4 at 96 steps a period\n");
+    printf("  %g periods: %ld solves of %d unknowns in %.2f s, %.1f solves/s (%.2f ms each)\n",
+           o.periods, r.stats.rates, m, r.seconds, rate, 1e3 / rate);
+    printf("  the solves' Cholesky alone at %.1f GFLOP/s = %.0f%% of DGEMM (n = %d, %d "
+           "threads: %.1f GFLOP/s)\n",
+           gflops, 100.0 * gflops / g, m, threads, g);
+    printf("  100 periods: about %.0f s (target 60 s); smallest gap to the wall %.3f h\n",
+           r.seconds * 100.0 / o.periods, r.min_gap.gap);
+    bac_evolve_result_free(&r);
+    return BAC_EXIT_OK;
 }
 
 /* Issue 15's target: a search of 2 (N - 1) - 1 parameters at standard
