@@ -18,58 +18,75 @@
 #include "evolve/evolve.h"
 #include "io/evolve_files.h"
 #include "io/output.h"
+#include "io/scene_file.h"
+
+/* --scene FILE here: a scene file whose [body] sections, if any, are the
+ * bodies (src/io/scene_file.h). argv is read once for the scene (the
+ * file's [scene] onto it, as in every command, its bodies kept), then once
+ * more for each body (replay k): where the bodies' file stands, body k's
+ * scene takes the scene's place, so the flags before the file give way
+ * to it and the flags after it apply to every body, as they apply to the
+ * scene after a --scene file. */
+typedef struct {
+    bac_scene *scene;        /* the scene this parse fills */
+    bac_scene_bodies bodies; /* the bodies' file's (the first parse's; the caller clears) */
+    const char *path;        /* that file */
+    int at;                  /* which --scene of argv it is, from 0 */
+    int seen;                /* --scene files read so far in this parse */
+    int replay;              /* -1: the first parse; else the body it makes */
+} scene_files;
 
 typedef struct {
     bac_evolve_opts eo;
     const char *out;
-    double centre[3];
-    double orientation[4];
-    double phase;
+    double centre[3];        /* NAN: not given (default 0,0,0) */
+    double orientation[4];   /* NAN: not given (default 1,0,0,0) */
+    double phase;            /* NAN: not given (default 0) */
     double shear; /* --shear G: u = G z e_x, 1/T */
     const char *tracers; /* --tracers FILE */
+    scene_files *files;      /* --scene FILE */
 } evolve_settings;
 
 _Static_assert(sizeof(bac_integrator_method) == sizeof(int), "enum stored as int");
 
-/* n numbers separated by commas into field: --centre, --orientation. */
-static bac_status parse_numbers(const char *s, int n, const char *flag, double *field,
-                                bac_err *err)
-{
-    char what[32];
-    snprintf(what, sizeof what, "--%s", flag);
-    char buf[256];
-    if (strlen(s) >= sizeof buf)
-        return bac_fail(err, BAC_EINPUT, "--%s: too long, got '%.40s...'", flag, s);
-    strcpy(buf, s);
-    char *cell = buf;
-    for (int i = 0; i < n; i++) {
-        char *comma = strchr(cell, ',');
-        if ((comma == NULL) != (i == n - 1))
-            return bac_fail(err, BAC_EINPUT, "--%s must be %d numbers a,b%s, got '%s'", flag,
-                            n, n == 3 ? ",c" : ",c,d", s);
-        if (comma)
-            *comma = '\0';
-        if (bac_parse_double(cell, what, &field[i], err))
-            return BAC_EINPUT;
-        cell = comma ? comma + 1 : cell;
-    }
-    return BAC_OK;
-}
-
 static bac_status parse_centre(const char *s, void *field, bac_err *err)
 {
-    return parse_numbers(s, 3, "centre", field, err);
+    return bac_scene_parse_numbers(s, 3, "--centre", field, err);
 }
 
 static bac_status parse_orientation(const char *s, void *field, bac_err *err)
 {
-    double *q = field;
-    bac_status st = parse_numbers(s, 4, "orientation", q, err);
-    double n = st ? 0 : sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-    if (!st && !(n > 0 && isfinite(n)))
-        return bac_fail(err, BAC_EINPUT, "--orientation: the quaternion '%s' has length 0",
-                        s);
-    return st;
+    return bac_scene_parse_orientation(s, "--orientation", field, err);
+}
+
+/* --scene FILE: applied to the scene where it stands; the bodies' file
+ * kept (the first parse) or, in a replay, its body put in the scene. */
+static bac_status parse_scene(const char *s, void *field, bac_err *err)
+{
+    scene_files *sf = *(scene_files **)field;
+    int at = sf->seen++;
+    if (sf->replay >= 0 && at == sf->at) {
+        bac_scene_clear(sf->scene); /* what the flags before made gives way */
+        bac_scene_copy(sf->scene, &sf->bodies.body[sf->replay].scene);
+        return BAC_OK;
+    }
+    bac_scene_bodies b;
+    bac_status st = bac_scene_read_bodies_file(s, BAC_EVOLVE_BODIES_MAX, sf->scene, &b, err);
+    if (st)
+        return st == BAC_EIO ? BAC_EINPUT : st;
+    if (b.n && (sf->replay >= 0 || sf->bodies.n)) {
+        bac_scene_bodies_clear(&b);
+        return bac_fail(err, BAC_EINPUT,
+                        "--scene: '%.200s' has [body] sections, and so has '%.200s': one file "
+                        "of bodies",
+                        s, sf->path ? sf->path : s);
+    }
+    if (b.n) {
+        sf->bodies = b;
+        sf->path = s;
+        sf->at = at;
+    }
+    return BAC_OK;
 }
 
 #define S(f) offsetof(evolve_settings, f)
@@ -104,6 +121,11 @@ static const bac_param evolve_opts[] = {
              "it: --centre with z > 0)"},
     {.name = "lab-frame", .type = BAC_PARAM_FLAG, .offset = S(eo.lab_frame),
      .help = "solve in the lab frame even where the body frame would\ndo (a check)"},
+    {.name = "scene", .metavar = "FILE", .type = BAC_PARAM_CUSTOM, .offset = S(files),
+     .parse = parse_scene,
+     .help = "read scene parameters from an INI file; flags after it\noverride it. Its "
+             "[body] sections, if any, are the bodies:\neach from its [scene], with its own "
+             "keys and centre,\norientation, phase (docs/commands.md)"},
     {.name = "tracers", .metavar = "FILE", .type = BAC_PARAM_STR, .offset = S(tracers),
      .help = "points carried by the fluid, one x,y,z a line (L_c,\nt = 0): their paths in "
              "DIR/tracers.csv"},
@@ -116,7 +138,7 @@ static const bac_param evolve_opts[] = {
 
 static const bac_cli_cmd evolve_cmd = {
     .name = "evolve",
-    .usage = "usage: bacillaria evolve [scene flags] [--periods P] [--steps K]\n"
+    .usage = "usage: bacillaria evolve [scene flags] [--scene FILE] [--periods P] [--steps K]\n"
              "       [--integrator midpoint|rk4|rkck] [--tol T] [--centre X,Y,Z]\n"
              "       [--orientation W,X,Y,Z] [--phase S] [--shear G] [--above-wall]\n"
              "       [--lab-frame] [--tracers FILE] [--out DIR]\n\n"
@@ -124,7 +146,8 @@ static const bac_cli_cmd evolve_cmd = {
              "advanced from the instant solves, each made where the body is: in free\n"
              "space, above the wall, in a shear. Lengths in L_c, times in T. Scene\n"
              "flags as for bacillaria run (see bacillaria run --help); --wall is the\n"
-             "anchored colony, held where it is.\n",
+             "anchored colony, held where it is. Several bodies: a --scene file with\n"
+             "a [body] section each.\n",
     .scene = BAC_CLI_SCENE_UNLISTED,
     .opts = evolve_opts};
 
@@ -173,9 +196,9 @@ static int write_files(const char *cmd, const char *dir, const bac_evolve_result
 
 static void print_summary(const bac_evolve_result *r, const bac_evolve_opts *o)
 {
-    printf("evolve     %zu body, %s, %d steps a period, %g periods: %ld steps, %ld solves "
+    printf("evolve     %zu %s, %s, %d steps a period, %g periods: %ld steps, %ld solves "
            "(%s, %d unknowns), %.2f s\n",
-           r->nbodies, bac_integrator_name(o->method), o->steps, o->periods, r->stats.steps,
+           r->nbodies, r->nbodies == 1 ? "body" : "bodies", bac_integrator_name(o->method), o->steps, o->periods, r->stats.steps,
            r->stats.rates, r->planar ? "planar" : "3D", r->unknowns, r->seconds);
     int W = bac_evolve_whole_periods(r, o->steps);
     for (size_t b = 0; b < r->nbodies; b++) {
@@ -192,62 +215,145 @@ static void print_summary(const bac_evolve_result *r, const bac_evolve_opts *o)
     }
 }
 
-static int evolve_scene(int argc, char **argv, bac_scene *scene)
+/* The start of the one body of the command line: --centre, --orientation
+ * and --phase, or their defaults. */
+static void one_body(const evolve_settings *es, const bac_scene *scene, bac_evolve_body *b)
+{
+    static const double q1[4] = {1, 0, 0, 0};
+    *b = (bac_evolve_body){.scene = *scene, .phase = isnan(es->phase) ? 0.0 : es->phase};
+    if (!isnan(es->centre[0]))
+        memcpy(b->start.x, es->centre, sizeof es->centre);
+    memcpy(b->start.q, isnan(es->orientation[0]) ? q1 : es->orientation, sizeof q1);
+}
+
+/* The bodies of a --scene file (sf, its bodies read by the first parse):
+ * argv read again for each into scenes[k] (cleared by the caller), its
+ * layout checked, its start the file's. BAC_CLI_GO or the exit status. */
+static int file_bodies(const char *cmd, int argc, char **argv, const evolve_settings *given,
+                       const scene_files *sf, bac_scene *scenes, bac_evolve_body *bodies)
+{
+    const char *flag = !isnan(given->centre[0])        ? "--centre"
+                       : !isnan(given->orientation[0]) ? "--orientation"
+                       : !isnan(given->phase)          ? "--phase"
+                                                       : NULL;
+    char msg[BAC_ERR_LEN + 400];
+    if (flag) {
+        snprintf(msg, sizeof msg,
+                 "%s is the start of one body; the bodies of '%.300s' start where their [body] "
+                 "sections say (centre, orientation, phase)",
+                 flag, sf->path);
+        return bac_cli_error(cmd, BAC_EINPUT, msg);
+    }
+    for (size_t k = 0; k < sf->bodies.n; k++) {
+        const bac_scene_body *fb = &sf->bodies.body[k];
+        scene_files rf = *sf;
+        rf.scene = &scenes[k];
+        rf.replay = (int)k;
+        rf.seen = 0;
+        evolve_settings es = {.files = &rf};
+        bac_evolve_opts_default(&es.eo);
+        bac_scene_defaults(&scenes[k]);
+        int status = bac_cli_parse(&evolve_cmd, argc, argv, &es, &scenes[k]);
+        if (status != BAC_CLI_GO)
+            return status;
+        bac_err err;
+        bac_status st = bac_scene_layout(&scenes[k], NULL, &err);
+        if (st) {
+            snprintf(msg, sizeof msg, "body %zu (%.300s:%d): %s", k + 1, sf->path, fb->line,
+                     err.msg);
+            return bac_cli_error(cmd, st, msg);
+        }
+        bodies[k] = (bac_evolve_body){.scene = scenes[k], .phase = fb->phase};
+        memcpy(bodies[k].start.x, fb->centre, sizeof fb->centre);
+        memcpy(bodies[k].start.q, fb->orientation, sizeof fb->orientation);
+    }
+    return BAC_CLI_GO;
+}
+
+/* The integration of nb bodies and what it prints and writes. */
+static int integrate(int argc, char **argv, evolve_settings *es, const bac_evolve_body *bodies,
+                     size_t nb)
 {
     const char *cmd = "evolve";
-    evolve_settings es = {.orientation = {1, 0, 0, 0}};
-    bac_evolve_opts_default(&es.eo);
-    int status = bac_cli_parse(&evolve_cmd, argc, argv, &es, scene);
-    if (status != BAC_CLI_GO)
-        return status;
     bac_err err;
     bac_status st;
-    if ((st = bac_scene_layout(scene, NULL, &err)))
-        return bac_cli_error(cmd, st, err.msg);
     double *tracers = NULL;
     size_t ntr = 0;
-    if (es.tracers && (st = bac_tracers_read(es.tracers, &tracers, &ntr, &err)))
+    if (es->tracers && (st = bac_tracers_read(es->tracers, &tracers, &ntr, &err)))
         return bac_cli_error(cmd, st, err.msg);
-    es.eo.tracers = tracers;
-    es.eo.ntracers = ntr;
-    if (es.out && (st = bac_out_result_prepare(es.out, &err))) {
+    es->eo.tracers = tracers;
+    es->eo.ntracers = ntr;
+    if (es->out && (st = bac_out_result_prepare(es->out, &err))) {
         free(tracers);
         return bac_cli_error(cmd, BAC_EINPUT, err.msg);
     }
-    es.eo.grad[2] = es.shear; /* u_x = G z */
-    bac_evolve_body body = {.scene = *scene, .phase = es.phase};
-    memcpy(body.start.x, es.centre, sizeof es.centre);
-    memcpy(body.start.q, es.orientation, sizeof es.orientation);
-    evolve_progress ep = {.steps = es.eo.steps};
-    bac_cli_bar_begin(&ep.bar, "steps", (int)ceil(es.eo.periods * es.eo.steps), NULL);
-    es.eo.progress = on_time;
-    es.eo.progress_ctx = &ep;
+    es->eo.grad[2] = es->shear; /* u_x = G z */
+    evolve_progress ep = {.steps = es->eo.steps};
+    bac_cli_bar_begin(&ep.bar, "steps", (int)ceil(es->eo.periods * es->eo.steps), NULL);
+    es->eo.progress = on_time;
+    es->eo.progress_ctx = &ep;
     bac_evolve_result r;
-    st = bac_evolve_run(&body, 1, &es.eo, &r, &err);
+    st = bac_evolve_run(bodies, nb, &es->eo, &r, &err);
     bac_cli_bar_end(&ep.bar);
     free(tracers);
     if (st) {
         bac_evolve_result_free(&r);
         return bac_cli_error(cmd, st, err.msg);
     }
-    print_summary(&r, &es.eo);
+    print_summary(&r, &es->eo);
     char *command = bac_cli_join_args(argc, argv);
-    status = es.out ? write_files(cmd, es.out, &r, &es.eo, command) : BAC_EXIT_OK;
-    if (es.out && status == BAC_EXIT_OK)
-        printf("wrote      %s/trajectory.csv, %s/periods.csv%s%s%s, %s/summary.json\n", es.out,
-               es.out, r.ntracers ? ", " : "", r.ntracers ? es.out : "",
-               r.ntracers ? "/tracers.csv" : "", es.out);
+    int status = es->out ? write_files(cmd, es->out, &r, &es->eo, command) : BAC_EXIT_OK;
+    if (es->out && status == BAC_EXIT_OK)
+        printf("wrote      %s/trajectory.csv, %s/periods.csv%s%s%s, %s/summary.json\n", es->out,
+               es->out, r.ntracers ? ", " : "", r.ntracers ? es->out : "",
+               r.ntracers ? "/tracers.csv" : "", es->out);
     free(command);
     bac_evolve_result_free(&r);
     return status;
 }
 
-/* The scene owns the sliding data the parse read (src/model/scene.h). */
+/* scenes: room for BAC_EVOLVE_BODIES_MAX, the bodies' (the caller clears). */
+static int evolve_scene(int argc, char **argv, bac_scene *scene, scene_files *files,
+                        bac_scene *scenes)
+{
+    const char *cmd = "evolve";
+    evolve_settings es = {.centre = {NAN}, .orientation = {NAN}, .phase = NAN, .files = files};
+    bac_evolve_opts_default(&es.eo);
+    int status = bac_cli_parse(&evolve_cmd, argc, argv, &es, scene);
+    if (status != BAC_CLI_GO)
+        return status;
+    bac_evolve_body bodies[BAC_EVOLVE_BODIES_MAX];
+    size_t nb = files->bodies.n;
+    if (nb) {
+        status = file_bodies(cmd, argc, argv, &es, files, scenes, bodies);
+        if (status != BAC_CLI_GO)
+            return status;
+    } else {
+        bac_err err;
+        bac_status st = bac_scene_layout(scene, NULL, &err);
+        if (st)
+            return bac_cli_error(cmd, st, err.msg);
+        one_body(&es, scene, &bodies[0]);
+        nb = 1;
+    }
+    return integrate(argc, argv, &es, bodies, nb);
+}
+
+/* The scene owns the sliding data the parse read (src/model/scene.h), and
+ * so do the bodies' scenes and the file's bodies: all cleared here. */
 int bac_cmd_evolve(int argc, char **argv)
 {
     bac_scene scene;
     bac_scene_defaults(&scene);
-    int status = evolve_scene(argc, argv, &scene);
+    scene_files files = {.scene = &scene, .replay = -1};
+    bac_scene *scenes = calloc(BAC_EVOLVE_BODIES_MAX, sizeof *scenes);
+    if (!scenes)
+        return bac_cli_error("evolve", BAC_ENOMEM, "out of memory");
+    int status = evolve_scene(argc, argv, &scene, &files, scenes);
+    for (size_t k = 0; k < BAC_EVOLVE_BODIES_MAX; k++)
+        bac_scene_clear(&scenes[k]);
+    free(scenes);
+    bac_scene_bodies_clear(&files.bodies);
     bac_scene_clear(&scene);
     return status;
 }
