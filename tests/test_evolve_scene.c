@@ -3,7 +3,8 @@
  * src/io/scene_file.h's [body] sections, each a body of its own from the
  * file's [scene] values, with its start (centre, orientation, phase) and
  * its own sliding data; and `bacillaria evolve --scene FILE` running them
- * (the program, build/bacillaria or $BAC_BIN): a mirror pair stays
+ * (the program, build/bacillaria or $BAC_BIN, run from the tree's top):
+ * a mirror pair stays
  * mirrored, scene flags after the file apply to every body and flags
  * before it give way to the file, a file without [body] runs as the same
  * flags do, and every bad input is one line naming file:line and the
@@ -410,6 +411,15 @@ static void test_command_flags(void **state)
     assert_int_equal(file, b6 + b4);
     assert_int_equal(after, 2 * b8);
     assert_int_equal(before, b6 + b4);
+    /* --sliding FILE: every body's data (their header's N = 16) */
+    char plain2[128];
+    write_file(in_folder(plain2, sizeof plain2, "free.ini"),
+               "[scene]\nquality = preview\n[body]\n[body]\ncentre = 0,0,5\n");
+    const char *data = "assets/sliding/sine24_n16.csv";
+    long one = blobs_of((const char *const[]){"--quality", "preview", "--sliding", data, NULL});
+    long two = blobs_of((const char *const[]){"--scene", plain2, "--sliding", data, NULL});
+    assert_int_equal(two, 2 * one);
+    assert_true(one > b8);
 
     write_file(in_folder(plain, sizeof plain, "plain.ini"), "[scene]\nnrods = 6\nquality = "
                                                            "preview\n");

@@ -4,7 +4,9 @@
  * src/io/evolve_files.h).
  *
  * Flags as run's for the scene, then the integration's own; everything is
- * checked and the output folder made before the first solve. The text
+ * checked and the output folder made before the first solve. One body
+ * from the flags, or the bodies of a --scene file's [body] sections
+ * (scene_files below; src/io/scene_file.h), each its own scene. The text
  * summary says the integrator's work and each body's mean motion; --out
  * writes trajectory.csv, periods.csv and summary.json as one result.
  */
@@ -123,9 +125,9 @@ static const bac_param evolve_opts[] = {
      .help = "solve in the lab frame even where the body frame would\ndo (a check)"},
     {.name = "scene", .metavar = "FILE", .type = BAC_PARAM_CUSTOM, .offset = S(files),
      .parse = parse_scene,
-     .help = "read scene parameters from an INI file; flags after it\noverride it. Its "
-             "[body] sections, if any, are the bodies:\neach from its [scene], with its own "
-             "keys and centre,\norientation, phase (docs/commands.md)"},
+     .help = "read scene parameters from an INI file; flags after it\noverride it. "
+             "Several bodies: a [body] section each,\nfrom the file's [scene], with its own "
+             "keys and\ncentre, orientation, phase (docs/commands.md)"},
     {.name = "tracers", .metavar = "FILE", .type = BAC_PARAM_STR, .offset = S(tracers),
      .help = "points carried by the fluid, one x,y,z a line (L_c,\nt = 0): their paths in "
              "DIR/tracers.csv"},
@@ -138,10 +140,10 @@ static const bac_param evolve_opts[] = {
 
 static const bac_cli_cmd evolve_cmd = {
     .name = "evolve",
-    .usage = "usage: bacillaria evolve [scene flags] [--scene FILE] [--periods P] [--steps K]\n"
-             "       [--integrator midpoint|rk4|rkck] [--tol T] [--centre X,Y,Z]\n"
-             "       [--orientation W,X,Y,Z] [--phase S] [--shear G] [--above-wall]\n"
-             "       [--lab-frame] [--tracers FILE] [--out DIR]\n\n"
+    .usage = "usage: bacillaria evolve [scene flags] [--scene FILE] [--periods P]\n"
+             "       [--steps K] [--integrator midpoint|rk4|rkck] [--tol T]\n"
+             "       [--centre X,Y,Z] [--orientation W,X,Y,Z] [--phase S] [--shear G]\n"
+             "       [--above-wall] [--lab-frame] [--tracers FILE] [--out DIR]\n\n"
              "The scene's body integrated in time: its pose (centre and orientation)\n"
              "advanced from the instant solves, each made where the body is: in free\n"
              "space, above the wall, in a shear. Lengths in L_c, times in T. Scene\n"

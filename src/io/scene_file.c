@@ -17,7 +17,10 @@
  *      than inih's buffer (INI_MAX_LINE) would be split by inih and shift
  *      its line count, so they are blanked in the copy and reported by us.
  *      Section headers are checked here too, so an empty unknown section is
- *      still an error.
+ *      still an error. When bodies are read, the K-th [body] header becomes
+ *      [bK] in the copy and a [sliding] after it [sK] (never longer than
+ *      the header it replaces but by a byte past body 999), so the handler,
+ *      which inih tells only a section's name, knows whose key it is.
  *   2. The handler applies values to a working copy of the scene and
  *      records its first refusal (key and message).
  *   3. The first error in line order wins: our own (long line, unknown
@@ -37,7 +40,9 @@
  * Memory: the text copy (and the file buffer in bac_scene_read_file) are
  * freed before return. A [sliding] section's data are handed to the scene
  * (bac_scene_take_sliding: it releases the data it owned); a file that
- * fails leaves the scene and its data untouched.
+ * fails leaves the scene and its data untouched. Each body's scene takes
+ * a reference of its own (bac_scene_copy of the data the scene had, or
+ * its own data read for it), dropped by bac_scene_bodies_clear.
  */
 #include <ctype.h>
 #include <errno.h>
