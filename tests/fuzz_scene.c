@@ -3,7 +3,8 @@
  * number parsers (src/io/scene_file.c, src/model/scene.c).
  *
  * Each input is copied and NUL-terminated (libFuzzer's data is not), then
- * read as a scene file onto the defaults, given to bac_parse_double and
+ * read as a scene file onto the defaults (and as a file of at most 4
+ * bodies), given to bac_parse_double and
  * bac_parse_int, and set as the value of every parameter. A parsed scene is
  * also checked with bac_scene_layout. Beyond the sanitizers, it checks the
  * error contract: a failing call returns a known status and leaves a
@@ -68,6 +69,18 @@ int LLVMFuzzerTestOneInput(const uint8_t *data, size_t size)
             abort();
     }
     bac_scene_clear(&scene); /* sliding data a [sliding] section read are the scene's */
+
+    /* The same text as bodies (at most 4): on success every body's scene
+     * owns its data; on failure no bodies. */
+    bac_scene_bodies bodies;
+    bac_scene_defaults(&scene);
+    err.msg[0] = '\0';
+    st = bac_scene_read_bodies_string(text, "fuzz.ini", 4, &scene, &bodies, &err);
+    check_err(st, &err);
+    if ((st != BAC_OK && bodies.n != 0) || bodies.n > 4)
+        abort();
+    bac_scene_bodies_clear(&bodies);
+    bac_scene_clear(&scene);
 
     double d;
     int i;

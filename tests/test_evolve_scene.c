@@ -97,6 +97,9 @@ static void test_bodies_refused(void **state)
         {"[body]\ncentre = 1,2\n", "b.ini:2: centre must be 3 numbers x,y,z, got '1,2'"},
         {"[body]\ncentre = 1,x,2\n", "b.ini:2: centre: not a number: 'x'"},
         {"[body]\ncentre = 1,2,3,4\n", "b.ini:2: centre must be 3 numbers x,y,z, got '1,2,3,4'"},
+        /* a control byte shown escaped: the message stays one line (found by
+         * tests/fuzz_scene.c) */
+        {"[body]\ncentre = 1,2\001\n", "b.ini:2: centre must be 3 numbers x,y,z, got '1,2\\x01'"},
         {"[body]\norientation = 0,0,0,0\n",
          "b.ini:2: orientation: the quaternion '0,0,0,0' has length 0"},
         {"[body]\norientation = 1,0,0\n",
@@ -109,6 +112,9 @@ static void test_bodies_refused(void **state)
         {"[body]\n[sliding]\nperiod = 20\n", "b.ini: [sliding] of the [body] at line 1 needs a "
                                              "file = PATH key"},
         {"[body] x\n", "b.ini:1: text after the section header"},
+        /* and a data path's (the reader would echo it raw; also without bodies) */
+        {"[sliding]\nfile = x\001.csv\n",
+         "b.ini:2: [sliding] file: a path with a control byte, got 'x\\x01.csv'"},
         {"[bodies]\n", "b.ini:1: unknown section [bodies] (expected [scene], [sliding] or [body])"},
     };
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {

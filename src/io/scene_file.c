@@ -153,6 +153,14 @@ static int sliding_key(read_state *st, sliding_given *sg, const char *name, cons
     bac_err e;
     sg->given = 1;
     if (strcmp(name, "file") == 0) {
+        for (const char *c = value; *c; c++)
+            if ((unsigned char)*c < 0x20 || *c == 0x7f) { /* never echoed raw by the reader */
+                snprintf(st->msg, sizeof st->msg,
+                         "[sliding] file: a path with a control byte, got '%s'",
+                         quote(q, value, strlen(value)));
+                st->failed = 1;
+                return 0;
+            }
         snprintf(sg->file, sizeof sg->file, "%s", value);
         return 1;
     }
@@ -245,16 +253,17 @@ static int scene_key(read_state *st, bac_scene *sc, const char *name, const char
 bac_status bac_scene_parse_numbers(const char *s, int n, const char *what, double *out,
                                    bac_err *err)
 {
-    char buf[256];
+    char buf[256], q[QUOTE_SIZE];
     if (strlen(s) >= sizeof buf)
-        return bac_fail(err, BAC_EINPUT, "%s: too long, got '%.40s...'", what, s);
+        return bac_fail(err, BAC_EINPUT, "%s: too long, got '%s'", what,
+                        quote(q, s, strlen(s)));
     strcpy(buf, s);
     char *cell = buf;
     for (int i = 0; i < n; i++) {
         char *comma = strchr(cell, ',');
         if ((comma == NULL) != (i == n - 1))
             return bac_fail(err, BAC_EINPUT, "%s must be %d numbers %s, got '%s'", what, n,
-                            n == 3 ? "x,y,z" : "w,x,y,z", s);
+                            n == 3 ? "x,y,z" : "w,x,y,z", quote(q, s, strlen(s)));
         if (comma)
             *comma = '\0';
         if (bac_parse_double(cell, what, &out[i], err))
@@ -269,8 +278,10 @@ bac_status bac_scene_parse_orientation(const char *s, const char *what, double q
 {
     bac_status st = bac_scene_parse_numbers(s, 4, what, q, err);
     double n = st ? 0 : sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
+    char qs[QUOTE_SIZE];
     if (!st && !(n > 0 && isfinite(n)))
-        return bac_fail(err, BAC_EINPUT, "%s: the quaternion '%s' has length 0", what, s);
+        return bac_fail(err, BAC_EINPUT, "%s: the quaternion '%s' has length 0", what,
+                        quote(qs, s, strlen(s)));
     return st;
 }
 
