@@ -303,23 +303,27 @@ static int teardown(void **state)
     return system(cmd);
 }
 
-static const char *pair_ini = "# the mirror pair of tests/test_evolve.c\n"
-                              "[scene]\n"
+/* The pair of assets/scenes/pair.ini: tests/test_evolve.c's mirror pair
+ * with the centres swapped, so that the two swim apart (that pair, each
+ * swimming towards -x in its own frame, passes through the other within
+ * the first period: nothing keeps bodies apart yet). */
+static const char *pair_ini = "[scene]\n"
                               "nrods = 6\n"
                               "quality = preview\n"
                               "nlambda = 0.6\n"
                               "[body]\n"
-                              "centre = 0.8,0,0\n"
-                              "[body]\n"
                               "centre = -0.8,0,0\n"
+                              "[body]\n"
+                              "centre = 0.8,0,0\n"
                               "orientation = 0,0,0,1\n";
 
-/* The pair of colonies mirrored by x -> -x, run by the command: rows of
- * both bodies at every output time, and the pair still mirrored at the
- * end to round-off. On one thread |x1 + x2| is 2.7e-13 and |z1 - z2|
- * 4.9e-14 (as tests/test_evolve.c's pair); on two threads the sums' order
- * differs between the bodies and it is 1.3e-12 and 2.6e-13 (measured): the
- * run is on one thread for the bound 1e-12. */
+/* The pair of colonies mirrored by x -> -x, run by the command over two
+ * periods: rows of both bodies at every output time, the two apart, and
+ * still mirrored at the end to round-off: on one thread |x1 + x2| is
+ * 1.9e-13 and |z1 - z2| 2.2e-13; on two threads the sums' order differs
+ * between the bodies, 2.4e-13 and 4.4e-13 (and 1.3e-12 for
+ * tests/test_evolve.c's crossing pair at one period; measured): the run is
+ * on one thread, the bound 1e-12. */
 static void test_command_pair(void **state)
 {
     (void)state;
@@ -330,7 +334,8 @@ static void test_command_pair(void **state)
     const char *threads = getenv("OMP_NUM_THREADS");
     char *was = threads ? strdup(threads) : NULL;
     setenv("OMP_NUM_THREADS", "1", 1);
-    run(&r, (const char *const[]){"evolve", "--scene", ini, "--out", out, NULL});
+    run(&r, (const char *const[]){"evolve", "--scene", ini, "--periods", "2", "--out", out,
+                                  NULL});
     if (was)
         setenv("OMP_NUM_THREADS", was, 1);
     else
@@ -339,13 +344,13 @@ static void test_command_pair(void **state)
     if (r.status != 0)
         print_error("%s", r.err);
     assert_int_equal(r.status, 0);
-    assert_non_null(strstr(r.out, "evolve     2 bodies, rk4, 48 steps a period, 1 periods"));
+    assert_non_null(strstr(r.out, "evolve     2 bodies, rk4, 48 steps a period, 2 periods"));
     assert_non_null(strstr(r.out, "body 2     mean velocity"));
     snprintf(f, sizeof f, "%s/trajectory.csv", out);
     char *t = test_slurp(f);
     assert_non_null(t);
-    const char *head = "t,body,x,y,z,qw,qx,qy,qz\n0,1,0.80000000000000004,0,0,1,0,0,0\n"
-                       "0,2,-0.80000000000000004,0,0,0,0,0,1\n";
+    const char *head = "t,body,x,y,z,qw,qx,qy,qz\n0,1,-0.80000000000000004,0,0,1,0,0,0\n"
+                       "0,2,0.80000000000000004,0,0,0,0,0,1\n";
     assert_true(strncmp(t, head, strlen(head)) == 0);
     int rows = 0;
     const char *last[2] = {NULL, NULL};
@@ -354,7 +359,7 @@ static void test_command_pair(void **state)
         last[1] = c;
         rows++;
     }
-    assert_int_equal(rows, 2 * 49);
+    assert_int_equal(rows, 2 * 97);
     double p[2][9];
     for (int b = 0; b < 2; b++)
         assert_int_equal(sscanf(last[b], "%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf,%lf", &p[b][0],
@@ -362,11 +367,12 @@ static void test_command_pair(void **state)
                                 &p[b][7], &p[b][8]),
                          9);
     free(t);
-    assert_true(p[0][0] == 1.0 && p[1][0] == 1.0 && p[0][1] == 1 && p[1][1] == 2);
-    double moved = fabs(p[0][4]) + fabs(p[0][2] - 0.8);
-    print_message("pair by the command: moved %.4f L_c; |x1 + x2| %.1e, |z1 - z2| %.1e\n", moved,
-                  fabs(p[0][2] + p[1][2]), fabs(p[0][4] - p[1][4]));
-    assert_true(moved > 0.1);
+    assert_true(p[0][0] == 2.0 && p[1][0] == 2.0 && p[0][1] == 1 && p[1][1] == 2);
+    double apart = p[1][2] - p[0][2];
+    print_message("pair by the command: %.4f L_c apart (1.6 at the start); |x1 + x2| %.1e, "
+                  "|z1 - z2| %.1e\n",
+                  apart, fabs(p[0][2] + p[1][2]), fabs(p[0][4] - p[1][4]));
+    assert_true(apart > 2.0);
     assert_true(fabs(p[0][2] + p[1][2]) < 1e-12 && fabs(p[0][4] - p[1][4]) < 1e-12);
 }
 
@@ -478,10 +484,10 @@ static void test_command_refused(void **state)
                "badc.ini:2: centre must be 3 numbers x,y,z, got '1;0;0'", NULL);
     expect_bad((const char *const[]){"evolve", "--scene", many, NULL},
                "many.ini:67: more than 64 bodies (at most 64)", NULL);
-    expect_bad((const char *const[]){"run", "--scene", ini, NULL}, "pair.ini:6: a [body] section",
+    expect_bad((const char *const[]){"run", "--scene", ini, NULL}, "pair.ini:5: a [body] section",
                "bacillaria evolve");
     expect_bad((const char *const[]){"sweep", "--scene", ini, "--out", "/tmp/x", NULL},
-               "pair.ini:6: a [body] section", NULL);
+               "pair.ini:5: a [body] section", NULL);
     expect_bad((const char *const[]){"evolve", "--scene", ini, "--centre", "1,0,0", NULL},
                "--centre", "[body]");
     expect_bad((const char *const[]){"evolve", "--scene", ini, "--scene", ini, NULL},
