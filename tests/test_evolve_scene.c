@@ -304,25 +304,23 @@ static int teardown(void **state)
 }
 
 /* The pair of assets/scenes/pair.ini: tests/test_evolve.c's mirror pair
- * with the centres swapped, so that the two swim apart (that pair, each
- * swimming towards -x in its own frame, passes through the other within
- * the first period: nothing keeps bodies apart yet). */
+ * with the centres swapped, 6 L_c apart (closer, the sliding rods of the
+ * two reach into each other at the start: bad input). */
 static const char *pair_ini = "[scene]\n"
                               "nrods = 6\n"
                               "quality = preview\n"
                               "nlambda = 0.6\n"
                               "[body]\n"
-                              "centre = -0.8,0,0\n"
+                              "centre = -3,0,0\n"
                               "[body]\n"
-                              "centre = 0.8,0,0\n"
+                              "centre = 3,0,0\n"
                               "orientation = 0,0,0,1\n";
 
 /* The pair of colonies mirrored by x -> -x, run by the command over two
  * periods: rows of both bodies at every output time, the two apart, and
  * still mirrored at the end to round-off: on one thread |x1 + x2| is
- * 1.9e-13 and |z1 - z2| 2.2e-13; on two threads the sums' order differs
- * between the bodies, 2.4e-13 and 4.4e-13 (and 1.3e-12 for
- * tests/test_evolve.c's crossing pair at one period; measured): the run is
+ * 8.9e-16 and |z1 - z2| 5.6e-17 (measured; 1.9e-13 and 2.2e-13 for a
+ * pair 1.6 L_c apart, whose rods then reach into each other): the run is
  * on one thread, the bound 1e-12. */
 static void test_command_pair(void **state)
 {
@@ -349,8 +347,8 @@ static void test_command_pair(void **state)
     snprintf(f, sizeof f, "%s/trajectory.csv", out);
     char *t = test_slurp(f);
     assert_non_null(t);
-    const char *head = "t,body,x,y,z,qw,qx,qy,qz\n0,1,-0.80000000000000004,0,0,1,0,0,0\n"
-                       "0,2,0.80000000000000004,0,0,0,0,0,1\n";
+    const char *head = "t,body,x,y,z,qw,qx,qy,qz\n0,1,-3,0,0,1,0,0,0\n"
+                       "0,2,3,0,0,0,0,0,1\n";
     assert_true(strncmp(t, head, strlen(head)) == 0);
     int rows = 0;
     const char *last[2] = {NULL, NULL};
@@ -369,10 +367,10 @@ static void test_command_pair(void **state)
     free(t);
     assert_true(p[0][0] == 2.0 && p[1][0] == 2.0 && p[0][1] == 1 && p[1][1] == 2);
     double apart = p[1][2] - p[0][2];
-    print_message("pair by the command: %.4f L_c apart (1.6 at the start); |x1 + x2| %.1e, "
+    print_message("pair by the command: %.4f L_c apart (6 at the start); |x1 + x2| %.1e, "
                   "|z1 - z2| %.1e\n",
                   apart, fabs(p[0][2] + p[1][2]), fabs(p[0][4] - p[1][4]));
-    assert_true(apart > 2.0);
+    assert_true(apart > 5.8 && apart < 6.0);
     assert_true(fabs(p[0][2] + p[1][2]) < 1e-12 && fabs(p[0][4] - p[1][4]) < 1e-12);
 }
 

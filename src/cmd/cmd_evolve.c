@@ -38,28 +38,15 @@ typedef struct {
     int replay;              /* -1: the first parse; else the body it makes */
 } scene_files;
 
+/* evolve's own settings (io/evolve_files.h: their rows there, the API's
+ * too), centre, orientation and phase NAN until given (their defaults
+ * then 0,0,0, 1,0,0,0 and 0), and the command's. */
 typedef struct {
-    bac_evolve_opts eo;
+    bac_evolve_settings c;
     const char *out;
-    double centre[3];        /* NAN: not given (default 0,0,0) */
-    double orientation[4];   /* NAN: not given (default 1,0,0,0) */
-    double phase;            /* NAN: not given (default 0) */
-    double shear; /* --shear G: u = G z e_x, 1/T */
-    const char *tracers; /* --tracers FILE */
+    const char *tracers;     /* --tracers FILE */
     scene_files *files;      /* --scene FILE */
 } evolve_settings;
-
-_Static_assert(sizeof(bac_integrator_method) == sizeof(int), "enum stored as int");
-
-static bac_status parse_centre(const char *s, void *field, bac_err *err)
-{
-    return bac_scene_parse_numbers(s, 3, "--centre", field, err);
-}
-
-static bac_status parse_orientation(const char *s, void *field, bac_err *err)
-{
-    return bac_scene_parse_orientation(s, "--orientation", field, err);
-}
 
 /* --scene FILE: applied to the scene where it stands; the bodies' file
  * kept (the first parse) or, in a replay, its body put in the scene. */
@@ -92,37 +79,9 @@ static bac_status parse_scene(const char *s, void *field, bac_err *err)
 }
 
 #define S(f) offsetof(evolve_settings, f)
-static const bac_param evolve_opts[] = {
-    {.name = "periods", .metavar = "P", .type = BAC_PARAM_DOUBLE, .offset = S(eo.periods),
-     .min = 0, .min_open = 1, .max = 1e6, .why = "(in T)", .group = "flags",
-     .help = "integrate over P sliding periods (default 1)"},
-    {.name = "steps", .metavar = "K", .type = BAC_PARAM_INT, .offset = S(eo.steps), .min = 2,
-     .max = 100000, .help = "steps a period (midpoint, rk4) and output times a\n"
-                            "period (all; default 48)"},
-    {.name = "integrator", .type = BAC_PARAM_INT, .offset = S(eo.method),
-     .choices = "midpoint|rk4|rkck",
-     .help = "midpoint (order 2), rk4 (order 4, default), or rkck\n"
-             "(GSL's Cash-Karp 4(5) pair, its step under --tol)"},
-    {.name = "tol", .metavar = "T", .type = BAC_PARAM_DOUBLE, .offset = S(eo.tol), .min = 0,
-     .min_open = 1, .max = 1e-2,
-     .help = "rkck: the error allowed in a step, on every pose\ncomponent (default 1e-8)"},
-    {.name = "centre", .metavar = "X,Y,Z", .type = BAC_PARAM_CUSTOM, .offset = S(centre),
-     .parse = parse_centre, .help = "the body's centre of mass at t = 0, L_c (default 0,0,0)"},
-    {.name = "orientation", .metavar = "W,X,Y,Z", .type = BAC_PARAM_CUSTOM,
-     .offset = S(orientation), .parse = parse_orientation,
-     .help = "the quaternion from the body's frame to the lab's at\nt = 0, normalised "
-             "(default 1,0,0,0)"},
-    {.name = "phase", .metavar = "S", .type = BAC_PARAM_DOUBLE, .offset = S(phase), .min = -1e6,
-     .max = 1e6, .why = "(in T)", .help = "the sliding's time at t = 0 (default 0)"},
-    {.name = "shear", .metavar = "G", .type = BAC_PARAM_DOUBLE, .offset = S(shear), .min = -1e6,
-     .max = 1e6, .why = "(1/T)",
-     .help = "a simple shear u = G z e_x of the fluid, 1/T (default 0:\nat rest; with "
-             "--above-wall the shear along the wall)"},
-    {.name = "above-wall", .type = BAC_PARAM_FLAG, .offset = S(eo.above_wall),
-     .help = "the no-slip wall z = 0 under the free body (its blobs\nmust start above "
-             "it: --centre with z > 0)"},
-    {.name = "lab-frame", .type = BAC_PARAM_FLAG, .offset = S(eo.lab_frame),
-     .help = "solve in the lab frame even where the body frame would\ndo (a check)"},
+/* The command's rows after evolve's (bac_evolve_rows), which the table
+ * copies in at their offsets in evolve_settings (build_opts). */
+static const bac_param cli_rows[] = {
     {.name = "scene", .metavar = "FILE", .type = BAC_PARAM_CUSTOM, .offset = S(files),
      .parse = parse_scene,
      .help = "read scene parameters from an INI file; flags after it\noverride it. "
@@ -138,12 +97,29 @@ static const bac_param evolve_opts[] = {
     {0}};
 #undef S
 
+static bac_param evolve_opts[48];
+
+/* The table: evolve's rows moved to c's offset, then the command's. */
+static void build_opts(void)
+{
+    size_t n = 0;
+    for (const bac_param *p = bac_evolve_rows; p->name; p++) {
+        evolve_opts[n] = *p;
+        evolve_opts[n++].offset += offsetof(evolve_settings, c);
+    }
+    for (const bac_param *p = cli_rows; p->name; p++)
+        evolve_opts[n++] = *p;
+    memset(&evolve_opts[n], 0, sizeof evolve_opts[n]);
+}
+
 static const bac_cli_cmd evolve_cmd = {
     .name = "evolve",
     .usage = "usage: bacillaria evolve [scene flags] [--scene FILE] [--periods P]\n"
-             "       [--steps K] [--integrator midpoint|rk4|rkck] [--tol T]\n"
+             "       [--steps K] [--integrator midpoint|rk4|rkck|ab4] [--tol T]\n"
              "       [--centre X,Y,Z] [--orientation W,X,Y,Z] [--phase S] [--shear G]\n"
-             "       [--above-wall] [--lab-frame] [--tracers FILE] [--out DIR]\n\n"
+             "       [--above-wall] [--steric-strength F0] [--steric-range D]\n"
+             "       [--no-steric] [--threads T] [--lab-frame] [--tracers FILE]\n"
+             "       [--out DIR]\n\n"
              "The scene's body integrated in time: its pose (centre and orientation)\n"
              "advanced from the instant solves, each made where the body is: in free\n"
              "space, above the wall, in a shear. Lengths in L_c, times in T. Scene\n"
@@ -215,6 +191,12 @@ static void print_summary(const bac_evolve_result *r, const bac_evolve_opts *o)
                "%.6g)\n",
                e->x[0], e->x[1], e->x[2], e->q[0], e->q[1], e->q[2], e->q[3]);
     }
+    if (r->min_gap.kind != BAC_STERIC_GAP_NONE) {
+        char where[160];
+        printf("gap        smallest %s, at t = %.4g T%s\n",
+               bac_steric_gap_text(&r->min_gap, where, sizeof where), r->min_gap_t,
+               o->no_steric ? " (no repulsion)" : "");
+    }
 }
 
 /* The start of the one body of the command line: --centre, --orientation
@@ -222,10 +204,10 @@ static void print_summary(const bac_evolve_result *r, const bac_evolve_opts *o)
 static void one_body(const evolve_settings *es, const bac_scene *scene, bac_evolve_body *b)
 {
     static const double q1[4] = {1, 0, 0, 0};
-    *b = (bac_evolve_body){.scene = *scene, .phase = isnan(es->phase) ? 0.0 : es->phase};
-    if (!isnan(es->centre[0]))
-        memcpy(b->start.x, es->centre, sizeof es->centre);
-    memcpy(b->start.q, isnan(es->orientation[0]) ? q1 : es->orientation, sizeof q1);
+    *b = (bac_evolve_body){.scene = *scene, .phase = isnan(es->c.phase) ? 0.0 : es->c.phase};
+    if (!isnan(es->c.centre[0]))
+        memcpy(b->start.x, es->c.centre, sizeof es->c.centre);
+    memcpy(b->start.q, isnan(es->c.orientation[0]) ? q1 : es->c.orientation, sizeof q1);
 }
 
 /* The bodies of a --scene file (sf, its bodies read by the first parse):
@@ -234,9 +216,9 @@ static void one_body(const evolve_settings *es, const bac_scene *scene, bac_evol
 static int file_bodies(const char *cmd, int argc, char **argv, const evolve_settings *given,
                        const scene_files *sf, bac_scene *scenes, bac_evolve_body *bodies)
 {
-    const char *flag = !isnan(given->centre[0])        ? "--centre"
-                       : !isnan(given->orientation[0]) ? "--orientation"
-                       : !isnan(given->phase)          ? "--phase"
+    const char *flag = !isnan(given->c.centre[0])        ? "--centre"
+                       : !isnan(given->c.orientation[0]) ? "--orientation"
+                       : !isnan(given->c.phase)          ? "--phase"
                                                        : NULL;
     char msg[BAC_ERR_LEN + 400];
     if (flag) {
@@ -253,7 +235,7 @@ static int file_bodies(const char *cmd, int argc, char **argv, const evolve_sett
         rf.replay = (int)k;
         rf.seen = 0;
         evolve_settings es = {.files = &rf};
-        bac_evolve_opts_default(&es.eo);
+        bac_evolve_settings_default(&es.c);
         bac_scene_defaults(&scenes[k]);
         int status = bac_cli_parse(&evolve_cmd, argc, argv, &es, &scenes[k]);
         if (status != BAC_CLI_GO)
@@ -283,28 +265,28 @@ static int integrate(int argc, char **argv, evolve_settings *es, const bac_evolv
     size_t ntr = 0;
     if (es->tracers && (st = bac_tracers_read(es->tracers, &tracers, &ntr, &err)))
         return bac_cli_error(cmd, st, err.msg);
-    es->eo.tracers = tracers;
-    es->eo.ntracers = ntr;
+    es->c.eo.tracers = tracers;
+    es->c.eo.ntracers = ntr;
     if (es->out && (st = bac_out_result_prepare(es->out, &err))) {
         free(tracers);
         return bac_cli_error(cmd, BAC_EINPUT, err.msg);
     }
-    es->eo.grad[2] = es->shear; /* u_x = G z */
-    evolve_progress ep = {.steps = es->eo.steps};
-    bac_cli_bar_begin(&ep.bar, "steps", (int)ceil(es->eo.periods * es->eo.steps), NULL);
-    es->eo.progress = on_time;
-    es->eo.progress_ctx = &ep;
+    bac_evolve_settings_flow(&es->c); /* the shear: u_x = G z */
+    evolve_progress ep = {.steps = es->c.eo.steps};
+    bac_cli_bar_begin(&ep.bar, "steps", (int)ceil(es->c.eo.periods * es->c.eo.steps), NULL);
+    es->c.eo.progress = on_time;
+    es->c.eo.progress_ctx = &ep;
     bac_evolve_result r;
-    st = bac_evolve_run(bodies, nb, &es->eo, &r, &err);
+    st = bac_evolve_run(bodies, nb, &es->c.eo, &r, &err);
     bac_cli_bar_end(&ep.bar);
     free(tracers);
     if (st) {
         bac_evolve_result_free(&r);
         return bac_cli_error(cmd, st, err.msg);
     }
-    print_summary(&r, &es->eo);
+    print_summary(&r, &es->c.eo);
     char *command = bac_cli_join_args(argc, argv);
-    int status = es->out ? write_files(cmd, es->out, &r, &es->eo, command) : BAC_EXIT_OK;
+    int status = es->out ? write_files(cmd, es->out, &r, &es->c.eo, command) : BAC_EXIT_OK;
     if (es->out && status == BAC_EXIT_OK)
         printf("wrote      %s/trajectory.csv, %s/periods.csv%s%s%s, %s/summary.json\n", es->out,
                es->out, r.ntracers ? ", " : "", r.ntracers ? es->out : "",
@@ -319,8 +301,9 @@ static int evolve_scene(int argc, char **argv, bac_scene *scene, scene_files *fi
                         bac_scene *scenes)
 {
     const char *cmd = "evolve";
-    evolve_settings es = {.centre = {NAN}, .orientation = {NAN}, .phase = NAN, .files = files};
-    bac_evolve_opts_default(&es.eo);
+    evolve_settings es = {.files = files};
+    bac_evolve_settings_default(&es.c);
+    es.c.centre[0] = es.c.orientation[0] = es.c.phase = NAN; /* until given */
     int status = bac_cli_parse(&evolve_cmd, argc, argv, &es, scene);
     if (status != BAC_CLI_GO)
         return status;
@@ -345,6 +328,7 @@ static int evolve_scene(int argc, char **argv, bac_scene *scene, scene_files *fi
  * so do the bodies' scenes and the file's bodies: all cleared here. */
 int bac_cmd_evolve(int argc, char **argv)
 {
+    build_opts();
     bac_scene scene;
     bac_scene_defaults(&scene);
     scene_files files = {.scene = &scene, .replay = -1};

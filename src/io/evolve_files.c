@@ -5,6 +5,7 @@
 
 #include "core/param.h"
 #include "io/run_opts.h"
+#include "io/scene_file.h"
 #include "io/text.h"
 
 #include <jansson.h>
@@ -23,44 +24,15 @@ void bac_evolve_settings_default(bac_evolve_settings *s)
 
 void bac_evolve_settings_flow(bac_evolve_settings *s) { s->eo.grad[2] = s->shear; }
 
-/* n numbers separated by commas into field: centre, orientation. */
-static bac_status parse_numbers(const char *s, int n, const char *name, double *field,
-                                bac_err *err)
-{
-    char buf[256], what[32];
-    snprintf(what, sizeof what, "--%s", name);
-    if (strlen(s) >= sizeof buf)
-        return bac_fail(err, BAC_EINPUT, "--%s: too long, got '%.40s...'", name, s);
-    strcpy(buf, s);
-    char *cell = buf;
-    for (int i = 0; i < n; i++) {
-        char *comma = strchr(cell, ',');
-        if ((comma == NULL) != (i == n - 1))
-            return bac_fail(err, BAC_EINPUT, "--%s must be %d numbers a,b%s, got '%s'", name,
-                            n, n == 3 ? ",c" : ",c,d", s);
-        if (comma)
-            *comma = '\0';
-        if (bac_parse_double(cell, what, &field[i], err))
-            return BAC_EINPUT;
-        cell = comma ? comma + 1 : cell;
-    }
-    return BAC_OK;
-}
-
+/* --centre and --orientation, read as a [body]'s keys are (scene_file.h). */
 static bac_status parse_centre(const char *s, void *field, bac_err *err)
 {
-    return parse_numbers(s, 3, "centre", field, err);
+    return bac_scene_parse_numbers(s, 3, "--centre", field, err);
 }
 
 static bac_status parse_orientation(const char *s, void *field, bac_err *err)
 {
-    double *q = field;
-    bac_status st = parse_numbers(s, 4, "orientation", q, err);
-    double n = st ? 0 : sqrt(q[0] * q[0] + q[1] * q[1] + q[2] * q[2] + q[3] * q[3]);
-    if (!st && !(n > 0 && isfinite(n)))
-        return bac_fail(err, BAC_EINPUT, "--orientation: the quaternion '%s' has length 0",
-                        s);
-    return st;
+    return bac_scene_parse_orientation(s, "--orientation", field, err);
 }
 
 _Static_assert(sizeof(bac_integrator_method) == sizeof(int), "enum stored as int");
