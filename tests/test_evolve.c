@@ -481,6 +481,45 @@ static void test_jeffery(void **state)
     bac_evolve_result_free(&r);
 }
 
+/* The cargo sphere (body sphere, R = 2 h at standard: 192 blobs of
+ * radius 0.275 h): its drag and its spin under a torque give hydrodynamic
+ * radii between R and R + a (Stokes: F = 6 pi R_h U, T = 8 pi R_r^3
+ * Omega; measured 2.106 and 2.095 h), and in the shear u = G z e_x it
+ * spins at G/2 (measured 0.99981 of it: its lattice is not quite
+ * symmetric) and hardly moves. */
+static void test_cargo_sphere(void **state)
+{
+    (void)state;
+    bac_scene s;
+    bac_scene_defaults(&s);
+    set(&s, "body", "sphere");
+    bac_err err;
+    assert_int_equal(bac_scene_layout(&s, NULL, &err), BAC_OK);
+    bac_body body;
+    assert_int_equal(bac_body_init(&body, &s, &err), BAC_OK);
+    size_t n = (size_t)bac_body_blobs(&body);
+    double a = body.layout.blob_radius, R = 2.0, pos[3 * 256];
+    assert_true(n == 192 && fabs(a - 0.275) < 1e-12);
+    bac_body_shape(&body, 0.0, pos, NULL);
+    bac_bodies *h = bac_bodies_new(n, 1, a, 1.0, &err);
+    assert_non_null(h);
+    const double PI = 3.14159265358979323846, shear[9] = {0, 0, 1, 0, 0, 0, 0, 0, 0};
+    bac_bodies_body f = {.count = n, .force = {1, 0, 0}}, t = {.count = n, .torque = {0, 1, 0}},
+                    g = {.count = n};
+    assert_int_equal(bac_bodies_solve(h, n, pos, NULL, NULL, 1, &f, NULL, &err), BAC_OK);
+    assert_int_equal(bac_bodies_solve(h, n, pos, NULL, NULL, 1, &t, NULL, &err), BAC_OK);
+    assert_int_equal(bac_bodies_solve(h, n, pos, NULL, shear, 1, &g, NULL, &err), BAC_OK);
+    double Rh = 1.0 / (6 * PI * f.U[0]), Rr = cbrt(1.0 / (8 * PI * t.Omega[1]));
+    double drift = fabs(g.U[0]) + fabs(g.U[1]) + fabs(g.U[2]);
+    print_message("cargo sphere R = %g h, %zu blobs of %.3f h: R_h %.4f h, R_rot %.4f h; in shear "
+                  "Omega_y = %.6f G/2, drift %.1e G R\n",
+                  R, n, a, Rh, Rr, g.Omega[1] / 0.5, drift / R);
+    assert_true(Rh > R && Rh < R + a && Rr > R && Rr < R + a && fabs(Rh - Rr) < 0.01 * R);
+    assert_true(fabs(g.Omega[1] / 0.5 - 1.0) < 1e-3 && drift < 1e-3 * R);
+    bac_bodies_free(h);
+    bac_body_free(&body);
+}
+
 static void test_refused(void **state)
 {
     (void)state;
@@ -539,6 +578,7 @@ int main(void)
         cmocka_unit_test(test_tracers),
         cmocka_unit_test(test_steric_wall),
         cmocka_unit_test(test_jeffery),
+        cmocka_unit_test(test_cargo_sphere),
         cmocka_unit_test(test_refused),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);

@@ -71,18 +71,18 @@ static void test_table_order_and_defaults(void **state)
     static const char *names[] = {"nrods",   "aspect",        "nlambda",
                                   "amplitude", "samples",     "blobs-per-rod",
                                   "blob-radius", "blob-spacing", "rod-model",
-                                  "ring-blobs", "quality", "body", "wave-angle", "sliding-law",
-                                  "waveform", "wall", "wall-gap"};
+                                  "ring-blobs", "quality", "body", "wave-angle", "sphere-radius",
+                                  "sliding-law", "waveform", "wall", "wall-gap"};
     static const char *units[] = {"1", "1", "1", "L_r", "1", "1", "h", "h", "1", "1", "1",
-                                  "1", "deg", "1", "1", "1", "h"};
+                                  "1", "deg", "h", "1", "1", "1", "h"};
     static const char *metavars[] = {"N", "P", "X", "ALPHA", "K", "n", "a", "s",
                                      "line|rings", "m", "preview|standard|fine",
-                                     NULL /* body: the registry's */, "PSI",
+                                     NULL /* body: the registry's */, "PSI", "R",
                                      NULL /* sliding-law: the registry's */, "k:c:p,...",
                                      "off|on", "G"};
     size_t n = 0;
     const bac_param *t = bac_params(&n);
-    assert_int_equal(n, 17);
+    assert_int_equal(n, 18);
     for (size_t i = 0; i < n; i++) {
         assert_string_equal(t[i].name, names[i]);
         assert_string_equal(t[i].unit, units[i]);
@@ -103,26 +103,26 @@ static void test_table_order_and_defaults(void **state)
     assert_string_equal(t[11].choices, bac_body_words());
     assert_true(t[12].type == BAC_PARAM_DOUBLE && t[12].min_open && t[12].max_open);
     /* the words of body and sliding-law are the registries' (kinds.h) */
-    assert_string_equal(t[13].choices, bac_sliding_words());
+    assert_string_equal(t[14].choices, bac_sliding_words());
     /* the largest index is the number of words less one */
     for (int k = 0; k < 2; k++) {
-        const char *w = t[k ? 13 : 11].choices;
+        const char *w = t[k ? 14 : 11].choices;
         int bars = 0;
         for (; *w; w++)
             bars += *w == '|';
-        assert_true(t[k ? 13 : 11].max == bars && bars >= 1);
+        assert_true(t[k ? 14 : 11].max == bars && bars >= 1);
     }
     /* wall: a flag whose bare form is on; both added later, so quiet */
-    assert_string_equal(t[15].bare, "on");
-    assert_true(t[15].quiet && t[16].quiet && !t[0].quiet);
+    assert_string_equal(t[16].bare, "on");
+    assert_true(t[16].quiet && t[17].quiet && !t[0].quiet);
     {
         bac_scene w;
         bac_err e;
         bac_scene_defaults(&w);
         assert_int_equal(w.wall, 0);
-        assert_int_equal(bac_scene_set(&w, &t[15], NULL, &e), BAC_OK);
+        assert_int_equal(bac_scene_set(&w, &t[16], NULL, &e), BAC_OK);
         assert_int_equal(w.wall, 1);
-        assert_int_equal(bac_scene_set(&w, &t[15], "off", &e), BAC_OK);
+        assert_int_equal(bac_scene_set(&w, &t[16], "off", &e), BAC_OK);
         assert_int_equal(w.wall, 0);
         /* a gap without the wall, and the flagellum above a wall, are refused */
         bac_scene_put(&w, "wall-gap", 0.5);

@@ -19,7 +19,7 @@
 
 /* The registries, one line each: X(name) stands for the table bac_body_name
  * (bac_sliding_name) that src/kinds/name.c (sliding_name.c) defines. */
-#define BODY_KINDS(X) X(colony) X(flagellum) X(rod)
+#define BODY_KINDS(X) X(colony) X(flagellum) X(rod) X(sphere)
 #define SLIDING_KINDS(X) X(wave) X(tapered) X(table)
 
 #define DECLARE_BODY(name) extern const bac_body_kind bac_body_##name;

@@ -130,7 +130,8 @@ static const bac_param common[] = {
      .min = 0, .max = 0, .def = 0,
      .help = "the swimmer: the sliding colony, or a flagellum of length nrods h and diameter h "
              "carrying a sine-generated travelling wave of nlambda wavelengths (aspect and "
-             "amplitude unused), or one rigid rod of the aspect, passive (for evolve)",
+             "amplitude unused), or one rigid rod of the aspect or a sphere of blobs, passive "
+             "(for evolve)",
      .offset = offsetof(bac_scene, body), .selects = BAC_PARAM_SELECTS_BODY},
     {.name = "sliding-law", .set = &bac_sliding_set},
     {.name = "wall", .metavar = "off|on", .unit = "1", .type = BAC_PARAM_INT,
