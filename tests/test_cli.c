@@ -447,6 +447,17 @@ static void test_gnuplot_scripts(void **state)
     snprintf(png, sizeof png, "%s/none.png", d);
     snprintf(expr, sizeof expr, "dir='%s/none'; out='%s'", d, png);
     expect_refused("timeseries.gp", expr, png, "cannot read", "none/timeseries.csv");
+    /* a colony above the wall in time (evolve), and a run's folder in its place */
+    snprintf(sub, sizeof sub, "%s/evolve/h2", d);
+    run(&r, (const char *const[]){"evolve", "--above-wall", "--centre", "0,0,2", "--orientation",
+                                  "1,-1,0,0", "--nrods", "4", "--quality", "preview", "--steps",
+                                  "4", "--out", sub, NULL});
+    assert_int_equal(r.status, 0);
+    snprintf(png, sizeof png, "%s/evolve.png", d);
+    snprintf(expr, sizeof expr, "dir='%s/evolve'; heights='2'; out='%s'", d, png);
+    expect_drawn("evolve_wall.gp", expr, png, 1200, 900);
+    snprintf(expr, sizeof expr, "dir='%s'; heights='2'; out='%s'", d, png);
+    expect_refused("evolve_wall.gp", expr, png, "cannot read", "h2/trajectory.csv");
     /* the turning paths: four waveforms, two periods each */
     const char *waves[] = {"1:1:0", "1:1:0,3:0.3:40", "1:1:0,2:0.3:45", "1:1:0,2:0.3:-45"};
     const char *folders[] = {"1_1_0", "1_1_0-3_0.3_40", "1_1_0-2_0.3_45", "1_1_0-2_0.3_-45"};
