@@ -419,6 +419,8 @@ static void expect_refused(const char *script, const char *expr, const char *png
  * the other kind (a free run's for the wall script, a --wall run's for the
  * free one, a free sweep for the pumping figure) is refused with one line
  * naming the missing columns and the script to use, and no picture. */
+static void write_file(const char *path, const char *text);
+
 static void test_gnuplot_scripts(void **state)
 {
     (void)state;
@@ -458,6 +460,19 @@ static void test_gnuplot_scripts(void **state)
     expect_drawn("evolve_wall.gp", expr, png, 1200, 900);
     snprintf(expr, sizeof expr, "dir='%s'; heights='2'; out='%s'", d, png);
     expect_refused("evolve_wall.gp", expr, png, "cannot read", "h2/trajectory.csv");
+    /* the drift of tracers around the anchored colony (evolve --wall --tracers) */
+    char grid[240];
+    snprintf(grid, sizeof grid, "%s/grid.csv", d);
+    write_file(grid, "x,y,z\n-1,0,1.5\n0,0,1.5\n1,0,1.5\n-1,0,2\n0,0,2\n1,0,2\n");
+    snprintf(sub, sizeof sub, "%s/drift", d);
+    run(&r, (const char *const[]){"evolve", "--wall", "--nrods", "4", "--quality", "preview",
+                                  "--steps", "4", "--tracers", grid, "--out", sub, NULL});
+    assert_int_equal(r.status, 0);
+    snprintf(png, sizeof png, "%s/drift.png", d);
+    snprintf(expr, sizeof expr, "dir='%s/drift'; out='%s'", d, png);
+    expect_drawn("drift.gp", expr, png, 1300, 720);
+    snprintf(expr, sizeof expr, "dir='%s/free'; out='%s'", d, png);
+    expect_refused("drift.gp", expr, png, "cannot read", "make-drift-figure");
     /* the turning paths: four waveforms, two periods each */
     const char *waves[] = {"1:1:0", "1:1:0,3:0.3:40", "1:1:0,2:0.3:45", "1:1:0,2:0.3:-45"};
     const char *folders[] = {"1_1_0", "1_1_0-3_0.3_40", "1_1_0-2_0.3_45", "1_1_0-2_0.3_-45"};

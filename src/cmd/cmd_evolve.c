@@ -91,7 +91,7 @@ static const bac_param cli_rows[] = {
      .help = "points carried by the fluid, one x,y,z a line (L_c,\nt = 0): their paths in "
              "DIR/tracers.csv"},
     {.name = "out", .metavar = "DIR", .type = BAC_PARAM_STR, .offset = S(out),
-     .help = "write trajectory.csv, periods.csv, tracers.csv (with\n--tracers) and "
+     .help = "write trajectory.csv, periods.csv, tracers.csv and\ndrift.csv (with --tracers) and "
              "summary.json into DIR"},
     {.name = "help", .type = BAC_PARAM_HELP},
     {0}};
@@ -145,29 +145,31 @@ static int write_files(const char *cmd, const char *dir, const bac_evolve_result
                        const bac_evolve_opts *o, const char *command)
 {
     bac_err err;
-    char *text[4] = {NULL, NULL, NULL, NULL};
-    size_t len[4] = {0, 0, 0, 0};
+    char *text[5] = {NULL, NULL, NULL, NULL, NULL};
+    size_t len[5] = {0, 0, 0, 0, 0};
     text[0] = bac_evolve_trajectory_csv(r, &len[0]);
     text[1] = bac_evolve_periods_csv(r, o->steps, &len[1]);
-    if (r->ntracers)
+    if (r->ntracers) {
         text[2] = bac_evolve_tracers_csv(r, &len[2]);
-    text[3] = bac_evolve_summary_json(r, o, command);
-    if (text[3])
-        len[3] = strlen(text[3]);
+        text[3] = bac_evolve_drift_csv(r, o->steps, &len[3]);
+    }
+    text[4] = bac_evolve_summary_json(r, o, command);
+    if (text[4])
+        len[4] = strlen(text[4]);
     bac_status s = BAC_OK;
     bac_out_result *res = NULL;
-    if (!text[0] || !text[1] || (r->ntracers && !text[2]) || !text[3])
+    if (!text[0] || !text[1] || (r->ntracers && (!text[2] || !text[3])) || !text[4])
         s = bac_fail(&err, BAC_ENOMEM, "out of memory writing the results");
     else
         s = bac_out_result_begin(dir, &bac_out_evolve_kind, &res, &err);
-    for (int i = 0; i < 4 && !s; i++)
+    for (int i = 0; i < 5 && !s; i++)
         if (text[i])
             s = bac_out_result_write(res, bac_out_evolve_files[i], text[i], len[i], &err);
     if (s)
         bac_out_result_abort(res);
     else
         s = bac_out_result_commit(res, &err);
-    for (int i = 0; i < 4; i++)
+    for (int i = 0; i < 5; i++)
         free(text[i]);
     return s ? bac_cli_error(cmd, s, err.msg) : BAC_EXIT_OK;
 }
@@ -288,9 +290,10 @@ static int integrate(int argc, char **argv, evolve_settings *es, const bac_evolv
     char *command = bac_cli_join_args(argc, argv);
     int status = es->out ? write_files(cmd, es->out, &r, &es->c.eo, command) : BAC_EXIT_OK;
     if (es->out && status == BAC_EXIT_OK)
-        printf("wrote      %s/trajectory.csv, %s/periods.csv%s%s%s, %s/summary.json\n", es->out,
-               es->out, r.ntracers ? ", " : "", r.ntracers ? es->out : "",
-               r.ntracers ? "/tracers.csv" : "", es->out);
+        printf("wrote      %s/trajectory.csv, %s/periods.csv%s%s%s%s%s, %s/summary.json\n",
+               es->out, es->out, r.ntracers ? ", " : "", r.ntracers ? es->out : "",
+               r.ntracers ? "/tracers.csv, " : "", r.ntracers ? es->out : "",
+               r.ntracers ? "/drift.csv" : "", es->out);
     free(command);
     bac_evolve_result_free(&r);
     return status;

@@ -87,12 +87,12 @@ const bac_param bac_evolve_rows[] = {
     {.name = NULL}};
 #undef S
 
-const char *const bac_out_evolve_files[4] = {"trajectory.csv", "periods.csv", "tracers.csv",
-                                             "summary.json"};
+const char *const bac_out_evolve_files[5] = {"trajectory.csv", "periods.csv", "tracers.csv",
+                                             "drift.csv", "summary.json"};
 
 static int evolve_owns(const char *name)
 {
-    for (size_t i = 0; i < 4; i++)
+    for (size_t i = 0; i < 5; i++)
         if (!strcmp(name, bac_out_evolve_files[i]))
             return 1;
     return 0;
@@ -220,6 +220,25 @@ char *bac_evolve_tracers_csv(const bac_evolve_result *r, size_t *len)
         for (size_t j = 0; j < r->ntracers; j++) {
             const double *x = r->tracer + 3 * (row * r->ntracers + j);
             fprintf(f, "%.17g,%zu,%.17g,%.17g,%.17g\n", r->t[row], j + 1, x[0], x[1], x[2]);
+        }
+    return close_text(f, &buf, &size, len);
+}
+
+char *bac_evolve_drift_csv(const bac_evolve_result *r, int steps, size_t *len)
+{
+    char *buf = NULL;
+    size_t size = 0;
+    FILE *f = open_memstream(&buf, &size);
+    if (!f)
+        return NULL;
+    fprintf(f, "tracer,period,x,y,z,dx,dy,dz\n");
+    int W = bac_evolve_whole_periods(r, steps);
+    for (size_t j = 0; j < r->ntracers; j++)
+        for (int k = 0; k < W; k++) {
+            const double *a = r->tracer + 3 * ((size_t)k * steps * r->ntracers + j);
+            const double *b = r->tracer + 3 * ((size_t)(k + 1) * steps * r->ntracers + j);
+            fprintf(f, "%zu,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g\n", j + 1, k + 1, a[0], a[1],
+                    a[2], b[0] - a[0], b[1] - a[1], b[2] - a[2]);
         }
     return close_text(f, &buf, &size, len);
 }

@@ -25,6 +25,9 @@
  *                   standing)
  *   tracers.csv     t,tracer,x,y,z: every tracer at every output time
  *                   (with tracers only; L_c)
+ *   drift.csv       tracer,period,x,y,z,dx,dy,dz: each tracer's start of
+ *                   every whole period and its displacement over it, the
+ *                   Lagrangian drift (with tracers only; L_c)
  *   summary.json    the integrator and its work, the smallest gap between
  *                   bodies or to the wall at any solve (h, when, where;
  *                   null with one body and no wall) and whether the
@@ -67,7 +70,7 @@ void bac_evolve_settings_flow(bac_evolve_settings *s);
 extern const bac_param bac_evolve_rows[];
 
 extern const bac_out_kind bac_out_evolve_kind;
-extern const char *const bac_out_evolve_files[4]; /* the seal last */
+extern const char *const bac_out_evolve_files[5]; /* the seal last */
 
 /* The angle between the body's plane (its frame's x-z plane) and the wall
  * z = 0, degrees in [0, 90]: 0 lying flat, 90 standing. */
@@ -82,6 +85,7 @@ bac_status bac_tracers_read(const char *path, double **pts, size_t *n, bac_err *
 
 char *bac_evolve_trajectory_csv(const bac_evolve_result *r, size_t *len);
 char *bac_evolve_tracers_csv(const bac_evolve_result *r, size_t *len);
+char *bac_evolve_drift_csv(const bac_evolve_result *r, int steps, size_t *len);
 char *bac_evolve_periods_csv(const bac_evolve_result *r, int steps, size_t *len);
 char *bac_evolve_summary_json(const bac_evolve_result *r, const bac_evolve_opts *o,
                               const char *command);
