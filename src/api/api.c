@@ -247,6 +247,26 @@ bac_status bac_api_value_text(const char *key, const json_t *v, char num[64], co
     return BAC_OK;
 }
 
+bac_status bac_api_numbers_text(const char *key, const json_t *v, char *buf, size_t cap,
+                                bac_err *err)
+{
+    size_t n = json_array_size(v), len = 0;
+    if (n == 0)
+        return bac_fail(err, BAC_EINPUT, "%.60s: empty list", key);
+    buf[0] = '\0';
+    for (size_t i = 0; i < n; i++) {
+        const json_t *e = json_array_get(v, i);
+        char num[64];
+        if (!json_is_number(e))
+            return bac_fail(err, BAC_EINPUT, "%.60s[%zu]: not a number", key, i);
+        bac_format_double(num, json_number_value(e));
+        len += (size_t)snprintf(buf + len, cap - len, "%s%s", i ? "," : "", num);
+        if (len >= cap)
+            return bac_fail(err, BAC_EINPUT, "%.60s: too many numbers", key);
+    }
+    return BAC_OK;
+}
+
 /* Copy the error into the caller's buffer; the status. */
 static int fail_out(bac_status st, const bac_err *err, char *errmsg, size_t cap)
 {

@@ -41,20 +41,8 @@ static bac_status value_text(const char *key, const json_t *v, char *buf, size_t
         }
         return st;
     }
-    size_t len = 0;
-    buf[0] = '\0';
-    for (size_t i = 0; i < json_array_size(v); i++) {
-        const json_t *e = json_array_get(v, i);
-        char num[64];
-        if (!json_is_number(e))
-            return bac_fail(err, BAC_EINPUT, "%.60s[%zu]: not a number", key, i);
-        bac_format_double(num, json_number_value(e));
-        len += (size_t)snprintf(buf + len, cap - len, "%s%s", i ? "," : "", num);
-        if (len >= cap)
-            return bac_fail(err, BAC_EINPUT, "%.60s: too many numbers", key);
-    }
     *text = buf;
-    return BAC_OK;
+    return bac_api_numbers_text(key, v, buf, cap, err);
 }
 
 /* One key onto the settings (evolve's rows) or the scene. */

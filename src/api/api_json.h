@@ -15,4 +15,11 @@
 bac_status bac_api_value_text(const char *key, const json_t *v, char num[64], const char **text,
                               bac_err *err);
 
+/* A JSON array of numbers as their shortest exact forms joined by ',' into
+ * buf (cap bytes): [8, 10.5] "8,10.5" (a sweep's list, an evolve centre).
+ * BAC_EINPUT naming key for an empty array, an element that is not a
+ * number ("key[2]: not a number") or a text longer than cap. */
+bac_status bac_api_numbers_text(const char *key, const json_t *v, char *buf, size_t cap,
+                                bac_err *err);
+
 #endif

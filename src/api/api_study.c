@@ -59,19 +59,10 @@ static bac_status range_text(const char *key, const json_t *v, char **out, bac_e
             st = bac_fail(err, BAC_ENOMEM, "out of memory");
         return st;
     }
-    size_t n = json_array_size(v), len = 0;
-    if (n == 0)
-        return bac_fail(err, BAC_EINPUT, "%.60s: empty list", key);
-    if (!(*out = malloc(n * 33 + 1)))
+    size_t cap = json_array_size(v) * 33 + 1; /* a shortest form is at most 32 */
+    if (!(*out = malloc(cap)))
         return bac_fail(err, BAC_ENOMEM, "out of memory");
-    for (size_t i = 0; i < n; i++) {
-        const json_t *e = json_array_get(v, i);
-        if (!json_is_number(e))
-            return bac_fail(err, BAC_EINPUT, "%.60s[%zu]: not a number", key, i);
-        bac_format_double(num, json_number_value(e));
-        len += (size_t)snprintf(*out + len, 33, "%s%.31s", i ? "," : "", num);
-    }
-    return BAC_OK;
+    return bac_api_numbers_text(key, v, *out, cap, err);
 }
 
 /* The sweep's own keys (bacillaria sweep's flags); *mine whether key was one. */
