@@ -266,6 +266,14 @@ static void test_wall(void **state)
     assert_int_equal(g.kind, BAC_STERIC_GAP_WALL);
     assert_int_equal(g.one.blob, N - 1);
     ASSERT_ABS(g.gap, gap[N - 1], 1e-15);
+    /* the wall alone for one body (what evolve uses for its free bodies):
+     * the same forces and gap, added to what force holds */
+    double fw[3 * N];
+    memset(fw, 0, sizeof fw);
+    bac_steric_gap gw = {.gap = INFINITY, .kind = BAC_STERIC_GAP_NONE};
+    bac_steric_wall(&s, A, pos, 0, first, count, fw, &gw);
+    assert_memory_equal(fw, f, sizeof fw);
+    assert_true(gw.kind == g.kind && gw.gap == g.gap && gw.one.blob == g.one.blob);
     bac_steric_forces(&s, A, N, pos, 1, &first, &count, 0, f, &g);
     for (size_t i = 0; i < 3 * N; i++)
         assert_true(f[i] == 0.0);

@@ -139,29 +139,18 @@ static void tracer_rates(engine *e, const bac_pose *tr, double *vel)
 
 /* The smallest gap, and with the repulsion on its load on every free
  * body. */
-/* The wall's part, for the free bodies only: a held body (the anchored
- * colony) sits on the wall by design, its lowest blobs within their
- * radius of it (the wall kernel damps them, docs/model.md section 10). */
-static void repel_wall(engine *e, bac_steric_gap *g)
-{
-    for (size_t k = 0; k < e->nb; k++)
-        for (size_t i = e->b[k].first; !e->b[k].held && i < e->b[k].first + e->b[k].count; i++) {
-            double d = e->pos[3 * i + 2] - e->a;
-            if (g->kind == BAC_STERIC_GAP_NONE || d < g->gap)
-                *g = (bac_steric_gap){.gap = d, .kind = BAC_STERIC_GAP_WALL,
-                                      .one = {k, i, i - e->b[k].first}};
-            if (d < e->law.cutoff)
-                e->rep[3 * i + 2] += bac_steric_law(&e->law, d);
-        }
-}
-
 static void repel(engine *e, double t)
 {
     bac_steric_gap g, w = {.gap = INFINITY, .kind = BAC_STERIC_GAP_NONE};
     bac_steric_forces(&e->law, e->a, e->nblobs, e->pos, e->nb, e->first, e->count, 0, e->rep,
                       &g);
-    if (e->kernel)
-        repel_wall(e, &w);
+    /* the wall for the free bodies only: a held body (the anchored colony)
+     * sits on it by design, its lowest blobs within their radius of it
+     * (the wall kernel damps them, docs/model.md section 10) */
+    for (size_t k = 0; e->kernel && k < e->nb; k++)
+        if (!e->b[k].held)
+            bac_steric_wall(&e->law, e->a, e->pos, k, e->b[k].first, e->b[k].count, e->rep,
+                            &w);
     if (w.kind != BAC_STERIC_GAP_NONE && (g.kind == BAC_STERIC_GAP_NONE || w.gap <= g.gap))
         g = w; /* of equal gaps the wall's, as steric.h keeps them */
     if (g.kind != BAC_STERIC_GAP_NONE && (e->gap.kind == BAC_STERIC_GAP_NONE || g.gap < e->gap.gap)) {

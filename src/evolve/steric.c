@@ -137,18 +137,31 @@ static void pair_bodies(const pair_pass *p, size_t b, size_t fb, size_t nb, size
         }
 }
 
+/* The wall on every blob of body b, [first, first + count). */
+static void wall_body(const pair_pass *p, size_t b, size_t first, size_t count)
+{
+    for (size_t i = first; i < first + count; i++) {
+        double d = p->pos[3 * i + 2] - p->a;
+        keep_gap(p->best, d, BAC_STERIC_GAP_WALL,
+                 (bac_steric_site){.body = b, .blob = i, .index = i - first},
+                 (bac_steric_site){0});
+        p->force[3 * i + 2] += bac_steric_law(p->s, d);
+    }
+}
+
 /* The wall on every blob of every body. */
 static void wall_pass(const pair_pass *p, size_t nbodies, const size_t *first,
                       const size_t *count)
 {
     for (size_t b = 0; b < nbodies; b++)
-        for (size_t i = first[b]; i < first[b] + count[b]; i++) {
-            double d = p->pos[3 * i + 2] - p->a;
-            keep_gap(p->best, d, BAC_STERIC_GAP_WALL,
-                     (bac_steric_site){.body = b, .blob = i, .index = i - first[b]},
-                     (bac_steric_site){0});
-            p->force[3 * i + 2] += bac_steric_law(p->s, d);
-        }
+        wall_body(p, b, first[b], count[b]);
+}
+
+void bac_steric_wall(const bac_steric *s, double a, const double *pos, size_t body,
+                     size_t first, size_t count, double *force, bac_steric_gap *min_gap)
+{
+    pair_pass p = {.s = s, .a = a, .pos = pos, .force = force, .best = min_gap};
+    wall_body(&p, body, first, count);
 }
 
 /* Every pair of bodies b < c: with near, those whose spheres come within

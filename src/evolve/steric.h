@@ -125,6 +125,16 @@ void bac_steric_forces(const bac_steric *s, double a, size_t nblobs, const doubl
                        size_t nbodies, const size_t *first, const size_t *count, int wall,
                        double *force, bac_steric_gap *min_gap);
 
+/* The wall alone on body `body`'s blobs [first, first + count) (of pos,
+ * packed xyz over all blobs): its repulsion added into force, and the
+ * smallest gap kept in *min_gap (replaced where one of these blobs is
+ * nearer the wall). For a caller whose bodies do not all feel the wall:
+ * the anchored colony sits on it by design (evolve/evolve.c), so the
+ * pairs come from bac_steric_forces with wall 0 and the wall from this for
+ * the free bodies. */
+void bac_steric_wall(const bac_steric *s, double a, const double *pos, size_t body,
+                     size_t first, size_t count, double *force, bac_steric_gap *min_gap);
+
 /* A body's total load from its blobs [first, first + count): F the sum of
  * force_i, T the sum of (r_i - c) x force_i, about the point c; pos and
  * force packed xyz over all blobs. What bac_bodies_body.force and .torque
