@@ -178,17 +178,16 @@ static void print_summary(const bac_evolve_result *r, const bac_evolve_opts *o)
 {
     printf("evolve     %zu %s, %s, %d steps a period, %g periods: %ld steps, %ld solves "
            "(%s, %d unknowns), %.2f s\n",
-           r->nbodies, r->nbodies == 1 ? "body" : "bodies", bac_integrator_name(o->method), o->steps, o->periods, r->stats.steps,
-           r->stats.rates, r->planar ? "planar" : "3D", r->unknowns, r->seconds);
-    int W = bac_evolve_whole_periods(r, o->steps);
+           r->nbodies, r->nbodies == 1 ? "body" : "bodies", bac_integrator_name(o->method),
+           o->steps, o->periods, r->stats.steps, r->stats.rates, r->planar ? "planar" : "3D",
+           r->unknowns, r->seconds);
     for (size_t b = 0; b < r->nbodies; b++) {
-        const bac_pose *s = &r->pose[b], *e = &r->pose[(r->nrows - 1) * r->nbodies + b];
-        if (W > 0) {
-            const bac_pose *w = &r->pose[(size_t)W * o->steps * r->nbodies + b];
+        const bac_pose *e = &r->pose[(r->nrows - 1) * r->nbodies + b];
+        double v[3];
+        int W = bac_evolve_mean_velocity(r, o->steps, b, v);
+        if (W > 0)
             printf("body %zu     mean velocity (%.6g, %.6g, %.6g) L_c/T over %d periods\n",
-                   b + 1, (w->x[0] - s->x[0]) / W, (w->x[1] - s->x[1]) / W,
-                   (w->x[2] - s->x[2]) / W, W);
-        }
+                   b + 1, v[0], v[1], v[2], W);
         printf("end        centre (%.6g, %.6g, %.6g) L_c, orientation (%.6g, %.6g, %.6g, "
                "%.6g)\n",
                e->x[0], e->x[1], e->x[2], e->q[0], e->q[1], e->q[2], e->q[3]);

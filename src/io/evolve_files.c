@@ -105,6 +105,15 @@ int bac_evolve_whole_periods(const bac_evolve_result *r, int steps)
     return r->nrows ? (int)((r->nrows - 1) / (size_t)steps) : 0;
 }
 
+int bac_evolve_mean_velocity(const bac_evolve_result *r, int steps, size_t b, double v[3])
+{
+    int W = bac_evolve_whole_periods(r, steps);
+    const bac_pose *s = &r->pose[b], *e = &r->pose[(size_t)W * steps * r->nbodies + b];
+    for (int i = 0; i < 3; i++)
+        v[i] = W > 0 ? (e->x[i] - s->x[i]) / W : 0.0;
+    return W;
+}
+
 static const bac_pose *pose_at(const bac_evolve_result *r, size_t row, size_t b)
 {
     return &r->pose[row * r->nbodies + b];
@@ -333,8 +342,7 @@ static json_t *body_json(const bac_evolve_result *r, int steps, size_t b)
     double v[3] = {0, 0, 0}, turn = 0.0, d[3], db[3], ax[3];
     for (int k = 0; k < W; k++)
         turn += period_motion(r, steps, b, k, d, db, ax) / W;
-    for (int i = 0; W > 0 && i < 3; i++)
-        v[i] = (pose_at(r, (size_t)W * steps, b)->x[i] - pose_at(r, 0, b)->x[i]) / W;
+    bac_evolve_mean_velocity(r, steps, b, v);
     json_object_set_new(o, "mean_velocity", W ? vec(v, 3) : json_null());
     json_object_set_new(o, "mean_turn_per_period", W ? json_real(turn) : json_null());
     return o;

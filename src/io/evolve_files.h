@@ -79,6 +79,10 @@ double bac_evolve_tilt(const bac_pose *p);
 /* The whole periods of a result (rows at multiples of steps). */
 int bac_evolve_whole_periods(const bac_evolve_result *r, int steps);
 
+/* Body b's mean velocity over the whole periods into v (L_c/T; 0 without
+ * one), what summary.json and the text summary say; the whole periods. */
+int bac_evolve_mean_velocity(const bac_evolve_result *r, int steps, size_t b, double v[3]);
+
 /* The tracers of path into *pts (3 *n, malloc'd): BAC_EINPUT naming the
  * file and line, BAC_EIO, BAC_ENOMEM. */
 bac_status bac_tracers_read(const char *path, double **pts, size_t *n, bac_err *err);
