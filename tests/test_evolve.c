@@ -211,6 +211,74 @@ static void test_lab_frame_equals_shortcut(void **state)
     assert_true(e < 1e-11);
 }
 
+/* The frame callback: called at every output time in order, the start
+ * included, with the bodies placed by their poses (the blobs' mean is
+ * the centre of mass: the default colony's blobs are all alike) and,
+ * with frame_forces, blob forces of a force-free body (they sum to 0).
+ * A status it returns stops the run there, the rows reached kept. */
+typedef struct {
+    size_t calls, stop_at;
+    double centre_err, force_sum;
+    bac_pose last;
+} frames_seen;
+
+static bac_status on_frame(void *ctx, const bac_evolve_frame *f, bac_err *err)
+{
+    frames_seen *fs = ctx;
+    assert_int_equal(f->row, fs->calls);
+    assert_int_equal(f->nbodies, 1);
+    assert_int_equal(f->bodies[0].count, f->nblobs);
+    double m[3] = {0}, F[3] = {0}, Fabs = 0.0;
+    for (size_t j = 0; j < f->nblobs; j++)
+        for (int i = 0; i < 3; i++) {
+            m[i] += f->pos[3 * j + i] / f->nblobs;
+            F[i] += f->force ? f->force[3 * j + i] : 0.0;
+            Fabs += f->force ? fabs(f->force[3 * j + i]) : 0.0;
+        }
+    for (int i = 0; i < 3; i++) {
+        fs->centre_err = fmax(fs->centre_err, fabs(m[i] / f->length - f->pose[0].x[i]));
+        fs->force_sum = fmax(fs->force_sum, fabs(F[i]) / Fabs);
+    }
+    fs->last = f->pose[0];
+    if (fs->calls++ == fs->stop_at)
+        return bac_fail(err, BAC_EIO, "frames: stopped at row %zu", f->row);
+    return BAC_OK;
+}
+
+static void test_frames(void **state)
+{
+    (void)state;
+    bac_scene s;
+    colony(&s, 1);
+    const double q0[4] = {0.5, 0.5, -0.5, 0.5};
+    bac_evolve_body b = at(&s, 0.3, -2.0, 1.5, q0);
+    bac_evolve_opts o;
+    bac_evolve_opts_default(&o);
+    o.steps = 12;
+    frames_seen fs = {.stop_at = (size_t)-1};
+    o.frame = on_frame;
+    o.frame_ctx = &fs;
+    o.frame_forces = 1;
+    bac_evolve_result r;
+    bac_err err;
+    assert_int_equal(bac_evolve_run(&b, 1, &o, &r, &err), BAC_OK);
+    print_message("frames: %zu calls of %zu rows; blob mean - centre %.1e L_c, force sum %.1e "
+                  "of the forces\n",
+                  fs.calls, r.nrows, fs.centre_err, fs.force_sum);
+    assert_int_equal(fs.calls, r.nrows);
+    assert_true(pose_error(&fs.last, &r.pose[r.nrows - 1]) == 0.0);
+    assert_true(fs.centre_err < 1e-12 && fs.force_sum < 1e-10);
+    bac_evolve_result_free(&r);
+    /* stopped by the callback at row 3: its status and words, 4 rows kept */
+    fs = (frames_seen){.stop_at = 3};
+    o.frame_forces = 0;
+    assert_int_equal(bac_evolve_run(&b, 1, &o, &r, &err), BAC_EIO);
+    assert_string_equal(err.msg, "frames: stopped at row 3");
+    assert_int_equal(r.nrows, 4);
+    assert_true(pose_error(&fs.last, &r.pose[3]) == 0.0);
+    bac_evolve_result_free(&r);
+}
+
 /* Two colonies, mirror images across x = 0 (a planar body's mirror image
  * is it turned by pi about z): their motion stays mirrored. */
 static void test_mirror_pair(void **state)
@@ -424,19 +492,20 @@ static void test_steric_wall(void **state)
  * u = e (z, 0, x): lying along x it turns at Omega_y = -B e. The rod's
  * rings (6 blobs each) make it transversely isotropic, so the law holds
  * for it exactly; what is left is the integrator's error. */
-static void test_jeffery(void **state)
+/* The passive rod of rings and its Bretherton constant B, from one solve
+ * in pure strain u = e (z, 0, x): lying along x it turns at
+ * Omega_y = -B e. */
+static double rod_of_rings(bac_scene *s)
 {
-    (void)state;
-    bac_scene s;
-    bac_scene_defaults(&s);
-    set(&s, "body", "rod");
-    set(&s, "aspect", "4");
-    set(&s, "rod-model", "rings");
-    set(&s, "quality", "preview");
+    bac_scene_defaults(s);
+    set(s, "body", "rod");
+    set(s, "aspect", "4");
+    set(s, "rod-model", "rings");
+    set(s, "quality", "preview");
     bac_err err;
-    assert_int_equal(bac_scene_layout(&s, NULL, &err), BAC_OK);
+    assert_int_equal(bac_scene_layout(s, NULL, &err), BAC_OK);
     bac_body body;
-    assert_int_equal(bac_body_init(&body, &s, &err), BAC_OK);
+    assert_int_equal(bac_body_init(&body, s, &err), BAC_OK);
     size_t n = (size_t)bac_body_blobs(&body);
     double pos[3 * 512], w[3 * 512];
     assert_true(n <= 512);
@@ -446,9 +515,17 @@ static void test_jeffery(void **state)
     const double strain[9] = {0, 0, 1, 0, 0, 0, 1, 0, 0};
     bac_bodies_body one = {.first = 0, .count = n, .motion = BAC_BODIES_FREE};
     assert_int_equal(bac_bodies_solve(h, n, pos, w, strain, 1, &one, NULL, &err), BAC_OK);
-    double B = -one.Omega[1];
     bac_bodies_free(h);
     bac_body_free(&body);
+    return -one.Omega[1];
+}
+
+static void test_jeffery(void **state)
+{
+    (void)state;
+    bac_scene s;
+    double B = rod_of_rings(&s);
+    bac_err err;
     double re = sqrt((1 + B) / (1 - B)), TJ = 2 * 3.14159265358979323846 * (re + 1 / re);
     bac_evolve_opts o;
     bac_evolve_opts_default(&o);
@@ -478,6 +555,46 @@ static void test_jeffery(void **state)
                   TJ, 2 * half, fabs(2 * half - TJ) / TJ);
     assert_true(B > 0.5 && B < 1.0);
     assert_true(fabs(2 * half - TJ) < 1e-5 * TJ); /* measured 4.7e-7 */
+    bac_evolve_result_free(&r);
+}
+
+/* The same rod in the planar extension u = E (x, 0, -z) (--extension):
+ * its axis at angle theta from x in the x-z plane turns as
+ * d theta/dt = -B E sin 2 theta, so tan theta = tan theta_0 exp(-2 B E t),
+ * and its centre at the origin stays there (the flow's stagnation point). */
+static void test_extension(void **state)
+{
+    (void)state;
+    bac_scene s;
+    double B = rod_of_rings(&s), E = 0.5, th0 = 60.0 * 3.14159265358979323846 / 180.0;
+    bac_evolve_opts o;
+    bac_evolve_opts_default(&o);
+    o.grad[0] = E;
+    o.grad[8] = -E;
+    o.steps = 16;
+    o.periods = 2.0;
+    const double q0[4] = {cos(0.5 * th0), 0, -sin(0.5 * th0), 0}; /* x -> (cos, 0, sin) */
+    bac_evolve_body b = at(&s, 0, 0, 0, q0);
+    bac_evolve_result r;
+    bac_err err;
+    assert_int_equal(bac_evolve_run(&b, 1, &o, &r, &err), BAC_OK);
+    double worst = 0.0, moved = 0.0, th = th0;
+    const double ex[3] = {1, 0, 0};
+    for (size_t i = 0; i < r.nrows; i++) {
+        double a[3];
+        bac_quat_rotate(r.pose[i].q, ex, a);
+        th = atan2(a[2], a[0]);
+        double law = atan(tan(th0) * exp(-2.0 * B * E * r.t[i]));
+        worst = fmax(worst, fabs(th - law));
+        for (int k = 0; k < 3; k++)
+            moved = fmax(moved, fabs(r.pose[i].x[k]));
+    }
+    print_message("rod of rings in planar extension E = %.1f: theta %.1f -> %.2f deg, the law's "
+                  "error %.1e rad; the centre moved %.1e L_c\n",
+                  E, th0 * 180 / 3.14159265358979323846, th * 180 / 3.14159265358979323846,
+                  worst, moved);
+    assert_true(th < 0.5 * th0);
+    assert_true(worst < 1e-6 && moved < 1e-12);
     bac_evolve_result_free(&r);
 }
 
@@ -571,6 +688,7 @@ int main(void)
         cmocka_unit_test(test_straight_colony),
         cmocka_unit_test(test_turning_colony),
         cmocka_unit_test(test_lab_frame_equals_shortcut),
+        cmocka_unit_test(test_frames),
         cmocka_unit_test(test_mirror_pair),
         cmocka_unit_test(test_far_pair),
         cmocka_unit_test(test_rotating_flow),
@@ -578,6 +696,7 @@ int main(void)
         cmocka_unit_test(test_tracers),
         cmocka_unit_test(test_steric_wall),
         cmocka_unit_test(test_jeffery),
+        cmocka_unit_test(test_extension),
         cmocka_unit_test(test_cargo_sphere),
         cmocka_unit_test(test_refused),
     };

@@ -59,6 +59,7 @@ typedef struct {
     double gap_t;
     double *tr_pts, *tr_u; /* 3 ntr each, h and h/T */
     int planar;           /* every solve planar (the shortcut's) */
+    bac_evolve_frame_body *fb; /* the frame's view of the bodies (with opts.frame) */
 } engine;
 
 void bac_evolve_opts_default(bac_evolve_opts *opts)
@@ -305,7 +306,8 @@ static bac_status engine_plan(engine *e, const bac_evolve_opts *o, bac_err *err)
     e->bb = calloc(e->nb, sizeof *e->bb);
     e->first = calloc(2 * e->nb, sizeof *e->first);
     e->rep = malloc(3 * e->nblobs * sizeof *e->rep);
-    if (!e->body_pos || !e->pos || !e->bb || !e->first || !e->rep)
+    e->fb = o->frame ? calloc(e->nb, sizeof *e->fb) : NULL;
+    if (!e->body_pos || !e->pos || !e->bb || !e->first || !e->rep || (o->frame && !e->fb))
         return bac_fail(err, BAC_ENOMEM, "evolve: out of memory for %zu blobs", e->nblobs);
     e->count = e->first + e->nb;
     for (size_t k = 0; k < e->nb; k++) {
@@ -332,7 +334,7 @@ static bac_status engine_plan(engine *e, const bac_evolve_opts *o, bac_err *err)
     e->tr_pts = e->lambda + 3 * e->nblobs;
     e->tr_u = e->tr_pts + 3 * e->ntr;
     int shortcut = e->nb == 1 && !e->kernel && !e->flow && !e->b[0].held && !o->lab_frame &&
-                   e->ntr == 0;
+                   e->ntr == 0 && !(o->frame && o->frame_forces);
     if (shortcut) {
         e->solver = bac_solver_new(e->nblobs, a, 1.0, err);
         if (e->solver)
@@ -355,6 +357,7 @@ static void engine_free(engine *e)
     free(e->bb);
     free(e->first);
     free(e->rep);
+    free(e->fb);
     for (size_t k = 0; e->b && k < e->nb; k++)
         bac_body_free(&e->b[k].body);
     free(e->b);
@@ -428,6 +431,37 @@ static bac_status check_start(engine *e, const bac_pose *state, bac_err *err)
     return BAC_OK;
 }
 
+/* The scene at output row r to the caller's frame callback: the bodies
+ * placed at the state, with the forces of a solve there if asked. */
+static bac_status show(engine *e, const bac_evolve_opts *o, const bac_evolve_result *out,
+                       size_t r, const bac_pose *state, bac_err *err)
+{
+    double t = out->t[r];
+    if (o->frame_forces) {
+        double *vel = malloc(6 * (e->nb + e->ntr) * sizeof *vel);
+        if (!vel)
+            return bac_fail(err, BAC_ENOMEM, "evolve: out of memory");
+        bac_status st = rate_lab(e, t, state, vel, err);
+        free(vel);
+        if (st)
+            return st;
+    } else {
+        for (size_t k = 0; k < e->nb; k++)
+            place(e, k, t, &state[k]);
+    }
+    for (size_t k = 0; k < e->nb; k++)
+        e->fb[k] = (bac_evolve_frame_body){.body = &e->b[k].body, .time = t + e->b[k].phase,
+                                           .first = e->b[k].first, .count = e->b[k].count,
+                                           .held = e->b[k].held};
+    bac_evolve_frame f = {.row = r, .t = t, .nbodies = e->nb, .pose = state, .bodies = e->fb,
+                          .nblobs = e->nblobs, .pos = e->pos,
+                          .force = o->frame_forces ? e->lambda : NULL, .blob_radius = e->a,
+                          .length = e->length, .grad = e->grad, .kernel = e->kernel,
+                          .ntracers = out->ntracers,
+                          .tracer = out->tracer ? out->tracer + 3 * r * out->ntracers : NULL};
+    return o->frame(o->frame_ctx, &f, err);
+}
+
 /* Integrate the state from row 0 to the last; the rows reached are kept
  * on failure (out->nrows says how many). */
 static bac_status integrate(engine *e, const bac_evolve_opts *o, bac_pose *state,
@@ -442,18 +476,21 @@ static bac_status integrate(engine *e, const bac_evolve_opts *o, bac_pose *state
     double t = 0.0, t_end = out->t[out->nrows - 1];
     size_t r = 1;
     bac_err inner;
-    for (; r < out->nrows && !st; r++) {
+    bac_status shown = o->frame ? show(e, o, out, 0, state, err) : BAC_OK;
+    for (; r < out->nrows && !st && !shown; r++) {
         st = bac_integrator_advance(in, &t, out->t[r], state, &inner);
         record(out, r, state);
         if (o->progress)
             o->progress(o->progress_ctx, t, t_end);
+        if (!st && o->frame)
+            shown = show(e, o, out, r, state, err);
     }
     if (st) /* what failed inside a step is the integration's failure */
         bac_fail(err, BAC_ENUM, "evolve: at t = %g T: %s", t, inner.msg);
-    out->nrows = st ? r - 1 : out->nrows;
+    out->nrows = st ? r - 1 : shown ? r : out->nrows;
     out->stats = bac_integrator_stats_of(in);
     bac_integrator_free(in);
-    return st ? BAC_ENUM : BAC_OK;
+    return st ? BAC_ENUM : shown;
 }
 
 /* The start: every body's pose (normalised), then every tracer's point. */

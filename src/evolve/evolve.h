@@ -39,6 +39,7 @@
 #include "core/mobility.h"
 #include "evolve/integrate.h"
 #include "evolve/steric.h"
+#include "model/body.h"
 #include "model/scene.h"
 
 #define BAC_EVOLVE_BODIES_MAX 64
@@ -49,6 +50,34 @@ typedef struct {
     bac_pose start;  /* centre in L_c, orientation body -> lab */
     double phase;    /* the sliding's time at t = 0, in T */
 } bac_evolve_body;
+
+/* What the caller sees at each output time (bac_evolve_opts.frame): the
+ * bodies placed there, in the lab frame. Everything is the engine's and
+ * valid only during the call. */
+typedef struct {
+    const bac_body *body; /* its kind, layout and sliding (bac_body_rods at `time`) */
+    double time;          /* its sliding's time: t + its phase, T */
+    size_t first, count;  /* its blobs in pos and force */
+    int held;             /* prescribed (the anchored colony: its frame the wall's) */
+} bac_evolve_frame_body;
+
+typedef struct {
+    size_t row;                        /* the output row, 0 the start */
+    double t;                          /* T */
+    size_t nbodies;
+    const bac_pose *pose;              /* nbodies poses (centres in L_c) */
+    const bac_evolve_frame_body *bodies;
+    size_t nblobs;
+    const double *pos;                 /* 3 nblobs: every blob, lab frame, h */
+    const double *force;               /* 3 nblobs: each blob's force on the fluid
+                                          (mu = 1, h, T), from a solve at this
+                                          state; NULL unless frame_forces */
+    double blob_radius, length;        /* h; L_c in h */
+    const double *grad;                /* the background flow's gradient (1/T) */
+    const bac_mobility *kernel;        /* of the solves: NULL RPY, else the wall's */
+    size_t ntracers;
+    const double *tracer;              /* 3 ntracers, L_c */
+} bac_evolve_frame;
 
 typedef struct {
     bac_integrator_method method;
@@ -83,6 +112,17 @@ typedef struct {
      * thread). NULL: none. */
     void (*progress)(void *ctx, double t, double t_end);
     void *progress_ctx;
+    /* At every output time, the start included, from the calling thread,
+     * after progress: the scene there (bac_evolve_frame). frame_forces 1:
+     * with the blob forces of one more solve at that state (the lab
+     * frame's, so the body-frame shortcut is not taken: its numbers are
+     * the same to round-off, docs/model.md section 13). A status other
+     * than BAC_OK, the callback's err filled, stops the run there with
+     * it (the rows reached are kept): a movie's write that failed, an
+     * explorer that starts again. NULL: none. */
+    bac_status (*frame)(void *ctx, const bac_evolve_frame *f, bac_err *err);
+    void *frame_ctx;
+    int frame_forces;
 } bac_evolve_opts;
 
 typedef struct {

@@ -22,7 +22,12 @@ void bac_evolve_settings_default(bac_evolve_settings *s)
     s->orientation[0] = 1.0;
 }
 
-void bac_evolve_settings_flow(bac_evolve_settings *s) { s->eo.grad[2] = s->shear; }
+void bac_evolve_settings_flow(bac_evolve_settings *s)
+{
+    s->eo.grad[2] = s->shear;
+    s->eo.grad[0] = s->extension;
+    s->eo.grad[8] = -s->extension;
+}
 
 /* --centre and --orientation, read as a [body]'s keys are (scene_file.h). */
 static bac_status parse_centre(const char *s, void *field, bac_err *err)
@@ -65,6 +70,10 @@ const bac_param bac_evolve_rows[] = {
      .max = 1e6, .why = "(1/T)",
      .help = "a simple shear u = G z e_x of the fluid, 1/T (default 0:\nat rest; with "
              "--above-wall the shear along the wall)"},
+    {.name = "extension", .metavar = "E", .type = BAC_PARAM_DOUBLE, .offset = S(extension),
+     .min = -1e6, .max = 1e6, .why = "(1/T)",
+     .help = "a planar extension u = E (x, 0, -z) of the fluid, 1/T\n(default 0; free space "
+             "only, with --shear added)"},
     {.name = "above-wall", .type = BAC_PARAM_FLAG, .offset = S(eo.above_wall),
      .help = "the no-slip wall z = 0 under the free body (its blobs\nmust start above "
              "it: --centre with z > 0)"},

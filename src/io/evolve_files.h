@@ -56,15 +56,16 @@ typedef struct {
     double orientation[4]; /* body -> lab, normalised where used */
     double phase;          /* T */
     double shear;          /* u = G z e_x, 1/T: into eo.grad by bac_evolve_settings_flow */
+    double extension;      /* u = E (x, 0, -z), 1/T: the same */
 } bac_evolve_settings;
 
 void bac_evolve_settings_default(bac_evolve_settings *s);
-/* The shear into the options' gradient. */
+/* The shear and the extension into the options' gradient. */
 void bac_evolve_settings_flow(bac_evolve_settings *s);
 
 /* evolve's rows (core/param.h), offsets into bac_evolve_settings, ended by
  * a row whose name is NULL: periods, steps, integrator, tol, centre,
- * orientation, phase, shear, above-wall, steric-strength, steric-range,
+ * orientation, phase, shear, extension, above-wall, steric-strength, steric-range,
  * no-steric, lab-frame. The command's table
  * and the API read them (their help and ranges are here). */
 extern const bac_param bac_evolve_rows[];
