@@ -2395,6 +2395,23 @@ static void test_evolve_command(void **state)
     assert_int_equal(access(f, F_OK), -1);
     EBAD("bad.csv:2: a tracer is x,y,z (3 numbers), got 2 cells", NULL, "--tracers", bad);
     EBAD("tracers: '/dev/zero' is not a regular file", NULL, "--tracers", "/dev/zero");
+    /* a grid instead of a file: 3 x 1 x 2 points, x fastest */
+    run(&r, (const char *const[]){"evolve", "--nrods", "6", "--quality", "preview", "--tracers",
+                                  "grid:-1:1:3,0.5,0:2:2", "--steps", "4", "--out", d, NULL});
+    assert_int_equal(r.status, 0);
+    assert_int_equal(count_lines(f), 1 + 6 * 5);
+    assert_true(csv_cell(f, 1, 2) == -1.0 && csv_cell(f, 3, 2) == 1.0 &&
+                csv_cell(f, 3, 3) == 0.5 && csv_cell(f, 4, 4) == 2.0);
+    EBAD("--tracers: a grid is grid:X,Y,Z (three axes), got 'grid:1,2'", NULL, "--tracers",
+         "grid:1,2");
+    EBAD("--tracers: a count in 'grid:0:1:1,0,0' must be 2 to 100000, got '1'", NULL,
+         "--tracers", "grid:0:1:1,0,0");
+    EBAD("--tracers: not a number in 'grid:0:x:3,0,0': 'x'", NULL, "--tracers",
+         "grid:0:x:3,0,0");
+    EBAD("--tracers: the grid 'grid:0:1:100,0:1:100,0:1:100' has 1000000 points, more than "
+         "100000", NULL, "--tracers", "grid:0:1:100,0:1:100,0:1:100");
+    EBAD("--extension: extension must be <= 1000000 (1/T), got 2000000", NULL, "--extension",
+         "2e6");
 #undef EBAD
     char cmd[600];
     snprintf(cmd, sizeof cmd, "rm -rf '%s' '%s'", d, rd);

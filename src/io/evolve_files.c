@@ -182,10 +182,77 @@ static bac_status tracer_line(const char *path, int line, char *s, double p[3], 
     return BAC_OK;
 }
 
+/* One axis of a grid: "a" (one value) or "a:b:n" (n >= 2 values evenly
+ * from a to b, both included). */
+static bac_status grid_axis(const char *spec, char *s, double *lo, double *hi, long *count,
+                            bac_err *err)
+{
+    char *c[4];
+    int k = bac_text_split(s, ':', c, 4);
+    bac_err e;
+    *count = 1;
+    if (k != 1 && k != 3)
+        return bac_fail(err, BAC_EINPUT, "--tracers: an axis of '%.80s' is a value or "
+                                         "from:to:count, got '%.40s'", spec, c[0]);
+    for (int i = 0; i < (k == 1 ? 1 : 2); i++)
+        if (bac_parse_double(c[i], "x", i ? hi : lo, &e))
+            return bac_fail(err, BAC_EINPUT, "--tracers: not a number in '%.80s': '%.40s'",
+                            spec, c[i]);
+    if (k == 1) {
+        *hi = *lo;
+        return BAC_OK;
+    }
+    char *end;
+    *count = strtol(c[2], &end, 10);
+    if (*end || end == c[2] || *count < 2 || *count > BAC_EVOLVE_TRACERS_MAX)
+        return bac_fail(err, BAC_EINPUT, "--tracers: a count in '%.80s' must be 2 to %d, "
+                                         "got '%.40s'", spec, BAC_EVOLVE_TRACERS_MAX, c[2]);
+    return BAC_OK;
+}
+
+/* "grid:X,Y,Z", each axis a value or from:to:count: the points x fastest. */
+static bac_status tracers_grid(const char *spec, double **pts, size_t *n, bac_err *err)
+{
+    char buf[512], *ax[4];
+    if (strlen(spec) >= sizeof buf)
+        return bac_fail(err, BAC_EINPUT, "--tracers: the grid '%.60s...' is too long", spec);
+    strcpy(buf, spec + 5);
+    if (bac_text_split(buf, ',', ax, 4) != 3)
+        return bac_fail(err, BAC_EINPUT, "--tracers: a grid is grid:X,Y,Z (three axes), got "
+                                         "'%.80s'", spec);
+    double lo[3], hi[3];
+    long m[3];
+    for (int i = 0; i < 3; i++) {
+        bac_status st = grid_axis(spec, ax[i], &lo[i], &hi[i], &m[i], err);
+        if (st)
+            return st;
+    }
+    if ((double)m[0] * m[1] * m[2] > BAC_EVOLVE_TRACERS_MAX)
+        return bac_fail(err, BAC_EINPUT, "--tracers: the grid '%.80s' has %.0f points, more "
+                                         "than %d", spec, (double)m[0] * m[1] * m[2],
+                        BAC_EVOLVE_TRACERS_MAX);
+    *n = (size_t)(m[0] * m[1] * m[2]);
+    *pts = malloc(3 * *n * sizeof **pts);
+    if (!*pts)
+        return bac_fail(err, BAC_ENOMEM, "--tracers: out of memory for %zu points", *n);
+    size_t j = 0;
+    for (long c = 0; c < m[2]; c++)
+        for (long b = 0; b < m[1]; b++)
+            for (long a = 0; a < m[0]; a++, j++) {
+                const long idx[3] = {a, b, c};
+                for (int i = 0; i < 3; i++)
+                    (*pts)[3 * j + i] = m[i] == 1 ? lo[i]
+                                                  : lo[i] + (hi[i] - lo[i]) * idx[i] / (m[i] - 1);
+            }
+    return BAC_OK;
+}
+
 bac_status bac_tracers_read(const char *path, double **pts, size_t *n, bac_err *err)
 {
     *pts = NULL;
     *n = 0;
+    if (!strncmp(path, "grid:", 5))
+        return tracers_grid(path, pts, n, err);
     FILE *f;
     bac_status st = bac_text_open_regular(path, "tracers", BAC_EINPUT, &f, err);
     if (st)

@@ -4,6 +4,9 @@
  * FILE) and what --out DIR writes, one result (output.h: bac_out_result)
  * of three or four files, summary.json the seal.
  *
+ *   --tracers grid:X,Y,Z  a grid instead of a file: each axis a value or
+ *                   from:to:count (count >= 2 evenly, both ends in), the
+ *                   points x fastest, then y, then z (L_c, t = 0)
  *   --tracers FILE  one point a line, x,y,z in L_c (lab frame, t = 0);
  *                   an optional header line x,y,z; blank lines and lines
  *                   from '#' skipped; at most BAC_EVOLVE_TRACERS_MAX
