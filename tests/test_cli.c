@@ -456,9 +456,9 @@ static void test_gnuplot_scripts(void **state)
                                   "4", "--out", sub, NULL});
     assert_int_equal(r.status, 0);
     snprintf(png, sizeof png, "%s/evolve.png", d);
-    snprintf(expr, sizeof expr, "dir='%s/evolve'; heights='2'; out='%s'", d, png);
+    snprintf(expr, sizeof expr, "dir='%s/evolve'; runs='h2'; out='%s'", d, png);
     expect_drawn("evolve_wall.gp", expr, png, 1200, 900);
-    snprintf(expr, sizeof expr, "dir='%s'; heights='2'; out='%s'", d, png);
+    snprintf(expr, sizeof expr, "dir='%s'; runs='h2'; out='%s'", d, png);
     expect_refused("evolve_wall.gp", expr, png, "cannot read", "h2/trajectory.csv");
     /* the drift of tracers around the anchored colony (evolve --wall --tracers) */
     char grid[240];

@@ -285,6 +285,54 @@ static void test_rate_failure(void **state)
         }
 }
 
+/* A state the rates cannot be had at is a step too long for rkck, not
+ * the end: dx/dt = 1 - x from 0 approaches 1 (x = 1 - e^-t), and the rate
+ * refuses x > 1, which a trial stage of a long step overshoots to. rkck
+ * (tol 1e-3, a first step of 3) halves the step and goes on; the fixed
+ * steps of rk4 at 3 fail. */
+static bac_status approach(void *vctx, double t, const bac_pose *poses, double *vel,
+                           bac_err *err)
+{
+    (void)t;
+    int *refused = vctx;
+    if (poses[0].x[0] > 1.0) {
+        ++*refused;
+        return bac_fail(err, BAC_ENUM, "test rate: x = %g is past 1", poses[0].x[0]);
+    }
+    memset(vel, 0, 6 * sizeof *vel);
+    vel[0] = 1.0 - poses[0].x[0];
+    return BAC_OK;
+}
+
+static void test_step_too_long(void **state)
+{
+    (void)state;
+    bac_err err;
+    for (int m = 0; m < 2; m++) {
+        int refused = 0;
+        bac_integrator_opts o = {.method = m ? BAC_INTEGRATOR_RKCK : BAC_INTEGRATOR_RK4,
+                                 .dt = 3.0, .tol = 1e-3};
+        bac_integrator *in;
+        assert_int_equal(bac_integrator_new(&o, 1, approach, &refused, &in, &err), BAC_OK);
+        bac_pose p = {{0, 0, 0}, {1, 0, 0, 0}};
+        double t = 0.0;
+        bac_status st = bac_integrator_advance(in, &t, 6.0, &p, &err);
+        bac_integrator_stats s = bac_integrator_stats_of(in);
+        print_message("%s from a step of 3: %s, t = %g, x = %.6f (exact %.6f), %d refused, "
+                      "%ld rejected\n",
+                      bac_integrator_name(o.method), st ? err.msg : "ok", t, p.x[0],
+                      1.0 - exp(-t), refused, s.rejected);
+        if (m) {
+            assert_int_equal(st, BAC_OK);
+            assert_true(refused > 0 && s.rejected >= refused);
+            assert_true(fabs(p.x[0] - (1.0 - exp(-6.0))) < 1e-2);
+        } else {
+            assert_int_equal(st, BAC_ENUM);
+        }
+        bac_integrator_free(in);
+    }
+}
+
 int main(void)
 {
     const struct CMUnitTest tests[] = {
@@ -292,6 +340,7 @@ int main(void)
         cmocka_unit_test(test_ab4_order),
         cmocka_unit_test(test_rkck_tolerance), cmocka_unit_test(test_two_bodies),
         cmocka_unit_test(test_bad_options),    cmocka_unit_test(test_rate_failure),
+        cmocka_unit_test(test_step_too_long),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

@@ -169,11 +169,16 @@ static bac_status rate_lab(engine *e, double t, const bac_pose *poses, double *v
 {
     for (size_t k = 0; k < e->nb; k++)
         place(e, k, t, &poses[k]);
+    bac_steric_gap was = e->gap;
+    double was_t = e->gap_t;
     repel(e, t);
     bac_status st = bac_bodies_solve(e->bodies, e->nblobs, e->pos, e->w,
                                      e->flow ? e->grad : NULL, e->nb, e->bb, e->lambda, err);
-    if (st)
+    if (st) { /* a stage that could not be solved (retried shorter, or the end) */
+        e->gap = was;
+        e->gap_t = was_t;
         return st;
+    }
     e->planar = 0;
     for (size_t k = 0; k < e->nb; k++)
         for (int i = 0; i < 3; i++) {

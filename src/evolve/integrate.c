@@ -14,6 +14,7 @@
 #include <gsl/gsl_errno.h>
 #include <gsl/gsl_odeiv2.h>
 #include <math.h>
+#include <stdio.h>
 #include <pthread.h>
 #include <stdlib.h>
 #include <string.h>
@@ -203,7 +204,9 @@ static int gsl_rate(double t, const double y[], double dydt[], void *params)
 {
     bac_integrator *self = params;
     self->failed = derivative(self, t, y, dydt, self->err);
-    return self->failed ? GSL_EBADFUNC : GSL_SUCCESS;
+    /* GSL_FAILURE: GSL restores y and t, and the step is retried smaller
+     * (advance_gsl); out of memory is no step's fault */
+    return !self->failed ? GSL_SUCCESS : self->failed == BAC_ENOMEM ? GSL_EBADFUNC : GSL_FAILURE;
 }
 
 static pthread_once_t gsl_once = PTHREAD_ONCE_INIT;
@@ -297,8 +300,25 @@ static bac_status advance_gsl(bac_integrator *self, double *t, double t_end, bac
         int gs = gsl_odeiv2_evolve_apply(self->evolve, self->control, self->step, &sys, t, t_end,
                                          &h, y);
         self->stats.rejected += (long)(self->evolve->failed_steps - before);
-        if (self->failed)
+        if (self->failed == BAC_ENOMEM)
             return self->failed;
+        if (self->failed) {
+            /* a trial stage the rates cannot be had at (a blob through
+             * the wall): the step was too long; half of it, down to
+             * dt_min (or 1e-12 of the time, where a step no longer
+             * moves it), then the failure is the integration's */
+            h *= 0.5;
+            self->stats.rejected++;
+            gsl_odeiv2_step_reset(self->step);
+            if (h < self->opts.dt_min || h < 1e-12 * fmax(1.0, fabs(*t))) {
+                char inner[sizeof err->msg];
+                snprintf(inner, sizeof inner, "%s", err->msg);
+                return bac_fail(err, BAC_ENUM, "%s (the %s step halved to %g without getting "
+                                               "past it)",
+                                inner, bac_integrator_name(self->opts.method), h);
+            }
+            continue;
+        }
         if (gs != GSL_SUCCESS)
             return bac_fail(err, BAC_ENUM, "evolve: the %s step failed at t = %g (%s)",
                             bac_integrator_name(self->opts.method), *t, gsl_strerror(gs));

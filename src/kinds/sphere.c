@@ -52,7 +52,11 @@ static int count_for(double R, double s)
 static bac_status sphere_layout(const bac_scene *scene, bac_layout *layout, bac_err *err)
 {
     (void)err;
-    double s = bac_quality_preset(scene->quality).spacing, R = radius_of(scene);
+    /* a given blob radius a (--blob-radius: to share one radius with a
+     * colony in one scene) sets the spacing 2a; else the preset's */
+    double s = scene->blob_radius > 0.0 ? 2.0 * scene->blob_radius
+                                        : bac_quality_preset(scene->quality).spacing;
+    double R = radius_of(scene);
     if (layout) {
         memset(layout, 0, sizeof *layout);
         layout->blobs_per_rod = count_for(R, s);
