@@ -1,6 +1,7 @@
 /*
- * tui.c: the screen of the terminal explorer (tui.h, part 3); the only
- * file of bacillaria that includes curses.
+ * tui.c: the screen of the terminal explorer (tui.h, part 3); with
+ * tui_draw.c (its drawing primitives) and tui_evolve_screen.c (the evolve
+ * mode's screen) the only files of bacillaria that include curses.
  *
  * What it shows, from one tui_snapshot a frame (src/tui/tui_worker.c):
  *   - the colony in the lab frame, z up, drawn in braille (U+2800..): each
@@ -36,9 +37,6 @@
  * was opened. newterm is used instead of initscr so that a terminal that
  * cannot be opened is an error value, not an exit.
  */
-#define NCURSES_WIDECHAR 1
-
-#include <curses.h>
 #include <langinfo.h>
 #include <locale.h>
 #include <math.h>
@@ -51,6 +49,7 @@
 #include <wchar.h>
 
 #include "tui/tui.h"
+#include "tui/tui_draw.h"
 
 #define MIN_COLS 80
 #define MIN_LINES 24
@@ -74,19 +73,6 @@ static const struct {
     {"fine", 2.4e-4, 1.0e-4},
 };
 
-enum {
-    PAIR_ROD = 1,
-    PAIR_ROD1,
-    PAIR_ROD2,
-    PAIR_TRAIL,
-    PAIR_OMEGA,
-    PAIR_UZ,
-    PAIR_TITLE,
-    PAIR_ERROR,
-    PAIR_GOOD,
-    PAIR_WARN,
-    PAIR_SELECT
-};
 
 static volatile sig_atomic_t got_signal;
 
@@ -95,178 +81,6 @@ static void on_signal(int sig)
     got_signal = sig;
 }
 
-static int colors_ok;
-
-static attr_t pair_attr(int pair)
-{
-    return colors_ok ? (attr_t)COLOR_PAIR(pair) : 0;
-}
-
-typedef struct {
-    int y, x, h, w;
-} rect;
-
-/* ---- text ---- */
-
-/* Display width of the first n wide chars. */
-static int wwidth(const wchar_t *w, int n)
-{
-    int c = 0;
-    for (int i = 0; i < n && w[i]; i++) {
-        int d = wcwidth(w[i]);
-        c += d > 0 ? d : 0;
-    }
-    return c;
-}
-
-/* Print formatted UTF-8 text at (y, x), at most maxw columns. Returns the
- * columns written. */
-static int put(int y, int x, int maxw, attr_t attr, const char *fmt, ...)
-#if defined(__GNUC__)
-    __attribute__((format(printf, 5, 6)))
-#endif
-    ;
-
-static int put(int y, int x, int maxw, attr_t attr, const char *fmt, ...)
-{
-    if (maxw <= 0 || y < 0 || y >= LINES || x < 0 || x >= COLS)
-        return 0;
-    char buf[1024];
-    va_list ap;
-    va_start(ap, fmt);
-    vsnprintf(buf, sizeof buf, fmt, ap);
-    va_end(ap);
-    wchar_t w[1024];
-    size_t n = mbstowcs(w, buf, 1023);
-    if (n == (size_t)-1) {
-        /* not valid in this locale: show it byte by byte */
-        for (n = 0; buf[n] && n < 1023; n++)
-            w[n] = (unsigned char)buf[n] < 128 ? (wchar_t)buf[n] : L'?';
-    }
-    w[n] = 0;
-    if (maxw > COLS - x)
-        maxw = COLS - x;
-    int cols = 0, len = 0;
-    while (w[len]) {
-        int d = wcwidth(w[len]);
-        if (d < 0)
-            d = 0;
-        if (cols + d > maxw)
-            break;
-        cols += d;
-        len++;
-    }
-    attron(attr);
-    mvaddnwstr(y, x, w, len);
-    attroff(attr);
-    return cols;
-}
-
-/* A box with a title in its top border (and an optional note in the
- * bottom border, right-aligned). */
-static void frame(rect r, const char *title, const char *note)
-{
-    if (r.w < 2 || r.h < 2)
-        return;
-    attr_t a = pair_attr(PAIR_TITLE);
-    attron(a);
-    for (int x = 1; x < r.w - 1; x++) {
-        mvaddstr(r.y, r.x + x, "─");
-        mvaddstr(r.y + r.h - 1, r.x + x, "─");
-    }
-    for (int y = 1; y < r.h - 1; y++) {
-        mvaddstr(r.y + y, r.x, "│");
-        mvaddstr(r.y + y, r.x + r.w - 1, "│");
-    }
-    mvaddstr(r.y, r.x, "┌");
-    mvaddstr(r.y, r.x + r.w - 1, "┐");
-    mvaddstr(r.y + r.h - 1, r.x, "└");
-    mvaddstr(r.y + r.h - 1, r.x + r.w - 1, "┘");
-    attroff(a);
-    if (title && *title)
-        put(r.y, r.x + 2, r.w - 4, A_BOLD, " %s ", title);
-    if (note && *note) {
-        wchar_t w[256];
-        size_t n = mbstowcs(w, note, 255);
-        int cols = n == (size_t)-1 ? (int)strlen(note) : wwidth(w, (int)n);
-        int x = r.x + r.w - 3 - cols;
-        if (x < r.x + 2)
-            x = r.x + 2;
-        put(r.y + r.h - 1, x - 1, r.w - 4, 0, " %s ", note);
-    }
-}
-
-/* ---- braille canvas: 2 x 4 dots a cell ---- */
-
-typedef struct {
-    int w, h;           /* cells */
-    unsigned char *bits;
-    unsigned char *pair;
-    unsigned char *bold;
-} canvas;
-
-static int canvas_init(canvas *c, int w, int h)
-{
-    c->w = w > 0 ? w : 0;
-    c->h = h > 0 ? h : 0;
-    size_t n = (size_t)c->w * c->h;
-    c->bits = calloc(n ? n : 1, 3);
-    if (!c->bits)
-        return -1;
-    c->pair = c->bits + (n ? n : 1);
-    c->bold = c->pair + (n ? n : 1);
-    return 0;
-}
-
-static void canvas_free(canvas *c)
-{
-    free(c->bits);
-    c->bits = NULL;
-}
-
-static void dot(canvas *c, int px, int py, int pair, int bold)
-{
-    if (px < 0 || py < 0 || px >= 2 * c->w || py >= 4 * c->h)
-        return;
-    static const unsigned char bit[2][4] = {{0x01, 0x02, 0x04, 0x40}, {0x08, 0x10, 0x20, 0x80}};
-    size_t i = (size_t)(py / 4) * c->w + px / 2;
-    c->bits[i] |= bit[px % 2][py % 4];
-    c->pair[i] = (unsigned char)pair;
-    c->bold[i] = (unsigned char)bold;
-}
-
-/* A line between dot coordinates (clipped to a sane length). */
-static void line(canvas *c, double x0, double y0, double x1, double y1, int pair, int bold)
-{
-    if (!isfinite(x0) || !isfinite(y0) || !isfinite(x1) || !isfinite(y1))
-        return;
-    double dx = x1 - x0, dy = y1 - y0;
-    double len = fmax(fabs(dx), fabs(dy));
-    if (len > 4.0 * (c->w * 2 + c->h * 4))
-        return; /* far off the canvas */
-    int n = (int)ceil(len);
-    if (n < 1)
-        n = 1;
-    for (int i = 0; i <= n; i++) {
-        double t = (double)i / n;
-        dot(c, (int)lround(x0 + t * dx), (int)lround(y0 + t * dy), pair, bold);
-    }
-}
-
-static void canvas_blit(const canvas *c, int y, int x)
-{
-    for (int r = 0; r < c->h; r++)
-        for (int q = 0; q < c->w; q++) {
-            size_t i = (size_t)r * c->w + q;
-            if (!c->bits[i])
-                continue;
-            wchar_t wc[2] = {(wchar_t)(0x2800 + c->bits[i]), 0};
-            cchar_t cc;
-            attr_t a = c->bold[i] == 1 ? A_BOLD : c->bold[i] == 2 ? A_DIM : A_NORMAL;
-            setcchar(&cc, wc, a, colors_ok ? (short)c->pair[i] : 0, NULL);
-            mvadd_wch(y + r, x + q, &cc);
-        }
-}
 
 /* ---- the view's own state (UI thread) ---- */
 
@@ -286,7 +100,7 @@ typedef struct {
  * have swept in this scene, z to the stack; the dots are square unless the
  * stack would get less than a cell row (4 dots) a rod, where z is
  * stretched up to that (the title says by how much). */
-static void draw_side(rect r, const tui_snapshot *sn, view *v)
+static void draw_side(tui_rect r, const tui_snapshot *sn, view *v)
 {
     const int N = sn->nrods;
     double half = 0.5 * bac_rods_of(&sn->scene)->aspect / sn->scene.nrods; /* L_r / 2 in L_c */
@@ -308,9 +122,9 @@ static void draw_side(rect r, const tui_snapshot *sn, view *v)
     }
     v->xlo = fmin(v->xlo, lo);
     v->xhi = fmax(v->xhi, hi);
-    int ch = ih - 1; /* canvas rows; the last inner row is the wall */
+    int ch = ih - 1; /* tui_canvas rows; the last inner row is the wall */
     if (iw < 4 || ch < 2) {
-        frame(r, "side view above the wall", note);
+        tui_box(r, "side view above the wall", note);
         return;
     }
     double dw = 2.0 * iw, dh = 4.0 * ch;
@@ -323,25 +137,25 @@ static void draw_side(rect r, const tui_snapshot *sn, view *v)
         snprintf(title, sizeof title, "side view above the wall, z x%.1f", sz / s);
     else
         snprintf(title, sizeof title, "side view above the wall (z up)");
-    frame(r, title, note);
-    canvas c;
-    if (canvas_init(&c, iw, ch))
+    tui_box(r, title, note);
+    tui_canvas c;
+    if (tui_canvas_init(&c, iw, ch))
         return;
     double xc = 0.5 * (v->xlo + v->xhi);
 #define PX(xx) (0.5 * dw + ((xx) - xc) * s)
 #define PZ(zz) (dh - 1 - (zz) * sz)
-    line(&c, 0, PZ(0.0), dw - 1, PZ(0.0), PAIR_TITLE, 1);
+    tui_line(&c, 0, PZ(0.0), dw - 1, PZ(0.0), PAIR_TITLE, 1);
     if (N > 0)
         for (double z = 0.0; z < sn->rod_z[0]; z += 0.5 / sz)
-            dot(&c, (int)lround(PX(0.0)), (int)lround(PZ(z)), PAIR_TRAIL, 0);
+            tui_dot(&c, (int)lround(PX(0.0)), (int)lround(PZ(z)), PAIR_TRAIL, 0);
     for (int n = 0; n < N; n++)
-        line(&c, PX(sn->rod_x[n] - half), PZ(sn->rod_z[n]), PX(sn->rod_x[n] + half),
+        tui_line(&c, PX(sn->rod_x[n] - half), PZ(sn->rod_z[n]), PX(sn->rod_x[n] + half),
              PZ(sn->rod_z[n]), n == 0 ? PAIR_ROD1 : n % 2 ? PAIR_ROD : PAIR_ROD2, 1);
 #undef PX
 #undef PZ
-    canvas_blit(&c, r.y + 1, r.x + 1);
-    canvas_free(&c);
-    attr_t a = pair_attr(PAIR_TITLE) | A_DIM;
+    tui_canvas_blit(&c, r.y + 1, r.x + 1);
+    tui_canvas_free(&c);
+    attr_t a = tui_attr(PAIR_TITLE) | A_DIM;
     attron(a);
     for (int i = 0; i < iw; i++)
         mvaddstr(r.y + ih, r.x + 1 + i, "╱");
@@ -355,11 +169,11 @@ static void draw_side(rect r, const tui_snapshot *sn, view *v)
             mvaddstr(r.y + 1, r.x + 2 + i, "─");
         mvaddstr(r.y + 1, r.x + 1 + bar, "┤");
         attroff(A_DIM);
-        put(r.y + 1, r.x + 3 + bar, iw - bar - 3, A_DIM, "L_c/2");
+        tui_put(r.y + 1, r.x + 3 + bar, iw - bar - 3, A_DIM, "L_c/2");
     }
 }
 
-static void draw_colony(rect r, const tui_snapshot *sn, view *v)
+static void draw_colony(tui_rect r, const tui_snapshot *sn, view *v)
 {
     if (sn->have_live && sn->st.held && sn->nrods > 0) {
         draw_side(r, sn, v);
@@ -369,13 +183,13 @@ static void draw_colony(rect r, const tui_snapshot *sn, view *v)
     if (sn->have_live)
         snprintf(note, sizeof note, "t = %.2f T, θ = %+.1f°", sn->st.t,
                  sn->st.theta * 180.0 / M_PI);
-    frame(r, "colony, lab frame (z up)", note);
+    tui_box(r, "colony, lab frame (z up)", note);
     int iw = r.w - 2, ih = r.h - 2;
     if (!sn->have_live || sn->nrods == 0 || iw < 4 || ih < 2) {
         if (sn->busy == TUI_BUSY_BUILD)
-            put(r.y + 1 + ih / 2, r.x + 2, iw - 2, 0, "planning the scene...");
+            tui_put(r.y + 1 + ih / 2, r.x + 2, iw - 2, 0, "planning the scene...");
         else if (sn->error[0])
-            put(r.y + 1 + ih / 2, r.x + 2, iw - 2, pair_attr(PAIR_ERROR), "no scene: see below");
+            tui_put(r.y + 1 + ih / 2, r.x + 2, iw - 2, tui_attr(PAIR_ERROR), "no scene: see below");
         return;
     }
     double cx = sn->st.com_x, cz = sn->st.com_z;
@@ -392,8 +206,8 @@ static void draw_colony(rect r, const tui_snapshot *sn, view *v)
     }
     if (ext > v->extent)
         v->extent = ext;
-    canvas c;
-    if (canvas_init(&c, iw, ih))
+    tui_canvas c;
+    if (tui_canvas_init(&c, iw, ih))
         return;
     double dw = 2.0 * iw, dh = 4.0 * ih;
     /* square dots when a cell is twice as tall as wide */
@@ -401,21 +215,21 @@ static void draw_colony(rect r, const tui_snapshot *sn, view *v)
 #define PX(xx) (0.5 * dw + ((xx) - cx) * s)
 #define PY(zz) (0.5 * dh - ((zz) - cz) * s)
     for (int i = 1; i < sn->trail_n; i++)
-        line(&c, PX(sn->trail_x[i - 1]), PY(sn->trail_z[i - 1]), PX(sn->trail_x[i]),
+        tui_line(&c, PX(sn->trail_x[i - 1]), PY(sn->trail_z[i - 1]), PX(sn->trail_x[i]),
              PY(sn->trail_z[i]), PAIR_TRAIL, 0);
     for (int n = 0; n < sn->nrods; n++) {
         double x0 = sn->rod_x[n] - half * sn->rod_ax[n], z0 = sn->rod_z[n] - half * sn->rod_az[n];
         double x1 = sn->rod_x[n] + half * sn->rod_ax[n], z1 = sn->rod_z[n] + half * sn->rod_az[n];
         /* alternate colours so that neighbours can be told apart; rod 1
          * (the end the wave travels to) its own */
-        line(&c, PX(x0), PY(z0), PX(x1), PY(z1),
+        tui_line(&c, PX(x0), PY(z0), PX(x1), PY(z1),
              n == 0 ? PAIR_ROD1 : n % 2 ? PAIR_ROD : PAIR_ROD2, 1);
     }
-    dot(&c, (int)lround(PX(cx)), (int)lround(PY(cz)), PAIR_TRAIL, 1);
+    tui_dot(&c, (int)lround(PX(cx)), (int)lround(PY(cz)), PAIR_TRAIL, 1);
 #undef PX
 #undef PY
-    canvas_blit(&c, r.y + 1, r.x + 1);
-    canvas_free(&c);
+    tui_canvas_blit(&c, r.y + 1, r.x + 1);
+    tui_canvas_free(&c);
     /* scale bar: 0.5 L_c */
     int bar = (int)lround(0.5 * s / 2.0);
     if (bar >= 2 && bar < iw - 12) {
@@ -426,11 +240,11 @@ static void draw_colony(rect r, const tui_snapshot *sn, view *v)
             mvaddstr(r.y + ih, r.x + 2 + i, "─");
         mvaddstr(r.y + ih, r.x + 1 + bar, "┤");
         attroff(a);
-        put(r.y + ih, r.x + 3 + bar, iw - bar - 3, A_DIM, "L_c/2");
+        tui_put(r.y + ih, r.x + 3 + bar, iw - bar - 3, A_DIM, "L_c/2");
     }
 }
 
-static void draw_plot(rect r, const char *name, const char *unit, const double *val, int K,
+static void draw_plot(tui_rect r, const char *name, const char *unit, const double *val, int K,
                       int k, int symmetric, int pair)
 {
     double lo = 0, hi = 0;
@@ -448,7 +262,7 @@ static void draw_plot(rect r, const char *name, const char *unit, const double *
     snprintf(title, sizeof title, "%s %s", name, unit);
     if (K > 0)
         snprintf(note, sizeof note, "%+.3g..%+.3g", lo, hi);
-    frame(r, title, note);
+    tui_box(r, title, note);
     int iw = r.w - 2, ih = r.h - 2;
     if (K < 2 || iw < 2 || ih < 1)
         return;
@@ -459,30 +273,30 @@ static void draw_plot(rect r, const char *name, const char *unit, const double *
     double pad = 0.06 * (hi - lo);
     lo -= pad;
     hi += pad;
-    canvas c;
-    if (canvas_init(&c, iw, ih))
+    tui_canvas c;
+    if (tui_canvas_init(&c, iw, ih))
         return;
     double dw = 2.0 * iw, dh = 4.0 * ih;
 #define X(j) ((dw - 1) * (double)(j) / K)
 #define Y(vv) ((dh - 1) * (hi - (vv)) / (hi - lo))
     for (int px = 0; px < (int)dw; px += 2)
-        dot(&c, px, (int)lround(Y(0.0)), pair, 2);
+        tui_dot(&c, px, (int)lround(Y(0.0)), pair, 2);
     /* previous period first (dim), this one over it */
     for (int j = k; j + 1 < K; j++)
-        line(&c, X(j), Y(val[j]), X(j + 1), Y(val[j + 1]), pair, 2);
+        tui_line(&c, X(j), Y(val[j]), X(j + 1), Y(val[j + 1]), pair, 2);
     for (int j = 0; j + 1 < k; j++)
-        line(&c, X(j), Y(val[j]), X(j + 1), Y(val[j + 1]), pair, 1);
+        tui_line(&c, X(j), Y(val[j]), X(j + 1), Y(val[j + 1]), pair, 1);
     if (k > 0)
         for (int py = 0; py < (int)dh; py += 3)
-            dot(&c, (int)lround(X(k - 1)), py, PAIR_TITLE, 0);
+            tui_dot(&c, (int)lround(X(k - 1)), py, PAIR_TITLE, 0);
 #undef X
 #undef Y
-    canvas_blit(&c, r.y + 1, r.x + 1);
-    canvas_free(&c);
+    tui_canvas_blit(&c, r.y + 1, r.x + 1);
+    tui_canvas_free(&c);
 }
 
 /* Where the controls were last drawn (the mouse maps clicks to rows). */
-static rect ctl_rect;
+static tui_rect ctl_rect;
 
 /* Control row under screen cell (y, x), or -1. */
 static int control_at(int y, int x)
@@ -493,28 +307,28 @@ static int control_at(int y, int x)
     return row >= 0 && row < TUI_NCTL ? row : -1;
 }
 
-static void draw_controls(rect r, const tui_state *s)
+static void draw_controls(tui_rect r, const tui_state *s)
 {
     char law[160], title[192] = "controls";
     tui_law_text(s, law, sizeof law);
     if (law[0])
         snprintf(title, sizeof title, "controls: %s", law);
-    frame(r, title, "↑↓ ←→");
+    tui_box(r, title, "↑↓ ←→");
     int iw = r.w - 2;
     for (int c = 0; c < TUI_NCTL && c < r.h - 2; c++) {
         tui_control_text t;
         tui_describe(s, c, &t);
         int sel = c == s->selected;
-        attr_t a = sel ? (pair_attr(PAIR_SELECT) | A_BOLD) : t.inactive ? A_DIM : 0;
+        attr_t a = sel ? (tui_attr(PAIR_SELECT) | A_BOLD) : t.inactive ? A_DIM : 0;
         int y = r.y + 1 + c, x = r.x + 1;
         char value[64];
         snprintf(value, sizeof value, "%s%s%s", t.value, t.unit[0] ? " " : "", t.unit);
-        put(y, x, iw, a, "%s %-9s%-13s", sel ? "▸" : " ", t.label, value);
-        put(y, x + 24, iw - 24, sel ? A_BOLD : A_DIM, "%s", t.range);
+        tui_put(y, x, iw, a, "%s %-9s%-13s", sel ? "▸" : " ", t.label, value);
+        tui_put(y, x + 24, iw - 24, sel ? A_BOLD : A_DIM, "%s", t.range);
     }
 }
 
-static void draw_summary(rect r, const tui_snapshot *sn)
+static void draw_summary(tui_rect r, const tui_snapshot *sn)
 {
     const bac_live_state *st = &sn->st;
     char title[64];
@@ -522,22 +336,22 @@ static void draw_summary(rect r, const tui_snapshot *sn)
         snprintf(title, sizeof title, "period %d summary", st->periods);
     else
         snprintf(title, sizeof title, "period summary");
-    frame(r, title, NULL);
+    tui_box(r, title, NULL);
     int iw = r.w - 2, x = r.x + 2;
     if (!sn->have_live)
         return;
     if (!st->have_period) {
-        put(r.y + 1, x, iw - 2, 0, "first period: sample %d of %d", st->k, st->K);
+        tui_put(r.y + 1, x, iw - 2, 0, "first period: sample %d of %d", st->k, st->K);
         int bw = iw - 4;
         if (bw > 2 && st->K > 0) {
             int fill = (int)((double)bw * st->k / st->K);
             for (int i = 0; i < bw; i++)
                 mvaddstr(r.y + 2, x + i, i < fill ? "█" : "░");
         }
-        put(r.y + 3, x, iw - 2, A_DIM, "the summary appears when it is in");
+        tui_put(r.y + 3, x, iw - 2, A_DIM, "the summary appears when it is in");
         tui_row rows[1];
         if (tui_summary_rows(st, rows, 1) == 1 && r.h - 2 >= 5) /* held: Q(t) now */
-            put(r.y + 5, x, iw - 2, 0, "%-11s %+.4e %s", rows[0].name, rows[0].value,
+            tui_put(r.y + 5, x, iw - 2, 0, "%-11s %+.4e %s", rows[0].name, rows[0].value,
                 rows[0].unit);
         return;
     }
@@ -547,10 +361,10 @@ static void draw_summary(rect r, const tui_snapshot *sn)
     int nw = st->held ? 11 : 10, digits = st->held ? 4 : 5;
     for (int i = 0; i < n && i < r.h - 2; i++)
         if (rows[i].zero_by) /* below round-off: 0, saying why */
-            put(r.y + 1 + i, x, iw - 2, rows[i].bold ? A_BOLD : 0, "%-*s  0 (%s) %s", nw,
+            tui_put(r.y + 1 + i, x, iw - 2, rows[i].bold ? A_BOLD : 0, "%-*s  0 (%s) %s", nw,
                 rows[i].name, rows[i].zero_by, rows[i].unit);
         else
-            put(r.y + 1 + i, x, iw - 2, rows[i].bold ? A_BOLD : 0, "%-*s %+.*e %s", nw,
+            tui_put(r.y + 1 + i, x, iw - 2, rows[i].bold ? A_BOLD : 0, "%-*s %+.*e %s", nw,
                 rows[i].name, digits, rows[i].value, rows[i].unit);
 }
 
@@ -566,18 +380,18 @@ static const char *short_exp(char buf[16], double v)
     return buf;
 }
 
-static void draw_resolution(rect r, const tui_snapshot *sn, const view *v)
+static void draw_resolution(tui_rect r, const tui_snapshot *sn, const view *v)
 {
     (void)v;
     int q = sn->scene.quality >= 0 && sn->scene.quality <= 2 ? sn->scene.quality : 1;
     char title[64];
     snprintf(title, sizeof title, "resolution: %s", preset_error[q].name);
-    frame(r, title, NULL);
+    tui_box(r, title, NULL);
     int iw = r.w - 2, x = r.x + 2, y = r.y + 1, w = iw - 2;
     const bac_live_state *st = &sn->st;
     if (!sn->have_live) {
         if (sn->busy == TUI_BUSY_BUILD)
-            put(y, x, w, 0, "planning the scene...");
+            tui_put(y, x, w, 0, "planning the scene...");
         return;
     }
     /* every line only inside the box: at 80x24 it has two rows, and a
@@ -588,20 +402,20 @@ static void draw_resolution(rect r, const tui_snapshot *sn, const view *v)
     int slow = st->step_seconds > LIVE_STEP_SECONDS || busy > LIVE_STEP_SECONDS;
     int scarce = slow && r.h - 2 < 5;
     if (y < end)
-        put(y++, x, w, 0, "%d blobs/rod, K %d, %d unknowns", st->layout.blobs_per_rod, st->K,
+        tui_put(y++, x, w, 0, "%d blobs/rod, K %d, %d unknowns", st->layout.blobs_per_rod, st->K,
             st->unknowns);
     char eu[16], ee[16];
     if (scarce)
         ; /* the warning below needs the rows */
     else if (y < end && st->held) /* the presets' errors were measured for the swimmer */
-        put(y++, x, w, A_DIM, "anchored: errors measured free only");
+        tui_put(y++, x, w, A_DIM, "anchored: errors measured free only");
     else if (y < end)
-        put(y++, x, w, A_DIM, "measured: U_swim ±%s, eta ±%s",
+        tui_put(y++, x, w, A_DIM, "measured: U_swim ±%s, eta ±%s",
             short_exp(eu, preset_error[q].u_swim), short_exp(ee, preset_error[q].eta));
     /* the line model's own error against surface-resolved rods (README,
      * "Model error: line against rings"); the rings model is the reference */
     if (y < end && !scarce && !st->held && st->layout.model == BAC_ROD_LINE)
-        put(y++, x, w, A_DIM, "vs surface rods: U 1.6%%, eta 13%%");
+        tui_put(y++, x, w, A_DIM, "vs surface rods: U 1.6%%, eta 13%%");
     if (slow) {
         double ms = 1e3 * fmax(st->step_seconds, busy);
         char what[96];
@@ -610,15 +424,15 @@ static void draw_resolution(rect r, const tui_snapshot *sn, const view *v)
         int one = (int)strlen(what) <= w;
         if (one || y + 1 >= end) {
             if (y < end)
-                put(y++, x, w, pair_attr(PAIR_WARN) | A_BOLD, "%s", what);
+                tui_put(y++, x, w, tui_attr(PAIR_WARN) | A_BOLD, "%s", what);
         } else {
-            put(y++, x, w, pair_attr(PAIR_WARN) | A_BOLD, "scene too large to step live:");
-            put(y++, x, w, pair_attr(PAIR_WARN) | A_BOLD, "%s%.0f ms a step",
+            tui_put(y++, x, w, tui_attr(PAIR_WARN) | A_BOLD, "scene too large to step live:");
+            tui_put(y++, x, w, tui_attr(PAIR_WARN) | A_BOLD, "%s%.0f ms a step",
                 busy > st->step_seconds ? "> " : "", ms);
         }
         if (y < r.y + r.h - 1) {
             int k = sn->busy == TUI_BUSY_STEP ? st->k + 1 : st->k;
-            int n = put(y, x, w, 0, "sample %d of %d ", k, st->K);
+            int n = tui_put(y, x, w, 0, "sample %d of %d ", k, st->K);
             int bw = w - n;
             if (bw > 2 && st->K > 0) {
                 int fill = (int)((double)bw * k / st->K);
@@ -630,24 +444,24 @@ static void draw_resolution(rect r, const tui_snapshot *sn, const view *v)
     }
     if (!slow && y < r.y + r.h - 1) {
         if (sn->paused)
-            put(y++, x, w, 0, "step %.2f ms, paused", 1e3 * st->step_seconds);
+            tui_put(y++, x, w, 0, "step %.2f ms, paused", 1e3 * st->step_seconds);
         else if (sn->target > 0)
-            put(y++, x, w, 0, "step %.2f ms, %.0f steps/s (asked %g)", 1e3 * st->step_seconds,
+            tui_put(y++, x, w, 0, "step %.2f ms, %.0f steps/s (asked %g)", 1e3 * st->step_seconds,
                 sn->rate, sn->target);
         else
-            put(y++, x, w, 0, "step %.2f ms, %.0f steps/s (max)", 1e3 * st->step_seconds, sn->rate);
+            tui_put(y++, x, w, 0, "step %.2f ms, %.0f steps/s (max)", 1e3 * st->step_seconds, sn->rate);
     }
     /* what the blob rod is, where there is room */
     const bac_layout *l = &st->layout;
     static const char *rule[] = {"calibrated", "calibrated n_b", "given", "uncalibrated"};
     if (y < r.y + r.h - 1)
-        put(y++, x, w, A_DIM, "a %.3g h, s %.3g h, %s", l->blob_radius, l->blob_spacing,
+        tui_put(y++, x, w, A_DIM, "a %.3g h, s %.3g h, %s", l->blob_radius, l->blob_spacing,
             rule[l->rule >= 0 && l->rule <= 3 ? l->rule : 3]);
     if (y < r.y + r.h - 1 && isfinite(l->err_par))
-        put(y++, x, w, A_DIM, "rod vs cylinder: %+.1f%% %+.1f%% %+.1f%%", 100 * l->err_par,
+        tui_put(y++, x, w, A_DIM, "rod vs cylinder: %+.1f%% %+.1f%% %+.1f%%", 100 * l->err_par,
             100 * l->err_perp, 100 * l->err_rot);
     if (y < r.y + r.h - 1 && isfinite(l->err_par))
-        put(y++, x, w, A_DIM, "  (friction along, across, rotation)");
+        tui_put(y++, x, w, A_DIM, "  (friction along, across, rotation)");
 }
 
 static const char *help_lines[] = {
@@ -687,22 +501,22 @@ static void draw_help(void)
         w = COLS - 2;
     if (h > LINES - 2)
         h = LINES - 2;
-    rect r = {(LINES - h) / 2, (COLS - w) / 2, h, w};
+    tui_rect r = {(LINES - h) / 2, (COLS - w) / 2, h, w};
     for (int y = 0; y < h; y++)
         mvhline(r.y + y, r.x, ' ', w);
-    frame(r, "help", "any key closes");
+    tui_box(r, "help", "any key closes");
     for (int i = 0; i < n && i < h - 2; i++)
-        put(r.y + 1 + i, r.x + 2, w - 4, i == 0 ? A_BOLD : 0, "%s", help_lines[i]);
+        tui_put(r.y + 1 + i, r.x + 2, w - 4, i == 0 ? A_BOLD : 0, "%s", help_lines[i]);
 }
 
 static void draw_too_small(void)
 {
     const char *msg = "terminal too small";
     int y = LINES / 2 - 1;
-    put(y < 0 ? 0 : y, 0, COLS, A_BOLD, "%s", msg);
-    put(y + 1 < LINES ? y + 1 : 0, 0, COLS, 0, "%dx%d, need %dx%d", COLS, LINES, MIN_COLS,
+    tui_put(y < 0 ? 0 : y, 0, COLS, A_BOLD, "%s", msg);
+    tui_put(y + 1 < LINES ? y + 1 : 0, 0, COLS, 0, "%dx%d, need %dx%d", COLS, LINES, MIN_COLS,
         MIN_LINES);
-    put(y + 2 < LINES ? y + 2 : 0, 0, COLS, A_DIM, "q quits");
+    tui_put(y + 2 < LINES ? y + 2 : 0, 0, COLS, A_DIM, "q quits");
 }
 
 /* The message line: refusal > error > the results of w and g, each in
@@ -718,24 +532,24 @@ static void draw_message(const tui_state *s, const tui_snapshot *sn, view *v,
     int in_hand = sn->jobs || sn->busy == TUI_BUSY_WRITE || sn->busy == TUI_BUSY_RENDER;
     const char *result = NULL;
     if (s->message[0])
-        put(my, 1, COLS - 2, pair_attr(PAIR_WARN) | A_BOLD, "%s", s->message);
+        tui_put(my, 1, COLS - 2, tui_attr(PAIR_WARN) | A_BOLD, "%s", s->message);
     else if (sn->error[0])
-        put(my, 1, COLS - 2, pair_attr(PAIR_ERROR) | A_BOLD, "error: %s", sn->error);
+        tui_put(my, 1, COLS - 2, tui_attr(PAIR_ERROR) | A_BOLD, "error: %s", sn->error);
     else if ((result = tui_message_pick(&v->results, sn, now)))
-        put(my, 1, COLS - 2,
+        tui_put(my, 1, COLS - 2,
             strncmp(result, "wrote", 5) && strncmp(result, "rendered", 8)
-                ? pair_attr(PAIR_WARN)
-                : pair_attr(PAIR_GOOD) | A_BOLD,
+                ? tui_attr(PAIR_WARN)
+                : tui_attr(PAIR_GOOD) | A_BOLD,
             "%s", result);
     else if (in_hand && render)
-        put(my, 1, COLS - 2, 0, "rendering t = %.3f T to %s ... (its period, the flow)",
+        tui_put(my, 1, COLS - 2, 0, "rendering t = %.3f T to %s ... (its period, the flow)",
             sn->st.t, o->out_dir);
     else if (in_hand)
-        put(my, 1, COLS - 2, 0, "writing to %s ...", o->out_dir);
+        tui_put(my, 1, COLS - 2, 0, "writing to %s ...", o->out_dir);
     else {
         tui_control_text t;
         tui_describe(s, s->selected, &t);
-        put(my, 1, COLS - 2, A_DIM, "%s: %s", t.label, t.help);
+        tui_put(my, 1, COLS - 2, A_DIM, "%s: %s", t.label, t.help);
     }
 
 }
@@ -747,20 +561,20 @@ static void draw_status(const tui_state *s, const tui_snapshot *sn)
     const char *state = sn->busy == TUI_BUSY_BUILD ? "planning"
                         : s->paused                 ? "paused"
                                                     : "running";
-    int n = put(sy, 1, COLS - 2, A_REVERSE | A_BOLD, " %s ", state);
+    int n = tui_put(sy, 1, COLS - 2, A_REVERSE | A_BOLD, " %s ", state);
     if (sn->have_live)
-        n += put(sy, 1 + n, COLS - 2 - n, 0, " t = %.3f T, sample %d/%d of period %d, %.0f steps/s",
+        n += tui_put(sy, 1 + n, COLS - 2 - n, 0, " t = %.3f T, sample %d/%d of period %d, %.0f steps/s",
                  sn->st.t, sn->st.k, sn->st.K, sn->st.periods + 1, s->paused ? 0.0 : sn->rate);
     if (sn->have_live && sn->st.held)
-        n += put(sy, 1 + n, COLS - 2 - n, 0, ", Q(t) %+.3e", sn->st.Q);
+        n += tui_put(sy, 1 + n, COLS - 2 - n, 0, ", Q(t) %+.3e", sn->st.Q);
     if (sn->busy == TUI_BUSY_WRITE || sn->busy == TUI_BUSY_RENDER) /* w or g at work (a
                                     render of a large scene: its period) */
-        n += put(sy, 1 + n, COLS - 2 - n, A_BOLD, "  %s, %.0f s",
+        n += tui_put(sy, 1 + n, COLS - 2 - n, A_BOLD, "  %s, %.0f s",
                  sn->busy == TUI_BUSY_RENDER ? "rendering" : "writing", tui_now() - sn->busy_since);
     const char *keys = "? help  q quit";
     int kw = (int)strlen(keys);
     if (COLS - 1 - kw > n + 2)
-        put(sy, COLS - 1 - kw, kw, A_DIM, "%s", keys);
+        tui_put(sy, COLS - 1 - kw, kw, A_DIM, "%s", keys);
 
 }
 
@@ -780,13 +594,13 @@ static void draw(const tui_state *s, const tui_snapshot *sn, view *v, const tui_
         RW = RIGHT_MAX;
     int LW = COLS - RW;
     int ph = H / 3 < 7 ? 7 : H / 3;
-    rect colony = {0, 0, H - ph, LW};
-    rect pom = {H - ph, 0, ph, LW / 2};
-    rect puz = {H - ph, LW / 2, ph, LW - LW / 2};
-    rect ctl = {0, LW, TUI_NCTL + 2, RW};
+    tui_rect colony = {0, 0, H - ph, LW};
+    tui_rect pom = {H - ph, 0, ph, LW / 2};
+    tui_rect puz = {H - ph, LW / 2, ph, LW - LW / 2};
+    tui_rect ctl = {0, LW, TUI_NCTL + 2, RW};
     ctl_rect = ctl; /* for the mouse */
-    rect sum = {ctl.h, LW, 8, RW};
-    rect res = {ctl.h + sum.h, LW, H - ctl.h - sum.h, RW};
+    tui_rect sum = {ctl.h, LW, 8, RW};
+    tui_rect res = {ctl.h + sum.h, LW, H - ctl.h - sum.h, RW};
 
     draw_colony(colony, sn, v);
     int K = sn->have_live ? sn->K : 0;
@@ -829,8 +643,8 @@ static int map_key(int ch)
 
 static void init_colors(void)
 {
-    colors_ok = has_colors() && start_color() == OK;
-    if (!colors_ok)
+    tui_colors_ok = has_colors() && start_color() == OK;
+    if (!tui_colors_ok)
         return;
     short bg = use_default_colors() == OK ? -1 : COLOR_BLACK;
     init_pair(PAIR_ROD, COLOR_CYAN, bg);
