@@ -12,7 +12,11 @@
  * explorer are printed after the terminal is restored. --sliding FILE|DIR
  * (scene_flags.c) is read here, before the screen opens, like run's. A
  * SIGTERM or SIGHUP exits with 128 + the signal; Ctrl-C is a way to quit
- * (status 0).
+ * (status 0). --evolve starts in the evolve mode (key e; src/tui/tui.h,
+ * part 4) at the start height --z0, the quality preview unless --quality
+ * is given (a period's solves there take well under a millisecond; the
+ * standard ones six times that), and refuses --wall (the anchored colony
+ * is the period explorer's).
  */
 #include <stddef.h>
 #include <stdio.h>
@@ -48,6 +52,12 @@ static const bac_param tui_opts[] = {
      .help = "where w writes summary.json, timeseries.csv"},
     {.name = "speed", .metavar = "S|max", .type = BAC_PARAM_CUSTOM, .offset = S(steps_per_second),
      .parse = parse_speed, .def_text = "60", .help = "solver steps per second"},
+    {.name = "evolve", .type = BAC_PARAM_FLAG, .offset = S(evolve),
+     .help = "start in the evolve mode (key e): the colony lying\nflat above the wall, "
+             "integrated in time (quality\npreview unless --quality is given)"},
+    {.name = "z0", .metavar = "Z", .type = BAC_PARAM_DOUBLE, .offset = S(height),
+     .min = TUI_EVO_HEIGHT_MIN, .max = TUI_EVO_HEIGHT_MAX, .def_text = "1",
+     .help = "the evolve mode's start height of the centre, L_c"},
     {BAC_ROW_THREADS, .offset = S(opts.threads),
      .help = "solver threads (default: OMP_NUM_THREADS or cores)"},
     {.name = "help", .type = BAC_PARAM_HELP, .help = ""},
@@ -62,12 +72,23 @@ static const bac_cli_cmd tui_cmd = {
              "a anchors it above a wall (--wall starts there) and shows what it pumps.\n"
              "--sliding FILE|DIR runs sliding data (as run; DIR: a gait's --out DIR,\n"
              "its best_sliding.csv): the law table, N and L_r/h fixed by the data,\n"
-             "N_lambda, alpha, c2 and p2 unused. Press ? inside for the keys.\n\n",
+             "N_lambda, alpha, c2 and p2 unused. e (or --evolve) integrates the colony\n"
+             "in time above the wall, its height, tilt and path live. Press ? inside\n"
+             "for the keys.\n\n",
     .scene = BAC_CLI_SCENE_BRIEF,
     .opts = tui_opts,
     .epilogue = "\nNeeds a terminal of at least 80x24 with UTF-8 (braille drawing).\n"};
 
 static int tui_scene(tui_options *o);
+
+/* --quality on the command line (as --quality Q or --quality=Q). */
+static int quality_given(int argc, char **argv)
+{
+    for (int i = 1; i < argc; i++)
+        if (!strcmp(argv[i], "--quality") || !strncmp(argv[i], "--quality=", 10))
+            return 1;
+    return 0;
+}
 
 int bac_cmd_tui(int argc, char **argv)
 {
@@ -78,6 +99,8 @@ int bac_cmd_tui(int argc, char **argv)
     int status = bac_cli_parse(&tui_cmd, argc, argv, &o, &o.scene);
     if (status != BAC_CLI_GO)
         return status;
+    if (o.evolve && !quality_given(argc, argv))
+        o.scene.quality = 0; /* preview: the evolve mode's solves, many a frame */
     status = tui_scene(&o);
     bac_scene_clear(&o.scene); /* it owns the sliding data the parse read (src/model/scene.h) */
     return status;
@@ -92,6 +115,10 @@ static int tui_scene(tui_options *o)
     if ((st = bac_scene_layout(&o->scene, NULL, &err)) ||
         (st = bac_scene_require(&o->scene, BAC_KIND_RODS, cmd, &err)))
         return bac_cli_error(cmd, st, err.msg);
+    if (o->evolve && o->scene.wall)
+        return bac_cli_error(cmd, BAC_EINPUT,
+                             "--evolve: the colony is free above the wall there; --wall (the "
+                             "anchored colony) is the period explorer's");
 
     /* 'w' records the `bacillaria run` that reproduces the scene on screen:
      * the scene's flags (tui_run_command) and the sliding data's, which the

@@ -478,7 +478,7 @@ static const char *help_lines[] = {
     "                          (summary.json, timeseries.csv)",
     "g                         render this instant (PNG, OpenGL)",
     "a                         anchored scene: the wall on / off",
-    "                          (restarts; gap: rod 1 to the wall)",
+    "e                         evolve: the colony above the wall in time",
     "?                         this help; any key closes it",
     "q, Ctrl-C                 quit",
     "",
@@ -493,9 +493,35 @@ static const char *help_lines[] = {
     "and P(t); the summary Q_mean, epsilon, P_swim, the anchor.",
 };
 
-static void draw_help(void)
+static const char *help_evolve_lines[] = {
+    "bacillaria tui, evolve: the colony above the wall in time",
+    "",
+    "Up Down  (k j, Tab)       select a control",
+    "Left Right  (h l, - +)    change it by a fine step",
+    "Shift-Left Right, PgUp PgDn  (< >)   a coarse step",
+    "Home  (0)                 the selected control's default",
+    "space  (p)                pause / run",
+    ".  (s)                    one frame (pauses)",
+    "r                         start again from z0 at t = 0",
+    "v                         the path: side (x-z) or top (x-y) view",
+    "e                         back to the period explorer",
+    "?                         this help; any key closes it",
+    "q, Ctrl-C                 quit",
+    "",
+    "The free colony starts lying flat, its centre at z0 above",
+    "the wall z = 0, and is integrated in time (bacillaria evolve",
+    "--above-wall; rkck, tol 1e-6, 24 frames a period). Changing",
+    "N_lambda, L_r/h, N, alpha, quality, c2, p2 or z0 starts it",
+    "again from z0 at t = 0. Charts: the centre's height z and",
+    "the tilt of the colony's plane to the wall (0 lying flat,",
+    "90 standing) against t. Units: L_c = N h, T, degrees.",
+};
+
+static void draw_help(int evolve)
 {
-    int n = (int)(sizeof help_lines / sizeof help_lines[0]);
+    const char **help = evolve ? help_evolve_lines : help_lines;
+    int n = evolve ? (int)(sizeof help_evolve_lines / sizeof help_evolve_lines[0])
+                   : (int)(sizeof help_lines / sizeof help_lines[0]);
     int w = 64, h = n + 2;
     if (w > COLS - 2)
         w = COLS - 2;
@@ -506,7 +532,7 @@ static void draw_help(void)
         mvhline(r.y + y, r.x, ' ', w);
     tui_box(r, "help", "any key closes");
     for (int i = 0; i < n && i < h - 2; i++)
-        tui_put(r.y + 1 + i, r.x + 2, w - 4, i == 0 ? A_BOLD : 0, "%s", help_lines[i]);
+        tui_put(r.y + 1 + i, r.x + 2, w - 4, i == 0 ? A_BOLD : 0, "%s", help[i]);
 }
 
 static void draw_too_small(void)
@@ -618,7 +644,74 @@ static void draw(const tui_state *s, const tui_snapshot *sn, view *v, const tui_
     draw_message(s, sn, v, o);
     draw_status(s, sn);
     if (s->help)
-        draw_help();
+        draw_help(0);
+    refresh();
+}
+
+/* The evolve mode's message line: a refusal > why it stopped > the
+ * selected control's help. */
+static void draw_evolve_message(const tui_state *s, const tui_evo_snapshot *sn)
+{
+    int my = LINES - 2;
+    if (s->message[0])
+        tui_put(my, 1, COLS - 2, tui_attr(PAIR_WARN) | A_BOLD, "%s", s->message);
+    else if (sn->error[0])
+        tui_put(my, 1, COLS - 2, tui_attr(PAIR_ERROR) | A_BOLD, "stopped: %s", sn->error);
+    else {
+        tui_control_text t;
+        tui_describe(s, s->selected, &t);
+        tui_put(my, 1, COLS - 2, A_DIM, "%s: %s", t.label, t.help);
+    }
+}
+
+static void draw_evolve_status(const tui_state *s, const tui_evo_snapshot *sn)
+{
+    int sy = LINES - 1;
+    const char *state = sn->state == TUI_EVO_FAILED     ? "stopped"
+                        : sn->state == TUI_EVO_PLANNING ? "starting"
+                        : s->paused                      ? "paused"
+                                                         : "running";
+    int n = tui_put(sy, 1, COLS - 2, A_REVERSE | A_BOLD, " evolve: %s ", state);
+    if (sn->frames > 0)
+        n += tui_put(sy, 1 + n, COLS - 2 - n, 0, " t = %.3f T, frame %ld, %.0f frames/s", sn->t,
+                     sn->frames, s->paused ? 0.0 : sn->rate);
+    const char *keys = "e period  ? help  q quit";
+    int kw = (int)strlen(keys);
+    if (COLS - 1 - kw > n + 2)
+        tui_put(sy, COLS - 1 - kw, kw, A_DIM, "%s", keys);
+}
+
+/* The evolve mode's screen: the path and the charts on the left, the
+ * controls, the numbers now and the integration on the right. */
+static void draw_evolve(const tui_state *s, const tui_evo_snapshot *sn)
+{
+    erase();
+    if (COLS < MIN_COLS || LINES < MIN_LINES) {
+        draw_too_small();
+        refresh();
+        return;
+    }
+    int H = LINES - 2;
+    int RW = COLS * 2 / 5;
+    RW = RW < RIGHT_MIN ? RIGHT_MIN : RW > RIGHT_MAX ? RIGHT_MAX : RW;
+    int LW = COLS - RW;
+    int ch = H / 4 < 7 ? 7 : H / 4; /* a chart's height */
+    tui_rect path = {0, 0, H - 2 * ch, LW};
+    tui_rect height = {H - 2 * ch, 0, ch, LW};
+    tui_rect tilt = {H - ch, 0, ch, LW};
+    tui_rect ctl = {0, LW, TUI_NCTL + 2, RW};
+    ctl_rect = ctl;
+    tui_rect now = {ctl.h, LW, 8, RW};
+    tui_rect info = {ctl.h + now.h, LW, H - ctl.h - now.h, RW};
+    tui_evo_draw_path(path, sn, s->view_top);
+    tui_evo_draw_charts(height, tilt, sn);
+    draw_controls(ctl, s);
+    tui_evo_draw_now(now, sn);
+    tui_evo_draw_info(info, sn);
+    draw_evolve_message(s, sn);
+    draw_evolve_status(s, sn);
+    if (s->help)
+        draw_help(1);
     refresh();
 }
 
@@ -660,15 +753,44 @@ static void init_colors(void)
     init_pair(PAIR_SELECT, COLOR_YELLOW, bg);
 }
 
-/* The loop: returns when the user quits or a signal arrived. */
-static void run_loop(tui_state *s, tui_worker *w, const tui_options *o)
+/* Wait for a key until the next frame is due (at most 50 ms); the
+ * TUI_ACT_* bits it makes, or -1 for none. *ch: the key. */
+static long next_action(tui_state *s, double next, int *ch)
+{
+    int ms = (int)((next - tui_now()) * 1e3);
+    timeout(ms < 0 ? 0 : ms > 50 ? 50 : ms);
+    *ch = getch();
+    if (*ch == ERR)
+        return -1;
+    if (*ch == KEY_MOUSE) {
+        MEVENT me;
+        if (getmouse(&me) != OK)
+            return -1;
+        int wheel = (me.bstate & BUTTON4_PRESSED) ? 1 : 0;
+#ifdef BUTTON5_PRESSED
+        if (me.bstate & BUTTON5_PRESSED)
+            wheel = -1;
+#endif
+        return tui_handle_click(s, control_at(me.y, me.x), wheel);
+    }
+    unsigned act = tui_handle_key(s, map_key(*ch));
+    if (*ch == KEY_RESIZE)
+        clearok(curscr, TRUE);
+    return act;
+}
+
+/* What a loop returns: the user quit (or a signal came), or the mode changed. */
+enum { LOOP_QUIT = 1, LOOP_MODE = 0 };
+
+/* The period explorer's loop, until quit, a signal, or e (the mode). */
+static int run_loop(tui_state *s, tui_worker *w, const tui_options *o)
 {
     tui_snapshot sn;
     memset(&sn, 0, sizeof sn);
     view v;
     memset(&v, 0, sizeof v);
     double next = 0;
-    int dirty = 1;
+    int dirty = 1, ret = LOOP_QUIT;
     const char *out_dir = o->out_dir ? o->out_dir : "bacillaria-out";
     while (!got_signal) {
         double now = tui_now();
@@ -680,27 +802,17 @@ static void run_loop(tui_state *s, tui_worker *w, const tui_options *o)
             next = now + FRAME_SECONDS;
             dirty = 0;
         }
-        int ms = (int)((next - tui_now()) * 1e3);
-        timeout(ms < 0 ? 0 : ms > 50 ? 50 : ms);
-        int ch = getch();
-        if (ch == ERR)
+        int ch;
+        long got = next_action(s, next, &ch);
+        if (got < 0)
             continue;
-        unsigned act;
-        MEVENT me;
-        if (ch == KEY_MOUSE) {
-            if (getmouse(&me) != OK)
-                continue;
-            int wheel = (me.bstate & BUTTON4_PRESSED) ? 1 : 0;
-#ifdef BUTTON5_PRESSED
-            if (me.bstate & BUTTON5_PRESSED)
-                wheel = -1;
-#endif
-            act = tui_handle_click(s, control_at(me.y, me.x), wheel);
-        } else {
-            act = tui_handle_key(s, map_key(ch));
-        }
+        unsigned act = (unsigned)got;
         if (act & TUI_ACT_QUIT)
             break;
+        if (act & TUI_ACT_MODE) {
+            ret = LOOP_MODE;
+            break;
+        }
         if (act & TUI_ACT_RESTART)
             tui_worker_set_scene(w, &s->scene);
         if (act & TUI_ACT_SPEED)
@@ -713,12 +825,83 @@ static void run_loop(tui_state *s, tui_worker *w, const tui_options *o)
             tui_worker_write(w, out_dir, o->run_extra);
         if (act & TUI_ACT_RENDER)
             tui_worker_render(w, out_dir);
-        if (ch == KEY_RESIZE)
-            clearok(curscr, TRUE);
         if (act)
             dirty = 1;
     }
     tui_snapshot_free(&sn);
+    return ret;
+}
+
+/* The evolve mode's loop (tui.h, part 4), until quit, a signal, or e. */
+static int evolve_loop(tui_state *s, tui_evolver *w)
+{
+    tui_evo_snapshot sn;
+    memset(&sn, 0, sizeof sn);
+    double next = 0;
+    int dirty = 1, ret = LOOP_QUIT;
+    while (!got_signal) {
+        double now = tui_now();
+        if (dirty || now >= next) {
+            tui_evolver_snapshot(w, &sn);
+            draw_evolve(s, &sn);
+            next = now + FRAME_SECONDS;
+            dirty = 0;
+        }
+        int ch;
+        long got = next_action(s, next, &ch);
+        if (got < 0)
+            continue;
+        unsigned act = (unsigned)got;
+        if (act & TUI_ACT_QUIT)
+            break;
+        if (act & TUI_ACT_MODE) {
+            ret = LOOP_MODE;
+            break;
+        }
+        if (act & TUI_ACT_RESTART)
+            tui_evolver_set_scene(w, &s->scene, s->height);
+        if (act & TUI_ACT_SPEED)
+            tui_evolver_set_speed(w, tui_speed_value(s->speed));
+        if (act & TUI_ACT_PAUSE)
+            tui_evolver_set_paused(w, s->paused);
+        if (act & TUI_ACT_STEP)
+            tui_evolver_step(w);
+        if (act)
+            dirty = 1;
+    }
+    tui_evo_snapshot_free(&sn);
+    return ret;
+}
+
+/* One mode's worker and loop: LOOP_QUIT or LOOP_MODE; BAC_ENOMEM in *st
+ * when its thread cannot be had. */
+static int run_mode(tui_state *s, const tui_options *o, bac_status *st, bac_err *err)
+{
+    int ret;
+    if (s->evolve) {
+        tui_evolver *e = tui_evolver_start(&s->scene, s->height, o->opts.threads,
+                                           tui_speed_value(s->speed), s->paused, err);
+        if (!e) {
+            *st = BAC_ENOMEM;
+            return LOOP_QUIT;
+        }
+        ret = evolve_loop(s, e);
+        if (ret == LOOP_QUIT)
+            endwin(); /* the terminal first, then the worker (a solve may end late) */
+        tui_evolver_stop(e, 1.0);
+    } else {
+        tui_worker *w = tui_worker_start(&s->scene, &o->opts, tui_speed_value(s->speed),
+                                         s->paused, err);
+        if (!w) {
+            *st = BAC_ENOMEM;
+            return LOOP_QUIT;
+        }
+        ret = run_loop(s, w, o);
+        if (ret == LOOP_QUIT)
+            endwin();
+        tui_worker_stop(w, 1.0);
+    }
+    return ret;
 }
 
 bac_status bac_tui_run(const tui_options *o, bac_err *err)
@@ -734,6 +917,9 @@ bac_status bac_tui_run(const tui_options *o, bac_err *err)
     tui_state s;
     tui_state_init(&s, &o->scene);
     s.speed = tui_speed_index(o->steps_per_second);
+    s.evolve = o->evolve;
+    if (o->height > 0)
+        s.height = o->height;
 
     got_signal = 0;
     /* every signal that ends the program by default and can be caught;
@@ -748,17 +934,11 @@ bac_status bac_tui_run(const tui_options *o, bac_err *err)
         sigaction(sigs[i], &sa, &old[i]);
 
     bac_status st = BAC_OK;
-    tui_worker *w = tui_worker_start(&s.scene, &o->opts, tui_speed_value(s.speed), 0, err);
-    if (!w) {
-        st = BAC_ENOMEM;
-        goto restore;
-    }
     SCREEN *scr = newterm(NULL, stdout, stdin);
     if (!scr) {
         const char *term = getenv("TERM");
         st = bac_fail(err, BAC_EINPUT, "tui: cannot open the terminal (TERM=%s)",
                       term ? term : "unset");
-        tui_worker_stop(w, 1.0);
         goto restore;
     }
     set_term(scr);
@@ -779,11 +959,12 @@ bac_status bac_tui_run(const tui_options *o, bac_err *err)
     curs_set(0);
     init_colors();
 
-    run_loop(&s, w, o);
+    /* each mode its worker, stopped and joined before the other starts */
+    while (!got_signal && run_mode(&s, o, &st, err) == LOOP_MODE && !st)
+        ;
 
     endwin();
     delscreen(scr);
-    tui_worker_stop(w, 1.0);
 restore:
     for (int i = 0; i < NSIG_TUI; i++)
         sigaction(sigs[i], &old[i], NULL);

@@ -23,6 +23,12 @@
  * 3. The screen (tui.c): ncursesw, braille for the colony and the plots,
  *    a steady frame rate, the terminal restored on every way out.
  *
+ * 4. The evolve mode (tui_evolve.c, its screen tui_evolve_screen.c; key e
+ *    or `tui --evolve`): the free colony above the wall integrated in time
+ *    (bac_evolve_run, src/evolve/evolve.h) on a worker thread of its own,
+ *    its height, tilt and path shown live; the same keys and sliders, the
+ *    gap's row the start height.
+ *
  * Units are bac_live's: lengths L_c = N h, times T.
  */
 #ifndef BAC_TUI_H
@@ -31,6 +37,7 @@
 #include <stddef.h>
 
 #include "core/bac_err.h"
+#include "evolve/evolve.h"
 #include "period/live.h"
 #include "period/period.h"
 #include "model/scene.h"
@@ -66,7 +73,8 @@ enum {
     TUI_ACT_HELP = 1 << 6,    /* state->help toggled */
     TUI_ACT_REDRAW = 1 << 7,  /* selection, message or size changed */
     TUI_ACT_SPEED = 1 << 8,   /* state->speed changed (no rebuild) */
-    TUI_ACT_RENDER = 1 << 9   /* render the current instant to PNG */
+    TUI_ACT_RENDER = 1 << 9,  /* render the current instant to PNG */
+    TUI_ACT_MODE = 1 << 10    /* state->evolve toggled: the other worker and screen */
 };
 
 /* The live controls, top to bottom. */
@@ -78,7 +86,8 @@ typedef enum {
     TUI_CTL_QUALITY,
     TUI_CTL_HARM2,  /* the waveform's second harmonic: relative amplitude c2 */
     TUI_CTL_PHASE2, /* ... and its phase p2, degrees (docs/model.md section 9) */
-    TUI_CTL_GAP,    /* wall-gap g (h): with the wall on (key a) only */
+    TUI_CTL_GAP,    /* wall-gap g (h): with the wall on (key a) only; in the
+                       evolve mode the start height z0 (L_c) instead */
     TUI_CTL_SPEED,
     TUI_NCTL
 } tui_control;
@@ -91,6 +100,9 @@ typedef struct {
     int help;          /* help overlay shown */
     double wall_gap;   /* the gap kept while the wall is off (the scene's
                           wall_gap must then be 0), restored by a */
+    int evolve;        /* the evolve mode (key e): the free colony above the wall in time */
+    double height;     /* its start height, the centre's z, L_c (TUI_EVO_HEIGHT) */
+    int view_top;      /* evolve mode: the path seen from above (x-y), else from the side (x-z) */
     char message[BAC_ERR_LEN + 64]; /* why the last change was refused, or "" */
 } tui_state;
 
@@ -100,7 +112,12 @@ void tui_state_init(tui_state *s, const bac_scene *scene);
 
 /* Handle one key; returns TUI_ACT_* bits. Key a (A) toggles the anchored
  * scene: the scene's wall on or off (docs/model.md section 10), a restart; the
- * gap control moves only while it is on, and its value is kept while off. */
+ * gap control moves only while it is on, and its value is kept while off.
+ * Key e (E) toggles the evolve mode (TUI_ACT_MODE; the anchored wall goes
+ * off on the way in, its gap kept); there the gap's row is the start
+ * height z0 (L_c, [TUI_EVO_HEIGHT_MIN, TUI_EVO_HEIGHT_MAX], a restart), v
+ * turns the path's view (side, top), and a, w and g are refused with a
+ * message. */
 unsigned tui_handle_key(tui_state *s, int key);
 
 /* The mouse, where the terminal reports it: a click on control `row`
@@ -275,6 +292,83 @@ void tui_snapshot_free(tui_snapshot *s);
  * the process may exit under it. NULL is a no-op (0). */
 int tui_worker_stop(tui_worker *w, double timeout);
 
+/* ---- the evolve mode's worker (tui_evolve.c) ---- */
+
+/* The integration (docs/commands.md, tui): the scene's colony lying flat
+ * (its plane, the body frame's x-z, parallel to the wall: orientation
+ * 1,-1,0,0) with its centre at (0, 0, z0) above the wall z = 0, free,
+ * with the steric repulsion's defaults; rkck at tol TUI_EVO_TOL with
+ * TUI_EVO_STEPS output times a period, each one frame on screen; run in
+ * spans of TUI_EVO_SPAN periods, each continuing from the last one's end
+ * pose and phase, so it goes on until stopped. The first span is exactly
+ * `bacillaria evolve --above-wall --centre 0,0,z0 --orientation 1,-1,0,0
+ * --integrator rkck --tol 1e-6 --steps 24 --periods 100` with the scene's
+ * flags (tui_evolve_command). */
+#define TUI_EVO_STEPS 24
+#define TUI_EVO_TOL 1e-6
+#define TUI_EVO_SPAN 100
+#define TUI_EVO_HEIGHT 1.0 /* the default start height, L_c */
+#define TUI_EVO_HEIGHT_MIN 0.1
+#define TUI_EVO_HEIGHT_MAX 10.0
+#define TUI_EVO_HISTORY 4096 /* points kept (every frame, then every 2nd, 4th...) */
+
+enum { TUI_EVO_PLANNING = 0, TUI_EVO_RUNNING = 1, TUI_EVO_FAILED = 2 };
+
+/* What the evolve worker published, copied (arrays owned by the snapshot,
+ * grown by tui_evolver_snapshot, freed by tui_evo_snapshot_free). Lengths
+ * in L_c, times in T, angles in degrees. */
+typedef struct {
+    unsigned long seq;        /* frames published so far */
+    unsigned long generation; /* starts so far (scene or height changes) */
+    int state;                /* TUI_EVO_* */
+    bac_scene scene;          /* of this generation (its own sliding reference) */
+    double height;            /* its start height z0 */
+    int paused;
+    double target;            /* frames a second asked, 0: as fast as possible */
+    double rate;              /* frames a second achieved, recent */
+    long frames;              /* in this generation */
+    double t;                 /* the frame's time */
+    double x[3], q[4];        /* the pose: centre, orientation body -> lab */
+    double tilt;              /* bac_evolve_tilt: 0 lying flat, 90 standing */
+    double gap;               /* the lowest blob's surface above the wall, h */
+    double length;            /* L_c in h */
+    double blob_radius;       /* L_c */
+    int nblobs;
+    double *blob;             /* 3 nblobs: the blob centres in the lab frame, L_c */
+    int n;                    /* history points, oldest first, the frame's the last */
+    double *ht, *hx, *hy, *hz, *htilt;
+    char error[BAC_ERR_LEN];  /* why the integration stopped (state FAILED), or "" */
+    int cap_blobs, cap_n;     /* private to tui_evolve.c */
+} tui_evo_snapshot;
+
+typedef struct tui_evolver tui_evolver;
+
+/* The start pose for height z0 (the orientation not normalised: the engine
+ * does it, as for --orientation 1,-1,0,0). */
+void tui_evolve_start(double height, bac_pose *p);
+/* The integration's options (as above), threads as --threads (0: default). */
+void tui_evolve_opts(bac_evolve_opts *o, int threads);
+/* `bacillaria evolve` with the scene's flags and the options above for
+ * start height z0, span periods: what computes the frames on screen
+ * (malloc'd; NULL: out of memory). */
+char *tui_evolve_command(const bac_scene *scene, double height, double periods);
+
+/* Start the thread (it starts integrating at once; a failure shows in the
+ * snapshot's error). NULL with err only for memory or the thread. */
+tui_evolver *tui_evolver_start(const bac_scene *scene, double height, int threads,
+                               double frames_per_second, int paused, bac_err *err);
+/* Requests, each returning at once: the integration stops at its next
+ * frame and starts again from t = 0 (scene, height), or goes on. */
+void tui_evolver_set_scene(tui_evolver *w, const bac_scene *scene, double height);
+void tui_evolver_set_speed(tui_evolver *w, double frames_per_second);
+void tui_evolver_set_paused(tui_evolver *w, int paused);
+void tui_evolver_step(tui_evolver *w); /* one frame (when paused) */
+void tui_evolver_snapshot(tui_evolver *w, tui_evo_snapshot *out); /* zero out first */
+void tui_evo_snapshot_free(tui_evo_snapshot *s);
+/* Stop at the next frame and join (as tui_worker_stop: 1 if a solve was
+ * still in hand after timeout seconds, the thread then detached). */
+int tui_evolver_stop(tui_evolver *w, double timeout);
+
 /* ---- the screen (tui.c) ---- */
 
 typedef struct {
@@ -284,6 +378,8 @@ typedef struct {
     const char *out_dir;     /* where 'w' writes, default "bacillaria-out" */
     const char *run_extra;   /* appended to the reproducing `bacillaria run`
                                 command (tui_run_command): --sliding FILE ..., or NULL */
+    int evolve;              /* start in the evolve mode (--evolve) */
+    double height;           /* its start height z0, L_c (--z0; 0: TUI_EVO_HEIGHT) */
 } tui_options;
 
 /* Run the explorer until the user quits or a signal (SIGINT, SIGTERM,

@@ -10,6 +10,8 @@
 #define NCURSES_WIDECHAR 1
 #include <curses.h>
 
+#include "tui/tui.h"
+
 enum {
     PAIR_ROD = 1,
     PAIR_ROD1,
@@ -62,5 +64,14 @@ void tui_dot(tui_canvas *c, int px, int py, int pair, int bold);
 void tui_line(tui_canvas *c, double x0, double y0, double x1, double y1, int pair, int bold);
 /* The canvas's cells onto the screen, its top left at (y, x). */
 void tui_canvas_blit(const tui_canvas *c, int y, int x);
+
+/* The evolve mode's panes (tui_evolve_screen.c): the path of the centre
+ * from the side (x-z) or from above (top), with the blobs; the strip
+ * charts of height and tilt against t; the current numbers; what is
+ * integrated. */
+void tui_evo_draw_path(tui_rect r, const tui_evo_snapshot *sn, int top);
+void tui_evo_draw_charts(tui_rect height, tui_rect tilt, const tui_evo_snapshot *sn);
+void tui_evo_draw_now(tui_rect r, const tui_evo_snapshot *sn);
+void tui_evo_draw_info(tui_rect r, const tui_evo_snapshot *sn);
 
 #endif

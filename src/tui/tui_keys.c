@@ -30,6 +30,12 @@
  * fixed too (a refusal says to start again with other flags): what runs
  * is always what `bacillaria run` with the same flags runs. There is no
  * control for the law itself.
+ *
+ * The evolve mode (key e; tui.h, part 4): the same scene sliders (each a
+ * restart from t = 0), the gap's row the start height z0 in L_c (fine
+ * 0.1, coarse 1, in [TUI_EVO_HEIGHT_MIN, TUI_EVO_HEIGHT_MAX]), v the
+ * path's view; the anchored colony (a), w and g belong to the period
+ * explorer and are refused there with a message saying so.
  */
 #include <math.h>
 #include <stdio.h>
@@ -157,6 +163,7 @@ void tui_state_init(tui_state *s, const bac_scene *scene)
     else
         bac_scene_defaults(&s->scene);
     s->speed = SPEED_DEFAULT;
+    s->height = TUI_EVO_HEIGHT;
 }
 
 void tui_control_steps(int control, double *fine, double *coarse)
@@ -255,15 +262,26 @@ void tui_describe(const tui_state *s, int control, tui_control_text *out)
     if (control < 0 || control >= TUI_NCTL)
         control = 0;
     out->label = controls[control].label;
+    if (control == TUI_CTL_GAP && s->evolve) {
+        out->label = "z0";
+        bac_format_double(out->value, s->height);
+        out->unit = "L_c";
+        snprintf(out->range, sizeof out->range, "[%g, %g]", TUI_EVO_HEIGHT_MIN,
+                 TUI_EVO_HEIGHT_MAX);
+        out->help = "the centre's start height above the wall, lying flat (a restart)";
+        return;
+    }
     if (control == TUI_CTL_SPEED) {
         double v = tui_speed_value(s->speed);
-        out->unit = v > 0 ? "steps/s" : "";
+        out->unit = v > 0 ? (s->evolve ? "frames/s" : "steps/s") : "";
         if (v > 0)
             snprintf(out->value, sizeof out->value, "%g", v);
         else
             snprintf(out->value, sizeof out->value, "max");
         snprintf(out->range, sizeof out->range, "%g..%g, max", speeds[0], speeds[NSPEEDS - 2]);
-        out->help = "solver steps per second, or as fast as the machine goes";
+        out->help = s->evolve ? "frames (output times, 24 a period) per second, or as fast "
+                                "as the machine goes"
+                              : "solver steps per second, or as fast as the machine goes";
         return;
     }
     if (bac_scene_sliding_data(&s->scene) && unused_by_data(control)) {
@@ -472,8 +490,55 @@ static unsigned toggle_wall(tui_state *s)
     return TUI_ACT_PARAM | TUI_ACT_RESTART | TUI_ACT_REDRAW;
 }
 
+/* The evolve mode's start height: on the grid of its fine step. */
+static unsigned move_height(tui_state *s, int dir, int coarse)
+{
+    double next = on_grid(s->height, dir * (coarse ? 10.0 : 1.0), 0.1);
+    next = fmin(fmax(next, TUI_EVO_HEIGHT_MIN), TUI_EVO_HEIGHT_MAX);
+    if (next == s->height) {
+        snprintf(s->message, sizeof s->message, "z0 is at the %s of its range [%g, %g]",
+                 dir > 0 ? "top" : "bottom", TUI_EVO_HEIGHT_MIN, TUI_EVO_HEIGHT_MAX);
+        return TUI_ACT_REDRAW;
+    }
+    s->height = next;
+    return TUI_ACT_PARAM | TUI_ACT_RESTART | TUI_ACT_REDRAW;
+}
+
+/* e: the evolve mode on or off; the free colony goes in (the anchored
+ * wall off, its gap kept for a). */
+static unsigned toggle_evolve(tui_state *s)
+{
+    if (!s->evolve && s->scene.wall) {
+        bac_scene trial = s->scene;
+        s->wall_gap = bac_scene_get(&trial, "wall-gap");
+        trial.wall = 0;
+        bac_scene_put(&trial, "wall-gap", 0.0);
+        bac_err err;
+        if (!scene_ok(&trial, &err)) {
+            snprintf(s->message, sizeof s->message, "evolve mode refused: %.400s", err.msg);
+            return TUI_ACT_REDRAW;
+        }
+        s->scene = trial;
+    }
+    s->evolve = !s->evolve;
+    return TUI_ACT_MODE | TUI_ACT_RESTART | TUI_ACT_REDRAW;
+}
+
+/* What the evolve mode does not have (a, w, g): refused, saying so. */
+static unsigned not_in_evolve(tui_state *s, int key)
+{
+    const char *what = key == 'a' || key == 'A'
+                           ? "a (the anchored colony)"
+                           : key == 'w' || key == 'W' ? "w (a period's files)" : "g (a picture)";
+    snprintf(s->message, sizeof s->message,
+             "%s: not in the evolve mode; e goes back to the period explorer", what);
+    return TUI_ACT_REDRAW;
+}
+
 static unsigned change(tui_state *s, int dir, int coarse)
 {
+    if (s->evolve && s->selected == TUI_CTL_GAP)
+        return move_height(s, dir, coarse);
     const bac_sliding_data *tab = bac_scene_sliding_data(&s->scene);
     if (tab && (unused_by_data(s->selected) || fixed_by_data(s->selected)))
         return refuse_for_data(s, s->selected, tab);
@@ -486,6 +551,12 @@ static unsigned change(tui_state *s, int dir, int coarse)
 
 static unsigned to_default(tui_state *s)
 {
+    if (s->evolve && s->selected == TUI_CTL_GAP) {
+        if (s->height == TUI_EVO_HEIGHT)
+            return TUI_ACT_NONE;
+        s->height = TUI_EVO_HEIGHT;
+        return TUI_ACT_PARAM | TUI_ACT_RESTART | TUI_ACT_REDRAW;
+    }
     if (s->selected == TUI_CTL_SPEED) {
         if (s->speed == SPEED_DEFAULT)
             return TUI_ACT_NONE;
@@ -533,6 +604,8 @@ unsigned tui_handle_key(tui_state *s, int key)
         return TUI_ACT_HELP | TUI_ACT_REDRAW;
     }
     s->message[0] = '\0';
+    if (s->evolve && key > 0 && key < 128 && strchr("aAwWgG", key))
+        return not_in_evolve(s, key);
     switch (key) {
     case '?':
         s->help = 1;
@@ -590,6 +663,15 @@ unsigned tui_handle_key(tui_state *s, int key)
     case 'a':
     case 'A':
         return toggle_wall(s);
+    case 'e':
+    case 'E':
+        return toggle_evolve(s);
+    case 'v':
+    case 'V':
+        if (!s->evolve)
+            return TUI_ACT_NONE;
+        s->view_top = !s->view_top;
+        return TUI_ACT_REDRAW;
     case TUI_KEY_ESC:
         return TUI_ACT_NONE;
     default:
