@@ -524,6 +524,15 @@ static unsigned toggle_evolve(tui_state *s)
     return TUI_ACT_MODE | TUI_ACT_RESTART | TUI_ACT_REDRAW;
 }
 
+/* v: the evolve mode's path from the side or from above. */
+static unsigned turn_view(tui_state *s)
+{
+    if (!s->evolve)
+        return TUI_ACT_NONE;
+    s->view_top = !s->view_top;
+    return TUI_ACT_REDRAW;
+}
+
 /* What the evolve mode does not have (a, w, g): refused, saying so. */
 static unsigned not_in_evolve(tui_state *s, int key)
 {
@@ -668,10 +677,7 @@ unsigned tui_handle_key(tui_state *s, int key)
         return toggle_evolve(s);
     case 'v':
     case 'V':
-        if (!s->evolve)
-            return TUI_ACT_NONE;
-        s->view_top = !s->view_top;
-        return TUI_ACT_REDRAW;
+        return turn_view(s);
     case TUI_KEY_ESC:
         return TUI_ACT_NONE;
     default:
