@@ -113,7 +113,7 @@ MOD_OBJ   := $(addprefix $(BUILD)/pic/,$(filter-out src/render/load.o,$(RENDER_S
 # links differs.
 TEST_IO     := test_scene test_cli test_sliding_file test_vtk test_api test_evolve_scene
 TEST_RENDER := test_render
-TEST_TUI    := test_tui_keys test_tui_threads
+TEST_TUI    := test_tui_keys test_tui_threads test_tui_evolve
 TEST_CLI    := test_cli_opts
 # Script tests: every tests/test_NAME.sh runs as $(BUILD)/tests/test_NAME,
 # a wrapper made below (test_python: pytest on python/tests against the .so;

@@ -8,6 +8,10 @@
  * section 5: a stepped value is the decimal it shows (c2 0.1 + 0.05 is
  * 0.15), the recorded `bacillaria run` command gives back the scene, the
  * c2 hint fits the scene, and the message line shows each result in turn.
+ * The evolve mode (key e): the gap's row is the start height z0 in L_c,
+ * on its decimal grid and clamped to its range, each change a restart; e
+ * takes the anchored wall off on the way in; a, w and g are refused there
+ * with a message; v turns the path's view; speed is in frames/s.
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -372,6 +376,68 @@ static void test_wall_key(void **state)
     assert_true(tui_handle_key(&s, TUI_KEY_HOME) & TUI_ACT_RESTART);
     assert_true(bac_scene_get(&s.scene, "wall-gap") == 0.0);
     assert_int_equal(s.scene.wall, 1);
+}
+
+static void test_evolve_keys(void **state)
+{
+    (void)state;
+    tui_state s;
+    fresh(&s);
+    assert_int_equal(s.evolve, 0);
+    assert_true(s.height == TUI_EVO_HEIGHT);
+    assert_int_equal(tui_handle_key(&s, 'v'), TUI_ACT_NONE); /* the period explorer: no view */
+    /* in from the anchored scene: the wall goes off, its gap kept for a */
+    tui_handle_key(&s, 'a');
+    select_control(&s, TUI_CTL_GAP);
+    tui_handle_key(&s, TUI_KEY_RIGHT);
+    assert_int_equal(tui_handle_key(&s, 'e'), TUI_ACT_MODE | TUI_ACT_RESTART | TUI_ACT_REDRAW);
+    assert_int_equal(s.evolve, 1);
+    assert_int_equal(s.scene.wall, 0);
+    assert_true(bac_scene_get(&s.scene, "wall-gap") == 0.0);
+    ASSERT_ABS(s.wall_gap, 0.05, 1e-15);
+    tui_control_text t;
+    tui_describe(&s, TUI_CTL_GAP, &t);
+    assert_string_equal(t.label, "z0");
+    assert_string_equal(t.value, "1");
+    assert_string_equal(t.unit, "L_c");
+    assert_string_equal(t.range, "[0.1, 10]");
+    tui_describe(&s, TUI_CTL_SPEED, &t);
+    assert_string_equal(t.unit, "frames/s");
+    /* z0: fine 0.1, coarse 1, the decimal shown; each a restart */
+    assert_int_equal(tui_handle_key(&s, TUI_KEY_RIGHT),
+                     TUI_ACT_PARAM | TUI_ACT_RESTART | TUI_ACT_REDRAW);
+    assert_true(s.height == 1.1);
+    assert_true(tui_handle_key(&s, 'L') & TUI_ACT_RESTART);
+    assert_true(s.height == 2.1);
+    tui_describe(&s, TUI_CTL_GAP, &t);
+    assert_string_equal(t.value, "2.1");
+    assert_true(tui_handle_key(&s, TUI_KEY_HOME) & TUI_ACT_RESTART);
+    assert_true(s.height == TUI_EVO_HEIGHT);
+    assert_int_equal(tui_handle_key(&s, TUI_KEY_HOME), TUI_ACT_NONE);
+    for (int i = 0; i < 3; i++)
+        tui_handle_key(&s, 'H');
+    assert_true(s.height == TUI_EVO_HEIGHT_MIN);
+    assert_int_equal(tui_handle_key(&s, TUI_KEY_LEFT), TUI_ACT_REDRAW);
+    assert_non_null(strstr(s.message, "bottom of its range"));
+    /* the scene's sliders restart it too */
+    select_control(&s, TUI_CTL_NLAMBDA);
+    assert_true(tui_handle_key(&s, TUI_KEY_RIGHT) & TUI_ACT_RESTART);
+    /* a, w, g: the period explorer's, refused here; v turns the view */
+    const int refused[] = {'a', 'w', 'g', 'A'};
+    for (int i = 0; i < 4; i++) {
+        assert_int_equal(tui_handle_key(&s, refused[i]), TUI_ACT_REDRAW);
+        assert_non_null(strstr(s.message, "not in the evolve mode"));
+    }
+    assert_int_equal(s.scene.wall, 0);
+    assert_int_equal(tui_handle_key(&s, 'v'), TUI_ACT_REDRAW);
+    assert_int_equal(s.view_top, 1);
+    assert_int_equal(tui_handle_key(&s, TUI_KEY_UP), TUI_ACT_REDRAW); /* keys past 127 */
+    /* out again: the gap's row is the gap's */
+    assert_true(tui_handle_key(&s, 'e') & TUI_ACT_MODE);
+    assert_int_equal(s.evolve, 0);
+    tui_describe(&s, TUI_CTL_GAP, &t);
+    assert_string_equal(t.label, "gap");
+    assert_string_equal(t.value, "off");
 }
 
 /* The summary of an anchored scene says what it pumps: Q_mean first (the
@@ -754,6 +820,7 @@ int main(void)
         cmocka_unit_test(test_actions),
         cmocka_unit_test(test_second_harmonic),
         cmocka_unit_test(test_wall_key),
+        cmocka_unit_test(test_evolve_keys),
         cmocka_unit_test(test_summary_anchored),
         cmocka_unit_test(test_summary_roundoff),
         cmocka_unit_test(test_sliding_data),

@@ -14,6 +14,13 @@
  * the order asked); a scene the model refuses is reported, not fatal; the
  * worker keeps references of its own to a scene's sliding data, so the
  * caller may clear its scene while the worker runs it.
+ *
+ * The evolve mode's worker (src/tui/tui_evolve.c) too: paused and stepped
+ * frame by frame, every frame it publishes (time, centre, orientation,
+ * tilt, the history's last point) is bac_evolve_run's for the same scene
+ * and start at that output time; the start is lying flat at z0 (tilt 0,
+ * every blob above the wall); a new height restarts from t = 0 there; a
+ * start through the wall is reported, not fatal; it stops and joins.
  */
 #include <setjmp.h>
 #include <stdarg.h>
@@ -30,6 +37,8 @@
 #include <unistd.h>
 
 #include "core/solver.h"
+#include "evolve/evolve.h"
+#include "io/evolve_files.h"
 #include "io/sliding_file.h"
 #include "model/scene.h"
 #include "model/sliding_data.h"
@@ -311,6 +320,125 @@ static void test_request_storm(void **state)
     assert_int_equal(tui_worker_stop(NULL, 1.0), 0);
 }
 
+/* ---- the evolve mode's worker ---- */
+
+typedef int (*evo_cond_fn)(const tui_evo_snapshot *, const void *);
+
+/* Read snapshots until cond holds or seconds pass; each one consistent:
+ * the history's last point is the frame, its times increasing. */
+static int evo_wait(tui_evolver *w, tui_evo_snapshot *sn, evo_cond_fn cond, const void *arg,
+                    double seconds)
+{
+    double until = tui_now() + seconds;
+    do {
+        tui_evolver_snapshot(w, sn);
+        if (sn->frames > 0) {
+            assert_true(sn->n >= 1 && sn->n <= TUI_EVO_HISTORY);
+            assert_true(sn->ht[sn->n - 1] == sn->t && sn->hz[sn->n - 1] == sn->x[2]);
+            assert_true(sn->htilt[sn->n - 1] == sn->tilt);
+            for (int i = 1; i < sn->n; i++)
+                assert_true(sn->ht[i] > sn->ht[i - 1]);
+        }
+        if (cond(sn, arg))
+            return 1;
+        nap(0.002);
+    } while (tui_now() < until);
+    return 0;
+}
+
+static int evo_frames(const tui_evo_snapshot *sn, const void *arg)
+{
+    return sn->frames == *(const long *)arg;
+}
+
+static int evo_generation(const tui_evo_snapshot *sn, const void *arg)
+{
+    return sn->generation == *(const unsigned long *)arg && sn->frames >= 1;
+}
+
+static int evo_failed(const tui_evo_snapshot *sn, const void *arg)
+{
+    (void)arg;
+    return sn->state == TUI_EVO_FAILED;
+}
+
+static int evo_after_half(const tui_evo_snapshot *sn, const void *arg)
+{
+    return sn->generation == *(const unsigned long *)arg && sn->t >= 0.5;
+}
+
+static void test_evolver_frames(void **state)
+{
+    (void)state;
+    bac_scene sc;
+    small_scene(&sc);
+    const double z0 = 1.0;
+    /* the reference: the engine itself, one period */
+    bac_evolve_body b = {.scene = sc, .phase = 0.0};
+    tui_evolve_start(z0, &b.start);
+    bac_evolve_opts o;
+    tui_evolve_opts(&o, 1);
+    o.periods = 1;
+    bac_evolve_result r;
+    bac_err err;
+    assert_int_equal(bac_evolve_run(&b, 1, &o, &r, &err), BAC_OK);
+    assert_int_equal((int)r.nrows, TUI_EVO_STEPS + 1);
+
+    tui_evolver *w = tui_evolver_start(&sc, z0, 1, 0, 1, &err);
+    assert_non_null(w);
+    tui_evo_snapshot sn;
+    memset(&sn, 0, sizeof sn);
+    double worst = 0;
+    for (long k = 0; k < (long)r.nrows; k++) {
+        long want = k + 1;
+        if (k > 0)
+            tui_evolver_step(w);
+        assert_true(evo_wait(w, &sn, evo_frames, &want, 10.0));
+        const bac_pose *p = &r.pose[k];
+        assert_true(sn.t == r.t[k]);
+        for (int d = 0; d < 3; d++)
+            worst = fmax(worst, fabs(sn.x[d] - p->x[d]));
+        for (int d = 0; d < 4; d++)
+            worst = fmax(worst, fabs(sn.q[d] - p->q[d]));
+        ASSERT_ABS(sn.tilt, bac_evolve_tilt(p), 1e-12);
+        assert_int_equal(sn.n, (int)want);
+    }
+    /* the same code on the same thread count: the same numbers (measured 0) */
+    print_message("evolve worker against bac_evolve_run over a period: largest pose "
+                  "difference %.3g\n", worst);
+    ASSERT_ABS(worst, 0.0, 1e-13);
+    assert_true(fabs(sn.x[2] - z0) > 1e-4); /* it moved */
+    bac_evolve_result_free(&r);
+
+    /* a new start height: from t = 0 there, lying flat, above the wall */
+    unsigned long gen = sn.generation + 1;
+    tui_evolver_set_scene(w, &sc, 2.0);
+    assert_true(evo_wait(w, &sn, evo_generation, &gen, 10.0));
+    assert_true(sn.t == 0.0 && sn.frames == 1 && sn.n == 1);
+    assert_true(sn.x[0] == 0.0 && sn.x[1] == 0.0 && sn.x[2] == 2.0 && sn.height == 2.0);
+    /* 0 to acos's round-off at 1: sqrt(2 eps) rad = 1.2e-6 deg (measured) */
+    ASSERT_ABS(sn.tilt, 0.0, 1e-5);
+    assert_true(sn.nblobs > 0 && sn.gap > 0);
+    for (int i = 0; i < sn.nblobs; i++)
+        ASSERT_ABS(sn.blob[3 * i + 2], 2.0, 0.5 / sc.nrods); /* flat: within a rod's h */
+    /* running, as fast as it goes: it leaves z0 */
+    tui_evolver_set_paused(w, 0);
+    assert_true(evo_wait(w, &sn, evo_after_half, &gen, 20.0));
+    assert_true(fabs(sn.x[2] - 2.0) > 1e-4);
+
+    /* through the wall at the start: said, and a good start again after */
+    tui_evolver_set_scene(w, &sc, 0.001);
+    assert_true(evo_wait(w, &sn, evo_failed, NULL, 10.0));
+    assert_non_null(strstr(sn.error, "evolve"));
+    assert_int_equal((int)sn.frames, 0);
+    gen = sn.generation + 1;
+    tui_evolver_set_scene(w, &sc, z0);
+    assert_true(evo_wait(w, &sn, evo_generation, &gen, 10.0));
+    assert_int_equal(sn.state, TUI_EVO_RUNNING);
+    assert_int_equal(tui_evolver_stop(w, 2.0), 0);
+    tui_evo_snapshot_free(&sn);
+}
+
 int main(void)
 {
     bac_blas_set_threads(1); /* small matrices; and keeps TSan to our threads */
@@ -318,6 +446,7 @@ int main(void)
         cmocka_unit_test(test_worker_steps_and_rebuilds),
         cmocka_unit_test(test_worker_owns_sliding_data),
         cmocka_unit_test(test_request_storm),
+        cmocka_unit_test(test_evolver_frames),
     };
     return cmocka_run_group_tests(tests, NULL, NULL);
 }

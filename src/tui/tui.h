@@ -317,7 +317,7 @@ enum { TUI_EVO_PLANNING = 0, TUI_EVO_RUNNING = 1, TUI_EVO_FAILED = 2 };
 /* What the evolve worker published, copied (arrays owned by the snapshot,
  * grown by tui_evolver_snapshot, freed by tui_evo_snapshot_free). Lengths
  * in L_c, times in T, angles in degrees. */
-typedef struct {
+typedef struct tui_evo_snapshot {
     unsigned long seq;        /* frames published so far */
     unsigned long generation; /* starts so far (scene or height changes) */
     int state;                /* TUI_EVO_* */

@@ -10,8 +10,6 @@
 #define NCURSES_WIDECHAR 1
 #include <curses.h>
 
-#include "tui/tui.h"
-
 enum {
     PAIR_ROD = 1,
     PAIR_ROD1,
@@ -69,9 +67,10 @@ void tui_canvas_blit(const tui_canvas *c, int y, int x);
  * from the side (x-z) or from above (top), with the blobs; the strip
  * charts of height and tilt against t; the current numbers; what is
  * integrated. */
-void tui_evo_draw_path(tui_rect r, const tui_evo_snapshot *sn, int top);
-void tui_evo_draw_charts(tui_rect height, tui_rect tilt, const tui_evo_snapshot *sn);
-void tui_evo_draw_now(tui_rect r, const tui_evo_snapshot *sn);
-void tui_evo_draw_info(tui_rect r, const tui_evo_snapshot *sn);
+struct tui_evo_snapshot; /* tui.h */
+void tui_evo_draw_path(tui_rect r, const struct tui_evo_snapshot *sn, int top);
+void tui_evo_draw_charts(tui_rect height, tui_rect tilt, const struct tui_evo_snapshot *sn);
+void tui_evo_draw_now(tui_rect r, const struct tui_evo_snapshot *sn);
+void tui_evo_draw_info(tui_rect r, const struct tui_evo_snapshot *sn);
 
 #endif
