@@ -14,7 +14,10 @@
  * too small window says so and recovers; c2 raised with the keys is 0.15
  * on screen and in summary.json, whose recorded `bacillaria run` command
  * gives the same summary (free and anchored, S_max written), and the
- * messages of g and w pressed together are each shown; q quits with status 0, SIGTERM
+ * messages of g and w pressed together are each shown; the evolve mode (--evolve, key
+ * e) shows the colony's height above the wall changing live, the height and tilt
+ * it shows at the time it shows are `bacillaria evolve`'s for the same scene and
+ * start, and a slider change starts again from the start height; q quits with status 0, SIGTERM
  * with 143; after either the terminal is back (alternate screen off,
  * cursor on) and nothing was printed on stderr.
  *
@@ -37,6 +40,8 @@
 #include <sys/stat.h>
 #include <time.h>
 #include <unistd.h>
+
+#include "test_util.h"
 
 static char sock[64];
 static char tmpdir[64];
@@ -481,6 +486,111 @@ static void test_written_command(void **state)
     expect_restored_and_quiet();
 }
 
+/* The number after prefix on the screen (the evolve mode's "now" box),
+ * NAN if it is not there. */
+static double screen_number(const char *prefix)
+{
+    const char *p = strstr(screen, prefix);
+    return p ? strtod(p + strlen(prefix), NULL) : NAN;
+}
+
+/* Wait until the screen's height readout differs from z0 by more than
+ * 1e-3 L_c at t > 0.2 T; the height seen. */
+static double wait_height_changes(double z0, double seconds)
+{
+    for (int i = 0; i < (int)(seconds * 10); i++) {
+        capture();
+        double t = screen_number("│ t       "), z = screen_number("│ height  ");
+        if (t > 0.2 && fabs(z - z0) > 1e-3)
+            return z;
+        nap(0.1);
+    }
+    print_error("the height never left %g L_c; the screen:\n%s\n", z0, screen);
+    fail();
+    return NAN;
+}
+
+/* Issue 23, item 6: the explorer runs the near-wall colony and shows its
+ * height and path live while the solver steps. Paused, the time and height
+ * it shows are `bacillaria evolve`'s (the same scene and start, the same
+ * integrator and thread count) at that output time to the 6 digits shown,
+ * the tilt to the 2 decimals shown; z0 and N_lambda, changed while paused,
+ * start it again from t = 0 at z0. */
+static void test_evolve_mode(void **state)
+{
+    (void)state;
+    start("--evolve --threads 1 --speed 30");
+    EXPECT_SCREEN("height of the centre above the wall, z (L_c)", NULL, 5);
+    EXPECT_SCREEN("tilt of the colony's plane to the wall (deg)", NULL, 1);
+    EXPECT_SCREEN("path of the centre from the side, x-z (L_c)", NULL, 1);
+    EXPECT_SCREEN("z0       1 L_c", NULL, 1);
+    EXPECT_SCREEN("quality  preview", NULL, 1);
+    wait_height_changes(1.0, 20);
+
+    /* paused: one frame stays; its numbers against the command's */
+    tmux(NULL, 0, "send-keys -t bac Space");
+    EXPECT_SCREEN("evolve: paused", NULL, 3);
+    nap(0.3);
+    capture();
+    double t = screen_number("│ t       "), z = screen_number("│ height  ");
+    double tilt = screen_number("│ tilt    ");
+    assert_true(t > 0.2 && isfinite(z) && isfinite(tilt));
+    long row = lround(t * 24);
+    char cmd[1024], path[160], line[512];
+    snprintf(cmd, sizeof cmd,
+             "%s evolve --quality preview --above-wall --centre 0,0,1 --orientation 1,-1,0,0 "
+             "--integrator rkck --tol 1e-6 --steps 24 --threads 1 --periods %ld --out %s/ev "
+             ">%s/ev.log 2>&1",
+             bin(), row / 24 + 1, tmpdir, tmpdir);
+    assert_int_equal(system(cmd), 0);
+    snprintf(path, sizeof path, "%s/ev/trajectory.csv", tmpdir);
+    FILE *f = fopen(path, "r");
+    assert_non_null(f);
+    double want_z = NAN, want_tilt = NAN, ct = NAN;
+    while (fgets(line, sizeof line, f)) {
+        double x, y, zz, qw, qx, qy, qz;
+        int body;
+        if (sscanf(line, "%lf,%d,%lf,%lf,%lf,%lf,%lf,%lf,%lf", &ct, &body, &x, &y, &zz, &qw, &qx,
+                   &qy, &qz) == 9 &&
+            lround(ct * 24) == row) {
+            want_z = zz;
+            /* the plane's normal, the body's y axis turned: its z is 2 (qy qz + qw qx) */
+            double nz = 2 * (qy * qz + qw * qx) / (qw * qw + qx * qx + qy * qy + qz * qz);
+            want_tilt = acos(fmin(fabs(nz), 1.0)) * 180.0 / M_PI;
+            break;
+        }
+    }
+    fclose(f);
+    assert_true(isfinite(want_z));
+    print_message("evolve mode: t = %.4f T shows height %.6g L_c, tilt %.2f deg; evolve gives "
+                  "%.9g L_c, %.5f deg\n", t, z, tilt, want_z, want_tilt);
+    ASSERT_ABS(t, (double)row / 24, 5e-5); /* shown with 4 decimals */
+    ASSERT_REL(z, want_z, 5e-6);           /* 6 digits */
+    ASSERT_ABS(tilt, want_tilt, 5e-3 + 1e-9); /* 2 decimals */
+
+    /* z0 up a step while paused: from t = 0 at 1.1 L_c, flat */
+    tmux(NULL, 0, "send-keys -t bac Up Up Right");
+    EXPECT_SCREEN("z0       1.1 L_c", NULL, 3);
+    EXPECT_SCREEN("│ t       0.0000 T", NULL, 5);
+    EXPECT_SCREEN("│ height  1.1 L_c", NULL, 1);
+    EXPECT_SCREEN("│ tilt    0.00 deg", NULL, 1);
+    tmux(NULL, 0, "send-keys -t bac Space");
+    wait_height_changes(1.1, 20);
+    /* N_lambda too (paused again): from t = 0, at the same z0 */
+    tmux(NULL, 0, "send-keys -t bac Space Down Down Right");
+    EXPECT_SCREEN("N_lambda 0.25", NULL, 3);
+    EXPECT_SCREEN("│ t       0.0000 T", NULL, 5);
+    EXPECT_SCREEN("│ height  1.1 L_c", NULL, 1);
+    /* e: the period explorer, and back */
+    tmux(NULL, 0, "send-keys -t bac e");
+    EXPECT_SCREEN("colony, lab frame", NULL, 5);
+    tmux(NULL, 0, "send-keys -t bac e");
+    EXPECT_SCREEN("height of the centre above the wall", NULL, 5);
+    tmux(NULL, 0, "send-keys -t bac q");
+    EXPECT_SCREEN("BAC_EXIT=0", NULL, 4);
+    expect_restored_and_quiet();
+}
+
 /* The program (the pane shell's child) killed by sig: the terminal is
  * restored and the exit status is 128 + sig. */
 static void signal_restores(int sig)
@@ -535,6 +645,7 @@ int main(void)
         cmocka_unit_test_setup_teardown(test_anchored_scene, setup, teardown),
         cmocka_unit_test_setup_teardown(test_gait_file, setup, teardown),
         cmocka_unit_test_setup_teardown(test_written_command, setup, teardown),
+        cmocka_unit_test_setup_teardown(test_evolve_mode, setup, teardown),
         cmocka_unit_test_setup_teardown(test_sigterm_restores, setup, teardown),
         cmocka_unit_test_setup_teardown(test_sigquit_sighup_restore, setup, teardown),
     };
