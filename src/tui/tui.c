@@ -695,7 +695,7 @@ static void draw_evolve(const tui_state *s, const tui_evo_snapshot *sn)
     int RW = COLS * 2 / 5;
     RW = RW < RIGHT_MIN ? RIGHT_MIN : RW > RIGHT_MAX ? RIGHT_MAX : RW;
     int LW = COLS - RW;
-    int ch = H / 4 < 7 ? 7 : H / 4; /* a chart's height */
+    int ch = H * 3 / 10 < 7 ? 7 : H * 3 / 10; /* a chart's height */
     tui_rect path = {0, 0, H - 2 * ch, LW};
     tui_rect height = {H - 2 * ch, 0, ch, LW};
     tui_rect tilt = {H - ch, 0, ch, LW};

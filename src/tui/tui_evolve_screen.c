@@ -9,7 +9,7 @@
  *   - two strip charts against t (T): the centre's height above the wall
  *     (L_c) and the tilt of the colony's plane against the wall
  *     (degrees), the whole run (the history of tui_evolve.c), numbered
- *     axes, the current frame a bold dot;
+ *     axes, the current value in the bottom border;
  *   - the current numbers (t, height, tilt, x and y, the lowest blob's gap
  *     to the wall, the frames a second) and what is integrated (rkck,
  *     its tolerance and frames a period, the blobs).
@@ -67,11 +67,13 @@ static void draw_axes(const axes *a, int ylw, double xstep, double ystep, const 
     char num[32];
     for (int r = 0; r < a->h; r++)
         mvaddstr(a->y + r, a->x - 1, "│");
+    int last = -1;
     for (double v = ceil(a->ylo / ystep - 1e-9) * ystep; v <= a->yhi + 1e-9 * ystep;
          v += ystep) {
         int row = (int)(ax_py(a, v) / 4.0);
-        if (row < 0 || row >= a->h)
+        if (row < 0 || row >= a->h || row == last)
             continue;
+        last = row;
         tick_text(num, sizeof num, v, ystep);
         tui_put(a->y + row, a->x - ylw, ylw - 1, dim, "%*s", ylw - 1, num);
         mvaddstr(a->y + row, a->x - 1, "┤");
@@ -94,9 +96,18 @@ static void draw_axes(const axes *a, int ylw, double xstep, double ystep, const 
     }
 }
 
-/* [lo, hi] padded, at least min_span wide, snapped outward to the ticks
- * of a step making about n intervals; *step set. */
-static void range_ticks(double *lo, double *hi, double min_span, int n, double *step)
+/* The next tick step up: 1, 2, 5 x 10^k. */
+static double step_up(double step)
+{
+    double e = pow(10.0, floor(log10(step) + 1e-9)), m = step / e;
+    return (m < 1.5 ? 2.0 : m < 3.5 ? 5.0 : 10.0) * e;
+}
+
+/* [lo, hi] padded, at least min_span wide, within [floor_, ceil_] (NAN:
+ * open), snapped outward to the ticks of a step making at most n
+ * intervals; *step set. */
+static void range_ticks(double *lo, double *hi, double min_span, int n, double floor_,
+                        double ceil_, double *step)
 {
     double span = *hi - *lo;
     if (!(span >= min_span)) {
@@ -105,11 +116,23 @@ static void range_ticks(double *lo, double *hi, double min_span, int n, double *
         *hi = c + 0.5 * min_span;
         span = min_span;
     }
-    *lo -= 0.05 * span;
-    *hi += 0.05 * span;
-    *step = nice_step(*hi - *lo, n);
-    *lo = floor(*lo / *step) * *step;
-    *hi = ceil(*hi / *step) * *step;
+    double a = *lo - 0.05 * span, b = *hi + 0.05 * span;
+    if (isfinite(floor_) && a < floor_)
+        a = floor_;
+    if (isfinite(ceil_) && b > ceil_)
+        b = ceil_;
+    *step = nice_step(b - a, n);
+    for (int i = 0; i < 8; i++) {
+        *lo = floor(a / *step + 1e-9) * *step;
+        *hi = ceil(b / *step - 1e-9) * *step;
+        if ((*hi - *lo) / *step <= n + 1e-9)
+            break;
+        *step = step_up(*step);
+    }
+    if (isfinite(floor_) && *lo < floor_)
+        *lo = floor_;
+    if (isfinite(ceil_) && *hi > ceil_)
+        *hi = ceil_;
 }
 
 #define YLW 6 /* y numbers and the axis line */
@@ -135,11 +158,8 @@ static void draw_chart(tui_rect r, const char *title, const tui_evo_snapshot *sn
     if (sn->n == 0)
         lo = hi = now;
     double ystep, tspan = fmax(sn->t, 1.0);
-    range_ticks(&lo, &hi, min_span, a.h >= 4 ? 4 : 2, &ystep);
-    if (isfinite(floor_) && lo < floor_)
-        lo = floor_;
-    if (isfinite(ceil_) && hi > ceil_)
-        hi = ceil_;
+    /* at most a number a row: intervals over 4 dots */
+    range_ticks(&lo, &hi, min_span, a.h > 2 ? a.h - 1 : 1, floor_, ceil_, &ystep);
     double tstep = nice_step(tspan, 5);
     a.ylo = lo;
     a.yhi = hi;
@@ -149,15 +169,7 @@ static void draw_chart(tui_rect r, const char *title, const tui_evo_snapshot *sn
         return;
     for (int i = 1; i < sn->n; i++)
         tui_line(&c, ax_px(&a, sn->ht[i - 1]), ax_py(&a, v[i - 1]), ax_px(&a, sn->ht[i]),
-                 ax_py(&a, v[i]), pair, 0);
-    if (sn->n > 0) {
-        int px = (int)lround(ax_px(&a, sn->ht[sn->n - 1])),
-            py = (int)lround(ax_py(&a, v[sn->n - 1]));
-        for (int d = -1; d <= 1; d++) {
-            tui_dot(&c, px + d, py, pair, 1);
-            tui_dot(&c, px, py + d, pair, 1);
-        }
-    }
+                 ax_py(&a, v[i]), pair, 1);
     tui_canvas_blit(&c, a.y, a.x);
     tui_canvas_free(&c);
     draw_axes(&a, YLW, tstep, ystep, "t/T");
