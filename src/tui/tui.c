@@ -21,6 +21,11 @@
  *     period's summary, the resolution and what it is worth (the measured
  *     error of the preset), the steps per second achieved; a scene whose
  *     step takes longer than 1/30 s says so and shows its progress.
+ *   - the evolve mode (key e, tui --evolve; tui.h, part 4): the panes of
+ *     tui_evolve_screen.c (the path, height and tilt against t, the
+ *     numbers now) beside the same controls, fed by the evolve worker
+ *     (tui_evolve.c); each mode's worker is stopped and joined before the
+ *     other one starts (run_mode).
  * What it does not do: step the solver (the worker thread does), decide
  * what a key means (tui_keys.c), print outside the screen.
  *
@@ -963,7 +968,8 @@ bac_status bac_tui_run(const tui_options *o, bac_err *err)
     while (!got_signal && run_mode(&s, o, &st, err) == LOOP_MODE && !st)
         ;
 
-    endwin();
+    if (!isendwin()) /* a mode's loop that quit has ended it already */
+        endwin();
     delscreen(scr);
 restore:
     for (int i = 0; i < NSIG_TUI; i++)

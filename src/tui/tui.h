@@ -303,7 +303,7 @@ int tui_worker_stop(tui_worker *w, double timeout);
  * pose and phase, so it goes on until stopped. The first span is exactly
  * `bacillaria evolve --above-wall --centre 0,0,z0 --orientation 1,-1,0,0
  * --integrator rkck --tol 1e-6 --steps 24 --periods 100` with the scene's
- * flags (tui_evolve_command). */
+ * flags and the same --threads (tests/test_tui_e2e.c runs it). */
 #define TUI_EVO_STEPS 24
 #define TUI_EVO_TOL 1e-6
 #define TUI_EVO_SPAN 100
@@ -348,10 +348,6 @@ typedef struct tui_evolver tui_evolver;
 void tui_evolve_start(double height, bac_pose *p);
 /* The integration's options (as above), threads as --threads (0: default). */
 void tui_evolve_opts(bac_evolve_opts *o, int threads);
-/* `bacillaria evolve` with the scene's flags and the options above for
- * start height z0, span periods: what computes the frames on screen
- * (malloc'd; NULL: out of memory). */
-char *tui_evolve_command(const bac_scene *scene, double height, double periods);
 
 /* Start the thread (it starts integrating at once; a failure shows in the
  * snapshot's error). NULL with err only for memory or the thread. */

@@ -19,7 +19,7 @@
  * The integration goes on in spans of TUI_EVO_SPAN periods: each starts
  * from the last one's end pose with its phase advanced by the span, so
  * the sliding goes on where it was; the frames of the first span are
- * those of `bacillaria evolve` with the same flags (tui_evolve_command).
+ * those of `bacillaria evolve` with the same flags (tui.h).
  * A failure of the integration (a blob through the wall: the repulsion
  * did not keep it off) is published as the error, and the worker waits
  * for a new scene.
@@ -91,24 +91,6 @@ void tui_evolve_opts(bac_evolve_opts *o, int threads)
     o->periods = TUI_EVO_SPAN;
     o->above_wall = 1;
     o->threads = threads;
-}
-
-char *tui_evolve_command(const bac_scene *scene, double height, double periods)
-{
-    char z[32], p[32], tail[256];
-    snprintf(tail, sizeof tail,
-             " --above-wall --centre 0,0,%s --orientation 1,-1,0,0 --integrator rkck "
-             "--tol 1e-6 --steps %d --periods %s",
-             bac_format_double(z, height), TUI_EVO_STEPS, bac_format_double(p, periods));
-    int n = bac_scene_flags(scene, NULL, 0);
-    size_t len = strlen("bacillaria evolve") + (size_t)n + strlen(tail) + 1;
-    char *cmd = malloc(len);
-    if (!cmd)
-        return NULL;
-    int k = snprintf(cmd, len, "bacillaria evolve");
-    bac_scene_flags(scene, cmd + k, len - (size_t)k);
-    strcat(cmd, tail);
-    return cmd;
 }
 
 /* ---- the snapshot's arrays ---- */
