@@ -483,7 +483,7 @@ static const char *help_lines[] = {
     "                          (summary.json, timeseries.csv)",
     "g                         render this instant (PNG, OpenGL)",
     "a                         anchored scene: the wall on / off",
-    "e                         evolve: the colony above the wall in time",
+    "e                         evolve: in time above the wall",
     "?                         this help; any key closes it",
     "q, Ctrl-C                 quit",
     "",
