@@ -137,6 +137,12 @@ static void range_ticks(double *lo, double *hi, double min_span, int n, double f
 
 #define YLW 6 /* y numbers and the axis line */
 
+/* The long title where it fits in box r's top border, else the short. */
+static const char *fit(tui_rect r, const char *title, const char *brief)
+{
+    return (int)strlen(title) + 6 <= r.w ? title : brief;
+}
+
 /* A strip chart of v against the history's t (and the frame's point),
  * in box r; y clamped to [floor_, ceil_] (NAN: none). */
 static void draw_chart(tui_rect r, const char *title, const tui_evo_snapshot *sn,
@@ -177,10 +183,14 @@ static void draw_chart(tui_rect r, const char *title, const tui_evo_snapshot *sn
 
 void tui_evo_draw_charts(tui_rect height, tui_rect tilt, const tui_evo_snapshot *sn)
 {
-    draw_chart(height, "height of the centre above the wall, z (L_c)", sn, sn->hz, sn->x[2],
-               0.0, NAN, 0.05, PAIR_OMEGA);
-    draw_chart(tilt, "tilt of the colony's plane to the wall (deg)", sn, sn->htilt, sn->tilt,
-               0.0, 90.0, 2.0, PAIR_UZ);
+    draw_chart(height,
+               fit(height, "height of the centre above the wall, z (L_c)",
+                   "height above the wall, z (L_c)"),
+               sn, sn->hz, sn->x[2], 0.0, NAN, 0.05, PAIR_OMEGA);
+    draw_chart(tilt,
+               fit(tilt, "tilt of the colony's plane to the wall (deg)",
+                   "tilt to the wall (deg)"),
+               sn, sn->htilt, sn->tilt, 0.0, 90.0, 2.0, PAIR_UZ);
 }
 
 /* The extent of the path and the blobs along the view's axes (x, and z
@@ -238,8 +248,9 @@ void tui_evo_draw_path(tui_rect r, const tui_evo_snapshot *sn, int top)
     char note[96] = "";
     if (sn->frames > 0)
         snprintf(note, sizeof note, "t = %.2f T, v turns", sn->t);
-    tui_box(r, top ? "path of the centre from above, x-y (L_c)"
-                   : "path of the centre from the side, x-z (L_c)",
+    tui_box(r, top ? fit(r, "path of the centre from above, x-y (L_c)", "path from above, x-y (L_c)")
+                   : fit(r, "path of the centre from the side, x-z (L_c)",
+                         "path from the side, x-z (L_c)"),
             note);
     axes a = {r.y + 1, r.x + 1 + YLW, r.w - 2 - YLW, r.h - 3, 0, 1, 0, 1};
     if (a.w < 8 || a.h < 2)
