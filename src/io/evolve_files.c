@@ -1,5 +1,8 @@
 /*
- * evolve_files.c: the files of `bacillaria evolve --out DIR`, see evolve_files.h.
+ * evolve_files.c: the files of `bacillaria evolve --out DIR`, see
+ * evolve_files.h. The per-period numbers (displacement, turn, height,
+ * tilt, the means) are the library's (src/evolve/periods.h); here they
+ * are written.
  */
 #include "io/evolve_files.h"
 
@@ -109,37 +112,9 @@ static int evolve_owns(const char *name)
 
 const bac_out_kind bac_out_evolve_kind = {.seal = "summary.json", .owns = evolve_owns};
 
-int bac_evolve_whole_periods(const bac_evolve_result *r, int steps)
-{
-    return r->nrows ? (int)((r->nrows - 1) / (size_t)steps) : 0;
-}
-
-int bac_evolve_mean_velocity(const bac_evolve_result *r, int steps, size_t b, double v[3])
-{
-    int W = bac_evolve_whole_periods(r, steps);
-    const bac_pose *s = &r->pose[b], *e = &r->pose[(size_t)W * steps * r->nbodies + b];
-    for (int i = 0; i < 3; i++)
-        v[i] = W > 0 ? (e->x[i] - s->x[i]) / W : 0.0;
-    return W;
-}
-
 static const bac_pose *pose_at(const bac_evolve_result *r, size_t row, size_t b)
 {
     return &r->pose[row * r->nbodies + b];
-}
-
-/* The rotation from a to b (b = d a): its angle in [0, pi] and lab axis. */
-static double turn_between(const double a[4], const double b[4], double axis[3])
-{
-    double ai[4] = {a[0], -a[1], -a[2], -a[3]}, d[4];
-    bac_quat_mul(b, ai, d);
-    if (d[0] < 0)
-        for (int i = 0; i < 4; i++)
-            d[i] = -d[i];
-    double s = sqrt(d[1] * d[1] + d[2] * d[2] + d[3] * d[3]);
-    for (int i = 0; i < 3; i++)
-        axis[i] = s > 0 ? d[1 + i] / s : 0.0;
-    return 2.0 * atan2(s, d[0]);
 }
 
 /* The stream's text once closed (open_memstream sets buf and size at
@@ -278,28 +253,6 @@ char *bac_evolve_trajectory_csv(const bac_evolve_result *r, size_t *len)
     return close_text(f, &buf, &size, len);
 }
 
-/* Period k of body b: lab displacement d, the same in the body's frame at
- * the start, the turn and its axis. */
-static double period_motion(const bac_evolve_result *r, int steps, size_t b, int k, double d[3],
-                            double db[3], double axis[3])
-{
-    const bac_pose *p0 = pose_at(r, (size_t)k * steps, b), *p1 = pose_at(r, (size_t)(k + 1) * steps, b);
-    for (int i = 0; i < 3; i++)
-        d[i] = p1->x[i] - p0->x[i];
-    double inv[4] = {p0->q[0], -p0->q[1], -p0->q[2], -p0->q[3]};
-    bac_quat_rotate(inv, d, db);
-    return turn_between(p0->q, p1->q, axis);
-}
-
-double bac_evolve_tilt(const bac_pose *p)
-{
-    const double ey[3] = {0, 1, 0};
-    double n[3];
-    bac_quat_rotate(p->q, ey, n);
-    double c = fabs(n[2]) > 1.0 ? 1.0 : fabs(n[2]);
-    return acos(c) * 180.0 / 3.14159265358979323846;
-}
-
 char *bac_evolve_periods_csv(const bac_evolve_result *r, int steps, size_t *len)
 {
     char *buf = NULL;
@@ -313,12 +266,13 @@ char *bac_evolve_periods_csv(const bac_evolve_result *r, int steps, size_t *len)
     for (size_t b = 0; b < r->nbodies; b++)
         for (int k = 0; k < W; k++) {
             double d[3], db[3], ax[3];
-            double turn = period_motion(r, steps, b, k, d, db, ax);
+            double turn = bac_evolve_period_motion(r, steps, b, k, d, db, ax);
             fprintf(f, "%zu,%d,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g,%.17g", b + 1,
                     k + 1, d[0], d[1], d[2], db[0], db[1], db[2], turn, ax[0], ax[1], ax[2]);
-            const bac_pose *end = pose_at(r, (size_t)(k + 1) * steps, b);
+            double height, tilt;
+            bac_evolve_period_end(r, steps, b, k + 1, &height, &tilt);
             if (r->wall)
-                fprintf(f, ",%.17g,%.17g", end->x[2], bac_evolve_tilt(end));
+                fprintf(f, ",%.17g,%.17g", height, tilt);
             fputc('\n', f);
         }
     return close_text(f, &buf, &size, len);
@@ -348,9 +302,7 @@ static json_t *body_json(const bac_evolve_result *r, int steps, size_t b)
     json_object_set_new(o, "start", pose_json(pose_at(r, 0, b)));
     json_object_set_new(o, "end", pose_json(pose_at(r, r->nrows - 1, b)));
     int W = bac_evolve_whole_periods(r, steps);
-    double v[3] = {0, 0, 0}, turn = 0.0, d[3], db[3], ax[3];
-    for (int k = 0; k < W; k++)
-        turn += period_motion(r, steps, b, k, d, db, ax) / W;
+    double v[3] = {0, 0, 0}, turn = bac_evolve_mean_turn(r, steps, b);
     bac_evolve_mean_velocity(r, steps, b, v);
     json_object_set_new(o, "mean_velocity", W ? vec(v, 3) : json_null());
     json_object_set_new(o, "mean_turn_per_period", W ? json_real(turn) : json_null());

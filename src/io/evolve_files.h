@@ -46,6 +46,7 @@
 #include <stddef.h>
 
 #include "evolve/evolve.h"
+#include "evolve/periods.h" /* the per-period numbers the files write */
 #include "io/output.h"
 
 /* What evolve's own settings are, wherever they are given (the command's
@@ -72,17 +73,6 @@ extern const bac_param bac_evolve_rows[];
 
 extern const bac_out_kind bac_out_evolve_kind;
 extern const char *const bac_out_evolve_files[5]; /* the seal last */
-
-/* The angle between the body's plane (its frame's x-z plane) and the wall
- * z = 0, degrees in [0, 90]: 0 lying flat, 90 standing. */
-double bac_evolve_tilt(const bac_pose *p);
-
-/* The whole periods of a result (rows at multiples of steps). */
-int bac_evolve_whole_periods(const bac_evolve_result *r, int steps);
-
-/* Body b's mean velocity over the whole periods into v (L_c/T; 0 without
- * one), what summary.json and the text summary say; the whole periods. */
-int bac_evolve_mean_velocity(const bac_evolve_result *r, int steps, size_t b, double v[3]);
 
 /* The tracers of path into *pts (3 *n, malloc'd): BAC_EINPUT naming the
  * file and line, BAC_EIO, BAC_ENOMEM. */
