@@ -388,8 +388,9 @@ def gait(prior=None, **kwargs):
 # "Studies"; src/api/api_study.c) ----
 
 _SWEPT = ("nrods", "aspect", "amplitude", "nlambda", "wall_gap", "harmonic_amplitude",
-          "harmonic_phase")
-_WORD_COLUMNS = ("quality", "body")
+          "harmonic_phase", "height")
+_WORD_COLUMNS = ("quality", "body", "status")
+_POSES = ("centre", "orientation")  # evolve's, in a sweep in time: sequences of numbers
 
 try:
     for _f in (_lib.bac_api_sweep, _lib.bac_api_optimize):
@@ -454,20 +455,29 @@ def sweep(text=False, **kwargs):
     amplitude 0.84, nlambda 0.2. optimize=True: each row the N_lambda of
     the largest eta and of the largest |U_swim| (eta_only=True: eta only),
     as `sweep --optimize`. shard="K/M": the rows r with r mod M = K - 1.
+    evolve=True: each row the scene integrated in time, as `sweep --evolve`:
+    evolve()'s keywords (periods, steps, integrator, above_wall, centre,
+    orientation, shear, threads, ...) hold for every row, and height (with
+    above_wall=True) sweeps the start height above the wall, L_c; the
+    columns are the run's summary (mean velocity and turn, the settled
+    height and tilt, "status" "ok" or "failed", docs/commands.md).
     Every other keyword is a scene parameter, as run()'s (quality="preview",
     body="flagellum", ...).
 
     Returns a dict with one entry a column of the command's DIR/sweep.csv
     (DIR/optimize.csv with optimize), in the rows' order (row numbers in
     "row"): a numpy array of float64 (NaN where the CSV's field is empty:
-    R_circle of a straight path, U1_rft of a body without rods), but
-    "quality" and "body" lists of words. The numbers are the file's, to the
+    R_circle of a straight path, U1_rft of a body without rods, the results
+    of a failed run in time), but "quality", "body" (and "status") lists of
+    words. The numbers are the file's, to the
     bit. text=True: the CSV's text instead, byte for byte the file's but
     for the wall times. ValueError for bad input, naming the flag
     ("--nlambda: step must be > 0 in '0:2:0'")."""
     spec = {}
     for k, v in kwargs.items():
-        spec[k] = _range(v) if k.replace("-", "_") in _SWEPT else _value(v)
+        name = k.replace("-", "_")
+        spec[k] = (_range(v) if name in _SWEPT
+                   else _evolve_value(v) if name in _POSES else _value(v))
     csv = _study(_lib.bac_api_sweep, spec)
     return csv if text else _sweep_columns(csv)
 

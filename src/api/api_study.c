@@ -16,6 +16,7 @@
 #include <string.h>
 
 #include "core/bac_err.h"
+#include "io/evolve_files.h"
 #include "io/study_text.h"
 #include "model/scene.h"
 #include "study/optimize.h"
@@ -31,7 +32,30 @@ typedef struct {
     char *ranges[BAC_SWEEP_NSWEPT];
     char shard[32];
     bac_optimize_opts oo;
+    int evolve;             /* "evolve": true, each row in time */
+    bac_evolve_settings ev; /* evolve's keys (io/evolve_files.h) */
+    const char *ev_given;   /* the first of them given (a row's name), or NULL */
 } study_call;
+
+/* evolve's key ('_' for '-') onto c->ev; *mine whether key was one. A
+ * centre or an orientation may be an array of numbers. */
+static bac_status evolve_key(study_call *c, const char *name, const json_t *v, int *mine,
+                             bac_err *err)
+{
+    const bac_param *row = NULL;
+    for (const bac_param *p = bac_evolve_rows; p->name && !row; p++)
+        if (bac_param_name_is(name, p->name))
+            row = p;
+    if (!(*mine = row != NULL))
+        return BAC_OK;
+    char buf[512], num[64];
+    const char *text = buf;
+    bac_status st = json_is_array(v) ? bac_api_numbers_text(name, v, buf, sizeof buf, err)
+                                     : bac_api_value_text(name, v, num, &text, err);
+    if (!c->ev_given)
+        c->ev_given = row->name;
+    return st ? st : bac_param_set(row, &c->ev, text, err);
+}
 
 /* key with '_' for '-', into buf. */
 static const char *dashed(const char *key, char *buf, size_t cap)
@@ -86,11 +110,15 @@ static bac_status sweep_key(study_call *c, const char *name, const json_t *v, in
         if (!json_is_boolean(v))
             return bac_fail(err, BAC_EINPUT, "%s must be true or false", name);
         *(name[0] == 'o' ? &c->spec.optimize : &c->spec.eta_only) = json_is_true(v);
+    } else if (!strcmp(name, "evolve")) {
+        if (!json_is_boolean(v))
+            return bac_fail(err, BAC_EINPUT, "evolve must be true or false");
+        c->evolve = json_is_true(v);
     } else if (!strcmp(name, "shard")) {
         static const bac_param row = {BAC_ROW_SHARD, .offset = offsetof(study_call, spec.shard)};
         return bac_param_set(&row, c, json_is_string(v) ? json_string_value(v) : "", err);
     } else {
-        *mine = 0;
+        return evolve_key(c, name, v, mine, err);
     }
     return BAC_OK;
 }
@@ -134,7 +162,7 @@ static bac_status apply_key(study_call *c, bac_scene *scene, const char *key, co
                         "--help, '_' for '-'; or %s's own: %s)",
                         key, c->which == STUDY_SWEEP ? "sweep" : "optimize",
                         c->which == STUDY_SWEEP ? "the swept ranges, harmonic, optimize, "
-                                                  "eta_only, shard"
+                                                  "eta_only, shard, evolve and evolve's"
                                                 : "coarse_quality, tol");
     return bac_scene_set(scene, p, text, err);
 }
@@ -216,6 +244,24 @@ static int study_fail(bac_status st, const bac_err *err, char *errmsg, size_t ca
     return (int)st;
 }
 
+/* The sweep's spec in time from evolve's keys, as `sweep --evolve` makes
+ * it (cmd_sweep.c); BAC_OK or an evolve key given without evolve. */
+static bac_status evolve_spec(study_call *c, bac_sweep_evolve *ev, bac_err *err)
+{
+    if (!c->evolve)
+        return c->ev_given ? bac_fail(err, BAC_EINPUT,
+                                      "%s: a setting of the integration in time (give "
+                                      "evolve=true)", c->ev_given)
+                           : BAC_OK;
+    bac_evolve_settings s = c->ev;
+    bac_evolve_settings_flow(&s);
+    *ev = (bac_sweep_evolve){.opts = s.eo, .phase = s.phase};
+    memcpy(ev->start.x, s.centre, sizeof s.centre);
+    memcpy(ev->start.q, s.orientation, sizeof s.orientation);
+    c->spec.evolve = ev;
+    return BAC_OK;
+}
+
 int bac_api_sweep(const char *params, char **csv, char *errmsg, size_t cap)
 {
     bac_err err;
@@ -228,11 +274,17 @@ int bac_api_sweep(const char *params, char **csv, char *errmsg, size_t cap)
     study_call c = {.which = STUDY_SWEEP};
     c.spec.ranges[BAC_SW_ASPECT] = "8.7"; /* sweep's defaults (cmd_sweep.c) */
     c.spec.ranges[BAC_SW_AMPLITUDE] = "0.84";
+    bac_evolve_settings_default(&c.ev);
     bac_scene fixed;
     bac_sweep_plan plan;
+    bac_sweep_evolve ev;
     bac_status st = read_params(params, &c, &fixed, &err);
+    if (!st)
+        st = evolve_spec(&c, &ev, &err);
     if (!st && !(st = bac_sweep_plan_build(&c.spec, &fixed, &plan, &err))) {
-        st = sweep_rows(&plan, csv, &err);
+        st = bac_sweep_plan_check_starts(&plan, &err); /* in time: every start first */
+        if (!st)
+            st = sweep_rows(&plan, csv, &err);
         bac_sweep_plan_free(&plan);
     }
     for (int k = 0; k < BAC_SWEEP_NSWEPT; k++)

@@ -16,6 +16,7 @@
 
 #include "cli/cli.h"
 #include "core/bac_err.h"
+#include "io/evolve_files.h"
 #include "model/scene.h"
 #include "study/sweep.h"
 
@@ -24,6 +25,8 @@ typedef struct {
     bac_sweep_spec spec;
     const char *out; /* the folder, required */
     int resume;
+    int evolve;             /* --evolve: each row in time, with ev's settings */
+    bac_evolve_settings ev; /* evolve's flags (io/evolve_files.h) */
 } bac_sweep_args;
 
 /* The sweep of args over the fixed scene (its flags applied, as

@@ -65,6 +65,37 @@ json_t *bac_sweep_scene_record(const bac_scene *sc, int legacy, int skip_swept)
     return f;
 }
 
+/* In time: the integration's settings and the start, all that makes the
+ * rows' numbers (threads too: their last bits depend on it). */
+static json_t *evolve_record(const bac_sweep_evolve *ev)
+{
+    const bac_evolve_opts *o = &ev->opts;
+    json_t *e = json_object(), *g = json_array(), *c = json_array(), *q = json_array();
+    for (int i = 0; i < 9; i++)
+        json_array_append_new(g, json_real(o->grad[i]));
+    for (int i = 0; i < 3; i++)
+        json_array_append_new(c, json_real(ev->start.x[i]));
+    for (int i = 0; i < 4; i++)
+        json_array_append_new(q, json_real(ev->start.q[i]));
+    json_object_set_new(e, "integrator", json_string(bac_integrator_name(o->method)));
+    json_object_set_new(e, "steps", json_integer(o->steps));
+    json_object_set_new(e, "periods", json_real(o->periods));
+    json_object_set_new(e, "tol", json_real(o->tol));
+    json_object_set_new(e, "gradient", g);
+    json_object_set_new(e, "above_wall", json_boolean(o->above_wall));
+    json_object_set_new(e, "lab_frame", json_boolean(o->lab_frame));
+    json_object_set_new(e, "steric_strength", json_real(o->steric.strength));
+    json_object_set_new(e, "steric_range", json_real(o->steric.range));
+    json_object_set_new(e, "steric_contact", json_real(o->steric.contact));
+    json_object_set_new(e, "steric_cutoff", json_real(o->steric.cutoff));
+    json_object_set_new(e, "no_steric", json_boolean(o->no_steric));
+    json_object_set_new(e, "threads", json_integer(o->threads));
+    json_object_set_new(e, "centre", c);
+    json_object_set_new(e, "orientation", q);
+    json_object_set_new(e, "phase", json_real(ev->phase));
+    return e;
+}
+
 char *bac_sweep_plan_manifest(const bac_sweep_plan *plan)
 {
     json_t *o = json_object(), *r = json_object();
@@ -79,6 +110,8 @@ char *bac_sweep_plan_manifest(const bac_sweep_plan *plan)
     json_object_set_new(o, "fixed", f);
     json_object_set_new(o, "columns", json_string(bac_sweep_plan_header(plan)));
     json_object_set_new(o, "shard", json_pack("[ii]", plan->shard_k, plan->shard_m));
+    if (plan->evolve)
+        json_object_set_new(o, "evolve", evolve_record(&plan->ev));
     char *t = json_dumps(o, JSON_INDENT(2) | JSON_SORT_KEYS | JSON_REAL_PRECISION(17));
     json_decref(o);
     return t;
@@ -172,6 +205,8 @@ bac_status bac_sweep_row_line(const bac_sweep_plan *plan, const char *dir, long 
         snprintf(msg, msgcap, "%s", err.msg);
         return st;
     }
+    if (r.status && !strcmp(r.status, "failed")) /* in time: a result, said */
+        fprintf(stderr, "bacillaria sweep: %s: the row says failed\n", r.failure);
     if (kept) {
         st = write_series(dir, row, &p, &err);
         bac_period_free(&p);

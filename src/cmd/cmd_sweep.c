@@ -41,6 +41,7 @@
 #include <errno.h>
 #include <fcntl.h>
 #include <limits.h>
+#include <math.h>
 #include <stddef.h>
 #include <stdio.h>
 #include <stdlib.h>
@@ -77,6 +78,10 @@ static const bac_param sweep_opts[] = {
               "the amplitude; 0 drops the term); not swept by default"),
     RANGE_ROW(BAC_SW_HP, "harmonic-phase", NULL,
               "p of that harmonic, degrees; not swept by default"),
+    RANGE_ROW(BAC_SW_HEIGHT, "height", NULL,
+              "with --evolve --above-wall: the start height above the\n"
+              "wall (the centre's z), L_c; not swept by default (the\n"
+              "z of --centre)"),
     {.name = "harmonic", .metavar = "K", .type = BAC_PARAM_INT, .offset = S(spec.harmonic), .min = 1,
      .max = 64,
      .help = "the harmonic k of --waveform whose amplitude and phase\n"
@@ -103,22 +108,55 @@ static const bac_param sweep_opts[] = {
              "array's task K of M; give each its own DIR and\nconcatenate the CSVs)"},
     {.name = "help", .type = BAC_PARAM_HELP},
     {0}};
+/* --evolve, before evolve's own rows (their group). */
+static const bac_param evolve_row = {
+    .name = "evolve", .type = BAC_PARAM_FLAG, .offset = S(evolve), .group = "in time",
+    .help = "each row the scene integrated in time as bacillaria\n"
+            "evolve does it (its flags below), its summary a row:\n"
+            "the mean velocity and turn, above the wall the settled\n"
+            "height and tilt (docs/commands.md)"};
 #undef RANGE_ROW
 #undef S
+
+/* The table: sweep's swept rows, --evolve and evolve's rows
+ * (io/evolve_files.h) moved to the offset of args.ev, then sweep's flags
+ * from --out on. */
+static bac_param sweep_table[64];
+
+static void build_opts(void)
+{
+    size_t n = 0;
+    const bac_param *p = sweep_opts;
+    for (; p->name && strcmp(p->name, "out"); p++)
+        sweep_table[n++] = *p;
+    sweep_table[n++] = evolve_row;
+    for (const bac_param *e = bac_evolve_rows; e->name; e++) {
+        sweep_table[n] = *e;
+        sweep_table[n].offset += offsetof(bac_sweep_args, ev);
+        sweep_table[n++].group = NULL;
+    }
+    for (; p->name; p++)
+        sweep_table[n++] = *p;
+    memset(&sweep_table[n], 0, sizeof sweep_table[n]);
+}
 
 static const bac_cli_cmd sweep_cmd = {
     .name = "sweep",
     .usage = "usage: bacillaria sweep [--nlambda R] [--nrods R] [--aspect R] [--amplitude R]\n"
              "                        [--harmonic K --harmonic-amplitude R --harmonic-phase R]\n"
              "                        [--wall [--wall-gap R]]\n"
-             "                        [other scene flags] [--resume] --out DIR\n\n"
+             "                        [other scene flags] [--resume] --out DIR\n"
+             "       bacillaria sweep --evolve [evolve's flags] [--above-wall --height R]\n"
+             "                        [--nlambda R] [--nrods R] ... --out DIR\n\n"
              "One period for every combination; one row each of DIR/sweep.csv with the\n"
              "summary of bacillaria run. R: start:stop:step (stop included) or a list,\n"
              "combined with commas, e.g. --nrods 10,16,20:60:10. Rows are appended\n"
              "whole and fsync'd; after a kill, --resume computes only what is missing.\n"
-             "Other scene flags as for bacillaria run (see bacillaria run --help).\n",
+             "Other scene flags as for bacillaria run (see bacillaria run --help).\n"
+             "With --evolve each row is a run of bacillaria evolve instead, and its\n"
+             "summary (--threads: the last bits depend on it).\n",
     .scene = BAC_CLI_SCENE_UNLISTED,
-    .opts = sweep_opts};
+    .opts = sweep_table};
 
 /* The folder and its record: a new sweep writes DIR/sweep.json, a resumed
  * one must match it. cpath gets the CSV's path, *csv_exists whether it is
@@ -213,6 +251,10 @@ static int drive(const char *cmd, const bac_sweep_plan *plan, const char *out, i
     bac_err err;
     unsigned char *done = NULL;
     bac_sweep_csv csv = {.fd = -1, .path = cpath};
+    if (bac_sweep_plan_check_starts(plan, &err)) { /* in time: before any file */
+        status = bac_cli_error(cmd, BAC_EINPUT, err.msg);
+        goto out;
+    }
     if (bac_out_prepare_dir(out, &err)) {
         status = bac_cli_error(cmd, BAC_EINPUT, err.msg);
         goto out;
@@ -281,7 +323,17 @@ int bac_sweep_drive(const char *cmd, const bac_sweep_args *args, const bac_scene
 {
     bac_sweep_plan plan;
     bac_err err;
-    bac_status st = bac_sweep_plan_build(&args->spec, fixed, &plan, &err);
+    bac_sweep_spec spec = args->spec;
+    bac_sweep_evolve ev;
+    if (args->evolve) { /* evolve's settings as bacillaria evolve reads them */
+        bac_evolve_settings s = args->ev;
+        bac_evolve_settings_flow(&s);
+        ev = (bac_sweep_evolve){.opts = s.eo, .phase = s.phase};
+        memcpy(ev.start.x, s.centre, sizeof s.centre);
+        memcpy(ev.start.q, s.orientation, sizeof s.orientation);
+        spec.evolve = &ev;
+    }
+    bac_status st = bac_sweep_plan_build(&spec, fixed, &plan, &err);
     if (st)
         return bac_cli_error(cmd, st, err.msg);
     decide_legacy(&plan, args->out, args->resume);
@@ -294,13 +346,44 @@ int bac_sweep_drive(const char *cmd, const bac_sweep_args *args, const bac_scene
     return status;
 }
 
+/* The first of evolve's flags that argv gives, or NULL: argv read again
+ * into settings whose fields are NaN (a double's, a centre's) or -1 (an
+ * integer's, a flag's) until given, which no given value is. */
+static const char *evolve_flag_given(int argc, char **argv)
+{
+    bac_sweep_args probe = {.out = NULL};
+    memset(&probe.ev, 0xff, sizeof probe.ev);
+    bac_scene sc;
+    bac_scene_defaults(&sc);
+    int status = bac_cli_parse(&sweep_cmd, argc, argv, &probe, &sc);
+    if (status == BAC_CLI_GO)
+        bac_scene_clear(&sc);
+    for (const bac_param *p = bac_evolve_rows; status == BAC_CLI_GO && p->name; p++) {
+        const char *f = (const char *)&probe.ev + p->offset;
+        int given = p->type == BAC_PARAM_INT || p->type == BAC_PARAM_FLAG
+                        ? *(const int *)(const void *)f != -1
+                        : !isnan(*(const double *)(const void *)f);
+        if (given)
+            return p->name;
+    }
+    return NULL;
+}
+
 static int sweep_scene(int argc, char **argv, bac_scene *fixed)
 {
     const char *cmd = "sweep";
     bac_sweep_args args = {.out = NULL};
+    bac_evolve_settings_default(&args.ev);
     int status = bac_cli_parse(&sweep_cmd, argc, argv, &args, fixed);
     if (status != BAC_CLI_GO)
         return status;
+    const char *given = args.evolve ? NULL : evolve_flag_given(argc, argv);
+    if (given) {
+        char msg[128];
+        snprintf(msg, sizeof msg, "--%s: a setting of the integration in time (give --evolve)",
+                 given);
+        return bac_cli_error(cmd, BAC_EINPUT, msg);
+    }
     if (!args.out)
         return bac_cli_error(cmd, BAC_EINPUT, "--out DIR is required");
     return bac_sweep_drive(cmd, &args, fixed);
@@ -309,6 +392,7 @@ static int sweep_scene(int argc, char **argv, bac_scene *fixed)
 /* The scene owns the sliding data the parse read (src/model/scene.h). */
 int bac_cmd_sweep(int argc, char **argv)
 {
+    build_opts();
     bac_scene fixed;
     bac_scene_defaults(&fixed);
     int status = sweep_scene(argc, argv, &fixed);

@@ -27,7 +27,7 @@
 const char *const bac_sweep_names[NSWEPT] = {"nrods",          "aspect",
                                              "amplitude",      "wall-gap",
                                              "harmonic-amplitude", "harmonic-phase",
-                                             "nlambda"};
+                                             "height",         "nlambda"};
 
 /* A free body's columns: the scene's, the period's numbers the quantity
  * table marks BAC_IN_SWEEP (period/quantity.h, in its order), the layout's. */
@@ -39,6 +39,12 @@ static const char *HEADER_HELD = "row,nrods,aspect,amplitude,nlambda,wall_gap,Q_
                                  "Q_amplitude,P_swim,epsilon,F_anchor_max,T_anchor_max,"
                                  "S_max,samples,blobs_per_rod,blob_radius,blob_spacing,"
                                  "wall_seconds";
+
+/* In time (sweep_evolve.c writes them): the scene's, the start height
+ * above the wall, the run's status and summary, its work. */
+static const char *HEADER_EVOLVE_RUN = ",status,t_end,mean_vx,mean_vy,mean_vz,mean_turn";
+static const char *HEADER_EVOLVE_WALL = ",height,height_drift,tilt,tilt_drift,min_gap,min_gap_t";
+static const char *HEADER_EVOLVE_WORK = ",steps,solves,wall_seconds";
 
 static const char *HEADER_OPT = "row,nrods,aspect,amplitude,nlambda_eta_max,eta_max,"
                                 "nlambda_speed_max,U_swim_at_speed_max,evaluations,"
@@ -102,6 +108,15 @@ static bac_status plan_range(bac_sweep_plan *plan, int k, bac_err *out)
         return bac_fail(out, st, "%s", err.msg);
     if (k == BAC_SW_HC || k == BAC_SW_HP)
         return BAC_OK;
+    if (k == BAC_SW_HEIGHT) { /* a start above the wall */
+        for (int i = 0; i < plan->nv[k]; i++)
+            if (!(plan->vals[k][i] > 0.0) || plan->vals[k][i] > 1e6)
+                return bac_fail(out, BAC_EINPUT,
+                                "--height: the start height above the wall must be in (0, "
+                                "1e6] L_c, got %.12g",
+                                plan->vals[k][i]);
+        return BAC_OK;
+    }
     const bac_param *p = bac_param_find(bac_sweep_names[k]);
     for (int i = 0; i < plan->nv[k]; i++) {
         bac_scene probe = plan->fixed;
@@ -253,8 +268,13 @@ static bac_status plan_scenes(bac_sweep_plan *plan, bac_err *out)
 static void column_kind(const bac_sweep_plan *plan, bac_sweep_col *c)
 {
     static const char *const ints[] = {"row", "nrods", "samples", "blobs_per_rod",
-                                       "evaluations", "coarse_evaluations"};
-    static const char *const swept[] = {"aspect", "amplitude", "nlambda", "wall_gap"};
+                                       "evaluations", "coarse_evaluations", "steps", "solves"};
+    static const char *const swept[] = {"aspect", "amplitude", "nlambda", "wall_gap",
+                                        "start_height"};
+    /* in time: the run's summary, empty when it failed */
+    static const char *const results[] = {"mean_vx", "mean_vy",      "mean_vz", "mean_turn",
+                                          "height",  "height_drift", "tilt",    "tilt_drift",
+                                          "min_gap", "min_gap_t"};
     static const char *const secs[] = {"wall_seconds", "seconds_coarse", "seconds_refine"};
     char hk[16] = "", hp[16] = "";
     if (plan->harmonic) {
@@ -288,7 +308,12 @@ static void column_kind(const bac_sweep_plan *plan, bac_sweep_col *c)
         c->role = BAC_SWEEP_SPEED;
     else if (!strcmp(n, "quality") || !strcmp(n, "body"))
         c->role = BAC_SWEEP_WORDS;
-    if (c->role == BAC_SWEEP_WORDS)
+    else if (plan->evolve && !strcmp(n, "status"))
+        c->role = BAC_SWEEP_STATUS;
+    for (size_t i = 0; plan->evolve && i < sizeof results / sizeof results[0]; i++)
+        if (!strcmp(n, results[i]))
+            c->role = BAC_SWEEP_RESULT;
+    if (c->role == BAC_SWEEP_WORDS || c->role == BAC_SWEEP_STATUS)
         c->format = BAC_SWEEP_WORD;
 }
 
@@ -316,13 +341,17 @@ static void plan_header(bac_sweep_plan *plan)
     size_t cap = sizeof plan->header;
     char results[256];
     bac_quantity_keys(BAC_IN_SWEEP, results, sizeof results);
-    int n = plan->optimize || plan->held
+    int wall = plan->ev.opts.above_wall;
+    int n = plan->evolve ? snprintf(plan->header, cap, "%s%s%s%s%s", HEADER_HEAD,
+                                    wall ? ",start_height" : "", HEADER_EVOLVE_RUN,
+                                    wall ? HEADER_EVOLVE_WALL : "", HEADER_EVOLVE_WORK)
+            : plan->optimize || plan->held
                 ? snprintf(plan->header, cap, "%s", plan->optimize ? HEADER_OPT : HEADER_HELD)
                 : snprintf(plan->header, cap, "%s%s%s", HEADER_HEAD, results, HEADER_TAIL);
     if (plan->harmonic)
         n += snprintf(plan->header + n, cap - (size_t)n, ",c%d,p%d", plan->harmonic,
                       plan->harmonic);
-    if (plan->turning && !plan->optimize && !plan->held) { /* dtheta, R_circle */
+    if (plan->turning && !plan->optimize && !plan->held && !plan->evolve) { /* dtheta, R_circle */
         bac_quantity_keys(BAC_IN_SWEEP_TURN, results, sizeof results);
         n += snprintf(plan->header + n, cap - (size_t)n, "%s", results);
     }
@@ -352,10 +381,47 @@ void bac_sweep_plan_words(const bac_sweep_plan *plan, const bac_scene *sc, char 
              k ? k->name : "?");
 }
 
+/* In time: what the rows' runs need of the plan, and what they refuse. */
+static bac_status plan_evolve(const bac_sweep_spec *args, bac_sweep_plan *plan, bac_err *out)
+{
+    if (!plan->evolve)
+        return args->ranges[BAC_SW_HEIGHT]
+                   ? bac_fail(out, BAC_EINPUT, "%s", "--height: the start height of a sweep in "
+                                                     "time (give --evolve --above-wall)")
+                   : BAC_OK;
+    const bac_evolve_opts *o = &plan->ev.opts;
+    if (plan->held)
+        return bac_fail(out, BAC_EINPUT, "%s", "--evolve: the anchored colony (--wall) is held "
+                             "where it is: nothing moves (--above-wall is the free colony "
+                             "above the wall)");
+    if (args->optimize)
+        return bac_fail(out, BAC_EINPUT, "%s", "--optimize: not with --evolve (each row is a "
+                                               "run in time)");
+    if (args->series)
+        return bac_fail(out, BAC_EINPUT, "%s", "--series: not with --evolve (bacillaria evolve "
+                                               "writes a row's periods and trajectory)");
+    if (args->ranges[BAC_SW_HEIGHT] && !o->above_wall)
+        return bac_fail(out, BAC_EINPUT, "%s", "--height: the start height above the wall "
+                                               "(give --above-wall)");
+    if (o->above_wall && !args->ranges[BAC_SW_HEIGHT] && !(plan->ev.start.x[2] > 0.0))
+        return bac_fail(out, BAC_EINPUT, "--above-wall: the start must be above the wall: "
+                        "give --height R (or --centre X,Y,Z with Z > 0; Z is %g)",
+                        plan->ev.start.x[2]);
+    if (!(o->periods >= 2.0))
+        return bac_fail(out, BAC_EINPUT, "--periods: the settled values of a sweep in time "
+                        "need 2 whole periods at least, got %g (give --periods P)", o->periods);
+    if (o->ntracers || o->progress || o->frame)
+        return bac_fail(out, BAC_EINPUT, "%s", "sweep: a sweep in time has no tracers, "
+                                               "progress or frame callbacks");
+    return BAC_OK;
+}
+
 static bac_status plan_checked(const bac_sweep_spec *args, bac_sweep_plan *plan, bac_err *out)
 {
     bac_status status;
     plan->held = plan->fixed.wall;
+    if ((status = plan_evolve(args, plan, out)))
+        return status;
     if (args->ranges[BAC_SW_GAP] && !plan->held)
         return bac_fail(out, BAC_EINPUT, "%s", "--wall-gap: only with the wall (--wall)");
     if (args->optimize && plan->held)
@@ -452,6 +518,10 @@ bac_status bac_sweep_plan_build(const bac_sweep_spec *spec, const bac_scene *fix
                  table ? fixed->nrods : 16);
         plan->ranges[BAC_SW_NRODS] = plan->nrods_default;
     }
+    if (spec->evolve) {
+        plan->evolve = 1;
+        plan->ev = *spec->evolve;
+    }
     plan->shard_k = spec->shard[1] > 0 ? spec->shard[0] : 1;
     plan->shard_m = spec->shard[1] > 0 ? spec->shard[1] : 1;
     bac_status st = BAC_OK;
@@ -485,6 +555,16 @@ int bac_sweep_plan_mine(const bac_sweep_plan *plan, long row)
     return row % plan->shard_m == plan->shard_k - 1;
 }
 
+bac_pose bac_sweep_plan_start(const bac_sweep_plan *plan, long row)
+{
+    int idx[NSWEPT];
+    row_index(plan, row, idx);
+    bac_pose p = plan->ev.start;
+    if (plan->vals[BAC_SW_HEIGHT])
+        p.x[2] = plan->vals[BAC_SW_HEIGHT][idx[BAC_SW_HEIGHT]];
+    return p;
+}
+
 double bac_sweep_plan_row_size(const bac_sweep_plan *plan, long row)
 {
     bac_scene sc = bac_sweep_plan_scene(plan, row);
@@ -492,6 +572,9 @@ double bac_sweep_plan_row_size(const bac_sweep_plan *plan, long row)
     bac_err err;
     if (bac_period_estimate_scene(&sc, NULL, &e, &err) != BAC_OK)
         return pow((double)sc.nrods * bac_rods_of(&sc)->aspect, 3.0) * 1e-9;
+    if (plan->evolve) /* its solves (rk4's 4 a step) of 3 n unknowns, a dense factor each */
+        return pow(3.0 * e.blobs, 3.0) / 3.0 * 4.0 * plan->ev.opts.steps * plan->ev.opts.periods *
+               1e-9;
     if (e.seconds > 0.0)
         return e.seconds;
     /* the iterative solver's time is not foretold: in the same unit, its

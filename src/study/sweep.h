@@ -34,6 +34,18 @@
  * Resume (sweep_resume.c): given the text of a sweep.csv, the rows that are
  * the plan's, whole and valid, and the text without the others.
  *
+ * In time (spec->evolve; sweep_evolve.c, docs/commands.md "sweep"): each
+ * row is the scene's one body integrated over the given periods
+ * (src/evolve/evolve.h) from the given start, its start height above the
+ * wall swept (height, L_c: the centre's z), and its row the run's
+ * summary (src/evolve/periods.h): the mean velocity and turn per period
+ * over the whole periods and, above the wall, the settled height and tilt
+ * with their drifts and the smallest gap. A numerical failure of a row's
+ * run (a blob through the wall) is that row's result: status "failed",
+ * its results empty, the time it reached; the sweep goes on. Every row's
+ * start is checked before any row runs (bac_sweep_plan_check_starts: one
+ * solve each). Optimize, series and the anchored colony are refused.
+ *
  * Errors are a bac_status and one line in bac_err naming the flag and the
  * value (the flags' names: --nlambda, --harmonic, ...).
  */
@@ -43,10 +55,11 @@
 #include <stddef.h>
 
 #include "core/bac_err.h"
+#include "evolve/evolve.h"
 #include "model/scene.h"
 #include "period/period_types.h"
 
-enum { BAC_SWEEP_NSWEPT = 7 };
+enum { BAC_SWEEP_NSWEPT = 8 };
 /* The swept parameters, in row order (nlambda fastest). */
 enum {
     BAC_SW_NRODS,
@@ -55,11 +68,22 @@ enum {
     BAC_SW_GAP,
     BAC_SW_HC,
     BAC_SW_HP,
+    BAC_SW_HEIGHT, /* in time, above the wall: the start height, L_c */
     BAC_SW_NLAMBDA
 };
 
 /* Their names (the CLI's flags without "--"). */
 extern const char *const bac_sweep_names[BAC_SWEEP_NSWEPT];
+
+/* A sweep in time: the integration of every row (its progress, frame and
+ * tracers are not used) and the body's start (the centre's z replaced by
+ * the row's height when height is swept; the orientation is normalised
+ * where used). */
+typedef struct {
+    bac_evolve_opts opts;
+    bac_pose start; /* L_c, body -> lab */
+    double phase;   /* the sliding's time at t = 0, T */
+} bac_sweep_evolve;
 
 /* What is swept. ranges: "start:stop:step" or lists, combined with commas
  * (src/study/range.h), by parameter; NULL: nrods 16 (or the N of the
@@ -73,6 +97,7 @@ typedef struct {
     int optimize;       /* each row the N_lambda optimum (nlambda is then not swept) */
     int eta_only;       /* with optimize: the eta maximum only */
     int shard[2];       /* K/M; {0, 0} is 1/1 */
+    const bac_sweep_evolve *evolve; /* each row in time (copied); NULL: a period */
 } bac_sweep_spec;
 
 /* A column of the rows: its name (the CSV header's), how its value is
@@ -92,7 +117,9 @@ typedef enum {
     BAC_SWEEP_RFT,    /* U1_rft: empty for a body without rods, else a number */
     BAC_SWEEP_MAYBE,  /* R_circle: a number, or empty (a straight path) */
     BAC_SWEEP_SPEED,  /* optimize's speed columns: empty with eta_only */
-    BAC_SWEEP_WORDS   /* quality, body: the plan's words for the row */
+    BAC_SWEEP_WORDS,  /* quality, body: the plan's words for the row */
+    BAC_SWEEP_STATUS, /* in time: "ok" or "failed" */
+    BAC_SWEEP_RESULT  /* in time: a number when the row's status is ok, else empty */
 } bac_sweep_role;
 typedef struct {
     char name[32];
@@ -118,6 +145,8 @@ typedef struct {
     bac_sweep_col cols[BAC_SWEEP_COLS_MAX]; /* the header's columns */
     long total;     /* rows: the product of nv */
     int optimize;   /* 0 a sweep; 1 optimize; 2 optimize, eta only */
+    int evolve;     /* each row in time (ev) */
+    bac_sweep_evolve ev;
     int shard_k, shard_m;
     char nrods_default[16];  /* the text of nrods when not swept */
     unsigned char *series;   /* one flag a row (spec->series), or NULL: none */
@@ -146,6 +175,14 @@ void bac_sweep_plan_words(const bac_sweep_plan *plan, const bac_scene *sc, char 
 bac_scene bac_sweep_plan_scene(const bac_sweep_plan *plan, long row);
 void bac_sweep_plan_harmonic(const bac_sweep_plan *plan, long row, double *c, double *p);
 
+/* In time: row `row`'s start (the height's z when swept), and every row's
+ * start checked whole by one solve there (the checks of bac_evolve_run:
+ * blobs below the wall, a flow the wall does not allow), in row order,
+ * this shard's rows only; the first bad one named with its parameters
+ * (BAC_EINPUT). Not in time: nothing to check. */
+bac_pose bac_sweep_plan_start(const bac_sweep_plan *plan, long row);
+bac_status bac_sweep_plan_check_starts(const bac_sweep_plan *plan, bac_err *err);
+
 /* Is row one of this shard's? */
 int bac_sweep_plan_mine(const bac_sweep_plan *plan, long row);
 
@@ -164,14 +201,22 @@ typedef struct {
     unsigned char empty[BAC_SWEEP_COLS_MAX];
     char quality[32];
     const char *body; /* static storage: the kind's name */
+    const char *status; /* in time: "ok" or "failed" (static), else NULL */
+    char failure[BAC_ERR_LEN + 272]; /* in time, failed: why, naming the row */
 } bac_sweep_row;
 
 /* Row `row` computed. series (may be NULL): when the row is one of
  * spec->series, its period is moved there (*kept = 1; the caller frees it
  * with bac_period_free), else *kept = 0. On failure err names the row and
- * its parameters. */
+ * its parameters. In time, a numerical failure of the row's run is no
+ * failure of this call: the row says it (status "failed", failure). */
 bac_status bac_sweep_row_compute(const bac_sweep_plan *plan, long row, bac_sweep_row *out,
                                  bac_period *series, int *kept, bac_err *err);
+
+/* In time (sweep_evolve.c): row `row` of scene sc run and its columns up
+ * to the harmonic's put in out (bac_sweep_row_compute adds the rest). */
+bac_status bac_sweep_evolve_row(const bac_sweep_plan *plan, const bac_scene *sc, long row,
+                                bac_sweep_row *out, bac_err *err);
 
 /* The row as one CSV line with its newline, as sweep.csv holds it; the
  * length (snprintf's: >= cap when cut). */

@@ -23,7 +23,8 @@ typedef struct {
     const bac_sweep_plan *plan;
     void (*say)(void *ctx, const char *line);
     void *ctx;
-    int notes; /* notices made */
+    int notes;  /* notices made */
+    int failed; /* in time: the line's status is "failed" */
 } checker;
 
 static void note(checker *c, const char *fmt, ...)
@@ -62,6 +63,8 @@ static void param_text(const checker *c, const char *name, long row, char *buf, 
         snprintf(buf, cap, "%.12g", sc.nlambda);
     else if (!strcmp(name, "wall_gap"))
         snprintf(buf, cap, "%.12g", bac_scene_get(&sc, "wall-gap"));
+    else if (!strcmp(name, "start_height"))
+        snprintf(buf, cap, "%.12g", bac_sweep_plan_start(c->plan, row).x[2]);
     else if (name[0] == 'c')
         snprintf(buf, cap, "%.12g", hc);
     else
@@ -144,10 +147,18 @@ static int check_field(checker *c, long row, int i, const char *f, const bac_sce
     bac_sweep_role role = c->plan->cols[i].role;
     double v;
     int empty_must = (role == BAC_SWEEP_RFT && !rods) ||
-                     (role == BAC_SWEEP_SPEED && plan->optimize == 2);
+                     (role == BAC_SWEEP_SPEED && plan->optimize == 2) ||
+                     (role == BAC_SWEEP_RESULT && c->failed);
     int empty_ok = role == BAC_SWEEP_MAYBE || empty_must;
     if (!*f && empty_ok)
         return 0;
+    if (role == BAC_SWEEP_STATUS) {
+        if (!strcmp(f, "ok") || !strcmp(f, "failed"))
+            return 0;
+        note(c, "row %ld is corrupt (%s is '%.20s', want ok or failed): recomputed", row, name,
+             f);
+        return -1;
+    }
     if (role == BAC_SWEEP_WORDS) { /* the plan's words: ",quality,body" */
         char words[64], want[32];
         bac_sweep_plan_words(plan, sc, words, sizeof words);
@@ -207,6 +218,10 @@ static long check_line(checker *c, char *line, size_t len, long lineno,
     bac_scene sc = bac_sweep_plan_scene(c->plan, row);
     const bac_body_kind *bk = bac_scene_body_kind(&sc);
     int rods = bk && (bk->flags & BAC_KIND_RODS);
+    c->failed = 0; /* in time: whether its results are to be empty */
+    for (int i = 1; i < nf; i++)
+        if (c->plan->cols[i].role == BAC_SWEEP_STATUS)
+            c->failed = !strcmp(fld[i], "failed");
     for (int i = 1; i < nf; i++)
         if (check_field(c, row, i, fld[i], &sc, rods))
             return -1;

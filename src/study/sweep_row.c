@@ -2,7 +2,7 @@
  * sweep_row.c: one row of a sweep (src/study/sweep.h): its scene from the
  * plan, its period (or, with optimize, its N_lambda optimum) computed, its
  * values put in the plan's columns in order, and the row formatted as the
- * CSV line sweep.csv holds. Which rows run, in what order, and where the
+ * CSV line sweep.csv holds (a row in time: sweep_evolve.c). Which rows run, in what order, and where the
  * line goes is the caller's. Nothing prints.
  */
 #include <math.h>
@@ -198,9 +198,14 @@ bac_status bac_sweep_row_compute(const bac_sweep_plan *plan, long row, bac_sweep
     memset(out, 0, sizeof *out);
     out->row = row;
     bac_scene sc = bac_sweep_plan_scene(plan, row);
-    bac_status st = plan->optimize ? optimum_row(plan, &sc, row, out, err)
-                                   : period_row(plan, &sc, row, out, kept ? series : NULL,
-                                                kept, err);
+    bac_status st;
+    if (plan->evolve) { /* in time (sweep_evolve.c), then the harmonic and the words */
+        if (!(st = bac_sweep_evolve_row(plan, &sc, row, out, err)))
+            put_tail(plan, row, &sc, NULL, out);
+    } else {
+        st = plan->optimize ? optimum_row(plan, &sc, row, out, err)
+                            : period_row(plan, &sc, row, out, kept ? series : NULL, kept, err);
+    }
     if (!st && out->ncols != plan->ncols) { /* the writer and the header disagree */
         if (kept && *kept) {
             bac_period_free(series);
@@ -224,7 +229,9 @@ int bac_sweep_row_format(const bac_sweep_plan *plan, const bac_sweep_row *r, cha
         int k;
         if (plan->cols[i].format == BAC_SWEEP_WORD)
             k = snprintf(at, room, "%s%s", sep,
-                         strcmp(plan->cols[i].name, "body") ? r->quality : r->body);
+                         plan->cols[i].role == BAC_SWEEP_STATUS      ? r->status
+                         : strcmp(plan->cols[i].name, "body") ? r->quality
+                                                              : r->body);
         else if (r->empty[i])
             k = snprintf(at, room, "%s", sep);
         else if (plan->cols[i].format == BAC_SWEEP_INT)
