@@ -52,7 +52,7 @@ def same(tmp_path, flags, **kw):
     for k in cols:
         if k in TIMES:
             continue
-        if k in ("quality", "body"):
+        if k in ("quality", "body", "status"):
             assert cols[k] == ref[k], k
         else:
             a, b = cols[k], ref[k]
@@ -143,3 +143,40 @@ def test_bad_input():
         bacillaria.optimize(tol=0.9)
     with pytest.raises(ValueError, match="shard must be"):
         bacillaria.sweep(shard="3/2")
+
+
+def test_sweep_in_time(tmp_path):
+    """sweep(evolve=True): each row a run in time, as `sweep --evolve`
+    (issue 23, item 7): the lying colony above the wall over N_lambda and
+    the start height, one thread; a shard; a failed run's row (NaN where
+    the file's fields are empty, "failed" its status)."""
+    flags = ["--evolve", "--nrods", "6", "--quality", "preview", "--above-wall",
+             "--orientation", "1,-1,0,0", "--periods", "3", "--threads", "1"]
+    kw = dict(evolve=True, nrods=6, quality="preview", above_wall=True,
+              orientation=(1, -1, 0, 0), periods=3, threads=1)
+    cols = same(tmp_path, flags + ["--nlambda", "0.2,1", "--height", "0.8,1.5"],
+                nlambda=[0.2, 1], height=np.array([0.8, 1.5]), **kw)
+    assert list(cols["start_height"]) == [0.8, 0.8, 1.5, 1.5]
+    assert cols["status"] == ["ok"] * 4
+    assert (cols["height"] > 0.5).all() and (cols["tilt"] >= 0).all()
+    (tmp_path / "shard").mkdir()
+    (tmp_path / "fail").mkdir()
+    shard = same(tmp_path / "shard", flags + ["--height", "1,2", "--shard", "2/2"],
+                 height="1,2", shard="2/2", **kw)
+    assert list(shard["row"]) == [1]
+    stand = ["--evolve", "--nrods", "6", "--quality", "preview", "--above-wall", "--no-steric",
+             "--periods", "2", "--threads", "1", "--height", "0.6,3"]
+    fail = same(tmp_path / "fail", stand, evolve=True, nrods=6, quality="preview",
+                above_wall=True, no_steric=True, periods=2, threads=1, height=[0.6, 3])
+    assert fail["status"] == ["failed", "ok"]
+    assert np.isnan(fail["height"][0]) and not np.isnan(fail["height"][1])
+
+
+def test_sweep_in_time_bad_input():
+    with pytest.raises(ValueError, match=r"periods: a setting of the integration in time"):
+        bacillaria.sweep(periods=3)
+    with pytest.raises(ValueError, match=r"--height: the start height above the wall \(give"):
+        bacillaria.sweep(evolve=True, periods=2, height=1)
+    with pytest.raises(ValueError, match=r"height 0.01\): evolve: at the start"):
+        bacillaria.sweep(evolve=True, above_wall=True, periods=2, nrods=6, quality="preview",
+                         height=0.01)
