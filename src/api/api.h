@@ -164,7 +164,13 @@ int bac_api_gait(const char *params, const double *prior, int rows, int cols, ch
  *     one number, or an array of numbers; harmonic (an integer K), optimize
  *     and eta_only (true/false), shard ("K/M"). Unswept as the command's:
  *     nrods 16 (or the N of the sliding data), aspect 8.7, amplitude 0.84,
- *     nlambda 0.2.
+ *     nlambda 0.2. evolve (true/false): each row in time, as `sweep
+ *     --evolve`, with evolve's keys as bac_api_evolve takes them (periods,
+ *     steps, integrator, tol, centre, orientation, phase, shear, extension,
+ *     above_wall, steric_strength, steric_range, no_steric, threads,
+ *     lab_frame; refused without evolve) and height a swept range (the
+ *     start height above the wall, L_c); every row's start is checked
+ *     before any row runs.
  *   bac_api_optimize: coarse_quality (a quality's word, or "same") and tol
  *     (in (0, 0.5]), as optimize's --coarse-quality and --tol.
  * On BAC_OK: *csv is the text `sweep --out DIR` writes to DIR/sweep.csv

@@ -7,11 +7,16 @@
  *
  * R is a range "start:stop:step" (stop included) or a list, combined with
  * commas ("10,16,20:60:10"). Rows run in a fixed order (nrods, aspect,
- * amplitude, the waveform harmonic's amplitude and phase, then nlambda
- * fastest), numbered from 0. --harmonic K (default 2) with
+ * amplitude, the waveform harmonic's amplitude and phase, the start
+ * height, then nlambda fastest), numbered from 0. --harmonic K (default 2) with
  * --harmonic-amplitude R and/or --harmonic-phase R sweeps the term k = K
  * of --waveform (docs/model.md section 9); the CSV then has columns cK, pK, and
  * dtheta, R_circle whenever some row's colony can turn.
+ *
+ * --evolve: each row the scene's body integrated in time (evolve's flags,
+ * io/evolve_files.h, hold for every row; without --evolve each is
+ * refused), --height R its start height above the wall; the row is the
+ * run's summary (src/study/sweep_evolve.c).
  *
  * Lossless and restartable: DIR/sweep.json (written atomically before the
  * first row) records the sweep; each finished row is appended to

@@ -410,9 +410,6 @@ static bac_status plan_evolve(const bac_sweep_spec *args, bac_sweep_plan *plan, 
     if (!(o->periods >= 2.0))
         return bac_fail(out, BAC_EINPUT, "--periods: the settled values of a sweep in time "
                         "need 2 whole periods at least, got %g (give --periods P)", o->periods);
-    if (o->ntracers || o->progress || o->frame)
-        return bac_fail(out, BAC_EINPUT, "%s", "sweep: a sweep in time has no tracers, "
-                                               "progress or frame callbacks");
     return BAC_OK;
 }
 
@@ -555,6 +552,27 @@ int bac_sweep_plan_mine(const bac_sweep_plan *plan, long row)
     return row % plan->shard_m == plan->shard_k - 1;
 }
 
+/* In time: a row's seconds at the estimate's rates (period.h), its solves
+ * each a dense factorisation of 3 n unknowns (2 n planar: one body in free
+ * space at rest) and an assembly, so many a step (rkck: its 6 at the
+ * nominal step; measured 1.65 times more steps above the wall). */
+static double evolve_seconds(const bac_sweep_plan *plan, const bac_period_estimate *e)
+{
+    const bac_evolve_opts *o = &plan->ev.opts;
+    int flow = 0;
+    for (int i = 0; i < 9; i++)
+        flow |= o->grad[i] != 0.0;
+    double m = (o->above_wall || flow || o->lab_frame ? 3.0 : 2.0) * e->blobs;
+    int threads = o->threads > 0 ? o->threads : e->threads > 0 ? e->threads : 1;
+    static const double per_step[] = {[BAC_INTEGRATOR_MIDPOINT] = 2, [BAC_INTEGRATOR_RK4] = 4,
+                                      [BAC_INTEGRATOR_RKCK] = 6, [BAC_INTEGRATOR_AB4] = 1};
+    int k = (int)o->method;
+    double solves = (k >= 0 && k <= BAC_INTEGRATOR_AB4 ? per_step[k] : 4.0) * o->steps * o->periods;
+    double one = m * m * m / 3.0 / (BAC_EST_GFLOPS * 1e9 * threads) +
+                 (double)e->blobs * e->blobs * BAC_EST_NS_PAIR * 1e-9;
+    return solves * one;
+}
+
 bac_pose bac_sweep_plan_start(const bac_sweep_plan *plan, long row)
 {
     int idx[NSWEPT];
@@ -572,9 +590,8 @@ double bac_sweep_plan_row_size(const bac_sweep_plan *plan, long row)
     bac_err err;
     if (bac_period_estimate_scene(&sc, NULL, &e, &err) != BAC_OK)
         return pow((double)sc.nrods * bac_rods_of(&sc)->aspect, 3.0) * 1e-9;
-    if (plan->evolve) /* its solves (rk4's 4 a step) of 3 n unknowns, a dense factor each */
-        return pow(3.0 * e.blobs, 3.0) / 3.0 * 4.0 * plan->ev.opts.steps * plan->ev.opts.periods *
-               1e-9;
+    if (plan->evolve)
+        return evolve_seconds(plan, &e);
     if (e.seconds > 0.0)
         return e.seconds;
     /* the iterative solver's time is not foretold: in the same unit, its

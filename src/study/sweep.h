@@ -12,7 +12,8 @@
  * its body set up: a waveform that would part the cells, sliding data for
  * another nrods) before any row runs, and the columns of the rows. Rows are
  * numbered from 0 in a fixed order: nrods, aspect, amplitude, the wall
- * gap, the harmonic's amplitude and phase, then nlambda fastest. A shard
+ * gap, the harmonic's amplitude and phase, the start height (in time),
+ * then nlambda fastest. A shard
  * K/M is the rows r with r mod M = K - 1.
  *
  * One row (sweep_row.c): its scene from the plan, its period (or, with
