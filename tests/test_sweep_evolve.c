@@ -7,7 +7,8 @@
  *   row equals a separate `bacillaria evolve` run of that point to the bit
  *   (its summary.json's mean velocity, mean turn, smallest gap and work;
  *   the settled height and tilt and their drifts recomputed here from its
- *   periods.csv by the definition of docs/commands.md);
+ *   periods.csv by the definition of docs/commands.md), and --series
+ *   writes the rows' periods.csv byte for byte;
  * - a run that fails (no repulsion, the standing colony's rods through the
  *   wall) is its row's result: status failed, the summary empty, the time
  *   reached a number; the sweep goes on and exits 0; evolve itself exits 3
@@ -201,7 +202,7 @@ static void settled(const csv *p, const char *name, double *mean, double *drift)
 static void test_rows_equal_evolve(void **state)
 {
     (void)state;
-    assert_int_equal(sweep("map", ""), 0);
+    assert_int_equal(sweep("map", "--series 1,2"), 0);
     csv s;
     char path[512];
     snprintf(path, sizeof path, "%s/map/sweep.csv", tmp);
@@ -246,6 +247,15 @@ static void test_rows_equal_evolve(void **state)
         settled(&p, "tilt", &m, &d);
         assert_true(num(&s, L, "tilt") == m && num(&s, L, "tilt_drift") == d);
         free(p.text);
+        /* --series 1,2: those rows' periods.csv, byte for byte evolve's */
+        char *want = file("%s/%s/periods.csv", tmp, tag);
+        char *got = file("%s/map/series/row_%d.csv", tmp, r);
+        if (r == 1 || r == 2)
+            assert_string_equal(got, want);
+        else
+            assert_string_equal(got, ""); /* not asked: not there */
+        free(want);
+        free(got);
     }
     free(s.text);
 }
@@ -420,7 +430,7 @@ static void test_bad_values(void **state)
         {"--evolve --periods 2 --integrator foo", "--integrator"},
         {"--evolve --periods 2 --wall", "--evolve: the anchored colony (--wall)"},
         {"--evolve --periods 2 --optimize", "--optimize: not with --evolve"},
-        {"--evolve --periods 2 --series 0", "--series: not with --evolve"},
+        {"--evolve --periods 2 --series 5", "--series"},
         {"--evolve --above-wall --periods 2 --height 1 --extension 1", "the background flow"},
     };
     for (size_t i = 0; i < sizeof bad / sizeof bad[0]; i++) {

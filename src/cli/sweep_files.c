@@ -6,7 +6,8 @@
  * O_APPEND file, then fsync; a write that fails part-way, e.g. a full
  * disk, is cut back off the file, so the CSV still ends with a whole row,
  * and the error named is the failing call's), its time series written to
- * DIR/series/row_R.csv when --series asks, and the progress bar.
+ * DIR/series/row_R.csv when --series asks (in time: its periods.csv, as
+ * bacillaria evolve writes it), and the progress bar.
  */
 #include <jansson.h>
 #include <limits.h>
@@ -193,14 +194,33 @@ static bac_status write_series(const char *dir, long row, const bac_period *p, b
     return st;
 }
 
+/* In time: DIR/series/row_R.csv, the row's periods.csv (evolve's). */
+static bac_status write_periods(const char *dir, long row, const bac_evolve_result *run,
+                                int steps, bac_err *err)
+{
+    char sdir[PATH_MAX], name[64];
+    snprintf(sdir, sizeof sdir, "%s/series", dir);
+    snprintf(name, sizeof name, "row_%ld.csv", row);
+    size_t clen = 0;
+    char *csv = bac_evolve_periods_csv(run, steps, &clen);
+    bac_status st = !csv ? bac_fail(err, BAC_ENOMEM, "out of memory for the periods")
+                         : bac_out_prepare_dir(sdir, err);
+    if (!st)
+        st = bac_out_write_atomic(sdir, name, csv, clen, err);
+    free(csv);
+    return st;
+}
+
 bac_status bac_sweep_row_line(const bac_sweep_plan *plan, const char *dir, long row,
                               char *line, size_t cap, int *len, char *msg, size_t msgcap)
 {
     bac_sweep_row r;
     bac_period p;
+    bac_evolve_result run;
     int kept = 0;
     bac_err err;
-    bac_status st = bac_sweep_row_compute(plan, row, &r, &p, &kept, &err);
+    bac_status st = plan->evolve ? bac_sweep_row_compute_run(plan, row, &r, &run, &kept, &err)
+                                 : bac_sweep_row_compute(plan, row, &r, &p, &kept, &err);
     if (st) {
         snprintf(msg, msgcap, "%s", err.msg);
         return st;
@@ -208,8 +228,13 @@ bac_status bac_sweep_row_line(const bac_sweep_plan *plan, const char *dir, long 
     if (r.status && !strcmp(r.status, "failed")) /* in time: a result, said */
         fprintf(stderr, "bacillaria sweep: %s: the row says failed\n", r.failure);
     if (kept) {
-        st = write_series(dir, row, &p, &err);
-        bac_period_free(&p);
+        if (plan->evolve) {
+            st = write_periods(dir, row, &run, plan->ev.opts.steps, &err);
+            bac_evolve_result_free(&run);
+        } else {
+            st = write_series(dir, row, &p, &err);
+            bac_period_free(&p);
+        }
         if (st) {
             bac_scene sc = bac_sweep_plan_scene(plan, row);
             snprintf(msg, msgcap, "row %ld (nrods %d, aspect %g, amplitude %g, nlambda %g): %s",

@@ -107,7 +107,8 @@ static const bac_param sweep_opts[] = {
     {.name = "series", .metavar = "ROWS", .type = BAC_PARAM_STR, .offset = S(spec.series),
      .help = "also the time series of these rows (row numbers as a\n"
              "list or range, e.g. 0,5,10:20:1, or all) into\n"
-             "DIR/series/row_R.csv, the columns of bacillaria run's\ntimeseries.csv"},
+             "DIR/series/row_R.csv, the columns of bacillaria run's\ntimeseries.csv "
+             "(with --evolve: the row's periods.csv)"},
     {BAC_ROW_SHARD, .offset = S(spec.shard),
      .help = "compute only the rows r with r mod M = K - 1 (a job\n"
              "array's task K of M; give each its own DIR and\nconcatenate the CSVs)"},

@@ -397,9 +397,6 @@ static bac_status plan_evolve(const bac_sweep_spec *args, bac_sweep_plan *plan, 
     if (args->optimize)
         return bac_fail(out, BAC_EINPUT, "%s", "--optimize: not with --evolve (each row is a "
                                                "run in time)");
-    if (args->series)
-        return bac_fail(out, BAC_EINPUT, "%s", "--series: not with --evolve (bacillaria evolve "
-                                               "writes a row's periods and trajectory)");
     if (args->ranges[BAC_SW_HEIGHT] && !o->above_wall)
         return bac_fail(out, BAC_EINPUT, "%s", "--height: the start height above the wall "
                                                "(give --above-wall)");

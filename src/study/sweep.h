@@ -45,7 +45,8 @@
  * run (a blob through the wall) is that row's result: status "failed",
  * its results empty, the time it reached; the sweep goes on. Every row's
  * start is checked before any row runs (bac_sweep_plan_check_starts: one
- * solve each). Optimize, series and the anchored colony are refused.
+ * solve each). Series keep the rows' runs (bac_sweep_row_compute_run).
+ * Optimize and the anchored colony are refused.
  *
  * Errors are a bac_status and one line in bac_err naming the flag and the
  * value (the flags' names: --nlambda, --harmonic, ...).
@@ -214,10 +215,18 @@ typedef struct {
 bac_status bac_sweep_row_compute(const bac_sweep_plan *plan, long row, bac_sweep_row *out,
                                  bac_period *series, int *kept, bac_err *err);
 
+/* In time: bac_sweep_row_compute, and when the row is one of
+ * spec->series its run moved into *run (*kept = 1; the caller frees it with
+ * bac_evolve_result_free; a failed run's rows are those it reached), else
+ * *kept = 0. */
+bac_status bac_sweep_row_compute_run(const bac_sweep_plan *plan, long row, bac_sweep_row *out,
+                                     bac_evolve_result *run, int *kept, bac_err *err);
+
 /* In time (sweep_evolve.c): row `row` of scene sc run and its columns up
- * to the harmonic's put in out (bac_sweep_row_compute adds the rest). */
+ * to the harmonic's put in out (bac_sweep_row_compute adds the rest); the
+ * run moved into keep (NULL: freed). */
 bac_status bac_sweep_evolve_row(const bac_sweep_plan *plan, const bac_scene *sc, long row,
-                                bac_sweep_row *out, bac_err *err);
+                                bac_sweep_row *out, bac_evolve_result *keep, bac_err *err);
 
 /* The row as one CSV line with its newline, as sweep.csv holds it; the
  * length (snprintf's: >= cap when cut). */

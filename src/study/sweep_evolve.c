@@ -88,7 +88,7 @@ static void put_run(const bac_sweep_plan *plan, const bac_evolve_result *res, in
 }
 
 bac_status bac_sweep_evolve_row(const bac_sweep_plan *plan, const bac_scene *sc, long row,
-                                bac_sweep_row *r, bac_err *err)
+                                bac_sweep_row *r, bac_evolve_result *keep, bac_err *err)
 {
     bac_evolve_body b;
     bac_evolve_opts o;
@@ -115,7 +115,10 @@ bac_status bac_sweep_evolve_row(const bac_sweep_plan *plan, const bac_scene *sc,
         put(r, b.start.x[2], 0);
     put(r, NAN, 1); /* status: the word */
     put_run(plan, &res, failed, r);
-    bac_evolve_result_free(&res);
+    if (keep)
+        *keep = res; /* the caller's now */
+    else
+        bac_evolve_result_free(&res);
     return BAC_OK;
 }
 

@@ -187,8 +187,11 @@ static bac_status period_row(const bac_sweep_plan *plan, const bac_scene *sc, lo
     return BAC_OK;
 }
 
-bac_status bac_sweep_row_compute(const bac_sweep_plan *plan, long row, bac_sweep_row *out,
-                                 bac_period *series, int *kept, bac_err *err)
+/* Row `row` into out: a period (series, kept: bac_sweep_row_compute's) or
+ * in time (run: bac_sweep_row_compute_run's). */
+static bac_status row_compute(const bac_sweep_plan *plan, long row, bac_sweep_row *out,
+                              bac_period *series, bac_evolve_result *run, int *kept,
+                              bac_err *err)
 {
     if (kept)
         *kept = 0;
@@ -200,21 +203,40 @@ bac_status bac_sweep_row_compute(const bac_sweep_plan *plan, long row, bac_sweep
     bac_scene sc = bac_sweep_plan_scene(plan, row);
     bac_status st;
     if (plan->evolve) { /* in time (sweep_evolve.c), then the harmonic and the words */
-        if (!(st = bac_sweep_evolve_row(plan, &sc, row, out, err)))
+        int keep = run && kept && plan->series && plan->series[row];
+        if (!(st = bac_sweep_evolve_row(plan, &sc, row, out, keep ? run : NULL, err))) {
             put_tail(plan, row, &sc, NULL, out);
+            if (keep)
+                *kept = 1;
+        }
     } else {
         st = plan->optimize ? optimum_row(plan, &sc, row, out, err)
                             : period_row(plan, &sc, row, out, kept ? series : NULL, kept, err);
     }
     if (!st && out->ncols != plan->ncols) { /* the writer and the header disagree */
         if (kept && *kept) {
-            bac_period_free(series);
+            if (plan->evolve)
+                bac_evolve_result_free(run);
+            else
+                bac_period_free(series);
             *kept = 0;
         }
         return bac_fail(err, BAC_EINPUT, "sweep: row %ld has %d values for the %d columns",
                         row, out->ncols, plan->ncols);
     }
     return st;
+}
+
+bac_status bac_sweep_row_compute(const bac_sweep_plan *plan, long row, bac_sweep_row *out,
+                                 bac_period *series, int *kept, bac_err *err)
+{
+    return row_compute(plan, row, out, plan->evolve ? NULL : series, NULL, kept, err);
+}
+
+bac_status bac_sweep_row_compute_run(const bac_sweep_plan *plan, long row, bac_sweep_row *out,
+                                     bac_evolve_result *run, int *kept, bac_err *err)
+{
+    return row_compute(plan, row, out, NULL, plan->evolve ? run : NULL, kept, err);
 }
 
 int bac_sweep_row_format(const bac_sweep_plan *plan, const bac_sweep_row *r, char *line,
