@@ -308,8 +308,8 @@ void bac_sweep_csv_bar(bac_sweep_csv *csv, const bac_sweep_plan *plan,
     bac_err err;
     bac_scene sc;
     if (plan->evolve && all > 10.0) /* in time: the rows' seconds (sweep.c) */
-        fprintf(stderr, "bacillaria sweep: about %.2g min for %ld rows in time (%.2g s the "
-                "largest)\n", all / 60.0, n, most);
+        fprintf(stderr, "bacillaria sweep: about %.0f %s for %ld rows in time (%.2g s the "
+                "largest)\n", all < 120 ? all : all / 60.0, all < 120 ? "s" : "min", n, most);
     else if (!plan->evolve && big >= 0 && (sc = bac_sweep_plan_scene(plan, big), 1) &&
         bac_period_estimate_scene(&sc, NULL, &e, &err) == BAC_OK) {
         char what[96];

@@ -2,8 +2,9 @@
  * sweep_row.c: one row of a sweep (src/study/sweep.h): its scene from the
  * plan, its period (or, with optimize, its N_lambda optimum) computed, its
  * values put in the plan's columns in order, and the row formatted as the
- * CSV line sweep.csv holds (a row in time: sweep_evolve.c). Which rows run, in what order, and where the
- * line goes is the caller's. Nothing prints.
+ * CSV line sweep.csv holds (a row in time: sweep_evolve.c). Which rows
+ * run, in what order, and where the line goes is the caller's. Nothing
+ * prints.
  */
 #include <math.h>
 #include <stdio.h>
