@@ -6,7 +6,8 @@
  * O_APPEND file, then fsync; a write that fails part-way, e.g. a full
  * disk, is cut back off the file, so the CSV still ends with a whole row,
  * and the error named is the failing call's), its time series written to
- * DIR/series/row_R.csv when --series asks, and the progress bar.
+ * DIR/series/row_R.csv when --series asks (in time: its periods.csv, as
+ * bacillaria evolve writes it), and the progress bar.
  */
 #include <jansson.h>
 #include <limits.h>
@@ -65,6 +66,37 @@ json_t *bac_sweep_scene_record(const bac_scene *sc, int legacy, int skip_swept)
     return f;
 }
 
+/* In time: the integration's settings and the start, all that makes the
+ * rows' numbers (threads too: their last bits depend on it). */
+static json_t *evolve_record(const bac_sweep_evolve *ev)
+{
+    const bac_evolve_opts *o = &ev->opts;
+    json_t *e = json_object(), *g = json_array(), *c = json_array(), *q = json_array();
+    for (int i = 0; i < 9; i++)
+        json_array_append_new(g, json_real(o->grad[i]));
+    for (int i = 0; i < 3; i++)
+        json_array_append_new(c, json_real(ev->start.x[i]));
+    for (int i = 0; i < 4; i++)
+        json_array_append_new(q, json_real(ev->start.q[i]));
+    json_object_set_new(e, "integrator", json_string(bac_integrator_name(o->method)));
+    json_object_set_new(e, "steps", json_integer(o->steps));
+    json_object_set_new(e, "periods", json_real(o->periods));
+    json_object_set_new(e, "tol", json_real(o->tol));
+    json_object_set_new(e, "gradient", g);
+    json_object_set_new(e, "above_wall", json_boolean(o->above_wall));
+    json_object_set_new(e, "lab_frame", json_boolean(o->lab_frame));
+    json_object_set_new(e, "steric_strength", json_real(o->steric.strength));
+    json_object_set_new(e, "steric_range", json_real(o->steric.range));
+    json_object_set_new(e, "steric_contact", json_real(o->steric.contact));
+    json_object_set_new(e, "steric_cutoff", json_real(o->steric.cutoff));
+    json_object_set_new(e, "no_steric", json_boolean(o->no_steric));
+    json_object_set_new(e, "threads", json_integer(o->threads));
+    json_object_set_new(e, "centre", c);
+    json_object_set_new(e, "orientation", q);
+    json_object_set_new(e, "phase", json_real(ev->phase));
+    return e;
+}
+
 char *bac_sweep_plan_manifest(const bac_sweep_plan *plan)
 {
     json_t *o = json_object(), *r = json_object();
@@ -79,6 +111,8 @@ char *bac_sweep_plan_manifest(const bac_sweep_plan *plan)
     json_object_set_new(o, "fixed", f);
     json_object_set_new(o, "columns", json_string(bac_sweep_plan_header(plan)));
     json_object_set_new(o, "shard", json_pack("[ii]", plan->shard_k, plan->shard_m));
+    if (plan->evolve)
+        json_object_set_new(o, "evolve", evolve_record(&plan->ev));
     char *t = json_dumps(o, JSON_INDENT(2) | JSON_SORT_KEYS | JSON_REAL_PRECISION(17));
     json_decref(o);
     return t;
@@ -160,21 +194,47 @@ static bac_status write_series(const char *dir, long row, const bac_period *p, b
     return st;
 }
 
+/* In time: DIR/series/row_R.csv, the row's periods.csv (evolve's). */
+static bac_status write_periods(const char *dir, long row, const bac_evolve_result *run,
+                                int steps, bac_err *err)
+{
+    char sdir[PATH_MAX], name[64];
+    snprintf(sdir, sizeof sdir, "%s/series", dir);
+    snprintf(name, sizeof name, "row_%ld.csv", row);
+    size_t clen = 0;
+    char *csv = bac_evolve_periods_csv(run, steps, &clen);
+    bac_status st = !csv ? bac_fail(err, BAC_ENOMEM, "out of memory for the periods")
+                         : bac_out_prepare_dir(sdir, err);
+    if (!st)
+        st = bac_out_write_atomic(sdir, name, csv, clen, err);
+    free(csv);
+    return st;
+}
+
 bac_status bac_sweep_row_line(const bac_sweep_plan *plan, const char *dir, long row,
                               char *line, size_t cap, int *len, char *msg, size_t msgcap)
 {
     bac_sweep_row r;
     bac_period p;
+    bac_evolve_result run;
     int kept = 0;
     bac_err err;
-    bac_status st = bac_sweep_row_compute(plan, row, &r, &p, &kept, &err);
+    bac_status st = plan->evolve ? bac_sweep_row_compute_run(plan, row, &r, &run, &kept, &err)
+                                 : bac_sweep_row_compute(plan, row, &r, &p, &kept, &err);
     if (st) {
         snprintf(msg, msgcap, "%s", err.msg);
         return st;
     }
+    if (r.status && !strcmp(r.status, "failed")) /* in time: a result, said */
+        fprintf(stderr, "bacillaria sweep: %s: the row says failed\n", r.failure);
     if (kept) {
-        st = write_series(dir, row, &p, &err);
-        bac_period_free(&p);
+        if (plan->evolve) {
+            st = write_periods(dir, row, &run, plan->ev.opts.steps, &err);
+            bac_evolve_result_free(&run);
+        } else {
+            st = write_series(dir, row, &p, &err);
+            bac_period_free(&p);
+        }
         if (st) {
             bac_scene sc = bac_sweep_plan_scene(plan, row);
             snprintf(msg, msgcap, "row %ld (nrods %d, aspect %g, amplitude %g, nlambda %g): %s",
@@ -247,7 +307,10 @@ void bac_sweep_csv_bar(bac_sweep_csv *csv, const bac_sweep_plan *plan,
     bac_period_estimate e;
     bac_err err;
     bac_scene sc;
-    if (big >= 0 && (sc = bac_sweep_plan_scene(plan, big), 1) &&
+    if (plan->evolve && all > 10.0) /* in time: the rows' seconds (sweep.c) */
+        fprintf(stderr, "bacillaria sweep: about %.0f %s for %ld rows in time (%.2g s the "
+                "largest)\n", all < 120 ? all : all / 60.0, all < 120 ? "s" : "min", n, most);
+    else if (!plan->evolve && big >= 0 && (sc = bac_sweep_plan_scene(plan, big), 1) &&
         bac_period_estimate_scene(&sc, NULL, &e, &err) == BAC_OK) {
         char what[96];
         snprintf(what, sizeof what, "for %ld rows (the largest row's scene)", n);

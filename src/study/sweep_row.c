@@ -2,8 +2,9 @@
  * sweep_row.c: one row of a sweep (src/study/sweep.h): its scene from the
  * plan, its period (or, with optimize, its N_lambda optimum) computed, its
  * values put in the plan's columns in order, and the row formatted as the
- * CSV line sweep.csv holds. Which rows run, in what order, and where the
- * line goes is the caller's. Nothing prints.
+ * CSV line sweep.csv holds (a row in time: sweep_evolve.c). Which rows
+ * run, in what order, and where the line goes is the caller's. Nothing
+ * prints.
  */
 #include <math.h>
 #include <stdio.h>
@@ -187,8 +188,11 @@ static bac_status period_row(const bac_sweep_plan *plan, const bac_scene *sc, lo
     return BAC_OK;
 }
 
-bac_status bac_sweep_row_compute(const bac_sweep_plan *plan, long row, bac_sweep_row *out,
-                                 bac_period *series, int *kept, bac_err *err)
+/* Row `row` into out: a period (series, kept: bac_sweep_row_compute's) or
+ * in time (run: bac_sweep_row_compute_run's). */
+static bac_status row_compute(const bac_sweep_plan *plan, long row, bac_sweep_row *out,
+                              bac_period *series, bac_evolve_result *run, int *kept,
+                              bac_err *err)
 {
     if (kept)
         *kept = 0;
@@ -198,18 +202,42 @@ bac_status bac_sweep_row_compute(const bac_sweep_plan *plan, long row, bac_sweep
     memset(out, 0, sizeof *out);
     out->row = row;
     bac_scene sc = bac_sweep_plan_scene(plan, row);
-    bac_status st = plan->optimize ? optimum_row(plan, &sc, row, out, err)
-                                   : period_row(plan, &sc, row, out, kept ? series : NULL,
-                                                kept, err);
+    bac_status st;
+    if (plan->evolve) { /* in time (sweep_evolve.c), then the harmonic and the words */
+        int keep = run && kept && plan->series && plan->series[row];
+        if (!(st = bac_sweep_evolve_row(plan, &sc, row, out, keep ? run : NULL, err))) {
+            put_tail(plan, row, &sc, NULL, out);
+            if (keep)
+                *kept = 1;
+        }
+    } else {
+        st = plan->optimize ? optimum_row(plan, &sc, row, out, err)
+                            : period_row(plan, &sc, row, out, kept ? series : NULL, kept, err);
+    }
     if (!st && out->ncols != plan->ncols) { /* the writer and the header disagree */
         if (kept && *kept) {
-            bac_period_free(series);
+            if (plan->evolve)
+                bac_evolve_result_free(run);
+            else
+                bac_period_free(series);
             *kept = 0;
         }
         return bac_fail(err, BAC_EINPUT, "sweep: row %ld has %d values for the %d columns",
                         row, out->ncols, plan->ncols);
     }
     return st;
+}
+
+bac_status bac_sweep_row_compute(const bac_sweep_plan *plan, long row, bac_sweep_row *out,
+                                 bac_period *series, int *kept, bac_err *err)
+{
+    return row_compute(plan, row, out, plan->evolve ? NULL : series, NULL, kept, err);
+}
+
+bac_status bac_sweep_row_compute_run(const bac_sweep_plan *plan, long row, bac_sweep_row *out,
+                                     bac_evolve_result *run, int *kept, bac_err *err)
+{
+    return row_compute(plan, row, out, NULL, plan->evolve ? run : NULL, kept, err);
 }
 
 int bac_sweep_row_format(const bac_sweep_plan *plan, const bac_sweep_row *r, char *line,
@@ -224,7 +252,9 @@ int bac_sweep_row_format(const bac_sweep_plan *plan, const bac_sweep_row *r, cha
         int k;
         if (plan->cols[i].format == BAC_SWEEP_WORD)
             k = snprintf(at, room, "%s%s", sep,
-                         strcmp(plan->cols[i].name, "body") ? r->quality : r->body);
+                         plan->cols[i].role == BAC_SWEEP_STATUS      ? r->status
+                         : strcmp(plan->cols[i].name, "body") ? r->quality
+                                                              : r->body);
         else if (r->empty[i])
             k = snprintf(at, room, "%s", sep);
         else if (plan->cols[i].format == BAC_SWEEP_INT)
