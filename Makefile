@@ -151,7 +151,7 @@ TEST_FAST   := test_anchored test_api test_cg test_cli_opts test_constraint test
                test_flow test_forces test_gait test_instant test_library test_live \
                test_mobility test_period test_quantities test_rft test_scene \
                test_sliding_file test_stability test_sweep_api test_tui_keys \
-               test_tui_threads test_vtk test_wall test_kind_params
+               test_tui_threads test_vtk test_wall test_kind_params test_periods
 # A time limit per test program, so a hang fails with a line naming it
 # instead of stalling. The slowest program took 27.3 s (test_cli, with its
 # full-disk, movie, gait and gnuplot cases; the times above; 40.7 to 48.9 s
