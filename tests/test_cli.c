@@ -2376,6 +2376,25 @@ static void test_evolve_command(void **state)
     print_message("flat above the wall at 2 L_c: after a period at %.4f L_c, tilted %.2f deg\n",
                   height, tilt);
     assert_true(height == csv_cell(f, 13, 4) && tilt >= 0.0 && tilt < 90.0);
+    /* over 4 periods summary.json's settled height and tilt are the last
+     * two periods' mean, their drifts the last less the one before */
+    run(&r, (const char *const[]){"evolve", "--nrods", "4", "--quality", "preview", "--above-wall",
+                                  "--centre", "0,0,2", "--orientation", "1,-1,0,0", "--steps", "12",
+                                  "--periods", "4", "--out", d, NULL});
+    assert_int_equal(r.status, 0);
+    snprintf(f, sizeof f, "%s/periods.csv", d);
+    double h3 = csv_cell(f, 3, 12), h4 = csv_cell(f, 4, 12), t3 = csv_cell(f, 3, 13),
+           t4 = csv_cell(f, 4, 13);
+    snprintf(f, sizeof f, "%s/summary.json", d);
+    json_t *sj = json_load_file(f, 0, &je);
+    assert_non_null(sj);
+    json_t *set = json_object_get(json_array_get(json_object_get(sj, "bodies"), 0), "settled");
+    assert_int_equal(json_integer_value(json_object_get(set, "periods")), 2);
+    assert_true(json_real_value(json_object_get(set, "height")) == (h3 + h4) / 2);
+    assert_true(json_real_value(json_object_get(set, "height_drift")) == h4 - h3);
+    assert_true(json_real_value(json_object_get(set, "tilt")) == (t3 + t4) / 2);
+    assert_true(json_real_value(json_object_get(set, "tilt_drift")) == t4 - t3);
+    json_decref(sj);
     /* tracers: their file, their paths, and a later result without them
      * takes tracers.csv away with the rest of the old one */
     char tf[300], bad[300];

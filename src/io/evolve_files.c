@@ -373,6 +373,20 @@ static json_t *body_json(const bac_evolve_result *r, int steps, size_t b)
     bac_evolve_mean_velocity(r, steps, b, v);
     json_object_set_new(o, "mean_velocity", W ? vec(v, 3) : json_null());
     json_object_set_new(o, "mean_turn_per_period", W ? json_real(turn) : json_null());
+    if (r->wall) { /* where the height and tilt held over the last half (periods.h) */
+        bac_evolve_settled st;
+        bac_evolve_settle(r, steps, b, &st);
+        json_t *set = json_null();
+        if (W >= 2) {
+            set = json_object();
+            json_object_set_new(set, "periods", json_integer(st.last));
+            json_object_set_new(set, "height", json_real(st.height));
+            json_object_set_new(set, "height_drift", json_real(st.height_drift));
+            json_object_set_new(set, "tilt", json_real(st.tilt));
+            json_object_set_new(set, "tilt_drift", json_real(st.tilt_drift));
+        }
+        json_object_set_new(o, "settled", set);
+    }
     return o;
 }
 
