@@ -463,7 +463,7 @@ static void test_steric_wall(void **state)
     (void)state;
     bac_scene s;
     colony(&s, 0);
-    double gap[2];
+    double gap[2], path[2];
     for (int off = 0; off < 2; off++) {
         bac_evolve_opts o;
         bac_evolve_opts_default(&o);
@@ -475,14 +475,20 @@ static void test_steric_wall(void **state)
         bac_err err;
         assert_int_equal(bac_evolve_run(&b, 1, &o, &r, &err), BAC_OK);
         assert_int_equal(r.min_gap.kind, BAC_STERIC_GAP_WALL);
+        assert_int_equal(r.path_gap.kind, BAC_STERIC_GAP_WALL);
         gap[off] = r.min_gap.gap;
+        path[off] = r.path_gap.gap;
         char where[160];
         print_message("standing colony, repulsion %s: smallest gap %s at t = %.3f T\n",
                       off ? "off" : "on", bac_steric_gap_text(&r.min_gap, where, sizeof where),
                       r.min_gap_t);
         bac_evolve_result_free(&r);
     }
+    /* on the path (the output times) the gaps are the solves' to within
+     * a step's motion: measured below */
+    print_message("on the path: %.4f h with the repulsion, %.4f without\n", path[0], path[1]);
     assert_true(gap[0] > 0.05 && gap[1] < -0.3);
+    assert_true(path[0] >= gap[0] && path[0] < gap[0] + 0.05 && path[1] < -0.3);
 }
 
 /* Jeffery: a passive rod (of rings: a line of blobs follows the flow)

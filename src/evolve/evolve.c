@@ -138,9 +138,9 @@ static void tracer_rates(engine *e, const bac_pose *tr, double *vel)
     }
 }
 
-/* The smallest gap, and with the repulsion on its load on every free
- * body. */
-static void repel(engine *e, double t)
+/* The smallest gap of the blobs as placed (the repulsion's forces into
+ * e->rep on the way). */
+static bac_steric_gap placed_gap(engine *e)
 {
     bac_steric_gap g, w = {.gap = INFINITY, .kind = BAC_STERIC_GAP_NONE};
     bac_steric_forces(&e->law, e->a, e->nblobs, e->pos, e->nb, e->first, e->count, 0, e->rep,
@@ -154,6 +154,14 @@ static void repel(engine *e, double t)
                             &w);
     if (w.kind != BAC_STERIC_GAP_NONE && (g.kind == BAC_STERIC_GAP_NONE || w.gap <= g.gap))
         g = w; /* of equal gaps the wall's, as steric.h keeps them */
+    return g;
+}
+
+/* The smallest gap, and with the repulsion on its load on every free
+ * body. */
+static void repel(engine *e, double t)
+{
+    bac_steric_gap g = placed_gap(e);
     if (g.kind != BAC_STERIC_GAP_NONE && (e->gap.kind == BAC_STERIC_GAP_NONE || g.gap < e->gap.gap)) {
         e->gap = g;
         e->gap_t = t;
@@ -436,6 +444,22 @@ static bac_status check_start(engine *e, const bac_pose *state, bac_err *err)
     return BAC_OK;
 }
 
+/* The smallest gap on the path: at the state of output row r (a step's
+ * stages are not on it), kept in the result. */
+static void path_gap(engine *e, bac_evolve_result *out, size_t r, const bac_pose *state)
+{
+    if (e->nb == 1 && !e->kernel)
+        return;
+    for (size_t k = 0; k < e->nb; k++)
+        place(e, k, out->t[r], &state[k]);
+    bac_steric_gap g = placed_gap(e);
+    if (g.kind != BAC_STERIC_GAP_NONE &&
+        (out->path_gap.kind == BAC_STERIC_GAP_NONE || g.gap < out->path_gap.gap)) {
+        out->path_gap = g;
+        out->path_gap_t = out->t[r];
+    }
+}
+
 /* The scene at output row r to the caller's frame callback: the bodies
  * placed at the state, with the forces of a solve there if asked. */
 static bac_status show(engine *e, const bac_evolve_opts *o, const bac_evolve_result *out,
@@ -481,10 +505,15 @@ static bac_status integrate(engine *e, const bac_evolve_opts *o, bac_pose *state
     double t = 0.0, t_end = out->t[out->nrows - 1];
     size_t r = 1;
     bac_err inner;
+    out->path_gap.kind = BAC_STERIC_GAP_NONE;
+    out->path_gap.gap = INFINITY;
+    path_gap(e, out, 0, state);
     bac_status shown = o->frame ? show(e, o, out, 0, state, err) : BAC_OK;
     for (; r < out->nrows && !st && !shown; r++) {
         st = bac_integrator_advance(in, &t, out->t[r], state, &inner);
         record(out, r, state);
+        if (!st)
+            path_gap(e, out, r, state);
         if (o->progress)
             o->progress(o->progress_ctx, t, t_end);
         if (!st && o->frame)

@@ -142,6 +142,12 @@ typedef struct {
                                   at any solve (steps' stages included), h;
                                   kind NONE with one body and no wall */
     double min_gap_t;          /* when, in T */
+    bac_steric_gap path_gap;   /* the smallest gap on the path: at the output
+                                  times only, the integrated states (a step's
+                                  trial stages, which min_gap counts, can
+                                  overlap where the path does not); kind NONE
+                                  as min_gap's */
+    double path_gap_t;         /* when, in T */
     bac_integrator_stats stats;
     double seconds;            /* wall time of the integration */
 } bac_evolve_result;

@@ -390,6 +390,18 @@ static json_t *body_json(const bac_evolve_result *r, int steps, size_t b)
     return o;
 }
 
+static json_t *gap_json(const bac_steric_gap *g, double t)
+{
+    if (g->kind == BAC_STERIC_GAP_NONE)
+        return json_null();
+    char where[160];
+    json_t *gap = json_object();
+    json_object_set_new(gap, "gap_h", json_real(g->gap));
+    json_object_set_new(gap, "t", json_real(t));
+    json_object_set_new(gap, "where", json_string(bac_steric_gap_text(g, where, sizeof where)));
+    return gap;
+}
+
 static json_t *integrator_json(const bac_evolve_result *r, const bac_evolve_opts *o)
 {
     json_t *in = json_object();
@@ -414,16 +426,8 @@ char *bac_evolve_summary_json(const bac_evolve_result *r, const bac_evolve_opts 
         json_array_append_new(bodies, body_json(r, o->steps, b));
     json_object_set_new(root, "bodies", bodies);
     json_object_set_new(root, "tracers", json_integer((json_int_t)r->ntracers));
-    json_t *gap = json_null();
-    if (r->min_gap.kind != BAC_STERIC_GAP_NONE) {
-        char where[160];
-        gap = json_object();
-        json_object_set_new(gap, "gap_h", json_real(r->min_gap.gap));
-        json_object_set_new(gap, "t", json_real(r->min_gap_t));
-        json_object_set_new(gap, "where",
-                            json_string(bac_steric_gap_text(&r->min_gap, where, sizeof where)));
-    }
-    json_object_set_new(root, "smallest_gap", gap);
+    json_object_set_new(root, "smallest_gap", gap_json(&r->min_gap, r->min_gap_t));
+    json_object_set_new(root, "smallest_gap_on_path", gap_json(&r->path_gap, r->path_gap_t));
     json_object_set_new(root, "steric", json_boolean(!o->no_steric));
     json_object_set_new(root, "length_unit_h", json_real(r->length));
     json_object_set_new(root, "wall_seconds", json_real(r->seconds));
