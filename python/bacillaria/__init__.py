@@ -507,7 +507,18 @@ try:
 except AttributeError:  # an older library without it
     _evolves = False
 
+try:
+    _lib.bac_api_transport.argtypes = [ctypes.c_char_p, ctypes.c_double, ctypes.c_int,
+                                       ctypes.c_double, ctypes.c_double, ctypes.c_int,
+                                       ctypes.POINTER(ctypes.c_void_p), ctypes.c_char_p,
+                                       ctypes.c_size_t]
+    _lib.bac_api_transport.restype = ctypes.c_int
+    _transports = True
+except AttributeError:  # an older library without it
+    _transports = False
+
 __all__.append("evolve")
+__all__.append("transport")
 
 
 def _evolve_value(v):
@@ -565,3 +576,34 @@ def evolve(bodies=None, tracers=None, text=False, **kwargs):
     res = {k: _parse_csv(t) for k, t in zip(names[:3], texts[:3])}
     res["summary"] = json.loads(texts[3])
     return res
+
+
+def transport(x=8.0, n=40, scale=6.0, u_max=0.99, mirror_y=False, bodies=None, **kwargs):
+    """The volume the fluid carries across the half-plane x = X (z > 0, all
+    y) over the span, from tracers seeded on it (src/evolve/transport.h,
+    docs/model.md section 13, "Transport across a plane"): the Lagrangian
+    picture of pumping, Q_mean T for the anchored colony over a period.
+    x: the plane (L_c); n: nodes a side of the map y0 = scale tan(pi u/2)
+    up to u_max; mirror_y: the scene is its own mirror image y -> -y (the
+    anchored colony), so only y >= 0 is seeded. Keywords and bodies as
+    evolve()'s; the scene must be above the wall (wall=1, or above_wall).
+
+    Returns a dict: volume (L_c^3, the patch's corrected by the far field's
+    share), patch, linear (the drift's flux alone), inside (that share),
+    reach (L_c), tracers, wall_seconds, and the plane's x, n, scale, u_max,
+    mirror_y. ValueError for bad input."""
+    if not _transports:
+        raise RuntimeError("bacillaria: the library %s has no transport (rebuild it)" % _lib_path)
+    spec = {k: _evolve_value(v) for k, v in kwargs.items()}
+    if bodies is not None:
+        spec["bodies"] = [{k: _evolve_value(v) for k, v in b.items()} for b in bodies]
+    out = ctypes.c_void_p()
+    err = ctypes.create_string_buffer(_ERR_CAP)
+    with _lock:
+        st = _lib.bac_api_transport(json.dumps(spec).encode("utf-8"), float(x), int(n),
+                                    float(scale), float(u_max), 1 if mirror_y else 0,
+                                    ctypes.byref(out), err, _ERR_CAP)
+    text = _take(out.value)
+    if st != 0:
+        _raise(st, err)
+    return json.loads(text)

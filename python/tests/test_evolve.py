@@ -81,3 +81,21 @@ def test_bad_input():
         bacillaria.evolve(centr=[0, 0, 0])
     with pytest.raises(ValueError, match="tracers must be an array of points"):
         bacillaria.evolve(tracers=[1, 2, 3])
+
+
+def test_transport_is_q_mean():
+    """The tracers seeded on the half-plane x = 6 L_c carry Q_mean T across
+    it over a period (bacillaria.transport, src/evolve/transport.h): a
+    small pumping colony (8 rods, preview; Q_mean 0.6931 L_c^3/T), 24
+    nodes a side, rk4 at 24 steps. Measured 0.39% under; the check is 1%.
+    Bad input is a ValueError naming it."""
+    kw = dict(wall="on", nrods=8, quality="preview", amplitude=0.6,
+              waveform="1:1:0,2:0.3:0")
+    q = bacillaria.run(**kw).summary["Q_mean"]
+    t = bacillaria.transport(x=6, n=24, mirror_y=True, steps=24, **kw)
+    assert t["tracers"] == 24 * 24 and t["reach"] > 300
+    assert abs(t["volume"] / q - 1) < 1e-2
+    with pytest.raises(ValueError, match="got 4"):
+        bacillaria.transport(x=6, n=4, **kw)
+    with pytest.raises(ValueError, match="needs the wall"):
+        bacillaria.transport(x=6, n=8, nrods=6, quality="preview", periods=0.25)

@@ -217,4 +217,18 @@ int bac_api_evolve(const char *params, const double *tracers, size_t ntracers,
                    char **trajectory_csv, char **periods_csv, char **tracers_csv,
                    char **summary_json, char *errmsg, size_t cap);
 
+/*
+ * bac_api_transport: the volume the fluid carries across the half-plane
+ * x = X (z > 0) over the span, from tracers seeded on it
+ * (src/evolve/transport.h: n nodes a side of the map y0 = scale tan(pi u/2)
+ * up to u_max; mirror_y: the scene is its own mirror image y -> -y, seed
+ * y >= 0 only). params as bac_api_evolve's (the scene must be above the
+ * wall; no tracers of its own). On BAC_OK *json_text (free with
+ * bac_api_free) holds the plane and volume, patch, linear, inside (the
+ * far field's share in the patch), reach, tracers, wall_seconds; on an
+ * error NULL and errmsg.
+ */
+int bac_api_transport(const char *params, double x, int n, double scale, double u_max,
+                      int mirror_y, char **json_text, char *errmsg, size_t cap);
+
 #endif

@@ -15,6 +15,7 @@
 
 #include "core/bac_err.h"
 #include "evolve/evolve.h"
+#include "evolve/transport.h"
 #include "io/evolve_files.h"
 #include "model/scene.h"
 
@@ -206,5 +207,62 @@ int bac_api_evolve(const char *params, const double *tracers, size_t ntracers,
         if (errmsg && cap)
             snprintf(errmsg, cap, "%s", err.msg);
     }
+    return (int)st;
+}
+
+static char *transport_json(const bac_transport *t, const bac_transport_plane *p)
+{
+    json_t *o = json_object();
+    json_object_set_new(o, "x", json_real(p->x));
+    json_object_set_new(o, "n", json_integer(p->n));
+    json_object_set_new(o, "scale", json_real(p->scale));
+    json_object_set_new(o, "u_max", json_real(p->u_max));
+    json_object_set_new(o, "mirror_y", json_boolean(p->mirror_y));
+    json_object_set_new(o, "volume", json_real(t->volume));
+    json_object_set_new(o, "patch", json_real(t->patch));
+    json_object_set_new(o, "linear", json_real(t->linear));
+    json_object_set_new(o, "inside", json_real(t->inside));
+    json_object_set_new(o, "reach", json_real(t->reach));
+    json_object_set_new(o, "tracers", json_integer((json_int_t)t->tracers));
+    json_object_set_new(o, "wall_seconds", json_real(t->seconds));
+    char *text = json_dumps(o, JSON_INDENT(2) | JSON_PRESERVE_ORDER | JSON_REAL_PRECISION(17));
+    json_decref(o);
+    return text;
+}
+
+int bac_api_transport(const char *params, double x, int n, double scale, double u_max,
+                      int mirror_y, char **json_text, char *errmsg, size_t cap)
+{
+    bac_err err;
+    if (errmsg && cap)
+        errmsg[0] = '\0';
+    bac_status st = BAC_OK;
+    if (!json_text)
+        st = bac_fail(&err, BAC_EINPUT, "bac_api_transport: the output pointer is NULL");
+    else
+        *json_text = NULL;
+    bac_evolve_settings es;
+    bac_scene top;
+    json_t *root = NULL;
+    const json_t *list = NULL;
+    bac_evolve_body *b = NULL;
+    size_t nb = 0;
+    if (!st)
+        st = read_call(params, &es, &top, &root, &list, &err);
+    if (!st && !(b = calloc(list ? json_array_size(list) : 1, sizeof *b)))
+        st = bac_fail(&err, BAC_ENOMEM, "out of memory");
+    if (!st)
+        st = make_bodies(&top, &es, list, b, &nb, &err);
+    bac_transport_plane plane = {.x = x, .n = n, .scale = scale, .u_max = u_max,
+                                 .mirror_y = mirror_y != 0};
+    bac_transport t;
+    if (!st)
+        st = bac_evolve_transport(b, nb, &es.eo, &plane, &t, &err);
+    if (!st && !(*json_text = transport_json(&t, &plane)))
+        st = bac_fail(&err, BAC_ENOMEM, "out of memory writing the result");
+    free(b);
+    json_decref(root);
+    if (st && errmsg && cap)
+        snprintf(errmsg, cap, "%s", err.msg);
     return (int)st;
 }
