@@ -16,11 +16,15 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "cli/evolve_draw.h"
 #include "cmd/cmd.h"
 #include "evolve/evolve.h"
 #include "io/evolve_files.h"
 #include "io/output.h"
 #include "io/scene_file.h"
+#include "model/body.h"
+#include "model/rod.h"
+#include "model/sliding.h"
 
 /* --scene FILE here: a scene file whose [body] sections, if any, are the
  * bodies (src/io/scene_file.h). argv is read once for the scene (the
@@ -42,11 +46,41 @@ typedef struct {
  * too), centre, orientation and phase NAN until given (their defaults
  * then 0,0,0, 1,0,0,0 and 0), and the command's. */
 typedef struct {
+    int width, height;
+} frame_size;
+
+typedef struct {
     bac_evolve_settings c;
     const char *out;
     const char *tracers;     /* --tracers FILE */
     scene_files *files;      /* --scene FILE */
+    /* what is drawn and written while it integrates (cli/evolve_draw.h) */
+    const char *frames, *movie, *vtk;
+    int view;                /* 0 perspective, 1 top, 2 side (bac_evolve_view) */
+    frame_size size;         /* 0 x 0 until given */
+    int fps;                 /* 0 until given */
+    int flow_slice;
 } evolve_settings;
+
+/* --size WxH, 16 <= W, H <= 8192 (as render's). */
+static bac_status parse_size(const char *s, void *field, bac_err *err)
+{
+    frame_size *fs = field;
+    char *end;
+    long a = strtol(s, &end, 10), b = 0;
+    int ok = end != s && (*end == 'x' || *end == 'X');
+    if (ok) {
+        const char *q = end + 1;
+        b = strtol(q, &end, 10);
+        ok = end != q && !*end && a >= 16 && b >= 16 && a <= 8192 && b <= 8192;
+    }
+    if (!ok)
+        return bac_fail(err, BAC_EINPUT, "--size must be WxH with 16 <= W, H <= 8192, got '%s'",
+                        s);
+    fs->width = (int)a;
+    fs->height = (int)b;
+    return BAC_OK;
+}
 
 /* --scene FILE: applied to the scene where it stands; the bodies' file
  * kept (the first parse) or, in a replay, its body put in the scene. */
@@ -93,11 +127,29 @@ static const bac_param cli_rows[] = {
     {.name = "out", .metavar = "DIR", .type = BAC_PARAM_STR, .offset = S(out),
      .help = "write trajectory.csv, periods.csv, tracers.csv and\ndrift.csv (with --tracers) and "
              "summary.json into DIR"},
+    {.name = "frames", .metavar = "DIR", .type = BAC_PARAM_STR, .offset = S(frames),
+     .help = "a picture at every output time, the start included,\nas DIR/frame_00000.png, ... "
+             "(3D: the blobs, the\nwall and its grid in L_c, the paths, the tracers)"},
+    {.name = "movie", .metavar = "FILE.mp4", .type = BAC_PARAM_STR, .offset = S(movie),
+     .help = "the same pictures as a movie (H.264, yuv420p, ffmpeg)"},
+    {.name = "vtk", .metavar = "DIR", .type = BAC_PARAM_STR, .offset = S(vtk),
+     .help = "every output time's blobs (and tracers) as .vtp and\ntheir series evolve.pvd for "
+             "ParaView, into DIR"},
+    {.name = "view", .type = BAC_PARAM_INT, .offset = S(view), .choices = "perspective|top|side",
+     .help = "the pictures' camera (default perspective): from the\nfront left above; top looking "
+             "down -z; side along +y\n(the wall at the bottom: the height shows)"},
+    {.name = "size", .metavar = "WxH", .type = BAC_PARAM_CUSTOM, .offset = S(size),
+     .parse = parse_size, .help = "the pictures' size in pixels (default 1280x720)"},
+    {.name = "fps", .metavar = "F", .type = BAC_PARAM_INT, .offset = S(fps), .min = 1,
+     .max = 120, .help = "--movie: frames a second (default 30)"},
+    {.name = "flow-slice", .type = BAC_PARAM_FLAG, .offset = S(flow_slice),
+     .help = "the pictures show the flow speed |u| on a plane through\nthe bodies (y = const; "
+             "top view z = const), one more\nsolve an output time"},
     {.name = "help", .type = BAC_PARAM_HELP},
     {0}};
 #undef S
 
-static bac_param evolve_opts[48];
+static bac_param evolve_opts[56];
 
 /* The table: evolve's rows moved to c's offset, then the command's. */
 static void build_opts(void)
@@ -119,7 +171,9 @@ static const bac_cli_cmd evolve_cmd = {
              "       [--centre X,Y,Z] [--orientation W,X,Y,Z] [--phase S] [--shear G]\n"
              "       [--extension E] [--above-wall] [--steric-strength F0]\n"
              "       [--steric-range D] [--no-steric] [--threads T] [--lab-frame]\n"
-             "       [--tracers FILE] [--out DIR]\n\n"
+             "       [--tracers FILE] [--out DIR] [--frames DIR] [--movie FILE.mp4]\n"
+             "       [--vtk DIR] [--view perspective|top|side] [--size WxH] [--fps F]\n"
+             "       [--flow-slice]\n\n"
              "The scene's body integrated in time: its pose (centre and orientation)\n"
              "advanced from the instant solves, each made where the body is: in free\n"
              "space, above the wall, in a shear or an extension. Lengths in L_c, times in T. Scene\n"
@@ -255,6 +309,75 @@ static int file_bodies(const char *cmd, int argc, char **argv, const evolve_sett
     return BAC_CLI_GO;
 }
 
+/* The pictures' caption: the bodies, the first one's parameters (a
+ * colony's by their symbols, another kind's as its flags), the wall, the
+ * background flow and the integrator, "; " between items. */
+static void caption_of(const evolve_settings *es, const bac_evolve_body *bodies, size_t nb,
+                       char *buf, size_t cap)
+{
+    const bac_scene *sc = &bodies[0].scene;
+    char ar[32], nl[32], al[32], g[32], e[32], flags[256];
+    bac_err err;
+    int n = nb > 1 ? snprintf(buf, cap, "%zu bodies, the first: ", nb) : 0;
+    if (bac_scene_require(sc, BAC_KIND_RODS, "evolve", &err) == BAC_OK)
+        n += snprintf(buf + n, cap - (size_t)n, "N = %d, L_r/h = %s, N_lambda = %s, alpha = %s",
+                      sc->nrods, bac_format_double(ar, bac_rods_of(sc)->aspect),
+                      bac_format_double(nl, sc->nlambda),
+                      bac_format_double(al, bac_sliding_of(sc)->amplitude));
+    else if (bac_scene_flags(sc, flags, sizeof flags) > 0)
+        n += snprintf(buf + n, cap - (size_t)n, "scene%s", flags);
+    else
+        n += snprintf(buf + n, cap - (size_t)n, "the default scene");
+    if (es->c.eo.above_wall || sc->wall)
+        n += snprintf(buf + n, cap - (size_t)n, "; %s", sc->wall ? "held above the wall" :
+                                                                   "above the wall z = 0");
+    if (es->c.shear != 0)
+        n += snprintf(buf + n, cap - (size_t)n, "; shear G = %s/T",
+                      bac_format_double(g, es->c.shear));
+    if (es->c.extension != 0)
+        n += snprintf(buf + n, cap - (size_t)n, "; extension E = %s/T",
+                      bac_format_double(e, es->c.extension));
+    snprintf(buf + n, cap - (size_t)n, "; %s, %d steps a period", bac_integrator_name(es->c.eo.method),
+             es->c.eo.steps);
+}
+
+/* The drawing flags' options (defaults filled), or the exit status of
+ * flags that shape pictures none is drawn of. */
+static int draw_options(const evolve_settings *es, bac_evolve_draw_opts *d)
+{
+    int pictures = es->frames || es->movie;
+    const char *clash = !pictures && es->size.width ? "--size is the pictures': give --frames "
+                                                      "DIR or --movie FILE.mp4"
+                        : !pictures && es->view ? "--view is the pictures' camera: give --frames "
+                                                  "DIR or --movie FILE.mp4"
+                        : !pictures && es->flow_slice ? "--flow-slice is drawn in the pictures: "
+                                                        "give --frames DIR or --movie FILE.mp4"
+                        : !es->movie && es->fps ? "--fps is the movie's: give --movie FILE.mp4"
+                                                : NULL;
+    if (clash)
+        return bac_cli_error("evolve", BAC_EINPUT, clash);
+    *d = (bac_evolve_draw_opts){.frames = es->frames, .movie = es->movie, .vtk = es->vtk,
+                                .view = es->view, .width = es->size.width ? es->size.width : 1280,
+                                .height = es->size.width ? es->size.height : 720,
+                                .fps = es->fps ? es->fps : 30, .slice = es->flow_slice};
+    return BAC_EXIT_OK;
+}
+
+/* The drawing's outputs opened (d NULL when nothing is drawn): 0 or the
+ * exit status. */
+static int open_drawing(const evolve_settings *es, const bac_evolve_body *bodies, size_t nb,
+                        char *caption, size_t cap, bac_evolve_draw **draw)
+{
+    bac_evolve_draw_opts dopt;
+    int status = draw_options(es, &dopt);
+    *draw = NULL;
+    if (status || !bac_evolve_draw_wanted(&dopt))
+        return status;
+    caption_of(es, bodies, nb, caption, cap);
+    dopt.caption = caption;
+    return bac_evolve_draw_open("evolve", &dopt, draw);
+}
+
 /* The integration of nb bodies and what it prints and writes. */
 static int integrate(int argc, char **argv, evolve_settings *es, const bac_evolve_body *bodies,
                      size_t nb)
@@ -264,6 +387,11 @@ static int integrate(int argc, char **argv, evolve_settings *es, const bac_evolv
     bac_status st;
     double *tracers = NULL;
     size_t ntr = 0;
+    bac_evolve_draw *draw = NULL;
+    char caption[640];
+    int status = draw_options(es, &(bac_evolve_draw_opts){0});
+    if (status)
+        return status;
     if (es->tracers && (st = bac_tracers_read(es->tracers, &tracers, &ntr, &err)))
         return bac_cli_error(cmd, st, err.msg);
     es->c.eo.tracers = tracers;
@@ -273,6 +401,13 @@ static int integrate(int argc, char **argv, evolve_settings *es, const bac_evolv
         return bac_cli_error(cmd, BAC_EINPUT, err.msg);
     }
     bac_evolve_settings_flow(&es->c); /* the shear: u_x = G z */
+    if ((status = open_drawing(es, bodies, nb, caption, sizeof caption, &draw))) {
+        free(tracers);
+        return status;
+    }
+    es->c.eo.frame = draw ? bac_evolve_draw_frame : NULL;
+    es->c.eo.frame_ctx = draw;
+    es->c.eo.frame_forces = draw && es->flow_slice;
     evolve_progress ep = {.steps = es->c.eo.steps};
     bac_cli_bar_begin(&ep.bar, "steps", (int)ceil(es->c.eo.periods * es->c.eo.steps), NULL);
     es->c.eo.progress = on_time;
@@ -282,20 +417,22 @@ static int integrate(int argc, char **argv, evolve_settings *es, const bac_evolv
     bac_cli_bar_end(&ep.bar);
     free(tracers);
     if (st) {
+        bac_evolve_draw_close(cmd, draw, 0);
         bac_evolve_result_free(&r);
         return bac_cli_error(cmd, st, err.msg);
     }
     print_summary(&r, &es->c.eo);
     char *command = bac_cli_join_args(argc, argv);
-    int status = es->out ? write_files(cmd, es->out, &r, &es->c.eo, command) : BAC_EXIT_OK;
+    status = es->out ? write_files(cmd, es->out, &r, &es->c.eo, command) : BAC_EXIT_OK;
     if (es->out && status == BAC_EXIT_OK)
         printf("wrote      %s/trajectory.csv, %s/periods.csv%s%s%s%s%s, %s/summary.json\n",
                es->out, es->out, r.ntracers ? ", " : "", r.ntracers ? es->out : "",
                r.ntracers ? "/tracers.csv, " : "", r.ntracers ? es->out : "",
                r.ntracers ? "/drift.csv" : "", es->out);
+    int dstatus = bac_evolve_draw_close(cmd, draw, status == BAC_EXIT_OK);
     free(command);
     bac_evolve_result_free(&r);
-    return status;
+    return status ? status : dstatus;
 }
 
 /* scenes: room for BAC_EVOLVE_BODIES_MAX, the bodies' (the caller clears). */

@@ -410,3 +410,56 @@ bac_status bac_vtk_pvd_text(int n, const double *times, const char *const *files
     put(&b, "</Collection>\n</VTKFile>\n");
     return finish(&b, text, len, err);
 }
+
+/* Every value of n triples finite, or the error naming what and which. */
+static bac_status check_triples(size_t n, const double *v, const char *what, bac_err *err)
+{
+    for (size_t k = 0; v && k < 3 * n; k++)
+        if (!isfinite(v[k]))
+            return not_finite(err, what, (long long)(k / 3), v[k]);
+    return BAC_OK;
+}
+
+bac_status bac_vtk_points_text(const bac_vtk_points *pt, char **text, size_t *len, bac_err *err)
+{
+    bac_status st = start(text, len, err);
+    if (st)
+        return st;
+    if (!pt || (pt->n > 0 && !pt->xyz))
+        return bac_fail(err, BAC_EINPUT, "vtk: points: no points array");
+    if (!isfinite(pt->t))
+        return not_finite(err, "points: time", 0, pt->t);
+    if ((st = check_triples(pt->n, pt->xyz, "points: position of point", err)) ||
+        (st = check_triples(pt->n, pt->vec, "points: vector of point", err)))
+        return st;
+    vbuf b = {0};
+    head(&b, "PolyData");
+    put(&b, "<PolyData>\n<FieldData>\n");
+    field_value(&b, "TimeValue", pt->t);
+    if (pt->radius > 0)
+        field_value(&b, "blob_radius", pt->radius);
+    put(&b, "</FieldData>\n");
+    put(&b, "<Piece NumberOfPoints=\"%zu\" NumberOfVerts=\"%zu\" NumberOfLines=\"0\" "
+            "NumberOfStrips=\"0\" NumberOfPolys=\"0\">\n",
+        pt->n, pt->n);
+    put(&b, "<PointData Scalars=\"%s\"%s%s%s>\n", pt->id_name, pt->vec ? " Vectors=\"" : "",
+        pt->vec ? pt->vec_name : "", pt->vec ? "\"" : "");
+    array_open(&b, "Int64", pt->id_name, 1);
+    for (size_t k = 0; k < pt->n; k++)
+        put(&b, "%lld\n", pt->ids ? (long long)pt->ids[k] : (long long)k + 1);
+    put(&b, "</DataArray>\n");
+    if (pt->vec) {
+        array_open(&b, "Float64", pt->vec_name, 3);
+        for (size_t k = 0; k < pt->n; k++)
+            put(&b, "%.17g %.17g %.17g\n", pt->vec[3 * k], pt->vec[3 * k + 1], pt->vec[3 * k + 2]);
+        put(&b, "</DataArray>\n");
+    }
+    put(&b, "</PointData>\n<Points>\n");
+    array_open(&b, "Float64", "Points", 3);
+    for (size_t k = 0; k < pt->n; k++)
+        put(&b, "%.17g %.17g %.17g\n", pt->xyz[3 * k], pt->xyz[3 * k + 1], pt->xyz[3 * k + 2]);
+    put(&b, "</DataArray>\n</Points>\n");
+    cells(&b, "Verts", (int)pt->n, NULL, 1);
+    put(&b, "</Piece>\n</PolyData>\n</VTKFile>\n");
+    return finish(&b, text, len, err);
+}

@@ -69,6 +69,16 @@
  *      line    Int64, the line's index in bac_streamlines
  *    No lines (a still fluid) is a valid empty file (0 points, 0 cells).
  *
+ *  points (.vtp, PolyData; evolve's bodies and tracers): each point a
+ *    vertex cell (Verts as for the blobs), Points Float64 (L_c, lab
+ *    frame); PointData (Scalars the id array):
+ *      <id_name>  Int64, the point's number: ids[k] (a blob's body, from
+ *                 1), or k + 1 (a tracer's, from 1, the file's order)
+ *      <vec_name> Float64, 3 components (a blob's force on the fluid,
+ *                 mu L_c^2/T), only when vec is given
+ *    FieldData TimeValue (t, T) and, radius > 0, blob_radius (L_c).
+ *    No points is a valid empty file.
+ *
  *  collection (.pvd, VTKFile type="Collection"): one
  *    <DataSet timestep="t" group="" part="p" file="name"/> per time step and
  *    file. Time steps are written in the order given; files of one step
@@ -107,6 +117,20 @@ bac_status bac_vtk_blobs_text(const bac_instant *in, char **text, size_t *len, b
 /* The lines of sl (count >= 0, each n >= 1 points) in the plane y as a .vtp. */
 bac_status bac_vtk_lines_text(const bac_streamlines *sl, double y, char **text, size_t *len,
                               bac_err *err);
+
+/* Points and what each carries (the points layout above). */
+typedef struct {
+    size_t n;
+    const double *xyz;   /* 3 n, L_c */
+    const char *id_name; /* "body", "tracer" */
+    const long *ids;     /* n, or NULL: 1 .. n */
+    const char *vec_name;
+    const double *vec;   /* 3 n, or NULL: none */
+    double t;            /* T */
+    double radius;       /* L_c; <= 0: not written */
+} bac_vtk_points;
+
+bac_status bac_vtk_points_text(const bac_vtk_points *pt, char **text, size_t *len, bac_err *err);
 
 /* A collection of n >= 0 time steps of nparts >= 1 files each: step k at
  * times[k] (finite) with files[k * nparts + p] as part p; a NULL name is a

@@ -36,6 +36,10 @@ static const bac_render_api api = {
     .render_height = bac_render_height,
     .render_gl_version = bac_render_gl_version,
     .render_gl_renderer = bac_render_gl_renderer,
+    .evolve_picture_new = bac_evolve_picture_new,
+    .evolve_picture_free = bac_evolve_picture_free,
+    .evolve_picture_draw = bac_evolve_picture_draw,
+    .evolve_picture_pixels = bac_evolve_picture_pixels,
 };
 
 __attribute__((visibility("default"))) const bac_render_api *bac_render_module(void)

@@ -21,11 +21,12 @@
 
 #include <stddef.h>
 
+#include "render/evolve_picture.h"
 #include "render/picture.h"
 
 /* Raised whenever the table changes: a module of another build is refused
  * (with sizeof, checked by the loader). */
-#define BAC_RENDER_API_VERSION 1
+#define BAC_RENDER_API_VERSION 2
 
 typedef struct {
     int version;      /* BAC_RENDER_API_VERSION */
@@ -64,6 +65,15 @@ typedef struct {
     int (*render_height)(const bac_renderer *r);
     const char *(*render_gl_version)(const bac_renderer *r);
     const char *(*render_gl_renderer)(const bac_renderer *r);
+    /* evolve's pictures (render/evolve_picture.h) */
+    bac_evolve_picture *(*evolve_picture_new)(int width, int height, const char *shader_dir,
+                                              const char *colormap_csv,
+                                              const bac_evolve_picture_opts *opts,
+                                              bac_err *err);
+    void (*evolve_picture_free)(bac_evolve_picture *p);
+    bac_status (*evolve_picture_draw)(bac_evolve_picture *p, const bac_evolve_frame *f,
+                                      bac_err *err);
+    const unsigned char *(*evolve_picture_pixels)(const bac_evolve_picture *p);
 } bac_render_api;
 
 /* The module's one exported symbol (the loader's dlsym). */

@@ -23,6 +23,7 @@
 #include <string.h>
 
 #include "io/png.h"
+#include "render/render_gl.h"
 #include "render/text.h"
 
 #define CMAP_MAX 4096
@@ -229,6 +230,13 @@ static GLuint compile(GLenum type, const char *dir, const char *name, bac_err *e
     return sh;
 }
 
+static GLuint program(const char *dir, const char *base, bac_err *err);
+
+GLuint bac_render_gl_program(const char *dir, const char *base, bac_err *err)
+{
+    return program(dir, base, err);
+}
+
 static GLuint program(const char *dir, const char *base, bac_err *err)
 {
     char vn[64], fn[64];
@@ -273,10 +281,11 @@ bac_renderer *bac_render_new(int width, int height, const char *shader_dir,
 }
 
 /* The OSMesa context on the renderer's colour buffer: OpenGL 3.3 core, RGBA,
- * no depth, stencil or accumulation buffer; made current. */
+ * a 24-bit depth buffer (the 3D view's, render3d.c; the top view never
+ * enables the test), no stencil or accumulation buffer; made current. */
 static bac_status open_context(bac_renderer *r, bac_err *err)
 {
-    const int attr[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 0,
+    const int attr[] = {OSMESA_FORMAT, OSMESA_RGBA, OSMESA_DEPTH_BITS, 24,
                         OSMESA_STENCIL_BITS, 0, OSMESA_ACCUM_BITS, 0,
                         OSMESA_PROFILE, OSMESA_CORE_PROFILE,
                         OSMESA_CONTEXT_MAJOR_VERSION, 3, OSMESA_CONTEXT_MINOR_VERSION, 3, 0};
@@ -1314,7 +1323,9 @@ static bac_status read_frame(bac_renderer *r, bac_err *err)
     return BAC_OK;
 }
 
-bac_status bac_render_draw(bac_renderer *r, const bac_render_scene *s, bac_err *err)
+/* The scene's passes; clear 0: over what the GL holds already (the 3D
+ * view's bodies, bac_render_gl_finish). */
+static bac_status draw_scene(bac_renderer *r, const bac_render_scene *s, int clear, bac_err *err)
 {
     if (!r || !s)
         return bac_fail(err, BAC_EINPUT, "render: no renderer or no scene");
@@ -1324,7 +1335,15 @@ bac_status bac_render_draw(bac_renderer *r, const bac_render_scene *s, bac_err *
     if (!make_current(r))
         return bac_fail(err, BAC_EIO, "render: cannot make the OSMesa context current");
     view vw = view_of(r, s);
-    begin_frame(r, s->light);
+    if (clear) {
+        begin_frame(r, s->light);
+    } else {
+        glViewport(0, 0, r->w, r->h);
+        glDisable(GL_DEPTH_TEST);
+        glDepthMask(GL_FALSE);
+        glEnable(GL_BLEND);
+        glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+    }
     use_field_program(r, s);
     /* Back to front: the field, the lines under the rods, the rods, the
      * lines over them with the arrows, the colour bar. */
@@ -1344,10 +1363,40 @@ bac_status bac_render_draw(bac_renderer *r, const bac_render_scene *s, bac_err *
     if (st != BAC_OK)
         return st;
     glBindVertexArray(0);
+    glDepthMask(GL_TRUE);
     if ((st = read_frame(r, err)))
         return st;
     return draw_texts(r, s, err);
 }
+
+bac_status bac_render_draw(bac_renderer *r, const bac_render_scene *s, bac_err *err)
+{
+    return draw_scene(r, s, 1, err);
+}
+
+int bac_render_gl_begin(bac_renderer *r, const float rgb[3])
+{
+    if (!make_current(r))
+        return 0;
+    glViewport(0, 0, r->w, r->h);
+    glDisable(GL_CULL_FACE);
+    glClearColor(rgb[0], rgb[1], rgb[2], 1);
+    glClearDepth(1.0);
+    glDepthMask(GL_TRUE);
+    glClear(GL_COLOR_BUFFER_BIT | GL_DEPTH_BUFFER_BIT);
+    glEnable(GL_BLEND);
+    glBlendFuncSeparate(GL_SRC_ALPHA, GL_ONE_MINUS_SRC_ALPHA, GL_ZERO, GL_ONE);
+    return 1;
+}
+
+bac_status bac_render_gl_finish(bac_renderer *r, const bac_render_scene *overlay, bac_err *err)
+{
+    return draw_scene(r, overlay, 0, err);
+}
+
+unsigned bac_render_gl_colormap(const bac_renderer *r) { return r->tex_cmap; }
+
+int bac_render_gl_current(bac_renderer *r) { return make_current(r); }
 
 const unsigned char *bac_render_pixels(const bac_renderer *r) { return r->pixels; }
 int bac_render_width(const bac_renderer *r) { return r->w; }
