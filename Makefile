@@ -112,7 +112,7 @@ MOD_OBJ   := $(addprefix $(BUILD)/pic/,$(filter-out src/render/load.o,$(RENDER_S
 # ncursesw's -D_DEFAULT_SOURCE is what gives some tests M_PI); only what it
 # links differs.
 TEST_IO     := test_scene test_cli test_sliding_file test_vtk test_api test_evolve_scene
-TEST_RENDER := test_render
+TEST_RENDER := test_render test_render3d
 TEST_TUI    := test_tui_keys test_tui_threads
 TEST_CLI    := test_cli_opts
 # Script tests: every tests/test_NAME.sh runs as $(BUILD)/tests/test_NAME,

@@ -14,6 +14,7 @@
 #include <string.h>
 
 #include "flow/flow.h"
+#include "model/body.h"
 
 #define MAX_LABELS 96
 #define LABEL_LEN 40
@@ -57,6 +58,7 @@ struct bac_evolve_picture {
     /* the text of a frame */
     char label[MAX_LABELS][LABEL_LEN];
     bac_render_text tx[MAX_LABELS];
+    double box[MAX_LABELS][4]; /* each text's box, pixels from the top */
     int ntx;
     bac_render_line lines[4];
     double lx[4][64], lz[4][64];
@@ -181,24 +183,71 @@ static void mean_centre(const bac_evolve_frame *f, double c[3])
             c[i] += f->pose[b].x[i] / (double)f->nbodies;
 }
 
-/* The plate's half width, grid step and the heights shown, from the
- * start's blobs (L_c) about the mean centre c. */
-static void size_stage(bac_evolve_picture *p, const bac_evolve_frame *f, const double c[3])
+/* The largest distance of a body's blobs from its centre over its first
+ * period (its shape at 16 instants of its sliding, bac_body_shape: the
+ * body's frame, centred on its centre, h), L_c, blob radius included. A
+ * distance, so whatever the body turns by within the period. */
+static double body_reach(const bac_evolve_frame *f, size_t b, double *pos)
 {
-    double a = f->blob_radius / f->length, reach = 0.0, zlo = INFINITY, zhi = -INFINITY;
+    const bac_evolve_frame_body *fb = &f->bodies[b];
+    double a = f->blob_radius / f->length, L = f->length, reach = 0.0;
+    for (int k = 0; k < 16; k++) {
+        bac_body_shape(fb->body, fb->time + k / 16.0, pos, pos + 3 * fb->count);
+        for (size_t i = 0; i < fb->count; i++)
+            reach = fmax(reach, sqrt(pos[3 * i] * pos[3 * i] + pos[3 * i + 1] * pos[3 * i + 1] +
+                                     pos[3 * i + 2] * pos[3 * i + 2]) / L + a);
+    }
+    return reach;
+}
+
+/* How far the bodies reach from the mean centre c over their first
+ * period: the start's blobs as they are and, for each free body, a
+ * sphere of its reach about its centre. The horizontal reach and the z
+ * range, L_c. */
+static bac_status sweep_extent(const bac_evolve_frame *f, const double c[3], double ext[3],
+                               bac_err *err)
+{
+    double a = f->blob_radius / f->length, L = f->length;
+    ext[0] = 0.0, ext[1] = INFINITY, ext[2] = -INFINITY;
     for (size_t i = 0; i < f->nblobs; i++) {
         const double *q = f->pos + 3 * i;
-        double x = q[0] / f->length - c[0], y = q[1] / f->length - c[1], z = q[2] / f->length;
-        reach = fmax(reach, hypot(x, y) + a);
-        zlo = fmin(zlo, z - a);
-        zhi = fmax(zhi, z + a);
+        ext[0] = fmax(ext[0], hypot(q[0] / L - c[0], q[1] / L - c[1]) + a);
+        ext[1] = fmin(ext[1], q[2] / L - a);
+        ext[2] = fmax(ext[2], q[2] / L + a);
     }
-    double half = 1.3 * reach + 0.5;
+    for (size_t b = 0; b < f->nbodies; b++) {
+        const bac_evolve_frame_body *fb = &f->bodies[b];
+        if (fb->held || !fb->body)
+            continue; /* held: its start is its place */
+        double *pos = malloc(6 * (fb->count ? fb->count : 1) * sizeof *pos);
+        if (!pos)
+            return bac_fail(err, BAC_ENOMEM, "render: out of memory for the picture");
+        double r = body_reach(f, b, pos);
+        free(pos);
+        const double *x = f->pose[b].x;
+        ext[0] = fmax(ext[0], hypot(x[0] - c[0], x[1] - c[1]) + r);
+        ext[1] = fmin(ext[1], x[2] - r);
+        ext[2] = fmax(ext[2], x[2] + r);
+    }
+    return BAC_OK;
+}
+
+/* The plate's half width, grid step and the heights shown, from how far
+ * the bodies reach over their first period about the mean centre c. */
+static bac_status size_stage(bac_evolve_picture *p, const bac_evolve_frame *f, const double c[3],
+                             bac_err *err)
+{
+    double ext[3];
+    bac_status st = sweep_extent(f, c, ext, err);
+    if (st)
+        return st;
+    double half = 1.3 * ext[0] + 0.5;
     p->step = nice_step(2.0 * half / 6.0);
     p->half = ceil(half / p->step - 1e-9) * p->step;
-    p->plane_z = p->wall ? 0.0 : zlo - 0.3 * p->half;
-    p->ztop = zhi + 0.5 * p->half;
+    p->plane_z = p->wall ? 0.0 : ext[1] - 0.3 * p->half;
+    p->ztop = ext[2] + 0.25 * p->half;
     p->zstep = nice_step((p->ztop - p->plane_z) / 5.0);
+    return BAC_OK;
 }
 
 /* The plate's corners (at the slab's bottom and at the top height): the
@@ -227,7 +276,12 @@ static void free_rect(const bac_evolve_picture *p, double rect[4])
     rect[0] = p->margin + w + 0.8 * p->text_px;
     rect[1] = p->margin + below * p->line_px + 0.5 * p->text_px;
     rect[2] = W - p->margin - (p->bar_px ? p->bar_px : 0.5 * w);
-    rect[3] = H - p->margin - (1 + p->nband) * p->line_px - 1.4 * p->line_px;
+    rect[3] = H - p->margin - (1 + p->nband) * p->line_px - 1.8 * p->line_px;
+    if (rect[2] - rect[0] < 0.25 * W || rect[3] - rect[1] < 0.25 * H) {
+        /* a frame too small for the text beside the stage (a thumbnail):
+         * the stage in its middle, the text over it */
+        rect[0] = 0.1 * W, rect[2] = 0.9 * W, rect[1] = 0.1 * H, rect[3] = 0.7 * H;
+    }
 }
 
 /* The camera of the view at the start, fitted to the stage. */
@@ -255,11 +309,13 @@ static void fit_camera(bac_evolve_picture *p)
 
 /* The stage and the camera from the first frame: the side view's slab
  * tall enough for a line of numbers, the others' a sliver. */
-static void fit_stage(bac_evolve_picture *p, const bac_evolve_frame *f)
+static bac_status fit_stage(bac_evolve_picture *p, const bac_evolve_frame *f, bac_err *err)
 {
     p->wall = f->kernel != NULL;
     mean_centre(f, p->c0);
-    size_stage(p, f, p->c0);
+    bac_status st = size_stage(p, f, p->c0, err);
+    if (st)
+        return st;
     p->slab = p->o.view == BAC_EVOLVE_VIEW_TOP ? 0.02 * p->half : 0.06 * p->half;
     fit_camera(p);
     if (p->o.view == BAC_EVOLVE_VIEW_SIDE) {
@@ -269,6 +325,7 @@ static void fit_stage(bac_evolve_picture *p, const bac_evolve_frame *f)
         }
     }
     p->fitted = 1;
+    return BAC_OK;
 }
 
 /* ---- what a frame holds ---- */
@@ -410,28 +467,17 @@ static bac_status compute_slice(bac_evolve_picture *p, const bac_evolve_frame *f
 
 /* ---- the text ---- */
 
-static int add_text(bac_evolve_picture *p, const char *s, double x, double y, int align,
-                    int valign)
-{
-    if (p->ntx >= MAX_LABELS)
-        return 0;
-    snprintf(p->label[p->ntx], LABEL_LEN, "%s", s);
-    p->tx[p->ntx] = (bac_render_text){.text = p->label[p->ntx], .x = x, .y = y, .align = align,
-                                      .valign = valign};
-    p->ntx++;
-    return 1;
-}
-
-/* The box a label would take (pixels from the top), for the overlap test. */
-static void label_box(bac_evolve_picture *p, const char *s, double x, double y, int align,
-                      double b[4])
+/* The box a text would take (pixels from the top), halo and veil
+ * included, for the overlap test. */
+static void text_box(bac_evolve_picture *p, const char *s, double x, double y, int align,
+                     double b[4])
 {
     int w, h;
     bac_render_text_size(p->r, p->text_px, s, &w, &h);
     b[0] = x - (align == 1 ? 0.5 * w : align == 2 ? w : 0) - 4;
     b[2] = b[0] + w + 8;
-    b[1] = y - 1;
-    b[3] = y + h + 1;
+    b[1] = y - 2;
+    b[3] = y + h + 2;
 }
 
 static int boxes_meet(const double a[4], const double b[4])
@@ -439,20 +485,31 @@ static int boxes_meet(const double a[4], const double b[4])
     return a[0] < b[2] && b[0] < a[2] && a[1] < b[3] && b[1] < a[3];
 }
 
-/* A label at pixel (x, y from the top, its box's top), unless its box
- * meets the last one kept on that axis (*last) or leaves the frame. */
-static void axis_label(bac_evolve_picture *p, const char *s, double x, double y, int align,
-                       double last[4], int *have)
+/* A text at pixel (x, y from the top: its box's top); unless must, only
+ * if its box is inside the frame and meets no text kept before. s is
+ * copied (LABEL_LEN) or, long (the band's lines), pointed to. */
+static void place_text(bac_evolve_picture *p, const char *s, double x, double y, int align,
+                       int must)
 {
     double b[4];
-    label_box(p, s, x, y, align, b);
+    text_box(p, s, x, y, align, b);
     int W = bac_render_width(p->r), H = bac_render_height(p->r);
-    if (b[0] < 0 || b[2] > W || b[1] < 0 || b[3] > H || (*have && boxes_meet(b, last)))
+    if (p->ntx >= MAX_LABELS)
         return;
-    if (add_text(p, s, x, y, align, 0)) {
-        memcpy(last, b, 4 * sizeof *b);
-        *have = 1;
+    if (!must) {
+        if (b[0] < 0 || b[2] > W || b[1] < 0 || b[3] > H)
+            return;
+        for (int i = 0; i < p->ntx; i++)
+            if (boxes_meet(b, p->box[i]))
+                return;
     }
+    const char *text = s;
+    if (strlen(s) < LABEL_LEN) {
+        snprintf(p->label[p->ntx], LABEL_LEN, "%s", s);
+        text = p->label[p->ntx];
+    }
+    p->tx[p->ntx] = (bac_render_text){.text = text, .x = x, .y = y, .align = align};
+    memcpy(p->box[p->ntx++], b, sizeof b);
 }
 
 /* A multiple of step, "-0" written 0. */
@@ -469,38 +526,36 @@ static void x_labels(bac_evolve_picture *p, const double box[4], double z)
 {
     int H = bac_render_height(p->r), side = p->o.view == BAC_EVOLVE_VIEW_SIDE;
     int lh = p->line_px - 2;
-    double last[4], px[2], zl = side ? z - 0.5 * p->slab : z - p->slab;
-    int have = 0;
+    double px[2], zl = side ? z - 0.5 * p->slab : z - p->slab;
+    double qt[3] = {0.5 * (box[0] + box[1]), box[2], z - p->slab};
+    if (bac_camera3d_project(&p->cam, qt, px, NULL)) /* the title first: the numbers give way */
+        place_text(p, "x (L_c)", px[0], H - px[1] + 3 + (side ? 0 : p->line_px + 4), 1, 1);
     for (long k = (long)ceil(box[0] / p->step - 1e-9); k * p->step <= box[1] + 1e-9; k++) {
         double q[3] = {k * p->step, box[2], zl};
         char s[32];
         if (!bac_camera3d_project(&p->cam, q, px, NULL))
             continue;
         format_tick(s, sizeof s, k * p->step, p->step);
-        axis_label(p, s, px[0], H - px[1] + (side ? -0.5 * lh : 3), 1, last, &have);
+        place_text(p, s, px[0], H - px[1] + (side ? -0.5 * lh : 3), 1, 0);
     }
-    double q[3] = {0.5 * (box[0] + box[1]), box[2], z - p->slab};
-    if (bac_camera3d_project(&p->cam, q, px, NULL))
-        add_text(p, "x (L_c)", px[0], H - px[1] + 3 + (side ? 0 : p->line_px), 1, 0);
 }
 
 /* The y numbers along the plate's left edge (top and perspective views),
  * left of it, and the title a line above the farthest. */
 static void y_labels(bac_evolve_picture *p, const double box[4], double z)
 {
-    int H = bac_render_height(p->r), lh = p->line_px - 2, have = 0;
-    double last[4], px[2];
+    int H = bac_render_height(p->r), lh = p->line_px - 2;
+    double px[2], qt[3] = {box[0], box[3], z};
+    if (bac_camera3d_project(&p->cam, qt, px, NULL))
+        place_text(p, "y (L_c)", px[0] - 8, H - px[1] - 0.5 * lh - p->line_px, 2, 1);
     for (long k = (long)ceil(box[2] / p->step - 1e-9); k * p->step <= box[3] + 1e-9; k++) {
         double q[3] = {box[0], k * p->step, z - p->slab};
         char s[32];
         if (!bac_camera3d_project(&p->cam, q, px, NULL))
             continue;
         format_tick(s, sizeof s, k * p->step, p->step);
-        axis_label(p, s, px[0] - 8, H - px[1] - 0.5 * lh, 2, last, &have);
+        place_text(p, s, px[0] - 8, H - px[1] - 0.5 * lh, 2, 0);
     }
-    double q[3] = {box[0], box[3], z};
-    if (bac_camera3d_project(&p->cam, q, px, NULL))
-        add_text(p, "y (L_c)", px[0] - 8, H - px[1] - 0.5 * lh - p->line_px, 2, 0);
 }
 
 /* The height ruler (side: at the plate's left edge; perspective: its
@@ -508,15 +563,15 @@ static void y_labels(bac_evolve_picture *p, const double box[4], double z)
  * every zstep, the numbers left of them, the title above. */
 static void z_ruler(bac_evolve_picture *p, const double box[4], double z)
 {
-    int H = bac_render_height(p->r), lh = p->line_px - 2, have = 0, side =
-        p->o.view == BAC_EVOLVE_VIEW_SIDE;
+    int H = bac_render_height(p->r), lh = p->line_px - 2, side = p->o.view == BAC_EVOLVE_VIEW_SIDE;
     double x = side ? box[0] : box[1], y = side ? 0.5 * (box[2] + box[3]) : box[3];
-    double top = p->ztop + p->shift[2], last[4], a[2], b[2];
+    double top = p->ztop + p->shift[2], a[2], b[2];
     double qa[3] = {x, y, z}, qb[3] = {x, y, top};
     if (!bac_camera3d_project(&p->cam, qa, a, NULL) || !bac_camera3d_project(&p->cam, qb, b, NULL))
         return;
     double *lx = p->lx[0], *lz = p->lz[0];
     int n = 0, tick = (int)fmax(5, 0.4 * p->text_px);
+    place_text(p, "z (L_c)", b[0], H - b[1] - p->line_px - 4, 1, 1);
     lx[n] = a[0], lz[n++] = a[1];
     lx[n] = b[0], lz[n++] = b[1];
     for (long k = (long)ceil(z / p->zstep - 1e-9); k * p->zstep <= top + 1e-9 && n + 3 <= 64;
@@ -530,12 +585,11 @@ static void z_ruler(bac_evolve_picture *p, const double box[4], double z)
         lx[n] = t[0], lz[n++] = t[1];
         format_tick(s, sizeof s, k * p->zstep, p->zstep);
         if (side || k * p->zstep > z + 1e-9) /* perspective: 0 is the plate's corner */
-            axis_label(p, s, t[0] - tick - 4, H - t[1] - 0.5 * lh, 2, last, &have);
+            place_text(p, s, t[0] - tick - 4, H - t[1] - 0.5 * lh, 2, 0);
     }
     p->lines[p->nlines++] = (bac_render_line){.n = n, .x = lx, .z = lz,
                                               .rgb = {ink[0], ink[1], ink[2]}, .width_px = 1.5f,
                                               .over_rods = 1};
-    add_text(p, "z (L_c)", b[0], H - b[1] - 0.5 * lh - p->line_px, 1, 0);
 }
 
 /* The band: the time and the view, then the caption's lines. */
@@ -549,9 +603,8 @@ static void band_text(bac_evolve_picture *p, double t, double plane_z)
         snprintf(first + n, sizeof first - (size_t)n, "; no wall: the grid at z = %.3g L_c",
                  plane_z);
     snprintf(p->band[0], sizeof p->band[0], "%s", first);
-    for (int i = 0; i <= p->nband && p->ntx < MAX_LABELS; i++)
-        p->tx[p->ntx++] = (bac_render_text){.text = p->band[i], .x = p->margin,
-                                            .y = p->margin + i * p->line_px};
+    for (int i = 0; i <= p->nband; i++)
+        place_text(p, p->band[i], p->margin, p->margin + i * p->line_px, 0, 1);
 }
 
 /* The slice into s and the colour bar into its overlay: the scale's top
@@ -615,9 +668,9 @@ bac_status bac_evolve_picture_draw(bac_evolve_picture *p, const bac_evolve_frame
     if (!p || !f || f->nblobs == 0 || f->nbodies == 0 || !f->pos || !f->pose ||
         !(f->length > 0))
         return bac_fail(err, BAC_EINPUT, "render: a frame without bodies or blobs");
-    if (!p->fitted)
-        fit_stage(p, f);
-    bac_status st = take_frame(p, f, err);
+    bac_status st = p->fitted ? BAC_OK : fit_stage(p, f, err);
+    if (!st)
+        st = take_frame(p, f, err);
     if (st)
         return st;
     follow(p, f);

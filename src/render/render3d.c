@@ -351,25 +351,27 @@ static void draw_plane(bac_view3d *v, const bac_render_scene3d *s, const float p
     if (s->plane == BAC_PLANE_NONE)
         return;
     const double *b = s->plane_box;
-    double z = s->plane_z, zb = z - (s->plane == BAC_PLANE_WALL ? s->slab : 0.0);
+    double z = s->plane_z, zb = z - s->slab;
+    int wall = s->plane == BAC_PLANE_WALL;
     float buf[5 * 6 * WALL_FLOATS], *o = buf;
     const double top[4][3] = {{b[0], b[2], z}, {b[1], b[2], z}, {b[1], b[3], z}, {b[0], b[3], z}};
     o = wall_face(o, &s->cam, top, s->grid_step, 1.0);
-    if (s->plane == BAC_PLANE_WALL && s->slab > 0) {
+    if (s->slab > 0) {
         const double sides[4][4][3] = {
             {{b[0], b[2], zb}, {b[1], b[2], zb}, {b[1], b[2], z}, {b[0], b[2], z}},
             {{b[0], b[3], zb}, {b[1], b[3], zb}, {b[1], b[3], z}, {b[0], b[3], z}},
             {{b[0], b[2], zb}, {b[0], b[3], zb}, {b[0], b[3], z}, {b[0], b[2], z}},
             {{b[1], b[2], zb}, {b[1], b[3], zb}, {b[1], b[3], z}, {b[1], b[2], z}}};
-        const double shade[4] = {0.62, 0.5, 0.7, 0.56};
+        /* the wall's sides darker; the grid plane's nearly its top's (it
+         * is dark already), under 1 so no grid is drawn on them */
+        const double shade[2][4] = {{0.62, 0.5, 0.7, 0.56}, {0.95, 0.9, 0.97, 0.93}};
         for (int f = 0; f < 4; f++)
-            o = wall_face(o, &s->cam, sides[f], s->grid_step, shade[f]);
+            o = wall_face(o, &s->cam, sides[f], s->grid_step, shade[!wall][f]);
     }
-    int wall = s->plane == BAC_PLANE_WALL;
     glUseProgram(v->prog_wall);
     glUniformMatrix4fv(glGetUniformLocation(v->prog_wall, "u_proj"), 1, GL_FALSE, proj);
-    glUniform3f(glGetUniformLocation(v->prog_wall, "u_base"), wall ? 0.58f : 0.20f,
-                wall ? 0.60f : 0.22f, wall ? 0.64f : 0.27f);
+    glUniform3f(glGetUniformLocation(v->prog_wall, "u_base"), wall ? 0.58f : 0.25f,
+                wall ? 0.60f : 0.27f, wall ? 0.64f : 0.32f);
     glUniform3f(glGetUniformLocation(v->prog_wall, "u_line"), wall ? 0.28f : 0.50f,
                 wall ? 0.30f : 0.54f, wall ? 0.35f : 0.60f);
     glUniform1f(glGetUniformLocation(v->prog_wall, "u_line_px"), 1.5f);

@@ -7,8 +7,9 @@
  *   - a clear to the background colour;
  *   - the plane: the wall z = plane_z as a slab (its top face light grey
  *     with grid lines every grid_step world units at multiples of it, its
- *     sides darker, slab thick below it), or a grid plane alone (free
- *     space: a reference the reader reads positions from), or nothing;
+ *     sides darker, slab thick below it), or a grid plane (free space: a
+ *     reference the reader reads positions from; dark, its slab too), or
+ *     nothing;
  *   - the spheres, each a camera-facing quad whose fragment shader
  *     ray-casts the sphere and writes its depth (shaders/sphere.*): lit,
  *     exact silhouettes, overlapping as in space. Why spheres and not rods
@@ -109,8 +110,8 @@ typedef struct {
     int npaths;
     const bac_render_path3d *paths;
     /* The plane z = plane_z over [box[0], box[1]] x [box[2], box[3]] in x
-     * and y, its grid every grid_step (> 0) at multiples of it; the wall's
-     * slab reaches slab (>= 0) below it. */
+     * and y, its grid every grid_step (> 0) at multiples of it; its slab
+     * reaches slab (>= 0) below it. */
     bac_render_plane plane;
     double plane_z, plane_box[4], grid_step, slab;
     /* The slice: slice_nu x slice_nv values (u fastest, each >= 2) on the
