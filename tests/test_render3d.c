@@ -347,7 +347,8 @@ static void test_paths_points_slice(void **state)
 typedef struct {
     bac_evolve_picture *pic;
     size_t calls;
-    double start[3]; /* the first frame's centre */
+    double start[3];      /* the first frame's centre */
+    double hist[1024][3]; /* every frame's */
     int wall, checked_path;
 } picture_run;
 
@@ -358,7 +359,7 @@ static int is_grey(const unsigned char *p)
     int lo = p[0] < p[1] ? p[0] : p[1], hi = p[0] > p[1] ? p[0] : p[1];
     lo = lo < p[2] ? lo : p[2];
     hi = hi > p[2] ? hi : p[2];
-    return hi - lo <= 20 && lo >= 40 && hi <= 200;
+    return hi - lo <= 30 && lo >= 40 && hi <= 200; /* the plates and their grid lines */
 }
 
 /* The blob farthest from the centre: an end of the colony, off its path. */
@@ -411,15 +412,18 @@ static void frame_holds(int ok, bac_renderer *r, const bac_evolve_frame *f, cons
 
 /* Each frame: drawn, the end blob in the body's colour, the plate's grey
  * where it projects, the tracer white, the text apart; from the last
- * frames on, the path's colour at the start centre. */
+ * frames on, the path's colour at its middle. */
 static bac_status on_frame(void *ctx, const bac_evolve_frame *f, bac_err *err)
 {
     picture_run *pr = ctx;
     bac_status st = bac_evolve_picture_draw(pr->pic, f, err);
     if (st)
         return st;
-    if (pr->calls++ == 0)
+    if (pr->calls == 0)
         memcpy(pr->start, f->pose[0].x, sizeof pr->start);
+    if (pr->calls < 1024)
+        memcpy(pr->hist[pr->calls], f->pose[0].x, sizeof pr->hist[0]);
+    pr->calls++;
     bac_renderer *r = bac_evolve_picture_renderer(pr->pic);
     const bac_camera3d *c = bac_evolve_picture_camera(pr->pic);
     const unsigned char *px = bac_evolve_picture_pixels(pr->pic);
@@ -429,41 +433,15 @@ static bac_status on_frame(void *ctx, const bac_evolve_frame *f, bac_err *err)
     for (int k = 0; k < 3; k++)
         q[k] = f->pos[3 * e + k] / f->length;
     assert_true(bac_camera3d_project(c, q, p, NULL));
-    if (!is_tan(pixel_at(px, W, H, p[0], p[1]))) {
-        const unsigned char *t = pixel_at(px, W, H, p[0], p[1]);
-        print_error("row %zu: the end blob at (%.1f, %.1f) is (%d, %d, %d)\n", f->row, p[0], p[1],
-                    t[0], t[1], t[2]);
-        bac_render_write_png(r, "/tmp/bac_r3d_blob.png", NULL);
-        double a0 = 1e9, a1 = -1e9, b0 = 1e9, b1 = -1e9;
-        for (size_t i = 0; i < f->nblobs; i++) {
-            double qq[3] = {f->pos[3 * i] / f->length, f->pos[3 * i + 1] / f->length,
-                            f->pos[3 * i + 2] / f->length}, pq[2];
-            bac_camera3d_project(c, qq, pq, NULL);
-            a0 = fmin(a0, pq[0]), a1 = fmax(a1, pq[0]), b0 = fmin(b0, pq[1]), b1 = fmax(b1, pq[1]);
-        }
-        int c0 = W, c1 = 0, r0 = H, r1 = 0;
-        for (int y = 0; y < H; y++)
-            for (int x = 0; x < W; x++)
-                if (is_tan(px + ((size_t)(H - 1 - y) * W + x) * 4))
-                    c0 = x < c0 ? x : c0, c1 = x > c1 ? x : c1, r0 = y < r0 ? y : r0,
-                    r1 = y > r1 ? y : r1;
-        print_error("projected %.0f..%.0f x %.0f..%.0f, drawn %d..%d x %d..%d\n", a0, a1, b0, b1,
-                    c0, c1, r0, r1);
-        double bx[4], bz;
-        bac_evolve_picture_plate(pr->pic, bx, &bz);
-        double zl = 1e9, zh = -1e9;
-        for (size_t i = 0; i < f->nblobs; i++)
-            zl = fmin(zl, f->pos[3 * i + 2] / f->length), zh = fmax(zh, f->pos[3 * i + 2] / f->length);
-        print_error("centre %g %g %g, blobs z %g..%g, %zu blobs, length %g\n", f->pose[0].x[0],
-                    f->pose[0].x[1], f->pose[0].x[2], zl, zh, f->nblobs, f->length);
-        print_error("blob %zu at %g %g %g; plate %g..%g x %g..%g at z %g\n", e, q[0], q[1], q[2],
-                    bx[0], bx[1], bx[2], bx[3], bz);
-        fail();
-    }
+    frame_holds(is_tan(pixel_at(px, W, H, p[0], p[1])), r, f, "the end blob's colour", p);
     bac_evolve_picture_plate(pr->pic, box, &z);
     int side = c->up[2] > 0.99; /* the side view: the plate edge-on */
+    /* the plate's front right part, clear of the bodies and the numbers
+     * (its grid lines are grey too); the side view: the slab's face just
+     * under the wall, above the numbers in it */
     double w = box[1] - box[0];
-    double on[3] = {box[0] + 0.07 * w, box[2] + (side ? 0 : 0.07 * w), side ? z - 1e-3 : z};
+    double xc = box[0] + 0.75 * w, yc = box[2] + 0.2 * w;
+    double on[3] = {xc, side ? box[2] : yc, side ? z - 1e-3 : z};
     assert_true(bac_camera3d_project(c, on, p, NULL));
     frame_holds(is_grey(pixel_at(px, W, H, p[0], p[1])), r, f, "the plate's grey", p);
     if (f->ntracers) {
@@ -478,9 +456,12 @@ static bac_status on_frame(void *ctx, const bac_evolve_frame *f, bac_err *err)
     double now[2];
     assert_true(bac_camera3d_project(c, f->pose[0].x, now, NULL));
     assert_true(bac_camera3d_project(c, pr->start, p, NULL));
-    if (hypot(now[0] - p[0], now[1] - p[1]) > 8) { /* the path is 8 px long: its start shows */
+    if (hypot(now[0] - p[0], now[1] - p[1]) > 8 && pr->calls <= 1024) {
+        /* the path 8 px long: at its middle vertex (whole under the line,
+         * its ends half) its colour */
+        assert_true(bac_camera3d_project(c, pr->hist[pr->calls / 2], p, NULL));
         const unsigned char *a = pixel_at(px, W, H, p[0], p[1]);
-        frame_holds(a[0] > 180 && a[1] < 130, r, f, "the path's colour at the start", p);
+        frame_holds(a[0] > 180 && a[1] < 130, r, f, "the path's colour at its middle", p);
         pr->checked_path = 1;
     }
     return BAC_OK;
@@ -629,6 +610,17 @@ static void test_command_frames(void **state)
     free(img);
     char why[256];
     assert_true(bac_mp4_whole(movie, why, sizeof why));
+    if (system("command -v ffprobe > /dev/null") == 0) { /* its frames counted */
+        char cmd[256];
+        snprintf(cmd, sizeof cmd, "ffprobe -v error -count_packets -show_entries "
+                 "stream=nb_read_packets -of csv=p=0 '%s'", movie);
+        FILE *pf = popen(cmd, "r");
+        int nf = -1;
+        assert_non_null(pf);
+        assert_int_equal(fscanf(pf, "%d", &nf), 1);
+        pclose(pf);
+        assert_int_equal(nf, ROWS);
+    }
     /* the series: every blobs file listed, each holding every blob */
     snprintf(path, sizeof path, "%s/summary.json", out);
     char *sum = test_slurp(path), *pvd, *b;

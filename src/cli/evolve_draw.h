@@ -60,7 +60,7 @@ bac_status bac_evolve_draw_frame(void *ctx, const bac_evolve_frame *f, bac_err *
  * Returns the exit status. */
 int bac_evolve_draw_close(const char *cmd, bac_evolve_draw *d, int ok);
 
-/* Is prog an executable on PATH? */
+/* Is prog an executable on PATH? (movie's ffmpeg and ffprobe too) */
 int bac_cli_on_path(const char *prog);
 
 #endif

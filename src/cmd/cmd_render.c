@@ -44,6 +44,7 @@
 #include <sys/wait.h>
 #include <unistd.h>
 
+#include "cli/evolve_draw.h" /* bac_cli_on_path */
 #include "cmd/cmd.h"
 #include "model/body.h"
 #include "core/bac_clock.h"
@@ -299,26 +300,7 @@ static const bac_cli_cmd movie_cmd = {
     .scene = BAC_CLI_SCENE_UNLISTED,
     .opts = movie_table};
 
-/* A program on PATH? */
-static int on_path(const char *prog)
-{
-    const char *path = getenv("PATH");
-    if (!path)
-        return 0;
-    char buf[PATH_MAX];
-    for (const char *p = path; *p;) {
-        size_t l = strcspn(p, ":");
-        snprintf(buf, sizeof buf, "%.*s/%s", (int)l, p, prog);
-        if (access(buf, X_OK) == 0)
-            return 1;
-        p += l;
-        if (*p == ':')
-            p++;
-    }
-    return 0;
-}
-
-static int have_ffmpeg(void) { return on_path("ffmpeg"); }
+static int have_ffmpeg(void) { return bac_cli_on_path("ffmpeg"); }
 
 /* The child running now (ffmpeg, ffprobe), for the signal handler. */
 static volatile pid_t child_pid;
@@ -748,7 +730,7 @@ static int make_movie(render_job *j)
     }
     long nf, fw, fh;
     int total = j->o.frames * j->o.periods;
-    if (on_path("ffprobe") && probe_frames(tmp, &nf, &fw, &fh) == 0 &&
+    if (bac_cli_on_path("ffprobe") && probe_frames(tmp, &nf, &fw, &fh) == 0 &&
         (nf != total || fw != j->W + (j->W & 1) || fh != j->H + (j->H & 1))) {
         snprintf(msg, sizeof msg, "ffmpeg's movie has %ld frames of %ldx%ld, want %d of %dx%d; "
                  "'%s' not replaced", nf, fw, fh, total, j->W + (j->W & 1), j->H + (j->H & 1),

@@ -46,6 +46,8 @@ struct bac_evolve_picture {
     /* each body's centre at every frame drawn, 3 a frame */
     size_t nbodies, nframes, path_cap;
     double *path[BAC_EVOLVE_BODIES_MAX];
+    double *shadow[BAC_EVOLVE_BODIES_MAX]; /* perspective: the paths on the plane */
+    double drop[BAC_EVOLVE_BODIES_MAX][6]; /* and a line from each centre down to it */
     double *blobs; /* the frame's blobs in L_c, their colours */
     float *rgb;
     size_t blob_cap;
@@ -139,7 +141,7 @@ void bac_evolve_picture_free(bac_evolve_picture *p)
     bac_view3d_free(p->v3);
     bac_render_free(p->r);
     for (size_t b = 0; b < BAC_EVOLVE_BODIES_MAX; b++)
-        free(p->path[b]);
+        free(p->path[b]), free(p->shadow[b]);
     free(p->blobs);
     free(p->rgb);
     free(p->spts);
@@ -241,10 +243,9 @@ static bac_status size_stage(bac_evolve_picture *p, const bac_evolve_frame *f, c
     bac_status st = sweep_extent(f, c, ext, err);
     if (st)
         return st;
-    double half = 1.3 * ext[0] + 0.5;
-    p->step = nice_step(2.0 * half / 6.0);
-    p->half = ceil(half / p->step - 1e-9) * p->step;
-    p->plane_z = p->wall ? 0.0 : ext[1] - 0.3 * p->half;
+    p->half = 1.15 * ext[0] + 0.3;
+    p->step = nice_step(2.0 * p->half / 6.0);
+    p->plane_z = p->wall ? 0.0 : ext[1] - 0.1 * p->half;
     p->ztop = ext[2] + 0.25 * p->half;
     p->zstep = nice_step((p->ztop - p->plane_z) / 5.0);
     return BAC_OK;
@@ -288,7 +289,7 @@ static void free_rect(const bac_evolve_picture *p, double rect[4])
 static void fit_camera(bac_evolve_picture *p)
 {
     static const double down[3] = {0, 0, -1}, north[3] = {0, 1, 0}, zup[3] = {0, 0, 1};
-    static const double oblique[3] = {0.45, 1.0, -0.62};
+    static const double oblique[3] = {0.45, 1.0, -0.9}; /* 39 degrees down */
     double target[3] = {p->c0[0], p->c0[1], 0.5 * (p->plane_z + p->ztop)};
     double size = p->half + (p->ztop - p->plane_z);
     switch (p->o.view) {
@@ -374,9 +375,12 @@ static bac_status take_frame(bac_evolve_picture *p, const bac_evolve_frame *f, b
         size_t cap = p->path_cap ? 2 * p->path_cap : 3 * 256;
         for (size_t k = 0; k < f->nbodies; k++) {
             double *q = realloc(p->path[k], cap * sizeof *q);
-            if (!q)
+            if (q)
+                p->path[k] = q;
+            double *sh = q ? realloc(p->shadow[k], cap * sizeof *sh) : NULL;
+            if (!sh)
                 return bac_fail(err, BAC_ENOMEM, "render: out of memory for the paths");
-            p->path[k] = q;
+            p->shadow[k] = sh;
         }
         p->path_cap = cap;
     }
@@ -522,14 +526,17 @@ static void format_tick(char *s, size_t cap, double v, double step)
 
 /* The x numbers along the plate's front edge (below it; in the side view
  * inside the slab) and the axis's title under them. */
-static void x_labels(bac_evolve_picture *p, const double box[4], double z)
+static void x_labels(bac_evolve_picture *p, const double box[4], double z, int titles)
 {
     int H = bac_render_height(p->r), side = p->o.view == BAC_EVOLVE_VIEW_SIDE;
     int lh = p->line_px - 2;
     double px[2], zl = side ? z - 0.5 * p->slab : z - p->slab;
     double qt[3] = {0.5 * (box[0] + box[1]), box[2], z - p->slab};
-    if (bac_camera3d_project(&p->cam, qt, px, NULL)) /* the title first: the numbers give way */
-        place_text(p, "x (L_c)", px[0], H - px[1] + 3 + (side ? 0 : p->line_px + 4), 1, 1);
+    if (titles) { /* the titles first: the numbers give way */
+        if (bac_camera3d_project(&p->cam, qt, px, NULL))
+            place_text(p, "x (L_c)", px[0], H - px[1] + 3 + (side ? 0 : p->line_px + 4), 1, 1);
+        return;
+    }
     for (long k = (long)ceil(box[0] / p->step - 1e-9); k * p->step <= box[1] + 1e-9; k++) {
         double q[3] = {k * p->step, box[2], zl};
         char s[32];
@@ -542,12 +549,15 @@ static void x_labels(bac_evolve_picture *p, const double box[4], double z)
 
 /* The y numbers along the plate's left edge (top and perspective views),
  * left of it, and the title a line above the farthest. */
-static void y_labels(bac_evolve_picture *p, const double box[4], double z)
+static void y_labels(bac_evolve_picture *p, const double box[4], double z, int titles)
 {
     int H = bac_render_height(p->r), lh = p->line_px - 2;
     double px[2], qt[3] = {box[0], box[3], z};
-    if (bac_camera3d_project(&p->cam, qt, px, NULL))
-        place_text(p, "y (L_c)", px[0] - 8, H - px[1] - 0.5 * lh - p->line_px, 2, 1);
+    if (titles) {
+        if (bac_camera3d_project(&p->cam, qt, px, NULL))
+            place_text(p, "y (L_c)", px[0] - 8, H - px[1] - 0.5 * lh - p->line_px, 2, 1);
+        return;
+    }
     for (long k = (long)ceil(box[2] / p->step - 1e-9); k * p->step <= box[3] + 1e-9; k++) {
         double q[3] = {box[0], k * p->step, z - p->slab};
         char s[32];
@@ -559,19 +569,23 @@ static void y_labels(bac_evolve_picture *p, const double box[4], double z)
 }
 
 /* The height ruler (side: at the plate's left edge; perspective: its
- * back right corner): a line from the plane to the top height with ticks
- * every zstep, the numbers left of them, the title above. */
-static void z_ruler(bac_evolve_picture *p, const double box[4], double z)
+ * back left corner, away from the bodies above the plate): a line from
+ * the plane to the top height with ticks every zstep, the numbers left
+ * of them; with titles, its title above it alone. */
+static void z_ruler(bac_evolve_picture *p, const double box[4], double z, int titles)
 {
     int H = bac_render_height(p->r), lh = p->line_px - 2, side = p->o.view == BAC_EVOLVE_VIEW_SIDE;
-    double x = side ? box[0] : box[1], y = side ? 0.5 * (box[2] + box[3]) : box[3];
+    double x = box[0], y = side ? 0.5 * (box[2] + box[3]) : box[3];
     double top = p->ztop + p->shift[2], a[2], b[2];
     double qa[3] = {x, y, z}, qb[3] = {x, y, top};
     if (!bac_camera3d_project(&p->cam, qa, a, NULL) || !bac_camera3d_project(&p->cam, qb, b, NULL))
         return;
     double *lx = p->lx[0], *lz = p->lz[0];
     int n = 0, tick = (int)fmax(5, 0.4 * p->text_px);
-    place_text(p, "z (L_c)", b[0], H - b[1] - p->line_px - 4, 1, 1);
+    if (titles) {
+        place_text(p, "z (L_c)", b[0], H - b[1] - p->line_px - 4, 1, 1);
+        return;
+    }
     lx[n] = a[0], lz[n++] = a[1];
     lx[n] = b[0], lz[n++] = b[1];
     for (long k = (long)ceil(z / p->zstep - 1e-9); k * p->zstep <= top + 1e-9 && n + 3 <= 64;
@@ -649,15 +663,33 @@ static void add_bodies(bac_evolve_picture *p, const bac_evolve_frame *f, bac_ren
     s->point_px = fmax(2.0, bac_render_height(p->r) / 300.0);
     for (int c = 0; c < 3; c++)
         s->point_rgb[c] = 0.97f;
-    for (size_t b = 0; b < f->nbodies; b++) {
-        const float *c = path_rgb[b % NPALETTE];
-        paths[b] = (bac_render_path3d){.n = (int)p->nframes, .xyz = p->path[b],
-                                       .rgb = {c[0], c[1], c[2]}, .width_px = 2.0f};
-    }
-    s->npaths = (int)f->nbodies;
-    s->paths = paths;
     s->plane = p->wall ? BAC_PLANE_WALL : BAC_PLANE_GRID;
     bac_evolve_picture_plate(p, s->plane_box, &s->plane_z);
+    int n = 0, shadows = p->o.view == BAC_EVOLVE_VIEW_PERSPECTIVE;
+    for (size_t b = 0; b < f->nbodies && shadows; b++) {
+        /* where the height does not show: each path's shadow on the plane
+         * (dark) and a line down from the centre, drawn first */
+        const float *c = path_rgb[b % NPALETTE];
+        for (size_t k = 0; k < p->nframes; k++) {
+            memcpy(p->shadow[b] + 3 * k, p->path[b] + 3 * k, 2 * sizeof(double));
+            p->shadow[b][3 * k + 2] = s->plane_z;
+        }
+        memcpy(p->drop[b], f->pose[b].x, 3 * sizeof(double));
+        memcpy(p->drop[b] + 3, f->pose[b].x, 2 * sizeof(double));
+        p->drop[b][5] = s->plane_z;
+        paths[n++] = (bac_render_path3d){.n = (int)p->nframes, .xyz = p->shadow[b],
+                                         .rgb = {0.45f * c[0], 0.45f * c[1], 0.45f * c[2]},
+                                         .width_px = 1.5f};
+        paths[n++] = (bac_render_path3d){.n = 2, .xyz = p->drop[b],
+                                         .rgb = {c[0], c[1], c[2]}, .width_px = 1.0f};
+    }
+    for (size_t b = 0; b < f->nbodies; b++) {
+        const float *c = path_rgb[b % NPALETTE];
+        paths[n++] = (bac_render_path3d){.n = (int)p->nframes, .xyz = p->path[b],
+                                         .rgb = {c[0], c[1], c[2]}, .width_px = 2.0f};
+    }
+    s->npaths = n;
+    s->paths = paths;
     s->grid_step = p->step;
     s->slab = p->slab;
 }
@@ -678,18 +710,20 @@ bac_status bac_evolve_picture_draw(bac_evolve_picture *p, const bac_evolve_frame
     memset(&s, 0, sizeof s);
     s.cam = p->cam;
     memcpy(s.background, background, sizeof background);
-    bac_render_path3d paths[BAC_EVOLVE_BODIES_MAX];
+    bac_render_path3d paths[3 * BAC_EVOLVE_BODIES_MAX];
     add_bodies(p, f, &s, paths);
     if (p->o.slice && (st = add_slice(p, f, &s, err)))
         return st;
     p->ntx = 0;
     p->nlines = 0;
     band_text(p, f->t, s.plane_z);
-    x_labels(p, s.plane_box, s.plane_z);
-    if (p->o.view != BAC_EVOLVE_VIEW_SIDE)
-        y_labels(p, s.plane_box, s.plane_z);
-    if (p->o.view != BAC_EVOLVE_VIEW_TOP)
-        z_ruler(p, s.plane_box, s.plane_z);
+    for (int titles = 1; titles >= 0; titles--) { /* the titles, then the numbers */
+        if (p->o.view != BAC_EVOLVE_VIEW_TOP) /* its 0 before the plate's corner number */
+            z_ruler(p, s.plane_box, s.plane_z, titles);
+        x_labels(p, s.plane_box, s.plane_z, titles);
+        if (p->o.view != BAC_EVOLVE_VIEW_SIDE)
+            y_labels(p, s.plane_box, s.plane_z, titles);
+    }
     s.overlay.ntexts = p->ntx;
     s.overlay.texts = p->tx;
     s.overlay.nlines = p->nlines;

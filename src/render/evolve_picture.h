@@ -8,7 +8,9 @@
  * body its own colour: the first the rods' tan, then blue, salmon, green,
  * lilac, ...), the path of each body's centre so far (a line of a
  * stronger shade of its colour, over the bodies: it lies inside them),
- * the tracers as white dots; the wall z = 0 as a grey slab with grid lines
+ * the tracers as white dots (in the perspective view, where a height
+ * does not show, also each path's shadow on the plate, dark, and a line
+ * from each centre down to it); the wall z = 0 as a grey slab with grid lines
  * (no wall: a dark grid plane under the bodies, a reference), numbered in
  * L_c along its front and left edges (x, y) and on a height ruler (z; side
  * and perspective views), each axis titled with its unit; in the upper
@@ -17,24 +19,28 @@
  * flow speed |u| (L_c/T: the bodies' flow from the frame's blob forces,
  * bac_flow_velocity with the frame's kernel, plus the background flow
  * G r) on a plane through the bodies' mean centre, y = const (side,
- * perspective) or z = const (top), over the plate, with a colour bar: one
+ * perspective) or z = const (top), over the plate, behind the bodies
+ * (render3d.h), with a colour bar: one
  * scale for every frame, 0 .. 0.6 x the first frame's peak speed on the
  * plane (a triangle on the bar when a frame is faster).
  *
  * The views: BAC_EVOLVE_VIEW_PERSPECTIVE looks at the bodies from the
- * front left and above (30 degrees), in perspective; TOP looks down -z
+ * front left and above (39 degrees), in perspective; TOP looks down -z
  * (x right, y up), SIDE along +y (x right, z up: the wall at the bottom,
  * where a body's height shows), both orthographic.
  *
  * The camera: chosen at the first frame (the start) and then only moved
  * with the bodies: it follows the mean of the bodies' centres along the
  * wall (x and y; with no wall in x, y and z), its direction and scale
- * fixed, and so does the plate. The plate (the part of the wall drawn) is
- * a square centred on that mean, half as wide as the start's blobs reach
- * from it in x and y times 1.3 plus 0.5 L_c, rounded up to a whole number
- * of grid steps (the step 1, 2 or 5 times a power of ten, about a sixth of
- * the plate); the height shown is the start's top blob plus half the
- * plate's half width. The camera frames the plate, the slab and that
+ * fixed, and so does the plate. How far the bodies reach: each free
+ * body's largest distance from its centre over its first period (its
+ * shape at 16 instants, so whatever it turns by within it) about its
+ * start centre, a held body's blobs as they are. The plate (the part of
+ * the wall drawn) is a square centred on the mean centre, its half width
+ * 1.15 times that reach in x and y plus 0.3 L_c, its grid step 1, 2 or 5
+ * times a power of ten, at least a sixth of the plate; the height shown is the reach's top plus a quarter
+ * of the plate's half width (with no wall the grid plane lies a tenth of
+ * it below the reach's bottom). The camera frames the plate, the slab and that
  * height (bac_camera3d_fit) inside the frame less the text band at the
  * top, the numbers' margins at the left and bottom and the colour bar's
  * column (with a slice). A body that climbs higher than that or moves

@@ -2,8 +2,9 @@
  * render.c: the OSMesa renderer of render.h.
  *
  * One OSMesa context per renderer, OpenGL 3.3 core profile, drawing into the
- * context's own RGBA colour buffer (no depth buffer: the top view is drawn
- * back to front). Three programs: field (the colour-mapped field and the
+ * context's own RGBA colour buffer (the top view is drawn back to front;
+ * the depth buffer is the 3D view's, render3d.c, which shares the 2D
+ * passes through render_gl.h). Three programs: field (the colour-mapped field and the
  * colour bar), rod (instanced lit capsules) and line (CPU-expanded thick
  * lines and arrow heads). Every position is sent relative to the view centre
  * (subtracted in double), so a colony far from the origin keeps float

@@ -65,7 +65,11 @@
  *
  * Files: shader_dir holds field.vert/.frag, rod.vert/.frag, line.vert/.frag
  * (GLSL 330 core), read and compiled by bac_render_new; errors name the file
- * and give the GLSL compiler's log.
+ * and give the GLSL compiler's log. (The 3D view, render3d.h, adds its own
+ * sphere, wall and slice programs to a renderer's context.)
+ *
+ * The context has a 24-bit depth buffer for the 3D view; this top view
+ * never enables the depth test.
  */
 #ifndef BAC_RENDER_H
 #define BAC_RENDER_H

@@ -436,7 +436,8 @@ static bac_status draw_spheres(bac_view3d *v, const bac_render_scene3d *s, const
 }
 
 /* The slice's quad with its texture (non-finite values drawn as vmin),
- * blended over what is drawn, depth-tested, not writing depth. */
+ * blended over the plane, depth-tested, not writing depth: the bodies,
+ * drawn after it, show whole in front of it. */
 static bac_status draw_slice(bac_view3d *v, const bac_render_scene3d *s, const float proj[16],
                              bac_err *err)
 {
@@ -543,9 +544,9 @@ bac_status bac_view3d_draw(bac_view3d *v, const bac_render_scene3d *s, bac_err *
     glEnable(GL_DEPTH_TEST);
     glDepthFunc(GL_LEQUAL);
     draw_plane(v, s, proj);
-    st = draw_spheres(v, s, proj, err);
+    st = draw_slice(v, s, proj, err);
     if (st == BAC_OK)
-        st = draw_slice(v, s, proj, err);
+        st = draw_spheres(v, s, proj, err);
     glDisable(GL_DEPTH_TEST);
     glBindVertexArray(0);
     if (st)

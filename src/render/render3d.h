@@ -10,6 +10,12 @@
  *     sides darker, slab thick below it), or a grid plane (free space: a
  *     reference the reader reads positions from; dark, its slab too), or
  *     nothing;
+ *   - the slice, if any: a scalar field on a plane quad through the
+ *     colormap (shaders/slice.*), at opacity 0.85 over the plane, hidden
+ *     where the plane is in front of it but writing no depth: a backdrop
+ *     the bodies, drawn next, show whole in front of (a body half behind
+ *     the plane would be half hidden by it, and a body's place is what
+ *     the picture is for);
  *   - the spheres, each a camera-facing quad whose fragment shader
  *     ray-casts the sphere and writes its depth (shaders/sphere.*): lit,
  *     exact silhouettes, overlapping as in space. Why spheres and not rods
@@ -19,9 +25,6 @@
  *     apart read as rods;
  *   - the points (tracers) as small spheres point_px pixels in radius at
  *     their depth, hidden by what is in front of them;
- *   - the slice, if any: a scalar field on a plane quad through the
- *     colormap (shaders/slice.*), at opacity 0.85, depth-tested (what is
- *     in front of it hides it, what is behind shows through dimmed);
  *   - the paths (3D polylines, projected on the CPU and drawn as the
  *     top view's antialiased lines, over the bodies: the path of a centre
  *     lies inside its body), broken where a point is behind the eye;
