@@ -461,6 +461,61 @@ static void test_blobs_read_back(void **state)
     free(text);
 }
 
+/* evolve's points (bac_vtk_points_text): the blobs with their bodies and
+ * forces, every value read back exactly; tracers numbered from 1 without
+ * ids; no points a valid empty file; a non-finite position refused. */
+static void test_points_read_back(void **state)
+{
+    (void)state;
+    const double xyz[9] = {0.1, -2, 3.25, 1e-17, 4, 5, -6.5, 7, 0.3};
+    const double vec[9] = {1, 2, 3, -4, 5, -6, 7e-9, 8, 9};
+    const long ids[3] = {1, 1, 2};
+    bac_vtk_points pt = {.n = 3, .xyz = xyz, .id_name = "body", .ids = ids, .vec_name = "force",
+                         .vec = vec, .t = 0.125, .radius = 0.03};
+    char *text;
+    size_t len;
+    bac_err err;
+    assert_int_equal(bac_vtk_points_text(&pt, &text, &len, &err), BAC_OK);
+    xdoc d;
+    parse(text, len, &d);
+    const xnode *piece = at(&d, "VTKFile/PolyData/Piece", NULL);
+    assert_attr(piece, "NumberOfPoints", "3");
+    assert_attr(piece, "NumberOfVerts", "3");
+    assert_attr(at(&d, "VTKFile/PolyData/Piece/PointData", NULL), "Scalars", "body");
+    double *p = array(at(&d, "VTKFile/PolyData/Piece/Points/DataArray", NULL), "Float64", 3, 3);
+    double *f = array(at(&d, "VTKFile/PolyData/Piece/PointData/DataArray", "force"), "Float64",
+                      3, 3);
+    double *b = array(at(&d, "VTKFile/PolyData/Piece/PointData/DataArray", "body"), "Int64", 1, 3);
+    for (int k = 0; k < 9; k++)
+        assert_true(p[k] == xyz[k] && f[k] == vec[k]);
+    assert_ints(b, (const long long[]){1, 1, 2}, 3);
+    double *r = array(at(&d, "VTKFile/PolyData/FieldData/DataArray", "blob_radius"), "Float64", 1,
+                      1);
+    assert_true(r[0] == 0.03);
+    free(p), free(f), free(b), free(r);
+    xdoc_free(&d);
+    free(text);
+    /* tracers: numbered 1.. without ids, no vectors, no radius */
+    pt = (bac_vtk_points){.n = 3, .xyz = xyz, .id_name = "tracer", .t = 1};
+    assert_int_equal(bac_vtk_points_text(&pt, &text, &len, &err), BAC_OK);
+    parse(text, len, &d);
+    b = array(at(&d, "VTKFile/PolyData/Piece/PointData/DataArray", "tracer"), "Int64", 1, 3);
+    assert_ints(b, (const long long[]){1, 2, 3}, 3);
+    assert_null(strstr(text, "blob_radius"));
+    free(b);
+    xdoc_free(&d);
+    free(text);
+    pt.n = 0;
+    assert_int_equal(bac_vtk_points_text(&pt, &text, &len, &err), BAC_OK);
+    assert_non_null(strstr(text, "NumberOfPoints=\"0\""));
+    free(text);
+    double bad[3] = {0, NAN, 0};
+    pt = (bac_vtk_points){.n = 1, .xyz = bad, .id_name = "tracer", .t = 1};
+    assert_int_equal(bac_vtk_points_text(&pt, &text, &len, &err), BAC_ENUM);
+    assert_non_null(strstr(err.msg, "point 0"));
+    assert_null(text);
+}
+
 /* A real instant (the default colony, t = 0.37 T): the rods written as
  * segments from centre, axis and length hold the blobs written beside
  * them: every blob centre lies within rod_radius of a segment, between its
@@ -696,6 +751,7 @@ int main(void)
         cmocka_unit_test(test_field_reads_back),
         cmocka_unit_test(test_rods_read_back),
         cmocka_unit_test(test_blobs_read_back),
+        cmocka_unit_test(test_points_read_back),
         cmocka_unit_test(test_rods_hold_their_blobs),
         cmocka_unit_test(test_lines_read_back),
         cmocka_unit_test(test_collection_lists_the_series),

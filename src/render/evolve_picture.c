@@ -554,8 +554,16 @@ static void y_labels(bac_evolve_picture *p, const double box[4], double z, int t
     int H = bac_render_height(p->r), lh = p->line_px - 2;
     double px[2], qt[3] = {box[0], box[3], z};
     if (titles) {
-        if (bac_camera3d_project(&p->cam, qt, px, NULL))
-            place_text(p, "y (L_c)", px[0] - 8, H - px[1] - 0.5 * lh - p->line_px, 2, 1);
+        double top[3] = {box[0], box[3], p->ztop + p->shift[2]}, pt[2];
+        if (!bac_camera3d_project(&p->cam, qt, px, NULL))
+            return;
+        /* a line above the farthest number, left of the ruler rising from
+         * that corner (perspective), which leans as it rises */
+        double y = px[1] + 0.5 * lh + p->line_px, x = px[0];
+        if (p->o.view == BAC_EVOLVE_VIEW_PERSPECTIVE && bac_camera3d_project(&p->cam, top, pt, NULL) &&
+            pt[1] > px[1])
+            x = fmin(x, px[0] + (pt[0] - px[0]) * (y + lh - px[1]) / (pt[1] - px[1]));
+        place_text(p, "y (L_c)", x - 10, H - y, 2, 1);
         return;
     }
     for (long k = (long)ceil(box[2] / p->step - 1e-9); k * p->step <= box[3] + 1e-9; k++) {
