@@ -13,6 +13,7 @@
 #include <stdlib.h>
 #include <string.h>
 
+#include "evolve/integrate.h"
 #include "flow/flow.h"
 #include "model/body.h"
 
@@ -202,9 +203,33 @@ static double body_reach(const bac_evolve_frame *f, size_t b, double *pos)
     return reach;
 }
 
+/* A held body (its pose fixed, only its rods move) over its first
+ * period: its blobs at 16 instants placed by its pose, into ext as
+ * sweep_extent keeps it. */
+static void held_extent(const bac_evolve_frame *f, size_t b, const double c[3], double *pos,
+                        double ext[3])
+{
+    const bac_evolve_frame_body *fb = &f->bodies[b];
+    double a = f->blob_radius / f->length, L = f->length;
+    const bac_pose *pose = &f->pose[b];
+    for (int k = 0; k < 16; k++) {
+        bac_body_shape(fb->body, fb->time + k / 16.0, pos, pos + 3 * fb->count);
+        for (size_t i = 0; i < fb->count; i++) {
+            double w[3];
+            bac_quat_rotate(pose->q, pos + 3 * i, w);
+            double x = w[0] / L + pose->x[0], y = w[1] / L + pose->x[1];
+            double z = w[2] / L + pose->x[2];
+            ext[0] = fmax(ext[0], hypot(x - c[0], y - c[1]) + a);
+            ext[1] = fmin(ext[1], z - a);
+            ext[2] = fmax(ext[2], z + a);
+        }
+    }
+}
+
 /* How far the bodies reach from the mean centre c over their first
  * period: the start's blobs as they are and, for each free body, a
- * sphere of its reach about its centre. The horizontal reach and the z
+ * sphere of its reach about its centre (whatever it turns by); a held
+ * body's blobs where they go (held_extent). The horizontal reach and the z
  * range, L_c. */
 static bac_status sweep_extent(const bac_evolve_frame *f, const double c[3], double ext[3],
                                bac_err *err)
@@ -219,11 +244,16 @@ static bac_status sweep_extent(const bac_evolve_frame *f, const double c[3], dou
     }
     for (size_t b = 0; b < f->nbodies; b++) {
         const bac_evolve_frame_body *fb = &f->bodies[b];
-        if (fb->held || !fb->body)
-            continue; /* held: its start is its place */
+        if (!fb->body)
+            continue;
         double *pos = malloc(6 * (fb->count ? fb->count : 1) * sizeof *pos);
         if (!pos)
             return bac_fail(err, BAC_ENOMEM, "render: out of memory for the picture");
+        if (fb->held) {
+            held_extent(f, b, c, pos, ext);
+            free(pos);
+            continue;
+        }
         double r = body_reach(f, b, pos);
         free(pos);
         const double *x = f->pose[b].x;
@@ -554,16 +584,22 @@ static void y_labels(bac_evolve_picture *p, const double box[4], double z, int t
     int H = bac_render_height(p->r), lh = p->line_px - 2;
     double px[2], qt[3] = {box[0], box[3], z};
     if (titles) {
-        double top[3] = {box[0], box[3], p->ztop + p->shift[2]}, pt[2];
-        if (!bac_camera3d_project(&p->cam, qt, px, NULL))
-            return;
-        /* a line above the farthest number, left of the ruler rising from
-         * that corner (perspective), which leans as it rises */
-        double y = px[1] + 0.5 * lh + p->line_px, x = px[0];
-        if (p->o.view == BAC_EVOLVE_VIEW_PERSPECTIVE && bac_camera3d_project(&p->cam, top, pt, NULL) &&
-            pt[1] > px[1])
-            x = fmin(x, px[0] + (pt[0] - px[0]) * (y + lh - px[1]) / (pt[1] - px[1]));
-        place_text(p, "y (L_c)", x - 10, H - y, 2, 1);
+        if (p->o.view == BAC_EVOLVE_VIEW_PERSPECTIVE) { /* left of the edge's middle number */
+            int widest = 0, w, h;
+            for (int e = 0; e < 2; e++) {
+                char s[32];
+                format_tick(s, sizeof s, (e ? floor : ceil)(box[2 + !e] / p->step) * p->step,
+                            p->step);
+                bac_render_text_size(p->r, p->text_px, s, &w, &h);
+                widest = w > widest ? w : widest;
+            }
+            qt[1] = 0.5 * (box[2] + box[3]);
+            qt[2] = z - p->slab;
+            if (bac_camera3d_project(&p->cam, qt, px, NULL))
+                place_text(p, "y (L_c)", px[0] - 20 - widest, H - px[1] - 0.5 * lh, 2, 1);
+        } else if (bac_camera3d_project(&p->cam, qt, px, NULL)) { /* above the top number */
+            place_text(p, "y (L_c)", px[0] - 8, H - px[1] - 0.5 * lh - p->line_px, 2, 1);
+        }
         return;
     }
     for (long k = (long)ceil(box[2] / p->step - 1e-9); k * p->step <= box[3] + 1e-9; k++) {

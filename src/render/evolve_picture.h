@@ -35,7 +35,8 @@
  * fixed, and so does the plate. How far the bodies reach: each free
  * body's largest distance from its centre over its first period (its
  * shape at 16 instants, so whatever it turns by within it) about its
- * start centre, a held body's blobs as they are. The plate (the part of
+ * start centre; a held body's blobs at those instants, placed by its
+ * fixed pose. The plate (the part of
  * the wall drawn) is a square centred on the mean centre, its half width
  * 1.15 times that reach in x and y plus 0.3 L_c, its grid step 1, 2 or 5
  * times a power of ten, at least a sixth of the plate; the height shown is the reach's top plus a quarter
