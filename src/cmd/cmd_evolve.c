@@ -19,6 +19,7 @@
 #include "cli/evolve_draw.h"
 #include "cmd/cmd.h"
 #include "evolve/evolve.h"
+#include "evolve/transport.h"
 #include "io/evolve_files.h"
 #include "io/output.h"
 #include "io/scene_file.h"
@@ -53,6 +54,7 @@ typedef struct {
     bac_evolve_settings c;
     const char *out;
     const char *tracers;     /* --tracers FILE */
+    double transport;        /* --transport X, NAN until given */
     scene_files *files;      /* --scene FILE */
     /* what is drawn and written while it integrates (cli/evolve_draw.h) */
     const char *frames, *movie, *vtk;
@@ -121,9 +123,14 @@ static const bac_param cli_rows[] = {
      .help = "read scene parameters from an INI file; flags after it\noverride it. "
              "Several bodies: a [body] section each,\nfrom the file's [scene], with its own "
              "keys and\ncentre, orientation, phase (docs/commands.md)"},
-    {.name = "tracers", .metavar = "FILE", .type = BAC_PARAM_STR, .offset = S(tracers),
-     .help = "points carried by the fluid, one x,y,z a line (L_c,\nt = 0): their paths in "
-             "DIR/tracers.csv"},
+    {.name = "tracers", .metavar = "FILE|grid:X,Y,Z", .type = BAC_PARAM_STR, .offset = S(tracers),
+     .help = "points carried by the fluid, one x,y,z a line (L_c,\nt = 0), or a grid, each "
+             "axis a value or\nfrom:to:count: their paths in DIR/tracers.csv"},
+    {.name = "transport", .metavar = "X", .type = BAC_PARAM_DOUBLE, .offset = S(transport),
+     .min = -1e6, .max = 1e6, .why = "(L_c)",
+     .help = "instead of the files, the volume the fluid carries\nacross the half-plane x = X, "
+             "z > 0 over the span,\nfrom tracers seeded on it (above the wall; Q_mean T\nfor "
+             "the anchored colony over a period)"},
     {.name = "out", .metavar = "DIR", .type = BAC_PARAM_STR, .offset = S(out),
      .help = "write trajectory.csv, periods.csv, tracers.csv and\ndrift.csv (with --tracers) and "
              "summary.json into DIR"},
@@ -171,7 +178,8 @@ static const bac_cli_cmd evolve_cmd = {
              "       [--centre X,Y,Z] [--orientation W,X,Y,Z] [--phase S] [--shear G]\n"
              "       [--extension E] [--above-wall] [--steric-strength F0]\n"
              "       [--steric-range D] [--no-steric] [--threads T] [--lab-frame]\n"
-             "       [--tracers FILE] [--out DIR] [--frames DIR] [--movie FILE.mp4]\n"
+             "       [--tracers FILE|grid:X,Y,Z] [--transport X] [--out DIR]\n"
+             "       [--frames DIR] [--movie FILE.mp4]\n"
              "       [--vtk DIR] [--view perspective|top|side] [--size WxH] [--fps F]\n"
              "       [--flow-slice]\n\n"
              "The scene's body integrated in time: its pose (centre and orientation)\n"
@@ -252,6 +260,46 @@ static void print_summary(const bac_evolve_result *r, const bac_evolve_opts *o)
                bac_steric_gap_text(&r->min_gap, where, sizeof where), r->min_gap_t,
                o->no_steric ? " (no repulsion)" : "");
     }
+    if (r->path_gap.kind != BAC_STERIC_GAP_NONE) {
+        char where[160];
+        printf("           on the path (the output times) %s, at t = %.4g T\n",
+               bac_steric_gap_text(&r->path_gap, where, sizeof where), r->path_gap_t);
+    }
+}
+
+/* --transport X: the tracers' transport across the half-plane
+ * (evolve/transport.h), printed; nothing written. */
+static int transport(const evolve_settings *es, const bac_evolve_body *bodies, size_t nb)
+{
+    const char *cmd = "evolve";
+    const char *clash = es->out ? "--out" : es->tracers ? "--tracers" : es->frames ? "--frames"
+                        : es->movie ? "--movie" : es->vtk ? "--vtk" : NULL;
+    char msg[200];
+    if (clash) {
+        snprintf(msg, sizeof msg, "--transport prints the transport and writes nothing: not "
+                                  "with %s (the plane's tracers are its own)", clash);
+        return bac_cli_error(cmd, BAC_EINPUT, msg);
+    }
+    bac_transport_plane p;
+    bac_transport_plane_default(&p);
+    p.x = es->transport;
+    bac_evolve_opts o = es->c.eo;
+    evolve_progress ep = {.steps = o.steps};
+    bac_cli_bar_begin(&ep.bar, "steps", (int)ceil(o.periods * o.steps), NULL);
+    o.progress = on_time;
+    o.progress_ctx = &ep;
+    bac_transport t;
+    bac_err err;
+    bac_status st = bac_evolve_transport(bodies, nb, &o, &p, &t, &err);
+    bac_cli_bar_end(&ep.bar);
+    if (st)
+        return bac_cli_error(cmd, st, err.msg);
+    printf("transport  across x = %g L_c (z > 0, all y) over %g periods: %.6g L_c^3\n", p.x,
+           o.periods, t.volume);
+    printf("           the patch's %.6g (its linear term %.6g) over the far field's share "
+           "%.6f inside %.0f L_c; %zu tracers, %.2f s\n",
+           t.patch, t.linear, t.inside, t.reach, t.tracers, t.seconds);
+    return BAC_EXIT_OK;
 }
 
 /* The start of the one body of the command line: --centre, --orientation
@@ -392,6 +440,9 @@ static int integrate(int argc, char **argv, evolve_settings *es, const bac_evolv
     int status = draw_options(es, &(bac_evolve_draw_opts){0});
     if (status)
         return status;
+    bac_evolve_settings_flow(&es->c); /* the shear and extension into the gradient */
+    if (!isnan(es->transport))
+        return transport(es, bodies, nb);
     if (es->tracers && (st = bac_tracers_read(es->tracers, &tracers, &ntr, &err)))
         return bac_cli_error(cmd, st, err.msg);
     es->c.eo.tracers = tracers;
@@ -400,7 +451,6 @@ static int integrate(int argc, char **argv, evolve_settings *es, const bac_evolv
         free(tracers);
         return bac_cli_error(cmd, BAC_EINPUT, err.msg);
     }
-    bac_evolve_settings_flow(&es->c); /* the shear: u_x = G z */
     if ((status = open_drawing(es, bodies, nb, caption, sizeof caption, &draw))) {
         free(tracers);
         return status;
@@ -442,7 +492,7 @@ static int evolve_scene(int argc, char **argv, bac_scene *scene, scene_files *fi
     const char *cmd = "evolve";
     evolve_settings es = {.files = files};
     bac_evolve_settings_default(&es.c);
-    es.c.centre[0] = es.c.orientation[0] = es.c.phase = NAN; /* until given */
+    es.c.centre[0] = es.c.orientation[0] = es.c.phase = es.transport = NAN; /* until given */
     int status = bac_cli_parse(&evolve_cmd, argc, argv, &es, scene);
     if (status != BAC_CLI_GO)
         return status;
