@@ -743,6 +743,67 @@ static void test_wall(void **state)
     bac_bodies_free(h);
 }
 
+/* 8b. The matrix-free solve (bac_bodies_new_cg) gives the dense one's
+ * answer: two 4-rod colonies turned at random above the wall in a shear
+ * along it, one free and one held, and the same pair in free space, CG to
+ * 1e-10 with a rod's blobs a block. Measured: the forces 1.6e-10 and
+ * 4.2e-10 (free space, the wall), the free body's velocity 1.1e-10 and
+ * 2.3e-10 of their sizes, in 29 and 30 iterations; tolerance 1e-8. */
+static void test_matrix_free(void **state)
+{
+    (void)state;
+    colony c;
+    colony_make(&c, 4, 0.21);
+    size_t n = c.n, m = 6 * n;
+    unsigned seed = 5u;
+    double R0[9], R1[9], X0[3] = {0.0, 0.0, 1.2 * c.length},
+                         X1[3] = {0.2, 1.3 * c.length, 1.5 * c.length};
+    random_rotation(&seed, R0);
+    random_rotation(&seed, R1);
+    double *pos = malloc(m * sizeof *pos), *w = malloc(m * sizeof *w);
+    double *ld = malloc(m * sizeof *ld), *lc = malloc(m * sizeof *lc);
+    double grad[9] = {0, 0, 0.5, 0, 0, 0, 0, 0, 0};
+    colony_place(&c, R0, X0, pos, w, 0);
+    colony_place(&c, R1, X1, pos, w, n);
+    bac_err err;
+    for (int wall = 0; wall < 2; wall++) {
+        bac_bodies *hd = handle(2 * n, 2, c.a);
+        bac_bodies *hc = bac_bodies_new_cg(2 * n, 2, c.a, 1.0, 1e-10,
+                                           c.body.layout.blobs_per_rod, &err);
+        assert_non_null(hc);
+        const bac_mobility *k = wall ? bac_mobility_with(BAC_MOB_HALF_SPACE, 0) : NULL;
+        bac_bodies_set_kernel(hd, k);
+        bac_bodies_set_kernel(hc, k);
+        bac_bodies_body bd[2] = {free_body(0, n, X0), free_body(n, n, X1)};
+        bd[0].motion = BAC_BODIES_PRESCRIBED;
+        bd[0].U[0] = 0.05;
+        bd[0].Omega[2] = 0.02;
+        bd[1].force[2] = 10.0;
+        bac_bodies_body bc[2] = {bd[0], bd[1]};
+        solve_ok(hd, 2 * n, pos, w, wall ? grad : NULL, 2, bd, ld);
+        solve_ok(hc, 2 * n, pos, w, wall ? grad : NULL, 2, bc, lc);
+        double dl = 0.0, dv = 0.0;
+        for (size_t i = 0; i < m; i++)
+            dl = fmax(dl, fabs(ld[i] - lc[i]));
+        for (int q = 0; q < 3; q++)
+            dv = fmax(dv, fmax(fabs(bd[1].U[q] - bc[1].U[q]),
+                               c.length * fabs(bd[1].Omega[q] - bc[1].Omega[q])));
+        double vs = norm3(bd[1].U) + c.length * norm3(bd[1].Omega);
+        printf("matrix-free %s: forces %.2g of the largest, velocity %.2g, %d CG iterations\n",
+               wall ? "above the wall" : "in free space", dl / max_abs(m, ld), dv / vs,
+               bac_bodies_iterations(hc));
+        assert_true(dl <= 1e-8 * max_abs(m, ld) && dv <= 1e-8 * vs);
+        assert_true(bac_bodies_iterations(hc) > 0 && bac_bodies_iterations(hd) == 0);
+        bac_bodies_free(hd);
+        bac_bodies_free(hc);
+    }
+    free(pos);
+    free(w);
+    free(ld);
+    free(lc);
+    colony_free(&c);
+}
+
 /* Solve must refuse the bodies with a message containing want. */
 static void refused(bac_bodies *h, size_t n, size_t nb, bac_bodies_body *b, const char *want)
 {
@@ -884,6 +945,7 @@ int main(void)
         cmocka_unit_test(test_threshold),
         cmocka_unit_test(test_prescribed_beside_free),
         cmocka_unit_test(test_wall),
+        cmocka_unit_test(test_matrix_free),
         cmocka_unit_test(test_bad_input),
         cmocka_unit_test(test_timing),
     };

@@ -279,6 +279,29 @@ static void test_frames(void **state)
     bac_evolve_result_free(&r);
 }
 
+/* The matrix-free solve (opts.matrix_free, --solver cg) integrates the
+ * same path as the dense one: a 6-rod colony flat 1 L_c above the wall,
+ * one period of rk4 at 24 steps; measured 2.3e-11 L_c apart (CG to
+ * 1e-10); tolerance 1e-8. */
+static void test_matrix_free_path(void **state)
+{
+    (void)state;
+    bac_scene s;
+    colony(&s, 0);
+    const double flat[4] = {1, -1, 0, 0};
+    bac_evolve_body b = at(&s, 0, 0, 1.0, flat);
+    bac_evolve_opts o;
+    bac_evolve_opts_default(&o);
+    o.above_wall = 1;
+    bac_pose dense, cg;
+    run_bodies(&b, 1, &o, 24, 1.0, &dense);
+    o.matrix_free = 1;
+    run_bodies(&b, 1, &o, 24, 1.0, &cg);
+    double e = pose_error(&dense, &cg);
+    print_message("above the wall, matrix-free against dense after a period: %.1e L_c\n", e);
+    assert_true(e < 1e-8);
+}
+
 /* Two colonies, mirror images across x = 0 (a planar body's mirror image
  * is it turned by pi about z): their motion stays mirrored. */
 static void test_mirror_pair(void **state)
@@ -695,6 +718,7 @@ int main(void)
         cmocka_unit_test(test_turning_colony),
         cmocka_unit_test(test_lab_frame_equals_shortcut),
         cmocka_unit_test(test_frames),
+        cmocka_unit_test(test_matrix_free_path),
         cmocka_unit_test(test_mirror_pair),
         cmocka_unit_test(test_far_pair),
         cmocka_unit_test(test_rotating_flow),

@@ -30,6 +30,7 @@
 #include <string.h>
 
 #include "core/blas_guard.h"
+#include "core/cg.h"
 
 struct bac_bodies {
     size_t nmax, bmax;
@@ -45,10 +46,48 @@ struct bac_bodies {
     double *ell;          /* bmax: a free body's size (the rotations' scale) */
     int *rank;            /* bmax: its kept modes (0 for prescribed bodies) */
     size_t *col;          /* bmax: its first reduced column */
+    bac_cg *cg;           /* matrix-free (bac_bodies_new_cg): M never stored */
+    double *X;            /* 3 nmax x cmax: M^-1 B, the next solve's start */
+    double tol;
+    int iterations;
 };
+
+static bac_bodies *bodies_alloc(size_t nblobs_max, size_t nbodies_max, double a, double mu,
+                                int dense, bac_err *err);
 
 bac_bodies *bac_bodies_new(size_t nblobs_max, size_t nbodies_max, double a, double mu,
                            bac_err *err)
+{
+    return bodies_alloc(nblobs_max, nbodies_max, a, mu, 1, err);
+}
+
+bac_bodies *bac_bodies_new_cg(size_t nblobs_max, size_t nbodies_max, double a, double mu,
+                              double tol, int block, bac_err *err)
+{
+    if (!(tol > 0.0 && tol < 1.0)) {
+        bac_fail(err, BAC_EINPUT, "bodies: the CG tolerance must be in (0, 1), got %g", tol);
+        return NULL;
+    }
+    bac_bodies *s = bodies_alloc(nblobs_max, nbodies_max, a, mu, 0, err);
+    if (!s)
+        return NULL;
+    s->tol = tol;
+    s->cg = bac_cg_new(nblobs_max, a, mu, err);
+    s->X = calloc(3 * nblobs_max * s->cmax, sizeof *s->X);
+    if (!s->cg || !s->X) {
+        bac_bodies_free(s);
+        bac_fail(err, BAC_ENOMEM, "bodies: out of memory for the CG solver of %zu blobs",
+                 nblobs_max);
+        return NULL;
+    }
+    bac_cg_set_blocks(s->cg, block);
+    return s;
+}
+
+int bac_bodies_iterations(const bac_bodies *self) { return self->iterations; }
+
+static bac_bodies *bodies_alloc(size_t nblobs_max, size_t nbodies_max, double a, double mu,
+                                int dense, bac_err *err)
 {
     if (nblobs_max == 0 || nbodies_max == 0 || nbodies_max > nblobs_max || !(a > 0.0) ||
         !(mu > 0.0) || !isfinite(a) || !isfinite(mu)) {
@@ -72,7 +111,7 @@ bac_bodies *bac_bodies_new(size_t nblobs_max, size_t nbodies_max, double a, doub
     s->a = a;
     s->mu = mu;
     s->kernel = bac_mobility_default();
-    s->mat = malloc(m * m * sizeof *s->mat);
+    s->mat = dense ? malloc(m * m * sizeof *s->mat) : NULL;
     s->B = malloc(m * s->cmax * sizeof *s->B);
     s->N = malloc(r * s->cmax * sizeof *s->N);
     s->y = malloc(r * sizeof *s->y);
@@ -81,7 +120,7 @@ bac_bodies *bac_bodies_new(size_t nblobs_max, size_t nbodies_max, double a, doub
     s->ell = malloc(nbodies_max * sizeof *s->ell);
     s->rank = malloc(nbodies_max * sizeof *s->rank);
     s->col = malloc(nbodies_max * sizeof *s->col);
-    if (!s->mat || !s->B || !s->N || !s->y || !s->owner || !s->Q || !s->ell ||
+    if ((dense && !s->mat) || !s->B || !s->N || !s->y || !s->owner || !s->Q || !s->ell ||
         !s->rank || !s->col) {
         bac_bodies_free(s);
         bac_fail(err, BAC_ENOMEM, "bodies: out of memory for %zu blobs (a %zu x %zu matrix)",
@@ -104,6 +143,8 @@ void bac_bodies_free(bac_bodies *self)
     free(self->ell);
     free(self->rank);
     free(self->col);
+    bac_cg_free(self->cg);
+    free(self->X);
     free(self);
 }
 
@@ -344,6 +385,49 @@ static bac_status factor_and_solve(bac_bodies *s, size_t nblobs, size_t r, bac_e
     return BAC_OK;
 }
 
+/* Matrix-free: X = M^-1 [K_red | v] by CG, N = K_red^T X_K (symmetrised),
+ * N y = F' - K_red^T X_v, and lambda = X_v + X_K y into B's last column. */
+static bac_status cg_solve(bac_bodies *s, size_t nblobs, const double *pos, size_t r,
+                           bac_err *err)
+{
+    size_t m = 3 * nblobs;
+    int im = (int)m, ir = (int)r;
+    /* the CG solve brackets its own calls into OpenBLAS (blas_guard.h) */
+    bac_status st = bac_cg_set_kernel(s->cg, s->kernel, err);
+    bac_cg_stats cs;
+    if (!st)
+        st = bac_cg_solve(s->cg, nblobs, pos, 3, ir + 1, s->B, s->X, s->tol, 5000, &cs, err);
+    if (st || (st = bac_blas_enter(err)))
+        return st;
+    s->iterations = cs.iterations_max;
+    double *Xv = s->X + m * r, *lam = s->B + m * r;
+    if (r > 0) {
+        cblas_dgemm(CblasColMajor, CblasTrans, CblasNoTrans, ir, ir, im, 1.0, s->B, im, s->X, im,
+                    0.0, s->N, ir);
+        for (size_t i = 0; i < r; i++)
+            for (size_t j = 0; j < i; j++)
+                s->N[i + r * j] = s->N[j + r * i] = 0.5 * (s->N[i + r * j] + s->N[j + r * i]);
+        cblas_dgemv(CblasColMajor, CblasTrans, im, ir, -1.0, s->B, im, Xv, 1, 1.0, s->y, 1);
+        lapack_int info = LAPACKE_dpotrf_work(LAPACK_COL_MAJOR, 'L', (lapack_int)r, s->N,
+                                              (lapack_int)r);
+        if (info == 0)
+            info = LAPACKE_dpotrs_work(LAPACK_COL_MAJOR, 'L', (lapack_int)r, 1, s->N,
+                                       (lapack_int)r, s->y, (lapack_int)r);
+        if (info != 0) {
+            bac_blas_leave();
+            return bac_fail(err, BAC_ENUM,
+                            "lapack: the free bodies' %zu x %zu reduced resistance failed "
+                            "(info %d)",
+                            r, r, (int)info);
+        }
+    }
+    memcpy(lam, Xv, m * sizeof *lam);
+    if (r > 0)
+        cblas_dgemv(CblasColMajor, CblasNoTrans, im, ir, 1.0, s->X, im, s->y, 1, 1.0, lam, 1);
+    bac_blas_leave();
+    return BAC_OK;
+}
+
 /* The free bodies' U, Omega from y; the prescribed ones' loads from lambda
  * (Wv); BAC_ENUM if anything is not finite. */
 static bac_status finish(bac_bodies *s, size_t nblobs, const double *pos, size_t nbodies,
@@ -407,11 +491,15 @@ bac_status bac_bodies_solve(bac_bodies *self, size_t nblobs, const double *pos,
     fill_columns(self, nblobs, pos, w, grad, nbodies, bodies, r);
     reduced_loads(self, nbodies, bodies);
     size_t m = 3 * nblobs;
-    self->kernel->assemble(self->kernel, nblobs, pos, self->a, self->mu, self->mat, m);
-    if ((st = bac_blas_enter(err)))
-        return st;
-    st = factor_and_solve(self, nblobs, r, err);
-    bac_blas_leave();
+    if (self->cg) {
+        st = cg_solve(self, nblobs, pos, r, err);
+    } else {
+        self->kernel->assemble(self->kernel, nblobs, pos, self->a, self->mu, self->mat, m);
+        if ((st = bac_blas_enter(err)))
+            return st;
+        st = factor_and_solve(self, nblobs, r, err);
+        bac_blas_leave();
+    }
     if (st)
         return st;
     const double *lam = self->B + m * r;

@@ -86,6 +86,20 @@ typedef struct bac_bodies bac_bodies;
 bac_bodies *bac_bodies_new(size_t nblobs_max, size_t nbodies_max, double a, double mu,
                            bac_err *err);
 void bac_bodies_free(bac_bodies *self); /* NULL: no-op */
+
+/* Matrix-free instead (core/cg.h): M is never stored. X = M^-1 [K_red | v]
+ * by preconditioned CG, every column to ||r|| <= tol ||b|| (warm-started
+ * from the last solve's X), blocks of `block` consecutive blobs in the
+ * preconditioner (a rod's; 0: none); then the same Schur complement,
+ * N = K_red^T X_K made symmetric, and lambda = X_v + X_K y. Memory 3n (r +
+ * 1) doubles beside the kernel's, not (3n)^2: what runs where the dense
+ * matrix does not fit. The kernel must be matrix-free (RPY and the wall's
+ * are). */
+bac_bodies *bac_bodies_new_cg(size_t nblobs_max, size_t nbodies_max, double a, double mu,
+                              double tol, int block, bac_err *err);
+/* The last matrix-free solve's CG iterations (the most of its columns); 0
+ * for a dense handle. */
+int bac_bodies_iterations(const bac_bodies *self);
 /* The mobility kernel (mobility.h); NULL: RPY (bac_mobility_default). A kernel
  * with BAC_MOB_HALF_SPACE needs every blob above z = 0. The kernel is not
  * copied: it must outlive the solves. */

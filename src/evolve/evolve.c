@@ -347,14 +347,18 @@ static bac_status engine_plan(engine *e, const bac_evolve_opts *o, bac_err *err)
     e->tr_pts = e->lambda + 3 * e->nblobs;
     e->tr_u = e->tr_pts + 3 * e->ntr;
     int shortcut = e->nb == 1 && !e->kernel && !e->flow && !e->b[0].held && !o->lab_frame &&
-                   e->ntr == 0 && !(o->frame && o->frame_forces);
+                   e->ntr == 0 && !(o->frame && o->frame_forces) && !o->matrix_free;
     if (shortcut) {
         e->solver = bac_solver_new(e->nblobs, a, 1.0, err);
         if (e->solver)
             bac_solver_set_blocks(e->solver, bac_body_block(&e->b[0].body));
         return e->solver ? BAC_OK : BAC_ENOMEM;
     }
-    e->bodies = bac_bodies_new(e->nblobs, e->nb, a, 1.0, err);
+    int block = bac_body_block(&e->b[0].body); /* a rod's blobs, if every body's */
+    for (size_t k = 1; k < e->nb; k++)
+        block = bac_body_block(&e->b[k].body) == block ? block : 0;
+    e->bodies = o->matrix_free ? bac_bodies_new_cg(e->nblobs, e->nb, a, 1.0, 1e-10, block, err)
+                               : bac_bodies_new(e->nblobs, e->nb, a, 1.0, err);
     if (!e->bodies)
         return BAC_ENOMEM;
     bac_bodies_set_kernel(e->bodies, e->kernel);

@@ -91,6 +91,9 @@ typedef struct {
                         implied by a held body */
     int lab_frame;   /* 1: the lab-frame solve even for one free body (a check of
                         the shortcut) */
+    int matrix_free; /* 1: the lab-frame solve by CG to 1e-10, the mobility never
+                        stored (bodies.h, bac_bodies_new_cg): for scenes whose dense
+                        matrix does not fit; the shortcut is not taken */
     /* The steric repulsion between blobs of different bodies and from the
      * wall (steric.h): its law's parameters, a field left 0 steric.h's
      * default (the cutoff: contact + 20 ranges); no_steric 1: none (the

@@ -94,6 +94,9 @@ const bac_param bac_evolve_rows[] = {
     {BAC_ROW_THREADS, .offset = S(eo.threads),
      .help = "threads of the solves (default: OpenMP's, OMP_NUM_THREADS\nor the cores); "
              "the last bits depend on it"},
+    {.name = "solver", .type = BAC_PARAM_INT, .offset = S(eo.matrix_free), .choices = "dense|cg",
+     .help = "dense (default: the mobility assembled and factorised)\nor cg (matrix-free, "
+             "to 1e-10, the matrix never stored:\nwhere it would not fit; docs/performance.md)"},
     {.name = "lab-frame", .type = BAC_PARAM_FLAG, .offset = S(eo.lab_frame),
      .help = "solve in the lab frame even where the body frame would\ndo (a check)"},
     {.name = NULL}};
