@@ -424,7 +424,9 @@ static void test_evolver_frames(void **state)
     /* running, as fast as it goes: it leaves z0 */
     tui_evolver_set_paused(w, 0);
     assert_true(evo_wait(w, &sn, evo_after_half, &gen, 20.0));
-    assert_true(fabs(sn.x[2] - 2.0) > 1e-4);
+    /* it swims along the wall (about 0.5 L_c by t = T/2); its height may
+     * be back near 2 at a half period, so the whole displacement counts */
+    assert_true(hypot(hypot(sn.x[0], sn.x[1]), sn.x[2] - 2.0) > 1e-2);
 
     /* through the wall at the start: said, and a good start again after */
     tui_evolver_set_scene(w, &sc, 0.001);
