@@ -2431,6 +2431,8 @@ static void test_evolve_command(void **state)
          "100000", NULL, "--tracers", "grid:0:1:100,0:1:100,0:1:100");
     EBAD("--extension: extension must be <= 1000000 (1/T), got 2000000", NULL, "--extension",
          "2e6");
+    EBAD("evolve: tracer 2 starts below the wall, at z = -0.5 L_c", NULL, "--wall", "--nrods",
+         "4", "--quality", "preview", "--tracers", "grid:1,0,0.5:-0.5:2");
 #undef EBAD
     char cmd[600];
     snprintf(cmd, sizeof cmd, "rm -rf '%s' '%s'", d, rd);

@@ -432,6 +432,11 @@ static void record(bac_evolve_result *out, size_t r, const bac_pose *state)
  * (the repulsion did not keep it off, or was off), at its time. */
 static bac_status check_start(engine *e, const bac_pose *state, bac_err *err)
 {
+    for (size_t j = 0; e->kernel && j < e->ntr; j++) /* the fluid is above the wall */
+        if (!(state[e->nb + j].x[2] >= 0.0))
+            return bac_fail(err, BAC_EINPUT, "evolve: tracer %zu starts below the wall, at "
+                                             "z = %g L_c",
+                            j + 1, state[e->nb + j].x[2]);
     double *vel = malloc(6 * (e->nb + e->ntr) * sizeof *vel);
     if (!vel)
         return bac_fail(err, BAC_ENOMEM, "evolve: out of memory");
