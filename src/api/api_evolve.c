@@ -148,6 +148,21 @@ static bac_status read_call(const char *params, bac_evolve_settings *es, bac_sce
     return bac_scene_kind_defaults(top, err);
 }
 
+/* params read into the settings and the bodies (b: malloc'd, the
+ * caller frees it and root with json_decref, also on an error). */
+static bac_status read_bodies(const char *params, bac_evolve_settings *es, json_t **root,
+                              bac_evolve_body **b, size_t *nb, bac_err *err)
+{
+    bac_scene top;
+    const json_t *list = NULL;
+    bac_status st = read_call(params, es, &top, root, &list, err);
+    if (!st && !(*b = calloc(list ? json_array_size(list) : 1, sizeof **b)))
+        st = bac_fail(err, BAC_ENOMEM, "out of memory");
+    if (!st)
+        st = make_bodies(&top, es, list, *b, nb, err);
+    return st;
+}
+
 static bac_status texts(const bac_evolve_result *r, const bac_evolve_opts *o, char **out[4],
                         bac_err *err)
 {
@@ -177,17 +192,11 @@ int bac_api_evolve(const char *params, const double *tracers, size_t ntracers,
         if (out[i])
             *out[i] = NULL;
     bac_evolve_settings es;
-    bac_scene top;
     json_t *root = NULL;
-    const json_t *list = NULL;
     bac_evolve_body *b = NULL;
     size_t nb = 0;
     if (!st)
-        st = read_call(params, &es, &top, &root, &list, &err);
-    if (!st && !(b = calloc(list ? json_array_size(list) : 1, sizeof *b)))
-        st = bac_fail(&err, BAC_ENOMEM, "out of memory");
-    if (!st)
-        st = make_bodies(&top, &es, list, b, &nb, &err);
+        st = read_bodies(params, &es, &root, &b, &nb, &err);
     es.eo.tracers = tracers;
     es.eo.ntracers = tracers ? ntracers : 0;
     bac_evolve_result r = {0};
@@ -242,17 +251,11 @@ int bac_api_transport(const char *params, double x, int n, double scale, double 
     else
         *json_text = NULL;
     bac_evolve_settings es;
-    bac_scene top;
     json_t *root = NULL;
-    const json_t *list = NULL;
     bac_evolve_body *b = NULL;
     size_t nb = 0;
     if (!st)
-        st = read_call(params, &es, &top, &root, &list, &err);
-    if (!st && !(b = calloc(list ? json_array_size(list) : 1, sizeof *b)))
-        st = bac_fail(&err, BAC_ENOMEM, "out of memory");
-    if (!st)
-        st = make_bodies(&top, &es, list, b, &nb, &err);
+        st = read_bodies(params, &es, &root, &b, &nb, &err);
     bac_transport_plane plane = {.x = x, .n = n, .scale = scale, .u_max = u_max,
                                  .mirror_y = mirror_y != 0};
     bac_transport t;
