@@ -538,10 +538,7 @@ static bac_status check_scene(const bac_renderer *r, const bac_render_scene *s, 
 
 /* ---- geometry ---- */
 
-/* Scratch *buf of *cap elements of elem bytes, grown to exactly need if it
- * holds fewer (so a steady stream of frames stops reallocating); 0 when out
- * of memory (*buf then kept). */
-static int fit(void **buf, size_t *cap, size_t need, size_t elem)
+int bac_render_fit(void **buf, size_t *cap, size_t need, size_t elem)
 {
     if (need <= *cap)
         return 1;
@@ -744,7 +741,7 @@ static int push_lines(bac_renderer *r, const bac_render_scene *s, int over, doub
             continue;
         size_t need = 2 * (size_t)l->n;
         void *p = r->pts;
-        if (!fit(&p, &r->pts_cap, need, sizeof *r->pts))
+        if (!bac_render_fit(&p, &r->pts_cap, need, sizeof *r->pts))
             return 0;
         r->pts = p;
         if (!push_line(r, l, cx, cz, px, r->pts) || !push_head(r, l, cx, cz, px))
@@ -846,7 +843,7 @@ static bac_status draw_field(bac_renderer *r, const bac_render_scene *s, const v
         return BAC_OK;
     size_t nn = (size_t)s->field_nx * (size_t)s->field_nz;
     void *p = r->field_copy;
-    if (!fit(&p, &r->field_cap, nn, sizeof *r->field_copy))
+    if (!bac_render_fit(&p, &r->field_cap, nn, sizeof *r->field_copy))
         return bac_fail(err, BAC_ENOMEM, "render: out of memory for the field");
     r->field_copy = p;
     for (size_t i = 0; i < nn; i++)
@@ -882,7 +879,7 @@ static bac_status draw_rods(bac_renderer *r, const bac_render_scene *s, const vi
         return BAC_OK;
     size_t need = ROD_FLOATS * (size_t)s->nrods;
     void *p = r->rod_data;
-    if (!fit(&p, &r->rod_cap, need, sizeof *r->rod_data))
+    if (!bac_render_fit(&p, &r->rod_cap, need, sizeof *r->rod_data))
         return bac_fail(err, BAC_ENOMEM, "render: out of memory for %d rods", s->nrods);
     r->rod_data = p;
     for (int k = 0; k < s->nrods; k++) {

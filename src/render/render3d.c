@@ -307,18 +307,6 @@ static bac_status check_scene3d(const bac_render_scene3d *s, bac_err *err)
 
 /* ---- drawing ---- */
 
-static int grow(void **buf, size_t *cap, size_t need, size_t elem)
-{
-    if (need <= *cap)
-        return 1;
-    void *p = realloc(*buf, need * elem);
-    if (!p)
-        return 0;
-    *buf = p;
-    *cap = need;
-    return 1;
-}
-
 /* A wall vertex: world point p, its grid coordinates, the face's shade. */
 static float *wall_vertex(float *o, const bac_camera3d *c, const double p[3], double step,
                           double shade)
@@ -406,7 +394,7 @@ static bac_status draw_spheres(bac_view3d *v, const bac_render_scene3d *s, const
     if (n == 0)
         return BAC_OK;
     void *p = v->inst;
-    if (!grow(&p, &v->inst_cap, n * SPHERE_FLOATS, sizeof *v->inst))
+    if (!bac_render_fit(&p, &v->inst_cap, n * SPHERE_FLOATS, sizeof *v->inst))
         return bac_fail(err, BAC_ENOMEM, "render: out of memory for %zu spheres", n);
     v->inst = p;
     const bac_camera3d *c = &s->cam;
@@ -445,7 +433,7 @@ static bac_status draw_slice(bac_view3d *v, const bac_render_scene3d *s, const f
         return BAC_OK;
     size_t nn = (size_t)s->slice_nu * (size_t)s->slice_nv;
     void *p = v->field;
-    if (!grow(&p, &v->field_cap, nn, sizeof *v->field))
+    if (!bac_render_fit(&p, &v->field_cap, nn, sizeof *v->field))
         return bac_fail(err, BAC_ENOMEM, "render: out of memory for the slice");
     v->field = p;
     for (size_t i = 0; i < nn; i++)
@@ -495,9 +483,9 @@ static bac_status project_paths(bac_view3d *v, const bac_render_scene3d *s, int 
     for (int i = 0; i < s->npaths; i++)
         total += 2 * (size_t)(s->paths[i].n > 0 ? s->paths[i].n : 0);
     void *pl = v->lines, *pp = v->pts;
-    int ok = grow(&pl, &v->lines_cap, nl ? nl : 1, sizeof *v->lines);
+    int ok = bac_render_fit(&pl, &v->lines_cap, nl ? nl : 1, sizeof *v->lines);
     v->lines = pl;
-    ok = ok && grow(&pp, &v->pts_cap, total ? total : 1, sizeof *v->pts);
+    ok = ok && bac_render_fit(&pp, &v->pts_cap, total ? total : 1, sizeof *v->pts);
     v->pts = pp;
     if (!ok)
         return bac_fail(err, BAC_ENOMEM, "render: out of memory for the paths");

@@ -3,11 +3,14 @@
  * (render.c), inside src/render only: the context made current and
  * cleared with a depth buffer, the shader loader, the colormap's texture,
  * and the 2D passes (lines in pixels, the colour bar, the text) drawn
- * over what the GL holds, then the frame read back. Not in the module's
+ * over what the GL holds, then the frame read back, and the scratch
+ * buffers' growth. Not in the module's
  * table: no caller outside src/render sees it.
  */
 #ifndef BAC_RENDER_GL_H
 #define BAC_RENDER_GL_H
+
+#include <stddef.h>
 
 #include "core/bac_err.h"
 #include "render/render.h"
@@ -32,5 +35,10 @@ unsigned bac_render_gl_colormap(const bac_renderer *r);
  * colour bar, the scale bar; then the frame read back and overlay's text
  * put on it, as bac_render_draw ends. */
 bac_status bac_render_gl_finish(bac_renderer *r, const bac_render_scene *overlay, bac_err *err);
+
+/* Scratch *buf of *cap elements of elem bytes, grown to exactly need if it
+ * holds fewer (so a steady stream of frames stops reallocating); 0 when out
+ * of memory (*buf then kept). */
+int bac_render_fit(void **buf, size_t *cap, size_t need, size_t elem);
 
 #endif
