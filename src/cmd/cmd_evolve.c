@@ -202,6 +202,15 @@ static void on_time(void *ctx, double t, double t_end)
     bac_cli_bar_step(&ep->bar, (int)lround(t * ep->steps) - 1, -1.0);
 }
 
+/* The progress bar begun over o's steps and hooked to its progress. */
+static void progress_begin(evolve_progress *ep, bac_evolve_opts *o)
+{
+    *ep = (evolve_progress){.steps = o->steps};
+    bac_cli_bar_begin(&ep->bar, "steps", (int)ceil(o->periods * o->steps), NULL);
+    o->progress = on_time;
+    o->progress_ctx = ep;
+}
+
 static int write_files(const char *cmd, const char *dir, const bac_evolve_result *r,
                        const bac_evolve_opts *o, const char *command)
 {
@@ -283,10 +292,8 @@ static int transport(const evolve_settings *es, const bac_evolve_body *bodies, s
     bac_transport_plane_default(&p);
     p.x = es->transport;
     bac_evolve_opts o = es->c.eo;
-    evolve_progress ep = {.steps = o.steps};
-    bac_cli_bar_begin(&ep.bar, "steps", (int)ceil(o.periods * o.steps), NULL);
-    o.progress = on_time;
-    o.progress_ctx = &ep;
+    evolve_progress ep;
+    progress_begin(&ep, &o);
     bac_transport t;
     bac_err err;
     bac_status st = bac_evolve_transport(bodies, nb, &o, &p, &t, &err);
@@ -457,10 +464,8 @@ static int integrate(int argc, char **argv, evolve_settings *es, const bac_evolv
     es->c.eo.frame = draw ? bac_evolve_draw_frame : NULL;
     es->c.eo.frame_ctx = draw;
     es->c.eo.frame_forces = draw && es->flow_slice;
-    evolve_progress ep = {.steps = es->c.eo.steps};
-    bac_cli_bar_begin(&ep.bar, "steps", (int)ceil(es->c.eo.periods * es->c.eo.steps), NULL);
-    es->c.eo.progress = on_time;
-    es->c.eo.progress_ctx = &ep;
+    evolve_progress ep;
+    progress_begin(&ep, &es->c.eo);
     bac_evolve_result r;
     st = bac_evolve_run(bodies, nb, &es->c.eo, &r, &err);
     bac_cli_bar_end(&ep.bar);
