@@ -17,10 +17,11 @@
  * a background flow, or lab_frame asked): the lab-frame solve of every
  * body at once (bodies.h), each free body force- and torque-free, a held
  * body (the anchored colony: its frame is the wall's, its pose fixed)
- * prescribed. A free body above the wall that reaches it fails the
- * integration (BAC_ENUM, at the time): nothing keeps it off yet (the
- * steric repulsion of section 13 is to come); at the start it is bad
- * input (BAC_EINPUT).
+ * prescribed; also with tracers, a frame callback that wants forces, or
+ * matrix_free. The steric repulsion (steric.h) keeps the bodies off each
+ * other and the wall; a free body's blob through the wall at the start is
+ * bad input (BAC_EINPUT), later a failure of the integration (BAC_ENUM, at
+ * the time; rkck first retries the step shorter, integrate.h).
  *
  * Units: lengths in L_c of the first body (bac_body_length: N h for the
  * colony), times in the sliding period T, as `bacillaria run` reports

@@ -26,6 +26,10 @@
  *             error of every pose component in a step stays under tol
  *             (absolute: lengths in the caller's unit, quaternion
  *             components). 6 rate calls a step, rejected ones included.
+ *             A rate call that fails (other than out of memory: a trial
+ *             stage with a blob through the wall) rejects the step and
+ *             halves it, down to dt_min (or 1e-12 of t), then the failure
+ *             is the advance's; the fixed-step methods fail at once.
  * Every rate call is a mobility solve for the callers of section 12, so
  * the fixed-step methods are written here: GSL's rk4 (measured with GSL
  * 2.7.1) spends 11 rate calls a step on its step-doubling error estimate
